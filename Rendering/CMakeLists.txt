@@ -7,5 +7,22 @@ foreach (source IN LISTS bcc_rendering_sources)
   list(APPEND classes "${class}")
 endforeach ()
 list(SORT classes)
+
+# GLSL sources of the projected-tetrahedra mapper, embedded as C strings.
+include("${VTK_DIR}/vtkEncodeString.cmake")
+set(shader_sources)
+set(shader_headers)
+foreach (shader IN ITEMS vtkBCCProjectedTetrahedraVS vtkBCCProjectedTetrahedraFS)
+  vtk_encode_string(
+    INPUT         "${CMAKE_CURRENT_SOURCE_DIR}/../Shaders/${shader}.glsl"
+    NAME          "${shader}"
+    HEADER_OUTPUT header
+    SOURCE_OUTPUT source)
+  list(APPEND shader_sources "${source}")
+  list(APPEND shader_headers "${header}")
+endforeach ()
+
 vtk_module_add_module(BCC::Rendering
-  CLASSES ${classes})
+  CLASSES ${classes}
+  SOURCES ${shader_sources}
+  PRIVATE_HEADERS ${shader_headers} bccCellProjection.h bccPreIntegration.h)
