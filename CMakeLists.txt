@@ -20,8 +20,8 @@ if (BCC_BUILD_PARAVIEW_PLUGIN)
 endif ()
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMisc CommonSystem
-  FiltersCore FiltersGeneral FiltersGeometry FiltersModeling FiltersVerdict ImagingCore ImagingGeneral IOCore IOImage IOXML IOLegacy
-  RenderingCore RenderingVolume RenderingVolumeOpenGL2 RenderingOpenGL2 InteractionStyle TestingRendering
+  FiltersCore FiltersGeneral FiltersGeometry FiltersModeling FiltersSources FiltersVerdict ImagingCore ImagingGeneral IOCore IOImage IOXML IOLegacy
+  RenderingCore RenderingVolume RenderingVolumeOpenGL2 RenderingOpenGL2 RenderingUI InteractionStyle TestingRendering glew opengl
   WrappingPythonCore Python)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 

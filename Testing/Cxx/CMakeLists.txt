@@ -6,7 +6,7 @@ foreach (source IN LISTS bcc_cxx_tests)
   add_executable(bcc${name} "${source}" BCCTestUtilities.h)
   target_link_libraries(bcc${name} PRIVATE BCC::DataModel BCC::Filters BCC::Rendering VTK::RenderingCore VTK::RenderingVolume VTK::RenderingOpenGL2
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore
-    VTK::FiltersGeneral VTK::FiltersGeometry VTK::FiltersModeling VTK::FiltersVerdict VTK::ImagingCore VTK::ImagingGeneral VTK::IOXML VTK::IOImage VTK::IOLegacy)
+    VTK::FiltersGeneral VTK::FiltersGeometry VTK::FiltersModeling VTK::FiltersSources VTK::FiltersVerdict VTK::ImagingCore VTK::ImagingGeneral VTK::IOXML VTK::IOImage VTK::IOLegacy VTK::TestingRendering)
   add_test(NAME Cxx.${name} COMMAND bcc${name}
     "${CMAKE_SOURCE_DIR}/Testing/Data" "${CMAKE_BINARY_DIR}/Testing/Temporary")
 endforeach ()
