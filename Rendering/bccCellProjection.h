@@ -710,8 +710,9 @@ private:
 
 /**
  * Sorts `values` by ascending float `keys` (stable LSD radix sort, 4 passes
- * of 8 bits on the order-preserving integer image of the keys; NaN keys sort
- * last). `keys` and `values` are permuted together.
+ * of 8 bits on the order-preserving integer image of the keys; -0 and +0 are
+ * equal, NaN keys sort last). `keys` and `values` are permuted together and
+ * keep their original bits.
  */
 inline void SortByKey(std::vector<float>& keys, std::vector<std::uint32_t>& values)
 {
@@ -721,18 +722,15 @@ inline void SortByKey(std::vector<float>& keys, std::vector<std::uint32_t>& valu
     throw std::invalid_argument("SortByKey: keys and values differ in size");
   }
   std::vector<std::uint32_t> bits(n), bitsOut(n), valuesOut(n);
+  std::vector<float> keysOut(n);
   for (std::size_t i = 0; i < n; ++i)
   {
+    const float f = keys[i] == 0.0f ? 0.0f : keys[i]; // -0 -> +0
     std::uint32_t u;
-    float f = keys[i];
-    if (std::isnan(f))
-    {
-      f = std::numeric_limits<float>::infinity();
-    }
     static_assert(sizeof(u) == sizeof(f), "float is 32 bits");
     std::copy_n(reinterpret_cast<const unsigned char*>(&f), sizeof(f),
       reinterpret_cast<unsigned char*>(&u));
-    bits[i] = (u & 0x80000000u) ? ~u : (u | 0x80000000u);
+    bits[i] = std::isnan(f) ? 0xFFFFFFFFu : ((u & 0x80000000u) ? ~u : (u | 0x80000000u));
   }
   for (int pass = 0; pass < 4; ++pass)
   {
@@ -751,17 +749,11 @@ inline void SortByKey(std::vector<float>& keys, std::vector<std::uint32_t>& valu
       const std::size_t slot = histogram[(bits[i] >> shift) & 0xFFu]++;
       bitsOut[slot] = bits[i];
       valuesOut[slot] = values[i];
+      keysOut[slot] = keys[i];
     }
     bits.swap(bitsOut);
     values.swap(valuesOut);
-  }
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    const std::uint32_t u = (bits[i] & 0x80000000u) ? (bits[i] & 0x7FFFFFFFu) : ~bits[i];
-    float f;
-    std::copy_n(reinterpret_cast<const unsigned char*>(&u), sizeof(u),
-      reinterpret_cast<unsigned char*>(&f));
-    keys[i] = f;
+    keys.swap(keysOut);
   }
 }
 

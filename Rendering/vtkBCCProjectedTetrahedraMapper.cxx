@@ -58,8 +58,10 @@ constexpr int TransferFunctionBins = 256;
 constexpr int VisibilityBins = 1024;
 // Tetrahedra per vertex upload.
 constexpr std::size_t ChunkTetrahedra = 16384;
-// Largest extinction handed to the GPU (keeps interpolation finite).
-constexpr float MaxExtinction = 1e30f;
+// Largest extinction times the longest chord handed to the GPU: opacity
+// 1 - exp(-1e4) is 1 in any precision, and the value stays finite in half
+// floats, so interpolating it never meets inf * 0.
+constexpr double MaxOpticalDepth = 1e4;
 
 /** Floats per vertex: eye position, ramp (u_f, u_b, l), normals when shading. */
 int VertexFloats(bool shading)
@@ -1220,7 +1222,8 @@ void vtkBCCProjectedTetrahedraMapper::vtkInternals::Draw(vtkBCCProjectedTetrahed
       {
         rgba[4 * b + c] = this->Samples.Colour[3 * b + c];
       }
-      rgba[4 * b + 3] = std::min(MaxExtinction, this->Samples.Extinction[b]);
+      rgba[4 * b + 3] = static_cast<float>(
+        std::min<double>(MaxOpticalDepth / this->MaxLength, this->Samples.Extinction[b]));
     }
     if (!this->TransferTexture)
     {
@@ -1230,6 +1233,8 @@ void vtkBCCProjectedTetrahedraMapper::vtkInternals::Draw(vtkBCCProjectedTetrahed
       this->TransferTexture->SetWrapT(vtkTextureObject::ClampToEdge);
       this->TransferTexture->SetMinificationFilter(vtkTextureObject::Linear);
       this->TransferTexture->SetMagnificationFilter(vtkTextureObject::Linear);
+      this->TransferTexture->SetInternalFormat(GL_RGBA32F);
+      this->TransferTexture->SetFormat(GL_RGBA);
     }
     this->TransferTexture->Create2DFromRaw(bins, 1, 4, VTK_FLOAT, rgba.data());
     this->TransferTextureTime.Modified();
@@ -1244,6 +1249,8 @@ void vtkBCCProjectedTetrahedraMapper::vtkInternals::Draw(vtkBCCProjectedTetrahed
       texture->SetWrapR(vtkTextureObject::ClampToEdge);
       texture->SetMinificationFilter(vtkTextureObject::Linear);
       texture->SetMagnificationFilter(vtkTextureObject::Linear);
+      texture->SetInternalFormat(GL_RGBA32F);
+      texture->SetFormat(GL_RGBA);
     }
     const int n = t.GetScalarResolution(), m = t.GetLengthResolution();
     return texture->Create3DFromRaw(n, n, m, 4, VTK_FLOAT, const_cast<float*>(t.GetData().data()));

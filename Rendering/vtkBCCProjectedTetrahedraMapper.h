@@ -35,10 +35,12 @@
  * collinear with the view outermost, each axis walked away from the eye).
  * On Cartesian data this order is exact for orthographic and perspective
  * projection (every cube is separated from the next by an axis plane). On
- * BCC the complexes are not separable by axis planes: for views where, for
- * example, d_x + d_y and d_x + d_z differ in sign, two neighbouring
- * complexes each hold a tetrahedron in front of one of the other's, so no
- * order of whole complexes is correct. VisibilityOrder EXACT (default)
+ * BCC the complexes are not separable by axis planes: two neighbouring
+ * complexes can each hold a tetrahedron in front of one of the other's, so
+ * no order of whole complexes is correct (Testing/Core/TestCellProjection:
+ * the thesis's complex order is a visibility order only for view directions
+ * whose three components have the same sign; elsewhere up to 7% of the
+ * face-adjacent pairs come out of order). VisibilityOrder EXACT (default)
  * therefore sorts the visible tetrahedra by the depth of their circumcentres
  * (for a viewpoint at infinity), or by the distance of the circumcentres
  * from the eye (perspective): the power order, which is a correct
