@@ -65,6 +65,17 @@ def point_camera(camera, direction=OBLIQUE, parallel=True, scale=1.5, angle=30.0
     return camera
 
 
+_WINDOWS = []
+
+
+@pytest.fixture(autouse=True)
+def _close_windows():
+    """Each window holds an X connection: close them after every test."""
+    yield
+    while _WINDOWS:
+        _WINDOWS.pop().Finalize()
+
+
 class Scene:
     """An offscreen window with one volume drawn by the projected-tetrahedra mapper."""
 
@@ -81,6 +92,7 @@ class Scene:
         self.window.SetOffScreenRendering(1)
         self.window.SetSize(size, size)
         self.window.AddRenderer(self.renderer)
+        _WINDOWS.append(self.window)
         self.size = size
         point_camera(self.renderer.GetActiveCamera())
 
@@ -91,6 +103,7 @@ class Scene:
         grab.SetInput(self.window)
         grab.SetInputBufferTypeToRGB()
         grab.ReadFrontBufferOff()
+        grab.ShouldRerenderOff()  # one frame per call (statistics are per frame)
         grab.Update()
         pixels = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars())
         return pixels.reshape(self.size, self.size, 3) / 255.0
