@@ -31,3 +31,15 @@ set_tests_properties(Examples.pvpython PROPERTIES
   FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:|Traceback"
   PASS_REGULAR_EXPRESSION "Delaunay tetrahedra: 1033824"
   LABELS "Plugin")
+
+# The "BCC Volume" representation: renders, so it needs an X display
+# (xvfb-run -a ctest ...); compares with Testing/Data/Baseline.
+add_test(NAME Plugin.TestBCCVolumeRepresentation
+  COMMAND "${BCC_PVBATCH_EXECUTABLE}"
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestBCCVolumeRepresentation.py"
+          "$<TARGET_FILE:BCCVolume>"
+          "${CMAKE_SOURCE_DIR}/Testing/Data"
+          "${CMAKE_BINARY_DIR}/Testing/Temporary")
+set_tests_properties(Plugin.TestBCCVolumeRepresentation PROPERTIES
+  FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:|Traceback"
+  LABELS "Plugin")

@@ -1,0 +1,248 @@
+<ServerManagerConfiguration>
+  <!-- The "BCC Volume" representation of image data (class
+       vtkBCCVolumeRepresentation in Plugin/Representation, module
+       BCC::ParaViewRendering). See Plugin/README.md. -->
+  <ProxyGroup name="representations">
+    <!-- ================================================================ -->
+    <RepresentationProxy name="BCCVolumeRepresentation"
+                         class="vtkBCCVolumeRepresentation"
+                         processes="client|renderserver|dataserver"
+                         si_class="vtkSIProxy"
+                         base_proxygroup="representations"
+                         base_proxyname="UniformGridVolumeRepresentation">
+      <Documentation
+        short_help="Volume rendering of BCC (and Cartesian) image data by projected tetrahedra."
+        long_help="ParaView's image volume representation drawn by vtkBCCProjectedTetrahedraMapper.">
+        The UniformGridVolumeRepresentation with its volume mapper replaced
+        by vtkBCCProjectedTetrahedraMapper: cell projection of the lattice's
+        natural tetrahedra (the Delaunay tetrahedra of a BCC volume, the
+        5-tetrahedra split of the cubes of Cartesian data). A volume is BCC
+        when its field data carries the lattice description (BCCLattice),
+        as the outputs of the plugin's BCC sources, readers and filters do;
+        any other image data is drawn as Cartesian. Colour and opacity come
+        from the usual colour map and opacity transfer function of the
+        coloured array, ScalarOpacityUnitDistance, and
+        Shade/Ambient/Diffuse/Specular/SpecularPower of the volume property.
+        Only the composite blend mode is drawn; cropping, isosurfaces,
+        slicing and 2D transfer functions are not supported.
+      </Documentation>
+
+      <IntVectorProperty name="OpticalModel"
+                         command="SetOpticalModel"
+                         number_of_elements="1"
+                         default_values="2">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Linear" />
+          <Entry value="1" text="Exponential" />
+          <Entry value="2" text="Pre-Integrated" />
+        </EnumerationDomain>
+        <Documentation>
+          How each projected tetrahedron is composited. Linear: the
+          original projected-tetrahedra algorithm, colour and opacity of the
+          thickest point interpolated linearly to the outline. Exponential:
+          the extinction and the thickness are interpolated and each fragment
+          computes 1 - exp(-tau l) (Stein, Becker and Max 1994).
+          Pre-Integrated (default): the exact ray integral of a linear scalar
+          ramp looked up in a 3D table over (front scalar, back scalar,
+          length) (Roettger et al. 2003).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="ShadingModel"
+                         command="SetShadingModel"
+                         number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Pre-Integration Gouraud" />
+          <Entry value="1" text="Pre-Integration Phong" />
+          <Entry value="2" text="Pre-Integrated Gouraud" />
+        </EnumerationDomain>
+        <Documentation>
+          Lighting used when Shade is on. Pre-Integration Gouraud: lighting
+          per vertex, interpolated, modulating the optical model's colour.
+          Pre-Integration Phong (default): normals interpolated, lighting per
+          fragment. Pre-Integrated Gouraud: separate pre-integration tables
+          for the diffuse and specular terms with a constant extinction
+          (ShadingExtinction).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="VisibilityOrder"
+                         command="SetVisibilityOrder"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Exact" />
+          <Entry value="1" text="Traversal" />
+        </EnumerationDomain>
+        <Documentation>
+          How the tetrahedra of a BCC volume are ordered. Exact (default):
+          sorted by their circumcentres (the power order, a correct
+          visibility order for Delaunay tetrahedralisations). Traversal:
+          complex after complex as in the thesis, faster, with small
+          ordering errors for some view directions. Cartesian data is always
+          traversed, which is exact there.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="PreIntegrationScalarResolution"
+                         command="SetPreIntegrationScalarResolution"
+                         number_of_elements="1"
+                         default_values="128"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="2" max="512" />
+        <Documentation>
+          Texels per scalar axis (front and back scalar) of the
+          pre-integration table.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="PreIntegrationLengthResolution"
+                         command="SetPreIntegrationLengthResolution"
+                         number_of_elements="1"
+                         default_values="32"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="2" max="256" />
+        <Documentation>
+          Texels along the segment length of the pre-integration table.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="ShadingExtinction"
+                            command="SetShadingExtinction"
+                            number_of_elements="1"
+                            default_values="0"
+                            panel_visibility="advanced">
+        <Documentation>
+          Constant extinction (per unit length) of the diffuse and specular
+          tables of the Pre-Integrated Gouraud shading model; 0 or less means
+          the mean extinction of the transfer function where it is not zero.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="GradientMethod"
+                         command="SetGradientMethod"
+                         number_of_elements="1"
+                         default_values="2"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Central Differences 1" />
+          <Entry value="1" text="Central Differences 2" />
+          <Entry value="2" text="Central Differences 3" />
+          <Entry value="3" text="Sobel" />
+          <Entry value="4" text="Adaptive Grey Level" />
+          <Entry value="5" text="Reconstruction" />
+        </EnumerationDomain>
+        <Documentation>
+          Gradient estimator for shading when the input has no gradient array
+          (the methods of the BCC Gradient filter on BCC volumes; central
+          differences on Cartesian data).
+        </Documentation>
+      </IntVectorProperty>
+
+      <StringVectorProperty name="GradientArrayName"
+                            command="SetGradientArrayName"
+                            number_of_elements="1"
+                            default_values="Gradient"
+                            panel_visibility="advanced">
+        <Documentation>
+          Point array with precomputed gradients (3 components, e.g. the
+          BCC Gradient filter's "Gradient"), used for shading when the input
+          has it.
+        </Documentation>
+      </StringVectorProperty>
+
+      <!-- Statistics of the last frame (information only). -->
+      <IntVectorProperty name="RenderingBCC"
+                         command="GetRenderingBCC"
+                         number_of_elements="1"
+                         default_values="0"
+                         information_only="1">
+        <SimpleIntInformationHelper />
+        <Documentation>
+          1 when the last frame drew the input as a BCC lattice, 0 when it
+          drew Cartesian data (or nothing was drawn yet).
+        </Documentation>
+      </IntVectorProperty>
+      <IdTypeVectorProperty name="NumberOfTetrahedra"
+                            command="GetNumberOfTetrahedra"
+                            number_of_elements="1"
+                            default_values="0"
+                            information_only="1">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>Tetrahedra of the drawn volume.</Documentation>
+      </IdTypeVectorProperty>
+      <IdTypeVectorProperty name="NumberOfVisibleTetrahedra"
+                            command="GetNumberOfVisibleTetrahedra"
+                            number_of_elements="1"
+                            default_values="0"
+                            information_only="1">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>Tetrahedra of non-zero opacity.</Documentation>
+      </IdTypeVectorProperty>
+      <IdTypeVectorProperty name="NumberOfDrawnTetrahedra"
+                            command="GetNumberOfDrawnTetrahedra"
+                            number_of_elements="1"
+                            default_values="0"
+                            information_only="1">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>Tetrahedra drawn in the last frame.</Documentation>
+      </IdTypeVectorProperty>
+      <DoubleVectorProperty name="LastRenderTime"
+                            command="GetLastRenderTime"
+                            number_of_elements="1"
+                            default_values="0"
+                            information_only="1">
+        <SimpleDoubleInformationHelper />
+        <Documentation>Seconds spent in the mapper's last Render().</Documentation>
+      </DoubleVectorProperty>
+      <!-- End of BCCVolumeRepresentation -->
+    </RepresentationProxy>
+
+    <!-- ================================================================ -->
+    <Extension name="UniformGridRepresentation">
+      <Documentation>
+        Adds "BCC Volume" to the representations of image data:
+        vtkBCCProjectedTetrahedraMapper instead of ParaView's volume mapper.
+      </Documentation>
+      <RepresentationType subproxy="BCCVolumeRepresentation"
+                          text="BCC Volume" />
+      <SubProxy>
+        <Proxy name="BCCVolumeRepresentation"
+               proxygroup="representations"
+               proxyname="BCCVolumeRepresentation" />
+        <!-- The colour array, LookupTable, ScalarOpacityFunction, shading
+             and every other property of the stock volume representation
+             are the same property objects as there (and so as in the colour
+             map editor). -->
+        <ShareProperties subproxy="VolumeRepresentation">
+          <Exception name="Input" />
+          <Exception name="Visibility" />
+        </ShareProperties>
+        <ExposedProperties>
+          <PropertyGroup label="BCC Volume Rendering">
+            <Property name="OpticalModel" />
+            <Property name="ShadingModel" />
+            <Property name="VisibilityOrder" />
+            <Property name="PreIntegrationScalarResolution" />
+            <Property name="PreIntegrationLengthResolution" />
+            <Property name="ShadingExtinction" />
+            <Property name="GradientMethod" />
+            <Property name="GradientArrayName" />
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator"
+                                       mode="visibility"
+                                       property="Representation"
+                                       value="BCC Volume" />
+            </Hints>
+          </PropertyGroup>
+          <Property name="RenderingBCC" />
+          <Property name="NumberOfTetrahedra" />
+          <Property name="NumberOfVisibleTetrahedra" />
+          <Property name="NumberOfDrawnTetrahedra" />
+          <Property name="LastRenderTime" />
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+  </ProxyGroup>
+</ServerManagerConfiguration>
