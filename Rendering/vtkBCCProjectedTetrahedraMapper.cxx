@@ -69,42 +69,69 @@ int VertexFloats(bool shading)
   return shading ? 12 : 6;
 }
 
-/** The first switched-on light as an eye-space direction and intensity. */
-void EyeLight(vtkRenderer* renderer, vtkMatrix4x4* worldToEye, double direction[3],
-  double& intensity)
+/** Lights the shaders sum over (directional, eye space). */
+constexpr int MaxLights = 8;
+struct EyeLights
 {
-  direction[0] = 0.0;
-  direction[1] = 0.0;
-  direction[2] = 1.0;
-  intensity = 1.0;
+  int Count = 0;
+  float Direction[MaxLights][3] = {}; // towards the light
+  float Diffuse[MaxLights][3] = {};   // colour times intensity
+  float Specular[MaxLights][3] = {};
+};
+
+/**
+ * The renderer's switched-on lights (at most MaxLights) as directions in eye
+ * space, as the ray caster uses them; positional lights shine from their
+ * position towards their focal point. A white headlight when none is on.
+ */
+EyeLights CollectLights(vtkRenderer* renderer, vtkMatrix4x4* worldToEye)
+{
+  EyeLights out;
   vtkLightCollection* lights = renderer->GetLights();
   vtkCollectionSimpleIterator it;
   lights->InitTraversal(it);
   while (vtkLight* light = lights->GetNextLight(it))
   {
-    if (!light->GetSwitch() || light->GetIntensity() <= 0.0)
+    if (!light->GetSwitch() || light->GetIntensity() <= 0.0 || out.Count == MaxLights)
     {
       continue;
     }
-    intensity = light->GetIntensity();
-    if (light->LightTypeIsHeadlight())
+    double direction[3] = { 0.0, 0.0, 1.0 };
+    if (!light->LightTypeIsHeadlight())
     {
-      return;
+      const double* p = light->GetTransformedPosition();
+      const double* f = light->GetTransformedFocalPoint();
+      const double towards[3] = { p[0] - f[0], p[1] - f[1], p[2] - f[2] };
+      for (int r = 0; r < 3; ++r)
+      {
+        direction[r] = worldToEye->GetElement(r, 0) * towards[0] +
+          worldToEye->GetElement(r, 1) * towards[1] + worldToEye->GetElement(r, 2) * towards[2];
+      }
+      if (vtkMath::Normalize(direction) == 0.0)
+      {
+        direction[0] = direction[1] = 0.0;
+        direction[2] = 1.0;
+      }
     }
-    const double* p = light->GetTransformedPosition();
-    const double* f = light->GetTransformedFocalPoint();
-    const double towards[3] = { p[0] - f[0], p[1] - f[1], p[2] - f[2] };
-    for (int r = 0; r < 3; ++r)
+    const double intensity = light->GetIntensity();
+    for (int c = 0; c < 3; ++c)
     {
-      direction[r] = worldToEye->GetElement(r, 0) * towards[0] +
-        worldToEye->GetElement(r, 1) * towards[1] + worldToEye->GetElement(r, 2) * towards[2];
+      out.Direction[out.Count][c] = static_cast<float>(direction[c]);
+      out.Diffuse[out.Count][c] = static_cast<float>(light->GetDiffuseColor()[c] * intensity);
+      out.Specular[out.Count][c] = static_cast<float>(light->GetSpecularColor()[c] * intensity);
     }
-    if (vtkMath::Normalize(direction) == 0.0)
-    {
-      direction[2] = 1.0;
-    }
-    return;
+    ++out.Count;
   }
+  if (out.Count == 0)
+  {
+    out.Count = 1;
+    out.Direction[0][2] = 1.0f;
+    for (int c = 0; c < 3; ++c)
+    {
+      out.Diffuse[0][c] = out.Specular[0][c] = 1.0f;
+    }
+  }
+  return out;
 }
 }
 
@@ -163,6 +190,7 @@ public:
 
   // ---- OpenGL resources
   vtkSmartPointer<vtkOpenGLBufferObject> VBO;
+  vtkSmartPointer<vtkOpenGLBufferObject> IBO;
   vtkSmartPointer<vtkOpenGLVertexArrayObject> VAO;
   vtkShaderProgram* Program = nullptr;
   vtkSmartPointer<vtkTextureObject> TransferTexture, PreIntegrationTexture, DiffuseTexture,
@@ -173,8 +201,11 @@ public:
   bool FramebufferFailed = false;
   vtkWindow* Context = nullptr;
 
-  // ---- per frame
+  // ---- per frame: a chunk of fans (vertices, triangle indices)
   std::vector<float> Vertices;
+  std::vector<std::uint32_t> Indices;
+  std::size_t VertexCount = 0;
+  std::size_t IndexCount = 0;
   std::vector<float> SortKeys;
   std::vector<std::uint32_t> SortCodes;
 
@@ -183,6 +214,10 @@ public:
     if (this->VBO)
     {
       this->VBO->ReleaseGraphicsResources();
+    }
+    if (this->IBO)
+    {
+      this->IBO->ReleaseGraphicsResources();
     }
     if (this->VAO)
     {
@@ -201,6 +236,7 @@ public:
       this->Framebuffer->ReleaseGraphicsResources(window);
     }
     this->VBO = nullptr;
+    this->IBO = nullptr;
     this->VAO = nullptr;
     this->TransferTexture = this->PreIntegrationTexture = nullptr;
     this->DiffuseTexture = this->SpecularTexture = nullptr;
@@ -223,6 +259,8 @@ public:
   /** Appends one tetrahedron's fan, classified on its own (perspective). */
   void EmitGeneral(int type, const double anchorEye[3], const bcc::ViewTable& table,
     std::int64_t base, bool shading, vtkMatrix4x4* projection);
+  /** Indexes the fan of the tetrahedron whose vertices were just written. */
+  void AppendFan(int outlineCount);
   /** Uploads and draws the vertices collected so far. */
   void Flush(vtkOpenGLRenderWindow* window, bool shading);
 
@@ -892,21 +930,42 @@ void vtkBCCProjectedTetrahedraMapper::vtkInternals::PrepareNormals(
 //------------------------------------------------------------------------------
 namespace
 {
-inline void PushVertex(std::vector<float>& out, const double p[3], float uf, float ub, float l,
+/** Writes one vertex at `out` and returns the position after it. */
+inline float* WriteVertex(float* out, const double p[3], float uf, float ub, float l,
   const float* nf, const float* nb, bool shading)
 {
-  out.push_back(static_cast<float>(p[0]));
-  out.push_back(static_cast<float>(p[1]));
-  out.push_back(static_cast<float>(p[2]));
-  out.push_back(uf);
-  out.push_back(ub);
-  out.push_back(l);
-  if (shading)
+  out[0] = static_cast<float>(p[0]);
+  out[1] = static_cast<float>(p[1]);
+  out[2] = static_cast<float>(p[2]);
+  out[3] = uf;
+  out[4] = ub;
+  out[5] = l;
+  if (!shading)
   {
-    out.insert(out.end(), nf, nf + 3);
-    out.insert(out.end(), nb, nb + 3);
+    return out + 6;
   }
+  std::copy_n(nf, 3, out + 6);
+  std::copy_n(nb, 3, out + 9);
+  return out + 12;
 }
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCProjectedTetrahedraMapper::vtkInternals::AppendFan(int outlineCount)
+{
+  // Thick vertex first, then the outline: a fan of indexed triangles
+  // (Wittenbrink's fans: each vertex is sent once).
+  const std::uint32_t first = static_cast<std::uint32_t>(this->VertexCount);
+  std::uint32_t* index = this->Indices.data() + this->IndexCount;
+  for (int k = 0; k < outlineCount; ++k)
+  {
+    index[3 * k] = first;
+    index[3 * k + 1] = first + 1 + static_cast<std::uint32_t>(k);
+    index[3 * k + 2] = first + 1 + static_cast<std::uint32_t>((k + 1) % outlineCount);
+  }
+  this->IndexCount += 3 * static_cast<std::size_t>(outlineCount);
+  this->VertexCount += 1 + static_cast<std::size_t>(outlineCount);
+  ++this->DrawnTetrahedra;
 }
 
 //------------------------------------------------------------------------------
@@ -958,19 +1017,16 @@ void vtkBCCProjectedTetrahedraMapper::vtkInternals::EmitTable(const bcc::ViewTab
       outlineNormal[k] = &this->Normals[3 * static_cast<std::size_t>(id[proj.Outline[k]])];
     }
   }
-  const float l = static_cast<float>(proj.Thickness);
+  const std::size_t floats = static_cast<std::size_t>(VertexFloats(shading));
+  float* out = this->Vertices.data() + this->VertexCount * floats;
+  out = WriteVertex(out, thick, static_cast<float>(uf), static_cast<float>(ub),
+    static_cast<float>(proj.Thickness), nf, nb, shading);
   for (int k = 0; k < proj.OutlineCount; ++k)
   {
-    const int k2 = (k + 1) % proj.OutlineCount;
-    const float ua = u[proj.Outline[k]], ub2 = u[proj.Outline[k2]];
-    PushVertex(this->Vertices, thick, static_cast<float>(uf), static_cast<float>(ub), l, nf, nb,
-      shading);
-    PushVertex(this->Vertices, outline[k], ua, ua, 0.0f, outlineNormal[k], outlineNormal[k],
-      shading);
-    PushVertex(this->Vertices, outline[k2], ub2, ub2, 0.0f, outlineNormal[k2], outlineNormal[k2],
-      shading);
+    const float ua = u[proj.Outline[k]];
+    out = WriteVertex(out, outline[k], ua, ua, 0.0f, outlineNormal[k], outlineNormal[k], shading);
   }
-  ++this->DrawnTetrahedra;
+  this->AppendFan(proj.OutlineCount);
 }
 
 //------------------------------------------------------------------------------
@@ -1045,17 +1101,16 @@ void vtkBCCProjectedTetrahedraMapper::vtkInternals::EmitGeneral(int type,
     }
   }
   const float l = static_cast<float>(std::sqrt(vtkMath::Distance2BetweenPoints(pf, pb)));
+  const std::size_t floats = static_cast<std::size_t>(VertexFloats(shading));
+  float* out = this->Vertices.data() + this->VertexCount * floats;
+  out = WriteVertex(out, pf, static_cast<float>(uf), static_cast<float>(ub), l, nf, nb, shading);
   for (int k = 0; k < proj.OutlineCount; ++k)
   {
-    const int a = proj.Outline[k], b = proj.Outline[(k + 1) % proj.OutlineCount];
+    const int a = proj.Outline[k];
     const float* na = shading ? &this->Normals[3 * static_cast<std::size_t>(id[a])] : nullptr;
-    const float* nbb = shading ? &this->Normals[3 * static_cast<std::size_t>(id[b])] : nullptr;
-    PushVertex(this->Vertices, pf, static_cast<float>(uf), static_cast<float>(ub), l, nf, nb,
-      shading);
-    PushVertex(this->Vertices, eye[a], u[a], u[a], 0.0f, na, na, shading);
-    PushVertex(this->Vertices, eye[b], u[b], u[b], 0.0f, nbb, nbb, shading);
+    out = WriteVertex(out, eye[a], u[a], u[a], 0.0f, na, na, shading);
   }
-  ++this->DrawnTetrahedra;
+  this->AppendFan(proj.OutlineCount);
 }
 
 //------------------------------------------------------------------------------
@@ -1063,18 +1118,22 @@ void vtkBCCProjectedTetrahedraMapper::vtkInternals::Flush(
   vtkOpenGLRenderWindow* window, bool shading)
 {
   (void)window;
-  if (this->Vertices.empty())
+  if (this->IndexCount == 0)
   {
     return;
   }
   const std::size_t floats = static_cast<std::size_t>(VertexFloats(shading));
-  this->VBO->Upload(this->Vertices, vtkOpenGLBufferObject::ArrayBuffer);
-  this->VBO->Bind();
   this->VAO->Bind();
-  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(this->Vertices.size() / floats));
+  this->VBO->Upload(this->Vertices.data(), this->VertexCount * floats,
+    vtkOpenGLBufferObject::ArrayBuffer);
+  this->IBO->Upload(this->Indices.data(), this->IndexCount,
+    vtkOpenGLBufferObject::ElementArrayBuffer);
+  glDrawRangeElements(GL_TRIANGLES, 0, static_cast<GLuint>(this->VertexCount - 1),
+    static_cast<GLsizei>(this->IndexCount), GL_UNSIGNED_INT, nullptr);
+  this->IBO->Release();
   this->VAO->Release();
-  this->VBO->Release();
-  this->Vertices.clear();
+  this->VertexCount = 0;
+  this->IndexCount = 0;
 }
 
 //------------------------------------------------------------------------------
@@ -1185,6 +1244,8 @@ void vtkBCCProjectedTetrahedraMapper::vtkInternals::Draw(vtkBCCProjectedTetrahed
   {
     this->VBO = vtkSmartPointer<vtkOpenGLBufferObject>::New();
     this->VBO->GenerateBuffer(vtkOpenGLBufferObject::ArrayBuffer);
+    this->IBO = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+    this->IBO->GenerateBuffer(vtkOpenGLBufferObject::ElementArrayBuffer);
   }
   if (!this->VAO)
   {
@@ -1294,8 +1355,7 @@ void vtkBCCProjectedTetrahedraMapper::vtkInternals::Draw(vtkBCCProjectedTetrahed
   }
   if (shading)
   {
-    double light[3], intensity;
-    EyeLight(renderer, worldToEye, light, intensity);
+    const EyeLights lights = CollectLights(renderer, worldToEye);
     vtkNew<vtkMatrix3x3> normalMatrix; // inverse transpose of data -> eye, transposed for GL
     for (int r = 0; r < 3; ++r)
     {
@@ -1306,10 +1366,13 @@ void vtkBCCProjectedTetrahedraMapper::vtkInternals::Draw(vtkBCCProjectedTetrahed
     }
     normalMatrix->Invert();
     program->SetUniformMatrix("normalMatrix", normalMatrix);
-    program->SetUniform3f("lightDirection", light);
+    program->SetUniformi("lightCount", lights.Count);
+    program->SetUniform3fv("lightDirection", MaxLights, lights.Direction);
+    program->SetUniform3fv("lightDiffuse", MaxLights, lights.Diffuse);
+    program->SetUniform3fv("lightSpecular", MaxLights, lights.Specular);
     program->SetUniformf("ambient", static_cast<float>(property->GetAmbient(0)));
-    program->SetUniformf("diffuse", static_cast<float>(property->GetDiffuse(0) * intensity));
-    program->SetUniformf("specular", static_cast<float>(property->GetSpecular(0) * intensity));
+    program->SetUniformf("diffuse", static_cast<float>(property->GetDiffuse(0)));
+    program->SetUniformf("specular", static_cast<float>(property->GetSpecular(0)));
     program->SetUniformf("specularPower", static_cast<float>(property->GetSpecularPower(0)));
     if (shadingMode == 3)
     {
@@ -1397,10 +1460,20 @@ void vtkBCCProjectedTetrahedraMapper::vtkInternals::Draw(vtkBCCProjectedTetrahed
   // ---- traversal and emission
   vtkNew<vtkTimerLog> traversalTimer;
   traversalTimer->StartTimer();
-  const std::size_t flushFloats =
-    ChunkTetrahedra * 12 * static_cast<std::size_t>(VertexFloats(shading));
-  this->Vertices.clear();
-  this->Vertices.reserve(flushFloats + 12 * static_cast<std::size_t>(VertexFloats(shading)));
+  // A chunk holds ChunkTetrahedra fans of at most 5 vertices and 4 triangles.
+  try
+  {
+    this->Vertices.resize(ChunkTetrahedra * 5 * static_cast<std::size_t>(VertexFloats(shading)));
+    this->Indices.resize(ChunkTetrahedra * 12);
+  }
+  catch (const std::bad_alloc&)
+  {
+    vtkErrorWithObjectMacro(self, "Out of memory for the vertex chunk.");
+    return;
+  }
+  this->VertexCount = 0;
+  this->IndexCount = 0;
+  const std::size_t flushVertices = (ChunkTetrahedra - 1) * 5;
   const auto& complexes = this->Structure.Complexes();
   auto emit = [&](const bcc::VisibleComplexes::Complex& c, int type, const double a[3]) {
     const std::int64_t base = this->AnchorSample(c.Anchor[0], c.Anchor[1], c.Anchor[2]);
@@ -1412,7 +1485,7 @@ void vtkBCCProjectedTetrahedraMapper::vtkInternals::Draw(vtkBCCProjectedTetrahed
     {
       this->EmitTable(table, type, a, base, shading);
     }
-    if (this->Vertices.size() >= flushFloats)
+    if (this->VertexCount >= flushVertices)
     {
       this->Flush(window, shading);
     }

@@ -7,7 +7,8 @@
 in vec3 fragRamp;
 in vec4 fragColour;
 #if BCC_SHADING == 1
-in vec2 fragLight;
+in vec3 fragLightDiffuse;
+in vec3 fragLightSpecular;
 #elif BCC_SHADING == 2
 in vec3 fragNormal;
 in vec3 fragView;
@@ -25,7 +26,10 @@ uniform sampler3D specularTable;
 uniform vec3 shadingTableSize;
 #endif
 #if BCC_SHADING
-uniform vec3 lightDirection;
+uniform int lightCount;
+uniform vec3 lightDirection[8];
+uniform vec3 lightDiffuse[8];
+uniform vec3 lightSpecular[8];
 uniform float ambient;
 uniform float diffuse;
 uniform float specular;
@@ -52,24 +56,28 @@ void main()
     TableCoordinates(vec3(fragRamp.xy, fragRamp.z / maxLength), preIntegrationSize));
 #endif
 #if BCC_SHADING == 1
-  c.rgb = c.rgb * fragLight.x + vec3(fragLight.y * c.a);
+  c.rgb = c.rgb * fragLightDiffuse + fragLightSpecular * c.a;
 #elif BCC_SHADING == 2
   vec3 v = normalize(fragView);
   float len = length(fragNormal);
-  if (len < 1e-12)
+  vec3 lit = vec3(ambient);
+  vec3 highlight = vec3(0.0);
+  vec3 n = len < 1e-12 ? vec3(0.0) : fragNormal / len;
+  n = dot(n, v) < 0.0 ? -n : n;
+  for (int i = 0; i < lightCount; ++i)
   {
-    c.rgb *= ambient + diffuse;
-  }
-  else
-  {
-    vec3 n = fragNormal / len;
-    n = dot(n, v) < 0.0 ? -n : n;
-    float nl = max(dot(n, lightDirection), 0.0);
-    vec3 r = 2.0 * nl * n - lightDirection;
+    if (len < 1e-12)
+    {
+      lit += diffuse * lightDiffuse[i]; // as if lit head-on
+      continue;
+    }
+    float nl = max(dot(n, lightDirection[i]), 0.0);
+    vec3 r = 2.0 * nl * n - lightDirection[i];
     float rv = max(dot(r, v), 0.0);
-    float s = nl > 0.0 && rv > 0.0 ? specular * pow(rv, specularPower) : 0.0;
-    c.rgb = c.rgb * (ambient + diffuse * nl) + vec3(s * c.a);
+    lit += diffuse * nl * lightDiffuse[i];
+    highlight += (nl > 0.0 && rv > 0.0 ? specular * pow(rv, specularPower) : 0.0) * lightSpecular[i];
   }
+  c.rgb = c.rgb * lit + highlight * c.a;
 #elif BCC_SHADING == 3
   float l = fragRamp.z / maxLength;
   vec4 d = texture(diffuseTable, TableCoordinates(vec3(fragShadingRamp.xy, l), shadingTableSize));

@@ -19,7 +19,11 @@ uniform sampler2D transferFunction;
 uniform float transferFunctionSize;
 #if BCC_SHADING
 uniform mat3 normalMatrix;
-uniform vec3 lightDirection; // eye space, towards the light
+// Directional lights in eye space (towards the light), colour x intensity.
+uniform int lightCount;
+uniform vec3 lightDirection[8];
+uniform vec3 lightDiffuse[8];
+uniform vec3 lightSpecular[8];
 uniform float ambient;
 uniform float diffuse;
 uniform float specular;
@@ -29,12 +33,13 @@ uniform float specularPower;
 out vec3 fragRamp;
 out vec4 fragColour;
 #if BCC_SHADING == 1
-out vec2 fragLight;
+out vec3 fragLightDiffuse;  // multiplies the colour
+out vec3 fragLightSpecular; // added, times the opacity
 #elif BCC_SHADING == 2
 out vec3 fragNormal;
 out vec3 fragView;
 #elif BCC_SHADING == 3
-out vec4 fragShadingRamp; // (n.l)_f, (n.l)_b, (n.h)^k_f, (n.h)^k_b
+out vec4 fragShadingRamp; // (n.l)_f, (n.l)_b, (n.h)^k_f, (n.h)^k_b, summed over the lights
 #endif
 
 vec4 TransferFunction(float u)
@@ -61,12 +66,15 @@ void main()
 {
   gl_Position = projection * vec4(vertexEye, 1.0);
   fragRamp = ramp;
-  vec4 tf = TransferFunction(0.5 * (ramp.x + ramp.y));
 #if BCC_OPTICAL_MODEL == 0
   // Original projected tetrahedra: colour and opacity interpolated.
+  vec4 tf = TransferFunction(0.5 * (ramp.x + ramp.y));
   fragColour = vec4(tf.rgb, 1.0 - exp(-tf.a * ramp.z));
+#elif BCC_OPTICAL_MODEL == 1
+  // Exponential transparency: colour and extinction interpolated.
+  fragColour = TransferFunction(0.5 * (ramp.x + ramp.y));
 #else
-  fragColour = tf;
+  fragColour = vec4(0.0); // the pre-integration table holds everything
 #endif
 #if BCC_SHADING
   vec3 v = perspective != 0 ? normalize(-vertexEye) : vec3(0.0, 0.0, 1.0);
@@ -75,25 +83,36 @@ void main()
 #endif
 #if BCC_SHADING == 1
   vec3 n = ViewerNormal(nf + nb, v);
-  if (n == vec3(0.0))
+  fragLightDiffuse = vec3(ambient);
+  fragLightSpecular = vec3(0.0);
+  for (int i = 0; i < lightCount; ++i)
   {
-    fragLight = vec2(ambient + diffuse, 0.0);
-  }
-  else
-  {
-    float nl = max(dot(n, lightDirection), 0.0);
-    vec3 r = 2.0 * nl * n - lightDirection;
+    if (n == vec3(0.0))
+    {
+      fragLightDiffuse += diffuse * lightDiffuse[i]; // as if lit head-on
+      continue;
+    }
+    float nl = max(dot(n, lightDirection[i]), 0.0);
+    vec3 r = 2.0 * nl * n - lightDirection[i];
     float rv = max(dot(r, v), 0.0);
-    fragLight = vec2(ambient + diffuse * nl, nl > 0.0 && rv > 0.0 ? specular * pow(rv, specularPower) : 0.0);
+    fragLightDiffuse += diffuse * nl * lightDiffuse[i];
+    fragLightSpecular += (nl > 0.0 && rv > 0.0 ? specular * pow(rv, specularPower) : 0.0) * lightSpecular[i];
   }
 #elif BCC_SHADING == 2
   fragNormal = nf + nb;
   fragView = v;
 #elif BCC_SHADING == 3
-  vec3 h = normalize(lightDirection + v);
   vec3 f = ViewerNormal(nf, v);
   vec3 b = ViewerNormal(nb, v);
-  fragShadingRamp = vec4(max(dot(f, lightDirection), 0.0), max(dot(b, lightDirection), 0.0),
-    pow(max(dot(f, h), 0.0), specularPower), pow(max(dot(b, h), 0.0), specularPower));
+  vec4 ramp4 = vec4(0.0);
+  for (int i = 0; i < lightCount; ++i)
+  {
+    vec3 h = normalize(lightDirection[i] + v);
+    float wd = dot(lightDiffuse[i], vec3(1.0 / 3.0));
+    float ws = dot(lightSpecular[i], vec3(1.0 / 3.0));
+    ramp4 += vec4(wd * max(dot(f, lightDirection[i]), 0.0), wd * max(dot(b, lightDirection[i]), 0.0),
+      ws * pow(max(dot(f, h), 0.0), specularPower), ws * pow(max(dot(b, h), 0.0), specularPower));
+  }
+  fragShadingRamp = min(ramp4, vec4(1.0));
 #endif
 }
