@@ -5,4 +5,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 bash "$here/scripts/setup.sh"
 bash "$here/scripts/build.sh"
-/usr/bin/python3 "$here/Examples/Python/demo.py" --out "${OUT_DIR:-$here/demo-output}"
+# The projected-tetrahedra renderings need an X display: use Xvfb when there is none.
+runner=()
+if [ -z "${DISPLAY:-}" ]; then runner=(xvfb-run -a -s "-screen 0 1024x768x24"); fi
+"${runner[@]}" /usr/bin/python3 "$here/Examples/Python/demo.py" --out "${OUT_DIR:-$here/demo-output}"

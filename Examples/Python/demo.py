@@ -12,7 +12,11 @@
 (d) Prints a statistics table (also in report.md): size, value range, mean,
     and the RMS / max error against the analytic field at random points of
     the common domain, plus the CC -> BCC resampling time per method.
-(e) Runs the quick speed-against-error report of every reconstruction scheme
+(e) Renders the Marschner-Lobb and Fuel volumes, BCC and Cartesian, with the
+    projected-tetrahedra mapper (pre-integration, 512 x 512): images, frame
+    times, tetrahedron statistics and the error against the reference ray
+    caster (needs a display: scripts/demo.sh runs it under xvfb-run).
+(f) Runs the quick speed-against-error report of every reconstruction scheme
     (``python3 -m vtkbcc report --quick``) into <out>/speed-report: error,
     gradient angle, throughput and ray-cast PSNR tables, a speed-against-error
     plot and an image sheet (skip it with --no-report).
@@ -23,6 +27,7 @@ Run it with the interpreter that has ParaView's VTK and the built package:
         --out demo-output
 """
 import argparse
+import math
 import os
 import platform
 import sys
@@ -292,6 +297,132 @@ def plot_comparison(volumes, margin, path, resolution=220):
 
 
 # ----------------------------------------------------------------------------
+# ----------------------------------------------------------------------------
+# Projected tetrahedra
+def band_transfer_function(low, high, shade=False):
+    """Colour ramp over [low, high]; opacity a band in the middle of it."""
+    from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+    from vtkmodules.vtkRenderingCore import vtkColorTransferFunction, vtkVolumeProperty
+
+    span = high - low
+    prop = vtkVolumeProperty()
+    colour = vtkColorTransferFunction()
+    colour.AddRGBPoint(low, 0.2, 0.3, 1.0)
+    colour.AddRGBPoint(low + 0.5 * span, 0.95, 0.95, 0.9)
+    colour.AddRGBPoint(high, 1.0, 0.55, 0.15)
+    opacity = vtkPiecewiseFunction()
+    opacity.AddPoint(low, 0.0)
+    opacity.AddPoint(low + 0.35 * span, 0.0)
+    opacity.AddPoint(low + 0.5 * span, 0.6)
+    opacity.AddPoint(low + 0.65 * span, 0.0)
+    opacity.AddPoint(high, 0.0)
+    prop.SetColor(colour)
+    prop.SetScalarOpacity(opacity)
+    prop.SetScalarOpacityUnitDistance(0.1)
+    prop.SetShade(shade)
+    return prop
+
+
+def render_projected(volume, prop, size, path, repeats=3):
+    """Draws `volume` with vtkBCCProjectedTetrahedraMapper (orthographic, oblique);
+    returns the statistics row and the image (RGB in [0, 1], rows bottom-up)."""
+    from vtkmodules.vtkRenderingCore import (vtkRenderWindow, vtkRenderer, vtkVolume,
+                                             vtkWindowToImageFilter)
+    from vtkmodules.vtkIOImage import vtkPNGWriter
+
+    mapper = vtkbcc.vtkBCCProjectedTetrahedraMapper()
+    mapper.SetInputData(volume)
+    actor = vtkVolume()
+    actor.SetMapper(mapper)
+    actor.SetProperty(prop)
+    renderer = vtkRenderer()
+    renderer.AddVolume(actor)
+    window = vtkRenderWindow()
+    window.SetOffScreenRendering(1)
+    window.SetSize(size, size)
+    window.AddRenderer(renderer)
+    bounds = mapper.GetBounds()
+    centre = [(bounds[2 * a] + bounds[2 * a + 1]) / 2 for a in range(3)]
+    radius = 0.5 * math.sqrt(sum((bounds[2 * a + 1] - bounds[2 * a]) ** 2 for a in range(3)))
+    camera = renderer.GetActiveCamera()
+    camera.SetFocalPoint(*centre)
+    camera.SetPosition(*[c + 3.0 * radius * d for c, d in zip(centre, (0.58, 0.5, 0.64))])
+    camera.SetViewUp(0, 0, 1)
+    camera.SetParallelProjection(1)
+    camera.SetParallelScale(radius)
+    renderer.ResetCameraClippingRange()
+    started = time.perf_counter()
+    window.Render()
+    first = time.perf_counter() - started
+    build = mapper.GetLastStructureBuildTime()
+    frames = []
+    for _ in range(repeats):
+        started = time.perf_counter()
+        window.Render()
+        frames.append(time.perf_counter() - started)
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(window)
+    grab.SetInputBufferTypeToRGB()
+    grab.ReadFrontBufferOff()
+    grab.ShouldRerenderOff()
+    grab.Update()
+    writer = vtkPNGWriter()
+    writer.SetFileName(path)
+    writer.SetInputConnection(grab.GetOutputPort())
+    writer.Write()
+    image = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars()).reshape(size, size, 3) / 255.0
+    # The reference: the CPU ray caster on the same samples (barycentric on BCC,
+    # trilinear on CC) at a fine step, at a quarter of the pixels.
+    caster = vtkbcc.vtkBCCRayCastMapper()
+    caster.SetInputData(volume)
+    caster.SetSampleDistance(0.1 * caster.GetEffectiveSampleDistance())
+    small = max(32, size // 4)
+    reference = vtk_to_numpy(caster.RenderToImage(camera, small, small, prop)
+                             .GetPointData().GetScalars()).reshape(small, small, 4)[..., :3]
+    window.SetSize(small, small)
+    window.Render()
+    grab.Modified()
+    grab.Update()
+    shot = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars()).reshape(small, small, 3) / 255.0
+    mse = float(np.mean((shot - reference) ** 2))
+    window.Finalize()
+    return {
+        "tetrahedra": mapper.GetNumberOfTetrahedra(),
+        "visible": mapper.GetNumberOfVisibleTetrahedra(),
+        "complexes": mapper.GetNumberOfVisibleComplexes(),
+        "memory": mapper.GetStructureMemorySize(),
+        "first": first, "build": build, "frame": float(np.median(frames)),
+        "psnr": 10 * math.log10(1 / mse) if mse > 0 else float("inf"),
+    }, image
+
+
+def projected_section(pairs, size, out):
+    """Renders every (label, stem, volume, transfer-function range); returns markdown
+    lines and the image names. BCC and CC volumes of one data set share the range."""
+    rows, names = [], []
+    for label, stem, volume, (low, high) in pairs:
+        stats, _ = render_projected(volume, band_transfer_function(low, high), size,
+                                    out("pt_%s.png" % stem))
+        names.append("pt_%s.png" % stem)
+        rows.append((label, stats))
+        print("  %-24s %9d tets, %8d visible, frame %.3f s (first %.3f s, structure %.3f s), "
+              "PSNR %.1f dB vs ray caster" % (label, stats["tetrahedra"], stats["visible"],
+                                               stats["frame"], stats["first"], stats["build"],
+                                               stats["psnr"]), flush=True)
+    lines = ["| volume | tetrahedra | visible | visible complexes | structure bytes | "
+             "first frame | frame (median of 3) | PSNR vs ray caster |", "|---|---|---|---|---|---|---|---|"]
+    for label, r in rows:
+        lines.append("| %s | %d | %d (%.1f%%) | %d | %d | %.3f s | %.3f s | %.1f dB |" % (
+            label, r["tetrahedra"], r["visible"], 100.0 * r["visible"] / max(1, r["tetrahedra"]),
+            r["complexes"], r["memory"], r["first"], r["frame"], r["psnr"]))
+    by_label = dict(rows)
+    for bcc, cc in (("ML BCC 45x45x90", "ML CC 64^3"), ("Fuel BCC 45x45x90", "Fuel CC 64^3")):
+        if bcc in by_label and cc in by_label:
+            lines.append("")
+            lines.append("%s / %s frame time: %.2f" % (bcc, cc, by_label[bcc]["frame"] / by_label[cc]["frame"]))
+    return lines, names
+
+
 def main(argv=None):
     here = os.path.dirname(os.path.abspath(__file__))
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
@@ -302,7 +433,9 @@ def main(argv=None):
                         help="random points for the error statistics (default 100000)")
     parser.add_argument("--seed", type=int, default=2003, help="random seed (default 2003)")
     parser.add_argument("--no-report", action="store_true",
-                        help="skip the speed-against-error report of the schemes (e)")
+                        help="skip the speed-against-error report of the schemes (f)")
+    parser.add_argument("--size", type=int, default=512,
+                        help="image size of the projected-tetrahedra renderings (default 512)")
     args = parser.parse_args(argv)
     fuel_path = os.path.join(args.data, FUEL)
     if not os.path.isfile(fuel_path):
@@ -362,6 +495,16 @@ def main(argv=None):
                     out("ml_comparison.png"))
     figures.append("ml_comparison.png")
 
+    # (e) projected tetrahedra
+    print("rendering with vtkBCCProjectedTetrahedraMapper ...", flush=True)
+    pt_lines, pt_figures = projected_section([
+        ("ML BCC 45x45x90", "ml_bcc_45", ml[2][2], (0.0, 1.0)),
+        ("ML CC 64^3", "ml_cc_64", ml[0][2], (0.0, 1.0)),
+        ("Fuel BCC 45x45x90", "fuel_bcc_bspline", fuel_bcc["bspline"], (0.0, 255.0)),
+        ("Fuel CC 64^3", "fuel_cc", fuel, (0.0, 255.0))],
+        args.size, out)
+    figures += pt_figures
+
     # (d) report
     text_table, markdown_table = format_table(rows)
     outside = sum(r["outside"] or 0 for r in rows)
@@ -383,6 +526,13 @@ def main(argv=None):
         "## Fuel 64^3 -> BCC 45x45x90 resampling time (vtkBCCResampleFromCartesian)", "",
         "\n".join(timing_lines), "",
         "Machine: %s. Times are for context only (shared machine)." % machine, "",
+        "## Projected tetrahedra (vtkBCCProjectedTetrahedraMapper, pre-integrated, %dx%d)" % (
+            args.size, args.size), "",
+        "Orthographic oblique view, a band transfer function; the PSNR compares a %dx%d "
+        "rendering with the reference ray caster (barycentric on BCC, trilinear on CC, step "
+        "T/20). The full benchmark (stock VTK, the GPU ray caster, thesis Table 7.4): "
+        "`python3 -m vtkbcc projected`." % (max(32, args.size // 4), max(32, args.size // 4)), "",
+        "\n".join(pt_lines), "",
         "## Files", "",
         "\n".join("- %s" % name for name in sorted(os.listdir(args.out))
                   if name.endswith((".vti", ".sisl", ".png"))), "",
@@ -402,7 +552,7 @@ def main(argv=None):
     for method, seconds in timings.items():
         print("Fuel CC -> BCC %-9s %.3f s (median of 3)" % (method, seconds))
 
-    # (e) speed against error of every scheme
+    # (f) speed against error of every scheme
     if not args.no_report:
         from vtkbcc import report as bccreport
 

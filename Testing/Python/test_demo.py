@@ -14,16 +14,23 @@ def test_demo(tmp_path, module_env):
     out = tmp_path / "demo"
     result = subprocess.run(
         [sys.executable, str(REPOSITORY / "Examples" / "Python" / "demo.py"), "--out", str(out),
-         "--points", "3000"], env=module_env, capture_output=True, text=True, timeout=600)
+         "--points", "3000", "--size", "128"], env=module_env, capture_output=True, text=True, timeout=600)
     assert result.returncode == 0, result.stderr
     for name in ["ml_cc_64.vti", "ml_bcc_budget.vti", "ml_bcc_45.vti", "ml_bcc_45.sisl",
                  "fuel_bcc_trilinear.vti", "fuel_bcc_bspline.vti", "ml_comparison.png",
                  "ml_bcc_45_slice.png", "fuel_cc_slice.png", "report.md",
-                 "speed-report/report.md", "speed-report/speed_vs_error.png"]:
+                 "speed-report/report.md", "speed-report/speed_vs_error.png",
+                 "pt_ml_bcc_45.png", "pt_ml_cc_64.png", "pt_fuel_bcc_bspline.png", "pt_fuel_cc.png"]:
         assert (out / name).stat().st_size > 0, name
     report = (out / "report.md").read_text()
     assert "barycentric" in report and "trilinear" in report
     assert "0 points fell outside" in report
+    pt = {m.group(1): (int(m.group(2)), int(m.group(3)), float(m.group(4))) for m in re.finditer(
+        r"^\| ((?:ML|Fuel) (?:BCC|CC) [^|]+?) \| (\d+) \| (\d+) \(.*\| ([0-9.]+) dB \|$", report, re.M)}
+    assert set(pt) == {"ML BCC 45x45x90", "ML CC 64^3", "Fuel BCC 45x45x90", "Fuel CC 64^3"}
+    assert pt["ML BCC 45x45x90"][0] == 1033824 and pt["ML CC 64^3"][0] == 5 * 63 ** 3
+    for tetrahedra, visible, value in pt.values():
+        assert 0 < visible < tetrahedra and value > 28.0
     rows = {m.group(1): (float(m.group(2)), float(m.group(3))) for m in re.finditer(
         r"^\| (ML [^|]+?) \|.*\| ([0-9.]+) \| ([0-9.]+) \|$", report, re.M)}
     assert set(rows) == {"ML CC", "ML BCC equal samples", "ML BCC equal quality"}
