@@ -185,7 +185,7 @@ public:
 
   // ---- statistics and timings
   std::int64_t DrawnTetrahedra = 0;
-  std::int64_t VirtualComplexes = 0;
+  int Axes[3] = { 2, 1, 0 }; // slow, medium, fast of the last frame
   double StructureTime = 0.0, TraversalTime = 0.0, RenderTime = 0.0;
 
   // ---- OpenGL resources
@@ -362,7 +362,11 @@ vtkIdType vtkBCCProjectedTetrahedraMapper::GetNumberOfVisibleComplexes()
 }
 vtkIdType vtkBCCProjectedTetrahedraMapper::GetNumberOfVirtualComplexes()
 {
-  return this->Internals->VirtualComplexes;
+  // Arranged on demand: the exact order never needs the scanlines.
+  vtkInternals& in = *this->Internals;
+  return in.StructureValid
+    ? static_cast<vtkIdType>(in.Structure.NumberOfVirtualComplexes(in.Axes[0], in.Axes[1], in.Axes[2]))
+    : 0;
 }
 vtkIdType vtkBCCProjectedTetrahedraMapper::GetNumberOfComplexVertices()
 {
@@ -382,7 +386,7 @@ vtkIdType vtkBCCProjectedTetrahedraMapper::GetThesisMemoryEstimate()
   const std::int64_t s =
     static_cast<std::int64_t>(in.Dimensions[0]) * in.Dimensions[1] * in.Dimensions[2];
   const std::int64_t t =
-    static_cast<std::int64_t>(in.Structure.Complexes().size()) + in.VirtualComplexes;
+    static_cast<std::int64_t>(in.Structure.Complexes().size()) + this->GetNumberOfVirtualComplexes();
   return static_cast<vtkIdType>(13 * s + 17 * t + 25 * in.ComplexVertices);
 }
 double vtkBCCProjectedTetrahedraMapper::GetLastStructureBuildTime()
@@ -588,255 +592,16 @@ void vtkBCCProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* v
     vtkErrorMacro("The projected-tetrahedra mapper needs point scalars.");
     return;
   }
-  vtkVolumeProperty* property = volume->GetProperty();
-
-  // ---- input analysis
-  if (in.Input != image || in.InputTime < image->GetMTime() || in.Scalars != scalars ||
-    in.ScalarsTime < scalars->GetMTime() || !in.Valid)
+  try
   {
-    in.Input = image;
-    in.InputTime = image->GetMTime();
-    in.Scalars = scalars;
-    in.ScalarsTime = scalars->GetMTime();
-    if (!in.Analyse(image, scalars))
-    {
-      vtkErrorMacro("Cannot render this input: it has no samples, its scalars do not match "
-                    "its points, or it is too large for memory.");
-      return;
-    }
+    this->RenderVolume(renderer, volume, image, scalars);
   }
-  if (in.TetrahedronCount == 0)
+  catch (const std::bad_alloc&)
   {
-    return; // one-plane volumes and the like have no cells: nothing to draw
+    in.Valid = false;
+    in.StructureValid = false;
+    vtkErrorMacro("Out of memory: the volume is too large for the projected-tetrahedra mapper.");
   }
-
-  // ---- classification: transfer function samples, visibility structure
-  vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
-  vtkMTimeType tfTime = std::max(property->GetMTime(), opacity ? opacity->GetMTime() : 0);
-  if (property->GetColorChannels(0) == 1)
-  {
-    if (vtkPiecewiseFunction* grey = property->GetGrayTransferFunction(0))
-    {
-      tfTime = std::max(tfTime, grey->GetMTime());
-    }
-  }
-  else if (vtkColorTransferFunction* colour = property->GetRGBTransferFunction(0))
-  {
-    tfTime = std::max(tfTime, colour->GetMTime());
-  }
-  if (!in.StructureValid || in.ClassifiedProperty != property || in.ClassifiedTime < tfTime)
-  {
-    vtkNew<vtkTimerLog> timer;
-    timer->StartTimer();
-    in.ClassifiedProperty = property;
-    in.ClassifiedTime = tfTime;
-    in.PreIntegrationValid = false;
-    in.ShadingTablesValid = false;
-    in.TransferTextureTime = vtkTimeStamp();
-    const double unitDistance = property->GetScalarOpacityUnitDistance(0);
-    const int bins = TransferFunctionBins;
-    in.Samples.Bins = bins;
-    in.Samples.Colour.assign(3 * bins, 0.0f);
-    in.Samples.Extinction.assign(bins, 0.0f);
-    const double lo = in.Range[0], hi = in.Range[1];
-    vtkColorTransferFunction* colour = property->GetRGBTransferFunction(0);
-    vtkPiecewiseFunction* grey =
-      property->GetColorChannels(0) == 1 ? property->GetGrayTransferFunction(0) : nullptr;
-    for (int b = 0; b < bins; ++b)
-    {
-      const double s = lo + (hi - lo) * bcc::BinCentre(b, bins);
-      double rgb[3] = { 1.0, 1.0, 1.0 };
-      if (grey)
-      {
-        rgb[0] = rgb[1] = rgb[2] = grey->GetValue(s);
-      }
-      else if (colour)
-      {
-        colour->GetColor(s, rgb);
-      }
-      for (int c = 0; c < 3; ++c)
-      {
-        in.Samples.Colour[3 * b + c] = static_cast<float>(std::min(1.0, std::max(0.0, rgb[c])));
-      }
-      const double alpha = opacity ? opacity->GetValue(s) : 1.0;
-      in.Samples.Extinction[b] =
-        static_cast<float>(bcc::ExtinctionFromOpacity(alpha, unitDistance > 0 ? unitDistance : 1.0));
-    }
-    in.ClassifiedUnitDistance = unitDistance;
-    // Visibility: bin b of [0, 1] is visible when the opacity is non-zero at
-    // either end or at any transfer-function node inside it.
-    std::vector<char> visible(VisibilityBins, 0);
-    for (int b = 0; b <= VisibilityBins; ++b)
-    {
-      const double s = lo + (hi - lo) * b / static_cast<double>(VisibilityBins);
-      if ((opacity ? opacity->GetValue(s) : 1.0) > 0.0)
-      {
-        if (b < VisibilityBins)
-        {
-          visible[b] = 1;
-        }
-        if (b > 0)
-        {
-          visible[b - 1] = 1;
-        }
-      }
-    }
-    if (opacity)
-    {
-      double node[4];
-      for (int k = 0; k < opacity->GetSize(); ++k)
-      {
-        opacity->GetNodeValue(k, node);
-        const double u = (node[0] - lo) / (hi - lo);
-        if (node[1] > 0.0 && u >= 0.0 && u <= 1.0)
-        {
-          visible[std::min(VisibilityBins - 1, static_cast<int>(u * VisibilityBins))] = 1;
-        }
-      }
-    }
-    in.VisibleBinsPrefix.assign(VisibilityBins + 1, 0);
-    for (int b = 0; b < VisibilityBins; ++b)
-    {
-      in.VisibleBinsPrefix[b + 1] = in.VisibleBinsPrefix[b] + visible[b];
-    }
-    const std::int32_t* prefix = in.VisibleBinsPrefix.data();
-    auto visibleRange = [prefix](float a, float b) {
-      const float lo2 = std::min(a, b), hi2 = std::max(a, b);
-      const int b0 = std::min(VisibilityBins - 1, std::max(0, static_cast<int>(lo2 * VisibilityBins)));
-      const int b1 = std::min(VisibilityBins - 1, std::max(0, static_cast<int>(hi2 * VisibilityBins)));
-      return prefix[b1 + 1] - prefix[b0] > 0;
-    };
-    const float* values = in.Values.data();
-    std::vector<char> vertexUsed;
-    try
-    {
-      vertexUsed.assign(in.Values.size(), 0);
-    }
-    catch (const std::bad_alloc&)
-    {
-      vtkErrorMacro("Out of memory building the visibility structure.");
-      return;
-    }
-    const bcc::ComplexLayout& layout = in.Layout;
-    in.Structure.Build(in.ComplexCount,
-      [&](std::int64_t i, std::int64_t j, std::int64_t k, int& state) -> std::uint32_t {
-        const std::int32_t anchor[3] = { static_cast<std::int32_t>(i),
-          static_cast<std::int32_t>(j), static_cast<std::int32_t>(k) };
-        const std::int64_t base = in.AnchorSample(i, j, k);
-        state = layout.IsBCC
-          ? 0
-          : static_cast<int>((i + j + k + in.Extent[0] + in.Extent[2] + in.Extent[4]) & 1);
-        // Which complex vertices exist (only border complexes lose some).
-        bool inside[11];
-        const bool border = i == 0 || j == 0 || k == 0 || i + 1 >= in.ComplexCount[0] ||
-          j + 1 >= in.ComplexCount[1] || k + 1 >= in.ComplexCount[2];
-        for (int v = 0; v < layout.NumberOfVertices; ++v)
-        {
-          inside[v] = !border || in.VertexInside(anchor, v);
-        }
-        std::uint32_t mask = 0;
-        const int first = layout.FirstTetrahedron(state);
-        for (int t = 0; t < layout.TetrahedraPerComplex(); ++t)
-        {
-          const auto& tet = layout.Tetrahedra[first + t];
-          if (!inside[tet[0]] || !inside[tet[1]] || !inside[tet[2]] || !inside[tet[3]])
-          {
-            continue;
-          }
-          float umin = std::numeric_limits<float>::infinity(), umax = -umin;
-          bool finite = true;
-          for (int c = 0; c < 4; ++c)
-          {
-            const float u = values[base + in.VertexDelta[tet[c]]];
-            finite = finite && std::isfinite(u);
-            umin = std::min(umin, u);
-            umax = std::max(umax, u);
-          }
-          if (finite && visibleRange(umin, umax))
-          {
-            mask |= 1u << t;
-            for (int c = 0; c < 4; ++c)
-            {
-              vertexUsed[static_cast<std::size_t>(base + in.VertexDelta[tet[c]])] = 1;
-            }
-          }
-        }
-        return mask;
-      });
-    in.ComplexVertices = std::count(vertexUsed.begin(), vertexUsed.end(), 1);
-    in.StructureValid = true;
-    timer->StopTimer();
-    in.StructureTime = timer->GetElapsedTime();
-  }
-
-  const bool shading = property->GetShade(0) != 0;
-  if (shading && (!in.NormalsValid || in.NormalsMethod != this->GradientMethod))
-  {
-    in.PrepareNormals(image, this->GradientArrayName, this->GradientMethod);
-    if (!in.NormalsValid)
-    {
-      return;
-    }
-  }
-  const int shadingMode = shading ? this->ShadingModel + 1 : 0;
-
-  if (this->OpticalModel == PRE_INTEGRATED &&
-    (!in.PreIntegrationValid || in.PreIntegrationSize[0] != this->PreIntegrationScalarResolution ||
-      in.PreIntegrationSize[1] != this->PreIntegrationLengthResolution))
-  {
-    try
-    {
-      in.PreIntegration.Build(in.Samples, this->PreIntegrationScalarResolution,
-        this->PreIntegrationLengthResolution, in.MaxLength);
-    }
-    catch (const std::exception& e)
-    {
-      vtkErrorMacro("Cannot build the pre-integration table: " << e.what());
-      return;
-    }
-    in.PreIntegrationSize[0] = this->PreIntegrationScalarResolution;
-    in.PreIntegrationSize[1] = this->PreIntegrationLengthResolution;
-    in.PreIntegrationValid = true;
-    in.PreIntegrationTextureTime = vtkTimeStamp();
-  }
-  if (shadingMode == 3)
-  {
-    double extinction = this->ShadingExtinction;
-    if (!(extinction > 0.0))
-    {
-      double sum = 0.0;
-      int count = 0;
-      for (float tau : in.Samples.Extinction)
-      {
-        if (tau > 0.0f && std::isfinite(tau))
-        {
-          sum += tau;
-          ++count;
-        }
-      }
-      extinction = count ? sum / count : 1.0;
-    }
-    if (!in.ShadingTablesValid || in.ShadingTablesExtinction != extinction)
-    {
-      try
-      {
-        const int n = std::min(64, this->PreIntegrationScalarResolution);
-        in.DiffuseTable.Build(bcc::MakeShadingTermSamples(1.0, extinction, TransferFunctionBins), n,
-          this->PreIntegrationLengthResolution, in.MaxLength);
-        in.SpecularTable = in.DiffuseTable;
-      }
-      catch (const std::exception& e)
-      {
-        vtkErrorMacro("Cannot build the shading tables: " << e.what());
-        return;
-      }
-      in.ShadingTablesExtinction = extinction;
-      in.ShadingTablesValid = true;
-      in.ShadingTextureTime = vtkTimeStamp();
-    }
-  }
-
-  in.Draw(this, renderer, volume, window, shadingMode);
 
   totalTimer->StopTimer();
   in.RenderTime = totalTimer->GetElapsedTime();
@@ -1490,6 +1255,39 @@ void vtkBCCProjectedTetrahedraMapper::vtkInternals::Draw(vtkBCCProjectedTetrahed
       this->Flush(window, shading);
     }
   };
+  // Complexes entirely outside the viewport are skipped (orthographic: the
+  // projection is affine, so a bound on the complex's extent suffices).
+  double cullRadius[2] = { 0.0, 0.0 };
+  {
+    double r = 0.0;
+    for (int v = 0; v < this->Layout.NumberOfVertices; ++v)
+    {
+      r = std::max(r, std::sqrt(table.Vertex[v][0] * table.Vertex[v][0] +
+                        table.Vertex[v][1] * table.Vertex[v][1] + table.Vertex[v][2] * table.Vertex[v][2]));
+    }
+    for (int row = 0; row < 2; ++row)
+    {
+      cullRadius[row] = r *
+        (std::abs(eyeToClip->GetElement(row, 0)) + std::abs(eyeToClip->GetElement(row, 1)) +
+          std::abs(eyeToClip->GetElement(row, 2)));
+    }
+  }
+  auto offScreen = [&](const double a[3]) {
+    if (perspective)
+    {
+      return false;
+    }
+    for (int row = 0; row < 2; ++row)
+    {
+      const double c = eyeToClip->GetElement(row, 0) * a[0] + eyeToClip->GetElement(row, 1) * a[1] +
+        eyeToClip->GetElement(row, 2) * a[2] + eyeToClip->GetElement(row, 3);
+      if (c - cullRadius[row] > 1.0 || c + cullRadius[row] < -1.0)
+      {
+        return true;
+      }
+    }
+    return false;
+  };
   if (this->IsBCC && self->VisibilityOrder == EXACT)
   {
     // The power order: circumcentres far to near (see the class comment).
@@ -1499,6 +1297,10 @@ void vtkBCCProjectedTetrahedraMapper::vtkInternals::Draw(vtkBCCProjectedTetrahed
     {
       double a[3];
       anchorEye(complexes[ci].Anchor, a);
+      if (offScreen(a))
+      {
+        continue;
+      }
       for (std::uint32_t mask = complexes[ci].Mask; mask; mask &= mask - 1)
       {
         int t = 0;
@@ -1537,6 +1339,10 @@ void vtkBCCProjectedTetrahedraMapper::vtkInternals::Draw(vtkBCCProjectedTetrahed
       const auto& c = complexes[ci];
       double a[3];
       anchorEye(c.Anchor, a);
+      if (offScreen(a))
+      {
+        return;
+      }
       const int first = this->Layout.FirstTetrahedron(c.State);
       int order[12];
       std::copy_n(table.Order[this->IsBCC ? 0 : c.State], perComplex, order);
@@ -1588,7 +1394,9 @@ void vtkBCCProjectedTetrahedraMapper::vtkInternals::Draw(vtkBCCProjectedTetrahed
   this->Flush(window, shading);
   traversalTimer->StopTimer();
   this->TraversalTime = traversalTimer->GetElapsedTime();
-  this->VirtualComplexes = this->Structure.NumberOfVirtualComplexes(table.Slow, table.Medium, table.Fast);
+  this->Axes[0] = table.Slow;
+  this->Axes[1] = table.Medium;
+  this->Axes[2] = table.Fast;
 
   // ---- restore
   this->TransferTexture->Deactivate();
@@ -1610,4 +1418,260 @@ void vtkBCCProjectedTetrahedraMapper::vtkInternals::Draw(vtkBCCProjectedTetrahed
     ostate->PopReadFramebufferBinding();
   }
   vtkOpenGLCheckErrorMacro("failed after vtkBCCProjectedTetrahedraMapper::Draw");
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCProjectedTetrahedraMapper::RenderVolume(
+  vtkRenderer* renderer, vtkVolume* volume, vtkImageData* image, vtkDataArray* scalars)
+{
+  vtkInternals& in = *this->Internals;
+  auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
+  vtkVolumeProperty* property = volume->GetProperty();
+  // ---- input analysis
+  if (in.Input != image || in.InputTime < image->GetMTime() || in.Scalars != scalars ||
+    in.ScalarsTime < scalars->GetMTime() || !in.Valid)
+  {
+    in.Input = image;
+    in.InputTime = image->GetMTime();
+    in.Scalars = scalars;
+    in.ScalarsTime = scalars->GetMTime();
+    if (!in.Analyse(image, scalars))
+    {
+      vtkErrorMacro("Cannot render this input: it has no samples, its scalars do not match "
+                    "its points, or it is too large for memory.");
+      return;
+    }
+  }
+  if (in.TetrahedronCount == 0)
+  {
+    return; // one-plane volumes and the like have no cells: nothing to draw
+  }
+
+  // ---- classification: transfer function samples, visibility structure
+  vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
+  vtkMTimeType tfTime = std::max(property->GetMTime(), opacity ? opacity->GetMTime() : 0);
+  if (property->GetColorChannels(0) == 1)
+  {
+    if (vtkPiecewiseFunction* grey = property->GetGrayTransferFunction(0))
+    {
+      tfTime = std::max(tfTime, grey->GetMTime());
+    }
+  }
+  else if (vtkColorTransferFunction* colour = property->GetRGBTransferFunction(0))
+  {
+    tfTime = std::max(tfTime, colour->GetMTime());
+  }
+  if (!in.StructureValid || in.ClassifiedProperty != property || in.ClassifiedTime < tfTime)
+  {
+    vtkNew<vtkTimerLog> timer;
+    timer->StartTimer();
+    in.ClassifiedProperty = property;
+    in.ClassifiedTime = tfTime;
+    in.PreIntegrationValid = false;
+    in.ShadingTablesValid = false;
+    in.TransferTextureTime = vtkTimeStamp();
+    const double unitDistance = property->GetScalarOpacityUnitDistance(0);
+    const int bins = TransferFunctionBins;
+    in.Samples.Bins = bins;
+    in.Samples.Colour.assign(3 * bins, 0.0f);
+    in.Samples.Extinction.assign(bins, 0.0f);
+    const double lo = in.Range[0], hi = in.Range[1];
+    vtkColorTransferFunction* colour = property->GetRGBTransferFunction(0);
+    vtkPiecewiseFunction* grey =
+      property->GetColorChannels(0) == 1 ? property->GetGrayTransferFunction(0) : nullptr;
+    for (int b = 0; b < bins; ++b)
+    {
+      const double s = lo + (hi - lo) * bcc::BinCentre(b, bins);
+      double rgb[3] = { 1.0, 1.0, 1.0 };
+      if (grey)
+      {
+        rgb[0] = rgb[1] = rgb[2] = grey->GetValue(s);
+      }
+      else if (colour)
+      {
+        colour->GetColor(s, rgb);
+      }
+      for (int c = 0; c < 3; ++c)
+      {
+        in.Samples.Colour[3 * b + c] = static_cast<float>(std::min(1.0, std::max(0.0, rgb[c])));
+      }
+      const double alpha = opacity ? opacity->GetValue(s) : 1.0;
+      in.Samples.Extinction[b] =
+        static_cast<float>(bcc::ExtinctionFromOpacity(alpha, unitDistance > 0 ? unitDistance : 1.0));
+    }
+    in.ClassifiedUnitDistance = unitDistance;
+    // Visibility: bin b of [0, 1] is visible when the opacity is non-zero at
+    // either end or at any transfer-function node inside it.
+    std::vector<char> visible(VisibilityBins, 0);
+    for (int b = 0; b <= VisibilityBins; ++b)
+    {
+      const double s = lo + (hi - lo) * b / static_cast<double>(VisibilityBins);
+      if ((opacity ? opacity->GetValue(s) : 1.0) > 0.0)
+      {
+        if (b < VisibilityBins)
+        {
+          visible[b] = 1;
+        }
+        if (b > 0)
+        {
+          visible[b - 1] = 1;
+        }
+      }
+    }
+    if (opacity)
+    {
+      double node[4];
+      for (int k = 0; k < opacity->GetSize(); ++k)
+      {
+        opacity->GetNodeValue(k, node);
+        const double u = (node[0] - lo) / (hi - lo);
+        if (node[1] > 0.0 && u >= 0.0 && u <= 1.0)
+        {
+          visible[std::min(VisibilityBins - 1, static_cast<int>(u * VisibilityBins))] = 1;
+        }
+      }
+    }
+    in.VisibleBinsPrefix.assign(VisibilityBins + 1, 0);
+    for (int b = 0; b < VisibilityBins; ++b)
+    {
+      in.VisibleBinsPrefix[b + 1] = in.VisibleBinsPrefix[b] + visible[b];
+    }
+    const std::int32_t* prefix = in.VisibleBinsPrefix.data();
+    auto visibleRange = [prefix](float a, float b) {
+      const float lo2 = std::min(a, b), hi2 = std::max(a, b);
+      const int b0 = std::min(VisibilityBins - 1, std::max(0, static_cast<int>(lo2 * VisibilityBins)));
+      const int b1 = std::min(VisibilityBins - 1, std::max(0, static_cast<int>(hi2 * VisibilityBins)));
+      return prefix[b1 + 1] - prefix[b0] > 0;
+    };
+    const float* values = in.Values.data();
+    std::vector<char> vertexUsed;
+    try
+    {
+      vertexUsed.assign(in.Values.size(), 0);
+    }
+    catch (const std::bad_alloc&)
+    {
+      vtkErrorMacro("Out of memory building the visibility structure.");
+      return;
+    }
+    const bcc::ComplexLayout& layout = in.Layout;
+    in.Structure.Build(in.ComplexCount,
+      [&](std::int64_t i, std::int64_t j, std::int64_t k, int& state) -> std::uint32_t {
+        const std::int32_t anchor[3] = { static_cast<std::int32_t>(i),
+          static_cast<std::int32_t>(j), static_cast<std::int32_t>(k) };
+        const std::int64_t base = in.AnchorSample(i, j, k);
+        state = layout.IsBCC
+          ? 0
+          : static_cast<int>((i + j + k + in.Extent[0] + in.Extent[2] + in.Extent[4]) & 1);
+        // Which complex vertices exist (only border complexes lose some).
+        bool inside[11];
+        const bool border = i == 0 || j == 0 || k == 0 || i + 1 >= in.ComplexCount[0] ||
+          j + 1 >= in.ComplexCount[1] || k + 1 >= in.ComplexCount[2];
+        for (int v = 0; v < layout.NumberOfVertices; ++v)
+        {
+          inside[v] = !border || in.VertexInside(anchor, v);
+        }
+        std::uint32_t mask = 0;
+        const int first = layout.FirstTetrahedron(state);
+        for (int t = 0; t < layout.TetrahedraPerComplex(); ++t)
+        {
+          const auto& tet = layout.Tetrahedra[first + t];
+          if (!inside[tet[0]] || !inside[tet[1]] || !inside[tet[2]] || !inside[tet[3]])
+          {
+            continue;
+          }
+          float umin = std::numeric_limits<float>::infinity(), umax = -umin;
+          bool finite = true;
+          for (int c = 0; c < 4; ++c)
+          {
+            const float u = values[base + in.VertexDelta[tet[c]]];
+            finite = finite && std::isfinite(u);
+            umin = std::min(umin, u);
+            umax = std::max(umax, u);
+          }
+          if (finite && visibleRange(umin, umax))
+          {
+            mask |= 1u << t;
+            for (int c = 0; c < 4; ++c)
+            {
+              vertexUsed[static_cast<std::size_t>(base + in.VertexDelta[tet[c]])] = 1;
+            }
+          }
+        }
+        return mask;
+      });
+    in.ComplexVertices = std::count(vertexUsed.begin(), vertexUsed.end(), 1);
+    in.StructureValid = true;
+    timer->StopTimer();
+    in.StructureTime = timer->GetElapsedTime();
+  }
+
+  const bool shading = property->GetShade(0) != 0;
+  if (shading && (!in.NormalsValid || in.NormalsMethod != this->GradientMethod))
+  {
+    in.PrepareNormals(image, this->GradientArrayName, this->GradientMethod);
+    if (!in.NormalsValid)
+    {
+      return;
+    }
+  }
+  const int shadingMode = shading ? this->ShadingModel + 1 : 0;
+
+  if (this->OpticalModel == PRE_INTEGRATED &&
+    (!in.PreIntegrationValid || in.PreIntegrationSize[0] != this->PreIntegrationScalarResolution ||
+      in.PreIntegrationSize[1] != this->PreIntegrationLengthResolution))
+  {
+    try
+    {
+      in.PreIntegration.Build(in.Samples, this->PreIntegrationScalarResolution,
+        this->PreIntegrationLengthResolution, in.MaxLength);
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro("Cannot build the pre-integration table: " << e.what());
+      return;
+    }
+    in.PreIntegrationSize[0] = this->PreIntegrationScalarResolution;
+    in.PreIntegrationSize[1] = this->PreIntegrationLengthResolution;
+    in.PreIntegrationValid = true;
+    in.PreIntegrationTextureTime = vtkTimeStamp();
+  }
+  if (shadingMode == 3)
+  {
+    double extinction = this->ShadingExtinction;
+    if (!(extinction > 0.0))
+    {
+      double sum = 0.0;
+      int count = 0;
+      for (float tau : in.Samples.Extinction)
+      {
+        if (tau > 0.0f && std::isfinite(tau))
+        {
+          sum += tau;
+          ++count;
+        }
+      }
+      extinction = count ? sum / count : 1.0;
+    }
+    if (!in.ShadingTablesValid || in.ShadingTablesExtinction != extinction)
+    {
+      try
+      {
+        const int n = std::min(64, this->PreIntegrationScalarResolution);
+        in.DiffuseTable.Build(bcc::MakeShadingTermSamples(1.0, extinction, TransferFunctionBins), n,
+          this->PreIntegrationLengthResolution, in.MaxLength);
+        in.SpecularTable = in.DiffuseTable;
+      }
+      catch (const std::exception& e)
+      {
+        vtkErrorMacro("Cannot build the shading tables: " << e.what());
+        return;
+      }
+      in.ShadingTablesExtinction = extinction;
+      in.ShadingTablesValid = true;
+      in.ShadingTextureTime = vtkTimeStamp();
+    }
+  }
+
+  in.Draw(this, renderer, volume, window, shadingMode);
 }

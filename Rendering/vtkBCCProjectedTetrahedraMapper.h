@@ -98,6 +98,7 @@
 
 #include <string> // For GradientArrayName
 
+class vtkDataArray;
 class vtkImageData;
 class vtkRenderer;
 class vtkVolume;
@@ -253,6 +254,10 @@ protected:
 private:
   vtkBCCProjectedTetrahedraMapper(const vtkBCCProjectedTetrahedraMapper&) = delete;
   void operator=(const vtkBCCProjectedTetrahedraMapper&) = delete;
+
+  /** Render() after its checks: analysis, classification, tables, drawing. */
+  void RenderVolume(vtkRenderer* renderer, vtkVolume* volume,
+    vtkImageData* image, vtkDataArray* scalars);
 
   class vtkInternals;
   vtkInternals* Internals;

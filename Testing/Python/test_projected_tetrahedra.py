@@ -417,3 +417,16 @@ def test_input_without_scalars_reports_an_error():
     scene.mapper.AddObserver(vtkCommand.ErrorEvent, lambda *args: errors.append(args))
     scene.window.Render()
     assert errors
+
+
+def test_zoomed_view_skips_complexes_off_screen(volumes):
+    """Complexes outside the viewport are not drawn; what is on screen is unchanged."""
+    prop = transfer_function()
+    scene = Scene(volumes["bcc"], prop)
+    point_camera(scene.renderer.GetActiveCamera(), scale=0.4)
+    image = scene.rgb()
+    drawn, visible = scene.mapper.GetNumberOfDrawnTetrahedra(), scene.mapper.GetNumberOfVisibleTetrahedra()
+    value = psnr(image, ray_cast(volumes["bcc"], prop, scene.renderer.GetActiveCamera()))
+    print("zoomed: %d of %d visible tetrahedra drawn, PSNR %.2f dB" % (drawn, visible, value))
+    assert drawn < 0.6 * visible
+    assert value > 36.0
