@@ -1,23 +1,30 @@
 """Rung 4 of the examples: the suite in ParaView's Python (pvpython / pvbatch).
 
-    pvbatch Examples/Python/pvpython_bcc.py [path/to/BCCVolume.so]
+    pvbatch Examples/Python/pvpython_bcc.py [path/to/BCCVolume.so [screenshot.png]]
 
 Loads the BCCVolume plugin, resamples the Fuel dataset to the equivalent BCC
 lattice (64^3 -> 45x45x90), estimates gradients on it, probes it along a line
-with the quintic box spline, and prints what came out. Without an argument the
-plugin is looked for where the README's install puts it.
+with the quintic box spline, shows it with the "BCC Volume" representation
+(projected tetrahedra, pre-integrated) and saves a screenshot, and prints what
+came out. Without arguments the plugin is looked for where the README's
+install puts it and the screenshot goes to the temporary directory. Rendering
+needs an X display (xvfb-run -a pvbatch ...).
 """
 import os
 import sys
 
 from paraview import servermanager
-from paraview.simple import Line, LoadPlugin, OpenDataFile
+import tempfile
+
+from paraview.simple import (ColorBy, CreateView, Delete, GetColorTransferFunction,
+                             GetOpacityTransferFunction, Line, LoadPlugin, OpenDataFile, Render,
+                             SaveScreenshot, Show)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT_PLUGIN = "/usr/local/lib/paraview-5.11/plugins/BCCVolume/BCCVolume.so"
 
 
-def main(plugin):
+def main(plugin, screenshot):
     # The plugin's proxies (ResampleToBCC, BCCToTetrahedra, BCCGradient,
     # BCCProbe, ...) appear in this module's namespace.
     LoadPlugin(plugin, remote=False, ns=globals())
@@ -42,8 +49,37 @@ def main(plugin):
     values = probed.GetPointData().GetArray(0)
     print("quintic box spline along the diagonal:",
           " ".join("%.1f" % values.GetValue(n) for n in range(values.GetNumberOfTuples())))
+
+    # Direct volume rendering of the BCC samples: the "BCC Volume"
+    # representation draws the Delaunay tetrahedra with
+    # vtkBCCProjectedTetrahedraMapper, coloured by ParaView's transfer functions.
+    view = CreateView("RenderView")
+    view.ViewSize = [400, 400]
+    view.OrientationAxesVisibility = 0
+    shown = Show(bcc, view)
+    shown.Representation = "BCC Volume"
+    name = volume.GetPointData().GetScalars().GetName()
+    ColorBy(shown, ("POINTS", name))
+    GetColorTransferFunction(name).ApplyPreset("Cool to Warm", True)
+    GetColorTransferFunction(name).RescaleTransferFunction(0.0, 255.0)
+    GetOpacityTransferFunction(name).Points = [0, 0, 0.5, 0, 40, 0, 0.5, 0, 110, 0.6, 0.5, 0,
+                                               255, 0.9, 0.5, 0]
+    shown.OpticalModel = "Pre-Integrated"
+    view.CameraFocalPoint = [31.5, 31.5, 31.5]
+    view.CameraPosition = [160.0, -90.0, 130.0]
+    view.CameraViewUp = [0.0, 0.0, 1.0]
+    view.ResetCamera()
+    Render(view)
+    SaveScreenshot(screenshot, view, ImageResolution=[400, 400])
+    shown.UpdatePropertyInformation()
+    print("BCC Volume: %d of %d tetrahedra visible, screenshot %s" % (
+        shown.GetPropertyValue("NumberOfVisibleTetrahedra"),
+        shown.GetPropertyValue("NumberOfTetrahedra"), screenshot))
+    Delete(view)  # release the view's OpenGL context before the X connection goes
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1] if len(sys.argv) > 1 else DEFAULT_PLUGIN))
+    sys.exit(main(sys.argv[1] if len(sys.argv) > 1 else DEFAULT_PLUGIN,
+                  sys.argv[2] if len(sys.argv) > 2 else
+                  os.path.join(tempfile.gettempdir(), "fuel_bcc_volume.png")))

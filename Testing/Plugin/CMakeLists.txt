@@ -28,8 +28,8 @@ add_test(NAME Examples.pvpython
           "${CMAKE_SOURCE_DIR}/Examples/Python/pvpython_bcc.py"
           "$<TARGET_FILE:BCCVolume>")
 set_tests_properties(Examples.pvpython PROPERTIES
-  FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:|Traceback"
-  PASS_REGULAR_EXPRESSION "Delaunay tetrahedra: 1033824"
+  FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:|Traceback|X Error"
+  PASS_REGULAR_EXPRESSION "BCC Volume: [1-9][0-9]* of 1033824 tetrahedra visible"
   LABELS "Plugin")
 
 # The "BCC Volume" representation: renders, so it needs an X display
