@@ -426,14 +426,11 @@ double* vtkBCCProjectedTetrahedraMapper::GetBounds()
     vtkMath::UninitializeBounds(this->Bounds);
     return this->Bounds;
   }
-  if (vtkBCCImageData::HasLatticeDescription(image))
+  // A BCC view computes BCC-correct bounds (the odd planes' half shift).
+  vtkSmartPointer<vtkBCCImageData> view = vtkBCCImageData::GetBCCView(image);
+  if (view)
   {
-    vtkSmartPointer<vtkBCCImageData> view = vtkBCCImageData::GetBCCView(image);
-    bcc::Geometry geometry;
-    bcc::Extent extent;
-    view->GetLatticeGeometry(geometry);
-    view->GetLatticeExtent(extent);
-    extent.Bounds(geometry, this->Bounds);
+    view->GetBounds(this->Bounds);
   }
   else
   {

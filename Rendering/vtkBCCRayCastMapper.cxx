@@ -380,14 +380,10 @@ namespace
 /** The physical bounds of the samples of an image (BCC or Cartesian). */
 void SampleBounds(vtkImageData* image, double bounds[6])
 {
-  if (vtkBCCImageData::HasLatticeDescription(image))
+  // A BCC view computes BCC-correct bounds (the odd planes' half shift).
+  if (vtkSmartPointer<vtkBCCImageData> view = vtkBCCImageData::GetBCCView(image))
   {
-    vtkSmartPointer<vtkBCCImageData> view = vtkBCCImageData::GetBCCView(image);
-    bcc::Geometry geometry;
-    bcc::Extent extent;
-    view->GetLatticeGeometry(geometry);
-    view->GetLatticeExtent(extent);
-    extent.Bounds(geometry, bounds);
+    view->GetBounds(bounds);
     return;
   }
   image->GetBounds(bounds);
