@@ -9,7 +9,7 @@ bash "$here/scripts/setup.sh"
 BUILD_DIR="$build" bash "$here/scripts/build.sh"
 cd "$build"
 status=0
-xvfb-run -a -s "-screen 0 1024x768x24" ctest --output-on-failure -j "$(nproc)" -LE Python || status=1
-BCC_BUILD_DIR="$build" xvfb-run -a -s "-screen 0 1024x768x24" \
+xvfb-run -a -s "-screen 0 1024x768x24 -noreset" ctest --output-on-failure -j "$(nproc)" -LE Python || status=1
+BCC_BUILD_DIR="$build" xvfb-run -a -s "-screen 0 1024x768x24 -noreset" \
   /usr/bin/python3 -m pytest -q "$here/Testing/Python" || status=1
 exit $status

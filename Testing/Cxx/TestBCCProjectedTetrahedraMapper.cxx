@@ -126,6 +126,12 @@ int main(int argc, char* argv[])
   const std::string data = bcctest::DataDir(argc, argv);
   const std::string temp = bcctest::TempDir(argc, argv);
   const char* modelNames[3] = { "Linear", "Exponential", "PreIntegrated" };
+  // One window open for the whole test: an X server without -noreset resets
+  // when its last client leaves, and a window opened during the reset fails.
+  vtkNew<vtkRenderWindow> keeper;
+  keeper->SetOffScreenRendering(1);
+  keeper->SetSize(8, 8);
+  keeper->Render();
 
   for (int lattice = 0; lattice < 2; ++lattice)
   {

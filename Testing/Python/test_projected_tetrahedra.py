@@ -68,8 +68,21 @@ def point_camera(camera, direction=OBLIQUE, parallel=True, scale=1.5, angle=30.0
 _WINDOWS = []
 
 
+@pytest.fixture(scope="module", autouse=True)
+def _display_keeper():
+    """One window open for the whole module: an X server (Xvfb without
+    -noreset) resets when its last client leaves, and a window opened during
+    the reset fails ("bad X server connection")."""
+    keeper = vtkRenderWindow()
+    keeper.SetOffScreenRendering(1)
+    keeper.SetSize(8, 8)
+    keeper.Render()
+    yield keeper
+    keeper.Finalize()
+
+
 @pytest.fixture(autouse=True)
-def _close_windows():
+def _close_windows(_display_keeper):
     """Each window holds an X connection: close them after every test."""
     yield
     while _WINDOWS:
