@@ -171,6 +171,30 @@ def test_regression_image_of_each_shading_scheme(volumes, tmp_path, lattice, sha
     assert testing.RegressionTest(15.0) == vtkTesting.PASSED, "see %s" % tmp_path
 
 
+@pytest.mark.parametrize("lattice", ["bcc", "cc"])
+@pytest.mark.parametrize("model", [0, 1, 2], ids=["linear", "exponential", "pre-integrated"])
+def test_regression_image_of_each_optical_model(volumes, tmp_path, lattice, model):
+    """The scene of Testing/Cxx/TestBCCProjectedTetrahedraMapper.cxx, built from
+    Python, against the same baselines."""
+    scene = Scene(volumes[lattice], transfer_function(), size=200)
+    scene.mapper.SetOpticalModel(model)
+    camera = scene.renderer.GetActiveCamera()
+    camera.SetFocalPoint(0, 0, 0)
+    camera.SetPosition(2.4, 2.0, 2.5)
+    camera.SetViewUp(0, 0, 1)
+    camera.SetParallelProjection(1)
+    camera.SetParallelScale(1.5)
+    camera.SetClippingRange(0.5, 10.0)
+    scene.window.Render()
+    name = "TestBCCProjectedTetrahedraMapper_%s_%s.png" % (
+        lattice.upper(), ["Linear", "Exponential", "PreIntegrated"][model])
+    testing = vtkTesting()
+    for argument in ("-V", str(DATA / "Baseline" / name), "-T", str(tmp_path)):
+        testing.AddArgument(argument)
+    testing.SetRenderWindow(scene.window)
+    assert testing.RegressionTest(15.0) == vtkTesting.PASSED, "see %s" % tmp_path
+
+
 def test_schemes_and_models_give_different_images(volumes):
     """The regression baselines can fail: the variants differ well beyond 8-bit noise."""
     scene = Scene(volumes["bcc"], transfer_function(shade=True))
