@@ -4,6 +4,7 @@ set(bcc_python_files
   __main__.py
   cli.py
   io.py
+  projected_benchmark.py
   report.py)
 set(bcc_python_build_dir "${CMAKE_BINARY_DIR}/${BCC_PYTHON_SITE_DIR}/vtkbcc")
 set(bcc_python_outputs)

@@ -6,6 +6,7 @@ Subcommands::
     make OUT --field F ...    sample an analytic field on a BCC or Cartesian lattice
     convert IN OUT            resample Cartesian <-> BCC, or change a BCC volume's format
     report                    speed against error of every reconstruction scheme
+    projected                 projected tetrahedra: BCC vs stock VTK, CC and ray casting
 
 Exit status: 0 on success, 2 for usage errors (bad options, unknown
 extension, a lattice the output format cannot hold), 1 for failures (missing
@@ -474,8 +475,59 @@ def build_parser():
                              % " and ".join(bccreport.DATA_FILES))
     report.add_argument("--no-raycast-timings", action="store_true",
                         help="skip the ray-casting timings")
+    report.add_argument("--no-projected", action="store_true",
+                        help="skip the projected-tetrahedra benchmark (the full report runs it "
+                             "when an X display is available; --quick always skips it)")
     report.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
     report.set_defaults(func=command_report)
+
+    projected = sub.add_parser(
+        "projected", help="projected tetrahedra: BCC against stock VTK, CC and ray casting",
+        description="Benchmark vtkBCCProjectedTetrahedraMapper on Fuel, Neghip (BCC 45x45x90 "
+                    "resampled from CC 64^3) and Marschner-Lobb with a sparse and a dense "
+                    "transfer function: (a) against stock vtkProjectedTetrahedraMapper on the "
+                    "identical tetrahedral mesh, (b) BCC against the mapper's CC mode per "
+                    "optical model and shading scheme, (c) against vtkGPUVolumeRayCastMapper "
+                    "with each image's error against a ground truth, (d) structure statistics "
+                    "beside the thesis's Table 7.4, and the EXACT against the TRAVERSAL "
+                    "visibility order. Writes projected.md, projected.json, projected_times.png "
+                    "and projected_images.png and prints the tables. Needs an X display "
+                    "(xvfb-run -a). A full run takes about 10 minutes on 2 cores with software "
+                    "OpenGL.",
+        epilog="Example: xvfb-run -a %s projected --quick --out projected-quick" % PROG)
+    projected.add_argument("--out", default="projected-output",
+                           help="output folder (default ./projected-output)")
+    projected.add_argument("--data", metavar="DIR",
+                           help="folder with fuel_64x64x64_uint8.nhdr and "
+                                "neghip_64x64x64_uint8.nhdr (default $BCC_DATA_DIR or a "
+                                "Testing/Data found near the package; without one, "
+                                "Marschner-Lobb only)")
+    projected.add_argument("--quick", action="store_true",
+                           help="data volumes shrunk to 32^3 (BCC 22x22x44), Marschner-Lobb CC "
+                                "32^3 / BCC 23x23x46, 256 pixels, the oblique view, fewer frames")
+    projected.add_argument("--size", type=_positive_int, metavar="PIXELS",
+                           help="window side in pixels (default 512; --quick 256)")
+    projected.add_argument("--repeats", type=_positive_int, metavar="N",
+                           help="timed frames per view after the first, sparse TF (default 5; "
+                                "--quick 2)")
+    projected.add_argument("--dense-repeats", type=_positive_int, metavar="N",
+                           help="timed frames with the dense TF, first view only (default 3)")
+    projected.add_argument("--stock-repeats", type=_positive_int, metavar="N",
+                           help="timed frames of stock vtkProjectedTetrahedraMapper, first view "
+                                "only (default 1: seconds per frame on a million tetrahedra)")
+    projected.add_argument("--views", nargs="+", metavar="V",
+                           help="views among oblique, near-axis, near-diagonal (default all; "
+                                "the first one is the view of the images and the dense TF)")
+    projected.add_argument("--volumes", nargs="+", metavar="VOL",
+                           help="volumes among fuel, neghip, marschner-lobb (default all)")
+    projected.add_argument("--models", nargs="+", metavar="M",
+                           help="optical models / shading schemes among linear, exponential, "
+                                "pre-int, pre-int-gouraud, pre-int-phong, pre-integrated-gouraud "
+                                "(default all; pre-int is always measured)")
+    projected.add_argument("--no-stock", action="store_true",
+                           help="skip stock vtkProjectedTetrahedraMapper")
+    projected.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
+    projected.set_defaults(func=command_projected)
     return parser
 
 
@@ -798,11 +850,44 @@ def command_report(args):
     else:
         settings.data_dir = bccreport.find_data_dir()
     settings.raycast_timings = not args.no_raycast_timings
+    if args.no_projected:
+        settings.projected = False
     command = " ".join([PROG] + [shlex.quote(a) for a in args.argv])
     log = (lambda *_: None) if args.quiet else (lambda text="": print(text, flush=True))
     try:
         bccreport.run(settings, args.out, log=log, command=command)
     except bccreport.ReportError as error:
+        raise UsageError(str(error)) from None
+    return EXIT_OK
+
+
+def command_projected(args):
+    from . import projected_benchmark as bccprojected
+
+    settings = (bccprojected.Settings.quick_settings() if args.quick
+                else bccprojected.Settings())
+    for option in ("size", "repeats", "dense_repeats", "stock_repeats"):
+        if getattr(args, option) is not None:
+            setattr(settings, option, getattr(args, option))
+    for option in ("views", "volumes", "models"):
+        if getattr(args, option):
+            setattr(settings, option, tuple(getattr(args, option)))
+    if args.no_stock:
+        settings.stock = False
+    if args.data is not None:
+        if not all(os.path.isfile(os.path.join(args.data, n)) for n in bccprojected.DATA_FILES):
+            raise UsageError("--data %s does not hold %s" % (
+                args.data, " and ".join(bccprojected.DATA_FILES)))
+        settings.data_dir = args.data
+    else:
+        settings.data_dir = bccprojected.find_data_dir()
+    if not bccprojected.have_display():
+        raise UsageError("no X display (DISPLAY is not set): run it under xvfb-run -a")
+    command = " ".join([PROG] + [shlex.quote(a) for a in args.argv])
+    log = (lambda *_: None) if args.quiet else (lambda text="": print(text, flush=True))
+    try:
+        bccprojected.run(settings, args.out, log=log, command=command)
+    except bccprojected.BenchmarkError as error:
         raise UsageError(str(error)) from None
     return EXIT_OK
 

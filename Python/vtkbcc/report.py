@@ -143,13 +143,14 @@ class Settings:
     threads: int = 0                 # "all threads" (0: every core this process may use)
     data_dir: str = None             # Testing/Data (Fuel, neghip); None: ray-casting timings of the sphere only
     raycast_timings: bool = True
+    projected: bool = True           # also run the projected-tetrahedra benchmark (run() only)
     quick: bool = False
 
     @classmethod
     def quick_settings(cls, **changes):
         """The quick report (README demo, tests): 10^5 points, two pairings, small images."""
         quick = cls(points=100000, pairings=("equal-quality", TARGET_PAIRING), image_size=64,
-                    timing_image_size=96, repeats=3, quick=True)
+                    timing_image_size=96, repeats=3, projected=False, quick=True)
         return dataclasses.replace(quick, **changes)
 
 
@@ -483,6 +484,7 @@ class Results:
     seconds: float = 0.0
     popping: list = dataclass_field(default_factory=list)   # [(scheme, psnr, image_a, image_b)]
     chirp_ball: tuple = None  # (bcc scheme, RMS, cc scheme, RMS) in the domain's inscribed ball
+    projected: list = None    # [(target, measured, result)] of projected_benchmark, when it ran
 
 
 def _volumes(settings):
@@ -939,6 +941,13 @@ def markdown_report(results, command=None):
                      tuple(round(c, 3) for c in POPPING_VIEWS[0]),
                      tuple(round(c, 3) for c in POPPING_VIEWS[1])), "",
                  popping_table(results), ""]
+    if results.projected is not None:
+        text += ["## Projected tetrahedra", "",
+                 "vtkBCCProjectedTetrahedraMapper against stock vtkProjectedTetrahedraMapper, its "
+                 "own CC mode and vtkGPUVolumeRayCastMapper, with image errors and the thesis's "
+                 "Table 7.4: the full tables are in [projected.md](projected.md) "
+                 "(`python3 -m vtkbcc projected`).", "",
+                 _markdown(["target", "measured", "result"], results.projected), ""]
     text += ["- %s" % note for note in results.notes]
     if results.missing_schemes:
         text.append("- schemes not in this build's factory: %s" % ", ".join(results.missing_schemes))
@@ -1053,12 +1062,34 @@ def write_report(results, out, command=None):
     return written
 
 
+def run_projected(settings, results, out, log=print):
+    """The hook of the projected-tetrahedra benchmark (vtkbcc.projected_benchmark): run it into
+    ``out`` unless ``settings.projected`` is off; the file names it wrote."""
+    if not settings.projected:
+        return []
+    from . import projected_benchmark
+
+    if not projected_benchmark.have_display():
+        results.notes.append("projected-tetrahedra benchmark skipped: no X display (run the "
+                             "report under xvfb-run -a, or pass --no-projected)")
+        return []
+    log("projected tetrahedra (python3 -m vtkbcc projected):")
+    projected = projected_benchmark.measure(
+        projected_benchmark.Settings(data_dir=settings.data_dir), log=log)
+    written = projected_benchmark.write_report(
+        projected, out, command="python3 -m vtkbcc projected --out %s%s" % (
+            out, " --data %s" % settings.data_dir if settings.data_dir else ""))
+    results.projected = projected_benchmark.summary_rows(projected)
+    return written
+
+
 def run(settings, out, log=print, command=None):
     """Measure, write the files to ``out`` and print the tables; returns the Results."""
     results = measure(settings, log=log)
     measure_popping(settings, results, log=log)
     measure_chirp_in_ball(settings, results, log=log)
-    written = write_report(results, out, command)
+    written = run_projected(settings, results, out, log=log)
+    written = write_report(results, out, command) + written
     log("")
     log(markdown_report(results, command))
     log("wrote %s to %s" % (", ".join(written), out))
