@@ -80,8 +80,10 @@
  *
  * Colour and opacity come from the vtkVolumeProperty (component 0: its
  * colour or grey transfer function, scalar opacity and
- * ScalarOpacityUnitDistance, as for VTK's own mappers), over the scalar
- * range of the mapped array. Perspective cameras are supported: cells are
+ * ScalarOpacityUnitDistance, as for VTK's own mappers), sampled at 256 bins
+ * over the finite scalar range of the mapped array (what the models and the
+ * pre-integration see); which tetrahedra are visible is decided on 1024 bins
+ * plus the opacity function's nodes, so no visible tetrahedron is dropped. Perspective cameras are supported: cells are
  * then classified per tetrahedron in normalized device coordinates and the
  * thickness measured in eye space; the attributes are interpolated linearly
  * in screen space, an approximation whose error the tests measure against

@@ -467,3 +467,29 @@ def test_zoomed_view_skips_complexes_off_screen(volumes):
     print("zoomed: %d of %d visible tetrahedra drawn, PSNR %.2f dB" % (drawn, visible, value))
     assert drawn < 0.6 * visible
     assert value > 36.0
+
+
+def test_state_changes_are_picked_up(volumes):
+    """Switching input lattice, table size, model and transfer function between
+    frames gives what a fresh mapper gives (no stale structures or textures)."""
+    prop = transfer_function(shade=True)
+    scene = Scene(volumes["bcc"], prop)
+    scene.mapper.SetShadingModel(2)
+    scene.rgb()
+    scene.mapper.SetInputData(volumes["cc"])
+    switched = scene.rgb()
+    assert not scene.mapper.IsRenderingBCC()
+    fresh = Scene(volumes["cc"], prop)
+    fresh.mapper.SetShadingModel(2)
+    assert psnr(switched, fresh.rgb()) == math.inf
+    scene.mapper.SetPreIntegrationScalarResolution(32)
+    coarse = scene.rgb()
+    print("table 32 against 128 texels: %.2f dB" % psnr(coarse, switched))
+    assert 30.0 < psnr(coarse, switched) < math.inf
+    prop.GetScalarOpacity().AddPoint(0.8, 0.3)
+    edited = scene.rgb()
+    fresh = Scene(volumes["cc"], prop)
+    fresh.mapper.SetShadingModel(2)
+    fresh.mapper.SetPreIntegrationScalarResolution(32)
+    assert psnr(edited, fresh.rgb()) == math.inf
+    assert psnr(edited, coarse) < 40.0
