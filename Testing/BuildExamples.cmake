@@ -13,7 +13,7 @@ execute_process(COMMAND "${CMAKE_COMMAND}" --build "${BINARY_DIR}" RESULT_VARIAB
 if (result)
   message(FATAL_ERROR "building the examples failed")
 endif ()
-foreach (example IN ITEMS LatticeCore AnalyticToTetrahedra)
+foreach (example IN ITEMS LatticeCore AnalyticToTetrahedra ProjectedTetrahedra)
   execute_process(COMMAND "${BINARY_DIR}/${example}" "${BINARY_DIR}/ml_bcc"
     WORKING_DIRECTORY "${BINARY_DIR}" RESULT_VARIABLE result)
   if (result)
