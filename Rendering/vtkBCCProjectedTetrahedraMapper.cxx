@@ -262,7 +262,7 @@ public:
   /** Indexes the fan of the tetrahedron whose vertices were just written. */
   void AppendFan(int outlineCount);
   /** Uploads and draws the vertices collected so far. */
-  void Flush(vtkOpenGLRenderWindow* window, bool shading);
+  void Flush(bool shading);
 
   /** Sample id of anchor (i, j, k) of the complex grid. */
   std::int64_t AnchorSample(std::int64_t i, std::int64_t j, std::int64_t k) const
@@ -876,10 +876,8 @@ void vtkBCCProjectedTetrahedraMapper::vtkInternals::EmitGeneral(int type,
 }
 
 //------------------------------------------------------------------------------
-void vtkBCCProjectedTetrahedraMapper::vtkInternals::Flush(
-  vtkOpenGLRenderWindow* window, bool shading)
+void vtkBCCProjectedTetrahedraMapper::vtkInternals::Flush(bool shading)
 {
-  (void)window;
   if (this->IndexCount == 0)
   {
     return;
@@ -1249,7 +1247,7 @@ void vtkBCCProjectedTetrahedraMapper::vtkInternals::Draw(vtkBCCProjectedTetrahed
     }
     if (this->VertexCount >= flushVertices)
     {
-      this->Flush(window, shading);
+      this->Flush(shading);
     }
   };
   // Complexes entirely outside the viewport are skipped (orthographic: the
@@ -1388,7 +1386,7 @@ void vtkBCCProjectedTetrahedraMapper::vtkInternals::Draw(vtkBCCProjectedTetrahed
       }
     });
   }
-  this->Flush(window, shading);
+  this->Flush(shading);
   traversalTimer->StopTimer();
   this->TraversalTime = traversalTimer->GetElapsedTime();
   this->Axes[0] = table.Slow;
