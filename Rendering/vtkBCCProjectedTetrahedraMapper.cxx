@@ -135,6 +135,23 @@ EyeLights CollectLights(vtkRenderer* renderer, vtkMatrix4x4* worldToEye)
 }
 }
 
+namespace
+{
+/** What a classification was made from: a function, its MTime, and settings. */
+struct ClassificationKey
+{
+  const void* Function = nullptr;
+  vtkMTimeType Time = 0;
+  int Channels = 0;
+  double UnitDistance = 0.0;
+  bool operator!=(const ClassificationKey& o) const
+  {
+    return this->Function != o.Function || this->Time != o.Time || this->Channels != o.Channels ||
+      this->UnitDistance != o.UnitDistance;
+  }
+};
+}
+
 //------------------------------------------------------------------------------
 class vtkBCCProjectedTetrahedraMapper::vtkInternals
 {
@@ -165,9 +182,8 @@ public:
   int NormalsMethod = -1;
 
   // ---- the transfer function and the visibility structure
-  vtkMTimeType ClassifiedTime = 0; // max of property/TF mtimes classified
-  vtkVolumeProperty* ClassifiedProperty = nullptr;
-  double ClassifiedUnitDistance = 0.0;
+  ClassificationKey VisibilityKey; // the opacity function
+  ClassificationKey SamplesKey;    // the colour function, its channels, the unit distance
   bcc::TransferFunctionSamples Samples;
   std::vector<std::int32_t> VisibleBinsPrefix; // VisibilityBins + 1
   bcc::VisibleComplexes Structure;
@@ -1442,30 +1458,25 @@ void vtkBCCProjectedTetrahedraMapper::RenderVolume(
     return; // one-plane volumes and the like have no cells: nothing to draw
   }
 
-  // ---- classification: transfer function samples, visibility structure
+  // ---- classification. The visibility structure depends on the opacity
+  // function only (and the data); the sampled transfer function and the
+  // tables on colour, opacity and unit distance. Each is rebuilt when what it
+  // depends on changed (toggling Shade or lighting rebuilds nothing).
   vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
-  vtkMTimeType tfTime = std::max(property->GetMTime(), opacity ? opacity->GetMTime() : 0);
-  if (property->GetColorChannels(0) == 1)
+  vtkObject* colourFunction = property->GetColorChannels(0) == 1
+    ? static_cast<vtkObject*>(property->GetGrayTransferFunction(0))
+    : static_cast<vtkObject*>(property->GetRGBTransferFunction(0));
+  const double unitDistance = property->GetScalarOpacityUnitDistance(0);
+  const ClassificationKey visibilityKey = { opacity, opacity ? opacity->GetMTime() : 0, 0, 0.0 };
+  const ClassificationKey samplesKey = { colourFunction,
+    colourFunction ? colourFunction->GetMTime() : 0, property->GetColorChannels(0), unitDistance };
+  const bool visibilityChanged = !in.StructureValid || in.VisibilityKey != visibilityKey;
+  if (visibilityChanged || in.SamplesKey != samplesKey)
   {
-    if (vtkPiecewiseFunction* grey = property->GetGrayTransferFunction(0))
-    {
-      tfTime = std::max(tfTime, grey->GetMTime());
-    }
-  }
-  else if (vtkColorTransferFunction* colour = property->GetRGBTransferFunction(0))
-  {
-    tfTime = std::max(tfTime, colour->GetMTime());
-  }
-  if (!in.StructureValid || in.ClassifiedProperty != property || in.ClassifiedTime < tfTime)
-  {
-    vtkNew<vtkTimerLog> timer;
-    timer->StartTimer();
-    in.ClassifiedProperty = property;
-    in.ClassifiedTime = tfTime;
+    in.SamplesKey = samplesKey;
     in.PreIntegrationValid = false;
     in.ShadingTablesValid = false;
     in.TransferTextureTime = vtkTimeStamp();
-    const double unitDistance = property->GetScalarOpacityUnitDistance(0);
     const int bins = TransferFunctionBins;
     in.Samples.Bins = bins;
     in.Samples.Colour.assign(3 * bins, 0.0f);
@@ -1494,7 +1505,13 @@ void vtkBCCProjectedTetrahedraMapper::RenderVolume(
       in.Samples.Extinction[b] =
         static_cast<float>(bcc::ExtinctionFromOpacity(alpha, unitDistance > 0 ? unitDistance : 1.0));
     }
-    in.ClassifiedUnitDistance = unitDistance;
+  }
+  if (visibilityChanged)
+  {
+    vtkNew<vtkTimerLog> timer;
+    timer->StartTimer();
+    in.VisibilityKey = visibilityKey;
+    const double lo = in.Range[0], hi = in.Range[1];
     // Visibility: bin b of [0, 1] is visible when the opacity is non-zero at
     // either end or at any transfer-function node inside it.
     std::vector<char> visible(VisibilityBins, 0);

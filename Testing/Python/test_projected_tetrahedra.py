@@ -493,3 +493,19 @@ def test_state_changes_are_picked_up(volumes):
     fresh.mapper.SetPreIntegrationScalarResolution(32)
     assert psnr(edited, fresh.rgb()) == math.inf
     assert psnr(edited, coarse) < 40.0
+
+
+def test_shading_toggle_keeps_the_structure(volumes):
+    """Only the opacity function (and the data) decide the visibility structure."""
+    prop = transfer_function()
+    scene = Scene(volumes["bcc"], prop)
+    scene.rgb()
+    assert scene.mapper.GetLastStructureBuildTime() > 0.0
+    prop.ShadeOn()
+    prop.SetDiffuse(0.5)
+    scene.rgb()
+    assert scene.mapper.GetLastStructureBuildTime() == 0.0
+    prop.GetRGBTransferFunction().AddRGBPoint(0.5, 1.0, 0.0, 0.0)  # colour only
+    red = scene.rgb()
+    assert scene.mapper.GetLastStructureBuildTime() == 0.0
+    assert red[..., 0].sum() > 1.5 * red[..., 1].sum()  # the new colour is drawn
