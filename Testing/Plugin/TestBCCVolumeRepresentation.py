@@ -247,8 +247,16 @@ def exercise(source, label, bcc, expected_tetrahedra):
     rep.Representation = "Volume"
     stock_shaded = screenshot(view, "TestBCCVolumeRepresentation-%s-stock-shaded" % label)
     rep.Representation = "BCC Volume"
-    print("info: %s, shaded: mean RGB %.1f, ParaView's 'Volume' %.1f (PSNR %.1f dB)"
+    # The mapper sums all of the view's lights (ParaView's light kit), as the
+    # stock mapper does: the shaded images are about as bright.
+    ratio = shaded.mean() / max(stock_shaded.mean(), 1e-9)
+    check(0.85 < ratio < 1.15,
+          "%s: shaded as bright as ParaView's 'Volume' (mean RGB %.1f vs %.1f, PSNR %.1f dB)"
           % (label, shaded.mean(), stock_shaded.mean(), psnr(shaded, stock_shaded)))
+    if not bcc:
+        check(psnr(shaded, stock_shaded) > 30.0,
+              "Cartesian: shaded image close to ParaView's 'Volume' (PSNR %.1f dB > 30)"
+              % psnr(shaded, stock_shaded))
     rep.Shade = 0
     rep.Ambient, rep.Diffuse, rep.Specular = 0.0, 1.0, 0.0
 
