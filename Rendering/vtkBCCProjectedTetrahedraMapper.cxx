@@ -1266,33 +1266,38 @@ void vtkBCCProjectedTetrahedraMapper::vtkInternals::Draw(vtkBCCProjectedTetrahed
       this->Flush(shading);
     }
   };
-  // Complexes entirely outside the viewport are skipped (orthographic: the
-  // projection is affine, so a bound on the complex's extent suffices).
-  double cullRadius[2] = { 0.0, 0.0 };
+  // Complexes entirely outside the viewport are skipped: a ball around the
+  // anchor holding the whole complex, tested against the four side planes
+  // of the view frustum (clip-space w +- x >= 0, w +- y >= 0 as planes in
+  // eye space; exact for orthographic and perspective cameras).
+  double cullRadius = 0.0;
+  for (int v = 0; v < this->Layout.NumberOfVertices; ++v)
   {
-    double r = 0.0;
-    for (int v = 0; v < this->Layout.NumberOfVertices; ++v)
+    cullRadius = std::max(cullRadius,
+      std::sqrt(table.Vertex[v][0] * table.Vertex[v][0] + table.Vertex[v][1] * table.Vertex[v][1] +
+        table.Vertex[v][2] * table.Vertex[v][2]));
+  }
+  double planes[4][4];
+  for (int k = 0; k < 4; ++k)
+  {
+    const int row = k / 2;
+    const double sign = (k % 2) ? -1.0 : 1.0;
+    double length = 0.0;
+    for (int c = 0; c < 4; ++c)
     {
-      r = std::max(r, std::sqrt(table.Vertex[v][0] * table.Vertex[v][0] +
-                        table.Vertex[v][1] * table.Vertex[v][1] + table.Vertex[v][2] * table.Vertex[v][2]));
+      planes[k][c] = eyeToClip->GetElement(3, c) + sign * eyeToClip->GetElement(row, c);
+      length += c < 3 ? planes[k][c] * planes[k][c] : 0.0;
     }
-    for (int row = 0; row < 2; ++row)
+    length = std::sqrt(length);
+    for (int c = 0; c < 4; ++c)
     {
-      cullRadius[row] = r *
-        (std::abs(eyeToClip->GetElement(row, 0)) + std::abs(eyeToClip->GetElement(row, 1)) +
-          std::abs(eyeToClip->GetElement(row, 2)));
+      planes[k][c] = length > 0.0 ? planes[k][c] / length : 0.0;
     }
   }
   auto offScreen = [&](const double a[3]) {
-    if (perspective)
+    for (const auto& plane : planes)
     {
-      return false;
-    }
-    for (int row = 0; row < 2; ++row)
-    {
-      const double c = eyeToClip->GetElement(row, 0) * a[0] + eyeToClip->GetElement(row, 1) * a[1] +
-        eyeToClip->GetElement(row, 2) * a[2] + eyeToClip->GetElement(row, 3);
-      if (c - cullRadius[row] > 1.0 || c + cullRadius[row] < -1.0)
+      if (plane[0] * a[0] + plane[1] * a[1] + plane[2] * a[2] + plane[3] < -cullRadius)
       {
         return true;
       }

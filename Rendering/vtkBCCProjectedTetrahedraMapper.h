@@ -30,6 +30,8 @@
  *   barycentric weights of the thick point's entry and exit points and the
  *   thickness. The transformed position of a complex's anchor is reused for
  *   all its vertices (an affine map: anchor plus per-view offsets).
+ * - Complexes entirely outside the view frustum's side planes are skipped
+ *   (a bounding ball per complex), so zooming in draws only what is seen.
  *
  * Order: back to front along the slow, medium and fast axes (the axis most
  * collinear with the view outermost, each axis walked away from the eye).

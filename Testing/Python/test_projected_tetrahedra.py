@@ -456,15 +456,18 @@ def test_input_without_scalars_reports_an_error():
     assert errors
 
 
-def test_zoomed_view_skips_complexes_off_screen(volumes):
+@pytest.mark.parametrize("parallel", [True, False], ids=["orthographic", "perspective"])
+@pytest.mark.parametrize("lattice", ["bcc", "cc"])
+def test_zoomed_view_skips_complexes_off_screen(volumes, lattice, parallel):
     """Complexes outside the viewport are not drawn; what is on screen is unchanged."""
     prop = transfer_function()
-    scene = Scene(volumes["bcc"], prop)
-    point_camera(scene.renderer.GetActiveCamera(), scale=0.4)
+    scene = Scene(volumes[lattice], prop)
+    point_camera(scene.renderer.GetActiveCamera(), parallel=parallel, scale=0.4, angle=10.0)
     image = scene.rgb()
     drawn, visible = scene.mapper.GetNumberOfDrawnTetrahedra(), scene.mapper.GetNumberOfVisibleTetrahedra()
-    value = psnr(image, ray_cast(volumes["bcc"], prop, scene.renderer.GetActiveCamera()))
-    print("zoomed: %d of %d visible tetrahedra drawn, PSNR %.2f dB" % (drawn, visible, value))
+    value = psnr(image, ray_cast(volumes[lattice], prop, scene.renderer.GetActiveCamera()))
+    print("zoomed %s %s: %d of %d visible tetrahedra drawn, PSNR %.2f dB"
+          % (lattice, "orthographic" if parallel else "perspective", drawn, visible, value))
     assert drawn < 0.6 * visible
     assert value > 36.0
 
