@@ -51,6 +51,8 @@ from dataclasses import dataclass, field as dataclass_field
 import numpy as np
 
 from . import io as bccio
+from . import report
+from .report import _markdown, _number as _n, psnr
 
 # ----------------------------------------------------------------------------
 # What is measured
@@ -179,12 +181,6 @@ def have_display():
     return bool(os.environ.get("DISPLAY"))
 
 
-def psnr(image, reference):
-    """Peak signal-to-noise ratio (dB) of two RGB images with values in [0, 1]."""
-    mse = float(np.mean((image - reference) ** 2))
-    return math.inf if mse == 0.0 else 10.0 * math.log10(1.0 / mse)
-
-
 def rms(image, reference):
     return float(np.sqrt(np.mean((image - reference) ** 2)))
 
@@ -293,20 +289,8 @@ def load_volume(key, settings):
     label, filename, thesis = {v[0]: v[1:] for v in VOLUMES}[key]
     analytic = None
     if filename is None:
-        volumes = []
-        for lattice, dims in (("cc", settings.ml_cc_dims), ("bcc", settings.ml_bcc_dims)):
-            source = filters.vtkBCCAnalyticSource()
-            source.SetFieldType(filters.vtkBCCAnalyticField.MARSCHNER_LOBB)
-            if lattice == "bcc":
-                source.SetLatticeToBCC()
-            else:
-                source.SetLatticeToCartesian()
-            source.SetSizeModeToDimensions()
-            source.SetDimensions(*dims)
-            bccio.run_algorithm(source, "cannot sample Marschner-Lobb")
-            volumes.append(bccio.detach(source.GetOutputDataObject(0)))
-            analytic = source.GetField()
-        cc, bcc = volumes
+        cc, _ = report.sample_field("marschner-lobb", "cc", settings.ml_cc_dims)
+        bcc, analytic = report.sample_field("marschner-lobb", "bcc", settings.ml_bcc_dims)
     else:
         if settings.data_dir is None:
             raise BenchmarkError("no Testing/Data folder for %s" % label)
@@ -557,7 +541,6 @@ def _statistics(mapper, data):
 def render_truth(volume, tf, settings, view):
     """The ground-truth image of one volume and transfer function (vtkBCCRayCastMapper)."""
     from vtkmodules.util.numpy_support import vtk_to_numpy
-    from . import report
 
     _, rendering = _suite()
     caster = rendering.vtkBCCRayCastMapper()
@@ -891,25 +874,8 @@ def order_rows(results):
 
 # ----------------------------------------------------------------------------
 # Writing it down
-def _n(value, digits=4):
-    if value is None:
-        return "-"
-    if isinstance(value, float):
-        if math.isinf(value):
-            return "inf"
-        if math.isnan(value):
-            return "nan"
-    return "%.*g" % (digits, value)
-
-
 def _ms(value):
     return "-" if value is None else ("%.0f" % value if value >= 100 else "%.1f" % value)
-
-
-def _markdown(header, lines):
-    out = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
-    out += ["| " + " | ".join(str(c) for c in line) + " |" for line in lines]
-    return "\n".join(out)
 
 
 def stock_table(results):
@@ -1272,5 +1238,4 @@ def run(settings, out, log=print, command=None):
 
 def find_data_dir():
     """A Testing/Data folder holding Fuel and Neghip (as the report looks for it)."""
-    from . import report
     return report.find_data_dir(__file__)
