@@ -223,6 +223,7 @@ public:
   std::size_t VertexCount = 0;
   std::size_t IndexCount = 0;
   std::vector<float> SortKeys;
+  std::vector<double> AnchorsEye; // eye-space anchor of every visible complex (exact order)
   std::vector<std::uint32_t> SortCodes;
 
   void ReleaseGraphicsResources(vtkWindow* window)
@@ -1307,11 +1308,13 @@ void vtkBCCProjectedTetrahedraMapper::vtkInternals::Draw(vtkBCCProjectedTetrahed
   if (this->IsBCC && self->VisibilityOrder == EXACT)
   {
     // The power order: circumcentres far to near (see the class comment).
+    // Each complex's anchor is transformed once; the sorted emission reuses it.
     this->SortKeys.clear();
     this->SortCodes.clear();
+    this->AnchorsEye.resize(3 * complexes.size());
     for (std::size_t ci = 0; ci < complexes.size(); ++ci)
     {
-      double a[3];
+      double* a = &this->AnchorsEye[3 * ci];
       anchorEye(complexes[ci].Anchor, a);
       if (offScreen(a))
       {
@@ -1342,10 +1345,7 @@ void vtkBCCProjectedTetrahedraMapper::vtkInternals::Draw(vtkBCCProjectedTetrahed
     bcc::SortByKey(this->SortKeys, this->SortCodes);
     for (std::uint32_t code : this->SortCodes)
     {
-      const auto& c = complexes[code / 12];
-      double a[3];
-      anchorEye(c.Anchor, a);
-      emit(c, static_cast<int>(code % 12), a);
+      emit(complexes[code / 12], static_cast<int>(code % 12), &this->AnchorsEye[3 * (code / 12)]);
     }
   }
   else
