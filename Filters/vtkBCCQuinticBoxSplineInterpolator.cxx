@@ -3,6 +3,7 @@
 #include "bccBoxSplinePrefilter.h"
 #include "bccReconstructionBoxSpline.h"
 #include "bccSampleGrid.h"
+#include "vtkFloatArray.h"
 #include "vtkObjectFactory.h"
 #include "vtkSMPTools.h"
 
@@ -152,6 +153,44 @@ bool vtkBCCQuinticBoxSplineInterpolator::Prepare()
   box.Bounds(grid.Lattice, internal.SampleBounds);
   internal.Spline.Prepare(&internal.CoefficientGrid, false);
   internal.Valid = true;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBCCQuinticBoxSplineInterpolator::GetCoefficients(
+  const int extent[6], vtkFloatArray* coefficients)
+{
+  if (!coefficients)
+  {
+    vtkErrorMacro("GetCoefficients needs an output array.");
+    return false;
+  }
+  if (!this->IsInitialized() || !this->Internal->Valid)
+  {
+    vtkErrorMacro("GetCoefficients needs a successful Initialize().");
+    return false;
+  }
+  bcc::Extent box;
+  for (int a = 0; a < 3; ++a)
+  {
+    box.Lo[a] = extent[2 * a];
+    box.Hi[a] = extent[2 * a + 1];
+  }
+  coefficients->SetNumberOfComponents(1);
+  coefficients->SetNumberOfTuples(static_cast<vtkIdType>(box.NumberOfSamples()));
+  const bcc::QuinticBoxSpline& spline = this->Internal->Spline;
+  float* out = coefficients->GetPointer(0);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(box.NumberOfSamples()),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType id = begin; id < end; ++id)
+      {
+        const auto ijk = box.PointIndex(static_cast<bcc::Index>(id));
+        out[id] = static_cast<float>(
+          spline.Coefficient(bcc::IndexToLattice(ijk[0], ijk[1], ijk[2])));
+      }
+    });
+  coefficients->Modified();
   return true;
 }
 

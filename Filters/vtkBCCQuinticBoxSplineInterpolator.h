@@ -56,6 +56,8 @@
 
 #include <memory> // For std::unique_ptr
 
+class vtkFloatArray;
+
 class VTKBCCFILTERS_EXPORT vtkBCCQuinticBoxSplineInterpolator : public vtkBCCInterpolator
 {
 public:
@@ -82,6 +84,17 @@ public:
   void SetPrefilterToInterpolating() { this->SetPrefilter(INTERPOLATING); }
   const char* GetPrefilterAsString();
   ///@}
+
+  /**
+   * The spline coefficients (the prefiltered samples, or the samples with
+   * NONE) of the lattice sites of `extent` (absolute sample indices of the
+   * input's lattice; it may reach beyond the volume, where the coefficients
+   * are the boundary extension the reconstruction uses), one component in
+   * VTK point order, written into `coefficients` (resized). For consumers
+   * that evaluate the spline themselves, e.g. the GPU ray caster. Needs
+   * Initialize(); false (with an error) otherwise.
+   */
+  bool GetCoefficients(const int extent[6], vtkFloatArray* coefficients);
 
   const char* GetSchemeName() override { return "quintic-box-spline"; }
   bool GetIsInterpolating() override { return this->Prefilter == INTERPOLATING; }

@@ -8,11 +8,13 @@ foreach (source IN LISTS bcc_rendering_sources)
 endforeach ()
 list(SORT classes)
 
-# GLSL sources of the projected-tetrahedra mapper, embedded as C strings.
+# GLSL sources of the mappers, embedded as C strings.
 include("${VTK_DIR}/vtkEncodeString.cmake")
 set(shader_sources)
 set(shader_headers)
-foreach (shader IN ITEMS vtkBCCProjectedTetrahedraVS vtkBCCProjectedTetrahedraFS)
+foreach (shader IN ITEMS vtkBCCProjectedTetrahedraVS vtkBCCProjectedTetrahedraFS
+    vtkBCCLatticeSampling vtkBCCReconstructionThesis vtkBCCReconstructionCosine
+    vtkBCCReconstructionBoxSpline vtkBCCGPURayCastGradient)
   vtk_encode_string(
     INPUT         "${CMAKE_CURRENT_SOURCE_DIR}/../Shaders/${shader}.glsl"
     NAME          "${shader}"

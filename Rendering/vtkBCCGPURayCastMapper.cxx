@@ -1,0 +1,413 @@
+#include "vtkBCCGPURayCastMapper.h"
+
+#include "vtkBCCImageData.h"
+#include "vtkBCCInterpolatorFactory.h"
+#include "vtkBCCQuinticBoxSplineInterpolator.h"
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkMath.h"
+#include "vtkMatrix3x3.h"
+#include "vtkMatrix4x4.h"
+#include "vtkMultiVolume.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkShaderProperty.h"
+#include "vtkSmartPointer.h"
+#include "vtkUniforms.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include "vtkBCCGPURayCastGradient.h"
+#include "vtkBCCLatticeSampling.h"
+#include "vtkBCCReconstructionBoxSpline.h"
+#include "vtkBCCReconstructionCosine.h"
+#include "vtkBCCReconstructionThesis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+vtkStandardNewMacro(vtkBCCGPURayCastMapper);
+
+namespace
+{
+const char* const UniformsTag = "//VTK::CustomUniforms::Dec";
+const char* const GradientTag = "//VTK::ComputeGradient::Dec";
+
+/** BCC_SCHEME of the GLSL library for a factory scheme, 0 when it has none. */
+int GLSLScheme(int scheme)
+{
+  switch (scheme)
+  {
+    case vtkBCCInterpolatorFactory::NEAREST:
+      return 1;
+    case vtkBCCInterpolatorFactory::ALTERNATIVE_SHEARED_TRILINEAR:
+      return 2;
+    case vtkBCCInterpolatorFactory::BARYCENTRIC:
+      return 3;
+    case vtkBCCInterpolatorFactory::TRILINEAR_2:
+      return 4;
+    case vtkBCCInterpolatorFactory::COSINE_BSPLINE:
+      return 5;
+    case vtkBCCInterpolatorFactory::QUINTIC_BOX_SPLINE:
+      return 6;
+    default:
+      return 0;
+  }
+}
+
+/** The GLSL family file that implements a BCC_SCHEME. */
+const char* SchemeLibrary(int glslScheme)
+{
+  switch (glslScheme)
+  {
+    case 5:
+      return vtkBCCReconstructionCosine;
+    case 6:
+      return vtkBCCReconstructionBoxSpline;
+    default:
+      return vtkBCCReconstructionThesis;
+  }
+}
+}
+
+/** What the mapper keeps between frames. */
+class vtkBCCGPURayCastMapper::vtkInternals
+{
+public:
+  // Replacements currently installed on a shader property.
+  vtkShaderProperty* Property = nullptr;
+  std::string UniformsCode;
+  std::string GradientCode;
+
+  // Quintic box spline coefficients of the current input.
+  vtkNew<vtkFloatArray> Coefficients;
+  vtkDataArray* CoefficientSource = nullptr;
+  vtkMTimeType CoefficientTime = 0;
+
+  void Install(vtkShaderProperty* property, const std::string& uniforms, const std::string& gradient)
+  {
+    if (property != this->Property)
+    {
+      this->Remove();
+      this->Property = property;
+    }
+    if (uniforms != this->UniformsCode)
+    {
+      property->ClearFragmentShaderReplacement(UniformsTag, true);
+      property->AddFragmentShaderReplacement(UniformsTag, true, uniforms, false);
+      this->UniformsCode = uniforms;
+    }
+    if (gradient != this->GradientCode)
+    {
+      property->ClearFragmentShaderReplacement(GradientTag, true);
+      if (!gradient.empty())
+      {
+        property->AddFragmentShaderReplacement(GradientTag, true, gradient, false);
+      }
+      this->GradientCode = gradient;
+    }
+  }
+
+  void Remove()
+  {
+    if (this->Property)
+    {
+      if (!this->UniformsCode.empty())
+      {
+        this->Property->ClearFragmentShaderReplacement(UniformsTag, true);
+      }
+      if (!this->GradientCode.empty())
+      {
+        this->Property->ClearFragmentShaderReplacement(GradientTag, true);
+      }
+    }
+    this->Property = nullptr;
+    this->UniformsCode.clear();
+    this->GradientCode.clear();
+  }
+};
+
+//------------------------------------------------------------------------------
+vtkBCCGPURayCastMapper::vtkBCCGPURayCastMapper()
+  : Scheme(vtkBCCInterpolatorFactory::ALTERNATIVE_SHEARED_TRILINEAR)
+  , Internals(new vtkInternals)
+{
+  this->Internals->Coefficients->SetName("BCCBoxSplineCoefficients");
+}
+
+//------------------------------------------------------------------------------
+vtkBCCGPURayCastMapper::~vtkBCCGPURayCastMapper() = default;
+
+//------------------------------------------------------------------------------
+bool vtkBCCGPURayCastMapper::IsSchemeSupported(int scheme)
+{
+  return GLSLScheme(scheme) != 0;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBCCGPURayCastMapper::SetSchemeByName(const char* name)
+{
+  const int scheme = vtkBCCInterpolatorFactory::GetSchemeFromName(name);
+  if (scheme < 0)
+  {
+    vtkErrorMacro("Unknown reconstruction scheme '" << (name ? name : "(null)") << "'.");
+    return false;
+  }
+  this->SetScheme(scheme);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkBCCGPURayCastMapper::GetSchemeName()
+{
+  return vtkBCCInterpolatorFactory::GetSchemeName(this->Scheme);
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCGPURayCastMapper::SetPartitions(unsigned short x, unsigned short y, unsigned short z)
+{
+  if (x > 1 || y > 1 || z > 1)
+  {
+    vtkErrorMacro("Partitions are not supported on BCC volumes (the blocks would overlap by one "
+                  "sample and ignore the lattice's parity); keeping one block.");
+    return;
+  }
+  this->Superclass::SetPartitions(x, y, z);
+}
+
+//------------------------------------------------------------------------------
+double* vtkBCCGPURayCastMapper::GetBounds()
+{
+  auto* image = vtkImageData::SafeDownCast(this->GetInput());
+  if (!image)
+  {
+    vtkMath::UninitializeBounds(this->Bounds);
+    return this->Bounds;
+  }
+  if (this->GetInputAlgorithm())
+  {
+    this->GetInputAlgorithm()->UpdateInformation();
+    this->GetInputAlgorithm()->Update();
+  }
+  if (image->GetNumberOfPoints() == 0)
+  {
+    vtkMath::UninitializeBounds(this->Bounds);
+    return this->Bounds;
+  }
+  if (vtkSmartPointer<vtkBCCImageData> view = vtkBCCImageData::GetBCCView(image))
+  {
+    view->GetBounds(this->Bounds);
+  }
+  else
+  {
+    image->GetBounds(this->Bounds);
+  }
+  return this->Bounds;
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
+{
+  vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
+  auto* input = vtkImageData::SafeDownCast(this->GetInput());
+  vtkSmartPointer<vtkBCCImageData> view = vtkBCCImageData::GetBCCView(input);
+  if (!view)
+  {
+    // Cartesian input: the superclass exactly.
+    this->Internals->Remove();
+    this->LastSampleDistance = this->SampleDistance;
+    this->Superclass::GPURender(ren, vol);
+    return;
+  }
+  vtkVolumeProperty* property = vol->GetProperty();
+  const int effectiveScheme = property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION
+    ? static_cast<int>(vtkBCCInterpolatorFactory::NEAREST)
+    : this->Scheme;
+  const int glslScheme = GLSLScheme(effectiveScheme);
+  auto* clone = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
+  int dims[3];
+  input->GetDimensions(dims);
+  double* direction = input->GetDirectionMatrix()->GetData();
+  const bool identityDirection = direction[0] == 1.0 && direction[4] == 1.0 &&
+    direction[8] == 1.0 && direction[1] == 0.0 && direction[2] == 0.0 && direction[3] == 0.0 &&
+    direction[5] == 0.0 && direction[6] == 0.0 && direction[7] == 0.0;
+  std::string error;
+  if (glslScheme == 0)
+  {
+    const char* name = vtkBCCInterpolatorFactory::GetSchemeName(effectiveScheme);
+    error = std::string("The scheme '") + (name ? name : "?") +
+      "' has no GPU implementation; use nearest, alternative-sheared-trilinear, barycentric, "
+      "trilinear-2, cosine-bspline or quintic-box-spline.";
+  }
+  else if (!clone)
+  {
+    error = "The input was not prepared by the superclass.";
+  }
+  else if (vtkMultiVolume::SafeDownCast(vol))
+  {
+    error = "vtkMultiVolume is not supported on BCC volumes.";
+  }
+  else if (this->MaskInput)
+  {
+    error = "Masks are not supported on BCC volumes.";
+  }
+  else if (this->CellFlag)
+  {
+    error = "BCC volumes need point scalars (the samples are lattice sites).";
+  }
+  else if (!identityDirection)
+  {
+    error = "BCC volumes with a non-identity direction matrix are not supported.";
+  }
+  else if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
+  {
+    std::ostringstream message;
+    message << "The GPU ray caster needs at least 2 samples along each axis of a BCC volume, got "
+            << dims[0] << " x " << dims[1] << " x " << dims[2] << ".";
+    error = message.str();
+  }
+  vtkDataArray* scalars = nullptr;
+  if (error.empty())
+  {
+    int cellFlag = 0;
+    scalars = vtkAbstractMapper::GetScalars(
+      clone, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+    if (!scalars)
+    {
+      error = "The input has no scalars to render.";
+    }
+    else if (glslScheme == 6 && scalars->GetNumberOfComponents() != 1 &&
+      scalars != this->Internals->Coefficients.GetPointer())
+    {
+      error = "The quintic box spline reconstructs one-component scalars only.";
+    }
+  }
+  if (!error.empty())
+  {
+    vtkErrorMacro(<< error);
+    return;
+  }
+
+  // The quintic box spline samples its coefficients: they replace the scalars
+  // of the superclass's copy of the input (never the input itself).
+  if (glslScheme == 6 && scalars != this->Internals->Coefficients.GetPointer())
+  {
+    vtkInternals& internals = *this->Internals;
+    const vtkMTimeType sourceTime = std::max(scalars->GetMTime(), input->GetMTime());
+    if (internals.CoefficientSource != scalars || internals.CoefficientTime < sourceTime)
+    {
+      vtkNew<vtkImageData> samples;
+      samples->ShallowCopy(input);
+      samples->GetPointData()->SetScalars(scalars);
+      vtkSmartPointer<vtkBCCImageData> samplesView = vtkBCCImageData::GetBCCView(samples);
+      vtkNew<vtkBCCQuinticBoxSplineInterpolator> spline;
+      spline->SetPrefilterToInterpolating();
+      if (!spline->Initialize(samplesView) ||
+        !spline->GetCoefficients(input->GetExtent(), internals.Coefficients))
+      {
+        vtkErrorMacro("Could not compute the quintic box spline coefficients.");
+        return;
+      }
+      internals.CoefficientSource = scalars;
+      internals.CoefficientTime = sourceTime;
+    }
+    internals.Coefficients->SetName(scalars->GetName() ? scalars->GetName() : "BCCBoxSplineCoefficients");
+    vtkPointData* pointData = clone->GetPointData();
+    if (pointData->GetScalars() == scalars)
+    {
+      pointData->SetScalars(internals.Coefficients);
+    }
+    else
+    {
+      pointData->AddArray(internals.Coefficients);
+    }
+  }
+
+  // Widen the copy's box to the BCC bounds; the shader undoes it.
+  double bounds[6];
+  view->GetBounds(bounds);
+  const double* origin = input->GetOrigin();
+  const double* spacing = input->GetSpacing();
+  const int* extent = input->GetExtent();
+  double boxOrigin[3], boxSpacing[3];
+  float indexScale[3], indexOffset[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    // Position of index 0 of the copy (VTK rebased the extent to 0).
+    const double first = origin[a] + extent[2 * a] * spacing[a];
+    boxOrigin[a] = bounds[2 * a];
+    boxSpacing[a] = (bounds[2 * a + 1] - bounds[2 * a]) / (dims[a] - 1);
+    // u = ((boxOrigin - first) + (tc n - 1/2) boxSpacing) / spacing.
+    const double ratio = boxSpacing[a] / spacing[a];
+    indexScale[a] = static_cast<float>(dims[a] * ratio);
+    indexOffset[a] = static_cast<float>((boxOrigin[a] - first) / spacing[a] - 0.5 * ratio);
+  }
+  clone->SetOrigin(boxOrigin);
+  clone->SetSpacing(boxSpacing);
+
+  // Shader library and uniforms.
+  std::ostringstream code;
+  code << UniformsTag << "\n#define BCC_SCHEME " << glslScheme
+       << "\n#define BCC_HARDWARE_FILTERING "
+       << (property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION ? 1 : 0) << "\n"
+       << vtkBCCLatticeSampling << "\n"
+       << SchemeLibrary(glslScheme) << "\n"
+       << "vec4 bccTexture3D(sampler3D volume, vec3 tc)\n{\n  return bccReconstruct(volume, tc);\n}\n"
+       << "#undef texture3D\n#define texture3D bccTexture3D\n";
+  std::string gradient;
+  if (this->GradientSource == SCHEME_DERIVATIVE)
+  {
+    const bool magnitude = (property->HasGradientOpacity() || property->HasLabelGradientOpacity()) &&
+      !property->GetDisableGradientOpacity();
+    gradient = std::string("#define BCC_GRADIENT_MAGNITUDE ") + (magnitude ? "1" : "0") + "\n" +
+      vtkBCCGPURayCastGradient;
+  }
+  this->Internals->Install(shaderProperty, code.str(), gradient);
+  vtkUniforms* uniforms = shaderProperty->GetFragmentCustomUniforms();
+  uniforms->SetUniform3f("bccIndexScale", indexScale);
+  uniforms->SetUniform3f("bccIndexOffset", indexOffset);
+  uniforms->SetUniformi("bccFirstParity", vtkBCCImageData::GetSubLatticeOfPlane(extent[4]));
+  const float doubledSpacing[3] = { static_cast<float>(0.5 * spacing[0]),
+    static_cast<float>(0.5 * spacing[1]), static_cast<float>(spacing[2]) };
+  uniforms->SetUniform3f("bccDoubledSpacing", doubledSpacing);
+  uniforms->SetUniformf("bccCosineLambda", 1.0f);
+
+  // Sample distance: the lattice's equivalent Cartesian spacing T / sqrt(2)
+  // (in world units through the volume's matrix) instead of the smallest
+  // spacing, set without Modified() so no shader is rebuilt.
+  const double savedDistance = this->SampleDistance;
+  const vtkTypeBool savedAuto = this->AutoAdjustSampleDistances;
+  if (savedAuto)
+  {
+    const double t = std::min({ spacing[0], spacing[1], 2.0 * spacing[2] });
+    vtkMatrix4x4* matrix = vol->GetMatrix();
+    double scale = 0.0;
+    for (int c = 0; c < 3; ++c)
+    {
+      const double column[3] = { matrix->GetElement(0, c), matrix->GetElement(1, c),
+        matrix->GetElement(2, c) };
+      scale += vtkMath::Norm(column) / 3.0;
+    }
+    this->SampleDistance = static_cast<float>(t / std::sqrt(2.0) * scale);
+    this->AutoAdjustSampleDistances = 0;
+  }
+  this->LastSampleDistance = this->SampleDistance;
+  this->Superclass::GPURender(ren, vol);
+  this->SampleDistance = savedDistance;
+  this->AutoAdjustSampleDistances = savedAuto;
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCGPURayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  const char* name = this->GetSchemeName();
+  os << indent << "Scheme: " << (name ? name : "(unknown)") << "\n";
+  os << indent << "GradientSource: "
+     << (this->GradientSource == SCHEME_DERIVATIVE ? "SchemeDerivative" : "CentralDifferences")
+     << "\n";
+  os << indent << "LastSampleDistance: " << this->LastSampleDistance << "\n";
+}

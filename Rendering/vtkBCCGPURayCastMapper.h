@@ -1,0 +1,138 @@
+/**
+ * @class   vtkBCCGPURayCastMapper
+ * @brief   VTK's GPU ray caster sampling the BCC reconstruction
+ *
+ * A vtkOpenGLGPUVolumeRayCastMapper whose every volume fetch reconstructs the
+ * BCC lattice instead of reading its storage as a Cartesian grid. The volume
+ * texture holds the samples in VTK point order, which for a BCC volume is the
+ * thesis's storage (eq. 1.9, z-interleaved sub-lattices); the mapper adds a
+ * fragment-shader library before VTK's own code (the volume's
+ * vtkShaderProperty, tag `//VTK::CustomUniforms::Dec`) that maps texture
+ * coordinates to doubled lattice coordinates and redefines `texture3D`, so
+ * VTK's composer samples the scheme chosen here everywhere: composite, MIP,
+ * MinIP, additive, average and iso-surface blending, shading with the
+ * renderer's lights, gradient opacity, 2D transfer functions, cropping,
+ * clipping planes, jittering, depth compositing with opaque geometry and
+ * picking all run through VTK's code unchanged.
+ *
+ * Inputs: a vtkBCCImageData or any vtkImageData carrying the `BCCLattice`
+ * field-data description (what ParaView delivers), with point scalars.
+ * Plain Cartesian image data renders exactly as with the superclass.
+ *
+ * Reconstruction (Scheme, the vtkBCCInterpolatorFactory numbering; each
+ * GLSL scheme follows the CPU kernel of the same name and is tested against
+ * it, Shaders/vtkBCCReconstruction*.glsl):
+ * - ALTERNATIVE_SHEARED_TRILINEAR (default): thesis 3.6 / 4.5, the index grid
+ *   inverse-sheared and one hardware trilinear fetch;
+ * - NEAREST (1 fetch), BARYCENTRIC (linear box spline, 4), TRILINEAR_2 (linear
+ *   DC-spline, 8), COSINE_BSPLINE (trilinear B-splines on both sub-lattices,
+ *   4 hardware fetches), QUINTIC_BOX_SPLINE (the coefficients of
+ *   vtkBCCQuinticBoxSplineInterpolator, prefilter INTERPOLATING, are uploaded
+ *   in place of the samples; up to 64 fetches).
+ * Other schemes have no GPU form and are refused with an error. The volume
+ * property's InterpolationType is honoured: NEAREST renders the nearest
+ * scheme whatever Scheme says; LINEAR renders Scheme, with hardware filtering
+ * where the scheme uses it.
+ *
+ * Gradients (Shade, gradient opacity, 2D transfer functions): GradientSource
+ * SCHEME_DERIVATIVE (default) is the exact derivative of the scheme (the
+ * nearest scheme is shaded with the barycentric gradient of the same
+ * samples); CENTRAL_DIFFERENCES keeps VTK's on-the-fly central differences of
+ * the reconstruction (six extra reconstructions per sample).
+ *
+ * Geometry: the texture's box is widened to the BCC bounds (the odd planes'
+ * +T/2 strip on +x and +y, which VTK's Cartesian box would cut off), the first
+ * plane's parity survives VTK's extent rebasing, and GetBounds() returns the
+ * BCC bounds. With AutoAdjustSampleDistances on (VTK's default), the sample
+ * distance is the lattice's equivalent Cartesian spacing T/sqrt(2), not the
+ * smallest spacing T/2 VTK would pick (1.41x the samples per ray); interactive
+ * reduction of the sample distance is not applied. With it off, SampleDistance
+ * is used as given.
+ *
+ * Refused with an error (instead of a wrong image): partitions (SetPartitions
+ * with more than one block), masks, cell scalars, a vtkMultiVolume, a
+ * non-identity direction matrix, a BCC volume with fewer than 2 samples along
+ * an axis, the quintic box spline on multi-component data. Do not put a BCC
+ * volume behind vtkSmartVolumeMapper: it may resample the input, which
+ * destroys the lattice; use this mapper directly.
+ *
+ * The mapper adds its replacements to the volume's shader property (and
+ * removes them again when the input is Cartesian); user replacements of other
+ * tags keep working.
+ */
+#ifndef vtkBCCGPURayCastMapper_h
+#define vtkBCCGPURayCastMapper_h
+
+#include "vtkBCCRenderingModule.h" // For export macro
+#include "vtkOpenGLGPUVolumeRayCastMapper.h"
+
+#include <memory> // For std::unique_ptr
+
+class VTKBCCRENDERING_EXPORT vtkBCCGPURayCastMapper : public vtkOpenGLGPUVolumeRayCastMapper
+{
+public:
+  static vtkBCCGPURayCastMapper* New();
+  vtkTypeMacro(vtkBCCGPURayCastMapper, vtkOpenGLGPUVolumeRayCastMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The reconstruction scheme (vtkBCCInterpolatorFactory::Scheme), default
+   * ALTERNATIVE_SHEARED_TRILINEAR. SetSchemeByName takes the factory's names
+   * and returns false (with an error) for an unknown one.
+   */
+  vtkSetMacro(Scheme, int);
+  vtkGetMacro(Scheme, int);
+  bool SetSchemeByName(const char* name);
+  const char* GetSchemeName();
+  ///@}
+
+  /** True when `scheme` (factory numbering) has a GPU implementation here. */
+  static bool IsSchemeSupported(int scheme);
+
+  enum GradientSources
+  {
+    SCHEME_DERIVATIVE = 0,
+    CENTRAL_DIFFERENCES = 1
+  };
+
+  ///@{
+  /** Where shading and gradient opacity take the gradient from (see the class doc). */
+  vtkSetClampMacro(GradientSource, int, SCHEME_DERIVATIVE, CENTRAL_DIFFERENCES);
+  vtkGetMacro(GradientSource, int);
+  void SetGradientSourceToSchemeDerivative() { this->SetGradientSource(SCHEME_DERIVATIVE); }
+  void SetGradientSourceToCentralDifferences() { this->SetGradientSource(CENTRAL_DIFFERENCES); }
+  ///@}
+
+  /** The BCC bounds of the samples (or the Cartesian bounds of plain image data). */
+  double* GetBounds() override;
+  void GetBounds(double bounds[6]) override { this->Superclass::GetBounds(bounds); }
+
+  /**
+   * Refuses more than one block with an error: the superclass's blocks
+   * overlap by one sample and ignore the lattice's parity.
+   */
+  void SetPartitions(unsigned short x, unsigned short y, unsigned short z);
+
+  /** The sample distance the last frame used (world units). */
+  vtkGetMacro(LastSampleDistance, double);
+
+protected:
+  vtkBCCGPURayCastMapper();
+  ~vtkBCCGPURayCastMapper() override;
+
+  void GPURender(vtkRenderer* ren, vtkVolume* vol) override;
+
+  int Scheme;
+  int GradientSource = SCHEME_DERIVATIVE;
+  double LastSampleDistance = 0.0;
+
+private:
+  vtkBCCGPURayCastMapper(const vtkBCCGPURayCastMapper&) = delete;
+  void operator=(const vtkBCCGPURayCastMapper&) = delete;
+
+  class vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+};
+
+#endif

@@ -1,0 +1,76 @@
+//VTK::BCCReconstructionBoxSpline::Dec
+// Quintic (8-direction) box spline on the GPU (BCC_SCHEME 6; Entezari, Van De
+// Ville, Moeller, IEEE TVCG 14(2), 2008), the exact evaluation of the CPU
+// kernel (Core/bccReconstructionBoxSpline.h): with y = ((X+Y)/2, (X-Z)/2, (Y-Z)/2),
+//   f(L) = integral_0^2 B(s) g(y + s (1, 1, 1)) ds,
+// g the trilinear interpolant of the coefficients c_m on the integer grid of m
+// (site L_m = (m1+m2-m3, m1-m2+m3, m1-m2-m3)), B the hat on [0, 2]: a quartic
+// per piece between the cell crossings, integrated exactly by 3-point
+// Gauss-Legendre (at most 8 pieces of 8 coefficient fetches). The texture
+// holds the prefiltered coefficients, not the samples (the mapper uploads
+// them in place of the scalars); only component 0 is reconstructed.
+
+float bccCoefficient(sampler3D volume, ivec3 m)
+{
+  return bccSite(volume, ivec3(m.x + m.y - m.z, m.x - m.y + m.z, m.x - m.y - m.z)).r;
+}
+
+/** (df/dy1, df/dy2, df/dy3, f) at doubled lattice coordinates L. */
+vec4 bccBoxSplineIntegral(sampler3D volume, vec3 L)
+{
+  vec3 y = vec3(0.5 * (L.x + L.y), 0.5 * (L.x - L.z), 0.5 * (L.y - L.z));
+  vec3 fl = floor(y);
+  ivec3 n = ivec3(fl);
+  vec3 a = 1.0 - (y - fl); // u_i = y_i + s enters cell n_i + 1 at s = a_i (+ h)
+  ivec3 order = ivec3(0, 1, 2); // axes by increasing a
+  if (a[order.y] < a[order.x]) order.xy = order.yx;
+  if (a[order.z] < a[order.y])
+  {
+    order.yz = order.zy;
+    if (a[order.y] < a[order.x]) order.xy = order.yx;
+  }
+  const vec3 node = vec3(-0.7745966692414834, 0.0, 0.7745966692414834);
+  const vec3 weight = vec3(5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0);
+  vec4 sum = vec4(0.0);
+  for (int h = 0; h < 2; ++h)
+  {
+    float previous = 0.0;
+    for (int piece = 0; piece < 4; ++piece)
+    {
+      float next = piece < 3 ? a[order[piece]] : 1.0;
+      if (next > previous)
+      {
+        float c[8];
+        for (int e = 0; e < 8; ++e)
+        {
+          c[e] = bccCoefficient(volume, n - ivec3(1) + ivec3(e & 1, (e >> 1) & 1, (e >> 2) & 1));
+        }
+        vec3 t = y - vec3(n) + float(h);
+        float halfWidth = 0.5 * (next - previous), mid = 0.5 * (next + previous);
+        for (int q = 0; q < 3; ++q)
+        {
+          float s = mid + halfWidth * node[q]; // s - h
+          float w = halfWidth * weight[q] * (h == 0 ? s : 1.0 - s);
+          sum += w * bccTrilinearWithDerivatives(c, t + s);
+        }
+      }
+      if (piece < 3)
+      {
+        n[order[piece]] += 1;
+      }
+      previous = next;
+    }
+  }
+  return sum;
+}
+
+vec4 bccReconstruct(sampler3D volume, vec3 tc)
+{
+  return vec4(bccBoxSplineIntegral(volume, bccLatticeCoordinates(tc)).w);
+}
+
+vec3 bccReconstructGradient(sampler3D volume, vec3 tc, int c)
+{
+  vec4 d = bccBoxSplineIntegral(volume, bccLatticeCoordinates(tc));
+  return vec3(0.5 * (d.x + d.y), 0.5 * (d.x + d.z), -0.5 * (d.y + d.z));
+}
