@@ -1,0 +1,365 @@
+"""vtkBCCGPURayCastMapper from Python (VTK's GPU ray caster on BCC volumes).
+
+Agreement of every GLSL scheme with the CPU ray caster's scheme of the same
+name (and not with the others); the lattice reading beats the Cartesian one;
+regression images (baselines in Testing/Data/Baseline) of VTK's blend modes,
+shading, cropping and clipping on a BCC volume; opaque geometry in front; the
+BCC bounds, the lattice sample distance, plain image data carrying the lattice
+description, and the refusals. Needs a display (run under xvfb-run).
+"""
+import math
+
+import numpy as np
+import pytest
+import vtkbcc
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction, vtkPlane
+from vtkmodules.vtkFiltersSources import vtkSphereSource
+from vtkmodules.vtkRenderingCore import (vtkActor, vtkColorTransferFunction, vtkPolyDataMapper,
+                                         vtkRenderWindow, vtkRenderer, vtkVolume,
+                                         vtkVolumeProperty, vtkWindowToImageFilter)
+from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkOpenGLGPUVolumeRayCastMapper
+from vtkmodules.vtkTestingRendering import vtkTesting
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
+
+from conftest import DATA
+
+SIZE = 160
+SCHEMES = ["alternative-sheared-trilinear", "nearest", "barycentric", "trilinear-2",
+           "cosine-bspline", "quintic-box-spline"]
+_WINDOWS = []
+
+
+@pytest.fixture(scope="module", autouse=True)
+def _display_keeper():
+    """One window open for the whole module (Xvfb resets when its last client leaves)."""
+    keeper = vtkRenderWindow()
+    keeper.SetOffScreenRendering(1)
+    keeper.SetSize(8, 8)
+    keeper.Render()
+    yield keeper
+
+
+@pytest.fixture(autouse=True)
+def _close_windows(_display_keeper):
+    yield
+    while _WINDOWS:
+        _WINDOWS.pop().Finalize()
+
+
+def transfer_function(opacity=0.5, unit=0.05, shade=False, ramp=(0.3, 0.8)):
+    prop = vtkVolumeProperty()
+    colour = vtkColorTransferFunction()
+    colour.AddRGBPoint(0.0, 0.1, 0.2, 1.0)
+    colour.AddRGBPoint(0.5, 0.2, 1.0, 0.3)
+    colour.AddRGBPoint(1.0, 1.0, 0.3, 0.1)
+    alpha = vtkPiecewiseFunction()
+    alpha.AddPoint(0.0, 0.0)
+    alpha.AddPoint(ramp[0], 0.0)
+    alpha.AddPoint(ramp[1], opacity)
+    alpha.AddPoint(1.0, opacity)
+    prop.SetColor(colour)
+    prop.SetScalarOpacity(alpha)
+    prop.SetScalarOpacityUnitDistance(unit)
+    prop.SetInterpolationTypeToLinear()
+    prop.SetShade(shade)
+    prop.SetAmbient(0.3)
+    prop.SetDiffuse(0.6)
+    prop.SetSpecular(0.3)
+    prop.SetSpecularPower(20.0)
+    return prop
+
+
+def point_camera(camera, direction=(-0.6, -0.5, -0.62), scale=1.5):
+    direction = np.asarray(direction, float) / np.linalg.norm(direction)
+    camera.SetFocalPoint(0, 0, 0)
+    camera.SetPosition(*(-4.0 * direction))
+    camera.SetViewUp(0, 0, 1)
+    camera.SetParallelProjection(1)
+    camera.SetParallelScale(scale)
+    camera.SetClippingRange(0.5, 10.0)
+    return camera
+
+
+class Scene:
+    """An offscreen window with one volume drawn by `mapper`."""
+
+    def __init__(self, data, prop, mapper=None, size=SIZE):
+        self.mapper = mapper or vtkbcc.vtkBCCGPURayCastMapper()
+        self.mapper.SetInputData(data)
+        self.volume = vtkVolume()
+        self.volume.SetMapper(self.mapper)
+        self.volume.SetProperty(prop)
+        self.renderer = vtkRenderer()
+        self.renderer.AddVolume(self.volume)
+        self.window = vtkRenderWindow()
+        self.window.SetOffScreenRendering(1)
+        self.window.SetSize(size, size)
+        self.window.AddRenderer(self.renderer)
+        _WINDOWS.append(self.window)
+        self.size = size
+        point_camera(self.renderer.GetActiveCamera())
+
+    def rgb(self):
+        self.window.Render()
+        grab = vtkWindowToImageFilter()
+        grab.SetInput(self.window)
+        grab.SetInputBufferTypeToRGB()
+        grab.ReadFrontBufferOff()
+        grab.Update()
+        pixels = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars())
+        return pixels.reshape(self.size, self.size, 3) / 255.0
+
+    def regression(self, name, tmp_path, threshold=15.0):
+        self.window.Render()
+        testing = vtkTesting()
+        for argument in ("-V", str(DATA / "Baseline" / name), "-T", str(tmp_path)):
+            testing.AddArgument(argument)
+        testing.SetRenderWindow(self.window)
+        assert testing.RegressionTest(threshold) == vtkTesting.PASSED, "see %s" % tmp_path
+
+
+def ray_cast(data, prop, camera, scheme, step, size=SIZE):
+    caster = vtkbcc.vtkBCCRayCastMapper()
+    caster.SetInputData(data)
+    caster.SetInterpolator(vtkbcc.vtkBCCInterpolatorFactory.NewByName(scheme))
+    caster.SetSampleDistance(step)
+    image = caster.RenderToImage(camera, size, size, prop)
+    assert image is not None
+    rgba = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(size, size, 4)
+    return np.clip(rgba[..., :3], 0.0, 1.0)
+
+
+def psnr(a, b):
+    mse = float(np.mean((a[..., :3] - b[..., :3]) ** 2))
+    return 10.0 * math.log10(1.0 / mse) if mse > 0 else math.inf
+
+
+def marschner_lobb(lattice="bcc", dims=(45, 45, 90)):
+    source = vtkbcc.vtkBCCAnalyticSource()
+    source.SetFieldType(vtkbcc.vtkBCCAnalyticField.MARSCHNER_LOBB)
+    if lattice == "bcc":
+        source.SetLatticeToBCC()
+    else:
+        source.SetLatticeToCartesian()
+    source.SetDimensions(*dims)
+    source.Update()
+    return source.GetOutput()
+
+
+@pytest.fixture(scope="module")
+def bcc():
+    return marschner_lobb()
+
+
+@pytest.fixture(scope="module")
+def agreement(bcc):
+    """PSNR of the GPU image of each scheme (first key) against the CPU ray caster's image of
+    each scheme (second key), same camera, transfer function and sample distance."""
+    prop = transfer_function(ramp=(0.45, 0.55))
+    gpu = {}
+    for name in SCHEMES:
+        scene = Scene(bcc, prop, size=256)
+        assert scene.mapper.SetSchemeByName(name)
+        gpu[name] = scene.rgb()
+        step = scene.mapper.GetLastSampleDistance()
+        camera = scene.renderer.GetActiveCamera()
+    cpu = {name: ray_cast(bcc, prop, camera, name, step, size=256) for name in SCHEMES}
+    return {(g, c): psnr(gpu[g], cpu[c]) for g in SCHEMES for c in SCHEMES}
+
+
+@pytest.mark.parametrize("scheme", SCHEMES)
+def test_each_scheme_agrees_with_the_cpu_scheme_of_its_name(agreement, scheme):
+    """The GLSL scheme's image is closest to the CPU ray caster's image of the same scheme
+    (the residual is the two casters' different sample positions along the rays)."""
+    row = {k[1]: round(v, 1) for k, v in agreement.items() if k[0] == scheme}
+    own = agreement[(scheme, scheme)]
+    others = max(agreement[(scheme, other)] for other in SCHEMES if other != scheme)
+    assert own > 30.0, row
+    assert own >= others, row
+
+
+def test_the_lattice_reading_beats_the_cartesian_reading(bcc):
+    """Stock VTK on the same samples read as Cartesian is further from the BCC truth."""
+    prop = transfer_function()
+    ours = Scene(bcc, prop)
+    ours_rgb = ours.rgb()
+    camera = ours.renderer.GetActiveCamera()
+    step = ours.mapper.GetLastSampleDistance()
+    cartesian = vtkImageData()
+    cartesian.ShallowCopy(bcc)
+    vtkbcc.vtkBCCImageData.RemoveLatticeDescription(cartesian)
+    stock = vtkOpenGLGPUVolumeRayCastMapper()
+    stock.SetAutoAdjustSampleDistances(0)
+    stock.SetSampleDistance(step)
+    stock_rgb = Scene(cartesian, prop, mapper=stock).rgb()
+    truth = ray_cast(bcc, prop, camera, "alternative-sheared-trilinear", step)
+    assert psnr(ours_rgb, truth) > psnr(stock_rgb, truth) + 3.0
+
+
+def test_bounds_and_sample_distance_come_from_the_lattice(bcc):
+    scene = Scene(bcc, transfer_function())
+    scene.rgb()
+    view = vtkbcc.vtkBCCImageData.GetBCCView(bcc)
+    assert scene.mapper.GetBounds() == pytest.approx(view.GetBounds())
+    cartesian = vtkImageData()
+    cartesian.ShallowCopy(bcc)
+    vtkbcc.vtkBCCImageData.RemoveLatticeDescription(cartesian)
+    assert view.GetBounds()[1] > cartesian.GetBounds()[1]  # the +T/2 strip of the odd planes
+    t = bcc.GetSpacing()[0]
+    assert scene.mapper.GetLastSampleDistance() == pytest.approx(t / math.sqrt(2.0), rel=1e-6)
+    scene.mapper.SetAutoAdjustSampleDistances(0)
+    scene.mapper.SetSampleDistance(0.01)
+    scene.rgb()
+    assert scene.mapper.GetLastSampleDistance() == pytest.approx(0.01)
+
+
+def test_plain_image_data_with_the_description_renders_as_bcc(bcc):
+    prop = transfer_function()
+    plain = vtkImageData()
+    plain.ShallowCopy(bcc)
+    assert vtkbcc.vtkBCCImageData.HasLatticeDescription(plain)
+    assert np.array_equal(Scene(bcc, prop).rgb(), Scene(plain, prop).rgb())
+
+
+def test_the_full_strip_of_odd_planes_is_drawn(bcc):
+    """Looking down z, the +x/+y strip that only odd planes reach is not cut off."""
+    prop = transfer_function(opacity=1.0)
+    scene = Scene(bcc, prop, size=200)
+    camera = point_camera(scene.renderer.GetActiveCamera(), direction=(0, 0, -1), scale=1.2)
+    camera.SetViewUp(0, 1, 0)
+    rgb = scene.rgb()
+    covered = rgb.sum(axis=2) > 0.02
+    columns = np.nonzero(covered.any(axis=0))[0]
+    # pixel width 2.4/200; the strip is T/2 = 0.0227: about 2 pixels beyond x = 1
+    right_edge = -1.2 + (columns.max() + 1) * 2.4 / 200
+    assert right_edge > 1.0 + 0.5 * bcc.GetSpacing()[0] - 0.02
+
+
+@pytest.mark.parametrize("mode", ["composite", "mip", "minip", "additive", "isosurface",
+                                  "composite-shaded"])
+def test_regression_image_of_each_blend_mode(bcc, tmp_path, mode):
+    prop = transfer_function(shade=mode in ("composite-shaded", "isosurface"))
+    scene = Scene(bcc, prop, size=200)
+    mapper = scene.mapper
+    if mode == "mip":
+        mapper.SetBlendModeToMaximumIntensity()
+    elif mode == "minip":
+        mapper.SetBlendModeToMinimumIntensity()
+    elif mode == "additive":
+        mapper.SetBlendModeToAdditive()
+        prop.SetScalarOpacityUnitDistance(2.0)
+    elif mode == "isosurface":
+        mapper.SetBlendModeToIsoSurface()
+        prop.GetIsoSurfaceValues().SetValue(0, 0.5)
+    scene.regression("test_gpu_ray_cast_%s.png" % mode, tmp_path)
+
+
+def test_blend_modes_give_different_images(bcc):
+    """The regression baselines can fail: the modes differ well beyond 8-bit noise."""
+    images = {}
+    for mode in ("composite", "mip", "minip", "isosurface"):
+        scene = Scene(bcc, transfer_function(shade=mode == "isosurface"))
+        getattr(scene.mapper, {"composite": "SetBlendModeToComposite",
+                               "mip": "SetBlendModeToMaximumIntensity",
+                               "minip": "SetBlendModeToMinimumIntensity",
+                               "isosurface": "SetBlendModeToIsoSurface"}[mode])()
+        scene.volume.GetProperty().GetIsoSurfaceValues().SetValue(0, 0.5)
+        images[mode] = scene.rgb()
+    names = sorted(images)
+    for i, a in enumerate(names):
+        for b in names[i + 1:]:
+            assert psnr(images[a], images[b]) < 30.0, (a, b)
+
+
+def test_shaded_scheme_derivative_agrees_with_the_cpu_shading(bcc):
+    """The exact scheme gradient on the GPU shades like the CPU ray caster's exact derivative,
+    and like VTK's central differences of the same reconstruction."""
+    prop = transfer_function(shade=True)
+    scene = Scene(bcc, prop)
+    scene.mapper.SetSchemeByName("barycentric")
+    exact = scene.rgb()
+    scene.mapper.SetGradientSourceToCentralDifferences()
+    central = scene.rgb()
+    truth = ray_cast(bcc, prop, scene.renderer.GetActiveCamera(), "barycentric",
+                     scene.mapper.GetLastSampleDistance())
+    assert psnr(exact, truth) > 27.0
+    assert psnr(exact, central) > 27.0
+
+
+def test_cropping_and_clipping_planes_remove_their_half(bcc, tmp_path):
+    prop = transfer_function(opacity=1.0)
+    full = Scene(bcc, prop).rgb()
+    cropped = Scene(bcc, prop)
+    cropped.mapper.CroppingOn()
+    cropped.mapper.SetCroppingRegionPlanes(-1.0, 0.0, -1.0, 1.1, -1.0, 1.0)
+    cropped.mapper.SetCroppingRegionFlagsToSubVolume()
+    cropped_rgb = cropped.rgb()
+    clipped = Scene(bcc, prop)
+    plane = vtkPlane()
+    plane.SetOrigin(0, 0, 0)
+    plane.SetNormal(-1, 0, 0)  # keeps x < 0
+    clipped.mapper.AddClippingPlane(plane)
+    clipped_rgb = clipped.rgb()
+    lit = lambda rgb: float((rgb.sum(axis=2) > 0.05).mean())
+    for rgb in (cropped_rgb, clipped_rgb):
+        assert 0.2 * lit(full) < lit(rgb) < 0.8 * lit(full)
+    assert psnr(cropped_rgb, clipped_rgb) > 25.0  # the same half, two VTK features
+
+
+def test_opaque_geometry_in_front_hides_the_volume(bcc):
+    scene = Scene(bcc, transfer_function(opacity=1.0))
+    sphere = vtkSphereSource()
+    sphere.SetCenter(*(0.6 * np.asarray(scene.renderer.GetActiveCamera().GetPosition())))
+    sphere.SetRadius(0.2)
+    mapper = vtkPolyDataMapper()
+    mapper.SetInputConnection(sphere.GetOutputPort())
+    actor = vtkActor()
+    actor.SetMapper(mapper)
+    actor.GetProperty().SetColor(1, 0, 0)
+    actor.GetProperty().SetAmbient(1.0)
+    actor.GetProperty().SetDiffuse(0.0)
+    scene.renderer.AddActor(actor)
+    rgb = scene.rgb()
+    centre = rgb[SIZE // 2, SIZE // 2]
+    assert centre == pytest.approx([1.0, 0.0, 0.0], abs=1.0 / 255)
+
+
+def _errors(mapper):
+    messages = []
+    mapper.AddObserver(vtkCommand.ErrorEvent, lambda obj, event: messages.append(event))
+    return messages
+
+
+def test_refusals_are_errors(bcc):
+    scene = Scene(bcc, transfer_function())
+    errors = _errors(scene.mapper)
+    scene.mapper.SetSchemeByName("bilinear")  # no GPU form
+    scene.rgb()
+    assert errors
+    assert not vtkbcc.vtkBCCGPURayCastMapper.IsSchemeSupported(
+        vtkbcc.vtkBCCInterpolatorFactory.BILINEAR)
+    errors.clear()
+    scene.mapper.SetPartitions(2, 1, 1)
+    assert errors
+    errors.clear()
+    assert not scene.mapper.SetSchemeByName("no-such-scheme")
+    assert errors
+
+
+def test_one_plane_bcc_volume_is_refused():
+    thin = marschner_lobb(dims=(8, 8, 1))
+    scene = Scene(thin, transfer_function())
+    errors = _errors(scene.mapper)
+    rgb = scene.rgb()
+    assert errors
+    assert np.isfinite(rgb).all()
+
+
+def test_cartesian_input_renders_as_the_superclass():
+    cc = marschner_lobb("cc", (32, 32, 32))
+    prop = transfer_function()
+    ours = Scene(cc, prop).rgb()
+    stock = Scene(cc, prop, mapper=vtkOpenGLGPUVolumeRayCastMapper()).rgb()
+    assert np.array_equal(ours, stock)
