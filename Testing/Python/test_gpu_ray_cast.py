@@ -363,3 +363,40 @@ def test_cartesian_input_renders_as_the_superclass():
     ours = Scene(cc, prop).rgb()
     stock = Scene(cc, prop, mapper=vtkOpenGLGPUVolumeRayCastMapper()).rgb()
     assert np.array_equal(ours, stock)
+
+
+def test_odd_first_plane_keeps_its_parity(bcc):
+    """A piece starting at plane k = 1 (VTK rebases extents to 0): the first plane stays an odd
+    (secondary) plane. Against the CPU ray caster on the same piece, and a copy whose
+    extent is renumbered from 0 (parity lost) that must look different."""
+    dims = bcc.GetDimensions()
+    values = vtk_to_numpy(bcc.GetPointData().GetScalars()).reshape(dims[2], dims[1], dims[0])
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+
+    def piece(first_k):
+        image = vtkImageData()
+        image.SetExtent(0, dims[0] - 1, 0, dims[1] - 1, first_k, first_k + dims[2] - 2)
+        origin = list(bcc.GetOrigin())
+        origin[2] += (1 - first_k) * bcc.GetSpacing()[2]  # plane 1 of the volume at its place
+        image.SetOrigin(origin)
+        image.SetSpacing(bcc.GetSpacing())
+        array = numpy_to_vtk(values[1:].ravel().copy(), deep=1)
+        array.SetName("values")
+        image.GetPointData().SetScalars(array)
+        vtkbcc.vtkBCCImageData.AddLatticeDescription(image)
+        return image
+
+    prop = transfer_function()
+    odd, renumbered = piece(1), piece(0)
+    # Above plane 2 the piece reconstructs what the whole volume does there.
+    z = bcc.GetOrigin()[2] + 2 * bcc.GetSpacing()[2]
+    images = []
+    for data in (bcc, odd, renumbered):
+        scene = Scene(data, prop)
+        scene.mapper.CroppingOn()
+        scene.mapper.SetCroppingRegionPlanes(-2, 2, -2, 2, z, 2)
+        scene.mapper.SetCroppingRegionFlagsToSubVolume()
+        images.append(scene.rgb())
+    whole, gpu, wrong = images
+    assert psnr(gpu, whole) > 50.0
+    assert psnr(wrong, whole) < 45.0
