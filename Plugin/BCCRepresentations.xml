@@ -11,21 +11,82 @@
                          base_proxygroup="representations"
                          base_proxyname="UniformGridVolumeRepresentation">
       <Documentation
-        short_help="Volume rendering of BCC (and Cartesian) image data by projected tetrahedra."
-        long_help="ParaView's image volume representation drawn by vtkBCCProjectedTetrahedraMapper.">
+        short_help="Volume rendering of BCC (and Cartesian) image data by the BCC mappers."
+        long_help="ParaView's image volume representation drawn by a BCC volume mapper.">
         The UniformGridVolumeRepresentation with its volume mapper replaced
-        by vtkBCCProjectedTetrahedraMapper: cell projection of the lattice's
-        natural tetrahedra (the Delaunay tetrahedra of a BCC volume, the
-        5-tetrahedra split of the cubes of Cartesian data). A volume is BCC
+        by one of the suite's (Mapper): GPU Ray Casting (default,
+        vtkBCCGPURayCastMapper: VTK's GPU ray caster sampling the BCC
+        reconstruction, with every blend mode, cropping, shading, gradient
+        opacity and 2D transfer functions), Projected Tetrahedra
+        (vtkBCCProjectedTetrahedraMapper: cell projection of the lattice's
+        natural tetrahedra, the Delaunay tetrahedra of a BCC volume or the
+        5-tetrahedra split of the cubes of Cartesian data; composite blending
+        only) or CPU Ray Casting (vtkBCCRayCastMapper, the reference; slow).
+        A volume is BCC
         when its field data carries the lattice description (BCCLattice),
         as the outputs of the plugin's BCC sources, readers and filters do;
         any other image data is drawn as Cartesian. Colour and opacity come
         from the usual colour map and opacity transfer function of the
         coloured array, ScalarOpacityUnitDistance, and
         Shade/Ambient/Diffuse/Specular/SpecularPower of the volume property.
-        Only the composite blend mode is drawn; cropping, isosurfaces,
-        slicing and 2D transfer functions are not supported.
       </Documentation>
+
+      <IntVectorProperty name="Mapper"
+                         command="SetMapperType"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="GPU Ray Casting" />
+          <Entry value="1" text="Projected Tetrahedra" />
+          <Entry value="2" text="CPU Ray Casting" />
+        </EnumerationDomain>
+        <Documentation>
+          The mapper drawing the volume. GPU Ray Casting (default): VTK's
+          GPU ray caster reconstructing the BCC lattice per sample with the
+          Scheme below. Projected Tetrahedra: the lattice's tetrahedra
+          composited with the optical models below. CPU Ray Casting: the
+          reference ray caster (any scheme; seconds per frame).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="Scheme"
+                         command="SetScheme"
+                         number_of_elements="1"
+                         default_values="8">
+        <EnumerationDomain name="enum">
+          <Entry value="8" text="Sheared Trilinear (one fetch)" />
+          <Entry value="0" text="Nearest" />
+          <Entry value="4" text="Barycentric" />
+          <Entry value="5" text="Trilinear-2" />
+          <Entry value="9" text="Cosine-Weighted B-Spline" />
+          <Entry value="10" text="Quintic Box Spline" />
+        </EnumerationDomain>
+        <Documentation>
+          Reconstruction of the ray casters on BCC volumes (the schemes the
+          GPU ray caster implements). Sheared Trilinear (default): the index
+          grid inverse-sheared and one hardware trilinear fetch (thesis 3.6,
+          4.5). Nearest, Barycentric (linear box spline), Trilinear-2 (linear
+          DC-spline), Cosine-Weighted B-Spline, Quintic Box Spline
+          (interpolating prefilter; the most accurate, slowest).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="GPUGradientSource"
+                         command="SetGPUGradientSource"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Scheme Derivative" />
+          <Entry value="1" text="Central Differences" />
+        </EnumerationDomain>
+        <Documentation>
+          Gradient of the GPU ray caster for shading and gradient opacity:
+          the exact derivative of the scheme (default), or VTK's central
+          differences of the reconstruction (six extra reconstructions per
+          sample).
+        </Documentation>
+      </IntVectorProperty>
 
       <IntVectorProperty name="OpticalModel"
                          command="SetOpticalModel"
@@ -203,7 +264,7 @@
     <Extension name="UniformGridRepresentation">
       <Documentation>
         Adds "BCC Volume" to the representations of image data:
-        vtkBCCProjectedTetrahedraMapper instead of ParaView's volume mapper.
+        a BCC volume mapper instead of ParaView's volume mapper.
       </Documentation>
       <RepresentationType subproxy="BCCVolumeRepresentation"
                           text="BCC Volume" />
@@ -221,6 +282,9 @@
         </ShareProperties>
         <ExposedProperties>
           <PropertyGroup label="BCC Volume Rendering">
+            <Property name="Mapper" />
+            <Property name="Scheme" />
+            <Property name="GPUGradientSource" />
             <Property name="OpticalModel" />
             <Property name="ShadingModel" />
             <Property name="VisibilityOrder" />

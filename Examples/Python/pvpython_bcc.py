@@ -5,8 +5,8 @@
 Loads the BCCVolume plugin, resamples the Fuel dataset to the equivalent BCC
 lattice (64^3 -> 45x45x90), estimates gradients on it, probes it along a line
 with the quintic box spline, shows it with the "BCC Volume" representation
-(projected tetrahedra, pre-integrated) and saves a screenshot, and prints what
-came out. Without arguments the plugin is looked for where the README's
+(GPU ray casting with the sheared scheme, then projected tetrahedra,
+pre-integrated), saves a screenshot of each, and prints what came out. Without arguments the plugin is looked for where the README's
 install puts it and the screenshot goes to the temporary directory. Rendering
 needs an X display (xvfb-run -a pvbatch ...).
 """
@@ -51,8 +51,8 @@ def main(plugin, screenshot):
           " ".join("%.1f" % values.GetValue(n) for n in range(values.GetNumberOfTuples())))
 
     # Direct volume rendering of the BCC samples: the "BCC Volume"
-    # representation draws the Delaunay tetrahedra with
-    # vtkBCCProjectedTetrahedraMapper, coloured by ParaView's transfer functions.
+    # representation, coloured by ParaView's transfer functions; by default
+    # VTK's GPU ray caster reconstructing the lattice (vtkBCCGPURayCastMapper).
     view = CreateView("RenderView")
     view.ViewSize = [400, 400]
     view.OrientationAxesVisibility = 0
@@ -64,11 +64,18 @@ def main(plugin, screenshot):
     GetColorTransferFunction(name).RescaleTransferFunction(0.0, 255.0)
     GetOpacityTransferFunction(name).Points = [0, 0, 0.5, 0, 40, 0, 0.5, 0, 110, 0.6, 0.5, 0,
                                                255, 0.9, 0.5, 0]
-    shown.OpticalModel = "Pre-Integrated"
     view.CameraFocalPoint = [31.5, 31.5, 31.5]
     view.CameraPosition = [160.0, -90.0, 130.0]
     view.CameraViewUp = [0.0, 0.0, 1.0]
     view.ResetCamera()
+    Render(view)
+    gpu_screenshot = os.path.splitext(screenshot)[0] + "_gpu.png"
+    SaveScreenshot(gpu_screenshot, view, ImageResolution=[400, 400])
+    print("BCC Volume (%s, %s): screenshot %s" % (shown.Mapper, shown.Scheme, gpu_screenshot))
+
+    # The same with the lattice's tetrahedra (vtkBCCProjectedTetrahedraMapper).
+    shown.Mapper = "Projected Tetrahedra"
+    shown.OpticalModel = "Pre-Integrated"
     Render(view)
     SaveScreenshot(screenshot, view, ImageResolution=[400, 400])
     shown.UpdatePropertyInformation()

@@ -1,7 +1,11 @@
 #include "vtkBCCVolumeRepresentation.h"
 
+#include "vtkBCCGPURayCastMapper.h"
 #include "vtkBCCImageData.h"
+#include "vtkBCCInterpolator.h"
+#include "vtkBCCInterpolatorFactory.h"
 #include "vtkBCCProjectedTetrahedraMapper.h"
+#include "vtkBCCRayCastMapper.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkImageData.h"
@@ -18,7 +22,7 @@ vtkBCCVolumeRepresentation::vtkBCCVolumeRepresentation()
 {
   // Replaces the superclass's vtkMultiBlockVolumeMapper; the superclass
   // connects it to the delivered data and the actor on every render request.
-  this->VolumeMapper = vtkSmartPointer<vtkBCCProjectedTetrahedraMapper>::New();
+  this->VolumeMapper = this->GetGPUMapper();
 }
 
 //------------------------------------------------------------------------------
@@ -27,7 +31,101 @@ vtkBCCVolumeRepresentation::~vtkBCCVolumeRepresentation() = default;
 //------------------------------------------------------------------------------
 vtkBCCProjectedTetrahedraMapper* vtkBCCVolumeRepresentation::GetBCCMapper()
 {
-  return static_cast<vtkBCCProjectedTetrahedraMapper*>(this->VolumeMapper.GetPointer());
+  if (!this->ProjectedTetrahedra)
+  {
+    this->ProjectedTetrahedra = vtkSmartPointer<vtkBCCProjectedTetrahedraMapper>::New();
+  }
+  return this->ProjectedTetrahedra;
+}
+
+//------------------------------------------------------------------------------
+vtkBCCGPURayCastMapper* vtkBCCVolumeRepresentation::GetGPUMapper()
+{
+  if (!this->GPURayCast)
+  {
+    this->GPURayCast = vtkSmartPointer<vtkBCCGPURayCastMapper>::New();
+    if (this->Scheme >= 0)
+    {
+      this->GPURayCast->SetScheme(this->Scheme);
+    }
+  }
+  return this->GPURayCast;
+}
+
+//------------------------------------------------------------------------------
+vtkBCCRayCastMapper* vtkBCCVolumeRepresentation::GetCPUMapper()
+{
+  if (!this->CPURayCast)
+  {
+    this->CPURayCast = vtkSmartPointer<vtkBCCRayCastMapper>::New();
+    if (this->Scheme >= 0)
+    {
+      this->SetScheme(this->Scheme);
+    }
+  }
+  return this->CPURayCast;
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCVolumeRepresentation::SetMapperType(int type)
+{
+  if (type == this->MapperType && this->VolumeMapper)
+  {
+    return;
+  }
+  vtkVolumeMapper* next = nullptr;
+  switch (type)
+  {
+    case GPU_RAY_CAST:
+      next = this->GetGPUMapper();
+      break;
+    case PROJECTED_TETRAHEDRA:
+      next = this->GetBCCMapper();
+      break;
+    case CPU_RAY_CAST:
+      next = this->GetCPUMapper();
+      break;
+    default:
+      vtkErrorMacro("Unknown mapper type " << type << " (0 GPU ray casting, 1 projected "
+                                         "tetrahedra, 2 CPU ray casting).");
+      return;
+  }
+  // Keep what ParaView forwarded to the previous mapper.
+  if (vtkVolumeMapper* previous = this->VolumeMapper)
+  {
+    next->SetBlendMode(previous->GetBlendMode());
+    next->SetCropping(previous->GetCropping());
+    next->SetCroppingRegionPlanes(previous->GetCroppingRegionPlanes());
+    next->SetCroppingRegionFlags(previous->GetCroppingRegionFlags());
+    previous->RemoveAllInputs();
+  }
+  this->MapperType = type;
+  this->VolumeMapper = next;
+  this->MarkModified();
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCVolumeRepresentation::SetScheme(int scheme)
+{
+  this->Scheme = scheme;
+  if (this->GPURayCast)
+  {
+    this->GPURayCast->SetScheme(scheme);
+  }
+  if (this->CPURayCast)
+  {
+    vtkSmartPointer<vtkBCCInterpolator> interpolator =
+      vtkSmartPointer<vtkBCCInterpolator>::Take(vtkBCCInterpolatorFactory::New(scheme));
+    this->CPURayCast->SetInterpolator(interpolator);
+  }
+  this->MarkModified();
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCVolumeRepresentation::SetGPUGradientSource(int source)
+{
+  this->GetGPUMapper()->SetGradientSource(source);
+  this->MarkModified();
 }
 
 //------------------------------------------------------------------------------
@@ -116,8 +214,12 @@ void vtkBCCVolumeRepresentation::SetGradientArrayName(const char* name)
 //------------------------------------------------------------------------------
 int vtkBCCVolumeRepresentation::GetRenderingBCC()
 {
-  // The mapper only knows its input once a frame was drawn.
-  return this->GetBCCMapper()->GetInput() && this->GetBCCMapper()->IsRenderingBCC() ? 1 : 0;
+  if (this->MapperType == PROJECTED_TETRAHEDRA)
+  {
+    // The mapper only knows its input once a frame was drawn.
+    return this->GetBCCMapper()->GetInput() && this->GetBCCMapper()->IsRenderingBCC() ? 1 : 0;
+  }
+  return vtkBCCImageData::HasLatticeDescription(this->VolumeMapper->GetInput()) ? 1 : 0;
 }
 
 //------------------------------------------------------------------------------
@@ -141,13 +243,23 @@ vtkIdType vtkBCCVolumeRepresentation::GetNumberOfDrawnTetrahedra()
 //------------------------------------------------------------------------------
 double vtkBCCVolumeRepresentation::GetLastRenderTime()
 {
-  return this->GetBCCMapper()->GetLastRenderTime();
+  switch (this->MapperType)
+  {
+    case PROJECTED_TETRAHEDRA:
+      return this->GetBCCMapper()->GetLastRenderTime();
+    case GPU_RAY_CAST:
+      return this->GetGPUMapper()->GetTimeToDraw();
+    default:
+      return this->GetCPUMapper()->GetTimeToDraw();
+  }
 }
 
 //------------------------------------------------------------------------------
 void vtkBCCVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "BCCMapper:\n";
-  this->GetBCCMapper()->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "MapperType: " << this->MapperType << "\n";
+  os << indent << "Scheme: " << this->Scheme << "\n";
+  os << indent << "Mapper:\n";
+  this->VolumeMapper->PrintSelf(os, indent.GetNextIndent());
 }

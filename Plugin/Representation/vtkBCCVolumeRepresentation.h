@@ -1,18 +1,24 @@
 /**
  * @class   vtkBCCVolumeRepresentation
- * @brief   ParaView volume representation of image data drawn by vtkBCCProjectedTetrahedraMapper
+ * @brief   ParaView volume representation of image data drawn by the BCC mappers
  *
  * The "BCC Volume" representation of the BCCVolume plugin: a
- * vtkImageVolumeRepresentation whose volume mapper is a
- * vtkBCCProjectedTetrahedraMapper. Everything else is ParaView's: the colour
+ * vtkImageVolumeRepresentation whose volume mapper is one of the suite's,
+ * chosen by MapperType: GPU_RAY_CAST (default, vtkBCCGPURayCastMapper: VTK's
+ * GPU ray caster sampling the BCC reconstruction, with all of its blend
+ * modes, cropping and 2D transfer functions), PROJECTED_TETRAHEDRA
+ * (vtkBCCProjectedTetrahedraMapper) or CPU_RAY_CAST (vtkBCCRayCastMapper,
+ * the reference). Switching keeps the vtkVolumeMapper settings ParaView
+ * forwarded (blend mode, cropping). Everything else is ParaView's: the colour
  * array, the colour and opacity transfer functions (the LookupTable and
  * ScalarOpacityFunction that ParaView's colour-map editor edits),
  * ScalarOpacityUnitDistance and Shade/Ambient/Diffuse/Specular/SpecularPower
  * reach the mapper through the representation's vtkVolumeProperty as for
- * the stock "Volume" representation. The mapper's own settings (optical
+ * the stock "Volume" representation. The mappers' own settings (the
+ * reconstruction scheme of the ray casters; the projected-tetrahedra optical
  * model, shading model, visibility order, pre-integration table sizes,
- * gradients) are forwarded by the setters below, and its statistics are
- * readable (information properties in the proxy).
+ * gradients) are forwarded by the setters below, and the projected-tetrahedra
+ * statistics are readable (information properties in the proxy).
  *
  * ParaView hands the mapper a plain vtkImageData; what makes it BCC is the
  * lattice description in its field data ("BCCLattice",
@@ -34,8 +40,11 @@
 
 #include "vtkBCCParaViewRenderingModule.h" // For export macro
 #include "vtkImageVolumeRepresentation.h"
+#include "vtkSmartPointer.h" // For the mappers
 
+class vtkBCCGPURayCastMapper;
 class vtkBCCProjectedTetrahedraMapper;
+class vtkBCCRayCastMapper;
 
 class VTKBCCPARAVIEWRENDERING_EXPORT vtkBCCVolumeRepresentation
   : public vtkImageVolumeRepresentation
@@ -44,6 +53,30 @@ public:
   static vtkBCCVolumeRepresentation* New();
   vtkTypeMacro(vtkBCCVolumeRepresentation, vtkImageVolumeRepresentation);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum MapperTypes
+  {
+    GPU_RAY_CAST = 0,
+    PROJECTED_TETRAHEDRA = 1,
+    CPU_RAY_CAST = 2
+  };
+
+  ///@{
+  /** The mapper that draws the volume (MapperTypes, default GPU_RAY_CAST). */
+  void SetMapperType(int type);
+  int GetMapperType() { return this->MapperType; }
+  ///@}
+
+  ///@{
+  /**
+   * The reconstruction scheme of the ray casters (vtkBCCInterpolatorFactory
+   * numbering; default the GPU ray caster's). Schemes without a GPU form
+   * are refused by vtkBCCGPURayCastMapper with an error when drawn.
+   */
+  void SetScheme(int scheme);
+  /** Gradient source of the GPU ray caster (vtkBCCGPURayCastMapper::GradientSources). */
+  void SetGPUGradientSource(int source);
+  ///@}
 
   ///@{
   /**
@@ -60,15 +93,19 @@ public:
   void SetGradientArrayName(const char* name);
   ///@}
 
-  /** The mapper this representation draws with. */
+  ///@{
+  /** The mappers (each created on first use). */
   vtkBCCProjectedTetrahedraMapper* GetBCCMapper();
+  vtkBCCGPURayCastMapper* GetGPUMapper();
+  vtkBCCRayCastMapper* GetCPUMapper();
+  ///@}
 
   ///@{
   /**
-   * State of the last frame, from the mapper: 1 when the input was drawn as
-   * a BCC lattice, 0 for Cartesian data (or nothing drawn yet); its
-   * tetrahedra, those of non-zero opacity, those drawn in the last frame,
-   * and the time of the last Render() in seconds.
+   * State of the last frame: 1 when the input was drawn as a BCC lattice, 0
+   * for Cartesian data (or nothing drawn yet); the projected-tetrahedra
+   * mapper's tetrahedra, those of non-zero opacity, those drawn in its last
+   * frame, and the time of the current mapper's last Render() in seconds.
    */
   int GetRenderingBCC();
   vtkIdType GetNumberOfTetrahedra();
@@ -85,6 +122,12 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 private:
+  int MapperType = GPU_RAY_CAST;
+  int Scheme = -1; // -1: each ray caster's default
+  vtkSmartPointer<vtkBCCProjectedTetrahedraMapper> ProjectedTetrahedra;
+  vtkSmartPointer<vtkBCCGPURayCastMapper> GPURayCast;
+  vtkSmartPointer<vtkBCCRayCastMapper> CPURayCast;
+
   vtkBCCVolumeRepresentation(const vtkBCCVolumeRepresentation&) = delete;
   void operator=(const vtkBCCVolumeRepresentation&) = delete;
 };

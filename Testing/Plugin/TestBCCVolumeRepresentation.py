@@ -24,6 +24,12 @@ properties of the pixels and of the mapper:
   STOCK_PSNR_DB[model], pre-integration the closest;
 - with opaque geometry in the view (a sphere), the volume is hidden behind
   it (sphere pixels unchanged, |dRGB| <= 3) and covers it in front of it;
+- the default mapper is the GPU ray caster with the sheared scheme: it draws
+  the volume, takes ParaView's blend mode and the Scheme property, equals
+  ParaView's 'Volume' on Cartesian data (> 27 dB: the same VTK mapper behind
+  vtkSmartVolumeMapper's own sample distance) and
+  agrees with projected tetrahedra on BCC data (> 25 dB); its BCC image
+  matches Testing/Data/Baseline/TestBCCVolumeRepresentation_GPU.png;
 - the BCC pre-integrated image matches
   Testing/Data/Baseline/TestBCCVolumeRepresentation.png: PSNR over RGB
   (8 bit, peak 255) above BASELINE_PSNR_DB = 33 dB. The same software
@@ -200,7 +206,38 @@ def exercise(source, label, bcc, expected_tetrahedra):
               % (label, tuple(round(c, 6) for c in focal)))
         place_camera()
 
-    images = {}
+    # The default mapper: VTK's GPU ray caster sampling the BCC reconstruction.
+    check(rep.Mapper == "GPU Ray Casting" and rep.Scheme == "Sheared Trilinear (one fetch)",
+          "%s: GPU ray casting with the sheared scheme is the default (%s, %s)"
+          % (label, rep.Mapper, rep.Scheme))
+    gpu = screenshot(view, "TestBCCVolumeRepresentation-%s-GPU" % label)
+    check(coverage(gpu) > MIN_COVERAGE, "%s, GPU: the volume is drawn (%.1f%% non-background)"
+          % (label, 100 * coverage(gpu)))
+    check(statistics(rep)["RenderingBCC"] == (1 if bcc else 0),
+          "%s, GPU: the mapper drew the data as %s" % (label, "BCC" if bcc else "Cartesian"))
+    rep.IsosurfaceValues = [0.6]
+    rep.BlendMode = "Isosurface"
+    iso = screenshot(view, "TestBCCVolumeRepresentation-%s-GPU-isosurface" % label)
+    rep.BlendMode = "Composite"
+    check(coverage(iso) > MIN_COVERAGE and difference(iso, gpu) > MIN_DIFFERENCE,
+          "%s, GPU: ParaView's blend mode reaches the mapper (the iso-surface differs, mean "
+          "|dRGB| %.2f)" % (label, difference(iso, gpu)))
+    rep.Scheme = "Quintic Box Spline"
+    spline = screenshot(view, "TestBCCVolumeRepresentation-%s-GPU-spline" % label)
+    rep.Scheme = "Sheared Trilinear (one fetch)"
+    if bcc:
+        check(difference(spline, gpu) > 0.05,
+              "BCC, GPU: the scheme reaches the mapper (mean |dRGB| %.2f)" % difference(spline, gpu))
+        print("info: BCC, GPU ray casting against ParaView's 'Volume' (Cartesian reading): "
+              "%.1f dB" % psnr(gpu, stock))
+    else:
+        # On Cartesian data the mapper is VTK's own GPU ray caster (ParaView's 'Volume' goes
+        # through vtkSmartVolumeMapper, which picks its own sample distance: 30 dB here).
+        check(psnr(gpu, stock) > 27.0, "Cartesian, GPU: close to ParaView's 'Volume' "
+              "(PSNR %.1f dB > 27)" % psnr(gpu, stock))
+    rep.Mapper = "Projected Tetrahedra"
+
+    images = {"GPU": gpu}
     for model in OPTICAL_MODELS:
         rep.OpticalModel = model
         images[model] = screenshot(view, "TestBCCVolumeRepresentation-%s-%s" % (label, model))
@@ -224,6 +261,9 @@ def exercise(source, label, bcc, expected_tetrahedra):
             d = difference(images[a], images[b])
             check(d > MIN_DIFFERENCE, "%s: %s and %s differ (mean |dRGB| %.2f)" % (label, a, b, d))
 
+    check(psnr(images["Pre-Integrated"], gpu) > 25.0,
+          "%s: projected tetrahedra and GPU ray casting agree (PSNR %.1f dB > 25)"
+          % (label, psnr(images["Pre-Integrated"], gpu)))
     closeness = {model: psnr(images[model], stock) for model in OPTICAL_MODELS}
     if bcc:
         # ParaView's 'Volume' treats the BCC samples as Cartesian: no bound.
@@ -337,6 +377,17 @@ else:
         value = psnr(current, baseline)
         check(value > BASELINE_PSNR_DB, "the BCC pre-integrated image matches the baseline "
               "(PSNR %.1f dB > %.0f dB)" % (value, BASELINE_PSNR_DB))
+
+GPU_BASELINE = os.path.join(DATA_DIR, "Baseline", "TestBCCVolumeRepresentation_GPU.png")
+shutil.copyfile(os.path.join(TEMP_DIR, "TestBCCVolumeRepresentation-BCC-GPU.png"),
+                os.path.join(TEMP_DIR, "TestBCCVolumeRepresentation_GPU.png"))
+if not os.path.exists(GPU_BASELINE):
+    check(False, "baseline %s exists (this run's image: %s/TestBCCVolumeRepresentation_GPU.png)"
+          % (GPU_BASELINE, TEMP_DIR))
+else:
+    value = psnr(bcc_images["GPU"], read_png(GPU_BASELINE))
+    check(value > BASELINE_PSNR_DB, "the BCC GPU ray-cast image matches its baseline "
+          "(PSNR %.1f dB > %.0f dB)" % (value, BASELINE_PSNR_DB))
 
 # Release the view (and its GL resources) while the X connection is alive:
 # sys.exit() would otherwise tear it down from an exit handler and crash.
