@@ -18,23 +18,9 @@ vtkBCCCartesianInterpolator::vtkBCCCartesianInterpolator() = default;
 vtkBCCCartesianInterpolator::~vtkBCCCartesianInterpolator() = default;
 
 //------------------------------------------------------------------------------
-const char* vtkBCCCartesianInterpolator::GetSchemeName()
-{
-  switch (this->Method)
-  {
-    case CUBIC_BSPLINE:
-      return "cc-cubic-bspline";
-    case CATMULL_ROM:
-      return "cc-catmull-rom";
-    default:
-      return "cc-trilinear";
-  }
-}
-
-//------------------------------------------------------------------------------
 double vtkBCCCartesianInterpolator::GetSupportRadius()
 {
-  if (this->Method == CUBIC_BSPLINE)
+  if (this->InterpolationMode == CUBIC_BSPLINE)
   {
     return std::numeric_limits<double>::infinity();
   }
@@ -44,14 +30,14 @@ double vtkBCCCartesianInterpolator::GetSupportRadius()
     std::copy(this->GetSamples().Lattice.Spacing, this->GetSamples().Lattice.Spacing + 3, h);
   }
   const double length = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
-  return this->Method == CATMULL_ROM ? 2.0 * length : length;
+  return this->InterpolationMode == CATMULL_ROM ? 2.0 * length : length;
 }
 
 //------------------------------------------------------------------------------
 bool vtkBCCCartesianInterpolator::Prepare()
 {
   this->Coefficients.clear();
-  if (this->Method != CUBIC_BSPLINE)
+  if (this->InterpolationMode != CUBIC_BSPLINE)
   {
     return true;
   }
@@ -161,7 +147,7 @@ void vtkBCCCartesianInterpolator::EvaluateRange(
   vtkIdType n, const double* xyz, double* values, double* gradients) const
 {
   const bcc::SampleGrid& grid = this->GetSamples();
-  if (this->Method == CUBIC_BSPLINE)
+  if (this->InterpolationMode == CUBIC_BSPLINE)
   {
     if (static_cast<bcc::Index>(this->Coefficients.size()) != grid.Box.NumberOfSamples())
     {
@@ -179,7 +165,7 @@ void vtkBCCCartesianInterpolator::EvaluateRange(
   const auto fetch = [&grid](bcc::Index i, bcc::Index j, bcc::Index k) {
     return grid.At(i, j, k);
   };
-  const bool catmullRom = this->Method == CATMULL_ROM;
+  const bool catmullRom = this->InterpolationMode == CATMULL_ROM;
   for (vtkIdType p = 0; p < n; ++p)
   {
     double* gradient = gradients ? gradients + 3 * p : nullptr;
@@ -222,5 +208,5 @@ void vtkBCCCartesianInterpolator::EvaluateRange(
 void vtkBCCCartesianInterpolator::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Method: " << this->GetSchemeName() << "\n";
+  os << indent << "InterpolationMode: " << this->InterpolationMode << "\n";
 }

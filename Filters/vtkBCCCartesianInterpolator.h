@@ -8,7 +8,8 @@
  * vtkBCCInterpolator interface. Initialize() takes a plain Cartesian
  * vtkImageData (a volume carrying the BCC lattice description is refused).
  *
- * Methods (bccReconstructionCartesian.h has the kernels and citations):
+ * Interpolation modes (bccReconstructionCartesian.h has the kernels and
+ * citations; the names are vtkBCCInterpolatorFactory's):
  * - TRILINEAR ("cc-trilinear"): the tensor-product hat function; support
  *   radius |h| (the spacing vector's length).
  * - CUBIC_BSPLINE ("cc-cubic-bspline"): the interpolating cubic B-spline;
@@ -52,7 +53,7 @@ public:
   vtkTypeMacro(vtkBCCCartesianInterpolator, vtkBCCInterpolator);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  enum Methods
+  enum InterpolationModes
   {
     TRILINEAR = 0,
     CUBIC_BSPLINE = 1,
@@ -65,14 +66,13 @@ public:
    * Initialize() requires a new Initialize() (the B-spline coefficients are
    * computed there); until then evaluation returns NaN.
    */
-  vtkSetClampMacro(Method, int, TRILINEAR, CATMULL_ROM);
-  vtkGetMacro(Method, int);
-  void SetMethodToTrilinear() { this->SetMethod(TRILINEAR); }
-  void SetMethodToCubicBSpline() { this->SetMethod(CUBIC_BSPLINE); }
-  void SetMethodToCatmullRom() { this->SetMethod(CATMULL_ROM); }
+  vtkSetClampMacro(InterpolationMode, int, TRILINEAR, CATMULL_ROM);
+  int GetInterpolationMode() override { return this->InterpolationMode; }
+  void SetInterpolationModeToTrilinear() { this->SetInterpolationMode(TRILINEAR); }
+  void SetInterpolationModeToCubicBSpline() { this->SetInterpolationMode(CUBIC_BSPLINE); }
+  void SetInterpolationModeToCatmullRom() { this->SetInterpolationMode(CATMULL_ROM); }
   ///@}
 
-  const char* GetSchemeName() override;
   bool GetRequiresBCC() override { return false; }
   bool GetIsInterpolating() override { return true; }
   bool GetHasLinearPrecision() override { return true; }
@@ -86,7 +86,7 @@ protected:
   void EvaluateRange(
     vtkIdType n, const double* xyz, double* values, double* gradients) const override;
 
-  int Method = TRILINEAR;
+  int InterpolationMode = TRILINEAR;
 
 private:
   vtkBCCCartesianInterpolator(const vtkBCCCartesianInterpolator&) = delete;

@@ -20,7 +20,7 @@
  *
  * The math lives in bccReconstructionCosine.h (VTK-free, unit-tested).
  *
- * @sa vtkBCCTrilinearInterpolator vtkBCCQuinticBoxSplineInterpolator
+ * @sa vtkBCCImageInterpolator vtkBCCQuinticBoxSplineInterpolator
  */
 #ifndef vtkBCCCosineBSplineInterpolator_h
 #define vtkBCCCosineBSplineInterpolator_h
@@ -44,7 +44,6 @@ public:
   vtkGetMacro(Lambda, double);
   ///@}
 
-  const char* GetSchemeName() override { return "cosine-bspline"; }
   /** True only for Lambda = 1. */
   bool GetIsInterpolating() override { return this->Lambda == 1.0; }
   bool GetHasLinearPrecision() override { return true; }

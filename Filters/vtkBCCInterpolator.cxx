@@ -2,6 +2,7 @@
 
 #include "bccSampleGrid.h"
 #include "vtkBCCImageData.h"
+#include "vtkBCCInterpolatorFactory.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
@@ -54,6 +55,12 @@ void vtkBCCInterpolator::SetViewDirection(double x, double y, double z)
   this->ViewDirection[2] = z;
   this->ViewDirectionChanged();
   this->Modified();
+}
+
+//------------------------------------------------------------------------------
+const char* vtkBCCInterpolator::GetSchemeName()
+{
+  return vtkBCCInterpolatorFactory::GetSchemeName(vtkBCCInterpolatorFactory::GetScheme(this));
 }
 
 //------------------------------------------------------------------------------

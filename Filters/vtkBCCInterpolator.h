@@ -4,7 +4,10 @@
  *
  * One interface for every reconstruction scheme of the suite, on BCC volumes
  * (thesis chapter 3 and later schemes) and on Cartesian ones (the
- * counterparts used for fair comparisons). A scheme is a subclass; VTK
+ * counterparts used for fair comparisons). A family of schemes is a
+ * subclass, the scheme within it its InterpolationMode
+ * (vtkBCCImageInterpolator, vtkBCCCartesianInterpolator), and
+ * vtkBCCInterpolatorFactory names and makes every scheme; VTK
  * pipelines (vtkBCCProbeFilter, vtkBCCResampleToCartesian, the ray caster),
  * C++ and Python use it through this class:
  *
@@ -131,11 +134,24 @@ public:
    */
   void EvaluatePoints(vtkPoints* points, vtkDoubleArray* values, vtkDoubleArray* gradients = nullptr);
 
+  /**
+   * The scheme's name: its entry in vtkBCCInterpolatorFactory's table, found
+   * from the class and GetInterpolationMode() (nullptr for a class the
+   * factory does not know).
+   */
+  const char* GetSchemeName();
+
+  /**
+   * The scheme within the class's family (vtkBCCImageInterpolator,
+   * vtkBCCCartesianInterpolator: their InterpolationMode); 0 for the classes
+   * that implement one scheme.
+   */
+  virtual int GetInterpolationMode() { return 0; }
+
   ///@{
   /**
    * Properties of the scheme.
    */
-  virtual const char* GetSchemeName() = 0;
   /** True for schemes defined on BCC volumes, false for Cartesian ones. */
   virtual bool GetRequiresBCC() { return true; }
   virtual bool GetIsViewDependent() { return false; }

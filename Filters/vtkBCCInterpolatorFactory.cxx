@@ -1,16 +1,9 @@
 #include "vtkBCCInterpolatorFactory.h"
 
-#include "vtkBCCAlternativeShearedTrilinearInterpolator.h"
-#include "vtkBCCBarycentricInterpolator.h"
-#include "vtkBCCBilinearInterpolator.h"
-#include "vtkBCCBilinearSpatialInterpolator.h"
 #include "vtkBCCCartesianInterpolator.h"
 #include "vtkBCCCosineBSplineInterpolator.h"
-#include "vtkBCCNearestInterpolator.h"
+#include "vtkBCCImageInterpolator.h"
 #include "vtkBCCQuinticBoxSplineInterpolator.h"
-#include "vtkBCCShearedTrilinearInterpolator.h"
-#include "vtkBCCSimplifiedTrilinearInterpolator.h"
-#include "vtkBCCTrilinearInterpolator.h"
 #include "vtkObjectFactory.h"
 
 #include <cstring>
@@ -19,25 +12,79 @@ vtkStandardNewMacro(vtkBCCInterpolatorFactory);
 
 namespace
 {
-// Indexed by vtkBCCInterpolatorFactory::Scheme.
-const char* const SchemeNames[vtkBCCInterpolatorFactory::NUMBER_OF_SCHEMES] = { "nearest",
-  "bilinear", "simplified-trilinear", "bilinear-spatial", "barycentric", "trilinear-2",
-  "trilinear-6", "sheared-trilinear", "alternative-sheared-trilinear", "cosine-bspline",
-  "quintic-box-spline", "cc-trilinear", "cc-cubic-bspline", "cc-catmull-rom" };
-
-vtkBCCInterpolator* NewTrilinear(int cornerSamples)
+void SetMode(vtkBCCInterpolator*, int) {}
+void SetMode(vtkBCCImageInterpolator* interpolator, int mode)
 {
-  vtkBCCTrilinearInterpolator* interpolator = vtkBCCTrilinearInterpolator::New();
-  interpolator->SetCornerSamples(cornerSamples);
+  interpolator->SetInterpolationMode(mode);
+}
+void SetMode(vtkBCCCartesianInterpolator* interpolator, int mode)
+{
+  interpolator->SetInterpolationMode(mode);
+}
+
+template <class T>
+vtkBCCInterpolator* NewInMode(int mode)
+{
+  T* interpolator = T::New();
+  SetMode(interpolator, mode);
   return interpolator;
 }
 
-vtkBCCInterpolator* NewCartesian(int method)
+template <class T>
+bool IsOfClass(vtkBCCInterpolator* interpolator)
 {
-  vtkBCCCartesianInterpolator* interpolator = vtkBCCCartesianInterpolator::New();
-  interpolator->SetMethod(method);
-  return interpolator;
+  return T::SafeDownCast(interpolator) != nullptr;
 }
+
+/** One scheme: its name, its class (how to make one, how to recognise one) and its mode. */
+struct SchemeRow
+{
+  const char* Name;
+  vtkBCCInterpolator* (*New)(int mode);
+  bool (*IsOfClass)(vtkBCCInterpolator* interpolator);
+  int Mode;
+};
+
+template <class T>
+constexpr SchemeRow Row(const char* name, int mode = 0)
+{
+  return { name, &NewInMode<T>, &IsOfClass<T>, mode };
+}
+
+using Image = vtkBCCImageInterpolator;
+using Cartesian = vtkBCCCartesianInterpolator;
+
+// The table, indexed by vtkBCCInterpolatorFactory::Scheme: the one place
+// that names the schemes.
+const SchemeRow Schemes[] = {
+  Row<Image>("nearest", Image::NEAREST),
+  Row<Image>("bilinear", Image::BILINEAR),
+  Row<Image>("simplified-trilinear", Image::SIMPLIFIED_TRILINEAR),
+  Row<Image>("bilinear-spatial", Image::BILINEAR_SPATIAL),
+  Row<Image>("barycentric", Image::BARYCENTRIC),
+  Row<Image>("trilinear-2", Image::TRILINEAR_2),
+  Row<Image>("trilinear-6", Image::TRILINEAR_6),
+  Row<Image>("sheared-trilinear", Image::SHEARED_TRILINEAR),
+  Row<Image>("alternating-sheared-trilinear", Image::ALTERNATING_SHEARED_TRILINEAR),
+  Row<vtkBCCCosineBSplineInterpolator>("cosine-bspline"),
+  Row<vtkBCCQuinticBoxSplineInterpolator>("quintic-box-spline"),
+  Row<Cartesian>("cc-trilinear", Cartesian::TRILINEAR),
+  Row<Cartesian>("cc-cubic-bspline", Cartesian::CUBIC_BSPLINE),
+  Row<Cartesian>("cc-catmull-rom", Cartesian::CATMULL_ROM),
+};
+static_assert(sizeof(Schemes) / sizeof(Schemes[0]) == vtkBCCInterpolatorFactory::NUMBER_OF_SCHEMES,
+  "one row per vtkBCCInterpolatorFactory::Scheme");
+
+/** Former names, still accepted by name lookups (state files, scripts). */
+struct AliasRow
+{
+  const char* Name;
+  int Scheme;
+};
+const AliasRow Aliases[] = {
+  { "alternative-sheared-trilinear", vtkBCCInterpolatorFactory::ALTERNATING_SHEARED_TRILINEAR },
+};
+constexpr int NumberOfAliases = static_cast<int>(sizeof(Aliases) / sizeof(Aliases[0]));
 }
 
 //------------------------------------------------------------------------------
@@ -49,49 +96,13 @@ vtkBCCInterpolatorFactory::~vtkBCCInterpolatorFactory() = default;
 //------------------------------------------------------------------------------
 vtkBCCInterpolator* vtkBCCInterpolatorFactory::New(int scheme)
 {
-  switch (scheme)
+  if (scheme < 0 || scheme >= NUMBER_OF_SCHEMES)
   {
-    case NEAREST:
-      return vtkBCCNearestInterpolator::New();
-    case BILINEAR:
-      return vtkBCCBilinearInterpolator::New();
-    case SIMPLIFIED_TRILINEAR:
-      return vtkBCCSimplifiedTrilinearInterpolator::New();
-    case BILINEAR_SPATIAL:
-      return vtkBCCBilinearSpatialInterpolator::New();
-    case BARYCENTRIC:
-      return vtkBCCBarycentricInterpolator::New();
-    case TRILINEAR_2:
-      return NewTrilinear(2);
-    case TRILINEAR_6:
-      return NewTrilinear(6);
-    case SHEARED_TRILINEAR:
-      return vtkBCCShearedTrilinearInterpolator::New();
-    case ALTERNATIVE_SHEARED_TRILINEAR:
-      return vtkBCCAlternativeShearedTrilinearInterpolator::New();
-    case COSINE_BSPLINE:
-      return vtkBCCCosineBSplineInterpolator::New();
-    case QUINTIC_BOX_SPLINE:
-      return vtkBCCQuinticBoxSplineInterpolator::New();
-    case CC_TRILINEAR:
-      return NewCartesian(vtkBCCCartesianInterpolator::TRILINEAR);
-    case CC_CUBIC_BSPLINE:
-      return NewCartesian(vtkBCCCartesianInterpolator::CUBIC_BSPLINE);
-    case CC_CATMULL_ROM:
-      return NewCartesian(vtkBCCCartesianInterpolator::CATMULL_ROM);
-    default:
-      break;
-  }
-  if (scheme >= 0 && scheme < NUMBER_OF_SCHEMES)
-  {
-    vtkErrorWithObjectMacro(nullptr, << "vtkBCCInterpolatorFactory: scheme " << scheme << " ('"
-                           << SchemeNames[scheme]
-                           << "') is not available in this build of the suite.");
+    vtkErrorWithObjectMacro(nullptr, << "vtkBCCInterpolatorFactory: unknown scheme " << scheme
+                           << "; valid schemes are 0 to " << NUMBER_OF_SCHEMES - 1 << ".");
     return nullptr;
   }
-  vtkErrorWithObjectMacro(nullptr, << "vtkBCCInterpolatorFactory: unknown scheme " << scheme
-                         << "; valid schemes are 0 to " << NUMBER_OF_SCHEMES - 1 << ".");
-  return nullptr;
+  return Schemes[scheme].New(Schemes[scheme].Mode);
 }
 
 //------------------------------------------------------------------------------
@@ -108,22 +119,79 @@ vtkBCCInterpolator* vtkBCCInterpolatorFactory::NewByName(const char* name)
 }
 
 //------------------------------------------------------------------------------
+vtkBCCInterpolator* vtkBCCInterpolatorFactory::NewLike(vtkBCCInterpolator* interpolator)
+{
+  const int scheme = GetScheme(interpolator);
+  if (scheme < 0)
+  {
+    vtkErrorWithObjectMacro(nullptr, << "vtkBCCInterpolatorFactory: "
+                           << (interpolator ? interpolator->GetClassName() : "nullptr")
+                           << " is not a scheme of the factory.");
+    return nullptr;
+  }
+  return New(scheme);
+}
+
+//------------------------------------------------------------------------------
 const char* vtkBCCInterpolatorFactory::GetSchemeName(int scheme)
 {
-  return (scheme >= 0 && scheme < NUMBER_OF_SCHEMES) ? SchemeNames[scheme] : nullptr;
+  return (scheme >= 0 && scheme < NUMBER_OF_SCHEMES) ? Schemes[scheme].Name : nullptr;
 }
 
 //------------------------------------------------------------------------------
 int vtkBCCInterpolatorFactory::GetSchemeFromName(const char* name)
 {
-  for (int scheme = 0; name && scheme < NUMBER_OF_SCHEMES; ++scheme)
+  if (!name)
   {
-    if (std::strcmp(name, SchemeNames[scheme]) == 0)
+    return -1;
+  }
+  for (int scheme = 0; scheme < NUMBER_OF_SCHEMES; ++scheme)
+  {
+    if (std::strcmp(name, Schemes[scheme].Name) == 0)
+    {
+      return scheme;
+    }
+  }
+  for (const AliasRow& alias : Aliases)
+  {
+    if (std::strcmp(name, alias.Name) == 0)
+    {
+      return alias.Scheme;
+    }
+  }
+  return -1;
+}
+
+//------------------------------------------------------------------------------
+int vtkBCCInterpolatorFactory::GetScheme(vtkBCCInterpolator* interpolator)
+{
+  for (int scheme = 0; interpolator && scheme < NUMBER_OF_SCHEMES; ++scheme)
+  {
+    if (Schemes[scheme].IsOfClass(interpolator) &&
+      Schemes[scheme].Mode == interpolator->GetInterpolationMode())
     {
       return scheme;
     }
   }
   return -1;
+}
+
+//------------------------------------------------------------------------------
+int vtkBCCInterpolatorFactory::GetNumberOfAliases()
+{
+  return NumberOfAliases;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkBCCInterpolatorFactory::GetAlias(int alias)
+{
+  return (alias >= 0 && alias < NumberOfAliases) ? Aliases[alias].Name : nullptr;
+}
+
+//------------------------------------------------------------------------------
+int vtkBCCInterpolatorFactory::GetAliasScheme(int alias)
+{
+  return (alias >= 0 && alias < NumberOfAliases) ? Aliases[alias].Scheme : -1;
 }
 
 //------------------------------------------------------------------------------
@@ -139,7 +207,12 @@ void vtkBCCInterpolatorFactory::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Schemes:";
   for (int scheme = 0; scheme < NUMBER_OF_SCHEMES; ++scheme)
   {
-    os << " " << SchemeNames[scheme];
+    os << " " << Schemes[scheme].Name;
+  }
+  os << "\n" << indent << "Aliases:";
+  for (const AliasRow& alias : Aliases)
+  {
+    os << " " << alias.Name << " (" << Schemes[alias.Scheme].Name << ")";
   }
   os << "\n";
 }

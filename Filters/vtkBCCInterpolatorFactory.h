@@ -2,11 +2,25 @@
  * @class   vtkBCCInterpolatorFactory
  * @brief   creates the suite's reconstruction schemes by number or name
  *
- * One place that knows every vtkBCCInterpolator subclass: filters with a
- * Scheme property (vtkBCCProbeFilter, vtkBCCResampleToCartesian,
- * vtkBCCGradientFilter, the ray caster), the report and Python use it.
- * The Scheme numbers are stable (they are stored in state files). Names are
- * the strings the schemes' GetSchemeName() returns.
+ * One table, {name, class, mode} per scheme, that knows every scheme:
+ * filters with a Scheme property (vtkBCCProbeFilter, vtkBCCResampleToCartesian,
+ * vtkBCCGradientFilter, the ray caster), the report and Python use it, and
+ * vtkBCCInterpolator::GetSchemeName() looks its name up here. The Scheme
+ * numbers are stable (they are stored in state files).
+ *
+ * | scheme | name | class, InterpolationMode |
+ * |---|---|---|
+ * | NEAREST ... SHEARED_TRILINEAR | nearest, bilinear, simplified-trilinear, bilinear-spatial, barycentric, trilinear-2, trilinear-6, sheared-trilinear | vtkBCCImageInterpolator, the mode of the same name |
+ * | ALTERNATING_SHEARED_TRILINEAR | alternating-sheared-trilinear | vtkBCCImageInterpolator, ALTERNATING_SHEARED_TRILINEAR |
+ * | COSINE_BSPLINE | cosine-bspline | vtkBCCCosineBSplineInterpolator |
+ * | QUINTIC_BOX_SPLINE | quintic-box-spline | vtkBCCQuinticBoxSplineInterpolator |
+ * | CC_TRILINEAR, CC_CUBIC_BSPLINE, CC_CATMULL_ROM | cc-trilinear, cc-cubic-bspline, cc-catmull-rom | vtkBCCCartesianInterpolator, TRILINEAR / CUBIC_BSPLINE / CATMULL_ROM |
+ *
+ * Aliases: older names that are still accepted wherever a name is looked up
+ * (GetSchemeFromName, NewByName, hence the command line and Python) and
+ * never returned: "alternative-sheared-trilinear" (the thesis's title of
+ * section 3.6) for "alternating-sheared-trilinear". The enum keeps
+ * ALTERNATIVE_SHEARED_TRILINEAR as a synonym of the same number.
  *
  * New(scheme) and NewByName(name) return a new object the caller owns, or
  * nullptr with an error for an unknown scheme.
@@ -39,13 +53,15 @@ public:
     TRILINEAR_2,
     TRILINEAR_6,
     SHEARED_TRILINEAR,
-    ALTERNATIVE_SHEARED_TRILINEAR,
+    ALTERNATING_SHEARED_TRILINEAR,
     COSINE_BSPLINE,
     QUINTIC_BOX_SPLINE,
     CC_TRILINEAR,
     CC_CUBIC_BSPLINE,
     CC_CATMULL_ROM,
-    NUMBER_OF_SCHEMES
+    NUMBER_OF_SCHEMES,
+    /** Alias of ALTERNATING_SHEARED_TRILINEAR (its former name). */
+    ALTERNATIVE_SHEARED_TRILINEAR = ALTERNATING_SHEARED_TRILINEAR
   };
 
   /**
@@ -55,10 +71,17 @@ public:
   VTK_NEWINSTANCE static vtkBCCInterpolator* New(int scheme);
 
   /**
-   * A new interpolator for the scheme named `name` (GetSchemeName()); nullptr
-   * and an error for an unknown name.
+   * A new interpolator for the scheme named `name` (a name or an alias);
+   * nullptr and an error for an unknown name.
    */
   VTK_NEWINSTANCE static vtkBCCInterpolator* NewByName(const char* name);
+
+  /**
+   * A new interpolator of the same scheme as `interpolator` (its class and
+   * mode; its other properties at their defaults); nullptr and an error for
+   * an interpolator the table does not know.
+   */
+  VTK_NEWINSTANCE static vtkBCCInterpolator* NewLike(vtkBCCInterpolator* interpolator);
 
   /**
    * The name of `scheme`, or nullptr for a number outside the enum.
@@ -66,9 +89,28 @@ public:
   static const char* GetSchemeName(int scheme);
 
   /**
-   * The number of `name` (case-sensitive), or -1 for an unknown name.
+   * The number of `name` (case-sensitive; a name or an alias), or -1 for an
+   * unknown name.
    */
   static int GetSchemeFromName(const char* name);
+
+  /**
+   * The number of the scheme `interpolator` implements (its class and
+   * GetInterpolationMode()), or -1 for nullptr or a class the table does not
+   * know.
+   */
+  static int GetScheme(vtkBCCInterpolator* interpolator);
+
+  ///@{
+  /**
+   * The aliases: former names still accepted by GetSchemeFromName and
+   * NewByName, and the scheme each one names (nullptr / -1 outside
+   * [0, GetNumberOfAliases())).
+   */
+  static int GetNumberOfAliases();
+  static const char* GetAlias(int alias);
+  static int GetAliasScheme(int alias);
+  ///@}
 
   /**
    * True for the schemes defined on BCC volumes, false for the Cartesian

@@ -83,7 +83,6 @@ public:
   const char* GetPrefilterAsString();
   ///@}
 
-  const char* GetSchemeName() override { return "quintic-box-spline"; }
   bool GetIsInterpolating() override { return this->Prefilter == INTERPOLATING; }
   bool GetHasLinearPrecision() override { return true; }
   /**

@@ -176,6 +176,8 @@
           <Entry value="5" text="Trilinear (2 Samples)" />
           <Entry value="6" text="Trilinear (6 Samples)" />
           <Entry value="7" text="Sheared Trilinear" />
+          <Entry value="8" text="Alternating Sheared Trilinear" />
+          <!-- former name of scheme 8, kept so that Python scripts setting it by text still work -->
           <Entry value="8" text="Alternative Sheared Trilinear" />
           <Entry value="9" text="Cosine-Weighted B-Spline" />
           <Entry value="10" text="Quintic Box Spline" />
@@ -337,6 +339,8 @@
           <Entry value="5" text="Trilinear (2 Samples)" />
           <Entry value="6" text="Trilinear (6 Samples)" />
           <Entry value="7" text="Sheared Trilinear" />
+          <Entry value="8" text="Alternating Sheared Trilinear" />
+          <!-- former name of scheme 8, kept so that Python scripts setting it by text still work -->
           <Entry value="8" text="Alternative Sheared Trilinear" />
           <Entry value="9" text="Cosine-Weighted B-Spline" />
           <Entry value="10" text="Quintic Box Spline" />
@@ -489,6 +493,8 @@
           <Entry value="5" text="Trilinear (2 Samples)" />
           <Entry value="6" text="Trilinear (6 Samples)" />
           <Entry value="7" text="Sheared Trilinear" />
+          <Entry value="8" text="Alternating Sheared Trilinear" />
+          <!-- former name of scheme 8, kept so that Python scripts setting it by text still work -->
           <Entry value="8" text="Alternative Sheared Trilinear" />
           <Entry value="9" text="Cosine-Weighted B-Spline" />
           <Entry value="10" text="Quintic Box Spline" />

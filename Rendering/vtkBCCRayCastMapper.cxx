@@ -816,7 +816,7 @@ vtkBCCInterpolator* vtkBCCRayCastMapper::PrepareInterpolator(
       for (int c = 0; c < 3; ++c)
       {
         vtkSmartPointer<vtkBCCInterpolator>& component = internal.GradientInterpolators[c];
-        component.TakeReference(interpolator->NewInstance());
+        component.TakeReference(vtkBCCInterpolatorFactory::NewLike(interpolator));
         component->SetOutOfDomainPolicy(interpolator->GetOutOfDomainPolicy());
         component->SetOutOfDomainValue(interpolator->GetOutOfDomainValue());
         component->SetComponent(c);

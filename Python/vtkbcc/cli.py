@@ -64,8 +64,24 @@ def bcc_scheme_names():
             if factory.IsBCCScheme(n)]
 
 
+def bcc_scheme_choices():
+    """Every name ``--scheme`` accepts for a BCC volume: the names, then the aliases
+    (former names, see vtkBCCInterpolatorFactory)."""
+    factory = _factory()
+    aliases = [factory.GetAlias(n) for n in range(factory.GetNumberOfAliases())
+               if factory.IsBCCScheme(factory.GetAliasScheme(n))]
+    return bcc_scheme_names() + aliases
+
+
+def canonical_scheme_name(name):
+    """The factory's name of ``name`` (a name or an alias); other strings unchanged."""
+    factory = _factory()
+    number = factory.GetSchemeFromName(name)
+    return factory.GetSchemeName(number) if number >= 0 else name
+
+
 def scheme_number(name):
-    """The factory number of a scheme name (UsageError for an unknown one)."""
+    """The factory number of a scheme name or alias (UsageError for an unknown one)."""
     number = _factory().GetSchemeFromName(name)
     if number < 0:
         raise UsageError("unknown scheme %r; known: %s" % (name, ", ".join(all_scheme_names())))
@@ -378,7 +394,7 @@ def build_parser():
                          help="reconstruction: trilinear (default) or bspline (prefiltered "
                               "cubic B-spline) for CC -> BCC; barycentric (default, linear "
                               "in the Delaunay tetrahedra) or nearest for BCC -> CC")
-    convert.add_argument("--scheme", choices=bcc_scheme_names(), metavar="SCHEME",
+    convert.add_argument("--scheme", choices=bcc_scheme_choices(), metavar="SCHEME",
                          help="BCC -> CC with any BCC reconstruction scheme instead of "
                               "--method: %s" % ", ".join(bcc_scheme_names()))
     sizing = convert.add_mutually_exclusive_group()
@@ -406,7 +422,7 @@ def build_parser():
     gradient.add_argument("output", metavar="OUT", help="BCC volume to write (.vti)")
     gradient.add_argument("--method", choices=list(GRADIENT_METHODS), default="cd3",
                           help="estimator (default cd3)")
-    gradient.add_argument("--scheme", choices=bcc_scheme_names(), metavar="SCHEME",
+    gradient.add_argument("--scheme", choices=bcc_scheme_choices(), metavar="SCHEME",
                           help="scheme of --method reconstruction: %s"
                                % ", ".join(bcc_scheme_names()))
     _add_raw_input_options(gradient)
@@ -842,6 +858,7 @@ def command_report(args):
     for option in ("pairings", "fields", "schemes"):
         if getattr(args, option):
             setattr(settings, option, tuple(getattr(args, option)))
+    settings.schemes = tuple(canonical_scheme_name(name) for name in settings.schemes)
     if args.data is not None:
         if not all(os.path.isfile(os.path.join(args.data, n)) for n in bccreport.DATA_FILES):
             raise UsageError("--data %s does not hold %s" % (

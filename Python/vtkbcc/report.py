@@ -97,7 +97,7 @@ THESIS_TABLE_7_2 = {
         "cc-trilinear": (1.520, 5.803, 7.501),
         "bilinear": (1.269, 4.446, 5.596),
         "barycentric": (1.924, 7.246, 8.930),
-        "alternative-sheared-trilinear": (1.735, 6.648, 8.320),
+        "alternating-sheared-trilinear": (1.735, 6.648, 8.320),
         "sheared-trilinear": (1.776, 6.787, 8.462),
         "bilinear-spatial": (1.766, 6.696, 8.233),
         "trilinear-2": (2.507, 10.351, 12.469),
@@ -107,7 +107,7 @@ THESIS_TABLE_7_2 = {
         "cc-trilinear": (2.650, 10.670, 12.723),
         "simplified-trilinear": (2.339, 9.675, 12.176),
         "barycentric": (3.586, 13.721, 17.129),
-        "alternative-sheared-trilinear": (3.089, 12.318, 15.491),
+        "alternating-sheared-trilinear": (3.089, 12.318, 15.491),
         "sheared-trilinear": (3.146, 12.575, 15.877),
         "bilinear-spatial": (3.141, 12.418, 15.597),
         "trilinear-2": (4.726, 20.100, 24.235),
@@ -689,8 +689,8 @@ def targets(results):
         checks.append((target + where, "%.2fx the time per point of %s (%.1f vs %.1f M/s, 1 thread)"
                        % (slowdown, VTK_REFERENCE, value, reference), "PASS" if ok else "MISS"))
 
-    speed("alternative-sheared-trilinear within 1.25x of vtkImageInterpolator per point",
-          "alternative-sheared-trilinear", 1.25, False)
+    speed("alternating-sheared-trilinear within 1.25x of vtkImageInterpolator per point",
+          "alternating-sheared-trilinear", 1.25, False)
     speed("bilinear faster than vtkImageInterpolator", "bilinear", None, True)
     speed("barycentric faster than vtkImageInterpolator", "barycentric", None, True)
     speed("quintic-box-spline within 6x of vtkImageInterpolator", "quintic-box-spline", 6.0, False)

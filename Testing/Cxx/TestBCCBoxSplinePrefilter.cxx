@@ -252,7 +252,7 @@ int TestBCCBoxSplinePrefilter(int, char*[])
       vtkNew<vtkBCCQuinticBoxSplineInterpolator> interpolating, quasi;
       quasi->SetPrefilterToQuasiInterpolation();
       vtkNew<vtkBCCCartesianInterpolator> cc;
-      cc->SetMethodToCubicBSpline();
+      cc->SetInterpolationModeToCubicBSpline();
       BCC_CHECK(interpolating->Initialize(bccVolume) && quasi->Initialize(bccVolume) &&
         cc->Initialize(ccVolume));
       const double ri = RMS(interpolating, field, 2.5 * T, n);

@@ -65,7 +65,7 @@ vtkSmartPointer<vtkBCCImageData> MakeBCC(const int e[6], const double o[3], cons
 vtkSmartPointer<vtkBCCCartesianInterpolator> NewCartesian(int method, vtkImageData* image)
 {
   auto interpolator = vtkSmartPointer<vtkBCCCartesianInterpolator>::New();
-  interpolator->SetMethod(method);
+  interpolator->SetInterpolationMode(method);
   BCC_CHECK(interpolator->Initialize(image));
   return interpolator;
 }
@@ -340,9 +340,34 @@ void TestFactory()
     {
       BCC_CHECK(std::string(interpolator->GetSchemeName()) == name);
       BCC_CHECK(interpolator->GetRequiresBCC() == vtkBCCInterpolatorFactory::IsBCCScheme(s));
+      BCC_CHECK(vtkBCCInterpolatorFactory::GetScheme(interpolator) == s);
+      vtkBCCInterpolator* like = vtkBCCInterpolatorFactory::NewLike(interpolator);
+      BCC_CHECK(like && vtkBCCInterpolatorFactory::GetScheme(like) == s);
+      if (like)
+      {
+        like->Delete();
+      }
       interpolator->Delete();
     }
   }
+  // Former names stay accepted by name and are never returned.
+  BCC_CHECK(vtkBCCInterpolatorFactory::GetNumberOfAliases() == 1);
+  BCC_CHECK(std::string(vtkBCCInterpolatorFactory::GetAlias(0)) == "alternative-sheared-trilinear");
+  BCC_CHECK(vtkBCCInterpolatorFactory::GetAliasScheme(0) ==
+    vtkBCCInterpolatorFactory::ALTERNATING_SHEARED_TRILINEAR);
+  BCC_CHECK(vtkBCCInterpolatorFactory::GetSchemeFromName("alternative-sheared-trilinear") ==
+    vtkBCCInterpolatorFactory::ALTERNATING_SHEARED_TRILINEAR);
+  BCC_CHECK(vtkBCCInterpolatorFactory::ALTERNATIVE_SHEARED_TRILINEAR ==
+    vtkBCCInterpolatorFactory::ALTERNATING_SHEARED_TRILINEAR);
+  vtkBCCInterpolator* aliased = vtkBCCInterpolatorFactory::NewByName("alternative-sheared-trilinear");
+  BCC_CHECK(aliased && std::string(aliased->GetSchemeName()) == "alternating-sheared-trilinear");
+  if (aliased)
+  {
+    aliased->Delete();
+  }
+  BCC_CHECK(vtkBCCInterpolatorFactory::GetAlias(1) == nullptr &&
+    vtkBCCInterpolatorFactory::GetAliasScheme(-1) == -1);
+  BCC_CHECK(vtkBCCInterpolatorFactory::GetScheme(nullptr) == -1);
   vtkObject::GlobalWarningDisplayOn();
   BCC_CHECK(vtkBCCInterpolatorFactory::GetSchemeName(-1) == nullptr);
   BCC_CHECK(vtkBCCInterpolatorFactory::GetSchemeName(vtkBCCInterpolatorFactory::NUMBER_OF_SCHEMES) == nullptr);
@@ -456,7 +481,7 @@ void TestProbe()
   BCC_CHECK(errors.Count > 0);
   // A Cartesian source with a Cartesian scheme, through SetInterpolator.
   auto catmullRom = vtkSmartPointer<vtkBCCCartesianInterpolator>::New();
-  catmullRom->SetMethodToCatmullRom();
+  catmullRom->SetInterpolationModeToCatmullRom();
   filter->SetInterpolator(catmullRom);
   errors.Count = 0;
   filter->Update();

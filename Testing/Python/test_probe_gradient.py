@@ -35,7 +35,7 @@ def test_cartesian_interpolator_linear_precision():
     volume = _linear_source(lattice_bcc=False).GetOutput()
     for method in (0, 1):  # trilinear, cubic B-spline: exact up to the border
         interpolator = vtkbcc.vtkBCCCartesianInterpolator()
-        interpolator.SetMethod(method)
+        interpolator.SetInterpolationMode(method)
         assert interpolator.Initialize(volume)
         for x in ((0.1, -0.3, 0.7), (-1.0, 1.0, -1.0), (0.93, 0.0, -0.41)):
             expected = 0.5 * x[0] - 1.0 * x[1] + 2.0 * x[2] + 0.25

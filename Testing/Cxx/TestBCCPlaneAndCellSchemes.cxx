@@ -1,8 +1,8 @@
-// Tests the thesis's reconstruction schemes through the vtkBCCInterpolator
-// interface (vtkBCCNearestInterpolator, vtkBCCBilinearInterpolator,
-// vtkBCCSimplifiedTrilinearInterpolator, vtkBCCBilinearSpatialInterpolator,
-// vtkBCCBarycentricInterpolator, vtkBCCTrilinearInterpolator with 2 and 6
-// corner samples) on volumes from vtkBCCAnalyticSource: properties, refusal
+// Tests the nearest-sample, plane-stack and cell schemes (thesis 3.1-3.4)
+// through the vtkBCCInterpolator interface (vtkBCCImageInterpolator in the
+// modes NEAREST, BILINEAR, SIMPLIFIED_TRILINEAR, BILINEAR_SPATIAL,
+// BARYCENTRIC, TRILINEAR_2 and TRILINEAR_6) on volumes from
+// vtkBCCAnalyticSource: properties, refusal
 // of Cartesian volumes, exactness on linear fields (negative origin; wherever
 // the NaN policy leaves a value), interpolation of the samples, gradients
 // against central differences and exact on linear fields, a NaN sample
@@ -14,13 +14,8 @@
 
 #include "vtkBCCAnalyticField.h"
 #include "vtkBCCAnalyticSource.h"
-#include "vtkBCCBarycentricInterpolator.h"
-#include "vtkBCCBilinearInterpolator.h"
-#include "vtkBCCBilinearSpatialInterpolator.h"
 #include "vtkBCCImageData.h"
-#include "vtkBCCNearestInterpolator.h"
-#include "vtkBCCSimplifiedTrilinearInterpolator.h"
-#include "vtkBCCTrilinearInterpolator.h"
+#include "vtkBCCImageInterpolator.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -51,6 +46,7 @@ public:
 struct SchemeCase
 {
   const char* Name;
+  int Mode; // vtkBCCImageInterpolator::InterpolationModes
   bool Interpolating;
   bool Linear;
   bool ViewDependent;
@@ -58,40 +54,21 @@ struct SchemeCase
 };
 
 const SchemeCase Cases[] = {
-  { "nearest", true, false, false, 0.045 },
-  { "bilinear", true, false, true, 0.036 },
-  { "simplified-trilinear", true, false, true, 0.040 },
-  { "bilinear-spatial", true, true, true, 0.034 },
-  { "barycentric", true, true, false, 0.021 },
-  { "trilinear-2", true, true, false, 0.023 },
-  { "trilinear-6", true, true, false, 0.029 },
+  { "nearest", vtkBCCImageInterpolator::NEAREST, true, false, false, 0.045 },
+  { "bilinear", vtkBCCImageInterpolator::BILINEAR, true, false, true, 0.036 },
+  { "simplified-trilinear", vtkBCCImageInterpolator::SIMPLIFIED_TRILINEAR, true, false, true,
+    0.040 },
+  { "bilinear-spatial", vtkBCCImageInterpolator::BILINEAR_SPATIAL, true, true, true, 0.034 },
+  { "barycentric", vtkBCCImageInterpolator::BARYCENTRIC, true, true, false, 0.021 },
+  { "trilinear-2", vtkBCCImageInterpolator::TRILINEAR_2, true, true, false, 0.023 },
+  { "trilinear-6", vtkBCCImageInterpolator::TRILINEAR_6, true, true, false, 0.029 },
 };
 
-vtkSmartPointer<vtkBCCInterpolator> Make(const std::string& name)
+vtkSmartPointer<vtkBCCImageInterpolator> Make(int mode)
 {
-  if (name == "nearest")
-  {
-    return vtkSmartPointer<vtkBCCNearestInterpolator>::New();
-  }
-  if (name == "bilinear")
-  {
-    return vtkSmartPointer<vtkBCCBilinearInterpolator>::New();
-  }
-  if (name == "simplified-trilinear")
-  {
-    return vtkSmartPointer<vtkBCCSimplifiedTrilinearInterpolator>::New();
-  }
-  if (name == "bilinear-spatial")
-  {
-    return vtkSmartPointer<vtkBCCBilinearSpatialInterpolator>::New();
-  }
-  if (name == "barycentric")
-  {
-    return vtkSmartPointer<vtkBCCBarycentricInterpolator>::New();
-  }
-  auto tri = vtkSmartPointer<vtkBCCTrilinearInterpolator>::New();
-  tri->SetCornerSamples(name == "trilinear-2" ? 2 : 6);
-  return tri;
+  auto interpolator = vtkSmartPointer<vtkBCCImageInterpolator>::New();
+  interpolator->SetInterpolationMode(mode);
+  return interpolator;
 }
 
 vtkSmartPointer<vtkImageData> Source(int fieldType, const double bounds[6], const int dims[3],
@@ -116,7 +93,7 @@ double LinearField(const double x[3])
 
 void TestProperties(const SchemeCase& c)
 {
-  auto scheme = Make(c.Name);
+  auto scheme = Make(c.Mode);
   BCC_CHECK(std::strcmp(scheme->GetSchemeName(), c.Name) == 0);
   BCC_CHECK(scheme->GetIsInterpolating() == c.Interpolating);
   BCC_CHECK(scheme->GetHasLinearPrecision() == c.Linear);
@@ -147,7 +124,7 @@ void TestLinear(const SchemeCase& c)
   const double bounds[6] = { -3.0, -1.0, -2.5, -0.5, -1.75, 0.25 };
   const int dims[3] = { 9, 9, 18 };
   auto image = Source(vtkBCCAnalyticField::LINEAR, bounds, dims);
-  auto scheme = Make(c.Name);
+  auto scheme = Make(c.Mode);
   BCC_CHECK(scheme->Initialize(image));
   const double r = scheme->GetSupportRadius();
   std::mt19937 rng(1);
@@ -215,7 +192,7 @@ void TestMarschnerLobb(const SchemeCase& c)
   auto image = Source(vtkBCCAnalyticField::MARSCHNER_LOBB, bounds, dims);
   vtkNew<vtkBCCAnalyticField> field;
   field->SetFieldTypeToMarschnerLobb();
-  auto scheme = Make(c.Name);
+  auto scheme = Make(c.Mode);
   scheme->SetViewDirection(0.3, -0.2, 1.0);
   BCC_CHECK(scheme->Initialize(image));
   std::mt19937 rng(2024);
@@ -286,7 +263,7 @@ void TestNaNSample(const SchemeCase& c)
   image->GetPointData()->GetScalars()->SetTuple1(bad, std::numeric_limits<double>::quiet_NaN());
   double p[3];
   image->GetPoint(bad, p);
-  auto scheme = Make(c.Name);
+  auto scheme = Make(c.Mode);
   scheme->SetViewDirection(1.0, 0.2, 0.1);
   BCC_CHECK(scheme->Initialize(image));
   const double r = scheme->GetSupportRadius();
@@ -317,7 +294,7 @@ void TestPolicies(const SchemeCase& c)
 {
   const double bounds[6] = { -1, 1, -1, 1, -1, 1 };
   const int dims[3] = { 8, 8, 16 };
-  auto scheme = Make(c.Name);
+  auto scheme = Make(c.Mode);
   BCC_CHECK(scheme->Initialize(Source(vtkBCCAnalyticField::SPHERE, bounds, dims)));
   const double far[3] = { 9.0, -7.0, 11.0 };
   scheme->SetOutOfDomainPolicyToConstant();
@@ -334,7 +311,7 @@ void TestPolicies(const SchemeCase& c)
 
 void TestViewTies()
 {
-  vtkNew<vtkBCCBilinearInterpolator> bilinear;
+  auto bilinear = Make(vtkBCCImageInterpolator::BILINEAR);
   BCC_CHECK(bilinear->GetPlaneStackAxis() == 2);
   bilinear->SetViewDirection(1.0, 1.0, 0.0);
   BCC_CHECK(bilinear->GetPlaneStackAxis() == 0);
@@ -342,10 +319,10 @@ void TestViewTies()
   BCC_CHECK(bilinear->GetPlaneStackAxis() == 1);
   bilinear->SetViewDirection(-1.0, 1.0, -1.0);
   BCC_CHECK(bilinear->GetPlaneStackAxis() == 0);
-  vtkNew<vtkBCCBilinearSpatialInterpolator> spatial;
+  auto spatial = Make(vtkBCCImageInterpolator::BILINEAR_SPATIAL);
   spatial->SetViewDirection(0.5, 0.5, 0.5);
   BCC_CHECK(spatial->GetPlaneStackAxis() == 0);
-  vtkNew<vtkBCCSimplifiedTrilinearInterpolator> simplified;
+  auto simplified = Make(vtkBCCImageInterpolator::SIMPLIFIED_TRILINEAR);
   simplified->SetViewDirection(0.0, 0.7, -0.7);
   BCC_CHECK(simplified->GetPlaneStackAxis() == 1);
   // u = z (-0.7 * 0.7 < 0), v = x (0: a tie, +1)
@@ -355,20 +332,22 @@ void TestViewTies()
   const double bounds[6] = { -1, 1, -1, 1, -1, 1 };
   const int dims[3] = { 10, 10, 20 };
   auto image = Source(vtkBCCAnalyticField::MARSCHNER_LOBB, bounds, dims);
-  vtkNew<vtkBCCBilinearInterpolator> xAxis;
+  auto xAxis = Make(vtkBCCImageInterpolator::BILINEAR);
   xAxis->SetViewDirection(1.0, 0.0, 0.0);
   bilinear->SetViewDirection(1.0, -1.0, 0.0);
   BCC_CHECK(bilinear->Initialize(image) && xAxis->Initialize(image));
   const double x[3] = { 0.13, -0.27, 0.31 };
   BCC_CHECK(bilinear->Evaluate(x) == xAxis->Evaluate(x));
 
-  vtkNew<vtkBCCTrilinearInterpolator> tri;
+  auto tri = Make(vtkBCCImageInterpolator::TRILINEAR_6);
   vtkNew<ErrorCounter> errors;
   tri->AddObserver(vtkCommand::ErrorEvent, errors);
-  tri->SetCornerSamples(3);
-  BCC_CHECK(errors->Count == 1 && tri->GetCornerSamples() == 6);
-  tri->SetCornerSamples(2);
-  BCC_CHECK(tri->GetCornerSamples() == 2 && std::strcmp(tri->GetSchemeName(), "trilinear-2") == 0);
+  tri->SetInterpolationMode(vtkBCCImageInterpolator::NUMBER_OF_INTERPOLATION_MODES);
+  BCC_CHECK(
+    errors->Count == 1 && tri->GetInterpolationMode() == vtkBCCImageInterpolator::TRILINEAR_6);
+  tri->SetInterpolationMode(vtkBCCImageInterpolator::TRILINEAR_2);
+  BCC_CHECK(tri->GetInterpolationMode() == vtkBCCImageInterpolator::TRILINEAR_2 &&
+    std::strcmp(tri->GetSchemeName(), "trilinear-2") == 0);
 }
 }
 
@@ -383,5 +362,5 @@ int main(int, char*[])
     TestPolicies(c);
   }
   TestViewTies();
-  return bcctest::Finish("TestBCCThesisSchemes");
+  return bcctest::Finish("TestBCCPlaneAndCellSchemes");
 }

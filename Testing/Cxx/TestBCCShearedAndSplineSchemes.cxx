@@ -1,7 +1,8 @@
-// Numerical hard cases of the advanced BCC reconstruction schemes:
-// vtkBCCShearedTrilinearInterpolator, vtkBCCAlternativeShearedTrilinearInterpolator
-// and vtkBCCQuinticBoxSplineInterpolator (NONE and QUASI_INTERPOLATION; INTERPOLATING
-// in TestBCCBoxSplinePrefilter.cxx). Linear precision,
+// Numerical hard cases of the sheared-cell and spline BCC reconstruction
+// schemes: vtkBCCImageInterpolator in the modes SHEARED_TRILINEAR and
+// ALTERNATING_SHEARED_TRILINEAR, vtkBCCQuinticBoxSplineInterpolator (NONE and
+// QUASI_INTERPOLATION; INTERPOLATING in TestBCCBoxSplinePrefilter.cxx) and
+// vtkBCCCosineBSplineInterpolator. Linear precision,
 // interpolation at samples, continuity across cell borders and planes,
 // negative coordinates, each out-of-domain policy, NaN reach versus
 // GetSupportRadius(), gradients against central differences, deterministic
@@ -9,14 +10,13 @@
 // input, and the Marschner-Lobb error against the analytic field.
 #include "BCCTestUtilities.h"
 
-#include "vtkBCCAlternativeShearedTrilinearInterpolator.h"
 #include "vtkBCCAnalyticField.h"
 #include "vtkBCCAnalyticSource.h"
 #include "vtkBCCImageData.h"
 #include "vtkBCCCosineBSplineInterpolator.h"
+#include "vtkBCCImageInterpolator.h"
 #include "vtkBCCInterpolatorFactory.h"
 #include "vtkBCCQuinticBoxSplineInterpolator.h"
-#include "vtkBCCShearedTrilinearInterpolator.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
@@ -264,15 +264,22 @@ double MarschnerLobbRMS(const Scheme& s, double* maxError)
   }
   return std::sqrt(sum / n);
 }
+
+vtkSmartPointer<vtkBCCImageInterpolator> MakeImageInterpolator(int mode)
+{
+  auto interpolator = vtkSmartPointer<vtkBCCImageInterpolator>::New();
+  interpolator->SetInterpolationMode(mode);
+  return interpolator;
+}
 }
 
-int TestBCCAdvancedSchemes(int, char*[])
+int TestBCCShearedAndSplineSchemes(int, char*[])
 {
   const std::vector<Scheme> schemes = {
     { "sheared-trilinear",
-      [] { return vtkSmartPointer<vtkBCCShearedTrilinearInterpolator>::New(); }, 0.04 },
-    { "alternative-sheared-trilinear",
-      [] { return vtkSmartPointer<vtkBCCAlternativeShearedTrilinearInterpolator>::New(); },
+      [] { return MakeImageInterpolator(vtkBCCImageInterpolator::SHEARED_TRILINEAR); }, 0.04 },
+    { "alternating-sheared-trilinear",
+      [] { return MakeImageInterpolator(vtkBCCImageInterpolator::ALTERNATING_SHEARED_TRILINEAR); },
       0.04 },
     { "quintic-box-spline/none",
       [] {
@@ -312,18 +319,18 @@ int TestBCCAdvancedSchemes(int, char*[])
     TestContinuityAndGradient(schemes[0], view);
   }
   {
-    vtkNew<vtkBCCShearedTrilinearInterpolator> sheared;
+    auto sheared = MakeImageInterpolator(vtkBCCImageInterpolator::SHEARED_TRILINEAR);
     BCC_CHECK(sheared->GetIsViewDependent());
     sheared->SetViewDirection(1, 1, 0); // between x and y: x
-    BCC_CHECK(sheared->GetShearPlaneAxis() == 0);
+    BCC_CHECK(sheared->GetPlaneStackAxis() == 0);
     sheared->SetViewDirection(0, -1, 1); // between y and z: y; z shears against y
-    BCC_CHECK(sheared->GetShearPlaneAxis() == 1 && sheared->GetShearDirectionU() == -1);
+    BCC_CHECK(sheared->GetPlaneStackAxis() == 1 && sheared->GetShearDirections()[0] == -1);
     sheared->SetViewDirection(-1, -1, -1); // all equal: x; same signs shear +
-    BCC_CHECK(sheared->GetShearPlaneAxis() == 0 && sheared->GetShearDirectionU() == 1 &&
-      sheared->GetShearDirectionV() == 1);
+    BCC_CHECK(sheared->GetPlaneStackAxis() == 0 && sheared->GetShearDirections()[0] == 1 &&
+      sheared->GetShearDirections()[1] == 1);
     sheared->SetViewDirection(0.2, 0.0, -1.0); // u = x: sign(0.2 * -1) = -1, v = y: 0 -> +1
-    BCC_CHECK(sheared->GetShearPlaneAxis() == 2 && sheared->GetShearDirectionU() == -1 &&
-      sheared->GetShearDirectionV() == 1);
+    BCC_CHECK(sheared->GetPlaneStackAxis() == 2 && sheared->GetShearDirections()[0] == -1 &&
+      sheared->GetShearDirections()[1] == 1);
     // The view changes the reconstruction but never its linear precision.
     const double bounds[6] = { -1, 1, -1, 1, -1, 1 };
     const int dims[3] = { 12, 12, 24 };
@@ -400,10 +407,10 @@ int TestBCCAdvancedSchemes(int, char*[])
       BCC_CHECK(std::isnan(interp->Evaluate(0.0, 0.0, 0.0)));
     }
   }
-  return bcctest::Finish("TestBCCAdvancedSchemes");
+  return bcctest::Finish("TestBCCShearedAndSplineSchemes");
 }
 
 int main(int argc, char* argv[])
 {
-  return TestBCCAdvancedSchemes(argc, argv);
+  return TestBCCShearedAndSplineSchemes(argc, argv);
 }

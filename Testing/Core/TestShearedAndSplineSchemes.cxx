@@ -647,6 +647,6 @@ int main()
   TestBoxSplineKernel();
   TestBoxSplineReconstruction();
   TestBoxSplineAgainstReference();
-  std::printf("TestReconstructionAdvanced: %s (%d failures)\n", Failures ? "FAILED" : "OK", Failures);
+  std::printf("TestShearedAndSplineSchemes: %s (%d failures)\n", Failures ? "FAILED" : "OK", Failures);
   return Failures ? EXIT_FAILURE : EXIT_SUCCESS;
 }

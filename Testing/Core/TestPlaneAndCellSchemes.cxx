@@ -749,6 +749,6 @@ int main()
   TestViewDirection();
   TestProjection();
   TestEvaluateMany();
-  std::printf("TestReconstructionThesis: %s (%d failures)\n", Failures ? "FAILED" : "OK", Failures);
+  std::printf("TestPlaneAndCellSchemes: %s (%d failures)\n", Failures ? "FAILED" : "OK", Failures);
   return Failures ? EXIT_FAILURE : EXIT_SUCCESS;
 }

@@ -1,5 +1,6 @@
-"""Smoke tests of the advanced BCC reconstruction schemes from Python:
-sheared trilinear (thesis 3.5), alternative sheared trilinear (3.6), the
+"""Smoke tests of the sheared-cell and spline BCC reconstruction schemes from Python:
+sheared trilinear (thesis 3.5), alternating sheared trilinear (3.6; the modes
+SHEARED_TRILINEAR and ALTERNATING_SHEARED_TRILINEAR of vtkBCCImageInterpolator), the
 cosine-weighted B-spline (Csebfalvi 2013) and the quintic box spline
 (Entezari et al. 2008) with each prefilter."""
 import math
@@ -20,11 +21,18 @@ def make_volume(field_type, dims=(16, 16, 32), bounds=(-1, 1, -1, 1, -1, 1)):
     return source.GetOutput()
 
 
+def make_image_interpolator(mode):
+    interp = vtkbcc.vtkBCCImageInterpolator()
+    interp.SetInterpolationMode(mode)
+    return interp
+
+
 def make(name):
     if name == "sheared-trilinear":
-        return vtkbcc.vtkBCCShearedTrilinearInterpolator()
-    if name == "alternative-sheared-trilinear":
-        return vtkbcc.vtkBCCAlternativeShearedTrilinearInterpolator()
+        return make_image_interpolator(vtkbcc.vtkBCCImageInterpolator.SHEARED_TRILINEAR)
+    if name == "alternating-sheared-trilinear":
+        return make_image_interpolator(
+            vtkbcc.vtkBCCImageInterpolator.ALTERNATING_SHEARED_TRILINEAR)
     if name == "cosine-bspline":
         return vtkbcc.vtkBCCCosineBSplineInterpolator()
     box = vtkbcc.vtkBCCQuinticBoxSplineInterpolator()
@@ -35,7 +43,7 @@ def make(name):
     return box
 
 
-SCHEMES = ["sheared-trilinear", "alternative-sheared-trilinear", "cosine-bspline",
+SCHEMES = ["sheared-trilinear", "alternating-sheared-trilinear", "cosine-bspline",
            "quintic-box-spline/none",
            "quintic-box-spline/quasi-interpolation", "quintic-box-spline/interpolating"]
 
@@ -87,11 +95,11 @@ def test_out_of_domain_and_bad_input(name):
 
 
 def test_view_dependence_and_prefilter():
-    sheared = vtkbcc.vtkBCCShearedTrilinearInterpolator()
+    sheared = make("sheared-trilinear")
     assert sheared.GetIsViewDependent()
     sheared.SetViewDirection(0.0, 1.0, 1.0)  # tie between y and z: y
-    assert sheared.GetShearPlaneAxis() == 1
-    assert not vtkbcc.vtkBCCAlternativeShearedTrilinearInterpolator().GetIsViewDependent()
+    assert sheared.GetPlaneStackAxis() == 1
+    assert not make("alternating-sheared-trilinear").GetIsViewDependent()
     box = vtkbcc.vtkBCCQuinticBoxSplineInterpolator()
     assert box.GetPrefilter() == box.INTERPOLATING and box.GetIsInterpolating()
     box.SetPrefilterToQuasiInterpolation()

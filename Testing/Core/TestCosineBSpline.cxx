@@ -320,9 +320,9 @@ int main()
   TestPoliciesAndNaN();
   if (Failures)
   {
-    std::printf("TestReconstructionCosine: %d failure(s)\n", Failures);
+    std::printf("TestCosineBSpline: %d failure(s)\n", Failures);
     return EXIT_FAILURE;
   }
-  std::printf("TestReconstructionCosine: all checks passed\n");
+  std::printf("TestCosineBSpline: all checks passed\n");
   return EXIT_SUCCESS;
 }

@@ -1,5 +1,6 @@
-"""Smoke test of the thesis's reconstruction schemes (Mattausch 2003, 3.1-3.4)
-from Python: each scheme initializes on a BCC volume, reproduces the samples,
+"""Smoke test of the nearest-sample, plane-stack and cell schemes (Mattausch 2003,
+3.1-3.4: vtkBCCImageInterpolator's modes NEAREST to TRILINEAR_6) from Python: each
+scheme initializes on a BCC volume, reproduces the samples,
 reproduces linear fields where it promises linear precision, gives gradients
 through EvaluatePoints, honours the out-of-domain policy, refuses Cartesian
 volumes and bad properties, and breaks view-direction ties deterministically."""
@@ -9,21 +10,22 @@ import pytest
 import vtkbcc
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints
 
+Image = vtkbcc.vtkBCCImageInterpolator
+
 SCHEMES = [
-    ("nearest", vtkbcc.vtkBCCNearestInterpolator, None, False),
-    ("bilinear", vtkbcc.vtkBCCBilinearInterpolator, None, False),
-    ("simplified-trilinear", vtkbcc.vtkBCCSimplifiedTrilinearInterpolator, None, False),
-    ("bilinear-spatial", vtkbcc.vtkBCCBilinearSpatialInterpolator, None, True),
-    ("barycentric", vtkbcc.vtkBCCBarycentricInterpolator, None, True),
-    ("trilinear-2", vtkbcc.vtkBCCTrilinearInterpolator, 2, True),
-    ("trilinear-6", vtkbcc.vtkBCCTrilinearInterpolator, 6, True),
+    ("nearest", Image.NEAREST, False),
+    ("bilinear", Image.BILINEAR, False),
+    ("simplified-trilinear", Image.SIMPLIFIED_TRILINEAR, False),
+    ("bilinear-spatial", Image.BILINEAR_SPATIAL, True),
+    ("barycentric", Image.BARYCENTRIC, True),
+    ("trilinear-2", Image.TRILINEAR_2, True),
+    ("trilinear-6", Image.TRILINEAR_6, True),
 ]
 
 
-def make(cls, corners):
-    scheme = cls()
-    if corners is not None:
-        scheme.SetCornerSamples(corners)
+def make(mode):
+    scheme = Image()
+    scheme.SetInterpolationMode(mode)
     return scheme
 
 
@@ -43,10 +45,10 @@ def linear(x, y, z):
     return 0.5 * x - 1.0 * y + 2.0 * z + 0.25
 
 
-@pytest.mark.parametrize("name,cls,corners,is_linear", SCHEMES)
-def test_scheme(name, cls, corners, is_linear):
+@pytest.mark.parametrize("name,mode,is_linear", SCHEMES)
+def test_scheme(name, mode, is_linear):
     image = linear_volume()
-    scheme = make(cls, corners)
+    scheme = make(mode)
     assert scheme.GetSchemeName() == name
     assert scheme.GetIsInterpolating()
     assert scheme.GetHasLinearPrecision() == is_linear
@@ -84,27 +86,27 @@ def test_scheme(name, cls, corners, is_linear):
     assert scheme.GetSupportRadius() > 0.0
 
 
-@pytest.mark.parametrize("name,cls,corners,is_linear", SCHEMES)
-def test_refuses_cartesian(name, cls, corners, is_linear):
-    scheme = make(cls, corners)
+@pytest.mark.parametrize("name,mode,is_linear", SCHEMES)
+def test_refuses_cartesian(name, mode, is_linear):
+    scheme = make(mode)
     scheme.GlobalWarningDisplayOff()
     assert not scheme.Initialize(linear_volume(lattice=1))
     assert not scheme.IsInitialized()
 
 
 def test_view_ties_and_properties():
-    bilinear = vtkbcc.vtkBCCBilinearInterpolator()
+    bilinear = make(Image.BILINEAR)
     bilinear.SetViewDirection(1.0, 1.0, 0.0)
     assert bilinear.GetPlaneStackAxis() == 0
     bilinear.SetViewDirection(0.0, 1.0, -1.0)
     assert bilinear.GetPlaneStackAxis() == 1
-    simplified = vtkbcc.vtkBCCSimplifiedTrilinearInterpolator()
+    simplified = make(Image.SIMPLIFIED_TRILINEAR)
     simplified.SetViewDirection(-0.3, 0.2, -1.0)
     assert simplified.GetPlaneStackAxis() == 2
     assert simplified.GetShearDirections() == (1, -1)
-    trilinear = vtkbcc.vtkBCCTrilinearInterpolator()
+    trilinear = make(Image.TRILINEAR_6)
     trilinear.GlobalWarningDisplayOff()
-    trilinear.SetCornerSamples(4)
-    assert trilinear.GetCornerSamples() == 6
-    trilinear.SetCornerSamples(2)
+    trilinear.SetInterpolationMode(Image.NUMBER_OF_INTERPOLATION_MODES)
+    assert trilinear.GetInterpolationMode() == Image.TRILINEAR_6
+    trilinear.SetInterpolationMode(Image.TRILINEAR_2)
     assert trilinear.GetSchemeName() == "trilinear-2"
