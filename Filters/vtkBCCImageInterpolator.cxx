@@ -227,6 +227,16 @@ void vtkBCCImageInterpolator::EvaluateRange(
 {
   namespace thesis = bcc::thesis;
   const bcc::SampleGrid& grid = this->GetSamples();
+  if (this->InterpolationMode == SHEARED_TRILINEAR)
+  {
+    EvaluateSheared(grid, this->Internal->Cells, n, xyz, values, gradients);
+    return;
+  }
+  if (this->InterpolationMode == ALTERNATING_SHEARED_TRILINEAR)
+  {
+    EvaluateAlternating(grid, this->Internal->Storage, n, xyz, values, gradients);
+    return;
+  }
   const SiteReader reader(grid);
   const int axis = this->PlaneStackAxis;
   switch (this->InterpolationMode)
@@ -249,16 +259,9 @@ void vtkBCCImageInterpolator::EvaluateRange(
     case BARYCENTRIC:
       EvaluateKernelBatched(thesis::BarycentricKernel{}, reader, n, xyz, values, gradients);
       break;
-    case TRILINEAR_2:
-    case TRILINEAR_6:
+    default: // TRILINEAR_2, TRILINEAR_6
       EvaluateKernel(MakeTrilinearKernel(this->InterpolationMode, grid), reader, n, xyz, values,
         gradients);
-      break;
-    case SHEARED_TRILINEAR:
-      EvaluateSheared(grid, this->Internal->Cells, n, xyz, values, gradients);
-      break;
-    default: // ALTERNATING_SHEARED_TRILINEAR
-      EvaluateAlternating(grid, this->Internal->Storage, n, xyz, values, gradients);
       break;
   }
 }

@@ -331,6 +331,12 @@ check(bool(inside.any()) and error < 1e-5,
       "Resample BCC To Cartesian with Scheme 'Barycentric' reproduces x + y + z (max error %.2g)"
       % error)
 
+# Scheme 8's former enumeration text stays accepted (scripts that set it by text).
+for text in ("Alternating Sheared Trilinear", "Alternative Sheared Trilinear"):
+    to_cc_scheme.Scheme = text
+    check(to_cc_scheme.GetProperty("Scheme").SMProperty.GetElement(0) == 8,
+          "Resample BCC To Cartesian accepts Scheme '%s' (scheme 8)" % text)
+
 # ---------------------------------------------------------------------------
 # The guard: a stock Contour refuses the BCC volume, and works elsewhere.
 array_name = bcc.GetPointData().GetScalars().GetName()
