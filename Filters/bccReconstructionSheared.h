@@ -21,8 +21,10 @@
  *   directions, which may differ between cells starting on even and on odd
  *   planes (ShearedCells). Thesis 3.5 uses one direction for all cells;
  *   thesis 3.6 alternates.
- * - AlternativeShearedTrilinear() is thesis 3.6 in index space: the storage
- *   indices are read as a Cartesian grid and the resample location in index
+ * - AlternatingShearedTrilinear() is thesis 3.6 ("alternative sheared
+ *   trilinear interpolation": shear directions alternating per plane) in
+ *   index space: the storage indices are read as a Cartesian grid and the
+ *   resample location in index
  *   coordinates (i, j, k) is inverse-sheared by the tent offset of eq. 3.4,
  *   o(z) = min(z - floor z, 1 - (z - floor z)) with z = k / 2 (T = 1), i.e.
  *   o = t / 2 above an even plane and (1 - t) / 2 above an odd one
@@ -203,7 +205,7 @@ inline double ShearedTrilinear(
  * The constants of the index-space evaluation (thesis 3.6), precomputed once
  * per volume: world -> index scale factors and the sample strides.
  */
-struct AlternativeShearedTrilinearSetup
+struct AlternatingShearedTrilinearSetup
 {
   double Origin[3] = { 0.0, 0.0, 0.0 };
   double InvSpacing[3] = { 1.0, 1.0, 2.0 };
@@ -231,8 +233,8 @@ struct AlternativeShearedTrilinearSetup
  * the whole cell is inside the volume and goes through SampleGrid::At (the
  * out-of-domain policy) otherwise.
  */
-inline double AlternativeShearedTrilinear(const SampleGrid& grid,
-  const AlternativeShearedTrilinearSetup& setup, const double x[3], double* g)
+inline double AlternatingShearedTrilinear(const SampleGrid& grid,
+  const AlternatingShearedTrilinearSetup& setup, const double x[3], double* g)
 {
   // Index coordinates: sample (i, j, k) sits at (i + p/2, j + p/2, k).
   const double ic = (x[0] - setup.Origin[0]) * setup.InvSpacing[0];

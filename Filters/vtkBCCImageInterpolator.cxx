@@ -8,7 +8,7 @@
 struct vtkBCCImageInterpolator::Internals
 {
   bcc::ShearedCells Cells;                       // SHEARED_TRILINEAR, from the view
-  bcc::AlternativeShearedTrilinearSetup Storage; // ALTERNATING_SHEARED_TRILINEAR, per volume
+  bcc::AlternatingShearedTrilinearSetup Storage; // ALTERNATING_SHEARED_TRILINEAR, per volume
 };
 
 vtkStandardNewMacro(vtkBCCImageInterpolator);
@@ -93,21 +93,21 @@ void EvaluateSheared(const bcc::SampleGrid& grid, const bcc::ShearedCells& cells
 
 /** Thesis 3.6: one trilinear interpolation in index space. */
 void EvaluateAlternating(const bcc::SampleGrid& grid,
-  const bcc::AlternativeShearedTrilinearSetup& setup, vtkIdType n, const double* xyz,
+  const bcc::AlternatingShearedTrilinearSetup& setup, vtkIdType n, const double* xyz,
   double* values, double* gradients)
 {
   if (gradients)
   {
     for (vtkIdType p = 0; p < n; ++p)
     {
-      values[p] = bcc::AlternativeShearedTrilinear(grid, setup, xyz + 3 * p, gradients + 3 * p);
+      values[p] = bcc::AlternatingShearedTrilinear(grid, setup, xyz + 3 * p, gradients + 3 * p);
     }
   }
   else
   {
     for (vtkIdType p = 0; p < n; ++p)
     {
-      values[p] = bcc::AlternativeShearedTrilinear(grid, setup, xyz + 3 * p, nullptr);
+      values[p] = bcc::AlternatingShearedTrilinear(grid, setup, xyz + 3 * p, nullptr);
     }
   }
 }

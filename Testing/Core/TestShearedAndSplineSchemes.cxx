@@ -193,7 +193,7 @@ void TestShearedTrilinear()
   }
 }
 
-void TestAlternativeSheared()
+void TestAlternatingSheared()
 {
   // The index-space scheme (thesis 3.6) equals the generic sheared scheme
   // with the storage-order cells, inside, near and beyond the boundary, under
@@ -203,7 +203,7 @@ void TestAlternativeSheared()
   w.Grid.Lattice.Spacing[0] = 0.8;
   w.Grid.Lattice.Spacing[1] = 1.3;
   w.Grid.Lattice.Spacing[2] = 0.45;
-  bcc::AlternativeShearedTrilinearSetup setup;
+  bcc::AlternatingShearedTrilinearSetup setup;
   setup.Set(w.Grid);
   const auto cells = bcc::ShearedCells::StorageOrder();
   std::mt19937 rng(11);
@@ -222,7 +222,7 @@ void TestAlternativeSheared()
       double x[3];
       w.Grid.Lattice.LatticeToPosition(L, x);
       double g[3], gL[3];
-      const double v = bcc::AlternativeShearedTrilinear(w.Grid, setup, x, g);
+      const double v = bcc::AlternatingShearedTrilinear(w.Grid, setup, x, g);
       const double ref = bcc::ShearedTrilinear(w.Grid, cells, L, gL);
       if (std::isnan(ref))
       {
@@ -643,7 +643,7 @@ void TestBoxSplineReconstruction()
 int main()
 {
   TestShearedTrilinear();
-  TestAlternativeSheared();
+  TestAlternatingSheared();
   TestBoxSplineKernel();
   TestBoxSplineReconstruction();
   TestBoxSplineAgainstReference();
