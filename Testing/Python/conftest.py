@@ -37,6 +37,18 @@ REPOSITORY = Path(__file__).resolve().parents[2]
 DATA = REPOSITORY / "Testing" / "Data"
 
 
+@pytest.fixture(autouse=True)
+def _restore_global_warning_display():
+    """vtkObject's global warning display is process-wide, and with it off VTK raises
+    no ErrorEvent: a test that switches it off (to silence an expected error) must not
+    hide the errors later tests observe, whatever order the files run in."""
+    from vtkmodules.vtkCommonCore import vtkObject
+
+    display = vtkObject.GetGlobalWarningDisplay()
+    yield
+    vtkObject.SetGlobalWarningDisplay(display)
+
+
 @pytest.fixture(scope="session")
 def data_dir():
     """Testing/Data of this repository."""
