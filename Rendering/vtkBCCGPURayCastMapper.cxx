@@ -43,7 +43,7 @@ int GLSLScheme(int scheme)
   {
     case vtkBCCInterpolatorFactory::NEAREST:
       return 1;
-    case vtkBCCInterpolatorFactory::ALTERNATIVE_SHEARED_TRILINEAR:
+    case vtkBCCInterpolatorFactory::ALTERNATING_SHEARED_TRILINEAR:
       return 2;
     case vtkBCCInterpolatorFactory::BARYCENTRIC:
       return 3;
@@ -132,7 +132,7 @@ public:
 
 //------------------------------------------------------------------------------
 vtkBCCGPURayCastMapper::vtkBCCGPURayCastMapper()
-  : Scheme(vtkBCCInterpolatorFactory::ALTERNATIVE_SHEARED_TRILINEAR)
+  : Scheme(vtkBCCInterpolatorFactory::ALTERNATING_SHEARED_TRILINEAR)
   , Internals(new vtkInternals)
 {
   this->Internals->Coefficients->SetName("BCCBoxSplineCoefficients");
@@ -239,7 +239,7 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   {
     const char* name = vtkBCCInterpolatorFactory::GetSchemeName(effectiveScheme);
     error = std::string("The scheme '") + (name ? name : "?") +
-      "' has no GPU implementation; use nearest, alternative-sheared-trilinear, barycentric, "
+      "' has no GPU implementation; use nearest, alternating-sheared-trilinear, barycentric, "
       "trilinear-2, cosine-bspline or quintic-box-spline.";
   }
   else if (!clone)

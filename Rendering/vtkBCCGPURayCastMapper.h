@@ -22,7 +22,7 @@
  * Reconstruction (Scheme, the vtkBCCInterpolatorFactory numbering; each
  * GLSL scheme follows the CPU kernel of the same name and is tested against
  * it, Shaders/vtkBCCReconstruction*.glsl):
- * - ALTERNATIVE_SHEARED_TRILINEAR (default): thesis 3.6 / 4.5, the index grid
+ * - ALTERNATING_SHEARED_TRILINEAR (default): thesis 3.6 / 4.5, the index grid
  *   inverse-sheared and one hardware trilinear fetch;
  * - NEAREST (1 fetch), BARYCENTRIC (linear box spline, 4), TRILINEAR_2 (linear
  *   DC-spline, 8), COSINE_BSPLINE (trilinear B-splines on both sub-lattices,
@@ -78,7 +78,7 @@ public:
   ///@{
   /**
    * The reconstruction scheme (vtkBCCInterpolatorFactory::Scheme), default
-   * ALTERNATIVE_SHEARED_TRILINEAR. SetSchemeByName takes the factory's names
+   * ALTERNATING_SHEARED_TRILINEAR. SetSchemeByName takes the factory's names
    * and returns false (with an error) for an unknown one.
    */
   vtkSetMacro(Scheme, int);

@@ -26,7 +26,7 @@ import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
 from conftest import DATA
 
 SIZE = 160
-SCHEMES = ["alternative-sheared-trilinear", "nearest", "barycentric", "trilinear-2",
+SCHEMES = ["alternating-sheared-trilinear", "nearest", "barycentric", "trilinear-2",
            "cosine-bspline", "quintic-box-spline"]
 _WINDOWS = []
 
@@ -194,7 +194,7 @@ def test_the_lattice_reading_beats_the_cartesian_reading(bcc):
     stock.SetAutoAdjustSampleDistances(0)
     stock.SetSampleDistance(step)
     stock_rgb = Scene(cartesian, prop, mapper=stock).rgb()
-    truth = ray_cast(bcc, prop, camera, "alternative-sheared-trilinear", step)
+    truth = ray_cast(bcc, prop, camera, "alternating-sheared-trilinear", step)
     assert psnr(ours_rgb, truth) > psnr(stock_rgb, truth) + 3.0
 
 
