@@ -52,22 +52,23 @@
       <IntVectorProperty name="Scheme"
                          command="SetScheme"
                          number_of_elements="1"
-                         default_values="8">
+                         default_values="4">
         <EnumerationDomain name="enum">
+          <Entry value="4" text="Barycentric" />
           <Entry value="8" text="Sheared Trilinear (one fetch)" />
           <Entry value="0" text="Nearest" />
-          <Entry value="4" text="Barycentric" />
           <Entry value="5" text="Trilinear-2" />
           <Entry value="9" text="Cosine-Weighted B-Spline" />
           <Entry value="10" text="Quintic Box Spline" />
         </EnumerationDomain>
         <Documentation>
           Reconstruction of the ray casters on BCC volumes (the schemes the
-          GPU ray caster implements). Sheared Trilinear (default): the index
-          grid inverse-sheared and one hardware trilinear fetch (thesis 3.6,
-          4.5). Nearest, Barycentric (linear box spline), Trilinear-2 (linear
-          DC-spline), Cosine-Weighted B-Spline, Quintic Box Spline
-          (interpolating prefilter; the most accurate, slowest).
+          GPU ray caster implements). Barycentric (default): linear in the
+          lattice's Delaunay tetrahedra (the linear box spline, 4 samples).
+          Sheared Trilinear: the index grid inverse-sheared and one hardware
+          trilinear fetch (thesis 3.6, 4.5; the fastest, coarser). Nearest,
+          Trilinear-2 (linear DC-spline), Cosine-Weighted B-Spline, Quintic
+          Box Spline (interpolating prefilter; the most accurate, slowest).
         </Documentation>
       </IntVectorProperty>
 

@@ -132,7 +132,7 @@ public:
 
 //------------------------------------------------------------------------------
 vtkBCCGPURayCastMapper::vtkBCCGPURayCastMapper()
-  : Scheme(vtkBCCInterpolatorFactory::ALTERNATING_SHEARED_TRILINEAR)
+  : Scheme(vtkBCCInterpolatorFactory::BARYCENTRIC)
   , Internals(new vtkInternals)
 {
   this->Internals->Coefficients->SetName("BCCBoxSplineCoefficients");

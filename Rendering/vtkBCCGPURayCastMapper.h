@@ -22,10 +22,13 @@
  * Reconstruction (Scheme, the vtkBCCInterpolatorFactory numbering; each
  * GLSL scheme follows the CPU kernel of the same name and is tested against
  * it, Shaders/vtkBCCReconstruction*.glsl):
- * - ALTERNATING_SHEARED_TRILINEAR (default): thesis 3.6 / 4.5, the index grid
- *   inverse-sheared and one hardware trilinear fetch;
- * - NEAREST (1 fetch), BARYCENTRIC (linear box spline, 4), TRILINEAR_2 (linear
- *   DC-spline, 8), COSINE_BSPLINE (trilinear B-splines on both sub-lattices,
+ * - BARYCENTRIC (default; linear box spline, 4 fetches): on Marschner-Lobb the
+ *   image quality of the Cartesian trilinear GPU ray caster at 0.707x the
+ *   samples (the suite's CPU default too);
+ * - ALTERNATING_SHEARED_TRILINEAR: thesis 3.6 / 4.5, the index grid
+ *   inverse-sheared and one hardware trilinear fetch (the fastest, about
+ *   twice the RMS error of BARYCENTRIC);
+ * - NEAREST (1 fetch), TRILINEAR_2 (linear DC-spline, 8), COSINE_BSPLINE (trilinear B-splines on both sub-lattices,
  *   4 hardware fetches), QUINTIC_BOX_SPLINE (the coefficients of
  *   vtkBCCQuinticBoxSplineInterpolator, prefilter INTERPOLATING, are uploaded
  *   in place of the samples; up to 64 fetches).
@@ -78,7 +81,7 @@ public:
   ///@{
   /**
    * The reconstruction scheme (vtkBCCInterpolatorFactory::Scheme), default
-   * ALTERNATING_SHEARED_TRILINEAR. SetSchemeByName takes the factory's names
+   * BARYCENTRIC. SetSchemeByName takes the factory's names
    * and returns false (with an error) for an unknown one.
    */
   vtkSetMacro(Scheme, int);

@@ -5,7 +5,7 @@
 Loads the BCCVolume plugin, resamples the Fuel dataset to the equivalent BCC
 lattice (64^3 -> 45x45x90), estimates gradients on it, probes it along a line
 with the quintic box spline, shows it with the "BCC Volume" representation
-(GPU ray casting with the sheared scheme, then projected tetrahedra,
+(GPU ray casting with the barycentric scheme, then projected tetrahedra,
 pre-integrated), saves a screenshot of each, and prints what came out. Without arguments the plugin is looked for where the README's
 install puts it and the screenshot goes to the temporary directory. Rendering
 needs an X display (xvfb-run -a pvbatch ...).

@@ -24,7 +24,7 @@ properties of the pixels and of the mapper:
   STOCK_PSNR_DB[model], pre-integration the closest;
 - with opaque geometry in the view (a sphere), the volume is hidden behind
   it (sphere pixels unchanged, |dRGB| <= 3) and covers it in front of it;
-- the default mapper is the GPU ray caster with the sheared scheme: it draws
+- the default mapper is the GPU ray caster with the barycentric scheme: it draws
   the volume, takes ParaView's blend mode and the Scheme property, equals
   ParaView's 'Volume' on Cartesian data (> 27 dB: the same VTK mapper behind
   vtkSmartVolumeMapper's own sample distance) and
@@ -207,8 +207,8 @@ def exercise(source, label, bcc, expected_tetrahedra):
         place_camera()
 
     # The default mapper: VTK's GPU ray caster sampling the BCC reconstruction.
-    check(rep.Mapper == "GPU Ray Casting" and rep.Scheme == "Sheared Trilinear (one fetch)",
-          "%s: GPU ray casting with the sheared scheme is the default (%s, %s)"
+    check(rep.Mapper == "GPU Ray Casting" and rep.Scheme == "Barycentric",
+          "%s: GPU ray casting with the barycentric scheme is the default (%s, %s)"
           % (label, rep.Mapper, rep.Scheme))
     gpu = screenshot(view, "TestBCCVolumeRepresentation-%s-GPU" % label)
     check(coverage(gpu) > MIN_COVERAGE, "%s, GPU: the volume is drawn (%.1f%% non-background)"
@@ -224,7 +224,7 @@ def exercise(source, label, bcc, expected_tetrahedra):
           "|dRGB| %.2f)" % (label, difference(iso, gpu)))
     rep.Scheme = "Quintic Box Spline"
     spline = screenshot(view, "TestBCCVolumeRepresentation-%s-GPU-spline" % label)
-    rep.Scheme = "Sheared Trilinear (one fetch)"
+    rep.Scheme = "Barycentric"
     if bcc:
         check(difference(spline, gpu) > 0.05,
               "BCC, GPU: the scheme reaches the mapper (mean |dRGB| %.2f)" % difference(spline, gpu))

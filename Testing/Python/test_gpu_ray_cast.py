@@ -194,7 +194,7 @@ def test_the_lattice_reading_beats_the_cartesian_reading(bcc):
     stock.SetAutoAdjustSampleDistances(0)
     stock.SetSampleDistance(step)
     stock_rgb = Scene(cartesian, prop, mapper=stock).rgb()
-    truth = ray_cast(bcc, prop, camera, "alternating-sheared-trilinear", step)
+    truth = ray_cast(bcc, prop, camera, "barycentric", step)
     assert psnr(ours_rgb, truth) > psnr(stock_rgb, truth) + 3.0
 
 
