@@ -400,3 +400,84 @@ def test_odd_first_plane_keeps_its_parity(bcc):
     whole, gpu, wrong = images
     assert psnr(gpu, whole) > 50.0
     assert psnr(wrong, whole) < 45.0
+
+
+def test_gradient_opacity_agrees_with_the_cpu_ray_caster(bcc):
+    """VTK's gradient opacity on the scheme's exact gradient changes the image as the CPU ray
+    caster's gradient opacity on the same scheme does. vtkBCCRayCastMapper applies the
+    function to |grad f| (data units per world unit); VTK's GPU ray caster, as on Cartesian
+    data, to |grad f| times the mean cell spacing."""
+    scene = Scene(bcc, transfer_function())
+    without = scene.rgb()
+    mean_spacing = float(np.mean(bcc.GetSpacing()))
+    cpu_gradient = vtkPiecewiseFunction()
+    gpu_gradient = vtkPiecewiseFunction()
+    for g, a in ((0.0, 0.0), (2.0, 0.2), (6.0, 1.0), (1000.0, 1.0)):
+        cpu_gradient.AddPoint(g, a)
+        gpu_gradient.AddPoint(g * mean_spacing, a)
+    weighted = transfer_function()
+    weighted.SetGradientOpacity(gpu_gradient)
+    gpu = Scene(bcc, weighted)
+    with_gradient = gpu.rgb()
+    cpu_prop = transfer_function()
+    cpu_prop.SetGradientOpacity(cpu_gradient)
+    truth = ray_cast(bcc, cpu_prop, gpu.renderer.GetActiveCamera(), "barycentric",
+                     gpu.mapper.GetLastSampleDistance())
+    assert psnr(with_gradient, without) < 30.0
+    assert psnr(with_gradient, truth) > 33.0
+    assert psnr(with_gradient, truth) > psnr(without, truth) + 6.0
+
+
+def test_two_dimensional_transfer_function(bcc):
+    """TF_2D through the scheme's gradient: a table constant along the gradient axis gives
+    the 1D image; one that hides low gradients changes it."""
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    prop = transfer_function()
+    reference = Scene(bcc, prop).rgb()
+    colour, alpha = prop.GetRGBTransferFunction(), prop.GetScalarOpacity()
+    lo, hi = bcc.GetPointData().GetScalars().GetRange()
+    width, height = 128, 16
+    values = lo + (hi - lo) * (np.arange(width) + 0.5) / width
+    row = np.array([list(colour.GetColor(v)) + [alpha.GetValue(v)] for v in values], np.float32)
+
+    def table(gradient_weight):
+        cells = np.repeat(row[None, :, :], height, axis=0)
+        cells[..., 3] *= gradient_weight[:, None]
+        image = vtkImageData()
+        image.SetDimensions(width, height, 1)
+        array = numpy_to_vtk(cells.reshape(-1, 4).copy(), deep=1)
+        image.GetPointData().SetScalars(array)
+        return image
+
+    flat = transfer_function()
+    flat.SetTransferFunctionMode(vtkVolumeProperty.TF_2D)
+    flat.SetTransferFunction2D(table(np.ones(height, np.float32)))
+    flat_rgb = Scene(bcc, flat).rgb()
+    steep = transfer_function()
+    steep.SetTransferFunctionMode(vtkVolumeProperty.TF_2D)
+    steep.SetTransferFunction2D(table(np.linspace(0.0, 1.0, height, dtype=np.float32) ** 2))
+    steep_rgb = Scene(bcc, steep).rgb()
+    assert psnr(flat_rgb, reference) > 28.0  # the 128-texel table against VTK's 1D tables
+    assert psnr(steep_rgb, reference) < psnr(flat_rgb, reference) - 5.0
+
+
+def test_jittering_and_picking(bcc):
+    from vtkmodules.vtkCommonDataModel import vtkDataObject
+    from vtkmodules.vtkRenderingCore import vtkHardwareSelector
+    prop = transfer_function(opacity=1.0)
+    scene = Scene(bcc, prop)
+    plain = scene.rgb()
+    scene.mapper.SetUseJittering(1)
+    jittered = scene.rgb()
+    assert np.isfinite(jittered).all()
+    assert 30.0 < psnr(jittered, plain) < math.inf
+    # Hardware selection finds the volume where it is drawn and nothing beside it.
+    selector = vtkHardwareSelector()
+    selector.SetRenderer(scene.renderer)
+    selector.SetFieldAssociation(vtkDataObject.FIELD_ASSOCIATION_CELLS)
+    selector.SetArea(SIZE // 2 - 5, SIZE // 2 - 5, SIZE // 2 + 5, SIZE // 2 + 5)
+    hit = selector.Select()
+    assert hit.GetNumberOfNodes() == 1
+    assert hit.GetNode(0).GetProperties().Get(hit.GetNode(0).PROP()) is scene.volume
+    selector.SetArea(0, 0, 4, 4)
+    assert selector.Select().GetNumberOfNodes() == 0
