@@ -1,4 +1,7 @@
-# Every vtkBCC*.cxx here is a class of the module (header of the same name).
+# Every vtkBCC*.cxx here is a class of the module (header of the same name);
+# the wrapped ones are vtkObjects. The helper every mapper holds is installed
+# but not wrapped (not a vtkObject).
+set(nowrap_classes vtkBCCVolumeMapperHelper)
 file(GLOB bcc_rendering_sources CONFIGURE_DEPENDS RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}"
   "${CMAKE_CURRENT_SOURCE_DIR}/vtkBCC*.cxx")
 set(classes)
@@ -6,6 +9,7 @@ foreach (source IN LISTS bcc_rendering_sources)
   get_filename_component(class "${source}" NAME_WE)
   list(APPEND classes "${class}")
 endforeach ()
+list(REMOVE_ITEM classes ${nowrap_classes})
 list(SORT classes)
 
 # GLSL sources of the projected-tetrahedra mapper, embedded as C strings.
@@ -24,5 +28,6 @@ endforeach ()
 
 vtk_module_add_module(BCC::Rendering
   CLASSES ${classes}
+  NOWRAP_CLASSES ${nowrap_classes}
   SOURCES ${shader_sources}
   PRIVATE_HEADERS ${shader_headers} bccCellProjection.h bccPreIntegration.h)

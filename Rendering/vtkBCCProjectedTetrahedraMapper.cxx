@@ -5,6 +5,7 @@
 #include "bccPreIntegration.h"
 #include "vtkBCCGradientFilter.h"
 #include "vtkBCCImageData.h"
+#include "vtkBCCVolumeMapperHelper.h"
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -12,8 +13,6 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
-#include "vtkLight.h"
-#include "vtkLightCollection.h"
 #include "vtkMath.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
@@ -69,67 +68,35 @@ int VertexFloats(bool shading)
   return shading ? 12 : 6;
 }
 
-/** Lights the shaders sum over (directional, eye space). */
+/** Lights the shaders sum over (eye space, see vtkBCCVolumeMapperHelper). */
 constexpr int MaxLights = 8;
 struct EyeLights
 {
   int Count = 0;
-  float Direction[MaxLights][3] = {}; // towards the light
-  float Diffuse[MaxLights][3] = {};   // colour times intensity
+  int Positional[MaxLights] = {};
+  float Vector[MaxLights][3] = {};  // towards the light (directional), or its position
+  float Diffuse[MaxLights][3] = {}; // colour times intensity
   float Specular[MaxLights][3] = {};
 };
 
-/**
- * The renderer's switched-on lights (at most MaxLights) as directions in eye
- * space, as the ray caster uses them; positional lights shine from their
- * position towards their focal point. A white headlight when none is on.
- */
+/** The renderer's lights (the first MaxLights of them) in eye space. */
 EyeLights CollectLights(vtkRenderer* renderer, vtkMatrix4x4* worldToEye)
 {
   EyeLights out;
-  vtkLightCollection* lights = renderer->GetLights();
-  vtkCollectionSimpleIterator it;
-  lights->InitTraversal(it);
-  while (vtkLight* light = lights->GetNextLight(it))
+  for (const auto& light : vtkBCCVolumeMapperHelper::CollectLights(renderer, worldToEye))
   {
-    if (!light->GetSwitch() || light->GetIntensity() <= 0.0 || out.Count == MaxLights)
+    if (out.Count == MaxLights)
     {
-      continue;
+      break;
     }
-    double direction[3] = { 0.0, 0.0, 1.0 };
-    if (!light->LightTypeIsHeadlight())
-    {
-      const double* p = light->GetTransformedPosition();
-      const double* f = light->GetTransformedFocalPoint();
-      const double towards[3] = { p[0] - f[0], p[1] - f[1], p[2] - f[2] };
-      for (int r = 0; r < 3; ++r)
-      {
-        direction[r] = worldToEye->GetElement(r, 0) * towards[0] +
-          worldToEye->GetElement(r, 1) * towards[1] + worldToEye->GetElement(r, 2) * towards[2];
-      }
-      if (vtkMath::Normalize(direction) == 0.0)
-      {
-        direction[0] = direction[1] = 0.0;
-        direction[2] = 1.0;
-      }
-    }
-    const double intensity = light->GetIntensity();
+    out.Positional[out.Count] = light.Positional ? 1 : 0;
     for (int c = 0; c < 3; ++c)
     {
-      out.Direction[out.Count][c] = static_cast<float>(direction[c]);
-      out.Diffuse[out.Count][c] = static_cast<float>(light->GetDiffuseColor()[c] * intensity);
-      out.Specular[out.Count][c] = static_cast<float>(light->GetSpecularColor()[c] * intensity);
+      out.Vector[out.Count][c] = static_cast<float>(light.Vector[c]);
+      out.Diffuse[out.Count][c] = static_cast<float>(light.Diffuse[c]);
+      out.Specular[out.Count][c] = static_cast<float>(light.Specular[c]);
     }
     ++out.Count;
-  }
-  if (out.Count == 0)
-  {
-    out.Count = 1;
-    out.Direction[0][2] = 1.0f;
-    for (int c = 0; c < 3; ++c)
-    {
-      out.Diffuse[0][c] = out.Specular[0][c] = 1.0f;
-    }
   }
   return out;
 }
@@ -156,11 +123,19 @@ struct ClassificationKey
 class vtkBCCProjectedTetrahedraMapper::vtkInternals
 {
 public:
+  explicit vtkInternals(vtkVolumeMapper* mapper)
+    : Helper(mapper)
+  {
+  }
+
+  vtkBCCVolumeMapperHelper Helper;
+
   // ---- the input, analysed when it (or the mapped array) changes
   vtkImageData* Input = nullptr;
   vtkMTimeType InputTime = 0;
   vtkDataArray* Scalars = nullptr;
   vtkMTimeType ScalarsTime = 0;
+  vtkBCCVolumeMapperHelper::Lattice Lattice;
   bool IsBCC = false;
   bool Valid = false;
   int Dimensions[3] = { 0, 0, 0 };
@@ -322,7 +297,7 @@ vtkBCCProjectedTetrahedraMapper::vtkBCCProjectedTetrahedraMapper()
   , ShadingExtinction(0.0)
   , GradientMethod(vtkBCCGradientFilter::CENTRAL_DIFFERENCES_3)
   , GradientArrayName("Gradient")
-  , Internals(new vtkInternals)
+  , Internals(new vtkInternals(this))
 {
 }
 
@@ -420,40 +395,13 @@ double vtkBCCProjectedTetrahedraMapper::GetLastRenderTime()
 }
 bool vtkBCCProjectedTetrahedraMapper::IsRenderingBCC()
 {
-  auto* image = vtkImageData::SafeDownCast(this->GetInput());
-  return image && vtkBCCImageData::HasLatticeDescription(image);
+  return vtkBCCVolumeMapperHelper::IsBCC(this->GetInput());
 }
 
 //------------------------------------------------------------------------------
 double* vtkBCCProjectedTetrahedraMapper::GetBounds()
 {
-  auto* image = vtkImageData::SafeDownCast(this->GetInput());
-  if (!image)
-  {
-    vtkMath::UninitializeBounds(this->Bounds);
-    return this->Bounds;
-  }
-  if (this->GetInputAlgorithm())
-  {
-    this->GetInputAlgorithm()->UpdateInformation();
-    this->GetInputAlgorithm()->Update();
-  }
-  if (image->GetNumberOfPoints() == 0)
-  {
-    vtkMath::UninitializeBounds(this->Bounds);
-    return this->Bounds;
-  }
-  // A BCC view computes BCC-correct bounds (the odd planes' half shift).
-  vtkSmartPointer<vtkBCCImageData> view = vtkBCCImageData::GetBCCView(image);
-  if (view)
-  {
-    view->GetBounds(this->Bounds);
-  }
-  else
-  {
-    image->GetBounds(this->Bounds);
-  }
-  return this->Bounds;
+  return this->Internals->Helper.ComputeBounds(this->Bounds);
 }
 
 void vtkBCCProjectedTetrahedraMapper::GetBounds(double bounds[6])
@@ -478,7 +426,8 @@ bool vtkBCCProjectedTetrahedraMapper::vtkInternals::Analyse(
   in->NormalsValid = false;
   in->PreIntegrationValid = false;
   in->TetrahedronCount = 0;
-  in->IsBCC = vtkBCCImageData::HasLatticeDescription(image);
+  in->Lattice = vtkBCCVolumeMapperHelper::GetLattice(image);
+  in->IsBCC = in->Lattice.IsBCC;
   image->GetDimensions(in->Dimensions);
   image->GetExtent(in->Extent);
   image->GetOrigin(in->Origin);
@@ -489,22 +438,10 @@ bool vtkBCCProjectedTetrahedraMapper::vtkInternals::Analyse(
   {
     return false;
   }
-  // Scalar range over the finite samples of component 0.
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (std::int64_t id = 0; id < n; ++id)
-  {
-    const double v = scalars->GetComponent(id, 0);
-    if (std::isfinite(v))
-    {
-      lo = std::min(lo, v);
-      hi = std::max(hi, v);
-    }
-  }
-  if (!(lo <= hi))
-  {
-    lo = 0.0;
-    hi = 1.0;
-  }
+  // Scalar range over the finite samples of component 0 ([0, 1] when none is).
+  double range[2] = { 0.0, 1.0 };
+  vtkBCCVolumeMapperHelper::GetFiniteRange(scalars, 0, range);
+  double lo = range[0], hi = range[1];
   if (hi == lo)
   {
     hi = lo + 1.0;
@@ -532,7 +469,7 @@ bool vtkBCCProjectedTetrahedraMapper::vtkInternals::Analyse(
   const std::int64_t nx = in->Dimensions[0], ny = in->Dimensions[1], nz = in->Dimensions[2];
   if (in->IsBCC)
   {
-    in->FirstPrimaryPlane = (in->Extent[4] & 1) ? 1 : 0;
+    in->FirstPrimaryPlane = in->Lattice.FirstPlaneParity;
     in->ComplexCount[0] = nx;
     in->ComplexCount[1] = ny;
     in->ComplexCount[2] = nz > in->FirstPrimaryPlane ? (nz - in->FirstPrimaryPlane + 1) / 2 : 0;
@@ -588,27 +525,14 @@ void vtkBCCProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* v
     vtkErrorMacro("vtkBCCProjectedTetrahedraMapper needs an OpenGL render window.");
     return;
   }
-  vtkImageData* image = vtkImageData::SafeDownCast(this->GetInput());
-  if (!image)
+  vtkBCCVolumeMapperHelper::Input input;
+  if (!in.Helper.PrepareInput(true, input))
   {
-    vtkErrorMacro("No vtkImageData input.");
-    return;
-  }
-  if (this->GetInputAlgorithm())
-  {
-    this->GetInputAlgorithm()->Update();
-  }
-  int cellFlag = 0;
-  vtkDataArray* scalars = this->GetScalars(image, this->ScalarMode, this->ArrayAccessMode,
-    this->ArrayId, this->ArrayName, cellFlag);
-  if (!scalars || cellFlag)
-  {
-    vtkErrorMacro("The projected-tetrahedra mapper needs point scalars.");
     return;
   }
   try
   {
-    this->RenderVolume(renderer, volume, image, scalars);
+    this->RenderVolume(renderer, volume, input.Image, input.Scalars);
   }
   catch (const std::bad_alloc&)
   {
@@ -636,9 +560,8 @@ void vtkBCCProjectedTetrahedraMapper::vtkInternals::PrepareNormals(
     if (this->IsBCC)
     {
       vtkNew<vtkBCCGradientFilter> filter;
-      vtkSmartPointer<vtkBCCImageData> view = vtkBCCImageData::GetBCCView(image);
       vtkNew<vtkImageData> copy;
-      copy->ShallowCopy(view);
+      copy->ShallowCopy(this->Lattice.View);
       copy->GetPointData()->SetScalars(this->Scalars);
       filter->SetInputData(copy);
       filter->SetMethod(method);
@@ -1144,7 +1067,8 @@ void vtkBCCProjectedTetrahedraMapper::vtkInternals::Draw(vtkBCCProjectedTetrahed
     normalMatrix->Invert();
     program->SetUniformMatrix("normalMatrix", normalMatrix);
     program->SetUniformi("lightCount", lights.Count);
-    program->SetUniform3fv("lightDirection", MaxLights, lights.Direction);
+    program->SetUniform1iv("lightPositional", MaxLights, lights.Positional);
+    program->SetUniform3fv("lightVector", MaxLights, lights.Vector);
     program->SetUniform3fv("lightDiffuse", MaxLights, lights.Diffuse);
     program->SetUniform3fv("lightSpecular", MaxLights, lights.Specular);
     program->SetUniformf("ambient", static_cast<float>(property->GetAmbient(0)));

@@ -65,8 +65,11 @@
  *   PreIntegrationScalarResolution x PreIntegrationLengthResolution.
  *
  * Shading (when the vtkVolumeProperty's Shade is on; thesis section 5.9),
- * with the property's Ambient, Diffuse, Specular and SpecularPower, the
- * first switched-on light of the renderer (a headlight if none), two-sided:
+ * with the property's Ambient, Diffuse, Specular and SpecularPower, summed
+ * over the renderer's switched-on lights (the first 8; directional lights,
+ * and positional ones as point lights without attenuation or cone, as
+ * vtkBCCVolumeMapperHelper collects them; a white headlight if none is on),
+ * two-sided:
  * - PRE_INTEGRATION_GOURAUD: lighting per vertex, interpolated, modulating
  *   the optical model's colour; the highlight is added afterwards.
  * - PRE_INTEGRATION_PHONG: the normals are interpolated and the lighting

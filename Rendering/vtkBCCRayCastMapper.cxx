@@ -6,13 +6,12 @@
 #include "vtkBCCImageData.h"
 #include "vtkBCCInterpolator.h"
 #include "vtkBCCInterpolatorFactory.h"
+#include "vtkBCCVolumeMapperHelper.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
-#include "vtkLight.h"
-#include "vtkLightCollection.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
@@ -101,13 +100,7 @@ struct Table2D
   }
 };
 
-struct LightSource
-{
-  bool Positional = false;
-  double Vector[3] = { 0.0, 0.0, 1.0 }; // direction towards the light, or its position
-  double Diffuse[3] = { 1.0, 1.0, 1.0 };
-  double Specular[3] = { 1.0, 1.0, 1.0 };
-};
+using LightSource = vtkBCCVolumeMapperHelper::Light; // data coordinates
 
 /** Everything one frame needs, set up on the calling thread. */
 struct Frame
@@ -319,6 +312,12 @@ void Tabulate(vtkPiecewiseFunction* f, Table1D& table)
 //------------------------------------------------------------------------------
 struct vtkBCCRayCastMapper::Internals
 {
+  explicit Internals(vtkVolumeMapper* mapper)
+    : Helper(mapper)
+  {
+  }
+
+  vtkBCCVolumeMapperHelper Helper;
   vtkSmartPointer<vtkBCCInterpolator> DefaultInterpolator;
   vtkSmartPointer<vtkBCCInterpolator> GradientInterpolators[3];
 
@@ -347,7 +346,7 @@ vtkBCCRayCastMapper::vtkBCCRayCastMapper()
   , EarlyRayTerminationThreshold(0.99)
   , GradientSource(GRADIENT_FROM_INTERPOLATOR)
   , GradientArrayName("Gradient")
-  , Internal(new Internals)
+  , Internal(new Internals(this))
   , DisplayHelper(vtkRayCastImageDisplayHelper::New())
 {
 }
@@ -375,37 +374,10 @@ void vtkBCCRayCastMapper::SetGradientArrayName(const char* name)
   }
 }
 
-namespace
-{
-/** The physical bounds of the samples of an image (BCC or Cartesian). */
-void SampleBounds(vtkImageData* image, double bounds[6])
-{
-  // A BCC view computes BCC-correct bounds (the odd planes' half shift).
-  if (vtkSmartPointer<vtkBCCImageData> view = vtkBCCImageData::GetBCCView(image))
-  {
-    view->GetBounds(bounds);
-    return;
-  }
-  image->GetBounds(bounds);
-}
-}
-
 //------------------------------------------------------------------------------
 double* vtkBCCRayCastMapper::GetBounds()
 {
-  auto* image = vtkImageData::SafeDownCast(this->GetInput());
-  if (!image || image->GetNumberOfPoints() == 0)
-  {
-    vtkMath::UninitializeBounds(this->Bounds);
-    return this->Bounds;
-  }
-  if (this->GetInputAlgorithm())
-  {
-    this->GetInputAlgorithm()->UpdateInformation();
-    this->GetInputAlgorithm()->Update();
-  }
-  SampleBounds(image, this->Bounds);
-  return this->Bounds;
+  return this->Internal->Helper.ComputeBounds(this->Bounds);
 }
 
 //------------------------------------------------------------------------------
@@ -426,10 +398,7 @@ double vtkBCCRayCastMapper::GetEffectiveSampleDistance()
   {
     return 0.0;
   }
-  const double* s = image->GetSpacing();
-  const double t = vtkBCCImageData::HasLatticeDescription(image)
-    ? std::min({ s[0], s[1], 2.0 * s[2] })
-    : std::min({ s[0], s[1], s[2] });
+  const double t = vtkBCCVolumeMapperHelper::GetLattice(image).GetSmallestCubeEdge();
   return t > 0.0 && std::isfinite(t) ? 0.5 * t : 0.0;
 }
 
@@ -443,20 +412,16 @@ void vtkBCCRayCastMapper::ReleaseGraphicsResources(vtkWindow* window)
 }
 
 //------------------------------------------------------------------------------
-// Everything shared by Render() and RenderToImage(): validates the input and
-// property, prepares the field, the tables and the rays' geometry, casts the
-// rays and writes premultiplied RGBA (4 floats per pixel, rows upwards).
+// Everything shared by Render() and RenderToImage() once the input is
+// prepared: validates the property, prepares the field, the tables and the
+// rays' geometry, casts the rays and writes premultiplied RGBA (4 floats per
+// pixel, rows upwards).
 // `dataToNDC` maps data coordinates to normalized device coordinates,
 // `viewDirection` and the lights (Internal->Lights) are in data coordinates.
-bool vtkBCCRayCastMapper::CastRays(vtkVolumeProperty* property, vtkMatrix4x4* dataToNDC,
-  const double viewDirection[3], int width, int height, bool texelCentresSpanViewport, float* rgba)
+bool vtkBCCRayCastMapper::CastRays(vtkImageData* image, vtkVolumeProperty* property,
+  vtkMatrix4x4* dataToNDC, const double viewDirection[3], int width, int height,
+  bool texelCentresSpanViewport, float* rgba)
 {
-  auto* image = vtkImageData::SafeDownCast(this->GetInput());
-  if (!image || image->GetNumberOfPoints() == 0)
-  {
-    vtkErrorMacro("The ray caster needs a non-empty vtkImageData input.");
-    return false;
-  }
   if (!property)
   {
     vtkErrorMacro("The ray caster needs a vtkVolumeProperty.");
@@ -473,7 +438,7 @@ bool vtkBCCRayCastMapper::CastRays(vtkVolumeProperty* property, vtkMatrix4x4* da
   frame.TexelCentresSpanViewport = texelCentresSpanViewport;
   frame.Termination = this->EarlyRayTerminationThreshold;
   frame.Lights = this->Internal->Lights;
-  SampleBounds(image, frame.Bounds);
+  vtkBCCVolumeMapperHelper::GetSampleBounds(image, frame.Bounds);
   frame.Step = this->GetEffectiveSampleDistance();
   if (!(frame.Step > 0.0) || !std::isfinite(frame.Step))
   {
@@ -760,7 +725,7 @@ vtkBCCInterpolator* vtkBCCRayCastMapper::PrepareInterpolator(
   vtkImageData* image, const double viewDirection[3], bool needsGradient)
 {
   Internals& internal = *this->Internal;
-  const bool isBCC = vtkBCCImageData::HasLatticeDescription(image);
+  const bool isBCC = vtkBCCVolumeMapperHelper::IsBCC(image);
   vtkBCCInterpolator* interpolator = this->Interpolator;
   if (!interpolator)
   {
@@ -840,38 +805,12 @@ vtkBCCInterpolator* vtkBCCRayCastMapper::PrepareInterpolator(
 
 namespace
 {
-/** Direction d (world) carried into data coordinates by `worldToData`, unit length. */
-void DirectionToData(vtkMatrix4x4* worldToData, const double d[3], double out[3])
-{
-  for (int r = 0; r < 3; ++r)
-  {
-    out[r] = worldToData->GetElement(r, 0) * d[0] + worldToData->GetElement(r, 1) * d[1] +
-      worldToData->GetElement(r, 2) * d[2];
-  }
-  vtkMath::Normalize(out);
-}
-
-/** A white directional light at the camera (VTK's headlight). */
-LightSource Headlight(vtkCamera* camera, vtkMatrix4x4* worldToData)
-{
-  LightSource light;
-  double towards[3];
-  const double* position = camera->GetPosition();
-  const double* focal = camera->GetFocalPoint();
-  for (int a = 0; a < 3; ++a)
-  {
-    towards[a] = position[a] - focal[a];
-  }
-  DirectionToData(worldToData, towards, light.Vector);
-  return light;
-}
-
 /** The camera's direction of projection in data coordinates. */
 void ViewDirectionInData(vtkCamera* camera, vtkMatrix4x4* worldToData, double out[3])
 {
   double dop[3];
   camera->GetDirectionOfProjection(dop);
-  DirectionToData(worldToData, dop, out);
+  vtkBCCVolumeMapperHelper::TransformDirection(worldToData, dop, out);
 }
 }
 
@@ -889,14 +828,15 @@ vtkImageData* vtkBCCRayCastMapper::RenderToImage(
     vtkErrorMacro("The image size must be positive, got " << width << " x " << height << ".");
     return nullptr;
   }
-  if (this->GetInputAlgorithm())
+  vtkBCCVolumeMapperHelper::Input input;
+  if (!this->Internal->Helper.PrepareInput(!this->AnalyticField, input))
   {
-    this->GetInputAlgorithm()->Update();
+    return nullptr;
   }
   vtkNew<vtkMatrix4x4> identity;
   double viewDirection[3];
   ViewDirectionInData(camera, identity, viewDirection);
-  this->Internal->Lights.assign(1, Headlight(camera, identity));
+  this->Internal->Lights.assign(1, vtkBCCVolumeMapperHelper::Headlight(camera, identity));
   vtkMatrix4x4* dataToNDC = camera->GetCompositeProjectionTransformMatrix(
     static_cast<double>(width) / height, -1.0, 1.0);
 
@@ -904,7 +844,7 @@ vtkImageData* vtkBCCRayCastMapper::RenderToImage(
   rgba->SetName("RGBA");
   rgba->SetNumberOfComponents(4);
   rgba->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
-  if (!this->CastRays(property, dataToNDC, viewDirection, width, height, false,
+  if (!this->CastRays(input.Image, property, dataToNDC, viewDirection, width, height, false,
         rgba->GetPointer(0)))
   {
     return nullptr;
@@ -928,9 +868,10 @@ void vtkBCCRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
     vtkErrorMacro("No vtkRayCastImageDisplayHelper implementation is available to draw the image.");
     return;
   }
-  if (this->GetInputAlgorithm())
+  vtkBCCVolumeMapperHelper::Input input;
+  if (!this->Internal->Helper.PrepareInput(!this->AnalyticField, input))
   {
-    this->GetInputAlgorithm()->Update();
+    return;
   }
   int width, height, x0, y0;
   renderer->GetTiledSizeAndOrigin(&width, &height, &x0, &y0);
@@ -948,53 +889,12 @@ void vtkBCCRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
 
   double viewDirection[3];
   ViewDirectionInData(camera, worldToData, viewDirection);
-  std::vector<LightSource>& lights = this->Internal->Lights;
-  lights.clear();
-  vtkLightCollection* collection = renderer->GetLights();
-  vtkCollectionSimpleIterator it;
-  collection->InitTraversal(it);
-  while (vtkLight* light = collection->GetNextLight(it))
-  {
-    if (!light->GetSwitch() || light->GetIntensity() <= 0.0)
-    {
-      continue;
-    }
-    LightSource source;
-    const double* position = light->GetTransformedPosition();
-    if (light->GetPositional())
-    {
-      source.Positional = true;
-      const double p[4] = { position[0], position[1], position[2], 1.0 };
-      double q[4];
-      worldToData->MultiplyPoint(p, q);
-      for (int a = 0; a < 3; ++a)
-      {
-        source.Vector[a] = q[3] != 0.0 ? q[a] / q[3] : q[a];
-      }
-    }
-    else
-    {
-      const double* focal = light->GetTransformedFocalPoint();
-      const double towards[3] = { position[0] - focal[0], position[1] - focal[1],
-        position[2] - focal[2] };
-      DirectionToData(worldToData, towards, source.Vector);
-    }
-    for (int a = 0; a < 3; ++a)
-    {
-      source.Diffuse[a] = light->GetDiffuseColor()[a] * light->GetIntensity();
-      source.Specular[a] = light->GetSpecularColor()[a] * light->GetIntensity();
-    }
-    lights.push_back(source);
-  }
-  if (lights.empty())
-  {
-    lights.push_back(Headlight(camera, worldToData));
-  }
+  this->Internal->Lights = vtkBCCVolumeMapperHelper::CollectLights(renderer, worldToData);
 
   std::vector<float>& image = this->Internal->Image;
   image.resize(static_cast<size_t>(4) * width * height);
-  if (!this->CastRays(
-        volume->GetProperty(), dataToNDC, viewDirection, width, height, true, image.data()))
+  if (!this->CastRays(input.Image, volume->GetProperty(), dataToNDC, viewDirection, width, height,
+        true, image.data()))
   {
     return;
   }

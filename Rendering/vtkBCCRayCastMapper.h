@@ -36,10 +36,12 @@
  *   rendering", IEEE TVCG 1(2), 1995: the transparency of a homogeneous
  *   segment is exponential in its length).
  * - Shading (when the property's Shade is on): Phong with the property's
- *   Ambient, Diffuse, Specular and SpecularPower and the renderer's switched-on
- *   lights (directional lights, or positional ones without attenuation or
- *   cone), two-sided (the normal is the gradient direction turned towards
- *   the viewer). RenderToImage() uses a white headlight. A sample whose
+ *   Ambient, Diffuse, Specular and SpecularPower, summed over the renderer's
+ *   switched-on lights (directional lights, and positional ones as point
+ *   lights without attenuation or cone, as vtkBCCVolumeMapperHelper collects
+ *   them; a white headlight if none is on), two-sided (the normal is the
+ *   gradient direction turned towards the viewer). RenderToImage() uses a
+ *   white headlight. A sample whose
  *   gradient vanishes gets ambient plus diffuse light, as if lit head-on.
  * - Cameras: orthographic and perspective; pixel (i, j) is the ray through
  *   the normalized device coordinates (2 (i + 0.5) / width - 1,
@@ -194,7 +196,7 @@ private:
   vtkBCCRayCastMapper(const vtkBCCRayCastMapper&) = delete;
   void operator=(const vtkBCCRayCastMapper&) = delete;
 
-  bool CastRays(vtkVolumeProperty* property, vtkMatrix4x4* dataToNDC,
+  bool CastRays(vtkImageData* image, vtkVolumeProperty* property, vtkMatrix4x4* dataToNDC,
     const double viewDirection[3], int width, int height, bool texelCentresSpanViewport,
     float* rgba);
   vtkBCCInterpolator* PrepareInterpolator(

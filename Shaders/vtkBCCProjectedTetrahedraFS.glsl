@@ -12,6 +12,7 @@ in vec3 fragLightSpecular;
 #elif BCC_SHADING == 2
 in vec3 fragNormal;
 in vec3 fragView;
+in vec3 fragEye;
 #elif BCC_SHADING == 3
 in vec4 fragShadingRamp;
 #endif
@@ -27,7 +28,8 @@ uniform vec3 shadingTableSize;
 #endif
 #if BCC_SHADING
 uniform int lightCount;
-uniform vec3 lightDirection[8];
+uniform int lightPositional[8];
+uniform vec3 lightVector[8]; // as in the vertex shader
 uniform vec3 lightDiffuse[8];
 uniform vec3 lightSpecular[8];
 uniform float ambient;
@@ -37,6 +39,20 @@ uniform float specularPower;
 #endif
 
 out vec4 fragOutput0;
+
+#if BCC_SHADING == 2
+// Unit direction from p towards light i; zero at a point light's position.
+vec3 TowardsLight(int i, vec3 p)
+{
+  if (lightPositional[i] == 0)
+  {
+    return lightVector[i];
+  }
+  vec3 d = lightVector[i] - p;
+  float len = length(d);
+  return len > 0.0 ? d / len : vec3(0.0);
+}
+#endif
 
 vec3 TableCoordinates(vec3 p, vec3 size)
 {
@@ -71,8 +87,9 @@ void main()
       lit += diffuse * lightDiffuse[i]; // as if lit head-on
       continue;
     }
-    float nl = max(dot(n, lightDirection[i]), 0.0);
-    vec3 r = 2.0 * nl * n - lightDirection[i];
+    vec3 l = TowardsLight(i, fragEye);
+    float nl = max(dot(n, l), 0.0);
+    vec3 r = 2.0 * nl * n - l;
     float rv = max(dot(r, v), 0.0);
     lit += diffuse * nl * lightDiffuse[i];
     highlight += (nl > 0.0 && rv > 0.0 ? specular * pow(rv, specularPower) : 0.0) * lightSpecular[i];

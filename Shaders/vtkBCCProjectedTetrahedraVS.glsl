@@ -19,9 +19,12 @@ uniform sampler2D transferFunction;
 uniform float transferFunctionSize;
 #if BCC_SHADING
 uniform mat3 normalMatrix;
-// Directional lights in eye space (towards the light), colour x intensity.
+// Lights in eye space, colour x intensity: directional ones (lightVector is
+// the unit direction towards the light) and point lights (lightVector is the
+// position), as vtkBCCVolumeMapperHelper collects them.
 uniform int lightCount;
-uniform vec3 lightDirection[8];
+uniform int lightPositional[8];
+uniform vec3 lightVector[8];
 uniform vec3 lightDiffuse[8];
 uniform vec3 lightSpecular[8];
 uniform float ambient;
@@ -38,6 +41,7 @@ out vec3 fragLightSpecular; // added, times the opacity
 #elif BCC_SHADING == 2
 out vec3 fragNormal;
 out vec3 fragView;
+out vec3 fragEye;
 #elif BCC_SHADING == 3
 out vec4 fragShadingRamp; // (n.l)_f, (n.l)_b, (n.h)^k_f, (n.h)^k_b, summed over the lights
 #endif
@@ -59,6 +63,18 @@ vec3 ViewerNormal(vec3 n, vec3 v)
   }
   n /= len;
   return dot(n, v) < 0.0 ? -n : n;
+}
+
+// Unit direction from p towards light i; zero at a point light's position.
+vec3 TowardsLight(int i, vec3 p)
+{
+  if (lightPositional[i] == 0)
+  {
+    return lightVector[i];
+  }
+  vec3 d = lightVector[i] - p;
+  float len = length(d);
+  return len > 0.0 ? d / len : vec3(0.0);
 }
 #endif
 
@@ -92,8 +108,9 @@ void main()
       fragLightDiffuse += diffuse * lightDiffuse[i]; // as if lit head-on
       continue;
     }
-    float nl = max(dot(n, lightDirection[i]), 0.0);
-    vec3 r = 2.0 * nl * n - lightDirection[i];
+    vec3 l = TowardsLight(i, vertexEye);
+    float nl = max(dot(n, l), 0.0);
+    vec3 r = 2.0 * nl * n - l;
     float rv = max(dot(r, v), 0.0);
     fragLightDiffuse += diffuse * nl * lightDiffuse[i];
     fragLightSpecular += (nl > 0.0 && rv > 0.0 ? specular * pow(rv, specularPower) : 0.0) * lightSpecular[i];
@@ -101,16 +118,22 @@ void main()
 #elif BCC_SHADING == 2
   fragNormal = nf + nb;
   fragView = v;
+  fragEye = vertexEye;
 #elif BCC_SHADING == 3
   vec3 f = ViewerNormal(nf, v);
   vec3 b = ViewerNormal(nb, v);
   vec4 ramp4 = vec4(0.0);
   for (int i = 0; i < lightCount; ++i)
   {
-    vec3 h = normalize(lightDirection[i] + v);
+    vec3 l = TowardsLight(i, vertexEye);
+    if (l == vec3(0.0))
+    {
+      continue;
+    }
+    vec3 h = normalize(l + v);
     float wd = dot(lightDiffuse[i], vec3(1.0 / 3.0));
     float ws = dot(lightSpecular[i], vec3(1.0 / 3.0));
-    ramp4 += vec4(wd * max(dot(f, lightDirection[i]), 0.0), wd * max(dot(b, lightDirection[i]), 0.0),
+    ramp4 += vec4(wd * max(dot(f, l), 0.0), wd * max(dot(b, l), 0.0),
       ws * pow(max(dot(f, h), 0.0), specularPower), ws * pow(max(dot(b, h), 0.0), specularPower));
   }
   fragShadingRamp = min(ramp4, vec4(1.0));

@@ -1,0 +1,231 @@
+#include "vtkBCCVolumeMapperHelper.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkBCCImageData.h"
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
+#include "vtkRenderer.h"
+#include "vtkVolumeMapper.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+//------------------------------------------------------------------------------
+vtkBCCVolumeMapperHelper::vtkBCCVolumeMapperHelper(vtkVolumeMapper* mapper)
+  : Mapper(mapper)
+{
+}
+
+//------------------------------------------------------------------------------
+double vtkBCCVolumeMapperHelper::Lattice::GetSmallestCubeEdge() const
+{
+  return std::min({ this->CubeEdge[0], this->CubeEdge[1], this->CubeEdge[2] });
+}
+
+//------------------------------------------------------------------------------
+bool vtkBCCVolumeMapperHelper::IsBCC(vtkDataObject* object)
+{
+  return object && vtkBCCImageData::HasLatticeDescription(object);
+}
+
+//------------------------------------------------------------------------------
+vtkBCCVolumeMapperHelper::Lattice vtkBCCVolumeMapperHelper::GetLattice(vtkImageData* image)
+{
+  Lattice lattice;
+  if (!image)
+  {
+    return lattice;
+  }
+  image->GetSpacing(lattice.CubeEdge);
+  std::copy_n(lattice.CubeEdge, 3, lattice.EquivalentCartesianSpacing);
+  lattice.View = vtkBCCImageData::GetBCCView(image);
+  lattice.IsBCC = lattice.View != nullptr;
+  if (lattice.IsBCC)
+  {
+    lattice.FirstPlaneParity = vtkBCCImageData::GetSubLatticeOfPlane(image->GetExtent()[4]);
+    lattice.CubeEdge[2] *= 2.0;
+    lattice.View->GetEquivalentCartesianSpacing(lattice.EquivalentCartesianSpacing);
+  }
+  return lattice;
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCVolumeMapperHelper::GetSampleBounds(vtkImageData* image, double bounds[6])
+{
+  // A BCC view computes BCC-correct bounds (the odd planes' half shift).
+  if (vtkSmartPointer<vtkBCCImageData> view = vtkBCCImageData::GetBCCView(image))
+  {
+    view->GetBounds(bounds);
+    return;
+  }
+  image->GetBounds(bounds);
+}
+
+//------------------------------------------------------------------------------
+double* vtkBCCVolumeMapperHelper::ComputeBounds(double bounds[6])
+{
+  if (vtkAlgorithm* algorithm = this->Mapper->GetInputAlgorithm())
+  {
+    algorithm->UpdateInformation();
+    algorithm->Update();
+  }
+  auto* image = vtkImageData::SafeDownCast(this->Mapper->GetInput());
+  if (!image || image->GetNumberOfPoints() == 0)
+  {
+    vtkMath::UninitializeBounds(bounds);
+    return bounds;
+  }
+  GetSampleBounds(image, bounds);
+  return bounds;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBCCVolumeMapperHelper::PrepareInput(bool requireScalars, Input& input)
+{
+  vtkVolumeMapper* mapper = this->Mapper;
+  input = Input();
+  if (vtkAlgorithm* algorithm = mapper->GetInputAlgorithm())
+  {
+    algorithm->Update();
+  }
+  auto* image = vtkImageData::SafeDownCast(mapper->GetInput());
+  if (!image)
+  {
+    vtkErrorWithObjectMacro(mapper, "No vtkImageData input.");
+    return false;
+  }
+  if (image->GetNumberOfPoints() == 0)
+  {
+    vtkErrorWithObjectMacro(mapper, "The input is empty (no points).");
+    return false;
+  }
+  int cellFlag = 0;
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(image, mapper->GetScalarMode(),
+    mapper->GetArrayAccessMode(), mapper->GetArrayId(), mapper->GetArrayName(), cellFlag);
+  if (requireScalars && !scalars)
+  {
+    vtkErrorWithObjectMacro(mapper, "The input has no scalars to render (scalar mode " << mapper->GetScalarModeAsString()
+        << ").");
+    return false;
+  }
+  if (requireScalars && cellFlag)
+  {
+    vtkErrorWithObjectMacro(mapper, "The mapper renders point scalars, not cell scalars.");
+    return false;
+  }
+  input.Image = image;
+  input.Scalars = cellFlag ? nullptr : scalars;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBCCVolumeMapperHelper::GetFiniteRange(
+  vtkDataArray* scalars, int component, double range[2])
+{
+  if (!scalars || component < 0 || component >= scalars->GetNumberOfComponents())
+  {
+    return false;
+  }
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  const vtkIdType n = scalars->GetNumberOfTuples();
+  for (vtkIdType id = 0; id < n; ++id)
+  {
+    const double v = scalars->GetComponent(id, component);
+    if (std::isfinite(v))
+    {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  }
+  if (!(lo <= hi))
+  {
+    return false;
+  }
+  range[0] = lo;
+  range[1] = hi;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+double vtkBCCVolumeMapperHelper::TransformDirection(
+  vtkMatrix4x4* matrix, const double d[3], double out[3])
+{
+  for (int r = 0; r < 3; ++r)
+  {
+    out[r] = matrix->GetElement(r, 0) * d[0] + matrix->GetElement(r, 1) * d[1] +
+      matrix->GetElement(r, 2) * d[2];
+  }
+  return vtkMath::Normalize(out);
+}
+
+//------------------------------------------------------------------------------
+vtkBCCVolumeMapperHelper::Light vtkBCCVolumeMapperHelper::Headlight(
+  vtkCamera* camera, vtkMatrix4x4* worldToTarget)
+{
+  Light light;
+  const double* position = camera->GetPosition();
+  const double* focal = camera->GetFocalPoint();
+  const double towards[3] = { position[0] - focal[0], position[1] - focal[1],
+    position[2] - focal[2] };
+  TransformDirection(worldToTarget, towards, light.Vector);
+  return light;
+}
+
+//------------------------------------------------------------------------------
+std::vector<vtkBCCVolumeMapperHelper::Light> vtkBCCVolumeMapperHelper::CollectLights(
+  vtkRenderer* renderer, vtkMatrix4x4* worldToTarget)
+{
+  std::vector<Light> lights;
+  vtkLightCollection* collection = renderer->GetLights();
+  vtkCollectionSimpleIterator it;
+  collection->InitTraversal(it);
+  while (vtkLight* light = collection->GetNextLight(it))
+  {
+    if (!light->GetSwitch() || light->GetIntensity() <= 0.0)
+    {
+      continue;
+    }
+    Light source;
+    double position[3], focal[3];
+    light->GetTransformedPosition(position);
+    if (light->GetPositional())
+    {
+      source.Positional = true;
+      const double p[4] = { position[0], position[1], position[2], 1.0 };
+      double q[4];
+      worldToTarget->MultiplyPoint(p, q);
+      for (int a = 0; a < 3; ++a)
+      {
+        source.Vector[a] = q[3] != 0.0 ? q[a] / q[3] : q[a];
+      }
+    }
+    else
+    {
+      light->GetTransformedFocalPoint(focal);
+      const double towards[3] = { position[0] - focal[0], position[1] - focal[1],
+        position[2] - focal[2] };
+      if (TransformDirection(worldToTarget, towards, source.Vector) == 0.0)
+      {
+        continue; // no direction: the light shines nowhere
+      }
+    }
+    const double intensity = light->GetIntensity();
+    for (int a = 0; a < 3; ++a)
+    {
+      source.Diffuse[a] = light->GetDiffuseColor()[a] * intensity;
+      source.Specular[a] = light->GetSpecularColor()[a] * intensity;
+    }
+    lights.push_back(source);
+  }
+  if (lights.empty())
+  {
+    lights.push_back(Headlight(renderer->GetActiveCamera(), worldToTarget));
+  }
+  return lights;
+}

@@ -1,0 +1,156 @@
+/**
+ * @class   vtkBCCVolumeMapperHelper
+ * @brief   what every BCC volume mapper needs, held by the mapper
+ *
+ * A small helper that each BCC volume mapper holds (composition, not a base
+ * class: a mapper may have to derive from a VTK mapper such as
+ * vtkOpenGLGPUVolumeRayCastMapper). It is constructed with the mapper it
+ * serves, reads that mapper's input and scalar selection, and reports errors
+ * as that mapper (so ErrorEvent observers on the mapper see them). It is not
+ * a vtkObject and not wrapped.
+ *
+ * - Lattice view (GetLattice()): whether an image is BCC (a vtkBCCImageData or
+ *   a plain vtkImageData carrying the field-data lattice description of
+ *   vtkBCCImageData::HasLatticeDescription()), the vtkBCCImageData view, the
+ *   parity of its first plane (absolute extent index k mod 2), the cube edges
+ *   and the equivalent Cartesian spacing.
+ * - Bounds (ComputeBounds()): brings the input up to date and returns the
+ *   bounds of its samples, the odd planes' half shift included on BCC;
+ *   uninitialised bounds (vtkMath::UninitializeBounds) without a vtkImageData
+ *   input or for an input without points.
+ * - Input analysis (PrepareInput()): the same checks in the same order for
+ *   every mapper: (1) the input algorithm is updated, (2) the input is a
+ *   vtkImageData, (3) it has points, (4) when scalars are required, the
+ *   mapper's scalars (vtkAbstractMapper::GetScalars with its ScalarMode,
+ *   ArrayAccessMode, ArrayId and ArrayName) exist and are point data. Each
+ *   refusal is one clear error. GetFiniteRange() gives the range of the finite
+ *   values of a component.
+ * - Lights (CollectLights()): the renderer's switched-on lights of positive
+ *   intensity, diffuse and specular colour times intensity, carried into a
+ *   target frame (data or eye coordinates) by a 4x4 world-to-target matrix.
+ *   The rule, VTK's: a positional light (vtkLight::GetPositional) is a point
+ *   light at its transformed position (attenuation and cone angle are not
+ *   modelled); any other light is directional and shines from its transformed
+ *   position towards its transformed focal point (headlights and camera lights
+ *   included: vtkRenderer keeps their geometry following the camera); one
+ *   whose position equals its focal point has no direction and is skipped.
+ *   When no
+ *   light is on, a white headlight (Headlight()): directional, from the camera
+ *   position towards its focal point.
+ *
+ * @sa vtkBCCRayCastMapper vtkBCCProjectedTetrahedraMapper vtkBCCImageData
+ */
+#ifndef vtkBCCVolumeMapperHelper_h
+#define vtkBCCVolumeMapperHelper_h
+
+#include "vtkBCCRenderingModule.h" // For export macro
+#include "vtkSmartPointer.h"       // For the lattice view
+
+#include <vector> // For the lights
+
+class vtkBCCImageData;
+class vtkCamera;
+class vtkDataArray;
+class vtkDataObject;
+class vtkImageData;
+class vtkMatrix4x4;
+class vtkRenderer;
+class vtkVolumeMapper;
+
+class VTKBCCRENDERING_EXPORT vtkBCCVolumeMapperHelper
+{
+public:
+  /** The helper of `mapper` (not owned; the mapper holds the helper). */
+  explicit vtkBCCVolumeMapperHelper(vtkVolumeMapper* mapper);
+
+  /** The lattice of a volume. */
+  struct Lattice
+  {
+    /** True for a BCC volume (the lattice description is present). */
+    bool IsBCC = false;
+    /** The vtkBCCImageData view of a BCC volume; nullptr on Cartesian data. */
+    vtkSmartPointer<vtkBCCImageData> View;
+    /** BCC: absolute extent index k of the first plane mod 2 (0 primary, 1
+     * secondary), i.e. the relative index of the first primary plane. 0 on
+     * Cartesian data. */
+    int FirstPlaneParity = 0;
+    /** Edges of the lattice's cube per axis: (sx, sy, 2 sz) on BCC (the cube
+     * edge T of both sub-lattices on a true BCC lattice), the spacing on
+     * Cartesian data. */
+    double CubeEdge[3] = { 1.0, 1.0, 1.0 };
+    /** Spacing of the Cartesian grid of the same quality: CubeEdge / sqrt(2)
+     * on BCC (Theussl et al. 2001), the spacing on Cartesian data. */
+    double EquivalentCartesianSpacing[3] = { 1.0, 1.0, 1.0 };
+
+    /** The smallest cube edge (T on a true BCC lattice). */
+    double GetSmallestCubeEdge() const;
+  };
+
+  /** True when `object` is a BCC volume (vtkBCCImageData::HasLatticeDescription). */
+  static bool IsBCC(vtkDataObject* object);
+
+  /** The lattice of `image` (a default, Cartesian Lattice for nullptr). */
+  static Lattice GetLattice(vtkImageData* image);
+
+  /** Bounds of the samples of `image`, the odd planes' half shift included on BCC. */
+  static void GetSampleBounds(vtkImageData* image, double bounds[6]);
+
+  /**
+   * The mapper's bounds: updates its input algorithm, then the sample bounds
+   * of its input; uninitialised without a vtkImageData input or points.
+   * Returns `bounds`.
+   */
+  double* ComputeBounds(double bounds[6]);
+
+  /** What PrepareInput() found. */
+  struct Input
+  {
+    vtkImageData* Image = nullptr;
+    /** The mapper's point scalars (nullptr when they were not required and are missing). */
+    vtkDataArray* Scalars = nullptr;
+  };
+
+  /**
+   * Updates and checks the mapper's input in this order: Update() of the input
+   * algorithm, a vtkImageData input, points, and (when `requireScalars`) point
+   * scalars selected by the mapper's ScalarMode. Reports an error as the mapper
+   * and returns false at the first refusal.
+   */
+  bool PrepareInput(bool requireScalars, Input& input);
+
+  /**
+   * The range of the finite values of `component` of `scalars`; false (and
+   * `range` untouched) when no value is finite.
+   */
+  static bool GetFiniteRange(vtkDataArray* scalars, int component, double range[2]);
+
+  /** A light in a mapper's frame (see the class comment for the rule). */
+  struct Light
+  {
+    bool Positional = false;
+    /** Unit direction towards the light (directional), or its position. */
+    double Vector[3] = { 0.0, 0.0, 1.0 };
+    double Diffuse[3] = { 1.0, 1.0, 1.0 };  // colour times intensity
+    double Specular[3] = { 1.0, 1.0, 1.0 }; // colour times intensity
+  };
+
+  /**
+   * The renderer's switched-on lights of positive intensity in the frame of
+   * `worldToTarget` (directions by its 3x3 part, normalised; positions by the
+   * full matrix); the Headlight() of the renderer's active camera when none
+   * is on.
+   */
+  static std::vector<Light> CollectLights(vtkRenderer* renderer, vtkMatrix4x4* worldToTarget);
+
+  /** A white directional light from the camera towards its focal point. */
+  static Light Headlight(vtkCamera* camera, vtkMatrix4x4* worldToTarget);
+
+  /** Direction `d` carried by the 3x3 part of `matrix`, normalised into `out`;
+   * returns the length before normalisation. */
+  static double TransformDirection(vtkMatrix4x4* matrix, const double d[3], double out[3]);
+
+private:
+  vtkVolumeMapper* Mapper;
+};
+
+#endif
