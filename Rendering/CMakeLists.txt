@@ -1,7 +1,9 @@
 # Every vtkBCC*.cxx here is a class of the module (header of the same name);
 # the wrapped ones are vtkObjects. The helper every mapper holds is installed
-# but not wrapped (not a vtkObject).
+# but not wrapped (not a vtkObject); the OpenGL part of the projected-tetrahedra
+# mapper is private (neither installed nor wrapped).
 set(nowrap_classes vtkBCCVolumeMapperHelper)
+set(private_classes vtkBCCProjectedTetrahedraGL)
 file(GLOB bcc_rendering_sources CONFIGURE_DEPENDS RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}"
   "${CMAKE_CURRENT_SOURCE_DIR}/vtkBCC*.cxx")
 set(classes)
@@ -9,7 +11,7 @@ foreach (source IN LISTS bcc_rendering_sources)
   get_filename_component(class "${source}" NAME_WE)
   list(APPEND classes "${class}")
 endforeach ()
-list(REMOVE_ITEM classes ${nowrap_classes})
+list(REMOVE_ITEM classes ${nowrap_classes} ${private_classes})
 list(SORT classes)
 
 # GLSL sources of the projected-tetrahedra mapper, embedded as C strings.
@@ -29,5 +31,6 @@ endforeach ()
 vtk_module_add_module(BCC::Rendering
   CLASSES ${classes}
   NOWRAP_CLASSES ${nowrap_classes}
+  PRIVATE_CLASSES ${private_classes}
   SOURCES ${shader_sources}
-  PRIVATE_HEADERS ${shader_headers} bccCellProjection.h bccPreIntegration.h)
+  PRIVATE_HEADERS ${shader_headers} bccCellProjection.h bccPreIntegration.h bccFanEmitter.h)
