@@ -19,8 +19,9 @@
  *   complex under an affine view): exact.
  * - PerspectiveFanEmitter projects each tetrahedron into normalized device
  *   coordinates, decomposes it there and carries the entry and exit weights
- *   back to eye space (perspective-correct barycentrics); tetrahedra with a
- *   vertex behind the eye are not drawn.
+ *   back to eye space (ToEyeWeights()); tetrahedra with a vertex behind the
+ *   eye are not drawn. The attributes are then interpolated linearly in
+ *   screen space, an approximation for perspective views.
  *
  * Tested without VTK by Testing/Core/TestFanEmitter.cxx (the fans against
  * ray/tetrahedron intersection in both projections).
@@ -309,8 +310,12 @@ public:
     return true;
   }
 
-  /** Perspective-correct barycentrics: NDC weights lambda become eye-space
-   * weights lambda_n w_n / sum(lambda_m w_m) (w: the clip-space w). */
+  /** NDC weights lambda become eye-space weights lambda_n w_n /
+   * sum(lambda_m w_m) (w: the clip-space w). The entry point stays on the
+   * entry face, but the perspective-correct weights are lambda_n / w_n
+   * normalised: the exit point (and with it the chord and the exit scalar)
+   * is off the ray through the entry point (Testing/Core/TestFanEmitter
+   * measures it). */
   static void ToEyeWeights(const double lambda[4], const double w[4], double out[4])
   {
     double sum = 0.0;
