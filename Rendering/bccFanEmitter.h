@@ -19,9 +19,11 @@
  *   complex under an affine view): exact.
  * - PerspectiveFanEmitter projects each tetrahedron into normalized device
  *   coordinates, decomposes it there and carries the entry and exit weights
- *   back to eye space (ToEyeWeights()); tetrahedra with a vertex behind the
- *   eye are not drawn. The attributes are then interpolated linearly in
- *   screen space, an approximation for perspective views.
+ *   back to eye space (perspective-correct barycentrics, so the thick
+ *   vertex's chord and scalars are exact on the ray from the eye through it);
+ *   tetrahedra with a vertex behind the eye are not drawn. The attributes are
+ *   then interpolated linearly in screen space, an approximation for
+ *   perspective views.
  *
  * Tested without VTK by Testing/Core/TestFanEmitter.cxx (the fans against
  * ray/tetrahedron intersection in both projections).
@@ -310,18 +312,15 @@ public:
     return true;
   }
 
-  /** NDC weights lambda become eye-space weights lambda_n w_n /
-   * sum(lambda_m w_m) (w: the clip-space w). The entry point stays on the
-   * entry face, but the perspective-correct weights are lambda_n / w_n
-   * normalised: the exit point (and with it the chord and the exit scalar)
-   * is off the ray through the entry point (Testing/Core/TestFanEmitter
-   * measures it). */
+  /** Perspective-correct barycentrics: NDC weights lambda become eye-space
+   * weights (lambda_n / w_n) / sum(lambda_m / w_m) (w: the clip-space w), so
+   * the entry and exit points lie on one ray from the eye. */
   static void ToEyeWeights(const double lambda[4], const double w[4], double out[4])
   {
     double sum = 0.0;
     for (int n = 0; n < 4; ++n)
     {
-      out[n] = lambda[n] * w[n];
+      out[n] = lambda[n] / w[n];
       sum += out[n];
     }
     for (int n = 0; n < 4; ++n)

@@ -10,8 +10,9 @@
 //     hull, and linear interpolation over the fan reproducing the exact
 //     intersection anywhere inside it; types without projected area emit
 //     nothing.
-//  2. PerspectiveFanEmitter: the thick vertex against the intersection of the
-//     ray from the eye through it; tetrahedra behind the eye emit nothing;
+//  2. PerspectiveFanEmitter: the thick vertex (entry, chord, scalars and
+//     normals at entry and exit) against the intersection of the ray from the
+//     eye through it; tetrahedra behind the eye emit nothing;
 //     under an orthographic projection matrix it agrees with the
 //     orthographic emitter.
 //  3. FanStream: chunk capacity (Full), Clear, the fan count.
@@ -219,11 +220,9 @@ void CheckOutline(const OneComplex& volume, const bcc::FanStream& s, int type,
   }
 }
 
-/** The thick vertex against the intersection [t0, t1] of its ray (the
- * entry only, when `exitToo` is false). */
+/** The thick vertex against the intersection [t0, t1] of its ray. */
 void CheckThick(const OneComplex& volume, const bcc::FanStream& s, int type, double t1MinusT0,
-  const std::array<double, 4>& front, const std::array<double, 4>& back, bool shading,
-  bool exitToo = true)
+  const std::array<double, 4>& front, const std::array<double, 4>& back, bool shading)
 {
   const auto& tet = volume.Layout.Tetrahedra[type];
   const float* p = Vertex(s, 0);
@@ -234,11 +233,8 @@ void CheckThick(const OneComplex& volume, const bcc::FanStream& s, int type, dou
     ub += back[n] * volume.Values[tet[n]];
   }
   NEAR(p[3], uf, 1e-4, "scalar at entry");
-  if (exitToo)
-  {
-    NEAR(p[5], t1MinusT0, 1e-4, "chord");
-    NEAR(p[4], ub, 1e-4, "scalar at exit");
-  }
+  NEAR(p[5], t1MinusT0, 1e-4, "chord");
+  NEAR(p[4], ub, 1e-4, "scalar at exit");
   if (shading)
   {
     for (int c = 0; c < 3; ++c)
@@ -250,10 +246,7 @@ void CheckThick(const OneComplex& volume, const bcc::FanStream& s, int type, dou
         nb += back[n] * volume.Normals[3 * tet[n] + c];
       }
       NEAR(p[6 + c], nf, 1e-4, "normal at entry");
-      if (exitToo)
-      {
-        NEAR(p[9 + c], nb, 1e-4, "normal at exit");
-      }
+      NEAR(p[9 + c], nb, 1e-4, "normal at exit");
     }
   }
 }
@@ -432,9 +425,7 @@ void TestPerspective()
         std::array<double, 4> lEntry, lExit;
         CHECK(Intersect(eye, Vec3{ 0, 0, 0 }, d, t0, t1, lEntry, lExit));
         NEAR(distance, t0, 1e-4, "perspective entry distance");
-        // The exit point is not yet on that ray: the emitter weights the NDC
-        // barycentrics by w instead of 1 / w (measured, not asserted).
-        CheckThick(volume, s, type, t1 - t0, lEntry, lExit, shading, false);
+        CheckThick(volume, s, type, t1 - t0, lEntry, lExit, shading);
         chordError = std::max(chordError, std::abs(thick[5] - (t1 - t0)));
       }
       // Behind the eye: nothing.
