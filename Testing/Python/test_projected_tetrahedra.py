@@ -6,7 +6,8 @@ ray caster (vtkBCCRayCastMapper) on the same data and transfer function, also
 as its sample distance shrinks; closed-form images of homogeneous volumes
 (s_f = s_b, very large extinction); degenerate and perspective views; NaN
 samples, odd extents, plain image data carrying the lattice description;
-structure statistics and rebuilds. Needs a display (run under xvfb-run).
+structure statistics and rebuilds; positional lights as point lights, as in the
+ray caster. Needs a display (run under xvfb-run).
 """
 import math
 
@@ -16,7 +17,7 @@ import vtkbcc
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction
-from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderWindow, vtkRenderer,
+from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkLight, vtkRenderWindow, vtkRenderer,
                                          vtkVolume, vtkVolumeProperty, vtkWindowToImageFilter)
 from vtkmodules.vtkTestingRendering import vtkTesting
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
@@ -90,10 +91,11 @@ def _close_windows(_display_keeper):
 
 
 class Scene:
-    """An offscreen window with one volume drawn by the projected-tetrahedra mapper."""
+    """An offscreen window with one volume drawn by the projected-tetrahedra mapper
+    (or by `mapper`)."""
 
-    def __init__(self, data, prop, size=SIZE):
-        self.mapper = vtkbcc.vtkBCCProjectedTetrahedraMapper()
+    def __init__(self, data, prop, size=SIZE, mapper=None):
+        self.mapper = mapper or vtkbcc.vtkBCCProjectedTetrahedraMapper()
         self.mapper.SetInputData(data)
         self.volume = vtkVolume()
         self.volume.SetMapper(self.mapper)
@@ -512,3 +514,38 @@ def test_shading_toggle_keeps_the_structure(volumes):
     red = scene.rgb()
     assert scene.mapper.GetLastStructureBuildTime() == 0.0
     assert red[..., 0].sum() > 1.5 * red[..., 1].sum()  # the new colour is drawn
+
+
+def test_positional_lights_are_point_lights_in_both_mappers(volumes):
+    """One light rule for every BCC mapper (vtkBCCVolumeMapperHelper): a positional
+    light is a point light, for the projected tetrahedra as for the ray caster."""
+    gradient = vtkbcc.vtkBCCGradientFilter()
+    gradient.SetInputData(volumes["bcc"])
+    gradient.Update()
+    data = gradient.GetOutput()
+    prop = transfer_function(shade=True)
+
+    def lit(mapper, positional):
+        light = vtkLight()
+        light.SetPositional(positional)
+        light.SetPosition(0.3, -1.6, 1.4)  # close to the volume: a point light differs
+        light.SetFocalPoint(0, 0, 0)
+        light.SetColor(1.0, 0.9, 0.8)
+        scene = Scene(data, prop, mapper=mapper)
+        scene.renderer.AddLight(light)
+        return scene.rgb()
+
+    caster = vtkbcc.vtkBCCRayCastMapper()
+    caster.SetGradientSourceToArray()
+    caster.SetSampleDistance(0.005)
+    reference = lit(caster, True)
+    for shading in (0, 1):
+        mapper = vtkbcc.vtkBCCProjectedTetrahedraMapper()
+        mapper.SetShadingModel(shading)
+        point = psnr(lit(mapper, True), reference)
+        mapper = vtkbcc.vtkBCCProjectedTetrahedraMapper()
+        mapper.SetShadingModel(shading)
+        directional = psnr(lit(mapper, False), reference)
+        print("shading %d against the ray caster's point light: point light %.2f dB, "
+              "directional %.2f dB" % (shading, point, directional))
+        assert point > 32.0 and point > directional + 2.0
