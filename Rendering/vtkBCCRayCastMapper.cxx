@@ -329,6 +329,33 @@ struct vtkBCCRayCastMapper::Internals
   std::string InitializedGradientArray;
   vtkMTimeType InitializedGradientTime = 0;
 
+  // The input with the mapped scalars active (when they are not the active ones).
+  vtkSmartPointer<vtkImageData> MappedInput;
+  vtkImageData* MappedInputSource = nullptr;
+  vtkDataArray* MappedScalars = nullptr;
+  vtkMTimeType MappedInputTime = 0;
+
+  /** `image`, or a shallow copy of it whose active point scalars are `scalars`. */
+  vtkImageData* WithActiveScalars(vtkImageData* image, vtkDataArray* scalars)
+  {
+    if (!scalars || scalars == image->GetPointData()->GetScalars())
+    {
+      return image;
+    }
+    const vtkMTimeType time = std::max(image->GetMTime(), scalars->GetMTime());
+    if (!this->MappedInput || this->MappedInputSource != image || this->MappedScalars != scalars ||
+      this->MappedInputTime < time)
+    {
+      this->MappedInput.TakeReference(image->NewInstance());
+      this->MappedInput->ShallowCopy(image);
+      this->MappedInput->GetPointData()->SetScalars(scalars);
+      this->MappedInputSource = image;
+      this->MappedScalars = scalars;
+      this->MappedInputTime = time;
+    }
+    return this->MappedInput;
+  }
+
   std::vector<LightSource> Lights; // of the frame being cast, data coordinates
   std::vector<float> Image;
   std::vector<unsigned char> DisplayImage;
@@ -416,11 +443,12 @@ void vtkBCCRayCastMapper::ReleaseGraphicsResources(vtkWindow* window)
 // prepared: validates the property, prepares the field, the tables and the
 // rays' geometry, casts the rays and writes premultiplied RGBA (4 floats per
 // pixel, rows upwards).
-// `dataToNDC` maps data coordinates to normalized device coordinates,
+// `scalars` are the mapper's scalars (reconstructed in place of the active
+// ones), `dataToNDC` maps data coordinates to normalized device coordinates,
 // `viewDirection` and the lights (Internal->Lights) are in data coordinates.
-bool vtkBCCRayCastMapper::CastRays(vtkImageData* image, vtkVolumeProperty* property,
-  vtkMatrix4x4* dataToNDC, const double viewDirection[3], int width, int height,
-  bool texelCentresSpanViewport, float* rgba)
+bool vtkBCCRayCastMapper::CastRays(vtkImageData* image, vtkDataArray* scalars,
+  vtkVolumeProperty* property, vtkMatrix4x4* dataToNDC, const double viewDirection[3], int width,
+  int height, bool texelCentresSpanViewport, float* rgba)
 {
   if (!property)
   {
@@ -526,7 +554,8 @@ bool vtkBCCRayCastMapper::CastRays(vtkImageData* image, vtkVolumeProperty* prope
   vtkBCCInterpolator* interpolator = nullptr;
   if (!this->AnalyticField)
   {
-    interpolator = this->PrepareInterpolator(image, viewDirection, frame.NeedsGradient());
+    interpolator = this->PrepareInterpolator(
+      this->Internal->WithActiveScalars(image, scalars), viewDirection, frame.NeedsGradient());
     if (!interpolator)
     {
       return false;
@@ -844,7 +873,7 @@ vtkImageData* vtkBCCRayCastMapper::RenderToImage(
   rgba->SetName("RGBA");
   rgba->SetNumberOfComponents(4);
   rgba->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
-  if (!this->CastRays(input.Image, property, dataToNDC, viewDirection, width, height, false,
+  if (!this->CastRays(input.Image, input.Scalars, property, dataToNDC, viewDirection, width, height, false,
         rgba->GetPointer(0)))
   {
     return nullptr;
@@ -893,7 +922,7 @@ void vtkBCCRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
 
   std::vector<float>& image = this->Internal->Image;
   image.resize(static_cast<size_t>(4) * width * height);
-  if (!this->CastRays(input.Image, volume->GetProperty(), dataToNDC, viewDirection, width, height,
+  if (!this->CastRays(input.Image, input.Scalars, volume->GetProperty(), dataToNDC, viewDirection, width, height,
         true, image.data()))
   {
     return;

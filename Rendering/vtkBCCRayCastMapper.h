@@ -16,7 +16,9 @@
  *   bounds the rays). With neither set, the mapper creates the barycentric
  *   scheme through vtkBCCInterpolatorFactory for BCC inputs, and Cartesian
  *   trilinear for Cartesian ones. View-dependent schemes get the view
- *   direction of every frame.
+ *   direction of every frame. The interpolator reconstructs the mapper's
+ *   point scalars (ScalarMode, SelectScalarArray(); default: the active
+ *   ones), which it requires unless an analytic field is set.
  * - Gradient (for shading, gradient opacity and 2D transfer functions):
  *   GRADIENT_FROM_INTERPOLATOR (default: the exact derivative of the
  *   reconstruction) or GRADIENT_FROM_ARRAY (a precomputed 3-component point
@@ -75,6 +77,7 @@
 class vtkBCCAnalyticField;
 class vtkBCCInterpolator;
 class vtkCamera;
+class vtkDataArray;
 class vtkImageData;
 class vtkMatrix4x4;
 class vtkRayCastImageDisplayHelper;
@@ -196,9 +199,9 @@ private:
   vtkBCCRayCastMapper(const vtkBCCRayCastMapper&) = delete;
   void operator=(const vtkBCCRayCastMapper&) = delete;
 
-  bool CastRays(vtkImageData* image, vtkVolumeProperty* property, vtkMatrix4x4* dataToNDC,
-    const double viewDirection[3], int width, int height, bool texelCentresSpanViewport,
-    float* rgba);
+  bool CastRays(vtkImageData* image, vtkDataArray* scalars, vtkVolumeProperty* property,
+    vtkMatrix4x4* dataToNDC, const double viewDirection[3], int width, int height,
+    bool texelCentresSpanViewport, float* rgba);
   vtkBCCInterpolator* PrepareInterpolator(
     vtkImageData* image, const double viewDirection[3], bool needsGradient);
 

@@ -104,3 +104,38 @@ def test_properties_and_bad_input(source):
         assert mapper.RenderToImage(None, 8, 8, _property([])) is None
     finally:
         mapper.GlobalWarningDisplayOn()
+
+
+def test_renders_the_selected_scalars_and_refuses_missing_ones(source):
+    """The mapper's scalar selection (vtkBCCVolumeMapperHelper) decides what is reconstructed."""
+    from vtkmodules.vtkCommonCore import vtkCommand, vtkFloatArray
+    data = source.GetOutput().NewInstance()
+    data.ShallowCopy(source.GetOutput())
+    active = data.GetPointData().GetScalars()
+    inverted = vtkFloatArray()
+    inverted.SetName("inverted")
+    inverted.SetNumberOfTuples(active.GetNumberOfTuples())
+    for i in range(active.GetNumberOfTuples()):
+        inverted.SetValue(i, 1.0 - active.GetValue(i))
+    data.GetPointData().AddArray(inverted)
+    prop = _property([(0.2, 0.0), (0.3, 0.6), (0.4, 0.0)])
+
+    mapper = vtkbcc.vtkBCCRayCastMapper()
+    mapper.SetInputData(data)
+    default = _rgba(mapper, _camera(), prop, 32)
+    mapper.SetScalarModeToUsePointFieldData()
+    mapper.SelectScalarArray("inverted")
+    selected = _rgba(mapper, _camera(), prop, 32)
+    only = data.NewInstance()
+    only.ShallowCopy(data)
+    only.GetPointData().SetActiveScalars("inverted")
+    reference = vtkbcc.vtkBCCRayCastMapper()
+    reference.SetInputData(only)
+    assert np.array_equal(selected, _rgba(reference, _camera(), prop, 32))
+    assert not np.array_equal(selected, default)
+
+    errors = []
+    mapper.SelectScalarArray("missing")
+    mapper.AddObserver(vtkCommand.ErrorEvent, lambda *args: errors.append(args))
+    assert mapper.RenderToImage(_camera(), 8, 8, prop) is None
+    assert errors
