@@ -18,7 +18,8 @@ list(SORT classes)
 include("${VTK_DIR}/vtkEncodeString.cmake")
 set(shader_sources)
 set(shader_headers)
-foreach (shader IN ITEMS vtkBCCProjectedTetrahedraVS vtkBCCProjectedTetrahedraFS)
+foreach (shader IN ITEMS
+    vtkBCCProjectedTetrahedraVS vtkBCCProjectedTetrahedraFS vtkBCCProjectedTetrahedraLights)
   vtk_encode_string(
     INPUT         "${CMAKE_CURRENT_SOURCE_DIR}/../Shaders/${shader}.glsl"
     NAME          "${shader}"

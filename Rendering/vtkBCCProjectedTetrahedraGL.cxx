@@ -19,6 +19,7 @@
 #include "vtk_glew.h"
 
 #include "vtkBCCProjectedTetrahedraFS.h"
+#include "vtkBCCProjectedTetrahedraLights.h"
 #include "vtkBCCProjectedTetrahedraVS.h"
 
 #include <algorithm>
@@ -159,8 +160,11 @@ bool vtkBCCProjectedTetrahedraGL::ReadyProgram(vtkObject* caller, int opticalMod
   std::string fs = vtkBCCProjectedTetrahedraFS;
   const std::string defines = "#define BCC_OPTICAL_MODEL " + std::to_string(opticalModel) +
     "\n#define BCC_SHADING " + std::to_string(shadingMode) + "\n";
-  vtkShaderProgram::Substitute(vs, "//VTK::BCCDefines::Dec", defines);
-  vtkShaderProgram::Substitute(fs, "//VTK::BCCDefines::Dec", defines);
+  for (std::string* stage : { &vs, &fs })
+  {
+    vtkShaderProgram::Substitute(*stage, "//VTK::BCCDefines::Dec", defines);
+    vtkShaderProgram::Substitute(*stage, "//VTK::BCCLights::Dec", vtkBCCProjectedTetrahedraLights);
+  }
   vtkShaderProgram* program =
     window->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
   if (!program)

@@ -440,7 +440,7 @@ void vtkBCCRayCastMapper::ReleaseGraphicsResources(vtkWindow* window)
 
 //------------------------------------------------------------------------------
 // Everything shared by Render() and RenderToImage() once the input is
-// prepared: validates the property, prepares the field, the tables and the
+// prepared and the image size checked (positive): validates the property, prepares the field, the tables and the
 // rays' geometry, casts the rays and writes premultiplied RGBA (4 floats per
 // pixel, rows upwards).
 // `scalars` are the mapper's scalars (reconstructed in place of the active
@@ -453,11 +453,6 @@ bool vtkBCCRayCastMapper::CastRays(vtkImageData* image, vtkDataArray* scalars,
   if (!property)
   {
     vtkErrorMacro("The ray caster needs a vtkVolumeProperty.");
-    return false;
-  }
-  if (width <= 0 || height <= 0)
-  {
-    vtkErrorMacro("The image size must be positive, got " << width << " x " << height << ".");
     return false;
   }
   Frame frame;

@@ -27,32 +27,10 @@ uniform sampler3D specularTable;
 uniform vec3 shadingTableSize;
 #endif
 #if BCC_SHADING
-uniform int lightCount;
-uniform int lightPositional[8];
-uniform vec3 lightVector[8]; // as in the vertex shader
-uniform vec3 lightDiffuse[8];
-uniform vec3 lightSpecular[8];
-uniform float ambient;
-uniform float diffuse;
-uniform float specular;
-uniform float specularPower;
+//VTK::BCCLights::Dec
 #endif
 
 out vec4 fragOutput0;
-
-#if BCC_SHADING == 2
-// Unit direction from p towards light i; zero at a point light's position.
-vec3 TowardsLight(int i, vec3 p)
-{
-  if (lightPositional[i] == 0)
-  {
-    return lightVector[i];
-  }
-  vec3 d = lightVector[i] - p;
-  float len = length(d);
-  return len > 0.0 ? d / len : vec3(0.0);
-}
-#endif
 
 vec3 TableCoordinates(vec3 p, vec3 size)
 {

@@ -19,18 +19,7 @@ uniform sampler2D transferFunction;
 uniform float transferFunctionSize;
 #if BCC_SHADING
 uniform mat3 normalMatrix;
-// Lights in eye space, colour x intensity: directional ones (lightVector is
-// the unit direction towards the light) and point lights (lightVector is the
-// position), as vtkBCCVolumeMapperHelper collects them.
-uniform int lightCount;
-uniform int lightPositional[8];
-uniform vec3 lightVector[8];
-uniform vec3 lightDiffuse[8];
-uniform vec3 lightSpecular[8];
-uniform float ambient;
-uniform float diffuse;
-uniform float specular;
-uniform float specularPower;
+//VTK::BCCLights::Dec
 #endif
 
 out vec3 fragRamp;
@@ -63,18 +52,6 @@ vec3 ViewerNormal(vec3 n, vec3 v)
   }
   n /= len;
   return dot(n, v) < 0.0 ? -n : n;
-}
-
-// Unit direction from p towards light i; zero at a point light's position.
-vec3 TowardsLight(int i, vec3 p)
-{
-  if (lightPositional[i] == 0)
-  {
-    return lightVector[i];
-  }
-  vec3 d = lightVector[i] - p;
-  float len = length(d);
-  return len > 0.0 ? d / len : vec3(0.0);
 }
 #endif
 

@@ -148,6 +148,19 @@ struct OneComplex
   }
 };
 
+/** Eye-space vertices of tetrahedron `type` of the complex at `anchor`. */
+void TetrahedronInEye(const OneComplex& volume, const bcc::ViewTable& table,
+  const double anchor[3], int type, Vec3 eye[4])
+{
+  for (int n = 0; n < 4; ++n)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      eye[n][c] = anchor[c] + table.Vertex[volume.Layout.Tetrahedra[type][n]][c];
+    }
+  }
+}
+
 const float* Vertex(const bcc::FanStream& s, std::size_t i)
 {
   return s.GetVertices() + i * bcc::FanStream::VertexFloats(s.GetShading());
@@ -220,6 +233,21 @@ void CheckOutline(const OneComplex& volume, const bcc::FanStream& s, int type,
   }
 }
 
+/** The fan of tetrahedron `type` of the complex at `anchor`: its layout and
+ * outline; its eye-space vertices in `eye`. Returns the outline count (0
+ * when malformed). */
+int CheckFan(const OneComplex& volume, const bcc::ViewTable& table, const double anchor[3],
+  int type, const bcc::FanStream& s, Vec3 eye[4])
+{
+  const int outline = CheckFanLayout(s);
+  TetrahedronInEye(volume, table, anchor, type, eye);
+  if (outline)
+  {
+    CheckOutline(volume, s, type, eye, outline, s.GetShading());
+  }
+  return outline;
+}
+
 /** The thick vertex against the intersection [t0, t1] of its ray. */
 void CheckThick(const OneComplex& volume, const bcc::FanStream& s, int type, double t1MinusT0,
   const std::array<double, 4>& front, const std::array<double, 4>& back, bool shading)
@@ -281,20 +309,12 @@ void TestOrthographic()
         }
         ++fans;
         CHECK(s.GetFanCount() == 1);
-        const int outline = CheckFanLayout(s);
+        Vec3 eye[4];
+        const int outline = CheckFan(volume, table, anchor, type, s, eye);
         if (!outline)
         {
           continue;
         }
-        Vec3 eye[4];
-        for (int n = 0; n < 4; ++n)
-        {
-          for (int c = 0; c < 3; ++c)
-          {
-            eye[n][c] = anchor[c] + table.Vertex[volume.Layout.Tetrahedra[type][n]][c];
-          }
-        }
-        CheckOutline(volume, s, type, eye, outline, shading);
         // The vertical ray (towards -z) through the thick point.
         const float* thick = Vertex(s, 0);
         double t0, t1;
@@ -402,20 +422,12 @@ void TestPerspective()
           continue;
         }
         ++fans;
-        const int outline = CheckFanLayout(s);
+        Vec3 eye[4];
+        const int outline = CheckFan(volume, table, anchor, type, s, eye);
         if (!outline)
         {
           continue;
         }
-        Vec3 eye[4];
-        for (int n = 0; n < 4; ++n)
-        {
-          for (int c = 0; c < 3; ++c)
-          {
-            eye[n][c] = anchor[c] + table.Vertex[volume.Layout.Tetrahedra[type][n]][c];
-          }
-        }
-        CheckOutline(volume, s, type, eye, outline, shading);
         // The ray from the eye through the thick vertex enters the tetrahedron there.
         const float* thick = Vertex(s, 0);
         const double distance =
