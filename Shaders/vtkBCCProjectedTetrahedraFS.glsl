@@ -12,6 +12,7 @@ in vec3 fragLightSpecular;
 #elif BCC_SHADING == 2
 in vec3 fragNormal;
 in vec3 fragView;
+in vec3 fragEye;
 #elif BCC_SHADING == 3
 in vec4 fragShadingRamp;
 #endif
@@ -26,14 +27,7 @@ uniform sampler3D specularTable;
 uniform vec3 shadingTableSize;
 #endif
 #if BCC_SHADING
-uniform int lightCount;
-uniform vec3 lightDirection[8];
-uniform vec3 lightDiffuse[8];
-uniform vec3 lightSpecular[8];
-uniform float ambient;
-uniform float diffuse;
-uniform float specular;
-uniform float specularPower;
+//VTK::BCCLights::Dec
 #endif
 
 out vec4 fragOutput0;
@@ -71,8 +65,9 @@ void main()
       lit += diffuse * lightDiffuse[i]; // as if lit head-on
       continue;
     }
-    float nl = max(dot(n, lightDirection[i]), 0.0);
-    vec3 r = 2.0 * nl * n - lightDirection[i];
+    vec3 l = TowardsLight(i, fragEye);
+    float nl = max(dot(n, l), 0.0);
+    vec3 r = 2.0 * nl * n - l;
     float rv = max(dot(r, v), 0.0);
     lit += diffuse * nl * lightDiffuse[i];
     highlight += (nl > 0.0 && rv > 0.0 ? specular * pow(rv, specularPower) : 0.0) * lightSpecular[i];

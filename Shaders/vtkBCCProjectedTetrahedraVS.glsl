@@ -19,15 +19,7 @@ uniform sampler2D transferFunction;
 uniform float transferFunctionSize;
 #if BCC_SHADING
 uniform mat3 normalMatrix;
-// Directional lights in eye space (towards the light), colour x intensity.
-uniform int lightCount;
-uniform vec3 lightDirection[8];
-uniform vec3 lightDiffuse[8];
-uniform vec3 lightSpecular[8];
-uniform float ambient;
-uniform float diffuse;
-uniform float specular;
-uniform float specularPower;
+//VTK::BCCLights::Dec
 #endif
 
 out vec3 fragRamp;
@@ -38,6 +30,7 @@ out vec3 fragLightSpecular; // added, times the opacity
 #elif BCC_SHADING == 2
 out vec3 fragNormal;
 out vec3 fragView;
+out vec3 fragEye;
 #elif BCC_SHADING == 3
 out vec4 fragShadingRamp; // (n.l)_f, (n.l)_b, (n.h)^k_f, (n.h)^k_b, summed over the lights
 #endif
@@ -92,8 +85,9 @@ void main()
       fragLightDiffuse += diffuse * lightDiffuse[i]; // as if lit head-on
       continue;
     }
-    float nl = max(dot(n, lightDirection[i]), 0.0);
-    vec3 r = 2.0 * nl * n - lightDirection[i];
+    vec3 l = TowardsLight(i, vertexEye);
+    float nl = max(dot(n, l), 0.0);
+    vec3 r = 2.0 * nl * n - l;
     float rv = max(dot(r, v), 0.0);
     fragLightDiffuse += diffuse * nl * lightDiffuse[i];
     fragLightSpecular += (nl > 0.0 && rv > 0.0 ? specular * pow(rv, specularPower) : 0.0) * lightSpecular[i];
@@ -101,16 +95,22 @@ void main()
 #elif BCC_SHADING == 2
   fragNormal = nf + nb;
   fragView = v;
+  fragEye = vertexEye;
 #elif BCC_SHADING == 3
   vec3 f = ViewerNormal(nf, v);
   vec3 b = ViewerNormal(nb, v);
   vec4 ramp4 = vec4(0.0);
   for (int i = 0; i < lightCount; ++i)
   {
-    vec3 h = normalize(lightDirection[i] + v);
+    vec3 l = TowardsLight(i, vertexEye);
+    if (l == vec3(0.0))
+    {
+      continue;
+    }
+    vec3 h = normalize(l + v);
     float wd = dot(lightDiffuse[i], vec3(1.0 / 3.0));
     float ws = dot(lightSpecular[i], vec3(1.0 / 3.0));
-    ramp4 += vec4(wd * max(dot(f, lightDirection[i]), 0.0), wd * max(dot(b, lightDirection[i]), 0.0),
+    ramp4 += vec4(wd * max(dot(f, l), 0.0), wd * max(dot(b, l), 0.0),
       ws * pow(max(dot(f, h), 0.0), specularPower), ws * pow(max(dot(b, h), 0.0), specularPower));
   }
   fragShadingRamp = min(ramp4, vec4(1.0));
