@@ -3,6 +3,7 @@
 #include "vtkBCCImageData.h"
 #include "vtkBCCInterpolatorFactory.h"
 #include "vtkBCCQuinticBoxSplineInterpolator.h"
+#include "vtkBCCVolumeMapperHelper.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -77,6 +78,13 @@ const char* SchemeLibrary(int glslScheme)
 class vtkBCCGPURayCastMapper::vtkInternals
 {
 public:
+  explicit vtkInternals(vtkBCCGPURayCastMapper* mapper)
+    : Helper(mapper)
+  {
+  }
+
+  vtkBCCVolumeMapperHelper Helper;
+
   // Replacements currently installed on a shader property.
   vtkShaderProperty* Property = nullptr;
   std::string UniformsCode;
@@ -133,7 +141,7 @@ public:
 //------------------------------------------------------------------------------
 vtkBCCGPURayCastMapper::vtkBCCGPURayCastMapper()
   : Scheme(vtkBCCInterpolatorFactory::BARYCENTRIC)
-  , Internals(new vtkInternals)
+  , Internals(new vtkInternals(this))
 {
   this->Internals->Coefficients->SetName("BCCBoxSplineCoefficients");
 }
@@ -181,31 +189,7 @@ void vtkBCCGPURayCastMapper::SetPartitions(unsigned short x, unsigned short y, u
 //------------------------------------------------------------------------------
 double* vtkBCCGPURayCastMapper::GetBounds()
 {
-  auto* image = vtkImageData::SafeDownCast(this->GetInput());
-  if (!image)
-  {
-    vtkMath::UninitializeBounds(this->Bounds);
-    return this->Bounds;
-  }
-  if (this->GetInputAlgorithm())
-  {
-    this->GetInputAlgorithm()->UpdateInformation();
-    this->GetInputAlgorithm()->Update();
-  }
-  if (image->GetNumberOfPoints() == 0)
-  {
-    vtkMath::UninitializeBounds(this->Bounds);
-    return this->Bounds;
-  }
-  if (vtkSmartPointer<vtkBCCImageData> view = vtkBCCImageData::GetBCCView(image))
-  {
-    view->GetBounds(this->Bounds);
-  }
-  else
-  {
-    image->GetBounds(this->Bounds);
-  }
-  return this->Bounds;
+  return this->Internals->Helper.ComputeBounds(this->Bounds);
 }
 
 //------------------------------------------------------------------------------
@@ -213,8 +197,8 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
 {
   vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
   auto* input = vtkImageData::SafeDownCast(this->GetInput());
-  vtkSmartPointer<vtkBCCImageData> view = vtkBCCImageData::GetBCCView(input);
-  if (!view)
+  const vtkBCCVolumeMapperHelper::Lattice lattice = vtkBCCVolumeMapperHelper::GetLattice(input);
+  if (!lattice.IsBCC)
   {
     // Cartesian input: the superclass exactly.
     this->Internals->Remove();
@@ -302,10 +286,9 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
       vtkNew<vtkImageData> samples;
       samples->ShallowCopy(input);
       samples->GetPointData()->SetScalars(scalars);
-      vtkSmartPointer<vtkBCCImageData> samplesView = vtkBCCImageData::GetBCCView(samples);
       vtkNew<vtkBCCQuinticBoxSplineInterpolator> spline;
       spline->SetPrefilterToInterpolating();
-      if (!spline->Initialize(samplesView) ||
+      if (!spline->Initialize(samples) ||
         !spline->GetCoefficients(input->GetExtent(), internals.Coefficients))
       {
         vtkErrorMacro("Could not compute the quintic box spline coefficients.");
@@ -328,7 +311,7 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
 
   // Widen the copy's box to the BCC bounds; the shader undoes it.
   double bounds[6];
-  view->GetBounds(bounds);
+  vtkBCCVolumeMapperHelper::GetSampleBounds(input, bounds);
   const double* origin = input->GetOrigin();
   const double* spacing = input->GetSpacing();
   const int* extent = input->GetExtent();
@@ -369,7 +352,7 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   vtkUniforms* uniforms = shaderProperty->GetFragmentCustomUniforms();
   uniforms->SetUniform3f("bccIndexScale", indexScale);
   uniforms->SetUniform3f("bccIndexOffset", indexOffset);
-  uniforms->SetUniformi("bccFirstParity", vtkBCCImageData::GetSubLatticeOfPlane(extent[4]));
+  uniforms->SetUniformi("bccFirstParity", lattice.FirstPlaneParity);
   const float doubledSpacing[3] = { static_cast<float>(0.5 * spacing[0]),
     static_cast<float>(0.5 * spacing[1]), static_cast<float>(spacing[2]) };
   uniforms->SetUniform3f("bccDoubledSpacing", doubledSpacing);
@@ -382,7 +365,7 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   const vtkTypeBool savedAuto = this->AutoAdjustSampleDistances;
   if (savedAuto)
   {
-    const double t = std::min({ spacing[0], spacing[1], 2.0 * spacing[2] });
+    const double* h = lattice.EquivalentCartesianSpacing;
     vtkMatrix4x4* matrix = vol->GetMatrix();
     double scale = 0.0;
     for (int c = 0; c < 3; ++c)
@@ -391,7 +374,7 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
         matrix->GetElement(2, c) };
       scale += vtkMath::Norm(column) / 3.0;
     }
-    this->SampleDistance = static_cast<float>(t / std::sqrt(2.0) * scale);
+    this->SampleDistance = static_cast<float>(std::min({ h[0], h[1], h[2] }) * scale);
     this->AutoAdjustSampleDistances = 0;
   }
   this->LastSampleDistance = this->SampleDistance;
