@@ -481,3 +481,71 @@ def test_jittering_and_picking(bcc):
     assert hit.GetNode(0).GetProperties().Get(hit.GetNode(0).PROP()) is scene.volume
     selector.SetArea(0, 0, 4, 4)
     assert selector.Select().GetNumberOfNodes() == 0
+
+
+def _feature_scene(bcc, feature):
+    """A 200-pixel scene of the BCC volume with one VTK feature switched on."""
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    prop = transfer_function(opacity=0.8, shade=feature in ("gradient-opacity", "geometry"))
+    if feature == "gradient-opacity":
+        gradient = vtkPiecewiseFunction()
+        gradient.AddPoint(0.0, 0.0)
+        gradient.AddPoint(0.15, 1.0)
+        prop.SetGradientOpacity(gradient)
+    if feature == "tf2d":
+        lo, hi = bcc.GetPointData().GetScalars().GetRange()
+        values = lo + (hi - lo) * (np.arange(64) + 0.5) / 64
+        colour, alpha = prop.GetRGBTransferFunction(), prop.GetScalarOpacity()
+        row = np.array([list(colour.GetColor(v)) + [alpha.GetValue(v)] for v in values], np.float32)
+        cells = np.repeat(row[None], 16, axis=0)
+        cells[..., 3] *= np.linspace(1.0, 0.0, 16, dtype=np.float32)[:, None]
+        table = vtkImageData()
+        table.SetDimensions(64, 16, 1)
+        table.GetPointData().SetScalars(numpy_to_vtk(cells.reshape(-1, 4).copy(), deep=1))
+        prop.SetTransferFunctionMode(vtkVolumeProperty.TF_2D)
+        prop.SetTransferFunction2D(table)
+    scene = Scene(bcc, prop, size=200)
+    mapper = scene.mapper
+    if feature == "cropping":
+        mapper.CroppingOn()
+        mapper.SetCroppingRegionPlanes(-0.5, 0.5, -0.5, 0.5, -0.5, 0.5)
+        mapper.SetCroppingRegionFlagsToInvertedCross()
+    elif feature == "clipping":
+        plane = vtkPlane()
+        plane.SetOrigin(0.2, 0.0, 0.0)
+        plane.SetNormal(-1.0, -0.5, 0.3)
+        mapper.AddClippingPlane(plane)
+    elif feature == "jitter":
+        mapper.SetUseJittering(1)
+    elif feature == "geometry":
+        sphere = vtkSphereSource()
+        sphere.SetRadius(0.5)
+        sphere.SetThetaResolution(48)
+        sphere.SetPhiResolution(48)
+        sphere_mapper = vtkPolyDataMapper()
+        sphere_mapper.SetInputConnection(sphere.GetOutputPort())
+        actor = vtkActor()
+        actor.SetMapper(sphere_mapper)
+        actor.GetProperty().SetColor(1.0, 0.9, 0.2)
+        scene.renderer.AddActor(actor)
+    elif feature == "perspective":
+        scene.renderer.GetActiveCamera().SetParallelProjection(0)
+        scene.renderer.GetActiveCamera().SetViewAngle(40.0)
+    return scene
+
+
+FEATURES = ["gradient-opacity", "tf2d", "cropping", "clipping", "jitter", "geometry", "perspective"]
+
+
+@pytest.mark.parametrize("feature", FEATURES)
+def test_regression_image_of_each_vtk_feature(bcc, tmp_path, feature):
+    _feature_scene(bcc, feature).regression("test_gpu_ray_cast_%s.png" % feature, tmp_path)
+
+
+def test_vtk_features_change_the_image(bcc):
+    """The feature baselines can fail: each feature's image differs from the plain one."""
+    plain = Scene(bcc, transfer_function(opacity=0.8), size=200).rgb()
+    for feature in FEATURES:
+        rgb = _feature_scene(bcc, feature).rgb()
+        assert np.isfinite(rgb).all()
+        assert psnr(rgb, plain) < 40.0, feature
