@@ -1,7 +1,5 @@
 set(classes
   vtkBCCImageData)
-set(headers
-  bccLattice.h)
+# The lattice arithmetic it builds on, bccLattice.h, is in BCC::Core.
 vtk_module_add_module(BCC::DataModel
-  CLASSES ${classes}
-  HEADERS ${headers})
+  CLASSES ${classes})

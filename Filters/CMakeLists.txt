@@ -7,7 +7,9 @@ foreach (source IN LISTS bcc_filter_sources)
   list(APPEND classes "${class}")
 endforeach ()
 list(SORT classes)
-# bccFileFormats.h: VTK-free file-format core, included by the reader/writer headers.
+# The VTK-free kernels and file formats (bcc*.h) are in BCC::Core, a public
+# dependency (the reader/writer headers include bccFileFormats.h);
+# vtkBCCFilterUtilities.h holds the module's private VTK helpers.
 vtk_module_add_module(BCC::Filters
   CLASSES ${classes}
-  HEADERS bccFileFormats.h)
+  PRIVATE_HEADERS vtkBCCFilterUtilities.h)

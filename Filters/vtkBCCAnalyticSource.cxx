@@ -1,8 +1,8 @@
 #include "vtkBCCAnalyticSource.h"
 
-#include "bccFilterUtilities.h"
 #include "bccLattice.h"
 #include "vtkBCCAnalyticField.h"
+#include "vtkBCCFilterUtilities.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"

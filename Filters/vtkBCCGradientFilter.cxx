@@ -1,8 +1,8 @@
 #include "vtkBCCGradientFilter.h"
 
-#include "bccFilterUtilities.h"
 #include "bccGradientEstimators.h"
 #include "bccSampleGrid.h"
+#include "vtkBCCFilterUtilities.h"
 #include "vtkBCCImageData.h"
 #include "vtkBCCInterpolator.h"
 #include "vtkBCCInterpolatorFactory.h"

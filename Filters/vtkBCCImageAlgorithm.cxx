@@ -1,6 +1,6 @@
 #include "vtkBCCImageAlgorithm.h"
 
-#include "bccFilterUtilities.h"
+#include "vtkBCCFilterUtilities.h"
 #include "vtkBCCImageData.h"
 #include "vtkDemandDrivenPipeline.h"
 #include "vtkInformation.h"

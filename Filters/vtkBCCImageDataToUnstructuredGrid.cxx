@@ -1,8 +1,7 @@
 #include "vtkBCCImageDataToUnstructuredGrid.h"
 
-#include "bccFilterUtilities.h"
-
 #include "bccLattice.h"
+#include "vtkBCCFilterUtilities.h"
 #include "vtkBCCImageData.h"
 
 #include "vtkAlgorithm.h"

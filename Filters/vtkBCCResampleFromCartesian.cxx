@@ -1,7 +1,7 @@
 #include "vtkBCCResampleFromCartesian.h"
 
-#include "bccFilterUtilities.h"
 #include "bccLattice.h"
+#include "vtkBCCFilterUtilities.h"
 #include "vtkBCCImageData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"

@@ -1,7 +1,7 @@
 #include "vtkBCCResampleToCartesian.h"
 
-#include "bccFilterUtilities.h"
 #include "bccLattice.h"
+#include "vtkBCCFilterUtilities.h"
 #include "vtkBCCImageData.h"
 #include "vtkBCCInterpolator.h"
 #include "vtkBCCInterpolatorFactory.h"

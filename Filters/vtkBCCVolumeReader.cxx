@@ -1,7 +1,6 @@
 #include "vtkBCCVolumeReader.h"
 
-#include "bccFilterUtilities.h"
-
+#include "vtkBCCFilterUtilities.h"
 #include "vtkBCCImageData.h"
 #include "vtkDataArray.h"
 #include "vtkInformation.h"

@@ -1,8 +1,7 @@
 #include "vtkBCCVolumeWriter.h"
 
-#include "bccFilterUtilities.h"
-
 #include "vtkAlgorithm.h"
+#include "vtkBCCFilterUtilities.h"
 #include "vtkBCCImageData.h"
 #include "vtkBCCVolumeReader.h"
 #include "vtkDataArray.h"

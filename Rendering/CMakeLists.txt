@@ -25,4 +25,4 @@ endforeach ()
 vtk_module_add_module(BCC::Rendering
   CLASSES ${classes}
   SOURCES ${shader_sources}
-  PRIVATE_HEADERS ${shader_headers} bccCellProjection.h bccPreIntegration.h)
+  PRIVATE_HEADERS ${shader_headers})

@@ -6,10 +6,9 @@ set(CMAKE_CXX_STANDARD 17)
 find_package(BCCVolume REQUIRED)
 find_package(VTK REQUIRED COMPONENTS IOXML IOImage RenderingCore RenderingOpenGL2 RenderingVolume)
 
-# Rung 1: the VTK-free lattice core only (header-only; no VTK library linked).
+# Rung 1: the VTK-free core only (BCC::Core is header-only: no VTK library linked).
 add_executable(LatticeCore LatticeCore.cxx)
-target_include_directories(LatticeCore PRIVATE
-  $<TARGET_PROPERTY:BCC::DataModel,INTERFACE_INCLUDE_DIRECTORIES>)
+target_link_libraries(LatticeCore PRIVATE BCC::Core)
 
 # Rung 2: VTK C++ pipeline with the suite's classes.
 add_executable(AnalyticToTetrahedra AnalyticToTetrahedra.cxx)

@@ -1,5 +1,5 @@
 // Unit tests of the VTK-free interpolation prefilter of the quintic box
-// spline (Filters/bccBoxSplinePrefilter.h), built and run without VTK: the
+// spline (Core/bccBoxSplinePrefilter.h), built and run without VTK: the
 // stencil against the exact kernel at every site, the symbol's bounds, the
 // mirror extension, convergence of the solver, sample reproduction at every
 // sample (boundary included) and cubic reproduction in the interior.

@@ -1,4 +1,4 @@
-// Unit tests of the VTK-free projected-tetrahedra core (Rendering/bccCellProjection.h),
+// Unit tests of the VTK-free projected-tetrahedra core (Core/bccCellProjection.h),
 // built and run without VTK:
 //  1. ProjectTetrahedron exactness: linear interpolation over the Shirley-Tuchman fan
 //     reproduces the exact ray/tetrahedron intersection (entry and exit depth, chord

@@ -1,4 +1,4 @@
-// Unit tests of the VTK-free lattice core (DataModel/bccLattice.h).
+// Unit tests of the VTK-free lattice core (Core/bccLattice.h).
 // Built and run without VTK: every property is checked against an independent
 // brute-force computation or the closed-form geometry of the BCC lattice.
 #include "bccCoreTest.h"

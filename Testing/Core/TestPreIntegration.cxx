@@ -1,4 +1,4 @@
-// Unit tests of the VTK-free pre-integration core (Rendering/bccPreIntegration.h),
+// Unit tests of the VTK-free pre-integration core (Core/bccPreIntegration.h),
 // built and run without VTK: the homogeneous closed form (tiny and infinite
 // extinction), agreement with an independent fine quadrature of the
 // front-to-back recurrence, the splitting (compositing) property, reversal,

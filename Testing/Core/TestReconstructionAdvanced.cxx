@@ -1,5 +1,5 @@
 // Unit tests of the VTK-free advanced reconstruction kernels
-// (Filters/bccReconstructionSheared.h, Filters/bccReconstructionBoxSpline.h),
+// (Core/bccReconstructionSheared.h, Core/bccReconstructionBoxSpline.h),
 // built and run without VTK. Properties are checked against closed forms
 // (linear/cubic reproduction, moments), independent evaluations (the
 // index-space sheared scheme against the generic one) and finite differences.

@@ -1,5 +1,5 @@
 // Unit tests of the VTK-free cosine-weighted B-spline kernel
-// (Filters/bccReconstructionCosine.h, Csebfalvi 2013), built and run without
+// (Core/bccReconstructionCosine.h, Csebfalvi 2013), built and run without
 // VTK. The kernel is checked against an independent evaluation of its
 // definition as a sum over all samples (shifted tensor-product hat functions
 // times the cosine weight), and for interpolation at the samples, linear

@@ -1,4 +1,4 @@
-// Unit tests of the thesis's reconstruction kernels (Filters/bccReconstructionThesis.h),
+// Unit tests of the thesis's reconstruction kernels (Core/bccReconstructionThesis.h),
 // built and run without VTK: exactness where the theory promises it (linear
 // precision, interpolation, exact gradients on linear fields), agreement with
 // independent computations (brute-force tetrahedron search, central

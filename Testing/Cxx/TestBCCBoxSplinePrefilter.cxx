@@ -1,5 +1,5 @@
 // vtkBCCQuinticBoxSplineInterpolator with the INTERPOLATING prefilter
-// (Filters/bccBoxSplinePrefilter.h): the default, reproduces every sample
+// (Core/bccBoxSplinePrefilter.h): the default, reproduces every sample
 // (boundary ones included), reproduces linear fields everywhere and cubics
 // in the interior, the
 // out-of-domain policy beyond the sample bounds, prefilter switching, a

@@ -19,9 +19,8 @@ target_compile_options(${bcc_filters_target} PRIVATE
   "-fsanitize=fuzzer-no-link,${bcc_fuzz_sanitizers}" -fno-omit-frame-pointer -g)
 
 add_executable(bccFuzzBCCFileFormats FuzzBCCFileFormats.cxx)
-target_include_directories(bccFuzzBCCFileFormats PRIVATE "${CMAKE_SOURCE_DIR}/Filters")
 target_compile_options(bccFuzzBCCFileFormats PRIVATE
   "-fsanitize=fuzzer,${bcc_fuzz_sanitizers}" -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
 target_link_options(bccFuzzBCCFileFormats PRIVATE "-fsanitize=fuzzer,${bcc_fuzz_sanitizers}")
-target_link_libraries(bccFuzzBCCFileFormats PRIVATE BCC::Filters BCC::DataModel
+target_link_libraries(bccFuzzBCCFileFormats PRIVATE BCC::Core BCC::Filters BCC::DataModel
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)

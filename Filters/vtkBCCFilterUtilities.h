@@ -1,10 +1,13 @@
 /**
- * @file bccFilterUtilities.h
+ * @file vtkBCCFilterUtilities.h
  * @brief Private helpers of BCC::Filters: a vtkSMPTools loop with progress,
  *        and storing computed (double) samples into an array of any type.
+ *
+ * A private header of the module (not installed). It uses VTK, hence the
+ * vtkBCC prefix: the bcc prefix is kept for the VTK-free headers of Core/.
  */
-#ifndef bccFilterUtilities_h
-#define bccFilterUtilities_h
+#ifndef vtkBCCFilterUtilities_h
+#define vtkBCCFilterUtilities_h
 
 #include "vtkAlgorithm.h"
 #include "vtkDataArray.h"
