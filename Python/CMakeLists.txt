@@ -1,11 +1,15 @@
 # Pure-Python part of the `vtkbcc` package (the wrapped modules land beside it).
+# (benchmarks/: the vtkbcc.benchmarks package, one module per benchmark on a shared harness)
 set(bcc_python_files
   __init__.py
   __main__.py
   cli.py
   io.py
-  projected_benchmark.py
-  report.py)
+  benchmarks/__init__.py
+  benchmarks/harness.py
+  benchmarks/projected.py
+  benchmarks/reconstruction.py
+  benchmarks/report.py)
 set(bcc_python_build_dir "${CMAKE_BINARY_DIR}/${BCC_PYTHON_SITE_DIR}/vtkbcc")
 set(bcc_python_outputs)
 foreach (file IN LISTS bcc_python_files)
@@ -15,7 +19,8 @@ foreach (file IN LISTS bcc_python_files)
             "${CMAKE_CURRENT_SOURCE_DIR}/vtkbcc/${file}" "${bcc_python_build_dir}/${file}"
     DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/vtkbcc/${file}")
   list(APPEND bcc_python_outputs "${bcc_python_build_dir}/${file}")
-  install(FILES "vtkbcc/${file}" DESTINATION "${BCC_PYTHON_SITE_DIR}/vtkbcc")
+  get_filename_component(subdir "${file}" DIRECTORY)
+  install(FILES "vtkbcc/${file}" DESTINATION "${BCC_PYTHON_SITE_DIR}/vtkbcc/${subdir}")
 endforeach ()
 add_custom_target(bcc_python_package ALL DEPENDS ${bcc_python_outputs})
 # Where tests find the package in the build tree.

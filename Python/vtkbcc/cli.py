@@ -22,8 +22,13 @@ import sys
 import time
 import warnings
 
+from vtkmodules.util.vtkConstants import VTK_DOUBLE, VTK_FLOAT
+
 from . import io as bccio
-from . import report as bccreport
+from .benchmarks import harness as bccharness
+from .benchmarks import reconstruction as bccreport
+from .vtkBCCFilters import (vtkBCCAnalyticField, vtkBCCGradientFilter,
+                            vtkBCCResampleFromCartesian, vtkBCCResampleToCartesian)
 
 EXIT_OK = 0
 EXIT_FAILURE = 1
@@ -32,17 +37,26 @@ EXIT_USAGE = 2
 PROG = "python3 -m vtkbcc"
 
 #: --field choices -> vtkBCCAnalyticField::FieldType
-FIELDS = {"marschner-lobb": 0, "sphere": 1, "chirp": 2, "blobs": 3, "linear": 4, "quadratic": 5}
+FIELDS = {"marschner-lobb": vtkBCCAnalyticField.MARSCHNER_LOBB,
+          "sphere": vtkBCCAnalyticField.SPHERE,
+          "chirp": vtkBCCAnalyticField.RADIAL_CHIRP,
+          "blobs": vtkBCCAnalyticField.GAUSSIAN_BLOBS,
+          "linear": vtkBCCAnalyticField.LINEAR,
+          "quadratic": vtkBCCAnalyticField.QUADRATIC}
 #: --method choices per direction -> the resampler's Method value
-CC_TO_BCC_METHODS = {"trilinear": 0, "bspline": 1}
-BCC_TO_CC_METHODS = {"nearest": 0, "barycentric": 1}
+CC_TO_BCC_METHODS = {"trilinear": vtkBCCResampleFromCartesian.TRILINEAR,
+                     "bspline": vtkBCCResampleFromCartesian.CUBIC_BSPLINE}
+BCC_TO_CC_METHODS = {"nearest": vtkBCCResampleToCartesian.NEAREST,
+                     "barycentric": vtkBCCResampleToCartesian.BARYCENTRIC}
 #: gradient --method choices -> vtkBCCGradientFilter::Method
-GRADIENT_METHODS = {"cd1": 0, "cd2": 1, "cd3": 2, "sobel": 3, "adaptive": 4,
-                    "reconstruction": 5}
+GRADIENT_METHODS = {"cd1": vtkBCCGradientFilter.CENTRAL_DIFFERENCES_1,
+                    "cd2": vtkBCCGradientFilter.CENTRAL_DIFFERENCES_2,
+                    "cd3": vtkBCCGradientFilter.CENTRAL_DIFFERENCES_3,
+                    "sobel": vtkBCCGradientFilter.SOBEL,
+                    "adaptive": vtkBCCGradientFilter.ADAPTIVE_GREY_LEVEL,
+                    "reconstruction": vtkBCCGradientFilter.RECONSTRUCTION}
 #: output formats made for BCC volumes: convert copies a BCC input into them
 BCC_FORMATS = (".sisl", ".raw")
-_VTK_FLOAT = 10
-_VTK_DOUBLE = 11
 
 
 def _factory():
@@ -622,7 +636,7 @@ def command_make(args):
     else:
         source.SetSizeModeToSampleBudget()
         source.SetSampleBudget(args.budget)
-    source.SetOutputScalarType(_VTK_DOUBLE if args.type == "double" else _VTK_FLOAT)
+    source.SetOutputScalarType(VTK_DOUBLE if args.type == "double" else VTK_FLOAT)
     source.SetFieldType(FIELDS[args.field])
     if args.fm is not None:
         source.SetMarschnerLobbFM(args.fm)
@@ -719,7 +733,7 @@ def command_convert(args):
                 resampler.SetSpacingFactor(args.factor)
             if args.type is not None:
                 resampler.SetOutputScalarType(
-                    {"float": _VTK_FLOAT, "double": _VTK_DOUBLE, "same": -1}[args.type])
+                    {"float": VTK_FLOAT, "double": VTK_DOUBLE, "same": -1}[args.type])
             resampler.SetInputData(data)
             progress.observe(resampler, "resampling")
             bccio.run_algorithm(resampler, "cannot resample %s" % args.input)
@@ -848,21 +862,23 @@ def command_report(args):
                 args.data, " and ".join(bccreport.DATA_FILES)))
         settings.data_dir = args.data
     else:
-        settings.data_dir = bccreport.find_data_dir()
+        settings.data_dir = bccharness.find_data_dir(bccreport.DATA_FILES)
     settings.raycast_timings = not args.no_raycast_timings
     if args.no_projected:
         settings.projected = False
     command = " ".join([PROG] + [shlex.quote(a) for a in args.argv])
     log = (lambda *_: None) if args.quiet else (lambda text="": print(text, flush=True))
+    from .benchmarks import report as bccfull
+
     try:
-        bccreport.run(settings, args.out, log=log, command=command)
-    except bccreport.ReportError as error:
+        bccfull.run(settings, args.out, log=log, command=command)
+    except bccharness.BenchmarkError as error:
         raise UsageError(str(error)) from None
     return EXIT_OK
 
 
 def command_projected(args):
-    from . import projected_benchmark as bccprojected
+    from .benchmarks import projected as bccprojected
 
     settings = (bccprojected.Settings.quick_settings() if args.quick
                 else bccprojected.Settings())
@@ -880,14 +896,14 @@ def command_projected(args):
                 args.data, " and ".join(bccprojected.DATA_FILES)))
         settings.data_dir = args.data
     else:
-        settings.data_dir = bccprojected.find_data_dir()
-    if not bccprojected.have_display():
+        settings.data_dir = bccharness.find_data_dir(bccprojected.DATA_FILES)
+    if not bccharness.have_display():
         raise UsageError("no X display (DISPLAY is not set): run it under xvfb-run -a")
     command = " ".join([PROG] + [shlex.quote(a) for a in args.argv])
     log = (lambda *_: None) if args.quiet else (lambda text="": print(text, flush=True))
     try:
         bccprojected.run(settings, args.out, log=log, command=command)
-    except bccprojected.BenchmarkError as error:
+    except bccharness.BenchmarkError as error:
         raise UsageError(str(error)) from None
     return EXIT_OK
 

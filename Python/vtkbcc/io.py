@@ -35,6 +35,7 @@ import shutil
 import tempfile
 import warnings
 
+from vtkmodules.util import vtkConstants
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.vtkConstants import VTK_STRING
 from vtkmodules.vtkCommonCore import (
@@ -45,6 +46,7 @@ from vtkmodules.vtkIOImage import (
 from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLImageDataWriter
 
 from . import vtkBCCDataModel
+from .vtkBCCFilters import vtkBCCRawReader
 
 __all__ = [
     "FormatError", "VTKError", "read", "write", "run_algorithm", "capture_vtk_errors",
@@ -76,8 +78,10 @@ WRITABLE_EXTENSIONS = tuple(sorted(e for e, f in _FORMATS.items() if f[2]))
 
 #: scalar type names accepted in options and sidecars -> VTK type id
 SCALAR_TYPES = {
-    "int8": 15, "uint8": 3, "int16": 4, "uint16": 5, "int32": 6, "uint32": 7,
-    "float32": 10, "float64": 11,
+    "int8": vtkConstants.VTK_SIGNED_CHAR, "uint8": vtkConstants.VTK_UNSIGNED_CHAR,
+    "int16": vtkConstants.VTK_SHORT, "uint16": vtkConstants.VTK_UNSIGNED_SHORT,
+    "int32": vtkConstants.VTK_INT, "uint32": vtkConstants.VTK_UNSIGNED_INT,
+    "float32": vtkConstants.VTK_FLOAT, "float64": vtkConstants.VTK_DOUBLE,
 }
 _SCALAR_ALIASES = {
     "char": "int8", "schar": "int8", "signed char": "int8", "uchar": "uint8",
@@ -92,8 +96,11 @@ _ELEMENT_SIZES = {"int8": 1, "uint8": 1, "int16": 2, "uint16": 2, "int32": 4, "u
 #: the options of a .raw file (keyword arguments of read(), keys of the sidecar)
 RAW_OPTIONS = ("lattice", "dims", "scalar_type", "components", "byte_order",
                "header_size", "layout", "spacing", "origin", "array_name")
-_LAYOUTS = ("interleaved", "cosets")
-_BYTE_ORDERS = ("little", "big")
+#: layout / byte order option values -> vtkBCCRawReader::LayoutType / ::ByteOrderType
+_LAYOUTS = {"interleaved": vtkBCCRawReader.INTERLEAVED_PLANES,
+            "cosets": vtkBCCRawReader.SEPARATE_COSETS}
+_BYTE_ORDERS = {"little": vtkBCCRawReader.BYTE_ORDER_LITTLE_ENDIAN,
+                "big": vtkBCCRawReader.BYTE_ORDER_BIG_ENDIAN}
 _SIDECAR_FORMAT = "vtkbcc-raw"
 _SISL_SIDECAR_FORMAT = "vtkbcc-sisl"
 _SISL_OPTIONS = ("scalar_type", "spacing", "origin", "array_name")
@@ -347,15 +354,13 @@ def detach(output):
 def _read_raw(path, options, progress):
     settings = _normalise_raw_options(dict(read_sidecar(path), **options))
     if settings["lattice"] == "bcc":
-        from .vtkBCCFilters import vtkBCCRawReader
-
         reader = vtkBCCRawReader()
         reader.SetDataDimensions(settings["dims"])
         reader.SetDataScalarType(SCALAR_TYPES[settings["scalar_type"]])
         reader.SetNumberOfScalarComponents(settings["components"])
-        reader.SetDataByteOrder(_BYTE_ORDERS.index(settings["byte_order"]))
+        reader.SetDataByteOrder(_BYTE_ORDERS[settings["byte_order"]])
         reader.SetHeaderSize(settings["header_size"])
-        reader.SetLayout(_LAYOUTS.index(settings["layout"]))
+        reader.SetLayout(_LAYOUTS[settings["layout"]])
         reader.SetDataSpacing(settings["spacing"])
         reader.SetDataOrigin(settings["origin"])
         reader.SetScalarArrayName(settings["array_name"])
@@ -609,8 +614,8 @@ def _raw_writer(data, staged, lattice, options):
 
         writer = vtkBCCRawWriter()
         writer.SetInputData(data)
-        writer.SetLayout(_LAYOUTS.index(settings["layout"]))
-        writer.SetDataByteOrder(_BYTE_ORDERS.index(settings["byte_order"]))
+        writer.SetLayout(_LAYOUTS[settings["layout"]])
+        writer.SetDataByteOrder(_BYTE_ORDERS[settings["byte_order"]])
         _write_json(sidecar_path(staged), content)
         return writer
     from vtkmodules.util.numpy_support import vtk_to_numpy

@@ -1,4 +1,4 @@
-"""The projected-tetrahedra benchmark (vtkbcc.projected_benchmark, ``python3 -m vtkbcc
+"""The projected-tetrahedra benchmark (vtkbcc.benchmarks.projected, ``python3 -m vtkbcc
 projected``) on tiny volumes.
 
 Checks the structure of its tables (rows per volume, transfer function, model, method and
@@ -11,8 +11,8 @@ import os
 
 import pytest
 
-from vtkbcc import projected_benchmark as pb
-from vtkbcc import report
+from vtkbcc.benchmarks import projected as pb
+from vtkbcc.benchmarks import report
 
 pytest.importorskip("matplotlib")
 pytestmark = pytest.mark.skipif(not pb.have_display(), reason="needs an X display (xvfb-run)")

@@ -1,4 +1,5 @@
-"""The speed-against-error report (vtkbcc.report, ``python3 -m vtkbcc report``) on a tiny run.
+"""The speed-against-error report (vtkbcc.benchmarks.reconstruction, ``python3 -m vtkbcc
+report``) on a tiny run.
 
 Checks the structure of the tables and that the numbers are sane against
 bounds that follow from the schemes and fields, never speed.
@@ -8,7 +9,7 @@ import math
 
 import pytest
 
-from vtkbcc import report
+from vtkbcc.benchmarks import reconstruction as report
 
 pytest.importorskip("matplotlib")
 

@@ -1,4 +1,5 @@
-"""Speed against error of the suite's reconstruction schemes (``python3 -m vtkbcc report``).
+"""Speed against error of the suite's reconstruction schemes (the first part of
+``python3 -m vtkbcc report``; vtkbcc.benchmarks.report composes it with the others).
 
 For every scheme of vtkBCCInterpolatorFactory (the BCC schemes on BCC volumes,
 the Cartesian ones on Cartesian volumes) and for VTK's own trilinear
@@ -29,23 +30,24 @@ benchmark: PASS/MISS is reported, never asserted).
 
 Outputs in the output folder: report.md (the tables), speed_vs_error.png (one
 panel per field: M evals/s against RMS error, log scales), images.png (the
-ray-cast images of one pairing with their PSNR) and results.json (every
-figure, for scripts and tests).
+ray-cast images of one pairing with their PSNR), popping.png (run() only)
+and results.json (every figure, for scripts and tests).
 """
 import dataclasses
-import json
 import math
 import os
-import platform
 import statistics
 import time
 from dataclasses import dataclass, field as dataclass_field
 
 import numpy as np
 
-from . import io as bccio
-
-_VTK_DOUBLE = 11
+from .. import io as bccio
+from .. import vtkBCCRendering
+from ..vtkBCCFilters import (vtkBCCAnalyticField, vtkBCCInterpolatorFactory,
+                             vtkBCCResampleFromCartesian)
+from . import harness
+from .harness import format_number, markdown_table, psnr
 
 
 # ----------------------------------------------------------------------------
@@ -76,11 +78,11 @@ PAIRINGS_BY_KEY = {p.key: p for p in PAIRINGS}
 #: the pairing the issue's per-point and chirp targets are defined on
 TARGET_PAIRING = "equal-samples"
 
-#: report field key -> (vtkBCCAnalyticField::FieldType, label, transfer function peak)
+#: report field key -> (vtkBCCAnalyticField::FieldTypes, label, transfer function peak)
 FIELDS = {
-    "marschner-lobb": (0, "Marschner-Lobb", 0.5),
-    "chirp": (2, "radial chirp", 0.0),
-    "sphere": (1, "sphere", 0.0),
+    "marschner-lobb": (vtkBCCAnalyticField.MARSCHNER_LOBB, "Marschner-Lobb", 0.5),
+    "chirp": (vtkBCCAnalyticField.RADIAL_CHIRP, "radial chirp", 0.0),
+    "sphere": (vtkBCCAnalyticField.SPHERE, "sphere", 0.0),
 }
 
 #: VTK's own trilinear interpolation, the throughput reference (CC volumes only)
@@ -126,7 +128,20 @@ DATA_FILES = tuple(name for _, _, name in TIMING_DATASETS if name)
 #: the common domain is [-1, 1]^3 shrunk by this many coarsest lattice constants (see above)
 DOMAIN_MARGIN = 2.5
 #: the view direction (rays travel along it) of every image and of the view-dependent schemes
-VIEW_DIRECTION = (-0.36, -0.48, -0.8)
+VIEW_DIRECTION = harness.OBLIQUE_VIEW
+#: the view-up vector of every camera of the report
+VIEW_UP = (0.0, 1.0, 0.0)
+
+#: Seconds per unit of work on the reference machine (2 cores shared with other jobs), the
+#: weights of the progress steps and of estimate_seconds(): per 10^6 points, the analytic
+#: truth (a Python loop), one scheme's values and gradients, one throughput repetition
+#: (values only, one thread and all threads); one PSNR image of 160^2 pixels; one
+#: ray-casting timing frame of 256^2 pixels.
+COST_TRUTH = 6.0
+COST_EVALUATE = 0.6
+COST_THROUGHPUT = 0.4
+COST_IMAGE = 1.0
+COST_RAYCAST = 1.5
 
 
 @dataclass
@@ -143,7 +158,8 @@ class Settings:
     threads: int = 0                 # "all threads" (0: every core this process may use)
     data_dir: str = None             # Testing/Data (Fuel, neghip); None: ray-casting timings of the sphere only
     raycast_timings: bool = True
-    projected: bool = True           # also run the projected-tetrahedra benchmark (run() only)
+    projected: bool = True           # the full report also runs the projected-tetrahedra
+                                     # benchmark (vtkbcc.benchmarks.report.run only)
     quick: bool = False
 
     @classmethod
@@ -154,44 +170,15 @@ class Settings:
         return dataclasses.replace(quick, **changes)
 
 
-class ReportError(ValueError):
+class ReportError(harness.BenchmarkError):
     """Settings the report cannot run with (unknown scheme, field or pairing)."""
 
 
 # ----------------------------------------------------------------------------
 # VTK helpers
-def _modules():
-    """The wrapped classes the report uses (imported late: `vtkbcc.report` loads without VTK work)."""
-    from . import vtkBCCFilters
-    return vtkBCCFilters
-
-
-def _rendering():
-    """The wrapped ray caster module (vtkbcc.vtkBCCRendering)."""
-    from . import vtkBCCRendering
-    return vtkBCCRendering
-
-
-def all_threads():
-    """The number of cores this process may use."""
-    try:
-        return len(os.sched_getaffinity(0))
-    except AttributeError:
-        return os.cpu_count() or 1
-
-
-def set_threads(count):
-    """vtkSMPTools on the STDThread backend with ``count`` threads."""
-    from vtkmodules.vtkCommonCore import vtkSMPTools
-
-    if not vtkSMPTools.SetBackend("STDThread"):
-        raise ReportError("this VTK has no STDThread vtkSMPTools backend")
-    vtkSMPTools.Initialize(count)
-
-
 def available_schemes():
     """[(scheme name, is BCC)] of every scheme vtkBCCInterpolatorFactory makes in this build."""
-    factory = _modules().vtkBCCInterpolatorFactory
+    factory = vtkBCCInterpolatorFactory
     result = []
     with bccio.capture_vtk_errors():
         for number in range(factory.GetNumberOfSchemes()):
@@ -202,37 +189,13 @@ def available_schemes():
 
 
 def sample_field(field_key, lattice, dims):
-    """(volume, vtkBCCAnalyticField) of ``field_key`` sampled on ``lattice`` filling [-1, 1]^3."""
-    source = _modules().vtkBCCAnalyticSource()
-    source.SetFieldType(FIELDS[field_key][0])
-    if lattice == "bcc":
-        source.SetLatticeToBCC()
-    else:
-        source.SetLatticeToCartesian()
-    source.SetSizeModeToDimensions()
-    source.SetDimensions(*dims)
-    source.SetOutputScalarType(_VTK_DOUBLE)
-    bccio.run_algorithm(source, "cannot sample %s" % field_key)
-    return bccio.detach(source.GetOutputDataObject(0)), source.GetField()
-
-
-def lattice_constant(lattice, dims):
-    """The cube edge of a lattice filling [-1, 1]^3 (vtkBCCAnalyticSource's placement):
-    CC h = 2/(n - 1); BCC T = sx = 2/(nx - 0.5)."""
-    return 2.0 / (dims[0] - 1) if lattice == "cc" else 2.0 / (dims[0] - 0.5)
+    """(volume, vtkBCCAnalyticField) of the report's field ``field_key`` on ``lattice``."""
+    return harness.sample_field(FIELDS[field_key][0], lattice, dims)
 
 
 def new_interpolator(name, volume):
     """The factory's scheme ``name`` initialised on ``volume`` (view direction VIEW_DIRECTION)."""
-    interpolator = _modules().vtkBCCInterpolatorFactory.NewByName(name)
-    if interpolator is None:
-        raise ReportError("vtkBCCInterpolatorFactory has no scheme %r" % name)
-    interpolator.SetViewDirection(*VIEW_DIRECTION)
-    with bccio.capture_vtk_errors(interpolator) as errors:
-        ready = interpolator.Initialize(volume)
-    if not ready:
-        raise bccio.VTKError("%s refuses the volume: %s" % (name, "; ".join(errors) or "no reason given"))
-    return interpolator
+    return harness.new_interpolator(name, volume, VIEW_DIRECTION)
 
 
 class PointSet:
@@ -361,29 +324,11 @@ def angle_errors(gradients, truth):
             "points": int(np.count_nonzero(usable))}
 
 
-def psnr(image, reference):
-    """Peak signal-to-noise ratio (dB) of two RGB images with values in [0, 1]."""
-    mse = float(np.mean((image - reference) ** 2))
-    return math.inf if mse == 0.0 else 10.0 * math.log10(1.0 / mse)
-
-
 # ----------------------------------------------------------------------------
 # Ray casting
 def camera_for(bounds, direction=VIEW_DIRECTION):
     """An orthographic vtkCamera looking along ``direction`` at the whole box ``bounds``."""
-    from vtkmodules.vtkRenderingCore import vtkCamera
-
-    centre = [(bounds[2 * a] + bounds[2 * a + 1]) / 2 for a in range(3)]
-    radius = 0.5 * math.sqrt(sum((bounds[2 * a + 1] - bounds[2 * a]) ** 2 for a in range(3)))
-    d = np.asarray(direction, float) / np.linalg.norm(direction)
-    camera = vtkCamera()
-    camera.ParallelProjectionOn()
-    camera.SetFocalPoint(centre)
-    camera.SetPosition(*(np.asarray(centre) - 3.0 * radius * d))
-    camera.SetViewUp(0.0, 1.0, 0.0)
-    camera.SetParallelScale(1.02 * radius)
-    camera.SetClippingRange(radius, 5.0 * radius)
-    return camera
+    return harness.orthographic_camera(bounds, direction, VIEW_UP)
 
 
 def volume_property(low, peak, high, sample_distance):
@@ -426,8 +371,6 @@ class RayCaster:
 
     def render(self, volume, interpolator=None, analytic=None):
         """(RGB image (size x size x 3, floats in [0, 1]), seconds)."""
-        from vtkmodules.util.numpy_support import vtk_to_numpy
-
         mapper = self.rendering.vtkBCCRayCastMapper()
         mapper.SetInputData(volume)
         mapper.SetSampleDistance(self.sample_distance)
@@ -435,14 +378,7 @@ class RayCaster:
             mapper.SetInterpolator(interpolator)
         if analytic is not None:
             mapper.SetAnalyticField(analytic)
-        with bccio.capture_vtk_errors(mapper) as errors:
-            start = time.perf_counter()
-            image = mapper.RenderToImage(self.camera, self.size, self.size, self.prop)
-            seconds = time.perf_counter() - start
-        if image is None:
-            raise bccio.VTKError("vtkBCCRayCastMapper failed: %s" % ("; ".join(errors) or "no reason"))
-        rgba = vtk_to_numpy(image.GetPointData().GetArray("RGBA")).reshape(self.size, self.size, 4)
-        return np.array(rgba[:, :, :3], dtype=float), seconds
+        return harness.render_to_image(mapper, self.camera, self.size, self.prop)
 
 
 # ----------------------------------------------------------------------------
@@ -484,7 +420,8 @@ class Results:
     seconds: float = 0.0
     popping: list = dataclass_field(default_factory=list)   # [(scheme, psnr, image_a, image_b)]
     chirp_ball: tuple = None  # (bcc scheme, RMS, cc scheme, RMS) in the domain's inscribed ball
-    projected: list = None    # [(target, measured, result)] of projected_benchmark, when it ran
+    # the composed benchmarks that ran (vtkbcc.benchmarks.report): [(title, text, summary rows)]
+    summaries: list = dataclass_field(default_factory=list)
 
 
 def _volumes(settings):
@@ -515,37 +452,95 @@ def _check_settings(settings, schemes):
         raise ReportError("the report needs at least one pairing and one field")
 
 
-def measure(settings, log=print):
-    """Run every measurement of ``settings``; returns the Results."""
-    started = time.perf_counter()
+def _plan(settings):
+    """(built schemes, chosen names, name -> is BCC, volumes) of a run; ReportError for bad settings."""
     built = available_schemes()
     _check_settings(settings, built)
     every = [name for name, _ in built] + [VTK_REFERENCE]
     chosen = [n for n in every if not settings.schemes or n in settings.schemes]
     is_bcc = dict(built)
     is_bcc[VTK_REFERENCE] = False
-    factory = _modules().vtkBCCInterpolatorFactory
+    return built, chosen, is_bcc, _volumes(settings)
+
+
+def _image_weight(settings):
+    return COST_IMAGE * (settings.image_size / 160.0) ** 2
+
+
+def _scheme_weight(settings, first_field):
+    """Seconds (reference machine) of one scheme on one volume of one field."""
+    millions = settings.points / 1e6
+    weight = COST_EVALUATE * millions + _image_weight(settings)
+    if first_field:  # the throughput: 1 + repeats runs on one thread and on all
+        weight += 2 * (settings.repeats + 1) * COST_THROUGHPUT * millions
+    return weight
+
+
+def _raycast_schemes(chosen):
+    schemes = [n for n in chosen if n != VTK_REFERENCE]
+    if RAYCAST_REFERENCE not in schemes:
+        schemes.insert(0, RAYCAST_REFERENCE)
+    return schemes
+
+
+def _raycast_weight(settings):
+    """Seconds (reference machine) of the ray-casting timings of one scheme on one data set."""
+    repeats = max(1, min(settings.repeats, 3))
+    return (repeats + 1) * COST_RAYCAST * (settings.timing_image_size / 256.0) ** 2
+
+
+def estimate_seconds(settings, extras=False):
+    """Estimated seconds of measure(settings) on the reference machine; with ``extras``, of
+    run(settings) (the popping and chirp-in-the-ball measurements too)."""
+    _, chosen, is_bcc, volumes = _plan(settings)
+    millions = settings.points / 1e6
+    total = 0.0
+    for f_index, _ in enumerate(settings.fields):
+        total += COST_TRUTH * millions + _image_weight(settings)
+        for lattice, _dims in volumes:
+            count = sum(1 for n in chosen if is_bcc[n] == (lattice == "bcc"))
+            total += count * _scheme_weight(settings, f_index == 0)
+    if settings.raycast_timings:
+        datasets = len(TIMING_DATASETS) if settings.data_dir else 1
+        total += datasets * len(_raycast_schemes(chosen)) * _raycast_weight(settings)
+    if extras:
+        total += 2 * len(POPPING_SCHEMES) * _image_weight(settings)
+        if "chirp" in settings.fields:
+            total += COST_TRUTH * millions + 2 * COST_EVALUATE * millions
+    return total
+
+
+def measure(settings, log=print, progress=None):
+    """Run every measurement of ``settings``; returns the Results. ``progress``: the
+    harness.Progress of a larger run (default: one of its own, announced and closed here)."""
+    started = time.perf_counter()
+    built, chosen, is_bcc, volumes = _plan(settings)
+    own = progress is None
+    if own:
+        progress = harness.Progress("reconstruction schemes", estimate_seconds(settings), log)
+        progress.start()
+    factory = vtkBCCInterpolatorFactory
     missing = [factory.GetSchemeName(n) for n in range(factory.GetNumberOfSchemes())
                if factory.GetSchemeName(n) not in is_bcc]
-    threads = settings.threads or all_threads()
-    volumes = _volumes(settings)
-    margin = DOMAIN_MARGIN * max(lattice_constant(lattice, dims) for lattice, dims in volumes)
+    threads = settings.threads or harness.all_threads()
+    margin = DOMAIN_MARGIN * max(harness.lattice_constant(lattice, dims) for lattice, dims in volumes)
     point_set = PointSet(settings.points, -1.0 + margin, 1.0 - margin, settings.seed)
     results = Results(settings, chosen, missing, (-1.0 + margin, 1.0 - margin))
-    rendering = _rendering()
-    sample_distance = 0.25 * min(lattice_constant(lattice, dims) for lattice, dims in volumes)
+    sample_distance = 0.25 * min(harness.lattice_constant(lattice, dims) for lattice, dims in volumes)
     for f_index, field_key in enumerate(settings.fields):
         field_label = FIELDS[field_key][1]
         truth = None
         for lattice, dims in volumes:
             volume, analytic = sample_field(field_key, lattice, dims)
             if truth is None:
-                log("%s: analytic values and gradients at %d points" % (field_label, len(point_set)))
+                progress.step("%s: analytic values and gradients at %d points"
+                              % (field_label, len(point_set)),
+                              COST_TRUTH * settings.points / 1e6 + _image_weight(settings))
                 truth = point_set.truth(analytic)
                 value_range = volume.GetPointData().GetScalars().GetRange()
                 prop = volume_property(value_range[0], FIELDS[field_key][2], value_range[1],
                                        sample_distance)
-                caster = RayCaster(rendering, (-1, 1, -1, 1, -1, 1), prop, sample_distance,
+                caster = RayCaster(vtkBCCRendering, (-1, 1, -1, 1, -1, 1), prop, sample_distance,
                                    settings.image_size)
                 reference_image, _ = caster.render(volume, analytic=analytic)
             label = "%s %s" % (lattice.upper(), "x".join(map(str, dims)))
@@ -553,39 +548,44 @@ def measure(settings, log=print):
             for name in chosen:
                 if is_bcc[name] != (lattice == "bcc"):
                     continue
-                log("  %-16s %-30s" % (label, name))
+                progress.step("  %-16s %-30s" % (label, name), _scheme_weight(settings, f_index == 0))
                 if name == VTK_REFERENCE:
                     probe = ImageProbe(volume, point_set)
                     row = Row(field_key, lattice, dims, name, **value_errors(probe.values(), truth[0]))
                     if f_index == 0:
-                        set_threads(1)
-                        row.rate_1 = median_rate(probe.run, len(point_set), settings.repeats)
-                        set_threads(threads)
-                        row.rate_all = median_rate(probe.run, len(point_set), settings.repeats)
+                        row.rate_1, row.rate_all = _rates(probe.run, len(point_set), settings,
+                                                          threads)
                     results.rows.append(row)
                     continue
                 interpolator = new_interpolator(name, volume)
-                set_threads(threads)
+                harness.set_threads(threads)
                 values, gradients = evaluate(interpolator, point_set, True)
                 row = Row(field_key, lattice, dims, name, **value_errors(values, truth[0]))
                 row.angle = angle_errors(gradients, truth[1])
                 if f_index == 0:  # throughput does not depend on the field: measure it once
                     def run():
                         evaluate(interpolator, point_set, False)
-                    set_threads(1)
-                    row.rate_1 = median_rate(run, len(point_set), settings.repeats)
-                    set_threads(threads)
-                    row.rate_all = median_rate(run, len(point_set), settings.repeats)
+                    row.rate_1, row.rate_all = _rates(run, len(point_set), settings, threads)
                 image, _ = caster.render(volume, interpolator=interpolator)
                 row.psnr = psnr(image, reference_image)
                 sheet.append((name, image, row.psnr))
                 results.rows.append(row)
     _share_rates(results.rows)
-    set_threads(threads)
+    harness.set_threads(threads)
     if settings.raycast_timings:
-        _raycast_timings(settings, results, rendering, chosen, is_bcc, log)
+        _raycast_timings(settings, results, chosen, is_bcc, progress)
     results.seconds = time.perf_counter() - started
+    if own:
+        progress.done()
     return results
+
+
+def _rates(run, count, settings, threads):
+    """(M evaluations/s on one thread, on ``threads``) of ``run``."""
+    harness.set_threads(1)
+    rate_1 = median_rate(run, count, settings.repeats)
+    harness.set_threads(threads)
+    return rate_1, median_rate(run, count, settings.repeats)
 
 
 def _share_rates(rows):
@@ -597,23 +597,6 @@ def _share_rates(rows):
             r.rate_1, r.rate_all = source.rate_1, source.rate_all
 
 
-def find_data_dir(start=None):
-    """A Testing/Data folder holding Fuel and neghip: $BCC_DATA_DIR, or the first one found
-    in the working directory or above the package (a build tree inside the source tree)."""
-    candidates = []
-    if os.environ.get("BCC_DATA_DIR"):
-        candidates.append(os.environ["BCC_DATA_DIR"])
-    candidates.append(os.path.join(os.getcwd(), "Testing", "Data"))
-    folder = os.path.dirname(os.path.abspath(start or __file__))
-    for _ in range(6):
-        folder = os.path.dirname(folder)
-        candidates.append(os.path.join(folder, "Testing", "Data"))
-    for candidate in candidates:
-        if all(os.path.isfile(os.path.join(candidate, name)) for name in DATA_FILES):
-            return candidate
-    return None
-
-
 def _timing_volumes(settings, key, filename):
     """(CC volume, BCC volume, value range, TF peak) of one ray-casting timing data set."""
     if filename is None:
@@ -622,7 +605,7 @@ def _timing_volumes(settings, key, filename):
         low, high = cc.GetPointData().GetScalars().GetRange()
         return cc, bcc, (low, high), 0.0
     cc = bccio.read(os.path.join(settings.data_dir, filename))
-    resampler = _modules().vtkBCCResampleFromCartesian()
+    resampler = vtkBCCResampleFromCartesian()
     resampler.SetInputData(cc)
     resampler.SetMethodToTrilinear()
     bccio.run_algorithm(resampler, "cannot resample %s to BCC" % filename)
@@ -631,27 +614,25 @@ def _timing_volumes(settings, key, filename):
     return cc, bcc, (low, high), low + 0.4 * (high - low)
 
 
-def _raycast_timings(settings, results, rendering, chosen, is_bcc, log):
+def _raycast_timings(settings, results, chosen, is_bcc, progress):
     datasets = list(TIMING_DATASETS)
     if settings.data_dir is None:
         datasets = [d for d in datasets if d[2] is None]
         results.notes.append("no Testing/Data folder (--data DIR or $BCC_DATA_DIR): "
                              "Fuel and neghip timings skipped")
-    schemes = [n for n in chosen if n != VTK_REFERENCE]
-    if RAYCAST_REFERENCE not in schemes:
-        schemes.insert(0, RAYCAST_REFERENCE)
+    schemes = _raycast_schemes(chosen)
     repeats = max(1, min(settings.repeats, 3))
     for key, label, filename in datasets:
         cc, bcc, (low, high), peak = _timing_volumes(settings, key, filename)
         bounds = cc.GetBounds()
         spacing = min(cc.GetSpacing())
         prop = volume_property(low, peak, high, 0.5 * spacing)
-        caster = RayCaster(rendering, bounds, prop, 0.5 * spacing, settings.timing_image_size)
+        caster = RayCaster(vtkBCCRendering, bounds, prop, 0.5 * spacing, settings.timing_image_size)
         seconds = {}
         for name in schemes:
             volume = bcc if is_bcc.get(name, False) else cc
+            progress.step("  ray-casting %-8s %s" % (key, name), _raycast_weight(settings))
             interpolator = new_interpolator(name, volume)
-            log("  ray-casting %-8s %s" % (key, name))
             caster.render(volume, interpolator=interpolator)  # warm-up
             seconds[name] = statistics.median(
                 caster.render(volume, interpolator=interpolator)[1] for _ in range(repeats))
@@ -680,7 +661,7 @@ def targets(results):
     checks = []
 
     def speed(target, scheme, bound, faster):
-        value = rate("bcc", pairing.bcc, scheme)
+        value = rate("bcc", pairing.bcc, harness.canonical_scheme(scheme))
         if reference is None or value is None:
             checks.append((target + where, "not measured", "n/a"))
             return
@@ -717,25 +698,9 @@ def targets(results):
 
 # ----------------------------------------------------------------------------
 # Writing it down
-def _number(value, digits=4):
-    if value is None:
-        return "-"
-    if isinstance(value, float) and math.isinf(value):
-        return "inf"
-    if isinstance(value, float) and math.isnan(value):
-        return "nan"
-    return "%.*g" % (digits, value)
-
-
-def _markdown(header, lines):
-    out = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
-    out += ["| " + " | ".join(str(c) for c in line) + " |" for line in lines]
-    return "\n".join(out)
-
-
 def error_table(results, field_key):
     """The markdown table of one field: every volume and scheme."""
-    threads = results.settings.threads or all_threads()
+    threads = results.settings.threads or harness.all_threads()
     header = ["volume", "samples", "scheme", "RMS error", "max error", "angle mean (deg)",
               "angle RMS (deg)", "M evals/s 1 thread", "M evals/s %d threads" % threads,
               "PSNR (dB)"]
@@ -743,10 +708,10 @@ def error_table(results, field_key):
     for r in results.rows:
         if r.field != field_key:
             continue
-        lines.append([r.volume, r.samples, r.scheme, _number(r.rms), _number(r.max),
-                      _number(r.angle and r.angle["mean"], 3), _number(r.angle and r.angle["rms"], 3),
-                      _number(r.rate_1, 3), _number(r.rate_all, 3), _number(r.psnr, 3)])
-    return _markdown(header, lines)
+        lines.append([r.volume, r.samples, r.scheme, format_number(r.rms), format_number(r.max),
+                      format_number(r.angle and r.angle["mean"], 3), format_number(r.angle and r.angle["rms"], 3),
+                      format_number(r.rate_1, 3), format_number(r.rate_all, 3), format_number(r.psnr, 3)])
+    return markdown_table(header, lines)
 
 
 def thesis_ratios(half):
@@ -769,8 +734,8 @@ def timing_table(results):
     lines = []
     for name in names:
         line = [name]
-        line += [_number(results.timings[k].get(name), 3) for k in keys]
-        line += [_number(results.timings[k][name] / results.timings[k][RAYCAST_REFERENCE], 3)
+        line += [format_number(results.timings[k].get(name), 3) for k in keys]
+        line += [format_number(results.timings[k][name] / results.timings[k][RAYCAST_REFERENCE], 3)
                  if name in results.timings[k] else "-" for k in keys]
         thesis = upper.get(name) or lower.get(name)
         if name in upper and name in lower and name != RAYCAST_REFERENCE:
@@ -780,12 +745,7 @@ def timing_table(results):
         else:
             line += ["-"] * 3
         lines.append(line)
-    return _markdown(header, lines)
-
-
-def machine():
-    return "%s, %s, %d CPU(s) usable, Python %s" % (
-        platform.node(), platform.machine(), all_threads(), platform.python_version())
+    return markdown_table(header, lines)
 
 
 #: Two views 1 degree apart on either side of the bisector of the x and z
@@ -797,29 +757,29 @@ POPPING_SCHEMES = ("sheared-trilinear", "bilinear-spatial", "barycentric")
 POPPING_FIELD = "marschner-lobb"
 
 
-def measure_popping(settings, results, log=print):
+def measure_popping(settings, results, progress):
     """Ray-cast Marschner-Lobb on BCC 45x45x90 from the two POPPING_VIEWS with view-dependent
     and view-independent schemes; the PSNR between the two images shows the jump (popping) of
     the view-dependent ones when the principal axis changes (thesis sec. 3.5)."""
-    rendering = _rendering()
     built = dict(available_schemes())
     volume, _ = sample_field(POPPING_FIELD, "bcc", (45, 45, 90))
     low, high = volume.GetPointData().GetScalars().GetRange()
-    sample_distance = 0.25 * lattice_constant("bcc", (45, 45, 90))
+    sample_distance = 0.25 * harness.lattice_constant("bcc", (45, 45, 90))
     prop = volume_property(low, low + 0.5 * (high - low), high, sample_distance)
-    for name in POPPING_SCHEMES:
+    for name in map(harness.canonical_scheme, POPPING_SCHEMES):
         if name not in built:
             continue
+        progress.step("  popping: %s" % name, 2 * _image_weight(settings))
         images = []
         for direction in POPPING_VIEWS:
-            caster = RayCaster(rendering, volume.GetBounds(), prop, sample_distance,
+            caster = RayCaster(vtkBCCRendering, volume.GetBounds(), prop, sample_distance,
                                settings.image_size)
             caster.camera = camera_for(volume.GetBounds(), direction)
             image, _ = caster.render(volume, new_interpolator(name, volume))
             images.append(image)
         value = psnr(images[0], images[1])
         results.popping.append((name, value, images[0], images[1]))
-        log("  popping: %-28s PSNR between the two views %.1f dB" % (name, value))
+        progress.log("  popping: %-28s PSNR between the two views %.1f dB" % (name, value))
 
 
 def _best_chirp_schemes(results, pairing):
@@ -831,7 +791,7 @@ def _best_chirp_schemes(results, pairing):
     return min(bcc, key=lambda r: r.rms), min(cc, key=lambda r: r.rms)
 
 
-def measure_chirp_in_ball(settings, results, log=print):
+def measure_chirp_in_ball(settings, results, progress):
     """RMS of the best BCC and best CC chirp schemes at random points of the ball inscribed in
     the common domain. In the cube the chirp's highest frequencies sit in the corners, where
     its wave vector points along a cube diagonal: the direction in which the Cartesian
@@ -844,6 +804,8 @@ def measure_chirp_in_ball(settings, results, log=print):
     if best_bcc is None:
         return
     radius = results.domain[1]
+    progress.step("  chirp in the inscribed ball: %s and %s" % (best_bcc.scheme, best_cc.scheme),
+                  (COST_TRUTH + 2 * COST_EVALUATE) * settings.points / 1e6)
     point_set = PointSet.in_ball(settings.points, radius, settings.seed + 1)
     figures = []
     for row in (best_bcc, best_cc):
@@ -852,40 +814,27 @@ def measure_chirp_in_ball(settings, results, log=print):
         truth, _ = point_set.truth(analytic)
         figures += [row.scheme, float(np.sqrt(np.mean((values - truth) ** 2)))]
     results.chirp_ball = tuple(figures)
-    log("  chirp in the inscribed ball (r = %.4f): %s %.4g vs %s %.4g"
+    progress.log("  chirp in the inscribed ball (r = %.4f): %s %.4g vs %s %.4g"
         % ((radius,) + results.chirp_ball))
 
 
 def popping_table(results):
     lines = []
     for name, value, _, _ in results.popping:
-        dependent = name != "barycentric"
-        lines.append([name, "yes" if dependent else "no", _number(value, 3)])
-    return _markdown(["scheme", "view-dependent", "PSNR between the two views (dB)"], lines)
+        dependent = name != harness.canonical_scheme("barycentric")
+        lines.append([name, "yes" if dependent else "no", format_number(value, 3)])
+    return markdown_table(["scheme", "view-dependent", "PSNR between the two views (dB)"], lines)
 
 
 def popping_figure(results, path):
     """The two views and their difference per scheme of the popping measurement."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    if not results.popping:
-        return False
-    fig, axes = plt.subplots(len(results.popping), 3, figsize=(6.6, 2.3 * len(results.popping)),
-                             squeeze=False, constrained_layout=True)
-    for row, (name, value, a, b) in enumerate(results.popping):
-        for col, (image, title) in enumerate(((a, "view at 44.5 deg"), (b, "view at 45.5 deg"),
-                                              (np.abs(a - b) * 4.0, "|difference| x 4"))):
-            ax = axes[row, col]
-            ax.imshow(np.clip(image, 0, 1), origin="lower", interpolation="nearest")
-            ax.axis("off")
-            ax.set_title("%s\n%s" % (name, title) if col < 2 else
-                         "%s, %s dB\n%s" % (name, _number(value, 3), title), fontsize=7)
-    fig.suptitle("Popping when the principal view axis changes (z -> x)", fontsize=10)
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    return True
+    rows = []
+    for name, value, a, b in results.popping:
+        rows.append([(a, "%s\nview at 44.5 deg" % name), (b, "%s\nview at 45.5 deg" % name),
+                     (np.abs(a - b) * 4.0, "%s, %s dB\n|difference| x 4"
+                      % (name, format_number(value, 3)))])
+    return harness.image_grid(rows, path, "Popping when the principal view axis changes (z -> x)",
+                              cell=(2.2, 2.3))
 
 
 def markdown_report(results, command=None):
@@ -912,7 +861,7 @@ def markdown_report(results, command=None):
     for field_key in s.fields:
         text += ["## %s" % FIELDS[field_key][1], "", error_table(results, field_key), ""]
     text += ["## Targets (benchmark, not tests)", "",
-             _markdown(["target", "measured", "result"], targets(results)), ""]
+             markdown_table(["target", "measured", "result"], targets(results)), ""]
     if results.chirp_ball:
         text += ["The chirp's highest frequencies lie in the corners of the cube domain, where its "
                  "wave vector points along a cube diagonal, the direction in which the Cartesian "
@@ -941,27 +890,20 @@ def markdown_report(results, command=None):
                      tuple(round(c, 3) for c in POPPING_VIEWS[0]),
                      tuple(round(c, 3) for c in POPPING_VIEWS[1])), "",
                  popping_table(results), ""]
-    if results.projected is not None:
-        text += ["## Projected tetrahedra", "",
-                 "vtkBCCProjectedTetrahedraMapper against stock vtkProjectedTetrahedraMapper, its "
-                 "own CC mode and vtkGPUVolumeRayCastMapper, with image errors and the thesis's "
-                 "Table 7.4: the full tables are in [projected.md](projected.md) "
-                 "(`python3 -m vtkbcc projected`).", "",
-                 _markdown(["target", "measured", "result"], results.projected), ""]
+    for title, summary, rows in results.summaries:
+        text += ["## %s" % title, "", summary, "",
+                 markdown_table(["target", "measured", "result"], rows), ""]
     text += ["- %s" % note for note in results.notes]
     if results.missing_schemes:
         text.append("- schemes not in this build's factory: %s" % ", ".join(results.missing_schemes))
     text += ["", "Machine: %s; %.0f s in all. Times are for context only." % (
-        machine(), results.seconds), ""]
+        harness.machine_summary(), results.seconds), ""]
     return "\n".join(text)
 
 
 def scatter_plot(results, path):
     """Speed against error: M evals/s (all threads) against RMS error, one panel per field."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = harness.pyplot()
     fields = results.settings.fields
     fig, axes = plt.subplots(1, len(fields), figsize=(5.5 * len(fields), 4.8), squeeze=False,
                              constrained_layout=True)
@@ -978,7 +920,7 @@ def scatter_plot(results, path):
                         textcoords="offset points")
         ax.set_xscale("log")
         ax.set_yscale("log")
-        ax.set_xlabel("M evaluations / s (%d threads)" % (results.settings.threads or all_threads()))
+        ax.set_xlabel("M evaluations / s (%d threads)" % (results.settings.threads or harness.all_threads()))
         ax.set_ylabel("RMS error")
         ax.set_title(FIELDS[field_key][1])
         ax.grid(True, which="both", alpha=0.3)
@@ -992,67 +934,43 @@ def scatter_plot(results, path):
 
 def image_sheet(results, path):
     """The ray-cast images of the first pairing's volumes, one row per field and lattice."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
     pairing = PAIRINGS_BY_KEY[results.settings.pairings[0]]
     labels = ["CC %s" % "x".join(map(str, pairing.cc)), "BCC %s" % "x".join(map(str, pairing.bcc))]
-    rows = [(f, v) for f in results.settings.fields for v in labels if (f, v) in results.images]
-    if not rows:
-        return False
-    columns = max(len(results.images[r]) for r in rows)
-    fig, axes = plt.subplots(len(rows), columns, figsize=(1.9 * columns, 2.1 * len(rows)),
-                             squeeze=False, constrained_layout=True)
-    for ax in axes.ravel():
-        ax.axis("off")
-    for y, key in enumerate(rows):
-        for x, (name, image, value) in enumerate(results.images[key]):
-            ax = axes[y, x]
-            ax.imshow(np.clip(image, 0, 1), origin="lower", interpolation="nearest")
-            title = ("%s\n%s (truth)" % (FIELDS[key[0]][1], key[1]) if value is None
-                     else "%s\n%s dB" % (name, _number(value, 3)))
-            ax.set_title(title, fontsize=7)
-    fig.suptitle("vtkBCCRayCastMapper images, %s; PSNR against the analytic field" % pairing.title,
-                 fontsize=10)
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    return True
+    rows = []
+    for key in [(f, v) for f in results.settings.fields for v in labels if (f, v) in results.images]:
+        rows.append([(image, "%s\n%s (truth)" % (FIELDS[key[0]][1], key[1]) if value is None
+                      else "%s\n%s dB" % (name, format_number(value, 3)))
+                     for name, image, value in results.images[key]])
+    return harness.image_grid(
+        rows, path, "vtkBCCRayCastMapper images, %s; PSNR against the analytic field" % pairing.title,
+        cell=(1.9, 2.1))
 
 
 def as_json(results):
     """Every figure of the run (what results.json holds)."""
-    def clean(value):
-        if isinstance(value, float) and not math.isfinite(value):
-            return str(value)
-        return value
-    return {
-        "settings": {k: (list(v) if isinstance(v, tuple) else v)
-                     for k, v in vars(results.settings).items()},
+    return harness.json_clean({
+        "settings": harness.settings_json(results.settings),
         "domain": list(results.domain),
         "schemes": results.schemes,
         "missing_schemes": results.missing_schemes,
         "rows": [{"field": r.field, "lattice": r.lattice, "dims": list(r.dims), "scheme": r.scheme,
-                  "rms": clean(r.rms), "max": clean(r.max), "nonfinite": r.nonfinite,
+                  "rms": r.rms, "max": r.max, "nonfinite": r.nonfinite,
                   "angle": r.angle, "rate_1": r.rate_1, "rate_all": r.rate_all,
-                  "psnr": clean(r.psnr)} for r in results.rows],
+                  "psnr": r.psnr} for r in results.rows],
         "timings": results.timings,
-        "targets": [list(t) for t in targets(results)],
+        "targets": targets(results),
         "notes": results.notes,
         "seconds": results.seconds,
-    }
+    })
 
 
 def write_report(results, out, command=None):
-    """Write report.md, results.json, speed_vs_error.png and images.png to ``out``; the file names."""
+    """Write report.md, results.json, speed_vs_error.png, images.png and (when measured)
+    popping.png to ``out``; the file names."""
     os.makedirs(out, exist_ok=True)
-    written = []
-    with open(os.path.join(out, "report.md"), "w", encoding="utf-8") as stream:
-        stream.write(markdown_report(results, command))
-    written.append("report.md")
-    with open(os.path.join(out, "results.json"), "w", encoding="utf-8") as stream:
-        json.dump(as_json(results), stream, indent=1)
-    written.append("results.json")
+    harness.write_text(os.path.join(out, "report.md"), markdown_report(results, command))
+    harness.write_json(os.path.join(out, "results.json"), as_json(results))
+    written = ["report.md", "results.json"]
     scatter_plot(results, os.path.join(out, "speed_vs_error.png"))
     written.append("speed_vs_error.png")
     if image_sheet(results, os.path.join(out, "images.png")):
@@ -1062,35 +980,22 @@ def write_report(results, out, command=None):
     return written
 
 
-def run_projected(settings, results, out, log=print):
-    """The hook of the projected-tetrahedra benchmark (vtkbcc.projected_benchmark): run it into
-    ``out`` unless ``settings.projected`` is off; the file names it wrote."""
-    if not settings.projected:
-        return []
-    from . import projected_benchmark
-
-    if not projected_benchmark.have_display():
-        results.notes.append("projected-tetrahedra benchmark skipped: no X display (run the "
-                             "report under xvfb-run -a, or pass --no-projected)")
-        return []
-    log("projected tetrahedra (python3 -m vtkbcc projected):")
-    projected = projected_benchmark.measure(
-        projected_benchmark.Settings(data_dir=settings.data_dir), log=log)
-    written = projected_benchmark.write_report(
-        projected, out, command="python3 -m vtkbcc projected --out %s%s" % (
-            out, " --data %s" % settings.data_dir if settings.data_dir else ""))
-    results.projected = projected_benchmark.summary_rows(projected)
-    return written
+def measure_all(settings, log=print, progress=None):
+    """measure(), then the popping and chirp-in-the-ball measurements; the Results."""
+    own = progress is None
+    if own:
+        progress = harness.Progress("reconstruction schemes",
+                                    estimate_seconds(settings, extras=True), log).start()
+    results = measure(settings, log=log, progress=progress)
+    measure_popping(settings, results, progress)
+    measure_chirp_in_ball(settings, results, progress)
+    if own:
+        progress.done()
+    return results
 
 
 def run(settings, out, log=print, command=None):
-    """Measure, write the files to ``out`` and print the tables; returns the Results."""
-    results = measure(settings, log=log)
-    measure_popping(settings, results, log=log)
-    measure_chirp_in_ball(settings, results, log=log)
-    written = run_projected(settings, results, out, log=log)
-    written = write_report(results, out, command) + written
-    log("")
-    log(markdown_report(results, command))
-    log("wrote %s to %s" % (", ".join(written), out))
-    return results
+    """measure_all(), write the files to ``out`` and print the tables; returns the Results
+    (vtkbcc.benchmarks.report.run adds the composed benchmarks)."""
+    return harness.publish(measure_all(settings, log), out, write_report, markdown_report, log,
+                           command)

@@ -1,5 +1,6 @@
 """Projected tetrahedra on BCC volumes against stock VTK, CC and ray casting
-(``python3 -m vtkbcc projected``; a benchmark, not a test).
+(``python3 -m vtkbcc projected``, also part of the full ``python3 -m vtkbcc report``;
+a benchmark, not a test).
 
 vtkBCCProjectedTetrahedraMapper draws the Delaunay tetrahedra of a BCC volume,
 and the 5-tetrahedra split of a Cartesian (CC) volume in its "CC mode". This
@@ -40,19 +41,20 @@ projected_images.png (the image sheet) and projected.json (every figure).
 Needs an X display (run under ``xvfb-run -a``).
 """
 import dataclasses
-import json
 import math
 import os
-import platform
 import statistics
 import time
 from dataclasses import dataclass, field as dataclass_field
 
 import numpy as np
 
-from . import io as bccio
-from . import report
-from .report import _markdown, _number as _n, psnr
+from .. import io as bccio
+from ..vtkBCCFilters import (vtkBCCAnalyticField, vtkBCCImageDataToUnstructuredGrid,
+                             vtkBCCResampleFromCartesian)
+from ..vtkBCCRendering import vtkBCCProjectedTetrahedraMapper, vtkBCCRayCastMapper
+from . import harness
+from .harness import format_ms, format_number, have_display, markdown_table, psnr, rms
 
 # ----------------------------------------------------------------------------
 # What is measured
@@ -67,7 +69,7 @@ DATA_FILES = tuple(v[2] for v in VOLUMES if v[2])
 
 #: view key -> the direction the rays travel along (orthographic cameras)
 VIEWS = (
-    ("oblique", (-0.36, -0.48, -0.8)),        # the report's view direction
+    ("oblique", harness.OBLIQUE_VIEW),        # the report's view direction
     ("near-axis", (0.05, 0.1, -0.99)),        # d_x + d_y > 0 > d_x + d_z: no order of complexes
     ("near-diagonal", (0.56, 0.6, 0.57)),     # close to the lattice diagonal (1, 1, 1)
 )
@@ -85,13 +87,17 @@ class Model:
     thesis: str = None      # the row of the thesis's Table 7.4
 
 
+_PT = vtkBCCProjectedTetrahedraMapper
 MODELS = (
-    Model("linear", "linear", 0, None, "linear"),
-    Model("exponential", "exponential", 1, None, "exponential"),
-    Model("pre-int", "pre-integrated, unshaded", 2, None, None),
-    Model("pre-int-gouraud", "pre-int + Gouraud", 2, 0, "pre-int and Gouraud"),
-    Model("pre-int-phong", "pre-int + Phong", 2, 1, "pre-int and Phong"),
-    Model("pre-integrated-gouraud", "pre-integrated Gouraud", 2, 2, "pre-integrated Gouraud"),
+    Model("linear", "linear", _PT.LINEAR, None, "linear"),
+    Model("exponential", "exponential", _PT.EXPONENTIAL, None, "exponential"),
+    Model("pre-int", "pre-integrated, unshaded", _PT.PRE_INTEGRATED, None, None),
+    Model("pre-int-gouraud", "pre-int + Gouraud", _PT.PRE_INTEGRATED,
+          _PT.PRE_INTEGRATION_GOURAUD, "pre-int and Gouraud"),
+    Model("pre-int-phong", "pre-int + Phong", _PT.PRE_INTEGRATED,
+          _PT.PRE_INTEGRATION_PHONG, "pre-int and Phong"),
+    Model("pre-integrated-gouraud", "pre-integrated Gouraud", _PT.PRE_INTEGRATED,
+          _PT.PRE_INTEGRATED_GOURAUD, "pre-integrated Gouraud"),
 )
 MODELS_BY_KEY = {m.key: m for m in MODELS}
 #: the model of (a), (c), the visibility orders and the dense TF: the mapper's default
@@ -128,6 +134,24 @@ THESIS_TABLE_7_4 = {
 THESIS_CITATION = ("Mattausch 2003 (TU Wien), sec. 7.5.2, Table 7.4: Athlon 1.4 GHz, GeForce4 Ti, "
                    "800x800 pixels")
 
+#: the summary of this benchmark in the composed report (vtkbcc.benchmarks.report)
+SUMMARY_TITLE = "Projected tetrahedra"
+SUMMARY_TEXT = ("vtkBCCProjectedTetrahedraMapper against stock vtkProjectedTetrahedraMapper, its "
+                "own CC mode and vtkGPUVolumeRayCastMapper, with image errors and the thesis's "
+                "Table 7.4: the full tables are in [projected.md](projected.md) "
+                "(`python3 -m vtkbcc projected`).")
+
+#: Seconds per unit of work on the reference machine (2 cores shared with other jobs, Mesa
+#: llvmpipe), the weights of the progress steps and of estimate_seconds(), at 512^2 pixels on a
+#: 64^3-class volume: a ground-truth image (at the default sample distances), the first frame of
+#: a scene (structure, tables, shaders), a timed frame with the sparse / dense transfer function
+#: (our mapper or the GPU ray caster), a frame of stock vtkProjectedTetrahedraMapper.
+COST_TRUTH = 25.0
+COST_FIRST = 1.5
+COST_FRAME_SPARSE = 0.25
+COST_FRAME_DENSE = 1.2
+COST_STOCK_FRAME = 8.0
+
 
 @dataclass
 class Settings:
@@ -158,47 +182,13 @@ class Settings:
         return dataclasses.replace(quick, **changes)
 
 
-class BenchmarkError(ValueError):
-    """Settings the benchmark cannot run with."""
-
-
 # ----------------------------------------------------------------------------
-# VTK helpers (imported late: loading this module does no VTK work)
+# VTK helpers (the OpenGL modules are imported when a scene is made)
 def _vtk():
     import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
     import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401  (the OpenGL volume mappers)
     from vtkmodules import vtkRenderingCore, vtkRenderingVolume
     return vtkRenderingCore, vtkRenderingVolume
-
-
-def _suite():
-    from . import vtkBCCFilters, vtkBCCRendering
-    return vtkBCCFilters, vtkBCCRendering
-
-
-def have_display():
-    """True when an X display is named (VTK's X render window aborts the process without one)."""
-    return bool(os.environ.get("DISPLAY"))
-
-
-def rms(image, reference):
-    return float(np.sqrt(np.mean((image - reference) ** 2)))
-
-
-def make_camera(bounds, direction):
-    """An orthographic vtkCamera looking along ``direction`` at the whole box ``bounds``."""
-    vtkRenderingCore, _ = _vtk()
-    centre = np.array([(bounds[2 * a] + bounds[2 * a + 1]) / 2 for a in range(3)])
-    radius = 0.5 * math.sqrt(sum((bounds[2 * a + 1] - bounds[2 * a]) ** 2 for a in range(3)))
-    d = np.asarray(direction, float) / np.linalg.norm(direction)
-    camera = vtkRenderingCore.vtkCamera()
-    camera.ParallelProjectionOn()
-    camera.SetFocalPoint(*centre)
-    camera.SetPosition(*(centre - 3.0 * radius * d))
-    camera.SetViewUp(*((0.0, 1.0, 0.0) if abs(d[2]) > 0.7 else (0.0, 0.0, 1.0)))
-    camera.SetParallelScale(1.02 * radius)
-    camera.SetClippingRange(radius, 5.0 * radius)
-    return camera
 
 
 def sparse_threshold(cc):
@@ -285,15 +275,15 @@ class Volume:
 
 
 def load_volume(key, settings):
-    filters, _ = _suite()
     label, filename, thesis = {v[0]: v[1:] for v in VOLUMES}[key]
     analytic = None
     if filename is None:
-        cc, _ = report.sample_field("marschner-lobb", "cc", settings.ml_cc_dims)
-        bcc, analytic = report.sample_field("marschner-lobb", "bcc", settings.ml_bcc_dims)
+        ml = vtkBCCAnalyticField.MARSCHNER_LOBB
+        cc, _ = harness.sample_field(ml, "cc", settings.ml_cc_dims)
+        bcc, analytic = harness.sample_field(ml, "bcc", settings.ml_bcc_dims)
     else:
         if settings.data_dir is None:
-            raise BenchmarkError("no Testing/Data folder for %s" % label)
+            raise harness.BenchmarkError("no Testing/Data folder for %s" % label)
         cc = bccio.read(os.path.join(settings.data_dir, filename))
         if settings.shrink > 1:
             from vtkmodules.vtkImagingCore import vtkImageShrink3D
@@ -304,7 +294,7 @@ def load_volume(key, settings):
             shrink.AveragingOn()
             bccio.run_algorithm(shrink, "cannot shrink %s" % filename)
             cc = bccio.detach(shrink.GetOutputDataObject(0))
-        resampler = filters.vtkBCCResampleFromCartesian()
+        resampler = vtkBCCResampleFromCartesian()
         resampler.SetInputData(cc)
         resampler.SetMethodToTrilinear()
         bccio.run_algorithm(resampler, "cannot resample %s to BCC" % filename)
@@ -318,8 +308,7 @@ def load_volume(key, settings):
 def tetrahedral_mesh(volume):
     """The BCC volume as the vtkUnstructuredGrid of its Delaunay tetrahedra."""
     if volume.mesh is None:
-        filters, _ = _suite()
-        convert = filters.vtkBCCImageDataToUnstructuredGrid()
+        convert = vtkBCCImageDataToUnstructuredGrid()
         convert.SetInputData(volume.bcc)
         bccio.run_algorithm(convert, "cannot convert %s to tetrahedra" % volume.label)
         volume.mesh = convert.GetOutputDataObject(0)
@@ -362,7 +351,8 @@ class Scene:
 
     def set_view(self, view):
         if view != self.view:
-            self.renderer.SetActiveCamera(make_camera(self.bounds, VIEWS_BY_KEY[view]))
+            self.renderer.SetActiveCamera(harness.orthographic_camera(self.bounds,
+                                                                      VIEWS_BY_KEY[view]))
             self.view = view
 
     def _watch_mapper(self):
@@ -427,9 +417,8 @@ class Scene:
         self.actor = self.renderer = self.window = self.mapper = None
 
 
-def ours_scene(name, volume, lattice, tf, model, size, order=0):
-    _, rendering = _suite()
-    mapper = rendering.vtkBCCProjectedTetrahedraMapper()
+def ours_scene(name, volume, lattice, tf, model, size, order=_PT.EXACT):
+    mapper = vtkBCCProjectedTetrahedraMapper()
     mapper.SetInputData(volume.bcc if lattice == "bcc" else volume.cc)
     mapper.SetOpticalModel(model.optical)
     if model.shading is not None:
@@ -540,27 +529,19 @@ def _statistics(mapper, data):
 
 def render_truth(volume, tf, settings, view):
     """The ground-truth image of one volume and transfer function (vtkBCCRayCastMapper)."""
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-
-    _, rendering = _suite()
-    caster = rendering.vtkBCCRayCastMapper()
+    caster = vtkBCCRayCastMapper()
+    caster.SetInputData(volume.cc)
     if volume.analytic is not None:
-        caster.SetInputData(volume.cc)
         caster.SetAnalyticField(volume.analytic)
         caster.SetSampleDistance(settings.truth_sample_distance_ml)
     else:
-        caster.SetInputData(volume.cc)
-        caster.SetInterpolator(report.new_interpolator("cc-cubic-bspline", volume.cc))
+        caster.SetInterpolator(harness.new_interpolator("cc-cubic-bspline", volume.cc))
         caster.SetSampleDistance(settings.truth_sample_fraction * volume.h)
     caster.SetEarlyRayTerminationThreshold(0.999)
-    camera = make_camera(volume.bounds, VIEWS_BY_KEY[view])
-    with bccio.capture_vtk_errors(caster) as errors:
-        image = caster.RenderToImage(camera, settings.size, settings.size, tf.volume_property())
-    if image is None:
-        raise bccio.VTKError("vtkBCCRayCastMapper failed: %s" % ("; ".join(errors) or "no reason"))
-    rgba = vtk_to_numpy(image.GetPointData().GetArray("RGBA"))
-    rgba = rgba.reshape(settings.size, settings.size, 4)
-    return np.array(rgba[:, :, :3], dtype=np.float32)
+    camera = harness.orthographic_camera(volume.bounds, VIEWS_BY_KEY[view])
+    image, _ = harness.render_to_image(caster, camera, settings.size, tf.volume_property(),
+                                       dtype=np.float32)
+    return image
 
 
 def truth_description(settings):
@@ -572,81 +553,86 @@ def truth_description(settings):
                settings.truth_sample_fraction))
 
 
-def _gl_renderer(capabilities):
-    for line in capabilities.splitlines():
-        if "renderer string" in line:
-            return line.split(":", 1)[1].strip()
-    return "unknown"
-
-
-def machine_description(capabilities=""):
-    cpu = platform.processor() or platform.machine()
-    try:
-        with open("/proc/cpuinfo", encoding="utf-8") as stream:
-            for line in stream:
-                if line.startswith("model name"):
-                    cpu = line.split(":", 1)[1].strip()
-                    break
-    except OSError:
-        pass
-    try:
-        cores = len(os.sched_getaffinity(0))
-    except AttributeError:
-        cores = os.cpu_count() or 1
-    renderer = _gl_renderer(capabilities)
-    version = "unknown"
-    for line in capabilities.splitlines():
-        if "version string" in line and "OpenGL" in line:
-            version = line.split(":", 1)[1].strip()
-            break
-    software = "llvmpipe" in renderer.lower() or "softpipe" in renderer.lower()
-    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else math.nan
-    return {"platform": platform.platform(), "cpu": cpu, "cores": cores,
-            "gl_renderer": renderer, "gl_version": version,
-            "gl_kind": "Mesa llvmpipe software OpenGL (no GPU)" if software else "hardware OpenGL",
-            "load": load, "python": platform.python_version()}
-
-
-def display_keeper():
-    """A small window held open for a whole run: an X server started without -noreset (plain
-    xvfb-run) resets when its last client leaves, and a window opened during the reset aborts
-    the process ("bad X server connection"); the scenes come and go, this one stays."""
-    vtkRenderingCore, _ = _vtk()
-    keeper = vtkRenderingCore.vtkRenderWindow()
-    keeper.SetOffScreenRendering(1)
-    keeper.SetSize(8, 8)
-    keeper.Render()
-    return keeper
-
-
-def measure(settings, log=print):
-    """Run every measurement of ``settings``; returns the Results."""
-    if not have_display():
-        raise BenchmarkError("no X display: run the projected-tetrahedra benchmark under "
-                             "xvfb-run -a")
+def _check_settings(settings):
     unknown = [k for k in settings.volumes if k not in VOLUME_KEYS]
     unknown += [k for k in settings.views if k not in VIEW_KEYS]
     unknown += [k for k in settings.models if k not in MODELS_BY_KEY]
     if unknown:
-        raise BenchmarkError("unknown volume, view or model %s" % ", ".join(map(repr, unknown)))
+        raise harness.BenchmarkError("unknown volume, view or model %s"
+                                     % ", ".join(map(repr, unknown)))
     if not settings.views or not settings.volumes:
-        raise BenchmarkError("the benchmark needs at least one view and one volume")
-    keeper = display_keeper()
+        raise harness.BenchmarkError("the benchmark needs at least one view and one volume")
+
+
+def _chosen_models(settings):
+    return [m for m in MODELS if m.key in settings.models or m.key == DEFAULT_MODEL]
+
+
+def _measured_volumes(settings):
+    """The volume keys a run measures (the data volumes need a Testing/Data folder)."""
+    return [k for k in settings.volumes if k == "marschner-lobb" or settings.data_dir is not None]
+
+
+def _step_weights(settings, key, dense):
+    """Seconds on the reference machine of the steps of one volume and transfer function:
+    {"truth", "scenes", "stock", "model" (one other optical model / shading scheme)}."""
+    pixels = (settings.size / 512.0) ** 2
+    if key == "marschner-lobb":
+        samples = float(np.prod(settings.ml_cc_dims)) / 64.0 ** 3
+        finer = 0.005 / settings.truth_sample_distance_ml
+    else:
+        samples = 1.0 / settings.shrink ** 3
+        finer = 0.25 / settings.truth_sample_fraction
+    frame = (COST_FRAME_DENSE if dense else COST_FRAME_SPARSE) * pixels * samples
+    first = COST_FIRST * samples
+    views = 1 if dense else len(settings.views)
+    repeats = settings.dense_repeats if dense else settings.repeats
+    scene = first + repeats * views * frame
+    return {"truth": COST_TRUTH * pixels * finer * samples ** (1.0 / 3.0),
+            "scenes": (4 if settings.gpu else 3) * scene,
+            "stock": COST_STOCK_FRAME * samples * (1 + settings.stock_repeats) if settings.stock
+            else 0.0,
+            "model": 0.0 if dense else 2 * scene}
+
+
+def estimate_seconds(settings):
+    """Estimated seconds of measure(settings) on the reference machine."""
+    others = len([m for m in _chosen_models(settings) if m.key != DEFAULT_MODEL])
+    total = 0.0
+    for key in _measured_volumes(settings):
+        for tf_key in TRANSFER_FUNCTIONS:
+            w = _step_weights(settings, key, tf_key == "dense")
+            total += w["truth"] + w["scenes"] + w["stock"] + others * w["model"]
+    return total
+
+
+def measure(settings, log=print):
+    """Run every measurement of ``settings`` (announcing the estimated duration, then each
+    step with the time left); returns the Results."""
+    if not have_display():
+        raise harness.BenchmarkError("no X display: run the projected-tetrahedra benchmark under "
+                                     "xvfb-run -a")
+    _check_settings(settings)
+    progress = harness.Progress("projected tetrahedra", estimate_seconds(settings), log).start()
+    keeper = harness.display_keeper()
     try:
-        return _measure(settings, log)
+        results = _measure(settings, progress)
     finally:
         keeper.Finalize()
+    progress.done()
+    return results
 
 
-def _measure(settings, log):
+def _measure(settings, progress):
     started = time.perf_counter()
     results = Results(settings)
-    models = [m for m in MODELS if m.key in settings.models or m.key == DEFAULT_MODEL]
+    models = _chosen_models(settings)
     views = list(settings.views)
     first_view = views[0]
     capabilities = ""
+    measured = _measured_volumes(settings)
     for key in settings.volumes:
-        if key != "marschner-lobb" and settings.data_dir is None:
+        if key not in measured:
             results.notes.append("no Testing/Data folder (--data DIR): %s skipped" % key)
             continue
         volume = load_volume(key, settings)
@@ -661,20 +647,24 @@ def _measure(settings, log):
             dense = tf_key == "dense"
             tf_views = [first_view] if dense else views
             repeats = settings.dense_repeats if dense else settings.repeats
-            log("%s, %s TF: ground truth (%s view)" % (volume.label, tf_key, first_view))
+            weights = _step_weights(settings, key, dense)
+            progress.step("%s, %s TF: ground truth (%s view)" % (volume.label, tf_key, first_view),
+                          weights["truth"])
             start = time.perf_counter()
             truth = (first_view, render_truth(volume, tf, settings, first_view))
-            log("  truth %.1f s" % (time.perf_counter() - start))
+            progress.log("  truth %.1f s" % (time.perf_counter() - start))
             sheet = results.images.setdefault((key, tf_key), [("truth", truth[1], None)])
             default = MODELS_BY_KEY[DEFAULT_MODEL]
             # the default model on both lattices, both visibility orders and the GPU ray caster,
             # frame by frame in turn
             scenes = [ours_scene("bcc:" + DEFAULT_MODEL, volume, "bcc", tf, default, settings.size),
-                      ours_scene(TRAVERSAL, volume, "bcc", tf, default, settings.size, order=1),
+                      ours_scene(TRAVERSAL, volume, "bcc", tf, default, settings.size,
+                                 order=_PT.TRAVERSAL),
                       ours_scene("cc:" + DEFAULT_MODEL, volume, "cc", tf, default, settings.size)]
             if settings.gpu:
                 scenes.append(gpu_scene(volume, tf, settings.size))
-            log("  %s: %s" % (", ".join(s.name for s in scenes), ", ".join(tf_views)))
+            progress.step("  %s: %s" % (", ".join(s.name for s in scenes), ", ".join(tf_views)),
+                          weights["scenes"])
             measure_scenes(scenes, tf_views, repeats)
             if not capabilities:
                 capabilities = scenes[0].capabilities()
@@ -695,8 +685,8 @@ def _measure(settings, log):
             if settings.stock:
                 tetrahedral_mesh(volume)
                 scene = stock_scene(volume, tf, settings.size)
-                log("  stock vtkProjectedTetrahedraMapper: %s, 1 + %d frames"
-                    % (first_view, settings.stock_repeats))
+                progress.step("  stock vtkProjectedTetrahedraMapper: %s, 1 + %d frames"
+                              % (first_view, settings.stock_repeats), weights["stock"])
                 measure_scenes([scene], [first_view], settings.stock_repeats)
                 entry = _record(results, volume, tf_key, STOCK, scene, truth)
                 if "psnr" in entry:
@@ -711,14 +701,14 @@ def _measure(settings, log):
                     continue
                 pair = [ours_scene("bcc:" + model.key, volume, "bcc", tf, model, settings.size),
                         ours_scene("cc:" + model.key, volume, "cc", tf, model, settings.size)]
-                log("  %s: BCC, CC" % model.label)
+                progress.step("  %s: BCC, CC" % model.label, weights["model"])
                 measure_scenes(pair, tf_views, repeats, capture=False)
                 for scene in pair:
                     _record(results, volume, tf_key, scene.name, scene)
                     scene.close()
                 del pair
         volume.mesh = None
-    results.machine = machine_description(capabilities)
+    results.machine = harness.machine_description(capabilities)
     results.seconds = time.perf_counter() - started
     return results
 
@@ -874,17 +864,13 @@ def order_rows(results):
 
 # ----------------------------------------------------------------------------
 # Writing it down
-def _ms(value):
-    return "-" if value is None else ("%.0f" % value if value >= 100 else "%.1f" % value)
-
-
 def stock_table(results):
-    lines = [[r["volume"], r["tf"], _n(100 * r["visible"], 3) + "%" if r["visible"] else "-",
-              _ms(r["stock_first_ms"]), "%s (%d)" % (_ms(r["stock_ms"]), r["stock_frames"]),
-              _ms(r["ours_ms"]), _n(r["ratio"], 3) + "x", _n(r["ratio_linear"], 3) + "x"
+    lines = [[r["volume"], r["tf"], format_number(100 * r["visible"], 3) + "%" if r["visible"] else "-",
+              format_ms(r["stock_first_ms"]), "%s (%d)" % (format_ms(r["stock_ms"]), r["stock_frames"]),
+              format_ms(r["ours_ms"]), format_number(r["ratio"], 3) + "x", format_number(r["ratio_linear"], 3) + "x"
               if r["ratio_linear"] else "-", r["target"], r["result"] or "n/a"]
              for r in stock_rows(results)]
-    return _markdown(["volume", "TF", "visible tets", "stock first frame ms",
+    return markdown_table(["volume", "TF", "visible tets", "stock first frame ms",
                       "stock ms (timed frames)", "ours ms (pre-int)", "stock / ours",
                       "stock / ours linear", "target", "result"], lines)
 
@@ -893,27 +879,27 @@ def bcc_cc_table(results):
     lines = []
     for r in bcc_cc_rows(results):
         cpu = (r["bcc_cpu_ms"] / r["cc_cpu_ms"]) if r["bcc_cpu_ms"] and r["cc_cpu_ms"] else None
-        lines.append([r["volume"], r["tf"], r["model"], _ms(r["bcc_first_ms"]),
-                      _ms(r["cc_first_ms"]), _ms(r["bcc_ms"]), _ms(r["cc_ms"]),
-                      "%s / %s (%s)" % (_ms(r["bcc_cpu_ms"]), _ms(r["cc_cpu_ms"]), _n(cpu, 3)),
-                      _n(r["ratio"], 3), _n(r["thesis"], 3), r["result"]])
-    return _markdown(["volume", "TF", "model", "BCC first ms", "CC first ms", "BCC ms", "CC ms",
+        lines.append([r["volume"], r["tf"], r["model"], format_ms(r["bcc_first_ms"]),
+                      format_ms(r["cc_first_ms"]), format_ms(r["bcc_ms"]), format_ms(r["cc_ms"]),
+                      "%s / %s (%s)" % (format_ms(r["bcc_cpu_ms"]), format_ms(r["cc_cpu_ms"]), format_number(cpu, 3)),
+                      format_number(r["ratio"], 3), format_number(r["thesis"], 3), r["result"]])
+    return markdown_table(["volume", "TF", "model", "BCC first ms", "CC first ms", "BCC ms", "CC ms",
                       "CPU ms BCC / CC (ratio)", "BCC / CC", "thesis BCC / CC",
                       "result (<= %.2f)" % TARGET_BCC_CC], lines)
 
 
 def accuracy_table(results):
-    lines = [[r["volume"], r["tf"], r["label"], _ms(r["ms"]), _n(r["to_gpu"], 3),
-              _n(r["psnr"], 3), _n(r["rms"], 3)] for r in accuracy_rows(results)]
-    return _markdown(["volume", "TF", "method", "ms (%s view)" % results.settings.views[0],
+    lines = [[r["volume"], r["tf"], r["label"], format_ms(r["ms"]), format_number(r["to_gpu"], 3),
+              format_number(r["psnr"], 3), format_number(r["rms"], 3)] for r in accuracy_rows(results)]
+    return markdown_table(["volume", "TF", "method", "ms (%s view)" % results.settings.views[0],
                       "time / GPU ray caster", "PSNR (dB)", "RMS"], lines)
 
 
 def order_table(results):
-    lines = [[r["volume"], r["tf"], r["view"], _ms(r["exact_ms"]), _ms(r["traversal_ms"]),
-              _ms(r["exact_cpu_ms"]), _ms(r["traversal_cpu_ms"]), _n(r["ratio"], 3),
-              _n(r["psnr"], 3)] for r in order_rows(results)]
-    return _markdown(["volume", "TF", "view", "EXACT ms", "TRAVERSAL ms", "EXACT CPU ms",
+    lines = [[r["volume"], r["tf"], r["view"], format_ms(r["exact_ms"]), format_ms(r["traversal_ms"]),
+              format_ms(r["exact_cpu_ms"]), format_ms(r["traversal_cpu_ms"]), format_number(r["ratio"], 3),
+              format_number(r["psnr"], 3)] for r in order_rows(results)]
+    return markdown_table(["volume", "TF", "view", "EXACT ms", "TRAVERSAL ms", "EXACT CPU ms",
                       "TRAVERSAL CPU ms", "TRAVERSAL / EXACT", "PSNR between them (dB)"], lines)
 
 
@@ -954,30 +940,30 @@ def statistics_table(results, tf="sparse"):
             if stats is not None:
                 value = stats.get(key)
                 if digits:
-                    line.append(_n(value, digits))
+                    line.append(format_number(value, digits))
                 else:
                     line.append("-" if value is None else str(int(value)))
             else:
                 value = thesis.get(key)
                 if value is None and key == "visible_fraction":
                     value = thesis["nz_tetrahedra"] / thesis["tetrahedra"]
-                line.append("-" if value is None else (_n(value, digits) if digits else str(value)))
+                line.append("-" if value is None else (format_number(value, digits) if digits else str(value)))
         lines.append(line)
     line = ["first frame ms (structure build ms)"]
     for _, stats, thesis, key, lattice in columns:
         entry = results.methods.get((key, tf, "%s:%s" % (lattice, DEFAULT_MODEL)))
-        line.append("%s (%s)" % (_ms(1000 * entry["first"]), _ms(1000 * (entry["build"] or 0)))
+        line.append("%s (%s)" % (format_ms(1000 * entry["first"]), format_ms(1000 * (entry["build"] or 0)))
                     if stats is not None and entry else "-")
     lines.append(line)
     for model in MODELS:
         line = ["%s ms" % model.label]
         for _, stats, thesis, key, lattice in columns:
             if stats is not None:
-                line.append(_ms(frame_ms(results, key, tf, "%s:%s" % (lattice, model.key))))
+                line.append(format_ms(frame_ms(results, key, tf, "%s:%s" % (lattice, model.key))))
             else:
                 line.append(str(thesis["ms"][model.thesis]) if model.thesis else "-")
         lines.append(line)
-    return _markdown(header, lines)
+    return markdown_table(header, lines)
 
 
 def summary_rows(results):
@@ -986,8 +972,8 @@ def summary_rows(results):
     for r in stock_rows(results):
         checks.append(("stock vtkProjectedTetrahedraMapper / ours, %s, %s TF: %s"
                        % (r["volume"], r["tf"], r["target"]),
-                       "%sx (%s vs %s ms)" % (_n(r["ratio"], 3), _ms(r["stock_ms"]),
-                                              _ms(r["ours_ms"])),
+                       "%sx (%s vs %s ms)" % (format_number(r["ratio"], 3), format_ms(r["stock_ms"]),
+                                              format_ms(r["ours_ms"])),
                        r["result"] or "n/a"))
     rows = [r for r in bcc_cc_rows(results) if r["tf"] == "sparse"]
     for info in results.volumes:
@@ -997,14 +983,14 @@ def summary_rows(results):
             checks.append(("BCC / CC frame time, %s, sparse TF, geometric mean of %d models: "
                            "<= %.2f"
                            % (info["label"], len(mine), TARGET_BCC_CC),
-                           "%s (range %s to %s)" % (_n(mean, 3), _n(min(mine), 3),
-                                                    _n(max(mine), 3)),
+                           "%s (range %s to %s)" % (format_number(mean, 3), format_number(min(mine), 3),
+                                                    format_number(max(mine), 3)),
                            "PASS" if mean <= TARGET_BCC_CC else "MISS"))
     return checks
 
 
 def summary_table(results):
-    return _markdown(["target", "measured", "result"], summary_rows(results))
+    return markdown_table(["target", "measured", "result"], summary_rows(results))
 
 
 def markdown_report(results, command=None):
@@ -1118,10 +1104,7 @@ MARKERS = {"bcc:" + DEFAULT_MODEL: "o", TRAVERSAL: "D", "cc:" + DEFAULT_MODEL: "
 
 def time_error_plot(results, path):
     """Frame time against RMS image error, one point per method and volume, one panel per TF."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = harness.pyplot()
     rows = accuracy_rows(results)
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.6), squeeze=False, constrained_layout=True)
     labels = [v["label"] for v in results.volumes]
@@ -1156,48 +1139,27 @@ SHEET_LABELS = {"truth": "truth", "bcc:" + DEFAULT_MODEL: "BCC PT exact",
 
 def image_sheet(results, path):
     """Every image of the accuracy comparison: one row per volume and TF."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    keys = [k for k in results.images if results.images[k]]
-    if not keys:
-        return False
-    columns = max(len(results.images[k]) for k in keys)
-    fig, axes = plt.subplots(len(keys), columns, figsize=(2.0 * columns, 2.15 * len(keys)),
-                             squeeze=False, constrained_layout=True)
-    for ax in axes.ravel():
-        ax.axis("off")
     labels = {v["key"]: v["label"] for v in results.volumes}
-    for y, key in enumerate(keys):
-        for x, (name, image, value) in enumerate(results.images[key]):
-            ax = axes[y, x]
-            ax.imshow(np.clip(image, 0, 1), origin="lower", interpolation="bilinear")
+    rows = []
+    for key, images in results.images.items():
+        row = []
+        for name, image, value in images:
             title = SHEET_LABELS.get(name, name)
             if value is None:
                 title = "%s, %s TF\n%s" % (labels[key[0]], key[1], title)
             else:
-                title = "%s\n%s dB" % (title, _n(value, 3))
-            ax.set_title(title, fontsize=7)
-    fig.suptitle("Projected tetrahedra images, %s view, PSNR against the truth"
-                 % results.settings.views[0], fontsize=10)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return True
+                title = "%s\n%s dB" % (title, format_number(value, 3))
+            row.append((image, title))
+        rows.append(row)
+    return harness.image_grid(rows, path, "Projected tetrahedra images, %s view, PSNR against the "
+                              "truth" % results.settings.views[0], interpolation="bilinear",
+                              dpi=110)
 
 
 def as_json(results):
-    def clean(value):
-        if isinstance(value, float) and not math.isfinite(value):
-            return str(value)
-        if isinstance(value, dict):
-            return {k: clean(v) for k, v in value.items()}
-        if isinstance(value, (list, tuple)):
-            return [clean(v) for v in value]
-        return value
-    return clean({
-        "settings": {k: (list(v) if isinstance(v, tuple) else v)
-                     for k, v in vars(results.settings).items()},
+    """Every figure of the run (what projected.json holds)."""
+    return harness.json_clean({
+        "settings": harness.settings_json(results.settings),
         "machine": results.machine,
         "volumes": results.volumes,
         "methods": [{"volume": v, "tf": t, "method": m, **e}
@@ -1206,7 +1168,7 @@ def as_json(results):
                   for (v, t, l), e in results.stats.items()],
         "stock": stock_rows(results), "bcc_cc": bcc_cc_rows(results),
         "accuracy": accuracy_rows(results), "orders": order_rows(results),
-        "targets": [list(c) for c in summary_rows(results)],
+        "targets": summary_rows(results),
         "notes": results.notes, "seconds": results.seconds,
     })
 
@@ -1214,10 +1176,8 @@ def as_json(results):
 def write_report(results, out, command=None):
     """Write projected.md, projected.json, projected_times.png and projected_images.png."""
     os.makedirs(out, exist_ok=True)
-    with open(os.path.join(out, "projected.md"), "w", encoding="utf-8") as stream:
-        stream.write(markdown_report(results, command))
-    with open(os.path.join(out, "projected.json"), "w", encoding="utf-8") as stream:
-        json.dump(as_json(results), stream, indent=1)
+    harness.write_text(os.path.join(out, "projected.md"), markdown_report(results, command))
+    harness.write_json(os.path.join(out, "projected.json"), as_json(results))
     written = ["projected.md", "projected.json"]
     time_error_plot(results, os.path.join(out, "projected_times.png"))
     written.append("projected_times.png")
@@ -1228,14 +1188,5 @@ def write_report(results, out, command=None):
 
 def run(settings, out, log=print, command=None):
     """Measure, write the files to ``out`` and print the tables; returns the Results."""
-    results = measure(settings, log=log)
-    written = write_report(results, out, command)
-    log("")
-    log(markdown_report(results, command))
-    log("wrote %s to %s" % (", ".join(written), out))
-    return results
-
-
-def find_data_dir():
-    """A Testing/Data folder holding Fuel and Neghip (as the report looks for it)."""
-    return report.find_data_dir(__file__)
+    return harness.publish(measure(settings, log=log), out, write_report, markdown_report, log,
+                           command)

@@ -1,0 +1,24 @@
+"""vtkbcc.benchmarks: the suite's benchmarks (speed and accuracy, reported, never asserted).
+
+Modules
+-------
+harness
+    What every benchmark shares: PSNR/RMS, markdown tables and number formatting, json,
+    figures, cameras, the machine description, threads, progress and duration announcements,
+    field sampling and scheme construction. Its docstring documents the API and how to add a
+    benchmark.
+reconstruction
+    Speed against error of every reconstruction scheme (``python3 -m vtkbcc report``, first
+    part): errors against analytic fields, gradient angles, throughput, ray-cast PSNR,
+    ray-casting times beside the thesis's Table 7.2, popping.
+projected
+    The projected-tetrahedra mapper against stock VTK, its CC mode and the GPU ray caster
+    (``python3 -m vtkbcc projected``).
+report
+    The full report: reconstruction, then the benchmarks of ``report.COMPOSED`` (projected),
+    one folder, one report.md with a summary of each.
+
+Every benchmark prints its estimated duration first and then each step with the time used
+and the time left; the README ("Benchmarks") gives the measured durations. No module here
+imports another one's private names, and only ``report`` imports other benchmarks.
+"""

@@ -1,0 +1,436 @@
+"""The harness every benchmark of ``vtkbcc.benchmarks`` is built on.
+
+A benchmark module measures, then writes what it measured; the harness holds
+everything two of them would otherwise write twice. Nothing here knows a
+particular benchmark, and loading this module does no VTK work (the VTK and
+suite modules are imported by the functions that need them).
+
+API
+---
+Errors and settings
+    ``BenchmarkError``: settings a benchmark cannot run with (the command line
+    turns it into a usage error, exit status 2).
+    ``find_data_dir(files, start=None)``: the Testing/Data folder holding
+    ``files`` ($BCC_DATA_DIR, the working directory's, or one above the package).
+    ``settings_json(settings)``: a settings dataclass as JSON-ready dict.
+Progress and duration (every benchmark announces its duration up front)
+    ``Progress(title, estimate, log)``: ``start()`` prints the estimate;
+    ``step(label, weight)`` prints ``label`` with the elapsed time and the time
+    left (from the estimate, corrected by the pace so far); ``done()`` prints the
+    total. Weights are seconds on the reference machine (2 cores, Mesa llvmpipe):
+    a module's ``estimate_seconds(settings)`` is the sum of its steps' weights.
+    ``format_duration(seconds)``: "45 s", "3.5 min", "1.2 h".
+Numbers, tables, json, figures
+    ``format_number(value, digits=4)`` ('-' for None, 'inf', 'nan', else %g),
+    ``format_ms(value)`` (milliseconds: 1 decimal below 100), ``markdown_table(header,
+    lines)``, ``json_clean(value)`` (non-finite floats as strings, tuples as lists,
+    recursively), ``write_json(path, content)``, ``pyplot()`` (matplotlib on the
+    Agg backend), ``image_grid(rows, path, suptitle, ...)`` (a sheet of RGB images
+    with titles), ``publish(...)`` (the end of every ``run``: write, print, list).
+Images
+    ``psnr(image, reference)``, ``rms(image, reference)`` of RGB images in [0, 1].
+Machine
+    ``all_threads()``, ``set_threads(count)`` (vtkSMPTools, STDThread backend),
+    ``machine_summary()`` (one line), ``machine_description(capabilities)`` (a dict
+    with the CPU, cores, OpenGL renderer and load), ``have_display()``,
+    ``display_keeper()`` (a window held open for a run under plain xvfb-run).
+Cameras and rendering
+    ``OBLIQUE_VIEW``: the suite's benchmark view direction;
+    ``orthographic_camera(bounds, direction, view_up=None)``;
+    ``render_to_image(mapper, camera, size, prop)``: vtkBCCRayCastMapper.RenderToImage
+    as an RGB numpy image, with the seconds it took.
+Fields and schemes
+    ``sample_field(field_type, lattice, dims)``: a vtkBCCAnalyticField
+    (vtkBCCAnalyticField.MARSCHNER_LOBB, ...) sampled on BCC or CC filling
+    [-1, 1]^3, with the field; ``lattice_constant(lattice, dims)``;
+    ``canonical_scheme(name)`` (the factory's name of a scheme or of one of its
+    aliases); ``new_interpolator(name, volume, view_direction=OBLIQUE_VIEW)``.
+
+Adding a benchmark
+------------------
+Write ``vtkbcc/benchmarks/<name>.py`` with a ``Settings`` dataclass (with a
+``quick_settings()`` class method), ``DATA_FILES``, ``estimate_seconds(settings)``,
+``measure(settings, log=print)`` (a ``Progress`` over its steps) returning its
+results, ``markdown_report(results, command=None)``, ``write_report(results, out,
+command=None)`` returning the file names, ``summary_rows(results)`` (the
+``(target, measured, result)`` rows the composed report shows) with
+``SUMMARY_TITLE`` / ``SUMMARY_TEXT``, and ``run(settings, out, log=print,
+command=None)`` ending in ``publish``. Add its file to Python/CMakeLists.txt, a
+command to vtkbcc/cli.py, and, to have the full report run it, an entry to
+``report.COMPOSED``.
+"""
+import json
+import math
+import os
+import platform
+import time
+
+import numpy as np
+
+#: the view direction (rays travel along it) of the report's images and of the view-dependent
+#: schemes, and the first ("oblique") view of the projected-tetrahedra benchmark
+OBLIQUE_VIEW = (-0.36, -0.48, -0.8)
+
+
+class BenchmarkError(ValueError):
+    """Settings a benchmark cannot run with (unknown scheme, volume, view, ...)."""
+
+
+# ----------------------------------------------------------------------------
+# Progress and duration
+def format_duration(seconds):
+    """A duration for people: seconds below 100 s, minutes below 100 min, else hours."""
+    if seconds < 100:
+        return "%.0f s" % seconds
+    if seconds < 6000:
+        return "%.1f min" % (seconds / 60.0)
+    return "%.1f h" % (seconds / 3600.0)
+
+
+class Progress:
+    """Announces a run's estimated duration, then each step with the time used and left.
+
+    ``estimate`` is the sum of the weights of the steps (seconds on the reference machine,
+    2 cores and Mesa llvmpipe); the time left is the remaining weight scaled by the pace of
+    the steps so far (the estimate itself before the first step ends), so a faster or
+    slower machine corrects it as the run goes.
+    """
+
+    def __init__(self, title, estimate, log=print, clock=time.perf_counter):
+        self.title = title
+        self.estimate = float(estimate)
+        self.log = log
+        self.clock = clock
+        self.started = None
+        self.done_weight = 0.0
+        self._pending = 0.0      # weight of the step in progress
+        self._step_started = None
+
+    def start(self):
+        """Print the estimate; the run's clock starts."""
+        self.started = self.clock()
+        self.log("%s: estimated %s (on 2 cores with software OpenGL; progress below)"
+                 % (self.title, format_duration(self.estimate)))
+        return self
+
+    def elapsed(self):
+        return self.clock() - self.started if self.started is not None else 0.0
+
+    def left(self):
+        """Estimated seconds left (the step in progress counted as not started)."""
+        remaining = max(self.estimate - self.done_weight, 0.0)
+        if self.done_weight > 0.0:
+            return remaining * self.elapsed() / self.done_weight
+        return remaining
+
+    def step(self, label, weight):
+        """Close the previous step and print ``label`` with the elapsed time and the time left."""
+        if self.started is None:
+            self.start()
+        self._close_step()
+        self.log("[%s elapsed, about %s left] %s"
+                 % (format_duration(self.elapsed()), format_duration(self.left()), label))
+        self._pending = float(weight)
+        self._step_started = self.clock()
+
+    def _close_step(self):
+        if self._step_started is not None:
+            self.done_weight += self._pending
+            self._pending = 0.0
+            self._step_started = None
+
+    def done(self):
+        """Close the last step and print the total time against the estimate."""
+        self._close_step()
+        self.log("%s: done in %s (estimated %s)"
+                 % (self.title, format_duration(self.elapsed()), format_duration(self.estimate)))
+
+
+# ----------------------------------------------------------------------------
+# Numbers, tables, json, figures
+def format_number(value, digits=4):
+    """``value`` with ``digits`` significant digits; '-' for None, 'inf', 'nan'."""
+    if value is None:
+        return "-"
+    if isinstance(value, float) and math.isinf(value):
+        return "inf"
+    if isinstance(value, float) and math.isnan(value):
+        return "nan"
+    return "%.*g" % (digits, value)
+
+
+def format_ms(value):
+    """Milliseconds: '-' for None, no decimals from 100 on, one below."""
+    return "-" if value is None else ("%.0f" % value if value >= 100 else "%.1f" % value)
+
+
+def markdown_table(header, lines):
+    """A markdown table of the column names ``header`` and the rows ``lines``."""
+    out = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
+    out += ["| " + " | ".join(str(c) for c in line) + " |" for line in lines]
+    return "\n".join(out)
+
+
+def json_clean(value):
+    """``value`` ready for json.dump: non-finite floats as strings, tuples as lists (deeply)."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return str(value)
+    if isinstance(value, dict):
+        return {k: json_clean(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [json_clean(v) for v in value]
+    return value
+
+
+def settings_json(settings):
+    """The fields of a settings dataclass, tuples as lists."""
+    return {k: (list(v) if isinstance(v, tuple) else v) for k, v in vars(settings).items()}
+
+
+def write_json(path, content):
+    with open(path, "w", encoding="utf-8") as stream:
+        json.dump(content, stream, indent=1)
+
+
+def write_text(path, text):
+    with open(path, "w", encoding="utf-8") as stream:
+        stream.write(text)
+
+
+def pyplot():
+    """matplotlib.pyplot on the Agg backend (no display needed)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
+
+
+def image_grid(rows, path, suptitle, cell=(2.0, 2.15), interpolation="nearest", dpi=100):
+    """A sheet of RGB images, one list of (image, title) per row; False when there is none."""
+    rows = [row for row in rows if row]
+    if not rows:
+        return False
+    plt = pyplot()
+    columns = max(len(row) for row in rows)
+    fig, axes = plt.subplots(len(rows), columns, figsize=(cell[0] * columns, cell[1] * len(rows)),
+                             squeeze=False, constrained_layout=True)
+    for ax in axes.ravel():
+        ax.axis("off")
+    for y, row in enumerate(rows):
+        for x, (image, title) in enumerate(row):
+            ax = axes[y, x]
+            ax.imshow(np.clip(image, 0, 1), origin="lower", interpolation=interpolation)
+            ax.set_title(title, fontsize=7)
+    fig.suptitle(suptitle, fontsize=10)
+    fig.savefig(path, dpi=dpi)
+    plt.close(fig)
+    return True
+
+
+def publish(results, out, write_report, markdown_report, log=print, command=None, written=()):
+    """The end of every benchmark's ``run``: write the files, print the tables and the list of
+    files (``written``: files already written into ``out`` by composed benchmarks)."""
+    written = list(write_report(results, out, command)) + list(written)
+    log("")
+    log(markdown_report(results, command))
+    log("wrote %s to %s" % (", ".join(written), out))
+    return results
+
+
+# ----------------------------------------------------------------------------
+# Images
+def psnr(image, reference):
+    """Peak signal-to-noise ratio (dB) of two RGB images with values in [0, 1]."""
+    mse = float(np.mean((image - reference) ** 2))
+    return math.inf if mse == 0.0 else 10.0 * math.log10(1.0 / mse)
+
+
+def rms(image, reference):
+    """Root mean square difference of two images."""
+    return float(np.sqrt(np.mean((image - reference) ** 2)))
+
+
+# ----------------------------------------------------------------------------
+# Machine
+def all_threads():
+    """The number of cores this process may use."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:
+        return os.cpu_count() or 1
+
+
+def set_threads(count):
+    """vtkSMPTools on the STDThread backend with ``count`` threads."""
+    from vtkmodules.vtkCommonCore import vtkSMPTools
+
+    if not vtkSMPTools.SetBackend("STDThread"):
+        raise BenchmarkError("this VTK has no STDThread vtkSMPTools backend")
+    vtkSMPTools.Initialize(count)
+
+
+def machine_summary():
+    """One line: host, architecture, usable cores, Python version."""
+    return "%s, %s, %d CPU(s) usable, Python %s" % (
+        platform.node(), platform.machine(), all_threads(), platform.python_version())
+
+
+def _capability(capabilities, key, needs=""):
+    for line in capabilities.splitlines():
+        if key in line and needs in line:
+            return line.split(":", 1)[1].strip()
+    return "unknown"
+
+
+def machine_description(capabilities=""):
+    """The machine as a dict: platform, CPU model, cores, the OpenGL renderer and version
+    (from vtkRenderWindow.ReportCapabilities(), when given), its kind, the load average."""
+    cpu = platform.processor() or platform.machine()
+    try:
+        with open("/proc/cpuinfo", encoding="utf-8") as stream:
+            for line in stream:
+                if line.startswith("model name"):
+                    cpu = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    renderer = _capability(capabilities, "renderer string")
+    version = _capability(capabilities, "version string", "OpenGL")
+    software = "llvmpipe" in renderer.lower() or "softpipe" in renderer.lower()
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else math.nan
+    return {"platform": platform.platform(), "cpu": cpu, "cores": all_threads(),
+            "gl_renderer": renderer, "gl_version": version,
+            "gl_kind": "Mesa llvmpipe software OpenGL (no GPU)" if software else "hardware OpenGL",
+            "load": load, "python": platform.python_version()}
+
+
+def have_display():
+    """True when an X display is named (VTK's X render window aborts the process without one)."""
+    return bool(os.environ.get("DISPLAY"))
+
+
+def display_keeper():
+    """A small window held open for a whole run: an X server started without -noreset (plain
+    xvfb-run) resets when its last client leaves, and a window opened during the reset aborts
+    the process ("bad X server connection"); the scenes come and go, this one stays.
+    Call Finalize() on it at the end."""
+    import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
+    from vtkmodules.vtkRenderingCore import vtkRenderWindow
+
+    keeper = vtkRenderWindow()
+    keeper.SetOffScreenRendering(1)
+    keeper.SetSize(8, 8)
+    keeper.Render()
+    return keeper
+
+
+def find_data_dir(files, start=None):
+    """A folder holding every one of ``files``: $BCC_DATA_DIR, or the first Testing/Data found
+    in the working directory or above ``start`` (default: the package; a build tree inside the
+    source tree); None when there is none."""
+    candidates = []
+    if os.environ.get("BCC_DATA_DIR"):
+        candidates.append(os.environ["BCC_DATA_DIR"])
+    candidates.append(os.path.join(os.getcwd(), "Testing", "Data"))
+    folder = os.path.dirname(os.path.abspath(start or __file__))
+    for _ in range(7):
+        folder = os.path.dirname(folder)
+        candidates.append(os.path.join(folder, "Testing", "Data"))
+    for candidate in candidates:
+        if all(os.path.isfile(os.path.join(candidate, name)) for name in files):
+            return candidate
+    return None
+
+
+# ----------------------------------------------------------------------------
+# Cameras and rendering
+def orthographic_camera(bounds, direction, view_up=None):
+    """An orthographic vtkCamera looking along ``direction`` at the whole box ``bounds``.
+    ``view_up`` None: +y, or +z when the view is closer to the xy plane than 0.7."""
+    from vtkmodules.vtkRenderingCore import vtkCamera
+
+    centre = np.array([(bounds[2 * a] + bounds[2 * a + 1]) / 2 for a in range(3)])
+    radius = 0.5 * math.sqrt(sum((bounds[2 * a + 1] - bounds[2 * a]) ** 2 for a in range(3)))
+    d = np.asarray(direction, float) / np.linalg.norm(direction)
+    if view_up is None:
+        view_up = (0.0, 1.0, 0.0) if abs(d[2]) > 0.7 else (0.0, 0.0, 1.0)
+    camera = vtkCamera()
+    camera.ParallelProjectionOn()
+    camera.SetFocalPoint(*centre)
+    camera.SetPosition(*(centre - 3.0 * radius * d))
+    camera.SetViewUp(*view_up)
+    camera.SetParallelScale(1.02 * radius)
+    camera.SetClippingRange(radius, 5.0 * radius)
+    return camera
+
+
+def render_to_image(mapper, camera, size, prop, dtype=float):
+    """(RGB image (size x size x 3, values in [0, 1]), seconds) of
+    vtkBCCRayCastMapper.RenderToImage; VTKError with VTK's reason when it fails."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    from .. import io as bccio
+
+    with bccio.capture_vtk_errors(mapper) as errors:
+        start = time.perf_counter()
+        image = mapper.RenderToImage(camera, size, size, prop)
+        seconds = time.perf_counter() - start
+    if image is None:
+        raise bccio.VTKError("vtkBCCRayCastMapper failed: %s" % ("; ".join(errors) or "no reason"))
+    rgba = vtk_to_numpy(image.GetPointData().GetArray("RGBA")).reshape(size, size, 4)
+    return np.array(rgba[:, :, :3], dtype=dtype), seconds
+
+
+# ----------------------------------------------------------------------------
+# Fields and schemes
+def sample_field(field_type, lattice, dims):
+    """(volume, vtkBCCAnalyticField) of the field ``field_type`` (vtkBCCAnalyticField::FieldTypes)
+    sampled in double precision on ``lattice`` ("bcc" or "cc") of ``dims`` filling [-1, 1]^3."""
+    from vtkmodules.util.vtkConstants import VTK_DOUBLE
+
+    from .. import io as bccio
+    from ..vtkBCCFilters import vtkBCCAnalyticSource
+
+    source = vtkBCCAnalyticSource()
+    source.SetFieldType(field_type)
+    if lattice == "bcc":
+        source.SetLatticeToBCC()
+    else:
+        source.SetLatticeToCartesian()
+    source.SetSizeModeToDimensions()
+    source.SetDimensions(*dims)
+    source.SetOutputScalarType(VTK_DOUBLE)
+    bccio.run_algorithm(source, "cannot sample field type %d on %s" % (field_type, lattice))
+    return bccio.detach(source.GetOutputDataObject(0)), source.GetField()
+
+
+def lattice_constant(lattice, dims):
+    """The cube edge of a lattice filling [-1, 1]^3 (vtkBCCAnalyticSource's placement):
+    CC h = 2/(n - 1); BCC T = sx = 2/(nx - 0.5)."""
+    return 2.0 / (dims[0] - 1) if lattice == "cc" else 2.0 / (dims[0] - 0.5)
+
+
+def canonical_scheme(name):
+    """The factory's own name of the scheme ``name`` (which may be an alias); ``name`` itself
+    when the factory does not know it."""
+    from ..vtkBCCFilters import vtkBCCInterpolatorFactory as factory
+
+    number = factory.GetSchemeFromName(name)
+    return factory.GetSchemeName(number) if number >= 0 else name
+
+
+def new_interpolator(name, volume, view_direction=OBLIQUE_VIEW):
+    """The factory's scheme ``name`` initialised on ``volume``; BenchmarkError for an unknown
+    scheme, VTKError (with VTK's reason) when the scheme refuses the volume."""
+    from .. import io as bccio
+    from ..vtkBCCFilters import vtkBCCInterpolatorFactory
+
+    interpolator = vtkBCCInterpolatorFactory.NewByName(name)
+    if interpolator is None:
+        raise BenchmarkError("vtkBCCInterpolatorFactory has no scheme %r" % name)
+    interpolator.SetViewDirection(*view_direction)
+    with bccio.capture_vtk_errors(interpolator) as errors:
+        ready = interpolator.Initialize(volume)
+    if not ready:
+        raise bccio.VTKError("%s refuses the volume: %s" % (name, "; ".join(errors) or "no reason given"))
+    return interpolator

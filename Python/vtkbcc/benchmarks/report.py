@@ -1,0 +1,77 @@
+"""The full benchmark report (``python3 -m vtkbcc report``): the reconstruction schemes
+(vtkbcc.benchmarks.reconstruction) and, unless told otherwise, the benchmarks of
+``COMPOSED`` (today the projected tetrahedra, vtkbcc.benchmarks.projected), each
+writing its own files into the same folder and a summary section into report.md.
+
+A composed benchmark is a module with the harness's benchmark interface (see
+vtkbcc.benchmarks.harness) and an entry of ``COMPOSED``: (module, the attribute
+of the reconstruction Settings that switches it on, whether it needs an X display).
+"""
+from . import harness, projected, reconstruction
+from .reconstruction import Results, Settings
+
+__all__ = ["COMPOSED", "Results", "Settings", "estimate_seconds", "run", "run_composed",
+           "run_projected"]
+
+#: (benchmark module, the Settings flag that runs it, needs an X display)
+COMPOSED = (
+    (projected, "projected", True),
+)
+
+
+def _enabled(settings):
+    return [(module, display) for module, flag, display in COMPOSED
+            if getattr(settings, flag) and (harness.have_display() or not display)]
+
+
+def estimate_seconds(settings):
+    """Estimated seconds of run(settings) on the reference machine."""
+    total = reconstruction.estimate_seconds(settings, extras=True)
+    for module, _ in _enabled(settings):
+        total += module.estimate_seconds(module.Settings(data_dir=settings.data_dir))
+    return total
+
+
+def run_composed(module, flag, needs_display, settings, results, out, log=print):
+    """Run the composed benchmark ``module`` into ``out`` unless ``settings.<flag>`` is off
+    (or it needs a display and there is none: a note says so); adds its summary section to
+    ``results``; the file names it wrote."""
+    if not getattr(settings, flag):
+        return []
+    name = module.__name__.rsplit(".", 1)[-1]
+    if needs_display and not harness.have_display():
+        results.notes.append("%s benchmark skipped: no X display (run the report under "
+                             "xvfb-run -a, or pass --no-%s)"
+                             % (module.SUMMARY_TITLE.lower().replace(" ", "-"), name))
+        return []
+    command = "python3 -m vtkbcc %s --out %s%s" % (
+        name, out, " --data %s" % settings.data_dir if settings.data_dir else "")
+    log("%s (%s):" % (module.SUMMARY_TITLE.lower(), "python3 -m vtkbcc %s" % name))
+    measured = module.measure(module.Settings(data_dir=settings.data_dir), log=log)
+    written = module.write_report(measured, out, command=command)
+    results.summaries.append((module.SUMMARY_TITLE, module.SUMMARY_TEXT,
+                              module.summary_rows(measured)))
+    return written
+
+
+def run_projected(settings, results, out, log=print):
+    """The projected-tetrahedra part of the report (see run_composed); the file names."""
+    return run_composed(projected, "projected", True, settings, results, out, log)
+
+
+def run(settings, out, log=print, command=None):
+    """Measure everything, write the files to ``out`` and print the tables; the Results
+    of the reconstruction schemes (with the composed benchmarks' summaries)."""
+    parts = ["reconstruction schemes %s" % harness.format_duration(
+        reconstruction.estimate_seconds(settings, extras=True))]
+    for module, _ in _enabled(settings):
+        parts.append("%s %s" % (module.SUMMARY_TITLE.lower(), harness.format_duration(
+            module.estimate_seconds(module.Settings(data_dir=settings.data_dir)))))
+    log("full report: estimated %s in all (%s)" % (
+        harness.format_duration(estimate_seconds(settings)), ", ".join(parts)))
+    results = reconstruction.measure_all(settings, log)
+    written = []
+    for module, flag, display in COMPOSED:
+        written += run_composed(module, flag, display, settings, results, out, log)
+    return harness.publish(results, out, reconstruction.write_report,
+                           reconstruction.markdown_report, log, command, written)
