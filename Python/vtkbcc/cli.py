@@ -97,13 +97,15 @@ class LatticeMismatch(Exception):
 # ----------------------------------------------------------------------------
 # Progress
 class TextProgress:
-    """A one-line progress bar on a text stream, fed by VTK ProgressEvents."""
+    """A one-line progress bar on a text stream, fed by VTK ProgressEvents, with the time
+    used and an estimate of the time left."""
 
     def __init__(self, enabled, stream=None, width=32):
         self.enabled = enabled
         self.stream = stream if stream is not None else sys.stderr
         self.width = width
         self._shown = None
+        self._started = {}
         self._interactive = self.stream.isatty()
 
     def callback(self, label):
@@ -118,9 +120,16 @@ class TextProgress:
                 return
             if self._shown is not None and self._shown[0] != label:
                 self.stream.write("\n")
+            now = time.perf_counter()
+            elapsed = now - self._started.setdefault(label, now)
+            left = elapsed * (100 - percent) / percent if percent else None
             filled = self.width * percent // 100
-            self.stream.write("\r%-12s [%s%s] %3d%%" % (
-                label, "#" * filled, "." * (self.width - filled), percent))
+            line = "%-12s [%s%s] %3d%% %s%s" % (
+                label, "#" * filled, "." * (self.width - filled), percent,
+                bccharness.format_duration(elapsed),
+                ", about %s left" % bccharness.format_duration(left) if left is not None
+                and percent < 100 else "")
+            self.stream.write("\r" + line.ljust(self.width + 44))
             self.stream.flush()
             self._shown = (label, percent)
         return update
