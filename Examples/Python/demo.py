@@ -554,7 +554,7 @@ def main(argv=None):
 
     # (f) speed against error of every scheme
     if not args.no_report:
-        from vtkbcc import report as bccreport
+        from vtkbcc.benchmarks import report as bccreport
 
         print("\nspeed against error of the reconstruction schemes (quick report) ...", flush=True)
         settings = bccreport.Settings.quick_settings(points=args.points, seed=args.seed,

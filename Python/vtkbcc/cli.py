@@ -467,7 +467,11 @@ def build_parser():
                     "and max error at random points, gradient angle error, throughput on one "
                     "thread and on all, PSNR of ray-cast images against the analytic field, "
                     "and ray-casting times beside the thesis's Table 7.2. Writes report.md, "
-                    "results.json, speed_vs_error.png and images.png and prints the tables.",
+                    "results.json, speed_vs_error.png and images.png and prints the tables. "
+                    "The full report also runs the projected-tetrahedra benchmark (see "
+                    "'projected') when an X display is available: about 15 minutes on 2 shared "
+                    "cores, --quick about 30 seconds; it prints its estimate first, then every "
+                    "step with the time left.",
         epilog="Example: %s report --quick --out report-quick" % PROG)
     report.add_argument("--out", default="report-output",
                         help="output folder (default ./report-output)")
@@ -515,8 +519,9 @@ def build_parser():
                     "beside the thesis's Table 7.4, and the EXACT against the TRAVERSAL "
                     "visibility order. Writes projected.md, projected.json, projected_times.png "
                     "and projected_images.png and prints the tables. Needs an X display "
-                    "(xvfb-run -a). A full run takes about 10 minutes on 2 cores with software "
-                    "OpenGL.",
+                    "(xvfb-run -a). A full run takes about 10 minutes on 2 shared cores with "
+                    "software OpenGL; it prints its estimate first, then every step with the "
+                    "time left.",
         epilog="Example: xvfb-run -a %s projected --quick --out projected-quick" % PROG)
     projected.add_argument("--out", default="projected-output",
                            help="output folder (default ./projected-output)")

@@ -59,9 +59,12 @@ results, ``markdown_report(results, command=None)``, ``write_report(results, out
 command=None)`` returning the file names, ``summary_rows(results)`` (the
 ``(target, measured, result)`` rows the composed report shows) with
 ``SUMMARY_TITLE`` / ``SUMMARY_TEXT``, and ``run(settings, out, log=print,
-command=None)`` ending in ``publish``. Add its file to Python/CMakeLists.txt, a
-command to vtkbcc/cli.py, and, to have the full report run it, an entry to
-``report.COMPOSED``.
+command=None)`` ending in ``publish``. Add its file to Python/CMakeLists.txt and a
+command to vtkbcc/cli.py; to have the full report run it, add an entry to
+``report.COMPOSED`` (the module, the name of a bool field added to
+reconstruction.Settings that switches it on, whether it needs an X display) and a
+``--no-<name>`` option to the report command. Import what you need from this module
+(public names only), never from another benchmark module.
 """
 import json
 import math
@@ -474,5 +477,6 @@ def new_interpolator(name, volume, view_direction=OBLIQUE_VIEW):
     with bccio.capture_vtk_errors(interpolator) as errors:
         ready = interpolator.Initialize(volume)
     if not ready:
-        raise bccio.VTKError("%s refuses the volume: %s" % (name, "; ".join(errors) or "no reason given"))
+        raise bccio.VTKError("%s refuses the volume: %s"
+                             % (name, "; ".join(errors) or "no reason given"))
     return interpolator

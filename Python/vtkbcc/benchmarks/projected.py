@@ -851,14 +851,17 @@ def order_rows(results):
 # ----------------------------------------------------------------------------
 # Writing it down
 def stock_table(results):
-    lines = [[r["volume"], r["tf"], format_number(100 * r["visible"], 3) + "%" if r["visible"] else "-",
-              format_ms(r["stock_first_ms"]), "%s (%d)" % (format_ms(r["stock_ms"]), r["stock_frames"]),
-              format_ms(r["ours_ms"]), format_number(r["ratio"], 3) + "x", format_number(r["ratio_linear"], 3) + "x"
-              if r["ratio_linear"] else "-", r["target"], r["result"] or "n/a"]
-             for r in stock_rows(results)]
+    lines = []
+    for r in stock_rows(results):
+        visible = format_number(100 * r["visible"], 3) + "%" if r["visible"] else "-"
+        linear = format_number(r["ratio_linear"], 3) + "x" if r["ratio_linear"] else "-"
+        lines.append([r["volume"], r["tf"], visible, format_ms(r["stock_first_ms"]),
+                      "%s (%d)" % (format_ms(r["stock_ms"]), r["stock_frames"]),
+                      format_ms(r["ours_ms"]), format_number(r["ratio"], 3) + "x", linear,
+                      r["target"], r["result"] or "n/a"])
     return markdown_table(["volume", "TF", "visible tets", "stock first frame ms",
-                      "stock ms (timed frames)", "ours ms (pre-int)", "stock / ours",
-                      "stock / ours linear", "target", "result"], lines)
+                           "stock ms (timed frames)", "ours ms (pre-int)", "stock / ours",
+                           "stock / ours linear", "target", "result"], lines)
 
 
 def bcc_cc_table(results):
@@ -867,26 +870,30 @@ def bcc_cc_table(results):
         cpu = (r["bcc_cpu_ms"] / r["cc_cpu_ms"]) if r["bcc_cpu_ms"] and r["cc_cpu_ms"] else None
         lines.append([r["volume"], r["tf"], r["model"], format_ms(r["bcc_first_ms"]),
                       format_ms(r["cc_first_ms"]), format_ms(r["bcc_ms"]), format_ms(r["cc_ms"]),
-                      "%s / %s (%s)" % (format_ms(r["bcc_cpu_ms"]), format_ms(r["cc_cpu_ms"]), format_number(cpu, 3)),
+                      "%s / %s (%s)" % (format_ms(r["bcc_cpu_ms"]), format_ms(r["cc_cpu_ms"]),
+                                        format_number(cpu, 3)),
                       format_number(r["ratio"], 3), format_number(r["thesis"], 3), r["result"]])
-    return markdown_table(["volume", "TF", "model", "BCC first ms", "CC first ms", "BCC ms", "CC ms",
-                      "CPU ms BCC / CC (ratio)", "BCC / CC", "thesis BCC / CC",
-                      "result (<= %.2f)" % TARGET_BCC_CC], lines)
+    return markdown_table(["volume", "TF", "model", "BCC first ms", "CC first ms", "BCC ms",
+                           "CC ms", "CPU ms BCC / CC (ratio)", "BCC / CC", "thesis BCC / CC",
+                           "result (<= %.2f)" % TARGET_BCC_CC], lines)
 
 
 def accuracy_table(results):
     lines = [[r["volume"], r["tf"], r["label"], format_ms(r["ms"]), format_number(r["to_gpu"], 3),
-              format_number(r["psnr"], 3), format_number(r["rms"], 3)] for r in accuracy_rows(results)]
+              format_number(r["psnr"], 3), format_number(r["rms"], 3)]
+             for r in accuracy_rows(results)]
     return markdown_table(["volume", "TF", "method", "ms (%s view)" % results.settings.views[0],
-                      "time / GPU ray caster", "PSNR (dB)", "RMS"], lines)
+                           "time / GPU ray caster", "PSNR (dB)", "RMS"], lines)
 
 
 def order_table(results):
-    lines = [[r["volume"], r["tf"], r["view"], format_ms(r["exact_ms"]), format_ms(r["traversal_ms"]),
-              format_ms(r["exact_cpu_ms"]), format_ms(r["traversal_cpu_ms"]), format_number(r["ratio"], 3),
+    lines = [[r["volume"], r["tf"], r["view"], format_ms(r["exact_ms"]),
+              format_ms(r["traversal_ms"]), format_ms(r["exact_cpu_ms"]),
+              format_ms(r["traversal_cpu_ms"]), format_number(r["ratio"], 3),
               format_number(r["psnr"], 3)] for r in order_rows(results)]
     return markdown_table(["volume", "TF", "view", "EXACT ms", "TRAVERSAL ms", "EXACT CPU ms",
-                      "TRAVERSAL CPU ms", "TRAVERSAL / EXACT", "PSNR between them (dB)"], lines)
+                           "TRAVERSAL CPU ms", "TRAVERSAL / EXACT", "PSNR between them (dB)"],
+                          lines)
 
 
 STAT_ROWS = (
@@ -933,12 +940,14 @@ def statistics_table(results, tf="sparse"):
                 value = thesis.get(key)
                 if value is None and key == "visible_fraction":
                     value = thesis["nz_tetrahedra"] / thesis["tetrahedra"]
-                line.append("-" if value is None else (format_number(value, digits) if digits else str(value)))
+                line.append("-" if value is None else
+                            (format_number(value, digits) if digits else str(value)))
         lines.append(line)
     line = ["first frame ms (structure build ms)"]
     for _, stats, thesis, key, lattice in columns:
         entry = results.methods.get((key, tf, "%s:%s" % (lattice, DEFAULT_MODEL)))
-        line.append("%s (%s)" % (format_ms(1000 * entry["first"]), format_ms(1000 * (entry["build"] or 0)))
+        line.append("%s (%s)" % (format_ms(1000 * entry["first"]),
+                                 format_ms(1000 * (entry["build"] or 0)))
                     if stats is not None and entry else "-")
     lines.append(line)
     for model in MODELS:
@@ -958,8 +967,8 @@ def summary_rows(results):
     for r in stock_rows(results):
         checks.append(("stock vtkProjectedTetrahedraMapper / ours, %s, %s TF: %s"
                        % (r["volume"], r["tf"], r["target"]),
-                       "%sx (%s vs %s ms)" % (format_number(r["ratio"], 3), format_ms(r["stock_ms"]),
-                                              format_ms(r["ours_ms"])),
+                       "%sx (%s vs %s ms)" % (format_number(r["ratio"], 3),
+                                              format_ms(r["stock_ms"]), format_ms(r["ours_ms"])),
                        r["result"] or "n/a"))
     rows = [r for r in bcc_cc_rows(results) if r["tf"] == "sparse"]
     for info in results.volumes:
@@ -969,7 +978,8 @@ def summary_rows(results):
             checks.append(("BCC / CC frame time, %s, sparse TF, geometric mean of %d models: "
                            "<= %.2f"
                            % (info["label"], len(mine), TARGET_BCC_CC),
-                           "%s (range %s to %s)" % (format_number(mean, 3), format_number(min(mine), 3),
+                           "%s (range %s to %s)" % (format_number(mean, 3),
+                                                    format_number(min(mine), 3),
                                                     format_number(max(mine), 3)),
                            "PASS" if mean <= TARGET_BCC_CC else "MISS"))
     return checks

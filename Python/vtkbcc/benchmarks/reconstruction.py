@@ -451,7 +451,8 @@ def _check_settings(settings, schemes):
 
 
 def _plan(settings):
-    """(built schemes, chosen names, name -> is BCC, volumes) of a run; ReportError for bad settings."""
+    """(built schemes, chosen names, name -> is BCC, volumes) of a run; ReportError for bad
+    settings."""
     built = available_schemes()
     _check_settings(settings, built)
     every = [name for name, _ in built] + [VTK_REFERENCE]
@@ -521,10 +522,11 @@ def measure(settings, log=print, progress=None):
     missing = [factory.GetSchemeName(n) for n in range(factory.GetNumberOfSchemes())
                if factory.GetSchemeName(n) not in is_bcc]
     threads = settings.threads or harness.all_threads()
-    margin = DOMAIN_MARGIN * max(harness.lattice_constant(lattice, dims) for lattice, dims in volumes)
+    constants = [harness.lattice_constant(lattice, dims) for lattice, dims in volumes]
+    margin = DOMAIN_MARGIN * max(constants)
     point_set = PointSet(settings.points, -1.0 + margin, 1.0 - margin, settings.seed)
     results = Results(settings, chosen, missing, (-1.0 + margin, 1.0 - margin))
-    sample_distance = 0.25 * min(harness.lattice_constant(lattice, dims) for lattice, dims in volumes)
+    sample_distance = 0.25 * min(constants)
     for f_index, field_key in enumerate(settings.fields):
         field_label = FIELDS[field_key][1]
         truth = None
@@ -546,7 +548,8 @@ def measure(settings, log=print, progress=None):
             for name in chosen:
                 if is_bcc[name] != (lattice == "bcc"):
                     continue
-                progress.step("  %-16s %-30s" % (label, name), _scheme_weight(settings, f_index == 0))
+                progress.step("  %-16s %-30s" % (label, name),
+                              _scheme_weight(settings, f_index == 0))
                 if name == VTK_REFERENCE:
                     probe = ImageProbe(volume, point_set)
                     row = Row(field_key, lattice, dims, name, **value_errors(probe.values(), truth[0]))
@@ -702,8 +705,9 @@ def error_table(results, field_key):
         if r.field != field_key:
             continue
         lines.append([r.volume, r.samples, r.scheme, format_number(r.rms), format_number(r.max),
-                      format_number(r.angle and r.angle["mean"], 3), format_number(r.angle and r.angle["rms"], 3),
-                      format_number(r.rate_1, 3), format_number(r.rate_all, 3), format_number(r.psnr, 3)])
+                      format_number(r.angle and r.angle["mean"], 3),
+                      format_number(r.angle and r.angle["rms"], 3), format_number(r.rate_1, 3),
+                      format_number(r.rate_all, 3), format_number(r.psnr, 3)])
     return markdown_table(header, lines)
 
 
@@ -911,7 +915,8 @@ def scatter_plot(results, path):
                         textcoords="offset points")
         ax.set_xscale("log")
         ax.set_yscale("log")
-        ax.set_xlabel("M evaluations / s (%d threads)" % (results.settings.threads or harness.all_threads()))
+        ax.set_xlabel("M evaluations / s (%d threads)"
+                      % (results.settings.threads or harness.all_threads()))
         ax.set_ylabel("RMS error")
         ax.set_title(FIELDS[field_key][1])
         ax.grid(True, which="both", alpha=0.3)
@@ -928,13 +933,14 @@ def image_sheet(results, path):
     pairing = PAIRINGS_BY_KEY[results.settings.pairings[0]]
     labels = ["CC %s" % "x".join(map(str, pairing.cc)), "BCC %s" % "x".join(map(str, pairing.bcc))]
     rows = []
-    for key in [(f, v) for f in results.settings.fields for v in labels if (f, v) in results.images]:
+    keys = [(f, v) for f in results.settings.fields for v in labels if (f, v) in results.images]
+    for key in keys:
         rows.append([(image, "%s\n%s (truth)" % (FIELDS[key[0]][1], key[1]) if value is None
                       else "%s\n%s dB" % (name, format_number(value, 3)))
                      for name, image, value in results.images[key]])
     return harness.image_grid(
-        rows, path, "vtkBCCRayCastMapper images, %s; PSNR against the analytic field" % pairing.title,
-        cell=(1.9, 2.1))
+        rows, path, "vtkBCCRayCastMapper images, %s; PSNR against the analytic field"
+        % pairing.title, cell=(1.9, 2.1))
 
 
 def as_json(results):
