@@ -519,9 +519,9 @@ def build_parser():
                     "beside the thesis's Table 7.4, and the EXACT against the TRAVERSAL "
                     "visibility order. Writes projected.md, projected.json, projected_times.png "
                     "and projected_images.png and prints the tables. Needs an X display "
-                    "(xvfb-run -a). A full run takes about 10 minutes on 2 shared cores with "
-                    "software OpenGL; it prints its estimate first, then every step with the "
-                    "time left.",
+                    "(xvfb-run -a). A full run takes 6 to 10 minutes on 2 shared cores with "
+                    "software OpenGL (--quick about 1 minute); it prints its estimate first, "
+                    "then every step with the time left.",
         epilog="Example: xvfb-run -a %s projected --quick --out projected-quick" % PROG)
     projected.add_argument("--out", default="projected-output",
                            help="output folder (default ./projected-output)")

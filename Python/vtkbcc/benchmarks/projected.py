@@ -142,10 +142,11 @@ SUMMARY_TEXT = ("vtkBCCProjectedTetrahedraMapper against stock vtkProjectedTetra
 #: Seconds per unit of work on the reference machine (2 cores shared with other jobs, Mesa
 #: llvmpipe; measured there, they vary by 2x with the load), the weights of the progress steps
 #: and of estimate_seconds(), at 512^2 pixels on a 64^3-class volume: a ground-truth image (at
-#: the default sample distances), the set-up of a scene's first frame (structure, tables,
-#: shaders), a frame with the sparse / dense transfer function (our mapper or the GPU ray
-#: caster), a frame of stock vtkProjectedTetrahedraMapper with the sparse / dense one.
+#: the default sample distances), a scene's window and shaders, the set-up of its first frame
+#: (structure, tables), a frame with the sparse / dense transfer function (our mapper or the
+#: GPU ray caster), a frame of stock vtkProjectedTetrahedraMapper with the sparse / dense one.
 COST_TRUTH = 12.0
+COST_SCENE = 0.4
 COST_FIRST = 1.0
 COST_FRAME_SPARSE = 0.15
 COST_FRAME_DENSE = 2.5
@@ -569,8 +570,8 @@ def _step_weights(settings, key, dense):
     else:
         samples = 1.0 / settings.shrink ** 3
         finer = 0.25 / settings.truth_sample_fraction
-    frame = (COST_FRAME_DENSE if dense else COST_FRAME_SPARSE) * pixels * samples
-    first = COST_FIRST * samples
+    frame = (COST_FRAME_DENSE if dense else COST_FRAME_SPARSE) * math.sqrt(pixels * samples)
+    first = COST_SCENE + COST_FIRST * samples
     views = 1 if dense else len(settings.views)
     repeats = settings.dense_repeats if dense else settings.repeats
     scene = first + (1 + repeats * views) * frame
