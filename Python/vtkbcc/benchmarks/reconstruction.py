@@ -722,7 +722,10 @@ def timing_table(results):
     if not results.timings:
         return None
     keys = list(results.timings)
-    upper, lower = thesis_ratios("upper"), thesis_ratios("lower")
+    # the thesis's names as the factory spells them now (a renamed scheme keeps its old name
+    # as an alias)
+    upper, lower = ({harness.canonical_scheme(name): ratios
+                     for name, ratios in thesis_ratios(half).items()} for half in ("upper", "lower"))
     header = (["scheme"] + ["%s s" % k for k in keys] + ["%s ratio" % k for k in keys]
               + ["thesis Cube", "thesis Fuel", "thesis Device"])
     names = []
