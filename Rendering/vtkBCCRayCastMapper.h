@@ -16,7 +16,9 @@
  *   bounds the rays). With neither set, the mapper creates the barycentric
  *   scheme through vtkBCCInterpolatorFactory for BCC inputs, and Cartesian
  *   trilinear for Cartesian ones. View-dependent schemes get the view
- *   direction of every frame.
+ *   direction of every frame. The interpolator reconstructs the mapper's
+ *   point scalars (ScalarMode, SelectScalarArray(); default: the active
+ *   ones), which it requires unless an analytic field is set.
  * - Gradient (for shading, gradient opacity and 2D transfer functions):
  *   GRADIENT_FROM_INTERPOLATOR (default: the exact derivative of the
  *   reconstruction) or GRADIENT_FROM_ARRAY (a precomputed 3-component point
@@ -36,10 +38,12 @@
  *   rendering", IEEE TVCG 1(2), 1995: the transparency of a homogeneous
  *   segment is exponential in its length).
  * - Shading (when the property's Shade is on): Phong with the property's
- *   Ambient, Diffuse, Specular and SpecularPower and the renderer's switched-on
- *   lights (directional lights, or positional ones without attenuation or
- *   cone), two-sided (the normal is the gradient direction turned towards
- *   the viewer). RenderToImage() uses a white headlight. A sample whose
+ *   Ambient, Diffuse, Specular and SpecularPower, summed over the renderer's
+ *   switched-on lights (directional lights, and positional ones as point
+ *   lights without attenuation or cone, as vtkBCCVolumeMapperHelper collects
+ *   them; a white headlight if none is on), two-sided (the normal is the
+ *   gradient direction turned towards the viewer). RenderToImage() uses a
+ *   white headlight. A sample whose
  *   gradient vanishes gets ambient plus diffuse light, as if lit head-on.
  * - Cameras: orthographic and perspective; pixel (i, j) is the ray through
  *   the normalized device coordinates (2 (i + 0.5) / width - 1,
@@ -73,6 +77,7 @@
 class vtkBCCAnalyticField;
 class vtkBCCInterpolator;
 class vtkCamera;
+class vtkDataArray;
 class vtkImageData;
 class vtkMatrix4x4;
 class vtkRayCastImageDisplayHelper;
@@ -194,9 +199,9 @@ private:
   vtkBCCRayCastMapper(const vtkBCCRayCastMapper&) = delete;
   void operator=(const vtkBCCRayCastMapper&) = delete;
 
-  bool CastRays(vtkVolumeProperty* property, vtkMatrix4x4* dataToNDC,
-    const double viewDirection[3], int width, int height, bool texelCentresSpanViewport,
-    float* rgba);
+  bool CastRays(vtkImageData* image, vtkDataArray* scalars, vtkVolumeProperty* property,
+    vtkMatrix4x4* dataToNDC, const double viewDirection[3], int width, int height,
+    bool texelCentresSpanViewport, float* rgba);
   vtkBCCInterpolator* PrepareInterpolator(
     vtkImageData* image, const double viewDirection[3], bool needsGradient);
 
