@@ -36,4 +36,4 @@ vtk_module_add_module(BCC::Rendering
   NOWRAP_CLASSES ${nowrap_classes}
   PRIVATE_CLASSES ${private_classes}
   SOURCES ${shader_sources}
-  PRIVATE_HEADERS ${shader_headers} bccCellProjection.h bccPreIntegration.h bccFanEmitter.h)
+  PRIVATE_HEADERS ${shader_headers})

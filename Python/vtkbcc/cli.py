@@ -22,8 +22,13 @@ import sys
 import time
 import warnings
 
+from vtkmodules.util.vtkConstants import VTK_DOUBLE, VTK_FLOAT
+
 from . import io as bccio
-from . import report as bccreport
+from .benchmarks import harness as bccharness
+from .benchmarks import reconstruction as bccreport
+from .vtkBCCFilters import (vtkBCCAnalyticField, vtkBCCGradientFilter,
+                            vtkBCCResampleFromCartesian, vtkBCCResampleToCartesian)
 
 EXIT_OK = 0
 EXIT_FAILURE = 1
@@ -32,17 +37,26 @@ EXIT_USAGE = 2
 PROG = "python3 -m vtkbcc"
 
 #: --field choices -> vtkBCCAnalyticField::FieldType
-FIELDS = {"marschner-lobb": 0, "sphere": 1, "chirp": 2, "blobs": 3, "linear": 4, "quadratic": 5}
+FIELDS = {"marschner-lobb": vtkBCCAnalyticField.MARSCHNER_LOBB,
+          "sphere": vtkBCCAnalyticField.SPHERE,
+          "chirp": vtkBCCAnalyticField.RADIAL_CHIRP,
+          "blobs": vtkBCCAnalyticField.GAUSSIAN_BLOBS,
+          "linear": vtkBCCAnalyticField.LINEAR,
+          "quadratic": vtkBCCAnalyticField.QUADRATIC}
 #: --method choices per direction -> the resampler's Method value
-CC_TO_BCC_METHODS = {"trilinear": 0, "bspline": 1}
-BCC_TO_CC_METHODS = {"nearest": 0, "barycentric": 1}
+CC_TO_BCC_METHODS = {"trilinear": vtkBCCResampleFromCartesian.TRILINEAR,
+                     "bspline": vtkBCCResampleFromCartesian.CUBIC_BSPLINE}
+BCC_TO_CC_METHODS = {"nearest": vtkBCCResampleToCartesian.NEAREST,
+                     "barycentric": vtkBCCResampleToCartesian.BARYCENTRIC}
 #: gradient --method choices -> vtkBCCGradientFilter::Method
-GRADIENT_METHODS = {"cd1": 0, "cd2": 1, "cd3": 2, "sobel": 3, "adaptive": 4,
-                    "reconstruction": 5}
+GRADIENT_METHODS = {"cd1": vtkBCCGradientFilter.CENTRAL_DIFFERENCES_1,
+                    "cd2": vtkBCCGradientFilter.CENTRAL_DIFFERENCES_2,
+                    "cd3": vtkBCCGradientFilter.CENTRAL_DIFFERENCES_3,
+                    "sobel": vtkBCCGradientFilter.SOBEL,
+                    "adaptive": vtkBCCGradientFilter.ADAPTIVE_GREY_LEVEL,
+                    "reconstruction": vtkBCCGradientFilter.RECONSTRUCTION}
 #: output formats made for BCC volumes: convert copies a BCC input into them
 BCC_FORMATS = (".sisl", ".raw")
-_VTK_FLOAT = 10
-_VTK_DOUBLE = 11
 
 
 def _factory():
@@ -73,13 +87,6 @@ def bcc_scheme_choices():
     return bcc_scheme_names() + aliases
 
 
-def canonical_scheme_name(name):
-    """The factory's name of ``name`` (a name or an alias); other strings unchanged."""
-    factory = _factory()
-    number = factory.GetSchemeFromName(name)
-    return factory.GetSchemeName(number) if number >= 0 else name
-
-
 def scheme_number(name):
     """The factory number of a scheme name or alias (UsageError for an unknown one)."""
     number = _factory().GetSchemeFromName(name)
@@ -99,13 +106,15 @@ class LatticeMismatch(Exception):
 # ----------------------------------------------------------------------------
 # Progress
 class TextProgress:
-    """A one-line progress bar on a text stream, fed by VTK ProgressEvents."""
+    """A one-line progress bar on a text stream, fed by VTK ProgressEvents, with the time
+    used and an estimate of the time left."""
 
     def __init__(self, enabled, stream=None, width=32):
         self.enabled = enabled
         self.stream = stream if stream is not None else sys.stderr
         self.width = width
         self._shown = None
+        self._started = {}
         self._interactive = self.stream.isatty()
 
     def callback(self, label):
@@ -120,9 +129,16 @@ class TextProgress:
                 return
             if self._shown is not None and self._shown[0] != label:
                 self.stream.write("\n")
+            now = time.perf_counter()
+            elapsed = now - self._started.setdefault(label, now)
+            left = elapsed * (100 - percent) / percent if percent else None
             filled = self.width * percent // 100
-            self.stream.write("\r%-12s [%s%s] %3d%%" % (
-                label, "#" * filled, "." * (self.width - filled), percent))
+            line = "%-12s [%s%s] %3d%% %s%s" % (
+                label, "#" * filled, "." * (self.width - filled), percent,
+                bccharness.format_duration(elapsed),
+                ", about %s left" % bccharness.format_duration(left) if left is not None
+                and percent < 100 else "")
+            self.stream.write("\r" + line.ljust(self.width + 44))
             self.stream.flush()
             self._shown = (label, percent)
         return update
@@ -460,7 +476,11 @@ def build_parser():
                     "and max error at random points, gradient angle error, throughput on one "
                     "thread and on all, PSNR of ray-cast images against the analytic field, "
                     "and ray-casting times beside the thesis's Table 7.2. Writes report.md, "
-                    "results.json, speed_vs_error.png and images.png and prints the tables.",
+                    "results.json, speed_vs_error.png and images.png and prints the tables. "
+                    "The full report also runs the projected-tetrahedra benchmark (see "
+                    "'projected') when an X display is available: about 15 minutes on 2 shared "
+                    "cores, --quick about 30 seconds; it prints its estimate first, then every "
+                    "step with the time left.",
         epilog="Example: %s report --quick --out report-quick" % PROG)
     report.add_argument("--out", default="report-output",
                         help="output folder (default ./report-output)")
@@ -508,8 +528,9 @@ def build_parser():
                     "beside the thesis's Table 7.4, and the EXACT against the TRAVERSAL "
                     "visibility order. Writes projected.md, projected.json, projected_times.png "
                     "and projected_images.png and prints the tables. Needs an X display "
-                    "(xvfb-run -a). A full run takes about 10 minutes on 2 cores with software "
-                    "OpenGL.",
+                    "(xvfb-run -a). A full run takes 6 to 10 minutes on 2 shared cores with "
+                    "software OpenGL (--quick about 1 minute); it prints its estimate first, "
+                    "then every step with the time left.",
         epilog="Example: xvfb-run -a %s projected --quick --out projected-quick" % PROG)
     projected.add_argument("--out", default="projected-output",
                            help="output folder (default ./projected-output)")
@@ -638,7 +659,7 @@ def command_make(args):
     else:
         source.SetSizeModeToSampleBudget()
         source.SetSampleBudget(args.budget)
-    source.SetOutputScalarType(_VTK_DOUBLE if args.type == "double" else _VTK_FLOAT)
+    source.SetOutputScalarType(VTK_DOUBLE if args.type == "double" else VTK_FLOAT)
     source.SetFieldType(FIELDS[args.field])
     if args.fm is not None:
         source.SetMarschnerLobbFM(args.fm)
@@ -735,7 +756,7 @@ def command_convert(args):
                 resampler.SetSpacingFactor(args.factor)
             if args.type is not None:
                 resampler.SetOutputScalarType(
-                    {"float": _VTK_FLOAT, "double": _VTK_DOUBLE, "same": -1}[args.type])
+                    {"float": VTK_FLOAT, "double": VTK_DOUBLE, "same": -1}[args.type])
             resampler.SetInputData(data)
             progress.observe(resampler, "resampling")
             bccio.run_algorithm(resampler, "cannot resample %s" % args.input)
@@ -858,28 +879,30 @@ def command_report(args):
     for option in ("pairings", "fields", "schemes"):
         if getattr(args, option):
             setattr(settings, option, tuple(getattr(args, option)))
-    settings.schemes = tuple(canonical_scheme_name(name) for name in settings.schemes)
+    settings.schemes = tuple(bccharness.canonical_scheme(name) for name in settings.schemes)
     if args.data is not None:
         if not all(os.path.isfile(os.path.join(args.data, n)) for n in bccreport.DATA_FILES):
             raise UsageError("--data %s does not hold %s" % (
                 args.data, " and ".join(bccreport.DATA_FILES)))
         settings.data_dir = args.data
     else:
-        settings.data_dir = bccreport.find_data_dir()
+        settings.data_dir = bccharness.find_data_dir(bccreport.DATA_FILES)
     settings.raycast_timings = not args.no_raycast_timings
     if args.no_projected:
         settings.projected = False
     command = " ".join([PROG] + [shlex.quote(a) for a in args.argv])
     log = (lambda *_: None) if args.quiet else (lambda text="": print(text, flush=True))
+    from .benchmarks import report as bccfull
+
     try:
-        bccreport.run(settings, args.out, log=log, command=command)
-    except bccreport.ReportError as error:
+        bccfull.run(settings, args.out, log=log, command=command)
+    except bccharness.BenchmarkError as error:
         raise UsageError(str(error)) from None
     return EXIT_OK
 
 
 def command_projected(args):
-    from . import projected_benchmark as bccprojected
+    from .benchmarks import projected as bccprojected
 
     settings = (bccprojected.Settings.quick_settings() if args.quick
                 else bccprojected.Settings())
@@ -897,14 +920,14 @@ def command_projected(args):
                 args.data, " and ".join(bccprojected.DATA_FILES)))
         settings.data_dir = args.data
     else:
-        settings.data_dir = bccprojected.find_data_dir()
-    if not bccprojected.have_display():
+        settings.data_dir = bccharness.find_data_dir(bccprojected.DATA_FILES)
+    if not bccharness.have_display():
         raise UsageError("no X display (DISPLAY is not set): run it under xvfb-run -a")
     command = " ".join([PROG] + [shlex.quote(a) for a in args.argv])
     log = (lambda *_: None) if args.quiet else (lambda text="": print(text, flush=True))
     try:
         bccprojected.run(settings, args.out, log=log, command=command)
-    except bccprojected.BenchmarkError as error:
+    except bccharness.BenchmarkError as error:
         raise UsageError(str(error)) from None
     return EXIT_OK
 

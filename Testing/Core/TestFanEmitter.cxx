@@ -1,6 +1,6 @@
 // Unit tests of the VTK-free fan emission of the projected-tetrahedra mapper
-// (Rendering/bccFanEmitter.h), built and run without VTK, against the exact
-// quantities of Rendering/bccCellProjection.h:
+// (Core/bccFanEmitter.h), built and run without VTK, against the exact
+// quantities of Core/bccCellProjection.h:
 //  1. OrthographicFanEmitter, every tetrahedron type of the true-BCC, a scaled
 //     BCC and the Cartesian layout under random rotations: the fan's layout
 //     (1 + outline vertices, triangles (thick, k, k + 1)), its outline vertices
