@@ -6,6 +6,7 @@ set(bcc_python_files
   cli.py
   io.py
   benchmarks/__init__.py
+  benchmarks/gpu_ray_cast.py
   benchmarks/harness.py
   benchmarks/projected.py
   benchmarks/reconstruction.py

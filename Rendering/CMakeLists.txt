@@ -21,7 +21,7 @@ set(shader_headers)
 foreach (shader IN ITEMS
     vtkBCCProjectedTetrahedraVS vtkBCCProjectedTetrahedraFS vtkBCCProjectedTetrahedraLights
     vtkBCCLatticeSampling vtkBCCReconstructionThesis vtkBCCReconstructionCosine
-    vtkBCCReconstructionBoxSpline vtkBCCGPURayCastGradient)
+    vtkBCCReconstructionBoxSpline vtkBCCGPURayCastGradient vtkBCCToneShading)
   vtk_encode_string(
     INPUT         "${CMAKE_CURRENT_SOURCE_DIR}/../Shaders/${shader}.glsl"
     NAME          "${shader}"

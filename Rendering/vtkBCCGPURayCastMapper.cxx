@@ -24,6 +24,7 @@
 #include "vtkBCCReconstructionBoxSpline.h"
 #include "vtkBCCReconstructionCosine.h"
 #include "vtkBCCReconstructionThesis.h"
+#include "vtkBCCToneShading.h"
 
 #include <algorithm>
 #include <cmath>
@@ -36,6 +37,7 @@ namespace
 {
 const char* const UniformsTag = "//VTK::CustomUniforms::Dec";
 const char* const GradientTag = "//VTK::ComputeGradient::Dec";
+const char* const LightingTag = "//VTK::ComputeLighting::Dec";
 
 /** BCC_SCHEME of the GLSL library for a factory scheme, 0 when it has none. */
 int GLSLScheme(int scheme)
@@ -89,52 +91,54 @@ public:
   vtkShaderProperty* Property = nullptr;
   std::string UniformsCode;
   std::string GradientCode;
+  std::string LightingCode;
 
   // Quintic box spline coefficients of the current input.
   vtkNew<vtkFloatArray> Coefficients;
   vtkDataArray* CoefficientSource = nullptr;
   vtkMTimeType CoefficientTime = 0;
 
-  void Install(vtkShaderProperty* property, const std::string& uniforms, const std::string& gradient)
+  /** Keeps `property`'s replacement of `tag` equal to `code` (none for empty code). */
+  static void Replace(
+    vtkShaderProperty* property, const char* tag, const std::string& code, std::string& current)
+  {
+    if (code == current)
+    {
+      return;
+    }
+    if (!current.empty())
+    {
+      property->ClearFragmentShaderReplacement(tag, true);
+    }
+    if (!code.empty())
+    {
+      property->AddFragmentShaderReplacement(tag, true, code, false);
+    }
+    current = code;
+  }
+
+  void Install(vtkShaderProperty* property, const std::string& uniforms,
+    const std::string& gradient, const std::string& lighting)
   {
     if (property != this->Property)
     {
       this->Remove();
       this->Property = property;
     }
-    if (uniforms != this->UniformsCode)
-    {
-      property->ClearFragmentShaderReplacement(UniformsTag, true);
-      property->AddFragmentShaderReplacement(UniformsTag, true, uniforms, false);
-      this->UniformsCode = uniforms;
-    }
-    if (gradient != this->GradientCode)
-    {
-      property->ClearFragmentShaderReplacement(GradientTag, true);
-      if (!gradient.empty())
-      {
-        property->AddFragmentShaderReplacement(GradientTag, true, gradient, false);
-      }
-      this->GradientCode = gradient;
-    }
+    Replace(property, UniformsTag, uniforms, this->UniformsCode);
+    Replace(property, GradientTag, gradient, this->GradientCode);
+    Replace(property, LightingTag, lighting, this->LightingCode);
   }
 
   void Remove()
   {
     if (this->Property)
     {
-      if (!this->UniformsCode.empty())
-      {
-        this->Property->ClearFragmentShaderReplacement(UniformsTag, true);
-      }
-      if (!this->GradientCode.empty())
-      {
-        this->Property->ClearFragmentShaderReplacement(GradientTag, true);
-      }
+      Replace(this->Property, UniformsTag, std::string(), this->UniformsCode);
+      Replace(this->Property, GradientTag, std::string(), this->GradientCode);
+      Replace(this->Property, LightingTag, std::string(), this->LightingCode);
     }
     this->Property = nullptr;
-    this->UniformsCode.clear();
-    this->GradientCode.clear();
   }
 };
 
@@ -246,6 +250,10 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   {
     error = "BCC volumes with a non-identity direction matrix are not supported.";
   }
+  else if (this->ToneShading && !property->GetShade())
+  {
+    error = "Tone shading needs the volume property's Shade on.";
+  }
   else if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
   {
     std::ostringstream message;
@@ -348,7 +356,8 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     gradient = std::string("#define BCC_GRADIENT_MAGNITUDE ") + (magnitude ? "1" : "0") + "\n" +
       vtkBCCGPURayCastGradient;
   }
-  this->Internals->Install(shaderProperty, code.str(), gradient);
+  this->Internals->Install(shaderProperty, code.str(), gradient,
+    this->ToneShading ? std::string(LightingTag) + "\n" + vtkBCCToneShading : std::string());
   vtkUniforms* uniforms = shaderProperty->GetFragmentCustomUniforms();
   uniforms->SetUniform3f("bccIndexScale", indexScale);
   uniforms->SetUniform3f("bccIndexOffset", indexOffset);
@@ -392,5 +401,6 @@ void vtkBCCGPURayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GradientSource: "
      << (this->GradientSource == SCHEME_DERIVATIVE ? "SchemeDerivative" : "CentralDifferences")
      << "\n";
+  os << indent << "ToneShading: " << (this->ToneShading ? "On" : "Off") << "\n";
   os << indent << "LastSampleDistance: " << this->LastSampleDistance << "\n";
 }

@@ -107,6 +107,18 @@ public:
   void SetGradientSourceToCentralDifferences() { this->SetGradientSource(CENTRAL_DIFFERENCES); }
   ///@}
 
+  ///@{
+  /**
+   * Tone shading (Gooch et al. 1998, the thesis's NPR mode) instead of VTK's Phong colour on
+   * shaded samples: cool-to-warm tones by the angle between the gradient and the view, on top
+   * of VTK's lighting (its opacity, gradient opacity included, is kept). Needs the volume
+   * property's Shade on (refused with an error otherwise). Default off.
+   */
+  vtkSetMacro(ToneShading, bool);
+  vtkGetMacro(ToneShading, bool);
+  vtkBooleanMacro(ToneShading, bool);
+  ///@}
+
   /** The BCC bounds of the samples (or the Cartesian bounds of plain image data). */
   double* GetBounds() override;
   void GetBounds(double bounds[6]) override { this->Superclass::GetBounds(bounds); }
@@ -128,6 +140,7 @@ protected:
 
   int Scheme;
   int GradientSource = SCHEME_DERIVATIVE;
+  bool ToneShading = false;
   double LastSampleDistance = 0.0;
 
 private:

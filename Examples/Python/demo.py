@@ -16,6 +16,10 @@
     projected-tetrahedra mapper (pre-integration, 512 x 512): images, frame
     times, tetrahedron statistics and the error against the reference ray
     caster (needs a display: scripts/demo.sh runs it under xvfb-run).
+(g) Renders the same volumes with VTK's GPU ray caster: vtkBCCGPURayCastMapper
+    on BCC (barycentric and quintic box spline) beside stock
+    vtkGPUVolumeRayCastMapper on CC at the same sample distance, 512 x 512:
+    images and frame times (the full benchmark: ``python3 -m vtkbcc gpu``).
 (f) Runs the quick speed-against-error report of every reconstruction scheme
     (``python3 -m vtkbcc report --quick``) into <out>/speed-report: error,
     gradient angle, throughput and ray-cast PSNR tables, a speed-against-error
@@ -396,6 +400,89 @@ def render_projected(volume, prop, size, path, repeats=3):
     }, image
 
 
+def render_gpu(volume, prop, size, path, scheme=None, repeats=3):
+    """Draws `volume` with vtkBCCGPURayCastMapper (`scheme`) or, for scheme None, stock
+    vtkGPUVolumeRayCastMapper, orthographic and oblique, at the CC-equivalent sample distance;
+    writes the image and returns the median frame seconds."""
+    import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
+    from vtkmodules.vtkIOImage import vtkPNGWriter
+    from vtkmodules.vtkRenderingCore import (vtkRenderWindow, vtkRenderer, vtkVolume,
+                                             vtkWindowToImageFilter)
+    from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkOpenGLGPUVolumeRayCastMapper
+
+    if scheme is None:
+        mapper = vtkOpenGLGPUVolumeRayCastMapper()
+        mapper.SetAutoAdjustSampleDistances(0)
+        mapper.SetSampleDistance(min(volume.GetSpacing()))
+    else:
+        mapper = vtkbcc.vtkBCCGPURayCastMapper()  # its automatic step: T / sqrt(2)
+        mapper.SetSchemeByName(scheme)
+    mapper.SetInputData(volume)
+    actor = vtkVolume()
+    actor.SetMapper(mapper)
+    actor.SetProperty(prop)
+    renderer = vtkRenderer()
+    renderer.AddVolume(actor)
+    window = vtkRenderWindow()
+    window.SetOffScreenRendering(1)
+    window.SetSize(size, size)
+    window.AddRenderer(renderer)
+    bounds = mapper.GetBounds()
+    centre = [(bounds[2 * a] + bounds[2 * a + 1]) / 2 for a in range(3)]
+    radius = 0.5 * math.sqrt(sum((bounds[2 * a + 1] - bounds[2 * a]) ** 2 for a in range(3)))
+    camera = renderer.GetActiveCamera()
+    camera.SetFocalPoint(*centre)
+    camera.SetPosition(*[c + 3.0 * radius * d for c, d in zip(centre, (0.58, 0.5, 0.64))])
+    camera.SetViewUp(0, 0, 1)
+    camera.SetParallelProjection(1)
+    camera.SetParallelScale(radius)
+    renderer.ResetCameraClippingRange()
+    window.Render()
+    frames = []
+    for _ in range(repeats):
+        started = time.perf_counter()
+        window.Render()
+        window.WaitForCompletion()
+        frames.append(time.perf_counter() - started)
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(window)
+    grab.SetInputBufferTypeToRGB()
+    grab.ReadFrontBufferOff()
+    grab.ShouldRerenderOff()
+    grab.Update()
+    writer = vtkPNGWriter()
+    writer.SetFileName(path)
+    writer.SetInputConnection(grab.GetOutputPort())
+    writer.Write()
+    window.Finalize()
+    return float(np.median(frames))
+
+
+def gpu_section(pairs, size, out):
+    """GPU ray casting of every (label, stem, CC volume, BCC volume, range); markdown lines
+    and image names."""
+    lines = ["| volume | stock CC frame | BCC barycentric frame (/ CC) | BCC quintic box spline "
+             "frame (/ CC) |", "|---|---|---|---|"]
+    names = []
+    for label, stem, cc, bcc, (low, high) in pairs:
+        prop = band_transfer_function(low, high)
+        prop.SetInterpolationTypeToLinear()
+        times = {}
+        for key, volume, scheme in (("cc", cc, None), ("barycentric", bcc, "barycentric"),
+                                    ("quintic-box-spline", bcc, "quintic-box-spline")):
+            name = "gpu_%s_%s.png" % (stem, key)
+            times[key] = render_gpu(volume, prop, size, out(name), scheme)
+            names.append(name)
+        print("  %-14s stock CC %.3f s, BCC barycentric %.3f s (%.2fx), quintic box spline "
+              "%.3f s (%.2fx)" % (label, times["cc"], times["barycentric"],
+                                  times["barycentric"] / times["cc"], times["quintic-box-spline"],
+                                  times["quintic-box-spline"] / times["cc"]), flush=True)
+        lines.append("| %s | %.3f s | %.3f s (%.2f) | %.3f s (%.2f) |" % (
+            label, times["cc"], times["barycentric"], times["barycentric"] / times["cc"],
+            times["quintic-box-spline"], times["quintic-box-spline"] / times["cc"]))
+    return lines, names
+
+
 def projected_section(pairs, size, out):
     """Renders every (label, stem, volume, transfer-function range); returns markdown
     lines and the image names. BCC and CC volumes of one data set share the range."""
@@ -505,6 +592,13 @@ def main(argv=None):
         args.size, out)
     figures += pt_figures
 
+    # (g) GPU ray casting
+    print("rendering with vtkBCCGPURayCastMapper and vtkGPUVolumeRayCastMapper ...", flush=True)
+    gpu_lines, gpu_figures = gpu_section([
+        ("ML", "ml", ml[0][2], ml[2][2], (0.0, 1.0)),
+        ("Fuel", "fuel", fuel, fuel_bcc["bspline"], (0.0, 255.0))], args.size, out)
+    figures += gpu_figures
+
     # (d) report
     text_table, markdown_table = format_table(rows)
     outside = sum(r["outside"] or 0 for r in rows)
@@ -533,6 +627,12 @@ def main(argv=None):
         "T/20). The full benchmark (stock VTK, the GPU ray caster, thesis Table 7.4): "
         "`python3 -m vtkbcc projected`." % (max(32, args.size // 4), max(32, args.size // 4)), "",
         "\n".join(pt_lines), "",
+        "## GPU ray casting (vtkBCCGPURayCastMapper on BCC 45x45x90, stock "
+        "vtkGPUVolumeRayCastMapper on CC 64^3, %dx%d)" % (args.size, args.size), "",
+        "Same view and transfer function, sample distance h on both (T/sqrt(2) on BCC), median "
+        "of 3 frames; images gpu_*.png. Ratios, speed against error and the thesis's Table 7.2: "
+        "`python3 -m vtkbcc gpu`.", "",
+        "\n".join(gpu_lines), "",
         "## Files", "",
         "\n".join("- %s" % name for name in sorted(os.listdir(args.out))
                   if name.endswith((".vti", ".sisl", ".png"))), "",

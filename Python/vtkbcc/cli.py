@@ -7,6 +7,7 @@ Subcommands::
     convert IN OUT            resample Cartesian <-> BCC, or change a BCC volume's format
     report                    speed against error of every reconstruction scheme
     projected                 projected tetrahedra: BCC vs stock VTK, CC and ray casting
+    gpu                       GPU ray casting: BCC schemes vs stock VTK on CC
 
 Exit status: 0 on success, 2 for usage errors (bad options, unknown
 extension, a lattice the output format cannot hold), 1 for failures (missing
@@ -514,8 +515,44 @@ def build_parser():
     report.add_argument("--no-projected", action="store_true",
                         help="skip the projected-tetrahedra benchmark (the full report runs it "
                              "when an X display is available; --quick always skips it)")
+    report.add_argument("--no-gpu", action="store_true",
+                        help="skip the GPU ray-casting benchmark (the full report runs it when an "
+                             "X display is available; --quick always skips it)")
     report.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
     report.set_defaults(func=command_report)
+
+    gpu = sub.add_parser(
+        "gpu", help="GPU ray casting: BCC schemes against vtkGPUVolumeRayCastMapper on CC",
+        description="vtkBCCGPURayCastMapper with every GPU scheme on Marschner-Lobb (BCC 45x45x90 "
+                    "and 51x51x102 against CC 64^3), Fuel and Neghip (CC 64^3 and their cubic "
+                    "B-spline resampling to BCC) and, with --brain, the MNI152 brain, against "
+                    "VTK's vtkGPUVolumeRayCastMapper on the Cartesian volume at the same sample "
+                    "distance: frame-time ratios (interleaved frames, medians over views) and "
+                    "PSNR against the ground truth (CPU ray caster on the analytic field or the "
+                    "CC data under the cubic B-spline); MIP and iso-surface; the thesis's Table "
+                    "7.2 beside. Writes gpu_ray_cast.md, gpu_ray_cast.json and "
+                    "gpu_ray_cast_speed_error.png. Needs an X display. About 8 minutes here "
+                    "(2 shared cores, software OpenGL), --quick about a minute; it prints its "
+                    "estimate first, then every step with the time left.",
+        epilog="Example: xvfb-run -a %s gpu --out gpu-bench --data Testing/Data "
+               "--brain ../shared/data/volumes/mni152_t1_197x233x189_uint8.nhdr" % PROG)
+    gpu.add_argument("--out", default="gpu-output", help="output folder (default ./gpu-output)")
+    gpu.add_argument("--data", metavar="DIR",
+                     help="folder with the Fuel and Neghip files (default $BCC_DATA_DIR or a "
+                          "Testing/Data found near the package; without it Marschner-Lobb only)")
+    gpu.add_argument("--brain", metavar="NHDR",
+                     help="the MNI152 brain (197x233x189); skipped with a message when absent")
+    gpu.add_argument("--quick", action="store_true",
+                     help="128 pixels, one view, Marschner-Lobb only (about a minute)")
+    gpu.add_argument("--size", type=_positive_int, metavar="PIXELS",
+                     help="window size (default 512; --quick 128)")
+    gpu.add_argument("--repeats", type=_positive_int, metavar="N",
+                     help="timed frames per view and mapper (default 3)")
+    gpu.add_argument("--schemes", nargs="+", metavar="S",
+                     help="GPU schemes among: sheared, nearest, barycentric, trilinear-2, cosine, "
+                          "box-spline (default all)")
+    gpu.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
+    gpu.set_defaults(func=command_gpu)
 
     projected = sub.add_parser(
         "projected", help="projected tetrahedra: BCC against stock VTK, CC and ray casting",
@@ -890,6 +927,8 @@ def command_report(args):
     settings.raycast_timings = not args.no_raycast_timings
     if args.no_projected:
         settings.projected = False
+    if args.no_gpu:
+        settings.gpu = False
     command = " ".join([PROG] + [shlex.quote(a) for a in args.argv])
     log = (lambda *_: None) if args.quiet else (lambda text="": print(text, flush=True))
     from .benchmarks import report as bccfull
@@ -927,6 +966,34 @@ def command_projected(args):
     log = (lambda *_: None) if args.quiet else (lambda text="": print(text, flush=True))
     try:
         bccprojected.run(settings, args.out, log=log, command=command)
+    except bccharness.BenchmarkError as error:
+        raise UsageError(str(error)) from None
+    return EXIT_OK
+
+
+def command_gpu(args):
+    from .benchmarks import gpu_ray_cast as bccgpu
+
+    settings = bccgpu.Settings.quick_settings() if args.quick else bccgpu.Settings()
+    for option in ("size", "repeats"):
+        if getattr(args, option) is not None:
+            setattr(settings, option, getattr(args, option))
+    if args.schemes:
+        settings.schemes = tuple(args.schemes)
+    if args.data is not None:
+        if not all(os.path.isfile(os.path.join(args.data, n)) for n in bccgpu.DATA_FILES):
+            raise UsageError("--data %s does not hold %s" % (
+                args.data, " and ".join(bccgpu.DATA_FILES)))
+        settings.data_dir = args.data
+    elif not args.quick:
+        settings.data_dir = bccharness.find_data_dir(bccgpu.DATA_FILES)
+    settings.brain = args.brain
+    if not bccharness.have_display():
+        raise UsageError("no X display (DISPLAY is not set): run it under xvfb-run -a")
+    command = " ".join([PROG] + [shlex.quote(a) for a in args.argv])
+    log = (lambda *_: None) if args.quiet else (lambda text="": print(text, flush=True))
+    try:
+        bccgpu.run(settings, args.out, log=log, command=command)
     except bccharness.BenchmarkError as error:
         raise UsageError(str(error)) from None
     return EXIT_OK

@@ -549,3 +549,26 @@ def test_vtk_features_change_the_image(bcc):
         rgb = _feature_scene(bcc, feature).rgb()
         assert np.isfinite(rgb).all()
         assert psnr(rgb, plain) < 40.0, feature
+
+
+def test_tone_shading(bcc, tmp_path):
+    """Gooch tone shading on top of VTK's lighting: its own regression image, different from
+    Phong, the opacity (hence the covered pixels) kept; refused without Shade."""
+    prop = transfer_function(opacity=0.8, shade=True)
+    phong = Scene(bcc, prop, size=200)
+    phong_rgb = phong.rgb()
+    tone = Scene(bcc, prop, size=200)
+    tone.mapper.ToneShadingOn()
+    tone_rgb = tone.rgb()
+    assert psnr(tone_rgb, phong_rgb) < 25.0
+    covered = lambda rgb: rgb.sum(axis=2) > 0.02
+    assert abs(covered(tone_rgb).mean() - covered(phong_rgb).mean()) < 0.02
+    # cool (blue) and warm (yellow) tones both present
+    lit = tone_rgb[covered(tone_rgb)]
+    assert (lit[:, 2] > lit[:, 0]).any() and (lit[:, 0] > lit[:, 2]).any()
+    tone.regression("test_gpu_ray_cast_tone.png", tmp_path)
+    unshaded = Scene(bcc, transfer_function(), size=64)
+    unshaded.mapper.ToneShadingOn()
+    errors = _errors(unshaded.mapper)
+    unshaded.rgb()
+    assert errors

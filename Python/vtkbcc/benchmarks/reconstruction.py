@@ -158,13 +158,15 @@ class Settings:
     raycast_timings: bool = True
     projected: bool = True           # the full report also runs the projected-tetrahedra
                                      # benchmark (vtkbcc.benchmarks.report.run only)
+    gpu: bool = True                 # ... and the GPU ray-casting benchmark
     quick: bool = False
 
     @classmethod
     def quick_settings(cls, **changes):
         """The quick report (README demo, tests): 10^5 points, two pairings, small images."""
         quick = cls(points=100000, pairings=("equal-quality", TARGET_PAIRING), image_size=64,
-                    timing_image_size=96, repeats=3, projected=False, quick=True)
+                    timing_image_size=96, repeats=3, projected=False, gpu=False,
+                    quick=True)
         return dataclasses.replace(quick, **changes)
 
 

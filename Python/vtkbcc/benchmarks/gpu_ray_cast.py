@@ -1,0 +1,569 @@
+"""Benchmark of vtkBCCGPURayCastMapper: VTK's GPU ray caster on BCC volumes against VTK's own
+vtkGPUVolumeRayCastMapper on the equivalent Cartesian volume.
+
+For each volume (Marschner-Lobb sampled on BCC 45x45x90 and CC 64^3; Fuel and Neghip, CC 64^3
+and their cubic B-spline resampling to BCC 45x45x90; the MNI152 brain 197x233x189 when the shared
+data is present) and each GPU scheme: the frame time relative to the stock mapper on CC at the
+equivalent sample distance (both step T/sqrt(2) = h; medians over several views, frames
+alternated between the compared mappers), and the PSNR of the image against the ground truth
+(vtkBCCRayCastMapper on the analytic field for Marschner-Lobb; on the CC data under the
+interpolating cubic B-spline for Fuel and Neghip; none for the brain, whose BCC image is compared
+with the CC one). Also: the equal-sample-count comparison (BCC 51x51x102 against CC 64^3), MIP and
+iso-surface blending with the sheared and barycentric schemes, and the thesis's Table 7.2 (CPU ray
+casting, Fuel) beside our ratios. Writes gpu_ray_cast.md, gpu_ray_cast.json and a
+speed-against-error plot.
+
+Command: ``xvfb-run -a python3 -m vtkbcc gpu --out DIR [--data Testing/Data] [--quick]``.
+"""
+import dataclasses
+import math
+import os
+import statistics
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from .harness import (BenchmarkError, Progress, display_keeper, format_ms, format_number,
+                      machine_description, machine_summary, markdown_heading, markdown_table,
+                      orthographic_camera, psnr, publish, pyplot, render_to_image, sample_field,
+                      json_clean, settings_json, write_outputs)
+
+SUMMARY_TITLE = "GPU ray casting"
+SUMMARY_TEXT = ("vtkBCCGPURayCastMapper (VTK's GPU ray caster sampling the BCC reconstruction) "
+                "against vtkGPUVolumeRayCastMapper on the equivalent Cartesian volume at the same "
+                "sample distance; frame-time ratios from interleaved frames on one machine.")
+
+#: (key, label, GPU scheme name); the first is the target's "sheared scheme"
+SCHEMES = (
+    ("sheared", "alternating sheared trilinear (1 fetch)", "alternating-sheared-trilinear"),
+    ("nearest", "nearest", "nearest"),
+    ("barycentric", "barycentric (linear box spline)", "barycentric"),
+    ("trilinear-2", "trilinear-2 (linear DC-spline)", "trilinear-2"),
+    ("cosine", "cosine-weighted B-spline", "cosine-bspline"),
+    ("box-spline", "quintic box spline (interpolating)", "quintic-box-spline"),
+)
+SCHEME_KEYS = tuple(s[0] for s in SCHEMES)
+SCHEMES_BY_KEY = {s[0]: s for s in SCHEMES}
+CC = "cc"  # the stock mapper on the Cartesian volume
+
+#: (key, label, Testing/Data file or None for the analytic field)
+VOLUMES = (
+    ("marschner-lobb", "Marschner-Lobb", None),
+    ("fuel", "Fuel", "fuel_64x64x64_uint8.nhdr"),
+    ("neghip", "Neghip", "neghip_64x64x64_uint8.nhdr"),
+)
+VOLUME_KEYS = tuple(v[0] for v in VOLUMES)
+DATA_FILES = tuple(v[2] for v in VOLUMES if v[2])
+BRAIN_FILE = "mni152_t1_197x233x189_uint8.nhdr"
+
+VIEWS = ((-0.36, -0.48, -0.8), (0.7, -0.3, -0.65), (-0.2, 0.9, -0.4))
+
+TARGET_SHEARED_TIME = 1.0     # sheared / CC frame time
+TARGET_SHEARED_PSNR = -1.0    # sheared PSNR - CC PSNR (dB)
+TARGET_BEST_TIME = 2.0        # the best scheme at equal count: within 2x the CC time ...
+TARGET_MODES_TIME = 1.2       # MIP and iso-surface, sheared / CC
+
+#: Mattausch 2003, Table 7.2 (CPU ray casting on an Athlon, Fuel 64^3, sample distance of the
+#: bilinear interpolator): seconds, and the ratio to trilinear on CC
+THESIS_TABLE_7_2 = (("trilinear (CC)", 5.803), ("alternative sheared trilinear", 6.648),
+                    ("sheared trilinear", 6.787), ("barycentric", 7.246),
+                    ("trilinear 2 samples", 10.351), ("trilinear 6 samples", 17.592))
+THESIS_CITATION = ("Mattausch 2003 (TU Wien), sec. 7.3.2, Table 7.2: software ray casting, "
+                   "Fuel, 512x512; Table 7.3 (texture slicing) belongs to the slicing benchmark.")
+
+# Weights (seconds on the reference machine: 2 cores, Mesa llvmpipe) for the duration estimate.
+COST_FRAME = {"cc": 0.3, "sheared": 0.3, "nearest": 0.35, "barycentric": 0.35,
+              "trilinear-2": 0.55, "cosine": 0.9, "box-spline": 3.6}
+COST_TRUTH = 13.0             # one 512x512 ground-truth image (per view)
+COST_SETUP = 4.0              # loading / resampling / first frames of one volume
+
+
+@dataclass
+class Settings:
+    """What one run measures (defaults: the full benchmark)."""
+    size: int = 512
+    repeats: int = 3             # timed frames per view and mapper (median over views x repeats)
+    views: int = 3
+    volumes: tuple = VOLUME_KEYS
+    schemes: tuple = SCHEME_KEYS
+    data_dir: str = None         # Testing/Data (Fuel, Neghip); None: Marschner-Lobb only
+    brain: str = None            # the MNI152 .nhdr; None: skipped with a message
+    ml_cc_dims: tuple = (64, 64, 64)
+    ml_bcc_dims: tuple = (45, 45, 90)
+    ml_equal_dims: tuple = (51, 51, 102)
+    truth_step_fraction: float = 0.25  # ground-truth sample distance in CC spacings
+    modes: bool = True           # MIP and iso-surface rows
+    quick: bool = False
+
+    @classmethod
+    def quick_settings(cls, **changes):
+        """A quick look (about a minute): 128 pixels, one view, Marschner-Lobb only."""
+        quick = cls(size=128, repeats=1, views=1, volumes=("marschner-lobb",),
+                    ml_cc_dims=(32, 32, 32), ml_bcc_dims=(23, 23, 46),
+                    ml_equal_dims=(26, 26, 52), truth_step_fraction=0.5, quick=True)
+        return dataclasses.replace(quick, **changes)
+
+
+def estimate_seconds(settings):
+    frames = settings.views * (settings.repeats + 1)
+    per_volume = COST_SETUP + frames * (COST_FRAME["cc"] + sum(COST_FRAME[s] for s in settings.schemes))
+    per_volume += settings.views * COST_TRUTH
+    scale = (settings.size / 512.0) ** 2
+    count = len(settings.volumes) + (1 if "marschner-lobb" in settings.volumes else 0)
+    total = count * per_volume * scale
+    if settings.modes:
+        total += 2 * frames * 4 * COST_FRAME["sheared"] * scale
+    if settings.brain:
+        total += 60.0 + settings.views * (settings.repeats + 1) * 2.5 * (
+            COST_FRAME["cc"] + COST_FRAME["sheared"] + COST_FRAME["barycentric"])
+    return total
+
+
+# ----------------------------------------------------------------------------
+# Scenes
+def _vtk():
+    import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
+    import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
+    from vtkmodules import vtkRenderingCore
+    return vtkRenderingCore
+
+
+def transfer_function(low, high, step):
+    """Colour ramp over [low, high], opacity rising from 30% to full of the range; unit distance
+    = the CC spacing, so both lattices composite the same optical depth."""
+    rc = _vtk()
+    from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+
+    prop = rc.vtkVolumeProperty()
+    colour = rc.vtkColorTransferFunction()
+    r = high - low
+    colour.AddRGBPoint(low, 0.1, 0.2, 1.0)
+    colour.AddRGBPoint(low + 0.5 * r, 0.2, 1.0, 0.3)
+    colour.AddRGBPoint(high, 1.0, 0.3, 0.1)
+    alpha = vtkPiecewiseFunction()
+    alpha.AddPoint(low, 0.0)
+    alpha.AddPoint(low + 0.3 * r, 0.0)
+    alpha.AddPoint(low + 0.6 * r, 0.3)
+    alpha.AddPoint(high, 0.6)
+    prop.SetColor(colour)
+    prop.SetScalarOpacity(alpha)
+    prop.SetScalarOpacityUnitDistance(step)
+    prop.SetInterpolationTypeToLinear()
+    return prop
+
+
+class Scene:
+    """An offscreen window showing one volume through one mapper."""
+
+    def __init__(self, data, mapper, prop, size):
+        rc = _vtk()
+        self.mapper = mapper
+        mapper.SetInputData(data)
+        self.volume = rc.vtkVolume()
+        self.volume.SetMapper(mapper)
+        self.volume.SetProperty(prop)
+        self.renderer = rc.vtkRenderer()
+        self.renderer.AddVolume(self.volume)
+        self.window = rc.vtkRenderWindow()
+        self.window.SetOffScreenRendering(1)
+        self.window.SetSize(size, size)
+        self.window.AddRenderer(self.renderer)
+        self.size = size
+
+    def frame(self, camera):
+        """Seconds of one frame through ``camera`` (after the GL work has finished)."""
+        self.renderer.GetActiveCamera().DeepCopy(camera)
+        start = time.perf_counter()
+        self.window.Render()
+        self.window.WaitForCompletion()
+        return time.perf_counter() - start
+
+    def rgb(self):
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+        from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
+
+        grab = vtkWindowToImageFilter()
+        grab.SetInput(self.window)
+        grab.SetInputBufferTypeToRGB()
+        grab.ReadFrontBufferOff()
+        grab.ShouldRerenderOff()
+        grab.Update()
+        pixels = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars())
+        return pixels.reshape(self.size, self.size, 3) / 255.0
+
+    def close(self):
+        self.window.Finalize()
+
+
+def cc_mapper(step):
+    from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkOpenGLGPUVolumeRayCastMapper
+
+    mapper = vtkOpenGLGPUVolumeRayCastMapper()
+    mapper.SetAutoAdjustSampleDistances(0)
+    mapper.SetSampleDistance(step)
+    return mapper
+
+
+def bcc_mapper(scheme, step):
+    from ..vtkBCCRendering import vtkBCCGPURayCastMapper
+
+    mapper = vtkBCCGPURayCastMapper()
+    if not mapper.SetSchemeByName(SCHEMES_BY_KEY[scheme][2]):
+        raise BenchmarkError("the GPU ray caster does not know the scheme %s" % scheme)
+    mapper.SetAutoAdjustSampleDistances(0)
+    mapper.SetSampleDistance(step)
+    return mapper
+
+
+def cameras(bounds, count):
+    return [orthographic_camera(bounds, d) for d in VIEWS[:count]]
+
+
+def time_scenes(scenes, views, repeats):
+    """Median frame seconds per scene and the last image per scene and view; frames alternate
+    between the scenes (the machine is shared), the first frame per view is not timed."""
+    times = {key: [] for key in scenes}
+    images = {key: [] for key in scenes}
+    for camera in views:
+        for scene in scenes.values():
+            scene.frame(camera)
+        for _ in range(repeats):
+            for key, scene in scenes.items():
+                times[key].append(scene.frame(camera))
+        for key, scene in scenes.items():
+            images[key].append(scene.rgb())
+    return {key: statistics.median(t) for key, t in times.items()}, images
+
+
+def truth_images(bcc, cc, field, prop, views, size, step):
+    """Ground truth per view: the analytic field (``field``) or the CC data under the
+    interpolating cubic B-spline, ray cast on the CPU at ``step``."""
+    from ..vtkBCCFilters import vtkBCCInterpolatorFactory
+    from ..vtkBCCRendering import vtkBCCRayCastMapper
+
+    caster = vtkBCCRayCastMapper()
+    if field is not None:
+        caster.SetInputData(bcc)
+        caster.SetAnalyticField(field)
+    else:
+        caster.SetInputData(cc)
+        caster.SetInterpolator(vtkBCCInterpolatorFactory.NewByName("cc-cubic-bspline"))
+    caster.SetSampleDistance(step)
+    return [np.clip(render_to_image(caster, camera, size, prop)[0], 0.0, 1.0) for camera in views]
+
+
+def mean_psnr(images, truths):
+    return float(np.mean([psnr(i, t) for i, t in zip(images, truths)]))
+
+
+# ----------------------------------------------------------------------------
+# Volumes
+def marschner_lobb(settings, bcc_dims):
+    from ..vtkBCCFilters import vtkBCCAnalyticField
+
+    cc, field = sample_field(vtkBCCAnalyticField.MARSCHNER_LOBB, "cc", settings.ml_cc_dims)
+    bcc, _ = sample_field(vtkBCCAnalyticField.MARSCHNER_LOBB, "bcc", bcc_dims)
+    return cc, bcc, field
+
+
+def resampled(cc):
+    """The cubic B-spline resampling of a CC volume to the equivalent BCC lattice."""
+    from .. import io as bccio
+    from ..vtkBCCFilters import vtkBCCResampleFromCartesian
+
+    resampler = vtkBCCResampleFromCartesian()
+    resampler.SetInputData(cc)
+    resampler.SetMethodToCubicBSpline()
+    bccio.run_algorithm(resampler, "cannot resample to BCC")
+    return bccio.detach(resampler.GetOutputDataObject(0))
+
+
+def data_volume(data_dir, filename):
+    from .. import io as bccio
+
+    cc = bccio.read(os.path.join(data_dir, filename))
+    return cc, resampled(cc), None
+
+
+def cc_spacing(cc):
+    return min(cc.GetSpacing())
+
+
+def measure_volume(key, label, cc, bcc, field, settings, progress, schemes):
+    """Rows of one volume: per scheme, the frame time ratio and the PSNR."""
+    rc = _vtk()  # noqa: F841
+    from .. import io as bccio  # noqa: F401
+
+    h = cc_spacing(cc)
+    low, high = cc.GetPointData().GetScalars().GetRange()
+    prop = transfer_function(low, high, h)
+    bounds = cc.GetBounds()
+    views = cameras(bounds, settings.views)
+    scenes = {CC: Scene(cc, cc_mapper(h), prop, settings.size)}
+    step_bcc = h  # T / sqrt(2) of the equivalent lattice
+    for scheme in schemes:
+        scenes[scheme] = Scene(bcc, bcc_mapper(scheme, step_bcc), prop, settings.size)
+    progress.step("%s: frames of %s" % (label, ", ".join(scenes)),
+                  settings.views * (settings.repeats + 1) *
+                  (COST_FRAME["cc"] + sum(COST_FRAME[s] for s in schemes)))
+    medians, images = time_scenes(scenes, views, settings.repeats)
+    for scene in scenes.values():
+        scene.close()
+    truths = None
+    if field is not None or key != "brain":
+        progress.step("%s: ground truth on the CPU (%d views)" % (label, len(views)),
+                      settings.views * COST_TRUTH)
+        truths = truth_images(bcc, cc, field, prop, views, settings.size,
+                              settings.truth_step_fraction * h)
+    rows = []
+    for scheme in (CC,) + tuple(schemes):
+        row = {"volume": key, "label": label, "scheme": scheme,
+               "lattice": "CC %s" % "x".join(map(str, cc.GetDimensions())) if scheme == CC
+               else "BCC %s" % "x".join(map(str, bcc.GetDimensions())),
+               "samples": cc.GetNumberOfPoints() if scheme == CC else bcc.GetNumberOfPoints(),
+               "frame_ms": 1000.0 * medians[scheme],
+               "time_ratio": medians[scheme] / medians[CC]}
+        if truths is not None:
+            row["psnr"] = mean_psnr(images[scheme], truths)
+        else:
+            row["psnr_vs_cc"] = mean_psnr(images[scheme], images[CC])
+        rows.append(row)
+    return rows, images, truths
+
+
+def measure_modes(cc, bcc, settings, progress):
+    """MIP and iso-surface frame-time ratios (BCC sheared and barycentric against CC)."""
+    h = cc_spacing(cc)
+    low, high = cc.GetPointData().GetScalars().GetRange()
+    views = cameras(cc.GetBounds(), settings.views)
+    rows = []
+    for mode in ("mip", "isosurface"):
+        prop = transfer_function(low, high, h)
+        if mode == "isosurface":
+            prop.SetShade(1)
+            prop.GetIsoSurfaceValues().SetValue(0, low + 0.5 * (high - low))
+        scenes = {CC: Scene(cc, cc_mapper(h), prop, settings.size)}
+        for scheme in ("sheared", "barycentric"):
+            scenes[scheme] = Scene(bcc, bcc_mapper(scheme, h), prop, settings.size)
+        for scene in scenes.values():
+            if mode == "mip":
+                scene.mapper.SetBlendModeToMaximumIntensity()
+            else:
+                scene.mapper.SetBlendModeToIsoSurface()
+        progress.step("Marschner-Lobb: %s frames" % mode,
+                      settings.views * (settings.repeats + 1) * 3 * COST_FRAME["sheared"])
+        medians, _ = time_scenes(scenes, views, settings.repeats)
+        for scene in scenes.values():
+            scene.close()
+        for scheme in ("sheared", "barycentric"):
+            rows.append({"mode": mode, "scheme": scheme, "cc_ms": 1000.0 * medians[CC],
+                         "frame_ms": 1000.0 * medians[scheme],
+                         "time_ratio": medians[scheme] / medians[CC]})
+    return rows
+
+
+@dataclass
+class Results:
+    settings: Settings
+    machine: dict
+    rows: list
+    equal_rows: list
+    mode_rows: list
+    brain_rows: list
+    brain_note: str
+    figure_data: dict
+
+
+def measure(settings, log=print):
+    for scheme in settings.schemes:
+        if scheme not in SCHEMES_BY_KEY:
+            raise BenchmarkError("unknown scheme %r; known: %s" % (scheme, ", ".join(SCHEME_KEYS)))
+    for volume in settings.volumes:
+        if volume not in VOLUME_KEYS:
+            raise BenchmarkError("unknown volume %r; known: %s" % (volume, ", ".join(VOLUME_KEYS)))
+    keeper = display_keeper()  # one window for the whole run
+    capabilities = keeper.ReportCapabilities()
+    progress = Progress("GPU ray casting benchmark", estimate_seconds(settings), log).start()
+    rows, equal_rows, mode_rows, brain_rows = [], [], [], []
+    brain_note = ""
+    figure_data = {}
+    for key, label, filename in VOLUMES:
+        if key not in settings.volumes:
+            continue
+        progress.step("%s: preparing the volumes" % label, COST_SETUP)
+        if filename is None:
+            cc, bcc, field = marschner_lobb(settings, settings.ml_bcc_dims)
+        elif settings.data_dir is None:
+            log("%s skipped: no Testing/Data (give --data)" % label)
+            continue
+        else:
+            cc, bcc, field = data_volume(settings.data_dir, filename)
+        volume_rows, images, truths = measure_volume(key, label, cc, bcc, field, settings,
+                                                     progress, settings.schemes)
+        rows += volume_rows
+        figure_data[key] = volume_rows
+        if filename is None:
+            progress.step("Marschner-Lobb at equal sample count: preparing", COST_SETUP)
+            _, equal, _ = marschner_lobb(settings, settings.ml_equal_dims)
+            equal_rows, _, _ = measure_volume("marschner-lobb-equal", "Marschner-Lobb, equal count",
+                                              cc, equal, field, settings, progress,
+                                              settings.schemes)
+            if settings.modes:
+                mode_rows = measure_modes(cc, bcc, settings, progress)
+    if settings.brain and os.path.exists(settings.brain):
+        from .. import io as bccio
+
+        progress.step("MNI152 brain: reading and resampling to BCC", 60.0)
+        cc = bccio.read(settings.brain)
+        bcc = resampled(cc)
+        brain_rows, _, _ = measure_volume("brain", "MNI152 brain", cc, bcc, None, settings,
+                                          progress, ("sheared", "barycentric"))
+    else:
+        brain_note = ("MNI152 brain skipped: %s (give --brain, e.g. ../shared/data/volumes/%s)"
+                      % ("%s is absent" % settings.brain if settings.brain else "no file given",
+                         BRAIN_FILE))
+        log(brain_note)
+    progress.done()
+    keeper.Finalize()
+    machine = machine_description(capabilities)
+    machine["summary"] = "%s; OpenGL: %s (%s)" % (machine_summary(), machine["gl_renderer"], machine["gl_kind"])
+    return Results(settings, machine, rows, equal_rows, mode_rows, brain_rows, brain_note,
+                   figure_data)
+
+
+# ----------------------------------------------------------------------------
+# Report
+def _best_within(rows, limit):
+    """The highest-PSNR BCC row within ``limit`` times the CC frame time."""
+    candidates = [r for r in rows if r["scheme"] != CC and r["time_ratio"] <= limit]
+    return max(candidates, key=lambda r: r["psnr"]) if candidates else None
+
+
+def summary_rows(results):
+    out = []
+    for key in VOLUME_KEYS:
+        rows = [r for r in results.rows if r["volume"] == key]
+        cc = next((r for r in rows if r["scheme"] == CC), None)
+        sheared = next((r for r in rows if r["scheme"] == "sheared"), None)
+        if cc and sheared and "psnr" in cc:
+            ok = (sheared["time_ratio"] <= TARGET_SHEARED_TIME and
+                  sheared["psnr"] >= cc["psnr"] + TARGET_SHEARED_PSNR)
+            out.append(("%s: sheared <= %.1fx CC time, PSNR >= CC %+.0f dB" % (
+                cc["label"], TARGET_SHEARED_TIME, TARGET_SHEARED_PSNR),
+                "%.2fx, %.1f vs %.1f dB" % (sheared["time_ratio"], sheared["psnr"], cc["psnr"]),
+                "PASS" if ok else "MISS"))
+    if results.equal_rows:
+        cc = next(r for r in results.equal_rows if r["scheme"] == CC)
+        best = _best_within(results.equal_rows, TARGET_BEST_TIME)
+        out.append(("ML equal count: best scheme within %.0fx CC time beats CC PSNR" % TARGET_BEST_TIME,
+                    "%s %.2fx, %.1f vs %.1f dB" % (best["scheme"], best["time_ratio"], best["psnr"],
+                                                  cc["psnr"]) if best else "none within 2x",
+                    "PASS" if best and best["psnr"] > cc["psnr"] else "MISS"))
+    for row in results.mode_rows:
+        if row["scheme"] == "sheared":
+            out.append(("%s: sheared <= %.1fx CC time" % (row["mode"], TARGET_MODES_TIME),
+                        "%.2fx" % row["time_ratio"],
+                        "PASS" if row["time_ratio"] <= TARGET_MODES_TIME else "MISS"))
+    return out
+
+
+def _scheme_label(key):
+    return "stock vtkGPUVolumeRayCastMapper (CC)" if key == CC else SCHEMES_BY_KEY[key][1]
+
+
+def markdown_report(results, command=None):
+    s = results.settings
+    lines = list(markdown_heading("GPU ray casting: BCC against Cartesian", command))
+    lines.append("Machine: %s. %dx%d pixels, %d view(s), median of %d frame(s) per view, frames "
+                 "alternated between the mappers; sample distance h (CC spacing) on both lattices "
+                 "(T/sqrt(2) on BCC). Ratios are what to read: the machine is shared. No GPU here "
+                 "means software OpenGL: the cost follows the texel fetches per sample."
+                 % (results.machine.get("summary", "?"), s.size, s.size, s.views, s.repeats))
+    lines.append("")
+    lines.append("## Targets")
+    lines.append(markdown_table(("target", "measured", "result"), summary_rows(results)))
+    lines.append("")
+    lines.append("## Frame time and error per scheme")
+    table = []
+    for r in results.rows + results.equal_rows:
+        table.append((r["label"], r["lattice"], _scheme_label(r["scheme"]), format_ms(r["frame_ms"]),
+                      "%.2f" % r["time_ratio"], format_number(r.get("psnr"), 3)))
+    lines.append(markdown_table(("volume", "lattice", "mapper / scheme", "frame ms",
+                                 "time / CC", "PSNR vs truth dB"), table))
+    if results.mode_rows:
+        lines.append("")
+        lines.append("## Blend modes (Marschner-Lobb, BCC %s against CC %s)"
+                     % ("x".join(map(str, s.ml_bcc_dims)), "x".join(map(str, s.ml_cc_dims))))
+        lines.append(markdown_table(("mode", "scheme", "CC frame ms", "BCC frame ms", "time / CC"),
+                                    [(r["mode"], r["scheme"], format_ms(r["cc_ms"]),
+                                      format_ms(r["frame_ms"]), "%.2f" % r["time_ratio"])
+                                     for r in results.mode_rows]))
+    lines.append("")
+    lines.append("## MNI152 brain (197x233x189, cubic B-spline resampling to BCC)")
+    if results.brain_rows:
+        lines.append(markdown_table(("mapper / scheme", "frame ms", "time / CC", "PSNR vs CC image dB"),
+                                    [(_scheme_label(r["scheme"]), format_ms(r["frame_ms"]),
+                                      "%.2f" % r["time_ratio"], format_number(r.get("psnr_vs_cc"), 3))
+                                     for r in results.brain_rows]))
+        lines.append("No ground truth for the brain (a 512x512 CPU reference takes too long here); "
+                     "the BCC image is compared with the CC one.")
+    else:
+        lines.append(results.brain_note)
+    lines.append("")
+    lines.append("## Thesis Table 7.2 beside ours")
+    cc_fuel = next((r for r in results.rows if r["volume"] == "fuel" and r["scheme"] == CC), None)
+    ours = {r["scheme"]: r for r in results.rows if r["volume"] == "fuel"}
+    mapping = {"trilinear (CC)": CC, "alternative sheared trilinear": "sheared",
+               "barycentric": "barycentric", "trilinear 2 samples": "trilinear-2"}
+    thesis_rows = []
+    for name, seconds in THESIS_TABLE_7_2:
+        key = mapping.get(name)
+        mine = ours.get(key) if key and cc_fuel else None
+        thesis_rows.append((name, "%.3f s" % seconds, "%.2f" % (seconds / THESIS_TABLE_7_2[0][1]),
+                            "%.2f" % mine["time_ratio"] if mine else "-"))
+    lines.append(markdown_table(("scheme", "thesis time", "thesis / CC", "ours (GPU, Fuel) / CC"),
+                                thesis_rows))
+    lines.append(THESIS_CITATION)
+    return "\n".join(lines) + "\n"
+
+
+def figure(results, path):
+    """The speed-against-error plot, one panel per volume; False when there is nothing to draw."""
+    keys = [k for k in results.figure_data]
+    if not keys:
+        return False
+    plt = pyplot()
+    fig, axes = plt.subplots(1, len(keys), figsize=(4.5 * len(keys), 4), squeeze=False)
+    for ax, key in zip(axes[0], keys):
+        rows = [r for r in results.figure_data[key] if "psnr" in r]
+        for r in rows:
+            marker = "s" if r["scheme"] == CC else "o"
+            ax.plot(r["time_ratio"], r["psnr"], marker, color="k" if r["scheme"] == CC else None)
+            ax.annotate("CC" if r["scheme"] == CC else r["scheme"], (r["time_ratio"], r["psnr"]),
+                        fontsize=7, xytext=(3, 3), textcoords="offset points")
+        ax.set_xscale("log")
+        ax.set_xlabel("frame time / stock CC")
+        ax.set_ylabel("PSNR against the truth (dB)")
+        ax.set_title(rows[0]["label"] if rows else key)
+        ax.grid(True, alpha=0.3)
+    fig.suptitle("GPU ray casting: speed against error (BCC schemes, stock CC)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return True
+
+
+def write_report(results, out, command=None):
+    content = {"settings": settings_json(results.settings), "machine": results.machine,
+               "rows": results.rows, "equal_count_rows": results.equal_rows,
+               "mode_rows": results.mode_rows, "brain_rows": results.brain_rows,
+               "summary": summary_rows(results)}
+    return write_outputs(out, ("gpu_ray_cast.md", markdown_report(results, command)),
+                         ("gpu_ray_cast.json", json_clean(content)),
+                         [("gpu_ray_cast_speed_error.png", lambda path: figure(results, path))])
+
+
+def run(settings, out, log=print, command=None):
+    results = measure(settings, log)
+    return publish(results, out, write_report, markdown_report, log, command)

@@ -1,0 +1,78 @@
+"""The GPU ray-casting benchmark (vtkbcc.benchmarks.gpu_ray_cast, ``python3 -m vtkbcc gpu``)
+on tiny volumes.
+
+Checks the structure of its tables (a row per volume and scheme plus the Cartesian reference,
+the equal-count rows, the blend modes), that every number is finite and positive and the
+reference's ratio is 1, and the files it writes; never speed. Needs a display (xvfb-run).
+"""
+import json
+import math
+import os
+
+import pytest
+
+from vtkbcc.benchmarks import gpu_ray_cast as gb
+from vtkbcc.benchmarks import harness
+
+pytest.importorskip("matplotlib")
+pytestmark = pytest.mark.skipif(not harness.have_display(), reason="needs an X display (xvfb-run)")
+
+
+def finite_positive(value):
+    return value is not None and math.isfinite(value) and value > 0
+
+
+@pytest.fixture(scope="module")
+def tiny(tmp_path_factory, data_dir):
+    settings = gb.Settings(size=40, repeats=1, views=2, ml_cc_dims=(12, 12, 12),
+                           ml_bcc_dims=(9, 9, 18), ml_equal_dims=(10, 10, 20),
+                           truth_step_fraction=0.5, data_dir=str(data_dir),
+                           brain=str(tmp_path_factory.getbasetemp() / "absent.nhdr"))
+    out = tmp_path_factory.mktemp("gpu")
+    results = gb.measure(settings, log=lambda *_: None)
+    written = gb.write_report(results, str(out), command="test")
+    return results, out, written
+
+
+def test_a_row_per_volume_and_scheme(tiny):
+    results, _, _ = tiny
+    for volume in gb.VOLUME_KEYS:
+        rows = [r for r in results.rows if r["volume"] == volume]
+        assert [r["scheme"] for r in rows] == [gb.CC] + list(gb.SCHEME_KEYS)
+        for r in rows:
+            assert finite_positive(r["frame_ms"]) and finite_positive(r["time_ratio"])
+            assert finite_positive(r["psnr"])
+            assert r["samples"] > 0
+        assert rows[0]["time_ratio"] == 1.0
+        assert rows[0]["samples"] > rows[1]["samples"]  # BCC 0.707x the samples
+    assert [r["scheme"] for r in results.equal_rows] == [gb.CC] + list(gb.SCHEME_KEYS)
+    equal = {r["scheme"]: r["samples"] for r in results.equal_rows}
+    assert abs(equal["sheared"] / equal[gb.CC] - 1.0) < 0.25  # equal sample count
+
+
+def test_blend_modes_and_summary(tiny):
+    results, _, _ = tiny
+    assert {(r["mode"], r["scheme"]) for r in results.mode_rows} == {
+        (m, s) for m in ("mip", "isosurface") for s in ("sheared", "barycentric")}
+    assert all(finite_positive(r["time_ratio"]) for r in results.mode_rows)
+    summary = gb.summary_rows(results)
+    assert len(summary) == len(gb.VOLUME_KEYS) + 1 + 2
+    assert all(row[2] in ("PASS", "MISS") for row in summary)
+    assert "absent" in results.brain_note and not results.brain_rows
+
+
+def test_files(tiny):
+    results, out, written = tiny
+    assert written == ["gpu_ray_cast.md", "gpu_ray_cast.json", "gpu_ray_cast_speed_error.png"]
+    for name in written:
+        assert os.path.getsize(os.path.join(out, name)) > 0
+    text = open(os.path.join(out, "gpu_ray_cast.md"), encoding="utf-8").read()
+    assert "Thesis Table 7.2" in text and "Targets" in text
+    content = json.load(open(os.path.join(out, "gpu_ray_cast.json"), encoding="utf-8"))
+    assert len(content["rows"]) == len(results.rows)
+    assert estimate_positive(results.settings)
+
+
+def estimate_positive(settings):
+    return gb.estimate_seconds(settings) > 0 and gb.estimate_seconds(
+        gb.Settings.quick_settings()) < gb.estimate_seconds(gb.Settings())
