@@ -327,14 +327,11 @@ def band_transfer_function(low, high, shade=False):
     return prop
 
 
-def render_projected(volume, prop, size, path, repeats=3):
-    """Draws `volume` with vtkBCCProjectedTetrahedraMapper (orthographic, oblique);
-    returns the statistics row and the image (RGB in [0, 1], rows bottom-up)."""
-    from vtkmodules.vtkRenderingCore import (vtkRenderWindow, vtkRenderer, vtkVolume,
-                                             vtkWindowToImageFilter)
-    from vtkmodules.vtkIOImage import vtkPNGWriter
+def oblique_scene(mapper, volume, prop, size):
+    """An offscreen window showing `volume` through `mapper`, orthographic, from the oblique
+    view of the demo; returns (window, camera)."""
+    from vtkmodules.vtkRenderingCore import vtkRenderWindow, vtkRenderer, vtkVolume
 
-    mapper = vtkbcc.vtkBCCProjectedTetrahedraMapper()
     mapper.SetInputData(volume)
     actor = vtkVolume()
     actor.SetMapper(mapper)
@@ -355,6 +352,36 @@ def render_projected(volume, prop, size, path, repeats=3):
     camera.SetParallelProjection(1)
     camera.SetParallelScale(radius)
     renderer.ResetCameraClippingRange()
+    return window, camera
+
+
+def grab_window(window, path=None):
+    """The window's image (RGB in [0, 1], rows bottom-up), written to `path` as PNG when given;
+    returns (image, the vtkWindowToImageFilter)."""
+    from vtkmodules.vtkIOImage import vtkPNGWriter
+    from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
+
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(window)
+    grab.SetInputBufferTypeToRGB()
+    grab.ReadFrontBufferOff()
+    grab.ShouldRerenderOff()
+    grab.Update()
+    if path:
+        writer = vtkPNGWriter()
+        writer.SetFileName(path)
+        writer.SetInputConnection(grab.GetOutputPort())
+        writer.Write()
+    width, height, _ = grab.GetOutput().GetDimensions()
+    pixels = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars())
+    return pixels.reshape(height, width, 3) / 255.0, grab
+
+
+def render_projected(volume, prop, size, path, repeats=3):
+    """Draws `volume` with vtkBCCProjectedTetrahedraMapper (orthographic, oblique);
+    returns the statistics row and the image (RGB in [0, 1], rows bottom-up)."""
+    mapper = vtkbcc.vtkBCCProjectedTetrahedraMapper()
+    window, camera = oblique_scene(mapper, volume, prop, size)
     started = time.perf_counter()
     window.Render()
     first = time.perf_counter() - started
@@ -364,17 +391,7 @@ def render_projected(volume, prop, size, path, repeats=3):
         started = time.perf_counter()
         window.Render()
         frames.append(time.perf_counter() - started)
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(window)
-    grab.SetInputBufferTypeToRGB()
-    grab.ReadFrontBufferOff()
-    grab.ShouldRerenderOff()
-    grab.Update()
-    writer = vtkPNGWriter()
-    writer.SetFileName(path)
-    writer.SetInputConnection(grab.GetOutputPort())
-    writer.Write()
-    image = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars()).reshape(size, size, 3) / 255.0
+    image, grab = grab_window(window, path)
     # The reference: the CPU ray caster on the same samples (barycentric on BCC,
     # trilinear on CC) at a fine step, at a quarter of the pixels.
     caster = vtkbcc.vtkBCCRayCastMapper()
@@ -404,10 +421,6 @@ def render_gpu(volume, prop, size, path, scheme=None, repeats=3):
     """Draws `volume` with vtkBCCGPURayCastMapper (`scheme`) or, for scheme None, stock
     vtkGPUVolumeRayCastMapper, orthographic and oblique, at the CC-equivalent sample distance;
     writes the image and returns the median frame seconds."""
-    import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
-    from vtkmodules.vtkIOImage import vtkPNGWriter
-    from vtkmodules.vtkRenderingCore import (vtkRenderWindow, vtkRenderer, vtkVolume,
-                                             vtkWindowToImageFilter)
     from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkOpenGLGPUVolumeRayCastMapper
 
     if scheme is None:
@@ -417,26 +430,7 @@ def render_gpu(volume, prop, size, path, scheme=None, repeats=3):
     else:
         mapper = vtkbcc.vtkBCCGPURayCastMapper()  # its automatic step: T / sqrt(2)
         mapper.SetSchemeByName(scheme)
-    mapper.SetInputData(volume)
-    actor = vtkVolume()
-    actor.SetMapper(mapper)
-    actor.SetProperty(prop)
-    renderer = vtkRenderer()
-    renderer.AddVolume(actor)
-    window = vtkRenderWindow()
-    window.SetOffScreenRendering(1)
-    window.SetSize(size, size)
-    window.AddRenderer(renderer)
-    bounds = mapper.GetBounds()
-    centre = [(bounds[2 * a] + bounds[2 * a + 1]) / 2 for a in range(3)]
-    radius = 0.5 * math.sqrt(sum((bounds[2 * a + 1] - bounds[2 * a]) ** 2 for a in range(3)))
-    camera = renderer.GetActiveCamera()
-    camera.SetFocalPoint(*centre)
-    camera.SetPosition(*[c + 3.0 * radius * d for c, d in zip(centre, (0.58, 0.5, 0.64))])
-    camera.SetViewUp(0, 0, 1)
-    camera.SetParallelProjection(1)
-    camera.SetParallelScale(radius)
-    renderer.ResetCameraClippingRange()
+    window, _ = oblique_scene(mapper, volume, prop, size)
     window.Render()
     frames = []
     for _ in range(repeats):
@@ -444,16 +438,7 @@ def render_gpu(volume, prop, size, path, scheme=None, repeats=3):
         window.Render()
         window.WaitForCompletion()
         frames.append(time.perf_counter() - started)
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(window)
-    grab.SetInputBufferTypeToRGB()
-    grab.ReadFrontBufferOff()
-    grab.ShouldRerenderOff()
-    grab.Update()
-    writer = vtkPNGWriter()
-    writer.SetFileName(path)
-    writer.SetInputConnection(grab.GetOutputPort())
-    writer.Write()
+    grab_window(window, path)
     window.Finalize()
     return float(np.median(frames))
 

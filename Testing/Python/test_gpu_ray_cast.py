@@ -17,37 +17,14 @@ from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction, vtkPlane
 from vtkmodules.vtkFiltersSources import vtkSphereSource
 from vtkmodules.vtkRenderingCore import (vtkActor, vtkColorTransferFunction, vtkPolyDataMapper,
-                                         vtkRenderWindow, vtkRenderer, vtkVolume,
-                                         vtkVolumeProperty, vtkWindowToImageFilter)
+                                         vtkVolumeProperty)
 from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkOpenGLGPUVolumeRayCastMapper
-from vtkmodules.vtkTestingRendering import vtkTesting
-import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
 
-from conftest import DATA
+from volume_scenes import VolumeScene, close_windows, display_keeper  # noqa: F401 (fixtures)
 
 SIZE = 160
 SCHEMES = ["alternating-sheared-trilinear", "nearest", "barycentric", "trilinear-2",
            "cosine-bspline", "quintic-box-spline"]
-_WINDOWS = []
-
-
-@pytest.fixture(scope="module", autouse=True)
-def _display_keeper():
-    """One window open for the whole module (Xvfb resets when its last client leaves)."""
-    keeper = vtkRenderWindow()
-    keeper.SetOffScreenRendering(1)
-    keeper.SetSize(8, 8)
-    keeper.Render()
-    yield keeper
-
-
-@pytest.fixture(autouse=True)
-def _close_windows(_display_keeper):
-    yield
-    while _WINDOWS:
-        _WINDOWS.pop().Finalize()
-
-
 def transfer_function(opacity=0.5, unit=0.05, shade=False, ramp=(0.3, 0.8)):
     prop = vtkVolumeProperty()
     colour = vtkColorTransferFunction()
@@ -82,42 +59,12 @@ def point_camera(camera, direction=(-0.6, -0.5, -0.62), scale=1.5):
     return camera
 
 
-class Scene:
-    """An offscreen window with one volume drawn by `mapper`."""
+class Scene(VolumeScene):
+    """The oblique view of the BCC volume through vtkBCCGPURayCastMapper (or `mapper`)."""
 
     def __init__(self, data, prop, mapper=None, size=SIZE):
-        self.mapper = mapper or vtkbcc.vtkBCCGPURayCastMapper()
-        self.mapper.SetInputData(data)
-        self.volume = vtkVolume()
-        self.volume.SetMapper(self.mapper)
-        self.volume.SetProperty(prop)
-        self.renderer = vtkRenderer()
-        self.renderer.AddVolume(self.volume)
-        self.window = vtkRenderWindow()
-        self.window.SetOffScreenRendering(1)
-        self.window.SetSize(size, size)
-        self.window.AddRenderer(self.renderer)
-        _WINDOWS.append(self.window)
-        self.size = size
+        super().__init__(data, prop, mapper or vtkbcc.vtkBCCGPURayCastMapper(), size)
         point_camera(self.renderer.GetActiveCamera())
-
-    def rgb(self):
-        self.window.Render()
-        grab = vtkWindowToImageFilter()
-        grab.SetInput(self.window)
-        grab.SetInputBufferTypeToRGB()
-        grab.ReadFrontBufferOff()
-        grab.Update()
-        pixels = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars())
-        return pixels.reshape(self.size, self.size, 3) / 255.0
-
-    def regression(self, name, tmp_path, threshold=15.0):
-        self.window.Render()
-        testing = vtkTesting()
-        for argument in ("-V", str(DATA / "Baseline" / name), "-T", str(tmp_path)):
-            testing.AddArgument(argument)
-        testing.SetRenderWindow(self.window)
-        assert testing.RegressionTest(threshold) == vtkTesting.PASSED, "see %s" % tmp_path
 
 
 def ray_cast(data, prop, camera, scheme, step, size=SIZE):

@@ -17,13 +17,9 @@ import vtkbcc
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction
-from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkLight, vtkRenderWindow, vtkRenderer,
-                                         vtkVolume, vtkVolumeProperty, vtkWindowToImageFilter)
-from vtkmodules.vtkTestingRendering import vtkTesting
-import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
-import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
+from vtkmodules.vtkRenderingCore import vtkColorTransferFunction, vtkLight, vtkVolumeProperty
 
-from conftest import DATA
+from volume_scenes import VolumeScene, close_windows, display_keeper  # noqa: F401 (fixtures)
 
 SIZE = 160
 OBLIQUE = (-0.6, -0.5, -0.62)
@@ -66,62 +62,13 @@ def point_camera(camera, direction=OBLIQUE, parallel=True, scale=1.5, angle=30.0
     return camera
 
 
-_WINDOWS = []
-
-
-@pytest.fixture(scope="module", autouse=True)
-def _display_keeper():
-    """One window open for the whole module: an X server (Xvfb without
-    -noreset) resets when its last client leaves, and a window opened during
-    the reset fails ("bad X server connection")."""
-    keeper = vtkRenderWindow()
-    keeper.SetOffScreenRendering(1)
-    keeper.SetSize(8, 8)
-    keeper.Render()
-    yield keeper
-    keeper.Finalize()
-
-
-@pytest.fixture(autouse=True)
-def _close_windows(_display_keeper):
-    """Each window holds an X connection: close them after every test."""
-    yield
-    while _WINDOWS:
-        _WINDOWS.pop().Finalize()
-
-
-class Scene:
+class Scene(VolumeScene):
     """An offscreen window with one volume drawn by the projected-tetrahedra mapper
     (or by `mapper`)."""
 
     def __init__(self, data, prop, size=SIZE, mapper=None):
-        self.mapper = mapper or vtkbcc.vtkBCCProjectedTetrahedraMapper()
-        self.mapper.SetInputData(data)
-        self.volume = vtkVolume()
-        self.volume.SetMapper(self.mapper)
-        self.volume.SetProperty(prop)
-        self.renderer = vtkRenderer()
-        self.renderer.AddVolume(self.volume)
-        self.renderer.SetBackground(0, 0, 0)
-        self.window = vtkRenderWindow()
-        self.window.SetOffScreenRendering(1)
-        self.window.SetSize(size, size)
-        self.window.AddRenderer(self.renderer)
-        _WINDOWS.append(self.window)
-        self.size = size
+        super().__init__(data, prop, mapper or vtkbcc.vtkBCCProjectedTetrahedraMapper(), size)
         point_camera(self.renderer.GetActiveCamera())
-
-    def rgb(self):
-        """Renders; RGB in [0, 1], rows bottom-up like RenderToImage."""
-        self.window.Render()
-        grab = vtkWindowToImageFilter()
-        grab.SetInput(self.window)
-        grab.SetInputBufferTypeToRGB()
-        grab.ReadFrontBufferOff()
-        grab.ShouldRerenderOff()  # one frame per call (statistics are per frame)
-        grab.Update()
-        pixels = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars())
-        return pixels.reshape(self.size, self.size, 3) / 255.0
 
 
 def ray_cast(data, prop, camera, size=SIZE, step=0.005, gradient_array=False):
@@ -163,14 +110,8 @@ def volumes():
 def test_regression_image_of_each_shading_scheme(volumes, tmp_path, lattice, shading):
     scene = Scene(volumes[lattice], transfer_function(shade=True), size=200)
     scene.mapper.SetShadingModel(shading)
-    scene.window.Render()
     names = ["PreIntegrationGouraud", "PreIntegrationPhong", "PreIntegratedGouraud"]
-    name = "test_projected_tetrahedra_%s_%s.png" % (lattice, names[shading])
-    testing = vtkTesting()
-    for argument in ("-V", str(DATA / "Baseline" / name), "-T", str(tmp_path)):
-        testing.AddArgument(argument)
-    testing.SetRenderWindow(scene.window)
-    assert testing.RegressionTest(15.0) == vtkTesting.PASSED, "see %s" % tmp_path
+    scene.regression("test_projected_tetrahedra_%s_%s.png" % (lattice, names[shading]), tmp_path)
 
 
 @pytest.mark.parametrize("lattice", ["bcc", "cc"])
@@ -187,14 +128,8 @@ def test_regression_image_of_each_optical_model(volumes, tmp_path, lattice, mode
     camera.SetParallelProjection(1)
     camera.SetParallelScale(1.5)
     camera.SetClippingRange(0.5, 10.0)
-    scene.window.Render()
-    name = "TestBCCProjectedTetrahedraMapper_%s_%s.png" % (
-        lattice.upper(), ["Linear", "Exponential", "PreIntegrated"][model])
-    testing = vtkTesting()
-    for argument in ("-V", str(DATA / "Baseline" / name), "-T", str(tmp_path)):
-        testing.AddArgument(argument)
-    testing.SetRenderWindow(scene.window)
-    assert testing.RegressionTest(15.0) == vtkTesting.PASSED, "see %s" % tmp_path
+    scene.regression("TestBCCProjectedTetrahedraMapper_%s_%s.png" % (
+        lattice.upper(), ["Linear", "Exponential", "PreIntegrated"][model]), tmp_path)
 
 
 def test_schemes_and_models_give_different_images(volumes):

@@ -1,0 +1,81 @@
+"""What the rendering tests share: an offscreen window showing one volume through one mapper,
+its RGB read-back and a vtkTesting regression check against Testing/Data/Baseline, and the
+fixtures that keep the X connection alive and close the windows.
+
+A test module imports ``VolumeScene`` and the two fixtures (``display_keeper``,
+``close_windows``: importing them registers them with pytest in that module).
+"""
+import pytest
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkRenderingCore import (vtkRenderWindow, vtkRenderer, vtkVolume,
+                                         vtkWindowToImageFilter)
+from vtkmodules.vtkTestingRendering import vtkTesting
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
+import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
+
+from conftest import DATA
+
+_WINDOWS = []
+
+
+@pytest.fixture(scope="module", autouse=True)
+def display_keeper():
+    """One window open for the whole module: an X server (Xvfb without -noreset) resets when
+    its last client leaves, and a window opened during the reset fails ("bad X server
+    connection")."""
+    keeper = vtkRenderWindow()
+    keeper.SetOffScreenRendering(1)
+    keeper.SetSize(8, 8)
+    keeper.Render()
+    yield keeper
+
+
+@pytest.fixture(autouse=True)
+def close_windows(display_keeper):
+    """Each window holds an X connection: close the scenes' windows after every test."""
+    yield
+    while _WINDOWS:
+        _WINDOWS.pop().Finalize()
+
+
+class VolumeScene:
+    """An offscreen ``size`` x ``size`` window with ``data`` drawn by ``mapper`` under ``prop``."""
+
+    def __init__(self, data, prop, mapper, size):
+        self.mapper = mapper
+        self.mapper.SetInputData(data)
+        self.volume = vtkVolume()
+        self.volume.SetMapper(self.mapper)
+        self.volume.SetProperty(prop)
+        self.renderer = vtkRenderer()
+        self.renderer.AddVolume(self.volume)
+        self.renderer.SetBackground(0, 0, 0)
+        self.window = vtkRenderWindow()
+        self.window.SetOffScreenRendering(1)
+        self.window.SetSize(size, size)
+        self.window.AddRenderer(self.renderer)
+        _WINDOWS.append(self.window)
+        self.size = size
+
+    def rgb(self):
+        """Renders one frame; RGB in [0, 1], rows bottom-up like RenderToImage."""
+        self.window.Render()
+        grab = vtkWindowToImageFilter()
+        grab.SetInput(self.window)
+        grab.SetInputBufferTypeToRGB()
+        grab.ReadFrontBufferOff()
+        grab.ShouldRerenderOff()  # one frame per call (statistics are per frame)
+        grab.Update()
+        pixels = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars())
+        return pixels.reshape(self.size, self.size, 3) / 255.0
+
+    def regression(self, name, tmp_path, threshold=15.0):
+        """vtkTesting's regression test of the window against Testing/Data/Baseline/``name``
+        (the image of a failed run lands in ``tmp_path``)."""
+        self.window.Render()
+        testing = vtkTesting()
+        for argument in ("-V", str(DATA / "Baseline" / name), "-T", str(tmp_path)):
+            testing.AddArgument(argument)
+        testing.SetRenderWindow(self.window)
+        assert testing.RegressionTest(threshold) == vtkTesting.PASSED, "see %s" % tmp_path
+
