@@ -953,19 +953,28 @@ def command_projected(args):
             setattr(settings, option, tuple(getattr(args, option)))
     if args.no_stock:
         settings.stock = False
+    settings.data_dir = _benchmark_data_dir(args, bccprojected.DATA_FILES)
+    return _run_display_benchmark(bccprojected, settings, args)
+
+
+def _benchmark_data_dir(args, files, search=True):
+    """The --data folder (refused unless it holds ``files``), else one found near the
+    package when ``search``, else None."""
     if args.data is not None:
-        if not all(os.path.isfile(os.path.join(args.data, n)) for n in bccprojected.DATA_FILES):
-            raise UsageError("--data %s does not hold %s" % (
-                args.data, " and ".join(bccprojected.DATA_FILES)))
-        settings.data_dir = args.data
-    else:
-        settings.data_dir = bccharness.find_data_dir(bccprojected.DATA_FILES)
+        if not all(os.path.isfile(os.path.join(args.data, n)) for n in files):
+            raise UsageError("--data %s does not hold %s" % (args.data, " and ".join(files)))
+        return args.data
+    return bccharness.find_data_dir(files) if search else None
+
+
+def _run_display_benchmark(module, settings, args):
+    """Run a benchmark module that draws (needs an X display) with the command's log."""
     if not bccharness.have_display():
         raise UsageError("no X display (DISPLAY is not set): run it under xvfb-run -a")
     command = " ".join([PROG] + [shlex.quote(a) for a in args.argv])
     log = (lambda *_: None) if args.quiet else (lambda text="": print(text, flush=True))
     try:
-        bccprojected.run(settings, args.out, log=log, command=command)
+        module.run(settings, args.out, log=log, command=command)
     except bccharness.BenchmarkError as error:
         raise UsageError(str(error)) from None
     return EXIT_OK
@@ -980,23 +989,9 @@ def command_gpu(args):
             setattr(settings, option, getattr(args, option))
     if args.schemes:
         settings.schemes = tuple(args.schemes)
-    if args.data is not None:
-        if not all(os.path.isfile(os.path.join(args.data, n)) for n in bccgpu.DATA_FILES):
-            raise UsageError("--data %s does not hold %s" % (
-                args.data, " and ".join(bccgpu.DATA_FILES)))
-        settings.data_dir = args.data
-    elif not args.quick:
-        settings.data_dir = bccharness.find_data_dir(bccgpu.DATA_FILES)
+    settings.data_dir = _benchmark_data_dir(args, bccgpu.DATA_FILES, search=not args.quick)
     settings.brain = args.brain
-    if not bccharness.have_display():
-        raise UsageError("no X display (DISPLAY is not set): run it under xvfb-run -a")
-    command = " ".join([PROG] + [shlex.quote(a) for a in args.argv])
-    log = (lambda *_: None) if args.quiet else (lambda text="": print(text, flush=True))
-    try:
-        bccgpu.run(settings, args.out, log=log, command=command)
-    except bccharness.BenchmarkError as error:
-        raise UsageError(str(error)) from None
-    return EXIT_OK
+    return _run_display_benchmark(bccgpu, settings, args)
 
 
 def main(argv=None):
