@@ -64,6 +64,7 @@ def main(volume_path, plugin):
     shown = {}
     for label, source, representation in (("Volume (CC)", cartesian, "Volume"),
                                           ("BCC Volume (GPU)", bcc, "BCC Volume")):
+        # (file stems of the screenshots: paraview_volume.png, paraview_bcc_volume.png)
         rep = Show(source, view)
         rep.Representation = representation
         ColorBy(rep, ("POINTS", array))
@@ -96,7 +97,8 @@ def main(volume_path, plugin):
     images = {}
     for label, (source, rep) in shown.items():
         Show(source, view)
-        name = os.path.join(OUT_DIR, "paraview_%s.png" % ("cc" if "CC" in label else "bcc_gpu"))
+        stem = "bcc_volume" if label.startswith("BCC") else "volume"
+        name = os.path.join(OUT_DIR, "paraview_%s.png" % stem)
         SaveScreenshot(name, view, ImageResolution=[512, 512])
         images[label] = read_png(name)
         Hide(source, view)
