@@ -64,7 +64,6 @@ def main(volume_path, plugin):
     shown = {}
     for label, source, representation in (("Volume (CC)", cartesian, "Volume"),
                                           ("BCC Volume (GPU)", bcc, "BCC Volume")):
-        # (file stems of the screenshots: paraview_volume.png, paraview_bcc_volume.png)
         rep = Show(source, view)
         rep.Representation = representation
         ColorBy(rep, ("POINTS", array))
