@@ -20,7 +20,8 @@ set(shader_sources)
 set(shader_headers)
 foreach (shader IN ITEMS vtkBCCProjectedTetrahedraVS vtkBCCProjectedTetrahedraFS
     vtkBCCLatticeSampling vtkBCCReconstructionThesis vtkBCCReconstructionCosine
-    vtkBCCReconstructionBoxSpline vtkBCCGPURayCastGradient)
+    vtkBCCReconstructionBoxSpline vtkBCCGPURayCastGradient
+    vtkBCCLatticeUniforms vtkBCCTextureSlicingVS vtkBCCTextureSlicingFS vtkBCCTextureSlicingResolveFS)
   vtk_encode_string(
     INPUT         "${CMAKE_CURRENT_SOURCE_DIR}/../Shaders/${shader}.glsl"
     NAME          "${shader}"

@@ -1,0 +1,1558 @@
+#include "vtkBCCTextureSlicingMapper.h"
+
+#include "bccPreIntegration.h"
+#include "vtkBCCGradientFilter.h"
+#include "vtkBCCImageData.h"
+#include "vtkBCCInterpolatorFactory.h"
+#include "vtkBCCVolumeMapperHelper.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkMath.h"
+#include "vtkMatrix3x3.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLBufferObject.h"
+#include "vtkOpenGLCamera.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkOpenGLVertexArrayObject.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPlaneCollection.h"
+#include "vtkPointData.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtkTextureUnitManager.h"
+#include "vtkTimerLog.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtk_glew.h"
+
+#include "vtkBCCLatticeSampling.h"
+#include "vtkBCCLatticeUniforms.h"
+#include "vtkBCCReconstructionCosine.h"
+#include "vtkBCCReconstructionThesis.h"
+#include "vtkBCCTextureSlicingFS.h"
+#include "vtkBCCTextureSlicingResolveFS.h"
+#include "vtkBCCTextureSlicingVS.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkBCCTextureSlicingMapper);
+
+namespace
+{
+constexpr int TransferFunctionBins = 1024;
+constexpr int PreIntegrationScalars = 128;
+constexpr int PreIntegrationLengths = 8;
+constexpr int MaxSlices = 16384;
+constexpr int MaxLights = 8;
+
+/** BCC_SCHEME of the GLSL library for a factory scheme, 0 when slicing has none. */
+int GLSLScheme(int scheme)
+{
+  switch (scheme)
+  {
+    case vtkBCCInterpolatorFactory::NEAREST:
+      return 1;
+    case vtkBCCInterpolatorFactory::ALTERNATIVE_SHEARED_TRILINEAR:
+      return 2;
+    case vtkBCCInterpolatorFactory::BARYCENTRIC:
+      return 3;
+    case vtkBCCInterpolatorFactory::TRILINEAR_2:
+      return 4;
+    case vtkBCCInterpolatorFactory::COSINE_BSPLINE:
+      return 5;
+    default:
+      return 0;
+  }
+}
+
+/** What a volume texture holds. */
+enum class Content
+{
+  None,
+  Scalar,       // 1 component: the scalar
+  ScalarGradient, // 4: scalar, gradient (data units)
+  Classified    // 4: associated colour and opacity per unit distance
+};
+
+/** A fresh, increasing modification time. */
+vtkMTimeType Stamp()
+{
+  vtkTimeStamp stamp;
+  stamp.Modified();
+  return stamp.GetMTime();
+}
+
+int ComponentsOf(Content c)
+{
+  return c == Content::Scalar ? 1 : 4;
+}
+
+/** One 2D stack: a GL 2D texture array of the planes of one axis family. */
+struct Stack
+{
+  unsigned int Texture = 0;
+  Content Held = Content::None;
+  vtkMTimeType Time = 0; // of the CPU data it was built from
+  int Layers = 0, Width = 0, Height = 0;
+  double Bytes = 0.0;
+  // Geometry, see the fragment shader's stack uniforms.
+  int PlaneAxes[2] = { 0, 1 };
+  double PlaneOrigin = 0.0, PlaneSpacing = 1.0;
+  int ParityBase = 0;
+  float Scale[2] = { 1, 1 };
+  float Offset[2][2] = { { 0, 0 }, { 0, 0 } };
+};
+}
+
+/** Lattice, CPU copies of the data, and the OpenGL resources. */
+class vtkBCCTextureSlicingMapper::vtkInternals
+{
+public:
+  explicit vtkInternals(vtkVolumeMapper* mapper)
+    : Helper(mapper)
+  {
+  }
+
+  vtkBCCVolumeMapperHelper Helper;
+
+  // ---- the input as last analysed
+  vtkImageData* Input = nullptr;
+  vtkDataArray* Scalars = nullptr;
+  vtkMTimeType InputTime = 0, ScalarsTime = 0;
+  vtkMTimeType DataTime = 0; // bumped when the CPU data below change
+  bool StacksStale = false;  // the resident stacks hold older data: freed at the next frame
+  bool IsBCC = false;
+  int Dims[3] = { 0, 0, 0 };
+  int K0 = 0;                       // parity of the first plane
+  double First[3] = { 0, 0, 0 };    // position of sample (0, 0, 0)
+  double Spacing[3] = { 1, 1, 1 };
+  double Bounds[6] = { 0, 1, 0, 1, 0, 1 };
+  double EquivalentSpacing = 1.0; // default slice spacing
+  double Range[2] = { 0, 1 };
+  bool HasFinite = false;
+  std::vector<float> Values;    // one per sample, VTK point order
+  std::vector<float> Gradients; // three per sample (when built)
+  std::string GradientKey;      // what Gradients were built from
+  std::vector<float> Classified;
+  std::string ClassifiedKey;
+  vtkMTimeType ClassifiedTime = 0;
+
+  // ---- transfer function samples
+  std::string TFKey;
+  std::vector<float> TF; // RGBA per bin
+  vtkMTimeType TFTime = 0;
+  bcc::PreIntegrationTable PreIntegration;
+  std::string PreIntegrationKey;
+  vtkMTimeType PreIntegrationTime = 0;
+
+  // ---- OpenGL
+  vtkOpenGLRenderWindow* Context = nullptr;
+  vtkSmartPointer<vtkTextureObject> Volume;
+  Content VolumeHeld = Content::None;
+  vtkMTimeType VolumeTime = 0;
+  Stack Stacks[3];
+  vtkSmartPointer<vtkTextureObject> TFTexture;
+  vtkMTimeType TFUploaded = 0;
+  vtkSmartPointer<vtkTextureObject> PreIntegrationTexture;
+  vtkMTimeType PreIntegrationUploaded = 0;
+  vtkSmartPointer<vtkOpenGLBufferObject> VBO;
+  vtkSmartPointer<vtkOpenGLVertexArrayObject> VAO;
+  vtkSmartPointer<vtkOpenGLBufferObject> QuadVBO;
+  vtkSmartPointer<vtkOpenGLVertexArrayObject> QuadVAO;
+  vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
+  int FramebufferSize[2] = { 0, 0 };
+  bool FramebufferFailed = false;
+
+  // ---- the last frame
+  int LastSlices = 0;
+  double LastSpacing = 0.0;
+  int LastAxis = -1;
+  double LastTime = 0.0;
+
+  std::vector<float> Vertices;
+
+  void UseContext(vtkOpenGLRenderWindow* window)
+  {
+    if (this->Context != window)
+    {
+      this->Release(this->Context);
+      this->Context = window;
+    }
+  }
+
+  void Release(vtkWindow* window)
+  {
+    if (this->Volume)
+    {
+      this->Volume->ReleaseGraphicsResources(window);
+    }
+    for (Stack& s : this->Stacks)
+    {
+      if (s.Texture && window)
+      {
+        glDeleteTextures(1, &s.Texture);
+      }
+      s = Stack();
+    }
+    for (auto* t : { this->TFTexture.Get(), this->PreIntegrationTexture.Get() })
+    {
+      if (t)
+      {
+        t->ReleaseGraphicsResources(window);
+      }
+    }
+    for (auto* b : { this->VBO.Get(), this->QuadVBO.Get() })
+    {
+      if (b)
+      {
+        b->ReleaseGraphicsResources();
+      }
+    }
+    for (auto* a : { this->VAO.Get(), this->QuadVAO.Get() })
+    {
+      if (a)
+      {
+        a->ReleaseGraphicsResources();
+      }
+    }
+    if (this->Framebuffer)
+    {
+      this->Framebuffer->ReleaseGraphicsResources(window);
+    }
+    this->Volume = nullptr;
+    this->VolumeHeld = Content::None;
+    this->TFTexture = this->PreIntegrationTexture = nullptr;
+    this->TFUploaded = this->PreIntegrationUploaded = 0;
+    this->VBO = this->QuadVBO = nullptr;
+    this->VAO = this->QuadVAO = nullptr;
+    this->Framebuffer = nullptr;
+    this->FramebufferSize[0] = this->FramebufferSize[1] = 0;
+    this->FramebufferFailed = false;
+    this->Context = nullptr;
+  }
+
+  double ResidentBytes() const
+  {
+    double bytes = 0.0;
+    if (this->Volume && this->VolumeHeld != Content::None)
+    {
+      bytes += 4.0 * ComponentsOf(this->VolumeHeld) * this->Dims[0] * static_cast<double>(this->Dims[1]) *
+        this->Dims[2];
+    }
+    for (const Stack& s : this->Stacks)
+    {
+      bytes += s.Texture ? s.Bytes : 0.0;
+    }
+    return bytes;
+  }
+
+  bool Analyse(vtkImageData* image, vtkDataArray* scalars);
+  void BuildGradients(vtkImageData* image, const char* arrayName);
+  void SampleTransferFunction(vtkVolumeProperty* property);
+  void Classify();
+  const std::vector<float>& Data(Content content, std::vector<float>& scratch) const;
+  bool UploadVolume(Content content, bool linear);
+  bool UploadStack(int axis, Content content, bool linear);
+};
+
+//------------------------------------------------------------------------------
+bool vtkBCCTextureSlicingMapper::vtkInternals::Analyse(vtkImageData* image, vtkDataArray* scalars)
+{
+  vtkBCCVolumeMapperHelper::Lattice lattice = vtkBCCVolumeMapperHelper::GetLattice(image);
+  this->IsBCC = lattice.IsBCC;
+  this->K0 = lattice.FirstPlaneParity;
+  image->GetDimensions(this->Dims);
+  const double* origin = image->GetOrigin();
+  const double* spacing = image->GetSpacing();
+  const int* extent = image->GetExtent();
+  for (int a = 0; a < 3; ++a)
+  {
+    this->Spacing[a] = spacing[a];
+    this->First[a] = origin[a] + extent[2 * a] * spacing[a];
+  }
+  vtkBCCVolumeMapperHelper::GetSampleBounds(image, this->Bounds);
+  this->EquivalentSpacing = std::min({ lattice.EquivalentCartesianSpacing[0],
+    lattice.EquivalentCartesianSpacing[1], lattice.EquivalentCartesianSpacing[2] });
+  const vtkIdType n = scalars->GetNumberOfTuples();
+  if (n != image->GetNumberOfPoints())
+  {
+    return false;
+  }
+  this->Values.resize(static_cast<std::size_t>(n));
+  for (vtkIdType id = 0; id < n; ++id)
+  {
+    this->Values[id] = static_cast<float>(scalars->GetComponent(id, 0));
+  }
+  this->HasFinite = vtkBCCVolumeMapperHelper::GetFiniteRange(scalars, 0, this->Range);
+  if (this->HasFinite && !(this->Range[1] > this->Range[0]))
+  {
+    this->Range[1] = this->Range[0] + 1.0;
+  }
+  this->Gradients.clear();
+  this->GradientKey.clear();
+  this->ClassifiedKey.clear();
+  this->DataTime = Stamp();
+  this->StacksStale = true;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCTextureSlicingMapper::vtkInternals::BuildGradients(vtkImageData* image, const char* arrayName)
+{
+  const std::string key = arrayName && *arrayName ? std::string("array:") + arrayName : "estimated";
+  if (key == this->GradientKey && !this->Gradients.empty())
+  {
+    return;
+  }
+  const std::size_t n = this->Values.size();
+  this->Gradients.assign(3 * n, 0.0f);
+  vtkDataArray* given = arrayName && *arrayName ? image->GetPointData()->GetArray(arrayName) : nullptr;
+  vtkSmartPointer<vtkDataArray> estimated;
+  if (given && given->GetNumberOfComponents() == 3 &&
+    static_cast<std::size_t>(given->GetNumberOfTuples()) == n)
+  {
+    estimated = given;
+  }
+  else if (this->IsBCC)
+  {
+    vtkNew<vtkBCCGradientFilter> filter;
+    vtkNew<vtkImageData> copy;
+    copy->ShallowCopy(vtkBCCImageData::GetBCCView(image));
+    copy->GetPointData()->SetScalars(this->Scalars);
+    filter->SetInputData(copy);
+    filter->Update();
+    estimated = filter->GetOutput()->GetPointData()->GetArray("Gradient");
+  }
+  if (estimated)
+  {
+    for (std::size_t id = 0; id < n; ++id)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        this->Gradients[3 * id + c] = static_cast<float>(estimated->GetComponent(id, c));
+      }
+    }
+  }
+  else
+  {
+    // Central differences on the Cartesian grid (one-sided at the border).
+    const std::int64_t nx = this->Dims[0], ny = this->Dims[1], nz = this->Dims[2];
+    const std::int64_t stride[3] = { 1, nx, nx * ny };
+    const std::int64_t dims[3] = { nx, ny, nz };
+    for (std::int64_t k = 0; k < nz; ++k)
+    {
+      for (std::int64_t j = 0; j < ny; ++j)
+      {
+        for (std::int64_t i = 0; i < nx; ++i)
+        {
+          const std::int64_t ijk[3] = { i, j, k };
+          const std::int64_t id = i + nx * (j + ny * k);
+          for (int a = 0; a < 3; ++a)
+          {
+            const std::int64_t lo = ijk[a] > 0 ? 1 : 0, hi = ijk[a] + 1 < dims[a] ? 1 : 0;
+            if (lo + hi == 0)
+            {
+              continue;
+            }
+            const float d = this->Values[id + hi * stride[a]] - this->Values[id - lo * stride[a]];
+            this->Gradients[3 * id + a] = static_cast<float>(d / ((lo + hi) * this->Spacing[a]));
+          }
+        }
+      }
+    }
+  }
+  this->GradientKey = key;
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCTextureSlicingMapper::vtkInternals::SampleTransferFunction(vtkVolumeProperty* property)
+{
+  vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
+  vtkColorTransferFunction* colour = property->GetRGBTransferFunction(0);
+  vtkPiecewiseFunction* grey =
+    property->GetColorChannels(0) == 1 ? property->GetGrayTransferFunction(0) : nullptr;
+  std::ostringstream key;
+  key.precision(17);
+  key << opacity << ":" << (opacity ? opacity->GetMTime() : 0) << ":" << colour << ":"
+      << (colour ? colour->GetMTime() : 0) << ":" << grey << ":" << (grey ? grey->GetMTime() : 0)
+      << ":" << this->Range[0] << ":" << this->Range[1] << ":"
+      << property->GetScalarOpacityUnitDistance(0);
+  if (key.str() == this->TFKey)
+  {
+    return;
+  }
+  this->TFKey = key.str();
+  const int bins = TransferFunctionBins;
+  this->TF.assign(4 * bins, 0.0f);
+  for (int b = 0; b < bins; ++b)
+  {
+    const double s = this->Range[0] + (this->Range[1] - this->Range[0]) * b / (bins - 1.0);
+    double rgb[3] = { 1.0, 1.0, 1.0 };
+    if (grey)
+    {
+      rgb[0] = rgb[1] = rgb[2] = grey->GetValue(s);
+    }
+    else if (colour)
+    {
+      colour->GetColor(s, rgb);
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      this->TF[4 * b + c] = static_cast<float>(std::min(1.0, std::max(0.0, rgb[c])));
+    }
+    const double alpha = opacity ? opacity->GetValue(s) : 1.0;
+    this->TF[4 * b + 3] = static_cast<float>(std::min(1.0, std::max(0.0, alpha)));
+  }
+  this->TFTime = Stamp();
+  this->ClassifiedKey.clear();
+  this->PreIntegrationKey.clear();
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCTextureSlicingMapper::vtkInternals::Classify()
+{
+  if (this->ClassifiedKey == this->TFKey && !this->Classified.empty())
+  {
+    return;
+  }
+  const std::size_t n = this->Values.size();
+  this->Classified.assign(4 * n, 0.0f);
+  const int bins = TransferFunctionBins;
+  const double scale = (bins - 1.0) / (this->Range[1] - this->Range[0]);
+  for (std::size_t id = 0; id < n; ++id)
+  {
+    const double s = this->Values[id];
+    if (!std::isfinite(s))
+    {
+      continue; // empty
+    }
+    const double x = std::min<double>(bins - 1, std::max(0.0, (s - this->Range[0]) * scale));
+    const int b0 = std::min(bins - 2, static_cast<int>(x));
+    const double f = x - b0;
+    float rgba[4];
+    for (int c = 0; c < 4; ++c)
+    {
+      rgba[c] = static_cast<float>((1.0 - f) * this->TF[4 * b0 + c] + f * this->TF[4 * (b0 + 1) + c]);
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      this->Classified[4 * id + c] = rgba[c] * rgba[3];
+    }
+    this->Classified[4 * id + 3] = rgba[3];
+  }
+  this->ClassifiedKey = this->TFKey;
+  this->ClassifiedTime = Stamp();
+}
+
+//------------------------------------------------------------------------------
+const std::vector<float>& vtkBCCTextureSlicingMapper::vtkInternals::Data(
+  Content content, std::vector<float>& scratch) const
+{
+  if (content == Content::Scalar)
+  {
+    return this->Values;
+  }
+  if (content == Content::Classified)
+  {
+    return this->Classified;
+  }
+  const std::size_t n = this->Values.size();
+  scratch.resize(4 * n);
+  for (std::size_t id = 0; id < n; ++id)
+  {
+    scratch[4 * id] = this->Values[id];
+    for (int c = 0; c < 3; ++c)
+    {
+      scratch[4 * id + 1 + c] = this->Gradients[3 * id + c];
+    }
+  }
+  return scratch;
+}
+
+namespace
+{
+void SetUpTexture(vtkTextureObject* texture, int components, bool linear)
+{
+  texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  texture->SetWrapR(vtkTextureObject::ClampToEdge);
+  const int filter = linear ? vtkTextureObject::Linear : vtkTextureObject::Nearest;
+  texture->SetMinificationFilter(filter);
+  texture->SetMagnificationFilter(filter);
+  texture->SetInternalFormat(components == 1 ? GL_R32F : GL_RGBA32F);
+  texture->SetFormat(components == 1 ? GL_RED : GL_RGBA);
+}
+}
+
+//------------------------------------------------------------------------------
+bool vtkBCCTextureSlicingMapper::vtkInternals::UploadVolume(Content content, bool linear)
+{
+  vtkMTimeType time = this->DataTime;
+  if (content == Content::Classified)
+  {
+    time = std::max(time, this->ClassifiedTime);
+  }
+  if (!this->Volume)
+  {
+    this->Volume = vtkSmartPointer<vtkTextureObject>::New();
+    this->Volume->SetContext(this->Context);
+  }
+  SetUpTexture(this->Volume, ComponentsOf(content), linear);
+  if (this->VolumeHeld == content && this->VolumeTime >= time)
+  {
+    return true;
+  }
+  std::vector<float> scratch;
+  const std::vector<float>& data = this->Data(content, scratch);
+  if (!this->Volume->Create3DFromRaw(this->Dims[0], this->Dims[1], this->Dims[2],
+        ComponentsOf(content), VTK_FLOAT, const_cast<float*>(data.data())))
+  {
+    this->VolumeHeld = Content::None;
+    return false;
+  }
+  this->VolumeHeld = content;
+  this->VolumeTime = time;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBCCTextureSlicingMapper::vtkInternals::UploadStack(int axis, Content content, bool linear)
+{
+  Stack& s = this->Stacks[axis];
+  vtkMTimeType time = this->DataTime;
+  if (content == Content::Classified)
+  {
+    time = std::max(time, this->ClassifiedTime);
+  }
+  const int nx = this->Dims[0], ny = this->Dims[1], nz = this->Dims[2];
+  const int k0 = this->K0;
+  const double* sp = this->Spacing;
+  const double* f = this->First;
+  // Geometry (class doc): on BCC the x and y families hold 2 n planes of
+  // ceil(nz / 2) rows (only the planes k of one parity), the z family the
+  // storage planes; the odd planes' half shift goes into the offsets.
+  if (axis == 2)
+  {
+    s.PlaneAxes[0] = 0;
+    s.PlaneAxes[1] = 1;
+    s.Layers = nz;
+    s.Width = nx;
+    s.Height = ny;
+    s.PlaneOrigin = f[2];
+    s.PlaneSpacing = sp[2];
+    s.ParityBase = this->IsBCC ? k0 : 0;
+    s.Scale[0] = static_cast<float>(1.0 / sp[0]);
+    s.Scale[1] = static_cast<float>(1.0 / sp[1]);
+    for (int p = 0; p < 2; ++p)
+    {
+      const double shift = this->IsBCC ? 0.5 * p : 0.0;
+      s.Offset[p][0] = static_cast<float>(-f[0] / sp[0] - shift);
+      s.Offset[p][1] = static_cast<float>(-f[1] / sp[1] - shift);
+    }
+  }
+  else
+  {
+    const int b = 1 - axis; // the other in-plane axis (x for the y stack, y for the x stack)
+    s.PlaneAxes[0] = b;
+    s.PlaneAxes[1] = 2;
+    s.Width = this->Dims[b];
+    s.ParityBase = 0;
+    s.Scale[0] = static_cast<float>(1.0 / sp[b]);
+    if (this->IsBCC)
+    {
+      s.Layers = 2 * this->Dims[axis];
+      s.Height = (nz + 1) / 2;
+      s.PlaneOrigin = f[axis];
+      s.PlaneSpacing = 0.5 * sp[axis];
+      s.Scale[1] = static_cast<float>(1.0 / (2.0 * sp[2]));
+      for (int q = 0; q < 2; ++q)
+      {
+        const int first = q ^ k0; // the first relative plane k of parity q
+        s.Offset[q][0] = static_cast<float>(-f[b] / sp[b] - 0.5 * q);
+        s.Offset[q][1] = static_cast<float>(-f[2] / (2.0 * sp[2]) - 0.5 * first);
+      }
+    }
+    else
+    {
+      s.Layers = this->Dims[axis];
+      s.Height = nz;
+      s.PlaneOrigin = f[axis];
+      s.PlaneSpacing = sp[axis];
+      s.Scale[1] = static_cast<float>(1.0 / sp[2]);
+      for (int q = 0; q < 2; ++q)
+      {
+        s.Offset[q][0] = static_cast<float>(-f[b] / sp[b]);
+        s.Offset[q][1] = static_cast<float>(-f[2] / sp[2]);
+      }
+    }
+  }
+  const int components = ComponentsOf(content);
+  if (s.Texture && s.Held == content && s.Time >= time)
+  {
+    glBindTexture(GL_TEXTURE_2D_ARRAY, s.Texture);
+    const GLint filter = linear ? GL_LINEAR : GL_NEAREST;
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, filter);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, filter);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
+    return true;
+  }
+  std::vector<float> scratch;
+  const std::vector<float>& data = this->Data(content, scratch);
+  const std::size_t layer = static_cast<std::size_t>(s.Width) * s.Height * components;
+  std::vector<float> texels(layer * s.Layers);
+  auto sample = [&](int i, int j, int k) {
+    return &data[components * (i + static_cast<std::size_t>(nx) * (j + static_cast<std::size_t>(ny) * k))];
+  };
+  for (int l = 0; l < s.Layers; ++l)
+  {
+    float* out = &texels[layer * l];
+    for (int t = 0; t < s.Height; ++t)
+    {
+      for (int u = 0; u < s.Width; ++u)
+      {
+        int i = 0, j = 0, k = 0;
+        if (axis == 2)
+        {
+          i = u;
+          j = t;
+          k = l;
+        }
+        else
+        {
+          int plane = l, row = t;
+          if (this->IsBCC)
+          {
+            const int q = l & 1;
+            plane = (l - q) / 2;
+            const int first = q ^ k0;
+            // Rows past the last plane of this parity repeat it (clamp to edge).
+            const int last = first + 2 * ((nz - 1 - first) / 2);
+            row = std::min(first + 2 * t, std::max(first, last));
+            row = std::min(row, nz - 1);
+          }
+          k = row;
+          if (axis == 0)
+          {
+            i = plane;
+            j = u;
+          }
+          else
+          {
+            j = plane;
+            i = u;
+          }
+        }
+        const float* v = sample(i, j, k);
+        std::copy_n(v, components, out + components * (u + static_cast<std::size_t>(s.Width) * t));
+      }
+    }
+  }
+  if (!s.Texture)
+  {
+    glGenTextures(1, &s.Texture);
+  }
+  glBindTexture(GL_TEXTURE_2D_ARRAY, s.Texture);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  while (glGetError() != GL_NO_ERROR)
+  {
+  }
+  glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, components == 1 ? GL_R32F : GL_RGBA32F, s.Width, s.Height,
+    s.Layers, 0, components == 1 ? GL_RED : GL_RGBA, GL_FLOAT, texels.data());
+  const bool ok = glGetError() == GL_NO_ERROR;
+  const GLint filter = linear ? GL_LINEAR : GL_NEAREST;
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
+  if (!ok)
+  {
+    glDeleteTextures(1, &s.Texture);
+    s.Texture = 0;
+    s.Held = Content::None;
+    return false;
+  }
+  s.Held = content;
+  s.Time = time;
+  s.Bytes = 4.0 * texels.size();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+vtkBCCTextureSlicingMapper::vtkBCCTextureSlicingMapper()
+  : Scheme(vtkBCCInterpolatorFactory::ALTERNATIVE_SHEARED_TRILINEAR)
+  , Internals(new vtkInternals(this))
+{
+}
+
+//------------------------------------------------------------------------------
+vtkBCCTextureSlicingMapper::~vtkBCCTextureSlicingMapper()
+{
+  this->SetGradientArrayName(nullptr);
+}
+
+//------------------------------------------------------------------------------
+bool vtkBCCTextureSlicingMapper::IsSchemeSupported(int scheme)
+{
+  return GLSLScheme(scheme) != 0;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBCCTextureSlicingMapper::SetSchemeByName(const char* name)
+{
+  const int scheme = vtkBCCInterpolatorFactory::GetSchemeFromName(name);
+  if (scheme < 0)
+  {
+    vtkErrorMacro("Unknown reconstruction scheme '" << (name ? name : "(null)") << "'.");
+    return false;
+  }
+  this->SetScheme(scheme);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkBCCTextureSlicingMapper::GetSchemeName()
+{
+  return vtkBCCInterpolatorFactory::GetSchemeName(this->Scheme);
+}
+
+//------------------------------------------------------------------------------
+double* vtkBCCTextureSlicingMapper::GetBounds()
+{
+  return this->Internals->Helper.ComputeBounds(this->Bounds);
+}
+
+int vtkBCCTextureSlicingMapper::GetLastSliceCount()
+{
+  return this->Internals->LastSlices;
+}
+double vtkBCCTextureSlicingMapper::GetLastSliceSpacing()
+{
+  return this->Internals->LastSpacing;
+}
+int vtkBCCTextureSlicingMapper::GetLastStackAxis()
+{
+  return this->Internals->LastAxis;
+}
+double vtkBCCTextureSlicingMapper::GetLastRenderTime()
+{
+  return this->Internals->LastTime;
+}
+bool vtkBCCTextureSlicingMapper::GetStackResident(int axis)
+{
+  return axis >= 0 && axis < 3 && this->Internals->Stacks[axis].Texture != 0;
+}
+double vtkBCCTextureSlicingMapper::GetStackMemory(int axis)
+{
+  return this->GetStackResident(axis) ? this->Internals->Stacks[axis].Bytes : 0.0;
+}
+double vtkBCCTextureSlicingMapper::GetResidentTextureMemory()
+{
+  return this->Internals->ResidentBytes();
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCTextureSlicingMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->Internals->Release(window);
+}
+
+namespace
+{
+/** The polygon of plane n.x = t inside box b, counter-clockwise about n; fewer than 3 points: none. */
+int ClipPlaneToBox(const double n[3], double t, const double b[6], double out[6][3])
+{
+  static const int corners[8][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 1, 1, 0 },
+    { 0, 0, 1 }, { 1, 0, 1 }, { 0, 1, 1 }, { 1, 1, 1 } };
+  static const int edges[12][2] = { { 0, 1 }, { 2, 3 }, { 4, 5 }, { 6, 7 }, { 0, 2 }, { 1, 3 },
+    { 4, 6 }, { 5, 7 }, { 0, 4 }, { 1, 5 }, { 2, 6 }, { 3, 7 } };
+  double p[8][3], d[8];
+  for (int c = 0; c < 8; ++c)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      p[c][a] = b[2 * a + corners[c][a]];
+    }
+    d[c] = vtkMath::Dot(n, p[c]) - t;
+  }
+  double pts[12][3];
+  int count = 0;
+  for (const auto& e : edges)
+  {
+    const double d0 = d[e[0]], d1 = d[e[1]];
+    if ((d0 < 0.0) == (d1 < 0.0) || d0 == d1)
+    {
+      continue;
+    }
+    const double s = d0 / (d0 - d1);
+    for (int a = 0; a < 3; ++a)
+    {
+      pts[count][a] = p[e[0]][a] + s * (p[e[1]][a] - p[e[0]][a]);
+    }
+    ++count;
+  }
+  if (count < 3)
+  {
+    return 0;
+  }
+  double centre[3] = { 0, 0, 0 };
+  for (int i = 0; i < count; ++i)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      centre[a] += pts[i][a] / count;
+    }
+  }
+  double u[3], v[3];
+  vtkMath::Perpendiculars(n, u, v, 0.0);
+  std::array<std::pair<double, int>, 12> order;
+  for (int i = 0; i < count; ++i)
+  {
+    const double r[3] = { pts[i][0] - centre[0], pts[i][1] - centre[1], pts[i][2] - centre[2] };
+    order[i] = { std::atan2(vtkMath::Dot(r, v), vtkMath::Dot(r, u)), i };
+  }
+  std::sort(order.begin(), order.begin() + count);
+  count = std::min(count, 6);
+  for (int i = 0; i < count; ++i)
+  {
+    std::copy_n(pts[order[i].second], 3, out[i]);
+  }
+  return count;
+}
+
+/** Appends the fan of a convex polygon as triangles. */
+void AppendPolygon(std::vector<float>& vertices, const double p[][3], int count)
+{
+  for (int i = 1; i + 1 < count; ++i)
+  {
+    for (int v : { 0, i, i + 1 })
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        vertices.push_back(static_cast<float>(p[v][a]));
+      }
+    }
+  }
+}
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCTextureSlicingMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
+{
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  vtkInternals& in = *this->Internals;
+  in.LastSlices = 0;
+  in.LastAxis = -1;
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
+  if (!window)
+  {
+    vtkErrorMacro("vtkBCCTextureSlicingMapper needs an OpenGL render window.");
+    return;
+  }
+  vtkBCCVolumeMapperHelper::Input input;
+  if (!in.Helper.PrepareInput(true, input))
+  {
+    return;
+  }
+  vtkImageData* image = input.Image;
+  vtkDataArray* scalars = input.Scalars;
+  vtkVolumeProperty* property = volume->GetProperty();
+
+  // ---- refusals (one clear error each, instead of a wrong image)
+  const bool bcc = vtkBCCVolumeMapperHelper::IsBCC(image);
+  const bool nearest = property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION;
+  const int scheme = nearest ? static_cast<int>(vtkBCCInterpolatorFactory::NEAREST) : this->Scheme;
+  const int glslScheme = GLSLScheme(scheme);
+  const int blend = this->BlendMode;
+  const bool shade = property->GetShade(0) != 0 &&
+    (blend == COMPOSITE_BLEND || blend == ISOSURFACE_BLEND);
+  double* direction = image->GetDirectionMatrix()->GetData();
+  const bool identity = direction[0] == 1.0 && direction[4] == 1.0 && direction[8] == 1.0 &&
+    direction[1] == 0.0 && direction[2] == 0.0 && direction[3] == 0.0 && direction[5] == 0.0 &&
+    direction[6] == 0.0 && direction[7] == 0.0;
+  std::string error;
+  if (scalars->GetNumberOfComponents() != 1)
+  {
+    error = "Only one-component scalars can be sliced.";
+  }
+  else if (bcc && this->Mode == MODE_3D && glslScheme == 0)
+  {
+    const char* name = vtkBCCInterpolatorFactory::GetSchemeName(scheme);
+    error = std::string("The scheme '") + (name ? name : "?") +
+      "' has no slicing implementation; use nearest, alternative-sheared-trilinear, barycentric, "
+      "trilinear-2 or cosine-bspline.";
+  }
+  else if (blend == AVERAGE_INTENSITY_BLEND)
+  {
+    error = "AVERAGE_INTENSITY blending is not supported by texture slicing.";
+  }
+  else if (blend != COMPOSITE_BLEND && blend != MAXIMUM_INTENSITY_BLEND &&
+    blend != MINIMUM_INTENSITY_BLEND && blend != ADDITIVE_BLEND && blend != ISOSURFACE_BLEND)
+  {
+    error = "Unknown blend mode.";
+  }
+  else if (property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D)
+  {
+    error = "2D transfer functions are not supported by texture slicing.";
+  }
+  else if (property->HasGradientOpacity(0) && !property->GetDisableGradientOpacity(0))
+  {
+    error = "Gradient opacity is not supported by texture slicing (disable it or use "
+            "vtkBCCGPURayCastMapper).";
+  }
+  else if (this->Cropping)
+  {
+    error = "Cropping is not supported by texture slicing.";
+  }
+  else if (this->ClippingPlanes && this->ClippingPlanes->GetNumberOfItems() > 0)
+  {
+    error = "Clipping planes are not supported by texture slicing.";
+  }
+  else if (!identity)
+  {
+    error = "Volumes with a non-identity direction matrix are not supported.";
+  }
+  else if (this->Classification == PRE_CLASSIFICATION && shade)
+  {
+    error = "Shaded pre-classification is not supported; use post-classification.";
+  }
+  else if (this->Classification == PRE_INTEGRATION && blend != COMPOSITE_BLEND)
+  {
+    error = "Pre-integration needs COMPOSITE blending.";
+  }
+  else if (blend == ISOSURFACE_BLEND && property->GetIsoSurfaceValues()->GetNumberOfContours() < 1)
+  {
+    error = "ISOSURFACE blending needs an iso-surface value (vtkVolumeProperty::GetIsoSurfaceValues).";
+  }
+  if (!error.empty())
+  {
+    vtkErrorMacro(<< error);
+    return;
+  }
+
+  // ---- input analysis (CPU copies, rebuilt when the data change)
+  if (in.Input != image || in.InputTime < image->GetMTime() || in.Scalars != scalars ||
+    in.ScalarsTime < scalars->GetMTime())
+  {
+    in.Input = image;
+    in.InputTime = image->GetMTime();
+    in.Scalars = scalars;
+    in.ScalarsTime = scalars->GetMTime();
+    if (!in.Analyse(image, scalars))
+    {
+      in.Input = nullptr;
+      vtkErrorMacro("The scalars do not match the points of the input.");
+      return;
+    }
+  }
+  double box[6];
+  std::copy_n(in.Bounds, 6, box);
+  if (!in.HasFinite || !(box[1] > box[0]) || !(box[3] > box[2]) || !(box[5] > box[4]))
+  {
+    timer->StopTimer();
+    in.LastTime = timer->GetElapsedTime();
+    return; // a flat volume, or no finite sample: nothing to draw
+  }
+  in.SampleTransferFunction(property);
+  const bool gradientTexture =
+    shade && (this->Mode == MODE_2D || this->GradientSource == GRADIENT_TEXTURE);
+  Content content = Content::Scalar;
+  if (this->Classification == PRE_CLASSIFICATION)
+  {
+    in.Classify();
+    content = Content::Classified;
+  }
+  else if (gradientTexture)
+  {
+    in.BuildGradients(image, this->GradientArrayName);
+    content = Content::ScalarGradient;
+  }
+
+  // ---- view: data -> clip, camera and directions in data coordinates
+  auto* camera = vtkOpenGLCamera::SafeDownCast(renderer->GetActiveCamera());
+  if (!camera)
+  {
+    vtkErrorMacro("The renderer has no OpenGL camera.");
+    return;
+  }
+  vtkMatrix4x4 *wcvc, *vcdc, *wcdc;
+  vtkMatrix3x3* normals;
+  camera->GetKeyMatrices(renderer, wcvc, normals, vcdc, wcdc);
+  vtkNew<vtkMatrix4x4> modelToWorld, worldToClip, dataToClip, dataToClipGL, worldToData;
+  volume->GetModelToWorldMatrix(modelToWorld);
+  vtkMatrix4x4::Transpose(wcdc, worldToClip);
+  vtkMatrix4x4::Multiply4x4(worldToClip, modelToWorld, dataToClip);
+  vtkMatrix4x4::Transpose(dataToClip, dataToClipGL);
+  vtkMatrix4x4::Invert(modelToWorld, worldToData);
+  const bool perspective = camera->GetParallelProjection() == 0;
+  double eyeWorld[4] = { 0, 0, 0, 1 }, eyeData[4];
+  camera->GetPosition(eyeWorld);
+  eyeWorld[3] = 1.0;
+  worldToData->MultiplyPoint(eyeWorld, eyeData);
+  for (int a = 0; a < 3; ++a)
+  {
+    eyeData[a] /= eyeData[3];
+  }
+  double dopWorld[3], rayData[3], normal[3];
+  camera->GetDirectionOfProjection(dopWorld);
+  vtkBCCVolumeMapperHelper::TransformDirection(worldToData, dopWorld, rayData);
+  // Planes perpendicular to the view in world space: normals go by the transpose.
+  for (int a = 0; a < 3; ++a)
+  {
+    normal[a] = modelToWorld->GetElement(0, a) * dopWorld[0] +
+      modelToWorld->GetElement(1, a) * dopWorld[1] + modelToWorld->GetElement(2, a) * dopWorld[2];
+  }
+  vtkMath::Normalize(normal);
+
+  // ---- slices
+  in.Vertices.clear();
+  int stackAxis = -1;
+  double spacing = 0.0;
+  double sliceNormal[3] = { normal[0], normal[1], normal[2] };
+  if (this->Mode == MODE_3D)
+  {
+    spacing = this->SliceSpacing > 0.0 ? this->SliceSpacing : in.EquivalentSpacing;
+    double tmin = std::numeric_limits<double>::infinity(), tmax = -tmin;
+    for (int c = 0; c < 8; ++c)
+    {
+      const double p[3] = { box[c & 1], box[2 + ((c >> 1) & 1)], box[4 + ((c >> 2) & 1)] };
+      const double t = vtkMath::Dot(normal, p);
+      tmin = std::min(tmin, t);
+      tmax = std::max(tmax, t);
+    }
+    double tnear = tmin;
+    if (perspective)
+    {
+      tnear = std::max(tmin, vtkMath::Dot(normal, eyeData));
+    }
+    // Planes t = m spacing (fixed in the data: no swimming), back to front.
+    const double first = std::floor(tmax / spacing), last = std::ceil(tnear / spacing);
+    if (first - last + 1 > MaxSlices)
+    {
+      vtkErrorMacro("Too many slices (" << first - last + 1 << " > " << MaxSlices
+                                        << "); increase SliceSpacing.");
+      return;
+    }
+    for (double m = first; m >= last; m -= 1.0)
+    {
+      double poly[6][3];
+      const int count = ClipPlaneToBox(normal, m * spacing, box, poly);
+      if (count >= 3)
+      {
+        AppendPolygon(in.Vertices, poly, count);
+        ++in.LastSlices;
+      }
+    }
+  }
+  else
+  {
+    // The principal axis: the largest component of the view direction, in
+    // units of each family's plane spacing (equal on a true BCC lattice).
+    stackAxis = 0;
+    for (int a = 1; a < 3; ++a)
+    {
+      if (std::abs(normal[a]) > std::abs(normal[stackAxis]))
+      {
+        stackAxis = a;
+      }
+    }
+  }
+
+  // ---- GL resources
+  in.UseContext(window);
+  if (in.StacksStale)
+  {
+    for (Stack& s : in.Stacks)
+    {
+      if (s.Texture)
+      {
+        glDeleteTextures(1, &s.Texture);
+      }
+      s = Stack();
+    }
+    in.StacksStale = false;
+  }
+  const bool linear = !nearest;
+  if (this->Mode == MODE_3D)
+  {
+    if (!in.UploadVolume(content, linear))
+    {
+      vtkErrorMacro("Cannot create the volume texture (out of texture memory?).");
+      return;
+    }
+  }
+  else
+  {
+    if (!in.UploadStack(stackAxis, content, linear))
+    {
+      vtkErrorMacro("Cannot create the 2D texture stack of axis " << stackAxis << ".");
+      return;
+    }
+    const Stack& s = in.Stacks[stackAxis];
+    const double planeSpacing = s.PlaneSpacing;
+    const bool blendLayers = this->MultiTextureBlending != 0;
+    spacing = blendLayers && this->SliceSpacing > 0.0 ? this->SliceSpacing : planeSpacing;
+    const double step = spacing / planeSpacing; // in layers
+    const double lastLayer = s.Layers - 1;
+    const int count = static_cast<int>(std::floor(lastLayer / step + 1e-9)) + 1;
+    if (count > MaxSlices)
+    {
+      vtkErrorMacro("Too many slices (" << count << " > " << MaxSlices << "); increase SliceSpacing.");
+      return;
+    }
+    const double sign = normal[stackAxis] >= 0.0 ? 1.0 : -1.0;
+    sliceNormal[0] = sliceNormal[1] = sliceNormal[2] = 0.0;
+    sliceNormal[stackAxis] = sign;
+    const int b = (stackAxis + 1) % 3, c = (stackAxis + 2) % 3;
+    for (int n = 0; n < count; ++n)
+    {
+      // Back to front: the far end of the stack first.
+      const int m = sign > 0.0 ? count - 1 - n : n;
+      const double x = s.PlaneOrigin + m * step * planeSpacing;
+      if (perspective && (x - eyeData[stackAxis]) * sign <= 0.0)
+      {
+        continue; // behind the camera
+      }
+      double poly[4][3];
+      const double corner[4][2] = { { box[2 * b], box[2 * c] }, { box[2 * b + 1], box[2 * c] },
+        { box[2 * b + 1], box[2 * c + 1] }, { box[2 * b], box[2 * c + 1] } };
+      for (int v = 0; v < 4; ++v)
+      {
+        poly[v][stackAxis] = x;
+        poly[v][b] = corner[v][0];
+        poly[v][c] = corner[v][1];
+      }
+      AppendPolygon(in.Vertices, poly, 4);
+      ++in.LastSlices;
+    }
+  }
+  in.LastSpacing = spacing;
+  in.LastAxis = stackAxis;
+
+  // Transfer function and pre-integration textures.
+  if (!in.TFTexture)
+  {
+    in.TFTexture = vtkSmartPointer<vtkTextureObject>::New();
+    in.TFTexture->SetContext(window);
+    SetUpTexture(in.TFTexture, 4, true);
+  }
+  if (in.TFUploaded < in.TFTime)
+  {
+    in.TFTexture->Create2DFromRaw(TransferFunctionBins, 1, 4, VTK_FLOAT, in.TF.data());
+    in.TFUploaded = in.TFTime;
+  }
+  const double unitDistance = property->GetScalarOpacityUnitDistance(0) > 0.0
+    ? property->GetScalarOpacityUnitDistance(0)
+    : 1.0;
+  // Longest slab the pre-integration table holds: oblique rays in 2D mode and
+  // off-axis rays in perspective views are longer than the spacing.
+  const double maxLength = spacing * (this->Mode == MODE_2D ? std::sqrt(3.0) : 2.0);
+  if (this->Classification == PRE_INTEGRATION)
+  {
+    std::ostringstream key;
+    key.precision(17);
+    key << in.TFKey << ":" << maxLength << ":" << unitDistance;
+    if (key.str() != in.PreIntegrationKey)
+    {
+      bcc::TransferFunctionSamples samples;
+      const int bins = 256;
+      samples.Bins = bins;
+      samples.Colour.resize(3 * bins);
+      samples.Extinction.resize(bins);
+      for (int bin = 0; bin < bins; ++bin)
+      {
+        // The tabulated function at the bin centre (linear between tabulated values).
+        const double x = bcc::BinCentre(bin, bins) * (TransferFunctionBins - 1);
+        const int b0 = std::min(TransferFunctionBins - 2, static_cast<int>(x));
+        const double f = x - b0;
+        auto at = [&](int c) { return (1.0 - f) * in.TF[4 * b0 + c] + f * in.TF[4 * (b0 + 1) + c]; };
+        for (int c = 0; c < 3; ++c)
+        {
+          samples.Colour[3 * bin + c] = static_cast<float>(at(c));
+        }
+        samples.Extinction[bin] = static_cast<float>(
+          std::min(1e4 / maxLength, bcc::ExtinctionFromOpacity(at(3), unitDistance)));
+      }
+      try
+      {
+        in.PreIntegration.Build(samples, PreIntegrationScalars, PreIntegrationLengths, maxLength);
+      }
+      catch (const std::exception& e)
+      {
+        vtkErrorMacro("Cannot build the pre-integration table: " << e.what());
+        return;
+      }
+      in.PreIntegrationKey = key.str();
+      in.PreIntegrationTime = Stamp();
+    }
+    if (!in.PreIntegrationTexture)
+    {
+      in.PreIntegrationTexture = vtkSmartPointer<vtkTextureObject>::New();
+      in.PreIntegrationTexture->SetContext(window);
+      SetUpTexture(in.PreIntegrationTexture, 4, true);
+    }
+    if (in.PreIntegrationUploaded < in.PreIntegrationTime)
+    {
+      in.PreIntegrationTexture->Create3DFromRaw(PreIntegrationScalars, PreIntegrationScalars,
+        PreIntegrationLengths, 4, VTK_FLOAT, const_cast<float*>(in.PreIntegration.GetData().data()));
+      in.PreIntegrationUploaded = in.PreIntegrationTime;
+    }
+  }
+  if (in.Vertices.empty())
+  {
+    timer->StopTimer();
+    in.LastTime = timer->GetElapsedTime();
+    return;
+  }
+
+  // ---- program
+  const int blendCode = blend == COMPOSITE_BLEND ? 0
+    : blend == MAXIMUM_INTENSITY_BLEND         ? 1
+    : blend == MINIMUM_INTENSITY_BLEND         ? 2
+    : blend == ADDITIVE_BLEND                  ? 3
+                                               : 4;
+  const int shading = shade ? (this->ToneShading ? 2 : 1) : 0;
+  std::ostringstream defines;
+  defines << "#define BCC_SLICING_MODE " << (this->Mode == MODE_3D ? 3 : 2) << "\n"
+          << "#define BCC_LATTICE " << (bcc ? 1 : 0) << "\n"
+          << "#define BCC_SCHEME " << (bcc ? glslScheme : 0) << "\n"
+          << "#define BCC_HARDWARE_FILTERING " << (linear ? 1 : 0) << "\n"
+          << "#define BCC_NEAREST_LAYER " << (this->MultiTextureBlending ? 0 : 1) << "\n"
+          << "#define BCC_CLASSIFICATION " << this->Classification << "\n"
+          << "#define BCC_BLEND " << blendCode << "\n"
+          << "#define BCC_SHADING " << shading << "\n"
+          << "#define BCC_GRADIENT " << (gradientTexture ? 1 : 0) << "\n";
+  std::string library = vtkBCCLatticeUniforms;
+  if (this->Mode == MODE_3D)
+  {
+    library += std::string("\n") + vtkBCCLatticeSampling + "\n";
+    if (bcc)
+    {
+      library += glslScheme == 5 ? vtkBCCReconstructionCosine : vtkBCCReconstructionThesis;
+    }
+  }
+  std::string fs = vtkBCCTextureSlicingFS;
+  vtkShaderProgram::Substitute(fs, "//VTK::BCCSlicingDefines::Dec", defines.str());
+  vtkShaderProgram::Substitute(fs, "//VTK::BCCLibrary::Dec", library);
+  vtkOpenGLShaderCache* cache = window->GetShaderCache();
+  vtkShaderProgram* program = cache->ReadyShaderProgram(vtkBCCTextureSlicingVS, fs.c_str(), "");
+  if (!program)
+  {
+    vtkErrorMacro("Cannot compile the texture-slicing shaders (OpenGL 3.2 needed).");
+    return;
+  }
+  if (!in.VBO)
+  {
+    in.VBO = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+    in.VBO->GenerateBuffer(vtkOpenGLBufferObject::ArrayBuffer);
+    in.VAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
+  }
+  in.VBO->Upload(in.Vertices, vtkOpenGLBufferObject::ArrayBuffer);
+  in.VAO->ShaderProgramChanged();
+  in.VAO->Bind();
+  if (!in.VAO->AddAttributeArray(program, in.VBO, "vertexData", 0, 3 * sizeof(float), VTK_FLOAT, 3, false))
+  {
+    in.VAO->Release();
+    vtkErrorMacro("Cannot bind the slice vertices.");
+    return;
+  }
+
+  // ---- uniforms
+  program->SetUniformMatrix("dataToClip", dataToClipGL);
+  const float indexScale[3] = { static_cast<float>(1.0 / in.Spacing[0]),
+    static_cast<float>(1.0 / in.Spacing[1]), static_cast<float>(1.0 / in.Spacing[2]) };
+  const float indexOffset[3] = { static_cast<float>(-in.First[0] / in.Spacing[0]),
+    static_cast<float>(-in.First[1] / in.Spacing[1]), static_cast<float>(-in.First[2] / in.Spacing[2]) };
+  program->SetUniform3f("bccIndexScale", indexScale);
+  program->SetUniform3f("bccIndexOffset", indexOffset);
+  program->SetUniformi("bccFirstParity", bcc ? in.K0 : 0);
+  const float doubled[3] = { static_cast<float>(0.5 * in.Spacing[0]),
+    static_cast<float>(0.5 * in.Spacing[1]), static_cast<float>(in.Spacing[2]) };
+  program->SetUniform3f("bccDoubledSpacing", doubled);
+  program->SetUniformf("bccCosineLambda", 1.0f);
+  auto set3 = [&](const char* name, const double v[3]) {
+    const float f[3] = { static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]) };
+    program->SetUniform3f(name, f);
+  };
+  set3("sliceNormal", sliceNormal);
+  program->SetUniformf("sliceSpacing", static_cast<float>(spacing));
+  program->SetUniformi("perspective", perspective ? 1 : 0);
+  set3("cameraData", eyeData);
+  set3("viewDirection", rayData);
+  program->SetUniformf("unitDistance", static_cast<float>(unitDistance));
+  program->SetUniformf("scalarShift", static_cast<float>(in.Range[0]));
+  program->SetUniformf("scalarScale", static_cast<float>(1.0 / (in.Range[1] - in.Range[0])));
+  program->SetUniformf("transferFunctionSize", static_cast<float>(TransferFunctionBins));
+  std::vector<vtkTextureObject*> active;
+  auto activate = [&](vtkTextureObject* texture, const char* name) {
+    texture->Activate();
+    program->SetUniformi(name, texture->GetTextureUnit());
+    active.push_back(texture);
+  };
+  activate(in.TFTexture, "transferFunction");
+  int stackUnit = -1;
+  vtkTextureUnitManager* units = window->GetTextureUnitManager();
+  if (this->Mode == MODE_3D)
+  {
+    activate(in.Volume, "bccVolume");
+  }
+  else
+  {
+    const Stack& s = in.Stacks[stackAxis];
+    stackUnit = units->Allocate();
+    window->GetState()->vtkglActiveTexture(GL_TEXTURE0 + stackUnit);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, s.Texture);
+    program->SetUniformi("bccStack", stackUnit);
+    program->SetUniformi("stackAxis", stackAxis);
+    const int axes[2] = { s.PlaneAxes[0], s.PlaneAxes[1] };
+    program->SetUniform2i("stackPlaneAxes", axes);
+    program->SetUniformf("stackPlaneOrigin", static_cast<float>(s.PlaneOrigin));
+    program->SetUniformf("stackPlaneSpacing", static_cast<float>(s.PlaneSpacing));
+    program->SetUniformi("stackLayers", s.Layers);
+    program->SetUniformi("stackParityBase", s.ParityBase);
+    program->SetUniform2f("stackScale", s.Scale);
+    program->SetUniform2fv("stackOffset", 2, s.Offset);
+    const float size[2] = { static_cast<float>(s.Width), static_cast<float>(s.Height) };
+    program->SetUniform2f("stackSize", size);
+  }
+  if (this->Classification == PRE_INTEGRATION)
+  {
+    activate(in.PreIntegrationTexture, "preIntegration");
+    const float size[3] = { static_cast<float>(PreIntegrationScalars),
+      static_cast<float>(PreIntegrationScalars), static_cast<float>(PreIntegrationLengths) };
+    program->SetUniform3f("preIntegrationSize", size);
+    program->SetUniformf("preIntegrationMaxLength", static_cast<float>(maxLength));
+  }
+  if (blend == ISOSURFACE_BLEND)
+  {
+    const double iso = property->GetIsoSurfaceValues()->GetValue(0);
+    program->SetUniformf("isoValue", static_cast<float>((iso - in.Range[0]) / (in.Range[1] - in.Range[0])));
+  }
+  if (shade)
+  {
+    int count = 0;
+    int positional[MaxLights] = {};
+    float vec[MaxLights][3] = {}, diff[MaxLights][3] = {}, spec[MaxLights][3] = {};
+    for (const auto& light : vtkBCCVolumeMapperHelper::CollectLights(renderer, worldToData))
+    {
+      if (count == MaxLights)
+      {
+        break;
+      }
+      positional[count] = light.Positional ? 1 : 0;
+      for (int c = 0; c < 3; ++c)
+      {
+        vec[count][c] = static_cast<float>(light.Vector[c]);
+        diff[count][c] = static_cast<float>(light.Diffuse[c]);
+        spec[count][c] = static_cast<float>(light.Specular[c]);
+      }
+      ++count;
+    }
+    program->SetUniformi("lightCount", count);
+    program->SetUniform1iv("lightPositional", MaxLights, positional);
+    program->SetUniform3fv("lightVector", MaxLights, vec);
+    program->SetUniform3fv("lightDiffuse", MaxLights, diff);
+    program->SetUniform3fv("lightSpecular", MaxLights, spec);
+    program->SetUniformf("ambient", static_cast<float>(property->GetAmbient(0)));
+    program->SetUniformf("diffuse", static_cast<float>(property->GetDiffuse(0)));
+    program->SetUniformf("specular", static_cast<float>(property->GetSpecular(0)));
+    program->SetUniformf("specularPower", static_cast<float>(property->GetSpecularPower(0)));
+  }
+
+  // ---- blending: into a float framebuffer holding the scene's colour and depth
+  vtkOpenGLState* state = window->GetState();
+  const bool accumulate = blendCode >= 1 && blendCode <= 3;
+  {
+    vtkOpenGLState::ScopedglBlendFuncSeparate blendFunction(state);
+    vtkOpenGLState::ScopedglDepthMask depthMask(state);
+    vtkOpenGLState::ScopedglViewport viewport(state);
+    vtkOpenGLState::ScopedglClearColor clearColour(state);
+    vtkOpenGLState::ScopedglEnableDisable blendEnable(state, GL_BLEND);
+    vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglEnableDisable cullFace(state, GL_CULL_FACE);
+    int width = 0, height = 0, x0 = 0, y0 = 0;
+    renderer->GetTiledSizeAndOrigin(&width, &height, &x0, &y0);
+    bool useFramebuffer = !in.FramebufferFailed && width > 0 && height > 0;
+    if (useFramebuffer)
+    {
+      if (!in.Framebuffer)
+      {
+        in.Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+        in.Framebuffer->SetContext(window);
+      }
+      if (in.FramebufferSize[0] != width || in.FramebufferSize[1] != height)
+      {
+        state->PushFramebufferBindings();
+        const int depthBits = window->GetDepthBufferSize();
+        if (in.Framebuffer->PopulateFramebuffer(
+              width, height, true, 2, VTK_FLOAT, true, depthBits > 0 ? depthBits : 24, 0))
+        {
+          in.FramebufferSize[0] = width;
+          in.FramebufferSize[1] = height;
+        }
+        else
+        {
+          in.FramebufferFailed = true;
+          useFramebuffer = false;
+        }
+        state->PopFramebufferBindings();
+      }
+    }
+    if (!useFramebuffer && accumulate)
+    {
+      for (auto* t : active)
+      {
+        t->Deactivate();
+      }
+      in.VAO->Release();
+      if (stackUnit >= 0)
+      {
+        units->Free(stackUnit);
+      }
+      vtkErrorMacro("MIP, MinIP and additive blending need a floating-point framebuffer.");
+      return;
+    }
+    bool depthCopied = false;
+    if (useFramebuffer)
+    {
+      state->PushFramebufferBindings();
+      in.Framebuffer->Bind(vtkOpenGLFramebufferObject::GetDrawMode());
+      in.Framebuffer->ActivateDrawBuffer(0);
+      state->vtkglBlitFramebuffer(
+        x0, y0, x0 + width, y0 + height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+      state->vtkglViewport(0, 0, width, height);
+      while (glGetError() != GL_NO_ERROR)
+      {
+      }
+      state->vtkglDepthMask(GL_TRUE);
+      state->vtkglBlitFramebuffer(
+        x0, y0, x0 + width, y0 + height, 0, 0, width, height, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+      depthCopied = glGetError() == GL_NO_ERROR;
+      cache->ReadyShaderProgram(program);
+    }
+    state->vtkglEnable(GL_BLEND);
+    state->vtkglDepthMask(GL_FALSE);
+    if (!useFramebuffer || depthCopied)
+    {
+      state->vtkglEnable(GL_DEPTH_TEST);
+    }
+    else
+    {
+      state->vtkglDisable(GL_DEPTH_TEST);
+    }
+    state->vtkglDisable(GL_CULL_FACE);
+    if (accumulate)
+    {
+      in.Framebuffer->ActivateDrawBuffer(1);
+      const float clear = blendCode == 1 ? -1e30f : (blendCode == 2 ? 1e30f : 0.0f);
+      state->vtkglClearColor(clear, blendCode == 2 ? 1.0f : 0.0f, 0.0f, 0.0f);
+      state->vtkglClear(GL_COLOR_BUFFER_BIT);
+      state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
+      state->vtkglBlendEquation(blendCode == 1 ? GL_MAX : (blendCode == 2 ? GL_MIN : GL_FUNC_ADD));
+    }
+    else
+    {
+      state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    }
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(in.Vertices.size() / 3));
+    in.VAO->Release();
+    for (auto* t : active)
+    {
+      t->Deactivate();
+    }
+    if (stackUnit >= 0)
+    {
+      state->vtkglActiveTexture(GL_TEXTURE0 + stackUnit);
+      glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
+      units->Free(stackUnit);
+    }
+    if (accumulate)
+    {
+      // Resolve: classify the extremum (or the sum) over the scene.
+      state->vtkglBlendEquation(GL_FUNC_ADD);
+      in.Framebuffer->ActivateDrawBuffer(0);
+      state->vtkglDisable(GL_DEPTH_TEST);
+      state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+      std::string resolve = vtkBCCTextureSlicingResolveFS;
+      vtkShaderProgram::Substitute(resolve, "//VTK::BCCSlicingDefines::Dec",
+        "#define BCC_BLEND " + std::to_string(blendCode) + "\n");
+      vtkShaderProgram* resolver = cache->ReadyShaderProgram(vtkBCCTextureSlicingVS, resolve.c_str(), "");
+      if (resolver)
+      {
+        if (!in.QuadVBO)
+        {
+          in.QuadVBO = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+          in.QuadVBO->GenerateBuffer(vtkOpenGLBufferObject::ArrayBuffer);
+          in.QuadVAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
+          const std::vector<float> quad = { -1, -1, 0, 1, -1, 0, 1, 1, 0, -1, -1, 0, 1, 1, 0, -1, 1, 0 };
+          in.QuadVBO->Upload(quad, vtkOpenGLBufferObject::ArrayBuffer);
+        }
+        in.QuadVAO->ShaderProgramChanged();
+        in.QuadVAO->Bind();
+        in.QuadVAO->AddAttributeArray(resolver, in.QuadVBO, "vertexData", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
+        vtkNew<vtkMatrix4x4> identityMatrix;
+        resolver->SetUniformMatrix("dataToClip", identityMatrix);
+        vtkTextureObject* accumulation = in.Framebuffer->GetColorAttachmentAsTextureObject(1);
+        accumulation->Activate();
+        resolver->SetUniformi("accumulation", accumulation->GetTextureUnit());
+        in.TFTexture->Activate();
+        resolver->SetUniformi("transferFunction", in.TFTexture->GetTextureUnit());
+        resolver->SetUniformf("transferFunctionSize", static_cast<float>(TransferFunctionBins));
+        glDrawArrays(GL_TRIANGLES, 0, 6);
+        in.TFTexture->Deactivate();
+        accumulation->Deactivate();
+        in.QuadVAO->Release();
+      }
+      else
+      {
+        vtkErrorMacro("Cannot compile the resolve shader.");
+      }
+    }
+    if (useFramebuffer)
+    {
+      in.Framebuffer->ActivateDrawBuffer(0);
+      in.Framebuffer->Bind(vtkOpenGLFramebufferObject::GetReadMode());
+      in.Framebuffer->ActivateReadBuffer(0);
+      state->PopDrawFramebufferBinding();
+      state->vtkglBlitFramebuffer(
+        0, 0, width, height, x0, y0, x0 + width, y0 + height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+      state->PopReadFramebufferBinding();
+    }
+  }
+  timer->StopTimer();
+  in.LastTime = timer->GetElapsedTime();
+  this->TimeToDraw = in.LastTime;
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCTextureSlicingMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  const char* name = this->GetSchemeName();
+  os << indent << "Mode: " << (this->Mode == MODE_3D ? "3D" : "2D") << "\n";
+  os << indent << "Classification: " << this->Classification << "\n";
+  os << indent << "Scheme: " << (name ? name : "(unknown)") << "\n";
+  os << indent << "SliceSpacing: " << this->SliceSpacing << "\n";
+  os << indent << "MultiTextureBlending: " << this->MultiTextureBlending << "\n";
+  os << indent << "ToneShading: " << this->ToneShading << "\n";
+  os << indent << "GradientSource: " << this->GradientSource << "\n";
+  os << indent << "GradientArrayName: " << (this->GradientArrayName ? this->GradientArrayName : "(none)")
+     << "\n";
+}

@@ -1,0 +1,274 @@
+//VTK::System::Dec
+// vtkBCCTextureSlicingMapper: one fragment of a slice (thesis chapter 4).
+// The mapper substitutes the defines tag below with the variant:
+//   BCC_SLICING_MODE 3 (view-aligned slices through a 3D texture) or 2
+//     (axis-aligned stacks of 2D textures, one GL 2D texture array);
+//   BCC_LATTICE 1 BCC, 0 Cartesian; BCC_SCHEME (3D, BCC: the GLSL library's
+//     scheme, vtkBCCReconstruction*.glsl); BCC_HARDWARE_FILTERING;
+//   BCC_NEAREST_LAYER (2D: slices on the planes, no multi-texture blending);
+//   BCC_CLASSIFICATION 0 post, 1 pre (the texture holds associated RGBA),
+//     2 pre-integrated slabs;
+//   BCC_BLEND 0 composite, 1 maximum, 2 minimum, 3 additive (these three
+//     write the scalar into an offscreen buffer, classified by the resolve
+//     pass), 4 iso-surface;
+//   BCC_SHADING 0 none, 1 Phong, 2 Gooch tone shading;
+//   BCC_GRADIENT 0 the scheme's derivative, 1 the gradient texture (channels
+//     1-3 of the volume texture, reconstructed like the scalar).
+// and then the lattice uniforms (vtkBCCLatticeUniforms.glsl), the sampling
+// library and the scheme (the library tag below).
+//VTK::BCCSlicingDefines::Dec
+//VTK::BCCLibrary::Dec
+
+in vec3 dataPos;
+out vec4 fragOutput0;
+
+#if BCC_SLICING_MODE == 3
+uniform sampler3D bccVolume;
+#else
+uniform sampler2DArray bccStack;
+uniform int stackAxis;          // the stack's axis (0 x, 1 y, 2 z)
+uniform ivec2 stackPlaneAxes;   // data axes of the texture's s and t
+uniform float stackPlaneOrigin; // position of layer 0 along stackAxis
+uniform float stackPlaneSpacing;
+uniform int stackLayers;
+uniform int stackParityBase;    // layer l has parity (l + base) & 1
+uniform vec2 stackScale;        // data -> texel index in the plane
+uniform vec2 stackOffset[2];    // per layer parity: the odd planes' half shift
+uniform vec2 stackSize;         // texels of a layer
+#endif
+
+uniform vec3 sliceNormal;       // unit, data space, away from the viewer
+uniform float sliceSpacing;     // between slices along sliceNormal (data units)
+uniform int perspective;
+uniform vec3 cameraData;        // camera position (data coordinates)
+uniform vec3 viewDirection;     // orthographic ray direction (data, unit)
+uniform float unitDistance;     // ScalarOpacityUnitDistance
+uniform float scalarShift;      // normalised scalar u = (s - shift) * scale
+uniform float scalarScale;
+uniform sampler2D transferFunction; // RGBA (colour, opacity per unit distance) at u = b / (N - 1)
+uniform float transferFunctionSize;
+#if BCC_CLASSIFICATION == 2
+uniform sampler3D preIntegration;   // bccPreIntegration.h table over (u_f, u_b, l)
+uniform vec3 preIntegrationSize;
+uniform float preIntegrationMaxLength;
+#endif
+#if BCC_BLEND == 4
+uniform float isoValue;         // normalised
+#endif
+#if BCC_SHADING != 0
+const int maxLights = 8;
+uniform int lightCount;
+uniform int lightPositional[maxLights];
+uniform vec3 lightVector[maxLights]; // towards a directional light, or a point light's position
+uniform vec3 lightDiffuse[maxLights];
+uniform vec3 lightSpecular[maxLights];
+uniform float ambient;
+uniform float diffuse;
+uniform float specular;
+uniform float specularPower;
+#endif
+
+bool bccFinite(float x)
+{
+  return !(isnan(x) || isinf(x));
+}
+
+#if BCC_SLICING_MODE == 2
+/** Layer l of the stack at data position pos (the layer's parity shift applied). */
+vec4 stackLayer(vec3 pos, int l)
+{
+  int parity = (l + stackParityBase) & 1;
+  vec2 uv = vec2(pos[stackPlaneAxes.x], pos[stackPlaneAxes.y]) * stackScale + stackOffset[parity];
+  return texture(bccStack, vec3((uv + 0.5) / stackSize, float(l)));
+}
+#endif
+
+/** The reconstructed texture (scalar in .x) at data position pos. */
+vec4 sampleVolume(vec3 pos)
+{
+#if BCC_SLICING_MODE == 3
+#if BCC_LATTICE == 1
+  return bccReconstruct(bccVolume, pos);
+#else
+  return bccIndexTrilinear(bccVolume, bccIndexCoordinates(pos));
+#endif
+#else
+  float lambda = clamp((pos[stackAxis] - stackPlaneOrigin) / stackPlaneSpacing, 0.0,
+    float(stackLayers - 1));
+#if BCC_NEAREST_LAYER
+  return stackLayer(pos, int(floor(lambda + 0.5)));
+#else
+  // Thesis 4.3, eq. 4.1: the two neighbouring planes blended by position.
+  int l0 = min(int(floor(lambda)), stackLayers - 1);
+  int l1 = min(l0 + 1, stackLayers - 1);
+  return mix(stackLayer(pos, l0), stackLayer(pos, l1), lambda - float(l0));
+#endif
+#endif
+}
+
+#if BCC_SHADING != 0
+/** Gradient of the scalar in data coordinates at pos. */
+vec3 gradientAt(vec3 pos)
+{
+#if BCC_GRADIENT == 1 || BCC_SLICING_MODE == 2
+  return sampleVolume(pos).yzw;
+#elif BCC_LATTICE == 1
+  return bccReconstructGradient(bccVolume, pos, 0) / bccDoubledSpacing;
+#else
+  float v[8];
+  vec3 t;
+  bccIndexCell(bccVolume, bccIndexCoordinates(pos), 0, v, t);
+  return bccTrilinearWithDerivatives(v, t).xyz * bccIndexScale;
+#endif
+}
+
+/**
+ * Lighting of colour c (not premultiplied) with gradient g at pos, viewer
+ * towards -dir: Phong as vtkBCCRayCastMapper (two-sided), or Gooch tone
+ * shading. `weight` scales the specular term (alpha for associated colour).
+ */
+vec3 shade(vec3 c, vec3 g, vec3 dir, vec3 pos, float weight)
+{
+  float magnitude = length(g);
+  if (!(magnitude > 1e-12) || !bccFinite(magnitude))
+  {
+    return min(c * (ambient + diffuse), vec3(weight));
+  }
+  vec3 n = g / magnitude;
+  vec3 v = -dir;
+  if (dot(n, v) < 0.0)
+  {
+    n = -n;
+  }
+#if BCC_SHADING == 2
+  vec3 l = lightCount > 0 ? (lightPositional[0] != 0 ? normalize(lightVector[0] - pos) : lightVector[0]) : v;
+  float k = 0.5 * (1.0 + dot(n, l));
+  vec3 warm = vec3(0.4, 0.4, 0.0) * weight + 0.6 * c;
+  vec3 cool = vec3(0.0, 0.0, 0.4) * weight + 0.2 * c;
+  return clamp(mix(cool, warm, k), 0.0, weight);
+#else
+  vec3 diffuseSum = vec3(0.0), specularSum = vec3(0.0);
+  for (int i = 0; i < lightCount; ++i)
+  {
+    vec3 l = lightVector[i];
+    if (lightPositional[i] != 0)
+    {
+      l = lightVector[i] - pos;
+      if (dot(l, l) == 0.0)
+      {
+        continue;
+      }
+      l = normalize(l);
+    }
+    float nl = dot(n, l);
+    if (nl <= 0.0)
+    {
+      continue;
+    }
+    vec3 r = 2.0 * nl * n - l;
+    float rv = max(0.0, dot(r, v));
+    float s = rv > 0.0 ? pow(rv, specularPower) : 0.0;
+    diffuseSum += nl * lightDiffuse[i];
+    specularSum += s * lightSpecular[i];
+  }
+  return clamp(c * (ambient + diffuse * diffuseSum) + specular * specularSum * weight, 0.0, weight);
+#endif
+}
+#endif
+
+/** The transfer function at normalised scalar u (texel centres on b / (N - 1)). */
+vec4 classify(float u)
+{
+  float x = (clamp(u, 0.0, 1.0) * (transferFunctionSize - 1.0) + 0.5) / transferFunctionSize;
+  return texture(transferFunction, vec2(x, 0.5));
+}
+
+/** Opacity of a slab of length `len` from opacity `a` per unit distance. */
+float correctOpacity(float a, float len)
+{
+  if (a >= 1.0)
+  {
+    return 1.0;
+  }
+  return a > 0.0 ? 1.0 - exp(log(1.0 - a) * len / unitDistance) : 0.0;
+}
+
+void main()
+{
+  vec3 dir = perspective != 0 ? normalize(dataPos - cameraData) : viewDirection;
+  // The length of this fragment's slab along its ray.
+  float len = sliceSpacing / max(abs(dot(dir, sliceNormal)), 1e-3);
+  vec4 v = sampleVolume(dataPos);
+
+#if BCC_CLASSIFICATION == 1
+  // Pre-classified: v is associated (colour x opacity, opacity) per unit distance.
+  if (!(bccFinite(v.x) && bccFinite(v.y) && bccFinite(v.z) && bccFinite(v.w)) || v.w <= 0.0)
+  {
+    discard;
+  }
+  float a = correctOpacity(min(v.w, 1.0), len);
+  fragOutput0 = vec4(clamp(v.rgb / v.w, 0.0, 1.0) * a, a);
+  return;
+#else
+  float s = v.x;
+  if (!bccFinite(s))
+  {
+    discard;
+  }
+  float u = (s - scalarShift) * scalarScale;
+
+#if BCC_BLEND == 1 || BCC_BLEND == 2
+  // The scalar itself; the resolve pass classifies the extremum.
+  fragOutput0 = vec4(u, BCC_BLEND == 1 ? 1.0 : 0.0, 0.0, 0.0);
+#elif BCC_BLEND == 3
+  fragOutput0 = vec4(classify(u).a * clamp(u, 0.0, 1.0) * len / unitDistance, 1.0, 0.0, 0.0);
+#elif BCC_BLEND == 4
+  // The surface crosses this slab when the iso value lies between the front
+  // and the back scalar (half-open, so a crossing on a slice counts once).
+  vec3 back = dataPos + dir * len;
+  float ub = (sampleVolume(back).x - scalarShift) * scalarScale;
+  if (!bccFinite(ub) || ((u < isoValue) == (ub < isoValue)))
+  {
+    discard;
+  }
+  vec3 hit = dataPos + dir * len * clamp((isoValue - u) / (ub - u), 0.0, 1.0);
+  vec4 c = classify(isoValue);
+  if (c.a <= 0.0)
+  {
+    discard;
+  }
+#if BCC_SHADING != 0
+  c.rgb = shade(c.rgb, gradientAt(hit), dir, hit, 1.0);
+#endif
+  fragOutput0 = vec4(c.rgb * c.a, c.a);
+#elif BCC_CLASSIFICATION == 2
+  // Thesis 4.4: the slab between this slice and the next one behind it.
+  float ub = (sampleVolume(dataPos + dir * len).x - scalarShift) * scalarScale;
+  if (!bccFinite(ub))
+  {
+    discard;
+  }
+  vec3 tc = vec3(clamp(u, 0.0, 1.0), clamp(ub, 0.0, 1.0), clamp(len / preIntegrationMaxLength, 0.0, 1.0));
+  vec4 c = texture(preIntegration, (tc * (preIntegrationSize - 1.0) + 0.5) / preIntegrationSize);
+  if (c.a <= 0.0)
+  {
+    discard;
+  }
+#if BCC_SHADING != 0
+  c.rgb = shade(c.rgb, gradientAt(dataPos), dir, dataPos, c.a);
+#endif
+  fragOutput0 = c;
+#else
+  vec4 c = classify(u);
+  float a = correctOpacity(c.a, len);
+  if (a <= 0.0)
+  {
+    discard;
+  }
+#if BCC_SHADING != 0
+  c.rgb = shade(c.rgb, gradientAt(dataPos), dir, dataPos, 1.0);
+#endif
+  fragOutput0 = vec4(c.rgb * a, a);
+#endif
+#endif
+}

@@ -1,0 +1,33 @@
+//VTK::System::Dec
+// vtkBCCTextureSlicingMapper, MIP / MinIP / additive: classifies what the
+// slices left in the accumulation buffer (the extremum of the normalised
+// scalar, or the additive sum; .y says whether a slice covered the pixel) and
+// writes associated colour for (ONE, ONE_MINUS_SRC_ALPHA) over the scene.
+// BCC_BLEND 1 maximum, 2 minimum, 3 additive (prepended by the mapper).
+//VTK::BCCSlicingDefines::Dec
+uniform sampler2D accumulation;
+uniform sampler2D transferFunction;
+uniform float transferFunctionSize;
+out vec4 fragOutput0;
+
+void main()
+{
+  vec4 acc = texelFetch(accumulation, ivec2(gl_FragCoord.xy), 0);
+#if BCC_BLEND == 2
+  bool covered = acc.y < 0.5;
+#else
+  bool covered = acc.y > 0.5;
+#endif
+  if (!covered)
+  {
+    discard;
+  }
+#if BCC_BLEND == 3
+  float a = clamp(acc.x, 0.0, 1.0);
+  fragOutput0 = vec4(a, a, a, a);
+#else
+  float x = (clamp(acc.x, 0.0, 1.0) * (transferFunctionSize - 1.0) + 0.5) / transferFunctionSize;
+  vec4 c = texture(transferFunction, vec2(x, 0.5));
+  fragOutput0 = vec4(c.rgb * c.a, c.a);
+#endif
+}
