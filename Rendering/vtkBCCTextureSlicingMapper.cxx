@@ -836,6 +836,31 @@ int ClipPlaneToBox(const double n[3], double t, const double b[6], double out[6]
   return count;
 }
 
+/** A gradient opacity function that is not the constant 1 (the default one VTK creates on access). */
+bool GradientOpacityActive(vtkVolumeProperty* property)
+{
+  if (property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D ||
+    !property->HasGradientOpacity(0) || property->GetDisableGradientOpacity(0))
+  {
+    return false;
+  }
+  vtkPiecewiseFunction* f = property->GetStoredGradientOpacity(0);
+  if (!f)
+  {
+    return false;
+  }
+  double node[4];
+  for (int n = 0; n < f->GetSize(); ++n)
+  {
+    f->GetNodeValue(n, node);
+    if (node[1] != 1.0)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 /** Appends the fan of a convex polygon as triangles. */
 void AppendPolygon(std::vector<float>& vertices, const double p[][3], int count)
 {
@@ -912,7 +937,7 @@ void vtkBCCTextureSlicingMapper::Render(vtkRenderer* renderer, vtkVolume* volume
   {
     error = "2D transfer functions are not supported by texture slicing.";
   }
-  else if (property->HasGradientOpacity(0) && !property->GetDisableGradientOpacity(0))
+  else if (GradientOpacityActive(property))
   {
     error = "Gradient opacity is not supported by texture slicing (disable it or use "
             "vtkBCCGPURayCastMapper).";

@@ -1,0 +1,606 @@
+"""vtkBCCTextureSlicingMapper from Python (texture slicing, thesis chapter 4).
+
+Agreement of the 3D mode's GLSL schemes with the CPU ray caster's scheme of the
+same name; the 2D stacks against the CPU's bilinear (slices on the planes) and
+bilinear-spatial (multi-texture blending) reconstructions, per stack axis;
+convergence as the slices get denser; regression images (baselines in
+Testing/Data/Baseline) of every mode and render mode on a BCC and a Cartesian
+volume; no NaN or holes in views down the axes and the lattice diagonal and
+across the stack switch (the popping measured); lazily built stacks and their
+memory; one/two-plane volumes, odd-start extents, NaN samples, very large
+extinction, perspective views, a camera inside the volume, opaque geometry in
+front; the refusals. Needs a display (run under xvfb-run).
+"""
+import math
+
+import numpy as np
+import pytest
+import vtkbcc
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction, vtkPlane
+from vtkmodules.vtkFiltersSources import vtkSphereSource
+from vtkmodules.vtkRenderingCore import (vtkActor, vtkColorTransferFunction, vtkPolyDataMapper,
+                                         vtkRenderWindow, vtkRenderer, vtkVolume,
+                                         vtkVolumeProperty, vtkWindowToImageFilter)
+from vtkmodules.vtkTestingRendering import vtkTesting
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
+
+from conftest import DATA
+
+SIZE = 128
+SCHEMES = ["alternative-sheared-trilinear", "nearest", "barycentric", "trilinear-2",
+           "cosine-bspline"]
+RENDER_MODES = ["composite", "shaded", "tone", "pre-classified", "pre-integrated", "mip",
+                "minip", "additive", "isosurface"]
+_WINDOWS = []
+
+
+@pytest.fixture(scope="module", autouse=True)
+def _display_keeper():
+    """One window open for the whole module (Xvfb resets when its last client leaves)."""
+    keeper = vtkRenderWindow()
+    keeper.SetOffScreenRendering(1)
+    keeper.SetSize(8, 8)
+    keeper.Render()
+    yield keeper
+
+
+@pytest.fixture(autouse=True)
+def _close_windows(_display_keeper):
+    yield
+    while _WINDOWS:
+        _WINDOWS.pop().Finalize()
+
+
+def transfer_function(opacity=0.5, unit=0.05, shade=False, ramp=(0.45, 0.55)):
+    prop = vtkVolumeProperty()
+    colour = vtkColorTransferFunction()
+    colour.AddRGBPoint(0.0, 0.1, 0.2, 1.0)
+    colour.AddRGBPoint(0.5, 0.2, 1.0, 0.3)
+    colour.AddRGBPoint(1.0, 1.0, 0.3, 0.1)
+    alpha = vtkPiecewiseFunction()
+    alpha.AddPoint(0.0, 0.0)
+    alpha.AddPoint(ramp[0], 0.0)
+    alpha.AddPoint(ramp[1], opacity)
+    alpha.AddPoint(1.0, opacity)
+    prop.SetColor(colour)
+    prop.SetScalarOpacity(alpha)
+    prop.SetScalarOpacityUnitDistance(unit)
+    prop.SetInterpolationTypeToLinear()
+    prop.SetShade(shade)
+    prop.SetAmbient(0.3)
+    prop.SetDiffuse(0.6)
+    prop.SetSpecular(0.3)
+    prop.SetSpecularPower(20.0)
+    return prop
+
+
+def point_camera(camera, direction=(-0.6, -0.5, -0.62), scale=1.5, up=(0, 0, 1)):
+    direction = np.asarray(direction, float) / np.linalg.norm(direction)
+    camera.SetFocalPoint(0, 0, 0)
+    camera.SetPosition(*(-4.0 * direction))
+    camera.SetViewUp(*up)
+    camera.SetParallelProjection(1)
+    camera.SetParallelScale(scale)
+    camera.SetClippingRange(0.5, 10.0)
+    return camera
+
+
+def slicer(mode="3d", render_mode="composite", scheme=None, spacing=None):
+    """A mapper for `mode` (3d, 2d, 2d-blend) and a render mode of RENDER_MODES."""
+    mapper = vtkbcc.vtkBCCTextureSlicingMapper()
+    if mode != "3d":
+        mapper.SetModeTo2D()
+    if mode == "2d-blend":
+        mapper.MultiTextureBlendingOn()
+    if spacing:
+        mapper.SetSliceSpacing(spacing)
+    if scheme:
+        assert mapper.SetSchemeByName(scheme)
+    if render_mode == "tone":
+        mapper.ToneShadingOn()
+    elif render_mode == "pre-classified":
+        mapper.SetClassificationToPre()
+    elif render_mode == "pre-integrated":
+        mapper.SetClassificationToPreIntegration()
+    elif render_mode == "mip":
+        mapper.SetBlendModeToMaximumIntensity()
+    elif render_mode == "minip":
+        mapper.SetBlendModeToMinimumIntensity()
+    elif render_mode == "additive":
+        mapper.SetBlendModeToAdditive()
+    elif render_mode == "isosurface":
+        mapper.SetBlendModeToIsoSurface()
+    return mapper
+
+
+def render_mode_property(render_mode):
+    shade = render_mode in ("shaded", "tone", "isosurface")
+    prop = transfer_function(shade=shade, opacity=0.1 if render_mode == "additive" else 0.5)
+    if render_mode == "isosurface":
+        prop.GetIsoSurfaceValues().SetValue(0, 0.5)
+        prop.GetScalarOpacity().AddPoint(0.5, 1.0)
+    return prop
+
+
+class Scene:
+    """An offscreen window with one volume drawn by `mapper`."""
+
+    def __init__(self, data, prop, mapper=None, size=SIZE):
+        self.mapper = mapper or vtkbcc.vtkBCCTextureSlicingMapper()
+        self.mapper.SetInputData(data)
+        self.volume = vtkVolume()
+        self.volume.SetMapper(self.mapper)
+        self.volume.SetProperty(prop)
+        self.renderer = vtkRenderer()
+        self.renderer.AddVolume(self.volume)
+        self.window = vtkRenderWindow()
+        self.window.SetOffScreenRendering(1)
+        self.window.SetSize(size, size)
+        self.window.AddRenderer(self.renderer)
+        _WINDOWS.append(self.window)
+        self.size = size
+        self.errors = []
+        self.mapper.AddObserver(vtkCommand.ErrorEvent, lambda o, e: self.errors.append(e))
+        point_camera(self.camera())
+
+    def camera(self):
+        return self.renderer.GetActiveCamera()
+
+    def rgb(self):
+        self.window.Render()
+        grab = vtkWindowToImageFilter()
+        grab.SetInput(self.window)
+        grab.SetInputBufferTypeToRGB()
+        grab.ReadFrontBufferOff()
+        grab.Update()
+        pixels = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars())
+        return pixels.reshape(self.size, self.size, 3) / 255.0
+
+    def regression(self, name, tmp_path, threshold=15.0):
+        self.window.Render()
+        testing = vtkTesting()
+        for argument in ("-V", str(DATA / "Baseline" / name), "-T", str(tmp_path)):
+            testing.AddArgument(argument)
+        testing.SetRenderWindow(self.window)
+        assert testing.RegressionTest(threshold) == vtkTesting.PASSED, "see %s" % tmp_path
+
+
+def ray_cast(data, prop, camera, scheme, step, size=SIZE, rgba=False):
+    caster = vtkbcc.vtkBCCRayCastMapper()
+    caster.SetInputData(data)
+    caster.SetInterpolator(vtkbcc.vtkBCCInterpolatorFactory.NewByName(scheme))
+    caster.SetSampleDistance(step)
+    image = caster.RenderToImage(camera, size, size, prop)
+    assert image is not None
+    out = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(size, size, 4)
+    return out if rgba else np.clip(out[..., :3], 0.0, 1.0)
+
+
+def psnr(a, b):
+    mse = float(np.mean((a[..., :3] - b[..., :3]) ** 2))
+    return 10.0 * math.log10(1.0 / mse) if mse > 0 else math.inf
+
+
+def marschner_lobb(lattice="bcc", dims=(45, 45, 90)):
+    source = vtkbcc.vtkBCCAnalyticSource()
+    source.SetFieldType(vtkbcc.vtkBCCAnalyticField.MARSCHNER_LOBB)
+    if lattice == "bcc":
+        source.SetLatticeToBCC()
+    else:
+        source.SetLatticeToCartesian()
+    source.SetDimensions(*dims)
+    source.Update()
+    return source.GetOutput()
+
+
+@pytest.fixture(scope="module")
+def bcc():
+    return marschner_lobb()
+
+
+@pytest.fixture(scope="module")
+def cc():
+    return marschner_lobb("cc", (64, 64, 64))
+
+
+# ---- agreement with the CPU ray caster ---------------------------------------------------
+
+@pytest.fixture(scope="module")
+def agreement(bcc):
+    """PSNR of the 3D slicing image of each scheme (first key) against the CPU ray caster's
+    image of each scheme (second key), same camera, transfer function, and step = spacing."""
+    prop = transfer_function()
+    images = {}
+    for name in SCHEMES:
+        scene = Scene(bcc, prop, mapper=slicer(scheme=name), size=160)
+        images[name] = scene.rgb()
+        assert not scene.errors
+        step = scene.mapper.GetLastSliceSpacing()
+        camera = scene.camera()
+    cpu = {name: ray_cast(bcc, prop, camera, name, step, size=160) for name in SCHEMES}
+    return {(g, c): psnr(images[g], cpu[c]) for g in SCHEMES for c in SCHEMES}
+
+
+@pytest.mark.parametrize("scheme", SCHEMES)
+def test_3d_each_scheme_agrees_with_the_cpu_scheme_of_its_name(agreement, scheme):
+    """Measured 38.1-38.2 dB against the own scheme (nearest: 34.7), 29-37 dB against the
+    others."""
+    row = {k[1]: round(v, 1) for k, v in agreement.items() if k[0] == scheme}
+    own = agreement[(scheme, scheme)]
+    others = max(agreement[(scheme, other)] for other in SCHEMES if other != scheme)
+    assert own > 33.0, row
+    assert own >= others, row
+
+
+def test_default_slice_spacing_is_the_equivalent_cartesian_spacing(bcc, cc):
+    scene = Scene(bcc, transfer_function())
+    scene.rgb()
+    assert scene.mapper.GetLastSliceSpacing() == pytest.approx(bcc.GetSpacing()[0] / math.sqrt(2))
+    scene = Scene(cc, transfer_function())
+    scene.rgb()
+    assert scene.mapper.GetLastSliceSpacing() == pytest.approx(cc.GetSpacing()[0])
+    view = vtkbcc.vtkBCCImageData.GetBCCView(bcc)
+    assert Scene(bcc, transfer_function()).mapper.GetBounds() == pytest.approx(view.GetBounds())
+
+
+@pytest.mark.parametrize("direction, axis", [((0.05, 0.1, -1), 2), ((-1, 0.1, 0.05), 0),
+                                             ((0.1, -1, 0.05), 1)])
+@pytest.mark.parametrize("blend", [False, True])
+def test_2d_stacks_agree_with_the_cpu_plane_reconstructions(bcc, direction, axis, blend):
+    """Each stack (its plane family: square grids at T/2 with the odd planes' offset) against
+    the CPU ray caster at a fine step: slices on the planes reconstruct bilinearly in the planes,
+    multi-texture blending adds the spatial interpolation (bilinear-spatial; measured 42-50 dB)."""
+    prop = transfer_function()
+    mapper = slicer("2d-blend" if blend else "2d", spacing=bcc.GetSpacing()[2] / 4 if blend else None)
+    scene = Scene(bcc, prop, mapper=mapper, size=160)
+    point_camera(scene.camera(), direction=direction)
+    rgb = scene.rgb()
+    assert mapper.GetLastStackAxis() == axis
+    reference = ray_cast(bcc, prop, scene.camera(), "bilinear-spatial" if blend else "bilinear",
+                         bcc.GetSpacing()[2] / 4, size=160)
+    assert psnr(rgb, reference) > (45.0 if blend else 38.0)
+
+
+def test_the_lattice_reading_beats_the_cartesian_reading(bcc):
+    """The same samples read as a Cartesian grid (no lattice description) are further from the
+    ray caster's BCC image, in 3D and in 2D mode."""
+    prop = transfer_function()
+    cartesian = vtkImageData()
+    cartesian.ShallowCopy(bcc)
+    vtkbcc.vtkBCCImageData.RemoveLatticeDescription(cartesian)
+    for mode in ("3d", "2d"):
+        ours = Scene(bcc, prop, mapper=slicer(mode))
+        ours_rgb = ours.rgb()
+        step = ours.mapper.GetLastSliceSpacing()
+        stock_rgb = Scene(cartesian, prop, mapper=slicer(mode)).rgb()
+        truth = ray_cast(bcc, prop, ours.camera(), "alternative-sheared-trilinear", step / 2)
+        assert psnr(ours_rgb, truth) > psnr(stock_rgb, truth) + 3.0, mode
+
+
+@pytest.mark.parametrize("lattice", ["bcc", "cc"])
+def test_3d_converges_to_the_ray_caster_as_slices_get_denser(bcc, cc, lattice):
+    data = bcc if lattice == "bcc" else cc
+    scheme = "alternative-sheared-trilinear" if lattice == "bcc" else "cc-trilinear"
+    prop = transfer_function()
+    base = Scene(data, prop, mapper=slicer())
+    base.rgb()
+    spacing = base.mapper.GetLastSliceSpacing()
+    truth = ray_cast(data, prop, base.camera(), scheme, spacing / 16)
+    scores = []
+    for factor in (2.0, 1.0, 0.5, 0.25):
+        scene = Scene(data, prop, mapper=slicer(spacing=spacing * factor))
+        scores.append(psnr(scene.rgb(), truth))
+    assert all(b > a - 0.2 for a, b in zip(scores, scores[1:])), scores
+    assert scores[-1] > scores[0] + 3.0, scores
+    assert scores[-1] > 40.0, scores
+
+
+def test_2d_blending_converges_with_more_intermediate_slices(bcc):
+    prop = transfer_function()
+    t2 = bcc.GetSpacing()[2]
+    scene = Scene(bcc, prop, mapper=slicer("2d"))
+    point_camera(scene.camera(), direction=(-0.3, -0.2, -1))
+    truth = ray_cast(bcc, prop, scene.camera(), "bilinear-spatial", t2 / 16)
+    scores = [psnr(scene.rgb(), truth)]
+    for factor in (1.0, 0.5, 0.25):
+        blended = Scene(bcc, prop, mapper=slicer("2d-blend", spacing=t2 * factor))
+        blended.renderer.SetActiveCamera(scene.camera())
+        scores.append(psnr(blended.rgb(), truth))
+    assert scores[-1] > scores[1] + 2.0, scores
+    assert scores[-1] > 45.0, scores
+
+
+def test_shading_agrees_with_the_cpu_ray_caster(bcc):
+    """Phong with the renderer's lights, the scheme's exact derivative (3D) against the CPU ray
+    caster shading with its reconstruction's gradient."""
+    prop = transfer_function(shade=True)
+    scene = Scene(bcc, prop, mapper=slicer(scheme="trilinear-2"), size=160)
+    rgb = scene.rgb()
+    reference = ray_cast(bcc, prop, scene.camera(), "trilinear-2", scene.mapper.GetLastSliceSpacing(),
+                         size=160)
+    assert psnr(rgb, reference) > 28.0
+
+
+# ---- regression images -------------------------------------------------------------------
+
+@pytest.mark.parametrize("render_mode", RENDER_MODES)
+@pytest.mark.parametrize("mode", ["3d", "2d"])
+@pytest.mark.parametrize("lattice", ["bcc", "cc"])
+def test_regression_images(bcc, cc, lattice, mode, render_mode, tmp_path):
+    data = bcc if lattice == "bcc" else cc
+    mapper = slicer("2d-blend" if mode == "2d" else "3d", render_mode,
+                    spacing=0.5 * bcc.GetSpacing()[2] if mode == "2d" else None)
+    scene = Scene(data, render_mode_property(render_mode), mapper=mapper)
+    scene.regression("test_texture_slicing_%s_%s_%s.png" % (lattice, mode, render_mode), tmp_path)
+    assert not scene.errors
+
+
+# ---- degenerate and hard views -----------------------------------------------------------
+
+VIEWS = {"x": ((-1, 0, 0), (0, 0, 1)), "y": ((0, -1, 0), (0, 0, 1)), "z": ((0, 0, -1), (0, 1, 0)),
+         "diagonal": ((-1, -1, -1), (0, 0, 1)), "face-diagonal": ((-1, -1, 0), (0, 0, 1))}
+
+
+@pytest.mark.parametrize("view", sorted(VIEWS))
+@pytest.mark.parametrize("mode", ["3d", "2d", "2d-blend"])
+def test_no_holes_or_nan_in_axis_and_diagonal_views(bcc, view, mode):
+    """An opaque volume covers every pixel the ray caster covers (its box), without NaN."""
+    prop = transfer_function(opacity=1.0, ramp=(-1.0, -0.5))  # everything opaque
+    direction, up = VIEWS[view]
+    scene = Scene(bcc, prop, mapper=slicer(mode, spacing=bcc.GetSpacing()[2] / 2))
+    point_camera(scene.camera(), direction=direction, up=up)
+    rgb = scene.rgb()
+    assert np.isfinite(rgb).all()
+    reference = ray_cast(bcc, prop, scene.camera(), "alternative-sheared-trilinear",
+                         bcc.GetSpacing()[2], rgba=True)
+    inside = reference[..., 3] > 0.99
+    covered = rgb.sum(axis=2) > 0.05
+    missing = np.count_nonzero(inside & ~covered)
+    assert missing <= 0.002 * np.count_nonzero(inside), (missing, np.count_nonzero(inside))
+
+
+def test_stack_switch_at_the_principal_axis_change(bcc):
+    """Across the 45 degree view between z and x, 2D mode switches stacks; the popping (PSNR of
+    the two images either side of the switch) is reported, and stays below the difference to a
+    view 4 degrees further; 3D mode has no switch (its two images are closer)."""
+    prop = transfer_function()
+    results = {}
+    for mode in ("2d", "2d-blend", "3d"):
+        images, axes = [], []
+        for angle in (44.5, 45.5, 49.5):
+            a = math.radians(angle)
+            scene = Scene(bcc, prop, mapper=slicer(mode, spacing=bcc.GetSpacing()[2] / 2))
+            point_camera(scene.camera(), direction=(-math.sin(a), -0.1, -math.cos(a)))
+            images.append(scene.rgb())
+            axes.append(scene.mapper.GetLastStackAxis())
+        results[mode] = (psnr(images[0], images[1]), psnr(images[1], images[2]), axes)
+    print("stack switch PSNR (across the switch, across 4 degrees, axes):", results)
+    assert results["2d"][2] == [2, 0, 0]
+    assert results["3d"][2] == [-1, -1, -1]
+    for mode in ("2d", "2d-blend"):
+        assert results[mode][0] > 25.0, results
+    assert results["3d"][0] > results["2d"][0], results
+
+
+def test_stacks_are_built_when_a_view_needs_them(bcc, cc):
+    prop = transfer_function()
+    scene = Scene(bcc, prop, mapper=slicer("2d"))
+    point_camera(scene.camera(), direction=(0.1, 0.2, -1))
+    scene.rgb()
+    mapper = scene.mapper
+    assert [mapper.GetStackResident(a) for a in range(3)] == [False, False, True]
+    nx, ny, nz = bcc.GetDimensions()
+    assert mapper.GetStackMemory(2) == 4 * nx * ny * nz
+    assert mapper.GetResidentTextureMemory() == 4 * nx * ny * nz
+    point_camera(scene.camera(), direction=(-1, 0.2, 0.1))
+    scene.rgb()
+    assert [mapper.GetStackResident(a) for a in range(3)] == [True, False, True]
+    # 2 nx planes of ny x ceil(nz / 2) samples: the x family of the lattice
+    assert mapper.GetStackMemory(0) == 4 * (2 * nx) * ny * ((nz + 1) // 2)
+    # BCC 45x45x90 holds 0.695x the texels of the equivalent CC 64^3 per stack
+    cscene = Scene(cc, prop, mapper=slicer("2d"))
+    point_camera(cscene.camera(), direction=(0.1, 0.2, -1))
+    cscene.rgb()
+    assert mapper.GetStackMemory(2) / cscene.mapper.GetStackMemory(2) == pytest.approx(
+        45 * 45 * 90 / 64 ** 3)
+    # new data: the stacks go and are rebuilt on demand
+    copy = vtkImageData()
+    copy.DeepCopy(bcc)
+    mapper.SetInputData(copy)
+    scene.rgb()
+    assert [mapper.GetStackResident(a) for a in range(3)] == [True, False, False]
+
+
+@pytest.mark.parametrize("mode", ["3d", "2d", "2d-blend"])
+def test_one_and_two_plane_volumes(mode):
+    """One BCC plane encloses no volume: nothing drawn, no error. Two planes: a slab."""
+    for nz, expect_pixels in ((1, False), (2, True)):
+        source = vtkbcc.vtkBCCAnalyticSource()
+        source.SetFieldType(vtkbcc.vtkBCCAnalyticField.MARSCHNER_LOBB)
+        source.SetLatticeToBCC()
+        source.SetDimensions(20, 20, nz)
+        source.Update()
+        scene = Scene(source.GetOutput(), transfer_function(opacity=1.0, ramp=(-1, -0.5)),
+                      mapper=slicer(mode))
+        rgb = scene.rgb()
+        assert not scene.errors
+        assert np.isfinite(rgb).all()
+        assert (rgb.sum() > 0) == expect_pixels, nz
+
+
+@pytest.mark.parametrize("mode", ["3d", "2d"])
+def test_odd_start_extent_matches_the_ray_caster(bcc, mode):
+    """A volume whose first plane has an odd absolute index k (a secondary plane): the parity
+    is taken from the absolute extent, in the 3D texture and in the stacks."""
+    data = vtkbcc.vtkBCCImageData()
+    data.DeepCopy(bcc)
+    extent = data.GetExtent()
+    origin = list(data.GetOrigin())
+    data.SetExtent(extent[0], extent[1], extent[2], extent[3], extent[4] + 1, extent[5] + 1)
+    origin[2] -= data.GetSpacing()[2]
+    data.SetOrigin(origin)
+    prop = transfer_function()
+    scene = Scene(data, prop, mapper=slicer(mode))
+    rgb = scene.rgb()
+    step = scene.mapper.GetLastSliceSpacing()
+    scheme = "alternative-sheared-trilinear" if mode == "3d" else "bilinear"
+    reference = ray_cast(data, prop, scene.camera(), scheme, step if mode == "3d" else step / 2)
+    assert psnr(rgb, reference) > 34.0
+    even = ray_cast(bcc, prop, scene.camera(), scheme, step if mode == "3d" else step / 2)
+    assert psnr(rgb, reference) > psnr(rgb, even) + 1.0  # 3D: 38.0 against 35.5 dB
+
+
+@pytest.mark.parametrize("mode", ["3d", "2d"])
+def test_nan_samples_are_empty_space(bcc, mode):
+    data = vtkImageData()
+    data.DeepCopy(bcc)
+    values = vtk_to_numpy(data.GetPointData().GetScalars())
+    values[::97] = np.nan
+    values[5::211] = np.inf
+    data.GetPointData().GetScalars().Modified()
+    scene = Scene(data, transfer_function(), mapper=slicer(mode))
+    rgb = scene.rgb()
+    assert not scene.errors
+    assert np.isfinite(rgb).all()
+    assert rgb.sum() > 0.5 * Scene(bcc, transfer_function(), mapper=slicer(mode)).rgb().sum()
+
+
+def test_very_large_extinction_is_opaque_and_finite(bcc):
+    prop = transfer_function(opacity=1.0, unit=1e-6)
+    for render_mode in ("composite", "pre-integrated"):
+        scene = Scene(bcc, prop, mapper=slicer(render_mode=render_mode))
+        rgb = scene.rgb()
+        assert np.isfinite(rgb).all()
+        assert rgb.max() > 0.5
+
+
+@pytest.mark.parametrize("mode", ["3d", "2d"])
+def test_perspective_agrees_with_the_ray_caster(bcc, mode):
+    prop = transfer_function()
+    scene = Scene(bcc, prop, mapper=slicer(mode if mode == "3d" else "2d-blend",
+                                           spacing=bcc.GetSpacing()[2] / 2 if mode == "2d" else None))
+    camera = scene.camera()
+    camera.SetParallelProjection(0)
+    camera.SetViewAngle(40)
+    rgb = scene.rgb()
+    reference = ray_cast(bcc, prop, camera, "alternative-sheared-trilinear" if mode == "3d"
+                         else "bilinear-spatial", bcc.GetSpacing()[2] / 4)
+    assert psnr(rgb, reference) > 33.0
+
+
+@pytest.mark.parametrize("mode", ["3d", "2d"])
+def test_camera_inside_the_volume(bcc, mode):
+    prop = transfer_function(opacity=0.3)
+    scene = Scene(bcc, prop, mapper=slicer(mode))
+    camera = scene.camera()
+    camera.SetParallelProjection(0)
+    camera.SetPosition(0.2, 0.1, 0.3)
+    camera.SetFocalPoint(-0.5, -0.4, -0.6)
+    camera.SetViewAngle(60)
+    camera.SetClippingRange(0.01, 5.0)
+    rgb = scene.rgb()
+    assert not scene.errors
+    assert np.isfinite(rgb).all()
+    covered = rgb.sum(axis=2) > 0.02
+    assert covered.mean() > 0.9  # the volume is all around the camera
+
+
+def test_opaque_geometry_in_front_hides_the_volume(bcc):
+    prop = transfer_function(opacity=1.0, ramp=(-1, -0.5))
+    scene = Scene(bcc, prop, mapper=slicer())
+    sphere = vtkSphereSource()
+    sphere.SetRadius(0.3)
+    sphere.SetCenter(*(2.0 * np.array([0.6, 0.5, 0.62]) / np.linalg.norm([0.6, 0.5, 0.62])))
+    sphere.SetThetaResolution(32)
+    sphere.SetPhiResolution(32)
+    mapper = vtkPolyDataMapper()
+    mapper.SetInputConnection(sphere.GetOutputPort())
+    actor = vtkActor()
+    actor.SetMapper(mapper)
+    actor.GetProperty().SetColor(1, 0, 1)
+    scene.renderer.AddActor(actor)
+    rgb = scene.rgb()
+    centre = rgb[SIZE // 2, SIZE // 2]
+    assert centre[0] > 0.3 and centre[2] > 0.3 and centre[1] < 0.2  # magenta sphere, in front
+
+
+def test_plain_image_data_with_the_description_renders_as_bcc(bcc):
+    prop = transfer_function()
+    plain = vtkImageData()
+    plain.ShallowCopy(bcc)
+    assert vtkbcc.vtkBCCImageData.HasLatticeDescription(plain)
+    assert np.array_equal(Scene(bcc, prop, mapper=slicer()).rgb(),
+                          Scene(plain, prop, mapper=slicer()).rgb())
+
+
+def test_gradient_texture_shading(bcc):
+    """Shading from an uploaded gradient texture (vtkBCCGradientFilter) is close to shading
+    with the scheme's derivative."""
+    prop = transfer_function(shade=True)
+    derivative = Scene(bcc, prop, mapper=slicer()).rgb()
+    mapper = slicer()
+    mapper.SetGradientSource(vtkbcc.vtkBCCTextureSlicingMapper.GRADIENT_TEXTURE)
+    scene = Scene(bcc, prop, mapper=mapper)
+    assert psnr(scene.rgb(), derivative) > 25.0
+    assert not scene.errors
+    assert mapper.GetResidentTextureMemory() == 16 * bcc.GetNumberOfPoints()
+
+
+# ---- refusals -----------------------------------------------------------------------------
+
+def _refused(bcc, prepare):
+    prop = transfer_function()
+    mapper = slicer()
+    scene = Scene(bcc, prop, mapper=mapper)
+    prepare(mapper, prop)
+    rgb = scene.rgb()
+    return scene.errors, rgb
+
+
+@pytest.mark.parametrize("case", ["average", "gradient-opacity", "cropping", "clipping",
+                                  "shaded-pre-classification", "scheme", "two-components"])
+def test_refusals_are_errors(bcc, case):
+    def prepare(mapper, prop):
+        if case == "average":
+            mapper.SetBlendModeToAverageIntensity()
+        elif case == "gradient-opacity":
+            gradient = vtkPiecewiseFunction()
+            gradient.AddPoint(0, 0)
+            gradient.AddPoint(1, 1)
+            prop.SetGradientOpacity(gradient)
+        elif case == "cropping":
+            mapper.CroppingOn()
+        elif case == "clipping":
+            plane = vtkPlane()
+            plane.SetNormal(1, 0, 0)
+            mapper.AddClippingPlane(plane)
+        elif case == "shaded-pre-classification":
+            prop.ShadeOn()
+            mapper.SetClassificationToPre()
+        elif case == "scheme":
+            mapper.SetSchemeByName("quintic-box-spline")
+        elif case == "two-components":
+            data = vtkImageData()
+            data.DeepCopy(bcc)
+            values = vtk_to_numpy(data.GetPointData().GetScalars())
+            two = numpy_to_vtk(np.stack([values, values], axis=1).copy(), deep=1)
+            two.SetName("two")
+            data.GetPointData().SetScalars(two)
+            mapper.SetInputData(data)
+    errors, rgb = _refused(bcc, prepare)
+    assert errors, case
+    assert rgb.sum() == 0.0, case
+
+
+def test_unknown_scheme_name_is_an_error():
+    mapper = vtkbcc.vtkBCCTextureSlicingMapper()
+    errors = []
+    mapper.AddObserver(vtkCommand.ErrorEvent, lambda o, e: errors.append(e))
+    assert not mapper.SetSchemeByName("no-such-scheme")
+    assert errors
+    assert vtkbcc.vtkBCCTextureSlicingMapper.IsSchemeSupported(
+        vtkbcc.vtkBCCInterpolatorFactory.TRILINEAR_2)
+    assert not vtkbcc.vtkBCCTextureSlicingMapper.IsSchemeSupported(
+        vtkbcc.vtkBCCInterpolatorFactory.QUINTIC_BOX_SPLINE)
