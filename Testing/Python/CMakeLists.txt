@@ -1,6 +1,6 @@
 # pytest suites of the vtkbcc Python package, run against this build tree
 # (conftest.py finds the package through BCC_BUILD_DIR).
-foreach (suite IN ITEMS import io cli demo hard_cases report schemes_thesis schemes_advanced raycaster probe_gradient projected_tetrahedra projected_benchmark)
+foreach (suite IN ITEMS import io cli demo hard_cases report schemes_thesis schemes_advanced raycaster probe_gradient projected_tetrahedra projected_benchmark texture_slicing)
   add_test(NAME Python.${suite}
     COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
             "${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py"

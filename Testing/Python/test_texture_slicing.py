@@ -117,7 +117,7 @@ def slicer(mode="3d", render_mode="composite", scheme=None, spacing=None):
 
 def render_mode_property(render_mode):
     shade = render_mode in ("shaded", "tone", "isosurface")
-    prop = transfer_function(shade=shade, opacity=0.1 if render_mode == "additive" else 0.5)
+    prop = transfer_function(shade=shade, unit=2.0 if render_mode == "additive" else 0.05)
     if render_mode == "isosurface":
         prop.GetIsoSurfaceValues().SetValue(0, 0.5)
         prop.GetScalarOpacity().AddPoint(0.5, 1.0)
