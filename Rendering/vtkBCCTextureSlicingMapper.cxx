@@ -36,6 +36,9 @@
 #include "vtk_glew.h"
 
 #include "vtkBCCLatticeSampling.h"
+#include "vtkBCCQuinticBoxSplineInterpolator.h"
+#include "vtkBCCReconstructionBoxSpline.h"
+#include "vtkFloatArray.h"
 #include "vtkBCCLatticeUniforms.h"
 #include "vtkBCCReconstructionCosine.h"
 #include "vtkBCCReconstructionThesis.h"
@@ -56,7 +59,7 @@ vtkStandardNewMacro(vtkBCCTextureSlicingMapper);
 namespace
 {
 constexpr int TransferFunctionBins = 1024;
-constexpr int PreIntegrationScalars = 128;
+constexpr int PreIntegrationScalars = 256;
 constexpr int PreIntegrationLengths = 8;
 constexpr int MaxSlices = 16384;
 constexpr int MaxLights = 8;
@@ -76,6 +79,8 @@ int GLSLScheme(int scheme)
       return 4;
     case vtkBCCInterpolatorFactory::COSINE_BSPLINE:
       return 5;
+    case vtkBCCInterpolatorFactory::QUINTIC_BOX_SPLINE:
+      return 6;
     default:
       return 0;
   }
@@ -86,6 +91,7 @@ enum class Content
 {
   None,
   Scalar,       // 1 component: the scalar
+  Coefficients, // 1: the quintic box spline's prefiltered coefficients
   ScalarGradient, // 4: scalar, gradient (data units)
   Classified    // 4: associated colour and opacity per unit distance
 };
@@ -100,7 +106,7 @@ vtkMTimeType Stamp()
 
 int ComponentsOf(Content c)
 {
-  return c == Content::Scalar ? 1 : 4;
+  return c == Content::Scalar || c == Content::Coefficients ? 1 : 4;
 }
 
 /** One 2D stack: a GL 2D texture array of the planes of one axis family. */
@@ -149,7 +155,9 @@ public:
   std::vector<float> Values;    // one per sample, VTK point order
   std::vector<float> Gradients; // three per sample (when built)
   std::string GradientKey;      // what Gradients were built from
+  vtkMTimeType GradientTime = 0;
   std::vector<float> Classified;
+  std::vector<float> Coefficients; // quintic box spline (built on first use)
   std::string ClassifiedKey;
   vtkMTimeType ClassifiedTime = 0;
 
@@ -266,6 +274,7 @@ public:
   void BuildGradients(vtkImageData* image, const char* arrayName);
   void SampleTransferFunction(vtkVolumeProperty* property);
   void Classify();
+  bool BuildCoefficients(vtkImageData* image);
   const std::vector<float>& Data(Content content, std::vector<float>& scratch) const;
   bool UploadVolume(Content content, bool linear);
   bool UploadStack(int axis, Content content, bool linear);
@@ -307,6 +316,7 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::Analyse(vtkImageData* image, vtkD
   this->Gradients.clear();
   this->GradientKey.clear();
   this->ClassifiedKey.clear();
+  this->Coefficients.clear();
   this->DataTime = Stamp();
   this->StacksStale = true;
   return true;
@@ -378,6 +388,7 @@ void vtkBCCTextureSlicingMapper::vtkInternals::BuildGradients(vtkImageData* imag
     }
   }
   this->GradientKey = key;
+  this->GradientTime = Stamp();
 }
 
 //------------------------------------------------------------------------------
@@ -461,6 +472,30 @@ void vtkBCCTextureSlicingMapper::vtkInternals::Classify()
 }
 
 //------------------------------------------------------------------------------
+bool vtkBCCTextureSlicingMapper::vtkInternals::BuildCoefficients(vtkImageData* image)
+{
+  if (!this->Coefficients.empty())
+  {
+    return true;
+  }
+  vtkNew<vtkImageData> samples;
+  samples->ShallowCopy(image);
+  samples->GetPointData()->SetScalars(this->Scalars);
+  vtkNew<vtkBCCQuinticBoxSplineInterpolator> spline;
+  spline->SetPrefilterToInterpolating();
+  vtkNew<vtkFloatArray> coefficients;
+  if (!spline->Initialize(vtkBCCImageData::GetBCCView(samples)) ||
+    !spline->GetCoefficients(image->GetExtent(), coefficients) ||
+    static_cast<std::size_t>(coefficients->GetNumberOfTuples()) != this->Values.size())
+  {
+    return false;
+  }
+  this->Coefficients.assign(coefficients->GetPointer(0),
+    coefficients->GetPointer(0) + this->Values.size());
+  return true;
+}
+
+//------------------------------------------------------------------------------
 const std::vector<float>& vtkBCCTextureSlicingMapper::vtkInternals::Data(
   Content content, std::vector<float>& scratch) const
 {
@@ -471,6 +506,10 @@ const std::vector<float>& vtkBCCTextureSlicingMapper::vtkInternals::Data(
   if (content == Content::Classified)
   {
     return this->Classified;
+  }
+  if (content == Content::Coefficients)
+  {
+    return this->Coefficients;
   }
   const std::size_t n = this->Values.size();
   scratch.resize(4 * n);
@@ -508,6 +547,14 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::UploadVolume(Content content, boo
   {
     time = std::max(time, this->ClassifiedTime);
   }
+  if (content == Content::ScalarGradient)
+  {
+    time = std::max(time, this->GradientTime);
+  }
+  if (content != this->VolumeHeld)
+  {
+    this->VolumeTime = 0;
+  }
   if (!this->Volume)
   {
     this->Volume = vtkSmartPointer<vtkTextureObject>::New();
@@ -539,6 +586,10 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::UploadStack(int axis, Content con
   if (content == Content::Classified)
   {
     time = std::max(time, this->ClassifiedTime);
+  }
+  if (content == Content::ScalarGradient)
+  {
+    time = std::max(time, this->GradientTime);
   }
   const int nx = this->Dims[0], ny = this->Dims[1], nz = this->Dims[2];
   const int k0 = this->K0;
@@ -922,7 +973,14 @@ void vtkBCCTextureSlicingMapper::Render(vtkRenderer* renderer, vtkVolume* volume
     const char* name = vtkBCCInterpolatorFactory::GetSchemeName(scheme);
     error = std::string("The scheme '") + (name ? name : "?") +
       "' has no slicing implementation; use nearest, alternative-sheared-trilinear, barycentric, "
-      "trilinear-2 or cosine-bspline.";
+      "trilinear-2, cosine-bspline or quintic-box-spline.";
+  }
+  else if (bcc && this->Mode == MODE_3D && glslScheme == 6 &&
+    (this->Classification == PRE_CLASSIFICATION ||
+      (shade && this->GradientSource == GRADIENT_TEXTURE)))
+  {
+    error = "The quintic box spline reconstructs the scalar only: use post-classification "
+            "or pre-integration and the scheme's derivative.";
   }
   else if (blend == AVERAGE_INTENSITY_BLEND)
   {
@@ -1008,6 +1066,15 @@ void vtkBCCTextureSlicingMapper::Render(vtkRenderer* renderer, vtkVolume* volume
   {
     in.BuildGradients(image, this->GradientArrayName);
     content = Content::ScalarGradient;
+  }
+  else if (bcc && this->Mode == MODE_3D && glslScheme == 6)
+  {
+    if (!in.BuildCoefficients(image))
+    {
+      vtkErrorMacro("Could not compute the quintic box spline coefficients.");
+      return;
+    }
+    content = Content::Coefficients;
   }
 
   // ---- view: data -> clip, camera and directions in data coordinates
@@ -1197,7 +1264,7 @@ void vtkBCCTextureSlicingMapper::Render(vtkRenderer* renderer, vtkVolume* volume
     if (key.str() != in.PreIntegrationKey)
     {
       bcc::TransferFunctionSamples samples;
-      const int bins = 256;
+      const int bins = 512;
       samples.Bins = bins;
       samples.Colour.resize(3 * bins);
       samples.Extinction.resize(bins);
@@ -1270,7 +1337,9 @@ void vtkBCCTextureSlicingMapper::Render(vtkRenderer* renderer, vtkVolume* volume
     library += std::string("\n") + vtkBCCLatticeSampling + "\n";
     if (bcc)
     {
-      library += glslScheme == 5 ? vtkBCCReconstructionCosine : vtkBCCReconstructionThesis;
+      library += glslScheme == 5 ? vtkBCCReconstructionCosine
+        : glslScheme == 6        ? vtkBCCReconstructionBoxSpline
+                                 : vtkBCCReconstructionThesis;
     }
   }
   std::string fs = vtkBCCTextureSlicingFS;

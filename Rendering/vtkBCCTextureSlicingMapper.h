@@ -19,8 +19,10 @@
  *   the shared GLSL library (Shaders/vtkBCCReconstruction*.glsl, the
  *   vtkBCCInterpolatorFactory names): the inverse shear of thesis 4.5
  *   (alternative-sheared-trilinear, one hardware fetch, default), nearest,
- *   barycentric, trilinear-2, cosine-bspline. Cartesian data: one hardware
- *   trilinear fetch.
+ *   barycentric, trilinear-2, cosine-bspline, quintic-box-spline (its
+ *   prefiltered coefficients, vtkBCCQuinticBoxSplineInterpolator INTERPOLATING,
+ *   are uploaded in place of the samples; scalar only). Cartesian data: one
+ *   hardware trilinear fetch.
  * - MODE_2D (thesis 4.2-4.4): three axis-aligned stacks of 2D textures (one
  *   GL 2D texture array each). Every axis-aligned plane family of a BCC
  *   lattice is a square grid of edge T at spacing T/2, alternate planes
@@ -79,8 +81,8 @@
  *
  * Refused with an error: multi-component scalars, cell scalars, gradient
  * opacity, 2D transfer functions, cropping, clipping planes, masks, a
- * non-identity direction matrix, schemes without a GPU form (and the quintic
- * box spline), shaded pre-classification, pre-integration with a blend mode
+ * non-identity direction matrix, schemes without a GPU form, the quintic box
+ * spline with pre-classification or a gradient texture, shaded pre-classification, pre-integration with a blend mode
  * other than COMPOSITE, AVERAGE_INTENSITY.
  *
  * @sa vtkBCCGPURayCastMapper vtkBCCProjectedTetrahedraMapper vtkBCCRayCastMapper

@@ -63,7 +63,6 @@ def gpu(volume, lattice, tf, size, shade=False):
 
 
 def methods(volume, tf, size):
-    t = volume.bcc.GetSpacing()[2]
     h = volume.h
     rows = [
         ("BCC 3D alternative-sheared-trilinear", lambda: slicing(volume, "bcc", tf, size)),
@@ -74,8 +73,8 @@ def methods(volume, tf, size):
         ("CC 3D trilinear", lambda: slicing(volume, "cc", tf, size)),
         ("BCC 2D", lambda: slicing(volume, "bcc", tf, size, mode="2d")),
         ("CC 2D", lambda: slicing(volume, "cc", tf, size, mode="2d")),
-        ("BCC 2D multi-texture (T/4)", lambda: slicing(volume, "bcc", tf, size, mode="2d", blend=True,
-                                                      spacing=t / 2)),
+        ("BCC 2D multi-texture (h/2)", lambda: slicing(volume, "bcc", tf, size, mode="2d", blend=True,
+                                                      spacing=h / 2)),
         ("CC 2D multi-texture (h/2)", lambda: slicing(volume, "cc", tf, size, mode="2d", blend=True,
                                                      spacing=h / 2)),
         ("BCC 2D pre-integrated", lambda: slicing(volume, "bcc", tf, size, mode="2d", preint=True)),
@@ -96,7 +95,7 @@ RATIOS = [
     ("CC 3D slicing / vtkGPUVolumeRayCastMapper CC", "CC 3D trilinear",
      "vtkGPUVolumeRayCastMapper CC"),
     ("BCC 2D / CC 2D slicing (target <= 0.8; thesis 1.39)", "BCC 2D", "CC 2D"),
-    ("BCC 2D multi-texture / CC 2D multi-texture (thesis 0.97)", "BCC 2D multi-texture (T/4)",
+    ("BCC 2D multi-texture / CC 2D multi-texture (thesis 0.97)", "BCC 2D multi-texture (h/2)",
      "CC 2D multi-texture (h/2)"),
     ("BCC 2D pre-integrated / CC (thesis 1.14)", "BCC 2D pre-integrated", "CC 2D pre-integrated"),
     ("BCC 3D shaded / CC 3D shaded (thesis 1.58)", "BCC 3D shaded", "CC 3D shaded"),

@@ -30,7 +30,7 @@ from conftest import DATA
 
 SIZE = 128
 SCHEMES = ["alternative-sheared-trilinear", "nearest", "barycentric", "trilinear-2",
-           "cosine-bspline"]
+           "cosine-bspline", "quintic-box-spline"]
 RENDER_MODES = ["composite", "shaded", "tone", "pre-classified", "pre-integrated", "mip",
                 "minip", "additive", "isosurface"]
 _WINDOWS = []
@@ -312,6 +312,38 @@ def test_2d_blending_converges_with_more_intermediate_slices(bcc):
     assert scores[-1] > 45.0, scores
 
 
+@pytest.fixture(scope="module")
+def sphere():
+    source = vtkbcc.vtkBCCAnalyticSource()
+    source.SetFieldType(vtkbcc.vtkBCCAnalyticField.SPHERE)
+    source.SetLatticeToBCC()
+    source.SetDimensions(45, 45, 90)
+    source.Update()
+    return source.GetOutput()
+
+
+@pytest.mark.parametrize("mode, factor", [("3d", 0.5), ("3d", 1.0), ("3d", 2.0), ("2d", 1.0)])
+def test_pre_integration_beats_post_classification(sphere, mode, factor):
+    """Slabs (thesis 4.4) on a smooth field with two thin opacity peaks: closer to the fine
+    ray-cast truth than post-classified slices at the same spacing (measured 37.0 / 33.3 / 29.0
+    dB against 34.8 / 26.7 / 17.3 at 0.5, 1 and 2 times the default 3D spacing; 2D 32.7 / 25.8)."""
+    lo, hi = sphere.GetPointData().GetScalars().GetRange()
+    prop = transfer_function()
+    peaks = vtkPiecewiseFunction()
+    for value, alpha in ((lo, 0), (0.3, 0), (0.32, 1.0), (0.34, 0), (0.6, 0), (0.61, 0.8),
+                         (0.62, 0), (hi, 0)):
+        peaks.AddPoint(value, alpha)
+    prop.SetScalarOpacity(peaks)
+    base = Scene(sphere, prop, mapper=slicer(mode))
+    base.rgb()
+    spacing = base.mapper.GetLastSliceSpacing() * factor if mode == "3d" else None
+    post = Scene(sphere, prop, mapper=slicer(mode, spacing=spacing)).rgb()
+    pre = Scene(sphere, prop, mapper=slicer(mode, "pre-integrated", spacing=spacing)).rgb()
+    truth = ray_cast(sphere, prop, base.camera(), "alternative-sheared-trilinear",
+                     sphere.GetSpacing()[2] / 8)
+    assert psnr(pre, truth) > psnr(post, truth) + 1.5, (psnr(pre, truth), psnr(post, truth))
+
+
 def test_shading_agrees_with_the_cpu_ray_caster(bcc):
     """Phong with the renderer's lights, the scheme's exact derivative (3D) against the CPU ray
     caster shading with its reconstruction's gradient."""
@@ -560,7 +592,8 @@ def _refused(bcc, prepare):
 
 
 @pytest.mark.parametrize("case", ["average", "gradient-opacity", "cropping", "clipping",
-                                  "shaded-pre-classification", "scheme", "two-components"])
+                                  "shaded-pre-classification", "scheme", "two-components",
+                                  "quintic-pre-classification"])
 def test_refusals_are_errors(bcc, case):
     def prepare(mapper, prop):
         if case == "average":
@@ -579,8 +612,11 @@ def test_refusals_are_errors(bcc, case):
         elif case == "shaded-pre-classification":
             prop.ShadeOn()
             mapper.SetClassificationToPre()
-        elif case == "scheme":
+        elif case == "quintic-pre-classification":
             mapper.SetSchemeByName("quintic-box-spline")
+            mapper.SetClassificationToPre()
+        elif case == "scheme":
+            mapper.SetSchemeByName("bilinear")  # no GPU form
         elif case == "two-components":
             data = vtkImageData()
             data.DeepCopy(bcc)
@@ -602,5 +638,7 @@ def test_unknown_scheme_name_is_an_error():
     assert errors
     assert vtkbcc.vtkBCCTextureSlicingMapper.IsSchemeSupported(
         vtkbcc.vtkBCCInterpolatorFactory.TRILINEAR_2)
-    assert not vtkbcc.vtkBCCTextureSlicingMapper.IsSchemeSupported(
+    assert vtkbcc.vtkBCCTextureSlicingMapper.IsSchemeSupported(
         vtkbcc.vtkBCCInterpolatorFactory.QUINTIC_BOX_SPLINE)
+    assert not vtkbcc.vtkBCCTextureSlicingMapper.IsSchemeSupported(
+        vtkbcc.vtkBCCInterpolatorFactory.SHEARED_TRILINEAR)
