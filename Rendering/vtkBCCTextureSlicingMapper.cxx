@@ -199,7 +199,9 @@ public:
   {
     if (this->Context != window)
     {
+      // The old context's objects are freed in the old context.
       this->Release(this->Context);
+      window->MakeCurrent();
       this->Context = window;
     }
   }
@@ -210,9 +212,14 @@ public:
     {
       this->Volume->ReleaseGraphicsResources(window);
     }
+    auto* context = vtkOpenGLRenderWindow::SafeDownCast(window);
+    if (context && context == this->Context)
+    {
+      context->MakeCurrent();
+    }
     for (Stack& s : this->Stacks)
     {
-      if (s.Texture && window)
+      if (s.Texture && context && context == this->Context)
       {
         glDeleteTextures(1, &s.Texture);
       }

@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 import vtkbcc
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
-from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.vtkCommonCore import vtkCommand, vtkObject
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction, vtkPlane
 from vtkmodules.vtkFiltersSources import vtkSphereSource
 from vtkmodules.vtkRenderingCore import (vtkActor, vtkColorTransferFunction, vtkPolyDataMapper,
@@ -38,7 +38,10 @@ _WINDOWS = []
 
 @pytest.fixture(scope="module", autouse=True)
 def _display_keeper():
-    """One window open for the whole module (Xvfb resets when its last client leaves)."""
+    """One window open for the whole module (Xvfb resets when its last client leaves).
+    Errors are observed here: VTK's global warning display (a static another module of the
+    suite may have switched off) must be on, or vtkErrorMacro invokes no ErrorEvent."""
+    vtkObject.GlobalWarningDisplayOn()
     keeper = vtkRenderWindow()
     keeper.SetOffScreenRendering(1)
     keeper.SetSize(8, 8)
