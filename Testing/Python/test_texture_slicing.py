@@ -295,6 +295,7 @@ def test_3d_converges_to_the_ray_caster_as_slices_get_denser(bcc, cc, lattice):
     for factor in (2.0, 1.0, 0.5, 0.25):
         scene = Scene(data, prop, mapper=slicer(spacing=spacing * factor))
         scores.append(psnr(scene.rgb(), truth))
+    print("%s 3D PSNR at 2, 1, 1/2, 1/4 x the default spacing:" % lattice, scores)
     assert all(b > a - 0.2 for a, b in zip(scores, scores[1:])), scores
     assert scores[-1] > scores[0] + 3.0, scores
     assert scores[-1] > 40.0, scores
@@ -311,6 +312,7 @@ def test_2d_blending_converges_with_more_intermediate_slices(bcc):
         blended = Scene(bcc, prop, mapper=slicer("2d-blend", spacing=t2 * factor))
         blended.renderer.SetActiveCamera(scene.camera())
         scores.append(psnr(blended.rgb(), truth))
+    print("2D PSNR on the planes, blended at 1, 1/2, 1/4 plane spacing:", scores)
     assert scores[-1] > scores[1] + 2.0, scores
     assert scores[-1] > 45.0, scores
 
