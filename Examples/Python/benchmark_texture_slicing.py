@@ -102,6 +102,33 @@ RATIOS = [
 ]
 
 
+def plot(table, path):
+    """Frame time against image error: one point per method and volume (mean over the views)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    volumes = sorted({v for v, _, _ in table})
+    labels = [l for l in dict.fromkeys(l for _, _, l in table) if "shaded" not in l]
+    figure, axes = plt.subplots(1, len(volumes), figsize=(6 * len(volumes), 5.5), squeeze=False)
+    markers = "osD^v<>ph*XP+x12"
+    for axis, volume in zip(axes[0], volumes):
+        for n, label in enumerate(labels):
+            rows = [table[k] for k in table if k[0] == volume and k[2] == label]
+            ms = statistics.mean(r[0] for r in rows)
+            db = statistics.mean(r[1] for r in rows)
+            colour = "tab:blue" if label.startswith("BCC") else (
+                "tab:orange" if label.startswith("CC") else "tab:green")
+            axis.scatter(ms, db, marker=markers[n % len(markers)], color=colour, label=label)
+        axis.set_title(volume)
+        axis.set_xlabel("median frame time (ms)")
+        axis.set_ylabel("PSNR against the truth (dB)")
+        axis.grid(alpha=0.3)
+    axes[0][-1].legend(fontsize=7, loc="best")
+    figure.tight_layout()
+    figure.savefig(path, dpi=90)
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--size", type=int, default=512)
@@ -109,6 +136,8 @@ def main(argv=None):
     parser.add_argument("--views", default="oblique,near-axis,near-diagonal")
     parser.add_argument("--volumes", default="fuel,neghip,marschner-lobb")
     parser.add_argument("--quick", action="store_true", help="256 pixels, 2 repeats, one view")
+    parser.add_argument("--plot", default=None,
+                        help="write the speed-against-error plot (PNG) here")
     args = parser.parse_args(argv)
     if args.quick:
         args.size, args.repeats, args.views = 256, 2, "oblique"
@@ -154,6 +183,9 @@ def main(argv=None):
     for text, a, b in RATIOS:
         values = [table[(v, w, a)][0] / table[(v, w, b)][0] for (v, w, l) in table if l == a]
         print("| %s | %.2f |" % (text, statistics.median(values)))
+    if args.plot:
+        plot(table, args.plot)
+        print("\nplot: %s" % args.plot)
     print("\n(%d methods; total %.0f s)" % (len(labels), time.perf_counter() - start))
     return 0
 
