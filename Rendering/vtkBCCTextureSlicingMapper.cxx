@@ -277,6 +277,71 @@ public:
     return bytes;
   }
 
+  /** What one frame draws: the choices and the view, in data coordinates. */
+  struct Frame
+  {
+    bool BCC = false, Nearest = false, Shade = false, GradientTexture = false;
+    bool Perspective = false;
+    int Scheme = 0, GLSLScheme = 0;
+    int Blend = 0;   // BCC_BLEND: 0 composite, 1 max, 2 min, 3 additive, 4 iso-surface
+    int Shading = 0; // BCC_SHADING: 0 none, 1 Phong, 2 tone
+    Content Texture = Content::Scalar;
+    vtkNew<vtkMatrix4x4> DataToClipGL, WorldToData;
+    double Eye[4] = { 0, 0, 0, 1 };   // camera position
+    double Ray[3] = { 0, 0, -1 };     // orthographic ray direction
+    double Normal[3] = { 0, 0, -1 };  // view-aligned slice normal, away from the viewer
+    double SliceNormal[3] = { 0, 0, -1 };
+    int StackAxis = 2;
+    double Spacing = 1.0, UnitDistance = 1.0, MaxLength = 1.0;
+  };
+
+  // ---- the steps of Render(), in order
+  /** The frame's choices; an error text for a refusal (empty when it can be drawn). */
+  std::string Choose(vtkBCCTextureSlicingMapper* self, vtkImageData* image, vtkDataArray* scalars,
+    vtkVolumeProperty* property, Frame& frame);
+  /** CPU copies and tables; -1 after an error, 0 when there is nothing to draw. */
+  int Prepare(vtkBCCTextureSlicingMapper* self, vtkImageData* image, vtkDataArray* scalars,
+    vtkVolumeProperty* property, Frame& frame);
+  /** Matrices, camera and directions in data coordinates; false without an OpenGL camera. */
+  bool SetUpView(vtkRenderer* renderer, vtkVolume* volume, Frame& frame);
+  /** The slice polygons back to front (3D: view-aligned; 2D: the principal stack's planes). */
+  bool Slices3D(vtkBCCTextureSlicingMapper* self, Frame& frame);
+  bool Slices2D(vtkBCCTextureSlicingMapper* self, Frame& frame);
+  /** The transfer-function texture and, when asked, the pre-integration table. */
+  bool UploadTables(vtkBCCTextureSlicingMapper* self, bool preIntegration, Frame& frame);
+  /** The program variant of the frame, with the slice vertices bound. */
+  vtkShaderProgram* ReadyProgram(vtkBCCTextureSlicingMapper* self, const Frame& frame);
+  /** Uniforms, and the textures activated (until DeactivateTextures()). */
+  void SetUniforms(vtkBCCTextureSlicingMapper* self, vtkShaderProgram* program,
+    vtkRenderer* renderer, vtkVolumeProperty* property, const Frame& frame);
+  void DeactivateTextures();
+  /** The float framebuffer of the renderer's tile (made or resized); false without one. */
+  bool ReadyFramebuffer(int width, int height);
+  /** Draws the slices blended over the scene (and resolves MIP / MinIP / additive). */
+  void Composite(vtkBCCTextureSlicingMapper* self, vtkRenderer* renderer,
+    vtkShaderProgram* program, const Frame& frame);
+  /** Classifies the accumulation buffer over the composite (MIP / MinIP / additive). */
+  void Resolve(vtkBCCTextureSlicingMapper* self, int blend);
+  /** Frees the stacks built from older data. */
+  void DropStaleStacks()
+  {
+    if (!this->StacksStale)
+    {
+      return;
+    }
+    for (Stack& s : this->Stacks)
+    {
+      if (s.Texture)
+      {
+        glDeleteTextures(1, &s.Texture);
+      }
+      s = Stack();
+    }
+    this->StacksStale = false;
+  }
+  std::vector<vtkTextureObject*> Active; // activated by SetUniforms
+  int StackUnit = -1;                    // texture unit of the stack (2D mode)
+
   bool Analyse(vtkImageData* image, vtkDataArray* scalars);
   void BuildGradients(vtkImageData* image, const char* arrayName);
   void SampleTransferFunction(vtkVolumeProperty* property);
@@ -936,492 +1001,449 @@ void AppendPolygon(std::vector<float>& vertices, const double p[][3], int count)
 }
 
 //------------------------------------------------------------------------------
-void vtkBCCTextureSlicingMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
+std::string vtkBCCTextureSlicingMapper::vtkInternals::Choose(vtkBCCTextureSlicingMapper* self,
+  vtkImageData* image, vtkDataArray* scalars, vtkVolumeProperty* property, Frame& frame)
 {
-  vtkNew<vtkTimerLog> timer;
-  timer->StartTimer();
-  vtkInternals& in = *this->Internals;
-  in.LastSlices = 0;
-  in.LastAxis = -1;
-  auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
-  if (!window)
-  {
-    vtkErrorMacro("vtkBCCTextureSlicingMapper needs an OpenGL render window.");
-    return;
-  }
-  vtkBCCVolumeMapperHelper::Input input;
-  if (!in.Helper.PrepareInput(true, input))
-  {
-    return;
-  }
-  vtkImageData* image = input.Image;
-  vtkDataArray* scalars = input.Scalars;
-  vtkVolumeProperty* property = volume->GetProperty();
-
-  // ---- refusals (one clear error each, instead of a wrong image)
-  const bool bcc = vtkBCCVolumeMapperHelper::IsBCC(image);
-  const bool nearest = property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION;
-  const int scheme = nearest ? static_cast<int>(vtkBCCInterpolatorFactory::NEAREST) : this->Scheme;
-  const int glslScheme = GLSLScheme(scheme);
-  const int blend = this->BlendMode;
-  const bool shade = property->GetShade(0) != 0 &&
-    (blend == COMPOSITE_BLEND || blend == ISOSURFACE_BLEND);
+  frame.BCC = vtkBCCVolumeMapperHelper::IsBCC(image);
+  frame.Nearest = property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION;
+  frame.Scheme = frame.Nearest ? static_cast<int>(vtkBCCInterpolatorFactory::NEAREST) : self->Scheme;
+  frame.GLSLScheme = GLSLScheme(frame.Scheme);
+  const int blend = self->BlendMode;
+  frame.Blend = blend == COMPOSITE_BLEND ? 0
+    : blend == MAXIMUM_INTENSITY_BLEND   ? 1
+    : blend == MINIMUM_INTENSITY_BLEND   ? 2
+    : blend == ADDITIVE_BLEND            ? 3
+    : blend == ISOSURFACE_BLEND          ? 4
+                                         : -1;
+  frame.Shade = property->GetShade(0) != 0 && (frame.Blend == 0 || frame.Blend == 4);
+  frame.Shading = frame.Shade ? (self->ToneShading ? 2 : 1) : 0;
+  frame.GradientTexture =
+    frame.Shade && (self->Mode == MODE_2D || self->GradientSource == GRADIENT_TEXTURE);
+  const bool threeD = self->Mode == MODE_3D;
   double* direction = image->GetDirectionMatrix()->GetData();
   const bool identity = direction[0] == 1.0 && direction[4] == 1.0 && direction[8] == 1.0 &&
     direction[1] == 0.0 && direction[2] == 0.0 && direction[3] == 0.0 && direction[5] == 0.0 &&
     direction[6] == 0.0 && direction[7] == 0.0;
-  std::string error;
   if (scalars->GetNumberOfComponents() != 1)
   {
-    error = "Only one-component scalars can be sliced.";
+    return "Only one-component scalars can be sliced.";
   }
-  else if (bcc && this->Mode == MODE_3D && glslScheme == 0)
+  if (frame.BCC && threeD && frame.GLSLScheme == 0)
   {
-    const char* name = vtkBCCInterpolatorFactory::GetSchemeName(scheme);
-    error = std::string("The scheme '") + (name ? name : "?") +
+    const char* name = vtkBCCInterpolatorFactory::GetSchemeName(frame.Scheme);
+    return std::string("The scheme '") + (name ? name : "?") +
       "' has no slicing implementation; use nearest, alternative-sheared-trilinear, barycentric, "
       "trilinear-2, cosine-bspline or quintic-box-spline.";
   }
-  else if (bcc && this->Mode == MODE_3D && glslScheme == 6 &&
-    (this->Classification == PRE_CLASSIFICATION ||
-      (shade && this->GradientSource == GRADIENT_TEXTURE)))
+  if (frame.BCC && threeD && frame.GLSLScheme == 6 &&
+    (self->Classification == PRE_CLASSIFICATION || (frame.Shade && frame.GradientTexture)))
   {
-    error = "The quintic box spline reconstructs the scalar only: use post-classification "
-            "or pre-integration and the scheme's derivative.";
+    return "The quintic box spline reconstructs the scalar only: use post-classification or "
+           "pre-integration and the scheme's derivative.";
   }
-  else if (blend == AVERAGE_INTENSITY_BLEND)
+  if (blend == AVERAGE_INTENSITY_BLEND)
   {
-    error = "AVERAGE_INTENSITY blending is not supported by texture slicing.";
+    return "AVERAGE_INTENSITY blending is not supported by texture slicing.";
   }
-  else if (blend != COMPOSITE_BLEND && blend != MAXIMUM_INTENSITY_BLEND &&
-    blend != MINIMUM_INTENSITY_BLEND && blend != ADDITIVE_BLEND && blend != ISOSURFACE_BLEND)
+  if (frame.Blend < 0)
   {
-    error = "Unknown blend mode.";
+    return "Unknown blend mode.";
   }
-  else if (property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D)
+  if (property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D)
   {
-    error = "2D transfer functions are not supported by texture slicing.";
+    return "2D transfer functions are not supported by texture slicing.";
   }
-  else if (GradientOpacityActive(property))
+  if (GradientOpacityActive(property))
   {
-    error = "Gradient opacity is not supported by texture slicing (disable it or use "
-            "vtkBCCGPURayCastMapper).";
+    return "Gradient opacity is not supported by texture slicing (disable it or use "
+           "vtkBCCGPURayCastMapper).";
   }
-  else if (this->Cropping)
+  if (self->Cropping)
   {
-    error = "Cropping is not supported by texture slicing.";
+    return "Cropping is not supported by texture slicing.";
   }
-  else if (this->ClippingPlanes && this->ClippingPlanes->GetNumberOfItems() > 0)
+  if (self->ClippingPlanes && self->ClippingPlanes->GetNumberOfItems() > 0)
   {
-    error = "Clipping planes are not supported by texture slicing.";
+    return "Clipping planes are not supported by texture slicing.";
   }
-  else if (!identity)
+  if (!identity)
   {
-    error = "Volumes with a non-identity direction matrix are not supported.";
+    return "Volumes with a non-identity direction matrix are not supported.";
   }
-  else if (this->Classification == PRE_CLASSIFICATION && shade)
+  if (self->Classification == PRE_CLASSIFICATION && frame.Shade)
   {
-    error = "Shaded pre-classification is not supported; use post-classification.";
+    return "Shaded pre-classification is not supported; use post-classification.";
   }
-  else if (this->Classification == PRE_INTEGRATION && blend != COMPOSITE_BLEND)
+  if (self->Classification == PRE_INTEGRATION && frame.Blend != 0)
   {
-    error = "Pre-integration needs COMPOSITE blending.";
+    return "Pre-integration needs COMPOSITE blending.";
   }
-  else if (blend == ISOSURFACE_BLEND && property->GetIsoSurfaceValues()->GetNumberOfContours() < 1)
+  if (frame.Blend == 4 && property->GetIsoSurfaceValues()->GetNumberOfContours() < 1)
   {
-    error = "ISOSURFACE blending needs an iso-surface value (vtkVolumeProperty::GetIsoSurfaceValues).";
+    return "ISOSURFACE blending needs an iso-surface value (vtkVolumeProperty::GetIsoSurfaceValues).";
   }
-  if (!error.empty())
-  {
-    vtkErrorMacro(<< error);
-    return;
-  }
+  return std::string();
+}
 
-  // ---- input analysis (CPU copies, rebuilt when the data change)
-  if (in.Input != image || in.InputTime < image->GetMTime() || in.Scalars != scalars ||
-    in.ScalarsTime < scalars->GetMTime())
+//------------------------------------------------------------------------------
+int vtkBCCTextureSlicingMapper::vtkInternals::Prepare(vtkBCCTextureSlicingMapper* self,
+  vtkImageData* image, vtkDataArray* scalars, vtkVolumeProperty* property, Frame& frame)
+{
+  if (this->Input != image || this->InputTime < image->GetMTime() || this->Scalars != scalars ||
+    this->ScalarsTime < scalars->GetMTime())
   {
-    in.Input = image;
-    in.InputTime = image->GetMTime();
-    in.Scalars = scalars;
-    in.ScalarsTime = scalars->GetMTime();
-    if (!in.Analyse(image, scalars))
+    this->Input = image;
+    this->InputTime = image->GetMTime();
+    this->Scalars = scalars;
+    this->ScalarsTime = scalars->GetMTime();
+    if (!this->Analyse(image, scalars))
     {
-      in.Input = nullptr;
-      vtkErrorMacro("The scalars do not match the points of the input.");
-      return;
+      this->Input = nullptr;
+      vtkErrorWithObjectMacro(self, "The scalars do not match the points of the input.");
+      return -1;
     }
   }
-  double box[6];
-  std::copy_n(in.Bounds, 6, box);
-  if (!in.HasFinite || !(box[1] > box[0]) || !(box[3] > box[2]) || !(box[5] > box[4]))
+  const double* box = this->Bounds;
+  if (!this->HasFinite || !(box[1] > box[0]) || !(box[3] > box[2]) || !(box[5] > box[4]))
   {
-    timer->StopTimer();
-    in.LastTime = timer->GetElapsedTime();
-    return; // a flat volume, or no finite sample: nothing to draw
+    return 0; // a flat volume, or no finite sample: nothing to draw
   }
-  in.SampleTransferFunction(property);
-  const bool gradientTexture =
-    shade && (this->Mode == MODE_2D || this->GradientSource == GRADIENT_TEXTURE);
-  Content content = Content::Scalar;
-  if (this->Classification == PRE_CLASSIFICATION)
+  this->SampleTransferFunction(property);
+  frame.Texture = Content::Scalar;
+  if (self->Classification == PRE_CLASSIFICATION)
   {
-    in.Classify();
-    content = Content::Classified;
+    this->Classify();
+    frame.Texture = Content::Classified;
   }
-  else if (gradientTexture)
+  else if (frame.GradientTexture)
   {
-    in.BuildGradients(image, this->GradientArrayName);
-    content = Content::ScalarGradient;
+    this->BuildGradients(image, self->GradientArrayName);
+    frame.Texture = Content::ScalarGradient;
   }
-  else if (bcc && this->Mode == MODE_3D && glslScheme == 6)
+  else if (frame.BCC && self->Mode == MODE_3D && frame.GLSLScheme == 6)
   {
-    if (!in.BuildCoefficients(image))
+    if (!this->BuildCoefficients(image))
     {
-      vtkErrorMacro("Could not compute the quintic box spline coefficients.");
-      return;
+      vtkErrorWithObjectMacro(self, "Could not compute the quintic box spline coefficients.");
+      return -1;
     }
-    content = Content::Coefficients;
+    frame.Texture = Content::Coefficients;
   }
+  const double unit = property->GetScalarOpacityUnitDistance(0);
+  frame.UnitDistance = unit > 0.0 ? unit : 1.0;
+  return 1;
+}
 
-  // ---- view: data -> clip, camera and directions in data coordinates
+//------------------------------------------------------------------------------
+bool vtkBCCTextureSlicingMapper::vtkInternals::SetUpView(
+  vtkRenderer* renderer, vtkVolume* volume, Frame& frame)
+{
   auto* camera = vtkOpenGLCamera::SafeDownCast(renderer->GetActiveCamera());
   if (!camera)
   {
-    vtkErrorMacro("The renderer has no OpenGL camera.");
-    return;
+    return false;
   }
   vtkMatrix4x4 *wcvc, *vcdc, *wcdc;
   vtkMatrix3x3* normals;
   camera->GetKeyMatrices(renderer, wcvc, normals, vcdc, wcdc);
-  vtkNew<vtkMatrix4x4> modelToWorld, worldToClip, dataToClip, dataToClipGL, worldToData;
+  vtkNew<vtkMatrix4x4> modelToWorld, worldToClip, dataToClip;
   volume->GetModelToWorldMatrix(modelToWorld);
   vtkMatrix4x4::Transpose(wcdc, worldToClip);
   vtkMatrix4x4::Multiply4x4(worldToClip, modelToWorld, dataToClip);
-  vtkMatrix4x4::Transpose(dataToClip, dataToClipGL);
-  vtkMatrix4x4::Invert(modelToWorld, worldToData);
-  const bool perspective = camera->GetParallelProjection() == 0;
-  double eyeWorld[4] = { 0, 0, 0, 1 }, eyeData[4];
+  vtkMatrix4x4::Transpose(dataToClip, frame.DataToClipGL); // GL's column order
+  vtkMatrix4x4::Invert(modelToWorld, frame.WorldToData);
+  frame.Perspective = camera->GetParallelProjection() == 0;
+  double eyeWorld[4] = { 0, 0, 0, 1 };
   camera->GetPosition(eyeWorld);
-  eyeWorld[3] = 1.0;
-  worldToData->MultiplyPoint(eyeWorld, eyeData);
+  frame.WorldToData->MultiplyPoint(eyeWorld, frame.Eye);
   for (int a = 0; a < 3; ++a)
   {
-    eyeData[a] /= eyeData[3];
+    frame.Eye[a] /= frame.Eye[3];
   }
-  double dopWorld[3], rayData[3], normal[3];
+  double dopWorld[3];
   camera->GetDirectionOfProjection(dopWorld);
-  vtkBCCVolumeMapperHelper::TransformDirection(worldToData, dopWorld, rayData);
+  vtkBCCVolumeMapperHelper::TransformDirection(frame.WorldToData, dopWorld, frame.Ray);
   // Planes perpendicular to the view in world space: normals go by the transpose.
   for (int a = 0; a < 3; ++a)
   {
-    normal[a] = modelToWorld->GetElement(0, a) * dopWorld[0] +
+    frame.Normal[a] = modelToWorld->GetElement(0, a) * dopWorld[0] +
       modelToWorld->GetElement(1, a) * dopWorld[1] + modelToWorld->GetElement(2, a) * dopWorld[2];
   }
-  vtkMath::Normalize(normal);
+  vtkMath::Normalize(frame.Normal);
+  std::copy_n(frame.Normal, 3, frame.SliceNormal);
+  frame.StackAxis = 0;
+  for (int a = 1; a < 3; ++a)
+  {
+    // 2D mode's principal axis: the largest component of the view direction.
+    if (std::abs(frame.Normal[a]) > std::abs(frame.Normal[frame.StackAxis]))
+    {
+      frame.StackAxis = a;
+    }
+  }
+  return true;
+}
 
-  // ---- slices
-  in.Vertices.clear();
-  int stackAxis = -1;
-  double spacing = 0.0;
-  double sliceNormal[3] = { normal[0], normal[1], normal[2] };
-  if (this->Mode == MODE_3D)
+//------------------------------------------------------------------------------
+bool vtkBCCTextureSlicingMapper::vtkInternals::Slices3D(
+  vtkBCCTextureSlicingMapper* self, Frame& frame)
+{
+  const double* box = this->Bounds;
+  const double* n = frame.Normal;
+  const double spacing = frame.Spacing =
+    self->SliceSpacing > 0.0 ? self->SliceSpacing : this->EquivalentSpacing;
+  double tmin = std::numeric_limits<double>::infinity(), tmax = -tmin;
+  for (int c = 0; c < 8; ++c)
   {
-    spacing = this->SliceSpacing > 0.0 ? this->SliceSpacing : in.EquivalentSpacing;
-    double tmin = std::numeric_limits<double>::infinity(), tmax = -tmin;
-    for (int c = 0; c < 8; ++c)
+    const double p[3] = { box[c & 1], box[2 + ((c >> 1) & 1)], box[4 + ((c >> 2) & 1)] };
+    tmin = std::min(tmin, vtkMath::Dot(n, p));
+    tmax = std::max(tmax, vtkMath::Dot(n, p));
+  }
+  const double tnear = frame.Perspective ? std::max(tmin, vtkMath::Dot(n, frame.Eye)) : tmin;
+  // Planes t = m spacing (fixed in the data: no swimming), back to front.
+  const double first = std::floor(tmax / spacing), last = std::ceil(tnear / spacing);
+  if (first - last + 1 > MaxSlices)
+  {
+    vtkErrorWithObjectMacro(self, "Too many slices (" << first - last + 1 << " > " << MaxSlices
+                                                      << "); increase SliceSpacing.");
+    return false;
+  }
+  for (double m = first; m >= last; m -= 1.0)
+  {
+    double poly[6][3];
+    const int count = ClipPlaneToBox(n, m * spacing, box, poly);
+    if (count >= 3)
     {
-      const double p[3] = { box[c & 1], box[2 + ((c >> 1) & 1)], box[4 + ((c >> 2) & 1)] };
-      const double t = vtkMath::Dot(normal, p);
-      tmin = std::min(tmin, t);
-      tmax = std::max(tmax, t);
-    }
-    double tnear = tmin;
-    if (perspective)
-    {
-      tnear = std::max(tmin, vtkMath::Dot(normal, eyeData));
-    }
-    // Planes t = m spacing (fixed in the data: no swimming), back to front.
-    const double first = std::floor(tmax / spacing), last = std::ceil(tnear / spacing);
-    if (first - last + 1 > MaxSlices)
-    {
-      vtkErrorMacro("Too many slices (" << first - last + 1 << " > " << MaxSlices
-                                        << "); increase SliceSpacing.");
-      return;
-    }
-    for (double m = first; m >= last; m -= 1.0)
-    {
-      double poly[6][3];
-      const int count = ClipPlaneToBox(normal, m * spacing, box, poly);
-      if (count >= 3)
-      {
-        AppendPolygon(in.Vertices, poly, count);
-        ++in.LastSlices;
-      }
+      AppendPolygon(this->Vertices, poly, count);
+      ++this->LastSlices;
     }
   }
-  else
-  {
-    // The principal axis: the largest component of the view direction, in
-    // units of each family's plane spacing (equal on a true BCC lattice).
-    stackAxis = 0;
-    for (int a = 1; a < 3; ++a)
-    {
-      if (std::abs(normal[a]) > std::abs(normal[stackAxis]))
-      {
-        stackAxis = a;
-      }
-    }
-  }
+  return true;
+}
 
-  // ---- GL resources
-  in.UseContext(window);
-  if (in.StacksStale)
+//------------------------------------------------------------------------------
+bool vtkBCCTextureSlicingMapper::vtkInternals::Slices2D(
+  vtkBCCTextureSlicingMapper* self, Frame& frame)
+{
+  const double* box = this->Bounds;
+  const int axis = frame.StackAxis;
+  const Stack& s = this->Stacks[axis];
+  const double planeSpacing = s.PlaneSpacing;
+  const bool blendLayers = self->MultiTextureBlending != 0;
+  frame.Spacing = blendLayers && self->SliceSpacing > 0.0 ? self->SliceSpacing : planeSpacing;
+  const double step = frame.Spacing / planeSpacing; // in layers
+  const int count = static_cast<int>(std::floor((s.Layers - 1) / step + 1e-9)) + 1;
+  if (count > MaxSlices)
   {
-    for (Stack& s : in.Stacks)
-    {
-      if (s.Texture)
-      {
-        glDeleteTextures(1, &s.Texture);
-      }
-      s = Stack();
-    }
-    in.StacksStale = false;
+    vtkErrorWithObjectMacro(
+      self, "Too many slices (" << count << " > " << MaxSlices << "); increase SliceSpacing.");
+    return false;
   }
-  const bool linear = !nearest;
-  if (this->Mode == MODE_3D)
+  const double sign = frame.Normal[axis] >= 0.0 ? 1.0 : -1.0;
+  frame.SliceNormal[0] = frame.SliceNormal[1] = frame.SliceNormal[2] = 0.0;
+  frame.SliceNormal[axis] = sign;
+  const int b = (axis + 1) % 3, c = (axis + 2) % 3;
+  const double corner[4][2] = { { box[2 * b], box[2 * c] }, { box[2 * b + 1], box[2 * c] },
+    { box[2 * b + 1], box[2 * c + 1] }, { box[2 * b], box[2 * c + 1] } };
+  for (int i = 0; i < count; ++i)
   {
-    if (!in.UploadVolume(content, linear))
+    // Back to front: the far end of the stack first.
+    const int m = sign > 0.0 ? count - 1 - i : i;
+    const double x = s.PlaneOrigin + m * step * planeSpacing;
+    if (frame.Perspective && (x - frame.Eye[axis]) * sign <= 0.0)
     {
-      vtkErrorMacro("Cannot create the volume texture (out of texture memory?).");
-      return;
+      continue; // behind the camera
     }
+    double poly[4][3];
+    for (int v = 0; v < 4; ++v)
+    {
+      poly[v][axis] = x;
+      poly[v][b] = corner[v][0];
+      poly[v][c] = corner[v][1];
+    }
+    AppendPolygon(this->Vertices, poly, 4);
+    ++this->LastSlices;
   }
-  else
-  {
-    if (!in.UploadStack(stackAxis, content, linear))
-    {
-      vtkErrorMacro("Cannot create the 2D texture stack of axis " << stackAxis << ".");
-      return;
-    }
-    const Stack& s = in.Stacks[stackAxis];
-    const double planeSpacing = s.PlaneSpacing;
-    const bool blendLayers = this->MultiTextureBlending != 0;
-    spacing = blendLayers && this->SliceSpacing > 0.0 ? this->SliceSpacing : planeSpacing;
-    const double step = spacing / planeSpacing; // in layers
-    const double lastLayer = s.Layers - 1;
-    const int count = static_cast<int>(std::floor(lastLayer / step + 1e-9)) + 1;
-    if (count > MaxSlices)
-    {
-      vtkErrorMacro("Too many slices (" << count << " > " << MaxSlices << "); increase SliceSpacing.");
-      return;
-    }
-    const double sign = normal[stackAxis] >= 0.0 ? 1.0 : -1.0;
-    sliceNormal[0] = sliceNormal[1] = sliceNormal[2] = 0.0;
-    sliceNormal[stackAxis] = sign;
-    const int b = (stackAxis + 1) % 3, c = (stackAxis + 2) % 3;
-    for (int n = 0; n < count; ++n)
-    {
-      // Back to front: the far end of the stack first.
-      const int m = sign > 0.0 ? count - 1 - n : n;
-      const double x = s.PlaneOrigin + m * step * planeSpacing;
-      if (perspective && (x - eyeData[stackAxis]) * sign <= 0.0)
-      {
-        continue; // behind the camera
-      }
-      double poly[4][3];
-      const double corner[4][2] = { { box[2 * b], box[2 * c] }, { box[2 * b + 1], box[2 * c] },
-        { box[2 * b + 1], box[2 * c + 1] }, { box[2 * b], box[2 * c + 1] } };
-      for (int v = 0; v < 4; ++v)
-      {
-        poly[v][stackAxis] = x;
-        poly[v][b] = corner[v][0];
-        poly[v][c] = corner[v][1];
-      }
-      AppendPolygon(in.Vertices, poly, 4);
-      ++in.LastSlices;
-    }
-  }
-  in.LastSpacing = spacing;
-  in.LastAxis = stackAxis;
+  return true;
+}
 
-  // Transfer function and pre-integration textures.
-  if (!in.TFTexture)
+//------------------------------------------------------------------------------
+bool vtkBCCTextureSlicingMapper::vtkInternals::UploadTables(
+  vtkBCCTextureSlicingMapper* self, bool preIntegration, Frame& frame)
+{
+  if (!this->TFTexture)
   {
-    in.TFTexture = vtkSmartPointer<vtkTextureObject>::New();
-    in.TFTexture->SetContext(window);
-    SetUpTexture(in.TFTexture, 4, true);
+    this->TFTexture = vtkSmartPointer<vtkTextureObject>::New();
+    this->TFTexture->SetContext(this->Context);
+    SetUpTexture(this->TFTexture, 4, true);
   }
-  if (in.TFUploaded < in.TFTime)
+  if (this->TFUploaded < this->TFTime)
   {
-    in.TFTexture->Create2DFromRaw(TransferFunctionBins, 1, 4, VTK_FLOAT, in.TF.data());
-    in.TFUploaded = in.TFTime;
+    this->TFTexture->Create2DFromRaw(TransferFunctionBins, 1, 4, VTK_FLOAT, this->TF.data());
+    this->TFUploaded = this->TFTime;
   }
-  const double unitDistance = property->GetScalarOpacityUnitDistance(0) > 0.0
-    ? property->GetScalarOpacityUnitDistance(0)
-    : 1.0;
   // Longest slab the pre-integration table holds: oblique rays in 2D mode and
   // off-axis rays in perspective views are longer than the spacing.
-  const double maxLength = spacing * (this->Mode == MODE_2D ? std::sqrt(3.0) : 2.0);
-  if (this->Classification == PRE_INTEGRATION)
+  frame.MaxLength = frame.Spacing * (self->Mode == MODE_2D ? std::sqrt(3.0) : 2.0);
+  if (!preIntegration)
   {
-    std::ostringstream key;
-    key.precision(17);
-    key << in.TFKey << ":" << maxLength << ":" << unitDistance;
-    if (key.str() != in.PreIntegrationKey)
-    {
-      bcc::TransferFunctionSamples samples;
-      const int bins = 512;
-      samples.Bins = bins;
-      samples.Colour.resize(3 * bins);
-      samples.Extinction.resize(bins);
-      for (int bin = 0; bin < bins; ++bin)
-      {
-        // The tabulated function at the bin centre (linear between tabulated values).
-        const double x = bcc::BinCentre(bin, bins) * (TransferFunctionBins - 1);
-        const int b0 = std::min(TransferFunctionBins - 2, static_cast<int>(x));
-        const double f = x - b0;
-        auto at = [&](int c) { return (1.0 - f) * in.TF[4 * b0 + c] + f * in.TF[4 * (b0 + 1) + c]; };
-        for (int c = 0; c < 3; ++c)
-        {
-          samples.Colour[3 * bin + c] = static_cast<float>(at(c));
-        }
-        samples.Extinction[bin] = static_cast<float>(
-          std::min(1e4 / maxLength, bcc::ExtinctionFromOpacity(at(3), unitDistance)));
-      }
-      try
-      {
-        in.PreIntegration.Build(samples, PreIntegrationScalars, PreIntegrationLengths, maxLength);
-      }
-      catch (const std::exception& e)
-      {
-        vtkErrorMacro("Cannot build the pre-integration table: " << e.what());
-        return;
-      }
-      in.PreIntegrationKey = key.str();
-      in.PreIntegrationTime = Stamp();
-    }
-    if (!in.PreIntegrationTexture)
-    {
-      in.PreIntegrationTexture = vtkSmartPointer<vtkTextureObject>::New();
-      in.PreIntegrationTexture->SetContext(window);
-      SetUpTexture(in.PreIntegrationTexture, 4, true);
-    }
-    if (in.PreIntegrationUploaded < in.PreIntegrationTime)
-    {
-      in.PreIntegrationTexture->Create3DFromRaw(PreIntegrationScalars, PreIntegrationScalars,
-        PreIntegrationLengths, 4, VTK_FLOAT, const_cast<float*>(in.PreIntegration.GetData().data()));
-      in.PreIntegrationUploaded = in.PreIntegrationTime;
-    }
+    return true;
   }
-  if (in.Vertices.empty())
+  std::ostringstream key;
+  key.precision(17);
+  key << this->TFKey << ":" << frame.MaxLength << ":" << frame.UnitDistance;
+  if (key.str() != this->PreIntegrationKey)
   {
-    timer->StopTimer();
-    in.LastTime = timer->GetElapsedTime();
-    return;
+    bcc::TransferFunctionSamples samples;
+    const int bins = 512;
+    samples.Bins = bins;
+    samples.Colour.resize(3 * bins);
+    samples.Extinction.resize(bins);
+    for (int bin = 0; bin < bins; ++bin)
+    {
+      // The tabulated function at the bin centre (linear between tabulated values).
+      const double x = bcc::BinCentre(bin, bins) * (TransferFunctionBins - 1);
+      const int b0 = std::min(TransferFunctionBins - 2, static_cast<int>(x));
+      const double f = x - b0;
+      auto at = [&](int c) { return (1.0 - f) * this->TF[4 * b0 + c] + f * this->TF[4 * (b0 + 1) + c]; };
+      for (int c = 0; c < 3; ++c)
+      {
+        samples.Colour[3 * bin + c] = static_cast<float>(at(c));
+      }
+      samples.Extinction[bin] = static_cast<float>(
+        std::min(1e4 / frame.MaxLength, bcc::ExtinctionFromOpacity(at(3), frame.UnitDistance)));
+    }
+    try
+    {
+      this->PreIntegration.Build(samples, PreIntegrationScalars, PreIntegrationLengths, frame.MaxLength);
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorWithObjectMacro(self, "Cannot build the pre-integration table: " << e.what());
+      return false;
+    }
+    this->PreIntegrationKey = key.str();
+    this->PreIntegrationTime = Stamp();
   }
+  if (!this->PreIntegrationTexture)
+  {
+    this->PreIntegrationTexture = vtkSmartPointer<vtkTextureObject>::New();
+    this->PreIntegrationTexture->SetContext(this->Context);
+    SetUpTexture(this->PreIntegrationTexture, 4, true);
+  }
+  if (this->PreIntegrationUploaded < this->PreIntegrationTime)
+  {
+    this->PreIntegrationTexture->Create3DFromRaw(PreIntegrationScalars, PreIntegrationScalars,
+      PreIntegrationLengths, 4, VTK_FLOAT, const_cast<float*>(this->PreIntegration.GetData().data()));
+    this->PreIntegrationUploaded = this->PreIntegrationTime;
+  }
+  return true;
+}
 
-  // ---- program
-  const int blendCode = blend == COMPOSITE_BLEND ? 0
-    : blend == MAXIMUM_INTENSITY_BLEND         ? 1
-    : blend == MINIMUM_INTENSITY_BLEND         ? 2
-    : blend == ADDITIVE_BLEND                  ? 3
-                                               : 4;
-  const int shading = shade ? (this->ToneShading ? 2 : 1) : 0;
+//------------------------------------------------------------------------------
+vtkShaderProgram* vtkBCCTextureSlicingMapper::vtkInternals::ReadyProgram(
+  vtkBCCTextureSlicingMapper* self, const Frame& frame)
+{
   std::ostringstream defines;
-  defines << "#define BCC_SLICING_MODE " << (this->Mode == MODE_3D ? 3 : 2) << "\n"
-          << "#define BCC_LATTICE " << (bcc ? 1 : 0) << "\n"
-          << "#define BCC_SCHEME " << (bcc ? glslScheme : 0) << "\n"
-          << "#define BCC_HARDWARE_FILTERING " << (linear ? 1 : 0) << "\n"
-          << "#define BCC_NEAREST_LAYER " << (this->MultiTextureBlending ? 0 : 1) << "\n"
-          << "#define BCC_CLASSIFICATION " << this->Classification << "\n"
-          << "#define BCC_BLEND " << blendCode << "\n"
-          << "#define BCC_SHADING " << shading << "\n"
-          << "#define BCC_GRADIENT " << (gradientTexture ? 1 : 0) << "\n";
+  defines << "#define BCC_SLICING_MODE " << (self->Mode == MODE_3D ? 3 : 2) << "\n"
+          << "#define BCC_LATTICE " << (frame.BCC ? 1 : 0) << "\n"
+          << "#define BCC_SCHEME " << (frame.BCC ? frame.GLSLScheme : 0) << "\n"
+          << "#define BCC_HARDWARE_FILTERING " << (frame.Nearest ? 0 : 1) << "\n"
+          << "#define BCC_NEAREST_LAYER " << (self->MultiTextureBlending ? 0 : 1) << "\n"
+          << "#define BCC_CLASSIFICATION " << self->Classification << "\n"
+          << "#define BCC_BLEND " << frame.Blend << "\n"
+          << "#define BCC_SHADING " << frame.Shading << "\n"
+          << "#define BCC_GRADIENT " << (frame.GradientTexture ? 1 : 0) << "\n";
   std::string library = vtkBCCLatticeUniforms;
-  if (this->Mode == MODE_3D)
+  if (self->Mode == MODE_3D)
   {
     library += std::string("\n") + vtkBCCLatticeSampling + "\n";
-    if (bcc)
+    if (frame.BCC)
     {
-      library += glslScheme == 5 ? vtkBCCReconstructionCosine
-        : glslScheme == 6        ? vtkBCCReconstructionBoxSpline
-                                 : vtkBCCReconstructionThesis;
+      library += frame.GLSLScheme == 5 ? vtkBCCReconstructionCosine
+        : frame.GLSLScheme == 6        ? vtkBCCReconstructionBoxSpline
+                                       : vtkBCCReconstructionThesis;
     }
   }
   std::string fs = vtkBCCTextureSlicingFS;
   vtkShaderProgram::Substitute(fs, "//VTK::BCCSlicingDefines::Dec", defines.str());
   vtkShaderProgram::Substitute(fs, "//VTK::BCCLibrary::Dec", library);
-  vtkOpenGLShaderCache* cache = window->GetShaderCache();
-  vtkShaderProgram* program = cache->ReadyShaderProgram(vtkBCCTextureSlicingVS, fs.c_str(), "");
+  vtkShaderProgram* program =
+    this->Context->GetShaderCache()->ReadyShaderProgram(vtkBCCTextureSlicingVS, fs.c_str(), "");
   if (!program)
   {
-    vtkErrorMacro("Cannot compile the texture-slicing shaders (OpenGL 3.2 needed).");
-    return;
+    vtkErrorWithObjectMacro(self, "Cannot compile the texture-slicing shaders (OpenGL 3.2 needed).");
+    return nullptr;
   }
-  if (!in.VBO)
+  if (!this->VBO)
   {
-    in.VBO = vtkSmartPointer<vtkOpenGLBufferObject>::New();
-    in.VBO->GenerateBuffer(vtkOpenGLBufferObject::ArrayBuffer);
-    in.VAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
+    this->VBO = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+    this->VBO->GenerateBuffer(vtkOpenGLBufferObject::ArrayBuffer);
+    this->VAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
   }
-  in.VBO->Upload(in.Vertices, vtkOpenGLBufferObject::ArrayBuffer);
-  in.VAO->ShaderProgramChanged();
-  in.VAO->Bind();
-  if (!in.VAO->AddAttributeArray(program, in.VBO, "vertexData", 0, 3 * sizeof(float), VTK_FLOAT, 3, false))
+  this->VBO->Upload(this->Vertices, vtkOpenGLBufferObject::ArrayBuffer);
+  this->VAO->ShaderProgramChanged();
+  this->VAO->Bind();
+  const bool bound = this->VAO->AddAttributeArray(
+    program, this->VBO, "vertexData", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
+  this->VAO->Release();
+  if (!bound)
   {
-    in.VAO->Release();
-    vtkErrorMacro("Cannot bind the slice vertices.");
-    return;
+    vtkErrorWithObjectMacro(self, "Cannot bind the slice vertices.");
+    return nullptr;
   }
+  return program;
+}
 
-  // ---- uniforms
-  program->SetUniformMatrix("dataToClip", dataToClipGL);
-  const float indexScale[3] = { static_cast<float>(1.0 / in.Spacing[0]),
-    static_cast<float>(1.0 / in.Spacing[1]), static_cast<float>(1.0 / in.Spacing[2]) };
-  const float indexOffset[3] = { static_cast<float>(-in.First[0] / in.Spacing[0]),
-    static_cast<float>(-in.First[1] / in.Spacing[1]), static_cast<float>(-in.First[2] / in.Spacing[2]) };
-  program->SetUniform3f("bccIndexScale", indexScale);
-  program->SetUniform3f("bccIndexOffset", indexOffset);
-  program->SetUniformi("bccFirstParity", bcc ? in.K0 : 0);
-  const float doubled[3] = { static_cast<float>(0.5 * in.Spacing[0]),
-    static_cast<float>(0.5 * in.Spacing[1]), static_cast<float>(in.Spacing[2]) };
-  program->SetUniform3f("bccDoubledSpacing", doubled);
-  program->SetUniformf("bccCosineLambda", 1.0f);
+//------------------------------------------------------------------------------
+void vtkBCCTextureSlicingMapper::vtkInternals::SetUniforms(vtkBCCTextureSlicingMapper* self,
+  vtkShaderProgram* program, vtkRenderer* renderer, vtkVolumeProperty* property,
+  const Frame& frame)
+{
+  program->SetUniformMatrix("dataToClip", frame.DataToClipGL.GetPointer());
   auto set3 = [&](const char* name, const double v[3]) {
     const float f[3] = { static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]) };
     program->SetUniform3f(name, f);
   };
-  set3("sliceNormal", sliceNormal);
-  program->SetUniformf("sliceSpacing", static_cast<float>(spacing));
-  program->SetUniformi("perspective", perspective ? 1 : 0);
-  set3("cameraData", eyeData);
-  set3("viewDirection", rayData);
-  program->SetUniformf("unitDistance", static_cast<float>(unitDistance));
-  program->SetUniformf("scalarShift", static_cast<float>(in.Range[0]));
-  program->SetUniformf("scalarScale", static_cast<float>(1.0 / (in.Range[1] - in.Range[0])));
+  // The reconstruction library's lattice (vtkBCCLatticeUniforms.glsl): the
+  // texture coordinate handed to it is the data position.
+  const double scale[3] = { 1.0 / this->Spacing[0], 1.0 / this->Spacing[1], 1.0 / this->Spacing[2] };
+  const double offset[3] = { -this->First[0] * scale[0], -this->First[1] * scale[1],
+    -this->First[2] * scale[2] };
+  const double doubled[3] = { 0.5 * this->Spacing[0], 0.5 * this->Spacing[1], this->Spacing[2] };
+  set3("bccIndexScale", scale);
+  set3("bccIndexOffset", offset);
+  program->SetUniformi("bccFirstParity", frame.BCC ? this->K0 : 0);
+  set3("bccDoubledSpacing", doubled);
+  program->SetUniformf("bccCosineLambda", 1.0f);
+  // The frame.
+  set3("sliceNormal", frame.SliceNormal);
+  program->SetUniformf("sliceSpacing", static_cast<float>(frame.Spacing));
+  program->SetUniformi("perspective", frame.Perspective ? 1 : 0);
+  set3("cameraData", frame.Eye);
+  set3("viewDirection", frame.Ray);
+  program->SetUniformf("unitDistance", static_cast<float>(frame.UnitDistance));
+  program->SetUniformf("scalarShift", static_cast<float>(this->Range[0]));
+  program->SetUniformf("scalarScale", static_cast<float>(1.0 / (this->Range[1] - this->Range[0])));
   program->SetUniformf("transferFunctionSize", static_cast<float>(TransferFunctionBins));
-  std::vector<vtkTextureObject*> active;
+  // Textures.
   auto activate = [&](vtkTextureObject* texture, const char* name) {
     texture->Activate();
     program->SetUniformi(name, texture->GetTextureUnit());
-    active.push_back(texture);
+    this->Active.push_back(texture);
   };
-  activate(in.TFTexture, "transferFunction");
-  int stackUnit = -1;
-  vtkTextureUnitManager* units = window->GetTextureUnitManager();
-  if (this->Mode == MODE_3D)
+  activate(this->TFTexture, "transferFunction");
+  if (self->Mode == MODE_3D)
   {
-    activate(in.Volume, "bccVolume");
+    activate(this->Volume, "bccVolume");
   }
   else
   {
-    const Stack& s = in.Stacks[stackAxis];
-    stackUnit = units->Allocate();
-    window->GetState()->vtkglActiveTexture(GL_TEXTURE0 + stackUnit);
+    const Stack& s = this->Stacks[frame.StackAxis];
+    this->StackUnit = this->Context->GetTextureUnitManager()->Allocate();
+    this->Context->GetState()->vtkglActiveTexture(GL_TEXTURE0 + this->StackUnit);
     glBindTexture(GL_TEXTURE_2D_ARRAY, s.Texture);
-    program->SetUniformi("bccStack", stackUnit);
-    program->SetUniformi("stackAxis", stackAxis);
+    program->SetUniformi("bccStack", this->StackUnit);
+    program->SetUniformi("stackAxis", frame.StackAxis);
     const int axes[2] = { s.PlaneAxes[0], s.PlaneAxes[1] };
     program->SetUniform2i("stackPlaneAxes", axes);
     program->SetUniformf("stackPlaneOrigin", static_cast<float>(s.PlaneOrigin));
@@ -1433,25 +1455,26 @@ void vtkBCCTextureSlicingMapper::Render(vtkRenderer* renderer, vtkVolume* volume
     const float size[2] = { static_cast<float>(s.Width), static_cast<float>(s.Height) };
     program->SetUniform2f("stackSize", size);
   }
-  if (this->Classification == PRE_INTEGRATION)
+  if (self->Classification == PRE_INTEGRATION)
   {
-    activate(in.PreIntegrationTexture, "preIntegration");
+    activate(this->PreIntegrationTexture, "preIntegration");
     const float size[3] = { static_cast<float>(PreIntegrationScalars),
       static_cast<float>(PreIntegrationScalars), static_cast<float>(PreIntegrationLengths) };
     program->SetUniform3f("preIntegrationSize", size);
-    program->SetUniformf("preIntegrationMaxLength", static_cast<float>(maxLength));
+    program->SetUniformf("preIntegrationMaxLength", static_cast<float>(frame.MaxLength));
   }
-  if (blend == ISOSURFACE_BLEND)
+  if (frame.Blend == 4)
   {
     const double iso = property->GetIsoSurfaceValues()->GetValue(0);
-    program->SetUniformf("isoValue", static_cast<float>((iso - in.Range[0]) / (in.Range[1] - in.Range[0])));
+    program->SetUniformf(
+      "isoValue", static_cast<float>((iso - this->Range[0]) / (this->Range[1] - this->Range[0])));
   }
-  if (shade)
+  if (frame.Shade)
   {
     int count = 0;
     int positional[MaxLights] = {};
     float vec[MaxLights][3] = {}, diff[MaxLights][3] = {}, spec[MaxLights][3] = {};
-    for (const auto& light : vtkBCCVolumeMapperHelper::CollectLights(renderer, worldToData))
+    for (const auto& light : vtkBCCVolumeMapperHelper::CollectLights(renderer, frame.WorldToData))
     {
       if (count == MaxLights)
       {
@@ -1476,170 +1499,283 @@ void vtkBCCTextureSlicingMapper::Render(vtkRenderer* renderer, vtkVolume* volume
     program->SetUniformf("specular", static_cast<float>(property->GetSpecular(0)));
     program->SetUniformf("specularPower", static_cast<float>(property->GetSpecularPower(0)));
   }
+}
 
-  // ---- blending: into a float framebuffer holding the scene's colour and depth
-  vtkOpenGLState* state = window->GetState();
-  const bool accumulate = blendCode >= 1 && blendCode <= 3;
+//------------------------------------------------------------------------------
+void vtkBCCTextureSlicingMapper::vtkInternals::DeactivateTextures()
+{
+  for (vtkTextureObject* texture : this->Active)
   {
-    vtkOpenGLState::ScopedglBlendFuncSeparate blendFunction(state);
-    vtkOpenGLState::ScopedglDepthMask depthMask(state);
-    vtkOpenGLState::ScopedglViewport viewport(state);
-    vtkOpenGLState::ScopedglClearColor clearColour(state);
-    vtkOpenGLState::ScopedglEnableDisable blendEnable(state, GL_BLEND);
-    vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
-    vtkOpenGLState::ScopedglEnableDisable cullFace(state, GL_CULL_FACE);
-    int width = 0, height = 0, x0 = 0, y0 = 0;
-    renderer->GetTiledSizeAndOrigin(&width, &height, &x0, &y0);
-    bool useFramebuffer = !in.FramebufferFailed && width > 0 && height > 0;
-    if (useFramebuffer)
+    texture->Deactivate();
+  }
+  this->Active.clear();
+  if (this->StackUnit >= 0)
+  {
+    this->Context->GetState()->vtkglActiveTexture(GL_TEXTURE0 + this->StackUnit);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
+    this->Context->GetTextureUnitManager()->Free(this->StackUnit);
+    this->StackUnit = -1;
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkBCCTextureSlicingMapper::vtkInternals::ReadyFramebuffer(int width, int height)
+{
+  if (this->FramebufferFailed || width <= 0 || height <= 0)
+  {
+    return false;
+  }
+  if (!this->Framebuffer)
+  {
+    this->Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    this->Framebuffer->SetContext(this->Context);
+  }
+  if (this->FramebufferSize[0] != width || this->FramebufferSize[1] != height)
+  {
+    // Attachment 0: the composite (the scene's colour first); 1: the
+    // MIP / MinIP / additive accumulation.
+    vtkOpenGLState* state = this->Context->GetState();
+    state->PushFramebufferBindings();
+    const int depthBits = this->Context->GetDepthBufferSize();
+    if (this->Framebuffer->PopulateFramebuffer(
+          width, height, true, 2, VTK_FLOAT, true, depthBits > 0 ? depthBits : 24, 0))
     {
-      if (!in.Framebuffer)
-      {
-        in.Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
-        in.Framebuffer->SetContext(window);
-      }
-      if (in.FramebufferSize[0] != width || in.FramebufferSize[1] != height)
-      {
-        state->PushFramebufferBindings();
-        const int depthBits = window->GetDepthBufferSize();
-        if (in.Framebuffer->PopulateFramebuffer(
-              width, height, true, 2, VTK_FLOAT, true, depthBits > 0 ? depthBits : 24, 0))
-        {
-          in.FramebufferSize[0] = width;
-          in.FramebufferSize[1] = height;
-        }
-        else
-        {
-          in.FramebufferFailed = true;
-          useFramebuffer = false;
-        }
-        state->PopFramebufferBindings();
-      }
+      this->FramebufferSize[0] = width;
+      this->FramebufferSize[1] = height;
     }
-    if (!useFramebuffer && accumulate)
+    else
     {
-      for (auto* t : active)
-      {
-        t->Deactivate();
-      }
-      in.VAO->Release();
-      if (stackUnit >= 0)
-      {
-        units->Free(stackUnit);
-      }
-      vtkErrorMacro("MIP, MinIP and additive blending need a floating-point framebuffer.");
+      this->FramebufferFailed = true;
+    }
+    state->PopFramebufferBindings();
+  }
+  return !this->FramebufferFailed;
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCTextureSlicingMapper::vtkInternals::Resolve(vtkBCCTextureSlicingMapper* self, int blend)
+{
+  std::string resolve = vtkBCCTextureSlicingResolveFS;
+  vtkShaderProgram::Substitute(
+    resolve, "//VTK::BCCSlicingDefines::Dec", "#define BCC_BLEND " + std::to_string(blend) + "\n");
+  vtkShaderProgram* resolver = this->Context->GetShaderCache()->ReadyShaderProgram(
+    vtkBCCTextureSlicingVS, resolve.c_str(), "");
+  if (!resolver)
+  {
+    vtkErrorWithObjectMacro(self, "Cannot compile the resolve shader.");
+    return;
+  }
+  if (!this->QuadVBO)
+  {
+    this->QuadVBO = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+    this->QuadVBO->GenerateBuffer(vtkOpenGLBufferObject::ArrayBuffer);
+    this->QuadVAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
+    const std::vector<float> quad = { -1, -1, 0, 1, -1, 0, 1, 1, 0, -1, -1, 0, 1, 1, 0, -1, 1, 0 };
+    this->QuadVBO->Upload(quad, vtkOpenGLBufferObject::ArrayBuffer);
+  }
+  this->QuadVAO->ShaderProgramChanged();
+  this->QuadVAO->Bind();
+  this->QuadVAO->AddAttributeArray(
+    resolver, this->QuadVBO, "vertexData", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
+  vtkNew<vtkMatrix4x4> identity; // the quad is in clip coordinates
+  resolver->SetUniformMatrix("dataToClip", identity);
+  vtkTextureObject* accumulation = this->Framebuffer->GetColorAttachmentAsTextureObject(1);
+  accumulation->Activate();
+  resolver->SetUniformi("accumulation", accumulation->GetTextureUnit());
+  this->TFTexture->Activate();
+  resolver->SetUniformi("transferFunction", this->TFTexture->GetTextureUnit());
+  resolver->SetUniformf("transferFunctionSize", static_cast<float>(TransferFunctionBins));
+  glDrawArrays(GL_TRIANGLES, 0, 6);
+  this->TFTexture->Deactivate();
+  accumulation->Deactivate();
+  this->QuadVAO->Release();
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCTextureSlicingMapper::vtkInternals::Composite(vtkBCCTextureSlicingMapper* self,
+  vtkRenderer* renderer, vtkShaderProgram* program, const Frame& frame)
+{
+  vtkOpenGLState* state = this->Context->GetState();
+  const bool accumulate = frame.Blend >= 1 && frame.Blend <= 3;
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFunction(state);
+  vtkOpenGLState::ScopedglDepthMask depthMask(state);
+  vtkOpenGLState::ScopedglViewport viewport(state);
+  vtkOpenGLState::ScopedglClearColor clearColour(state);
+  vtkOpenGLState::ScopedglEnableDisable blendEnable(state, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable cullFace(state, GL_CULL_FACE);
+  int width = 0, height = 0, x0 = 0, y0 = 0;
+  renderer->GetTiledSizeAndOrigin(&width, &height, &x0, &y0);
+  const bool useFramebuffer = this->ReadyFramebuffer(width, height);
+  if (!useFramebuffer && accumulate)
+  {
+    vtkErrorWithObjectMacro(
+      self, "MIP, MinIP and additive blending need a floating-point framebuffer.");
+    return;
+  }
+  // The scene's colour and depth into the float framebuffer, so that opaque
+  // geometry hides the volume (the window itself when there is none).
+  bool depthCopied = false;
+  if (useFramebuffer)
+  {
+    state->PushFramebufferBindings();
+    this->Framebuffer->Bind(vtkOpenGLFramebufferObject::GetDrawMode());
+    this->Framebuffer->ActivateDrawBuffer(0);
+    state->vtkglBlitFramebuffer(
+      x0, y0, x0 + width, y0 + height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    state->vtkglViewport(0, 0, width, height);
+    while (glGetError() != GL_NO_ERROR)
+    {
+    }
+    state->vtkglDepthMask(GL_TRUE);
+    state->vtkglBlitFramebuffer(
+      x0, y0, x0 + width, y0 + height, 0, 0, width, height, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    depthCopied = glGetError() == GL_NO_ERROR;
+    this->Context->GetShaderCache()->ReadyShaderProgram(program);
+  }
+  state->vtkglEnable(GL_BLEND);
+  state->vtkglDepthMask(GL_FALSE);
+  if (!useFramebuffer || depthCopied)
+  {
+    state->vtkglEnable(GL_DEPTH_TEST);
+  }
+  else
+  {
+    state->vtkglDisable(GL_DEPTH_TEST);
+  }
+  state->vtkglDisable(GL_CULL_FACE);
+  if (accumulate)
+  {
+    // The extremum (GL_MAX / GL_MIN) or the sum of the scalar, classified by Resolve().
+    this->Framebuffer->ActivateDrawBuffer(1);
+    const float clear = frame.Blend == 1 ? -1e30f : (frame.Blend == 2 ? 1e30f : 0.0f);
+    state->vtkglClearColor(clear, frame.Blend == 2 ? 1.0f : 0.0f, 0.0f, 0.0f);
+    state->vtkglClear(GL_COLOR_BUFFER_BIT);
+    state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
+    state->vtkglBlendEquation(
+      frame.Blend == 1 ? GL_MAX : (frame.Blend == 2 ? GL_MIN : GL_FUNC_ADD));
+  }
+  else
+  {
+    state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  }
+  this->VAO->Bind();
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(this->Vertices.size() / 3));
+  this->VAO->Release();
+  this->DeactivateTextures();
+  if (accumulate)
+  {
+    state->vtkglBlendEquation(GL_FUNC_ADD);
+    this->Framebuffer->ActivateDrawBuffer(0);
+    state->vtkglDisable(GL_DEPTH_TEST);
+    state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    this->Resolve(self, frame.Blend);
+  }
+  if (useFramebuffer)
+  {
+    this->Framebuffer->ActivateDrawBuffer(0);
+    this->Framebuffer->Bind(vtkOpenGLFramebufferObject::GetReadMode());
+    this->Framebuffer->ActivateReadBuffer(0);
+    state->PopDrawFramebufferBinding();
+    state->vtkglBlitFramebuffer(
+      0, 0, width, height, x0, y0, x0 + width, y0 + height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    state->PopReadFramebufferBinding();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCTextureSlicingMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
+{
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  vtkInternals& in = *this->Internals;
+  in.LastSlices = 0;
+  in.LastAxis = -1;
+  in.Vertices.clear();
+  auto finish = [&]() {
+    timer->StopTimer();
+    in.LastTime = timer->GetElapsedTime();
+    this->TimeToDraw = in.LastTime;
+  };
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
+  if (!window)
+  {
+    vtkErrorMacro("vtkBCCTextureSlicingMapper needs an OpenGL render window.");
+    return;
+  }
+  vtkBCCVolumeMapperHelper::Input input;
+  if (!in.Helper.PrepareInput(true, input))
+  {
+    return;
+  }
+  vtkVolumeProperty* property = volume->GetProperty();
+  vtkInternals::Frame frame;
+  const std::string refusal = in.Choose(this, input.Image, input.Scalars, property, frame);
+  if (!refusal.empty())
+  {
+    vtkErrorMacro(<< refusal);
+    return;
+  }
+  const int prepared = in.Prepare(this, input.Image, input.Scalars, property, frame);
+  if (prepared <= 0)
+  {
+    finish();
+    return; // an error, or nothing to draw
+  }
+  if (!in.SetUpView(renderer, volume, frame))
+  {
+    vtkErrorMacro("The renderer has no OpenGL camera.");
+    return;
+  }
+
+  // Textures: the 3D volume, or the stack of the principal axis (built when
+  // first needed; all stacks go when the data change).
+  in.UseContext(window);
+  in.DropStaleStacks();
+  const bool linear = !frame.Nearest;
+  if (this->Mode == MODE_3D)
+  {
+    if (!in.UploadVolume(frame.Texture, linear))
+    {
+      vtkErrorMacro("Cannot create the volume texture (out of texture memory?).");
       return;
     }
-    bool depthCopied = false;
-    if (useFramebuffer)
+    if (!in.Slices3D(this, frame))
     {
-      state->PushFramebufferBindings();
-      in.Framebuffer->Bind(vtkOpenGLFramebufferObject::GetDrawMode());
-      in.Framebuffer->ActivateDrawBuffer(0);
-      state->vtkglBlitFramebuffer(
-        x0, y0, x0 + width, y0 + height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-      state->vtkglViewport(0, 0, width, height);
-      while (glGetError() != GL_NO_ERROR)
-      {
-      }
-      state->vtkglDepthMask(GL_TRUE);
-      state->vtkglBlitFramebuffer(
-        x0, y0, x0 + width, y0 + height, 0, 0, width, height, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
-      depthCopied = glGetError() == GL_NO_ERROR;
-      cache->ReadyShaderProgram(program);
-    }
-    state->vtkglEnable(GL_BLEND);
-    state->vtkglDepthMask(GL_FALSE);
-    if (!useFramebuffer || depthCopied)
-    {
-      state->vtkglEnable(GL_DEPTH_TEST);
-    }
-    else
-    {
-      state->vtkglDisable(GL_DEPTH_TEST);
-    }
-    state->vtkglDisable(GL_CULL_FACE);
-    if (accumulate)
-    {
-      in.Framebuffer->ActivateDrawBuffer(1);
-      const float clear = blendCode == 1 ? -1e30f : (blendCode == 2 ? 1e30f : 0.0f);
-      state->vtkglClearColor(clear, blendCode == 2 ? 1.0f : 0.0f, 0.0f, 0.0f);
-      state->vtkglClear(GL_COLOR_BUFFER_BIT);
-      state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
-      state->vtkglBlendEquation(blendCode == 1 ? GL_MAX : (blendCode == 2 ? GL_MIN : GL_FUNC_ADD));
-    }
-    else
-    {
-      state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    }
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(in.Vertices.size() / 3));
-    in.VAO->Release();
-    for (auto* t : active)
-    {
-      t->Deactivate();
-    }
-    if (stackUnit >= 0)
-    {
-      state->vtkglActiveTexture(GL_TEXTURE0 + stackUnit);
-      glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
-      units->Free(stackUnit);
-    }
-    if (accumulate)
-    {
-      // Resolve: classify the extremum (or the sum) over the scene.
-      state->vtkglBlendEquation(GL_FUNC_ADD);
-      in.Framebuffer->ActivateDrawBuffer(0);
-      state->vtkglDisable(GL_DEPTH_TEST);
-      state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-      std::string resolve = vtkBCCTextureSlicingResolveFS;
-      vtkShaderProgram::Substitute(resolve, "//VTK::BCCSlicingDefines::Dec",
-        "#define BCC_BLEND " + std::to_string(blendCode) + "\n");
-      vtkShaderProgram* resolver = cache->ReadyShaderProgram(vtkBCCTextureSlicingVS, resolve.c_str(), "");
-      if (resolver)
-      {
-        if (!in.QuadVBO)
-        {
-          in.QuadVBO = vtkSmartPointer<vtkOpenGLBufferObject>::New();
-          in.QuadVBO->GenerateBuffer(vtkOpenGLBufferObject::ArrayBuffer);
-          in.QuadVAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
-          const std::vector<float> quad = { -1, -1, 0, 1, -1, 0, 1, 1, 0, -1, -1, 0, 1, 1, 0, -1, 1, 0 };
-          in.QuadVBO->Upload(quad, vtkOpenGLBufferObject::ArrayBuffer);
-        }
-        in.QuadVAO->ShaderProgramChanged();
-        in.QuadVAO->Bind();
-        in.QuadVAO->AddAttributeArray(resolver, in.QuadVBO, "vertexData", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
-        vtkNew<vtkMatrix4x4> identityMatrix;
-        resolver->SetUniformMatrix("dataToClip", identityMatrix);
-        vtkTextureObject* accumulation = in.Framebuffer->GetColorAttachmentAsTextureObject(1);
-        accumulation->Activate();
-        resolver->SetUniformi("accumulation", accumulation->GetTextureUnit());
-        in.TFTexture->Activate();
-        resolver->SetUniformi("transferFunction", in.TFTexture->GetTextureUnit());
-        resolver->SetUniformf("transferFunctionSize", static_cast<float>(TransferFunctionBins));
-        glDrawArrays(GL_TRIANGLES, 0, 6);
-        in.TFTexture->Deactivate();
-        accumulation->Deactivate();
-        in.QuadVAO->Release();
-      }
-      else
-      {
-        vtkErrorMacro("Cannot compile the resolve shader.");
-      }
-    }
-    if (useFramebuffer)
-    {
-      in.Framebuffer->ActivateDrawBuffer(0);
-      in.Framebuffer->Bind(vtkOpenGLFramebufferObject::GetReadMode());
-      in.Framebuffer->ActivateReadBuffer(0);
-      state->PopDrawFramebufferBinding();
-      state->vtkglBlitFramebuffer(
-        0, 0, width, height, x0, y0, x0 + width, y0 + height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-      state->PopReadFramebufferBinding();
+      return;
     }
   }
-  timer->StopTimer();
-  in.LastTime = timer->GetElapsedTime();
-  this->TimeToDraw = in.LastTime;
+  else
+  {
+    if (!in.UploadStack(frame.StackAxis, frame.Texture, linear))
+    {
+      vtkErrorMacro("Cannot create the 2D texture stack of axis " << frame.StackAxis << ".");
+      return;
+    }
+    if (!in.Slices2D(this, frame))
+    {
+      return;
+    }
+    in.LastAxis = frame.StackAxis;
+  }
+  in.LastSpacing = frame.Spacing;
+  if (!in.UploadTables(this, this->Classification == PRE_INTEGRATION, frame))
+  {
+    return;
+  }
+  if (in.Vertices.empty())
+  {
+    finish();
+    return;
+  }
+  vtkShaderProgram* program = in.ReadyProgram(this, frame);
+  if (!program)
+  {
+    return;
+  }
+  in.SetUniforms(this, program, renderer, property, frame);
+  in.Composite(this, renderer, program, frame);
+  finish();
 }
 
 //------------------------------------------------------------------------------
