@@ -360,6 +360,26 @@ def test_shading_agrees_with_the_cpu_ray_caster(bcc):
     assert psnr(rgb, reference) > 28.0
 
 
+@pytest.mark.parametrize("render_mode, threshold", [("composite", 38.0), ("mip", 36.0),
+                                                     ("minip", 36.0), ("additive", 45.0),
+                                                     ("shaded", 25.0), ("isosurface", 20.0)])
+def test_cartesian_data_follows_vtk_gpu_ray_cast_conventions(cc, render_mode, threshold):
+    """On CC data, at the same sample distance, against vtkGPUVolumeRayCastMapper: opacity
+    correction, MIP / MinIP classification and the additive sum follow VTK's conventions
+    (measured 41.4, 39.5, 39.1, 55.6 dB); shading and iso-surfaces differ in the gradient and
+    the hit position (28.1, 23.3 dB)."""
+    from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkOpenGLGPUVolumeRayCastMapper
+    prop = render_mode_property(render_mode)
+    step = cc.GetSpacing()[0] / 2
+    ours = Scene(cc, prop, mapper=slicer("3d", render_mode, spacing=step)).rgb()
+    stock = vtkOpenGLGPUVolumeRayCastMapper()
+    stock.SetAutoAdjustSampleDistances(0)
+    stock.SetSampleDistance(step)
+    stock.SetBlendMode(slicer("3d", render_mode).GetBlendMode())
+    theirs = Scene(cc, prop, mapper=stock).rgb()
+    assert psnr(ours, theirs) > threshold
+
+
 # ---- regression images -------------------------------------------------------------------
 
 @pytest.mark.parametrize("render_mode", RENDER_MODES)
