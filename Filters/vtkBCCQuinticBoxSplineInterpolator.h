@@ -96,7 +96,6 @@ public:
    */
   bool GetCoefficients(const int extent[6], vtkFloatArray* coefficients);
 
-  const char* GetSchemeName() override { return "quintic-box-spline"; }
   bool GetIsInterpolating() override { return this->Prefilter == INTERPOLATING; }
   bool GetHasLinearPrecision() override { return true; }
   /**

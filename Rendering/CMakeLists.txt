@@ -18,7 +18,8 @@ list(SORT classes)
 include("${VTK_DIR}/vtkEncodeString.cmake")
 set(shader_sources)
 set(shader_headers)
-foreach (shader IN ITEMS vtkBCCProjectedTetrahedraVS vtkBCCProjectedTetrahedraFS
+foreach (shader IN ITEMS
+    vtkBCCProjectedTetrahedraVS vtkBCCProjectedTetrahedraFS vtkBCCProjectedTetrahedraLights
     vtkBCCLatticeSampling vtkBCCReconstructionThesis vtkBCCReconstructionCosine
     vtkBCCReconstructionBoxSpline vtkBCCGPURayCastGradient
     vtkBCCLatticeUniforms vtkBCCTextureSlicingVS vtkBCCTextureSlicingFS vtkBCCTextureSlicingResolveFS)
@@ -36,4 +37,4 @@ vtk_module_add_module(BCC::Rendering
   NOWRAP_CLASSES ${nowrap_classes}
   PRIVATE_CLASSES ${private_classes}
   SOURCES ${shader_sources}
-  PRIVATE_HEADERS ${shader_headers} bccCellProjection.h bccPreIntegration.h bccFanEmitter.h)
+  PRIVATE_HEADERS ${shader_headers})

@@ -329,6 +329,33 @@ struct vtkBCCRayCastMapper::Internals
   std::string InitializedGradientArray;
   vtkMTimeType InitializedGradientTime = 0;
 
+  // The input with the mapped scalars active (when they are not the active ones).
+  vtkSmartPointer<vtkImageData> MappedInput;
+  vtkImageData* MappedInputSource = nullptr;
+  vtkDataArray* MappedScalars = nullptr;
+  vtkMTimeType MappedInputTime = 0;
+
+  /** `image`, or a shallow copy of it whose active point scalars are `scalars`. */
+  vtkImageData* WithActiveScalars(vtkImageData* image, vtkDataArray* scalars)
+  {
+    if (!scalars || scalars == image->GetPointData()->GetScalars())
+    {
+      return image;
+    }
+    const vtkMTimeType time = std::max(image->GetMTime(), scalars->GetMTime());
+    if (!this->MappedInput || this->MappedInputSource != image || this->MappedScalars != scalars ||
+      this->MappedInputTime < time)
+    {
+      this->MappedInput.TakeReference(image->NewInstance());
+      this->MappedInput->ShallowCopy(image);
+      this->MappedInput->GetPointData()->SetScalars(scalars);
+      this->MappedInputSource = image;
+      this->MappedScalars = scalars;
+      this->MappedInputTime = time;
+    }
+    return this->MappedInput;
+  }
+
   std::vector<LightSource> Lights; // of the frame being cast, data coordinates
   std::vector<float> Image;
   std::vector<unsigned char> DisplayImage;
@@ -413,23 +440,19 @@ void vtkBCCRayCastMapper::ReleaseGraphicsResources(vtkWindow* window)
 
 //------------------------------------------------------------------------------
 // Everything shared by Render() and RenderToImage() once the input is
-// prepared: validates the property, prepares the field, the tables and the
+// prepared and the image size checked (positive): validates the property, prepares the field, the tables and the
 // rays' geometry, casts the rays and writes premultiplied RGBA (4 floats per
 // pixel, rows upwards).
-// `dataToNDC` maps data coordinates to normalized device coordinates,
+// `scalars` are the mapper's scalars (reconstructed in place of the active
+// ones), `dataToNDC` maps data coordinates to normalized device coordinates,
 // `viewDirection` and the lights (Internal->Lights) are in data coordinates.
-bool vtkBCCRayCastMapper::CastRays(vtkImageData* image, vtkVolumeProperty* property,
-  vtkMatrix4x4* dataToNDC, const double viewDirection[3], int width, int height,
-  bool texelCentresSpanViewport, float* rgba)
+bool vtkBCCRayCastMapper::CastRays(vtkImageData* image, vtkDataArray* scalars,
+  vtkVolumeProperty* property, vtkMatrix4x4* dataToNDC, const double viewDirection[3], int width,
+  int height, bool texelCentresSpanViewport, float* rgba)
 {
   if (!property)
   {
     vtkErrorMacro("The ray caster needs a vtkVolumeProperty.");
-    return false;
-  }
-  if (width <= 0 || height <= 0)
-  {
-    vtkErrorMacro("The image size must be positive, got " << width << " x " << height << ".");
     return false;
   }
   Frame frame;
@@ -526,7 +549,8 @@ bool vtkBCCRayCastMapper::CastRays(vtkImageData* image, vtkVolumeProperty* prope
   vtkBCCInterpolator* interpolator = nullptr;
   if (!this->AnalyticField)
   {
-    interpolator = this->PrepareInterpolator(image, viewDirection, frame.NeedsGradient());
+    interpolator = this->PrepareInterpolator(
+      this->Internal->WithActiveScalars(image, scalars), viewDirection, frame.NeedsGradient());
     if (!interpolator)
     {
       return false;
@@ -781,7 +805,7 @@ vtkBCCInterpolator* vtkBCCRayCastMapper::PrepareInterpolator(
       for (int c = 0; c < 3; ++c)
       {
         vtkSmartPointer<vtkBCCInterpolator>& component = internal.GradientInterpolators[c];
-        component.TakeReference(interpolator->NewInstance());
+        component.TakeReference(vtkBCCInterpolatorFactory::NewLike(interpolator));
         component->SetOutOfDomainPolicy(interpolator->GetOutOfDomainPolicy());
         component->SetOutOfDomainValue(interpolator->GetOutOfDomainValue());
         component->SetComponent(c);
@@ -844,7 +868,7 @@ vtkImageData* vtkBCCRayCastMapper::RenderToImage(
   rgba->SetName("RGBA");
   rgba->SetNumberOfComponents(4);
   rgba->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
-  if (!this->CastRays(input.Image, property, dataToNDC, viewDirection, width, height, false,
+  if (!this->CastRays(input.Image, input.Scalars, property, dataToNDC, viewDirection, width, height, false,
         rgba->GetPointer(0)))
   {
     return nullptr;
@@ -893,7 +917,7 @@ void vtkBCCRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
 
   std::vector<float>& image = this->Internal->Image;
   image.resize(static_cast<size_t>(4) * width * height);
-  if (!this->CastRays(input.Image, volume->GetProperty(), dataToNDC, viewDirection, width, height,
+  if (!this->CastRays(input.Image, input.Scalars, volume->GetProperty(), dataToNDC, viewDirection, width, height,
         true, image.data()))
   {
     return;

@@ -1,5 +1,5 @@
 // vtkBCCQuinticBoxSplineInterpolator with the INTERPOLATING prefilter
-// (Filters/bccBoxSplinePrefilter.h): the default, reproduces every sample
+// (Core/bccBoxSplinePrefilter.h): the default, reproduces every sample
 // (boundary ones included), reproduces linear fields everywhere and cubics
 // in the interior, the
 // out-of-domain policy beyond the sample bounds, prefilter switching, a
@@ -252,7 +252,7 @@ int TestBCCBoxSplinePrefilter(int, char*[])
       vtkNew<vtkBCCQuinticBoxSplineInterpolator> interpolating, quasi;
       quasi->SetPrefilterToQuasiInterpolation();
       vtkNew<vtkBCCCartesianInterpolator> cc;
-      cc->SetMethodToCubicBSpline();
+      cc->SetInterpolationModeToCubicBSpline();
       BCC_CHECK(interpolating->Initialize(bccVolume) && quasi->Initialize(bccVolume) &&
         cc->Initialize(ccVolume));
       const double ri = RMS(interpolating, field, 2.5 * T, n);

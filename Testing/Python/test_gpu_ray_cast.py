@@ -26,7 +26,7 @@ import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
 from conftest import DATA
 
 SIZE = 160
-SCHEMES = ["alternative-sheared-trilinear", "nearest", "barycentric", "trilinear-2",
+SCHEMES = ["alternating-sheared-trilinear", "nearest", "barycentric", "trilinear-2",
            "cosine-bspline", "quintic-box-spline"]
 _WINDOWS = []
 
@@ -194,7 +194,7 @@ def test_the_lattice_reading_beats_the_cartesian_reading(bcc):
     stock.SetAutoAdjustSampleDistances(0)
     stock.SetSampleDistance(step)
     stock_rgb = Scene(cartesian, prop, mapper=stock).rgb()
-    truth = ray_cast(bcc, prop, camera, "alternative-sheared-trilinear", step)
+    truth = ray_cast(bcc, prop, camera, "barycentric", step)
     assert psnr(ours_rgb, truth) > psnr(stock_rgb, truth) + 3.0
 
 
@@ -363,3 +363,189 @@ def test_cartesian_input_renders_as_the_superclass():
     ours = Scene(cc, prop).rgb()
     stock = Scene(cc, prop, mapper=vtkOpenGLGPUVolumeRayCastMapper()).rgb()
     assert np.array_equal(ours, stock)
+
+
+def test_odd_first_plane_keeps_its_parity(bcc):
+    """A piece starting at plane k = 1 (VTK rebases extents to 0): the first plane stays an odd
+    (secondary) plane. Against the CPU ray caster on the same piece, and a copy whose
+    extent is renumbered from 0 (parity lost) that must look different."""
+    dims = bcc.GetDimensions()
+    values = vtk_to_numpy(bcc.GetPointData().GetScalars()).reshape(dims[2], dims[1], dims[0])
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+
+    def piece(first_k):
+        image = vtkImageData()
+        image.SetExtent(0, dims[0] - 1, 0, dims[1] - 1, first_k, first_k + dims[2] - 2)
+        origin = list(bcc.GetOrigin())
+        origin[2] += (1 - first_k) * bcc.GetSpacing()[2]  # plane 1 of the volume at its place
+        image.SetOrigin(origin)
+        image.SetSpacing(bcc.GetSpacing())
+        array = numpy_to_vtk(values[1:].ravel().copy(), deep=1)
+        array.SetName("values")
+        image.GetPointData().SetScalars(array)
+        vtkbcc.vtkBCCImageData.AddLatticeDescription(image)
+        return image
+
+    prop = transfer_function()
+    odd, renumbered = piece(1), piece(0)
+    # Above plane 2 the piece reconstructs what the whole volume does there.
+    z = bcc.GetOrigin()[2] + 2 * bcc.GetSpacing()[2]
+    images = []
+    for data in (bcc, odd, renumbered):
+        scene = Scene(data, prop)
+        scene.mapper.CroppingOn()
+        scene.mapper.SetCroppingRegionPlanes(-2, 2, -2, 2, z, 2)
+        scene.mapper.SetCroppingRegionFlagsToSubVolume()
+        images.append(scene.rgb())
+    whole, gpu, wrong = images
+    assert psnr(gpu, whole) > 50.0
+    assert psnr(wrong, whole) < 45.0
+
+
+def test_gradient_opacity_agrees_with_the_cpu_ray_caster(bcc):
+    """VTK's gradient opacity on the scheme's exact gradient changes the image as the CPU ray
+    caster's gradient opacity on the same scheme does. vtkBCCRayCastMapper applies the
+    function to |grad f| (data units per world unit); VTK's GPU ray caster, as on Cartesian
+    data, to |grad f| times the mean cell spacing."""
+    scene = Scene(bcc, transfer_function())
+    without = scene.rgb()
+    mean_spacing = float(np.mean(bcc.GetSpacing()))
+    cpu_gradient = vtkPiecewiseFunction()
+    gpu_gradient = vtkPiecewiseFunction()
+    for g, a in ((0.0, 0.0), (2.0, 0.2), (6.0, 1.0), (1000.0, 1.0)):
+        cpu_gradient.AddPoint(g, a)
+        gpu_gradient.AddPoint(g * mean_spacing, a)
+    weighted = transfer_function()
+    weighted.SetGradientOpacity(gpu_gradient)
+    gpu = Scene(bcc, weighted)
+    with_gradient = gpu.rgb()
+    cpu_prop = transfer_function()
+    cpu_prop.SetGradientOpacity(cpu_gradient)
+    truth = ray_cast(bcc, cpu_prop, gpu.renderer.GetActiveCamera(), "barycentric",
+                     gpu.mapper.GetLastSampleDistance())
+    assert psnr(with_gradient, without) < 30.0
+    assert psnr(with_gradient, truth) > 33.0
+    assert psnr(with_gradient, truth) > psnr(without, truth) + 6.0
+
+
+def test_two_dimensional_transfer_function(bcc):
+    """TF_2D through the scheme's gradient: a table constant along the gradient axis gives
+    the 1D image; one that hides low gradients changes it."""
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    prop = transfer_function()
+    reference = Scene(bcc, prop).rgb()
+    colour, alpha = prop.GetRGBTransferFunction(), prop.GetScalarOpacity()
+    lo, hi = bcc.GetPointData().GetScalars().GetRange()
+    width, height = 128, 16
+    values = lo + (hi - lo) * (np.arange(width) + 0.5) / width
+    row = np.array([list(colour.GetColor(v)) + [alpha.GetValue(v)] for v in values], np.float32)
+
+    def table(gradient_weight):
+        cells = np.repeat(row[None, :, :], height, axis=0)
+        cells[..., 3] *= gradient_weight[:, None]
+        image = vtkImageData()
+        image.SetDimensions(width, height, 1)
+        array = numpy_to_vtk(cells.reshape(-1, 4).copy(), deep=1)
+        image.GetPointData().SetScalars(array)
+        return image
+
+    flat = transfer_function()
+    flat.SetTransferFunctionMode(vtkVolumeProperty.TF_2D)
+    flat.SetTransferFunction2D(table(np.ones(height, np.float32)))
+    flat_rgb = Scene(bcc, flat).rgb()
+    steep = transfer_function()
+    steep.SetTransferFunctionMode(vtkVolumeProperty.TF_2D)
+    steep.SetTransferFunction2D(table(np.linspace(0.0, 1.0, height, dtype=np.float32) ** 2))
+    steep_rgb = Scene(bcc, steep).rgb()
+    assert psnr(flat_rgb, reference) > 28.0  # the 128-texel table against VTK's 1D tables
+    assert psnr(steep_rgb, reference) < psnr(flat_rgb, reference) - 5.0
+
+
+def test_jittering_and_picking(bcc):
+    from vtkmodules.vtkCommonDataModel import vtkDataObject
+    from vtkmodules.vtkRenderingCore import vtkHardwareSelector
+    prop = transfer_function(opacity=1.0)
+    scene = Scene(bcc, prop)
+    plain = scene.rgb()
+    scene.mapper.SetUseJittering(1)
+    jittered = scene.rgb()
+    assert np.isfinite(jittered).all()
+    assert 30.0 < psnr(jittered, plain) < math.inf
+    # Hardware selection finds the volume where it is drawn and nothing beside it.
+    selector = vtkHardwareSelector()
+    selector.SetRenderer(scene.renderer)
+    selector.SetFieldAssociation(vtkDataObject.FIELD_ASSOCIATION_CELLS)
+    selector.SetArea(SIZE // 2 - 5, SIZE // 2 - 5, SIZE // 2 + 5, SIZE // 2 + 5)
+    hit = selector.Select()
+    assert hit.GetNumberOfNodes() == 1
+    assert hit.GetNode(0).GetProperties().Get(hit.GetNode(0).PROP()) is scene.volume
+    selector.SetArea(0, 0, 4, 4)
+    assert selector.Select().GetNumberOfNodes() == 0
+
+
+def _feature_scene(bcc, feature):
+    """A 200-pixel scene of the BCC volume with one VTK feature switched on."""
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    prop = transfer_function(opacity=0.8, shade=feature in ("gradient-opacity", "geometry"))
+    if feature == "gradient-opacity":
+        gradient = vtkPiecewiseFunction()
+        gradient.AddPoint(0.0, 0.0)
+        gradient.AddPoint(0.15, 1.0)
+        prop.SetGradientOpacity(gradient)
+    if feature == "tf2d":
+        lo, hi = bcc.GetPointData().GetScalars().GetRange()
+        values = lo + (hi - lo) * (np.arange(64) + 0.5) / 64
+        colour, alpha = prop.GetRGBTransferFunction(), prop.GetScalarOpacity()
+        row = np.array([list(colour.GetColor(v)) + [alpha.GetValue(v)] for v in values], np.float32)
+        cells = np.repeat(row[None], 16, axis=0)
+        cells[..., 3] *= np.linspace(1.0, 0.0, 16, dtype=np.float32)[:, None]
+        table = vtkImageData()
+        table.SetDimensions(64, 16, 1)
+        table.GetPointData().SetScalars(numpy_to_vtk(cells.reshape(-1, 4).copy(), deep=1))
+        prop.SetTransferFunctionMode(vtkVolumeProperty.TF_2D)
+        prop.SetTransferFunction2D(table)
+    scene = Scene(bcc, prop, size=200)
+    mapper = scene.mapper
+    if feature == "cropping":
+        mapper.CroppingOn()
+        mapper.SetCroppingRegionPlanes(-0.5, 0.5, -0.5, 0.5, -0.5, 0.5)
+        mapper.SetCroppingRegionFlagsToInvertedCross()
+    elif feature == "clipping":
+        plane = vtkPlane()
+        plane.SetOrigin(0.2, 0.0, 0.0)
+        plane.SetNormal(-1.0, -0.5, 0.3)
+        mapper.AddClippingPlane(plane)
+    elif feature == "jitter":
+        mapper.SetUseJittering(1)
+    elif feature == "geometry":
+        sphere = vtkSphereSource()
+        sphere.SetRadius(0.5)
+        sphere.SetThetaResolution(48)
+        sphere.SetPhiResolution(48)
+        sphere_mapper = vtkPolyDataMapper()
+        sphere_mapper.SetInputConnection(sphere.GetOutputPort())
+        actor = vtkActor()
+        actor.SetMapper(sphere_mapper)
+        actor.GetProperty().SetColor(1.0, 0.9, 0.2)
+        scene.renderer.AddActor(actor)
+    elif feature == "perspective":
+        scene.renderer.GetActiveCamera().SetParallelProjection(0)
+        scene.renderer.GetActiveCamera().SetViewAngle(40.0)
+    return scene
+
+
+FEATURES = ["gradient-opacity", "tf2d", "cropping", "clipping", "jitter", "geometry", "perspective"]
+
+
+@pytest.mark.parametrize("feature", FEATURES)
+def test_regression_image_of_each_vtk_feature(bcc, tmp_path, feature):
+    _feature_scene(bcc, feature).regression("test_gpu_ray_cast_%s.png" % feature, tmp_path)
+
+
+def test_vtk_features_change_the_image(bcc):
+    """The feature baselines can fail: each feature's image differs from the plain one."""
+    plain = Scene(bcc, transfer_function(opacity=0.8), size=200).rgb()
+    for feature in FEATURES:
+        rgb = _feature_scene(bcc, feature).rgb()
+        assert np.isfinite(rgb).all()
+        assert psnr(rgb, plain) < 40.0, feature
