@@ -39,13 +39,83 @@
           <Entry value="0" text="GPU Ray Casting" />
           <Entry value="1" text="Projected Tetrahedra" />
           <Entry value="2" text="CPU Ray Casting" />
+          <Entry value="3" text="Texture Slicing" />
         </EnumerationDomain>
         <Documentation>
           The mapper drawing the volume. GPU Ray Casting (default): VTK's
           GPU ray caster reconstructing the BCC lattice per sample with the
           Scheme below. Projected Tetrahedra: the lattice's tetrahedra
           composited with the optical models below. CPU Ray Casting: the
-          reference ray caster (any scheme; seconds per frame).
+          reference ray caster (any scheme; seconds per frame). Texture
+          Slicing: textured slices blended back to front (thesis chapter 4),
+          3D view-aligned slices reconstructing with the Scheme, or 2D
+          axis-aligned stacks (the Slicing properties below).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="SlicingMode"
+                         command="SetSlicingMode"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="3D (view-aligned)" />
+          <Entry value="1" text="2D (axis-aligned stacks)" />
+        </EnumerationDomain>
+        <Documentation>
+          Texture Slicing: 3D view-aligned slices through one 3D texture
+          (per-fragment reconstruction with the Scheme), or the three 2D
+          stacks of the lattice's plane families (built when a view needs
+          one).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="SlicingClassification"
+                         command="SetSlicingClassification"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Post-Classification" />
+          <Entry value="1" text="Pre-Classification" />
+          <Entry value="2" text="Pre-Integrated Slabs" />
+        </EnumerationDomain>
+        <Documentation>
+          Texture Slicing: where the transfer function is applied
+          (pre-integrated slabs between adjacent slices: thesis 4.4).
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="SliceSpacing"
+                            command="SetSliceSpacing"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Texture Slicing: distance between slices in data units; 0 for the
+          lattice's default (the equivalent Cartesian spacing T/sqrt(2) in 3D,
+          the plane spacing in 2D). In 2D mode used with Multi-Texture
+          Blending only.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="MultiTextureBlending"
+                         command="SetMultiTextureBlending"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Texture Slicing, 2D mode: intermediate slices blend the two
+          neighbouring planes (thesis 4.3).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="ToneShading"
+                         command="SetToneShading"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Texture Slicing: Gooch tone shading instead of Phong when Shade is
+          on.
         </Documentation>
       </IntVectorProperty>
 
@@ -286,6 +356,11 @@
             <Property name="Mapper" />
             <Property name="Scheme" />
             <Property name="GPUGradientSource" />
+            <Property name="SlicingMode" />
+            <Property name="SlicingClassification" />
+            <Property name="SliceSpacing" />
+            <Property name="MultiTextureBlending" />
+            <Property name="ToneShading" />
             <Property name="OpticalModel" />
             <Property name="ShadingModel" />
             <Property name="VisibilityOrder" />

@@ -6,6 +6,7 @@
 #include "vtkBCCInterpolatorFactory.h"
 #include "vtkBCCProjectedTetrahedraMapper.h"
 #include "vtkBCCRayCastMapper.h"
+#include "vtkBCCTextureSlicingMapper.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkImageData.h"
@@ -67,6 +68,55 @@ vtkBCCRayCastMapper* vtkBCCVolumeRepresentation::GetCPUMapper()
 }
 
 //------------------------------------------------------------------------------
+vtkBCCTextureSlicingMapper* vtkBCCVolumeRepresentation::GetSlicingMapper()
+{
+  if (!this->TextureSlicing)
+  {
+    this->TextureSlicing = vtkSmartPointer<vtkBCCTextureSlicingMapper>::New();
+    if (this->Scheme >= 0)
+    {
+      this->TextureSlicing->SetScheme(this->Scheme);
+    }
+  }
+  return this->TextureSlicing;
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCVolumeRepresentation::SetSlicingMode(int mode)
+{
+  this->GetSlicingMapper()->SetMode(mode);
+  this->MarkModified();
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCVolumeRepresentation::SetSlicingClassification(int classification)
+{
+  this->GetSlicingMapper()->SetClassification(classification);
+  this->MarkModified();
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCVolumeRepresentation::SetSliceSpacing(double spacing)
+{
+  this->GetSlicingMapper()->SetSliceSpacing(spacing);
+  this->MarkModified();
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCVolumeRepresentation::SetMultiTextureBlending(int on)
+{
+  this->GetSlicingMapper()->SetMultiTextureBlending(on);
+  this->MarkModified();
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCVolumeRepresentation::SetToneShading(int on)
+{
+  this->GetSlicingMapper()->SetToneShading(on);
+  this->MarkModified();
+}
+
+//------------------------------------------------------------------------------
 void vtkBCCVolumeRepresentation::SetMapperType(int type)
 {
   if (type == this->MapperType && this->VolumeMapper)
@@ -85,9 +135,12 @@ void vtkBCCVolumeRepresentation::SetMapperType(int type)
     case CPU_RAY_CAST:
       next = this->GetCPUMapper();
       break;
+    case TEXTURE_SLICING:
+      next = this->GetSlicingMapper();
+      break;
     default:
       vtkErrorMacro("Unknown mapper type " << type << " (0 GPU ray casting, 1 projected "
-                                         "tetrahedra, 2 CPU ray casting).");
+                                         "tetrahedra, 2 CPU ray casting, 3 texture slicing).");
       return;
   }
   // Keep what ParaView forwarded to the previous mapper.
@@ -111,6 +164,10 @@ void vtkBCCVolumeRepresentation::SetScheme(int scheme)
   if (this->GPURayCast)
   {
     this->GPURayCast->SetScheme(scheme);
+  }
+  if (this->TextureSlicing)
+  {
+    this->TextureSlicing->SetScheme(scheme);
   }
   if (this->CPURayCast)
   {
@@ -249,6 +306,8 @@ double vtkBCCVolumeRepresentation::GetLastRenderTime()
       return this->GetBCCMapper()->GetLastRenderTime();
     case GPU_RAY_CAST:
       return this->GetGPUMapper()->GetTimeToDraw();
+    case TEXTURE_SLICING:
+      return this->GetSlicingMapper()->GetLastRenderTime();
     default:
       return this->GetCPUMapper()->GetTimeToDraw();
   }

@@ -7,8 +7,9 @@
  * chosen by MapperType: GPU_RAY_CAST (default, vtkBCCGPURayCastMapper: VTK's
  * GPU ray caster sampling the BCC reconstruction, with all of its blend
  * modes, cropping and 2D transfer functions), PROJECTED_TETRAHEDRA
- * (vtkBCCProjectedTetrahedraMapper) or CPU_RAY_CAST (vtkBCCRayCastMapper,
- * the reference). Switching keeps the vtkVolumeMapper settings ParaView
+ * (vtkBCCProjectedTetrahedraMapper), CPU_RAY_CAST (vtkBCCRayCastMapper,
+ * the reference) or TEXTURE_SLICING (vtkBCCTextureSlicingMapper: 3D or 2D
+ * texture slicing, thesis chapter 4). Switching keeps the vtkVolumeMapper settings ParaView
  * forwarded (blend mode, cropping). Everything else is ParaView's: the colour
  * array, the colour and opacity transfer functions (the LookupTable and
  * ScalarOpacityFunction that ParaView's colour-map editor edits),
@@ -45,6 +46,7 @@
 class vtkBCCGPURayCastMapper;
 class vtkBCCProjectedTetrahedraMapper;
 class vtkBCCRayCastMapper;
+class vtkBCCTextureSlicingMapper;
 
 class VTKBCCPARAVIEWRENDERING_EXPORT vtkBCCVolumeRepresentation
   : public vtkImageVolumeRepresentation
@@ -58,7 +60,8 @@ public:
   {
     GPU_RAY_CAST = 0,
     PROJECTED_TETRAHEDRA = 1,
-    CPU_RAY_CAST = 2
+    CPU_RAY_CAST = 2,
+    TEXTURE_SLICING = 3
   };
 
   ///@{
@@ -76,6 +79,19 @@ public:
   void SetScheme(int scheme);
   /** Gradient source of the GPU ray caster (vtkBCCGPURayCastMapper::GradientSources). */
   void SetGPUGradientSource(int source);
+  ///@}
+
+  ///@{
+  /**
+   * Forwarded to vtkBCCTextureSlicingMapper (Mode, Classification,
+   * SliceSpacing, MultiTextureBlending, ToneShading; see there). The Scheme
+   * above reaches its 3D mode too.
+   */
+  void SetSlicingMode(int mode);
+  void SetSlicingClassification(int classification);
+  void SetSliceSpacing(double spacing);
+  void SetMultiTextureBlending(int on);
+  void SetToneShading(int on);
   ///@}
 
   ///@{
@@ -98,6 +114,7 @@ public:
   vtkBCCProjectedTetrahedraMapper* GetBCCMapper();
   vtkBCCGPURayCastMapper* GetGPUMapper();
   vtkBCCRayCastMapper* GetCPUMapper();
+  vtkBCCTextureSlicingMapper* GetSlicingMapper();
   ///@}
 
   ///@{
@@ -127,6 +144,7 @@ private:
   vtkSmartPointer<vtkBCCProjectedTetrahedraMapper> ProjectedTetrahedra;
   vtkSmartPointer<vtkBCCGPURayCastMapper> GPURayCast;
   vtkSmartPointer<vtkBCCRayCastMapper> CPURayCast;
+  vtkSmartPointer<vtkBCCTextureSlicingMapper> TextureSlicing;
 
   vtkBCCVolumeRepresentation(const vtkBCCVolumeRepresentation&) = delete;
   void operator=(const vtkBCCVolumeRepresentation&) = delete;

@@ -235,9 +235,23 @@ def exercise(source, label, bcc, expected_tetrahedra):
         # through vtkSmartVolumeMapper, which picks its own sample distance: 30 dB here).
         check(psnr(gpu, stock) > 27.0, "Cartesian, GPU: close to ParaView's 'Volume' "
               "(PSNR %.1f dB > 27)" % psnr(gpu, stock))
+    # Texture slicing (thesis chapter 4), 3D and 2D, against the GPU ray caster.
+    rep.Mapper = "Texture Slicing"
+    sliced = screenshot(view, "TestBCCVolumeRepresentation-%s-slicing" % label)
+    check(coverage(sliced) > MIN_COVERAGE and psnr(sliced, gpu) > 25.0,
+          "%s, texture slicing 3D: drawn (%.1f%%) and close to GPU ray casting (PSNR %.1f dB > 25)"
+          % (label, 100 * coverage(sliced), psnr(sliced, gpu)))
+    rep.SlicingMode = "2D (axis-aligned stacks)"
+    sliced2d = screenshot(view, "TestBCCVolumeRepresentation-%s-slicing-2D" % label)
+    rep.SlicingMode = "3D (view-aligned)"
+    check(coverage(sliced2d) > MIN_COVERAGE and psnr(sliced2d, gpu) > 22.0,
+          "%s, texture slicing 2D: drawn (%.1f%%) and close to GPU ray casting (PSNR %.1f dB > 22)"
+          % (label, 100 * coverage(sliced2d), psnr(sliced2d, gpu)))
+    check(statistics(rep)["RenderingBCC"] == (1 if bcc else 0),
+          "%s, texture slicing: the data arrived as %s" % (label, "BCC" if bcc else "Cartesian"))
     rep.Mapper = "Projected Tetrahedra"
 
-    images = {"GPU": gpu}
+    images = {"GPU": gpu, "slicing": sliced}
     for model in OPTICAL_MODELS:
         rep.OpticalModel = model
         images[model] = screenshot(view, "TestBCCVolumeRepresentation-%s-%s" % (label, model))
@@ -387,6 +401,17 @@ if not os.path.exists(GPU_BASELINE):
 else:
     value = psnr(bcc_images["GPU"], read_png(GPU_BASELINE))
     check(value > BASELINE_PSNR_DB, "the BCC GPU ray-cast image matches its baseline "
+          "(PSNR %.1f dB > %.0f dB)" % (value, BASELINE_PSNR_DB))
+
+SLICING_BASELINE = os.path.join(DATA_DIR, "Baseline", "TestBCCVolumeRepresentation_Slicing.png")
+shutil.copyfile(os.path.join(TEMP_DIR, "TestBCCVolumeRepresentation-BCC-slicing.png"),
+                os.path.join(TEMP_DIR, "TestBCCVolumeRepresentation_Slicing.png"))
+if not os.path.exists(SLICING_BASELINE):
+    check(False, "baseline %s exists (this run's image: %s/TestBCCVolumeRepresentation_Slicing.png)"
+          % (SLICING_BASELINE, TEMP_DIR))
+else:
+    value = psnr(bcc_images["slicing"], read_png(SLICING_BASELINE))
+    check(value > BASELINE_PSNR_DB, "the BCC texture-slicing image matches its baseline "
           "(PSNR %.1f dB > %.0f dB)" % (value, BASELINE_PSNR_DB))
 
 # Release the view (and its GL resources) while the X connection is alive:
