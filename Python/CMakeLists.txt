@@ -9,7 +9,8 @@ set(bcc_python_files
   benchmarks/harness.py
   benchmarks/projected.py
   benchmarks/reconstruction.py
-  benchmarks/report.py)
+  benchmarks/report.py
+  benchmarks/slicing.py)
 set(bcc_python_build_dir "${CMAKE_BINARY_DIR}/${BCC_PYTHON_SITE_DIR}/vtkbcc")
 set(bcc_python_outputs)
 foreach (file IN LISTS bcc_python_files)

@@ -7,6 +7,7 @@ Subcommands::
     convert IN OUT            resample Cartesian <-> BCC, or change a BCC volume's format
     report                    speed against error of every reconstruction scheme
     projected                 projected tetrahedra: BCC vs stock VTK, CC and ray casting
+    slicing                   texture slicing: BCC vs CC and the GPU ray casters
 
 Exit status: 0 on success, 2 for usage errors (bad options, unknown
 extension, a lattice the output format cannot hold), 1 for failures (missing
@@ -565,6 +566,38 @@ def build_parser():
                            help="skip stock vtkProjectedTetrahedraMapper")
     projected.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
     projected.set_defaults(func=command_projected)
+
+    slicing = sub.add_parser(
+        "slicing", help="texture slicing: BCC against CC and the GPU ray casters",
+        description="Benchmark vtkBCCTextureSlicingMapper (thesis chapter 4) on Fuel, Neghip "
+                    "(BCC 45x45x90 resampled from CC 64^3) and Marschner-Lobb: 3D slicing per "
+                    "scheme and 2D slicing (on the planes, multi-texture blending, "
+                    "pre-integrated) on BCC and CC, shaded 3D, vtkGPUVolumeRayCastMapper on CC "
+                    "and vtkBCCGPURayCastMapper on BCC; median frame times of alternated frames "
+                    "and PSNR against a ground truth; the issue's ratios beside the thesis's "
+                    "Table 7.3. Writes slicing.md, slicing.json and slicing_times.png. Needs an "
+                    "X display (xvfb-run -a). About 4 minutes on 2 shared cores with software "
+                    "OpenGL (--quick under a minute).",
+        epilog="Example: xvfb-run -a %s slicing --quick --out slicing-quick" % PROG)
+    slicing.add_argument("--out", default="slicing-output",
+                         help="output folder (default ./slicing-output)")
+    slicing.add_argument("--data", metavar="DIR",
+                         help="folder with fuel_64x64x64_uint8.nhdr and neghip_64x64x64_uint8.nhdr "
+                              "(default $BCC_DATA_DIR or a Testing/Data found near the package; "
+                              "without one, Marschner-Lobb only)")
+    slicing.add_argument("--quick", action="store_true",
+                         help="256 pixels, 2 frames, the oblique view, data volumes shrunk")
+    slicing.add_argument("--size", type=_positive_int, metavar="PIXELS",
+                         help="window side in pixels (default 512)")
+    slicing.add_argument("--repeats", type=_positive_int, metavar="N",
+                         help="timed frames per view after the first (default 5)")
+    slicing.add_argument("--views", nargs="+", metavar="V",
+                         help="views among oblique, near-axis, near-diagonal (default oblique "
+                              "near-axis)")
+    slicing.add_argument("--volumes", nargs="+", metavar="VOL",
+                         help="volumes among fuel, neghip, marschner-lobb (default all)")
+    slicing.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
+    slicing.set_defaults(func=command_slicing)
     return parser
 
 
@@ -927,6 +960,34 @@ def command_projected(args):
     log = (lambda *_: None) if args.quiet else (lambda text="": print(text, flush=True))
     try:
         bccprojected.run(settings, args.out, log=log, command=command)
+    except bccharness.BenchmarkError as error:
+        raise UsageError(str(error)) from None
+    return EXIT_OK
+
+
+def command_slicing(args):
+    from .benchmarks import slicing as bccslicing
+
+    settings = bccslicing.Settings.quick_settings() if args.quick else bccslicing.Settings()
+    for option in ("size", "repeats"):
+        if getattr(args, option) is not None:
+            setattr(settings, option, getattr(args, option))
+    for option in ("views", "volumes"):
+        if getattr(args, option):
+            setattr(settings, option, tuple(getattr(args, option)))
+    if args.data is not None:
+        if not all(os.path.isfile(os.path.join(args.data, n)) for n in bccslicing.DATA_FILES):
+            raise UsageError("--data %s does not hold %s" % (
+                args.data, " and ".join(bccslicing.DATA_FILES)))
+        settings.data_dir = args.data
+    else:
+        settings.data_dir = bccharness.find_data_dir(bccslicing.DATA_FILES)
+    if not bccharness.have_display():
+        raise UsageError("no X display (DISPLAY is not set): run it under xvfb-run -a")
+    command = " ".join([PROG] + [shlex.quote(a) for a in args.argv])
+    log = (lambda *_: None) if args.quiet else (lambda text="": print(text, flush=True))
+    try:
+        bccslicing.run(settings, args.out, log=log, command=command)
     except bccharness.BenchmarkError as error:
         raise UsageError(str(error)) from None
     return EXIT_OK

@@ -667,3 +667,21 @@ def test_unknown_scheme_name_is_an_error():
         vtkbcc.vtkBCCInterpolatorFactory.QUINTIC_BOX_SPLINE)
     assert not vtkbcc.vtkBCCTextureSlicingMapper.IsSchemeSupported(
         vtkbcc.vtkBCCInterpolatorFactory.SHEARED_TRILINEAR)
+
+
+def test_benchmark_runs_and_reports(tmp_path):
+    """``python3 -m vtkbcc slicing`` in miniature: every ratio and table row, the files."""
+    from vtkbcc.benchmarks import slicing
+    settings = slicing.Settings.quick_settings(size=48, repeats=1, volumes=("marschner-lobb",),
+                                               ml_cc_dims=(16, 16, 16), ml_bcc_dims=(12, 12, 24))
+    lines = []
+    results = slicing.run(settings, str(tmp_path), log=lines.append)
+    assert len(results.table) == len(slicing.METHODS)
+    assert all(ms > 0 for ms, _, _ in results.table.values())
+    assert all(errors == [] for _, _, errors in results.table.values())
+    assert all(value is not None for _, value, _, _ in slicing.ratios(results))
+    assert {p.name for p in tmp_path.iterdir()} >= {"slicing.md", "slicing.json",
+                                                     "slicing_times.png"}
+    assert "BCC 3D sheared / CC 3D slicing" in (tmp_path / "slicing.md").read_text()
+    assert any("estimated" in line for line in lines)
+
