@@ -119,6 +119,18 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="ShearAlongView"
+                         command="SetShearAlongView"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Texture Slicing, 3D mode on BCC volumes: shear planes perpendicular
+          to the principal view axis (a re-laid copy of the samples per axis
+          a view needs; the image pops where the principal axis changes).
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="Scheme"
                          command="SetScheme"
                          number_of_elements="1"
@@ -361,6 +373,7 @@
             <Property name="SliceSpacing" />
             <Property name="MultiTextureBlending" />
             <Property name="ToneShading" />
+            <Property name="ShearAlongView" />
             <Property name="OpticalModel" />
             <Property name="ShadingModel" />
             <Property name="VisibilityOrder" />

@@ -109,6 +109,25 @@ int ComponentsOf(Content c)
   return c == Content::Scalar || c == Content::Coefficients ? 1 : 4;
 }
 
+/**
+ * A 3D texture of the samples: the storage itself (Axes (0, 1, 2)), or a BCC
+ * lattice re-laid so that its z-interleaved storage runs along data axis
+ * Axes[2] (thesis 4.5: shear planes perpendicular to the principal view
+ * axis). Texture axis t reads data axis Axes[t]; Origin and Spacing are the
+ * re-laid lattice's (eq. 1.9 with first parity 0).
+ */
+struct Volume3D
+{
+  vtkSmartPointer<vtkTextureObject> Texture;
+  Content Held = Content::None;
+  vtkMTimeType Time = 0;
+  int Dims[3] = { 0, 0, 0 };
+  int Axes[3] = { 0, 1, 2 };
+  double Origin[3] = { 0, 0, 0 };
+  double Spacing[3] = { 1, 1, 1 };
+  int FirstParity = 0;
+};
+
 /** One 2D stack: a GL 2D texture array of the planes of one axis family. */
 struct Stack
 {
@@ -171,9 +190,7 @@ public:
 
   // ---- OpenGL
   vtkOpenGLRenderWindow* Context = nullptr;
-  vtkSmartPointer<vtkTextureObject> Volume;
-  Content VolumeHeld = Content::None;
-  vtkMTimeType VolumeTime = 0;
+  Volume3D Volumes[3]; // [2]: the storage; [0], [1]: re-laid along x, y (ShearAlongView)
   Stack Stacks[3];
   vtkSmartPointer<vtkTextureObject> TFTexture;
   vtkMTimeType TFUploaded = 0;
@@ -191,6 +208,7 @@ public:
   int LastSlices = 0;
   double LastSpacing = 0.0;
   int LastAxis = -1;
+  int LastShearAxis = -1;
   double LastTime = 0.0;
 
   std::vector<float> Vertices;
@@ -208,9 +226,13 @@ public:
 
   void Release(vtkWindow* window)
   {
-    if (this->Volume)
+    for (Volume3D& v : this->Volumes)
     {
-      this->Volume->ReleaseGraphicsResources(window);
+      if (v.Texture)
+      {
+        v.Texture->ReleaseGraphicsResources(window);
+      }
+      v = Volume3D();
     }
     auto* context = vtkOpenGLRenderWindow::SafeDownCast(window);
     if (context && context == this->Context)
@@ -250,8 +272,6 @@ public:
     {
       this->Framebuffer->ReleaseGraphicsResources(window);
     }
-    this->Volume = nullptr;
-    this->VolumeHeld = Content::None;
     this->TFTexture = this->PreIntegrationTexture = nullptr;
     this->TFUploaded = this->PreIntegrationUploaded = 0;
     this->VBO = this->QuadVBO = nullptr;
@@ -265,10 +285,12 @@ public:
   double ResidentBytes() const
   {
     double bytes = 0.0;
-    if (this->Volume && this->VolumeHeld != Content::None)
+    for (const Volume3D& v : this->Volumes)
     {
-      bytes += 4.0 * ComponentsOf(this->VolumeHeld) * this->Dims[0] * static_cast<double>(this->Dims[1]) *
-        this->Dims[2];
+      if (v.Texture && v.Held != Content::None)
+      {
+        bytes += 4.0 * ComponentsOf(v.Held) * v.Dims[0] * static_cast<double>(v.Dims[1]) * v.Dims[2];
+      }
     }
     for (const Stack& s : this->Stacks)
     {
@@ -292,6 +314,7 @@ public:
     double Normal[3] = { 0, 0, -1 };  // view-aligned slice normal, away from the viewer
     double SliceNormal[3] = { 0, 0, -1 };
     int StackAxis = 2;
+    int VolumeAxis = 2; // 3D: the Volumes[] entry drawn
     double Spacing = 1.0, UnitDistance = 1.0, MaxLength = 1.0;
   };
 
@@ -337,6 +360,14 @@ public:
       }
       s = Stack();
     }
+    for (int axis = 0; axis < 2; ++axis)
+    {
+      if (this->Volumes[axis].Texture)
+      {
+        this->Volumes[axis].Texture->ReleaseGraphicsResources(this->Context);
+      }
+      this->Volumes[axis] = Volume3D();
+    }
     this->StacksStale = false;
   }
   std::vector<vtkTextureObject*> Active; // activated by SetUniforms
@@ -348,7 +379,7 @@ public:
   void Classify();
   bool BuildCoefficients(vtkImageData* image);
   const std::vector<float>& Data(Content content, std::vector<float>& scratch) const;
-  bool UploadVolume(Content content, bool linear);
+  bool UploadVolume(int axis, Content content, bool linear);
   bool UploadStack(int axis, Content content, bool linear);
 };
 
@@ -612,7 +643,7 @@ void SetUpTexture(vtkTextureObject* texture, int components, bool linear)
 }
 
 //------------------------------------------------------------------------------
-bool vtkBCCTextureSlicingMapper::vtkInternals::UploadVolume(Content content, bool linear)
+bool vtkBCCTextureSlicingMapper::vtkInternals::UploadVolume(int axis, Content content, bool linear)
 {
   vtkMTimeType time = this->DataTime;
   if (content == Content::Classified)
@@ -623,30 +654,105 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::UploadVolume(Content content, boo
   {
     time = std::max(time, this->GradientTime);
   }
-  if (content != this->VolumeHeld)
+  Volume3D& v = this->Volumes[axis];
+  if (!v.Texture)
   {
-    this->VolumeTime = 0;
+    v.Texture = vtkSmartPointer<vtkTextureObject>::New();
+    v.Texture->SetContext(this->Context);
   }
-  if (!this->Volume)
-  {
-    this->Volume = vtkSmartPointer<vtkTextureObject>::New();
-    this->Volume->SetContext(this->Context);
-  }
-  SetUpTexture(this->Volume, ComponentsOf(content), linear);
-  if (this->VolumeHeld == content && this->VolumeTime >= time)
+  const int components = ComponentsOf(content);
+  SetUpTexture(v.Texture, components, linear);
+  if (v.Held == content && v.Time >= time)
   {
     return true;
   }
   std::vector<float> scratch;
   const std::vector<float>& data = this->Data(content, scratch);
-  if (!this->Volume->Create3DFromRaw(this->Dims[0], this->Dims[1], this->Dims[2],
-        ComponentsOf(content), VTK_FLOAT, const_cast<float*>(data.data())))
+  const int nx = this->Dims[0], ny = this->Dims[1], nz = this->Dims[2], k0 = this->K0;
+  std::vector<float> relaid;
+  const float* texels = data.data();
+  if (axis == 2)
   {
-    this->VolumeHeld = Content::None;
+    std::copy_n(this->Dims, 3, v.Dims);
+    for (int t = 0; t < 3; ++t)
+    {
+      v.Axes[t] = t;
+      v.Origin[t] = this->First[t];
+      v.Spacing[t] = this->Spacing[t];
+    }
+    v.FirstParity = this->IsBCC ? k0 : 0;
+  }
+  else
+  {
+    // The planes X (spacing s_a / 2) of the axis family become the storage
+    // planes; plane X of parity q holds the samples of the absolute planes
+    // k = q + 2 m (rows m, spacing 2 sz from the even plane below the first)
+    // and the columns along the other horizontal axis b, shifted by q / 2:
+    // the z-interleaved storage of eq. 1.9 with first parity 0. Rows without
+    // a plane of that parity repeat the nearest one (clamp to edge).
+    const int b = 1 - axis;
+    const int na = this->Dims[axis], nb = this->Dims[b];
+    const int rows = (k0 + nz - 1) / 2 + 1;
+    v.Dims[0] = nb;
+    v.Dims[1] = rows;
+    v.Dims[2] = 2 * na;
+    v.Axes[0] = b;
+    v.Axes[1] = 2;
+    v.Axes[2] = axis;
+    v.Origin[0] = this->First[b];
+    v.Origin[1] = this->First[2] - k0 * this->Spacing[2];
+    v.Origin[2] = this->First[axis];
+    v.Spacing[0] = this->Spacing[b];
+    v.Spacing[1] = 2.0 * this->Spacing[2];
+    v.Spacing[2] = 0.5 * this->Spacing[axis];
+    v.FirstParity = 0;
+    relaid.resize(static_cast<std::size_t>(components) * nb * rows * 2 * na);
+    float* out = relaid.data();
+    for (int X = 0; X < 2 * na; ++X)
+    {
+      const int q = X & 1, plane = X >> 1;
+      for (int m = 0; m < rows; ++m)
+      {
+        int k = q + 2 * m - k0; // relative plane
+        if (k < 0)
+        {
+          k += 2;
+        }
+        if (k > nz - 1)
+        {
+          k -= 2;
+        }
+        k = std::min(std::max(k, 0), nz - 1);
+        for (int u = 0; u < nb; ++u)
+        {
+          const int i = axis == 0 ? plane : u, j = axis == 0 ? u : plane;
+          const float* in = &data[components * (i + static_cast<std::size_t>(nx) * (j + static_cast<std::size_t>(ny) * k))];
+          if (content == Content::ScalarGradient)
+          {
+            // The gradient in the re-laid axes (b, z, a).
+            out[0] = in[0];
+            out[1] = in[1 + b];
+            out[2] = in[3];
+            out[3] = in[1 + axis];
+          }
+          else
+          {
+            std::copy_n(in, components, out);
+          }
+          out += components;
+        }
+      }
+    }
+    texels = relaid.data();
+  }
+  if (!v.Texture->Create3DFromRaw(v.Dims[0], v.Dims[1], v.Dims[2], components, VTK_FLOAT,
+        const_cast<float*>(texels)))
+  {
+    v.Held = Content::None;
     return false;
   }
-  this->VolumeHeld = content;
-  this->VolumeTime = time;
+  v.Held = content;
+  v.Time = time;
   return true;
 }
 
@@ -872,6 +978,10 @@ double vtkBCCTextureSlicingMapper::GetLastSliceSpacing()
 int vtkBCCTextureSlicingMapper::GetLastStackAxis()
 {
   return this->Internals->LastAxis;
+}
+int vtkBCCTextureSlicingMapper::GetLastShearAxis()
+{
+  return this->Internals->LastShearAxis;
 }
 double vtkBCCTextureSlicingMapper::GetLastRenderTime()
 {
@@ -1406,13 +1516,15 @@ void vtkBCCTextureSlicingMapper::vtkInternals::SetUniforms(vtkBCCTextureSlicingM
   };
   // The reconstruction library's lattice (vtkBCCLatticeUniforms.glsl): the
   // texture coordinate handed to it is the data position.
-  const double scale[3] = { 1.0 / this->Spacing[0], 1.0 / this->Spacing[1], 1.0 / this->Spacing[2] };
-  const double offset[3] = { -this->First[0] * scale[0], -this->First[1] * scale[1],
-    -this->First[2] * scale[2] };
-  const double doubled[3] = { 0.5 * this->Spacing[0], 0.5 * this->Spacing[1], this->Spacing[2] };
+  const Volume3D& v = this->Volumes[frame.VolumeAxis];
+  const double scale[3] = { 1.0 / v.Spacing[0], 1.0 / v.Spacing[1], 1.0 / v.Spacing[2] };
+  const double offset[3] = { -v.Origin[0] * scale[0], -v.Origin[1] * scale[1],
+    -v.Origin[2] * scale[2] };
+  const double doubled[3] = { 0.5 * v.Spacing[0], 0.5 * v.Spacing[1], v.Spacing[2] };
   set3("bccIndexScale", scale);
   set3("bccIndexOffset", offset);
-  program->SetUniformi("bccFirstParity", frame.BCC ? this->K0 : 0);
+  program->SetUniformi("bccFirstParity", v.FirstParity);
+  program->SetUniform1iv("bccAxes", 3, v.Axes);
   set3("bccDoubledSpacing", doubled);
   program->SetUniformf("bccCosineLambda", 1.0f);
   // The frame.
@@ -1434,7 +1546,7 @@ void vtkBCCTextureSlicingMapper::vtkInternals::SetUniforms(vtkBCCTextureSlicingM
   activate(this->TFTexture, "transferFunction");
   if (self->Mode == MODE_3D)
   {
-    activate(this->Volume, "bccVolume");
+    activate(this->Volumes[frame.VolumeAxis].Texture, "bccVolume");
   }
   else
   {
@@ -1691,6 +1803,7 @@ void vtkBCCTextureSlicingMapper::Render(vtkRenderer* renderer, vtkVolume* volume
   vtkInternals& in = *this->Internals;
   in.LastSlices = 0;
   in.LastAxis = -1;
+  in.LastShearAxis = -1;
   in.Vertices.clear();
   auto finish = [&]() {
     timer->StopTimer();
@@ -1735,7 +1848,9 @@ void vtkBCCTextureSlicingMapper::Render(vtkRenderer* renderer, vtkVolume* volume
   const bool linear = !frame.Nearest;
   if (this->Mode == MODE_3D)
   {
-    if (!in.UploadVolume(frame.Texture, linear))
+    frame.VolumeAxis = frame.BCC && this->ShearAlongView ? frame.StackAxis : 2;
+    in.LastShearAxis = frame.VolumeAxis;
+    if (!in.UploadVolume(frame.VolumeAxis, frame.Texture, linear))
     {
       vtkErrorMacro("Cannot create the volume texture (out of texture memory?).");
       return;
@@ -1789,6 +1904,7 @@ void vtkBCCTextureSlicingMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SliceSpacing: " << this->SliceSpacing << "\n";
   os << indent << "MultiTextureBlending: " << this->MultiTextureBlending << "\n";
   os << indent << "ToneShading: " << this->ToneShading << "\n";
+  os << indent << "ShearAlongView: " << this->ShearAlongView << "\n";
   os << indent << "GradientSource: " << this->GradientSource << "\n";
   os << indent << "GradientArrayName: " << (this->GradientArrayName ? this->GradientArrayName : "(none)")
      << "\n";

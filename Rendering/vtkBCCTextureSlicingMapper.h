@@ -165,6 +165,21 @@ public:
   ///@}
 
   ///@{
+  /**
+   * 3D mode on BCC volumes: shear planes perpendicular to the principal view
+   * axis (end of thesis 4.5). The storage is z-interleaved, so the inverse
+   * shear (and every scheme's parity rule) runs along z; with this on, views
+   * whose principal axis is x or y draw from a copy of the samples re-laid
+   * as the z-interleaved storage of that axis (built when a view needs it,
+   * resident beside the storage: up to 3x the texture memory), and the image
+   * pops where the principal axis changes. Default off.
+   */
+  vtkSetMacro(ShearAlongView, vtkTypeBool);
+  vtkGetMacro(ShearAlongView, vtkTypeBool);
+  vtkBooleanMacro(ShearAlongView, vtkTypeBool);
+  ///@}
+
+  ///@{
   /** 2D mode: intermediate slices blend adjacent planes (thesis 4.3). Default off. */
   vtkSetMacro(MultiTextureBlending, vtkTypeBool);
   vtkGetMacro(MultiTextureBlending, vtkTypeBool);
@@ -208,6 +223,8 @@ public:
   double GetLastSliceSpacing();
   /** 2D mode: the stack axis (0 x, 1 y, 2 z); -1 in 3D mode or before a frame. */
   int GetLastStackAxis();
+  /** 3D mode: the axis the drawn texture's storage interleaves along (2 unless ShearAlongView). */
+  int GetLastShearAxis();
   /** Wall time of Render() in seconds (CPU side; the GL work may finish later). */
   double GetLastRenderTime();
   ///@}
@@ -232,6 +249,7 @@ protected:
   double SliceSpacing = 0.0;
   vtkTypeBool MultiTextureBlending = 0;
   vtkTypeBool ToneShading = 0;
+  vtkTypeBool ShearAlongView = 0;
   int GradientSource = SCHEME_DERIVATIVE;
   char* GradientArrayName = nullptr;
 

@@ -24,6 +24,21 @@ out vec4 fragOutput0;
 
 #if BCC_SLICING_MODE == 3
 uniform sampler3D bccVolume;
+uniform int bccAxes[3]; // texture axis t reads data axis bccAxes[t] (a re-laid lattice)
+
+/** Data position -> the texture's (re-laid) axes, and a gradient back. */
+vec3 toTexture(vec3 pos)
+{
+  return vec3(pos[bccAxes[0]], pos[bccAxes[1]], pos[bccAxes[2]]);
+}
+vec3 fromTexture(vec3 g)
+{
+  vec3 d;
+  d[bccAxes[0]] = g.x;
+  d[bccAxes[1]] = g.y;
+  d[bccAxes[2]] = g.z;
+  return d;
+}
 #else
 uniform sampler2DArray bccStack;
 uniform int stackAxis;          // the stack's axis (0 x, 1 y, 2 z)
@@ -88,10 +103,14 @@ vec4 sampleVolume(vec3 pos)
 {
 #if BCC_SLICING_MODE == 3
 #if BCC_LATTICE == 1
-  return bccReconstruct(bccVolume, pos);
+  vec4 v = bccReconstruct(bccVolume, toTexture(pos));
 #else
-  return bccIndexTrilinear(bccVolume, bccIndexCoordinates(pos));
+  vec4 v = bccIndexTrilinear(bccVolume, bccIndexCoordinates(toTexture(pos)));
 #endif
+#if BCC_GRADIENT == 1
+  v.yzw = fromTexture(v.yzw);
+#endif
+  return v;
 #else
   float lambda = clamp((pos[stackAxis] - stackPlaneOrigin) / stackPlaneSpacing, 0.0,
     float(stackLayers - 1));
@@ -113,12 +132,12 @@ vec3 gradientAt(vec3 pos)
 #if BCC_GRADIENT == 1 || BCC_SLICING_MODE == 2
   return sampleVolume(pos).yzw;
 #elif BCC_LATTICE == 1
-  return bccReconstructGradient(bccVolume, pos, 0) / bccDoubledSpacing;
+  return fromTexture(bccReconstructGradient(bccVolume, toTexture(pos), 0) / bccDoubledSpacing);
 #else
   float v[8];
   vec3 t;
-  bccIndexCell(bccVolume, bccIndexCoordinates(pos), 0, v, t);
-  return bccTrilinearWithDerivatives(v, t).xyz * bccIndexScale;
+  bccIndexCell(bccVolume, bccIndexCoordinates(toTexture(pos)), 0, v, t);
+  return fromTexture(bccTrilinearWithDerivatives(v, t).xyz * bccIndexScale);
 #endif
 }
 

@@ -117,6 +117,13 @@ void vtkBCCVolumeRepresentation::SetToneShading(int on)
 }
 
 //------------------------------------------------------------------------------
+void vtkBCCVolumeRepresentation::SetShearAlongView(int on)
+{
+  this->GetSlicingMapper()->SetShearAlongView(on);
+  this->MarkModified();
+}
+
+//------------------------------------------------------------------------------
 void vtkBCCVolumeRepresentation::SetMapperType(int type)
 {
   if (type == this->MapperType && this->VolumeMapper)

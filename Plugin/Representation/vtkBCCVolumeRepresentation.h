@@ -84,7 +84,8 @@ public:
   ///@{
   /**
    * Forwarded to vtkBCCTextureSlicingMapper (Mode, Classification,
-   * SliceSpacing, MultiTextureBlending, ToneShading; see there). The Scheme
+   * SliceSpacing, MultiTextureBlending, ToneShading, ShearAlongView; see
+   * there). The Scheme
    * above reaches its 3D mode too.
    */
   void SetSlicingMode(int mode);
@@ -92,6 +93,7 @@ public:
   void SetSliceSpacing(double spacing);
   void SetMultiTextureBlending(int on);
   void SetToneShading(int on);
+  void SetShearAlongView(int on);
   ///@}
 
   ///@{

@@ -380,6 +380,62 @@ def test_cartesian_data_follows_vtk_gpu_ray_cast_conventions(cc, render_mode, th
     assert psnr(ours, theirs) > threshold
 
 
+def _field(field_type, dims=(30, 30, 60)):
+    source = vtkbcc.vtkBCCAnalyticSource()
+    source.SetFieldType(field_type)
+    source.SetLatticeToBCC()
+    source.SetDimensions(*dims)
+    source.Update()
+    return source.GetOutput()
+
+
+def _shear_images(data, direction, shade=False, gradient_texture=False):
+    lo, hi = data.GetPointData().GetScalars().GetRange()
+    prop = transfer_function(ramp=(lo + 0.3 * (hi - lo), lo + 0.8 * (hi - lo)), shade=shade)
+    colour = prop.GetRGBTransferFunction()
+    colour.RemoveAllPoints()
+    colour.AddRGBPoint(lo, 0, 0, 1)
+    colour.AddRGBPoint(hi, 1, 0.5, 0)
+    images, mappers = [], []
+    for on in (False, True):
+        mapper = slicer()
+        if gradient_texture:
+            mapper.SetGradientSource(vtkbcc.vtkBCCTextureSlicingMapper.GRADIENT_TEXTURE)
+        mapper.SetShearAlongView(on)
+        scene = Scene(data, prop, mapper=mapper)
+        point_camera(scene.camera(), direction=direction)
+        images.append(scene.rgb())
+        mappers.append(mapper)
+        assert not scene.errors
+    return images, mappers
+
+
+@pytest.mark.parametrize("shade", [False, True])
+def test_shear_along_view_relays_the_lattice_exactly(shade):
+    """ShearAlongView (end of thesis 4.5) on a linear field, which the sheared scheme reproduces
+    in any orientation: the re-laid x storage gives the image of the z storage (measured 61 dB;
+    shaded with the gradient texture, whose components are permuted too, 64 dB)."""
+    data = _field(vtkbcc.vtkBCCAnalyticField.LINEAR)
+    (off, on), (_, mapper) = _shear_images(data, (-1, 0.2, 0.1), shade, gradient_texture=shade)
+    assert mapper.GetLastShearAxis() == 0
+    assert psnr(on, off) > 55.0
+    nx, ny, nz = data.GetDimensions()
+    texels = (4 if shade else 1) * 4
+    # only the re-laid copy the view needed is resident (2 nx planes of ny x rows samples)
+    assert mapper.GetResidentTextureMemory() == texels * ny * ((nz - 1) // 2 + 1) * 2 * nx
+
+
+def test_shear_along_view_changes_the_cells_not_the_z_views(bcc):
+    """On Marschner-Lobb the x-interleaved cells give another image of the same quality class
+    (measured 38.6 dB between the two); a view whose principal axis is z is unchanged."""
+    (off, on), (_, mapper) = _shear_images(bcc, (-1, 0.2, 0.1))
+    assert mapper.GetLastShearAxis() == 0
+    assert 30.0 < psnr(on, off) < 50.0
+    (off, on), (_, mapper) = _shear_images(bcc, (0.2, 0.1, -1))
+    assert mapper.GetLastShearAxis() == 2
+    assert np.array_equal(on, off)
+
+
 # ---- regression images -------------------------------------------------------------------
 
 @pytest.mark.parametrize("render_mode", RENDER_MODES)
