@@ -396,6 +396,90 @@ def render_projected(volume, prop, size, path, repeats=3):
     }, image
 
 
+def render_slicing(volume, prop, size, path, mode, repeats=3):
+    """Draws `volume` with vtkBCCTextureSlicingMapper in `mode` ("3D" or "2D") from the
+    demo's oblique view; returns the frame time (median), the slice count and the PSNR
+    against the CPU ray caster (its default scheme, fine step) at a quarter of the pixels."""
+    from vtkmodules.vtkRenderingCore import (vtkRenderWindow, vtkRenderer, vtkVolume,
+                                             vtkWindowToImageFilter)
+    from vtkmodules.vtkIOImage import vtkPNGWriter
+
+    mapper = vtkbcc.vtkBCCTextureSlicingMapper()
+    mapper.SetInputData(volume)
+    if mode == "2D":
+        mapper.SetModeTo2D()
+    actor = vtkVolume()
+    actor.SetMapper(mapper)
+    actor.SetProperty(prop)
+    renderer = vtkRenderer()
+    renderer.AddVolume(actor)
+    window = vtkRenderWindow()
+    window.SetOffScreenRendering(1)
+    window.SetSize(size, size)
+    window.AddRenderer(renderer)
+    bounds = mapper.GetBounds()
+    centre = [(bounds[2 * a] + bounds[2 * a + 1]) / 2 for a in range(3)]
+    radius = 0.5 * math.sqrt(sum((bounds[2 * a + 1] - bounds[2 * a]) ** 2 for a in range(3)))
+    camera = renderer.GetActiveCamera()
+    camera.SetFocalPoint(*centre)
+    camera.SetPosition(*[c + 3.0 * radius * d for c, d in zip(centre, (0.58, 0.5, 0.64))])
+    camera.SetViewUp(0, 0, 1)
+    camera.SetParallelProjection(1)
+    camera.SetParallelScale(radius)
+    renderer.ResetCameraClippingRange()
+    window.Render()
+    frames = []
+    for _ in range(repeats):
+        started = time.perf_counter()
+        window.Render()
+        window.WaitForCompletion()
+        frames.append(time.perf_counter() - started)
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(window)
+    grab.SetInputBufferTypeToRGB()
+    grab.ReadFrontBufferOff()
+    grab.ShouldRerenderOff()
+    grab.Update()
+    writer = vtkPNGWriter()
+    writer.SetFileName(path)
+    writer.SetInputConnection(grab.GetOutputPort())
+    writer.Write()
+    caster = vtkbcc.vtkBCCRayCastMapper()
+    caster.SetInputData(volume)
+    caster.SetSampleDistance(0.1 * caster.GetEffectiveSampleDistance())
+    small = max(32, size // 4)
+    reference = vtk_to_numpy(caster.RenderToImage(camera, small, small, prop)
+                             .GetPointData().GetScalars()).reshape(small, small, 4)[..., :3]
+    window.SetSize(small, small)
+    window.Render()
+    grab.Modified()
+    grab.Update()
+    shot = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars()).reshape(small, small, 3) / 255.0
+    mse = float(np.mean((shot - reference) ** 2))
+    slices = mapper.GetLastSliceCount()
+    window.Finalize()
+    return {"frame": float(np.median(frames)), "slices": slices,
+            "psnr": 10 * math.log10(1 / mse) if mse > 0 else float("inf")}
+
+
+def slicing_section(pairs, size, out):
+    """Texture slicing (3D and 2D) of every (label, stem, volume, range); markdown lines and
+    the image names."""
+    lines = ["| mapper mode, volume | slices | frame (median of 3) | PSNR vs ray caster |",
+             "|---|---|---|---|"]
+    names = []
+    for label, stem, volume, (low, high) in pairs:
+        for mode in ("3D", "2D"):
+            name = "slicing_%s_%s.png" % (stem, mode.lower())
+            stats = render_slicing(volume, band_transfer_function(low, high), size, out(name), mode)
+            names.append(name)
+            lines.append("| %s slicing, %s | %d | %.3f s | %.1f dB |" % (
+                mode, label, stats["slices"], stats["frame"], stats["psnr"]))
+            print("  %s slicing %-18s %4d slices, frame %.3f s, PSNR %.1f dB vs ray caster"
+                  % (mode, label, stats["slices"], stats["frame"], stats["psnr"]), flush=True)
+    return lines, names
+
+
 def projected_section(pairs, size, out):
     """Renders every (label, stem, volume, transfer-function range); returns markdown
     lines and the image names. BCC and CC volumes of one data set share the range."""
@@ -505,6 +589,13 @@ def main(argv=None):
         args.size, out)
     figures += pt_figures
 
+    # (e2) texture slicing
+    print("rendering with vtkBCCTextureSlicingMapper ...", flush=True)
+    slicing_lines, slicing_figures = slicing_section([
+        ("ML BCC 45x45x90", "ml_bcc_45", ml[2][2], (0.0, 1.0)),
+        ("ML CC 64^3", "ml_cc_64", ml[0][2], (0.0, 1.0))], args.size, out)
+    figures += slicing_figures
+
     # (d) report
     text_table, markdown_table = format_table(rows)
     outside = sum(r["outside"] or 0 for r in rows)
@@ -533,6 +624,11 @@ def main(argv=None):
         "T/20). The full benchmark (stock VTK, the GPU ray caster, thesis Table 7.4): "
         "`python3 -m vtkbcc projected`." % (max(32, args.size // 4), max(32, args.size // 4)), "",
         "\n".join(pt_lines), "",
+        "## Texture slicing (vtkBCCTextureSlicingMapper, %dx%d)" % (args.size, args.size), "",
+        "The same view and transfer function: 3D view-aligned slices (the inverse shear of "
+        "thesis 4.5 on BCC) and 2D slices on the lattice planes. The full benchmark: "
+        "`python3 -m vtkbcc slicing`.", "",
+        "\n".join(slicing_lines), "",
         "## Files", "",
         "\n".join("- %s" % name for name in sorted(os.listdir(args.out))
                   if name.endswith((".vti", ".sisl", ".png"))), "",
