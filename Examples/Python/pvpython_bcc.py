@@ -5,8 +5,8 @@
 Loads the BCCVolume plugin, resamples the Fuel dataset to the equivalent BCC
 lattice (64^3 -> 45x45x90), estimates gradients on it, probes it along a line
 with the quintic box spline, shows it with the "BCC Volume" representation
-(GPU ray casting with the barycentric scheme, then projected tetrahedra,
-pre-integrated), saves a screenshot of each, and prints what came out. Without arguments the plugin is looked for where the README's
+(GPU ray casting with the barycentric scheme, then texture slicing in 3D, then
+projected tetrahedra, pre-integrated), saves a screenshot of each, and prints what came out. Without arguments the plugin is looked for where the README's
 install puts it and the screenshot goes to the temporary directory. Rendering
 needs an X display (xvfb-run -a pvbatch ...).
 """
@@ -72,6 +72,17 @@ def main(plugin, screenshot):
     gpu_screenshot = os.path.splitext(screenshot)[0] + "_gpu.png"
     SaveScreenshot(gpu_screenshot, view, ImageResolution=[400, 400])
     print("BCC Volume (%s, %s): screenshot %s" % (shown.Mapper, shown.Scheme, gpu_screenshot))
+
+    # Texture slicing, view-aligned slices reconstructing the lattice (vtkBCCTextureSlicingMapper).
+    shown.Mapper = "Texture Slicing"
+    shown.SlicingMode = "3D (view-aligned)"
+    Render(view)
+    slicing_screenshot = os.path.splitext(screenshot)[0] + "_slicing.png"
+    SaveScreenshot(slicing_screenshot, view, ImageResolution=[400, 400])
+    shown.UpdatePropertyInformation()
+    print("BCC Volume (%s, %s): %.3f s per frame, screenshot %s" % (
+        shown.Mapper, shown.SlicingMode, shown.GetPropertyValue("LastRenderTime"),
+        slicing_screenshot))
 
     # The same with the lattice's tetrahedra (vtkBCCProjectedTetrahedraMapper).
     shown.Mapper = "Projected Tetrahedra"
