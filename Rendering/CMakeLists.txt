@@ -21,7 +21,8 @@ set(shader_headers)
 foreach (shader IN ITEMS
     vtkBCCProjectedTetrahedraVS vtkBCCProjectedTetrahedraFS vtkBCCProjectedTetrahedraLights
     vtkBCCLatticeSampling vtkBCCReconstructionThesis vtkBCCReconstructionCosine
-    vtkBCCReconstructionBoxSpline vtkBCCGPURayCastGradient vtkBCCToneShading)
+    vtkBCCReconstructionBoxSpline vtkBCCGPURayCastGradient vtkBCCToneShading
+    vtkBCCLatticeUniforms vtkBCCTextureSlicingVS vtkBCCTextureSlicingFS vtkBCCTextureSlicingResolveFS)
   vtk_encode_string(
     INPUT         "${CMAKE_CURRENT_SOURCE_DIR}/../Shaders/${shader}.glsl"
     NAME          "${shader}"

@@ -16,6 +16,8 @@
     projected-tetrahedra mapper (pre-integration, 512 x 512): images, frame
     times, tetrahedron statistics and the error against the reference ray
     caster (needs a display: scripts/demo.sh runs it under xvfb-run).
+(e2) Renders the Marschner-Lobb volumes with the texture-slicing mapper, 3D
+    (view-aligned slices, inverse shear) and 2D (slices on the lattice planes).
 (g) Renders the same volumes with VTK's GPU ray caster: vtkBCCGPURayCastMapper
     on BCC (barycentric and quintic box spline) beside stock
     vtkGPUVolumeRayCastMapper on CC at the same sample distance, 512 x 512:
@@ -377,6 +379,25 @@ def grab_window(window, path=None):
     return pixels.reshape(height, width, 3) / 255.0, grab
 
 
+def psnr_against_ray_caster(window, grab, camera, volume, prop, size):
+    """PSNR of the window's image against the CPU ray caster on the same samples (its
+    default scheme: barycentric on BCC, trilinear on CC) at a fine step, both at a quarter
+    of the pixels (the window is resized for it)."""
+    caster = vtkbcc.vtkBCCRayCastMapper()
+    caster.SetInputData(volume)
+    caster.SetSampleDistance(0.1 * caster.GetEffectiveSampleDistance())
+    small = max(32, size // 4)
+    reference = vtk_to_numpy(caster.RenderToImage(camera, small, small, prop)
+                             .GetPointData().GetScalars()).reshape(small, small, 4)[..., :3]
+    window.SetSize(small, small)
+    window.Render()
+    grab.Modified()
+    grab.Update()
+    shot = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars()).reshape(small, small, 3) / 255.0
+    mse = float(np.mean((shot - reference) ** 2))
+    return 10 * math.log10(1 / mse) if mse > 0 else float("inf")
+
+
 def render_projected(volume, prop, size, path, repeats=3):
     """Draws `volume` with vtkBCCProjectedTetrahedraMapper (orthographic, oblique);
     returns the statistics row and the image (RGB in [0, 1], rows bottom-up)."""
@@ -392,20 +413,7 @@ def render_projected(volume, prop, size, path, repeats=3):
         window.Render()
         frames.append(time.perf_counter() - started)
     image, grab = grab_window(window, path)
-    # The reference: the CPU ray caster on the same samples (barycentric on BCC,
-    # trilinear on CC) at a fine step, at a quarter of the pixels.
-    caster = vtkbcc.vtkBCCRayCastMapper()
-    caster.SetInputData(volume)
-    caster.SetSampleDistance(0.1 * caster.GetEffectiveSampleDistance())
-    small = max(32, size // 4)
-    reference = vtk_to_numpy(caster.RenderToImage(camera, small, small, prop)
-                             .GetPointData().GetScalars()).reshape(small, small, 4)[..., :3]
-    window.SetSize(small, small)
-    window.Render()
-    grab.Modified()
-    grab.Update()
-    shot = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars()).reshape(small, small, 3) / 255.0
-    mse = float(np.mean((shot - reference) ** 2))
+    psnr = psnr_against_ray_caster(window, grab, camera, volume, prop, size)
     window.Finalize()
     return {
         "tetrahedra": mapper.GetNumberOfTetrahedra(),
@@ -413,8 +421,48 @@ def render_projected(volume, prop, size, path, repeats=3):
         "complexes": mapper.GetNumberOfVisibleComplexes(),
         "memory": mapper.GetStructureMemorySize(),
         "first": first, "build": build, "frame": float(np.median(frames)),
-        "psnr": 10 * math.log10(1 / mse) if mse > 0 else float("inf"),
+        "psnr": psnr,
     }, image
+
+
+def render_slicing(volume, prop, size, path, mode, repeats=3):
+    """Draws `volume` with vtkBCCTextureSlicingMapper in `mode` ("3D" or "2D") from the
+    demo's oblique view; returns the frame time (median), the slice count and the PSNR
+    against the CPU ray caster (its default scheme, fine step) at a quarter of the pixels."""
+    mapper = vtkbcc.vtkBCCTextureSlicingMapper()
+    if mode == "2D":
+        mapper.SetModeTo2D()
+    window, camera = oblique_scene(mapper, volume, prop, size)
+    window.Render()
+    frames = []
+    for _ in range(repeats):
+        started = time.perf_counter()
+        window.Render()
+        window.WaitForCompletion()
+        frames.append(time.perf_counter() - started)
+    _, grab = grab_window(window, path)
+    psnr = psnr_against_ray_caster(window, grab, camera, volume, prop, size)
+    slices = mapper.GetLastSliceCount()
+    window.Finalize()
+    return {"frame": float(np.median(frames)), "slices": slices, "psnr": psnr}
+
+
+def slicing_section(pairs, size, out):
+    """Texture slicing (3D and 2D) of every (label, stem, volume, range); markdown lines and
+    the image names."""
+    lines = ["| mapper mode, volume | slices | frame (median of 3) | PSNR vs ray caster |",
+             "|---|---|---|---|"]
+    names = []
+    for label, stem, volume, (low, high) in pairs:
+        for mode in ("3D", "2D"):
+            name = "slicing_%s_%s.png" % (stem, mode.lower())
+            stats = render_slicing(volume, band_transfer_function(low, high), size, out(name), mode)
+            names.append(name)
+            lines.append("| %s slicing, %s | %d | %.3f s | %.1f dB |" % (
+                mode, label, stats["slices"], stats["frame"], stats["psnr"]))
+            print("  %s slicing %-18s %4d slices, frame %.3f s, PSNR %.1f dB vs ray caster"
+                  % (mode, label, stats["slices"], stats["frame"], stats["psnr"]), flush=True)
+    return lines, names
 
 
 def render_gpu(volume, prop, size, path, scheme=None, repeats=3):
@@ -577,6 +625,13 @@ def main(argv=None):
         args.size, out)
     figures += pt_figures
 
+    # (e2) texture slicing
+    print("rendering with vtkBCCTextureSlicingMapper ...", flush=True)
+    slicing_lines, slicing_figures = slicing_section([
+        ("ML BCC 45x45x90", "ml_bcc_45", ml[2][2], (0.0, 1.0)),
+        ("ML CC 64^3", "ml_cc_64", ml[0][2], (0.0, 1.0))], args.size, out)
+    figures += slicing_figures
+
     # (g) GPU ray casting
     print("rendering with vtkBCCGPURayCastMapper and vtkGPUVolumeRayCastMapper ...", flush=True)
     gpu_lines, gpu_figures = gpu_section([
@@ -612,6 +667,11 @@ def main(argv=None):
         "T/20). The full benchmark (stock VTK, the GPU ray caster, thesis Table 7.4): "
         "`python3 -m vtkbcc projected`." % (max(32, args.size // 4), max(32, args.size // 4)), "",
         "\n".join(pt_lines), "",
+        "## Texture slicing (vtkBCCTextureSlicingMapper, %dx%d)" % (args.size, args.size), "",
+        "The same view and transfer function: 3D view-aligned slices (the inverse shear of "
+        "thesis 4.5 on BCC) and 2D slices on the lattice planes. The full benchmark: "
+        "`python3 -m vtkbcc slicing`.", "",
+        "\n".join(slicing_lines), "",
         "## GPU ray casting (vtkBCCGPURayCastMapper on BCC 45x45x90, stock "
         "vtkGPUVolumeRayCastMapper on CC 64^3, %dx%d)" % (args.size, args.size), "",
         "Same view and transfer function, sample distance h on both (T/sqrt(2) on BCC), median "
