@@ -516,6 +516,9 @@ def build_parser():
     report.add_argument("--no-projected", action="store_true",
                         help="skip the projected-tetrahedra benchmark (the full report runs it "
                              "when an X display is available; --quick always skips it)")
+    report.add_argument("--no-slicing", action="store_true",
+                        help="skip the texture-slicing benchmark (the full report runs it when an "
+                             "X display is available; --quick always skips it)")
     report.add_argument("--no-gpu", action="store_true",
                         help="skip the GPU ray-casting benchmark (the full report runs it when an "
                              "X display is available; --quick always skips it)")
@@ -962,6 +965,8 @@ def command_report(args):
         settings.projected = False
     if args.no_gpu:
         settings.gpu = False
+    if args.no_slicing:
+        settings.slicing = False
     command = " ".join([PROG] + [shlex.quote(a) for a in args.argv])
     log = (lambda *_: None) if args.quiet else (lambda text="": print(text, flush=True))
     from .benchmarks import report as bccfull

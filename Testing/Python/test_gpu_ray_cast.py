@@ -16,49 +16,15 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction, vtkPlane
 from vtkmodules.vtkFiltersSources import vtkSphereSource
-from vtkmodules.vtkRenderingCore import (vtkActor, vtkColorTransferFunction, vtkPolyDataMapper,
-                                         vtkVolumeProperty)
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkVolumeProperty
 from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkOpenGLGPUVolumeRayCastMapper
 
-from volume_scenes import VolumeScene, close_windows, display_keeper  # noqa: F401 (fixtures)
+from volume_scenes import (VolumeScene, close_windows, display_keeper,  # noqa: F401 (fixtures)
+                           point_camera, transfer_function)
 
 SIZE = 160
 SCHEMES = ["alternating-sheared-trilinear", "nearest", "barycentric", "trilinear-2",
            "cosine-bspline", "quintic-box-spline"]
-def transfer_function(opacity=0.5, unit=0.05, shade=False, ramp=(0.3, 0.8)):
-    prop = vtkVolumeProperty()
-    colour = vtkColorTransferFunction()
-    colour.AddRGBPoint(0.0, 0.1, 0.2, 1.0)
-    colour.AddRGBPoint(0.5, 0.2, 1.0, 0.3)
-    colour.AddRGBPoint(1.0, 1.0, 0.3, 0.1)
-    alpha = vtkPiecewiseFunction()
-    alpha.AddPoint(0.0, 0.0)
-    alpha.AddPoint(ramp[0], 0.0)
-    alpha.AddPoint(ramp[1], opacity)
-    alpha.AddPoint(1.0, opacity)
-    prop.SetColor(colour)
-    prop.SetScalarOpacity(alpha)
-    prop.SetScalarOpacityUnitDistance(unit)
-    prop.SetInterpolationTypeToLinear()
-    prop.SetShade(shade)
-    prop.SetAmbient(0.3)
-    prop.SetDiffuse(0.6)
-    prop.SetSpecular(0.3)
-    prop.SetSpecularPower(20.0)
-    return prop
-
-
-def point_camera(camera, direction=(-0.6, -0.5, -0.62), scale=1.5):
-    direction = np.asarray(direction, float) / np.linalg.norm(direction)
-    camera.SetFocalPoint(0, 0, 0)
-    camera.SetPosition(*(-4.0 * direction))
-    camera.SetViewUp(0, 0, 1)
-    camera.SetParallelProjection(1)
-    camera.SetParallelScale(scale)
-    camera.SetClippingRange(0.5, 10.0)
-    return camera
-
-
 class Scene(VolumeScene):
     """The oblique view of the BCC volume through vtkBCCGPURayCastMapper (or `mapper`)."""
 

@@ -17,77 +17,25 @@ import numpy as np
 import pytest
 import vtkbcc
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
-from vtkmodules.vtkCommonCore import vtkCommand, vtkObject
+from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction, vtkPlane
 from vtkmodules.vtkFiltersSources import vtkSphereSource
-from vtkmodules.vtkRenderingCore import (vtkActor, vtkColorTransferFunction, vtkPolyDataMapper,
-                                         vtkRenderWindow, vtkRenderer, vtkVolume,
-                                         vtkVolumeProperty, vtkWindowToImageFilter)
-from vtkmodules.vtkTestingRendering import vtkTesting
-import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper
 
-from conftest import DATA
+from volume_scenes import (VolumeScene, close_windows, display_keeper,  # noqa: F401 (fixtures)
+                           point_camera)
+from volume_scenes import transfer_function as shared_transfer_function
 
 SIZE = 128
 SCHEMES = ["alternative-sheared-trilinear", "nearest", "barycentric", "trilinear-2",
            "cosine-bspline", "quintic-box-spline"]
 RENDER_MODES = ["composite", "shaded", "tone", "pre-classified", "pre-integrated", "mip",
                 "minip", "additive", "isosurface"]
-_WINDOWS = []
 
 
-@pytest.fixture(scope="module", autouse=True)
-def _display_keeper():
-    """One window open for the whole module (Xvfb resets when its last client leaves).
-    Errors are observed here: VTK's global warning display (a static another module of the
-    suite may have switched off) must be on, or vtkErrorMacro invokes no ErrorEvent."""
-    vtkObject.GlobalWarningDisplayOn()
-    keeper = vtkRenderWindow()
-    keeper.SetOffScreenRendering(1)
-    keeper.SetSize(8, 8)
-    keeper.Render()
-    yield keeper
-
-
-@pytest.fixture(autouse=True)
-def _close_windows(_display_keeper):
-    yield
-    while _WINDOWS:
-        _WINDOWS.pop().Finalize()
-
-
-def transfer_function(opacity=0.5, unit=0.05, shade=False, ramp=(0.45, 0.55)):
-    prop = vtkVolumeProperty()
-    colour = vtkColorTransferFunction()
-    colour.AddRGBPoint(0.0, 0.1, 0.2, 1.0)
-    colour.AddRGBPoint(0.5, 0.2, 1.0, 0.3)
-    colour.AddRGBPoint(1.0, 1.0, 0.3, 0.1)
-    alpha = vtkPiecewiseFunction()
-    alpha.AddPoint(0.0, 0.0)
-    alpha.AddPoint(ramp[0], 0.0)
-    alpha.AddPoint(ramp[1], opacity)
-    alpha.AddPoint(1.0, opacity)
-    prop.SetColor(colour)
-    prop.SetScalarOpacity(alpha)
-    prop.SetScalarOpacityUnitDistance(unit)
-    prop.SetInterpolationTypeToLinear()
-    prop.SetShade(shade)
-    prop.SetAmbient(0.3)
-    prop.SetDiffuse(0.6)
-    prop.SetSpecular(0.3)
-    prop.SetSpecularPower(20.0)
-    return prop
-
-
-def point_camera(camera, direction=(-0.6, -0.5, -0.62), scale=1.5, up=(0, 0, 1)):
-    direction = np.asarray(direction, float) / np.linalg.norm(direction)
-    camera.SetFocalPoint(0, 0, 0)
-    camera.SetPosition(*(-4.0 * direction))
-    camera.SetViewUp(*up)
-    camera.SetParallelProjection(1)
-    camera.SetParallelScale(scale)
-    camera.SetClippingRange(0.5, 10.0)
-    return camera
+def transfer_function(ramp=(0.45, 0.55), **settings):
+    """The shared transfer function, its opacity rising between 0.45 and 0.55."""
+    return shared_transfer_function(ramp=ramp, **settings)
 
 
 def slicer(mode="3d", render_mode="composite", scheme=None, spacing=None):
@@ -127,47 +75,18 @@ def render_mode_property(render_mode):
     return prop
 
 
-class Scene:
-    """An offscreen window with one volume drawn by `mapper`."""
+class Scene(VolumeScene):
+    """The oblique view of a volume through vtkBCCTextureSlicingMapper (or `mapper`); errors
+    the mapper reports are collected in `errors`."""
 
     def __init__(self, data, prop, mapper=None, size=SIZE):
-        self.mapper = mapper or vtkbcc.vtkBCCTextureSlicingMapper()
-        self.mapper.SetInputData(data)
-        self.volume = vtkVolume()
-        self.volume.SetMapper(self.mapper)
-        self.volume.SetProperty(prop)
-        self.renderer = vtkRenderer()
-        self.renderer.AddVolume(self.volume)
-        self.window = vtkRenderWindow()
-        self.window.SetOffScreenRendering(1)
-        self.window.SetSize(size, size)
-        self.window.AddRenderer(self.renderer)
-        _WINDOWS.append(self.window)
-        self.size = size
+        super().__init__(data, prop, mapper or vtkbcc.vtkBCCTextureSlicingMapper(), size)
         self.errors = []
         self.mapper.AddObserver(vtkCommand.ErrorEvent, lambda o, e: self.errors.append(e))
         point_camera(self.camera())
 
     def camera(self):
         return self.renderer.GetActiveCamera()
-
-    def rgb(self):
-        self.window.Render()
-        grab = vtkWindowToImageFilter()
-        grab.SetInput(self.window)
-        grab.SetInputBufferTypeToRGB()
-        grab.ReadFrontBufferOff()
-        grab.Update()
-        pixels = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars())
-        return pixels.reshape(self.size, self.size, 3) / 255.0
-
-    def regression(self, name, tmp_path, threshold=15.0):
-        self.window.Render()
-        testing = vtkTesting()
-        for argument in ("-V", str(DATA / "Baseline" / name), "-T", str(tmp_path)):
-            testing.AddArgument(argument)
-        testing.SetRenderWindow(self.window)
-        assert testing.RegressionTest(threshold) == vtkTesting.PASSED, "see %s" % tmp_path
 
 
 def ray_cast(data, prop, camera, scheme, step, size=SIZE, rgba=False):

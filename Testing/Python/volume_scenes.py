@@ -2,13 +2,17 @@
 its RGB read-back and a vtkTesting regression check against Testing/Data/Baseline, and the
 fixtures that keep the X connection alive and close the windows.
 
+Also the transfer function and the orthographic oblique camera the GPU mappers' tests share.
+
 A test module imports ``VolumeScene`` and the two fixtures (``display_keeper``,
 ``close_windows``: importing them registers them with pytest in that module).
 """
 import pytest
+import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkRenderingCore import (vtkRenderWindow, vtkRenderer, vtkVolume,
-                                         vtkWindowToImageFilter)
+from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderWindow, vtkRenderer,
+                                         vtkVolume, vtkVolumeProperty, vtkWindowToImageFilter)
 from vtkmodules.vtkTestingRendering import vtkTesting
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
 import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
@@ -79,3 +83,40 @@ class VolumeScene:
         testing.SetRenderWindow(self.window)
         assert testing.RegressionTest(threshold) == vtkTesting.PASSED, "see %s" % tmp_path
 
+
+
+def transfer_function(opacity=0.5, unit=0.05, shade=False, ramp=(0.3, 0.8)):
+    """Blue-green-red over [0, 1]; opacity 0 below ramp[0], rising to `opacity` at ramp[1]
+    and flat above; linear interpolation; Phong material for `shade`."""
+    prop = vtkVolumeProperty()
+    colour = vtkColorTransferFunction()
+    colour.AddRGBPoint(0.0, 0.1, 0.2, 1.0)
+    colour.AddRGBPoint(0.5, 0.2, 1.0, 0.3)
+    colour.AddRGBPoint(1.0, 1.0, 0.3, 0.1)
+    alpha = vtkPiecewiseFunction()
+    alpha.AddPoint(0.0, 0.0)
+    alpha.AddPoint(ramp[0], 0.0)
+    alpha.AddPoint(ramp[1], opacity)
+    alpha.AddPoint(1.0, opacity)
+    prop.SetColor(colour)
+    prop.SetScalarOpacity(alpha)
+    prop.SetScalarOpacityUnitDistance(unit)
+    prop.SetInterpolationTypeToLinear()
+    prop.SetShade(shade)
+    prop.SetAmbient(0.3)
+    prop.SetDiffuse(0.6)
+    prop.SetSpecular(0.3)
+    prop.SetSpecularPower(20.0)
+    return prop
+
+
+def point_camera(camera, direction=(-0.6, -0.5, -0.62), scale=1.5, up=(0, 0, 1)):
+    """An orthographic camera at distance 4 looking along `direction` at the origin."""
+    direction = np.asarray(direction, float) / np.linalg.norm(direction)
+    camera.SetFocalPoint(0, 0, 0)
+    camera.SetPosition(*(-4.0 * direction))
+    camera.SetViewUp(*up)
+    camera.SetParallelProjection(1)
+    camera.SetParallelScale(scale)
+    camera.SetClippingRange(0.5, 10.0)
+    return camera

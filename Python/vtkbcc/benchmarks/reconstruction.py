@@ -159,6 +159,7 @@ class Settings:
     projected: bool = True           # the full report also runs the projected-tetrahedra
                                      # benchmark (vtkbcc.benchmarks.report.run only)
     gpu: bool = True                 # ... and the GPU ray-casting benchmark
+    slicing: bool = True             # ... and the texture-slicing benchmark
     quick: bool = False
 
     @classmethod
@@ -166,7 +167,7 @@ class Settings:
         """The quick report (README demo, tests): 10^5 points, two pairings, small images."""
         quick = cls(points=100000, pairings=("equal-quality", TARGET_PAIRING), image_size=64,
                     timing_image_size=96, repeats=3, projected=False, gpu=False,
-                    quick=True)
+                    slicing=False, quick=True)
         return dataclasses.replace(quick, **changes)
 
 

@@ -1,14 +1,14 @@
 """The full benchmark report (``python3 -m vtkbcc report``): the reconstruction schemes
 (vtkbcc.benchmarks.reconstruction) and, unless told otherwise, the benchmarks of
 ``COMPOSED`` (the projected tetrahedra, vtkbcc.benchmarks.projected, and GPU ray
-casting, vtkbcc.benchmarks.gpu_ray_cast), each
+casting, vtkbcc.benchmarks.gpu_ray_cast, and texture slicing, vtkbcc.benchmarks.slicing), each
 writing its own files into the same folder and a summary section into report.md.
 
 A composed benchmark is a module with the harness's benchmark interface (see
 vtkbcc.benchmarks.harness) and an entry of ``COMPOSED``: (module, the attribute
 of the reconstruction Settings that switches it on, whether it needs an X display).
 """
-from . import gpu_ray_cast, harness, projected, reconstruction
+from . import gpu_ray_cast, harness, projected, reconstruction, slicing
 from .reconstruction import Results, Settings
 
 __all__ = ["COMPOSED", "Results", "Settings", "estimate_seconds", "run", "run_composed",
@@ -18,6 +18,7 @@ __all__ = ["COMPOSED", "Results", "Settings", "estimate_seconds", "run", "run_co
 COMPOSED = (
     (projected, "projected", True),
     (gpu_ray_cast, "gpu", True),
+    (slicing, "slicing", True),
 )
 
 
