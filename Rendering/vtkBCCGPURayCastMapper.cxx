@@ -1,8 +1,8 @@
 #include "vtkBCCGPURayCastMapper.h"
 
+#include "vtkBCCGLSLReconstruction.h"
 #include "vtkBCCImageData.h"
 #include "vtkBCCInterpolatorFactory.h"
-#include "vtkBCCQuinticBoxSplineInterpolator.h"
 #include "vtkBCCVolumeMapperHelper.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
@@ -20,10 +20,6 @@
 #include "vtkVolumeProperty.h"
 
 #include "vtkBCCGPURayCastGradient.h"
-#include "vtkBCCLatticeSampling.h"
-#include "vtkBCCReconstructionBoxSpline.h"
-#include "vtkBCCReconstructionCosine.h"
-#include "vtkBCCReconstructionThesis.h"
 #include "vtkBCCToneShading.h"
 
 #include <algorithm>
@@ -39,41 +35,6 @@ const char* const UniformsTag = "//VTK::CustomUniforms::Dec";
 const char* const GradientTag = "//VTK::ComputeGradient::Dec";
 const char* const LightingTag = "//VTK::ComputeLighting::Dec";
 
-/** BCC_SCHEME of the GLSL library for a factory scheme, 0 when it has none. */
-int GLSLScheme(int scheme)
-{
-  switch (scheme)
-  {
-    case vtkBCCInterpolatorFactory::NEAREST:
-      return 1;
-    case vtkBCCInterpolatorFactory::ALTERNATING_SHEARED_TRILINEAR:
-      return 2;
-    case vtkBCCInterpolatorFactory::BARYCENTRIC:
-      return 3;
-    case vtkBCCInterpolatorFactory::TRILINEAR_2:
-      return 4;
-    case vtkBCCInterpolatorFactory::COSINE_BSPLINE:
-      return 5;
-    case vtkBCCInterpolatorFactory::QUINTIC_BOX_SPLINE:
-      return 6;
-    default:
-      return 0;
-  }
-}
-
-/** The GLSL family file that implements a BCC_SCHEME. */
-const char* SchemeLibrary(int glslScheme)
-{
-  switch (glslScheme)
-  {
-    case 5:
-      return vtkBCCReconstructionCosine;
-    case 6:
-      return vtkBCCReconstructionBoxSpline;
-    default:
-      return vtkBCCReconstructionThesis;
-  }
-}
 }
 
 /** What the mapper keeps between frames. */
@@ -156,20 +117,18 @@ vtkBCCGPURayCastMapper::~vtkBCCGPURayCastMapper() = default;
 //------------------------------------------------------------------------------
 bool vtkBCCGPURayCastMapper::IsSchemeSupported(int scheme)
 {
-  return GLSLScheme(scheme) != 0;
+  return vtkBCCGLSLReconstruction::IsSupported(scheme);
 }
 
 //------------------------------------------------------------------------------
 bool vtkBCCGPURayCastMapper::SetSchemeByName(const char* name)
 {
-  const int scheme = vtkBCCInterpolatorFactory::GetSchemeFromName(name);
-  if (scheme < 0)
+  const int scheme = vtkBCCGLSLReconstruction::SchemeFromName(this, name);
+  if (scheme >= 0)
   {
-    vtkErrorMacro("Unknown reconstruction scheme '" << (name ? name : "(null)") << "'.");
-    return false;
+    this->SetScheme(scheme);
   }
-  this->SetScheme(scheme);
-  return true;
+  return scheme >= 0;
 }
 
 //------------------------------------------------------------------------------
@@ -214,7 +173,7 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   const int effectiveScheme = property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION
     ? static_cast<int>(vtkBCCInterpolatorFactory::NEAREST)
     : this->Scheme;
-  const int glslScheme = GLSLScheme(effectiveScheme);
+  const int glslScheme = vtkBCCGLSLReconstruction::SchemeNumber(effectiveScheme);
   auto* clone = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
   int dims[3];
   input->GetDimensions(dims);
@@ -227,8 +186,8 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   {
     const char* name = vtkBCCInterpolatorFactory::GetSchemeName(effectiveScheme);
     error = std::string("The scheme '") + (name ? name : "?") +
-      "' has no GPU implementation; use nearest, alternating-sheared-trilinear, barycentric, "
-      "trilinear-2, cosine-bspline or quintic-box-spline.";
+      "' has no GPU implementation; use one of " + vtkBCCGLSLReconstruction::SupportedNames() +
+      ".";
   }
   else if (!clone)
   {
@@ -291,13 +250,7 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     const vtkMTimeType sourceTime = std::max(scalars->GetMTime(), input->GetMTime());
     if (internals.CoefficientSource != scalars || internals.CoefficientTime < sourceTime)
     {
-      vtkNew<vtkImageData> samples;
-      samples->ShallowCopy(input);
-      samples->GetPointData()->SetScalars(scalars);
-      vtkNew<vtkBCCQuinticBoxSplineInterpolator> spline;
-      spline->SetPrefilterToInterpolating();
-      if (!spline->Initialize(samples) ||
-        !spline->GetCoefficients(input->GetExtent(), internals.Coefficients))
+      if (!vtkBCCGLSLReconstruction::BoxSplineCoefficients(input, scalars, internals.Coefficients))
       {
         vtkErrorMacro("Could not compute the quintic box spline coefficients.");
         return;
@@ -341,11 +294,9 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
 
   // Shader library and uniforms.
   std::ostringstream code;
-  code << UniformsTag << "\n#define BCC_SCHEME " << glslScheme
-       << "\n#define BCC_HARDWARE_FILTERING "
-       << (property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION ? 1 : 0) << "\n"
-       << vtkBCCLatticeSampling << "\n"
-       << SchemeLibrary(glslScheme) << "\n"
+  code << UniformsTag << "\n"
+       << vtkBCCGLSLReconstruction::Library(
+            effectiveScheme, property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION)
        << "vec4 bccTexture3D(sampler3D volume, vec3 tc)\n{\n  return bccReconstruct(volume, tc);\n}\n"
        << "#undef texture3D\n#define texture3D bccTexture3D\n";
   std::string gradient;

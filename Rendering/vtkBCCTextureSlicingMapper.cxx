@@ -2,6 +2,7 @@
 
 #include "bccPreIntegration.h"
 #include "vtkBCCGradientFilter.h"
+#include "vtkBCCGLSLReconstruction.h"
 #include "vtkBCCImageData.h"
 #include "vtkBCCInterpolatorFactory.h"
 #include "vtkBCCVolumeMapperHelper.h"
@@ -36,12 +37,8 @@
 #include "vtk_glew.h"
 
 #include "vtkBCCLatticeSampling.h"
-#include "vtkBCCQuinticBoxSplineInterpolator.h"
-#include "vtkBCCReconstructionBoxSpline.h"
 #include "vtkFloatArray.h"
 #include "vtkBCCLatticeUniforms.h"
-#include "vtkBCCReconstructionCosine.h"
-#include "vtkBCCReconstructionThesis.h"
 #include "vtkBCCTextureSlicingFS.h"
 #include "vtkBCCTextureSlicingResolveFS.h"
 #include "vtkBCCTextureSlicingVS.h"
@@ -63,28 +60,6 @@ constexpr int PreIntegrationScalars = 256;
 constexpr int PreIntegrationLengths = 8;
 constexpr int MaxSlices = 16384;
 constexpr int MaxLights = 8;
-
-/** BCC_SCHEME of the GLSL library for a factory scheme, 0 when slicing has none. */
-int GLSLScheme(int scheme)
-{
-  switch (scheme)
-  {
-    case vtkBCCInterpolatorFactory::NEAREST:
-      return 1;
-    case vtkBCCInterpolatorFactory::ALTERNATIVE_SHEARED_TRILINEAR:
-      return 2;
-    case vtkBCCInterpolatorFactory::BARYCENTRIC:
-      return 3;
-    case vtkBCCInterpolatorFactory::TRILINEAR_2:
-      return 4;
-    case vtkBCCInterpolatorFactory::COSINE_BSPLINE:
-      return 5;
-    case vtkBCCInterpolatorFactory::QUINTIC_BOX_SPLINE:
-      return 6;
-    default:
-      return 0;
-  }
-}
 
 /** What a volume texture holds. */
 enum class Content
@@ -581,14 +556,8 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::BuildCoefficients(vtkImageData* i
   {
     return true;
   }
-  vtkNew<vtkImageData> samples;
-  samples->ShallowCopy(image);
-  samples->GetPointData()->SetScalars(this->Scalars);
-  vtkNew<vtkBCCQuinticBoxSplineInterpolator> spline;
-  spline->SetPrefilterToInterpolating();
   vtkNew<vtkFloatArray> coefficients;
-  if (!spline->Initialize(vtkBCCImageData::GetBCCView(samples)) ||
-    !spline->GetCoefficients(image->GetExtent(), coefficients) ||
+  if (!vtkBCCGLSLReconstruction::BoxSplineCoefficients(image, this->Scalars, coefficients) ||
     static_cast<std::size_t>(coefficients->GetNumberOfTuples()) != this->Values.size())
   {
     return false;
@@ -939,20 +908,18 @@ vtkBCCTextureSlicingMapper::~vtkBCCTextureSlicingMapper()
 //------------------------------------------------------------------------------
 bool vtkBCCTextureSlicingMapper::IsSchemeSupported(int scheme)
 {
-  return GLSLScheme(scheme) != 0;
+  return vtkBCCGLSLReconstruction::IsSupported(scheme);
 }
 
 //------------------------------------------------------------------------------
 bool vtkBCCTextureSlicingMapper::SetSchemeByName(const char* name)
 {
-  const int scheme = vtkBCCInterpolatorFactory::GetSchemeFromName(name);
-  if (scheme < 0)
+  const int scheme = vtkBCCGLSLReconstruction::SchemeFromName(this, name);
+  if (scheme >= 0)
   {
-    vtkErrorMacro("Unknown reconstruction scheme '" << (name ? name : "(null)") << "'.");
-    return false;
+    this->SetScheme(scheme);
   }
-  this->SetScheme(scheme);
-  return true;
+  return scheme >= 0;
 }
 
 //------------------------------------------------------------------------------
@@ -1117,7 +1084,7 @@ std::string vtkBCCTextureSlicingMapper::vtkInternals::Choose(vtkBCCTextureSlicin
   frame.BCC = vtkBCCVolumeMapperHelper::IsBCC(image);
   frame.Nearest = property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION;
   frame.Scheme = frame.Nearest ? static_cast<int>(vtkBCCInterpolatorFactory::NEAREST) : self->Scheme;
-  frame.GLSLScheme = GLSLScheme(frame.Scheme);
+  frame.GLSLScheme = vtkBCCGLSLReconstruction::SchemeNumber(frame.Scheme);
   const int blend = self->BlendMode;
   frame.Blend = blend == COMPOSITE_BLEND ? 0
     : blend == MAXIMUM_INTENSITY_BLEND   ? 1
@@ -1142,8 +1109,8 @@ std::string vtkBCCTextureSlicingMapper::vtkInternals::Choose(vtkBCCTextureSlicin
   {
     const char* name = vtkBCCInterpolatorFactory::GetSchemeName(frame.Scheme);
     return std::string("The scheme '") + (name ? name : "?") +
-      "' has no slicing implementation; use nearest, alternative-sheared-trilinear, barycentric, "
-      "trilinear-2, cosine-bspline or quintic-box-spline.";
+      "' has no slicing implementation; use one of " +
+      vtkBCCGLSLReconstruction::SupportedNames() + ".";
   }
   if (frame.BCC && threeD && frame.GLSLScheme == 6 &&
     (self->Classification == PRE_CLASSIFICATION || (frame.Shade && frame.GradientTexture)))
@@ -1456,23 +1423,23 @@ vtkShaderProgram* vtkBCCTextureSlicingMapper::vtkInternals::ReadyProgram(
   std::ostringstream defines;
   defines << "#define BCC_SLICING_MODE " << (self->Mode == MODE_3D ? 3 : 2) << "\n"
           << "#define BCC_LATTICE " << (frame.BCC ? 1 : 0) << "\n"
-          << "#define BCC_SCHEME " << (frame.BCC ? frame.GLSLScheme : 0) << "\n"
-          << "#define BCC_HARDWARE_FILTERING " << (frame.Nearest ? 0 : 1) << "\n"
           << "#define BCC_NEAREST_LAYER " << (self->MultiTextureBlending ? 0 : 1) << "\n"
           << "#define BCC_CLASSIFICATION " << self->Classification << "\n"
           << "#define BCC_BLEND " << frame.Blend << "\n"
           << "#define BCC_SHADING " << frame.Shading << "\n"
           << "#define BCC_GRADIENT " << (frame.GradientTexture ? 1 : 0) << "\n";
   std::string library = vtkBCCLatticeUniforms;
-  if (self->Mode == MODE_3D)
+  if (self->Mode == MODE_3D && frame.BCC)
   {
-    library += std::string("\n") + vtkBCCLatticeSampling + "\n";
-    if (frame.BCC)
-    {
-      library += frame.GLSLScheme == 5 ? vtkBCCReconstructionCosine
-        : frame.GLSLScheme == 6        ? vtkBCCReconstructionBoxSpline
-                                       : vtkBCCReconstructionThesis;
-    }
+    library += std::string("\n") +
+      vtkBCCGLSLReconstruction::Library(frame.Scheme, !frame.Nearest);
+  }
+  else
+  {
+    // Cartesian 3D (the lattice sampling's index trilinear) or 2D: no BCC scheme.
+    library += std::string("\n#define BCC_SCHEME 0\n#define BCC_HARDWARE_FILTERING ") +
+      (frame.Nearest ? "0" : "1") + "\n" +
+      (self->Mode == MODE_3D ? std::string(vtkBCCLatticeSampling) + "\n" : std::string());
   }
   std::string fs = vtkBCCTextureSlicingFS;
   vtkShaderProgram::Substitute(fs, "//VTK::BCCSlicingDefines::Dec", defines.str());
