@@ -20,11 +20,15 @@ from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkVolumePr
 from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkOpenGLGPUVolumeRayCastMapper
 
 from volume_scenes import (VolumeScene, close_windows, display_keeper,  # noqa: F401 (fixtures)
-                           point_camera, transfer_function)
+                           point_camera, transfer_function,
+                           marschner_lobb, psnr)
+from volume_scenes import ray_cast as shared_ray_cast
 
 SIZE = 160
 SCHEMES = ["alternating-sheared-trilinear", "nearest", "barycentric", "trilinear-2",
            "cosine-bspline", "quintic-box-spline"]
+
+
 class Scene(VolumeScene):
     """The oblique view of the BCC volume through vtkBCCGPURayCastMapper (or `mapper`)."""
 
@@ -33,32 +37,8 @@ class Scene(VolumeScene):
         point_camera(self.renderer.GetActiveCamera())
 
 
-def ray_cast(data, prop, camera, scheme, step, size=SIZE):
-    caster = vtkbcc.vtkBCCRayCastMapper()
-    caster.SetInputData(data)
-    caster.SetInterpolator(vtkbcc.vtkBCCInterpolatorFactory.NewByName(scheme))
-    caster.SetSampleDistance(step)
-    image = caster.RenderToImage(camera, size, size, prop)
-    assert image is not None
-    rgba = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(size, size, 4)
-    return np.clip(rgba[..., :3], 0.0, 1.0)
-
-
-def psnr(a, b):
-    mse = float(np.mean((a[..., :3] - b[..., :3]) ** 2))
-    return 10.0 * math.log10(1.0 / mse) if mse > 0 else math.inf
-
-
-def marschner_lobb(lattice="bcc", dims=(45, 45, 90)):
-    source = vtkbcc.vtkBCCAnalyticSource()
-    source.SetFieldType(vtkbcc.vtkBCCAnalyticField.MARSCHNER_LOBB)
-    if lattice == "bcc":
-        source.SetLatticeToBCC()
-    else:
-        source.SetLatticeToCartesian()
-    source.SetDimensions(*dims)
-    source.Update()
-    return source.GetOutput()
+def ray_cast(data, prop, camera, scheme, step, size=SIZE, rgba=False):
+    return shared_ray_cast(data, prop, camera, scheme, step, size, rgba)
 
 
 @pytest.fixture(scope="module")

@@ -23,7 +23,9 @@ from vtkmodules.vtkFiltersSources import vtkSphereSource
 from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper
 
 from volume_scenes import (VolumeScene, close_windows, display_keeper,  # noqa: F401 (fixtures)
-                           point_camera)
+                           point_camera,
+                           marschner_lobb, psnr)
+from volume_scenes import ray_cast as shared_ray_cast
 from volume_scenes import transfer_function as shared_transfer_function
 
 SIZE = 128
@@ -90,31 +92,7 @@ class Scene(VolumeScene):
 
 
 def ray_cast(data, prop, camera, scheme, step, size=SIZE, rgba=False):
-    caster = vtkbcc.vtkBCCRayCastMapper()
-    caster.SetInputData(data)
-    caster.SetInterpolator(vtkbcc.vtkBCCInterpolatorFactory.NewByName(scheme))
-    caster.SetSampleDistance(step)
-    image = caster.RenderToImage(camera, size, size, prop)
-    assert image is not None
-    out = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(size, size, 4)
-    return out if rgba else np.clip(out[..., :3], 0.0, 1.0)
-
-
-def psnr(a, b):
-    mse = float(np.mean((a[..., :3] - b[..., :3]) ** 2))
-    return 10.0 * math.log10(1.0 / mse) if mse > 0 else math.inf
-
-
-def marschner_lobb(lattice="bcc", dims=(45, 45, 90)):
-    source = vtkbcc.vtkBCCAnalyticSource()
-    source.SetFieldType(vtkbcc.vtkBCCAnalyticField.MARSCHNER_LOBB)
-    if lattice == "bcc":
-        source.SetLatticeToBCC()
-    else:
-        source.SetLatticeToCartesian()
-    source.SetDimensions(*dims)
-    source.Update()
-    return source.GetOutput()
+    return shared_ray_cast(data, prop, camera, scheme, step, size, rgba)
 
 
 @pytest.fixture(scope="module")

@@ -2,18 +2,22 @@
 its RGB read-back and a vtkTesting regression check against Testing/Data/Baseline, and the
 fixtures that keep the X connection alive and close the windows.
 
-Also the transfer function and the orthographic oblique camera the GPU mappers' tests share.
+Also what the GPU mappers' tests share: the transfer function, the orthographic oblique camera,
+the Marschner-Lobb volume, the CPU ray caster's image of a scheme and the PSNR.
 
 A test module imports ``VolumeScene`` and the two fixtures (``display_keeper``,
 ``close_windows``: importing them registers them with pytest in that module).
 """
 import pytest
+import math
+
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
 from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderWindow, vtkRenderer,
                                          vtkVolume, vtkVolumeProperty, vtkWindowToImageFilter)
 from vtkmodules.vtkTestingRendering import vtkTesting
+import vtkbcc
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
 import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
 
@@ -120,3 +124,35 @@ def point_camera(camera, direction=(-0.6, -0.5, -0.62), scale=1.5, up=(0, 0, 1))
     camera.SetParallelScale(scale)
     camera.SetClippingRange(0.5, 10.0)
     return camera
+
+
+def marschner_lobb(lattice="bcc", dims=(45, 45, 90)):
+    """Marschner-Lobb sampled on a BCC or Cartesian ("cc") lattice of `dims` filling [-1, 1]^3."""
+    source = vtkbcc.vtkBCCAnalyticSource()
+    source.SetFieldType(vtkbcc.vtkBCCAnalyticField.MARSCHNER_LOBB)
+    if lattice == "bcc":
+        source.SetLatticeToBCC()
+    else:
+        source.SetLatticeToCartesian()
+    source.SetDimensions(*dims)
+    source.Update()
+    return source.GetOutput()
+
+
+def ray_cast(data, prop, camera, scheme, step, size, rgba=False):
+    """vtkBCCRayCastMapper's image of `data` with the factory scheme `scheme` at sample distance
+    `step`: RGB clipped to [0, 1], or the premultiplied float RGBA for `rgba`."""
+    caster = vtkbcc.vtkBCCRayCastMapper()
+    caster.SetInputData(data)
+    caster.SetInterpolator(vtkbcc.vtkBCCInterpolatorFactory.NewByName(scheme))
+    caster.SetSampleDistance(step)
+    image = caster.RenderToImage(camera, size, size, prop)
+    assert image is not None
+    out = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(size, size, 4)
+    return out if rgba else np.clip(out[..., :3], 0.0, 1.0)
+
+
+def psnr(a, b):
+    """PSNR (dB, peak 1) of the RGB of two images in [0, 1]."""
+    mse = float(np.mean((a[..., :3] - b[..., :3]) ** 2))
+    return 10.0 * math.log10(1.0 / mse) if mse > 0 else math.inf
