@@ -2,7 +2,9 @@
 
 #include "bccLattice.h"
 
+#include "vtkAbstractArray.h"
 #include "vtkCellType.h"
+#include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkFieldData.h"
 #include "vtkGenericCell.h"
@@ -18,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 vtkStandardNewMacro(vtkBCCImageData);
 vtkStandardExtendedNewMacro(vtkBCCImageData);
@@ -26,6 +29,8 @@ namespace
 {
 constexpr const char* LatticeArrayName = "BCCLattice";
 constexpr int LatticeDescriptionVersion = 1;
+
+std::string LatticeDescriptionError(vtkFieldData* fieldData);
 
 // Oriented vertices of a tetrahedron (VTK's vtkTetra convention).
 void OrientedVertices(const bcc::Tetrahedron& t, bcc::Lattice3 v[4])
@@ -71,13 +76,71 @@ bool vtkBCCImageData::HasLatticeDescription(vtkDataObject* object)
   {
     return !bcc->HoldsCartesianImage;
   }
-  if (!vtkImageData::SafeDownCast(object) || !object->GetFieldData())
+  if (!vtkImageData::SafeDownCast(object) || !object->GetFieldData() ||
+    !object->GetFieldData()->GetAbstractArray(LatticeArrayName))
   {
     return false;
   }
-  vtkDataArray* array = object->GetFieldData()->GetArray(LatticeArrayName);
-  return array && array->GetNumberOfTuples() >= 1 &&
-    static_cast<int>(array->GetComponent(0, 0)) == LatticeDescriptionVersion;
+  const std::string error = vtkBCCImageData::GetLatticeDescriptionError(object);
+  if (!error.empty())
+  {
+    vtkErrorWithObjectMacro(object, << error);
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkBCCImageData::GetLatticeDescriptionError(vtkDataObject* object)
+{
+  if (vtkBCCImageData::SafeDownCast(object) || !object)
+  {
+    return std::string();
+  }
+  return LatticeDescriptionError(object->GetFieldData());
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+std::string LatticeDescriptionError(vtkFieldData* fieldData)
+{
+  vtkAbstractArray* abstract = fieldData ? fieldData->GetAbstractArray(LatticeArrayName) : nullptr;
+  if (!abstract)
+  {
+    return std::string();
+  }
+  const std::string prefix = std::string("Malformed BCC lattice description (field array '") +
+    LatticeArrayName + "'): ";
+  auto* array = vtkDataArray::SafeDownCast(abstract);
+  if (!array)
+  {
+    return prefix + "it is a " + abstract->GetClassName() + ", not a numeric array.";
+  }
+  // Pieces gathered by an append filter concatenate field data: n copies of
+  // the version are still one description; anything else is malformed.
+  const vtkIdType tuples = array->GetNumberOfTuples();
+  if (array->GetNumberOfComponents() != 1 || tuples < 1 || tuples > 65536)
+  {
+    return prefix + "it must hold one value (the version), not " + std::to_string(tuples) +
+      " tuples of " + std::to_string(array->GetNumberOfComponents()) + " components.";
+  }
+  for (vtkIdType t = 0; t < tuples; ++t)
+  {
+    const double version = array->GetComponent(t, 0);
+    if (!std::isfinite(version) || version != std::floor(version))
+    {
+      return prefix + "the version " + std::to_string(version) + " is not an integer.";
+    }
+    if (version != static_cast<double>(LatticeDescriptionVersion))
+    {
+      return prefix + "unknown version " +
+        std::to_string(static_cast<long long>(std::max(-1e18, std::min(1e18, version)))) +
+        " (this build reads version " + std::to_string(LatticeDescriptionVersion) + ").";
+    }
+  }
+  return std::string();
+}
 }
 
 //------------------------------------------------------------------------------
@@ -88,9 +151,8 @@ void vtkBCCImageData::AddLatticeDescription(vtkImageData* image)
     return;
   }
   vtkFieldData* old = image->GetFieldData();
-  vtkDataArray* existing = old ? old->GetArray(LatticeArrayName) : nullptr;
-  if (existing && existing->GetNumberOfTuples() >= 1 &&
-    static_cast<int>(existing->GetComponent(0, 0)) == LatticeDescriptionVersion)
+  vtkAbstractArray* existing = old ? old->GetAbstractArray(LatticeArrayName) : nullptr;
+  if (existing && LatticeDescriptionError(old).empty())
   {
     return;
   }

@@ -38,6 +38,7 @@
 #include "vtkSmartPointer.h" // For GetBCCView
 
 #include <memory> // For std::unique_ptr
+#include <string> // For GetLatticeDescriptionError
 
 class vtkInformation;
 class vtkInformationVector;
@@ -66,10 +67,19 @@ public:
    * data holds an integer array of this name whose first value is
    * GetLatticeDescriptionVersion() is a BCC volume to every consumer of the
    * suite. A vtkBCCImageData always carries it.
+   *
+   * The description is validated exactly: one tuple of one component whose
+   * value is a finite integer equal to GetLatticeDescriptionVersion(). An
+   * array of that name that is anything else (another version, NaN, several
+   * values, a string array, ...) is malformed: HasLatticeDescription()
+   * reports it as a VTK error and returns false, and
+   * GetLatticeDescriptionError() returns the reason ("" when the object
+   * carries a valid description or none).
    */
   static const char* GetLatticeArrayName();
   static int GetLatticeDescriptionVersion();
   static bool HasLatticeDescription(vtkDataObject* object);
+  static std::string GetLatticeDescriptionError(vtkDataObject* object);
   static void AddLatticeDescription(vtkImageData* image);
   static void RemoveLatticeDescription(vtkDataObject* object);
   ///@}

@@ -14,6 +14,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <new>
+#include <stdexcept>
 #include <vector>
 
 struct vtkBCCInterpolator::Internals
@@ -139,7 +141,22 @@ bool vtkBCCInterpolator::Initialize(vtkDataObject* volume)
   }
 
   Internals& internal = *this->Internal;
-  internal.Values.resize(static_cast<size_t>(n));
+  try
+  {
+    internal.Values.resize(static_cast<size_t>(n));
+  }
+  catch (const std::bad_alloc&)
+  {
+    internal.Values.clear();
+    internal.Values.shrink_to_fit();
+    vtkErrorMacro("Cannot allocate memory for the " << n << " samples of the volume.");
+    return false;
+  }
+  catch (const std::length_error&)
+  {
+    vtkErrorMacro("The volume's " << n << " samples are too many to hold.");
+    return false;
+  }
   const int component = this->Component;
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType id = begin; id < end; ++id)
@@ -161,7 +178,22 @@ bool vtkBCCInterpolator::Initialize(vtkDataObject* volume)
       return false;
     }
   }
-  this->Initialized = this->Prepare();
+  try
+  {
+    this->Initialized = this->Prepare();
+  }
+  catch (const std::bad_alloc&)
+  {
+    this->Initialized = false;
+    vtkErrorMacro("Cannot allocate memory for the " << this->GetSchemeName()
+                                                    << " reconstruction of " << n << " samples.");
+  }
+  catch (const std::length_error&)
+  {
+    this->Initialized = false;
+    vtkErrorMacro("The " << this->GetSchemeName() << " reconstruction of " << n
+                         << " samples needs more memory than can be addressed.");
+  }
   return this->Initialized;
 }
 

@@ -7,6 +7,8 @@
 #include "vtkInformationVector.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
+#include <cmath>
+
 //------------------------------------------------------------------------------
 vtkBCCResampler::vtkBCCResampler() = default;
 
@@ -17,7 +19,19 @@ vtkBCCResampler::~vtkBCCResampler() = default;
 bool vtkBCCResampler::StoreDimensions(const double count[3], int dims[3])
 {
   constexpr double maximumSamples = 1099511627776.0; // 2^40
-  if (count[0] * count[1] * count[2] > maximumSamples)
+  constexpr double maximumPerAxis = 2147483647.0;     // 2^31 - 1 (an int extent)
+  for (int a = 0; a < 3; ++a)
+  {
+    // NaN fails every comparison: test for what is allowed, not for what is not.
+    if (!(count[a] >= 1.0 && count[a] <= maximumPerAxis))
+    {
+      vtkErrorMacro("Invalid output sample count along axis "
+        << a << " (" << count[0] << " x " << count[1] << " x " << count[2]
+        << "): every axis needs 1 to 2^31-1 samples; check the spacing and size parameters.");
+      return false;
+    }
+  }
+  if (!(count[0] * count[1] * count[2] <= maximumSamples))
   {
     vtkErrorMacro("Too many output samples (" << count[0] << " x " << count[1] << " x "
                                               << count[2] << "); the limit is 2^40.");
@@ -59,6 +73,21 @@ int vtkBCCResampler::RequestInformation(
       output->Initialize();
     }
     return 0;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    if (!(spacing[a] > 0.0) || !std::isfinite(spacing[a]) || !std::isfinite(origin[a]) ||
+      !std::isfinite(origin[a] + (dims[a] - 1) * spacing[a]))
+    {
+      vtkErrorMacro("The output geometry overflows: axis "
+        << a << " has spacing " << spacing[a] << " and origin " << origin[a]
+        << "; check the input spacing and the size parameters.");
+      if (auto* output = vtkImageData::GetData(outInfo))
+      {
+        output->Initialize();
+      }
+      return 0;
+    }
   }
   const int wholeExtent[6] = { 0, dims[0] - 1, 0, dims[1] - 1, 0, dims[2] - 1 };
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), wholeExtent, 6);

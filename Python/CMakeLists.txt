@@ -5,6 +5,8 @@ set(bcc_python_files
   __main__.py
   cli.py
   io.py
+  validate.py
+  fuzz.py
   benchmarks/__init__.py
   benchmarks/gpu_ray_cast.py
   benchmarks/harness.py

@@ -5,6 +5,7 @@ Subcommands::
     info FILE                 describe a volume (lattice, size, range, CC/BCC equivalent)
     make OUT --field F ...    sample an analytic field on a BCC or Cartesian lattice
     convert IN OUT            resample Cartesian <-> BCC, or change a BCC volume's format
+    fuzz --cases N --out DIR  corrupt files of every format and check each read fails cleanly
     report                    speed against error of every reconstruction scheme
     projected                 projected tetrahedra: BCC vs stock VTK, CC and ray casting
     gpu                       GPU ray casting: BCC schemes vs stock VTK on CC
@@ -602,6 +603,10 @@ def build_parser():
                            help="skip stock vtkProjectedTetrahedraMapper")
     projected.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
     projected.set_defaults(func=command_projected)
+
+    from . import fuzz as bccfuzz
+
+    bccfuzz.add_parser(sub).set_defaults(func=bccfuzz.command_fuzz)
     return parser
 
 
@@ -758,7 +763,10 @@ def command_convert(args):
     """``convert``: resample between the lattices or change the format."""
     read_options = _raw_read_options(args, args.input)
     write_options = _raw_write_options(args, args.output)
-    bccio.format_of(args.input)
+    if os.path.isfile(args.input):
+        bccio.read_format_of(args.input)
+    else:
+        bccio.format_of(args.input)
     bccio.check_writable(args.output)
     progress = _progress(args)
     try:

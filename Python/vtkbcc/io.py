@@ -8,8 +8,8 @@ and a plain ``vtkImageData`` for a Cartesian one; ``write(data, path,
 extension  reader / writer                lattice               writable
 ========== ============================== ===================== =========
 .vti       vtkXMLImageData{Reader,Writer} both (field-data tag) yes
-.nhdr      vtkNrrdReader                  Cartesian             no
-.nrrd      vtkNrrdReader                  Cartesian             no
+.nhdr      the suite (validate.py)        Cartesian             no
+.nrrd      the suite (validate.py)        Cartesian             no
 .mha .mhd  vtkMetaImage{Reader,Writer}    Cartesian             yes
 .sisl      vtkBCCSisl{Reader,Writer}      BCC                   yes
 .raw       vtkBCCRaw{Reader,Writer}       BCC (sidecar: both)   yes
@@ -29,6 +29,7 @@ when the writer succeeded.
 """
 import contextlib
 import json
+import math
 import os
 import re
 import shutil
@@ -45,6 +46,7 @@ from vtkmodules.vtkIOImage import (
     vtkImageReader2, vtkMetaImageReader, vtkMetaImageWriter, vtkNrrdReader)
 from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLImageDataWriter
 
+from . import validate
 from . import vtkBCCDataModel
 from .vtkBCCFilters import vtkBCCRawReader
 
@@ -118,7 +120,12 @@ def format_of(path):
 
 
 def format_name(path):
-    """A readable name of ``path``'s format ("VTK XML image", "sisl BCC lattice", ...)."""
+    """A readable name of ``path``'s format ("VTK XML image", "sisl BCC lattice", ...).
+
+    For an existing file the content decides (see :func:`read_format_of`).
+    """
+    if os.path.isfile(str(path)):
+        return _FORMATS[read_format_of(path)][0]
     return _FORMATS[format_of(path)][0]
 
 
@@ -259,14 +266,45 @@ def _attach_progress(algorithm, progress):
 
 # ----------------------------------------------------------------------------
 # Raw options
-def _triple(name, value, kind):
+def _integer(name, value, low=None, high=None):
+    """An int option: an int, an integral finite float or a decimal string, within [low, high]."""
+    result = None
+    if isinstance(value, bool):
+        result = None
+    elif isinstance(value, int):
+        result = value
+    elif isinstance(value, float) and math.isfinite(value) and value == int(value):
+        result = int(value)
+    elif isinstance(value, str) and re.fullmatch(r"\s*[-+]?\d{1,20}\s*", value):
+        result = int(value)
+    if result is None:
+        raise ValueError("%s must be an integer, got %r" % (name, value))
+    if (low is not None and result < low) or (high is not None and result > high):
+        raise ValueError("%s must be %s, got %r" % (
+            name, "at least %d" % low if high is None else "%d to %d" % (low, high), value))
+    return result
+
+
+def _real(name, value):
+    """A finite float option."""
     try:
-        values = [kind(v) for v in value]
-    except (TypeError, ValueError):
-        raise ValueError("%s must be three numbers, got %r" % (name, value)) from None
+        result = float(value) if not isinstance(value, bool) else None
+    except (TypeError, ValueError, OverflowError):
+        result = None
+    if result is None or not math.isfinite(result):
+        raise ValueError("%s must be a finite number, got %r" % (name, value))
+    return result
+
+
+def _triple(name, value, kind):
+    if isinstance(value, (str, bytes, dict)) or not hasattr(value, "__iter__"):
+        raise ValueError("%s must be three numbers, got %r" % (name, value))
+    values = list(value)
     if len(values) != 3:
         raise ValueError("%s must be three numbers, got %r" % (name, value))
-    return values
+    if kind is int:
+        return [_integer(name, v, 1, validate.MAX_EXTENT) for v in values]
+    return [_real(name, v) for v in values]
 
 
 def _normalise_raw_options(options):
@@ -279,28 +317,34 @@ def _normalise_raw_options(options):
     if missing:
         raise ValueError("a .raw file needs %s (give them as options or in a .json sidecar)"
                          % " and ".join(missing))
+    for key in ("lattice", "scalar_type", "byte_order", "layout", "array_name"):
+        if options.get(key) is not None and not isinstance(options[key], str):
+            raise ValueError("raw %s must be a string, got %r" % (key, options[key]))
     result = {
         "lattice": str(options.get("lattice") or "bcc").lower(),
         "dims": _triple("dims", options["dims"], int),
         "scalar_type": scalar_type_name(scalar_type_id(options["scalar_type"])),
-        "components": int(options.get("components") or 1),
+        "components": _integer("raw components", 1 if options.get("components") is None
+                               else options["components"], 1, validate.MAX_COMPONENTS),
         "byte_order": str(options.get("byte_order") or "little").lower(),
-        "header_size": int(options.get("header_size") or 0),
+        "header_size": _integer("raw header_size", options.get("header_size") or 0, 0, 2 ** 62),
         "layout": str(options.get("layout") or "interleaved").lower(),
         "array_name": str(options.get("array_name") or "Scalars"),
     }
+    nbytes = _ELEMENT_SIZES[result["scalar_type"]] * result["components"]
+    for n in result["dims"]:
+        nbytes *= n
+    if nbytes > validate.memory_budget():
+        raise ValueError("raw dims %s x %d components need %d bytes, over the memory budget of "
+                         "%d bytes (VTKBCC_MEMORY_BUDGET)" % (
+                             "x".join(map(str, result["dims"])), result["components"], nbytes,
+                             validate.memory_budget()))
     lattice = result["lattice"]
     if lattice not in ("bcc", "cc"):
         raise ValueError("raw lattice must be 'bcc' or 'cc', got %r" % lattice)
     default_spacing = (1.0, 1.0, 0.5) if lattice == "bcc" else (1.0, 1.0, 1.0)
     result["spacing"] = _triple("spacing", options.get("spacing") or default_spacing, float)
     result["origin"] = _triple("origin", options.get("origin") or (0.0, 0.0, 0.0), float)
-    if min(result["dims"]) < 1:
-        raise ValueError("raw dims must be positive, got %s" % result["dims"])
-    if result["components"] < 1:
-        raise ValueError("raw components must be positive, got %d" % result["components"])
-    if result["header_size"] < 0:
-        raise ValueError("raw header_size must be >= 0, got %d" % result["header_size"])
     if result["byte_order"] not in _BYTE_ORDERS:
         raise ValueError("raw byte_order must be one of %s, got %r"
                          % (", ".join(_BYTE_ORDERS), result["byte_order"]))
@@ -309,8 +353,8 @@ def _normalise_raw_options(options):
                          % (", ".join(_LAYOUTS), result["layout"]))
     if lattice == "cc" and result["layout"] != "interleaved":
         raise ValueError("a Cartesian raw file has no cosets; layout must be 'interleaved'")
-    if min(abs(s) for s in result["spacing"]) == 0.0:
-        raise ValueError("raw spacing must be non-zero, got %s" % result["spacing"])
+    if min(result["spacing"]) <= 0.0:
+        raise ValueError("raw spacing must be positive, got %s" % result["spacing"])
     return result
 
 
@@ -448,6 +492,38 @@ def _serial_nrrd_reader():
         vtkObjectFactory.SetAllEnableFlags(True, "vtkNrrdReader")
 
 
+_NUMPY_TYPES = {"int8": "i1", "uint8": "u1", "int16": "i2", "uint16": "u2", "int32": "i4",
+                "uint32": "u4", "int64": "i8", "uint64": "u8", "float32": "f4", "float64": "f8"}
+
+
+def _read_nrrd(path, declared, progress):
+    """A NRRD volume decoded by the suite from the header validate.check_nrrd() parsed.
+
+    vtkNrrdReader is not used: it takes a first axis of up to 9 samples for
+    components although the header does not say so, and trusts the payload size.
+    """
+    import numpy
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+
+    if progress is not None:
+        progress(0.0)
+    order = "<" if declared["endian"] == "little" else ">"
+    dtype = numpy.dtype(order + _NUMPY_TYPES[declared["scalar_type"]])
+    values = numpy.frombuffer(validate.read_payload(declared), dtype).astype(dtype.newbyteorder("="))
+    components = declared["components"]
+    array = numpy_to_vtk(values.reshape(-1, components) if components > 1 else values, deep=1)
+    array.SetName("Scalars")
+    image = vtkImageData()
+    image.SetDimensions(*declared["dims"])
+    image.SetSpacing(*declared["spacing"])
+    image.SetOrigin(*declared["origin"])
+    image.GetPointData().SetScalars(array)
+    _check_output(path, image, declared)
+    if progress is not None:
+        progress(1.0)
+    return image
+
+
 def read(path, progress=None, **options):
     """Read the volume in ``path``; the format follows the extension.
 
@@ -459,9 +535,12 @@ def read(path, progress=None, **options):
     ``origin``, ``array_name``; none for the other formats.
     """
     path = os.fspath(path)
-    ext = format_of(path)
     if not os.path.isfile(path):
+        if not os.path.exists(path):
+            format_of(path)
         raise FileNotFoundError("no such file: %s" % path)
+    ext = read_format_of(path)
+    declared = validate.check(path, ext)
     if ext == ".raw":
         reader = _read_raw(path, options, progress)
     elif ext == ".sisl":
@@ -473,7 +552,7 @@ def read(path, progress=None, **options):
         if ext == ".vti":
             reader = vtkXMLImageDataReader()
         elif ext in (".nhdr", ".nrrd"):
-            reader = _serial_nrrd_reader()
+            return _read_nrrd(path, declared, progress)
         else:
             reader = vtkMetaImageReader()
         reader.SetFileName(path)
@@ -485,7 +564,62 @@ def read(path, progress=None, **options):
     scalars = output.GetPointData().GetScalars()
     if scalars is None and output.GetPointData().GetNumberOfArrays() > 0:
         output.GetPointData().SetActiveScalars(output.GetPointData().GetArrayName(0))
+    _check_output(path, output, declared)
     return detach(output)
+
+
+def read_format_of(path):
+    """The format (an extension key) of the existing file ``path``: by content, then extension.
+
+    A file whose content names its format (sisl magic, NRRD magic, MetaImage
+    keys, VTK XML image) is read as that format whatever its extension (a
+    sisl file named ``*.bcc`` opens); a headerless ``.raw`` file keeps its
+    extension; anything else needs a supported extension.
+    """
+    ext = os.path.splitext(str(path))[1].lower()
+    if ext == ".raw":
+        return ext
+    sniffed = validate.sniff(path)
+    if sniffed is None:
+        return format_of(path)
+    if sniffed == ".nrrd" and ext == ".nhdr":
+        return ".nhdr"
+    if sniffed == ".mha" and ext == ".mhd":
+        return ".mhd"
+    return sniffed
+
+
+def _check_output(path, output, declared):
+    """VTKError unless the reader's output is what the header declared and has finite geometry."""
+    def fail(reason):
+        raise VTKError("cannot read %s: %s" % (path, reason))
+
+    import math
+    spacing, origin = output.GetSpacing(), output.GetOrigin()
+    if not all(math.isfinite(v) for v in spacing + origin):
+        fail("non-finite spacing or origin")
+    if any(not v > 0.0 for v in spacing):
+        fail("spacing %s is not positive" % " ".join(map(str, spacing)))
+    extent = output.GetExtent()
+    if not all(math.isfinite(origin[a] + extent[2 * a + b] * spacing[a])
+               for a in range(3) for b in (0, 1)):
+        fail("the bounds overflow (spacing %s, origin %s)" % (
+            " ".join(map(str, spacing)), " ".join(map(str, origin))))
+    scalars = output.GetPointData().GetScalars()
+    if scalars is not None and scalars.GetNumberOfTuples() != output.GetNumberOfPoints():
+        fail("%d samples for %d points" % (scalars.GetNumberOfTuples(), output.GetNumberOfPoints()))
+    if vtkBCCDataModel.vtkBCCImageData.GetLatticeDescriptionError(output):
+        fail(vtkBCCDataModel.vtkBCCImageData.GetLatticeDescriptionError(output))
+    if not declared:
+        return
+    dims = list(output.GetDimensions())
+    if dims != list(declared["dims"]):
+        fail("the reader made %s samples, the header declares %s"
+             % ("x".join(map(str, dims)), "x".join(map(str, declared["dims"]))))
+    if declared.get("components") and scalars is not None and \
+            scalars.GetNumberOfComponents() != declared["components"]:
+        fail("the reader made %d components, the header declares %d"
+             % (scalars.GetNumberOfComponents(), declared["components"]))
 
 
 # ----------------------------------------------------------------------------
