@@ -66,6 +66,18 @@ int vtkBCCResampler::RequestInformation(
   }
   int dims[3];
   double origin[3], spacing[3];
+  // A factor outside [1e-6, 1e6] makes a one-sample or a 2^40-sample volume
+  // (or overflows): refuse it rather than write such a volume over a good file.
+  if (this->SizeMode == SPACING_FACTOR &&
+    !(this->SpacingFactor >= 1e-6 && this->SpacingFactor <= 1e6))
+  {
+    vtkErrorMacro("SpacingFactor must be between 1e-6 and 1e6, not " << this->SpacingFactor << ".");
+    if (auto* output = vtkImageData::GetData(outInfo))
+    {
+      output->Initialize();
+    }
+    return 0;
+  }
   if (!this->ComputeOutputGeometry(inExtent, inOrigin, inSpacing, dims, origin, spacing))
   {
     if (auto* output = vtkImageData::GetData(outInfo))

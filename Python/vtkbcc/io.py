@@ -35,6 +35,7 @@ import re
 import shutil
 import tempfile
 import warnings
+import zlib
 
 from vtkmodules.util import vtkConstants
 from vtkmodules.util.misc import calldata_type
@@ -509,7 +510,11 @@ def _read_nrrd(path, declared, progress):
         progress(0.0)
     order = "<" if declared["endian"] == "little" else ">"
     dtype = numpy.dtype(order + _NUMPY_TYPES[declared["scalar_type"]])
-    values = numpy.frombuffer(validate.read_payload(declared), dtype).astype(dtype.newbyteorder("="))
+    try:
+        payload = validate.read_payload(declared)
+    except (OSError, zlib.error, validate.InvalidFile) as error:
+        raise VTKError("cannot read %s: %s" % (path, error)) from None
+    values = numpy.frombuffer(payload, dtype).astype(dtype.newbyteorder("="))
     components = declared["components"]
     array = numpy_to_vtk(values.reshape(-1, components) if components > 1 else values, deep=1)
     array.SetName("Scalars")
@@ -540,7 +545,10 @@ def read(path, progress=None, **options):
             format_of(path)
         raise FileNotFoundError("no such file: %s" % path)
     ext = read_format_of(path)
-    declared = validate.check(path, ext)
+    try:
+        declared = validate.check(path, ext)
+    except validate.InvalidFile as error:
+        raise VTKError("cannot read %s: %s" % (path, error.reason)) from None
     if ext == ".raw":
         reader = _read_raw(path, options, progress)
     elif ext == ".sisl":

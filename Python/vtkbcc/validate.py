@@ -41,7 +41,11 @@ MAX_EXTENT = 2 ** 31 - 1
 
 
 class InvalidFile(ValueError):
-    """A file that the suite refuses before any VTK reader sees it."""
+    """A file that the suite refuses before any VTK reader sees it (``reason`` says why)."""
+
+    def __init__(self, message, reason=None):
+        super().__init__(message)
+        self.reason = reason or message
 
 
 def memory_budget():
@@ -58,7 +62,7 @@ def memory_budget():
 
 
 def _fail(path, reason):
-    raise InvalidFile("invalid file %s: %s" % (path, reason))
+    raise InvalidFile("invalid file %s: %s" % (path, reason), reason)
 
 
 # ----------------------------------------------------------------------------
@@ -710,7 +714,7 @@ def check_vti(path):
     try:
         root = ElementTree.fromstring(text)
     except ElementTree.ParseError as error:
-        _fail(path, "the XML is not well formed (%s)" % error)
+        _fail(path, "the XML header cannot be parsed (%s)" % error)
     except (ValueError, RecursionError) as error:
         _fail(path, "the XML cannot be parsed (%s)" % error)
     if root.tag != "VTKFile" or root.get("type") != "ImageData":
@@ -848,6 +852,8 @@ def check(path, fmt):
     try:
         return function(path)
     except OSError as error:
-        raise InvalidFile("invalid file %s: %s" % (path, error.strerror or error)) from None
+        reason = str(error.strerror or error)
+        raise InvalidFile("invalid file %s: %s" % (path, reason), reason) from None
     except (MemoryError, RecursionError, OverflowError) as error:
-        raise InvalidFile("invalid file %s: %s" % (path, type(error).__name__)) from None
+        reason = "the header cannot be checked (%s)" % type(error).__name__
+        raise InvalidFile("invalid file %s: %s" % (path, reason), reason) from None
