@@ -104,6 +104,18 @@ def make_seeds(directory):
     put("cc16.mha", cc16)
     put("cc_z.mha", cc, compress=True)
     put("cc.mhd", cc)
+    from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
+
+    for name, data, compress in (("cc_rawappended.vti", cc, True),
+                                 ("bcc_rawappended_plain.vti", bcc, False)):
+        writer = vtkXMLImageDataWriter()  # appended data in raw binary, as C++ VTK writes it
+        writer.SetInputData(data)
+        writer.SetEncodeAppendedData(False)
+        if not compress:
+            writer.SetCompressorTypeToNone()
+        writer.SetFileName(os.path.join(directory, name))
+        writer.Write()
+        seeds[name] = os.path.join(directory, name)
     header = ("NRRD0004\ntype: uchar\ndimension: 3\nsizes: %d %d %d\nspacings: 0.5 0.75 1\n"
               "space origin: (1,-2,0.5)\nencoding: %%s\n" % dims)
     for name, encoding, body in (("cc.nrrd", "raw", payload),

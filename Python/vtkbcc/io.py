@@ -2,7 +2,11 @@
 
 ``read(path, **options)`` returns a :class:`vtkBCCImageData` for a BCC file
 and a plain ``vtkImageData`` for a Cartesian one; ``write(data, path,
-**options)`` writes either. The format follows the extension:
+**options)`` writes either. A file that is read is named by its content
+(sisl magic, NRRD magic, MetaImage keys, VTK XML image header), then by its
+extension, and its header is checked by :mod:`vtkbcc.validate` before any
+reader runs (docs/formats.md, "Validation"); a written one follows the
+extension:
 
 ========== ============================== ===================== =========
 extension  reader / writer                lattice               writable

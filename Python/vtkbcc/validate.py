@@ -707,8 +707,8 @@ def check_vti(path):
         encoding = re.search(rb'encoding\s*=\s*"([^"]*)"', tag)
         encoding = encoding.group(1).decode("ascii", "replace") if encoding else "raw"
         underscore = blob.find(b"_", tag_end)
-        if underscore < 0:
-            _fail(path, "the appended data has no '_' start mark")
+        if underscore < 0 or blob[tag_end + 1:underscore].strip(b" \t\r\n"):
+            _fail(path, "the appended data does not start with its '_' mark")
         appended = (encoding, underscore + 1)
         text = head + b"</VTKFile>"
     try:

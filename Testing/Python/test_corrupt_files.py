@@ -52,6 +52,7 @@ EXPECTED_ERRORS = {
     "vti_short_ascii.vti": "3 values, 60 expected",
     "vti_no_point_data.vti": "no point data arrays",
     "vti_entity.vti": "DOCTYPE/ENTITY",
+    "vti_appended_tag_doubled.vti": "'_' mark",
     "vti_lattice_version2.vti": "unknown version 2",
     "vti_lattice_two_values.vti": "must hold one value",
     "raw_sidecar_components_1e308.raw": "components must be 1 to 256",
