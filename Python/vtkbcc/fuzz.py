@@ -107,10 +107,13 @@ def make_seeds(directory):
     from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
 
     for name, data, compress in (("cc_rawappended.vti", cc, True),
-                                 ("bcc_rawappended_plain.vti", bcc, False)):
+                                 ("bcc_rawappended_plain.vti", bcc, False),
+                                 ("cc_inline.vti", cc, True)):
         writer = vtkXMLImageDataWriter()  # appended data in raw binary, as C++ VTK writes it
         writer.SetInputData(data)
         writer.SetEncodeAppendedData(False)
+        if "inline" in name:
+            writer.SetDataModeToBinary()  # base64 inside each DataArray
         if not compress:
             writer.SetCompressorTypeToNone()
         writer.SetFileName(os.path.join(directory, name))

@@ -630,6 +630,16 @@ class _Base64Block:
         self.fmt = "Q" if self.word == 8 else "I"
         self.compressor = compressor
 
+    @classmethod
+    def inline(cls, path, text, header_type, compressor):
+        """The block of one inline binary DataArray (its base64 text)."""
+        block = cls.__new__(cls)
+        block.path, block.text = path, re.sub(r"\s+", "", text or "").encode("ascii", "replace")
+        block.word = 8 if header_type == "UInt64" else 4
+        block.fmt = "Q" if block.word == 8 else "I"
+        block.compressor = compressor
+        return block
+
     @staticmethod
     def _chars(nbytes):
         return 4 * ((nbytes + 2) // 3)
@@ -809,7 +819,10 @@ def check_vti(path):
                 _fail(path, "ascii array %r has %d values, %d expected"
                       % (name, len(values), count * components))
         elif form == "binary":
-            if compressor is None:
+            if compressor is not None:
+                _Base64Block.inline(path, array.text, header_type, compressor).check(
+                    0, expected, endian, name)
+            else:
                 try:
                     raw = base64.b64decode((array.text or "").strip(), validate=False)
                 except (ValueError, TypeError):
