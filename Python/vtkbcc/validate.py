@@ -409,7 +409,7 @@ _MET_TYPES = {
     "MET_LONG": (4, "int32"), "MET_ULONG": (4, "uint32"), "MET_LONG_LONG": (8, "int64"),
     "MET_ULONG_LONG": (8, "uint64"), "MET_FLOAT": (4, "float32"), "MET_DOUBLE": (8, "float64"),
 }
-_MET_KEYS = {k.lower() for k in (
+_MET_KEYS = {k for k in (
     "Comment", "ObjectType", "ObjectSubType", "TransformType", "NDims", "Name", "ID", "ParentID",
     "CompressedData", "CompressedDataSize", "BinaryData", "BinaryDataByteOrderMSB",
     "ElementByteOrderMSB", "Color", "Position", "Offset", "Origin", "Orientation", "Rotation",
@@ -444,7 +444,7 @@ def check_metaimage(path):
         if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", key):
             _fail(path, "line %d has the key %r" % (number, key))
         canonical = key.lower()
-        if canonical not in _MET_KEYS:
+        if key not in _MET_KEYS:  # MetaIO matches keys case-sensitively
             _fail(path, "unknown MetaImage key %s (line %d)" % (key, number))
         if canonical in fields:
             _fail(path, "key %s is given twice" % key)

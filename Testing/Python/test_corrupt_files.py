@@ -36,6 +36,7 @@ EXPECTED_ERRORS = {
     "nrrd_inf_origin.nrrd": "non-finite",
     "mha_no_compressed_size.mha": "needs CompressedDataSize",
     "mha_unknown_key.mha": "unknown MetaImage key DimSise",
+    "mha_key_case.mha": "unknown MetaImage key ComprEssedDataSize",
     "mha_string_type.mha": "MET_STRING",
     "mha_zero_spacing.mha": "must be positive",
     "mha_inf_origin.mha": "non-finite",
