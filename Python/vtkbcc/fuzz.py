@@ -36,7 +36,6 @@ import signal
 import struct
 import sys
 import time
-import zlib
 
 OUTCOMES = ("clean error", "correct read", "crash", "hang", "traceback", "silent accept")
 HOSTILE_NUMBERS = ("0", "-1", "-2147483648", "2147483648", "4294967297", "99999999999999999999",

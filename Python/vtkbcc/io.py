@@ -45,10 +45,10 @@ from vtkmodules.util import vtkConstants
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.vtkConstants import VTK_STRING
 from vtkmodules.vtkCommonCore import (
-    vtkLogger, vtkObjectFactory, vtkOutputWindow, vtkStringOutputWindow)
+    vtkLogger, vtkOutputWindow, vtkStringOutputWindow)
 from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkIOImage import (
-    vtkImageReader2, vtkMetaImageReader, vtkMetaImageWriter, vtkNrrdReader)
+    vtkImageReader2, vtkMetaImageReader, vtkMetaImageWriter)
 from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLImageDataWriter
 
 from . import validate
@@ -479,22 +479,6 @@ def _read_geometry_sidecar(path):
     write() records what it cannot hold in ``<file>.json``.
     """
     return _load_sidecar(path, _SISL_SIDECAR_FORMAT, _SISL_OPTIONS)
-
-
-def _serial_nrrd_reader():
-    """A vtkNrrdReader that is not ParaView's MPI override.
-
-    ``import vtk`` loads vtkIOMPIImage, whose object factory turns every
-    vtkNrrdReader into a vtkPNrrdReader that fails without an MPI controller.
-    """
-    reader = vtkNrrdReader()
-    if reader.GetClassName() == "vtkNrrdReader":
-        return reader
-    vtkObjectFactory.SetAllEnableFlags(False, "vtkNrrdReader")
-    try:
-        return vtkNrrdReader()
-    finally:
-        vtkObjectFactory.SetAllEnableFlags(True, "vtkNrrdReader")
 
 
 _NUMPY_TYPES = {"int8": "i1", "uint8": "u1", "int16": "i2", "uint16": "u2", "int32": "i4",
