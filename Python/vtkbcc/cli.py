@@ -626,6 +626,9 @@ def build_parser():
                          help="folder with fuel_64x64x64_uint8.nhdr and neghip_64x64x64_uint8.nhdr "
                               "(default $BCC_DATA_DIR or a Testing/Data found near the package; "
                               "without one, Marschner-Lobb only)")
+    slicing.add_argument("--brain", metavar="NHDR",
+                         help="the MNI152 brain (197x233x189): frame times of 3D/2D slicing and "
+                              "the GPU ray casters; skipped with a message when absent")
     slicing.add_argument("--quick", action="store_true",
                          help="256 pixels, 2 frames, the oblique view, data volumes shrunk")
     slicing.add_argument("--size", type=_positive_int, metavar="PIXELS",
@@ -1051,6 +1054,7 @@ def command_slicing(args):
         if getattr(args, option):
             setattr(settings, option, tuple(getattr(args, option)))
     settings.data_dir = _benchmark_data_dir(args, bccslicing.DATA_FILES)
+    settings.brain = args.brain
     return _run_display_benchmark(bccslicing, settings, args)
 
 

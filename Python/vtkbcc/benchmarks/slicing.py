@@ -15,6 +15,7 @@ Outputs: slicing.md (tables, the issue's ratios beside the thesis's Table 7.3), 
 slicing_times.png (frame time against PSNR). Needs an X display (xvfb-run).
 """
 import dataclasses
+import os
 import statistics
 import time
 from dataclasses import dataclass, field as dataclass_field
@@ -52,6 +53,10 @@ METHODS = (
     ("bcc-gpu", "vtkBCCGPURayCastMapper BCC", "bcc", {"gpu": True}),
 )
 METHOD_KEYS = tuple(m[0] for m in METHODS)
+#: the methods timed on the MNI152 brain (one view; no ground truth at that size)
+BRAIN_METHODS = ("bcc-3d", "cc-3d", "bcc-2d", "cc-2d", "cc-gpu", "bcc-gpu")
+BRAIN_FILE = "mni152_t1_197x233x189_uint8.nhdr"
+COST_BRAIN = 90.0
 LABELS = {m[0]: m[1] for m in METHODS}
 
 #: (text, numerator, denominator, target, the thesis's Table 7.3 at 64^3 (ATI 9700))
@@ -91,6 +96,7 @@ class Settings:
     ml_cc_dims: tuple = (64, 64, 64)
     ml_bcc_dims: tuple = (45, 45, 90)
     truth_fraction: float = 0.25      # truth sample distance in CC spacings
+    brain: str = None                 # the MNI152 .nhdr (197x233x189); None or absent: skipped
     quick: bool = False
 
     @classmethod
@@ -107,6 +113,9 @@ class Results:
     machine: dict = dataclass_field(default_factory=dict)
     # (volume label, view, method key) -> (median ms, PSNR dB, errors)
     table: dict = dataclass_field(default_factory=dict)
+    # method key -> (median ms, errors) on the MNI152 brain, and why it was skipped
+    brain: dict = dataclass_field(default_factory=dict)
+    brain_note: str = ""
     seconds: float = 0.0
 
 
@@ -119,7 +128,8 @@ def estimate_seconds(settings):
     scale = (settings.size / 512.0) ** 2
     per_volume = len(settings.methods) * (COST_SCENE + len(settings.views) * (
         settings.repeats + 1) * COST_FRAME * scale) + len(settings.views) * COST_TRUTH * scale
-    return len(_volumes(settings)) * per_volume
+    brain = COST_BRAIN if settings.brain and os.path.exists(settings.brain) else 0.0
+    return len(_volumes(settings)) * per_volume + brain
 
 
 def _check(settings):
@@ -294,12 +304,46 @@ def measure(settings, log=print):
             capabilities = capabilities or scenes[0].window.ReportCapabilities() or ""
             for scene in scenes:
                 scene.close()
+        if settings.brain and os.path.exists(settings.brain):
+            progress.step("MNI152 brain: resampling to BCC and %d methods" % len(BRAIN_METHODS),
+                          COST_BRAIN)
+            _measure_brain(settings, results)
+        else:
+            results.brain_note = ("MNI152 brain skipped: %s (give --brain, e.g. "
+                                  "../shared/data/volumes/%s)" % (
+                                      "%s is absent" % settings.brain if settings.brain
+                                      else "no file given", BRAIN_FILE))
+            log(results.brain_note)
     finally:
         keeper.Finalize()
     results.seconds = time.perf_counter() - start
     results.machine = harness.machine_description(capabilities)
     progress.done()
     return results
+
+
+def _measure_brain(settings, results):
+    """Frame times of BRAIN_METHODS on the MNI152 brain and its trilinear resampling to BCC
+    (the oblique view, frames alternated)."""
+    cc, bcc = harness.data_volumes(os.path.dirname(settings.brain) or ".",
+                                   os.path.basename(settings.brain))
+    volumes = {"cc": cc, "bcc": bcc}
+    h = min(cc.GetSpacing())
+    low, high = cc.GetPointData().GetScalars().GetRange()
+    methods = [m for m in METHODS if m[0] in BRAIN_METHODS]
+    scenes = [_Scene(_mapper(volumes, lattice, options, h), _property(low, high, h),
+                     settings.size) for _, _, lattice, options in methods]
+    camera = harness.orthographic_camera(cc.GetBounds(), VIEWS_BY_KEY["oblique"])
+    for scene in scenes:
+        scene.renderer.SetActiveCamera(camera)
+        scene.frame()
+    for _ in range(min(settings.repeats, 3)):
+        for scene in scenes:
+            scene.frame("oblique")
+    for (key, _, _, _), scene in zip(methods, scenes):
+        results.brain[key] = (1000.0 * statistics.median(scene.times["oblique"]),
+                              list(scene.errors))
+        scene.close()
 
 
 def ratios(results):
@@ -341,7 +385,17 @@ def markdown_report(results, command=None):
         [(v, w, LABELS[m] + (" (%s)" % ", ".join(e) if e else ""), harness.format_ms(ms),
           "-" if db is None else "%.1f" % db) for (v, w, m), (ms, db, e) in results.table.items()]))
     lines += ["", "Shaded rows: no PSNR (the truth is unshaded). Run time %s."
-              % harness.format_duration(results.seconds)]
+              % harness.format_duration(results.seconds), ""]
+    lines += ["## MNI152 brain (197x233x189, trilinear resampling to BCC, oblique view)", ""]
+    if results.brain:
+        cc3d = results.brain.get("cc-3d", (None,))[0]
+        lines.append(harness.markdown_table(
+            ["method", "ms (median)", "/ CC 3D slicing"],
+            [(LABELS[k] + (" (%s)" % ", ".join(e) if e else ""), harness.format_ms(ms),
+              "%.2f" % (ms / cc3d) if cc3d else "-") for k, (ms, e) in results.brain.items()]))
+        lines.append("No ground truth at this size (frame times only).")
+    else:
+        lines.append(results.brain_note)
     return "\n".join(lines)
 
 
@@ -374,7 +428,9 @@ def write_report(results, out, command=None):
                "rows": [{"volume": v, "view": w, "method": m, "ms": ms, "psnr": db, "errors": e}
                         for (v, w, m), (ms, db, e) in results.table.items()],
                "ratios": [{"ratio": t, "value": v, "target": g, "thesis": th}
-                          for t, v, g, th in ratios(results)]}
+                          for t, v, g, th in ratios(results)],
+               "brain": {k: {"ms": ms, "errors": e} for k, (ms, e) in results.brain.items()},
+               "brain_note": results.brain_note}
     return harness.write_outputs(out, ("slicing.md", markdown_report(results, command)),
                                  ("slicing.json", harness.json_clean(content)),
                                  [("slicing_times.png", lambda path: _plot(results, path))])
