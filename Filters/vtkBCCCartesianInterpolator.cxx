@@ -1,5 +1,6 @@
 #include "vtkBCCCartesianInterpolator.h"
 
+#include "bccProjectionPrefilter.h"
 #include "bccReconstructionCartesian.h"
 #include "bccSampleGrid.h"
 #include "vtkObjectFactory.h"
@@ -7,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <limits>
 
 vtkStandardNewMacro(vtkBCCCartesianInterpolator);
@@ -16,6 +18,33 @@ vtkBCCCartesianInterpolator::vtkBCCCartesianInterpolator() = default;
 
 //------------------------------------------------------------------------------
 vtkBCCCartesianInterpolator::~vtkBCCCartesianInterpolator() = default;
+
+//------------------------------------------------------------------------------
+void vtkBCCCartesianInterpolator::SetPrefilter(int prefilter)
+{
+  if (prefilter != INTERPOLATING && prefilter != ORTHOGONAL_PROJECTION)
+  {
+    vtkErrorMacro("Unknown prefilter " << prefilter
+                                       << ": use INTERPOLATING (0) or ORTHOGONAL_PROJECTION (1).");
+    return;
+  }
+  if (prefilter == this->Prefilter)
+  {
+    return;
+  }
+  this->Prefilter = prefilter;
+  if (this->IsInitialized())
+  {
+    this->Prepare();
+  }
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+const char* vtkBCCCartesianInterpolator::GetPrefilterAsString()
+{
+  return this->Prefilter == ORTHOGONAL_PROJECTION ? "OrthogonalProjection" : "Interpolating";
+}
 
 //------------------------------------------------------------------------------
 double vtkBCCCartesianInterpolator::GetSupportRadius()
@@ -56,9 +85,23 @@ bool vtkBCCCartesianInterpolator::Prepare()
     {
       continue;
     }
-    const std::vector<double> factors = bcc::CubicBSplineFactors(length - 2);
     const int u = (axis + 1) % 3, v = (axis + 2) % 3;
     const bcc::Index lines = dims[u] * dims[v];
+    if (this->Prefilter == ORTHOGONAL_PROJECTION)
+    {
+      const bcc::FourierTransform transform(static_cast<size_t>(2 * (length - 1)));
+      vtkSMPTools::For(0, lines, [&](vtkIdType begin, vtkIdType end) {
+        std::vector<std::complex<double>> scratch(transform.Size() + transform.ScratchSize());
+        for (vtkIdType line = begin; line < end; ++line)
+        {
+          const bcc::Index start = (line % dims[u]) * strides[u] + (line / dims[u]) * strides[v];
+          bcc::ProjectCubicBSplineLine(
+            data + start, strides[axis], length, transform, scratch.data());
+        }
+      });
+      continue;
+    }
+    const std::vector<double> factors = bcc::CubicBSplineFactors(length - 2);
     vtkSMPTools::For(0, lines, [&](vtkIdType begin, vtkIdType end) {
       std::vector<double> scratch(static_cast<size_t>(length));
       for (vtkIdType line = begin; line < end; ++line)
@@ -209,4 +252,5 @@ void vtkBCCCartesianInterpolator::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "InterpolationMode: " << this->InterpolationMode << "\n";
+  os << indent << "Prefilter: " << this->GetPrefilterAsString() << "\n";
 }

@@ -12,13 +12,23 @@
  * citations; the names are vtkBCCInterpolatorFactory's):
  * - TRILINEAR ("cc-trilinear"): the tensor-product hat function; support
  *   radius |h| (the spacing vector's length).
- * - CUBIC_BSPLINE ("cc-cubic-bspline"): the interpolating cubic B-spline;
+ * - CUBIC_BSPLINE ("cc-cubic-bspline"; "cc-cubic-bspline-projection" with the
+ *   ORTHOGONAL_PROJECTION prefilter): the interpolating cubic B-spline;
  *   Initialize() computes the coefficients (a tridiagonal solve per line)
  *   with a point-symmetric boundary extension, so linear fields are
  *   reproduced everywhere in the sample bounds and no sample beyond the
  *   volume is needed there. The coefficients depend on every sample of their
  *   lines, so a non-finite sample spreads over the whole volume: the support
- *   radius is infinite.
+ *   radius is infinite. With Prefilter ORTHOGONAL_PROJECTION the
+ *   coefficients are instead the least-squares ones (Blu and Unser's
+ *   orthogonal projection, exact for data band-limited to the cube
+ *   [-pi/h, pi/h]^3; bccProjectionPrefilter.h): per line, the FFT of the
+ *   samples minus the line through the end samples, extended oddly, times
+ *   sinc(w/2)^4 over the sampled autocorrelation. It keeps the boundary
+ *   treatment (linear fields are reproduced everywhere in the sample
+ *   bounds), does not reproduce the samples, and its RMS error on isotropic
+ *   band-limited data is 0.54 to 0.61 times the interpolating one at
+ *   |k| h = 0.6 to 1.4.
  * - CATMULL_ROM ("cc-catmull-rom"): cubic convolution with a = -1/2
  *   (interpolating, C1, reproduces quadratics); support radius 2 |h|.
  *
@@ -73,8 +83,30 @@ public:
   void SetInterpolationModeToCatmullRom() { this->SetInterpolationMode(CATMULL_ROM); }
   ///@}
 
+  enum Prefilters
+  {
+    INTERPOLATING = 0,
+    ORTHOGONAL_PROJECTION = 1
+  };
+
+  ///@{
+  /**
+   * The prefilter of CUBIC_BSPLINE (default INTERPOLATING; the other modes
+   * take none and ignore it). Changing it after Initialize() recomputes the
+   * coefficients.
+   */
+  void SetPrefilter(int prefilter);
+  vtkGetMacro(Prefilter, int);
+  void SetPrefilterToInterpolating() { this->SetPrefilter(INTERPOLATING); }
+  void SetPrefilterToOrthogonalProjection() { this->SetPrefilter(ORTHOGONAL_PROJECTION); }
+  const char* GetPrefilterAsString();
+  ///@}
+
   bool GetRequiresBCC() override { return false; }
-  bool GetIsInterpolating() override { return true; }
+  bool GetIsInterpolating() override
+  {
+    return this->InterpolationMode != CUBIC_BSPLINE || this->Prefilter == INTERPOLATING;
+  }
   bool GetHasLinearPrecision() override { return true; }
   double GetSupportRadius() override;
 
@@ -87,6 +119,7 @@ protected:
     vtkIdType n, const double* xyz, double* values, double* gradients) const override;
 
   int InterpolationMode = TRILINEAR;
+  int Prefilter = INTERPOLATING;
 
 private:
   vtkBCCCartesianInterpolator(const vtkBCCCartesianInterpolator&) = delete;

@@ -5,6 +5,7 @@
 #include "vtkBCCImageInterpolator.h"
 #include "vtkBCCQuinticBoxSplineInterpolator.h"
 #include "vtkObjectFactory.h"
+#include "vtkSmartPointer.h"
 
 #include <cstring>
 
@@ -22,11 +23,38 @@ void SetMode(vtkBCCCartesianInterpolator* interpolator, int mode)
   interpolator->SetInterpolationMode(mode);
 }
 
+// The prefilter of the classes that take one (-1 for the others).
+void SetPrefilter(vtkBCCInterpolator*, int) {}
+void SetPrefilter(vtkBCCQuinticBoxSplineInterpolator* interpolator, int prefilter)
+{
+  interpolator->SetPrefilter(prefilter);
+}
+void SetPrefilter(vtkBCCCartesianInterpolator* interpolator, int prefilter)
+{
+  interpolator->SetPrefilter(prefilter);
+}
+int PrefilterOf(vtkBCCInterpolator*)
+{
+  return -1;
+}
+int PrefilterOf(vtkBCCQuinticBoxSplineInterpolator* interpolator)
+{
+  return interpolator->GetPrefilter();
+}
+int PrefilterOf(vtkBCCCartesianInterpolator* interpolator)
+{
+  return interpolator->GetPrefilter();
+}
+
 template <class T>
-vtkBCCInterpolator* NewInMode(int mode)
+vtkBCCInterpolator* NewInMode(int mode, int prefilter)
 {
   T* interpolator = T::New();
   SetMode(interpolator, mode);
+  if (prefilter >= 0)
+  {
+    SetPrefilter(interpolator, prefilter);
+  }
   return interpolator;
 }
 
@@ -36,23 +64,37 @@ bool IsOfClass(vtkBCCInterpolator* interpolator)
   return T::SafeDownCast(interpolator) != nullptr;
 }
 
-/** One scheme: its name, its class (how to make one, how to recognise one) and its mode. */
+/** The prefilter of an interpolator of class T (-1 when T takes none). */
+template <class T>
+int GetPrefilterOf(vtkBCCInterpolator* interpolator)
+{
+  return PrefilterOf(T::SafeDownCast(interpolator));
+}
+
+/**
+ * One scheme: its name, its class (how to make one, how to recognise one),
+ * its mode and its prefilter (-1: the class's default, and every prefilter
+ * that has no row of its own).
+ */
 struct SchemeRow
 {
   const char* Name;
-  vtkBCCInterpolator* (*New)(int mode);
+  vtkBCCInterpolator* (*New)(int mode, int prefilter);
   bool (*IsOfClass)(vtkBCCInterpolator* interpolator);
+  int (*PrefilterOf)(vtkBCCInterpolator* interpolator);
   int Mode;
+  int Prefilter;
 };
 
 template <class T>
-constexpr SchemeRow Row(const char* name, int mode = 0)
+constexpr SchemeRow Row(const char* name, int mode = 0, int prefilter = -1)
 {
-  return { name, &NewInMode<T>, &IsOfClass<T>, mode };
+  return { name, &NewInMode<T>, &IsOfClass<T>, &GetPrefilterOf<T>, mode, prefilter };
 }
 
 using Image = vtkBCCImageInterpolator;
 using Cartesian = vtkBCCCartesianInterpolator;
+using BoxSpline = vtkBCCQuinticBoxSplineInterpolator;
 
 // The table, indexed by vtkBCCInterpolatorFactory::Scheme: the one place
 // that names the schemes.
@@ -71,6 +113,10 @@ const SchemeRow Schemes[] = {
   Row<Cartesian>("cc-trilinear", Cartesian::TRILINEAR),
   Row<Cartesian>("cc-cubic-bspline", Cartesian::CUBIC_BSPLINE),
   Row<Cartesian>("cc-catmull-rom", Cartesian::CATMULL_ROM),
+  Row<BoxSpline>("quintic-box-spline-projection", 0, BoxSpline::ORTHOGONAL_PROJECTION),
+  Row<BoxSpline>("quintic-box-spline-projection-fir", 0, BoxSpline::ORTHOGONAL_PROJECTION_FIR),
+  Row<Cartesian>(
+    "cc-cubic-bspline-projection", Cartesian::CUBIC_BSPLINE, Cartesian::ORTHOGONAL_PROJECTION),
 };
 static_assert(sizeof(Schemes) / sizeof(Schemes[0]) == vtkBCCInterpolatorFactory::NUMBER_OF_SCHEMES,
   "one row per vtkBCCInterpolatorFactory::Scheme");
@@ -102,7 +148,7 @@ vtkBCCInterpolator* vtkBCCInterpolatorFactory::New(int scheme)
                            << "; valid schemes are 0 to " << NUMBER_OF_SCHEMES - 1 << ".");
     return nullptr;
   }
-  return Schemes[scheme].New(Schemes[scheme].Mode);
+  return Schemes[scheme].New(Schemes[scheme].Mode, Schemes[scheme].Prefilter);
 }
 
 //------------------------------------------------------------------------------
@@ -165,15 +211,25 @@ int vtkBCCInterpolatorFactory::GetSchemeFromName(const char* name)
 //------------------------------------------------------------------------------
 int vtkBCCInterpolatorFactory::GetScheme(vtkBCCInterpolator* interpolator)
 {
+  // A row naming the interpolator's prefilter first, then its class's row.
+  int fallback = -1;
   for (int scheme = 0; interpolator && scheme < NUMBER_OF_SCHEMES; ++scheme)
   {
-    if (Schemes[scheme].IsOfClass(interpolator) &&
-      Schemes[scheme].Mode == interpolator->GetInterpolationMode())
+    const SchemeRow& row = Schemes[scheme];
+    if (!row.IsOfClass(interpolator) || row.Mode != interpolator->GetInterpolationMode())
+    {
+      continue;
+    }
+    if (row.Prefilter < 0)
+    {
+      fallback = fallback < 0 ? scheme : fallback;
+    }
+    else if (row.Prefilter == row.PrefilterOf(interpolator))
     {
       return scheme;
     }
   }
-  return -1;
+  return fallback;
 }
 
 //------------------------------------------------------------------------------
@@ -197,7 +253,13 @@ int vtkBCCInterpolatorFactory::GetAliasScheme(int alias)
 //------------------------------------------------------------------------------
 bool vtkBCCInterpolatorFactory::IsBCCScheme(int scheme)
 {
-  return scheme >= 0 && scheme < CC_TRILINEAR;
+  if (scheme < 0 || scheme >= NUMBER_OF_SCHEMES)
+  {
+    return false;
+  }
+  const auto interpolator = vtkSmartPointer<vtkBCCInterpolator>::Take(
+    Schemes[scheme].New(Schemes[scheme].Mode, Schemes[scheme].Prefilter));
+  return interpolator->GetRequiresBCC();
 }
 
 //------------------------------------------------------------------------------

@@ -15,6 +15,14 @@
  * | COSINE_BSPLINE | cosine-bspline | vtkBCCCosineBSplineInterpolator |
  * | QUINTIC_BOX_SPLINE | quintic-box-spline | vtkBCCQuinticBoxSplineInterpolator |
  * | CC_TRILINEAR, CC_CUBIC_BSPLINE, CC_CATMULL_ROM | cc-trilinear, cc-cubic-bspline, cc-catmull-rom | vtkBCCCartesianInterpolator, TRILINEAR / CUBIC_BSPLINE / CATMULL_ROM |
+ * | QUINTIC_BOX_SPLINE_PROJECTION | quintic-box-spline-projection | vtkBCCQuinticBoxSplineInterpolator, Prefilter ORTHOGONAL_PROJECTION |
+ * | QUINTIC_BOX_SPLINE_PROJECTION_FIR | quintic-box-spline-projection-fir | vtkBCCQuinticBoxSplineInterpolator, Prefilter ORTHOGONAL_PROJECTION_FIR |
+ * | CC_CUBIC_BSPLINE_PROJECTION | cc-cubic-bspline-projection | vtkBCCCartesianInterpolator, CUBIC_BSPLINE, Prefilter ORTHOGONAL_PROJECTION |
+ *
+ * A row may name a prefilter: GetScheme() returns it for an interpolator of
+ * its class, mode and prefilter, and the class's row without a prefilter
+ * for the others (a box spline with QUASI_INTERPOLATION is
+ * "quintic-box-spline").
  *
  * Aliases: older names that are still accepted wherever a name is looked up
  * (GetSchemeFromName, NewByName, hence the command line and Python) and
@@ -59,6 +67,9 @@ public:
     CC_TRILINEAR,
     CC_CUBIC_BSPLINE,
     CC_CATMULL_ROM,
+    QUINTIC_BOX_SPLINE_PROJECTION,
+    QUINTIC_BOX_SPLINE_PROJECTION_FIR,
+    CC_CUBIC_BSPLINE_PROJECTION,
     NUMBER_OF_SCHEMES,
     /** Alias of ALTERNATING_SHEARED_TRILINEAR (its former name). */
     ALTERNATIVE_SHEARED_TRILINEAR = ALTERNATING_SHEARED_TRILINEAR
@@ -77,8 +88,8 @@ public:
   VTK_NEWINSTANCE static vtkBCCInterpolator* NewByName(const char* name);
 
   /**
-   * A new interpolator of the same scheme as `interpolator` (its class and
-   * mode; its other properties at their defaults); nullptr and an error for
+   * A new interpolator of the same scheme as `interpolator` (its class,
+   * mode and the row's prefilter; its other properties at their defaults); nullptr and an error for
    * an interpolator the table does not know.
    */
   VTK_NEWINSTANCE static vtkBCCInterpolator* NewLike(vtkBCCInterpolator* interpolator);
@@ -95,9 +106,9 @@ public:
   static int GetSchemeFromName(const char* name);
 
   /**
-   * The number of the scheme `interpolator` implements (its class and
-   * GetInterpolationMode()), or -1 for nullptr or a class the table does not
-   * know.
+   * The number of the scheme `interpolator` implements (its class,
+   * GetInterpolationMode() and prefilter: class doc), or -1 for nullptr or a
+   * class the table does not know.
    */
   static int GetScheme(vtkBCCInterpolator* interpolator);
 
@@ -113,8 +124,8 @@ public:
   ///@}
 
   /**
-   * True for the schemes defined on BCC volumes, false for the Cartesian
-   * ones (CC_*) and for numbers outside the enum.
+   * True for the schemes defined on BCC volumes (GetRequiresBCC()), false
+   * for the Cartesian ones (CC_*) and for numbers outside the enum.
    */
   static bool IsBCCScheme(int scheme);
 

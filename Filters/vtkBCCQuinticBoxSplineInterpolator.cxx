@@ -1,6 +1,7 @@
 #include "vtkBCCQuinticBoxSplineInterpolator.h"
 
 #include "bccBoxSplinePrefilter.h"
+#include "bccProjectionPrefilter.h"
 #include "bccReconstructionBoxSpline.h"
 #include "bccSampleGrid.h"
 #include "vtkFloatArray.h"
@@ -27,7 +28,7 @@ constexpr bcc::Index CoefficientPadding[3] = { 3, 3, 4 };
 struct vtkBCCQuinticBoxSplineInterpolator::Internals
 {
   bcc::QuinticBoxSpline Spline;
-  // INTERPOLATING: the coefficients on the padded box, as a sample grid.
+  // INTERPOLATING and the projections: the coefficients on the padded box, as a sample grid.
   std::vector<double> Coefficients;
   bcc::SampleGrid CoefficientGrid;
   double SampleBounds[6] = { 0, 0, 0, 0, 0, 0 };
@@ -49,11 +50,12 @@ vtkBCCQuinticBoxSplineInterpolator::~vtkBCCQuinticBoxSplineInterpolator() = defa
 //------------------------------------------------------------------------------
 void vtkBCCQuinticBoxSplineInterpolator::SetPrefilter(int prefilter)
 {
-  if (prefilter != NONE && prefilter != QUASI_INTERPOLATION && prefilter != INTERPOLATING)
+  if (prefilter < NONE || prefilter > ORTHOGONAL_PROJECTION_FIR)
   {
-    vtkErrorMacro("Unknown prefilter " << prefilter
-                                       << ": use NONE (0), QUASI_INTERPOLATION (1) or "
-                                          "INTERPOLATING (2).");
+    vtkErrorMacro("Unknown prefilter "
+      << prefilter
+      << ": use NONE (0), QUASI_INTERPOLATION (1), INTERPOLATING (2), ORTHOGONAL_PROJECTION (3) "
+         "or ORTHOGONAL_PROJECTION_FIR (4).");
     return;
   }
   if (prefilter == this->Prefilter)
@@ -77,6 +79,10 @@ const char* vtkBCCQuinticBoxSplineInterpolator::GetPrefilterAsString()
       return "None";
     case QUASI_INTERPOLATION:
       return "QuasiInterpolation";
+    case ORTHOGONAL_PROJECTION:
+      return "OrthogonalProjection";
+    case ORTHOGONAL_PROJECTION_FIR:
+      return "OrthogonalProjectionFIR";
     default:
       return "Interpolating";
   }
@@ -89,7 +95,7 @@ bool vtkBCCQuinticBoxSplineInterpolator::Prepare()
   internal.Valid = false;
   internal.Coefficients.clear();
   const bcc::SampleGrid& grid = this->GetSamples();
-  if (this->Prefilter != INTERPOLATING)
+  if (this->Prefilter == NONE || this->Prefilter == QUASI_INTERPOLATION)
   {
     internal.Spline.Prepare(&grid, this->Prefilter == QUASI_INTERPOLATION);
     internal.Valid = true;
@@ -98,39 +104,57 @@ bool vtkBCCQuinticBoxSplineInterpolator::Prepare()
   const bcc::Extent& box = grid.Box;
   if (box.Dimension(0) < 2 || box.Dimension(1) < 2 || box.Dimension(2) < 2)
   {
-    vtkErrorMacro("The interpolating prefilter needs at least 2 samples along each axis, the "
-                  "volume has "
-      << box.Dimension(0) << " x " << box.Dimension(1) << " x " << box.Dimension(2) << ".");
+    vtkErrorMacro("The " << this->GetPrefilterAsString()
+                         << " prefilter needs at least 2 samples along each axis, the volume has "
+                         << box.Dimension(0) << " x " << box.Dimension(1) << " x "
+                         << box.Dimension(2) << ".");
     return false;
   }
-  std::vector<double> coefficients(static_cast<size_t>(box.NumberOfSamples()));
-  const bcc::PrefilterResult result = bcc::SolveBoxSplineInterpolation(box,
-    grid.Data,
-    coefficients.data(),
-    InterpolationTolerance,
-    InterpolationMaximumIterations,
-    [](bcc::Index begin, bcc::Index end, const auto& body)
-    {
-      vtkSMPTools::For(static_cast<vtkIdType>(begin),
-        static_cast<vtkIdType>(end),
-        [&](vtkIdType b, vtkIdType e)
-        { body(static_cast<bcc::Index>(b), static_cast<bcc::Index>(e)); });
-    });
-  if (!result.Converged)
+  const auto parallelFor = [](bcc::Index begin, bcc::Index end, const auto& body)
   {
-    bool finite = true;
-    for (size_t id = 0; id < coefficients.size() && finite; ++id)
+    vtkSMPTools::For(static_cast<vtkIdType>(begin),
+      static_cast<vtkIdType>(end),
+      [&](vtkIdType b, vtkIdType e) { body(static_cast<bcc::Index>(b), static_cast<bcc::Index>(e)); });
+  };
+  std::vector<double> coefficients(static_cast<size_t>(box.NumberOfSamples()));
+  bool finite = true;
+  for (size_t id = 0; id < coefficients.size() && finite; ++id)
+  {
+    finite = std::isfinite(grid.Data[id]);
+  }
+  bcc::PrefilterResult result;
+  if (!finite)
+  {
+    // A non-finite sample: every coefficient depends on it (class doc).
+    std::fill(coefficients.begin(), coefficients.end(), std::numeric_limits<double>::quiet_NaN());
+  }
+  else if (this->Prefilter == ORTHOGONAL_PROJECTION)
+  {
+    result = bcc::ProjectBoxSpline(box, grid.Data, coefficients.data(), parallelFor);
+    if (!result.Converged)
     {
-      finite = std::isfinite(grid.Data[id]);
+      vtkErrorMacro("The orthogonal projection could not fit the linear trend of the samples.");
+      return false;
     }
-    if (finite)
+  }
+  else
+  {
+    result = bcc::SolveBoxSplineInterpolation(box,
+      grid.Data,
+      coefficients.data(),
+      InterpolationTolerance,
+      InterpolationMaximumIterations,
+      parallelFor);
+    if (!result.Converged)
     {
       vtkErrorMacro("The interpolation prefilter did not converge: relative residual "
         << result.RelativeResidual << " after " << result.Iterations << " iterations.");
       return false;
     }
-    // A non-finite sample: every coefficient depends on it (class doc).
-    std::fill(coefficients.begin(), coefficients.end(), std::numeric_limits<double>::quiet_NaN());
+    if (this->Prefilter == ORTHOGONAL_PROJECTION_FIR)
+    {
+      bcc::ApplyBoxSplineProjectionFIR(box, coefficients.data(), parallelFor);
+    }
   }
   // The trend plus the mirror extension on the padded box (bccBoxSplinePrefilter.h).
   bcc::Extent padded = box;
@@ -211,7 +235,7 @@ double vtkBCCQuinticBoxSplineInterpolator::GetSupportRadius()
   }
   const double diagonal[3] = { 0.5 * r, 0.5 * r, 0.5 * r };
   best = std::max(best, geometry.Distance2(diagonal));
-  if (this->Prefilter == INTERPOLATING)
+  if (this->Prefilter != NONE && this->Prefilter != QUASI_INTERPOLATION)
   {
     return std::numeric_limits<double>::infinity();
   }
@@ -242,14 +266,16 @@ void vtkBCCQuinticBoxSplineInterpolator::EvaluateRange(
   }
   const bcc::SampleGrid& grid = this->GetSamples();
   const bcc::QuinticBoxSpline& spline = internal.Spline;
-  const bool interpolating = this->Prefilter == INTERPOLATING;
+  // The global prefilters store the coefficients on a padded box and apply
+  // the out-of-domain policy beyond the sample bounds themselves.
+  const bool global = this->Prefilter != NONE && this->Prefilter != QUASI_INTERPOLATION;
   const double scale[3] = { 2.0 / grid.Lattice.Spacing[0], 2.0 / grid.Lattice.Spacing[1],
     1.0 / grid.Lattice.Spacing[2] };
   for (vtkIdType p = 0; p < n; ++p)
   {
     double x[3] = { xyz[3 * p], xyz[3 * p + 1], xyz[3 * p + 2] };
     bool clamped[3] = { false, false, false };
-    if (interpolating)
+    if (global)
     {
       // Beyond the sample bounds the out-of-domain policy decides (class doc).
       bool outside = false;

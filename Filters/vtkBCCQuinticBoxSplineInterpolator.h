@@ -19,7 +19,7 @@
  *   cancels that bias, so cubic polynomials are reproduced exactly away from
  *   the boundary: approximation order 4. Still not interpolating. The
  *   prefilter reaches sqrt(3)/2 T further.
- * - INTERPOLATING (default, the most accurate: RMS error on Marschner-Lobb
+ * - INTERPOLATING (default; RMS error on Marschner-Lobb
  *   at 51x51x102 samples 0.0011, against 0.0068 with QUASI_INTERPOLATION and
  *   0.0014 for the Cartesian cubic B-spline at 64^3): the coefficients solve the
  *   interpolation conditions sum_m c_m M(x_j - x_m) = f_j at every sample
@@ -43,6 +43,27 @@
  *   OutOfDomainValue with a zero gradient, NAN gives NaN. Every coefficient
  *   depends on every sample (a non-finite sample makes the whole
  *   reconstruction NaN), so the support radius is infinite.
+ * - ORTHOGONAL_PROJECTION: the least-squares coefficients (Blu and Unser's
+ *   orthogonal projection): for data band-limited to the lattice's Brillouin
+ *   zone the reconstruction is the closest function of the spline space in
+ *   the L2 norm, so on isotropic band-limited data its RMS error is 0.42 to
+ *   0.49 times INTERPOLATING's at |k| h = 0.6 to 1.4 (and 0.74 to 0.79 times
+ *   the Cartesian cubic B-spline's projection at the same sample count). It
+ *   does not reproduce the samples. Initialize() computes the exact filter
+ *   by FFTs of the mirror-extended samples (bccProjectionPrefilter.h; about
+ *   128 bytes of scratch per sample).
+ * - ORTHOGONAL_PROJECTION_FIR: the interpolation coefficients followed by a
+ *   symmetric 27-tap FIR approximation of the projection (its RMS error on
+ *   isotropic plane waves is within 6% of ORTHOGONAL_PROJECTION's up to
+ *   |k| h = 1.4; bccProjectionPrefilter.h states the fit). No scratch beyond
+ *   the interpolation solve's.
+ *   Both projections keep the boundary treatment (linear trend plus mirror),
+ *   the out-of-domain policy and the global NaN effect of INTERPOLATING, and
+ *   reproduce linear fields everywhere in the sample bounds and cubics away
+ *   from the boundary. They are exact least squares for band-limited data
+ *   (the residual is orthogonal to every kernel shift); an element of the
+ *   spline space is not band-limited, so its samples are not mapped back to
+ *   its own coefficients exactly.
  *
  * The gradient is the analytic derivative of the spline. Evaluation is exact
  * up to rounding (see bccReconstructionBoxSpline.h, VTK-free and unit-tested,
@@ -69,7 +90,9 @@ public:
   {
     NONE = 0,
     QUASI_INTERPOLATION = 1,
-    INTERPOLATING = 2
+    INTERPOLATING = 2,
+    ORTHOGONAL_PROJECTION = 3,
+    ORTHOGONAL_PROJECTION_FIR = 4
   };
 
   ///@{
@@ -82,6 +105,8 @@ public:
   void SetPrefilterToNone() { this->SetPrefilter(NONE); }
   void SetPrefilterToQuasiInterpolation() { this->SetPrefilter(QUASI_INTERPOLATION); }
   void SetPrefilterToInterpolating() { this->SetPrefilter(INTERPOLATING); }
+  void SetPrefilterToOrthogonalProjection() { this->SetPrefilter(ORTHOGONAL_PROJECTION); }
+  void SetPrefilterToOrthogonalProjectionFIR() { this->SetPrefilter(ORTHOGONAL_PROJECTION_FIR); }
   const char* GetPrefilterAsString();
   ///@}
 
@@ -100,7 +125,7 @@ public:
   bool GetHasLinearPrecision() override { return true; }
   /**
    * The kernel's reach (plus the prefilter's with QUASI_INTERPOLATION),
-   * world units; infinite with INTERPOLATING.
+   * world units; infinite with INTERPOLATING and the projections.
    */
   double GetSupportRadius() override;
 
