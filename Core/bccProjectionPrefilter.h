@@ -465,7 +465,23 @@ PrefilterResult ProjectBoxSpline(const Extent& box, const double* f, double* c,
       });
     projection::Transform3D(coset[s].data(), dims, false, parallelFor);
   }
-  // The polyphase filter, per coset frequency w = pi m / N.
+  // The polyphase filter, per coset frequency w = pi m / N. A(w) from
+  // per-axis cosine tables; A(w + pi (1, 1, 1)) flips the sign of the terms
+  // on odd sites (X + Y + Z odd).
+  const auto& autocorrelation = BoxSplineAutocorrelation::Get();
+  const std::size_t reach = static_cast<std::size_t>(BoxSplineAutocorrelation::Reach) + 1;
+  std::vector<double> cosines[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    cosines[a].resize(dims[a] * reach);
+    for (std::size_t m = 0; m < dims[a]; ++m)
+    {
+      for (std::size_t X = 0; X < reach; ++X)
+      {
+        cosines[a][m * reach + X] = std::cos(projection::Pi * static_cast<double>(m * X) / dims[a]);
+      }
+    }
+  }
   const Lattice3 d = { offset[1][0] - offset[0][0], offset[1][1] - offset[0][1],
     offset[1][2] - offset[0][2] };
   parallelFor(0,
@@ -474,16 +490,29 @@ PrefilterResult ProjectBoxSpline(const Extent& box, const double* f, double* c,
     {
       for (Index m2 = kb; m2 < ke; ++m2)
       {
+        const double* c2 = cosines[2].data() + static_cast<std::size_t>(m2) * reach;
         for (std::size_t m1 = 0; m1 < dims[1]; ++m1)
         {
+          const double* c1 = cosines[1].data() + m1 * reach;
           for (std::size_t m0 = 0; m0 < dims[0]; ++m0)
           {
+            const double* c0 = cosines[0].data() + m0 * reach;
+            double even = 0.0, odd = 0.0;
+            for (const BoxSplineAutocorrelation::Term& t : autocorrelation.GetTerms())
+            {
+              const double v = t.Weight * c0[t.L[0]] * c1[t.L[1]] * c2[t.L[2]];
+              (t.L[0] % 2 ? odd : even) += v;
+            }
             const double w[3] = { projection::Pi * static_cast<double>(m0) / dims[0],
               projection::Pi * static_cast<double>(m1) / dims[1],
               projection::Pi * static_cast<double>(m2) / dims[2] };
             const double w2[3] = { w[0] + projection::Pi, w[1] + projection::Pi,
               w[2] + projection::Pi };
-            const double h1 = BoxSplineProjectionSymbol(w), h2 = BoxSplineProjectionSymbol(w2);
+            double z[3], z2[3];
+            FoldIntoBrillouinZone(w, z);
+            FoldIntoBrillouinZone(w2, z2);
+            const double h1 = QuinticBoxSplineFourierTransform(z) / (even + odd);
+            const double h2 = QuinticBoxSplineFourierTransform(z2) / (even - odd);
             const Complex phase =
               std::polar(1.0, -(w[0] * d[0] + w[1] * d[1] + w[2] * d[2]));
             const std::size_t id = m0 + dims[0] * (m1 + dims[1] * static_cast<std::size_t>(m2));

@@ -10,6 +10,7 @@ Subcommands::
     projected                 projected tetrahedra: BCC vs stock VTK, CC and ray casting
     gpu                       GPU ray casting: BCC schemes vs stock VTK on CC
     slicing                   texture slicing: BCC vs CC and the GPU ray casters
+    prefilters                projection prefilters: theory, FIR fit, setup time and memory
 
 Exit status: 0 on success, 2 for usage errors (bad options, unknown
 extension, a lattice the output format cannot hold), 1 for failures (missing
@@ -643,6 +644,21 @@ def build_parser():
     slicing.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
     slicing.set_defaults(func=command_slicing)
 
+    prefilters = sub.add_parser(
+        "prefilters", help="projection prefilters: theory, FIR fit, setup time and memory",
+        description="The orthogonal-projection prefilters of the quintic box spline (BCC) and "
+                    "the cubic B-spline (CC): their RMS error on isotropic band-limited plane "
+                    "waves from the exact Fourier error kernels, the 27-tap FIR fit, and the "
+                    "time and peak memory of Initialize() for every prefilter. Writes "
+                    "prefilters.md and prefilters.json. No X display needed.",
+        epilog="Example: %s prefilters --quick --out prefilters-quick" % PROG)
+    prefilters.add_argument("--out", default="prefilters-output",
+                            help="output folder (default ./prefilters-output)")
+    prefilters.add_argument("--quick", action="store_true",
+                            help="one small volume pair, one repetition, no memory measurement")
+    prefilters.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
+    prefilters.set_defaults(func=command_prefilters)
+
     from . import fuzz as bccfuzz
 
     bccfuzz.add_parser(sub).set_defaults(func=bccfuzz.command_fuzz)
@@ -1056,6 +1072,19 @@ def command_slicing(args):
     settings.data_dir = _benchmark_data_dir(args, bccslicing.DATA_FILES)
     settings.brain = args.brain
     return _run_display_benchmark(bccslicing, settings, args)
+
+
+def command_prefilters(args):
+    from .benchmarks import prefilters as bccprefilters
+
+    settings = bccprefilters.Settings.quick_settings() if args.quick else bccprefilters.Settings()
+    command = " ".join([PROG] + [shlex.quote(a) for a in args.argv])
+    log = (lambda *_: None) if args.quiet else (lambda text="": print(text, flush=True))
+    try:
+        bccprefilters.run(settings, args.out, log=log, command=command)
+    except bccharness.BenchmarkError as error:
+        raise UsageError(str(error)) from None
+    return EXIT_OK
 
 
 def main(argv=None):

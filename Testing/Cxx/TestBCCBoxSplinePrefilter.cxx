@@ -160,7 +160,7 @@ int TestBCCBoxSplinePrefilter(int, char*[])
     const double vq = box->Evaluate(x);
     box->SetPrefilterToInterpolating();
     BCC_CHECK(vq != vi && box->Evaluate(x) == vi);
-    box->SetPrefilter(3);
+    box->SetPrefilter(5); // refused with an error, unchanged
     BCC_CHECK(box->GetPrefilter() == vtkBCCQuinticBoxSplineInterpolator::INTERPOLATING);
   }
 

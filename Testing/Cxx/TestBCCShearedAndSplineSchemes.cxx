@@ -372,7 +372,7 @@ int TestBCCShearedAndSplineSchemes(int, char*[])
       worstNone);
     BCC_CHECK(worstQI < 1e-9);
     BCC_CHECK(worstNone > 1e-4);
-    box->SetPrefilter(3); // refused with an error, unchanged
+    box->SetPrefilter(5); // refused with an error, unchanged
     BCC_CHECK(box->GetPrefilter() == vtkBCCQuinticBoxSplineInterpolator::NONE);
     BCC_CHECK(!box->GetIsInterpolating() && box->GetHasLinearPrecision());
   }

@@ -252,7 +252,7 @@ def scratch_bytes(name, dims):
     if name in ("quintic-box-spline", "quintic-box-spline-projection-fir"):
         return 5 * 8 * n   # the conjugate-gradient vectors (the FIR's copy reuses one's size)
     return 8 * max(dims) * 4   # per-thread line buffers
-    
+
 
 def measure_setup(name, volume, repetitions):
     import vtkbcc
@@ -333,17 +333,17 @@ def markdown_report(results, command=None):
               format_number(r["bcc_fir_over_cc_proj"], 3), format_number(r["fir_over_proj"], 3),
               format_number(r["bcc_proj_over_int"], 3), format_number(r["cc_proj_over_int"], 3)]
              for r in results["theory"]]
-    text += markdown_table(["|k| h", "BCC interp.", "BCC proj.", "BCC FIR", "CC interp.",
+    text += [markdown_table(["|k| h", "BCC interp.", "BCC proj.", "BCC FIR", "CC interp.",
                             "CC proj.", "BCC/CC interp.", "BCC/CC proj.", "BCC FIR / CC proj.",
-                            "FIR / proj.", "BCC proj./interp.", "CC proj./interp."], lines)
+                            "FIR / proj.", "BCC proj./interp.", "CC proj./interp."], lines)]
     fit, cxx = results["fir_fit"], results["fir_cxx"]
     text += ["", "## The 27-tap FIR approximation of the BCC projection", "",
              "Applied to the interpolation coefficients; fitted to the exact filter on isotropic "
              "plane waves at |k| h = 0.6, 0.7, ..., 1.4 (equal count), with symbol(0) = 1 and no "
              "second-order term imposed (fit_projection_fir).", ""]
-    text += markdown_table(["weight", "refit", "in the C++ code"],
+    text += [markdown_table(["weight", "refit", "in the C++ code"],
                            [[k, "%.7g" % fit[k], "%.7g" % cxx[k]]
-                            for k in ("Centre", "Nearest", "Second", "Third")])
+                            for k in ("Centre", "Nearest", "Second", "Third")])]
     text += ["", "Symbol error of the C++ weights: max %.3g on |w| <= %g, %.3g over the whole "
              "Brillouin zone (frequencies near the Nyquist limit are not projected)."
              % (results["fir_error_ball"], results["fit_radius"], results["fir_error_zone"]), "",
@@ -351,13 +351,13 @@ def markdown_report(results, command=None):
              "Median of %d runs, %d threads; peak memory added by Initialize() in a child process "
              "(ru_maxrss, MiB; '-' when not measured) beside the scratch the method needs by "
              "construction." % (results["settings"]["repetitions"], results["threads"]), ""]
-    text += markdown_table(["prefilter", "scheme", "dims", "samples", "setup (s)",
+    text += [markdown_table(["prefilter", "scheme", "dims", "samples", "setup (s)",
                             "us / sample", "peak (MiB)", "scratch (MiB)"],
                            [[r["label"], r["scheme"], "x".join(map(str, r["dims"])),
                              str(r["samples"]), format_number(r["seconds"], 3),
                              format_number(1e6 * r["seconds"] / r["samples"], 3),
                              format_number(r["peak_mib"], 3), format_number(r["scratch_mib"], 3)]
-                            for r in results["setup"]])
+                            for r in results["setup"]])]
     return "\n".join(text)
 
 
