@@ -50,11 +50,15 @@
  * over the 8 nearest neighbours n (D is exact on cubics) cancels that term,
  * so the quasi-interpolant reproduces cubics: approximation order 4, the
  * full order of the quintic box spline. This is the standard construction
- * of a discrete quasi-interpolation prefilter from the kernel's moments
- * (Condat, Van De Ville, "Quasi-interpolating spline models for hexagonal
- * and BCC lattices", the principle used by Csebfalvi, TVCG 2010, for the
- * BCC B-splines); the weights c_L = (5/3) f_L - (1/12) sum_n f_{L+n} are
- * derived here and verified by the unit tests (cubic reproduction).
+ * of a discrete quasi-interpolant from the kernel's moments (de Boor,
+ * Hoellig, Riemenschneider, "Box Splines", 1993, ch. III: the correction by
+ * a difference operator of the polynomial part of the box spline's Fourier
+ * transform), as applied to box splines on the BCC lattice by Entezari,
+ * Mirzargar, Kalantari, "Quasi-interpolation on the body centered cubic
+ * lattice", Computer Graphics Forum 28(3), 2009, and to the BCC B-splines by
+ * Csebfalvi, IEEE TVCG 16(3), 2010; the weights
+ * c_L = (5/3) f_L - (1/12) sum_n f_{L+n} are derived here and verified by
+ * the unit tests (cubic reproduction).
  */
 #ifndef bccReconstructionBoxSpline_h
 #define bccReconstructionBoxSpline_h

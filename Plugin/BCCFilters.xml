@@ -181,6 +181,8 @@
           <Entry value="8" text="Alternative Sheared Trilinear" />
           <Entry value="9" text="Cosine-Weighted B-Spline" />
           <Entry value="10" text="Quintic Box Spline" />
+          <Entry value="14" text="Quintic Box Spline (Orthogonal Projection)" />
+          <Entry value="15" text="Quintic Box Spline (Projection, 27-Tap FIR)" />
         </EnumerationDomain>
         <Documentation>
           A BCC reconstruction scheme of the suite (vtkBCCInterpolatorFactory)
@@ -347,13 +349,18 @@
           <Entry value="11" text="CC Trilinear" />
           <Entry value="12" text="CC Cubic B-Spline" />
           <Entry value="13" text="CC Catmull-Rom" />
+          <Entry value="14" text="Quintic Box Spline (Orthogonal Projection)" />
+          <Entry value="15" text="Quintic Box Spline (Projection, 27-Tap FIR)" />
+          <Entry value="16" text="CC Cubic B-Spline (Orthogonal Projection)" />
         </EnumerationDomain>
         <Documentation>
           The reconstruction scheme (vtkBCCInterpolatorFactory): the thesis's
           BCC schemes (Mattausch 2003, chapter 3), the cosine-weighted
           B-spline (Csebfalvi 2013), the quintic box spline (Entezari et al.
-          2008), and the Cartesian counterparts (CC ...) for Cartesian
-          volumes.
+          2008; interpolating, or with the orthogonal-projection prefilter:
+          least squares, not interpolating, about half the error of the
+          interpolating spline on smooth data), and the Cartesian
+          counterparts (CC ...) for Cartesian volumes.
         </Documentation>
       </IntVectorProperty>
 
@@ -498,6 +505,8 @@
           <Entry value="8" text="Alternative Sheared Trilinear" />
           <Entry value="9" text="Cosine-Weighted B-Spline" />
           <Entry value="10" text="Quintic Box Spline" />
+          <Entry value="14" text="Quintic Box Spline (Orthogonal Projection)" />
+          <Entry value="15" text="Quintic Box Spline (Projection, 27-Tap FIR)" />
         </EnumerationDomain>
         <Documentation>
           The BCC reconstruction scheme whose exact gradient the

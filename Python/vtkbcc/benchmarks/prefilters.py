@@ -333,7 +333,7 @@ def markdown_report(results, command=None):
               format_number(r["bcc_fir_over_cc_proj"], 3), format_number(r["fir_over_proj"], 3),
               format_number(r["bcc_proj_over_int"], 3), format_number(r["cc_proj_over_int"], 3)]
              for r in results["theory"]]
-    text += [markdown_table(["|k| h", "BCC interp.", "BCC proj.", "BCC FIR", "CC interp.",
+    text += [markdown_table(["\\|k\\| h", "BCC interp.", "BCC proj.", "BCC FIR", "CC interp.",
                             "CC proj.", "BCC/CC interp.", "BCC/CC proj.", "BCC FIR / CC proj.",
                             "FIR / proj.", "BCC proj./interp.", "CC proj./interp."], lines)]
     fit, cxx = results["fir_fit"], results["fir_cxx"]
