@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <new>
 #include <vector>
 
 namespace
@@ -130,7 +131,17 @@ bool vtkBCCQuinticBoxSplineInterpolator::Prepare()
   }
   else if (this->Prefilter == ORTHOGONAL_PROJECTION)
   {
-    result = bcc::ProjectBoxSpline(box, grid.Data, coefficients.data(), parallelFor);
+    try
+    {
+      result = bcc::ProjectBoxSpline(box, grid.Data, coefficients.data(), parallelFor);
+    }
+    catch (const std::bad_alloc&)
+    {
+      vtkErrorMacro("Not enough memory for the orthogonal projection's FFT grids (about 128 "
+                    "bytes per sample, "
+        << box.NumberOfSamples() << " samples); ORTHOGONAL_PROJECTION_FIR needs none.");
+      return false;
+    }
     if (!result.Converged)
     {
       vtkErrorMacro("The orthogonal projection could not fit the linear trend of the samples.");

@@ -14,6 +14,9 @@ reconstruction
 projected
     The projected-tetrahedra mapper against stock VTK, its CC mode and the GPU ray caster
     (``python3 -m vtkbcc projected``).
+prefilters
+    The projection prefilters (``python3 -m vtkbcc prefilters``): their theory on isotropic
+    plane waves, the 27-tap FIR fit and the setup time and memory of every prefilter.
 report
     The full report: reconstruction, then the benchmarks of ``report.COMPOSED`` (projected),
     one folder, one report.md with a summary of each.

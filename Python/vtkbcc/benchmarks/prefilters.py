@@ -12,7 +12,8 @@
    the C++ code and the symbol error.
 3. Setup: the time of ``Initialize()`` (median of repetitions, all threads) of each
    prefilter on Marschner-Lobb volumes, and the peak memory it adds (measured in a child
-   process, ru_maxrss), beside the scratch the method needs by construction.
+   process: the resident high-water mark, reset just before; Linux), beside the scratch the
+   method needs by construction.
 
 It asserts nothing (tests assert correctness; Testing/Python/test_projection_prefilters.py
 checks the measured errors of the schemes against the same theory).
@@ -197,7 +198,7 @@ def fit_projection_fir(frequencies=FIT_FREQUENCIES, directions=400):
     return fir_weights(float(nearest), float(second))
 
 
-def fir_symbol_error(weights, radius=FIT_RADIUS, count=50000):
+def fir_symbol_error(weights, radius=FIT_RADIUS, count=4000):
     """Max |FIR - R| on the ball |w| <= radius and over the whole zone."""
     w = ball_samples(count, radius, seed=9)
     ball = float(np.max(np.abs(fir_symbol(w, weights) - projection_on_interpolation(w))))
@@ -231,16 +232,22 @@ def theory_rows(settings, weights):
 # ----------------------------------------------------------------------------
 # Setup time and memory
 _CHILD = r"""
-import json, resource, sys, time
+import json, sys
 import vtkbcc
 from vtkbcc.benchmarks.harness import sample_field
+
+def high_water_kib():
+    with open("/proc/self/status") as status:
+        return next(int(line.split()[1]) for line in status if line.startswith("VmHWM:"))
+
 name, lattice, dims = sys.argv[1], sys.argv[2], tuple(int(v) for v in sys.argv[3:6])
 volume, _ = sample_field(vtkbcc.vtkBCCAnalyticField.MARSCHNER_LOBB, lattice, dims)
 interpolator = vtkbcc.vtkBCCInterpolatorFactory.NewByName(name)
-before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+with open("/proc/self/clear_refs", "w") as clear:
+    clear.write("5")   # reset the peak to the current resident size (Linux)
+before = high_water_kib()
 interpolator.Initialize(volume)
-after = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-print(json.dumps({"peak_kib": after - before}))
+print(json.dumps({"peak_kib": high_water_kib() - before}))
 """
 
 
@@ -270,8 +277,12 @@ def child_peak_kib(name, lattice, dims):
     env = dict(os.environ)
     package_root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     env["PYTHONPATH"] = os.pathsep.join(p for p in (package_root, env.get("PYTHONPATH")) if p)
-    out = subprocess.run([sys.executable, "-c", _CHILD, name, lattice] + [str(d) for d in dims],
-                         capture_output=True, text=True, env=env, timeout=600)
+    try:
+        out = subprocess.run([sys.executable, "-c", _CHILD, name, lattice]
+                             + [str(d) for d in dims],
+                             capture_output=True, text=True, env=env, timeout=600)
+    except (OSError, subprocess.TimeoutExpired):
+        return None
     if out.returncode != 0:
         return None
     return json.loads(out.stdout.strip().splitlines()[-1])["peak_kib"]
@@ -282,7 +293,7 @@ def estimate_seconds(settings):
     for bcc_dims, _ in settings.pairs:
         n = bcc_dims[0] * bcc_dims[1] * bcc_dims[2]
         per_pair += n / 2e5 * (2.0 * settings.repetitions + (8.0 if settings.memory else 0.0))
-    return 5.0 + per_pair
+    return 8.0 + per_pair
 
 
 def measure(settings, log=print):
@@ -294,7 +305,7 @@ def measure(settings, log=print):
     cxx = fir_weights(CXX_FIR["Nearest"], CXX_FIR["Second"])
     ball, zone = fir_symbol_error(cxx)
     theory = theory_rows(settings, cxx)
-    progress.step("theory and FIR fit", 5.0)
+    progress.step("theory and FIR fit", 8.0)
     setup = []
     for bcc_dims, cc_dims in settings.pairs:
         volumes = {
@@ -349,8 +360,8 @@ def markdown_report(results, command=None):
              % (results["fir_error_ball"], results["fit_radius"], results["fir_error_zone"]), "",
              "## Setup: Initialize() on Marschner-Lobb", "",
              "Median of %d runs, %d threads; peak memory added by Initialize() in a child process "
-             "(ru_maxrss, MiB; '-' when not measured) beside the scratch the method needs by "
-             "construction." % (results["settings"]["repetitions"], results["threads"]), ""]
+             "(resident high-water mark, reset before; MiB; '-' when not measured; it includes "
+             "the coefficients kept) beside the scratch the method needs by construction." % (results["settings"]["repetitions"], results["threads"]), ""]
     text += [markdown_table(["prefilter", "scheme", "dims", "samples", "setup (s)",
                             "us / sample", "peak (MiB)", "scratch (MiB)"],
                            [[r["label"], r["scheme"], "x".join(map(str, r["dims"])),
