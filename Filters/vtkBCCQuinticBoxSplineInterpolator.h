@@ -51,12 +51,19 @@
  *   the Cartesian cubic B-spline's projection at the same sample count). It
  *   does not reproduce the samples. Initialize() computes the exact filter
  *   by FFTs of the mirror-extended samples (bccProjectionPrefilter.h; about
- *   128 bytes of scratch per sample).
+ *   128 bytes of scratch per sample). Its symbol has a kink on the
+ *   Brillouin-zone boundary, so its taps decay only algebraically and the
+ *   kink that the mirror puts at the faces of non-symmetric data reaches far
+ *   into the volume: on an isotropic field at |k| h = 0.6 its error 10 T
+ *   from the faces is still 2.8x the FIR's (python3 -m vtkbcc prefilters).
+ *   It is the reference for band-limited mirror-symmetric (or periodic)
+ *   data; on finite volumes of other data prefer ORTHOGONAL_PROJECTION_FIR.
  * - ORTHOGONAL_PROJECTION_FIR: the interpolation coefficients followed by a
  *   symmetric 27-tap FIR approximation of the projection (its RMS error on
- *   isotropic plane waves is within 6% of ORTHOGONAL_PROJECTION's up to
- *   |k| h = 1.4; bccProjectionPrefilter.h states the fit). No scratch beyond
- *   the interpolation solve's.
+ *   isotropic plane waves is within 7% of the exact projection's from
+ *   |k| h = 0.6 to 1.4; bccProjectionPrefilter.h states the fit). Compact,
+ *   so its boundary effects decay like the interpolation's (within 2-4 T of
+ *   the faces); no scratch beyond the interpolation solve's.
  *   Both projections keep the boundary treatment (linear trend plus mirror),
  *   the out-of-domain policy and the global NaN effect of INTERPOLATING, and
  *   reproduce linear fields everywhere in the sample bounds and cubics away

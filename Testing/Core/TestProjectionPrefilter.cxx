@@ -293,6 +293,23 @@ void TestBoxSplineProjection()
     std::printf("BCC projection of a plane-wave product (gain %.6f): max error %.2e\n", gain, worst);
     CHECK(worst < 1e-11);
     CHECK(split < 1e-13);
+    // The plane wave plus a linear function: the trend is taken out and kept.
+    std::vector<double> sum(n), cSum(n);
+    for (Index id = 0; id < n; ++id)
+    {
+      sum[id] = f[id] + trendOnly[id];
+    }
+    const bcc::PrefilterResult both = bcc::ProjectBoxSpline(box, sum.data(), cSum.data(), Serial);
+    double worstSum = 0.0;
+    for (Index id = 0; id < n; ++id)
+    {
+      const auto ijk = box.PointIndex(id);
+      const Lattice3 L = bcc::IndexToLattice(ijk[0], ijk[1], ijk[2]);
+      worstSum = std::max(worstSum,
+        std::abs(bcc::ExtendedCoefficient(box, cSum.data(), both, L) - gain * f[id] - trendOnly[id]));
+    }
+    std::printf("  with a linear trend added: max error %.2e\n", worstSum);
+    CHECK(worstSum < 1e-11);
     // A linear function is its own projection, beyond the box too.
     const bcc::PrefilterResult linear =
       bcc::ProjectBoxSpline(box, trendOnly.data(), cTrend.data(), Serial);

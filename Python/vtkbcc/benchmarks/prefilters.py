@@ -57,11 +57,16 @@ class Settings:
     directions: int = 400                  # Fibonacci sphere
     repetitions: int = 3
     memory: bool = True                    # peak memory in child processes
+    #: the measured check: BCC and CC dims of about the same count, plane waves, points
+    measured_dims: tuple = ((40, 40, 80), (50, 50, 50))
+    waves: int = 200
+    points: int = 20000
 
     @classmethod
     def quick_settings(cls):
         return cls(pairs=(((23, 23, 46), (32, 32, 32)),), directions=100, repetitions=1,
-                   memory=False)
+                   memory=False, measured_dims=((24, 24, 48), (30, 30, 30)), waves=50,
+                   points=4000)
 
 
 # ----------------------------------------------------------------------------
@@ -230,6 +235,98 @@ def theory_rows(settings, weights):
 
 
 # ----------------------------------------------------------------------------
+# Measured: the schemes on an isotropic sum of plane waves in a finite volume
+MEASURED_SCHEMES = ("quintic-box-spline", "quintic-box-spline-projection",
+                    "quintic-box-spline-projection-fir", "cc-cubic-bspline",
+                    "cc-cubic-bspline-projection")
+
+
+def _volume_from_values(positions, dims, spacing, values, bcc):
+    import vtk
+    import vtkbcc
+    from vtk.util import numpy_support
+
+    volume = vtkbcc.vtkBCCImageData() if bcc else vtk.vtkImageData()
+    volume.SetDimensions(*dims)
+    volume.SetSpacing(*spacing)
+    array = numpy_support.numpy_to_vtk(np.ascontiguousarray(values(positions)), deep=1)
+    array.SetName("f")
+    volume.GetPointData().SetScalars(array)
+    return volume
+
+
+def _lattice_positions(dims, spacing, bcc):
+    k, j, i = np.meshgrid(np.arange(dims[2]), np.arange(dims[1]), np.arange(dims[0]),
+                          indexing="ij")
+    p = (k % 2) / 2.0 if bcc else 0.0
+    return np.stack([(i + p) * spacing[0], (j + p) * spacing[1], k * spacing[2]],
+                    -1).reshape(-1, 3)
+
+
+def _evaluate(interpolator, xyz):
+    import vtk
+    from vtk.util import numpy_support
+
+    points = vtk.vtkPoints()
+    points.SetData(numpy_support.numpy_to_vtk(np.ascontiguousarray(xyz), deep=1))
+    values = vtk.vtkDoubleArray()
+    interpolator.EvaluatePoints(points, values)
+    return numpy_support.vtk_to_numpy(values).copy()
+
+
+def measure_isotropic(settings):
+    """Relative RMS errors of MEASURED_SCHEMES on a sum of ``waves`` plane waves (Fibonacci
+    directions, random phases) at each |k| h, BCC (T = 2^(1/3) h, the same density) and CC
+    (spacing h = 1), at random points at least 6 h from the faces; and, at the lowest |k| h,
+    the BCC errors by distance to the faces (the boundary extension's reach)."""
+    import vtkbcc
+
+    bcc_dims, cc_dims = settings.measured_dims
+    h, T = 1.0, 2.0 ** (1.0 / 3.0)
+    bcc_spacing, cc_spacing = (T, T, T / 2.0), (h, h, h)
+    bcc_extent = np.array([(bcc_dims[0] - 0.5) * T, (bcc_dims[1] - 0.5) * T,
+                           (bcc_dims[2] - 1) * T / 2.0])
+    cc_extent = np.array([(d - 1) * h for d in cc_dims], float)
+    rng = np.random.default_rng(1)
+    directions = fibonacci_sphere(settings.waves)
+    phases = rng.uniform(0, 2 * np.pi, settings.waves)
+    margin = 6.0 * h
+    points = rng.uniform(margin, np.minimum(bcc_extent, cc_extent) - margin,
+                         (settings.points, 3))
+    shell_points = rng.uniform(0, bcc_extent, (3 * settings.points, 3))
+    distance = np.min(np.minimum(shell_points, bcc_extent - shell_points), axis=1) / T
+    shells = ((0, 2), (2, 4), (4, 7), (7, 10), (10, 15))
+    rows, by_distance = [], {}
+    for kh in settings.frequencies:
+        k = directions * kh / h
+
+        def field(x):
+            return np.cos(x @ k.T + phases).sum(-1)
+
+        volumes = {True: _volume_from_values(_lattice_positions(bcc_dims, bcc_spacing, True),
+                                             bcc_dims, bcc_spacing, field, True),
+                   False: _volume_from_values(_lattice_positions(cc_dims, cc_spacing, False),
+                                              cc_dims, cc_spacing, field, False)}
+        truth = field(points)
+        norm = math.sqrt(float(np.mean(truth ** 2)))
+        row = {"kh": kh}
+        for name in MEASURED_SCHEMES:
+            interpolator = vtkbcc.vtkBCCInterpolatorFactory.NewByName(name)
+            bcc = not name.startswith("cc-")
+            interpolator.Initialize(volumes[bcc])
+            error = _evaluate(interpolator, points) - truth
+            row[name] = math.sqrt(float(np.mean(error ** 2))) / norm
+            if bcc and kh == min(settings.frequencies):
+                shell_error = _evaluate(interpolator, shell_points) - field(shell_points)
+                by_distance[name] = [
+                    math.sqrt(float(np.mean(shell_error[(distance >= a) & (distance < b)] ** 2)))
+                    / norm for a, b in shells]
+        rows.append(row)
+    return {"rows": rows, "shells": shells, "by_distance": by_distance,
+            "bcc_dims": list(bcc_dims), "cc_dims": list(cc_dims)}
+
+
+# ----------------------------------------------------------------------------
 # Setup time and memory
 _CHILD = r"""
 import json, sys
@@ -293,7 +390,7 @@ def estimate_seconds(settings):
     for bcc_dims, _ in settings.pairs:
         n = bcc_dims[0] * bcc_dims[1] * bcc_dims[2]
         per_pair += n / 2e5 * (2.0 * settings.repetitions + (8.0 if settings.memory else 0.0))
-    return 8.0 + per_pair
+    return 8.0 + settings.points / 1000.0 + per_pair
 
 
 def measure(settings, log=print):
@@ -306,6 +403,8 @@ def measure(settings, log=print):
     ball, zone = fir_symbol_error(cxx)
     theory = theory_rows(settings, cxx)
     progress.step("theory and FIR fit", 8.0)
+    measured = measure_isotropic(settings)
+    progress.step("isotropic field, measured", settings.points / 1000.0)
     setup = []
     for bcc_dims, cc_dims in settings.pairs:
         volumes = {
@@ -328,7 +427,7 @@ def measure(settings, log=print):
     return {"settings": settings_json(settings), "machine": machine_summary(),
             "threads": all_threads(), "theory": theory, "fir_fit": weights, "fir_cxx": cxx,
             "fir_error_ball": ball, "fir_error_zone": zone, "fit_radius": FIT_RADIUS,
-            "setup": setup}
+            "measured": measured, "setup": setup}
 
 
 def markdown_report(results, command=None):
@@ -347,6 +446,29 @@ def markdown_report(results, command=None):
     text += [markdown_table(["\\|k\\| h", "BCC interp.", "BCC proj.", "BCC FIR", "CC interp.",
                             "CC proj.", "BCC/CC interp.", "BCC/CC proj.", "BCC FIR / CC proj.",
                             "FIR / proj.", "BCC proj./interp.", "CC proj./interp."], lines)]
+    measured = results["measured"]
+    text += ["", "## Measured: a sum of %d plane waves in a finite volume" % results["settings"]["waves"],
+             "", "Relative RMS error of the schemes on BCC %s (T = 2^(1/3) h) and CC %s (h) at random "
+             "points at least 6 h from the faces; the theory's ratios above hold for the "
+             "interpolating schemes, the FIR and the CC projection. The exact BCC projection's "
+             "symbol has a kink on the Brillouin-zone boundary, so the mirror extension's kink at "
+             "the faces reaches far into the volume (second table, by distance to the nearest "
+             "face in units of T, at the lowest |k| h)."
+             % ("x".join(map(str, measured["bcc_dims"])), "x".join(map(str, measured["cc_dims"]))),
+             ""]
+    text += [markdown_table(["\\|k\\| h"] + list(MEASURED_SCHEMES)
+                            + ["BCC/CC interp.", "BCC/CC proj.", "BCC FIR / CC proj."],
+                            [[format_number(r["kh"], 2)]
+                             + [format_number(r[n]) for n in MEASURED_SCHEMES]
+                             + [format_number(r["quintic-box-spline"] / r["cc-cubic-bspline"], 3),
+                                format_number(r["quintic-box-spline-projection"]
+                                              / r["cc-cubic-bspline-projection"], 3),
+                                format_number(r["quintic-box-spline-projection-fir"]
+                                              / r["cc-cubic-bspline-projection"], 3)]
+                             for r in measured["rows"]])]
+    text += ["", markdown_table(["scheme"] + ["%g-%g T" % tuple(s) for s in measured["shells"]],
+                                [[n] + [format_number(v) for v in values]
+                                 for n, values in measured["by_distance"].items()])]
     fit, cxx = results["fir_fit"], results["fir_cxx"]
     text += ["", "## The 27-tap FIR approximation of the BCC projection", "",
              "Applied to the interpolation coefficients; fitted to the exact filter on isotropic "
