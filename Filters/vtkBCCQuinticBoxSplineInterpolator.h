@@ -54,8 +54,9 @@
  *   128 bytes of scratch per sample). Its symbol has a kink on the
  *   Brillouin-zone boundary, so its taps decay only algebraically and the
  *   kink that the mirror puts at the faces of non-symmetric data reaches far
- *   into the volume: on an isotropic field at |k| h = 0.6 its error 10 T
- *   from the faces is still 2.8x the FIR's (python3 -m vtkbcc prefilters).
+ *   into the volume: on an isotropic field at |k| h = 0.6 its error 7 to
+ *   15 T from the faces is still 2 to 3x the FIR's (python3 -m vtkbcc
+ *   prefilters).
  *   It is the reference for band-limited mirror-symmetric (or periodic)
  *   data; on finite volumes of other data prefer ORTHOGONAL_PROJECTION_FIR.
  * - ORTHOGONAL_PROJECTION_FIR: the interpolation coefficients followed by a
