@@ -281,7 +281,8 @@ def linear_bcc(tmp_path, cli):
 def test_probe_reproduces_a_linear_field(cli, linear_bcc):
     # Every linear-precision scheme reproduces x + y + z and its gradient (1, 1, 1).
     for scheme in ("barycentric", "trilinear-6", "alternative-sheared-trilinear",
-                   "quintic-box-spline"):
+                   "quintic-box-spline", "quintic-box-spline-projection",
+                   "quintic-box-spline-projection-fir"):
         status, out, err = cli("probe", linear_bcc, "--scheme", scheme, "--gradient", "--json",
                                "--at", "0.1", "0.2", "-0.35", "--at", "-0.5", "0.25", "0.6")
         assert status == 0, err
@@ -304,6 +305,25 @@ def test_probe_errors(cli, linear_bcc, tmp_path):
     bad.write_text("0 0 0\n1 2\n")
     status, _, err = cli("probe", linear_bcc, "--points-file", bad)
     assert status == 2 and "points.txt:2" in err
+
+
+def test_prefilters_command(cli, tmp_path):
+    # The projection-prefilter benchmark: its tables name every new scheme, the theory's
+    # BCC/CC ratio with projection on both lattices is in the 0.74-0.79 of the literature, and
+    # the FIR weights it records for the C++ code are those its fit produces (the core test
+    # checks the C++ weights' symbol against the exact filter).
+    out = tmp_path / "prefilters"
+    status, stdout, err = cli("prefilters", "--quick", "--out", out, "-q")
+    assert status == 0, err
+    report = (out / "prefilters.md").read_text()
+    for name in ("quintic-box-spline-projection", "quintic-box-spline-projection-fir",
+                 "cc-cubic-bspline-projection"):
+        assert name in report
+    results = json.loads((out / "prefilters.json").read_text())
+    for row in results["theory"]:
+        assert 0.73 < row["bcc_over_cc_proj"] < 0.80
+    for key in ("Centre", "Nearest", "Second", "Third"):
+        assert results["fir_fit"][key] == pytest.approx(results["fir_cxx"][key], rel=1e-5)
 
 
 def test_gradient_command(cli, linear_bcc, tmp_path):
