@@ -36,6 +36,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -529,9 +530,32 @@ private:
 };
 
 /**
+ * `path` with symbolic links followed, up to 40 of them (a dangling link
+ * gives its target): a write through a link replaces the file it points to
+ * and keeps the link.
+ */
+inline std::string FollowLinks(const std::string& path)
+{
+  std::filesystem::path current(path);
+  std::error_code error;
+  for (int hops = 0; hops < 40 && std::filesystem::is_symlink(current, error); ++hops)
+  {
+    const std::filesystem::path target = std::filesystem::read_symlink(current, error);
+    if (error)
+    {
+      break;
+    }
+    current = target.is_absolute() ? target : current.parent_path() / target;
+  }
+  return current.string();
+}
+
+/**
  * Writes a file through a temporary file next to it ("<name>.partial") that
  * replaces the target only when Commit() succeeds; the temporary file is
  * removed otherwise, so a failed write never leaves a half-written file.
+ * A target that is a symbolic link is written through: the file it points
+ * to is replaced, the link stays (FollowLinks).
  */
 class AtomicFileWriter
 {
@@ -547,8 +571,8 @@ public:
     {
       return "no file name was given";
     }
-    this->Path = path;
-    this->TemporaryPath = path + ".partial";
+    this->Path = FollowLinks(path);
+    this->TemporaryPath = this->Path + ".partial";
     this->Stream.open(this->TemporaryPath, std::ios::out | std::ios::binary | std::ios::trunc);
     if (!this->Stream)
     {

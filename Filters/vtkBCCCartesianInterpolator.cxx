@@ -3,7 +3,7 @@
 #include "bccReconstructionCartesian.h"
 #include "bccSampleGrid.h"
 #include "vtkObjectFactory.h"
-#include "vtkSMPTools.h"
+#include "vtkBCCSMPTools.h"
 
 #include <algorithm>
 #include <cmath>
@@ -59,7 +59,7 @@ bool vtkBCCCartesianInterpolator::Prepare()
     const std::vector<double> factors = bcc::CubicBSplineFactors(length - 2);
     const int u = (axis + 1) % 3, v = (axis + 2) % 3;
     const bcc::Index lines = dims[u] * dims[v];
-    vtkSMPTools::For(0, lines, [&](vtkIdType begin, vtkIdType end) {
+    vtkBCCSMPTools::For(0, lines, [&](vtkIdType begin, vtkIdType end) {
       std::vector<double> scratch(static_cast<size_t>(length));
       for (vtkIdType line = begin; line < end; ++line)
       {

@@ -1,6 +1,6 @@
 /**
  * @file vtkBCCFilterUtilities.h
- * @brief Private helpers of BCC::Filters: a vtkSMPTools loop with progress,
+ * @brief Private helpers of BCC::Filters: a vtkBCCSMPTools loop with progress,
  *        and storing computed (double) samples into an array of any type.
  *
  * A private header of the module (not installed). It uses VTK, hence the
@@ -14,7 +14,7 @@
 #include "vtkDataObject.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkSMPTools.h"
+#include "vtkBCCSMPTools.h"
 #include "vtkType.h"
 
 #include <algorithm>
@@ -88,7 +88,7 @@ inline bool AllocateTuples(vtkAlgorithm* algorithm, vtkDataArray* array, vtkIdTy
 /**
  * vtkAlgorithm::UpdateProgress fires observers and must be called from the
  * thread that runs the pipeline, so the range is processed in a few
- * consecutive blocks, each one a vtkSMPTools::For, with progress reported and
+ * consecutive blocks, each one a vtkBCCSMPTools::For, with progress reported and
  * AbortExecute checked between blocks.
  *
  * Calls functor(begin, end) on sub-ranges of [first, last) in parallel.
@@ -114,7 +114,7 @@ bool ParallelForWithProgress(vtkAlgorithm* algorithm, vtkIdType first, vtkIdType
       return false;
     }
     const vtkIdType end = std::min(last, begin + blockSize);
-    vtkSMPTools::For(begin, end, functor);
+    vtkBCCSMPTools::For(begin, end, functor);
     const double done = static_cast<double>(end - first) / static_cast<double>(count);
     algorithm->UpdateProgress(progressStart + (progressEnd - progressStart) * done);
   }

@@ -12,7 +12,7 @@
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
-#include "vtkSMPTools.h"
+#include "vtkBCCSMPTools.h"
 #include "vtkSmartPointer.h"
 
 #include <algorithm>
@@ -167,7 +167,7 @@ int vtkBCCGradientFilter::RequestData(
   {
     std::vector<double> samples(static_cast<size_t>(n));
     const int component = this->Component;
-    vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    vtkBCCSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType id = begin; id < end; ++id)
       {
         samples[static_cast<size_t>(id)] = scalars->GetComponent(id, component);
@@ -212,7 +212,7 @@ int vtkBCCGradientFilter::RequestData(
     return 1; // aborted: empty output
   }
   double* m = magnitude->GetPointer(0);
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+  vtkBCCSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType id = begin; id < end; ++id)
     {
       const double* v = g + 3 * id;

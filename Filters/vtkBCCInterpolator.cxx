@@ -9,7 +9,7 @@
 #include "vtkMatrix3x3.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
-#include "vtkSMPTools.h"
+#include "vtkBCCSMPTools.h"
 
 #include <algorithm>
 #include <cmath>
@@ -158,7 +158,7 @@ bool vtkBCCInterpolator::Initialize(vtkDataObject* volume)
     return false;
   }
   const int component = this->Component;
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+  vtkBCCSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType id = begin; id < end; ++id)
     {
       internal.Values[static_cast<size_t>(id)] = scalars->GetComponent(id, component);
@@ -235,7 +235,7 @@ void vtkBCCInterpolator::EvaluateBatch(
     return;
   }
   const vtkBCCInterpolator* self = this;
-  vtkSMPTools::For(0, n, 1024, [&](vtkIdType begin, vtkIdType end) {
+  vtkBCCSMPTools::For(0, n, 1024, [&](vtkIdType begin, vtkIdType end) {
     self->EvaluateRange(end - begin, xyz + 3 * begin, values + begin,
       gradients ? gradients + 3 * begin : nullptr);
   });

@@ -124,7 +124,7 @@ public:
 
   /**
    * Values (and gradients, 3 per point, when `gradients` is not null) at n
-   * points xyz[3n], in parallel with vtkSMPTools.
+   * points xyz[3n], in parallel (vtkBCCSMPTools).
    */
   void EvaluateBatch(vtkIdType n, const double* xyz, double* values, double* gradients = nullptr);
 

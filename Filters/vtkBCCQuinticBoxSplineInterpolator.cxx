@@ -5,7 +5,7 @@
 #include "bccSampleGrid.h"
 #include "vtkFloatArray.h"
 #include "vtkObjectFactory.h"
-#include "vtkSMPTools.h"
+#include "vtkBCCSMPTools.h"
 
 #include <algorithm>
 #include <cmath>
@@ -111,7 +111,7 @@ bool vtkBCCQuinticBoxSplineInterpolator::Prepare()
     InterpolationMaximumIterations,
     [](bcc::Index begin, bcc::Index end, const auto& body)
     {
-      vtkSMPTools::For(static_cast<vtkIdType>(begin),
+      vtkBCCSMPTools::For(static_cast<vtkIdType>(begin),
         static_cast<vtkIdType>(end),
         [&](vtkIdType b, vtkIdType e)
         { body(static_cast<bcc::Index>(b), static_cast<bcc::Index>(e)); });
@@ -180,7 +180,7 @@ bool vtkBCCQuinticBoxSplineInterpolator::GetCoefficients(
   coefficients->SetNumberOfTuples(static_cast<vtkIdType>(box.NumberOfSamples()));
   const bcc::QuinticBoxSpline& spline = this->Internal->Spline;
   float* out = coefficients->GetPointer(0);
-  vtkSMPTools::For(0, static_cast<vtkIdType>(box.NumberOfSamples()),
+  vtkBCCSMPTools::For(0, static_cast<vtkIdType>(box.NumberOfSamples()),
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType id = begin; id < end; ++id)

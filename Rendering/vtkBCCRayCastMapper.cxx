@@ -20,7 +20,7 @@
 #include "vtkPointData.h"
 #include "vtkRayCastImageDisplayHelper.h"
 #include "vtkRenderer.h"
-#include "vtkSMPTools.h"
+#include "vtkBCCSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -563,7 +563,7 @@ bool vtkBCCRayCastMapper::CastRays(vtkImageData* image, vtkDataArray* scalars,
   auto evaluate = [&](vtkIdType n, const double* xyz, double* values, double* gradients) {
     if (field)
     {
-      vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+      vtkBCCSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
         for (vtkIdType p = begin; p < end; ++p)
         {
           values[p] = field->Evaluate(xyz + 3 * p);
@@ -600,7 +600,7 @@ bool vtkBCCRayCastMapper::CastRays(vtkImageData* image, vtkDataArray* scalars,
     const vtkIdType count = std::min(BatchRays, numberOfRays - first);
     rays.resize(static_cast<size_t>(count));
     std::vector<char> hits(static_cast<size_t>(count));
-    vtkSMPTools::For(0, count, [&](vtkIdType begin, vtkIdType end) {
+    vtkBCCSMPTools::For(0, count, [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType r = begin; r < end; ++r)
       {
         const vtkIdType pixel = first + r;
@@ -634,7 +634,7 @@ bool vtkBCCRayCastMapper::CastRays(vtkImageData* image, vtkDataArray* scalars,
       xyz.resize(static_cast<size_t>(3 * numberOfSamples));
       values.resize(static_cast<size_t>(numberOfSamples));
       gradients.resize(needsGradient ? static_cast<size_t>(3 * numberOfSamples) : 0);
-      vtkSMPTools::For(0, numberActive, [&](vtkIdType begin, vtkIdType end) {
+      vtkBCCSMPTools::For(0, numberActive, [&](vtkIdType begin, vtkIdType end) {
         for (vtkIdType a = begin; a < end; ++a)
         {
           const Ray& ray = rays[static_cast<size_t>(active[static_cast<size_t>(a)])];
@@ -653,7 +653,7 @@ bool vtkBCCRayCastMapper::CastRays(vtkImageData* image, vtkDataArray* scalars,
       });
       evaluate(numberOfSamples, xyz.data(), values.data(),
         needsGradient ? gradients.data() : nullptr);
-      vtkSMPTools::For(0, numberActive, [&](vtkIdType begin, vtkIdType end) {
+      vtkBCCSMPTools::For(0, numberActive, [&](vtkIdType begin, vtkIdType end) {
         for (vtkIdType a = begin; a < end; ++a)
         {
           Ray& ray = rays[static_cast<size_t>(active[static_cast<size_t>(a)])];
@@ -728,7 +728,7 @@ bool vtkBCCRayCastMapper::CastRays(vtkImageData* image, vtkDataArray* scalars,
                      }),
         active.end());
     }
-    vtkSMPTools::For(0, count, [&](vtkIdType begin, vtkIdType end) {
+    vtkBCCSMPTools::For(0, count, [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType r = begin; r < end; ++r)
       {
         const Ray& ray = rays[static_cast<size_t>(r)];

@@ -54,7 +54,7 @@
  *   (SampleDistance is measured there; light and view directions are
  *   carried there by the inverse matrix, exact for rigid transforms).
  *
- * Render() computes the image on the CPU with vtkSMPTools (ray batches; the
+ * Render() computes the image on the CPU with vtkBCCSMPTools (ray batches; the
  * reconstruction of each batch runs through the interpolator's parallel
  * EvaluateBatch) and draws it through vtkRayCastImageDisplayHelper as a
  * premultiplied texture at the depth of the volume's centre. The texture is

@@ -14,9 +14,16 @@ Subcommands::
 Exit status: 0 on success, 2 for usage errors (bad options, unknown
 extension, a lattice the output format cannot hold), 1 for failures (missing
 or unreadable file, a method that does not fit the input's lattice, a VTK
-error). Expected errors print one line, never a traceback.
+error, a result that is empty or not finite), 130 on Ctrl-C and 143 on
+SIGTERM. Errors print one line, never a traceback. An interrupted or failed
+command leaves an existing output file as it was (writes go through a staging
+folder beside it, removed on every exit path).
+
+``--threads N`` (make, convert, gradient, probe) sets the threads of the
+suite's parallel loops (vtkBCCSMPTools; 0 = all cores, the default).
 """
 import argparse
+import contextlib
 import json
 import math
 import os
@@ -36,6 +43,12 @@ from .vtkBCCFilters import (vtkBCCAnalyticField, vtkBCCGradientFilter,
 EXIT_OK = 0
 EXIT_FAILURE = 1
 EXIT_USAGE = 2
+EXIT_INTERRUPTED = 130  # 128 + SIGINT
+EXIT_TERMINATED = 143  # 128 + SIGTERM
+#: the largest count or dimension an option takes (VTK's extents are int)
+MAX_COUNT = 2 ** 31 - 1
+#: the most threads --threads takes
+MAX_THREADS = 4096
 
 PROG = "python3 -m vtkbcc"
 
@@ -104,6 +117,48 @@ class UsageError(Exception):
 
 class LatticeMismatch(Exception):
     """The input's lattice does not fit what was asked (exit status 1)."""
+
+
+class ResultError(Exception):
+    """A command made a volume that must not be written: no samples, or non-finite
+    values the input did not have (exit status 1; the output file is left alone)."""
+
+
+def _non_finite_count(array):
+    """How many values of a vtkDataArray are NaN or infinite (0 for integer arrays)."""
+    import numpy
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    values = vtk_to_numpy(array)
+    if not numpy.issubdtype(values.dtype, numpy.floating):
+        return 0
+    return int(values.size - numpy.count_nonzero(numpy.isfinite(values)))
+
+
+def check_result(data, what, source=None):
+    """ResultError unless ``data`` (made by ``what``) has samples whose point arrays are
+    finite wherever ``source``'s are: a resampling of a volume with NaN samples may carry
+    them over (and into gradients), but an analytic field or a finite input must give
+    finite output."""
+    if data is None or data.GetNumberOfPoints() == 0:
+        raise ResultError("%s made an empty volume; nothing was written" % what)
+    scalars = data.GetPointData().GetScalars()
+    if scalars is None or scalars.GetNumberOfTuples() == 0:
+        raise ResultError("%s made no samples; nothing was written" % what)
+    if _non_finite_count(scalars) == scalars.GetNumberOfValues():
+        raise ResultError("%s made only NaN/infinite samples; nothing was written" % what)
+    source_scalars = source.GetPointData().GetScalars() if source is not None else None
+    source_finite = source_scalars is None or _non_finite_count(source_scalars) == 0
+    point_data = data.GetPointData()
+    for index in range(point_data.GetNumberOfArrays()):
+        array = point_data.GetArray(index)
+        if array is None:
+            continue
+        bad = _non_finite_count(array)
+        if bad and source_finite:
+            raise ResultError("%s made %d NaN/infinite value(s) of %d in %s (overflow?); "
+                              "nothing was written" % (what, bad, array.GetNumberOfValues(),
+                                                       array.GetName() or "the scalars"))
 
 
 # ----------------------------------------------------------------------------
@@ -276,13 +331,42 @@ def format_description(d):
 
 # ----------------------------------------------------------------------------
 # Argument parsing
-def _positive_int(text):
+def _integer(text, low, high):
     try:
         value = int(text)
     except ValueError:
         raise argparse.ArgumentTypeError("%r is not an integer" % text) from None
-    if value < 1:
-        raise argparse.ArgumentTypeError("%d is not positive" % value)
+    if value < low:
+        raise argparse.ArgumentTypeError(
+            "%d is not positive" % value if low == 1 else "%d is below %d" % (value, low))
+    if value > high:
+        raise argparse.ArgumentTypeError("%d is too large (at most %d)" % (value, high))
+    return value
+
+
+def _positive_int(text):
+    return _integer(text, 1, MAX_COUNT)
+
+
+def _thread_count(text):
+    return _integer(text, 0, MAX_THREADS)
+
+
+def _header_size(text):
+    return _integer(text, 0, 2 ** 62)
+
+
+def _seed(text):
+    return _integer(text, 0, 2 ** 32 - 1)
+
+
+def _finite_float(text):
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError("%r is not a number" % text) from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError("%s is not a finite number" % text)
     return value
 
 
@@ -317,14 +401,14 @@ def _add_raw_input_options(parser):
                        help="components per sample (default 1)")
     group.add_argument("--raw-byte-order", choices=("little", "big"),
                        help="byte order (default little)")
-    group.add_argument("--raw-header-size", type=int, metavar="BYTES",
+    group.add_argument("--raw-header-size", type=_header_size, metavar="BYTES",
                        help="bytes to skip at the start (default 0)")
     group.add_argument("--raw-layout", choices=("interleaved", "cosets"),
                        help="plane order: interleaved (k = 0, 1, 2, ...; the default) or "
                             "cosets (all primary planes, then all secondary)")
     group.add_argument("--raw-spacing", nargs=3, type=_positive_float, metavar=("SX", "SY", "SZ"),
                        help="sample spacing (default 1 1 0.5 for BCC, 1 1 1 for CC)")
-    group.add_argument("--raw-origin", nargs=3, type=float, metavar=("OX", "OY", "OZ"),
+    group.add_argument("--raw-origin", nargs=3, type=_finite_float, metavar=("OX", "OY", "OZ"),
                        help="origin (default 0 0 0)")
 
 
@@ -342,6 +426,13 @@ def _add_common_options(parser):
                        help="draw a progress bar on stderr even when it is not a terminal")
     group.add_argument("-q", "--quiet", action="store_true",
                        help="print nothing but errors (no progress bar, no summary)")
+    _add_threads_option(group)
+
+
+def _add_threads_option(parser):
+    parser.add_argument("--threads", type=_thread_count, metavar="N",
+                        help="threads of the suite's parallel loops (0 = all cores, the "
+                             "default; 1 = one thread); vtkBCCSMPTools, also VTKBCC_THREADS")
 
 
 def build_parser():
@@ -383,14 +474,15 @@ def build_parser():
                       help="samples per axis (BCC: nz = 2 nx makes a true BCC lattice)")
     size.add_argument("--budget", type=_positive_int, metavar="N",
                       help="total sample count to approach (BCC n x n x 2n, CC n^3)")
-    make.add_argument("--bounds", nargs=6, type=float,
+    make.add_argument("--bounds", nargs=6, type=_finite_float,
                       metavar=("XMIN", "XMAX", "YMIN", "YMAX", "ZMIN", "ZMAX"),
                       help="physical box (default -1 1 -1 1 -1 1)")
-    make.add_argument("--fm", type=float, help="Marschner-Lobb f_M (default 6)")
-    make.add_argument("--alpha", type=float, help="Marschner-Lobb alpha (default 0.25)")
-    make.add_argument("--chirp-c", type=float, metavar="C", help="chirp c in cos(c^2 r^2)")
+    make.add_argument("--fm", type=_finite_float, help="Marschner-Lobb f_M (default 6)")
+    make.add_argument("--alpha", type=_finite_float, help="Marschner-Lobb alpha (default 0.25)")
+    make.add_argument("--chirp-c", type=_finite_float, metavar="C",
+                      help="chirp c in cos(c^2 r^2)")
     make.add_argument("--radius", type=_positive_float, help="sphere radius (default 0.75)")
-    make.add_argument("--seed", type=int, help="blob seed (default 1)")
+    make.add_argument("--seed", type=_seed, help="blob seed (default 1)")
     make.add_argument("--type", choices=("float", "double"), default="float",
                       help="scalar type (default float)")
     _add_raw_output_options(make)
@@ -455,20 +547,22 @@ def build_parser():
         epilog="Example: %s probe ml.vti --scheme quintic-box-spline --at 0 0 0 --at 0.1 0 0"
                % PROG)
     probe.add_argument("input", metavar="VOLUME", help="volume to read (BCC or Cartesian)")
-    probe.add_argument("--at", nargs=3, type=float, action="append", metavar=("X", "Y", "Z"),
+    probe.add_argument("--at", nargs=3, type=_finite_float, action="append",
+                       metavar=("X", "Y", "Z"),
                        help="a point (repeat for more)")
     probe.add_argument("--points-file", metavar="FILE",
                        help="text file with one 'x y z' (or x,y,z) per line")
     probe.add_argument("--scheme", metavar="SCHEME",
                        help="scheme name (default barycentric for BCC, cc-trilinear for CC): %s"
                             % ", ".join(all_scheme_names()))
-    probe.add_argument("--view", nargs=3, type=float, metavar=("DX", "DY", "DZ"),
+    probe.add_argument("--view", nargs=3, type=_finite_float, metavar=("DX", "DY", "DZ"),
                        help="view direction of the view-dependent schemes")
     probe.add_argument("--gradient", action="store_true", help="also print the gradient")
     probe.add_argument("--json", action="store_true", help="print JSON instead of text")
     _add_raw_input_options(probe)
     probe.add_argument("-q", "--quiet", action="store_true", help="print nothing but results")
     probe.add_argument("--progress", action="store_true", help=argparse.SUPPRESS)
+    _add_threads_option(probe)
     probe.set_defaults(func=command_probe)
 
     report = sub.add_parser(
@@ -507,7 +601,7 @@ def build_parser():
                         help="runs per throughput figure, the median is kept (default 5; --quick 3)")
     report.add_argument("--threads", type=_positive_int, metavar="N",
                         help="threads of the 'all threads' figures (default: every usable core)")
-    report.add_argument("--seed", type=int, help="random seed (default 2003)")
+    report.add_argument("--seed", type=_seed, help="random seed (default 2003)")
     report.add_argument("--data", metavar="DIR",
                         help="folder with %s for the ray-casting timings (default $BCC_DATA_DIR "
                              "or a Testing/Data found near the package)"
@@ -757,6 +851,7 @@ def command_make(args):
     try:
         bccio.run_algorithm(source, "cannot sample the %s field" % args.field)
         data = bccio.detach(source.GetOutputDataObject(0))
+        check_result(data, "sampling the %s field" % args.field)
         bccio.write(data, args.output, progress=progress.callback("writing"), **write_options)
     finally:
         progress.finish()
@@ -846,6 +941,7 @@ def command_convert(args):
             bccio.run_algorithm(resampler, "cannot resample %s" % args.input)
             result = bccio.detach(resampler.GetOutputDataObject(0))
             how = "%s resampling" % method
+        check_result(result, "converting %s" % args.input, source=data)
         seconds = time.perf_counter() - start
         bccio.write(result, args.output, progress=progress.callback("writing"), **write_options)
     finally:
@@ -881,6 +977,7 @@ def command_gradient(args):
         progress.observe(estimator, "gradients")
         bccio.run_algorithm(estimator, "cannot estimate the gradients of %s" % args.input)
         result = bccio.detach(estimator.GetOutputDataObject(0))
+        check_result(result, "estimating the gradients of %s" % args.input, source=data)
         bccio.write(result, args.output, progress=progress.callback("writing"))
     finally:
         progress.finish()
@@ -1058,6 +1155,14 @@ def command_slicing(args):
     return _run_display_benchmark(bccslicing, settings, args)
 
 
+def _set_threads(args):
+    threads = getattr(args, "threads", None)
+    if threads is not None and args.command != "report":  # report's --threads is its own
+        from .vtkBCCDataModel import vtkBCCSMPTools
+
+        vtkBCCSMPTools.SetNumberOfThreads(threads)
+
+
 def main(argv=None):
     """Run the command line ``argv`` (default sys.argv[1:]); returns the exit status."""
     parser = build_parser()
@@ -1067,9 +1172,10 @@ def main(argv=None):
         return done.code
     args.argv = list(argv) if argv is not None else sys.argv[1:]
     try:
-        with warnings.catch_warnings(record=True) as caught:
+        with bccio.deferred_signals(), warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always", RuntimeWarning)
             try:
+                _set_threads(args)
                 return args.func(args)
             finally:
                 for warning in caught:
@@ -1080,9 +1186,19 @@ def main(argv=None):
         return EXIT_FAILURE
     except (UsageError, bccio.FormatError) as error:
         status, message = EXIT_USAGE, str(error)
-    except (LatticeMismatch, OSError, ValueError) as error:
+    except (LatticeMismatch, ResultError, OSError, ValueError) as error:
         status, message = EXIT_FAILURE, str(error)
+    except OverflowError as error:  # a number too large for VTK's C++ types
+        status, message = EXIT_FAILURE, "a value is out of range: %s" % error
+    except TypeError as error:  # a value VTK's wrapping refuses
+        status, message = EXIT_FAILURE, "an invalid value: %s" % error
+    except MemoryError:
+        status, message = EXIT_FAILURE, "out of memory (the volume is too large)"
+    except RecursionError:
+        status, message = EXIT_FAILURE, "the input is nested too deeply to process"
     except KeyboardInterrupt:
-        status, message = 130, "interrupted"
+        status, message = EXIT_INTERRUPTED, "interrupted; existing output files are unchanged"
+    except bccio.Terminated:
+        status, message = EXIT_TERMINATED, "terminated; existing output files are unchanged"
     print("%s %s: error: %s" % (PROG, args.command, message), file=sys.stderr)
     return status

@@ -462,16 +462,33 @@ def run(cases, out, seed=0, timeout=10.0, keep=False, quiet=False, stream=None):
     return counts
 
 
+def _bounded(kind, low, high):
+    """An argparse type: a ``kind`` (int or float) number from ``low`` to ``high``."""
+    def parse(text):
+        try:
+            value = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError("%r is not %s" % (
+                text, "an integer" if kind is int else "a number")) from None
+        if not low <= value <= high:  # also refuses NaN
+            raise argparse.ArgumentTypeError("%s is not from %s to %s" % (text, low, high))
+        return value
+    return parse
+
+
 def add_parser(sub):
     """The ``fuzz`` sub-command of the CLI."""
     parser = sub.add_parser(
         "fuzz", help="run the corruption generator against the readers",
         description="Write hostile variants of every readable format and run each through "
                     "'info' and a reader in a time-limited subprocess; print the counts.")
-    parser.add_argument("--cases", type=int, default=1000, help="number of cases (default 1000)")
+    parser.add_argument("--cases", type=_bounded(int, 1, 10 ** 7), default=1000,
+                        help="number of cases (default 1000)")
     parser.add_argument("--out", required=True, help="working folder (seeds, cases, failures)")
-    parser.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
-    parser.add_argument("--timeout", type=float, default=10.0, help="seconds per case (default 10)")
+    parser.add_argument("--seed", type=_bounded(int, 0, 2 ** 32 - 1), default=0,
+                        help="random seed (default 0)")
+    parser.add_argument("--timeout", type=_bounded(float, 0.1, 3600.0), default=10.0,
+                        help="seconds per case (default 10)")
     parser.add_argument("--keep", action="store_true", help="keep every case file")
     parser.add_argument("-q", "--quiet", action="store_true", help="print only the counts")
     return parser

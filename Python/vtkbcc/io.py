@@ -241,6 +241,77 @@ def capture_vtk_errors(*objects):
         warnings.warn("VTK: " + message, RuntimeWarning, stacklevel=3)
 
 
+class Terminated(BaseException):
+    """SIGTERM arrived during :func:`deferred_signals` (like KeyboardInterrupt for Ctrl-C)."""
+
+
+class _SignalState:
+    active = False
+    pending = []  # signal numbers received while deferred
+    running = []  # algorithms inside run_algorithm, aborted when a signal arrives
+
+
+def _defer_signal(number, _frame):
+    _SignalState.pending.append(number)
+    for algorithm in _SignalState.running:
+        algorithm.SetAbortExecute(1)
+
+
+def _signal_exception():
+    import signal
+
+    number = _SignalState.pending[0]
+    return Terminated() if number == signal.SIGTERM else KeyboardInterrupt()
+
+
+def check_signals():
+    """Raise KeyboardInterrupt / Terminated for a signal that :func:`deferred_signals` held."""
+    if _SignalState.pending:
+        raise _signal_exception()
+
+
+@contextlib.contextmanager
+def deferred_signals():
+    """Ctrl-C (SIGINT) and SIGTERM, while the block runs in the main thread, abort the
+    running VTK algorithm and raise KeyboardInterrupt / :class:`Terminated` once VTK has
+    returned (at the next :func:`check_signals`, or when the block ends), instead of
+    interrupting VTK mid-call: an exception raised in a VTK observer is swallowed by VTK,
+    and a Ctrl-C there ends the process without cleanup. So every ``finally`` runs and
+    :func:`write` removes its staging folder. The previous handlers come back afterwards."""
+    import signal
+    import threading
+
+    if _SignalState.active or threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    numbers = (signal.SIGINT, signal.SIGTERM)
+    previous = {number: signal.signal(number, _defer_signal) for number in numbers}
+    _SignalState.active, _SignalState.pending = True, []
+    try:
+        yield
+    except BaseException:
+        if _SignalState.pending:  # a failure caused by the abort: report the signal
+            raise _signal_exception() from None
+        raise
+    else:
+        check_signals()
+    finally:
+        for number, handler in previous.items():
+            signal.signal(number, handler)
+        _SignalState.active, _SignalState.pending = False, []
+
+
+@contextlib.contextmanager
+def _running(algorithm):
+    _SignalState.running.append(algorithm)
+    try:
+        if _SignalState.pending:
+            algorithm.SetAbortExecute(1)
+        yield
+    finally:
+        _SignalState.running.remove(algorithm)
+
+
 def run_algorithm(algorithm, failure, information_only=False):
     """Update (or Write) ``algorithm``; VTKError("<failure>: <VTK's reason>") on failure.
 
@@ -249,13 +320,14 @@ def run_algorithm(algorithm, failure, information_only=False):
     failed status) becomes the exception. ``information_only`` runs only
     the information pass (output extent, spacing, origin).
     """
-    with capture_vtk_errors(algorithm) as errors:
+    with capture_vtk_errors(algorithm) as errors, _running(algorithm):
         if information_only:
             status = algorithm.UpdateInformation()
         elif hasattr(algorithm, "Write"):
             status = algorithm.Write()
         else:
             status = algorithm.Update()
+    check_signals()
     error_code = algorithm.GetErrorCode() if hasattr(algorithm, "GetErrorCode") else 0
     if errors or error_code or status == 0:
         specific = [e for e in errors if "returned failure for request" not in e]
@@ -363,9 +435,17 @@ def _normalise_raw_options(options):
     return result
 
 
+def resolve_link(path):
+    """``path`` with symbolic links followed (a dangling link gives its target): files
+    are written to and their companions (sidecar, .mhd data) live beside the real file,
+    so writing through a link keeps the link."""
+    path = os.fspath(path)
+    return os.path.realpath(path) if os.path.islink(path) else path
+
+
 def sidecar_path(path):
-    """The JSON sidecar of a .raw file: ``<file>.json``."""
-    return str(path) + ".json"
+    """The JSON sidecar of a .raw or .sisl file: ``<file>.json`` beside the real file."""
+    return resolve_link(path) + ".json"
 
 
 def _load_sidecar(path, tag, keys):
@@ -527,7 +607,7 @@ def read(path, progress=None, **options):
     (defaults come from the sidecar); for .sisl ``scalar_type``, ``spacing``,
     ``origin``, ``array_name``; none for the other formats.
     """
-    path = os.fspath(path)
+    path = resolve_link(path)
     if not os.path.isfile(path):
         if not os.path.exists(path):
             format_of(path)
@@ -629,12 +709,32 @@ def _atomic_directory(path):
     staging = tempfile.mkdtemp(prefix="." + os.path.basename(path) + ".", dir=target_dir)
     try:
         yield staging
+        check_signals()  # interrupted while writing: keep the old files
         main = os.path.basename(path)
         names = sorted(os.listdir(staging), key=lambda name: name == main)
-        for name in names:  # the main file last: a reader never sees it without its data
-            os.replace(os.path.join(staging, name), os.path.join(target_dir, name))
+        with _signals_held():  # Ctrl-C / SIGTERM wait until every file is in place
+            for name in names:  # the main file last: a reader never sees it without its data
+                os.replace(os.path.join(staging, name), os.path.join(target_dir, name))
     finally:
         shutil.rmtree(staging, ignore_errors=True)
+
+
+@contextlib.contextmanager
+def _signals_held():
+    """SIGINT and SIGTERM are held back (delivered on exit) in the main thread."""
+    import signal
+    import threading
+
+    held = {signal.SIGINT, signal.SIGTERM}
+    if threading.current_thread() is not threading.main_thread() or \
+            not hasattr(signal, "pthread_sigmask"):
+        yield
+        return
+    previous = signal.pthread_sigmask(signal.SIG_BLOCK, held)
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
 
 
 def _write_json(path, content):
@@ -659,7 +759,7 @@ def write(data, path, progress=None, **options):
     ``<file>.json`` that read() uses; a .sisl file gets one for the spacing,
     origin, element type and array name, which sisl does not store.
     """
-    path = os.fspath(path)
+    path = resolve_link(path)
     ext = format_of(path)
     if not isinstance(data, vtkImageData):
         raise TypeError("write() needs a vtkImageData, got %s" % type(data).__name__)
@@ -669,7 +769,7 @@ def write(data, path, progress=None, **options):
     if scalars is None and ext != ".vti":
         raise ValueError("cannot write %s: the volume has no active point scalars" % path)
 
-    with _atomic_directory(path) as staging:
+    with deferred_signals(), _atomic_directory(path) as staging:
         staged = os.path.join(staging, os.path.basename(path))
         if ext == ".vti":
             _check_options(ext, options, ("compress",))

@@ -1,0 +1,115 @@
+/**
+ * @class   vtkBCCSMPTools
+ * @brief   the thread setting of the suite's parallel loops
+ *
+ * Every parallel loop of the suite (interpolator set-up and evaluation,
+ * prefilters, gradients, resampling, the BCC to tetrahedra conversion, the CPU
+ * ray caster) runs through vtkBCCSMPTools::For instead of vtkSMPTools::For.
+ * It differs in one way: when VTK's global SMP backend is "Sequential" (the
+ * default of Debian's VTK, and of any VTK whose VTK_SMP_IMPLEMENTATION_TYPE
+ * was not chosen), the suite's loops still run on several threads, on the
+ * "STDThread" backend, inside a vtkSMPTools::LocalScope; the global setting
+ * is left as the user set it. Another global backend (STDThread, TBB, OpenMP)
+ * is used as it is.
+ *
+ * SetNumberOfThreads(n) caps the threads: 0 (the default) lets the backend
+ * choose (all cores for STDThread), 1 runs the loops on the calling thread,
+ * n > 1 uses at most n threads. The environment variable VTKBCC_THREADS gives
+ * the initial value (ParaView users: set it before starting ParaView); the
+ * command line's `--threads N` sets it too. Results never depend on the
+ * thread count: every loop writes disjoint outputs.
+ *
+ * A loop started inside another parallel loop runs on the thread that
+ * started it, as vtkSMPTools does for nested loops.
+ *
+ * @sa vtkSMPTools
+ */
+#ifndef vtkBCCSMPTools_h
+#define vtkBCCSMPTools_h
+
+#include "vtkBCCDataModelModule.h" // For export macro
+#include "vtkObject.h"
+
+#ifndef __VTK_WRAP__
+#include "vtkSMPTools.h" // For For and LocalScope
+#endif
+
+class VTKBCCDATAMODEL_EXPORT vtkBCCSMPTools : public vtkObject
+{
+public:
+  static vtkBCCSMPTools* New();
+  vtkTypeMacro(vtkBCCSMPTools, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The most threads a loop of the suite uses: 0 = as many as the backend
+   * offers (the default, or VTKBCC_THREADS when set), 1 = the calling thread
+   * only, n > 1 = at most n. Negative values are an error (ignored).
+   */
+  static void SetNumberOfThreads(int threads);
+  static int GetNumberOfThreads();
+  ///@}
+
+  /**
+   * The backend the suite's loops run on now: "STDThread" when VTK's global
+   * backend is "Sequential" and more than one thread is allowed, otherwise
+   * the global backend.
+   */
+  static const char* GetBackend();
+
+  /**
+   * How many threads a loop started now may use (1 when the loops run on the
+   * calling thread).
+   */
+  static int GetEstimatedNumberOfThreads();
+
+#ifndef __VTK_WRAP__
+  ///@{
+  /**
+   * vtkSMPTools::For on the suite's backend and thread count: functor(begin,
+   * end) on sub-ranges of [first, last), optionally of at least grain items.
+   */
+  template <typename Functor>
+  static void For(vtkIdType first, vtkIdType last, vtkIdType grain, Functor&& functor)
+  {
+    const char* backend = vtkBCCSMPTools::ScopeBackend();
+    if (!backend)
+    {
+      vtkSMPTools::For(first, last, grain, functor);
+      return;
+    }
+    vtkSMPTools::LocalScope(vtkSMPTools::Config(vtkBCCSMPTools::GetNumberOfThreads(), backend, false),
+      [&]() { vtkSMPTools::For(first, last, grain, functor); });
+  }
+  template <typename Functor>
+  static void For(vtkIdType first, vtkIdType last, Functor&& functor)
+  {
+    const char* backend = vtkBCCSMPTools::ScopeBackend();
+    if (!backend)
+    {
+      vtkSMPTools::For(first, last, functor);
+      return;
+    }
+    vtkSMPTools::LocalScope(vtkSMPTools::Config(vtkBCCSMPTools::GetNumberOfThreads(), backend, false),
+      [&]() { vtkSMPTools::For(first, last, functor); });
+  }
+  ///@}
+#endif
+
+protected:
+  vtkBCCSMPTools() = default;
+  ~vtkBCCSMPTools() override = default;
+
+private:
+  vtkBCCSMPTools(const vtkBCCSMPTools&) = delete;
+  void operator=(const vtkBCCSMPTools&) = delete;
+
+  /**
+   * The backend of a LocalScope around the next loop, or nullptr to call
+   * vtkSMPTools as it is (nested loop, or nothing to change).
+   */
+  static const char* ScopeBackend();
+};
+
+#endif
