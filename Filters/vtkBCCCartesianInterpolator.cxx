@@ -4,7 +4,7 @@
 #include "bccReconstructionCartesian.h"
 #include "bccSampleGrid.h"
 #include "vtkObjectFactory.h"
-#include "vtkSMPTools.h"
+#include "vtkBCCSMPTools.h"
 
 #include <algorithm>
 #include <cmath>
@@ -90,7 +90,7 @@ bool vtkBCCCartesianInterpolator::Prepare()
     if (this->Prefilter == ORTHOGONAL_PROJECTION)
     {
       const bcc::FourierTransform transform(static_cast<size_t>(2 * (length - 1)));
-      vtkSMPTools::For(0, lines, [&](vtkIdType begin, vtkIdType end) {
+      vtkBCCSMPTools::For(0, lines, [&](vtkIdType begin, vtkIdType end) {
         std::vector<std::complex<double>> scratch(transform.Size() + transform.ScratchSize());
         for (vtkIdType line = begin; line < end; ++line)
         {
@@ -102,7 +102,7 @@ bool vtkBCCCartesianInterpolator::Prepare()
       continue;
     }
     const std::vector<double> factors = bcc::CubicBSplineFactors(length - 2);
-    vtkSMPTools::For(0, lines, [&](vtkIdType begin, vtkIdType end) {
+    vtkBCCSMPTools::For(0, lines, [&](vtkIdType begin, vtkIdType end) {
       std::vector<double> scratch(static_cast<size_t>(length));
       for (vtkIdType line = begin; line < end; ++line)
       {
