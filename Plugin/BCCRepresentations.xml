@@ -157,17 +157,21 @@
       <IntVectorProperty name="GPUGradientSource"
                          command="SetGPUGradientSource"
                          number_of_elements="1"
-                         default_values="0"
+                         default_values="2"
                          panel_visibility="advanced">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Scheme Derivative" />
           <Entry value="1" text="Central Differences" />
+          <Entry value="2" text="Automatic" />
         </EnumerationDomain>
         <Documentation>
           Gradient of the GPU ray caster for shading and gradient opacity:
-          the exact derivative of the scheme (default), or VTK's central
-          differences of the reconstruction (six extra reconstructions per
-          sample).
+          the exact derivative of the scheme, VTK's central differences of
+          the reconstruction (six extra reconstructions per sample), or
+          Automatic (default): the derivative for the Quintic Box Spline,
+          whose derivative is continuous, central differences for the other
+          schemes, whose derivative shades the lattice's cells as a
+          cross-hatch.
         </Documentation>
       </IntVectorProperty>
 
@@ -280,7 +284,9 @@
         <Documentation>
           Gradient estimator for shading when the input has no gradient array
           (the methods of the BCC Gradient filter on BCC volumes; central
-          differences on Cartesian data).
+          differences on Cartesian data), for the projected tetrahedra and
+          the CPU ray caster (which reconstructs the estimate with its
+          Scheme unless the Scheme's own derivative is continuous).
         </Documentation>
       </IntVectorProperty>
 
@@ -292,7 +298,8 @@
         <Documentation>
           Point array with precomputed gradients (3 components, e.g. the
           BCC Gradient filter's "Gradient"), used for shading when the input
-          has it.
+          has it by the projected tetrahedra, the CPU ray caster and texture
+          slicing.
         </Documentation>
       </StringVectorProperty>
 

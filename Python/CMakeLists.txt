@@ -13,6 +13,7 @@ set(bcc_python_files
   benchmarks/projected.py
   benchmarks/reconstruction.py
   benchmarks/report.py
+  benchmarks/shading.py
   benchmarks/slicing.py)
 set(bcc_python_build_dir "${CMAKE_BINARY_DIR}/${BCC_PYTHON_SITE_DIR}/vtkbcc")
 set(bcc_python_outputs)

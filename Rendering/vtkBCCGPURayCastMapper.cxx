@@ -300,7 +300,7 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
        << "vec4 bccTexture3D(sampler3D volume, vec3 tc)\n{\n  return bccReconstruct(volume, tc);\n}\n"
        << "#undef texture3D\n#define texture3D bccTexture3D\n";
   std::string gradient;
-  if (this->GradientSource == SCHEME_DERIVATIVE)
+  if (this->GetEffectiveGradientSource(effectiveScheme) == SCHEME_DERIVATIVE)
   {
     const bool magnitude = (property->HasGradientOpacity() || property->HasLabelGradientOpacity()) &&
       !property->GetDisableGradientOpacity();
@@ -344,14 +344,24 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
 }
 
 //------------------------------------------------------------------------------
+int vtkBCCGPURayCastMapper::GetEffectiveGradientSource(int scheme)
+{
+  if (this->GradientSource != AUTOMATIC)
+  {
+    return this->GradientSource;
+  }
+  return vtkBCCVolumeMapperHelper::HasContinuousGradient(scheme) ? SCHEME_DERIVATIVE
+                                                                 : CENTRAL_DIFFERENCES;
+}
+
+//------------------------------------------------------------------------------
 void vtkBCCGPURayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   const char* name = this->GetSchemeName();
   os << indent << "Scheme: " << (name ? name : "(unknown)") << "\n";
-  os << indent << "GradientSource: "
-     << (this->GradientSource == SCHEME_DERIVATIVE ? "SchemeDerivative" : "CentralDifferences")
-     << "\n";
+  const char* sources[] = { "SchemeDerivative", "CentralDifferences", "Automatic" };
+  os << indent << "GradientSource: " << sources[this->GradientSource] << "\n";
   os << indent << "ToneShading: " << (this->ToneShading ? "On" : "Off") << "\n";
   os << indent << "LastSampleDistance: " << this->LastSampleDistance << "\n";
 }

@@ -38,10 +38,21 @@
  * where the scheme uses it.
  *
  * Gradients (Shade, gradient opacity, 2D transfer functions): GradientSource
- * SCHEME_DERIVATIVE (default) is the exact derivative of the scheme (the
- * nearest scheme is shaded with the barycentric gradient of the same
- * samples); CENTRAL_DIFFERENCES keeps VTK's on-the-fly central differences of
- * the reconstruction (six extra reconstructions per sample).
+ * SCHEME_DERIVATIVE is the exact derivative of the scheme (the nearest scheme
+ * is shaded with the barycentric gradient of the same samples);
+ * CENTRAL_DIFFERENCES keeps VTK's on-the-fly central differences of the
+ * reconstruction (six extra reconstructions per sample, one voxel of the
+ * storage apart: (T, T, T/2)); AUTOMATIC (default) is SCHEME_DERIVATIVE for
+ * the schemes whose derivative is continuous (QUINTIC_BOX_SPLINE,
+ * vtkBCCVolumeMapperHelper::HasContinuousGradient) and CENTRAL_DIFFERENCES
+ * for the others. The trade-off (docs/shading.md, `python3 -m vtkbcc
+ * shading`): the barycentric derivative is constant per tetrahedron and draws
+ * the tetrahedra as a cross-hatch over the flat surfaces of CT scans; central
+ * differences remove it (on the CT head, 2-core llvmpipe: PSNR against a fine
+ * quintic reference 26.9 -> 28.4 dB) at 2.4x the frame time of a shaded
+ * frame, still 3x faster than the quintic box spline, the clean scheme with
+ * an exact derivative. Unshaded frames without gradient opacity cost nothing
+ * extra.
  *
  * Geometry: the texture's box is widened to the BCC bounds (the odd planes'
  * +T/2 strip on +x and +y, which VTK's Cartesian box would cut off), the first
@@ -96,16 +107,23 @@ public:
   enum GradientSources
   {
     SCHEME_DERIVATIVE = 0,
-    CENTRAL_DIFFERENCES = 1
+    CENTRAL_DIFFERENCES = 1,
+    AUTOMATIC = 2
   };
 
   ///@{
-  /** Where shading and gradient opacity take the gradient from (see the class doc). */
-  vtkSetClampMacro(GradientSource, int, SCHEME_DERIVATIVE, CENTRAL_DIFFERENCES);
+  /** Where shading and gradient opacity take the gradient from (default
+   * AUTOMATIC; see the class doc). */
+  vtkSetClampMacro(GradientSource, int, SCHEME_DERIVATIVE, AUTOMATIC);
   vtkGetMacro(GradientSource, int);
   void SetGradientSourceToSchemeDerivative() { this->SetGradientSource(SCHEME_DERIVATIVE); }
   void SetGradientSourceToCentralDifferences() { this->SetGradientSource(CENTRAL_DIFFERENCES); }
+  void SetGradientSourceToAutomatic() { this->SetGradientSource(AUTOMATIC); }
   ///@}
+
+  /** The gradient source a frame with the scheme `scheme` uses:
+   * SCHEME_DERIVATIVE or CENTRAL_DIFFERENCES (AUTOMATIC resolved). */
+  int GetEffectiveGradientSource(int scheme);
 
   ///@{
   /**
@@ -139,7 +157,7 @@ protected:
   void GPURender(vtkRenderer* ren, vtkVolume* vol) override;
 
   int Scheme;
-  int GradientSource = SCHEME_DERIVATIVE;
+  int GradientSource = AUTOMATIC;
   bool ToneShading = false;
   double LastSampleDistance = 0.0;
 

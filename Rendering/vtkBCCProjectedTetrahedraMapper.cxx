@@ -11,7 +11,6 @@
 
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
-#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkMath.h"
 #include "vtkMatrix3x3.h"
@@ -511,53 +510,7 @@ void vtkBCCProjectedTetrahedraMapper::vtkInternals::PrepareNormals(
   if (!gradient || gradient->GetNumberOfComponents() != 3 ||
     static_cast<std::size_t>(gradient->GetNumberOfTuples()) != n)
   {
-    if (this->IsBCC)
-    {
-      vtkNew<vtkBCCGradientFilter> filter;
-      vtkNew<vtkImageData> copy;
-      copy->ShallowCopy(this->Lattice.View);
-      copy->GetPointData()->SetScalars(this->Scalars);
-      filter->SetInputData(copy);
-      filter->SetMethod(method);
-      filter->Update();
-      estimated = filter->GetOutput()->GetPointData()->GetArray("Gradient");
-    }
-    else
-    {
-      // Central differences on the Cartesian grid (one-sided at the border).
-      auto array = vtkSmartPointer<vtkFloatArray>::New();
-      array->SetNumberOfComponents(3);
-      array->SetNumberOfTuples(static_cast<vtkIdType>(n));
-      const std::int64_t nx = this->Dimensions[0], ny = this->Dimensions[1],
-                         nz = this->Dimensions[2];
-      const std::int64_t stride[3] = { 1, nx, nx * ny };
-      const std::int64_t dims[3] = { nx, ny, nz };
-      for (std::int64_t k = 0; k < nz; ++k)
-      {
-        for (std::int64_t j = 0; j < ny; ++j)
-        {
-          for (std::int64_t i = 0; i < nx; ++i)
-          {
-            const std::int64_t ijk[3] = { i, j, k };
-            const std::int64_t id = i + nx * (j + ny * k);
-            float g[3] = { 0, 0, 0 };
-            for (int a = 0; a < 3; ++a)
-            {
-              const std::int64_t lo = ijk[a] > 0 ? 1 : 0, hi = ijk[a] + 1 < dims[a] ? 1 : 0;
-              if (lo + hi == 0)
-              {
-                continue;
-              }
-              const double d = this->Scalars->GetComponent(id + hi * stride[a], 0) -
-                this->Scalars->GetComponent(id - lo * stride[a], 0);
-              g[a] = static_cast<float>(d / ((lo + hi) * this->Spacing[a]));
-            }
-            array->SetTypedTuple(static_cast<vtkIdType>(id), g);
-          }
-        }
-      }
-      estimated = array;
-    }
+    estimated = vtkBCCVolumeMapperHelper::EstimateGradients(image, this->Scalars, method);
     gradient = estimated;
   }
   if (!gradient || static_cast<std::size_t>(gradient->GetNumberOfTuples()) != n)

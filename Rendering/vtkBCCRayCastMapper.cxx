@@ -3,6 +3,7 @@
 #include "bccLattice.h"
 #include "vtkAutoInit.h"
 #include "vtkBCCAnalyticField.h"
+#include "vtkBCCGradientFilter.h"
 #include "vtkBCCImageData.h"
 #include "vtkBCCInterpolator.h"
 #include "vtkBCCInterpolatorFactory.h"
@@ -326,8 +327,15 @@ struct vtkBCCRayCastMapper::Internals
   vtkMTimeType InitializedInputTime = 0;
   vtkBCCInterpolator* InitializedInterpolator = nullptr;
   vtkMTimeType InitializedInterpolatorTime = 0;
-  std::string InitializedGradientArray;
+  std::string InitializedGradientKey; // what GradientInterpolators reconstruct
   vtkMTimeType InitializedGradientTime = 0;
+  int FrameGradientSource = 0; // the resolved GradientSource of the frame being cast
+
+  // The gradients estimated at the samples (GRADIENT_FROM_ESTIMATE).
+  vtkSmartPointer<vtkDataArray> EstimatedGradient;
+  vtkDataArray* EstimatedFrom = nullptr;
+  int EstimatedMethod = -1;
+  vtkMTimeType EstimatedTime = 0;
 
   // The input with the mapped scalars active (when they are not the active ones).
   vtkSmartPointer<vtkImageData> MappedInput;
@@ -371,7 +379,8 @@ vtkBCCRayCastMapper::vtkBCCRayCastMapper()
   , AnalyticField(nullptr)
   , SampleDistance(0.0)
   , EarlyRayTerminationThreshold(0.99)
-  , GradientSource(GRADIENT_FROM_INTERPOLATOR)
+  , GradientSource(GRADIENT_AUTOMATIC)
+  , GradientMethod(vtkBCCGradientFilter::CENTRAL_DIFFERENCES_3)
   , GradientArrayName("Gradient")
   , Internal(new Internals(this))
   , DisplayHelper(vtkRayCastImageDisplayHelper::New())
@@ -556,10 +565,16 @@ bool vtkBCCRayCastMapper::CastRays(vtkImageData* image, vtkDataArray* scalars,
       return false;
     }
   }
-  const bool gradientFromArray = !this->AnalyticField && frame.NeedsGradient() &&
-    this->GradientSource == GRADIENT_FROM_ARRAY;
+  const bool gradientFromSamples = !this->AnalyticField && frame.NeedsGradient() &&
+    this->Internal->FrameGradientSource != GRADIENT_FROM_INTERPOLATOR;
   vtkBCCAnalyticField* field = this->AnalyticField;
   Internals& internal = *this->Internal;
+  // Values at all n points; gradients (when asked for) only where the sample
+  // can contribute: a finite value of non-zero scalar opacity (every finite
+  // one under a 2D transfer function, which looks the gradient up first).
+  // Zero elsewhere.
+  std::vector<vtkIdType> shaded;
+  std::vector<double> shadedXYZ, shadedValues, shadedGradients, component;
   auto evaluate = [&](vtkIdType n, const double* xyz, double* values, double* gradients) {
     if (field)
     {
@@ -567,26 +582,67 @@ bool vtkBCCRayCastMapper::CastRays(vtkImageData* image, vtkDataArray* scalars,
         for (vtkIdType p = begin; p < end; ++p)
         {
           values[p] = field->Evaluate(xyz + 3 * p);
-          if (gradients)
-          {
-            field->EvaluateGradient(xyz + 3 * p, gradients + 3 * p);
-          }
         }
       });
+    }
+    else
+    {
+      interpolator->EvaluateBatch(n, xyz, values, nullptr);
+    }
+    if (!gradients)
+    {
       return;
     }
-    interpolator->EvaluateBatch(n, xyz, values, gradientFromArray ? nullptr : gradients);
-    if (gradients && gradientFromArray)
+    shaded.clear();
+    for (vtkIdType p = 0; p < n; ++p)
     {
-      std::vector<double> component(static_cast<size_t>(n));
+      double alpha = 1.0;
+      if (std::isfinite(values[p]) && !frame.Use2D)
+      {
+        frame.Opacity.Lookup(values[p], &alpha);
+      }
+      if (std::isfinite(values[p]) && alpha > 0.0)
+      {
+        shaded.push_back(p);
+      }
+    }
+    const vtkIdType m = static_cast<vtkIdType>(shaded.size());
+    std::fill(gradients, gradients + 3 * n, 0.0);
+    shadedXYZ.resize(static_cast<size_t>(3 * m));
+    shadedGradients.resize(static_cast<size_t>(3 * m));
+    shadedValues.resize(static_cast<size_t>(m));
+    for (vtkIdType q = 0; q < m; ++q)
+    {
+      std::copy_n(xyz + 3 * shaded[static_cast<size_t>(q)], 3, &shadedXYZ[3 * q]);
+    }
+    if (field)
+    {
+      vtkSMPTools::For(0, m, [&](vtkIdType begin, vtkIdType end) {
+        for (vtkIdType q = begin; q < end; ++q)
+        {
+          field->EvaluateGradient(&shadedXYZ[3 * q], &shadedGradients[3 * q]);
+        }
+      });
+    }
+    else if (gradientFromSamples)
+    {
+      component.resize(static_cast<size_t>(m));
       for (int c = 0; c < 3; ++c)
       {
-        internal.GradientInterpolators[c]->EvaluateBatch(n, xyz, component.data());
-        for (vtkIdType p = 0; p < n; ++p)
+        internal.GradientInterpolators[c]->EvaluateBatch(m, shadedXYZ.data(), component.data());
+        for (vtkIdType q = 0; q < m; ++q)
         {
-          gradients[3 * p + c] = component[static_cast<size_t>(p)];
+          shadedGradients[3 * q + c] = component[static_cast<size_t>(q)];
         }
       }
+    }
+    else
+    {
+      interpolator->EvaluateBatch(m, shadedXYZ.data(), shadedValues.data(), shadedGradients.data());
+    }
+    for (vtkIdType q = 0; q < m; ++q)
+    {
+      std::copy_n(&shadedGradients[3 * q], 3, gradients + 3 * shaded[static_cast<size_t>(q)]);
     }
   };
 
@@ -772,7 +828,7 @@ vtkBCCInterpolator* vtkBCCRayCastMapper::PrepareInterpolator(
     interpolator->GetMTime() > internal.InitializedInterpolatorTime)
   {
     internal.InitializedInterpolator = nullptr;
-    internal.InitializedGradientArray.clear();
+    internal.InitializedGradientKey.clear();
     if (!interpolator->Initialize(image))
     {
       vtkErrorMacro("The " << interpolator->GetSchemeName()
@@ -786,43 +842,91 @@ vtkBCCInterpolator* vtkBCCRayCastMapper::PrepareInterpolator(
   interpolator->SetViewDirection(viewDirection);
   internal.InitializedInterpolatorTime = interpolator->GetMTime();
 
-  if (needsGradient && this->GradientSource == GRADIENT_FROM_ARRAY)
+  internal.FrameGradientSource = GRADIENT_FROM_INTERPOLATOR;
+  if (!needsGradient)
   {
-    if (internal.InitializedGradientArray != this->GradientArrayName ||
-      internal.InitializedGradientTime < internal.InitializedInterpolatorTime)
+    return interpolator;
+  }
+  // The gradient array of the frame: the input's (FROM_ARRAY, or AUTOMATIC
+  // when the input has it) or the estimate at the samples.
+  vtkDataArray* given = image->GetPointData()->GetArray(this->GradientArrayName.c_str());
+  const bool hasArray = given && given->GetNumberOfComponents() == 3 &&
+    given->GetNumberOfTuples() == image->GetNumberOfPoints();
+  int source = this->GradientSource;
+  if (source == GRADIENT_AUTOMATIC)
+  {
+    const char* name = interpolator->GetSchemeName();
+    const int scheme = name ? vtkBCCInterpolatorFactory::GetSchemeFromName(name) : -1;
+    source = hasArray                                           ? GRADIENT_FROM_ARRAY
+      : vtkBCCVolumeMapperHelper::HasContinuousGradient(scheme) ? GRADIENT_FROM_INTERPOLATOR
+                                                                : GRADIENT_FROM_ESTIMATE;
+  }
+  internal.FrameGradientSource = source;
+  if (source == GRADIENT_FROM_INTERPOLATOR)
+  {
+    return interpolator;
+  }
+  if (source == GRADIENT_FROM_ARRAY && !hasArray)
+  {
+    vtkErrorMacro("GRADIENT_FROM_ARRAY needs a 3-component point array named '"
+      << this->GradientArrayName << "'.");
+    return nullptr;
+  }
+  vtkDataArray* gradient = given;
+  std::string key = "array:" + this->GradientArrayName;
+  vtkMTimeType gradientTime = hasArray ? given->GetMTime() : 0;
+  if (source == GRADIENT_FROM_ESTIMATE)
+  {
+    vtkDataArray* scalars = image->GetPointData()->GetScalars();
+    const vtkMTimeType scalarsTime = std::max(image->GetMTime(), scalars->GetMTime());
+    if (!internal.EstimatedGradient || internal.EstimatedFrom != scalars ||
+      internal.EstimatedMethod != this->GradientMethod || internal.EstimatedTime < scalarsTime)
     {
-      internal.InitializedGradientArray.clear();
-      vtkDataArray* gradient = image->GetPointData()->GetArray(this->GradientArrayName.c_str());
-      if (!gradient || gradient->GetNumberOfComponents() != 3)
+      internal.EstimatedGradient =
+        vtkBCCVolumeMapperHelper::EstimateGradients(image, scalars, this->GradientMethod);
+      if (!internal.EstimatedGradient)
       {
-        vtkErrorMacro("GRADIENT_FROM_ARRAY needs a 3-component point array named '"
-          << this->GradientArrayName << "'.");
+        vtkErrorMacro("Could not estimate gradients at the samples (see the gradient filter's error).");
         return nullptr;
       }
-      vtkNew<vtkImageData> gradientImage;
-      gradientImage->ShallowCopy(image);
-      gradientImage->GetPointData()->SetActiveScalars(this->GradientArrayName.c_str());
-      for (int c = 0; c < 3; ++c)
-      {
-        vtkSmartPointer<vtkBCCInterpolator>& component = internal.GradientInterpolators[c];
-        component.TakeReference(vtkBCCInterpolatorFactory::NewLike(interpolator));
-        component->SetOutOfDomainPolicy(interpolator->GetOutOfDomainPolicy());
-        component->SetOutOfDomainValue(interpolator->GetOutOfDomainValue());
-        component->SetComponent(c);
-        if (!component->Initialize(gradientImage))
-        {
-          vtkErrorMacro("The " << interpolator->GetSchemeName()
-                               << " interpolator cannot reconstruct the gradient array.");
-          return nullptr;
-        }
-      }
-      internal.InitializedGradientArray = this->GradientArrayName;
-      internal.InitializedGradientTime = internal.InitializedInterpolatorTime;
+      internal.EstimatedFrom = scalars;
+      internal.EstimatedMethod = this->GradientMethod;
+      internal.EstimatedTime = scalarsTime;
+      internal.EstimatedGradient->Modified();
     }
+    gradient = internal.EstimatedGradient;
+    key = "estimate:" + std::to_string(this->GradientMethod);
+    gradientTime = gradient->GetMTime();
+  }
+  if (internal.InitializedGradientKey != key ||
+    internal.InitializedGradientTime < internal.InitializedInterpolatorTime ||
+    internal.InitializedGradientTime < gradientTime)
+  {
+    internal.InitializedGradientKey.clear();
+    vtkNew<vtkImageData> gradientImage;
+    gradientImage->ShallowCopy(image);
+    gradientImage->GetPointData()->SetScalars(gradient);
     for (int c = 0; c < 3; ++c)
     {
-      internal.GradientInterpolators[c]->SetViewDirection(viewDirection);
+      vtkSmartPointer<vtkBCCInterpolator>& component = internal.GradientInterpolators[c];
+      component.TakeReference(vtkBCCInterpolatorFactory::NewLike(interpolator));
+      component->SetOutOfDomainPolicy(interpolator->GetOutOfDomainPolicy());
+      component->SetOutOfDomainValue(interpolator->GetOutOfDomainValue());
+      component->SetComponent(c);
+      if (!component->Initialize(gradientImage))
+      {
+        vtkErrorMacro("The " << interpolator->GetSchemeName()
+                             << " interpolator cannot reconstruct the gradients.");
+        return nullptr;
+      }
     }
+    internal.InitializedGradientKey = key;
+    internal.InitializedGradientTime =
+      std::max(internal.InitializedInterpolatorTime, std::max(gradientTime, gradient->GetMTime()));
+  }
+  for (int c = 0; c < 3; ++c)
+  {
+    internal.GradientInterpolators[c]->SetViewDirection(viewDirection);
   }
   return interpolator;
 }
@@ -951,8 +1055,9 @@ void vtkBCCRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SampleDistance: " << this->SampleDistance
      << (this->SampleDistance > 0.0 ? "\n" : " (automatic: T / 2)\n");
   os << indent << "EarlyRayTerminationThreshold: " << this->EarlyRayTerminationThreshold << "\n";
-  os << indent << "GradientSource: "
-     << (this->GradientSource == GRADIENT_FROM_ARRAY ? "array" : "interpolator") << "\n";
+  const char* sources[] = { "interpolator", "array", "estimate", "automatic" };
+  os << indent << "GradientSource: " << sources[this->GradientSource] << "\n";
+  os << indent << "GradientMethod: " << this->GradientMethod << "\n";
   os << indent << "GradientArrayName: " << this->GradientArrayName << "\n";
   os << indent << "DisplayHelper: " << static_cast<void*>(this->DisplayHelper) << "\n";
 }

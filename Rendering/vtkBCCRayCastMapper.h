@@ -19,12 +19,28 @@
  *   direction of every frame. The interpolator reconstructs the mapper's
  *   point scalars (ScalarMode, SelectScalarArray(); default: the active
  *   ones), which it requires unless an analytic field is set.
- * - Gradient (for shading, gradient opacity and 2D transfer functions):
- *   GRADIENT_FROM_INTERPOLATOR (default: the exact derivative of the
- *   reconstruction) or GRADIENT_FROM_ARRAY (a precomputed 3-component point
- *   array named GradientArrayName, e.g. vtkBCCGradientFilter's "Gradient",
- *   reconstructed with the same scheme per component). The analytic field
- *   always uses its exact gradient.
+ * - Gradient (for shading, gradient opacity and 2D transfer functions),
+ *   GradientSource: GRADIENT_FROM_INTERPOLATOR (the exact derivative of the
+ *   reconstruction), GRADIENT_FROM_ARRAY (a precomputed 3-component point
+ *   array named GradientArrayName, e.g. vtkBCCGradientFilter's "Gradient"),
+ *   GRADIENT_FROM_ESTIMATE (gradients estimated once per input at the
+ *   samples with GradientMethod: vtkBCCGradientFilter on BCC, default
+ *   CENTRAL_DIFFERENCES_3; central differences on Cartesian data), or
+ *   GRADIENT_AUTOMATIC (default): the input's GradientArrayName array when it
+ *   has one, else the scheme's derivative when it is continuous (quintic box
+ *   spline, Cartesian cubic B-spline and Catmull-Rom:
+ *   vtkBCCVolumeMapperHelper::HasContinuousGradient), else the estimate.
+ *   Arrays and estimates are reconstructed with the same scheme per
+ *   component. The analytic field always uses its exact gradient. Gradients
+ *   are evaluated only at samples of non-zero scalar opacity.
+ *   Why the default: the barycentric derivative is constant per tetrahedron,
+ *   and shading with it draws the tetrahedra as a strong cross-hatch over the
+ *   flat surfaces of CT scans (likewise the other C0 schemes). The estimate
+ *   reconstructed barycentrically removes it (CT head 64x64x93 resampled to
+ *   BCC, against a quintic-box-spline image at T/8: PSNR 27.4 -> 30.1 dB,
+ *   the cross-hatch energy of docs/shading.md down to the reference's) for
+ *   three more barycentric reconstructions per visible sample, still faster
+ *   than the quintic box spline (`python3 -m vtkbcc shading`).
  * - Classification (vtkVolumeProperty, component 0): the scalar colour and
  *   opacity transfer functions; times the gradient opacity function of the
  *   gradient magnitude when it is set and not disabled; or, when the
@@ -93,7 +109,9 @@ public:
   enum GradientSources
   {
     GRADIENT_FROM_INTERPOLATOR = 0,
-    GRADIENT_FROM_ARRAY = 1
+    GRADIENT_FROM_ARRAY = 1,
+    GRADIENT_FROM_ESTIMATE = 2,
+    GRADIENT_AUTOMATIC = 3
   };
 
   ///@{
@@ -141,18 +159,30 @@ public:
 
   ///@{
   /**
-   * Where gradients come from (default GRADIENT_FROM_INTERPOLATOR).
+   * Where gradients come from (default GRADIENT_AUTOMATIC; see the class doc).
    */
-  vtkSetClampMacro(GradientSource, int, GRADIENT_FROM_INTERPOLATOR, GRADIENT_FROM_ARRAY);
+  vtkSetClampMacro(GradientSource, int, GRADIENT_FROM_INTERPOLATOR, GRADIENT_AUTOMATIC);
   vtkGetMacro(GradientSource, int);
   void SetGradientSourceToInterpolator() { this->SetGradientSource(GRADIENT_FROM_INTERPOLATOR); }
   void SetGradientSourceToArray() { this->SetGradientSource(GRADIENT_FROM_ARRAY); }
+  void SetGradientSourceToEstimate() { this->SetGradientSource(GRADIENT_FROM_ESTIMATE); }
+  void SetGradientSourceToAutomatic() { this->SetGradientSource(GRADIENT_AUTOMATIC); }
   ///@}
 
   ///@{
   /**
-   * Name of the 3-component point array GRADIENT_FROM_ARRAY reads (default
-   * "Gradient").
+   * The estimator of GRADIENT_FROM_ESTIMATE on BCC volumes
+   * (vtkBCCGradientFilter::Methods; default CENTRAL_DIFFERENCES_3); Cartesian
+   * volumes always use central differences.
+   */
+  vtkSetClampMacro(GradientMethod, int, 0, 5);
+  vtkGetMacro(GradientMethod, int);
+  ///@}
+
+  ///@{
+  /**
+   * Name of the 3-component point array GRADIENT_FROM_ARRAY and
+   * GRADIENT_AUTOMATIC read (default "Gradient").
    */
   void SetGradientArrayName(const char* name);
   const char* GetGradientArrayName() { return this->GradientArrayName.c_str(); }
@@ -193,6 +223,7 @@ protected:
   double SampleDistance;
   double EarlyRayTerminationThreshold;
   int GradientSource;
+  int GradientMethod;
   std::string GradientArrayName;
 
 private:

@@ -417,15 +417,10 @@ void vtkBCCTextureSlicingMapper::vtkInternals::BuildGradients(vtkImageData* imag
   {
     estimated = given;
   }
-  else if (this->IsBCC)
+  else
   {
-    vtkNew<vtkBCCGradientFilter> filter;
-    vtkNew<vtkImageData> copy;
-    copy->ShallowCopy(vtkBCCImageData::GetBCCView(image));
-    copy->GetPointData()->SetScalars(this->Scalars);
-    filter->SetInputData(copy);
-    filter->Update();
-    estimated = filter->GetOutput()->GetPointData()->GetArray("Gradient");
+    estimated = vtkBCCVolumeMapperHelper::EstimateGradients(
+      image, this->Scalars, vtkBCCGradientFilter::CENTRAL_DIFFERENCES_3);
   }
   if (estimated)
   {
@@ -434,34 +429,6 @@ void vtkBCCTextureSlicingMapper::vtkInternals::BuildGradients(vtkImageData* imag
       for (int c = 0; c < 3; ++c)
       {
         this->Gradients[3 * id + c] = static_cast<float>(estimated->GetComponent(id, c));
-      }
-    }
-  }
-  else
-  {
-    // Central differences on the Cartesian grid (one-sided at the border).
-    const std::int64_t nx = this->Dims[0], ny = this->Dims[1], nz = this->Dims[2];
-    const std::int64_t stride[3] = { 1, nx, nx * ny };
-    const std::int64_t dims[3] = { nx, ny, nz };
-    for (std::int64_t k = 0; k < nz; ++k)
-    {
-      for (std::int64_t j = 0; j < ny; ++j)
-      {
-        for (std::int64_t i = 0; i < nx; ++i)
-        {
-          const std::int64_t ijk[3] = { i, j, k };
-          const std::int64_t id = i + nx * (j + ny * k);
-          for (int a = 0; a < 3; ++a)
-          {
-            const std::int64_t lo = ijk[a] > 0 ? 1 : 0, hi = ijk[a] + 1 < dims[a] ? 1 : 0;
-            if (lo + hi == 0)
-            {
-              continue;
-            }
-            const float d = this->Values[id + hi * stride[a]] - this->Values[id - lo * stride[a]];
-            this->Gradients[3 * id + a] = static_cast<float>(d / ((lo + hi) * this->Spacing[a]));
-          }
-        }
       }
     }
   }
@@ -1094,8 +1061,9 @@ std::string vtkBCCTextureSlicingMapper::vtkInternals::Choose(vtkBCCTextureSlicin
                                          : -1;
   frame.Shade = property->GetShade(0) != 0 && (frame.Blend == 0 || frame.Blend == 4);
   frame.Shading = frame.Shade ? (self->ToneShading ? 2 : 1) : 0;
-  frame.GradientTexture =
-    frame.Shade && (self->Mode == MODE_2D || self->GradientSource == GRADIENT_TEXTURE);
+  frame.GradientTexture = frame.Shade &&
+    (self->Mode == MODE_2D ||
+      self->GetEffectiveGradientSource(frame.BCC, frame.Scheme) == GRADIENT_TEXTURE);
   const bool threeD = self->Mode == MODE_3D;
   double* direction = image->GetDirectionMatrix()->GetData();
   const bool identity = direction[0] == 1.0 && direction[4] == 1.0 && direction[8] == 1.0 &&
@@ -1858,6 +1826,18 @@ void vtkBCCTextureSlicingMapper::Render(vtkRenderer* renderer, vtkVolume* volume
   in.SetUniforms(this, program, renderer, property, frame);
   in.Composite(this, renderer, program, frame);
   finish();
+}
+
+//------------------------------------------------------------------------------
+int vtkBCCTextureSlicingMapper::GetEffectiveGradientSource(bool bcc, int scheme)
+{
+  if (this->GradientSource != AUTOMATIC)
+  {
+    return this->GradientSource;
+  }
+  // Cartesian volumes are sliced with trilinear interpolation, whose derivative jumps.
+  return bcc && vtkBCCVolumeMapperHelper::HasContinuousGradient(scheme) ? SCHEME_DERIVATIVE
+                                                                        : GRADIENT_TEXTURE;
 }
 
 //------------------------------------------------------------------------------

@@ -62,12 +62,23 @@
  * renderer's lights (two-sided, VTK's rule, vtkBCCVolumeMapperHelper), the
  * property's ambient, diffuse, specular and power; with ToneShading on,
  * Gooch tone shading (cool-to-warm by n.l, thesis 7.4.1). Gradients
- * (GradientSource): SCHEME_DERIVATIVE (default, 3D mode: the exact
- * derivative of the reconstruction; Cartesian: of the trilinear
- * interpolation) or GRADIENT_TEXTURE (per-sample gradients uploaded with the
- * scalars and reconstructed like them: vtkBCCGradientFilter on BCC, central
- * differences on Cartesian data, or the point array GradientArrayName when
- * set). 2D mode always shades with the gradient texture.
+ * (GradientSource): SCHEME_DERIVATIVE (3D mode: the exact derivative of the
+ * reconstruction; Cartesian: of the trilinear interpolation),
+ * GRADIENT_TEXTURE (per-sample gradients uploaded with the scalars and
+ * reconstructed like them: vtkBCCGradientFilter's central differences 3 on
+ * BCC, central differences on Cartesian data, or the point array
+ * GradientArrayName when set), or AUTOMATIC (default): SCHEME_DERIVATIVE for
+ * BCC schemes whose derivative is continuous (the quintic box spline,
+ * vtkBCCVolumeMapperHelper::HasContinuousGradient), GRADIENT_TEXTURE
+ * otherwise. The derivative of the default inverse shear (and of
+ * barycentric, trilinear-2, cosine-bspline) jumps between cells and draws
+ * their cross-hatch over the flat surfaces of CT scans; the gradient texture
+ * removes it at no extra frame time (one more 4-component fetch instead of
+ * the derivative's arithmetic; on the CT head, 2-core llvmpipe: PSNR against
+ * a fine quintic reference 25.5 -> 28.9 dB, frame time unchanged; measured
+ * by `python3 -m vtkbcc shading`, docs/shading.md), for a one-time estimate
+ * and 4x the texture memory. 2D mode always shades with the gradient
+ * texture.
  *
  * Compositing: slices are blended with premultiplied colour (ONE,
  * ONE_MINUS_SRC_ALPHA) into a floating-point framebuffer that starts with
@@ -196,14 +207,23 @@ public:
   enum GradientSources
   {
     SCHEME_DERIVATIVE = 0,
-    GRADIENT_TEXTURE = 1
+    GRADIENT_TEXTURE = 1,
+    AUTOMATIC = 2
   };
 
   ///@{
-  /** Where shading takes its gradient from (see the class doc). */
-  vtkSetClampMacro(GradientSource, int, SCHEME_DERIVATIVE, GRADIENT_TEXTURE);
+  /** Where shading takes its gradient from (default AUTOMATIC; see the class doc). */
+  vtkSetClampMacro(GradientSource, int, SCHEME_DERIVATIVE, AUTOMATIC);
   vtkGetMacro(GradientSource, int);
+  void SetGradientSourceToSchemeDerivative() { this->SetGradientSource(SCHEME_DERIVATIVE); }
+  void SetGradientSourceToGradientTexture() { this->SetGradientSource(GRADIENT_TEXTURE); }
+  void SetGradientSourceToAutomatic() { this->SetGradientSource(AUTOMATIC); }
   ///@}
+
+  /** The gradient source of 3D slicing of a BCC (`bcc` true) or Cartesian
+   * volume with the scheme `scheme`: SCHEME_DERIVATIVE or GRADIENT_TEXTURE
+   * (AUTOMATIC resolved). */
+  int GetEffectiveGradientSource(bool bcc, int scheme);
 
   ///@{
   /** A 3-component point array of gradients to upload for GRADIENT_TEXTURE (empty: estimated). */
@@ -250,7 +270,7 @@ protected:
   vtkTypeBool MultiTextureBlending = 0;
   vtkTypeBool ToneShading = 0;
   vtkTypeBool ShearAlongView = 0;
-  int GradientSource = SCHEME_DERIVATIVE;
+  int GradientSource = AUTOMATIC;
   char* GradientArrayName = nullptr;
 
 private:

@@ -1,19 +1,25 @@
 #include "vtkBCCVolumeMapperHelper.h"
 
 #include "vtkAlgorithm.h"
+#include "vtkBCCGradientFilter.h"
 #include "vtkBCCImageData.h"
+#include "vtkBCCInterpolatorFactory.h"
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
+#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkRenderer.h"
 #include "vtkVolumeMapper.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 //------------------------------------------------------------------------------
@@ -228,4 +234,73 @@ std::vector<vtkBCCVolumeMapperHelper::Light> vtkBCCVolumeMapperHelper::CollectLi
     lights.push_back(Headlight(renderer->GetActiveCamera(), worldToTarget));
   }
   return lights;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBCCVolumeMapperHelper::HasContinuousGradient(int scheme)
+{
+  return scheme == vtkBCCInterpolatorFactory::QUINTIC_BOX_SPLINE ||
+    scheme == vtkBCCInterpolatorFactory::CC_CUBIC_BSPLINE ||
+    scheme == vtkBCCInterpolatorFactory::CC_CATMULL_ROM;
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkDataArray> vtkBCCVolumeMapperHelper::EstimateGradients(
+  vtkImageData* image, vtkDataArray* scalars, int method)
+{
+  if (!image || !scalars)
+  {
+    return nullptr;
+  }
+  if (IsBCC(image))
+  {
+    vtkNew<vtkImageData> copy;
+    copy->ShallowCopy(vtkBCCImageData::GetBCCView(image));
+    copy->GetPointData()->SetScalars(scalars);
+    vtkNew<vtkBCCGradientFilter> filter;
+    filter->SetInputData(copy);
+    filter->SetMethod(method);
+    filter->Update();
+    vtkImageData* output = filter->GetOutput();
+    return output ? output->GetPointData()->GetArray("Gradient") : nullptr;
+  }
+  int dimensions[3];
+  image->GetDimensions(dimensions);
+  const double* spacing = image->GetSpacing();
+  const std::int64_t nx = dimensions[0], ny = dimensions[1], nz = dimensions[2];
+  if (scalars->GetNumberOfTuples() != nx * ny * nz)
+  {
+    return nullptr;
+  }
+  auto gradients = vtkSmartPointer<vtkFloatArray>::New();
+  gradients->SetName("Gradient");
+  gradients->SetNumberOfComponents(3);
+  gradients->SetNumberOfTuples(nx * ny * nz);
+  const std::int64_t stride[3] = { 1, nx, nx * ny };
+  const std::int64_t dims[3] = { nx, ny, nz };
+  for (std::int64_t k = 0; k < nz; ++k)
+  {
+    for (std::int64_t j = 0; j < ny; ++j)
+    {
+      for (std::int64_t i = 0; i < nx; ++i)
+      {
+        const std::int64_t ijk[3] = { i, j, k };
+        const std::int64_t id = i + nx * (j + ny * k);
+        float g[3] = { 0.0f, 0.0f, 0.0f };
+        for (int a = 0; a < 3; ++a)
+        {
+          const std::int64_t lo = ijk[a] > 0 ? 1 : 0, hi = ijk[a] + 1 < dims[a] ? 1 : 0;
+          if (lo + hi == 0)
+          {
+            continue;
+          }
+          const double d =
+            scalars->GetComponent(id + hi * stride[a], 0) - scalars->GetComponent(id - lo * stride[a], 0);
+          g[a] = static_cast<float>(d / ((lo + hi) * spacing[a]));
+        }
+        gradients->SetTypedTuple(static_cast<vtkIdType>(id), g);
+      }
+    }
+  }
+  return gradients;
 }

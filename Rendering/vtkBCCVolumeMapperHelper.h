@@ -37,6 +37,16 @@
  *   When no
  *   light is on, a white headlight (Headlight()): directional, from the camera
  *   position towards its focal point.
+ * - Gradients for shading (the one rule of every mapper's default gradient
+ *   source): HasContinuousGradient() says whether a scheme's exact derivative
+ *   is continuous (the quintic box spline on BCC, the cubic B-spline and
+ *   Catmull-Rom on Cartesian data). The derivative of the other schemes jumps
+ *   across their cells (constant per tetrahedron for barycentric), which
+ *   shades flat surfaces of real scans with the cells' cross-hatch; their
+ *   mappers shade by default with gradients estimated at the samples
+ *   (EstimateGradients(): vtkBCCGradientFilter's CENTRAL_DIFFERENCES_3 on BCC,
+ *   central differences on Cartesian data) and reconstructed like the
+ *   scalars. docs/shading.md has the measurements.
  *
  * @sa vtkBCCRayCastMapper vtkBCCProjectedTetrahedraMapper vtkBCCImageData
  */
@@ -144,6 +154,24 @@ public:
 
   /** A white directional light from the camera towards its focal point. */
   static Light Headlight(vtkCamera* camera, vtkMatrix4x4* worldToTarget);
+
+  /**
+   * True when the exact derivative of the scheme `scheme`
+   * (vtkBCCInterpolatorFactory numbering) is continuous, so that shading with
+   * it shows no cell structure: QUINTIC_BOX_SPLINE, CC_CUBIC_BSPLINE,
+   * CC_CATMULL_ROM. False for every other scheme (and unknown numbers).
+   */
+  static bool HasContinuousGradient(int scheme);
+
+  /**
+   * Gradients (3 components, world units, one per point) of component 0 of
+   * `scalars` estimated at the samples of `image`: vtkBCCGradientFilter with
+   * `method` (vtkBCCGradientFilter::Methods) on a BCC volume, central
+   * differences (one-sided at the border) on a Cartesian one. nullptr when
+   * the estimate fails (the filter reports why).
+   */
+  static vtkSmartPointer<vtkDataArray> EstimateGradients(
+    vtkImageData* image, vtkDataArray* scalars, int method);
 
   /** Direction `d` carried by the 3x3 part of `matrix`, normalised into `out`;
    * returns the length before normalisation. */

@@ -267,12 +267,15 @@ void vtkBCCVolumeRepresentation::SetShadingExtinction(double extinction)
 void vtkBCCVolumeRepresentation::SetGradientMethod(int method)
 {
   this->GetBCCMapper()->SetGradientMethod(method);
+  this->GetCPUMapper()->SetGradientMethod(method);
 }
 
 //------------------------------------------------------------------------------
 void vtkBCCVolumeRepresentation::SetGradientArrayName(const char* name)
 {
   this->GetBCCMapper()->SetGradientArrayName(name);
+  this->GetCPUMapper()->SetGradientArrayName(name);
+  this->GetSlicingMapper()->SetGradientArrayName(name);
 }
 
 //------------------------------------------------------------------------------

@@ -107,7 +107,9 @@ public:
   void SetPreIntegrationScalarResolution(int resolution);
   void SetPreIntegrationLengthResolution(int resolution);
   void SetShadingExtinction(double extinction);
+  /** Also the CPU ray caster's GradientMethod. */
   void SetGradientMethod(int method);
+  /** Also the CPU ray caster's and texture slicing's GradientArrayName. */
   void SetGradientArrayName(const char* name);
   ///@}
 

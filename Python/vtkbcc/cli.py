@@ -10,6 +10,7 @@ Subcommands::
     projected                 projected tetrahedra: BCC vs stock VTK, CC and ray casting
     gpu                       GPU ray casting: BCC schemes vs stock VTK on CC
     slicing                   texture slicing: BCC vs CC and the GPU ray casters
+    shading                   shading defaults: gradient sources per mapper
 
 Exit status: 0 on success, 2 for usage errors (bad options, unknown
 extension, a lattice the output format cannot hold), 1 for failures (missing
@@ -643,6 +644,39 @@ def build_parser():
     slicing.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
     slicing.set_defaults(func=command_slicing)
 
+    shading = sub.add_parser(
+        "shading", help="shading defaults: gradient sources of every mapper",
+        description="Benchmark the gradient sources of every BCC mapper for shading: the angle "
+                    "error against the analytic gradient of Marschner-Lobb (BCC 45x45x90) and "
+                    "shaded images of CT-like volumes (the CT head and MNI152 brain of --volumes, "
+                    "Fuel, Neghip, Nucleon of --data) resampled to BCC, per mapper and gradient "
+                    "source: PSNR against a fine reference (quintic box spline, T/8), the "
+                    "cross-hatch ratio over flat regions, median frame times. Writes shading.md, "
+                    "shading.json and PNGs. The OpenGL mappers need an X display (xvfb-run -a; "
+                    "skipped without one). About 2 minutes on 2 shared cores with software "
+                    "OpenGL (--quick about 30 s).",
+        epilog="Example: xvfb-run -a %s shading --quick --volumes ../shared/data/volumes" % PROG)
+    shading.add_argument("--out", default="shading-output",
+                         help="output folder (default ./shading-output)")
+    shading.add_argument("--data", metavar="DIR",
+                         help="folder with fuel, neghip and nucleon .nhdr (default $BCC_DATA_DIR "
+                              "or a Testing/Data found near the package)")
+    shading.add_argument("--volumes", metavar="DIR",
+                         help="folder with headsq_quarter_64x64x93_int16.nhdr and "
+                              "mni152_t1_197x233x189_uint8.nhdr (e.g. ../shared/data/volumes); "
+                              "each is skipped with a message when absent")
+    shading.add_argument("--only", nargs="+", metavar="VOL",
+                         help="volumes among ct-head, mni152, fuel, neghip, nucleon (default all; "
+                              "--quick: ct-head nucleon)")
+    shading.add_argument("--quick", action="store_true",
+                         help="128 pixels, one timed frame, 20000 points, reference at T/4")
+    shading.add_argument("--size", type=_positive_int, metavar="PIXELS",
+                         help="image side in pixels (default 256)")
+    shading.add_argument("--repeats", type=_positive_int, metavar="N",
+                         help="timed frames per method (default 3)")
+    shading.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
+    shading.set_defaults(func=command_shading)
+
     from . import fuzz as bccfuzz
 
     bccfuzz.add_parser(sub).set_defaults(func=bccfuzz.command_fuzz)
@@ -1056,6 +1090,28 @@ def command_slicing(args):
     settings.data_dir = _benchmark_data_dir(args, bccslicing.DATA_FILES)
     settings.brain = args.brain
     return _run_display_benchmark(bccslicing, settings, args)
+
+
+def command_shading(args):
+    from .benchmarks import shading as bccshading
+
+    settings = bccshading.Settings.quick_settings() if args.quick else bccshading.Settings()
+    for option in ("size", "repeats"):
+        if getattr(args, option) is not None:
+            setattr(settings, option, getattr(args, option))
+    if args.only:
+        settings.volumes = tuple(args.only)
+    settings.data_dir = _benchmark_data_dir(args, bccshading.DATA_FILES)
+    if args.volumes is not None and not os.path.isdir(args.volumes):
+        raise UsageError("--volumes %s is not a folder" % args.volumes)
+    settings.shared_dir = args.volumes
+    command = " ".join([PROG] + [shlex.quote(a) for a in args.argv])
+    log = (lambda *_: None) if args.quiet else (lambda text="": print(text, flush=True))
+    try:
+        bccshading.run(settings, args.out, log=log, command=command)
+    except bccharness.BenchmarkError as error:
+        raise UsageError(str(error)) from None
+    return EXIT_OK
 
 
 def main(argv=None):

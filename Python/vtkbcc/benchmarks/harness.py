@@ -30,7 +30,9 @@ Numbers, tables, json, figures
     ``markdown_heading(title, command)``,
     ``publish(...)`` (the end of every ``run``: write, print, list).
 Images
-    ``psnr(image, reference)``, ``rms(image, reference)`` of RGB images in [0, 1].
+    ``psnr(image, reference)``, ``rms(image, reference)`` of RGB images in [0, 1];
+    ``flat_region_roughness(image, reference)``: the cross-hatch / speckle measure of shaded
+    images (high-frequency energy over the reference's flat region, relative to the reference's).
 Machine
     ``all_threads()``, ``set_threads(count)`` (vtkSMPTools, STDThread backend),
     ``machine_summary()`` (one line), ``machine_description(capabilities)`` (a dict
@@ -270,6 +272,43 @@ def psnr(image, reference):
 def rms(image, reference):
     """Root mean square difference of two images."""
     return float(np.sqrt(np.mean((image - reference) ** 2)))
+
+
+def _gaussian_blur(plane, sigma):
+    """``plane`` (2D) convolved with a normalised Gaussian of ``sigma`` pixels (edges clamped)."""
+    radius = max(1, int(math.ceil(3.0 * sigma)))
+    x = np.arange(-radius, radius + 1, dtype=float)
+    kernel = np.exp(-0.5 * (x / sigma) ** 2)
+    kernel /= kernel.sum()
+    out = np.pad(plane, radius, mode="edge")
+    out = np.apply_along_axis(lambda r: np.convolve(r, kernel, mode="valid"), 0, out)
+    return np.apply_along_axis(lambda r: np.convolve(r, kernel, mode="valid"), 1, out)
+
+
+def flat_region_roughness(image, reference, sigma=1.5, coverage=0.05, fraction=0.5):
+    """The cross-hatch / speckle measure of a shaded image: the RMS of its high-frequency part
+    (luminance minus its Gaussian blur of ``sigma`` pixels) over the reference's flat region,
+    divided by the reference's own there. The flat region: pixels whose neighbourhood is covered
+    (blurred reference luminance above ``coverage`` everywhere within 2 sigma) and whose blurred
+    reference varies least (the lower ``fraction`` of its gradient magnitude). 1 means as smooth
+    as the reference; the lattice's cells drawn by a discontinuous shading gradient raise it.
+    nan when the reference covers no flat pixel."""
+    lum = np.asarray(image, float)[..., :3].mean(axis=2)
+    ref = np.asarray(reference, float)[..., :3].mean(axis=2)
+    covered = _gaussian_blur((ref > coverage).astype(float), 2.0 * sigma) > 0.999
+    smooth = _gaussian_blur(ref, 2.0 * sigma)
+    gy, gx = np.gradient(smooth)
+    variation = np.hypot(gx, gy)
+    if not covered.any():
+        return math.nan
+    flat = covered & (variation <= np.quantile(variation[covered], fraction))
+    if not flat.any():
+        return math.nan
+    high = lum - _gaussian_blur(lum, sigma)
+    high_ref = ref - _gaussian_blur(ref, sigma)
+    energy = float(np.sqrt(np.mean(high[flat] ** 2)))
+    energy_ref = float(np.sqrt(np.mean(high_ref[flat] ** 2)))
+    return energy / max(energy_ref, 1e-9)
 
 
 # ----------------------------------------------------------------------------

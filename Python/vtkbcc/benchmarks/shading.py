@@ -1,0 +1,660 @@
+"""Shading defaults: gradient sources per mapper (``python3 -m vtkbcc shading``; a benchmark).
+
+Why it exists: shading with the derivative of a C0 scheme (barycentric, the default of the ray
+casters; the inverse shear of texture slicing; trilinear-2; cosine-bspline) draws the lattice's
+cells over the flat surfaces of real scans as a cross-hatch, because the derivative is constant
+per tetrahedron (or jumps between cells). Every mapper therefore shades by default with gradients
+that do not jump (docs/shading.md); this benchmark measures what each choice costs and gains:
+
+1. Gradient angle error against the analytic gradient of Marschner-Lobb (f_M = 6, alpha = 0.25;
+   BCC 45x45x90, vtkBCCAnalyticField) at random points, per gradient source: the derivative of
+   each scheme, the sample estimates of vtkBCCGradientFilter (central differences 1 / 3, Sobel)
+   reconstructed barycentrically and with the quintic box spline, and the central differences of
+   the barycentric reconstruction one storage voxel apart (T, T, T/2) that the GPU ray caster's
+   CENTRAL_DIFFERENCES computes; with the evaluation rate of each (M points/s, all threads).
+2. Shaded images of CT-like volumes (the CT head and the MNI152 brain of ../shared/data/volumes
+   when present; Fuel, Neghip, Nucleon of Testing/Data), resampled to BCC with
+   vtkBCCResampleFromCartesian (trilinear), one surface-like transfer function (opacity 0 below
+   30% of the range, 0.8 from 35%), Phong, an orthographic oblique view, per mapper and gradient
+   source: PSNR against a fine reference (vtkBCCRayCastMapper, quintic box spline and its exact
+   derivative, sample distance T/8), the cross-hatch ratio (harness.flat_region_roughness: the
+   high-frequency energy of the image over the reference's flat region, relative to the
+   reference's own; 1 = as smooth as the reference) and the median frame time. Frames of the
+   GPU mappers are alternated between gradient sources (the machine is shared).
+
+Outputs: shading.md (tables), shading.json, shading_images_<volume>.png (the images per
+mapper and source), shading_psnr_time.png (PSNR against frame time). Needs an X display for the
+OpenGL mappers (xvfb-run); without one they are skipped with a message.
+"""
+import math
+import os
+import statistics
+import time
+from dataclasses import dataclass, field as dataclass_field
+
+import numpy as np
+
+from . import harness
+
+#: (key, label, folder: "shared" (../shared/data/volumes) or "data" (Testing/Data), file, shrink)
+VOLUMES = (
+    ("ct-head", "CT head 64x64x93 (int16)", "shared", "headsq_quarter_64x64x93_int16.nhdr", 1),
+    ("mni152", "MNI152 brain 197x233x189 (shrunk 2x)", "shared",
+     "mni152_t1_197x233x189_uint8.nhdr", 2),
+    ("fuel", "Fuel 64^3", "data", "fuel_64x64x64_uint8.nhdr", 1),
+    ("neghip", "Neghip 64^3", "data", "neghip_64x64x64_uint8.nhdr", 1),
+    ("nucleon", "Nucleon 41^3", "data", "nucleon_41x41x41_uint8.nhdr", 1),
+)
+VOLUME_KEYS = tuple(v[0] for v in VOLUMES)
+DATA_FILES = tuple(v[3] for v in VOLUMES if v[2] == "data")
+
+#: the rendering methods: (key, mapper, label, options, default: "new" / "old" / "")
+#: "new" marks each mapper's current default, "old" the default it replaced.
+METHODS = (
+    ("cpu-bary-derivative", "cpu", "CPU barycentric, scheme derivative",
+     {"scheme": "barycentric", "source": "interpolator"}, "old"),
+    ("cpu-bary-cd3", "cpu", "CPU barycentric, CD3 estimate (automatic)",
+     {"scheme": "barycentric", "source": "automatic"}, "new"),
+    ("cpu-bary-sobel", "cpu", "CPU barycentric, Sobel estimate",
+     {"scheme": "barycentric", "source": "estimate", "method": 3}, ""),
+    ("cpu-quintic", "cpu", "CPU quintic box spline, derivative (automatic)",
+     {"scheme": "quintic-box-spline", "source": "automatic"}, ""),
+    ("gpu-bary-derivative", "gpu", "GPU barycentric, scheme derivative",
+     {"scheme": "barycentric", "source": 0}, "old"),
+    ("gpu-bary-cd", "gpu", "GPU barycentric, central differences (automatic)",
+     {"scheme": "barycentric", "source": 2}, "new"),
+    ("gpu-quintic", "gpu", "GPU quintic box spline, derivative (automatic)",
+     {"scheme": "quintic-box-spline", "source": 2}, ""),
+    ("slicing-shear-derivative", "slicing", "Slicing sheared trilinear, scheme derivative",
+     {"source": 0}, "old"),
+    ("slicing-shear-texture", "slicing", "Slicing sheared trilinear, CD3 texture (automatic)",
+     {"source": 2}, "new"),
+    ("slicing-bary-texture", "slicing", "Slicing barycentric, CD3 texture (automatic)",
+     {"scheme": "barycentric", "source": 2}, ""),
+    ("pt-cd3", "pt", "Projected tetrahedra, CD3 (default)", {"method": 2}, "new"),
+    ("pt-cd1", "pt", "Projected tetrahedra, CD1", {"method": 0}, ""),
+    ("pt-sobel", "pt", "Projected tetrahedra, Sobel", {"method": 3}, ""),
+    ("pt-quintic", "pt", "Projected tetrahedra, quintic box spline at the samples",
+     {"method": 5, "reconstruction": "quintic-box-spline"}, ""),
+)
+METHODS_BY_KEY = {m[0]: m for m in METHODS}
+GL_MAPPERS = ("gpu", "slicing", "pt")
+
+#: gradient sources of the angle table: (key, label, scheme, how)
+#: how: "derivative", ("estimate", vtkBCCGradientFilter method), or "voxel-cd"
+ANGLE_SOURCES = (
+    ("bary-derivative", "barycentric derivative (old CPU/GPU default)", "barycentric", "derivative"),
+    ("bary-cd3", "CD3 estimate, barycentric (new CPU default)", "barycentric", ("estimate", 2)),
+    ("bary-cd1", "CD1 estimate, barycentric", "barycentric", ("estimate", 0)),
+    ("bary-sobel", "Sobel estimate, barycentric", "barycentric", ("estimate", 3)),
+    ("bary-voxel-cd", "central differences (T, T, T/2) of barycentric (new GPU default)",
+     "barycentric", "voxel-cd"),
+    ("shear-derivative", "alternating sheared trilinear derivative (old slicing default)",
+     "alternating-sheared-trilinear", "derivative"),
+    ("shear-cd3", "CD3 estimate, alternating sheared trilinear (new slicing default)",
+     "alternating-sheared-trilinear", ("estimate", 2)),
+    ("trilinear-2-derivative", "trilinear-2 derivative", "trilinear-2", "derivative"),
+    ("cosine-derivative", "cosine-bspline derivative", "cosine-bspline", "derivative"),
+    ("cosine-cd3", "CD3 estimate, cosine-bspline", "cosine-bspline", ("estimate", 2)),
+    ("quintic-derivative", "quintic box spline derivative (automatic for it)",
+     "quintic-box-spline", "derivative"),
+    ("quintic-cd3", "CD3 estimate, quintic box spline", "quintic-box-spline", ("estimate", 2)),
+)
+
+SUMMARY_TITLE = "Shading defaults"
+SUMMARY_TEXT = ("Gradient sources per mapper: angle error on Marschner-Lobb, PSNR and cross-hatch "
+                "of shaded CT-like volumes against a fine quintic reference, frame times.")
+
+
+@dataclass
+class Settings:
+    size: int = 256                 # image side in pixels
+    repeats: int = 3                # timed frames per method after an untimed first one
+    points: int = 100000            # random points of the angle table
+    reference_step: float = 0.125   # reference sample distance in units of T
+    step: float = 0.5               # sample distance of the CPU and GPU ray casters, units of T
+    volumes: tuple = VOLUME_KEYS
+    methods: tuple = tuple(m[0] for m in METHODS)
+    data_dir: str = None            # Testing/Data
+    shared_dir: str = None          # ../shared/data/volumes
+    threshold: float = 0.3          # opacity rises from this fraction of the scalar range
+    seed: int = 12
+    quick: bool = False
+
+    @classmethod
+    def quick_settings(cls, **changes):
+        """A quick look (about a minute): 128 pixels, one timed frame, 20000 points, the CT head
+        (when present) and Nucleon, reference at T/4."""
+        quick = cls(size=128, repeats=1, points=20000, reference_step=0.25,
+                    volumes=("ct-head", "nucleon"), quick=True)
+        for key, value in changes.items():
+            setattr(quick, key, value)
+        return quick
+
+
+# ----------------------------------------------------------------------------
+# Duration
+_COST_POINT = 2.0e-5     # seconds per angle-table point (all sources, 2 cores)
+_COST_VOLUME = 14.0      # seconds per volume at 256 pixels (reference and every method)
+
+
+def _volume_weight(settings, key):
+    scale = (settings.size / 256.0) ** 2 * (0.125 / settings.reference_step)
+    return _COST_VOLUME * scale * (4.0 if key == "mni152" else 1.0)
+
+
+def estimate_seconds(settings):
+    return settings.points * _COST_POINT + sum(_volume_weight(settings, k) for k in settings.volumes)
+
+
+# ----------------------------------------------------------------------------
+# Angle errors
+def _estimate(volume, method):
+    from .. import io as bccio
+    from ..vtkBCCFilters import vtkBCCGradientFilter
+
+    gradient = vtkBCCGradientFilter()
+    gradient.SetInputData(volume)
+    gradient.SetMethod(method)
+    bccio.run_algorithm(gradient, "vtkBCCGradientFilter failed")
+    return bccio.detach(gradient.GetOutputDataObject(0))
+
+
+def _component_interpolators(scheme, volume):
+    """Three interpolators of `scheme` over the components of the point array "Gradient"."""
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+
+    copy = vtkImageData()
+    copy.ShallowCopy(volume)
+    copy.GetPointData().SetActiveScalars("Gradient")
+    out = []
+    for c in range(3):
+        from ..vtkBCCFilters import vtkBCCInterpolatorFactory
+
+        interpolator = vtkBCCInterpolatorFactory.NewByName(scheme)
+        interpolator.SetViewDirection(*harness.OBLIQUE_VIEW)
+        interpolator.SetComponent(c)
+        if not interpolator.Initialize(copy):
+            raise harness.BenchmarkError("%s cannot reconstruct the gradient array" % scheme)
+        out.append(interpolator)
+    return out
+
+
+def _points(xyz):
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    from vtkmodules.vtkCommonCore import vtkPoints
+
+    points = vtkPoints()
+    points.SetData(numpy_to_vtk(np.ascontiguousarray(xyz), deep=True))
+    return points
+
+
+def _evaluate(interpolator, xyz, gradients=False):
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkCommonCore import vtkDoubleArray
+
+    values = vtkDoubleArray()
+    grads = vtkDoubleArray() if gradients else None
+    interpolator.EvaluatePoints(_points(xyz), values, grads)
+    return vtk_to_numpy(values).copy(), (vtk_to_numpy(grads).reshape(-1, 3).copy()
+                                         if gradients else None)
+
+
+def angle_statistics(gradients, truth):
+    """Mean, RMS and 95th percentile of the angle (degrees) between ``gradients`` and the analytic
+    ``truth`` where |truth| >= 0.1 max |truth| (a vanishing estimate counts as 90 degrees)."""
+    magnitude = np.linalg.norm(truth, axis=1)
+    significant = magnitude >= 0.1 * magnitude.max()
+    g, t = gradients[significant], truth[significant]
+    length = np.linalg.norm(g, axis=1)
+    cosine = np.where(length > 1e-12, np.sum(g * t, axis=1) / np.maximum(length, 1e-300)
+                      / magnitude[significant], 0.0)
+    angles = np.degrees(np.arccos(np.clip(cosine, -1.0, 1.0)))
+    return {"mean": float(angles.mean()), "rms": float(np.sqrt(np.mean(angles ** 2))),
+            "p95": float(np.percentile(angles, 95)), "points": int(angles.size)}
+
+
+def measure_angles(settings, progress):
+    """Rows {key, label, mean, rms, p95, rate (M points/s)} of ANGLE_SOURCES on Marschner-Lobb."""
+    from ..vtkBCCFilters import vtkBCCAnalyticField
+
+    progress.step("Marschner-Lobb BCC 45x45x90: gradient angles at %d points" % settings.points,
+                  settings.points * _COST_POINT)
+    volume, field = harness.sample_field(vtkBCCAnalyticField.MARSCHNER_LOBB, "bcc", (45, 45, 90))
+    spacing = volume.GetSpacing()
+    margin = 3.0 * max(spacing)
+    rng = np.random.default_rng(settings.seed)
+    xyz = rng.uniform(-1.0 + margin, 1.0 - margin, size=(settings.points, 3))
+    truth = np.empty_like(xyz)
+    g = [0.0, 0.0, 0.0]
+    for n, p in enumerate(xyz.tolist()):
+        field.EvaluateGradient(p, g)
+        truth[n] = g
+    estimates = {}
+    rows = []
+    for key, label, scheme, how in ANGLE_SOURCES:
+        start = time.perf_counter()
+        if how == "derivative":
+            interpolator = harness.new_interpolator(scheme, volume)
+            start = time.perf_counter()
+            _, gradients = _evaluate(interpolator, xyz, True)
+        elif how == "voxel-cd":
+            interpolator = harness.new_interpolator(scheme, volume)
+            start = time.perf_counter()
+            gradients = np.empty_like(xyz)
+            for a in range(3):
+                offset = np.zeros(3)
+                offset[a] = spacing[a]
+                plus, _ = _evaluate(interpolator, xyz + offset)
+                minus, _ = _evaluate(interpolator, xyz - offset)
+                gradients[:, a] = (plus - minus) / (2.0 * spacing[a])
+        else:
+            method = how[1]
+            if method not in estimates:
+                estimates[method] = _estimate(volume, method)
+            components = _component_interpolators(scheme, estimates[method])
+            start = time.perf_counter()
+            gradients = np.stack([_evaluate(c, xyz)[0] for c in components], axis=1)
+        seconds = time.perf_counter() - start
+        row = {"key": key, "label": label, "scheme": scheme}
+        row.update(angle_statistics(gradients, truth))
+        row["rate"] = settings.points / seconds / 1e6 if seconds > 0 else math.inf
+        rows.append(row)
+    return rows
+
+
+# ----------------------------------------------------------------------------
+# Images
+def _vtk():
+    import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
+    import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
+    from vtkmodules import vtkRenderingCore
+    return vtkRenderingCore
+
+
+def surface_property(low, high, threshold, unit):
+    """A shaded, surface-like transfer function over [low, high]: opacity 0 below
+    low + threshold (high - low), 0.8 from 5% of the range above; bone-white colours."""
+    rc = _vtk()
+    from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+
+    prop = rc.vtkVolumeProperty()
+    colour = rc.vtkColorTransferFunction()
+    colour.AddRGBPoint(low, 0.9, 0.75, 0.6)
+    colour.AddRGBPoint(high, 1.0, 1.0, 0.95)
+    alpha = vtkPiecewiseFunction()
+    r = high - low
+    alpha.AddPoint(low, 0.0)
+    alpha.AddPoint(low + threshold * r, 0.0)
+    alpha.AddPoint(low + (threshold + 0.05) * r, 0.8)
+    alpha.AddPoint(high, 0.8)
+    prop.SetColor(colour)
+    prop.SetScalarOpacity(alpha)
+    prop.SetScalarOpacityUnitDistance(unit)
+    prop.SetInterpolationTypeToLinear()
+    prop.ShadeOn()
+    prop.SetAmbient(0.2)
+    prop.SetDiffuse(0.7)
+    prop.SetSpecular(0.3)
+    prop.SetSpecularPower(20.0)
+    return prop
+
+
+_CPU_SOURCES = {"interpolator": 0, "array": 1, "estimate": 2, "automatic": 3}
+
+
+def new_mapper(kind, options, step):
+    """The mapper of a method (`kind` of METHODS) with its options."""
+    from .. import vtkBCCRendering as rendering
+    from ..vtkBCCFilters import vtkBCCInterpolatorFactory
+
+    if kind == "cpu":
+        mapper = rendering.vtkBCCRayCastMapper()
+        mapper.SetInterpolator(vtkBCCInterpolatorFactory.NewByName(options["scheme"]))
+        mapper.SetSampleDistance(step)
+        mapper.SetGradientSource(_CPU_SOURCES[options["source"]])
+        if "method" in options:
+            mapper.SetGradientMethod(options["method"])
+        return mapper
+    if kind == "gpu":
+        mapper = rendering.vtkBCCGPURayCastMapper()
+        mapper.SetSchemeByName(options["scheme"])
+        mapper.SetGradientSource(options["source"])
+        mapper.SetAutoAdjustSampleDistances(0)
+        mapper.SetSampleDistance(step)
+        return mapper
+    if kind == "slicing":
+        mapper = rendering.vtkBCCTextureSlicingMapper()
+        if "scheme" in options:
+            mapper.SetSchemeByName(options["scheme"])
+        mapper.SetGradientSource(options["source"])
+        return mapper
+    # With options["reconstruction"] the input carries vtkBCCGradientFilter's RECONSTRUCTION
+    # gradients of that scheme as its "Gradient" array, which the mapper uses when present.
+    mapper = rendering.vtkBCCProjectedTetrahedraMapper()
+    mapper.SetGradientMethod(options["method"])
+    return mapper
+
+
+def _with_reconstruction_gradient(volume, scheme):
+    from .. import io as bccio
+    from ..vtkBCCFilters import vtkBCCGradientFilter, vtkBCCInterpolatorFactory
+
+    gradient = vtkBCCGradientFilter()
+    gradient.SetInputData(volume)
+    gradient.SetMethodToReconstruction()
+    gradient.SetScheme(vtkBCCInterpolatorFactory.GetSchemeFromName(scheme))
+    bccio.run_algorithm(gradient, "vtkBCCGradientFilter failed")
+    return bccio.detach(gradient.GetOutputDataObject(0))
+
+
+class Scene:
+    """An offscreen window showing one volume through one mapper (OpenGL mappers and the CPU
+    ray caster's Render() alike)."""
+
+    def __init__(self, data, mapper, prop, size):
+        rc = _vtk()
+        self.mapper = mapper
+        mapper.SetInputData(data)
+        self.volume = rc.vtkVolume()
+        self.volume.SetMapper(mapper)
+        self.volume.SetProperty(prop)
+        self.renderer = rc.vtkRenderer()
+        self.renderer.AddVolume(self.volume)
+        self.renderer.SetBackground(0, 0, 0)
+        self.window = rc.vtkRenderWindow()
+        self.window.SetOffScreenRendering(1)
+        self.window.SetSize(size, size)
+        self.window.AddRenderer(self.renderer)
+        self.size = size
+
+    def frame(self, camera):
+        self.renderer.GetActiveCamera().DeepCopy(camera)
+        start = time.perf_counter()
+        self.window.Render()
+        self.window.WaitForCompletion()
+        return time.perf_counter() - start
+
+    def rgb(self):
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+        from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
+
+        grab = vtkWindowToImageFilter()
+        grab.SetInput(self.window)
+        grab.SetInputBufferTypeToRGB()
+        grab.ReadFrontBufferOff()
+        grab.ShouldRerenderOff()
+        grab.Update()
+        pixels = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars())
+        return pixels.reshape(self.size, self.size, 3) / 255.0
+
+    def close(self):
+        self.window.Finalize()
+
+
+def load_volume(settings, key):
+    """(label, BCC volume) of a VOLUMES key, or (label, None) with the reason when absent."""
+    _, label, folder, filename, shrink = next(v for v in VOLUMES if v[0] == key)
+    base = settings.shared_dir if folder == "shared" else settings.data_dir
+    if not base or not os.path.isfile(os.path.join(base, filename)):
+        return label, None
+    if settings.quick and shrink > 1:
+        shrink *= 2
+    _, bcc = harness.data_volumes(base, filename, shrink)
+    return label, bcc
+
+
+def measure_volume(settings, key, label, bcc, progress, display):
+    """Rows of one volume and its images {method key: image} (the reference under "reference")."""
+    from .. import vtkBCCRendering as rendering
+    from ..vtkBCCFilters import vtkBCCInterpolatorFactory
+
+    progress.step("%s: reference (quintic box spline, T/%g) and %d methods"
+                  % (label, 1.0 / settings.reference_step, len(settings.methods)),
+                  _volume_weight(settings, key))
+    low, high = bcc.GetPointData().GetScalars().GetRange()
+    T = min(bcc.GetSpacing()[0], bcc.GetSpacing()[1], 2.0 * bcc.GetSpacing()[2])
+    prop = surface_property(low, high, settings.threshold, 0.5 * T)
+    camera = harness.orthographic_camera(bcc.GetBounds(), harness.OBLIQUE_VIEW)
+    reference_mapper = rendering.vtkBCCRayCastMapper()
+    reference_mapper.SetInputData(bcc)
+    reference_mapper.SetInterpolator(vtkBCCInterpolatorFactory.NewByName("quintic-box-spline"))
+    reference_mapper.SetGradientSourceToInterpolator()
+    reference_mapper.SetSampleDistance(settings.reference_step * T)
+    reference, _ = harness.render_to_image(reference_mapper, camera, settings.size, prop)
+    images = {"reference": reference}
+    rows = []
+    chosen = [METHODS_BY_KEY[m] for m in settings.methods]
+    scenes = {}
+    with_reconstruction = None
+    for method_key, kind, method_label, options, default in chosen:
+        if kind in GL_MAPPERS and not display:
+            continue
+        data = bcc
+        if "reconstruction" in options:
+            if with_reconstruction is None:
+                with_reconstruction = _with_reconstruction_gradient(bcc, options["reconstruction"])
+            data = with_reconstruction
+        mapper = new_mapper(kind, options, settings.step * T)
+        if kind == "cpu":
+            mapper.SetInputData(data)
+            image, _ = harness.render_to_image(mapper, camera, settings.size, prop)
+            times = []
+            for _ in range(settings.repeats):
+                times.append(harness.render_to_image(mapper, camera, settings.size, prop)[1])
+            images[method_key] = image
+            rows.append(_row(key, method_key, method_label, kind, default, image, reference,
+                             statistics.median(times)))
+        else:
+            scenes[method_key] = (Scene(data, mapper, prop, settings.size), method_label, kind,
+                                  default)
+    # The OpenGL mappers: an untimed first frame each, then frames alternated between them.
+    times = {k: [] for k in scenes}
+    for scene, *_ in scenes.values():
+        scene.frame(camera)
+    for _ in range(settings.repeats):
+        for method_key, (scene, *_) in scenes.items():
+            times[method_key].append(scene.frame(camera))
+    for method_key, (scene, method_label, kind, default) in scenes.items():
+        image = scene.rgb()
+        images[method_key] = image
+        rows.append(_row(key, method_key, method_label, kind, default, image, reference,
+                         statistics.median(times[method_key])))
+        scene.close()
+    order = {m[0]: i for i, m in enumerate(METHODS)}
+    rows.sort(key=lambda r: order[r["method"]])
+    return rows, images
+
+
+def _row(volume, method, label, kind, default, image, reference, seconds):
+    return {"volume": volume, "method": method, "label": label, "mapper": kind,
+            "default": default, "psnr": harness.psnr(image, reference),
+            "roughness": harness.flat_region_roughness(image, reference),
+            "reference_roughness": 1.0, "ms": 1000.0 * seconds}
+
+
+# ----------------------------------------------------------------------------
+# The run
+@dataclass
+class Results:
+    settings: Settings
+    machine: dict
+    angles: list = dataclass_field(default_factory=list)
+    rows: list = dataclass_field(default_factory=list)
+    images: dict = dataclass_field(default_factory=dict)   # volume key -> {method: image}
+    labels: dict = dataclass_field(default_factory=dict)   # volume key -> label
+    skipped: list = dataclass_field(default_factory=list)  # (what, why)
+
+
+def measure(settings, log=print):
+    unknown = [v for v in settings.volumes if v not in VOLUME_KEYS]
+    unknown += [m for m in settings.methods if m not in METHODS_BY_KEY]
+    if unknown:
+        raise harness.BenchmarkError("unknown volume or method: %s (volumes: %s; methods: %s)"
+                                     % (", ".join(unknown), ", ".join(VOLUME_KEYS),
+                                        ", ".join(METHODS_BY_KEY)))
+    display = harness.have_display()
+    keeper = harness.display_keeper() if display else None
+    capabilities = keeper.ReportCapabilities() if keeper else ""
+    results = Results(settings, harness.machine_description(capabilities or ""))
+    if not display:
+        results.skipped.append(("GPU ray caster, texture slicing, projected tetrahedra",
+                                "no X display (run under xvfb-run)"))
+    harness.set_threads(harness.all_threads())
+    progress = harness.Progress("shading benchmark", estimate_seconds(settings), log).start()
+    results.angles = measure_angles(settings, progress)
+    for key in settings.volumes:
+        label, bcc = load_volume(settings, key)
+        if bcc is None:
+            results.skipped.append((label, "file not found (--data / --volumes folder)"))
+            log("skipped %s: file not found" % label)
+            continue
+        rows, images = measure_volume(settings, key, label, bcc, progress, display)
+        results.rows += rows
+        results.images[key] = images
+        results.labels[key] = label + " -> BCC %s" % "x".join(map(str, bcc.GetDimensions()))
+    progress.done()
+    if keeper:
+        keeper.Finalize()
+    return results
+
+
+# ----------------------------------------------------------------------------
+# Reporting
+def angle_table(results):
+    header = ["gradient source", "mean angle (deg)", "RMS angle (deg)", "95% angle (deg)",
+              "M points/s"]
+    lines = [[r["label"], "%.2f" % r["mean"], "%.2f" % r["rms"], "%.2f" % r["p95"],
+              harness.format_number(r["rate"], 3)] for r in results.angles]
+    return harness.markdown_table(header, lines)
+
+
+def volume_table(results, volume):
+    rows = [r for r in results.rows if r["volume"] == volume]
+    baseline = {}
+    for r in rows:
+        if r["default"] == "old":
+            baseline[r["mapper"]] = r["ms"]
+    header = ["method", "default", "PSNR (dB)", "cross-hatch ratio", "frame (ms)",
+              "time / old default"]
+    lines = []
+    for r in rows:
+        old = baseline.get(r["mapper"])
+        lines.append([r["label"], {"new": "**now**", "old": "before"}.get(r["default"], ""),
+                      "%.2f" % r["psnr"], "%.2f" % r["roughness"], harness.format_ms(r["ms"]),
+                      "%.2f" % (r["ms"] / old) if old else "-"])
+    return harness.markdown_table(header, lines)
+
+
+def summary_rows(results):
+    """(target, measured, result) per mapper with an old default: the new default's cross-hatch
+    ratio and PSNR against the old one's, on every volume."""
+    out = []
+    for kind, name in (("cpu", "CPU ray caster"), ("gpu", "GPU ray caster"),
+                       ("slicing", "texture slicing")):
+        pairs = []
+        for volume in results.images:
+            rows = {r["default"]: r for r in results.rows
+                    if r["volume"] == volume and r["mapper"] == kind and r["default"]}
+            if "old" in rows and "new" in rows:
+                pairs.append((rows["old"], rows["new"]))
+        if not pairs:
+            continue
+        better = all(n["roughness"] < o["roughness"] and n["psnr"] > o["psnr"] for o, n in pairs)
+        measured = "; ".join("%s: hatch %.2f -> %.2f, %.1f -> %.1f dB, %.1fx time"
+                             % (o["volume"], o["roughness"], n["roughness"], o["psnr"],
+                                n["psnr"], n["ms"] / o["ms"]) for o, n in pairs)
+        out.append(("%s default shades cleaner than the old one" % name, measured,
+                    "yes" if better else "no"))
+    return out
+
+
+def markdown_report(results, command=None):
+    s = results.settings
+    m = results.machine
+    text = harness.markdown_heading("Shading defaults: gradient sources per mapper", command)
+    text += ["Machine: %s, %d cores, %s (%s); load %.1f at the start. Times are medians of %d "
+             "frames, %d x %d pixels." % (m["cpu"], m["cores"], m["gl_renderer"], m["gl_kind"],
+                                          m["load"], s.repeats, s.size, s.size), ""]
+    text += ["## Gradient angle error (Marschner-Lobb, BCC 45x45x90, %d random points)" % s.points,
+             "",
+             "Angle between the gradient and the analytic one where |grad f| >= 0.1 max; the "
+             "rate is the evaluation of the gradient alone (all threads).", "",
+             angle_table(results), ""]
+    text += ["## Shaded images against a fine reference", "",
+             "Reference: vtkBCCRayCastMapper with the quintic box spline and its exact derivative "
+             "at sample distance T/%g. Ray casters sample at %gT. Cross-hatch ratio: the "
+             "high-frequency energy (image minus its Gaussian blur, sigma 1.5 px) over the "
+             "reference's flat region (the covered pixels where the blurred reference varies "
+             "least, lower half), relative to the reference's own there; 1 is as smooth as the "
+             "reference, the cells' cross-hatch raises it. \"now\" marks each mapper's default, "
+             "\"before\" the default it replaced." % (1.0 / s.reference_step, s.step), ""]
+    for volume, label in results.labels.items():
+        text += ["### %s" % label, "", volume_table(results, volume), ""]
+    summary = summary_rows(results)
+    if summary:
+        text += ["## Summary", "", harness.markdown_table(["target", "measured", "met"], summary),
+                 ""]
+    for what, why in results.skipped:
+        text.append("Skipped %s: %s." % (what, why))
+    return "\n".join(text) + "\n"
+
+
+def _image_sheet(results, volume, path):
+    images = results.images.get(volume, {})
+    if not images:
+        return False
+    rows = {r["method"]: r for r in results.rows if r["volume"] == volume}
+    cells = [(images["reference"], "reference")]
+    for key, image in images.items():
+        if key != "reference":
+            r = rows[key]
+            cells.append((image, "%s\n%.1f dB, hatch %.2f" % (r["label"], r["psnr"],
+                                                            r["roughness"])))
+    per_row = 5
+    grid = [cells[i:i + per_row] for i in range(0, len(cells), per_row)]
+    return harness.image_grid(grid, path, results.labels[volume], cell=(3.2, 3.5))
+
+
+def _psnr_time_plot(results, path):
+    if not results.rows:
+        return False
+    plt = harness.pyplot()
+    fig, ax = plt.subplots(figsize=(7, 5), constrained_layout=True)
+    markers = {"cpu": "o", "gpu": "s", "slicing": "^", "pt": "D"}
+    for kind, marker in markers.items():
+        rows = [r for r in results.rows if r["mapper"] == kind]
+        if rows:
+            ax.scatter([r["ms"] for r in rows], [r["psnr"] for r in rows], marker=marker,
+                       label=kind)
+            for r in rows:
+                if r["default"]:
+                    ax.annotate(r["default"], (r["ms"], r["psnr"]), fontsize=6)
+    ax.set_xscale("log")
+    ax.set_xlabel("frame time (ms)")
+    ax.set_ylabel("PSNR against the fine reference (dB)")
+    ax.set_title("Shaded volumes: quality against frame time per mapper and gradient source")
+    ax.legend()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return True
+
+
+def as_json(results):
+    return harness.json_clean({"settings": harness.settings_json(results.settings),
+                               "machine": results.machine, "angles": results.angles,
+                               "rows": results.rows, "volumes": results.labels,
+                               "skipped": results.skipped})
+
+
+def write_report(results, out, command=None):
+    figures = [("shading_images_%s.png" % v,
+                (lambda path, v=v: _image_sheet(results, v, path))) for v in results.images]
+    figures.append(("shading_psnr_time.png", lambda path: _psnr_time_plot(results, path)))
+    return harness.write_outputs(out, ("shading.md", markdown_report(results, command)),
+                                 ("shading.json", as_json(results)), figures)
+
+
+def run(settings, out, log=print, command=None):
+    results = measure(settings, log)
+    return harness.publish(results, out, write_report, markdown_report, log, command)
