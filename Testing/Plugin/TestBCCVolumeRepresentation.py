@@ -210,6 +210,24 @@ def exercise(source, label, bcc, expected_tetrahedra):
     check(rep.Mapper == "GPU Ray Casting" and rep.Scheme == "Barycentric",
           "%s: GPU ray casting with the barycentric scheme is the default (%s, %s)"
           % (label, rep.Mapper, rep.Scheme))
+    # The shading defaults reach the mappers unchanged (docs/shading.md): the XML defaults
+    # are the mappers' own.
+    check(rep.GPUGradientSource == "Automatic" and rep.GradientMethod == "Central Differences 3"
+          and rep.GradientArrayName == "Gradient",
+          "%s: gradient defaults Automatic / Central Differences 3 / 'Gradient' (%s, %s, %s)"
+          % (label, rep.GPUGradientSource, rep.GradientMethod, rep.GradientArrayName))
+    ours = rep.SMProxy.GetSubProxy("BCCVolumeRepresentation").GetClientSideObject()
+    gpu_mapper, cpu_mapper = ours.GetGPUMapper(), ours.GetCPUMapper()
+    slicing_mapper, pt_mapper = ours.GetSlicingMapper(), ours.GetBCCMapper()
+    check(gpu_mapper.GetGradientSource() == gpu_mapper.AUTOMATIC
+          and cpu_mapper.GetGradientSource() == cpu_mapper.GRADIENT_AUTOMATIC
+          and cpu_mapper.GetGradientMethod() == 2 and pt_mapper.GetGradientMethod() == 2
+          and slicing_mapper.GetGradientSource() == slicing_mapper.AUTOMATIC,
+          "%s: every mapper of the representation has its documented gradient default "
+          "(GPU %d, CPU %d/%d, slicing %d, projected tetrahedra %d)"
+          % (label, gpu_mapper.GetGradientSource(), cpu_mapper.GetGradientSource(),
+             cpu_mapper.GetGradientMethod(), slicing_mapper.GetGradientSource(),
+             pt_mapper.GetGradientMethod()))
     gpu = screenshot(view, "TestBCCVolumeRepresentation-%s-GPU" % label)
     check(coverage(gpu) > MIN_COVERAGE, "%s, GPU: the volume is drawn (%.1f%% non-background)"
           % (label, 100 * coverage(gpu)))

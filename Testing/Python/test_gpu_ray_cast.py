@@ -37,8 +37,12 @@ class Scene(VolumeScene):
         point_camera(self.renderer.GetActiveCamera())
 
 
-def ray_cast(data, prop, camera, scheme, step, size=SIZE, rgba=False):
-    return shared_ray_cast(data, prop, camera, scheme, step, size, rgba)
+def ray_cast(data, prop, camera, scheme, step, size=SIZE, rgba=False, gradient_source=None):
+    return shared_ray_cast(data, prop, camera, scheme, step, size, rgba, gradient_source)
+
+
+#: the CPU ray caster's exact derivative of the scheme (its default is automatic)
+CPU_DERIVATIVE = vtkbcc.vtkBCCRayCastMapper.GRADIENT_FROM_INTERPOLATOR
 
 
 @pytest.fixture(scope="module")
@@ -172,11 +176,12 @@ def test_shaded_scheme_derivative_agrees_with_the_cpu_shading(bcc):
     prop = transfer_function(shade=True)
     scene = Scene(bcc, prop)
     scene.mapper.SetSchemeByName("barycentric")
+    scene.mapper.SetGradientSourceToSchemeDerivative()
     exact = scene.rgb()
     scene.mapper.SetGradientSourceToCentralDifferences()
     central = scene.rgb()
     truth = ray_cast(bcc, prop, scene.renderer.GetActiveCamera(), "barycentric",
-                     scene.mapper.GetLastSampleDistance())
+                     scene.mapper.GetLastSampleDistance(), gradient_source=CPU_DERIVATIVE)
     assert psnr(exact, truth) > 27.0
     assert psnr(exact, central) > 27.0
 
@@ -311,11 +316,12 @@ def test_gradient_opacity_agrees_with_the_cpu_ray_caster(bcc):
     weighted = transfer_function()
     weighted.SetGradientOpacity(gpu_gradient)
     gpu = Scene(bcc, weighted)
+    gpu.mapper.SetGradientSourceToSchemeDerivative()
     with_gradient = gpu.rgb()
     cpu_prop = transfer_function()
     cpu_prop.SetGradientOpacity(cpu_gradient)
     truth = ray_cast(bcc, cpu_prop, gpu.renderer.GetActiveCamera(), "barycentric",
-                     gpu.mapper.GetLastSampleDistance())
+                     gpu.mapper.GetLastSampleDistance(), gradient_source=CPU_DERIVATIVE)
     assert psnr(with_gradient, without) < 30.0
     assert psnr(with_gradient, truth) > 33.0
     assert psnr(with_gradient, truth) > psnr(without, truth) + 6.0

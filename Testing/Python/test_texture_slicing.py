@@ -91,8 +91,8 @@ class Scene(VolumeScene):
         return self.renderer.GetActiveCamera()
 
 
-def ray_cast(data, prop, camera, scheme, step, size=SIZE, rgba=False):
-    return shared_ray_cast(data, prop, camera, scheme, step, size, rgba)
+def ray_cast(data, prop, camera, scheme, step, size=SIZE, rgba=False, gradient_source=None):
+    return shared_ray_cast(data, prop, camera, scheme, step, size, rgba, gradient_source)
 
 
 @pytest.fixture(scope="module")
@@ -250,10 +250,13 @@ def test_shading_agrees_with_the_cpu_ray_caster(bcc):
     """Phong with the renderer's lights, the scheme's exact derivative (3D) against the CPU ray
     caster shading with its reconstruction's gradient."""
     prop = transfer_function(shade=True)
-    scene = Scene(bcc, prop, mapper=slicer(scheme="trilinear-2"), size=160)
+    mapper = slicer(scheme="trilinear-2")
+    mapper.SetGradientSourceToSchemeDerivative()
+    scene = Scene(bcc, prop, mapper=mapper, size=160)
     rgb = scene.rgb()
     reference = ray_cast(bcc, prop, scene.camera(), "trilinear-2", scene.mapper.GetLastSliceSpacing(),
-                         size=160)
+                         size=160,
+                         gradient_source=vtkbcc.vtkBCCRayCastMapper.GRADIENT_FROM_INTERPOLATOR)
     assert psnr(rgb, reference) > 28.0
 
 
@@ -549,7 +552,9 @@ def test_gradient_texture_shading(bcc):
     """Shading from an uploaded gradient texture (vtkBCCGradientFilter) is close to shading
     with the scheme's derivative."""
     prop = transfer_function(shade=True)
-    derivative = Scene(bcc, prop, mapper=slicer()).rgb()
+    with_derivative = slicer()
+    with_derivative.SetGradientSourceToSchemeDerivative()
+    derivative = Scene(bcc, prop, mapper=with_derivative).rgb()
     mapper = slicer()
     mapper.SetGradientSource(vtkbcc.vtkBCCTextureSlicingMapper.GRADIENT_TEXTURE)
     scene = Scene(bcc, prop, mapper=mapper)

@@ -139,12 +139,15 @@ def marschner_lobb(lattice="bcc", dims=(45, 45, 90)):
     return source.GetOutput()
 
 
-def ray_cast(data, prop, camera, scheme, step, size, rgba=False):
+def ray_cast(data, prop, camera, scheme, step, size, rgba=False, gradient_source=None):
     """vtkBCCRayCastMapper's image of `data` with the factory scheme `scheme` at sample distance
-    `step`: RGB clipped to [0, 1], or the premultiplied float RGBA for `rgba`."""
+    `step`: RGB clipped to [0, 1], or the premultiplied float RGBA for `rgba`; `gradient_source`
+    (vtkBCCRayCastMapper.GradientSources) replaces the mapper's default (automatic)."""
     caster = vtkbcc.vtkBCCRayCastMapper()
     caster.SetInputData(data)
     caster.SetInterpolator(vtkbcc.vtkBCCInterpolatorFactory.NewByName(scheme))
+    if gradient_source is not None:
+        caster.SetGradientSource(gradient_source)
     caster.SetSampleDistance(step)
     image = caster.RenderToImage(camera, size, size, prop)
     assert image is not None

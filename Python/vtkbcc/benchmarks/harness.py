@@ -32,7 +32,7 @@ Numbers, tables, json, figures
 Images
     ``psnr(image, reference)``, ``rms(image, reference)`` of RGB images in [0, 1];
     ``flat_region_roughness(image, reference)``: the cross-hatch / speckle measure of shaded
-    images (high-frequency energy over the reference's flat region, relative to the reference's).
+    images (high-frequency energy of the difference over the reference's flat region, %).
 Machine
     ``all_threads()``, ``set_threads(count)`` (vtkSMPTools, STDThread backend),
     ``machine_summary()`` (one line), ``machine_description(capabilities)`` (a dict
@@ -285,30 +285,26 @@ def _gaussian_blur(plane, sigma):
     return np.apply_along_axis(lambda r: np.convolve(r, kernel, mode="valid"), 1, out)
 
 
-def flat_region_roughness(image, reference, sigma=1.5, coverage=0.05, fraction=0.5):
-    """The cross-hatch / speckle measure of a shaded image: the RMS of its high-frequency part
-    (luminance minus its Gaussian blur of ``sigma`` pixels) over the reference's flat region,
-    divided by the reference's own there. The flat region: pixels whose neighbourhood is covered
-    (blurred reference luminance above ``coverage`` everywhere within 2 sigma) and whose blurred
-    reference varies least (the lower ``fraction`` of its gradient magnitude). 1 means as smooth
-    as the reference; the lattice's cells drawn by a discontinuous shading gradient raise it.
-    nan when the reference covers no flat pixel."""
+def flat_region_roughness(image, reference, sigma=1.0, coverage=0.05, fraction=0.5):
+    """The cross-hatch / speckle measure of a shaded image against a smooth reference, in
+    percent of full scale: the RMS of the high-frequency part (luminance minus its Gaussian
+    blur of ``sigma`` pixels) of the difference image - reference over the reference's flat
+    region. The flat region: pixels whose neighbourhood is covered (reference luminance above
+    ``coverage`` within about 2 sigma) and whose blurred reference varies least (the lower
+    ``fraction`` of its gradient magnitude). What both images share (the data's own texture,
+    sampling rings) cancels; the lattice's cells drawn by a shading gradient that jumps
+    between them do not. nan when the reference covers no flat pixel."""
     lum = np.asarray(image, float)[..., :3].mean(axis=2)
     ref = np.asarray(reference, float)[..., :3].mean(axis=2)
-    covered = _gaussian_blur((ref > coverage).astype(float), 2.0 * sigma) > 0.999
-    smooth = _gaussian_blur(ref, 2.0 * sigma)
-    gy, gx = np.gradient(smooth)
-    variation = np.hypot(gx, gy)
+    covered = _gaussian_blur((ref > coverage).astype(float), sigma) > 0.999
     if not covered.any():
         return math.nan
+    gy, gx = np.gradient(_gaussian_blur(ref, 2.0 * sigma))
+    variation = np.hypot(gx, gy)
     flat = covered & (variation <= np.quantile(variation[covered], fraction))
-    if not flat.any():
-        return math.nan
-    high = lum - _gaussian_blur(lum, sigma)
-    high_ref = ref - _gaussian_blur(ref, sigma)
-    energy = float(np.sqrt(np.mean(high[flat] ** 2)))
-    energy_ref = float(np.sqrt(np.mean(high_ref[flat] ** 2)))
-    return energy / max(energy_ref, 1e-9)
+    difference = lum - ref
+    high = difference - _gaussian_blur(difference, sigma)
+    return 100.0 * float(np.sqrt(np.mean(high[flat] ** 2)))
 
 
 # ----------------------------------------------------------------------------

@@ -17,9 +17,9 @@ that do not jump (docs/shading.md); this benchmark measures what each choice cos
    vtkBCCResampleFromCartesian (trilinear), one surface-like transfer function (opacity 0 below
    30% of the range, 0.8 from 35%), Phong, an orthographic oblique view, per mapper and gradient
    source: PSNR against a fine reference (vtkBCCRayCastMapper, quintic box spline and its exact
-   derivative, sample distance T/8), the cross-hatch ratio (harness.flat_region_roughness: the
-   high-frequency energy of the image over the reference's flat region, relative to the
-   reference's own; 1 = as smooth as the reference) and the median frame time. Frames of the
+   derivative, sample distance T/8), the cross-hatch (harness.flat_region_roughness: the RMS of
+   the high-frequency part of image - reference over the reference's flat region, in % of full
+   scale; what the lattice's cells add) and the median frame time. Frames of the
    GPU mappers are alternated between gradient sources (the machine is shared).
 
 Outputs: shading.md (tables), shading.json, shading_images_<volume>.png (the images per
@@ -469,8 +469,7 @@ def measure_volume(settings, key, label, bcc, progress, display):
 def _row(volume, method, label, kind, default, image, reference, seconds):
     return {"volume": volume, "method": method, "label": label, "mapper": kind,
             "default": default, "psnr": harness.psnr(image, reference),
-            "roughness": harness.flat_region_roughness(image, reference),
-            "reference_roughness": 1.0, "ms": 1000.0 * seconds}
+            "hatch": harness.flat_region_roughness(image, reference), "ms": 1000.0 * seconds}
 
 
 # ----------------------------------------------------------------------------
@@ -535,13 +534,13 @@ def volume_table(results, volume):
     for r in rows:
         if r["default"] == "old":
             baseline[r["mapper"]] = r["ms"]
-    header = ["method", "default", "PSNR (dB)", "cross-hatch ratio", "frame (ms)",
+    header = ["method", "default", "PSNR (dB)", "cross-hatch (%)", "frame (ms)",
               "time / old default"]
     lines = []
     for r in rows:
         old = baseline.get(r["mapper"])
         lines.append([r["label"], {"new": "**now**", "old": "before"}.get(r["default"], ""),
-                      "%.2f" % r["psnr"], "%.2f" % r["roughness"], harness.format_ms(r["ms"]),
+                      "%.2f" % r["psnr"], "%.2f" % r["hatch"], harness.format_ms(r["ms"]),
                       "%.2f" % (r["ms"] / old) if old else "-"])
     return harness.markdown_table(header, lines)
 
@@ -560,9 +559,9 @@ def summary_rows(results):
                 pairs.append((rows["old"], rows["new"]))
         if not pairs:
             continue
-        better = all(n["roughness"] < o["roughness"] and n["psnr"] > o["psnr"] for o, n in pairs)
+        better = all(n["hatch"] < o["hatch"] and n["psnr"] > o["psnr"] for o, n in pairs)
         measured = "; ".join("%s: hatch %.2f -> %.2f, %.1f -> %.1f dB, %.1fx time"
-                             % (o["volume"], o["roughness"], n["roughness"], o["psnr"],
+                             % (o["volume"], o["hatch"], n["hatch"], o["psnr"],
                                 n["psnr"], n["ms"] / o["ms"]) for o, n in pairs)
         out.append(("%s default shades cleaner than the old one" % name, measured,
                     "yes" if better else "no"))
@@ -583,11 +582,11 @@ def markdown_report(results, command=None):
              angle_table(results), ""]
     text += ["## Shaded images against a fine reference", "",
              "Reference: vtkBCCRayCastMapper with the quintic box spline and its exact derivative "
-             "at sample distance T/%g. Ray casters sample at %gT. Cross-hatch ratio: the "
-             "high-frequency energy (image minus its Gaussian blur, sigma 1.5 px) over the "
-             "reference's flat region (the covered pixels where the blurred reference varies "
-             "least, lower half), relative to the reference's own there; 1 is as smooth as the "
-             "reference, the cells' cross-hatch raises it. \"now\" marks each mapper's default, "
+             "at sample distance T/%g. Ray casters sample at %gT. Cross-hatch: the RMS of the "
+             "high-frequency part (minus its Gaussian blur, sigma 1 px) of the luminance of "
+             "image - reference over the reference's flat region (covered pixels where the "
+             "blurred reference varies least, lower half), in %% of full scale: what the "
+             "lattice's cells drawn by a jumping shading gradient add. \"now\" marks each mapper's default, "
              "\"before\" the default it replaced." % (1.0 / s.reference_step, s.step), ""]
     for volume, label in results.labels.items():
         text += ["### %s" % label, "", volume_table(results, volume), ""]
@@ -610,7 +609,7 @@ def _image_sheet(results, volume, path):
         if key != "reference":
             r = rows[key]
             cells.append((image, "%s\n%.1f dB, hatch %.2f" % (r["label"], r["psnr"],
-                                                            r["roughness"])))
+                                                            r["hatch"])))
     per_row = 5
     grid = [cells[i:i + per_row] for i in range(0, len(cells), per_row)]
     return harness.image_grid(grid, path, results.labels[volume], cell=(3.2, 3.5))
