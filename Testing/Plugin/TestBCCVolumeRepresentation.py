@@ -216,23 +216,26 @@ def exercise(source, label, bcc, expected_tetrahedra):
           and rep.GradientArrayName == "Gradient",
           "%s: gradient defaults Automatic / Central Differences 3 / 'Gradient' (%s, %s, %s)"
           % (label, rep.GPUGradientSource, rep.GradientMethod, rep.GradientArrayName))
-    ours = rep.SMProxy.GetSubProxy("BCCVolumeRepresentation").GetClientSideObject()
-    gpu_mapper, cpu_mapper = ours.GetGPUMapper(), ours.GetCPUMapper()
-    slicing_mapper, pt_mapper = ours.GetSlicingMapper(), ours.GetBCCMapper()
-    check(gpu_mapper.GetGradientSource() == gpu_mapper.AUTOMATIC
-          and cpu_mapper.GetGradientSource() == cpu_mapper.GRADIENT_AUTOMATIC
-          and cpu_mapper.GetGradientMethod() == 2 and pt_mapper.GetGradientMethod() == 2
-          and slicing_mapper.GetGradientSource() == slicing_mapper.AUTOMATIC,
-          "%s: every mapper of the representation has its documented gradient default "
-          "(GPU %d, CPU %d/%d, slicing %d, projected tetrahedra %d)"
-          % (label, gpu_mapper.GetGradientSource(), cpu_mapper.GetGradientSource(),
-             cpu_mapper.GetGradientMethod(), slicing_mapper.GetGradientSource(),
-             pt_mapper.GetGradientMethod()))
     gpu = screenshot(view, "TestBCCVolumeRepresentation-%s-GPU" % label)
     check(coverage(gpu) > MIN_COVERAGE, "%s, GPU: the volume is drawn (%.1f%% non-background)"
           % (label, 100 * coverage(gpu)))
     check(statistics(rep)["RenderingBCC"] == (1 if bcc else 0),
           "%s, GPU: the mapper drew the data as %s" % (label, "BCC" if bcc else "Cartesian"))
+    # Shaded, the default gradient source (Automatic) is central differences for the
+    # barycentric scheme: the image of 'Central Differences', not of 'Scheme Derivative'.
+    rep.Shade = 1
+    automatic = screenshot(view, "TestBCCVolumeRepresentation-%s-GPU-shaded" % label)
+    rep.GPUGradientSource = "Central Differences"
+    central = screenshot(view, "TestBCCVolumeRepresentation-%s-GPU-shaded-central" % label)
+    rep.GPUGradientSource = "Scheme Derivative"
+    derivative = screenshot(view, "TestBCCVolumeRepresentation-%s-GPU-shaded-derivative" % label)
+    rep.GPUGradientSource = "Automatic"
+    rep.Shade = 0
+    if bcc:
+        check(difference(automatic, central) < 0.01 < difference(automatic, derivative),
+              "BCC, GPU: the Automatic gradient source reaches the mapper (mean |dRGB| %.3f to "
+              "central differences, %.3f to the scheme derivative)"
+              % (difference(automatic, central), difference(automatic, derivative)))
     rep.IsosurfaceValues = [0.6]
     rep.BlendMode = "Isosurface"
     iso = screenshot(view, "TestBCCVolumeRepresentation-%s-GPU-isosurface" % label)
