@@ -48,11 +48,13 @@
  * for the others. The trade-off (docs/shading.md, `python3 -m vtkbcc
  * shading`): the barycentric derivative is constant per tetrahedron and draws
  * the tetrahedra as a cross-hatch over the flat surfaces of CT scans; central
- * differences remove it (on the CT head, 2-core llvmpipe: PSNR against a fine
- * quintic reference 26.9 -> 28.4 dB) at 2.4x the frame time of a shaded
- * frame, still 3x faster than the quintic box spline, the clean scheme with
- * an exact derivative. Unshaded frames without gradient opacity cost nothing
- * extra.
+ * differences remove most of it (2-core llvmpipe, against a fine CPU
+ * quintic reference: CT head cross-hatch 6.0% -> 4.6%, PSNR 27.6 -> 27.8 dB;
+ * MNI152 brain 4.6% -> 3.3%, 30.2 -> 31.7 dB; RMS angle error on
+ * Marschner-Lobb 42.7 -> 21.1 degrees) at 2.3-2.8x the frame time of a
+ * shaded frame; the quintic box spline, the clean scheme with an exact
+ * derivative, costs 4.3-9.2x. Unshaded frames without gradient opacity
+ * compute no gradient and cost nothing extra.
  *
  * Geometry: the texture's box is widened to the BCC bounds (the odd planes'
  * +T/2 strip on +x and +y, which VTK's Cartesian box would cut off), the first

@@ -83,13 +83,13 @@
  * with GradientMethod (vtkBCCGradientFilter's methods on BCC, central
  * differences on Cartesian data; vtkBCCVolumeMapperHelper::EstimateGradients)
  * when shading first needs them. The default, CENTRAL_DIFFERENCES_3, is the
- * best estimate measured for shading (`python3 -m vtkbcc shading`,
- * docs/shading.md: on the CT head and Testing/Data's volumes it is within
- * 0.1 dB of, or better than, CD1 and Sobel against a fine quintic-box-spline
- * reference, with the reference's cross-hatch level); the quintic box
- * spline's gradient at the samples (vtkBCCGradientFilter RECONSTRUCTION,
- * handed over as the "Gradient" array) is about 1.5 dB closer still, for
- * the box-spline prefilter's setup.
+ * best of the estimates measured for shading (`python3 -m vtkbcc shading`,
+ * docs/shading.md: against a fine quintic-box-spline reference it beats CD1
+ * and Sobel on the CT head, the MNI152 brain, Fuel and Neghip (by 0.5-1.8 dB
+ * over the better of the two) and trails CD1 by 0.3 dB on Nucleon); the quintic box spline's gradient at
+ * the samples (vtkBCCGradientFilter RECONSTRUCTION, handed over as the
+ * "Gradient" array) is 0.8-2.9 dB closer still, for the box-spline
+ * prefilter's setup.
  *
  * Colour and opacity come from the vtkVolumeProperty (component 0: its
  * colour or grey transfer function, scalar opacity and

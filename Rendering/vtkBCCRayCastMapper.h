@@ -37,10 +37,12 @@
  *   and shading with it draws the tetrahedra as a strong cross-hatch over the
  *   flat surfaces of CT scans (likewise the other C0 schemes). The estimate
  *   reconstructed barycentrically removes it (CT head 64x64x93 resampled to
- *   BCC, against a quintic-box-spline image at T/8: PSNR 27.4 -> 30.1 dB,
- *   the cross-hatch energy of docs/shading.md down to the reference's) for
- *   three more barycentric reconstructions per visible sample, still faster
- *   than the quintic box spline (`python3 -m vtkbcc shading`).
+ *   BCC, against a quintic-box-spline image at T/8: cross-hatch 5.8% ->
+ *   4.3%, PSNR 29.0 -> 29.6 dB; MNI152 brain 4.4% -> 2.9%, 33.7 -> 35.6 dB;
+ *   gradient angle error on Marschner-Lobb 42.7 -> 13.2 degrees RMS) for
+ *   three more barycentric reconstructions per visible sample: 0.9-1.6x the
+ *   frame time, against 2.6-4.2x for the quintic box spline
+ *   (`python3 -m vtkbcc shading`, docs/shading.md).
  * - Classification (vtkVolumeProperty, component 0): the scalar colour and
  *   opacity transfer functions; times the gradient opacity function of the
  *   gradient magnitude when it is set and not disabled; or, when the

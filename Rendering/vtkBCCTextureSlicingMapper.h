@@ -73,11 +73,12 @@
  * otherwise. The derivative of the default inverse shear (and of
  * barycentric, trilinear-2, cosine-bspline) jumps between cells and draws
  * their cross-hatch over the flat surfaces of CT scans; the gradient texture
- * removes it at no extra frame time (one more 4-component fetch instead of
- * the derivative's arithmetic; on the CT head, 2-core llvmpipe: PSNR against
- * a fine quintic reference 25.5 -> 28.9 dB, frame time unchanged; measured
- * by `python3 -m vtkbcc shading`, docs/shading.md), for a one-time estimate
- * and 4x the texture memory. 2D mode always shades with the gradient
+ * removes it at no extra frame time (a 4-component fetch instead of the
+ * derivative's arithmetic; 2-core llvmpipe, against a fine CPU quintic
+ * reference: CT head cross-hatch 9.6% -> 5.2%, PSNR 24.3 -> 27.5 dB; MNI152
+ * brain 8.7% -> 3.3%, 28.3 -> 33.9 dB; 0.6-1.0x the frame time; measured by
+ * `python3 -m vtkbcc shading`, docs/shading.md), for a one-time estimate and
+ * 4x the texture memory. 2D mode always shades with the gradient
  * texture.
  *
  * Compositing: slices are blended with premultiplied colour (ONE,

@@ -653,8 +653,8 @@ def build_parser():
                     "source: PSNR against a fine reference (quintic box spline, T/8), the "
                     "cross-hatch ratio over flat regions, median frame times. Writes shading.md, "
                     "shading.json and PNGs. The OpenGL mappers need an X display (xvfb-run -a; "
-                    "skipped without one). About 2 minutes on 2 shared cores with software "
-                    "OpenGL (--quick about 30 s).",
+                    "skipped without one). About 5 minutes on 2 shared cores with software "
+                    "OpenGL (--quick under 2 minutes).",
         epilog="Example: xvfb-run -a %s shading --quick --volumes ../shared/data/volumes" % PROG)
     shading.add_argument("--out", default="shading-output",
                          help="output folder (default ./shading-output)")

@@ -135,12 +135,12 @@ class Settings:
 # ----------------------------------------------------------------------------
 # Duration
 _COST_POINT = 2.0e-5     # seconds per angle-table point (all sources, 2 cores)
-_COST_VOLUME = 14.0      # seconds per volume at 256 pixels (reference and every method)
+_COST_VOLUME = 40.0      # seconds per volume at 256 pixels (reference and every method)
 
 
 def _volume_weight(settings, key):
     scale = (settings.size / 256.0) ** 2 * (0.125 / settings.reference_step)
-    return _COST_VOLUME * scale * (4.0 if key == "mni152" else 1.0)
+    return (_COST_VOLUME * scale + 10.0) * (4.0 if key == "mni152" else 1.0)
 
 
 def estimate_seconds(settings):
