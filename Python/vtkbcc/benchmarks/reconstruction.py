@@ -375,6 +375,9 @@ class RayCaster:
         mapper = self.rendering.vtkBCCRayCastMapper()
         mapper.SetInputData(volume)
         mapper.SetSampleDistance(self.sample_distance)
+        # Each scheme is shaded with its own derivative (the image measures the scheme), not
+        # with the mapper's default estimate (docs/shading.md).
+        mapper.SetGradientSourceToInterpolator()
         if interpolator is not None:
             mapper.SetInterpolator(interpolator)
         if analytic is not None:
