@@ -38,10 +38,23 @@
  * where the scheme uses it.
  *
  * Gradients (Shade, gradient opacity, 2D transfer functions): GradientSource
- * SCHEME_DERIVATIVE (default) is the exact derivative of the scheme (the
- * nearest scheme is shaded with the barycentric gradient of the same
- * samples); CENTRAL_DIFFERENCES keeps VTK's on-the-fly central differences of
- * the reconstruction (six extra reconstructions per sample).
+ * SCHEME_DERIVATIVE is the exact derivative of the scheme (the nearest scheme
+ * is shaded with the barycentric gradient of the same samples);
+ * CENTRAL_DIFFERENCES keeps VTK's on-the-fly central differences of the
+ * reconstruction (six extra reconstructions per sample, one voxel of the
+ * storage apart: (T, T, T/2)); AUTOMATIC (default) is SCHEME_DERIVATIVE for
+ * the schemes whose derivative is continuous (QUINTIC_BOX_SPLINE,
+ * vtkBCCVolumeMapperHelper::HasContinuousGradient) and CENTRAL_DIFFERENCES
+ * for the others. The trade-off (docs/shading.md, `python3 -m vtkbcc
+ * shading`): the barycentric derivative is constant per tetrahedron and draws
+ * the tetrahedra as a cross-hatch over the flat surfaces of CT scans; central
+ * differences remove most of it (2-core llvmpipe, against a fine CPU
+ * quintic reference: CT head cross-hatch 6.0% -> 4.6%, PSNR 27.6 -> 27.8 dB;
+ * MNI152 brain 4.6% -> 3.3%, 30.2 -> 31.7 dB; RMS angle error on
+ * Marschner-Lobb 42.7 -> 21.1 degrees) at 2.3-2.8x the frame time of a
+ * shaded frame; the quintic box spline, the clean scheme with an exact
+ * derivative, costs 4.3-9.2x. Unshaded frames without gradient opacity
+ * compute no gradient and cost nothing extra.
  *
  * Geometry: the texture's box is widened to the BCC bounds (the odd planes'
  * +T/2 strip on +x and +y, which VTK's Cartesian box would cut off), the first
@@ -96,16 +109,23 @@ public:
   enum GradientSources
   {
     SCHEME_DERIVATIVE = 0,
-    CENTRAL_DIFFERENCES = 1
+    CENTRAL_DIFFERENCES = 1,
+    AUTOMATIC = 2
   };
 
   ///@{
-  /** Where shading and gradient opacity take the gradient from (see the class doc). */
-  vtkSetClampMacro(GradientSource, int, SCHEME_DERIVATIVE, CENTRAL_DIFFERENCES);
+  /** Where shading and gradient opacity take the gradient from (default
+   * AUTOMATIC; see the class doc). */
+  vtkSetClampMacro(GradientSource, int, SCHEME_DERIVATIVE, AUTOMATIC);
   vtkGetMacro(GradientSource, int);
   void SetGradientSourceToSchemeDerivative() { this->SetGradientSource(SCHEME_DERIVATIVE); }
   void SetGradientSourceToCentralDifferences() { this->SetGradientSource(CENTRAL_DIFFERENCES); }
+  void SetGradientSourceToAutomatic() { this->SetGradientSource(AUTOMATIC); }
   ///@}
+
+  /** The gradient source a frame with the scheme `scheme` uses:
+   * SCHEME_DERIVATIVE or CENTRAL_DIFFERENCES (AUTOMATIC resolved). */
+  int GetEffectiveGradientSource(int scheme);
 
   ///@{
   /**
@@ -139,7 +159,7 @@ protected:
   void GPURender(vtkRenderer* ren, vtkVolume* vol) override;
 
   int Scheme;
-  int GradientSource = SCHEME_DERIVATIVE;
+  int GradientSource = AUTOMATIC;
   bool ToneShading = false;
   double LastSampleDistance = 0.0;
 
