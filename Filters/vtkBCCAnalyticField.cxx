@@ -26,6 +26,7 @@ double UniformFrom(std::mt19937& generator, double lo, double hi)
 vtkBCCAnalyticField::vtkBCCAnalyticField()
 {
   this->BuildBlobs();
+  this->BuildWaves();
 }
 
 //------------------------------------------------------------------------------
@@ -48,6 +49,10 @@ const char* vtkBCCAnalyticField::GetFieldTypeAsString(int fieldType)
       return "Linear";
     case QUADRATIC:
       return "Quadratic";
+    case ISOTROPIC_WAVES:
+      return "IsotropicWaves";
+    case PLANE_WAVE:
+      return "PlaneWave";
     default:
       return "Unknown";
   }
@@ -131,6 +136,73 @@ void vtkBCCAnalyticField::BuildBlobs()
 }
 
 //------------------------------------------------------------------------------
+void vtkBCCAnalyticField::SetNumberOfWaveDirections(int count)
+{
+  count = std::min(std::max(count, 1), 100000);
+  if (count != this->NumberOfWaveDirections)
+  {
+    this->NumberOfWaveDirections = count;
+    this->BuildWaves();
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCAnalyticField::SetWaveSeed(unsigned int seed)
+{
+  if (seed != this->WaveSeed)
+  {
+    this->WaveSeed = seed;
+    this->BuildWaves();
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCAnalyticField::BuildWaves()
+{
+  // Directions: the Fibonacci sphere (points of equal area, z spaced evenly,
+  // azimuth advancing by the golden angle); phases from the raw generator.
+  const int count = this->NumberOfWaveDirections;
+  const double goldenAngle = Pi * (3.0 - std::sqrt(5.0));
+  std::mt19937 generator(this->WaveSeed);
+  this->Waves.resize(static_cast<size_t>(count));
+  for (int n = 0; n < count; ++n)
+  {
+    Wave& wave = this->Waves[n];
+    const double z = 1.0 - (2.0 * n + 1.0) / count;
+    const double radius = std::sqrt(std::max(0.0, 1.0 - z * z));
+    const double azimuth = goldenAngle * n;
+    wave.Direction[0] = radius * std::cos(azimuth);
+    wave.Direction[1] = radius * std::sin(azimuth);
+    wave.Direction[2] = z;
+    wave.Phase = UniformFrom(generator, 0.0, 2.0 * Pi);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCAnalyticField::GetWaveDirection(int n, double direction[3])
+{
+  if (n < 0 || n >= static_cast<int>(this->Waves.size()))
+  {
+    vtkErrorMacro("Wave index " << n << " out of range [0, " << this->Waves.size() << ").");
+    return;
+  }
+  std::copy(this->Waves[n].Direction, this->Waves[n].Direction + 3, direction);
+}
+
+//------------------------------------------------------------------------------
+double vtkBCCAnalyticField::GetWavePhase(int n)
+{
+  if (n < 0 || n >= static_cast<int>(this->Waves.size()))
+  {
+    vtkErrorMacro("Wave index " << n << " out of range [0, " << this->Waves.size() << ").");
+    return 0.0;
+  }
+  return this->Waves[n].Phase;
+}
+
+//------------------------------------------------------------------------------
 void vtkBCCAnalyticField::GetBlobCenter(int k, double center[3])
 {
   if (k < 0 || k >= static_cast<int>(this->Blobs.size()))
@@ -161,6 +233,17 @@ double vtkBCCAnalyticField::GetBlobSigma(int k)
     return 0.0;
   }
   return this->Blobs[k].Sigma;
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCAnalyticField::PlaneWaveUnitDirection(double d[3]) const
+{
+  const double* v = this->PlaneWaveDirection;
+  const double length = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  for (int a = 0; a < 3; ++a)
+  {
+    d[a] = v[a] / length; // a zero direction is refused by ValidateParameters (NaN here)
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -200,6 +283,24 @@ double vtkBCCAnalyticField::Evaluate(const double x[3]) const
     {
       const double* a = this->LinearCoefficients;
       return a[0] * x[0] + a[1] * x[1] + a[2] * x[2] + a[3];
+    }
+    case ISOTROPIC_WAVES:
+    {
+      const double k = this->WaveNumber;
+      double sum = 0.0;
+      for (const Wave& wave : this->Waves)
+      {
+        const double* d = wave.Direction;
+        sum += std::cos(k * (d[0] * x[0] + d[1] * x[1] + d[2] * x[2]) + wave.Phase);
+      }
+      return std::sqrt(2.0 / this->Waves.size()) * sum;
+    }
+    case PLANE_WAVE:
+    {
+      double d[3];
+      this->PlaneWaveUnitDirection(d);
+      return std::cos(
+        this->WaveNumber * (d[0] * x[0] + d[1] * x[1] + d[2] * x[2]) + this->PlaneWavePhase);
     }
     default: // QUADRATIC
     {
@@ -270,6 +371,39 @@ void vtkBCCAnalyticField::EvaluateGradient(const double x[3], double g[3]) const
     case LINEAR:
       std::copy(this->LinearCoefficients, this->LinearCoefficients + 3, g);
       return;
+    case ISOTROPIC_WAVES:
+    {
+      const double k = this->WaveNumber;
+      g[0] = g[1] = g[2] = 0.0;
+      for (const Wave& wave : this->Waves)
+      {
+        const double* d = wave.Direction;
+        const double s = std::sin(k * (d[0] * x[0] + d[1] * x[1] + d[2] * x[2]) + wave.Phase);
+        for (int a = 0; a < 3; ++a)
+        {
+          g[a] -= s * d[a];
+        }
+      }
+      const double scale = k * std::sqrt(2.0 / this->Waves.size());
+      for (int a = 0; a < 3; ++a)
+      {
+        g[a] *= scale;
+      }
+      return;
+    }
+    case PLANE_WAVE:
+    {
+      double d[3];
+      this->PlaneWaveUnitDirection(d);
+      const double k = this->WaveNumber;
+      const double s =
+        -k * std::sin(k * (d[0] * x[0] + d[1] * x[1] + d[2] * x[2]) + this->PlaneWavePhase);
+      for (int a = 0; a < 3; ++a)
+      {
+        g[a] = s * d[a];
+      }
+      return;
+    }
     default: // QUADRATIC
     {
       const double* q = this->QuadraticCoefficients;
@@ -310,6 +444,22 @@ std::string vtkBCCAnalyticField::ValidateParameters() const
     case GAUSSIAN_BLOBS:
       finite("BlobWidth", this->BlobWidth);
       break;
+    case ISOTROPIC_WAVES:
+      finite("WaveNumber", this->WaveNumber);
+      break;
+    case PLANE_WAVE:
+    {
+      finite("WaveNumber", this->WaveNumber);
+      finite("PlaneWavePhase", this->PlaneWavePhase);
+      const double* d = this->PlaneWaveDirection;
+      const double length = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+      if (!std::isfinite(length) || !(length > 0.0))
+      {
+        why << "PlaneWaveDirection (" << d[0] << ", " << d[1] << ", " << d[2]
+            << ") must be finite and non-zero. ";
+      }
+      break;
+    }
     case LINEAR:
       for (double v : this->LinearCoefficients)
       {
@@ -341,6 +491,12 @@ void vtkBCCAnalyticField::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LinearCoefficients: (" << this->LinearCoefficients[0] << ", "
      << this->LinearCoefficients[1] << ", " << this->LinearCoefficients[2] << ", "
      << this->LinearCoefficients[3] << ")\n";
+  os << indent << "WaveNumber: " << this->WaveNumber << "\n";
+  os << indent << "NumberOfWaveDirections: " << this->NumberOfWaveDirections << "\n";
+  os << indent << "WaveSeed: " << this->WaveSeed << "\n";
+  os << indent << "PlaneWaveDirection: (" << this->PlaneWaveDirection[0] << ", "
+     << this->PlaneWaveDirection[1] << ", " << this->PlaneWaveDirection[2] << ")\n";
+  os << indent << "PlaneWavePhase: " << this->PlaneWavePhase << "\n";
   os << indent << "QuadraticCoefficients: (";
   for (int n = 0; n < 10; ++n)
   {

@@ -36,6 +36,21 @@
  * - LINEAR: a x + b y + c z + d with LinearCoefficients (a, b, c, d).
  * - QUADRATIC: q0 x^2 + q1 y^2 + q2 z^2 + q3 xy + q4 yz + q5 xz + q6 x +
  *   q7 y + q8 z + q9 with QuadraticCoefficients q0..q9.
+ * - ISOTROPIC_WAVES: an isotropic band-limited field, a sum of N =
+ *   NumberOfWaveDirections plane waves of one wave number k = WaveNumber
+ *   (radians per unit length) whose directions d_n spread evenly over the
+ *   sphere:
+ *     f(x) = sqrt(2 / N) sum_n cos(k d_n . x + phi_n),
+ *   d_n the Fibonacci sphere (z_n = 1 - (2n + 1) / N, azimuth n times the
+ *   golden angle pi (3 - sqrt(5)), n = 0 .. N-1) and phases phi_n uniform in
+ *   [0, 2 pi) from std::mt19937(WaveSeed) (raw 32-bit outputs u:
+ *   phi = 2 pi (u + 0.5) / 2^32). The factor makes its mean square over
+ *   space 1 (RMS 1). Its spectrum is the sphere |omega| = k: with k h <
+ *   pi it lies inside the Nyquist cube of a Cartesian grid of spacing h, and
+ *   with k T < sqrt(2) pi inside the Nyquist rhombic dodecahedron of a BCC
+ *   lattice of cube edge T (inscribed radius sqrt(2) pi / T).
+ * - PLANE_WAVE: one wave cos(k d . x + phi) with k = WaveNumber, d =
+ *   PlaneWaveDirection normalised and phi = PlaneWavePhase (RMS 1/sqrt(2)).
  *
  * Evaluate() and EvaluateGradient() read the object only: any number of
  * threads may call them concurrently, as long as no property is changed at
@@ -67,14 +82,16 @@ public:
     RADIAL_CHIRP = 2,
     GAUSSIAN_BLOBS = 3,
     LINEAR = 4,
-    QUADRATIC = 5
+    QUADRATIC = 5,
+    ISOTROPIC_WAVES = 6,
+    PLANE_WAVE = 7
   };
 
   ///@{
   /**
    * The field to evaluate (default MARSCHNER_LOBB).
    */
-  vtkSetClampMacro(FieldType, int, MARSCHNER_LOBB, QUADRATIC);
+  vtkSetClampMacro(FieldType, int, MARSCHNER_LOBB, PLANE_WAVE);
   vtkGetMacro(FieldType, int);
   void SetFieldTypeToMarschnerLobb() { this->SetFieldType(MARSCHNER_LOBB); }
   void SetFieldTypeToSphere() { this->SetFieldType(SPHERE); }
@@ -82,7 +99,10 @@ public:
   void SetFieldTypeToGaussianBlobs() { this->SetFieldType(GAUSSIAN_BLOBS); }
   void SetFieldTypeToLinear() { this->SetFieldType(LINEAR); }
   void SetFieldTypeToQuadratic() { this->SetFieldType(QUADRATIC); }
-  /** "MarschnerLobb", "Sphere", "RadialChirp", "GaussianBlobs", "Linear", "Quadratic". */
+  void SetFieldTypeToIsotropicWaves() { this->SetFieldType(ISOTROPIC_WAVES); }
+  void SetFieldTypeToPlaneWave() { this->SetFieldType(PLANE_WAVE); }
+  /** "MarschnerLobb", "Sphere", "RadialChirp", "GaussianBlobs", "Linear", "Quadratic",
+   * "IsotropicWaves", "PlaneWave". */
   const char* GetFieldTypeAsString();
   static const char* GetFieldTypeAsString(int fieldType);
   ///@}
@@ -148,6 +168,47 @@ public:
 
   ///@{
   /**
+   * Wave number k (radians per unit length, default 20: k h = 0.635 on a
+   * 64^3 Cartesian grid of [-1,1]^3) of ISOTROPIC_WAVES and PLANE_WAVE.
+   */
+  vtkSetMacro(WaveNumber, double);
+  vtkGetMacro(WaveNumber, double);
+  ///@}
+
+  ///@{
+  /**
+   * ISOTROPIC_WAVES: the number of directions N (default 300, clamped to
+   * [1, 100000]) and the seed of the std::mt19937 that draws the phases
+   * (default 1). Changing them recomputes the waves.
+   */
+  void SetNumberOfWaveDirections(int count);
+  vtkGetMacro(NumberOfWaveDirections, int);
+  void SetWaveSeed(unsigned int seed);
+  vtkGetMacro(WaveSeed, unsigned int);
+  ///@}
+
+  ///@{
+  /**
+   * ISOTROPIC_WAVES: the unit direction d_n and the phase phi_n of wave n
+   * (n in [0, NumberOfWaveDirections)).
+   */
+  void GetWaveDirection(int n, double direction[3]);
+  double GetWavePhase(int n);
+  ///@}
+
+  ///@{
+  /**
+   * PLANE_WAVE: the direction (normalised when evaluated; default (1, 0, 0),
+   * must not be zero) and the phase (radians, default 0).
+   */
+  vtkSetVector3Macro(PlaneWaveDirection, double);
+  vtkGetVector3Macro(PlaneWaveDirection, double);
+  vtkSetMacro(PlaneWavePhase, double);
+  vtkGetMacro(PlaneWavePhase, double);
+  ///@}
+
+  ///@{
+  /**
    * Blob k's centre, amplitude and width (k in [0, NumberOfBlobs)).
    */
   void GetBlobCenter(int k, double center[3]);
@@ -192,6 +253,11 @@ protected:
   double BlobWidth = 0.15;
   double LinearCoefficients[4] = { 1.0, 1.0, 1.0, 0.0 };
   double QuadraticCoefficients[10] = { 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+  double WaveNumber = 20.0;
+  int NumberOfWaveDirections = 300;
+  unsigned int WaveSeed = 1;
+  double PlaneWaveDirection[3] = { 1.0, 0.0, 0.0 };
+  double PlaneWavePhase = 0.0;
 
 private:
   vtkBCCAnalyticField(const vtkBCCAnalyticField&) = delete;
@@ -205,6 +271,15 @@ private:
   };
   void BuildBlobs();
   std::vector<Blob> Blobs;
+
+  struct Wave
+  {
+    double Direction[3];
+    double Phase;
+  };
+  void BuildWaves();
+  std::vector<Wave> Waves;
+  void PlaneWaveUnitDirection(double d[3]) const;
 };
 
 #endif

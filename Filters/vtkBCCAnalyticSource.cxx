@@ -156,6 +156,50 @@ unsigned int vtkBCCAnalyticSource::GetBlobSeed()
 {
   return this->Field->GetBlobSeed();
 }
+void vtkBCCAnalyticSource::SetWaveNumber(double k)
+{
+  this->Field->SetWaveNumber(k);
+}
+double vtkBCCAnalyticSource::GetWaveNumber()
+{
+  return this->Field->GetWaveNumber();
+}
+void vtkBCCAnalyticSource::SetNumberOfWaveDirections(int count)
+{
+  this->Field->SetNumberOfWaveDirections(count);
+}
+int vtkBCCAnalyticSource::GetNumberOfWaveDirections()
+{
+  return this->Field->GetNumberOfWaveDirections();
+}
+void vtkBCCAnalyticSource::SetWaveSeed(unsigned int seed)
+{
+  this->Field->SetWaveSeed(seed);
+}
+unsigned int vtkBCCAnalyticSource::GetWaveSeed()
+{
+  return this->Field->GetWaveSeed();
+}
+void vtkBCCAnalyticSource::SetPlaneWaveDirection(double x, double y, double z)
+{
+  this->Field->SetPlaneWaveDirection(x, y, z);
+}
+void vtkBCCAnalyticSource::SetPlaneWaveDirection(const double direction[3])
+{
+  this->Field->SetPlaneWaveDirection(direction[0], direction[1], direction[2]);
+}
+double* vtkBCCAnalyticSource::GetPlaneWaveDirection()
+{
+  return this->Field->GetPlaneWaveDirection();
+}
+void vtkBCCAnalyticSource::SetPlaneWavePhase(double phase)
+{
+  this->Field->SetPlaneWavePhase(phase);
+}
+double vtkBCCAnalyticSource::GetPlaneWavePhase()
+{
+  return this->Field->GetPlaneWavePhase();
+}
 
 //------------------------------------------------------------------------------
 vtkMTimeType vtkBCCAnalyticSource::GetMTime()

@@ -149,6 +149,17 @@ public:
   int GetNumberOfBlobs();
   void SetBlobSeed(unsigned int seed);
   unsigned int GetBlobSeed();
+  void SetWaveNumber(double k);
+  double GetWaveNumber();
+  void SetNumberOfWaveDirections(int count);
+  int GetNumberOfWaveDirections();
+  void SetWaveSeed(unsigned int seed);
+  unsigned int GetWaveSeed();
+  void SetPlaneWaveDirection(double x, double y, double z);
+  void SetPlaneWaveDirection(const double direction[3]);
+  double* GetPlaneWaveDirection() VTK_SIZEHINT(3);
+  void SetPlaneWavePhase(double phase);
+  double GetPlaneWavePhase();
   ///@}
 
   /**

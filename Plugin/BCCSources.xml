@@ -102,12 +102,17 @@
           <Entry value="3" text="Gaussian Blobs" />
           <Entry value="4" text="Linear" />
           <Entry value="5" text="Quadratic" />
+          <Entry value="6" text="Isotropic Waves" />
+          <Entry value="7" text="Plane Wave" />
         </EnumerationDomain>
         <Documentation>
           The analytic field: the Marschner-Lobb test signal, the signed
           distance to a sphere, a radial chirp cos(c^2 r^2), a sum of
-          Gaussian blobs, or a linear or quadratic polynomial (fields that
-          linear and quadratic reconstructions must reproduce exactly).
+          Gaussian blobs, a linear or quadratic polynomial (fields that
+          linear and quadratic reconstructions must reproduce exactly), an
+          isotropic band-limited field (plane waves of one wave number in
+          directions spread evenly over the sphere, random phases) or a
+          single plane wave.
         </Documentation>
       </IntVectorProperty>
 
@@ -208,6 +213,94 @@
                                    value="3" />
         </Hints>
       </IntVectorProperty>
+
+      <DoubleVectorProperty name="WaveNumber"
+                            command="SetWaveNumber"
+                            number_of_elements="1"
+                            default_values="20">
+        <Documentation>
+          The wave number |k| (radians per unit length) of the isotropic
+          waves and of the plane wave; |k| h = 0.635 for the default 20 on a
+          64^3 Cartesian grid of [-1,1]^3.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="CompositeDecorator">
+            <Expression type="or">
+              <PropertyWidgetDecorator type="GenericDecorator"
+                                       mode="visibility"
+                                       property="FieldType"
+                                       value="6" />
+              <PropertyWidgetDecorator type="GenericDecorator"
+                                       mode="visibility"
+                                       property="FieldType"
+                                       value="7" />
+            </Expression>
+          </PropertyWidgetDecorator>
+        </Hints>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="NumberOfWaveDirections"
+                         command="SetNumberOfWaveDirections"
+                         number_of_elements="1"
+                         default_values="300">
+        <IntRangeDomain name="range" min="1" max="100000" />
+        <Documentation>
+          Number of plane waves of the isotropic field (their directions
+          are the points of a Fibonacci sphere).
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator"
+                                   mode="visibility"
+                                   property="FieldType"
+                                   value="6" />
+        </Hints>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="WaveSeed"
+                         command="SetWaveSeed"
+                         number_of_elements="1"
+                         default_values="1">
+        <Documentation>
+          Seed of the pseudo-random phases of the isotropic waves (the same
+          seed gives the same field).
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator"
+                                   mode="visibility"
+                                   property="FieldType"
+                                   value="6" />
+        </Hints>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="PlaneWaveDirection"
+                            command="SetPlaneWaveDirection"
+                            number_of_elements="3"
+                            default_values="1 0 0">
+        <Documentation>
+          Direction of the plane wave (normalised; must not be zero).
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator"
+                                   mode="visibility"
+                                   property="FieldType"
+                                   value="7" />
+        </Hints>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="PlaneWavePhase"
+                            command="SetPlaneWavePhase"
+                            number_of_elements="1"
+                            default_values="0">
+        <Documentation>
+          Phase of the plane wave (radians).
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator"
+                                   mode="visibility"
+                                   property="FieldType"
+                                   value="7" />
+        </Hints>
+      </DoubleVectorProperty>
 
       <IntVectorProperty name="OutputScalarType"
                          command="SetOutputScalarType"
