@@ -10,6 +10,7 @@ Subcommands::
     projected                 projected tetrahedra: BCC vs stock VTK, CC and ray casting
     gpu                       GPU ray casting: BCC schemes vs stock VTK on CC
     slicing                   texture slicing: BCC vs CC and the GPU ray casters
+    isotropic                 isotropic band-limited fields: BCC and CC frontiers, theory
 
 Exit status: 0 on success, 2 for usage errors (bad options, unknown
 extension, a lattice the output format cannot hold), 1 for failures (missing
@@ -45,7 +46,11 @@ FIELDS = {"marschner-lobb": vtkBCCAnalyticField.MARSCHNER_LOBB,
           "chirp": vtkBCCAnalyticField.RADIAL_CHIRP,
           "blobs": vtkBCCAnalyticField.GAUSSIAN_BLOBS,
           "linear": vtkBCCAnalyticField.LINEAR,
-          "quadratic": vtkBCCAnalyticField.QUADRATIC}
+          "quadratic": vtkBCCAnalyticField.QUADRATIC,
+          "isotropic-waves": vtkBCCAnalyticField.ISOTROPIC_WAVES,
+          "plane-wave": vtkBCCAnalyticField.PLANE_WAVE}
+#: the fields with a wave number (--wave-number, --kh)
+WAVE_FIELDS = ("isotropic-waves", "plane-wave")
 #: --method choices per direction -> the resampler's Method value
 CC_TO_BCC_METHODS = {"trilinear": vtkBCCResampleFromCartesian.TRILINEAR,
                      "bspline": vtkBCCResampleFromCartesian.CUBIC_BSPLINE}
@@ -390,7 +395,22 @@ def build_parser():
     make.add_argument("--alpha", type=float, help="Marschner-Lobb alpha (default 0.25)")
     make.add_argument("--chirp-c", type=float, metavar="C", help="chirp c in cos(c^2 r^2)")
     make.add_argument("--radius", type=_positive_float, help="sphere radius (default 0.75)")
-    make.add_argument("--seed", type=int, help="blob seed (default 1)")
+    make.add_argument("--seed", type=int,
+                      help="seed of the blobs or of the isotropic waves' phases (default 1)")
+    wave = make.add_mutually_exclusive_group()
+    wave.add_argument("--wave-number", type=_positive_float, metavar="K",
+                      help="isotropic-waves / plane-wave: |k| in radians per unit length "
+                           "(default 20)")
+    wave.add_argument("--kh", type=_positive_float, metavar="KH",
+                      help="isotropic-waves / plane-wave: |k| h, h the spacing of a Cartesian grid "
+                           "of the output's sample density (the cube root of the volume per "
+                           "sample: h for CC, T / 2^(1/3) for a BCC lattice of cube edge T)")
+    make.add_argument("--directions", type=_positive_int, metavar="N",
+                      help="isotropic-waves: number of wave directions (Fibonacci sphere; "
+                           "default 300)")
+    make.add_argument("--direction", nargs=3, type=float, metavar=("X", "Y", "Z"),
+                      help="plane-wave: direction of the wave vector (default 1 0 0)")
+    make.add_argument("--phase", type=float, help="plane-wave: phase in radians (default 0)")
     make.add_argument("--type", choices=("float", "double"), default="float",
                       help="scalar type (default float)")
     _add_raw_output_options(make)
@@ -523,6 +543,9 @@ def build_parser():
     report.add_argument("--no-gpu", action="store_true",
                         help="skip the GPU ray-casting benchmark (the full report runs it when an "
                              "X display is available; --quick always skips it)")
+    report.add_argument("--no-isotropic", action="store_true",
+                        help="skip the isotropic band-limited fields (see 'isotropic'; --quick "
+                             "runs its quick variant)")
     report.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
     report.set_defaults(func=command_report)
 
@@ -643,6 +666,39 @@ def build_parser():
     slicing.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
     slicing.set_defaults(func=command_slicing)
 
+    isotropic = sub.add_parser(
+        "isotropic", help="isotropic band-limited fields: BCC and CC frontiers and theory",
+        description="Every scheme variant (one per scheme and prefilter) on sums of plane waves "
+                    "with directions spread evenly over the sphere (random phases) at several "
+                    "|k| h, on CC, BCC of equal sample count and BCC of 0.707x the count: RMS "
+                    "error, single-threaded time per point (variants interleaved), the frontier "
+                    "table, the predicted errors of Blu and Unser's exact Fourier error kernel, "
+                    "and the error per direction of single plane waves. Writes isotropic.md, "
+                    "isotropic.json, isotropic_speed_vs_error.png and isotropic_directions.png "
+                    "and prints the tables.",
+        epilog="Example: %s isotropic --quick --out isotropic-quick" % PROG)
+    isotropic.add_argument("--out", default="isotropic-output",
+                           help="output folder (default ./isotropic-output)")
+    isotropic.add_argument("--quick", action="store_true",
+                           help="CC 32^3, |k|h 0.6 1.0 1.4, 2 10^4 points, 16 plane waves")
+    isotropic.add_argument("--kh", nargs="+", type=_positive_float, metavar="KH",
+                           help="|k| h values (default 0.6 0.8 1.0 1.2 1.4)")
+    isotropic.add_argument("--points", type=_positive_int, metavar="N",
+                           help="random points (default 2 10^5; --quick 2 10^4)")
+    isotropic.add_argument("--directions", type=_positive_int, metavar="N",
+                           help="wave directions of the isotropic field (default 300)")
+    isotropic.add_argument("--plane-waves", type=_positive_int, metavar="N",
+                           help="directions of the error per direction (default 48; --quick 16)")
+    isotropic.add_argument("--rounds", type=_positive_int, metavar="N",
+                           help="interleaved timing rounds, the median is kept (default 5; "
+                                "--quick 3)")
+    isotropic.add_argument("--schemes", nargs="+", metavar="S",
+                           help="scheme names (default every scheme; each prefilter of a scheme "
+                                "is its own variant)")
+    isotropic.add_argument("--seed", type=int, help="random seed of the points (default 2010)")
+    isotropic.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
+    isotropic.set_defaults(func=command_isotropic)
+
     from . import fuzz as bccfuzz
 
     bccfuzz.add_parser(sub).set_defaults(func=bccfuzz.command_fuzz)
@@ -752,6 +808,8 @@ def command_make(args):
         source.SetSphereRadius(args.radius)
     if args.seed is not None:
         source.SetBlobSeed(args.seed)
+        source.SetWaveSeed(args.seed)
+    _set_wave_options(args, source)
     progress = _progress(args)
     progress.observe(source, "sampling")
     try:
@@ -762,6 +820,35 @@ def command_make(args):
         progress.finish()
     _say(args, "wrote %s: %s, %s" % (args.output, _summary(data), args.field))
     return EXIT_OK
+
+
+def _set_wave_options(args, source):
+    """The wave options of ``make`` (refused for fields without waves)."""
+    given = [name for name in ("wave_number", "kh", "directions", "direction", "phase")
+             if getattr(args, name) is not None]
+    if given and args.field not in WAVE_FIELDS:
+        raise UsageError("--%s applies to the fields %s, not %s" % (
+            given[0].replace("_", "-"), " and ".join(WAVE_FIELDS), args.field))
+    for name, field in (("directions", "isotropic-waves"), ("direction", "plane-wave"),
+                        ("phase", "plane-wave")):
+        if getattr(args, name) is not None and args.field != field:
+            raise UsageError("--%s applies to the field %s only" % (name, field))
+    if args.direction is not None:
+        if not all(math.isfinite(c) for c in args.direction) or not any(args.direction):
+            raise UsageError("--direction must be finite and non-zero")
+        source.SetPlaneWaveDirection(*args.direction)
+    if args.phase is not None:
+        source.SetPlaneWavePhase(args.phase)
+    if args.directions is not None:
+        source.SetNumberOfWaveDirections(args.directions)
+    if args.wave_number is not None:
+        source.SetWaveNumber(args.wave_number)
+    if args.kh is not None:
+        from vtkmodules.vtkCommonDataModel import vtkDataObject
+
+        bccio.run_algorithm(source, "cannot place the lattice", information_only=True)
+        sx, sy, sz = source.GetOutputInformation(0).Get(vtkDataObject.SPACING())
+        source.SetWaveNumber(args.kh / (sx * sy * sz) ** (1.0 / 3.0))
 
 
 def _plan_conversion(args, lattice):
@@ -978,6 +1065,8 @@ def command_report(args):
         settings.gpu = False
     if args.no_slicing:
         settings.slicing = False
+    if args.no_isotropic:
+        settings.isotropic = False
     command = " ".join([PROG] + [shlex.quote(a) for a in args.argv])
     log = (lambda *_: None) if args.quiet else (lambda text="": print(text, flush=True))
     from .benchmarks import report as bccfull
@@ -1024,6 +1113,29 @@ def _run_display_benchmark(module, settings, args):
     log = (lambda *_: None) if args.quiet else (lambda text="": print(text, flush=True))
     try:
         module.run(settings, args.out, log=log, command=command)
+    except bccharness.BenchmarkError as error:
+        raise UsageError(str(error)) from None
+    return EXIT_OK
+
+
+def command_isotropic(args):
+    from .benchmarks import isotropic as bccisotropic
+
+    settings = (bccisotropic.Settings.quick_settings() if args.quick
+                else bccisotropic.Settings())
+    for option, attribute in (("points", "points"), ("directions", "wave_directions"),
+                              ("plane_waves", "plane_wave_directions"), ("rounds", "rounds"),
+                              ("seed", "seed")):
+        if getattr(args, option) is not None:
+            setattr(settings, attribute, getattr(args, option))
+    if args.kh:
+        settings.kh = tuple(args.kh)
+    if args.schemes:
+        settings.schemes = tuple(args.schemes)
+    command = " ".join([PROG] + [shlex.quote(a) for a in args.argv])
+    log = (lambda *_: None) if args.quiet else (lambda text="": print(text, flush=True))
+    try:
+        bccisotropic.run(settings, args.out, log=log, command=command)
     except bccharness.BenchmarkError as error:
         raise UsageError(str(error)) from None
     return EXIT_OK
