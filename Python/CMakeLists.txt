@@ -10,6 +10,7 @@ set(bcc_python_files
   benchmarks/__init__.py
   benchmarks/gpu_ray_cast.py
   benchmarks/harness.py
+  benchmarks/isotropic.py
   benchmarks/projected.py
   benchmarks/reconstruction.py
   benchmarks/report.py

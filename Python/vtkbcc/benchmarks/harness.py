@@ -48,7 +48,11 @@ Fields and schemes
     ``data_volumes(data_dir, filename, shrink=1)``: a Testing/Data file on CC and
     resampled to BCC;
     ``canonical_scheme(name)`` (the factory's name of a scheme or of one of its
-    aliases); ``new_interpolator(name, volume, view_direction=OBLIQUE_VIEW)``.
+    aliases); ``new_interpolator(name, volume, view_direction=OBLIQUE_VIEW, prefilter=None)``;
+    ``scheme_variants()``: the scheme list of a benchmark, one ``SchemeVariant`` per scheme
+    and value of its ``Prefilter`` option (a scheme with a ``SetPrefilter(int)``,
+    ``GetPrefilter()`` and ``GetPrefilterAsString()`` is one row per accepted value, so new
+    schemes and new prefilters appear with no change to a benchmark).
 
 Adding a benchmark
 ------------------
@@ -66,6 +70,7 @@ reconstruction.Settings that switches it on, whether it needs an X display) and 
 ``--no-<name>`` option to the report command. Import what you need from this module
 (public names only), never from another benchmark module.
 """
+import dataclasses
 import json
 import math
 import os
@@ -405,9 +410,11 @@ def render_to_image(mapper, camera, size, prop, dtype=float):
 
 # ----------------------------------------------------------------------------
 # Fields and schemes
-def sample_field(field_type, lattice, dims):
+def sample_field(field_type, lattice, dims, **parameters):
     """(volume, vtkBCCAnalyticField) of the field ``field_type`` (vtkBCCAnalyticField::FieldTypes)
-    sampled in double precision on ``lattice`` ("bcc" or "cc") of ``dims`` filling [-1, 1]^3."""
+    sampled in double precision on ``lattice`` ("bcc" or "cc") of ``dims`` filling [-1, 1]^3.
+    ``parameters``: field properties by name, e.g. ``WaveNumber=20.0`` calls
+    ``SetWaveNumber(20.0)`` on the field."""
     from vtkmodules.util.vtkConstants import VTK_DOUBLE
 
     from .. import io as bccio
@@ -415,6 +422,12 @@ def sample_field(field_type, lattice, dims):
 
     source = vtkBCCAnalyticSource()
     source.SetFieldType(field_type)
+    for name, value in parameters.items():
+        setter = getattr(source.GetField(), "Set" + name)
+        if isinstance(value, (tuple, list)):
+            setter(*value)
+        else:
+            setter(value)
     if lattice == "bcc":
         source.SetLatticeToBCC()
     else:
@@ -464,9 +477,10 @@ def canonical_scheme(name):
     return factory.GetSchemeName(number) if number >= 0 else name
 
 
-def new_interpolator(name, volume, view_direction=OBLIQUE_VIEW):
-    """The factory's scheme ``name`` initialised on ``volume``; BenchmarkError for an unknown
-    scheme, VTKError (with VTK's reason) when the scheme refuses the volume."""
+def new_interpolator(name, volume, view_direction=OBLIQUE_VIEW, prefilter=None):
+    """The factory's scheme ``name`` initialised on ``volume`` (with ``prefilter``, a value of
+    its SetPrefilter(), when not None); BenchmarkError for an unknown scheme, VTKError (with
+    VTK's reason) when the scheme refuses the volume or the prefilter."""
     from .. import io as bccio
     from ..vtkBCCFilters import vtkBCCInterpolatorFactory
 
@@ -474,9 +488,88 @@ def new_interpolator(name, volume, view_direction=OBLIQUE_VIEW):
     if interpolator is None:
         raise BenchmarkError("vtkBCCInterpolatorFactory has no scheme %r" % name)
     interpolator.SetViewDirection(*view_direction)
+    if prefilter is not None:
+        with bccio.capture_vtk_errors(interpolator) as errors:
+            interpolator.SetPrefilter(prefilter)
+        if errors or interpolator.GetPrefilter() != prefilter:
+            raise bccio.VTKError("%s refuses prefilter %r: %s"
+                                 % (name, prefilter, "; ".join(errors) or "no reason given"))
     with bccio.capture_vtk_errors(interpolator) as errors:
         ready = interpolator.Initialize(volume)
     if not ready:
         raise bccio.VTKError("%s refuses the volume: %s"
                              % (name, "; ".join(errors) or "no reason given"))
     return interpolator
+
+
+@dataclasses.dataclass(frozen=True)
+class SchemeVariant:
+    """One row of a benchmark's scheme list: a factory scheme, with one value of its
+    ``Prefilter`` option when it has one (``prefilter`` None: the scheme has no such option).
+    ``label``: the scheme's name, followed by ``:`` and the prefilter's name in lower case
+    with hyphens ("quintic-box-spline:quasi-interpolation") for a scheme with the option;
+    ``default``: whether this is the scheme's default configuration."""
+    scheme: str
+    is_bcc: bool
+    prefilter: int = None
+    prefilter_name: str = None
+    default: bool = True
+
+    @property
+    def label(self):
+        return self.scheme if self.prefilter is None else "%s:%s" % (self.scheme,
+                                                                     self.prefilter_name)
+
+    def new_interpolator(self, volume, view_direction=OBLIQUE_VIEW):
+        """This variant initialised on ``volume`` (see new_interpolator)."""
+        return new_interpolator(self.scheme, volume, view_direction, self.prefilter)
+
+
+#: the prefilter values probed on every scheme with a SetPrefilter() (an enum of the scheme's
+#: class; values it refuses are skipped)
+PREFILTER_PROBE = range(16)
+
+
+def _kebab(name):
+    """"QuasiInterpolation" -> "quasi-interpolation"."""
+    out = []
+    for n, c in enumerate(name):
+        if c.isupper() and n > 0 and not name[n - 1].isupper():
+            out.append("-")
+        out.append(c.lower())
+    return "".join(out).replace("_", "-").replace(" ", "-")
+
+
+def scheme_variants():
+    """Every SchemeVariant this build makes: each scheme of vtkBCCInterpolatorFactory, in the
+    factory's order, once per prefilter its class accepts when it has the option (a
+    ``SetPrefilter(int)`` with ``GetPrefilter()`` and ``GetPrefilterAsString()``; the default
+    first), else once. Schemes added to the factory or prefilters added to a scheme's enum
+    appear here with no change to any benchmark."""
+    from .. import io as bccio
+    from ..vtkBCCFilters import vtkBCCInterpolatorFactory as factory
+
+    variants = []
+    with bccio.capture_vtk_errors():
+        for number in range(factory.GetNumberOfSchemes()):
+            name = factory.GetSchemeName(number)
+            probe = factory.NewByName(name)  # (the Python wrapping has no New(int))
+            if probe is None:
+                continue
+            is_bcc = bool(factory.IsBCCScheme(number))
+            if not all(hasattr(probe, m) for m in ("SetPrefilter", "GetPrefilter",
+                                                    "GetPrefilterAsString")):
+                variants.append(SchemeVariant(name, is_bcc))
+                continue
+            default = probe.GetPrefilter()
+            accepted = []
+            for value in PREFILTER_PROBE:
+                candidate = factory.NewByName(name)
+                with bccio.capture_vtk_errors(candidate) as errors:
+                    candidate.SetPrefilter(value)
+                if not errors and candidate.GetPrefilter() == value:
+                    accepted.append((value, _kebab(candidate.GetPrefilterAsString())))
+            accepted.sort(key=lambda entry: entry[0] != default)
+            variants += [SchemeVariant(name, is_bcc, value, label, value == default)
+                         for value, label in accepted]
+    return variants

@@ -160,6 +160,7 @@ class Settings:
                                      # benchmark (vtkbcc.benchmarks.report.run only)
     gpu: bool = True                 # ... and the GPU ray-casting benchmark
     slicing: bool = True             # ... and the texture-slicing benchmark
+    isotropic: bool = True           # ... and the isotropic band-limited fields (also --quick)
     quick: bool = False
 
     @classmethod
@@ -178,15 +179,9 @@ class ReportError(harness.BenchmarkError):
 # ----------------------------------------------------------------------------
 # VTK helpers
 def available_schemes():
-    """[(scheme name, is BCC)] of every scheme vtkBCCInterpolatorFactory makes in this build."""
-    factory = vtkBCCInterpolatorFactory
-    result = []
-    with bccio.capture_vtk_errors():
-        for number in range(factory.GetNumberOfSchemes()):
-            name = factory.GetSchemeName(number)
-            if factory.NewByName(name) is not None:  # (the Python wrapping has no New(int))
-                result.append((name, bool(factory.IsBCCScheme(number))))
-    return result
+    """[(scheme name, is BCC)] of every scheme vtkBCCInterpolatorFactory makes in this build
+    (each in its default configuration)."""
+    return [(v.scheme, v.is_bcc) for v in harness.scheme_variants() if v.default]
 
 
 def sample_field(field_key, lattice, dims):

@@ -1,14 +1,20 @@
 """The full benchmark report (``python3 -m vtkbcc report``): the reconstruction schemes
 (vtkbcc.benchmarks.reconstruction) and, unless told otherwise, the benchmarks of
 ``COMPOSED`` (the projected tetrahedra, vtkbcc.benchmarks.projected, and GPU ray
-casting, vtkbcc.benchmarks.gpu_ray_cast, and texture slicing, vtkbcc.benchmarks.slicing), each
-writing its own files into the same folder and a summary section into report.md.
+casting, vtkbcc.benchmarks.gpu_ray_cast, texture slicing, vtkbcc.benchmarks.slicing, and the
+isotropic band-limited fields, vtkbcc.benchmarks.isotropic), each writing its own files into the
+same folder and a summary section into report.md.
 
 A composed benchmark is a module with the harness's benchmark interface (see
 vtkbcc.benchmarks.harness) and an entry of ``COMPOSED``: (module, the attribute
-of the reconstruction Settings that switches it on, whether it needs an X display).
+of the reconstruction Settings that switches it on, whether it needs an X display). A quick
+report runs the quick settings of the composed benchmarks it enables (only the isotropic fields
+are on in --quick); the schemes chosen for the report restrict a composed benchmark whose
+``schemes`` setting names the factory's schemes (``FACTORY_SCHEMES = True``) too.
 """
-from . import gpu_ray_cast, harness, projected, reconstruction, slicing
+import dataclasses
+
+from . import gpu_ray_cast, harness, isotropic, projected, reconstruction, slicing
 from .reconstruction import Results, Settings
 
 __all__ = ["COMPOSED", "Results", "Settings", "estimate_seconds", "run", "run_composed",
@@ -19,6 +25,7 @@ COMPOSED = (
     (projected, "projected", True),
     (gpu_ray_cast, "gpu", True),
     (slicing, "slicing", True),
+    (isotropic, "isotropic", False),
 )
 
 
@@ -27,11 +34,27 @@ def _enabled(settings):
             if getattr(settings, flag) and (harness.have_display() or not display)]
 
 
+def composed_settings(module, settings):
+    """The Settings of the composed benchmark ``module`` for the report ``settings``: its quick
+    settings for a quick report, the data folder and the chosen schemes (those of the factory)
+    where it has such settings."""
+    fields = {f.name for f in dataclasses.fields(module.Settings)}
+    changes = {}
+    if "data_dir" in fields:
+        changes["data_dir"] = settings.data_dir
+    schemes = tuple(n for n in settings.schemes if n != reconstruction.VTK_REFERENCE)
+    if getattr(module, "FACTORY_SCHEMES", False) and schemes:
+        changes["schemes"] = schemes
+    if settings.quick:
+        return module.Settings.quick_settings(**changes)
+    return module.Settings(**changes)
+
+
 def estimate_seconds(settings):
     """Estimated seconds of run(settings) on the reference machine."""
     total = reconstruction.estimate_seconds(settings, extras=True)
     for module, _ in _enabled(settings):
-        total += module.estimate_seconds(module.Settings(data_dir=settings.data_dir))
+        total += module.estimate_seconds(composed_settings(module, settings))
     return total
 
 
@@ -47,10 +70,12 @@ def run_composed(module, flag, needs_display, settings, results, out, log=print)
                              "xvfb-run -a, or pass --no-%s)"
                              % (module.SUMMARY_TITLE.lower().replace(" ", "-"), name))
         return []
-    command = "python3 -m vtkbcc %s --out %s%s" % (
-        name, out, " --data %s" % settings.data_dir if settings.data_dir else "")
+    has_data = "data_dir" in {f.name for f in dataclasses.fields(module.Settings)}
+    command = "python3 -m vtkbcc %s%s --out %s%s" % (
+        name, " --quick" if settings.quick else "", out,
+        " --data %s" % settings.data_dir if settings.data_dir and has_data else "")
     log("%s (%s):" % (module.SUMMARY_TITLE.lower(), "python3 -m vtkbcc %s" % name))
-    measured = module.measure(module.Settings(data_dir=settings.data_dir), log=log)
+    measured = module.measure(composed_settings(module, settings), log=log)
     written = module.write_report(measured, out, command=command)
     results.summaries.append((module.SUMMARY_TITLE, module.SUMMARY_TEXT,
                               module.summary_rows(measured)))
@@ -69,7 +94,7 @@ def run(settings, out, log=print, command=None):
         reconstruction.estimate_seconds(settings, extras=True))]
     for module, _ in _enabled(settings):
         parts.append("%s %s" % (module.SUMMARY_TITLE.lower(), harness.format_duration(
-            module.estimate_seconds(module.Settings(data_dir=settings.data_dir)))))
+            module.estimate_seconds(composed_settings(module, settings)))))
     log("full report: estimated %s in all (%s)" % (
         harness.format_duration(estimate_seconds(settings)), ", ".join(parts)))
     results = reconstruction.measure_all(settings, log)
