@@ -98,9 +98,9 @@ PLANE_WAVE = 7
 #: seconds on the reference machine (2 shared cores): per 10^6 points and volume of 10^6
 #: samples, sampling 300 waves, the truth, one variant's set-up and evaluation, one timing;
 #: the set-up of a step
-COST_SAMPLE = 6.0
+COST_SAMPLE = 3.0
 COST_TRUTH = 4.0
-COST_VARIANT = 2.0
+COST_VARIANT = 1.0
 COST_TIMING = 1.0
 COST_STEP = 0.05
 
@@ -772,34 +772,52 @@ def theory_table(results):
                                 VOLUME_LABELS[key]]
                                + ["%.3f" % (b / c) for b, c in zip(box[(prefilter, key)],
                                                                   cc[prefilter])])
-        ratio_lines.append(["quintic box spline %s / cubic B-spline interpolating" % prefilter,
-                            VOLUME_LABELS["bcc-0.707"]]
-                           + ["%.3f" % (b / c) for b, c in zip(box[(prefilter, "bcc-0.707")],
-                                                              cc["interpolating"])])
-    measured = _measured_ratios(results)
+        if prefilter != "interpolating":
+            ratio_lines.append(["quintic box spline %s / cubic B-spline interpolating"
+                                % prefilter, VOLUME_LABELS["bcc-0.707"]]
+                               + ["%.3f" % (b / c) for b, c in zip(box[(prefilter, "bcc-0.707")],
+                                                                  cc["interpolating"])])
     text.append(markdown_table(["predicted ratio (theory)", "BCC lattice"]
                                + ["|k|h %.2f" % kh for kh in s.kh], ratio_lines))
+    measured = measured_ratio_rows(results)
     if measured:
-        text += ["", "Measured ratios (same pairs, the suite's schemes on this run's lattices):",
-                 "", markdown_table(["measured ratio", "BCC volume"]
-                                    + ["|k|h %.2f" % kh for kh in s.kh], measured)]
+        text += ["", "Predicted beside measured, on this run's lattices: every BCC variant the "
+                 "theory covers against the CC variant of the same prefilter, and against the "
+                 "interpolating CC cubic B-spline (predicted / measured).", "",
+                 markdown_table(["BCC variant / CC variant", "BCC volume"]
+                                + ["|k|h %.2f" % kh for kh in s.kh], measured)]
     return "\n".join(text)
 
 
-def _measured_ratios(results):
+def measured_ratio_rows(results):
+    """[[pair, BCC volume, "predicted / measured" per |k| h]] of the BCC variants with a theory
+    against the CC variants with a theory of the same prefilter, and against the reference."""
     s = results.settings
     reference = _reference_label(results)
+    theories = [(v, theory_of(v)) for v in results.variants]
+    theories = [(v, t) for v, t in theories if t is not None]
+    dims = {key: (lattice, d) for key, lattice, d in s.lattices.volumes()}
     lines = []
-    for v in results.variants:
-        theory = theory_of(v)
-        if theory is None or theory[0].key != "quintic-box-spline" or reference is None:
+    for b, (b_kernel, b_prefilter) in theories:
+        if not b.is_bcc:
             continue
-        for key in ("bcc", "bcc-0.707"):
-            ratios = []
-            for kh in s.kh:
-                b, c = results.rms.get((kh, key, v.label)), results.rms.get((kh, "cc", reference))
-                ratios.append("%.3f" % (b / c) if b and c else "-")
-            lines.append(["%s / %s" % (v.label, reference), VOLUME_LABELS[key]] + ratios)
+        for c, (c_kernel, c_prefilter) in theories:
+            if c.is_bcc or (c_prefilter != b_prefilter and c.label != reference):
+                continue
+            for key in ("bcc", "bcc-0.707"):
+                cells = []
+                for kh in s.kh:
+                    k = kh / s.lattices.h
+                    predicted = (predicted_isotropic_rms(b_kernel, b_prefilter, k,
+                                                         _spacing(*dims[key]), s.wave_directions)
+                                 / predicted_isotropic_rms(c_kernel, c_prefilter, k,
+                                                           _spacing(*dims["cc"]),
+                                                           s.wave_directions))
+                    mb, mc = results.rms.get((kh, key, b.label)), results.rms.get((kh, "cc",
+                                                                                   c.label))
+                    cells.append("%.3f / %s" % (predicted, "%.3f" % (mb / mc) if mb and mc
+                                                else "-"))
+                lines.append(["%s / %s" % (b.label, c.label), VOLUME_LABELS[key]] + cells)
     return lines
 
 
@@ -922,7 +940,6 @@ def direction_plot(results, path):
     plt = harness.pyplot()
     fig, ax = plt.subplots(figsize=(7.5, 5), constrained_layout=True)
     angles = angle_to_nearest_axis(results.directions)
-    order = np.argsort(angles)
     L = DIRECTION_LATTICES
     colours = plt.cm.tab10.colors
     for n, v in enumerate(results.direction_variants):
@@ -935,11 +952,12 @@ def direction_plot(results, path):
             spacing = _spacing("bcc" if v.is_bcc else "cc", L.bcc_equal if v.is_bcc else L.cc)
             predicted = predicted_plane_wave_rms(theory[0], theory[1], DIRECTION_KH / L.h,
                                                  spacing, results.directions)
-            ax.plot(angles[order], predicted[order], color=colours[n % 10], linewidth=0.8)
+            ax.scatter(angles, predicted, marker="x", s=22, linewidths=0.8,
+                       color=colours[n % 10])
     ax.set_yscale("log")
     ax.set_xlabel("angle between the wave vector and the nearest axis (degrees)")
     ax.set_ylabel("RMS error (wave RMS 0.707)")
-    ax.set_title("Error per direction, plane waves |k|h = %.2f (lines: theory)" % DIRECTION_KH)
+    ax.set_title("Error per direction, plane waves |k|h = %.2f (x: theory)" % DIRECTION_KH)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=7)
     fig.savefig(path, dpi=110)
