@@ -500,9 +500,11 @@ def build_parser():
                     "thread and on all, PSNR of ray-cast images against the analytic field, "
                     "and ray-casting times beside the thesis's Table 7.2. Writes report.md, "
                     "results.json, speed_vs_error.png and images.png and prints the tables. "
-                    "The full report also runs the projected-tetrahedra benchmark (see "
-                    "'projected') when an X display is available: about 15 minutes on 2 shared "
-                    "cores, --quick about 30 seconds; it prints its estimate first, then every "
+                    "The full report also runs the projected-tetrahedra, GPU ray-casting and "
+                    "texture-slicing benchmarks (see 'projected', 'gpu', 'slicing') when an X "
+                    "display is available, and the isotropic band-limited fields (see "
+                    "'isotropic'; --quick runs their quick variant): about 25 minutes on 2 shared "
+                    "cores, --quick about 40 seconds; it prints its estimate first, then every "
                     "step with the time left.",
         epilog="Example: %s report --quick --out report-quick" % PROG)
     report.add_argument("--out", default="report-output",

@@ -163,6 +163,19 @@ source.SphereRadius = 0.5
 sphere = servermanager.Fetch(source)
 error = np.max(np.abs(scalars(sphere) - (np.linalg.norm(positions, axis=1) - 0.5)))
 check(error < 1e-6, "FieldType 'Sphere' samples |x| - R (max error %.2g)" % error)
+source.FieldType = "Plane Wave"
+source.WaveNumber = 7.0
+source.PlaneWaveDirection = [0.0, 0.0, 2.0]
+source.PlaneWavePhase = 0.2
+wave = servermanager.Fetch(source)
+error = np.max(np.abs(scalars(wave) - np.cos(7.0 * positions[:, 2] + 0.2)))
+check(error < 1e-6, "FieldType 'Plane Wave' samples cos(k d.x + phi) (max error %.2g)" % error)
+source.FieldType = "Isotropic Waves"
+source.NumberOfWaveDirections = 40
+source.WaveSeed = 3
+waves = scalars(servermanager.Fetch(source))
+check(0.5 < np.sqrt(np.mean(waves ** 2)) < 1.5 and np.all(np.isfinite(waves)),
+      "FieldType 'Isotropic Waves' samples a field of RMS about 1")
 source.FieldType = "Marschner-Lobb"
 
 source.SizeMode = "Sample Budget"

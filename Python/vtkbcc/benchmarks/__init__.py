@@ -14,6 +14,11 @@ reconstruction
 projected
     The projected-tetrahedra mapper against stock VTK, its CC mode and the GPU ray caster
     (``python3 -m vtkbcc projected``).
+isotropic
+    Isotropic band-limited fields (``python3 -m vtkbcc isotropic``): every scheme variant at several
+    |k| h on CC and on BCC of equal and of 0.707x the sample count, single-threaded time per point,
+    the BCC and CC frontiers, exact Fourier error kernels beside the measurements, the error per
+    direction.
 report
     The full report: reconstruction, then the benchmarks of ``report.COMPOSED`` (projected),
     one folder, one report.md with a summary of each.

@@ -517,7 +517,7 @@ def measure(settings, log=print):
     xyz, domain = _points(settings, lattices)
     points = _vtk_points(xyz)
     results = Results(settings, variants, domain)
-    harness.set_threads(1)
+    harness.set_threads(harness.all_threads())  # errors on every core; timings on one
     millions = settings.points / 1e6
     timing_interpolators = {}
     for kh in settings.kh:
@@ -544,7 +544,6 @@ def measure(settings, log=print):
                     timing_interpolators[variant.label] = interpolator
     _time_per_point(settings, results, timing_interpolators, points, progress)
     _measure_directions(settings, results, progress)
-    harness.set_threads(harness.all_threads())
     results.seconds = time.perf_counter() - started
     progress.done()
     return results
@@ -553,6 +552,7 @@ def measure(settings, log=print):
 def _time_per_point(settings, results, interpolators, points, progress):
     """Single-threaded seconds per point of every variant, interleaved round by round."""
     millions = settings.points / 1e6
+    harness.set_threads(1)
     times = {label: [] for label in interpolators}
     for round_number in range(settings.rounds + 1):  # round 0 warms the caches
         progress.step("  timing round %d of %d (1 thread, %d variants interleaved)"
@@ -564,6 +564,7 @@ def _time_per_point(settings, results, interpolators, points, progress):
             if round_number > 0:
                 times[label].append((time.perf_counter() - start) / settings.points)
     results.seconds_per_point = {label: statistics.median(t) for label, t in times.items()}
+    harness.set_threads(harness.all_threads())
 
 
 def _best_variants(results, lattice, count=2):
