@@ -180,10 +180,16 @@ def test_tiny_run_rows_and_theory(tiny):
     results, _, _ = tiny
     labels = [v.label for v in results.variants]
     assert "quintic-box-spline:quasi-interpolation" in labels and "cc-trilinear" in labels
+    # every |k|h and Marschner-Lobb: CC variants on CC, BCC variants on both BCC volumes
+    n_bcc = sum(v.is_bcc for v in results.variants)
+    assert len(results.rms) == (len(results.settings.kh) + 1) * (len(labels) + n_bcc)
     for (kh, key, label), rms in results.rms.items():
         assert math.isfinite(rms) and 0 < rms < 1.0, (key, label)
         variant = [v for v in results.variants if v.label == label][0]
         assert variant.is_bcc == (key != "cc")
+        if kh == iso.MARSCHNER_LOBB_KEY:
+            continue
+        assert results.truth_rms[kh] == pytest.approx(1.0, abs=0.2)
         theory = iso.theory_of(variant)
         if theory is not None:
             lattice, dims = [(l, d) for k, l, d in results.settings.lattices.volumes()

@@ -92,8 +92,11 @@ DOMAIN_MARGIN = 5.0
 DIRECTION_KH = 1.0
 
 #: vtkBCCAnalyticField::FieldTypes (no VTK needed to load this module)
+MARSCHNER_LOBB = 0
 ISOTROPIC_WAVES = 6
 PLANE_WAVE = 7
+#: the key of the Marschner-Lobb column in Results.rms (beside the |k| h values)
+MARSCHNER_LOBB_KEY = "marschner-lobb"
 
 #: seconds on the reference machine (2 shared cores): per 10^6 points and volume of 10^6
 #: samples, sampling 300 waves, the truth, one variant's set-up and evaluation, one timing;
@@ -411,7 +414,9 @@ class Results:
     settings: Settings
     variants: list                                             # harness.SchemeVariant
     domain: tuple
-    rms: dict = dataclass_field(default_factory=dict)          # (kh, volume key, label) -> RMS
+    # (kh or MARSCHNER_LOBB_KEY, volume key, label) -> RMS
+    rms: dict = dataclass_field(default_factory=dict)
+    truth_rms: dict = dataclass_field(default_factory=dict)    # kh -> RMS of the field at the points
     seconds_per_point: dict = dataclass_field(default_factory=dict)  # label -> s (1 thread)
     directions: np.ndarray = None                              # plane-wave unit directions
     direction_rms: dict = dataclass_field(default_factory=dict)  # label -> [RMS per direction]
@@ -460,7 +465,10 @@ def estimate_seconds(settings):
             total += COST_SAMPLE * _samples(dims) / 1e6 * settings.wave_directions / 300.0
             count = sum(1 for v in variants if v.is_bcc == (lattice == "bcc"))
             total += count * (COST_STEP + COST_VARIANT * (millions + _samples(dims) / 1e6))
-    total += settings.rounds * len(variants) * COST_TIMING * millions
+    for _, lattice, dims in volumes:  # Marschner-Lobb
+        count = sum(1 for v in variants if v.is_bcc == (lattice == "bcc"))
+        total += COST_STEP + count * (COST_STEP + COST_VARIANT * (millions + _samples(dims) / 1e6))
+    total += (settings.rounds + 1) * len(variants) * COST_TIMING * millions
     d_volumes = DIRECTION_LATTICES.volumes()[:2]
     per_direction = sum(COST_STEP + 4 * COST_VARIANT * (settings.direction_points
                                                         + _samples(dims)) / 1e6
@@ -533,6 +541,7 @@ def measure(settings, log=print):
                 NumberOfWaveDirections=settings.wave_directions, WaveSeed=settings.wave_seed)
             if truth is None:
                 truth = _truth(analytic, xyz)
+                results.truth_rms[kh] = float(np.sqrt(np.mean(truth ** 2)))
             for variant in variants:
                 if variant.is_bcc != (lattice == "bcc"):
                     continue
@@ -542,11 +551,33 @@ def measure(settings, log=print):
                 results.rms[(kh, key, variant.label)] = _rms(_values(interpolator, points), truth)
                 if key in ("cc", "bcc") and kh == settings.kh[0]:
                     timing_interpolators[variant.label] = interpolator
+    _measure_marschner_lobb(settings, results, xyz, points, progress)
     _time_per_point(settings, results, timing_interpolators, points, progress)
     _measure_directions(settings, results, progress)
     results.seconds = time.perf_counter() - started
     progress.done()
     return results
+
+
+def _measure_marschner_lobb(settings, results, xyz, points, progress):
+    """The same variants, volumes and points on Marschner-Lobb (f_M = 6, alpha = 0.25), for
+    contrast: its energy lies where the Cartesian kernels are weakest."""
+    millions = settings.points / 1e6
+    truth = None
+    for key, lattice, dims in settings.lattices.volumes():
+        progress.step("Marschner-Lobb: sampling %s %s" % (lattice.upper(),
+                                                         "x".join(map(str, dims))),
+                      COST_STEP + (COST_TRUTH * millions / 300.0 if truth is None else 0.0))
+        volume, analytic = harness.sample_field(MARSCHNER_LOBB, lattice, dims)
+        if truth is None:
+            truth = _truth(analytic, xyz)
+        for variant in results.variants:
+            if variant.is_bcc != (lattice == "bcc"):
+                continue
+            progress.step("  %-16s %s" % (VOLUME_LABELS[key], variant.label),
+                          COST_STEP + COST_VARIANT * (millions + _samples(dims) / 1e6))
+            results.rms[(MARSCHNER_LOBB_KEY, key, variant.label)] = _rms(
+                _values(variant.new_interpolator(volume), points), truth)
 
 
 def _time_per_point(settings, results, interpolators, points, progress):
@@ -571,10 +602,10 @@ def _best_variants(results, lattice, count=2):
     """The ``count`` variants of ``lattice`` with the lowest RMS at the middle |k| h."""
     kh = results.settings.kh[len(results.settings.kh) // 2]
     key = "cc" if lattice == "cc" else "bcc"
-    ranked = sorted((results.rms[(kh, key, v.label)], v) for v in results.variants
-                    if v.is_bcc == (lattice == "bcc") and math.isfinite(
-                        results.rms.get((kh, key, v.label), math.nan)))
-    return [v for _, v in ranked[:count]]
+    ranked = sorted((v for v in results.variants if v.is_bcc == (lattice == "bcc")
+                     and math.isfinite(results.rms.get((kh, key, v.label), math.nan))),
+                    key=lambda v: results.rms[(kh, key, v.label)])
+    return ranked[:count]
 
 
 def _measure_directions(settings, results, progress):
@@ -700,7 +731,7 @@ def rms_table(results):
     ref_time = results.seconds_per_point.get(reference)
     header = (["volume", "variant", "ns / point (1 thread)", "time / %s" % (reference or "-")]
               + ["RMS |k|h %.2f" % kh for kh in s.kh]
-              + ["predicted |k|h %.2f" % kh for kh in s.kh])
+              + ["predicted |k|h %.2f" % kh for kh in s.kh] + ["RMS Marschner-Lobb"])
     lines = []
     for key, lattice, dims in s.lattices.volumes():
         for v in results.variants:
@@ -720,7 +751,8 @@ def rms_table(results):
                           _ns(seconds),
                           format_number(seconds / ref_time if seconds and ref_time else None, 3)]
                          + [format_number(results.rms.get((kh, key, v.label))) for kh in s.kh]
-                         + predicted)
+                         + predicted
+                         + [format_number(results.rms.get((MARSCHNER_LOBB_KEY, key, v.label)))])
     return markdown_table(header, lines)
 
 
@@ -865,7 +897,15 @@ def markdown_report(results, command=None):
         "0.707x is taken to be its time at equal count). Predicted: Blu and Unser's exact "
         "error kernel (module docstring) for the kernels whose Fourier transform is known."
         % (s.rounds, "x".join(map(str, L.cc)), "x".join(map(str, L.bcc_equal))), "",
-        "## RMS error and time per point", "", rms_table(results), "",
+        "## RMS error and time per point", "",
+        "RMS errors are absolute (the field's RMS is 1 over all space; at this run's points it is "
+        "%s for |k|h %s). 'predicted': the theory on this run's lattices (the theory averages "
+        "over space, so it does not see the finite domain: the ratios of two schemes are the "
+        "better comparison, see 'Theory'). The last column: Marschner-Lobb (f_M = 6, alpha = "
+        "0.25; range [0, 1]) on the same volumes and points, for contrast." % (
+            ", ".join("%.3f" % results.truth_rms[kh] for kh in s.kh if kh in results.truth_rms),
+            ", ".join("%.2f" % kh for kh in s.kh)), "",
+        rms_table(results), "",
         "## Frontier at equal sample count", "",
         "For every CC variant, the BCC variant of lowest RMS among those with a lower RMS at "
         "no more than %.2fx its time per point ('none': no BCC variant dominates it)."
@@ -975,8 +1015,11 @@ def as_json(results):
         "h": s.lattices.h,
         "domain": list(results.domain),
         "variants": [v.label for v in results.variants],
-        "rms": [{"kh": kh, "volume": key, "variant": label, "rms": value}
+        "rms": [{"field": "marschner-lobb" if kh == MARSCHNER_LOBB_KEY else "isotropic-waves",
+                 "kh": None if kh == MARSCHNER_LOBB_KEY else kh, "volume": key,
+                 "variant": label, "rms": value}
                 for (kh, key, label), value in results.rms.items()],
+        "truth_rms": {str(kh): value for kh, value in results.truth_rms.items()},
         "seconds_per_point": results.seconds_per_point,
         "directions": None if results.directions is None else results.directions.tolist(),
         "direction_rms": results.direction_rms,
