@@ -692,8 +692,7 @@ def build_parser():
     isotropic.add_argument("--plane-waves", type=_positive_int, metavar="N",
                            help="directions of the error per direction (default 48; --quick 16)")
     isotropic.add_argument("--rounds", type=_positive_int, metavar="N",
-                           help="interleaved timing rounds, the median is kept (default 5; "
-                                "--quick 3)")
+                           help="interleaved timing rounds, the median is kept (default 7)")
     isotropic.add_argument("--schemes", nargs="+", metavar="S",
                            help="scheme names (default every scheme; each prefilter of a scheme "
                                 "is its own variant)")

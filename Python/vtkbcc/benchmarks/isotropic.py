@@ -144,7 +144,7 @@ class Settings:
     wave_directions: int = 300
     wave_seed: int = 1
     seed: int = 2010
-    rounds: int = 5                  # interleaved timing rounds (median)
+    rounds: int = 7                  # interleaved timing rounds (median)
     plane_wave_directions: int = 48  # directions of the error per direction (a hemisphere)
     direction_points: int = 20000
     schemes: tuple = ()              # scheme names; empty: every scheme variant of the factory
@@ -153,7 +153,7 @@ class Settings:
     @classmethod
     def quick_settings(cls, **changes):
         """The quick run (report --quick, tests): CC 32^3, three |k| h, 2 10^4 points."""
-        quick = cls(kh=(0.6, 1.0, 1.4), lattices=QUICK_LATTICES, points=20000, rounds=3,
+        quick = cls(kh=(0.6, 1.0, 1.4), lattices=QUICK_LATTICES, points=20000, rounds=7,
                     plane_wave_directions=16, direction_points=5000, quick=True)
         return dataclasses.replace(quick, **changes)
 
