@@ -197,3 +197,21 @@ def test_cli_make(tmp_path, cli):
         status, _, err = cli("make", tmp_path / "bad.vti", "--lattice", "cc", "--dims", "4", "4",
                              "4", *bad)
         assert status == 2 and message in err, err
+
+
+def test_changing_a_wave_parameter_reexecutes_the_source():
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    source = vtkbcc.vtkBCCAnalyticSource()
+    source.SetDimensions(6, 6, 12)
+    source.SetFieldType(FIELD.ISOTROPIC_WAVES)
+    source.SetNumberOfWaveDirections(30)
+    source.Update()
+    first = vtk_to_numpy(source.GetOutput().GetPointData().GetScalars()).copy()
+    for change in (lambda: source.SetWaveSeed(2), lambda: source.SetNumberOfWaveDirections(31),
+                   lambda: source.SetWaveNumber(21.0)):
+        change()
+        source.Update()
+        values = vtk_to_numpy(source.GetOutput().GetPointData().GetScalars())
+        assert not np.allclose(values, first)
+        first = values.copy()

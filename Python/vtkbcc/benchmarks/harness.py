@@ -567,8 +567,12 @@ def scheme_variants():
                 candidate = factory.NewByName(name)
                 with bccio.capture_vtk_errors(candidate) as errors:
                     candidate.SetPrefilter(value)
-                if not errors and candidate.GetPrefilter() == value:
-                    accepted.append((value, _kebab(candidate.GetPrefilterAsString())))
+                label = _kebab(candidate.GetPrefilterAsString() or "")
+                # (a class that takes any value without complaint names the unknown ones
+                # alike: each name counts once)
+                if (not errors and candidate.GetPrefilter() == value and label
+                        and label not in [name for _, name in accepted]):
+                    accepted.append((value, label))
             accepted.sort(key=lambda entry: entry[0] != default)
             variants += [SchemeVariant(name, is_bcc, value, label, value == default)
                          for value, label in accepted]

@@ -130,8 +130,8 @@ class Lattices:
 FULL_LATTICES = Lattices((64, 64, 64), (51, 51, 102), (45, 45, 90))
 #: quick report: 32768 CC samples; 31250 (0.954x, T = 1.265 h) and 21296 (0.650x, T = 1.442 h)
 QUICK_LATTICES = Lattices((32, 32, 32), (25, 25, 50), (22, 22, 44))
-#: the plane waves of the error per direction: 32768 CC vs 31250 BCC samples (equal count)
-DIRECTION_LATTICES = Lattices((32, 32, 32), (25, 25, 50), (22, 22, 44))
+#: the plane waves of the error per direction (equal count: CC and the first BCC lattice)
+DIRECTION_LATTICES = QUICK_LATTICES
 VOLUME_LABELS = {"cc": "CC", "bcc": "BCC equal count", "bcc-0.707": "BCC 0.707x count"}
 
 
@@ -416,7 +416,7 @@ class Results:
     domain: tuple
     # (kh or MARSCHNER_LOBB_KEY, volume key, label) -> RMS
     rms: dict = dataclass_field(default_factory=dict)
-    truth_rms: dict = dataclass_field(default_factory=dict)    # kh -> RMS of the field at the points
+    truth_rms: dict = dataclass_field(default_factory=dict)    # kh -> the field's RMS at the points
     seconds_per_point: dict = dataclass_field(default_factory=dict)  # label -> s (1 thread)
     directions: np.ndarray = None                              # plane-wave unit directions
     direction_rms: dict = dataclass_field(default_factory=dict)  # label -> [RMS per direction]
@@ -648,10 +648,6 @@ def _measure_directions(settings, results, progress):
 
 # ----------------------------------------------------------------------------
 # Tables
-def _spacing(lattice, dims):
-    return harness.lattice_constant(lattice, dims)
-
-
 def points_of(results, kh, key):
     """[Point] of the variants measured on volume ``key`` at ``kh`` (with a time per point)."""
     out = []
@@ -671,7 +667,7 @@ def _reference_label(results):
 
 
 def frontier_rows(results):
-    """[(|k| h, CC label, CC RMS, CC ns, BCC label or None, BCC RMS, BCC ns)] at equal count."""
+    """[(|k| h, CC Point, dominating BCC Point or None)] at equal sample count (dominating())."""
     rows = []
     for kh in results.settings.kh:
         for c, b in dominating(points_of(results, kh, "cc"), points_of(results, kh, "bcc")):
@@ -745,8 +741,8 @@ def rms_table(results):
                     predicted.append("-")
                     continue
                 predicted.append(format_number(predicted_isotropic_rms(
-                    theory[0], theory[1], kh / s.lattices.h, _spacing(lattice, dims),
-                    s.wave_directions), 4))
+                    theory[0], theory[1], kh / s.lattices.h,
+                    harness.lattice_constant(lattice, dims), s.wave_directions), 4))
             lines.append(["%s %s" % (VOLUME_LABELS[key], "x".join(map(str, dims))), v.label,
                           _ns(seconds),
                           format_number(seconds / ref_time if seconds and ref_time else None, 3)]
@@ -841,11 +837,13 @@ def measured_ratio_rows(results):
                 cells = []
                 for kh in s.kh:
                     k = kh / s.lattices.h
-                    predicted = (predicted_isotropic_rms(b_kernel, b_prefilter, k,
-                                                         _spacing(*dims[key]), s.wave_directions)
-                                 / predicted_isotropic_rms(c_kernel, c_prefilter, k,
-                                                           _spacing(*dims["cc"]),
-                                                           s.wave_directions))
+                    predicted = (
+                        predicted_isotropic_rms(b_kernel, b_prefilter, k,
+                                                harness.lattice_constant(*dims[key]),
+                                                s.wave_directions)
+                        / predicted_isotropic_rms(c_kernel, c_prefilter, k,
+                                                  harness.lattice_constant(*dims["cc"]),
+                                                  s.wave_directions))
                     mb, mc = results.rms.get((kh, key, b.label)), results.rms.get((kh, "cc",
                                                                                    c.label))
                     cells.append("%.3f / %s" % (predicted, "%.3f" % (mb / mc) if mb and mc
@@ -879,6 +877,8 @@ def markdown_report(results, command=None):
     text = harness.markdown_heading("Isotropic band-limited fields: the BCC and CC frontiers",
                                     command)
     ratio = lambda dims: _samples(dims) / _samples(L.cc)  # noqa: E731
+    t_equal = harness.lattice_constant("bcc", L.bcc_equal) / L.h
+    t_fewer = harness.lattice_constant("bcc", L.bcc_fewer) / L.h
     text += [
         "Field: vtkBCCAnalyticField ISOTROPIC_WAVES, sqrt(2/N) sum_n cos(k d_n . x + phi_n), "
         "N = %d directions of a Fibonacci sphere, phases from seed %d (RMS 1), |k| = (|k|h) / h "
@@ -887,9 +887,9 @@ def markdown_report(results, command=None):
         "random points in [%.4f, %.4f]^3 (%g coarsest lattice constants from the faces), "
         "seed %d." % (s.wave_directions, s.wave_seed, L.h, "x".join(map(str, L.cc)),
                       "x".join(map(str, L.bcc_equal)), ratio(L.bcc_equal),
-                      _spacing("bcc", L.bcc_equal) / L.h, _spacing("bcc", L.bcc_equal) / L.h,
+                      t_equal, t_equal,
                       "x".join(map(str, L.bcc_fewer)), ratio(L.bcc_fewer),
-                      _spacing("bcc", L.bcc_fewer) / L.h, s.points, results.domain[0],
+                      t_fewer, s.points, results.domain[0],
                       results.domain[1], DOMAIN_MARGIN, s.seed), "",
         "Time per point: values only, one EvaluatePoints() call over all points, one thread "
         "(vtkSMPTools STDThread), every variant once per round in turn, %d rounds after a "
@@ -990,7 +990,8 @@ def direction_plot(results, path):
                    label="%s (%s)" % (v.label, "BCC" if v.is_bcc else "CC"))
         theory = theory_of(v)
         if theory is not None:
-            spacing = _spacing("bcc" if v.is_bcc else "cc", L.bcc_equal if v.is_bcc else L.cc)
+            spacing = (harness.lattice_constant("bcc", L.bcc_equal) if v.is_bcc
+                       else harness.lattice_constant("cc", L.cc))
             predicted = predicted_plane_wave_rms(theory[0], theory[1], DIRECTION_KH / L.h,
                                                  spacing, results.directions)
             ax.scatter(angles, predicted, marker="x", s=22, linewidths=0.8,

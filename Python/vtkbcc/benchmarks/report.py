@@ -36,8 +36,8 @@ def _enabled(settings):
 
 def composed_settings(module, settings):
     """The Settings of the composed benchmark ``module`` for the report ``settings``: its quick
-    settings for a quick report, the data folder and the chosen schemes (those of the factory)
-    where it has such settings."""
+    settings for a quick report, with the report's data folder where it has one and the schemes
+    chosen for the report when its ``schemes`` are the factory's (``FACTORY_SCHEMES``)."""
     fields = {f.name for f in dataclasses.fields(module.Settings)}
     changes = {}
     if "data_dir" in fields:
