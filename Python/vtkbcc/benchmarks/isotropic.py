@@ -10,7 +10,7 @@ d_n of a Fibonacci sphere with seeded random phases (RMS 1), at several |k| h, h
 the Cartesian grid (the BCC lattice of equal sample count has cube edge T = 2^(1/3) h, so
 |k| T = 1.26 |k| h; at 0.707x the count T = sqrt(2) h, design.md).
 
-What it measures, single-threaded, in one run:
+What it measures, in one run (the times on one thread):
 
 - the RMS error of every scheme variant (harness.scheme_variants(): one row per scheme and
   prefilter, so schemes and prefilters added to the factory appear by themselves) at random
@@ -29,8 +29,8 @@ What it measures, single-threaded, in one run:
   CC, with no, quasi-interpolation, interpolation and orthogonal-projection prefilters.
 
 Theory (Blu and Unser, "Quantitative Fourier analysis of approximation techniques: Part I -
-Interpolators and projectors", IEEE Trans. Signal Processing 47(10), 1999, eq. of the error
-kernel): a scheme f ~ sum_m c_m phi(x - x_m) on a lattice {x_m} with coefficients c = q * f(x_m)
+Interpolators and projectors", IEEE Trans. Signal Processing 47(10), 1999: their error kernel,
+the sum of the minimum E_min and the residual term of the prefilter): a scheme f ~ sum_m c_m phi(x - x_m) on a lattice {x_m} with coefficients c = q * f(x_m)
 (a discrete prefilter q, symbol Q(w)) approximates the complex exponential exp(i w . x) with
 the mean square error (over x, or over shifts)
 
@@ -57,7 +57,7 @@ sqrt(mean_n E(k d_n)) and a plane wave's sqrt(E(k d) / 2).
   h^2 term of the cubic B-spline (derived here; not a scheme of the suite yet).
 
 Outputs in the output folder: isotropic.md, isotropic.json, isotropic_speed_vs_error.png (the
-frontiers), isotropic_directions.png (error per direction with the theory's curves).
+frontiers), isotropic_directions.png (error per direction, the theory's prediction marked per direction).
 """
 import dataclasses
 import math
@@ -921,7 +921,7 @@ def markdown_report(results, command=None):
                  "cos(k d . x + phi) (RMS 0.707) for %d directions d of a hemisphere (Fibonacci), "
                  "random phases, on CC %s and BCC %s (equal count), %d points; RMS per bin of "
                  "the angle between d and the nearest axis (isotropic_directions.png plots every "
-                 "direction with the theory's curve)." % (
+                 "direction with the theory's prediction)." % (
                      len(results.directions), "x".join(map(str, DIRECTION_LATTICES.cc)),
                      "x".join(map(str, DIRECTION_LATTICES.bcc_equal)), s.direction_points), "",
                  table, ""]
