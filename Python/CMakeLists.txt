@@ -11,6 +11,7 @@ set(bcc_python_files
   benchmarks/gpu_ray_cast.py
   benchmarks/harness.py
   benchmarks/prefilters.py
+  benchmarks/isotropic.py
   benchmarks/projected.py
   benchmarks/reconstruction.py
   benchmarks/report.py

@@ -17,6 +17,11 @@ projected
 prefilters
     The projection prefilters (``python3 -m vtkbcc prefilters``): their theory on isotropic
     plane waves, the 27-tap FIR fit and the setup time and memory of every prefilter.
+isotropic
+    Isotropic band-limited fields (``python3 -m vtkbcc isotropic``): every scheme variant at several
+    |k| h on CC and on BCC of equal and of 0.707x the sample count, single-threaded time per point,
+    the BCC and CC frontiers, exact Fourier error kernels beside the measurements, the error per
+    direction.
 report
     The full report: reconstruction, then the benchmarks of ``report.COMPOSED`` (projected),
     one folder, one report.md with a summary of each.
