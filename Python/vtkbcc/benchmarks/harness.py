@@ -542,18 +542,21 @@ class SchemeVariant:
     """One row of a benchmark's scheme list: a factory scheme, with one value of its
     ``Prefilter`` option when it has one (``prefilter`` None: the scheme has no such option).
     ``label``: the scheme's name, followed by ``:`` and the prefilter's name in lower case
-    with hyphens ("quintic-box-spline:quasi-interpolation") for a scheme with the option;
+    with hyphens ("quintic-box-spline:quasi-interpolation") for a scheme with more than one
+    variant (``only``: this is the scheme's one variant, labelled by its name alone);
     ``default``: whether this is the scheme's default configuration."""
     scheme: str
     is_bcc: bool
     prefilter: int = None
     prefilter_name: str = None
     default: bool = True
+    only: bool = False
 
     @property
     def label(self):
-        return self.scheme if self.prefilter is None else "%s:%s" % (self.scheme,
-                                                                     self.prefilter_name)
+        if self.prefilter is None or self.only:
+            return self.scheme
+        return "%s:%s" % (self.scheme, self.prefilter_name)
 
     def new_interpolator(self, volume, view_direction=OBLIQUE_VIEW):
         """This variant initialised on ``volume`` (see new_interpolator)."""
@@ -575,16 +578,57 @@ def _kebab(name):
     return "".join(out).replace("_", "-").replace(" ", "-")
 
 
+def _probe_volume(is_bcc):
+    """A small volume of smooth random blobs, to tell reconstructions apart."""
+    from ..vtkBCCFilters import vtkBCCAnalyticField, vtkBCCAnalyticSource
+
+    source = vtkBCCAnalyticSource()
+    if is_bcc:
+        source.SetLatticeToBCC()
+        source.SetDimensions(10, 10, 20)
+    else:
+        source.SetLatticeToCartesian()
+        source.SetDimensions(12, 12, 12)
+    source.SetSizeModeToDimensions()
+    source.SetFieldType(vtkBCCAnalyticField.GAUSSIAN_BLOBS)
+    source.Update()
+    return source.GetOutputDataObject(0)
+
+
+def _reconstructs_alike(first, second, volume):
+    """Whether two interpolators give the same values at points inside ``volume``."""
+    from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints
+
+    points = vtkPoints()
+    points.SetDataTypeToDouble()
+    for n in range(24):  # a fixed spread over the inner half of the box [-1, 1]^3
+        points.InsertNextPoint(0.5 * math.sin(1.7 * n + 0.3), 0.5 * math.sin(2.3 * n + 1.1),
+                               0.5 * math.sin(3.1 * n + 2.0))
+    values = []
+    for interpolator in (first, second):
+        if not interpolator.Initialize(volume):
+            return False
+        out = vtkDoubleArray()
+        interpolator.EvaluatePoints(points, out, None)
+        values.append([out.GetValue(n) for n in range(out.GetNumberOfTuples())])
+    return values[0] == values[1]
+
+
 def scheme_variants():
     """Every SchemeVariant this build makes: each scheme of vtkBCCInterpolatorFactory, in the
     factory's order, once per prefilter its class accepts when it has the option (a
     ``SetPrefilter(int)`` with ``GetPrefilter()`` and ``GetPrefilterAsString()``; the default
-    first), else once. Schemes added to the factory or prefilters added to a scheme's enum
-    appear here with no change to any benchmark."""
+    first), else once. A prefilter is left out where it is no variant: when the factory
+    names that configuration as another scheme (e.g. quintic-box-spline-projection: it is
+    listed under its own name), or when it reconstructs exactly like the scheme's default
+    (a prefilter the scheme's mode does not use, e.g. cc-trilinear's). Schemes added to the
+    factory or prefilters added to a scheme's enum appear here with no change to any
+    benchmark."""
     from .. import io as bccio
     from ..vtkBCCFilters import vtkBCCInterpolatorFactory as factory
 
     variants = []
+    volumes = {}
     with bccio.capture_vtk_errors():
         for number in range(factory.GetNumberOfSchemes()):
             name = factory.GetSchemeName(number)
@@ -605,10 +649,19 @@ def scheme_variants():
                 label = _kebab(candidate.GetPrefilterAsString() or "")
                 # (a class that takes any value without complaint names the unknown ones
                 # alike: each name counts once)
-                if (not errors and candidate.GetPrefilter() == value and label
-                        and label not in [name for _, name in accepted]):
-                    accepted.append((value, label))
+                if (errors or candidate.GetPrefilter() != value or not label
+                        or label in [name for _, name in accepted]):
+                    continue
+                if value != default:
+                    if factory.GetScheme(candidate) != number:
+                        continue  # another factory row is this configuration
+                    if is_bcc not in volumes:
+                        volumes[is_bcc] = _probe_volume(is_bcc)
+                    if _reconstructs_alike(candidate, factory.NewByName(name), volumes[is_bcc]):
+                        continue  # the prefilter does not change this scheme
+                accepted.append((value, label))
             accepted.sort(key=lambda entry: entry[0] != default)
-            variants += [SchemeVariant(name, is_bcc, value, label, value == default)
+            variants += [SchemeVariant(name, is_bcc, value, label, value == default,
+                                       len(accepted) == 1)
                          for value, label in accepted]
     return variants

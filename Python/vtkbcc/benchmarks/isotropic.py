@@ -356,9 +356,14 @@ def predicted_plane_wave_rms(kernel, prefilter, wave_number, spacing, directions
 def theory_of(variant):
     """(TheoryKernel, prefilter) that predicts ``variant`` (a harness.SchemeVariant), or None."""
     kernel = THEORY_BY_KEY.get(variant.scheme)
+    if kernel is None:  # a factory row naming a prefilter variant: <kernel>-projection
+        kernel = next((k for k in THEORY_KERNELS if variant.scheme.startswith(k.key + "-")),
+                      None)
     if kernel is None:
         return None
     name = (variant.prefilter_name or "").lower()
+    if "fir" in name:  # an approximation of the projection: no closed-form kernel
+        return None
     if "projection" in name or "least-squares" in name:
         prefilter = "projection"
     elif "quasi" in name:
