@@ -1,0 +1,326 @@
+// Unit tests of the VTK-free two-sub-lattice tricubic B-spline
+// (Core/bccReconstructionTwoLattice.h), built and run without VTK: the
+// 91-tap stencil against the kernel at every site, the symbol's range and
+// its zero on the Brillouin-zone boundary, the regularised solve (the
+// identity s(x_j) = f_j - lambda c_j at every sample, boundary included;
+// independence of the thread split), linear precision everywhere in the
+// bounds, gradients against finite differences and C2 continuity across
+// the sub-lattice cell faces.
+#include "bccCoreTest.h"
+#include "bccReconstructionTwoLattice.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <vector>
+
+namespace
+{
+using bcc::Index;
+using bcc::Lattice3;
+
+const auto Serial = [](Index b, Index e, const auto& body) { body(b, e); };
+const auto Chunked = [](Index b, Index e, const auto& body)
+{
+  for (Index s = b; s < e; s += 3)
+  {
+    body(s, std::min(e, s + 3));
+  }
+};
+
+// The 1D cubic B-spline, written independently of the taps.
+double B3(double t)
+{
+  t = std::abs(t);
+  if (t < 1.0)
+  {
+    return 2.0 / 3.0 - t * t + 0.5 * t * t * t;
+  }
+  if (t < 2.0)
+  {
+    return (2.0 - t) * (2.0 - t) * (2.0 - t) / 6.0;
+  }
+  return 0.0;
+}
+
+double Kernel(const double X[3])
+{
+  return B3(0.5 * X[0]) * B3(0.5 * X[1]) * B3(0.5 * X[2]);
+}
+
+void TestStencil()
+{
+  const auto& stencil = bcc::TwoLatticeStencil();
+  double sum = 0.0;
+  int nonZero = 0;
+  for (Index X = -6; X <= 6; ++X)
+    for (Index Y = -6; Y <= 6; ++Y)
+      for (Index Z = -6; Z <= 6; ++Z)
+      {
+        const Lattice3 L = { X, Y, Z };
+        if (!bcc::IsLatticeSite(L))
+        {
+          continue;
+        }
+        const double d[3] = { double(X), double(Y), double(Z) };
+        const double k = Kernel(d);
+        double tap = 0.0;
+        for (const auto& t : stencil)
+        {
+          if (t.Offset == L)
+          {
+            tap = t.Weight;
+          }
+        }
+        CHECK(std::abs(k - tap) < 1e-15);
+        nonZero += k != 0.0;
+        sum += k;
+      }
+  CHECK(nonZero == 91);
+  CHECK(std::abs(sum - 2.0) < 1e-14);
+}
+
+void TestSymbol()
+{
+  const auto& stencil = bcc::TwoLatticeStencil();
+  double lowest = 1e9, highest = -1e9;
+  const int n = 24;
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b)
+      for (int c = 0; c < n; ++c)
+      {
+        const double w[3] = { M_PI * a / n, M_PI * b / n, M_PI * c / n };
+        const double A = bcc::TwoLatticeSymbol(w);
+        // The DFT of the stencil.
+        double dft = 0.0;
+        for (const auto& t : stencil)
+        {
+          dft +=
+            t.Weight * std::cos(w[0] * t.Offset[0] + w[1] * t.Offset[1] + w[2] * t.Offset[2]);
+        }
+        CHECK(std::abs(A - dft) < 1e-13);
+        lowest = std::min(lowest, A);
+        highest = std::max(highest, A);
+      }
+  CHECK(lowest > -1e-14);
+  CHECK(std::abs(highest - 2.0) < 1e-14);
+  const double zone[3] = { M_PI, 0.0, 0.0 };
+  CHECK(std::abs(bcc::TwoLatticeSymbol(zone)) < 1e-15);
+  // Quartic vanishing at the zero.
+  const double near[3] = { M_PI, 0.01, 0.0 };
+  CHECK(bcc::TwoLatticeSymbol(near) < 1e-6);
+  const double zero[3] = { 0.0, 0.0, 0.0 };
+  CHECK(std::abs(bcc::TwoLatticeSymbol(zero) - 2.0) < 1e-15);
+}
+
+// Solves for f on box and builds the padded coefficient grid.
+struct Solved
+{
+  bcc::PrefilterResult Result;
+  std::vector<double> C, Padded;
+  bcc::SampleGrid Grid;
+  bcc::TwoLatticeBSpline Spline;
+};
+
+template <typename ParallelFor>
+void Solve(const bcc::Extent& box, const std::vector<double>& f, double lambda,
+  const ParallelFor& parallelFor, Solved& s)
+{
+  s.C.assign(f.size(), 0.0);
+  s.Result = bcc::SolveTwoLatticeInterpolation(box, f.data(), s.C.data(), lambda, 1e-13, 2000,
+    parallelFor);
+  bcc::Extent padded = box;
+  const Index pad[3] = { 3, 3, 5 };
+  for (int a = 0; a < 3; ++a)
+  {
+    padded.Lo[a] -= pad[a];
+    padded.Hi[a] += pad[a];
+  }
+  s.Padded.resize(static_cast<size_t>(padded.NumberOfSamples()));
+  for (Index id = 0; id < padded.NumberOfSamples(); ++id)
+  {
+    const auto ijk = padded.PointIndex(id);
+    s.Padded[static_cast<size_t>(id)] = bcc::TwoLatticeExtendedCoefficient(
+      box, s.C.data(), s.Result, bcc::IndexToLattice(ijk[0], ijk[1], ijk[2]));
+  }
+  s.Grid.Data = s.Padded.data();
+  s.Grid.Box = padded;
+  s.Spline.Prepare(&s.Grid);
+}
+
+bcc::Extent OddBox()
+{
+  bcc::Extent box;
+  // Odd extents and an odd first plane.
+  box.Lo[0] = -2;
+  box.Hi[0] = 6;
+  box.Lo[1] = 1;
+  box.Hi[1] = 7;
+  box.Lo[2] = 3;
+  box.Hi[2] = 16;
+  return box;
+}
+
+void TestSolveReproducesSamples()
+{
+  const bcc::Extent box = OddBox();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  std::vector<double> f(static_cast<size_t>(box.NumberOfSamples()));
+  for (double& v : f)
+  {
+    v = uniform(rng);
+  }
+  for (double lambda : { 1e-1, 1e-2 })
+  {
+    Solved s, t;
+    Solve(box, f, lambda, Serial, s);
+    Solve(box, f, lambda, Chunked, t);
+    CHECK(s.Result.Converged);
+    CHECK(s.Result.Iterations > 0);
+    CHECK(s.C == t.C);
+    // A c + lambda c = f - l at every sample, so s(x_j) = f_j - lambda c_j.
+    double worst = 0.0, misfit = 0.0;
+    for (Index id = 0; id < box.NumberOfSamples(); ++id)
+    {
+      const auto ijk = box.PointIndex(id);
+      const Lattice3 L = bcc::IndexToLattice(ijk[0], ijk[1], ijk[2]);
+      const double x[3] = { double(L[0]), double(L[1]), double(L[2]) };
+      const double value = s.Spline.Evaluate(x, nullptr);
+      const size_t k = static_cast<size_t>(id);
+      worst = std::max(worst, std::abs(value + lambda * s.C[k] - f[k]));
+      misfit = std::max(misfit, std::abs(value - f[k]));
+    }
+    CHECK(worst < 1e-10);
+    // White noise is not band-limited: the regularisation shows.
+    CHECK(misfit > 1e-3);
+  }
+}
+
+void TestLinearPrecision()
+{
+  const bcc::Extent box = OddBox();
+  auto linear = [](const double L[3]) { return 0.3 * L[0] - 1.1 * L[1] + 0.7 * L[2] + 2.0; };
+  std::vector<double> f(static_cast<size_t>(box.NumberOfSamples()));
+  for (Index id = 0; id < box.NumberOfSamples(); ++id)
+  {
+    const auto ijk = box.PointIndex(id);
+    const Lattice3 L = bcc::IndexToLattice(ijk[0], ijk[1], ijk[2]);
+    const double x[3] = { double(L[0]), double(L[1]), double(L[2]) };
+    f[static_cast<size_t>(id)] = linear(x);
+  }
+  Solved s;
+  Solve(box, f, 1e-3, Serial, s);
+  CHECK(s.Result.Converged);
+  std::mt19937 rng(3);
+  double worst = 0.0, worstGradient = 0.0;
+  for (int n = 0; n < 2000; ++n)
+  {
+    double L[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      std::uniform_real_distribution<double> u(
+        double(box.LatticeLo(a)), double(box.LatticeHi(a)));
+      L[a] = u(rng);
+    }
+    double g[3];
+    const double value = s.Spline.Evaluate(L, g);
+    worst = std::max(worst, std::abs(value - linear(L)));
+    worstGradient = std::max({ worstGradient, std::abs(g[0] - 0.3), std::abs(g[1] + 1.1),
+      std::abs(g[2] - 0.7) });
+  }
+  CHECK(worst < 1e-11);
+  CHECK(worstGradient < 1e-11);
+}
+
+void TestGradientAndContinuity()
+{
+  const bcc::Extent box = OddBox();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  std::vector<double> f(static_cast<size_t>(box.NumberOfSamples()));
+  for (double& v : f)
+  {
+    v = uniform(rng);
+  }
+  Solved s;
+  Solve(box, f, 1e-2, Serial, s);
+  // Gradient against central differences.
+  double worst = 0.0;
+  for (int n = 0; n < 300; ++n)
+  {
+    double L[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      std::uniform_real_distribution<double> u(
+        double(box.LatticeLo(a)) + 0.1, double(box.LatticeHi(a)) - 0.1);
+      L[a] = u(rng);
+    }
+    double g[3];
+    s.Spline.Evaluate(L, g);
+    for (int a = 0; a < 3; ++a)
+    {
+      const double h = 1e-5;
+      double Lp[3] = { L[0], L[1], L[2] }, Lm[3] = { L[0], L[1], L[2] };
+      Lp[a] += h;
+      Lm[a] -= h;
+      const double fd =
+        (s.Spline.Evaluate(Lp, nullptr) - s.Spline.Evaluate(Lm, nullptr)) / (2.0 * h);
+      worst = std::max(worst, std::abs(fd - g[a]));
+    }
+  }
+  CHECK(worst < 1e-7);
+  // Value and gradient continuous across the cell faces of both sub-lattices
+  // (even and odd L along every axis).
+  double jump = 0.0;
+  for (Index face = 0; face < 6; ++face)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      double L[3] = { 1.3, 3.7, 8.4 };
+      L[a] = double(face + (a < 2 ? 0 : 6));
+      double Lp[3] = { L[0], L[1], L[2] }, Lm[3] = { L[0], L[1], L[2] };
+      Lp[a] = std::nextafter(L[a], 1e9);
+      Lm[a] = std::nextafter(L[a], -1e9);
+      double gp[3], gm[3];
+      const double vp = s.Spline.Evaluate(Lp, gp), vm = s.Spline.Evaluate(Lm, gm);
+      jump = std::max({ jump, std::abs(vp - vm), std::abs(gp[0] - gm[0]),
+        std::abs(gp[1] - gm[1]), std::abs(gp[2] - gm[2]) });
+    }
+  }
+  CHECK(jump < 1e-12);
+}
+
+void TestRefusals()
+{
+  bcc::Extent box = OddBox();
+  std::vector<double> f(static_cast<size_t>(box.NumberOfSamples()), 1.0);
+  std::vector<double> c(f.size());
+  // lambda must be positive.
+  CHECK(!bcc::SolveTwoLatticeInterpolation(box, f.data(), c.data(), 0.0, 1e-12, 10, Serial)
+           .Converged);
+  // One plane: no trend fit, nothing computed.
+  box.Hi[2] = box.Lo[2];
+  CHECK(!bcc::SolveTwoLatticeInterpolation(box, f.data(), c.data(), 1e-3, 1e-12, 10, Serial)
+           .Converged);
+}
+}
+
+int main()
+{
+  TestStencil();
+  TestSymbol();
+  TestSolveReproducesSamples();
+  TestLinearPrecision();
+  TestGradientAndContinuity();
+  TestRefusals();
+  if (Failures)
+  {
+    std::printf("%d check(s) failed\n", Failures);
+    return EXIT_FAILURE;
+  }
+  std::printf("all checks passed\n");
+  return EXIT_SUCCESS;
+}
