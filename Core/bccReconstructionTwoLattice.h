@@ -36,14 +36,30 @@
  * interpolation problem is singular on a finite lattice that holds those
  * frequencies and ill-posed in general (the two coset spaces nearly overlap).
  *
- * Regularisation (Lavrentiev: A c = g becomes (A + lambda I) c = g). The
- * solution minimises ||A c - g||^2 + lambda c^T A c, i.e. the data misfit
- * plus lambda times the energy of the coefficients seen through the kernel.
- * At frequency w the reproduced samples are g times A / (A + lambda): a
- * relative error lambda / (A + lambda), about lambda / 2 at low frequencies
- * and 1 only in the small neighbourhood of the zeros (|A| < lambda), whose
- * content is damped instead of amplified. The condition number is at most
- * (2 + lambda) / lambda, which sets the conjugate gradient iterations.
+ * The zero is the coset-alternating mode c = (-1)^k (each coset's
+ * B-splines reproduce constants, so +1 on the even planes and -1 on the odd
+ * ones is the zero function) and smooth modulations of it: the two coset
+ * spaces overlap.
+ *
+ * Regularisation. Instead of A c = g the solver takes (A + lambda R) c = g
+ * with the smoothness operator R = H^4, H = (I - M) / 2, M the mean over the
+ * 8 nearest neighbours (symbol of R: ((1 - cos w1 cos w2 cos w3) / 2)^4).
+ * R is positive semi-definite, equals 1 on the alternating mode and vanishes
+ * only at zero frequency, to eighth order (|w|^8 / 256); it annihilates
+ * polynomials of degree up to 7. So A + lambda R is positive definite
+ * (its smallest eigenvalue lies between lambda / 2 and lambda for
+ * lambda <= 0.1), cubic
+ * polynomials are still reproduced exactly away from the boundary (their
+ * unregularised coefficients, half the polynomial on each coset, satisfy
+ * R c = 0), and at the samples the reconstruction is f - lambda R c: a
+ * frequency w of the samples comes back scaled by A / (A + lambda R),
+ * damped (not amplified) only near the alternating mode. Plain Lavrentiev
+ * (R = I) would need lambda below 1e-5 to keep its low-frequency bias
+ * lambda / 2 under the space's approximation error at |k|h = 1, and then
+ * a condition number of 2e5; with R = H^4 and lambda = 0.03 the Fourier error
+ * kernel on isotropic band-limited data is within 4% of the unregularised
+ * one for |k|h <= 1.4 (h the equivalent CC spacing) at a condition number
+ * below 100 (Filters/README.md gives the figures and the script).
  *
  * Boundary: as for the quintic box spline (bccBoxSplinePrefilter.h). The
  * least-squares linear trend l of the samples is taken out; its coefficients
@@ -51,7 +67,7 @@
  * solved exactly, so linear fields are reproduced everywhere in the sample
  * bounds, regularisation or not. The rest is solved with the mirror
  * extension of bccBoxSplinePrefilter.h (MirrorIntoBox, MirrorWeight): the
- * mirrored A + lambda I is self-adjoint and positive definite in the mirror
+ * mirrored A + lambda R (symmetric convolutions) is self-adjoint and positive definite in the mirror
  * inner product, so plain conjugate gradients apply (Saad, "Iterative Methods
  * for Sparse Linear Systems", 2nd ed., 2003, alg. 6.18). Every pass over the
  * volume is a loop over planes handed to a caller-supplied parallel-for, and
@@ -66,6 +82,7 @@
 #include "bccReconstructionCartesian.h"
 #include "bccSampleGrid.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>
@@ -113,14 +130,141 @@ inline double TwoLatticeSymbol(const double w[3])
   return same + other;
 }
 
+/** Taps of the regulariser's factor H = (I - M) / 2, M the mean of the 8 nearest neighbours. */
+inline const std::array<TwoLatticeTap, 9>& TwoLatticeSmoothingStencil()
+{
+  static const std::array<TwoLatticeTap, 9> taps = []()
+  {
+    std::array<TwoLatticeTap, 9> t{};
+    t[0] = { { 0, 0, 0 }, 0.5 };
+    for (int q = 0; q < 8; ++q)
+    {
+      t[q + 1] = { NearestNeighbourOffsets()[q], -1.0 / 16.0 };
+    }
+    return t;
+  }();
+  return taps;
+}
+
+/** The power of H in the regulariser R = H^TwoLatticeSmoothingOrder (file doc). */
+constexpr int TwoLatticeSmoothingOrder = 4;
+
+/** The symbol of the regulariser R, w in doubled lattice units (file doc). */
+inline double TwoLatticeSmoothingSymbol(const double w[3])
+{
+  const double h = 0.5 * (1.0 - std::cos(w[0]) * std::cos(w[1]) * std::cos(w[2]));
+  return std::pow(h, TwoLatticeSmoothingOrder);
+}
+
+/**
+ * out = scale * (sum over taps of Weight * in[site + Offset]) on box
+ * (point-id order), with the mirror extension beyond the box (file doc);
+ * adds that to out instead when accumulate is true. Taps must be symmetric
+ * (every offset with its negative, same weight) for the mirrored operator to
+ * be self-adjoint. parallelFor as in SolveTwoLatticeInterpolation.
+ */
+template <size_t N, typename ParallelFor>
+void ApplyMirroredStencil(const Extent& box,
+  const std::array<TwoLatticeTap, N>& taps,
+  const double* in,
+  double* out,
+  bool accumulate,
+  double scale,
+  const ParallelFor& parallelFor)
+{
+  const Index nz = box.Dimension(2);
+  // Reach of the taps per axis in storage indices (x, y) and planes (z).
+  Index reach[3] = { 0, 0, 0 };
+  for (const TwoLatticeTap& t : taps)
+  {
+    reach[0] = std::max(reach[0], (std::abs(t.Offset[0]) + 1) / 2);
+    reach[1] = std::max(reach[1], (std::abs(t.Offset[1]) + 1) / 2);
+    reach[2] = std::max(reach[2], std::abs(t.Offset[2]));
+  }
+  // Interior sites: direct point-id offsets per plane parity.
+  std::array<std::array<Index, N>, 2> offsets;
+  for (int p = 0; p < 2; ++p)
+  {
+    const Index k = Parity(box.Lo[2]) == p ? box.Lo[2] : box.Lo[2] + 1;
+    const Lattice3 base = IndexToLattice(box.Lo[0], box.Lo[1], k);
+    for (size_t q = 0; q < N; ++q)
+    {
+      const Lattice3& d = taps[q].Offset;
+      offsets[p][q] =
+        box.PointId({ base[0] + d[0], base[1] + d[1], base[2] + d[2] }) - box.PointId(base);
+    }
+  }
+  parallelFor(0,
+    nz,
+    [&](Index kb, Index ke)
+    {
+      for (Index kr = kb; kr < ke; ++kr)
+      {
+        const Index k = box.Lo[2] + kr;
+        const int parity = Parity(k);
+        const bool interiorPlane = kr >= reach[2] && kr < nz - reach[2];
+        for (Index j = box.Lo[1]; j <= box.Hi[1]; ++j)
+        {
+          const bool interiorRow =
+            interiorPlane && j >= box.Lo[1] + reach[1] && j <= box.Hi[1] - reach[1];
+          for (Index i = box.Lo[0]; i <= box.Hi[0]; ++i)
+          {
+            const Index id = box.PointId(i, j, k);
+            double sum = 0.0;
+            if (interiorRow && i >= box.Lo[0] + reach[0] && i <= box.Hi[0] - reach[0])
+            {
+              const Index* o = offsets[parity].data();
+              for (size_t q = 0; q < N; ++q)
+              {
+                sum += taps[q].Weight * in[id + o[q]];
+              }
+            }
+            else
+            {
+              const Lattice3 L = IndexToLattice(i, j, k);
+              for (const TwoLatticeTap& tap : taps)
+              {
+                const Lattice3 m = { L[0] + tap.Offset[0], L[1] + tap.Offset[1],
+                  L[2] + tap.Offset[2] };
+                sum += tap.Weight * in[box.PointId(MirrorIntoBox(box, m))];
+              }
+            }
+            out[id] = (accumulate ? out[id] : 0.0) + scale * sum;
+          }
+        }
+      }
+    });
+}
+
+/**
+ * out = R in, the regulariser (file doc) on box with the mirror extension;
+ * scratch holds NumberOfSamples values.
+ */
+template <typename ParallelFor>
+void ApplyTwoLatticeSmoothing(const Extent& box, const double* in, double* out,
+  double* scratch, const ParallelFor& parallelFor)
+{
+  static_assert(TwoLatticeSmoothingOrder % 2 == 0, "the passes alternate between two buffers");
+  const auto& h = TwoLatticeSmoothingStencil();
+  const double* source = in;
+  for (int pass = 0; pass < TwoLatticeSmoothingOrder; ++pass)
+  {
+    double* target = pass % 2 == 0 ? scratch : out;
+    ApplyMirroredStencil(box, h, source, target, false, 1.0, parallelFor);
+    source = target;
+  }
+}
+
 /**
  * The coefficients of samples f on box (point-id order) for the
  * regularisation lambda (file doc): the result's linear trend (whose
  * coefficients are TrendAt / 2) and in c (same layout) the coefficients of
- * the rest, solving (A + lambda I) c = f - l by conjugate gradients, started
+ * the rest, solving (A + lambda R) c = f - l by conjugate gradients, started
  * from c = (f - l) / 2, until the relative residual is at most tolerance or
  * maxIterations iterations were done. TwoLatticeExtendedCoefficient gives
- * the coefficient of any site. parallelFor as in SolveBoxSplineInterpolation.
+ * the coefficient of any site. parallelFor(begin, end, body) must run
+ * body(b, e) over disjoint sub-ranges covering the planes [begin, end)
+ * (relative plane numbers 0 .. Dimension(2) - 1), possibly concurrently.
  * The box needs at least 2 samples along each axis and lambda > 0
  * (otherwise nothing is computed and the result says not converged).
  */
@@ -133,7 +277,6 @@ PrefilterResult SolveTwoLatticeInterpolation(const Extent& box,
   int maxIterations,
   const ParallelFor& parallelFor)
 {
-  const auto& stencil = TwoLatticeStencil();
   const Index nx = box.Dimension(0), ny = box.Dimension(1), nz = box.Dimension(2);
   const size_t n = static_cast<size_t>(box.NumberOfSamples());
   PrefilterResult result;
@@ -141,63 +284,8 @@ PrefilterResult SolveTwoLatticeInterpolation(const Extent& box,
   {
     return result;
   }
-  // Interior sites (every tap inside: 2 indices along x and y, 3 planes
-  // along z): direct point-id offsets per plane parity.
-  std::array<std::array<Index, 91>, 2> offsets;
-  for (int p = 0; p < 2; ++p)
-  {
-    const Index k = Parity(box.Lo[2]) == p ? box.Lo[2] : box.Lo[2] + 1;
-    const Lattice3 base = IndexToLattice(box.Lo[0], box.Lo[1], k);
-    for (size_t q = 0; q < stencil.size(); ++q)
-    {
-      const Lattice3& d = stencil[q].Offset;
-      offsets[p][q] =
-        box.PointId({ base[0] + d[0], base[1] + d[1], base[2] + d[2] }) - box.PointId(base);
-    }
-  }
-  // out = (A + lambda I) in, with the mirror extension at the boundary.
-  auto apply = [&](const double* in, double* out)
-  {
-    parallelFor(0,
-      nz,
-      [&](Index kb, Index ke)
-      {
-        for (Index kr = kb; kr < ke; ++kr)
-        {
-          const Index k = box.Lo[2] + kr;
-          const int parity = Parity(k);
-          const bool interiorPlane = kr >= 3 && kr < nz - 3;
-          for (Index j = box.Lo[1]; j <= box.Hi[1]; ++j)
-          {
-            const bool interiorRow = interiorPlane && j >= box.Lo[1] + 2 && j <= box.Hi[1] - 2;
-            for (Index i = box.Lo[0]; i <= box.Hi[0]; ++i)
-            {
-              const Index id = box.PointId(i, j, k);
-              double sum = lambda * in[id];
-              if (interiorRow && i >= box.Lo[0] + 2 && i <= box.Hi[0] - 2)
-              {
-                const Index* o = offsets[parity].data();
-                for (size_t q = 0; q < stencil.size(); ++q)
-                {
-                  sum += stencil[q].Weight * in[id + o[q]];
-                }
-              }
-              else
-              {
-                const Lattice3 L = IndexToLattice(i, j, k);
-                for (const TwoLatticeTap& tap : stencil)
-                {
-                  const Lattice3 m = { L[0] + tap.Offset[0], L[1] + tap.Offset[1],
-                    L[2] + tap.Offset[2] };
-                  sum += tap.Weight * in[box.PointId(MirrorIntoBox(box, m))];
-                }
-              }
-              out[id] = sum;
-            }
-          }
-        }
-      });
-  };
+  std::vector<double> r(n), p(n), q(n), smooth(n), scratch(n);
+  // Mirror inner product, summed per plane then in plane order.
   std::vector<double> planeSums(static_cast<size_t>(nz));
   auto dot = [&](const double* a, const double* b)
   {
@@ -227,7 +315,7 @@ PrefilterResult SolveTwoLatticeInterpolation(const Extent& box,
     }
     return total;
   };
-  // y = x + beta y (update of the search direction) or y += alpha x.
+  // y = alpha x + beta y.
   auto update = [&](double alpha, const double* x, double beta, double* y)
   {
     parallelFor(0,
@@ -241,8 +329,14 @@ PrefilterResult SolveTwoLatticeInterpolation(const Extent& box,
         }
       });
   };
+  // out = (A + lambda R) in.
+  auto apply = [&](const double* in, double* out)
+  {
+    ApplyTwoLatticeSmoothing(box, in, smooth.data(), scratch.data(), parallelFor);
+    ApplyMirroredStencil(box, TwoLatticeStencil(), in, out, false, 1.0, parallelFor);
+    update(lambda, smooth.data(), 1.0, out);
+  };
 
-  std::vector<double> r(n), p(n), q(n);
   for (Index id = 0; id < box.NumberOfSamples(); ++id)
   {
     const auto ijk = box.PointIndex(id);

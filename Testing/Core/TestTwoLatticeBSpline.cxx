@@ -173,7 +173,7 @@ void TestSolveReproducesSamples()
   {
     v = uniform(rng);
   }
-  for (double lambda : { 1e-1, 1e-2 })
+  for (double lambda : { 1e-1, 3e-2 })
   {
     Solved s, t;
     Solve(box, f, lambda, Serial, s);
@@ -181,7 +181,9 @@ void TestSolveReproducesSamples()
     CHECK(s.Result.Converged);
     CHECK(s.Result.Iterations > 0);
     CHECK(s.C == t.C);
-    // A c + lambda c = f - l at every sample, so s(x_j) = f_j - lambda c_j.
+    // A c + lambda R c = f - l at every sample, so s(x_j) = f_j - lambda (R c)_j.
+    std::vector<double> smooth(s.C.size()), scratch(s.C.size());
+    bcc::ApplyTwoLatticeSmoothing(box, s.C.data(), smooth.data(), scratch.data(), Serial);
     double worst = 0.0, misfit = 0.0;
     for (Index id = 0; id < box.NumberOfSamples(); ++id)
     {
@@ -190,7 +192,7 @@ void TestSolveReproducesSamples()
       const double x[3] = { double(L[0]), double(L[1]), double(L[2]) };
       const double value = s.Spline.Evaluate(x, nullptr);
       const size_t k = static_cast<size_t>(id);
-      worst = std::max(worst, std::abs(value + lambda * s.C[k] - f[k]));
+      worst = std::max(worst, std::abs(value + lambda * smooth[k] - f[k]));
       misfit = std::max(misfit, std::abs(value - f[k]));
     }
     CHECK(worst < 1e-10);
@@ -235,6 +237,49 @@ void TestLinearPrecision()
   CHECK(worstGradient < 1e-11);
 }
 
+// The regulariser annihilates polynomials of degree <= 7, so a cubic is
+// reproduced exactly away from the faces (the mirror's effect decays into
+// the volume).
+void TestCubicPrecision()
+{
+  bcc::Extent box;
+  box.Lo[0] = box.Lo[1] = 0;
+  box.Hi[0] = box.Hi[1] = 21;
+  box.Lo[2] = 1;
+  box.Hi[2] = 44;
+  auto cubic = [](const double L[3])
+  {
+    return 1e-3 * (L[0] * L[0] * L[1] - 2.0 * L[2] * L[2] * L[2] + 3.0 * L[0] * L[1] * L[2]) +
+      0.01 * L[1] * L[1] - 0.2 * L[0] + 1.0;
+  };
+  std::vector<double> f(static_cast<size_t>(box.NumberOfSamples()));
+  for (Index id = 0; id < box.NumberOfSamples(); ++id)
+  {
+    const auto ijk = box.PointIndex(id);
+    const Lattice3 L = bcc::IndexToLattice(ijk[0], ijk[1], ijk[2]);
+    const double x[3] = { double(L[0]), double(L[1]), double(L[2]) };
+    f[static_cast<size_t>(id)] = cubic(x);
+  }
+  Solved s;
+  Solve(box, f, 3e-2, Serial, s);
+  CHECK(s.Result.Converged);
+  std::mt19937 rng(5);
+  // The centre: about 10 T (20 doubled units) from every face.
+  std::uniform_real_distribution<double> ux(19.0, 25.0), uz(19.0, 26.0);
+  double worst = 0.0, scale = 0.0;
+  for (int n = 0; n < 500; ++n)
+  {
+    const double L[3] = { ux(rng), ux(rng), uz(rng) };
+    worst = std::max(worst, std::abs(s.Spline.Evaluate(L, nullptr) - cubic(L)));
+    scale = std::max(scale, std::abs(cubic(L)));
+  }
+  std::printf("cubic reproduction in the centre: max error %.2e (field scale %.2e)\n", worst,
+    scale);
+  // Measured: 7e-6 relative about 10 T from the faces, 7e-8 at 15 T (the
+  // mirror's effect halves about every T).
+  CHECK(worst < 2e-5 * scale);
+}
+
 void TestGradientAndContinuity()
 {
   const bcc::Extent box = OddBox();
@@ -246,7 +291,7 @@ void TestGradientAndContinuity()
     v = uniform(rng);
   }
   Solved s;
-  Solve(box, f, 1e-2, Serial, s);
+  Solve(box, f, 3e-2, Serial, s);
   // Gradient against central differences.
   double worst = 0.0;
   for (int n = 0; n < 300; ++n)
@@ -314,6 +359,7 @@ int main()
   TestSymbol();
   TestSolveReproducesSamples();
   TestLinearPrecision();
+  TestCubicPrecision();
   TestGradientAndContinuity();
   TestRefusals();
   if (Failures)
