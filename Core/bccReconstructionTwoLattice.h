@@ -265,8 +265,10 @@ void ApplyTwoLatticeSmoothing(const Extent& box, const double* in, double* out,
  * the coefficient of any site. parallelFor(begin, end, body) must run
  * body(b, e) over disjoint sub-ranges covering the planes [begin, end)
  * (relative plane numbers 0 .. Dimension(2) - 1), possibly concurrently.
- * The box needs at least 2 samples along each axis and lambda > 0
- * (otherwise nothing is computed and the result says not converged).
+ * Samples within rounding (1e-14 relative) of their linear trend need no
+ * iteration. The box needs at least 2 samples along each axis and
+ * lambda > 0 (otherwise nothing is computed and the result says not
+ * converged).
  */
 template <typename ParallelFor>
 PrefilterResult SolveTwoLatticeInterpolation(const Extent& box,
@@ -344,7 +346,8 @@ PrefilterResult SolveTwoLatticeInterpolation(const Extent& box,
     c[id] = 0.5 * r[static_cast<size_t>(id)];
   }
   const double norm = std::sqrt(dot(r.data(), r.data()));
-  if (norm == 0.0)
+  // Samples that are their trend up to rounding: nothing to iterate on.
+  if (!(norm > 1e-14 * std::sqrt(dot(f, f))))
   {
     result.Converged = true;
     return result;

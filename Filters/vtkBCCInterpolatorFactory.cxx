@@ -4,6 +4,7 @@
 #include "vtkBCCCosineBSplineInterpolator.h"
 #include "vtkBCCImageInterpolator.h"
 #include "vtkBCCQuinticBoxSplineInterpolator.h"
+#include "vtkBCCTwoLatticeBSplineInterpolator.h"
 #include "vtkObjectFactory.h"
 
 #include <cstring>
@@ -71,6 +72,7 @@ const SchemeRow Schemes[] = {
   Row<Cartesian>("cc-trilinear", Cartesian::TRILINEAR),
   Row<Cartesian>("cc-cubic-bspline", Cartesian::CUBIC_BSPLINE),
   Row<Cartesian>("cc-catmull-rom", Cartesian::CATMULL_ROM),
+  Row<vtkBCCTwoLatticeBSplineInterpolator>("two-lattice-cubic-bspline"),
 };
 static_assert(sizeof(Schemes) / sizeof(Schemes[0]) == vtkBCCInterpolatorFactory::NUMBER_OF_SCHEMES,
   "one row per vtkBCCInterpolatorFactory::Scheme");
@@ -197,7 +199,10 @@ int vtkBCCInterpolatorFactory::GetAliasScheme(int alias)
 //------------------------------------------------------------------------------
 bool vtkBCCInterpolatorFactory::IsBCCScheme(int scheme)
 {
-  return scheme >= 0 && scheme < CC_TRILINEAR;
+  // The Cartesian schemes are a block in the middle of the enum (later BCC
+  // schemes were appended so that existing scheme numbers stay valid).
+  return scheme >= 0 && scheme < NUMBER_OF_SCHEMES &&
+    !(scheme >= CC_TRILINEAR && scheme <= CC_CATMULL_ROM);
 }
 
 //------------------------------------------------------------------------------

@@ -15,6 +15,7 @@
  * | COSINE_BSPLINE | cosine-bspline | vtkBCCCosineBSplineInterpolator |
  * | QUINTIC_BOX_SPLINE | quintic-box-spline | vtkBCCQuinticBoxSplineInterpolator |
  * | CC_TRILINEAR, CC_CUBIC_BSPLINE, CC_CATMULL_ROM | cc-trilinear, cc-cubic-bspline, cc-catmull-rom | vtkBCCCartesianInterpolator, TRILINEAR / CUBIC_BSPLINE / CATMULL_ROM |
+ * | TWO_LATTICE_CUBIC_BSPLINE | two-lattice-cubic-bspline | vtkBCCTwoLatticeBSplineInterpolator (a BCC scheme, appended after the Cartesian block to keep the numbers stable) |
  *
  * Aliases: older names that are still accepted wherever a name is looked up
  * (GetSchemeFromName, NewByName, hence the command line and Python) and
@@ -59,6 +60,7 @@ public:
     CC_TRILINEAR,
     CC_CUBIC_BSPLINE,
     CC_CATMULL_ROM,
+    TWO_LATTICE_CUBIC_BSPLINE,
     NUMBER_OF_SCHEMES,
     /** Alias of ALTERNATING_SHEARED_TRILINEAR (its former name). */
     ALTERNATIVE_SHEARED_TRILINEAR = ALTERNATING_SHEARED_TRILINEAR

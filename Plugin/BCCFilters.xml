@@ -181,6 +181,7 @@
           <Entry value="8" text="Alternative Sheared Trilinear" />
           <Entry value="9" text="Cosine-Weighted B-Spline" />
           <Entry value="10" text="Quintic Box Spline" />
+          <Entry value="14" text="Two-Lattice Cubic B-Spline" />
         </EnumerationDomain>
         <Documentation>
           A BCC reconstruction scheme of the suite (vtkBCCInterpolatorFactory)
@@ -347,12 +348,15 @@
           <Entry value="11" text="CC Trilinear" />
           <Entry value="12" text="CC Cubic B-Spline" />
           <Entry value="13" text="CC Catmull-Rom" />
+          <Entry value="14" text="Two-Lattice Cubic B-Spline" />
         </EnumerationDomain>
         <Documentation>
           The reconstruction scheme (vtkBCCInterpolatorFactory): the thesis's
           BCC schemes (Mattausch 2003, chapter 3), the cosine-weighted
           B-spline (Csebfalvi 2013), the quintic box spline (Entezari et al.
-          2008), and the Cartesian counterparts (CC ...) for Cartesian
+          2008), the two-lattice cubic B-spline (Csebfalvi 2010; regularised
+          joint solve over both sub-lattices, the most accurate on smooth
+          data), and the Cartesian counterparts (CC ...) for Cartesian
           volumes.
         </Documentation>
       </IntVectorProperty>
@@ -498,6 +502,7 @@
           <Entry value="8" text="Alternative Sheared Trilinear" />
           <Entry value="9" text="Cosine-Weighted B-Spline" />
           <Entry value="10" text="Quintic Box Spline" />
+          <Entry value="14" text="Two-Lattice Cubic B-Spline" />
         </EnumerationDomain>
         <Documentation>
           The BCC reconstruction scheme whose exact gradient the

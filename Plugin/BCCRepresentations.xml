@@ -142,10 +142,14 @@
           <Entry value="5" text="Trilinear-2" />
           <Entry value="9" text="Cosine-Weighted B-Spline" />
           <Entry value="10" text="Quintic Box Spline" />
+          <Entry value="14" text="Two-Lattice Cubic B-Spline (CPU only)" />
         </EnumerationDomain>
         <Documentation>
           Reconstruction of the ray casters on BCC volumes (the schemes the
-          GPU ray caster implements). Barycentric (default): linear in the
+          GPU ray caster implements, and the two-lattice cubic B-spline, which
+          only the CPU ray caster renders: with GPU Ray Casting or Texture
+          Slicing it is refused with an error naming the supported schemes).
+          Barycentric (default): linear in the
           lattice's Delaunay tetrahedra (the linear box spline, 4 samples).
           Sheared Trilinear: the index grid inverse-sheared and one hardware
           trilinear fetch (thesis 3.6, 4.5; the fastest, coarser). Nearest,

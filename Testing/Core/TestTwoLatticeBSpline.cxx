@@ -276,7 +276,7 @@ void TestCubicPrecision()
   std::printf("cubic reproduction in the centre: max error %.2e (field scale %.2e)\n", worst,
     scale);
   // Measured: 7e-6 relative about 10 T from the faces, 7e-8 at 15 T (the
-  // mirror's effect halves about every T).
+  // mirror's effect shrinks about 2.5x per T).
   CHECK(worst < 2e-5 * scale);
 }
 

@@ -277,7 +277,8 @@ check(vti_tets.GetNumberOfCells() == expected_cells,
       "a BCC filter accepts the plain image data read back from .vti")
 
 # ---------------------------------------------------------------------------
-# BCC Probe: linear fields are reproduced exactly by the linear schemes, and
+# BCC Probe: linear fields are reproduced exactly by the linear schemes (and by
+# the two-lattice cubic B-spline, whose linear trend is solved exactly), and
 # their gradient is the constant coefficient vector.
 linear = BCCAnalyticSource(FieldType="Linear", Dimensions=[12, 12, 24], OutputScalarType="Double")
 linear_cc = BCCAnalyticSource(FieldType="Linear", Lattice="Cartesian", Dimensions=[12, 12, 12],
@@ -286,6 +287,7 @@ sphere_points = Sphere(Radius=0.8, ThetaResolution=24, PhiResolution=24)
 probed_points = vtk_to_numpy(servermanager.Fetch(sphere_points).GetPoints().GetData())
 linear_truth = probed_points.sum(axis=1)  # vtkBCCAnalyticField's default LINEAR: x + y + z
 for volume, lattice, scheme in ((linear, "BCC", "Barycentric"),
+                                (linear, "BCC", "Two-Lattice Cubic B-Spline"),
                                 (linear_cc, "Cartesian", "CC Trilinear")):
     probe_proxy = BCCProbe(Input=sphere_points, Source=volume, Scheme=scheme, ComputeGradients=1)
     probed = servermanager.Fetch(probe_proxy)

@@ -21,7 +21,7 @@ def _linear_source(lattice_bcc=True):
 
 def test_factory_names():
     factory = vtkbcc.vtkBCCInterpolatorFactory
-    assert factory.GetNumberOfSchemes() == factory.NUMBER_OF_SCHEMES == 14
+    assert factory.GetNumberOfSchemes() == factory.NUMBER_OF_SCHEMES == 15
     for scheme in range(factory.GetNumberOfSchemes()):
         name = factory.GetSchemeName(scheme)
         assert factory.GetSchemeFromName(name) == scheme
