@@ -265,7 +265,7 @@ void ApplyTwoLatticeSmoothing(const Extent& box, const double* in, double* out,
  * the coefficient of any site. parallelFor(begin, end, body) must run
  * body(b, e) over disjoint sub-ranges covering the planes [begin, end)
  * (relative plane numbers 0 .. Dimension(2) - 1), possibly concurrently.
- * Samples within rounding (1e-14 relative) of their linear trend need no
+ * Samples within rounding (1e-12 relative) of their linear trend need no
  * iteration. The box needs at least 2 samples along each axis and
  * lambda > 0 (otherwise nothing is computed and the result says not
  * converged).
@@ -347,7 +347,7 @@ PrefilterResult SolveTwoLatticeInterpolation(const Extent& box,
   }
   const double norm = std::sqrt(dot(r.data(), r.data()));
   // Samples that are their trend up to rounding: nothing to iterate on.
-  if (!(norm > 1e-14 * std::sqrt(dot(f, f))))
+  if (!(norm > 1e-12 * std::sqrt(dot(f, f))))
   {
     result.Converged = true;
     return result;
@@ -375,6 +375,113 @@ PrefilterResult SolveTwoLatticeInterpolation(const Extent& box,
   }
   result.Converged = result.RelativeResidual <= tolerance;
   return result;
+}
+
+/** Layers of extrapolated samples per side (sub-lattice steps): ExtrapolateSamples. */
+constexpr Index TwoLatticeExtrapolationLayers = 1;
+
+/**
+ * The samples f of box (point-id order) extended by `layers` sub-lattice
+ * steps beyond every face (layers indices along x and y, 2 layers planes
+ * along z) into `extended` (its box in extendedBox): along each axis in
+ * turn (x, then y, then z), every missing sample is the cubic through the 4
+ * nearest samples of the same sub-lattice on that line, extrapolated
+ * (Lagrange weights). Cubic polynomials are extended exactly, so the solve
+ * on the extended box meets the mirror boundary (file doc) only `layers`
+ * steps outside the volume (the even mirror of the coefficients bends the
+ * reconstruction near the faces, whatever lambda). Measured on a plane wave
+ * on 18 x 18 x 36 samples, one layer changes the RMS error over the whole
+ * volume by a factor 0.36 / 0.50 / 1.8 at 0.3 / 0.6 / 0.9 radians per doubled
+ * lattice unit (|k|h = 0.48 / 0.95 / 1.43 at equal sample count), more
+ * layers or lower orders did no better (Filters/README.md). Returns false, with
+ * extended = f and extendedBox = box, when an axis has fewer than 4 samples
+ * of a sub-lattice (nx or ny < 4, nz < 8): such volumes are solved as they
+ * are.
+ */
+inline bool ExtrapolateSamples(const Extent& box, const double* f, Index layers,
+  std::vector<double>& extended, Extent& extendedBox)
+{
+  extendedBox = box;
+  if (layers <= 0 || box.Dimension(0) < 4 || box.Dimension(1) < 4 || box.Dimension(2) < 8)
+  {
+    extended.assign(f, f + box.NumberOfSamples());
+    return false;
+  }
+  extendedBox.Lo[0] -= layers;
+  extendedBox.Hi[0] += layers;
+  extendedBox.Lo[1] -= layers;
+  extendedBox.Hi[1] += layers;
+  extendedBox.Lo[2] -= 2 * layers;
+  extendedBox.Hi[2] += 2 * layers;
+  const Extent& e = extendedBox;
+  extended.assign(static_cast<size_t>(e.NumberOfSamples()), 0.0);
+  for (Index k = box.Lo[2]; k <= box.Hi[2]; ++k)
+    for (Index j = box.Lo[1]; j <= box.Hi[1]; ++j)
+      for (Index i = box.Lo[0]; i <= box.Hi[0]; ++i)
+        extended[static_cast<size_t>(e.PointId(i, j, k))] = f[box.PointId(i, j, k)];
+  // Lagrange weights of the nodes 0..3 at -t.
+  auto weight = [](int q, Index t)
+  {
+    double w = 1.0;
+    for (int b = 0; b < 4; ++b)
+    {
+      if (b != q)
+      {
+        w *= (-static_cast<double>(t) - b) / static_cast<double>(q - b);
+      }
+    }
+    return w;
+  };
+  // at(i, j, k) of the extended array.
+  auto at = [&](Index i, Index j, Index k) -> double&
+  { return extended[static_cast<size_t>(e.PointId(i, j, k))]; };
+  // x: rows of the volume's planes and rows.
+  for (Index k = box.Lo[2]; k <= box.Hi[2]; ++k)
+    for (Index j = box.Lo[1]; j <= box.Hi[1]; ++j)
+      for (Index t = 1; t <= layers; ++t)
+      {
+        double lo = 0.0, hi = 0.0;
+        for (int q = 0; q < 4; ++q)
+        {
+          lo += weight(q, t) * at(box.Lo[0] + q, j, k);
+          hi += weight(q, t) * at(box.Hi[0] - q, j, k);
+        }
+        at(box.Lo[0] - t, j, k) = lo;
+        at(box.Hi[0] + t, j, k) = hi;
+      }
+  // y: over the x-extended rows.
+  for (Index k = box.Lo[2]; k <= box.Hi[2]; ++k)
+    for (Index i = e.Lo[0]; i <= e.Hi[0]; ++i)
+      for (Index t = 1; t <= layers; ++t)
+      {
+        double lo = 0.0, hi = 0.0;
+        for (int q = 0; q < 4; ++q)
+        {
+          lo += weight(q, t) * at(i, box.Lo[1] + q, k);
+          hi += weight(q, t) * at(i, box.Hi[1] - q, k);
+        }
+        at(i, box.Lo[1] - t, k) = lo;
+        at(i, box.Hi[1] + t, k) = hi;
+      }
+  // z: planes of the same parity, 2 apart.
+  for (Index j = e.Lo[1]; j <= e.Hi[1]; ++j)
+    for (Index i = e.Lo[0]; i <= e.Hi[0]; ++i)
+      for (Index parity = 0; parity < 2; ++parity)
+      {
+        const Index lo = box.Lo[2] + parity, hi = box.Hi[2] - parity;
+        for (Index t = 1; t <= layers; ++t)
+        {
+          double below = 0.0, above = 0.0;
+          for (int q = 0; q < 4; ++q)
+          {
+            below += weight(q, t) * at(i, j, lo + 2 * q);
+            above += weight(q, t) * at(i, j, hi - 2 * q);
+          }
+          at(i, j, lo - 2 * t) = below;
+          at(i, j, hi + 2 * t) = above;
+        }
+      }
+  return true;
 }
 
 /**

@@ -85,9 +85,14 @@ bool vtkBCCTwoLatticeBSplineInterpolator::Prepare()
       << box.Dimension(0) << " x " << box.Dimension(1) << " x " << box.Dimension(2) << ".");
     return false;
   }
-  std::vector<double> coefficients(static_cast<size_t>(box.NumberOfSamples()));
-  const bcc::PrefilterResult result = bcc::SolveTwoLatticeInterpolation(box,
-    grid.Data,
+  // The solve runs on the volume extended by extrapolated samples
+  // (bcc::ExtrapolateSamples), which moves its mirror boundary out of it.
+  std::vector<double> samples;
+  bcc::Extent solved;
+  bcc::ExtrapolateSamples(box, grid.Data, bcc::TwoLatticeExtrapolationLayers, samples, solved);
+  std::vector<double> coefficients(samples.size());
+  const bcc::PrefilterResult result = bcc::SolveTwoLatticeInterpolation(solved,
+    samples.data(),
     coefficients.data(),
     this->Regularization,
     SolverTolerance,
@@ -104,9 +109,9 @@ bool vtkBCCTwoLatticeBSplineInterpolator::Prepare()
   if (!result.Converged)
   {
     bool finite = true;
-    for (size_t id = 0; id < coefficients.size() && finite; ++id)
+    for (size_t id = 0; id < samples.size() && finite; ++id)
     {
-      finite = std::isfinite(grid.Data[id]);
+      finite = std::isfinite(samples[id]);
     }
     if (finite)
     {
@@ -118,7 +123,7 @@ bool vtkBCCTwoLatticeBSplineInterpolator::Prepare()
     // A non-finite sample: every coefficient depends on it (class doc).
     std::fill(coefficients.begin(), coefficients.end(), std::numeric_limits<double>::quiet_NaN());
   }
-  bcc::Extent padded = box;
+  bcc::Extent padded = solved;
   for (int a = 0; a < 3; ++a)
   {
     padded.Lo[a] -= CoefficientPadding[a];
@@ -129,7 +134,7 @@ bool vtkBCCTwoLatticeBSplineInterpolator::Prepare()
   {
     const auto ijk = padded.PointIndex(id);
     internal.Coefficients[static_cast<size_t>(id)] = bcc::TwoLatticeExtendedCoefficient(
-      box, coefficients.data(), result, bcc::IndexToLattice(ijk[0], ijk[1], ijk[2]));
+      solved, coefficients.data(), result, bcc::IndexToLattice(ijk[0], ijk[1], ijk[2]));
   }
   internal.CoefficientGrid = grid;
   internal.CoefficientGrid.Data = internal.Coefficients.data();

@@ -338,6 +338,47 @@ void TestGradientAndContinuity()
   CHECK(jump < 1e-12);
 }
 
+// The extrapolation extends cubic polynomials exactly (per sub-lattice
+// line), keeps the volume's own samples, and leaves small volumes alone.
+void TestExtrapolation()
+{
+  const bcc::Extent box = OddBox();
+  auto cubic = [](const Lattice3& L)
+  {
+    const double x = double(L[0]), y = double(L[1]), z = double(L[2]);
+    return 1e-3 * (x * x * y - 2.0 * z * z * z + 3.0 * x * y * z) + 0.01 * y * y - 0.2 * x + 1.0;
+  };
+  std::vector<double> f(static_cast<size_t>(box.NumberOfSamples()));
+  for (Index id = 0; id < box.NumberOfSamples(); ++id)
+  {
+    const auto ijk = box.PointIndex(id);
+    f[static_cast<size_t>(id)] = cubic(bcc::IndexToLattice(ijk[0], ijk[1], ijk[2]));
+  }
+  std::vector<double> extended;
+  bcc::Extent big;
+  CHECK(bcc::ExtrapolateSamples(box, f.data(), 2, extended, big)); // 2 layers: a stronger check
+  CHECK(big.Lo[0] == box.Lo[0] - 2 && big.Hi[1] == box.Hi[1] + 2 && big.Lo[2] == box.Lo[2] - 4 &&
+    big.Hi[2] == box.Hi[2] + 4);
+  CHECK(extended.size() == static_cast<size_t>(big.NumberOfSamples()));
+  double worst = 0.0;
+  for (Index id = 0; id < big.NumberOfSamples(); ++id)
+  {
+    const auto ijk = big.PointIndex(id);
+    const double expected = cubic(bcc::IndexToLattice(ijk[0], ijk[1], ijk[2]));
+    worst = std::max(worst, std::abs(extended[static_cast<size_t>(id)] - expected));
+    if (box.ContainsIndex(ijk[0], ijk[1], ijk[2]))
+    {
+      CHECK(extended[static_cast<size_t>(id)] == f[box.PointId(ijk[0], ijk[1], ijk[2])]);
+    }
+  }
+  CHECK(worst < 1e-9);
+  bcc::Extent thin = box;
+  thin.Hi[2] = thin.Lo[2] + 6; // 7 planes: 3 of one sub-lattice
+  std::vector<double> g(static_cast<size_t>(thin.NumberOfSamples()), 1.0);
+  CHECK(!bcc::ExtrapolateSamples(thin, g.data(), 2, extended, big));
+  CHECK(big.Lo[2] == thin.Lo[2] && extended.size() == g.size());
+}
+
 void TestRefusals()
 {
   bcc::Extent box = OddBox();
@@ -361,6 +402,7 @@ int main()
   TestLinearPrecision();
   TestCubicPrecision();
   TestGradientAndContinuity();
+  TestExtrapolation();
   TestRefusals();
   if (Failures)
   {
