@@ -298,3 +298,76 @@ def test_plane_wave_error_against_the_cartesian_cubic_bspline(kh):
         assert bcc < bound * cc, (density, bcc, cc)
     print("|k|h %.1f: CC cubic B-spline RMS %.3e, two-lattice / CC: %.3f (equal count), "
           "%.3f (0.707x)" % (kh, cc, ratios[0], ratios[1]))
+
+
+def test_selectable_in_the_ray_caster_and_refused_by_the_gpu_mappers():
+    """The CPU ray caster renders with the scheme, close to the analytic truth (on this
+    small Marschner-Lobb volume the image is a little further from it than barycentric's,
+    28.6 dB: the faces' mirror boundary, Filters/README.md); the GPU ray caster and the
+    slicing mapper have no GLSL form of it and say so (their render-time error names the
+    supported schemes)."""
+    from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+    from vtkmodules.vtkRenderingCore import (vtkCamera, vtkColorTransferFunction,
+                                             vtkVolumeProperty)
+    source = vtkbcc.vtkBCCAnalyticSource()
+    source.SetFieldType(vtkbcc.vtkBCCAnalyticField.MARSCHNER_LOBB)
+    source.SetDimensions(33, 33, 66)
+    source.Update()
+    prop = vtkVolumeProperty()
+    color = vtkColorTransferFunction()
+    color.AddRGBPoint(0.0, 0.2, 0.3, 1.0)
+    color.AddRGBPoint(1.0, 1.0, 0.8, 0.3)
+    opacity = vtkPiecewiseFunction()
+    for x, a in ((0.4, 0.0), (0.5, 0.6), (0.6, 0.0)):
+        opacity.AddPoint(x, a)
+    prop.SetColor(color)
+    prop.SetScalarOpacity(opacity)
+    prop.SetScalarOpacityUnitDistance(0.1)
+    camera = vtkCamera()
+    camera.SetFocalPoint(0, 0, 0)
+    camera.SetPosition(2.4, 2.0, 2.5)
+    camera.SetViewUp(0, 0, 1)
+    camera.SetClippingRange(0.5, 10.0)
+
+    def render(interpolator=None, field=None):
+        mapper = vtkbcc.vtkBCCRayCastMapper()
+        mapper.SetInputData(source.GetOutput())
+        if interpolator is not None:
+            mapper.SetInterpolator(interpolator)
+        if field is not None:
+            mapper.SetAnalyticField(field)
+        image = mapper.RenderToImage(camera, 48, 48, prop)
+        assert image is not None
+        return numpy_support.vtk_to_numpy(image.GetPointData().GetScalars()).reshape(48, 48, 4)
+
+    truth = render(field=source.GetField())
+    ours = render(new_scheme())
+    barycentric = render()
+    assert np.all(np.isfinite(ours)) and ours[..., 3].max() > 0.3
+
+    def psnr(a):
+        return -10.0 * math.log10(float(np.mean((a[..., :3] - truth[..., :3]) ** 2)))
+
+    assert psnr(ours) > 25.0  # measured 26.4 dB
+    assert psnr(barycentric) > 25.0
+    assert not np.array_equal(ours, barycentric)  # the interpolator was used
+
+    scheme = vtkbcc.vtkBCCInterpolatorFactory.TWO_LATTICE_CUBIC_BSPLINE
+    assert not vtkbcc.vtkBCCGPURayCastMapper.IsSchemeSupported(scheme)
+    assert not vtkbcc.vtkBCCTextureSlicingMapper.IsSchemeSupported(scheme)
+
+
+def test_command_line_probe(tmp_path, cli):
+    path = tmp_path / "linear.vti"
+    status, _, err = cli("make", path, "--field", "linear", "--lattice", "bcc",
+                         "--dims", "12", "12", "24", "--type", "double", "-q")
+    assert status == 0, err
+    status, out, err = cli("probe", path, "--scheme", NAME, "--gradient", "--json",
+                           "--at", "0.1", "0.2", "-0.35", "--at", "-0.9", "0.95", "0.99")
+    assert status == 0, err
+    import json
+    result = json.loads(out)
+    assert result["scheme"] == NAME
+    for row in result["results"]:
+        assert row["value"] == pytest.approx(sum(row["point"]), abs=1e-9)
+        np.testing.assert_allclose(row["gradient"], [1, 1, 1], atol=1e-8)
