@@ -371,3 +371,47 @@ def test_command_line_probe(tmp_path, cli):
     for row in result["results"]:
         assert row["value"] == pytest.approx(sum(row["point"]), abs=1e-9)
         np.testing.assert_allclose(row["gradient"], [1, 1, 1], atol=1e-8)
+
+
+def test_filters_take_the_scheme():
+    """Resample BCC To Cartesian, the probe and the gradient filter (method
+    RECONSTRUCTION) with the scheme number: exact on a linear field."""
+    scheme = vtkbcc.vtkBCCInterpolatorFactory.TWO_LATTICE_CUBIC_BSPLINE
+    volume = bcc_volume((10, 10, 20), (-1, -1, -1), (0.2, 0.2, 0.1), linear)
+
+    resample = vtkbcc.vtkBCCResampleToCartesian()
+    resample.SetInputData(volume)
+    resample.SetScheme(scheme)
+    resample.Update()
+    cc = resample.GetOutput()
+    assert cc.GetNumberOfPoints() > 0
+    cc_points = np.array([cc.GetPoint(i) for i in range(0, cc.GetNumberOfPoints(), 5)])
+    cc_values = numpy_support.vtk_to_numpy(cc.GetPointData().GetScalars())[::5]
+    assert np.max(np.abs(cc_values - linear(*cc_points.T))) < 1e-6  # float output
+
+    line = vtk.vtkLineSource()
+    line.SetPoint1(-0.9, -0.7, -0.95)
+    line.SetPoint2(0.7, 0.75, 0.85)
+    line.SetResolution(30)
+    probe = vtkbcc.vtkBCCProbeFilter()
+    probe.SetInputConnection(line.GetOutputPort())
+    probe.SetSourceData(volume)
+    probe.SetScheme(scheme)
+    probe.ComputeGradientsOn()
+    probe.Update()
+    out = probe.GetOutput()
+    points = numpy_support.vtk_to_numpy(out.GetPoints().GetData()).astype(np.float64)
+    values = numpy_support.vtk_to_numpy(out.GetPointData().GetScalars())
+    assert np.max(np.abs(values - linear(*points.T))) < 1e-9
+    gradient = numpy_support.vtk_to_numpy(out.GetPointData().GetArray("Gradient"))
+    assert np.max(np.abs(gradient - [0.7, -1.3, 0.4])) < 1e-8
+
+    gradient_filter = vtkbcc.vtkBCCGradientFilter()
+    gradient_filter.SetInputData(volume)
+    gradient_filter.SetMethodToReconstruction()
+    gradient_filter.SetScheme(scheme)
+    gradient_filter.Update()
+    g = numpy_support.vtk_to_numpy(gradient_filter.GetOutput().GetPointData().GetArray("Gradient"))
+    # At the samples, faces included (the faces' clamped axes are not clamped: the
+    # samples lie within the bounds).
+    assert np.max(np.abs(g - [0.7, -1.3, 0.4])) < 1e-8
