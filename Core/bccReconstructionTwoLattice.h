@@ -161,7 +161,10 @@ inline double TwoLatticeSmoothingSymbol(const double w[3])
  * (point-id order), with the mirror extension beyond the box (file doc);
  * adds that to out instead when accumulate is true. Taps must be symmetric
  * (every offset with its negative, same weight) for the mirrored operator to
- * be self-adjoint. parallelFor as in SolveTwoLatticeInterpolation.
+ * be self-adjoint. `halo` (resized here, reusable between calls) receives
+ * `in` on the box grown by the taps' reach, its rim filled by the mirror, so
+ * every site then reads its taps at fixed offsets. parallelFor as in
+ * SolveTwoLatticeInterpolation.
  */
 template <size_t N, typename ParallelFor>
 void ApplyMirroredStencil(const Extent& box,
@@ -170,9 +173,9 @@ void ApplyMirroredStencil(const Extent& box,
   double* out,
   bool accumulate,
   double scale,
+  std::vector<double>& halo,
   const ParallelFor& parallelFor)
 {
-  const Index nz = box.Dimension(2);
   // Reach of the taps per axis in storage indices (x, y) and planes (z).
   Index reach[3] = { 0, 0, 0 };
   for (const TwoLatticeTap& t : taps)
@@ -181,7 +184,32 @@ void ApplyMirroredStencil(const Extent& box,
     reach[1] = std::max(reach[1], (std::abs(t.Offset[1]) + 1) / 2);
     reach[2] = std::max(reach[2], std::abs(t.Offset[2]));
   }
-  // Interior sites: direct point-id offsets per plane parity.
+  Extent grown = box;
+  for (int a = 0; a < 3; ++a)
+  {
+    grown.Lo[a] -= reach[a];
+    grown.Hi[a] += reach[a];
+  }
+  halo.resize(static_cast<size_t>(grown.NumberOfSamples()));
+  parallelFor(0,
+    grown.Dimension(2),
+    [&](Index kb, Index ke)
+    {
+      for (Index kr = kb; kr < ke; ++kr)
+      {
+        const Index k = grown.Lo[2] + kr;
+        for (Index j = grown.Lo[1]; j <= grown.Hi[1]; ++j)
+        {
+          for (Index i = grown.Lo[0]; i <= grown.Hi[0]; ++i)
+          {
+            halo[static_cast<size_t>(grown.PointId(i, j, k))] = box.ContainsIndex(i, j, k)
+              ? in[box.PointId(i, j, k)]
+              : in[box.PointId(MirrorIntoBox(box, IndexToLattice(i, j, k)))];
+          }
+        }
+      }
+    });
+  // Point-id offsets of the taps in the grown box, per plane parity.
   std::array<std::array<Index, N>, 2> offsets;
   for (int p = 0; p < 2; ++p)
   {
@@ -191,45 +219,32 @@ void ApplyMirroredStencil(const Extent& box,
     {
       const Lattice3& d = taps[q].Offset;
       offsets[p][q] =
-        box.PointId({ base[0] + d[0], base[1] + d[1], base[2] + d[2] }) - box.PointId(base);
+        grown.PointId({ base[0] + d[0], base[1] + d[1], base[2] + d[2] }) - grown.PointId(base);
     }
   }
+  const double* source = halo.data();
   parallelFor(0,
-    nz,
+    box.Dimension(2),
     [&](Index kb, Index ke)
     {
       for (Index kr = kb; kr < ke; ++kr)
       {
         const Index k = box.Lo[2] + kr;
-        const int parity = Parity(k);
-        const bool interiorPlane = kr >= reach[2] && kr < nz - reach[2];
+        const Index* o = offsets[Parity(k)].data();
         for (Index j = box.Lo[1]; j <= box.Hi[1]; ++j)
         {
-          const bool interiorRow =
-            interiorPlane && j >= box.Lo[1] + reach[1] && j <= box.Hi[1] - reach[1];
-          for (Index i = box.Lo[0]; i <= box.Hi[0]; ++i)
+          const Index first = box.PointId(box.Lo[0], j, k);
+          const Index firstGrown = grown.PointId(box.Lo[0], j, k);
+          for (Index di = 0; di < box.Dimension(0); ++di)
           {
-            const Index id = box.PointId(i, j, k);
+            const double* centre = source + firstGrown + di;
             double sum = 0.0;
-            if (interiorRow && i >= box.Lo[0] + reach[0] && i <= box.Hi[0] - reach[0])
+            for (size_t q = 0; q < N; ++q)
             {
-              const Index* o = offsets[parity].data();
-              for (size_t q = 0; q < N; ++q)
-              {
-                sum += taps[q].Weight * in[id + o[q]];
-              }
+              sum += taps[q].Weight * centre[o[q]];
             }
-            else
-            {
-              const Lattice3 L = IndexToLattice(i, j, k);
-              for (const TwoLatticeTap& tap : taps)
-              {
-                const Lattice3 m = { L[0] + tap.Offset[0], L[1] + tap.Offset[1],
-                  L[2] + tap.Offset[2] };
-                sum += tap.Weight * in[box.PointId(MirrorIntoBox(box, m))];
-              }
-            }
-            out[id] = (accumulate ? out[id] : 0.0) + scale * sum;
+            double& target = out[first + di];
+            target = (accumulate ? target : 0.0) + scale * sum;
           }
         }
       }
@@ -238,11 +253,11 @@ void ApplyMirroredStencil(const Extent& box,
 
 /**
  * out = R in, the regulariser (file doc) on box with the mirror extension;
- * scratch holds NumberOfSamples values.
+ * scratch holds NumberOfSamples values, halo as in ApplyMirroredStencil.
  */
 template <typename ParallelFor>
 void ApplyTwoLatticeSmoothing(const Extent& box, const double* in, double* out,
-  double* scratch, const ParallelFor& parallelFor)
+  double* scratch, std::vector<double>& halo, const ParallelFor& parallelFor)
 {
   static_assert(TwoLatticeSmoothingOrder % 2 == 0, "the passes alternate between two buffers");
   const auto& h = TwoLatticeSmoothingStencil();
@@ -250,7 +265,7 @@ void ApplyTwoLatticeSmoothing(const Extent& box, const double* in, double* out,
   for (int pass = 0; pass < TwoLatticeSmoothingOrder; ++pass)
   {
     double* target = pass % 2 == 0 ? scratch : out;
-    ApplyMirroredStencil(box, h, source, target, false, 1.0, parallelFor);
+    ApplyMirroredStencil(box, h, source, target, false, 1.0, halo, parallelFor);
     source = target;
   }
 }
@@ -263,8 +278,8 @@ void ApplyTwoLatticeSmoothing(const Extent& box, const double* in, double* out,
  * from c = (f - l) / 2, until the relative residual is at most tolerance or
  * maxIterations iterations were done. TwoLatticeExtendedCoefficient gives
  * the coefficient of any site. parallelFor(begin, end, body) must run
- * body(b, e) over disjoint sub-ranges covering the planes [begin, end)
- * (relative plane numbers 0 .. Dimension(2) - 1), possibly concurrently.
+ * body(b, e) over disjoint sub-ranges covering [begin, end) (relative
+ * plane numbers), possibly concurrently.
  * Samples within rounding (1e-12 relative) of their linear trend need no
  * iteration. The box needs at least 2 samples along each axis and
  * lambda > 0 (otherwise nothing is computed and the result says not
@@ -286,7 +301,7 @@ PrefilterResult SolveTwoLatticeInterpolation(const Extent& box,
   {
     return result;
   }
-  std::vector<double> r(n), p(n), q(n), smooth(n), scratch(n);
+  std::vector<double> r(n), p(n), q(n), smooth(n), scratch(n), halo;
   // Mirror inner product, summed per plane then in plane order.
   std::vector<double> planeSums(static_cast<size_t>(nz));
   auto dot = [&](const double* a, const double* b)
@@ -334,8 +349,8 @@ PrefilterResult SolveTwoLatticeInterpolation(const Extent& box,
   // out = (A + lambda R) in.
   auto apply = [&](const double* in, double* out)
   {
-    ApplyTwoLatticeSmoothing(box, in, smooth.data(), scratch.data(), parallelFor);
-    ApplyMirroredStencil(box, TwoLatticeStencil(), in, out, false, 1.0, parallelFor);
+    ApplyTwoLatticeSmoothing(box, in, smooth.data(), scratch.data(), halo, parallelFor);
+    ApplyMirroredStencil(box, TwoLatticeStencil(), in, out, false, 1.0, halo, parallelFor);
     update(lambda, smooth.data(), 1.0, out);
   };
 

@@ -249,8 +249,9 @@ def table_volumes(args, paths):
           "prefiltered cubic B-spline)")
     print("| volume | BCC dims | scheme | setup 1 thread (s) | setup %d threads (s) | CG iterations | "
           "memory: coefficients + solver (MB) | sample misfit max / RMS (of range) | "
+          "the same beyond 5 T from the faces | "
           "overshoot / undershoot beyond the data range (of range) |" % (os.cpu_count() or 1))
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     all_threads = os.cpu_count() or 1
     for path in paths:
         cartesian = vtkbcc.io.read(path)
@@ -270,6 +271,9 @@ def table_volumes(args, paths):
                                   for a in range(3)])
         ids = rng.choice(bcc.GetNumberOfPoints(), 20000, replace=False)
         at_samples = np.array([bcc.GetPoint(int(i)) for i in ids])
+        T = bcc.GetSpacing()[0]
+        interior = np.min(np.abs(at_samples[:, :, None] - np.array(bounds).reshape(3, 2)[None]),
+                          axis=(1, 2)) >= 5 * T
         for scheme in (NAME, "quintic-box-spline"):
             # Sites solved for (the two-lattice solve extends the volume by one
             # extrapolated layer: 1 site along x and y, 2 planes along z, per side) and
@@ -290,10 +294,13 @@ def table_volumes(args, paths):
             memory = (padded + 6 * n) * 8 / 1e6
             misfit = evaluate(interp, at_samples) - samples[ids]
             values = evaluate(interp, points)
-            print("| %s | %dx%dx%d | %s | %.2f | %.2f | %s | %.0f | %.2e / %.2e | %.2e / %.2e |"
+            inner = misfit[interior]
+            print("| %s | %dx%dx%d | %s | %.2f | %.2f | %s | %.0f | %.2e / %.2e | %.2e / %.2e | "
+                  "%.2e / %.2e |"
                   % (os.path.basename(path).split(".")[0], dims[0], dims[1], dims[2], scheme,
                      one, many, iterations, memory, np.max(np.abs(misfit)) / span,
-                     math.sqrt(np.mean(misfit ** 2)) / span, max(0.0, values.max() - hi) / span,
+                     math.sqrt(np.mean(misfit ** 2)) / span, np.max(np.abs(inner)) / span,
+                     math.sqrt(np.mean(inner ** 2)) / span, max(0.0, values.max() - hi) / span,
                      max(0.0, lo - values.min()) / span), flush=True)
 
 

@@ -182,8 +182,8 @@ void TestSolveReproducesSamples()
     CHECK(s.Result.Iterations > 0);
     CHECK(s.C == t.C);
     // A c + lambda R c = f - l at every sample, so s(x_j) = f_j - lambda (R c)_j.
-    std::vector<double> smooth(s.C.size()), scratch(s.C.size());
-    bcc::ApplyTwoLatticeSmoothing(box, s.C.data(), smooth.data(), scratch.data(), Serial);
+    std::vector<double> smooth(s.C.size()), scratch(s.C.size()), halo;
+    bcc::ApplyTwoLatticeSmoothing(box, s.C.data(), smooth.data(), scratch.data(), halo, Serial);
     double worst = 0.0, misfit = 0.0;
     for (Index id = 0; id < box.NumberOfSamples(); ++id)
     {
