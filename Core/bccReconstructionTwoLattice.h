@@ -61,7 +61,8 @@
  * one for |k|h <= 1.4 (h the equivalent CC spacing) at a condition number
  * below 100 (Filters/README.md gives the figures and the script).
  *
- * Boundary: as for the quintic box spline (bccBoxSplinePrefilter.h). The
+ * Boundary: the samples are first extended by ExtrapolateSamples (callers
+ * may skip it); then as for the quintic box spline (bccBoxSplinePrefilter.h). The
  * least-squares linear trend l of the samples is taken out; its coefficients
  * on the whole lattice are l / 2 (A sums a linear sequence to twice itself),
  * solved exactly, so linear fields are reproduced everywhere in the sample

@@ -19,9 +19,14 @@
  * residual of 1e-10, where l is the samples' least-squares linear trend
  * (solved exactly) and R = ((I - M) / 2)^4 a smoothness operator (M: the
  * mean over the 8 nearest neighbours) that is 1 on the alternating mode and
- * vanishes to eighth order at zero frequency. The boundary is the mirror
- * extension of the interpolating quintic box spline
- * (vtkBCCQuinticBoxSplineInterpolator, bccBoxSplinePrefilter.h).
+ * vanishes to eighth order at zero frequency. The volume is first extended
+ * by one layer of extrapolated samples (cubic along each sub-lattice line);
+ * beyond that the coefficients are the mirror extension of the interpolating
+ * quintic box spline (vtkBCCQuinticBoxSplineInterpolator,
+ * bccBoxSplinePrefilter.h). The faces are the scheme's weak point: the
+ * mirror bends the reconstruction up to about 5 T into the volume (6-8x more
+ * accurate than the quintic box spline in the interior of Marschner-Lobb,
+ * less accurate over the whole box; Filters/README.md).
  *
  * What is reproduced: at every sample the reconstruction equals
  * f - lambda R c (lambda = Regularization), so a frequency w of the samples
