@@ -258,7 +258,8 @@ def exercise(source, label, bcc, expected_tetrahedra):
         rep.Scheme = "Barycentric"
         check(coverage(cpu) > MIN_COVERAGE and psnr(cpu, gpu) > 18.0,
               "BCC, CPU ray casting with the two-lattice cubic B-spline: drawn (%.1f%%) and close "
-              "to GPU ray casting (PSNR %.1f dB > 18; measured 21.1)" % (100 * coverage(cpu), psnr(cpu, gpu)))
+              "to GPU ray casting (PSNR %.1f dB > 18; measured 21.1)"
+              % (100 * coverage(cpu), psnr(cpu, gpu)))
     rep.Mapper = "Projected Tetrahedra"
 
     images = {"GPU": gpu, "slicing": sliced}
