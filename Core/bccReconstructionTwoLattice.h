@@ -68,9 +68,10 @@
  * solved exactly, so linear fields are reproduced everywhere in the sample
  * bounds, regularisation or not. The rest is solved with the mirror
  * extension of bccBoxSplinePrefilter.h (MirrorIntoBox, MirrorWeight): the
- * mirrored A + lambda R (symmetric convolutions) is self-adjoint and positive definite in the mirror
- * inner product, so plain conjugate gradients apply (Saad, "Iterative Methods
- * for Sparse Linear Systems", 2nd ed., 2003, alg. 6.18). Every pass over the
+ * mirrored A + lambda R (symmetric convolutions) is self-adjoint and
+ * positive definite in the mirror inner product, so plain conjugate
+ * gradients apply (Saad, "Iterative Methods for Sparse Linear Systems", 2nd
+ * ed., 2003, alg. 6.18). Every pass over the
  * volume is a loop over planes handed to a caller-supplied parallel-for, and
  * inner products are summed per plane and then in plane order, so the result
  * does not depend on the number of threads.

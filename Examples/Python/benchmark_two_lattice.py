@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The two-lattice cubic B-spline (scheme two-lattice-cubic-bspline): accuracy, setup cost, CT behaviour.
+"""Two-lattice cubic B-spline (two-lattice-cubic-bspline): accuracy, setup cost, CT behaviour.
 
 Three tables, printed (a benchmark, not a test: the numbers depend on the
 machine and its load):
@@ -71,7 +71,7 @@ def theory_cc(xi, h):
 
 
 def theory_two_lattice(xi, T, lam):
-    """The same for the two-lattice spline with regulariser lam R (bccReconstructionTwoLattice.h)."""
+    """The same for the two-lattice spline, regulariser lam R (bccReconstructionTwoLattice.h)."""
     nus = 2 * np.pi / T * _FCC
     phis = np.prod(_sinc((xi[:, None, :] + nus[None]) * T / 2) ** 4, axis=2) * 2.0
     a = phis.sum(1)
@@ -210,8 +210,8 @@ def table_lambda(args, directions, points):
 
 
 def table_marschner_lobb(args):
-    print("\n4. Marschner-Lobb (f_M = 6, alpha = 0.25), RMS over 20000 random points, in the centre and "
-          "over nearly the whole box")
+    print("\n4. Marschner-Lobb (f_M = 6, alpha = 0.25), RMS over 20000 random points, in the "
+          "centre and over nearly the whole box")
     print("| BCC dims | region | barycentric | quintic-box-spline | two-lattice-cubic-bspline |")
     print("|---|---|---|---|---|")
     for dims in ((33, 33, 66), (45, 45, 90)):
@@ -247,7 +247,8 @@ def timed_initialize(interp, volume, threads):
 def table_volumes(args, paths):
     print("\n3. CT / MRI volumes resampled to the equivalent BCC lattice (T = sqrt(2) h, "
           "prefiltered cubic B-spline)")
-    print("| volume | BCC dims | scheme | setup 1 thread (s) | setup %d threads (s) | CG iterations | "
+    print("| volume | BCC dims | scheme | setup 1 thread (s) | setup %d threads (s) | "
+          "CG iterations | "
           "memory: coefficients + solver (MB) | sample misfit max / RMS (of range) | "
           "the same beyond 5 T from the faces | "
           "overshoot / undershoot beyond the data range (of range) |" % (os.cpu_count() or 1))
