@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Two-lattice cubic B-spline (two-lattice-cubic-bspline): accuracy, setup cost, CT behaviour.
 
-Three tables, printed (a benchmark, not a test: the numbers depend on the
+Four tables, printed (a benchmark, not a test: the numbers depend on the
 machine and its load):
 
 1. Isotropic band-limited plane waves (directions on a Fibonacci sphere,
@@ -10,17 +10,18 @@ machine and its load):
    two-lattice spline's RMS to it at equal sample count (T = 2^(1/3) h) and
    at 0.707x the count (T = sqrt(2) h), measured beside the exact Fourier
    error kernel (theory, unregularised and at the chosen lambda).
-2. The regularisation lambda: ratio at |k|h = 1.0 and conjugate gradient
+2. The regularisation lambda: RMS at |k|h = 1.0 and conjugate gradient
    iterations, per lambda (how the default 0.03 was picked).
-3. Real CT / MRI volumes (Cartesian, resampled to the equivalent BCC lattice
+3. Marschner-Lobb in the centre and over nearly the whole box (the faces'
+   mirror boundary: Filters/README.md), beside barycentric and the quintic
+   box spline.
+4. Real CT / MRI volumes (Cartesian, resampled to the equivalent BCC lattice
    T = sqrt(2) h with the prefiltered cubic B-spline): setup (solve) time on
    one thread and on all, iterations, memory of the coefficients and of the
    solver, the sample misfit f - s at the samples (what the regularisation
    damps), and over- / undershoot beyond the data range at random points,
-   beside the interpolating quintic box spline.
-4. Marschner-Lobb in the centre and over nearly the whole box (the faces'
-   mirror boundary: Filters/README.md), beside barycentric and the quintic
-   box spline.
+   beside the interpolating quintic box spline (samples within 5 T of the
+   faces apart too).
 
   PYTHONPATH=<build>/lib/python3.11/dist-packages /usr/bin/python3 \\
       Examples/Python/benchmark_two_lattice.py [--quick] [--data DIR] [--brain]
@@ -210,7 +211,7 @@ def table_lambda(args, directions, points):
 
 
 def table_marschner_lobb(args):
-    print("\n4. Marschner-Lobb (f_M = 6, alpha = 0.25), RMS over 20000 random points, in the "
+    print("\n3. Marschner-Lobb (f_M = 6, alpha = 0.25), RMS over 20000 random points, in the "
           "centre and over nearly the whole box")
     print("| BCC dims | region | barycentric | quintic-box-spline | two-lattice-cubic-bspline |")
     print("|---|---|---|---|---|")
@@ -245,7 +246,7 @@ def timed_initialize(interp, volume, threads):
 
 
 def table_volumes(args, paths):
-    print("\n3. CT / MRI volumes resampled to the equivalent BCC lattice (T = sqrt(2) h, "
+    print("\n4. CT / MRI volumes resampled to the equivalent BCC lattice (T = sqrt(2) h, "
           "prefiltered cubic B-spline)")
     print("| volume | BCC dims | scheme | setup 1 thread (s) | setup %d threads (s) | "
           "CG iterations | "
@@ -333,7 +334,7 @@ def main():
             paths.append(os.path.join(args.data, "mni152_t1_197x233x189_uint8.nhdr"))
         missing = [p for p in paths if not os.path.isfile(p)]
         if missing:
-            print("\n3. skipped: not found: %s" % ", ".join(missing))
+            print("\n4. skipped: not found: %s" % ", ".join(missing))
         else:
             table_volumes(args, paths)
     print("\ntotal %.0f s" % (time.perf_counter() - start))
