@@ -85,7 +85,7 @@ void TestStencil()
 void TestSymbol()
 {
   const auto& stencil = bcc::TwoLatticeStencil();
-  double lowest = 1e9, highest = -1e9;
+  double lowest = 1e9, highest = -1e9, regularised = 1e9;
   const int n = 24;
   for (int a = 0; a < n; ++a)
     for (int b = 0; b < n; ++b)
@@ -101,10 +101,21 @@ void TestSymbol()
             t.Weight * std::cos(w[0] * t.Offset[0] + w[1] * t.Offset[1] + w[2] * t.Offset[2]);
         }
         CHECK(std::abs(A - dft) < 1e-13);
+        // The regulariser's symbol: the 4th power of the DFT of H's 9 taps.
+        double h = 0.0;
+        for (const auto& t : bcc::TwoLatticeSmoothingStencil())
+        {
+          h += t.Weight * std::cos(w[0] * t.Offset[0] + w[1] * t.Offset[1] + w[2] * t.Offset[2]);
+        }
+        CHECK(std::abs(bcc::TwoLatticeSmoothingSymbol(w) - std::pow(h, 4)) < 1e-14);
+        CHECK(h >= -1e-15 && h <= 1.0 + 1e-15);
+        regularised = std::min(regularised, A + 0.03 * bcc::TwoLatticeSmoothingSymbol(w));
         lowest = std::min(lowest, A);
         highest = std::max(highest, A);
       }
   CHECK(lowest > -1e-14);
+  // The file doc: the smallest eigenvalue of A + lambda R lies in [lambda / 2, lambda].
+  CHECK(regularised >= 0.015 && regularised <= 0.03);
   CHECK(std::abs(highest - 2.0) < 1e-14);
   const double zone[3] = { M_PI, 0.0, 0.0 };
   CHECK(std::abs(bcc::TwoLatticeSymbol(zone)) < 1e-15);
@@ -113,6 +124,9 @@ void TestSymbol()
   CHECK(bcc::TwoLatticeSymbol(near) < 1e-6);
   const double zero[3] = { 0.0, 0.0, 0.0 };
   CHECK(std::abs(bcc::TwoLatticeSymbol(zero) - 2.0) < 1e-15);
+  // R is 1 on the alternating mode and 0 at zero frequency.
+  CHECK(std::abs(bcc::TwoLatticeSmoothingSymbol(zone) - 1.0) < 1e-15);
+  CHECK(bcc::TwoLatticeSmoothingSymbol(zero) == 0.0);
 }
 
 // Solves for f on box and builds the padded coefficient grid.
