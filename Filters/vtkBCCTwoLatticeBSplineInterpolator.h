@@ -20,7 +20,8 @@
  * (solved exactly) and R = ((I - M) / 2)^4 a smoothness operator (M: the
  * mean over the 8 nearest neighbours) that is 1 on the alternating mode and
  * vanishes to eighth order at zero frequency. The volume is first extended
- * by one layer of extrapolated samples (cubic along each sub-lattice line);
+ * by one layer of extrapolated samples (cubic along each sub-lattice line;
+ * volumes with fewer than 4 samples along x or y or 8 planes are not);
  * beyond that the coefficients are the mirror extension of the interpolating
  * quintic box spline (vtkBCCQuinticBoxSplineInterpolator,
  * bccBoxSplinePrefilter.h). The faces are the scheme's weak point: the
