@@ -4,6 +4,7 @@
 #include "vtkBCCCosineBSplineInterpolator.h"
 #include "vtkBCCImageInterpolator.h"
 #include "vtkBCCQuinticBoxSplineInterpolator.h"
+#include "vtkBCCTwoLatticeBSplineInterpolator.h"
 #include "vtkObjectFactory.h"
 #include "vtkSmartPointer.h"
 
@@ -117,6 +118,7 @@ const SchemeRow Schemes[] = {
   Row<BoxSpline>("quintic-box-spline-projection-fir", 0, BoxSpline::ORTHOGONAL_PROJECTION_FIR),
   Row<Cartesian>(
     "cc-cubic-bspline-projection", Cartesian::CUBIC_BSPLINE, Cartesian::ORTHOGONAL_PROJECTION),
+  Row<vtkBCCTwoLatticeBSplineInterpolator>("two-lattice-cubic-bspline"),
 };
 static_assert(sizeof(Schemes) / sizeof(Schemes[0]) == vtkBCCInterpolatorFactory::NUMBER_OF_SCHEMES,
   "one row per vtkBCCInterpolatorFactory::Scheme");

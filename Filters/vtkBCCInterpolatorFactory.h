@@ -18,6 +18,7 @@
  * | QUINTIC_BOX_SPLINE_PROJECTION | quintic-box-spline-projection | vtkBCCQuinticBoxSplineInterpolator, Prefilter ORTHOGONAL_PROJECTION |
  * | QUINTIC_BOX_SPLINE_PROJECTION_FIR | quintic-box-spline-projection-fir | vtkBCCQuinticBoxSplineInterpolator, Prefilter ORTHOGONAL_PROJECTION_FIR |
  * | CC_CUBIC_BSPLINE_PROJECTION | cc-cubic-bspline-projection | vtkBCCCartesianInterpolator, CUBIC_BSPLINE, Prefilter ORTHOGONAL_PROJECTION |
+ * | TWO_LATTICE_CUBIC_BSPLINE | two-lattice-cubic-bspline | vtkBCCTwoLatticeBSplineInterpolator (a BCC scheme, appended after the Cartesian block and the projection rows to keep the numbers stable) |
  *
  * A row may name a prefilter: GetScheme() returns it for an interpolator of
  * its class, mode and prefilter, and the class's row without a prefilter
@@ -70,6 +71,7 @@ public:
     QUINTIC_BOX_SPLINE_PROJECTION,
     QUINTIC_BOX_SPLINE_PROJECTION_FIR,
     CC_CUBIC_BSPLINE_PROJECTION,
+    TWO_LATTICE_CUBIC_BSPLINE,
     NUMBER_OF_SCHEMES,
     /** Alias of ALTERNATING_SHEARED_TRILINEAR (its former name). */
     ALTERNATIVE_SHEARED_TRILINEAR = ALTERNATING_SHEARED_TRILINEAR

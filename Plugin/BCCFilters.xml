@@ -183,6 +183,7 @@
           <Entry value="10" text="Quintic Box Spline" />
           <Entry value="14" text="Quintic Box Spline (Orthogonal Projection)" />
           <Entry value="15" text="Quintic Box Spline (Projection, 27-Tap FIR)" />
+          <Entry value="17" text="Two-Lattice Cubic B-Spline" />
         </EnumerationDomain>
         <Documentation>
           A BCC reconstruction scheme of the suite (vtkBCCInterpolatorFactory)
@@ -352,6 +353,7 @@
           <Entry value="14" text="Quintic Box Spline (Orthogonal Projection)" />
           <Entry value="15" text="Quintic Box Spline (Projection, 27-Tap FIR)" />
           <Entry value="16" text="CC Cubic B-Spline (Orthogonal Projection)" />
+          <Entry value="17" text="Two-Lattice Cubic B-Spline" />
         </EnumerationDomain>
         <Documentation>
           The reconstruction scheme (vtkBCCInterpolatorFactory): the thesis's
@@ -359,7 +361,9 @@
           B-spline (Csebfalvi 2013), the quintic box spline (Entezari et al.
           2008; interpolating, or with the orthogonal-projection prefilter:
           least squares, not interpolating, about half the error of the
-          interpolating spline on smooth data), and the Cartesian
+          interpolating spline on smooth data), the two-lattice cubic B-spline
+          (Csebfalvi 2010; regularised joint solve over both sub-lattices, the
+          most accurate on smooth data away from the faces), and the Cartesian
           counterparts (CC ...) for Cartesian volumes.
         </Documentation>
       </IntVectorProperty>
@@ -507,6 +511,7 @@
           <Entry value="10" text="Quintic Box Spline" />
           <Entry value="14" text="Quintic Box Spline (Orthogonal Projection)" />
           <Entry value="15" text="Quintic Box Spline (Projection, 27-Tap FIR)" />
+          <Entry value="17" text="Two-Lattice Cubic B-Spline" />
         </EnumerationDomain>
         <Documentation>
           The BCC reconstruction scheme whose exact gradient the

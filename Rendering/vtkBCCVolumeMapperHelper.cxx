@@ -242,6 +242,7 @@ bool vtkBCCVolumeMapperHelper::HasContinuousGradient(int scheme)
   return scheme == vtkBCCInterpolatorFactory::QUINTIC_BOX_SPLINE ||
     scheme == vtkBCCInterpolatorFactory::QUINTIC_BOX_SPLINE_PROJECTION ||
     scheme == vtkBCCInterpolatorFactory::QUINTIC_BOX_SPLINE_PROJECTION_FIR ||
+    scheme == vtkBCCInterpolatorFactory::TWO_LATTICE_CUBIC_BSPLINE ||
     scheme == vtkBCCInterpolatorFactory::CC_CUBIC_BSPLINE ||
     scheme == vtkBCCInterpolatorFactory::CC_CUBIC_BSPLINE_PROJECTION ||
     scheme == vtkBCCInterpolatorFactory::CC_CATMULL_ROM;

@@ -39,8 +39,9 @@
  *   position towards its focal point.
  * - Gradients for shading (the one rule of every mapper's default gradient
  *   source): HasContinuousGradient() says whether a scheme's exact derivative
- *   is continuous (the quintic box spline on BCC with any prefilter, the
- *   cubic B-spline with either prefilter and Catmull-Rom on Cartesian data). The derivative of the other schemes jumps
+ *   is continuous (the quintic box spline on BCC with any prefilter and the
+ *   two-lattice cubic B-spline; the cubic B-spline with either prefilter and
+ *   Catmull-Rom on Cartesian data). The derivative of the other schemes jumps
  *   across their cells (constant per tetrahedron for barycentric), which
  *   shades flat surfaces of real scans with the cells' cross-hatch; their
  *   mappers shade by default with gradients estimated at the samples
@@ -159,7 +160,7 @@ public:
    * True when the exact derivative of the scheme `scheme`
    * (vtkBCCInterpolatorFactory numbering) is continuous, so that shading with
    * it shows no cell structure: QUINTIC_BOX_SPLINE (and its _PROJECTION,
-   * _PROJECTION_FIR variants), CC_CUBIC_BSPLINE (and _PROJECTION),
+   * _PROJECTION_FIR variants), TWO_LATTICE_CUBIC_BSPLINE, CC_CUBIC_BSPLINE (and _PROJECTION),
    * CC_CATMULL_ROM. False for every other scheme (and unknown numbers).
    */
   static bool HasContinuousGradient(int scheme);

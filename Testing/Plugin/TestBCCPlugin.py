@@ -290,8 +290,9 @@ check(vti_tets.GetNumberOfCells() == expected_cells,
       "a BCC filter accepts the plain image data read back from .vti")
 
 # ---------------------------------------------------------------------------
-# BCC Probe: linear fields are reproduced exactly by the linear schemes and by
-# the orthogonal-projection prefilters (their enumeration texts), and their
+# BCC Probe: linear fields are reproduced exactly by the linear schemes, by
+# the orthogonal-projection prefilters (their enumeration texts) and by the
+# two-lattice cubic B-spline (whose linear trend is solved exactly), and their
 # gradient is the constant coefficient vector.
 linear = BCCAnalyticSource(FieldType="Linear", Dimensions=[12, 12, 24], OutputScalarType="Double")
 linear_cc = BCCAnalyticSource(FieldType="Linear", Lattice="Cartesian", Dimensions=[12, 12, 12],
@@ -302,6 +303,7 @@ linear_truth = probed_points.sum(axis=1)  # vtkBCCAnalyticField's default LINEAR
 for volume, lattice, scheme in ((linear, "BCC", "Barycentric"),
                                 (linear, "BCC", "Quintic Box Spline (Orthogonal Projection)"),
                                 (linear, "BCC", "Quintic Box Spline (Projection, 27-Tap FIR)"),
+                                (linear, "BCC", "Two-Lattice Cubic B-Spline"),
                                 (linear_cc, "Cartesian", "CC Trilinear"),
                                 (linear_cc, "Cartesian", "CC Cubic B-Spline (Orthogonal Projection)")):
     probe_proxy = BCCProbe(Input=sphere_points, Source=volume, Scheme=scheme, ComputeGradients=1)

@@ -1,7 +1,7 @@
 # pytest suites of the vtkbcc Python package, run against this build tree
 # (conftest.py finds the package through BCC_BUILD_DIR).
 foreach (suite IN ITEMS import io corrupt_files cli cli_robustness demo hard_cases report
-    plane_and_cell_schemes sheared_and_spline_schemes projection_prefilters ray_cast_mapper probe_gradient
+    plane_and_cell_schemes sheared_and_spline_schemes projection_prefilters ray_cast_mapper probe_gradient two_lattice_bspline
     projected_tetrahedra_mapper projected_benchmark gpu_ray_cast gpu_ray_cast_benchmark texture_slicing
     shading_defaults shading_benchmark isotropic_field isotropic_benchmark)
   add_test(NAME Python.${suite}
