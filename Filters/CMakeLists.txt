@@ -7,9 +7,11 @@ foreach (source IN LISTS bcc_filter_sources)
   list(APPEND classes "${class}")
 endforeach ()
 list(SORT classes)
-# The VTK-free kernels and file formats (bcc*.h) are in BCC::Core, a public
-# dependency (the reader/writer headers include bccFileFormats.h);
-# vtkBCCFilterUtilities.h holds the module's private VTK helpers.
+# The VTK-free kernels (bcc*.h) are in BCC::Core, a public dependency;
+# vtkBCCFilterUtilities.h holds the module's private VTK helpers and
+# vtkBCCAllocation.h the allocation guards it shares with BCC::IO (installed
+# for that reason).
 vtk_module_add_module(BCC::Filters
   CLASSES ${classes}
+  HEADERS vtkBCCAllocation.h
   PRIVATE_HEADERS vtkBCCFilterUtilities.h)

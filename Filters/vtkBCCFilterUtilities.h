@@ -1,7 +1,8 @@
 /**
  * @file vtkBCCFilterUtilities.h
  * @brief Private helpers of BCC::Filters: a vtkSMPTools loop with progress,
- *        and storing computed (double) samples into an array of any type.
+ *        and storing computed (double) samples into an array of any type
+ *        (plus the allocation guards of vtkBCCAllocation.h, included here).
  *
  * A private header of the module (not installed). It uses VTK, hence the
  * vtkBCC prefix: the bcc prefix is kept for the VTK-free headers of Core/.
@@ -10,6 +11,7 @@
 #define vtkBCCFilterUtilities_h
 
 #include "vtkAlgorithm.h"
+#include "vtkBCCAllocation.h" // ReportingOutOfMemory, AllocateTuples
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkInformation.h"
@@ -19,72 +21,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
-#include <new>
 #include <type_traits>
 
 namespace bcc
 {
-/**
- * Runs request() (a ProcessRequest of the algorithm) and turns a failed
- * allocation into a clear error and a failed request with empty outputs.
- * VTK's arrays throw std::bad_alloc when they cannot allocate (e.g. a volume
- * of 10^11 samples); uncaught, it would abort the process.
- */
-template <typename Request>
-int ReportingOutOfMemory(vtkAlgorithm* algorithm, vtkInformationVector* outInfo, Request&& request)
-{
-  try
-  {
-    return request();
-  }
-  catch (const std::bad_alloc&)
-  {
-    vtkErrorWithObjectMacro(algorithm,
-      "Out of memory: " << algorithm->GetClassName()
-                        << " could not allocate its output or work space (too many samples for "
-                           "this machine?). The output is empty.");
-    for (int port = 0; outInfo && port < outInfo->GetNumberOfInformationObjects(); ++port)
-    {
-      if (vtkDataObject* output = outInfo->GetInformationObject(port)->Get(vtkDataObject::DATA_OBJECT()))
-      {
-        output->Initialize();
-      }
-    }
-    return 0;
-  }
-}
-
-/**
- * Sizes `array` to `tuples` tuples, or reports a clear error on `algorithm`
- * and returns false when the memory cannot be had. The memory is probed with
- * malloc first: Debian's VTK (built without NDEBUG) calls abort() when an
- * array allocation fails, so asking the array directly is not safe.
- */
-inline bool AllocateTuples(vtkAlgorithm* algorithm, vtkDataArray* array, vtkIdType tuples)
-{
-  const vtkIdType components = std::max(1, array->GetNumberOfComponents());
-  const double bytes = static_cast<double>(tuples) * static_cast<double>(components) *
-    static_cast<double>(array->GetDataTypeSize());
-  void* probe = (tuples < 0 || bytes > static_cast<double>(std::numeric_limits<std::size_t>::max()))
-    ? nullptr
-    : std::malloc(static_cast<std::size_t>(bytes) + 1);
-  if (!probe)
-  {
-    vtkErrorWithObjectMacro(algorithm,
-      "Out of memory: cannot allocate " << tuples << " tuples of " << components << " x "
-                                        << array->GetDataTypeSize() << " bytes ("
-                                        << bytes / (1024.0 * 1024.0 * 1024.0)
-                                        << " GiB) for array '"
-                                        << (array->GetName() ? array->GetName() : "") << "'.");
-    return false;
-  }
-  std::free(probe);
-  array->SetNumberOfTuples(tuples);
-  return true;
-}
-
 /**
  * vtkAlgorithm::UpdateProgress fires observers and must be called from the
  * thread that runs the pipeline, so the range is processed in a few

@@ -28,6 +28,7 @@ paraview_add_plugin(BCCVolume
   MODULES
     BCC::DataModel
     BCC::Filters
+    BCC::IO
     BCC::ParaViewRendering
   SOURCES
     bccPluginInitializer.cxx

@@ -1,10 +1,12 @@
 """vtkbcc: Body-Centered Cubic (BCC) volumes for VTK and ParaView.
 
 Import it next to ``import vtk``; it brings the suite's wrapped VTK modules
-(``vtkBCCDataModel``, ``vtkBCCFilters``) into one namespace.
+(``vtkBCCDataModel``, ``vtkBCCFilters``, ``vtkBCCIO``, ``vtkBCCRendering``) into
+one namespace.
 """
 from .vtkBCCDataModel import *  # noqa: F401,F403
 from .vtkBCCFilters import *  # noqa: F401,F403
+from .vtkBCCIO import *  # noqa: F401,F403
 from .vtkBCCRendering import *  # noqa: F401,F403
 vtkBCCPipelineGuard.Install()  # noqa: F405 -- stock filters must not treat BCC as Cartesian
 

@@ -53,7 +53,7 @@ from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLImageDataWriter
 
 from . import validate
 from . import vtkBCCDataModel
-from .vtkBCCFilters import vtkBCCRawReader
+from .vtkBCCIO import vtkBCCRawReader
 
 __all__ = [
     "FormatError", "VTKError", "read", "write", "run_algorithm", "capture_vtk_errors",
@@ -450,7 +450,7 @@ def _cartesian_raw_reader(path, settings):
 
 
 def _read_sisl(path, options, progress):
-    from .vtkBCCFilters import vtkBCCSislReader
+    from .vtkBCCIO import vtkBCCSislReader
 
     settings = dict(_read_geometry_sidecar(path), **options)
     unknown = sorted(set(settings) - set(_SISL_OPTIONS))
@@ -703,7 +703,7 @@ def _first_sample_origin(data):
 
 
 def _sisl_writer(data, staged):
-    from .vtkBCCFilters import vtkBCCSislWriter
+    from .vtkBCCIO import vtkBCCSislWriter
 
     scalars = data.GetPointData().GetScalars()
     _write_json(sidecar_path(staged), {
@@ -740,7 +740,7 @@ def _raw_writer(data, staged, lattice, options):
     content = {"format": _SIDECAR_FORMAT, "version": _SIDECAR_VERSION}
     content.update(settings)
     if lattice == "bcc":
-        from .vtkBCCFilters import vtkBCCRawWriter
+        from .vtkBCCIO import vtkBCCRawWriter
 
         writer = vtkBCCRawWriter()
         writer.SetInputData(data)

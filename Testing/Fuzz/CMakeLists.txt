@@ -3,24 +3,26 @@
 #     -DBCC_BUILD_TESTING=OFF -DBCC_BUILD_PARAVIEW_PLUGIN=OFF -DVTK_DIR=... )
 # and run, e.g.
 #   build-fuzz/bin/bccFuzzBCCFileFormats -max_total_time=300 <work-corpus> Testing/Fuzz/corpus
-# The BCC::Filters library is instrumented too (coverage, ASan, UBSan), so
+# The BCC::IO and BCC::Filters libraries are instrumented too (coverage, ASan, UBSan), so
 # the harness also fuzzes the VTK readers; BCC_BUILD_TESTING must be OFF in
 # such a build because the ordinary test executables are not sanitized.
 if (NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "BCC_BUILD_FUZZERS needs clang (libFuzzer); CMAKE_CXX_COMPILER is ${CMAKE_CXX_COMPILER_ID}.")
 endif ()
 if (BCC_BUILD_TESTING)
-  message(FATAL_ERROR "BCC_BUILD_FUZZERS instruments BCC::Filters; configure it with -DBCC_BUILD_TESTING=OFF.")
+  message(FATAL_ERROR "BCC_BUILD_FUZZERS instruments BCC::IO and BCC::Filters; configure it with -DBCC_BUILD_TESTING=OFF.")
 endif ()
 
 set(bcc_fuzz_sanitizers "address,undefined")
-get_target_property(bcc_filters_target BCC::Filters ALIASED_TARGET)
-target_compile_options(${bcc_filters_target} PRIVATE
-  "-fsanitize=fuzzer-no-link,${bcc_fuzz_sanitizers}" -fno-omit-frame-pointer -g)
+foreach (module IN ITEMS BCC::IO BCC::Filters)
+  get_target_property(bcc_module_target ${module} ALIASED_TARGET)
+  target_compile_options(${bcc_module_target} PRIVATE
+    "-fsanitize=fuzzer-no-link,${bcc_fuzz_sanitizers}" -fno-omit-frame-pointer -g)
+endforeach ()
 
 add_executable(bccFuzzBCCFileFormats FuzzBCCFileFormats.cxx)
 target_compile_options(bccFuzzBCCFileFormats PRIVATE
   "-fsanitize=fuzzer,${bcc_fuzz_sanitizers}" -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
 target_link_options(bccFuzzBCCFileFormats PRIVATE "-fsanitize=fuzzer,${bcc_fuzz_sanitizers}")
-target_link_libraries(bccFuzzBCCFileFormats PRIVATE BCC::Core BCC::Filters BCC::DataModel
+target_link_libraries(bccFuzzBCCFileFormats PRIVATE BCC::Core BCC::IO BCC::Filters BCC::DataModel
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)

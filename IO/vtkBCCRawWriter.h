@@ -14,11 +14,11 @@
 #ifndef vtkBCCRawWriter_h
 #define vtkBCCRawWriter_h
 
-#include "vtkBCCFiltersModule.h" // For export macro
+#include "vtkBCCIOModule.h"      // For export macro
 #include "vtkBCCRawReader.h"     // For the layout and byte-order values
 #include "vtkBCCVolumeWriter.h"
 
-class VTKBCCFILTERS_EXPORT vtkBCCRawWriter : public vtkBCCVolumeWriter
+class VTKBCCIO_EXPORT vtkBCCRawWriter : public vtkBCCVolumeWriter
 {
 public:
   static vtkBCCRawWriter* New();

@@ -38,12 +38,12 @@
 #ifndef vtkBCCSislReader_h
 #define vtkBCCSislReader_h
 
-#include "vtkBCCFiltersModule.h" // For export macro
+#include "vtkBCCIOModule.h"      // For export macro
 #include "vtkBCCVolumeReader.h"
 
 #include <string> // For the last warned file
 
-class VTKBCCFILTERS_EXPORT vtkBCCSislReader : public vtkBCCVolumeReader
+class VTKBCCIO_EXPORT vtkBCCSislReader : public vtkBCCVolumeReader
 {
 public:
   static vtkBCCSislReader* New();

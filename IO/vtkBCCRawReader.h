@@ -24,10 +24,10 @@
 #ifndef vtkBCCRawReader_h
 #define vtkBCCRawReader_h
 
-#include "vtkBCCFiltersModule.h" // For export macro
+#include "vtkBCCIOModule.h"      // For export macro
 #include "vtkBCCVolumeReader.h"
 
-class VTKBCCFILTERS_EXPORT vtkBCCRawReader : public vtkBCCVolumeReader
+class VTKBCCIO_EXPORT vtkBCCRawReader : public vtkBCCVolumeReader
 {
 public:
   static vtkBCCRawReader* New();

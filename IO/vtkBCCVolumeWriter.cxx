@@ -1,7 +1,7 @@
 #include "vtkBCCVolumeWriter.h"
 
 #include "vtkAlgorithm.h"
-#include "vtkBCCFilterUtilities.h"
+#include "vtkBCCAllocation.h"
 #include "vtkBCCImageData.h"
 #include "vtkBCCVolumeReader.h"
 #include "vtkDataArray.h"

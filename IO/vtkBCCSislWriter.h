@@ -24,11 +24,11 @@
 #ifndef vtkBCCSislWriter_h
 #define vtkBCCSislWriter_h
 
-#include "vtkBCCFiltersModule.h" // For export macro
+#include "vtkBCCIOModule.h"      // For export macro
 #include "vtkBCCRawReader.h"     // For the byte-order values
 #include "vtkBCCVolumeWriter.h"
 
-class VTKBCCFILTERS_EXPORT vtkBCCSislWriter : public vtkBCCVolumeWriter
+class VTKBCCIO_EXPORT vtkBCCSislWriter : public vtkBCCVolumeWriter
 {
 public:
   static vtkBCCSislWriter* New();

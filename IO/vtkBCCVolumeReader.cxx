@@ -1,6 +1,6 @@
 #include "vtkBCCVolumeReader.h"
 
-#include "vtkBCCFilterUtilities.h"
+#include "vtkBCCAllocation.h"
 #include "vtkBCCImageData.h"
 #include "vtkDataArray.h"
 #include "vtkInformation.h"

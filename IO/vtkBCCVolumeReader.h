@@ -23,7 +23,7 @@
 #ifndef vtkBCCVolumeReader_h
 #define vtkBCCVolumeReader_h
 
-#include "vtkBCCFiltersModule.h" // For export macro
+#include "vtkBCCIOModule.h"      // For export macro
 #include "vtkBCCImageAlgorithm.h"
 
 #ifndef __VTK_WRAP__
@@ -31,7 +31,7 @@
 #include <string>           // For error messages
 #endif
 
-class VTKBCCFILTERS_EXPORT vtkBCCVolumeReader : public vtkBCCImageAlgorithm
+class VTKBCCIO_EXPORT vtkBCCVolumeReader : public vtkBCCImageAlgorithm
 {
 public:
   vtkTypeMacro(vtkBCCVolumeReader, vtkBCCImageAlgorithm);

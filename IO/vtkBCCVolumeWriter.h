@@ -19,7 +19,7 @@
 #ifndef vtkBCCVolumeWriter_h
 #define vtkBCCVolumeWriter_h
 
-#include "vtkBCCFiltersModule.h" // For export macro
+#include "vtkBCCIOModule.h"      // For export macro
 #include "vtkWriter.h"
 
 #ifndef __VTK_WRAP__
@@ -30,7 +30,7 @@
 class vtkBCCImageData;
 class vtkDataArray;
 
-class VTKBCCFILTERS_EXPORT vtkBCCVolumeWriter : public vtkWriter
+class VTKBCCIO_EXPORT vtkBCCVolumeWriter : public vtkWriter
 {
 public:
   vtkTypeMacro(vtkBCCVolumeWriter, vtkWriter);
