@@ -13,5 +13,5 @@ list(SORT classes)
 # for that reason).
 vtk_module_add_module(BCC::Filters
   CLASSES ${classes}
-  HEADERS vtkBCCAllocation.h
+  NOWRAP_HEADERS vtkBCCAllocation.h
   PRIVATE_HEADERS vtkBCCFilterUtilities.h)

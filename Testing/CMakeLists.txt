@@ -24,6 +24,13 @@ add_test(NAME Core.CellProjection COMMAND bccTestCellProjection)
 add_executable(bccTestFanEmitter Core/TestFanEmitter.cxx)
 target_link_libraries(bccTestFanEmitter PRIVATE BCC::Core)
 add_test(NAME Core.FanEmitter COMMAND bccTestFanEmitter)
+# The image-file pre-checks on Testing/Data/corrupt; zlib (a test-only
+# dependency) decompresses the compressed payloads the core asks about.
+find_package(ZLIB REQUIRED)
+add_executable(bccTestImageFileChecks Core/TestImageFileChecks.cxx)
+target_link_libraries(bccTestImageFileChecks PRIVATE BCC::Core ZLIB::ZLIB)
+add_test(NAME Core.ImageFileChecks COMMAND bccTestImageFileChecks
+  "${CMAKE_SOURCE_DIR}/Testing/Data" "${CMAKE_BINARY_DIR}/Testing/Temporary")
 
 add_subdirectory(Cxx)
 add_subdirectory(Python)
