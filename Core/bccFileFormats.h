@@ -549,6 +549,7 @@ public:
     }
     this->Path = path;
     this->TemporaryPath = path + ".partial";
+    this->Written = 0;
     this->Stream.open(this->TemporaryPath, std::ios::out | std::ios::binary | std::ios::trunc);
     if (!this->Stream)
     {
@@ -561,12 +562,15 @@ public:
   std::string Write(const void* data, std::uint64_t size)
   {
     this->Stream.write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
+    this->Written += size;
     if (!this->Stream)
     {
       return "writing to '" + this->TemporaryPath + "' failed (disk full?)";
     }
     return std::string();
   }
+  /** Bytes written so far (the size the file will have). */
+  std::uint64_t BytesWritten() const { return this->Written; }
   /** Flushes, closes and renames the temporary file onto the target. */
   std::string Commit()
   {
@@ -601,6 +605,7 @@ private:
   std::string TemporaryPath;
   std::ofstream Stream;
   bool IsOpen = false;
+  std::uint64_t Written = 0;
 };
 
 } // namespace io

@@ -110,6 +110,8 @@ struct ImageFileDescription
   std::uint64_t PayloadBytes = 0;
   Compression PayloadCompression = Compression::None;
   bool BigEndian = false;
+  // Names of the field-data arrays (VTI), e.g. the lattice description's.
+  std::vector<std::string> FieldArrayNames;
 };
 
 /** The outcome of a check: an empty Reason is success. */
@@ -1927,6 +1929,8 @@ inline void CheckVTI(const std::string& path, const Inflater* inflater, ImageFil
     for (const XMLElement* a : fieldData->Find("DataArray"))
     {
       arrays.emplace_back(a, -1);
+      const std::string* name = a->Attribute("Name");
+      d.FieldArrayNames.push_back(name ? *name : "");
     }
   }
   bool anyPointArray = false;

@@ -11,5 +11,7 @@ list(SORT classes)
 # dependency (the reader/writer headers include it); the readers derive from
 # BCC::Filters' vtkBCCImageAlgorithm and size their output with its
 # vtkBCCAllocation.h.
+# vtkBCCInflater.h: the private zlib/lzma decompressor of the pre-checks.
 vtk_module_add_module(BCC::IO
-  CLASSES ${classes})
+  CLASSES ${classes}
+  PRIVATE_HEADERS vtkBCCInflater.h)

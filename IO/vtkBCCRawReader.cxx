@@ -1,6 +1,7 @@
 #include "vtkBCCRawReader.h"
 
 #include "vtkDataArray.h"
+#include "vtkErrorCode.h"
 #include "vtkObjectFactory.h"
 
 #include <sstream>
@@ -14,50 +15,115 @@ vtkBCCRawReader::vtkBCCRawReader() = default;
 vtkBCCRawReader::~vtkBCCRawReader() = default;
 
 //------------------------------------------------------------------------------
+int vtkBCCRawReader::CanReadFile(const char* fileName)
+{
+  // A headerless file: it is ours when its sidecar says so.
+  return fileName && bcc::sidecar::FormatOf(fileName) == bcc::sidecar::RawFormat ? 1 : 0;
+}
+
+//------------------------------------------------------------------------------
 std::string vtkBCCRawReader::DescribeFile(FileDescription& description)
 {
+  bcc::sidecar::Sidecar sidecar;
+  bool hasSidecar = false;
+  std::string error;
+  if (!this->StartDescription(description, sidecar, hasSidecar, error))
+  {
+    return error;
+  }
+  int dims[3] = { this->DataDimensions[0], this->DataDimensions[1], this->DataDimensions[2] };
+  int scalarType = this->DataScalarType;
+  int components = this->NumberOfScalarComponents;
+  int byteOrder = this->DataByteOrder;
+  std::uint64_t headerSize = static_cast<std::uint64_t>(this->HeaderSize);
+  int layout = this->Layout;
+  if (hasSidecar)
+  {
+    const std::string path = bcc::sidecar::PathOf(this->FileName);
+    if (sidecar.Format != bcc::sidecar::RawFormat)
+    {
+      description.ErrorCode = vtkErrorCode::FileFormatError;
+      return "its sidecar " + path + " describes a sisl file, not a raw one";
+    }
+    if (sidecar.Lattice != "bcc")
+    {
+      description.ErrorCode = vtkErrorCode::FileFormatError;
+      return "its sidecar " + path +
+        " describes a Cartesian raw file (vtkBCCRawReader reads BCC ones; vtkbcc.io.read reads both)";
+    }
+    const int type = vtkBCCVolumeReader::ScalarTypeOfName(sidecar.ScalarType);
+    long double described = static_cast<long double>(sidecar.HeaderSize) +
+      static_cast<long double>(vtkBCCVolumeReader::GetElementSizeOfScalarType(type)) *
+        sidecar.Components * sidecar.Dimensions[0] * sidecar.Dimensions[1] * sidecar.Dimensions[2];
+    std::uint64_t fileSize = 0;
+    if (bcc::io::GetFileSize(this->FileName, fileSize).empty() &&
+      this->AcceptSidecar(sidecar,
+        described > 1.8e19L ? ~std::uint64_t(0) : static_cast<std::uint64_t>(described), fileSize))
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        dims[a] = sidecar.Dimensions[a];
+        description.Spacing[a] = sidecar.Spacing[a];
+        description.Origin[a] = sidecar.Origin[a];
+      }
+      scalarType = type;
+      components = sidecar.Components;
+      byteOrder = sidecar.ByteOrder == "big" ? BYTE_ORDER_BIG_ENDIAN : BYTE_ORDER_LITTLE_ENDIAN;
+      headerSize = static_cast<std::uint64_t>(sidecar.HeaderSize);
+      layout = sidecar.Layout == "cosets" ? SEPARATE_COSETS : INTERLEAVED_PLANES;
+      description.ArrayName = sidecar.ArrayName;
+    }
+  }
+  description.HeaderSize = headerSize;
+  description.Layout = layout;
   const char* axes = "xyz";
   for (int a = 0; a < 3; ++a)
   {
-    if (this->DataDimensions[a] <= 0)
+    if (dims[a] <= 0)
     {
       std::ostringstream msg;
-      msg << "DataDimensions must be positive, but dimension " << axes[a] << " is "
-          << this->DataDimensions[a];
+      msg << "DataDimensions must be positive, but dimension " << axes[a] << " is " << dims[a];
+      description.ErrorCode = vtkErrorCode::UserError;
       return msg.str();
     }
-    description.Shape.Dimensions[a] = static_cast<std::uint64_t>(this->DataDimensions[a]);
+    description.Shape.Dimensions[a] = static_cast<std::uint64_t>(dims[a]);
   }
-  const int elementSize = vtkBCCVolumeReader::GetElementSizeOfScalarType(this->DataScalarType);
+  const int elementSize = vtkBCCVolumeReader::GetElementSizeOfScalarType(scalarType);
   if (elementSize == 0)
   {
     std::ostringstream msg;
-    msg << "unsupported DataScalarType " << this->DataScalarType << " ("
-        << vtkImageScalarTypeNameMacro(this->DataScalarType) << ")";
+    msg << "unsupported DataScalarType " << scalarType << " ("
+        << vtkImageScalarTypeNameMacro(scalarType) << ")";
+    description.ErrorCode = vtkErrorCode::UserError;
     return msg.str();
   }
-  if (this->NumberOfScalarComponents <= 0)
+  if (components <= 0)
   {
     std::ostringstream msg;
-    msg << "NumberOfScalarComponents must be positive, not " << this->NumberOfScalarComponents;
+    msg << "NumberOfScalarComponents must be positive, not " << components;
+    description.ErrorCode = vtkErrorCode::UserError;
     return msg.str();
   }
-  description.Shape.Components = static_cast<std::uint64_t>(this->NumberOfScalarComponents);
+  description.Shape.Components = static_cast<std::uint64_t>(components);
   description.Shape.ElementSize = static_cast<std::uint64_t>(elementSize);
-  description.ScalarType = this->DataScalarType;
+  description.ScalarType = scalarType;
   const bcc::io::ByteOrder order =
-    this->DataByteOrder == BYTE_ORDER_BIG_ENDIAN ? bcc::io::ByteOrder::Big : bcc::io::ByteOrder::Little;
+    byteOrder == BYTE_ORDER_BIG_ENDIAN ? bcc::io::ByteOrder::Big : bcc::io::ByteOrder::Little;
   description.SwapBytes = order != bcc::io::HostByteOrder();
 
   std::uint64_t samples, payload, fileSize;
-  std::string error = bcc::io::ComputeVolumeSizes(description.Shape, samples, payload);
+  error = bcc::io::ComputeVolumeSizes(description.Shape, samples, payload);
   if (error.empty())
   {
     error = bcc::io::GetFileSize(this->FileName ? this->FileName : "", fileSize);
   }
   if (error.empty())
   {
-    error = bcc::io::CheckFileSize(fileSize, static_cast<std::uint64_t>(this->HeaderSize), payload);
+    error = bcc::io::CheckFileSize(fileSize, headerSize, payload);
+    if (!error.empty() && fileSize < headerSize + payload)
+    {
+      description.ErrorCode = vtkErrorCode::PrematureEndOfFileError;
+    }
   }
   return error;
 }
@@ -70,14 +136,14 @@ std::string vtkBCCRawReader::ReadSamples(
   const std::uint64_t planeBytes =
     shape.Dimensions[0] * shape.Dimensions[1] * shape.Components * shape.ElementSize;
   const std::uint64_t planes = shape.Dimensions[2];
-  const auto layout = static_cast<bcc::io::RawLayout>(this->Layout);
+  const auto layout = static_cast<bcc::io::RawLayout>(description.Layout);
 
   bcc::io::BlockReader file;
   std::string error = file.Open(this->FileName);
   for (std::uint64_t k = 0; k < planes && error.empty(); ++k)
   {
     const std::uint64_t filePlane = bcc::io::RawFilePlane(k, planes, layout);
-    error = file.Read(static_cast<std::uint64_t>(this->HeaderSize) + filePlane * planeBytes, planeBytes, storage + k * planeBytes);
+    error = file.Read(description.HeaderSize + filePlane * planeBytes, planeBytes, storage + k * planeBytes);
     this->UpdateProgress(static_cast<double>(k + 1) / static_cast<double>(planes));
   }
   return error;

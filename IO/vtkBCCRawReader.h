@@ -19,6 +19,13 @@
  * DataSpacing (default (1, 1, 0.5): a true BCC lattice of cube edge 1) and
  * origin DataOrigin.
  *
+ * Sidecar: with UseSidecar (the default), the sidecar `<file>.json` that the
+ * suite's writers put beside the file ("vtkbcc-raw": dims, scalar_type,
+ * components, byte_order, header_size, layout, spacing, origin, array_name,
+ * file_size) replaces all of the settings above, so ParaView opens such a file
+ * without any property set; a stale sidecar (file_size or described size that
+ * do not fit the file) is ignored with a warning.
+ *
  * @sa vtkBCCRawWriter vtkBCCVolumeReader vtkBCCSislReader
  */
 #ifndef vtkBCCRawReader_h
@@ -110,6 +117,12 @@ public:
   void SetLayoutToInterleavedPlanes() { this->SetLayout(INTERLEAVED_PLANES); }
   void SetLayoutToSeparateCosets() { this->SetLayout(SEPARATE_COSETS); }
   ///@}
+
+  /**
+   * 1 when `<fileName>.json` is a raw sidecar ("format": "vtkbcc-raw"): a
+   * headerless file says nothing about itself.
+   */
+  int CanReadFile(const char* fileName) override;
 
 protected:
   vtkBCCRawReader();

@@ -15,6 +15,23 @@ vtkBCCRawWriter::vtkBCCRawWriter() = default;
 vtkBCCRawWriter::~vtkBCCRawWriter() = default;
 
 //------------------------------------------------------------------------------
+void vtkBCCRawWriter::DescribeSidecar(
+  vtkBCCImageData* input, vtkDataArray* scalars, bcc::sidecar::Sidecar& sidecar)
+{
+  sidecar.Format = bcc::sidecar::RawFormat;
+  sidecar.Lattice = "bcc";
+  const int* dims = input->GetDimensions();
+  for (int a = 0; a < 3; ++a)
+  {
+    sidecar.Dimensions[a] = dims[a];
+  }
+  sidecar.Components = scalars->GetNumberOfComponents();
+  sidecar.ByteOrder = this->DataByteOrder == vtkBCCRawReader::BYTE_ORDER_BIG_ENDIAN ? "big" : "little";
+  sidecar.HeaderSize = 0;
+  sidecar.Layout = this->Layout == vtkBCCRawReader::SEPARATE_COSETS ? "cosets" : "interleaved";
+}
+
+//------------------------------------------------------------------------------
 std::string vtkBCCRawWriter::WriteSamples(
   vtkBCCImageData* input, vtkDataArray* scalars, bcc::io::AtomicFileWriter& file)
 {

@@ -60,6 +60,8 @@ protected:
 #ifndef __VTK_WRAP__
   std::string WriteSamples(
     vtkBCCImageData* input, vtkDataArray* scalars, bcc::io::AtomicFileWriter& file) override;
+  void DescribeSidecar(
+    vtkBCCImageData* input, vtkDataArray* scalars, bcc::sidecar::Sidecar& sidecar) override;
 #endif
 
   int Layout = vtkBCCRawReader::INTERLEAVED_PLANES;

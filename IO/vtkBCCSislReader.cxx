@@ -1,6 +1,9 @@
 #include "vtkBCCSislReader.h"
 
+#include "vtkErrorCode.h"
 #include "vtkObjectFactory.h"
+
+#include "bccImageFileChecks.h"
 
 #include <algorithm>
 #include <sstream>
@@ -21,18 +24,38 @@ vtkBCCSislReader::vtkBCCSislReader()
 vtkBCCSislReader::~vtkBCCSislReader() = default;
 
 //------------------------------------------------------------------------------
+int vtkBCCSislReader::CanReadFile(const char* fileName)
+{
+  return fileName && bcc::files::SniffFile(fileName) == bcc::files::FileKind::Sisl ? 1 : 0;
+}
+
+//------------------------------------------------------------------------------
 std::string vtkBCCSislReader::DescribeFile(FileDescription& description)
 {
+  bcc::sidecar::Sidecar sidecar;
+  bool hasSidecar = false;
+  std::string sidecarError;
+  if (!this->StartDescription(description, sidecar, hasSidecar, sidecarError))
+  {
+    return sidecarError;
+  }
+  if (hasSidecar && sidecar.Format != bcc::sidecar::SislFormat)
+  {
+    description.ErrorCode = vtkErrorCode::FileFormatError;
+    return "its sidecar " + bcc::sidecar::PathOf(this->FileName) + " describes a raw file, not a sisl one";
+  }
+  int dataScalarType = this->DataScalarType;
   std::uint64_t requestedSize = 0;
-  if (this->DataScalarType != INFER_FROM_FILE_SIZE)
+  if (dataScalarType != INFER_FROM_FILE_SIZE)
   {
     requestedSize = static_cast<std::uint64_t>(
-      vtkBCCVolumeReader::GetElementSizeOfScalarType(this->DataScalarType));
+      vtkBCCVolumeReader::GetElementSizeOfScalarType(dataScalarType));
     if (requestedSize == 0)
     {
       std::ostringstream msg;
-      msg << "unsupported DataScalarType " << this->DataScalarType << " ("
-          << vtkImageScalarTypeNameMacro(this->DataScalarType) << ")";
+      msg << "unsupported DataScalarType " << dataScalarType << " ("
+          << vtkImageScalarTypeNameMacro(dataScalarType) << ")";
+      description.ErrorCode = vtkErrorCode::UserError;
       return msg.str();
     }
   }
@@ -55,6 +78,38 @@ std::string vtkBCCSislReader::DescribeFile(FileDescription& description)
   {
     error = bcc::io::ParseSislHeader(headerBytes, fileSize, header);
   }
+  if (error.empty() && hasSidecar)
+  {
+    // The sidecar's element type must account for the file's payload.
+    const std::uint64_t samples =
+      header.ArrayDimensions[0] * header.ArrayDimensions[1] * header.ArrayDimensions[2];
+    const int sidecarType = vtkBCCVolumeReader::ScalarTypeOfName(sidecar.ScalarType);
+    const std::uint64_t described = sidecarType
+      ? bcc::io::SislHeaderSize +
+        samples * static_cast<std::uint64_t>(vtkBCCVolumeReader::GetElementSizeOfScalarType(sidecarType))
+      : fileSize;
+    if (this->AcceptSidecar(sidecar, described, fileSize))
+    {
+      if (sidecarType)
+      {
+        dataScalarType = sidecarType;
+        requestedSize = static_cast<std::uint64_t>(
+          vtkBCCVolumeReader::GetElementSizeOfScalarType(sidecarType));
+      }
+      for (int a = 0; a < 3; ++a)
+      {
+        if (sidecar.HasSpacing)
+        {
+          description.Spacing[a] = sidecar.Spacing[a];
+        }
+        if (sidecar.HasOrigin)
+        {
+          description.Origin[a] = sidecar.Origin[a];
+        }
+      }
+      description.ArrayName = sidecar.ArrayName;
+    }
+  }
   std::uint64_t elementSize = 0;
   if (error.empty())
   {
@@ -65,7 +120,7 @@ std::string vtkBCCSislReader::DescribeFile(FileDescription& description)
     return error;
   }
 
-  int scalarType = this->DataScalarType;
+  int scalarType = dataScalarType;
   if (scalarType == INFER_FROM_FILE_SIZE)
   {
     scalarType = elementSize == 1 ? VTK_SIGNED_CHAR

@@ -29,6 +29,16 @@
  * 8 double; any other supported type can be set explicitly (then the file
  * size must match it exactly).
  *
+ * Sidecar: the file records neither the element type nor the geometry. The
+ * suite's writers (vtkBCCSislWriter, vtkbcc.io.write, the CLI, ParaView's
+ * writer) put them in `<file>.json` ("vtkbcc-sisl": scalar_type, spacing,
+ * origin of the first sample, array_name, file_size); with UseSidecar (the
+ * default) the reader applies it, in place of DataScalarType, DataSpacing,
+ * DataOrigin and ScalarArrayName, so a volume comes back with the geometry it
+ * was written with. A stale sidecar (file_size or element type that do not
+ * fit the file) is ignored with a warning; without a sidecar (a file from
+ * sisl itself) the settings above apply.
+ *
  * Bad signatures, array dimensions that disagree with the extent, negative
  * or overflowing sizes, and a file size that does not match are errors with
  * an empty output.
@@ -54,6 +64,11 @@ public:
    * DataScalarType value that infers the type from the file size.
    */
   static constexpr int INFER_FROM_FILE_SIZE = -1;
+
+  /**
+   * 1 when the file starts with sisl's lattice signature (either byte order).
+   */
+  int CanReadFile(const char* fileName) override;
 
   ///@{
   /**

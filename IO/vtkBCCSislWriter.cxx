@@ -15,6 +15,15 @@ vtkBCCSislWriter::vtkBCCSislWriter() = default;
 vtkBCCSislWriter::~vtkBCCSislWriter() = default;
 
 //------------------------------------------------------------------------------
+void vtkBCCSislWriter::DescribeSidecar(
+  vtkBCCImageData* input, vtkDataArray* scalars, bcc::sidecar::Sidecar& sidecar)
+{
+  sidecar.Format = bcc::sidecar::SislFormat;
+  (void)input;
+  (void)scalars;
+}
+
+//------------------------------------------------------------------------------
 std::string vtkBCCSislWriter::WriteSamples(
   vtkBCCImageData* input, vtkDataArray* scalars, bcc::io::AtomicFileWriter& file)
 {

@@ -3,11 +3,16 @@
 #include "vtkBCCAllocation.h"
 #include "vtkBCCImageData.h"
 #include "vtkDataArray.h"
+#include "vtkErrorCode.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <fstream>
+
+#include <sys/stat.h>
 
 //------------------------------------------------------------------------------
 vtkBCCVolumeReader::vtkBCCVolumeReader()
@@ -49,8 +54,94 @@ int vtkBCCVolumeReader::GetElementSizeOfScalarType(int type)
 }
 
 //------------------------------------------------------------------------------
-int vtkBCCVolumeReader::Fail(const std::string& error, vtkInformationVector* outputVector)
+bool vtkBCCVolumeReader::StartDescription(
+  FileDescription& description, bcc::sidecar::Sidecar& sidecar, bool& found, std::string& error)
 {
+  for (int a = 0; a < 3; ++a)
+  {
+    description.Spacing[a] = this->DataSpacing[a];
+    description.Origin[a] = this->DataOrigin[a];
+  }
+  description.ArrayName = this->ScalarArrayName ? this->ScalarArrayName : "Scalars";
+  found = false;
+  error.clear();
+  if (!this->UseSidecar || !this->FileName)
+  {
+    return true;
+  }
+  found = bcc::sidecar::Read(this->FileName, sidecar, error);
+  if (!error.empty())
+  {
+    description.ErrorCode = vtkErrorCode::FileFormatError;
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+int vtkBCCVolumeReader::ScalarTypeOfName(const std::string& name)
+{
+  static const std::pair<const char*, int> types[] = { { "int8", VTK_SIGNED_CHAR },
+    { "uint8", VTK_UNSIGNED_CHAR }, { "int16", VTK_SHORT }, { "uint16", VTK_UNSIGNED_SHORT },
+    { "int32", VTK_INT }, { "uint32", VTK_UNSIGNED_INT }, { "float32", VTK_FLOAT },
+    { "float64", VTK_DOUBLE }, { "int64", VTK_LONG_LONG }, { "uint64", VTK_UNSIGNED_LONG_LONG } };
+  const std::string canonical = bcc::sidecar::CanonicalScalarType(name);
+  for (const auto& t : types)
+  {
+    if (canonical == t.first)
+    {
+      return t.second;
+    }
+  }
+  return 0;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBCCVolumeReader::AcceptSidecar(
+  const bcc::sidecar::Sidecar& sidecar, std::uint64_t describedBytes, std::uint64_t fileSize)
+{
+  const std::string path = bcc::sidecar::PathOf(this->FileName);
+  if (sidecar.FileSize >= 0 && static_cast<std::uint64_t>(sidecar.FileSize) != fileSize)
+  {
+    vtkWarningMacro("The sidecar " << path << " was written for a file of " << sidecar.FileSize
+                                   << " bytes, but " << this->FileName << " has " << fileSize
+                                   << " bytes: the sidecar is stale and is ignored.");
+    return false;
+  }
+  if (describedBytes != fileSize)
+  {
+    vtkWarningMacro("The sidecar " << path << " describes " << describedBytes << " bytes, but "
+                                   << this->FileName << " has " << fileSize
+                                   << " bytes: the sidecar disagrees with the file and is ignored.");
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+unsigned long vtkBCCVolumeReader::DescribeErrorCode(const FileDescription& description)
+{
+  if (!this->FileName || !*this->FileName)
+  {
+    return vtkErrorCode::NoFileNameError;
+  }
+  struct stat info;
+  if (::stat(this->FileName, &info) != 0)
+  {
+    return vtkErrorCode::FileNotFoundError;
+  }
+  if (!S_ISREG(info.st_mode) || !std::ifstream(this->FileName, std::ios::binary))
+  {
+    return vtkErrorCode::CannotOpenFileError;
+  }
+  return description.ErrorCode ? description.ErrorCode : vtkErrorCode::FileFormatError;
+}
+
+//------------------------------------------------------------------------------
+int vtkBCCVolumeReader::Fail(
+  const std::string& error, vtkInformationVector* outputVector, unsigned long code)
+{
+  this->SetErrorCode(code);
   vtkErrorMacro("Cannot read '" << (this->FileName ? this->FileName : "") << "': " << error);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   if (vtkDataObject* output = outInfo->Get(vtkDataObject::DATA_OBJECT()))
@@ -64,19 +155,20 @@ int vtkBCCVolumeReader::Fail(const std::string& error, vtkInformationVector* out
 int vtkBCCVolumeReader::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
+  this->SetErrorCode(vtkErrorCode::NoError);
   FileDescription description;
   const std::string error = this->DescribeFile(description);
   if (!error.empty())
   {
-    return this->Fail(error, outputVector);
+    return this->Fail(error, outputVector, this->DescribeErrorCode(description));
   }
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   const int wholeExtent[6] = { 0, static_cast<int>(description.Shape.Dimensions[0] - 1), 0,
     static_cast<int>(description.Shape.Dimensions[1] - 1), 0,
     static_cast<int>(description.Shape.Dimensions[2] - 1) };
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), wholeExtent, 6);
-  outInfo->Set(vtkDataObject::SPACING(), this->DataSpacing, 3);
-  outInfo->Set(vtkDataObject::ORIGIN(), this->DataOrigin, 3);
+  outInfo->Set(vtkDataObject::SPACING(), description.Spacing, 3);
+  outInfo->Set(vtkDataObject::ORIGIN(), description.Origin, 3);
   vtkDataObject::SetPointDataActiveScalarInfo(
     outInfo, description.ScalarType, static_cast<int>(description.Shape.Components));
   return 1;
@@ -87,11 +179,12 @@ int vtkBCCVolumeReader::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   // The file is described again: it may have changed since RequestInformation.
+  this->SetErrorCode(vtkErrorCode::NoError);
   FileDescription description;
   std::string error = this->DescribeFile(description);
   if (!error.empty())
   {
-    return this->Fail(error, outputVector);
+    return this->Fail(error, outputVector, this->DescribeErrorCode(description));
   }
   vtkBCCImageData* output = vtkBCCImageData::GetData(outputVector, 0);
   if (!output)
@@ -102,20 +195,20 @@ int vtkBCCVolumeReader::RequestData(
   const bcc::io::VolumeShape& shape = description.Shape;
   vtkSmartPointer<vtkDataArray> scalars;
   scalars.TakeReference(vtkDataArray::CreateDataArray(description.ScalarType));
-  scalars->SetName(this->ScalarArrayName);
+  scalars->SetName(description.ArrayName.c_str());
   scalars->SetNumberOfComponents(static_cast<int>(shape.Components));
   const vtkIdType tuples =
     static_cast<vtkIdType>(shape.Dimensions[0] * shape.Dimensions[1] * shape.Dimensions[2]);
   if (!bcc::AllocateTuples(this, scalars, tuples))
   {
-    return this->Fail("cannot allocate memory for the samples", outputVector);
+    return this->Fail("cannot allocate memory for the samples", outputVector, vtkErrorCode::UnknownError);
   }
 
   this->UpdateProgress(0.0);
   error = this->ReadSamples(description, static_cast<unsigned char*>(scalars->GetVoidPointer(0)));
   if (!error.empty())
   {
-    return this->Fail(error, outputVector);
+    return this->Fail(error, outputVector, vtkErrorCode::PrematureEndOfFileError);
   }
   if (description.SwapBytes)
   {
@@ -127,8 +220,8 @@ int vtkBCCVolumeReader::RequestData(
   output->Initialize();
   output->SetExtent(0, static_cast<int>(shape.Dimensions[0] - 1), 0,
     static_cast<int>(shape.Dimensions[1] - 1), 0, static_cast<int>(shape.Dimensions[2] - 1));
-  output->SetSpacing(this->DataSpacing);
-  output->SetOrigin(this->DataOrigin);
+  output->SetSpacing(description.Spacing);
+  output->SetOrigin(description.Origin);
   output->GetPointData()->SetScalars(scalars);
   this->UpdateProgress(1.0);
   return 1;
@@ -143,6 +236,7 @@ void vtkBCCVolumeReader::PrintSelf(ostream& os, vtkIndent indent)
      << this->DataSpacing[2] << "\n";
   os << indent << "DataOrigin: " << this->DataOrigin[0] << " " << this->DataOrigin[1] << " "
      << this->DataOrigin[2] << "\n";
+  os << indent << "UseSidecar: " << (this->UseSidecar ? "on" : "off") << "\n";
   os << indent << "ScalarArrayName: " << (this->ScalarArrayName ? this->ScalarArrayName : "(none)")
      << "\n";
 }

@@ -11,8 +11,20 @@
  *
  * Any problem (missing file, zero or overflowing dimensions, unsupported
  * scalar type, a file size that does not match, ...) is reported with
- * vtkErrorMacro and gives an empty output: the request returns 0 and the
- * output has no points.
+ * vtkErrorMacro and gives an empty output: the request returns 0, the
+ * output has no points and GetErrorCode() says the class of the problem
+ * (vtkErrorCode::NoFileNameError, FileNotFoundError, CannotOpenFileError,
+ * FileFormatError, PrematureEndOfFileError for a file shorter than its
+ * samples, UserError for settings that cannot describe a file).
+ *
+ * Sidecar (UseSidecar, on by default): the JSON file `<FileName>.json` that
+ * the suite's writers put beside a raw or sisl file (bccSidecar.h,
+ * docs/formats.md) describes it; when it is there, its values replace the
+ * reader's settings (geometry, array name, and what the subclass reads from
+ * it). A sidecar that disagrees with the file (written for a file of another
+ * size, or describing more or fewer bytes than the file holds) is stale: the
+ * reader warns (vtkWarningMacro) and ignores it. An unreadable or invalid
+ * sidecar is an error.
  *
  * The output is a vtkBCCImageData of whole extent
  * [0, n0-1] x [0, n1-1] x [0, n2-1]: sample (i, j, k) sits at
@@ -28,6 +40,7 @@
 
 #ifndef __VTK_WRAP__
 #include "bccFileFormats.h" // For VolumeShape
+#include "bccSidecar.h"      // For Sidecar
 #include <string>           // For error messages
 #endif
 
@@ -71,6 +84,21 @@ public:
    */
   static int GetElementSizeOfScalarType(int type);
 
+  ///@{
+  /**
+   * Whether `<FileName>.json` is applied when it is there (default on).
+   */
+  vtkSetMacro(UseSidecar, vtkTypeBool);
+  vtkGetMacro(UseSidecar, vtkTypeBool);
+  vtkBooleanMacro(UseSidecar, vtkTypeBool);
+  ///@}
+
+  /**
+   * Whether this reader can read `fileName`, judged by its content (and, for
+   * headerless raw files, by the sidecar beside it): 1 or 0.
+   */
+  virtual int CanReadFile(const char* fileName) = 0;
+
 protected:
   vtkBCCVolumeReader();
   ~vtkBCCVolumeReader() override;
@@ -84,7 +112,34 @@ protected:
     bcc::io::VolumeShape Shape; // storage dimensions, components, element size
     int ScalarType = 0;         // VTK type of the components
     bool SwapBytes = false;     // file byte order differs from the host's
+    double Spacing[3] = { 1.0, 1.0, 0.5 }; // the output's geometry (settings or sidecar)
+    double Origin[3] = { 0.0, 0.0, 0.0 };
+    std::string ArrayName;
+    std::uint64_t HeaderSize = 0; // bytes before the samples (raw)
+    int Layout = 0;               // plane layout (raw: vtkBCCRawReader::LayoutType)
+    unsigned long ErrorCode = 0; // vtkErrorCode of a failed DescribeFile (0: FileFormatError)
   };
+
+  /**
+   * Starts a description from the reader's settings and, with UseSidecar,
+   * reads the sidecar of FileName into `sidecar`. Returns false on an
+   * unreadable or invalid sidecar (`error` says why); `found` tells whether
+   * a sidecar was there. The caller checks it against the file with
+   * AcceptSidecar.
+   */
+  bool StartDescription(FileDescription& description, bcc::sidecar::Sidecar& sidecar, bool& found,
+    std::string& error);
+
+  /**
+   * Whether a sidecar whose contents need `describedBytes` bytes of file
+   * agrees with the file (of `fileSize` bytes); warns and returns false
+   * when it does not (the sidecar is then ignored).
+   */
+  /** The VTK scalar type of a sidecar type name (int8 ... float64); 0 when unknown. */
+  static int ScalarTypeOfName(const std::string& name);
+
+  bool AcceptSidecar(const bcc::sidecar::Sidecar& sidecar, std::uint64_t describedBytes,
+    std::uint64_t fileSize);
 
   /**
    * Validates the file FileName and describes it; returns an error message
@@ -110,13 +165,16 @@ protected:
   double DataSpacing[3] = { 1.0, 1.0, 0.5 };
   double DataOrigin[3] = { 0.0, 0.0, 0.0 };
   char* ScalarArrayName = nullptr;
+  vtkTypeBool UseSidecar = 1;
 
 private:
   vtkBCCVolumeReader(const vtkBCCVolumeReader&) = delete;
   void operator=(const vtkBCCVolumeReader&) = delete;
 
   // Reports `error` for the current file and empties the output.
-  int Fail(const std::string& error, vtkInformationVector* outputVector);
+  int Fail(const std::string& error, vtkInformationVector* outputVector, unsigned long code);
+  // The error code of a failed DescribeFile (the file's existence first).
+  unsigned long DescribeErrorCode(const FileDescription& description);
 };
 
 #endif

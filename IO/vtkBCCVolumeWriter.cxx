@@ -9,6 +9,8 @@
 #include "vtkInformation.h"
 #include "vtkPointData.h"
 
+#include <cstdio>
+
 //------------------------------------------------------------------------------
 vtkBCCVolumeWriter::vtkBCCVolumeWriter() = default;
 
@@ -87,9 +89,57 @@ void vtkBCCVolumeWriter::WriteData()
   }
   this->UpdateProgress(0.0);
   error = this->WriteSamples(view, scalars, file);
+  const std::string sidecarPath = bcc::sidecar::PathOf(fileName);
+  if (error.empty() && this->WriteSidecar)
+  {
+    // The sidecar first: a reader never sees the new file beside an old sidecar.
+    bcc::sidecar::Sidecar sidecar;
+    const int type = scalars->GetDataType();
+    sidecar.ScalarType = type == VTK_SIGNED_CHAR || type == VTK_CHAR ? "int8"
+      : type == VTK_UNSIGNED_CHAR                                    ? "uint8"
+      : type == VTK_SHORT                                            ? "int16"
+      : type == VTK_UNSIGNED_SHORT                                   ? "uint16"
+      : type == VTK_INT                                              ? "int32"
+      : type == VTK_UNSIGNED_INT                                     ? "uint32"
+      : type == VTK_LONG_LONG                                        ? "int64"
+      : type == VTK_UNSIGNED_LONG_LONG                               ? "uint64"
+      : type == VTK_FLOAT                                            ? "float32"
+                                                                     : "float64";
+    const double* spacing = view->GetSpacing();
+    const double* origin = view->GetOrigin();
+    for (int a = 0; a < 3; ++a)
+    {
+      sidecar.Spacing[a] = spacing[a];
+      sidecar.Origin[a] = origin[a] + extent[2 * a] * spacing[a]; // the first sample's place
+    }
+    sidecar.HasSpacing = sidecar.HasOrigin = true;
+    sidecar.ArrayName = scalars->GetName() ? scalars->GetName() : "Scalars";
+    sidecar.FileSize = static_cast<std::int64_t>(file.BytesWritten());
+    this->DescribeSidecar(view, scalars, sidecar);
+    bcc::io::AtomicFileWriter sidecarFile;
+    const std::string text = bcc::sidecar::Format(sidecar);
+    error = sidecarFile.Open(sidecarPath);
+    if (error.empty())
+    {
+      error = sidecarFile.Write(text.data(), text.size());
+    }
+    if (error.empty())
+    {
+      error = sidecarFile.Commit();
+    }
+  }
   if (error.empty())
   {
     error = file.Commit();
+  }
+  if (error.empty() && !this->WriteSidecar)
+  {
+    // An old sidecar of the suite would describe the previous file: remove it.
+    const std::string format = bcc::sidecar::FormatOf(fileName);
+    if (format == bcc::sidecar::RawFormat || format == bcc::sidecar::SislFormat)
+    {
+      std::remove(sidecarPath.c_str());
+    }
   }
   if (!error.empty())
   {
@@ -106,6 +156,7 @@ void vtkBCCVolumeWriter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "WriteSidecar: " << (this->WriteSidecar ? "on" : "off") << "\n";
 }
 
 //------------------------------------------------------------------------------

@@ -12,7 +12,15 @@
  * half-written file (and keeps an older file of that name intact).
  *
  * Write() returns 1 on success, 0 on failure (with GetErrorCode() set).
- * Spacing and origin are not written: the readers take them as parameters.
+ *
+ * Sidecar: the file formats do not hold the geometry (and sisl not the
+ * element type). With WriteSidecar (the default) the writer also writes
+ * `<FileName>.json` (bccSidecar.h: the spacing, the origin of the first
+ * sample, the element type, the array name, the file's size, and what the
+ * subclass adds), atomically and before the file itself, so that the suite's
+ * readers, vtkbcc.io and ParaView open the volume with its geometry. Without
+ * it, a sidecar of the suite left beside FileName by an earlier write is
+ * removed, so that it cannot be applied to the new file.
  *
  * @sa vtkBCCRawWriter vtkBCCSislWriter vtkBCCVolumeReader
  */
@@ -24,6 +32,7 @@
 
 #ifndef __VTK_WRAP__
 #include "bccFileFormats.h" // For AtomicFileWriter
+#include "bccSidecar.h"      // For Sidecar
 #include <string>           // For error messages
 #endif
 
@@ -51,6 +60,15 @@ public:
   vtkGetStringMacro(FileName);
   ///@}
 
+  ///@{
+  /**
+   * Whether `<FileName>.json` is written (default on) or an old one removed.
+   */
+  vtkSetMacro(WriteSidecar, vtkTypeBool);
+  vtkGetMacro(WriteSidecar, vtkTypeBool);
+  vtkBooleanMacro(WriteSidecar, vtkTypeBool);
+  ///@}
+
 protected:
   vtkBCCVolumeWriter();
   ~vtkBCCVolumeWriter() override;
@@ -66,9 +84,17 @@ protected:
    */
   virtual std::string WriteSamples(
     vtkBCCImageData* input, vtkDataArray* scalars, bcc::io::AtomicFileWriter& file) = 0;
+
+  /**
+   * Fills what the subclass's sidecar holds beyond the common keys (Format,
+   * and for raw files dims, components, byte order, layout).
+   */
+  virtual void DescribeSidecar(
+    vtkBCCImageData* input, vtkDataArray* scalars, bcc::sidecar::Sidecar& sidecar) = 0;
 #endif
 
   char* FileName = nullptr;
+  vtkTypeBool WriteSidecar = 1;
 
 private:
   vtkBCCVolumeWriter(const vtkBCCVolumeWriter&) = delete;

@@ -1,0 +1,714 @@
+/**
+ * bccSidecar.h: VTK-free reading and writing of the JSON sidecars that carry
+ * what raw and sisl files do not record (docs/formats.md, "Sidecars").
+ *
+ * A sidecar is `<file>.json` beside `<file>`: a JSON object with "format"
+ * ("vtkbcc-raw" or "vtkbcc-sisl"), "version" 1, the geometry and element type
+ * (raw: also lattice, dims, components, byte order, header size, layout) and
+ * "file_size", the size in bytes of the file it was written for. Readers use
+ * file_size to tell a stale sidecar (one left beside a file that was
+ * rewritten without it) from the file's own, and warn when they disagree.
+ *
+ * The JSON parser accepts what Python's json module writes (including NaN and
+ * Infinity, which the validation then refuses); the validation gives the same
+ * reasons as vtkbcc.io (e.g. "components must be 1 to 256").
+ */
+#ifndef bccSidecar_h
+#define bccSidecar_h
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace bcc
+{
+namespace sidecar
+{
+
+constexpr const char* RawFormat = "vtkbcc-raw";
+constexpr const char* SislFormat = "vtkbcc-sisl";
+constexpr int Version = 1;
+constexpr std::size_t MaxSidecarBytes = 1u << 20;
+
+/** The sidecar of `file`: `<file>.json`. */
+inline std::string PathOf(const std::string& file)
+{
+  return file + ".json";
+}
+
+/** A parsed JSON value. */
+struct Value
+{
+  enum Kind
+  {
+    Null,
+    Bool,
+    Number,
+    String,
+    Array,
+    Object
+  } Type = Null;
+  bool Boolean = false;
+  double Real = 0.0;
+  bool Integral = false; // written without fraction or exponent
+  std::string Text;
+  std::vector<Value> Items;
+  std::map<std::string, Value> Members;
+};
+
+namespace detail
+{
+class Parser
+{
+public:
+  explicit Parser(const std::string& text)
+    : Text(text)
+  {
+  }
+  bool Parse(Value& value, std::string& error)
+  {
+    if (!this->ParseValue(value, 0))
+    {
+      error = this->Error;
+      return false;
+    }
+    this->Space();
+    if (this->Position != this->Text.size())
+    {
+      error = "junk after the JSON value at byte " + std::to_string(this->Position);
+      return false;
+    }
+    return true;
+  }
+
+private:
+  bool Fail(const std::string& what)
+  {
+    this->Error = what + " at byte " + std::to_string(this->Position);
+    return false;
+  }
+  void Space()
+  {
+    while (this->Position < this->Text.size() &&
+      (this->Text[this->Position] == ' ' || this->Text[this->Position] == '\t' ||
+        this->Text[this->Position] == '\n' || this->Text[this->Position] == '\r'))
+    {
+      ++this->Position;
+    }
+  }
+  bool Word(const char* word)
+  {
+    const std::size_t n = std::char_traits<char>::length(word);
+    if (this->Text.compare(this->Position, n, word) == 0)
+    {
+      this->Position += n;
+      return true;
+    }
+    return false;
+  }
+  bool ParseString(std::string& out)
+  {
+    ++this->Position; // the opening quote
+    while (this->Position < this->Text.size())
+    {
+      const char c = this->Text[this->Position++];
+      if (c == '"')
+      {
+        return true;
+      }
+      if (static_cast<unsigned char>(c) < 0x20)
+      {
+        return this->Fail("a control character in a string");
+      }
+      if (c != '\\')
+      {
+        out += c;
+        continue;
+      }
+      if (this->Position >= this->Text.size())
+      {
+        break;
+      }
+      const char e = this->Text[this->Position++];
+      switch (e)
+      {
+        case '"':
+        case '\\':
+        case '/':
+          out += e;
+          break;
+        case 'b':
+          out += '\b';
+          break;
+        case 'f':
+          out += '\f';
+          break;
+        case 'n':
+          out += '\n';
+          break;
+        case 'r':
+          out += '\r';
+          break;
+        case 't':
+          out += '\t';
+          break;
+        case 'u':
+        {
+          if (this->Position + 4 > this->Text.size())
+          {
+            return this->Fail("a truncated \\u escape");
+          }
+          char* end = nullptr;
+          const std::string hex = this->Text.substr(this->Position, 4);
+          const long code = std::strtol(hex.c_str(), &end, 16);
+          if (!end || *end != '\0')
+          {
+            return this->Fail("a malformed \\u escape");
+          }
+          this->Position += 4;
+          if (code < 0x80)
+          {
+            out += static_cast<char>(code);
+          }
+          else if (code < 0x800)
+          {
+            out += static_cast<char>(0xc0 | (code >> 6));
+            out += static_cast<char>(0x80 | (code & 0x3f));
+          }
+          else
+          {
+            out += static_cast<char>(0xe0 | (code >> 12));
+            out += static_cast<char>(0x80 | ((code >> 6) & 0x3f));
+            out += static_cast<char>(0x80 | (code & 0x3f));
+          }
+          break;
+        }
+        default:
+          return this->Fail("an unknown escape");
+      }
+    }
+    return this->Fail("an unterminated string");
+  }
+  bool ParseValue(Value& v, int depth)
+  {
+    if (depth > 32)
+    {
+      return this->Fail("values nested too deeply");
+    }
+    this->Space();
+    if (this->Position >= this->Text.size())
+    {
+      return this->Fail("a value was expected");
+    }
+    const char c = this->Text[this->Position];
+    if (c == '{')
+    {
+      v.Type = Value::Object;
+      ++this->Position;
+      this->Space();
+      if (this->Word("}"))
+      {
+        return true;
+      }
+      while (true)
+      {
+        this->Space();
+        if (this->Position >= this->Text.size() || this->Text[this->Position] != '"')
+        {
+          return this->Fail("a member name was expected");
+        }
+        std::string key;
+        if (!this->ParseString(key))
+        {
+          return false;
+        }
+        this->Space();
+        if (!this->Word(":"))
+        {
+          return this->Fail("':' was expected");
+        }
+        Value member;
+        if (!this->ParseValue(member, depth + 1))
+        {
+          return false;
+        }
+        v.Members[key] = std::move(member);
+        this->Space();
+        if (this->Word(","))
+        {
+          continue;
+        }
+        if (this->Word("}"))
+        {
+          return true;
+        }
+        return this->Fail("',' or '}' was expected");
+      }
+    }
+    if (c == '[')
+    {
+      v.Type = Value::Array;
+      ++this->Position;
+      this->Space();
+      if (this->Word("]"))
+      {
+        return true;
+      }
+      while (true)
+      {
+        Value item;
+        if (!this->ParseValue(item, depth + 1))
+        {
+          return false;
+        }
+        v.Items.push_back(std::move(item));
+        this->Space();
+        if (this->Word(","))
+        {
+          continue;
+        }
+        if (this->Word("]"))
+        {
+          return true;
+        }
+        return this->Fail("',' or ']' was expected");
+      }
+    }
+    if (c == '"')
+    {
+      v.Type = Value::String;
+      return this->ParseString(v.Text);
+    }
+    if (this->Word("true") || this->Word("false"))
+    {
+      v.Type = Value::Bool;
+      v.Boolean = this->Text[this->Position - 1] == 'e' && this->Text[this->Position - 2] == 'u';
+      return true;
+    }
+    if (this->Word("null"))
+    {
+      v.Type = Value::Null;
+      return true;
+    }
+    v.Type = Value::Number;
+    if (this->Word("NaN"))
+    {
+      v.Real = std::numeric_limits<double>::quiet_NaN();
+      return true;
+    }
+    if (this->Word("Infinity"))
+    {
+      v.Real = std::numeric_limits<double>::infinity();
+      return true;
+    }
+    if (this->Word("-Infinity"))
+    {
+      v.Real = -std::numeric_limits<double>::infinity();
+      return true;
+    }
+    const std::size_t start = this->Position;
+    while (this->Position < this->Text.size() &&
+      std::string("+-0123456789.eE").find(this->Text[this->Position]) != std::string::npos)
+    {
+      ++this->Position;
+    }
+    const std::string number = this->Text.substr(start, this->Position - start);
+    char* end = nullptr;
+    v.Real = std::strtod(number.c_str(), &end);
+    if (number.empty() || !end || *end != '\0')
+    {
+      return this->Fail("a value was expected");
+    }
+    v.Integral = number.find_first_of(".eE") == std::string::npos;
+    return true;
+  }
+
+  const std::string& Text;
+  std::size_t Position = 0;
+  std::string Error;
+};
+
+inline std::string Repr(const Value& v)
+{
+  std::ostringstream out;
+  switch (v.Type)
+  {
+    case Value::Null:
+      return "None";
+    case Value::Bool:
+      return v.Boolean ? "True" : "False";
+    case Value::Number:
+      if (std::isnan(v.Real))
+      {
+        return "nan";
+      }
+      if (std::isinf(v.Real))
+      {
+        return v.Real > 0 ? "inf" : "-inf";
+      }
+      out << std::setprecision(17) << v.Real;
+      return out.str();
+    case Value::String:
+      return "'" + v.Text + "'";
+    case Value::Array:
+    {
+      out << "[";
+      for (std::size_t i = 0; i < v.Items.size(); ++i)
+      {
+        out << (i ? ", " : "") << Repr(v.Items[i]);
+      }
+      out << "]";
+      return out.str();
+    }
+    default:
+      return "{...}";
+  }
+}
+
+/** An integer in [low, high] (an integral number), or an error "NAME must be ...". */
+inline bool Integer(const std::string& name, const Value& v, double low, double high,
+  std::int64_t& out, std::string& error)
+{
+  if (v.Type != Value::Number || !std::isfinite(v.Real) || v.Real != std::floor(v.Real))
+  {
+    error = name + " must be an integer, got " + Repr(v);
+    return false;
+  }
+  if (v.Real < low || v.Real > high)
+  {
+    std::ostringstream range;
+    range << std::setprecision(20) << low << " to " << high;
+    error = name + " must be " + range.str() + ", got " + Repr(v);
+    return false;
+  }
+  out = static_cast<std::int64_t>(v.Real);
+  return true;
+}
+
+inline bool Triple(const std::string& name, const Value& v, bool integers, double out[3],
+  std::string& error)
+{
+  if (v.Type != Value::Array || v.Items.size() != 3)
+  {
+    error = name + " must be three numbers, got " + Repr(v);
+    return false;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    const Value& item = v.Items[static_cast<std::size_t>(a)];
+    if (integers)
+    {
+      std::int64_t n = 0;
+      if (!Integer(name, item, 1, 2147483647.0, n, error))
+      {
+        return false;
+      }
+      out[a] = static_cast<double>(n);
+    }
+    else
+    {
+      if (item.Type != Value::Number || !std::isfinite(item.Real))
+      {
+        error = name + " must be a finite number, got " + Repr(item);
+        return false;
+      }
+      out[a] = item.Real;
+    }
+  }
+  return true;
+}
+} // namespace detail
+
+/** What a sidecar says (the raw keys are unset in a sisl sidecar). */
+struct Sidecar
+{
+  std::string Format; // RawFormat or SislFormat
+  std::string Lattice = "bcc";
+  int Dimensions[3] = { 0, 0, 0 };
+  std::string ScalarType; // int8 ... float64, "" when not given
+  int Components = 1;
+  std::string ByteOrder = "little";
+  std::int64_t HeaderSize = 0;
+  std::string Layout = "interleaved";
+  bool HasSpacing = false;
+  double Spacing[3] = { 1.0, 1.0, 0.5 };
+  bool HasOrigin = false;
+  double Origin[3] = { 0.0, 0.0, 0.0 };
+  std::string ArrayName = "Scalars";
+  std::int64_t FileSize = -1; // -1: not recorded (sidecars written before file_size)
+};
+
+/** Bytes of a sidecar scalar type name (and its aliases); 0 for an unknown name. */
+inline int ElementSizeOf(const std::string& name)
+{
+  static const std::map<std::string, int> sizes = { { "int8", 1 }, { "uint8", 1 },
+    { "int16", 2 }, { "uint16", 2 }, { "int32", 4 }, { "uint32", 4 }, { "float32", 4 },
+    { "float64", 8 }, { "int64", 8 }, { "uint64", 8 }, { "char", 1 }, { "schar", 1 }, { "signed char", 1 }, { "uchar", 1 },
+    { "unsigned char", 1 }, { "short", 2 }, { "ushort", 2 }, { "unsigned short", 2 },
+    { "int", 4 }, { "uint", 4 }, { "unsigned int", 4 }, { "float", 4 }, { "double", 8 } };
+  const auto it = sizes.find(name);
+  return it == sizes.end() ? 0 : it->second;
+}
+
+/** The canonical name of a scalar type name or alias ("" when unknown). */
+inline std::string CanonicalScalarType(const std::string& name)
+{
+  static const std::map<std::string, std::string> aliases = { { "char", "int8" },
+    { "schar", "int8" }, { "signed char", "int8" }, { "uchar", "uint8" },
+    { "unsigned char", "uint8" }, { "short", "int16" }, { "ushort", "uint16" },
+    { "unsigned short", "uint16" }, { "int", "int32" }, { "uint", "uint32" },
+    { "unsigned int", "uint32" }, { "float", "float32" }, { "double", "float64" } };
+  const auto it = aliases.find(name);
+  if (it != aliases.end())
+  {
+    return it->second;
+  }
+  return ElementSizeOf(name) ? name : std::string();
+}
+
+/**
+ * Reads and validates the sidecar of `file`. Returns false when there is none
+ * (`error` empty) or when it is unreadable or invalid (`error` says why).
+ */
+inline bool Read(const std::string& file, Sidecar& s, std::string& error)
+{
+  error.clear();
+  const std::string path = PathOf(file);
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+  {
+    return false;
+  }
+  std::string text(MaxSidecarBytes + 1, '\0');
+  in.read(&text[0], static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > MaxSidecarBytes)
+  {
+    error = "sidecar " + path + " is longer than 1 MiB";
+    return false;
+  }
+  Value root;
+  std::string why;
+  if (!detail::Parser(text).Parse(root, why))
+  {
+    error = "cannot read sidecar " + path + ": " + why;
+    return false;
+  }
+  const auto member = [&](const char* key) -> const Value* {
+    const auto it = root.Members.find(key);
+    return it == root.Members.end() || it->second.Type == Value::Null ? nullptr : &it->second;
+  };
+  const Value* format = member("format");
+  if (root.Type != Value::Object || !format || format->Type != Value::String ||
+    (format->Text != RawFormat && format->Text != SislFormat))
+  {
+    error = path + " is not a vtkbcc sidecar (no \"format\": \"" + RawFormat + "\" or \"" +
+      SislFormat + "\")";
+    return false;
+  }
+  s = Sidecar();
+  s.Format = format->Text;
+  const bool raw = s.Format == RawFormat;
+  const auto fail = [&](const std::string& why2) {
+    error = "sidecar " + path + ": " + why2;
+    return false;
+  };
+  const auto text_of = [&](const char* key, std::string& out) {
+    const Value* v = member(key);
+    if (!v)
+    {
+      return true;
+    }
+    if (v->Type != Value::String)
+    {
+      error = std::string("sidecar ") + path + ": " + (raw ? "raw " : "") + key +
+        " must be a string, got " + detail::Repr(*v);
+      return false;
+    }
+    out = v->Text;
+    return true;
+  };
+  if (!text_of("lattice", s.Lattice) || !text_of("scalar_type", s.ScalarType) ||
+    !text_of("byte_order", s.ByteOrder) || !text_of("layout", s.Layout) ||
+    !text_of("array_name", s.ArrayName))
+  {
+    return false;
+  }
+  if (!s.ScalarType.empty())
+  {
+    const std::string canonical = CanonicalScalarType(s.ScalarType);
+    if (canonical.empty())
+    {
+      return fail("unknown scalar type '" + s.ScalarType + "'");
+    }
+    s.ScalarType = canonical;
+  }
+  if (raw)
+  {
+    const Value* dims = member("dims");
+    if (!dims)
+    {
+      return fail("a .raw file needs dims");
+    }
+    double d[3];
+    if (!detail::Triple("dims", *dims, true, d, why))
+    {
+      return fail(why);
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      s.Dimensions[a] = static_cast<int>(d[a]);
+    }
+    if (s.ScalarType.empty())
+    {
+      return fail("a .raw file needs scalar_type");
+    }
+    std::int64_t n = 1;
+    if (const Value* c = member("components"))
+    {
+      if (!detail::Integer("raw components", *c, 1, 256, n, why))
+      {
+        return fail(why);
+      }
+    }
+    s.Components = static_cast<int>(n);
+    if (const Value* h = member("header_size"))
+    {
+      if (!detail::Integer("raw header_size", *h, 0, 4611686018427387904.0, s.HeaderSize, why))
+      {
+        return fail(why);
+      }
+    }
+    if (s.Lattice != "bcc" && s.Lattice != "cc")
+    {
+      return fail("raw lattice must be 'bcc' or 'cc', got '" + s.Lattice + "'");
+    }
+    if (s.ByteOrder != "little" && s.ByteOrder != "big")
+    {
+      return fail("raw byte_order must be one of little, big, got '" + s.ByteOrder + "'");
+    }
+    if (s.Layout != "interleaved" && s.Layout != "cosets")
+    {
+      return fail("raw layout must be one of interleaved, cosets, got '" + s.Layout + "'");
+    }
+    if (s.Lattice == "cc")
+    {
+      s.Spacing[2] = 1.0;
+    }
+  }
+  if (const Value* v = member("spacing"))
+  {
+    if (!detail::Triple("spacing", *v, false, s.Spacing, why))
+    {
+      return fail(why);
+    }
+    for (double x : s.Spacing)
+    {
+      if (!(x > 0.0))
+      {
+        return fail("spacing must be positive, got " + detail::Repr(*v));
+      }
+    }
+    s.HasSpacing = true;
+  }
+  if (const Value* v = member("origin"))
+  {
+    if (!detail::Triple("origin", *v, false, s.Origin, why))
+    {
+      return fail(why);
+    }
+    s.HasOrigin = true;
+  }
+  if (const Value* v = member("file_size"))
+  {
+    if (!detail::Integer("file_size", *v, 0, 9.0e18, s.FileSize, why))
+    {
+      return fail(why);
+    }
+  }
+  return true;
+}
+
+/** The "format" of the sidecar of `file` ("" when there is none or it is not JSON with one). */
+inline std::string FormatOf(const std::string& file)
+{
+  std::ifstream in(PathOf(file), std::ios::binary);
+  if (!in)
+  {
+    return "";
+  }
+  std::string text(MaxSidecarBytes + 1, '\0');
+  in.read(&text[0], static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  Value root;
+  std::string error;
+  if (text.size() > MaxSidecarBytes || !detail::Parser(text).Parse(root, error) ||
+    root.Type != Value::Object)
+  {
+    return "";
+  }
+  const auto it = root.Members.find("format");
+  return it != root.Members.end() && it->second.Type == Value::String ? it->second.Text : "";
+}
+
+/** The JSON text of a sidecar (the keys vtkbcc.io.write writes, plus file_size). */
+inline std::string Format(const Sidecar& s)
+{
+  std::ostringstream out;
+  out << std::setprecision(17);
+  const auto triple = [&](const double v[3]) {
+    out << "[" << v[0] << ", " << v[1] << ", " << v[2] << "]";
+  };
+  out << "{\n  \"format\": \"" << s.Format << "\",\n  \"version\": " << Version << ",\n";
+  if (s.Format == RawFormat)
+  {
+    out << "  \"lattice\": \"" << s.Lattice << "\",\n  \"dims\": [" << s.Dimensions[0] << ", "
+        << s.Dimensions[1] << ", " << s.Dimensions[2] << "],\n";
+  }
+  out << "  \"scalar_type\": \"" << s.ScalarType << "\",\n";
+  if (s.Format == RawFormat)
+  {
+    out << "  \"components\": " << s.Components << ",\n  \"byte_order\": \"" << s.ByteOrder
+        << "\",\n  \"header_size\": " << s.HeaderSize << ",\n  \"layout\": \"" << s.Layout
+        << "\",\n";
+  }
+  out << "  \"spacing\": ";
+  triple(s.Spacing);
+  out << ",\n  \"origin\": ";
+  triple(s.Origin);
+  std::string name;
+  for (char c : s.ArrayName)
+  {
+    if (c == '"' || c == '\\')
+    {
+      name += '\\';
+      name += c;
+    }
+    else if (static_cast<unsigned char>(c) < 0x20)
+    {
+      char escaped[8];
+      std::snprintf(escaped, sizeof(escaped), "\\u%04x", static_cast<unsigned>(c));
+      name += escaped;
+    }
+    else
+    {
+      name += c;
+    }
+  }
+  out << ",\n  \"array_name\": \"" << name << "\",\n  \"file_size\": " << s.FileSize << "\n}\n";
+  return out.str();
+}
+
+}
+}
+
+#endif

@@ -1,0 +1,524 @@
+#include "vtkBCCImageFileReader.h"
+
+#include "vtkBCCAllocation.h"
+#include "vtkBCCImageData.h"
+#include "vtkBCCInflater.h"
+#include "vtkBCCSislReader.h"
+#include "vtkCallbackCommand.h"
+#include "vtkDataArray.h"
+#include "vtkErrorCode.h"
+#include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMetaImageReader.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkXMLImageDataReader.h"
+
+#include "bccFileFormats.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <sys/stat.h>
+
+vtkStandardNewMacro(vtkBCCImageFileReader);
+
+struct vtkBCCImageFileReader::Internals
+{
+  // The pre-check of the file as last checked (name and modification time).
+  std::string CheckedFile;
+  long long CheckedTime = -1;
+  long long CheckedSize = -1;
+  bcc::files::FileKind Kind = bcc::files::FileKind::Unknown;
+  bcc::files::CheckResult Result;
+  bcc::files::ImageFileDescription Description;
+  unsigned long Code = vtkErrorCode::NoError;
+  bool IsBCC = false;
+};
+
+namespace
+{
+unsigned long ErrorCodeOf(bcc::files::Failure failure)
+{
+  switch (failure)
+  {
+    case bcc::files::Failure::None:
+      return vtkErrorCode::NoError;
+    case bcc::files::Failure::CannotOpen:
+      return vtkErrorCode::CannotOpenFileError;
+    case bcc::files::Failure::PrematureEnd:
+      return vtkErrorCode::PrematureEndOfFileError;
+    default:
+      return vtkErrorCode::FileFormatError;
+  }
+}
+
+int VTKTypeOf(const std::string& name)
+{
+  if (name == "int8" || name == "Int8")
+  {
+    return VTK_SIGNED_CHAR;
+  }
+  if (name == "uint8" || name == "UInt8")
+  {
+    return VTK_UNSIGNED_CHAR;
+  }
+  if (name == "int16" || name == "Int16")
+  {
+    return VTK_SHORT;
+  }
+  if (name == "uint16" || name == "UInt16")
+  {
+    return VTK_UNSIGNED_SHORT;
+  }
+  if (name == "int32" || name == "Int32")
+  {
+    return VTK_INT;
+  }
+  if (name == "uint32" || name == "UInt32")
+  {
+    return VTK_UNSIGNED_INT;
+  }
+  if (name == "int64" || name == "Int64")
+  {
+    return VTK_LONG_LONG;
+  }
+  if (name == "uint64" || name == "UInt64")
+  {
+    return VTK_UNSIGNED_LONG_LONG;
+  }
+  if (name == "float32" || name == "Float32")
+  {
+    return VTK_FLOAT;
+  }
+  if (name == "float64" || name == "Float64")
+  {
+    return VTK_DOUBLE;
+  }
+  return 0;
+}
+
+// Collects the first error (and the warnings) an inner reader or its executive reports.
+struct ErrorCollector
+{
+  std::string Error;
+  std::vector<std::string> Warnings;
+  static void Callback(vtkObject*, unsigned long event, void* clientData, void* callData)
+  {
+    auto* self = static_cast<ErrorCollector*>(clientData);
+    const std::string text = callData ? static_cast<const char*>(callData) : "";
+    if (event == vtkCommand::ErrorEvent)
+    {
+      if (self->Error.empty() || self->Error.find("returned failure for request") != std::string::npos)
+      {
+        self->Error = text;
+      }
+    }
+    else
+    {
+      self->Warnings.push_back(text);
+    }
+  }
+};
+
+// The reason of a VTK message, without its "ERROR: In file, line N\nClass (0x..): " head.
+std::string CleanMessage(const std::string& text)
+{
+  std::string line = text;
+  const auto newline = line.find('\n');
+  if (line.compare(0, 3, "In ") == 0 && newline != std::string::npos)
+  {
+    line = line.substr(newline + 1);
+  }
+  const auto paren = line.find("): ");
+  if (paren != std::string::npos && line.find("(0x") != std::string::npos &&
+    line.find("(0x") < paren)
+  {
+    line = line.substr(paren + 3);
+  }
+  while (!line.empty() && (line.back() == '\n' || line.back() == ' '))
+  {
+    line.pop_back();
+  }
+  return line;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkBCCImageFileReader::vtkBCCImageFileReader()
+  : Internal(new Internals)
+{
+  this->SetNumberOfInputPorts(0);
+}
+
+//------------------------------------------------------------------------------
+vtkBCCImageFileReader::~vtkBCCImageFileReader()
+{
+  this->SetFileName(nullptr);
+  delete this->Internal;
+}
+
+//------------------------------------------------------------------------------
+int vtkBCCImageFileReader::CanReadFile(const char* fileName)
+{
+  return fileName && bcc::files::SniffFile(fileName) != bcc::files::FileKind::Unknown ? 1 : 0;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkBCCImageFileReader::GetFileFormat()
+{
+  switch (this->Internal->Kind)
+  {
+    case bcc::files::FileKind::Sisl:
+      return "sisl";
+    case bcc::files::FileKind::Nrrd:
+      return "nrrd";
+    case bcc::files::FileKind::MetaImage:
+      return "metaimage";
+    case bcc::files::FileKind::VTI:
+      return "vti";
+    default:
+      return "";
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkBCCImageFileReader::CheckFile()
+{
+  Internals& in = *this->Internal;
+  const std::string fileName = this->FileName ? this->FileName : "";
+  struct stat info;
+  const bool exists = !fileName.empty() && ::stat(fileName.c_str(), &info) == 0;
+  const long long time = exists ? static_cast<long long>(info.st_mtime) : -1;
+  const long long size = exists ? static_cast<long long>(info.st_size) : -1;
+  if (exists && fileName == in.CheckedFile && time == in.CheckedTime && size == in.CheckedSize)
+  {
+    return in.Result.Ok();
+  }
+  in = Internals();
+  in.CheckedFile = fileName;
+  in.CheckedTime = time;
+  in.CheckedSize = size;
+  if (fileName.empty())
+  {
+    in.Result = { bcc::files::Failure::CannotOpen, "no FileName was set" };
+    in.Code = vtkErrorCode::NoFileNameError;
+    return false;
+  }
+  if (!exists)
+  {
+    in.Result = { bcc::files::Failure::CannotOpen, "no such file" };
+    in.Code = vtkErrorCode::FileNotFoundError;
+    return false;
+  }
+  if (!S_ISREG(info.st_mode) || !std::ifstream(fileName, std::ios::binary))
+  {
+    in.Result = { bcc::files::Failure::CannotOpen, "the file cannot be opened for reading" };
+    in.Code = vtkErrorCode::CannotOpenFileError;
+    return false;
+  }
+  in.Kind = bcc::files::SniffFile(fileName);
+  if (in.Kind == bcc::files::FileKind::Unknown)
+  {
+    in.Result = { bcc::files::Failure::FileFormat,
+      "its content is none of sisl, NRRD, MetaImage or VTK XML image data" };
+    in.Code = vtkErrorCode::UnrecognizedFileTypeError;
+    return false;
+  }
+  const bcc::files::Inflater inflater = bcc::files::CountingInflater();
+  in.Result = bcc::files::CheckImageFile(fileName, in.Kind, in.Description, &inflater);
+  in.Code = ErrorCodeOf(in.Result.Class);
+  const auto& names = in.Description.FieldArrayNames;
+  in.IsBCC = in.Kind == bcc::files::FileKind::Sisl ||
+    std::find(names.begin(), names.end(), vtkBCCImageData::GetLatticeArrayName()) != names.end();
+  return in.Result.Ok();
+}
+
+//------------------------------------------------------------------------------
+int vtkBCCImageFileReader::Fail(
+  unsigned long code, const std::string& reason, vtkInformationVector* outputVector)
+{
+  this->SetErrorCode(code);
+  vtkErrorMacro("Cannot read '" << (this->FileName ? this->FileName : "") << "': " << reason);
+  if (outputVector)
+  {
+    if (vtkDataObject* output =
+          outputVector->GetInformationObject(0)->Get(vtkDataObject::DATA_OBJECT()))
+    {
+      output->Initialize();
+    }
+  }
+  return 0;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBCCImageFileReader::OutputIsBCC(int)
+{
+  return this->Internal->IsBCC;
+}
+
+//------------------------------------------------------------------------------
+int vtkBCCImageFileReader::RequestDataObject(
+  vtkInformation* request, vtkInformationVector** inInfo, vtkInformationVector* outInfo)
+{
+  // The output type follows the content (BCC or not); a refused file gets a
+  // plain, empty vtkImageData and its error in RequestInformation.
+  this->CheckFile();
+  return this->Superclass::RequestDataObject(request, inInfo, outInfo);
+}
+
+//------------------------------------------------------------------------------
+int vtkBCCImageFileReader::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  this->SetErrorCode(vtkErrorCode::NoError);
+  if (!this->CheckFile())
+  {
+    return this->Fail(this->Internal->Code, this->Internal->Result.Reason, outputVector);
+  }
+  const bcc::files::ImageFileDescription& d = this->Internal->Description;
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  if (this->Internal->Kind == bcc::files::FileKind::Sisl)
+  {
+    // The sisl reader knows its geometry (sidecar, defaults): ask it.
+    vtkNew<vtkBCCSislReader> sisl;
+    sisl->SetFileName(this->FileName);
+    ErrorCollector collector;
+    vtkNew<vtkCallbackCommand> command;
+    command->SetCallback(&ErrorCollector::Callback);
+    command->SetClientData(&collector);
+    sisl->AddObserver(vtkCommand::ErrorEvent, command);
+    sisl->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, command);
+    sisl->UpdateInformation();
+    if (!collector.Error.empty() || sisl->GetErrorCode())
+    {
+      return this->Fail(sisl->GetErrorCode() ? sisl->GetErrorCode() : vtkErrorCode::FileFormatError,
+        CleanMessage(collector.Error), outputVector);
+    }
+    vtkInformation* sislInfo = sisl->GetOutputInformation(0);
+    for (auto key : { vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT() })
+    {
+      outInfo->CopyEntry(sislInfo, key);
+    }
+    outInfo->CopyEntry(sislInfo, vtkDataObject::SPACING());
+    outInfo->CopyEntry(sislInfo, vtkDataObject::ORIGIN());
+    return 1;
+  }
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), d.WholeExtent, 6);
+  outInfo->Set(vtkDataObject::SPACING(), d.Spacing, 3);
+  outInfo->Set(vtkDataObject::ORIGIN(), d.Origin, 3);
+  if (const int type = VTKTypeOf(d.ScalarType))
+  {
+    vtkDataObject::SetPointDataActiveScalarInfo(outInfo, type, d.Components);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkBCCImageFileReader::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  this->SetErrorCode(vtkErrorCode::NoError);
+  if (!this->CheckFile())
+  {
+    return this->Fail(this->Internal->Code, this->Internal->Result.Reason, outputVector);
+  }
+  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  if (!output)
+  {
+    return this->Fail(vtkErrorCode::UnknownError, "the output is not image data", outputVector);
+  }
+  const bcc::files::ImageFileDescription& d = this->Internal->Description;
+  vtkSmartPointer<vtkImageData> result;
+  this->UpdateProgress(0.0);
+  if (this->Internal->Kind == bcc::files::FileKind::Nrrd)
+  {
+    // Decoded here from the header the pre-check parsed.
+    const int type = VTKTypeOf(d.ScalarType);
+    vtkSmartPointer<vtkDataArray> scalars;
+    scalars.TakeReference(vtkDataArray::CreateDataArray(type));
+    scalars->SetName("Scalars");
+    scalars->SetNumberOfComponents(d.Components);
+    const vtkIdType tuples = static_cast<vtkIdType>(d.Dimensions[0]) * d.Dimensions[1] * d.Dimensions[2];
+    if (!bcc::AllocateTuples(this, scalars, tuples))
+    {
+      return this->Fail(vtkErrorCode::FileFormatError, "cannot allocate memory for the samples",
+        outputVector);
+    }
+    auto* storage = static_cast<char*>(scalars->GetVoidPointer(0));
+    std::ifstream in(d.DataFile, std::ios::binary);
+    in.seekg(static_cast<std::streamoff>(d.DataOffset));
+    std::string error;
+    if (d.PayloadCompression == bcc::files::Compression::None)
+    {
+      in.read(storage, static_cast<std::streamsize>(d.PayloadBytes));
+      if (static_cast<std::uint64_t>(in.gcount()) != d.PayloadBytes)
+      {
+        error = "the payload changed while it was read";
+      }
+    }
+    else
+    {
+      const std::string packed((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      std::string unpacked;
+      std::uint64_t produced = 0;
+      error = bcc::files::InflateStream(d.PayloadCompression,
+        reinterpret_cast<const unsigned char*>(packed.data()), packed.size(), d.PayloadBytes,
+        produced, &unpacked);
+      if (error.empty() && unpacked.size() != d.PayloadBytes)
+      {
+        error = "the payload changed while it was read";
+      }
+      std::copy(unpacked.begin(), unpacked.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(unpacked.size(), d.PayloadBytes)), storage);
+    }
+    if (!error.empty())
+    {
+      return this->Fail(vtkErrorCode::PrematureEndOfFileError, error, outputVector);
+    }
+    const bool bigHost = bcc::io::HostByteOrder() == bcc::io::ByteOrder::Big;
+    if (d.BigEndian != bigHost)
+    {
+      bcc::io::SwapBytes(storage, static_cast<std::uint64_t>(tuples) * d.Components,
+        static_cast<unsigned>(scalars->GetDataTypeSize()));
+    }
+    result = vtkSmartPointer<vtkImageData>::New();
+    result->SetExtent(0, d.Dimensions[0] - 1, 0, d.Dimensions[1] - 1, 0, d.Dimensions[2] - 1);
+    result->SetSpacing(d.Spacing);
+    result->SetOrigin(d.Origin);
+    result->GetPointData()->SetScalars(scalars);
+  }
+  else
+  {
+    vtkSmartPointer<vtkAlgorithm> reader;
+    if (this->Internal->Kind == bcc::files::FileKind::Sisl)
+    {
+      auto sisl = vtkSmartPointer<vtkBCCSislReader>::New();
+      sisl->SetFileName(this->FileName);
+      reader = sisl;
+    }
+    else if (this->Internal->Kind == bcc::files::FileKind::MetaImage)
+    {
+      auto meta = vtkSmartPointer<vtkMetaImageReader>::New();
+      meta->SetFileName(this->FileName);
+      reader = meta;
+    }
+    else
+    {
+      auto xml = vtkSmartPointer<vtkXMLImageDataReader>::New();
+      xml->SetFileName(this->FileName);
+      reader = xml;
+    }
+    ErrorCollector collector;
+    vtkNew<vtkCallbackCommand> command;
+    command->SetCallback(&ErrorCollector::Callback);
+    command->SetClientData(&collector);
+    reader->AddObserver(vtkCommand::ErrorEvent, command);
+    reader->AddObserver(vtkCommand::WarningEvent, command);
+    reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, command);
+    const int status = reader->GetExecutive()->Update();
+    for (const auto& warning : collector.Warnings)
+    {
+      vtkWarningMacro("'" << this->FileName << "': " << CleanMessage(warning));
+    }
+    if (!status || !collector.Error.empty() || reader->GetErrorCode())
+    {
+      return this->Fail(reader->GetErrorCode() ? reader->GetErrorCode() : vtkErrorCode::FileFormatError,
+        collector.Error.empty() ? std::string("the reader failed") : CleanMessage(collector.Error),
+        outputVector);
+    }
+    result = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
+    if (!result)
+    {
+      return this->Fail(vtkErrorCode::FileFormatError, "the reader produced no image", outputVector);
+    }
+    vtkPointData* pd = result->GetPointData();
+    if (!pd->GetScalars() && pd->GetNumberOfArrays() > 0)
+    {
+      pd->SetActiveScalars(pd->GetArrayName(0));
+    }
+  }
+
+  // The output must be what the header declared, with finite geometry.
+  std::ostringstream why;
+  double spacing[3], origin[3];
+  int extent[6];
+  result->GetSpacing(spacing);
+  result->GetOrigin(origin);
+  result->GetExtent(extent);
+  for (int a = 0; a < 3 && why.str().empty(); ++a)
+  {
+    if (!std::isfinite(spacing[a]) || !std::isfinite(origin[a]))
+    {
+      why << "non-finite spacing or origin";
+    }
+    else if (!(spacing[a] > 0.0))
+    {
+      why << "spacing " << spacing[0] << " " << spacing[1] << " " << spacing[2] << " is not positive";
+    }
+    else if (!std::isfinite(origin[a] + extent[2 * a] * spacing[a]) ||
+      !std::isfinite(origin[a] + extent[2 * a + 1] * spacing[a]))
+    {
+      why << "the bounds overflow";
+    }
+  }
+  vtkDataArray* scalars = result->GetPointData()->GetScalars();
+  if (why.str().empty() && result->GetNumberOfPoints() == 0)
+  {
+    why << "the reader produced no samples";
+  }
+  if (why.str().empty() && scalars && scalars->GetNumberOfTuples() != result->GetNumberOfPoints())
+  {
+    why << scalars->GetNumberOfTuples() << " samples for " << result->GetNumberOfPoints() << " points";
+  }
+  if (why.str().empty() && this->Internal->Kind != bcc::files::FileKind::Sisl)
+  {
+    int dims[3];
+    result->GetDimensions(dims);
+    if (dims[0] != d.Dimensions[0] || dims[1] != d.Dimensions[1] || dims[2] != d.Dimensions[2])
+    {
+      why << "the reader made " << dims[0] << "x" << dims[1] << "x" << dims[2]
+          << " samples, the header declares " << d.Dimensions[0] << "x" << d.Dimensions[1] << "x"
+          << d.Dimensions[2];
+    }
+    else if (scalars && scalars->GetNumberOfComponents() != d.Components)
+    {
+      why << "the reader made " << scalars->GetNumberOfComponents()
+          << " components, the header declares " << d.Components;
+    }
+  }
+  if (why.str().empty())
+  {
+    const std::string latticeError = vtkBCCImageData::GetLatticeDescriptionError(result);
+    if (!latticeError.empty())
+    {
+      why << latticeError;
+    }
+  }
+  if (!why.str().empty())
+  {
+    return this->Fail(vtkErrorCode::FileFormatError, why.str(), outputVector);
+  }
+  output->ShallowCopy(result);
+  if (vtkBCCImageData::SafeDownCast(output))
+  {
+    vtkBCCImageData::AddLatticeDescription(output); // restores it on a BCC output
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCImageFileReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "FileFormat: " << this->GetFileFormat() << "\n";
+}

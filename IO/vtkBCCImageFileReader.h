@@ -1,0 +1,98 @@
+/**
+ * @class   vtkBCCImageFileReader
+ * @brief   Reads NRRD, MetaImage, VTK XML image and sisl files safely: content
+ *          sniffing, strict pre-checks, then the reader, then output checks.
+ *
+ * The protected path for C++ and ParaView users to the files the suite
+ * otherwise hands to stock VTK readers (which crash, hang or read garbage on
+ * hostile input). For FileName it
+ *  1. names the format by content (bcc::files::SniffFile: sisl BBCC/CCBB magic,
+ *     NRRD000x, MetaImage keys, <VTKFile type="ImageData">), whatever the
+ *     extension: a sisl file named *.bcc opens;
+ *  2. runs the VTK-free pre-check of that format (bccImageFileChecks.h, the
+ *     rules of Python's vtkbcc.validate), decompressing compressed payloads with
+ *     VTK's zlib and lzma, at most the declared size + 1 byte;
+ *  3. only then reads it: NRRD is decoded here (vtkNrrdReader takes small
+ *     first axes for components and trusts the payload size), MetaImage by
+ *     vtkMetaImageReader, VTI by vtkXMLImageDataReader, sisl by
+ *     vtkBCCSislReader (which also applies the file's sidecar);
+ *  4. checks the output: the declared dimensions and components, finite and
+ *     positive geometry, one sample per point, and a well-formed BCC lattice
+ *     description when there is one.
+ * A refusal is a vtkErrorMacro naming the file and the reason, an empty output
+ * and an error code (GetErrorCode(): vtkErrorCode::NoFileNameError,
+ * FileNotFoundError, CannotOpenFileError, UnrecognizedFileTypeError,
+ * PrematureEndOfFileError for a short payload, FileFormatError for anything
+ * else, including a volume over the memory budget, VTKBCC_MEMORY_BUDGET
+ * bytes, default 4 GiB). It never crashes on a file.
+ *
+ * The output is a vtkBCCImageData when the file holds a BCC volume (sisl, or
+ * a VTI carrying the BCCLattice field data) and a plain vtkImageData
+ * otherwise. In ParaView the plugin registers it for .vti, .nrrd, .nhdr,
+ * .mha, .mhd, .sisl and .bcc ("BCC Image File (checked)").
+ *
+ * @sa vtkBCCSislReader vtkBCCRawReader bccImageFileChecks.h
+ */
+#ifndef vtkBCCImageFileReader_h
+#define vtkBCCImageFileReader_h
+
+#include "vtkBCCIOModule.h" // For export macro
+#include "vtkBCCImageAlgorithm.h"
+
+#include <string> // For the checked file
+
+class VTKBCCIO_EXPORT vtkBCCImageFileReader : public vtkBCCImageAlgorithm
+{
+public:
+  static vtkBCCImageFileReader* New();
+  vtkTypeMacro(vtkBCCImageFileReader, vtkBCCImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The file to read.
+   */
+  vtkSetStringMacro(FileName);
+  vtkGetStringMacro(FileName);
+  ///@}
+
+  /**
+   * Whether the content of `fileName` names a format this reader reads
+   * (1) or not (0). Content only: the extension does not count.
+   */
+  static int CanReadFile(const char* fileName);
+
+  /**
+   * The format the content of FileName names, after the last update:
+   * "sisl", "nrrd", "metaimage", "vti", or "" when unknown.
+   */
+  const char* GetFileFormat();
+
+protected:
+  vtkBCCImageFileReader();
+  ~vtkBCCImageFileReader() override;
+
+  bool OutputIsBCC(int port) override;
+  int RequestDataObject(vtkInformation* request, vtkInformationVector** inInfo,
+    vtkInformationVector* outInfo) override;
+  int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  char* FileName = nullptr;
+
+private:
+  vtkBCCImageFileReader(const vtkBCCImageFileReader&) = delete;
+  void operator=(const vtkBCCImageFileReader&) = delete;
+
+  struct Internals;
+  Internals* Internal;
+
+  // Sniffs and pre-checks FileName; false (with the error reported) on a refusal.
+  bool CheckFile();
+  // Reports a refusal: error macro, error code, empty output.
+  int Fail(unsigned long code, const std::string& reason, vtkInformationVector* outputVector);
+};
+
+#endif

@@ -1,0 +1,185 @@
+// vtkBCCImageFileReader on the regression files of Testing/Data/corrupt: each
+// corrupt file ends in one clean vtkErrorMacro error carrying the same reason
+// as Python's vtkbcc.io.read, an error code and an empty output (and no
+// crash); the *_ok files and the Cartesian test volumes read correctly, with
+// the format named by content (a sisl file named *.bcc) and the BCC lattice
+// description kept (the output is a vtkBCCImageData); CanReadFile goes by
+// content on every reader of the suite.
+#include "BCCTestUtilities.h"
+
+#include "vtkBCCImageData.h"
+#include "vtkBCCImageFileReader.h"
+#include "vtkBCCRawReader.h"
+#include "vtkBCCSislReader.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkErrorCode.h"
+#include "vtkExecutive.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+
+#include <cstdio>
+#include <map>
+#include <string>
+
+namespace
+{
+class MessageCounter : public vtkCommand
+{
+public:
+  static MessageCounter* New() { return new MessageCounter; }
+  void Execute(vtkObject*, unsigned long event, void* message) override
+  {
+    if (event == vtkCommand::ErrorEvent)
+    {
+      ++this->Errors;
+      this->Text += message ? static_cast<const char*>(message) : "";
+    }
+  }
+  int Errors = 0;
+  std::string Text;
+};
+
+struct Outcome
+{
+  int Errors;
+  std::string Text;
+  unsigned long Code;
+  vtkIdType Points;
+  vtkSmartPointer<vtkImageData> Output;
+};
+
+Outcome Read(const std::string& path)
+{
+  vtkNew<vtkBCCImageFileReader> reader;
+  // The reader's own errors are counted; the executive's "returned failure
+  // for request" that follows each of them is VTK's and only kept quiet.
+  vtkNew<MessageCounter> messages;
+  vtkNew<MessageCounter> executive;
+  reader->AddObserver(vtkCommand::ErrorEvent, messages);
+  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, executive);
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  Outcome outcome{ messages->Errors, messages->Text, reader->GetErrorCode(),
+    reader->GetOutput() ? reader->GetOutput()->GetNumberOfPoints() : 0, reader->GetOutput() };
+  return outcome;
+}
+}
+
+int TestBCCImageFileReader(int argc, char* argv[])
+{
+  const std::string data = bcctest::DataDir(argc, argv);
+  const std::string corrupt = data + "/corrupt/";
+  // file -> a piece of the error (as in Testing/Python/test_corrupt_files.py) and its code
+  const std::map<std::string, std::pair<std::string, unsigned long>> expected = {
+    { "nrrd_short_payload.nrrd", { "shorter than declared", vtkErrorCode::PrematureEndOfFileError } },
+    { "nrrd_long_payload.nrrd", { "longer than declared", vtkErrorCode::FileFormatError } },
+    { "nrrd_gzip_short.nrrd", { "decompresses to 50 bytes", vtkErrorCode::PrematureEndOfFileError } },
+    { "nrrd_gzip_truncated.nrrd", { "truncated", vtkErrorCode::PrematureEndOfFileError } },
+    { "nrrd_dimension5.nrrd", { "dimension 5", vtkErrorCode::FileFormatError } },
+    { "nrrd_size_zero.nrrd", { "must be >= 1", vtkErrorCode::FileFormatError } },
+    { "nrrd_sizes_overflow.nrrd", { "memory budget", vtkErrorCode::FileFormatError } },
+    { "nrrd_type_block.nrrd", { "unsupported type 'block'", vtkErrorCode::FileFormatError } },
+    { "nrrd_nan_spacing.nrrd", { "non-finite", vtkErrorCode::FileFormatError } },
+    { "nrrd_nul_header.nrrd", { "NUL byte", vtkErrorCode::FileFormatError } },
+    { "nrrd_inf_origin.nrrd", { "non-finite", vtkErrorCode::FileFormatError } },
+    { "mha_no_compressed_size.mha", { "needs CompressedDataSize", vtkErrorCode::FileFormatError } },
+    { "mha_unknown_key.mha", { "unknown MetaImage key DimSise", vtkErrorCode::FileFormatError } },
+    { "mha_key_case.mha", { "unknown MetaImage key ComprEssedDataSize", vtkErrorCode::FileFormatError } },
+    { "mha_string_type.mha", { "MET_STRING", vtkErrorCode::FileFormatError } },
+    { "mha_zero_spacing.mha", { "must be positive", vtkErrorCode::FileFormatError } },
+    { "mha_inf_origin.mha", { "non-finite", vtkErrorCode::FileFormatError } },
+    { "mha_short_payload.mha", { "shorter than declared", vtkErrorCode::PrematureEndOfFileError } },
+    { "mha_ndims4.mha", { "NDims 4", vtkErrorCode::FileFormatError } },
+    { "mha_channels0.mha", { "0 components", vtkErrorCode::FileFormatError } },
+    { "vti_huge_extent.vti", { "536870912 expected", vtkErrorCode::FileFormatError } },
+    { "vti_inverted_extent.vti", { "inverted", vtkErrorCode::FileFormatError } },
+    { "vti_extent_past_2_31.vti", { "past 2^31", vtkErrorCode::FileFormatError } },
+    { "vti_nan_origin.vti", { "non-finite", vtkErrorCode::FileFormatError } },
+    { "vti_negative_spacing.vti", { "must be positive", vtkErrorCode::FileFormatError } },
+    { "vti_overflowing_bounds.vti", { "bounds overflow", vtkErrorCode::FileFormatError } },
+    { "vti_string_array.vti", { "unsupported type 'String'", vtkErrorCode::FileFormatError } },
+    { "vti_short_ascii.vti", { "3 values, 60 expected", vtkErrorCode::FileFormatError } },
+    { "vti_no_point_data.vti", { "no point data arrays", vtkErrorCode::FileFormatError } },
+    { "vti_entity.vti", { "DOCTYPE/ENTITY", vtkErrorCode::FileFormatError } },
+    { "vti_appended_tag_doubled.vti", { "'_' mark", vtkErrorCode::FileFormatError } },
+    { "vti_lattice_version2.vti", { "unknown version 2", vtkErrorCode::FileFormatError } },
+    { "vti_lattice_two_values.vti", { "must hold one value", vtkErrorCode::FileFormatError } },
+    // a headerless raw file names no format by its content
+    { "raw_sidecar_nan_spacing.raw", { "none of sisl, NRRD", vtkErrorCode::UnrecognizedFileTypeError } },
+  };
+  for (const auto& item : expected)
+  {
+    const Outcome o = Read(corrupt + item.first);
+    const bool clean = o.Errors == 1 && o.Text.find(item.second.first) != std::string::npos &&
+      o.Code == item.second.second && o.Points == 0;
+    if (!clean)
+    {
+      std::printf("%s: %d errors, code %s, %lld points: %s\n", item.first.c_str(), o.Errors,
+        vtkErrorCode::GetStringFromErrorCode(o.Code), static_cast<long long>(o.Points),
+        o.Text.c_str());
+    }
+    BCC_CHECK(clean);
+  }
+  {
+    const Outcome o = Read(corrupt + "no_such_file.vti");
+    BCC_CHECK(o.Errors == 1 && o.Code == vtkErrorCode::FileNotFoundError && o.Points == 0);
+  }
+
+  // Valid files: the declared samples, the format by content, BCC kept.
+  {
+    const Outcome o = Read(corrupt + "nrrd_small_first_axis_ok.nrrd");
+    BCC_CHECK(o.Errors == 0 && o.Code == vtkErrorCode::NoError);
+    int dims[3];
+    o.Output->GetDimensions(dims);
+    BCC_CHECK(dims[0] == 3 && dims[1] == 4 && dims[2] == 5); // 3 is an axis, not components
+    vtkDataArray* s = o.Output->GetPointData()->GetScalars();
+    BCC_CHECK(s && s->GetNumberOfComponents() == 1 && s->GetDataType() == VTK_UNSIGNED_CHAR);
+    bool values = s != nullptr;
+    for (vtkIdType i = 0; values && i < 60; ++i)
+    {
+      values = s->GetTuple1(i) == static_cast<double>(i + 1);
+    }
+    BCC_CHECK(values);
+    BCC_CHECK(!vtkBCCImageData::SafeDownCast(o.Output));
+  }
+  {
+    const Outcome o = Read(corrupt + "vti_ascii_ok.vti");
+    BCC_CHECK(o.Errors == 0 && o.Points == 60 && !vtkBCCImageData::SafeDownCast(o.Output));
+  }
+  {
+    const Outcome o = Read(corrupt + "vti_lattice_ok.vti");
+    BCC_CHECK(o.Errors == 0 && o.Points == 60);
+    BCC_CHECK(vtkBCCImageData::SafeDownCast(o.Output) != nullptr);
+    BCC_CHECK(vtkBCCImageData::HasLatticeDescription(o.Output));
+  }
+  {
+    const Outcome o = Read(corrupt + "sisl_named_bcc_ok.bcc");
+    BCC_CHECK(o.Errors == 0 && o.Points > 0);
+    BCC_CHECK(vtkBCCImageData::SafeDownCast(o.Output) != nullptr);
+  }
+  for (const char* name : { "fuel_64x64x64_uint8.nhdr", "neghip_64x64x64_uint8.nhdr" })
+  {
+    const Outcome o = Read(data + "/" + name);
+    BCC_CHECK(o.Errors == 0 && o.Points == 64 * 64 * 64);
+  }
+
+  // CanReadFile goes by content on every reader.
+  BCC_CHECK(vtkBCCImageFileReader::CanReadFile((corrupt + "sisl_named_bcc_ok.bcc").c_str()) == 1);
+  BCC_CHECK(vtkBCCImageFileReader::CanReadFile((corrupt + "vti_ascii_ok.vti").c_str()) == 1);
+  BCC_CHECK(vtkBCCImageFileReader::CanReadFile((data + "/fuel_64x64x64_uint8.raw").c_str()) == 0);
+  vtkNew<vtkBCCSislReader> sisl;
+  BCC_CHECK(sisl->CanReadFile((corrupt + "sisl_named_bcc_ok.bcc").c_str()) == 1);
+  BCC_CHECK(sisl->CanReadFile((corrupt + "vti_ascii_ok.vti").c_str()) == 0);
+  vtkNew<vtkBCCRawReader> raw;
+  BCC_CHECK(raw->CanReadFile((corrupt + "raw_sidecar_nan_spacing.raw").c_str()) == 1);
+  BCC_CHECK(raw->CanReadFile((data + "/fuel_64x64x64_uint8.raw").c_str()) == 0);
+  BCC_CHECK(raw->CanReadFile((corrupt + "vti_ascii_ok.vti").c_str()) == 0);
+  return bcctest::Finish("TestBCCImageFileReader");
+}
+
+int main(int argc, char* argv[])
+{
+  return TestBCCImageFileReader(argc, argv);
+}
