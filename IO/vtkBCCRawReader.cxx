@@ -55,10 +55,15 @@ std::string vtkBCCRawReader::DescribeFile(FileDescription& description)
     long double described = static_cast<long double>(sidecar.HeaderSize) +
       static_cast<long double>(vtkBCCVolumeReader::GetElementSizeOfScalarType(type)) *
         sidecar.Components * sidecar.Dimensions[0] * sidecar.Dimensions[1] * sidecar.Dimensions[2];
+    // A headerless file does not describe itself: a sidecar that disagrees
+    // with it is warned about and still applied (the size check then fails).
     std::uint64_t fileSize = 0;
-    if (bcc::io::GetFileSize(this->FileName, fileSize).empty() &&
+    if (bcc::io::GetFileSize(this->FileName, fileSize).empty())
+    {
       this->AcceptSidecar(sidecar,
-        described > 1.8e19L ? ~std::uint64_t(0) : static_cast<std::uint64_t>(described), fileSize))
+        described > 1.8e19L ? ~std::uint64_t(0) : static_cast<std::uint64_t>(described), fileSize,
+        " (it is still used: a raw file does not describe itself)");
+    }
     {
       for (int a = 0; a < 3; ++a)
       {

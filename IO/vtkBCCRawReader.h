@@ -23,8 +23,10 @@
  * suite's writers put beside the file ("vtkbcc-raw": dims, scalar_type,
  * components, byte_order, header_size, layout, spacing, origin, array_name,
  * file_size) replaces all of the settings above, so ParaView opens such a file
- * without any property set; a stale sidecar (file_size or described size that
- * do not fit the file) is ignored with a warning.
+ * without any property set. A sidecar that disagrees with the file (file_size
+ * or described size that do not fit it) is warned about; as the file does not
+ * describe itself, the sidecar is still applied, and the size check then
+ * refuses the file.
  *
  * @sa vtkBCCRawWriter vtkBCCVolumeReader vtkBCCSislReader
  */

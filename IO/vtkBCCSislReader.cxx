@@ -88,7 +88,7 @@ std::string vtkBCCSislReader::DescribeFile(FileDescription& description)
       ? bcc::io::SislHeaderSize +
         samples * static_cast<std::uint64_t>(vtkBCCVolumeReader::GetElementSizeOfScalarType(sidecarType))
       : fileSize;
-    if (this->AcceptSidecar(sidecar, described, fileSize))
+    if (this->AcceptSidecar(sidecar, described, fileSize, " and is ignored"))
     {
       if (sidecarType)
       {

@@ -98,21 +98,23 @@ int vtkBCCVolumeReader::ScalarTypeOfName(const std::string& name)
 
 //------------------------------------------------------------------------------
 bool vtkBCCVolumeReader::AcceptSidecar(
-  const bcc::sidecar::Sidecar& sidecar, std::uint64_t describedBytes, std::uint64_t fileSize)
+  const bcc::sidecar::Sidecar& sidecar, std::uint64_t describedBytes, std::uint64_t fileSize,
+  const char* consequence)
 {
   const std::string path = bcc::sidecar::PathOf(this->FileName);
   if (sidecar.FileSize >= 0 && static_cast<std::uint64_t>(sidecar.FileSize) != fileSize)
   {
     vtkWarningMacro("The sidecar " << path << " was written for a file of " << sidecar.FileSize
                                    << " bytes, but " << this->FileName << " has " << fileSize
-                                   << " bytes: the sidecar is stale and is ignored.");
+                                   << " bytes: the sidecar is stale" << consequence << ".");
     return false;
   }
   if (describedBytes != fileSize)
   {
     vtkWarningMacro("The sidecar " << path << " describes " << describedBytes << " bytes, but "
                                    << this->FileName << " has " << fileSize
-                                   << " bytes: the sidecar disagrees with the file and is ignored.");
+                                   << " bytes: the sidecar disagrees with the file" << consequence
+                                   << ".");
     return false;
   }
   return true;

@@ -23,8 +23,9 @@
  * reader's settings (geometry, array name, and what the subclass reads from
  * it). A sidecar that disagrees with the file (written for a file of another
  * size, or describing more or fewer bytes than the file holds) is stale: the
- * reader warns (vtkWarningMacro) and ignores it. An unreadable or invalid
- * sidecar is an error.
+ * reader warns (vtkWarningMacro); a file that describes itself (sisl) is then
+ * read without it, a headerless raw file is refused by its size check. An
+ * unreadable or invalid sidecar is an error.
  *
  * The output is a vtkBCCImageData of whole extent
  * [0, n0-1] x [0, n1-1] x [0, n2-1]: sample (i, j, k) sits at
@@ -133,13 +134,13 @@ protected:
   /**
    * Whether a sidecar whose contents need `describedBytes` bytes of file
    * agrees with the file (of `fileSize` bytes); warns and returns false
-   * when it does not (the sidecar is then ignored).
+   * when it does not.
    */
   /** The VTK scalar type of a sidecar type name (int8 ... float64); 0 when unknown. */
   static int ScalarTypeOfName(const std::string& name);
 
   bool AcceptSidecar(const bcc::sidecar::Sidecar& sidecar, std::uint64_t describedBytes,
-    std::uint64_t fileSize);
+    std::uint64_t fileSize, const char* consequence);
 
   /**
    * Validates the file FileName and describes it; returns an error message

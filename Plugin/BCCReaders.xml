@@ -10,10 +10,13 @@
         short_help="Read a BCC volume in the sisl binary format."
         long_help="Reads a Body-Centered Cubic volume stored in the binary 'BBCC' format of the sisl library (jjh13/sisl).">
         Reads a BCC volume written in the binary 'BBCC' format of the sisl
-        library. The file gives the lattice size; the scalar type is inferred
-        from the file size unless it is set explicitly. Samples are placed at
-        sisl's integer lattice coordinates scaled by DataSpacing, so the
-        default spacing (2, 2, 1) reproduces sisl's coordinates exactly.
+        library. The file gives the lattice size. A file written by the suite
+        (its writers, the Python package, the command line, ParaView) has a
+        sidecar FILE.json with its element type and geometry, which is applied
+        (UseSidecar). Without one (a file from sisl itself) the scalar type is
+        inferred from the file size unless it is set explicitly, and samples
+        are placed at sisl's integer lattice coordinates scaled by DataSpacing:
+        the default spacing (2, 2, 1) reproduces sisl's coordinates exactly.
       </Documentation>
 
       <StringVectorProperty name="FileName"
@@ -69,6 +72,18 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <IntVectorProperty name="UseSidecar"
+                         command="SetUseSidecar"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Apply the sidecar FILE.json that the suite's writers put beside the
+          file (geometry, element type); it replaces the properties it
+          covers. A sidecar that does not fit the file (stale) is reported as
+          a warning and ignored.
+        </Documentation>
+      </IntVectorProperty>
       <StringVectorProperty name="ScalarArrayName"
                             command="SetScalarArrayName"
                             number_of_elements="1"
@@ -79,7 +94,7 @@
       </StringVectorProperty>
 
       <Hints>
-        <ReaderFactory extensions="sisl"
+        <ReaderFactory extensions="sisl bcc"
                        file_description="BCC Volume (sisl)" />
       </Hints>
     </SourceProxy>
@@ -92,8 +107,10 @@
         short_help="Read a headerless raw BCC volume."
         long_help="Reads the samples of a Body-Centered Cubic volume from a raw binary file whose dimensions, scalar type and layout are given as properties.">
         Reads a BCC volume stored as raw binary samples. A raw file has no
-        header that describes it, so set DataDimensions (nx, ny, nz),
-        DataScalarType, the byte order and the sample layout before applying.
+        header that describes it: a file written by the suite has a sidecar
+        FILE.json that describes it and is applied (UseSidecar); for any other
+        set DataDimensions (nx, ny, nz), DataScalarType, the byte order and
+        the sample layout before applying.
         Interleaved Planes stores the planes k = 0, 1, 2, ... in order, as in
         the thesis's storage scheme (Mattausch 2003, eq. 1.9); Separate Cosets
         stores all primary (even) planes, then all secondary (odd) planes.
@@ -208,6 +225,18 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <IntVectorProperty name="UseSidecar"
+                         command="SetUseSidecar"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Apply the sidecar FILE.json that the suite's writers put beside the
+          file (geometry, element type, dimensions, layout); it replaces the properties it
+          covers. A sidecar that does not fit the file (stale) is reported as
+          a warning.
+        </Documentation>
+      </IntVectorProperty>
       <StringVectorProperty name="ScalarArrayName"
                             command="SetScalarArrayName"
                             number_of_elements="1"
@@ -220,6 +249,37 @@
       <Hints>
         <ReaderFactory extensions="bccraw raw"
                        file_description="BCC Volume (raw)" />
+      </Hints>
+    </SourceProxy>
+    <!-- ================================================================ -->
+    <SourceProxy name="BCCImageFileReader"
+                 class="vtkBCCImageFileReader"
+                 label="BCC Checked Image Reader">
+      <Documentation
+        short_help="Read NRRD, MetaImage, VTK XML image and sisl files after strict checks."
+        long_help="Names the format by content, checks the header and payload before any reader runs, and refuses corrupt files with an error instead of crashing.">
+        Reads .vti, .nrrd/.nhdr, .mha/.mhd and sisl files (also under another
+        extension: the format is named by the file's content). The header and
+        the payload are checked before any reader allocates or parses them
+        (dimension counts, sizes, payload sizes after decompression, scalar
+        types, components, extents, pieces, finite positive spacing, finite
+        origin, the memory budget VTKBCC_MEMORY_BUDGET); a corrupt file gives
+        a clear error and an empty output, never a crash. A .vti carrying the
+        BCC lattice description opens as a BCC volume.
+      </Documentation>
+      <StringVectorProperty name="FileName"
+                            command="SetFileName"
+                            number_of_elements="1"
+                            animateable="0"
+                            panel_visibility="never">
+        <FileListDomain name="files" />
+        <Documentation>
+          The file to read.
+        </Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="vti nrrd nhdr mha mhd sisl bcc"
+                       file_description="BCC Checked Image File" />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -13,8 +13,8 @@
         Writes the active point scalars (one component) of a BCC volume in
         the binary 'BBCC' format of the sisl library (jjh13/sisl), in the
         input's scalar type. The file records neither the scalar type nor the
-        spacing: the BCC Sisl Reader infers the type from the file size
-        (signed char, short, float or double).
+        geometry: they go into the sidecar FILE.json (WriteSidecar), which the
+        BCC Sisl Reader applies.
       </Documentation>
 
       <InputProperty name="Input"
@@ -48,6 +48,18 @@
         </EnumerationDomain>
         <Documentation>
           Byte order of the file (little-endian is what sisl writes on x86).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="WriteSidecar"
+                         command="SetWriteSidecar"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Also write the sidecar FILE.json (spacing, origin, element type,
+          array name, file size) that the readers apply; when off, a sidecar
+          of the suite left beside FILE by an earlier write is removed.
         </Documentation>
       </IntVectorProperty>
 
@@ -115,6 +127,18 @@
         </EnumerationDomain>
         <Documentation>
           Byte order of multi-byte samples in the file.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="WriteSidecar"
+                         command="SetWriteSidecar"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Also write the sidecar FILE.json (spacing, origin, element type,
+          array name, file size) that the readers apply; when off, a sidecar
+          of the suite left beside FILE by an earlier write is removed.
         </Documentation>
       </IntVectorProperty>
 

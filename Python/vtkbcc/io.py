@@ -37,6 +37,7 @@ import math
 import os
 import re
 import shutil
+import struct
 import tempfile
 import warnings
 import zlib
@@ -47,6 +48,7 @@ from vtkmodules.util.vtkConstants import VTK_STRING
 from vtkmodules.vtkCommonCore import (
     vtkLogger, vtkOutputWindow, vtkStringOutputWindow)
 from vtkmodules.vtkCommonDataModel import vtkImageData
+from vtkmodules.vtkCommonMisc import vtkErrorCode
 from vtkmodules.vtkIOImage import (
     vtkImageReader2, vtkMetaImageReader, vtkMetaImageWriter)
 from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLImageDataWriter
@@ -56,7 +58,7 @@ from . import vtkBCCDataModel
 from .vtkBCCIO import vtkBCCRawReader
 
 __all__ = [
-    "FormatError", "VTKError", "read", "write", "run_algorithm", "capture_vtk_errors",
+    "FormatError", "VTKError", "VTKFileNotFoundError", "read", "write", "run_algorithm", "capture_vtk_errors",
     "detach", "check_writable", "format_name", "lattices_of_format", "format_of", "lattice_of",
     "RAW_OPTIONS", "SCALAR_TYPES", "READABLE_EXTENSIONS", "WRITABLE_EXTENSIONS",
 ]
@@ -67,7 +69,24 @@ class FormatError(ValueError):
 
 
 class VTKError(OSError):
-    """A VTK reader or writer reported an error (the message carries VTK's reason)."""
+    """A VTK reader or writer reported an error (the message carries VTK's reason).
+
+    ``code`` is the algorithm's vtkErrorCode (0 when it set none) and
+    ``code_name`` its name (``"FileFormatError"``, ``"PrematureEndOfFileError"``, ...).
+    """
+
+    def __init__(self, message, code=0):
+        super().__init__(message)
+        self.code = code
+        self.code_name = vtkErrorCode.GetStringFromErrorCode(code) if code else "NoError"
+
+
+class VTKFileNotFoundError(VTKError, FileNotFoundError):
+    """A VTK reader reported vtkErrorCode::FileNotFoundError (also a FileNotFoundError)."""
+
+
+#: vtkErrorCode -> the exception class run_algorithm raises for it (VTKError otherwise)
+_ERROR_CLASSES = {vtkErrorCode.FileNotFoundError: VTKFileNotFoundError}
 
 
 #: extension -> (format name, lattices it can hold, writable)
@@ -258,10 +277,14 @@ def run_algorithm(algorithm, failure, information_only=False):
             status = algorithm.Update()
     error_code = algorithm.GetErrorCode() if hasattr(algorithm, "GetErrorCode") else 0
     if errors or error_code or status == 0:
+        # The exception's class follows the error code the algorithm set; the
+        # message is the reason VTK reported (the executive's generic
+        # "returned failure for request" only when there is no other).
         specific = [e for e in errors if "returned failure for request" not in e]
         errors = specific or [e.split(" for request")[0] for e in errors]
-        reason = "; ".join(errors) if errors else "VTK error code %d" % (error_code or 0)
-        raise VTKError("%s: %s" % (failure, reason))
+        reason = "; ".join(errors) if errors else "VTK error %s" % (
+            vtkErrorCode.GetStringFromErrorCode(error_code) if error_code else "(no code)")
+        raise _ERROR_CLASSES.get(error_code, VTKError)("%s: %s" % (failure, reason), error_code)
 
 
 def _attach_progress(algorithm, progress):
@@ -383,9 +406,49 @@ def _load_sidecar(path, tag, keys):
     return {k: v for k, v in content.items() if k in keys}
 
 
+def _sidecar_agrees(path, content, described_bytes, consequence):
+    """Whether a sidecar's ``content`` fits the file ``path``; warns (and False) when not.
+
+    The same rule as the C++ readers (vtkBCCVolumeReader::AcceptSidecar): a
+    recorded ``file_size`` must be the file's size, and the bytes the sidecar
+    describes (None: not known) must be the file's size.
+    """
+    size = os.path.getsize(path)
+    recorded = content.get("file_size")
+    if isinstance(recorded, int) and not isinstance(recorded, bool) and recorded != size:
+        warnings.warn("the sidecar %s was written for a file of %d bytes, but %s has %d bytes: "
+                      "the sidecar is stale%s" % (sidecar_path(path), recorded, path, size,
+                                                  consequence), RuntimeWarning, stacklevel=4)
+        return False
+    if described_bytes is not None and described_bytes != size:
+        warnings.warn("the sidecar %s describes %d bytes, but %s has %d bytes: the sidecar "
+                      "disagrees with the file%s" % (sidecar_path(path), described_bytes, path,
+                                                     size, consequence),
+                      RuntimeWarning, stacklevel=4)
+        return False
+    return True
+
+
 def read_sidecar(path):
-    """The raw options stored in the sidecar of the .raw file ``path`` ({} when there is none)."""
-    return _load_sidecar(path, _SIDECAR_FORMAT, RAW_OPTIONS)
+    """The raw options stored in the sidecar of the .raw file ``path`` ({} when there is none).
+
+    A sidecar that disagrees with the file (stale) gives a RuntimeWarning; the
+    file does not describe itself, so the sidecar is still used (and the read
+    then fails on the file size).
+    """
+    content = _load_sidecar(path, _SIDECAR_FORMAT, RAW_OPTIONS + ("file_size",))
+    if content:
+        try:
+            described = _normalise_raw_options({k: v for k, v in content.items()
+                                                if k != "file_size"})
+            nbytes = described["header_size"] + _ELEMENT_SIZES[described["scalar_type"]] * \
+                described["components"] * math.prod(described["dims"])
+        except (ValueError, KeyError, TypeError):
+            nbytes = None  # invalid: the validation of the options says why
+        _sidecar_agrees(path, content, nbytes, " (it is still used: a raw file does not "
+                                               "describe itself)")
+    content.pop("file_size", None)
+    return content
 
 
 # ----------------------------------------------------------------------------
@@ -404,6 +467,7 @@ def _read_raw(path, options, progress):
     settings = _normalise_raw_options(dict(read_sidecar(path), **options))
     if settings["lattice"] == "bcc":
         reader = vtkBCCRawReader()
+        reader.UseSidecarOff()  # the sidecar and the options are merged above
         reader.SetDataDimensions(settings["dims"])
         reader.SetDataScalarType(SCALAR_TYPES[settings["scalar_type"]])
         reader.SetNumberOfScalarComponents(settings["components"])
@@ -458,6 +522,7 @@ def _read_sisl(path, options, progress):
         raise ValueError("unknown .sisl option(s) %s (known: %s)"
                          % (", ".join(unknown), ", ".join(_SISL_OPTIONS)))
     reader = vtkBCCSislReader()
+    reader.UseSidecarOff()  # the sidecar and the options are merged above
     if settings.get("scalar_type") is not None:
         reader.SetDataScalarType(scalar_type_id(settings["scalar_type"]))
     if settings.get("spacing") is not None:
@@ -476,9 +541,26 @@ def _read_geometry_sidecar(path):
     """Spacing, origin, element type and array name kept beside a .sisl file.
 
     The sisl format stores integer lattice coordinates and no element type;
-    write() records what it cannot hold in ``<file>.json``.
+    write() records what it cannot hold in ``<file>.json``. A sidecar that
+    disagrees with the file (stale) is ignored with a RuntimeWarning.
     """
-    return _load_sidecar(path, _SISL_SIDECAR_FORMAT, _SISL_OPTIONS)
+    content = _load_sidecar(path, _SISL_SIDECAR_FORMAT, _SISL_OPTIONS + ("file_size",))
+    if content:
+        nbytes = None
+        try:
+            element = _ELEMENT_SIZES.get(scalar_type_name(scalar_type_id(content["scalar_type"])))
+        except (KeyError, TypeError, ValueError):
+            element = None  # no or an invalid type: the reader's checks say why
+        with open(path, "rb") as stream:
+            head = stream.read(32)
+        if element and len(head) == 32 and head[:4] in (b"BBCC", b"CCBB"):
+            order = "<" if head[:4] == b"CCBB" else ">"
+            dims = struct.unpack(order + "3I", head[20:32])
+            nbytes = 32 + element * math.prod(dims)
+        if not _sidecar_agrees(path, content, nbytes, " and is ignored"):
+            return {}
+    content.pop("file_size", None)
+    return content
 
 
 _NUMPY_TYPES = {"int8": "i1", "uint8": "u1", "int16": "i2", "uint16": "u2", "int32": "i4",
@@ -703,15 +785,10 @@ def _first_sample_origin(data):
 
 
 def _sisl_writer(data, staged):
+    """The vtkBCCSislWriter; it writes the sidecar itself (WriteSidecar, the default)."""
     from .vtkBCCIO import vtkBCCSislWriter
 
-    scalars = data.GetPointData().GetScalars()
-    _write_json(sidecar_path(staged), {
-        "format": _SISL_SIDECAR_FORMAT, "version": _SIDECAR_VERSION,
-        "scalar_type": scalar_type_name(scalars.GetDataType()),
-        "spacing": list(data.GetSpacing()), "origin": _first_sample_origin(data),
-        "array_name": scalars.GetName() or "Scalars",
-    })
+    scalar_type_name(data.GetPointData().GetScalars().GetDataType())  # a type sidecars can name
     writer = vtkBCCSislWriter()
     writer.SetInputData(data)
     return writer
@@ -746,12 +823,12 @@ def _raw_writer(data, staged, lattice, options):
         writer.SetInputData(data)
         writer.SetLayout(_LAYOUTS[settings["layout"]])
         writer.SetDataByteOrder(_BYTE_ORDERS[settings["byte_order"]])
-        _write_json(sidecar_path(staged), content)
-        return writer
+        return writer  # it writes the sidecar itself (WriteSidecar, the default)
     from vtkmodules.util.numpy_support import vtk_to_numpy
 
     values = vtk_to_numpy(scalars)
     dtype = values.dtype.newbyteorder("<" if settings["byte_order"] == "little" else ">")
     values.astype(dtype, copy=False).tofile(staged)
+    content["file_size"] = os.path.getsize(staged)
     _write_json(sidecar_path(staged), content)
     return None

@@ -22,6 +22,20 @@ set_tests_properties(Plugin.TestBCCPlugin PROPERTIES
   FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:"
   LABELS "Plugin")
 
+# The checked reader through ParaView: corrupt files give errors, not crashes.
+# The refusals are logged (ERR| lines, as a user sees them) and counted by the
+# script's observers; a crash, an abort or a traceback fails the test.
+add_test(NAME Plugin.TestBCCImageFileReader
+  COMMAND "${BCC_PVBATCH_EXECUTABLE}"
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestBCCImageFileReader.py"
+          "$<TARGET_FILE:BCCVolume>"
+          "${CMAKE_SOURCE_DIR}/Testing/Data"
+          "${CMAKE_BINARY_DIR}/Testing/Temporary")
+set_tests_properties(Plugin.TestBCCImageFileReader PROPERTIES
+  FAIL_REGULAR_EXPRESSION "Traceback|Segmentation|Aborted|FAIL: "
+  PASS_REGULAR_EXPRESSION "all checks passed"
+  LABELS "Plugin")
+
 # The pvpython rung of the examples, so it keeps working.
 add_test(NAME Examples.pvpython
   COMMAND "${BCC_PVBATCH_EXECUTABLE}"

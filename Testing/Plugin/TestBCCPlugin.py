@@ -247,8 +247,31 @@ SaveData(sisl_file, proxy=source)
 sisl = servermanager.Fetch(BCCSislReader(FileName=sisl_file))
 check(sisl.GetDimensions() == (45, 45, 90), "sisl file reads back 45x45x90")
 check(has_lattice_description(sisl), "sisl reader output carries the lattice description")
-check(np.allclose(sisl.GetSpacing(), (2, 2, 1)), "sisl reader uses sisl's coordinates (2, 2, 1)")
+check(os.path.isfile(sisl_file + ".json"), "ParaView's sisl writer writes the sidecar")
+check(np.allclose(sisl.GetSpacing(), bcc.GetSpacing()) and np.allclose(sisl.GetOrigin(),
+                                                                        bcc.GetOrigin()),
+      "the sisl reader applies the sidecar: the geometry of the written volume comes back "
+      "(spacing %s, written %s)" % (sisl.GetSpacing(), bcc.GetSpacing()))
 check(np.array_equal(scalars(sisl), bcc_values), "sisl round trip keeps every sample")
+plain_sisl = servermanager.Fetch(BCCSislReader(FileName=sisl_file, UseSidecar=0))
+check(np.allclose(plain_sisl.GetSpacing(), (2, 2, 1)),
+      "without the sidecar the sisl reader uses sisl's coordinates (2, 2, 1)")
+# Rewritten without a sidecar, the old one is removed: it cannot be applied to the new file.
+SaveData(sisl_file, proxy=source, WriteSidecar=0)
+check(not os.path.exists(sisl_file + ".json"), "writing with WriteSidecar off removes the old sidecar")
+# A stale sidecar (written for another file) is ignored with a warning.
+with open(sisl_file + ".json", "w") as stream:
+    stream.write('{"format": "vtkbcc-sisl", "version": 1, "scalar_type": "float32", '
+                 '"spacing": [5, 5, 2.5], "origin": [0, 0, 0], "array_name": "f", '
+                 '"file_size": 12}\n')
+stale_reader = BCCSislReader(FileName=sisl_file)
+warnings_seen = []
+stale_reader.GetClientSideObject().AddObserver(
+    "WarningEvent", calldata_type(VTK_STRING)(lambda c, e, m: warnings_seen.append(m)))
+stale = servermanager.Fetch(stale_reader)
+check(np.allclose(stale.GetSpacing(), (2, 2, 1)) and
+      any("stale" in m for m in warnings_seen), "a stale sisl sidecar is ignored with a warning")
+os.remove(sisl_file + ".json")
 
 # raw round trip, with the non-default plane layout.
 raw_file = os.path.join(TEMP_DIR, "TestBCCPlugin.bccraw")
@@ -261,6 +284,12 @@ raw = servermanager.Fetch(BCCRawReader(
 check(has_lattice_description(raw), "raw reader output carries the lattice description")
 check(np.allclose(raw.GetSpacing(), bcc.GetSpacing()), "raw reader applies DataSpacing")
 check(np.array_equal(scalars(raw), bcc_values), "raw round trip keeps every sample")
+# The raw writer's sidecar describes the file: the reader needs no property.
+described = servermanager.Fetch(BCCRawReader(FileName=raw_file))
+check(described.GetDimensions() == (45, 45, 90)
+      and np.allclose(described.GetSpacing(), bcc.GetSpacing())
+      and np.array_equal(scalars(described), bcc_values),
+      "the raw reader applies the sidecar (dimensions, type, layout, geometry)")
 
 # ParaView's XML image-data writer and reader keep the lattice description.
 vti_file = os.path.join(TEMP_DIR, "TestBCCPlugin.vti")
