@@ -423,6 +423,142 @@ def classify(outcome):
     return "clean error", errors[0].split(": error: ", 1)[1][:200]
 
 
+def _checked_reader_child(path, write_fd, memory_limit):
+    """Forked child: the C++ checked reader (a raw file: vtkBCCRawReader) on ``path``."""
+    outcome = {}
+    try:
+        if memory_limit:
+            resource.setrlimit(resource.RLIMIT_AS, (memory_limit, memory_limit))
+        from vtkmodules.util.misc import calldata_type
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+        from vtkmodules.util.vtkConstants import VTK_STRING
+
+        from .vtkBCCIO import vtkBCCImageFileReader, vtkBCCRawReader
+
+        raw = path.lower().endswith(".raw")
+        reader = vtkBCCRawReader() if raw else vtkBCCImageFileReader()
+        errors = []
+        catch = calldata_type(VTK_STRING)(lambda caller, event, text: errors.append(text))
+        reader.AddObserver("ErrorEvent", catch)
+        reader.AddObserver("WarningEvent", lambda caller, event: None)
+        reader.GetExecutive().AddObserver("ErrorEvent", lambda caller, event: None)
+        reader.SetFileName(path)
+        reader.Update()
+        data = reader.GetOutput()
+        outcome["errors"] = len(errors)
+        outcome["code"] = reader.GetErrorCode()
+        scalars = data.GetPointData().GetScalars() if data is not None else None
+        values = vtk_to_numpy(scalars) if scalars is not None else None
+        outcome["samples"] = int(values.size) if values is not None else 0
+        outcome["points"] = int(data.GetNumberOfPoints()) if data is not None else 0
+        outcome["zeros"] = int((values == 0).sum()) if values is not None else -1
+        outcome["geometry_finite"] = data is not None and all(
+            math.isfinite(v) for v in data.GetSpacing() + data.GetOrigin())
+    except BaseException:  # noqa: B902
+        import traceback
+
+        outcome["child_traceback"] = traceback.format_exc()[-2000:]
+    try:
+        os.write(write_fd, (json.dumps(outcome) + "\n").encode())
+    finally:
+        os._exit(0)
+
+
+def run_checked_reader_case(path, timeout=10.0, memory_limit=3 << 30):
+    """(outcome, detail) of the C++ checked reader on one file, in a time-limited forked child.
+
+    A clean error is at least one error, an error code and an empty output; a
+    correct read has samples, finite geometry and no zero-filled samples (the
+    seeds hold none).
+    """
+    outcome = _run_forked(_checked_reader_child, path, timeout, memory_limit)
+    if isinstance(outcome, tuple):
+        return outcome
+    if "child_traceback" in outcome:
+        return "traceback", outcome["child_traceback"].strip().splitlines()[-1]
+    if outcome["errors"]:
+        if outcome["code"] and outcome["points"] == 0:
+            return "clean error", "code %d" % outcome["code"]
+        return "silent accept", "an error but code %d and %d points" % (outcome["code"],
+                                                                       outcome["points"])
+    if not outcome["geometry_finite"]:
+        return "silent accept", "non-finite geometry"
+    if outcome["samples"] == 0 or outcome["zeros"] > 2:
+        return "silent accept", "%d of %d samples are zero" % (outcome["zeros"], outcome["samples"])
+    return "correct read", "%d samples" % outcome["samples"]
+
+
+def _run_forked(child, path, timeout, memory_limit):
+    """The JSON outcome ``child(path, write_fd, memory_limit)`` writes, or ("crash"|"hang", detail)."""
+    read_fd, write_fd = os.pipe()
+    pid = os.fork()
+    if pid == 0:
+        os.close(read_fd)
+        null = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(null, 1)
+        os.dup2(null, 2)
+        child(path, write_fd, memory_limit)
+    os.close(write_fd)
+    chunks = []
+    deadline = time.monotonic() + timeout
+    while True:
+        remaining = deadline - time.monotonic()
+        if remaining <= 0:
+            os.close(read_fd)
+            os.kill(pid, signal.SIGKILL)
+            os.waitpid(pid, 0)
+            return "hang", "no result after %.0f s" % timeout
+        ready, _, _ = select.select([read_fd], [], [], remaining)
+        if ready:
+            chunk = os.read(read_fd, 65536)
+            if not chunk:
+                break
+            chunks.append(chunk)
+    os.close(read_fd)
+    _, status = os.waitpid(pid, 0)
+    if os.WIFSIGNALED(status):
+        return "crash", "signal %d" % os.WTERMSIG(status)
+    try:
+        return json.loads(b"".join(chunks).decode())
+    except ValueError:
+        return "crash", "no result (exit status %d)" % os.WEXITSTATUS(status)
+
+
+def run_checked_reader(cases, out, seed=0, timeout=10.0, quiet=False, stream=None):
+    """The generated cases through the C++ checked reader, beside the Python read of each.
+
+    Counts the C++ outcomes and the cases where Python and C++ disagree (one
+    reads the file, the other refuses it); the counts dict (plus failures).
+    """
+    stream = stream or sys.stdout
+    seeds = make_seeds(os.path.join(out, "seeds"))
+    generated = generate(seeds, cases, seed, os.path.join(out, "cases"))
+    counts = dict.fromkeys(OUTCOMES, 0)
+    counts["disagreements"] = 0
+    failures = []
+    started = time.monotonic()
+    for path, what in generated:
+        outcome, detail = run_checked_reader_case(path, timeout)
+        counts[outcome] += 1
+        python_outcome, python_detail = run_case(path, timeout)
+        disagree = (outcome == "correct read") != (python_outcome == "correct read")
+        counts["disagreements"] += disagree
+        if outcome not in ("clean error", "correct read") or disagree:
+            failures.append((path, what, outcome, detail))
+            if not quiet:
+                print("%s: %s [%s]: C++ %s; Python %s: %s" % (
+                    outcome.upper(), os.path.relpath(path, out), what, detail, python_outcome,
+                    python_detail), file=stream)
+    shutil.rmtree(os.path.join(out, "cases"), ignore_errors=True)
+    print("checked reader: cases %d, clean errors %d, correct reads %d, crashes %d, hangs %d, "
+          "tracebacks %d, silent accepts %d, disagreements with Python %d (%.1f s, seed %d)" % (
+              cases, counts["clean error"], counts["correct read"], counts["crash"],
+              counts["hang"], counts["traceback"], counts["silent accept"],
+              counts["disagreements"], time.monotonic() - started, seed), file=stream)
+    counts["failures"] = failures
+    return counts
+
+
 def run(cases, out, seed=0, timeout=10.0, keep=False, quiet=False, stream=None):
     """Generate and run ``cases`` cases under ``out``; the counts dict (plus failures)."""
     stream = stream or sys.stdout
@@ -474,13 +610,19 @@ def add_parser(sub):
     parser.add_argument("--timeout", type=float, default=10.0, help="seconds per case (default 10)")
     parser.add_argument("--keep", action="store_true", help="keep every case file")
     parser.add_argument("-q", "--quiet", action="store_true", help="print only the counts")
+    parser.add_argument("--checked-reader", action="store_true",
+                        help="run the cases through the C++ checked reader (vtkBCCImageFileReader, "
+                             "what ParaView uses) and compare with the Python read")
     return parser
 
 
 def command_fuzz(args):
     if not 1 <= args.cases <= 10 ** 7 or not 0 < args.timeout <= 3600:
         raise ValueError("--cases must be 1 to 10^7 and --timeout 0 to 3600 s")
-    counts = run(args.cases, args.out, args.seed, args.timeout, args.keep, args.quiet)
+    if args.checked_reader:
+        counts = run_checked_reader(args.cases, args.out, args.seed, args.timeout, args.quiet)
+    else:
+        counts = run(args.cases, args.out, args.seed, args.timeout, args.keep, args.quiet)
     return 0 if not counts["failures"] else 1
 
 

@@ -415,7 +415,9 @@ def _sidecar_agrees(path, content, described_bytes, consequence):
     """
     size = os.path.getsize(path)
     recorded = content.get("file_size")
-    if isinstance(recorded, int) and not isinstance(recorded, bool) and recorded != size:
+    if recorded is not None:
+        recorded = _integer("sidecar file_size", recorded, 0, 2 ** 63)
+    if recorded is not None and recorded != size:
         warnings.warn("the sidecar %s was written for a file of %d bytes, but %s has %d bytes: "
                       "the sidecar is stale%s" % (sidecar_path(path), recorded, path, size,
                                                   consequence), RuntimeWarning, stacklevel=4)
@@ -521,6 +523,9 @@ def _read_sisl(path, options, progress):
     if unknown:
         raise ValueError("unknown .sisl option(s) %s (known: %s)"
                          % (", ".join(unknown), ", ".join(_SISL_OPTIONS)))
+    for key in ("scalar_type", "array_name"):
+        if settings.get(key) is not None and not isinstance(settings[key], str):
+            raise ValueError("sisl %s must be a string, got %r" % (key, settings[key]))
     reader = vtkBCCSislReader()
     reader.UseSidecarOff()  # the sidecar and the options are merged above
     if settings.get("scalar_type") is not None:

@@ -254,6 +254,17 @@ def test_quick_corruption_run(tmp_path, capsys):
     assert counts["clean error"] > 100 and counts["correct read"] > 10
 
 
+def test_quick_checked_reader_run(tmp_path, capsys):
+    """The C++ checked reader (ParaView's path) on generated cases: never a crash, hang or
+    silent accept, and it reads exactly the files the Python read accepts."""
+    counts = bccfuzz.run_checked_reader(150, str(tmp_path), seed=13, timeout=20)
+    print(capsys.readouterr().out)
+    assert counts["failures"] == [], counts["failures"][:5]
+    assert counts["disagreements"] == 0
+    assert counts["clean error"] + counts["correct read"] == 150
+    assert counts["clean error"] > 50 and counts["correct read"] > 5
+
+
 def test_fuzz_command_line(tmp_path, run_module):
     result = run_module("fuzz", "--cases", 40, "--out", tmp_path, "--seed", 5, "-q")
     assert result.returncode == 0, result.stdout + result.stderr
