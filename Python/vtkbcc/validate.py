@@ -17,6 +17,13 @@ reason for anything a stock reader would crash on, hang on or read wrongly:
 - payloads shorter or longer than the header declares; gzip/zlib/lzma
   payloads are decompressed (bounded by the expected size) and checked.
 
+Its C++ counterpart for C++ and ParaView users is Core/bccImageFileChecks.h
+(used by vtkBCCImageFileReader): the same rules and reasons, kept in step by
+the tests (Testing/Core/TestImageFileChecks.cxx and
+Testing/Cxx/TestBCCImageFileReader.cxx expect the reasons of
+Testing/Python/test_corrupt_files.py; ``python3 -m vtkbcc fuzz
+--checked-reader`` counts the cases where the two disagree).
+
 Returns a dict with what the header declares ("dims", "components",
 "scalar_type", "spacing", "origin"), which :func:`vtkbcc.io.read` compares
 with the reader's output. The memory budget (bytes) is
