@@ -3,6 +3,7 @@
 #include "vtkBCCAllocation.h"
 #include "vtkBCCImageData.h"
 #include "vtkBCCInflater.h"
+#include "vtkBCCRawReader.h"
 #include "vtkBCCSislReader.h"
 #include "vtkCallbackCommand.h"
 #include "vtkDataArray.h"
@@ -10,6 +11,7 @@
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
+#include "vtkImageReader2.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMetaImageReader.h"
@@ -21,10 +23,12 @@
 #include "vtkXMLImageDataReader.h"
 
 #include "bccFileFormats.h"
+#include "bccSidecar.h"
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 
 #include <sys/stat.h>
@@ -42,6 +46,9 @@ struct vtkBCCImageFileReader::Internals
   bcc::files::ImageFileDescription Description;
   unsigned long Code = vtkErrorCode::NoError;
   bool IsBCC = false;
+  // A headerless raw file described by its sidecar (no content to sniff).
+  bool Raw = false;
+  bcc::sidecar::Sidecar RawSidecar;
 };
 
 namespace
@@ -169,7 +176,11 @@ vtkBCCImageFileReader::~vtkBCCImageFileReader()
 //------------------------------------------------------------------------------
 int vtkBCCImageFileReader::CanReadFile(const char* fileName)
 {
-  return fileName && bcc::files::SniffFile(fileName) != bcc::files::FileKind::Unknown ? 1 : 0;
+  return fileName &&
+      (bcc::files::SniffFile(fileName) != bcc::files::FileKind::Unknown ||
+        bcc::sidecar::FormatOf(fileName) == bcc::sidecar::RawFormat)
+    ? 1
+    : 0;
 }
 
 //------------------------------------------------------------------------------
@@ -186,7 +197,7 @@ const char* vtkBCCImageFileReader::GetFileFormat()
     case bcc::files::FileKind::VTI:
       return "vti";
     default:
-      return "";
+      return this->Internal->Raw ? "raw" : "";
   }
 }
 
@@ -226,6 +237,11 @@ bool vtkBCCImageFileReader::CheckFile()
     return false;
   }
   in.Kind = bcc::files::SniffFile(fileName);
+  if (in.Kind == bcc::files::FileKind::Unknown &&
+    bcc::sidecar::FormatOf(fileName) == bcc::sidecar::RawFormat)
+  {
+    return this->CheckRawFile(static_cast<std::uint64_t>(size));
+  }
   if (in.Kind == bcc::files::FileKind::Unknown)
   {
     in.Result = { bcc::files::Failure::FileFormat,
@@ -240,6 +256,62 @@ bool vtkBCCImageFileReader::CheckFile()
   in.IsBCC = in.Kind == bcc::files::FileKind::Sisl ||
     std::find(names.begin(), names.end(), vtkBCCImageData::GetLatticeArrayName()) != names.end();
   return in.Result.Ok();
+}
+
+//------------------------------------------------------------------------------
+bool vtkBCCImageFileReader::CheckRawFile(std::uint64_t fileSize)
+{
+  Internals& in = *this->Internal;
+  in.Raw = true;
+  std::string error;
+  bcc::sidecar::Sidecar& s = in.RawSidecar;
+  bcc::sidecar::Read(this->FileName, s, error);
+  if (!error.empty())
+  {
+    in.Result = { bcc::files::Failure::FileFormat, error };
+    in.Code = vtkErrorCode::FileFormatError;
+    return false;
+  }
+  const int elementSize = bcc::sidecar::ElementSizeOf(s.ScalarType);
+  const long double bytes = static_cast<long double>(elementSize) * s.Components *
+    s.Dimensions[0] * s.Dimensions[1] * s.Dimensions[2];
+  std::ostringstream why;
+  if (bytes > static_cast<long double>(bcc::files::MemoryBudget()))
+  {
+    why << "the sidecar's " << s.Dimensions[0] << "x" << s.Dimensions[1] << "x" << s.Dimensions[2]
+        << " x " << s.Components << " samples need " << std::fixed << std::setprecision(0) << bytes
+        << " bytes, over the memory budget of " << bcc::files::MemoryBudget()
+        << " bytes (VTKBCC_MEMORY_BUDGET)";
+    in.Result = { bcc::files::Failure::OverBudget, why.str() };
+    in.Code = vtkErrorCode::FileFormatError;
+    return false;
+  }
+  const long double expected = bytes + static_cast<long double>(s.HeaderSize);
+  if (expected != static_cast<long double>(fileSize))
+  {
+    why << "the file has " << fileSize << " bytes, its sidecar describes " << std::fixed
+        << std::setprecision(0) << expected;
+    const bool shorter = static_cast<long double>(fileSize) < expected;
+    in.Result = { shorter ? bcc::files::Failure::PrematureEnd : bcc::files::Failure::FileFormat,
+      why.str() };
+    in.Code = ErrorCodeOf(in.Result.Class);
+    return false;
+  }
+  bcc::files::ImageFileDescription& d = in.Description;
+  d.Components = s.Components;
+  d.ScalarType = s.ScalarType;
+  for (int a = 0; a < 3; ++a)
+  {
+    d.Dimensions[a] = s.Dimensions[a];
+    d.Spacing[a] = s.Spacing[a];
+    d.Origin[a] = s.Origin[a];
+    d.WholeExtent[2 * a] = 0;
+    d.WholeExtent[2 * a + 1] = s.Dimensions[a] - 1;
+  }
+  in.IsBCC = s.Lattice == "bcc";
+  in.Result = bcc::files::CheckResult{};
+  in.Code = vtkErrorCode::NoError;
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -398,7 +470,36 @@ int vtkBCCImageFileReader::RequestData(
   else
   {
     vtkSmartPointer<vtkAlgorithm> reader;
-    if (this->Internal->Kind == bcc::files::FileKind::Sisl)
+    const bcc::sidecar::Sidecar& s = this->Internal->RawSidecar;
+    if (this->Internal->Raw && this->Internal->IsBCC)
+    {
+      auto raw = vtkSmartPointer<vtkBCCRawReader>::New(); // applies the sidecar itself
+      raw->SetFileName(this->FileName);
+      reader = raw;
+    }
+    else if (this->Internal->Raw)
+    {
+      auto cartesian = vtkSmartPointer<vtkImageReader2>::New();
+      cartesian->SetFileName(this->FileName);
+      cartesian->SetFileDimensionality(3);
+      cartesian->SetDataExtent(0, s.Dimensions[0] - 1, 0, s.Dimensions[1] - 1, 0, s.Dimensions[2] - 1);
+      cartesian->SetDataScalarType(VTKTypeOf(s.ScalarType)); // a valid sidecar names a valid type
+      cartesian->SetNumberOfScalarComponents(s.Components);
+      if (s.ByteOrder == "big")
+      {
+        cartesian->SetDataByteOrderToBigEndian();
+      }
+      else
+      {
+        cartesian->SetDataByteOrderToLittleEndian();
+      }
+      cartesian->SetHeaderSize(static_cast<unsigned long>(s.HeaderSize));
+      cartesian->SetDataSpacing(s.Spacing[0], s.Spacing[1], s.Spacing[2]);
+      cartesian->SetDataOrigin(s.Origin[0], s.Origin[1], s.Origin[2]);
+      cartesian->FileLowerLeftOn();
+      reader = cartesian;
+    }
+    else if (this->Internal->Kind == bcc::files::FileKind::Sisl)
     {
       auto sisl = vtkSmartPointer<vtkBCCSislReader>::New();
       sisl->SetFileName(this->FileName);
@@ -444,6 +545,10 @@ int vtkBCCImageFileReader::RequestData(
     {
       pd->SetActiveScalars(pd->GetArrayName(0));
     }
+    if (this->Internal->Raw && !this->Internal->IsBCC && pd->GetScalars())
+    {
+      pd->GetScalars()->SetName(s.ArrayName.c_str()); // vtkImageReader2 has no name setting
+    }
   }
 
   // The output must be what the header declared, with finite geometry.
@@ -478,7 +583,8 @@ int vtkBCCImageFileReader::RequestData(
   {
     why << scalars->GetNumberOfTuples() << " samples for " << result->GetNumberOfPoints() << " points";
   }
-  if (why.str().empty() && this->Internal->Kind != bcc::files::FileKind::Sisl)
+  if (why.str().empty() && this->Internal->Kind != bcc::files::FileKind::Sisl &&
+    !(this->Internal->Raw && this->Internal->IsBCC))
   {
     int dims[3];
     result->GetDimensions(dims);

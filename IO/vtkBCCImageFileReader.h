@@ -15,7 +15,11 @@
  *  3. only then reads it: NRRD is decoded here (vtkNrrdReader takes small
  *     first axes for components and trusts the payload size), MetaImage by
  *     vtkMetaImageReader, VTI by vtkXMLImageDataReader, sisl by
- *     vtkBCCSislReader (which also applies the file's sidecar);
+ *     vtkBCCSislReader (which also applies the file's sidecar). A file whose
+ *     content names no format but that has a raw sidecar beside it
+ *     (`<file>.json`, "vtkbcc-raw") is a headerless raw file: the sidecar is
+ *     validated, its size must be the file's, and vtkBCCRawReader (BCC) or
+ *     vtkImageReader2 (Cartesian) reads it;
  *  4. checks the output: the declared dimensions and components, finite and
  *     positive geometry, one sample per point, and a well-formed BCC lattice
  *     description when there is one.
@@ -39,7 +43,8 @@
 #include "vtkBCCIOModule.h" // For export macro
 #include "vtkBCCImageAlgorithm.h"
 
-#include <string> // For the checked file
+#include <cstdint> // For file sizes
+#include <string>  // For the checked file
 
 class VTKBCCIO_EXPORT vtkBCCImageFileReader : public vtkBCCImageAlgorithm
 {
@@ -62,9 +67,10 @@ public:
    */
   static int CanReadFile(const char* fileName);
 
+
   /**
    * The format the content of FileName names, after the last update:
-   * "sisl", "nrrd", "metaimage", "vti", or "" when unknown.
+   * "sisl", "nrrd", "metaimage", "vti", "raw", or "" when unknown.
    */
   const char* GetFileFormat();
 
@@ -91,6 +97,8 @@ private:
 
   // Sniffs and pre-checks FileName; false (with the error reported) on a refusal.
   bool CheckFile();
+  // The sidecar check of a headerless raw file (its size, the memory budget).
+  bool CheckRawFile(std::uint64_t fileSize);
   // Reports a refusal: error macro, error code, empty output.
   int Fail(unsigned long code, const std::string& reason, vtkInformationVector* outputVector);
 };

@@ -259,7 +259,8 @@
         short_help="Read NRRD, MetaImage, VTK XML image and sisl files after strict checks."
         long_help="Names the format by content, checks the header and payload before any reader runs, and refuses corrupt files with an error instead of crashing.">
         Reads .vti, .nrrd/.nhdr, .mha/.mhd and sisl files (also under another
-        extension: the format is named by the file's content). The header and
+        extension: the format is named by the file's content), and raw files
+        that have the suite's sidecar FILE.json beside them. The header and
         the payload are checked before any reader allocates or parses them
         (dimension counts, sizes, payload sizes after decompression, scalar
         types, components, extents, pieces, finite positive spacing, finite
@@ -278,7 +279,7 @@
         </Documentation>
       </StringVectorProperty>
       <Hints>
-        <ReaderFactory extensions="vti nrrd nhdr mha mhd sisl bcc"
+        <ReaderFactory extensions="vti nrrd nhdr mha mhd sisl bcc raw"
                        file_description="BCC Checked Image File" />
       </Hints>
     </SourceProxy>

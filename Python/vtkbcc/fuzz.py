@@ -424,7 +424,7 @@ def classify(outcome):
 
 
 def _checked_reader_child(path, write_fd, memory_limit):
-    """Forked child: the C++ checked reader (a raw file: vtkBCCRawReader) on ``path``."""
+    """Forked child: the C++ checked reader (vtkBCCImageFileReader) on ``path``."""
     outcome = {}
     try:
         if memory_limit:
@@ -433,10 +433,9 @@ def _checked_reader_child(path, write_fd, memory_limit):
         from vtkmodules.util.numpy_support import vtk_to_numpy
         from vtkmodules.util.vtkConstants import VTK_STRING
 
-        from .vtkBCCIO import vtkBCCImageFileReader, vtkBCCRawReader
+        from .vtkBCCIO import vtkBCCImageFileReader
 
-        raw = path.lower().endswith(".raw")
-        reader = vtkBCCRawReader() if raw else vtkBCCImageFileReader()
+        reader = vtkBCCImageFileReader()
         errors = []
         catch = calldata_type(VTK_STRING)(lambda caller, event, text: errors.append(text))
         reader.AddObserver("ErrorEvent", catch)

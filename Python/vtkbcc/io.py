@@ -819,8 +819,6 @@ def _raw_writer(data, staged, lattice, options):
         # The file's first plane is primary; an odd first k would shift the lattice.
         raise FormatError("cannot write a BCC piece whose extent starts at odd k=%d to a raw "
                           "file (its planes would change sub-lattice)" % extent[4])
-    content = {"format": _SIDECAR_FORMAT, "version": _SIDECAR_VERSION}
-    content.update(settings)
     if lattice == "bcc":
         from .vtkBCCIO import vtkBCCRawWriter
 
@@ -834,6 +832,8 @@ def _raw_writer(data, staged, lattice, options):
     values = vtk_to_numpy(scalars)
     dtype = values.dtype.newbyteorder("<" if settings["byte_order"] == "little" else ">")
     values.astype(dtype, copy=False).tofile(staged)
+    content = {"format": _SIDECAR_FORMAT, "version": _SIDECAR_VERSION}
+    content.update(settings)
     content["file_size"] = os.path.getsize(staged)
     _write_json(sidecar_path(staged), content)
     return None

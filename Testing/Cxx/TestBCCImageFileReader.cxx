@@ -106,8 +106,10 @@ int TestBCCImageFileReader(int argc, char* argv[])
     { "vti_appended_tag_doubled.vti", { "'_' mark", vtkErrorCode::FileFormatError } },
     { "vti_lattice_version2.vti", { "unknown version 2", vtkErrorCode::FileFormatError } },
     { "vti_lattice_two_values.vti", { "must hold one value", vtkErrorCode::FileFormatError } },
-    // a headerless raw file names no format by its content
-    { "raw_sidecar_nan_spacing.raw", { "none of sisl, NRRD", vtkErrorCode::UnrecognizedFileTypeError } },
+    // headerless raw files: their sidecar is validated (the reasons of vtkbcc.io)
+    { "raw_sidecar_components_1e308.raw", { "components must be 1 to 256", vtkErrorCode::FileFormatError } },
+    { "raw_sidecar_dims_nested.raw", { "dims must be an integer", vtkErrorCode::FileFormatError } },
+    { "raw_sidecar_nan_spacing.raw", { "spacing must be a finite number", vtkErrorCode::FileFormatError } },
   };
   for (const auto& item : expected)
   {
@@ -121,6 +123,11 @@ int TestBCCImageFileReader(int argc, char* argv[])
         o.Text.c_str());
     }
     BCC_CHECK(clean);
+  }
+  {
+    // a file without a format by content and without a raw sidecar
+    const Outcome o = Read(data + "/fuel_64x64x64_uint8.raw");
+    BCC_CHECK(o.Errors == 1 && o.Code == vtkErrorCode::UnrecognizedFileTypeError && o.Points == 0);
   }
   {
     const Outcome o = Read(corrupt + "no_such_file.vti");
@@ -169,6 +176,7 @@ int TestBCCImageFileReader(int argc, char* argv[])
   BCC_CHECK(vtkBCCImageFileReader::CanReadFile((corrupt + "sisl_named_bcc_ok.bcc").c_str()) == 1);
   BCC_CHECK(vtkBCCImageFileReader::CanReadFile((corrupt + "vti_ascii_ok.vti").c_str()) == 1);
   BCC_CHECK(vtkBCCImageFileReader::CanReadFile((data + "/fuel_64x64x64_uint8.raw").c_str()) == 0);
+  BCC_CHECK(vtkBCCImageFileReader::CanReadFile((corrupt + "raw_sidecar_nan_spacing.raw").c_str()) == 1);
   vtkNew<vtkBCCSislReader> sisl;
   BCC_CHECK(sisl->CanReadFile((corrupt + "sisl_named_bcc_ok.bcc").c_str()) == 1);
   BCC_CHECK(sisl->CanReadFile((corrupt + "vti_ascii_ok.vti").c_str()) == 0);
