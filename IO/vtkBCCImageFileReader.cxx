@@ -9,7 +9,6 @@
 #include "vtkDataArray.h"
 #include "vtkErrorCode.h"
 #include "vtkExecutive.h"
-#include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkImageReader2.h"
 #include "vtkInformation.h"
@@ -29,6 +28,7 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <iterator>
 #include <sstream>
 
 #include <sys/stat.h>
@@ -373,13 +373,11 @@ int vtkBCCImageFileReader::RequestInformation(
     if (!collector.Error.empty() || sisl->GetErrorCode())
     {
       return this->Fail(sisl->GetErrorCode() ? sisl->GetErrorCode() : vtkErrorCode::FileFormatError,
-        CleanMessage(collector.Error), outputVector);
+        collector.Error.empty() ? std::string("the sisl reader failed") : CleanMessage(collector.Error),
+        outputVector);
     }
     vtkInformation* sislInfo = sisl->GetOutputInformation(0);
-    for (auto key : { vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT() })
-    {
-      outInfo->CopyEntry(sislInfo, key);
-    }
+    outInfo->CopyEntry(sislInfo, vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
     outInfo->CopyEntry(sislInfo, vtkDataObject::SPACING());
     outInfo->CopyEntry(sislInfo, vtkDataObject::ORIGIN());
     return 1;
