@@ -1,6 +1,6 @@
 /**
  * @file vtkBCCFilterUtilities.h
- * @brief Private helpers of BCC::Filters: a vtkSMPTools loop with progress,
+ * @brief Private helpers of BCC::Filters: a vtkBCCSMPTools loop with progress,
  *        and storing computed (double) samples into an array of any type
  *        (plus the allocation guards of vtkBCCAllocation.h, included here).
  *
@@ -16,7 +16,7 @@
 #include "vtkDataObject.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkSMPTools.h"
+#include "vtkBCCSMPTools.h"
 #include "vtkType.h"
 
 #include <algorithm>
@@ -29,7 +29,7 @@ namespace bcc
 /**
  * vtkAlgorithm::UpdateProgress fires observers and must be called from the
  * thread that runs the pipeline, so the range is processed in a few
- * consecutive blocks, each one a vtkSMPTools::For, with progress reported and
+ * consecutive blocks, each one a vtkBCCSMPTools::For, with progress reported and
  * AbortExecute checked between blocks.
  *
  * Calls functor(begin, end) on sub-ranges of [first, last) in parallel.
@@ -55,7 +55,7 @@ bool ParallelForWithProgress(vtkAlgorithm* algorithm, vtkIdType first, vtkIdType
       return false;
     }
     const vtkIdType end = std::min(last, begin + blockSize);
-    vtkSMPTools::For(begin, end, functor);
+    vtkBCCSMPTools::For(begin, end, functor);
     const double done = static_cast<double>(end - first) / static_cast<double>(count);
     algorithm->UpdateProgress(progressStart + (progressEnd - progressStart) * done);
   }
