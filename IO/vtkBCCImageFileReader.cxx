@@ -37,10 +37,14 @@ vtkStandardNewMacro(vtkBCCImageFileReader);
 
 struct vtkBCCImageFileReader::Internals
 {
-  // The pre-check of the file as last checked (name and modification time).
+  // The pre-check of the file as last checked: the reader's MTime, the file's
+  // name, time and size, and its sidecar's time and size (-1: none).
+  vtkMTimeType CheckedMTime = 0;
   std::string CheckedFile;
   long long CheckedTime = -1;
   long long CheckedSize = -1;
+  long long CheckedSidecarTime = -1;
+  long long CheckedSidecarSize = -1;
   bcc::files::FileKind Kind = bcc::files::FileKind::Unknown;
   bcc::files::CheckResult Result;
   bcc::files::ImageFileDescription Description;
@@ -210,14 +214,24 @@ bool vtkBCCImageFileReader::CheckFile()
   const bool exists = !fileName.empty() && ::stat(fileName.c_str(), &info) == 0;
   const long long time = exists ? static_cast<long long>(info.st_mtime) : -1;
   const long long size = exists ? static_cast<long long>(info.st_size) : -1;
-  if (exists && fileName == in.CheckedFile && time == in.CheckedTime && size == in.CheckedSize)
+  struct stat sidecarInfo;
+  const bool hasSidecar =
+    exists && ::stat(bcc::sidecar::PathOf(fileName).c_str(), &sidecarInfo) == 0;
+  const long long sidecarTime = hasSidecar ? static_cast<long long>(sidecarInfo.st_mtime) : -1;
+  const long long sidecarSize = hasSidecar ? static_cast<long long>(sidecarInfo.st_size) : -1;
+  if (exists && this->GetMTime() == in.CheckedMTime && fileName == in.CheckedFile &&
+    time == in.CheckedTime && size == in.CheckedSize && sidecarTime == in.CheckedSidecarTime &&
+    sidecarSize == in.CheckedSidecarSize)
   {
-    return in.Result.Ok();
+    return in.Result.Ok(); // the passes of one update share one check
   }
   in = Internals();
+  in.CheckedMTime = this->GetMTime();
   in.CheckedFile = fileName;
   in.CheckedTime = time;
   in.CheckedSize = size;
+  in.CheckedSidecarTime = sidecarTime;
+  in.CheckedSidecarSize = sidecarSize;
   if (fileName.empty())
   {
     in.Result = { bcc::files::Failure::CannotOpen, "no FileName was set" };
