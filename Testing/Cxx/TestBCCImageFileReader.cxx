@@ -18,6 +18,7 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkXMLImageDataWriter.h"
 
 #include <cstdio>
 #include <map>
@@ -170,6 +171,54 @@ int TestBCCImageFileReader(int argc, char* argv[])
   {
     const Outcome o = Read(data + "/" + name);
     BCC_CHECK(o.Errors == 0 && o.Points == 64 * 64 * 64);
+  }
+
+  // VTI files in every encoding VTK writes (appended raw or base64, inline
+  // binary, ascii; uncompressed, zlib, lzma, lz4): accepted, samples intact.
+  {
+    vtkNew<vtkBCCImageData> volume;
+    volume->SetDimensions(5, 4, 6);
+    volume->SetSpacing(0.5, 0.5, 0.25);
+    volume->AllocateScalars(VTK_FLOAT, 2);
+    vtkDataArray* values = volume->GetPointData()->GetScalars();
+    for (vtkIdType i = 0; i < values->GetNumberOfValues(); ++i)
+    {
+      values->SetVariantValue(i, vtkVariant(0.5 * static_cast<double>(i) - 3.0));
+    }
+    const std::string temp = bcctest::TempDir(argc, argv) + "/TestBCCImageFileReader_encoding.vti";
+    for (int mode : { vtkXMLWriter::Appended, vtkXMLWriter::Binary, vtkXMLWriter::Ascii })
+    {
+      for (int compressor : { vtkXMLWriter::NONE, vtkXMLWriter::ZLIB, vtkXMLWriter::LZMA,
+             vtkXMLWriter::LZ4 })
+      {
+        for (int encodeBase64 : { 0, 1 })
+        {
+          vtkNew<vtkXMLImageDataWriter> writer;
+          writer->SetInputData(volume);
+          writer->SetFileName(temp.c_str());
+          writer->SetDataMode(mode);
+          writer->SetCompressorType(compressor);
+          writer->SetEncodeAppendedData(encodeBase64);
+          writer->SetBlockSize(64); // several compressed blocks per array
+          writer->Write();
+          const Outcome o = Read(temp);
+          vtkDataArray* read = o.Output ? o.Output->GetPointData()->GetScalars() : nullptr;
+          bool same = read && read->GetNumberOfValues() == values->GetNumberOfValues() &&
+            read->GetNumberOfComponents() == 2;
+          for (vtkIdType i = 0; same && i < values->GetNumberOfValues(); ++i)
+          {
+            same = read->GetVariantValue(i).ToDouble() == values->GetVariantValue(i).ToDouble();
+          }
+          if (o.Errors || !same || !vtkBCCImageData::SafeDownCast(o.Output))
+          {
+            std::printf("vti mode %d compressor %d base64 %d: %s\n", mode, compressor, encodeBase64,
+              o.Text.c_str());
+          }
+          BCC_CHECK(o.Errors == 0 && same && vtkBCCImageData::SafeDownCast(o.Output));
+        }
+      }
+    }
+    std::remove(temp.c_str());
   }
 
   // CanReadFile goes by content on every reader.
