@@ -1,10 +1,14 @@
 // libFuzzer harness for the BCC file formats: the VTK-free parsing core
 // (bccFileFormats.h) on the raw bytes, then the full VTK readers on the same
-// bytes written to a temporary file. Any crash, sanitizer report, hang, or
+// bytes written to a temporary file, and the VTK-free pre-checks of NRRD,
+// MetaImage and VTI files (bccImageFileChecks.h) with the checked reader
+// (vtkBCCImageFileReader) on it. Any crash, sanitizer report, hang, or
 // reader that reports success with an inconsistent output is a finding.
 #include "bccFileFormats.h"
+#include "bccImageFileChecks.h"
 
 #include "vtkBCCImageData.h"
+#include "vtkBCCImageFileReader.h"
 #include "vtkBCCRawReader.h"
 #include "vtkBCCSislReader.h"
 #include "vtkDataArray.h"
@@ -13,6 +17,7 @@
 #include "vtkPointData.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <string>
@@ -173,6 +178,41 @@ void FuzzReaders(const std::uint8_t* data, std::size_t size)
     Require(output != nullptr);
     const bool ok = output->GetNumberOfPoints() > 0;
     CheckOutput(output, ok, ok ? size - data[3] % 8 : 0);
+  }
+  // The pre-checks of every format on the file: an accepted header declares a
+  // sane volume; then the checked reader reads it or refuses it cleanly.
+  for (const auto kind :
+    { bcc::files::FileKind::Nrrd, bcc::files::FileKind::MetaImage, bcc::files::FileKind::VTI })
+  {
+    bcc::files::ImageFileDescription d;
+    const bcc::files::CheckResult r = bcc::files::CheckImageFile(path, kind, d);
+    Require(r.Ok() == r.Reason.empty());
+    if (r.Ok())
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        Require(d.Dimensions[a] >= 1 && std::isfinite(d.Spacing[a]) && d.Spacing[a] > 0.0 &&
+          std::isfinite(d.Origin[a]));
+      }
+      Require(d.Components >= 1 && d.Components <= bcc::files::MaxComponents);
+    }
+  }
+  {
+    vtkNew<vtkBCCImageFileReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    auto* output = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
+    Require(output != nullptr);
+    if (output->GetNumberOfPoints() > 0)
+    {
+      vtkDataArray* scalars = output->GetPointData()->GetScalars();
+      Require(reader->GetErrorCode() == 0 && scalars != nullptr &&
+        scalars->GetNumberOfTuples() == output->GetNumberOfPoints());
+    }
+    else
+    {
+      Require(reader->GetErrorCode() != 0);
+    }
   }
 }
 }
