@@ -14,11 +14,11 @@
 #ifndef vtkBCCRawWriter_h
 #define vtkBCCRawWriter_h
 
-#include "vtkBCCFiltersModule.h" // For export macro
+#include "vtkBCCIOModule.h"      // For export macro
 #include "vtkBCCRawReader.h"     // For the layout and byte-order values
 #include "vtkBCCVolumeWriter.h"
 
-class VTKBCCFILTERS_EXPORT vtkBCCRawWriter : public vtkBCCVolumeWriter
+class VTKBCCIO_EXPORT vtkBCCRawWriter : public vtkBCCVolumeWriter
 {
 public:
   static vtkBCCRawWriter* New();
@@ -60,6 +60,8 @@ protected:
 #ifndef __VTK_WRAP__
   std::string WriteSamples(
     vtkBCCImageData* input, vtkDataArray* scalars, bcc::io::AtomicFileWriter& file) override;
+  void DescribeSidecar(
+    vtkBCCImageData* input, vtkDataArray* scalars, bcc::sidecar::Sidecar& sidecar) override;
 #endif
 
   int Layout = vtkBCCRawReader::INTERLEAVED_PLANES;

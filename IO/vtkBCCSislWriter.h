@@ -24,11 +24,11 @@
 #ifndef vtkBCCSislWriter_h
 #define vtkBCCSislWriter_h
 
-#include "vtkBCCFiltersModule.h" // For export macro
+#include "vtkBCCIOModule.h"      // For export macro
 #include "vtkBCCRawReader.h"     // For the byte-order values
 #include "vtkBCCVolumeWriter.h"
 
-class VTKBCCFILTERS_EXPORT vtkBCCSislWriter : public vtkBCCVolumeWriter
+class VTKBCCIO_EXPORT vtkBCCSislWriter : public vtkBCCVolumeWriter
 {
 public:
   static vtkBCCSislWriter* New();
@@ -60,6 +60,8 @@ protected:
 #ifndef __VTK_WRAP__
   std::string WriteSamples(
     vtkBCCImageData* input, vtkDataArray* scalars, bcc::io::AtomicFileWriter& file) override;
+  void DescribeSidecar(
+    vtkBCCImageData* input, vtkDataArray* scalars, bcc::sidecar::Sidecar& sidecar) override;
 #endif
 
   int DataByteOrder = vtkBCCRawReader::BYTE_ORDER_LITTLE_ENDIAN;
