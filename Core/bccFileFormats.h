@@ -445,17 +445,34 @@ inline std::uint64_t SislPaddingSampleCount(const SislHeader& h)
  * storage is x fastest: element (ax, ay, az) at ax + n0 (ay + n1 az).
  * Scatter copies one slab into storage, Gather the reverse.
  */
+/**
+ * Scatters the slab of constant ax of a sisl file (any x anz samples, az
+ * fastest) into storage that holds only the storage box [lo, hi] (inclusive,
+ * lo[0] <= ax <= hi[0]), x fastest: the samples (ax, ay, az) of the box.
+ */
+inline void ScatterSislSlabBox(const unsigned char* slab, std::uint64_t ax,
+  const std::uint64_t dims[3], const std::uint64_t lo[3], const std::uint64_t hi[3],
+  unsigned elementSize, unsigned char* storage)
+{
+  const std::uint64_t b0 = hi[0] - lo[0] + 1, b1 = hi[1] - lo[1] + 1;
+  for (std::uint64_t ay = lo[1]; ay <= hi[1]; ++ay)
+  {
+    const unsigned char* row = slab + (ay * dims[2] + lo[2]) * elementSize;
+    for (std::uint64_t az = lo[2]; az <= hi[2]; ++az, row += elementSize)
+    {
+      std::memcpy(storage + ((ax - lo[0]) + b0 * ((ay - lo[1]) + b1 * (az - lo[2]))) * elementSize,
+        row, elementSize);
+    }
+  }
+}
+
+/** ScatterSislSlabBox for the whole storage box. */
 inline void ScatterSislSlab(const unsigned char* slab, std::uint64_t ax, const std::uint64_t dims[3],
   unsigned elementSize, unsigned char* storage)
 {
-  const std::uint64_t n0 = dims[0], n1 = dims[1], n2 = dims[2];
-  for (std::uint64_t ay = 0; ay < n1; ++ay)
-  {
-    for (std::uint64_t az = 0; az < n2; ++az, slab += elementSize)
-    {
-      std::memcpy(storage + (ax + n0 * (ay + n1 * az)) * elementSize, slab, elementSize);
-    }
-  }
+  const std::uint64_t lo[3] = { 0, 0, 0 };
+  const std::uint64_t hi[3] = { dims[0] - 1, dims[1] - 1, dims[2] - 1 };
+  ScatterSislSlabBox(slab, ax, dims, lo, hi, elementSize, storage);
 }
 
 inline void GatherSislSlab(const unsigned char* storage, std::uint64_t ax,

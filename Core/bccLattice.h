@@ -663,6 +663,97 @@ private:
   Index Offset[13] = {};
 };
 
+/**
+ * Which cells of a split volume a piece owns: the ownership rule of pieces and
+ * ghosts (docs/lattice.md, "Pieces and ghosts").
+ *
+ * VTK splits a structured extent into pieces that share their boundary
+ * samples (vtkExtentTranslator): the "zero" (ghost-free) extents of two
+ * neighbours overlap in one plane of storage indices, and ghost levels add
+ * planes beyond. A BCC tetrahedron spans three planes along k and two indices
+ * along i and j, so cells that cross a shared plane fit in neither piece
+ * without ghosts, and some fit in both with them. The rule that makes every
+ * cell belong to exactly one piece:
+ *
+ *   a cell (a tetrahedron, given by its vertices' storage indices) belongs to
+ *   the piece whose owned range holds, on every axis, the LOWEST storage index
+ *   of its vertices; the owned range of an axis is the half-open
+ *   [Lo, Hi) of the piece's zero extent, closed [Lo, Hi] where Hi is the last
+ *   index of the volume (no sample lies beyond it).
+ *
+ * The owned ranges of the pieces along an axis then tile the whole extent's
+ * indices, so the owned cells of all pieces are the serial cells, each once.
+ * A piece needs one ghost level on its upper sides to hold all its owned
+ * tetrahedra (their vertices reach lowest + 2 along k, lowest + 1 along i, j).
+ * The rule is the same for the 5-tetrahedra split of Cartesian cubes (the
+ * lowest index of a cube's tetrahedron is the cube's lowest corner).
+ */
+struct PieceOwnership
+{
+  Index Lo[3] = { std::numeric_limits<Index>::min(), std::numeric_limits<Index>::min(),
+    std::numeric_limits<Index>::min() };
+  Index Hi[3] = { std::numeric_limits<Index>::max(), std::numeric_limits<Index>::max(),
+    std::numeric_limits<Index>::max() };
+  bool ClosedHi[3] = { true, true, true };
+
+  /**
+   * The ownership of a piece whose zero extent is `owned`; `reach` is an
+   * extent that holds every sample beyond it (the whole extent, or the
+   * piece's extent with its ghost levels): an axis is closed at Hi when
+   * `reach` ends there.
+   */
+  static PieceOwnership FromExtents(const Extent& owned, const Extent& reach)
+  {
+    PieceOwnership o;
+    for (int a = 0; a < 3; ++a)
+    {
+      o.Lo[a] = owned.Lo[a];
+      o.Hi[a] = owned.Hi[a];
+      o.ClosedHi[a] = reach.Hi[a] <= owned.Hi[a];
+    }
+    return o;
+  }
+  /** True when the piece owns everything (a volume that is not split). */
+  bool OwnsAll() const
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      if (Lo[a] != std::numeric_limits<Index>::min() || Hi[a] != std::numeric_limits<Index>::max())
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+  /** True when `lowest` (a cell's lowest storage index on each axis) is owned. */
+  bool OwnsLowestIndex(const Index lowest[3]) const
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      if (lowest[a] < Lo[a] || lowest[a] > Hi[a] || (lowest[a] == Hi[a] && !ClosedHi[a]))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+  /** True when the piece owns the BCC tetrahedron t. */
+  bool Owns(const Tetrahedron& t) const
+  {
+    Index lowest[3] = { std::numeric_limits<Index>::max(), std::numeric_limits<Index>::max(),
+      std::numeric_limits<Index>::max() };
+    for (int n = 0; n < 4; ++n)
+    {
+      const auto ijk = LatticeToIndex(t.Vertex(n));
+      for (int a = 0; a < 3; ++a)
+      {
+        lowest[a] = std::min(lowest[a], ijk[a]);
+      }
+    }
+    return this->OwnsLowestIndex(lowest);
+  }
+};
+
 } // namespace bcc
 
 #endif

@@ -17,6 +17,11 @@
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
 #include "vtkTetra.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkPointData.h"
+#include "vtkCellData.h"
+#include "vtkStructuredData.h"
 
 #include <algorithm>
 #include <cmath>
@@ -703,6 +708,163 @@ vtkCell* vtkBCCImageData::FindAndGetCell(double x[3], vtkCell* cell, vtkIdType c
   }
   const vtkIdType id = this->FindCell(x, cell, cellId, tol2, subId, pcoords, weights);
   return id < 0 ? nullptr : this->GetCell(id);
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCImageData::GenerateGhostArray(int zeroExt[6], bool cellOnly)
+{
+  if (this->HoldsCartesianImage)
+  {
+    this->Superclass::GenerateGhostArray(zeroExt, cellOnly);
+    return;
+  }
+  int extent[6];
+  this->GetExtent(extent);
+  if (std::equal(extent, extent + 6, zeroExt))
+  {
+    return;
+  }
+  const bcc::Extent box = bcc::Extent::FromInts(extent);
+  const bcc::Extent zero = bcc::Extent::FromInts(zeroExt);
+  if (!cellOnly)
+  {
+    vtkSmartPointer<vtkUnsignedCharArray> ghosts = vtkArrayDownCast<vtkUnsignedCharArray>(
+      this->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName()));
+    if (!ghosts || ghosts->GetNumberOfTuples() != box.NumberOfSamples())
+    {
+      ghosts = vtkSmartPointer<vtkUnsignedCharArray>::New();
+      ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
+      ghosts->SetNumberOfTuples(box.NumberOfSamples());
+      ghosts->FillValue(0);
+      this->GetPointData()->AddArray(ghosts);
+    }
+    unsigned char* g = ghosts->GetPointer(0);
+    for (vtkIdType id = 0; id < box.NumberOfSamples(); ++id)
+    {
+      const auto ijk = box.PointIndex(id);
+      if (!zero.ContainsIndex(ijk[0], ijk[1], ijk[2]))
+      {
+        g[id] |= vtkDataSetAttributes::DUPLICATEPOINT;
+      }
+    }
+  }
+  // The whole extent (the executive stores it as ALL_PIECES_EXTENT) says
+  // where the volume ends; without it the piece's own extent does.
+  bcc::Extent reach = box;
+  if (this->GetInformation()->Has(vtkDataObject::ALL_PIECES_EXTENT()))
+  {
+    reach = bcc::Extent::FromInts(this->GetInformation()->Get(vtkDataObject::ALL_PIECES_EXTENT()));
+  }
+  const bcc::PieceOwnership ownership = bcc::PieceOwnership::FromExtents(zero, reach);
+  const bcc::TetrahedronEnumeration enumeration(box);
+  const vtkIdType cells = enumeration.NumberOfTetrahedra();
+  vtkSmartPointer<vtkUnsignedCharArray> cellGhosts = vtkArrayDownCast<vtkUnsignedCharArray>(
+    this->GetCellData()->GetArray(vtkDataSetAttributes::GhostArrayName()));
+  if (!cellGhosts || cellGhosts->GetNumberOfTuples() != cells)
+  {
+    cellGhosts = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    cellGhosts->SetName(vtkDataSetAttributes::GhostArrayName());
+    cellGhosts->SetNumberOfTuples(cells);
+    cellGhosts->FillValue(0);
+    this->GetCellData()->AddArray(cellGhosts);
+  }
+  unsigned char* g = cellGhosts->GetPointer(0);
+  for (vtkIdType id = 0; id < cells; ++id)
+  {
+    if (!ownership.Owns(enumeration.GetTetrahedron(id)))
+    {
+      g[id] |= vtkDataSetAttributes::DUPLICATECELL;
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkBCCImageData::GetPieceOwnership(
+  vtkImageData* image, int ownedExtent[6], bool closedHi[3], std::string* error)
+{
+  int extent[6];
+  image->GetExtent(extent);
+  std::copy(extent, extent + 6, ownedExtent);
+  std::fill(closedHi, closedHi + 3, true);
+  auto* ghosts = vtkArrayDownCast<vtkUnsignedCharArray>(
+    image->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName()));
+  const bcc::Extent box = bcc::Extent::FromInts(extent);
+  if (!ghosts || box.IsEmpty())
+  {
+    return true;
+  }
+  if (ghosts->GetNumberOfTuples() != box.NumberOfSamples())
+  {
+    if (error)
+    {
+      *error = "the point ghost array does not have one value per sample";
+    }
+    return false;
+  }
+  const unsigned char* g = ghosts->GetPointer(0);
+  bcc::Index lo[3] = { box.Hi[0] + 1, box.Hi[1] + 1, box.Hi[2] + 1 };
+  bcc::Index hi[3] = { box.Lo[0] - 1, box.Lo[1] - 1, box.Lo[2] - 1 };
+  vtkIdType owned = 0;
+  for (vtkIdType id = 0; id < box.NumberOfSamples(); ++id)
+  {
+    if (!(g[id] & vtkDataSetAttributes::DUPLICATEPOINT))
+    {
+      const auto ijk = box.PointIndex(id);
+      for (int a = 0; a < 3; ++a)
+      {
+        lo[a] = std::min(lo[a], ijk[a]);
+        hi[a] = std::max(hi[a], ijk[a]);
+      }
+      ++owned;
+    }
+  }
+  bcc::Extent zero;
+  for (int a = 0; a < 3; ++a)
+  {
+    zero.Lo[a] = lo[a];
+    zero.Hi[a] = hi[a];
+  }
+  if (owned != zero.NumberOfSamples())
+  {
+    if (error)
+    {
+      *error = "the samples not marked as ghosts do not form a box";
+    }
+    return false;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    ownedExtent[2 * a] = static_cast<int>(zero.Lo[a]);
+    ownedExtent[2 * a + 1] = static_cast<int>(zero.Hi[a]);
+    closedHi[a] = box.Hi[a] <= zero.Hi[a];
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBCCImageData::GetPieceOwnership(
+  vtkImageData* image, bcc::PieceOwnership& ownership, std::string* error)
+{
+  int owned[6];
+  bool closedHi[3];
+  if (!vtkBCCImageData::GetPieceOwnership(image, owned, closedHi, error))
+  {
+    return false;
+  }
+  ownership = bcc::PieceOwnership();
+  int extent[6];
+  image->GetExtent(extent);
+  if (std::equal(owned, owned + 6, extent))
+  {
+    return true; // no ghosts: everything is owned
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    ownership.Lo[a] = owned[2 * a];
+    ownership.Hi[a] = owned[2 * a + 1];
+    ownership.ClosedHi[a] = closedHi[a];
+  }
+  return true;
 }
 
 //------------------------------------------------------------------------------

@@ -50,6 +50,7 @@ namespace bcc
 {
 struct Geometry;
 struct Extent;
+struct PieceOwnership;
 }
 #endif
 
@@ -172,6 +173,35 @@ public:
     double pcoords[3], double* weights) override;
   bool HasAnyBlankCells() override { return false; }
   ///@}
+
+  /**
+   * Ghost marking of a piece, called by VTK's pipeline on the output of an
+   * algorithm that produces sub-extents (CAN_PRODUCE_SUB_EXTENT) when ghost
+   * levels are requested. Points outside the piece's zero extent `zeroExt`
+   * are marked vtkDataSetAttributes::DUPLICATEPOINT in the point array
+   * vtkGhostType, as vtkDataSet does; the cells are the tetrahedra, and those
+   * the piece does not own (bcc::PieceOwnership: the lowest storage index of a
+   * tetrahedron's vertices lies in the owned range on every axis) are marked
+   * DUPLICATECELL in the cell array vtkGhostType, one value per tetrahedron
+   * in cell-id order. The owned tetrahedra of all pieces are the serial ones,
+   * each once. A Cartesian image is marked by the superclass.
+   */
+  void GenerateGhostArray(int zeroExt[6], bool cellOnly) override;
+  using vtkImageData::GenerateGhostArray;
+
+  /**
+   * The tetrahedra a piece owns, from its point ghost array (the zero extent
+   * is the box of the points not marked DUPLICATEPOINT; an axis is closed at
+   * its upper end where no ghost plane lies beyond it). An image without
+   * ghost points owns everything. Returns false (with the reason in `error`)
+   * when the ghost points do not leave a box.
+   */
+  static bool GetPieceOwnership(vtkImageData* image, int ownedExtent[6], bool closedHi[3],
+    std::string* error = nullptr);
+#ifndef __VTK_WRAP__
+  static bool GetPieceOwnership(
+    vtkImageData* image, bcc::PieceOwnership& ownership, std::string* error = nullptr);
+#endif
 
   ///@{
   /**

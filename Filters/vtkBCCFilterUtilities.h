@@ -15,6 +15,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkSMPTools.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkType.h"
 
 #include <algorithm>
@@ -184,6 +185,21 @@ private:
   void* Base;
   int Type;
 };
+
+/**
+ * Asks an input for exactly the storage extent `extent` as one piece: sets
+ * UPDATE_EXTENT and piece 0 of 1 without ghost levels. A filter that chose
+ * the input extent itself (the whole volume, or its output piece grown by a
+ * stencil) must do this, or an upstream source that produces sub-extents
+ * would split the extent again by the piece request copied from downstream.
+ */
+inline void RequestInputExtent(vtkInformation* inInfo, const int extent[6])
+{
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+}
 }
 
 #endif

@@ -10,6 +10,11 @@
 #include "vtkDoubleArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkExtentTranslator.h"
+#include "vtkInformationIntegerRequestKey.h"
+#include "vtkNew.h"
+#include "vtkCellData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
@@ -223,6 +228,81 @@ int vtkBCCGradientFilter::RequestData(
   vtkBCCImageData::AddLatticeDescription(output);
   output->GetPointData()->AddArray(gradient);
   output->GetPointData()->AddArray(magnitude);
+  // A piece: the input was grown by the stencil's reach; keep the request.
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  {
+    int requested[6], extent[6];
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), requested);
+    output->GetExtent(extent);
+    if (!std::equal(requested, requested + 6, extent))
+    {
+      // Cell data are per tetrahedron, which vtkImageData::Crop would cut as
+      // voxels; the pipeline marks the piece's ghost cells again.
+      output->GetCellData()->Initialize();
+      output->Crop(requested);
+    }
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkBCCGradientFilter::RequestInformation(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (!this->Superclass::RequestInformation(request, inputVector, outputVector))
+  {
+    return 0;
+  }
+  outputVector->GetInformationObject(0)->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkBCCGradientFilter::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  int whole[6];
+  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  if (this->Method == RECONSTRUCTION)
+  {
+    // A scheme may need any sample (the box splines' prefilters are global).
+    bcc::RequestInputExtent(inInfo, whole);
+    return 1;
+  }
+  int extent[6];
+  std::copy(whole, whole + 6, extent);
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  {
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent);
+  }
+  // The executive turns a piece request into its extent only when this
+  // filter executes; do the same translation here to ask for the piece.
+  const int pieces = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES());
+  if (pieces > 1)
+  {
+    const int piece = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
+    const int ghosts = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS());
+    int splitMode = vtkExtentTranslator::BLOCK_MODE;
+    if (outInfo->Has(vtkExtentTranslator::UPDATE_SPLIT_MODE()))
+    {
+      splitMode = outInfo->Get(vtkExtentTranslator::UPDATE_SPLIT_MODE());
+    }
+    const int all[6] = { extent[0], extent[1], extent[2], extent[3], extent[4], extent[5] };
+    vtkNew<vtkExtentTranslator> translator;
+    translator->PieceToExtentThreadSafe(piece, pieces, ghosts, const_cast<int*>(all), extent, splitMode, 0);
+  }
+  // Every stencil reads at most one index along i and j and two planes along
+  // k away from a sample (the own sub-lattice's neighbours).
+  const int reach[3] = { 1, 1, 2 };
+  for (int a = 0; a < 3; ++a)
+  {
+    extent[2 * a] = std::max(whole[2 * a], extent[2 * a] - reach[a]);
+    extent[2 * a + 1] = std::min(whole[2 * a + 1], extent[2 * a + 1] + reach[a]);
+  }
+  bcc::RequestInputExtent(inInfo, extent);
   return 1;
 }
 

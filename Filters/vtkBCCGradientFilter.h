@@ -33,6 +33,13 @@
  * are exact on linear fields at every sample, the border included, and
  * (being symmetric stencils) exact on quadratic fields away from the border.
  *
+ * Pieces: the filter produces sub-extents. For a piece (or any update
+ * extent) it asks for the extent grown by the stencils' reach (one index
+ * along i and j, two planes along k), so the piece's gradients equal the
+ * serial ones;
+ * RECONSTRUCTION asks for the whole volume. Cell data are not passed to a
+ * piece smaller than its input.
+ *
  * @sa vtkBCCInterpolator vtkBCCInterpolatorFactory
  */
 #ifndef vtkBCCGradientFilter_h
@@ -94,6 +101,8 @@ protected:
   vtkBCCGradientFilter();
   ~vtkBCCGradientFilter() override;
 
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Method = CENTRAL_DIFFERENCES_3;

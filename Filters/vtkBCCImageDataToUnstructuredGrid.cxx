@@ -7,6 +7,7 @@
 #include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkCellType.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -22,6 +23,7 @@
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
+#include <string>
 
 vtkStandardNewMacro(vtkBCCImageDataToUnstructuredGrid);
 
@@ -145,6 +147,39 @@ int vtkBCCImageDataToUnstructuredGrid::RequestData(
                                                     << " tuples, not one per tetrahedron ("
                                                     << numberOfCells << "): not passed.");
     }
+  }
+
+  // Pieces: the tetrahedra this piece does not own are ghost cells.
+  bcc::PieceOwnership ownership;
+  std::string ownershipError;
+  if (!vtkBCCImageData::GetPieceOwnership(bccInput, ownership, &ownershipError))
+  {
+    vtkErrorMacro("Cannot tell which tetrahedra this piece owns: " << ownershipError << ".");
+    output->Initialize();
+    return 0;
+  }
+  if (!ownership.OwnsAll())
+  {
+    vtkNew<vtkUnsignedCharArray> ghosts;
+    ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
+    if (!bcc::AllocateTuples(this, ghosts, numberOfCells))
+    {
+      output->Initialize();
+      return 0;
+    }
+    auto* passed = vtkArrayDownCast<vtkUnsignedCharArray>(
+      output->GetCellData()->GetArray(vtkDataSetAttributes::GhostArrayName()));
+    unsigned char* g = ghosts->GetPointer(0);
+    vtkSMPTools::For(0, numberOfCells, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType cellId = begin; cellId < end; ++cellId)
+      {
+        const unsigned char previous = passed ? passed->GetValue(cellId) : 0;
+        g[cellId] = ownership.Owns(enumeration.GetTetrahedron(cellId))
+          ? previous
+          : static_cast<unsigned char>(previous | vtkDataSetAttributes::DUPLICATECELL);
+      }
+    });
+    output->GetCellData()->AddArray(ghosts);
   }
 
   // Field data without the lattice description (a fresh object: the pipeline

@@ -21,9 +21,17 @@
  * (piecewise-linear interpolation in the Delaunay tetrahedra).
  *
  * The input is a vtkBCCImageData or a plain vtkImageData carrying the lattice
- * description; anything else is refused with an error. A piece of a split
- * volume holds the tetrahedra whose four vertices are in the piece: request
- * one ghost level for a gap-free union of pieces.
+ * description; anything else is refused with an error.
+ *
+ * Pieces: a piece of a split volume holds the tetrahedra whose four vertices
+ * are in the piece (its ghost planes included). Those it does not own under
+ * the suite's ownership rule (bcc::PieceOwnership: the lowest storage index of
+ * a tetrahedron's vertices lies in the piece's owned range on every axis;
+ * the owned range comes from the input's point ghost array) are marked
+ * vtkDataSetAttributes::DUPLICATECELL in the cell array vtkGhostType. With
+ * one ghost level requested, the owned tetrahedra of all pieces are the
+ * serial set, each exactly once; with none, the tetrahedra spanning a shared
+ * plane are missing.
  *
  * @sa vtkBCCImageData vtkBCCPipelineGuard bccLattice.h
  */

@@ -1,5 +1,7 @@
 #include "vtkBCCProbeFilter.h"
 
+#include "vtkBCCFilterUtilities.h"
+
 #include "bccLattice.h"
 #include "vtkBCCImageData.h"
 #include "vtkBCCInterpolator.h"
@@ -130,7 +132,7 @@ int vtkBCCProbeFilter::RequestUpdateExtent(
     {
       int wholeExtent[6];
       sourceInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), wholeExtent);
-      sourceInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), wholeExtent, 6);
+      bcc::RequestInputExtent(sourceInfo, wholeExtent);
     }
   }
   return 1;

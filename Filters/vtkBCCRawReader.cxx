@@ -64,21 +64,40 @@ std::string vtkBCCRawReader::DescribeFile(FileDescription& description)
 
 //------------------------------------------------------------------------------
 std::string vtkBCCRawReader::ReadSamples(
-  const FileDescription& description, unsigned char* storage)
+  const FileDescription& description, const int extent[6], unsigned char* storage)
 {
   const bcc::io::VolumeShape& shape = description.Shape;
-  const std::uint64_t planeBytes =
-    shape.Dimensions[0] * shape.Dimensions[1] * shape.Components * shape.ElementSize;
+  const std::uint64_t sampleBytes = shape.Components * shape.ElementSize;
+  const std::uint64_t rowBytes = shape.Dimensions[0] * sampleBytes;
+  const std::uint64_t planeBytes = shape.Dimensions[1] * rowBytes;
   const std::uint64_t planes = shape.Dimensions[2];
   const auto layout = static_cast<bcc::io::RawLayout>(this->Layout);
+  // The box's rows: one block per plane when the box spans whole planes.
+  const std::uint64_t i0 = static_cast<std::uint64_t>(extent[0]);
+  const std::uint64_t j0 = static_cast<std::uint64_t>(extent[2]);
+  const std::uint64_t boxRowBytes = static_cast<std::uint64_t>(extent[1] - extent[0] + 1) * sampleBytes;
+  const std::uint64_t boxRows = static_cast<std::uint64_t>(extent[3] - extent[2] + 1);
+  const bool wholePlanes = boxRowBytes == rowBytes && boxRows == shape.Dimensions[1];
+  const std::uint64_t header = static_cast<std::uint64_t>(this->HeaderSize);
 
   bcc::io::BlockReader file;
   std::string error = file.Open(this->FileName);
-  for (std::uint64_t k = 0; k < planes && error.empty(); ++k)
+  for (int k = extent[4]; k <= extent[5] && error.empty(); ++k)
   {
-    const std::uint64_t filePlane = bcc::io::RawFilePlane(k, planes, layout);
-    error = file.Read(static_cast<std::uint64_t>(this->HeaderSize) + filePlane * planeBytes, planeBytes, storage + k * planeBytes);
-    this->UpdateProgress(static_cast<double>(k + 1) / static_cast<double>(planes));
+    const std::uint64_t plane =
+      header + bcc::io::RawFilePlane(static_cast<std::uint64_t>(k), planes, layout) * planeBytes;
+    if (wholePlanes)
+    {
+      error = file.Read(plane, planeBytes, storage);
+      storage += planeBytes;
+    }
+    for (std::uint64_t row = 0; row < boxRows && error.empty() && !wholePlanes; ++row)
+    {
+      error = file.Read(plane + (j0 + row) * rowBytes + i0 * sampleBytes, boxRowBytes, storage);
+      storage += boxRowBytes;
+    }
+    this->UpdateProgress(
+      static_cast<double>(k - extent[4] + 1) / static_cast<double>(extent[5] - extent[4] + 1));
   }
   return error;
 }

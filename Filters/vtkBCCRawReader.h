@@ -117,7 +117,8 @@ protected:
 
 #ifndef __VTK_WRAP__
   std::string DescribeFile(FileDescription& description) override;
-  std::string ReadSamples(const FileDescription& description, unsigned char* storage) override;
+  std::string ReadSamples(
+    const FileDescription& description, const int extent[6], unsigned char* storage) override;
 #endif
 
   int DataDimensions[3] = { 0, 0, 0 };

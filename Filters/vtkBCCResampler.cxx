@@ -1,5 +1,7 @@
 #include "vtkBCCResampler.h"
 
+#include "vtkBCCFilterUtilities.h"
+
 #include "vtkDataObject.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkImageData.h"
@@ -131,7 +133,7 @@ int vtkBCCResampler::RequestUpdateExtent(
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
   int wholeExtent[6];
   inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), wholeExtent);
-  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), wholeExtent, 6);
+  bcc::RequestInputExtent(inInfo, wholeExtent);
   return 1;
 }
 

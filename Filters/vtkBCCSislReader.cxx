@@ -98,25 +98,29 @@ std::string vtkBCCSislReader::DescribeFile(FileDescription& description)
 
 //------------------------------------------------------------------------------
 std::string vtkBCCSislReader::ReadSamples(
-  const FileDescription& description, unsigned char* storage)
+  const FileDescription& description, const int extent[6], unsigned char* storage)
 {
   const bcc::io::VolumeShape& shape = description.Shape;
   const unsigned elementSize = static_cast<unsigned>(shape.ElementSize);
   // sisl stores x slowest: read one slab of constant ax at a time and
-  // scatter it into our x-fastest storage.
+  // scatter the box's part of it into our x-fastest storage.
   const std::uint64_t slabBytes = shape.Dimensions[1] * shape.Dimensions[2] * elementSize;
   std::vector<unsigned char> slab(static_cast<size_t>(slabBytes));
+  const std::uint64_t lo[3] = { static_cast<std::uint64_t>(extent[0]),
+    static_cast<std::uint64_t>(extent[2]), static_cast<std::uint64_t>(extent[4]) };
+  const std::uint64_t hi[3] = { static_cast<std::uint64_t>(extent[1]),
+    static_cast<std::uint64_t>(extent[3]), static_cast<std::uint64_t>(extent[5]) };
 
   bcc::io::BlockReader file;
   std::string error = file.Open(this->FileName);
-  for (std::uint64_t ax = 0; ax < shape.Dimensions[0] && error.empty(); ++ax)
+  for (std::uint64_t ax = lo[0]; ax <= hi[0] && error.empty(); ++ax)
   {
     error = file.Read(bcc::io::SislHeaderSize + ax * slabBytes, slabBytes, slab.data());
     if (error.empty())
     {
-      bcc::io::ScatterSislSlab(slab.data(), ax, shape.Dimensions, elementSize, storage);
+      bcc::io::ScatterSislSlabBox(slab.data(), ax, shape.Dimensions, lo, hi, elementSize, storage);
     }
-    this->UpdateProgress(static_cast<double>(ax + 1) / static_cast<double>(shape.Dimensions[0]));
+    this->UpdateProgress(static_cast<double>(ax - lo[0] + 1) / static_cast<double>(hi[0] - lo[0] + 1));
   }
   return error;
 }

@@ -9,6 +9,8 @@
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
+#include <algorithm>
+
 //------------------------------------------------------------------------------
 vtkBCCVolumeReader::vtkBCCVolumeReader()
 {
@@ -79,6 +81,8 @@ int vtkBCCVolumeReader::RequestInformation(
   outInfo->Set(vtkDataObject::ORIGIN(), this->DataOrigin, 3);
   vtkDataObject::SetPointDataActiveScalarInfo(
     outInfo, description.ScalarType, static_cast<int>(description.Shape.Components));
+  // Pieces read only their extent (and ghost planes) from the file.
+  outInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
   return 1;
 }
 
@@ -100,19 +104,40 @@ int vtkBCCVolumeReader::RequestData(
     return 0;
   }
   const bcc::io::VolumeShape& shape = description.Shape;
+  // The requested extent (a piece with its ghost planes; the whole volume
+  // when nothing asks for less), clipped to the file's samples.
+  int extent[6] = { 0, static_cast<int>(shape.Dimensions[0] - 1), 0,
+    static_cast<int>(shape.Dimensions[1] - 1), 0, static_cast<int>(shape.Dimensions[2] - 1) };
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  {
+    int requested[6];
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), requested);
+    for (int a = 0; a < 3; ++a)
+    {
+      extent[2 * a] = std::max(extent[2 * a], requested[2 * a]);
+      extent[2 * a + 1] = std::min(extent[2 * a + 1], requested[2 * a + 1]);
+    }
+  }
+  output->Initialize();
+  if (extent[1] < extent[0] || extent[3] < extent[2] || extent[5] < extent[4])
+  {
+    // An empty request (a piece beyond the volume's planes): an empty output.
+    return 1;
+  }
   vtkSmartPointer<vtkDataArray> scalars;
   scalars.TakeReference(vtkDataArray::CreateDataArray(description.ScalarType));
   scalars->SetName(this->ScalarArrayName);
   scalars->SetNumberOfComponents(static_cast<int>(shape.Components));
-  const vtkIdType tuples =
-    static_cast<vtkIdType>(shape.Dimensions[0] * shape.Dimensions[1] * shape.Dimensions[2]);
+  const vtkIdType tuples = static_cast<vtkIdType>(extent[1] - extent[0] + 1) *
+    (extent[3] - extent[2] + 1) * (extent[5] - extent[4] + 1);
   if (!bcc::AllocateTuples(this, scalars, tuples))
   {
     return this->Fail("cannot allocate memory for the samples", outputVector);
   }
 
   this->UpdateProgress(0.0);
-  error = this->ReadSamples(description, static_cast<unsigned char*>(scalars->GetVoidPointer(0)));
+  error = this->ReadSamples(description, extent, static_cast<unsigned char*>(scalars->GetVoidPointer(0)));
   if (!error.empty())
   {
     return this->Fail(error, outputVector);
@@ -124,9 +149,7 @@ int vtkBCCVolumeReader::RequestData(
       static_cast<unsigned>(shape.ElementSize));
   }
 
-  output->Initialize();
-  output->SetExtent(0, static_cast<int>(shape.Dimensions[0] - 1), 0,
-    static_cast<int>(shape.Dimensions[1] - 1), 0, static_cast<int>(shape.Dimensions[2] - 1));
+  output->SetExtent(extent);
   output->SetSpacing(this->DataSpacing);
   output->SetOrigin(this->DataOrigin);
   output->GetPointData()->SetScalars(scalars);

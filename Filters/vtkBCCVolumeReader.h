@@ -18,6 +18,15 @@
  * [0, n0-1] x [0, n1-1] x [0, n2-1]: sample (i, j, k) sits at
  * DataOrigin + ((i + p/2) sx, (j + p/2) sy, k sz), p = k mod 2.
  *
+ * Pieces: the readers produce sub-extents (CAN_PRODUCE_SUB_EXTENT). A
+ * request for piece p of n with g ghost levels (UpdatePiece, ParaView with
+ * MPI) reads only that piece's extent plus g ghost planes, from the file; the
+ * output keeps the absolute extent, so the parity of its first plane (and the
+ * lattice) stays right for a piece that starts on an odd plane. VTK's
+ * pipeline then marks the ghost samples DUPLICATEPOINT and the tetrahedra the
+ * piece does not own DUPLICATECELL in vtkGhostType
+ * (vtkBCCImageData::GenerateGhostArray, bcc::PieceOwnership).
+ *
  * @sa vtkBCCRawReader vtkBCCSislReader bccFileFormats.h
  */
 #ifndef vtkBCCVolumeReader_h
@@ -93,12 +102,14 @@ protected:
   virtual std::string DescribeFile(FileDescription& description) = 0;
 
   /**
-   * Fills `storage` (the output's scalars, x fastest, then y, then k, the
-   * components of a sample contiguous) from the file described by
-   * `description`, in host byte order; reports progress. Returns an error
+   * Fills `storage` (the output's scalars: the samples of the storage box
+   * `extent`, inclusive and inside the file's dimensions, x fastest, then y,
+   * then k, the components of a sample contiguous) from the file described
+   * by `description`, in file byte order; reports progress. Returns an error
    * message (empty on success).
    */
-  virtual std::string ReadSamples(const FileDescription& description, unsigned char* storage) = 0;
+  virtual std::string ReadSamples(
+    const FileDescription& description, const int extent[6], unsigned char* storage) = 0;
 #endif
 
   int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,

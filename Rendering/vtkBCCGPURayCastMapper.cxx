@@ -152,7 +152,13 @@ void vtkBCCGPURayCastMapper::SetPartitions(unsigned short x, unsigned short y, u
 //------------------------------------------------------------------------------
 double* vtkBCCGPURayCastMapper::GetBounds()
 {
-  return this->Internals->Helper.ComputeBounds(this->Bounds);
+  this->Internals->Helper.ComputeBounds(this->Bounds);
+  auto* image = vtkImageData::SafeDownCast(this->GetInput());
+  if (vtkMath::AreBoundsInitialized(this->Bounds) && image)
+  {
+    vtkBCCVolumeMapperHelper::GetOwnedBounds(image, this->Bounds);
+  }
+  return this->Bounds;
 }
 
 //------------------------------------------------------------------------------
@@ -235,6 +241,12 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     {
       error = "The quintic box spline reconstructs one-component scalars only.";
     }
+    else if (glslScheme == 6 && vtkBCCVolumeMapperHelper::IsPiece(input))
+    {
+      error = "The quintic box spline's prefilter is global: a piece of a split volume "
+              "(ghost samples present) cannot reproduce the serial coefficients; use another "
+              "scheme for distributed rendering.";
+    }
   }
   if (!error.empty())
   {
@@ -270,9 +282,11 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     }
   }
 
-  // Widen the copy's box to the BCC bounds; the shader undoes it.
+  // Widen the copy's box to the BCC bounds; the shader undoes it. A piece of
+  // a split volume draws only its owned region: the box is cut there, while
+  // the texture keeps the ghost planes the reconstruction reads across it.
   double bounds[6];
-  vtkBCCVolumeMapperHelper::GetSampleBounds(input, bounds);
+  vtkBCCVolumeMapperHelper::GetOwnedBounds(input, bounds);
   const double* origin = input->GetOrigin();
   const double* spacing = input->GetSpacing();
   const int* extent = input->GetExtent();

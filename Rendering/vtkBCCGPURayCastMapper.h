@@ -52,6 +52,17 @@
  * reduction of the sample distance is not applied. With it off, SampleDistance
  * is used as given.
  *
+ * Pieces (distributed rendering, ParaView with MPI): an input with ghost
+ * samples (point array vtkGhostType, DUPLICATEPOINT) is a piece of a split
+ * volume. The box is cut to the piece's owned region
+ * (vtkBCCVolumeMapperHelper::GetOwnedBounds: at the first and last owned
+ * plane where ghost planes lie beyond), which GetBounds() returns, while the
+ * texture keeps the ghost planes, so the reconstruction samples across the
+ * piece boundary exactly as in the whole volume; the regions of neighbouring
+ * pieces tile the serial box. The schemes other than the quintic box spline
+ * read at most two planes beyond a sample (three ghost levels are plenty);
+ * the quintic box spline's prefilter is global and is refused on pieces.
+ *
  * Refused with an error (instead of a wrong image): partitions (SetPartitions
  * with more than one block), masks, cell scalars, a vtkMultiVolume, a
  * non-identity direction matrix, a BCC volume with fewer than 2 samples along

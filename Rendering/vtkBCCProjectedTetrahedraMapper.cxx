@@ -142,6 +142,8 @@ public:
   std::int64_t VertexDelta[11] = {};
   double MaxLength = 1.0;
   std::int64_t TetrahedronCount = 0;
+  // A piece of a split volume draws the tetrahedra it owns only.
+  bcc::PieceOwnership Ownership;
 
   // ---- normals (unit gradients), built when shading first needs them
   std::vector<float> Normals;
@@ -391,6 +393,13 @@ bool vtkBCCProjectedTetrahedraMapper::vtkInternals::Analyse(
   if (n <= 0 || scalars->GetNumberOfTuples() != n)
   {
     return false;
+  }
+  std::string ownershipError;
+  if (!vtkBCCImageData::GetPieceOwnership(image, in->Ownership, &ownershipError))
+  {
+    vtkGenericWarningMacro("Cannot tell which tetrahedra this piece owns ("
+      << ownershipError << "): drawing all of them.");
+    in->Ownership = bcc::PieceOwnership();
   }
   // Scalar range over the finite samples of component 0 ([0, 1] when none is).
   double range[2] = { 0.0, 1.0 };
@@ -1009,6 +1018,7 @@ bool vtkBCCProjectedTetrahedraMapper::vtkInternals::BuildVisibility(vtkPiecewise
     return false;
   }
   const bcc::ComplexLayout& layout = this->Layout;
+  const bool ownsAll = this->Ownership.OwnsAll();
   this->Structure.Build(this->ComplexCount,
     [&](std::int64_t i, std::int64_t j, std::int64_t k, int& state) -> std::uint32_t {
       const std::int32_t anchor[3] = { static_cast<std::int32_t>(i), static_cast<std::int32_t>(j),
@@ -1027,12 +1037,32 @@ bool vtkBCCProjectedTetrahedraMapper::vtkInternals::BuildVisibility(vtkPiecewise
       }
       std::uint32_t mask = 0;
       const int first = layout.FirstTetrahedron(state);
+      double anchorIndex[3];
+      this->AnchorIndex(anchor, anchorIndex);
       for (int t = 0; t < layout.TetrahedraPerComplex(); ++t)
       {
         const auto& tet = layout.Tetrahedra[first + t];
         if (!inside[tet[0]] || !inside[tet[1]] || !inside[tet[2]] || !inside[tet[3]])
         {
           continue;
+        }
+        if (!ownsAll)
+        {
+          // The lowest absolute storage index of the vertices, per axis.
+          bcc::Index lowest[3];
+          for (int a = 0; a < 3; ++a)
+          {
+            int d = layout.Index[tet[0]][a];
+            for (int c = 1; c < 4; ++c)
+            {
+              d = std::min(d, layout.Index[tet[c]][a]);
+            }
+            lowest[a] = this->Extent[2 * a] + static_cast<bcc::Index>(anchorIndex[a]) + d;
+          }
+          if (!this->Ownership.OwnsLowestIndex(lowest))
+          {
+            continue;
+          }
         }
         float umin = std::numeric_limits<float>::infinity(), umax = -umin;
         bool finite = true;

@@ -68,6 +68,42 @@ void vtkBCCVolumeMapperHelper::GetSampleBounds(vtkImageData* image, double bound
 }
 
 //------------------------------------------------------------------------------
+bool vtkBCCVolumeMapperHelper::GetOwnedBounds(vtkImageData* image, double bounds[6])
+{
+  GetSampleBounds(image, bounds);
+  int owned[6];
+  bool closedHi[3];
+  if (!vtkBCCImageData::GetPieceOwnership(image, owned, closedHi))
+  {
+    return false;
+  }
+  const int* extent = image->GetExtent();
+  const double* origin = image->GetOrigin();
+  const double* spacing = image->GetSpacing();
+  for (int a = 0; a < 3; ++a)
+  {
+    if (extent[2 * a] < owned[2 * a])
+    {
+      bounds[2 * a] = origin[a] + owned[2 * a] * spacing[a];
+    }
+    if (!closedHi[a])
+    {
+      bounds[2 * a + 1] = origin[a] + owned[2 * a + 1] * spacing[a];
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBCCVolumeMapperHelper::IsPiece(vtkImageData* image)
+{
+  int owned[6];
+  bool closedHi[3];
+  return image && vtkBCCImageData::GetPieceOwnership(image, owned, closedHi) &&
+    !std::equal(owned, owned + 6, image->GetExtent());
+}
+
+//------------------------------------------------------------------------------
 double* vtkBCCVolumeMapperHelper::ComputeBounds(double bounds[6])
 {
   if (vtkAlgorithm* algorithm = this->Mapper->GetInputAlgorithm())

@@ -96,6 +96,21 @@ public:
   static void GetSampleBounds(vtkImageData* image, double bounds[6]);
 
   /**
+   * The region a piece of a split volume draws (its ghost planes only feed
+   * the reconstruction): the sample bounds, cut on each side where ghost
+   * planes lie beyond the piece's zero extent (vtkBCCImageData::
+   * GetPieceOwnership) at the position of the first / last owned index on the
+   * primary sub-lattice (origin + index * spacing). Neighbouring pieces share
+   * that plane, so their regions tile the serial sample bounds without gap or
+   * overlap. The sample bounds for a volume without ghost points. Returns
+   * false (bounds: the sample bounds) when the ghost points leave no box.
+   */
+  static bool GetOwnedBounds(vtkImageData* image, double bounds[6]);
+
+  /** True when `image` is a piece of a split volume (it has ghost samples). */
+  static bool IsPiece(vtkImageData* image);
+
+  /**
    * The mapper's bounds: updates its input algorithm, then the sample bounds
    * of its input; uninitialised without a vtkImageData input or points.
    * Returns `bounds`.

@@ -7,14 +7,17 @@
 #include "vtkBCCProjectedTetrahedraMapper.h"
 #include "vtkBCCRayCastMapper.h"
 #include "vtkBCCTextureSlicingMapper.h"
+#include "vtkBCCVolumeMapperHelper.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkMath.h"
 #include "vtkObjectFactory.h"
 #include "vtkOutlineSource.h"
 #include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 
 vtkStandardNewMacro(vtkBCCVolumeRepresentation);
 
@@ -201,6 +204,28 @@ int vtkBCCVolumeRepresentation::FillInputPortInformation(int, vtkInformation* in
 }
 
 //------------------------------------------------------------------------------
+int vtkBCCVolumeRepresentation::RequestUpdateExtent(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // ParaView asks for piece (rank, ranks) without ghost levels; the mappers
+  // reconstruct across piece boundaries from ghost planes.
+  if (!this->Superclass::RequestUpdateExtent(request, inputVector, outputVector))
+  {
+    return 0;
+  }
+  for (int i = 0; i < inputVector[0]->GetNumberOfInformationObjects(); ++i)
+  {
+    vtkInformation* info = inputVector[0]->GetInformationObject(i);
+    if (info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1)
+    {
+      info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(),
+        vtkBCCVolumeRepresentation::PieceGhostLevels);
+    }
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
 int vtkBCCVolumeRepresentation::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -210,6 +235,40 @@ int vtkBCCVolumeRepresentation::RequestData(
   if (!this->Superclass::RequestData(request, inputVector, outputVector))
   {
     return 0;
+  }
+  auto* input = inputVector[0]->GetNumberOfInformationObjects() == 1
+    ? vtkImageData::GetData(inputVector[0], 0)
+    : nullptr;
+  if (input && vtkBCCVolumeMapperHelper::IsPiece(input))
+  {
+    // A piece of a split volume: the superclass cropped its ghost cells
+    // (reading the cell ghost array as voxels); the mappers need the ghost
+    // planes instead and draw only the owned region, which is also what the
+    // view orders the pieces by (the bounds below).
+    if (this->MapperType == CPU_RAY_CAST || this->MapperType == TEXTURE_SLICING)
+    {
+      vtkErrorMacro("The " << (this->MapperType == CPU_RAY_CAST ? "CPU ray caster" : "texture slicing mapper")
+                           << " cannot draw a piece of a split volume (distributed rendering with "
+                              "MPI): it does not restrict itself to the piece's region. Use GPU Ray "
+                              "Casting or Projected Tetrahedra; nothing is drawn on this process.");
+      this->Cache = vtkSmartPointer<vtkImageData>::New();
+      this->VolumeMapper->RemoveAllInputs();
+      return 1;
+    }
+    auto cache = vtkSmartPointer<vtkImageData>::New();
+    cache->ShallowCopy(input);
+    this->VolumeMapper->SetInputData(cache);
+    this->DataSize = cache->GetActualMemorySize();
+    this->Cache = cache;
+    double bounds[6];
+    vtkBCCVolumeMapperHelper::GetOwnedBounds(cache, bounds);
+    if (vtkMath::AreBoundsInitialized(bounds))
+    {
+      this->OutlineSource->SetBounds(bounds);
+      this->OutlineSource->Update();
+      this->OutlineSource->GetBounds(this->DataBounds);
+    }
+    return 1;
   }
   // On a BCC volume those bounds miss the half shift of the odd planes:
   // take the lattice's (the mapper's) bounds instead.

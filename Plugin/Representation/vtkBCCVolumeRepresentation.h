@@ -34,6 +34,16 @@
  * Only vtkImageData inputs are accepted (no rectilinear grids or composite
  * data: the mapper draws one image).
  *
+ * Distributed rendering (pvbatch/pvserver with MPI): the representation asks
+ * for PieceGhostLevels ghost levels, keeps the ghost planes (the superclass
+ * would crop them) and reports the piece's owned region
+ * (vtkBCCVolumeMapperHelper::GetOwnedBounds) as its bounds, by which
+ * ParaView orders the pieces for compositing. The GPU ray caster draws
+ * exactly that region and the projected tetrahedra the tetrahedra the piece
+ * owns (bcc::PieceOwnership), both reconstructing from the ghost planes, so
+ * the composited image matches the serial one without a seam. CPU ray casting
+ * and texture slicing are refused on pieces with an error.
+ *
  * @sa vtkBCCProjectedTetrahedraMapper vtkImageVolumeRepresentation
  */
 #ifndef vtkBCCVolumeRepresentation_h
@@ -133,12 +143,23 @@ public:
   double GetLastRenderTime();
   ///@}
 
+  /**
+   * Ghost levels requested from the input when it is split into pieces
+   * (ParaView with MPI): the schemes of the ray caster read at most two planes
+   * beyond a sample and the projected tetrahedra's gradients (central
+   * differences on the own sub-lattice) two beyond a vertex of an owned
+   * tetrahedron, which reach one plane past the owned range.
+   */
+  static constexpr int PieceGhostLevels = 3;
+
 protected:
   vtkBCCVolumeRepresentation();
   ~vtkBCCVolumeRepresentation() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(
+    vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 private:
   int MapperType = GPU_RAY_CAST;
