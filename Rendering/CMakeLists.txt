@@ -22,7 +22,7 @@ set(shader_headers)
 foreach (shader IN ITEMS
     vtkBCCProjectedTetrahedraVS vtkBCCProjectedTetrahedraFS vtkBCCProjectedTetrahedraLights
     vtkBCCLatticeSampling vtkBCCReconstructionThesis vtkBCCReconstructionCosine
-    vtkBCCReconstructionBoxSpline vtkBCCGPURayCastGradient vtkBCCToneShading
+    vtkBCCReconstructionBoxSpline vtkBCCGPURayCastGradient vtkBCCToneShading vtkBCCGlobalSampleGrid vtkBCCOwnedRegion
     vtkBCCLatticeUniforms vtkBCCTextureSlicingVS vtkBCCTextureSlicingFS vtkBCCTextureSlicingResolveFS)
   vtk_encode_string(
     INPUT         "${CMAKE_CURRENT_SOURCE_DIR}/../Shaders/${shader}.glsl"

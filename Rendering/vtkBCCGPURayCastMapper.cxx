@@ -4,7 +4,9 @@
 #include "vtkBCCImageData.h"
 #include "vtkBCCInterpolatorFactory.h"
 #include "vtkBCCVolumeMapperHelper.h"
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkMath.h"
@@ -20,6 +22,8 @@
 #include "vtkVolumeProperty.h"
 
 #include "vtkBCCGPURayCastGradient.h"
+#include "vtkBCCGlobalSampleGrid.h"
+#include "vtkBCCOwnedRegion.h"
 #include "vtkBCCToneShading.h"
 
 #include <algorithm>
@@ -34,6 +38,10 @@ namespace
 const char* const UniformsTag = "//VTK::CustomUniforms::Dec";
 const char* const GradientTag = "//VTK::ComputeGradient::Dec";
 const char* const LightingTag = "//VTK::ComputeLighting::Dec";
+// Right after VTK's ray initialisation (Base::Init), before its cropping.
+const char* const SampleGridTag = "//VTK::Cropping::Init";
+// Per sample, before VTK's cropping test.
+const char* const OwnedRegionTag = "//VTK::Cropping::Impl";
 
 }
 
@@ -53,6 +61,8 @@ public:
   std::string UniformsCode;
   std::string GradientCode;
   std::string LightingCode;
+  std::string SampleGridCode;
+  std::string OwnedRegionCode;
 
   // Quintic box spline coefficients of the current input.
   vtkNew<vtkFloatArray> Coefficients;
@@ -79,7 +89,8 @@ public:
   }
 
   void Install(vtkShaderProperty* property, const std::string& uniforms,
-    const std::string& gradient, const std::string& lighting)
+    const std::string& gradient, const std::string& lighting, const std::string& sampleGrid,
+    const std::string& ownedRegion)
   {
     if (property != this->Property)
     {
@@ -89,6 +100,8 @@ public:
     Replace(property, UniformsTag, uniforms, this->UniformsCode);
     Replace(property, GradientTag, gradient, this->GradientCode);
     Replace(property, LightingTag, lighting, this->LightingCode);
+    Replace(property, SampleGridTag, sampleGrid, this->SampleGridCode);
+    Replace(property, OwnedRegionTag, ownedRegion, this->OwnedRegionCode);
   }
 
   void Remove()
@@ -98,6 +111,8 @@ public:
       Replace(this->Property, UniformsTag, std::string(), this->UniformsCode);
       Replace(this->Property, GradientTag, std::string(), this->GradientCode);
       Replace(this->Property, LightingTag, std::string(), this->LightingCode);
+      Replace(this->Property, SampleGridTag, std::string(), this->SampleGridCode);
+      Replace(this->Property, OwnedRegionTag, std::string(), this->OwnedRegionCode);
     }
     this->Property = nullptr;
   }
@@ -159,6 +174,19 @@ double* vtkBCCGPURayCastMapper::GetBounds()
     vtkBCCVolumeMapperHelper::GetOwnedBounds(image, this->Bounds);
   }
   return this->Bounds;
+}
+
+//------------------------------------------------------------------------------
+vtkDataSet* vtkBCCGPURayCastMapper::GetInput()
+{
+  return this->PieceWithoutGhosts ? this->PieceWithoutGhosts : this->Superclass::GetInput();
+}
+
+//------------------------------------------------------------------------------
+vtkDataSet* vtkBCCGPURayCastMapper::GetInput(int port)
+{
+  return this->PieceWithoutGhosts && port == 0 ? this->PieceWithoutGhosts
+                                               : this->Superclass::GetInput(port);
 }
 
 //------------------------------------------------------------------------------
@@ -283,10 +311,12 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   }
 
   // Widen the copy's box to the BCC bounds; the shader undoes it. A piece of
-  // a split volume draws only its owned region: the box is cut there, while
-  // the texture keeps the ghost planes the reconstruction reads across it.
-  double bounds[6];
-  vtkBCCVolumeMapperHelper::GetOwnedBounds(input, bounds);
+  // a split volume composites only the samples of its owned region (below),
+  // while the box and the texture keep the ghost planes the reconstruction
+  // reads across the piece boundary.
+  double bounds[6], owned[6];
+  vtkBCCVolumeMapperHelper::GetSampleBounds(input, bounds);
+  vtkBCCVolumeMapperHelper::GetOwnedBounds(input, owned);
   const double* origin = input->GetOrigin();
   const double* spacing = input->GetSpacing();
   const int* extent = input->GetExtent();
@@ -305,6 +335,24 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   }
   clone->SetOrigin(boxOrigin);
   clone->SetSpacing(boxSpacing);
+  // The owned region in the ray caster's texture coordinates (the inverse of
+  // u above: tc = ((x - boxOrigin) / boxSpacing + 1/2) / n); unbounded where
+  // the piece ends with the volume.
+  float ownedMin[3], ownedMax[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    const auto toTexture = [&](double x) {
+      return static_cast<float>(((x - boxOrigin[a]) / boxSpacing[a] + 0.5) / dims[a]);
+    };
+    ownedMin[a] = owned[2 * a] > bounds[2 * a] ? toTexture(owned[2 * a]) : -1e30f;
+    ownedMax[a] = owned[2 * a + 1] < bounds[2 * a + 1] ? toTexture(owned[2 * a + 1]) : 1e30f;
+  }
+  // The ghost planes only feed the reconstruction: no blanking (see GetInput).
+  // (The copy persists while the input is unchanged: decide on the input.)
+  const bool piece = input->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName()) ||
+    input->GetCellData()->GetArray(vtkDataSetAttributes::GhostArrayName());
+  clone->GetPointData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
+  clone->GetCellData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
 
   // Shader library and uniforms.
   std::ostringstream code;
@@ -321,11 +369,16 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     gradient = std::string("#define BCC_GRADIENT_MAGNITUDE ") + (magnitude ? "1" : "0") + "\n" +
       vtkBCCGPURayCastGradient;
   }
+  // VTK's own cropping code follows the sample grid (the tag is kept).
+  const std::string sampleGrid = std::string(vtkBCCGlobalSampleGrid) + "\n" + SampleGridTag + "\n";
   this->Internals->Install(shaderProperty, code.str(), gradient,
-    this->ToneShading ? std::string(LightingTag) + "\n" + vtkBCCToneShading : std::string());
+    this->ToneShading ? std::string(LightingTag) + "\n" + vtkBCCToneShading : std::string(),
+    sampleGrid, std::string(vtkBCCOwnedRegion) + "\n" + OwnedRegionTag + "\n");
   vtkUniforms* uniforms = shaderProperty->GetFragmentCustomUniforms();
   uniforms->SetUniform3f("bccIndexScale", indexScale);
   uniforms->SetUniform3f("bccIndexOffset", indexOffset);
+  uniforms->SetUniform3f("bccOwnedMin", ownedMin);
+  uniforms->SetUniform3f("bccOwnedMax", ownedMax);
   uniforms->SetUniformi("bccFirstParity", lattice.FirstPlaneParity);
   const float doubledSpacing[3] = { static_cast<float>(0.5 * spacing[0]),
     static_cast<float>(0.5 * spacing[1]), static_cast<float>(spacing[2]) };
@@ -352,7 +405,9 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     this->AutoAdjustSampleDistances = 0;
   }
   this->LastSampleDistance = this->SampleDistance;
+  this->PieceWithoutGhosts = piece ? clone : nullptr;
   this->Superclass::GPURender(ren, vol);
+  this->PieceWithoutGhosts = nullptr;
   this->SampleDistance = savedDistance;
   this->AutoAdjustSampleDistances = savedAuto;
 }

@@ -143,6 +143,17 @@ public:
   /** The sample distance the last frame used (world units). */
   vtkGetMacro(LastSampleDistance, double);
 
+  ///@{
+  /**
+   * The input; while the superclass draws a piece of a split volume, its
+   * prepared copy without the ghost arrays (VTK's ray caster would read
+   * them as blanking and skip the samples around every ghost sample and
+   * every ghost tetrahedron taken for a voxel).
+   */
+  vtkDataSet* GetInput() override;
+  vtkDataSet* GetInput(int port) override;
+  ///@}
+
 protected:
   vtkBCCGPURayCastMapper();
   ~vtkBCCGPURayCastMapper() override;
@@ -153,6 +164,7 @@ protected:
   int GradientSource = SCHEME_DERIVATIVE;
   bool ToneShading = false;
   double LastSampleDistance = 0.0;
+  vtkImageData* PieceWithoutGhosts = nullptr; // set while the superclass draws a piece
 
 private:
   vtkBCCGPURayCastMapper(const vtkBCCGPURayCastMapper&) = delete;
