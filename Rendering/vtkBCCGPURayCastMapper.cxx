@@ -167,13 +167,7 @@ void vtkBCCGPURayCastMapper::SetPartitions(unsigned short x, unsigned short y, u
 //------------------------------------------------------------------------------
 double* vtkBCCGPURayCastMapper::GetBounds()
 {
-  this->Internals->Helper.ComputeBounds(this->Bounds);
-  auto* image = vtkImageData::SafeDownCast(this->GetInput());
-  if (vtkMath::AreBoundsInitialized(this->Bounds) && image)
-  {
-    vtkBCCVolumeMapperHelper::GetOwnedBounds(image, this->Bounds);
-  }
-  return this->Bounds;
+  return this->Internals->Helper.ComputeBounds(this->Bounds);
 }
 
 //------------------------------------------------------------------------------

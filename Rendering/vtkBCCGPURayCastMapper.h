@@ -54,12 +54,18 @@
  *
  * Pieces (distributed rendering, ParaView with MPI): an input with ghost
  * samples (point array vtkGhostType, DUPLICATEPOINT) is a piece of a split
- * volume. The box is cut to the piece's owned region
- * (vtkBCCVolumeMapperHelper::GetOwnedBounds: at the first and last owned
- * plane where ghost planes lie beyond), which GetBounds() returns, while the
- * texture keeps the ghost planes, so the reconstruction samples across the
- * piece boundary exactly as in the whole volume; the regions of neighbouring
- * pieces tile the serial box. The schemes other than the quintic box spline
+ * volume. Its box and texture keep the ghost planes, so the reconstruction
+ * samples across the piece boundary exactly as in the whole volume, but only
+ * the samples inside the piece's owned region
+ * (vtkBCCVolumeMapperHelper::GetOwnedBounds: cut at the first and last owned
+ * plane where ghost planes lie beyond; half-open, so the regions of
+ * neighbouring pieces tile the serial box) are composited, and every ray
+ * samples the points of one global grid along it (its parameter from the
+ * camera in steps of the sample distance, Shaders/vtkBCCGlobalSampleGrid.glsl)
+ * instead of starting a step after its entry into the box: each sample of the
+ * serial ray is taken by exactly one piece. The ghost arrays are hidden from
+ * the superclass, which would read them as blanking. The schemes other than
+ * the quintic box spline
  * read at most two planes beyond a sample (three ghost levels are plenty);
  * the quintic box spline's prefilter is global and is refused on pieces.
  *
