@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Installs what the suite needs on Debian 12 (run as root). Skips apt when all
 # packages are already present, so repeated runs are fast.
+# openmpi-bin provides mpirun (/usr/bin/mpirun -> orterun) for the MPI tests
+# (Testing/Python/test_mpi.py: mpirun -np 2 pvbatch --mpi).
 set -euo pipefail
 packages=(paraview paraview-dev python3-paraview libglew-dev libosmesa6-dev xvfb xauth
-  libopenmpi-dev python3-pytest python3-numpy python3-matplotlib cmake ninja-build g++ make)
+  libopenmpi-dev openmpi-bin python3-pytest python3-numpy python3-matplotlib cmake ninja-build g++ make)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
