@@ -89,7 +89,7 @@ def volume(tmp_path_factory):
 
 
 # Translucent transfer function, 240 x 240 pixels. Measured on Mesa llvmpipe, serial pvbatch
-# against `mpirun -np 2 pvbatch --mpi`: see docs/pieces.md. The seam of the pieces sharing
+# against `mpirun -np 2 pvbatch --mpi`: see docs/lattice.md, "Pieces and ghosts". The seam of the pieces sharing
 # one plane (before ghost planes and ownership) gave a bright plane across the volume.
 MIN_PSNR_DB = 45.0
 MAX_SHARE_ABOVE_2 = 0.02
