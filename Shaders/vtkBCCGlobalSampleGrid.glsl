@@ -5,7 +5,8 @@
   // offset from each other and from the serial ray, and composite with a seam. Instead, the
   // samples sit at the points n = N + j (N integer, j the jitter fraction) of the ray's own
   // parameter n = ((p - eye) . s) / (s . s), p and the step s in dataset coordinates: the
-  // same points for every piece and for the whole volume, each inside exactly one piece.
+  // same points for every piece and for the whole volume, each inside exactly one piece. The
+  // first one is the grid point nearest to where VTK would start (within half a step).
   {
     vec3 bccTexToData = 1.0 / vec3(ip_inverseTextureDataAdjusted[0][0],
       ip_inverseTextureDataAdjusted[1][1], ip_inverseTextureDataAdjusted[2][2]);
@@ -16,8 +17,12 @@
     float bccStep2 = dot(bccStep, bccStep);
     if (bccStep2 > 0.0)
     {
-      float bccJitter = fract(dot(g_rayJitter * bccTexToData, bccStep) / bccStep2);
+      // VTK's offset from the entry in steps (1, or the jitter value) and its fraction.
+      float bccOffset = dot(g_rayJitter * bccTexToData, bccStep) / bccStep2;
+      float bccJitter = fract(bccOffset);
       float bccN = dot(bccFromEye, bccStep) / bccStep2;
-      g_rayOrigin = bccEntry + (ceil(bccN - bccJitter) + bccJitter - bccN) * g_dirStep;
+      // The grid point nearest to VTK's own first sample.
+      float bccStart = floor(bccN + bccOffset - bccJitter + 0.5) + bccJitter;
+      g_rayOrigin = bccEntry + (bccStart - bccN) * g_dirStep;
     }
   }
