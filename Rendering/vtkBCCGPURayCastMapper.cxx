@@ -1,5 +1,6 @@
 #include "vtkBCCGPURayCastMapper.h"
 
+#include "bccLattice.h"
 #include "vtkBCCGLSLReconstruction.h"
 #include "vtkBCCImageData.h"
 #include "vtkBCCInterpolatorFactory.h"
@@ -9,6 +10,8 @@
 #include "vtkDataSetAttributes.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkMath.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
@@ -168,6 +171,24 @@ void vtkBCCGPURayCastMapper::SetPartitions(unsigned short x, unsigned short y, u
 double* vtkBCCGPURayCastMapper::GetBounds()
 {
   return this->Internals->Helper.ComputeBounds(this->Bounds);
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCGPURayCastMapper::GetPieceWholeExtent(vtkImageData* input, int whole[6])
+{
+  input->GetExtent(whole);
+  if (this->WholeExtent[0] <= this->WholeExtent[1] && this->WholeExtent[2] <= this->WholeExtent[3] &&
+    this->WholeExtent[4] <= this->WholeExtent[5])
+  {
+    std::copy(this->WholeExtent, this->WholeExtent + 6, whole);
+  }
+  else if (vtkInformation* info = this->GetInputInformation(0, 0))
+  {
+    if (info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+    {
+      info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+    }
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -371,6 +392,23 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   vtkUniforms* uniforms = shaderProperty->GetFragmentCustomUniforms();
   uniforms->SetUniform3f("bccIndexScale", indexScale);
   uniforms->SetUniform3f("bccIndexOffset", indexOffset);
+  // The whole volume's box (dataset coordinates), where the serial ray enters.
+  int whole[6];
+  this->GetPieceWholeExtent(input, whole);
+  bcc::Geometry geometry;
+  for (int a = 0; a < 3; ++a)
+  {
+    geometry.Origin[a] = origin[a];
+    geometry.Spacing[a] = spacing[a];
+  }
+  double wholeBounds[6];
+  bcc::Extent::FromInts(whole).Bounds(geometry, wholeBounds);
+  const float wholeMin[3] = { static_cast<float>(wholeBounds[0]), static_cast<float>(wholeBounds[2]),
+    static_cast<float>(wholeBounds[4]) };
+  const float wholeMax[3] = { static_cast<float>(wholeBounds[1]), static_cast<float>(wholeBounds[3]),
+    static_cast<float>(wholeBounds[5]) };
+  uniforms->SetUniform3f("bccWholeMin", wholeMin);
+  uniforms->SetUniform3f("bccWholeMax", wholeMax);
   uniforms->SetUniform3f("bccOwnedMin", ownedMin);
   uniforms->SetUniform3f("bccOwnedMax", ownedMax);
   uniforms->SetUniformi("bccFirstParity", lattice.FirstPlaneParity);

@@ -151,6 +151,18 @@ public:
 
   ///@{
   /**
+   * The whole extent of the split volume the input is a piece of: its rays
+   * sample where the whole volume's rays would (Shaders/
+   * vtkBCCGlobalSampleGrid.glsl). Default (an empty extent): the WHOLE_EXTENT
+   * of the input's pipeline information, else the input's extent. The
+   * ParaView representation sets it.
+   */
+  vtkSetVector6Macro(WholeExtent, int);
+  vtkGetVector6Macro(WholeExtent, int);
+  ///@}
+
+  ///@{
+  /**
    * The input; while the superclass draws a piece of a split volume, its
    * prepared copy without the ghost arrays (VTK's ray caster would read
    * them as blanking and skip the samples around every ghost sample and
@@ -171,6 +183,10 @@ protected:
   bool ToneShading = false;
   double LastSampleDistance = 0.0;
   vtkImageData* PieceWithoutGhosts = nullptr; // set while the superclass draws a piece
+  int WholeExtent[6] = { 0, -1, 0, -1, 0, -1 };
+
+  // The whole extent the rays align their samples to (see SetWholeExtent).
+  void GetPieceWholeExtent(vtkImageData* input, int whole[6]);
 
 private:
   vtkBCCGPURayCastMapper(const vtkBCCGPURayCastMapper&) = delete;

@@ -1,28 +1,35 @@
 //VTK::BCCGlobalSampleGrid::Init
-  // Global sample grid along each ray (vtkBCCGPURayCastMapper, pieces of a split volume):
-  // VTK starts every ray one step (or a jittered fraction of it) after the entry into the
-  // box it draws, so two pieces that share a boundary plane would sample a ray at points
-  // offset from each other and from the serial ray, and composite with a seam. Instead, the
-  // samples sit at the points n = N + j (N integer, j the jitter fraction) of the ray's own
-  // parameter n = ((p - eye) . s) / (s . s), p and the step s in dataset coordinates: the
-  // same points for every piece and for the whole volume, each inside exactly one piece. The
-  // first one is the grid point nearest to where VTK would start (within half a step).
+  // Samples of a piece of a split volume where the whole volume's ray takes them
+  // (vtkBCCGPURayCastMapper): VTK starts every ray one step (or the jitter fraction of one)
+  // after its entry into the box it draws. A piece's box is not the whole volume's, so its
+  // samples would be offset from the serial ray's and the pieces would composite with a
+  // seam. Instead, the ray's entry into the WHOLE volume's box [bccWholeMin, bccWholeMax]
+  // (dataset coordinates) is found, and the first sample is the first of the serial ray's,
+  // entry + (offset + m) steps, that lies at or after the entry into this box. For a whole
+  // volume this is VTK's own first sample.
   {
-    vec3 bccTexToData = 1.0 / vec3(ip_inverseTextureDataAdjusted[0][0],
-      ip_inverseTextureDataAdjusted[1][1], ip_inverseTextureDataAdjusted[2][2]);
-    vec4 bccEyeTex = ip_inverseTextureDataAdjusted * g_eyePosObj;
-    vec3 bccEntry = g_rayOrigin - g_rayJitter;
-    vec3 bccFromEye = (bccEntry - bccEyeTex.xyz / bccEyeTex.w) * bccTexToData;
-    vec3 bccStep = g_dirStep * bccTexToData;
-    float bccStep2 = dot(bccStep, bccStep);
-    if (bccStep2 > 0.0)
+    mat4 bccTexToData = inverse(ip_inverseTextureDataAdjusted);
+    vec3 bccEntryTex = g_rayOrigin - g_rayJitter;
+    vec3 bccEntry = (bccTexToData * vec4(bccEntryTex, 1.0)).xyz;
+    vec3 bccStep = (bccTexToData * vec4(g_dirStep, 0.0)).xyz;
+    float bccStepLength2 = dot(bccStep, bccStep);
+    if (bccStepLength2 > 0.0)
     {
-      // VTK's offset from the entry in steps (1, or the jitter value) and its fraction.
-      float bccOffset = dot(g_rayJitter * bccTexToData, bccStep) / bccStep2;
-      float bccJitter = fract(bccOffset);
-      float bccN = dot(bccFromEye, bccStep) / bccStep2;
-      // The grid point nearest to VTK's own first sample.
-      float bccStart = floor(bccN + bccOffset - bccJitter + 0.5) + bccJitter;
-      g_rayOrigin = bccEntry + (bccStart - bccN) * g_dirStep;
+      // VTK's offset from the entry, in steps (1 without jittering).
+      float bccOffset = dot((bccTexToData * vec4(g_rayJitter, 0.0)).xyz, bccStep) / bccStepLength2;
+      // Entry parameter (in steps from this entry, <= 0) of the ray into the whole box.
+      float bccWholeEntry = -1.0e30;
+      for (int a = 0; a < 3; ++a)
+      {
+        if (abs(bccStep[a]) > 0.0)
+        {
+          float t0 = (bccWholeMin[a] - bccEntry[a]) / bccStep[a];
+          float t1 = (bccWholeMax[a] - bccEntry[a]) / bccStep[a];
+          bccWholeEntry = max(bccWholeEntry, min(t0, t1));
+        }
+      }
+      float bccFirst = bccWholeEntry + bccOffset;
+      float bccStart = bccFirst + max(0.0, ceil(-bccFirst - 1.0e-4));
+      g_rayOrigin = bccEntryTex + bccStart * g_dirStep;
     }
   }

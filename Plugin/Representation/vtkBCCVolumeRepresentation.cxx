@@ -257,6 +257,7 @@ int vtkBCCVolumeRepresentation::RequestData(
     }
     auto cache = vtkSmartPointer<vtkImageData>::New();
     cache->ShallowCopy(input);
+    this->GetGPUMapper()->SetWholeExtent(this->WholeExtent);
     this->VolumeMapper->SetInputData(cache);
     this->DataSize = cache->GetActualMemorySize();
     this->Cache = cache;
@@ -270,6 +271,7 @@ int vtkBCCVolumeRepresentation::RequestData(
     }
     return 1;
   }
+  this->GetGPUMapper()->SetWholeExtent(0, -1, 0, -1, 0, -1);
   // On a BCC volume those bounds miss the half shift of the odd planes:
   // take the lattice's (the mapper's) bounds instead.
   if (vtkSmartPointer<vtkBCCImageData> bcc = vtkBCCImageData::GetBCCView(this->Cache))
