@@ -210,3 +210,81 @@ def test_projected_tetrahedra_pieces_draw_the_serial_tetrahedra():
     for pieces in (2, 3):
         total = sum(visible(update_piece(src, piece, pieces, 1)) for piece in range(pieces))
         assert total == serial
+
+
+def _rgba(data, mapper, whole_extent=None):
+    """Premultiplied RGBA (0-1) of `data` drawn alone by `mapper` on a transparent background,
+    oblique perspective camera, translucent transfer function."""
+    from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderWindow,
+                                             vtkRenderer, vtkVolume, vtkWindowToImageFilter)
+    from volume_scenes import _WINDOWS
+
+    mapper.SetInputData(data)
+    if whole_extent is not None:
+        mapper.SetWholeExtent(whole_extent)
+    prop = vtkVolumeProperty()
+    colour = vtkColorTransferFunction()
+    colour.AddRGBPoint(0.0, 0.0, 0.0, 1.0)
+    colour.AddRGBPoint(1.0, 1.0, 0.5, 0.0)
+    opacity = vtkPiecewiseFunction()
+    for x, y in ((0.0, 0.02), (0.45, 0.05), (0.6, 0.35), (0.75, 0.05), (1.0, 0.02)):
+        opacity.AddPoint(x, y)
+    prop.SetColor(colour)
+    prop.SetScalarOpacity(opacity)
+    prop.SetInterpolationTypeToLinear()
+    prop.SetScalarOpacityUnitDistance(0.1)
+    volume = vtkVolume()
+    volume.SetMapper(mapper)
+    volume.SetProperty(prop)
+    renderer = vtkRenderer()
+    renderer.AddVolume(volume)
+    renderer.SetBackground(0, 0, 0)
+    renderer.SetBackgroundAlpha(0)
+    window = vtkRenderWindow()
+    _WINDOWS.append(window)
+    window.SetOffScreenRendering(1)
+    window.SetAlphaBitPlanes(1)
+    window.SetSize(160, 160)
+    window.AddRenderer(renderer)
+    camera = renderer.GetActiveCamera()
+    camera.SetFocalPoint(0, 0, 0)
+    camera.SetPosition(3, -4, 2.5)
+    camera.SetViewUp(0, 0, 1)
+    renderer.ResetCamera(-1, 1, -1, 1, -1, 1)
+    renderer.ResetCameraClippingRange(-1, 1, -1, 1, -1, 1)
+    window.Render()
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(window)
+    grab.SetInputBufferTypeToRGBA()
+    grab.ReadFrontBufferOff()
+    grab.Update()
+    return vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars()).astype(float) / 255.0
+
+
+@pytest.mark.parametrize("mapper", ["gpu", "projected"])
+def test_pieces_composite_to_the_serial_image(mapper):
+    """The pieces of a volume split along k (2 pieces, 3 ghost levels as the ParaView
+    representation asks), each drawn alone and composited back to front with the over
+    operator (what ParaView's ordered compositing does), give the serial image: each ray
+    sample (GPU ray caster) and each tetrahedron (projected tetrahedra) is drawn by exactly
+    one piece, reconstructed from the ghost planes. Without ghosts (the seam of issue 11)
+    the same composite differs by up to 26/255."""
+    def new_mapper():
+        return (vtkbcc.vtkBCCGPURayCastMapper() if mapper == "gpu"
+                else vtkbcc.vtkBCCProjectedTetrahedraMapper())
+
+    src = analytic((24, 24, 40))
+    src.Update()
+    whole = src.GetOutput().GetExtent()
+    serial = _rgba(src.GetOutput(), new_mapper())
+    assert (serial[:, 3] > 0.05).mean() > 0.2, "the volume is not drawn"
+    composite = np.zeros_like(serial)
+    for piece in range(2):  # the camera looks down: the upper piece (1) is in front
+        image = update_piece(src, piece, 2, 3)
+        rgba = _rgba(image, new_mapper(), whole if mapper == "gpu" else None)
+        composite = rgba + (1.0 - rgba[:, 3:4]) * composite
+    difference = np.abs(composite[:, :3] - serial[:, :3]).max(axis=1) * 255.0
+    # (8-bit images: each piece's and the composite's rounding, up to 1.5/255.) The projected
+    # tetrahedra sort per piece, so a few pixels where both pieces' tetrahedra interleave
+    # in depth differ more.
+    assert (difference > 2.0).mean() <= (0.0 if mapper == "gpu" else 0.001), difference.max()
