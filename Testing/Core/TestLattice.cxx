@@ -4,6 +4,7 @@
 #include "bccCoreTest.h"
 #include "bccLattice.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -408,6 +409,86 @@ void TestBounds()
 }
 } // namespace
 
+// Pieces of a split extent (as vtkExtentTranslator makes them: neighbours share
+// a boundary index, ghost levels add planes beyond): the tetrahedra the pieces
+// own under bcc::PieceOwnership are the whole extent's, each exactly once, for
+// splits along each axis and along two at once, extents starting at negative
+// and odd indices, with one ghost level; without ghosts those across a plane
+// shared along k are missing.
+void TestPieceOwnership()
+{
+  struct Split
+  {
+    int Axis[2];
+    int Count[2];
+  };
+  const bcc::Extent wholes[] = { { { 0, 0, 0 }, { 5, 4, 12 } }, { { -3, 1, -5 }, { 4, 6, 8 } } };
+  const Split splits[] = { { { 2, 2 }, { 3, 1 } }, { { 0, 0 }, { 3, 1 } }, { { 1, 1 }, { 2, 1 } },
+    { { 2, 0 }, { 2, 3 } } };
+  for (const bcc::Extent& whole : wholes)
+  {
+    const bcc::TetrahedronEnumeration serial(whole);
+    for (const Split& split : splits)
+    {
+      for (int ghosts = 0; ghosts <= 1; ++ghosts)
+      {
+        std::vector<int> seen(static_cast<size_t>(serial.NumberOfTetrahedra()), 0);
+        const int n0 = split.Count[0], n1 = split.Axis[1] == split.Axis[0] ? 1 : split.Count[1];
+        for (int p0 = 0; p0 < n0; ++p0)
+        {
+          for (int p1 = 0; p1 < n1; ++p1)
+          {
+            bcc::Extent zero = whole, piece = whole;
+            const int axes[2] = { split.Axis[0], split.Axis[1] };
+            const int parts[2] = { p0, p1 }, counts[2] = { n0, n1 };
+            for (int s = 0; s < 2; ++s)
+            {
+              if (counts[s] == 1)
+              {
+                continue;
+              }
+              const int a = axes[s];
+              const bcc::Index cells = whole.Hi[a] - whole.Lo[a];
+              zero.Lo[a] = whole.Lo[a] + cells * parts[s] / counts[s];
+              zero.Hi[a] = whole.Lo[a] + cells * (parts[s] + 1) / counts[s];
+              piece.Lo[a] = std::max(whole.Lo[a], zero.Lo[a] - ghosts);
+              piece.Hi[a] = std::min(whole.Hi[a], zero.Hi[a] + ghosts);
+            }
+            const bcc::PieceOwnership owner = bcc::PieceOwnership::FromExtents(zero, whole);
+            const bcc::TetrahedronEnumeration local(piece);
+            for (bcc::Index id = 0; id < local.NumberOfTetrahedra(); ++id)
+            {
+              const bcc::Tetrahedron t = local.GetTetrahedron(id);
+              if (owner.Owns(t))
+              {
+                const bcc::Index serialId = serial.GetId(t);
+                CHECK(serialId >= 0);
+                if (serialId >= 0)
+                {
+                  ++seen[static_cast<size_t>(serialId)];
+                }
+              }
+            }
+          }
+        }
+        int missing = 0, duplicated = 0;
+        for (int count : seen)
+        {
+          missing += count == 0;
+          duplicated += count > 1;
+        }
+        // A tetrahedron spans two indices along i and j (the shared index suffices) but
+        // three planes along k: splits along k need the ghost level.
+        const bool splitsK = (split.Axis[0] == 2 && n0 > 1) || (split.Axis[1] == 2 && n1 > 1);
+        CHECK(duplicated == 0);
+        CHECK((missing == 0) == (ghosts == 1 || !splitsK));
+      }
+    }
+  }
+  // An unsplit volume owns everything.
+  CHECK(bcc::PieceOwnership().OwnsAll());
+}
+
 int main()
 {
   TestIndexing();
@@ -418,6 +499,7 @@ int main()
   TestOctahedraAndNeighbours();
   TestNearest();
   TestBounds();
+  TestPieceOwnership();
   std::printf("%s (%d failures)\n", Failures ? "FAILED" : "OK", Failures);
   return Failures ? EXIT_FAILURE : EXIT_SUCCESS;
 }
