@@ -683,8 +683,9 @@ private:
  *
  * The owned ranges of the pieces along an axis then tile the whole extent's
  * indices, so the owned cells of all pieces are the serial cells, each once.
- * A piece needs one ghost level on its upper sides to hold all its owned
- * tetrahedra (their vertices reach lowest + 2 along k, lowest + 1 along i, j).
+ * A piece needs one ghost level to hold all its owned tetrahedra: their
+ * vertices reach lowest + 2 along k (one plane past the owned range) and
+ * lowest + 1 along i and j (still inside it).
  * The rule is the same for the 5-tetrahedra split of Cartesian cubes (the
  * lowest index of a cube's tetrahedron is the cube's lowest corner).
  */
