@@ -455,4 +455,7 @@ void vtkBCCGPURayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "ToneShading: " << (this->ToneShading ? "On" : "Off") << "\n";
   os << indent << "LastSampleDistance: " << this->LastSampleDistance << "\n";
+  os << indent << "WholeExtent: " << this->WholeExtent[0] << " " << this->WholeExtent[1] << " "
+     << this->WholeExtent[2] << " " << this->WholeExtent[3] << " " << this->WholeExtent[4] << " "
+     << this->WholeExtent[5] << "\n";
 }
