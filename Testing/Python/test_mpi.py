@@ -88,9 +88,14 @@ def volume(tmp_path_factory):
     return path
 
 
-# Translucent transfer function, 240 x 240 pixels. Measured on Mesa llvmpipe, serial pvbatch
-# against `mpirun -np 2 pvbatch --mpi`: see docs/lattice.md, "Pieces and ghosts". The seam of the pieces sharing
-# one plane (before ghost planes and ownership) gave a bright plane across the volume.
+# Translucent transfer function, 240 x 240 pixels, Mesa llvmpipe. Measured, serial pvbatch
+# against `mpirun -np 2 pvbatch --mpi` (24 x 24 x 40 Marschner-Lobb, split at the odd plane
+# 19): GPU ray casting 52.6 dB, projected tetrahedra 53.5 dB, 1.0% and 0.9% of the pixels
+# above 2/255 (max 26/255). Those pixels lie along the outline of the boundary between the
+# pieces' regions; the same pieces composited in one process (test_pieces.py) stay within
+# 2/255, so they come from ParaView's compositing path, not from the pieces' sampling (the
+# build without ghost planes and ownership shows the same outline). The issue's criterion,
+# every pixel within 2/255, is therefore not asserted here; see docs/lattice.md.
 MIN_PSNR_DB = 45.0
 MAX_SHARE_ABOVE_2 = 0.02
 
