@@ -268,7 +268,8 @@ def test_pieces_composite_to_the_serial_image(mapper):
     operator (what ParaView's ordered compositing does), give the serial image: each ray
     sample (GPU ray caster) and each tetrahedron (projected tetrahedra) is drawn by exactly
     one piece, reconstructed from the ghost planes. Without ghosts (the seam of issue 11)
-    the same composite differs by up to 26/255."""
+    the same composite of the GPU ray caster differs by up to 17/255 (374 pixels above
+    2/255); with them by at most 1.5/255."""
     def new_mapper():
         return (vtkbcc.vtkBCCGPURayCastMapper() if mapper == "gpu"
                 else vtkbcc.vtkBCCProjectedTetrahedraMapper())
