@@ -65,6 +65,23 @@
  * reduction of the sample distance is not applied. With it off, SampleDistance
  * is used as given.
  *
+ * Pieces (distributed rendering, ParaView with MPI): an input with ghost
+ * samples (point array vtkGhostType, DUPLICATEPOINT) is a piece of a split
+ * volume. Its box and texture keep the ghost planes, so the reconstruction
+ * samples across the piece boundary exactly as in the whole volume, but only
+ * the samples inside the piece's owned region
+ * (vtkBCCVolumeMapperHelper::GetOwnedBounds: cut at the first and last owned
+ * plane where ghost planes lie beyond; half-open, so the regions of
+ * neighbouring pieces tile the serial box) are composited, and every ray
+ * samples the points of one global grid along it (its parameter from the
+ * camera in steps of the sample distance, Shaders/vtkBCCGlobalSampleGrid.glsl)
+ * instead of starting a step after its entry into the box: each sample of the
+ * serial ray is taken by exactly one piece. The ghost arrays are hidden from
+ * the superclass, which would read them as blanking. The schemes other than
+ * the quintic box spline
+ * read at most two planes beyond a sample (three ghost levels are plenty);
+ * the quintic box spline's prefilter is global and is refused on pieces.
+ *
  * Refused with an error (instead of a wrong image): partitions (SetPartitions
  * with more than one block), masks, cell scalars, a vtkMultiVolume, a
  * non-identity direction matrix, a BCC volume with fewer than 2 samples along
@@ -152,6 +169,29 @@ public:
   /** The sample distance the last frame used (world units). */
   vtkGetMacro(LastSampleDistance, double);
 
+  ///@{
+  /**
+   * The whole extent of the split volume the input is a piece of: its rays
+   * sample where the whole volume's rays would (Shaders/
+   * vtkBCCGlobalSampleGrid.glsl). Default (an empty extent): the WHOLE_EXTENT
+   * of the input's pipeline information, else the input's extent. The
+   * ParaView representation sets it.
+   */
+  vtkSetVector6Macro(WholeExtent, int);
+  vtkGetVector6Macro(WholeExtent, int);
+  ///@}
+
+  ///@{
+  /**
+   * The input; while the superclass draws a piece of a split volume, its
+   * prepared copy without the ghost arrays (VTK's ray caster would read
+   * them as blanking and skip the samples around every ghost sample and
+   * every ghost tetrahedron taken for a voxel).
+   */
+  vtkDataSet* GetInput() override;
+  vtkDataSet* GetInput(int port) override;
+  ///@}
+
 protected:
   vtkBCCGPURayCastMapper();
   ~vtkBCCGPURayCastMapper() override;
@@ -162,6 +202,11 @@ protected:
   int GradientSource = AUTOMATIC;
   bool ToneShading = false;
   double LastSampleDistance = 0.0;
+  vtkImageData* PieceWithoutGhosts = nullptr; // set while the superclass draws a piece
+  int WholeExtent[6] = { 0, -1, 0, -1, 0, -1 };
+
+  // The whole extent the rays align their samples to (see SetWholeExtent).
+  void GetPieceWholeExtent(vtkImageData* input, int whole[6]);
 
 private:
   vtkBCCGPURayCastMapper(const vtkBCCGPURayCastMapper&) = delete;
