@@ -30,6 +30,9 @@ if MODE == "write":
 
 FILE, MAPPER, OUTPUT = sys.argv[3:6]
 reader = BCCSislReader(FileName=FILE)  # noqa: F821 (defined by the plugin)
+# sisl's own geometry (spacing 2 2 1) and the array name below, not the sidecar
+# that SaveData wrote beside the file: the camera is set for that geometry.
+reader.UseSidecar = 0
 reader.ScalarArrayName = ARRAY
 view = CreateView("RenderView")
 view.ViewSize = SIZE
