@@ -10,6 +10,7 @@
 #ifndef vtkBCCFilterUtilities_h
 #define vtkBCCFilterUtilities_h
 
+#include "bccSampleGrid.h" // OutOfDomain, SampleGrid
 #include "vtkAlgorithm.h"
 #include "vtkBCCAllocation.h" // ReportingOutOfMemory, AllocateTuples
 #include "vtkDataArray.h"
@@ -27,6 +28,42 @@
 
 namespace bcc
 {
+/**
+ * The out-of-domain policy of a globally prefiltered scheme beyond its sample
+ * bounds: clamps `x` into `bounds` (xmin, xmax, ...), marking the clamped axes
+ * in `clamped`. For a point outside under the NaN or Constant policy it writes
+ * the value (NaN or the constant) and, when `gradient` is given, the gradient
+ * (NaN or zero), and returns true: the point is done. Otherwise (inside, or
+ * the Clamp policy) it returns false and the clamped `x` is to be evaluated.
+ */
+inline bool ApplyOutOfDomainPolicy(
+  double x[3], const double bounds[6], const SampleGrid& grid, bool clamped[3], double& value,
+  double* gradient)
+{
+  bool outside = false;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double lo = bounds[2 * a], hi = bounds[2 * a + 1];
+    if (x[a] < lo || x[a] > hi)
+    {
+      outside = clamped[a] = true;
+      x[a] = x[a] < lo ? lo : hi;
+    }
+  }
+  if (!outside || grid.Policy == OutOfDomain::Clamp)
+  {
+    return false;
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const bool constant = grid.Policy == OutOfDomain::Constant;
+  value = constant ? grid.Constant : nan;
+  if (gradient)
+  {
+    std::fill(gradient, gradient + 3, constant ? 0.0 : nan);
+  }
+  return true;
+}
+
 /**
  * vtkAlgorithm::UpdateProgress fires observers and must be called from the
  * thread that runs the pipeline, so the range is processed in a few

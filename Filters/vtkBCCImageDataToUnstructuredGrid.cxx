@@ -170,7 +170,7 @@ int vtkBCCImageDataToUnstructuredGrid::RequestData(
     auto* passed = vtkArrayDownCast<vtkUnsignedCharArray>(
       output->GetCellData()->GetArray(vtkDataSetAttributes::GhostArrayName()));
     unsigned char* g = ghosts->GetPointer(0);
-    vtkSMPTools::For(0, numberOfCells, [&](vtkIdType begin, vtkIdType end) {
+    vtkBCCSMPTools::For(0, numberOfCells, [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType cellId = begin; cellId < end; ++cellId)
       {
         const unsigned char previous = passed ? passed->GetValue(cellId) : 0;

@@ -6,7 +6,7 @@
 #include "bccSampleGrid.h"
 #include "vtkFloatArray.h"
 #include "vtkObjectFactory.h"
-#include "vtkBCCSMPTools.h"
+#include "vtkBCCFilterUtilities.h"
 
 #include <algorithm>
 #include <cmath>
@@ -289,24 +289,9 @@ void vtkBCCQuinticBoxSplineInterpolator::EvaluateRange(
     if (global)
     {
       // Beyond the sample bounds the out-of-domain policy decides (class doc).
-      bool outside = false;
-      for (int a = 0; a < 3; ++a)
+      if (bcc::ApplyOutOfDomainPolicy(x, internal.SampleBounds, grid, clamped, values[p],
+            gradients ? gradients + 3 * p : nullptr))
       {
-        const double lo = internal.SampleBounds[2 * a], hi = internal.SampleBounds[2 * a + 1];
-        if (x[a] < lo || x[a] > hi)
-        {
-          outside = clamped[a] = true;
-          x[a] = x[a] < lo ? lo : hi;
-        }
-      }
-      if (outside && grid.Policy != bcc::OutOfDomain::Clamp)
-      {
-        const bool constant = grid.Policy == bcc::OutOfDomain::Constant;
-        values[p] = constant ? grid.Constant : nan;
-        if (gradients)
-        {
-          std::fill(gradients + 3 * p, gradients + 3 * p + 3, constant ? 0.0 : nan);
-        }
         continue;
       }
     }

@@ -3,7 +3,7 @@
 #include "bccReconstructionTwoLattice.h"
 #include "bccSampleGrid.h"
 #include "vtkObjectFactory.h"
-#include "vtkSMPTools.h"
+#include "vtkBCCFilterUtilities.h"
 
 #include <algorithm>
 #include <cmath>
@@ -99,7 +99,7 @@ bool vtkBCCTwoLatticeBSplineInterpolator::Prepare()
     SolverMaximumIterations,
     [](bcc::Index begin, bcc::Index end, const auto& body)
     {
-      vtkSMPTools::For(static_cast<vtkIdType>(begin),
+      vtkBCCSMPTools::For(static_cast<vtkIdType>(begin),
         static_cast<vtkIdType>(end),
         [&](vtkIdType b, vtkIdType e)
         { body(static_cast<bcc::Index>(b), static_cast<bcc::Index>(e)); });
@@ -175,24 +175,9 @@ void vtkBCCTwoLatticeBSplineInterpolator::EvaluateRange(
   {
     double x[3] = { xyz[3 * p], xyz[3 * p + 1], xyz[3 * p + 2] };
     bool clamped[3] = { false, false, false };
-    bool outside = false;
-    for (int a = 0; a < 3; ++a)
+    if (bcc::ApplyOutOfDomainPolicy(x, internal.SampleBounds, grid, clamped, values[p],
+          gradients ? gradients + 3 * p : nullptr))
     {
-      const double lo = internal.SampleBounds[2 * a], hi = internal.SampleBounds[2 * a + 1];
-      if (x[a] < lo || x[a] > hi)
-      {
-        outside = clamped[a] = true;
-        x[a] = x[a] < lo ? lo : hi;
-      }
-    }
-    if (outside && grid.Policy != bcc::OutOfDomain::Clamp)
-    {
-      const bool constant = grid.Policy == bcc::OutOfDomain::Constant;
-      values[p] = constant ? grid.Constant : nan;
-      if (gradients)
-      {
-        std::fill(gradients + 3 * p, gradients + 3 * p + 3, constant ? 0.0 : nan);
-      }
       continue;
     }
     double L[3];
