@@ -239,12 +239,14 @@ int vtkBCCVolumeRepresentation::RequestData(
   auto* input = inputVector[0]->GetNumberOfInformationObjects() == 1
     ? vtkImageData::GetData(inputVector[0], 0)
     : nullptr;
-  if (input && vtkBCCVolumeMapperHelper::IsPiece(input))
+  if (input && vtkBCCVolumeMapperHelper::IsBCC(input) && vtkBCCVolumeMapperHelper::IsPiece(input))
   {
-    // A piece of a split volume: the superclass cropped its ghost cells
+    // A piece of a split BCC volume: the superclass cropped its ghost cells
     // (reading the cell ghost array as voxels); the mappers need the ghost
     // planes instead and draw only the owned region, which is also what the
-    // view orders the pieces by (the bounds below).
+    // view orders the pieces by (the bounds below). A Cartesian piece keeps
+    // the superclass's cropping (its voxels are the cells the ghost array
+    // describes), as ParaView's own volume representation does.
     if (this->MapperType == CPU_RAY_CAST || this->MapperType == TEXTURE_SLICING)
     {
       vtkErrorMacro("The " << (this->MapperType == CPU_RAY_CAST ? "CPU ray caster" : "texture slicing mapper")
