@@ -8,6 +8,9 @@ oblique camera like the BCC test's, rendered serially and with MPI.
         Examples/Python/paraview_mpi_compositing_residue.py mpi.png
     /usr/bin/python3 Examples/Python/paraview_mpi_compositing_residue.py --compare serial.png mpi.png
 
+After the output file, `--bcc-volume PLUGIN.so` shows the volume as the suite's "BCC Volume"
+(GPU Ray Casting) instead (Testing/Python/test_mpi.py compares both).
+
 Measured on the 2-core development VM (ParaView 5.11, Mesa llvmpipe under Xvfb): max
 9/255, 0.28% of the pixels above 2/255, PSNR 55.0 dB; the differing pixels outline the
 pieces' boxes, as in the BCC test.
@@ -16,10 +19,12 @@ import math
 import sys
 
 
-def render(out):
-    from paraview.simple import (ColorBy, CreateView, GetColorTransferFunction,
+def render(out, plugin=None):
+    from paraview.simple import (ColorBy, LoadPlugin, CreateView, GetColorTransferFunction,
                                  GetOpacityTransferFunction, Render, SaveScreenshot, Show, Wavelet)
 
+    if plugin:
+        LoadPlugin(plugin, remote=False, ns=globals())
     source = Wavelet()
     source.WholeExtent = [0, 47, 0, 47, 0, 39]
     view = CreateView("RenderView")
@@ -29,7 +34,7 @@ def render(out):
         view.UseColorPaletteForBackground = 0
     view.Background = [0.0, 0.0, 0.0]
     rep = Show(source, view)
-    rep.Representation = "Volume"
+    rep.Representation = "BCC Volume" if plugin else "Volume"
     ColorBy(rep, ("POINTS", "RTData"))
     lut = GetColorTransferFunction("RTData")
     lut.ApplyPreset("Cool to Warm", True)
@@ -68,10 +73,12 @@ def compare(first, second):
     psnr = math.inf if mse == 0 else 10.0 * math.log10(255.0 ** 2 / mse)
     print("max |d| %d/255, %.2f%% of pixels above 2/255, PSNR %.1f dB"
           % (difference.max(), 100.0 * (difference > 2).mean(), psnr))
+    return difference.max(), (difference > 2).mean(), psnr
 
 
 if __name__ == "__main__":
     if sys.argv[1] == "--compare":
         compare(sys.argv[2], sys.argv[3])
     else:
-        render(sys.argv[1])
+        render(sys.argv[1], sys.argv[3] if len(sys.argv) > 3 and sys.argv[2] == "--bcc-volume"
+               else None)

@@ -125,3 +125,28 @@ def test_cpu_ray_casting_is_refused_on_pieces(tmp_path, volume):
     code, output = mpirun(2, str(RENDER_SCRIPT), plugin(), "render", str(volume),
                           "CPU Ray Casting", str(tmp_path / "cpu.png"))
     assert "cannot draw a piece of a split volume" in output, output
+
+
+STOCK_SCRIPT = HERE.parents[1] / "Examples" / "Python" / "paraview_mpi_compositing_residue.py"
+
+
+def _residue(tmp_path, name, *extra):
+    serial, parallel = tmp_path / (name + "_serial.png"), tmp_path / (name + "_mpi.png")
+    code, output = run([PVBATCH, str(STOCK_SCRIPT), str(serial)] + list(extra))
+    assert code == 0 and "ERR|" not in output, output
+    code, output = mpirun(2, str(STOCK_SCRIPT), str(parallel), *extra)
+    assert code == 0 and "ERR|" not in output, output
+    a, b = read_png(serial), read_png(parallel)
+    assert (a.sum(axis=-1) > 0).mean() > 0.2, "the volume is not drawn"
+    return (np.abs(a - b).max(axis=-1) > 2).mean()
+
+
+def test_cartesian_pieces_composite_like_paraviews_volume(tmp_path):
+    """ "BCC Volume" on a Cartesian volume that ParaView splits (a Wavelet): the pieces are
+    cropped like ParaView's own "Volume" representation does, so the MPI residue stays near
+    stock ParaView's (measured here: 2.0% of the pixels above 2/255 against stock's 0.28%;
+    10.4% when Cartesian pieces kept their ghost planes and were drawn twice)."""
+    stock = _residue(tmp_path, "stock")
+    ours = _residue(tmp_path, "bcc", "--bcc-volume", plugin())
+    print("pixels above 2/255: stock Volume %.2f%%, BCC Volume %.2f%%" % (100 * stock, 100 * ours))
+    assert ours <= max(0.04, 10.0 * stock)
