@@ -19,11 +19,11 @@ import dataclasses
 import math
 import os
 import statistics
-import time
 from dataclasses import dataclass
 
 import numpy as np
 
+from . import harness
 from .harness import (BenchmarkError, Progress, display_keeper, format_ms, format_number,
                       machine_description, machine_summary, markdown_heading, markdown_table,
                       orthographic_camera, psnr, publish, pyplot, render_to_image, sample_field,
@@ -121,18 +121,11 @@ def estimate_seconds(settings):
 
 
 # ----------------------------------------------------------------------------
-# Scenes
-def _vtk():
-    import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
-    import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
-    from vtkmodules import vtkRenderingCore
-    return vtkRenderingCore
-
-
+# Scenes (harness.VolumeScene)
 def transfer_function(low, high, step):
     """Colour ramp over [low, high], opacity rising from 30% to full of the range; unit distance
     = the CC spacing, so both lattices composite the same optical depth."""
-    rc = _vtk()
+    rc = harness.rendering_modules()
     from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
 
     prop = rc.vtkVolumeProperty()
@@ -151,49 +144,6 @@ def transfer_function(low, high, step):
     prop.SetScalarOpacityUnitDistance(step)
     prop.SetInterpolationTypeToLinear()
     return prop
-
-
-class Scene:
-    """An offscreen window showing one volume through one mapper."""
-
-    def __init__(self, data, mapper, prop, size):
-        rc = _vtk()
-        self.mapper = mapper
-        mapper.SetInputData(data)
-        self.volume = rc.vtkVolume()
-        self.volume.SetMapper(mapper)
-        self.volume.SetProperty(prop)
-        self.renderer = rc.vtkRenderer()
-        self.renderer.AddVolume(self.volume)
-        self.window = rc.vtkRenderWindow()
-        self.window.SetOffScreenRendering(1)
-        self.window.SetSize(size, size)
-        self.window.AddRenderer(self.renderer)
-        self.size = size
-
-    def frame(self, camera):
-        """Seconds of one frame through ``camera`` (after the GL work has finished)."""
-        self.renderer.GetActiveCamera().DeepCopy(camera)
-        start = time.perf_counter()
-        self.window.Render()
-        self.window.WaitForCompletion()
-        return time.perf_counter() - start
-
-    def rgb(self):
-        from vtkmodules.util.numpy_support import vtk_to_numpy
-        from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
-
-        grab = vtkWindowToImageFilter()
-        grab.SetInput(self.window)
-        grab.SetInputBufferTypeToRGB()
-        grab.ReadFrontBufferOff()
-        grab.ShouldRerenderOff()
-        grab.Update()
-        pixels = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars())
-        return pixels.reshape(self.size, self.size, 3) / 255.0
-
-    def close(self):
-        self.window.Finalize()
 
 
 def cc_mapper(step):
@@ -292,7 +242,7 @@ def cc_spacing(cc):
 
 def measure_volume(key, label, cc, bcc, field, settings, progress, schemes):
     """Rows of one volume: per scheme, the frame time ratio and the PSNR."""
-    rc = _vtk()  # noqa: F841
+    rc = harness.rendering_modules()  # noqa: F841
     from .. import io as bccio  # noqa: F401
 
     h = cc_spacing(cc)
@@ -300,10 +250,11 @@ def measure_volume(key, label, cc, bcc, field, settings, progress, schemes):
     prop = transfer_function(low, high, h)
     bounds = cc.GetBounds()
     views = cameras(bounds, settings.views)
-    scenes = {CC: Scene(cc, cc_mapper(h), prop, settings.size)}
+    scenes = {CC: harness.VolumeScene(cc, cc_mapper(h), prop, settings.size)}
     step_bcc = h  # T / sqrt(2) of the equivalent lattice
     for scheme in schemes:
-        scenes[scheme] = Scene(bcc, bcc_mapper(scheme, step_bcc), prop, settings.size)
+        scenes[scheme] = harness.VolumeScene(bcc, bcc_mapper(scheme, step_bcc), prop,
+                                             settings.size)
     progress.step("%s: frames of %s" % (label, ", ".join(scenes)),
                   settings.views * (settings.repeats + 1) *
                   (COST_FRAME["cc"] + sum(COST_FRAME[s] for s in schemes)))
@@ -343,9 +294,9 @@ def measure_modes(cc, bcc, settings, progress):
         if mode == "isosurface":
             prop.SetShade(1)
             prop.GetIsoSurfaceValues().SetValue(0, low + 0.5 * (high - low))
-        scenes = {CC: Scene(cc, cc_mapper(h), prop, settings.size)}
+        scenes = {CC: harness.VolumeScene(cc, cc_mapper(h), prop, settings.size)}
         for scheme in ("sheared", "barycentric"):
-            scenes[scheme] = Scene(bcc, bcc_mapper(scheme, h), prop, settings.size)
+            scenes[scheme] = harness.VolumeScene(bcc, bcc_mapper(scheme, h), prop, settings.size)
         for scene in scenes.values():
             if mode == "mip":
                 scene.mapper.SetBlendModeToMaximumIntensity()

@@ -386,6 +386,60 @@ def display_keeper():
     return keeper
 
 
+def rendering_modules():
+    """vtkRenderingCore, with VTK's OpenGL render window and volume mappers loaded."""
+    import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
+    import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
+    from vtkmodules import vtkRenderingCore
+    return vtkRenderingCore
+
+
+class VolumeScene:
+    """An offscreen window showing one volume (``data``) through one mapper with the volume
+    property ``prop``, ``size`` x ``size`` pixels, black background: ``frame(camera)`` renders
+    one frame and returns its seconds (after the GL work has finished), ``rgb()`` the last
+    frame as floats in [0, 1], ``close()`` releases the window."""
+
+    def __init__(self, data, mapper, prop, size):
+        rc = rendering_modules()
+        self.mapper = mapper
+        mapper.SetInputData(data)
+        self.volume = rc.vtkVolume()
+        self.volume.SetMapper(mapper)
+        self.volume.SetProperty(prop)
+        self.renderer = rc.vtkRenderer()
+        self.renderer.AddVolume(self.volume)
+        self.renderer.SetBackground(0, 0, 0)
+        self.window = rc.vtkRenderWindow()
+        self.window.SetOffScreenRendering(1)
+        self.window.SetSize(size, size)
+        self.window.AddRenderer(self.renderer)
+        self.size = size
+
+    def frame(self, camera):
+        self.renderer.GetActiveCamera().DeepCopy(camera)
+        start = time.perf_counter()
+        self.window.Render()
+        self.window.WaitForCompletion()
+        return time.perf_counter() - start
+
+    def rgb(self):
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+        from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
+
+        grab = vtkWindowToImageFilter()
+        grab.SetInput(self.window)
+        grab.SetInputBufferTypeToRGB()
+        grab.ReadFrontBufferOff()
+        grab.ShouldRerenderOff()
+        grab.Update()
+        pixels = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars())
+        return pixels.reshape(self.size, self.size, 3) / 255.0
+
+    def close(self):
+        self.window.Finalize()
+
+
 def find_data_dir(files, start=None):
     """A folder holding every one of ``files``: $BCC_DATA_DIR, or the first Testing/Data found
     in the working directory or above ``start`` (default: the package; a build tree inside the

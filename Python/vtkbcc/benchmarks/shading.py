@@ -265,17 +265,10 @@ def measure_angles(settings, progress):
 
 # ----------------------------------------------------------------------------
 # Images
-def _vtk():
-    import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
-    import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
-    from vtkmodules import vtkRenderingCore
-    return vtkRenderingCore
-
-
 def surface_property(low, high, threshold, unit):
     """A shaded, surface-like transfer function over [low, high]: opacity 0 below
     low + threshold (high - low), 0.8 from 5% of the range above; bone-white colours."""
-    rc = _vtk()
+    rc = harness.rendering_modules()
     from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
 
     prop = rc.vtkVolumeProperty()
@@ -348,50 +341,6 @@ def _with_reconstruction_gradient(volume, scheme):
     return bccio.detach(gradient.GetOutputDataObject(0))
 
 
-class Scene:
-    """An offscreen window showing one volume through one mapper (OpenGL mappers and the CPU
-    ray caster's Render() alike)."""
-
-    def __init__(self, data, mapper, prop, size):
-        rc = _vtk()
-        self.mapper = mapper
-        mapper.SetInputData(data)
-        self.volume = rc.vtkVolume()
-        self.volume.SetMapper(mapper)
-        self.volume.SetProperty(prop)
-        self.renderer = rc.vtkRenderer()
-        self.renderer.AddVolume(self.volume)
-        self.renderer.SetBackground(0, 0, 0)
-        self.window = rc.vtkRenderWindow()
-        self.window.SetOffScreenRendering(1)
-        self.window.SetSize(size, size)
-        self.window.AddRenderer(self.renderer)
-        self.size = size
-
-    def frame(self, camera):
-        self.renderer.GetActiveCamera().DeepCopy(camera)
-        start = time.perf_counter()
-        self.window.Render()
-        self.window.WaitForCompletion()
-        return time.perf_counter() - start
-
-    def rgb(self):
-        from vtkmodules.util.numpy_support import vtk_to_numpy
-        from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
-
-        grab = vtkWindowToImageFilter()
-        grab.SetInput(self.window)
-        grab.SetInputBufferTypeToRGB()
-        grab.ReadFrontBufferOff()
-        grab.ShouldRerenderOff()
-        grab.Update()
-        pixels = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars())
-        return pixels.reshape(self.size, self.size, 3) / 255.0
-
-    def close(self):
-        self.window.Finalize()
-
-
 def load_volume(settings, key):
     """(label, BCC volume) of a VOLUMES key, or (label, None) with the reason when absent."""
     _, label, folder, filename, shrink = next(v for v in VOLUMES if v[0] == key)
@@ -446,8 +395,8 @@ def measure_volume(settings, key, label, bcc, progress, display):
             rows.append(_row(key, method_key, method_label, kind, default, image, reference,
                              statistics.median(times)))
         else:
-            scenes[method_key] = (Scene(data, mapper, prop, settings.size), method_label, kind,
-                                  default)
+            scene = harness.VolumeScene(data, mapper, prop, settings.size)
+            scenes[method_key] = (scene, method_label, kind, default)
     # The OpenGL mappers: an untimed first frame each, then frames alternated between them.
     times = {k: [] for k in scenes}
     for scene, *_ in scenes.values():
