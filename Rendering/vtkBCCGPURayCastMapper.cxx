@@ -30,6 +30,7 @@
 #include "vtkBCCToneShading.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -45,6 +46,38 @@ const char* const LightingTag = "//VTK::ComputeLighting::Dec";
 const char* const SampleGridTag = "//VTK::Cropping::Init";
 // Per sample, before VTK's cropping test.
 const char* const OwnedRegionTag = "//VTK::Cropping::Impl";
+
+/** vtkBCCGlobalSampleGrid.glsl split: its declarations (they go with the uniforms) and its
+ * ray setup (after VTK's, followed by `tag`). */
+std::string SampleGridDeclarations()
+{
+  const std::string source = vtkBCCGlobalSampleGrid;
+  return source.substr(0, source.find("//VTK::BCCGlobalSampleGrid::Init")) + "\n";
+}
+std::string SampleGridSetup()
+{
+  const std::string source = vtkBCCGlobalSampleGrid;
+  return source.substr(source.find("//VTK::BCCGlobalSampleGrid::Init")) + "\n" + SampleGridTag +
+    "\n";
+}
+
+/** The uniforms of the serial ray's sample grid: the whole volume's box and the owned
+ * region (dataset coordinates; +-1e30 where unbounded), whether VTK jitters the rays, and
+ * whether only the samples inside the whole box are taken (vtkBCCOwnedRegion.glsl). */
+void SetSampleGridUniforms(vtkUniforms* uniforms, const double wholeBounds[6],
+  const float ownedMin[3], const float ownedMax[3], bool jittering, bool insideOnly)
+{
+  const float wholeMin[3] = { static_cast<float>(wholeBounds[0]),
+    static_cast<float>(wholeBounds[2]), static_cast<float>(wholeBounds[4]) };
+  const float wholeMax[3] = { static_cast<float>(wholeBounds[1]),
+    static_cast<float>(wholeBounds[3]), static_cast<float>(wholeBounds[5]) };
+  uniforms->SetUniform3f("bccWholeMin", wholeMin);
+  uniforms->SetUniform3f("bccWholeMax", wholeMax);
+  uniforms->SetUniform3f("bccOwnedMinData", ownedMin);
+  uniforms->SetUniform3f("bccOwnedMaxData", ownedMax);
+  uniforms->SetUniformi("bccJittering", jittering ? 1 : 0);
+  uniforms->SetUniformi("bccInsideOnly", insideOnly ? 1 : 0);
+}
 
 }
 
@@ -212,9 +245,45 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   const vtkBCCVolumeMapperHelper::Lattice lattice = vtkBCCVolumeMapperHelper::GetLattice(input);
   if (!lattice.IsBCC)
   {
-    // Cartesian input: the superclass exactly.
-    this->Internals->Remove();
+    // Cartesian input: the superclass, and for a piece of a split volume (ParaView with
+    // MPI crops a Cartesian piece to its cells, neighbours share a plane) the serial ray's
+    // sample grid: each piece composites the half-open box [first plane, last plane) on
+    // the sides where a neighbour continues, so every sample is taken by one piece.
     this->LastSampleDistance = this->SampleDistance;
+    int whole[6];
+    if (input)
+    {
+      this->GetPieceWholeExtent(input, whole);
+    }
+    if (input && !std::equal(whole, whole + 6, input->GetExtent()))
+    {
+      const int* extent = input->GetExtent();
+      const double* origin = input->GetOrigin();
+      const double* spacing = input->GetSpacing();
+      double wholeBounds[6];
+      float ownedMin[3], ownedMax[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        wholeBounds[2 * a] = origin[a] + whole[2 * a] * spacing[a];
+        wholeBounds[2 * a + 1] = origin[a] + whole[2 * a + 1] * spacing[a];
+        ownedMin[a] = extent[2 * a] > whole[2 * a]
+          ? static_cast<float>(origin[a] + extent[2 * a] * spacing[a])
+          : -1e30f;
+        ownedMax[a] = extent[2 * a + 1] < whole[2 * a + 1]
+          ? static_cast<float>(origin[a] + extent[2 * a + 1] * spacing[a])
+          : 1e30f;
+      }
+      this->Internals->Install(shaderProperty,
+        std::string(UniformsTag) + "\n" + SampleGridDeclarations(), std::string(),
+        std::string(), SampleGridSetup(),
+        std::string(vtkBCCOwnedRegion) + "\n" + OwnedRegionTag + "\n");
+      SetSampleGridUniforms(shaderProperty->GetFragmentCustomUniforms(), wholeBounds, ownedMin,
+        ownedMax, this->GetUseJittering(), false);
+    }
+    else
+    {
+      this->Internals->Remove();
+    }
     this->Superclass::GPURender(ren, vol);
     return;
   }
@@ -337,12 +406,20 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   const int* extent = input->GetExtent();
   double boxOrigin[3], boxSpacing[3];
   float indexScale[3], indexOffset[3];
+  // The box VTK rasterises is a thousandth of the diagonal larger than the samples' box on
+  // every side, so that every pixel whose ray meets the volume gets a fragment however the
+  // box's triangles are rasterised; the shader decides from the ray which samples it has
+  // (vtkBCCOwnedRegion.glsl), the same in every piece and in the serial render.
+  const double margin = 1e-3 *
+    std::sqrt(vtkMath::Distance2BetweenPoints(
+      std::array<double, 3>{ bounds[0], bounds[2], bounds[4] }.data(),
+      std::array<double, 3>{ bounds[1], bounds[3], bounds[5] }.data()));
   for (int a = 0; a < 3; ++a)
   {
     // Position of index 0 of the copy (VTK rebased the extent to 0).
     const double first = origin[a] + extent[2 * a] * spacing[a];
-    boxOrigin[a] = bounds[2 * a];
-    boxSpacing[a] = (bounds[2 * a + 1] - bounds[2 * a]) / (dims[a] - 1);
+    boxOrigin[a] = bounds[2 * a] - margin;
+    boxSpacing[a] = (bounds[2 * a + 1] - bounds[2 * a] + 2.0 * margin) / (dims[a] - 1);
     // u = ((boxOrigin - first) + (tc n - 1/2) boxSpacing) / spacing.
     const double ratio = boxSpacing[a] / spacing[a];
     indexScale[a] = static_cast<float>(dims[a] * ratio);
@@ -350,17 +427,14 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   }
   clone->SetOrigin(boxOrigin);
   clone->SetSpacing(boxSpacing);
-  // The owned region in the ray caster's texture coordinates (the inverse of
-  // u above: tc = ((x - boxOrigin) / boxSpacing + 1/2) / n); unbounded where
-  // the piece ends with the volume.
+  // The owned region in dataset coordinates (where the shader computes the serial ray's
+  // samples); unbounded where the piece ends with the volume.
   float ownedMin[3], ownedMax[3];
   for (int a = 0; a < 3; ++a)
   {
-    const auto toTexture = [&](double x) {
-      return static_cast<float>(((x - boxOrigin[a]) / boxSpacing[a] + 0.5) / dims[a]);
-    };
-    ownedMin[a] = owned[2 * a] > bounds[2 * a] ? toTexture(owned[2 * a]) : -1e30f;
-    ownedMax[a] = owned[2 * a + 1] < bounds[2 * a + 1] ? toTexture(owned[2 * a + 1]) : 1e30f;
+    ownedMin[a] = owned[2 * a] > bounds[2 * a] ? static_cast<float>(owned[2 * a]) : -1e30f;
+    ownedMax[a] =
+      owned[2 * a + 1] < bounds[2 * a + 1] ? static_cast<float>(owned[2 * a + 1]) : 1e30f;
   }
   // The ghost planes only feed the reconstruction: no blanking (see GetInput).
   // (The copy persists while the input is unchanged: decide on the input.)
@@ -372,6 +446,7 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   // Shader library and uniforms.
   std::ostringstream code;
   code << UniformsTag << "\n"
+       << SampleGridDeclarations()
        << vtkBCCGLSLReconstruction::Library(
             effectiveScheme, property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION)
        << "vec4 bccTexture3D(sampler3D volume, vec3 tc)\n{\n  return bccReconstruct(volume, tc);\n}\n"
@@ -385,32 +460,24 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
       vtkBCCGPURayCastGradient;
   }
   // VTK's own cropping code follows the sample grid (the tag is kept).
-  const std::string sampleGrid = std::string(vtkBCCGlobalSampleGrid) + "\n" + SampleGridTag + "\n";
   this->Internals->Install(shaderProperty, code.str(), gradient,
     this->ToneShading ? std::string(LightingTag) + "\n" + vtkBCCToneShading : std::string(),
-    sampleGrid, std::string(vtkBCCOwnedRegion) + "\n" + OwnedRegionTag + "\n");
+    SampleGridSetup(), std::string(vtkBCCOwnedRegion) + "\n" + OwnedRegionTag + "\n");
   vtkUniforms* uniforms = shaderProperty->GetFragmentCustomUniforms();
   uniforms->SetUniform3f("bccIndexScale", indexScale);
   uniforms->SetUniform3f("bccIndexOffset", indexOffset);
-  // The whole volume's box (dataset coordinates), where the serial ray enters.
+  // The whole volume's box (dataset coordinates), where the serial ray enters: the
+  // samples' box grown by the planes the whole extent has beyond the piece's.
   int whole[6];
   this->GetPieceWholeExtent(input, whole);
-  bcc::Geometry geometry;
+  double wholeBounds[6];
   for (int a = 0; a < 3; ++a)
   {
-    geometry.Origin[a] = origin[a];
-    geometry.Spacing[a] = spacing[a];
+    wholeBounds[2 * a] = bounds[2 * a] - (extent[2 * a] - whole[2 * a]) * spacing[a];
+    wholeBounds[2 * a + 1] = bounds[2 * a + 1] + (whole[2 * a + 1] - extent[2 * a + 1]) * spacing[a];
   }
-  double wholeBounds[6];
-  bcc::Extent::FromInts(whole).Bounds(geometry, wholeBounds);
-  const float wholeMin[3] = { static_cast<float>(wholeBounds[0]), static_cast<float>(wholeBounds[2]),
-    static_cast<float>(wholeBounds[4]) };
-  const float wholeMax[3] = { static_cast<float>(wholeBounds[1]), static_cast<float>(wholeBounds[3]),
-    static_cast<float>(wholeBounds[5]) };
-  uniforms->SetUniform3f("bccWholeMin", wholeMin);
-  uniforms->SetUniform3f("bccWholeMax", wholeMax);
-  uniforms->SetUniform3f("bccOwnedMin", ownedMin);
-  uniforms->SetUniform3f("bccOwnedMax", ownedMax);
+  SetSampleGridUniforms(
+    uniforms, wholeBounds, ownedMin, ownedMax, this->GetUseJittering(), true);
   uniforms->SetUniformi("bccFirstParity", lattice.FirstPlaneParity);
   const float doubledSpacing[3] = { static_cast<float>(0.5 * spacing[0]),
     static_cast<float>(0.5 * spacing[1]), static_cast<float>(spacing[2]) };

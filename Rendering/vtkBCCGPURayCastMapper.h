@@ -73,11 +73,18 @@
  * (vtkBCCVolumeMapperHelper::GetOwnedBounds: cut at the first and last owned
  * plane where ghost planes lie beyond; half-open, so the regions of
  * neighbouring pieces tile the serial box) are composited, and every ray
- * samples the points of one global grid along it (its parameter from the
- * camera in steps of the sample distance, Shaders/vtkBCCGlobalSampleGrid.glsl)
- * instead of starting a step after its entry into the box: each sample of the
- * serial ray is taken by exactly one piece. The ghost arrays are hidden from
- * the superclass, which would read them as blanking. The schemes other than
+ * samples the points of the serial ray's grid (the ray from the camera's
+ * matrices and the pixel, its entry into the whole volume's box, steps of the
+ * sample distance; Shaders/vtkBCCGlobalSampleGrid.glsl) instead of starting a
+ * step after its entry into the rasterised box: which samples a ray has and
+ * which piece owns each are decided from that grid alone, so each sample of
+ * the serial ray is taken by exactly one piece (the box VTK rasterises is a
+ * thousandth of its diagonal larger than the samples' box, so every pixel
+ * whose ray meets the volume has a fragment). A Cartesian piece of a split
+ * volume (WholeExtent larger than its extent) gets the same sample grid, its
+ * owned region the half-open box [first plane, last plane); a whole Cartesian
+ * volume is drawn by the superclass unchanged. The ghost arrays are hidden
+ * from the superclass, which would read them as blanking. The schemes other than
  * the quintic box spline
  * read at most two planes beyond a sample (three ghost levels are plenty);
  * the quintic box spline's prefilter is global and is refused on pieces.

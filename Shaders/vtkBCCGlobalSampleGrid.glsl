@@ -1,35 +1,61 @@
+//VTK::BCCGlobalSampleGrid::Dec
+// The serial ray of this pixel (vtkBCCGPURayCastMapper): origin and unit direction in dataset
+// coordinates, from the camera's matrices and the pixel alone, so every piece of a split
+// volume and the serial render compute the same ray bit for bit; its parameters of entry
+// into and exit from the whole volume's box (exit < entry: the ray misses it), and the
+// offset of the first sample in steps (1, or the jitter fraction). Sample k of the serial
+// ray lies at bccRayEnter + (bccRayOffset + k) * in_sampleDistance.
+vec3 bccRayOrigin;
+vec3 bccRayDir;
+float bccRayEnter;
+float bccRayExit;
+float bccRayOffset;
+mat4 bccTexToData;
 //VTK::BCCGlobalSampleGrid::Init
-  // Samples of a piece of a split volume where the whole volume's ray takes them
-  // (vtkBCCGPURayCastMapper): VTK starts every ray one step (or the jitter fraction of one)
-  // after its entry into the box it draws. A piece's box is not the whole volume's, so its
-  // samples would be offset from the serial ray's and the pieces would composite with a
-  // seam. Instead, the ray's entry into the WHOLE volume's box [bccWholeMin, bccWholeMax]
-  // (dataset coordinates) is found, and the first sample is the first of the serial ray's,
-  // entry + (offset + m) steps, that lies at or after the entry into this box. For a whole
-  // volume this is VTK's own first sample.
+  // Samples where the whole volume's rays take them. VTK starts every ray one step (or the
+  // jitter fraction of one) after its entry into the box it draws, along the direction to
+  // the rasterised entry point. A piece's box is not the whole volume's, so its samples
+  // would be offset from the serial ray's (and tiny differences in the rasterised entry
+  // would decide differently which samples near a face or the piece boundary are taken).
+  // Instead the pixel's ray is found from the camera (same on every rank), its entry into
+  // the WHOLE volume's box [bccWholeMin, bccWholeMax] (dataset coordinates) analytically,
+  // and the first sample is the first of the serial ray's samples that lies at or after
+  // the entry into this box. The per-sample code (vtkBCCOwnedRegion.glsl) keeps every sample
+  // on that grid and decides ownership from the grid position.
   {
-    mat4 bccTexToData = inverse(ip_inverseTextureDataAdjusted);
-    vec3 bccEntryTex = g_rayOrigin - g_rayJitter;
-    vec3 bccEntry = (bccTexToData * vec4(bccEntryTex, 1.0)).xyz;
-    vec3 bccStep = (bccTexToData * vec4(g_dirStep, 0.0)).xyz;
-    float bccStepLength2 = dot(bccStep, bccStep);
-    if (bccStepLength2 > 0.0)
+    bccTexToData = inverse(ip_inverseTextureDataAdjusted);
+    mat4 bccNDCToData = in_inverseVolumeMatrix[0] * in_inverseModelViewMatrix *
+      in_inverseProjectionMatrix;
+    vec4 bccNear = bccNDCToData * WindowToNDC(gl_FragCoord.x, gl_FragCoord.y, 0.0);
+    vec4 bccFar = bccNDCToData * WindowToNDC(gl_FragCoord.x, gl_FragCoord.y, 1.0);
+    bccRayOrigin = bccNear.xyz / bccNear.w;
+    bccRayDir = normalize(bccFar.xyz / bccFar.w - bccRayOrigin);
+    bccRayEnter = -1.0e30;
+    bccRayExit = 1.0e30;
+    for (int a = 0; a < 3; ++a)
     {
-      // VTK's offset from the entry, in steps (1 without jittering).
-      float bccOffset = dot((bccTexToData * vec4(g_rayJitter, 0.0)).xyz, bccStep) / bccStepLength2;
-      // Entry parameter (in steps from this entry, <= 0) of the ray into the whole box.
-      float bccWholeEntry = -1.0e30;
-      for (int a = 0; a < 3; ++a)
+      if (bccRayDir[a] != 0.0)
       {
-        if (abs(bccStep[a]) > 0.0)
-        {
-          float t0 = (bccWholeMin[a] - bccEntry[a]) / bccStep[a];
-          float t1 = (bccWholeMax[a] - bccEntry[a]) / bccStep[a];
-          bccWholeEntry = max(bccWholeEntry, min(t0, t1));
-        }
+        float t0 = (bccWholeMin[a] - bccRayOrigin[a]) / bccRayDir[a];
+        float t1 = (bccWholeMax[a] - bccRayOrigin[a]) / bccRayDir[a];
+        bccRayEnter = max(bccRayEnter, min(t0, t1));
+        bccRayExit = min(bccRayExit, max(t0, t1));
       }
-      float bccFirst = bccWholeEntry + bccOffset;
-      float bccStart = bccFirst + max(0.0, ceil(-bccFirst - 1.0e-4));
-      g_rayOrigin = bccEntryTex + bccStart * g_dirStep;
+      else if (bccRayOrigin[a] < bccWholeMin[a] || bccRayOrigin[a] > bccWholeMax[a])
+      {
+        bccRayExit = -1.0e30;
+      }
     }
+    // VTK's offset of the first sample, in steps: the jitter fraction, else one step.
+    bccRayOffset = bccJittering != 0 ? jitterValue : 1.0;
+    // This fragment's entry into the box it draws (VTK's ray origin less its offset).
+    vec3 bccEntry = (bccTexToData * vec4(g_rayOrigin - g_rayJitter, 1.0)).xyz;
+    float bccEntryT = dot(bccEntry - bccRayOrigin, bccRayDir);
+    float bccFirst = max(0.0,
+      ceil((bccEntryT - bccRayEnter) / in_sampleDistance - bccRayOffset - 1.0e-3));
+    vec3 bccFirstPos = bccRayOrigin +
+      (bccRayEnter + (bccRayOffset + bccFirst) * in_sampleDistance) * bccRayDir;
+    g_rayOrigin = (ip_inverseTextureDataAdjusted * vec4(bccFirstPos, 1.0)).xyz;
+    g_dirStep = (ip_inverseTextureDataAdjusted * vec4(bccRayDir * in_sampleDistance, 0.0)).xyz;
+    g_lengthStep = length(g_dirStep);
   }

@@ -11,9 +11,13 @@ oblique camera like the BCC test's, rendered serially and with MPI.
 After the output file, `--bcc-volume PLUGIN.so` shows the volume as the suite's "BCC Volume"
 (GPU Ray Casting) instead (Testing/Python/test_mpi.py compares both).
 
-Measured on the 2-core development VM (ParaView 5.11, Mesa llvmpipe under Xvfb): max
-9/255, 0.28% of the pixels above 2/255, PSNR 55.0 dB; the differing pixels outline the
-pieces' boxes, as in the BCC test.
+The view's FXAA is off: with MPI, ParaView antialiases the composited image (volumes
+included) but not a serial render's volumes (docs/lattice.md, "FXAA").
+
+Measured on the 2-core development VM (ParaView 5.11, Mesa llvmpipe under Xvfb), 2 ranks:
+stock "Volume" max 7/255, 0.23% of the pixels above 2/255, PSNR 55.2 dB (each piece's rays
+start one step after its own box, so their samples are offset from the serial ray's);
+"BCC Volume" max 3/255, no pixel above 2/255 of 57600, PSNR 57.6 dB.
 """
 import math
 import sys
@@ -33,6 +37,9 @@ def render(out, plugin=None):
     if hasattr(view, "UseColorPaletteForBackground"):
         view.UseColorPaletteForBackground = 0
     view.Background = [0.0, 0.0, 0.0]
+    # As Testing/Plugin/BCCPiecesRender.py: FXAA filters the composited image of an MPI run
+    # (volumes included) but not a serial render's volumes.
+    view.UseFXAA = 0
     rep = Show(source, view)
     rep.Representation = "BCC Volume" if plugin else "Volume"
     ColorBy(rep, ("POINTS", "RTData"))

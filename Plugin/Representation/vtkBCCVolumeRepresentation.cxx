@@ -273,7 +273,9 @@ int vtkBCCVolumeRepresentation::RequestData(
     }
     return 1;
   }
-  this->GetGPUMapper()->SetWholeExtent(0, -1, 0, -1, 0, -1);
+  // The whole volume's extent also for a (cropped) Cartesian piece: the GPU ray
+  // caster's rays then sample the serial ray's grid.
+  this->GetGPUMapper()->SetWholeExtent(this->WholeExtent);
   // On a BCC volume those bounds miss the half shift of the odd planes:
   // take the lattice's (the mapper's) bounds instead.
   if (vtkSmartPointer<vtkBCCImageData> bcc = vtkBCCImageData::GetBCCView(this->Cache))

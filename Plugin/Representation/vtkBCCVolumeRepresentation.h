@@ -41,8 +41,13 @@
  * ParaView orders the pieces for compositing. The GPU ray caster draws
  * exactly that region and the projected tetrahedra the tetrahedra the piece
  * owns (bcc::PieceOwnership), both reconstructing from the ghost planes, so
- * the composited image matches the serial one without a seam. CPU ray casting
- * and texture slicing are refused on pieces with an error.
+ * the composited image matches the serial one without a seam (within the
+ * 8-bit rounding of the composite; with the view's UseFXAA on, ParaView
+ * antialiases the parallel image, volumes included, but not the serial one).
+ * A Cartesian piece keeps the superclass's cropping and the GPU ray caster
+ * samples the serial ray's grid on it (the representation passes the whole
+ * extent). CPU ray casting and texture slicing are refused on pieces with an
+ * error.
  *
  * @sa vtkBCCProjectedTetrahedraMapper vtkImageVolumeRepresentation
  */

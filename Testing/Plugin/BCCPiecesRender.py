@@ -40,6 +40,11 @@ view.OrientationAxesVisibility = 0
 if hasattr(view, "UseColorPaletteForBackground"):
     view.UseColorPaletteForBackground = 0
 view.Background = [0.0, 0.0, 0.0]
+# No FXAA: with MPI, VTK's vtkSynchronizedRenderers antialiases the composited image with
+# FXAA, volumes included, while a serial render applies FXAA before the volumes are drawn
+# (vtkOpenGLRenderer), so the two differ wherever the image has contrast (up to 26/255 here)
+# whatever the pieces do. ParaView's default for UseFXAA comes from the user's settings.
+view.UseFXAA = 0
 rep = Show(reader, view)
 rep.Representation = "BCC Volume"
 rep.Mapper = MAPPER

@@ -121,7 +121,9 @@ def test_plain_image_data_with_the_description_renders_as_bcc(bcc):
 
 
 def test_the_full_strip_of_odd_planes_is_drawn(bcc):
-    """Looking down z, the +x/+y strip that only odd planes reach is not cut off."""
+    """Looking down z, the +x strip that only odd planes reach (T/2 beyond the primary
+    lattice's last column, up to the BCC bound x = 1) is drawn, and nothing beyond the
+    samples' box is: the image's right edge lies within a pixel of x = 1."""
     prop = transfer_function(opacity=1.0)
     scene = Scene(bcc, prop, size=200)
     camera = point_camera(scene.renderer.GetActiveCamera(), direction=(0, 0, -1), scale=1.2)
@@ -129,9 +131,12 @@ def test_the_full_strip_of_odd_planes_is_drawn(bcc):
     rgb = scene.rgb()
     covered = rgb.sum(axis=2) > 0.02
     columns = np.nonzero(covered.any(axis=0))[0]
-    # pixel width 2.4/200; the strip is T/2 = 0.0227: about 2 pixels beyond x = 1
-    right_edge = -1.2 + (columns.max() + 1) * 2.4 / 200
-    assert right_edge > 1.0 + 0.5 * bcc.GetSpacing()[0] - 0.02
+    pixel = 2.4 / 200
+    right_edge = -1.2 + (columns.max() + 1) * pixel
+    primary_last = bcc.GetOrigin()[0] + (bcc.GetDimensions()[0] - 1) * bcc.GetSpacing()[0]
+    bcc_bound = bcc.GetBounds()[1]
+    assert bcc_bound == pytest.approx(primary_last + 0.5 * bcc.GetSpacing()[0])
+    assert bcc_bound - pixel < right_edge <= bcc_bound + pixel
 
 
 @pytest.mark.parametrize("mode", ["composite", "mip", "minip", "additive", "isosurface",
@@ -369,7 +374,19 @@ def test_jittering_and_picking(bcc):
     scene.mapper.SetUseJittering(1)
     jittered = scene.rgb()
     assert np.isfinite(jittered).all()
-    assert 30.0 < psnr(jittered, plain) < math.inf
+    # Jittering moves each ray's samples by a fraction of a step: the image changes a little
+    # inside the volume. On the silhouette, a ray that crosses less than a step of the box
+    # has no sample without jittering and one with a chance proportional to its crossing
+    # with it, so the two images are compared two pixels inside the silhouette.
+    covered = plain.sum(axis=2) > 0.02
+    inside = covered.copy()
+    for dy in range(-2, 3):
+        for dx in range(-2, 3):
+            inside[2:-2, 2:-2] &= covered[2 + dy:covered.shape[0] - 2 + dy,
+                                          2 + dx:covered.shape[1] - 2 + dx]
+    inside[:2] = inside[-2:] = False
+    inside[:, :2] = inside[:, -2:] = False
+    assert 30.0 < psnr(jittered[inside], plain[inside]) < math.inf
     # Hardware selection finds the volume where it is drawn and nothing beside it.
     selector = vtkHardwareSelector()
     selector.SetRenderer(scene.renderer)

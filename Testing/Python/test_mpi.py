@@ -88,25 +88,28 @@ def volume(tmp_path_factory):
     return path
 
 
-# Translucent transfer function, 240 x 240 pixels, Mesa llvmpipe. Measured, serial pvbatch
-# against `mpirun -np 2 pvbatch --mpi` (24 x 24 x 40 Marschner-Lobb, split at the odd plane
-# 19): GPU ray casting 52.6 dB, projected tetrahedra 53.5 dB, 1.0% and 0.9% of the pixels
-# above 2/255 (max 26/255). Those pixels lie along the outline of the boundary between the
-# pieces' regions; the same pieces composited in one process (test_pieces.py) stay within
-# 2/255, so they come from ParaView's compositing path, not from the pieces' sampling (the
-# build without ghost planes and ownership shows the same outline). The issue's criterion,
-# every pixel within 2/255, is therefore not asserted here; see docs/lattice.md.
-MIN_PSNR_DB = 45.0
-MAX_SHARE_ABOVE_2 = 0.02
+# Translucent transfer function, 240 x 240 pixels, Mesa llvmpipe, no FXAA (see
+# BCCPiecesRender.py). The issue's criterion: every pixel of `mpirun -np 2 pvbatch --mpi`
+# within 2/255 of the serial pvbatch image (24 x 24 x 40 Marschner-Lobb, split at the odd
+# plane 19; three ranks split at 13 and 26). What is left is the 8-bit rounding of each
+# rank's image and of IceT's composites: measured, GPU ray casting and projected tetrahedra
+# max 2/255 on 2 ranks (PSNR 58.6 / 58.7 dB), 3/255 on 3 ranks (0.03% of the pixels). With
+# FXAA on, ParaView antialiases the parallel image but not the serial one (26/255, 1.0% of
+# the pixels above 2/255). Before the GPU ray caster took its rays from the camera instead
+# of the rasterised box, four pixels on the silhouette and the piece boundary differed by
+# 5-7/255.
+MAX_PIXEL_DIFFERENCE = {2: 2, 3: 3}
+MIN_PSNR_DB = 55.0
 
 
+@pytest.mark.parametrize("ranks", [2, 3])
 @pytest.mark.parametrize("mapper", ["GPU Ray Casting", "Projected Tetrahedra"])
-def test_two_ranks_render_like_serial(tmp_path, volume, mapper):
+def test_ranks_render_like_serial(tmp_path, volume, mapper, ranks):
     serial, parallel = tmp_path / "serial.png", tmp_path / "mpi.png"
     code, output = run([PVBATCH, str(RENDER_SCRIPT), plugin(), "render", str(volume), mapper,
                         str(serial)])
     assert code == 0 and "ERR|" not in output, output
-    code, output = mpirun(2, str(RENDER_SCRIPT), plugin(), "render", str(volume), mapper,
+    code, output = mpirun(ranks, str(RENDER_SCRIPT), plugin(), "render", str(volume), mapper,
                           str(parallel))
     assert code == 0 and "ERR|" not in output and "WARN|" not in output, output
     a, b = read_png(serial), read_png(parallel)
@@ -114,11 +117,10 @@ def test_two_ranks_render_like_serial(tmp_path, volume, mapper):
     difference = np.abs(a - b).max(axis=-1)
     mse = np.mean((a - b) ** 2.0)
     psnr = math.inf if mse == 0 else 10.0 * math.log10(255.0 ** 2 / mse)
-    share = (difference > 2).mean()
-    print("%s: PSNR %.1f dB, max |d| %d/255, %.2f%% of pixels above 2/255"
-          % (mapper, psnr, difference.max(), 100 * share))
+    print("%s, %d ranks: PSNR %.1f dB, max |d| %d/255, %d pixels above 2/255"
+          % (mapper, ranks, psnr, difference.max(), (difference > 2).sum()))
+    assert difference.max() <= MAX_PIXEL_DIFFERENCE[ranks]
     assert psnr >= MIN_PSNR_DB
-    assert share <= MAX_SHARE_ABOVE_2
 
 
 def test_cpu_ray_casting_is_refused_on_pieces(tmp_path, volume):
@@ -138,15 +140,20 @@ def _residue(tmp_path, name, *extra):
     assert code == 0 and "ERR|" not in output, output
     a, b = read_png(serial), read_png(parallel)
     assert (a.sum(axis=-1) > 0).mean() > 0.2, "the volume is not drawn"
-    return (np.abs(a - b).max(axis=-1) > 2).mean()
+    difference = np.abs(a - b).max(axis=-1)
+    return difference.max(), (difference > 2).mean()
 
 
-def test_cartesian_pieces_composite_like_paraviews_volume(tmp_path):
+def test_cartesian_pieces_composite_like_serial(tmp_path):
     """ "BCC Volume" on a Cartesian volume that ParaView splits (a Wavelet): the pieces are
-    cropped like ParaView's own "Volume" representation does, so the MPI residue stays near
-    stock ParaView's (measured here: 2.0% of the pixels above 2/255 against stock's 0.28%;
-    10.4% when Cartesian pieces kept their ghost planes and were drawn twice)."""
-    stock = _residue(tmp_path, "stock")
-    ours = _residue(tmp_path, "bcc", "--bcc-volume", plugin())
-    print("pixels above 2/255: stock Volume %.2f%%, BCC Volume %.2f%%" % (100 * stock, 100 * ours))
-    assert ours <= max(0.04, 10.0 * stock)
+    cropped like ParaView's own "Volume" representation does, and the GPU ray caster samples
+    the serial ray's grid on them, so the MPI image stays within the 8-bit rounding of the
+    serial one (measured: max 3/255, no pixel above 2/255 of 57600), closer than stock
+    ParaView's "Volume" (7/255, 0.23% of the pixels above 2/255: each piece's rays start a
+    step after its own box)."""
+    stock_max, stock_share = _residue(tmp_path, "stock")
+    ours_max, ours_share = _residue(tmp_path, "bcc", "--bcc-volume", plugin())
+    print("max |d|, pixels above 2/255: stock Volume %d/255, %.2f%%; BCC Volume %d/255, %.2f%%"
+          % (stock_max, 100 * stock_share, ours_max, 100 * ours_share))
+    assert ours_max <= 3
+    assert ours_share <= 0.001
