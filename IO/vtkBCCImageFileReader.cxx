@@ -394,6 +394,8 @@ int vtkBCCImageFileReader::RequestInformation(
     outInfo->CopyEntry(sislInfo, vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
     outInfo->CopyEntry(sislInfo, vtkDataObject::SPACING());
     outInfo->CopyEntry(sislInfo, vtkDataObject::ORIGIN());
+    // Pieces: the requested extent is cut from the volume (RequestData).
+    outInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
     return 1;
   }
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), d.WholeExtent, 6);
@@ -403,6 +405,7 @@ int vtkBCCImageFileReader::RequestInformation(
   {
     vtkDataObject::SetPointDataActiveScalarInfo(outInfo, type, d.Components);
   }
+  outInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
   return 1;
 }
 
@@ -628,6 +631,33 @@ int vtkBCCImageFileReader::RequestData(
   if (vtkBCCImageData::SafeDownCast(output))
   {
     vtkBCCImageData::AddLatticeDescription(output); // restores it on a BCC output
+  }
+  // A piece (distributed work): the requested extent, ghost planes included, cut from the
+  // volume read whole (the formats behind this reader are read whole); the pipeline then
+  // marks the ghost planes (vtkBCCImageData::GenerateGhostArray on a BCC output).
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  {
+    int requested[6], have[6];
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), requested);
+    output->GetExtent(have);
+    bool inside = true;
+    bool smaller = false;
+    for (int a = 0; a < 3; ++a)
+    {
+      requested[2 * a] = std::max(requested[2 * a], have[2 * a]);
+      requested[2 * a + 1] = std::min(requested[2 * a + 1], have[2 * a + 1]);
+      inside = inside && requested[2 * a] <= requested[2 * a + 1];
+      smaller = smaller || requested[2 * a] > have[2 * a] || requested[2 * a + 1] < have[2 * a + 1];
+    }
+    if (!inside)
+    {
+      output->Initialize(); // a piece beyond the volume's planes: empty
+    }
+    else if (smaller)
+    {
+      output->Crop(requested);
+    }
   }
   this->UpdateProgress(1.0);
   return 1;

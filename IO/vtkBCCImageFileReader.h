@@ -35,6 +35,10 @@
  * otherwise. In ParaView the plugin registers it for .vti, .nrrd, .nhdr,
  * .mha, .mhd, .sisl and .bcc ("BCC Image File (checked)").
  *
+ * Pieces (distributed work): the reader produces the requested extent
+ * (CAN_PRODUCE_SUB_EXTENT), ghost planes included, cut from the volume it
+ * reads whole; VTK's pipeline then marks the ghost planes.
+ *
  * @sa vtkBCCSislReader vtkBCCRawReader bccImageFileChecks.h
  */
 #ifndef vtkBCCImageFileReader_h

@@ -81,12 +81,16 @@ def tetrahedra(image, owned_only):
 def write_volume(tmp_path, kind, dims):
     src = analytic(dims)
     src.Update()
-    name = str(tmp_path / ("volume." + ("sisl" if kind == "sisl" else "raw")))
-    writer = vtkbcc.vtkBCCSislWriter() if kind == "sisl" else vtkbcc.vtkBCCRawWriter()
+    sisl = kind in ("sisl", "checked")
+    name = str(tmp_path / ("volume." + ("sisl" if sisl else "raw")))
+    writer = vtkbcc.vtkBCCSislWriter() if sisl else vtkbcc.vtkBCCRawWriter()
     writer.SetFileName(name)
     writer.SetInputConnection(src.GetOutputPort())
     assert writer.Write() == 1
-    if kind == "sisl":
+    if kind == "checked":
+        # The "BCC Checked Image Reader" (vtkBCCImageFileReader) in front of the sisl file.
+        reader = vtkbcc.vtkBCCImageFileReader()
+    elif kind == "sisl":
         reader = vtkbcc.vtkBCCSislReader()
     else:
         reader = vtkbcc.vtkBCCRawReader()
@@ -96,7 +100,7 @@ def write_volume(tmp_path, kind, dims):
     return reader
 
 
-@pytest.mark.parametrize("kind", ["raw", "sisl"])
+@pytest.mark.parametrize("kind", ["raw", "sisl", "checked"])
 @pytest.mark.parametrize("pieces,ghosts,planes", [(2, 1, 19), (3, 2, 16), (4, 0, 19)])
 def test_readers_read_the_requested_piece(tmp_path, kind, pieces, ghosts, planes):
     dims = (7, 6, planes) if kind == "raw" else (6, 6, planes)
@@ -136,6 +140,36 @@ def test_readers_read_the_requested_piece(tmp_path, kind, pieces, ghosts, planes
         seen[zero[4]:zero[5] + 1, zero[2]:zero[3] + 1, zero[0]:zero[1] + 1] = True
     assert seen.all()
     assert odd_start, "the split must start a piece (or its zero extent) on an odd plane"
+
+
+def test_checked_reader_reads_pieces_of_a_cartesian_file(tmp_path):
+    """The checked reader cuts the requested piece (with its ghost planes) from a Cartesian
+    MetaImage file as from a BCC one, so that MPI ranks do not each draw the whole volume."""
+    from vtkmodules.vtkImagingCore import vtkRTAnalyticSource
+    from vtkmodules.vtkIOImage import vtkMetaImageWriter
+    source = vtkRTAnalyticSource()
+    source.SetWholeExtent(0, 9, 0, 7, 0, 12)
+    source.Update()
+    name = str(tmp_path / "wavelet.mha")
+    writer = vtkMetaImageWriter()
+    writer.SetFileName(name)
+    writer.SetInputConnection(source.GetOutputPort())
+    writer.Write()
+    values = vtk_to_numpy(source.GetOutput().GetPointData().GetScalars()).reshape(13, 8, 10)
+    reader = vtkbcc.vtkBCCImageFileReader()
+    reader.SetFileName(name)
+    whole = (0, 9, 0, 7, 0, 12)
+    for piece in range(3):
+        reader.UpdatePiece(piece, 3, 1)
+        image = reader.GetOutput()
+        extent = list(image.GetExtent())
+        assert extent == piece_extent(whole, piece, 3, 1)
+        i0, i1, j0, j1, k0, k1 = extent
+        got = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(
+            k1 - k0 + 1, j1 - j0 + 1, i1 - i0 + 1)
+        assert np.array_equal(got, values[k0:k1 + 1, j0:j1 + 1, i0:i1 + 1])
+        ghosts = vtk_to_numpy(image.GetPointData().GetArray(GHOST))
+        assert ghosts.any() and not ghosts.all()
 
 
 @pytest.mark.parametrize("dims", [(6, 5, 21), (14, 4, 5)])
