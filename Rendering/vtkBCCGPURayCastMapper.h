@@ -76,11 +76,12 @@
  * samples the points of the serial ray's grid (the ray from the camera's
  * matrices and the pixel, its entry into the whole volume's box, steps of the
  * sample distance; Shaders/vtkBCCGlobalSampleGrid.glsl) instead of starting a
- * step after its entry into the rasterised box: which samples a ray has and
- * which piece owns each are decided from that grid alone, so each sample of
- * the serial ray is taken by exactly one piece (the box VTK rasterises is a
- * thousandth of its diagonal larger than the samples' box, so every pixel
- * whose ray meets the volume has a fragment). A Cartesian piece of a split
+ * step after its entry into the rasterised box: which samples a ray has (those
+ * inside the whole box; one at the middle of a crossing shorter than the
+ * first sample's offset) and which piece owns each are decided from that grid
+ * alone, so each sample of the serial ray is taken by exactly one piece (the
+ * box VTK rasterises is a thousandth of its diagonal larger than the samples'
+ * box, so every pixel whose ray meets the volume has a fragment). A Cartesian piece of a split
  * volume (WholeExtent larger than its extent) gets the same sample grid, its
  * owned region the half-open box [first plane, last plane); a whole Cartesian
  * volume is drawn by the superclass unchanged. The ghost arrays are hidden

@@ -11,6 +11,13 @@ float bccRayEnter;
 float bccRayExit;
 float bccRayOffset;
 mat4 bccTexToData;
+// Index on that grid of the ray's first sample, less VTK's step counter g_currentT at it
+// (found at the first sample, after VTK's clipping may have moved the start).
+float bccIndexBase;
+bool bccIndexKnown;
+// Whether the ray crosses the whole box for less than its first sample's offset, so that no
+// sample of the grid lies inside: its one sample is then taken at the crossing's midpoint.
+bool bccGrazing;
 //VTK::BCCGlobalSampleGrid::Init
   // Samples where the whole volume's rays take them. VTK starts every ray one step (or the
   // jitter fraction of one) after its entry into the box it draws, along the direction to
@@ -58,4 +65,5 @@ mat4 bccTexToData;
     g_rayOrigin = (ip_inverseTextureDataAdjusted * vec4(bccFirstPos, 1.0)).xyz;
     g_dirStep = (ip_inverseTextureDataAdjusted * vec4(bccRayDir * in_sampleDistance, 0.0)).xyz;
     g_lengthStep = length(g_dirStep);
+    bccIndexKnown = false;
   }

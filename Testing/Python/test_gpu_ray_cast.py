@@ -374,19 +374,7 @@ def test_jittering_and_picking(bcc):
     scene.mapper.SetUseJittering(1)
     jittered = scene.rgb()
     assert np.isfinite(jittered).all()
-    # Jittering moves each ray's samples by a fraction of a step: the image changes a little
-    # inside the volume. On the silhouette, a ray that crosses less than a step of the box
-    # has no sample without jittering and one with a chance proportional to its crossing
-    # with it, so the two images are compared two pixels inside the silhouette.
-    covered = plain.sum(axis=2) > 0.02
-    inside = covered.copy()
-    for dy in range(-2, 3):
-        for dx in range(-2, 3):
-            inside[2:-2, 2:-2] &= covered[2 + dy:covered.shape[0] - 2 + dy,
-                                          2 + dx:covered.shape[1] - 2 + dx]
-    inside[:2] = inside[-2:] = False
-    inside[:, :2] = inside[:, -2:] = False
-    assert 30.0 < psnr(jittered[inside], plain[inside]) < math.inf
+    assert 30.0 < psnr(jittered, plain) < math.inf
     # Hardware selection finds the volume where it is drawn and nothing beside it.
     selector = vtkHardwareSelector()
     selector.SetRenderer(scene.renderer)
