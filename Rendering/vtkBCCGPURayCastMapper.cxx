@@ -406,14 +406,25 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   const int* extent = input->GetExtent();
   double boxOrigin[3], boxSpacing[3];
   float indexScale[3], indexOffset[3];
-  // The box VTK rasterises is a thousandth of the diagonal larger than the samples' box on
-  // every side, so that every pixel whose ray meets the volume gets a fragment however the
-  // box's triangles are rasterised; the shader decides from the ray which samples it has
-  // (vtkBCCOwnedRegion.glsl), the same in every piece and in the serial render.
+  // The whole volume's box (dataset coordinates), where the serial ray enters: the
+  // samples' box grown by the planes the whole extent has beyond the piece's.
+  int whole[6];
+  this->GetPieceWholeExtent(input, whole);
+  double wholeBounds[6];
+  for (int a = 0; a < 3; ++a)
+  {
+    wholeBounds[2 * a] = bounds[2 * a] - (extent[2 * a] - whole[2 * a]) * spacing[a];
+    wholeBounds[2 * a + 1] = bounds[2 * a + 1] + (whole[2 * a + 1] - extent[2 * a + 1]) * spacing[a];
+  }
+  // The box VTK rasterises is a thousandth of the whole volume's diagonal larger than the
+  // samples' box on every side (the same margin in every piece), so that every pixel whose
+  // ray meets the volume gets a fragment however the box's triangles are rasterised; the
+  // shader decides from the ray which samples it has (vtkBCCOwnedRegion.glsl), the same in
+  // every piece and in the serial render.
   const double margin = 1e-3 *
     std::sqrt(vtkMath::Distance2BetweenPoints(
-      std::array<double, 3>{ bounds[0], bounds[2], bounds[4] }.data(),
-      std::array<double, 3>{ bounds[1], bounds[3], bounds[5] }.data()));
+      std::array<double, 3>{ wholeBounds[0], wholeBounds[2], wholeBounds[4] }.data(),
+      std::array<double, 3>{ wholeBounds[1], wholeBounds[3], wholeBounds[5] }.data()));
   for (int a = 0; a < 3; ++a)
   {
     // Position of index 0 of the copy (VTK rebased the extent to 0).
@@ -466,16 +477,6 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   vtkUniforms* uniforms = shaderProperty->GetFragmentCustomUniforms();
   uniforms->SetUniform3f("bccIndexScale", indexScale);
   uniforms->SetUniform3f("bccIndexOffset", indexOffset);
-  // The whole volume's box (dataset coordinates), where the serial ray enters: the
-  // samples' box grown by the planes the whole extent has beyond the piece's.
-  int whole[6];
-  this->GetPieceWholeExtent(input, whole);
-  double wholeBounds[6];
-  for (int a = 0; a < 3; ++a)
-  {
-    wholeBounds[2 * a] = bounds[2 * a] - (extent[2 * a] - whole[2 * a]) * spacing[a];
-    wholeBounds[2 * a + 1] = bounds[2 * a + 1] + (whole[2 * a + 1] - extent[2 * a + 1]) * spacing[a];
-  }
   SetSampleGridUniforms(
     uniforms, wholeBounds, ownedMin, ownedMax, this->GetUseJittering(), true);
   uniforms->SetUniformi("bccFirstParity", lattice.FirstPlaneParity);
