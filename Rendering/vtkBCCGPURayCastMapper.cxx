@@ -416,12 +416,14 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     wholeBounds[2 * a] = bounds[2 * a] - (extent[2 * a] - whole[2 * a]) * spacing[a];
     wholeBounds[2 * a + 1] = bounds[2 * a + 1] + (whole[2 * a + 1] - extent[2 * a + 1]) * spacing[a];
   }
-  // The box VTK rasterises is a thousandth of the whole volume's diagonal larger than the
-  // samples' box on every side (the same margin in every piece), so that every pixel whose
-  // ray meets the volume gets a fragment however the box's triangles are rasterised; the
-  // shader decides from the ray which samples it has (vtkBCCOwnedRegion.glsl), the same in
-  // every piece and in the serial render.
-  const double margin = 1e-3 *
+  // The box VTK rasterises is 1e-4 of the whole volume's diagonal larger than the samples'
+  // box on every side (the same margin in every piece; a pixel spanning more than 1e-4 of
+  // the diagonal / 256, the rasteriser's sub-pixel precision, is covered), so that every
+  // pixel whose ray meets the volume gets a fragment however the box's triangles are
+  // rasterised; the shader decides from the ray which samples it has
+  // (vtkBCCOwnedRegion.glsl), the same in every piece and in the serial render. (A larger
+  // margin moved silhouette samples: 1e-3 cost 0.4 dB on Marschner-Lobb.)
+  const double margin = 1e-4 *
     std::sqrt(vtkMath::Distance2BetweenPoints(
       std::array<double, 3>{ wholeBounds[0], wholeBounds[2], wholeBounds[4] }.data(),
       std::array<double, 3>{ wholeBounds[1], wholeBounds[3], wholeBounds[5] }.data()));

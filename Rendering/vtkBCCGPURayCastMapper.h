@@ -80,11 +80,11 @@
  * inside the whole box; one at the middle of a crossing shorter than the
  * first sample's offset) and which piece owns each are decided from that grid
  * alone, so each sample of the serial ray is taken by exactly one piece (the
- * box VTK rasterises is a thousandth of its diagonal larger than the samples'
- * box, so every pixel whose ray meets the volume has a fragment). A Cartesian piece of a split
- * volume (WholeExtent larger than its extent) gets the same sample grid, its
- * owned region the half-open box [first plane, last plane); a whole Cartesian
- * volume is drawn by the superclass unchanged. The ghost arrays are hidden
+ * box VTK rasterises is 1e-4 of the whole diagonal larger than the samples'
+ * box, so every pixel whose ray meets the volume has a fragment). A
+ * Cartesian piece of a split volume (WholeExtent larger than its extent) gets
+ * the same sample grid, its owned region the half-open box [first plane, last
+ * plane); a whole Cartesian volume is drawn by the superclass unchanged. The ghost arrays are hidden
  * from the superclass, which would read them as blanking. The schemes other than
  * the quintic box spline
  * read at most two planes beyond a sample (three ghost levels are plenty);
