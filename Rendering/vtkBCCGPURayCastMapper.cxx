@@ -62,11 +62,18 @@ std::string SampleGridSetup()
 }
 
 /** The uniforms of the serial ray's sample grid: the whole volume's box and the owned
- * region (dataset coordinates; +-1e30 where unbounded), whether VTK jitters the rays, and
- * whether only the samples inside the whole box are taken (vtkBCCOwnedRegion.glsl). */
+ * region (dataset coordinates; +-1e30 where unbounded: no ownership test where it is
+ * unbounded on every side), whether VTK jitters the rays, and whether only the samples
+ * inside the whole box are taken (vtkBCCOwnedRegion.glsl). */
 void SetSampleGridUniforms(vtkUniforms* uniforms, const double wholeBounds[6],
   const float ownedMin[3], const float ownedMax[3], bool jittering, bool insideOnly)
 {
+  bool piece = false;
+  for (int a = 0; a < 3; ++a)
+  {
+    piece = piece || ownedMin[a] > -1e30f || ownedMax[a] < 1e30f;
+  }
+  uniforms->SetUniformi("bccPiece", piece ? 1 : 0);
   const float wholeMin[3] = { static_cast<float>(wholeBounds[0]),
     static_cast<float>(wholeBounds[2]), static_cast<float>(wholeBounds[4]) };
   const float wholeMax[3] = { static_cast<float>(wholeBounds[1]),

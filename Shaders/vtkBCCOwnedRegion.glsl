@@ -13,7 +13,8 @@
     // crosses the box for less than its first sample's offset has one sample, at the middle
     // of the crossing (where VTK takes one a step past its entry, outside the volume). On a
     // Cartesian piece (bccInsideOnly 0) VTK's own rule stays, as in the serial render the
-    // superclass draws.
+    // superclass draws. The ownership test runs for pieces only (bccPiece, a uniform: the same
+    // program, so the same rounding, draws pieces and whole volumes).
     {
       if (!bccIndexKnown)
       {
@@ -37,11 +38,17 @@
       {
         bccT = 0.5 * (bccRayEnter + bccRayExit);
       }
-      vec3 bccSample = bccRayOrigin + bccT * bccRayDir;
-      if ((bccInsideOnly != 0 && bccT > bccRayExit) ||
-        any(lessThan(bccSample, bccOwnedMinData)) ||
-        any(greaterThanEqual(bccSample, bccOwnedMaxData)))
+      if (bccInsideOnly != 0 && bccT > bccRayExit)
       {
         g_skip = true;
+      }
+      else if (bccPiece != 0)
+      {
+        vec3 bccSample = bccRayOrigin + bccT * bccRayDir;
+        if (any(lessThan(bccSample, bccOwnedMinData)) ||
+          any(greaterThanEqual(bccSample, bccOwnedMaxData)))
+        {
+          g_skip = true;
+        }
       }
     }
