@@ -1,6 +1,5 @@
 #include "vtkBCCGPURayCastMapper.h"
 
-#include "bccLattice.h"
 #include "vtkBCCGLSLReconstruction.h"
 #include "vtkBCCImageData.h"
 #include "vtkBCCInterpolatorFactory.h"
