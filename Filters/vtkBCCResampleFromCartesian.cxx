@@ -5,6 +5,7 @@
 #include "vtkBCCImageData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -556,6 +557,161 @@ int vtkBCCResampleFromCartesian::RequestData(
     return 1;
   }
   output->GetPointData()->SetScalars(values);
+  const int bccExtent[6] = { 0, dims[0] - 1, 0, dims[1] - 1, 0, dims[2] - 1 };
+  const int gridDims[3] = { static_cast<int>(inDims[0]), static_cast<int>(inDims[1]),
+    static_cast<int>(inDims[2]) };
+  double gridOrigin[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    gridOrigin[a] = inOrigin[a] + inExtent[2 * a] * inSpacing[a];
+  }
+  vtkBCCResampleFromCartesian::AddCartesianGrid(
+    output, bccExtent, origin, spacing, gridDims, gridOrigin, inSpacing);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+constexpr int CartesianGridVersion = 1;
+constexpr vtkIdType CartesianGridValues = 22;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkBCCResampleFromCartesian::GetCartesianGridArrayName()
+{
+  return "BCCCartesianGrid";
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCResampleFromCartesian::AddCartesianGrid(vtkImageData* bcc, const int bccExtent[6],
+  const double bccOrigin[3], const double bccSpacing[3], const int dims[3],
+  const double origin[3], const double spacing[3])
+{
+  if (!bcc)
+  {
+    return;
+  }
+  auto record = vtkSmartPointer<vtkDoubleArray>::New();
+  record->SetName(vtkBCCResampleFromCartesian::GetCartesianGridArrayName());
+  record->SetNumberOfTuples(CartesianGridValues);
+  double* v = record->GetPointer(0);
+  v[0] = CartesianGridVersion;
+  for (int a = 0; a < 3; ++a)
+  {
+    v[1 + a] = dims[a];
+    v[4 + a] = origin[a];
+    v[7 + a] = spacing[a];
+    v[10 + 2 * a] = bccExtent[2 * a];
+    v[11 + 2 * a] = bccExtent[2 * a + 1];
+    v[16 + a] = bccOrigin[a];
+    v[19 + a] = bccSpacing[a];
+  }
+  bcc->GetFieldData()->AddArray(record);
+}
+
+//------------------------------------------------------------------------------
+bool vtkBCCResampleFromCartesian::GetCartesianGrid(
+  vtkImageData* bcc, int dims[3], double origin[3], double spacing[3])
+{
+  if (!bcc)
+  {
+    return false;
+  }
+  std::string error;
+  const int found = vtkBCCResampleFromCartesian::GetCartesianGrid(
+    bcc, bcc->GetExtent(), bcc->GetOrigin(), bcc->GetSpacing(), dims, origin, spacing, &error);
+  if (found < 0)
+  {
+    vtkErrorWithObjectMacro(bcc, << error);
+  }
+  return found > 0;
+}
+
+//------------------------------------------------------------------------------
+int vtkBCCResampleFromCartesian::GetCartesianGrid(vtkDataObject* object, const int bccExtent[6],
+  const double bccOrigin[3], const double bccSpacing[3], int dims[3], double origin[3],
+  double spacing[3], std::string* error)
+{
+  vtkFieldData* fieldData = object ? object->GetFieldData() : nullptr;
+  vtkAbstractArray* array =
+    fieldData ? fieldData->GetAbstractArray(vtkBCCResampleFromCartesian::GetCartesianGridArrayName())
+              : nullptr;
+  if (!array)
+  {
+    return 0;
+  }
+  auto malformed = [&](const std::string& why) {
+    if (error)
+    {
+      *error = std::string("The field-data array ") +
+        vtkBCCResampleFromCartesian::GetCartesianGridArrayName() +
+        " (the Cartesian grid a BCC volume was resampled from) is malformed: " + why +
+        "; remove it or size the output explicitly.";
+    }
+    return -1;
+  };
+  auto* values = vtkDataArray::SafeDownCast(array);
+  if (!values)
+  {
+    return malformed("it is not a numeric array");
+  }
+  if (values->GetNumberOfValues() != CartesianGridValues)
+  {
+    return malformed("it has " + std::to_string(values->GetNumberOfValues()) + " values, not " +
+      std::to_string(CartesianGridValues));
+  }
+  double v[CartesianGridValues];
+  for (vtkIdType m = 0; m < CartesianGridValues; ++m)
+  {
+    v[m] = values->GetComponent(m / values->GetNumberOfComponents(),
+      static_cast<int>(m % values->GetNumberOfComponents()));
+    if (!std::isfinite(v[m]))
+    {
+      return malformed("value " + std::to_string(m) + " is not finite");
+    }
+  }
+  if (v[0] != CartesianGridVersion)
+  {
+    return malformed("its version is " + std::to_string(v[0]) + ", not " +
+      std::to_string(CartesianGridVersion));
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    if (!(v[1 + a] >= 1.0 && v[1 + a] <= VTK_INT_MAX && v[1 + a] == std::floor(v[1 + a])))
+    {
+      return malformed("the dimensions must be integers from 1 to 2^31-1");
+    }
+    if (!(v[7 + a] > 0.0) || !(v[19 + a] > 0.0))
+    {
+      return malformed("the spacings must be positive");
+    }
+    for (int b = 0; b < 2; ++b)
+    {
+      const double e = v[10 + 2 * a + b];
+      if (!(e >= VTK_INT_MIN && e <= VTK_INT_MAX && e == std::floor(e)))
+      {
+        return malformed("the BCC extent must be integers");
+      }
+    }
+  }
+  // The record applies to the volume it was made for only.
+  for (int a = 0; a < 3; ++a)
+  {
+    const double tolerance = 1e-9 * v[19 + a];
+    if (bccExtent[2 * a] != v[10 + 2 * a] || bccExtent[2 * a + 1] != v[11 + 2 * a] ||
+      !(std::abs(bccSpacing[a] - v[19 + a]) <= tolerance) ||
+      !(std::abs(bccOrigin[a] - v[16 + a]) <= tolerance))
+    {
+      return 0;
+    }
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    dims[a] = static_cast<int>(v[1 + a]);
+    origin[a] = v[4 + a];
+    spacing[a] = v[7 + a];
+  }
   return 1;
 }
 

@@ -43,6 +43,17 @@
  * the input's type (rounded to nearest and clamped to its range for integer
  * types); same name and number of components as the input scalars.
  *
+ * Memory of the Cartesian grid: the output carries, next to the lattice
+ * description, the field-data array GetCartesianGridArrayName() recording the
+ * input grid (its dimensions, the position of its first sample and its
+ * spacing) together with the BCC whole extent, origin and spacing it was
+ * made for. It travels with the field data (ParaView, .vti files);
+ * vtkBCCResampleToCartesian's default SizeMode SOURCE_GRID resamples back
+ * onto exactly that grid. GetCartesianGrid() reads it and accepts it only
+ * for a volume of the recorded BCC geometry, so a record left behind by a
+ * filter that changed the geometry (cropping, subsampling, a new spacing)
+ * no longer applies.
+ *
  * Non-finite input samples do not stop the filter: with TRILINEAR, NaN/Inf
  * reach exactly the outputs that give them a non-zero weight (those within
  * one input spacing along every axis). The cubic B-spline's cardinal function
@@ -56,6 +67,11 @@
 
 #include "vtkBCCFiltersModule.h" // For export macro
 #include "vtkBCCResampler.h"
+
+#include <string> // For GetCartesianGrid
+
+class vtkDataObject;
+class vtkImageData;
 
 class VTKBCCFILTERS_EXPORT vtkBCCResampleFromCartesian : public vtkBCCResampler
 {
@@ -80,6 +96,37 @@ public:
   void SetMethodToCubicBSpline() { this->SetMethod(CUBIC_BSPLINE); }
   ///@}
 
+  ///@{
+  /**
+   * The field-data record of the Cartesian grid a BCC volume was resampled
+   * from: a vtkDoubleArray named GetCartesianGridArrayName()
+   * ("BCCCartesianGrid") of 22 values: the record version (1), the grid's
+   * dimensions (3), the position of its first sample (3) and its spacing
+   * (3), then the whole extent (6), origin (3) and spacing (3) of the BCC
+   * volume it describes.
+   *
+   * AddCartesianGrid() records the grid on a BCC volume of the given whole
+   * extent, origin and spacing. GetCartesianGrid() returns 1 and the grid
+   * when `object` carries a valid record made for a BCC volume of exactly
+   * that geometry (origin and spacing within 1e-9 of the spacing), 0 when it
+   * carries none or one made for another geometry, and -1 with the reason in
+   * `error` when the array is malformed (wrong type or size, another
+   * version, non-integral or non-positive dimensions, non-finite values,
+   * non-positive spacing). The short form checks the record against the
+   * image's own extent, origin and spacing.
+   */
+  static const char* GetCartesianGridArrayName();
+  static void AddCartesianGrid(vtkImageData* bcc, const int bccExtent[6],
+    const double bccOrigin[3], const double bccSpacing[3], const int dims[3],
+    const double origin[3], const double spacing[3]);
+  static bool GetCartesianGrid(vtkImageData* bcc, int dims[3], double origin[3], double spacing[3]);
+#ifndef __VTK_WRAP__
+  static int GetCartesianGrid(vtkDataObject* object, const int bccExtent[6],
+    const double bccOrigin[3], const double bccSpacing[3], int dims[3], double origin[3],
+    double spacing[3], std::string* error);
+#endif
+  ///@}
+
 protected:
   vtkBCCResampleFromCartesian();
   ~vtkBCCResampleFromCartesian() override;
@@ -95,8 +142,6 @@ protected:
 private:
   vtkBCCResampleFromCartesian(const vtkBCCResampleFromCartesian&) = delete;
   void operator=(const vtkBCCResampleFromCartesian&) = delete;
-
-
 };
 
 #endif

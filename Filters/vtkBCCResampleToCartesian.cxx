@@ -5,6 +5,7 @@
 #include "vtkBCCImageData.h"
 #include "vtkBCCInterpolator.h"
 #include "vtkBCCInterpolatorFactory.h"
+#include "vtkBCCResampleFromCartesian.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
@@ -167,6 +168,7 @@ bool Resample(vtkAlgorithm* algorithm, const T* samples, int components,
 //------------------------------------------------------------------------------
 vtkBCCResampleToCartesian::vtkBCCResampleToCartesian()
 {
+  this->SizeMode = SOURCE_GRID;
   this->SpacingFactor = 0.70710678118654752;
   this->OutputDimensions[0] = 64;
   this->OutputDimensions[1] = 64;
@@ -283,6 +285,71 @@ bool vtkBCCResampleToCartesian::ResampleWithScheme(vtkBCCImageData* input,
 vtkBCCResampleToCartesian::~vtkBCCResampleToCartesian() = default;
 
 //------------------------------------------------------------------------------
+bool vtkBCCResampleToCartesian::FindSourceGrid(
+  vtkDataObject* input, const int extent[6], const double origin[3], const double spacing[3])
+{
+  this->HasSourceGrid = false;
+  if (this->SizeMode != SOURCE_GRID)
+  {
+    return true;
+  }
+  std::string error;
+  const int found = vtkBCCResampleFromCartesian::GetCartesianGrid(input, extent, origin, spacing,
+    this->SourceGridDimensions, this->SourceGridOrigin, this->SourceGridSpacing, &error);
+  if (found < 0)
+  {
+    vtkErrorMacro(<< error);
+    return false;
+  }
+  this->HasSourceGrid = found > 0;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+int vtkBCCResampleToCartesian::RequestInformation(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  this->HasSourceGrid = false;
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  if (this->SizeMode == SOURCE_GRID && inInfo &&
+    inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    // The record is field data: bring the input up to date first (the whole
+    // volume as one piece, which RequestUpdateExtent() asks for anyway).
+    int wholeExtent[6];
+    inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), wholeExtent);
+    int port = 0;
+    vtkAlgorithm* producer = this->GetInputAlgorithm(0, 0, port);
+    auto* executive = producer
+      ? vtkStreamingDemandDrivenPipeline::SafeDownCast(producer->GetExecutive())
+      : nullptr;
+    if (executive)
+    {
+      bcc::RequestInputExtent(inInfo, wholeExtent);
+      executive->Update(port);
+    }
+    double origin[3] = { 0.0, 0.0, 0.0 }, spacing[3] = { 1.0, 1.0, 1.0 };
+    if (inInfo->Has(vtkDataObject::ORIGIN()))
+    {
+      inInfo->Get(vtkDataObject::ORIGIN(), origin);
+    }
+    if (inInfo->Has(vtkDataObject::SPACING()))
+    {
+      inInfo->Get(vtkDataObject::SPACING(), spacing);
+    }
+    if (!this->FindSourceGrid(vtkDataObject::GetData(inInfo), wholeExtent, origin, spacing))
+    {
+      if (auto* output = vtkImageData::GetData(outputVector))
+      {
+        output->Initialize();
+      }
+      return 0;
+    }
+  }
+  return this->Superclass::RequestInformation(request, inputVector, outputVector);
+}
+
+//------------------------------------------------------------------------------
 bool vtkBCCResampleToCartesian::OutputIsBCC(int)
 {
   return false;
@@ -326,6 +393,16 @@ bool vtkBCCResampleToCartesian::ComputeOutputGeometry(const int inExtent[6],
       << this->OutputScalarType << ".");
     return false;
   }
+  this->UsedSourceGrid = this->SizeMode == SOURCE_GRID && this->HasSourceGrid;
+  if (this->UsedSourceGrid)
+  {
+    std::copy(this->SourceGridOrigin, this->SourceGridOrigin + 3, origin);
+    std::copy(this->SourceGridSpacing, this->SourceGridSpacing + 3, spacing);
+    const double count[3] = { static_cast<double>(this->SourceGridDimensions[0]),
+      static_cast<double>(this->SourceGridDimensions[1]),
+      static_cast<double>(this->SourceGridDimensions[2]) };
+    return this->StoreDimensions(count, dims);
+  }
   double bounds[6];
   bcc::Extent::FromInts(inExtent).Bounds(geometry, bounds);
   double count[3];
@@ -333,7 +410,7 @@ bool vtkBCCResampleToCartesian::ComputeOutputGeometry(const int inExtent[6],
   {
     const double length = bounds[2 * a + 1] - bounds[2 * a];
     origin[a] = bounds[2 * a];
-    if (this->SizeMode == SPACING_FACTOR)
+    if (this->SizeMode != DIMENSIONS)
     {
       const double f = this->SpacingFactor;
       if (!(f > 0.0) || !std::isfinite(f))
@@ -386,6 +463,11 @@ int vtkBCCResampleToCartesian::RequestData(
   }
   int inExtent[6];
   input->GetExtent(inExtent);
+  if (!this->FindSourceGrid(
+        vtkDataObject::GetData(inputVector[0]), inExtent, input->GetOrigin(), input->GetSpacing()))
+  {
+    return 0;
+  }
   int dims[3];
   double origin[3], spacing[3];
   if (!this->ComputeOutputGeometry(
@@ -473,6 +555,7 @@ void vtkBCCResampleToCartesian::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Method: " << (this->Method == NEAREST ? "Nearest" : "Barycentric") << "\n";
+  os << indent << "UsedSourceGrid: " << (this->UsedSourceGrid ? "yes" : "no") << "\n";
   const char* scheme = vtkBCCInterpolatorFactory::GetSchemeName(this->Scheme);
   os << indent << "Scheme: " << this->Scheme << " (" << (scheme ? scheme : "use Method") << ")\n";
   os << indent << "Interpolator: "

@@ -8,12 +8,24 @@
  * minimum corner, extent starting at 0).
  *
  * Sizing:
- * - SPACING_FACTOR (default): spacing h = f (sx, sy, 2 sz), and
+ * - SOURCE_GRID (default): the Cartesian grid the input was resampled from,
+ *   as vtkBCCResampleFromCartesian records it in field data
+ *   (vtkBCCResampleFromCartesian::GetCartesianGrid): exactly its dimensions,
+ *   spacing and first-sample position (the output extent starts at 0). The
+ *   record applies only to the BCC whole extent, origin and spacing it was
+ *   made for; without an applicable record this is SPACING_FACTOR. The
+ *   record is field data, which exists once the input has executed, so in
+ *   this mode RequestInformation() brings the input up to date (the whole
+ *   volume, which RequestData() needs anyway). A malformed record is an
+ *   error.
+ * - SPACING_FACTOR: spacing h = f (sx, sy, 2 sz), and
  *   n = floor(L / h) + 1 samples per axis (L = the sample bounds' length).
  *   The default f = 1/sqrt(2) gives the Cartesian grid equivalent to the BCC
  *   lattice (Theussl et al., "Optimal regular volume sampling", IEEE
  *   Visualization 2001), the inverse of vtkBCCResampleFromCartesian's
- *   default: BCC 45x45x90 (T = sqrt(2)) -> 63^3 with h = 1.
+ *   default in spacing: BCC 45x45x90 (T = sqrt(2)) -> 63^3 with h = 1 (the
+ *   BCC samples' bounds are smaller than the box of the Cartesian grid they
+ *   came from, so planes are lost; SOURCE_GRID keeps them).
  * - DIMENSIONS: OutputDimensions (default 64 64 64) samples from the minimum to the maximum of
  *   the bounds, h = L / (n - 1).
  *
@@ -23,7 +35,10 @@
  *   fields. The bounds of the samples are a box but the union of the
  *   tetrahedra is not (the lattice's boundary is jagged: even planes end sx/2
  *   before odd ones in x and y, odd planes start sx/2 later): a point outside
- *   every tetrahedron of the volume takes the value of its nearest sample.
+ *   every tetrahedron of the volume takes the value of its nearest sample
+ *   (the CLAMP policy of the schemes, see vtkBCCInterpolator). This also
+ *   decides the outermost planes of a SOURCE_GRID output, which may lie up to
+ *   one BCC spacing beyond the samples' bounds.
  * - NEAREST: the nearest sample (bcc::NearestSampleInExtent).
  *
  * Reconstruction schemes: instead of Method, any BCC scheme of the suite can
@@ -50,6 +65,7 @@
 #include "vtkSmartPointer.h" // For the interpolator
 
 class vtkBCCImageData;
+class vtkDataObject;
 class vtkBCCInterpolator;
 class vtkDataArray;
 
@@ -59,6 +75,30 @@ public:
   static vtkBCCResampleToCartesian* New();
   vtkTypeMacro(vtkBCCResampleToCartesian, vtkBCCResampler);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * SizeMode of this direction in addition to vtkBCCResampler's.
+   */
+  enum CartesianSizeModes
+  {
+    SOURCE_GRID = 2
+  };
+
+  ///@{
+  /**
+   * How the output is sized (default SOURCE_GRID): SOURCE_GRID,
+   * SPACING_FACTOR or DIMENSIONS (see the class description).
+   */
+  vtkSetClampMacroOverride(SizeMode, int, SPACING_FACTOR, SOURCE_GRID);
+  void SetSizeModeToSourceGrid() { this->SetSizeMode(SOURCE_GRID); }
+  ///@}
+
+  /**
+   * Whether the last RequestInformation()/RequestData() resampled onto the
+   * recorded Cartesian grid (SizeMode SOURCE_GRID with an applicable
+   * record).
+   */
+  vtkGetMacro(UsedSourceGrid, bool);
 
   enum Methods
   {
@@ -104,6 +144,7 @@ protected:
     const double inSpacing[3], int dims[3], double origin[3], double spacing[3]) override;
 
   bool OutputIsBCC(int port) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
@@ -114,6 +155,16 @@ private:
   vtkBCCResampleToCartesian(const vtkBCCResampleToCartesian&) = delete;
   void operator=(const vtkBCCResampleToCartesian&) = delete;
 
+  // The recorded Cartesian grid of `input` for the BCC geometry given, into
+  // SourceGrid*; false (after an error) for a malformed record.
+  bool FindSourceGrid(vtkDataObject* input, const int extent[6], const double origin[3],
+    const double spacing[3]);
+
+  bool UsedSourceGrid = false;
+  bool HasSourceGrid = false;
+  int SourceGridDimensions[3] = { 1, 1, 1 };
+  double SourceGridOrigin[3] = { 0.0, 0.0, 0.0 };
+  double SourceGridSpacing[3] = { 1.0, 1.0, 1.0 };
 
   bool ResampleWithScheme(vtkBCCImageData* input, const double origin[3],
     const double spacing[3], const int outExtent[6], vtkDataArray* values);

@@ -141,7 +141,9 @@ int vtkBCCResampler::RequestUpdateExtent(
 void vtkBCCResampler::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "SizeMode: " << (this->SizeMode == SPACING_FACTOR ? "SpacingFactor" : "Dimensions")
+  os << indent << "SizeMode: "
+     << (this->SizeMode == SPACING_FACTOR ? "SpacingFactor"
+                                          : (this->SizeMode == DIMENSIONS ? "Dimensions" : "SourceGrid"))
      << "\n";
   os << indent << "SpacingFactor: " << this->SpacingFactor << "\n";
   os << indent << "OutputDimensions: (" << this->OutputDimensions[0] << ", "
