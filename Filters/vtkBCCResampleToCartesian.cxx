@@ -71,6 +71,36 @@ bool TetrahedronInBox(
   return true;
 }
 
+// For L outside every tetrahedron of the box (the jagged boundary layer and
+// beyond the sample bounds): the tetrahedron of the box that holds L clamped
+// one doubled unit inside the box, with L's (extrapolating) barycentric
+// weights; false when there is none (boxes thinner than three units).
+bool BoundaryTetrahedron(const bcc::Extent& box, const double L[3], vtkIdType ids[4], double w[4])
+{
+  double inside[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    const double lo = static_cast<double>(box.LatticeLo(a)) + 1.0;
+    const double hi = static_cast<double>(box.LatticeHi(a)) - 1.0;
+    if (!(lo < hi))
+    {
+      return false;
+    }
+    inside[a] = std::min(std::max(L[a], lo), hi);
+  }
+  const bcc::Tetrahedron t = bcc::LocateTetrahedron(inside);
+  for (int n = 0; n < 4; ++n)
+  {
+    if (!box.Contains(t.Vertex(n)))
+    {
+      return false;
+    }
+    ids[n] = box.PointId(t.Vertex(n));
+  }
+  t.Barycentric(L, w);
+  return true;
+}
+
 // Fills rows (j, k) of the Cartesian output from the BCC samples T.
 template <typename T>
 struct ResampleRows
@@ -105,7 +135,34 @@ struct ResampleRows
         double* value = &out[i * nc];
         vtkIdType ids[4];
         double w[4];
-        if (this->Barycentric && TetrahedronInBox(this->Box, L, this->Centre, ids, w))
+        bool inside = false;
+        bool extrapolated = false;
+        if (this->Barycentric)
+        {
+          inside = TetrahedronInBox(this->Box, L, this->Centre, ids, w);
+          extrapolated = !inside && BoundaryTetrahedron(this->Box, L, ids, w);
+        }
+        if (extrapolated)
+        {
+          // Linear extrapolation from a tetrahedron inside (at most about
+          // one lattice spacing), limited to its samples' range widened by
+          // that range on both sides: exact on linear fields, bounded on
+          // noisy data.
+          for (int c = 0; c < nc; ++c)
+          {
+            double lo = VTK_DOUBLE_MAX, hi = -VTK_DOUBLE_MAX, sum = 0.0;
+            for (int n = 0; n < 4; ++n)
+            {
+              const double v = static_cast<double>(this->Samples[ids[n] * nc + c]);
+              lo = std::min(lo, v);
+              hi = std::max(hi, v);
+              sum += w[n] * v;
+            }
+            const double width = hi - lo;
+            value[c] = std::isnan(sum) ? sum : std::min(std::max(sum, lo - width), hi + width);
+          }
+        }
+        else if (inside)
         {
           std::fill(value, value + nc, 0.0);
           for (int n = 0; n < 4; ++n)

@@ -35,10 +35,14 @@
  *   fields. The bounds of the samples are a box but the union of the
  *   tetrahedra is not (the lattice's boundary is jagged: even planes end sx/2
  *   before odd ones in x and y, odd planes start sx/2 later): a point outside
- *   every tetrahedron of the volume takes the value of its nearest sample
- *   (the CLAMP policy of the schemes, see vtkBCCInterpolator). This also
- *   decides the outermost planes of a SOURCE_GRID output, which may lie up to
- *   one BCC spacing beyond the samples' bounds.
+ *   every tetrahedron of the volume (in that boundary layer or beyond the
+ *   bounds) is extrapolated linearly from the tetrahedron that holds the
+ *   point clamped one doubled lattice unit (half a sample) inside the box,
+ *   limited to that tetrahedron's sample range widened by the range on both
+ *   sides (exact on linear fields, bounded on noisy data); where the volume
+ *   is too thin for such a tetrahedron, it takes its nearest sample. This
+ *   decides the outermost planes of a SOURCE_GRID output, which may lie up
+ *   to one BCC spacing beyond the samples' bounds.
  * - NEAREST: the nearest sample (bcc::NearestSampleInExtent).
  *
  * Reconstruction schemes: instead of Method, any BCC scheme of the suite can

@@ -129,7 +129,9 @@
         Resamples the point data of a BCC volume onto a Cartesian image data
         that covers the BCC sample bounds, by nearest sample or by linear
         (barycentric) interpolation in the Delaunay tetrahedra of the lattice.
-        With the default spacing factor 1/sqrt(2), the Cartesian spacing is
+        A volume made by Resample To BCC is resampled back onto the Cartesian
+        grid it came from (Size Mode "Source Grid", the default). Otherwise,
+        with the default spacing factor 1/sqrt(2), the Cartesian spacing is
         h = (sx, sy, 2 sz) / sqrt(2), the grid of equivalent quality. The
         input must be a BCC volume.
       </Documentation>
@@ -197,14 +199,19 @@
       <IntVectorProperty name="SizeMode"
                          command="SetSizeMode"
                          number_of_elements="1"
-                         default_values="0">
+                         default_values="2">
         <EnumerationDomain name="enum">
+          <Entry value="2" text="Source Grid" />
           <Entry value="0" text="Spacing Factor" />
           <Entry value="1" text="Dimensions" />
         </EnumerationDomain>
         <Documentation>
-          How the Cartesian grid is sized: from the BCC spacing times
-          SpacingFactor, or by explicit OutputDimensions.
+          How the Cartesian grid is sized: Source Grid (the default) restores
+          exactly the Cartesian grid (dimensions, spacing, origin) a volume
+          made by Resample To BCC was resampled from (field data
+          BCCCartesianGrid), and is Spacing Factor for other volumes; Spacing
+          Factor uses the BCC spacing times SpacingFactor, Dimensions explicit
+          OutputDimensions.
         </Documentation>
       </IntVectorProperty>
 
@@ -216,13 +223,15 @@
         <Documentation>
           Ratio f of the Cartesian spacing to the BCC cube edge: the output
           spacing is h = f (sx, sy, 2 sz). The default 1/sqrt(2) gives the
-          equivalent Cartesian grid.
+          equivalent Cartesian grid (also used by Source Grid for a volume
+          that records no Cartesian grid).
         </Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator"
                                    mode="visibility"
                                    property="SizeMode"
-                                   value="0" />
+                                   value="1"
+                                   inverse="1" />
         </Hints>
       </DoubleVectorProperty>
 

@@ -271,8 +271,12 @@ def describe(data, path=None):
         result["secondary_samples"] = volume.GetNumberOfSamplesOfSubLattice(1)
         result["tetrahedra"] = volume.GetNumberOfCells()
         from .vtkBCCFilters import vtkBCCResampleToCartesian
-        dims, spacing, origin = _equivalent_extent(vtkBCCResampleToCartesian(), volume)
-        rule = "CC spacing T/sqrt(2) over the same bounds (Theussl et al. 2001)"
+        resampler = vtkBCCResampleToCartesian()
+        dims, spacing, origin = _equivalent_extent(resampler, volume)
+        if resampler.GetUsedSourceGrid():
+            rule = "the Cartesian grid it was resampled from (field data BCCCartesianGrid)"
+        else:
+            rule = "CC spacing T/sqrt(2) over the same bounds (Theussl et al. 2001)"
         lattice = "cc"
     else:
         result["voxels"] = data.GetNumberOfCells()
@@ -518,7 +522,10 @@ def build_parser():
                     "into another format. Without --to, a Cartesian input becomes BCC and a "
                     "BCC input becomes Cartesian, except that a BCC input written to a "
                     "BCC format (.sisl, .raw) is copied. --to bcc on a BCC input (or "
-                    "--to cc on a Cartesian one) is a lossless format conversion.",
+                    "--to cc on a Cartesian one) is a lossless format conversion. A BCC "
+                    "volume made from a Cartesian one records that grid (field data "
+                    "BCCCartesianGrid), and BCC -> CC without --dims/--factor restores it "
+                    "exactly (dimensions, spacing, origin).",
         epilog="Example: %s convert fuel.nhdr fuel_bcc.vti --method bspline" % PROG)
     convert.add_argument("input", metavar="IN", help="volume to read")
     convert.add_argument("output", metavar="OUT", help="file to write")
@@ -535,7 +542,8 @@ def build_parser():
                         help="output dimensions")
     sizing.add_argument("--factor", type=_positive_float, metavar="F",
                         help="spacing factor: BCC T = F h (default sqrt(2)) for CC -> BCC, "
-                             "CC h = F T (default 1/sqrt(2)) for BCC -> CC")
+                             "CC h = F T for BCC -> CC (default: the recorded Cartesian grid "
+                             "of a volume made from one, else F = 1/sqrt(2))")
     convert.add_argument("--type", choices=("float", "double", "same"),
                          help="output scalar type (default float; 'same' keeps the input's "
                               "type, rounded and clamped; a format copy keeps it always)")

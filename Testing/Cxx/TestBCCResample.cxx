@@ -356,8 +356,8 @@ void TestBarycentric()
     else
     {
       ++fallback;
-      const vtkIdType nearest = bcc->FindPoint(x);
-      badFallback += value != bcc->GetPointData()->GetScalars()->GetComponent(nearest, 0);
+      // Linear extrapolation from a tetrahedron inside: exact on a linear field.
+      badFallback += std::abs(value - field->Evaluate(x)) > 1e-11;
       // Only the jagged boundary layer lies outside every tetrahedron.
       bool nearFace = false;
       for (int a = 0; a < 3; ++a)
@@ -367,7 +367,7 @@ void TestBarycentric()
       farFallback += !nearFace;
     }
   }
-  std::printf("  barycentric: %d points in tetrahedra (exact), %d nearest-sample fallbacks\n",
+  std::printf("  barycentric: %d points in tetrahedra (exact), %d extrapolated (exact)\n",
     inside, fallback);
   BCC_CHECK(badInside == 0);
   BCC_CHECK(badFallback == 0);
