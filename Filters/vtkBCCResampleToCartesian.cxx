@@ -72,33 +72,43 @@ bool TetrahedronInBox(
 }
 
 // For L outside every tetrahedron of the box (the jagged boundary layer and
-// beyond the sample bounds): the tetrahedron of the box that holds L clamped
-// one doubled unit inside the box, with L's (extrapolating) barycentric
-// weights; false when there is none (boxes thinner than three units).
+// beyond the sample bounds): a tetrahedron of the box that holds L clamped
+// one doubled unit inside the box (two or three units where that point is
+// still outside, near edges and corners), with L's (extrapolating)
+// barycentric weights; false when there is none (boxes thinner than seven
+// units).
 bool BoundaryTetrahedron(const bcc::Extent& box, const double L[3], vtkIdType ids[4], double w[4])
 {
-  double inside[3];
-  for (int a = 0; a < 3; ++a)
+  for (int margin = 1; margin <= 3; ++margin)
   {
-    const double lo = static_cast<double>(box.LatticeLo(a)) + 1.0;
-    const double hi = static_cast<double>(box.LatticeHi(a)) - 1.0;
-    if (!(lo < hi))
+    double inside[3];
+    for (int a = 0; a < 3; ++a)
     {
-      return false;
+      const double lo = static_cast<double>(box.LatticeLo(a)) + margin;
+      const double hi = static_cast<double>(box.LatticeHi(a)) - margin;
+      if (!(lo < hi))
+      {
+        return false;
+      }
+      inside[a] = std::min(std::max(L[a], lo), hi);
     }
-    inside[a] = std::min(std::max(L[a], lo), hi);
-  }
-  const bcc::Tetrahedron t = bcc::LocateTetrahedron(inside);
-  for (int n = 0; n < 4; ++n)
-  {
-    if (!box.Contains(t.Vertex(n)))
+    const bcc::Tetrahedron t = bcc::LocateTetrahedron(inside);
+    bool contained = true;
+    for (int n = 0; n < 4 && contained; ++n)
     {
-      return false;
+      contained = box.Contains(t.Vertex(n));
     }
-    ids[n] = box.PointId(t.Vertex(n));
+    if (contained)
+    {
+      for (int n = 0; n < 4; ++n)
+      {
+        ids[n] = box.PointId(t.Vertex(n));
+      }
+      t.Barycentric(L, w);
+      return true;
+    }
   }
-  t.Barycentric(L, w);
-  return true;
+  return false;
 }
 
 // Fills rows (j, k) of the Cartesian output from the BCC samples T.
@@ -144,22 +154,16 @@ struct ResampleRows
         }
         if (extrapolated)
         {
-          // Linear extrapolation from a tetrahedron inside (at most about
-          // one lattice spacing), limited to its samples' range widened by
-          // that range on both sides: exact on linear fields, bounded on
-          // noisy data.
+          // Linear extrapolation from a tetrahedron inside (over up to
+          // about two lattice spacings): exact on linear fields.
           for (int c = 0; c < nc; ++c)
           {
-            double lo = VTK_DOUBLE_MAX, hi = -VTK_DOUBLE_MAX, sum = 0.0;
+            double sum = 0.0;
             for (int n = 0; n < 4; ++n)
             {
-              const double v = static_cast<double>(this->Samples[ids[n] * nc + c]);
-              lo = std::min(lo, v);
-              hi = std::max(hi, v);
-              sum += w[n] * v;
+              sum += w[n] * static_cast<double>(this->Samples[ids[n] * nc + c]);
             }
-            const double width = hi - lo;
-            value[c] = std::isnan(sum) ? sum : std::min(std::max(sum, lo - width), hi + width);
+            value[c] = sum;
           }
         }
         else if (inside)

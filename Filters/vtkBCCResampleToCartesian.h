@@ -37,10 +37,11 @@
  *   before odd ones in x and y, odd planes start sx/2 later): a point outside
  *   every tetrahedron of the volume (in that boundary layer or beyond the
  *   bounds) is extrapolated linearly from the tetrahedron that holds the
- *   point clamped one doubled lattice unit (half a sample) inside the box,
- *   limited to that tetrahedron's sample range widened by the range on both
- *   sides (exact on linear fields, bounded on noisy data); where the volume
- *   is too thin for such a tetrahedron, it takes its nearest sample. This
+ *   point clamped one doubled lattice unit (half a sample) inside the box
+ *   (two or three units near edges and corners): exact on linear fields,
+ *   and like any extrapolation it may leave the samples' value range there
+ *   (integer output types are clamped to theirs). Where the volume is too
+ *   thin for such a tetrahedron, the point takes its nearest sample. This
  *   decides the outermost planes of a SOURCE_GRID output, which may lie up
  *   to one BCC spacing beyond the samples' bounds.
  * - NEAREST: the nearest sample (bcc::NearestSampleInExtent).

@@ -57,3 +57,16 @@ add_test(NAME Plugin.TestBCCVolumeRepresentation
 set_tests_properties(Plugin.TestBCCVolumeRepresentation PROPERTIES
   FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:|Traceback"
   LABELS "Plugin")
+
+# A BCC .vti opened with ParaView's default and own XML reader is BCC (data
+# information, filters, "BCC Volume"); "Resample BCC To Cartesian" restores the
+# Cartesian grid a BCC volume came from. Renders: needs an X display.
+add_test(NAME Plugin.TestBCCVTIRoundTrip
+  COMMAND "${BCC_PVBATCH_EXECUTABLE}"
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestBCCVTIRoundTrip.py"
+          "$<TARGET_FILE:BCCVolume>"
+          "${CMAKE_BINARY_DIR}/Testing/Temporary")
+set_tests_properties(Plugin.TestBCCVTIRoundTrip PROPERTIES
+  FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:|Traceback|FAIL: |X Error"
+  PASS_REGULAR_EXPRESSION "all checks passed"
+  LABELS "Plugin")

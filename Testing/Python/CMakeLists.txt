@@ -12,3 +12,11 @@ foreach (suite IN ITEMS import io sidecars checked_reader corrupt_files cli cli_
   set_tests_properties(Python.${suite} PROPERTIES
     ENVIRONMENT "BCC_BUILD_DIR=${CMAKE_BINARY_DIR}" LABELS "Python")
 endforeach ()
+
+# CC -> BCC -> CC restores the Cartesian grid (issue 17, round trip).
+add_test(NAME Python.round_trip
+  COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+          "${CMAKE_CURRENT_SOURCE_DIR}/test_round_trip.py"
+  WORKING_DIRECTORY "${CMAKE_BINARY_DIR}")
+set_tests_properties(Python.round_trip PROPERTIES
+  ENVIRONMENT "BCC_BUILD_DIR=${CMAKE_BINARY_DIR}" LABELS "Python")
