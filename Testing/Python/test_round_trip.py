@@ -117,6 +117,21 @@ def round_trip_figures(original):
             "inside": psnr(a[~shell], r[~shell]), "today_shape": t.shape[::-1]}
 
 
+def test_engine_block_dimensions():
+    """The issue's case: 256x256x128 came back as 254x254x127."""
+    image = vtkImageData()
+    image.SetDimensions(256, 256, 128)
+    array = numpy_to_vtk(np.zeros(256 * 256 * 128, np.uint8), deep=True)
+    array.SetName("s")
+    image.GetPointData().SetScalars(array)
+    bcc = to_bcc(image)
+    assert bcc.GetDimensions() == (180, 180, 180)
+    _, restored = to_cc(bcc)
+    assert_same_grid(restored, image)
+    _, today = to_cc(bcc, lambda r: r.SetSizeModeToSpacingFactor())
+    assert today.GetDimensions() == (254, 254, 127)
+
+
 def test_round_trip_accuracy_smooth_field():
     figures = round_trip_figures(analytic_image())
     print("smooth field: PSNR whole grid %(whole).2f dB, outermost planes %(shell).2f dB, "
