@@ -5,6 +5,7 @@
 #include "vtkBCCImageData.h"
 #include "vtkBCCInterpolator.h"
 #include "vtkBCCInterpolatorFactory.h"
+#include "vtkBCCResampleFromCartesian.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
@@ -70,6 +71,46 @@ bool TetrahedronInBox(
   return true;
 }
 
+// For L outside every tetrahedron of the box (the jagged boundary layer and
+// beyond the sample bounds): a tetrahedron of the box that holds L clamped
+// one doubled unit inside the box (two or three units where that point is
+// still outside, near edges and corners), with L's (extrapolating)
+// barycentric weights; false when there is none (boxes thinner than seven
+// units).
+bool BoundaryTetrahedron(const bcc::Extent& box, const double L[3], vtkIdType ids[4], double w[4])
+{
+  for (int margin = 1; margin <= 3; ++margin)
+  {
+    double inside[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      const double lo = static_cast<double>(box.LatticeLo(a)) + margin;
+      const double hi = static_cast<double>(box.LatticeHi(a)) - margin;
+      if (!(lo < hi))
+      {
+        return false;
+      }
+      inside[a] = std::min(std::max(L[a], lo), hi);
+    }
+    const bcc::Tetrahedron t = bcc::LocateTetrahedron(inside);
+    bool contained = true;
+    for (int n = 0; n < 4 && contained; ++n)
+    {
+      contained = box.Contains(t.Vertex(n));
+    }
+    if (contained)
+    {
+      for (int n = 0; n < 4; ++n)
+      {
+        ids[n] = box.PointId(t.Vertex(n));
+      }
+      t.Barycentric(L, w);
+      return true;
+    }
+  }
+  return false;
+}
+
 // Fills rows (j, k) of the Cartesian output from the BCC samples T.
 template <typename T>
 struct ResampleRows
@@ -104,7 +145,28 @@ struct ResampleRows
         double* value = &out[i * nc];
         vtkIdType ids[4];
         double w[4];
-        if (this->Barycentric && TetrahedronInBox(this->Box, L, this->Centre, ids, w))
+        bool inside = false;
+        bool extrapolated = false;
+        if (this->Barycentric)
+        {
+          inside = TetrahedronInBox(this->Box, L, this->Centre, ids, w);
+          extrapolated = !inside && BoundaryTetrahedron(this->Box, L, ids, w);
+        }
+        if (extrapolated)
+        {
+          // Linear extrapolation from a tetrahedron inside (over up to
+          // about two lattice spacings): exact on linear fields.
+          for (int c = 0; c < nc; ++c)
+          {
+            double sum = 0.0;
+            for (int n = 0; n < 4; ++n)
+            {
+              sum += w[n] * static_cast<double>(this->Samples[ids[n] * nc + c]);
+            }
+            value[c] = sum;
+          }
+        }
+        else if (inside)
         {
           std::fill(value, value + nc, 0.0);
           for (int n = 0; n < 4; ++n)
@@ -167,6 +229,7 @@ bool Resample(vtkAlgorithm* algorithm, const T* samples, int components,
 //------------------------------------------------------------------------------
 vtkBCCResampleToCartesian::vtkBCCResampleToCartesian()
 {
+  this->SizeMode = SOURCE_GRID;
   this->SpacingFactor = 0.70710678118654752;
   this->OutputDimensions[0] = 64;
   this->OutputDimensions[1] = 64;
@@ -283,6 +346,71 @@ bool vtkBCCResampleToCartesian::ResampleWithScheme(vtkBCCImageData* input,
 vtkBCCResampleToCartesian::~vtkBCCResampleToCartesian() = default;
 
 //------------------------------------------------------------------------------
+bool vtkBCCResampleToCartesian::FindSourceGrid(
+  vtkDataObject* input, const int extent[6], const double origin[3], const double spacing[3])
+{
+  this->HasSourceGrid = false;
+  if (this->SizeMode != SOURCE_GRID)
+  {
+    return true;
+  }
+  std::string error;
+  const int found = vtkBCCResampleFromCartesian::GetCartesianGrid(input, extent, origin, spacing,
+    this->SourceGridDimensions, this->SourceGridOrigin, this->SourceGridSpacing, &error);
+  if (found < 0)
+  {
+    vtkErrorMacro(<< error);
+    return false;
+  }
+  this->HasSourceGrid = found > 0;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+int vtkBCCResampleToCartesian::RequestInformation(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  this->HasSourceGrid = false;
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  if (this->SizeMode == SOURCE_GRID && inInfo &&
+    inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    // The record is field data: bring the input up to date first (the whole
+    // volume as one piece, which RequestUpdateExtent() asks for anyway).
+    int wholeExtent[6];
+    inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), wholeExtent);
+    int port = 0;
+    vtkAlgorithm* producer = this->GetInputAlgorithm(0, 0, port);
+    auto* executive = producer
+      ? vtkStreamingDemandDrivenPipeline::SafeDownCast(producer->GetExecutive())
+      : nullptr;
+    if (executive)
+    {
+      bcc::RequestInputExtent(inInfo, wholeExtent);
+      executive->Update(port);
+    }
+    double origin[3] = { 0.0, 0.0, 0.0 }, spacing[3] = { 1.0, 1.0, 1.0 };
+    if (inInfo->Has(vtkDataObject::ORIGIN()))
+    {
+      inInfo->Get(vtkDataObject::ORIGIN(), origin);
+    }
+    if (inInfo->Has(vtkDataObject::SPACING()))
+    {
+      inInfo->Get(vtkDataObject::SPACING(), spacing);
+    }
+    if (!this->FindSourceGrid(vtkDataObject::GetData(inInfo), wholeExtent, origin, spacing))
+    {
+      if (auto* output = vtkImageData::GetData(outputVector))
+      {
+        output->Initialize();
+      }
+      return 0;
+    }
+  }
+  return this->Superclass::RequestInformation(request, inputVector, outputVector);
+}
+
+//------------------------------------------------------------------------------
 bool vtkBCCResampleToCartesian::OutputIsBCC(int)
 {
   return false;
@@ -326,6 +454,16 @@ bool vtkBCCResampleToCartesian::ComputeOutputGeometry(const int inExtent[6],
       << this->OutputScalarType << ".");
     return false;
   }
+  this->UsedSourceGrid = this->SizeMode == SOURCE_GRID && this->HasSourceGrid;
+  if (this->UsedSourceGrid)
+  {
+    std::copy(this->SourceGridOrigin, this->SourceGridOrigin + 3, origin);
+    std::copy(this->SourceGridSpacing, this->SourceGridSpacing + 3, spacing);
+    const double count[3] = { static_cast<double>(this->SourceGridDimensions[0]),
+      static_cast<double>(this->SourceGridDimensions[1]),
+      static_cast<double>(this->SourceGridDimensions[2]) };
+    return this->StoreDimensions(count, dims);
+  }
   double bounds[6];
   bcc::Extent::FromInts(inExtent).Bounds(geometry, bounds);
   double count[3];
@@ -333,7 +471,7 @@ bool vtkBCCResampleToCartesian::ComputeOutputGeometry(const int inExtent[6],
   {
     const double length = bounds[2 * a + 1] - bounds[2 * a];
     origin[a] = bounds[2 * a];
-    if (this->SizeMode == SPACING_FACTOR)
+    if (this->SizeMode != DIMENSIONS)
     {
       const double f = this->SpacingFactor;
       if (!(f > 0.0) || !std::isfinite(f))
@@ -386,6 +524,11 @@ int vtkBCCResampleToCartesian::RequestData(
   }
   int inExtent[6];
   input->GetExtent(inExtent);
+  if (!this->FindSourceGrid(
+        vtkDataObject::GetData(inputVector[0]), inExtent, input->GetOrigin(), input->GetSpacing()))
+  {
+    return 0;
+  }
   int dims[3];
   double origin[3], spacing[3];
   if (!this->ComputeOutputGeometry(
@@ -473,6 +616,7 @@ void vtkBCCResampleToCartesian::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Method: " << (this->Method == NEAREST ? "Nearest" : "Barycentric") << "\n";
+  os << indent << "UsedSourceGrid: " << (this->UsedSourceGrid ? "yes" : "no") << "\n";
   const char* scheme = vtkBCCInterpolatorFactory::GetSchemeName(this->Scheme);
   os << indent << "Scheme: " << this->Scheme << " (" << (scheme ? scheme : "use Method") << ")\n";
   os << indent << "Interpolator: "
