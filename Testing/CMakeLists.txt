@@ -30,6 +30,9 @@ add_test(NAME Core.CellProjection COMMAND bccTestCellProjection)
 add_executable(bccTestFanEmitter Core/TestFanEmitter.cxx)
 target_link_libraries(bccTestFanEmitter PRIVATE BCC::Core)
 add_test(NAME Core.FanEmitter COMMAND bccTestFanEmitter)
+add_executable(bccTestMarchingTetrahedra Core/TestMarchingTetrahedra.cxx)
+target_link_libraries(bccTestMarchingTetrahedra PRIVATE BCC::Core)
+add_test(NAME Core.MarchingTetrahedra COMMAND bccTestMarchingTetrahedra)
 # The image-file pre-checks on Testing/Data/corrupt; zlib (a test-only
 # dependency) decompresses the compressed payloads the core asks about.
 find_package(ZLIB REQUIRED)
