@@ -616,12 +616,6 @@ public:
   }
   const Extent& GetExtent() const { return this->Box; }
   Index NumberOfTetrahedra() const { return this->Offset[12]; }
-  /** Tetrahedra of a type form a grid of primary-edge starts: P[axis] =
-   * FirstStart(type, axis) + 2 m for m in [0, CountAlong(type, axis)). */
-  Index FirstStart(int type, int axis) const { return this->First[type][axis]; }
-  Index CountAlong(int type, int axis) const { return this->Count[type][axis]; }
-  /** Id of the first tetrahedron of a type. */
-  Index FirstIdOfType(int type) const { return this->Offset[type]; }
   Index NumberOfTetrahedraOfType(int type) const
   {
     return this->Offset[type + 1] - this->Offset[type];

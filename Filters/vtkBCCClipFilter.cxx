@@ -1,6 +1,7 @@
 #include "vtkBCCClipFilter.h"
 
 #include "bccLattice.h"
+#include "bccMarchingTetrahedra.h"
 #include "vtkBCCFilterUtilities.h"
 #include "vtkBCCImageData.h"
 #include "vtkBCCSMPTools.h"
@@ -25,6 +26,7 @@
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <bitset>
 #include <cmath>
@@ -40,57 +42,8 @@ vtkCxxSetObjectMacro(vtkBCCClipFilter, ClipFunction, vtkImplicitFunction);
 namespace
 {
 using bcc::Index;
-using bcc::Lattice3;
 
 constexpr int ProgressBlocks = 20;
-// Lattice edges per sample, each numbered from its lower end (see EdgeOf).
-constexpr int EdgesPerSample = 7;
-
-/**
- * The edge (a, b) of the Delaunay mesh as its lower end and a local number:
- * 0..2 for the sub-lattice edge lower + 2 e_axis, 3..6 for the nearest-
- * neighbour edge lower + (dx, dy, +1), 3 + (dx > 0) + 2 (dy > 0).
- */
-int EdgeOf(const Lattice3& a, const Lattice3& b, Lattice3& lower)
-{
-  Index d[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-  const bool flip = d[2] < 0 || (d[2] == 0 && d[0] + d[1] < 0);
-  lower = flip ? b : a;
-  if (flip)
-  {
-    for (Index& v : d)
-    {
-      v = -v;
-    }
-  }
-  if (d[2] == 0)
-  {
-    return d[0] != 0 ? 0 : 1;
-  }
-  if (d[2] == 2)
-  {
-    return 2;
-  }
-  return 3 + (d[0] > 0 ? 1 : 0) + 2 * (d[1] > 0 ? 1 : 0);
-}
-
-/** The other end of edge `local` from its lower end. */
-Lattice3 EdgeUpperEnd(const Lattice3& lower, int local)
-{
-  Lattice3 u = lower;
-  if (local < 3)
-  {
-    u[local] += 2;
-  }
-  else
-  {
-    u[0] += (local - 3) & 1 ? 1 : -1;
-    u[1] += (local - 3) & 2 ? 1 : -1;
-    u[2] += 1;
-  }
-  return u;
-}
-
 /**
  * A range of storage index i per row (j, k) of the extent, the rows' ranges
  * concatenated into slots: row r = (k - k0) ny + (j - j0).
@@ -249,6 +202,10 @@ double Orientation(const double* a, const double* b, const double* c, const doub
 constexpr int PrismRotation[6][6] = { { 0, 1, 2, 3, 4, 5 }, { 1, 2, 0, 4, 5, 3 },
   { 2, 0, 1, 5, 3, 4 }, { 3, 5, 4, 0, 2, 1 }, { 4, 3, 5, 1, 0, 2 }, { 5, 4, 3, 2, 1, 0 } };
 
+/** The local edge (vtkTetra order, bcc::TetrahedronEdgeVertices) of two vertices. */
+constexpr int LocalEdge[4][4] = { { -1, 0, 2, 3 }, { 0, -1, 1, 4 }, { 2, 1, -1, 5 },
+  { 3, 4, 5, -1 } };
+
 /** The clip of the implicit tetrahedra: per-sample values and the cases. */
 struct Clipper
 {
@@ -260,16 +217,11 @@ struct Clipper
   RowRanges PointRows, EdgeRows;
   std::vector<double> S; // signed clip value per point slot (inside: >= 0)
   RankedFlags UsedPoints, CutEdges;
-
-  // Rows of tetrahedra: (type, PY, PZ), with the range of m (PX = first + 2m).
-  std::vector<Index> TetRowBase; // per type, first row
-  std::vector<Index> TetFirst, TetLast; // per row: inclusive m range
-  std::vector<Index> CellOffset; // per row: first output cell
-  // Plane: s at P of each row's m = 0 and its slope along m, and the reach R.
+  std::vector<Index> CellOffset; // per row of anchors: first output cell
+  // Plane: unit normal, origin, side (+1, or -1 inside out) and the longest
+  // tetrahedron edge R (the spread of the plane's values over a tetrahedron).
   bool Plane = false;
   double Normal[3] = { 0, 0, 1 }, Origin[3] = { 0, 0, 0 }, Sign = 1.0, Reach = 0.0;
-
-  Index NumberOfTetRows() const { return this->TetRowBase[12]; }
 
   double PlaneValue(const double x[3]) const
   {
@@ -278,78 +230,28 @@ struct Clipper
         this->Normal[2] * (x[2] - this->Origin[2]));
   }
 
-  void SetUpTetRows()
-  {
-    this->TetRowBase.assign(13, 0);
-    for (int type = 0; type < 12; ++type)
-    {
-      this->TetRowBase[type + 1] = this->TetRowBase[type] +
-        this->Enumeration.CountAlong(type, 1) * this->Enumeration.CountAlong(type, 2);
-    }
-    const Index rows = this->NumberOfTetRows();
-    this->TetFirst.assign(rows, 0);
-    this->TetLast.assign(rows, -1);
-    this->CellOffset.assign(rows + 1, 0);
-  }
-
-  /** Type and primary-edge start (at m = 0) of a tetrahedron row. */
-  int TetRow(Index row, Lattice3& P) const
-  {
-    int type = 0;
-    while (type < 11 && row >= this->TetRowBase[type + 1])
-    {
-      ++type;
-    }
-    const Index local = row - this->TetRowBase[type];
-    const Index cy = this->Enumeration.CountAlong(type, 1);
-    P[0] = this->Enumeration.FirstStart(type, 0);
-    P[1] = this->Enumeration.FirstStart(type, 1) + 2 * (local % cy);
-    P[2] = this->Enumeration.FirstStart(type, 2) + 2 * (local / cy);
-    return type;
-  }
-
-  /** The m range of a tetrahedron row that may be kept or cut. */
-  void RestrictTetRow(Index row)
-  {
-    Lattice3 P;
-    const int type = this->TetRow(row, P);
-    const Index count = this->Enumeration.CountAlong(type, 0);
-    if (!this->Plane)
-    {
-      this->TetFirst[row] = 0;
-      this->TetLast[row] = count - 1;
-      return;
-    }
-    double x[3];
-    this->Geometry.LatticeToPosition(P, x);
-    const double slope = this->Sign * this->Normal[0] * this->Geometry.Spacing[0];
-    LinearRange(this->PlaneValue(x), slope, -2.0 * this->Reach,
-      std::numeric_limits<double>::infinity(), 0, count - 1, this->TetFirst[row],
-      this->TetLast[row]);
-  }
-
   /**
-   * Clips one tetrahedron. Count pass (Write false): marks its used points
-   * and cut edges, returns the number of output tetrahedra. Write pass:
-   * also writes their point ids (positively oriented) at `cell` and the
-   * source tetrahedron at `source`.
+   * Clips the tetrahedron of `stencil` anchored at (i, j, k). Count pass
+   * (Write false): marks its used points and cut edges and returns the
+   * number of output tetrahedra. Write pass: writes their point ids,
+   * positively oriented, at `cell`.
    */
   template <bool Write, typename T>
-  int Clip(const bcc::Tetrahedron& t, T* cell)
+  int Clip(const bcc::TetrahedronStencil& stencil, Index i, Index j, Index k, T* cell)
   {
-    if (!this->OwnsAll && !this->Ownership.Owns(t))
+    if (!this->OwnsAll && !this->Ownership.Owns(stencil.At(i, j, k)))
     {
       return 0;
     }
-    Lattice3 V[4];
-    Index slot[4];
+    Index ijk[4][3], slot[4];
     double s[4];
     int inside = 0, zero = 0;
     for (int n = 0; n < 4; ++n)
     {
-      V[n] = t.Vertex(n);
-      const auto ijk = bcc::LatticeToIndex(V[n]);
-      slot[n] = this->PointRows.Slot(ijk[0], ijk[1], ijk[2]);
+      ijk[n][0] = i + stencil.Vertex[n][0];
+      ijk[n][1] = j + stencil.Vertex[n][1];
+      ijk[n][2] = k + stencil.Vertex[n][2];
+      slot[n] = this->PointRows.Slot(ijk[n][0], ijk[n][1], ijk[n][2]);
       if (slot[n] < 0)
       {
         return 0; // far outside: so is every vertex
@@ -372,18 +274,13 @@ struct Clipper
     }
     if (numberInside == 4)
     {
-      if (Write)
+      for (int n = 0; n < 4; ++n)
       {
-        const bool positive = t.IsPositivelyOrdered();
-        const int order[4] = { 0, 1, positive ? 2 : 3, positive ? 3 : 2 };
-        for (int n = 0; n < 4; ++n)
+        if (Write)
         {
-          cell[n] = static_cast<T>(this->UsedPoints.RankOf(slot[order[n]]));
+          cell[n] = static_cast<T>(this->UsedPoints.RankOf(slot[n]));
         }
-      }
-      else
-      {
-        for (int n = 0; n < 4; ++n)
+        else
         {
           this->UsedPoints.Set(slot[n]);
         }
@@ -393,11 +290,11 @@ struct Clipper
 
     // The kept part's vertices: inside samples and cut points of edges.
     auto sample = [&](int n, ClipVertex& v) {
-      v.Key = this->Box.PointId(V[n]);
+      v.Key = this->Box.PointId(ijk[n][0], ijk[n][1], ijk[n][2]);
       if (Write)
       {
         v.Id = this->UsedPoints.RankOf(slot[n]);
-        this->Geometry.LatticeToPosition(V[n], v.X);
+        this->Geometry.IndexToPosition(ijk[n][0], ijk[n][1], ijk[n][2], v.X);
       }
       else
       {
@@ -410,19 +307,20 @@ struct Clipper
         sample(in, v); // the cut point is the sample itself
         return;
       }
-      Lattice3 lower;
-      const int local = EdgeOf(V[in], V[out], lower);
-      const auto ijk = bcc::LatticeToIndex(lower);
+      const int e = LocalEdge[in][out];
+      const Index* owner = ijk[stencil.EdgeOwner[e]];
+      const int direction = stencil.EdgeDirection[e];
       const Index edgeSlot =
-        EdgesPerSample * this->EdgeRows.Slot(ijk[0], ijk[1], ijk[2]) + local;
-      v.Key = this->Box.NumberOfSamples() + EdgesPerSample * this->Box.PointId(lower) + local;
+        bcc::EdgesPerSite * this->EdgeRows.Slot(owner[0], owner[1], owner[2]) + direction;
+      v.Key = this->Box.NumberOfSamples() +
+        bcc::EdgesPerSite * this->Box.PointId(owner[0], owner[1], owner[2]) + direction;
       if (Write)
       {
         v.Id = this->UsedPoints.Count() + this->CutEdges.RankOf(edgeSlot);
         const double w = s[in] / (s[in] - s[out]);
         double a[3], b[3];
-        this->Geometry.LatticeToPosition(V[in], a);
-        this->Geometry.LatticeToPosition(V[out], b);
+        this->Geometry.IndexToPosition(ijk[in][0], ijk[in][1], ijk[in][2], a);
+        this->Geometry.IndexToPosition(ijk[out][0], ijk[out][1], ijk[out][2], b);
         for (int c = 0; c < 3; ++c)
         {
           v.X[c] = a[c] + w * (b[c] - a[c]);
@@ -545,30 +443,52 @@ struct Clipper
     cell[3] = static_cast<T>(positive ? d.Id : c.Id);
   }
 
-  /** Count pass (cell == nullptr) or write pass over a row of tetrahedra;
-   * returns the number of output cells. */
+  /**
+   * Count pass (Write false) or write pass over the tetrahedra anchored in
+   * row r = (j, k); returns the number of output cells. For a plane, each
+   * stencil's anchors are restricted to those whose first vertex lies on the
+   * kept side or within 2 R of the plane (the others are outside).
+   */
   template <bool Write, typename T>
-  Index ClipRow(Index row, T* cells, vtkIdType* sources)
+  Index ClipRow(Index r, T* cells, vtkIdType* sources)
   {
-    Lattice3 P;
-    const int type = this->TetRow(row, P);
+    const Index j = this->Box.Lo[1] + r % this->Box.Dimension(1);
+    const Index k = this->Box.Lo[2] + r / this->Box.Dimension(1);
+    const bcc::TetrahedronStencil* stencils = bcc::StencilsOfParity(bcc::Parity(k));
     Index produced = 0;
-    const Index first = this->TetFirst[row], last = this->TetLast[row];
-    const Index px = P[0];
-    for (Index m = first; m <= last; ++m)
+    for (int st = 0; st < 6; ++st)
     {
-      P[0] = px + 2 * m;
-      const bcc::Tetrahedron t = bcc::Tetrahedron::FromType(type, P);
-      const int n = this->Clip<Write>(t, Write ? cells + 4 * produced : cells);
-      if (Write && sources)
+      const bcc::TetrahedronStencil& stencil = stencils[st];
+      Index begin, end;
+      if (!stencil.RowRange(this->Box, j, k, begin, end))
       {
-        const vtkIdType id = this->Enumeration.GetId(t);
-        for (int c = 0; c < n; ++c)
-        {
-          sources[produced + c] = id;
-        }
+        continue;
       }
-      produced += n;
+      if (this->Plane)
+      {
+        double x[3];
+        this->Geometry.IndexToPosition(
+          stencil.Vertex[0][0], j + stencil.Vertex[0][1], k + stencil.Vertex[0][2], x);
+        const double slope = this->Sign * this->Normal[0] * this->Geometry.Spacing[0];
+        Index first, last;
+        LinearRange(this->PlaneValue(x), slope, -2.0 * this->Reach,
+          std::numeric_limits<double>::infinity(), begin, end - 1, first, last);
+        begin = first;
+        end = last + 1;
+      }
+      for (Index i = begin; i < end; ++i)
+      {
+        const int n = this->Clip<Write>(stencil, i, j, k, Write ? cells + 4 * produced : cells);
+        if (Write && sources && n > 0)
+        {
+          const vtkIdType id = this->Enumeration.GetId(stencil.At(i, j, k));
+          for (int c = 0; c < n; ++c)
+          {
+            sources[produced + c] = id;
+          }
+        }
+        produced += n;
+      }
     }
     return produced;
   }
@@ -587,7 +507,7 @@ bool WriteCells(vtkAlgorithm* self, Clipper& clipper, T* connectivity, T* offset
     }
   });
   return bcc::ParallelForWithProgress(
-    self, 0, clipper.NumberOfTetRows(),
+    self, 0, clipper.PointRows.NumberOfRows(),
     [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType row = begin; row < end; ++row)
       {
@@ -791,16 +711,15 @@ int vtkBCCClipFilter::RequestData(
   });
 
   // Count pass: the output cells per row of tetrahedra, used samples and cut edges.
-  clipper.SetUpTetRows();
+  const Index tetRows = clipper.PointRows.NumberOfRows();
+  clipper.CellOffset.assign(tetRows + 1, 0);
   clipper.UsedPoints.Initialize(clipper.PointRows.Total);
-  clipper.CutEdges.Initialize(EdgesPerSample * clipper.EdgeRows.Total);
-  const Index tetRows = clipper.NumberOfTetRows();
+  clipper.CutEdges.Initialize(bcc::EdgesPerSite * clipper.EdgeRows.Total);
   const bool counted = bcc::ParallelForWithProgress(
     this, 0, tetRows,
     [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType row = begin; row < end; ++row)
       {
-        clipper.RestrictTetRow(row);
         clipper.CellOffset[row] = clipper.ClipRow<false, vtkIdType>(row, nullptr, nullptr);
       }
     },
@@ -860,34 +779,36 @@ int vtkBCCClipFilter::RequestData(
         }
         for (Index i = clipper.EdgeRows.Lo[r]; i <= clipper.EdgeRows.Hi[r]; ++i)
         {
-          for (int local = 0; local < EdgesPerSample; ++local)
+          for (int direction = 0; direction < bcc::EdgesPerSite; ++direction)
           {
-            const Index slot = EdgesPerSample *
+            const Index slot = bcc::EdgesPerSite *
                 (clipper.EdgeRows.Offset[r] + (i - clipper.EdgeRows.Lo[r])) +
-              local;
+              direction;
             if (!clipper.CutEdges.Test(slot))
             {
               continue;
             }
             const Index id = clipper.CutEdges.RankOf(slot);
-            const Lattice3 lower = bcc::IndexToLattice(i, j, k);
-            const Lattice3 upper = EdgeUpperEnd(lower, local);
-            const auto u = bcc::LatticeToIndex(upper);
+            const auto d = bcc::EdgeEndStorageOffset(direction, bcc::Parity(k));
+            const Index ends0[3] = { i, j, k };
+            const Index ends1[3] = { i + d[0], j + d[1], k + d[2] };
             const double s0 = clipper.S[clipper.PointRows.Slot(i, j, k)];
-            const double s1 = clipper.S[clipper.PointRows.Slot(u[0], u[1], u[2])];
+            const double s1 = clipper.S[clipper.PointRows.Slot(ends1[0], ends1[1], ends1[2])];
             // The cut point from the inside end, as the tetrahedra place it.
-            const bool lowerInside = s0 >= 0.0;
-            const double w = lowerInside ? s0 / (s0 - s1) : s1 / (s1 - s0);
-            double a[3], b[3];
-            clipper.Geometry.LatticeToPosition(lowerInside ? lower : upper, a);
-            clipper.Geometry.LatticeToPosition(lowerInside ? upper : lower, b);
+            const bool ownerInside = s0 >= 0.0;
+            const Index* a = ownerInside ? ends0 : ends1;
+            const Index* b = ownerInside ? ends1 : ends0;
+            const double w = ownerInside ? s0 / (s0 - s1) : s1 / (s1 - s0);
+            double xa[3], xb[3];
+            clipper.Geometry.IndexToPosition(a[0], a[1], a[2], xa);
+            clipper.Geometry.IndexToPosition(b[0], b[1], b[2], xb);
             double* x = xyz + 3 * (numberOfSamplePoints + id);
             for (int c = 0; c < 3; ++c)
             {
-              x[c] = a[c] + w * (b[c] - a[c]);
+              x[c] = xa[c] + w * (xb[c] - xa[c]);
             }
-            ends[2 * id] = box.PointId(lowerInside ? lower : upper);
-            ends[2 * id + 1] = box.PointId(lowerInside ? upper : lower);
+            ends[2 * id] = box.PointId(a[0], a[1], a[2]);
+            ends[2 * id + 1] = box.PointId(b[0], b[1], b[2]);
             weights[id] = w;
           }
         }
