@@ -540,5 +540,134 @@
         <ShowInMenu category="BCC" />
       </Hints>
     </SourceProxy>
+
+    <!-- ================================================================ -->
+    <!-- BCC Clip (vtkBCCClipFilter) -->
+    <SourceProxy name="BCCClipFilter"
+                 class="vtkBCCClipFilter"
+                 label="BCC Clip">
+      <Documentation
+        short_help="Clip a BCC volume by a plane or by a scalar value into tetrahedra."
+        long_help="Clips the Delaunay tetrahedra of a Body-Centered Cubic volume by a plane or at a scalar value, exactly for the barycentric (linear) reconstruction; the output is an unstructured grid of tetrahedra.">
+        What ParaView's Clip does, on the lattice's Delaunay tetrahedra (the
+        mesh of "BCC To Tetrahedra", never built): the kept tetrahedra are
+        copied with their sample points, the cut ones are split into
+        tetrahedra along the plane or the iso-value of the piecewise-linear
+        (barycentric) interpolant, with new points interpolated linearly on
+        the cut edges; the output is conforming. Only the tetrahedra that are
+        kept or cut are visited. Clip Type Plane clips by the plane (with its
+        widget); Scalar clips the chosen point array at Value. Invert (on by
+        default, as in ParaView's Clip) keeps the side opposite the plane's
+        normal, or the values below Value. The stock Clip on a BCC volume
+        would treat its samples as Cartesian.
+      </Documentation>
+
+      <InputProperty name="Input"
+                     command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array"
+                          attribute_type="point"
+                          number_of_components="1"
+                          optional="1" />
+        <Documentation>
+          The BCC volume to clip.
+        </Documentation>
+      </InputProperty>
+
+      <ProxyProperty name="ClipFunction"
+                     command="SetClipFunction"
+                     label="Clip Type">
+        <ProxyGroupDomain name="groups">
+          <Group name="implicit_functions" />
+        </ProxyGroupDomain>
+        <ProxyListDomain name="proxy_list">
+          <Proxy group="implicit_functions" name="Plane" />
+          <Proxy group="implicit_functions" name="Scalar" />
+        </ProxyListDomain>
+        <Documentation>
+          Plane: clip by a plane (origin and normal, with the plane widget).
+          Scalar: clip the Scalars array at Value.
+        </Documentation>
+      </ProxyProperty>
+
+      <DoubleVectorProperty information_only="1"
+                            name="InputBounds">
+        <BoundsDomain name="bounds">
+          <RequiredProperties>
+            <Property function="Input"
+                      name="Input" />
+          </RequiredProperties>
+        </BoundsDomain>
+      </DoubleVectorProperty>
+
+      <StringVectorProperty name="SelectInputScalars"
+                            command="SetInputArrayToProcess"
+                            label="Scalars"
+                            element_types="0 0 0 0 2"
+                            number_of_elements="5"
+                            animateable="0">
+        <ArrayListDomain attribute_type="Scalars"
+                         name="array_list">
+          <RequiredProperties>
+            <Property function="Input"
+                      name="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          The point array clipped with Clip Type Scalar.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator"
+                                   mode="visibility"
+                                   property="ClipFunction"
+                                   value="Scalar" />
+        </Hints>
+      </StringVectorProperty>
+
+      <DoubleVectorProperty name="Value"
+                            command="SetValue"
+                            default_values="0.0"
+                            number_of_elements="1">
+        <ArrayRangeDomain name="range">
+          <RequiredProperties>
+            <Property function="Input"
+                      name="Input" />
+            <Property function="ArraySelection"
+                      name="SelectInputScalars" />
+          </RequiredProperties>
+        </ArrayRangeDomain>
+        <Documentation>
+          The scalar value at which Clip Type Scalar clips.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator"
+                                   mode="visibility"
+                                   property="ClipFunction"
+                                   value="Scalar" />
+        </Hints>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="Invert"
+                         command="SetInsideOut"
+                         default_values="1"
+                         number_of_elements="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Keep the other side: on (the default, as in ParaView's Clip) keeps
+          where the plane's signed distance or the scalar is at most Value,
+          off where it is at least Value.
+        </Documentation>
+      </IntVectorProperty>
+
+      <Hints>
+        <ShowInMenu category="BCC" />
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

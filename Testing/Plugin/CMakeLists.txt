@@ -57,3 +57,13 @@ add_test(NAME Plugin.TestBCCVolumeRepresentation
 set_tests_properties(Plugin.TestBCCVolumeRepresentation PROPERTIES
   FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:|Traceback"
   LABELS "Plugin")
+
+# "BCC Clip": the proxy against the stock BCC To Tetrahedra -> Clip pipeline.
+add_test(NAME Plugin.TestBCCClip
+  COMMAND "${BCC_PVBATCH_EXECUTABLE}"
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestBCCClip.py"
+          "$<TARGET_FILE:BCCVolume>")
+set_tests_properties(Plugin.TestBCCClip PROPERTIES
+  FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:|Traceback|FAIL: "
+  PASS_REGULAR_EXPRESSION "all checks passed"
+  LABELS "Plugin")
