@@ -10,6 +10,7 @@
 #include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
@@ -43,7 +44,9 @@ namespace
 {
 using bcc::Index;
 
+// Work is done in this many blocks per pass, with a progress update after each.
 constexpr int ProgressBlocks = 20;
+
 /**
  * A range of storage index i per row (j, k) of the extent, the rows' ranges
  * concatenated into slots: row r = (k - k0) ny + (j - j0).
@@ -760,7 +763,7 @@ int vtkBCCClipFilter::RequestData(
   double* xyz = coordinates->GetPointer(0);
   vtkIdType* ends = edgeEnds->GetPointer(0);
   double* weights = edgeWeights->GetPointer(0);
-  bcc::ParallelForWithProgress(
+  const bool pointsDone = bcc::ParallelForWithProgress(
     this, 0, clipper.PointRows.NumberOfRows(),
     [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType r = begin; r < end; ++r)
@@ -815,6 +818,11 @@ int vtkBCCClipFilter::RequestData(
       }
     },
     0.5, 0.6, ProgressBlocks);
+  if (!pointsDone)
+  {
+    output->Initialize();
+    return 1;
+  }
 
   // Cells: 32-bit ids when they fit.
   vtkNew<vtkIdList> sourceCells;
@@ -880,6 +888,8 @@ int vtkBCCClipFilter::RequestData(
   // Point data: copied at samples, interpolated along cut edges.
   vtkPointData* inPD = bccInput->GetPointData();
   vtkPointData* outPD = output->GetPointData();
+  // The input's ghost points do not apply: every output cell is owned.
+  outPD->CopyFieldOff(vtkDataSetAttributes::GhostArrayName());
   outPD->InterpolateAllocate(inPD, numberOfPoints);
   if (numberOfSamplePoints > 0)
   {
