@@ -6,7 +6,9 @@ What is checked:
   and integrated point data (vtkIntegrateAttributes) to 1e-12 relative, the point
   data at every output point equal to the stock output's at the same position;
 - exactness for a linear field: the plane clip's point data reproduce the field at
-  every output point, and a scalar clip of the field equals the clip by its level plane;
+  every output point, a scalar clip of the field equals the clip by its level plane,
+  and a box inside the volume (one face by BCC Clip, the others by the stock clip)
+  has its exact volume and the field its exact integral;
 - conforming output: every face of the output is shared by one or two tetrahedra,
   all positively oriented, and the faces used once have the stock output's
   surface area (a crack would add faces);
@@ -248,6 +250,39 @@ def test_linear_field_is_reproduced_exactly():
     assert on_plane.sum() > 0 and np.abs(f[on_plane] - level).max() < 1e-12
     scalar_clip = bcc_clip(image, None, level)
     assert_close(integrals(plane_clip)[0], integrals(scalar_clip)[0], scale=whole_volume(image))
+
+
+@pytest.mark.parametrize("inside_out", [False, True])
+def test_clipped_box_volume_and_linear_integral_are_exact(inside_out):
+    """BCC Clip by one face plane of a box inside the volume, the stock clip by the
+    other five: the box's exact volume, and the exact integral of a linear field
+    (its value at the box's centre times the volume)."""
+    a, b, c, d = 0.5, -1.0, 2.0, 0.25
+    image = analytic((10, 11, 19), field=(a, b, c, d)).GetOutput()
+    lo, hi = np.array([-0.6, -0.55, -0.7]), np.array([0.5, 0.4, 0.65])
+    # The BCC clip keeps z <= hi_z (InsideOut) or z >= lo_z.
+    first = make_plane(hi, (0, 0, 1)) if inside_out else make_plane(lo, (0, 0, 1))
+    clip = vtkbcc.vtkBCCClipFilter()
+    clip.SetInputData(image)
+    clip.SetClipFunction(first)
+    clip.SetInsideOut(inside_out)
+    port = clip.GetOutputPort()
+    faces = [(lo, (1, 0, 0)), (lo, (0, 1, 0)), (hi, (-1, 0, 0)), (hi, (0, -1, 0)),
+             (hi, (0, 0, -1)) if not inside_out else (lo, (0, 0, 1))]
+    keep = []
+    for origin, normal in faces:
+        stock = vtkTableBasedClipDataSet()
+        stock.SetInputConnection(port)
+        stock.SetClipFunction(make_plane(origin, normal))
+        port = stock.GetOutputPort()
+        keep.append(stock)
+    keep[-1].Update()
+    volume, arrays = integrals(keep[-1].GetOutput())
+    exact = float(np.prod(hi - lo))
+    assert_close(volume, exact)
+    centre = 0.5 * (lo + hi)
+    name = image.GetPointData().GetScalars().GetName()
+    assert_close(arrays[name][0], exact * (a * centre[0] + b * centre[1] + c * centre[2] + d))
 
 
 @pytest.mark.parametrize("plane", [None] + PLANES)
