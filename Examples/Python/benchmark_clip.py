@@ -7,8 +7,9 @@ factor sqrt(2), trilinear), and times, side by side in one run, for each plane a
 scalar value:
   - BCC: vtkBCCClipFilter on the BCC volume (tetrahedra),
   - CC:  vtkTableBasedClipDataSet (what ParaView's Clip runs) on the Cartesian volume,
-medians of --repeat runs. Prints a table of times, output sizes and the ratio
-BCC / CC. Run with /usr/bin/python3 and the build's dist-packages on PYTHONPATH:
+medians of --repeat runs. Prints a table of times, output cells and output sizes
+(GetActualMemorySize) and the time ratio BCC / CC. Run with /usr/bin/python3 and the
+build's dist-packages on PYTHONPATH:
 
   PYTHONPATH=<build>/lib/python3.11/dist-packages /usr/bin/python3 \
       Examples/Python/benchmark_clip.py --data /work/shared/data/volumes/mni152_t1_197x233x189_uint8.nhdr
@@ -87,14 +88,18 @@ def main():
             cc_clip.SetInputArrayToProcess(0, 0, 0, 0, name)
         t_bcc = median_time(bcc_clip, args.repeat)
         t_cc = median_time(cc_clip, args.repeat)
-        rows.append((label, t_bcc, bcc_clip.GetOutput().GetNumberOfCells(), t_cc,
-                     cc_clip.GetOutput().GetNumberOfCells(), t_bcc / t_cc))
+        rows.append((label, t_bcc, bcc_clip.GetOutput().GetNumberOfCells(),
+                     bcc_clip.GetOutput().GetActualMemorySize() / 1024.0, t_cc,
+                     cc_clip.GetOutput().GetNumberOfCells(),
+                     cc_clip.GetOutput().GetActualMemorySize() / 1024.0, t_bcc / t_cc))
 
     print()
-    print("| case | BCC Clip (s) | BCC cells | ParaView Clip on CC (s) | CC cells | BCC / CC |")
-    print("|---|---|---|---|---|---|")
-    for label, t_bcc, n_bcc, t_cc, n_cc, ratio in rows:
-        print("| %s | %.3f | %d | %.3f | %d | %.2f |" % (label, t_bcc, n_bcc, t_cc, n_cc, ratio))
+    print("| case | BCC Clip (s) | BCC cells | BCC output (MiB) | ParaView Clip on CC (s) | CC cells"
+          " | CC output (MiB) | time BCC / CC |")
+    print("|---|---|---|---|---|---|---|---|")
+    for label, t_bcc, n_bcc, m_bcc, t_cc, n_cc, m_cc, ratio in rows:
+        print("| %s | %.3f | %d | %.0f | %.3f | %d | %.0f | %.2f |"
+              % (label, t_bcc, n_bcc, m_bcc, t_cc, n_cc, m_cc, ratio))
 
 
 if __name__ == "__main__":
