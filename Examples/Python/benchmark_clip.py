@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """BCC Clip against ParaView's Clip on the Cartesian original.
 
-Reads a Cartesian volume (default: the MNI152 brain of the shared data), resamples
+Reads a Cartesian volume (Fuel 64^3 of Testing/Data by default; the issue's figure is
+on the MNI152 brain of the shared data, given with --data as below), resamples
 it to the BCC lattice of equivalent density (vtkBCCResampleFromCartesian, spacing
 factor sqrt(2), trilinear), and times, side by side in one run, for each plane and
 scalar value:
