@@ -37,12 +37,12 @@
  * cell data of a plain image are dropped with a warning. Field data are
  * passed except the lattice description.
  *
- * Cost: only tetrahedra that are kept or cut are visited. For a plane, each
- * row of the lattice is restricted to its range of samples on the kept side
- * or within one edge length of the plane, so the work and the memory are
- * proportional to the output, not to the volume. Scalar clipping reads every
- * sample. The loops run on vtkBCCSMPTools; the output does not depend on the
- * number of threads.
+ * Cost: for a plane, each row of the lattice is restricted in closed form to
+ * its samples on the kept side or within two tetrahedron edges of the plane,
+ * so only the kept and cut tetrahedra and a thin layer beyond the plane are
+ * visited: work and memory are proportional to the output, not to the
+ * volume. Scalar clipping reads every sample. The loops run on
+ * vtkBCCSMPTools; the output does not depend on the number of threads.
  *
  * The input is a vtkBCCImageData or a plain vtkImageData carrying the lattice
  * description; anything else is refused with an error. Pieces: only the
