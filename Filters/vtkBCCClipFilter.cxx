@@ -224,6 +224,11 @@ struct Clipper
   // Plane: unit normal, origin, side (+1, or -1 inside out) and the longest
   // tetrahedron edge R (the spread of the plane's values over a tetrahedron).
   bool Plane = false;
+  // Inside: S >= 0, or S > 0 with InsideOut (S is then the negated function),
+  // so that a sample exactly at the value is on the side of InsideOut off, as
+  // in vtkTableBasedClipDataSet, and the two sides are complements.
+  bool InsideOut = false;
+  bool IsInside(double s) const { return this->InsideOut ? s > 0.0 : s >= 0.0; }
   double Normal[3] = { 0, 0, 1 }, Origin[3] = { 0, 0, 0 }, Sign = 1.0, Reach = 0.0;
 
   double PlaneValue(const double x[3]) const
@@ -264,7 +269,7 @@ struct Clipper
       {
         return 0;
       }
-      if (s[n] >= 0.0)
+      if (this->IsInside(s[n]))
       {
         inside |= 1 << n;
         zero += s[n] == 0.0 ? 1 : 0;
@@ -305,9 +310,9 @@ struct Clipper
       }
     };
     auto cut = [&](int in, int out, ClipVertex& v) {
-      if (s[in] == 0.0)
+      if (s[in] == 0.0 || s[out] == 0.0)
       {
-        sample(in, v); // the cut point is the sample itself
+        sample(s[in] == 0.0 ? in : out, v); // the cut point is the sample itself
         return;
       }
       const int e = LocalEdge[in][out];
@@ -578,6 +583,7 @@ int vtkBCCClipFilter::RequestData(
   }
 
   Clipper clipper;
+  clipper.InsideOut = this->InsideOut != 0;
   bccInput->GetLatticeGeometry(clipper.Geometry);
   bccInput->GetLatticeExtent(clipper.Box);
   clipper.Enumeration.SetExtent(clipper.Box);
@@ -798,7 +804,7 @@ int vtkBCCClipFilter::RequestData(
             const double s0 = clipper.S[clipper.PointRows.Slot(i, j, k)];
             const double s1 = clipper.S[clipper.PointRows.Slot(ends1[0], ends1[1], ends1[2])];
             // The cut point from the inside end, as the tetrahedra place it.
-            const bool ownerInside = s0 >= 0.0;
+            const bool ownerInside = clipper.IsInside(s0);
             const Index* a = ownerInside ? ends0 : ends1;
             const Index* b = ownerInside ? ends1 : ends0;
             const double w = ownerInside ? s0 / (s0 - s1) : s1 / (s1 - s0);

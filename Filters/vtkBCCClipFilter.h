@@ -10,12 +10,12 @@
  *
  * The clip function is a vtkPlane (SetClipFunction), or none: then the point
  * array to process (SetInputArrayToProcess, by default the active scalars;
- * its first component) is clipped at Value. As in vtkClipDataSet and
- * ParaView's Clip, a point is inside where the function (the plane's signed
- * distance, or the scalar) is >= Value, or <= Value with InsideOut on
- * (ParaView's "Invert"); a plane clips at its own zero. Inside and InsideOut
- * inside are closed sets that share only their boundary, so the two outputs
- * complement each other.
+ * its first component) is clipped at Value. As in vtkTableBasedClipDataSet
+ * (ParaView's Clip), a point is inside where the function (the plane's
+ * signed distance, or the scalar) is >= Value, or < Value with InsideOut on
+ * (ParaView's "Invert"); a plane clips at its own zero. The two sides are
+ * complements: their outputs add up to the whole mesh, a sample exactly at
+ * Value belonging to the side of InsideOut off.
  *
  * Per tetrahedron: all four vertices inside, it is copied with its original
  * sample points; one inside, it becomes one tetrahedron; two or three
@@ -89,7 +89,7 @@ public:
   ///@{
   /**
    * Off (the default): keep where the function is >= Value. On: keep where
-   * it is <= Value (ParaView's "Invert", on by default there).
+   * it is < Value (ParaView's "Invert", on by default there).
    */
   vtkSetMacro(InsideOut, vtkTypeBool);
   vtkGetMacro(InsideOut, vtkTypeBool);

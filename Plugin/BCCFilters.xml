@@ -660,7 +660,7 @@
         <BooleanDomain name="bool" />
         <Documentation>
           Keep the other side: on (the default, as in ParaView's Clip) keeps
-          where the plane's signed distance or the scalar is at most Value,
+          where the plane's signed distance or the scalar is below Value,
           off where it is at least Value.
         </Documentation>
       </IntVectorProperty>

@@ -15,7 +15,8 @@ What is checked:
 - Invert complements the volume (the two sides add up to the whole mesh,
   (number of tetrahedra) sx sy sz / 6);
 - a plane missing the volume gives an empty output or the whole mesh;
-- odd extents, one-plane volumes (no tetrahedra: empty, no error), NaN samples;
+- integer samples exactly at the clip value; odd extents, one-plane volumes (no
+  tetrahedra: empty, no error), NaN samples;
 - a plain vtkImageData with the lattice description; Cartesian input and a non-plane
   clip function refused with a clear error;
 - per-tetrahedron cell data follow their tetrahedron; pieces with one ghost level add
@@ -29,7 +30,8 @@ import pytest
 import vtkbcc
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkCommand, vtkDoubleArray, vtkObject
-from vtkmodules.vtkCommonDataModel import (vtkImageData, vtkPlane, vtkSphere,
+from vtkmodules.vtkCommonCore import mutable
+from vtkmodules.vtkCommonDataModel import (vtkCellLocator, vtkImageData, vtkPlane, vtkSphere,
                                            vtkStaticPointLocator)
 from vtkmodules.vtkFiltersGeneral import vtkTableBasedClipDataSet
 from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
@@ -199,22 +201,37 @@ def polydata_area(algorithm):
     return triangle_area(points(out), vtk_to_numpy(out.GetPolys().GetConnectivityArray()).reshape(-1, 3))
 
 
-def assert_conforming(ours, image, plane, value, inside_out):
-    """Faces used by one tetrahedron lie on the clip surface or on the mesh's boundary,
-    with the areas of the stock cut (vtkCutter / vtkContourFilter of the mesh) and of
-    the stock clip of the mesh's boundary: an interior crack would add faces."""
+def assert_conforming(ours, image, plane, value, inside_out, ties=False):
+    """Faces used by one tetrahedron lie on the clip surface or on the mesh's boundary
+    (their centroids on the boundary surface), with the areas of the stock cut
+    (vtkCutter / vtkContourFilter of the mesh) and of the stock clip of the mesh's
+    boundary: an interior crack would add faces. With samples exactly at Value
+    (ties) the stock cut and clip count flat pieces differently: only the
+    geometric test is made."""
     faces, counts = faces_with_counts(ours)
     assert counts.max() <= 2
     x = points(ours)
     if plane is not None:
         s = (x - np.array(plane.GetOrigin())) @ np.array(plane.GetNormal())
     else:
-        s = vtk_to_numpy(ours.GetPointData().GetScalars()) - value
+        s = vtk_to_numpy(ours.GetPointData().GetScalars()).astype(float) - value
     once = faces[counts == 1]
     scale = np.abs(s).max()
     on_cut = np.all(np.abs(s[once]) <= 1e-12 * scale, axis=1)
     mesh = vtkbcc.vtkBCCImageDataToUnstructuredGrid()
     mesh.SetInputData(image)
+    surface = vtkDataSetSurfaceFilter()
+    surface.SetInputConnection(mesh.GetOutputPort())
+    surface.Update()
+    locator = vtkCellLocator()
+    locator.SetDataSet(surface.GetOutput())
+    locator.BuildLocator()
+    closest, cell, sub, d2 = [0.0, 0.0, 0.0], mutable(0), mutable(0), mutable(0.0)
+    for face in once[~on_cut]:
+        locator.FindClosestPoint(x[face].mean(axis=0), closest, cell, sub, d2)
+        assert d2 < 1e-24, "a face used once inside the volume (a crack)"
+    if ties:
+        return
     if plane is not None:
         section = vtkCutter()
         section.SetCutFunction(plane)
@@ -223,8 +240,6 @@ def assert_conforming(ours, image, plane, value, inside_out):
         section.SetValue(0, value)
     section.SetInputConnection(mesh.GetOutputPort())
     assert_close(triangle_area(x, once[on_cut]), polydata_area(section), rel=1e-9)
-    surface = vtkDataSetSurfaceFilter()
-    surface.SetInputConnection(mesh.GetOutputPort())
     boundary = vtkClipPolyData()
     boundary.SetInputConnection(surface.GetOutputPort())
     if plane is not None:
@@ -233,6 +248,25 @@ def assert_conforming(ours, image, plane, value, inside_out):
     boundary.SetInsideOut(inside_out)
     # (vtkClipPolyData clips scalars in single precision; a missing face is ~1e-3 of it)
     assert_close(triangle_area(x, once[~on_cut]), polydata_area(boundary), rel=1e-6)
+
+
+@pytest.mark.parametrize("inside_out", [False, True])
+def test_integer_samples_at_the_clip_value(inside_out):
+    """uint8 samples with many exactly at Value: points on the cut stand for the cut
+    points of their edges; still the stock result, conforming, no flat cells."""
+    image = analytic((9, 10, 17)).GetOutput()
+    values = vtk_to_numpy(image.GetPointData().GetScalars())
+    steps = numpy_to_vtk(np.round(values * 6).astype(np.uint8), deep=1)
+    steps.SetName("steps")
+    image.GetPointData().SetScalars(steps)
+    assert (vtk_to_numpy(steps) == 3).sum() > 50
+    ours = bcc_clip(image, None, 3.0, inside_out)
+    stock = stock_clip(image, None, 3.0, inside_out)
+    compare(ours, stock, whole_volume(image))
+    assert_conforming(ours, image, None, 3.0, inside_out, ties=True)
+    # Samples at Value belong to one side: the sides still add up to the whole.
+    other = bcc_clip(image, None, 3.0, not inside_out)
+    assert_close(integrals(ours)[0] + integrals(other)[0], whole_volume(image))
 
 
 def test_linear_field_is_reproduced_exactly():
