@@ -36,7 +36,8 @@ from vtkmodules.vtkCommonDataModel import (vtkCellLocator, vtkImageData, vtkPlan
 from vtkmodules.vtkFiltersGeneral import vtkTableBasedClipDataSet
 from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
 from vtkmodules.vtkFiltersParallel import vtkIntegrateAttributes
-from vtkmodules.vtkFiltersCore import vtkClipPolyData, vtkContourFilter, vtkCutter, vtkTriangleFilter
+from vtkmodules.vtkFiltersCore import (vtkClipPolyData, vtkContourFilter, vtkCutter,
+                                      vtkTriangleFilter)
 
 
 def analytic(dims=(9, 10, 17), field=None, scalar_type="double"):
@@ -114,7 +115,8 @@ def tets(grid):
 
 def signed_volumes(grid):
     x = points(grid)[tets(grid)]
-    return np.einsum("ij,ij->i", x[:, 1] - x[:, 0], np.cross(x[:, 2] - x[:, 0], x[:, 3] - x[:, 0])) / 6.0
+    edges = x[:, 1:] - x[:, :1]
+    return np.einsum("ij,ij->i", edges[:, 0], np.cross(edges[:, 1], edges[:, 2])) / 6.0
 
 
 def assert_close(a, b, rel=1e-12, scale=None):
@@ -198,7 +200,8 @@ def polydata_area(algorithm):
     out = triangles.GetOutput()
     if out.GetNumberOfPolys() == 0:
         return 0.0
-    return triangle_area(points(out), vtk_to_numpy(out.GetPolys().GetConnectivityArray()).reshape(-1, 3))
+    triangles = vtk_to_numpy(out.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    return triangle_area(points(out), triangles)
 
 
 def assert_conforming(ours, image, plane, value, inside_out, ties=False):
@@ -342,9 +345,9 @@ def test_plane_missing_the_volume():
     assert everything.GetNumberOfPoints() == len(np.unique(tets(convert.GetOutput())))
     assert_close(integrals(everything)[0], whole_volume(image))
     # The kept tetrahedra are the mesh's own (same sample points).
-    mesh = {tuple(sorted(map(tuple, np.round(points(convert.GetOutput())[t], 12)))) for t in tets(convert.GetOutput())}
-    mine = {tuple(sorted(map(tuple, np.round(points(everything)[t], 12)))) for t in tets(everything)}
-    assert mine == mesh
+    def corners(grid):
+        return {tuple(sorted(map(tuple, np.round(points(grid)[t], 12)))) for t in tets(grid)}
+    assert corners(everything) == corners(convert.GetOutput())
 
 
 def test_odd_extent_equals_stock_pipeline():
@@ -360,7 +363,8 @@ def test_odd_extent_equals_stock_pipeline():
     centre = x.mean(axis=0)
     function = make_plane(centre, (0.2, 0.6, -0.7))
     for plane, value in ((function, 0.0), (None, float(np.median(vtk_to_numpy(values))))):
-        ours = compare(bcc_clip(image, plane, value), stock_clip(image, plane, value), whole_volume(image))
+        ours = compare(bcc_clip(image, plane, value), stock_clip(image, plane, value),
+                       whole_volume(image))
         assert_conforming(ours, image, plane, value, False)
 
 
@@ -502,7 +506,8 @@ def test_progress_and_cost_follow_the_output():
     image = analytic((11, 12, 21)).GetOutput()
     clip = vtkbcc.vtkBCCClipFilter()
     progress = []
-    clip.AddObserver(vtkCommand.ProgressEvent, lambda obj, event: progress.append(obj.GetProgress()))
+    clip.AddObserver(vtkCommand.ProgressEvent,
+                     lambda obj, event: progress.append(obj.GetProgress()))
     clip.SetInputData(image)
     # A plane that keeps a corner: only a few cells.
     clip.SetClipFunction(make_plane((0.8, 0.8, 0.8), (1, 1, 1)))
