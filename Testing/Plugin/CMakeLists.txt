@@ -70,3 +70,13 @@ set_tests_properties(Plugin.TestBCCVTIRoundTrip PROPERTIES
   FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:|Traceback|FAIL: |X Error"
   PASS_REGULAR_EXPRESSION "all checks passed"
   LABELS "Plugin")
+
+# "BCC Clip": the proxy against the stock BCC To Tetrahedra -> Clip pipeline.
+add_test(NAME Plugin.TestBCCClip
+  COMMAND "${BCC_PVBATCH_EXECUTABLE}"
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestBCCClip.py"
+          "$<TARGET_FILE:BCCVolume>")
+set_tests_properties(Plugin.TestBCCClip PROPERTIES
+  FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:|Traceback|FAIL: "
+  PASS_REGULAR_EXPRESSION "all checks passed"
+  LABELS "Plugin")
