@@ -22,6 +22,7 @@
 #include "vtkUniforms.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
+#include "vtkWeakPointer.h"
 
 #include "vtkBCCGPURayCastGradient.h"
 #include "vtkBCCGlobalSampleGrid.h"
@@ -98,8 +99,13 @@ public:
 
   vtkBCCVolumeMapperHelper Helper;
 
-  // Replacements currently installed on a shader property.
-  vtkShaderProperty* Property = nullptr;
+  // The shader property that holds the replacements below. It belongs to the
+  // volume drawn last (vtkProp::GetShaderProperty), which can be deleted
+  // while the mapper lives: ParaView's vtkPVLODVolume makes a new vtkVolume
+  // for every SetMapper (vtkLODProp3D::RemoveLOD/AddLOD), so switching away
+  // from this mapper and back deletes the property. A weak pointer: a deleted
+  // property took its replacements with it.
+  vtkWeakPointer<vtkShaderProperty> Property;
   std::string UniformsCode;
   std::string GradientCode;
   std::string LightingCode;
@@ -146,16 +152,23 @@ public:
     Replace(property, OwnedRegionTag, ownedRegion, this->OwnedRegionCode);
   }
 
+  /** Removes the replacements from the property that holds them, if it still exists. */
   void Remove()
   {
-    if (this->Property)
+    if (vtkShaderProperty* property = this->Property)
     {
-      Replace(this->Property, UniformsTag, std::string(), this->UniformsCode);
-      Replace(this->Property, GradientTag, std::string(), this->GradientCode);
-      Replace(this->Property, LightingTag, std::string(), this->LightingCode);
-      Replace(this->Property, SampleGridTag, std::string(), this->SampleGridCode);
-      Replace(this->Property, OwnedRegionTag, std::string(), this->OwnedRegionCode);
+      Replace(property, UniformsTag, std::string(), this->UniformsCode);
+      Replace(property, GradientTag, std::string(), this->GradientCode);
+      Replace(property, LightingTag, std::string(), this->LightingCode);
+      Replace(property, SampleGridTag, std::string(), this->SampleGridCode);
+      Replace(property, OwnedRegionTag, std::string(), this->OwnedRegionCode);
     }
+    // Nothing is installed anywhere now (a deleted property had them all).
+    this->UniformsCode.clear();
+    this->GradientCode.clear();
+    this->LightingCode.clear();
+    this->SampleGridCode.clear();
+    this->OwnedRegionCode.clear();
     this->Property = nullptr;
   }
 };
