@@ -72,11 +72,17 @@ std::array<float, 3> TableSize(vtkTextureObject* texture)
 }
 
 //------------------------------------------------------------------------------
-vtkBCCProjectedTetrahedraGL::vtkBCCProjectedTetrahedraGL() = default;
+vtkBCCProjectedTetrahedraGL::vtkBCCProjectedTetrahedraGL()
+{
+  // The window frees everything (in its context) when it releases its
+  // resources, also while another mapper is on the volume.
+  this->ReleaseHook->OnRelease = [this](vtkWindow* window) { this->ReleaseGraphicsResources(window); };
+}
 
 //------------------------------------------------------------------------------
 vtkBCCProjectedTetrahedraGL::~vtkBCCProjectedTetrahedraGL()
 {
+  this->ReleaseHook->OnRelease = nullptr;
   this->ReleaseGraphicsResources(nullptr);
 }
 
@@ -109,6 +115,7 @@ void vtkBCCProjectedTetrahedraGL::UseContext(vtkOpenGLRenderWindow* window)
   if (this->Context != window)
   {
     this->ReleaseGraphicsResources(this->Context);
+    this->ReleaseHook->Watch(window);
     this->Context = window;
   }
 }

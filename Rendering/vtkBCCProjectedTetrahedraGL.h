@@ -17,6 +17,8 @@
 #ifndef vtkBCCProjectedTetrahedraGL_h
 #define vtkBCCProjectedTetrahedraGL_h
 
+#include "vtkBCCGraphicsReleaseHook.h" // For the release hook
+#include "vtkNew.h"
 #include "vtkOpenGLState.h" // For the scoped state of BlendPass
 #include "vtkSmartPointer.h"
 
@@ -160,7 +162,8 @@ private:
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
   int FramebufferSize[2] = { 0, 0 };
   bool FramebufferFailed = false;
-  vtkOpenGLRenderWindow* Context = nullptr;
+  vtkOpenGLRenderWindow* Context = nullptr; // reset when the window releases (ReleaseHook)
+  vtkNew<vtkBCCGraphicsReleaseHook> ReleaseHook;
 };
 
 #endif

@@ -3,6 +3,7 @@
 #include "bccLattice.h"
 #include "vtkAutoInit.h"
 #include "vtkBCCAnalyticField.h"
+#include "vtkBCCGraphicsReleaseHook.h"
 #include "vtkBCCGradientFilter.h"
 #include "vtkBCCImageData.h"
 #include "vtkBCCInterpolator.h"
@@ -17,6 +18,7 @@
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkRayCastImageDisplayHelper.h"
@@ -319,6 +321,11 @@ struct vtkBCCRayCastMapper::Internals
   }
 
   vtkBCCVolumeMapperHelper Helper;
+  // Releases the display helper's texture and program when the window
+  // releases its resources, also while another mapper is on the volume (the
+  // helper's program comes from the window's shader cache, which the window
+  // empties).
+  vtkNew<vtkBCCGraphicsReleaseHook> ReleaseHook;
   vtkSmartPointer<vtkBCCInterpolator> DefaultInterpolator;
   vtkSmartPointer<vtkBCCInterpolator> GradientInterpolators[3];
 
@@ -385,11 +392,15 @@ vtkBCCRayCastMapper::vtkBCCRayCastMapper()
   , Internal(new Internals(this))
   , DisplayHelper(vtkRayCastImageDisplayHelper::New())
 {
+  this->Internal->ReleaseHook->OnRelease = [this](vtkWindow* window) {
+    this->DisplayHelper->ReleaseGraphicsResources(window);
+  };
 }
 
 //------------------------------------------------------------------------------
 vtkBCCRayCastMapper::~vtkBCCRayCastMapper()
 {
+  this->Internal->ReleaseHook->OnRelease = nullptr;
   this->SetInterpolator(nullptr);
   this->SetAnalyticField(nullptr);
   if (this->DisplayHelper)
@@ -1032,6 +1043,10 @@ void vtkBCCRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
     [](float v) { return static_cast<unsigned char>(std::lround(255.0f * v)); });
   int size[2] = { width, height };
   int origin[2] = { 0, 0 };
+  if (auto* glWindow = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow()))
+  {
+    this->Internal->ReleaseHook->Watch(glWindow);
+  }
   this->DisplayHelper->SetPreMultipliedColors(1);
   // A requested depth outside (0, 1] draws the image at the depth of the volume's centre.
   this->DisplayHelper->RenderTexture(

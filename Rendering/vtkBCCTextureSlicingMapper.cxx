@@ -1,5 +1,7 @@
 #include "vtkBCCTextureSlicingMapper.h"
 
+#include "vtkBCCGraphicsReleaseHook.h"
+
 #include "bccPreIntegration.h"
 #include "vtkBCCGradientFilter.h"
 #include "vtkBCCGLSLReconstruction.h"
@@ -127,7 +129,12 @@ public:
   explicit vtkInternals(vtkVolumeMapper* mapper)
     : Helper(mapper)
   {
+    // The window frees everything (in its context) when it releases its
+    // resources, also while another mapper is on the volume.
+    this->ReleaseHook->OnRelease = [this](vtkWindow* window) { this->Release(window); };
   }
+
+  ~vtkInternals() { this->ReleaseHook->OnRelease = nullptr; }
 
   vtkBCCVolumeMapperHelper Helper;
 
@@ -164,7 +171,8 @@ public:
   vtkMTimeType PreIntegrationTime = 0;
 
   // ---- OpenGL
-  vtkOpenGLRenderWindow* Context = nullptr;
+  vtkOpenGLRenderWindow* Context = nullptr; // reset when the window releases (ReleaseHook)
+  vtkNew<vtkBCCGraphicsReleaseHook> ReleaseHook;
   Volume3D Volumes[3]; // [2]: the storage; [0], [1]: re-laid along x, y (ShearAlongView)
   Stack Stacks[3];
   vtkSmartPointer<vtkTextureObject> TFTexture;
@@ -195,6 +203,7 @@ public:
       // The old context's objects are freed in the old context.
       this->Release(this->Context);
       window->MakeCurrent();
+      this->ReleaseHook->Watch(window);
       this->Context = window;
     }
   }
