@@ -4,7 +4,7 @@ foreach (suite IN ITEMS import io sidecars checked_reader corrupt_files cli cli_
     plane_and_cell_schemes sheared_and_spline_schemes projection_prefilters ray_cast_mapper probe_gradient two_lattice_bspline
     projected_tetrahedra_mapper projected_benchmark gpu_ray_cast gpu_ray_cast_benchmark texture_slicing
     shading_defaults shading_benchmark isotropic_field isotropic_benchmark
-    pieces mpi mapper_switching)
+    pieces mpi)
   add_test(NAME Python.${suite}
     COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
             "${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py"
@@ -12,3 +12,11 @@ foreach (suite IN ITEMS import io sidecars checked_reader corrupt_files cli cli_
   set_tests_properties(Python.${suite} PROPERTIES
     ENVIRONMENT "BCC_BUILD_DIR=${CMAKE_BINARY_DIR}" LABELS "Python")
 endforeach ()
+
+# The four BCC mappers swapped on one vtkVolume (issue 17: the mapper-switch crash).
+add_test(NAME Python.mapper_switching
+  COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+          "${CMAKE_CURRENT_SOURCE_DIR}/test_mapper_switching.py"
+  WORKING_DIRECTORY "${CMAKE_BINARY_DIR}")
+set_tests_properties(Python.mapper_switching PROPERTIES
+  ENVIRONMENT "BCC_BUILD_DIR=${CMAKE_BINARY_DIR}" LABELS "Python")
