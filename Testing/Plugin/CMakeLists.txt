@@ -57,3 +57,17 @@ add_test(NAME Plugin.TestBCCVolumeRepresentation
 set_tests_properties(Plugin.TestBCCVolumeRepresentation PROPERTIES
   FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:|Traceback"
   LABELS "Plugin")
+
+# "BCC Volume": every ordered pair of the four mappers and back (A -> B -> A),
+# rendering after each switch, with scheme, blend-mode and property changes
+# between renders (issue 17: returning to GPU Ray Casting was a SIGSEGV).
+# Renders, so it needs an X display.
+add_test(NAME Plugin.TestBCCMapperSwitching
+  COMMAND "${BCC_PVBATCH_EXECUTABLE}"
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestBCCMapperSwitching.py"
+          "$<TARGET_FILE:BCCVolume>"
+          "${CMAKE_BINARY_DIR}/Testing/Temporary")
+set_tests_properties(Plugin.TestBCCMapperSwitching PROPERTIES
+  FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:|Traceback|Segmentation|FAIL: "
+  PASS_REGULAR_EXPRESSION "all checks passed"
+  LABELS "Plugin")
