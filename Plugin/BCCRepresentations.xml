@@ -1,7 +1,8 @@
 <ServerManagerConfiguration>
   <!-- The "BCC Volume" representation of image data (class
        vtkBCCVolumeRepresentation in Plugin/Representation, module
-       BCC::ParaViewRendering). See Plugin/README.md. -->
+       BCC::ParaViewRendering) and the "BCC Slice" representation of image
+       data (vtkBCCSliceRepresentation). See Plugin/README.md. -->
   <ProxyGroup name="representations">
     <!-- ================================================================ -->
     <RepresentationProxy name="BCCVolumeRepresentation"
@@ -358,13 +359,59 @@
     </RepresentationProxy>
 
     <!-- ================================================================ -->
+    <RepresentationProxy name="BCCSliceRepresentation"
+                         class="vtkBCCSliceRepresentation"
+                         processes="client|renderserver|dataserver"
+                         base_proxygroup="representations"
+                         base_proxyname="ImageSliceRepresentation">
+      <Documentation
+        short_help="ParaView's Slice representation of image data, BCC-correct."
+        long_help="One axis-aligned slice; on BCC volumes the reconstruction on the plane.">
+        ParaView's ImageSliceRepresentation (SliceMode, Slice, the colour
+        map) with vtkBCCSliceRepresentation behind it: on a BCC volume (image
+        data carrying the lattice description) the slice shows the BCC
+        reconstruction (SliceScheme, default barycentric) on one plane of the
+        equivalent Cartesian grid that Resample To Cartesian makes, the plane
+        nearest to the position of the Slice index on the input's index grid,
+        instead of a plane of the sample array. Cartesian image data is
+        sliced as by ParaView's own representation.
+      </Documentation>
+      <IntVectorProperty name="SliceScheme"
+                         command="SetScheme"
+                         number_of_elements="1"
+                         default_values="4">
+        <EnumerationDomain name="enum">
+          <Entry value="4" text="Barycentric" />
+          <Entry value="0" text="Nearest" />
+          <Entry value="5" text="Trilinear-2" />
+          <Entry value="8" text="Sheared Trilinear" />
+          <Entry value="9" text="Cosine-Weighted B-Spline" />
+          <Entry value="10" text="Quintic Box Spline" />
+          <Entry value="14" text="Quintic Box Spline, Orthogonal Projection" />
+          <Entry value="15" text="Quintic Box Spline, Projection FIR" />
+          <Entry value="17" text="Two-Lattice Cubic B-Spline" />
+        </EnumerationDomain>
+        <Documentation>
+          The reconstruction of a BCC volume on the slice plane (default
+          Barycentric: the linear interpolant on the lattice's Delaunay
+          tetrahedra, exact on linear fields). Ignored for Cartesian data.
+        </Documentation>
+      </IntVectorProperty>
+      <!-- End of BCCSliceRepresentation -->
+    </RepresentationProxy>
+
+    <!-- ================================================================ -->
     <Extension name="UniformGridRepresentation">
       <Documentation>
-        Adds "BCC Volume" to the representations of image data:
-        a BCC volume mapper instead of ParaView's volume mapper.
+        Adds "BCC Volume" (a BCC volume mapper instead of ParaView's volume
+        mapper) and "BCC Slice" (vtkBCCSliceRepresentation: the BCC
+        reconstruction on the slice plane; ParaView's own slice on Cartesian
+        data) to the representations of image data.
       </Documentation>
       <RepresentationType subproxy="BCCVolumeRepresentation"
                           text="BCC Volume" />
+      <RepresentationType subproxy="BCCSliceRepresentation"
+                          text="BCC Slice" />
       <SubProxy>
         <Proxy name="BCCVolumeRepresentation"
                proxygroup="representations"
@@ -408,6 +455,34 @@
           <Property name="NumberOfVisibleTetrahedra" />
           <Property name="NumberOfDrawnTetrahedra" />
           <Property name="LastRenderTime" />
+        </ExposedProperties>
+      </SubProxy>
+      <SubProxy>
+        <Proxy name="BCCSliceRepresentation"
+               proxygroup="representations"
+               proxyname="BCCSliceRepresentation" />
+        <!-- SliceMode, Slice, the colour array, LookupTable, MapScalars, ...
+             are the stock slice representation's property objects (which
+             shares them with the surface representation): switching between
+             "Slice" and "BCC Slice" keeps the slice. -->
+        <ShareProperties subproxy="SliceRepresentation">
+          <Exception name="Input" />
+          <Exception name="Visibility" />
+        </ShareProperties>
+        <ExposedProperties>
+          <!-- The same SliceMode and Slice property objects as the stock
+               "Slicing" group's, shown for "BCC Slice". -->
+          <PropertyGroup label="BCC Slicing">
+            <Property name="SliceMode" exposed_name="BCCSliceMode" />
+            <Property name="Slice" exposed_name="BCCSlice" />
+            <Property name="SliceScheme" />
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator"
+                                       mode="visibility"
+                                       property="Representation"
+                                       value="BCC Slice" />
+            </Hints>
+          </PropertyGroup>
         </ExposedProperties>
       </SubProxy>
     </Extension>

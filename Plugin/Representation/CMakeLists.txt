@@ -1,3 +1,4 @@
-# BCC::ParaViewRendering: the "BCC Volume" representation of the plugin.
+# BCC::ParaViewRendering: the "BCC Volume" representation of the plugin and its
+# BCC-correct "Slice" representation of image data.
 vtk_module_add_module(BCC::ParaViewRendering
-  CLASSES vtkBCCVolumeRepresentation)
+  CLASSES vtkBCCSliceRepresentation vtkBCCVolumeRepresentation)

@@ -71,3 +71,16 @@ set_tests_properties(Plugin.TestBCCMapperSwitching PROPERTIES
   FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:|Traceback|Segmentation|FAIL: "
   PASS_REGULAR_EXPRESSION "all checks passed"
   LABELS "Plugin")
+
+# "BCC Slice": the BCC reconstruction on an axis-aligned slice plane against
+# the analytic field and the Cartesian-index reading (issue 17). Renders, so it
+# needs an X display.
+add_test(NAME Plugin.TestBCCSliceRepresentation
+  COMMAND "${BCC_PVBATCH_EXECUTABLE}"
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestBCCSliceRepresentation.py"
+          "$<TARGET_FILE:BCCVolume>"
+          "${CMAKE_BINARY_DIR}/Testing/Temporary")
+set_tests_properties(Plugin.TestBCCSliceRepresentation PROPERTIES
+  FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:|Traceback|Segmentation|FAIL: "
+  PASS_REGULAR_EXPRESSION "all checks passed"
+  LABELS "Plugin")

@@ -1,0 +1,89 @@
+/**
+ * @class   vtkBCCSliceRepresentation
+ * @brief   ParaView's "Slice" representation of image data, BCC-correct
+ *
+ * The "Slice" representation of image data when the BCCVolume plugin is
+ * loaded: a vtkImageSliceRepresentation (one axis-aligned slice, SliceMode
+ * XY/YZ/XZ and the Slice index, drawn by vtkPVImageSliceMapper with the
+ * colour map) that, on a BCC volume (vtkBCCImageData::HasLatticeDescription,
+ * so also the plain vtkImageData that ParaView delivers), shows the BCC
+ * reconstruction on the slice plane instead of extracting a plane of the
+ * sample array (vtkExtractVOI, which reads BCC samples as a Cartesian index
+ * grid). Cartesian image data is sliced exactly as by the superclass.
+ *
+ * The slice of a BCC volume is one plane of the Cartesian grid that
+ * vtkBCCResampleToCartesian makes of the volume (by default the equivalent
+ * Cartesian grid, spacing (sx, sy, 2 sz) / sqrt(2); Theussl et al., "Optimal
+ * regular volume sampling", IEEE Visualization 2001), computed for that plane
+ * only (the resampler's update extent) with the Scheme (default barycentric:
+ * the linear interpolant on the lattice's Delaunay tetrahedra, exact on
+ * linear fields). The Slice index keeps its meaning on the input's index
+ * grid, the range ParaView's slider offers: index s along axis a is the
+ * position origin[a] + s spacing[a] (the lattice plane s along z; the
+ * columns of the even planes along x and y), clamped to the input's extent
+ * as the superclass clamps it, and the slice is the Cartesian plane nearest
+ * to that position. The coloured array (ColorArrayName) is resampled, all of
+ * its components, under its own name, so the colour map applies to it.
+ *
+ * A piece of a split BCC volume (distributed rendering with MPI) is refused
+ * with an error (the resampler needs the whole lattice); nothing is drawn.
+ *
+ * @sa vtkBCCResampleToCartesian vtkImageSliceRepresentation vtkBCCVolumeRepresentation
+ */
+#ifndef vtkBCCSliceRepresentation_h
+#define vtkBCCSliceRepresentation_h
+
+#include "vtkBCCParaViewRenderingModule.h" // For export macro
+#include "vtkImageSliceRepresentation.h"
+#include "vtkNew.h" // For the resampler
+
+class vtkBCCResampleToCartesian;
+
+class VTKBCCPARAVIEWRENDERING_EXPORT vtkBCCSliceRepresentation : public vtkImageSliceRepresentation
+{
+public:
+  static vtkBCCSliceRepresentation* New();
+  vtkTypeMacro(vtkBCCSliceRepresentation, vtkImageSliceRepresentation);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The reconstruction on BCC volumes, a vtkBCCInterpolatorFactory scheme
+   * (default BARYCENTRIC; any scheme of the factory, as in
+   * vtkBCCResampleToCartesian).
+   */
+  void SetScheme(int scheme);
+  int GetScheme() { return this->Scheme; }
+  ///@}
+
+  /**
+   * The slice of the last update: the plane drawn (a one-plane vtkImageData;
+   * for a BCC volume the resampled plane, without the lattice description).
+   */
+  vtkImageData* GetSliceData() { return this->SliceData; }
+
+  /**
+   * 1 when the last update resampled a BCC volume, 0 for Cartesian data (or
+   * nothing yet).
+   */
+  int GetSlicingBCC() { return this->SlicingBCC ? 1 : 0; }
+
+protected:
+  vtkBCCSliceRepresentation();
+  ~vtkBCCSliceRepresentation() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  /** The resampled plane of the BCC volume `input` into SliceData; false after an error. */
+  bool SliceBCC(vtkImageData* input);
+
+  int Scheme;
+  bool SlicingBCC = false;
+  vtkNew<vtkBCCResampleToCartesian> Resampler;
+
+  vtkBCCSliceRepresentation(const vtkBCCSliceRepresentation&) = delete;
+  void operator=(const vtkBCCSliceRepresentation&) = delete;
+};
+
+#endif
