@@ -397,6 +397,14 @@
           tetrahedra, exact on linear fields). Ignored for Cartesian data.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="SlicingBCC"
+                         command="GetSlicingBCC"
+                         information_only="1">
+        <SimpleIntInformationHelper />
+        <Documentation>
+          1 when the last update resampled a BCC volume, 0 for Cartesian data.
+        </Documentation>
+      </IntVectorProperty>
       <!-- End of BCCSliceRepresentation -->
     </RepresentationProxy>
 
@@ -483,6 +491,7 @@
                                        value="BCC Slice" />
             </Hints>
           </PropertyGroup>
+          <Property name="SlicingBCC" />
         </ExposedProperties>
       </SubProxy>
     </Extension>

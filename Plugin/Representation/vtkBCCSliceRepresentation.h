@@ -57,12 +57,6 @@ public:
   ///@}
 
   /**
-   * The slice of the last update: the plane drawn (a one-plane vtkImageData;
-   * for a BCC volume the resampled plane, without the lattice description).
-   */
-  vtkImageData* GetSliceData() { return this->SliceData; }
-
-  /**
    * 1 when the last update resampled a BCC volume, 0 for Cartesian data (or
    * nothing yet).
    */

@@ -212,6 +212,8 @@ for field, (function, value_range) in FIELDS.items():
         claimed_rep = show_image(plane_image(o, s, index_extent, claimed_truth))
         reps = [rep, cartesian_rep, reference_rep, filter_rep, claimed_rep]
         bcc_image = screenshot(reps, rep)
+        rep.UpdatePropertyInformation()
+        check(rep.GetPropertyValue("SlicingBCC") == 1, "%s: the slice resampled the BCC lattice" % label)
         drawn = float(np.count_nonzero(bcc_image.sum(axis=2))) / (SIZE[0] * SIZE[1])
         check(drawn > 0.5, "%s: the BCC slice is drawn (%.0f%% of the view)" % (label, 100 * drawn))
         filter_image = screenshot(reps, filter_rep)
@@ -278,6 +280,8 @@ cc_rep.Representation = "Slice"
 stock = screenshot([cc_rep], cc_rep)
 cc_rep.Representation = "BCC Slice"
 ours = screenshot([cc_rep], cc_rep)
+cc_rep.UpdatePropertyInformation()
+check(cc_rep.GetPropertyValue("SlicingBCC") == 0, "Cartesian: the slice is ParaView's own (SlicingBCC 0)")
 check(np.count_nonzero(stock.sum(axis=2)) > 0 and np.array_equal(stock, ours),
       "Cartesian: 'BCC Slice' gives ParaView's 'Slice' image")
 
