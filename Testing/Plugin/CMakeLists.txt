@@ -80,3 +80,30 @@ set_tests_properties(Plugin.TestBCCClip PROPERTIES
   FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:|Traceback|FAIL: "
   PASS_REGULAR_EXPRESSION "all checks passed"
   LABELS "Plugin")
+
+# "BCC Volume": every ordered pair of the four mappers and back (A -> B -> A),
+# rendering after each switch, with scheme, blend-mode and property changes
+# between renders (issue 17: returning to GPU Ray Casting was a SIGSEGV).
+# Renders, so it needs an X display.
+add_test(NAME Plugin.TestBCCMapperSwitching
+  COMMAND "${BCC_PVBATCH_EXECUTABLE}"
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestBCCMapperSwitching.py"
+          "$<TARGET_FILE:BCCVolume>"
+          "${CMAKE_BINARY_DIR}/Testing/Temporary")
+set_tests_properties(Plugin.TestBCCMapperSwitching PROPERTIES
+  FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:|Traceback|Segmentation|FAIL: "
+  PASS_REGULAR_EXPRESSION "all checks passed"
+  LABELS "Plugin")
+
+# "BCC Slice": the BCC reconstruction on an axis-aligned slice plane against
+# the analytic field and the Cartesian-index reading (issue 17). Renders, so it
+# needs an X display.
+add_test(NAME Plugin.TestBCCSliceRepresentation
+  COMMAND "${BCC_PVBATCH_EXECUTABLE}"
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestBCCSliceRepresentation.py"
+          "$<TARGET_FILE:BCCVolume>"
+          "${CMAKE_BINARY_DIR}/Testing/Temporary")
+set_tests_properties(Plugin.TestBCCSliceRepresentation PROPERTIES
+  FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:|Traceback|Segmentation|FAIL: "
+  PASS_REGULAR_EXPRESSION "all checks passed"
+  LABELS "Plugin")
