@@ -14,6 +14,10 @@
  * missing (a single sample along the axis) the component is 0. Every
  * estimator is therefore exact on linear fields at every sample, including
  * the border ones.
+ *
+ * The estimators take any Grid with SampleGrid's read interface (members Box
+ * and Lattice, AtSite(L) returning a double): a bcc::SampleGrid of doubles,
+ * or a view of samples of another type that converts on read.
  */
 #ifndef bccGradientEstimators_h
 #define bccGradientEstimators_h
@@ -48,8 +52,9 @@ inline Lattice3 Offset(const Lattice3& L, int axis, Index by)
  * between its two neighbours, both inclusive), only the neighbour with the
  * larger difference is used (forward on ties).
  */
+template <typename Grid>
 inline double SubLatticeDifference(
-  const SampleGrid& grid, const Lattice3& L, int axis, double h, bool adaptive)
+  const Grid& grid, const Lattice3& L, int axis, double h, bool adaptive)
 {
   const Lattice3 plus = Offset(L, axis, 2), minus = Offset(L, axis, -2);
   const bool hasPlus = grid.Box.Contains(plus), hasMinus = grid.Box.Contains(minus);
@@ -76,7 +81,8 @@ inline double SubLatticeDifference(
 }
 
 /** Central differences 1 (thesis eq. 3.8; Theussl et al. 2001): same sub-lattice. */
-inline void CentralDifferences1(const SampleGrid& grid, const Lattice3& L, double g[3])
+template <typename Grid>
+inline void CentralDifferences1(const Grid& grid, const Lattice3& L, double g[3])
 {
   double h[3];
   SubLatticeSteps(grid.Lattice, h);
@@ -87,7 +93,8 @@ inline void CentralDifferences1(const SampleGrid& grid, const Lattice3& L, doubl
 }
 
 /** Adaptive grey level estimation on the same sub-lattice (thesis 3.7). */
-inline void AdaptiveGreyLevel(const SampleGrid& grid, const Lattice3& L, double g[3])
+template <typename Grid>
+inline void AdaptiveGreyLevel(const Grid& grid, const Lattice3& L, double g[3])
 {
   double h[3];
   SubLatticeSteps(grid.Lattice, h);
@@ -104,7 +111,8 @@ inline void AdaptiveGreyLevel(const SampleGrid& grid, const Lattice3& L, double 
  * L + (+-1, +-1, +-1)). Edges with a corner outside the volume are left out;
  * when none is left the component is the one of central differences 1.
  */
-inline void CentralDifferences2(const SampleGrid& grid, const Lattice3& L, double g[3])
+template <typename Grid>
+inline void CentralDifferences2(const Grid& grid, const Lattice3& L, double g[3])
 {
   double h[3];
   SubLatticeSteps(grid.Lattice, h);
@@ -131,7 +139,8 @@ inline void CentralDifferences2(const SampleGrid& grid, const Lattice3& L, doubl
 }
 
 /** Central differences 3 (thesis eq. 3.11): the mean of 1 and 2. */
-inline void CentralDifferences3(const SampleGrid& grid, const Lattice3& L, double g[3])
+template <typename Grid>
+inline void CentralDifferences3(const Grid& grid, const Lattice3& L, double g[3])
 {
   double g1[3], g2[3];
   CentralDifferences1(grid, L, g1);
@@ -150,7 +159,8 @@ inline void CentralDifferences3(const SampleGrid& grid, const Lattice3& L, doubl
  * (the clamp of bccSampleGrid.h); along the axis the rule of
  * SubLatticeDifference applies.
  */
-inline void Sobel(const SampleGrid& grid, const Lattice3& L, double g[3])
+template <typename Grid>
+inline void Sobel(const Grid& grid, const Lattice3& L, double g[3])
 {
   static const double weights[3] = { 0.25, 0.5, 0.25 };
   double h[3];

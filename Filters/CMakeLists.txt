@@ -14,4 +14,5 @@ list(SORT classes)
 vtk_module_add_module(BCC::Filters
   CLASSES ${classes}
   NOWRAP_HEADERS vtkBCCAllocation.h
-  PRIVATE_HEADERS vtkBCCFilterUtilities.h)
+  PRIVATE_HEADERS vtkBCCFilterUtilities.h
+                  vtkBCCMarchingTetrahedra.h)

@@ -1,0 +1,475 @@
+#include "vtkBCCContourFilter.h"
+
+#include "bccGradientEstimators.h"
+#include "bccMarchingTetrahedra.h"
+#include "vtkBCCImageData.h"
+#include "vtkBCCMarchingTetrahedra.h"
+
+#include "vtkCellArray.h"
+#include "vtkContourValues.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+#include <cmath>
+#include <memory>
+#include <vector>
+
+vtkStandardNewMacro(vtkBCCContourFilter);
+
+namespace
+{
+/** One component of a point array of type T, read as doubles: the Grid of
+ * the gradient estimators, and with the samples' classes the Field of the
+ * marching-tetrahedra engine. */
+template <typename T>
+struct TypedSamples
+{
+  const T* Data = nullptr;
+  int Stride = 1;
+  bcc::Extent Box;
+  bcc::Geometry Lattice;
+  const unsigned char* Classes = nullptr;
+
+  int Class(bcc::Index pid, bcc::Index, bcc::Index) const { return this->Classes[pid]; }
+  double Value(bcc::Index pid, bcc::Index, bcc::Index) const
+  {
+    return static_cast<double>(this->Data[this->Stride * pid]);
+  }
+  double AtSite(const bcc::Lattice3& L) const
+  {
+    return static_cast<double>(this->Data[this->Stride * this->Box.PointId(L)]);
+  }
+};
+
+template <typename T>
+using Estimator = void (*)(const TypedSamples<T>&, const bcc::Lattice3&, double[3]);
+
+template <typename T>
+Estimator<T> EstimatorOf(int method)
+{
+  switch (method)
+  {
+    case 1:
+      return bcc::CentralDifferences2<TypedSamples<T>>;
+    case 2:
+      return bcc::CentralDifferences3<TypedSamples<T>>;
+    case 3:
+      return bcc::Sobel<TypedSamples<T>>;
+    case 4:
+      return bcc::AdaptiveGreyLevel<TypedSamples<T>>;
+    default:
+      return bcc::CentralDifferences1<TypedSamples<T>>;
+  }
+}
+
+struct ContourSettings
+{
+  std::vector<double> Values;
+  bool ComputeScalars = true;
+  bool ComputeNormals = true;
+  int NormalMethod = 0;
+  bool DoublePoints = false;
+};
+
+template <typename T>
+TypedSamples<T> MakeSamples(const T* data, int components, int component, const bcc::Extent& extent,
+  const bcc::Geometry& geometry)
+{
+  TypedSamples<T> samples;
+  samples.Data = data + component;
+  samples.Stride = components;
+  samples.Box = extent;
+  samples.Lattice = geometry;
+  return samples;
+}
+
+/** The contour of `samples` (a component of `array`) into `output`: 1 done
+ * (or aborted, empty output), 0 failed. */
+template <typename T>
+int RunContour(vtkAlgorithm* self, const ContourSettings& settings, vtkBCCImageData* bccInput,
+  vtkDataArray* array, const TypedSamples<T>& samples, vtkPolyData* output)
+{
+  const bcc::Extent& extent = samples.Box;
+  const bcc::Geometry& geometry = samples.Lattice;
+  // Passes 1-4 for every contour value.
+  const int numberOfValues = static_cast<int>(settings.Values.size());
+  std::vector<bcc::MarchingTetrahedraPlan> plans(static_cast<size_t>(numberOfValues));
+  std::unique_ptr<unsigned char[]> classes(new unsigned char[static_cast<size_t>(
+    numberOfValues > 0 ? extent.NumberOfSamples() : 0)]);
+  TypedSamples<T> field = samples;
+  field.Classes = classes.get();
+  auto classifyRow = [&](bcc::Index j, bcc::Index k, double iso) {
+    const bcc::Index start = extent.PointId(extent.Lo[0], j, k);
+    const T* row = samples.Data + samples.Stride * start;
+    unsigned char* cls = classes.get() + start;
+    const int stride = samples.Stride;
+    for (bcc::Index i = 0, n = extent.Dimension(0); i < n; ++i)
+    {
+      const double value = static_cast<double>(row[stride * i]);
+      cls[i] = value >= iso ? 1 : (value == value ? 0 : 2);
+    }
+  };
+  vtkIdType numberOfPoints = 0, numberOfTriangles = 0;
+  for (int v = 0; v < numberOfValues; ++v)
+  {
+    const double iso = settings.Values[v];
+    // Pass 1 classifies every sample once and trims its row.
+    auto trim = [&](bcc::Index j, bcc::Index k, bcc::RowTrim& t) {
+      classifyRow(j, k, iso);
+      const unsigned char* cls = classes.get() + extent.PointId(extent.Lo[0], j, k);
+      const bcc::Index n = extent.Dimension(0);
+      t.ClassLo = cls[0] == 1;
+      t.ClassHi = cls[n - 1] == 1;
+      bcc::Index first = 0;
+      while (first < n && (cls[first] == 1) == t.ClassLo)
+      {
+        ++first;
+      }
+      t.Changes = first < n;
+      if (!t.Changes)
+      {
+        t.Lo = extent.Hi[0] + 1;
+        t.Hi = extent.Lo[0] - 1;
+        return;
+      }
+      bcc::Index last = n - 1;
+      while ((cls[last] == 1) == t.ClassHi)
+      {
+        --last;
+      }
+      t.Lo = extent.Lo[0] + first;
+      t.Hi = extent.Lo[0] + last;
+    };
+    const double p0 = 0.5 * v / numberOfValues, p1 = 0.5 * (v + 1) / numberOfValues;
+    if (!plans[v].Build(self, extent, iso, field, trim, p0, p1))
+    {
+      output->Initialize();
+      return 1;
+    }
+    numberOfPoints += plans[v].GetNumberOfPoints();
+    numberOfTriangles += plans[v].GetNumberOfTriangles();
+  }
+
+  // Output arrays, allocated once.
+  const bool doublePoints = settings.DoublePoints;
+  vtkSmartPointer<vtkDataArray> coordinates;
+  if (doublePoints)
+  {
+    coordinates = vtkSmartPointer<vtkDoubleArray>::New();
+  }
+  else
+  {
+    coordinates = vtkSmartPointer<vtkFloatArray>::New();
+  }
+  coordinates->SetNumberOfComponents(3);
+  vtkNew<vtkIdTypeArray> offsets;
+  vtkNew<vtkIdTypeArray> connectivity;
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  vtkSmartPointer<vtkDataArray> scalars = vtkSmartPointer<vtkDataArray>::Take(array->NewInstance());
+  scalars->SetName(array->GetName());
+  if (!bcc::AllocateTuples(self, coordinates, numberOfPoints) ||
+    !bcc::AllocateTuples(self, offsets, numberOfTriangles + 1) ||
+    !bcc::AllocateTuples(self, connectivity, 3 * numberOfTriangles) ||
+    (settings.ComputeNormals && !bcc::AllocateTuples(self, normals, numberOfPoints)) ||
+    (settings.ComputeScalars && !bcc::AllocateTuples(self, scalars, numberOfPoints)))
+  {
+    output->Initialize();
+    return 0;
+  }
+  vtkNew<vtkPointData> outPD;
+  bcc::EdgeAttributeInterpolator attributes;
+  if (!attributes.Initialize(self, bccInput->GetPointData(), outPD, numberOfPoints, array))
+  {
+    output->Initialize();
+    return 0;
+  }
+
+  // Pass 5.
+  const Estimator<T> gradient = EstimatorOf<T>(settings.NormalMethod);
+  float* pointsF = doublePoints ? nullptr : static_cast<float*>(coordinates->GetVoidPointer(0));
+  double* pointsD = doublePoints ? static_cast<double*>(coordinates->GetVoidPointer(0)) : nullptr;
+  float* n = settings.ComputeNormals ? normals->GetPointer(0) : nullptr;
+  const bcc::ConvertingWriter scalarWriter(scalars);
+  const bool computeScalars = settings.ComputeScalars;
+  vtkIdType pointBase = 0, triangleBase = 0;
+  for (int v = 0; v < numberOfValues; ++v)
+  {
+    const double iso = settings.Values[v];
+    auto point = [&](bcc::Index out, bcc::Index a, bcc::Index b, bcc::Index i, bcc::Index j,
+                   bcc::Index k, int d, double t) {
+      const bcc::Index id = pointBase + out;
+      double x[3];
+      bcc::EdgePosition(geometry, i, j, k, d, t, x);
+      if (pointsD)
+      {
+        std::copy(x, x + 3, pointsD + 3 * id);
+      }
+      else
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          pointsF[3 * id + c] = static_cast<float>(x[c]);
+        }
+      }
+      if (n)
+      {
+        const bcc::Lattice3 L0 = bcc::IndexToLattice(i, j, k);
+        const bcc::Lattice3 off = bcc::EdgeDirectionOffset(d);
+        const bcc::Lattice3 L1 = { L0[0] + off[0], L0[1] + off[1], L0[2] + off[2] };
+        double g0[3], g1[3], g[3];
+        gradient(samples, L0, g0);
+        gradient(samples, L1, g1);
+        for (int c = 0; c < 3; ++c)
+        {
+          g[c] = g0[c] + t * (g1[c] - g0[c]);
+        }
+        const double length = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+        const double s = length > 0.0 ? -1.0 / length : 0.0;
+        for (int c = 0; c < 3; ++c)
+        {
+          n[3 * id + c] = static_cast<float>(s * g[c]);
+        }
+      }
+      if (computeScalars)
+      {
+        scalarWriter.Write(id, &iso, 1);
+      }
+      attributes.Interpolate(id, a, b, t);
+    };
+    const double p0 = 0.5 + 0.5 * v / numberOfValues, p1 = 0.5 + 0.5 * (v + 1) / numberOfValues;
+    if (numberOfValues > 1)
+    {
+      // The classes of the last value built are in place; reclassify.
+      vtkBCCSMPTools::For(extent.Lo[2], extent.Hi[2] + 1, [&](vtkIdType k0, vtkIdType k1) {
+        for (bcc::Index k = k0; k < k1; ++k)
+        {
+          for (bcc::Index j = extent.Lo[1]; j <= extent.Hi[1]; ++j)
+          {
+            classifyRow(j, k, iso);
+          }
+        }
+      });
+    }
+    if (!plans[v].Generate(self, field, point, connectivity->GetPointer(0) + 3 * triangleBase,
+          pointBase, true, p0, p1))
+    {
+      output->Initialize();
+      return 1;
+    }
+    pointBase += plans[v].GetNumberOfPoints();
+    triangleBase += plans[v].GetNumberOfTriangles();
+    plans[v] = bcc::MarchingTetrahedraPlan(); // release the plan's buffers
+  }
+  vtkIdType* offset = offsets->GetPointer(0);
+  vtkBCCSMPTools::For(0, numberOfTriangles + 1, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType c = begin; c < end; ++c)
+    {
+      offset[c] = 3 * c;
+    }
+  });
+
+  output->Initialize();
+  vtkNew<vtkPoints> points;
+  points->SetData(coordinates);
+  output->SetPoints(points);
+  vtkNew<vtkCellArray> polys;
+  polys->SetData(offsets, connectivity);
+  output->SetPolys(polys);
+  output->GetPointData()->ShallowCopy(outPD);
+  if (computeScalars)
+  {
+    output->GetPointData()->SetScalars(scalars);
+  }
+  if (settings.ComputeNormals)
+  {
+    output->GetPointData()->SetNormals(normals);
+  }
+  vtkNew<vtkFieldData> fieldData;
+  if (bccInput->GetFieldData())
+  {
+    fieldData->ShallowCopy(bccInput->GetFieldData());
+  }
+  fieldData->RemoveArray(vtkBCCImageData::GetLatticeArrayName());
+  output->SetFieldData(fieldData);
+  self->UpdateProgress(1.0);
+  return 1;
+}
+
+}
+
+//------------------------------------------------------------------------------
+vtkBCCContourFilter::vtkBCCContourFilter()
+  : ContourValues(vtkContourValues::New())
+{
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+}
+
+//------------------------------------------------------------------------------
+vtkBCCContourFilter::~vtkBCCContourFilter()
+{
+  this->ContourValues->Delete();
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCContourFilter::SetValue(int i, double value)
+{
+  this->ContourValues->SetValue(i, value);
+}
+double vtkBCCContourFilter::GetValue(int i)
+{
+  return this->ContourValues->GetValue(i);
+}
+double* vtkBCCContourFilter::GetValues()
+{
+  return this->ContourValues->GetValues();
+}
+void vtkBCCContourFilter::GetValues(double* contourValues)
+{
+  this->ContourValues->GetValues(contourValues);
+}
+void vtkBCCContourFilter::SetNumberOfContours(int number)
+{
+  this->ContourValues->SetNumberOfContours(number);
+}
+vtkIdType vtkBCCContourFilter::GetNumberOfContours()
+{
+  return this->ContourValues->GetNumberOfContours();
+}
+void vtkBCCContourFilter::GenerateValues(int numContours, double range[2])
+{
+  this->ContourValues->GenerateValues(numContours, range);
+}
+void vtkBCCContourFilter::GenerateValues(int numContours, double rangeStart, double rangeEnd)
+{
+  this->ContourValues->GenerateValues(numContours, rangeStart, rangeEnd);
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkBCCContourFilter::GetMTime()
+{
+  return std::max(this->Superclass::GetMTime(), this->ContourValues->GetMTime());
+}
+
+//------------------------------------------------------------------------------
+int vtkBCCContourFilter::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkBCCContourFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (!input || !output)
+  {
+    vtkErrorMacro("Missing input or output.");
+    return 0;
+  }
+  vtkSmartPointer<vtkBCCImageData> bccInput = vtkBCCImageData::GetBCCView(input);
+  if (!bccInput)
+  {
+    vtkErrorMacro("The input (" << input->GetClassName()
+                                << ") is not a BCC volume: it is neither a vtkBCCImageData nor a "
+                                   "vtkImageData carrying the '"
+                                << vtkBCCImageData::GetLatticeArrayName()
+                                << "' field-data description. Contour Cartesian data with "
+                                   "vtkContourFilter, or resample it with "
+                                   "vtkBCCResampleFromCartesian first.");
+    return 0;
+  }
+  bcc::Geometry geometry;
+  bcc::Extent extent;
+  bccInput->GetLatticeGeometry(geometry);
+  bccInput->GetLatticeExtent(extent);
+  const vtkIdType numberOfSamples = extent.NumberOfSamples();
+
+  vtkDataArray* array = this->GetInputArrayToProcess(0, bccInput);
+  if (!array)
+  {
+    vtkErrorMacro("No point array to contour: set the input array to process to a point array "
+                  "of the input (the active scalars by default, and the input has none).");
+    return 0;
+  }
+  if (array->GetNumberOfTuples() != numberOfSamples ||
+    bccInput->GetPointData()->GetAbstractArray(array->GetName()) != array)
+  {
+    vtkErrorMacro("The array to contour ('" << (array->GetName() ? array->GetName() : "")
+                                            << "') is not a point array with one tuple per "
+                                               "sample ("
+                                            << numberOfSamples << ").");
+    return 0;
+  }
+  if (this->ArrayComponent >= array->GetNumberOfComponents())
+  {
+    vtkErrorMacro("ArrayComponent " << this->ArrayComponent << " is out of range: the array '"
+                                    << (array->GetName() ? array->GetName() : "") << "' has "
+                                    << array->GetNumberOfComponents() << " component(s).");
+    return 0;
+  }
+
+  vtkSmartPointer<vtkDataArray> source = array;
+  if (!array->HasStandardMemoryLayout())
+  {
+    source = vtkSmartPointer<vtkDoubleArray>::New();
+    source->DeepCopy(array);
+  }
+  ContourSettings settings;
+  for (vtkIdType v = 0; v < this->ContourValues->GetNumberOfContours(); ++v)
+  {
+    settings.Values.push_back(this->ContourValues->GetValue(static_cast<int>(v)));
+  }
+  settings.ComputeScalars = this->ComputeScalars != 0;
+  settings.ComputeNormals = this->ComputeNormals != 0;
+  settings.NormalMethod = this->NormalMethod;
+  settings.DoublePoints = this->OutputPointsPrecision == vtkAlgorithm::DOUBLE_PRECISION;
+  int status = -1;
+  switch (source->GetDataType())
+  {
+    vtkTemplateMacro(status = RunContour(this, settings, bccInput, array,
+                       MakeSamples(static_cast<const VTK_TT*>(source->GetVoidPointer(0)),
+                         source->GetNumberOfComponents(), this->ArrayComponent, extent, geometry),
+                       output));
+  }
+  if (status < 0)
+  {
+    vtkErrorMacro("The array to contour has an unsupported type ("
+      << array->GetDataTypeAsString() << ").");
+    return 0;
+  }
+  return status;
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCContourFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  this->ContourValues->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "ComputeScalars: " << this->ComputeScalars << "\n";
+  os << indent << "ComputeNormals: " << this->ComputeNormals << "\n";
+  os << indent << "NormalMethod: " << this->NormalMethod << "\n";
+  os << indent << "ArrayComponent: " << this->ArrayComponent << "\n";
+  os << indent << "OutputPointsPrecision: " << this->OutputPointsPrecision << "\n";
+}
+
+//------------------------------------------------------------------------------
+vtkTypeBool vtkBCCContourFilter::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inInfo, vtkInformationVector* outInfo)
+{
+  return bcc::ReportingOutOfMemory(
+    this, outInfo, [&] { return this->Superclass::ProcessRequest(request, inInfo, outInfo); });
+}

@@ -1,0 +1,148 @@
+/**
+ * @class   vtkBCCContourFilter
+ * @brief   iso-surfaces of a BCC volume by marching tetrahedra on its implicit Delaunay tetrahedra
+ *
+ * The output vtkPolyData holds the triangles of the iso-surfaces of one point
+ * array (SetInputArrayToProcess, default the active scalars; component
+ * ArrayComponent) at the contour values (SetValue, GenerateValues, as
+ * vtkContourFilter). The surface is the level set of the piecewise-linear
+ * interpolant on the lattice's Delaunay tetrahedra (6 per sample, the
+ * BARYCENTRIC scheme of vtkBCCInterpolatorFactory), found by marching
+ * tetrahedra (Doi and Koide 1991) without building the tetrahedral mesh; iso-surfacing
+ * on the BCC lattice is discussed by Carr, Theussl and Moeller, "Isosurfaces
+ * on optimal regular samples", VisSym 2003. The result equals
+ * vtkBCCImageDataToUnstructuredGrid followed by vtkContourFilter up to the
+ * order of points and triangles and the diagonal that splits a quadrilateral
+ * cut.
+ *
+ * Points are merged: each cut lattice edge (bccMarchingTetrahedra.h numbers
+ * them) gives one output point, so the surface of each contour value is
+ * watertight away from the volume's boundary. Triangles are wound
+ * counter-clockwise around the normals, which point towards decreasing
+ * values (the negative gradient, vtkContourFilter's convention).
+ *
+ * Output point data: with ComputeScalars, the contoured array (input type)
+ * holding the contour value, made the active scalars; with ComputeNormals,
+ * "Normals": the gradient estimate of NormalMethod (vtkBCCGradientFilter's
+ * estimators at the two samples of the cut edge, linearly interpolated along
+ * it), negated and normalised; every other point array interpolated linearly
+ * along the cut edge. Samples whose value is NaN leave holes (their
+ * tetrahedra give no triangles).
+ *
+ * The work is proportional to the samples near the surface after one scan
+ * of the array: rows of samples far from the iso-surface are skipped after
+ * that scan, the output is counted before it is written (no reallocation),
+ * and the passes run on vtkBCCSMPTools threads by planes.
+ *
+ * The input is a vtkBCCImageData or a plain vtkImageData carrying the lattice
+ * description; anything else is refused with an error. The whole input
+ * extent is contoured (no piece ownership).
+ *
+ * @sa vtkContourFilter vtkBCCSliceFilter vtkBCCImageDataToUnstructuredGrid
+ * bccMarchingTetrahedra.h
+ */
+#ifndef vtkBCCContourFilter_h
+#define vtkBCCContourFilter_h
+
+#include "vtkBCCFiltersModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class vtkContourValues;
+
+class VTKBCCFILTERS_EXPORT vtkBCCContourFilter : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkBCCContourFilter* New();
+  vtkTypeMacro(vtkBCCContourFilter, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The contour values (as vtkContourFilter).
+   */
+  void SetValue(int i, double value);
+  double GetValue(int i);
+  double* GetValues();
+  void GetValues(double* contourValues);
+  void SetNumberOfContours(int number);
+  vtkIdType GetNumberOfContours();
+  void GenerateValues(int numContours, double range[2]);
+  void GenerateValues(int numContours, double rangeStart, double rangeEnd);
+  ///@}
+
+  /** Includes the contour values' modification time. */
+  vtkMTimeType GetMTime() override;
+
+  ///@{
+  /**
+   * Write the contoured array, holding the contour value (default on).
+   */
+  vtkSetMacro(ComputeScalars, vtkTypeBool);
+  vtkGetMacro(ComputeScalars, vtkTypeBool);
+  vtkBooleanMacro(ComputeScalars, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Write point normals "Normals" (default on).
+   */
+  vtkSetMacro(ComputeNormals, vtkTypeBool);
+  vtkGetMacro(ComputeNormals, vtkTypeBool);
+  vtkBooleanMacro(ComputeNormals, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * The gradient estimator of the normals, vtkBCCGradientFilter's numbering
+   * without RECONSTRUCTION: CENTRAL_DIFFERENCES_1 (default, 6 samples) to
+   * ADAPTIVE_GREY_LEVEL.
+   */
+  vtkSetClampMacro(NormalMethod, int, 0, 4);
+  vtkGetMacro(NormalMethod, int);
+  ///@}
+
+  ///@{
+  /**
+   * Component of the contoured array (default 0).
+   */
+  vtkSetClampMacro(ArrayComponent, int, 0, VTK_INT_MAX);
+  vtkGetMacro(ArrayComponent, int);
+  ///@}
+
+  ///@{
+  /**
+   * Precision of the output points: vtkAlgorithm::SINGLE_PRECISION (also for
+   * DEFAULT_PRECISION, the default) or DOUBLE_PRECISION.
+   */
+  vtkSetClampMacro(OutputPointsPrecision, int, SINGLE_PRECISION, DEFAULT_PRECISION);
+  vtkGetMacro(OutputPointsPrecision, int);
+  ///@}
+
+  /**
+   * Reports a failed allocation as an error and a failed request instead of
+   * letting VTK's std::bad_alloc abort the process.
+   */
+  vtkTypeBool ProcessRequest(
+    vtkInformation* request, vtkInformationVector** inInfo, vtkInformationVector* outInfo) override;
+
+protected:
+  vtkBCCContourFilter();
+  ~vtkBCCContourFilter() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  vtkContourValues* ContourValues;
+  vtkTypeBool ComputeScalars = 1;
+  vtkTypeBool ComputeNormals = 1;
+  int NormalMethod = 0;
+  int ArrayComponent = 0;
+  int OutputPointsPrecision = DEFAULT_PRECISION;
+
+private:
+  vtkBCCContourFilter(const vtkBCCContourFilter&) = delete;
+  void operator=(const vtkBCCContourFilter&) = delete;
+};
+
+#endif

@@ -1,0 +1,590 @@
+/**
+ * @file vtkBCCMarchingTetrahedra.h
+ * @brief Private engine of BCC::Filters: marching tetrahedra on the implicit
+ *        Delaunay tetrahedra of a BCC volume, shared by vtkBCCContourFilter
+ *        (a sample array) and vtkBCCSliceFilter (the signed distance to a
+ *        plane).
+ *
+ * The combinatorics (edge ids, stencils, case table) are those of
+ * bccMarchingTetrahedra.h. The engine works row by row (a row is the samples
+ * (., j, k)), in the manner of flying edges (Schroeder, Maynard and Geveci,
+ * "Flying edges: A high-performance scalable isocontouring algorithm", LDAV
+ * 2015):
+ *
+ * 1. Trim: each row reports the class (value >= iso) of its first and last
+ *    samples and the range [Lo, Hi] outside which every sample has the class
+ *    of its end (a scan for a sample array, a closed form for a plane).
+ * 2. Window: a row's window is the range of anchors i whose tetrahedra or
+ *    forward edges can be cut, from the trims of the rows they touch (j - 1
+ *    to j + 1, k to k + 2); rows far from the iso-surface have none.
+ * 3. Count: in its window, each sample's 7-bit mask of cut forward edges, the
+ *    running count of cut edges along the row, and the triangles of the
+ *    tetrahedra anchored in the row.
+ * 4. Prefix sums give every row's first output point and triangle, so the
+ *    output is allocated once, exactly.
+ * 5. Generate: each cut edge becomes one output point (its id is the row's
+ *    first point plus the running count: points are merged without a
+ *    locator), and each cut tetrahedron its triangles.
+ *
+ * Passes 1, 3 and 5 run in parallel over planes k (vtkBCCSMPTools), with
+ * progress between blocks. Results do not depend on the thread count.
+ *
+ * A sample whose value is NaN is neither above nor below: its edges are not
+ * cut and its tetrahedra give no triangles (a hole in the surface).
+ */
+#ifndef vtkBCCMarchingTetrahedra_h
+#define vtkBCCMarchingTetrahedra_h
+
+#include "bccMarchingTetrahedra.h"
+#include "vtkBCCFilterUtilities.h"
+#include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkDoubleArray.h"
+#include "vtkPointData.h"
+#include "vtkSmartPointer.h"
+
+#include <algorithm>
+#include <cstring>
+#include <memory>
+#include <vector>
+
+namespace bcc
+{
+/** What a row reports in pass 1 (see the file comment). */
+struct RowTrim
+{
+  Index Lo = 0;         ///< first sample whose class differs from ClassLo
+  Index Hi = -1;        ///< last sample whose class differs from ClassHi
+  bool ClassLo = false; ///< class of the row's first sample
+  bool ClassHi = false; ///< class of the row's last sample
+  bool Changes = false; ///< false: every sample has the class ClassLo
+};
+
+/**
+ * One iso-value's plan: windows, per-sample masks and running counts, and the
+ * output offsets of every row. A Field has Class(pointId, i, row) (0 below,
+ * 1 above, 2 NaN) and Value(pointId, i, row) (a double); the sample (i, j, k)
+ * is point pointId of row (j, k). A Trim is a callable trim(j, k, RowTrim&),
+ * called for every row before the field's classes are read.
+ */
+class MarchingTetrahedraPlan
+{
+public:
+  /** Passes 1 to 4; false when aborted. */
+  template <typename Field, typename Trim>
+  bool Build(vtkAlgorithm* algorithm, const Extent& box, double iso, const Field& field,
+    const Trim& trim, double progressStart, double progressEnd)
+  {
+    this->Box = box;
+    this->Iso = iso;
+    this->Nx = box.Dimension(0);
+    this->Ny = box.Dimension(1);
+    this->Nz = box.Dimension(2);
+    this->Nxy = this->Nx * this->Ny;
+    const Index rows = this->Ny * this->Nz;
+    this->NumberOfPoints = this->NumberOfTriangles = 0;
+    if (box.IsEmpty())
+    {
+      return true;
+    }
+    const double third = (progressEnd - progressStart) / 3.0;
+
+    // 1. Trims.
+    std::vector<RowTrim> trims(static_cast<size_t>(rows));
+    if (!ParallelForWithProgress(
+          algorithm, box.Lo[2], box.Hi[2] + 1,
+          [&](vtkIdType k0, vtkIdType k1) {
+            for (Index k = k0; k < k1; ++k)
+            {
+              for (Index j = box.Lo[1]; j <= box.Hi[1]; ++j)
+              {
+                trim(j, k, trims[static_cast<size_t>(this->Row(j, k))]);
+              }
+            }
+          },
+          progressStart, progressStart + third, 10))
+    {
+      return false;
+    }
+
+    // 2. Windows (cheap: per row, from at most 9 trims), then their offsets.
+    this->W0.assign(static_cast<size_t>(rows), 0);
+    this->W1.assign(static_cast<size_t>(rows), 0);
+    vtkBCCSMPTools::For(box.Lo[2], box.Hi[2] + 1, [&](vtkIdType k0, vtkIdType k1) {
+      for (Index k = k0; k < k1; ++k)
+      {
+        for (Index j = box.Lo[1]; j <= box.Hi[1]; ++j)
+        {
+          this->Window(trims, j, k);
+        }
+      }
+    });
+    this->WinOff.assign(static_cast<size_t>(rows) + 1, 0);
+    for (Index r = 0; r < rows; ++r)
+    {
+      this->WinOff[r + 1] = this->WinOff[r] + (this->W1[r] - this->W0[r]);
+    }
+    // Every entry is written by pass 3 (no initialisation pass).
+    this->Mask.reset(new unsigned char[static_cast<size_t>(this->WinOff[rows])]);
+    this->Prefix.reset(new int[static_cast<size_t>(this->WinOff[rows])]);
+
+    // 3. Count.
+    std::vector<Index> points(static_cast<size_t>(rows), 0), triangles(static_cast<size_t>(rows), 0);
+    if (!ParallelForWithProgress(
+          algorithm, box.Lo[2], box.Hi[2] + 1,
+          [&](vtkIdType k0, vtkIdType k1) {
+            for (Index k = k0; k < k1; ++k)
+            {
+              for (Index j = box.Lo[1]; j <= box.Hi[1]; ++j)
+              {
+                this->CountRow(field, j, k, points, triangles);
+              }
+            }
+          },
+          progressStart + third, progressEnd, 10))
+    {
+      return false;
+    }
+
+    // 4. Offsets.
+    this->PointOff.assign(static_cast<size_t>(rows) + 1, 0);
+    this->TriOff.assign(static_cast<size_t>(rows) + 1, 0);
+    for (Index r = 0; r < rows; ++r)
+    {
+      this->PointOff[r + 1] = this->PointOff[r] + points[r];
+      this->TriOff[r + 1] = this->TriOff[r] + triangles[r];
+    }
+    this->NumberOfPoints = this->PointOff[rows];
+    this->NumberOfTriangles = this->TriOff[rows];
+    return true;
+  }
+
+  /**
+   * Pass 5. point(outId, ownerId, otherId, i, j, k, direction, t) is called
+   * once per cut edge, owner (i, j, k) and t the position of the cut from the
+   * owner (0) to the other end (1); triangles are written to
+   * connectivity[3 * triangle + m] with point ids offset by pointBase,
+   * reversed when `flip` (the core's triangles face the above side). False
+   * when aborted.
+   */
+  template <typename Field, typename PointFn>
+  bool Generate(vtkAlgorithm* algorithm, const Field& field, PointFn&& point,
+    vtkIdType* connectivity, vtkIdType pointBase, bool flip, double progressStart,
+    double progressEnd)
+  {
+    if (this->Box.IsEmpty())
+    {
+      return true;
+    }
+    return ParallelForWithProgress(
+      algorithm, this->Box.Lo[2], this->Box.Hi[2] + 1,
+      [&](vtkIdType k0, vtkIdType k1) {
+        for (Index k = k0; k < k1; ++k)
+        {
+          for (Index j = this->Box.Lo[1]; j <= this->Box.Hi[1]; ++j)
+          {
+            this->GenerateRow(field, point, j, k, connectivity, pointBase, flip);
+          }
+        }
+      },
+      progressStart, progressEnd, 10);
+  }
+
+  Index GetNumberOfPoints() const { return this->NumberOfPoints; }
+  Index GetNumberOfTriangles() const { return this->NumberOfTriangles; }
+
+private:
+  Index Row(Index j, Index k) const
+  {
+    return (j - this->Box.Lo[1]) + this->Ny * (k - this->Box.Lo[2]);
+  }
+
+  void Window(const std::vector<RowTrim>& trims, Index j, Index k)
+  {
+    const Extent& box = this->Box;
+    Index lo = box.Hi[0] + 1, hi = box.Lo[0] - 1;
+    bool changes = false, first = true, classLo = false, classHi = false, fullLo = false,
+         fullHi = false;
+    for (Index dk = 0; dk <= 2 && k + dk <= box.Hi[2]; ++dk)
+    {
+      for (Index dj = -1; dj <= 1; ++dj)
+      {
+        if (j + dj < box.Lo[1] || j + dj > box.Hi[1])
+        {
+          continue;
+        }
+        const RowTrim& t = trims[static_cast<size_t>(this->Row(j + dj, k + dk))];
+        if (first)
+        {
+          classLo = t.ClassLo;
+          classHi = t.ClassHi;
+          first = false;
+        }
+        fullLo = fullLo || t.ClassLo != classLo;
+        fullHi = fullHi || t.ClassHi != classHi;
+        if (t.Changes)
+        {
+          changes = true;
+          lo = std::min(lo, t.Lo);
+          hi = std::max(hi, t.Hi);
+        }
+      }
+    }
+    const size_t r = static_cast<size_t>(this->Row(j, k));
+    if (!changes && !fullLo && !fullHi)
+    {
+      this->W0[r] = this->W1[r] = box.Lo[0];
+      return;
+    }
+    // Left of lo (right of hi) every sample of these rows has the common
+    // end class; an anchor's tetrahedra and edges reach one sample either way.
+    const Index begin = fullLo ? box.Lo[0] : std::max(box.Lo[0], lo - 1);
+    const Index last = fullHi ? box.Hi[0] : std::min(box.Hi[0], hi + 1);
+    this->W0[r] = begin;
+    this->W1[r] = std::max(begin, last + 1);
+  }
+
+  /** Per row and edge direction: the i range whose other end is in the box
+   * and its point-id and row offsets. */
+  struct EdgeReach
+  {
+    Index Begin = 0, End = 0; // [Begin, End)
+    Index PointOffset = 0, RowOffset = 0, DI = 0;
+  };
+  void EdgeReaches(Index j, Index k, EdgeReach reach[EdgesPerSite]) const
+  {
+    const Extent& box = this->Box;
+    for (int d = 0; d < EdgesPerSite; ++d)
+    {
+      const auto off = EdgeEndStorageOffset(d, Parity(k));
+      EdgeReach& e = reach[d];
+      e.DI = off[0];
+      e.PointOffset = off[0] + this->Nx * off[1] + this->Nxy * off[2];
+      e.RowOffset = off[1] + this->Ny * off[2];
+      if (j + off[1] < box.Lo[1] || j + off[1] > box.Hi[1] || k + off[2] > box.Hi[2])
+      {
+        e.Begin = e.End = 0;
+        continue;
+      }
+      e.Begin = std::max(box.Lo[0], box.Lo[0] - off[0]);
+      e.End = std::min(box.Hi[0], box.Hi[0] - off[0]) + 1;
+    }
+  }
+
+  /** Per stencil of the row's parity: offsets of its vertices. */
+  struct StencilReach
+  {
+    const TetrahedronStencil* Stencil = nullptr;
+    Index Begin = 0, End = 0;
+    Index PointOffset[4] = {}, RowOffset[4] = {}, DI[4] = {};
+  };
+  int StencilReaches(Index j, Index k, Index w0, Index w1, StencilReach reach[6]) const
+  {
+    const TetrahedronStencil* stencils = StencilsOfParity(Parity(k));
+    int n = 0;
+    for (int s = 0; s < 6; ++s)
+    {
+      Index begin, end;
+      if (!stencils[s].RowRange(this->Box, j, k, begin, end))
+      {
+        continue;
+      }
+      begin = std::max(begin, w0);
+      end = std::min(end, w1);
+      if (begin >= end)
+      {
+        continue;
+      }
+      StencilReach& st = reach[n++];
+      st.Stencil = stencils + s;
+      st.Begin = begin;
+      st.End = end;
+      for (int v = 0; v < 4; ++v)
+      {
+        st.PointOffset[v] = stencils[s].VertexPointOffset(v, this->Nx, this->Nxy);
+        st.RowOffset[v] = stencils[s].Vertex[v][1] + this->Ny * stencils[s].Vertex[v][2];
+        st.DI[v] = stencils[s].Vertex[v][0];
+      }
+    }
+    return n;
+  }
+
+  /** Case index of a tetrahedron, or -1 when a vertex is NaN. */
+  template <typename Field>
+  static int Case(const Field& field, const StencilReach& st, Index pid, Index i, Index row)
+  {
+    const int c0 = field.Class(pid + st.PointOffset[0], i + st.DI[0], row + st.RowOffset[0]);
+    const int c1 = field.Class(pid + st.PointOffset[1], i + st.DI[1], row + st.RowOffset[1]);
+    const int c2 = field.Class(pid + st.PointOffset[2], i + st.DI[2], row + st.RowOffset[2]);
+    const int c3 = field.Class(pid + st.PointOffset[3], i + st.DI[3], row + st.RowOffset[3]);
+    if ((c0 | c1 | c2 | c3) & 2)
+    {
+      return -1;
+    }
+    return c0 | (c1 << 1) | (c2 << 2) | (c3 << 3);
+  }
+
+  template <typename Field>
+  void CountRow(const Field& field, Index j, Index k, std::vector<Index>& points,
+    std::vector<Index>& triangles)
+  {
+    const Index r = this->Row(j, k);
+    const Index w0 = this->W0[r], w1 = this->W1[r];
+    if (w0 >= w1)
+    {
+      return;
+    }
+    EdgeReach edges[EdgesPerSite];
+    this->EdgeReaches(j, k, edges);
+    const Index rowPid = this->Box.PointId(this->Box.Lo[0], j, k) - this->Box.Lo[0];
+    unsigned char* mask = this->Mask.get() + this->WinOff[r] - w0;
+    int* prefix = this->Prefix.get() + this->WinOff[r] - w0;
+    Index count = 0;
+    for (Index i = w0; i < w1; ++i)
+    {
+      const Index pid = rowPid + i;
+      const int c0 = field.Class(pid, i, r);
+      unsigned char m = 0;
+      if (c0 < 2)
+      {
+        for (int d = 0; d < EdgesPerSite; ++d)
+        {
+          const EdgeReach& e = edges[d];
+          if (i >= e.Begin && i < e.End)
+          {
+            const int c1 = field.Class(pid + e.PointOffset, i + e.DI, r + e.RowOffset);
+            if (c1 != c0 && c1 < 2)
+            {
+              m |= static_cast<unsigned char>(1 << d);
+            }
+          }
+        }
+      }
+      mask[i] = m;
+      prefix[i] = static_cast<int>(count);
+      count += PopCount(m);
+    }
+    points[r] = count;
+
+    StencilReach stencils[6];
+    const int n = this->StencilReaches(j, k, w0, w1, stencils);
+    Index tris = 0;
+    for (int s = 0; s < n; ++s)
+    {
+      for (Index i = stencils[s].Begin; i < stencils[s].End; ++i)
+      {
+        const int c = Case(field, stencils[s], rowPid + i, i, r);
+        if (c > 0)
+        {
+          tris += MarchingTetrahedraCase(c).NumberOfTriangles;
+        }
+      }
+    }
+    triangles[r] = tris;
+  }
+
+  /** Output point id of the cut edge (owner (i, row), direction d). */
+  Index PointOfEdge(Index i, Index row, int d) const
+  {
+    const Index local = this->WinOff[row] + (i - this->W0[row]);
+    const unsigned mask = this->Mask[local];
+    return this->PointOff[row] + this->Prefix[local] + PopCount(mask & ((1u << d) - 1u));
+  }
+
+  template <typename Field, typename PointFn>
+  void GenerateRow(const Field& field, PointFn& point, Index j, Index k, vtkIdType* connectivity,
+    vtkIdType pointBase, bool flip) const
+  {
+    const Index r = this->Row(j, k);
+    const Index w0 = this->W0[r], w1 = this->W1[r];
+    if (w0 >= w1 || (this->PointOff[r + 1] == this->PointOff[r] && this->TriOff[r + 1] == this->TriOff[r]))
+    {
+      return;
+    }
+    EdgeReach edges[EdgesPerSite];
+    this->EdgeReaches(j, k, edges);
+    const Index rowPid = this->Box.PointId(this->Box.Lo[0], j, k) - this->Box.Lo[0];
+    const unsigned char* mask = this->Mask.get() + this->WinOff[r] - w0;
+    Index out = this->PointOff[r];
+    for (Index i = w0; i < w1; ++i)
+    {
+      const unsigned m = mask[i];
+      if (!m)
+      {
+        continue;
+      }
+      const Index pid = rowPid + i;
+      const double v0 = field.Value(pid, i, r);
+      for (int d = 0; d < EdgesPerSite; ++d)
+      {
+        if (m & (1u << d))
+        {
+          const EdgeReach& e = edges[d];
+          const double v1 = field.Value(pid + e.PointOffset, i + e.DI, r + e.RowOffset);
+          const double t = (this->Iso - v0) / (v1 - v0);
+          point(out++, pid, pid + e.PointOffset, i, j, k, d, t);
+        }
+      }
+    }
+
+    StencilReach stencils[6];
+    const int n = this->StencilReaches(j, k, w0, w1, stencils);
+    vtkIdType* tri = connectivity + 3 * this->TriOff[r];
+    for (int s = 0; s < n; ++s)
+    {
+      const StencilReach& st = stencils[s];
+      const TetrahedronStencil& stencil = *st.Stencil;
+      for (Index i = st.Begin; i < st.End; ++i)
+      {
+        const int c = Case(field, st, rowPid + i, i, r);
+        if (c <= 0)
+        {
+          continue;
+        }
+        const TetrahedronCase& tc = MarchingTetrahedraCase(c);
+        for (int t = 0; t < tc.NumberOfTriangles; ++t)
+        {
+          vtkIdType ids[3];
+          for (int q = 0; q < 3; ++q)
+          {
+            const int e = tc.Triangles[t][q];
+            const int owner = stencil.EdgeOwner[e];
+            ids[q] = pointBase +
+              this->PointOfEdge(i + st.DI[owner], r + st.RowOffset[owner], stencil.EdgeDirection[e]);
+          }
+          tri[0] = ids[0];
+          tri[1] = flip ? ids[2] : ids[1];
+          tri[2] = flip ? ids[1] : ids[2];
+          tri += 3;
+        }
+      }
+    }
+  }
+
+  /** Set bits of a 7-bit edge mask. */
+  static Index PopCount(unsigned m)
+  {
+    static const unsigned char bits[128] = { 0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4, 1, 2, 2,
+      3, 2, 3, 3, 4, 2, 3, 3, 4, 3, 4, 4, 5, 1, 2, 2, 3, 2, 3, 3, 4, 2, 3, 3, 4, 3, 4, 4, 5, 2, 3, 3,
+      4, 3, 4, 4, 5, 3, 4, 4, 5, 4, 5, 5, 6, 1, 2, 2, 3, 2, 3, 3, 4, 2, 3, 3, 4, 3, 4, 4, 5, 2, 3, 3,
+      4, 3, 4, 4, 5, 3, 4, 4, 5, 4, 5, 5, 6, 2, 3, 3, 4, 3, 4, 4, 5, 3, 4, 4, 5, 4, 5, 5, 6, 3, 4, 4,
+      5, 4, 5, 5, 6, 4, 5, 5, 6, 5, 6, 6, 7 };
+    return bits[m & 127u];
+  }
+
+  Extent Box;
+  double Iso = 0.0;
+  Index Nx = 0, Ny = 0, Nz = 0, Nxy = 0;
+  std::vector<Index> W0, W1, WinOff, PointOff, TriOff;
+  std::unique_ptr<unsigned char[]> Mask;
+  std::unique_ptr<int[]> Prefix;
+  Index NumberOfPoints = 0, NumberOfTriangles = 0;
+};
+
+/** World position of the cut at t along edge (owner (i, j, k), direction d). */
+inline void EdgePosition(
+  const Geometry& g, Index i, Index j, Index k, int d, double t, double x[3])
+{
+  const auto off = EdgeEndStorageOffset(d, Parity(k));
+  double x0[3], x1[3];
+  g.IndexToPosition(i, j, k, x0);
+  g.IndexToPosition(i + off[0], j + off[1], k + off[2], x1);
+  for (int a = 0; a < 3; ++a)
+  {
+    x[a] = x0[a] + t * (x1[a] - x0[a]);
+  }
+}
+
+/**
+ * Linear interpolation of point arrays along cut edges: one output array per
+ * input array (same type, components and name; integers rounded), written
+ * at disjoint output ids from any thread.
+ */
+class EdgeAttributeInterpolator
+{
+public:
+  /**
+   * Adds to `out` an array of n tuples for every array of `in` except the
+   * ghost array and `skip` (may be null); false when an allocation failed.
+   */
+  bool Initialize(vtkAlgorithm* algorithm, vtkPointData* in, vtkPointData* out, vtkIdType n,
+    vtkDataArray* skip)
+  {
+    this->Arrays.clear();
+    for (int a = 0; a < in->GetNumberOfArrays(); ++a)
+    {
+      vtkDataArray* array = in->GetArray(a);
+      if (!array || array == skip ||
+        (array->GetName() &&
+          std::strcmp(array->GetName(), vtkDataSetAttributes::GhostArrayName()) == 0))
+      {
+        continue;
+      }
+      Entry entry;
+      entry.In = array;
+      if (!array->HasStandardMemoryLayout())
+      {
+        auto copy = vtkSmartPointer<vtkDoubleArray>::New();
+        copy->DeepCopy(array);
+        entry.In = copy;
+      }
+      entry.Out = vtkSmartPointer<vtkDataArray>::Take(entry.In->NewInstance());
+      entry.Out->SetName(array->GetName());
+      entry.Out->SetNumberOfComponents(array->GetNumberOfComponents());
+      if (!AllocateTuples(algorithm, entry.Out, n))
+      {
+        return false;
+      }
+      entry.Components = array->GetNumberOfComponents();
+      entry.Type = entry.In->GetDataType();
+      entry.InPointer = entry.In->GetVoidPointer(0);
+      entry.OutPointer = entry.Out->GetVoidPointer(0);
+      const int attribute = in->IsArrayAnAttribute(a);
+      out->AddArray(entry.Out);
+      if (attribute >= 0)
+      {
+        out->SetActiveAttribute(array->GetName(), attribute);
+      }
+      this->Arrays.push_back(entry);
+    }
+    return true;
+  }
+
+  /** out[id] = in[a] + t (in[b] - in[a]) for every array. */
+  void Interpolate(Index id, Index a, Index b, double t) const
+  {
+    for (const Entry& e : this->Arrays)
+    {
+      switch (e.Type)
+      {
+        vtkTemplateMacro(Lerp(static_cast<const VTK_TT*>(e.InPointer),
+          static_cast<VTK_TT*>(e.OutPointer), e.Components, id, a, b, t));
+      }
+    }
+  }
+
+private:
+  template <typename T>
+  static void Lerp(const T* in, T* out, int components, Index id, Index a, Index b, double t)
+  {
+    const T* va = in + components * a;
+    const T* vb = in + components * b;
+    T* o = out + components * id;
+    for (int c = 0; c < components; ++c)
+    {
+      const double x = static_cast<double>(va[c]);
+      o[c] = ConvertSample<T>(x + t * (static_cast<double>(vb[c]) - x));
+    }
+  }
+  struct Entry
+  {
+    vtkSmartPointer<vtkDataArray> In, Out;
+    const void* InPointer = nullptr;
+    void* OutPointer = nullptr;
+    int Components = 1, Type = 0;
+  };
+  std::vector<Entry> Arrays;
+};
+}
+
+#endif
