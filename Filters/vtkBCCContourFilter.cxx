@@ -160,17 +160,7 @@ int RunContour(vtkAlgorithm* self, const ContourSettings& settings, vtkBCCImageD
   }
 
   // Output arrays, allocated once.
-  const bool doublePoints = settings.DoublePoints;
-  vtkSmartPointer<vtkDataArray> coordinates;
-  if (doublePoints)
-  {
-    coordinates = vtkSmartPointer<vtkDoubleArray>::New();
-  }
-  else
-  {
-    coordinates = vtkSmartPointer<vtkFloatArray>::New();
-  }
-  coordinates->SetNumberOfComponents(3);
+  bcc::OutputCoordinates coordinates;
   vtkNew<vtkIdTypeArray> offsets;
   vtkNew<vtkIdTypeArray> connectivity;
   vtkNew<vtkFloatArray> normals;
@@ -178,7 +168,7 @@ int RunContour(vtkAlgorithm* self, const ContourSettings& settings, vtkBCCImageD
   normals->SetNumberOfComponents(3);
   vtkSmartPointer<vtkDataArray> scalars = vtkSmartPointer<vtkDataArray>::Take(array->NewInstance());
   scalars->SetName(array->GetName());
-  if (!bcc::AllocateTuples(self, coordinates, numberOfPoints) ||
+  if (!coordinates.Allocate(self, settings.DoublePoints, numberOfPoints) ||
     !bcc::AllocateTuples(self, offsets, numberOfTriangles + 1) ||
     !bcc::AllocateTuples(self, connectivity, 3 * numberOfTriangles) ||
     (settings.ComputeNormals && !bcc::AllocateTuples(self, normals, numberOfPoints)) ||
@@ -197,8 +187,6 @@ int RunContour(vtkAlgorithm* self, const ContourSettings& settings, vtkBCCImageD
 
   // Pass 5.
   const Estimator<T> gradient = EstimatorOf<T>(settings.NormalMethod);
-  float* pointsF = doublePoints ? nullptr : static_cast<float*>(coordinates->GetVoidPointer(0));
-  double* pointsD = doublePoints ? static_cast<double*>(coordinates->GetVoidPointer(0)) : nullptr;
   float* n = settings.ComputeNormals ? normals->GetPointer(0) : nullptr;
   const bcc::ConvertingWriter scalarWriter(scalars);
   const bool computeScalars = settings.ComputeScalars;
@@ -211,17 +199,7 @@ int RunContour(vtkAlgorithm* self, const ContourSettings& settings, vtkBCCImageD
       const bcc::Index id = pointBase + out;
       double x[3];
       bcc::EdgePosition(geometry, i, j, k, d, t, x);
-      if (pointsD)
-      {
-        std::copy(x, x + 3, pointsD + 3 * id);
-      }
-      else
-      {
-        for (int c = 0; c < 3; ++c)
-        {
-          pointsF[3 * id + c] = static_cast<float>(x[c]);
-        }
-      }
+      coordinates.Set(id, x);
       if (n)
       {
         const bcc::Lattice3 L0 = bcc::IndexToLattice(i, j, k);
@@ -271,17 +249,11 @@ int RunContour(vtkAlgorithm* self, const ContourSettings& settings, vtkBCCImageD
     triangleBase += plans[v].GetNumberOfTriangles();
     plans[v] = bcc::MarchingTetrahedraPlan(); // release the plan's buffers
   }
-  vtkIdType* offset = offsets->GetPointer(0);
-  vtkBCCSMPTools::For(0, numberOfTriangles + 1, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType c = begin; c < end; ++c)
-    {
-      offset[c] = 3 * c;
-    }
-  });
+  bcc::FillTriangleOffsets(offsets->GetPointer(0), numberOfTriangles);
 
   output->Initialize();
   vtkNew<vtkPoints> points;
-  points->SetData(coordinates);
+  points->SetData(coordinates.GetArray());
   output->SetPoints(points);
   vtkNew<vtkCellArray> polys;
   polys->SetData(offsets, connectivity);

@@ -40,6 +40,7 @@
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
 
@@ -244,16 +245,43 @@ private:
     this->W1[r] = std::max(begin, last + 1);
   }
 
-  /** Per row and edge direction: the i range whose other end is in the box
-   * and its point-id and row offsets. */
+  /** Per row and edge direction: the i range of owners whose edge is an
+   * edge of a tetrahedron of the box (edges along the box faces may have
+   * none: they are never output), and the point-id and row offsets of the
+   * edge's other end. */
   struct EdgeReach
   {
     Index Begin = 0, End = 0; // [Begin, End)
     Index PointOffset = 0, RowOffset = 0, DI = 0;
   };
+  /** A tetrahedron holding an edge: its stencil and the storage offset of
+   * the edge's owner from the anchor. */
+  struct EdgeTetrahedron
+  {
+    const TetrahedronStencil* Stencil;
+    Index Offset[3];
+  };
+  /** The tetrahedra around an edge, by owner parity and direction. */
+  static const std::vector<EdgeTetrahedron>& EdgeTetrahedra(int parity, int direction)
+  {
+    static const std::vector<std::vector<EdgeTetrahedron>> table = [] {
+      std::vector<std::vector<EdgeTetrahedron>> t(2 * EdgesPerSite);
+      for (const TetrahedronStencil& st : TetrahedronStencils())
+      {
+        for (int e = 0; e < 6; ++e)
+        {
+          const Index* off = st.Vertex[st.EdgeOwner[e]];
+          const int ownerParity = static_cast<int>((st.AnchorParity + off[2]) & 1);
+          t[ownerParity * EdgesPerSite + st.EdgeDirection[e]].push_back(
+            EdgeTetrahedron{ &st, { off[0], off[1], off[2] } });
+        }
+      }
+      return t;
+    }();
+    return table[parity * EdgesPerSite + direction];
+  }
   void EdgeReaches(Index j, Index k, EdgeReach reach[EdgesPerSite]) const
   {
-    const Extent& box = this->Box;
     for (int d = 0; d < EdgesPerSite; ++d)
     {
       const auto off = EdgeEndStorageOffset(d, Parity(k));
@@ -261,13 +289,20 @@ private:
       e.DI = off[0];
       e.PointOffset = off[0] + this->Nx * off[1] + this->Nxy * off[2];
       e.RowOffset = off[1] + this->Ny * off[2];
-      if (j + off[1] < box.Lo[1] || j + off[1] > box.Hi[1] || k + off[2] > box.Hi[2])
+      Index begin = this->Box.Hi[0] + 1, end = this->Box.Lo[0];
+      for (const EdgeTetrahedron& et : EdgeTetrahedra(Parity(k), d))
       {
-        e.Begin = e.End = 0;
-        continue;
+        Index b, f;
+        if (et.Stencil->RowRange(this->Box, j - et.Offset[1], k - et.Offset[2], b, f))
+        {
+          // The union of these ranges is one range (each is the row less at
+          // most one sample at either end).
+          begin = std::min(begin, b + et.Offset[0]);
+          end = std::max(end, f + et.Offset[0]);
+        }
       }
-      e.Begin = std::max(box.Lo[0], box.Lo[0] - off[0]);
-      e.End = std::min(box.Hi[0], box.Hi[0] - off[0]) + 1;
+      e.Begin = begin;
+      e.End = std::max(begin, end);
     }
   }
 
@@ -493,6 +528,64 @@ inline void EdgePosition(
   {
     x[a] = x0[a] + t * (x1[a] - x0[a]);
   }
+}
+
+/** The output coordinates of n points, float or double, written by id from
+ * any thread. */
+class OutputCoordinates
+{
+public:
+  /** false when the allocation failed. */
+  bool Allocate(vtkAlgorithm* algorithm, bool doublePrecision, vtkIdType n)
+  {
+    if (doublePrecision)
+    {
+      this->Array = vtkSmartPointer<vtkDoubleArray>::New();
+    }
+    else
+    {
+      this->Array = vtkSmartPointer<vtkFloatArray>::New();
+    }
+    this->Array->SetNumberOfComponents(3);
+    if (!AllocateTuples(algorithm, this->Array, n))
+    {
+      return false;
+    }
+    this->D = doublePrecision ? static_cast<double*>(this->Array->GetVoidPointer(0)) : nullptr;
+    this->F = doublePrecision ? nullptr : static_cast<float*>(this->Array->GetVoidPointer(0));
+    return true;
+  }
+  void Set(vtkIdType id, const double x[3]) const
+  {
+    if (this->D)
+    {
+      std::copy(x, x + 3, this->D + 3 * id);
+    }
+    else
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        this->F[3 * id + c] = static_cast<float>(x[c]);
+      }
+    }
+  }
+  vtkDataArray* GetArray() const { return this->Array; }
+
+private:
+  vtkSmartPointer<vtkDataArray> Array;
+  double* D = nullptr;
+  float* F = nullptr;
+};
+
+/** Triangle offsets 0, 3, 6, ... of n triangles (n + 1 entries). */
+inline void FillTriangleOffsets(vtkIdType* offsets, vtkIdType n)
+{
+  vtkBCCSMPTools::For(0, n + 1, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType c = begin; c < end; ++c)
+    {
+      offsets[c] = 3 * c;
+    }
+  });
 }
 
 /**
