@@ -208,9 +208,14 @@ int RunContour(vtkAlgorithm* self, const ContourSettings& settings, vtkBCCImageD
         double g0[3], g1[3], g[3];
         gradient(samples, L0, g0);
         gradient(samples, L1, g1);
+        // A gradient that reads a NaN sample is left out (a zero normal
+        // when both are).
+        const bool finite0 = std::isfinite(g0[0] + g0[1] + g0[2]);
+        const bool finite1 = std::isfinite(g1[0] + g1[1] + g1[2]);
         for (int c = 0; c < 3; ++c)
         {
-          g[c] = g0[c] + t * (g1[c] - g0[c]);
+          g[c] = finite0 && finite1 ? g0[c] + t * (g1[c] - g0[c])
+                                    : (finite0 ? g0[c] : (finite1 ? g1[c] : 0.0));
         }
         const double length = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
         const double s = length > 0.0 ? -1.0 / length : 0.0;

@@ -12,3 +12,11 @@ foreach (suite IN ITEMS import io sidecars checked_reader corrupt_files cli cli_
   set_tests_properties(Python.${suite} PROPERTIES
     ENVIRONMENT "BCC_BUILD_DIR=${CMAKE_BINARY_DIR}" LABELS "Python")
 endforeach ()
+
+# Marching tetrahedra on the implicit BCC tetrahedra (vtkBCCContourFilter, vtkBCCSliceFilter).
+add_test(NAME Python.marching_tetrahedra
+  COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+          "${CMAKE_CURRENT_SOURCE_DIR}/test_marching_tetrahedra.py"
+  WORKING_DIRECTORY "${CMAKE_BINARY_DIR}")
+set_tests_properties(Python.marching_tetrahedra PROPERTIES
+  ENVIRONMENT "BCC_BUILD_DIR=${CMAKE_BINARY_DIR}" LABELS "Python")
