@@ -540,5 +540,283 @@
         <ShowInMenu category="BCC" />
       </Hints>
     </SourceProxy>
+
+    <!-- ================================================================ -->
+    <SourceProxy name="BCCContourFilter"
+                 class="vtkBCCContourFilter"
+                 label="BCC Contour">
+      <Documentation
+        short_help="Iso-surfaces of a BCC volume by marching tetrahedra."
+        long_help="Computes iso-surfaces of a point array of a Body-Centered Cubic volume on its Delaunay tetrahedra, like the stock Contour on Cartesian data.">
+        The surfaces are the level sets of the piecewise-linear interpolant
+        on the lattice's Delaunay tetrahedra (the Barycentric scheme), found
+        by marching tetrahedra without building the tetrahedral mesh (Carr,
+        Theussl and Moeller, "Isosurfaces on optimal regular samples",
+        VisSym 2003). Points are merged (one per cut lattice edge), so the
+        surfaces are watertight inside the volume; the other point arrays
+        are interpolated along the cut edges; normals point towards
+        decreasing values, from the suite's gradient estimators. A Cartesian
+        input is refused: use Contour on it, or Resample To BCC first.
+      </Documentation>
+
+      <InputProperty name="Input"
+                     command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array"
+                          attribute_type="point"
+                          number_of_components="1" />
+        <Documentation>
+          The BCC volume to contour.
+        </Documentation>
+      </InputProperty>
+
+      <StringVectorProperty name="SelectInputScalars"
+                            label="Contour By"
+                            command="SetInputArrayToProcess"
+                            element_types="int int int int str"
+                            number_of_elements="5"
+                            animateable="0">
+        <ArrayListDomain name="array_list"
+                         attribute_type="Scalars">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          The point array whose iso-surfaces are computed.
+        </Documentation>
+      </StringVectorProperty>
+
+      <IntVectorProperty name="ComputeNormals"
+                         command="SetComputeNormals"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Write point normals (the normalised negative gradient).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="NormalMethod"
+                         command="SetNormalMethod"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Central Differences 1" />
+          <Entry value="1" text="Central Differences 2" />
+          <Entry value="2" text="Central Differences 3" />
+          <Entry value="3" text="Sobel" />
+          <Entry value="4" text="Adaptive Grey Level" />
+        </EnumerationDomain>
+        <Documentation>
+          The gradient estimator of the normals (as BCC Gradient), evaluated
+          at the two samples of each cut edge and interpolated along it.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator"
+                                   mode="visibility"
+                                   property="ComputeNormals"
+                                   value="1" />
+        </Hints>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="ComputeScalars"
+                         command="SetComputeScalars"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Write the contoured array (holding the contour value) on the
+          output points.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="OutputPointsPrecision"
+                         command="SetOutputPointsPrecision"
+                         number_of_elements="1"
+                         default_values="2"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Single" />
+          <Entry value="1" text="Double" />
+          <Entry value="2" text="Default" />
+        </EnumerationDomain>
+        <Documentation>
+          Precision of the output points (Default: single).
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="ContourValues"
+                            label="Isosurfaces"
+                            command="SetValue"
+                            number_of_elements="0"
+                            number_of_elements_per_command="1"
+                            repeat_command="1"
+                            set_number_command="SetNumberOfContours"
+                            use_index="1"
+                            animateable="1">
+        <ArrayRangeDomain name="scalar_range">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+            <Property name="SelectInputScalars" function="ArraySelection" />
+          </RequiredProperties>
+        </ArrayRangeDomain>
+        <Documentation>
+          The values at which iso-surfaces are computed.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <PropertyGroup label="Isosurfaces">
+        <Property name="ContourValues" />
+      </PropertyGroup>
+
+      <Hints>
+        <ShowInMenu category="BCC" />
+      </Hints>
+    </SourceProxy>
+
+    <!-- ================================================================ -->
+    <SourceProxy name="BCCSliceFilter"
+                 class="vtkBCCSliceFilter"
+                 label="BCC Slice">
+      <Documentation
+        short_help="Slice a BCC volume with a plane."
+        long_help="Cuts a Body-Centered Cubic volume with a plane through its Delaunay tetrahedra, like the stock Slice on Cartesian data.">
+        Outputs the triangles of the plane's cut through the lattice's
+        Delaunay tetrahedra, with one merged point per cut lattice edge and
+        every point array interpolated linearly along the edge (exact for
+        the Barycentric scheme), without building the tetrahedral mesh; only
+        the tetrahedra near the plane are visited. With another Scheme, the
+        array of Resample Array is replaced by that reconstruction at the
+        output points. A Cartesian input is refused: use Slice on it.
+      </Documentation>
+
+      <InputProperty name="Input"
+                     command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <Documentation>
+          The BCC volume to slice.
+        </Documentation>
+      </InputProperty>
+
+      <ProxyProperty name="CutFunction"
+                     label="Slice Type"
+                     command="SetPlane">
+        <ProxyListDomain name="proxy_list">
+          <Proxy group="implicit_functions" name="Plane" />
+        </ProxyListDomain>
+        <Documentation>
+          The slicing plane (origin and normal; the plane widget in the
+          view).
+        </Documentation>
+      </ProxyProperty>
+
+      <DoubleVectorProperty name="InputBounds"
+                            information_only="1">
+        <BoundsDomain name="bounds">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </BoundsDomain>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="Scheme"
+                         command="SetScheme"
+                         number_of_elements="1"
+                         default_values="4">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Nearest" />
+          <Entry value="1" text="Bilinear" />
+          <Entry value="2" text="Simplified Trilinear" />
+          <Entry value="3" text="Bilinear Plus Spatial" />
+          <Entry value="4" text="Barycentric" />
+          <Entry value="5" text="Trilinear (2 Samples)" />
+          <Entry value="6" text="Trilinear (6 Samples)" />
+          <Entry value="7" text="Sheared Trilinear" />
+          <Entry value="8" text="Alternating Sheared Trilinear" />
+          <Entry value="9" text="Cosine-Weighted B-Spline" />
+          <Entry value="10" text="Quintic Box Spline" />
+          <Entry value="14" text="Quintic Box Spline (Orthogonal Projection)" />
+          <Entry value="15" text="Quintic Box Spline (Projection, 27-Tap FIR)" />
+          <Entry value="17" text="Two-Lattice Cubic B-Spline" />
+        </EnumerationDomain>
+        <Documentation>
+          The reconstruction of Resample Array at the output points
+          (vtkBCCInterpolatorFactory). Barycentric (the default) keeps the
+          linear values of the Delaunay tetrahedra.
+        </Documentation>
+      </IntVectorProperty>
+
+      <StringVectorProperty name="SelectInputScalars"
+                            label="Resample Array"
+                            command="SetInputArrayToProcess"
+                            element_types="int int int int str"
+                            number_of_elements="5"
+                            animateable="0">
+        <ArrayListDomain name="array_list"
+                         attribute_type="Scalars"
+                         input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          The point array resampled with Scheme.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator"
+                                   mode="visibility"
+                                   property="Scheme"
+                                   value="4"
+                                   inverse="1" />
+        </Hints>
+      </StringVectorProperty>
+
+      <IntVectorProperty name="OutOfDomainPolicy"
+                         command="SetOutOfDomainPolicy"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Clamp" />
+          <Entry value="1" text="Constant" />
+          <Entry value="2" text="NaN" />
+        </EnumerationDomain>
+        <Documentation>
+          What the samples beyond the volume are for the resampling scheme.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="OutputPointsPrecision"
+                         command="SetOutputPointsPrecision"
+                         number_of_elements="1"
+                         default_values="2"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Single" />
+          <Entry value="1" text="Double" />
+          <Entry value="2" text="Default" />
+        </EnumerationDomain>
+        <Documentation>
+          Precision of the output points (Default: single).
+        </Documentation>
+      </IntVectorProperty>
+
+      <Hints>
+        <ShowInMenu category="BCC" />
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

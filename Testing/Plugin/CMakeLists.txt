@@ -57,3 +57,16 @@ add_test(NAME Plugin.TestBCCVolumeRepresentation
 set_tests_properties(Plugin.TestBCCVolumeRepresentation PROPERTIES
   FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:|Traceback"
   LABELS "Plugin")
+
+# "BCC Contour" and "BCC Slice" through ParaView: the proxies give the VTK
+# classes' output.
+add_test(NAME Plugin.TestBCCContourSlice
+  COMMAND "${BCC_PVBATCH_EXECUTABLE}"
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestBCCContourSlice.py"
+          "$<TARGET_FILE:BCCVolume>")
+# The reference VTK classes come from this build tree's vtkbcc package.
+set_tests_properties(Plugin.TestBCCContourSlice PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${BCC_BUILD_PYTHONPATH}"
+  FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:|Traceback|FAIL: "
+  PASS_REGULAR_EXPRESSION "all checks passed"
+  LABELS "Plugin")
