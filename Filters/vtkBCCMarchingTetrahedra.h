@@ -62,6 +62,32 @@ struct RowTrim
 };
 
 /**
+ * Calls functor(k0, k1) on sub-ranges of the planes [first, last) with
+ * progress from progressStart to progressEnd: serially for small work (a
+ * thread pool costs more than it saves there), else on vtkBCCSMPTools
+ * threads in a few blocks (progress between blocks). `work` is the number of
+ * samples the call visits. False when aborted.
+ */
+template <typename Functor>
+bool ForPlanes(vtkAlgorithm* algorithm, Index first, Index last, Index work, Functor&& functor,
+  double progressStart, double progressEnd)
+{
+  constexpr Index SerialWork = Index(1) << 18;
+  if (work < SerialWork)
+  {
+    if (algorithm->GetAbortExecute())
+    {
+      return false;
+    }
+    functor(first, last);
+    algorithm->UpdateProgress(progressEnd);
+    return !algorithm->GetAbortExecute();
+  }
+  const int blocks = static_cast<int>(std::min<Index>(10, std::max<Index>(1, work >> 22)));
+  return ParallelForWithProgress(algorithm, first, last, functor, progressStart, progressEnd, blocks);
+}
+
+/**
  * One iso-value's plan: windows, per-sample masks and running counts, and the
  * output offsets of every row. A Field has Class(pointId, i, row) (0 below,
  * 1 above, 2 NaN) and Value(pointId, i, row) (a double); the sample (i, j, k)
@@ -92,8 +118,8 @@ public:
 
     // 1. Trims.
     std::vector<RowTrim> trims(static_cast<size_t>(rows));
-    if (!ParallelForWithProgress(
-          algorithm, box.Lo[2], box.Hi[2] + 1,
+    if (!ForPlanes(
+          algorithm, box.Lo[2], box.Hi[2] + 1, box.NumberOfSamples(),
           [&](vtkIdType k0, vtkIdType k1) {
             for (Index k = k0; k < k1; ++k)
             {
@@ -103,7 +129,7 @@ public:
               }
             }
           },
-          progressStart, progressStart + third, 10))
+          progressStart, progressStart + third))
     {
       return false;
     }
@@ -111,15 +137,18 @@ public:
     // 2. Windows (cheap: per row, from at most 9 trims), then their offsets.
     this->W0.assign(static_cast<size_t>(rows), 0);
     this->W1.assign(static_cast<size_t>(rows), 0);
-    vtkBCCSMPTools::For(box.Lo[2], box.Hi[2] + 1, [&](vtkIdType k0, vtkIdType k1) {
-      for (Index k = k0; k < k1; ++k)
-      {
-        for (Index j = box.Lo[1]; j <= box.Hi[1]; ++j)
+    ForPlanes(
+      algorithm, box.Lo[2], box.Hi[2] + 1, 0,
+      [&](vtkIdType k0, vtkIdType k1) {
+        for (Index k = k0; k < k1; ++k)
         {
-          this->Window(trims, j, k);
+          for (Index j = box.Lo[1]; j <= box.Hi[1]; ++j)
+          {
+            this->Window(trims, j, k);
+          }
         }
-      }
-    });
+      },
+      progressStart + third, progressStart + third);
     this->WinOff.assign(static_cast<size_t>(rows) + 1, 0);
     for (Index r = 0; r < rows; ++r)
     {
@@ -131,8 +160,8 @@ public:
 
     // 3. Count.
     std::vector<Index> points(static_cast<size_t>(rows), 0), triangles(static_cast<size_t>(rows), 0);
-    if (!ParallelForWithProgress(
-          algorithm, box.Lo[2], box.Hi[2] + 1,
+    if (!ForPlanes(
+          algorithm, box.Lo[2], box.Hi[2] + 1, this->WinOff[rows],
           [&](vtkIdType k0, vtkIdType k1) {
             for (Index k = k0; k < k1; ++k)
             {
@@ -142,7 +171,7 @@ public:
               }
             }
           },
-          progressStart + third, progressEnd, 10))
+          progressStart + third, progressEnd))
     {
       return false;
     }
@@ -177,8 +206,8 @@ public:
     {
       return true;
     }
-    return ParallelForWithProgress(
-      algorithm, this->Box.Lo[2], this->Box.Hi[2] + 1,
+    return ForPlanes(
+      algorithm, this->Box.Lo[2], this->Box.Hi[2] + 1, this->WinOff.back(),
       [&](vtkIdType k0, vtkIdType k1) {
         for (Index k = k0; k < k1; ++k)
         {
@@ -188,7 +217,7 @@ public:
           }
         }
       },
-      progressStart, progressEnd, 10);
+      progressStart, progressEnd);
   }
 
   Index GetNumberOfPoints() const { return this->NumberOfPoints; }
@@ -306,34 +335,25 @@ private:
     }
   }
 
-  /** Per stencil of the row's parity: offsets of its vertices. */
+  /** Per stencil of the row's parity: its anchor range in the row and the
+   * offsets of its vertices. */
   struct StencilReach
   {
     const TetrahedronStencil* Stencil = nullptr;
-    Index Begin = 0, End = 0;
+    Index Begin = 0, End = 0; // [Begin, End), empty when the stencil leaves the box
     Index PointOffset[4] = {}, RowOffset[4] = {}, DI[4] = {};
   };
-  int StencilReaches(Index j, Index k, Index w0, Index w1, StencilReach reach[6]) const
+  void StencilReaches(Index j, Index k, StencilReach reach[6]) const
   {
     const TetrahedronStencil* stencils = StencilsOfParity(Parity(k));
-    int n = 0;
     for (int s = 0; s < 6; ++s)
     {
-      Index begin, end;
-      if (!stencils[s].RowRange(this->Box, j, k, begin, end))
-      {
-        continue;
-      }
-      begin = std::max(begin, w0);
-      end = std::min(end, w1);
-      if (begin >= end)
-      {
-        continue;
-      }
-      StencilReach& st = reach[n++];
+      StencilReach& st = reach[s];
       st.Stencil = stencils + s;
-      st.Begin = begin;
-      st.End = end;
+      if (!stencils[s].RowRange(this->Box, j, k, st.Begin, st.End))
+      {
+        st.Begin = st.End = 0;
+      }
       for (int v = 0; v < 4; ++v)
       {
         st.PointOffset[v] = stencils[s].VertexPointOffset(v, this->Nx, this->Nxy);
@@ -341,7 +361,86 @@ private:
         st.DI[v] = stencils[s].Vertex[v][0];
       }
     }
-    return n;
+  }
+
+  /**
+   * The samples that a site's six tetrahedra and seven edges read (at most
+   * 12 distinct), gathered once per site into a bit word of classes; where
+   * all of them have the same class nothing is cut. Valid for the anchors
+   * [Begin, End) of a row whose stencils and edges all lie in the box.
+   */
+  struct Gather
+  {
+    int Count = 0;
+    Index PointOffset[16] = {}, RowOffset[16] = {}, DI[16] = {};
+    int Vertex[6][4] = {};
+    int EdgeEnd[EdgesPerSite] = {};
+    int Self = 0;
+    Index Begin = 0, End = 0;
+  };
+  void MakeGather(Index k, const EdgeReach edges[EdgesPerSite],
+    const StencilReach stencils[6], Index w0, Index w1, Gather& g) const
+  {
+    Index offsets[16][3];
+    auto add = [&](Index di, Index dj, Index dk) {
+      for (int n = 0; n < g.Count; ++n)
+      {
+        if (offsets[n][0] == di && offsets[n][1] == dj && offsets[n][2] == dk)
+        {
+          return n;
+        }
+      }
+      offsets[g.Count][0] = di;
+      offsets[g.Count][1] = dj;
+      offsets[g.Count][2] = dk;
+      g.PointOffset[g.Count] = di + this->Nx * dj + this->Nxy * dk;
+      g.RowOffset[g.Count] = dj + this->Ny * dk;
+      g.DI[g.Count] = di;
+      return g.Count++;
+    };
+    g.Count = 0;
+    g.Self = add(0, 0, 0);
+    g.Begin = w0;
+    g.End = w1;
+    for (int s = 0; s < 6; ++s)
+    {
+      for (int v = 0; v < 4; ++v)
+      {
+        const Index* off = stencils[s].Stencil->Vertex[v];
+        g.Vertex[s][v] = add(off[0], off[1], off[2]);
+      }
+      g.Begin = std::max(g.Begin, stencils[s].Begin);
+      g.End = std::min(g.End, stencils[s].End);
+    }
+    for (int d = 0; d < EdgesPerSite; ++d)
+    {
+      const auto off = EdgeEndStorageOffset(d, Parity(k));
+      g.EdgeEnd[d] = add(off[0], off[1], off[2]);
+      g.Begin = std::max(g.Begin, edges[d].Begin);
+      g.End = std::min(g.End, edges[d].End);
+    }
+  }
+
+  /** Classes of the gathered samples of site (pid, i, row): bit n of
+   * `above` and `nan` for sample n. */
+  template <typename Field>
+  static void Classes(const Field& field, const Gather& g, Index pid, Index i, Index row,
+    unsigned& above, unsigned& nan)
+  {
+    above = nan = 0;
+    for (int n = 0; n < g.Count; ++n)
+    {
+      const unsigned c =
+        static_cast<unsigned>(field.Class(pid + g.PointOffset[n], i + g.DI[n], row + g.RowOffset[n]));
+      above |= (c & 1u) << n;
+      nan |= (c >> 1) << n;
+    }
+  }
+
+  static int GatheredCase(const Gather& g, int s, unsigned above)
+  {
+    return static_cast<int>(((above >> g.Vertex[s][0]) & 1u) | (((above >> g.Vertex[s][1]) & 1u) << 1) |
+      (((above >> g.Vertex[s][2]) & 1u) << 2) | (((above >> g.Vertex[s][3]) & 1u) << 3));
   }
 
   /** Case index of a tetrahedron, or -1 when a vertex is NaN. */
@@ -359,6 +458,74 @@ private:
     return c0 | (c1 << 1) | (c2 << 2) | (c3 << 3);
   }
 
+  /**
+   * Calls f(stencil index, case) for every cut tetrahedron anchored at site
+   * (pid, i) of row `row`, and returns the site's mask of cut forward edges.
+   */
+  template <typename Field, typename F>
+  static unsigned VisitSite(const Field& field, const Gather& g, const EdgeReach edges[EdgesPerSite],
+    const StencilReach stencils[6], Index pid, Index i, Index row, F&& f)
+  {
+    if (i >= g.Begin && i < g.End)
+    {
+      unsigned above, nan;
+      Classes(field, g, pid, i, row, above, nan);
+      if (!nan)
+      {
+        if (above == 0 || above == (1u << g.Count) - 1u)
+        {
+          return 0;
+        }
+        const unsigned self = (above >> g.Self) & 1u;
+        unsigned mask = 0;
+        for (int d = 0; d < EdgesPerSite; ++d)
+        {
+          mask |= (((above >> g.EdgeEnd[d]) & 1u) ^ self) << d;
+        }
+        for (int s = 0; s < 6; ++s)
+        {
+          const int c = GatheredCase(g, s, above);
+          if (c != 0 && c != 15)
+          {
+            f(s, c);
+          }
+        }
+        return mask;
+      }
+    }
+    // Near the box faces, or with NaN samples: edge by edge, tetrahedron by
+    // tetrahedron.
+    unsigned mask = 0;
+    const int c0 = field.Class(pid, i, row);
+    if (c0 < 2)
+    {
+      for (int d = 0; d < EdgesPerSite; ++d)
+      {
+        const EdgeReach& e = edges[d];
+        if (i >= e.Begin && i < e.End)
+        {
+          const int c1 = field.Class(pid + e.PointOffset, i + e.DI, row + e.RowOffset);
+          if (c1 != c0 && c1 < 2)
+          {
+            mask |= 1u << d;
+          }
+        }
+      }
+    }
+    for (int s = 0; s < 6; ++s)
+    {
+      if (i >= stencils[s].Begin && i < stencils[s].End)
+      {
+        const int c = Case(field, stencils[s], pid, i, row);
+        if (c > 0 && c != 15)
+        {
+          f(s, c);
+        }
+      }
+    }
+    return mask;
+  }
+
   template <typename Field>
   void CountRow(const Field& field, Index j, Index k, std::vector<Index>& points,
     std::vector<Index>& triangles)
@@ -371,50 +538,23 @@ private:
     }
     EdgeReach edges[EdgesPerSite];
     this->EdgeReaches(j, k, edges);
+    StencilReach stencils[6];
+    this->StencilReaches(j, k, stencils);
+    Gather g;
+    this->MakeGather(k, edges, stencils, w0, w1, g);
     const Index rowPid = this->Box.PointId(this->Box.Lo[0], j, k) - this->Box.Lo[0];
     unsigned char* mask = this->Mask.get() + this->WinOff[r] - w0;
     int* prefix = this->Prefix.get() + this->WinOff[r] - w0;
-    Index count = 0;
+    Index count = 0, tris = 0;
+    auto tally = [&](int, int c) { tris += MarchingTetrahedraCase(c).NumberOfTriangles; };
     for (Index i = w0; i < w1; ++i)
     {
-      const Index pid = rowPid + i;
-      const int c0 = field.Class(pid, i, r);
-      unsigned char m = 0;
-      if (c0 < 2)
-      {
-        for (int d = 0; d < EdgesPerSite; ++d)
-        {
-          const EdgeReach& e = edges[d];
-          if (i >= e.Begin && i < e.End)
-          {
-            const int c1 = field.Class(pid + e.PointOffset, i + e.DI, r + e.RowOffset);
-            if (c1 != c0 && c1 < 2)
-            {
-              m |= static_cast<unsigned char>(1 << d);
-            }
-          }
-        }
-      }
-      mask[i] = m;
+      const unsigned m = VisitSite(field, g, edges, stencils, rowPid + i, i, r, tally);
+      mask[i] = static_cast<unsigned char>(m);
       prefix[i] = static_cast<int>(count);
       count += PopCount(m);
     }
     points[r] = count;
-
-    StencilReach stencils[6];
-    const int n = this->StencilReaches(j, k, w0, w1, stencils);
-    Index tris = 0;
-    for (int s = 0; s < n; ++s)
-    {
-      for (Index i = stencils[s].Begin; i < stencils[s].End; ++i)
-      {
-        const int c = Case(field, stencils[s], rowPid + i, i, r);
-        if (c > 0)
-        {
-          tris += MarchingTetrahedraCase(c).NumberOfTriangles;
-        }
-      }
-    }
     triangles[r] = tris;
   }
 
@@ -438,6 +578,10 @@ private:
     }
     EdgeReach edges[EdgesPerSite];
     this->EdgeReaches(j, k, edges);
+    StencilReach stencils[6];
+    this->StencilReaches(j, k, stencils);
+    Gather g;
+    this->MakeGather(k, edges, stencils, w0, w1, g);
     const Index rowPid = this->Box.PointId(this->Box.Lo[0], j, k) - this->Box.Lo[0];
     const unsigned char* mask = this->Mask.get() + this->WinOff[r] - w0;
     Index out = this->PointOff[r];
@@ -462,37 +606,31 @@ private:
       }
     }
 
-    StencilReach stencils[6];
-    const int n = this->StencilReaches(j, k, w0, w1, stencils);
     vtkIdType* tri = connectivity + 3 * this->TriOff[r];
-    for (int s = 0; s < n; ++s)
-    {
+    Index i = w0;
+    auto emit = [&](int s, int c) {
       const StencilReach& st = stencils[s];
       const TetrahedronStencil& stencil = *st.Stencil;
-      for (Index i = st.Begin; i < st.End; ++i)
+      const TetrahedronCase& tc = MarchingTetrahedraCase(c);
+      for (int t = 0; t < tc.NumberOfTriangles; ++t)
       {
-        const int c = Case(field, st, rowPid + i, i, r);
-        if (c <= 0)
+        vtkIdType ids[3];
+        for (int q = 0; q < 3; ++q)
         {
-          continue;
+          const int e = tc.Triangles[t][q];
+          const int owner = stencil.EdgeOwner[e];
+          ids[q] = pointBase +
+            this->PointOfEdge(i + st.DI[owner], r + st.RowOffset[owner], stencil.EdgeDirection[e]);
         }
-        const TetrahedronCase& tc = MarchingTetrahedraCase(c);
-        for (int t = 0; t < tc.NumberOfTriangles; ++t)
-        {
-          vtkIdType ids[3];
-          for (int q = 0; q < 3; ++q)
-          {
-            const int e = tc.Triangles[t][q];
-            const int owner = stencil.EdgeOwner[e];
-            ids[q] = pointBase +
-              this->PointOfEdge(i + st.DI[owner], r + st.RowOffset[owner], stencil.EdgeDirection[e]);
-          }
-          tri[0] = ids[0];
-          tri[1] = flip ? ids[2] : ids[1];
-          tri[2] = flip ? ids[1] : ids[2];
-          tri += 3;
-        }
+        tri[0] = ids[0];
+        tri[1] = flip ? ids[2] : ids[1];
+        tri[2] = flip ? ids[1] : ids[2];
+        tri += 3;
       }
+    };
+    for (; i < w1; ++i)
+    {
+      VisitSite(field, g, edges, stencils, rowPid + i, i, r, emit);
     }
   }
 
@@ -580,12 +718,18 @@ private:
 /** Triangle offsets 0, 3, 6, ... of n triangles (n + 1 entries). */
 inline void FillTriangleOffsets(vtkIdType* offsets, vtkIdType n)
 {
-  vtkBCCSMPTools::For(0, n + 1, [&](vtkIdType begin, vtkIdType end) {
+  auto fill = [offsets](vtkIdType begin, vtkIdType end) {
     for (vtkIdType c = begin; c < end; ++c)
     {
       offsets[c] = 3 * c;
     }
-  });
+  };
+  if (n < (vtkIdType(1) << 20))
+  {
+    fill(0, n + 1);
+    return;
+  }
+  vtkBCCSMPTools::For(0, n + 1, fill);
 }
 
 /**
