@@ -159,6 +159,7 @@ public:
     this->Prefix.reset(new int[static_cast<size_t>(this->WinOff[rows])]);
 
     // 3. Count.
+    this->MakeInteriorSetups();
     std::vector<Index> points(static_cast<size_t>(rows), 0), triangles(static_cast<size_t>(rows), 0);
     if (!ForPlanes(
           algorithm, box.Lo[2], box.Hi[2] + 1, this->WinOff[rows],
@@ -378,8 +379,8 @@ private:
     int Self = 0;
     Index Begin = 0, End = 0;
   };
-  void MakeGather(Index k, const EdgeReach edges[EdgesPerSite],
-    const StencilReach stencils[6], Index w0, Index w1, Gather& g) const
+  void MakeGather(
+    Index k, const EdgeReach edges[EdgesPerSite], const StencilReach stencils[6], Gather& g) const
   {
     Index offsets[16][3];
     auto add = [&](Index di, Index dj, Index dk) {
@@ -400,8 +401,8 @@ private:
     };
     g.Count = 0;
     g.Self = add(0, 0, 0);
-    g.Begin = w0;
-    g.End = w1;
+    g.Begin = this->Box.Lo[0];
+    g.End = this->Box.Hi[0] + 1;
     for (int s = 0; s < 6; ++s)
     {
       for (int v = 0; v < 4; ++v)
@@ -526,6 +527,53 @@ private:
     return mask;
   }
 
+  /** What a row's passes need: its edge and stencil ranges and gather. */
+  struct RowSetup
+  {
+    EdgeReach Edges[EdgesPerSite];
+    StencilReach Stencils[6];
+    Gather G;
+  };
+  void MakeSetup(Index j, Index k, RowSetup& setup) const
+  {
+    this->EdgeReaches(j, k, setup.Edges);
+    this->StencilReaches(j, k, setup.Stencils);
+    this->MakeGather(k, setup.Edges, setup.Stencils, setup.G);
+  }
+  /** Rows two or more rows and planes away from the box faces share one
+   * setup per parity (made once per plan); others get theirs in `local`. */
+  bool IsInteriorRow(Index j, Index k) const
+  {
+    return j - 2 >= this->Box.Lo[1] && j + 2 <= this->Box.Hi[1] && k - 2 >= this->Box.Lo[2] &&
+      k + 2 <= this->Box.Hi[2];
+  }
+  const RowSetup& SetupOf(Index j, Index k, RowSetup& local) const
+  {
+    const int parity = Parity(k);
+    if (this->HasInterior[parity] && this->IsInteriorRow(j, k))
+    {
+      return this->Interior[parity];
+    }
+    this->MakeSetup(j, k, local);
+    return local;
+  }
+  void MakeInteriorSetups()
+  {
+    for (int parity = 0; parity < 2; ++parity)
+    {
+      this->HasInterior[parity] = false;
+      const Index j = this->Box.Lo[1] + 2;
+      for (Index k = this->Box.Lo[2] + 2; k <= this->Box.Lo[2] + 3; ++k)
+      {
+        if (Parity(k) == parity && this->IsInteriorRow(j, k))
+        {
+          this->MakeSetup(j, k, this->Interior[parity]);
+          this->HasInterior[parity] = true;
+        }
+      }
+    }
+  }
+
   template <typename Field>
   void CountRow(const Field& field, Index j, Index k, std::vector<Index>& points,
     std::vector<Index>& triangles)
@@ -536,12 +584,11 @@ private:
     {
       return;
     }
-    EdgeReach edges[EdgesPerSite];
-    this->EdgeReaches(j, k, edges);
-    StencilReach stencils[6];
-    this->StencilReaches(j, k, stencils);
-    Gather g;
-    this->MakeGather(k, edges, stencils, w0, w1, g);
+    RowSetup local;
+    const RowSetup& setup = this->SetupOf(j, k, local);
+    const EdgeReach* edges = setup.Edges;
+    const StencilReach* stencils = setup.Stencils;
+    const Gather& g = setup.G;
     const Index rowPid = this->Box.PointId(this->Box.Lo[0], j, k) - this->Box.Lo[0];
     unsigned char* mask = this->Mask.get() + this->WinOff[r] - w0;
     int* prefix = this->Prefix.get() + this->WinOff[r] - w0;
@@ -576,12 +623,11 @@ private:
     {
       return;
     }
-    EdgeReach edges[EdgesPerSite];
-    this->EdgeReaches(j, k, edges);
-    StencilReach stencils[6];
-    this->StencilReaches(j, k, stencils);
-    Gather g;
-    this->MakeGather(k, edges, stencils, w0, w1, g);
+    RowSetup local;
+    const RowSetup& setup = this->SetupOf(j, k, local);
+    const EdgeReach* edges = setup.Edges;
+    const StencilReach* stencils = setup.Stencils;
+    const Gather& g = setup.G;
     const Index rowPid = this->Box.PointId(this->Box.Lo[0], j, k) - this->Box.Lo[0];
     const unsigned char* mask = this->Mask.get() + this->WinOff[r] - w0;
     Index out = this->PointOff[r];
@@ -649,6 +695,8 @@ private:
   double Iso = 0.0;
   Index Nx = 0, Ny = 0, Nz = 0, Nxy = 0;
   std::vector<Index> W0, W1, WinOff, PointOff, TriOff;
+  RowSetup Interior[2];
+  bool HasInterior[2] = { false, false };
   std::unique_ptr<unsigned char[]> Mask;
   std::unique_ptr<int[]> Prefix;
   Index NumberOfPoints = 0, NumberOfTriangles = 0;

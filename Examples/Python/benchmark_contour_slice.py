@@ -92,8 +92,6 @@ def main(argv=None):
         cutter = vtk.vtkCutter()
         cutter.SetInputData(cc)
         cutter.SetCutFunction(plane)
-        if not hasattr(vtkbcc, "vtkBCCSliceFilter"):
-            continue
         bccSlice = vtkbcc.vtkBCCSliceFilter()
         bccSlice.SetInputData(bcc)
         bccSlice.SetPlane(plane)
