@@ -4,11 +4,15 @@ For each volume the Cartesian (CC) original is resampled to the equivalent BCC l
 (vtkBCCResampleFromCartesian, T = sqrt(2) h: 0.707 times the samples, trilinear) and
 - Contour: vtkBCCContourFilter on the BCC volume against vtkContourFilter (synchronized
   templates on image data: what ParaView's Contour runs) and vtkFlyingEdges3D on the CC
-  original, normals and scalars on; the surface areas are compared;
+  original, normals and scalars on; the surface areas are compared to vtkContourFilter's, with,
+  for scale, the area of marching tetrahedra on the CC samples themselves (vtkDataSetTriangleFilter
+  then vtkContourFilter: the same samples, another interpolant);
 - Slice: vtkBCCSliceFilter against vtkCutter (ParaView's Slice on image data) with the
   same oblique plane through the centre.
 Times are medians of several runs on this machine, the BCC filters on vtkBCCSMPTools
-threads (VTKBCC_THREADS / --threads; the stock filters run on VTK's SMP backend).
+threads (--threads; the stock filters run on VTK's SMP backend, Sequential in Debian's VTK, so
+--threads 1 compares one thread with one thread). "area %" is the BCC output's area against the
+stock one's; "CC tets %" the same for marching tetrahedra on the CC samples.
 
     PYTHONPATH=build/lib/python3.11/dist-packages /usr/bin/python3 \
         Examples/Python/benchmark_contour_slice.py [--threads N] [--repeat R] VOLUME:ISO ...
@@ -81,9 +85,16 @@ def main(argv=None):
         t_bcc = median_time(bccContour, args.repeat)
         a_cc = area(ccContour.GetOutput())
         a_bcc = area(bccContour.GetOutput())
+        tetrahedra = vtk.vtkDataSetTriangleFilter()
+        tetrahedra.SetInputData(cc)
+        ccTets = vtk.vtkContourFilter()
+        ccTets.SetInputConnection(tetrahedra.GetOutputPort())
+        ccTets.SetValue(0, iso)
+        ccTets.Update()
+        a_tets = area(ccTets.GetOutput())
         rows.append(("contour", name, cc.GetNumberOfPoints(), bcc.GetNumberOfPoints(), t_cc, t_fe, t_bcc,
                      ccContour.GetOutput().GetNumberOfCells(), bccContour.GetOutput().GetNumberOfCells(),
-                     100.0 * (a_bcc - a_cc) / a_cc))
+                     100.0 * (a_bcc - a_cc) / a_cc, 100.0 * (a_tets - a_cc) / a_cc))
 
         centre = cc.GetCenter()
         plane = vtk.vtkPlane()
@@ -101,15 +112,15 @@ def main(argv=None):
         a_slice = area(bccSlice.GetOutput())
         rows.append(("slice", name, cc.GetNumberOfPoints(), bcc.GetNumberOfPoints(), t_cut, float("nan"),
                      t_slice, cutter.GetOutput().GetNumberOfCells(), bccSlice.GetOutput().GetNumberOfCells(),
-                     100.0 * (a_slice - a_cut) / a_cut))
+                     100.0 * (a_slice - a_cut) / a_cut, float("nan")))
 
-    print("%-8s %-32s %10s %10s %9s %9s %9s %8s %8s %10s %10s %9s"
+    print("%-8s %-32s %10s %10s %9s %9s %9s %8s %8s %10s %10s %9s %11s"
           % ("op", "volume", "CC samples", "BCC samp.", "stock s", "FE3D s", "BCC s", "BCC/stk", "BCC/FE",
-             "stock tri", "BCC tri", "area %"))
-    for op, name, ncc, nbcc, t_stock, t_fe, t_bcc, tri_cc, tri_bcc, darea in rows:
-        print("%-8s %-32s %10d %10d %9.4f %9.4f %9.4f %8.2f %8.2f %10d %10d %+9.3f"
+             "stock tri", "BCC tri", "area %", "CC tets %"))
+    for op, name, ncc, nbcc, t_stock, t_fe, t_bcc, tri_cc, tri_bcc, darea, dtets in rows:
+        print("%-8s %-32s %10d %10d %9.4f %9.4f %9.4f %8.2f %8.2f %10d %10d %+9.3f %+11.3f"
               % (op, name, ncc, nbcc, t_stock, t_fe, t_bcc, t_bcc / t_stock, t_bcc / t_fe, tri_cc, tri_bcc,
-                 darea))
+                 darea, dtets))
     return 0
 
 
