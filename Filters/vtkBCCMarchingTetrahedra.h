@@ -72,7 +72,7 @@ template <typename Functor>
 bool ForPlanes(vtkAlgorithm* algorithm, Index first, Index last, Index work, Functor&& functor,
   double progressStart, double progressEnd)
 {
-  constexpr Index SerialWork = Index(1) << 18;
+  constexpr Index SerialWork = Index(1) << 16;
   if (work < SerialWork)
   {
     if (algorithm->GetAbortExecute())

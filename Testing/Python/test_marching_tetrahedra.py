@@ -288,18 +288,22 @@ def test_contour_values_api_and_empty():
     assert contour.GetOutput().GetNumberOfCells() == 0
 
 
-def test_contour_threads_do_not_change_result():
-    volume = bcc_volume((20, 18, 31), (1.0, 1.0, 0.5), blob)
+def test_threads_do_not_change_result():
+    # large enough for the passes to run on threads
+    volume = bcc_volume((48, 48, 96), (0.25, 0.25, 0.125), blob)
+    plane = make_plane((5.0, 6.0, 5.5), (0.3, 0.2, 0.9))
     outputs = []
     previous = vtkbcc.vtkBCCSMPTools.GetNumberOfThreads()
     try:
         for threads in (1, 3):
             vtkbcc.vtkBCCSMPTools.SetNumberOfThreads(threads)
-            outputs.append(bcc_contour(volume, [0.1, 0.6]))
+            outputs.append((bcc_contour(volume, [0.1, 0.6]), bcc_slice(volume, plane)))
     finally:
         vtkbcc.vtkBCCSMPTools.SetNumberOfThreads(previous)
-    assert np.array_equal(points_of(outputs[0]), points_of(outputs[1]))
-    assert np.array_equal(triangles_of(outputs[0]), triangles_of(outputs[1]))
+    for a, b in zip(*outputs):
+        assert a.GetNumberOfCells() > 1000
+        assert np.array_equal(points_of(a), points_of(b))
+        assert np.array_equal(triangles_of(a), triangles_of(b))
 
 
 def test_contour_array_selection_progress_and_plain_image():
@@ -429,6 +433,13 @@ def test_slice_linear_exact_and_resampled_scheme():
     assert resampled.GetPointData().GetScalars().GetName() == "f"
     assert np.abs(values - expected).max() < 1e-12
     assert np.array_equal(points_of(resampled), x)
+
+
+def test_empty_and_single_sample_volumes():
+    for dims in ((1, 1, 1), (2, 1, 1), (3, 3, 2)):
+        volume = bcc_volume(dims, (1.0, 1.0, 0.5), blob)
+        assert bcc_contour(volume, [0.05]).GetNumberOfCells() == stock_contour(volume, [0.05]).GetNumberOfCells()
+        assert bcc_slice(volume, make_plane((0.5, 0.5, 0.25), (1, 1, 1))).GetNumberOfCells() == 0
 
 
 def test_slice_degenerate_cases():
