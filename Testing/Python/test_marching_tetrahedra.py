@@ -439,7 +439,8 @@ def test_empty_and_single_sample_volumes():
     for dims in ((1, 1, 1), (2, 1, 1), (3, 3, 2)):
         volume = bcc_volume(dims, (1.0, 1.0, 0.5), blob)
         assert bcc_contour(volume, [0.05]).GetNumberOfCells() == stock_contour(volume, [0.05]).GetNumberOfCells()
-        assert bcc_slice(volume, make_plane((0.5, 0.5, 0.25), (1, 1, 1))).GetNumberOfCells() == 0
+        plane = make_plane((0.5, 0.5, 0.25), (1, 1, 1))
+        assert bcc_slice(volume, plane).GetNumberOfCells() == stock_slice(volume, plane).GetNumberOfCells()
 
 
 def test_slice_degenerate_cases():
