@@ -27,7 +27,8 @@
  * estimators at the two samples of the cut edge, linearly interpolated along
  * it), negated and normalised; every other point array interpolated linearly
  * along the cut edge. Samples whose value is NaN leave holes (their
- * tetrahedra give no triangles).
+ * tetrahedra give no triangles); a gradient estimate that reads one is left
+ * out of the normal.
  *
  * The work is proportional to the samples near the surface after one scan
  * of the array: rows of samples far from the iso-surface are skipped after

@@ -19,7 +19,9 @@
  *    to j + 1, k to k + 2); rows far from the iso-surface have none.
  * 3. Count: in its window, each sample's 7-bit mask of cut forward edges, the
  *    running count of cut edges along the row, and the triangles of the
- *    tetrahedra anchored in the row.
+ *    tetrahedra anchored in the row. The classes of the (at most 12) samples
+ *    a site's 6 tetrahedra and 7 edges read are gathered into one word, so a
+ *    site whose neighbourhood has one class is passed over at once.
  * 4. Prefix sums give every row's first output point and triangle, so the
  *    output is allocated once, exactly.
  * 5. Generate: each cut edge becomes one output point (its id is the row's
