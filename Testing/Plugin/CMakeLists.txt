@@ -107,3 +107,16 @@ set_tests_properties(Plugin.TestBCCSliceRepresentation PROPERTIES
   FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:|Traceback|Segmentation|FAIL: "
   PASS_REGULAR_EXPRESSION "all checks passed"
   LABELS "Plugin")
+
+# "BCC Contour" and "BCC Slice" through ParaView: the proxies give the VTK
+# classes' output.
+add_test(NAME Plugin.TestBCCContourSlice
+  COMMAND "${BCC_PVBATCH_EXECUTABLE}"
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestBCCContourSlice.py"
+          "$<TARGET_FILE:BCCVolume>")
+# The reference VTK classes come from this build tree's vtkbcc package.
+set_tests_properties(Plugin.TestBCCContourSlice PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${BCC_BUILD_PYTHONPATH}"
+  FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:|Traceback|FAIL: "
+  PASS_REGULAR_EXPRESSION "all checks passed"
+  LABELS "Plugin")
