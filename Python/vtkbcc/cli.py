@@ -850,6 +850,36 @@ def build_parser():
     isotropic.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
     isotropic.set_defaults(func=command_isotropic)
 
+    paraview_ops = sub.add_parser(
+        "paraview-ops", help="BCC Contour/Slice/Clip/Plot Over Line against ParaView's on CC",
+        description="ParaView's Contour, Slice, Clip and Plot Over Line on the Cartesian original "
+                    "against the plugin's BCC Contour, BCC Slice, BCC Clip and BCC Plot Over Line "
+                    "on its equivalent BCC resampling (0.707x the samples), through ParaView's "
+                    "proxies in this process: time ratios (medians, stock and BCC alternated) and "
+                    "the accuracy of every BCC output against the CC data probed at its points, "
+                    "beside the BCC samples' own error. Writes paraview_ops.md, paraview_ops.json "
+                    "and paraview_ops.png. Without --brain/--head it runs on Fuel and Neghip.",
+        epilog="Example: %s paraview-ops --out ops --brain "
+               "../shared/data/volumes/mni152_t1_197x233x189_uint8.nhdr --head "
+               "../shared/data/volumes/headsq_quarter_64x64x93_int16.nhdr" % PROG)
+    paraview_ops.add_argument("--out", default="paraview-ops-output",
+                              help="output folder (default ./paraview-ops-output)")
+    paraview_ops.add_argument("--data", metavar="DIR",
+                              help="folder with Fuel and Neghip (used without --brain/--head)")
+    paraview_ops.add_argument("--brain", metavar="NHDR", help="the MNI152 brain (197x233x189)")
+    paraview_ops.add_argument("--head", metavar="NHDR", help="a CT head volume")
+    paraview_ops.add_argument("--plugin", metavar="SO",
+                              help="BCCVolume.so (default: beside the package, or "
+                                   "$BCC_PARAVIEW_PLUGIN)")
+    paraview_ops.add_argument("--operations", nargs="+", metavar="OP",
+                              help="among contour, slice, clip, plot-over-line (default all)")
+    paraview_ops.add_argument("--repeats", type=_positive_int, metavar="N",
+                              help="timed executions per operation and side (default 3)")
+    paraview_ops.add_argument("--quick", action="store_true", help="one execution each")
+    paraview_ops.add_argument("-q", "--quiet", action="store_true",
+                              help="print nothing but errors")
+    paraview_ops.set_defaults(func=command_paraview_ops)
+
     from . import fuzz as bccfuzz
 
     bccfuzz.add_parser(sub).set_defaults(func=bccfuzz.command_fuzz)
@@ -1290,6 +1320,26 @@ def command_isotropic(args):
     log = (lambda *_: None) if args.quiet else (lambda text="": print(text, flush=True))
     try:
         bccisotropic.run(settings, args.out, log=log, command=command)
+    except bccharness.BenchmarkError as error:
+        raise UsageError(str(error)) from None
+    return EXIT_OK
+
+
+def command_paraview_ops(args):
+    from .benchmarks import paraview_ops as bccops
+
+    settings = bccops.Settings.quick_settings() if args.quick else bccops.Settings()
+    if args.repeats is not None:
+        settings.repeats = args.repeats
+    if args.operations:
+        settings.operations = tuple(args.operations)
+    settings.brain, settings.head, settings.plugin = args.brain, args.head, args.plugin
+    if not (args.brain or args.head):
+        settings.data_dir = _benchmark_data_dir(args, bccops.DATA_FILES)
+    command = " ".join([PROG] + [shlex.quote(a) for a in args.argv])
+    log = (lambda *_: None) if args.quiet else (lambda text="": print(text, flush=True))
+    try:
+        bccops.run(settings, args.out, log=log, command=command)
     except bccharness.BenchmarkError as error:
         raise UsageError(str(error)) from None
     return EXIT_OK

@@ -1,0 +1,499 @@
+"""ParaView's everyday operations on BCC volumes against the stock ones on the Cartesian original
+(``python3 -m vtkbcc paraview-ops``; a benchmark, not a test).
+
+For each volume (the MNI152 brain and the CT head when given, else Fuel and Neghip from
+Testing/Data), the Cartesian (CC) original is resampled to the equivalent BCC lattice
+(vtkBCCResampleFromCartesian, cubic B-spline, 0.707x the samples) and each operation runs twice,
+through ParaView's own proxies in this process (paraview.simple, built-in session, the plugin
+loaded): the stock operation on the CC original (Contour, Slice, Clip, Plot Over Line) and its BCC
+counterpart on the BCC volume (BCC Contour, BCC Slice, BCC Clip, BCC Plot Over Line). Both are
+timed as the VTK algorithm behind the proxy re-executing (Modified + Update), alternately, and
+the median of the repetitions is kept.
+
+Accuracy is measured against the CC data itself: at every output point of a BCC operation the CC
+original is probed (trilinear, vtkProbeFilter) and compared with the output's value (for a
+contour: with the iso value). The reference is the error of the BCC samples themselves against the
+same probe at their positions, over the samples the output is reconstructed from: the two ends of
+every Delaunay edge the cut crosses (contour, slice), those plus the kept samples (clip), the
+samples within one cube edge T of the line (plot over line). An operation that reconstructs
+between the samples as the Delaunay tetrahedra do stays close to it (target: RMS <= 1.2x). The
+whole volume's sample RMS is reported beside it. For Contour the surface areas of the BCC and CC
+iso-surfaces are compared too (target: within 1%).
+
+Targets (issue 17): BCC Contour <= 1.5x ParaView's Contour on the CC original; BCC Slice, BCC Clip
+and BCC Plot Over Line <= 1.5x their stock counterparts.
+
+Outputs in the output folder: paraview_ops.md (the tables), paraview_ops.json (every figure) and
+paraview_ops.png (time ratio and error ratio per operation and volume).
+"""
+import dataclasses
+import math
+import os
+import statistics
+import time
+from dataclasses import dataclass, field as dataclass_field
+
+import numpy as np
+
+from . import harness
+from .harness import format_ms, format_number, markdown_table
+
+#: (key, stock proxy, BCC proxy, what is compared)
+OPERATIONS = (
+    ("contour", "Contour", "BCCContour", "iso-surface"),
+    ("slice", "Slice", "BCCSlice", "oblique plane through the centre"),
+    ("clip", "Clip", "BCCClip", "oblique plane through the centre"),
+    ("plot-over-line", "PlotOverLine", "BCCPlotOverLine", "diagonal of the bounds, 1000 segments"),
+)
+OPERATION_KEYS = tuple(o[0] for o in OPERATIONS)
+#: the Testing/Data volumes used without --brain/--head
+DATA_FILES = ("fuel_64x64x64_uint8.nhdr", "neghip_64x64x64_uint8.nhdr")
+#: iso value as a fraction of the scalar range, per volume key (a surface the data has)
+ISO_FRACTION = {"brain": 0.35, "head": 0.25}
+DEFAULT_ISO_FRACTION = 0.3
+PLANE_NORMAL = (0.3, 0.4, 0.866)
+TIME_TARGET = 1.5
+RMS_TARGET = 1.2
+AREA_TARGET = 0.01
+
+SUMMARY_TITLE = "ParaView operations"
+SUMMARY_TEXT = ("Contour, Slice, Clip and Plot Over Line: the BCC filters on the BCC volume against "
+                "ParaView's stock filters on the Cartesian original (time ratio, accuracy against "
+                "the CC data at the output's points).")
+
+
+@dataclass
+class Settings:
+    """What one run measures (defaults: the full benchmark)."""
+    repeats: int = 3
+    operations: tuple = OPERATION_KEYS
+    brain: str = None          # the MNI152 .nhdr (197x233x189); None or absent: skipped
+    head: str = None           # a CT head .nhdr; None or absent: skipped
+    data_dir: str = None       # Testing/Data (Fuel, Neghip) when neither is given
+    plugin: str = None         # BCCVolume.so (default: next to the package)
+    quick: bool = False
+
+    @classmethod
+    def quick_settings(cls, **changes):
+        """A quick look: one repetition."""
+        return dataclasses.replace(cls(repeats=1, quick=True), **changes)
+
+
+@dataclass
+class Results:
+    settings: Settings
+    machine: dict = dataclass_field(default_factory=dict)
+    # volume key -> {"label", "cc_dims", "bcc_dims", "samples_rms", "iso"}
+    volumes: dict = dataclass_field(default_factory=dict)
+    # (volume key, operation key) -> dict of figures
+    table: dict = dataclass_field(default_factory=dict)
+    seconds: float = 0.0
+
+
+def _volume_files(settings):
+    files = []
+    for key, path in (("brain", settings.brain), ("head", settings.head)):
+        if path and os.path.exists(path):
+            files.append((key, os.path.basename(path), path))
+    if not files and settings.data_dir:
+        for name in DATA_FILES:
+            path = os.path.join(settings.data_dir, name)
+            if os.path.exists(path):
+                files.append((name.split("_")[0], name, path))
+    return files
+
+
+def estimate_seconds(settings):
+    per_op = {"contour": 3.0, "slice": 0.5, "clip": 25.0, "plot-over-line": 35.0}
+    total = 0.0
+    for key, _, path in _volume_files(settings):
+        scale = 1.0 if key in ("brain",) else 0.05
+        total += 5.0 * scale + settings.repeats * scale * sum(
+            per_op[o] for o in settings.operations)
+    return max(total, 5.0)
+
+
+def plugin_path(settings=None):
+    """The BCCVolume plugin beside the package (build tree or install), or $BCC_PARAVIEW_PLUGIN."""
+    if settings is not None and settings.plugin:
+        return settings.plugin
+    if os.environ.get("BCC_PARAVIEW_PLUGIN"):
+        return os.environ["BCC_PARAVIEW_PLUGIN"]
+    import vtkbcc
+    lib = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(
+        os.path.abspath(vtkbcc.__file__)))))
+    return os.path.join(lib, "paraview-5.11", "plugins", "BCCVolume", "BCCVolume.so")
+
+
+def _check(settings):
+    unknown = [o for o in settings.operations if o not in OPERATION_KEYS]
+    if unknown:
+        raise harness.BenchmarkError("unknown operation(s) %s; choose among %s"
+                                     % (", ".join(unknown), ", ".join(OPERATION_KEYS)))
+    if not _volume_files(settings):
+        raise harness.BenchmarkError("no volume: give --brain or --head, or --data with "
+                                     + " and ".join(DATA_FILES))
+    if not os.path.exists(plugin_path(settings)):
+        raise harness.BenchmarkError("the ParaView plugin is not at %s (set --plugin or "
+                                     "$BCC_PARAVIEW_PLUGIN)" % plugin_path(settings))
+
+
+# ----------------------------------------------------------------------------
+# Geometry and accuracy
+def _points(data):
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    if data is None or data.GetNumberOfPoints() == 0:
+        return np.zeros((0, 3))
+    if data.IsA("vtkImageData"):
+        from ..vtkBCCDataModel import vtkBCCImageData
+        if vtkBCCImageData.HasLatticeDescription(data):
+            bcc = vtkBCCImageData.SafeDownCast(data)
+            if bcc is None:
+                bcc = vtkBCCImageData()
+                bcc.ShallowCopy(data)
+            return _lattice_points(bcc)
+    return vtk_to_numpy(data.GetPoints().GetData()).astype(float)
+
+
+def _lattice_points(bcc):
+    """The sample positions of a BCC volume (design.md's lattice), x fastest."""
+    e = bcc.GetExtent()
+    o = bcc.GetOrigin()
+    s = bcc.GetSpacing()
+    i = np.arange(e[0], e[1] + 1, dtype=float)
+    j = np.arange(e[2], e[3] + 1, dtype=float)
+    k = np.arange(e[4], e[5] + 1)
+    kk, jj, ii = np.meshgrid(k, j, i, indexing="ij")
+    p = (kk % 2) * 0.5
+    return np.column_stack([(o[0] + (ii + p) * s[0]).ravel(), (o[1] + (jj + p) * s[1]).ravel(),
+                            (o[2] + kk * s[2]).ravel()])
+
+
+def _sample_grid(bcc, values):
+    """``values`` (one per sample, x fastest) as a (nz, ny, nx) array and the parity of plane 0."""
+    e = bcc.GetExtent()
+    shape = (e[5] - e[4] + 1, e[3] - e[2] + 1, e[1] - e[0] + 1)
+    return np.asarray(values).reshape(shape), e[4] % 2
+
+
+def _cut_edge_ends(bcc, positive):
+    """Samples at either end of a Delaunay edge whose ends differ in ``positive`` (one bool per
+    sample, x fastest): the second neighbours along i, j and two planes along k, and the nearest
+    neighbours on the next plane (odd planes are shifted by half a spacing in x and y)."""
+    s, parity = _sample_grid(bcc, positive)
+    mark = np.zeros_like(s, dtype=bool)
+
+    def pair(a, b, mark_a, mark_b):
+        m = a != b
+        mark_a |= m
+        mark_b |= m
+
+    pair(s[:, :, 1:], s[:, :, :-1], mark[:, :, 1:], mark[:, :, :-1])
+    pair(s[:, 1:, :], s[:, :-1, :], mark[:, 1:, :], mark[:, :-1, :])
+    pair(s[2:], s[:-2], mark[2:], mark[:-2])
+    ny, nx = s.shape[1:]
+    for k in range(s.shape[0] - 1):
+        even, odd = (k, k + 1) if (k + parity) % 2 == 0 else (k + 1, k)
+        for dj in (0, 1):
+            for di in (0, 1):
+                # even-plane (i, j) neighbours odd-plane (i - di, j - dj)
+                pair(s[even, dj:, di:], s[odd, :ny - dj, :nx - di],
+                     mark[even, dj:, di:], mark[odd, :ny - dj, :nx - di])
+    return mark.ravel()
+
+
+def _reference_samples(okey, bcc, lattice, values, iso):
+    """The samples an operation's output is reconstructed from (see the module's docstring)."""
+    center = np.asarray(bcc.GetCenter())
+    normal = np.asarray(PLANE_NORMAL) / np.linalg.norm(PLANE_NORMAL)
+    if okey == "contour":
+        return _cut_edge_ends(bcc, values > iso)
+    if okey in ("slice", "clip"):
+        distance = (lattice - center) @ normal
+        cut = _cut_edge_ends(bcc, distance > 0)
+        # ParaView's Clip keeps the side the normal points away from (Invert on)
+        return cut | (distance <= 0) if okey == "clip" else cut
+    bounds = bcc.GetBounds()
+    p1 = np.array([bounds[0], bounds[2], bounds[4]])
+    direction = np.array([bounds[1], bounds[3], bounds[5]]) - p1
+    direction /= np.linalg.norm(direction)
+    offset = lattice - p1
+    distance = np.linalg.norm(offset - np.outer(offset @ direction, direction), axis=1)
+    return distance <= bcc.GetSpacing()[0]
+
+
+def _probe_cc(cc, points):
+    """The CC volume's scalars at ``points`` by trilinear interpolation; NaN outside."""
+    from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkPolyData
+    from vtkmodules.vtkFiltersCore import vtkProbeFilter
+
+    if len(points) == 0:
+        return np.zeros(0)
+    vtk_points = vtkPoints()
+    vtk_points.SetData(numpy_to_vtk(np.ascontiguousarray(points, dtype=float), deep=True))
+    probe_points = vtkPolyData()
+    probe_points.SetPoints(vtk_points)
+    probe = vtkProbeFilter()
+    probe.SetInputData(probe_points)
+    probe.SetSourceData(cc)
+    probe.Update()
+    out = probe.GetOutput()
+    values = vtk_to_numpy(out.GetPointData().GetArray(cc.GetPointData().GetScalars().GetName()))
+    valid = vtk_to_numpy(out.GetPointData().GetArray(probe.GetValidPointMaskArrayName()))
+    values = values.astype(float).reshape(len(points), -1)[:, 0]
+    values[valid == 0] = np.nan
+    return values
+
+
+def _values(data, name):
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    array = data.GetPointData().GetArray(name) if data is not None else None
+    if array is None:
+        return None
+    return vtk_to_numpy(array).astype(float).reshape(data.GetNumberOfPoints(), -1)[:, 0]
+
+
+def _rms(a, b):
+    ok = np.isfinite(a) & np.isfinite(b)
+    if not ok.any():
+        return None
+    return float(np.sqrt(np.mean((a[ok] - b[ok]) ** 2)))
+
+
+def _surface_area(poly):
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    if poly is None or poly.GetNumberOfCells() == 0:
+        return 0.0
+    from vtkmodules.vtkFiltersCore import vtkTriangleFilter
+    triangles = vtkTriangleFilter()
+    triangles.SetInputData(poly)
+    triangles.Update()
+    tri = triangles.GetOutput()
+    pts = vtk_to_numpy(tri.GetPoints().GetData()).astype(float)
+    conn = vtk_to_numpy(tri.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    a, b, c = pts[conn[:, 0]], pts[conn[:, 1]], pts[conn[:, 2]]
+    return float(0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1).sum())
+
+
+# ----------------------------------------------------------------------------
+# The proxies
+class _Session:
+    """paraview.simple in this process with the suite's plugin loaded."""
+
+    def __init__(self, settings):
+        from paraview import simple
+        self.simple = simple
+        self.ns = {}
+        simple.LoadPlugin(plugin_path(settings), remote=False, ns=self.ns)
+
+    def producer(self, data):
+        producer = self.simple.TrivialProducer()
+        producer.GetClientSideObject().SetOutput(data)
+        return producer
+
+    def proxy(self, name, producer):
+        factory = getattr(self.simple, name, None) or self.ns.get(name)
+        if factory is None:
+            raise harness.BenchmarkError("ParaView has no proxy %s (is the plugin current?)" % name)
+        return factory(Input=producer)
+
+    def delete(self, *proxies):
+        for proxy in proxies:
+            self.simple.Delete(proxy)
+
+
+def _configure(key, proxy, data, scalars, iso, bcc):
+    center = list(data.GetCenter())
+    bounds = data.GetBounds()
+    if key == "contour":
+        proxy.ContourBy = ["POINTS", scalars]
+        proxy.Isosurfaces = [iso]
+        if not bcc:
+            proxy.ComputeScalars = 1
+    elif key in ("slice", "clip"):
+        plane = proxy.SliceType if key == "slice" else proxy.ClipType
+        plane.Origin = center
+        plane.Normal = list(PLANE_NORMAL)
+    elif key == "plot-over-line":
+        proxy.Point1 = [bounds[0], bounds[2], bounds[4]]
+        proxy.Point2 = [bounds[1], bounds[3], bounds[5]]
+
+
+def _run(proxy):
+    algorithm = proxy.GetClientSideObject()
+    algorithm.Modified()
+    start = time.perf_counter()
+    algorithm.Update()
+    seconds = time.perf_counter() - start
+    return seconds, algorithm.GetOutputDataObject(0)
+
+
+def _load(key, path):
+    from .. import io as bccio
+    from ..vtkBCCFilters import vtkBCCResampleFromCartesian
+
+    cc = bccio.read(path)
+    resampler = vtkBCCResampleFromCartesian()
+    resampler.SetInputData(cc)
+    resampler.SetMethodToCubicBSpline()
+    bccio.run_algorithm(resampler, "cannot resample %s to BCC" % path)
+    return cc, bccio.detach(resampler.GetOutputDataObject(0))
+
+
+def measure(settings, log=print):
+    _check(settings)
+    results = Results(settings=settings, machine=harness.machine_description())
+    progress = harness.Progress("paraview-ops benchmark", estimate_seconds(settings), log).start()
+    started = time.perf_counter()
+    session = _Session(settings)
+    for vkey, label, path in _volume_files(settings):
+        progress.step("%s: load and resample to BCC" % label, 5.0)
+        cc, bcc = _load(vkey, path)
+        scalars = cc.GetPointData().GetScalars().GetName()
+        low, high = cc.GetScalarRange()
+        iso = low + ISO_FRACTION.get(vkey, DEFAULT_ISO_FRACTION) * (high - low)
+        lattice = _points(bcc)
+        sample_values = _values(bcc, scalars)
+        sample_errors = sample_values - _probe_cc(cc, lattice)
+        samples_rms = _rms(sample_errors, np.zeros(len(sample_errors)))
+        results.volumes[vkey] = {"label": label, "cc_dims": list(cc.GetDimensions()),
+                                 "bcc_dims": list(bcc.GetDimensions()),
+                                 "samples_rms": samples_rms, "iso": iso}
+        cc_producer, bcc_producer = session.producer(cc), session.producer(bcc)
+        for okey, stock_name, bcc_name, _ in OPERATIONS:
+            if okey not in settings.operations:
+                continue
+            progress.step("%s: %s" % (label, okey), 1.0)
+            stock = session.proxy(stock_name, cc_producer)
+            ours = session.proxy(bcc_name, bcc_producer)
+            _configure(okey, stock, cc, scalars, iso, False)
+            _configure(okey, ours, bcc, scalars, iso, True)
+            times = {"stock": [], "bcc": []}
+            outputs = {}
+            for _ in range(settings.repeats):
+                for side, proxy in (("stock", stock), ("bcc", ours)):
+                    seconds, outputs[side] = _run(proxy)
+                    times[side].append(seconds)
+            row = {"stock_ms": 1e3 * statistics.median(times["stock"]),
+                   "bcc_ms": 1e3 * statistics.median(times["bcc"]),
+                   "stock_points": outputs["stock"].GetNumberOfPoints(),
+                   "bcc_points": outputs["bcc"].GetNumberOfPoints(),
+                   "stock_cells": outputs["stock"].GetNumberOfCells(),
+                   "bcc_cells": outputs["bcc"].GetNumberOfCells()}
+            row["time_ratio"] = row["bcc_ms"] / row["stock_ms"] if row["stock_ms"] > 0 else None
+            probed = _probe_cc(cc, _points(outputs["bcc"]))
+            if okey == "contour":
+                row["bcc_rms"] = _rms(np.full(len(probed), iso), probed)
+                row["stock_area"] = _surface_area(outputs["stock"])
+                row["bcc_area"] = _surface_area(outputs["bcc"])
+                row["area_difference"] = (abs(row["bcc_area"] / row["stock_area"] - 1.0)
+                                          if row["stock_area"] > 0 else None)
+            else:
+                row["bcc_rms"] = _rms(_values(outputs["bcc"], scalars), probed)
+            reference = _reference_samples(okey, bcc, lattice, sample_values, iso)
+            row["reference_samples"] = int(reference.sum())
+            row["reference_rms"] = _rms(sample_errors[reference], np.zeros(int(reference.sum())))
+            row["rms_ratio"] = (row["bcc_rms"] / row["reference_rms"]
+                                if row["bcc_rms"] is not None and row["reference_rms"] else None)
+            results.table[(vkey, okey)] = row
+            session.delete(ours, stock)
+        session.delete(bcc_producer, cc_producer)
+    progress.done()
+    results.seconds = time.perf_counter() - started
+    return results
+
+
+# ----------------------------------------------------------------------------
+# Report
+def _passes(row, okey):
+    ok = row["time_ratio"] is not None and row["time_ratio"] <= TIME_TARGET
+    ok = ok and row["rms_ratio"] is not None and row["rms_ratio"] <= RMS_TARGET
+    if okey == "contour":
+        ok = ok and row["area_difference"] is not None and row["area_difference"] <= AREA_TARGET
+    return ok
+
+
+def summary_rows(results):
+    rows = []
+    for (vkey, okey), row in results.table.items():
+        label = results.volumes[vkey]["label"]
+        measured = "%.2fx time, RMS %.2fx the samples'" % (row["time_ratio"] or math.nan,
+                                                           row["rms_ratio"] or math.nan)
+        if okey == "contour":
+            measured += ", area %+.2f%%" % (100.0 * (row["bcc_area"] / row["stock_area"] - 1.0)
+                                            if row["stock_area"] else math.nan)
+        rows.append(("BCC %s on %s: <= %.1fx, RMS <= %.1fx" % (okey, label, TIME_TARGET, RMS_TARGET),
+                     measured, "pass" if _passes(row, okey) else "FAIL"))
+    return rows
+
+
+def markdown_report(results, command=None):
+    text = harness.markdown_heading("BCC filters against ParaView's on the Cartesian original",
+                                    command)
+    text += ["Machine: %s. Each time is the median of %d re-executions of the VTK algorithm behind "
+             "the proxy, stock and BCC alternated." % (harness.machine_summary(),
+                                                       results.settings.repeats), ""]
+    volume_lines = [(v["label"], "x".join(map(str, v["cc_dims"])),
+                     "x".join(map(str, v["bcc_dims"])), format_number(v["iso"]),
+                     format_number(v["samples_rms"])) for v in results.volumes.values()]
+    text += [markdown_table(("volume", "CC dims", "BCC dims", "iso value",
+                             "RMS of all BCC samples vs CC"), volume_lines), ""]
+    lines = []
+    for (vkey, okey), row in results.table.items():
+        area = ("%+.2f%%" % (100.0 * (row["bcc_area"] / row["stock_area"] - 1.0))
+                if okey == "contour" and row["stock_area"] else "-")
+        lines.append((results.volumes[vkey]["label"], okey, format_ms(row["stock_ms"]),
+                      format_ms(row["bcc_ms"]), format_number(row["time_ratio"], 3),
+                      "%d / %d" % (row["stock_cells"], row["bcc_cells"]),
+                      format_number(row["bcc_rms"]), format_number(row["reference_rms"]),
+                      format_number(row["rms_ratio"], 3), area,
+                      "pass" if _passes(row, okey) else "FAIL"))
+    text += [markdown_table(("volume", "operation", "stock CC ms", "BCC ms", "BCC / stock",
+                             "cells stock / BCC", "RMS vs CC", "its samples' RMS",
+                             "RMS / samples' RMS",
+                             "area BCC vs CC", "targets"), lines), ""]
+    text += ["Targets: time <= %.1fx the stock operation's, RMS <= %.1fx the RMS against the CC "
+             "data of the BCC samples the output is reconstructed from (\"its samples' RMS\": the "
+             "ends of the Delaunay edges the cut crosses; for Clip also the kept samples; for Plot "
+             "Over Line the samples within one cube edge of the line), contour area within %.0f%%."
+             % (TIME_TARGET, RMS_TARGET, 100 * AREA_TARGET), ""]
+    return "\n".join(text)
+
+
+def _plot(results, path):
+    if not results.table:
+        return False
+    plt = harness.pyplot()
+    keys = list(results.table)
+    labels = ["%s\n%s" % (results.volumes[v]["label"].split("_")[0], o) for v, o in keys]
+    fig, axes = plt.subplots(1, 2, figsize=(max(6, 1.1 * len(keys)), 3.6), constrained_layout=True)
+    x = np.arange(len(keys))
+    axes[0].bar(x, [results.table[k]["time_ratio"] or 0 for k in keys])
+    axes[0].axhline(TIME_TARGET, color="r", linestyle="--", linewidth=1)
+    axes[0].set_ylabel("BCC time / stock CC time")
+    axes[1].bar(x, [results.table[k]["rms_ratio"] or 0 for k in keys], color="tab:orange")
+    axes[1].axhline(RMS_TARGET, color="r", linestyle="--", linewidth=1)
+    axes[1].set_ylabel("RMS vs CC / BCC samples' RMS")
+    for ax in axes:
+        ax.set_xticks(x)
+        ax.set_xticklabels(labels, fontsize=7)
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return True
+
+
+def write_report(results, out, command=None):
+    content = {"settings": harness.settings_json(results.settings), "machine": results.machine,
+               "volumes": results.volumes, "seconds": results.seconds,
+               "table": [dict(volume=v, operation=o, **row)
+                         for (v, o), row in results.table.items()]}
+    return harness.write_outputs(out, ("paraview_ops.md", markdown_report(results, command)),
+                                 ("paraview_ops.json", harness.json_clean(content)),
+                                 [("paraview_ops.png", lambda p: _plot(results, p))])
+
+
+def run(settings, out, log=print, command=None):
+    results = measure(settings, log)
+    return harness.publish(results, out, write_report, markdown_report, log, command)
