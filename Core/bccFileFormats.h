@@ -44,7 +44,9 @@
 #include <system_error>
 #include <vector>
 
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 namespace bcc
 {
@@ -492,21 +494,138 @@ inline void GatherSislSlab(const unsigned char* storage, std::uint64_t ax,
 //------------------------------------------------------------------------------
 // File access shared by the readers and writers.
 
-/** Size of a regular file; an error for a missing file or a directory. */
+/**
+ * What a file that is not a regular file is ("a FIFO (named pipe)", "a
+ * character device", "a directory", ...), from its stat mode.
+ */
+inline std::string SpecialFileKind(mode_t mode)
+{
+  if (S_ISDIR(mode))
+  {
+    return "a directory";
+  }
+  if (S_ISFIFO(mode))
+  {
+    return "a FIFO (named pipe)";
+  }
+  if (S_ISCHR(mode))
+  {
+    return "a character device";
+  }
+  if (S_ISBLK(mode))
+  {
+    return "a block device";
+  }
+  if (S_ISSOCK(mode))
+  {
+    return "a socket";
+  }
+  return "not a regular file";
+}
+
+/**
+ * Why `path` cannot be read as a file, "" for a regular file, without opening
+ * it (opening a FIFO blocks): "no such file" (`missing` set), "it is a FIFO
+ * (named pipe), not a regular file", "Too many levels of symbolic links", ...
+ */
+inline std::string IrregularFileReason(const std::string& path, bool* missing = nullptr)
+{
+  struct stat info;
+  if (missing)
+  {
+    *missing = false;
+  }
+  if (::stat(path.c_str(), &info) != 0)
+  {
+    const int code = errno;
+    if (code == ENOENT || code == ENOTDIR)
+    {
+      if (missing)
+      {
+        *missing = true;
+      }
+      return "no such file";
+    }
+    return std::generic_category().message(code);
+  }
+  if (S_ISREG(info.st_mode))
+  {
+    return std::string();
+  }
+  return "it is " + SpecialFileKind(info.st_mode) + ", not a regular file";
+}
+
+/**
+ * Reads a small regular file whole (at most `maxBytes` + 1 bytes, so a longer
+ * one is seen as such). The file is opened without blocking and checked to be
+ * a regular file before anything is read: a FIFO or a device is refused, never
+ * waited on. Returns the reason of a failure ("" on success); `missing` says
+ * that the file does not exist.
+ */
+inline std::string ReadRegularFile(
+  const std::string& path, std::size_t maxBytes, std::string& text, bool& missing)
+{
+  text.clear();
+  const std::string why = IrregularFileReason(path, &missing);
+  if (!why.empty())
+  {
+    return why;
+  }
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0)
+  {
+    missing = errno == ENOENT;
+    return missing ? std::string("no such file") : std::generic_category().message(errno);
+  }
+  struct stat info;
+  if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode))
+  {
+    ::close(fd);
+    return "it is " + SpecialFileKind(info.st_mode) + ", not a regular file";
+  }
+  text.resize(maxBytes + 1);
+  std::size_t got = 0;
+  while (got < text.size())
+  {
+    const ssize_t n = ::read(fd, &text[got], text.size() - got);
+    if (n < 0 && errno == EINTR)
+    {
+      continue;
+    }
+    if (n < 0)
+    {
+      const std::string reason = std::generic_category().message(errno);
+      ::close(fd);
+      text.clear();
+      return reason;
+    }
+    if (n == 0)
+    {
+      break;
+    }
+    got += static_cast<std::size_t>(n);
+  }
+  ::close(fd);
+  text.resize(got);
+  return std::string();
+}
+
+/** Size of a regular file; an error for a missing file, a directory, a FIFO or a device. */
 inline std::string GetFileSize(const std::string& path, std::uint64_t& size)
 {
   if (path.empty())
   {
     return "no file name was given";
   }
+  const std::string why = IrregularFileReason(path);
+  if (!why.empty())
+  {
+    return "cannot open '" + path + "': " + why;
+  }
   struct stat info;
   if (::stat(path.c_str(), &info) != 0)
   {
     return "cannot open '" + path + "': " + std::generic_category().message(errno);
-  }
-  if (!S_ISREG(info.st_mode))
-  {
-    return "'" + path + "' is not a regular file";
   }
   size = static_cast<std::uint64_t>(info.st_size);
   return std::string();

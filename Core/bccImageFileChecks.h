@@ -27,6 +27,8 @@
 #ifndef bccImageFileChecks_h
 #define bccImageFileChecks_h
 
+#include "bccFileFormats.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -352,14 +354,15 @@ inline std::uint64_t CheckDims(const std::string& field, const std::vector<std::
 
 inline std::uint64_t FileSize(const std::string& path)
 {
+  const std::string why = bcc::io::IrregularFileReason(path);
+  if (!why.empty())
+  {
+    Fail(path + ": " + why, Failure::CannotOpen);
+  }
   struct stat info;
   if (::stat(path.c_str(), &info) != 0)
   {
     Fail(std::string(std::strerror(errno)), Failure::CannotOpen);
-  }
-  if (!S_ISREG(info.st_mode))
-  {
-    Fail("not a regular file", Failure::CannotOpen);
   }
   return static_cast<std::uint64_t>(info.st_size);
 }
@@ -393,10 +396,15 @@ inline std::string DataFile(const std::string& path, const std::string& name)
     Fail("data file '" + name + "' is not supported (one file name only)");
   }
   const std::string target = name[0] == '/' ? name : DirectoryOf(path) + "/" + name;
-  struct stat info;
-  if (::stat(target.c_str(), &info) != 0 || !S_ISREG(info.st_mode))
+  bool missing = false;
+  const std::string why = bcc::io::IrregularFileReason(target, &missing);
+  if (missing)
   {
     Fail("its data file " + target + " does not exist", Failure::CannotOpen);
+  }
+  if (!why.empty())
+  {
+    Fail("its data file " + target + " cannot be read: " + why, Failure::CannotOpen);
   }
   return target;
 }
@@ -580,6 +588,10 @@ inline bool StartsWith(const std::string& s, const char* prefix)
 /** The format a file's content says (sisl magic, NRRD magic, MetaImage key, VTK XML image). */
 inline FileKind SniffFile(const std::string& path)
 {
+  if (!bcc::io::IrregularFileReason(path).empty())
+  {
+    return FileKind::Unknown; // never open a FIFO or a device (it may block or never end)
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in)
   {

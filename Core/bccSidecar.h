@@ -16,6 +16,8 @@
 #ifndef bccSidecar_h
 #define bccSidecar_h
 
+#include "bccFileFormats.h"
+
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -483,14 +485,18 @@ inline bool Read(const std::string& file, Sidecar& s, std::string& error)
 {
   error.clear();
   const std::string path = PathOf(file);
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
+  std::string text;
+  bool missing = false;
+  const std::string unreadable = bcc::io::ReadRegularFile(path, MaxSidecarBytes, text, missing);
+  if (missing)
   {
     return false;
   }
-  std::string text(MaxSidecarBytes + 1, '\0');
-  in.read(&text[0], static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (!unreadable.empty())
+  {
+    error = "cannot read sidecar " + path + ": " + unreadable;
+    return false;
+  }
   if (text.size() > MaxSidecarBytes)
   {
     error = "sidecar " + path + " is longer than 1 MiB";
@@ -641,14 +647,12 @@ inline bool Read(const std::string& file, Sidecar& s, std::string& error)
 /** The "format" of the sidecar of `file` ("" when there is none or it is not JSON with one). */
 inline std::string FormatOf(const std::string& file)
 {
-  std::ifstream in(PathOf(file), std::ios::binary);
-  if (!in)
+  std::string text;
+  bool missing = false;
+  if (!bcc::io::ReadRegularFile(PathOf(file), MaxSidecarBytes, text, missing).empty())
   {
     return "";
   }
-  std::string text(MaxSidecarBytes + 1, '\0');
-  in.read(&text[0], static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
   Value root;
   std::string error;
   if (text.size() > MaxSidecarBytes || !detail::Parser(text).Parse(root, error) ||

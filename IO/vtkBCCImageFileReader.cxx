@@ -188,6 +188,37 @@ int vtkBCCImageFileReader::CanReadFile(const char* fileName)
 }
 
 //------------------------------------------------------------------------------
+const char* vtkBCCImageFileReader::SniffFileFormat(const char* fileName)
+{
+  if (!fileName)
+  {
+    return "";
+  }
+  switch (bcc::files::SniffFile(fileName))
+  {
+    case bcc::files::FileKind::Sisl:
+      return "sisl";
+    case bcc::files::FileKind::Nrrd:
+      return "nrrd";
+    case bcc::files::FileKind::MetaImage:
+      return "metaimage";
+    case bcc::files::FileKind::VTI:
+      return "vti";
+    default:
+      return bcc::io::IrregularFileReason(fileName).empty() &&
+          bcc::sidecar::FormatOf(fileName) == bcc::sidecar::RawFormat
+        ? "raw"
+        : "";
+  }
+}
+
+//------------------------------------------------------------------------------
+unsigned long long vtkBCCImageFileReader::GetMemoryBudget()
+{
+  return static_cast<unsigned long long>(bcc::files::MemoryBudget());
+}
+
+//------------------------------------------------------------------------------
 const char* vtkBCCImageFileReader::GetFileFormat()
 {
   switch (this->Internal->Kind)
@@ -238,19 +269,35 @@ bool vtkBCCImageFileReader::CheckFile()
     in.Code = vtkErrorCode::NoFileNameError;
     return false;
   }
-  if (!exists)
+  bool missing = false;
+  const std::string irregular = bcc::io::IrregularFileReason(fileName, &missing);
+  if (missing)
   {
     in.Result = { bcc::files::Failure::CannotOpen, "no such file" };
     in.Code = vtkErrorCode::FileNotFoundError;
     return false;
   }
-  if (!S_ISREG(info.st_mode) || !std::ifstream(fileName, std::ios::binary))
+  if (!irregular.empty() || !std::ifstream(fileName, std::ios::binary))
   {
-    in.Result = { bcc::files::Failure::CannotOpen, "the file cannot be opened for reading" };
+    // A FIFO or a device is refused before it is opened (opening may block).
+    in.Result = { bcc::files::Failure::CannotOpen,
+      irregular.empty() ? std::string("the file cannot be opened for reading") : irregular };
     in.Code = vtkErrorCode::CannotOpenFileError;
     return false;
   }
   in.Kind = bcc::files::SniffFile(fileName);
+  // The sidecar of a sisl or raw file: a FIFO or a device there is refused, never opened.
+  const std::string sidecarPath = bcc::sidecar::PathOf(fileName);
+  bool noSidecar = false;
+  const std::string sidecarIrregular = bcc::io::IrregularFileReason(sidecarPath, &noSidecar);
+  if ((in.Kind == bcc::files::FileKind::Sisl || in.Kind == bcc::files::FileKind::Unknown) &&
+    !noSidecar && !sidecarIrregular.empty())
+  {
+    in.Result = { bcc::files::Failure::CannotOpen,
+      "its sidecar " + sidecarPath + " cannot be read: " + sidecarIrregular };
+    in.Code = vtkErrorCode::CannotOpenFileError;
+    return false;
+  }
   if (in.Kind == bcc::files::FileKind::Unknown &&
     bcc::sidecar::FormatOf(fileName) == bcc::sidecar::RawFormat)
   {

@@ -71,6 +71,19 @@ public:
    */
   static int CanReadFile(const char* fileName);
 
+  /**
+   * The format the content of `fileName` names, without checking the file:
+   * "sisl", "nrrd", "metaimage", "vti", "raw" (no format in the content but
+   * a raw sidecar beside it), or "" (unknown, missing, or not a regular file:
+   * a FIFO or a device is never opened).
+   */
+  static const char* SniffFileFormat(const char* fileName);
+
+  /**
+   * The largest decoded volume, in bytes, a read may allocate: the
+   * VTKBCC_MEMORY_BUDGET environment variable, 4 GiB when it is unset.
+   */
+  static unsigned long long GetMemoryBudget();
 
   /**
    * The format the content of FileName names, after the last update:

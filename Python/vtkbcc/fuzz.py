@@ -420,7 +420,7 @@ def classify(outcome):
         return "traceback", "unclean error (status %s): %s" % (status, stderr.strip()[:300])
     if "\n" in errors[0].strip():
         return "traceback", "multi-line error"
-    return "clean error", errors[0].split(": error: ", 1)[1][:200]
+    return "clean error", errors[0].split(": error: ", 1)[1][:500]
 
 
 def _checked_reader_child(path, write_fd, memory_limit):

@@ -4,16 +4,16 @@
 and a plain ``vtkImageData`` for a Cartesian one; ``write(data, path,
 **options)`` writes either. A file that is read is named by its content
 (sisl magic, NRRD magic, MetaImage keys, VTK XML image header), then by its
-extension, and its header is checked by :mod:`vtkbcc.validate` before any
-reader runs (docs/formats.md, "Validation"); a written one follows the
-extension:
+extension, and read by the C++ checked reader vtkBCCImageFileReader, the one
+implementation of the file rules (docs/formats.md, "Validation"); a written
+one follows the extension:
 
 ========== ============================== ===================== =========
 extension  reader / writer                lattice               writable
 ========== ============================== ===================== =========
 .vti       vtkXMLImageData{Reader,Writer} both (field-data tag) yes
-.nhdr      the suite (validate.py)        Cartesian             no
-.nrrd      the suite (validate.py)        Cartesian             no
+.nhdr      vtkBCCImageFileReader          Cartesian             no
+.nrrd      vtkBCCImageFileReader          Cartesian             no
 .mha .mhd  vtkMetaImage{Reader,Writer}    Cartesian             yes
 .sisl      vtkBCCSisl{Reader,Writer}      BCC                   yes
 .raw       vtkBCCRaw{Reader,Writer}       BCC (sidecar: both)   yes
@@ -53,7 +53,6 @@ from vtkmodules.vtkIOImage import (
     vtkImageReader2, vtkMetaImageReader, vtkMetaImageWriter)
 from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLImageDataWriter
 
-from . import validate
 from . import vtkBCCDataModel
 from .vtkBCCIO import vtkBCCRawReader
 
@@ -131,6 +130,15 @@ _SIDECAR_FORMAT = "vtkbcc-raw"
 _SISL_SIDECAR_FORMAT = "vtkbcc-sisl"
 _SISL_OPTIONS = ("scalar_type", "spacing", "origin", "array_name")
 _SIDECAR_VERSION = 1
+MAX_EXTENT = 2 ** 31 - 1
+MAX_COMPONENTS = 256
+
+
+def memory_budget():
+    """Largest decoded volume (bytes) a read may allocate (VTKBCC_MEMORY_BUDGET, default 4 GiB)."""
+    from .vtkBCCIO import vtkBCCImageFileReader
+
+    return vtkBCCImageFileReader.GetMemoryBudget()
 
 
 def format_of(path):
@@ -268,6 +276,9 @@ class _SignalState:
     active = False
     pending = []  # signal numbers received while deferred
     running = []  # algorithms inside run_algorithm, aborted when a signal arrives
+    staging = []  # staging folders of the writes in progress
+    import threading as _threading
+    moving = _threading.Lock()  # held while staged files replace the old ones
 
 
 def _defer_signal(number, _frame):
@@ -306,6 +317,7 @@ def deferred_signals():
     numbers = (signal.SIGINT, signal.SIGTERM)
     previous = {number: signal.signal(number, _defer_signal) for number in numbers}
     _SignalState.active, _SignalState.pending = True, []
+    watchdog = _SignalWatchdog()
     try:
         yield
     except BaseException:
@@ -315,9 +327,86 @@ def deferred_signals():
     else:
         check_signals()
     finally:
+        watchdog.stop()
         for number, handler in previous.items():
             signal.signal(number, handler)
         _SignalState.active, _SignalState.pending = False, []
+
+
+class _SignalWatchdog:
+    """Ends the process (status 128 + signal) when SIGINT/SIGTERM is not answered in time.
+
+    Python runs its signal handlers only between bytecodes, so a signal that
+    arrives while VTK is busy in C++ (a long read or write that never looks at
+    AbortExecute) would wait for it. The C-level handler writes the signal
+    number to a wake-up pipe; this thread (which blocks both signals itself,
+    so they go to the main thread) wakes, and when the main thread has not
+    left :func:`deferred_signals` within ``GRACE`` seconds, it prints why and
+    calls ``os._exit``. Nothing is lost: writes go to a staging folder that
+    replaces the old output only at the end (with the signals blocked), and a
+    staging folder left behind is removed by the next write of that output.
+    """
+
+    GRACE = 3.0
+
+    def __init__(self):
+        import signal
+        import threading
+
+        self.done = threading.Event()
+        self.read_fd, self.write_fd = os.pipe()
+        os.set_blocking(self.write_fd, False)
+        try:
+            self.previous_fd = signal.set_wakeup_fd(self.write_fd, warn_on_full_buffer=False)
+        except (ValueError, OSError):  # not the main thread of the main interpreter
+            self.previous_fd = None
+            os.close(self.read_fd)
+            os.close(self.write_fd)
+            self.thread = None
+            return
+        self.thread = threading.Thread(target=self._watch, name="vtkbcc-signal-watchdog",
+                                       daemon=True)
+        self.thread.start()
+
+    def _watch(self):
+        import select
+        import signal
+        import sys
+
+        if hasattr(signal, "pthread_sigmask"):
+            signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
+        while not self.done.is_set():
+            ready, _, _ = select.select([self.read_fd], [], [], 0.5)
+            if not ready:
+                continue
+            data = os.read(self.read_fd, 64)
+            if not data or self.done.is_set():
+                continue
+            if self.done.wait(self.GRACE):
+                return
+            number = data[-1]
+            try:
+                _SignalState.moving.acquire()  # never cut the final moves short
+                for folder in list(_SignalState.staging):
+                    shutil.rmtree(folder, ignore_errors=True)
+                sys.stderr.write("%s by signal %d while VTK was busy; existing output files are "
+                                 "unchanged\n" % ("terminated" if number == signal.SIGTERM
+                                                   else "interrupted", number))
+                sys.stderr.flush()
+            finally:
+                os._exit(128 + number)
+
+    def stop(self):
+        import signal
+
+        if self.thread is None:
+            return
+        self.done.set()
+        signal.set_wakeup_fd(self.previous_fd if self.previous_fd is not None else -1)
+        os.write(self.write_fd, b"\0")
+        self.thread.join(1.0)
+        os.close(self.read_fd)
+        os.close(self.write_fd)
 
 
 @contextlib.contextmanager
@@ -403,7 +492,7 @@ def _triple(name, value, kind):
     if len(values) != 3:
         raise ValueError("%s must be three numbers, got %r" % (name, value))
     if kind is int:
-        return [_integer(name, v, 1, validate.MAX_EXTENT) for v in values]
+        return [_integer(name, v, 1, MAX_EXTENT) for v in values]
     return [_real(name, v) for v in values]
 
 
@@ -425,7 +514,7 @@ def _normalise_raw_options(options):
         "dims": _triple("dims", options["dims"], int),
         "scalar_type": scalar_type_name(scalar_type_id(options["scalar_type"])),
         "components": _integer("raw components", 1 if options.get("components") is None
-                               else options["components"], 1, validate.MAX_COMPONENTS),
+                               else options["components"], 1, MAX_COMPONENTS),
         "byte_order": str(options.get("byte_order") or "little").lower(),
         "header_size": _integer("raw header_size", options.get("header_size") or 0, 0, 2 ** 62),
         "layout": str(options.get("layout") or "interleaved").lower(),
@@ -434,11 +523,11 @@ def _normalise_raw_options(options):
     nbytes = _ELEMENT_SIZES[result["scalar_type"]] * result["components"]
     for n in result["dims"]:
         nbytes *= n
-    if nbytes > validate.memory_budget():
+    if nbytes > memory_budget():
         raise ValueError("raw dims %s x %d components need %d bytes, over the memory budget of "
                          "%d bytes (VTKBCC_MEMORY_BUDGET)" % (
                              "x".join(map(str, result["dims"])), result["components"], nbytes,
-                             validate.memory_budget()))
+                             memory_budget()))
     lattice = result["lattice"]
     if lattice not in ("bcc", "cc"):
         raise ValueError("raw lattice must be 'bcc' or 'cc', got %r" % lattice)
@@ -474,8 +563,10 @@ def sidecar_path(path):
 def _load_sidecar(path, tag, keys):
     """The ``keys`` stored in the JSON sidecar of ``path`` ({} when there is none)."""
     sidecar = sidecar_path(path)
-    if not os.path.exists(sidecar):
+    if not os.path.lexists(sidecar):
         return {}
+    if not os.path.isfile(sidecar):  # a FIFO or a device is never opened (it would block)
+        raise ValueError("cannot read sidecar %s: it is not a regular file" % sidecar)
     try:
         with open(sidecar, "r", encoding="utf-8") as stream:
             content = json.load(stream)
@@ -648,87 +739,66 @@ def _read_geometry_sidecar(path):
     return content
 
 
-_NUMPY_TYPES = {"int8": "i1", "uint8": "u1", "int16": "i2", "uint16": "u2", "int32": "i4",
-                "uint32": "u4", "int64": "i8", "uint64": "u8", "float32": "f4", "float64": "f8"}
+#: the checked reader's format names -> the extension key of _FORMATS
+_SNIFFED = {"sisl": ".sisl", "nrrd": ".nrrd", "metaimage": ".mha", "vti": ".vti", "raw": ".raw"}
 
 
-def _read_nrrd(path, declared, progress):
-    """A NRRD volume decoded by the suite from the header validate.check_nrrd() parsed.
+def _checked_reader(path, progress):
+    """The C++ checked reader (vtkBCCImageFileReader) on ``path``, updated; VTKError on a refusal.
 
-    vtkNrrdReader is not used: it takes a first axis of up to 9 samples for
-    components although the header does not say so, and trusts the payload size.
+    It is the one implementation of the file rules: the same file is accepted or
+    refused, for the same reason, in Python, the command line, C++ and ParaView.
     """
-    import numpy
-    from vtkmodules.util.numpy_support import numpy_to_vtk
+    from .vtkBCCIO import vtkBCCImageFileReader
 
-    if progress is not None:
-        progress(0.0)
-    order = "<" if declared["endian"] == "little" else ">"
-    dtype = numpy.dtype(order + _NUMPY_TYPES[declared["scalar_type"]])
+    reader = vtkBCCImageFileReader()
+    reader.SetFileName(str(path))
+    _attach_progress(reader, progress)
     try:
-        payload = validate.read_payload(declared)
-    except (OSError, zlib.error, validate.InvalidFile) as error:
-        raise VTKError("cannot read %s: %s" % (path, error)) from None
-    values = numpy.frombuffer(payload, dtype).astype(dtype.newbyteorder("="))
-    components = declared["components"]
-    array = numpy_to_vtk(values.reshape(-1, components) if components > 1 else values, deep=1)
-    array.SetName("Scalars")
-    image = vtkImageData()
-    image.SetDimensions(*declared["dims"])
-    image.SetSpacing(*declared["spacing"])
-    image.SetOrigin(*declared["origin"])
-    image.GetPointData().SetScalars(array)
-    _check_output(path, image, declared)
-    if progress is not None:
-        progress(1.0)
-    return image
+        run_algorithm(reader, "cannot read %s" % path)
+    except VTKError as error:
+        if error.code == vtkErrorCode.UnrecognizedFileTypeError and \
+                os.path.splitext(str(path))[1].lower() not in _FORMATS:
+            format_of(path)  # FormatError: neither the content nor the extension names a format
+        message = str(error).replace("Cannot read '%s': " % path, "", 1)
+        raise _ERROR_CLASSES.get(error.code, VTKError)(message, error.code) from None
+    return reader
 
 
 def read(path, progress=None, **options):
-    """Read the volume in ``path``; the format follows the extension.
+    """Read the volume in ``path``; the content names the format (then the extension).
 
     Returns a vtkBCCImageData when the file holds a BCC volume (a .vti with
     the lattice description, .sisl, a BCC .raw) and a plain vtkImageData
     otherwise. ``progress`` is an optional callable receiving the reader's
-    progress in [0, 1]. Options: for .raw any of :data:`RAW_OPTIONS`
-    (defaults come from the sidecar); for .sisl ``scalar_type``, ``spacing``,
-    ``origin``, ``array_name``; none for the other formats.
+    progress in [0, 1]. Every file is read by the C++ checked reader
+    (vtkBCCImageFileReader: the pre-checks, the sidecar, the reader, the
+    output checks). Options (they override the sidecar, which the C++ readers
+    parse): for .raw any of :data:`RAW_OPTIONS`, for .sisl ``scalar_type``,
+    ``spacing``, ``origin``, ``array_name``; none for the other formats.
     """
     path = resolve_link(path)
-    if not os.path.isfile(path):
-        if not os.path.exists(path):
-            format_of(path)
+    if not os.path.lexists(path):
+        format_of(path)
         raise FileNotFoundError("no such file: %s" % path)
-    ext = read_format_of(path)
-    try:
-        declared = validate.check(path, ext)
-    except validate.InvalidFile as error:
-        raise VTKError("cannot read %s: %s" % (path, error.reason)) from None
-    if ext == ".raw":
-        reader = _read_raw(path, options, progress)
-    elif ext == ".sisl":
-        reader = _read_sisl(path, options, progress)
-    else:
-        if options:
-            raise ValueError("%s files take no read options (got %s)"
-                             % (ext, ", ".join(sorted(options))))
-        if ext == ".vti":
-            reader = vtkXMLImageDataReader()
-        elif ext in (".nhdr", ".nrrd"):
-            return _read_nrrd(path, declared, progress)
+    ext = os.path.splitext(str(path))[1].lower()
+    if options or (ext == ".raw" and read_format_of(path) == ".raw" and
+                   not os.path.lexists(sidecar_path(path))):
+        sniffed = read_format_of(path)
+        if sniffed == ".raw":
+            reader = _read_raw(path, options, progress)
+        elif sniffed == ".sisl":
+            reader = _read_sisl(path, options, progress)
         else:
-            reader = vtkMetaImageReader()
-        reader.SetFileName(path)
-        _attach_progress(reader, progress)
-        run_algorithm(reader, "cannot read %s" % path)
-    output = reader.GetOutputDataObject(0)
-    if output is None or output.GetNumberOfPoints() == 0:
-        raise VTKError("cannot read %s: the reader produced no samples" % path)
-    scalars = output.GetPointData().GetScalars()
-    if scalars is None and output.GetPointData().GetNumberOfArrays() > 0:
-        output.GetPointData().SetActiveScalars(output.GetPointData().GetArrayName(0))
-    _check_output(path, output, declared)
-    return detach(output)
+            raise ValueError("%s files take no read options (got %s)"
+                             % (sniffed, ", ".join(sorted(options))))
+        output = reader.GetOutputDataObject(0)
+        if output is None or output.GetNumberOfPoints() == 0:
+            raise VTKError("cannot read %s: the reader produced no samples" % path)
+        _check_output(path, output)
+        return detach(output)
+    reader = _checked_reader(path, progress)
+    return detach(reader.GetOutputDataObject(0))
 
 
 def read_format_of(path):
@@ -737,12 +807,15 @@ def read_format_of(path):
     A file whose content names its format (sisl magic, NRRD magic, MetaImage
     keys, VTK XML image) is read as that format whatever its extension (a
     sisl file named ``*.bcc`` opens); a headerless ``.raw`` file keeps its
-    extension; anything else needs a supported extension.
+    extension; anything else needs a supported extension. The content is
+    sniffed by the C++ checked reader (vtkBCCImageFileReader.SniffFileFormat).
     """
+    from .vtkBCCIO import vtkBCCImageFileReader
+
     ext = os.path.splitext(str(path))[1].lower()
     if ext == ".raw":
         return ext
-    sniffed = validate.sniff(path)
+    sniffed = _SNIFFED.get(vtkBCCImageFileReader.SniffFileFormat(str(path)))
     if sniffed is None:
         return format_of(path)
     if sniffed == ".nrrd" and ext == ".nhdr":
@@ -752,12 +825,11 @@ def read_format_of(path):
     return sniffed
 
 
-def _check_output(path, output, declared):
-    """VTKError unless the reader's output is what the header declared and has finite geometry."""
+def _check_output(path, output):
+    """VTKError unless an option-driven raw/sisl read made finite, well-formed geometry."""
     def fail(reason):
         raise VTKError("cannot read %s: %s" % (path, reason))
 
-    import math
     spacing, origin = output.GetSpacing(), output.GetOrigin()
     if not all(math.isfinite(v) for v in spacing + origin):
         fail("non-finite spacing or origin")
@@ -768,21 +840,8 @@ def _check_output(path, output, declared):
                for a in range(3) for b in (0, 1)):
         fail("the bounds overflow (spacing %s, origin %s)" % (
             " ".join(map(str, spacing)), " ".join(map(str, origin))))
-    scalars = output.GetPointData().GetScalars()
-    if scalars is not None and scalars.GetNumberOfTuples() != output.GetNumberOfPoints():
-        fail("%d samples for %d points" % (scalars.GetNumberOfTuples(), output.GetNumberOfPoints()))
     if vtkBCCDataModel.vtkBCCImageData.GetLatticeDescriptionError(output):
         fail(vtkBCCDataModel.vtkBCCImageData.GetLatticeDescriptionError(output))
-    if not declared:
-        return
-    dims = list(output.GetDimensions())
-    if dims != list(declared["dims"]):
-        fail("the reader made %s samples, the header declares %s"
-             % ("x".join(map(str, dims)), "x".join(map(str, declared["dims"]))))
-    if declared.get("components") and scalars is not None and \
-            scalars.GetNumberOfComponents() != declared["components"]:
-        fail("the reader made %d components, the header declares %d"
-             % (scalars.GetNumberOfComponents(), declared["components"]))
 
 
 # ----------------------------------------------------------------------------
@@ -793,17 +852,84 @@ def _atomic_directory(path):
     target_dir = os.path.dirname(os.path.abspath(path))
     if not os.path.isdir(target_dir):
         raise FileNotFoundError("cannot write %s: no such directory %s" % (path, target_dir))
-    staging = tempfile.mkdtemp(prefix="." + os.path.basename(path) + ".", dir=target_dir)
+    if os.path.exists(path) and not os.path.isfile(path):
+        raise IsADirectoryError("cannot write %s: it is not a regular file" % path) \
+            if os.path.isdir(path) else OSError("cannot write %s: it is not a regular file "
+                                                "(a FIFO or a device)" % path)
+    prefix = "." + os.path.basename(path) + "."
+    _remove_stale_staging(target_dir, prefix)
+    try:
+        staging = tempfile.mkdtemp(prefix="%s%d." % (prefix, os.getpid()), dir=target_dir)
+    except OSError as error:
+        raise type(error)(error.errno, "cannot write %s: %s" % (path, error.strerror)) from None
+    _SignalState.staging.append(staging)
     try:
         yield staging
         check_signals()  # interrupted while writing: keep the old files
         main = os.path.basename(path)
         names = sorted(os.listdir(staging), key=lambda name: name == main)
-        with _signals_held():  # Ctrl-C / SIGTERM wait until every file is in place
+        with _signals_held(), _SignalState.moving:  # Ctrl-C / SIGTERM wait for every file
             for name in names:  # the main file last: a reader never sees it without its data
                 os.replace(os.path.join(staging, name), os.path.join(target_dir, name))
     finally:
+        _SignalState.staging.remove(staging)
         shutil.rmtree(staging, ignore_errors=True)
+
+
+def _remove_stale_staging(target_dir, prefix):
+    """Removes the staging folders ``<prefix><pid>.XXXX`` of writes whose process is gone
+    (killed before the final move); those of running processes stay."""
+    try:
+        names = os.listdir(target_dir)
+    except OSError:
+        return
+    for name in names:
+        match = re.fullmatch(re.escape(prefix) + r"(\d+)\.\w+", name)
+        folder = os.path.join(target_dir, name)
+        if not match or os.path.islink(folder) or not os.path.isdir(folder):
+            continue
+        pid = int(match.group(1))
+        try:
+            os.kill(pid, 0)
+            continue  # its writer still runs
+        except ProcessLookupError:
+            pass
+        except (PermissionError, OverflowError):
+            continue
+        shutil.rmtree(folder, ignore_errors=True)
+
+
+def _verify_written(path, staged, ext):
+    """VTKError unless the staged file reads back through the checked reader's pre-check.
+
+    Writers that do not report a failed stream (MetaIO prints \"file stream is
+    fail after write\" and returns) would otherwise leave a truncated file; a
+    file that fails here never replaces the old output.
+    """
+    from .vtkBCCIO import vtkBCCImageFileReader
+
+    if ext == ".raw" and not os.path.exists(staged + ".json"):
+        return
+    reader = vtkBCCImageFileReader()
+    reader.SetFileName(staged)
+    try:
+        run_algorithm(reader, "x", information_only=True)
+    except VTKError as error:
+        reason = str(error).split(": ", 1)[-1].replace("Cannot read '%s': " % staged, "")
+        full = _disk_full(staged)
+        raise VTKError("cannot write %s: the written file is incomplete%s (%s); the old output "
+                       "is unchanged" % (path, ": no space left on device" if full else "",
+                                         reason), vtkErrorCode.OutOfDiskSpaceError if full
+                       else vtkErrorCode.FileFormatError) from None
+
+
+def _disk_full(staged):
+    """Whether the file system of ``staged`` has (almost) no space left."""
+    try:
+        free = os.statvfs(os.path.dirname(staged))
+    except OSError:
+        return False
+    return free.f_bavail * free.f_frsize < (1 << 16)
 
 
 @contextlib.contextmanager
@@ -880,7 +1006,18 @@ def write(data, path, progress=None, **options):
         if writer is not None:
             writer.SetFileName(staged)
             _attach_progress(writer, progress)
-            run_algorithm(writer, "cannot write %s" % path)
+            try:
+                run_algorithm(writer, "cannot write %s" % path)
+            except VTKError as error:
+                # the reason names the output, not the staging folder
+                reason = str(error).split(": ", 1)[-1].replace(
+                    staging + os.sep, os.path.dirname(os.path.abspath(path)) + os.sep)
+                if not _disk_full(staged) and error.code != vtkErrorCode.OutOfDiskSpaceError:
+                    raise type(error)("cannot write %s: %s" % (path, reason), error.code) from None
+                raise VTKError("cannot write %s: no space left on device (%s); the old output "
+                               "is unchanged" % (path, reason),
+                               vtkErrorCode.OutOfDiskSpaceError) from None
+        _verify_written(path, staged, ext)
 
 
 def _first_sample_origin(data):
@@ -931,9 +1068,14 @@ def _raw_writer(data, staged, lattice, options):
 
     values = vtk_to_numpy(scalars)
     dtype = values.dtype.newbyteorder("<" if settings["byte_order"] == "little" else ">")
-    values.astype(dtype, copy=False).tofile(staged)
-    content = {"format": _SIDECAR_FORMAT, "version": _SIDECAR_VERSION}
-    content.update(settings)
-    content["file_size"] = os.path.getsize(staged)
-    _write_json(sidecar_path(staged), content)
+    try:
+        values.astype(dtype, copy=False).tofile(staged)
+        content = {"format": _SIDECAR_FORMAT, "version": _SIDECAR_VERSION}
+        content.update(settings)
+        content["file_size"] = os.path.getsize(staged)
+        _write_json(sidecar_path(staged), content)
+    except OSError as error:
+        raise OSError("cannot write %s: %s; the old output is unchanged" % (
+            staged.replace(os.path.dirname(staged), os.path.dirname(os.path.dirname(staged)), 1),
+            "no space left on device" if _disk_full(staged) else error)) from None
     return None

@@ -132,6 +132,7 @@ int main(int argc, char* argv[])
     { "vti_short_ascii.vti", { "3 values, 60 expected", Failure::FileFormat } },
     { "vti_no_point_data.vti", { "no point data arrays", Failure::FileFormat } },
     { "vti_entity.vti", { "DOCTYPE/ENTITY", Failure::FileFormat } },
+    { "vti_deep_nesting.vti", { "nested too deeply", Failure::FileFormat } },
     { "vti_appended_tag_doubled.vti", { "'_' mark", Failure::FileFormat } },
   };
   // Files these pre-checks accept: valid files, and files refused later than

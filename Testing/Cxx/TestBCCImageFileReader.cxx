@@ -21,8 +21,12 @@
 #include "vtkXMLImageDataWriter.h"
 
 #include <cstdio>
+#include <fstream>
 #include <map>
 #include <string>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace
 {
@@ -104,6 +108,7 @@ int TestBCCImageFileReader(int argc, char* argv[])
     { "vti_short_ascii.vti", { "3 values, 60 expected", vtkErrorCode::FileFormatError } },
     { "vti_no_point_data.vti", { "no point data arrays", vtkErrorCode::FileFormatError } },
     { "vti_entity.vti", { "DOCTYPE/ENTITY", vtkErrorCode::FileFormatError } },
+    { "vti_deep_nesting.vti", { "nested too deeply", vtkErrorCode::FileFormatError } },
     { "vti_appended_tag_doubled.vti", { "'_' mark", vtkErrorCode::FileFormatError } },
     { "vti_lattice_version2.vti", { "unknown version 2", vtkErrorCode::FileFormatError } },
     { "vti_lattice_two_values.vti", { "must hold one value", vtkErrorCode::FileFormatError } },
@@ -133,6 +138,55 @@ int TestBCCImageFileReader(int argc, char* argv[])
   {
     const Outcome o = Read(corrupt + "no_such_file.vti");
     BCC_CHECK(o.Errors == 1 && o.Code == vtkErrorCode::FileNotFoundError && o.Points == 0);
+  }
+
+  // Special files as the file, its sidecar or its data file: refused with what
+  // they are, never opened (a FIFO would block forever, a device never ends).
+  {
+    const std::string dir = bcctest::TempDir(argc, argv) + "/TestBCCImageFileReader_special";
+    ::mkdir(dir.c_str(), 0755);
+    const std::string fifo = dir + "/pipe.vti";
+    const std::string sisl = dir + "/x.sisl";
+    const std::string dataFifo = dir + "/data.raw";
+    for (const std::string& f : { fifo, sisl, sisl + ".json", dataFifo, dir + "/a", dir + "/b" })
+    {
+      std::remove(f.c_str());
+    }
+    BCC_CHECK(::mkfifo(fifo.c_str(), 0644) == 0 && ::mkfifo((sisl + ".json").c_str(), 0644) == 0 &&
+      ::mkfifo(dataFifo.c_str(), 0644) == 0);
+    {
+      std::ifstream in(corrupt + "sisl_named_bcc_ok.bcc", std::ios::binary);
+      std::ofstream out(sisl, std::ios::binary);
+      out << in.rdbuf();
+    }
+    const std::string head = "ObjectType = Image\nNDims = 3\nDimSize = 3 4 5\n"
+                             "ElementType = MET_UCHAR\nElementDataFile = ";
+    std::ofstream(dir + "/zero.mhd") << head << "/dev/zero\n";
+    std::ofstream(dir + "/pipe.mhd") << head << "data.raw\n";
+    BCC_CHECK(::symlink("b", (dir + "/a").c_str()) == 0 && ::symlink("a", (dir + "/b").c_str()) == 0);
+    const std::pair<std::string, std::string> special[] = {
+      { fifo, "it is a FIFO (named pipe), not a regular file" },
+      { "/dev/zero", "it is a character device, not a regular file" },
+      { dir, "it is a directory, not a regular file" },
+      { sisl, "its sidecar " + sisl + ".json cannot be read: it is a FIFO" },
+      { dir + "/zero.mhd", "its data file /dev/zero cannot be read: it is a character device" },
+      { dir + "/pipe.mhd", "data.raw cannot be read: it is a FIFO" },
+      { dir + "/a", "Too many levels of symbolic links" },
+    };
+    for (const auto& item : special)
+    {
+      const Outcome o = Read(item.first);
+      const bool clean = o.Errors == 1 && o.Text.find(item.second) != std::string::npos &&
+        o.Code == vtkErrorCode::CannotOpenFileError && o.Points == 0;
+      if (!clean)
+      {
+        std::printf("%s: %d errors, code %s: %s\n", item.first.c_str(), o.Errors,
+          vtkErrorCode::GetStringFromErrorCode(o.Code), o.Text.c_str());
+      }
+      BCC_CHECK(clean);
+      BCC_CHECK(vtkBCCImageFileReader::CanReadFile(item.first.c_str()) == 0 ||
+        item.first == sisl || item.first.find(".mhd") != std::string::npos);
+    }
   }
 
   // Valid files: the declared samples, the format by content, BCC kept.

@@ -73,6 +73,25 @@ check(not errors and data.GetDimensions() == (64, 64, 64)
       and data.GetFieldData().GetArray("BCCLattice") is None,
       "the Cartesian Fuel .nhdr reads as declared, not as BCC")
 
+# Special files (a FIFO sidecar used to block pvbatch forever): refused, never opened.
+special = os.path.join(TEMP_DIR, "TestBCCImageFileReader_special_py")
+os.makedirs(special, exist_ok=True)
+sisl = os.path.join(special, "x.sisl")
+for path in (sisl, sisl + ".json", os.path.join(special, "pipe.vti")):
+    if os.path.lexists(path):
+        os.remove(path)
+with open(os.path.join(CORRUPT, "sisl_named_bcc_ok.bcc"), "rb") as source, open(sisl, "wb") as copy:
+    copy.write(source.read())
+os.mkfifo(sisl + ".json")
+os.mkfifo(os.path.join(special, "pipe.vti"))
+for path, reason in ((sisl, "FIFO"), (os.path.join(special, "pipe.vti"), "FIFO"),
+                     ("/dev/zero", "character device")):
+    data, errors, code = open_checked(path)
+    check(errors and reason in errors[0] and code != 0
+          and (data is None or data.GetNumberOfPoints() == 0),
+          "%s: refused as a %s (%s)" % (os.path.basename(path), reason,
+                                        errors[0].strip().splitlines()[-1] if errors else "no error"))
+
 if failures:
     print("%d failure(s)" % len(failures))
     sys.exit(1)

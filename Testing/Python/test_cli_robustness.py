@@ -290,3 +290,107 @@ def test_threads_environment_variable(module_env):
                             text=True, timeout=60)
     assert result.returncode == 0, result.stderr
     assert result.stdout.split()[0] == "0" and "VTKBCC_THREADS" in result.stderr
+
+
+# -- full disks, read-only folders, leftovers of killed writes ----------------------------
+@pytest.fixture
+def small_tmpfs(tmp_path):
+    """A 2 MB tmpfs mounted for the test (root only; skipped with the reason otherwise)."""
+    if os.geteuid() != 0:
+        pytest.skip("mounting a small tmpfs needs root")
+    mount = tmp_path / "full"
+    mount.mkdir()
+    result = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=2m", "tmpfs", str(mount)],
+                            capture_output=True, text=True)
+    if result.returncode != 0:
+        pytest.skip("cannot mount a tmpfs here: %s" % result.stderr.strip())
+    try:
+        yield mount
+    finally:
+        subprocess.run(["umount", "-l", str(mount)], check=False)
+
+
+def _cartesian_volume(path, n):
+    image = vtkImageData()
+    image.SetDimensions(n, n, n)
+    values = np.random.default_rng(n).random(n ** 3, dtype=np.float32)  # incompressible
+    array = numpy_to_vtk(values, deep=1)
+    array.SetName("Scalars")
+    image.GetPointData().SetScalars(array)
+    bccio.write(image, path)
+
+
+@pytest.mark.parametrize("ext,lattice", [(".vti", "cc"), (".mha", "cc"), (".mhd", "cc"),
+                                         (".raw", "cc"), (".raw", "bcc"), (".sisl", "bcc"),
+                                         (".vti", "bcc")])
+def test_full_disk_keeps_the_old_output(tmp_path, small_tmpfs, run_module, ext, lattice):
+    """A write that runs out of space (MetaIO only prints "file stream is fail after
+    write") exits 1, says why and leaves the old output and no staging folder."""
+    small, big = tmp_path / "small.vti", tmp_path / "big.vti"
+    _cartesian_volume(small, 6)
+    _cartesian_volume(big, 100)  # 4 MB of samples: more than the 2 MB disk
+    target = small_tmpfs / ("out" + ext)
+    result = run_module("convert", "--to", lattice, small, target, "-q")
+    assert result.returncode == 0, result.stderr
+    before = {name: digest(small_tmpfs / name) for name in os.listdir(small_tmpfs)}
+    result = run_module("convert", "--to", lattice, big, target, "-q")
+    assert result.returncode == 1, result.stderr
+    assert "Traceback" not in result.stderr
+    assert "no space left on device" in result.stderr or "disk full" in result.stderr, \
+        result.stderr
+    assert str(target) in result.stderr and ".out" not in result.stderr.split(": error: ")[-1]
+    assert {name: digest(small_tmpfs / name) for name in os.listdir(small_tmpfs)} == before
+
+
+def test_read_only_folder_message_names_the_output(tmp_path, cli, good_file):
+    folder = tmp_path / "ro"
+    folder.mkdir()
+    if os.geteuid() == 0:
+        result = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=1m,ro", "tmpfs",
+                                 str(folder)], capture_output=True, text=True)
+        if result.returncode != 0:
+            pytest.skip("cannot mount a read-only tmpfs here: %s" % result.stderr.strip())
+    else:
+        folder.chmod(0o555)
+    try:
+        target = folder / "out.vti"
+        status, _, err = cli("convert", good_file, target, "-q")
+        assert status == 1
+        message = err.strip().splitlines()[-1]
+        assert ("cannot write %s:" % target) in message and ".out.vti." not in message, message
+    finally:
+        if os.geteuid() == 0:
+            subprocess.run(["umount", "-l", str(folder)], check=False)
+        else:
+            folder.chmod(0o755)
+
+
+def test_leftover_staging_folder_is_removed_by_the_next_write(tmp_path, cli, good_file):
+    """A write killed before its final move leaves ``.out.vti.<pid>.XXXX``; the next write
+    of that output removes it (a folder of a process that still runs stays)."""
+    finished = subprocess.Popen(["true"])
+    finished.wait()
+    dead = tmp_path / (".out.vti.%d.abcdef" % finished.pid)
+    alive = tmp_path / (".out.vti.%d.ghijkl" % os.getpid())
+    for folder in (dead, alive):
+        folder.mkdir()
+        (folder / "out.vti").write_bytes(b"partial")
+    status, _, err = cli("convert", good_file, tmp_path / "out.vti", "-q")
+    assert status == 0, err
+    assert not dead.exists() and alive.exists()
+
+
+def test_signal_while_vtk_is_busy_ends_the_process(tmp_path, module_env):
+    """A signal that arrives while the main thread is stuck in C++ (here a select that
+    Python resumes after its handler ran) still ends the process, with 143."""
+    script = ("import os, select, signal\n"
+              "from vtkbcc import io\n"
+              "with io.deferred_signals():\n"
+              "    os.kill(os.getpid(), signal.SIGTERM)\n"
+              "    select.select([], [], [], 60)\n")
+    start = time.monotonic()
+    result = subprocess.run([sys.executable, "-c", script], env=module_env, capture_output=True,
+                            text=True, timeout=60)
+    assert result.returncode == bcccli.EXIT_TERMINATED, result.stderr
+    assert "unchanged" in result.stderr
+    assert time.monotonic() - start < 30

@@ -15,7 +15,6 @@ from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 import vtkbcc
 from vtkbcc import fuzz as bccfuzz
 from vtkbcc import io as bccio
-from vtkbcc import validate
 
 from conftest import DATA
 
@@ -53,6 +52,7 @@ EXPECTED_ERRORS = {
     "vti_short_ascii.vti": "3 values, 60 expected",
     "vti_no_point_data.vti": "no point data arrays",
     "vti_entity.vti": "DOCTYPE/ENTITY",
+    "vti_deep_nesting.vti": "nested too deeply",
     "vti_appended_tag_doubled.vti": "'_' mark",
     "vti_lattice_version2.vti": "unknown version 2",
     "vti_lattice_two_values.vti": "must hold one value",
@@ -274,7 +274,67 @@ def test_fuzz_command_line(tmp_path, run_module):
 
 def test_memory_budget_is_checked_before_reading(tmp_path, monkeypatch):
     monkeypatch.setenv("VTKBCC_MEMORY_BUDGET", "50")  # the file holds 60 samples
-    assert validate.memory_budget() == 50
+    assert bccio.memory_budget() == 50
     for name in ("vti_ascii_ok.vti", "nrrd_small_first_axis_ok.nrrd"):
         with pytest.raises(bccio.VTKError, match="memory budget"):
             bccio.read(CORRUPT / name)
+
+
+# -- special files: refused with what they are, never opened (a FIFO would block) ----------
+def _special_files(tmp_path):
+    """(path, piece of the reason) for each special-file case, made in ``tmp_path``."""
+    sisl = tmp_path / "x.sisl"
+    sisl.write_bytes((CORRUPT / "sisl_named_bcc_ok.bcc").read_bytes())
+    os.mkfifo(str(sisl) + ".json")
+    raw = tmp_path / "y.raw"
+    raw.write_bytes(bytes(60))
+    os.mkfifo(str(raw) + ".json")
+    os.mkfifo(tmp_path / "pipe.vti")
+    os.mkfifo(tmp_path / "data.raw")
+    head = ("ObjectType = Image\nNDims = 3\nDimSize = 3 4 5\nElementType = MET_UCHAR\n"
+            "ElementDataFile = %s\n")
+    (tmp_path / "zero.mhd").write_text(head % "/dev/zero")
+    (tmp_path / "random.mhd").write_text(head % "/dev/urandom")
+    (tmp_path / "pipe.mhd").write_text(head % "data.raw")
+    os.symlink("loop_b.vti", tmp_path / "loop_a.vti")
+    os.symlink("loop_a.vti", tmp_path / "loop_b.vti")
+    return [
+        (sisl, "x.sisl.json cannot be read: it is a FIFO"),
+        (raw, "y.raw.json cannot be read: it is a FIFO"),
+        (tmp_path / "pipe.vti", "it is a FIFO (named pipe), not a regular file"),
+        (tmp_path / "zero.mhd", "its data file /dev/zero cannot be read: it is a character device"),
+        (tmp_path / "random.mhd", "/dev/urandom cannot be read: it is a character device"),
+        (tmp_path / "pipe.mhd", "data.raw cannot be read: it is a FIFO"),
+        (tmp_path / "loop_a.vti", "Too many levels of symbolic links"),
+    ]
+
+
+def test_special_files_are_refused_on_every_path(tmp_path, run_module):
+    for path, reason in _special_files(tmp_path):
+        with pytest.raises((OSError, ValueError)) as raised:
+            bccio.read(path)
+        assert reason in str(raised.value), (path, raised.value)
+        for command in (["info", path], ["convert", path, tmp_path / "out.vti"]):
+            result = run_module(*command)
+            assert result.returncode == 1, (command, result.stderr)
+            assert reason in result.stderr and "Traceback" not in result.stderr, result.stderr
+            assert not (tmp_path / "out.vti").exists()
+
+
+def test_device_as_the_file_is_refused(run_module):
+    for device in ("/dev/zero", "/dev/null"):
+        with pytest.raises(OSError) as raised:
+            bccio.read(device)
+        assert "character device, not a regular file" in str(raised.value)
+
+
+def test_deep_xml_nesting_is_refused_by_convert(tmp_path, run_module):
+    """20,000 nested unknown elements crashed vtkXMLImageDataReader (SIGSEGV) in
+    info and convert; the checked reader refuses the file before it."""
+    for depth in (20000, 200000):
+        path = tmp_path / ("deep%d.vti" % depth)
+        text = (CORRUPT / "vti_ascii_ok.vti").read_text()
+        path.write_text(text.replace("    <Piece", "<a>" * depth + "</a>" * depth + "<Piece", 1))
+        result = run_module("convert", path, tmp_path / "out.mha")
+        assert result.returncode == 1 and "nested too deeply" in result.stderr, result.stderr
+        assert not (tmp_path / "out.mha").exists()

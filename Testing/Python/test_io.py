@@ -215,7 +215,7 @@ def test_missing_file(tmp_path):
 def test_reader_errors_are_exceptions_and_silent(tmp_path, capfd):
     bad = tmp_path / "bad.vti"
     bad.write_text("this is not XML")
-    with pytest.raises(bccio.VTKError, match="cannot read .*bad.vti: .*pars"):
+    with pytest.raises(bccio.VTKError, match="cannot read .*bad.vti: its content is none of"):
         bccio.read(bad)
     assert capfd.readouterr().err == ""  # VTK's messages became the exception
 

@@ -96,6 +96,10 @@ def main():
         % " ".join(str(v) for v in PAYLOAD), ""))
     put("vti_entity.vti", '<?xml version="1.0"?>\n<!DOCTYPE x [<!ENTITY a "aaaaaaaaaa">]>\n'
         + vti().split("\n", 1)[1])
+    # 20,000 nested unknown elements inside <ImageData>: vtkXMLImageDataReader's parser
+    # recursed once per level and overflowed its stack (info and convert ended by SIGSEGV)
+    put("vti_deep_nesting.vti", vti().replace("    <Piece", "<a>" * 20000 + "</a>" * 20000
+                                              + "\n    <Piece", 1))
     lattice = ('    <FieldData>\n      <DataArray type="Int32" Name="BCCLattice" NumberOfTuples="1" '
                'format="ascii">%s</DataArray>\n    </FieldData>\n')
     put("vti_lattice_version2.vti", vti(spacing="1 1 0.5", field=lattice % "2"))
