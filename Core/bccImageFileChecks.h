@@ -3,8 +3,8 @@
  * image files the suite hands to stock VTK readers (NRRD .nrrd/.nhdr,
  * MetaImage .mha/.mhd, VTK XML image data .vti).
  *
- * The C++ counterpart of Python/vtkbcc/validate.py, with the same refusal
- * rules and the same reasons (tests compare them): a file is refused before
+ * The one implementation of these rules: vtkBCCImageFileReader runs them for
+ * C++, ParaView and Python (vtkbcc.io.read) alike. A file is refused before
  * any reader allocates or parses it when
  *  - its header holds NUL or non-ASCII bytes, over-long lines or headers,
  *    repeated or unknown fields, DOCTYPE/ENTITY declarations (XML);

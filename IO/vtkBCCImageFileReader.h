@@ -10,7 +10,7 @@
  *     NRRD000x, MetaImage keys, <VTKFile type="ImageData">), whatever the
  *     extension: a sisl file named *.bcc opens;
  *  2. runs the VTK-free pre-check of that format (bccImageFileChecks.h, the
- *     rules of Python's vtkbcc.validate), decompressing compressed payloads with
+ *     one rulebook of C++, ParaView and Python's vtkbcc.io.read), decompressing compressed payloads with
  *     VTK's zlib and lzma, at most the declared size + 1 byte;
  *  3. only then reads it: NRRD is decoded here (vtkNrrdReader takes small
  *     first axes for components and trusts the payload size), MetaImage by

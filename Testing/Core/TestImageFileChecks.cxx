@@ -1,6 +1,6 @@
 // The VTK-free pre-checks of bccImageFileChecks.h on the regression files of
 // Testing/Data/corrupt: every corrupt NRRD, MetaImage and VTI file is refused
-// with the same reason as Python's vtkbcc.validate (the pieces of text below
+// with the reason vtkbcc.io.read reports through vtkBCCImageFileReader (the pieces of text below
 // are those of Testing/Python/test_corrupt_files.py), every *_ok file and the
 // Cartesian test volumes are accepted with the declared geometry, content
 // sniffing names each format whatever the extension, and payload and budget
