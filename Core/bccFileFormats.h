@@ -32,6 +32,7 @@
 #ifndef bccFileFormats_h
 #define bccFileFormats_h
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
@@ -41,10 +42,12 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <system_error>
 #include <vector>
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -630,6 +633,77 @@ inline std::string GetFileSize(const std::string& path, std::uint64_t& size)
   size = static_cast<std::uint64_t>(info.st_size);
   return std::string();
 }
+
+/**
+ * A read-only, memory-mapped view of the first bytes of a regular file: pages
+ * are read when first touched and can be released again (Release), so a check
+ * that scans a large payload once holds little of it in memory.
+ */
+class MappedFile
+{
+public:
+  MappedFile() = default;
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+  ~MappedFile()
+  {
+    if (this->Data)
+    {
+      ::munmap(this->Data, this->Size);
+    }
+  }
+  /** Maps at most `limit` bytes of `path` (a regular file); the reason of a failure. */
+  std::string Open(const std::string& path, std::uint64_t limit)
+  {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+    if (fd < 0)
+    {
+      return "cannot open '" + path + "': " + std::generic_category().message(errno);
+    }
+    struct stat info;
+    if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode))
+    {
+      ::close(fd);
+      return "'" + path + "' is not a regular file";
+    }
+    this->Size = static_cast<std::size_t>(
+      std::min<std::uint64_t>(static_cast<std::uint64_t>(info.st_size), limit));
+    if (this->Size > 0)
+    {
+      void* map = ::mmap(nullptr, this->Size, PROT_READ, MAP_PRIVATE, fd, 0);
+      if (map == MAP_FAILED)
+      {
+        const std::string reason = std::generic_category().message(errno);
+        ::close(fd);
+        this->Size = 0;
+        return "cannot map '" + path + "': " + reason;
+      }
+      this->Data = static_cast<char*>(map);
+    }
+    ::close(fd);
+    return std::string();
+  }
+  std::string_view View() const { return std::string_view(this->Data, this->Size); }
+  /** Drops the whole pages inside [begin, end) of the view from memory (they stay readable). */
+  void Release(const char* begin, const char* end) const
+  {
+    if (!this->Data || begin >= end)
+    {
+      return;
+    }
+    const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
+    const auto first = (reinterpret_cast<std::uintptr_t>(begin) + page - 1) / page * page;
+    const auto last = reinterpret_cast<std::uintptr_t>(end) / page * page;
+    if (first < last)
+    {
+      ::madvise(reinterpret_cast<void*>(first), last - first, MADV_DONTNEED);
+    }
+  }
+
+private:
+  char* Data = nullptr;
+  std::size_t Size = 0;
+};
 
 /** A file opened for reading blocks at absolute offsets. */
 class BlockReader

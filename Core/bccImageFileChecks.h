@@ -30,6 +30,7 @@
 #include "bccFileFormats.h"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -46,6 +47,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <sys/stat.h>
@@ -410,7 +412,7 @@ inline std::string DataFile(const std::string& path, const std::string& name)
 }
 
 /** Decompressed size of `data`, at most expected + 1 (bounded without an inflater). */
-inline std::uint64_t DecompressedSize(const std::string& data, std::uint64_t expected,
+inline std::uint64_t DecompressedSize(std::string_view data, std::uint64_t expected,
   Compression method, const Inflater* inflater, const char* methodName)
 {
   if (!inflater || !*inflater)
@@ -1618,38 +1620,90 @@ inline std::uint64_t ExtentCells(const std::vector<std::int64_t>& e)
     static_cast<std::uint64_t>(std::max<std::int64_t>(e[5] - e[4], 1));
 }
 
-inline std::string Base64Decode(const std::string& text, bool& ok)
+/** Appends the bytes of the base64 `text` to `out`; `ok` false for invalid base64. */
+inline void Base64DecodeAppend(std::string_view text, std::string& out, bool& ok)
 {
-  static const std::string alphabet =
-    "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  ok = text.size() % 4 == 0;
-  std::uint32_t buffer = 0;
-  int bits = 0;
-  std::size_t padding = 0;
-  for (std::size_t i = 0; ok && i < text.size(); ++i)
-  {
-    const char c = text[i];
-    if (c == '=')
+  static const auto table = [] {
+    std::array<signed char, 256> t{};
+    t.fill(-1);
+    const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    for (int i = 0; i < 64; ++i)
     {
-      ++padding;
-      ok = i + 2 >= text.size() && padding <= 2;
-      continue;
+      t[static_cast<unsigned char>(alphabet[i])] = static_cast<signed char>(i);
     }
-    const auto v = alphabet.find(c);
-    if (v == std::string::npos || padding)
+    return t;
+  }();
+  ok = text.size() % 4 == 0;
+  if (!ok)
+  {
+    return;
+  }
+  std::size_t padding = 0;
+  while (padding < 2 && padding < text.size() && text[text.size() - 1 - padding] == '=')
+  {
+    ++padding;
+  }
+  const std::size_t start = out.size();
+  out.resize(start + text.size() / 4 * 3);
+  char* o = &out[0] + start;
+  const auto* in = reinterpret_cast<const unsigned char*>(text.data());
+  for (std::size_t i = 0; i < text.size(); i += 4)
+  {
+    const bool last = i + 4 == text.size();
+    const int a = table[in[i]], b = table[in[i + 1]];
+    const int c = last && padding == 2 ? 0 : table[in[i + 2]];
+    const int d = last && padding >= 1 ? 0 : table[in[i + 3]];
+    if ((a | b | c | d) < 0)
     {
       ok = false;
-      break;
+      out.resize(start);
+      return;
     }
-    buffer = (buffer << 6) | static_cast<std::uint32_t>(v);
-    bits += 6;
-    if (bits >= 8)
-    {
-      bits -= 8;
-      out += static_cast<char>((buffer >> bits) & 0xff);
-    }
+    const std::uint32_t v = (static_cast<std::uint32_t>(a) << 18) |
+      (static_cast<std::uint32_t>(b) << 12) | (static_cast<std::uint32_t>(c) << 6) |
+      static_cast<std::uint32_t>(d);
+    *o++ = static_cast<char>((v >> 16) & 0xff);
+    *o++ = static_cast<char>((v >> 8) & 0xff);
+    *o++ = static_cast<char>(v & 0xff);
   }
+  out.resize(out.size() - padding);
+}
+
+/** Whether `text` is valid base64 (whole quadruples, padding only at the end). */
+inline bool Base64Valid(std::string_view text)
+{
+  static const auto table = [] {
+    std::array<bool, 256> t{};
+    for (const char c : std::string_view(
+           "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/"))
+    {
+      t[static_cast<unsigned char>(c)] = true;
+    }
+    return t;
+  }();
+  if (text.size() % 4 != 0)
+  {
+    return false;
+  }
+  std::size_t end = text.size();
+  for (int pad = 0; pad < 2 && end > 0 && text[end - 1] == '='; ++pad)
+  {
+    --end;
+  }
+  const auto* p = reinterpret_cast<const unsigned char*>(text.data());
+  bool ok = true;
+  for (std::size_t i = 0; i < end; ++i)
+  {
+    ok &= table[p[i]];
+  }
+  return ok;
+}
+
+/** The bytes of the base64 `text`; `ok` false for invalid base64. */
+inline std::string Base64Decode(std::string_view text, bool& ok)
+{
+  std::string out;
+  Base64DecodeAppend(text, out, ok);
   return out;
 }
 
@@ -1674,10 +1728,16 @@ struct ArrayBlocks
   Compression Compressor;
   const Inflater* Inflate;
 
-  /** Checks the array at `offset` of `bytes` holds `expected` decoded bytes; the end offset. */
-  std::uint64_t Check(const std::string& bytes, std::uint64_t offset, std::uint64_t expected,
-    const std::string& name) const
+  /**
+   * Checks the array at `offset` of `bytes` holds `expected` decoded bytes; the end offset.
+   * `size` is the length of the section `bytes` starts (default: `bytes`'s own): a caller
+   * that has only the array's header at hand passes the section's length, and the
+   * blocks are then checked by their sizes (Inflate must be null).
+   */
+  std::uint64_t Check(std::string_view bytes, std::uint64_t offset, std::uint64_t expected,
+    const std::string& name, std::uint64_t size = ~std::uint64_t(0)) const
   {
+    const std::uint64_t available = size == ~std::uint64_t(0) ? bytes.size() : size;
     const auto word = static_cast<std::uint64_t>(this->WordSize);
     auto words = [&](std::uint64_t at, std::uint64_t count, std::vector<std::uint64_t>& out) {
       if (count > (std::uint64_t(1) << 24) || at + word * count > bytes.size())
@@ -1703,7 +1763,7 @@ struct ArrayBlocks
         Fail("array '" + name + "' holds " + std::to_string(head[0]) + " bytes, " +
           std::to_string(expected) + " expected");
       }
-      if (data + head[0] > bytes.size())
+      if (data + head[0] > available)
       {
         Fail("array '" + name + "' runs past the end of the file", Failure::PrematureEnd);
       }
@@ -1729,7 +1789,7 @@ struct ArrayBlocks
     {
       sum += s;
     }
-    if (static_cast<long double>(data) + sum > static_cast<long double>(bytes.size()))
+    if (static_cast<long double>(data) + sum > static_cast<long double>(available))
     {
       Fail("array '" + name + "' runs past the end of the file", Failure::PrematureEnd);
     }
@@ -1740,10 +1800,22 @@ struct ArrayBlocks
     for (std::uint64_t i = 0; i < blocks; ++i)
     {
       const std::uint64_t want = (i == blocks - 1 && lastSize) ? lastSize : blockSize;
-      const std::string piece = bytes.substr(static_cast<std::size_t>(data), static_cast<std::size_t>(sizes[i]));
+      std::uint64_t got = want;
+      if (this->Inflate && *this->Inflate)
+      {
+        const std::string_view piece =
+          bytes.substr(static_cast<std::size_t>(data), static_cast<std::size_t>(sizes[i]));
+        got = DecompressedSize(
+          piece, want, this->Compressor, this->Inflate, CompressionName(this->Compressor));
+      }
+      else if (this->Compressor != Compression::Lzma &&
+        static_cast<long double>(sizes[i]) * MaxDeflateRatio < static_cast<long double>(want))
+      {
+        Fail("array '" + name + "' block " + std::to_string(i) + " is truncated (" +
+            std::to_string(sizes[i]) + " compressed bytes cannot hold " + std::to_string(want) + ")",
+          Failure::PrematureEnd);
+      }
       data += sizes[i];
-      const std::uint64_t got =
-        DecompressedSize(piece, want, this->Compressor, this->Inflate, CompressionName(this->Compressor));
       if (got != want)
       {
         Fail("array '" + name + "' block " + std::to_string(i) + " decompresses to " +
@@ -1790,9 +1862,35 @@ inline void CheckVTI(const std::string& path, const Inflater* inflater, ImageFil
 {
   const std::uint64_t size = FileSize(path);
   const std::uint64_t limit = std::min<std::uint64_t>(size, MemoryBudget() + MaxXMLHeader);
-  const std::string blob = ReadBytes(path, 0, limit);
+  // Mapped, not read: the pre-check touches the header and the array headers, and
+  // releases what it scans of a base64 payload, so it holds little of a large file.
+  bcc::io::MappedFile mapped;
+  const std::string mapError = mapped.Open(path, limit);
+  if (!mapError.empty())
+  {
+    Fail(mapError, Failure::CannotOpen);
+  }
+  const std::string_view blob = mapped.View();
   const auto marker = blob.find("<AppendedData");
-  const std::string head = marker == std::string::npos ? blob : blob.substr(0, marker);
+  const std::string head(marker == std::string::npos ? blob : blob.substr(0, marker));
+  const auto valid64 = [&mapped](std::string_view text) {
+    // Base64Valid in windows of 8 MiB, each released once scanned.
+    constexpr std::size_t window = std::size_t(8) << 20;
+    if (text.size() % 4 != 0)
+    {
+      return false;
+    }
+    for (std::size_t at = 0; at < text.size(); at += window)
+    {
+      const std::string_view part = text.substr(at, window);
+      if (!Base64Valid(part))
+      {
+        return false;
+      }
+      mapped.Release(part.data(), part.data() + part.size());
+    }
+    return true;
+  };
   if (head.size() > MaxXMLHeader)
   {
     Fail("the XML header is longer than " + std::to_string(MaxXMLHeader) + " bytes");
@@ -1816,7 +1914,7 @@ inline void CheckVTI(const std::string& path, const Inflater* inflater, ImageFil
     {
       Fail("the AppendedData element is not closed");
     }
-    const std::string tag = blob.substr(marker, tagEnd + 1 - marker);
+    const std::string tag(blob.substr(marker, tagEnd + 1 - marker));
     const auto enc = tag.find("encoding");
     if (enc != std::string::npos)
     {
@@ -1829,7 +1927,7 @@ inline void CheckVTI(const std::string& path, const Inflater* inflater, ImageFil
     }
     const auto underscore = blob.find('_', tagEnd);
     if (underscore == std::string::npos ||
-      !Trim(blob.substr(tagEnd + 1, underscore - tagEnd - 1)).empty())
+      !Trim(std::string(blob.substr(tagEnd + 1, underscore - tagEnd - 1))).empty())
     {
       Fail("the appended data does not start with its '_' mark");
     }
@@ -1915,9 +2013,14 @@ inline void CheckVTI(const std::string& path, const Inflater* inflater, ImageFil
     Fail("appended data encoding '" + appendedEncoding + "'");
   }
   const bool bigEndian = byteOrder == "BigEndian";
-  const ArrayBlocks blocks{ &path, headerType == "UInt64" ? 8 : 4, bigEndian, compressor, inflater };
+  // Compressed blocks are checked by their sizes (count, block sizes, the bytes they
+  // take), not inflated: vtkXMLDataParser inflates each block and refuses one that
+  // does not decompress to its declared size, so a second inflate here would only
+  // double the read time.
+  (void)inflater;
+  const ArrayBlocks blocks{ &path, headerType == "UInt64" ? 8 : 4, bigEndian, compressor, nullptr };
   // The appended section: raw bytes from the '_' on, or its base64 text.
-  std::string appendedRaw, appendedText;
+  std::string_view appendedRaw, appendedText; // views into blob
   if (appended)
   {
     if (appendedEncoding == "raw")
@@ -1926,12 +2029,26 @@ inline void CheckVTI(const std::string& path, const Inflater* inflater, ImageFil
     }
     else
     {
-      const auto end = blob.find("</AppendedData>", static_cast<std::size_t>(appendedStart));
+      // From the end: base64 holds no '<', and a forward search would read the whole payload.
+      auto end = blob.rfind("</AppendedData>");
+      if (end != std::string_view::npos && end < appendedStart)
+      {
+        end = std::string_view::npos;
+      }
       if (end == std::string::npos)
       {
         Fail("the AppendedData element is not closed");
       }
-      appendedText = Trim(blob.substr(static_cast<std::size_t>(appendedStart), end - appendedStart));
+      appendedText = blob.substr(
+        static_cast<std::size_t>(appendedStart), end - static_cast<std::size_t>(appendedStart));
+      while (!appendedText.empty() && std::isspace(static_cast<unsigned char>(appendedText.front())))
+      {
+        appendedText.remove_prefix(1);
+      }
+      while (!appendedText.empty() && std::isspace(static_cast<unsigned char>(appendedText.back())))
+      {
+        appendedText.remove_suffix(1);
+      }
     }
   }
   std::uint64_t covered = 0;
@@ -2051,7 +2168,7 @@ inline void CheckVTI(const std::string& path, const Inflater* inflater, ImageFil
         {
           Fail("array '" + name + "' runs past the end of the appended data", Failure::PrematureEnd);
         }
-        std::string chars = appendedText.substr(static_cast<std::size_t>(offset));
+        std::string_view chars = appendedText.substr(static_cast<std::size_t>(offset));
         // An array's base64 ends where the next one starts; decode whole quadruples of the
         // header first to learn its length.
         const std::uint64_t word = static_cast<std::uint64_t>(blocks.WordSize);
@@ -2095,10 +2212,17 @@ inline void CheckVTI(const std::string& path, const Inflater* inflater, ImageFil
           {
             Fail("array '" + name + "' runs past the end of the appended data", Failure::PrematureEnd);
           }
-          const std::string rest = chars.substr(static_cast<std::size_t>(headerChars));
-          chars = rest;
-          const std::string dataBytes = decodePrefix(static_cast<std::uint64_t>(sum));
-          blocks.Check(header + dataBytes, 0, expected, name);
+          chars = chars.substr(static_cast<std::size_t>(headerChars));
+          const std::uint64_t dataChars = 4 * ((static_cast<std::uint64_t>(sum) + 2) / 3);
+          if (dataChars > chars.size())
+          {
+            Fail("array '" + name + "' runs past the end of the appended data", Failure::PrematureEnd);
+          }
+          if (!valid64(chars.substr(0, static_cast<std::size_t>(dataChars))))
+          {
+            Fail("array '" + name + "' is not valid base64");
+          }
+          blocks.Check(header, 0, expected, name, headerBytes + static_cast<std::uint64_t>(sum));
         }
         else
         {
@@ -2109,10 +2233,14 @@ inline void CheckVTI(const std::string& path, const Inflater* inflater, ImageFil
             Fail("array '" + name + "' holds " + std::to_string(nbytes) + " bytes, " +
               std::to_string(expected) + " expected");
           }
-          const std::string all = decodePrefix(word + nbytes);
-          if (all.size() < word + nbytes)
+          const std::uint64_t nchars = 4 * ((word + nbytes + 2) / 3);
+          if (nchars > chars.size())
           {
             Fail("array '" + name + "' is truncated", Failure::PrematureEnd);
+          }
+          if (!valid64(chars.substr(0, static_cast<std::size_t>(nchars))))
+          {
+            Fail("array '" + name + "' is not valid base64");
           }
         }
       }

@@ -338,3 +338,40 @@ def test_deep_xml_nesting_is_refused_by_convert(tmp_path, run_module):
         result = run_module("convert", path, tmp_path / "out.mha")
         assert result.returncode == 1 and "nested too deeply" in result.stderr, result.stderr
         assert not (tmp_path / "out.mha").exists()
+
+
+def test_corrupt_compressed_vti_blocks_are_refused(tmp_path):
+    """The pre-check checks compressed VTI blocks by their sizes; vtkXMLDataParser
+    inflates each and refuses a block that is corrupt or decompresses short."""
+    import struct
+    import zlib
+
+    image = vtk.vtkImageData()
+    image.SetDimensions(20, 20, 20)
+    array = numpy_to_vtk(np.arange(8000, dtype=np.float32), deep=1)
+    array.SetName("Scalars")
+    image.GetPointData().SetScalars(array)
+    good = tmp_path / "good.vti"
+    writer = vtk.vtkXMLImageDataWriter()
+    writer.SetInputData(image)
+    writer.SetFileName(str(good))
+    writer.SetEncodeAppendedData(0)
+    writer.SetBlockSize(4096)
+    writer.Write()
+    blob = good.read_bytes()
+    start = blob.index(b"_", blob.index(b"<AppendedData")) + 1
+    blocks = struct.unpack("<I", blob[start:start + 4])[0]
+    sizes = list(struct.unpack("<%dI" % blocks, blob[start + 12:start + 12 + 4 * blocks]))
+    data = start + 12 + 4 * blocks
+    flipped = bytearray(blob)
+    flipped[data + sizes[0] // 2] ^= 0xFF
+    short = zlib.compress(zlib.decompress(blob[data:data + sizes[0]])[:-16])
+    shortened = (blob[:start + 12] + struct.pack("<%dI" % blocks, len(short), *sizes[1:]) + short
+                 + blob[data + sizes[0]:])
+    np.testing.assert_array_equal(
+        vtk_to_numpy(bccio.read(good).GetPointData().GetScalars()), np.arange(8000))
+    for name, content in (("flipped.vti", bytes(flipped)), ("short.vti", shortened)):
+        path = tmp_path / name
+        path.write_bytes(content)
+        with pytest.raises(bccio.VTKError, match="cannot read"):
+            bccio.read(path)
