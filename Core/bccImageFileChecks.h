@@ -92,7 +92,8 @@ enum class Compression : int
  * `limit` bytes, and stores how many it produced in `produced`; returns an
  * empty string, "truncated" when the stream does not end before its input
  * does (and fewer than `limit` bytes came out), or another reason when the
- * stream is corrupt. Supplied by the caller (the VTK reader uses VTK's zlib
+ * stream is corrupt or bytes follow its end (a payload is exactly one stream:
+ * a second gzip member or trailing data is refused). Supplied by the caller (the VTK reader uses VTK's zlib
  * and lzma); the core itself has no decompressor.
  */
 using Inflater = std::function<std::string(Compression method, const unsigned char* data,
@@ -832,6 +833,24 @@ inline void CheckNrrd(const std::string& path, const Inflater* inflater, ImageFi
       {
         Fail("axis " + std::to_string(i) + " has the non-spatial kind '" + kinds[i] + "'");
       }
+    }
+  }
+  if (componentAxis)
+  {
+    // Kinds with a fixed length (NRRD format definition, teem.sourceforge.net/nrrd/format.html,
+    // "kinds"): the axis must have that many samples.
+    static const std::map<std::string, std::int64_t> lengths = { { "stub", 1 }, { "scalar", 1 },
+      { "complex", 2 }, { "2-vector", 2 }, { "3-color", 3 }, { "rgb-color", 3 },
+      { "hsv-color", 3 }, { "xyz-color", 3 }, { "4-color", 4 }, { "rgba-color", 4 },
+      { "3-vector", 3 }, { "3-gradient", 3 }, { "3-normal", 3 }, { "4-vector", 4 },
+      { "quaternion", 4 }, { "2d-symmetric-matrix", 3 }, { "2d-masked-symmetric-matrix", 4 },
+      { "2d-matrix", 4 }, { "2d-masked-matrix", 5 }, { "3d-symmetric-matrix", 6 },
+      { "3d-masked-symmetric-matrix", 7 }, { "3d-matrix", 9 }, { "3d-masked-matrix", 10 } };
+    const auto fixed = lengths.find(Lower(kinds[0]));
+    if (fixed != lengths.end() && sizes[0] != fixed->second)
+    {
+      Fail("axis 0 of kind '" + kinds[0] + "' has " + std::to_string(sizes[0]) + " samples, the kind has " +
+        std::to_string(fixed->second));
     }
   }
   const std::int64_t components = componentAxis ? sizes[0] : 1;
@@ -2105,6 +2124,8 @@ inline void CheckVTI(const std::string& path, const Inflater* inflater, ImageFil
   long double decoded = 0;
   bool haveScalars = false;
   const std::uint64_t budget = MemoryBudget();
+  // [begin, end) of every appended array in the appended section (bytes or base64 characters)
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> spans;
   for (const auto& entry : arrays)
   {
     const XMLElement* array = entry.first;
@@ -2159,7 +2180,8 @@ inline void CheckVTI(const std::string& path, const Inflater* inflater, ImageFil
       }
       if (appendedEncoding == "raw")
       {
-        blocks.Check(appendedRaw, static_cast<std::uint64_t>(offset), expected, name);
+        spans.emplace_back(static_cast<std::uint64_t>(offset),
+          blocks.Check(appendedRaw, static_cast<std::uint64_t>(offset), expected, name));
       }
       else
       {
@@ -2223,6 +2245,8 @@ inline void CheckVTI(const std::string& path, const Inflater* inflater, ImageFil
             Fail("array '" + name + "' is not valid base64");
           }
           blocks.Check(header, 0, expected, name, headerBytes + static_cast<std::uint64_t>(sum));
+          spans.emplace_back(static_cast<std::uint64_t>(offset),
+            static_cast<std::uint64_t>(offset) + headerChars + dataChars);
         }
         else
         {
@@ -2242,6 +2266,8 @@ inline void CheckVTI(const std::string& path, const Inflater* inflater, ImageFil
           {
             Fail("array '" + name + "' is not valid base64");
           }
+          spans.emplace_back(
+            static_cast<std::uint64_t>(offset), static_cast<std::uint64_t>(offset) + nchars);
         }
       }
     }
@@ -2316,6 +2342,57 @@ inline void CheckVTI(const std::string& path, const Inflater* inflater, ImageFil
       haveScalars = true;
       d.Components = static_cast<int>(components);
       d.ScalarType = *typeAttr;
+    }
+  }
+  // The appended arrays fill their section exactly: one after the other, and after the
+  // last one only the line break and indentation before </AppendedData> that VTK writes
+  // (a payload one byte short would otherwise take that whitespace as its last byte).
+  if (appended && !spans.empty())
+  {
+    std::sort(spans.begin(), spans.end());
+    const char* unit = appendedEncoding == "raw" ? " bytes" : " base64 characters";
+    for (std::size_t i = 0; i + 1 < spans.size(); ++i)
+    {
+      if (spans[i].second != spans[i + 1].first)
+      {
+        Fail("the appended array at offset " + std::to_string(spans[i].first) + " takes " +
+          std::to_string(spans[i].second - spans[i].first) + unit + ", but the next one starts at " +
+          std::to_string(spans[i + 1].first));
+      }
+    }
+    if (spans.front().first != 0)
+    {
+      Fail("the appended data holds " + std::to_string(spans.front().first) + unit +
+        " before its first array");
+    }
+    const std::uint64_t last = spans.back().second;
+    if (appendedEncoding == "raw")
+    {
+      const auto close = appendedRaw.rfind("</AppendedData>");
+      if (close == std::string_view::npos || last > close)
+      {
+        Fail("the last appended array runs past the end of the appended data", Failure::PrematureEnd);
+      }
+      const std::string_view gap = appendedRaw.substr(static_cast<std::size_t>(last), close - last);
+      const bool blank = std::all_of(gap.begin(), gap.end(),
+        [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; });
+      if (!blank)
+      {
+        Fail("the appended data holds " + std::to_string(gap.size()) +
+          " bytes after its last array (a payload is longer than its header says)");
+      }
+      if (gap.empty() || (gap.front() != '\n' && gap.front() != '\r'))
+      {
+        Fail("the appended arrays end " + std::to_string(gap.size()) +
+            " bytes before </AppendedData>, inside its indentation (a payload is shorter than "
+            "its header says)",
+          Failure::PrematureEnd);
+      }
+    }
+    else if (last != appendedText.size())
+    {
+      Fail("the appended data holds " + std::to_string(appendedText.size() - last) +
+        " base64 characters after its last array");
     }
   }
   // The bounds must be finite numbers (origin + extent x spacing).

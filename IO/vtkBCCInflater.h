@@ -28,7 +28,9 @@ namespace files
  * Decompresses `n` bytes at `data` (gzip, zlib or xz), producing at most
  * `limit` bytes; when `output` is given, the bytes produced are appended to it.
  * The bcc::files::Inflater contract: "" on success, "truncated" when the input
- * ends before the stream does, another reason for a corrupt stream.
+ * ends before the stream does, another reason for a corrupt stream or for
+ * bytes after its end (a second gzip member, trailing data: exactly one stream
+ * is a payload).
  */
 inline std::string InflateStream(Compression method, const unsigned char* data, std::size_t n,
   std::uint64_t limit, std::uint64_t& produced, std::string* output = nullptr)
@@ -59,6 +61,15 @@ inline std::string InflateStream(Compression method, const unsigned char* data, 
       produced += got;
       if (status == Z_STREAM_END)
       {
+        // One stream, nothing after it: a second gzip member or trailing bytes would be
+        // ignored by a reader that stops at the first stream's end.
+        if (stream.avail_in > 0)
+        {
+          const bool member = method == Compression::Gzip && stream.avail_in >= 2 &&
+            stream.next_in[0] == 0x1f && stream.next_in[1] == 0x8b;
+          error = std::to_string(stream.avail_in) + " bytes follow the end of the stream" +
+            (member ? std::string(" (a second gzip member)") : std::string(" (trailing data)"));
+        }
         break;
       }
       if (status == Z_BUF_ERROR || (status == Z_OK && stream.avail_in == 0 && got == 0))
@@ -100,6 +111,10 @@ inline std::string InflateStream(Compression method, const unsigned char* data, 
       produced += got;
       if (status == LZMA_STREAM_END)
       {
+        if (stream.avail_in > 0)
+        {
+          error = std::to_string(stream.avail_in) + " bytes follow the end of the stream (trailing data)";
+        }
         break;
       }
       if (status == LZMA_BUF_ERROR || (status == LZMA_OK && stream.avail_in == 0 && got == 0))

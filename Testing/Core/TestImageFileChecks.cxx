@@ -55,6 +55,15 @@ std::string Inflate(Compression method, const unsigned char* data, std::size_t n
     produced += sizeof(chunk) - stream.avail_out;
     if (status == Z_STREAM_END)
     {
+      if (stream.avail_in > 0) // the Inflater contract: bytes after the stream are an error
+      {
+        const bool member = method == Compression::Gzip && stream.avail_in >= 2 &&
+          stream.next_in[0] == 0x1f && stream.next_in[1] == 0x8b;
+        const std::string message = std::to_string(stream.avail_in) +
+          " bytes follow the end of the stream" + (member ? " (a second gzip member)" : " (trailing data)");
+        inflateEnd(&stream);
+        return message;
+      }
       break;
     }
     if (status == Z_BUF_ERROR || (status == Z_OK && stream.avail_in == 0 && stream.avail_out != 0))
@@ -133,6 +142,11 @@ int main(int argc, char* argv[])
     { "vti_no_point_data.vti", { "no point data arrays", Failure::FileFormat } },
     { "vti_entity.vti", { "DOCTYPE/ENTITY", Failure::FileFormat } },
     { "vti_deep_nesting.vti", { "nested too deeply", Failure::FileFormat } },
+    { "nrrd_gzip_two_members.nrrd", { "a second gzip member", Failure::FileFormat } },
+    { "nrrd_gzip_trailing_garbage.nrrd", { "bytes follow the end of the stream (trailing data)", Failure::FileFormat } },
+    { "nrrd_kinds_rgb_six.nrrd", { "the kind has 3", Failure::FileFormat } },
+    { "mha_zlib_trailing_garbage.mha", { "bytes follow the end of the stream", Failure::FileFormat } },
+    { "vti_appended_one_byte_short.vti", { "a payload is shorter than its header says", Failure::PrematureEnd } },
     { "vti_appended_tag_doubled.vti", { "'_' mark", Failure::FileFormat } },
   };
   // Files these pre-checks accept: valid files, and files refused later than

@@ -53,6 +53,11 @@ EXPECTED_ERRORS = {
     "vti_no_point_data.vti": "no point data arrays",
     "vti_entity.vti": "DOCTYPE/ENTITY",
     "vti_deep_nesting.vti": "nested too deeply",
+    "nrrd_gzip_two_members.nrrd": "a second gzip member",
+    "nrrd_gzip_trailing_garbage.nrrd": "bytes follow the end of the stream (trailing data)",
+    "nrrd_kinds_rgb_six.nrrd": "the kind has 3",
+    "mha_zlib_trailing_garbage.mha": "bytes follow the end of the stream",
+    "vti_appended_one_byte_short.vti": "a payload is shorter than its header says",
     "vti_appended_tag_doubled.vti": "'_' mark",
     "vti_lattice_version2.vti": "unknown version 2",
     "vti_lattice_two_values.vti": "must hold one value",
@@ -375,3 +380,17 @@ def test_corrupt_compressed_vti_blocks_are_refused(tmp_path):
         path.write_bytes(content)
         with pytest.raises(bccio.VTKError, match="cannot read"):
             bccio.read(path)
+
+
+def test_exact_appended_payload_reads(tmp_path):
+    """The one-byte-short reproducer with its last byte back reads the 60 samples."""
+    short = (CORRUPT / "vti_appended_one_byte_short.vti").read_bytes()
+    cut = short.index(b"\n  </AppendedData>")
+    whole = tmp_path / "whole.vti"
+    whole.write_bytes(short[:cut] + bytes([60]) + short[cut:])
+    np.testing.assert_array_equal(vtk_to_numpy(bccio.read(whole).GetPointData().GetScalars()),
+                                  np.arange(1, 61, dtype=np.uint8))
+    longer = tmp_path / "longer.vti"
+    longer.write_bytes(short[:cut] + bytes([60, 61]) + short[cut:])
+    with pytest.raises(bccio.VTKError, match="bytes after its last array"):
+        bccio.read(longer)

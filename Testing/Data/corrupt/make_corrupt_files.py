@@ -53,6 +53,15 @@ def main():
     put("nrrd_nan_spacing.nrrd", nrrd(replace(GOOD, "spacings", "spacings: 1 nan 1")))
     put("nrrd_nul_header.nrrd", nrrd(replace(GOOD, "type", "type: uc\0har")))
     put("nrrd_inf_origin.nrrd", nrrd(GOOD + ["space origin: (0,inf,0)"]))
+    # one gzip stream is the payload: a second member or trailing bytes were ignored
+    gzipped = replace(GOOD, "encoding", "encoding: gzip")
+    put("nrrd_gzip_two_members.nrrd", nrrd(gzipped, gzip.compress(PAYLOAD, mtime=0)
+                                            + gzip.compress(b"\x07" * 9, mtime=0)))
+    put("nrrd_gzip_trailing_garbage.nrrd", nrrd(gzipped, gzip.compress(PAYLOAD, mtime=0)
+                                                 + b"garbage"))
+    # a fixed-length kind on an axis of another length (read as 6 components of RGB)
+    put("nrrd_kinds_rgb_six.nrrd", nrrd(["type: uchar", "dimension: 3", "sizes: 6 5 2",
+                                         "kinds: RGB-color domain domain", "encoding: raw"]))
     # MetaImage
     head = ("ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\n"
             "ElementSpacing = 1 1 1\nOffset = 0 0 0\nDimSize = 3 4 5\nElementType = MET_UCHAR\n")
@@ -71,6 +80,10 @@ def main():
     put("mha_ndims4.mha", (head.replace("NDims = 3", "NDims = 4").replace("3 4 5", "3 4 5 1")
                            + local).encode() + PAYLOAD)
     put("mha_channels0.mha", (head + "ElementNumberOfChannels = 0\n" + local).encode() + PAYLOAD)
+    trailing = compressed + b"garbage"
+    put("mha_zlib_trailing_garbage.mha",
+        (head.replace("NDims = 3", "CompressedData = True\nCompressedDataSize = %d\nNDims = 3"
+                      % len(trailing)) + local).encode() + trailing)
     # VTI: small files whose header claims a huge or broken volume
     def vti(whole="0 2 0 3 0 4", piece=None, origin="0 0 0", spacing="1 1 1", array_type="UInt8",
             values=" ".join(str(v) for v in PAYLOAD), field=""):
@@ -98,6 +111,17 @@ def main():
         + vti().split("\n", 1)[1])
     # 20,000 nested unknown elements inside <ImageData>: vtkXMLImageDataReader's parser
     # recursed once per level and overflowed its stack (info and convert ended by SIGSEGV)
+    # appended raw data one byte short: the whitespace before </AppendedData> was read as
+    # the last sample
+    put("vti_appended_one_byte_short.vti",
+        ('<?xml version="1.0"?>\n<VTKFile type="ImageData" version="0.1" '
+         'byte_order="LittleEndian" header_type="UInt32">\n'
+         '  <ImageData WholeExtent="0 2 0 3 0 4" Origin="0 0 0" Spacing="1 1 1">\n'
+         '    <Piece Extent="0 2 0 3 0 4">\n      <PointData Scalars="Scalars">\n'
+         '        <DataArray type="UInt8" Name="Scalars" format="appended" offset="0"/>\n'
+         '      </PointData>\n    </Piece>\n  </ImageData>\n'
+         '  <AppendedData encoding="raw">\n   _').encode() + struct.pack("<I", 60) + PAYLOAD[:59]
+        + b"\n  </AppendedData>\n</VTKFile>\n")
     put("vti_deep_nesting.vti", vti().replace("    <Piece", "<a>" * 20000 + "</a>" * 20000
                                               + "\n    <Piece", 1))
     lattice = ('    <FieldData>\n      <DataArray type="Int32" Name="BCCLattice" NumberOfTuples="1" '
