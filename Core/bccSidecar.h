@@ -41,10 +41,14 @@ constexpr const char* SislFormat = "vtkbcc-sisl";
 constexpr int Version = 1;
 constexpr std::size_t MaxSidecarBytes = 1u << 20;
 
-/** The sidecar of `file`: `<file>.json`. */
+/**
+ * The sidecar of `file`: `<file>.json` beside the file a symbolic link
+ * points to (bcc::io::FollowLinks), where the writers put it and vtkbcc.io
+ * looks for it.
+ */
 inline std::string PathOf(const std::string& file)
 {
-  return file + ".json";
+  return bcc::io::FollowLinks(file) + ".json";
 }
 
 /** A parsed JSON value. */
@@ -528,6 +532,23 @@ inline bool Read(const std::string& file, Sidecar& s, std::string& error)
     error = "sidecar " + path + ": " + why2;
     return false;
   };
+  // Strict: the version is the integer 1, and no key is null (a null is not "unset").
+  for (const auto& entry : root.Members)
+  {
+    if (entry.second.Type == Value::Null)
+    {
+      return fail(entry.first + " must not be null");
+    }
+  }
+  const auto version = root.Members.find("version");
+  if (version == root.Members.end())
+  {
+    return fail("it has no \"version\" (the suite writes \"version\": 1)");
+  }
+  if (version->second.Type != Value::Number || version->second.Real != Version)
+  {
+    return fail("version must be the integer 1, got " + detail::Repr(version->second));
+  }
   const auto text_of = [&](const char* key, std::string& out) {
     const Value* v = member(key);
     if (!v)

@@ -213,6 +213,19 @@ const char* vtkBCCImageFileReader::SniffFileFormat(const char* fileName)
 }
 
 //------------------------------------------------------------------------------
+std::string vtkBCCImageFileReader::GetSidecarError(const char* fileName)
+{
+  if (!fileName)
+  {
+    return std::string();
+  }
+  bcc::sidecar::Sidecar sidecar;
+  std::string error;
+  bcc::sidecar::Read(fileName, sidecar, error);
+  return error;
+}
+
+//------------------------------------------------------------------------------
 unsigned long long vtkBCCImageFileReader::GetMemoryBudget()
 {
   return static_cast<unsigned long long>(bcc::files::MemoryBudget());
@@ -380,7 +393,10 @@ int vtkBCCImageFileReader::Fail(
   unsigned long code, const std::string& reason, vtkInformationVector* outputVector)
 {
   this->SetErrorCode(code);
-  vtkErrorMacro("Cannot read '" << (this->FileName ? this->FileName : "") << "': " << reason);
+  // An inner reader's reason already names the file: said once.
+  const std::string head = "Cannot read '" + std::string(this->FileName ? this->FileName : "") + "': ";
+  const std::string why = reason.compare(0, head.size(), head) == 0 ? reason.substr(head.size()) : reason;
+  vtkErrorMacro(<< head << why);
   if (outputVector)
   {
     if (vtkDataObject* output =
@@ -429,6 +445,7 @@ int vtkBCCImageFileReader::RequestInformation(
     command->SetCallback(&ErrorCollector::Callback);
     command->SetClientData(&collector);
     sisl->AddObserver(vtkCommand::ErrorEvent, command);
+    sisl->AddObserver(vtkCommand::WarningEvent, command); // said once, by RequestData's reader
     sisl->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, command);
     sisl->UpdateInformation();
     if (!collector.Error.empty() || sisl->GetErrorCode())
@@ -589,7 +606,9 @@ int vtkBCCImageFileReader::RequestData(
     const int status = reader->GetExecutive()->Update();
     for (const auto& warning : collector.Warnings)
     {
-      vtkWarningMacro("'" << this->FileName << "': " << CleanMessage(warning));
+      const std::string text = CleanMessage(warning);
+      const std::string named = "'" + std::string(this->FileName) + "': ";
+      vtkWarningMacro(<< (text.compare(0, named.size(), named) == 0 ? "" : named) << text);
     }
     if (!status || !collector.Error.empty() || reader->GetErrorCode())
     {

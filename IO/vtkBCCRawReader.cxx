@@ -55,14 +55,21 @@ std::string vtkBCCRawReader::DescribeFile(FileDescription& description)
     long double described = static_cast<long double>(sidecar.HeaderSize) +
       static_cast<long double>(vtkBCCVolumeReader::GetElementSizeOfScalarType(type)) *
         sidecar.Components * sidecar.Dimensions[0] * sidecar.Dimensions[1] * sidecar.Dimensions[2];
-    // A headerless file does not describe itself: a sidecar that disagrees
-    // with it is warned about and still applied (the size check then fails).
+    // A sidecar that disagrees with its file is an error.
     std::uint64_t fileSize = 0;
     if (bcc::io::GetFileSize(this->FileName, fileSize).empty())
     {
-      this->AcceptSidecar(sidecar,
-        described > 1.8e19L ? ~std::uint64_t(0) : static_cast<std::uint64_t>(described), fileSize,
-        " (it is still used: a raw file does not describe itself)");
+      const std::string misfit = this->CheckSidecarFits(sidecar,
+        described > 1.8e19L ? ~std::uint64_t(0) : static_cast<std::uint64_t>(described), fileSize);
+      if (!misfit.empty())
+      {
+        // A file shorter than its sidecar says is a premature end.
+        description.ErrorCode = static_cast<long double>(fileSize) < described ||
+            (sidecar.FileSize >= 0 && static_cast<std::uint64_t>(sidecar.FileSize) > fileSize)
+          ? vtkErrorCode::PrematureEndOfFileError
+          : vtkErrorCode::FileFormatError;
+        return misfit;
+      }
     }
     {
       for (int a = 0; a < 3; ++a)

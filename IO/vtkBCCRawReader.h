@@ -24,9 +24,7 @@
  * components, byte_order, header_size, layout, spacing, origin, array_name,
  * file_size) replaces all of the settings above, so ParaView opens such a file
  * without any property set. A sidecar that disagrees with the file (file_size
- * or described size that do not fit it) is warned about; as the file does not
- * describe itself, the sidecar is still applied, and the size check then
- * refuses the file.
+ * or described size that do not fit it) is an error.
  *
  * @sa vtkBCCRawWriter vtkBCCVolumeReader vtkBCCSislReader
  */

@@ -88,7 +88,15 @@ std::string vtkBCCSislReader::DescribeFile(FileDescription& description)
       ? bcc::io::SislHeaderSize +
         samples * static_cast<std::uint64_t>(vtkBCCVolumeReader::GetElementSizeOfScalarType(sidecarType))
       : fileSize;
-    if (this->AcceptSidecar(sidecar, described, fileSize, " and is ignored"))
+    const std::string misfit = this->CheckSidecarFits(sidecar, described, fileSize);
+    if (!misfit.empty())
+    {
+      description.ErrorCode = fileSize < described ||
+          (sidecar.FileSize >= 0 && static_cast<std::uint64_t>(sidecar.FileSize) > fileSize)
+        ? vtkErrorCode::PrematureEndOfFileError
+        : vtkErrorCode::FileFormatError;
+      return misfit;
+    }
     {
       if (sidecarType)
       {
@@ -123,10 +131,26 @@ std::string vtkBCCSislReader::DescribeFile(FileDescription& description)
   int scalarType = dataScalarType;
   if (scalarType == INFER_FROM_FILE_SIZE)
   {
-    scalarType = elementSize == 1 ? VTK_SIGNED_CHAR
-      : elementSize == 2          ? VTK_SHORT
-      : elementSize == 4          ? VTK_FLOAT
-                                  : VTK_DOUBLE;
+    // sisl records no element type. 4 and 8 bytes per sample are float32 and float64
+    // (the types sisl's lattices hold), said in a warning; 1 and 2 bytes could be signed
+    // or unsigned, so they need the type given.
+    if (elementSize < 4)
+    {
+      description.ErrorCode = vtkErrorCode::FileFormatError;
+      return "the file holds " + std::to_string(elementSize) +
+        "-byte samples and no element type: whether they are signed cannot be inferred; give "
+        "the type (a sidecar \"scalar_type\", the read option scalar_type, --raw-type, or "
+        "vtkBCCSislReader::SetDataScalarType)";
+    }
+    scalarType = elementSize == 4 ? VTK_FLOAT : VTK_DOUBLE;
+    if (this->InferenceWarnedFile != fileName)
+    {
+      this->InferenceWarnedFile = fileName;
+      vtkWarningMacro("'" << fileName << "': the element type " << (elementSize == 4 ? "float32" : "float64")
+                          << " was inferred from the payload size (" << elementSize
+                          << " bytes per sample); set it with a sidecar \"scalar_type\", the read "
+                             "option scalar_type or vtkBCCSislReader::SetDataScalarType.");
+    }
   }
   for (int a = 0; a < 3; ++a)
   {

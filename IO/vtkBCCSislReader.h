@@ -25,9 +25,10 @@
  *
  * The element type is not recorded in the file (sisl's examples use float,
  * its tests char). DataScalarType INFER_FROM_FILE_SIZE (the default) infers
- * it from the payload size per sample: 1 byte signed char, 2 short, 4 float,
- * 8 double; any other supported type can be set explicitly (then the file
- * size must match it exactly).
+ * it from the payload size per sample, 4 bytes float and 8 double, with a
+ * warning naming the type and how to set it; 1- and 2-byte samples are an
+ * error without a type (their signedness cannot be inferred). Any supported
+ * type can be set explicitly (then the file size must match it exactly).
  *
  * Sidecar: the file records neither the element type nor the geometry. The
  * suite's writers (vtkBCCSislWriter, vtkbcc.io.write, the CLI, ParaView's
@@ -35,8 +36,8 @@
  * origin of the first sample, array_name, file_size); with UseSidecar (the
  * default) the reader applies it, in place of DataScalarType, DataSpacing,
  * DataOrigin and ScalarArrayName, so a volume comes back with the geometry it
- * was written with. A stale sidecar (file_size or element type that do not
- * fit the file) is ignored with a warning; without a sidecar (a file from
+ * was written with. A sidecar that does not fit the file (its file_size or
+ * its element type) is an error; without a sidecar (a file from
  * sisl itself) the settings above apply.
  *
  * Bad signatures, array dimensions that disagree with the extent, negative
@@ -118,6 +119,7 @@ private:
   void operator=(const vtkBCCSislReader&) = delete;
 
   std::string PaddingWarnedFile; // the padding warning is given once per file
+  std::string InferenceWarnedFile; // the inferred-type warning is given once per file
 };
 
 #endif

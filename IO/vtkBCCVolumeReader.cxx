@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <sstream>
 
 #include <sys/stat.h>
 
@@ -98,27 +99,23 @@ int vtkBCCVolumeReader::ScalarTypeOfName(const std::string& name)
 }
 
 //------------------------------------------------------------------------------
-bool vtkBCCVolumeReader::AcceptSidecar(
-  const bcc::sidecar::Sidecar& sidecar, std::uint64_t describedBytes, std::uint64_t fileSize,
-  const char* consequence)
+std::string vtkBCCVolumeReader::CheckSidecarFits(
+  const bcc::sidecar::Sidecar& sidecar, std::uint64_t describedBytes, std::uint64_t fileSize)
 {
   const std::string path = bcc::sidecar::PathOf(this->FileName);
+  std::ostringstream why;
   if (sidecar.FileSize >= 0 && static_cast<std::uint64_t>(sidecar.FileSize) != fileSize)
   {
-    vtkWarningMacro("The sidecar " << path << " was written for a file of " << sidecar.FileSize
-                                   << " bytes, but " << this->FileName << " has " << fileSize
-                                   << " bytes: the sidecar is stale" << consequence << ".");
-    return false;
+    why << "its sidecar " << path << " was written for a file of " << sidecar.FileSize
+        << " bytes, but the file has " << fileSize << " bytes: the sidecar is stale (remove it or "
+        << "write the file again)";
   }
-  if (describedBytes != fileSize)
+  else if (describedBytes != fileSize)
   {
-    vtkWarningMacro("The sidecar " << path << " describes " << describedBytes << " bytes, but "
-                                   << this->FileName << " has " << fileSize
-                                   << " bytes: the sidecar disagrees with the file" << consequence
-                                   << ".");
-    return false;
+    why << "its sidecar " << path << " describes " << describedBytes << " bytes, but the file has "
+        << fileSize << " bytes: the sidecar disagrees with the file";
   }
-  return true;
+  return why.str();
 }
 
 //------------------------------------------------------------------------------

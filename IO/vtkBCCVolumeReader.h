@@ -22,10 +22,10 @@
  * docs/formats.md) describes it; when it is there, its values replace the
  * reader's settings (geometry, array name, and what the subclass reads from
  * it). A sidecar that disagrees with the file (written for a file of another
- * size, or describing more or fewer bytes than the file holds) is stale: the
- * reader warns (vtkWarningMacro); a file that describes itself (sisl) is then
- * read without it, a headerless raw file is refused by its size check. An
- * unreadable or invalid sidecar is an error.
+ * size, or describing more or fewer bytes than the file holds) is an error
+ * (CheckSidecarFits), never reinterpreted or ignored, as is an unreadable or
+ * invalid sidecar (bcc::sidecar::Read: version exactly 1, numbers as numbers,
+ * no nulls).
  *
  * The output is a vtkBCCImageData of whole extent
  * [0, n0-1] x [0, n1-1] x [0, n2-1]: sample (i, j, k) sits at
@@ -135,21 +135,22 @@ protected:
    * reads the sidecar of FileName into `sidecar`. Returns false on an
    * unreadable or invalid sidecar (`error` says why); `found` tells whether
    * a sidecar was there. The caller checks it against the file with
-   * AcceptSidecar.
+   * CheckSidecarFits.
    */
   bool StartDescription(FileDescription& description, bcc::sidecar::Sidecar& sidecar, bool& found,
     std::string& error);
 
-  /**
-   * Whether a sidecar whose contents need `describedBytes` bytes of file
-   * agrees with the file (of `fileSize` bytes); warns and returns false
-   * when it does not.
-   */
   /** The VTK scalar type of a sidecar type name (int8 ... float64); 0 when unknown. */
   static int ScalarTypeOfName(const std::string& name);
 
-  bool AcceptSidecar(const bcc::sidecar::Sidecar& sidecar, std::uint64_t describedBytes,
-    std::uint64_t fileSize, const char* consequence);
+  /**
+   * Why a sidecar whose contents need `describedBytes` bytes of file does not
+   * fit the file (of `fileSize` bytes): a recorded file_size that is not the
+   * file's, or a described size that is not; "" when it fits. A sidecar that
+   * disagrees with its file is an error, never reinterpreted or ignored.
+   */
+  std::string CheckSidecarFits(
+    const bcc::sidecar::Sidecar& sidecar, std::uint64_t describedBytes, std::uint64_t fileSize);
 
   /**
    * Validates the file FileName and describes it; returns an error message

@@ -565,8 +565,12 @@ def _load_sidecar(path, tag, keys):
     sidecar = sidecar_path(path)
     if not os.path.lexists(sidecar):
         return {}
-    if not os.path.isfile(sidecar):  # a FIFO or a device is never opened (it would block)
-        raise ValueError("cannot read sidecar %s: it is not a regular file" % sidecar)
+    from .vtkBCCIO import vtkBCCImageFileReader
+
+    # validated by the one sidecar parser (C++, Core/bccSidecar.h); a FIFO is never opened
+    error = vtkBCCImageFileReader.GetSidecarError(resolve_link(path))
+    if error:
+        raise ValueError(error)
     try:
         with open(sidecar, "r", encoding="utf-8") as stream:
             content = json.load(stream)
@@ -577,28 +581,25 @@ def _load_sidecar(path, tag, keys):
     return {k: v for k, v in content.items() if k in keys}
 
 
-def _sidecar_agrees(path, content, described_bytes, consequence):
-    """Whether a sidecar's ``content`` fits the file ``path``; warns (and False) when not.
+def _sidecar_agrees(path, content, described_bytes, consequence=""):
+    """VTKError unless a sidecar's ``content`` fits the file ``path``.
 
-    The same rule as the C++ readers (vtkBCCVolumeReader::AcceptSidecar): a
+    The rule of the C++ readers (vtkBCCVolumeReader::CheckSidecarFits): a
     recorded ``file_size`` must be the file's size, and the bytes the sidecar
-    describes (None: not known) must be the file's size.
+    describes (None: not known) must be the file's size; a sidecar that
+    disagrees with its file is an error, never reinterpreted or ignored.
     """
     size = os.path.getsize(path)
     recorded = content.get("file_size")
-    if recorded is not None:
-        recorded = _integer("sidecar file_size", recorded, 0, 2 ** 63)
     if recorded is not None and recorded != size:
-        warnings.warn("the sidecar %s was written for a file of %d bytes, but %s has %d bytes: "
-                      "the sidecar is stale%s" % (sidecar_path(path), recorded, path, size,
-                                                  consequence), RuntimeWarning, stacklevel=4)
-        return False
+        raise VTKError("cannot read %s: its sidecar %s was written for a file of %d bytes, but the "
+                       "file has %d bytes: the sidecar is stale (remove it or write the file again)"
+                       % (path, sidecar_path(path), recorded, size), vtkErrorCode.FileFormatError)
     if described_bytes is not None and described_bytes != size:
-        warnings.warn("the sidecar %s describes %d bytes, but %s has %d bytes: the sidecar "
-                      "disagrees with the file%s" % (sidecar_path(path), described_bytes, path,
-                                                     size, consequence),
-                      RuntimeWarning, stacklevel=4)
-        return False
+        raise VTKError("cannot read %s: its sidecar %s describes %d bytes, but the file has %d "
+                       "bytes: the sidecar disagrees with the file"
+                       % (path, sidecar_path(path), described_bytes, size),
+                       vtkErrorCode.FileFormatError)
     return True
 
 
@@ -618,8 +619,7 @@ def read_sidecar(path):
                 described["components"] * math.prod(described["dims"])
         except (ValueError, KeyError, TypeError):
             nbytes = None  # invalid: the validation of the options says why
-        _sidecar_agrees(path, content, nbytes, " (it is still used: a raw file does not "
-                                               "describe itself)")
+        _sidecar_agrees(path, content, nbytes)
     content.pop("file_size", None)
     return content
 
@@ -733,8 +733,7 @@ def _read_geometry_sidecar(path):
             order = "<" if head[:4] == b"CCBB" else ">"
             dims = struct.unpack(order + "3I", head[20:32])
             nbytes = 32 + element * math.prod(dims)
-        if not _sidecar_agrees(path, content, nbytes, " and is ignored"):
-            return {}
+        _sidecar_agrees(path, content, nbytes)
     content.pop("file_size", None)
     return content
 

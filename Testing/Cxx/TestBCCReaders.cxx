@@ -12,6 +12,7 @@
 #include "vtkBCCSislWriter.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkErrorCode.h"
 #include "vtkExecutive.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -454,7 +455,7 @@ void TestHandMadeSisl()
     reader->Update();
     auto* output = vtkBCCImageData::SafeDownCast(reader->GetOutputDataObject(0));
     BCC_CHECK(output && output->GetNumberOfPoints() == 3 * 2 * 3);
-    BCC_CHECK(messages->Errors == 0 && messages->Warnings == 1);
+    BCC_CHECK(messages->Errors == 0 && messages->Warnings == 2); // padding, inferred float32
     BCC_CHECK(reader->GetFileScalarType() == VTK_FLOAT);
     BCC_CHECK(reader->GetNumberOfPaddingSamples() == 2);
     BCC_CHECK(reader->GetLatticeExtent()[0] == 4 && reader->GetLatticeExtent()[2] == 2);
@@ -470,12 +471,13 @@ void TestHandMadeSisl()
       // (2, 1, 1) is site (5, 3, 1): padding outside sisl's box.
       BCC_CHECK(output->GetScalarComponentAsDouble(2, 1, 1, 0) == 0.0);
     }
-    // The warning is given once per file.
+    // The warnings are given once per file.
     reader->Modified();
     reader->Update();
-    BCC_CHECK(messages->Warnings == 1);
+    BCC_CHECK(messages->Warnings == 2);
   }
-  // nx odd, signed char (inferred from 1 byte per sample): no padding.
+  // nx odd, signed char: no padding. One byte per sample does not say whether
+  // the samples are signed: without a type the read is an error.
   {
     auto f = [](int x, int y, int z) { return 16.0 * x + 4.0 * y + z - 40.0; };
     const std::string path = WriteHandMadeSisl("odd.sisl", 3, 3, 3, 'c', false, f);
@@ -483,6 +485,10 @@ void TestHandMadeSisl()
     vtkNew<MessageCounter> messages;
     messages->Watch(reader);
     reader->SetFileName(path.c_str());
+    reader->Update();
+    BCC_CHECK(messages->Errors >= 1 && reader->GetErrorCode() == vtkErrorCode::FileFormatError);
+    messages->Errors = 0;
+    reader->SetDataScalarType(VTK_SIGNED_CHAR);
     reader->Update();
     auto* output = vtkBCCImageData::SafeDownCast(reader->GetOutputDataObject(0));
     BCC_CHECK(output && output->GetNumberOfPoints() == 2 * 2 * 4);

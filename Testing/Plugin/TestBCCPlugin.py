@@ -272,18 +272,23 @@ check(np.allclose(plain_sisl.GetSpacing(), (2, 2, 1)),
 # Rewritten without a sidecar, the old one is removed: it cannot be applied to the new file.
 SaveData(sisl_file, proxy=source, WriteSidecar=0)
 check(not os.path.exists(sisl_file + ".json"), "writing with WriteSidecar off removes the old sidecar")
-# A stale sidecar (written for another file) is ignored with a warning.
+# A stale sidecar (written for another file) is an error, not ignored: the reader is
+# made (and observed) first, then the sidecar goes stale.
+stale_reader = BCCSislReader(FileName=sisl_file)
+errors_seen = []
+stale_algorithm = stale_reader.GetClientSideObject()
+stale_algorithm.AddObserver(
+    "ErrorEvent", calldata_type(VTK_STRING)(lambda c, e, m: errors_seen.append(m)))
+stale_algorithm.GetExecutive().AddObserver("ErrorEvent", lambda c, e: None)
 with open(sisl_file + ".json", "w") as stream:
     stream.write('{"format": "vtkbcc-sisl", "version": 1, "scalar_type": "float32", '
                  '"spacing": [5, 5, 2.5], "origin": [0, 0, 0], "array_name": "f", '
                  '"file_size": 12}\n')
-stale_reader = BCCSislReader(FileName=sisl_file)
-warnings_seen = []
-stale_reader.GetClientSideObject().AddObserver(
-    "WarningEvent", calldata_type(VTK_STRING)(lambda c, e, m: warnings_seen.append(m)))
-stale = servermanager.Fetch(stale_reader)
-check(np.allclose(stale.GetSpacing(), (2, 2, 1)) and
-      any("stale" in m for m in warnings_seen), "a stale sisl sidecar is ignored with a warning")
+stale_algorithm.Modified()
+stale_algorithm.Update()
+check(stale_algorithm.GetErrorCode() != 0 and any("stale" in m for m in errors_seen),
+      "a stale sisl sidecar is an error (%s)" % (errors_seen[-1].strip().splitlines()[-1]
+                                                 if errors_seen else "no error"))
 os.remove(sisl_file + ".json")
 
 # raw round trip, with the non-default plane layout.

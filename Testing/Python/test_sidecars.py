@@ -97,26 +97,74 @@ def test_cxx_writer_writes_or_removes_the_sidecar(tmp_path, writer_class, name):
     assert not (tmp_path / (name + ".json")).exists()
 
 
-def test_stale_sisl_sidecar_is_ignored_with_a_warning(tmp_path):
+def test_stale_sisl_sidecar_is_an_error(tmp_path):
+    """A sidecar that disagrees with its file is an error on every path (one parser)."""
     path = tmp_path / "s.sisl"
     bccio.write(make_bcc(), path)
     sidecar_path = tmp_path / "s.sisl.json"
     sidecar = json.loads(sidecar_path.read_text())
     sidecar.update(spacing=[9.0, 9.0, 4.5], file_size=sidecar["file_size"] + 8)
     sidecar_path.write_text(json.dumps(sidecar))
-    with pytest.warns(RuntimeWarning, match="stale and is ignored"):
-        python_read = bccio.read(path)
-    assert python_read.GetSpacing() == (2.0, 2.0, 1.0)
-    output, messages = read_cxx(vtkbcc.vtkBCCSislReader, path)
-    assert output.GetSpacing() == (2.0, 2.0, 1.0)
-    assert any("stale and is ignored" in m for m in messages), messages
+    for read in (lambda: bccio.read(path), lambda: read_cxx(vtkbcc.vtkBCCSislReader, path),
+                 lambda: read_cxx(vtkbcc.vtkBCCImageFileReader, path)):
+        with pytest.raises(bccio.VTKError, match="the sidecar is stale") as raised:
+            read()
+        assert str(raised.value).count("Cannot read") <= 1, raised.value
     # A sidecar whose element type does not fit the payload disagrees too.
     sidecar.update(file_size=path.stat().st_size, scalar_type="float64")
     sidecar_path.write_text(json.dumps(sidecar))
-    with pytest.warns(RuntimeWarning, match="disagrees with the file and is ignored"):
+    for read in (lambda: bccio.read(path), lambda: read_cxx(vtkbcc.vtkBCCSislReader, path)):
+        with pytest.raises(bccio.VTKError, match="disagrees with the file"):
+            read()
+
+
+@pytest.mark.parametrize("change,reason", [
+    ({"version": None}, "version must not be null"),
+    ({"version": "x"}, "version must be the integer 1"),
+    ({"version": 2 ** 64}, "version must be the integer 1"),
+    ({"version": 2}, "version must be the integer 1"),
+    ({"spacing": ["6", "5", "4"]}, "spacing must be a finite number"),
+    ({"origin": None}, "origin must not be null"),
+])
+def test_sidecars_are_strict_on_every_path(tmp_path, run_module, change, reason):
+    path = tmp_path / "s.sisl"
+    bccio.write(make_bcc(), path)
+    sidecar_path = tmp_path / "s.sisl.json"
+    sidecar = json.loads(sidecar_path.read_text())
+    sidecar.update(change)
+    sidecar_path.write_text(json.dumps(sidecar))
+    for read in (lambda: bccio.read(path), lambda: bccio.read(path, scalar_type="float32"),
+                 lambda: read_cxx(vtkbcc.vtkBCCImageFileReader, path)):
+        with pytest.raises((bccio.VTKError, ValueError), match=reason):
+            read()
+    result = run_module("info", path)
+    assert result.returncode == 1 and reason in result.stderr, result.stderr
+
+
+def test_sisl_type_inference_is_said_or_refused(tmp_path, run_module):
+    """No sidecar: 4 or 8 bytes per sample are read as float32/float64 with a warning
+    naming the type; 1 or 2 bytes need the type given."""
+    image = make_bcc()
+    path = tmp_path / "f.sisl"
+    bccio.write(image, path)
+    (tmp_path / "f.sisl.json").unlink()
+    with pytest.warns(RuntimeWarning, match="element type float32 was inferred"):
         bccio.read(path)
-    _, messages = read_cxx(vtkbcc.vtkBCCSislReader, path)
-    assert any("disagrees with the file and is ignored" in m for m in messages), messages
+    result = run_module("info", path)
+    assert result.returncode == 0 and "float32 was inferred" in result.stderr, result.stderr
+    assert result.stderr.count("was inferred") == 1, result.stderr
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+
+    short = make_bcc()
+    values = numpy_to_vtk(np.arange(short.GetNumberOfPoints(), dtype=np.int16), deep=1)
+    values.SetName("f")
+    short.GetPointData().SetScalars(values)
+    path16 = tmp_path / "s16.sisl"
+    bccio.write(short, path16)
+    (tmp_path / "s16.sisl.json").unlink()
+    with pytest.raises(bccio.VTKError, match="2-byte samples and no element type"):
+        bccio.read(path16)
+    assert bccio.read(path16, scalar_type="int16").GetScalarType() == vtk.VTK_SHORT
 
 
 def test_invalid_sidecar_is_an_error_in_cxx(tmp_path):
