@@ -339,6 +339,7 @@ def test_full_disk_keeps_the_old_output(tmp_path, small_tmpfs, run_module, ext, 
     assert "no space left on device" in result.stderr or "disk full" in result.stderr, \
         result.stderr
     assert str(target) in result.stderr and ".out" not in result.stderr.split(": error: ")[-1]
+    assert result.stderr.count("MetaImage:") <= 1, result.stderr  # MetaIO's own line, once
     assert {name: digest(small_tmpfs / name) for name in os.listdir(small_tmpfs)} == before
 
 

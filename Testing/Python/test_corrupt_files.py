@@ -113,7 +113,8 @@ def test_nrrd_with_declared_components(tmp_path):
 
 
 def test_sisl_named_bcc_opens_by_its_magic():
-    volume = bccio.read(CORRUPT / "sisl_named_bcc_ok.bcc")
+    with pytest.warns(RuntimeWarning, match="element type float32 was inferred"):
+        volume = bccio.read(CORRUPT / "sisl_named_bcc_ok.bcc")  # no sidecar: the type is said
     assert vtkbcc.is_bcc(volume)
     assert bccio.format_name(str(CORRUPT / "sisl_named_bcc_ok.bcc")) == "sisl BCC lattice"
 
