@@ -3,8 +3,8 @@
  * image files the suite hands to stock VTK readers (NRRD .nrrd/.nhdr,
  * MetaImage .mha/.mhd, VTK XML image data .vti).
  *
- * The C++ counterpart of Python/vtkbcc/validate.py, with the same refusal
- * rules and the same reasons (tests compare them): a file is refused before
+ * The one implementation of these rules: vtkBCCImageFileReader runs them for
+ * C++, ParaView and Python (vtkbcc.io.read) alike. A file is refused before
  * any reader allocates or parses it when
  *  - its header holds NUL or non-ASCII bytes, over-long lines or headers,
  *    repeated or unknown fields, DOCTYPE/ENTITY declarations (XML);
@@ -27,7 +27,10 @@
 #ifndef bccImageFileChecks_h
 #define bccImageFileChecks_h
 
+#include "bccFileFormats.h"
+
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -44,6 +47,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <sys/stat.h>
@@ -88,7 +92,8 @@ enum class Compression : int
  * `limit` bytes, and stores how many it produced in `produced`; returns an
  * empty string, "truncated" when the stream does not end before its input
  * does (and fewer than `limit` bytes came out), or another reason when the
- * stream is corrupt. Supplied by the caller (the VTK reader uses VTK's zlib
+ * stream is corrupt or bytes follow its end (a payload is exactly one stream:
+ * a second gzip member or trailing data is refused). Supplied by the caller (the VTK reader uses VTK's zlib
  * and lzma); the core itself has no decompressor.
  */
 using Inflater = std::function<std::string(Compression method, const unsigned char* data,
@@ -352,14 +357,15 @@ inline std::uint64_t CheckDims(const std::string& field, const std::vector<std::
 
 inline std::uint64_t FileSize(const std::string& path)
 {
+  const std::string why = bcc::io::IrregularFileReason(path);
+  if (!why.empty())
+  {
+    Fail(path + ": " + why, Failure::CannotOpen);
+  }
   struct stat info;
   if (::stat(path.c_str(), &info) != 0)
   {
     Fail(std::string(std::strerror(errno)), Failure::CannotOpen);
-  }
-  if (!S_ISREG(info.st_mode))
-  {
-    Fail("not a regular file", Failure::CannotOpen);
   }
   return static_cast<std::uint64_t>(info.st_size);
 }
@@ -393,16 +399,21 @@ inline std::string DataFile(const std::string& path, const std::string& name)
     Fail("data file '" + name + "' is not supported (one file name only)");
   }
   const std::string target = name[0] == '/' ? name : DirectoryOf(path) + "/" + name;
-  struct stat info;
-  if (::stat(target.c_str(), &info) != 0 || !S_ISREG(info.st_mode))
+  bool missing = false;
+  const std::string why = bcc::io::IrregularFileReason(target, &missing);
+  if (missing)
   {
     Fail("its data file " + target + " does not exist", Failure::CannotOpen);
+  }
+  if (!why.empty())
+  {
+    Fail("its data file " + target + " cannot be read: " + why, Failure::CannotOpen);
   }
   return target;
 }
 
 /** Decompressed size of `data`, at most expected + 1 (bounded without an inflater). */
-inline std::uint64_t DecompressedSize(const std::string& data, std::uint64_t expected,
+inline std::uint64_t DecompressedSize(std::string_view data, std::uint64_t expected,
   Compression method, const Inflater* inflater, const char* methodName)
 {
   if (!inflater || !*inflater)
@@ -580,6 +591,10 @@ inline bool StartsWith(const std::string& s, const char* prefix)
 /** The format a file's content says (sisl magic, NRRD magic, MetaImage key, VTK XML image). */
 inline FileKind SniffFile(const std::string& path)
 {
+  if (!bcc::io::IrregularFileReason(path).empty())
+  {
+    return FileKind::Unknown; // never open a FIFO or a device (it may block or never end)
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in)
   {
@@ -818,6 +833,24 @@ inline void CheckNrrd(const std::string& path, const Inflater* inflater, ImageFi
       {
         Fail("axis " + std::to_string(i) + " has the non-spatial kind '" + kinds[i] + "'");
       }
+    }
+  }
+  if (componentAxis)
+  {
+    // Kinds with a fixed length (NRRD format definition, teem.sourceforge.net/nrrd/format.html,
+    // "kinds"): the axis must have that many samples.
+    static const std::map<std::string, std::int64_t> lengths = { { "stub", 1 }, { "scalar", 1 },
+      { "complex", 2 }, { "2-vector", 2 }, { "3-color", 3 }, { "rgb-color", 3 },
+      { "hsv-color", 3 }, { "xyz-color", 3 }, { "4-color", 4 }, { "rgba-color", 4 },
+      { "3-vector", 3 }, { "3-gradient", 3 }, { "3-normal", 3 }, { "4-vector", 4 },
+      { "quaternion", 4 }, { "2d-symmetric-matrix", 3 }, { "2d-masked-symmetric-matrix", 4 },
+      { "2d-matrix", 4 }, { "2d-masked-matrix", 5 }, { "3d-symmetric-matrix", 6 },
+      { "3d-masked-symmetric-matrix", 7 }, { "3d-matrix", 9 }, { "3d-masked-matrix", 10 } };
+    const auto fixed = lengths.find(Lower(kinds[0]));
+    if (fixed != lengths.end() && sizes[0] != fixed->second)
+    {
+      Fail("axis 0 of kind '" + kinds[0] + "' has " + std::to_string(sizes[0]) + " samples, the kind has " +
+        std::to_string(fixed->second));
     }
   }
   const std::int64_t components = componentAxis ? sizes[0] : 1;
@@ -1606,38 +1639,90 @@ inline std::uint64_t ExtentCells(const std::vector<std::int64_t>& e)
     static_cast<std::uint64_t>(std::max<std::int64_t>(e[5] - e[4], 1));
 }
 
-inline std::string Base64Decode(const std::string& text, bool& ok)
+/** Appends the bytes of the base64 `text` to `out`; `ok` false for invalid base64. */
+inline void Base64DecodeAppend(std::string_view text, std::string& out, bool& ok)
 {
-  static const std::string alphabet =
-    "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  ok = text.size() % 4 == 0;
-  std::uint32_t buffer = 0;
-  int bits = 0;
-  std::size_t padding = 0;
-  for (std::size_t i = 0; ok && i < text.size(); ++i)
-  {
-    const char c = text[i];
-    if (c == '=')
+  static const auto table = [] {
+    std::array<signed char, 256> t{};
+    t.fill(-1);
+    const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    for (int i = 0; i < 64; ++i)
     {
-      ++padding;
-      ok = i + 2 >= text.size() && padding <= 2;
-      continue;
+      t[static_cast<unsigned char>(alphabet[i])] = static_cast<signed char>(i);
     }
-    const auto v = alphabet.find(c);
-    if (v == std::string::npos || padding)
+    return t;
+  }();
+  ok = text.size() % 4 == 0;
+  if (!ok)
+  {
+    return;
+  }
+  std::size_t padding = 0;
+  while (padding < 2 && padding < text.size() && text[text.size() - 1 - padding] == '=')
+  {
+    ++padding;
+  }
+  const std::size_t start = out.size();
+  out.resize(start + text.size() / 4 * 3);
+  char* o = &out[0] + start;
+  const auto* in = reinterpret_cast<const unsigned char*>(text.data());
+  for (std::size_t i = 0; i < text.size(); i += 4)
+  {
+    const bool last = i + 4 == text.size();
+    const int a = table[in[i]], b = table[in[i + 1]];
+    const int c = last && padding == 2 ? 0 : table[in[i + 2]];
+    const int d = last && padding >= 1 ? 0 : table[in[i + 3]];
+    if ((a | b | c | d) < 0)
     {
       ok = false;
-      break;
+      out.resize(start);
+      return;
     }
-    buffer = (buffer << 6) | static_cast<std::uint32_t>(v);
-    bits += 6;
-    if (bits >= 8)
-    {
-      bits -= 8;
-      out += static_cast<char>((buffer >> bits) & 0xff);
-    }
+    const std::uint32_t v = (static_cast<std::uint32_t>(a) << 18) |
+      (static_cast<std::uint32_t>(b) << 12) | (static_cast<std::uint32_t>(c) << 6) |
+      static_cast<std::uint32_t>(d);
+    *o++ = static_cast<char>((v >> 16) & 0xff);
+    *o++ = static_cast<char>((v >> 8) & 0xff);
+    *o++ = static_cast<char>(v & 0xff);
   }
+  out.resize(out.size() - padding);
+}
+
+/** Whether `text` is valid base64 (whole quadruples, padding only at the end). */
+inline bool Base64Valid(std::string_view text)
+{
+  static const auto table = [] {
+    std::array<bool, 256> t{};
+    for (const char c : std::string_view(
+           "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/"))
+    {
+      t[static_cast<unsigned char>(c)] = true;
+    }
+    return t;
+  }();
+  if (text.size() % 4 != 0)
+  {
+    return false;
+  }
+  std::size_t end = text.size();
+  for (int pad = 0; pad < 2 && end > 0 && text[end - 1] == '='; ++pad)
+  {
+    --end;
+  }
+  const auto* p = reinterpret_cast<const unsigned char*>(text.data());
+  bool ok = true;
+  for (std::size_t i = 0; i < end; ++i)
+  {
+    ok &= table[p[i]];
+  }
+  return ok;
+}
+
+/** The bytes of the base64 `text`; `ok` false for invalid base64. */
+inline std::string Base64Decode(std::string_view text, bool& ok)
+{
+  std::string out;
+  Base64DecodeAppend(text, out, ok);
   return out;
 }
 
@@ -1662,10 +1747,16 @@ struct ArrayBlocks
   Compression Compressor;
   const Inflater* Inflate;
 
-  /** Checks the array at `offset` of `bytes` holds `expected` decoded bytes; the end offset. */
-  std::uint64_t Check(const std::string& bytes, std::uint64_t offset, std::uint64_t expected,
-    const std::string& name) const
+  /**
+   * Checks the array at `offset` of `bytes` holds `expected` decoded bytes; the end offset.
+   * `size` is the length of the section `bytes` starts (default: `bytes`'s own): a caller
+   * that has only the array's header at hand passes the section's length, and the
+   * blocks are then checked by their sizes (Inflate must be null).
+   */
+  std::uint64_t Check(std::string_view bytes, std::uint64_t offset, std::uint64_t expected,
+    const std::string& name, std::uint64_t size = ~std::uint64_t(0)) const
   {
+    const std::uint64_t available = size == ~std::uint64_t(0) ? bytes.size() : size;
     const auto word = static_cast<std::uint64_t>(this->WordSize);
     auto words = [&](std::uint64_t at, std::uint64_t count, std::vector<std::uint64_t>& out) {
       if (count > (std::uint64_t(1) << 24) || at + word * count > bytes.size())
@@ -1691,7 +1782,7 @@ struct ArrayBlocks
         Fail("array '" + name + "' holds " + std::to_string(head[0]) + " bytes, " +
           std::to_string(expected) + " expected");
       }
-      if (data + head[0] > bytes.size())
+      if (data + head[0] > available)
       {
         Fail("array '" + name + "' runs past the end of the file", Failure::PrematureEnd);
       }
@@ -1717,7 +1808,7 @@ struct ArrayBlocks
     {
       sum += s;
     }
-    if (static_cast<long double>(data) + sum > static_cast<long double>(bytes.size()))
+    if (static_cast<long double>(data) + sum > static_cast<long double>(available))
     {
       Fail("array '" + name + "' runs past the end of the file", Failure::PrematureEnd);
     }
@@ -1728,10 +1819,22 @@ struct ArrayBlocks
     for (std::uint64_t i = 0; i < blocks; ++i)
     {
       const std::uint64_t want = (i == blocks - 1 && lastSize) ? lastSize : blockSize;
-      const std::string piece = bytes.substr(static_cast<std::size_t>(data), static_cast<std::size_t>(sizes[i]));
+      std::uint64_t got = want;
+      if (this->Inflate && *this->Inflate)
+      {
+        const std::string_view piece =
+          bytes.substr(static_cast<std::size_t>(data), static_cast<std::size_t>(sizes[i]));
+        got = DecompressedSize(
+          piece, want, this->Compressor, this->Inflate, CompressionName(this->Compressor));
+      }
+      else if (this->Compressor != Compression::Lzma &&
+        static_cast<long double>(sizes[i]) * MaxDeflateRatio < static_cast<long double>(want))
+      {
+        Fail("array '" + name + "' block " + std::to_string(i) + " is truncated (" +
+            std::to_string(sizes[i]) + " compressed bytes cannot hold " + std::to_string(want) + ")",
+          Failure::PrematureEnd);
+      }
       data += sizes[i];
-      const std::uint64_t got =
-        DecompressedSize(piece, want, this->Compressor, this->Inflate, CompressionName(this->Compressor));
       if (got != want)
       {
         Fail("array '" + name + "' block " + std::to_string(i) + " decompresses to " +
@@ -1778,9 +1881,35 @@ inline void CheckVTI(const std::string& path, const Inflater* inflater, ImageFil
 {
   const std::uint64_t size = FileSize(path);
   const std::uint64_t limit = std::min<std::uint64_t>(size, MemoryBudget() + MaxXMLHeader);
-  const std::string blob = ReadBytes(path, 0, limit);
+  // Mapped, not read: the pre-check touches the header and the array headers, and
+  // releases what it scans of a base64 payload, so it holds little of a large file.
+  bcc::io::MappedFile mapped;
+  const std::string mapError = mapped.Open(path, limit);
+  if (!mapError.empty())
+  {
+    Fail(mapError, Failure::CannotOpen);
+  }
+  const std::string_view blob = mapped.View();
   const auto marker = blob.find("<AppendedData");
-  const std::string head = marker == std::string::npos ? blob : blob.substr(0, marker);
+  const std::string head(marker == std::string::npos ? blob : blob.substr(0, marker));
+  const auto valid64 = [&mapped](std::string_view text) {
+    // Base64Valid in windows of 8 MiB, each released once scanned.
+    constexpr std::size_t window = std::size_t(8) << 20;
+    if (text.size() % 4 != 0)
+    {
+      return false;
+    }
+    for (std::size_t at = 0; at < text.size(); at += window)
+    {
+      const std::string_view part = text.substr(at, window);
+      if (!Base64Valid(part))
+      {
+        return false;
+      }
+      mapped.Release(part.data(), part.data() + part.size());
+    }
+    return true;
+  };
   if (head.size() > MaxXMLHeader)
   {
     Fail("the XML header is longer than " + std::to_string(MaxXMLHeader) + " bytes");
@@ -1804,7 +1933,7 @@ inline void CheckVTI(const std::string& path, const Inflater* inflater, ImageFil
     {
       Fail("the AppendedData element is not closed");
     }
-    const std::string tag = blob.substr(marker, tagEnd + 1 - marker);
+    const std::string tag(blob.substr(marker, tagEnd + 1 - marker));
     const auto enc = tag.find("encoding");
     if (enc != std::string::npos)
     {
@@ -1817,7 +1946,7 @@ inline void CheckVTI(const std::string& path, const Inflater* inflater, ImageFil
     }
     const auto underscore = blob.find('_', tagEnd);
     if (underscore == std::string::npos ||
-      !Trim(blob.substr(tagEnd + 1, underscore - tagEnd - 1)).empty())
+      !Trim(std::string(blob.substr(tagEnd + 1, underscore - tagEnd - 1))).empty())
     {
       Fail("the appended data does not start with its '_' mark");
     }
@@ -1903,9 +2032,14 @@ inline void CheckVTI(const std::string& path, const Inflater* inflater, ImageFil
     Fail("appended data encoding '" + appendedEncoding + "'");
   }
   const bool bigEndian = byteOrder == "BigEndian";
-  const ArrayBlocks blocks{ &path, headerType == "UInt64" ? 8 : 4, bigEndian, compressor, inflater };
+  // Compressed blocks are checked by their sizes (count, block sizes, the bytes they
+  // take), not inflated: vtkXMLDataParser inflates each block and refuses one that
+  // does not decompress to its declared size, so a second inflate here would only
+  // double the read time.
+  (void)inflater;
+  const ArrayBlocks blocks{ &path, headerType == "UInt64" ? 8 : 4, bigEndian, compressor, nullptr };
   // The appended section: raw bytes from the '_' on, or its base64 text.
-  std::string appendedRaw, appendedText;
+  std::string_view appendedRaw, appendedText; // views into blob
   if (appended)
   {
     if (appendedEncoding == "raw")
@@ -1914,12 +2048,26 @@ inline void CheckVTI(const std::string& path, const Inflater* inflater, ImageFil
     }
     else
     {
-      const auto end = blob.find("</AppendedData>", static_cast<std::size_t>(appendedStart));
+      // From the end: base64 holds no '<', and a forward search would read the whole payload.
+      auto end = blob.rfind("</AppendedData>");
+      if (end != std::string_view::npos && end < appendedStart)
+      {
+        end = std::string_view::npos;
+      }
       if (end == std::string::npos)
       {
         Fail("the AppendedData element is not closed");
       }
-      appendedText = Trim(blob.substr(static_cast<std::size_t>(appendedStart), end - appendedStart));
+      appendedText = blob.substr(
+        static_cast<std::size_t>(appendedStart), end - static_cast<std::size_t>(appendedStart));
+      while (!appendedText.empty() && std::isspace(static_cast<unsigned char>(appendedText.front())))
+      {
+        appendedText.remove_prefix(1);
+      }
+      while (!appendedText.empty() && std::isspace(static_cast<unsigned char>(appendedText.back())))
+      {
+        appendedText.remove_suffix(1);
+      }
     }
   }
   std::uint64_t covered = 0;
@@ -1976,6 +2124,8 @@ inline void CheckVTI(const std::string& path, const Inflater* inflater, ImageFil
   long double decoded = 0;
   bool haveScalars = false;
   const std::uint64_t budget = MemoryBudget();
+  // [begin, end) of every appended array in the appended section (bytes or base64 characters)
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> spans;
   for (const auto& entry : arrays)
   {
     const XMLElement* array = entry.first;
@@ -2030,7 +2180,8 @@ inline void CheckVTI(const std::string& path, const Inflater* inflater, ImageFil
       }
       if (appendedEncoding == "raw")
       {
-        blocks.Check(appendedRaw, static_cast<std::uint64_t>(offset), expected, name);
+        spans.emplace_back(static_cast<std::uint64_t>(offset),
+          blocks.Check(appendedRaw, static_cast<std::uint64_t>(offset), expected, name));
       }
       else
       {
@@ -2039,7 +2190,7 @@ inline void CheckVTI(const std::string& path, const Inflater* inflater, ImageFil
         {
           Fail("array '" + name + "' runs past the end of the appended data", Failure::PrematureEnd);
         }
-        std::string chars = appendedText.substr(static_cast<std::size_t>(offset));
+        std::string_view chars = appendedText.substr(static_cast<std::size_t>(offset));
         // An array's base64 ends where the next one starts; decode whole quadruples of the
         // header first to learn its length.
         const std::uint64_t word = static_cast<std::uint64_t>(blocks.WordSize);
@@ -2083,10 +2234,19 @@ inline void CheckVTI(const std::string& path, const Inflater* inflater, ImageFil
           {
             Fail("array '" + name + "' runs past the end of the appended data", Failure::PrematureEnd);
           }
-          const std::string rest = chars.substr(static_cast<std::size_t>(headerChars));
-          chars = rest;
-          const std::string dataBytes = decodePrefix(static_cast<std::uint64_t>(sum));
-          blocks.Check(header + dataBytes, 0, expected, name);
+          chars = chars.substr(static_cast<std::size_t>(headerChars));
+          const std::uint64_t dataChars = 4 * ((static_cast<std::uint64_t>(sum) + 2) / 3);
+          if (dataChars > chars.size())
+          {
+            Fail("array '" + name + "' runs past the end of the appended data", Failure::PrematureEnd);
+          }
+          if (!valid64(chars.substr(0, static_cast<std::size_t>(dataChars))))
+          {
+            Fail("array '" + name + "' is not valid base64");
+          }
+          blocks.Check(header, 0, expected, name, headerBytes + static_cast<std::uint64_t>(sum));
+          spans.emplace_back(static_cast<std::uint64_t>(offset),
+            static_cast<std::uint64_t>(offset) + headerChars + dataChars);
         }
         else
         {
@@ -2097,11 +2257,17 @@ inline void CheckVTI(const std::string& path, const Inflater* inflater, ImageFil
             Fail("array '" + name + "' holds " + std::to_string(nbytes) + " bytes, " +
               std::to_string(expected) + " expected");
           }
-          const std::string all = decodePrefix(word + nbytes);
-          if (all.size() < word + nbytes)
+          const std::uint64_t nchars = 4 * ((word + nbytes + 2) / 3);
+          if (nchars > chars.size())
           {
             Fail("array '" + name + "' is truncated", Failure::PrematureEnd);
           }
+          if (!valid64(chars.substr(0, static_cast<std::size_t>(nchars))))
+          {
+            Fail("array '" + name + "' is not valid base64");
+          }
+          spans.emplace_back(
+            static_cast<std::uint64_t>(offset), static_cast<std::uint64_t>(offset) + nchars);
         }
       }
     }
@@ -2176,6 +2342,57 @@ inline void CheckVTI(const std::string& path, const Inflater* inflater, ImageFil
       haveScalars = true;
       d.Components = static_cast<int>(components);
       d.ScalarType = *typeAttr;
+    }
+  }
+  // The appended arrays fill their section exactly: one after the other, and after the
+  // last one only the line break and indentation before </AppendedData> that VTK writes
+  // (a payload one byte short would otherwise take that whitespace as its last byte).
+  if (appended && !spans.empty())
+  {
+    std::sort(spans.begin(), spans.end());
+    const char* unit = appendedEncoding == "raw" ? " bytes" : " base64 characters";
+    for (std::size_t i = 0; i + 1 < spans.size(); ++i)
+    {
+      if (spans[i].second != spans[i + 1].first)
+      {
+        Fail("the appended array at offset " + std::to_string(spans[i].first) + " takes " +
+          std::to_string(spans[i].second - spans[i].first) + unit + ", but the next one starts at " +
+          std::to_string(spans[i + 1].first));
+      }
+    }
+    if (spans.front().first != 0)
+    {
+      Fail("the appended data holds " + std::to_string(spans.front().first) + unit +
+        " before its first array");
+    }
+    const std::uint64_t last = spans.back().second;
+    if (appendedEncoding == "raw")
+    {
+      const auto close = appendedRaw.rfind("</AppendedData>");
+      if (close == std::string_view::npos || last > close)
+      {
+        Fail("the last appended array runs past the end of the appended data", Failure::PrematureEnd);
+      }
+      const std::string_view gap = appendedRaw.substr(static_cast<std::size_t>(last), close - last);
+      const bool blank = std::all_of(gap.begin(), gap.end(),
+        [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; });
+      if (!blank)
+      {
+        Fail("the appended data holds " + std::to_string(gap.size()) +
+          " bytes after its last array (a payload is longer than its header says)");
+      }
+      if (gap.empty() || (gap.front() != '\n' && gap.front() != '\r'))
+      {
+        Fail("the appended arrays end " + std::to_string(gap.size()) +
+            " bytes before </AppendedData>, inside its indentation (a payload is shorter than "
+            "its header says)",
+          Failure::PrematureEnd);
+      }
+    }
+    else if (last != appendedText.size())
+    {
+      Fail("the appended data holds " + std::to_string(appendedText.size() - last) +
+        " base64 characters after its last array");
     }
   }
   // The bounds must be finite numbers (origin + extent x spacing).

@@ -16,6 +16,8 @@
 #ifndef bccSidecar_h
 #define bccSidecar_h
 
+#include "bccFileFormats.h"
+
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -39,10 +41,14 @@ constexpr const char* SislFormat = "vtkbcc-sisl";
 constexpr int Version = 1;
 constexpr std::size_t MaxSidecarBytes = 1u << 20;
 
-/** The sidecar of `file`: `<file>.json`. */
+/**
+ * The sidecar of `file`: `<file>.json` beside the file a symbolic link
+ * points to (bcc::io::FollowLinks), where the writers put it and vtkbcc.io
+ * looks for it.
+ */
 inline std::string PathOf(const std::string& file)
 {
-  return file + ".json";
+  return bcc::io::FollowLinks(file) + ".json";
 }
 
 /** A parsed JSON value. */
@@ -483,14 +489,18 @@ inline bool Read(const std::string& file, Sidecar& s, std::string& error)
 {
   error.clear();
   const std::string path = PathOf(file);
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
+  std::string text;
+  bool missing = false;
+  const std::string unreadable = bcc::io::ReadRegularFile(path, MaxSidecarBytes, text, missing);
+  if (missing)
   {
     return false;
   }
-  std::string text(MaxSidecarBytes + 1, '\0');
-  in.read(&text[0], static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (!unreadable.empty())
+  {
+    error = "cannot read sidecar " + path + ": " + unreadable;
+    return false;
+  }
   if (text.size() > MaxSidecarBytes)
   {
     error = "sidecar " + path + " is longer than 1 MiB";
@@ -522,6 +532,23 @@ inline bool Read(const std::string& file, Sidecar& s, std::string& error)
     error = "sidecar " + path + ": " + why2;
     return false;
   };
+  // Strict: the version is the integer 1, and no key is null (a null is not "unset").
+  for (const auto& entry : root.Members)
+  {
+    if (entry.second.Type == Value::Null)
+    {
+      return fail(entry.first + " must not be null");
+    }
+  }
+  const auto version = root.Members.find("version");
+  if (version == root.Members.end())
+  {
+    return fail("it has no \"version\" (the suite writes \"version\": 1)");
+  }
+  if (version->second.Type != Value::Number || version->second.Real != Version)
+  {
+    return fail("version must be the integer 1, got " + detail::Repr(version->second));
+  }
   const auto text_of = [&](const char* key, std::string& out) {
     const Value* v = member(key);
     if (!v)
@@ -641,14 +668,12 @@ inline bool Read(const std::string& file, Sidecar& s, std::string& error)
 /** The "format" of the sidecar of `file` ("" when there is none or it is not JSON with one). */
 inline std::string FormatOf(const std::string& file)
 {
-  std::ifstream in(PathOf(file), std::ios::binary);
-  if (!in)
+  std::string text;
+  bool missing = false;
+  if (!bcc::io::ReadRegularFile(PathOf(file), MaxSidecarBytes, text, missing).empty())
   {
     return "";
   }
-  std::string text(MaxSidecarBytes + 1, '\0');
-  in.read(&text[0], static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
   Value root;
   std::string error;
   if (text.size() > MaxSidecarBytes || !detail::Parser(text).Parse(root, error) ||

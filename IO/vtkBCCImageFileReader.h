@@ -10,7 +10,7 @@
  *     NRRD000x, MetaImage keys, <VTKFile type="ImageData">), whatever the
  *     extension: a sisl file named *.bcc opens;
  *  2. runs the VTK-free pre-check of that format (bccImageFileChecks.h, the
- *     rules of Python's vtkbcc.validate), decompressing compressed payloads with
+ *     one rulebook of C++, ParaView and Python's vtkbcc.io.read), decompressing compressed payloads with
  *     VTK's zlib and lzma, at most the declared size + 1 byte;
  *  3. only then reads it: NRRD is decoded here (vtkNrrdReader takes small
  *     first axes for components and trusts the payload size), MetaImage by
@@ -71,6 +71,26 @@ public:
    */
   static int CanReadFile(const char* fileName);
 
+  /**
+   * The format the content of `fileName` names, without checking the file:
+   * "sisl", "nrrd", "metaimage", "vti", "raw" (no format in the content but
+   * a raw sidecar beside it), or "" (unknown, missing, or not a regular file:
+   * a FIFO or a device is never opened).
+   */
+  static const char* SniffFileFormat(const char* fileName);
+
+  /**
+   * The largest decoded volume, in bytes, a read may allocate: the
+   * VTKBCC_MEMORY_BUDGET environment variable, 4 GiB when it is unset.
+   */
+  static unsigned long long GetMemoryBudget();
+
+  /**
+   * Why the sidecar of `fileName` (`<file>.json`) is unreadable or invalid,
+   * "" when it is valid or absent: the one sidecar parser (bccSidecar.h),
+   * for callers that merge a sidecar with options of their own.
+   */
+  static std::string GetSidecarError(const char* fileName);
 
   /**
    * The format the content of FileName names, after the last update:

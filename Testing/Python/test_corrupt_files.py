@@ -15,7 +15,6 @@ from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 import vtkbcc
 from vtkbcc import fuzz as bccfuzz
 from vtkbcc import io as bccio
-from vtkbcc import validate
 
 from conftest import DATA
 
@@ -53,6 +52,12 @@ EXPECTED_ERRORS = {
     "vti_short_ascii.vti": "3 values, 60 expected",
     "vti_no_point_data.vti": "no point data arrays",
     "vti_entity.vti": "DOCTYPE/ENTITY",
+    "vti_deep_nesting.vti": "nested too deeply",
+    "nrrd_gzip_two_members.nrrd": "a second gzip member",
+    "nrrd_gzip_trailing_garbage.nrrd": "bytes follow the end of the stream (trailing data)",
+    "nrrd_kinds_rgb_six.nrrd": "the kind has 3",
+    "mha_zlib_trailing_garbage.mha": "bytes follow the end of the stream",
+    "vti_appended_one_byte_short.vti": "a payload is shorter than its header says",
     "vti_appended_tag_doubled.vti": "'_' mark",
     "vti_lattice_version2.vti": "unknown version 2",
     "vti_lattice_two_values.vti": "must hold one value",
@@ -108,7 +113,8 @@ def test_nrrd_with_declared_components(tmp_path):
 
 
 def test_sisl_named_bcc_opens_by_its_magic():
-    volume = bccio.read(CORRUPT / "sisl_named_bcc_ok.bcc")
+    with pytest.warns(RuntimeWarning, match="element type float32 was inferred"):
+        volume = bccio.read(CORRUPT / "sisl_named_bcc_ok.bcc")  # no sidecar: the type is said
     assert vtkbcc.is_bcc(volume)
     assert bccio.format_name(str(CORRUPT / "sisl_named_bcc_ok.bcc")) == "sisl BCC lattice"
 
@@ -274,7 +280,118 @@ def test_fuzz_command_line(tmp_path, run_module):
 
 def test_memory_budget_is_checked_before_reading(tmp_path, monkeypatch):
     monkeypatch.setenv("VTKBCC_MEMORY_BUDGET", "50")  # the file holds 60 samples
-    assert validate.memory_budget() == 50
+    assert bccio.memory_budget() == 50
     for name in ("vti_ascii_ok.vti", "nrrd_small_first_axis_ok.nrrd"):
         with pytest.raises(bccio.VTKError, match="memory budget"):
             bccio.read(CORRUPT / name)
+
+
+# -- special files: refused with what they are, never opened (a FIFO would block) ----------
+def _special_files(tmp_path):
+    """(path, piece of the reason) for each special-file case, made in ``tmp_path``."""
+    sisl = tmp_path / "x.sisl"
+    sisl.write_bytes((CORRUPT / "sisl_named_bcc_ok.bcc").read_bytes())
+    os.mkfifo(str(sisl) + ".json")
+    raw = tmp_path / "y.raw"
+    raw.write_bytes(bytes(60))
+    os.mkfifo(str(raw) + ".json")
+    os.mkfifo(tmp_path / "pipe.vti")
+    os.mkfifo(tmp_path / "data.raw")
+    head = ("ObjectType = Image\nNDims = 3\nDimSize = 3 4 5\nElementType = MET_UCHAR\n"
+            "ElementDataFile = %s\n")
+    (tmp_path / "zero.mhd").write_text(head % "/dev/zero")
+    (tmp_path / "random.mhd").write_text(head % "/dev/urandom")
+    (tmp_path / "pipe.mhd").write_text(head % "data.raw")
+    os.symlink("loop_b.vti", tmp_path / "loop_a.vti")
+    os.symlink("loop_a.vti", tmp_path / "loop_b.vti")
+    return [
+        (sisl, "x.sisl.json cannot be read: it is a FIFO"),
+        (raw, "y.raw.json cannot be read: it is a FIFO"),
+        (tmp_path / "pipe.vti", "it is a FIFO (named pipe), not a regular file"),
+        (tmp_path / "zero.mhd", "its data file /dev/zero cannot be read: it is a character device"),
+        (tmp_path / "random.mhd", "/dev/urandom cannot be read: it is a character device"),
+        (tmp_path / "pipe.mhd", "data.raw cannot be read: it is a FIFO"),
+        (tmp_path / "loop_a.vti", "Too many levels of symbolic links"),
+    ]
+
+
+def test_special_files_are_refused_on_every_path(tmp_path, run_module):
+    for path, reason in _special_files(tmp_path):
+        with pytest.raises((OSError, ValueError)) as raised:
+            bccio.read(path)
+        assert reason in str(raised.value), (path, raised.value)
+        for command in (["info", path], ["convert", path, tmp_path / "out.vti"]):
+            result = run_module(*command)
+            assert result.returncode == 1, (command, result.stderr)
+            assert reason in result.stderr and "Traceback" not in result.stderr, result.stderr
+            assert not (tmp_path / "out.vti").exists()
+
+
+def test_device_as_the_file_is_refused(run_module):
+    for device in ("/dev/zero", "/dev/null"):
+        with pytest.raises(OSError) as raised:
+            bccio.read(device)
+        assert "character device, not a regular file" in str(raised.value)
+
+
+def test_deep_xml_nesting_is_refused_by_convert(tmp_path, run_module):
+    """20,000 nested unknown elements crashed vtkXMLImageDataReader (SIGSEGV) in
+    info and convert; the checked reader refuses the file before it."""
+    for depth in (20000, 200000):
+        path = tmp_path / ("deep%d.vti" % depth)
+        text = (CORRUPT / "vti_ascii_ok.vti").read_text()
+        path.write_text(text.replace("    <Piece", "<a>" * depth + "</a>" * depth + "<Piece", 1))
+        result = run_module("convert", path, tmp_path / "out.mha")
+        assert result.returncode == 1 and "nested too deeply" in result.stderr, result.stderr
+        assert not (tmp_path / "out.mha").exists()
+
+
+def test_corrupt_compressed_vti_blocks_are_refused(tmp_path):
+    """The pre-check checks compressed VTI blocks by their sizes; vtkXMLDataParser
+    inflates each and refuses a block that is corrupt or decompresses short."""
+    import struct
+    import zlib
+
+    image = vtk.vtkImageData()
+    image.SetDimensions(20, 20, 20)
+    array = numpy_to_vtk(np.arange(8000, dtype=np.float32), deep=1)
+    array.SetName("Scalars")
+    image.GetPointData().SetScalars(array)
+    good = tmp_path / "good.vti"
+    writer = vtk.vtkXMLImageDataWriter()
+    writer.SetInputData(image)
+    writer.SetFileName(str(good))
+    writer.SetEncodeAppendedData(0)
+    writer.SetBlockSize(4096)
+    writer.Write()
+    blob = good.read_bytes()
+    start = blob.index(b"_", blob.index(b"<AppendedData")) + 1
+    blocks = struct.unpack("<I", blob[start:start + 4])[0]
+    sizes = list(struct.unpack("<%dI" % blocks, blob[start + 12:start + 12 + 4 * blocks]))
+    data = start + 12 + 4 * blocks
+    flipped = bytearray(blob)
+    flipped[data + sizes[0] // 2] ^= 0xFF
+    short = zlib.compress(zlib.decompress(blob[data:data + sizes[0]])[:-16])
+    shortened = (blob[:start + 12] + struct.pack("<%dI" % blocks, len(short), *sizes[1:]) + short
+                 + blob[data + sizes[0]:])
+    np.testing.assert_array_equal(
+        vtk_to_numpy(bccio.read(good).GetPointData().GetScalars()), np.arange(8000))
+    for name, content in (("flipped.vti", bytes(flipped)), ("short.vti", shortened)):
+        path = tmp_path / name
+        path.write_bytes(content)
+        with pytest.raises(bccio.VTKError, match="cannot read"):
+            bccio.read(path)
+
+
+def test_exact_appended_payload_reads(tmp_path):
+    """The one-byte-short reproducer with its last byte back reads the 60 samples."""
+    short = (CORRUPT / "vti_appended_one_byte_short.vti").read_bytes()
+    cut = short.index(b"\n  </AppendedData>")
+    whole = tmp_path / "whole.vti"
+    whole.write_bytes(short[:cut] + bytes([60]) + short[cut:])
+    np.testing.assert_array_equal(vtk_to_numpy(bccio.read(whole).GetPointData().GetScalars()),
+                                  np.arange(1, 61, dtype=np.uint8))
+    longer = tmp_path / "longer.vti"
+    longer.write_bytes(short[:cut] + bytes([60, 61]) + short[cut:])
+    with pytest.raises(bccio.VTKError, match="bytes after its last array"):
+        bccio.read(longer)
