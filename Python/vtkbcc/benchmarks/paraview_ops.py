@@ -48,9 +48,10 @@ OPERATIONS = (
 OPERATION_KEYS = tuple(o[0] for o in OPERATIONS)
 #: the Testing/Data volumes used without --brain/--head
 DATA_FILES = ("fuel_64x64x64_uint8.nhdr", "neghip_64x64x64_uint8.nhdr")
-#: iso value as a fraction of the scalar range, per volume key (a surface the data has)
-ISO_FRACTION = {"brain": 0.35, "head": 0.25}
-DEFAULT_ISO_FRACTION = 0.3
+#: iso values per volume key: the CT head's skin (500) and bone (1150), the values of VTK's
+#: Medical examples for this scan; otherwise the fraction DEFAULT_ISO_FRACTION of the range
+ISO_VALUES = {"head": (500.0, 1150.0)}
+DEFAULT_ISO_FRACTION = 0.35
 PLANE_NORMAL = (0.3, 0.4, 0.866)
 TIME_TARGET = 1.5
 RMS_TARGET = 1.2
@@ -277,6 +278,30 @@ def _surface_area(poly):
     return float(0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1).sum())
 
 
+#: the largest CC volume whose tetrahedra (5 per cube) the area control builds
+CONTROL_MAX_SAMPLES = 2_000_000
+
+
+def _cc_tetrahedra_area(cc, scalars, iso):
+    """Area of the iso-surface of the CC samples' own piecewise-linear interpolant on their cubes
+    split into tetrahedra (vtkDataSetTriangleFilter, then vtkContourFilter): what marching
+    tetrahedra give on the very same samples, which separates the interpolant's share of an area
+    difference from the lattice's. None above CONTROL_MAX_SAMPLES samples."""
+    if cc.GetNumberOfPoints() > CONTROL_MAX_SAMPLES:
+        return None
+    from vtkmodules.vtkFiltersCore import vtkContourFilter
+    from vtkmodules.vtkFiltersGeneral import vtkDataSetTriangleFilter
+
+    tetrahedra = vtkDataSetTriangleFilter()
+    tetrahedra.SetInputData(cc)
+    contour = vtkContourFilter()
+    contour.SetInputConnection(tetrahedra.GetOutputPort())
+    contour.SetInputArrayToProcess(0, 0, 0, 0, scalars)
+    contour.SetValue(0, iso)
+    contour.Update()
+    return _surface_area(contour.GetOutput())
+
+
 # ----------------------------------------------------------------------------
 # The proxies
 class _Session:
@@ -353,19 +378,21 @@ def measure(settings, log=print):
         cc, bcc = _load(vkey, path)
         scalars = cc.GetPointData().GetScalars().GetName()
         low, high = cc.GetScalarRange()
-        iso = low + ISO_FRACTION.get(vkey, DEFAULT_ISO_FRACTION) * (high - low)
+        isos = ISO_VALUES.get(vkey, (low + DEFAULT_ISO_FRACTION * (high - low),))
         lattice = _points(bcc)
         sample_values = _values(bcc, scalars)
         sample_errors = sample_values - _probe_cc(cc, lattice)
         samples_rms = _rms(sample_errors, np.zeros(len(sample_errors)))
         results.volumes[vkey] = {"label": label, "cc_dims": list(cc.GetDimensions()),
                                  "bcc_dims": list(bcc.GetDimensions()),
-                                 "samples_rms": samples_rms, "iso": iso}
+                                 "samples_rms": samples_rms, "iso": list(isos)}
         cc_producer, bcc_producer = session.producer(cc), session.producer(bcc)
-        for okey, stock_name, bcc_name, _ in OPERATIONS:
-            if okey not in settings.operations:
-                continue
-            progress.step("%s: %s" % (label, okey), 1.0)
+        cases = [(okey, stock_name, bcc_name, iso)
+                 for okey, stock_name, bcc_name, _ in OPERATIONS if okey in settings.operations
+                 for iso in (isos if okey == "contour" else (isos[0],))]
+        for okey, stock_name, bcc_name, iso in cases:
+            case = "contour %g" % iso if okey == "contour" else okey
+            progress.step("%s: %s" % (label, case), 1.0)
             stock = session.proxy(stock_name, cc_producer)
             ours = session.proxy(bcc_name, bcc_producer)
             _configure(okey, stock, cc, scalars, iso, False)
@@ -376,7 +403,8 @@ def measure(settings, log=print):
                 for side, proxy in (("stock", stock), ("bcc", ours)):
                     seconds, outputs[side] = _run(proxy)
                     times[side].append(seconds)
-            row = {"stock_ms": 1e3 * statistics.median(times["stock"]),
+            row = {"operation": okey, "iso": iso if okey == "contour" else None,
+                   "stock_ms": 1e3 * statistics.median(times["stock"]),
                    "bcc_ms": 1e3 * statistics.median(times["bcc"]),
                    "stock_points": outputs["stock"].GetNumberOfPoints(),
                    "bcc_points": outputs["bcc"].GetNumberOfPoints(),
@@ -390,6 +418,7 @@ def measure(settings, log=print):
                 row["bcc_area"] = _surface_area(outputs["bcc"])
                 row["area_difference"] = (abs(row["bcc_area"] / row["stock_area"] - 1.0)
                                           if row["stock_area"] > 0 else None)
+                row["cc_tetrahedra_area"] = _cc_tetrahedra_area(cc, scalars, iso)
             else:
                 row["bcc_rms"] = _rms(_values(outputs["bcc"], scalars), probed)
             reference = _reference_samples(okey, bcc, lattice, sample_values, iso)
@@ -397,7 +426,7 @@ def measure(settings, log=print):
             row["reference_rms"] = _rms(sample_errors[reference], np.zeros(int(reference.sum())))
             row["rms_ratio"] = (row["bcc_rms"] / row["reference_rms"]
                                 if row["bcc_rms"] is not None and row["reference_rms"] else None)
-            results.table[(vkey, okey)] = row
+            results.table[(vkey, case)] = row
             session.delete(ours, stock)
         session.delete(bcc_producer, cc_producer)
     progress.done()
@@ -407,7 +436,8 @@ def measure(settings, log=print):
 
 # ----------------------------------------------------------------------------
 # Report
-def _passes(row, okey):
+def _passes(row):
+    okey = row["operation"]
     ok = row["time_ratio"] is not None and row["time_ratio"] <= TIME_TARGET
     ok = ok and row["rms_ratio"] is not None and row["rms_ratio"] <= RMS_TARGET
     if okey == "contour":
@@ -417,15 +447,15 @@ def _passes(row, okey):
 
 def summary_rows(results):
     rows = []
-    for (vkey, okey), row in results.table.items():
+    for (vkey, case), row in results.table.items():
         label = results.volumes[vkey]["label"]
         measured = "%.2fx time, RMS %.2fx the samples'" % (row["time_ratio"] or math.nan,
                                                            row["rms_ratio"] or math.nan)
-        if okey == "contour":
+        if row["operation"] == "contour":
             measured += ", area %+.2f%%" % (100.0 * (row["bcc_area"] / row["stock_area"] - 1.0)
                                             if row["stock_area"] else math.nan)
-        rows.append(("BCC %s on %s: <= %.1fx, RMS <= %.1fx" % (okey, label, TIME_TARGET, RMS_TARGET),
-                     measured, "pass" if _passes(row, okey) else "FAIL"))
+        rows.append(("BCC %s on %s: <= %.1fx, RMS <= %.1fx" % (case, label, TIME_TARGET, RMS_TARGET),
+                     measured, "pass" if _passes(row) else "FAIL"))
     return rows
 
 
@@ -436,20 +466,23 @@ def markdown_report(results, command=None):
              "the proxy, stock and BCC alternated." % (harness.machine_summary(),
                                                        results.settings.repeats), ""]
     volume_lines = [(v["label"], "x".join(map(str, v["cc_dims"])),
-                     "x".join(map(str, v["bcc_dims"])), format_number(v["iso"]),
+                     "x".join(map(str, v["bcc_dims"])), ", ".join(format_number(x) for x in v["iso"]),
                      format_number(v["samples_rms"])) for v in results.volumes.values()]
-    text += [markdown_table(("volume", "CC dims", "BCC dims", "iso value",
+    text += [markdown_table(("volume", "CC dims", "BCC dims", "iso values",
                              "RMS of all BCC samples vs CC"), volume_lines), ""]
     lines = []
-    for (vkey, okey), row in results.table.items():
+    for (vkey, case), row in results.table.items():
         area = ("%+.2f%%" % (100.0 * (row["bcc_area"] / row["stock_area"] - 1.0))
-                if okey == "contour" and row["stock_area"] else "-")
-        lines.append((results.volumes[vkey]["label"], okey, format_ms(row["stock_ms"]),
+                if row["operation"] == "contour" and row["stock_area"] else "-")
+        control = row.get("cc_tetrahedra_area")
+        if control and row["stock_area"]:
+            area += " (CC tetrahedra %+.2f%%)" % (100.0 * (control / row["stock_area"] - 1.0))
+        lines.append((results.volumes[vkey]["label"], case, format_ms(row["stock_ms"]),
                       format_ms(row["bcc_ms"]), format_number(row["time_ratio"], 3),
                       "%d / %d" % (row["stock_cells"], row["bcc_cells"]),
                       format_number(row["bcc_rms"]), format_number(row["reference_rms"]),
                       format_number(row["rms_ratio"], 3), area,
-                      "pass" if _passes(row, okey) else "FAIL"))
+                      "pass" if _passes(row) else "FAIL"))
     text += [markdown_table(("volume", "operation", "stock CC ms", "BCC ms", "BCC / stock",
                              "cells stock / BCC", "RMS vs CC", "its samples' RMS",
                              "RMS / samples' RMS",
@@ -457,8 +490,11 @@ def markdown_report(results, command=None):
     text += ["Targets: time <= %.1fx the stock operation's, RMS <= %.1fx the RMS against the CC "
              "data of the BCC samples the output is reconstructed from (\"its samples' RMS\": the "
              "ends of the Delaunay edges the cut crosses; for Clip also the kept samples; for Plot "
-             "Over Line the samples within one cube edge of the line), contour area within %.0f%%."
-             % (TIME_TARGET, RMS_TARGET, 100 * AREA_TARGET), ""]
+             "Over Line the samples within one cube edge of the line), contour area within %.0f%%. In "
+             "brackets: the area that marching tetrahedra give on the CC samples themselves (their "
+             "cubes split into 5 tetrahedra), the share of an area difference that comes from the "
+             "piecewise-linear interpolant rather than from the lattice (volumes up to %d samples)."
+             % (TIME_TARGET, RMS_TARGET, 100 * AREA_TARGET, CONTROL_MAX_SAMPLES), ""]
     return "\n".join(text)
 
 
@@ -487,8 +523,8 @@ def _plot(results, path):
 def write_report(results, out, command=None):
     content = {"settings": harness.settings_json(results.settings), "machine": results.machine,
                "volumes": results.volumes, "seconds": results.seconds,
-               "table": [dict(volume=v, operation=o, **row)
-                         for (v, o), row in results.table.items()]}
+               "table": [dict(volume=v, case=c, **row)
+                         for (v, c), row in results.table.items()]}
     return harness.write_outputs(out, ("paraview_ops.md", markdown_report(results, command)),
                                  ("paraview_ops.json", harness.json_clean(content)),
                                  [("paraview_ops.png", lambda p: _plot(results, p))])
