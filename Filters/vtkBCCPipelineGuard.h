@@ -4,27 +4,50 @@
  *
  * Many stock VTK algorithms take a fast path for vtkImageData that reads the
  * extent, origin and spacing and never asks the data set for its points or
- * cells (VTK 9.2: vtkContourFilter and vtkCutter run synchronized templates,
- * vtkDataSetSurfaceFilter and vtkGeometryFilter build faces from the extent,
- * vtkProbeFilter places the points of an image input on the Cartesian grid,
- * vtkGradientFilter differentiates on the Cartesian stencil, and every
- * vtkImageAlgorithm, vtkMarchingCubes, vtkFlyingEdges2D/3D,
- * vtkSynchronizedTemplates2D/3D, vtkImageDataGeometryFilter and
- * vtkResampleToImage work on the Cartesian grid). Given a BCC volume they
- * would silently return a result for the wrong sample positions.
+ * cells (VTK 9.2: vtkContourFilter, vtkCutter and vtkPlaneCutter run
+ * synchronized templates or flying edges, vtkClipDataSet runs vtkClipVolume,
+ * vtkTableBasedClipDataSet clips voxels, vtkDataSetSurfaceFilter and
+ * vtkGeometryFilter build faces from the extent, vtkProbeFilter places the
+ * points of an image input on the Cartesian grid, vtkGradientFilter
+ * differentiates on the Cartesian stencil, vtkCellSizeFilter multiplies the
+ * spacing, vtkImageDataToPointSet and the warps and transforms built on it
+ * make a Cartesian vtkStructuredGrid, and every vtkImageAlgorithm,
+ * vtkMarchingCubes, vtkFlyingEdges2D/3D, vtkSynchronizedTemplates2D/3D,
+ * vtkImageDataGeometryFilter, vtkResampleToImage and vtkProbeLineFilter work
+ * on the Cartesian grid). ParaView's wrappers (vtkPVMetaSliceDataSet,
+ * vtkPVMetaClipDataSet, vtkPVExtractVOI, vtkPVProbeLineFilter) drive such
+ * algorithms through ProcessRequest() without their executive, so they are
+ * refused themselves. Given a BCC volume these would silently return a
+ * result for the wrong sample positions.
  *
  * vtkBCCPipelineGuard is a vtkCompositeDataPipeline that, before an
- * algorithm executes, checks whether it is one of those on a port whose input
- * is a BCC volume (vtkBCCImageData::HasLatticeDescription, also for the
- * leaves of a composite input). If so it reports an error on the algorithm
- * naming the suite's alternative and does not run it: the outputs are left
- * initialized (empty) and marked aborted, so downstream algorithms produce
- * empty outputs too. Everything else executes as with
- * vtkCompositeDataPipeline. The suite's own classes (names starting with
- * "vtkBCC") and generic algorithms that use the vtkDataSet API
- * (vtkThreshold, vtkPointDataToCellData, vtkOutlineFilter, vtkProbeFilter
- * with the BCC volume as its source, the XML writers, ...) are allowed: they
- * are correct because vtkBCCImageData's points and cells are the lattice's.
+ * algorithm executes, checks its inputs against a rule table. A rule refuses
+ * an algorithm on an input port either for any BCC volume (the fast paths
+ * above) or only for a plain vtkImageData carrying the lattice description
+ * (algorithms that use the vtkDataSet API: vtkThreshold, vtkGlyph3D,
+ * vtkProbeFilter's source, vtkCellCenters, ... are correct on a
+ * vtkBCCImageData, whose points and cells are the lattice's, but would see
+ * the Cartesian grid of a plain image). A refused algorithm does not run: one
+ * error naming the replacement is reported on it (again only after the
+ * algorithm or its input changed), and its outputs are left initialized
+ * (empty), so downstream algorithms produce empty outputs too. Everything else executes as with vtkCompositeDataPipeline. The suite's
+ * own classes (names starting with "vtkBCC") are never refused.
+ *
+ * After an algorithm executes, the guard keeps its outputs consistent with
+ * the lattice description: an output that is a plain vtkImageData carrying
+ * the description (what vtkImageData::ShallowCopy, value filters such as
+ * vtkArrayCalculator and the XML reader produce) is replaced by a
+ * vtkBCCImageData sharing its arrays, so that consumers using the vtkDataSet
+ * API see the lattice; before the next execution the algorithm gets a plain
+ * vtkImageData again. The description is removed from outputs that are not
+ * image data (a vtkThreshold output is a vtkUnstructuredGrid with the
+ * lattice's points; it is not a lattice) and from image outputs whose first
+ * input is not BCC (the description would otherwise come from a source
+ * port, e.g. vtkResampleWithDataSet, and be attached to Cartesian samples).
+ *
+ * The refusal names VTK classes (GetRefusal with VTK_CLASSES); the ParaView
+ * plugin's vtkBCCParaViewPipelineGuard names the ParaView menu items
+ * (PARAVIEW_MENU).
  *
  * Install() makes it the default executive prototype
  * (vtkAlgorithm::SetDefaultExecutivePrototype). It only affects algorithms
@@ -32,9 +55,14 @@
  * an algorithm's first connection, update or GetExecutive() call, so install
  * the guard before building a pipeline. Importing the `vtkbcc` Python
  * package installs it. Algorithms given an executive explicitly
- * (SetExecutive) are not guarded.
+ * (SetExecutive), and classes that override CreateDefaultExecutive()
+ * (vtkCompositeDataProbeFilter and its subclasses, vtkStreamTracer,
+ * vtkIntegrateAttributes, vtkPVGeometryFilter, ...), are not guarded; those
+ * named use the vtkDataSet API and are correct on a vtkBCCImageData, which
+ * the output replacement above hands them whenever their producer is
+ * guarded.
  *
- * @sa vtkBCCImageData vtkBCCImageDataToUnstructuredGrid
+ * @sa vtkBCCImageData vtkBCCImageDataToUnstructuredGrid vtkBCCParaViewPipelineGuard
  */
 #ifndef vtkBCCPipelineGuard_h
 #define vtkBCCPipelineGuard_h
@@ -42,8 +70,11 @@
 #include "vtkBCCFiltersModule.h" // For export macro
 #include "vtkCompositeDataPipeline.h"
 
+#include <string> // For GetRefusal
+
 class vtkAlgorithm;
 class vtkDataObject;
+class vtkInformationIntegerKey;
 
 class VTKBCCFILTERS_EXPORT vtkBCCPipelineGuard : public vtkCompositeDataPipeline
 {
@@ -67,11 +98,29 @@ public:
   ///@}
 
   /**
-   * Why `algorithm` must not receive a BCC volume on input port `port`, with
-   * the suite's alternative; nullptr when it may. This is the rule the guard
-   * applies; it does not look at the data.
+   * How a refusal names the replacement: VTK classes, or the ParaView menu
+   * items (with the VTK class in parentheses).
+   */
+  enum MessageStyle
+  {
+    VTK_CLASSES = 0,
+    PARAVIEW_MENU = 1
+  };
+
+  /**
+   * Why `algorithm` must not receive any BCC volume on input port `port`,
+   * with the suite's alternative (VTK classes); nullptr when it may, or when
+   * it is refused only for a plain vtkImageData carrying the description.
+   * This is the guard's rule without data.
    */
   static const char* GetCartesianOnlyReason(vtkAlgorithm* algorithm, int port);
+
+  /**
+   * The refusal of `algorithm` given `input` on input port `port`: the whole
+   * error message, or an empty string when it may execute.
+   */
+  static std::string GetRefusal(
+    vtkAlgorithm* algorithm, int port, vtkDataObject* input, int style = VTK_CLASSES);
 
   /**
    * True when `object` is a BCC volume or a composite data set with a BCC
@@ -80,12 +129,42 @@ public:
   static bool ContainsBCCVolume(vtkDataObject* object);
 
   /**
-   * The first input port of `algorithm` whose rule refuses it and whose
-   * input holds a BCC volume, or -1 when the algorithm may execute. Reports
-   * the refusal as an error on the algorithm. Shared by every guarding
-   * executive.
+   * The first input port of `algorithm` whose rule refuses its input, or -1
+   * when the algorithm may execute; `message` receives the error. Shared by
+   * every guarding executive.
    */
-  static int CheckInputs(vtkAlgorithm* algorithm, vtkInformationVector** inInfoVec);
+  static int CheckInputs(vtkAlgorithm* algorithm, vtkInformationVector** inInfoVec, int style,
+    std::string* message);
+
+  /**
+   * CheckInputs() for an executive about to run `algorithm`: true when it is
+   * refused. The error is reported on the algorithm unless the same refusal
+   * was reported already, i.e. unless neither the algorithm nor its inputs
+   * were modified since `*lastReported` (which it updates).
+   */
+  static bool Refuse(vtkAlgorithm* algorithm, vtkInformationVector** inInfoVec, int style,
+    vtkMTimeType* lastReported);
+
+  ///@{
+  /**
+   * The output bookkeeping every guarding executive does around an
+   * execution: RestorePlainOutputs() gives back plain vtkImageData outputs
+   * where the guard had put a vtkBCCImageData, EmptyOutputs() initializes
+   * the outputs of a refused algorithm, FinishOutputs() makes the
+   * replacement and removes the description where it does not belong (see
+   * the class description).
+   */
+  static void RestorePlainOutputs(vtkInformationVector* outInfoVec);
+  static void EmptyOutputs(vtkInformationVector* outInfoVec);
+  static void FinishOutputs(
+    vtkAlgorithm* algorithm, vtkInformationVector** inInfoVec, vtkInformationVector* outInfoVec);
+  ///@}
+
+  /**
+   * Set on the information of a vtkBCCImageData the guard put in place of
+   * an algorithm's plain output.
+   */
+  static vtkInformationIntegerKey* REPLACED_OUTPUT();
 
 protected:
   vtkBCCPipelineGuard();
@@ -97,6 +176,8 @@ protected:
 private:
   vtkBCCPipelineGuard(const vtkBCCPipelineGuard&) = delete;
   void operator=(const vtkBCCPipelineGuard&) = delete;
+
+  vtkMTimeType LastRefusal = 0;
 };
 
 #endif

@@ -48,16 +48,20 @@ int vtkBCCParaViewPipelineGuard::ExecuteData(
   vtkInformation* request, vtkInformationVector** inInfoVec, vtkInformationVector* outInfoVec)
 {
   vtkAlgorithm* algorithm = this->GetAlgorithm();
-  if (vtkBCCPipelineGuard::CheckInputs(algorithm, inInfoVec) >= 0)
+  vtkBCCPipelineGuard::RestorePlainOutputs(outInfoVec);
+  if (vtkBCCPipelineGuard::Refuse(
+        algorithm, inInfoVec, vtkBCCPipelineGuard::PARAVIEW_MENU, &this->LastRefusal))
   {
-    // Refused: prepare the outputs as for an execution, then abort without
-    // running the algorithm (ExecuteDataEnd initializes aborted outputs).
+    // Refused: the outputs are prepared as for an execution and left
+    // empty, without running the algorithm.
     this->ExecuteDataStart(request, inInfoVec, outInfoVec);
-    algorithm->SetAbortOutput(true);
+    vtkBCCPipelineGuard::EmptyOutputs(outInfoVec);
     this->ExecuteDataEnd(request, inInfoVec, outInfoVec);
     return 1;
   }
-  return this->Superclass::ExecuteData(request, inInfoVec, outInfoVec);
+  const int result = this->Superclass::ExecuteData(request, inInfoVec, outInfoVec);
+  vtkBCCPipelineGuard::FinishOutputs(algorithm, inInfoVec, outInfoVec);
+  return result;
 }
 
 //------------------------------------------------------------------------------

@@ -10,12 +10,19 @@
  * Cartesian fast paths on BCC volumes unchecked.
  *
  * This executive is a vtkPVCompositeDataPipeline (ParaView keeps it, and its
- * post-filter support stays intact) that refuses what vtkBCCPipelineGuard
- * refuses: before an algorithm executes, every input port for which
- * vtkBCCPipelineGuard::GetCartesianOnlyReason() gives a reason is checked
- * with vtkBCCPipelineGuard::ContainsBCCVolume(); on a BCC input the algorithm
- * does not run, an error naming the suite's alternative is reported on it and
- * its outputs are left empty and marked aborted.
+ * post-filter support stays intact) that applies vtkBCCPipelineGuard's rule
+ * and output bookkeeping: a refused algorithm does not run, one error naming
+ * the ParaView menu item to use instead (e.g. "BCC Slice" for Slice, "Resample
+ * BCC To Cartesian" for Resample To Image, with the VTK class in parentheses)
+ * is reported on it and its outputs are left empty; plain
+ * image outputs carrying the lattice description become vtkBCCImageData.
+ *
+ * ParaView creates the executive of a proxy by name (vtkPVCompositeDataPipeline)
+ * when the algorithm's own is not one. Algorithms whose class overrides
+ * CreateDefaultExecutive() (Probe Location's vtkPProbeFilter, Integrate
+ * Variables, Stream Tracer) therefore get ParaView's plain executive and are
+ * not guarded; they use the vtkDataSet API and are correct on the
+ * vtkBCCImageData a guarded producer hands them.
  *
  * Install() makes it the default executive prototype, which ParaView clones
  * for every proxy created afterwards; the BCCVolume plugin calls it when it
@@ -55,6 +62,8 @@ protected:
 private:
   vtkBCCParaViewPipelineGuard(const vtkBCCParaViewPipelineGuard&) = delete;
   void operator=(const vtkBCCParaViewPipelineGuard&) = delete;
+
+  vtkMTimeType LastRefusal = 0;
 };
 
 #endif

@@ -470,7 +470,8 @@ int main(int argc, char* argv[])
     BCC_CHECK(std::abs(ib[1] - (-1.0 + (n - 0.5) * T)) < 1e-12);
   }
 
-  // XML round trip: a plain vtkImageData that is still BCC.
+  // XML round trip: the reader makes a plain vtkImageData carrying the
+  // description, which the guard hands on as a vtkBCCImageData.
   {
     const std::string file = bcctest::TempDir(argc, argv) + "/TestBCCStockFilters.vti";
     vtkNew<vtkXMLImageDataWriter> writer;
@@ -481,7 +482,7 @@ int main(int argc, char* argv[])
     reader->SetFileName(file.c_str());
     reader->Update();
     vtkImageData* read = reader->GetOutput();
-    BCC_CHECK(!vtkBCCImageData::SafeDownCast(read));
+    BCC_CHECK(vtkBCCImageData::SafeDownCast(read));
     BCC_CHECK(vtkBCCImageData::HasLatticeDescription(read));
     auto view = vtkBCCImageData::GetBCCView(read);
     BCC_CHECK(view && view->GetNumberOfPoints() == image->GetNumberOfPoints());

@@ -393,11 +393,10 @@ errors = ErrorCatcher(refused.GetClientSideObject())
 refused.UpdatePipeline()
 refused_output = servermanager.Fetch(refused)
 check(refused_output.GetNumberOfPoints() == 0, "stock Contour on the BCC volume gives no output")
-# (One error per refused execution: each update asks for it again.)
-check(len(errors.messages) > 0
+check(len(errors.messages) == 1
       and all("would treat the samples of a BCC lattice as Cartesian" in m
-              and "vtkBCCImageDataToUnstructuredGrid" in m for m in errors.messages),
-      "stock Contour on the BCC volume reports an error naming the alternative")
+              and '"BCC Contour"' in m for m in errors.messages),
+      "stock Contour on the BCC volume reports one error naming the alternative")
 if not errors.messages:
     print("       (no error was reported)")
 
