@@ -540,5 +540,194 @@
         <ShowInMenu category="BCC" />
       </Hints>
     </SourceProxy>
+    <!-- ================================================================ -->
+    <SourceProxy name="BCCExtractVOI"
+                 class="vtkBCCExtractVOI"
+                 label="BCC Extract Subset">
+      <Documentation
+        short_help="Extract a subset of a BCC volume, subsampled at rates that keep a BCC lattice."
+        long_help="Extracts a box of storage indices of a BCC volume with sample rates, like Extract Subset, keeping a BCC lattice.">
+        The BCC counterpart of Extract Subset. VOI is a box of storage indices
+        (i, j, k), clamped to the volume; Sample Rate (ri, rj, rk) keeps every
+        rk-th plane and every ri-th / rj-th sample in it. The result is a BCC
+        volume of spacing (ri sx, rj sy, rk sz) whose samples are input
+        samples, values copied exactly. Only rates that are all odd or all
+        even keep a BCC lattice (the odd planes of the subsample must be offset
+        by half its spacing); other rates are refused with that reason.
+      </Documentation>
+
+      <InputProperty name="Input"
+                     command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <Documentation>
+          The BCC volume.
+        </Documentation>
+      </InputProperty>
+
+      <IntVectorProperty name="VOI"
+                         command="SetVOI"
+                         number_of_elements="6"
+                         default_values="0 0 0 0 0 0">
+        <ExtentDomain name="extent">
+          <RequiredProperties>
+            <Property function="Input" name="Input" />
+          </RequiredProperties>
+        </ExtentDomain>
+        <Documentation>
+          The box of storage indices to extract (imin, imax, jmin, jmax, kmin,
+          kmax); the default is the whole volume.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="SampleRate"
+                         command="SetSampleRate"
+                         number_of_elements="3"
+                         default_values="1 1 1">
+        <IntRangeDomain name="range" min="1 1 1" />
+        <Documentation>
+          The sample rates along i, j and k: all odd or all even.
+        </Documentation>
+      </IntVectorProperty>
+
+      <Hints>
+        <ShowInMenu category="BCC" />
+      </Hints>
+    </SourceProxy>
+
+    <!-- ================================================================ -->
+    <SourceProxy name="BCCProbeLineFilter"
+                 class="vtkBCCProbeLineFilter"
+                 label="BCC Plot Over Line">
+      <Documentation
+        short_help="Sample a BCC volume along a line with a reconstruction scheme."
+        long_help="Samples a BCC volume at evenly spaced points of a line with a chosen reconstruction scheme, like Plot Over Line.">
+        The BCC counterpart of Plot Over Line: Resolution + 1 points evenly
+        spaced from Point1 to Point2, every point array of the volume
+        reconstructed there with the chosen scheme (the values of BCC Probe
+        at those points; Barycentric, the default, is exact for linear
+        fields), plus "arc_length" and "vtkValidPointMask". The output is a
+        polyline shown in a line chart.
+      </Documentation>
+
+      <InputProperty name="Input"
+                     command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <Documentation>
+          The volume: a BCC volume, or a Cartesian image data for the
+          Cartesian schemes.
+        </Documentation>
+      </InputProperty>
+
+      <DoubleVectorProperty name="Point1"
+                            command="SetPoint1"
+                            number_of_elements="3"
+                            default_values="0 0 0">
+        <BoundsDomain name="range" mode="normal" default_mode="min">
+          <RequiredProperties>
+            <Property function="Input" name="Input" />
+          </RequiredProperties>
+        </BoundsDomain>
+        <Documentation>
+          The start of the line (default: the lower corner of the bounds).
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="Point2"
+                            command="SetPoint2"
+                            number_of_elements="3"
+                            default_values="1 1 1">
+        <BoundsDomain name="range" mode="normal" default_mode="max">
+          <RequiredProperties>
+            <Property function="Input" name="Input" />
+          </RequiredProperties>
+        </BoundsDomain>
+        <Documentation>
+          The end of the line (default: the upper corner of the bounds).
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="Resolution"
+                         command="SetResolution"
+                         number_of_elements="1"
+                         default_values="1000">
+        <IntRangeDomain name="range" min="1" />
+        <Documentation>
+          The number of segments of the line.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="Scheme"
+                         command="SetScheme"
+                         number_of_elements="1"
+                         default_values="4">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Nearest" />
+          <Entry value="1" text="Bilinear" />
+          <Entry value="2" text="Simplified Trilinear" />
+          <Entry value="3" text="Bilinear Plus Spatial" />
+          <Entry value="4" text="Barycentric" />
+          <Entry value="5" text="Trilinear (2 Samples)" />
+          <Entry value="6" text="Trilinear (6 Samples)" />
+          <Entry value="7" text="Sheared Trilinear" />
+          <Entry value="8" text="Alternating Sheared Trilinear" />
+          <!-- former name of scheme 8, kept so that Python scripts setting it by text still work -->
+          <Entry value="8" text="Alternative Sheared Trilinear" />
+          <Entry value="9" text="Cosine-Weighted B-Spline" />
+          <Entry value="10" text="Quintic Box Spline" />
+          <Entry value="11" text="CC Trilinear" />
+          <Entry value="12" text="CC Cubic B-Spline" />
+          <Entry value="13" text="CC Catmull-Rom" />
+          <Entry value="14" text="Quintic Box Spline (Orthogonal Projection)" />
+          <Entry value="15" text="Quintic Box Spline (Projection, 27-Tap FIR)" />
+          <Entry value="16" text="CC Cubic B-Spline (Orthogonal Projection)" />
+          <Entry value="17" text="Two-Lattice Cubic B-Spline" />
+        </EnumerationDomain>
+        <Documentation>
+          The reconstruction scheme, numbered as in BCC Probe.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="OutOfDomainPolicy"
+                         command="SetOutOfDomainPolicy"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Clamp" />
+          <Entry value="1" text="Constant" />
+          <Entry value="2" text="NaN" />
+        </EnumerationDomain>
+        <Documentation>
+          What the samples beyond the volume are, as in BCC Probe.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="OutOfDomainValue"
+                            command="SetOutOfDomainValue"
+                            number_of_elements="1"
+                            default_values="0">
+        <Documentation>
+          The value of the samples beyond the volume under the Constant
+          policy.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <Hints>
+        <ShowInMenu category="BCC" />
+        <Plotable />
+        <View type="XYChartView" />
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -4,6 +4,7 @@ foreach (suite IN ITEMS import io sidecars checked_reader corrupt_files cli cli_
     plane_and_cell_schemes sheared_and_spline_schemes projection_prefilters ray_cast_mapper probe_gradient two_lattice_bspline
     projected_tetrahedra_mapper projected_benchmark gpu_ray_cast gpu_ray_cast_benchmark texture_slicing
     shading_defaults shading_benchmark isotropic_field isotropic_benchmark
+    bcc_extract_voi_probe_line stock_filter_guard
     pieces mpi)
   add_test(NAME Python.${suite}
     COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider

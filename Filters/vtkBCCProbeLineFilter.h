@@ -1,0 +1,93 @@
+/**
+ * @class   vtkBCCProbeLineFilter
+ * @brief   samples a BCC volume along a line with a reconstruction scheme (BCC Plot Over Line)
+ *
+ * The BCC counterpart of ParaView's Plot Over Line (vtkProbeLineFilter with
+ * uniform sampling): Resolution + 1 points evenly spaced from Point1 to
+ * Point2. The input (port 0) is the volume: a BCC volume (vtkBCCImageData or
+ * a vtkImageData carrying the lattice description) or, for the Cartesian
+ * schemes, a plain vtkImageData.
+ *
+ * Every numeric point array of the input, each of its components, is
+ * reconstructed at the line's points by vtkBCCProbeFilter with Scheme
+ * (vtkBCCInterpolatorFactory numbering, default BARYCENTRIC: the linear
+ * interpolant in the lattice's Delaunay tetrahedra, exact for linear fields),
+ * OutOfDomainPolicy and OutOfDomainValue, so the values are those of
+ * vtkBCCProbeFilter at the same points.
+ *
+ * Output, like Plot Over Line's: a vtkPolyData of the line's points and one
+ * polyline cell through them, with the point arrays
+ * - "arc_length": the distance from Point1;
+ * - "vtkValidPointMask" (char): 1 where the point lies inside the bounds of
+ *   the volume's samples (vtkBCCProbeFilter's mask);
+ * - one double array per input point array, with its name and number of
+ *   components (the input's active scalars stay the active scalars).
+ *
+ * @sa vtkBCCProbeFilter vtkBCCInterpolatorFactory vtkProbeLineFilter
+ */
+#ifndef vtkBCCProbeLineFilter_h
+#define vtkBCCProbeLineFilter_h
+
+#include "vtkBCCFiltersModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class VTKBCCFILTERS_EXPORT vtkBCCProbeLineFilter : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkBCCProbeLineFilter* New();
+  vtkTypeMacro(vtkBCCProbeLineFilter, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The line's end points (default (0, 0, 0) and (1, 1, 1)).
+   */
+  vtkSetVector3Macro(Point1, double);
+  vtkGetVector3Macro(Point1, double);
+  vtkSetVector3Macro(Point2, double);
+  vtkGetVector3Macro(Point2, double);
+  ///@}
+
+  ///@{
+  /**
+   * The number of segments; the line has Resolution + 1 points (default
+   * 1000, as Plot Over Line).
+   */
+  vtkSetClampMacro(Resolution, int, 1, VTK_INT_MAX - 1);
+  vtkGetMacro(Resolution, int);
+  ///@}
+
+  ///@{
+  /**
+   * The reconstruction, forwarded to vtkBCCProbeFilter (default
+   * vtkBCCInterpolatorFactory::BARYCENTRIC, Clamp, 0).
+   */
+  vtkSetMacro(Scheme, int);
+  vtkGetMacro(Scheme, int);
+  vtkSetClampMacro(OutOfDomainPolicy, int, 0, 2);
+  vtkGetMacro(OutOfDomainPolicy, int);
+  vtkSetMacro(OutOfDomainValue, double);
+  vtkGetMacro(OutOfDomainValue, double);
+  ///@}
+
+protected:
+  vtkBCCProbeLineFilter();
+  ~vtkBCCProbeLineFilter() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double Point1[3] = { 0.0, 0.0, 0.0 };
+  double Point2[3] = { 1.0, 1.0, 1.0 };
+  int Resolution = 1000;
+  int Scheme;
+  int OutOfDomainPolicy = 0;
+  double OutOfDomainValue = 0.0;
+
+private:
+  vtkBCCProbeLineFilter(const vtkBCCProbeLineFilter&) = delete;
+  void operator=(const vtkBCCProbeLineFilter&) = delete;
+};
+
+#endif
