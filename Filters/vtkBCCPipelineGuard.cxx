@@ -422,20 +422,11 @@ bool vtkBCCPipelineGuard::Refuse(vtkAlgorithm* algorithm, vtkInformationVector**
   {
     return false;
   }
-  // The same refusal is reported once: again only once the algorithm or one
-  // of its inputs changed.
-  vtkMTimeType stamp = algorithm->GetMTime();
-  for (int port = 0; port < algorithm->GetNumberOfInputPorts(); ++port)
-  {
-    for (int i = 0; i < inInfoVec[port]->GetNumberOfInformationObjects(); ++i)
-    {
-      if (vtkDataObject* input =
-            inInfoVec[port]->GetInformationObject(i)->Get(vtkDataObject::DATA_OBJECT()))
-      {
-        stamp = std::max(stamp, input->GetMTime());
-      }
-    }
-  }
+  // The same refusal is reported once: again only once the algorithm was
+  // modified. (Not the inputs: ParaView regenerates an empty image output's
+  // upstream on every update, since the empty extent never satisfies the
+  // request.)
+  const vtkMTimeType stamp = algorithm->GetMTime();
   if (!lastReported || stamp > *lastReported)
   {
     vtkErrorWithObjectMacro(algorithm, << message.c_str());

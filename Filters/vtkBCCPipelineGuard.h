@@ -29,7 +29,7 @@
  * vtkBCCImageData, whose points and cells are the lattice's, but would see
  * the Cartesian grid of a plain image). A refused algorithm does not run: one
  * error naming the replacement is reported on it (again only after the
- * algorithm or its input changed), and its outputs are left initialized
+ * algorithm was modified), and its outputs are left initialized
  * (empty), so downstream algorithms produce empty outputs too. Everything else executes as with vtkCompositeDataPipeline. The suite's
  * own classes (names starting with "vtkBCC") are never refused.
  *
@@ -138,9 +138,9 @@ public:
 
   /**
    * CheckInputs() for an executive about to run `algorithm`: true when it is
-   * refused. The error is reported on the algorithm unless the same refusal
-   * was reported already, i.e. unless neither the algorithm nor its inputs
-   * were modified since `*lastReported` (which it updates).
+   * refused. The error is reported on the algorithm unless it was reported
+   * already for the algorithm as it is, i.e. unless the algorithm was not
+   * modified since `*lastReported` (which it updates).
    */
   static bool Refuse(vtkAlgorithm* algorithm, vtkInformationVector** inInfoVec, int style,
     vtkMTimeType* lastReported);

@@ -36,6 +36,18 @@ set_tests_properties(Plugin.TestBCCImageFileReader PROPERTIES
   PASS_REGULAR_EXPRESSION "all checks passed"
   LABELS "Plugin")
 
+# Stock filters on BCC data: refused naming the BCC menu item, or correct;
+# BCC Extract Subset and BCC Plot Over Line. The refusals are caught by
+# observers; nothing is rendered.
+add_test(NAME Plugin.TestBCCStockFilters
+  COMMAND "${BCC_PVBATCH_EXECUTABLE}"
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestBCCStockFilters.py"
+          "$<TARGET_FILE:BCCVolume>")
+set_tests_properties(Plugin.TestBCCStockFilters PROPERTIES
+  FAIL_REGULAR_EXPRESSION "Traceback|Segmentation|FAIL: "
+  PASS_REGULAR_EXPRESSION "all checks passed"
+  LABELS "Plugin")
+
 # The pvpython rung of the examples, so it keeps working.
 add_test(NAME Examples.pvpython
   COMMAND "${BCC_PVBATCH_EXECUTABLE}"
