@@ -186,7 +186,19 @@ int vtkBCCProbeFilter::RequestData(
                                  << "; choose a scheme for its lattice.");
     return 0;
   }
-  if (!interpolator->Initialize(source))
+  // Initialize() copies the whole volume: skip it when this interpolator
+  // was already initialized with this source as it is.
+  const bool initialized = interpolator->IsInitialized() &&
+    this->InitializedInterpolator == interpolator && this->InitializedSource == source &&
+    source->GetMTime() < this->InitializeTime.GetMTime() &&
+    interpolator->GetMTime() < this->InitializeTime.GetMTime();
+  if (!initialized && interpolator->Initialize(source))
+  {
+    this->InitializedInterpolator = interpolator;
+    this->InitializedSource = source;
+    this->InitializeTime.Modified();
+  }
+  else if (!initialized)
   {
     vtkErrorMacro("The scheme '" << interpolator->GetSchemeName()
                                  << "' cannot reconstruct the source (see the previous error).");

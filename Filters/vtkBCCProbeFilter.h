@@ -12,7 +12,10 @@
  * none is set, a new one of Scheme (vtkBCCInterpolatorFactory numbering,
  * default BARYCENTRIC), configured with this filter's ViewDirection,
  * OutOfDomainPolicy, OutOfDomainValue and Component. A user-supplied
- * interpolator is used as it is configured. A source whose lattice does not
+ * interpolator is used as it is configured. The interpolator is initialized
+ * again (a copy of the source's samples) only when the source, the
+ * interpolator or its settings changed, so that probing new points of the
+ * same volume costs only the evaluation. A source whose lattice does not
  * fit the scheme (a BCC scheme on a Cartesian volume or the reverse) is
  * refused with an error.
  *
@@ -34,6 +37,7 @@
 #include "vtkBCCFiltersModule.h" // For export macro
 #include "vtkDataSetAlgorithm.h"
 #include "vtkSmartPointer.h" // For the interpolators
+#include "vtkTimeStamp.h"    // For InitializeTime
 
 class vtkBCCInterpolator;
 
@@ -118,6 +122,10 @@ private:
   vtkSmartPointer<vtkBCCInterpolator> Interpolator;        // set by the user
   vtkSmartPointer<vtkBCCInterpolator> SchemeInterpolator;  // created for Scheme
   int SchemeInterpolatorScheme = -1;
+  // What the interpolator was last initialized with (compared, never used).
+  vtkBCCInterpolator* InitializedInterpolator = nullptr;
+  vtkDataObject* InitializedSource = nullptr;
+  vtkTimeStamp InitializeTime;
 };
 
 #endif

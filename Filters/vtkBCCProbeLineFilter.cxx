@@ -95,16 +95,20 @@ int vtkBCCProbeLineFilter::RequestData(
   line->SetPoints(points);
   line->SetLines(lines);
 
-  // Every numeric point array, component by component, through the probe.
+  // Every numeric point array, component by component, through a probe of
+  // its own (kept between executions with its source, so that the volume is
+  // copied into the reconstruction only when it changed).
   vtkPointData* volumeData = volume->GetPointData();
   vtkDataArray* activeScalars = volumeData->GetScalars();
   std::vector<vtkDataArray*> arrays;
+  int total = 0;
   for (int a = 0; a < volumeData->GetNumberOfArrays(); ++a)
   {
     vtkDataArray* array = volumeData->GetArray(a);
     if (array && array->GetName() && std::string(array->GetName()) != "vtkValidPointMask")
     {
       arrays.push_back(array);
+      total += array->GetNumberOfComponents();
     }
   }
   if (arrays.empty())
@@ -112,38 +116,50 @@ int vtkBCCProbeLineFilter::RequestData(
     vtkErrorMacro("The input volume has no named numeric point arrays to probe.");
     return 0;
   }
-  vtkNew<vtkBCCProbeFilter> probe;
-  probe->SetInputData(line);
-  probe->SetScheme(this->Scheme);
-  probe->SetOutOfDomainPolicy(this->OutOfDomainPolicy);
-  probe->SetOutOfDomainValue(this->OutOfDomainValue);
+  if (this->Channels.size() != static_cast<size_t>(total) || this->ChannelVolume != volume ||
+    volume->GetMTime() >= this->ChannelTime.GetMTime())
+  {
+    this->Channels.clear();
+    for (vtkDataArray* array : arrays)
+    {
+      // A shallow copy whose active scalars are this array.
+      vtkSmartPointer<vtkImageData> source =
+        vtkSmartPointer<vtkImageData>::Take(volume->NewInstance());
+      source->ShallowCopy(volume);
+      source->GetPointData()->SetActiveScalars(array->GetName());
+      for (int c = 0; c < array->GetNumberOfComponents(); ++c)
+      {
+        auto probe = vtkSmartPointer<vtkBCCProbeFilter>::New();
+        probe->SetSourceData(source);
+        probe->SetComponent(c);
+        this->Channels.push_back(probe);
+      }
+    }
+    this->ChannelVolume = volume;
+    this->ChannelTime.Modified();
+  }
   vtkSmartPointer<vtkDataArray> mask;
   std::vector<vtkSmartPointer<vtkDoubleArray>> results;
-  int done = 0, total = 0;
+  size_t channel = 0;
   for (vtkDataArray* array : arrays)
   {
-    total += array->GetNumberOfComponents();
-  }
-  for (vtkDataArray* array : arrays)
-  {
-    // A shallow copy whose active scalars are this array.
-    vtkSmartPointer<vtkImageData> source = vtkSmartPointer<vtkImageData>::Take(volume->NewInstance());
-    source->ShallowCopy(volume);
-    source->GetPointData()->SetActiveScalars(array->GetName());
-    probe->SetSourceData(source);
     const int components = array->GetNumberOfComponents();
     auto result = vtkSmartPointer<vtkDoubleArray>::New();
     result->SetName(array->GetName());
     result->SetNumberOfComponents(components);
     result->SetNumberOfTuples(n);
-    for (int c = 0; c < components; ++c)
+    for (int c = 0; c < components; ++c, ++channel)
     {
       if (this->GetAbortExecute())
       {
         output->Initialize();
         return 1;
       }
-      probe->SetComponent(c);
+      vtkBCCProbeFilter* probe = this->Channels[channel];
+      probe->SetInputData(line);
+      probe->SetScheme(this->Scheme);
+      probe->SetOutOfDomainPolicy(this->OutOfDomainPolicy);
+      probe->SetOutOfDomainValue(this->OutOfDomainValue);
       probe->Update();
       vtkDataSet* probed = probe->GetOutput();
       vtkDataArray* values = probed ? probed->GetPointData()->GetArray(array->GetName()) : nullptr;
@@ -157,7 +173,8 @@ int vtkBCCProbeLineFilter::RequestData(
       {
         mask = probed->GetPointData()->GetArray("vtkValidPointMask");
       }
-      this->UpdateProgress(static_cast<double>(++done) / total);
+      probe->SetInputData(static_cast<vtkDataObject*>(nullptr)); // keep no reference to the line
+      this->UpdateProgress(static_cast<double>(channel + 1) / total);
     }
     results.push_back(result);
   }

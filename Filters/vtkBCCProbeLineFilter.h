@@ -13,7 +13,10 @@
  * (vtkBCCInterpolatorFactory numbering, default BARYCENTRIC: the linear
  * interpolant in the lattice's Delaunay tetrahedra, exact for linear fields),
  * OutOfDomainPolicy and OutOfDomainValue, so the values are those of
- * vtkBCCProbeFilter at the same points.
+ * vtkBCCProbeFilter at the same points. The probes and their
+ * reconstructions (a copy of each component's samples) are kept between
+ * executions while the volume is unchanged, so that moving the line costs
+ * only the evaluation at its points.
  *
  * Output, like Plot Over Line's: a vtkPolyData of the line's points and one
  * polyline cell through them, with the point arrays
@@ -30,6 +33,13 @@
 
 #include "vtkBCCFiltersModule.h" // For export macro
 #include "vtkPolyDataAlgorithm.h"
+#include "vtkSmartPointer.h" // For the probes
+#include "vtkTimeStamp.h"    // For ChannelTime
+
+#include <vector> // For the probes
+
+class vtkBCCProbeFilter;
+class vtkImageData;
 
 class VTKBCCFILTERS_EXPORT vtkBCCProbeLineFilter : public vtkPolyDataAlgorithm
 {
@@ -88,6 +98,11 @@ protected:
 private:
   vtkBCCProbeLineFilter(const vtkBCCProbeLineFilter&) = delete;
   void operator=(const vtkBCCProbeLineFilter&) = delete;
+
+  // One probe per (array, component) of ChannelVolume, as of ChannelTime.
+  std::vector<vtkSmartPointer<vtkBCCProbeFilter>> Channels;
+  vtkImageData* ChannelVolume = nullptr; // compared, never used
+  vtkTimeStamp ChannelTime;
 };
 
 #endif
