@@ -73,7 +73,9 @@ def test_plain_image_from_the_xml_reader_is_bcc(tmp_path):
     reader.SetFileName(path)
     reader.Update()
     plain = reader.GetOutput()
-    assert type(plain) is vtk.vtkImageData
+    # The reader makes a plain vtkImageData carrying the description; the
+    # pipeline guard hands it on as a vtkBCCImageData.
+    assert plain.IsA("vtkBCCImageData")
     assert vtkbcc.is_bcc(plain)
     view = vtkbcc.as_bcc(plain)
     np.testing.assert_array_equal(positions_of(view), positions_of(volume))
