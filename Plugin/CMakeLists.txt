@@ -52,3 +52,8 @@ target_link_libraries(BCCVolume
     BCC::Filters
     ParaView::VTKExtensionsCore
     VTK::CommonExecutionModel)
+# The guard reads the Python Calculator's expression (ParaView with Python).
+if (TARGET ParaView::VTKExtensionsFiltersPython)
+  target_link_libraries(BCCVolume PRIVATE ParaView::VTKExtensionsFiltersPython)
+  target_compile_definitions(BCCVolume PRIVATE BCC_GUARD_PYTHON_CALCULATOR)
+endif ()

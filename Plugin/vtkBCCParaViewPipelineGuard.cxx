@@ -7,10 +7,60 @@
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 
+#ifdef BCC_GUARD_PYTHON_CALCULATOR
+#include "vtkPythonCalculator.h"
+#endif
+
+#include <cstring>
+#include <string>
+
 vtkStandardNewMacro(vtkBCCParaViewPipelineGuard);
 
 namespace
 {
+// The Python Calculator evaluates its expression with numpy on the input's
+// points and cells (vtkmodules.numpy_interface): the value functions are
+// correct on BCC data, the ones below differentiate or measure cells, which
+// it maps back to the points wrongly (a BCC volume has about six
+// tetrahedra per sample) or measures as Cartesian voxels.
+std::string PythonCalculatorRefusal(vtkAlgorithm* algorithm, vtkInformationVector** inInfoVec)
+{
+#ifdef BCC_GUARD_PYTHON_CALCULATOR
+  auto* calculator = vtkPythonCalculator::SafeDownCast(algorithm);
+  const char* expression = calculator ? calculator->GetExpression() : nullptr;
+  if (!expression || algorithm->GetNumberOfInputPorts() < 1)
+  {
+    return std::string();
+  }
+  bool bcc = false;
+  for (int i = 0; i < inInfoVec[0]->GetNumberOfInformationObjects(); ++i)
+  {
+    bcc = bcc ||
+      vtkBCCPipelineGuard::ContainsBCCVolume(
+        inInfoVec[0]->GetInformationObject(i)->Get(vtkDataObject::DATA_OBJECT()));
+  }
+  static const char* const cellFunctions[] = { "gradient", "curl", "divergence", "laplacian",
+    "strain", "vorticity", "volume", "area", "aspect", "jacobian", "diagonal", "skew", "shear",
+    "condition", "max_angle", "min_angle", "cell_" };
+  for (const char* function : cellFunctions)
+  {
+    if (bcc && std::strstr(expression, function))
+    {
+      return std::string(algorithm->GetClassName()) +
+        " would treat the samples of a BCC lattice as Cartesian (BCC volume on input port 0): "
+        "its expression uses '" + function +
+        "', which works on the cells; use \"BCC Gradient\" (vtkBCCGradientFilter) for "
+        "gradients, or \"BCC To Tetrahedra\" (vtkBCCImageDataToUnstructuredGrid) first and "
+        "apply Python Calculator to its output instead.";
+    }
+  }
+#else
+  (void)algorithm;
+  (void)inInfoVec;
+#endif
+  return std::string();
+}
+
 // Read access to vtkAlgorithm's (protected) default executive prototype.
 class DefaultPrototype : public vtkAlgorithm
 {
@@ -49,8 +99,15 @@ int vtkBCCParaViewPipelineGuard::ExecuteData(
 {
   vtkAlgorithm* algorithm = this->GetAlgorithm();
   vtkBCCPipelineGuard::RestorePlainOutputs(outInfoVec);
-  if (vtkBCCPipelineGuard::Refuse(
-        algorithm, inInfoVec, vtkBCCPipelineGuard::PARAVIEW_MENU, &this->LastRefusal))
+  const std::string calculatorRefusal = PythonCalculatorRefusal(algorithm, inInfoVec);
+  if (!calculatorRefusal.empty() && algorithm->GetMTime() > this->LastRefusal)
+  {
+    vtkErrorWithObjectMacro(algorithm, << calculatorRefusal.c_str());
+    this->LastRefusal = algorithm->GetMTime();
+  }
+  if (!calculatorRefusal.empty() ||
+    vtkBCCPipelineGuard::Refuse(
+      algorithm, inInfoVec, vtkBCCPipelineGuard::PARAVIEW_MENU, &this->LastRefusal))
   {
     // Refused: the outputs are prepared as for an execution and left
     // empty, without running the algorithm.

@@ -17,6 +17,11 @@
  * is reported on it and its outputs are left empty; plain
  * image outputs carrying the lattice description become vtkBCCImageData.
  *
+ * It also refuses the Python Calculator on BCC data when its expression uses
+ * a function that works on the cells (gradient, curl, volume, area, ...;
+ * numpy_interface maps the per-tetrahedron results back to the points
+ * wrongly or measures Cartesian voxels); value expressions are correct.
+ *
  * ParaView creates the executive of a proxy by name (vtkPVCompositeDataPipeline)
  * when the algorithm's own is not one. Algorithms whose class overrides
  * CreateDefaultExecutive() (Probe Location's vtkPProbeFilter, Integrate

@@ -14,6 +14,9 @@ from paraview.simple import (Calculator, CellSize, Clip, Contour, ExtractSubset,
                              Glyph, Gradient, Histogram, IntegrateVariables, LoadPlugin,
                              PassArrays, PlotOverLine, ProbeLocation, PythonCalculator,
                              ResampleToImage, Slice, Threshold, WarpByScalar)
+# Wrap vtkPythonCalculator before its first object reaches Python (the test
+# observes its errors), or the wrappers would type it as its superclass.
+from paraview.modules.vtkPVVTKExtensionsFiltersPython import vtkPythonCalculator  # noqa: F401
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.util.vtkConstants import VTK_STRING
@@ -101,6 +104,9 @@ REFUSED = [
      "vtkBCCImageDataToUnstructuredGrid"),
     ("Warp By Scalar", lambda i: WarpByScalar(Input=i, Scalars=["POINTS", name]),
      '"BCC To Tetrahedra"', "vtkBCCImageDataToUnstructuredGrid"),
+    ("Python Calculator (gradient)",
+     lambda i: PythonCalculator(Input=i, Expression="gradient(%s)" % name, ArrayName="g"),
+     '"BCC Gradient"', "vtkBCCGradientFilter"),
 ]
 for label, make, item, vtk_class in REFUSED:
     for tag, upstream in (("BCC", source), ("plain BCC", plain)):
