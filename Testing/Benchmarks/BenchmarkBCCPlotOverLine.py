@@ -94,6 +94,13 @@ for label, once, again in rows:
                                                1e3 * again, again / rows[0][2]))
 print("RMS of BCC Plot Over Line - stock Plot Over Line (CC, uniform) at the same %d points: "
       "%.3f" % (int(both.sum()), rms))
+# The yardstick of the measurement protocol: the BCC samples themselves
+# against the Cartesian data probed (trilinear) at their positions.
+at_samples = servermanager.Fetch(BCCProbe(Input=bcc, Source=cc, Scheme="CC Trilinear"))
+cc_at_samples = vtk_to_numpy(at_samples.GetPointData().GetArray(name)).astype(np.float64)
+samples = vtk_to_numpy(servermanager.Fetch(bcc).GetPointData().GetArray(name)).astype(np.float64)
+rms_samples = float(np.sqrt(np.mean((samples - cc_at_samples) ** 2)))
+print("RMS of the BCC samples - the Cartesian data at their positions: %.3f" % rms_samples)
 try:
     import matplotlib
     matplotlib.use("Agg")
