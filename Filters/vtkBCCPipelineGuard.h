@@ -30,8 +30,9 @@
  * the Cartesian grid of a plain image). A refused algorithm does not run: one
  * error naming the replacement is reported on it (again only after the
  * algorithm was modified), and its outputs are left initialized
- * (empty), so downstream algorithms produce empty outputs too. Everything else executes as with vtkCompositeDataPipeline. The suite's
- * own classes (names starting with "vtkBCC") are never refused.
+ * (empty), so downstream algorithms produce empty outputs too. Everything
+ * else executes as with vtkCompositeDataPipeline. The suite's own classes
+ * (names starting with "vtkBCC") are never refused.
  *
  * After an algorithm executes, the guard keeps its outputs consistent with
  * the lattice description: an output that is a plain vtkImageData carrying
