@@ -8,6 +8,7 @@
 #include "vtkCompositeDataSet.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
+#include "vtkInformationDoubleKey.h"
 #include "vtkInformationIntegerKey.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
@@ -18,7 +19,6 @@
 #include <cstring>
 
 vtkStandardNewMacro(vtkBCCPipelineGuard);
-vtkInformationKeyMacro(vtkBCCPipelineGuard, REPLACED_OUTPUT, Integer);
 
 namespace
 {
@@ -443,18 +443,23 @@ bool vtkBCCPipelineGuard::Refuse(vtkAlgorithm* algorithm, vtkInformationVector**
 }
 
 //------------------------------------------------------------------------------
-void vtkBCCPipelineGuard::RestorePlainOutputs(vtkInformationVector* outInfoVec)
+void vtkBCCPipelineGuard::RestorePlainOutputs(
+  vtkInformationVector* outInfoVec, StandIns& standIns)
 {
-  for (int port = 0; outInfoVec && port < outInfoVec->GetNumberOfInformationObjects(); ++port)
+  const int ports = outInfoVec ? outInfoVec->GetNumberOfInformationObjects() : 0;
+  for (int port = 0; port < ports && port < static_cast<int>(standIns.size()); ++port)
   {
     vtkInformation* outInfo = outInfoVec->GetInformationObject(port);
-    vtkDataObject* output = outInfo->Get(vtkDataObject::DATA_OBJECT());
-    if (vtkBCCImageData::SafeDownCast(output) &&
-      output->GetInformation()->Get(vtkBCCPipelineGuard::REPLACED_OUTPUT()))
+    auto& standIn = standIns[port];
+    if (standIn.first && outInfo->Get(vtkDataObject::DATA_OBJECT()) == standIn.first)
     {
-      vtkNew<vtkImageData> plain;
-      outInfo->Set(vtkDataObject::DATA_OBJECT(), plain);
+      // The algorithm gets its own output object back (it may deliver
+      // Cartesian data next time; a caller may hold it). Not SetOutputData():
+      // that would reset the pipeline information.
+      outInfo->Set(vtkDataObject::DATA_OBJECT(), standIn.second);
     }
+    standIn.first = nullptr;
+    standIn.second = nullptr;
   }
 }
 
@@ -472,8 +477,8 @@ void vtkBCCPipelineGuard::EmptyOutputs(vtkInformationVector* outInfoVec)
 }
 
 //------------------------------------------------------------------------------
-void vtkBCCPipelineGuard::FinishOutputs(
-  vtkAlgorithm* algorithm, vtkInformationVector** inInfoVec, vtkInformationVector* outInfoVec)
+void vtkBCCPipelineGuard::FinishOutputs(vtkAlgorithm* algorithm, vtkInformationVector** inInfoVec,
+  vtkInformationVector* outInfoVec, StandIns& standIns)
 {
   if (!algorithm || std::strncmp(algorithm->GetClassName(), "vtkBCC", 6) == 0)
   {
@@ -511,14 +516,23 @@ void vtkBCCPipelineGuard::FinishOutputs(
       continue;
     }
     if (std::strcmp(output->GetClassName(), "vtkImageData") == 0 &&
-      vtkBCCImageData::HasLatticeDescription(output))
+      !outInfo->Get(vtkAlgorithm::ABORTED()) && vtkBCCImageData::HasLatticeDescription(output))
     {
       // A plain image carrying the description: hand consumers the
       // vtkBCCImageData view, whose points and cells are the lattice's.
       vtkNew<vtkBCCImageData> lattice;
       lattice->ShallowCopy(output);
-      lattice->GetInformation()->Set(vtkBCCPipelineGuard::REPLACED_OUTPUT(), 1);
+      // What the pipeline recorded on the data it generated (piece, ghost
+      // levels, time), so that it does not execute again for the request.
+      vtkInformation* from = output->GetInformation();
+      vtkInformation* to = lattice->GetInformation();
+      to->CopyEntry(from, vtkDataObject::DATA_PIECE_NUMBER());
+      to->CopyEntry(from, vtkDataObject::DATA_NUMBER_OF_PIECES());
+      to->CopyEntry(from, vtkDataObject::DATA_NUMBER_OF_GHOST_LEVELS());
+      to->CopyEntry(from, vtkDataObject::DATA_TIME_STEP());
       lattice->DataHasBeenGenerated();
+      standIns.resize(std::max(standIns.size(), static_cast<size_t>(port + 1)));
+      standIns[port] = { vtkSmartPointer<vtkDataObject>(lattice), output };
       outInfo->Set(vtkDataObject::DATA_OBJECT(), lattice);
     }
   }
@@ -529,7 +543,7 @@ int vtkBCCPipelineGuard::ExecuteData(
   vtkInformation* request, vtkInformationVector** inInfoVec, vtkInformationVector* outInfoVec)
 {
   vtkAlgorithm* algorithm = this->GetAlgorithm();
-  vtkBCCPipelineGuard::RestorePlainOutputs(outInfoVec);
+  vtkBCCPipelineGuard::RestorePlainOutputs(outInfoVec, this->Replaced);
   if (vtkBCCPipelineGuard::Refuse(algorithm, inInfoVec, VTK_CLASSES, &this->LastRefusal))
   {
     // Refused: the outputs are prepared as for an execution and left
@@ -540,7 +554,7 @@ int vtkBCCPipelineGuard::ExecuteData(
     return 1;
   }
   const int result = this->Superclass::ExecuteData(request, inInfoVec, outInfoVec);
-  vtkBCCPipelineGuard::FinishOutputs(algorithm, inInfoVec, outInfoVec);
+  vtkBCCPipelineGuard::FinishOutputs(algorithm, inInfoVec, outInfoVec, this->Replaced);
   return result;
 }
 

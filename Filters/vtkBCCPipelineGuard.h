@@ -39,8 +39,8 @@
  * the description (what vtkImageData::ShallowCopy, value filters such as
  * vtkArrayCalculator and the XML reader produce) is replaced by a
  * vtkBCCImageData sharing its arrays, so that consumers using the vtkDataSet
- * API see the lattice; before the next execution the algorithm gets a plain
- * vtkImageData again. The description is removed from outputs that are not
+ * API see the lattice; before the next execution the algorithm gets its own
+ * output object back (it may deliver Cartesian data next time). The description is removed from outputs that are not
  * image data (a vtkThreshold output is a vtkUnstructuredGrid with the
  * lattice's points; it is not a lattice) and from image outputs whose first
  * input is not BCC (the description would otherwise come from a source
@@ -71,11 +71,14 @@
 #include "vtkBCCFiltersModule.h" // For export macro
 #include "vtkCompositeDataPipeline.h"
 
-#include <string> // For GetRefusal
+#include "vtkSmartPointer.h" // For StandIns
+
+#include <string>  // For GetRefusal
+#include <utility> // For StandIns
+#include <vector>  // For StandIns
 
 class vtkAlgorithm;
 class vtkDataObject;
-class vtkInformationIntegerKey;
 
 class VTKBCCFILTERS_EXPORT vtkBCCPipelineGuard : public vtkCompositeDataPipeline
 {
@@ -146,26 +149,25 @@ public:
   static bool Refuse(vtkAlgorithm* algorithm, vtkInformationVector** inInfoVec, int style,
     vtkMTimeType* lastReported);
 
+#ifndef __VTK_WRAP__
   ///@{
   /**
    * The output bookkeeping every guarding executive does around an
-   * execution: RestorePlainOutputs() gives back plain vtkImageData outputs
-   * where the guard had put a vtkBCCImageData, EmptyOutputs() initializes
-   * the outputs of a refused algorithm, FinishOutputs() makes the
-   * replacement and removes the description where it does not belong (see
-   * the class description).
+   * execution: FinishOutputs() makes the replacement (remembering, per
+   * output port, the vtkBCCImageData put in place and the algorithm's own
+   * output in `standIns`) and removes the description where it does not
+   * belong (see the class description); RestorePlainOutputs() gives the
+   * algorithm its own output objects back before it executes again;
+   * EmptyOutputs() initializes the outputs of a refused algorithm.
    */
-  static void RestorePlainOutputs(vtkInformationVector* outInfoVec);
+  using StandIns =
+    std::vector<std::pair<vtkSmartPointer<vtkDataObject>, vtkSmartPointer<vtkDataObject>>>;
+  static void RestorePlainOutputs(vtkInformationVector* outInfoVec, StandIns& standIns);
+  static void FinishOutputs(vtkAlgorithm* algorithm, vtkInformationVector** inInfoVec,
+    vtkInformationVector* outInfoVec, StandIns& standIns);
   static void EmptyOutputs(vtkInformationVector* outInfoVec);
-  static void FinishOutputs(
-    vtkAlgorithm* algorithm, vtkInformationVector** inInfoVec, vtkInformationVector* outInfoVec);
   ///@}
-
-  /**
-   * Set on the information of a vtkBCCImageData the guard put in place of
-   * an algorithm's plain output.
-   */
-  static vtkInformationIntegerKey* REPLACED_OUTPUT();
+#endif
 
 protected:
   vtkBCCPipelineGuard();
@@ -179,6 +181,9 @@ private:
   void operator=(const vtkBCCPipelineGuard&) = delete;
 
   vtkMTimeType LastRefusal = 0;
+#ifndef __VTK_WRAP__
+  StandIns Replaced;
+#endif
 };
 
 #endif

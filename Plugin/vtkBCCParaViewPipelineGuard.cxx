@@ -98,7 +98,7 @@ int vtkBCCParaViewPipelineGuard::ExecuteData(
   vtkInformation* request, vtkInformationVector** inInfoVec, vtkInformationVector* outInfoVec)
 {
   vtkAlgorithm* algorithm = this->GetAlgorithm();
-  vtkBCCPipelineGuard::RestorePlainOutputs(outInfoVec);
+  vtkBCCPipelineGuard::RestorePlainOutputs(outInfoVec, this->Replaced);
   const std::string calculatorRefusal = PythonCalculatorRefusal(algorithm, inInfoVec);
   if (!calculatorRefusal.empty() && algorithm->GetMTime() > this->LastRefusal)
   {
@@ -117,7 +117,7 @@ int vtkBCCParaViewPipelineGuard::ExecuteData(
     return 1;
   }
   const int result = this->Superclass::ExecuteData(request, inInfoVec, outInfoVec);
-  vtkBCCPipelineGuard::FinishOutputs(algorithm, inInfoVec, outInfoVec);
+  vtkBCCPipelineGuard::FinishOutputs(algorithm, inInfoVec, outInfoVec, this->Replaced);
   return result;
 }
 

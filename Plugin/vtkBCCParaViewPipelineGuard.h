@@ -38,6 +38,7 @@
 #ifndef vtkBCCParaViewPipelineGuard_h
 #define vtkBCCParaViewPipelineGuard_h
 
+#include "vtkBCCPipelineGuard.h" // For StandIns
 #include "vtkPVCompositeDataPipeline.h"
 
 class vtkBCCParaViewPipelineGuard : public vtkPVCompositeDataPipeline
@@ -69,6 +70,7 @@ private:
   void operator=(const vtkBCCParaViewPipelineGuard&) = delete;
 
   vtkMTimeType LastRefusal = 0;
+  vtkBCCPipelineGuard::StandIns Replaced;
 };
 
 #endif
