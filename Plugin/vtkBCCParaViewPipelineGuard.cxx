@@ -1,23 +1,66 @@
 #include "vtkBCCParaViewPipelineGuard.h"
 
 #include "vtkAlgorithm.h"
-#include "vtkBCCImageData.h"
 #include "vtkBCCPipelineGuard.h"
 #include "vtkDataObject.h"
 #include "vtkInformation.h"
-#include "vtkInformationDoubleKey.h"
-#include "vtkInformationIntegerKey.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
-#include "vtkStreamingDemandDrivenPipeline.h"
 
-#include <algorithm>
+#ifdef BCC_GUARD_PYTHON_CALCULATOR
+#include "vtkPythonCalculator.h"
+#endif
+
 #include <cstring>
+#include <string>
 
 vtkStandardNewMacro(vtkBCCParaViewPipelineGuard);
 
 namespace
 {
+// The Python Calculator evaluates its expression with numpy on the input's
+// points and cells (vtkmodules.numpy_interface): the value functions are
+// correct on BCC data, the ones below differentiate or measure cells, which
+// it maps back to the points wrongly (a BCC volume has about six
+// tetrahedra per sample) or measures as Cartesian voxels.
+std::string PythonCalculatorRefusal(vtkAlgorithm* algorithm, vtkInformationVector** inInfoVec)
+{
+#ifdef BCC_GUARD_PYTHON_CALCULATOR
+  auto* calculator = vtkPythonCalculator::SafeDownCast(algorithm);
+  const char* expression = calculator ? calculator->GetExpression() : nullptr;
+  if (!expression || algorithm->GetNumberOfInputPorts() < 1)
+  {
+    return std::string();
+  }
+  bool bcc = false;
+  for (int i = 0; i < inInfoVec[0]->GetNumberOfInformationObjects(); ++i)
+  {
+    bcc = bcc ||
+      vtkBCCPipelineGuard::ContainsBCCVolume(
+        inInfoVec[0]->GetInformationObject(i)->Get(vtkDataObject::DATA_OBJECT()));
+  }
+  static const char* const cellFunctions[] = { "gradient", "curl", "divergence", "laplacian",
+    "strain", "vorticity", "volume", "area", "aspect", "jacobian", "diagonal", "skew", "shear",
+    "condition", "max_angle", "min_angle", "cell_" };
+  for (const char* function : cellFunctions)
+  {
+    if (bcc && std::strstr(expression, function))
+    {
+      return std::string(algorithm->GetClassName()) +
+        " would treat the samples of a BCC lattice as Cartesian (BCC volume on input port 0): "
+        "its expression uses '" + function +
+        "', which works on the cells; use \"BCC Gradient\" (vtkBCCGradientFilter) for "
+        "gradients, or \"BCC To Tetrahedra\" (vtkBCCImageDataToUnstructuredGrid) first and "
+        "apply Python Calculator to its output instead.";
+    }
+  }
+#else
+  (void)algorithm;
+  (void)inInfoVec;
+#endif
+  return std::string();
+}
+
 // Read access to vtkAlgorithm's (protected) default executive prototype.
 class DefaultPrototype : public vtkAlgorithm
 {
@@ -55,75 +98,27 @@ int vtkBCCParaViewPipelineGuard::ExecuteData(
   vtkInformation* request, vtkInformationVector** inInfoVec, vtkInformationVector* outInfoVec)
 {
   vtkAlgorithm* algorithm = this->GetAlgorithm();
-  this->RestoreAlgorithmOutputs(outInfoVec);
-  if (vtkBCCPipelineGuard::CheckInputs(algorithm, inInfoVec) >= 0)
+  vtkBCCPipelineGuard::RestorePlainOutputs(outInfoVec, this->Replaced);
+  const std::string calculatorRefusal = PythonCalculatorRefusal(algorithm, inInfoVec);
+  if (!calculatorRefusal.empty() && algorithm->GetMTime() > this->LastRefusal)
   {
-    // Refused: prepare the outputs as for an execution, then abort without
-    // running the algorithm (ExecuteDataEnd initializes aborted outputs).
+    vtkErrorWithObjectMacro(algorithm, << calculatorRefusal.c_str());
+    this->LastRefusal = algorithm->GetMTime();
+  }
+  if (!calculatorRefusal.empty() ||
+    vtkBCCPipelineGuard::Refuse(
+      algorithm, inInfoVec, vtkBCCPipelineGuard::PARAVIEW_MENU, &this->LastRefusal))
+  {
+    // Refused: the outputs are prepared as for an execution and left
+    // empty, without running the algorithm.
     this->ExecuteDataStart(request, inInfoVec, outInfoVec);
-    algorithm->SetAbortOutput(true);
+    vtkBCCPipelineGuard::EmptyOutputs(outInfoVec);
     this->ExecuteDataEnd(request, inInfoVec, outInfoVec);
     return 1;
   }
   const int result = this->Superclass::ExecuteData(request, inInfoVec, outInfoVec);
-  this->DeclareBCCOutputs(outInfoVec);
+  vtkBCCPipelineGuard::FinishOutputs(algorithm, inInfoVec, outInfoVec, this->Replaced);
   return result;
-}
-
-//------------------------------------------------------------------------------
-void vtkBCCParaViewPipelineGuard::RestoreAlgorithmOutputs(vtkInformationVector* outInfoVec)
-{
-  const int ports = std::min(static_cast<int>(this->StandIns.size()),
-    outInfoVec->GetNumberOfInformationObjects());
-  for (int port = 0; port < ports; ++port)
-  {
-    StandIn& standIn = this->StandIns[port];
-    vtkInformation* outInfo = outInfoVec->GetInformationObject(port);
-    if (standIn.BCC && outInfo->Get(vtkDataObject::DATA_OBJECT()) == standIn.BCC)
-    {
-      // Not SetOutputData(): that would reset the pipeline information.
-      outInfo->Set(vtkDataObject::DATA_OBJECT(), standIn.AlgorithmOutput);
-    }
-  }
-}
-
-//------------------------------------------------------------------------------
-void vtkBCCParaViewPipelineGuard::DeclareBCCOutputs(vtkInformationVector* outInfoVec)
-{
-  const int ports = outInfoVec->GetNumberOfInformationObjects();
-  this->StandIns.resize(static_cast<size_t>(ports));
-  for (int port = 0; port < ports; ++port)
-  {
-    vtkInformation* outInfo = outInfoVec->GetInformationObject(port);
-    vtkDataObject* output = outInfo->Get(vtkDataObject::DATA_OBJECT());
-    // Exactly a vtkImageData (not a subclass: a vtkBCCImageData is BCC
-    // already, other subclasses are left alone), generated and carrying a
-    // valid description.
-    auto* image = vtkImageData::SafeDownCast(output);
-    if (!image || strcmp(image->GetClassName(), "vtkImageData") != 0 ||
-      outInfo->Get(vtkAlgorithm::ABORTED()) ||
-      !vtkBCCImageData::HasLatticeDescription(image))
-    {
-      continue;
-    }
-    StandIn& standIn = this->StandIns[port];
-    if (!standIn.BCC)
-    {
-      standIn.BCC = vtkSmartPointer<vtkBCCImageData>::New();
-    }
-    standIn.AlgorithmOutput = image;
-    standIn.BCC->ShallowCopy(image);
-    // What the pipeline recorded on the data it generated (piece, ghost
-    // levels, time), so that it does not execute again for the same request.
-    vtkInformation* from = image->GetInformation();
-    vtkInformation* to = standIn.BCC->GetInformation();
-    to->CopyEntry(from, vtkDataObject::DATA_PIECE_NUMBER());
-    to->CopyEntry(from, vtkDataObject::DATA_NUMBER_OF_PIECES());
-    to->CopyEntry(from, vtkDataObject::DATA_NUMBER_OF_GHOST_LEVELS());
-    to->CopyEntry(from, vtkDataObject::DATA_TIME_STEP());
-    standIn.BCC->DataHasBeenGenerated();
-    outInfo->Set(vtkDataObject::DATA_OBJECT(), standIn.BCC);
-  }
 }
 
 //------------------------------------------------------------------------------

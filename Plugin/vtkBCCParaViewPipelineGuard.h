@@ -10,22 +10,24 @@
  * Cartesian fast paths on BCC volumes unchecked.
  *
  * This executive is a vtkPVCompositeDataPipeline (ParaView keeps it, and its
- * post-filter support stays intact) that refuses what vtkBCCPipelineGuard
- * refuses: before an algorithm executes, every input port for which
- * vtkBCCPipelineGuard::GetCartesianOnlyReason() gives a reason is checked
- * with vtkBCCPipelineGuard::ContainsBCCVolume(); on a BCC input the algorithm
- * does not run, an error naming the suite's alternative is reported on it and
- * its outputs are left empty and marked aborted.
+ * post-filter support stays intact) that applies vtkBCCPipelineGuard's rule
+ * and output bookkeeping: a refused algorithm does not run, one error naming
+ * the ParaView menu item to use instead (e.g. "BCC Slice" for Slice, "Resample
+ * BCC To Cartesian" for Resample To Image, with the VTK class in parentheses)
+ * is reported on it and its outputs are left empty; plain
+ * image outputs carrying the lattice description become vtkBCCImageData.
  *
- * It also restores the lattice of BCC volumes that an algorithm delivers as
- * a plain vtkImageData carrying the lattice description (ParaView's XML
- * image reader opening a .vti written from a vtkBCCImageData, stock filters
- * that pass field data): after the algorithm executed, such an output is
- * replaced in the pipeline by a vtkBCCImageData sharing its arrays, so that
- * ParaView's data information (bounds, number of points and cells), the
- * filters downstream and Python see the BCC volume. Before the algorithm
- * executes again it gets its own output object back (it may deliver
- * Cartesian data next time). Cartesian images and other data are untouched.
+ * It also refuses the Python Calculator on BCC data when its expression uses
+ * a function that works on the cells (gradient, curl, volume, area, ...;
+ * numpy_interface maps the per-tetrahedron results back to the points
+ * wrongly or measures Cartesian voxels); value expressions are correct.
+ *
+ * ParaView creates the executive of a proxy by name (vtkPVCompositeDataPipeline)
+ * when the algorithm's own is not one. Algorithms whose class overrides
+ * CreateDefaultExecutive() (Probe Location's vtkPProbeFilter, Integrate
+ * Variables, Stream Tracer) therefore get ParaView's plain executive and are
+ * not guarded; they use the vtkDataSet API and are correct on the
+ * vtkBCCImageData a guarded producer hands them.
  *
  * Install() makes it the default executive prototype, which ParaView clones
  * for every proxy created afterwards; the BCCVolume plugin calls it when it
@@ -36,13 +38,8 @@
 #ifndef vtkBCCParaViewPipelineGuard_h
 #define vtkBCCParaViewPipelineGuard_h
 
+#include "vtkBCCPipelineGuard.h" // For StandIns
 #include "vtkPVCompositeDataPipeline.h"
-#include "vtkSmartPointer.h" // For the stand-in outputs
-
-#include <vector> // For the stand-in outputs
-
-class vtkBCCImageData;
-class vtkImageData;
 
 class vtkBCCParaViewPipelineGuard : public vtkPVCompositeDataPipeline
 {
@@ -72,22 +69,8 @@ private:
   vtkBCCParaViewPipelineGuard(const vtkBCCParaViewPipelineGuard&) = delete;
   void operator=(const vtkBCCParaViewPipelineGuard&) = delete;
 
-  ///@{
-  /**
-   * The lattice restoration (see the class description): DeclareBCCOutputs()
-   * puts a vtkBCCImageData in place of every plain vtkImageData output that
-   * carries a valid lattice description; RestoreAlgorithmOutputs() gives
-   * the algorithm its own objects back before it executes.
-   */
-  void DeclareBCCOutputs(vtkInformationVector* outInfoVec);
-  void RestoreAlgorithmOutputs(vtkInformationVector* outInfoVec);
-  struct StandIn
-  {
-    vtkSmartPointer<vtkImageData> AlgorithmOutput;
-    vtkSmartPointer<vtkBCCImageData> BCC;
-  };
-  std::vector<StandIn> StandIns; // by output port
-  ///@}
+  vtkMTimeType LastRefusal = 0;
+  vtkBCCPipelineGuard::StandIns Replaced;
 };
 
 #endif

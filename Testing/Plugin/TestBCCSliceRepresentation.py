@@ -234,8 +234,9 @@ for field, (function, value_range) in FIELDS.items():
     Hide(source, view)
     Hide(cartesian_rep.Input, view)
 
-# ParaView's own 'Slice' on BCC data is refused with an error (the pipeline
-# guard refuses its internal vtkExtractVOI), never an empty image without one.
+# ParaView's own 'Slice' on BCC data is refused with an error naming the 'BCC
+# Slice' representation (the pipeline guard refuses its internal vtkExtractVOI),
+# never an empty image without one.
 # The error goes to a string output window for the check (the log's stderr
 # output is off meanwhile).
 source = BCCAnalyticSource(FieldType="Sphere", Dimensions=DIMS, ScalarArrayName=ARRAY)
@@ -261,9 +262,9 @@ previous_window.UnRegister(None)
 # read as a logged error.)
 message = capture.GetOutput().strip()
 message = message[message.find("vtkExtractVOI"):] if "vtkExtractVOI" in message else message
-check("BCC" in message and not refused.any(),
-      "BCC data: ParaView's 'Slice' draws nothing and says why (%s)" % message.replace("\n", " ")[:300])
-print("info: the refusal %s 'BCC Slice'" % ("names" if "BCC Slice" in message else "does not name"))
+check("\"BCC Slice\" representation" in message and not refused.any(),
+      "BCC data: ParaView's 'Slice' draws nothing and names the 'BCC Slice' representation (%s)"
+      % message.replace("\n", " ")[:300])
 Hide(source, view)
 
 # Cartesian data: 'BCC Slice' is ParaView's own 'Slice'.
