@@ -34,6 +34,7 @@ reader = BCCSislReader(FileName=FILE)  # noqa: F821 (defined by the plugin)
 # that SaveData wrote beside the file: the camera is set for that geometry.
 reader.UseSidecar = 0
 reader.ScalarArrayName = ARRAY
+reader.DataScalarType = "Float"  # BCC Analytic Source writes float32 (said, not inferred)
 view = CreateView("RenderView")
 view.ViewSize = SIZE
 view.OrientationAxesVisibility = 0
