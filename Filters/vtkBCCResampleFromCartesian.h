@@ -39,9 +39,9 @@
  *   quadratics (up to the mirror boundary's influence, which decays like
  *   |z1|^d = 0.268^d at d samples from the border).
  *
- * Output scalars: OutputScalarType VTK_FLOAT (default), VTK_DOUBLE, or -1 for
- * the input's type (rounded to nearest and clamped to its range for integer
- * types); same name and number of components as the input scalars.
+ * Output scalars: OutputScalarType -1 (default) keeps the input's type
+ * (rounded to nearest and clamped to its range for integer types),
+ * VTK_FLOAT or VTK_DOUBLE; same name and components as the input scalars.
  *
  * Memory of the Cartesian grid: the output carries, next to the lattice
  * description, the field-data array GetCartesianGridArrayName() recording the

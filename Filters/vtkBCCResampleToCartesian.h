@@ -55,9 +55,10 @@
  * samples beyond the volume. With neither set, NEAREST and BARYCENTRIC
  * behave as described above.
  *
- * Output scalars: OutputScalarType VTK_FLOAT (default), VTK_DOUBLE or -1 for
- * the input's type (rounded to nearest and clamped for integer types; NaN is
- * stored as 0 there); same name and components as the input scalars.
+ * Output scalars: OutputScalarType -1 (default) keeps the input's type
+ * (rounded to nearest and clamped to its range for integer types; NaN is
+ * stored as 0 there), VTK_FLOAT or VTK_DOUBLE; same name and components as
+ * the input scalars.
  * Non-finite samples reach the outputs that give them a non-zero weight.
  *
  * @sa vtkBCCResampleFromCartesian vtkBCCImageData

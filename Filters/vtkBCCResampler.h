@@ -59,8 +59,9 @@ public:
 
   ///@{
   /**
-   * VTK_FLOAT (default), VTK_DOUBLE, or -1 for the input's scalar type
-   * (rounded to nearest and clamped for integer types).
+   * -1 (default) for the input's scalar type (rounded to nearest and
+   * clamped to the type's range for integer types, so a uint8 volume stays
+   * 1 byte per sample), VTK_FLOAT or VTK_DOUBLE.
    */
   vtkSetMacro(OutputScalarType, int);
   vtkGetMacro(OutputScalarType, int);
@@ -92,7 +93,7 @@ protected:
   int SizeMode = SPACING_FACTOR;
   double SpacingFactor = 1.0;
   int OutputDimensions[3] = { 1, 1, 1 };
-  int OutputScalarType = VTK_FLOAT;
+  int OutputScalarType = -1;
 
 private:
   vtkBCCResampler(const vtkBCCResampler&) = delete;

@@ -102,15 +102,16 @@
       <IntVectorProperty name="OutputScalarType"
                          command="SetOutputScalarType"
                          number_of_elements="1"
-                         default_values="10">
+                         default_values="-1">
         <EnumerationDomain name="enum">
+          <Entry value="-1" text="Same As Input" />
           <Entry value="10" text="Float" />
           <Entry value="11" text="Double" />
-          <Entry value="-1" text="Same As Input" />
         </EnumerationDomain>
         <Documentation>
-          Scalar type of the resampled values. Same As Input rounds and clamps
-          to the input's type.
+          Scalar type of the resampled values. Same As Input (the default)
+          keeps the input's type, rounding to nearest and clamping for integer
+          types, so an 8-bit volume stays 1 byte per sample.
         </Documentation>
       </IntVectorProperty>
 
@@ -250,6 +251,22 @@
                                    property="SizeMode"
                                    value="1" />
         </Hints>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="OutputScalarType"
+                         command="SetOutputScalarType"
+                         number_of_elements="1"
+                         default_values="-1">
+        <EnumerationDomain name="enum">
+          <Entry value="-1" text="Same As Input" />
+          <Entry value="10" text="Float" />
+          <Entry value="11" text="Double" />
+        </EnumerationDomain>
+        <Documentation>
+          Scalar type of the resampled values. Same As Input (the default)
+          keeps the input's type, rounding to nearest and clamping for integer
+          types, so an 8-bit volume stays 1 byte per sample.
+        </Documentation>
       </IntVectorProperty>
 
       <Hints>

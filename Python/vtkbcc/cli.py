@@ -544,9 +544,10 @@ def build_parser():
                         help="spacing factor: BCC T = F h (default sqrt(2)) for CC -> BCC, "
                              "CC h = F T for BCC -> CC (default: the recorded Cartesian grid "
                              "of a volume made from one, else F = 1/sqrt(2))")
-    convert.add_argument("--type", choices=("float", "double", "same"),
-                         help="output scalar type (default float; 'same' keeps the input's "
-                              "type, rounded and clamped; a format copy keeps it always)")
+    convert.add_argument("--type", choices=("same", "float", "double"),
+                         help="output scalar type of a resampling (default same: the "
+                              "input's type, rounded and clamped for integer types, so "
+                              "uint8 stays 1 byte per sample; a format copy keeps it always)")
     _add_raw_input_options(convert)
     _add_raw_output_options(convert)
     _add_common_options(convert)

@@ -20,11 +20,11 @@ import sys
 import numpy as np
 
 from paraview import servermanager
-from paraview.simple import (Contour, LoadPlugin, NrrdReader, SaveData, Sphere, Wavelet,
+from paraview.simple import (Contour, Delete, LoadPlugin, NrrdReader, SaveData, Sphere, Wavelet,
                              XMLImageDataReader)
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.util.misc import calldata_type
-from vtkmodules.util.vtkConstants import VTK_STRING
+from vtkmodules.util.vtkConstants import VTK_FLOAT, VTK_STRING, VTK_UNSIGNED_CHAR
 from vtkmodules.vtkCommonDataModel import VTK_TETRA
 from vtkmodules.vtkFiltersCore import vtkContourFilter, vtkProbeFilter
 
@@ -207,8 +207,19 @@ check(np.allclose(fuel_bcc.GetSpacing(), (math.sqrt(2), math.sqrt(2), math.sqrt(
       "resampled fuel spacing is (sqrt2 h, sqrt2 h, sqrt2 h / 2)")
 expected = trilinear(fuel_volume, fuel.GetOrigin(), fuel.GetSpacing(), bcc_positions(fuel_bcc))
 error = np.max(np.abs(scalars(fuel_bcc) - expected))
-check(error < 1e-3, "resampled fuel equals trilinear interpolation at the BCC positions "
-      "(max error %.2g)" % error)
+check(fuel_bcc.GetPointData().GetScalars().GetDataType() == VTK_UNSIGNED_CHAR,
+      "Resample To BCC keeps the uint8 type of the fuel by default")
+check(error <= 0.5 + 1e-9, "resampled fuel is trilinear interpolation at the BCC positions, "
+      "rounded to uint8 (max error %.2g)" % error)
+to_bcc.OutputScalarType = "Float"
+fuel_float = servermanager.Fetch(to_bcc)
+error = np.max(np.abs(scalars(fuel_float) - expected))
+check(fuel_float.GetPointData().GetScalars().GetDataType() == VTK_FLOAT and error < 1e-3,
+      "with OutputScalarType Float it equals trilinear interpolation (max error %.2g)" % error)
+to_cc = ResampleBCCToCartesian(Input=to_bcc)
+check(servermanager.Fetch(to_cc).GetPointData().GetScalars().GetDataType() == VTK_FLOAT,
+      "Resample BCC To Cartesian keeps the float type of its input by default")
+Delete(to_cc)
 
 # ---------------------------------------------------------------------------
 # BCC -> tetrahedra.

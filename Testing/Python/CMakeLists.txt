@@ -21,3 +21,11 @@ add_test(NAME Python.round_trip
   WORKING_DIRECTORY "${CMAKE_BINARY_DIR}")
 set_tests_properties(Python.round_trip PROPERTIES
   ENVIRONMENT "BCC_BUILD_DIR=${CMAKE_BINARY_DIR}" LABELS "Python")
+
+# Resampling keeps the data's type; interpolators read every input type (issue 18).
+add_test(NAME Python.scalar_types
+  COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+          "${CMAKE_CURRENT_SOURCE_DIR}/test_scalar_types.py"
+  WORKING_DIRECTORY "${CMAKE_BINARY_DIR}")
+set_tests_properties(Python.scalar_types PROPERTIES
+  ENVIRONMENT "BCC_BUILD_DIR=${CMAKE_BINARY_DIR}" LABELS "Python")
