@@ -82,8 +82,9 @@ inline double CosineBSplineWeight(const double L[3], double lambda, double dw[3]
  * volume and through SampleGrid::AtSite (the out-of-domain policy)
  * otherwise. Fills the derivative d f / d L when dL is not null.
  */
+template <typename T>
 inline double SubLatticeTrilinear(
-  const SampleGrid& grid, const Lattice3& base, const double L[3], double* dL)
+  const SampleGridOf<T>& grid, const Lattice3& base, const double L[3], double* dL)
 {
   double t[3];
   for (int a = 0; a < 3; ++a)
@@ -98,12 +99,12 @@ inline double SubLatticeTrilinear(
   {
     const Index strideJ = box.Dimension(0);
     const Index strideK = 2 * strideJ * box.Dimension(1); // two planes up: same sub-lattice
-    const double* p = grid.Data + box.PointId(ijk[0], ijk[1], ijk[2]);
+    const auto* p = grid.Data + box.PointId(ijk[0], ijk[1], ijk[2]);
     for (int dz = 0; dz < 2; ++dz)
     {
       for (int dy = 0; dy < 2; ++dy)
       {
-        const double* row = p + dz * strideK + dy * strideJ;
+        const auto* row = p + dz * strideK + dy * strideJ;
         s[dz][dy][0] = row[0];
         s[dz][dy][1] = row[1];
       }
@@ -156,7 +157,9 @@ inline double SubLatticeTrilinear(
  * (Csebfalvi 2013, see the file comment). Returns the value; fills the
  * world-space gradient g when not null. A non-finite position gives NaN.
  */
-inline double CosineBSpline(const SampleGrid& grid, double lambda, const double x[3], double* g)
+template <typename T>
+inline double CosineBSpline(
+  const SampleGridOf<T>& grid, double lambda, const double x[3], double* g)
 {
   double L[3];
   grid.Lattice.PositionToLattice(x, L);

@@ -136,8 +136,9 @@ inline double ShearedCellDiameter(const Geometry& g, const ShearedCells& cells)
  * respect to the doubled lattice coordinates) at continuous doubled lattice
  * coordinates L.
  */
+template <typename T>
 inline double ShearedTrilinear(
-  const SampleGrid& grid, const ShearedCells& cells, const double L[3], double* gradL)
+  const SampleGridOf<T>& grid, const ShearedCells& cells, const double L[3], double* gradL)
 {
   const int a = cells.Axis, u = (a + 1) % 3, v = (a + 2) % 3;
   const double fc = std::floor(L[a]);
@@ -213,7 +214,8 @@ struct AlternatingShearedTrilinearSetup
   Index Hi[3] = { -1, -1, -1 }; ///< highest valid lower cell corner (Hi of the box - 1)
   Index StrideJ = 0, StrideK = 0;
 
-  void Set(const SampleGrid& grid)
+  template <typename T>
+  void Set(const SampleGridOf<T>& grid)
   {
     for (int a = 0; a < 3; ++a)
     {
@@ -233,7 +235,8 @@ struct AlternatingShearedTrilinearSetup
  * the whole cell is inside the volume and goes through SampleGrid::At (the
  * out-of-domain policy) otherwise.
  */
-inline double AlternatingShearedTrilinear(const SampleGrid& grid,
+template <typename T>
+inline double AlternatingShearedTrilinear(const SampleGridOf<T>& grid,
   const AlternatingShearedTrilinearSetup& setup, const double x[3], double* g)
 {
   // Index coordinates: sample (i, j, k) sits at (i + p/2, j + p/2, k).
@@ -258,7 +261,7 @@ inline double AlternatingShearedTrilinear(const SampleGrid& grid,
   if (i0 >= setup.Lo[0] && i0 <= setup.Hi[0] && j0 >= setup.Lo[1] && j0 <= setup.Hi[1] &&
     k0 >= setup.Lo[2] && k0 <= setup.Hi[2])
   {
-    const double* p = grid.Data + (i0 - setup.Lo[0]) + (j0 - setup.Lo[1]) * setup.StrideJ +
+    const auto* p = grid.Data + (i0 - setup.Lo[0]) + (j0 - setup.Lo[1]) * setup.StrideJ +
       (k0 - setup.Lo[2]) * setup.StrideK;
     const Index sj = setup.StrideJ, sk = setup.StrideK;
     s000 = p[0];

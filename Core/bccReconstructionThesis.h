@@ -81,10 +81,11 @@ inline int SelectPlaneStackAxis(const double d[3])
  * applies the out-of-domain policy). Holds the per-volume constants the
  * kernels need; cheap to construct (no allocation).
  */
-class SiteReader
+template <typename T>
+class SiteReaderOf
 {
 public:
-  explicit SiteReader(const SampleGrid& grid)
+  explicit SiteReaderOf(const SampleGridOf<T>& grid)
     : Grid(grid)
   {
     for (int a = 0; a < 3; ++a)
@@ -99,7 +100,7 @@ public:
     this->Nxy = this->Nx * grid.Box.Dimension(1);
   }
 
-  const SampleGrid& GetGrid() const { return this->Grid; }
+  const SampleGridOf<T>& GetGrid() const { return this->Grid; }
   /** Physical length of one doubled lattice unit along each axis. */
   const double* GetUnit() const { return this->Unit; }
 
@@ -139,7 +140,7 @@ public:
   {
     if (inside)
     {
-      return this->Grid.Data[this->SiteId(X, Y, Z)];
+      return static_cast<double>(this->Grid.Data[this->SiteId(X, Y, Z)]);
     }
     return this->Grid.AtSite(Lattice3{ X, Y, Z });
   }
@@ -162,7 +163,7 @@ public:
   double Site(const Lattice3& L, bool inside) const { return this->Site(L[0], L[1], L[2], inside); }
 
 private:
-  const SampleGrid& Grid;
+  const SampleGridOf<T>& Grid;
   Index Lo[3];
   Index Hi[3];
   Index Nx;
@@ -170,6 +171,9 @@ private:
   double Unit[3];
   double Scale[3];
 };
+
+/** The reader of double samples. */
+using SiteReader = SiteReaderOf<double>;
 
 /** Writes NaN into the value and, when given, the gradient; returns the value. */
 /** Points per block of the kernels' EvaluateMany (their scratch arrays live on the stack). */
@@ -193,7 +197,8 @@ inline double NotANumber(double* gradient)
  */
 struct NearestKernel
 {
-  double Evaluate(const SiteReader& reader, const double x[3], double* gradient) const
+  template <class Reader>
+  double Evaluate(const Reader& reader, const double x[3], double* gradient) const
   {
     double L[3];
     if (!reader.ToLattice(x, L))
@@ -213,7 +218,8 @@ struct NearestKernel
    * points the sites are found first and the samples read afterwards, so
    * the reads, which miss the cache for scattered points, overlap.
    */
-  void EvaluateMany(const SiteReader& reader, Index n, const double* xyz, double* values) const
+  template <class Reader>
+  void EvaluateMany(const Reader& reader, Index n, const double* xyz, double* values) const
   {
     Index ids[BatchBlock];
     for (Index begin = 0; begin < n; begin += BatchBlock)
@@ -238,7 +244,7 @@ struct NearestKernel
           values[begin + q] = reader.Site(site, false);
         }
       }
-      const double* data = reader.GetGrid().Data;
+      const auto* data = reader.GetGrid().Data;
       for (int q = 0; q < count; ++q)
       {
         if (ids[q] >= 0)
@@ -258,7 +264,8 @@ struct NearestKernel
    * For a true BCC lattice this is the circumradius sqrt(5)/4 T of the
    * truncated-octahedron Voronoi cell.
    */
-  static double SupportRadius(const SiteReader& reader)
+  template <class Reader>
+  static double SupportRadius(const Reader& reader)
   {
     const double* h = reader.GetUnit(); // the octant box is [0,h0]x[0,h1]x[0,h2]
     const double c = 0.5 * (h[0] * h[0] + h[1] * h[1] + h[2] * h[2]); // plane p.h = c
@@ -291,7 +298,8 @@ struct NearestKernel
  * a (u, v: the other two axes, cyclic). Returns the value; when `dLu`/`dLv`
  * are given also the derivatives with respect to L_u and L_v.
  */
-inline double PlaneBilinear(const SiteReader& reader, int a, Index m, const double L[3],
+template <class Reader>
+inline double PlaneBilinear(const Reader& reader, int a, Index m, const double L[3],
   double* dLu = nullptr, double* dLv = nullptr)
 {
   const int u = (a + 1) % 3, v = (a + 2) % 3;
@@ -340,7 +348,8 @@ struct BilinearKernel
 {
   int Axis = 2; ///< stack normal
 
-  double Evaluate(const SiteReader& reader, const double x[3], double* gradient) const
+  template <class Reader>
+  double Evaluate(const Reader& reader, const double x[3], double* gradient) const
   {
     double L[3];
     if (!reader.ToLattice(x, L))
@@ -361,7 +370,8 @@ struct BilinearKernel
   }
 
   /** Farthest sample: half a plane distance along the normal, one cell diagonal in the plane. */
-  double SupportRadius(const SiteReader& reader) const
+  template <class Reader>
+  double SupportRadius(const Reader& reader) const
   {
     const double* h = reader.GetUnit();
     const int a = this->Axis, u = (a + 1) % 3, v = (a + 2) % 3;
@@ -381,7 +391,8 @@ struct BilinearSpatialKernel
 {
   int Axis = 2; ///< stack normal
 
-  double Evaluate(const SiteReader& reader, const double x[3], double* gradient) const
+  template <class Reader>
+  double Evaluate(const Reader& reader, const double x[3], double* gradient) const
   {
     double L[3];
     if (!reader.ToLattice(x, L))
@@ -409,7 +420,8 @@ struct BilinearSpatialKernel
   }
 
   /** Farthest sample: one plane distance along the normal, one cell diagonal in the plane. */
-  double SupportRadius(const SiteReader& reader) const
+  template <class Reader>
+  double SupportRadius(const Reader& reader) const
   {
     const double* h = reader.GetUnit();
     const int a = this->Axis, u = (a + 1) % 3, v = (a + 2) % 3;
@@ -457,7 +469,8 @@ struct SimplifiedTrilinearKernel
     }
   }
 
-  double Evaluate(const SiteReader& reader, const double x[3], double* gradient) const
+  template <class Reader>
+  double Evaluate(const Reader& reader, const double x[3], double* gradient) const
   {
     double L[3];
     if (!reader.ToLattice(x, L))
@@ -486,7 +499,8 @@ struct SimplifiedTrilinearKernel
   }
 
   /** The mid-plane value between planes m and m + 1 (and its in-plane derivatives). */
-  double MidPlane(const SiteReader& reader, Index m, const double L[3], double* gL) const
+  template <class Reader>
+  double MidPlane(const Reader& reader, Index m, const double L[3], double* gL) const
   {
     const int a = this->Axis, u = (a + 1) % 3, v = (a + 2) % 3;
     const int su = this->Shear[0], sv = this->Shear[1];
@@ -533,7 +547,8 @@ struct SimplifiedTrilinearKernel
   /** Farthest sample: on a plane as bilinear (a quarter plane distance away at
    * most); on a mid-plane 3/4 of a plane distance along the normal and 2.5
    * doubled units along each in-plane axis. */
-  double SupportRadius(const SiteReader& reader) const
+  template <class Reader>
+  double SupportRadius(const Reader& reader) const
   {
     const double* h = reader.GetUnit();
     const int a = this->Axis, u = (a + 1) % 3, v = (a + 2) % 3;
@@ -553,7 +568,8 @@ struct SimplifiedTrilinearKernel
  */
 struct BarycentricKernel
 {
-  double Evaluate(const SiteReader& reader, const double x[3], double* gradient) const
+  template <class Reader>
+  double Evaluate(const Reader& reader, const double x[3], double* gradient) const
   {
     double L[3];
     if (!reader.ToLattice(x, L))
@@ -595,7 +611,8 @@ struct BarycentricKernel
    * afterwards, so the reads, which miss the cache for scattered points,
    * overlap.
    */
-  void EvaluateMany(const SiteReader& reader, Index n, const double* xyz, double* values) const
+  template <class Reader>
+  void EvaluateMany(const Reader& reader, Index n, const double* xyz, double* values) const
   {
     Index ids[BatchBlock][4];
     double weights[BatchBlock][4];
@@ -631,7 +648,7 @@ struct BarycentricKernel
         ids[q][2] = reader.SiteId(tet.Vertex(2));
         ids[q][3] = ids[q][2] + reader.SiteIdStep(tet.B);
       }
-      const double* data = reader.GetGrid().Data;
+      const auto* data = reader.GetGrid().Data;
       for (int q = 0; q < count; ++q)
       {
         if (direct[q])
@@ -646,7 +663,8 @@ struct BarycentricKernel
   }
 
   /** The longest tetrahedron edge bounds every point-to-vertex distance. */
-  static double SupportRadius(const SiteReader& reader)
+  template <class Reader>
+  static double SupportRadius(const Reader& reader)
   {
     const double* h = reader.GetUnit();
     const double longest = 2.0 * std::max(h[0], std::max(h[1], h[2]));
@@ -712,7 +730,8 @@ public:
   double GetWeightAB(int a) const { return this->WeightAB[a]; }
   double GetWeightCF(int a) const { return this->WeightCF[a]; }
 
-  double Evaluate(const SiteReader& reader, const double x[3], double* gradient) const
+  template <class Reader>
+  double Evaluate(const Reader& reader, const double x[3], double* gradient) const
   {
     double L[3];
     if (!reader.ToLattice(x, L))
@@ -793,7 +812,8 @@ public:
    * axis, so the farthest are (2 h_a, h_u, h_w) (a, b) and (h_a, 2 h_u, 2 h_w)
    * (c..f) away per axis.
    */
-  double SupportRadius(const SiteReader& reader) const
+  template <class Reader>
+  double SupportRadius(const Reader& reader) const
   {
     const double* h = reader.GetUnit();
     double r2 = h[0] * h[0] + h[1] * h[1] + h[2] * h[2];

@@ -14,6 +14,10 @@
  * - NaN: a sample outside the extent is NaN, so every reconstruction whose
  *   support reaches beyond the volume is NaN (the domain is then exactly the
  *   region where the scheme needs only real samples).
+ *
+ * SampleGridOf<T> reads samples stored as T (the volume's own array: a uint8
+ * volume is read as bytes, never copied to doubles); every value it returns
+ * is a double. SampleGrid is SampleGridOf<double>.
  */
 #ifndef bccSampleGrid_h
 #define bccSampleGrid_h
@@ -32,9 +36,11 @@ enum class OutOfDomain
   NaN = 2
 };
 
-struct SampleGrid
+template <typename T>
+struct SampleGridOf
 {
-  const double* Data = nullptr; ///< one value per sample, x fastest (point-id order)
+  using ValueType = T;
+  const T* Data = nullptr; ///< one value per sample, x fastest (point-id order)
   Extent Box;                   ///< the samples' extent (absolute indices)
   Geometry Lattice;             ///< origin and spacing
   bool IsBCC = true;            ///< false: a Cartesian grid (no plane shift)
@@ -46,7 +52,7 @@ struct SampleGrid
   {
     if (Box.ContainsIndex(i, j, k))
     {
-      return Data[Box.PointId(i, j, k)];
+      return static_cast<double>(Data[Box.PointId(i, j, k)]);
     }
     switch (Policy)
     {
@@ -73,7 +79,7 @@ struct SampleGrid
         ck = inward;
       }
     }
-    return Data[Box.PointId(ci, cj, ck)];
+    return static_cast<double>(Data[Box.PointId(ci, cj, ck)]);
   }
 
   /** Value of a BCC lattice site given in doubled lattice coordinates. */
@@ -82,7 +88,23 @@ struct SampleGrid
     const auto ijk = LatticeToIndex(L);
     return At(ijk[0], ijk[1], ijk[2]);
   }
+
+  /** The same geometry and policy over samples stored as U at `data`. */
+  template <typename U>
+  SampleGridOf<U> Retyped(const U* data) const
+  {
+    SampleGridOf<U> grid;
+    grid.Data = data;
+    grid.Box = Box;
+    grid.Lattice = Lattice;
+    grid.IsBCC = IsBCC;
+    grid.Policy = Policy;
+    grid.Constant = Constant;
+    return grid;
+  }
 };
+
+using SampleGrid = SampleGridOf<double>;
 }
 
 #endif

@@ -80,6 +80,7 @@ bool vtkBCCCartesianInterpolator::Prepare()
   // One pass per axis over all lines along it (tensor-product prefilter).
   for (int axis = 0; axis < 3; ++axis)
   {
+    this->ReportProgress(axis / 3.0);
     const bcc::Index length = dims[axis];
     if (length < 3)
     {
@@ -205,46 +206,50 @@ void vtkBCCCartesianInterpolator::EvaluateRange(
     this->EvaluateBSpline(n, xyz, values, gradients);
     return;
   }
-  const auto fetch = [&grid](bcc::Index i, bcc::Index j, bcc::Index k) {
-    return grid.At(i, j, k);
-  };
-  const bool catmullRom = this->InterpolationMode == CATMULL_ROM;
-  for (vtkIdType p = 0; p < n; ++p)
-  {
-    double* gradient = gradients ? gradients + 3 * p : nullptr;
-    bcc::AxisTaps taps[3];
-    bool finite = true;
-    for (int a = 0; a < 3; ++a)
+  // The samples are read in their own type (no copy of the volume).
+  this->DispatchSamples([&](const auto& grid) {
+    const auto fetch = [&grid](bcc::Index i, bcc::Index j, bcc::Index k) {
+      return grid.At(i, j, k);
+    };
+    const bool catmullRom = this->InterpolationMode == CATMULL_ROM;
+    for (vtkIdType p = 0; p < n; ++p)
     {
-      double u = bcc::SnapToSample((xyz[3 * p + a] - grid.Lattice.Origin[a]) / grid.Lattice.Spacing[a]);
-      if (std::isnan(u))
+      double* gradient = gradients ? gradients + 3 * p : nullptr;
+      bcc::AxisTaps taps[3];
+      bool finite = true;
+      for (int a = 0; a < 3; ++a)
       {
-        finite = false;
-        u = static_cast<double>(grid.Box.Lo[a]);
+        double u = bcc::SnapToSample(
+          (xyz[3 * p + a] - grid.Lattice.Origin[a]) / grid.Lattice.Spacing[a]);
+        if (std::isnan(u))
+        {
+          finite = false;
+          u = static_cast<double>(grid.Box.Lo[a]);
+        }
+        // Three cells beyond the box every tap is outside it, so farther points
+        // give the same result under every policy (and floor() stays in range).
+        u = std::min(std::max(u, grid.Box.Lo[a] - 3.0), grid.Box.Hi[a] + 3.0);
+        if (catmullRom)
+        {
+          bcc::CatmullRomTaps(u, grid.Box.Lo[a], grid.Box.Hi[a], taps[a]);
+        }
+        else
+        {
+          bcc::LinearTaps(u, grid.Box.Lo[a], grid.Box.Hi[a], taps[a]);
+        }
       }
-      // Three cells beyond the box every tap is outside it, so farther points
-      // give the same result under every policy (and floor() stays in range).
-      u = std::min(std::max(u, grid.Box.Lo[a] - 3.0), grid.Box.Hi[a] + 3.0);
-      if (catmullRom)
+      if (!finite)
       {
-        bcc::CatmullRomTaps(u, grid.Box.Lo[a], grid.Box.Hi[a], taps[a]);
+        values[p] = std::numeric_limits<double>::quiet_NaN();
+        if (gradient)
+        {
+          std::fill(gradient, gradient + 3, values[p]);
+        }
+        continue;
       }
-      else
-      {
-        bcc::LinearTaps(u, grid.Box.Lo[a], grid.Box.Hi[a], taps[a]);
-      }
+      values[p] = bcc::TensorProduct(taps, fetch, grid.Lattice.Spacing, gradient);
     }
-    if (!finite)
-    {
-      values[p] = std::numeric_limits<double>::quiet_NaN();
-      if (gradient)
-      {
-        std::fill(gradient, gradient + 3, values[p]);
-      }
-      continue;
-    }
-    values[p] = bcc::TensorProduct(taps, fetch, grid.Lattice.Spacing, gradient);
-  }
+  });
 }
 
 //------------------------------------------------------------------------------

@@ -109,6 +109,8 @@ public:
   }
   bool GetHasLinearPrecision() override { return true; }
   double GetSupportRadius() override;
+  /** Only the cubic B-spline's prefilter needs the samples as doubles. */
+  bool GetNeedsDoubleSamples() override { return this->InterpolationMode == CUBIC_BSPLINE; }
 
 protected:
   vtkBCCCartesianInterpolator();

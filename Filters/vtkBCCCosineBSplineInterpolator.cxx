@@ -27,13 +27,14 @@ double vtkBCCCosineBSplineInterpolator::GetSupportRadius()
 void vtkBCCCosineBSplineInterpolator::EvaluateRange(
   vtkIdType n, const double* xyz, double* values, double* gradients) const
 {
-  const bcc::SampleGrid& grid = this->GetSamples();
   const double lambda = this->Lambda;
-  for (vtkIdType p = 0; p < n; ++p)
-  {
-    values[p] =
-      bcc::CosineBSpline(grid, lambda, xyz + 3 * p, gradients ? gradients + 3 * p : nullptr);
-  }
+  this->DispatchSamples([&](const auto& grid) {
+    for (vtkIdType p = 0; p < n; ++p)
+    {
+      values[p] =
+        bcc::CosineBSpline(grid, lambda, xyz + 3 * p, gradients ? gradients + 3 * p : nullptr);
+    }
+  });
 }
 
 //------------------------------------------------------------------------------

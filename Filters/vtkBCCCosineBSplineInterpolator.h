@@ -49,6 +49,8 @@ public:
   bool GetHasLinearPrecision() override { return true; }
   /** The diagonal of the sub-lattice cubes, sqrt(sx^2 + sy^2 + 4 sz^2) (world units). */
   double GetSupportRadius() override;
+  /** The scheme reads the volume's own array (no copy). */
+  bool GetNeedsDoubleSamples() override { return false; }
 
 protected:
   vtkBCCCosineBSplineInterpolator();

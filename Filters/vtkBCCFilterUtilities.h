@@ -1,8 +1,9 @@
 /**
  * @file vtkBCCFilterUtilities.h
  * @brief Private helpers of BCC::Filters: a vtkBCCSMPTools loop with progress,
- *        and storing computed (double) samples into an array of any type
- *        (plus the allocation guards of vtkBCCAllocation.h, included here).
+ *        forwarding a helper object's progress into a filter's, and storing
+ *        computed (double) samples into an array of any type (plus the
+ *        allocation guards of vtkBCCAllocation.h, included here).
  *
  * A private header of the module (not installed). It uses VTK, hence the
  * vtkBCC prefix: the bcc prefix is kept for the VTK-free headers of Core/.
@@ -18,6 +19,9 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkBCCSMPTools.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkNew.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkType.h"
 
@@ -99,6 +103,46 @@ bool ParallelForWithProgress(vtkAlgorithm* algorithm, vtkIdType first, vtkIdType
   }
   return true;
 }
+
+/**
+ * While alive, forwards the ProgressEvents of `source` (call data: a double
+ * in [0, 1], e.g. vtkBCCInterpolator::Initialize()) into `algorithm`'s
+ * progress, mapped to [from, to], so that a pipeline's progress (ParaView's
+ * progress bar) follows a long set-up inside RequestData.
+ */
+class ProgressForwarder
+{
+public:
+  ProgressForwarder(vtkAlgorithm* algorithm, vtkObject* source, double from, double to)
+    : Algorithm(algorithm)
+    , Source(source)
+    , From(from)
+    , To(to)
+  {
+    this->Command->SetClientData(this);
+    this->Command->SetCallback(&ProgressForwarder::Forward);
+    this->Tag = source->AddObserver(vtkCommand::ProgressEvent, this->Command);
+  }
+  ~ProgressForwarder() { this->Source->RemoveObserver(this->Tag); }
+  ProgressForwarder(const ProgressForwarder&) = delete;
+  ProgressForwarder& operator=(const ProgressForwarder&) = delete;
+
+private:
+  static void Forward(vtkObject*, unsigned long, void* clientData, void* callData)
+  {
+    auto* self = static_cast<ProgressForwarder*>(clientData);
+    if (callData)
+    {
+      const double progress = *static_cast<const double*>(callData);
+      self->Algorithm->UpdateProgress(self->From + (self->To - self->From) * progress);
+    }
+  }
+  vtkAlgorithm* Algorithm;
+  vtkObject* Source;
+  double From, To;
+  vtkNew<vtkCallbackCommand> Command;
+  unsigned long Tag = 0;
+};
 
 /**
  * A double converted to T: unchanged (up to precision) for floating-point T;

@@ -74,7 +74,13 @@ bool vtkBCCGradientFilter::EstimateByReconstruction(vtkBCCImageData* input, doub
   }
   interpolator->SetComponent(this->Component);
   interpolator->SetOutOfDomainPolicyToClamp();
-  if (!interpolator->Initialize(input))
+  bool initialized;
+  {
+    // The set-up (a prefilter can take long) is the first half of the progress.
+    const bcc::ProgressForwarder forward(this, interpolator, 0.0, 0.5);
+    initialized = interpolator->Initialize(input);
+  }
+  if (!initialized)
   {
     vtkErrorMacro("The scheme '" << interpolator->GetSchemeName()
                                  << "' cannot reconstruct the input (see the previous error).");
@@ -103,7 +109,7 @@ bool vtkBCCGradientFilter::EstimateByReconstruction(vtkBCCImageData* input, doub
       geometry.IndexToPosition(ijk[0], ijk[1], ijk[2], xyz.data() + 3 * id);
     }
     interpolator->EvaluateBatch(count, xyz.data(), values.data(), gradients + 3 * begin);
-    this->UpdateProgress(static_cast<double>(begin + count) / static_cast<double>(n));
+    this->UpdateProgress(0.5 + 0.5 * static_cast<double>(begin + count) / static_cast<double>(n));
   }
   return true;
 }

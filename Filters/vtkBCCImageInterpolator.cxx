@@ -5,6 +5,8 @@
 #include "bccSampleGrid.h"
 #include "vtkObjectFactory.h"
 
+#include <type_traits>
+
 struct vtkBCCImageInterpolator::Internals
 {
   bcc::ShearedCells Cells;                       // SHEARED_TRILINEAR, from the view
@@ -18,8 +20,8 @@ namespace
 using bcc::thesis::SiteReader;
 
 /** Values (and gradients when not null) of a thesis kernel at n points. */
-template <class Kernel>
-void EvaluateKernel(const Kernel& kernel, const SiteReader& reader, vtkIdType n, const double* xyz,
+template <class Kernel, class Reader>
+void EvaluateKernel(const Kernel& kernel, const Reader& reader, vtkIdType n, const double* xyz,
   double* values, double* gradients)
 {
   for (vtkIdType id = 0; id < n; ++id)
@@ -29,8 +31,8 @@ void EvaluateKernel(const Kernel& kernel, const SiteReader& reader, vtkIdType n,
 }
 
 /** EvaluateKernel, through the kernel's batched evaluation when no gradient is asked for. */
-template <class Kernel>
-void EvaluateKernelBatched(const Kernel& kernel, const SiteReader& reader, vtkIdType n,
+template <class Kernel, class Reader>
+void EvaluateKernelBatched(const Kernel& kernel, const Reader& reader, vtkIdType n,
   const double* xyz, double* values, double* gradients)
 {
   if (!gradients)
@@ -58,7 +60,8 @@ bcc::thesis::SimplifiedTrilinearKernel MakeSimplifiedKernel(int axis, const int*
   return kernel;
 }
 
-bcc::thesis::TrilinearKernel MakeTrilinearKernel(int mode, const bcc::SampleGrid& samples)
+template <class Grid>
+bcc::thesis::TrilinearKernel MakeTrilinearKernel(int mode, const Grid& samples)
 {
   bcc::thesis::TrilinearKernel kernel;
   kernel.SetCornerSamples(mode == vtkBCCImageInterpolator::TRILINEAR_2 ? 2 : 6);
@@ -67,7 +70,8 @@ bcc::thesis::TrilinearKernel MakeTrilinearKernel(int mode, const bcc::SampleGrid
 }
 
 /** Thesis 3.5: sheared trilinear in lattice coordinates, gradient to world units. */
-void EvaluateSheared(const bcc::SampleGrid& grid, const bcc::ShearedCells& cells, vtkIdType n,
+template <class Grid>
+void EvaluateSheared(const Grid& grid, const bcc::ShearedCells& cells, vtkIdType n,
   const double* xyz, double* values, double* gradients)
 {
   const double scale[3] = { 2.0 / grid.Lattice.Spacing[0], 2.0 / grid.Lattice.Spacing[1],
@@ -92,7 +96,8 @@ void EvaluateSheared(const bcc::SampleGrid& grid, const bcc::ShearedCells& cells
 }
 
 /** Thesis 3.6: one trilinear interpolation in index space. */
-void EvaluateAlternating(const bcc::SampleGrid& grid,
+template <class Grid>
+void EvaluateAlternating(const Grid& grid,
   const bcc::AlternatingShearedTrilinearSetup& setup, vtkIdType n, const double* xyz,
   double* values, double* gradients)
 {
@@ -226,44 +231,47 @@ void vtkBCCImageInterpolator::EvaluateRange(
   vtkIdType n, const double* xyz, double* values, double* gradients) const
 {
   namespace thesis = bcc::thesis;
-  const bcc::SampleGrid& grid = this->GetSamples();
-  if (this->InterpolationMode == SHEARED_TRILINEAR)
-  {
-    EvaluateSheared(grid, this->Internal->Cells, n, xyz, values, gradients);
-    return;
-  }
-  if (this->InterpolationMode == ALTERNATING_SHEARED_TRILINEAR)
-  {
-    EvaluateAlternating(grid, this->Internal->Storage, n, xyz, values, gradients);
-    return;
-  }
-  const SiteReader reader(grid);
-  const int axis = this->PlaneStackAxis;
-  switch (this->InterpolationMode)
-  {
-    case NEAREST:
-      EvaluateKernelBatched(thesis::NearestKernel{}, reader, n, xyz, values, gradients);
-      break;
-    case BILINEAR:
-      EvaluateKernel(
-        MakePlaneKernel<thesis::BilinearKernel>(axis), reader, n, xyz, values, gradients);
-      break;
-    case SIMPLIFIED_TRILINEAR:
-      EvaluateKernel(
-        MakeSimplifiedKernel(axis, this->ShearDirections), reader, n, xyz, values, gradients);
-      break;
-    case BILINEAR_SPATIAL:
-      EvaluateKernel(
-        MakePlaneKernel<thesis::BilinearSpatialKernel>(axis), reader, n, xyz, values, gradients);
-      break;
-    case BARYCENTRIC:
-      EvaluateKernelBatched(thesis::BarycentricKernel{}, reader, n, xyz, values, gradients);
-      break;
-    default: // TRILINEAR_2, TRILINEAR_6
-      EvaluateKernel(MakeTrilinearKernel(this->InterpolationMode, grid), reader, n, xyz, values,
-        gradients);
-      break;
-  }
+  // The samples are read in their own type (no copy of the volume).
+  this->DispatchSamples([&](const auto& grid) {
+    if (this->InterpolationMode == SHEARED_TRILINEAR)
+    {
+      EvaluateSheared(grid, this->Internal->Cells, n, xyz, values, gradients);
+      return;
+    }
+    if (this->InterpolationMode == ALTERNATING_SHEARED_TRILINEAR)
+    {
+      EvaluateAlternating(grid, this->Internal->Storage, n, xyz, values, gradients);
+      return;
+    }
+    const bcc::thesis::SiteReaderOf<typename std::decay<decltype(grid)>::type::ValueType> reader(
+      grid);
+    const int axis = this->PlaneStackAxis;
+    switch (this->InterpolationMode)
+    {
+      case NEAREST:
+        EvaluateKernelBatched(thesis::NearestKernel{}, reader, n, xyz, values, gradients);
+        break;
+      case BILINEAR:
+        EvaluateKernel(
+          MakePlaneKernel<thesis::BilinearKernel>(axis), reader, n, xyz, values, gradients);
+        break;
+      case SIMPLIFIED_TRILINEAR:
+        EvaluateKernel(
+          MakeSimplifiedKernel(axis, this->ShearDirections), reader, n, xyz, values, gradients);
+        break;
+      case BILINEAR_SPATIAL:
+        EvaluateKernel(
+          MakePlaneKernel<thesis::BilinearSpatialKernel>(axis), reader, n, xyz, values, gradients);
+        break;
+      case BARYCENTRIC:
+        EvaluateKernelBatched(thesis::BarycentricKernel{}, reader, n, xyz, values, gradients);
+        break;
+      default: // TRILINEAR_2, TRILINEAR_6
+        EvaluateKernel(MakeTrilinearKernel(this->InterpolationMode, grid), reader, n, xyz, values,
+          gradients);
+        break;
+    }
+  });
 }
 
 //------------------------------------------------------------------------------

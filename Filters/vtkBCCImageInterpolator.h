@@ -184,6 +184,8 @@ public:
   bool GetIsInterpolating() override { return true; }
   bool GetHasLinearPrecision() override;
   double GetSupportRadius() override;
+  /** The schemes read the volume's own array (no copy). */
+  bool GetNeedsDoubleSamples() override { return false; }
   ///@}
 
   /**

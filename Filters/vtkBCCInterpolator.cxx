@@ -3,12 +3,14 @@
 #include "bccSampleGrid.h"
 #include "vtkBCCImageData.h"
 #include "vtkBCCInterpolatorFactory.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkSmartPointer.h"
 #include "vtkBCCSMPTools.h"
 
 #include <algorithm>
@@ -20,9 +22,34 @@
 
 struct vtkBCCInterpolator::Internals
 {
-  std::vector<double> Values;
+  std::vector<double> Values;         // the samples as doubles, when needed
+  vtkSmartPointer<vtkDataArray> Array; // one-component samples in their own type
+  int Type = VTK_DOUBLE;
+  const void* Data = nullptr;
   bcc::SampleGrid Grid;
 };
+
+namespace
+{
+/** Types DispatchSamples() reads in place. */
+bool IsDispatchedType(int type)
+{
+  switch (type)
+  {
+    case VTK_UNSIGNED_CHAR:
+    case VTK_SIGNED_CHAR:
+    case VTK_SHORT:
+    case VTK_UNSIGNED_SHORT:
+    case VTK_INT:
+    case VTK_UNSIGNED_INT:
+    case VTK_FLOAT:
+    case VTK_DOUBLE:
+      return true;
+    default:
+      return false;
+  }
+}
+}
 
 //------------------------------------------------------------------------------
 vtkBCCInterpolator::vtkBCCInterpolator()
@@ -69,6 +96,36 @@ const char* vtkBCCInterpolator::GetSchemeName()
 const bcc::SampleGrid& vtkBCCInterpolator::GetSamples() const
 {
   return this->Internal->Grid;
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCInterpolator::ReportProgress(double progress)
+{
+  double value = std::min(1.0, std::max(0.0, progress));
+  this->InvokeEvent(vtkCommand::ProgressEvent, &value);
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCInterpolator::ReportIterativeProgress(
+  long long steps, double from, double to, double halfway)
+{
+  if (steps % 8 == 0)
+  {
+    const double done = static_cast<double>(steps);
+    this->ReportProgress(from + (to - from) * done / (done + halfway));
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkBCCInterpolator::GetSampleType() const
+{
+  return this->Internal->Type;
+}
+
+//------------------------------------------------------------------------------
+const void* vtkBCCInterpolator::GetSampleData() const
+{
+  return this->Internal->Data;
 }
 
 //------------------------------------------------------------------------------
@@ -140,15 +197,52 @@ bool vtkBCCInterpolator::Initialize(vtkDataObject* volume)
     return false;
   }
 
+  this->ReportProgress(0.0);
   Internals& internal = *this->Internal;
+  internal.Values.clear();
+  internal.Values.shrink_to_fit();
+  internal.Array = nullptr;
+  internal.Data = nullptr;
+  const int component = this->Component;
+  const bool inPlace = IsDispatchedType(scalars->GetDataType());
   try
   {
-    internal.Values.resize(static_cast<size_t>(n));
+    if (inPlace && scalars->GetNumberOfComponents() == 1 && scalars->HasStandardMemoryLayout())
+    {
+      internal.Array = scalars;
+    }
+    else if (inPlace && !this->GetNeedsDoubleSamples())
+    {
+      // Component `component` alone, in its own type.
+      internal.Array =
+        vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(scalars->GetDataType()));
+      internal.Array->SetNumberOfComponents(1);
+      internal.Array->SetNumberOfTuples(n);
+      internal.Array->CopyComponent(0, scalars, component);
+    }
+    if (!internal.Array || this->GetNeedsDoubleSamples())
+    {
+      if (internal.Array && internal.Array->GetDataType() == VTK_DOUBLE)
+      {
+        // Double samples in place: no copy.
+      }
+      else
+      {
+        internal.Values.resize(static_cast<size_t>(n));
+        vtkBCCSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+          for (vtkIdType id = begin; id < end; ++id)
+          {
+            internal.Values[static_cast<size_t>(id)] = scalars->GetComponent(id, component);
+          }
+        });
+      }
+    }
   }
   catch (const std::bad_alloc&)
   {
     internal.Values.clear();
     internal.Values.shrink_to_fit();
+    internal.Array = nullptr;
     vtkErrorMacro("Cannot allocate memory for the " << n << " samples of the volume.");
     return false;
   }
@@ -157,15 +251,19 @@ bool vtkBCCInterpolator::Initialize(vtkDataObject* volume)
     vtkErrorMacro("The volume's " << n << " samples are too many to hold.");
     return false;
   }
-  const int component = this->Component;
-  vtkBCCSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType id = begin; id < end; ++id)
-    {
-      internal.Values[static_cast<size_t>(id)] = scalars->GetComponent(id, component);
-    }
-  });
+  if (internal.Array && (internal.Values.empty() || internal.Array->GetDataType() == VTK_DOUBLE))
+  {
+    internal.Type = internal.Array->GetDataType();
+    internal.Data = internal.Array->GetVoidPointer(0);
+  }
+  else
+  {
+    internal.Array = nullptr;
+    internal.Type = VTK_DOUBLE;
+    internal.Data = internal.Values.data();
+  }
   bcc::SampleGrid& grid = internal.Grid;
-  grid.Data = internal.Values.data();
+  grid.Data = internal.Type == VTK_DOUBLE ? static_cast<const double*>(internal.Data) : nullptr;
   grid.Box = bcc::Extent::FromInts(image->GetExtent());
   grid.IsBCC = isBCC;
   for (int a = 0; a < 3; ++a)
@@ -181,6 +279,10 @@ bool vtkBCCInterpolator::Initialize(vtkDataObject* volume)
   try
   {
     this->Initialized = this->Prepare();
+    if (this->Initialized)
+    {
+      this->ReportProgress(1.0);
+    }
   }
   catch (const std::bad_alloc&)
   {

@@ -13,9 +13,13 @@
  *
  * - Initialize(volume) takes the volume (a vtkBCCImageData, a plain
  *   vtkImageData carrying the lattice description, or a Cartesian
- *   vtkImageData for the Cartesian schemes) and copies component Component
- *   of its active scalars into a double buffer (any input scalar type);
- *   subclasses precompute what they need (e.g. prefiltered coefficients).
+ *   vtkImageData for the Cartesian schemes). Schemes that read the samples
+ *   themselves (GetNeedsDoubleSamples() false) evaluate from the volume's
+ *   own array in its own type (8-, 16- and 32-bit integers, float, double;
+ *   a multi-component or non-contiguous array is first reduced to component
+ *   Component in its type); schemes that prefilter, and other types, get
+ *   component Component as doubles. Subclasses precompute what they need
+ *   (e.g. prefiltered coefficients).
  * - Evaluate(x) gives the reconstructed value at a world position,
  *   EvaluateWithGradient() also the gradient of the reconstruction (the
  *   exact derivative of the piecewise polynomial where it is defined),
@@ -46,10 +50,7 @@ class vtkImageData;
 class vtkPoints;
 
 #ifndef __VTK_WRAP__
-namespace bcc
-{
-struct SampleGrid;
-}
+#include "bccSampleGrid.h" // For bcc::SampleGridOf (DispatchSamples)
 #endif
 
 class VTKBCCFILTERS_EXPORT vtkBCCInterpolator : public vtkObject
@@ -100,8 +101,10 @@ public:
   /**
    * Takes the volume and prepares evaluation. Returns false, with an error
    * naming the reason, for a volume the scheme cannot use (wrong lattice, no
-   * scalars, component out of range, too few samples). Call it again after
-   * the volume's samples change.
+   * scalars, component out of range, too few samples). Schemes that read
+   * the samples in their own type keep a reference to the volume's scalar
+   * array and read it in place: call Initialize() again after the volume's
+   * samples change.
    */
   bool Initialize(vtkDataObject* volume);
   bool IsInitialized() { return this->Initialized; }
@@ -161,6 +164,13 @@ public:
   virtual bool GetHasLinearPrecision() = 0;
   /** Radius (world units) beyond which samples do not influence a point. */
   virtual double GetSupportRadius() = 0;
+  /**
+   * True (default) when the scheme reads the samples as doubles (its
+   * prefilter or evaluation uses GetSamples().Data); schemes that read them
+   * in their own type (DispatchSamples()) return false, and Initialize()
+   * then copies nothing from a one-component contiguous array.
+   */
+  virtual bool GetNeedsDoubleSamples() { return true; }
   ///@}
 
 protected:
@@ -170,8 +180,23 @@ protected:
   /**
    * Subclass hook called by Initialize() once the samples are in place:
    * validate and precompute. Return false (after vtkErrorMacro) to refuse.
+   * A long Prepare() reports its progress with ReportProgress().
    */
   virtual bool Prepare() { return true; }
+
+  /**
+   * Invokes vtkCommand::ProgressEvent with `progress` (call data: a double
+   * in [0, 1]). Initialize() sends 0 before and 1.0 after a successful
+   * Prepare(); prefilters report their stages in between.
+   */
+  void ReportProgress(double progress);
+
+  /**
+   * Progress of an iterative stage of unknown length that runs from `from`
+   * to `to`: after `steps` steps it is from + (to - from) steps / (steps +
+   * halfway), reported every 8 steps.
+   */
+  void ReportIterativeProgress(long long steps, double from, double to, double halfway);
 
   /**
    * Subclass hook: evaluate n points (world coordinates xyz[3n]); gradients
@@ -188,8 +213,51 @@ protected:
   virtual void ViewDirectionChanged() {}
 
 #ifndef __VTK_WRAP__
-  /** The samples, with the current out-of-domain policy (valid after Initialize()). */
+  /**
+   * The geometry and out-of-domain policy of the samples (valid after
+   * Initialize()); Data holds them as doubles when GetNeedsDoubleSamples()
+   * or the input is double, else it is null (use DispatchSamples()).
+   */
   const bcc::SampleGrid& GetSamples() const;
+
+  /**
+   * Calls f(grid) with grid a bcc::SampleGridOf<T> over the samples in their
+   * own type T (the volume's array, not a copy), with the current
+   * out-of-domain policy. Valid after Initialize().
+   */
+  template <class F>
+  void DispatchSamples(F&& f) const
+  {
+    const bcc::SampleGrid& grid = this->GetSamples();
+    const void* data = this->GetSampleData();
+    switch (this->GetSampleType())
+    {
+      case VTK_UNSIGNED_CHAR:
+        f(grid.Retyped(static_cast<const unsigned char*>(data)));
+        break;
+      case VTK_SIGNED_CHAR:
+        f(grid.Retyped(static_cast<const signed char*>(data)));
+        break;
+      case VTK_SHORT:
+        f(grid.Retyped(static_cast<const short*>(data)));
+        break;
+      case VTK_UNSIGNED_SHORT:
+        f(grid.Retyped(static_cast<const unsigned short*>(data)));
+        break;
+      case VTK_INT:
+        f(grid.Retyped(static_cast<const int*>(data)));
+        break;
+      case VTK_UNSIGNED_INT:
+        f(grid.Retyped(static_cast<const unsigned int*>(data)));
+        break;
+      case VTK_FLOAT:
+        f(grid.Retyped(static_cast<const float*>(data)));
+        break;
+      default: // VTK_DOUBLE
+        f(grid.Retyped(static_cast<const double*>(data)));
+        break;
+    }
+  }
 #endif
 
   double ViewDirection[3];
@@ -199,6 +267,9 @@ protected:
 
 private:
   vtkBCCInterpolator(const vtkBCCInterpolator&) = delete;
+  /** The VTK type of the samples DispatchSamples() reads, and their first value. */
+  int GetSampleType() const;
+  const void* GetSampleData() const;
   void operator=(const vtkBCCInterpolator&) = delete;
 
   struct Internals;

@@ -186,7 +186,13 @@ int vtkBCCProbeFilter::RequestData(
                                  << "; choose a scheme for its lattice.");
     return 0;
   }
-  if (!interpolator->Initialize(source))
+  bool initialized;
+  {
+    // The set-up (a prefilter can take long) is the first half of the progress.
+    const bcc::ProgressForwarder forward(this, interpolator, 0.0, 0.5);
+    initialized = interpolator->Initialize(source);
+  }
+  if (!initialized)
   {
     vtkErrorMacro("The scheme '" << interpolator->GetSchemeName()
                                  << "' cannot reconstruct the source (see the previous error).");
@@ -254,7 +260,7 @@ int vtkBCCProbeFilter::RequestData(
         x[1] <= bounds[3] && x[2] >= bounds[4] && x[2] <= bounds[5];
       mask->SetValue(id, inside ? 1 : 0);
     }
-    this->UpdateProgress(static_cast<double>(begin + count) / static_cast<double>(n));
+    this->UpdateProgress(0.5 + 0.5 * static_cast<double>(begin + count) / static_cast<double>(n));
   }
   output->GetPointData()->AddArray(mask);
   if (gradients)

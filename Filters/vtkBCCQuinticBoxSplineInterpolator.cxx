@@ -111,8 +111,12 @@ bool vtkBCCQuinticBoxSplineInterpolator::Prepare()
                          << box.Dimension(2) << ".");
     return false;
   }
-  const auto parallelFor = [](bcc::Index begin, bcc::Index end, const auto& body)
+  // Progress: 0.05 after the checks, the solve or projection to 0.85 (one
+  // step per parallel pass), the coefficient extension to 1.
+  long long passes = 0;
+  const auto parallelFor = [this, &passes](bcc::Index begin, bcc::Index end, const auto& body)
   {
+    this->ReportIterativeProgress(++passes, 0.05, 0.85, 200.0);
     vtkBCCSMPTools::For(static_cast<vtkIdType>(begin),
       static_cast<vtkIdType>(end),
       [&](vtkIdType b, vtkIdType e) { body(static_cast<bcc::Index>(b), static_cast<bcc::Index>(e)); });
@@ -123,6 +127,7 @@ bool vtkBCCQuinticBoxSplineInterpolator::Prepare()
   {
     finite = std::isfinite(grid.Data[id]);
   }
+  this->ReportProgress(0.05);
   bcc::PrefilterResult result;
   if (!finite)
   {
@@ -167,6 +172,7 @@ bool vtkBCCQuinticBoxSplineInterpolator::Prepare()
       bcc::ApplyBoxSplineProjectionFIR(box, coefficients.data(), parallelFor);
     }
   }
+  this->ReportProgress(0.85);
   // The trend plus the mirror extension on the padded box (bccBoxSplinePrefilter.h).
   bcc::Extent padded = box;
   for (int a = 0; a < 3; ++a)

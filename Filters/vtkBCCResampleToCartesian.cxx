@@ -299,7 +299,15 @@ bool vtkBCCResampleToCartesian::ResampleWithScheme(vtkBCCImageData* input,
   for (int c = 0; c < components && completed; ++c)
   {
     interpolator->SetComponent(c);
-    if (!interpolator->Initialize(input))
+    bool initialized;
+    {
+      // Per component: the set-up (a prefilter can take long) is the first
+      // half of its share of the progress, the evaluation the second.
+      const bcc::ProgressForwarder forward(
+        this, interpolator, static_cast<double>(c) / components, (c + 0.5) / components);
+      initialized = interpolator->Initialize(input);
+    }
+    if (!initialized)
     {
       interpolator->SetComponent(userComponent);
       vtkErrorMacro("The scheme '" << interpolator->GetSchemeName()
@@ -331,7 +339,7 @@ bool vtkBCCResampleToCartesian::ResampleWithScheme(vtkBCCImageData* input,
       {
         result[static_cast<size_t>((begin + m) * components + c)] = reconstructed[m];
       }
-      this->UpdateProgress((c + static_cast<double>(begin + count) / n) / components);
+      this->UpdateProgress((c + 0.5 + 0.5 * static_cast<double>(begin + count) / n) / components);
     }
   }
   interpolator->SetComponent(userComponent);

@@ -91,14 +91,19 @@ bool vtkBCCTwoLatticeBSplineInterpolator::Prepare()
   bcc::Extent solved;
   bcc::ExtrapolateSamples(box, grid.Data, bcc::TwoLatticeExtrapolationLayers, samples, solved);
   std::vector<double> coefficients(samples.size());
+  // Progress: 0.05 after the extrapolation, the solve to 0.9 (one step per
+  // parallel pass), the coefficient extension to 1.
+  this->ReportProgress(0.05);
+  long long passes = 0;
   const bcc::PrefilterResult result = bcc::SolveTwoLatticeInterpolation(solved,
     samples.data(),
     coefficients.data(),
     this->Regularization,
     SolverTolerance,
     SolverMaximumIterations,
-    [](bcc::Index begin, bcc::Index end, const auto& body)
+    [this, &passes](bcc::Index begin, bcc::Index end, const auto& body)
     {
+      this->ReportIterativeProgress(++passes, 0.05, 0.9, 400.0);
       vtkBCCSMPTools::For(static_cast<vtkIdType>(begin),
         static_cast<vtkIdType>(end),
         [&](vtkIdType b, vtkIdType e)
@@ -123,6 +128,7 @@ bool vtkBCCTwoLatticeBSplineInterpolator::Prepare()
     // A non-finite sample: every coefficient depends on it (class doc).
     std::fill(coefficients.begin(), coefficients.end(), std::numeric_limits<double>::quiet_NaN());
   }
+  this->ReportProgress(0.9);
   bcc::Extent padded = solved;
   for (int a = 0; a < 3; ++a)
   {

@@ -29,3 +29,11 @@ add_test(NAME Python.scalar_types
   WORKING_DIRECTORY "${CMAKE_BINARY_DIR}")
 set_tests_properties(Python.scalar_types PROPERTIES
   ENVIRONMENT "BCC_BUILD_DIR=${CMAKE_BINARY_DIR}" LABELS "Python")
+
+# Initialize of every scheme and the tetrahedra conversion report progress (issue 18).
+add_test(NAME Python.progress
+  COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+          "${CMAKE_CURRENT_SOURCE_DIR}/test_progress.py"
+  WORKING_DIRECTORY "${CMAKE_BINARY_DIR}")
+set_tests_properties(Python.progress PROPERTIES
+  ENVIRONMENT "BCC_BUILD_DIR=${CMAKE_BINARY_DIR}" LABELS "Python")

@@ -221,8 +221,10 @@ def test_resampler_refuses_overflowing_input_spacing(spacing):
 
 
 def test_interpolator_allocation_failure_is_an_error():
-    """Initialize under an address-space limit: false with an error, not std::terminate."""
-    n = 256 ** 3  # 16 MiB of uint8 samples, 128 MiB of doubles in the interpolator
+    """Initialize under an address-space limit: false with an error, not std::terminate,
+    for a scheme that needs the samples as doubles (128 MiB); barycentric reads the
+    uint8 samples in place and needs no more memory."""
+    n = 256 ** 3  # 16 MiB of uint8 samples, 128 MiB as doubles
     pid = os.fork()
     if pid == 0:
         status = 3
@@ -230,7 +232,8 @@ def test_interpolator_allocation_failure_is_an_error():
             volume = vtkbcc.vtkBCCImageData()
             volume.SetDimensions(256, 256, 256)
             volume.GetPointData().SetScalars(numpy_to_vtk(np.ones(n, np.uint8), deep=1))
-            interpolator = vtkbcc.vtkBCCInterpolatorFactory.NewByName("barycentric")
+            interpolator = vtkbcc.vtkBCCInterpolatorFactory.NewByName("quintic-box-spline")
+            in_place = vtkbcc.vtkBCCInterpolatorFactory.NewByName("barycentric")
             with open("/proc/self/status") as stream:
                 vm = [int(line.split()[1]) * 1024 for line in stream if line.startswith("VmSize")][0]
             limit = vm + 64 * 1024 * 1024
@@ -238,6 +241,8 @@ def test_interpolator_allocation_failure_is_an_error():
             with bccio.capture_vtk_errors() as errors:
                 ok = interpolator.Initialize(volume)
             status = 0 if (not ok and any("allocate" in e for e in errors)) else 1
+            if status == 0 and not in_place.Initialize(volume):
+                status = 2
         finally:
             os._exit(status)
     _, status = os.waitpid(pid, 0)
