@@ -12,6 +12,7 @@ set(bcc_python_files
   benchmarks/harness.py
   benchmarks/prefilters.py
   benchmarks/isotropic.py
+  benchmarks/memory.py
   benchmarks/projected.py
   benchmarks/reconstruction.py
   benchmarks/report.py

@@ -787,6 +787,24 @@ def build_parser():
                             help="one small volume pair, one repetition, no memory measurement")
     prefilters.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
     prefilters.set_defaults(func=command_prefilters)
+    memory = sub.add_parser(
+        "memory", help="peak memory per stage, BCC beside the stock Cartesian analogue",
+        description="Peak resident memory each stage adds (resampling CC -> BCC, interpolator "
+                    "set-ups; each in a fresh child process) and its time, for BCC and for the "
+                    "stock Cartesian analogue (vtkImageReslice, vtkImageInterpolator, "
+                    "vtkImageBSplineCoefficients), in bytes per sample, with the BCC/CC ratio; "
+                    "and the bytes of the samples. Writes memory.md and memory.json. Linux only "
+                    "(/proc); no X display needed.",
+        epilog="Example: %s memory --size 512 --out memory-512" % PROG)
+    memory.add_argument("--volume", metavar="FILE",
+                        help="Cartesian volume (default: the MNI152 T1 head when found)")
+    memory.add_argument("--size", type=_positive_int, metavar="N",
+                        help="a synthetic N^3 uint8 volume instead (e.g. 512)")
+    memory.add_argument("--out", default="memory-output",
+                        help="output folder (default ./memory-output)")
+    memory.add_argument("--quick", action="store_true", help="a synthetic 48^3 volume")
+    memory.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
+    memory.set_defaults(func=command_memory)
     shading = sub.add_parser(
         "shading", help="shading defaults: gradient sources of every mapper",
         description="Benchmark the gradient sources of every BCC mapper for shading: the angle "
@@ -1333,6 +1351,23 @@ def command_prefilters(args):
     log = (lambda *_: None) if args.quiet else (lambda text="": print(text, flush=True))
     try:
         bccprefilters.run(settings, args.out, log=log, command=command)
+    except bccharness.BenchmarkError as error:
+        raise UsageError(str(error)) from None
+    return EXIT_OK
+
+
+def command_memory(args):
+    from .benchmarks import memory as bccmemory
+
+    settings = bccmemory.Settings.quick_settings() if args.quick else bccmemory.Settings()
+    if args.volume is not None:
+        settings.volume, settings.size = args.volume, 0
+    if args.size is not None:
+        settings.size = args.size
+    command = " ".join([PROG] + [shlex.quote(a) for a in args.argv])
+    log = (lambda *_: None) if args.quiet else (lambda text="": print(text, flush=True))
+    try:
+        bccmemory.run(settings, args.out, log=log, command=command)
     except bccharness.BenchmarkError as error:
         raise UsageError(str(error)) from None
     return EXIT_OK

@@ -37,3 +37,11 @@ add_test(NAME Python.progress
   WORKING_DIRECTORY "${CMAKE_BINARY_DIR}")
 set_tests_properties(Python.progress PROPERTIES
   ENVIRONMENT "BCC_BUILD_DIR=${CMAKE_BINARY_DIR}" LABELS "Python")
+
+# The memory benchmark runs (issue 18).
+add_test(NAME Python.memory_benchmark
+  COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+          "${CMAKE_CURRENT_SOURCE_DIR}/test_memory_benchmark.py"
+  WORKING_DIRECTORY "${CMAKE_BINARY_DIR}")
+set_tests_properties(Python.memory_benchmark PROPERTIES
+  ENVIRONMENT "BCC_BUILD_DIR=${CMAKE_BINARY_DIR}" LABELS "Python")

@@ -1,0 +1,312 @@
+"""Memory of every stage, BCC beside the stock Cartesian analogue.
+
+``python3 -m vtkbcc memory [--volume FILE] [--size N] [--quick]`` measures, for a Cartesian
+volume (default the MNI152 T1 head, 197x233x189 uint8, when found; ``--size N`` a synthetic
+N^3 uint8 volume, e.g. 512) and its equivalent BCC volume (T = sqrt(2) h, 29.3% fewer
+samples), the peak resident memory each stage adds and its time:
+
+- resampling CC -> BCC (vtkBCCResampleFromCartesian, trilinear and cubic B-spline, output in
+  the input's type) beside vtkImageReslice onto a Cartesian grid of the same sample count
+  (trilinear; cubic B-spline: vtkImageBSplineCoefficients + vtkImageBSplineInterpolator);
+- interpolator set-up (vtkBCCInterpolator::Initialize: barycentric, quintic box spline)
+  beside vtkImageInterpolator::Initialize (linear) and vtkImageBSplineCoefficients on CC;
+- the samples themselves (file payload and what the GPU ray caster's texture holds: the
+  array in its own type).
+
+Each stage runs in a fresh child process (peaks are separate): the inputs are made first,
+then the resident high-water mark is reset (/proc/self/clear_refs, Linux) and the stage runs;
+the figure is the high-water mark minus the resident size before, per sample of the stage's
+volume. It asserts nothing (Testing/Python/test_scalar_types.py tests the types and the
+in-place interpolators).
+"""
+import dataclasses
+import json
+import os
+import subprocess
+import sys
+
+from vtkbcc.benchmarks.harness import (
+    BenchmarkError, Progress, format_number, machine_summary, markdown_heading, markdown_table,
+    publish, settings_json, write_outputs)
+
+DATA_FILES = ()
+DEFAULT_VOLUME = "mni152_t1_197x233x189_uint8.nhdr"
+
+SUMMARY_TITLE = "Memory per stage"
+SUMMARY_TEXT = ("Peak memory each stage adds (child processes), BCC beside the stock Cartesian "
+                "analogue, bytes per sample and BCC/CC ratio.")
+
+#: (stage, label, BCC stage, CC analogue)
+STAGES = (
+    ("resample-trilinear", "CC -> BCC trilinear", "vtkBCCResampleFromCartesian (trilinear)",
+     "vtkImageReslice (linear), same count"),
+    ("resample-bspline", "CC -> BCC cubic B-spline", "vtkBCCResampleFromCartesian (B-spline)",
+     "vtkImageBSplineCoefficients + reslice"),
+    ("linear-setup", "linear interpolator set-up", "barycentric Initialize",
+     "vtkImageInterpolator Initialize"),
+    ("spline-setup", "spline interpolator set-up", "quintic box spline Initialize",
+     "vtkImageBSplineCoefficients Update"),
+)
+
+
+@dataclasses.dataclass
+class Settings:
+    volume: str = ""        # a Cartesian volume file; empty: DEFAULT_VOLUME or synthetic
+    size: int = 0           # > 0: a synthetic size^3 uint8 volume instead of a file
+    stages: tuple = tuple(s[0] for s in STAGES)
+
+    @classmethod
+    def quick_settings(cls):
+        return cls(size=48)
+
+
+# ----------------------------------------------------------------------------
+# The child process: one stage on one lattice
+def _synthetic(size):
+    import numpy as np
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+
+    axis = np.linspace(-1.0, 1.0, size)
+    z, y, x = np.meshgrid(axis, axis, axis, indexing="ij", sparse=True)
+    field = 127.5 + 127.5 * np.cos(6.0 * np.sqrt(x * x + y * y + z * z)) * np.exp(-(x * x))
+    image = vtkImageData()
+    image.SetDimensions(size, size, size)
+    image.SetSpacing(2.0 / (size - 1), 2.0 / (size - 1), 2.0 / (size - 1))
+    array = numpy_to_vtk(np.rint(field).astype(np.uint8).ravel(), deep=True)
+    array.SetName("values")
+    image.GetPointData().SetScalars(array)
+    return image
+
+
+def _cartesian(source):
+    if source.startswith("synthetic:"):
+        return _synthetic(int(source.split(":")[1]))
+    from vtkbcc import io as bccio
+    return bccio.read(source)
+
+
+def _bcc(cc, method=0):
+    import vtkbcc
+
+    resampler = vtkbcc.vtkBCCResampleFromCartesian()
+    resampler.SetMethod(method)
+    resampler.SetInputData(cc)
+    resampler.Update()
+    return resampler
+
+
+def _bcc_count(cc):
+    """The sample count of the BCC volume resampled from cc (geometry only, nothing allocated)."""
+    import vtkbcc
+    from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
+
+    resampler = vtkbcc.vtkBCCResampleFromCartesian()
+    resampler.SetInputData(cc)
+    resampler.UpdateInformation()
+    e = resampler.GetOutputInformation(0).Get(vtkStreamingDemandDrivenPipeline.WHOLE_EXTENT())
+    return (e[1] - e[0] + 1) * (e[3] - e[2] + 1) * (e[5] - e[4] + 1)
+
+
+def _same_count_reslice(cc, bcc_samples):
+    """vtkImageReslice onto a CC grid over the same box with bcc_samples samples."""
+    from vtkmodules.vtkImagingCore import vtkImageReslice
+
+    dims = cc.GetDimensions()
+    scale = (dims[0] * dims[1] * dims[2] / float(bcc_samples)) ** (1.0 / 3.0)
+    reslice = vtkImageReslice()
+    reslice.SetOutputSpacing(*[s * scale for s in cc.GetSpacing()])
+    reslice.SetOutputOrigin(cc.GetOrigin())
+    bounds = cc.GetBounds()
+    reslice.SetOutputExtent(*[v for a in range(3) for v in (
+        0, int((bounds[2 * a + 1] - bounds[2 * a]) / (cc.GetSpacing()[a] * scale)))])
+    return reslice
+
+
+def _child(stage, lattice, source):
+    """Runs one stage in this process; prints json {"peak": bytes, "seconds", "samples"}."""
+    import time
+
+    import vtkbcc
+    from vtkmodules.vtkImagingCore import vtkImageBSplineCoefficients, vtkImageInterpolator
+
+    cc = _cartesian(source)
+    run = None
+    samples = cc.GetNumberOfPoints()
+    if stage.startswith("resample"):
+        method = 0 if stage == "resample-trilinear" else 1
+        if lattice == "bcc":
+            resampler = vtkbcc.vtkBCCResampleFromCartesian()
+            resampler.SetMethod(method)
+            resampler.SetInputData(cc)
+            run = resampler.Update
+            samples = None
+        else:
+            count = _bcc_count(cc)
+            reslice = _same_count_reslice(cc, count)
+            if method == 0:
+                reslice.SetInputData(cc)
+                reslice.SetInterpolationModeToLinear()
+            else:
+                from vtkmodules.vtkImagingCore import vtkImageBSplineInterpolator
+                coefficients = vtkImageBSplineCoefficients()
+                coefficients.SetInputData(cc)
+                reslice.SetInputConnection(coefficients.GetOutputPort())
+                reslice.SetInterpolator(vtkImageBSplineInterpolator())
+            run = reslice.Update
+            samples = count
+    else:
+        volume = _bcc(cc).GetOutput() if lattice == "bcc" else cc
+        samples = volume.GetNumberOfPoints()
+        if lattice == "bcc":
+            name = "barycentric" if stage == "linear-setup" else "quintic-box-spline"
+            interpolator = vtkbcc.vtkBCCInterpolatorFactory.NewByName(name)
+            run = lambda: interpolator.Initialize(volume)  # noqa: E731
+        elif stage == "linear-setup":
+            interpolator = vtkImageInterpolator()
+            interpolator.SetInterpolationModeToLinear()
+            run = lambda: interpolator.Initialize(volume)  # noqa: E731
+        else:
+            coefficients = vtkImageBSplineCoefficients()
+            coefficients.SetInputData(volume)
+            run = coefficients.Update
+    with open("/proc/self/clear_refs", "w") as clear:
+        clear.write("5")  # the high-water mark restarts at the resident size (Linux)
+    before = _status_bytes("VmRSS:")
+    start = time.perf_counter()
+    run()
+    seconds = time.perf_counter() - start
+    peak = _status_bytes("VmHWM:") - before
+    if samples is None:  # the BCC resampling's output
+        samples = resampler.GetOutput().GetNumberOfPoints()
+    print(json.dumps({"peak": peak, "seconds": seconds, "samples": samples}))
+
+
+def _status_bytes(key):
+    with open("/proc/self/status") as status:
+        return next(int(line.split()[1]) * 1024 for line in status if line.startswith(key))
+
+
+def _run_child(stage, lattice, source):
+    env = dict(os.environ)
+    package_root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    env["PYTHONPATH"] = os.pathsep.join(p for p in (package_root, env.get("PYTHONPATH")) if p)
+    out = subprocess.run([sys.executable, "-m", "vtkbcc.benchmarks.memory", "--child", stage,
+                          lattice, source], capture_output=True, text=True, env=env,
+                         timeout=1800)
+    if out.returncode != 0:
+        raise BenchmarkError("stage %s (%s) failed: %s" % (stage, lattice,
+                                                            out.stderr.strip()[-400:]))
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+# ----------------------------------------------------------------------------
+def _source(settings):
+    if settings.size > 0:
+        return "synthetic:%d" % settings.size
+    if settings.volume:
+        return settings.volume
+    from vtkbcc.benchmarks.harness import find_data_dir
+    for folder in (find_data_dir((DEFAULT_VOLUME,)), "/work/shared/data/volumes"):
+        if folder and os.path.isfile(os.path.join(folder, DEFAULT_VOLUME)):
+            return os.path.join(folder, DEFAULT_VOLUME)
+    raise BenchmarkError("no volume: give --volume FILE or --size N (%s not found)"
+                         % DEFAULT_VOLUME)
+
+
+def estimate_seconds(settings):
+    n = (settings.size ** 3) if settings.size > 0 else 8.7e6
+    return 4.0 * len(settings.stages) + n / 1e6 * 3.0 * len(settings.stages)
+
+
+def measure(settings, log=print):
+    source = _source(settings)
+    progress = Progress("memory", estimate_seconds(settings), log).start()
+    cc = _cartesian(source)
+    bcc = _bcc(cc).GetOutput()
+    scalar = cc.GetPointData().GetScalars()
+    payload = {"cc_samples": cc.GetNumberOfPoints(), "bcc_samples": bcc.GetNumberOfPoints(),
+               "cc_type": scalar.GetDataTypeAsString(),
+               "bcc_type": bcc.GetPointData().GetScalars().GetDataTypeAsString(),
+               "cc_bytes": cc.GetNumberOfPoints() * scalar.GetDataTypeSize(),
+               "bcc_bytes": bcc.GetNumberOfPoints()
+               * bcc.GetPointData().GetScalars().GetDataTypeSize()}
+    rows = []
+    for stage, label, bcc_name, cc_name in STAGES:
+        if stage not in settings.stages:
+            continue
+        progress.step(label, estimate_seconds(settings) / len(settings.stages))
+        measured = {lattice: _run_child(stage, lattice, source) for lattice in ("bcc", "cc")}
+        rows.append({"stage": stage, "label": label, "bcc_name": bcc_name, "cc_name": cc_name,
+                     "bcc": measured["bcc"], "cc": measured["cc"]})
+    progress.done()
+    return {"settings": settings_json(settings), "machine": machine_summary(),
+            "source": source, "dims": list(cc.GetDimensions()),
+            "bcc_dims": list(bcc.GetDimensions()), "payload": payload, "rows": rows}
+
+
+def _ratio(a, b):
+    return a / b if b else float("nan")
+
+
+def _peak_ratio(bcc, cc):
+    """BCC/CC of two peaks; '0 / 0' when neither stage adds memory."""
+    if bcc == 0 and cc == 0:
+        return "0 / 0"
+    return format_number(_ratio(bcc, cc), 3)
+
+
+def markdown_report(results, command=None):
+    text = markdown_heading("Memory per stage: BCC beside the stock Cartesian analogue", command)
+    p = results["payload"]
+    text += ["Machine: %s. Volume: %s, Cartesian %s (%d samples, %s); BCC %s (%d samples, %s)."
+             % (results["machine"], os.path.basename(results["source"]),
+                "x".join(map(str, results["dims"])), p["cc_samples"], p["cc_type"],
+                "x".join(map(str, results["bcc_dims"])), p["bcc_samples"], p["bcc_type"]), "",
+             "## Samples (file payload, GPU ray caster texture: the array in its type)", ""]
+    text += [markdown_table(["", "BCC (MiB)", "CC (MiB)", "BCC / CC"],
+                            [["scalars", format_number(p["bcc_bytes"] / 2.0 ** 20, 4),
+                              format_number(p["cc_bytes"] / 2.0 ** 20, 4),
+                              format_number(_ratio(p["bcc_bytes"], p["cc_bytes"]), 3)]])]
+    text += ["", "## Peak memory added per stage (fresh child process each)", "",
+             "B/sample: per sample of the stage's volume (the resampling's output; the "
+             "interpolated volume); the CC resampling goes to a grid of the BCC output's count.",
+             ""]
+    lines = []
+    for r in results["rows"]:
+        b, c = r["bcc"], r["cc"]
+        lines.append([r["label"], r["bcc_name"], format_number(b["peak"] / 2.0 ** 20, 4),
+                      format_number(b["peak"] / b["samples"], 3), format_number(b["seconds"], 3),
+                      r["cc_name"], format_number(c["peak"] / 2.0 ** 20, 4),
+                      format_number(c["peak"] / c["samples"], 3), format_number(c["seconds"], 3),
+                      _peak_ratio(b["peak"], c["peak"])])
+    text += [markdown_table(["stage", "BCC", "peak (MiB)", "B/sample", "s", "CC analogue",
+                             "peak (MiB)", "B/sample", "s", "BCC/CC peak"], lines)]
+    return "\n".join(text)
+
+
+def write_report(results, out, command=None):
+    return write_outputs(out, ("memory.md", markdown_report(results, command)),
+                         ("memory.json", results))
+
+
+def summary_rows(results):
+    p = results["payload"]
+    rows = [("scalar bytes BCC/CC (target <= 0.72 for integer data)",
+             format_number(_ratio(p["bcc_bytes"], p["cc_bytes"]), 3), "measured")]
+    for r in results["rows"]:
+        rows.append(("%s peak BCC/CC (target <= 1.0)" % r["label"],
+                     _peak_ratio(r["bcc"]["peak"], r["cc"]["peak"]), "measured"))
+    return rows
+
+
+def run(settings, out, log=print, command=None):
+    results = measure(settings, log)
+    return publish(results, out, write_report, markdown_report, log, command)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) == 5 and sys.argv[1] == "--child":
+        _child(sys.argv[2], sys.argv[3], sys.argv[4])
+    else:
+        sys.exit("usage: python3 -m vtkbcc memory (this module's --child is internal)")

@@ -1,0 +1,22 @@
+"""``python3 -m vtkbcc memory --quick`` runs and writes its tables (the benchmark
+measures; this checks that it runs and reports every stage for both lattices)."""
+import json
+import sys
+
+import pytest
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+def test_memory_quick(tmp_path, cli):
+    status, out, err = cli("memory", "--quick", "--out", tmp_path, "-q")
+    assert status == 0, err
+    results = json.loads((tmp_path / "memory.json").read_text())
+    assert [r["stage"] for r in results["rows"]] == [
+        "resample-trilinear", "resample-bspline", "linear-setup", "spline-setup"]
+    for row in results["rows"]:
+        for lattice in ("bcc", "cc"):
+            assert row[lattice]["peak"] >= 0 and row[lattice]["samples"] > 0
+    payload = results["payload"]
+    assert payload["bcc_type"] == payload["cc_type"] == "unsigned char"
+    assert payload["bcc_bytes"] < 0.72 * payload["cc_bytes"]
+    assert "BCC/CC peak" in (tmp_path / "memory.md").read_text()
