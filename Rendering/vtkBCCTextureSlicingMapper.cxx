@@ -147,6 +147,7 @@ public:
   double Range[2] = { 0, 1 };
   bool HasFinite = false;
   std::vector<float> Values;    // one per sample, VTK point order
+  bool ByteScalars = false;     // uint8 samples: the scalar texture is GL_R8 (1 byte each)
   std::vector<float> Gradients; // three per sample (when built)
   std::string GradientKey;      // what Gradients were built from
   vtkMTimeType GradientTime = 0;
@@ -264,7 +265,8 @@ public:
     {
       if (v.Texture && v.Held != Content::None)
       {
-        bytes += 4.0 * ComponentsOf(v.Held) * v.Dims[0] * static_cast<double>(v.Dims[1]) * v.Dims[2];
+        bytes += (this->IsByte(v.Held) ? 1.0 : 4.0) * ComponentsOf(v.Held) * v.Dims[0] *
+          static_cast<double>(v.Dims[1]) * v.Dims[2];
       }
     }
     for (const Stack& s : this->Stacks)
@@ -354,6 +356,8 @@ public:
   void Classify();
   bool BuildCoefficients(vtkImageData* image);
   const std::vector<float>& Data(Content content, std::vector<float>& scratch) const;
+  /** True when `content` is uploaded as normalised bytes (uint8 scalars). */
+  bool IsByte(Content content) const { return content == Content::Scalar && this->ByteScalars; }
   bool UploadVolume(int axis, Content content, bool linear);
   bool UploadStack(int axis, Content content, bool linear);
 };
@@ -386,6 +390,7 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::Analyse(vtkImageData* image, vtkD
   {
     this->Values[id] = static_cast<float>(scalars->GetComponent(id, 0));
   }
+  this->ByteScalars = scalars->GetDataType() == VTK_UNSIGNED_CHAR;
   this->HasFinite = vtkBCCVolumeMapperHelper::GetFiniteRange(scalars, 0, this->Range);
   if (this->HasFinite && !(this->Range[1] > this->Range[0]))
   {
@@ -565,7 +570,7 @@ const std::vector<float>& vtkBCCTextureSlicingMapper::vtkInternals::Data(
 
 namespace
 {
-void SetUpTexture(vtkTextureObject* texture, int components, bool linear)
+void SetUpTexture(vtkTextureObject* texture, int components, bool linear, bool bytes = false)
 {
   texture->SetWrapS(vtkTextureObject::ClampToEdge);
   texture->SetWrapT(vtkTextureObject::ClampToEdge);
@@ -573,7 +578,7 @@ void SetUpTexture(vtkTextureObject* texture, int components, bool linear)
   const int filter = linear ? vtkTextureObject::Linear : vtkTextureObject::Nearest;
   texture->SetMinificationFilter(filter);
   texture->SetMagnificationFilter(filter);
-  texture->SetInternalFormat(components == 1 ? GL_R32F : GL_RGBA32F);
+  texture->SetInternalFormat(components == 1 ? (bytes ? GL_R8 : GL_R32F) : GL_RGBA32F);
   texture->SetFormat(components == 1 ? GL_RED : GL_RGBA);
 }
 }
@@ -597,7 +602,7 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::UploadVolume(int axis, Content co
     v.Texture->SetContext(this->Context);
   }
   const int components = ComponentsOf(content);
-  SetUpTexture(v.Texture, components, linear);
+  SetUpTexture(v.Texture, components, linear, this->IsByte(content));
   if (v.Held == content && v.Time >= time)
   {
     return true;
@@ -681,8 +686,18 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::UploadVolume(int axis, Content co
     }
     texels = relaid.data();
   }
-  if (!v.Texture->Create3DFromRaw(v.Dims[0], v.Dims[1], v.Dims[2], components, VTK_FLOAT,
-        const_cast<float*>(texels)))
+  // uint8 scalars are uploaded as they are (GL_R8, 1 byte per texel; the
+  // shader's scalarShift / scalarScale undo the normalisation).
+  std::vector<unsigned char> bytes;
+  if (this->IsByte(content))
+  {
+    bytes.assign(texels, texels + static_cast<std::size_t>(v.Dims[0]) * v.Dims[1] * v.Dims[2]);
+  }
+  if (!(bytes.empty()
+          ? v.Texture->Create3DFromRaw(v.Dims[0], v.Dims[1], v.Dims[2], components, VTK_FLOAT,
+              const_cast<float*>(texels))
+          : v.Texture->Create3DFromRaw(
+              v.Dims[0], v.Dims[1], v.Dims[2], 1, VTK_UNSIGNED_CHAR, bytes.data())))
   {
     v.Held = Content::None;
     return false;
@@ -837,8 +852,18 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::UploadStack(int axis, Content con
   while (glGetError() != GL_NO_ERROR)
   {
   }
-  glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, components == 1 ? GL_R32F : GL_RGBA32F, s.Width, s.Height,
-    s.Layers, 0, components == 1 ? GL_RED : GL_RGBA, GL_FLOAT, texels.data());
+  const bool asBytes = this->IsByte(content);
+  if (asBytes)
+  {
+    const std::vector<unsigned char> bytes(texels.begin(), texels.end());
+    glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_R8, s.Width, s.Height, s.Layers, 0, GL_RED,
+      GL_UNSIGNED_BYTE, bytes.data());
+  }
+  else
+  {
+    glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, components == 1 ? GL_R32F : GL_RGBA32F, s.Width,
+      s.Height, s.Layers, 0, components == 1 ? GL_RED : GL_RGBA, GL_FLOAT, texels.data());
+  }
   const bool ok = glGetError() == GL_NO_ERROR;
   const GLint filter = linear ? GL_LINEAR : GL_NEAREST;
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, filter);
@@ -855,7 +880,7 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::UploadStack(int axis, Content con
   }
   s.Held = content;
   s.Time = time;
-  s.Bytes = 4.0 * texels.size();
+  s.Bytes = (asBytes ? 1.0 : 4.0) * texels.size();
   return true;
 }
 
@@ -1469,8 +1494,11 @@ void vtkBCCTextureSlicingMapper::vtkInternals::SetUniforms(vtkBCCTextureSlicingM
   set3("cameraData", frame.Eye);
   set3("viewDirection", frame.Ray);
   program->SetUniformf("unitDistance", static_cast<float>(frame.UnitDistance));
-  program->SetUniformf("scalarShift", static_cast<float>(this->Range[0]));
-  program->SetUniformf("scalarScale", static_cast<float>(1.0 / (this->Range[1] - this->Range[0])));
+  // A GL_R8 texture holds s / 255.
+  const double texel = this->IsByte(frame.Texture) ? 255.0 : 1.0;
+  program->SetUniformf("scalarShift", static_cast<float>(this->Range[0] / texel));
+  program->SetUniformf(
+    "scalarScale", static_cast<float>(texel / (this->Range[1] - this->Range[0])));
   program->SetUniformf("transferFunctionSize", static_cast<float>(TransferFunctionBins));
   // Textures.
   auto activate = [&](vtkTextureObject* texture, const char* name) {

@@ -37,6 +37,10 @@
  *   neighbouring planes (thesis 4.3, eq. 4.1: on BCC the bilinear plus
  *   spatial interpolation of a sheared cell).
  *
+ * Texture formats: uint8 samples are uploaded as they are (GL_R8, one byte
+ * per texel); other types, the samples with their gradient (shading), the
+ * pre-classified colours and the box-spline coefficients as 32-bit floats.
+ *
  * Classification (SetClassification): POST_CLASSIFICATION (default; the
  * vtkVolumeProperty's colour and scalar opacity, tabulated over the finite
  * range of the scalars), PRE_CLASSIFICATION (the samples are classified on

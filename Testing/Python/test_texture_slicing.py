@@ -643,3 +643,61 @@ def test_benchmark_runs_and_reports(tmp_path):
     assert "BCC 3D sheared / CC 3D slicing" in (tmp_path / "slicing.md").read_text()
     assert any("estimated" in line for line in lines)
 
+
+
+def _as_type(data, dtype):
+    """data's samples scaled to integers 0..255, stored as dtype."""
+    values = vtk_to_numpy(data.GetPointData().GetScalars()).astype(float)
+    values = np.rint(255.0 * (values - values.min()) / (values.max() - values.min()))
+    copy = vtkImageData()
+    copy.ShallowCopy(data)
+    array = numpy_to_vtk(values.astype(dtype), deep=True)
+    array.SetName("values")
+    copy.GetPointData().SetScalars(array)
+    return copy
+
+
+@pytest.mark.parametrize("mode", ["3d", "2d"])
+@pytest.mark.parametrize("render_mode", ["composite", "shaded", "isosurface"])
+def test_uint8_samples_upload_one_byte_each(bcc, mode, render_mode):
+    """uint8 samples go to the GPU as GL_R8 (1 byte per texel, a quarter of the float
+    texture) and render as the same integers stored as float do; shading by the
+    scheme's derivative keeps the scalar-plus-gradient float texture where it needs one."""
+    images, memory = {}, {}
+    for dtype in ("uint8", "float32"):
+        data = _as_type(bcc, dtype)
+        scene = Scene(data, scaled_property(render_mode), mapper=slicer(mode, render_mode))
+        images[dtype] = scene.rgb()
+        assert not scene.errors
+        memory[dtype] = scene.mapper.GetResidentTextureMemory()
+    assert psnr(images["uint8"], images["float32"]) > 45.0
+    if render_mode == "composite":
+        assert memory["uint8"] * 4 == memory["float32"], memory
+    else:
+        assert memory["uint8"] <= memory["float32"], memory
+
+
+def scaled_property(render_mode):
+    """render_mode_property with its scalar axis stretched from [0, 1] to [0, 255]."""
+    prop = render_mode_property(render_mode)
+    for function in (prop.GetScalarOpacity(), ):
+        nodes = []
+        for point in range(function.GetSize()):
+            node = [0.0] * 4
+            function.GetNodeValue(point, node)
+            nodes.append(node)
+        function.RemoveAllPoints()
+        for x, y, mid, sharp in nodes:
+            function.AddPoint(255.0 * x, y, mid, sharp)
+    colour = prop.GetRGBTransferFunction()
+    nodes = []
+    for point in range(colour.GetSize()):
+        node = [0.0] * 6
+        colour.GetNodeValue(point, node)
+        nodes.append(node)
+    colour.RemoveAllPoints()
+    for x, r, g, b, mid, sharp in nodes:
+        colour.AddRGBPoint(255.0 * x, r, g, b, mid, sharp)
+    if render_mode == "isosurface":
+        prop.GetIsoSurfaceValues().SetValue(0, 127.5)
+    return prop
