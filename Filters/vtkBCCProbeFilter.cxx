@@ -186,19 +186,25 @@ int vtkBCCProbeFilter::RequestData(
                                  << "; choose a scheme for its lattice.");
     return 0;
   }
-  // Initialize() copies the whole volume: skip it when this interpolator
-  // was already initialized with this source as it is.
-  const bool initialized = interpolator->IsInitialized() &&
+  // Initialize() can copy or prefilter the whole volume: skip it when this
+  // interpolator was already initialized with this source as it is.
+  bool initialized = interpolator->IsInitialized() &&
     this->InitializedInterpolator == interpolator && this->InitializedSource == source &&
     source->GetMTime() < this->InitializeTime.GetMTime() &&
     interpolator->GetMTime() < this->InitializeTime.GetMTime();
-  if (!initialized && interpolator->Initialize(source))
+  if (!initialized)
   {
-    this->InitializedInterpolator = interpolator;
-    this->InitializedSource = source;
-    this->InitializeTime.Modified();
+    // The set-up (a prefilter can take long) is the first half of the progress.
+    const bcc::ProgressForwarder forward(this, interpolator, 0.0, 0.5);
+    initialized = interpolator->Initialize(source);
+    if (initialized)
+    {
+      this->InitializedInterpolator = interpolator;
+      this->InitializedSource = source;
+      this->InitializeTime.Modified();
+    }
   }
-  else if (!initialized)
+  if (!initialized)
   {
     vtkErrorMacro("The scheme '" << interpolator->GetSchemeName()
                                  << "' cannot reconstruct the source (see the previous error).");
@@ -266,7 +272,7 @@ int vtkBCCProbeFilter::RequestData(
         x[1] <= bounds[3] && x[2] >= bounds[4] && x[2] <= bounds[5];
       mask->SetValue(id, inside ? 1 : 0);
     }
-    this->UpdateProgress(static_cast<double>(begin + count) / static_cast<double>(n));
+    this->UpdateProgress(0.5 + 0.5 * static_cast<double>(begin + count) / static_cast<double>(n));
   }
   output->GetPointData()->AddArray(mask);
   if (gradients)
