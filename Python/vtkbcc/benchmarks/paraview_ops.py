@@ -14,7 +14,8 @@ Accuracy is measured against the CC data itself: at every output point of a BCC 
 original is probed (trilinear, vtkProbeFilter) and compared with the output's value (for a
 contour: with the iso value). The reference is the error of the BCC samples themselves against the
 same probe at their positions, over the samples the output is reconstructed from: the two ends of
-every Delaunay edge the cut crosses (contour, slice), those plus the kept samples (clip), the
+every lattice edge the cut crosses (the nearest and second neighbours, which hold the Delaunay
+tetrahedra's edges; contour, slice), those plus the kept samples (clip), the
 samples within one cube edge T of the line (plot over line). An operation that reconstructs
 between the samples as the Delaunay tetrahedra do stays close to it (target: RMS <= 1.2x). The
 whole volume's sample RMS is reported beside it. For Contour the surface areas of the BCC and CC
@@ -178,7 +179,7 @@ def _sample_grid(bcc, values):
 
 
 def _cut_edge_ends(bcc, positive):
-    """Samples at either end of a Delaunay edge whose ends differ in ``positive`` (one bool per
+    """Samples at either end of a lattice edge whose ends differ in ``positive`` (one bool per
     sample, x fastest): the second neighbours along i, j and two planes along k, and the nearest
     neighbours on the next plane (odd planes are shifted by half a spacing in x and y)."""
     s, parity = _sample_grid(bcc, positive)
@@ -489,7 +490,7 @@ def markdown_report(results, command=None):
                              "area BCC vs CC", "targets"), lines), ""]
     text += ["Targets: time <= %.1fx the stock operation's, RMS <= %.1fx the RMS against the CC "
              "data of the BCC samples the output is reconstructed from (\"its samples' RMS\": the "
-             "ends of the Delaunay edges the cut crosses; for Clip also the kept samples; for Plot "
+             "ends of the lattice edges the cut crosses; for Clip also the kept samples; for Plot "
              "Over Line the samples within one cube edge of the line), contour area within %.0f%%. In "
              "brackets: the area that marching tetrahedra give on the CC samples themselves (their "
              "cubes split into 5 tetrahedra), the share of an area difference that comes from the "

@@ -1,0 +1,98 @@
+"""The ParaView-operations benchmark (vtkbcc.benchmarks.paraview_ops, ``python3 -m vtkbcc
+paraview-ops``) on Fuel and Neghip.
+
+Checks that a quick run writes its files with a row per volume and operation whose figures are
+finite, that the reference samples of a cut are exactly the ends of the lattice edges it crosses
+(brute force over the sample positions; the Delaunay tetrahedra's edges are among them), and that the contour of the smooth Fuel volume has
+the stock contour's area within 1%; never speed. The benchmark runs in a subprocess (it loads
+ParaView and the plugin).
+"""
+import json
+import math
+
+import numpy as np
+import pytest
+
+from vtkbcc.benchmarks import paraview_ops as ops
+
+
+def test_cut_edge_ends_are_the_ends_of_the_crossed_lattice_edges():
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkbcc import vtkBCCAnalyticSource, vtkBCCImageDataToUnstructuredGrid
+
+    for dims, extent_start in (((5, 4, 7), 0), ((4, 5, 6), 1)):
+        source = vtkBCCAnalyticSource()
+        source.SetDimensions(*dims)
+        source.Update()
+        bcc = source.GetOutput()
+        if extent_start:
+            e = list(bcc.GetExtent())
+            e[4] += extent_start
+            e[5] += extent_start
+            bcc.SetExtent(e)
+        positive = np.random.default_rng(7).random(bcc.GetNumberOfPoints()) > 0.5
+        mark = ops._cut_edge_ends(bcc, positive)
+
+        # the lattice's sample positions are the materialised tetrahedra's points
+        tetrahedra = vtkBCCImageDataToUnstructuredGrid()
+        tetrahedra.SetInputData(bcc)
+        tetrahedra.Update()
+        points = ops._lattice_points(bcc)
+        assert np.allclose(points, vtk_to_numpy(tetrahedra.GetOutput().GetPoints().GetData()))
+        # brute force: the lattice edges join nearest neighbours (offsets of half a spacing in x
+        # and y and one plane in z) and second neighbours (a cube edge apart along one axis:
+        # one spacing in x or y, two planes in z), in units of this scaled lattice's spacing
+        spacing = np.asarray(bcc.GetSpacing())
+        offsets = np.abs(points[:, None, :] - points[None, :, :]) / spacing
+        nearest = np.all(np.isclose(offsets, [0.5, 0.5, 1.0]), axis=2)
+        second = np.zeros_like(nearest)
+        for axis in range(3):
+            edge = np.zeros(3)
+            edge[axis] = 2.0 if axis == 2 else 1.0
+            second |= np.all(np.isclose(offsets, edge), axis=2)
+        edges = nearest | second
+        crossed = edges & (positive[:, None] != positive[None, :])
+        assert np.array_equal(mark, crossed.any(axis=1))
+        # and every edge of a Delaunay tetrahedron is one of them
+        cells = vtk_to_numpy(tetrahedra.GetOutput().GetCells().GetConnectivityArray()).reshape(-1, 4)
+        for a in range(4):
+            for b in range(a + 1, 4):
+                assert edges[cells[:, a], cells[:, b]].all()
+
+
+@pytest.fixture(scope="module")
+def quick_run(tmp_path_factory, data_dir):
+    import subprocess
+    import sys
+    import os
+    import vtkbcc
+
+    out = tmp_path_factory.mktemp("ops")
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.path.dirname(os.path.dirname(os.path.abspath(vtkbcc.__file__)))
+    done = subprocess.run([sys.executable, "-m", "vtkbcc", "paraview-ops", "--quick", "--data",
+                           str(data_dir), "--out", str(out), "-q"],
+                          env=env, capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stdout + done.stderr
+    with open(out / "paraview_ops.json", encoding="utf-8") as stream:
+        return out, json.load(stream)
+
+
+def test_a_row_per_volume_and_operation_with_finite_figures(quick_run):
+    out, content = quick_run
+    for name in ("paraview_ops.md", "paraview_ops.json", "paraview_ops.png"):
+        assert (out / name).is_file()
+    rows = content["table"]
+    assert sorted({(r["volume"], r["operation"]) for r in rows}) == sorted(
+        (v, o) for v in ("fuel", "neghip") for o in ops.OPERATION_KEYS)
+    for row in rows:
+        for key in ("stock_ms", "bcc_ms", "time_ratio", "bcc_rms", "reference_rms", "rms_ratio"):
+            assert row[key] is not None and math.isfinite(row[key]) and row[key] > 0, (row, key)
+        assert row["bcc_cells"] > 0 and row["stock_cells"] > 0
+        assert row["reference_samples"] > 0
+
+
+def test_smooth_contour_area_agrees_with_the_stock_contour(quick_run):
+    _, content = quick_run
+    (fuel,) = [r for r in content["table"] if r["volume"] == "fuel" and r["operation"] == "contour"]
+    assert fuel["area_difference"] < ops.AREA_TARGET
