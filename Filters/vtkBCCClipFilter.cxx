@@ -570,16 +570,11 @@ int vtkBCCClipFilter::RequestData(
     vtkErrorMacro("Missing input or output.");
     return 0;
   }
-  vtkSmartPointer<vtkBCCImageData> bccInput = vtkBCCImageData::GetBCCView(input);
+  vtkSmartPointer<vtkBCCImageData> bccInput = bcc::GetBCCInput(this, input,
+    "Clip Cartesian data with vtkTableBasedClipDataSet (ParaView's Clip), or "
+    "resample it with vtkBCCResampleFromCartesian first.");
   if (!bccInput)
   {
-    vtkErrorMacro("The input (" << input->GetClassName()
-                                << ") is not a BCC volume: it is neither a vtkBCCImageData nor a "
-                                   "vtkImageData carrying the '"
-                                << vtkBCCImageData::GetLatticeArrayName()
-                                << "' field-data description. Clip Cartesian data with "
-                                   "vtkTableBasedClipDataSet (ParaView's Clip), or resample it "
-                                   "with vtkBCCResampleFromCartesian first.");
     return 0;
   }
 

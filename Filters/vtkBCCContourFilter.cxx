@@ -2,6 +2,7 @@
 
 #include "bccGradientEstimators.h"
 #include "bccMarchingTetrahedra.h"
+#include "vtkBCCFilterUtilities.h"
 #include "vtkBCCImageData.h"
 #include "vtkBCCMarchingTetrahedra.h"
 
@@ -357,16 +358,11 @@ int vtkBCCContourFilter::RequestData(
     vtkErrorMacro("Missing input or output.");
     return 0;
   }
-  vtkSmartPointer<vtkBCCImageData> bccInput = vtkBCCImageData::GetBCCView(input);
+  vtkSmartPointer<vtkBCCImageData> bccInput = bcc::GetBCCInput(this, input,
+    "Contour Cartesian data with vtkContourFilter, or resample it with "
+    "vtkBCCResampleFromCartesian first.");
   if (!bccInput)
   {
-    vtkErrorMacro("The input (" << input->GetClassName()
-                                << ") is not a BCC volume: it is neither a vtkBCCImageData nor a "
-                                   "vtkImageData carrying the '"
-                                << vtkBCCImageData::GetLatticeArrayName()
-                                << "' field-data description. Contour Cartesian data with "
-                                   "vtkContourFilter, or resample it with "
-                                   "vtkBCCResampleFromCartesian first.");
     return 0;
   }
   bcc::Geometry geometry;

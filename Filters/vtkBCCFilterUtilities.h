@@ -1,7 +1,8 @@
 /**
  * @file vtkBCCFilterUtilities.h
  * @brief Private helpers of BCC::Filters: a vtkBCCSMPTools loop with progress,
- *        forwarding a helper object's progress into a filter's, and storing
+ *        forwarding a helper object's progress into a filter's, a filter's BCC
+ *        input (or the error that it has none), and storing
  *        computed (double) samples into an array of any type (plus the
  *        allocation guards of vtkBCCAllocation.h, included here).
  *
@@ -14,6 +15,7 @@
 #include "bccSampleGrid.h" // OutOfDomain, SampleGrid
 #include "vtkAlgorithm.h"
 #include "vtkBCCAllocation.h" // ReportingOutOfMemory, AllocateTuples
+#include "vtkBCCImageData.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkInformation.h"
@@ -221,6 +223,28 @@ inline void RequestInputExtent(vtkInformation* inInfo, const int extent[6])
   inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
   inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
   inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+}
+
+/**
+ * The BCC view of a filter's input (vtkBCCImageData::GetBCCView: a
+ * vtkBCCImageData, or a vtkImageData carrying the field-data description),
+ * or nullptr after an error on `algorithm` that says why and ends with
+ * `forCartesian` (what to use for Cartesian data).
+ */
+inline vtkSmartPointer<vtkBCCImageData> GetBCCInput(
+  vtkAlgorithm* algorithm, vtkDataObject* input, const char* forCartesian)
+{
+  vtkSmartPointer<vtkBCCImageData> view = vtkBCCImageData::GetBCCView(input);
+  if (!view)
+  {
+    vtkErrorWithObjectMacro(algorithm,
+      << "The input (" << input->GetClassName()
+                    << ") is not a BCC volume: it is neither a vtkBCCImageData nor a "
+                       "vtkImageData carrying the '"
+                    << vtkBCCImageData::GetLatticeArrayName() << "' field-data description. "
+                    << forCartesian);
+  }
+  return view;
 }
 }
 

@@ -57,15 +57,10 @@ int vtkBCCImageDataToUnstructuredGrid::RequestData(
     vtkErrorMacro("Missing input or output.");
     return 0;
   }
-  vtkSmartPointer<vtkBCCImageData> bccInput = vtkBCCImageData::GetBCCView(input);
+  vtkSmartPointer<vtkBCCImageData> bccInput = bcc::GetBCCInput(this, input,
+    "Resample Cartesian data with vtkBCCResampleFromCartesian first.");
   if (!bccInput)
   {
-    vtkErrorMacro("The input (" << input->GetClassName()
-                                << ") is not a BCC volume: it is neither a vtkBCCImageData nor a "
-                                   "vtkImageData carrying the '"
-                                << vtkBCCImageData::GetLatticeArrayName()
-                                << "' field-data description. Resample Cartesian data with "
-                                   "vtkBCCResampleFromCartesian first.");
     return 0;
   }
 

@@ -1,6 +1,7 @@
 #include "vtkBCCSliceFilter.h"
 
 #include "bccMarchingTetrahedra.h"
+#include "vtkBCCFilterUtilities.h"
 #include "vtkBCCImageData.h"
 #include "vtkBCCInterpolator.h"
 #include "vtkBCCInterpolatorFactory.h"
@@ -93,16 +94,11 @@ int vtkBCCSliceFilter::RequestData(
     vtkErrorMacro("Missing input or output.");
     return 0;
   }
-  vtkSmartPointer<vtkBCCImageData> bccInput = vtkBCCImageData::GetBCCView(input);
+  vtkSmartPointer<vtkBCCImageData> bccInput = bcc::GetBCCInput(this, input,
+    "Slice Cartesian data with vtkCutter, or resample it with "
+    "vtkBCCResampleFromCartesian first.");
   if (!bccInput)
   {
-    vtkErrorMacro("The input (" << input->GetClassName()
-                                << ") is not a BCC volume: it is neither a vtkBCCImageData nor a "
-                                   "vtkImageData carrying the '"
-                                << vtkBCCImageData::GetLatticeArrayName()
-                                << "' field-data description. Slice Cartesian data with "
-                                   "vtkCutter, or resample it with vtkBCCResampleFromCartesian "
-                                   "first.");
     return 0;
   }
   if (!this->Plane)
