@@ -30,6 +30,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <type_traits>
 
 namespace bcc
@@ -229,16 +230,17 @@ inline void RequestInputExtent(vtkInformation* inInfo, const int extent[6])
  * The BCC view of a filter's input (vtkBCCImageData::GetBCCView: a
  * vtkBCCImageData, or a vtkImageData carrying the field-data description),
  * or nullptr after an error on `algorithm` that says why and ends with
- * `forCartesian` (what to use for Cartesian data).
+ * `forCartesian` (what to use for Cartesian data); `subject` names the input
+ * in that error.
  */
-inline vtkSmartPointer<vtkBCCImageData> GetBCCInput(
-  vtkAlgorithm* algorithm, vtkDataObject* input, const char* forCartesian)
+inline vtkSmartPointer<vtkBCCImageData> GetBCCInput(vtkAlgorithm* algorithm,
+  vtkDataObject* input, const char* forCartesian, const std::string& subject = "The input")
 {
   vtkSmartPointer<vtkBCCImageData> view = vtkBCCImageData::GetBCCView(input);
   if (!view)
   {
     vtkErrorWithObjectMacro(algorithm,
-      << "The input (" << input->GetClassName()
+      << subject << " (" << input->GetClassName()
                     << ") is not a BCC volume: it is neither a vtkBCCImageData nor a "
                        "vtkImageData carrying the '"
                     << vtkBCCImageData::GetLatticeArrayName() << "' field-data description. "

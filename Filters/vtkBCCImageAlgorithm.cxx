@@ -70,17 +70,9 @@ vtkSmartPointer<vtkBCCImageData> vtkBCCImageAlgorithm::GetBCCInput(
     vtkErrorMacro("No input on port " << port << ".");
     return nullptr;
   }
-  auto view = vtkBCCImageData::GetBCCView(input);
-  if (!view)
-  {
-    vtkErrorMacro("Input on port " << port << " (" << input->GetClassName()
-                                   << ") is not a BCC volume: it is neither a vtkBCCImageData nor a "
-                                      "vtkImageData carrying the '"
-                                   << vtkBCCImageData::GetLatticeArrayName()
-                                   << "' field-data description. Resample Cartesian data with "
-                                      "vtkBCCResampleFromCartesian first.");
-  }
-  return view;
+  return bcc::GetBCCInput(this, input,
+    "Resample Cartesian data with vtkBCCResampleFromCartesian first.",
+    "Input on port " + std::to_string(port));
 }
 
 //------------------------------------------------------------------------------

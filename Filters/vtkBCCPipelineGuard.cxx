@@ -254,15 +254,12 @@ const CartesianOnlyRule* FindRule(vtkAlgorithm* algorithm, int port)
   return nullptr;
 }
 
-// True when `object` (or a leaf of it) is a plain vtkImageData carrying the
-// description: its vtkDataSet API is the Cartesian grid's.
-bool ContainsPlainBCCImage(vtkDataObject* object)
+// True when `object`, or a leaf of it when it is a composite data set,
+// satisfies `test`.
+template <typename Test>
+bool AnyLeaf(vtkDataObject* object, Test test)
 {
-  auto plain = [](vtkDataObject* leaf) {
-    return leaf && !vtkBCCImageData::SafeDownCast(leaf) &&
-      vtkBCCImageData::HasLatticeDescription(leaf);
-  };
-  if (plain(object))
+  if (test(object))
   {
     return true;
   }
@@ -275,12 +272,22 @@ bool ContainsPlainBCCImage(vtkDataObject* object)
   it.TakeReference(composite->NewIterator());
   for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
   {
-    if (plain(it->GetCurrentDataObject()))
+    if (test(it->GetCurrentDataObject()))
     {
       return true;
     }
   }
   return false;
+}
+
+// True when `object` (or a leaf of it) is a plain vtkImageData carrying the
+// description: its vtkDataSet API is the Cartesian grid's.
+bool ContainsPlainBCCImage(vtkDataObject* object)
+{
+  return AnyLeaf(object, [](vtkDataObject* leaf) {
+    return leaf && !vtkBCCImageData::SafeDownCast(leaf) &&
+      vtkBCCImageData::HasLatticeDescription(leaf);
+  });
 }
 
 // Access to vtkAlgorithm's (protected) default executive prototype.
@@ -376,25 +383,7 @@ std::string vtkBCCPipelineGuard::GetRefusal(
 //------------------------------------------------------------------------------
 bool vtkBCCPipelineGuard::ContainsBCCVolume(vtkDataObject* object)
 {
-  if (vtkBCCImageData::HasLatticeDescription(object))
-  {
-    return true;
-  }
-  auto* composite = vtkCompositeDataSet::SafeDownCast(object);
-  if (!composite)
-  {
-    return false;
-  }
-  vtkSmartPointer<vtkCompositeDataIterator> it;
-  it.TakeReference(composite->NewIterator());
-  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-  {
-    if (vtkBCCImageData::HasLatticeDescription(it->GetCurrentDataObject()))
-    {
-      return true;
-    }
-  }
-  return false;
+  return AnyLeaf(object, &vtkBCCImageData::HasLatticeDescription);
 }
 
 //------------------------------------------------------------------------------

@@ -57,6 +57,24 @@ struct vtkBCCImageFileReader::Internals
 
 namespace
 {
+// The name of a format recognised by its content; nullptr for the others.
+const char* FormatName(bcc::files::FileKind kind)
+{
+  switch (kind)
+  {
+    case bcc::files::FileKind::Sisl:
+      return "sisl";
+    case bcc::files::FileKind::Nrrd:
+      return "nrrd";
+    case bcc::files::FileKind::MetaImage:
+      return "metaimage";
+    case bcc::files::FileKind::VTI:
+      return "vti";
+    default:
+      return nullptr;
+  }
+}
+
 unsigned long ErrorCodeOf(bcc::files::Failure failure)
 {
   switch (failure)
@@ -194,22 +212,14 @@ const char* vtkBCCImageFileReader::SniffFileFormat(const char* fileName)
   {
     return "";
   }
-  switch (bcc::files::SniffFile(fileName))
+  if (const char* name = FormatName(bcc::files::SniffFile(fileName)))
   {
-    case bcc::files::FileKind::Sisl:
-      return "sisl";
-    case bcc::files::FileKind::Nrrd:
-      return "nrrd";
-    case bcc::files::FileKind::MetaImage:
-      return "metaimage";
-    case bcc::files::FileKind::VTI:
-      return "vti";
-    default:
-      return bcc::io::IrregularFileReason(fileName).empty() &&
-          bcc::sidecar::FormatOf(fileName) == bcc::sidecar::RawFormat
-        ? "raw"
-        : "";
+    return name;
   }
+  return bcc::io::IrregularFileReason(fileName).empty() &&
+      bcc::sidecar::FormatOf(fileName) == bcc::sidecar::RawFormat
+    ? "raw"
+    : "";
 }
 
 //------------------------------------------------------------------------------
@@ -234,19 +244,8 @@ unsigned long long vtkBCCImageFileReader::GetMemoryBudget()
 //------------------------------------------------------------------------------
 const char* vtkBCCImageFileReader::GetFileFormat()
 {
-  switch (this->Internal->Kind)
-  {
-    case bcc::files::FileKind::Sisl:
-      return "sisl";
-    case bcc::files::FileKind::Nrrd:
-      return "nrrd";
-    case bcc::files::FileKind::MetaImage:
-      return "metaimage";
-    case bcc::files::FileKind::VTI:
-      return "vti";
-    default:
-      return this->Internal->Raw ? "raw" : "";
-  }
+  const char* name = FormatName(this->Internal->Kind);
+  return name ? name : (this->Internal->Raw ? "raw" : "");
 }
 
 //------------------------------------------------------------------------------
