@@ -3,7 +3,9 @@
 set(bcc_python_files
   __init__.py
   __main__.py
+  arguments.py
   cli.py
+  commands.py
   io.py
   fuzz.py
   benchmarks/__init__.py
@@ -15,6 +17,7 @@ set(bcc_python_files
   benchmarks/memory.py
   benchmarks/projected.py
   benchmarks/reconstruction.py
+  benchmarks/registry.py
   benchmarks/report.py
   benchmarks/shading.py
   benchmarks/slicing.py)

@@ -24,6 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import harness
+from .registry import Command, option, positive_int
 from .harness import (BenchmarkError, Progress, display_keeper, format_ms, format_number,
                       machine_description, machine_summary, markdown_heading, markdown_table,
                       orthographic_camera, psnr, publish, pyplot, render_to_image, sample_field,
@@ -72,6 +73,26 @@ THESIS_TABLE_7_2 = (("trilinear (CC)", 5.803), ("alternative sheared trilinear",
 THESIS_CITATION = ("Mattausch 2003 (TU Wien), sec. 7.3.2, Table 7.2: software ray casting, "
                    "Fuel, 512x512; Table 7.3 (texture slicing) belongs to the slicing benchmark.")
 
+COMMAND = Command(
+    "gpu", help="GPU ray casting: BCC schemes against vtkGPUVolumeRayCastMapper on CC",
+    description="vtkBCCGPURayCastMapper with every GPU scheme on Marschner-Lobb (BCC 45x45x90 "
+                "and 51x51x102 against CC 64^3), Fuel and Neghip (CC 64^3 and their cubic "
+                "B-spline resampling to BCC) and, with --brain, the MNI152 brain, against "
+                "VTK's vtkGPUVolumeRayCastMapper on the Cartesian volume at the same sample "
+                "distance: frame-time ratios (interleaved frames, medians over views) and "
+                "PSNR against the ground truth (CPU ray caster on the analytic field or the "
+                "CC data under the cubic B-spline); MIP and iso-surface; the thesis's Table "
+                "7.2 beside. Writes gpu_ray_cast.md, gpu_ray_cast.json and "
+                "gpu_ray_cast_speed_error.png. Needs an X display. About 8 minutes here "
+                "(2 shared cores, software OpenGL), --quick about a minute; it prints its "
+                "estimate first, then every step with the time left.",
+    epilog="Example: xvfb-run -a python3 -m vtkbcc gpu --out gpu-bench --data Testing/Data "
+           "--brain ../shared/data/volumes/mni152_t1_197x233x189_uint8.nhdr",
+    out="gpu-output", quick="128 pixels, one view, Marschner-Lobb only (about a minute)",
+    display=True, data_when_quick=False,
+    data="folder with the Fuel and Neghip files (default $BCC_DATA_DIR or a Testing/Data found "
+         "near the package; without it Marschner-Lobb only)")
+
 # Weights (seconds on the reference machine: 2 cores, Mesa llvmpipe) for the duration estimate.
 COST_FRAME = {"cc": 0.3, "sheared": 0.3, "nearest": 0.35, "barycentric": 0.35,
               "trilinear-2": 0.55, "cosine": 0.9, "box-spline": 3.6}
@@ -82,13 +103,19 @@ COST_SETUP = 4.0              # loading / resampling / first frames of one volum
 @dataclass
 class Settings:
     """What one run measures (defaults: the full benchmark)."""
-    size: int = 512
-    repeats: int = 3             # timed frames per view and mapper (median over views x repeats)
+    size: int = option(512, "window size (default 512; --quick 128)", type=positive_int,
+                       metavar="PIXELS")
+    # timed frames per view and mapper (median over views x repeats)
+    repeats: int = option(3, "timed frames per view and mapper (default 3)", type=positive_int,
+                          metavar="N")
     views: int = 3
     volumes: tuple = VOLUME_KEYS
-    schemes: tuple = SCHEME_KEYS
+    schemes: tuple = option(SCHEME_KEYS, "GPU schemes among: sheared, nearest, barycentric, "
+                            "trilinear-2, cosine, box-spline (default all)", nargs="+",
+                            metavar="S")
     data_dir: str = None         # Testing/Data (Fuel, Neghip); None: Marschner-Lobb only
-    brain: str = None            # the MNI152 .nhdr; None: skipped with a message
+    brain: str = option(None, "the MNI152 brain (197x233x189); skipped with a message when "
+                        "absent", metavar="NHDR")  # None: skipped with a message
     ml_cc_dims: tuple = (64, 64, 64)
     ml_bcc_dims: tuple = (45, 45, 90)
     ml_equal_dims: tuple = (51, 51, 102)

@@ -69,6 +69,7 @@ import numpy as np
 
 from . import harness
 from .harness import format_number, markdown_table
+from .registry import Command, option, positive_float, positive_int, seed as seed_type
 
 SUMMARY_TITLE = "Isotropic band-limited fields"
 SUMMARY_TEXT = ("Every scheme variant on sums of plane waves over a Fibonacci sphere (random "
@@ -80,6 +81,19 @@ SUMMARY_TEXT = ("Every scheme variant on sums of plane waves over a Fibonacci sp
 DATA_FILES = ()
 #: Settings.schemes names vtkBCCInterpolatorFactory schemes (the report passes its own on)
 FACTORY_SCHEMES = True
+
+COMMAND = Command(
+    "isotropic", help="isotropic band-limited fields: BCC and CC frontiers and theory",
+    description="Every scheme variant (one per scheme and prefilter) on sums of plane waves "
+                "with directions spread evenly over the sphere (random phases) at several "
+                "|k| h, on CC, BCC of equal sample count and BCC of 0.707x the count: RMS "
+                "error, single-threaded time per point (variants interleaved), the frontier "
+                "table, the predicted errors of Blu and Unser's exact Fourier error kernel, "
+                "and the error per direction of single plane waves. Writes isotropic.md, "
+                "isotropic.json, isotropic_speed_vs_error.png and isotropic_directions.png "
+                "and prints the tables.",
+    epilog="Example: python3 -m vtkbcc isotropic --quick --out isotropic-quick",
+    quick="CC 32^3, |k|h 0.6 1.0 1.4, 2 10^4 points, 16 plane waves")
 #: a BCC variant must be at most this many times slower per point than a CC variant to count
 #: as dominating it (the issue's target)
 FRONTIER_TIME_FACTOR = 1.25
@@ -138,16 +152,26 @@ VOLUME_LABELS = {"cc": "CC", "bcc": "BCC equal count", "bcc-0.707": "BCC 0.707x 
 @dataclass
 class Settings:
     """What one run measures (defaults: the full report)."""
-    kh: tuple = (0.6, 0.8, 1.0, 1.2, 1.4)
+    kh: tuple = option((0.6, 0.8, 1.0, 1.2, 1.4), "|k| h values (default 0.6 0.8 1.0 1.2 1.4)",
+                       nargs="+", type=positive_float, metavar="KH")
     lattices: Lattices = FULL_LATTICES
-    points: int = 200000
-    wave_directions: int = 300
+    points: int = option(200000, "random points (default 2 10^5; --quick 2 10^4)",
+                         type=positive_int, metavar="N")
+    wave_directions: int = option(300, "wave directions of the isotropic field (default 300)",
+                                  flag="--directions", type=positive_int, metavar="N")
     wave_seed: int = 1
-    seed: int = 2010
-    rounds: int = 7                  # interleaved timing rounds (median)
-    plane_wave_directions: int = 48  # directions of the error per direction (a hemisphere)
+    seed: int = option(2010, "random seed of the points (default 2010)", type=seed_type)
+    # interleaved timing rounds (median)
+    rounds: int = option(7, "interleaved timing rounds, the median is kept (default 7)",
+                         type=positive_int, metavar="N")
+    # directions of the error per direction (a hemisphere)
+    plane_wave_directions: int = option(48, "directions of the error per direction (default 48; "
+                                        "--quick 16)", flag="--plane-waves", type=positive_int,
+                                        metavar="N")
     direction_points: int = 20000
-    schemes: tuple = ()              # scheme names; empty: every scheme variant of the factory
+    # scheme names; empty: every scheme variant of the factory
+    schemes: tuple = option((), "scheme names (default every scheme; each prefilter of a scheme "
+                            "is its own variant)", nargs="+", metavar="S")
     quick: bool = False
 
     @classmethod

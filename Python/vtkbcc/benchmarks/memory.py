@@ -28,6 +28,7 @@ import sys
 from vtkbcc.benchmarks.harness import (
     BenchmarkError, Progress, format_number, machine_summary, markdown_heading, markdown_table,
     publish, settings_json, write_outputs)
+from vtkbcc.benchmarks.registry import Command, option, positive_int
 
 DATA_FILES = ()
 DEFAULT_VOLUME = "mni152_t1_197x233x189_uint8.nhdr"
@@ -48,11 +49,26 @@ STAGES = (
      "vtkImageBSplineCoefficients Update"),
 )
 
+COMMAND = Command(
+    "memory", help="peak memory per stage, BCC beside the stock Cartesian analogue",
+    description="Peak resident memory each stage adds (resampling CC -> BCC, interpolator "
+                "set-ups; each in a fresh child process) and its time, for BCC and for the "
+                "stock Cartesian analogue (vtkImageReslice, vtkImageInterpolator, "
+                "vtkImageBSplineCoefficients), in bytes per sample, with the BCC/CC ratio; "
+                "and the bytes of the samples. Writes memory.md and memory.json. Linux only "
+                "(/proc); no X display needed.",
+    epilog="Example: python3 -m vtkbcc memory --size 512 --out memory-512",
+    quick="a synthetic 48^3 volume")
+
 
 @dataclasses.dataclass
 class Settings:
-    volume: str = ""        # a Cartesian volume file; empty: DEFAULT_VOLUME or synthetic
-    size: int = 0           # > 0: a synthetic size^3 uint8 volume instead of a file
+    # a Cartesian volume file; empty: DEFAULT_VOLUME or synthetic
+    volume: str = option("", "Cartesian volume (default: the MNI152 T1 head when found)",
+                         metavar="FILE")
+    # > 0: a synthetic size^3 uint8 volume instead of a file
+    size: int = option(0, "a synthetic N^3 uint8 volume instead (e.g. 512)", type=positive_int,
+                       metavar="N")
     stages: tuple = tuple(s[0] for s in STAGES)
 
     @classmethod
@@ -298,6 +314,12 @@ def summary_rows(results):
         rows.append(("%s peak BCC/CC (target <= 1.0)" % r["label"],
                      _peak_ratio(r["bcc"]["peak"], r["cc"]["peak"]), "measured"))
     return rows
+
+
+def apply_arguments(settings, args):
+    """--volume replaces the synthetic volume of --quick unless --size is given too."""
+    if args.volume is not None and args.size is None:
+        settings.size = 0
 
 
 def run(settings, out, log=print, command=None):

@@ -38,6 +38,7 @@ import numpy as np
 
 from . import harness
 from .harness import format_ms, format_number, markdown_table
+from .registry import Command, option, positive_int
 
 #: (key, stock proxy, BCC proxy, what is compared)
 OPERATIONS = (
@@ -63,16 +64,38 @@ SUMMARY_TEXT = ("Contour, Slice, Clip and Plot Over Line: the BCC filters on the
                 "ParaView's stock filters on the Cartesian original (time ratio, accuracy against "
                 "the CC data at the output's points).")
 
+COMMAND = Command(
+    "paraview-ops", help="BCC Contour/Slice/Clip/Plot Over Line against ParaView's on CC",
+    description="ParaView's Contour, Slice, Clip and Plot Over Line on the Cartesian original "
+                "against the plugin's BCC Contour, BCC Slice, BCC Clip and BCC Plot Over Line "
+                "on its equivalent BCC resampling (0.707x the samples), through ParaView's "
+                "proxies in this process: time ratios (medians, stock and BCC alternated) and "
+                "the accuracy of every BCC output against the CC data probed at its points, "
+                "beside the BCC samples' own error. Writes paraview_ops.md, paraview_ops.json "
+                "and paraview_ops.png. Without --brain/--head it runs on Fuel and Neghip.",
+    epilog="Example: python3 -m vtkbcc paraview-ops --out ops --brain "
+           "../shared/data/volumes/mni152_t1_197x233x189_uint8.nhdr --head "
+           "../shared/data/volumes/headsq_quarter_64x64x93_int16.nhdr",
+    quick="one execution each",
+    data="folder with Fuel and Neghip (used without --brain/--head)",
+    data_unless=("brain", "head"))
+
 
 @dataclass
 class Settings:
     """What one run measures (defaults: the full benchmark)."""
-    repeats: int = 3
-    operations: tuple = OPERATION_KEYS
-    brain: str = None          # the MNI152 .nhdr (197x233x189); None or absent: skipped
-    head: str = None           # a CT head .nhdr; None or absent: skipped
+    repeats: int = option(3, "timed executions per operation and side (default 3)",
+                          type=positive_int, metavar="N")
+    operations: tuple = option(OPERATION_KEYS, "among contour, slice, clip, plot-over-line "
+                               "(default all)", nargs="+", metavar="OP")
+    # the MNI152 .nhdr (197x233x189); None or absent: skipped
+    brain: str = option(None, "the MNI152 brain (197x233x189)", metavar="NHDR")
+    # a CT head .nhdr; None or absent: skipped
+    head: str = option(None, "a CT head volume", metavar="NHDR")
     data_dir: str = None       # Testing/Data (Fuel, Neghip) when neither is given
-    plugin: str = None         # BCCVolume.so (default: next to the package)
+    # BCCVolume.so (default: next to the package)
+    plugin: str = option(None, "BCCVolume.so (default: beside the package, or "
+                         "$BCC_PARAVIEW_PLUGIN)", metavar="SO")
     quick: bool = False
 
     @classmethod

@@ -32,8 +32,19 @@ import numpy as np
 from vtkbcc.benchmarks.harness import (
     Progress, all_threads, format_number, machine_summary, markdown_heading, markdown_table,
     publish, settings_json, write_outputs)
+from vtkbcc.benchmarks.registry import Command
 
 DATA_FILES = ()
+
+COMMAND = Command(
+    "prefilters", help="projection prefilters: theory, FIR fit, setup time and memory",
+    description="The orthogonal-projection prefilters of the quintic box spline (BCC) and "
+                "the cubic B-spline (CC): their RMS error on isotropic band-limited plane "
+                "waves from the exact Fourier error kernels, the 27-tap FIR fit, and the "
+                "time and peak memory of Initialize() for every prefilter. Writes "
+                "prefilters.md and prefilters.json. No X display needed.",
+    epilog="Example: python3 -m vtkbcc prefilters --quick --out prefilters-quick",
+    quick="one small volume pair, one repetition, no memory measurement")
 
 SUMMARY_TITLE = "Projection prefilters"
 SUMMARY_TEXT = ("Theory of the orthogonal-projection prefilters (BCC quintic box spline, CC cubic "

@@ -52,6 +52,7 @@ from .. import io as bccio
 from ..vtkBCCFilters import vtkBCCAnalyticField, vtkBCCImageDataToUnstructuredGrid
 from ..vtkBCCRendering import vtkBCCProjectedTetrahedraMapper, vtkBCCRayCastMapper
 from . import harness
+from .registry import Command, option, positive_int
 from .harness import format_ms, format_number, have_display, markdown_table, psnr, rms
 
 # ----------------------------------------------------------------------------
@@ -153,24 +154,61 @@ COST_FRAME_DENSE = 2.5
 COST_STOCK_FRAME_SPARSE = 7.0
 COST_STOCK_FRAME_DENSE = 20.0
 
+COMMAND = Command(
+    "projected", help="projected tetrahedra: BCC against stock VTK, CC and ray casting",
+    description="Benchmark vtkBCCProjectedTetrahedraMapper on Fuel, Neghip (BCC 45x45x90 "
+                "resampled from CC 64^3) and Marschner-Lobb with a sparse and a dense "
+                "transfer function: (a) against stock vtkProjectedTetrahedraMapper on the "
+                "identical tetrahedral mesh, (b) BCC against the mapper's CC mode per "
+                "optical model and shading scheme, (c) against vtkGPUVolumeRayCastMapper "
+                "with each image's error against a ground truth, (d) structure statistics "
+                "beside the thesis's Table 7.4, and the EXACT against the TRAVERSAL "
+                "visibility order. Writes projected.md, projected.json, projected_times.png "
+                "and projected_images.png and prints the tables. Needs an X display "
+                "(xvfb-run -a). A full run takes 6 to 10 minutes on 2 shared cores with "
+                "software OpenGL (--quick about 1 minute); it prints its estimate first, "
+                "then every step with the time left.",
+    epilog="Example: xvfb-run -a python3 -m vtkbcc projected --quick --out projected-quick",
+    quick="data volumes shrunk to 32^3 (BCC 22x22x44), Marschner-Lobb CC 32^3 / BCC 23x23x46, "
+          "256 pixels, the oblique view, fewer frames",
+    display=True,
+    data="folder with fuel_64x64x64_uint8.nhdr and neghip_64x64x64_uint8.nhdr (default "
+         "$BCC_DATA_DIR or a Testing/Data found near the package; without one, Marschner-Lobb "
+         "only)")
+
 
 @dataclass
 class Settings:
     """What one run measures (defaults: the full benchmark)."""
-    size: int = 512                  # pixels per side of every window and image
-    repeats: int = 5                 # timed frames per view after the first (median)
-    dense_repeats: int = 3           # ... with the dense transfer function (oblique view only)
-    stock_repeats: int = 1           # ... of stock vtkProjectedTetrahedraMapper (oblique view only)
-    views: tuple = VIEW_KEYS
-    volumes: tuple = VOLUME_KEYS
-    models: tuple = tuple(m.key for m in MODELS)
+    # pixels per side of every window and image
+    size: int = option(512, "window side in pixels (default 512; --quick 256)", type=positive_int,
+                       metavar="PIXELS")
+    # timed frames per view after the first (median)
+    repeats: int = option(5, "timed frames per view after the first, sparse TF (default 5; "
+                          "--quick 2)", type=positive_int, metavar="N")
+    # ... with the dense transfer function (oblique view only)
+    dense_repeats: int = option(3, "timed frames with the dense TF, first view only (default 3)",
+                                type=positive_int, metavar="N")
+    # ... of stock vtkProjectedTetrahedraMapper (oblique view only)
+    stock_repeats: int = option(1, "timed frames of stock vtkProjectedTetrahedraMapper, first "
+                                "view only (default 1: seconds per frame on a million "
+                                "tetrahedra)", type=positive_int, metavar="N")
+    views: tuple = option(VIEW_KEYS, "views among oblique, near-axis, near-diagonal (default all; "
+                          "the first one is the view of the images and the dense TF)", nargs="+",
+                          metavar="V")
+    volumes: tuple = option(VOLUME_KEYS, "volumes among fuel, neghip, marschner-lobb (default "
+                            "all)", nargs="+", metavar="VOL")
+    models: tuple = option(tuple(m.key for m in MODELS), "optical models / shading schemes among "
+                           "linear, exponential, pre-int, pre-int-gouraud, pre-int-phong, "
+                           "pre-integrated-gouraud (default all; pre-int is always measured)",
+                           nargs="+", metavar="M")
     data_dir: str = None             # Testing/Data (Fuel, Neghip); None: Marschner-Lobb only
     shrink: int = 1                  # shrink factor of the data volumes (tests, --quick)
     ml_cc_dims: tuple = (64, 64, 64)
     ml_bcc_dims: tuple = (45, 45, 90)
     truth_sample_fraction: float = 0.25   # truth sample distance, in CC spacings (Fuel, Neghip)
     truth_sample_distance_ml: float = 0.005  # ... of the analytic Marschner-Lobb (CC h = 0.0317)
-    stock: bool = True               # measure stock vtkProjectedTetrahedraMapper
+    stock: bool = option(True, "skip stock vtkProjectedTetrahedraMapper", flag="--no-stock")
     gpu: bool = True                 # measure vtkGPUVolumeRayCastMapper
     quick: bool = False
 

@@ -46,6 +46,7 @@ from .. import vtkBCCRendering
 from ..vtkBCCFilters import vtkBCCAnalyticField, vtkBCCInterpolatorFactory
 from . import harness
 from .harness import format_number, markdown_table, psnr
+from .registry import option, positive_int, seed as seed_type
 
 
 # ----------------------------------------------------------------------------
@@ -144,31 +145,41 @@ COST_STEP = 0.05
 
 @dataclass
 class Settings:
-    """What one report run measures (defaults: the full report)."""
-    points: int = 1000000
-    seed: int = 2003
-    pairings: tuple = tuple(p.key for p in PAIRINGS)
-    fields: tuple = tuple(FIELDS)
-    schemes: tuple = ()              # scheme names; empty: every scheme the factory makes
-    image_size: int = 160            # pixels per side of the PSNR images
-    timing_image_size: int = 256     # pixels per side of the ray-casting timings
-    repeats: int = 5                 # repetitions per throughput figure (median)
-    threads: int = 0                 # "all threads" (0: every core this process may use)
+    """What one run of the reconstruction schemes measures (defaults: the full report; the
+    options are those of ``python3 -m vtkbcc report``, whose Settings, report.Settings, add the
+    composed benchmarks)."""
+    points: int = option(1000000, "random points per field (default 10^6; --quick 10^5)",
+                         type=positive_int, metavar="N")
+    seed: int = option(2003, "random seed (default 2003)", type=seed_type)
+    pairings: tuple = option(tuple(p.key for p in PAIRINGS), "lattice pairings among: %s"
+                             % ", ".join(p.key for p in PAIRINGS), nargs="+", metavar="P")
+    fields: tuple = option(tuple(FIELDS), "fields among: %s (default all)" % ", ".join(FIELDS),
+                           nargs="+", metavar="F", choices=list(FIELDS))
+    # scheme names; empty: every scheme the factory makes
+    schemes: tuple = option((), "scheme names (GetSchemeName(), or %s; default all)"
+                            % VTK_REFERENCE, nargs="+", metavar="S")
+    # pixels per side of the PSNR images
+    image_size: int = option(160, "side of the PSNR images (default 160; --quick 64)",
+                             type=positive_int, metavar="PIXELS")
+    # pixels per side of the ray-casting timings
+    timing_image_size: int = option(256, "side of the ray-casting timing images (default 256; "
+                                    "--quick 96)", type=positive_int, metavar="PIXELS")
+    # repetitions per throughput figure (median)
+    repeats: int = option(5, "runs per throughput figure, the median is kept (default 5; "
+                          "--quick 3)", type=positive_int, metavar="N")
+    # "all threads" (0: every core this process may use)
+    threads: int = option(0, "threads of the 'all threads' figures (default: every usable core)",
+                          type=positive_int, metavar="N")
     data_dir: str = None             # Testing/Data (Fuel, neghip); None: ray-casting timings of the sphere only
-    raycast_timings: bool = True
-    projected: bool = True           # the full report also runs the projected-tetrahedra
-                                     # benchmark (vtkbcc.benchmarks.report.run only)
-    gpu: bool = True                 # ... and the GPU ray-casting benchmark
-    slicing: bool = True             # ... and the texture-slicing benchmark
-    isotropic: bool = True           # ... and the isotropic band-limited fields (also --quick)
+    raycast_timings: bool = option(True, "skip the ray-casting timings",
+                                   flag="--no-raycast-timings")
     quick: bool = False
 
     @classmethod
     def quick_settings(cls, **changes):
         """The quick report (README demo, tests): 10^5 points, two pairings, small images."""
         quick = cls(points=100000, pairings=("equal-quality", TARGET_PAIRING), image_size=64,
-                    timing_image_size=96, repeats=3, projected=False, gpu=False,
-                    slicing=False, quick=True)
+                    timing_image_size=96, repeats=3, quick=True)
         return dataclasses.replace(quick, **changes)
 
 

@@ -5,9 +5,10 @@ casting, vtkbcc.benchmarks.gpu_ray_cast, texture slicing, vtkbcc.benchmarks.slic
 isotropic band-limited fields, vtkbcc.benchmarks.isotropic), each writing its own files into the
 same folder and a summary section into report.md.
 
-A composed benchmark is a module with the harness's benchmark interface (see
-vtkbcc.benchmarks.harness) and an entry of ``COMPOSED``: (module, the attribute
-of the reconstruction Settings that switches it on, whether it needs an X display). A quick
+The report's Settings are the reconstruction Settings plus one bool per composed benchmark
+(``--no-<name>`` turns it off). A composed benchmark is a module with the harness's benchmark
+interface (see vtkbcc.benchmarks.harness) and an entry of ``COMPOSED``: (module, the field
+of the report's Settings that switches it on, whether it needs an X display). A quick
 report runs the quick settings of the composed benchmarks it enables (only the isotropic fields
 are on in --quick); the schemes chosen for the report restrict a composed benchmark whose
 ``schemes`` setting names the factory's schemes (``FACTORY_SCHEMES = True``) too.
@@ -15,10 +16,57 @@ are on in --quick); the schemes chosen for the report restrict a composed benchm
 import dataclasses
 
 from . import gpu_ray_cast, harness, isotropic, projected, reconstruction, slicing
-from .reconstruction import Results, Settings
+from .reconstruction import DATA_FILES, Results
+from .registry import Command, option
 
-__all__ = ["COMPOSED", "Results", "Settings", "estimate_seconds", "run", "run_composed",
-           "run_projected"]
+__all__ = ["COMMAND", "COMPOSED", "DATA_FILES", "Results", "Settings", "estimate_seconds", "run",
+           "run_composed", "run_projected"]
+
+COMMAND = Command(
+    "report", help="speed against error of the reconstruction schemes",
+    description="Measure every reconstruction scheme (BCC schemes on BCC volumes, Cartesian "
+                "ones on Cartesian volumes, and VTK's trilinear vtkImageInterpolator) on "
+                "Marschner-Lobb, the radial chirp and a sphere at equal sample counts: RMS "
+                "and max error at random points, gradient angle error, throughput on one "
+                "thread and on all, PSNR of ray-cast images against the analytic field, "
+                "and ray-casting times beside the thesis's Table 7.2. Writes report.md, "
+                "results.json, speed_vs_error.png and images.png and prints the tables. "
+                "The full report also runs the projected-tetrahedra, GPU ray-casting and "
+                "texture-slicing benchmarks (see 'projected', 'gpu', 'slicing') when an X "
+                "display is available, and the isotropic band-limited fields (see "
+                "'isotropic'; --quick runs their quick variant): about 25 minutes on 2 shared "
+                "cores, --quick about 40 seconds; it prints its estimate first, then every "
+                "step with the time left.",
+    epilog="Example: python3 -m vtkbcc report --quick --out report-quick",
+    out="report-output", quick="10^5 points, two pairings, small images (the README demo)",
+    data="folder with %s for the ray-casting timings (default $BCC_DATA_DIR or a Testing/Data "
+         "found near the package)" % " and ".join(DATA_FILES))
+
+
+def _skip(name, what, quick="--quick always skips it"):
+    return option(True, "skip the %s benchmark (the full report runs it when an X display is "
+                  "available; %s)" % (what, quick), flag="--no-" + name)
+
+
+@dataclasses.dataclass
+class Settings(reconstruction.Settings):
+    """The full report: the reconstruction schemes' Settings and which composed benchmarks run."""
+    projected: bool = _skip("projected", "projected-tetrahedra")
+    gpu: bool = _skip("gpu", "GPU ray-casting")
+    slicing: bool = _skip("slicing", "texture-slicing")
+    isotropic: bool = option(True, "skip the isotropic band-limited fields (see 'isotropic'; "
+                             "--quick runs its quick variant)", flag="--no-isotropic")
+
+    @classmethod
+    def quick_settings(cls, **changes):
+        """The quick report: the reconstruction's quick settings and the isotropic fields."""
+        changes = dict(dict(projected=False, gpu=False, slicing=False), **changes)
+        return super().quick_settings(**changes)
+
+
+def apply_arguments(settings, args):
+    """The report's scheme names are the factory's (aliases resolved)."""
+    settings.schemes = tuple(harness.canonical_scheme(name) for name in settings.schemes)
 
 #: (benchmark module, the Settings flag that runs it, needs an X display)
 COMPOSED = (

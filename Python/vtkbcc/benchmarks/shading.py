@@ -35,6 +35,7 @@ from dataclasses import dataclass, field as dataclass_field
 import numpy as np
 
 from . import harness
+from .registry import Command, option, positive_int
 
 #: (key, label, folder: "shared" (../shared/data/volumes) or "data" (Testing/Data), file, shrink)
 VOLUMES = (
@@ -105,18 +106,43 @@ SUMMARY_TITLE = "Shading defaults"
 SUMMARY_TEXT = ("Gradient sources per mapper: angle error on Marschner-Lobb, PSNR and cross-hatch "
                 "of shaded CT-like volumes against a fine quintic reference, frame times.")
 
+COMMAND = Command(
+    "shading", help="shading defaults: gradient sources of every mapper",
+    description="Benchmark the gradient sources of every BCC mapper for shading: the angle "
+                "error against the analytic gradient of Marschner-Lobb (BCC 45x45x90) and "
+                "shaded images of CT-like volumes (the CT head and MNI152 brain of --volumes, "
+                "Fuel, Neghip, Nucleon of --data) resampled to BCC, per mapper and gradient "
+                "source: PSNR against a fine reference (quintic box spline, T/8), the "
+                "cross-hatch ratio over flat regions, median frame times. Writes shading.md, "
+                "shading.json and PNGs. The OpenGL mappers need an X display (xvfb-run -a; "
+                "skipped without one). About 5 minutes on 2 shared cores with software "
+                "OpenGL (--quick under 2 minutes).",
+    epilog="Example: xvfb-run -a python3 -m vtkbcc shading --quick --volumes "
+           "../shared/data/volumes",
+    quick="128 pixels, one timed frame, 20000 points, reference at T/4",
+    data="folder with fuel, neghip and nucleon .nhdr (default $BCC_DATA_DIR or a Testing/Data "
+         "found near the package)")
+
 
 @dataclass
 class Settings:
-    size: int = 256                 # image side in pixels
-    repeats: int = 3                # timed frames per method after an untimed first one
+    size: int = option(256, "image side in pixels (default 256)", type=positive_int,
+                       metavar="PIXELS")
+    # timed frames per method after an untimed first one
+    repeats: int = option(3, "timed frames per method (default 3)", type=positive_int,
+                          metavar="N")
     points: int = 100000            # random points of the angle table
     reference_step: float = 0.125   # reference sample distance in units of T
     step: float = 0.5               # sample distance of the CPU and GPU ray casters, units of T
-    volumes: tuple = VOLUME_KEYS
+    volumes: tuple = option(VOLUME_KEYS, "volumes among ct-head, mni152, fuel, neghip, nucleon "
+                            "(default all; --quick: ct-head nucleon)", flag="--only", nargs="+",
+                            metavar="VOL")
     methods: tuple = tuple(m[0] for m in METHODS)
     data_dir: str = None            # Testing/Data
-    shared_dir: str = None          # ../shared/data/volumes
+    shared_dir: str = option(None, "folder with headsq_quarter_64x64x93_int16.nhdr and "
+                             "mni152_t1_197x233x189_uint8.nhdr (e.g. ../shared/data/volumes); "
+                             "each is skipped with a message when absent", flag="--volumes",
+                             metavar="DIR")  # ../shared/data/volumes
     threshold: float = 0.3          # opacity rises from this fraction of the scalar range
     seed: int = 12
     quick: bool = False
@@ -601,6 +627,12 @@ def write_report(results, out, command=None):
     figures.append(("shading_psnr_time.png", lambda path: _psnr_time_plot(results, path)))
     return harness.write_outputs(out, ("shading.md", markdown_report(results, command)),
                                  ("shading.json", as_json(results)), figures)
+
+
+def apply_arguments(settings, args):
+    """The command line's check of --volumes (vtkbcc.benchmarks.registry)."""
+    if settings.shared_dir is not None and not os.path.isdir(settings.shared_dir):
+        raise harness.BenchmarkError("--volumes %s is not a folder" % settings.shared_dir)
 
 
 def run(settings, out, log=print, command=None):

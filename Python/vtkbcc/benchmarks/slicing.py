@@ -21,6 +21,7 @@ import time
 from dataclasses import dataclass, field as dataclass_field
 
 from . import harness
+from .registry import Command, option, positive_int
 
 VOLUMES = (
     ("fuel", "Fuel", "fuel_64x64x64_uint8.nhdr"),
@@ -82,21 +83,44 @@ COST_FRAME = 0.3
 COST_SCENE = 0.5
 COST_TRUTH = 10.0
 
+COMMAND = Command(
+    "slicing", help="texture slicing: BCC against CC and the GPU ray casters",
+    description="Benchmark vtkBCCTextureSlicingMapper (thesis chapter 4) on Fuel, Neghip "
+                "(BCC 45x45x90 resampled from CC 64^3) and Marschner-Lobb: 3D slicing per "
+                "scheme and 2D slicing (on the planes, multi-texture blending, "
+                "pre-integrated) on BCC and CC, shaded 3D, vtkGPUVolumeRayCastMapper on CC "
+                "and vtkBCCGPURayCastMapper on BCC; median frame times of alternated frames "
+                "and PSNR against a ground truth; the issue's ratios beside the thesis's "
+                "Table 7.3. Writes slicing.md, slicing.json and slicing_times.png. Needs an "
+                "X display (xvfb-run -a). About 4 minutes on 2 shared cores with software "
+                "OpenGL (--quick under a minute).",
+    epilog="Example: xvfb-run -a python3 -m vtkbcc slicing --quick --out slicing-quick",
+    quick="256 pixels, 2 frames, the oblique view, data volumes shrunk", display=True,
+    data="folder with fuel_64x64x64_uint8.nhdr and neghip_64x64x64_uint8.nhdr (default "
+         "$BCC_DATA_DIR or a Testing/Data found near the package; without one, Marschner-Lobb "
+         "only)")
+
 
 @dataclass
 class Settings:
     """What one run measures (defaults: the full benchmark)."""
-    size: int = 512
-    repeats: int = 5
-    views: tuple = ("oblique", "near-axis")
-    volumes: tuple = VOLUME_KEYS
+    size: int = option(512, "window side in pixels (default 512)", type=positive_int,
+                       metavar="PIXELS")
+    repeats: int = option(5, "timed frames per view after the first (default 5)",
+                          type=positive_int, metavar="N")
+    views: tuple = option(("oblique", "near-axis"), "views among oblique, near-axis, "
+                          "near-diagonal (default oblique near-axis)", nargs="+", metavar="V")
+    volumes: tuple = option(VOLUME_KEYS, "volumes among fuel, neghip, marschner-lobb (default "
+                            "all)", nargs="+", metavar="VOL")
     methods: tuple = METHOD_KEYS
     data_dir: str = None
     shrink: int = 1
     ml_cc_dims: tuple = (64, 64, 64)
     ml_bcc_dims: tuple = (45, 45, 90)
     truth_fraction: float = 0.25      # truth sample distance in CC spacings
-    brain: str = None                 # the MNI152 .nhdr (197x233x189); None or absent: skipped
+    # the MNI152 .nhdr (197x233x189); None or absent: skipped
+    brain: str = option(None, "the MNI152 brain (197x233x189): frame times of 3D/2D slicing and "
+                        "the GPU ray casters; skipped with a message when absent", metavar="NHDR")
     quick: bool = False
 
     @classmethod
