@@ -3,12 +3,27 @@
 Import it next to ``import vtk``; it brings the suite's wrapped VTK modules
 (``vtkBCCDataModel``, ``vtkBCCFilters``, ``vtkBCCIO``, ``vtkBCCRendering``) into
 one namespace.
+
+The import has one process-wide effect beyond loading those modules, and it is
+deliberate: it installs vtkBCCPipelineGuard as VTK's default executive prototype
+(``vtkAlgorithm.SetDefaultExecutivePrototype``), the way loading the ParaView
+plugin installs its guard. Stock VTK algorithms with a vtkImageData fast path
+(vtkContourFilter, vtkCutter, vtkProbeFilter, every vtkImageAlgorithm, ...) would
+otherwise return a silently wrong result for a BCC volume, and an opt-in guard
+would come too late: VTK creates executives lazily, on an algorithm's first
+connection or update, so it only guards pipelines built after it is installed.
+Algorithms on Cartesian data run as with vtkCompositeDataPipeline. To get the
+stock executive back, call ``vtkbcc.vtkBCCPipelineGuard.Uninstall()`` (it restores
+the previous prototype) before building the pipeline.
 """
 from .vtkBCCDataModel import *  # noqa: F401,F403
 from .vtkBCCFilters import *  # noqa: F401,F403
 from .vtkBCCIO import *  # noqa: F401,F403
 from .vtkBCCRendering import *  # noqa: F401,F403
-vtkBCCPipelineGuard.Install()  # noqa: F405 -- stock filters must not treat BCC as Cartesian
+
+# The one import-time effect (see the module docstring): stock filters must not treat BCC as
+# Cartesian.
+vtkBCCPipelineGuard.Install()  # noqa: F405
 
 __version__ = "0.1.0"
 

@@ -40,12 +40,11 @@ from .arguments import seed as _seed
 from .arguments import thread_count as _thread_count
 from .benchmarks import harness as bccharness
 from .commands import (  # noqa: F401 (check_result, describe, ...: the commands' interface)
-    BCC_TO_CC_METHODS, CC_TO_BCC_METHODS, FIELDS, GRADIENT_METHODS, LatticeMismatch, ResultError,
+    EXIT_OK, BCC_TO_CC_METHODS, CC_TO_BCC_METHODS, FIELDS, GRADIENT_METHODS, LatticeMismatch, ResultError,
     TextProgress, UsageError, all_scheme_names, bcc_scheme_choices, bcc_scheme_names,
     check_result, command_convert, command_gradient, command_info, command_make, command_probe,
     describe, format_description, scheme_number)
 
-EXIT_OK = 0
 EXIT_FAILURE = 1
 EXIT_USAGE = 2
 EXIT_INTERRUPTED = 130  # 128 + SIGINT

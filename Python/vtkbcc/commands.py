@@ -16,6 +16,9 @@ from . import io as bccio
 from .benchmarks import harness as bccharness
 from .vtkBCCFilters import (vtkBCCAnalyticField, vtkBCCGradientFilter,
                             vtkBCCResampleFromCartesian, vtkBCCResampleToCartesian)
+
+#: the exit status of a command that did its work (vtkbcc.cli has the others)
+EXIT_OK = 0
 #: --field choices -> vtkBCCAnalyticField::FieldType
 FIELDS = {"marschner-lobb": vtkBCCAnalyticField.MARSCHNER_LOBB,
           "sphere": vtkBCCAnalyticField.SPHERE,
