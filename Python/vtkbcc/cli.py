@@ -5,14 +5,15 @@ Subcommands::
     info FILE                 describe a volume (lattice, size, range, CC/BCC equivalent)
     make OUT --field F ...    sample an analytic field on a BCC or Cartesian lattice
     convert IN OUT            resample Cartesian <-> BCC, or change a BCC volume's format
+    gradient IN OUT           estimate gradients on the samples of a BCC volume
+    probe VOLUME --at X Y Z   reconstruct values (and gradients) at points
     fuzz --cases N --out DIR  corrupt files of every format and check each read fails cleanly
-    report                    speed against error of every reconstruction scheme
-    projected                 projected tetrahedra: BCC vs stock VTK, CC and ray casting
-    gpu                       GPU ray casting: BCC schemes vs stock VTK on CC
-    slicing                   texture slicing: BCC vs CC and the GPU ray casters
-    prefilters                projection prefilters: theory, FIR fit, setup time and memory
-    shading                   shading defaults: gradient sources per mapper
-    isotropic                 isotropic band-limited fields: BCC and CC frontiers, theory
+    report, gpu, projected, slicing, prefilters, memory, shading, isotropic, paraview-ops
+                              the benchmarks: each module of vtkbcc.benchmarks.registry's
+                              BENCHMARKS declares its command and options there
+
+The volume commands are in vtkbcc.commands; this module parses the command line and turns
+their failures into exit statuses.
 
 Exit status: 0 on success, 2 for usage errors (bad options, unknown
 extension, a lattice the output format cannot hold), 1 for failures (missing

@@ -23,8 +23,27 @@ isotropic
     the BCC and CC frontiers, exact Fourier error kernels beside the measurements, the error per
     direction.
 report
-    The full report: reconstruction, then the benchmarks of ``report.COMPOSED`` (projected),
-    one folder, one report.md with a summary of each.
+    The full report: reconstruction, then the benchmarks of ``report.COMPOSED`` (projected,
+    gpu_ray_cast, slicing, isotropic), one folder, one report.md with a summary of each; its
+    Settings are reconstruction's plus a switch per composed benchmark.
+registry
+    How a benchmark declares its command: ``COMMAND = Command(...)`` and its options as
+    Settings fields (``option(default, help, ...)``); ``BENCHMARKS`` lists the modules with a
+    command, and vtkbcc.cli builds one subcommand per entry (see "Adding an option" below).
+
+Adding an option
+----------------
+A new setting that the command line should set is one field::
+
+    size: int = option(512, "window side in pixels (default 512)", type=positive_int,
+                       metavar="PIXELS")
+
+(``--size``; ``flag="--other-name"`` to name it otherwise, ``nargs="+"`` for a list, which
+becomes a tuple; a bool field is a flag, ``flag="--no-x"`` for a True default). Its value,
+when given, replaces the field of ``Settings()`` or of ``Settings.quick_settings()`` under
+``--quick``; nothing else changes. What one field per option cannot say (two options for one
+field, a check across options) goes in the module's ``apply_arguments(settings, args)``. A
+field without ``option`` is not on the command line.
 
 Every benchmark prints its estimated duration first and then each step with the time used
 and the time left; the README ("Benchmarks") gives the measured durations. No module here

@@ -65,12 +65,15 @@ results, ``markdown_report(results, command=None)``, ``write_report(results, out
 command=None)`` returning the file names, ``summary_rows(results)`` (the
 ``(target, measured, result)`` rows the composed report shows) with
 ``SUMMARY_TITLE`` / ``SUMMARY_TEXT``, and ``run(settings, out, log=print,
-command=None)`` ending in ``publish``. Add its file to Python/CMakeLists.txt and a
-command to vtkbcc/cli.py; to have the full report run it, add an entry to
-``report.COMPOSED`` (the module, the name of a bool field added to
-reconstruction.Settings that switches it on, whether it needs an X display) and a
-``--no-<name>`` option to the report command. Import what you need from this module
-(public names only), never from another benchmark module.
+command=None)`` ending in ``publish``. Its command line is declared in the module
+(vtkbcc.benchmarks.registry): ``COMMAND = registry.Command(...)`` and each Settings
+field that is an option written ``option(default, help, ...)``; add the module's name
+to ``registry.BENCHMARKS`` and its file to Python/CMakeLists.txt (vtkbcc/cli.py does
+not change). To have the full report run it, add an entry to ``report.COMPOSED`` (the
+module, the name of a bool field of report.Settings that switches it on, whether it
+needs an X display) and that field, ``option(True, "skip ...", flag="--no-<name>")``.
+Import what you need from this module and the registry (public names only), never
+from another benchmark module.
 """
 import dataclasses
 import json
