@@ -4,8 +4,9 @@
 # (vtkBCCPipelineGuard's rule as a ParaView executive) when the plugin loads.
 
 # BCC::ParaViewRendering (Representation/): the "BCC Volume" representation
-# (vtkBCCVolumeRepresentation, a vtkImageVolumeRepresentation drawing with
-# BCC::Rendering's vtkBCCProjectedTetrahedraMapper). It depends on ParaView's
+# (vtkBCCVolumeRepresentation, a vtkImageVolumeRepresentation drawing with one
+# of BCC::Rendering's mappers, chosen by its MapperType: GPU ray casting by
+# default, projected tetrahedra, CPU ray casting or texture slicing). It depends on ParaView's
 # RemotingViews, so it is scanned and built here, only with the plugin; its
 # library goes beside the suite's other libraries (same RUNPATH).
 vtk_module_scan(

@@ -1,45 +1,24 @@
 # VTK-free unit tests of the core (Core/, the header-only BCC::Core: include
 # directories only, no VTK library).
-add_executable(bccTestLattice Core/TestLattice.cxx)
-target_link_libraries(bccTestLattice PRIVATE BCC::Core)
-add_test(NAME Core.Lattice COMMAND bccTestLattice)
-add_executable(bccTestPlaneAndCellSchemes Core/TestPlaneAndCellSchemes.cxx)
-target_link_libraries(bccTestPlaneAndCellSchemes PRIVATE BCC::Core)
-add_test(NAME Core.PlaneAndCellSchemes COMMAND bccTestPlaneAndCellSchemes)
-add_executable(bccTestShearedAndSplineSchemes Core/TestShearedAndSplineSchemes.cxx)
-target_link_libraries(bccTestShearedAndSplineSchemes PRIVATE BCC::Core)
-add_test(NAME Core.ShearedAndSplineSchemes COMMAND bccTestShearedAndSplineSchemes)
-add_executable(bccTestCosineBSpline Core/TestCosineBSpline.cxx)
-target_link_libraries(bccTestCosineBSpline PRIVATE BCC::Core)
-add_test(NAME Core.CosineBSpline COMMAND bccTestCosineBSpline)
-add_executable(bccTestBoxSplinePrefilter Core/TestBoxSplinePrefilter.cxx)
-target_link_libraries(bccTestBoxSplinePrefilter PRIVATE BCC::Core)
-add_test(NAME Core.BoxSplinePrefilter COMMAND bccTestBoxSplinePrefilter)
-add_executable(bccTestProjectionPrefilter Core/TestProjectionPrefilter.cxx)
-target_link_libraries(bccTestProjectionPrefilter PRIVATE BCC::Core)
-add_test(NAME Core.ProjectionPrefilter COMMAND bccTestProjectionPrefilter)
-add_executable(bccTestTwoLatticeBSpline Core/TestTwoLatticeBSpline.cxx)
-target_link_libraries(bccTestTwoLatticeBSpline PRIVATE BCC::Core)
-add_test(NAME Core.TwoLatticeBSpline COMMAND bccTestTwoLatticeBSpline)
-add_executable(bccTestPreIntegration Core/TestPreIntegration.cxx)
-target_link_libraries(bccTestPreIntegration PRIVATE BCC::Core)
-add_test(NAME Core.PreIntegration COMMAND bccTestPreIntegration)
-add_executable(bccTestCellProjection Core/TestCellProjection.cxx)
-target_link_libraries(bccTestCellProjection PRIVATE BCC::Core)
-add_test(NAME Core.CellProjection COMMAND bccTestCellProjection)
-add_executable(bccTestFanEmitter Core/TestFanEmitter.cxx)
-target_link_libraries(bccTestFanEmitter PRIVATE BCC::Core)
-add_test(NAME Core.FanEmitter COMMAND bccTestFanEmitter)
-add_executable(bccTestMarchingTetrahedra Core/TestMarchingTetrahedra.cxx)
-target_link_libraries(bccTestMarchingTetrahedra PRIVATE BCC::Core)
-add_test(NAME Core.MarchingTetrahedra COMMAND bccTestMarchingTetrahedra)
-# The image-file pre-checks on Testing/Data/corrupt; zlib (a test-only
-# dependency) decompresses the compressed payloads the core asks about.
+# One rule: every Core/Test<Name>.cxx is the executable bccTest<Name> and the test
+# Core.<Name>, so a new file is always run. A test that needs more names it by <Name> in
+# bcc_core_test_<Name>_libraries / bcc_core_test_<Name>_arguments, set before the loop.
+#
+# The image-file pre-checks on Testing/Data/corrupt; zlib (a test-only dependency)
+# decompresses the compressed payloads the core asks about.
 find_package(ZLIB REQUIRED)
-add_executable(bccTestImageFileChecks Core/TestImageFileChecks.cxx)
-target_link_libraries(bccTestImageFileChecks PRIVATE BCC::Core ZLIB::ZLIB)
-add_test(NAME Core.ImageFileChecks COMMAND bccTestImageFileChecks
+set(bcc_core_test_ImageFileChecks_libraries ZLIB::ZLIB)
+set(bcc_core_test_ImageFileChecks_arguments
   "${CMAKE_SOURCE_DIR}/Testing/Data" "${CMAKE_BINARY_DIR}/Testing/Temporary")
+
+file(GLOB bcc_core_tests CONFIGURE_DEPENDS RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Core/Test*.cxx")
+foreach (source IN LISTS bcc_core_tests)
+  string(REGEX REPLACE "^Core/Test(.*)\\.cxx$" "\\1" name "${source}")
+  add_executable(bccTest${name} "${source}")
+  target_link_libraries(bccTest${name} PRIVATE BCC::Core ${bcc_core_test_${name}_libraries})
+  add_test(NAME Core.${name} COMMAND bccTest${name} ${bcc_core_test_${name}_arguments})
+endforeach ()
 
 add_subdirectory(Cxx)
 add_subdirectory(Python)

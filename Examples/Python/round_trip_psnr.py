@@ -19,15 +19,12 @@ import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 from vtkbcc import io as bccio
+from vtkbcc.benchmarks.harness import psnr
 
 
 def samples(image):
     return vtk_to_numpy(image.GetPointData().GetScalars()).astype(float).reshape(
         image.GetDimensions()[::-1])
-
-
-def psnr(reference, result, peak):
-    return 10.0 * math.log10(peak ** 2 / np.mean((reference - result) ** 2))
 
 
 def main(volume, workdir):

@@ -33,7 +33,7 @@ class Scene(VolumeScene):
     """The oblique view of the BCC volume through vtkBCCGPURayCastMapper (or `mapper`)."""
 
     def __init__(self, data, prop, mapper=None, size=SIZE):
-        super().__init__(data, prop, mapper or vtkbcc.vtkBCCGPURayCastMapper(), size)
+        super().__init__(data, mapper or vtkbcc.vtkBCCGPURayCastMapper(), prop, size)
         point_camera(self.renderer.GetActiveCamera())
 
 

@@ -52,7 +52,7 @@ class Switcher:
         self.mappers = {name: make() for name, make in MAPPERS.items()}
         for mapper in self.mappers.values():
             mapper.SetInputData(self.data)
-        self.scene = VolumeScene(self.data, self.prop, self.mappers["gpu"], SIZE)
+        self.scene = VolumeScene(self.data, self.mappers["gpu"], self.prop, SIZE)
         point_camera(self.scene.renderer.GetActiveCamera())
         self.first = {}
         self.current = "gpu"

@@ -234,7 +234,7 @@ def test_projected_tetrahedra_pieces_draw_the_serial_tetrahedra():
     prop.SetScalarOpacity(opacity)
 
     def visible(image):
-        scene = VolumeScene(image, prop, vtkbcc.vtkBCCProjectedTetrahedraMapper(), 32)
+        scene = VolumeScene(image, vtkbcc.vtkBCCProjectedTetrahedraMapper(), prop, 32)
         scene.renderer.ResetCamera()
         scene.rgb()
         return scene.mapper.GetNumberOfVisibleTetrahedra()

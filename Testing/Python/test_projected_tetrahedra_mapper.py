@@ -20,6 +20,7 @@ from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction
 from vtkmodules.vtkRenderingCore import vtkColorTransferFunction, vtkLight, vtkVolumeProperty
 
 from volume_scenes import VolumeScene, close_windows, display_keeper  # noqa: F401 (fixtures)
+from volume_scenes import marschner_lobb, psnr
 
 SIZE = 160
 OBLIQUE = (-0.6, -0.5, -0.62)
@@ -67,7 +68,7 @@ class Scene(VolumeScene):
     (or by `mapper`)."""
 
     def __init__(self, data, prop, size=SIZE, mapper=None):
-        super().__init__(data, prop, mapper or vtkbcc.vtkBCCProjectedTetrahedraMapper(), size)
+        super().__init__(data, mapper or vtkbcc.vtkBCCProjectedTetrahedraMapper(), prop, size)
         point_camera(self.renderer.GetActiveCamera())
 
 
@@ -82,27 +83,9 @@ def ray_cast(data, prop, camera, size=SIZE, step=0.005, gradient_array=False):
     return vtk_to_numpy(image.GetPointData().GetScalars()).reshape(size, size, 4)
 
 
-def psnr(a, b):
-    mse = float(np.mean((a[..., :3] - b[..., :3]) ** 2))
-    return 10.0 * math.log10(1.0 / mse) if mse > 0 else math.inf
-
-
-def marschner_lobb(lattice):
-    source = vtkbcc.vtkBCCAnalyticSource()
-    source.SetFieldType(vtkbcc.vtkBCCAnalyticField.MARSCHNER_LOBB)
-    if lattice == "bcc":
-        source.SetLatticeToBCC()
-        source.SetDimensions(45, 45, 90)
-    else:
-        source.SetLatticeToCartesian()
-        source.SetDimensions(64, 64, 64)
-    source.Update()
-    return source.GetOutput()
-
-
 @pytest.fixture(scope="module")
 def volumes():
-    return {"bcc": marschner_lobb("bcc"), "cc": marschner_lobb("cc")}
+    return {"bcc": marschner_lobb("bcc", (45, 45, 90)), "cc": marschner_lobb("cc", (64, 64, 64))}
 
 
 @pytest.mark.parametrize("lattice", ["bcc", "cc"])

@@ -1,5 +1,4 @@
 """vtkBCCRayCastMapper from Python: headless rendering and its basic properties."""
-import math
 
 import numpy as np
 import pytest
@@ -7,6 +6,7 @@ import vtkbcc
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkRenderingCore import vtkCamera, vtkColorTransferFunction, vtkVolumeProperty
 from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+from vtkbcc.benchmarks.harness import psnr
 
 
 def _property(opacity_nodes):
@@ -51,11 +51,6 @@ def _rgba(mapper, camera, prop, size=64):
     return vtk_to_numpy(image.GetPointData().GetScalars()).reshape(size, size, 4)
 
 
-def _psnr(a, b):
-    mse = float(np.mean((a[..., :3] - b[..., :3]) ** 2))
-    return 10.0 * math.log10(1.0 / mse) if mse > 0 else math.inf
-
-
 def test_headless_image_is_finite_premultiplied_and_close_to_ground_truth(source):
     prop = _property([(0.4, 0.0), (0.5, 0.6), (0.6, 0.0)])
     mapper = vtkbcc.vtkBCCRayCastMapper()
@@ -69,7 +64,7 @@ def test_headless_image_is_finite_premultiplied_and_close_to_ground_truth(source
     truth = vtkbcc.vtkBCCRayCastMapper()
     truth.SetInputData(source.GetOutput())
     truth.SetAnalyticField(source.GetField())
-    assert _psnr(image, _rgba(truth, _camera(), prop)) > 25.0
+    assert psnr(image, _rgba(truth, _camera(), prop)) > 25.0
 
 
 def test_empty_transfer_function_is_transparent(source):

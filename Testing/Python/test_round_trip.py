@@ -18,6 +18,7 @@ from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLImageDataWriter
 
 import vtkbcc
 from vtkbcc import io as bccio
+from vtkbcc.benchmarks.harness import psnr
 
 GRID = "BCCCartesianGrid"
 
@@ -59,11 +60,6 @@ def to_cc(bcc, configure=None):
     resampler.SetInputData(bcc)
     resampler.Update()
     return resampler, resampler.GetOutput()
-
-
-def psnr(reference, result):
-    span = reference.max() - reference.min()
-    return 10.0 * np.log10(span ** 2 / np.mean((reference - result) ** 2))
 
 
 def first_sample(image):
@@ -112,9 +108,13 @@ def round_trip_figures(original):
     assert np.allclose(today.GetSpacing(), original.GetSpacing(), rtol=1e-12)
     shell = np.ones(a.shape, bool)
     shell[1:-1, 1:-1, 1:-1] = False
-    return {"whole": psnr(a, r), "common": psnr(a[:nz, :ny, :nx], r[:nz, :ny, :nx]),
-            "today": psnr(a[:nz, :ny, :nx], t), "shell": psnr(a[shell], r[shell]),
-            "inside": psnr(a[~shell], r[~shell]), "today_shape": t.shape[::-1]}
+    pairs = {"whole": (a, r), "common": (a[:nz, :ny, :nx], r[:nz, :ny, :nx]),
+             "today": (a[:nz, :ny, :nx], t), "shell": (a[shell], r[shell]),
+             "inside": (a[~shell], r[~shell])}
+    # peak: the value range of the original's samples compared
+    figures = {key: psnr(result, reference, peak=np.ptp(reference))
+               for key, (reference, result) in pairs.items()}
+    return dict(figures, today_shape=t.shape[::-1])
 
 
 def test_engine_block_dimensions():

@@ -82,7 +82,7 @@ class Scene(VolumeScene):
     the mapper reports are collected in `errors`."""
 
     def __init__(self, data, prop, mapper=None, size=SIZE):
-        super().__init__(data, prop, mapper or vtkbcc.vtkBCCTextureSlicingMapper(), size)
+        super().__init__(data, mapper or vtkbcc.vtkBCCTextureSlicingMapper(), prop, size)
         self.errors = []
         self.mapper.AddObserver(vtkCommand.ErrorEvent, lambda o, e: self.errors.append(e))
         point_camera(self.camera())

@@ -12,6 +12,7 @@ import pytest
 import vtk
 import vtkbcc
 from vtk.util import numpy_support
+from vtkbcc.benchmarks.harness import psnr
 import numpy as np
 
 NAME = "two-lattice-cubic-bspline"
@@ -345,11 +346,8 @@ def test_selectable_in_the_ray_caster_and_refused_by_the_gpu_mappers():
     barycentric = render()
     assert np.all(np.isfinite(ours)) and ours[..., 3].max() > 0.3
 
-    def psnr(a):
-        return -10.0 * math.log10(float(np.mean((a[..., :3] - truth[..., :3]) ** 2)))
-
-    assert psnr(ours) > 25.0  # measured 26.4 dB
-    assert psnr(barycentric) > 25.0
+    assert psnr(ours, truth) > 25.0  # measured 26.4 dB
+    assert psnr(barycentric, truth) > 25.0
     assert not np.array_equal(ours, barycentric)  # the interpolator was used
 
     scheme = vtkbcc.vtkBCCInterpolatorFactory.TWO_LATTICE_CUBIC_BSPLINE

@@ -1,23 +1,25 @@
-"""What the rendering tests share: an offscreen window showing one volume through one mapper,
-its RGB read-back and a vtkTesting regression check against Testing/Data/Baseline, and the
-fixtures that keep the X connection alive and close the windows.
+"""What the rendering tests share: the benchmarks' offscreen scene
+(vtkbcc.benchmarks.harness.VolumeScene: one volume through one mapper) with a frame rendered
+per read-back, its window closed after each test and a vtkTesting regression check against
+Testing/Data/Baseline, and the fixtures that keep the X connection alive and close the windows.
 
 Also what the GPU mappers' tests share: the transfer function, the orthographic oblique camera,
-the Marschner-Lobb volume, the CPU ray caster's image of a scheme and the PSNR.
+the Marschner-Lobb volume, the CPU ray caster's image of a scheme, and the harness's PSNR.
 
 A test module imports ``VolumeScene`` and the two fixtures (``display_keeper``,
 ``close_windows``: importing them registers them with pytest in that module).
 """
 import pytest
-import math
 
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
-from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderWindow, vtkRenderer,
-                                         vtkVolume, vtkVolumeProperty, vtkWindowToImageFilter)
+from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderWindow,
+                                         vtkVolumeProperty)
 from vtkmodules.vtkTestingRendering import vtkTesting
 import vtkbcc
+from vtkbcc.benchmarks import harness
+from vtkbcc.benchmarks.harness import psnr  # noqa: F401 (the tests' PSNR)
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
 import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
 
@@ -46,36 +48,18 @@ def close_windows(display_keeper):
         _WINDOWS.pop().Finalize()
 
 
-class VolumeScene:
-    """An offscreen ``size`` x ``size`` window with ``data`` drawn by ``mapper`` under ``prop``."""
+class VolumeScene(harness.VolumeScene):
+    """The harness's offscreen ``size`` x ``size`` window with ``data`` drawn by ``mapper`` under
+    ``prop`` (same arguments), closed after the test (``close_windows``)."""
 
-    def __init__(self, data, prop, mapper, size):
-        self.mapper = mapper
-        self.mapper.SetInputData(data)
-        self.volume = vtkVolume()
-        self.volume.SetMapper(self.mapper)
-        self.volume.SetProperty(prop)
-        self.renderer = vtkRenderer()
-        self.renderer.AddVolume(self.volume)
-        self.renderer.SetBackground(0, 0, 0)
-        self.window = vtkRenderWindow()
-        self.window.SetOffScreenRendering(1)
-        self.window.SetSize(size, size)
-        self.window.AddRenderer(self.renderer)
+    def __init__(self, data, mapper, prop, size):
+        super().__init__(data, mapper, prop, size)
         _WINDOWS.append(self.window)
-        self.size = size
 
     def rgb(self):
         """Renders one frame; RGB in [0, 1], rows bottom-up like RenderToImage."""
         self.window.Render()
-        grab = vtkWindowToImageFilter()
-        grab.SetInput(self.window)
-        grab.SetInputBufferTypeToRGB()
-        grab.ReadFrontBufferOff()
-        grab.ShouldRerenderOff()  # one frame per call (statistics are per frame)
-        grab.Update()
-        pixels = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars())
-        return pixels.reshape(self.size, self.size, 3) / 255.0
+        return super().rgb()  # one frame per call (statistics are per frame)
 
     def regression(self, name, tmp_path, threshold=15.0):
         """vtkTesting's regression test of the window against Testing/Data/Baseline/``name``
@@ -153,9 +137,3 @@ def ray_cast(data, prop, camera, scheme, step, size, rgba=False, gradient_source
     assert image is not None
     out = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(size, size, 4)
     return out if rgba else np.clip(out[..., :3], 0.0, 1.0)
-
-
-def psnr(a, b):
-    """PSNR (dB, peak 1) of the RGB of two images in [0, 1]."""
-    mse = float(np.mean((a[..., :3] - b[..., :3]) ** 2))
-    return 10.0 * math.log10(1.0 / mse) if mse > 0 else math.inf

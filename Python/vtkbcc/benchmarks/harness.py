@@ -30,7 +30,8 @@ Numbers, tables, json, figures
     ``markdown_heading(title, command)``,
     ``publish(...)`` (the end of every ``run``: write, print, list).
 Images
-    ``psnr(image, reference)``, ``rms(image, reference)`` of RGB images in [0, 1];
+    ``psnr(image, reference, peak=1.0)`` (RGB images in [0, 1], the RGB of RGBA ones, or
+    any two arrays with ``peak``), ``rms(image, reference)`` of RGB images in [0, 1];
     ``flat_region_roughness(image, reference)``: the cross-hatch / speckle measure of shaded
     images (high-frequency energy of the difference over the reference's flat region, %).
 Machine
@@ -271,10 +272,16 @@ def publish(results, out, write_report, markdown_report, log=print, command=None
 
 # ----------------------------------------------------------------------------
 # Images
-def psnr(image, reference):
-    """Peak signal-to-noise ratio (dB) of two RGB images with values in [0, 1]."""
+def psnr(image, reference, peak=1.0):
+    """Peak signal-to-noise ratio (dB), 10 log10(peak^2 / MSE), of two arrays of one shape
+    (inf when they are equal): RGB images in [0, 1] by default, ``peak=255`` for 8-bit ones,
+    the value range for volumes. Images (height x width x 3 or 4) are compared on their RGB:
+    the alpha of an RGBA image (RenderToImage's premultiplied RGBA) is left out."""
+    image, reference = np.asarray(image, float), np.asarray(reference, float)
+    if all(a.ndim == 3 and a.shape[-1] in (3, 4) for a in (image, reference)):
+        image, reference = image[..., :3], reference[..., :3]
     mse = float(np.mean((image - reference) ** 2))
-    return math.inf if mse == 0.0 else 10.0 * math.log10(1.0 / mse)
+    return math.inf if mse == 0.0 else 10.0 * math.log10(peak * peak / mse)
 
 
 def rms(image, reference):
