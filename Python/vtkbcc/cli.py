@@ -103,19 +103,7 @@ def _add_threads_option(parser):
                              "default; 1 = one thread); vtkBCCSMPTools, also VTKBCC_THREADS")
 
 
-def build_parser():
-    """The argparse parser of ``python3 -m vtkbcc``."""
-    parser = argparse.ArgumentParser(
-        prog=PROG,
-        description="Inspect, make and convert volumes on Body-Centered Cubic (BCC) and "
-                    "Cartesian (CC) lattices.",
-        epilog="Formats by extension: %s (.nhdr/.nrrd read only; .sisl BCC only; .mha/.mhd "
-               "Cartesian only). A .raw file is described by a <file>.raw.json sidecar, "
-               "written with it. Exit status: 0 ok, 1 failure, 2 usage error."
-               % ", ".join(bccio.READABLE_EXTENSIONS))
-    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    sub.required = True
-
+def _add_info(sub):
     info = sub.add_parser(
         "info", help="describe a volume",
         description="Print a volume's lattice, dimensions, spacing, origin, bounds, scalars, "
@@ -127,6 +115,8 @@ def build_parser():
     _add_raw_input_options(info)
     info.set_defaults(func=command_info)
 
+
+def _add_make(sub):
     make = sub.add_parser(
         "make", help="sample an analytic field",
         description="Sample an analytic field on a BCC or Cartesian lattice filling a box "
@@ -172,6 +162,8 @@ def build_parser():
     _add_common_options(make)
     make.set_defaults(func=command_make)
 
+
+def _add_convert(sub):
     convert = sub.add_parser(
         "convert", help="resample Cartesian <-> BCC or change format",
         description="Resample a Cartesian volume to BCC (vtkBCCResampleFromCartesian), a BCC "
@@ -210,6 +202,8 @@ def build_parser():
     _add_common_options(convert)
     convert.set_defaults(func=command_convert)
 
+
+def _add_gradient(sub):
     gradient = sub.add_parser(
         "gradient", help="estimate gradients on the samples of a BCC volume",
         description="Write a BCC volume with the arrays Gradient and GradientMagnitude "
@@ -228,6 +222,8 @@ def build_parser():
     _add_common_options(gradient)
     gradient.set_defaults(func=command_gradient)
 
+
+def _add_probe(sub):
     probe = sub.add_parser(
         "probe", help="reconstruct a volume's value (and gradient) at points",
         description="Evaluate a reconstruction scheme (vtkBCCInterpolator) at world "
@@ -252,6 +248,26 @@ def build_parser():
     probe.add_argument("--progress", action="store_true", help=argparse.SUPPRESS)
     _add_threads_option(probe)
     probe.set_defaults(func=command_probe)
+
+
+def build_parser():
+    """The argparse parser of ``python3 -m vtkbcc``."""
+    parser = argparse.ArgumentParser(
+        prog=PROG,
+        description="Inspect, make and convert volumes on Body-Centered Cubic (BCC) and "
+                    "Cartesian (CC) lattices.",
+        epilog="Formats by extension: %s (.nhdr/.nrrd read only; .sisl BCC only; .mha/.mhd "
+               "Cartesian only). A .raw file is described by a <file>.raw.json sidecar, "
+               "written with it. Exit status: 0 ok, 1 failure, 2 usage error."
+               % ", ".join(bccio.READABLE_EXTENSIONS))
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    sub.required = True
+
+    _add_info(sub)
+    _add_make(sub)
+    _add_convert(sub)
+    _add_gradient(sub)
+    _add_probe(sub)
 
     from .benchmarks import registry
 

@@ -46,6 +46,6 @@ field, a check across options) goes in the module's ``apply_arguments(settings, 
 field without ``option`` is not on the command line.
 
 Every benchmark prints its estimated duration first and then each step with the time used
-and the time left; the README ("Benchmarks") gives the measured durations. No module here
+and the time left; docs/benchmarks/README.md gives the measured durations. No module here
 imports another one's private names, and only ``report`` imports other benchmarks.
 """
