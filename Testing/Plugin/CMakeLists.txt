@@ -67,6 +67,7 @@ add_test(NAME Plugin.TestBCCVolumeRepresentation
           "${CMAKE_SOURCE_DIR}/Testing/Data"
           "${CMAKE_BINARY_DIR}/Testing/Temporary")
 set_tests_properties(Plugin.TestBCCVolumeRepresentation PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${BCC_BUILD_PYTHONPATH}"  # the harness's psnr
   FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:|Traceback"
   LABELS "Plugin")
 
@@ -116,6 +117,7 @@ add_test(NAME Plugin.TestBCCSliceRepresentation
           "$<TARGET_FILE:BCCVolume>"
           "${CMAKE_BINARY_DIR}/Testing/Temporary")
 set_tests_properties(Plugin.TestBCCSliceRepresentation PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${BCC_BUILD_PYTHONPATH}"  # the harness's psnr
   FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:|Traceback|Segmentation|FAIL: "
   PASS_REGULAR_EXPRESSION "all checks passed"
   LABELS "Plugin")

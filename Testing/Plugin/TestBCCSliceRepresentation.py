@@ -24,7 +24,7 @@ the field's range. Checks, per field and slice:
 - a Cartesian volume shown as 'BCC Slice' gives ParaView's own 'Slice' image.
 Needs an X display (run under xvfb-run). Exits non-zero on any failure.
 """
-import math
+import functools
 import os
 import sys
 
@@ -65,16 +65,14 @@ def check(condition, what):
         failures.append(what)
 
 
-def psnr(a, b):
-    mse = np.mean((a.astype(np.float64) - b.astype(np.float64)) ** 2)
-    return math.inf if mse == 0 else 10.0 * math.log10(255.0 ** 2 / mse)
-
-
 def rms(a, b):
     return float(np.sqrt(np.mean((np.asarray(a, float) - np.asarray(b, float)) ** 2)))
 
 
 LoadPlugin(PLUGIN, remote=False, ns=globals())
+from vtkbcc.benchmarks.harness import psnr as harness_psnr  # noqa: E402 (after the plugin)
+
+psnr = functools.partial(harness_psnr, peak=255.0)  # of the 8-bit screenshots
 resample_to_cartesian = globals().get("ResampleBCCToCartesian") or globals().get("ResampleToCartesian")
 view = CreateView("RenderView")
 view.ViewSize = SIZE

@@ -40,7 +40,7 @@ properties of the pixels and of the mapper:
   between Mesa versions.
 Needs an X display (run under xvfb-run). Exits non-zero on any failure.
 """
-import math
+import functools
 import os
 import shutil
 import sys
@@ -127,11 +127,6 @@ def difference(a, b):
     return float(np.mean(np.abs(a.astype(np.int32) - b.astype(np.int32))[mask]))
 
 
-def psnr(a, b):
-    mse = np.mean((a.astype(np.float64) - b.astype(np.float64)) ** 2)
-    return math.inf if mse == 0 else 10.0 * math.log10(255.0 ** 2 / mse)
-
-
 def statistics(rep):
     rep.UpdatePropertyInformation()
     return {name: rep.GetPropertyValue(name) for name in
@@ -141,6 +136,9 @@ def statistics(rep):
 
 # ---------------------------------------------------------------------------
 LoadPlugin(PLUGIN, remote=False, ns=globals())
+from vtkbcc.benchmarks.harness import psnr as harness_psnr  # noqa: E402 (after the plugin)
+
+psnr = functools.partial(harness_psnr, peak=255.0)  # of the 8-bit screenshots
 check("BCCAnalyticSource" in globals(), "the plugin defines BCCAnalyticSource")
 
 view = CreateView("RenderView")

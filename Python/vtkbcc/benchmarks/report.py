@@ -112,11 +112,11 @@ def run_composed(module, flag, needs_display, settings, results, out, log=print)
     ``results``; the file names it wrote."""
     if not getattr(settings, flag):
         return []
-    name = module.__name__.rsplit(".", 1)[-1]
+    name = module.COMMAND.name  # its command: python3 -m vtkbcc <name>
     if needs_display and not harness.have_display():
         results.notes.append("%s benchmark skipped: no X display (run the report under "
                              "xvfb-run -a, or pass --no-%s)"
-                             % (module.SUMMARY_TITLE.lower().replace(" ", "-"), name))
+                             % (module.SUMMARY_TITLE.lower().replace(" ", "-"), flag))
         return []
     has_data = "data_dir" in {f.name for f in dataclasses.fields(module.Settings)}
     command = "python3 -m vtkbcc %s%s --out %s%s" % (
