@@ -30,7 +30,8 @@ Numbers, tables, json, figures
     ``markdown_heading(title, command)``,
     ``publish(...)`` (the end of every ``run``: write, print, list).
 Images
-    ``psnr(image, reference)``, ``rms(image, reference)`` of RGB images in [0, 1];
+    ``psnr(image, reference, peak=1.0)`` (RGB images in [0, 1], the RGB of RGBA ones, or
+    any two arrays with ``peak``), ``rms(image, reference)`` of RGB images in [0, 1];
     ``flat_region_roughness(image, reference)``: the cross-hatch / speckle measure of shaded
     images (high-frequency energy of the difference over the reference's flat region, %).
 Machine
@@ -65,12 +66,15 @@ results, ``markdown_report(results, command=None)``, ``write_report(results, out
 command=None)`` returning the file names, ``summary_rows(results)`` (the
 ``(target, measured, result)`` rows the composed report shows) with
 ``SUMMARY_TITLE`` / ``SUMMARY_TEXT``, and ``run(settings, out, log=print,
-command=None)`` ending in ``publish``. Add its file to Python/CMakeLists.txt and a
-command to vtkbcc/cli.py; to have the full report run it, add an entry to
-``report.COMPOSED`` (the module, the name of a bool field added to
-reconstruction.Settings that switches it on, whether it needs an X display) and a
-``--no-<name>`` option to the report command. Import what you need from this module
-(public names only), never from another benchmark module.
+command=None)`` ending in ``publish``. Its command line is declared in the module
+(vtkbcc.benchmarks.registry): ``COMMAND = registry.Command(...)`` and each Settings
+field that is an option written ``option(default, help, ...)``; add the module's name
+to ``registry.BENCHMARKS`` and its file to Python/CMakeLists.txt (vtkbcc/cli.py does
+not change). To have the full report run it, add an entry to ``report.COMPOSED`` (the
+module, the name of a bool field of report.Settings that switches it on, whether it
+needs an X display) and that field, ``option(True, "skip ...", flag="--no-<name>")``.
+Import what you need from this module and the registry (public names only), never
+from another benchmark module.
 """
 import dataclasses
 import json
@@ -268,10 +272,16 @@ def publish(results, out, write_report, markdown_report, log=print, command=None
 
 # ----------------------------------------------------------------------------
 # Images
-def psnr(image, reference):
-    """Peak signal-to-noise ratio (dB) of two RGB images with values in [0, 1]."""
+def psnr(image, reference, peak=1.0):
+    """Peak signal-to-noise ratio (dB), 10 log10(peak^2 / MSE), of two arrays of one shape
+    (inf when they are equal): RGB images in [0, 1] by default, ``peak=255`` for 8-bit ones,
+    the value range for volumes. Images (height x width x 3 or 4) are compared on their RGB:
+    the alpha of an RGBA image (RenderToImage's premultiplied RGBA) is left out."""
+    image, reference = np.asarray(image, float), np.asarray(reference, float)
+    if all(a.ndim == 3 and a.shape[-1] in (3, 4) for a in (image, reference)):
+        image, reference = image[..., :3], reference[..., :3]
     mse = float(np.mean((image - reference) ** 2))
-    return math.inf if mse == 0.0 else 10.0 * math.log10(1.0 / mse)
+    return math.inf if mse == 0.0 else 10.0 * math.log10(peak * peak / mse)
 
 
 def rms(image, reference):
