@@ -54,6 +54,8 @@
 #ifndef bccPreIntegration_h
 #define bccPreIntegration_h
 
+#include "bccTransferFunctionTable.h" // BinCentre, BinOf: the bin convention
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -107,19 +109,6 @@ struct TransferFunctionSamples
   std::vector<float> Colour;     ///< 3*Bins, RGB in [0,1]
   std::vector<float> Extinction; ///< Bins, >= 0, may be +inf (opaque)
 };
-
-/** The normalised scalar at the centre of bin b of bins: (b + 0.5) / bins. */
-inline double BinCentre(int b, int bins)
-{
-  return (static_cast<double>(b) + 0.5) / static_cast<double>(bins);
-}
-
-/** The bin of normalised scalar u in [0, 1] (file doc: boundaries go up, 1 to the last bin). */
-inline int BinOf(double u, int bins)
-{
-  const int b = static_cast<int>(u * static_cast<double>(bins));
-  return std::min(std::max(b, 0), bins - 1);
-}
 
 /**
  * Throws std::invalid_argument unless tf has Bins > 0 and arrays of the

@@ -160,6 +160,24 @@ void vtkBCCProjectedTetrahedraGL::ReleaseGraphicsResources(vtkWindow* window)
 }
 
 //------------------------------------------------------------------------------
+int vtkBCCProjectedTetrahedraGL::GetShadingMode(bool shade, int shadingModel)
+{
+  if (!shade)
+  {
+    return SHADING_OFF;
+  }
+  switch (shadingModel)
+  {
+    case vtkBCCProjectedTetrahedraMapper::PRE_INTEGRATION_GOURAUD:
+      return SHADING_PRE_INTEGRATION_GOURAUD;
+    case vtkBCCProjectedTetrahedraMapper::PRE_INTEGRATED_GOURAUD:
+      return SHADING_PRE_INTEGRATED_GOURAUD;
+    default:
+      return SHADING_PRE_INTEGRATION_PHONG;
+  }
+}
+
+//------------------------------------------------------------------------------
 bool vtkBCCProjectedTetrahedraGL::ReadyProgram(vtkObject* caller, int opticalModel, int shadingMode)
 {
   vtkOpenGLRenderWindow* window = this->Context;
@@ -198,13 +216,13 @@ bool vtkBCCProjectedTetrahedraGL::ReadyProgram(vtkObject* caller, int opticalMod
   this->VAO->ShaderProgramChanged();
   this->VAO->Bind();
   const std::size_t stride =
-    sizeof(float) * static_cast<std::size_t>(bcc::FanStream::VertexFloats(shadingMode != 0));
+    sizeof(float) * static_cast<std::size_t>(bcc::FanStream::VertexFloats(shadingMode != SHADING_OFF));
   auto add = [&](const char* name, int offset) {
     return this->VAO->AddAttributeArray(
       program, this->VBO, name, offset * sizeof(float), stride, VTK_FLOAT, 3, false);
   };
   bool attributes = add("vertexEye", 0) && add("ramp", 3);
-  if (shadingMode != 0)
+  if (shadingMode != SHADING_OFF)
   {
     attributes = attributes && add("normalFront", 6) && add("normalBack", 9);
   }
@@ -279,14 +297,13 @@ void vtkBCCProjectedTetrahedraGL::SetUniforms(const Uniforms& u)
   program->SetUniformMatrix("projection", u.Projection);
   program->SetUniformi("perspective", u.Perspective ? 1 : 0);
   activate(this->TransferTexture, "transferFunction");
-  program->SetUniformf("transferFunctionSize", static_cast<float>(u.TransferFunctionBins));
   program->SetUniformf("maxLength", static_cast<float>(u.MaxLength));
   if (this->OpticalModel == vtkBCCProjectedTetrahedraMapper::PRE_INTEGRATED)
   {
     activate(this->PreIntegrationTexture, "preIntegration");
     program->SetUniform3f("preIntegrationSize", TableSize(this->PreIntegrationTexture).data());
   }
-  if (this->ShadingMode == 0)
+  if (this->ShadingMode == SHADING_OFF)
   {
     return;
   }
@@ -301,7 +318,7 @@ void vtkBCCProjectedTetrahedraGL::SetUniforms(const Uniforms& u)
   program->SetUniformf("diffuse", static_cast<float>(u.Diffuse));
   program->SetUniformf("specular", static_cast<float>(u.Specular));
   program->SetUniformf("specularPower", static_cast<float>(u.SpecularPower));
-  if (this->ShadingMode == 1 + vtkBCCProjectedTetrahedraMapper::PRE_INTEGRATED_GOURAUD)
+  if (this->ShadingMode == SHADING_PRE_INTEGRATED_GOURAUD)
   {
     activate(this->DiffuseTexture, "diffuseTable");
     activate(this->SpecularTexture, "specularTable");

@@ -72,10 +72,24 @@ public:
   void ReleaseGraphicsResources(vtkWindow* window);
 
   /**
+   * The shading variants of the program (BCC_SHADING in the shaders): none,
+   * or one per vtkBCCProjectedTetrahedraMapper::ShadingModels.
+   */
+  enum ShadingModes
+  {
+    SHADING_OFF = 0,
+    SHADING_PRE_INTEGRATION_GOURAUD = 1,
+    SHADING_PRE_INTEGRATION_PHONG = 2,
+    SHADING_PRE_INTEGRATED_GOURAUD = 3
+  };
+  /** The variant for the property's Shade and the mapper's ShadingModel. */
+  static int GetShadingMode(bool shade, int shadingModel);
+
+  /**
    * Compiles (through the window's shader cache) and binds the program
    * variant of `opticalModel` (vtkBCCProjectedTetrahedraMapper::OpticalModels)
-   * and `shadingMode` (0: none, 1 + vtkBCCProjectedTetrahedraMapper::
-   * ShadingModels) and its vertex layout. False (after an error) on failure.
+   * and `shadingMode` (ShadingModes) and its vertex layout. False (after an
+   * error) on failure.
    */
   bool ReadyProgram(vtkObject* caller, int opticalModel, int shadingMode);
 
@@ -102,7 +116,6 @@ public:
   {
     vtkMatrix4x4* Projection = nullptr; ///< eye -> clip, as vtkOpenGLCamera gives it (transposed)
     bool Perspective = false;
-    int TransferFunctionBins = 0;
     double MaxLength = 1.0;
     // Shading only:
     vtkMatrix3x3* NormalMatrix = nullptr; ///< data normals -> eye normals, transposed for GL

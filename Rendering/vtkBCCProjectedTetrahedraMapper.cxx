@@ -7,6 +7,7 @@
 #include "vtkBCCGradientFilter.h"
 #include "vtkBCCImageData.h"
 #include "vtkBCCProjectedTetrahedraGL.h"
+#include "vtkBCCTransferFunctionTable.h"
 #include "vtkBCCVolumeMapperHelper.h"
 
 #include "vtkColorTransferFunction.h"
@@ -768,7 +769,7 @@ void vtkBCCProjectedTetrahedraMapper::vtkInternals::Draw(vtkBCCProjectedTetrahed
   vtkRenderer* renderer, vtkVolume* volume, vtkOpenGLRenderWindow* window, int shadingMode)
 {
   vtkOpenGLClearErrorMacro();
-  const bool shading = shadingMode != 0;
+  const bool shading = shadingMode != vtkBCCProjectedTetrahedraGL::SHADING_OFF;
   vtkVolumeProperty* property = volume->GetProperty();
   vtkBCCProjectedTetrahedraGL& gl = this->GL;
   gl.UseContext(window);
@@ -781,7 +782,8 @@ void vtkBCCProjectedTetrahedraMapper::vtkInternals::Draw(vtkBCCProjectedTetrahed
 
   // ---- program, textures, uniforms
   const bool preIntegrated = self->OpticalModel == PRE_INTEGRATED;
-  const bool shadingTables = shadingMode == 1 + PRE_INTEGRATED_GOURAUD;
+  const bool shadingTables =
+    shadingMode == vtkBCCProjectedTetrahedraGL::SHADING_PRE_INTEGRATED_GOURAUD;
   if (!gl.ReadyProgram(self, self->OpticalModel, shadingMode) ||
     !gl.UploadTextures(self, this->Samples, this->MaxLength,
       preIntegrated ? &this->PreIntegration : nullptr,
@@ -792,7 +794,6 @@ void vtkBCCProjectedTetrahedraMapper::vtkInternals::Draw(vtkBCCProjectedTetrahed
   vtkBCCProjectedTetrahedraGL::Uniforms uniforms;
   uniforms.Projection = view.Projection;
   uniforms.Perspective = view.Perspective;
-  uniforms.TransferFunctionBins = this->Samples.Bins;
   uniforms.MaxLength = this->MaxLength;
   vtkBCCProjectedTetrahedraGL::Lights lights;
   vtkNew<vtkMatrix3x3> normalMatrix; // inverse transpose of data -> eye, transposed for GL
@@ -881,36 +882,8 @@ void vtkBCCProjectedTetrahedraMapper::vtkInternals::SampleTransferFunction(
   this->PreIntegrationValid = false;
   this->ShadingTablesValid = false;
   this->GL.InvalidateTransferFunction();
-  const int bins = TransferFunctionBins;
-  this->Samples.Bins = bins;
-  this->Samples.Colour.assign(3 * bins, 0.0f);
-  this->Samples.Extinction.assign(bins, 0.0f);
-  const double lo = this->Range[0], hi = this->Range[1];
-  const double unitDistance = property->GetScalarOpacityUnitDistance(0);
-  vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
-  vtkColorTransferFunction* colour = property->GetRGBTransferFunction(0);
-  vtkPiecewiseFunction* grey =
-    property->GetColorChannels(0) == 1 ? property->GetGrayTransferFunction(0) : nullptr;
-  for (int b = 0; b < bins; ++b)
-  {
-    const double s = lo + (hi - lo) * bcc::BinCentre(b, bins);
-    double rgb[3] = { 1.0, 1.0, 1.0 };
-    if (grey)
-    {
-      rgb[0] = rgb[1] = rgb[2] = grey->GetValue(s);
-    }
-    else if (colour)
-    {
-      colour->GetColor(s, rgb);
-    }
-    for (int c = 0; c < 3; ++c)
-    {
-      this->Samples.Colour[3 * b + c] = static_cast<float>(std::min(1.0, std::max(0.0, rgb[c])));
-    }
-    const double alpha = opacity ? opacity->GetValue(s) : 1.0;
-    this->Samples.Extinction[b] = static_cast<float>(
-      bcc::ExtinctionFromOpacity(alpha, unitDistance > 0 ? unitDistance : 1.0));
-  }
+  vtkBCCTransferFunctionTable::TabulateColourAndExtinction(
+    property, 0, this->Range[0], this->Range[1], TransferFunctionBins, this->Samples);
 }
 
 //------------------------------------------------------------------------------
@@ -944,7 +917,7 @@ bool vtkBCCProjectedTetrahedraMapper::vtkInternals::BuildVisibility(vtkPiecewise
       const double u = (node[0] - lo) / (hi - lo);
       if (node[1] > 0.0 && u >= 0.0 && u <= 1.0)
       {
-        visible[std::min(VisibilityBins - 1, static_cast<int>(u * VisibilityBins))] = 1;
+        visible[bcc::BinOf(u, VisibilityBins)] = 1;
       }
     }
   }
@@ -956,8 +929,8 @@ bool vtkBCCProjectedTetrahedraMapper::vtkInternals::BuildVisibility(vtkPiecewise
   const std::int32_t* prefix = this->VisibleBinsPrefix.data();
   auto visibleRange = [prefix](float a, float b) {
     const float lo2 = std::min(a, b), hi2 = std::max(a, b);
-    const int b0 = std::min(VisibilityBins - 1, std::max(0, static_cast<int>(lo2 * VisibilityBins)));
-    const int b1 = std::min(VisibilityBins - 1, std::max(0, static_cast<int>(hi2 * VisibilityBins)));
+    const int b0 = bcc::BinOf(lo2, VisibilityBins);
+    const int b1 = bcc::BinOf(hi2, VisibilityBins);
     return prefix[b1 + 1] - prefix[b0] > 0;
   };
   const float* values = this->Values.data();
@@ -1066,7 +1039,7 @@ bool vtkBCCProjectedTetrahedraMapper::vtkInternals::UpdateTables(
     this->PreIntegrationValid = true;
     this->GL.InvalidatePreIntegration();
   }
-  if (shadingMode != 1 + PRE_INTEGRATED_GOURAUD)
+  if (shadingMode != vtkBCCProjectedTetrahedraGL::SHADING_PRE_INTEGRATED_GOURAUD)
   {
     return true;
   }
@@ -1174,7 +1147,7 @@ void vtkBCCProjectedTetrahedraMapper::RenderVolume(
       return;
     }
   }
-  const int shadingMode = shading ? this->ShadingModel + 1 : 0;
+  const int shadingMode = vtkBCCProjectedTetrahedraGL::GetShadingMode(shading, this->ShadingModel);
   if (!in.UpdateTables(this, shadingMode))
   {
     return;

@@ -3,111 +3,49 @@
  * @brief   projected-tetrahedra volume mapper for BCC (and Cartesian) volumes
  *
  * Cell projection on the natural tetrahedra of a regular lattice (thesis
- * chapter 5, sections 6.4 and 7.5): the Delaunay tetrahedra of a BCC volume
- * (6 per sample), or, for a plain Cartesian vtkImageData, the 5-tetrahedra
- * split of every cube with the two rotational states alternating in a
- * checkerboard (Shirley and Tuchman 1990) so that the faces match. Each
- * tetrahedron is split into 3 or 4 triangles around its "thick" point by
- * its projected outline; the ray integral through the thick point is set
- * at that vertex, and the rasteriser interpolates the rest (exact for
- * orthographic projection: front scalar, back scalar and length vary
- * affinely over each triangle).
+ * chapter 5, sections 6.4 and 7.5, Mattausch 2003): the Delaunay tetrahedra
+ * of a BCC volume (6 per sample), or the 5-tetrahedra split of every cube of
+ * a Cartesian vtkImageData, the two rotational states alternating so that
+ * faces match (Shirley and Tuchman 1990). Each tetrahedron is split into 3
+ * or 4 triangles around its thick point; the ray integral through that point
+ * is set at its vertex and the rasteriser interpolates the rest (exact for
+ * orthographic projection; perspective interpolates in screen space).
  *
- * Structures (all built here, none stored in the input):
- * - Traversal complexes: on BCC the three octahedra around the primary edges
- *   from a primary sample towards +x, +y and +z (12 tetrahedra; every
- *   tetrahedron has exactly one primary edge, so each is visited once); on
- *   Cartesian data the cube (5 tetrahedra).
- * - A visibility structure after Orchard and Moeller (2001) as adapted by the
- *   thesis (section 5.6): only complexes with at least one tetrahedron of
- *   non-zero opacity are stored, each with a bit mask of its visible
- *   tetrahedra, grouped in scanlines (the thesis's box-face complexes) and
- *   slices (box-edge complexes), with the slow axis outermost. It is rebuilt
- *   only when the input, the scalar array or the opacity transfer function
- *   change; no per-frame work is spent on invisible tetrahedra.
- * - Per-view tables for the 12 (BCC) or 10 (Cartesian) tetrahedron types:
- *   depth order inside a complex, projection class, outline order, the
- *   barycentric weights of the thick point's entry and exit points and the
- *   thickness. The transformed position of a complex's anchor is reused for
- *   all its vertices (an affine map: anchor plus per-view offsets).
- * - Complexes entirely outside the view frustum's side planes are skipped
- *   (a bounding ball per complex), so zooming in draws only what is seen.
+ * Only tetrahedra of non-zero opacity are visited: a visibility structure of
+ * traversal complexes (the octahedra around the primary edges on BCC, cubes
+ * on Cartesian data; Orchard and Moeller 2001 as adapted in thesis section
+ * 5.6) is rebuilt when the input, the scalars or the opacity function
+ * change (a tetrahedron is visible when the opacity is non-zero anywhere in
+ * its scalar range, so none is dropped), and complexes outside the view
+ * frustum are skipped. Order
+ * (VisibilityOrder): Cartesian cubes are drawn back to front along the axes,
+ * which is exact; BCC complexes cannot be ordered as wholes, so EXACT sorts
+ * the visible tetrahedra by the power order of their circumcentres, a
+ * visibility order of Delaunay tetrahedralisations (Edelsbrunner 1989), and
+ * TRAVERSAL draws complex after complex as the thesis does, with the ordering
+ * error Testing/Core/TestCellProjection measures.
  *
- * Order: back to front along the slow, medium and fast axes (the axis most
- * collinear with the view outermost, each axis walked away from the eye).
- * On Cartesian data this order is exact for orthographic and perspective
- * projection (every cube is separated from the next by an axis plane). On
- * BCC the complexes are not separable by axis planes: two neighbouring
- * complexes can each hold a tetrahedron in front of one of the other's, so
- * no order of whole complexes is correct (Testing/Core/TestCellProjection:
- * the thesis's complex order is a visibility order only for view directions
- * whose three components have the same sign; elsewhere up to 7% of the
- * face-adjacent pairs come out of order). VisibilityOrder EXACT (default)
- * therefore sorts the visible tetrahedra by the depth of their circumcentres
- * (for a viewpoint at infinity), or by the distance of the circumcentres
- * from the eye (perspective): the power order, which is a correct
- * visibility order for Delaunay tetrahedralisations (Edelsbrunner 1989,
- * "An acyclicity theorem for cell complexes in d dimensions"). TRAVERSAL
- * draws complex after complex as the thesis does (depth-sorted inside each
- * complex), faster, with the ordering error that the tests measure.
+ * Optical models (OpticalModel): LINEAR (colour and opacity of the thick
+ * vertex interpolated to the outline), EXPONENTIAL (extinction and length
+ * interpolated; Stein, Becker and Max 1994) and PRE_INTEGRATED (a table of
+ * the exact ray integral of a linear scalar ramp over (s_f, s_b, l); thesis
+ * eq. 5.1, Roettger et al. 2003; bccPreIntegration.h). Shading (Shade on;
+ * thesis section 5.9) follows ShadingModel over the renderer's first 8
+ * lights, two-sided, with gradients from GradientArrayName or estimated with
+ * GradientMethod (vtkBCCVolumeMapperHelper::EstimateGradients).
  *
- * Optical models (OpticalModel):
- * - LINEAR: the original algorithm: colour and opacity of the thick vertex
- *   (colour at the mean scalar, opacity 1 - exp(-tau l)) interpolated
- *   linearly to the outline's zero opacity.
- * - EXPONENTIAL: exponential transparency (Stein, Becker, Max 1994): the
- *   extinction tau and the length l are interpolated, the fragment computes
- *   1 - exp(-tau l).
- * - PRE_INTEGRATED (default): a 3D table over (s_f, s_b, l) of the exact ray
- *   integral of a linear ramp (thesis eq. 5.1; Roettger et al. 2003),
- *   associated colours, blended with (ONE, ONE_MINUS_SRC_ALPHA); its
- *   resolution is PreIntegrationScalarResolution x
- *   PreIntegrationScalarResolution x PreIntegrationLengthResolution.
- *
- * Shading (when the vtkVolumeProperty's Shade is on; thesis section 5.9),
- * with the property's Ambient, Diffuse, Specular and SpecularPower, summed
- * over the renderer's switched-on lights (the first 8; directional lights,
- * and positional ones as point lights without attenuation or cone, as
- * vtkBCCVolumeMapperHelper collects them; a white headlight if none is on),
- * two-sided:
- * - PRE_INTEGRATION_GOURAUD: lighting per vertex, interpolated, modulating
- *   the optical model's colour; the highlight is added afterwards.
- * - PRE_INTEGRATION_PHONG: the normals are interpolated and the lighting
- *   computed per fragment.
- * - PRE_INTEGRATED_GOURAUD: separate pre-integration tables for the diffuse
- *   term (over (n.l)_f, (n.l)_b, l) and the specular term (over
- *   (n.h)^n_f, (n.h)^n_b, l) with a constant extinction
- *   (ShadingExtinction) added to the ambient (transfer-function) table.
- * Gradients come from the point array GradientArrayName when the input has
- * it (e.g. vtkBCCGradientFilter's "Gradient"), otherwise they are estimated
- * with GradientMethod (vtkBCCGradientFilter's methods on BCC, central
- * differences on Cartesian data; vtkBCCVolumeMapperHelper::EstimateGradients)
- * when shading first needs them. The default, CENTRAL_DIFFERENCES_3, is the
- * best of the estimates measured for shading (`python3 -m vtkbcc shading`,
- * docs/shading.md: against a fine quintic-box-spline reference it beats CD1
- * and Sobel on the CT head, the MNI152 brain, Fuel and Neghip (by 0.5-1.8 dB
- * over the better of the two) and trails CD1 by 0.3 dB on Nucleon); the quintic box spline's gradient at
- * the samples (vtkBCCGradientFilter RECONSTRUCTION, handed over as the
- * "Gradient" array) is 0.8-2.9 dB closer still, for the box-spline
- * prefilter's setup.
- *
- * Colour and opacity come from the vtkVolumeProperty (component 0: its
- * colour or grey transfer function, scalar opacity and
- * ScalarOpacityUnitDistance, as for VTK's own mappers), sampled at 256 bins
- * over the finite scalar range of the mapped array (what the models and the
- * pre-integration see); which tetrahedra are visible is decided on 1024 bins
- * plus the opacity function's nodes, so no visible tetrahedron is dropped. Perspective cameras are supported: cells are
- * then classified per tetrahedron in normalized device coordinates and the
- * thickness measured in eye space; the attributes are interpolated linearly
- * in screen space, an approximation whose error the tests measure against
- * the ray caster. Without an OpenGL 3.2 context the mapper reports an
- * error and draws nothing.
+ * Colour (grey or RGB) and opacity come from component 0 of the
+ * vtkVolumeProperty with its ScalarOpacityUnitDistance, tabulated by
+ * vtkBCCTransferFunctionTable on bins covering the finite range of the
+ * mapped array. Needs an OpenGL 3.2 context (an error otherwise); the
+ * OpenGL side lives in vtkBCCProjectedTetrahedraGL.
  *
  * @sa vtkBCCRayCastMapper vtkBCCImageDataToUnstructuredGrid vtkBCCGradientFilter
  */
 #ifndef vtkBCCProjectedTetrahedraMapper_h
 #define vtkBCCProjectedTetrahedraMapper_h
 
+#include "vtkBCCGradientFilter.h"   // For the GradientMethod range
 #include "vtkBCCRenderingModule.h" // For export macro
 #include "vtkVolumeMapper.h"
 
@@ -156,8 +94,15 @@ public:
   ///@}
 
   ///@{
-  /** The shading scheme used when the volume property's Shade is on
-   * (default PRE_INTEGRATION_PHONG). */
+  /**
+   * The shading scheme used when the volume property's Shade is on (default
+   * PRE_INTEGRATION_PHONG): PRE_INTEGRATION_GOURAUD lights per vertex and
+   * modulates the optical model's colour, adding the highlight afterwards;
+   * PRE_INTEGRATION_PHONG interpolates the normals and lights per fragment;
+   * PRE_INTEGRATED_GOURAUD pre-integrates the diffuse term over
+   * ((n.l)_f, (n.l)_b, l) and the specular term over ((n.h)^k_f, (n.h)^k_b,
+   * l) with the constant extinction ShadingExtinction.
+   */
   vtkSetClampMacro(ShadingModel, int, PRE_INTEGRATION_GOURAUD, PRE_INTEGRATED_GOURAUD);
   vtkGetMacro(ShadingModel, int);
   ///@}
@@ -197,7 +142,8 @@ public:
   ///@{
   /** Gradient estimator when the input has no gradient array
    * (vtkBCCGradientFilter::Methods; default CENTRAL_DIFFERENCES_3). */
-  vtkSetClampMacro(GradientMethod, int, 0, 5);
+  vtkSetClampMacro(GradientMethod, int, vtkBCCGradientFilter::CENTRAL_DIFFERENCES_1,
+    vtkBCCGradientFilter::RECONSTRUCTION);
   vtkGetMacro(GradientMethod, int);
   ///@}
 

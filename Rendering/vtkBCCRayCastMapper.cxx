@@ -8,6 +8,8 @@
 #include "vtkBCCImageData.h"
 #include "vtkBCCInterpolator.h"
 #include "vtkBCCInterpolatorFactory.h"
+#include "vtkBCCSMPTools.h"
+#include "vtkBCCTransferFunctionTable.h"
 #include "vtkBCCVolumeMapperHelper.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -23,7 +25,6 @@
 #include "vtkPointData.h"
 #include "vtkRayCastImageDisplayHelper.h"
 #include "vtkRenderer.h"
-#include "vtkBCCSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -42,36 +43,6 @@ constexpr int TableSize = 4096;        // entries of the 1D transfer-function ta
 constexpr vtkIdType BatchRays = 16384; // rays per batch
 constexpr int SamplesPerRound = 32;    // samples per active ray and evaluation round
 constexpr double MaxSamplesPerRay = 1.0e6;
-
-/** A transfer function tabulated over its node range (linear lookup). */
-struct Table1D
-{
-  double Lo = 0.0;
-  double Hi = 0.0;
-  int Components = 1;
-  bool Clamp = true;
-  std::vector<double> Values;
-
-  void Lookup(double x, double* out) const
-  {
-    const int n = static_cast<int>(this->Values.size()) / this->Components;
-    if (!this->Clamp && (x < this->Lo || x > this->Hi))
-    {
-      std::fill(out, out + this->Components, 0.0);
-      return;
-    }
-    double t = this->Hi > this->Lo ? (x - this->Lo) / (this->Hi - this->Lo) * (n - 1) : 0.0;
-    t = std::min(std::max(t, 0.0), static_cast<double>(n - 1));
-    const int i0 = std::min(static_cast<int>(t), n - 2 < 0 ? 0 : n - 2);
-    const int i1 = std::min(i0 + 1, n - 1);
-    const double f = t - i0;
-    for (int c = 0; c < this->Components; ++c)
-    {
-      out[c] = (1.0 - f) * this->Values[i0 * this->Components + c] +
-        f * this->Values[i1 * this->Components + c];
-    }
-  }
-};
 
 /** A 2D (value x gradient magnitude) RGBA table, bilinear and clamped. */
 struct Table2D
@@ -116,13 +87,13 @@ struct Frame
   double Step = 0.0;
   double Termination = 0.99;
 
-  Table1D Color;
-  Table1D Opacity;
+  bcc::TransferFunctionTable Color;
+  bcc::TransferFunctionTable Opacity;
   bool UseGradientOpacity = false;
-  Table1D GradientOpacity;
+  bcc::TransferFunctionTable GradientOpacity;
   bool Use2D = false;
   Table2D Transfer2D;
-  double OpacityExponent = 1.0; // d / d_ref
+  double UnitDistance = 0.0; // of the opacity (bcc::CorrectOpacity)
 
   bool Shade = false;
   double Ambient = 0.0, Diffuse = 0.0, Specular = 0.0, SpecularPower = 1.0;
@@ -277,39 +248,6 @@ void ShadeSample(const Frame& frame, const double x[3], const double g[3], const
   }
 }
 
-/** Tabulates a colour transfer function over its node range. */
-void Tabulate(vtkColorTransferFunction* f, Table1D& table)
-{
-  table.Components = 3;
-  table.Values.assign(3 * TableSize, 0.0);
-  table.Clamp = true;
-  if (!f || f->GetSize() == 0)
-  {
-    table.Lo = table.Hi = 0.0;
-    return;
-  }
-  f->GetRange(table.Lo, table.Hi);
-  table.Clamp = f->GetClamping() != 0;
-  f->GetTable(table.Lo, table.Hi, TableSize, table.Values.data());
-}
-
-/** Tabulates a piecewise function over its node range; an empty one is 0. */
-void Tabulate(vtkPiecewiseFunction* f, Table1D& table)
-{
-  table.Components = 1;
-  table.Values.assign(TableSize, 0.0);
-  table.Clamp = true;
-  if (!f || f->GetSize() == 0)
-  {
-    table.Lo = table.Hi = 0.0;
-    return;
-  }
-  const double* range = f->GetRange();
-  table.Lo = range[0];
-  table.Hi = range[1];
-  table.Clamp = f->GetClamping() != 0;
-  f->GetTable(table.Lo, table.Hi, TableSize, table.Values.data());
-}
 }
 
 //------------------------------------------------------------------------------
@@ -326,7 +264,8 @@ struct vtkBCCRayCastMapper::Internals
   // helper's program comes from the window's shader cache, which the window
   // empties).
   vtkNew<vtkBCCGraphicsReleaseHook> ReleaseHook;
-  vtkSmartPointer<vtkBCCInterpolator> DefaultInterpolator;
+  vtkSmartPointer<vtkBCCInterpolator> DefaultInterpolator; // of DefaultScheme
+  int DefaultScheme = -1;
   vtkSmartPointer<vtkBCCInterpolator> GradientInterpolators[3];
 
   // What the active interpolator was initialized with.
@@ -382,7 +321,8 @@ vtkCxxSetObjectMacro(vtkBCCRayCastMapper, AnalyticField, vtkBCCAnalyticField);
 
 //------------------------------------------------------------------------------
 vtkBCCRayCastMapper::vtkBCCRayCastMapper()
-  : Interpolator(nullptr)
+  : Scheme(vtkBCCInterpolatorFactory::BARYCENTRIC)
+  , Interpolator(nullptr)
   , AnalyticField(nullptr)
   , SampleDistance(0.0)
   , EarlyRayTerminationThreshold(0.99)
@@ -408,6 +348,43 @@ vtkBCCRayCastMapper::~vtkBCCRayCastMapper()
     this->DisplayHelper->Delete();
   }
   delete this->Internal;
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCRayCastMapper::SetScheme(int scheme)
+{
+  if (!vtkBCCInterpolatorFactory::GetSchemeName(scheme))
+  {
+    vtkErrorMacro("Unknown reconstruction scheme " << scheme << " (vtkBCCInterpolatorFactory "
+                                                   << "numbers 0 to "
+                                                   << vtkBCCInterpolatorFactory::NUMBER_OF_SCHEMES - 1
+                                                   << ").");
+    return;
+  }
+  if (scheme != this->Scheme)
+  {
+    this->Scheme = scheme;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkBCCRayCastMapper::SetSchemeByName(const char* name)
+{
+  const int scheme = vtkBCCInterpolatorFactory::GetSchemeFromName(name);
+  if (scheme < 0)
+  {
+    vtkErrorMacro("Unknown reconstruction scheme '" << (name ? name : "(null)") << "'.");
+    return false;
+  }
+  this->SetScheme(scheme);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkBCCRayCastMapper::GetSchemeName()
+{
+  return vtkBCCInterpolatorFactory::GetSchemeName(this->Scheme);
 }
 
 //------------------------------------------------------------------------------
@@ -458,11 +435,428 @@ void vtkBCCRayCastMapper::ReleaseGraphicsResources(vtkWindow* window)
   }
 }
 
+namespace
+{
+/**
+ * The geometry of the frame: sample bounds, step, and the inverse of the
+ * camera's projection. False (after an error) when the step is unusable or
+ * the projection singular.
+ */
+bool SetUpGeometry(vtkObject* self, vtkImageData* image, vtkMatrix4x4* dataToNDC, double step,
+  Frame& frame)
+{
+  vtkBCCVolumeMapperHelper::GetSampleBounds(image, frame.Bounds);
+  frame.Step = step;
+  if (!(frame.Step > 0.0) || !std::isfinite(frame.Step))
+  {
+    vtkErrorWithObjectMacro(
+      self, "The sample distance must be positive and finite (spacing or SampleDistance).");
+    return false;
+  }
+  double extent2 = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double length = frame.Bounds[2 * a + 1] - frame.Bounds[2 * a];
+    extent2 += length * length;
+  }
+  if (std::sqrt(extent2) / frame.Step > MaxSamplesPerRay)
+  {
+    vtkErrorWithObjectMacro(self, "Sample distance " << frame.Step << " would take more than "
+                                                     << MaxSamplesPerRay << " samples per ray.");
+    return false;
+  }
+  if (std::abs(dataToNDC->Determinant()) < 1e-300)
+  {
+    vtkErrorWithObjectMacro(self,
+      "The camera's projection is singular (e.g. the view-up is parallel to the "
+      "direction of projection).");
+    return false;
+  }
+  vtkNew<vtkMatrix4x4> ndcToData;
+  vtkMatrix4x4::Invert(dataToNDC, ndcToData);
+  std::copy_n(&ndcToData->Element[0][0], 16, frame.NDCToData);
+  for (double m : frame.NDCToData)
+  {
+    if (!std::isfinite(m))
+    {
+      vtkErrorWithObjectMacro(self, "The camera's projection is not invertible.");
+      return false;
+    }
+  }
+  return true;
+}
+
+/** The property's 2D transfer function as frame.Transfer2D. False (after an error) when malformed. */
+bool SetUp2DTable(vtkObject* self, vtkImageData* table2D, Frame& frame)
+{
+  vtkDataArray* values = table2D->GetPointData()->GetScalars();
+  int dims[3];
+  table2D->GetDimensions(dims);
+  if (!values || values->GetNumberOfComponents() != 4 || dims[2] != 1 || dims[0] < 1 ||
+    dims[1] < 1 || !(table2D->GetSpacing()[0] > 0.0) || !(table2D->GetSpacing()[1] > 0.0))
+  {
+    vtkErrorWithObjectMacro(self,
+      "The 2D transfer function must be a 2D image with 4-component scalars and "
+      "positive spacing.");
+    return false;
+  }
+  frame.Use2D = true;
+  frame.Transfer2D.Size[0] = dims[0];
+  frame.Transfer2D.Size[1] = dims[1];
+  for (int a = 0; a < 2; ++a)
+  {
+    frame.Transfer2D.Origin[a] = table2D->GetOrigin()[a];
+    frame.Transfer2D.Spacing[a] = table2D->GetSpacing()[a];
+  }
+  const vtkIdType n = values->GetNumberOfTuples();
+  frame.Transfer2D.Values.resize(static_cast<size_t>(4 * n));
+  for (vtkIdType id = 0; id < n; ++id)
+  {
+    values->GetTuple(id, frame.Transfer2D.Values.data() + 4 * id);
+  }
+  return true;
+}
+
+/**
+ * The classification and shading of the frame from component 0 of the
+ * property (class doc). False (after an error) for a malformed 2D table.
+ */
+bool SetUpClassification(vtkObject* self, vtkVolumeProperty* property, Frame& frame)
+{
+  frame.Color = vtkBCCTransferFunctionTable::TabulateColourOverRange(property, 0, TableSize);
+  frame.Opacity =
+    vtkBCCTransferFunctionTable::TabulateOverRange(property->GetScalarOpacity(0), TableSize);
+  vtkPiecewiseFunction* gradientOpacity = property->GetStoredGradientOpacity(0);
+  frame.UseGradientOpacity = gradientOpacity && !property->GetDisableGradientOpacity(0);
+  if (frame.UseGradientOpacity)
+  {
+    frame.GradientOpacity =
+      vtkBCCTransferFunctionTable::TabulateOverRange(gradientOpacity, TableSize);
+  }
+  vtkImageData* table2D = property->GetTransferFunction2D(0);
+  if (property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D && table2D &&
+    !SetUp2DTable(self, table2D, frame))
+  {
+    return false;
+  }
+  frame.UnitDistance = property->GetScalarOpacityUnitDistance(0);
+  frame.Shade = property->GetShade(0) != 0;
+  frame.Ambient = property->GetAmbient(0);
+  frame.Diffuse = property->GetDiffuse(0);
+  frame.Specular = property->GetSpecular(0);
+  frame.SpecularPower = property->GetSpecularPower(0);
+  return true;
+}
+
+/**
+ * Colour and opacity (before the distance correction) of a sample of
+ * `value` and gradient magnitude `magnitude`.
+ */
+void ClassifySample(const Frame& frame, double value, double magnitude, double color[3],
+  double& alpha)
+{
+  if (frame.Use2D)
+  {
+    double sample[4];
+    frame.Transfer2D.Lookup(value, magnitude, sample);
+    std::copy_n(sample, 3, color);
+    alpha = sample[3];
+    return;
+  }
+  frame.Color.Lookup(value, color);
+  frame.Opacity.Lookup(value, &alpha);
+  if (frame.UseGradientOpacity)
+  {
+    double scale;
+    frame.GradientOpacity.Lookup(magnitude, &scale);
+    alpha *= scale;
+  }
+}
+
+/**
+ * The field of a frame at batches of points: values everywhere, gradients
+ * (when asked for) only where the sample can contribute: a finite value of
+ * non-zero scalar opacity (every finite one under a 2D transfer function,
+ * which looks the gradient up first); zero elsewhere. Gradients come from
+ * the analytic field, the component interpolators of a gradient array or
+ * estimate (GradientComponents non-null), or the interpolator's derivative.
+ */
+class FieldEvaluator
+{
+public:
+  FieldEvaluator(const Frame& frame, vtkBCCAnalyticField* field, vtkBCCInterpolator* interpolator,
+    vtkBCCInterpolator* const* gradientComponents)
+    : FrameRef(frame)
+    , Field(field)
+    , Interpolator(interpolator)
+    , GradientComponents(gradientComponents)
+  {
+  }
+
+  void Evaluate(vtkIdType n, const double* xyz, double* values, double* gradients)
+  {
+    if (this->Field)
+    {
+      vtkBCCSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+        for (vtkIdType p = begin; p < end; ++p)
+        {
+          values[p] = this->Field->Evaluate(xyz + 3 * p);
+        }
+      });
+    }
+    else
+    {
+      this->Interpolator->EvaluateBatch(n, xyz, values, nullptr);
+    }
+    if (gradients)
+    {
+      this->EvaluateGradients(n, xyz, values, gradients);
+    }
+  }
+
+private:
+  void EvaluateGradients(vtkIdType n, const double* xyz, const double* values, double* gradients)
+  {
+    std::vector<vtkIdType>& shaded = this->Shaded;
+    shaded.clear();
+    for (vtkIdType p = 0; p < n; ++p)
+    {
+      double alpha = 1.0;
+      if (std::isfinite(values[p]) && !this->FrameRef.Use2D)
+      {
+        this->FrameRef.Opacity.Lookup(values[p], &alpha);
+      }
+      if (std::isfinite(values[p]) && alpha > 0.0)
+      {
+        shaded.push_back(p);
+      }
+    }
+    const vtkIdType m = static_cast<vtkIdType>(shaded.size());
+    std::fill(gradients, gradients + 3 * n, 0.0);
+    this->XYZ.resize(static_cast<size_t>(3 * m));
+    this->Gradients.resize(static_cast<size_t>(3 * m));
+    this->Values.resize(static_cast<size_t>(m));
+    for (vtkIdType q = 0; q < m; ++q)
+    {
+      std::copy_n(xyz + 3 * shaded[static_cast<size_t>(q)], 3, &this->XYZ[3 * q]);
+    }
+    if (this->Field)
+    {
+      vtkBCCSMPTools::For(0, m, [&](vtkIdType begin, vtkIdType end) {
+        for (vtkIdType q = begin; q < end; ++q)
+        {
+          this->Field->EvaluateGradient(&this->XYZ[3 * q], &this->Gradients[3 * q]);
+        }
+      });
+    }
+    else if (this->GradientComponents)
+    {
+      this->Component.resize(static_cast<size_t>(m));
+      for (int c = 0; c < 3; ++c)
+      {
+        this->GradientComponents[c]->EvaluateBatch(m, this->XYZ.data(), this->Component.data());
+        for (vtkIdType q = 0; q < m; ++q)
+        {
+          this->Gradients[3 * q + c] = this->Component[static_cast<size_t>(q)];
+        }
+      }
+    }
+    else
+    {
+      this->Interpolator->EvaluateBatch(
+        m, this->XYZ.data(), this->Values.data(), this->Gradients.data());
+    }
+    for (vtkIdType q = 0; q < m; ++q)
+    {
+      std::copy_n(&this->Gradients[3 * q], 3, gradients + 3 * shaded[static_cast<size_t>(q)]);
+    }
+  }
+
+  const Frame& FrameRef;
+  vtkBCCAnalyticField* Field;
+  vtkBCCInterpolator* Interpolator;
+  vtkBCCInterpolator* const* GradientComponents;
+  std::vector<vtkIdType> Shaded;
+  std::vector<double> XYZ, Values, Gradients, Component;
+};
+
+/**
+ * Casts batches of rays: sets up each pixel's ray, samples all active rays
+ * in rounds of up to SamplesPerRound samples evaluated at once, classifies,
+ * shades and composites them front to back, and retires the rays that leave
+ * the volume or reach the termination opacity.
+ */
+class BatchCaster
+{
+public:
+  BatchCaster(const Frame& frame, FieldEvaluator& field)
+    : FrameRef(frame)
+    , Field(field)
+  {
+  }
+
+  /** Pixels first .. first + count - 1 (row-major) into rgba (4 floats each). */
+  void Cast(vtkIdType first, vtkIdType count, float* rgba)
+  {
+    this->SetUpRays(first, count);
+    while (!this->Active.empty())
+    {
+      this->GatherSamples();
+      const bool needsGradient = this->FrameRef.NeedsGradient();
+      this->Field.Evaluate(static_cast<vtkIdType>(this->Values.size()), this->XYZ.data(),
+        this->Values.data(), needsGradient ? this->Gradients.data() : nullptr);
+      this->CompositeSamples();
+      this->Active.erase(std::remove_if(this->Active.begin(), this->Active.end(),
+                           [&](vtkIdType r) {
+                             const Ray& ray = this->Rays[static_cast<size_t>(r)];
+                             return ray.Next > ray.Last;
+                           }),
+        this->Active.end());
+    }
+    vtkBCCSMPTools::For(0, count, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType r = begin; r < end; ++r)
+      {
+        const Ray& ray = this->Rays[static_cast<size_t>(r)];
+        float* out = rgba + 4 * (first + r);
+        for (int c = 0; c < 4; ++c)
+        {
+          out[c] = static_cast<float>(std::min(1.0, std::max(0.0, ray.RGBA[c])));
+        }
+      }
+    });
+  }
+
+private:
+  void SetUpRays(vtkIdType first, vtkIdType count)
+  {
+    const Frame& frame = this->FrameRef;
+    this->Rays.resize(static_cast<size_t>(count));
+    std::vector<char> hits(static_cast<size_t>(count));
+    vtkBCCSMPTools::For(0, count, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType r = begin; r < end; ++r)
+      {
+        const vtkIdType pixel = first + r;
+        Ray& ray = this->Rays[static_cast<size_t>(r)];
+        ray.RGBA[0] = ray.RGBA[1] = ray.RGBA[2] = ray.RGBA[3] = 0.0;
+        hits[static_cast<size_t>(r)] = SetupRay(frame, static_cast<int>(pixel % frame.Width),
+          static_cast<int>(pixel / frame.Width), ray);
+      }
+    });
+    this->Active.clear();
+    for (vtkIdType r = 0; r < count; ++r)
+    {
+      if (hits[static_cast<size_t>(r)])
+      {
+        this->Active.push_back(r);
+      }
+    }
+  }
+
+  /** The positions of the next samples of every active ray (Offsets, XYZ). */
+  void GatherSamples()
+  {
+    const Frame& frame = this->FrameRef;
+    const vtkIdType numberActive = static_cast<vtkIdType>(this->Active.size());
+    this->Offsets.resize(this->Active.size() + 1);
+    this->Offsets[0] = 0;
+    for (size_t a = 0; a < this->Active.size(); ++a)
+    {
+      const Ray& ray = this->Rays[static_cast<size_t>(this->Active[a])];
+      this->Offsets[a + 1] = this->Offsets[a] +
+        static_cast<vtkIdType>(std::min<std::int64_t>(SamplesPerRound, ray.Last - ray.Next + 1));
+    }
+    const vtkIdType numberOfSamples = this->Offsets.back();
+    this->XYZ.resize(static_cast<size_t>(3 * numberOfSamples));
+    this->Values.resize(static_cast<size_t>(numberOfSamples));
+    this->Gradients.resize(frame.NeedsGradient() ? static_cast<size_t>(3 * numberOfSamples) : 0);
+    vtkBCCSMPTools::For(0, numberActive, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType a = begin; a < end; ++a)
+      {
+        const Ray& ray = this->Rays[static_cast<size_t>(this->Active[static_cast<size_t>(a)])];
+        for (vtkIdType s = this->Offsets[a]; s < this->Offsets[a + 1]; ++s)
+        {
+          const double t = static_cast<double>(ray.Next + (s - this->Offsets[a])) * frame.Step;
+          for (int c = 0; c < 3; ++c)
+          {
+            // Clamped into the sample bounds against rounding at the ends.
+            this->XYZ[3 * s + c] = std::min(
+              std::max(ray.Origin[c] + t * ray.Direction[c], frame.Bounds[2 * c]),
+              frame.Bounds[2 * c + 1]);
+          }
+        }
+      }
+    });
+  }
+
+  /** Classifies, shades and composites the evaluated samples into their rays. */
+  void CompositeSamples()
+  {
+    const Frame& frame = this->FrameRef;
+    const bool needsGradient = frame.NeedsGradient();
+    const vtkIdType numberActive = static_cast<vtkIdType>(this->Active.size());
+    vtkBCCSMPTools::For(0, numberActive, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType a = begin; a < end; ++a)
+      {
+        Ray& ray = this->Rays[static_cast<size_t>(this->Active[static_cast<size_t>(a)])];
+        for (vtkIdType s = this->Offsets[a]; s < this->Offsets[a + 1]; ++s)
+        {
+          ++ray.Next;
+          const double value = this->Values[s];
+          if (!std::isfinite(value))
+          {
+            continue;
+          }
+          double g[3] = { 0.0, 0.0, 0.0 };
+          double magnitude = 0.0;
+          if (needsGradient)
+          {
+            std::copy_n(&this->Gradients[3 * s], 3, g);
+            magnitude = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+            if (!std::isfinite(magnitude))
+            {
+              g[0] = g[1] = g[2] = magnitude = 0.0;
+            }
+          }
+          double color[3], alpha;
+          ClassifySample(frame, value, magnitude, color, alpha);
+          alpha = std::min(std::max(alpha, 0.0), 1.0);
+          if (!(alpha > 0.0))
+          {
+            continue;
+          }
+          alpha = bcc::CorrectOpacity(alpha, frame.Step, frame.UnitDistance);
+          if (frame.Shade)
+          {
+            ShadeSample(frame, &this->XYZ[3 * s], g, ray.Direction, color);
+          }
+          const double weight = (1.0 - ray.RGBA[3]) * alpha;
+          ray.RGBA[0] += weight * color[0];
+          ray.RGBA[1] += weight * color[1];
+          ray.RGBA[2] += weight * color[2];
+          ray.RGBA[3] += weight;
+          if (ray.RGBA[3] >= frame.Termination)
+          {
+            ray.Next = ray.Last + 1;
+            break;
+          }
+        }
+      }
+    });
+  }
+
+  const Frame& FrameRef;
+  FieldEvaluator& Field;
+  std::vector<Ray> Rays;
+  std::vector<vtkIdType> Active, Offsets;
+  std::vector<double> XYZ, Values, Gradients;
+};
+}
+
 //------------------------------------------------------------------------------
 // Everything shared by Render() and RenderToImage() once the input is
-// prepared and the image size checked (positive): validates the property, prepares the field, the tables and the
-// rays' geometry, casts the rays and writes premultiplied RGBA (4 floats per
-// pixel, rows upwards).
+// prepared and the image size checked (positive): sets up the frame's
+// geometry, classification and field, casts the rays in batches and writes
+// premultiplied RGBA (4 floats per pixel, rows upwards).
 // `scalars` are the mapper's scalars (reconstructed in place of the active
 // ones), `dataToNDC` maps data coordinates to normalized device coordinates,
 // `viewDirection` and the lights (Internal->Lights) are in data coordinates.
@@ -481,91 +875,12 @@ bool vtkBCCRayCastMapper::CastRays(vtkImageData* image, vtkDataArray* scalars,
   frame.TexelCentresSpanViewport = texelCentresSpanViewport;
   frame.Termination = this->EarlyRayTerminationThreshold;
   frame.Lights = this->Internal->Lights;
-  vtkBCCVolumeMapperHelper::GetSampleBounds(image, frame.Bounds);
-  frame.Step = this->GetEffectiveSampleDistance();
-  if (!(frame.Step > 0.0) || !std::isfinite(frame.Step))
+  if (!SetUpGeometry(this, image, dataToNDC, this->GetEffectiveSampleDistance(), frame) ||
+    !SetUpClassification(this, property, frame))
   {
-    vtkErrorMacro("The sample distance must be positive and finite (spacing or SampleDistance).");
-    return false;
-  }
-  double extent2 = 0.0;
-  for (int a = 0; a < 3; ++a)
-  {
-    extent2 += (frame.Bounds[2 * a + 1] - frame.Bounds[2 * a]) *
-      (frame.Bounds[2 * a + 1] - frame.Bounds[2 * a]);
-  }
-  if (std::sqrt(extent2) / frame.Step > MaxSamplesPerRay)
-  {
-    vtkErrorMacro("Sample distance " << frame.Step << " would take more than " << MaxSamplesPerRay
-                                     << " samples per ray.");
     return false;
   }
 
-  vtkNew<vtkMatrix4x4> ndcToData;
-  ndcToData->DeepCopy(dataToNDC);
-  if (std::abs(dataToNDC->Determinant()) < 1e-300)
-  {
-    vtkErrorMacro("The camera's projection is singular (e.g. the view-up is parallel to the "
-                  "direction of projection).");
-    return false;
-  }
-  ndcToData->Invert();
-  std::copy_n(&ndcToData->Element[0][0], 16, frame.NDCToData);
-  for (double m : frame.NDCToData)
-  {
-    if (!std::isfinite(m))
-    {
-      vtkErrorMacro("The camera's projection is not invertible.");
-      return false;
-    }
-  }
-
-  // Classification.
-  Tabulate(property->GetRGBTransferFunction(0), frame.Color);
-  Tabulate(property->GetScalarOpacity(0), frame.Opacity);
-  vtkPiecewiseFunction* gradientOpacity = property->GetStoredGradientOpacity(0);
-  frame.UseGradientOpacity = gradientOpacity && !property->GetDisableGradientOpacity(0);
-  if (frame.UseGradientOpacity)
-  {
-    Tabulate(gradientOpacity, frame.GradientOpacity);
-  }
-  vtkImageData* table2D = property->GetTransferFunction2D(0);
-  if (property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D && table2D)
-  {
-    vtkDataArray* values = table2D->GetPointData()->GetScalars();
-    int dims[3];
-    table2D->GetDimensions(dims);
-    if (!values || values->GetNumberOfComponents() != 4 || dims[2] != 1 || dims[0] < 1 ||
-      dims[1] < 1 || !(table2D->GetSpacing()[0] > 0.0) || !(table2D->GetSpacing()[1] > 0.0))
-    {
-      vtkErrorMacro("The 2D transfer function must be a 2D image with 4-component scalars and "
-                    "positive spacing.");
-      return false;
-    }
-    frame.Use2D = true;
-    frame.Transfer2D.Size[0] = dims[0];
-    frame.Transfer2D.Size[1] = dims[1];
-    for (int a = 0; a < 2; ++a)
-    {
-      frame.Transfer2D.Origin[a] = table2D->GetOrigin()[a];
-      frame.Transfer2D.Spacing[a] = table2D->GetSpacing()[a];
-    }
-    const vtkIdType n = values->GetNumberOfTuples();
-    frame.Transfer2D.Values.resize(static_cast<size_t>(4 * n));
-    for (vtkIdType id = 0; id < n; ++id)
-    {
-      values->GetTuple(id, frame.Transfer2D.Values.data() + 4 * id);
-    }
-  }
-  const double unitDistance = property->GetScalarOpacityUnitDistance(0);
-  frame.OpacityExponent = unitDistance > 0.0 ? frame.Step / unitDistance : 1.0;
-  frame.Shade = property->GetShade(0) != 0;
-  frame.Ambient = property->GetAmbient(0);
-  frame.Diffuse = property->GetDiffuse(0);
-  frame.Specular = property->GetSpecular(0);
-  frame.SpecularPower = property->GetSpecularPower(0);
-
-  // The field.
   vtkBCCInterpolator* interpolator = nullptr;
   if (!this->AnalyticField)
   {
@@ -578,235 +893,16 @@ bool vtkBCCRayCastMapper::CastRays(vtkImageData* image, vtkDataArray* scalars,
   }
   const bool gradientFromSamples = !this->AnalyticField && frame.NeedsGradient() &&
     this->Internal->FrameGradientSource != GRADIENT_FROM_INTERPOLATOR;
-  vtkBCCAnalyticField* field = this->AnalyticField;
-  Internals& internal = *this->Internal;
-  // Values at all n points; gradients (when asked for) only where the sample
-  // can contribute: a finite value of non-zero scalar opacity (every finite
-  // one under a 2D transfer function, which looks the gradient up first).
-  // Zero elsewhere.
-  std::vector<vtkIdType> shaded;
-  std::vector<double> shadedXYZ, shadedValues, shadedGradients, component;
-  auto evaluate = [&](vtkIdType n, const double* xyz, double* values, double* gradients) {
-    if (field)
-    {
-      vtkBCCSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-        for (vtkIdType p = begin; p < end; ++p)
-        {
-          values[p] = field->Evaluate(xyz + 3 * p);
-        }
-      });
-    }
-    else
-    {
-      interpolator->EvaluateBatch(n, xyz, values, nullptr);
-    }
-    if (!gradients)
-    {
-      return;
-    }
-    shaded.clear();
-    for (vtkIdType p = 0; p < n; ++p)
-    {
-      double alpha = 1.0;
-      if (std::isfinite(values[p]) && !frame.Use2D)
-      {
-        frame.Opacity.Lookup(values[p], &alpha);
-      }
-      if (std::isfinite(values[p]) && alpha > 0.0)
-      {
-        shaded.push_back(p);
-      }
-    }
-    const vtkIdType m = static_cast<vtkIdType>(shaded.size());
-    std::fill(gradients, gradients + 3 * n, 0.0);
-    shadedXYZ.resize(static_cast<size_t>(3 * m));
-    shadedGradients.resize(static_cast<size_t>(3 * m));
-    shadedValues.resize(static_cast<size_t>(m));
-    for (vtkIdType q = 0; q < m; ++q)
-    {
-      std::copy_n(xyz + 3 * shaded[static_cast<size_t>(q)], 3, &shadedXYZ[3 * q]);
-    }
-    if (field)
-    {
-      vtkBCCSMPTools::For(0, m, [&](vtkIdType begin, vtkIdType end) {
-        for (vtkIdType q = begin; q < end; ++q)
-        {
-          field->EvaluateGradient(&shadedXYZ[3 * q], &shadedGradients[3 * q]);
-        }
-      });
-    }
-    else if (gradientFromSamples)
-    {
-      component.resize(static_cast<size_t>(m));
-      for (int c = 0; c < 3; ++c)
-      {
-        internal.GradientInterpolators[c]->EvaluateBatch(m, shadedXYZ.data(), component.data());
-        for (vtkIdType q = 0; q < m; ++q)
-        {
-          shadedGradients[3 * q + c] = component[static_cast<size_t>(q)];
-        }
-      }
-    }
-    else
-    {
-      interpolator->EvaluateBatch(m, shadedXYZ.data(), shadedValues.data(), shadedGradients.data());
-    }
-    for (vtkIdType q = 0; q < m; ++q)
-    {
-      std::copy_n(&shadedGradients[3 * q], 3, gradients + 3 * shaded[static_cast<size_t>(q)]);
-    }
-  };
-
+  vtkBCCInterpolator* gradientComponents[3] = { this->Internal->GradientInterpolators[0],
+    this->Internal->GradientInterpolators[1], this->Internal->GradientInterpolators[2] };
+  FieldEvaluator field(
+    frame, this->AnalyticField, interpolator, gradientFromSamples ? gradientComponents : nullptr);
+  BatchCaster caster(frame, field);
   const vtkIdType numberOfRays = static_cast<vtkIdType>(width) * height;
-  const bool needsGradient = frame.NeedsGradient();
-  std::vector<Ray> rays;
-  std::vector<vtkIdType> active, offsets;
-  std::vector<double> xyz, values, gradients;
   for (vtkIdType first = 0; first < numberOfRays; first += BatchRays)
   {
-    const vtkIdType count = std::min(BatchRays, numberOfRays - first);
-    rays.resize(static_cast<size_t>(count));
-    std::vector<char> hits(static_cast<size_t>(count));
-    vtkBCCSMPTools::For(0, count, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType r = begin; r < end; ++r)
-      {
-        const vtkIdType pixel = first + r;
-        Ray& ray = rays[static_cast<size_t>(r)];
-        ray.RGBA[0] = ray.RGBA[1] = ray.RGBA[2] = ray.RGBA[3] = 0.0;
-        hits[static_cast<size_t>(r)] = SetupRay(
-          frame, static_cast<int>(pixel % width), static_cast<int>(pixel / width), ray);
-      }
-    });
-    active.clear();
-    for (vtkIdType r = 0; r < count; ++r)
-    {
-      if (hits[static_cast<size_t>(r)])
-      {
-        active.push_back(r);
-      }
-    }
-    while (!active.empty())
-    {
-      // Up to SamplesPerRound samples of every active ray, evaluated at once.
-      const vtkIdType numberActive = static_cast<vtkIdType>(active.size());
-      offsets.resize(active.size() + 1);
-      offsets[0] = 0;
-      for (size_t a = 0; a < active.size(); ++a)
-      {
-        const Ray& ray = rays[static_cast<size_t>(active[a])];
-        offsets[a + 1] = offsets[a] +
-          static_cast<vtkIdType>(std::min<std::int64_t>(SamplesPerRound, ray.Last - ray.Next + 1));
-      }
-      const vtkIdType numberOfSamples = offsets.back();
-      xyz.resize(static_cast<size_t>(3 * numberOfSamples));
-      values.resize(static_cast<size_t>(numberOfSamples));
-      gradients.resize(needsGradient ? static_cast<size_t>(3 * numberOfSamples) : 0);
-      vtkBCCSMPTools::For(0, numberActive, [&](vtkIdType begin, vtkIdType end) {
-        for (vtkIdType a = begin; a < end; ++a)
-        {
-          const Ray& ray = rays[static_cast<size_t>(active[static_cast<size_t>(a)])];
-          for (vtkIdType s = offsets[a]; s < offsets[a + 1]; ++s)
-          {
-            const double t = static_cast<double>(ray.Next + (s - offsets[a])) * frame.Step;
-            for (int c = 0; c < 3; ++c)
-            {
-              // Clamped into the sample bounds against rounding at the ends.
-              xyz[3 * s + c] = std::min(std::max(ray.Origin[c] + t * ray.Direction[c],
-                                          frame.Bounds[2 * c]),
-                frame.Bounds[2 * c + 1]);
-            }
-          }
-        }
-      });
-      evaluate(numberOfSamples, xyz.data(), values.data(),
-        needsGradient ? gradients.data() : nullptr);
-      vtkBCCSMPTools::For(0, numberActive, [&](vtkIdType begin, vtkIdType end) {
-        for (vtkIdType a = begin; a < end; ++a)
-        {
-          Ray& ray = rays[static_cast<size_t>(active[static_cast<size_t>(a)])];
-          for (vtkIdType s = offsets[a]; s < offsets[a + 1]; ++s)
-          {
-            ++ray.Next;
-            const double value = values[s];
-            if (!std::isfinite(value))
-            {
-              continue;
-            }
-            double g[3] = { 0.0, 0.0, 0.0 };
-            double magnitude = 0.0;
-            if (needsGradient)
-            {
-              g[0] = gradients[3 * s];
-              g[1] = gradients[3 * s + 1];
-              g[2] = gradients[3 * s + 2];
-              magnitude = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
-              if (!std::isfinite(magnitude))
-              {
-                g[0] = g[1] = g[2] = magnitude = 0.0;
-              }
-            }
-            double color[3], alpha;
-            if (frame.Use2D)
-            {
-              double sample[4];
-              frame.Transfer2D.Lookup(value, magnitude, sample);
-              std::copy_n(sample, 3, color);
-              alpha = sample[3];
-            }
-            else
-            {
-              frame.Color.Lookup(value, color);
-              frame.Opacity.Lookup(value, &alpha);
-              if (frame.UseGradientOpacity)
-              {
-                double scale;
-                frame.GradientOpacity.Lookup(magnitude, &scale);
-                alpha *= scale;
-              }
-            }
-            alpha = std::min(std::max(alpha, 0.0), 1.0);
-            if (!(alpha > 0.0))
-            {
-              continue;
-            }
-            // Opacity correction for the sample distance (Max 1995).
-            alpha = 1.0 - std::pow(1.0 - alpha, frame.OpacityExponent);
-            if (frame.Shade)
-            {
-              ShadeSample(frame, &xyz[3 * s], g, ray.Direction, color);
-            }
-            const double weight = (1.0 - ray.RGBA[3]) * alpha;
-            ray.RGBA[0] += weight * color[0];
-            ray.RGBA[1] += weight * color[1];
-            ray.RGBA[2] += weight * color[2];
-            ray.RGBA[3] += weight;
-            if (ray.RGBA[3] >= frame.Termination)
-            {
-              ray.Next = ray.Last + 1;
-              break;
-            }
-          }
-        }
-      });
-      active.erase(std::remove_if(active.begin(), active.end(),
-                     [&](vtkIdType r) {
-                       const Ray& ray = rays[static_cast<size_t>(r)];
-                       return ray.Next > ray.Last;
-                     }),
-        active.end());
-    }
-    vtkBCCSMPTools::For(0, count, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType r = begin; r < end; ++r)
-      {
-        const Ray& ray = rays[static_cast<size_t>(r)];
-        float* out = rgba + 4 * (first + r);
-        for (int c = 0; c < 4; ++c)
-        {
-          out[c] = static_cast<float>(std::min(1.0, std::max(0.0, ray.RGBA[c])));
-        }
-      }
-    });
-    this->UpdateProgress(static_cast<double>(first + count) / numberOfRays);
+    caster.Cast(first, std::min(BatchRays, numberOfRays - first), rgba);
+    this->UpdateProgress(static_cast<double>(std::min(first + BatchRays, numberOfRays)) / numberOfRays);
   }
   return true;
 }
@@ -820,17 +916,19 @@ vtkBCCInterpolator* vtkBCCRayCastMapper::PrepareInterpolator(
   vtkBCCInterpolator* interpolator = this->Interpolator;
   if (!interpolator)
   {
-    const int scheme =
-      isBCC ? vtkBCCInterpolatorFactory::BARYCENTRIC : vtkBCCInterpolatorFactory::CC_TRILINEAR;
-    if (!internal.DefaultInterpolator || internal.DefaultInterpolator->GetRequiresBCC() != isBCC)
+    const int scheme = isBCC || !vtkBCCInterpolatorFactory::IsBCCScheme(this->Scheme)
+      ? this->Scheme
+      : static_cast<int>(vtkBCCInterpolatorFactory::CC_TRILINEAR);
+    if (!internal.DefaultInterpolator || internal.DefaultScheme != scheme)
     {
       internal.DefaultInterpolator.TakeReference(vtkBCCInterpolatorFactory::New(scheme));
+      internal.DefaultScheme = scheme;
     }
     interpolator = internal.DefaultInterpolator;
     if (!interpolator)
     {
-      vtkErrorMacro("No default interpolator ("
-        << vtkBCCInterpolatorFactory::GetSchemeName(scheme) << ") is available: set one.");
+      vtkErrorMacro("No interpolator for the scheme "
+        << vtkBCCInterpolatorFactory::GetSchemeName(scheme) << " is available.");
       return nullptr;
     }
   }
@@ -1057,15 +1155,9 @@ void vtkBCCRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
 void vtkBCCRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Interpolator: ";
-  if (this->Interpolator)
-  {
-    os << this->Interpolator->GetSchemeName() << "\n";
-  }
-  else
-  {
-    os << "(none: barycentric / cc-trilinear by default)\n";
-  }
+  os << indent << "Scheme: " << this->GetSchemeName() << "\n";
+  os << indent << "Interpolator: "
+     << (this->Interpolator ? this->Interpolator->GetSchemeName() : "(none: Scheme)") << "\n";
   os << indent << "AnalyticField: " << static_cast<void*>(this->AnalyticField) << "\n";
   os << indent << "SampleDistance: " << this->SampleDistance
      << (this->SampleDistance > 0.0 ? "\n" : " (automatic: T / 2)\n");

@@ -2,91 +2,46 @@
  * @class   vtkBCCRayCastMapper
  * @brief   reference CPU ray caster for BCC (and Cartesian) volumes
  *
- * The ray caster of thesis section 7.3: the test bed that compares
- * reconstruction schemes and the ground truth for the suite's other mappers.
- * It casts one ray per pixel through the camera of a vtkRenderer (or a
- * vtkCamera given to RenderToImage()), samples the field every
- * SampleDistance along the ray inside the volume's sample bounds, classifies
- * every sample after reconstruction (post-classification), shades it and
- * composites front to back with early ray termination.
+ * The ray caster of thesis section 7.3 (Mattausch 2003): the ground truth of
+ * the suite's other mappers and the test bed of its reconstruction schemes.
+ * One ray per pixel samples the field every SampleDistance inside the
+ * volume's sample bounds; each sample is classified after reconstruction
+ * (post-classification), shaded and composited front to back with early ray
+ * termination.
  *
- * - Field: a vtkBCCInterpolator (SetInterpolator(); any scheme that accepts the
- *   input, BCC or Cartesian) or a vtkBCCAnalyticField (SetAnalyticField(), the
- *   ground truth: value and gradient straight from the field, the input only
- *   bounds the rays). With neither set, the mapper creates the barycentric
- *   scheme through vtkBCCInterpolatorFactory for BCC inputs, and Cartesian
- *   trilinear for Cartesian ones. View-dependent schemes get the view
- *   direction of every frame. The interpolator reconstructs the mapper's
- *   point scalars (ScalarMode, SelectScalarArray(); default: the active
- *   ones), which it requires unless an analytic field is set.
- * - Gradient (for shading, gradient opacity and 2D transfer functions),
- *   GradientSource: GRADIENT_FROM_INTERPOLATOR (the exact derivative of the
- *   reconstruction), GRADIENT_FROM_ARRAY (a precomputed 3-component point
- *   array named GradientArrayName, e.g. vtkBCCGradientFilter's "Gradient"),
- *   GRADIENT_FROM_ESTIMATE (gradients estimated once per input at the
- *   samples with GradientMethod: vtkBCCGradientFilter on BCC, default
- *   CENTRAL_DIFFERENCES_3; central differences on Cartesian data), or
- *   GRADIENT_AUTOMATIC (default): the input's GradientArrayName array when it
- *   has one, else the scheme's derivative when it is continuous (quintic box
- *   spline, Cartesian cubic B-spline and Catmull-Rom:
- *   vtkBCCVolumeMapperHelper::HasContinuousGradient), else the estimate.
- *   Arrays and estimates are reconstructed with the same scheme per
- *   component. The analytic field always uses its exact gradient. Gradients
- *   are evaluated only at samples of non-zero scalar opacity.
- *   Why the default: the barycentric derivative is constant per tetrahedron,
- *   and shading with it draws the tetrahedra as a strong cross-hatch over the
- *   flat surfaces of CT scans (likewise the other C0 schemes). The estimate
- *   reconstructed barycentrically removes it (CT head 64x64x93 resampled to
- *   BCC, against a quintic-box-spline image at T/8: cross-hatch 5.8% ->
- *   4.3%, PSNR 29.0 -> 29.6 dB; MNI152 brain 4.4% -> 2.9%, 33.7 -> 35.6 dB;
- *   gradient angle error on Marschner-Lobb 42.7 -> 13.2 degrees RMS) for
- *   three more barycentric reconstructions per visible sample: 0.9-1.6x the
- *   frame time, against 2.6-4.2x for the quintic box spline
- *   (`python3 -m vtkbcc shading`, docs/shading.md).
- * - Classification (vtkVolumeProperty, component 0): the scalar colour and
- *   opacity transfer functions; times the gradient opacity function of the
- *   gradient magnitude when it is set and not disabled; or, when the
- *   property's TransferFunctionMode is TF_2D and it has a TransferFunction2D,
- *   that table: a 4-component image whose x coordinate (origin + i spacing)
- *   is the scalar value and whose y coordinate is the gradient magnitude
- *   (bilinear lookup, clamped to the table).
- * - Opacity correction: an opacity alpha defined for the property's
- *   ScalarOpacityUnitDistance d_ref becomes 1 - (1 - alpha)^(d / d_ref) for
- *   the sample distance d (Max, "Optical models for direct volume
- *   rendering", IEEE TVCG 1(2), 1995: the transparency of a homogeneous
- *   segment is exponential in its length).
- * - Shading (when the property's Shade is on): Phong with the property's
- *   Ambient, Diffuse, Specular and SpecularPower, summed over the renderer's
- *   switched-on lights (directional lights, and positional ones as point
- *   lights without attenuation or cone, as vtkBCCVolumeMapperHelper collects
- *   them; a white headlight if none is on), two-sided (the normal is the
- *   gradient direction turned towards the viewer). RenderToImage() uses a
- *   white headlight. A sample whose
- *   gradient vanishes gets ambient plus diffuse light, as if lit head-on.
- * - Cameras: orthographic and perspective; pixel (i, j) is the ray through
- *   the normalized device coordinates (2 (i + 0.5) / width - 1,
- *   2 (j + 0.5) / height - 1) of the camera's composite projection matrix,
- *   so images line up with other mappers. Samples lie at multiples of
- *   SampleDistance from the near plane along each ray.
- * - Volume matrix: rays are cast in the data coordinates of the vtkVolume
- *   (SampleDistance is measured there; light and view directions are
- *   carried there by the inverse matrix, exact for rigid transforms).
+ * - Field: the mapper's scalars (ScalarMode, SelectScalarArray()) through
+ *   the scheme Scheme (vtkBCCInterpolatorFactory numbering, as on every BCC
+ *   mapper) or an interpolator of the caller's (SetInterpolator()); or an
+ *   analytic field (SetAnalyticField()), whose value and gradient are exact
+ *   and for which the input only bounds the rays.
+ * - Classification, component 0 of the vtkVolumeProperty: colour (grey or
+ *   RGB) and scalar opacity, times the gradient opacity of the gradient
+ *   magnitude when that is enabled, or in TF_2D mode the property's
+ *   TransferFunction2D (x the scalar, y the gradient magnitude; bilinear,
+ *   clamped). The 1D functions are tabulated on their node ranges by
+ *   vtkBCCTransferFunctionTable. Opacity is corrected from
+ *   ScalarOpacityUnitDistance to the sample distance (Max, "Optical models
+ *   for direct volume rendering", IEEE TVCG 1(2), 1995).
+ * - Shading (Shade on): two-sided Phong with the property's coefficients,
+ *   summed over the renderer's lights as vtkBCCVolumeMapperHelper collects
+ *   them (a white headlight in RenderToImage()); gradients as GradientSource
+ *   says; a sample whose gradient vanishes gets ambient plus diffuse light.
+ * - Geometry: orthographic and perspective cameras; pixel (i, j) is the ray
+ *   through the normalized device coordinates (2 (i + 0.5) / width - 1,
+ *   2 (j + 0.5) / height - 1), so images line up with the other mappers.
+ *   Rays are cast in the data coordinates of the vtkVolume.
  *
- * Render() computes the image on the CPU with vtkBCCSMPTools (ray batches; the
- * reconstruction of each batch runs through the interpolator's parallel
- * EvaluateBatch) and draws it through vtkRayCastImageDisplayHelper as a
- * premultiplied texture at the depth of the volume's centre. The texture is
- * drawn with linear filtering whose texel centres span the viewport from
- * the first to the last pixel centre, so the on-screen rays are cast through
- * those texel centres. RenderToImage() needs no window.
+ * Render() draws the image with vtkRayCastImageDisplayHelper as a
+ * premultiplied texture at the depth of the volume's centre; RenderToImage()
+ * needs no window. NaN samples are transparent: the image never holds NaN
+ * or Inf. The work is threaded with vtkBCCSMPTools.
  *
- * Samples whose value is NaN (e.g. under the interpolator's NaN
- * out-of-domain policy) are skipped (transparent); the image never holds
- * NaN or Inf.
+ * @sa vtkBCCInterpolatorFactory vtkBCCTransferFunctionTable vtkBCCGPURayCastMapper
  */
 #ifndef vtkBCCRayCastMapper_h
 #define vtkBCCRayCastMapper_h
 
+#include "vtkBCCGradientFilter.h"   // For the GradientMethod range
 #include "vtkBCCRenderingModule.h" // For export macro
 #include "vtkVolumeMapper.h"
 
@@ -118,8 +73,28 @@ public:
 
   ///@{
   /**
-   * The reconstruction scheme (default nullptr: barycentric for BCC inputs,
-   * Cartesian trilinear for Cartesian inputs, created on first use).
+   * The reconstruction scheme (vtkBCCInterpolatorFactory::Scheme, the
+   * numbering of vtkBCCGPURayCastMapper and vtkBCCTextureSlicingMapper;
+   * default BARYCENTRIC), created through the factory on first use. On a
+   * Cartesian input the BCC schemes draw as CC_TRILINEAR (as the GPU ray
+   * caster draws Cartesian data); a Cartesian scheme on a BCC input is
+   * refused with the interpolator's error. SetScheme refuses numbers outside
+   * the enum and SetSchemeByName unknown names (the factory's names and
+   * aliases), each with an error, keeping the scheme. GetSchemeName is the
+   * factory's name of Scheme.
+   */
+  void SetScheme(int scheme);
+  vtkGetMacro(Scheme, int);
+  bool SetSchemeByName(const char* name);
+  const char* GetSchemeName();
+  ///@}
+
+  ///@{
+  /**
+   * An interpolator of the caller's own (default nullptr): when set, it
+   * reconstructs the field instead of Scheme (its own settings, e.g. a
+   * prefilter or out-of-domain policy, are kept); set nullptr to return to
+   * Scheme.
    */
   void SetInterpolator(vtkBCCInterpolator* interpolator);
   vtkGetObjectMacro(Interpolator, vtkBCCInterpolator);
@@ -161,7 +136,18 @@ public:
 
   ///@{
   /**
-   * Where gradients come from (default GRADIENT_AUTOMATIC; see the class doc).
+   * Where gradients come from (shading, gradient opacity, 2D transfer
+   * functions; only at samples of non-zero scalar opacity):
+   * GRADIENT_FROM_INTERPOLATOR, the exact derivative of the reconstruction;
+   * GRADIENT_FROM_ARRAY, the 3-component point array GradientArrayName
+   * (e.g. vtkBCCGradientFilter's "Gradient"); GRADIENT_FROM_ESTIMATE,
+   * gradients estimated once per input at the samples with GradientMethod;
+   * GRADIENT_AUTOMATIC (default), the array when the input has it, else the
+   * derivative when it is continuous
+   * (vtkBCCVolumeMapperHelper::HasContinuousGradient), else the estimate
+   * (the derivative of a C0 scheme is constant per cell and draws the cells
+   * on flat surfaces). Arrays and estimates are reconstructed with the
+   * field's scheme per component; an analytic field uses its own gradient.
    */
   vtkSetClampMacro(GradientSource, int, GRADIENT_FROM_INTERPOLATOR, GRADIENT_AUTOMATIC);
   vtkGetMacro(GradientSource, int);
@@ -177,7 +163,8 @@ public:
    * (vtkBCCGradientFilter::Methods; default CENTRAL_DIFFERENCES_3); Cartesian
    * volumes always use central differences.
    */
-  vtkSetClampMacro(GradientMethod, int, 0, 5);
+  vtkSetClampMacro(GradientMethod, int, vtkBCCGradientFilter::CENTRAL_DIFFERENCES_1,
+    vtkBCCGradientFilter::RECONSTRUCTION);
   vtkGetMacro(GradientMethod, int);
   ///@}
 
@@ -220,6 +207,7 @@ protected:
   vtkBCCRayCastMapper();
   ~vtkBCCRayCastMapper() override;
 
+  int Scheme;
   vtkBCCInterpolator* Interpolator;
   vtkBCCAnalyticField* AnalyticField;
   double SampleDistance;

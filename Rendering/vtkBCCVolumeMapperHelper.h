@@ -2,52 +2,32 @@
  * @class   vtkBCCVolumeMapperHelper
  * @brief   what every BCC volume mapper needs, held by the mapper
  *
- * A small helper that each BCC volume mapper holds (composition, not a base
- * class: a mapper may have to derive from a VTK mapper such as
- * vtkOpenGLGPUVolumeRayCastMapper). It is constructed with the mapper it
- * serves, reads that mapper's input and scalar selection, and reports errors
- * as that mapper (so ErrorEvent observers on the mapper see them). It is not
- * a vtkObject and not wrapped.
+ * A helper each BCC volume mapper holds (composition, not a base class: a
+ * mapper may have to derive from a VTK mapper such as
+ * vtkOpenGLGPUVolumeRayCastMapper). It reads the mapper's input and scalar
+ * selection and reports errors as that mapper, so ErrorEvent observers on the
+ * mapper see them. Not a vtkObject, not wrapped.
  *
- * - Lattice view (GetLattice()): whether an image is BCC (a vtkBCCImageData or
- *   a plain vtkImageData carrying the field-data lattice description of
- *   vtkBCCImageData::HasLatticeDescription()), the vtkBCCImageData view, the
- *   parity of its first plane (absolute extent index k mod 2), the cube edges
- *   and the equivalent Cartesian spacing.
- * - Bounds (ComputeBounds()): brings the input up to date and returns the
- *   bounds of its samples, the odd planes' half shift included on BCC;
- *   uninitialised bounds (vtkMath::UninitializeBounds) without a vtkImageData
- *   input or for an input without points.
- * - Input analysis (PrepareInput()): the same checks in the same order for
- *   every mapper: (1) the input algorithm is updated, (2) the input is a
- *   vtkImageData, (3) it has points, (4) when scalars are required, the
- *   mapper's scalars (vtkAbstractMapper::GetScalars with its ScalarMode,
- *   ArrayAccessMode, ArrayId and ArrayName) exist and are point data. Each
- *   refusal is one clear error. GetFiniteRange() gives the range of the finite
- *   values of a component.
- * - Lights (CollectLights()): the renderer's switched-on lights of positive
- *   intensity, diffuse and specular colour times intensity, carried into a
- *   target frame (data or eye coordinates) by a 4x4 world-to-target matrix.
- *   The rule, VTK's: a positional light (vtkLight::GetPositional) is a point
- *   light at its transformed position (attenuation and cone angle are not
- *   modelled); any other light is directional and shines from its transformed
- *   position towards its transformed focal point (headlights and camera lights
- *   included: vtkRenderer keeps their geometry following the camera); one
- *   whose position equals its focal point has no direction and is skipped.
- *   When no
- *   light is on, a white headlight (Headlight()): directional, from the camera
- *   position towards its focal point.
- * - Gradients for shading (the one rule of every mapper's default gradient
- *   source): HasContinuousGradient() says whether a scheme's exact derivative
- *   is continuous (the quintic box spline on BCC with any prefilter and the
- *   two-lattice cubic B-spline; the cubic B-spline with either prefilter and
- *   Catmull-Rom on Cartesian data). The derivative of the other schemes jumps
- *   across their cells (constant per tetrahedron for barycentric), which
- *   shades flat surfaces of real scans with the cells' cross-hatch; their
- *   mappers shade by default with gradients estimated at the samples
- *   (EstimateGradients(): vtkBCCGradientFilter's CENTRAL_DIFFERENCES_3 on BCC,
- *   central differences on Cartesian data) and reconstructed like the
- *   scalars. docs/shading.md has the measurements.
+ * - GetLattice(): whether an image is BCC (a vtkBCCImageData or an image
+ *   carrying the lattice description,
+ *   vtkBCCImageData::HasLatticeDescription()), its first plane's parity
+ *   (absolute k mod 2), cube edges and equivalent Cartesian spacing.
+ * - ComputeBounds(): the bounds of the samples, the odd planes' half shift
+ *   included on BCC (uninitialised without a usable input).
+ * - PrepareInput(): one error per refusal, in the same order on every
+ *   mapper: the input is updated, is a vtkImageData, has points and (when
+ *   required) the mapper's scalars exist as point data.
+ * - CollectLights(): the renderer's switched-on lights, VTK's rule: a
+ *   positional light is a point light (no attenuation or cone), any other
+ *   is directional from its position to its focal point; a white headlight
+ *   (Headlight()) when none is on.
+ * - HasContinuousGradient() and EstimateGradients(): the one rule of the
+ *   mappers' default gradient source. A scheme whose derivative jumps across
+ *   cells (barycentric: constant per tetrahedron) draws the cells on flat
+ *   surfaces of real scans when shaded with it, so those mappers shade with
+ *   gradients estimated at the samples (vtkBCCGradientFilter on BCC, central
+ *   differences on Cartesian data) and reconstructed like the scalars
+ *   (docs/shading.md).
  *
  * @sa vtkBCCRayCastMapper vtkBCCProjectedTetrahedraMapper vtkBCCImageData
  */

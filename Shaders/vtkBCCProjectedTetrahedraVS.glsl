@@ -16,7 +16,6 @@ uniform mat4 projection;
 uniform int perspective;
 // Transfer function over the normalised scalar: rgb colour, a extinction.
 uniform sampler2D transferFunction;
-uniform float transferFunctionSize;
 #if BCC_SHADING
 uniform mat3 normalMatrix;
 //VTK::BCCLights::Dec
@@ -35,10 +34,11 @@ out vec3 fragEye;
 out vec4 fragShadingRamp; // (n.l)_f, (n.l)_b, (n.h)^k_f, (n.h)^k_b, summed over the lights
 #endif
 
+// The table's bins cover u in [0, 1] with their values at the texel centres
+// (vtkBCCTransferFunctionTable): linear filtering and clamp-to-edge at u.
 vec4 TransferFunction(float u)
 {
-  float t = (clamp(u, 0.0, 1.0) * (transferFunctionSize - 1.0) + 0.5) / transferFunctionSize;
-  return texture(transferFunction, vec2(t, 0.5));
+  return texture(transferFunction, vec2(clamp(u, 0.0, 1.0), 0.5));
 }
 
 #if BCC_SHADING

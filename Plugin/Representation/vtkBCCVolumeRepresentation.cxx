@@ -2,8 +2,6 @@
 
 #include "vtkBCCGPURayCastMapper.h"
 #include "vtkBCCImageData.h"
-#include "vtkBCCInterpolator.h"
-#include "vtkBCCInterpolatorFactory.h"
 #include "vtkBCCProjectedTetrahedraMapper.h"
 #include "vtkBCCRayCastMapper.h"
 #include "vtkBCCTextureSlicingMapper.h"
@@ -26,14 +24,20 @@ vtkBCCVolumeRepresentation::vtkBCCVolumeRepresentation()
 {
   // Replaces the superclass's vtkMultiBlockVolumeMapper; the superclass
   // connects it to the delivered data and the actor on every render request.
-  this->VolumeMapper = this->GetGPUMapper();
+  this->VolumeMapper = this->GetGPURayCastMapper();
 }
 
 //------------------------------------------------------------------------------
 vtkBCCVolumeRepresentation::~vtkBCCVolumeRepresentation() = default;
 
 //------------------------------------------------------------------------------
-vtkBCCProjectedTetrahedraMapper* vtkBCCVolumeRepresentation::GetBCCMapper()
+vtkVolumeMapper* vtkBCCVolumeRepresentation::GetActiveMapper()
+{
+  return this->VolumeMapper;
+}
+
+//------------------------------------------------------------------------------
+vtkBCCProjectedTetrahedraMapper* vtkBCCVolumeRepresentation::GetProjectedTetrahedraMapper()
 {
   if (!this->ProjectedTetrahedra)
   {
@@ -43,7 +47,7 @@ vtkBCCProjectedTetrahedraMapper* vtkBCCVolumeRepresentation::GetBCCMapper()
 }
 
 //------------------------------------------------------------------------------
-vtkBCCGPURayCastMapper* vtkBCCVolumeRepresentation::GetGPUMapper()
+vtkBCCGPURayCastMapper* vtkBCCVolumeRepresentation::GetGPURayCastMapper()
 {
   if (!this->GPURayCast)
   {
@@ -57,21 +61,21 @@ vtkBCCGPURayCastMapper* vtkBCCVolumeRepresentation::GetGPUMapper()
 }
 
 //------------------------------------------------------------------------------
-vtkBCCRayCastMapper* vtkBCCVolumeRepresentation::GetCPUMapper()
+vtkBCCRayCastMapper* vtkBCCVolumeRepresentation::GetCPURayCastMapper()
 {
   if (!this->CPURayCast)
   {
     this->CPURayCast = vtkSmartPointer<vtkBCCRayCastMapper>::New();
     if (this->Scheme >= 0)
     {
-      this->SetScheme(this->Scheme);
+      this->CPURayCast->SetScheme(this->Scheme);
     }
   }
   return this->CPURayCast;
 }
 
 //------------------------------------------------------------------------------
-vtkBCCTextureSlicingMapper* vtkBCCVolumeRepresentation::GetSlicingMapper()
+vtkBCCTextureSlicingMapper* vtkBCCVolumeRepresentation::GetTextureSlicingMapper()
 {
   if (!this->TextureSlicing)
   {
@@ -87,42 +91,42 @@ vtkBCCTextureSlicingMapper* vtkBCCVolumeRepresentation::GetSlicingMapper()
 //------------------------------------------------------------------------------
 void vtkBCCVolumeRepresentation::SetSlicingMode(int mode)
 {
-  this->GetSlicingMapper()->SetMode(mode);
+  this->GetTextureSlicingMapper()->SetMode(mode);
   this->MarkModified();
 }
 
 //------------------------------------------------------------------------------
 void vtkBCCVolumeRepresentation::SetSlicingClassification(int classification)
 {
-  this->GetSlicingMapper()->SetClassification(classification);
+  this->GetTextureSlicingMapper()->SetClassification(classification);
   this->MarkModified();
 }
 
 //------------------------------------------------------------------------------
 void vtkBCCVolumeRepresentation::SetSliceSpacing(double spacing)
 {
-  this->GetSlicingMapper()->SetSliceSpacing(spacing);
+  this->GetTextureSlicingMapper()->SetSliceSpacing(spacing);
   this->MarkModified();
 }
 
 //------------------------------------------------------------------------------
 void vtkBCCVolumeRepresentation::SetMultiTextureBlending(int on)
 {
-  this->GetSlicingMapper()->SetMultiTextureBlending(on);
+  this->GetTextureSlicingMapper()->SetMultiTextureBlending(on);
   this->MarkModified();
 }
 
 //------------------------------------------------------------------------------
 void vtkBCCVolumeRepresentation::SetToneShading(int on)
 {
-  this->GetSlicingMapper()->SetToneShading(on);
+  this->GetTextureSlicingMapper()->SetToneShading(on);
   this->MarkModified();
 }
 
 //------------------------------------------------------------------------------
 void vtkBCCVolumeRepresentation::SetShearAlongView(int on)
 {
-  this->GetSlicingMapper()->SetShearAlongView(on);
+  this->GetTextureSlicingMapper()->SetShearAlongView(on);
   this->MarkModified();
 }
 
@@ -137,16 +141,16 @@ void vtkBCCVolumeRepresentation::SetMapperType(int type)
   switch (type)
   {
     case GPU_RAY_CAST:
-      next = this->GetGPUMapper();
+      next = this->GetGPURayCastMapper();
       break;
     case PROJECTED_TETRAHEDRA:
-      next = this->GetBCCMapper();
+      next = this->GetProjectedTetrahedraMapper();
       break;
     case CPU_RAY_CAST:
-      next = this->GetCPUMapper();
+      next = this->GetCPURayCastMapper();
       break;
     case TEXTURE_SLICING:
-      next = this->GetSlicingMapper();
+      next = this->GetTextureSlicingMapper();
       break;
     default:
       vtkErrorMacro("Unknown mapper type " << type << " (0 GPU ray casting, 1 projected "
@@ -181,9 +185,7 @@ void vtkBCCVolumeRepresentation::SetScheme(int scheme)
   }
   if (this->CPURayCast)
   {
-    vtkSmartPointer<vtkBCCInterpolator> interpolator =
-      vtkSmartPointer<vtkBCCInterpolator>::Take(vtkBCCInterpolatorFactory::New(scheme));
-    this->CPURayCast->SetInterpolator(interpolator);
+    this->CPURayCast->SetScheme(scheme);
   }
   this->MarkModified();
 }
@@ -191,7 +193,7 @@ void vtkBCCVolumeRepresentation::SetScheme(int scheme)
 //------------------------------------------------------------------------------
 void vtkBCCVolumeRepresentation::SetGPUGradientSource(int source)
 {
-  this->GetGPUMapper()->SetGradientSource(source);
+  this->GetGPURayCastMapper()->SetGradientSource(source);
   this->MarkModified();
 }
 
@@ -259,7 +261,7 @@ int vtkBCCVolumeRepresentation::RequestData(
     }
     auto cache = vtkSmartPointer<vtkImageData>::New();
     cache->ShallowCopy(input);
-    this->GetGPUMapper()->SetWholeExtent(this->WholeExtent);
+    this->GetGPURayCastMapper()->SetWholeExtent(this->WholeExtent);
     this->VolumeMapper->SetInputData(cache);
     this->DataSize = cache->GetActualMemorySize();
     this->Cache = cache;
@@ -275,7 +277,7 @@ int vtkBCCVolumeRepresentation::RequestData(
   }
   // The whole volume's extent also for a (cropped) Cartesian piece: the GPU ray
   // caster's rays then sample the serial ray's grid.
-  this->GetGPUMapper()->SetWholeExtent(this->WholeExtent);
+  this->GetGPURayCastMapper()->SetWholeExtent(this->WholeExtent);
   // On a BCC volume those bounds miss the half shift of the odd planes:
   // take the lattice's (the mapper's) bounds instead.
   if (vtkSmartPointer<vtkBCCImageData> bcc = vtkBCCImageData::GetBCCView(this->Cache))
@@ -295,52 +297,52 @@ int vtkBCCVolumeRepresentation::RequestData(
 //------------------------------------------------------------------------------
 void vtkBCCVolumeRepresentation::SetOpticalModel(int model)
 {
-  this->GetBCCMapper()->SetOpticalModel(model);
+  this->GetProjectedTetrahedraMapper()->SetOpticalModel(model);
 }
 
 //------------------------------------------------------------------------------
 void vtkBCCVolumeRepresentation::SetShadingModel(int model)
 {
-  this->GetBCCMapper()->SetShadingModel(model);
+  this->GetProjectedTetrahedraMapper()->SetShadingModel(model);
 }
 
 //------------------------------------------------------------------------------
 void vtkBCCVolumeRepresentation::SetVisibilityOrder(int order)
 {
-  this->GetBCCMapper()->SetVisibilityOrder(order);
+  this->GetProjectedTetrahedraMapper()->SetVisibilityOrder(order);
 }
 
 //------------------------------------------------------------------------------
 void vtkBCCVolumeRepresentation::SetPreIntegrationScalarResolution(int resolution)
 {
-  this->GetBCCMapper()->SetPreIntegrationScalarResolution(resolution);
+  this->GetProjectedTetrahedraMapper()->SetPreIntegrationScalarResolution(resolution);
 }
 
 //------------------------------------------------------------------------------
 void vtkBCCVolumeRepresentation::SetPreIntegrationLengthResolution(int resolution)
 {
-  this->GetBCCMapper()->SetPreIntegrationLengthResolution(resolution);
+  this->GetProjectedTetrahedraMapper()->SetPreIntegrationLengthResolution(resolution);
 }
 
 //------------------------------------------------------------------------------
 void vtkBCCVolumeRepresentation::SetShadingExtinction(double extinction)
 {
-  this->GetBCCMapper()->SetShadingExtinction(extinction);
+  this->GetProjectedTetrahedraMapper()->SetShadingExtinction(extinction);
 }
 
 //------------------------------------------------------------------------------
 void vtkBCCVolumeRepresentation::SetGradientMethod(int method)
 {
-  this->GetBCCMapper()->SetGradientMethod(method);
-  this->GetCPUMapper()->SetGradientMethod(method);
+  this->GetProjectedTetrahedraMapper()->SetGradientMethod(method);
+  this->GetCPURayCastMapper()->SetGradientMethod(method);
 }
 
 //------------------------------------------------------------------------------
 void vtkBCCVolumeRepresentation::SetGradientArrayName(const char* name)
 {
-  this->GetBCCMapper()->SetGradientArrayName(name);
-  this->GetCPUMapper()->SetGradientArrayName(name);
-  this->GetSlicingMapper()->SetGradientArrayName(name);
+  this->GetProjectedTetrahedraMapper()->SetGradientArrayName(name);
+  this->GetCPURayCastMapper()->SetGradientArrayName(name);
+  this->GetTextureSlicingMapper()->SetGradientArrayName(name);
 }
 
 //------------------------------------------------------------------------------
@@ -349,7 +351,7 @@ int vtkBCCVolumeRepresentation::GetRenderingBCC()
   if (this->MapperType == PROJECTED_TETRAHEDRA)
   {
     // The mapper only knows its input once a frame was drawn.
-    return this->GetBCCMapper()->GetInput() && this->GetBCCMapper()->IsRenderingBCC() ? 1 : 0;
+    return this->GetProjectedTetrahedraMapper()->GetInput() && this->GetProjectedTetrahedraMapper()->IsRenderingBCC() ? 1 : 0;
   }
   return vtkBCCImageData::HasLatticeDescription(this->VolumeMapper->GetInput()) ? 1 : 0;
 }
@@ -357,19 +359,19 @@ int vtkBCCVolumeRepresentation::GetRenderingBCC()
 //------------------------------------------------------------------------------
 vtkIdType vtkBCCVolumeRepresentation::GetNumberOfTetrahedra()
 {
-  return this->GetBCCMapper()->GetNumberOfTetrahedra();
+  return this->GetProjectedTetrahedraMapper()->GetNumberOfTetrahedra();
 }
 
 //------------------------------------------------------------------------------
 vtkIdType vtkBCCVolumeRepresentation::GetNumberOfVisibleTetrahedra()
 {
-  return this->GetBCCMapper()->GetNumberOfVisibleTetrahedra();
+  return this->GetProjectedTetrahedraMapper()->GetNumberOfVisibleTetrahedra();
 }
 
 //------------------------------------------------------------------------------
 vtkIdType vtkBCCVolumeRepresentation::GetNumberOfDrawnTetrahedra()
 {
-  return this->GetBCCMapper()->GetNumberOfDrawnTetrahedra();
+  return this->GetProjectedTetrahedraMapper()->GetNumberOfDrawnTetrahedra();
 }
 
 //------------------------------------------------------------------------------
@@ -378,13 +380,13 @@ double vtkBCCVolumeRepresentation::GetLastRenderTime()
   switch (this->MapperType)
   {
     case PROJECTED_TETRAHEDRA:
-      return this->GetBCCMapper()->GetLastRenderTime();
+      return this->GetProjectedTetrahedraMapper()->GetLastRenderTime();
     case GPU_RAY_CAST:
-      return this->GetGPUMapper()->GetTimeToDraw();
+      return this->GetGPURayCastMapper()->GetTimeToDraw();
     case TEXTURE_SLICING:
-      return this->GetSlicingMapper()->GetLastRenderTime();
+      return this->GetTextureSlicingMapper()->GetLastRenderTime();
     default:
-      return this->GetCPUMapper()->GetTimeToDraw();
+      return this->GetCPURayCastMapper()->GetTimeToDraw();
   }
 }
 

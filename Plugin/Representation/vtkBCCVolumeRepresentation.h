@@ -4,52 +4,34 @@
  *
  * The "BCC Volume" representation of the BCCVolume plugin: a
  * vtkImageVolumeRepresentation whose volume mapper is one of the suite's,
- * chosen by MapperType: GPU_RAY_CAST (default, vtkBCCGPURayCastMapper: VTK's
- * GPU ray caster sampling the BCC reconstruction, with all of its blend
- * modes, cropping and 2D transfer functions), PROJECTED_TETRAHEDRA
- * (vtkBCCProjectedTetrahedraMapper), CPU_RAY_CAST (vtkBCCRayCastMapper,
- * the reference) or TEXTURE_SLICING (vtkBCCTextureSlicingMapper: 3D or 2D
- * texture slicing, thesis chapter 4). Switching keeps the vtkVolumeMapper settings ParaView
- * forwarded (blend mode, cropping). Everything else is ParaView's: the colour
- * array, the colour and opacity transfer functions (the LookupTable and
- * ScalarOpacityFunction that ParaView's colour-map editor edits),
- * ScalarOpacityUnitDistance and Shade/Ambient/Diffuse/Specular/SpecularPower
- * reach the mapper through the representation's vtkVolumeProperty as for
- * the stock "Volume" representation. The mappers' own settings (the
- * reconstruction scheme of the ray casters; the projected-tetrahedra optical
- * model, shading model, visibility order, pre-integration table sizes,
- * gradients) are forwarded by the setters below, and the projected-tetrahedra
- * statistics are readable (information properties in the proxy).
+ * chosen by MapperType: GPU_RAY_CAST (default, vtkBCCGPURayCastMapper),
+ * PROJECTED_TETRAHEDRA (vtkBCCProjectedTetrahedraMapper), CPU_RAY_CAST
+ * (vtkBCCRayCastMapper, the reference) or TEXTURE_SLICING
+ * (vtkBCCTextureSlicingMapper). GetActiveMapper() is the one drawing; the
+ * four accessors named after their mappers give each one, whichever draws.
+ * Switching keeps the vtkVolumeMapper settings ParaView forwarded (blend
+ * mode, cropping). Colour array, transfer functions, unit distance and
+ * lighting reach the mapper through the vtkVolumeProperty as for the stock
+ * "Volume" representation; the mappers' own settings are forwarded by the
+ * setters below, and the projected-tetrahedra statistics are readable.
  *
- * ParaView hands the mapper a plain vtkImageData; what makes it BCC is the
- * lattice description in its field data ("BCCLattice",
- * vtkBCCImageData::HasLatticeDescription), which the mapper checks itself:
- * BCC volumes are drawn on their Delaunay tetrahedra, Cartesian ones on the
- * 5-tetrahedra split of their cubes. The superclass's cache is a
- * vtkImageData::ShallowCopy of the input, which keeps field data; this class
- * only corrects the bounds that ParaView uses for the outline, the camera
- * and ordered compositing, which vtkImageData computes without the half
- * shift of a BCC volume's odd planes.
+ * ParaView hands the mapper a plain vtkImageData; the lattice description
+ * in its field data (vtkBCCImageData::HasLatticeDescription) makes it BCC.
+ * This class corrects the bounds ParaView uses for the outline, the camera
+ * and ordered compositing (vtkImageData omits the odd planes' half shift).
+ * Only vtkImageData inputs are accepted.
  *
- * Only vtkImageData inputs are accepted (no rectilinear grids or composite
- * data: the mapper draws one image).
+ * Distributed rendering (MPI): the representation asks for PieceGhostLevels
+ * ghost levels, keeps the ghost planes and reports the piece's owned region
+ * (vtkBCCVolumeMapperHelper::GetOwnedBounds) as its bounds. The GPU ray
+ * caster draws exactly that region and the projected tetrahedra the
+ * tetrahedra the piece owns (bcc::PieceOwnership), both reconstructing from
+ * the ghost planes, so the composited image matches the serial one up to
+ * the composite's 8-bit rounding; a Cartesian piece keeps the superclass's
+ * cropping (docs/lattice.md, "Pieces and ghosts"). CPU ray casting and
+ * texture slicing refuse pieces with an error.
  *
- * Distributed rendering (pvbatch/pvserver with MPI): the representation asks
- * for PieceGhostLevels ghost levels, keeps the ghost planes (the superclass
- * would crop them) and reports the piece's owned region
- * (vtkBCCVolumeMapperHelper::GetOwnedBounds) as its bounds, by which
- * ParaView orders the pieces for compositing. The GPU ray caster draws
- * exactly that region and the projected tetrahedra the tetrahedra the piece
- * owns (bcc::PieceOwnership), both reconstructing from the ghost planes, so
- * the composited image matches the serial one without a seam (within the
- * 8-bit rounding of the composite; with the view's UseFXAA on, ParaView
- * antialiases the parallel image, volumes included, but not the serial one).
- * A Cartesian piece keeps the superclass's cropping and the GPU ray caster
- * samples the serial ray's grid on it (the representation passes the whole
- * extent). CPU ray casting and texture slicing are refused on pieces with an
- * error.
- *
- * @sa vtkBCCProjectedTetrahedraMapper vtkImageVolumeRepresentation
+ * @sa vtkBCCGPURayCastMapper vtkBCCProjectedTetrahedraMapper vtkImageVolumeRepresentation
  */
 #ifndef vtkBCCVolumeRepresentation_h
 #define vtkBCCVolumeRepresentation_h
@@ -62,6 +44,7 @@ class vtkBCCGPURayCastMapper;
 class vtkBCCProjectedTetrahedraMapper;
 class vtkBCCRayCastMapper;
 class vtkBCCTextureSlicingMapper;
+class vtkVolumeMapper;
 
 class VTKBCCPARAVIEWRENDERING_EXPORT vtkBCCVolumeRepresentation
   : public vtkImageVolumeRepresentation
@@ -87,9 +70,10 @@ public:
 
   ///@{
   /**
-   * The reconstruction scheme of the ray casters (vtkBCCInterpolatorFactory
-   * numbering; default the GPU ray caster's). Schemes without a GPU form
-   * are refused by vtkBCCGPURayCastMapper with an error when drawn.
+   * The reconstruction scheme of the ray casters and of 3D texture slicing
+   * (vtkBCCInterpolatorFactory numbering, SetScheme of each mapper; default
+   * each mapper's, BARYCENTRIC). Schemes without a GPU form are refused by
+   * the GPU mappers with an error when drawn.
    */
   void SetScheme(int scheme);
   /** Gradient source of the GPU ray caster (vtkBCCGPURayCastMapper::GradientSources). */
@@ -129,12 +113,18 @@ public:
   ///@}
 
   ///@{
-  /** The mappers (each created on first use). */
-  vtkBCCProjectedTetrahedraMapper* GetBCCMapper();
-  vtkBCCGPURayCastMapper* GetGPUMapper();
-  vtkBCCRayCastMapper* GetCPUMapper();
-  vtkBCCTextureSlicingMapper* GetSlicingMapper();
+  /**
+   * Each of the four mappers, whichever draws (each created on first use and
+   * kept, with its settings, while another one draws).
+   */
+  vtkBCCGPURayCastMapper* GetGPURayCastMapper();
+  vtkBCCProjectedTetrahedraMapper* GetProjectedTetrahedraMapper();
+  vtkBCCRayCastMapper* GetCPURayCastMapper();
+  vtkBCCTextureSlicingMapper* GetTextureSlicingMapper();
   ///@}
+
+  /** The mapper that draws the volume now (the one MapperType selects). */
+  vtkVolumeMapper* GetActiveMapper();
 
   ///@{
   /**

@@ -139,3 +139,92 @@ def test_renders_the_selected_scalars_and_refuses_missing_ones(source):
     mapper.AddObserver(vtkCommand.ErrorEvent, lambda *args: errors.append(args))
     assert mapper.RenderToImage(_camera(), 8, 8, prop) is None
     assert errors
+
+
+def test_scheme_is_chosen_as_on_the_gpu_mappers(source):
+    """SetScheme / SetSchemeByName / GetSchemeName: the factory's numbering and names, as on
+    vtkBCCGPURayCastMapper; the scheme draws what the factory's interpolator draws."""
+    from vtkmodules.vtkCommonCore import vtkCommand
+    factory = vtkbcc.vtkBCCInterpolatorFactory
+    mapper = vtkbcc.vtkBCCRayCastMapper()
+    gpu = vtkbcc.vtkBCCGPURayCastMapper()
+    assert mapper.GetScheme() == gpu.GetScheme() == factory.BARYCENTRIC
+    assert mapper.GetSchemeName() == gpu.GetSchemeName() == factory.GetSchemeName(factory.BARYCENTRIC)
+    for scheme in range(factory.GetNumberOfSchemes()):
+        mapper.SetScheme(scheme)
+        gpu.SetScheme(scheme)
+        assert mapper.GetScheme() == scheme
+        assert mapper.GetSchemeName() == gpu.GetSchemeName() == factory.GetSchemeName(scheme)
+    assert mapper.SetSchemeByName(factory.GetSchemeName(factory.COSINE_BSPLINE))
+    assert mapper.GetScheme() == factory.COSINE_BSPLINE
+
+    errors = []
+    mapper.AddObserver(vtkCommand.ErrorEvent, lambda *args: errors.append(args))
+    assert not mapper.SetSchemeByName("no-such-scheme")
+    mapper.SetScheme(factory.GetNumberOfSchemes())
+    mapper.SetScheme(-1)
+    assert len(errors) == 3
+    assert mapper.GetScheme() == factory.COSINE_BSPLINE  # refusals keep the scheme
+
+    prop = _property([(0.4, 0.0), (0.5, 0.6), (0.6, 0.0)])
+    mapper.SetInputData(source.GetOutput())
+    by_scheme = _rgba(mapper, _camera(), prop, 32)
+    by_interpolator = vtkbcc.vtkBCCRayCastMapper()
+    by_interpolator.SetInputData(source.GetOutput())
+    by_interpolator.SetInterpolator(factory.New(factory.COSINE_BSPLINE))
+    assert np.array_equal(by_scheme, _rgba(by_interpolator, _camera(), prop, 32))
+    mapper.SetScheme(factory.BARYCENTRIC)
+    assert not np.array_equal(by_scheme, _rgba(mapper, _camera(), prop, 32))
+
+
+def test_an_interpolator_of_ones_own_takes_precedence_over_the_scheme(source):
+    factory = vtkbcc.vtkBCCInterpolatorFactory
+    prop = _property([(0.4, 0.0), (0.5, 0.6), (0.6, 0.0)])
+    mapper = vtkbcc.vtkBCCRayCastMapper()
+    mapper.SetInputData(source.GetOutput())
+    mapper.SetScheme(factory.NEAREST)
+    nearest = _rgba(mapper, _camera(), prop, 32)
+    mapper.SetScheme(factory.BARYCENTRIC)
+    barycentric = _rgba(mapper, _camera(), prop, 32)
+    assert not np.array_equal(nearest, barycentric)
+    mapper.SetInterpolator(factory.New(factory.NEAREST))
+    assert mapper.GetScheme() == factory.BARYCENTRIC
+    assert np.array_equal(_rgba(mapper, _camera(), prop, 32), nearest)
+    mapper.SetInterpolator(None)
+    assert np.array_equal(_rgba(mapper, _camera(), prop, 32), barycentric)
+
+
+def test_bcc_schemes_draw_cartesian_inputs_trilinearly():
+    """On a Cartesian input a BCC scheme draws as cc-trilinear (as the GPU ray caster draws
+    Cartesian data); a Cartesian scheme on a BCC input is refused."""
+    from vtkmodules.vtkCommonCore import vtkCommand
+    from vtkmodules.vtkImagingCore import vtkRTAnalyticSource
+    factory = vtkbcc.vtkBCCInterpolatorFactory
+    wavelet = vtkRTAnalyticSource()
+    wavelet.SetWholeExtent(-8, 8, -8, 8, -8, 8)
+    wavelet.Update()
+    image = wavelet.GetOutput()
+    image.SetSpacing(0.1, 0.1, 0.1)
+    prop = _property([(120.0, 0.0), (160.0, 0.5), (200.0, 0.0)])
+    mapper = vtkbcc.vtkBCCRayCastMapper()
+    mapper.SetInputData(image)
+    mapper.SetScheme(factory.QUINTIC_BOX_SPLINE)
+    trilinear = vtkbcc.vtkBCCRayCastMapper()
+    trilinear.SetInputData(image)
+    trilinear.SetScheme(factory.CC_TRILINEAR)
+    drawn = _rgba(mapper, _camera(), prop, 32)
+    assert drawn[..., 3].max() > 0.0
+    assert np.array_equal(drawn, _rgba(trilinear, _camera(), prop, 32))
+
+    src = vtkbcc.vtkBCCAnalyticSource()
+    src.SetDimensions(9, 9, 18)
+    src.Update()
+    trilinear.SetInputData(src.GetOutput())
+    errors = []
+    trilinear.AddObserver(vtkCommand.ErrorEvent, lambda *args: errors.append(args))
+    trilinear.GlobalWarningDisplayOff()
+    try:
+        assert trilinear.RenderToImage(_camera(), 8, 8, prop) is None
+    finally:
+        trilinear.GlobalWarningDisplayOn()
+    assert errors
