@@ -144,11 +144,11 @@ void TestClampingAndEmptyFunctions()
   BCC_CHECK(v == 0.0);
   t.Lookup(1.5, &v);
   BCC_CHECK(std::abs(v - 0.45) < Tight);
-  // Zero exactly beyond the end nodes, the end values on them.
+  // Zero exactly beyond the end nodes, the function's own values on them.
   t.Lookup(1.0, &v);
-  BCC_CHECK(std::abs(v - 0.3) < Tight);
+  BCC_CHECK(std::abs(v - f->GetValue(1.0)) < Tight);
   t.Lookup(2.0, &v);
-  BCC_CHECK(std::abs(v - 0.6) < Tight);
+  BCC_CHECK(std::abs(v - f->GetValue(2.0)) < Tight);
   t.Lookup(std::nextafter(1.0, 0.0), &v);
   BCC_CHECK(v == 0.0);
   t.Lookup(std::nextafter(2.0, 3.0), &v);
