@@ -216,7 +216,8 @@ bool vtkBCCProjectedTetrahedraGL::ReadyProgram(vtkObject* caller, int opticalMod
   this->VAO->ShaderProgramChanged();
   this->VAO->Bind();
   const std::size_t stride =
-    sizeof(float) * static_cast<std::size_t>(bcc::FanStream::VertexFloats(shadingMode != SHADING_OFF));
+    sizeof(float) *
+    static_cast<std::size_t>(bcc::FanStream::VertexFloats(shadingMode != SHADING_OFF));
   auto add = [&](const char* name, int offset) {
     return this->VAO->AddAttributeArray(
       program, this->VBO, name, offset * sizeof(float), stride, VTK_FLOAT, 3, false);

@@ -486,7 +486,7 @@ bool SetUpGeometry(vtkObject* self, vtkImageData* image, vtkMatrix4x4* dataToNDC
   return true;
 }
 
-/** The property's 2D transfer function as frame.Transfer2D. False (after an error) when malformed. */
+/** The property's 2D transfer function as frame.Transfer2D; false (after an error) if malformed. */
 bool SetUp2DTable(vtkObject* self, vtkImageData* table2D, Frame& frame)
 {
   vtkDataArray* values = table2D->GetPointData()->GetScalars();

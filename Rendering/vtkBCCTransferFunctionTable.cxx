@@ -33,7 +33,8 @@ bcc::TransferFunctionTable Sample(Function* function, double lo, double hi, doub
 
 /** Bins covering [lo, hi]. */
 template <typename Function>
-bcc::TransferFunctionTable SampleOver(Function* function, double lo, double hi, int bins, int components)
+bcc::TransferFunctionTable SampleOver(
+  Function* function, double lo, double hi, int bins, int components)
 {
   const double halfBin = bins > 0 ? 0.5 * (hi - lo) / bins : 0.0;
   return Sample(function, lo, hi, lo + halfBin, hi - halfBin, bins, components);

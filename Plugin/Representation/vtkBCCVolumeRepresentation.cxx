@@ -351,7 +351,8 @@ int vtkBCCVolumeRepresentation::GetRenderingBCC()
   if (this->MapperType == PROJECTED_TETRAHEDRA)
   {
     // The mapper only knows its input once a frame was drawn.
-    return this->GetProjectedTetrahedraMapper()->GetInput() && this->GetProjectedTetrahedraMapper()->IsRenderingBCC() ? 1 : 0;
+    vtkBCCProjectedTetrahedraMapper* mapper = this->GetProjectedTetrahedraMapper();
+    return mapper->GetInput() && mapper->IsRenderingBCC() ? 1 : 0;
   }
   return vtkBCCImageData::HasLatticeDescription(this->VolumeMapper->GetInput()) ? 1 : 0;
 }

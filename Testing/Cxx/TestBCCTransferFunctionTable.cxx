@@ -40,8 +40,9 @@ void TestBinCentresAreTheStockSamples()
   for (int bins : { 1, 2, 7, 256, 4096 })
   {
     const double lo = -1.0, hi = 2.5;
-    const bcc::TransferFunctionTable c = vtkBCCTransferFunctionTable::Tabulate(colour, lo, hi, bins);
-    const bcc::TransferFunctionTable a = vtkBCCTransferFunctionTable::Tabulate(opacity, lo, hi, bins);
+    using Table = vtkBCCTransferFunctionTable;
+    const bcc::TransferFunctionTable c = Table::Tabulate(colour, lo, hi, bins);
+    const bcc::TransferFunctionTable a = Table::Tabulate(opacity, lo, hi, bins);
     BCC_CHECK(c.Bins == bins && c.Components == 3 && a.Components == 1);
     BCC_CHECK(static_cast<int>(c.Values.size()) == 3 * bins);
     // Bin b holds the function at lo + (b + 1/2) w, pointwise.

@@ -171,7 +171,7 @@ def test_scheme_is_chosen_as_on_the_gpu_mappers(source):
     by_scheme = _rgba(mapper, _camera(), prop, 32)
     by_interpolator = vtkbcc.vtkBCCRayCastMapper()
     by_interpolator.SetInputData(source.GetOutput())
-    by_interpolator.SetInterpolator(factory.New(factory.COSINE_BSPLINE))
+    by_interpolator.SetInterpolator(factory.NewByName(factory.GetSchemeName(factory.COSINE_BSPLINE)))
     assert np.array_equal(by_scheme, _rgba(by_interpolator, _camera(), prop, 32))
     mapper.SetScheme(factory.BARYCENTRIC)
     assert not np.array_equal(by_scheme, _rgba(mapper, _camera(), prop, 32))
@@ -187,7 +187,7 @@ def test_an_interpolator_of_ones_own_takes_precedence_over_the_scheme(source):
     mapper.SetScheme(factory.BARYCENTRIC)
     barycentric = _rgba(mapper, _camera(), prop, 32)
     assert not np.array_equal(nearest, barycentric)
-    mapper.SetInterpolator(factory.New(factory.NEAREST))
+    mapper.SetInterpolator(factory.NewByName(factory.GetSchemeName(factory.NEAREST)))
     assert mapper.GetScheme() == factory.BARYCENTRIC
     assert np.array_equal(_rgba(mapper, _camera(), prop, 32), nearest)
     mapper.SetInterpolator(None)
@@ -222,9 +222,5 @@ def test_bcc_schemes_draw_cartesian_inputs_trilinearly():
     trilinear.SetInputData(src.GetOutput())
     errors = []
     trilinear.AddObserver(vtkCommand.ErrorEvent, lambda *args: errors.append(args))
-    trilinear.GlobalWarningDisplayOff()
-    try:
-        assert trilinear.RenderToImage(_camera(), 8, 8, prop) is None
-    finally:
-        trilinear.GlobalWarningDisplayOn()
+    assert trilinear.RenderToImage(_camera(), 8, 8, prop) is None
     assert errors
