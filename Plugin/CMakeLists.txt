@@ -5,7 +5,7 @@
 
 # BCC::ParaViewRendering (Representation/): the "BCC Volume" representation
 # (vtkBCCVolumeRepresentation, a vtkImageVolumeRepresentation drawing with
-# one of BCC::Rendering's four mappers, GPU ray casting by default). It depends on ParaView's
+# BCC::Rendering's vtkBCCProjectedTetrahedraMapper). It depends on ParaView's
 # RemotingViews, so it is scanned and built here, only with the plugin; its
 # library goes beside the suite's other libraries (same RUNPATH).
 vtk_module_scan(
