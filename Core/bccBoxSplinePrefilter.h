@@ -59,10 +59,13 @@
 #define bccBoxSplinePrefilter_h
 
 #include "bccLattice.h"
+#include "bccFourierTransform.h"
 #include "bccReconstructionBoxSpline.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <complex>
 #include <vector>
 
 namespace bcc
@@ -151,20 +154,25 @@ inline double MirrorWeight(const Extent& box, const Lattice3& L)
   return w;
 }
 
-/** Outcome of SolveBoxSplineInterpolation. */
+/** Outcome of the prefilter solves (SolveBoxSplineInterpolation, SolveTwoLatticeInterpolation). */
 struct PrefilterResult
 {
-  bool Converged = false;
-  int Iterations = 0;
-  double RelativeResidual = 0.0; ///< ||g - A c|| / ||g|| in the mirror inner product
+  bool Converged = false; ///< the coefficients were computed
   /** The linear trend l(L) = Trend[0] L0 + Trend[1] L1 + Trend[2] L2 + Trend[3]. */
   double Trend[4] = { 0.0, 0.0, 0.0, 0.0 };
 
   /** The trend at site L. */
   double TrendAt(const Lattice3& L) const
   {
-    return this->Trend[0] * static_cast<double>(L[0]) + this->Trend[1] * static_cast<double>(L[1]) +
-      this->Trend[2] * static_cast<double>(L[2]) + this->Trend[3];
+    const double x[3] = { static_cast<double>(L[0]), static_cast<double>(L[1]),
+      static_cast<double>(L[2]) };
+    return this->TrendAt(x);
+  }
+
+  /** The trend at continuous doubled lattice coordinates L. */
+  double TrendAt(const double L[3]) const
+  {
+    return this->Trend[0] * L[0] + this->Trend[1] * L[1] + this->Trend[2] * L[2] + this->Trend[3];
   }
 };
 
@@ -174,7 +182,8 @@ struct PrefilterResult
  * needs at least 2 samples along each axis (otherwise the fit is not
  * unique and false is returned).
  */
-inline bool FitLinearTrend(const Extent& box, const double* f, double trend[4])
+template <typename S>
+bool FitLinearTrend(const Extent& box, const S* f, double trend[4])
 {
   // Normal equations in coordinates centred on the box (conditioning).
   const double centre[3] = { 0.5 * (box.LatticeLo(0) + box.LatticeHi(0)),
@@ -192,7 +201,7 @@ inline bool FitLinearTrend(const Extent& box, const double* f, double trend[4])
       {
         m[r][q] += b[r] * b[q];
       }
-      m[r][4] += b[r] * f[id];
+      m[r][4] += b[r] * static_cast<double>(f[id]);
     }
   }
   // Gaussian elimination with partial pivoting.
@@ -232,202 +241,298 @@ inline bool FitLinearTrend(const Extent& box, const double* f, double trend[4])
 }
 
 /**
- * The interpolation coefficients of samples f on box (point-id order, file
- * doc): the result's linear trend, and in c (same layout, NumberOfSamples
- * values) the coefficients of the rest, iterating until its relative
- * residual is at most tolerance or maxIterations iterations were done.
- * ExtendedCoefficient gives the coefficient of any site. parallelFor(begin,
- * end, body) must run body(b, e) over disjoint sub-ranges covering the
- * planes [begin, end) (relative plane numbers 0 .. Dimension(2) - 1),
- * possibly concurrently. A linear f needs no iteration (c is zero up to
- * rounding). The box needs at least 2 samples along each axis (otherwise
- * nothing is computed and the result says not converged).
+ * c = f - l, l the least-squares linear trend of f on box (stored in
+ * result.Trend), for the direct solvers; false when the box has fewer than 2
+ * samples along an axis or a sample is not finite. c may be f.
  */
-template <typename ParallelFor>
-PrefilterResult SolveBoxSplineInterpolation(const Extent& box,
-  const double* f,
-  double* c,
-  double tolerance,
-  int maxIterations,
-  const ParallelFor& parallelFor)
+template <typename S, typename T, typename ParallelFor>
+bool RemoveLinearTrend(
+  const Extent& box, const S* f, T* c, PrefilterResult& result, const ParallelFor& parallelFor)
 {
-  const BoxSplineInterpolationStencil stencil = BoxSplineInterpolationStencil::Compute();
-  const Index nx = box.Dimension(0), ny = box.Dimension(1), nz = box.Dimension(2);
-  const size_t n = static_cast<size_t>(box.NumberOfSamples());
-  // Interior sites (every stencil neighbour inside): direct point-id offsets
-  // per plane parity.
-  Index nearestOffset[2][8], secondOffset[2][6];
-  for (int p = 0; p < 2; ++p)
+  if (box.Dimension(0) < 2 || box.Dimension(1) < 2 || box.Dimension(2) < 2 ||
+    !FitLinearTrend(box, f, result.Trend))
   {
-    // Any site of plane parity p (the point-id offsets are linear in the index).
-    const Index k = Parity(box.Lo[2]) == p ? box.Lo[2] : box.Lo[2] + 1;
-    const Lattice3 base = IndexToLattice(box.Lo[0], box.Lo[1], k);
-    for (int q = 0; q < 8; ++q)
+    return false;
+  }
+  bool finite = std::isfinite(result.Trend[3]);
+  std::vector<char> planeFinite(static_cast<size_t>(box.Dimension(2)), 1);
+  parallelFor(0,
+    box.Dimension(2),
+    [&](Index kb, Index ke)
     {
-      const Lattice3& d = NearestNeighbourOffsets()[q];
-      nearestOffset[p][q] =
-        box.PointId({ base[0] + d[0], base[1] + d[1], base[2] + d[2] }) - box.PointId(base);
-    }
-    for (int q = 0; q < 6; ++q)
+      for (Index kr = kb; kr < ke; ++kr)
+      {
+        const Index k = box.Lo[2] + kr;
+        for (Index j = box.Lo[1]; j <= box.Hi[1]; ++j)
+        {
+          for (Index i = box.Lo[0]; i <= box.Hi[0]; ++i)
+          {
+            const Index id = box.PointId(i, j, k);
+            const double v = static_cast<double>(f[id]);
+            planeFinite[static_cast<size_t>(kr)] &= std::isfinite(v) ? 1 : 0;
+            c[id] = static_cast<T>(v - result.TrendAt(IndexToLattice(i, j, k)));
+          }
+        }
+      }
+    });
+  for (char ok : planeFinite)
+  {
+    finite = finite && ok;
+  }
+  return finite;
+}
+
+/**
+ * Mirror cosine transforms along one axis of a box (file doc, "Direct
+ * solver"). Along x and y (Planes false) a line holds the n sites of one
+ * sub-lattice, at doubled offsets d = 2 i + p from the box's first site
+ * (p: the plane's parity), and the mirror period is 2W, W = 2n - 1; along
+ * z (Planes true) a line holds the n planes, d = i, W = n - 1. Forward
+ * maps the values v_i to G_t = sum_i w_i v_i cos(pi t d_i / W) (t < n; w_i
+ * = 1/2 for a site on a mirror plane, else 1); Inverse maps a_t to
+ * sum_t a_t cos(pi t d_i / W) at the sites. Both go through one complex
+ * DFT (bccFourierTransform.h) of the line's periodic extension (length W
+ * along x and y, 2W along z) and transform two real lines at once (as the
+ * real and imaginary parts: each line's transform is real).
+ */
+class MirrorCosineAxis
+{
+public:
+  using Complex = std::complex<double>;
+
+  MirrorCosineAxis(Index n, bool planes)
+    : N(n)
+    , W(planes ? n - 1 : 2 * n - 1)
+    , Planes(planes)
+    , Transform(static_cast<std::size_t>(planes ? 2 * (n - 1) : 2 * n - 1))
+  {
+    const double pi = 3.14159265358979323846;
+    this->Phase.resize(static_cast<size_t>(n));
+    for (Index t = 0; t < n; ++t)
     {
-      const Lattice3& d = SecondNeighbourOffsets()[q];
-      secondOffset[p][q] =
-        box.PointId({ base[0] + d[0], base[1] + d[1], base[2] + d[2] }) - box.PointId(base);
+      this->Phase[static_cast<size_t>(t)] = std::polar(1.0, pi * double(t) / double(this->W));
     }
   }
-  // out = (centre I + nearest N + second S) in; S is skipped when second = 0.
-  auto apply = [&](const double* in, double* out, double centre, double nearest, double second)
+
+  Index Size() const { return this->N; }
+  Index Width() const { return this->W; }
+  /** Complex values of workspace a call needs. */
+  std::size_t WorkSize() const { return this->Transform.Size() + this->Transform.ScratchSize(); }
+
+  /** Forward on the lines a and b (b may be null) of stride `stride`, parity p (x and y). */
+  template <typename T>
+  void Forward(T* a, T* b, Index stride, int p, Complex* work) const
+  {
+    Complex* line = work;
+    const Index m = static_cast<Index>(this->Transform.Size());
+    auto at = [&](Index i) { return Complex(a[i * stride], b ? double(b[i * stride]) : 0.0); };
+    for (Index i = 0; i < this->N; ++i)
+    {
+      line[i] = at(i);
+    }
+    for (Index i = this->N; i < m; ++i)
+    {
+      line[i] = at(this->Planes ? 2 * this->W - i : (p == 0 ? this->W - i : this->W - 1 - i));
+    }
+    this->Transform.Forward(line, 1, work + this->Transform.Size());
+    for (Index t = 0; t < this->N; ++t)
+    {
+      Complex g = 0.5 * line[t];
+      if (!this->Planes && p == 1)
+      {
+        g *= std::conj(this->Phase[static_cast<size_t>(t)]);
+      }
+      a[t * stride] = static_cast<T>(g.real());
+      if (b)
+      {
+        b[t * stride] = static_cast<T>(g.imag());
+      }
+    }
+  }
+
+  /** Inverse on the lines a and b (b may be null), parity p (x and y). */
+  template <typename T>
+  void Inverse(T* a, T* b, Index stride, int p, Complex* work) const
+  {
+    Complex* line = work;
+    const Index m = static_cast<Index>(this->Transform.Size());
+    auto at = [&](Index t) { return Complex(a[t * stride], b ? double(b[t * stride]) : 0.0); };
+    if (this->Planes)
+    {
+      // sum_t a_t cos(pi t d / W) is Forward of a_t / w_t.
+      for (Index t = 0; t < this->N; ++t)
+      {
+        const double scale = (t == 0 || t == this->W) ? 2.0 : 1.0;
+        line[t] = scale * at(t);
+      }
+      for (Index t = this->N; t < m; ++t)
+      {
+        line[t] = line[2 * this->W - t];
+      }
+      this->Transform.Forward(line, 1, work + m);
+      for (Index i = 0; i < this->N; ++i)
+      {
+        a[i * stride] = static_cast<T>(0.5 * line[i].real());
+        if (b)
+        {
+          b[i * stride] = static_cast<T>(0.5 * line[i].imag());
+        }
+      }
+      return;
+    }
+    // The Hermitian sequence s_0 = a_0, s_t = a_t e^(i pi t p / W) / 2,
+    // s_(W - t) = conj of that (per line), summed with e^(2 pi i t i' / W).
+    line[0] = at(0);
+    for (Index t = 1; t < this->N; ++t)
+    {
+      const Complex phase = p == 1 ? this->Phase[static_cast<size_t>(t)] : Complex(1.0, 0.0);
+      const double ra = double(a[t * stride]), rb = b ? double(b[t * stride]) : 0.0;
+      const Complex sa = 0.5 * ra * phase, sb = 0.5 * rb * phase;
+      line[t] = sa + Complex(0.0, 1.0) * sb;
+      line[m - t] = std::conj(sa) + Complex(0.0, 1.0) * std::conj(sb);
+    }
+    this->Transform.Inverse(line, 1, work + m);
+    for (Index i = 0; i < this->N; ++i)
+    {
+      const Complex v = double(m) * line[i];
+      a[i * stride] = static_cast<T>(v.real());
+      if (b)
+      {
+        b[i * stride] = static_cast<T>(v.imag());
+      }
+    }
+  }
+
+  /** sum_i w_i cos^2(pi t d_i / W) over one line (the same for both parities along x and y). */
+  double Norm(Index t) const
+  {
+    const double w = static_cast<double>(this->W);
+    if (this->Planes)
+    {
+      return (t == 0 || t == this->W) ? w : 0.5 * w;
+    }
+    return t == 0 ? 0.5 * w : 0.25 * w;
+  }
+
+private:
+  Index N, W;
+  bool Planes;
+  FourierTransform Transform;
+  std::vector<Complex> Phase;
+};
+
+/**
+ * In place: c becomes the solution u of S u = c, S the mirrored
+ * convolution (file doc) of a box with at least 2 planes whose taps are
+ * symmetric along each axis separately and whose symbol symbol(w) (w in
+ * doubled lattice units) is positive at every frequency pi t / W of the
+ * box. c holds the box's NumberOfSamples values (point-id order) in any
+ * floating-point type; the transforms keep double precision per line. No
+ * scratch array beyond a few lines per thread. parallelFor as in
+ * SolveBoxSplineInterpolation (plane and row ranges).
+ */
+template <typename T, typename Symbol, typename ParallelFor>
+void SolveMirroredConvolution(
+  const Extent& box, T* c, const Symbol& symbol, const ParallelFor& parallelFor)
+{
+  using Complex = std::complex<double>;
+  const Index nx = box.Dimension(0), ny = box.Dimension(1), nz = box.Dimension(2);
+  const Index plane = nx * ny;
+  const MirrorCosineAxis ax(nx, false), ay(ny, false), az(nz, true);
+  const std::size_t work = std::max(ax.WorkSize(), std::max(ay.WorkSize(), az.WorkSize()));
+  const double pi = 3.14159265358979323846;
+  // x then y (forward) or y then x (inverse) on every plane, with its parity.
+  auto planes = [&](bool forward)
   {
     parallelFor(0,
       nz,
       [&](Index kb, Index ke)
       {
+        std::vector<Complex> scratch(work);
         for (Index kr = kb; kr < ke; ++kr)
         {
-          const Index k = box.Lo[2] + kr;
-          const int parity = Parity(k);
-          const bool interiorPlane = kr >= 2 && kr < nz - 2;
-          for (Index j = box.Lo[1]; j <= box.Hi[1]; ++j)
+          const int p = Parity(box.Lo[2] + kr);
+          T* base = c + kr * plane;
+          for (int pass = 0; pass < 2; ++pass)
           {
-            const bool interiorRow = interiorPlane && j > box.Lo[1] && j < box.Hi[1];
-            for (Index i = box.Lo[0]; i <= box.Hi[0]; ++i)
+            const bool alongX = (pass == 0) == forward;
+            const MirrorCosineAxis& axis = alongX ? ax : ay;
+            const Index lines = alongX ? ny : nx, step = alongX ? nx : 1,
+                        stride = alongX ? 1 : nx;
+            for (Index l = 0; l < lines; l += 2)
             {
-              const Index id = box.PointId(i, j, k);
-              double sumNearest = 0.0, sumSecond = 0.0;
-              if (interiorRow && i > box.Lo[0] && i < box.Hi[0])
+              T* a = base + l * step;
+              T* b = l + 1 < lines ? a + step : nullptr;
+              if (forward)
               {
-                for (int q = 0; q < 8; ++q)
-                {
-                  sumNearest += in[id + nearestOffset[parity][q]];
-                }
-                if (second != 0.0)
-                {
-                  for (int q = 0; q < 6; ++q)
-                  {
-                    sumSecond += in[id + secondOffset[parity][q]];
-                  }
-                }
+                axis.Forward(a, b, stride, p, scratch.data());
               }
               else
               {
-                const Lattice3 L = IndexToLattice(i, j, k);
-                for (const Lattice3& d : NearestNeighbourOffsets())
-                {
-                  const Lattice3 n = { L[0] + d[0], L[1] + d[1], L[2] + d[2] };
-                  sumNearest += in[box.PointId(MirrorIntoBox(box, n))];
-                }
-                if (second != 0.0)
-                {
-                  for (const Lattice3& d : SecondNeighbourOffsets())
-                  {
-                    const Lattice3 n = { L[0] + d[0], L[1] + d[1], L[2] + d[2] };
-                    sumSecond += in[box.PointId(MirrorIntoBox(box, n))];
-                  }
-                }
+                axis.Inverse(a, b, stride, p, scratch.data());
               }
-              out[id] = centre * in[id] + nearest * sumNearest + second * sumSecond;
             }
           }
         }
       });
   };
-  // Mirror inner product, summed per plane then in plane order.
-  std::vector<double> planeSums(static_cast<size_t>(nz));
-  auto dot = [&](const double* u, const double* v)
-  {
-    parallelFor(0,
-      nz,
-      [&](Index kb, Index ke)
+  planes(true);
+  // Along z per (t0, t1): forward, divide by symbol times norm, inverse.
+  parallelFor(0,
+    ny,
+    [&](Index jb, Index je)
+    {
+      std::vector<Complex> scratch(work);
+      for (Index t1 = jb; t1 < je; ++t1)
       {
-        for (Index kr = kb; kr < ke; ++kr)
+        for (Index t0 = 0; t0 < nx; t0 += 2)
         {
-          const Index k = box.Lo[2] + kr;
-          double sum = 0.0;
-          for (Index j = box.Lo[1]; j <= box.Hi[1]; ++j)
+          T* a = c + t1 * nx + t0;
+          T* b = t0 + 1 < nx ? a + 1 : nullptr;
+          az.Forward(a, b, plane, 0, scratch.data());
+          for (int s = 0; s < (b ? 2 : 1); ++s)
           {
-            for (Index i = box.Lo[0]; i <= box.Hi[0]; ++i)
+            T* line = s == 0 ? a : b;
+            const Index u = t0 + s;
+            for (Index t2 = 0; t2 < nz; ++t2)
             {
-              const Index id = box.PointId(i, j, k);
-              sum += MirrorWeight(box, IndexToLattice(i, j, k)) * u[id] * v[id];
+              const double w[3] = { pi * double(u) / double(ax.Width()),
+                pi * double(t1) / double(ay.Width()), pi * double(t2) / double(az.Width()) };
+              const double norm = ax.Norm(u) * ay.Norm(t1) * az.Norm(t2);
+              line[t2 * plane] = static_cast<T>(double(line[t2 * plane]) / (symbol(w) * norm));
             }
           }
-          planeSums[static_cast<size_t>(kr)] = sum;
+          az.Inverse(a, b, plane, 0, scratch.data());
         }
-      });
-    double total = 0.0;
-    for (double s : planeSums)
-    {
-      total += s;
-    }
-    return total;
-  };
-  // The quasi-interpolation filter (bccReconstructionBoxSpline.h).
-  const double qw = QuinticBoxSplineSecondMoment / 8.0;
-  auto precondition = [&](const double* in, double* out)
-  { apply(in, out, 1.0 + 8.0 * qw, -qw, 0.0); };
-  auto axpy = [&](double alpha, const double* x, double* y)
-  {
-    parallelFor(0,
-      nz,
-      [&](Index kb, Index ke)
-      {
-        const size_t end = static_cast<size_t>(ke * nx * ny);
-        for (size_t id = static_cast<size_t>(kb * nx * ny); id < end; ++id)
-        {
-          y[id] += alpha * x[id];
-        }
-      });
-  };
+      }
+    });
+  planes(false);
+}
 
+/**
+ * The interpolation coefficients of samples f on box (point-id order, file
+ * doc): the result's linear trend, and in c (same layout, NumberOfSamples
+ * values, any floating-point type; c may be f) the coefficients of the
+ * rest, by the direct solver (SolveMirroredConvolution).
+ * ExtendedCoefficient gives the coefficient of any site. parallelFor(begin,
+ * end, body) must run body(b, e) over disjoint sub-ranges covering [begin,
+ * end) (plane or row numbers relative to the box), possibly concurrently.
+ * The box needs at least 2 samples along each axis and finite samples
+ * (otherwise nothing is computed and the result says not converged).
+ */
+template <typename S, typename T, typename ParallelFor>
+PrefilterResult SolveBoxSplineInterpolation(
+  const Extent& box, const S* f, T* c, const ParallelFor& parallelFor)
+{
   PrefilterResult result;
-  if (nx < 2 || ny < 2 || nz < 2 || !FitLinearTrend(box, f, result.Trend))
+  if (!RemoveLinearTrend(box, f, c, result, parallelFor))
   {
     return result;
   }
-  std::vector<double> g(n), r(n), z(n), p(n), q(n);
-  for (Index id = 0; id < box.NumberOfSamples(); ++id)
-  {
-    const auto ijk = box.PointIndex(id);
-    g[static_cast<size_t>(id)] = f[id] - result.TrendAt(IndexToLattice(ijk[0], ijk[1], ijk[2]));
-  }
-  const double norm = std::sqrt(dot(g.data(), g.data()));
-  precondition(g.data(), c);
-  if (norm == 0.0)
-  {
-    result.Converged = true;
-    return result;
-  }
-  apply(c, q.data(), stencil.Centre, stencil.Nearest, stencil.Second);
-  for (size_t id = 0; id < n; ++id)
-  {
-    r[id] = g[id] - q[id];
-  }
-  precondition(r.data(), z.data());
-  p = z;
-  double rz = dot(r.data(), z.data());
-  result.RelativeResidual = std::sqrt(dot(r.data(), r.data())) / norm;
-  while (!(result.RelativeResidual <= tolerance) && result.Iterations < maxIterations)
-  {
-    apply(p.data(), q.data(), stencil.Centre, stencil.Nearest, stencil.Second);
-    const double alpha = rz / dot(p.data(), q.data());
-    axpy(alpha, p.data(), c);
-    axpy(-alpha, q.data(), r.data());
-    ++result.Iterations;
-    result.RelativeResidual = std::sqrt(dot(r.data(), r.data())) / norm;
-    if (!std::isfinite(result.RelativeResidual))
-    {
-      break;
-    }
-    precondition(r.data(), z.data());
-    const double rzNext = dot(r.data(), z.data());
-    const double beta = rzNext / rz;
-    rz = rzNext;
-    for (size_t id = 0; id < n; ++id)
-    {
-      p[id] = z[id] + beta * p[id];
-    }
-  }
-  result.Converged = result.RelativeResidual <= tolerance;
+  const BoxSplineInterpolationStencil stencil = BoxSplineInterpolationStencil::Compute();
+  SolveMirroredConvolution(
+    box, c, [&](const double w[3]) { return stencil.Symbol(w); }, parallelFor);
+  result.Converged = true;
   return result;
 }
 
@@ -435,12 +540,11 @@ PrefilterResult SolveBoxSplineInterpolation(const Extent& box,
  * The coefficient of any lattice site: the trend there plus the mirror
  * extension of c (the output of SolveBoxSplineInterpolation on box).
  */
-inline double ExtendedCoefficient(const Extent& box,
-  const double* c,
-  const PrefilterResult& result,
-  const Lattice3& L)
+template <typename T>
+double ExtendedCoefficient(
+  const Extent& box, const T* c, const PrefilterResult& result, const Lattice3& L)
 {
-  return result.TrendAt(L) + c[box.PointId(MirrorIntoBox(box, L))];
+  return result.TrendAt(L) + static_cast<double>(c[box.PointId(MirrorIntoBox(box, L))]);
 }
 }
 

@@ -415,8 +415,7 @@ void Transform3D(std::complex<double>* data, const std::size_t dims[3], bool inv
  * on box (point-id order; file doc): the linear trend in the result and the
  * coefficients of the rest in c (same layout), for ExtendedCoefficient.
  * The box needs at least 2 samples along each axis (otherwise nothing is
- * computed and the result says not converged). The result's Iterations and
- * RelativeResidual stay 0 (a direct method).
+ * computed and the result says not converged).
  */
 template <typename ParallelFor>
 PrefilterResult ProjectBoxSpline(const Extent& box, const double* f, double* c,

@@ -158,239 +158,38 @@ inline double TwoLatticeSmoothingSymbol(const double w[3])
   return std::pow(h, TwoLatticeSmoothingOrder);
 }
 
-/**
- * out = scale * (sum over taps of Weight * in[site + Offset]) on box
- * (point-id order), with the mirror extension beyond the box (file doc);
- * adds that to out instead when accumulate is true. Taps must be symmetric
- * (every offset with its negative, same weight) for the mirrored operator to
- * be self-adjoint. `halo` (resized here, reusable between calls) receives
- * `in` on the box grown by the taps' reach, its rim filled by the mirror, so
- * every site then reads its taps at fixed offsets. parallelFor as in
- * SolveTwoLatticeInterpolation.
- */
-template <size_t N, typename ParallelFor>
-void ApplyMirroredStencil(const Extent& box,
-  const std::array<TwoLatticeTap, N>& taps,
-  const double* in,
-  double* out,
-  bool accumulate,
-  double scale,
-  std::vector<double>& halo,
-  const ParallelFor& parallelFor)
+/** The symbol of the regularised operator A + lambda R, w in doubled lattice units. */
+inline double TwoLatticeRegularisedSymbol(const double w[3], double lambda)
 {
-  // Reach of the taps per axis in storage indices (x, y) and planes (z).
-  Index reach[3] = { 0, 0, 0 };
-  for (const TwoLatticeTap& t : taps)
-  {
-    reach[0] = std::max(reach[0], (std::abs(t.Offset[0]) + 1) / 2);
-    reach[1] = std::max(reach[1], (std::abs(t.Offset[1]) + 1) / 2);
-    reach[2] = std::max(reach[2], std::abs(t.Offset[2]));
-  }
-  Extent grown = box;
-  for (int a = 0; a < 3; ++a)
-  {
-    grown.Lo[a] -= reach[a];
-    grown.Hi[a] += reach[a];
-  }
-  halo.resize(static_cast<size_t>(grown.NumberOfSamples()));
-  parallelFor(0,
-    grown.Dimension(2),
-    [&](Index kb, Index ke)
-    {
-      for (Index kr = kb; kr < ke; ++kr)
-      {
-        const Index k = grown.Lo[2] + kr;
-        for (Index j = grown.Lo[1]; j <= grown.Hi[1]; ++j)
-        {
-          for (Index i = grown.Lo[0]; i <= grown.Hi[0]; ++i)
-          {
-            halo[static_cast<size_t>(grown.PointId(i, j, k))] = box.ContainsIndex(i, j, k)
-              ? in[box.PointId(i, j, k)]
-              : in[box.PointId(MirrorIntoBox(box, IndexToLattice(i, j, k)))];
-          }
-        }
-      }
-    });
-  // Point-id offsets of the taps in the grown box, per plane parity.
-  std::array<std::array<Index, N>, 2> offsets;
-  for (int p = 0; p < 2; ++p)
-  {
-    const Index k = Parity(box.Lo[2]) == p ? box.Lo[2] : box.Lo[2] + 1;
-    const Lattice3 base = IndexToLattice(box.Lo[0], box.Lo[1], k);
-    for (size_t q = 0; q < N; ++q)
-    {
-      const Lattice3& d = taps[q].Offset;
-      offsets[p][q] =
-        grown.PointId({ base[0] + d[0], base[1] + d[1], base[2] + d[2] }) - grown.PointId(base);
-    }
-  }
-  const double* source = halo.data();
-  parallelFor(0,
-    box.Dimension(2),
-    [&](Index kb, Index ke)
-    {
-      for (Index kr = kb; kr < ke; ++kr)
-      {
-        const Index k = box.Lo[2] + kr;
-        const Index* o = offsets[Parity(k)].data();
-        for (Index j = box.Lo[1]; j <= box.Hi[1]; ++j)
-        {
-          const Index first = box.PointId(box.Lo[0], j, k);
-          const Index firstGrown = grown.PointId(box.Lo[0], j, k);
-          for (Index di = 0; di < box.Dimension(0); ++di)
-          {
-            const double* centre = source + firstGrown + di;
-            double sum = 0.0;
-            for (size_t q = 0; q < N; ++q)
-            {
-              sum += taps[q].Weight * centre[o[q]];
-            }
-            double& target = out[first + di];
-            target = (accumulate ? target : 0.0) + scale * sum;
-          }
-        }
-      }
-    });
-}
-
-/**
- * out = R in, the regulariser (file doc) on box with the mirror extension;
- * scratch holds NumberOfSamples values, halo as in ApplyMirroredStencil.
- */
-template <typename ParallelFor>
-void ApplyTwoLatticeSmoothing(const Extent& box, const double* in, double* out,
-  double* scratch, std::vector<double>& halo, const ParallelFor& parallelFor)
-{
-  static_assert(TwoLatticeSmoothingOrder % 2 == 0, "the passes alternate between two buffers");
-  const auto& h = TwoLatticeSmoothingStencil();
-  const double* source = in;
-  for (int pass = 0; pass < TwoLatticeSmoothingOrder; ++pass)
-  {
-    double* target = pass % 2 == 0 ? scratch : out;
-    ApplyMirroredStencil(box, h, source, target, false, 1.0, halo, parallelFor);
-    source = target;
-  }
+  return TwoLatticeSymbol(w) + lambda * TwoLatticeSmoothingSymbol(w);
 }
 
 /**
  * The coefficients of samples f on box (point-id order) for the
  * regularisation lambda (file doc): the result's linear trend (whose
- * coefficients are TrendAt / 2) and in c (same layout) the coefficients of
- * the rest, solving (A + lambda R) c = f - l by conjugate gradients, started
- * from c = (f - l) / 2, until the relative residual is at most tolerance or
- * maxIterations iterations were done. TwoLatticeExtendedCoefficient gives
- * the coefficient of any site. parallelFor(begin, end, body) must run
- * body(b, e) over disjoint sub-ranges covering [begin, end) (relative
- * plane numbers), possibly concurrently.
- * Samples within rounding (1e-12 relative) of their linear trend need no
- * iteration. The box needs at least 2 samples along each axis and
- * lambda > 0 (otherwise nothing is computed and the result says not
- * converged).
+ * coefficients are TrendAt / 2) and in c (same layout, any floating-point
+ * type; c may be f) the coefficients of the rest, the solution of
+ * (A + lambda R) c = f - l by the direct solver of bccBoxSplinePrefilter.h
+ * (SolveMirroredConvolution). TwoLatticeExtendedCoefficient gives the
+ * coefficient of any site. parallelFor(begin, end, body) must run body(b, e)
+ * over disjoint sub-ranges covering [begin, end) (plane or row numbers
+ * relative to the box), possibly concurrently. The box needs at least 2
+ * samples along each axis, finite samples and lambda > 0 (otherwise nothing
+ * is computed and the result says not converged).
  */
-template <typename ParallelFor>
-PrefilterResult SolveTwoLatticeInterpolation(const Extent& box,
-  const double* f,
-  double* c,
-  double lambda,
-  double tolerance,
-  int maxIterations,
-  const ParallelFor& parallelFor)
+template <typename S, typename T, typename ParallelFor>
+PrefilterResult SolveTwoLatticeInterpolation(
+  const Extent& box, const S* f, T* c, double lambda, const ParallelFor& parallelFor)
 {
-  const Index nx = box.Dimension(0), ny = box.Dimension(1), nz = box.Dimension(2);
-  const size_t n = static_cast<size_t>(box.NumberOfSamples());
   PrefilterResult result;
-  if (nx < 2 || ny < 2 || nz < 2 || !(lambda > 0.0) || !FitLinearTrend(box, f, result.Trend))
+  if (!(lambda > 0.0) || !std::isfinite(lambda) || !RemoveLinearTrend(box, f, c, result, parallelFor))
   {
     return result;
   }
-  std::vector<double> r(n), p(n), q(n), smooth(n), scratch(n), halo;
-  // Mirror inner product, summed per plane then in plane order.
-  std::vector<double> planeSums(static_cast<size_t>(nz));
-  auto dot = [&](const double* a, const double* b)
-  {
-    parallelFor(0,
-      nz,
-      [&](Index kb, Index ke)
-      {
-        for (Index kr = kb; kr < ke; ++kr)
-        {
-          const Index k = box.Lo[2] + kr;
-          double sum = 0.0;
-          for (Index j = box.Lo[1]; j <= box.Hi[1]; ++j)
-          {
-            for (Index i = box.Lo[0]; i <= box.Hi[0]; ++i)
-            {
-              const Index id = box.PointId(i, j, k);
-              sum += MirrorWeight(box, IndexToLattice(i, j, k)) * a[id] * b[id];
-            }
-          }
-          planeSums[static_cast<size_t>(kr)] = sum;
-        }
-      });
-    double total = 0.0;
-    for (double s : planeSums)
-    {
-      total += s;
-    }
-    return total;
-  };
-  // y = alpha x + beta y.
-  auto update = [&](double alpha, const double* x, double beta, double* y)
-  {
-    parallelFor(0,
-      nz,
-      [&](Index kb, Index ke)
-      {
-        const size_t end = static_cast<size_t>(ke * nx * ny);
-        for (size_t id = static_cast<size_t>(kb * nx * ny); id < end; ++id)
-        {
-          y[id] = alpha * x[id] + beta * y[id];
-        }
-      });
-  };
-  // out = (A + lambda R) in.
-  auto apply = [&](const double* in, double* out)
-  {
-    ApplyTwoLatticeSmoothing(box, in, smooth.data(), scratch.data(), halo, parallelFor);
-    ApplyMirroredStencil(box, TwoLatticeStencil(), in, out, false, 1.0, halo, parallelFor);
-    update(lambda, smooth.data(), 1.0, out);
-  };
-
-  for (Index id = 0; id < box.NumberOfSamples(); ++id)
-  {
-    const auto ijk = box.PointIndex(id);
-    r[static_cast<size_t>(id)] = f[id] - result.TrendAt(IndexToLattice(ijk[0], ijk[1], ijk[2]));
-    c[id] = 0.5 * r[static_cast<size_t>(id)];
-  }
-  const double norm = std::sqrt(dot(r.data(), r.data()));
-  // Samples that are their trend up to rounding: nothing to iterate on.
-  if (!(norm > 1e-12 * std::sqrt(dot(f, f))))
-  {
-    result.Converged = true;
-    return result;
-  }
-  apply(c, q.data());
-  update(-1.0, q.data(), 1.0, r.data());
-  p = r;
-  double rr = dot(r.data(), r.data());
-  result.RelativeResidual = std::sqrt(rr) / norm;
-  while (!(result.RelativeResidual <= tolerance) && result.Iterations < maxIterations)
-  {
-    apply(p.data(), q.data());
-    const double alpha = rr / dot(p.data(), q.data());
-    update(alpha, p.data(), 1.0, c);
-    update(-alpha, q.data(), 1.0, r.data());
-    ++result.Iterations;
-    const double rrNext = dot(r.data(), r.data());
-    result.RelativeResidual = std::sqrt(rrNext) / norm;
-    if (!std::isfinite(result.RelativeResidual))
-    {
-      break;
-    }
-    update(1.0, r.data(), rrNext / rr, p.data());
-    rr = rrNext;
-  }
-  result.Converged = result.RelativeResidual <= tolerance;
+  SolveMirroredConvolution(
+    box, c, [lambda](const double w[3]) { return TwoLatticeRegularisedSymbol(w, lambda); },
+    parallelFor);
+  result.Converged = true;
   return result;
 }
 
@@ -413,15 +212,29 @@ constexpr Index TwoLatticeExtrapolationLayers = 1;
  * layers or lower orders did no better (Filters/README.md). Returns false, with
  * extended = f and extendedBox = box, when an axis has fewer than 4 samples
  * of a sub-lattice (nx or ny < 4, nz < 8): such volumes are solved as they
- * are.
+ * are. With `trend`, the extension is that of f minus the trend (computed
+ * in double before the conversion to T, so a float extension of samples
+ * close to their trend keeps their precision).
  */
-inline bool ExtrapolateSamples(const Extent& box, const double* f, Index layers,
-  std::vector<double>& extended, Extent& extendedBox)
+template <typename S, typename T>
+bool ExtrapolateSamples(const Extent& box, const S* f, Index layers, std::vector<T>& extended,
+  Extent& extendedBox, const PrefilterResult* trend = nullptr)
 {
+  // f - trend at a sample (in double before the conversion to T).
+  auto sample = [&](Index i, Index j, Index k)
+  {
+    const double v = static_cast<double>(f[box.PointId(i, j, k)]);
+    return static_cast<T>(trend ? v - trend->TrendAt(IndexToLattice(i, j, k)) : v);
+  };
   extendedBox = box;
   if (layers <= 0 || box.Dimension(0) < 4 || box.Dimension(1) < 4 || box.Dimension(2) < 8)
   {
-    extended.assign(f, f + box.NumberOfSamples());
+    extended.resize(static_cast<size_t>(box.NumberOfSamples()));
+    for (Index id = 0; id < box.NumberOfSamples(); ++id)
+    {
+      const auto ijk = box.PointIndex(id);
+      extended[static_cast<size_t>(id)] = sample(ijk[0], ijk[1], ijk[2]);
+    }
     return false;
   }
   extendedBox.Lo[0] -= layers;
@@ -431,11 +244,11 @@ inline bool ExtrapolateSamples(const Extent& box, const double* f, Index layers,
   extendedBox.Lo[2] -= 2 * layers;
   extendedBox.Hi[2] += 2 * layers;
   const Extent& e = extendedBox;
-  extended.assign(static_cast<size_t>(e.NumberOfSamples()), 0.0);
+  extended.assign(static_cast<size_t>(e.NumberOfSamples()), T(0));
   for (Index k = box.Lo[2]; k <= box.Hi[2]; ++k)
     for (Index j = box.Lo[1]; j <= box.Hi[1]; ++j)
       for (Index i = box.Lo[0]; i <= box.Hi[0]; ++i)
-        extended[static_cast<size_t>(e.PointId(i, j, k))] = f[box.PointId(i, j, k)];
+        extended[static_cast<size_t>(e.PointId(i, j, k))] = sample(i, j, k);
   // Lagrange weights of the nodes 0..3 at -t.
   auto weight = [](int q, Index t)
   {
@@ -450,7 +263,7 @@ inline bool ExtrapolateSamples(const Extent& box, const double* f, Index layers,
     return w;
   };
   // at(i, j, k) of the extended array.
-  auto at = [&](Index i, Index j, Index k) -> double&
+  auto at = [&](Index i, Index j, Index k) -> T&
   { return extended[static_cast<size_t>(e.PointId(i, j, k))]; };
   // x: rows of the volume's planes and rows.
   for (Index k = box.Lo[2]; k <= box.Hi[2]; ++k)
@@ -463,8 +276,8 @@ inline bool ExtrapolateSamples(const Extent& box, const double* f, Index layers,
           lo += weight(q, t) * at(box.Lo[0] + q, j, k);
           hi += weight(q, t) * at(box.Hi[0] - q, j, k);
         }
-        at(box.Lo[0] - t, j, k) = lo;
-        at(box.Hi[0] + t, j, k) = hi;
+        at(box.Lo[0] - t, j, k) = static_cast<T>(lo);
+        at(box.Hi[0] + t, j, k) = static_cast<T>(hi);
       }
   // y: over the x-extended rows.
   for (Index k = box.Lo[2]; k <= box.Hi[2]; ++k)
@@ -477,8 +290,8 @@ inline bool ExtrapolateSamples(const Extent& box, const double* f, Index layers,
           lo += weight(q, t) * at(i, box.Lo[1] + q, k);
           hi += weight(q, t) * at(i, box.Hi[1] - q, k);
         }
-        at(i, box.Lo[1] - t, k) = lo;
-        at(i, box.Hi[1] + t, k) = hi;
+        at(i, box.Lo[1] - t, k) = static_cast<T>(lo);
+        at(i, box.Hi[1] + t, k) = static_cast<T>(hi);
       }
   // z: planes of the same parity, 2 apart.
   for (Index j = e.Lo[1]; j <= e.Hi[1]; ++j)
@@ -494,8 +307,8 @@ inline bool ExtrapolateSamples(const Extent& box, const double* f, Index layers,
             below += weight(q, t) * at(i, j, lo + 2 * q);
             above += weight(q, t) * at(i, j, hi - 2 * q);
           }
-          at(i, j, lo - 2 * t) = below;
-          at(i, j, hi + 2 * t) = above;
+          at(i, j, lo - 2 * t) = static_cast<T>(below);
+          at(i, j, hi + 2 * t) = static_cast<T>(above);
         }
       }
   return true;
@@ -505,10 +318,11 @@ inline bool ExtrapolateSamples(const Extent& box, const double* f, Index layers,
  * The coefficient of any lattice site: half the trend there plus the mirror
  * extension of c (the output of SolveTwoLatticeInterpolation on box).
  */
-inline double TwoLatticeExtendedCoefficient(
-  const Extent& box, const double* c, const PrefilterResult& result, const Lattice3& L)
+template <typename T>
+double TwoLatticeExtendedCoefficient(
+  const Extent& box, const T* c, const PrefilterResult& result, const Lattice3& L)
 {
-  return 0.5 * result.TrendAt(L) + c[box.PointId(MirrorIntoBox(box, L))];
+  return 0.5 * result.TrendAt(L) + static_cast<double>(c[box.PointId(MirrorIntoBox(box, L))]);
 }
 
 /**
@@ -517,10 +331,11 @@ inline double TwoLatticeExtendedCoefficient(
  * output). Points whose 128 coefficients the grid holds read no clamped
  * value; the grid's policy decides the others.
  */
-class TwoLatticeBSpline
+template <typename T>
+class TwoLatticeBSplineOf
 {
 public:
-  void Prepare(const SampleGrid* coefficients) { this->Coefficients = coefficients; }
+  void Prepare(const SampleGridOf<T>* coefficients) { this->Coefficients = coefficients; }
 
   /**
    * The value at continuous doubled lattice coordinates L and, when
@@ -528,7 +343,7 @@ public:
    */
   double Evaluate(const double L[3], double* gradient) const
   {
-    const SampleGrid& grid = *this->Coefficients;
+    const SampleGridOf<T>& grid = *this->Coefficients;
     double value = 0.0, g[3] = { 0.0, 0.0, 0.0 };
     for (int s = 0; s < 2; ++s)
     {
@@ -573,8 +388,11 @@ public:
   }
 
 private:
-  const SampleGrid* Coefficients = nullptr;
+  const SampleGridOf<T>* Coefficients = nullptr;
 };
+
+/** The evaluator on double coefficients. */
+using TwoLatticeBSpline = TwoLatticeBSplineOf<double>;
 }
 
 #endif

@@ -26,9 +26,9 @@
  *   (generalized interpolation, the pairing of Entezari et al.), so the
  *   reconstruction returns the samples at the samples and reproduces cubic
  *   polynomials away from the boundary. Initialize() solves the 15-point
- *   system by preconditioned conjugate gradients to a relative residual of
- *   1e-12 (bccBoxSplinePrefilter.h); it fails with an error if that is not
- *   reached or the volume has fewer than 2 samples along an axis. Boundary:
+ *   system directly (fast cosine transforms, in float, in place:
+ *   bccBoxSplinePrefilter.h); it fails with an error if the volume has
+ *   fewer than 2 samples along an axis. Boundary:
  *   the least-squares linear trend of the samples is taken out (its
  *   coefficients are its own values on the whole lattice) and the
  *   coefficients of the rest beyond the volume are the mirror extension of
@@ -81,17 +81,20 @@
 #define vtkBCCQuinticBoxSplineInterpolator_h
 
 #include "vtkBCCFiltersModule.h" // For export macro
-#include "vtkBCCInterpolator.h"
+#include "vtkBCCPrefilteredSplineInterpolator.h"
 
 #include <memory> // For std::unique_ptr
 
-class vtkFloatArray;
+namespace bcc
+{
+struct PrefilterResult;
+}
 
-class VTKBCCFILTERS_EXPORT vtkBCCQuinticBoxSplineInterpolator : public vtkBCCInterpolator
+class VTKBCCFILTERS_EXPORT vtkBCCQuinticBoxSplineInterpolator : public vtkBCCPrefilteredSplineInterpolator
 {
 public:
   static vtkBCCQuinticBoxSplineInterpolator* New();
-  vtkTypeMacro(vtkBCCQuinticBoxSplineInterpolator, vtkBCCInterpolator);
+  vtkTypeMacro(vtkBCCQuinticBoxSplineInterpolator, vtkBCCPrefilteredSplineInterpolator);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum Prefilters
@@ -118,36 +121,37 @@ public:
   const char* GetPrefilterAsString();
   ///@}
 
-  /**
-   * The spline coefficients (the prefiltered samples, or the samples with
-   * NONE) of the lattice sites of `extent` (absolute sample indices of the
-   * input's lattice; it may reach beyond the volume, where the coefficients
-   * are the boundary extension the reconstruction uses), one component in
-   * VTK point order, written into `coefficients` (resized). For consumers
-   * that evaluate the spline themselves, e.g. the GPU ray caster. Needs
-   * Initialize(); false (with an error) otherwise.
-   */
-  bool GetCoefficients(const int extent[6], vtkFloatArray* coefficients);
+  // GetCoefficients() (vtkBCCPrefilteredSplineInterpolator): the prefiltered
+  // samples, or the samples with NONE.
 
   bool GetIsInterpolating() override { return this->Prefilter == INTERPOLATING; }
   bool GetHasLinearPrecision() override { return true; }
-  /**
-   * The kernel's reach (plus the prefilter's with QUASI_INTERPOLATION),
-   * world units; infinite with INTERPOLATING and the projections.
-   */
-  double GetSupportRadius() override;
+  /** NONE and QUASI_INTERPOLATION evaluate the samples as doubles. */
+  bool GetNeedsDoubleSamples() override { return !this->GetUsesGlobalPrefilter(); }
 
 protected:
   vtkBCCQuinticBoxSplineInterpolator();
   ~vtkBCCQuinticBoxSplineInterpolator() override;
 
   bool Prepare() override;
-  void EvaluateRange(
-    vtkIdType n, const double* xyz, double* values, double* gradients) const override;
+  bool GetUsesGlobalPrefilter() const override;
+  /** The kernel's reach (plus the prefilter's with QUASI_INTERPOLATION), world units. */
+  double GetLocalSupportRadius() override;
+  double EvaluateLattice(const double L[3], double* gradient) const override;
+#ifndef __VTK_WRAP__
+  double CoefficientAt(const bcc::Lattice3& L) const override;
+#endif
 
   int Prefilter;
 
 private:
+#ifndef __VTK_WRAP__
+  bool SolveInterpolation(float* coefficients, bcc::PrefilterResult& result);
+  bool SolveProjection(double* coefficients, bcc::PrefilterResult& result);
+  template <typename T>
+  void StoreCoefficients(bool finite, const T* coefficients, const bcc::PrefilterResult& result);
+#endif
+
   vtkBCCQuinticBoxSplineInterpolator(const vtkBCCQuinticBoxSplineInterpolator&) = delete;
   void operator=(const vtkBCCQuinticBoxSplineInterpolator&) = delete;
 

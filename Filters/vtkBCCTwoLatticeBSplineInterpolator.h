@@ -15,19 +15,21 @@
  * even planes, -1 on the odd ones) give the zero function, and its symbol
  * vanishes at that Brillouin-zone boundary point (bccReconstructionTwoLattice.h).
  * Initialize() therefore solves the regularised interpolation
- * (A + Regularization R) c = f - l by conjugate gradients to a relative
- * residual of 1e-10, where l is the samples' least-squares linear trend
- * (solved exactly) and R = ((I - M) / 2)^4 a smoothness operator (M: the
- * mean over the 8 nearest neighbours) that is 1 on the alternating mode and
- * vanishes to eighth order at zero frequency. The volume is first extended
- * by one layer of extrapolated samples (cubic along each sub-lattice line;
- * volumes with fewer than 4 samples along x or y or 8 planes are not);
- * beyond that the coefficients are the mirror extension of the interpolating
- * quintic box spline (vtkBCCQuinticBoxSplineInterpolator,
- * bccBoxSplinePrefilter.h). The faces are the scheme's weak point: the
- * mirror bends the reconstruction up to about 5 T into the volume (6-8x more
- * accurate than the quintic box spline in the interior of Marschner-Lobb,
- * less accurate over the whole box; Filters/README.md).
+ * (A + Regularization R) c = f - l, where l is the samples' least-squares
+ * linear trend (solved exactly) and R = ((I - M) / 2)^4 a smoothness
+ * operator (M: the mean over the 8 nearest neighbours) that is 1 on the
+ * alternating mode and vanishes to eighth order at zero frequency. With the
+ * mirror boundary both operators are convolutions diagonal in the separable
+ * cosine basis of the lattice, so the solve is direct: fast cosine
+ * transforms along the three axes, a division per frequency and the inverse
+ * transforms (O(N log N), in float, in place; bccBoxSplinePrefilter.h). The
+ * volume is first extended by one layer of extrapolated samples (cubic
+ * along each sub-lattice line; volumes with fewer than 4 samples along x or
+ * y or 8 planes are not); beyond that the coefficients are the mirror
+ * extension, as for the interpolating quintic box spline
+ * (vtkBCCQuinticBoxSplineInterpolator). The faces are the scheme's weak
+ * point: the mirror bends the reconstruction up to about 5 T into the
+ * volume (Filters/README.md).
  *
  * What is reproduced: at every sample the reconstruction equals
  * f - lambda R c (lambda = Regularization), so a frequency w of the samples
@@ -39,11 +41,9 @@
  * interpolating in the strict sense (GetIsInterpolating() is false). Linear
  * fields are reproduced exactly everywhere in the sample bounds.
  *
- * Boundary policies act beyond the sample bounds only, as for the
- * interpolating quintic box spline: CLAMP gives the value at the nearest
- * point of the bounds (the gradient component along a clamped axis is 0),
- * CONSTANT the OutOfDomainValue with a zero gradient, NAN gives NaN. Every
- * coefficient depends on every sample (a non-finite sample makes the whole
+ * Boundary policies act beyond the sample bounds only
+ * (vtkBCCPrefilteredSplineInterpolator). Every coefficient depends on every
+ * sample (a non-finite sample makes the whole
  * reconstruction NaN), so the support radius is infinite. The volume needs
  * at least 2 samples along each axis.
  *
@@ -53,15 +53,16 @@
 #define vtkBCCTwoLatticeBSplineInterpolator_h
 
 #include "vtkBCCFiltersModule.h" // For export macro
-#include "vtkBCCInterpolator.h"
+#include "vtkBCCPrefilteredSplineInterpolator.h"
 
 #include <memory> // For std::unique_ptr
 
-class VTKBCCFILTERS_EXPORT vtkBCCTwoLatticeBSplineInterpolator : public vtkBCCInterpolator
+class VTKBCCFILTERS_EXPORT vtkBCCTwoLatticeBSplineInterpolator
+  : public vtkBCCPrefilteredSplineInterpolator
 {
 public:
   static vtkBCCTwoLatticeBSplineInterpolator* New();
-  vtkTypeMacro(vtkBCCTwoLatticeBSplineInterpolator, vtkBCCInterpolator);
+  vtkTypeMacro(vtkBCCTwoLatticeBSplineInterpolator, vtkBCCPrefilteredSplineInterpolator);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -69,7 +70,7 @@ public:
    * The regularisation lambda of the interpolation solve (default 0.03:
    * the Fourier error kernel on isotropic band-limited data is then within 4%
    * of the unregularised one up to |k|h = 1.4, at a condition number below
-   * 100; larger values smooth more and converge faster, Filters/README.md).
+   * 100; larger values smooth more, Filters/README.md).
    * Must be positive. Changing it after Initialize() recomputes the
    * coefficients.
    */
@@ -77,31 +78,22 @@ public:
   vtkGetMacro(Regularization, double);
   ///@}
 
-  ///@{
-  /**
-   * The last solve: conjugate gradient iterations and the relative residual
-   * reached (0 before Initialize()).
-   */
-  vtkGetMacro(SolverIterations, int);
-  vtkGetMacro(SolverRelativeResidual, double);
-  ///@}
-
   bool GetIsInterpolating() override { return false; }
   bool GetHasLinearPrecision() override { return true; }
-  /** Infinite: every coefficient depends on every sample. */
-  double GetSupportRadius() override;
+  /** The prefilter reads the samples in their own type. */
+  bool GetNeedsDoubleSamples() override { return false; }
 
 protected:
   vtkBCCTwoLatticeBSplineInterpolator();
   ~vtkBCCTwoLatticeBSplineInterpolator() override;
 
   bool Prepare() override;
-  void EvaluateRange(
-    vtkIdType n, const double* xyz, double* values, double* gradients) const override;
+  double EvaluateLattice(const double L[3], double* gradient) const override;
+#ifndef __VTK_WRAP__
+  double CoefficientAt(const bcc::Lattice3& L) const override;
+#endif
 
   double Regularization;
-  int SolverIterations;
-  double SolverRelativeResidual;
 
 private:
   vtkBCCTwoLatticeBSplineInterpolator(const vtkBCCTwoLatticeBSplineInterpolator&) = delete;

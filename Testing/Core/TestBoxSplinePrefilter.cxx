@@ -182,12 +182,11 @@ void TestSolve()
   Samples s(lo, hi, wave);
   std::vector<double> c(s.Values.size()), c2(s.Values.size());
   const auto r =
-    bcc::SolveBoxSplineInterpolation(s.Box, s.Values.data(), c.data(), 1e-12, 100, Serial);
-  std::printf("wave: %d iterations, relative residual %.3g\n", r.Iterations, r.RelativeResidual);
-  CHECK(r.Converged && r.RelativeResidual <= 1e-12 && r.Iterations < 40);
+    bcc::SolveBoxSplineInterpolation(s.Box, s.Values.data(), c.data(), Serial);
+  CHECK(r.Converged);
   const auto r2 =
-    bcc::SolveBoxSplineInterpolation(s.Box, s.Values.data(), c2.data(), 1e-12, 100, Chunked);
-  CHECK(r2.Iterations == r.Iterations && c2 == c); // independent of the split
+    bcc::SolveBoxSplineInterpolation(s.Box, s.Values.data(), c2.data(), Chunked);
+  CHECK(r2.Converged && c2 == c); // independent of the split
   // Reproduction at every sample, boundary ones included.
   double worst = 0.0;
   for (Index id = 0; id < s.Box.NumberOfSamples(); ++id)
@@ -238,7 +237,7 @@ void TestSolve()
   Samples lin(lo, hi, linear);
   std::vector<double> cl(lin.Values.size());
   const auto rl =
-    bcc::SolveBoxSplineInterpolation(lin.Box, lin.Values.data(), cl.data(), 1e-12, 100, Serial);
+    bcc::SolveBoxSplineInterpolation(lin.Box, lin.Values.data(), cl.data(), Serial);
   CHECK(rl.Converged && std::abs(rl.Trend[0] - 0.3) < 1e-12 &&
     std::abs(rl.Trend[1] + 1.7) < 1e-12 && std::abs(rl.Trend[2] - 0.9) < 1e-12 &&
     std::abs(rl.Trend[3] - 2.5) < 1e-12);
@@ -260,7 +259,7 @@ void TestSolve()
   Samples thin(lo, thinHi, linear);
   std::vector<double> ct(thin.Values.size());
   CHECK(
-    !bcc::SolveBoxSplineInterpolation(thin.Box, thin.Values.data(), ct.data(), 1e-12, 100, Serial)
+    !bcc::SolveBoxSplineInterpolation(thin.Box, thin.Values.data(), ct.data(), Serial)
       .Converged);
 
   // Cubic reproduction away from the boundary (its influence decays
@@ -269,7 +268,7 @@ void TestSolve()
   Samples cub(clo, chi, Cubic);
   std::vector<double> cc(cub.Values.size());
   const auto rc =
-    bcc::SolveBoxSplineInterpolation(cub.Box, cub.Values.data(), cc.data(), 1e-13, 100, Serial);
+    bcc::SolveBoxSplineInterpolation(cub.Box, cub.Values.data(), cc.data(), Serial);
   CHECK(rc.Converged);
   double worstCubic = 0.0;
   for (int n = 0; n < 300; ++n)
@@ -282,25 +281,19 @@ void TestSolve()
     worstCubic = std::max(worstCubic,
       std::abs(Reconstruct(cub.Box, cc, rc, L) - Cubic(L)) / (1.0 + std::abs(Cubic(L))));
   }
-  std::printf(
-    "cubic: %d iterations, max relative error in the interior %.3g\n", rc.Iterations, worstCubic);
+  std::printf("cubic: max relative error in the interior %.3g\n", worstCubic);
   CHECK(worstCubic < 1e-8);
 
   // Zero samples: zero coefficients, no iteration. Non-finite samples: not converged.
   std::vector<double> zero(s.Values.size(), 0.0), cz(s.Values.size(), 1.0);
   const auto rz =
-    bcc::SolveBoxSplineInterpolation(s.Box, zero.data(), cz.data(), 1e-12, 100, Serial);
-  CHECK(rz.Converged && rz.Iterations == 0 &&
+    bcc::SolveBoxSplineInterpolation(s.Box, zero.data(), cz.data(), Serial);
+  CHECK(rz.Converged &&
     std::all_of(cz.begin(), cz.end(), [](double v) { return v == 0.0; }));
   s.Values[17] = std::nan("");
   const auto rn =
-    bcc::SolveBoxSplineInterpolation(s.Box, s.Values.data(), c.data(), 1e-12, 100, Serial);
-  CHECK(!rn.Converged && rn.Iterations <= 100);
-  // An iteration budget too small to converge is reported.
-  s.Values[17] = 0.0;
-  const auto rb =
-    bcc::SolveBoxSplineInterpolation(s.Box, s.Values.data(), c.data(), 1e-12, 3, Serial);
-  CHECK(!rb.Converged && rb.Iterations == 3);
+    bcc::SolveBoxSplineInterpolation(s.Box, s.Values.data(), c.data(), Serial);
+  CHECK(!rn.Converged);
 }
 }
 

@@ -30,6 +30,249 @@ const auto Chunked = [](Index b, Index e, const auto& body)
   }
 };
 
+// The conjugate-gradient reference of the regularised solve: the mirrored
+// operator applied tap by tap (an implementation independent of the direct
+// solver's cosine transforms) and plain CG (Saad, "Iterative Methods for
+// Sparse Linear Systems", 2nd ed., 2003, alg. 6.18).
+/**
+ * out = scale * (sum over taps of Weight * in[site + Offset]) on box
+ * (point-id order), with the mirror extension beyond the box (file doc);
+ * adds that to out instead when accumulate is true. Taps must be symmetric
+ * (every offset with its negative, same weight) for the mirrored operator to
+ * be self-adjoint. `halo` (resized here, reusable between calls) receives
+ * `in` on the box grown by the taps' reach, its rim filled by the mirror, so
+ * every site then reads its taps at fixed offsets. parallelFor as in
+ * SolveTwoLatticeInterpolation.
+ */
+template <size_t N, typename ParallelFor>
+void ApplyMirroredStencil(const bcc::Extent& box,
+  const std::array<bcc::TwoLatticeTap, N>& taps,
+  const double* in,
+  double* out,
+  bool accumulate,
+  double scale,
+  std::vector<double>& halo,
+  const ParallelFor& parallelFor)
+{
+  // Reach of the taps per axis in storage indices (x, y) and planes (z).
+  bcc::Index reach[3] = { 0, 0, 0 };
+  for (const bcc::TwoLatticeTap& t : taps)
+  {
+    reach[0] = std::max(reach[0], (std::abs(t.Offset[0]) + 1) / 2);
+    reach[1] = std::max(reach[1], (std::abs(t.Offset[1]) + 1) / 2);
+    reach[2] = std::max(reach[2], std::abs(t.Offset[2]));
+  }
+  bcc::Extent grown = box;
+  for (int a = 0; a < 3; ++a)
+  {
+    grown.Lo[a] -= reach[a];
+    grown.Hi[a] += reach[a];
+  }
+  halo.resize(static_cast<size_t>(grown.NumberOfSamples()));
+  parallelFor(0,
+    grown.Dimension(2),
+    [&](bcc::Index kb, bcc::Index ke)
+    {
+      for (bcc::Index kr = kb; kr < ke; ++kr)
+      {
+        const bcc::Index k = grown.Lo[2] + kr;
+        for (bcc::Index j = grown.Lo[1]; j <= grown.Hi[1]; ++j)
+        {
+          for (bcc::Index i = grown.Lo[0]; i <= grown.Hi[0]; ++i)
+          {
+            halo[static_cast<size_t>(grown.PointId(i, j, k))] = box.ContainsIndex(i, j, k)
+              ? in[box.PointId(i, j, k)]
+              : in[box.PointId(bcc::MirrorIntoBox(box, bcc::IndexToLattice(i, j, k)))];
+          }
+        }
+      }
+    });
+  // Point-id offsets of the taps in the grown box, per plane parity.
+  std::array<std::array<bcc::Index, N>, 2> offsets;
+  for (int p = 0; p < 2; ++p)
+  {
+    const bcc::Index k = bcc::Parity(box.Lo[2]) == p ? box.Lo[2] : box.Lo[2] + 1;
+    const bcc::Lattice3 base = bcc::IndexToLattice(box.Lo[0], box.Lo[1], k);
+    for (size_t q = 0; q < N; ++q)
+    {
+      const bcc::Lattice3& d = taps[q].Offset;
+      offsets[p][q] =
+        grown.PointId({ base[0] + d[0], base[1] + d[1], base[2] + d[2] }) - grown.PointId(base);
+    }
+  }
+  const double* source = halo.data();
+  parallelFor(0,
+    box.Dimension(2),
+    [&](bcc::Index kb, bcc::Index ke)
+    {
+      for (bcc::Index kr = kb; kr < ke; ++kr)
+      {
+        const bcc::Index k = box.Lo[2] + kr;
+        const Index* o = offsets[bcc::Parity(k)].data();
+        for (bcc::Index j = box.Lo[1]; j <= box.Hi[1]; ++j)
+        {
+          const bcc::Index first = box.PointId(box.Lo[0], j, k);
+          const bcc::Index firstGrown = grown.PointId(box.Lo[0], j, k);
+          for (bcc::Index di = 0; di < box.Dimension(0); ++di)
+          {
+            const double* centre = source + firstGrown + di;
+            double sum = 0.0;
+            for (size_t q = 0; q < N; ++q)
+            {
+              sum += taps[q].Weight * centre[o[q]];
+            }
+            double& target = out[first + di];
+            target = (accumulate ? target : 0.0) + scale * sum;
+          }
+        }
+      }
+    });
+}
+
+/**
+ * out = R in, the regulariser (file doc) on box with the mirror extension;
+ * scratch holds NumberOfSamples values, halo as in ApplyMirroredStencil.
+ */
+template <typename ParallelFor>
+void ApplyTwoLatticeSmoothing(const bcc::Extent& box, const double* in, double* out,
+  double* scratch, std::vector<double>& halo, const ParallelFor& parallelFor)
+{
+  static_assert(bcc::TwoLatticeSmoothingOrder % 2 == 0, "the passes alternate between two buffers");
+  const auto& h = bcc::TwoLatticeSmoothingStencil();
+  const double* source = in;
+  for (int pass = 0; pass < bcc::TwoLatticeSmoothingOrder; ++pass)
+  {
+    double* target = pass % 2 == 0 ? scratch : out;
+    ApplyMirroredStencil(box, h, source, target, false, 1.0, halo, parallelFor);
+    source = target;
+  }
+}
+
+/**
+ * The coefficients of samples f on box (point-id order) for the
+ * regularisation lambda (file doc): the result's linear trend (whose
+ * coefficients are TrendAt / 2) and in c (same layout) the coefficients of
+ * the rest, solving (A + lambda R) c = f - l by conjugate gradients, started
+ * from c = (f - l) / 2, until the relative residual is at most tolerance or
+ * maxIterations iterations were done. TwoLatticeExtendedCoefficient gives
+ * the coefficient of any site. parallelFor(begin, end, body) must run
+ * body(b, e) over disjoint sub-ranges covering [begin, end) (relative
+ * plane numbers), possibly concurrently.
+ * Samples within rounding (1e-12 relative) of their linear trend need no
+ * iteration. The box needs at least 2 samples along each axis and
+ * lambda > 0 (otherwise nothing is computed and the result says not
+ * converged).
+ */
+template <typename ParallelFor>
+bcc::PrefilterResult SolveTwoLatticeByCG(const bcc::Extent& box,
+  const double* f,
+  double* c,
+  double lambda,
+  double tolerance,
+  int maxIterations,
+  const ParallelFor& parallelFor)
+{
+  const bcc::Index nx = box.Dimension(0), ny = box.Dimension(1), nz = box.Dimension(2);
+  const size_t n = static_cast<size_t>(box.NumberOfSamples());
+  bcc::PrefilterResult result;
+  int iterations = 0;
+  double relativeResidual = 0.0;
+  if (nx < 2 || ny < 2 || nz < 2 || !(lambda > 0.0) || !bcc::FitLinearTrend(box, f, result.Trend))
+  {
+    return result;
+  }
+  std::vector<double> r(n), p(n), q(n), smooth(n), scratch(n), halo;
+  // Mirror inner product, summed per plane then in plane order.
+  std::vector<double> planeSums(static_cast<size_t>(nz));
+  auto dot = [&](const double* a, const double* b)
+  {
+    parallelFor(0,
+      nz,
+      [&](bcc::Index kb, bcc::Index ke)
+      {
+        for (bcc::Index kr = kb; kr < ke; ++kr)
+        {
+          const bcc::Index k = box.Lo[2] + kr;
+          double sum = 0.0;
+          for (bcc::Index j = box.Lo[1]; j <= box.Hi[1]; ++j)
+          {
+            for (bcc::Index i = box.Lo[0]; i <= box.Hi[0]; ++i)
+            {
+              const bcc::Index id = box.PointId(i, j, k);
+              sum += bcc::MirrorWeight(box, bcc::IndexToLattice(i, j, k)) * a[id] * b[id];
+            }
+          }
+          planeSums[static_cast<size_t>(kr)] = sum;
+        }
+      });
+    double total = 0.0;
+    for (double s : planeSums)
+    {
+      total += s;
+    }
+    return total;
+  };
+  // y = alpha x + beta y.
+  auto update = [&](double alpha, const double* x, double beta, double* y)
+  {
+    parallelFor(0,
+      nz,
+      [&](bcc::Index kb, bcc::Index ke)
+      {
+        const size_t end = static_cast<size_t>(ke * nx * ny);
+        for (size_t id = static_cast<size_t>(kb * nx * ny); id < end; ++id)
+        {
+          y[id] = alpha * x[id] + beta * y[id];
+        }
+      });
+  };
+  // out = (A + lambda R) in.
+  auto apply = [&](const double* in, double* out)
+  {
+    ApplyTwoLatticeSmoothing(box, in, smooth.data(), scratch.data(), halo, parallelFor);
+    ApplyMirroredStencil(box, bcc::TwoLatticeStencil(), in, out, false, 1.0, halo, parallelFor);
+    update(lambda, smooth.data(), 1.0, out);
+  };
+
+  for (bcc::Index id = 0; id < box.NumberOfSamples(); ++id)
+  {
+    const auto ijk = box.PointIndex(id);
+    r[static_cast<size_t>(id)] = f[id] - result.TrendAt(bcc::IndexToLattice(ijk[0], ijk[1], ijk[2]));
+    c[id] = 0.5 * r[static_cast<size_t>(id)];
+  }
+  const double norm = std::sqrt(dot(r.data(), r.data()));
+  // Samples that are their trend up to rounding: nothing to iterate on.
+  if (!(norm > 1e-12 * std::sqrt(dot(f, f))))
+  {
+    result.Converged = true;
+    return result;
+  }
+  apply(c, q.data());
+  update(-1.0, q.data(), 1.0, r.data());
+  p = r;
+  double rr = dot(r.data(), r.data());
+  relativeResidual = std::sqrt(rr) / norm;
+  while (!(relativeResidual <= tolerance) && iterations < maxIterations)
+  {
+    apply(p.data(), q.data());
+    const double alpha = rr / dot(p.data(), q.data());
+    update(alpha, p.data(), 1.0, c);
+    update(-alpha, q.data(), 1.0, r.data());
+    ++iterations;
+    const double rrNext = dot(r.data(), r.data());
+    relativeResidual = std::sqrt(rrNext) / norm;
+    if (!std::isfinite(relativeResidual))
+    {
+      break;
+    }
+    update(1.0, r.data(), rrNext / rr, p.data());
+    rr = rrNext;
+  }
+  result.Converged = relativeResidual <= tolerance;
+  return result;
+}
+
+
 // The 1D cubic B-spline, written independently of the taps.
 double B3(double t)
 {
@@ -143,8 +386,7 @@ void Solve(const bcc::Extent& box, const std::vector<double>& f, double lambda,
   const ParallelFor& parallelFor, Solved& s)
 {
   s.C.assign(f.size(), 0.0);
-  s.Result = bcc::SolveTwoLatticeInterpolation(box, f.data(), s.C.data(), lambda, 1e-13, 2000,
-    parallelFor);
+  s.Result = bcc::SolveTwoLatticeInterpolation(box, f.data(), s.C.data(), lambda, parallelFor);
   bcc::Extent padded = box;
   const Index pad[3] = { 3, 3, 5 };
   for (int a = 0; a < 3; ++a)
@@ -193,11 +435,10 @@ void TestSolveReproducesSamples()
     Solve(box, f, lambda, Serial, s);
     Solve(box, f, lambda, Chunked, t);
     CHECK(s.Result.Converged);
-    CHECK(s.Result.Iterations > 0);
     CHECK(s.C == t.C);
     // A c + lambda R c = f - l at every sample, so s(x_j) = f_j - lambda (R c)_j.
     std::vector<double> smooth(s.C.size()), scratch(s.C.size()), halo;
-    bcc::ApplyTwoLatticeSmoothing(box, s.C.data(), smooth.data(), scratch.data(), halo, Serial);
+    ApplyTwoLatticeSmoothing(box, s.C.data(), smooth.data(), scratch.data(), halo, Serial);
     double worst = 0.0, misfit = 0.0;
     for (Index id = 0; id < box.NumberOfSamples(); ++id)
     {
@@ -393,18 +634,68 @@ void TestExtrapolation()
   CHECK(big.Lo[2] == thin.Lo[2] && extended.size() == g.size());
 }
 
+// The direct solve (cosine transforms) against conjugate gradients on the
+// tap-by-tap mirrored operator: equal to 1e-6 relative, for boxes of both
+// first-plane parities and even and odd plane counts, in double; the float
+// solve within 1e-4 of it.
+void TestDirectEqualsConjugateGradients()
+{
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  const Index boxes[4][6] = { { -2, 6, 1, 7, 3, 16 }, { 0, 5, 0, 3, 0, 10 },
+    { 1, 2, -3, 3, -4, 4 }, { 0, 9, 0, 8, 1, 2 } };
+  for (const auto& e : boxes)
+  {
+    bcc::Extent box;
+    for (int a = 0; a < 3; ++a)
+    {
+      box.Lo[a] = e[2 * a];
+      box.Hi[a] = e[2 * a + 1];
+    }
+    std::vector<double> f(static_cast<size_t>(box.NumberOfSamples()));
+    for (double& v : f)
+    {
+      v = uniform(rng);
+    }
+    for (double lambda : { 0.1, 0.03 })
+    {
+      std::vector<double> direct(f.size()), reference(f.size());
+      std::vector<float> single(f.size());
+      const auto rd = bcc::SolveTwoLatticeInterpolation(box, f.data(), direct.data(), lambda, Serial);
+      const auto rc =
+        SolveTwoLatticeByCG(box, f.data(), reference.data(), lambda, 1e-13, 5000, Serial);
+      const auto rf = bcc::SolveTwoLatticeInterpolation(box, f.data(), single.data(), lambda, Chunked);
+      CHECK(rd.Converged && rc.Converged && rf.Converged);
+      double worst = 0.0, worstFloat = 0.0, size = 0.0;
+      for (size_t id = 0; id < f.size(); ++id)
+      {
+        worst = std::max(worst, std::abs(direct[id] - reference[id]));
+        worstFloat = std::max(worstFloat, std::abs(double(single[id]) - direct[id]));
+        size = std::max(size, std::abs(reference[id]));
+      }
+      std::printf("direct vs CG (%lld x %lld x %lld, lambda %g): %.3g, float %.3g (max |c| %.3g)\n",
+        static_cast<long long>(box.Dimension(0)), static_cast<long long>(box.Dimension(1)),
+        static_cast<long long>(box.Dimension(2)), lambda, worst, worstFloat, size);
+      CHECK(worst <= 1e-6 * size);
+      CHECK(worstFloat <= 1e-4 * size);
+    }
+  }
+}
+
 void TestRefusals()
 {
   bcc::Extent box = OddBox();
   std::vector<double> f(static_cast<size_t>(box.NumberOfSamples()), 1.0);
   std::vector<double> c(f.size());
   // lambda must be positive.
-  CHECK(!bcc::SolveTwoLatticeInterpolation(box, f.data(), c.data(), 0.0, 1e-12, 10, Serial)
-           .Converged);
+  CHECK(!bcc::SolveTwoLatticeInterpolation(box, f.data(), c.data(), 0.0, Serial).Converged);
+  // A non-finite sample: not solved.
+  f[5] = std::nan("");
+  CHECK(!bcc::SolveTwoLatticeInterpolation(box, f.data(), c.data(), 1e-3, Serial).Converged);
+  f[5] = 1.0;
   // One plane: no trend fit, nothing computed.
   box.Hi[2] = box.Lo[2];
-  CHECK(!bcc::SolveTwoLatticeInterpolation(box, f.data(), c.data(), 1e-3, 1e-12, 10, Serial)
-           .Converged);
+  CHECK(!bcc::SolveTwoLatticeInterpolation(box, f.data(), c.data(), 1e-3, Serial).Converged);
 }
 }
 
@@ -413,6 +704,7 @@ int main()
   TestStencil();
   TestSymbol();
   TestSolveReproducesSamples();
+  TestDirectEqualsConjugateGradients();
   TestLinearPrecision();
   TestCubicPrecision();
   TestGradientAndContinuity();

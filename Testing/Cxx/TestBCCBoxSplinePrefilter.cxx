@@ -125,7 +125,8 @@ int TestBCCBoxSplinePrefilter(int, char*[])
       worst = std::max(worst, std::abs(box->Evaluate(x) - samples->GetTuple1(id)));
     }
     std::printf("Marschner-Lobb 17x16x33: max sample reproduction error %.3g\n", worst);
-    BCC_CHECK(worst < 1e-8);
+    // The solve runs in float: single-precision rounding of the coefficients.
+    BCC_CHECK(worst < 2e-7);
   }
 
   // Out-of-domain policy beyond the sample bounds; inside they play no role.
@@ -225,7 +226,7 @@ int TestBCCBoxSplinePrefilter(int, char*[])
       }
     }
     std::printf("cubic 32x32x64, |x| < 0.5: max error %.3g, gradient %.3g\n", worst, worstGradient);
-    BCC_CHECK(worst < 1e-8 && worstGradient < 1e-6);
+    BCC_CHECK(worst < 2e-7 && worstGradient < 1e-5); // float solve
   }
 
   // A non-finite sample: every coefficient depends on it, all is NaN.

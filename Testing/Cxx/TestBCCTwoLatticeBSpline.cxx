@@ -63,7 +63,6 @@ int TestBCCTwoLatticeBSpline(int, char*[])
   vtkNew<vtkBCCTwoLatticeBSplineInterpolator> spline;
   BCC_CHECK(spline->GetRegularization() == 0.03);
   BCC_CHECK(spline->Initialize(linear));
-  BCC_CHECK(spline->GetSolverIterations() == 0); // the trend alone
   double bounds[6];
   linear->GetBounds(bounds);
   std::mt19937 rng(5);
@@ -88,18 +87,19 @@ int TestBCCTwoLatticeBSpline(int, char*[])
   BCC_CHECK(worst < 1e-10);
   BCC_CHECK(worstGradient < 1e-9);
 
-  // A smooth non-linear field: the solve iterates and converges.
+  // A smooth non-linear field: solved; a new regularization recomputes.
   const int waveExtent[6] = { 0, 11, 0, 11, 0, 23 };
   const double waveSpacing[3] = { 0.15, 0.15, 0.075 };
   const double waveOrigin[3] = { -0.8, -0.8, -0.8 };
   auto wave =
     bcctest::MakeSampledVolume<vtkBCCImageData>(waveExtent, waveOrigin, waveSpacing, Wave);
   BCC_CHECK(spline->Initialize(wave));
-  BCC_CHECK(spline->GetSolverIterations() > 0 && spline->GetSolverRelativeResidual() <= 1e-10);
-  const int iterations = spline->GetSolverIterations();
-  spline->SetRegularization(0.1); // recomputes: a larger lambda converges faster
-  BCC_CHECK(spline->GetSolverIterations() > 0 && spline->GetSolverIterations() < iterations);
+  const double centre[3] = { 0.0, 0.0, 0.0 };
+  const double before = spline->Evaluate(centre);
+  spline->SetRegularization(0.1); // recomputes: more smoothing
+  BCC_CHECK(spline->Evaluate(centre) != before);
   spline->SetRegularization(0.03);
+  BCC_CHECK(spline->Evaluate(centre) == before);
 
   // Refusals, each with an ErrorEvent.
   vtkNew<ErrorCounter> errors;

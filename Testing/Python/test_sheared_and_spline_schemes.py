@@ -120,8 +120,9 @@ def test_interpolating_prefilter_reproduces_the_samples():
     assert box.Initialize(volume)
     scalars = volume.GetPointData().GetScalars()
     for point_id in range(0, volume.GetNumberOfPoints(), 97):
+        # The solve runs in float: single-precision rounding of the coefficients.
         assert box.Evaluate(volume.GetPoint(point_id)) == pytest.approx(
-            scalars.GetTuple1(point_id), abs=1e-9)
+            scalars.GetTuple1(point_id), abs=2e-7)
 
 
 def test_cosine_bspline_properties_and_factory():

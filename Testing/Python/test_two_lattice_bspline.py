@@ -96,7 +96,6 @@ def test_linear_precision_everywhere_with_odd_extents():
     volume = bcc_volume((7, 9, 13), (-0.3, 0.2, 0.1), (0.2, 0.2, 0.1), linear, (1, 3, 5))
     interp = new_scheme()
     assert interp.Initialize(volume)
-    assert interp.GetSolverIterations() == 0  # a linear field is the trend alone
     bounds = volume.GetBounds()
     rng = np.random.default_rng(1)
     points = np.column_stack([rng.uniform(bounds[2 * a], bounds[2 * a + 1], 400)
@@ -131,8 +130,6 @@ def test_samples_reproduced_to_the_regularisation():
     volume = bcc_volume((20, 20, 40), (-1, -1, -1), (0.1, 0.1, 0.05), smooth_wave)
     interp = new_scheme()
     assert interp.Initialize(volume)
-    assert 0 < interp.GetSolverIterations() < 200
-    assert interp.GetSolverRelativeResidual() <= 1e-10
     scalars = numpy_support.vtk_to_numpy(volume.GetPointData().GetScalars())
     points = np.array([volume.GetPoint(i) for i in range(volume.GetNumberOfPoints())])
     bounds = np.array(volume.GetBounds())
@@ -150,10 +147,8 @@ def test_samples_reproduced_to_the_regularisation():
     values, _ = evaluate(interp, points)
     noise_misfit = np.max(np.abs(values - noise)[interior])
     assert noise_misfit > 100 * np.max(smooth_misfit[interior])
-    # A smaller lambda reproduces the noise better (and needs more iterations).
-    iterations = interp.GetSolverIterations()
+    # A smaller lambda reproduces the noise better.
     interp.SetRegularization(0.003)  # recomputes the coefficients
-    assert interp.GetSolverIterations() > iterations
     tighter, _ = evaluate(interp, points)
     assert np.max(np.abs(tighter - noise)[interior]) < noise_misfit
 
