@@ -43,6 +43,7 @@ public:
     if (n <= 1 || IsPowerOfTwo(n))
     {
       this->Twiddles = RadixTwoTwiddles(n);
+      this->Swaps = BitReversal(n);
       return;
     }
     this->M = 1;
@@ -51,6 +52,7 @@ public:
       this->M <<= 1;
     }
     this->Twiddles = RadixTwoTwiddles(this->M);
+    this->Swaps = BitReversal(this->M);
     const double pi = 3.14159265358979323846;
     this->Chirp.resize(n);
     for (std::size_t k = 0; k < n; ++k)
@@ -64,7 +66,7 @@ public:
     {
       this->ChirpSpectrum[k] = this->ChirpSpectrum[this->M - k] = this->Chirp[k];
     }
-    RadixTwo(this->ChirpSpectrum.data(), this->M, this->Twiddles, false);
+    RadixTwo(this->ChirpSpectrum.data(), this->M, this->Twiddles, this->Swaps, false);
   }
 
   std::size_t Size() const { return this->N; }
@@ -104,9 +106,10 @@ private:
     return twiddles;
   }
 
-  /** In-place iterative radix-2 FFT of contiguous data (conjugate twiddles when inverse). */
-  static void RadixTwo(Complex* x, std::size_t n, const std::vector<Complex>& twiddles, bool inverse)
+  /** The bit-reversal swaps of length n: pairs (i, j), i < j. */
+  static std::vector<std::pair<unsigned, unsigned>> BitReversal(std::size_t n)
   {
+    std::vector<std::pair<unsigned, unsigned>> swaps;
     for (std::size_t i = 1, j = 0; i < n; ++i)
     {
       std::size_t bit = n >> 1;
@@ -117,23 +120,53 @@ private:
       j ^= bit;
       if (i < j)
       {
-        std::swap(x[i], x[j]);
+        swaps.emplace_back(static_cast<unsigned>(i), static_cast<unsigned>(j));
       }
     }
+    return swaps;
+  }
+
+  /**
+   * In-place iterative radix-2 FFT of contiguous data of length twiddles.size() * 2
+   * (conjugate twiddles when inverse); complex products written out (no
+   * library NaN recovery on the hot path).
+   */
+  static void RadixTwo(Complex* x, std::size_t n, const std::vector<Complex>& twiddles,
+    const std::vector<std::pair<unsigned, unsigned>>& swaps, bool inverse)
+  {
+    for (const auto& s : swaps)
+    {
+      std::swap(x[s.first], x[s.second]);
+    }
+    double* d = reinterpret_cast<double*>(x);
+    const double* t = reinterpret_cast<const double*>(twiddles.data());
+    const double sign = inverse ? -1.0 : 1.0;
     for (std::size_t length = 2; length <= n; length <<= 1)
     {
       const std::size_t half = length / 2, step = n / length;
       for (std::size_t start = 0; start < n; start += length)
       {
+        double* u = d + 2 * start;
+        double* v = d + 2 * (start + half);
         for (std::size_t k = 0; k < half; ++k)
         {
-          const Complex w = inverse ? std::conj(twiddles[k * step]) : twiddles[k * step];
-          const Complex u = x[start + k], v = x[start + k + half] * w;
-          x[start + k] = u + v;
-          x[start + k + half] = u - v;
+          const double wr = t[2 * k * step], wi = sign * t[2 * k * step + 1];
+          const double vr = v[2 * k] * wr - v[2 * k + 1] * wi;
+          const double vi = v[2 * k] * wi + v[2 * k + 1] * wr;
+          const double ur = u[2 * k], ui = u[2 * k + 1];
+          u[2 * k] = ur + vr;
+          u[2 * k + 1] = ui + vi;
+          v[2 * k] = ur - vr;
+          v[2 * k + 1] = ui - vi;
         }
       }
     }
+  }
+
+  /** a *= b, written out. */
+  static void Multiply(Complex& a, const Complex& b)
+  {
+    a = Complex(a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real());
   }
 
   void Transform(Complex* x, std::size_t stride, Complex* scratch, bool inverse) const
@@ -148,7 +181,7 @@ private:
       {
         scratch[k] = x[k * stride];
       }
-      RadixTwo(scratch, this->N, this->Twiddles, inverse);
+      RadixTwo(scratch, this->N, this->Twiddles, this->Swaps, inverse);
       for (std::size_t k = 0; k < this->N; ++k)
       {
         x[k * stride] = scratch[k];
@@ -158,23 +191,24 @@ private:
     // The inverse transform is the conjugate of the forward one of the conjugate.
     for (std::size_t k = 0; k < this->N; ++k)
     {
-      const Complex v = inverse ? std::conj(x[k * stride]) : x[k * stride];
-      scratch[k] = v * std::conj(this->Chirp[k]);
+      scratch[k] = inverse ? std::conj(x[k * stride]) : x[k * stride];
+      Multiply(scratch[k], std::conj(this->Chirp[k]));
     }
     for (std::size_t k = this->N; k < this->M; ++k)
     {
       scratch[k] = Complex(0.0, 0.0);
     }
-    RadixTwo(scratch, this->M, this->Twiddles, false);
+    RadixTwo(scratch, this->M, this->Twiddles, this->Swaps, false);
     for (std::size_t k = 0; k < this->M; ++k)
     {
-      scratch[k] *= this->ChirpSpectrum[k];
+      Multiply(scratch[k], this->ChirpSpectrum[k]);
     }
-    RadixTwo(scratch, this->M, this->Twiddles, true);
+    RadixTwo(scratch, this->M, this->Twiddles, this->Swaps, true);
     const double scale = 1.0 / static_cast<double>(this->M);
     for (std::size_t k = 0; k < this->N; ++k)
     {
-      const Complex v = scratch[k] * scale * std::conj(this->Chirp[k]);
+      Complex v = scratch[k] * scale;
+      Multiply(v, std::conj(this->Chirp[k]));
       x[k * stride] = inverse ? std::conj(v) : v;
     }
   }
@@ -182,6 +216,7 @@ private:
   std::size_t N;
   std::size_t M = 0; // Bluestein's convolution length (0 for radix-2 lengths)
   std::vector<Complex> Twiddles;
+  std::vector<std::pair<unsigned, unsigned>> Swaps; // bit reversal of the radix-2 length
   std::vector<Complex> Chirp;
   std::vector<Complex> ChirpSpectrum;
 };

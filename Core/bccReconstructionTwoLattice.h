@@ -193,8 +193,17 @@ PrefilterResult SolveTwoLatticeInterpolation(
   return result;
 }
 
-/** Layers of extrapolated samples per side (sub-lattice steps): ExtrapolateSamples. */
-constexpr Index TwoLatticeExtrapolationLayers = 1;
+/**
+ * Layers of extrapolated samples per side (sub-lattice steps) that
+ * vtkBCCTwoLatticeBSplineInterpolator solves with (ExtrapolateSamples): none,
+ * the quintic box spline's extension (trend and mirror). Measured on plane
+ * waves and Marschner-Lobb (Filters/README.md): one cubic layer lowers the
+ * error within 5 T of the faces at low frequencies (0.4-0.5x) but doubles it
+ * near the top of the band and quintuples it on Marschner-Lobb; without
+ * layers the face error is 0.95-1.12x the quintic box spline's on plane
+ * waves and 0.6x on Marschner-Lobb.
+ */
+constexpr Index TwoLatticeExtrapolationLayers = 0;
 
 /**
  * The samples f of box (point-id order) extended by `layers` sub-lattice

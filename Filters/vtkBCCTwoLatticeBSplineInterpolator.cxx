@@ -70,10 +70,11 @@ bool vtkBCCTwoLatticeBSplineInterpolator::Prepare()
   {
     return false;
   }
-  // The solve runs in float, in place, on the volume extended by
-  // extrapolated samples (bcc::ExtrapolateSamples), which moves its mirror
-  // boundary out of it. Progress: 0.05 after the extrapolation, the solve to
-  // 0.8 (one step per parallel pass), the coefficient extension to 1.
+  // The solve runs in float, in place, on the samples less their trend
+  // (bcc::ExtrapolateSamples with bcc::TwoLatticeExtrapolationLayers, none:
+  // the quintic box spline's boundary extension). Progress: 0.05 after the
+  // copy, the solve to 0.8 (one step per parallel pass), the coefficient
+  // extension to 1.
   std::vector<float> solution;
   bcc::Extent solved;
   bcc::PrefilterResult result, trend;

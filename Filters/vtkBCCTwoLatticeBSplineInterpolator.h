@@ -22,14 +22,12 @@
  * mirror boundary both operators are convolutions diagonal in the separable
  * cosine basis of the lattice, so the solve is direct: fast cosine
  * transforms along the three axes, a division per frequency and the inverse
- * transforms (O(N log N), in float, in place; bccBoxSplinePrefilter.h). The
- * volume is first extended by one layer of extrapolated samples (cubic
- * along each sub-lattice line; volumes with fewer than 4 samples along x or
- * y or 8 planes are not); beyond that the coefficients are the mirror
- * extension, as for the interpolating quintic box spline
- * (vtkBCCQuinticBoxSplineInterpolator). The faces are the scheme's weak
- * point: the mirror bends the reconstruction up to about 5 T into the
- * volume (Filters/README.md).
+ * transforms (O(N log N), in float, in place; bccBoxSplinePrefilter.h).
+ * The boundary extension is the interpolating quintic box spline's
+ * (vtkBCCQuinticBoxSplineInterpolator): the trend, and beyond the volume the
+ * even mirror of the other coefficients. The faces are the scheme's weaker
+ * region (the mirror bends the reconstruction a few T into the volume), with
+ * errors there comparable to the quintic box spline's (Filters/README.md).
  *
  * What is reproduced: at every sample the reconstruction equals
  * f - lambda R c (lambda = Regularization), so a frequency w of the samples

@@ -146,8 +146,6 @@ def plane_wave_rms(make, volume_of, directions, kh, h, points, seed):
         interp = make()
         if not interp.Initialize(volume_of(wave)):
             raise RuntimeError("Initialize failed")
-        if interp.IsA("vtkBCCTwoLatticeBSplineInterpolator"):
-            iterations.append(interp.GetSolverIterations())
         total += np.mean((evaluate(interp, points) - wave(*points.T)) ** 2)
     return math.sqrt(total / len(directions)), (np.median(iterations) if iterations else 0)
 
@@ -289,11 +287,9 @@ def table_volumes(args, paths):
             one = timed_initialize(interp, bcc, 1)
             interp = new(scheme)
             many = timed_initialize(interp, bcc, all_threads)
-            iterations = (interp.GetSolverIterations()
-                          if interp.IsA("vtkBCCTwoLatticeBSplineInterpolator") else "-")
-            # While solving, both solvers hold 6 vectors of n doubles (the coefficients
-            # and 5 work vectors), then the padded coefficients (doubles).
-            memory = (padded + 6 * n) * 8 / 1e6
+            iterations = "-"  # the solves are direct (bccBoxSplinePrefilter.h)
+            # The float solve in place, then the padded float coefficients.
+            memory = (padded + n) * 4 / 1e6
             misfit = evaluate(interp, at_samples) - samples[ids]
             values = evaluate(interp, points)
             inner = misfit[interior]

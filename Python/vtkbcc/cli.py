@@ -803,6 +803,8 @@ def build_parser():
     memory.add_argument("--out", default="memory-output",
                         help="output folder (default ./memory-output)")
     memory.add_argument("--quick", action="store_true", help="a synthetic 48^3 volume")
+    memory.add_argument("--baseline", metavar="JSON",
+                        help="memory.json of an earlier build: its rows beside this run's")
     memory.add_argument("-q", "--quiet", action="store_true", help="print nothing but errors")
     memory.set_defaults(func=command_memory)
     shading = sub.add_parser(
@@ -1414,6 +1416,8 @@ def command_memory(args):
         settings.volume, settings.size = args.volume, 0
     if args.size is not None:
         settings.size = args.size
+    if args.baseline is not None:
+        settings.baseline = args.baseline
     command = " ".join([PROG] + [shlex.quote(a) for a in args.argv])
     log = (lambda *_: None) if args.quiet else (lambda text="": print(text, flush=True))
     try:

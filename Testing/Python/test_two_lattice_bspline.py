@@ -410,3 +410,36 @@ def test_filters_take_the_scheme():
     # At the samples, faces included (the faces' clamped axes are not clamped: the
     # samples lie within the bounds).
     assert np.max(np.abs(g - [0.7, -1.3, 0.4])) < 1e-8
+
+
+def test_faces_error_no_worse_than_the_quintic_box_spline():
+    """Within 5 T of the faces of Marschner-Lobb (BCC 33x33x66 on [-1, 1]^3) the
+    two-lattice spline, with the quintic box spline's boundary extension (trend and
+    mirror), is no less accurate than the interpolating quintic box spline, and it is
+    more accurate in the interior (RMS over 4000 random points)."""
+    source = vtkbcc.vtkBCCAnalyticSource()
+    source.SetLatticeToBCC()
+    source.SetFieldType(vtkbcc.vtkBCCAnalyticField.MARSCHNER_LOBB)
+    source.SetBounds(-1, 1, -1, 1, -1, 1)
+    source.SetDimensions(33, 33, 66)
+    source.SetOutputScalarTypeToDouble()
+    source.Update()
+    volume = source.GetOutput()
+    field = vtkbcc.vtkBCCAnalyticField()
+    field.SetFieldType(vtkbcc.vtkBCCAnalyticField.MARSCHNER_LOBB)
+    bounds = np.array(volume.GetBounds())
+    rng = np.random.default_rng(5)
+    points = np.column_stack([rng.uniform(bounds[2 * a], bounds[2 * a + 1], 4000)
+                              for a in range(3)])
+    truth = np.array([field.Evaluate(p) for p in points])
+    distance = np.min(np.minimum(points - bounds[0::2], bounds[1::2] - points),
+                      axis=1) / volume.GetSpacing()[0]
+    rms = {}
+    for name in ("quintic-box-spline", "two-lattice-cubic-bspline"):
+        interp = vtkbcc.vtkBCCInterpolatorFactory.NewByName(name)
+        assert interp.Initialize(volume)
+        error = np.array([interp.Evaluate(p) for p in points]) - truth
+        rms[name] = [np.sqrt(np.mean(error[m] ** 2)) for m in (distance < 5, distance >= 5)]
+    faces, interior = rms["two-lattice-cubic-bspline"]
+    assert faces <= rms["quintic-box-spline"][0]
+    assert interior < 0.5 * rms["quintic-box-spline"][1]

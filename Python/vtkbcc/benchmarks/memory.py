@@ -8,7 +8,8 @@ samples), the peak resident memory each stage adds and its time:
 - resampling CC -> BCC (vtkBCCResampleFromCartesian, trilinear and cubic B-spline, output in
   the input's type) beside vtkImageReslice onto a Cartesian grid of the same sample count
   (trilinear; cubic B-spline: vtkImageBSplineCoefficients + vtkImageBSplineInterpolator);
-- interpolator set-up (vtkBCCInterpolator::Initialize: barycentric, quintic box spline)
+- interpolator set-up (vtkBCCInterpolator::Initialize: barycentric, quintic box spline,
+  two-lattice cubic B-spline)
   beside vtkImageInterpolator::Initialize (linear) and vtkImageBSplineCoefficients on CC;
 - the samples themselves (file payload and what the GPU ray caster's texture holds: the
   array in its own type).
@@ -46,7 +47,13 @@ STAGES = (
      "vtkImageInterpolator Initialize"),
     ("spline-setup", "spline interpolator set-up", "quintic box spline Initialize",
      "vtkImageBSplineCoefficients Update"),
+    ("two-lattice-setup", "two-lattice spline set-up", "two-lattice cubic B-spline Initialize",
+     "vtkImageBSplineCoefficients Update"),
 )
+
+#: The BCC interpolator of each set-up stage (vtkBCCInterpolatorFactory names).
+SETUP_SCHEMES = {"linear-setup": "barycentric", "spline-setup": "quintic-box-spline",
+                 "two-lattice-setup": "two-lattice-cubic-bspline"}
 
 
 @dataclasses.dataclass
@@ -54,6 +61,7 @@ class Settings:
     volume: str = ""        # a Cartesian volume file; empty: DEFAULT_VOLUME or synthetic
     size: int = 0           # > 0: a synthetic size^3 uint8 volume instead of a file
     stages: tuple = tuple(s[0] for s in STAGES)
+    baseline: str = ""      # a memory.json of an earlier build: its rows beside these
 
     @classmethod
     def quick_settings(cls):
@@ -159,8 +167,7 @@ def _child(stage, lattice, source):
         volume = _bcc(cc).GetOutput() if lattice == "bcc" else cc
         samples = volume.GetNumberOfPoints()
         if lattice == "bcc":
-            name = "barycentric" if stage == "linear-setup" else "quintic-box-spline"
-            interpolator = vtkbcc.vtkBCCInterpolatorFactory.NewByName(name)
+            interpolator = vtkbcc.vtkBCCInterpolatorFactory.NewByName(SETUP_SCHEMES[stage])
             run = lambda: interpolator.Initialize(volume)  # noqa: E731
         elif stage == "linear-setup":
             interpolator = vtkImageInterpolator()
@@ -174,12 +181,14 @@ def _child(stage, lattice, source):
         clear.write("5")  # the high-water mark restarts at the resident size (Linux)
     before = _status_bytes("VmRSS:")
     start = time.perf_counter()
+    cpu = time.process_time()
     run()
     seconds = time.perf_counter() - start
+    cpu = time.process_time() - cpu
     peak = _status_bytes("VmHWM:") - before
     if samples is None:  # the BCC resampling's output
         samples = resampler.GetOutput().GetNumberOfPoints()
-    print(json.dumps({"peak": peak, "seconds": seconds, "samples": samples}))
+    print(json.dumps({"peak": peak, "seconds": seconds, "cpu_seconds": cpu, "samples": samples}))
 
 
 def _status_bytes(key):
@@ -240,9 +249,18 @@ def measure(settings, log=print):
         rows.append({"stage": stage, "label": label, "bcc_name": bcc_name, "cc_name": cc_name,
                      "bcc": measured["bcc"], "cc": measured["cc"]})
     progress.done()
-    return {"settings": settings_json(settings), "machine": machine_summary(),
-            "source": source, "dims": list(cc.GetDimensions()),
-            "bcc_dims": list(bcc.GetDimensions()), "payload": payload, "rows": rows}
+    results = {"settings": settings_json(settings), "machine": machine_summary(),
+               "source": source, "dims": list(cc.GetDimensions()),
+               "bcc_dims": list(bcc.GetDimensions()), "payload": payload, "rows": rows}
+    if settings.baseline:
+        try:
+            with open(settings.baseline) as handle:
+                baseline = json.load(handle)
+        except (OSError, ValueError) as error:
+            raise BenchmarkError("cannot read the baseline %s: %s" % (settings.baseline, error))
+        results["baseline"] = {"source": baseline.get("source", ""),
+                               "rows": baseline.get("rows", [])}
+    return results
 
 
 def _ratio(a, b):
@@ -282,7 +300,34 @@ def markdown_report(results, command=None):
                       _peak_ratio(b["peak"], c["peak"])])
     text += [markdown_table(["stage", "BCC", "peak (MiB)", "B/sample", "s", "CC analogue",
                              "peak (MiB)", "B/sample", "s", "BCC/CC peak"], lines)]
+    text += _baseline_report(results)
     return "\n".join(text)
+
+
+def _baseline_report(results):
+    """Before (the baseline's BCC rows) beside after (this run's), per stage."""
+    baseline = results.get("baseline")
+    if not baseline:
+        return []
+    before = {r["stage"]: r["bcc"] for r in baseline["rows"]}
+    lines = []
+    for r in results["rows"]:
+        old, new = before.get(r["stage"]), r["bcc"]
+
+        def cells(m):
+            if not m:
+                return ["-", "-", "-"]
+            cpu = m.get("cpu_seconds")
+            return [format_number(m["peak"] / m["samples"], 3), format_number(m["seconds"], 3),
+                    format_number(cpu, 3) if cpu is not None else "-"]
+        lines.append([r["label"]] + cells(old) + cells(new)
+                     + [_peak_ratio(new["peak"], r["cc"]["peak"])])
+    return ["", "## Before and after (BCC stages; before: %s)" % os.path.basename(
+        baseline["source"]), "",
+        "Before: the baseline build's memory.json (--baseline), measured on the same machine "
+        "just before this run; s is wall time, cpu the process CPU time (all threads).", "",
+        markdown_table(["stage", "before B/sample", "before s", "before cpu s", "after B/sample",
+                        "after s", "after cpu s", "after BCC/CC peak"], lines)]
 
 
 def write_report(results, out, command=None):

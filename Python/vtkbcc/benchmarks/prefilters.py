@@ -41,9 +41,10 @@ SUMMARY_TEXT = ("Theory of the orthogonal-projection prefilters (BCC quintic box
 
 #: (scheme name, label) of the prefilters whose setup is timed
 SETUP_SCHEMES = (
-    ("quintic-box-spline", "BCC box spline, interpolating (CG)"),
+    ("quintic-box-spline", "BCC box spline, interpolating (direct, float)"),
     ("quintic-box-spline-projection", "BCC box spline, exact projection (FFT)"),
-    ("quintic-box-spline-projection-fir", "BCC box spline, CG + 27-tap FIR"),
+    ("quintic-box-spline-projection-fir", "BCC box spline, direct + 27-tap FIR"),
+    ("two-lattice-cubic-bspline", "BCC two-lattice cubic B-spline (direct, float)"),
     ("cc-cubic-bspline", "CC cubic B-spline, interpolating"),
     ("cc-cubic-bspline-projection", "CC cubic B-spline, projection (FFT per line)"),
 )
@@ -353,8 +354,10 @@ def scratch_bytes(name, dims):
     n = dims[0] * dims[1] * dims[2]
     if name == "quintic-box-spline-projection":
         return 2 * 16 * (2 * dims[0] - 1) * (2 * dims[1] - 1) * (dims[2] - 1)
-    if name in ("quintic-box-spline", "quintic-box-spline-projection-fir"):
-        return 5 * 8 * n   # the conjugate-gradient vectors (the FIR's copy reuses one's size)
+    if name == "quintic-box-spline-projection-fir":
+        return 2 * 8 * n   # the double solve in place and the FIR's copy
+    if name in ("quintic-box-spline", "two-lattice-cubic-bspline"):
+        return 4 * n       # the float solve in place (per-thread lines aside)
     return 8 * max(dims) * 4   # per-thread line buffers
 
 
