@@ -40,20 +40,33 @@
  * box) to the mirror-symmetric sequences, hence self-adjoint in the inner
  * product that weights each site by its number of images on that period
  * (1/2 per axis for sites on a mirror plane; MirrorWeight), with eigenvalues
- * among the symbol's values: the conjugate gradient method applies in that
- * inner product.
+ * among the symbol's values; the direct solver below diagonalises it.
  *
- * Solver. Preconditioned conjugate gradients (Saad, "Iterative Methods for
- * Sparse Linear Systems", 2nd ed., 2003, alg. 9.1), started from and
- * preconditioned by the quasi-interpolation prefilter Q of
- * bccReconstructionBoxSpline.h, c = 5/3 f - 1/12 sum of the 8 nearest
- * neighbours, whose symbol 5/3 - 2/3 cos w1 cos w2 cos w3 lies in [1, 7/3]
- * (Q is positive and mirror-symmetric too). Q A has condition number 3, so
- * the residual shrinks by about (sqrt 3 - 1) / (sqrt 3 + 1) = 0.27 per
- * iteration. Every pass over the volume is a loop over planes handed to a
- * caller-supplied parallel-for; the inner products are summed per plane and
- * then in plane order, so the result does not depend on the number of
- * threads.
+ * Direct solver. A convolution whose taps are symmetric along each axis
+ * separately (this stencil, and the two-lattice B-spline's operators of
+ * bccReconstructionTwoLattice.h) maps the separable cosine
+ *   phi_t(L) = cos(pi t0 d0 / W0) cos(pi t1 d1 / W1) cos(pi t2 d2 / W2),
+ * d = L - (LatticeLo(0), LatticeLo(1), LatticeLo(2)), to its symbol at
+ * w = (pi t0 / W0, pi t1 / W1, pi t2 / W2) times phi_t, on the whole lattice
+ * (the sine terms cancel tap pair by tap pair). With W0 = 2 nx - 1,
+ * W1 = 2 ny - 1 (the mirror planes' distance along x and y) and W2 = nz - 1,
+ * phi_t is symmetric under the mirror reflections, so it is an eigenvector of
+ * the mirrored operator. Replacing t0 by W0 - t0 multiplies phi_t by
+ * (-1)^d0, which is the same on a plane as (-1)^d1 (and +-(-1)^d2): the
+ * phi_t with t0 < nx, t1 < ny, t2 <= W2 are nx ny nz functions, orthogonal in
+ * the mirror inner product (per plane, the x and y sums of each parity equal
+ * half the full DCT-I sums, since W0 and W1 are odd), hence a basis. The
+ * norms are (W0 / 2 or W0 / 4) (W1 / 2 or W1 / 4) (W2 or W2 / 2), the first
+ * value at t = 0 (and t2 = W2). SolveMirroredConvolution therefore
+ * transforms along x and y on every plane (per line a length-W DFT of the
+ * sub-lattice line's periodic mirror extension), along z (a DCT-I through a
+ * length-2 W2 DFT), divides by symbol times norm and transforms back: O(N
+ * log N) (bccFourierTransform.h: radix-2 or Bluestein), in place, with two
+ * real lines per complex transform. Every pass is a loop over planes or
+ * rows handed to a caller-supplied parallel-for and each line is
+ * transformed alone, so the result does not depend on the number of
+ * threads. The symbol lies in [1/5, 1], so the solve is well conditioned
+ * and its float version loses only single-precision rounding.
  */
 #ifndef bccBoxSplinePrefilter_h
 #define bccBoxSplinePrefilter_h

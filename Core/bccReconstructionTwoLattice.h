@@ -3,7 +3,7 @@
  * @brief VTK-free two-sub-lattice tricubic reconstruction on the BCC lattice:
  *        tensor-product cubic B-splines of scale T on both Cartesian
  *        sub-lattices, with coefficients solved jointly by a regularised
- *        interpolation (conjugate gradients).
+ *        interpolation (a direct cosine-transform solve).
  *
  * Space (Csebfalvi, "An evaluation of prefiltered B-spline reconstruction for
  * quasi-interpolation on the body-centered cubic lattice", IEEE TVCG 16(3),
@@ -61,20 +61,17 @@
  * one for |k|h <= 1.4 (h the equivalent CC spacing) at a condition number
  * below 100 (Filters/README.md gives the figures and the script).
  *
- * Boundary: the samples are first extended by ExtrapolateSamples (callers
- * may skip it); then as for the quintic box spline (bccBoxSplinePrefilter.h). The
+ * Boundary: as for the quintic box spline (bccBoxSplinePrefilter.h). The
  * least-squares linear trend l of the samples is taken out; its coefficients
  * on the whole lattice are l / 2 (A sums a linear sequence to twice itself),
  * solved exactly, so linear fields are reproduced everywhere in the sample
  * bounds, regularisation or not. The rest is solved with the mirror
- * extension of bccBoxSplinePrefilter.h (MirrorIntoBox, MirrorWeight): the
- * mirrored A + lambda R (symmetric convolutions) is self-adjoint and
- * positive definite in the mirror inner product, so plain conjugate
- * gradients apply (Saad, "Iterative Methods for Sparse Linear Systems", 2nd
- * ed., 2003, alg. 6.18). Every pass over the
- * volume is a loop over planes handed to a caller-supplied parallel-for, and
- * inner products are summed per plane and then in plane order, so the result
- * does not depend on the number of threads.
+ * extension of bccBoxSplinePrefilter.h (MirrorIntoBox, MirrorWeight): A and
+ * R are convolutions with taps symmetric along each axis, so the mirrored
+ * A + lambda R is diagonal in the separable cosine basis described there and
+ * SolveMirroredConvolution solves it directly (its symbol is at least
+ * lambda / 2). ExtrapolateSamples can extend the samples beyond the faces
+ * first; TwoLatticeExtrapolationLayers says why the interpolator does not.
  */
 #ifndef bccReconstructionTwoLattice_h
 #define bccReconstructionTwoLattice_h
@@ -196,12 +193,10 @@ PrefilterResult SolveTwoLatticeInterpolation(
 /**
  * Layers of extrapolated samples per side (sub-lattice steps) that
  * vtkBCCTwoLatticeBSplineInterpolator solves with (ExtrapolateSamples): none,
- * the quintic box spline's extension (trend and mirror). Measured on plane
- * waves and Marschner-Lobb (Filters/README.md): one cubic layer lowers the
- * error within 5 T of the faces at low frequencies (0.4-0.5x) but doubles it
- * near the top of the band and quintuples it on Marschner-Lobb; without
- * layers the face error is 0.95-1.12x the quintic box spline's on plane
- * waves and 0.6x on Marschner-Lobb.
+ * i.e. the quintic box spline's extension (trend and mirror). A cubic layer
+ * helps smooth data at low frequencies but raises the face error near the
+ * top of the band, on Marschner-Lobb and on CT, where it also rings
+ * (Filters/README.md gives the measurements).
  */
 constexpr Index TwoLatticeExtrapolationLayers = 0;
 
@@ -214,11 +209,7 @@ constexpr Index TwoLatticeExtrapolationLayers = 0;
  * (Lagrange weights). Cubic polynomials are extended exactly, so the solve
  * on the extended box meets the mirror boundary (file doc) only `layers`
  * steps outside the volume (the even mirror of the coefficients bends the
- * reconstruction near the faces, whatever lambda). Measured on a plane wave
- * on 18 x 18 x 36 samples, one layer changes the RMS error over the whole
- * volume by a factor 0.36 / 0.50 / 1.8 at 0.3 / 0.6 / 0.9 radians per doubled
- * lattice unit (|k|h = 0.48 / 0.95 / 1.43 at equal sample count), more
- * layers or lower orders did no better (Filters/README.md). Returns false, with
+ * reconstruction near the faces, whatever lambda; Filters/README.md). Returns false, with
  * extended = f and extendedBox = box, when an axis has fewer than 4 samples
  * of a sub-lattice (nx or ny < 4, nz < 8): such volumes are solved as they
  * are. With `trend`, the extension is that of f minus the trend (computed

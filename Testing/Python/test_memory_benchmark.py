@@ -12,7 +12,8 @@ def test_memory_quick(tmp_path, cli):
     assert status == 0, err
     results = json.loads((tmp_path / "memory.json").read_text())
     assert [r["stage"] for r in results["rows"]] == [
-        "resample-trilinear", "resample-bspline", "linear-setup", "spline-setup"]
+        "resample-trilinear", "resample-bspline", "linear-setup", "spline-setup",
+        "two-lattice-setup"]
     for row in results["rows"]:
         for lattice in ("bcc", "cc"):
             assert row[lattice]["peak"] >= 0 and row[lattice]["samples"] > 0
@@ -20,3 +21,20 @@ def test_memory_quick(tmp_path, cli):
     assert payload["bcc_type"] == payload["cc_type"] == "unsigned char"
     assert payload["bcc_bytes"] < 0.72 * payload["cc_bytes"]
     assert "BCC/CC peak" in (tmp_path / "memory.md").read_text()
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+def test_memory_baseline_rows(tmp_path, cli):
+    """--baseline puts an earlier run's BCC rows beside this run's."""
+    first = tmp_path / "first"
+    status, _, err = cli("memory", "--quick", "--out", first, "-q")
+    assert status == 0, err
+    second = tmp_path / "second"
+    status, _, err = cli("memory", "--quick", "--baseline", first / "memory.json", "--out",
+                         second, "-q")
+    assert status == 0, err
+    text = (second / "memory.md").read_text()
+    assert "Before and after" in text and "two-lattice spline set-up" in text
+    status, _, err = cli("memory", "--quick", "--baseline", tmp_path / "missing.json", "--out",
+                         tmp_path / "third", "-q")
+    assert status != 0 and "baseline" in err

@@ -230,6 +230,13 @@ def estimate_seconds(settings):
 
 def measure(settings, log=print):
     source = _source(settings)
+    baseline = None
+    if settings.baseline:
+        try:
+            with open(settings.baseline) as handle:
+                baseline = json.load(handle)
+        except (OSError, ValueError) as error:
+            raise BenchmarkError("cannot read the baseline %s: %s" % (settings.baseline, error))
     progress = Progress("memory", estimate_seconds(settings), log).start()
     cc = _cartesian(source)
     bcc = _bcc(cc).GetOutput()
@@ -252,12 +259,7 @@ def measure(settings, log=print):
     results = {"settings": settings_json(settings), "machine": machine_summary(),
                "source": source, "dims": list(cc.GetDimensions()),
                "bcc_dims": list(bcc.GetDimensions()), "payload": payload, "rows": rows}
-    if settings.baseline:
-        try:
-            with open(settings.baseline) as handle:
-                baseline = json.load(handle)
-        except (OSError, ValueError) as error:
-            raise BenchmarkError("cannot read the baseline %s: %s" % (settings.baseline, error))
+    if baseline is not None:
         results["baseline"] = {"source": baseline.get("source", ""),
                                "rows": baseline.get("rows", [])}
     return results
