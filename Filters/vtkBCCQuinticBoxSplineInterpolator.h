@@ -109,7 +109,11 @@ public:
   ///@{
   /**
    * The discrete prefilter applied to the samples (default INTERPOLATING).
-   * Changing it after Initialize() recomputes the coefficients.
+   * Changing it after Initialize() recomputes the coefficients. NONE and
+   * QUASI_INTERPOLATION read the samples as doubles, which Initialize()
+   * provides only for them: switching to them from a global prefilter on
+   * samples of another type fails with an error (evaluation gives NaN) until
+   * the next Initialize().
    */
   void SetPrefilter(int prefilter);
   vtkGetMacro(Prefilter, int);
