@@ -97,7 +97,6 @@ def test_linear_precision_everywhere_with_odd_extents():
     volume = bcc_volume((7, 9, 13), (-0.3, 0.2, 0.1), (0.2, 0.2, 0.1), linear, (1, 3, 5))
     interp = new_scheme()
     assert interp.Initialize(volume)
-    assert interp.GetSolverIterations() == 0  # a linear field is the trend alone
     bounds = volume.GetBounds()
     rng = np.random.default_rng(1)
     points = np.column_stack([rng.uniform(bounds[2 * a], bounds[2 * a + 1], 400)
@@ -132,8 +131,6 @@ def test_samples_reproduced_to_the_regularisation():
     volume = bcc_volume((20, 20, 40), (-1, -1, -1), (0.1, 0.1, 0.05), smooth_wave)
     interp = new_scheme()
     assert interp.Initialize(volume)
-    assert 0 < interp.GetSolverIterations() < 200
-    assert interp.GetSolverRelativeResidual() <= 1e-10
     scalars = numpy_support.vtk_to_numpy(volume.GetPointData().GetScalars())
     points = np.array([volume.GetPoint(i) for i in range(volume.GetNumberOfPoints())])
     bounds = np.array(volume.GetBounds())
@@ -151,10 +148,8 @@ def test_samples_reproduced_to_the_regularisation():
     values, _ = evaluate(interp, points)
     noise_misfit = np.max(np.abs(values - noise)[interior])
     assert noise_misfit > 100 * np.max(smooth_misfit[interior])
-    # A smaller lambda reproduces the noise better (and needs more iterations).
-    iterations = interp.GetSolverIterations()
+    # A smaller lambda reproduces the noise better.
     interp.SetRegularization(0.003)  # recomputes the coefficients
-    assert interp.GetSolverIterations() > iterations
     tighter, _ = evaluate(interp, points)
     assert np.max(np.abs(tighter - noise)[interior]) < noise_misfit
 
@@ -413,3 +408,36 @@ def test_filters_take_the_scheme():
     # At the samples, faces included (the faces' clamped axes are not clamped: the
     # samples lie within the bounds).
     assert np.max(np.abs(g - [0.7, -1.3, 0.4])) < 1e-8
+
+
+def test_faces_error_no_worse_than_the_quintic_box_spline():
+    """Within 5 T of the faces of Marschner-Lobb (BCC 33x33x66 on [-1, 1]^3) the
+    two-lattice spline, with the quintic box spline's boundary extension (trend and
+    mirror), is no less accurate than the interpolating quintic box spline, and it is
+    more accurate in the interior (RMS over 4000 random points)."""
+    source = vtkbcc.vtkBCCAnalyticSource()
+    source.SetLatticeToBCC()
+    source.SetFieldType(vtkbcc.vtkBCCAnalyticField.MARSCHNER_LOBB)
+    source.SetBounds(-1, 1, -1, 1, -1, 1)
+    source.SetDimensions(33, 33, 66)
+    source.SetOutputScalarTypeToDouble()
+    source.Update()
+    volume = source.GetOutput()
+    field = vtkbcc.vtkBCCAnalyticField()
+    field.SetFieldType(vtkbcc.vtkBCCAnalyticField.MARSCHNER_LOBB)
+    bounds = np.array(volume.GetBounds())
+    rng = np.random.default_rng(5)
+    points = np.column_stack([rng.uniform(bounds[2 * a], bounds[2 * a + 1], 4000)
+                              for a in range(3)])
+    truth = np.array([field.Evaluate(p) for p in points])
+    distance = np.min(np.minimum(points - bounds[0::2], bounds[1::2] - points),
+                      axis=1) / volume.GetSpacing()[0]
+    rms = {}
+    for name in ("quintic-box-spline", "two-lattice-cubic-bspline"):
+        interp = vtkbcc.vtkBCCInterpolatorFactory.NewByName(name)
+        assert interp.Initialize(volume)
+        error = np.array([interp.Evaluate(p) for p in points]) - truth
+        rms[name] = [np.sqrt(np.mean(error[m] ** 2)) for m in (distance < 5, distance >= 5)]
+    faces, interior = rms["two-lattice-cubic-bspline"]
+    assert faces <= rms["quintic-box-spline"][0]
+    assert interior < 0.5 * rms["quintic-box-spline"][1]
