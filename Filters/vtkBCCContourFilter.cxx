@@ -4,6 +4,8 @@
 #include "bccMarchingTetrahedra.h"
 #include "vtkBCCFilterUtilities.h"
 #include "vtkBCCImageData.h"
+#include "vtkBCCInterpolator.h"
+#include "vtkBCCInterpolatorFactory.h"
 #include "vtkBCCMarchingTetrahedra.h"
 
 #include "vtkCellArray.h"
@@ -79,7 +81,142 @@ struct ContourSettings
   bool ComputeNormals = true;
   int NormalMethod = 0;
   bool DoublePoints = false;
+  /** Places the vertices at the roots of this reconstruction along their
+   * edges (nullptr: linear interpolation, the default). */
+  vtkBCCInterpolator* Root = nullptr;
 };
+
+/** A cut edge: its ends' point ids, its owner's storage index and direction
+ * (the arguments of the engine's point callback) and where it is cut. */
+struct CutEdge
+{
+  bcc::Index A, B, I, J, K;
+  int D;
+  double T;
+  double V0, V1; ///< the samples at the two ends
+};
+
+/** Iterations of the bracketed root search along a cut edge. */
+constexpr int RootIterations = 3;
+
+/**
+ * Moves the cut of every edge in `edges` to the root of `scheme` - iso on the
+ * edge: the Illinois variant of regula falsi, started at the linear cut and
+ * kept inside the bracket, RootIterations evaluations of the scheme at all
+ * points at once. An edge whose ends the scheme does not place on opposite
+ * sides of iso (a non-interpolating scheme) keeps the linear cut. An
+ * interpolating scheme's values at the ends are the samples; others are
+ * evaluated there. False when aborted.
+ */
+bool RefineCuts(vtkAlgorithm* self, vtkBCCInterpolator* scheme, const bcc::Geometry& geometry,
+  double iso, std::vector<CutEdge>& edges, double p0, double p1)
+{
+  const vtkIdType n = static_cast<vtkIdType>(edges.size());
+  if (n == 0)
+  {
+    return true;
+  }
+  std::vector<double> ends(static_cast<size_t>(6 * n)), x(static_cast<size_t>(3 * n));
+  std::vector<double> values(static_cast<size_t>(2 * n));
+  // Bracket [lo, hi] in t with f - iso at both ends.
+  std::vector<double> lo(static_cast<size_t>(n), 0.0), hi(static_cast<size_t>(n), 1.0);
+  std::vector<double> flo(static_cast<size_t>(n)), fhi(static_cast<size_t>(n));
+  std::vector<signed char> side(static_cast<size_t>(n), 0); // Illinois: last end kept
+  auto at = [&](vtkIdType m, double t, double* out) {
+    const double* e = ends.data() + 6 * m;
+    for (int c = 0; c < 3; ++c)
+    {
+      out[c] = e[c] + t * (e[3 + c] - e[c]);
+    }
+  };
+  vtkBCCSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType m = b; m < e; ++m)
+    {
+      const CutEdge& c = edges[static_cast<size_t>(m)];
+      bcc::EdgePosition(geometry, c.I, c.J, c.K, c.D, 0.0, ends.data() + 6 * m);
+      bcc::EdgePosition(geometry, c.I, c.J, c.K, c.D, 1.0, ends.data() + 6 * m + 3);
+    }
+  });
+  if (self->GetAbortExecute())
+  {
+    return false;
+  }
+  const bool interpolating = scheme->GetIsInterpolating();
+  if (!interpolating)
+  {
+    // The scheme at the ends (both at once: 2n positions).
+    scheme->EvaluateBatch(2 * n, ends.data(), values.data());
+  }
+  vtkBCCSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType m = b; m < e; ++m)
+    {
+      const size_t u = static_cast<size_t>(m);
+      flo[u] = (interpolating ? edges[u].V0 : values[2 * u]) - iso;
+      fhi[u] = (interpolating ? edges[u].V1 : values[2 * u + 1]) - iso;
+      if (!(flo[u] * fhi[u] < 0.0))
+      {
+        side[u] = 2; // not bracketed: keep the linear cut
+      }
+      at(m, edges[u].T, x.data() + 3 * m);
+    }
+  });
+  for (int iteration = 0; iteration < RootIterations; ++iteration)
+  {
+    if (self->GetAbortExecute())
+    {
+      return false;
+    }
+    scheme->EvaluateBatch(n, x.data(), values.data());
+    vtkBCCSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+      for (vtkIdType m = b; m < e; ++m)
+      {
+        const size_t u = static_cast<size_t>(m);
+        if (side[u] == 2)
+        {
+          continue;
+        }
+        const double f = values[u] - iso;
+        double& t = edges[u].T;
+        if (!std::isfinite(f))
+        {
+          side[u] = 2;
+          continue;
+        }
+        if (f == 0.0)
+        {
+          lo[u] = hi[u] = t;
+          flo[u] = fhi[u] = 0.0;
+        }
+        else if ((f < 0.0) == (flo[u] < 0.0))
+        {
+          lo[u] = t;
+          flo[u] = f;
+          if (side[u] == -1)
+          {
+            fhi[u] *= 0.5;
+          }
+          side[u] = -1;
+        }
+        else
+        {
+          hi[u] = t;
+          fhi[u] = f;
+          if (side[u] == 1)
+          {
+            flo[u] *= 0.5;
+          }
+          side[u] = 1;
+        }
+        const double denominator = fhi[u] - flo[u];
+        t = denominator != 0.0 ? lo[u] - flo[u] * (hi[u] - lo[u]) / denominator : lo[u];
+        t = std::min(hi[u], std::max(lo[u], t));
+        at(m, t, x.data() + 3 * m);
+      }
+    });
+    self->UpdateProgress(p0 + (p1 - p0) * (iteration + 1) / RootIterations);
+  }
+  return true;
+}
 
 template <typename T>
 TypedSamples<T> MakeSamples(const T* data, int components, int component, const bcc::Extent& extent,
@@ -195,9 +332,8 @@ int RunContour(vtkAlgorithm* self, const ContourSettings& settings, vtkBCCImageD
   for (int v = 0; v < numberOfValues; ++v)
   {
     const double iso = settings.Values[v];
-    auto point = [&](bcc::Index out, bcc::Index a, bcc::Index b, bcc::Index i, bcc::Index j,
+    auto write = [&](bcc::Index id, bcc::Index a, bcc::Index b, bcc::Index i, bcc::Index j,
                    bcc::Index k, int d, double t) {
-      const bcc::Index id = pointBase + out;
       double x[3];
       bcc::EdgePosition(geometry, i, j, k, d, t, x);
       coordinates.Set(id, x);
@@ -231,7 +367,22 @@ int RunContour(vtkAlgorithm* self, const ContourSettings& settings, vtkBCCImageD
       }
       attributes.Interpolate(id, a, b, t);
     };
+    // With a root scheme the cuts are recorded, refined, then written.
+    std::vector<CutEdge> cuts(settings.Root ? static_cast<size_t>(plans[v].GetNumberOfPoints()) : 0);
+    auto point = [&](bcc::Index out, bcc::Index a, bcc::Index b, bcc::Index i, bcc::Index j,
+                   bcc::Index k, int d, double t) {
+      if (settings.Root)
+      {
+        cuts[static_cast<size_t>(out)] =
+          CutEdge{ a, b, i, j, k, d, t, samples.Value(a, 0, 0), samples.Value(b, 0, 0) };
+      }
+      else
+      {
+        write(pointBase + out, a, b, i, j, k, d, t);
+      }
+    };
     const double p0 = 0.5 + 0.5 * v / numberOfValues, p1 = 0.5 + 0.5 * (v + 1) / numberOfValues;
+    const double pGenerate = settings.Root ? p0 + 0.3 * (p1 - p0) : p1;
     if (numberOfValues > 1)
     {
       // The classes of the last value built are in place; reclassify.
@@ -246,10 +397,28 @@ int RunContour(vtkAlgorithm* self, const ContourSettings& settings, vtkBCCImageD
       });
     }
     if (!plans[v].Generate(self, field, point, connectivity->GetPointer(0) + 3 * triangleBase,
-          pointBase, true, p0, p1))
+          pointBase, true, p0, pGenerate))
     {
       output->Initialize();
       return 1;
+    }
+    if (settings.Root)
+    {
+      if (!RefineCuts(self, settings.Root, geometry, iso, cuts, pGenerate, p0 + 0.9 * (p1 - p0)) ||
+        !bcc::ParallelForWithProgress(
+          self, 0, static_cast<vtkIdType>(cuts.size()),
+          [&](vtkIdType begin, vtkIdType end) {
+            for (vtkIdType m = begin; m < end; ++m)
+            {
+              const CutEdge& c = cuts[static_cast<size_t>(m)];
+              write(pointBase + m, c.A, c.B, c.I, c.J, c.K, c.D, c.T);
+            }
+          },
+          p0 + 0.9 * (p1 - p0), p1, 2))
+      {
+        output->Initialize();
+        return 1;
+      }
     }
     pointBase += plans[v].GetNumberOfPoints();
     triangleBase += plans[v].GetNumberOfTriangles();
@@ -289,6 +458,7 @@ int RunContour(vtkAlgorithm* self, const ContourSettings& settings, vtkBCCImageD
 //------------------------------------------------------------------------------
 vtkBCCContourFilter::vtkBCCContourFilter()
   : ContourValues(vtkContourValues::New())
+  , Scheme(vtkBCCInterpolatorFactory::BARYCENTRIC)
 {
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
@@ -410,6 +580,25 @@ int vtkBCCContourFilter::RequestData(
   settings.ComputeNormals = this->ComputeNormals != 0;
   settings.NormalMethod = this->NormalMethod;
   settings.DoublePoints = this->OutputPointsPrecision == vtkAlgorithm::DOUBLE_PRECISION;
+  if (this->Scheme != vtkBCCInterpolatorFactory::BARYCENTRIC)
+  {
+    if (!vtkBCCInterpolatorFactory::IsBCCScheme(this->Scheme))
+    {
+      const char* name = vtkBCCInterpolatorFactory::GetSchemeName(this->Scheme);
+      vtkErrorMacro("Scheme " << this->Scheme << " (" << (name ? name : "unknown")
+                              << ") is not a BCC reconstruction scheme.");
+      return 0;
+    }
+    settings.Root = this->GetRootScheme(bccInput, array);
+    if (!settings.Root)
+    {
+      return 0;
+    }
+  }
+  else
+  {
+    this->ReleaseRootScheme();
+  }
   int status = -1;
   switch (source->GetDataType())
   {
@@ -428,6 +617,55 @@ int vtkBCCContourFilter::RequestData(
 }
 
 //------------------------------------------------------------------------------
+vtkBCCInterpolator* vtkBCCContourFilter::GetRootScheme(vtkBCCImageData* input, vtkDataArray* array)
+{
+  // The set-up is kept while the scheme, the component, the array and the
+  // lattice are those it was made for.
+  RootSchemeKey key;
+  key.Scheme = this->Scheme;
+  key.Component = this->ArrayComponent;
+  key.Array = array;
+  key.ArrayTime = array->GetMTime();
+  input->GetOrigin(key.Origin);
+  input->GetSpacing(key.Spacing);
+  input->GetExtent(key.Extent);
+  if (this->Root && key == this->RootKey)
+  {
+    return this->Root;
+  }
+  this->ReleaseRootScheme();
+  // The contoured array as the active scalars of a shallow copy.
+  vtkNew<vtkBCCImageData> volume;
+  volume->ShallowCopy(input);
+  volume->GetPointData()->SetScalars(array);
+  vtkSmartPointer<vtkBCCInterpolator> root =
+    vtkSmartPointer<vtkBCCInterpolator>::Take(vtkBCCInterpolatorFactory::New(this->Scheme));
+  if (!root)
+  {
+    vtkErrorMacro("Cannot create the interpolator of scheme " << this->Scheme << ".");
+    return nullptr;
+  }
+  root->SetComponent(this->ArrayComponent);
+  if (!root->Initialize(volume))
+  {
+    vtkErrorMacro("The scheme " << vtkBCCInterpolatorFactory::GetSchemeName(this->Scheme)
+                                << " cannot reconstruct the array '"
+                                << (array->GetName() ? array->GetName() : "") << "'.");
+    return nullptr;
+  }
+  this->Root = root;
+  this->RootKey = key;
+  return this->Root;
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCContourFilter::ReleaseRootScheme()
+{
+  this->Root = nullptr;
+  this->RootKey = RootSchemeKey();
+}
+
+//------------------------------------------------------------------------------
 void vtkBCCContourFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -437,6 +675,7 @@ void vtkBCCContourFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NormalMethod: " << this->NormalMethod << "\n";
   os << indent << "ArrayComponent: " << this->ArrayComponent << "\n";
   os << indent << "OutputPointsPrecision: " << this->OutputPointsPrecision << "\n";
+  os << indent << "Scheme: " << this->Scheme << "\n";
 }
 
 //------------------------------------------------------------------------------

@@ -47,8 +47,12 @@
 
 #include "vtkBCCFiltersModule.h" // For export macro
 #include "vtkPolyDataAlgorithm.h"
+#include "vtkSmartPointer.h" // For Root
 
+class vtkBCCImageData;
+class vtkBCCInterpolator;
 class vtkContourValues;
+class vtkDataArray;
 
 class VTKBCCFILTERS_EXPORT vtkBCCContourFilter : public vtkPolyDataAlgorithm
 {
@@ -104,6 +108,27 @@ public:
 
   ///@{
   /**
+   * Where a vertex lies on its cut edge (vtkBCCInterpolatorFactory
+   * numbering). BARYCENTRIC (the default): at the linear interpolation of
+   * the edge's two samples, the exact level set of the Delaunay tetrahedra's
+   * piecewise-linear interpolant. Another BCC scheme: at the root of that
+   * scheme's reconstruction minus the contour value along the edge (bracketed
+   * regula falsi from the linear cut, a few batched evaluations), so the
+   * vertices lie on the scheme's iso-surface while the triangles keep the
+   * tetrahedra's connectivity; an edge whose ends the scheme does not put on
+   * both sides of the value (a non-interpolating scheme) keeps the linear
+   * cut. Normals and point arrays are interpolated at the refined cut. A
+   * Cartesian scheme is refused. The scheme's set-up (a prefilter's solve)
+   * is kept between executions while the scheme, ArrayComponent, the
+   * contoured array (object and modification time) and the lattice stay
+   * the same, so changing only the contour values does not repeat it.
+   */
+  vtkSetMacro(Scheme, int);
+  vtkGetMacro(Scheme, int);
+  ///@}
+
+  ///@{
+  /**
    * Component of the contoured array (default 0).
    */
   vtkSetClampMacro(ArrayComponent, int, 0, VTK_INT_MAX);
@@ -140,8 +165,38 @@ protected:
   int NormalMethod = 0;
   int ArrayComponent = 0;
   int OutputPointsPrecision = DEFAULT_PRECISION;
+  int Scheme;
 
 private:
+  /** What the kept scheme set-up was made for. */
+  struct RootSchemeKey
+  {
+    int Scheme = -1;
+    int Component = 0;
+    vtkDataArray* Array = nullptr;
+    vtkMTimeType ArrayTime = 0;
+    double Origin[3] = { 0, 0, 0 };
+    double Spacing[3] = { 0, 0, 0 };
+    int Extent[6] = { 0, -1, 0, -1, 0, -1 };
+    bool operator==(const RootSchemeKey& o) const
+    {
+      bool same = this->Scheme == o.Scheme && this->Component == o.Component &&
+        this->Array == o.Array && this->ArrayTime == o.ArrayTime;
+      for (int a = 0; a < 3; ++a)
+      {
+        same = same && this->Origin[a] == o.Origin[a] && this->Spacing[a] == o.Spacing[a] &&
+          this->Extent[2 * a] == o.Extent[2 * a] && this->Extent[2 * a + 1] == o.Extent[2 * a + 1];
+      }
+      return same;
+    }
+  };
+  /** The Scheme's interpolator for `array` of `input`, initialised (kept or
+   * made); nullptr with an error when it cannot be. */
+  vtkBCCInterpolator* GetRootScheme(vtkBCCImageData* input, vtkDataArray* array);
+  void ReleaseRootScheme();
+  vtkSmartPointer<vtkBCCInterpolator> Root;
+  RootSchemeKey RootKey;
+
   vtkBCCContourFilter(const vtkBCCContourFilter&) = delete;
   void operator=(const vtkBCCContourFilter&) = delete;
 };

@@ -792,6 +792,31 @@
         </Documentation>
       </IntVectorProperty>
 
+      <!-- BCC Contour: vertex placement (issue 17, branch contour). -->
+      <IntVectorProperty name="Scheme"
+                         label="Vertex Scheme"
+                         command="SetScheme"
+                         number_of_elements="1"
+                         default_values="4">
+        <EnumerationDomain name="enum">
+          <Entry value="4" text="Barycentric" />
+          <Entry value="5" text="Trilinear (2 Samples)" />
+          <Entry value="6" text="Trilinear (6 Samples)" />
+          <Entry value="9" text="Cosine-Weighted B-Spline" />
+          <Entry value="10" text="Quintic Box Spline" />
+          <Entry value="17" text="Two-Lattice Cubic B-Spline" />
+        </EnumerationDomain>
+        <Documentation>
+          Where each vertex lies on its cut lattice edge. Barycentric (the
+          default): the linear cut, the exact iso-surface of the Delaunay
+          tetrahedra. Another scheme: the root of that reconstruction along
+          the edge (the triangles keep the tetrahedra's connectivity);
+          Quintic Box Spline follows the data most closely but its set-up (a
+          prefilter over the whole volume) takes seconds on large volumes; it
+          is kept while only the contour values change.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="OutputPointsPrecision"
                          command="SetOutputPointsPrecision"
                          number_of_elements="1"

@@ -19,7 +19,12 @@ tetrahedra's edges; contour, slice), those plus the kept samples (clip), the
 samples within one cube edge T of the line (plot over line). An operation that reconstructs
 between the samples as the Delaunay tetrahedra do stays close to it (target: RMS <= 1.2x). The
 whole volume's sample RMS is reported beside it. For Contour the surface areas of the BCC and CC
-iso-surfaces are compared too (target: within 1%).
+iso-surfaces are compared too (target: within 1%), with two controls: marching tetrahedra on
+the CC samples (the interpolant's share of a difference) and the level sets of the CC samples'
+trilinear and cubic B-spline interpolants on a grid twice as fine (how far ParaView's Contour
+itself is from the level set of the function the BCC volume is sampled from). Contour runs a
+second time with the vertices at the roots of the quintic box spline along the cut edges
+(BCC Contour's Scheme; ROOT_SCHEME).
 
 Targets (issue 17): BCC Contour <= 1.5x ParaView's Contour on the CC original; BCC Slice, BCC Clip
 and BCC Plot Over Line <= 1.5x their stock counterparts.
@@ -106,7 +111,8 @@ def _volume_files(settings):
 
 
 def estimate_seconds(settings):
-    per_op = {"contour": 3.0, "slice": 0.5, "clip": 25.0, "plot-over-line": 35.0}
+    # contour: the default and the ROOT_SCHEME rows (its set-up included)
+    per_op = {"contour": 8.0, "slice": 0.5, "clip": 25.0, "plot-over-line": 35.0}
     total = 0.0
     for key, _, path in _volume_files(settings):
         scale = 1.0 if key in ("brain",) else 0.05
@@ -281,6 +287,53 @@ def _surface_area(poly):
 
 #: the largest CC volume whose tetrahedra (5 per cube) the area control builds
 CONTROL_MAX_SAMPLES = 2_000_000
+#: the largest CC volume whose interpolants' level sets are measured on a grid twice as fine
+UPSAMPLED_MAX_SAMPLES = 10_000_000
+#: BCC Contour's vertex scheme of the extra rows: the roots of the quintic box spline along
+#: the cut edges (vtkBCCInterpolatorFactory.QUINTIC_BOX_SPLINE)
+ROOT_SCHEME = ("quintic-box-spline", 10)
+
+
+def _upsampled_areas(cc, iso):
+    """Areas of the level sets of the CC samples' trilinear and cubic B-spline interpolants
+    (the latter is what vtkBCCResampleFromCartesian samples the BCC volume from): marching
+    cubes on the interpolant resampled at twice the resolution, which converges to the
+    interpolant's own level set (ParaView's Contour on the samples is the first step of that
+    sequence). {"trilinear": area, "cubic": area}, or None above UPSAMPLED_MAX_SAMPLES."""
+    if cc.GetNumberOfPoints() > UPSAMPLED_MAX_SAMPLES:
+        return None
+    from vtkmodules.vtkFiltersCore import vtkFlyingEdges3D
+    from vtkmodules.vtkImagingCore import (vtkImageBSplineCoefficients,
+                                           vtkImageBSplineInterpolator, vtkImageCast,
+                                           vtkImageInterpolator, vtkImageResize)
+
+    cast = vtkImageCast()
+    cast.SetInputData(cc)
+    cast.SetOutputScalarTypeToFloat()
+    cast.Update()
+    areas = {}
+    for kind in ("trilinear", "cubic"):
+        resize = vtkImageResize()
+        resize.SetResizeMethodToMagnificationFactors()
+        resize.SetMagnificationFactors(2, 2, 2)
+        if kind == "trilinear":
+            resize.SetInputConnection(cast.GetOutputPort())
+            interpolator = vtkImageInterpolator()
+            interpolator.SetInterpolationModeToLinear()
+        else:
+            coefficients = vtkImageBSplineCoefficients()
+            coefficients.SetInputConnection(cast.GetOutputPort())
+            coefficients.SetSplineDegree(3)
+            resize.SetInputConnection(coefficients.GetOutputPort())
+            interpolator = vtkImageBSplineInterpolator()
+            interpolator.SetSplineDegree(3)
+        resize.SetInterpolator(interpolator)
+        contour = vtkFlyingEdges3D()
+        contour.SetInputConnection(resize.GetOutputPort())
+        contour.SetValue(0, iso)
+        contour.Update()
+        areas[kind] = _surface_area(contour.GetOutput())
+    return areas
 
 
 def _cc_tetrahedra_area(cc, scalars, iso):
@@ -330,7 +383,7 @@ class _Session:
             self.simple.Delete(proxy)
 
 
-def _configure(key, proxy, data, scalars, iso, bcc):
+def _configure(key, proxy, data, scalars, iso, bcc, scheme=None):
     center = list(data.GetCenter())
     bounds = data.GetBounds()
     if key == "contour":
@@ -338,6 +391,8 @@ def _configure(key, proxy, data, scalars, iso, bcc):
         proxy.Isosurfaces = [iso]
         if not bcc:
             proxy.ComputeScalars = 1
+        elif scheme is not None:
+            proxy.SetPropertyWithName("Scheme", scheme)
     elif key in ("slice", "clip"):
         plane = proxy.SliceType if key == "slice" else proxy.ClipType
         plane.Origin = center
@@ -388,23 +443,33 @@ def measure(settings, log=print):
                                  "bcc_dims": list(bcc.GetDimensions()),
                                  "samples_rms": samples_rms, "iso": list(isos)}
         cc_producer, bcc_producer = session.producer(cc), session.producer(bcc)
-        cases = [(okey, stock_name, bcc_name, iso)
+        # Contour twice: the default (linear cuts) and the vertices on the roots of ROOT_SCHEME
+        cases = [(okey, stock_name, bcc_name, iso, scheme)
                  for okey, stock_name, bcc_name, _ in OPERATIONS if okey in settings.operations
-                 for iso in (isos if okey == "contour" else (isos[0],))]
-        for okey, stock_name, bcc_name, iso in cases:
+                 for iso in (isos if okey == "contour" else (isos[0],))
+                 for scheme in ((None, ROOT_SCHEME) if okey == "contour" else (None,))]
+        for okey, stock_name, bcc_name, iso, scheme in cases:
             case = "contour %g" % iso if okey == "contour" else okey
+            if scheme is not None:
+                case += ", %s roots" % scheme[0]
             progress.step("%s: %s" % (label, case), 1.0)
             stock = session.proxy(stock_name, cc_producer)
             ours = session.proxy(bcc_name, bcc_producer)
             _configure(okey, stock, cc, scalars, iso, False)
-            _configure(okey, ours, bcc, scalars, iso, True)
+            _configure(okey, ours, bcc, scalars, iso, True, scheme and scheme[1])
             times = {"stock": [], "bcc": []}
             outputs = {}
             for _ in range(settings.repeats):
                 for side, proxy in (("stock", stock), ("bcc", ours)):
                     seconds, outputs[side] = _run(proxy)
                     times[side].append(seconds)
+            first_ms = 1e3 * times["bcc"][0]
+            if scheme is not None and settings.repeats > 1:
+                # the first execution sets the scheme up (kept while the input is unchanged);
+                # the median is taken over the re-executions
+                times["bcc"] = times["bcc"][1:]
             row = {"operation": okey, "iso": iso if okey == "contour" else None,
+                   "scheme": scheme[0] if scheme else None, "bcc_first_ms": first_ms,
                    "stock_ms": 1e3 * statistics.median(times["stock"]),
                    "bcc_ms": 1e3 * statistics.median(times["bcc"]),
                    "stock_points": outputs["stock"].GetNumberOfPoints(),
@@ -419,7 +484,9 @@ def measure(settings, log=print):
                 row["bcc_area"] = _surface_area(outputs["bcc"])
                 row["area_difference"] = (abs(row["bcc_area"] / row["stock_area"] - 1.0)
                                           if row["stock_area"] > 0 else None)
-                row["cc_tetrahedra_area"] = _cc_tetrahedra_area(cc, scalars, iso)
+                if scheme is None:
+                    row["cc_tetrahedra_area"] = _cc_tetrahedra_area(cc, scalars, iso)
+                    row["upsampled_areas"] = _upsampled_areas(cc, iso)
             else:
                 row["bcc_rms"] = _rms(_values(outputs["bcc"], scalars), probed)
             reference = _reference_samples(okey, bcc, lattice, sample_values, iso)
@@ -478,8 +545,11 @@ def markdown_report(results, command=None):
         control = row.get("cc_tetrahedra_area")
         if control and row["stock_area"]:
             area += " (CC tetrahedra %+.2f%%)" % (100.0 * (control / row["stock_area"] - 1.0))
+        bcc_ms = format_ms(row["bcc_ms"])
+        if row.get("scheme"):
+            bcc_ms += " (first %s)" % format_ms(row["bcc_first_ms"])
         lines.append((results.volumes[vkey]["label"], case, format_ms(row["stock_ms"]),
-                      format_ms(row["bcc_ms"]), format_number(row["time_ratio"], 3),
+                      bcc_ms, format_number(row["time_ratio"], 3),
                       "%d / %d" % (row["stock_cells"], row["bcc_cells"]),
                       format_number(row["bcc_rms"]), format_number(row["reference_rms"]),
                       format_number(row["rms_ratio"], 3), area,
@@ -496,6 +566,27 @@ def markdown_report(results, command=None):
              "cubes split into 5 tetrahedra), the share of an area difference that comes from the "
              "piecewise-linear interpolant rather than from the lattice (volumes up to %d samples)."
              % (TIME_TARGET, RMS_TARGET, 100 * AREA_TARGET, CONTROL_MAX_SAMPLES), ""]
+    text += ["Rows \"%s roots\": BCC Contour with Scheme %s, the vertices at the roots of that "
+             "reconstruction along the cut edges instead of the linear cuts; its time is the "
+             "median of the re-executions (the scheme's set-up is kept while the input is "
+             "unchanged), the first execution's (with the set-up) in brackets."
+             % (ROOT_SCHEME[0], ROOT_SCHEME[0]), ""]
+    reference_lines = []
+    for (vkey, case), row in results.table.items():
+        upsampled = row.get("upsampled_areas")
+        if upsampled and row["stock_area"]:
+            reference_lines.append(
+                (results.volumes[vkey]["label"], case,
+                 "%+.2f%%" % (100.0 * (upsampled["trilinear"] / row["stock_area"] - 1.0)),
+                 "%+.2f%%" % (100.0 * (upsampled["cubic"] / row["stock_area"] - 1.0))))
+    if reference_lines:
+        text += ["How biased the area reference is: the area of the level set of the CC samples' "
+                 "trilinear interpolant and of their cubic B-spline interpolant (the function the "
+                 "BCC volume is sampled from), each measured by marching cubes on the interpolant "
+                 "resampled at twice the resolution, against ParaView's Contour on the samples "
+                 "(volumes up to %d samples)." % UPSAMPLED_MAX_SAMPLES, ""]
+        text += [markdown_table(("volume", "operation", "trilinear level set vs Contour",
+                                 "cubic B-spline level set vs Contour"), reference_lines), ""]
     return "\n".join(text)
 
 
