@@ -340,6 +340,96 @@ def test_contour_nan_samples():
     assert np.all(np.isfinite(vtk_to_numpy(surface.GetPointData().GetNormals())))
 
 
+QUINTIC = vtkbcc.vtkBCCInterpolatorFactory.QUINTIC_BOX_SPLINE
+
+
+def scheme_values(volume, scheme, polydata):
+    """The reconstruction of `scheme` on `volume` at the points of `polydata`."""
+    from vtkmodules.vtkCommonCore import vtkDoubleArray
+    interpolator = vtkbcc.vtkBCCInterpolatorFactory.NewByName(
+        vtkbcc.vtkBCCInterpolatorFactory.GetSchemeName(scheme))
+    assert interpolator.Initialize(volume)
+    values = vtkDoubleArray()
+    interpolator.EvaluatePoints(polydata.GetPoints(), values)
+    return vtk_to_numpy(values)
+
+
+def test_root_scheme_places_vertices_on_the_scheme_surface():
+    volume = sphere_volume(0.2)
+    linear = bcc_contour(volume, [1.0], OutputPointsPrecision=1)
+    roots = bcc_contour(volume, [1.0], OutputPointsPrecision=1, Scheme=QUINTIC)
+    # the same triangles (the tetrahedra's connectivity), the points moved along their edges
+    assert np.array_equal(triangles_of(linear), triangles_of(roots))
+    x_linear, x_roots = points_of(linear), points_of(roots)
+    moved = np.linalg.norm(x_roots - x_linear, axis=1)
+    assert moved.max() < 0.2 * math.sqrt(3) / 2  # within a (nearest-neighbour) edge
+    # on the quintic box spline's iso-surface: its residual is far below the linear cuts'
+    before = np.abs(scheme_values(volume, QUINTIC, linear) - 1.0)
+    after = np.abs(scheme_values(volume, QUINTIC, roots) - 1.0)
+    assert np.sqrt(np.mean(after ** 2)) < 0.1 * np.sqrt(np.mean(before ** 2))
+    # and closer to the sphere the samples come from (the quintic reconstructs |x| better)
+    radial_linear = np.abs(np.linalg.norm(x_linear, axis=1) - 1.0)
+    radial_roots = np.abs(np.linalg.norm(x_roots, axis=1) - 1.0)
+    assert radial_roots.max() < 0.25 * radial_linear.max()
+    area_linear, _ = area_and_volume(linear)
+    area_roots, _ = area_and_volume(roots)
+    assert abs(area_roots - 4 * math.pi) < abs(area_linear - 4 * math.pi)
+    # the normals and the scalars follow the refined cuts
+    normals = vtk_to_numpy(roots.GetPointData().GetNormals())
+    assert np.all(np.einsum("ij,ij->i", normals, -x_roots / np.linalg.norm(x_roots, axis=1)[:, None])
+                  > 0.98)
+    assert np.all(vtk_to_numpy(roots.GetPointData().GetScalars()) == 1.0)
+
+
+def test_root_scheme_exact_on_a_linear_field():
+    # every BCC scheme with linear precision has the linear cut as its root (away from the
+    # faces, where the quintic box spline's extension is not linear)
+    a = np.array([0.3, -0.7, 0.5])
+    volume = bcc_volume((12, 12, 24), (1.0, 1.0, 0.5), lambda x, y, z: a @ np.array([x, y, z]),
+                        extra=False)
+    linear = bcc_contour(volume, [0.4], OutputPointsPrecision=1)
+    roots = bcc_contour(volume, [0.4], OutputPointsPrecision=1, Scheme=QUINTIC)
+    assert np.array_equal(triangles_of(linear), triangles_of(roots))
+    x = points_of(roots)
+    inside = np.all((x > 3.0) & (x < [8.0, 8.0, 8.0]), axis=1)
+    assert inside.sum() > 50
+    assert np.abs(x[inside] @ a - 0.4).max() < 1e-6
+    assert np.abs(x[inside] - points_of(linear)[inside]).max() < 1e-5
+
+
+def test_root_scheme_follows_changes_and_refuses_cartesian_schemes():
+    volume = sphere_volume(0.25)
+    contour = vtkbcc.vtkBCCContourFilter()
+    contour.SetInputData(volume)
+    contour.SetValue(0, 1.0)
+    contour.SetScheme(QUINTIC)
+    contour.SetOutputPointsPrecision(1)
+    contour.Update()
+    first = points_of(contour.GetOutput())
+    # a new contour value re-uses the set-up; a changed array must not
+    contour.SetValue(0, 0.9)
+    contour.Update()
+    assert np.abs(np.linalg.norm(points_of(contour.GetOutput()), axis=1) - 0.9).max() < 0.01
+    values = volume.GetPointData().GetScalars()
+    numpy_values = vtk_to_numpy(values)
+    numpy_values *= 2.0
+    values.Modified()
+    contour.SetValue(0, 2.0)
+    contour.Update()
+    again = points_of(contour.GetOutput())
+    assert again.shape == first.shape
+    assert np.abs(again - first).max() < 1e-6  # 2 |x| = 2 is the same sphere, same roots
+    assert np.abs(scheme_values(volume, QUINTIC, contour.GetOutput()) - 2.0).max() < 0.05
+    # a Cartesian scheme is refused
+    messages = []
+    observer = contour.AddObserver(vtkCommand.ErrorEvent, lambda o, e: messages.append(e))
+    contour.SetScheme(vtkbcc.vtkBCCInterpolatorFactory.CC_TRILINEAR)
+    contour.Update()
+    contour.RemoveObserver(observer)
+    assert messages
+    assert contour.GetOutput().GetNumberOfPoints() == 0
+
+
 @pytest.mark.parametrize("make", [vtkbcc.vtkBCCContourFilter, vtkbcc.vtkBCCSliceFilter])
 def test_non_bcc_input_refused(make):
     image = vtkImageData()
