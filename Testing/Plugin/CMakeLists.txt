@@ -132,3 +132,15 @@ set_tests_properties(Plugin.TestBCCContourSlice PROPERTIES
   FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:|Traceback|FAIL: "
   PASS_REGULAR_EXPRESSION "all checks passed"
   LABELS "Plugin")
+
+# ParaView's geometry representations (Points, Surface, Wireframe, Surface With
+# Edges) of BCC data: the samples at their lattice positions with their values
+# (issue 17, branch contour). Renders, so it needs an X display.
+add_test(NAME Plugin.TestBCCGeometryRepresentations
+  COMMAND "${BCC_PVBATCH_EXECUTABLE}"
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestBCCGeometryRepresentations.py"
+          "$<TARGET_FILE:BCCVolume>")
+set_tests_properties(Plugin.TestBCCGeometryRepresentations PROPERTIES
+  FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:|Traceback|Segmentation|FAIL: "
+  PASS_REGULAR_EXPRESSION "all checks passed"
+  LABELS "Plugin")
