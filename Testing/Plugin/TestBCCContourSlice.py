@@ -76,6 +76,14 @@ check(surface.GetPointData().GetNormals() is not None, "BCC Contour writes norma
 radius = np.linalg.norm(vtk_to_numpy(surface.GetPoints().GetData()), axis=1)
 check(np.all(((radius > 0.55) & (radius < 0.65)) | ((radius > 0.75) & (radius < 0.85))),
       "the iso-surfaces are the spheres |x| = 0.6 and 0.8")
+contour.VertexScheme = "Quintic Box Spline"
+roots = servermanager.Fetch(contour)
+reference.SetScheme(vtkbcc.vtkBCCInterpolatorFactory.QUINTIC_BOX_SPLINE)
+reference.Update()
+check(same(roots, reference.GetOutput()),
+      "BCC Contour with a vertex scheme equals the VTK class with it")
+check(roots.GetNumberOfCells() == surface.GetNumberOfCells(),
+      "the vertex scheme keeps the triangles")
 
 cut = BCCSlice(Input=source)  # noqa: F821
 cut.SliceType = "Plane"
