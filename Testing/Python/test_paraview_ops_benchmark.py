@@ -100,6 +100,12 @@ def test_smooth_contour_area_agrees_with_the_stock_contour(quick_run):
     # the interpolants' level sets on a grid twice as fine bracket ParaView's Contour closely
     for area in fuel["upsampled_areas"].values():
         assert abs(area / fuel["stock_area"] - 1.0) < 0.05
+    assert fuel["iso_density"] is not None and fuel["iso_density"] > 0
+
+
+def test_iso_density_of_uniform_values_is_one():
+    values = np.concatenate([np.zeros(5000), np.linspace(0.0, 100.0, 64001)])
+    assert abs(ops._iso_density(values, 50.0) - 1.0) < 0.02
 
 
 def test_root_scheme_rows_keep_the_triangles(quick_run):

@@ -294,6 +294,24 @@ UPSAMPLED_MAX_SAMPLES = 10_000_000
 ROOT_SCHEME = ("quintic-box-spline", 10)
 
 
+#: bins of the histogram that tells whether an iso value lies in a plateau of the data
+HISTOGRAM_BINS = 64
+
+
+def _iso_density(values, iso):
+    """How common values near ``iso`` are: the CC samples in the histogram bin (HISTOGRAM_BINS
+    over the range) around ``iso``, over the mean count of the bins above the lowest
+    (background) one. Well below 1: a boundary between materials (a valley of the histogram);
+    above 1: a plateau, where noise moves the surface through many samples."""
+    low, high = float(values.min()), float(values.max())
+    if high <= low:
+        return None
+    width = (high - low) / HISTOGRAM_BINS
+    counts = np.histogram(values, bins=HISTOGRAM_BINS, range=(low, high))[0]
+    near = np.count_nonzero(np.abs(values - iso) <= 0.5 * width)
+    return float(near / counts[1:].mean()) if counts[1:].any() else None
+
+
 def _upsampled_areas(cc, iso):
     """Areas of the level sets of the CC samples' trilinear and cubic B-spline interpolants
     (the latter is what vtkBCCResampleFromCartesian samples the BCC volume from): marching
@@ -487,6 +505,7 @@ def measure(settings, log=print):
                 if scheme is None:
                     row["cc_tetrahedra_area"] = _cc_tetrahedra_area(cc, scalars, iso)
                     row["upsampled_areas"] = _upsampled_areas(cc, iso)
+                    row["iso_density"] = _iso_density(_values(cc, scalars), iso)
             else:
                 row["bcc_rms"] = _rms(_values(outputs["bcc"], scalars), probed)
             reference = _reference_samples(okey, bcc, lattice, sample_values, iso)
@@ -578,15 +597,21 @@ def markdown_report(results, command=None):
             reference_lines.append(
                 (results.volumes[vkey]["label"], case,
                  "%+.2f%%" % (100.0 * (upsampled["trilinear"] / row["stock_area"] - 1.0)),
-                 "%+.2f%%" % (100.0 * (upsampled["cubic"] / row["stock_area"] - 1.0))))
+                 "%+.2f%%" % (100.0 * (upsampled["cubic"] / row["stock_area"] - 1.0)),
+                 format_number(row.get("iso_density"), 3)))
     if reference_lines:
         text += ["How biased the area reference is: the area of the level set of the CC samples' "
                  "trilinear interpolant and of their cubic B-spline interpolant (the function the "
                  "BCC volume is sampled from), each measured by marching cubes on the interpolant "
                  "resampled at twice the resolution, against ParaView's Contour on the samples "
-                 "(volumes up to %d samples)." % UPSAMPLED_MAX_SAMPLES, ""]
+                 "(volumes up to %d samples). Iso density: the CC samples within half a "
+                 "histogram bin (%d bins over the range) of the iso value over the mean count of "
+                 "the bins above the background one; below 1 the iso value separates materials, "
+                 "above 1 it lies in a plateau of the data, where noise folds any iso-surface."
+                 % (UPSAMPLED_MAX_SAMPLES, HISTOGRAM_BINS), ""]
         text += [markdown_table(("volume", "operation", "trilinear level set vs Contour",
-                                 "cubic B-spline level set vs Contour"), reference_lines), ""]
+                                 "cubic B-spline level set vs Contour", "iso density"),
+                                reference_lines), ""]
     return "\n".join(text)
 
 
