@@ -101,7 +101,9 @@ constexpr int RootIterations = 3;
 
 /**
  * Moves the cut of every edge in `edges` to the root of `scheme` - iso on the
- * edge: the Illinois variant of regula falsi, started at the linear cut and
+ * edge: the Illinois variant of regula falsi (Dowell and Jarratt, "A modified
+ * regula falsi method for computing the root of an equation", BIT 11, 1971),
+ * started at the linear cut and
  * kept inside the bracket, RootIterations evaluations of the scheme at all
  * points at once. An edge whose ends the scheme does not place on opposite
  * sides of iso (a non-interpolating scheme) keeps the linear cut. An

@@ -13,7 +13,8 @@
  * on optimal regular samples", VisSym 2003. The result equals
  * vtkBCCImageDataToUnstructuredGrid followed by vtkContourFilter up to the
  * order of points and triangles and the diagonal that splits a quadrilateral
- * cut.
+ * cut. With Scheme set to another BCC reconstruction the triangles stay the
+ * same and each vertex moves along its edge to that reconstruction's root.
  *
  * Points are merged: each cut lattice edge (bccMarchingTetrahedra.h numbers
  * them) gives one output point, so the surface of each contour value is
