@@ -33,6 +33,9 @@ add_test(NAME Core.FanEmitter COMMAND bccTestFanEmitter)
 add_executable(bccTestMarchingTetrahedra Core/TestMarchingTetrahedra.cxx)
 target_link_libraries(bccTestMarchingTetrahedra PRIVATE BCC::Core)
 add_test(NAME Core.MarchingTetrahedra COMMAND bccTestMarchingTetrahedra)
+add_executable(bccTestOccupancyGrid Core/TestOccupancyGrid.cxx)
+target_link_libraries(bccTestOccupancyGrid PRIVATE BCC::Core)
+add_test(NAME Core.OccupancyGrid COMMAND bccTestOccupancyGrid)
 # The image-file pre-checks on Testing/Data/corrupt; zlib (a test-only
 # dependency) decompresses the compressed payloads the core asks about.
 find_package(ZLIB REQUIRED)
