@@ -15,7 +15,10 @@
  * Per brick the grid keeps the minimum and maximum over every site whose
  * reconstruction kernel reaches into the brick: the sites within the
  * kernel's reach (a box half-width per axis, KernelReach()) of the brick's
- * region, closed. Every scheme here weights its sites (or its coefficients,
+ * region, closed; on BCC, for the brick layers whose reach crosses the
+ * first or last plane, also the sites of that plane within half a sample
+ * more in x and y (the reconstructions clamp a site beyond it to the texel
+ * of the same storage index there, whose parity differs). Every scheme here weights its sites (or its coefficients,
  * which the GPU mappers upload in place of the samples for the quintic box
  * spline and the two-lattice B-spline) with non-negative weights that sum to
  * one (a convex combination), so every value reconstructed inside a brick
@@ -79,7 +82,7 @@ inline bool IsBCCKernel(OccupancyKernel kernel)
  * tetrahedron spans 2 (its primary edge). Sheared: the sheared cell spans
  * 2 + 1 in the plane (ShearedCellDiameter). Trilinear-2 and the cosine
  * B-spline: the sub-lattice cube of edge 2. Quintic box spline: |X_a| + |X_b|
- * < 4 (QuinticBoxSplineSupport). Two-lattice: the tricubic B-spline spans two
+ * < 4 (QuinticBoxSplineSupport), one more kept for the GPU (below). Two-lattice: the tricubic B-spline spans two
  * sub-lattice cells of edge 2 either side. Cartesian: 1/2, 1 and 2 samples.
  */
 inline double KernelReach(OccupancyKernel kernel)
@@ -95,6 +98,11 @@ inline double KernelReach(OccupancyKernel kernel)
     case OccupancyKernel::CosineBSpline:
       return 2.0;
     case OccupancyKernel::QuinticBoxSpline:
+      // The kernel's support is 4 (QuinticBoxSplineSupport), but with 4 an image of the GPU
+      // evaluation (Shaders/vtkBCCReconstructionBoxSpline.glsl) differed from the unskipped
+      // one by 2/255 in one pixel, and needed 5 in y and z: one unit more until that is
+      // explained.
+      return 5.0;
     case OccupancyKernel::TwoLatticeBSpline:
       return 4.0;
     case OccupancyKernel::CartesianNearest:
@@ -248,7 +256,63 @@ public:
     std::vector<double> planeMin(static_cast<std::size_t>(nz) * planeBricks, inf);
     std::vector<double> planeMax(static_cast<std::size_t>(nz) * planeBricks, -inf);
     std::vector<unsigned char> planeNaN(static_cast<std::size_t>(nz) * planeBricks, 0);
-    parallelFor(0, nz,
+    // The BCC reconstructions clamp a site beyond the first or last plane to that plane's
+    // texel of the same storage index, half a sample away in x and y (the parity changes):
+    // the edge planes again with half a sample more reach, for the layers that read beyond.
+    std::vector<double> edgeMin(2 * planeBricks, inf), edgeMax(2 * planeBricks, -inf);
+    std::vector<unsigned char> edgeNaN(2 * planeBricks, 0);
+    const double edgeGrowth = bcc ? 0.5 : 0.0;
+    const auto reducePlane = [&](Index k, double growth, double* outMin, double* outMax,
+                               unsigned char* outNaN, std::vector<double>& rowMin,
+                               std::vector<double>& rowMax, std::vector<unsigned char>& rowNaN)
+    {
+      const double shift = bcc ? 0.5 * ((k + firstParity) & 1) : 0.0;
+      for (Index j = 0; j < ny; ++j)
+      {
+        const T* row = values + static_cast<std::size_t>((k * ny + j) * nx) * components + component;
+        for (Index bx = 0; bx < nbx; ++bx)
+        {
+          Index i0, i1;
+          this->SiteRange(0, bx, reach[0] + growth, shift, i0, i1);
+          double lo = inf, hi = -inf;
+          unsigned char nan = 0;
+          for (Index i = i0; i <= i1; ++i)
+          {
+            const double v = static_cast<double>(row[static_cast<std::size_t>(i) * components]);
+            if (std::isnan(v))
+            {
+              nan = 1;
+            }
+            else
+            {
+              lo = std::min(lo, v);
+              hi = std::max(hi, v);
+            }
+          }
+          const std::size_t r = static_cast<std::size_t>(j * nbx + bx);
+          rowMin[r] = lo;
+          rowMax[r] = hi;
+          rowNaN[r] = nan;
+        }
+      }
+      for (Index by = 0; by < nby; ++by)
+      {
+        Index j0, j1;
+        this->SiteRange(1, by, reach[1] + growth, shift, j0, j1);
+        for (Index bx = 0; bx < nbx; ++bx)
+        {
+          const std::size_t p = static_cast<std::size_t>(by * nbx + bx);
+          for (Index j = j0; j <= j1; ++j)
+          {
+            const std::size_t r = static_cast<std::size_t>(j * nbx + bx);
+            outMin[p] = std::min(outMin[p], rowMin[r]);
+            outMax[p] = std::max(outMax[p], rowMax[r]);
+            outNaN[p] |= rowNaN[r];
+          }
+        }
+      }
+    };
+    parallelFor(0, nz + 2,
       [&](Index kb, Index ke)
       {
         std::vector<double> rowMin(static_cast<std::size_t>(ny * nbx));
@@ -256,51 +320,16 @@ public:
         std::vector<unsigned char> rowNaN(rowMin.size());
         for (Index k = kb; k < ke; ++k)
         {
-          const double shift = bcc ? 0.5 * ((k + firstParity) & 1) : 0.0;
-          for (Index j = 0; j < ny; ++j)
+          if (k < nz)
           {
-            const T* row = values + static_cast<std::size_t>((k * ny + j) * nx) * components + component;
-            for (Index bx = 0; bx < nbx; ++bx)
-            {
-              Index i0, i1;
-              this->SiteRange(0, bx, reach[0], shift, i0, i1);
-              double lo = inf, hi = -inf;
-              unsigned char nan = 0;
-              for (Index i = i0; i <= i1; ++i)
-              {
-                const double v = static_cast<double>(row[static_cast<std::size_t>(i) * components]);
-                if (std::isnan(v))
-                {
-                  nan = 1;
-                }
-                else
-                {
-                  lo = std::min(lo, v);
-                  hi = std::max(hi, v);
-                }
-              }
-              const std::size_t r = static_cast<std::size_t>(j * nbx + bx);
-              rowMin[r] = lo;
-              rowMax[r] = hi;
-              rowNaN[r] = nan;
-            }
+            const std::size_t p = static_cast<std::size_t>(k) * planeBricks;
+            reducePlane(k, 0.0, &planeMin[p], &planeMax[p], &planeNaN[p], rowMin, rowMax, rowNaN);
           }
-          for (Index by = 0; by < nby; ++by)
+          else
           {
-            Index j0, j1;
-            this->SiteRange(1, by, reach[1], shift, j0, j1);
-            for (Index bx = 0; bx < nbx; ++bx)
-            {
-              const std::size_t p = static_cast<std::size_t>(k) * planeBricks +
-                static_cast<std::size_t>(by * nbx + bx);
-              for (Index j = j0; j <= j1; ++j)
-              {
-                const std::size_t r = static_cast<std::size_t>(j * nbx + bx);
-                planeMin[p] = std::min(planeMin[p], rowMin[r]);
-                planeMax[p] = std::max(planeMax[p], rowMax[r]);
-                planeNaN[p] |= rowNaN[r];
-              }
-            }
+            const std::size_t e = static_cast<std::size_t>(k - nz) * planeBricks;
+            reducePlane(k == nz ? 0 : nz - 1, edgeGrowth, &edgeMin[e], &edgeMax[e], &edgeNaN[e],
+              rowMin, rowMax, rowNaN);
           }
         }
       });
@@ -317,16 +346,29 @@ public:
         {
           Index k0, k1;
           this->SiteRange(2, bz, reach[2], 0.0, k0, k1);
-          for (Index k = k0; k <= k1; ++k)
+          const auto merge = [&](const double* lo, const double* hi, const unsigned char* nan)
           {
             for (std::size_t q = 0; q < planeBricks; ++q)
             {
-              const std::size_t p = static_cast<std::size_t>(k) * planeBricks + q;
               const std::size_t b = static_cast<std::size_t>(bz) * planeBricks + q;
-              this->Min[b] = std::min(this->Min[b], planeMin[p]);
-              this->Max[b] = std::max(this->Max[b], planeMax[p]);
-              this->HasNaN[b] |= planeNaN[p];
+              this->Min[b] = std::min(this->Min[b], lo[q]);
+              this->Max[b] = std::max(this->Max[b], hi[q]);
+              this->HasNaN[b] |= nan[q];
             }
+          };
+          for (Index k = k0; k <= k1; ++k)
+          {
+            const std::size_t p = static_cast<std::size_t>(k) * planeBricks;
+            merge(&planeMin[p], &planeMax[p], &planeNaN[p]);
+          }
+          // Layers whose reach crosses the first or last plane read clamped sites there.
+          if (bz == 0 || static_cast<double>(bz * B) - reach[2] < 0.0)
+          {
+            merge(&edgeMin[0], &edgeMax[0], &edgeNaN[0]);
+          }
+          if (bz == nbz - 1 || static_cast<double>((bz + 1) * B) + reach[2] > nz - 1)
+          {
+            merge(&edgeMin[planeBricks], &edgeMax[planeBricks], &edgeNaN[planeBricks]);
           }
         }
       });

@@ -23,7 +23,7 @@ set(shader_headers)
 foreach (shader IN ITEMS
     vtkBCCProjectedTetrahedraVS vtkBCCProjectedTetrahedraFS vtkBCCProjectedTetrahedraLights
     vtkBCCLatticeSampling vtkBCCReconstructionThesis vtkBCCReconstructionCosine
-    vtkBCCReconstructionBoxSpline vtkBCCGPURayCastGradient vtkBCCToneShading vtkBCCGlobalSampleGrid vtkBCCOwnedRegion
+    vtkBCCReconstructionBoxSpline vtkBCCGPURayCastGradient vtkBCCToneShading vtkBCCGlobalSampleGrid vtkBCCOwnedRegion vtkBCCEmptySpaceSkipping
     vtkBCCLatticeUniforms vtkBCCTextureSlicingVS vtkBCCTextureSlicingFS vtkBCCTextureSlicingResolveFS)
   vtk_encode_string(
     INPUT         "${CMAKE_CURRENT_SOURCE_DIR}/../Shaders/${shader}.glsl"

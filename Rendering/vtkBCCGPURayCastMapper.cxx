@@ -3,6 +3,7 @@
 #include "vtkBCCGLSLReconstruction.h"
 #include "vtkBCCImageData.h"
 #include "vtkBCCInterpolatorFactory.h"
+#include "vtkBCCSMPTools.h"
 #include "vtkBCCVolumeMapperHelper.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -14,9 +15,15 @@
 #include "vtkMath.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
+#include "vtkContourValues.h"
 #include "vtkMultiVolume.h"
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkRenderer.h"
+#include "vtkTextureObject.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkShaderProperty.h"
 #include "vtkSmartPointer.h"
 #include "vtkUniforms.h"
@@ -24,10 +31,13 @@
 #include "vtkVolumeProperty.h"
 #include "vtkWeakPointer.h"
 
+#include "vtkBCCEmptySpaceSkipping.h"
 #include "vtkBCCGPURayCastGradient.h"
 #include "vtkBCCGlobalSampleGrid.h"
 #include "vtkBCCOwnedRegion.h"
 #include "vtkBCCToneShading.h"
+
+#include "bccOccupancyGrid.h"
 
 #include <algorithm>
 #include <array>
@@ -86,6 +96,60 @@ void SetSampleGridUniforms(vtkUniforms* uniforms, const double wholeBounds[6],
   uniforms->SetUniformi("bccInsideOnly", insideOnly ? 1 : 0);
 }
 
+
+//------------------------------------------------------------------------------
+// Empty-space skipping (PrepareEmptySpaceSkipping, vtkBCCEmptySpaceSkipping.glsl).
+
+/** Its declarations, for the custom uniforms' tag. VTK declares every custom uniform from
+ * its value's type, so the occupancy sampler's unit (an int) would be declared `uniform
+ * int`: that declaration is renamed away and the sampler declared under the name VTK sets. */
+std::string EmptySpaceDeclarations()
+{
+  return std::string("#define bccOccupancy bccOccupancyUnit\n") + UniformsTag +
+    "\n#undef bccOccupancy\nuniform sampler3D bccOccupancy;\n";
+}
+
+/** The per-sample leap, after the owned-region code (if any) and before VTK's cropping. */
+std::string EmptySpaceCode()
+{
+  return std::string(vtkBCCEmptySpaceSkipping) + "\n";
+}
+
+/** The reach of the kernel that samples the storage with the factory scheme `scheme` (-1:
+ * Cartesian data, VTK's filtering by `interpolation`); false for the schemes the
+ * occupancy grid does not know (they are not skipped). */
+bool OccupancyKernelOf(int scheme, int interpolation, bcc::OccupancyKernel& kernel)
+{
+  using K = bcc::OccupancyKernel;
+  if (scheme < 0)
+  {
+    kernel = interpolation == VTK_NEAREST_INTERPOLATION ? K::CartesianNearest : K::CartesianTrilinear;
+    return true;
+  }
+  switch (scheme)
+  {
+    case vtkBCCInterpolatorFactory::NEAREST:
+      kernel = K::Nearest;
+      return true;
+    case vtkBCCInterpolatorFactory::ALTERNATING_SHEARED_TRILINEAR:
+      kernel = K::Sheared;
+      return true;
+    case vtkBCCInterpolatorFactory::BARYCENTRIC:
+      kernel = K::Barycentric;
+      return true;
+    case vtkBCCInterpolatorFactory::TRILINEAR_2:
+      kernel = K::Trilinear2;
+      return true;
+    case vtkBCCInterpolatorFactory::COSINE_BSPLINE:
+      kernel = K::CosineBSpline;
+      return true;
+    case vtkBCCInterpolatorFactory::QUINTIC_BOX_SPLINE:
+      kernel = K::QuinticBoxSpline; // on the uploaded coefficients
+      return true;
+    default:
+      return false;
+  }
+}
 }
 
 /** What the mapper keeps between frames. */
@@ -112,10 +176,37 @@ public:
   std::string SampleGridCode;
   std::string OwnedRegionCode;
 
+  // Empty-space skipping: the occupancy grid of the uploaded scalars, what it was built
+  // from and classified for, its texture, and the geometry of the last frame's bricks.
+  bcc::OccupancyGrid Occupancy;
+  vtkDataArray* OccupancySource = nullptr;
+  vtkMTimeType OccupancySourceTime = 0;
+  std::array<int, 6> OccupancyShape{ { 0, 0, 0, 0, 0, -1 } }; // dims, parity, BCC, kernel
+  bool OccupancyClassified = false;
+  std::array<double, 8> ClassifiedFor{};
+  vtkNew<vtkTextureObject> OccupancyTexture;
+  bool OccupancyUploaded = false;
+  bool LastSkipped = false;
+  double OccupancyFirst[3] = { 0, 0, 0 };
+  double OccupancySpacing[3] = { 1, 1, 1 };
+
   // Quintic box spline coefficients of the current input.
   vtkNew<vtkFloatArray> Coefficients;
   vtkDataArray* CoefficientSource = nullptr;
   vtkMTimeType CoefficientTime = 0;
+
+  /** The dataset position of storage index 0 and the spacing (GetOccupancy). */
+  void SetOccupancyGeometry(vtkImageData* input)
+  {
+    const double* origin = input->GetOrigin();
+    const double* spacing = input->GetSpacing();
+    const int* extent = input->GetExtent();
+    for (int a = 0; a < 3; ++a)
+    {
+      this->OccupancyFirst[a] = origin[a] + extent[2 * a] * spacing[a];
+      this->OccupancySpacing[a] = spacing[a];
+    }
+  }
 
   /** Keeps `property`'s replacement of `tag` equal to `code` (none for empty code). */
   static void Replace(
@@ -260,6 +351,7 @@ vtkDataSet* vtkBCCGPURayCastMapper::GetInput(int port)
 void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
 {
   vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
+  this->Internals->LastSkipped = false; // until PrepareEmptySpaceSkipping says otherwise
   auto* input = vtkImageData::SafeDownCast(this->GetInput());
   const vtkBCCVolumeMapperHelper::Lattice lattice = vtkBCCVolumeMapperHelper::GetLattice(input);
   if (!lattice.IsBCC)
@@ -274,7 +366,9 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     {
       this->GetPieceWholeExtent(input, whole);
     }
-    if (input && !std::equal(whole, whole + 6, input->GetExtent()))
+    const bool piece = input && !std::equal(whole, whole + 6, input->GetExtent());
+    const bool skipping = this->EmptySpaceSkipping && input;
+    if (piece)
     {
       const int* extent = input->GetExtent();
       const double* origin = input->GetOrigin();
@@ -293,17 +387,44 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
           : 1e30f;
       }
       this->Internals->Install(shaderProperty,
-        std::string(UniformsTag) + "\n" + SampleGridDeclarations(), std::string(),
-        std::string(), SampleGridSetup(),
-        std::string(vtkBCCOwnedRegion) + "\n" + OwnedRegionTag + "\n");
+        (skipping ? EmptySpaceDeclarations() : std::string(UniformsTag) + "\n") +
+          SampleGridDeclarations(),
+        std::string(), std::string(), SampleGridSetup(),
+        std::string(vtkBCCOwnedRegion) + "\n" + (skipping ? EmptySpaceCode() : std::string()) +
+          OwnedRegionTag + "\n");
       SetSampleGridUniforms(shaderProperty->GetFragmentCustomUniforms(), wholeBounds, ownedMin,
         ownedMax, this->GetUseJittering(), false);
+    }
+    else if (skipping)
+    {
+      this->Internals->Install(shaderProperty, EmptySpaceDeclarations(), std::string(),
+        std::string(), std::string(), EmptySpaceCode() + OwnedRegionTag + "\n");
     }
     else
     {
       this->Internals->Remove();
     }
+    bool activated = false;
+    if (skipping)
+    {
+      // The superclass's texture: u = tc n - 1/2 (VTK's texel centres).
+      int dims[3];
+      input->GetDimensions(dims);
+      const float scale[3] = { static_cast<float>(dims[0]), static_cast<float>(dims[1]),
+        static_cast<float>(dims[2]) };
+      const float offset[3] = { -0.5f, -0.5f, -0.5f };
+      int cellFlag = 0;
+      vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
+        input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+      activated = this->PrepareEmptySpaceSkipping(
+        ren, vol, cellFlag ? nullptr : scalars, dims, false, 0, -1, scale, offset);
+      this->Internals->SetOccupancyGeometry(input);
+    }
     this->Superclass::GPURender(ren, vol);
+    if (activated)
+    {
+      this->Internals->OccupancyTexture->Deactivate();
+    }
     return;
   }
   vtkVolumeProperty* property = vol->GetProperty();
@@ -477,7 +598,7 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
 
   // Shader library and uniforms.
   std::ostringstream code;
-  code << UniformsTag << "\n"
+  code << (this->EmptySpaceSkipping ? EmptySpaceDeclarations() : std::string(UniformsTag) + "\n")
        << SampleGridDeclarations()
        << vtkBCCGLSLReconstruction::Library(
             effectiveScheme, property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION)
@@ -494,7 +615,9 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   // VTK's own cropping code follows the sample grid (the tag is kept).
   this->Internals->Install(shaderProperty, code.str(), gradient,
     this->ToneShading ? std::string(LightingTag) + "\n" + vtkBCCToneShading : std::string(),
-    SampleGridSetup(), std::string(vtkBCCOwnedRegion) + "\n" + OwnedRegionTag + "\n");
+    SampleGridSetup(),
+    std::string(vtkBCCOwnedRegion) + "\n" +
+      (this->EmptySpaceSkipping ? EmptySpaceCode() : std::string()) + OwnedRegionTag + "\n");
   vtkUniforms* uniforms = shaderProperty->GetFragmentCustomUniforms();
   uniforms->SetUniform3f("bccIndexScale", indexScale);
   uniforms->SetUniform3f("bccIndexOffset", indexOffset);
@@ -526,11 +649,256 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     this->AutoAdjustSampleDistances = 0;
   }
   this->LastSampleDistance = this->SampleDistance;
+  // Empty-space skipping over the array the superclass uploads (the quintic box spline's
+  // coefficients in place of the samples).
+  bool activated = false;
+  if (this->EmptySpaceSkipping)
+  {
+    vtkDataArray* uploaded = glslScheme == 6 ? this->Internals->Coefficients.GetPointer() : scalars;
+    activated = this->PrepareEmptySpaceSkipping(ren, vol, uploaded, dims, true,
+      lattice.FirstPlaneParity, effectiveScheme, indexScale, indexOffset);
+    this->Internals->SetOccupancyGeometry(input);
+  }
   this->PieceWithoutGhosts = piece ? clone : nullptr;
   this->Superclass::GPURender(ren, vol);
+  if (activated)
+  {
+    this->Internals->OccupancyTexture->Deactivate();
+  }
   this->PieceWithoutGhosts = nullptr;
   this->SampleDistance = savedDistance;
   this->AutoAdjustSampleDistances = savedAuto;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBCCGPURayCastMapper::PrepareEmptySpaceSkipping(vtkRenderer* ren, vtkVolume* vol,
+  vtkDataArray* scalars, const int dims[3], bool bcc, int firstParity, int scheme,
+  const float indexScale[3], const float indexOffset[3])
+{
+  vtkInternals& internals = *this->Internals;
+  vtkUniforms* uniforms = vol->GetShaderProperty()->GetFragmentCustomUniforms();
+  internals.LastSkipped = false;
+  uniforms->SetUniformi("bccSkipOn", 0);
+  uniforms->SetUniformi("bccSkipIso", 0);
+  uniforms->SetUniform3f("bccSkipScale", indexScale);
+  uniforms->SetUniform3f("bccSkipOffset", indexOffset);
+  uniforms->SetUniformf("bccSkipBrickSize", static_cast<float>(internals.Occupancy.BrickSize));
+  const float one[3] = { 1.0f, 1.0f, 1.0f };
+  uniforms->SetUniform3f("bccSkipBricks", one);
+  uniforms->SetUniformi("bccOccupancy", 0);
+
+  // The shader declares the occupancy sampler whether or not this frame skips: it must name a
+  // 3D texture of its own (GL refuses to draw with samplers of two types on one unit), so a
+  // frame that does not skip binds a one-brick texture.
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!window)
+  {
+    return false;
+  }
+  vtkTextureObject* texture = internals.OccupancyTexture;
+  texture->SetContext(window);
+  const auto bindWithoutSkipping = [&]()
+  {
+    if (internals.OccupancyUploaded || !texture->GetHandle())
+    {
+      const unsigned char occupied = 255;
+      texture->SetMinificationFilter(vtkTextureObject::Nearest);
+      texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+      if (!texture->Create3DFromRaw(1, 1, 1, 1, VTK_UNSIGNED_CHAR, const_cast<unsigned char*>(&occupied)))
+      {
+        return false;
+      }
+      internals.OccupancyUploaded = false;
+    }
+    texture->Activate();
+    uniforms->SetUniformi("bccOccupancy", texture->GetTextureUnit());
+    return true;
+  };
+
+  // What cannot be skipped (class doc).
+  vtkVolumeProperty* property = vol->GetProperty();
+  const int blend = this->GetBlendMode();
+  bcc::OccupancyKernel kernel;
+  vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
+  if (!scalars || scalars->GetNumberOfComponents() != 1 || !scalars->HasStandardMemoryLayout() ||
+    this->MaskInput || property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D ||
+    blend == vtkVolumeMapper::SLICE_BLEND || !opacity ||
+    !OccupancyKernelOf(scheme, property->GetInterpolationType(), kernel))
+  {
+    return bindWithoutSkipping();
+  }
+
+  // The grid of the uploaded array (rebuilt when it, its shape or the kernel change).
+  const std::array<int, 6> shape = { { dims[0], dims[1], dims[2], firstParity, bcc ? 1 : 0,
+    static_cast<int>(kernel) } };
+  if (internals.OccupancySource != scalars || internals.OccupancySourceTime != scalars->GetMTime() ||
+    internals.OccupancyShape != shape)
+  {
+    const bcc::Index size[3] = { dims[0], dims[1], dims[2] };
+    const auto parallelFor = [](bcc::Index begin, bcc::Index end, const auto& body)
+    { vtkBCCSMPTools::For(begin, end, [&](vtkIdType b, vtkIdType e) { body(b, e); }); };
+    bool built = false;
+    switch (scalars->GetDataType())
+    {
+      vtkTemplateMacro(built = internals.Occupancy.Build(
+                         static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)), 1, 0, size, bcc,
+                         firstParity, bcc::KernelIndexReach(kernel), parallelFor));
+    }
+    internals.OccupancySource = built ? scalars : nullptr;
+    internals.OccupancySourceTime = scalars->GetMTime();
+    internals.OccupancyShape = shape;
+    internals.OccupancyClassified = false;
+    internals.OccupancyUploaded = false;
+    if (!built)
+    {
+      return bindWithoutSkipping();
+    }
+  }
+
+  // Classification against the transfer functions and the blend mode: the scalar opacity
+  // as its GPU table reads it (clamped to the table's range; the table interpolates
+  // between 1024 or more entries, so the interval grows by two of them).
+  double range[2];
+  if (this->GetScalarOpacityRangeType() == vtkGPUVolumeRayCastMapper::SCALAR)
+  {
+    scalars->GetRange(range, 0);
+  }
+  else
+  {
+    opacity->GetRange(range);
+  }
+  const double* average = this->GetAverageIPScalarRange();
+  vtkContourValues* iso = property->GetIsoSurfaceValues();
+  const std::array<double, 8> key = { { static_cast<double>(property->GetMTime()),
+    static_cast<double>(opacity->GetMTime()), static_cast<double>(iso->GetMTime()),
+    static_cast<double>(blend), range[0], range[1], average[0], average[1] } };
+  if (!internals.OccupancyClassified || internals.ClassifiedFor != key)
+  {
+    std::vector<double> x(static_cast<std::size_t>(opacity->GetSize()));
+    std::vector<double> y(x.size());
+    for (int n = 0; n < opacity->GetSize(); ++n)
+    {
+      double node[4];
+      opacity->GetNodeValue(n, node);
+      x[n] = node[0];
+      y[n] = node[1];
+    }
+    const bcc::ZeroOpacityRanges zero(
+      x, y, [opacity](double v) { return opacity->GetValue(v); }, range[0], range[1]);
+    const double cell = (range[1] - range[0]) / 1023.0;
+    const double margin = std::max(2.0 * cell, 1e-6 * std::max(std::abs(range[0]), std::abs(range[1])));
+    double dataRange[2];
+    scalars->GetRange(dataRange, 0);
+    const double tolerance = 1e-4 * std::max(dataRange[1] - dataRange[0], 1e-30);
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<double> isoValues(static_cast<std::size_t>(iso->GetNumberOfContours()));
+    iso->GetValues(isoValues.data());
+    switch (blend)
+    {
+      case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND:
+        internals.Occupancy.Classify(
+          [&](double, double hi) { return zero.IsZeroOver(-inf, hi + margin); });
+        break;
+      case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND:
+        internals.Occupancy.Classify(
+          [&](double lo, double) { return zero.IsZeroOver(lo - margin, inf); });
+        break;
+      case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND:
+        internals.Occupancy.Classify([&](double lo, double hi)
+          { return hi < average[0] - tolerance || lo > average[1] + tolerance; });
+        break;
+      case vtkVolumeMapper::ISOSURFACE_BLEND:
+        internals.Occupancy.Classify(
+          [&](double lo, double hi)
+          {
+            return std::none_of(isoValues.begin(), isoValues.end(), [&](double v)
+              { return v >= lo - tolerance && v <= hi + tolerance; });
+          });
+        break;
+      default: // composite, additive
+        internals.Occupancy.Classify(
+          [&](double lo, double hi) { return zero.IsZeroOver(lo - margin, hi + margin); });
+        break;
+    }
+    internals.ClassifiedFor = key;
+    internals.OccupancyClassified = true;
+    internals.OccupancyUploaded = false;
+  }
+
+  // The texture, one byte per brick (0 empty, 255 may be visible).
+  if (!internals.OccupancyUploaded || !texture->GetHandle())
+  {
+    std::vector<unsigned char> bytes(internals.Occupancy.Occupied.size());
+    std::transform(internals.Occupancy.Occupied.begin(), internals.Occupancy.Occupied.end(),
+      bytes.begin(), [](unsigned char o) { return static_cast<unsigned char>(o ? 255 : 0); });
+    texture->SetMinificationFilter(vtkTextureObject::Nearest);
+    texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+    texture->SetWrapS(vtkTextureObject::ClampToEdge);
+    texture->SetWrapT(vtkTextureObject::ClampToEdge);
+    texture->SetWrapR(vtkTextureObject::ClampToEdge);
+    const auto& bricks = internals.Occupancy.Bricks;
+    if (!texture->Create3DFromRaw(static_cast<unsigned int>(bricks[0]),
+          static_cast<unsigned int>(bricks[1]), static_cast<unsigned int>(bricks[2]), 1,
+          VTK_UNSIGNED_CHAR, bytes.data()))
+    {
+      vtkErrorMacro("Could not upload the occupancy texture; rendering without empty-space "
+                    "skipping.");
+      return bindWithoutSkipping();
+    }
+    internals.OccupancyUploaded = true;
+  }
+  texture->Activate();
+  const auto& bricks = internals.Occupancy.Bricks;
+  const float brickCount[3] = { static_cast<float>(bricks[0]), static_cast<float>(bricks[1]),
+    static_cast<float>(bricks[2]) };
+  uniforms->SetUniform3f("bccSkipBricks", brickCount);
+  uniforms->SetUniformi("bccOccupancy", texture->GetTextureUnit());
+  uniforms->SetUniformi("bccSkipIso", blend == vtkVolumeMapper::ISOSURFACE_BLEND ? 1 : 0);
+  uniforms->SetUniformi("bccSkipOn", 1);
+  internals.LastSkipped = true;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBCCGPURayCastMapper::GetOccupancy(vtkImageData* bricks)
+{
+  if (!bricks)
+  {
+    return false;
+  }
+  const vtkInternals& internals = *this->Internals;
+  if (!internals.LastSkipped)
+  {
+    bricks->Initialize();
+    return false;
+  }
+  const bcc::OccupancyGrid& grid = internals.Occupancy;
+  const double size = grid.BrickSize;
+  bricks->SetDimensions(static_cast<int>(grid.Bricks[0]), static_cast<int>(grid.Bricks[1]),
+    static_cast<int>(grid.Bricks[2]));
+  double origin[3], spacing[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    // Brick b covers storage indices [b B, (b + 1) B): its centre is at index (b + 1/2) B.
+    spacing[a] = size * internals.OccupancySpacing[a];
+    origin[a] = internals.OccupancyFirst[a] + 0.5 * spacing[a];
+  }
+  bricks->SetOrigin(origin);
+  bricks->SetSpacing(spacing);
+  vtkNew<vtkUnsignedCharArray> occupied;
+  occupied->SetName("Occupied");
+  occupied->SetNumberOfTuples(static_cast<vtkIdType>(grid.Occupied.size()));
+  std::copy(grid.Occupied.begin(), grid.Occupied.end(), occupied->GetPointer(0));
+  bricks->GetPointData()->SetScalars(occupied);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCGPURayCastMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->Internals->OccupancyTexture->ReleaseGraphicsResources(window);
+  this->Internals->OccupancyUploaded = false;
+  this->Superclass::ReleaseGraphicsResources(window);
 }
 
 //------------------------------------------------------------------------------
@@ -553,6 +921,7 @@ void vtkBCCGPURayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
   const char* sources[] = { "SchemeDerivative", "CentralDifferences", "Automatic" };
   os << indent << "GradientSource: " << sources[this->GradientSource] << "\n";
   os << indent << "ToneShading: " << (this->ToneShading ? "On" : "Off") << "\n";
+  os << indent << "EmptySpaceSkipping: " << (this->EmptySpaceSkipping ? "On" : "Off") << "\n";
   os << indent << "LastSampleDistance: " << this->LastSampleDistance << "\n";
   os << indent << "WholeExtent: " << this->WholeExtent[0] << " " << this->WholeExtent[1] << " "
      << this->WholeExtent[2] << " " << this->WholeExtent[3] << " " << this->WholeExtent[4] << " "

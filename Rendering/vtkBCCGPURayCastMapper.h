@@ -97,9 +97,32 @@
  * volume behind vtkSmartVolumeMapper: it may resample the input, which
  * destroys the lattice; use this mapper directly.
  *
+ * Empty-space skipping (EmptySpaceSkipping, on by default; BCC and Cartesian
+ * input): the storage is cut into bricks of 8^3 samples whose min/max cover
+ * every site the scheme's kernel reaches from inside the brick
+ * (Core/bccOccupancyGrid.h; the two-lattice cubic B-spline and schemes the
+ * grid does not know are not skipped). Against the current transfer
+ * functions and blend mode (reclassified in O(bricks) when they change) a
+ * brick is empty where no sample inside can change the pixel, and VTK's own
+ * ray loop leaps over it by whole steps (Shaders/vtkBCCEmptySpaceSkipping.glsl),
+ * so the samples keep their positions on the ray's grid and the image, the
+ * jitter and a piece's ownership of samples are those without skipping. Per
+ * blend mode (the scalar opacity's range is that of its GPU table, grown by
+ * two table entries): composite and additive: the scalar opacity is 0 on the
+ * brick's [min, max] (gradient opacity multiplies it); maximum intensity: 0 on
+ * everything up to the brick's max (a skipped sample could only be a maximum
+ * that is transparent, and then every smaller maximum is transparent too);
+ * minimum intensity: 0 on everything from the brick's min up; average: the
+ * brick's [min, max] misses the AverageIPScalarRange (VTK counts transparent
+ * samples inside it); iso-surface: no iso-value in [min, max], and a leap
+ * starts one sample into the brick, so VTK's comparison with the previous
+ * sample is unchanged. Not skipped: slice blending, 2D transfer functions,
+ * multi-component scalars, cell scalars, masks. GetOccupancy() returns the
+ * last frame's bricks.
+ *
  * The mapper adds its replacements to the volume's shader property (and
- * removes them again when the input is Cartesian); user replacements of other
- * tags keep working.
+ * removes them again when the input is Cartesian and needs none); user
+ * replacements of other tags keep working.
  */
 #ifndef vtkBCCGPURayCastMapper_h
 #define vtkBCCGPURayCastMapper_h
@@ -108,6 +131,8 @@
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 
 #include <memory> // For std::unique_ptr
+
+class vtkDataArray;
 
 class VTKBCCRENDERING_EXPORT vtkBCCGPURayCastMapper : public vtkOpenGLGPUVolumeRayCastMapper
 {
@@ -174,6 +199,27 @@ public:
    */
   void SetPartitions(unsigned short x, unsigned short y, unsigned short z);
 
+  ///@{
+  /**
+   * Empty-space skipping (class doc), default on. Off: every sample of every
+   * ray is taken, as without this feature.
+   */
+  vtkSetMacro(EmptySpaceSkipping, bool);
+  vtkGetMacro(EmptySpaceSkipping, bool);
+  vtkBooleanMacro(EmptySpaceSkipping, bool);
+  ///@}
+
+  /**
+   * The bricks the last frame skipped over: `bricks` becomes an unsigned char
+   * image, one point per brick at its centre (dataset coordinates, spacing the
+   * brick's edge), 1 where the brick may be visible and 0 where it was empty.
+   * False (bricks emptied) when the last frame did not skip.
+   */
+  bool GetOccupancy(vtkImageData* bricks);
+
+  /** Releases the occupancy texture with the superclass's resources. */
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
   /** The sample distance the last frame used (world units). */
   vtkGetMacro(LastSampleDistance, double);
 
@@ -209,12 +255,23 @@ protected:
   int Scheme;
   int GradientSource = AUTOMATIC;
   bool ToneShading = false;
+  bool EmptySpaceSkipping = true;
   double LastSampleDistance = 0.0;
   vtkImageData* PieceWithoutGhosts = nullptr; // set while the superclass draws a piece
   int WholeExtent[6] = { 0, -1, 0, -1, 0, -1 };
 
   // The whole extent the rays align their samples to (see SetWholeExtent).
   void GetPieceWholeExtent(vtkImageData* input, int whole[6]);
+
+  // Empty-space skipping of this frame: builds and classifies the occupancy
+  // grid of `scalars` (storage dims, BCC parity, kernel of `scheme`, -1 for
+  // Cartesian data), sets the shader's uniforms (its switch off where this
+  // frame does not skip) and activates the occupancy texture (a one-brick
+  // one where it does not skip): true when the caller deactivates it after
+  // the frame.
+  bool PrepareEmptySpaceSkipping(vtkRenderer* ren, vtkVolume* vol, vtkDataArray* scalars,
+    const int dims[3], bool bcc, int firstParity, int scheme, const float indexScale[3],
+    const float indexOffset[3]);
 
 private:
   vtkBCCGPURayCastMapper(const vtkBCCGPURayCastMapper&) = delete;

@@ -1,6 +1,6 @@
 // Unit tests of the VTK-free occupancy grid (Core/bccOccupancyGrid.h), built
 // and run without VTK: per-brick min/max exactly equal to a brute force over
-// every site in reach (BCC both parities, Cartesian, every kernel, thread
+// every site in reach and the edge planes' clamped sites (BCC both parities, Cartesian, every kernel, thread
 // split); a brick-boundary site that only the wide kernels reach (quintic box
 // spline, two-lattice B-spline) keeps the brick occupied, and the kernels
 // really weigh it there; every reconstructed value inside a brick lies in its
@@ -90,13 +90,25 @@ void TestBruteForce()
                 {
                   double u[3];
                   SitePosition(i, j, k, bcc, parity, u);
-                  bool in = true;
-                  for (int a = 0; a < 3; ++a)
+                  // In reach, or (BCC) a site of the first / last plane that the kernel reads
+                  // clamped from beyond it, half a sample further in x and y.
+                  const auto inReach = [&](double growth)
                   {
-                    const double first = b[a] == 0 ? -1e30 : b[a] * 4.0 - reach[a];
-                    const double last = b[a] == grid.Bricks[a] - 1 ? 1e30 : (b[a] + 1) * 4.0 + reach[a];
-                    in = in && u[a] >= first && u[a] <= last;
-                  }
+                    bool in = true;
+                    for (int a = 0; a < 3; ++a)
+                    {
+                      const double r = reach[a] + (a < 2 ? growth : 0.0);
+                      const double first = b[a] == 0 ? -1e30 : b[a] * 4.0 - r;
+                      const double last =
+                        b[a] == grid.Bricks[a] - 1 ? 1e30 : (b[a] + 1) * 4.0 + r;
+                      in = in && u[a] >= first && u[a] <= last;
+                    }
+                    return in;
+                  };
+                  const bool below = bz == 0 || bz * 4.0 - reach[2] < 0.0;
+                  const bool above = bz == grid.Bricks[2] - 1 || (bz + 1) * 4.0 + reach[2] > dims[2] - 1;
+                  const bool edge = bcc && ((k == 0 && below) || (k == dims[2] - 1 && above));
+                  const bool in = inReach(0.0) || (edge && inReach(0.5));
                   if (in)
                   {
                     const double v = values[static_cast<std::size_t>(2 * (i + dims[0] * (j + dims[1] * k)) + 1)];

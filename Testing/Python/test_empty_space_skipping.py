@@ -1,0 +1,281 @@
+"""Empty-space skipping of vtkBCCGPURayCastMapper (Core/bccOccupancyGrid.h,
+Shaders/vtkBCCEmptySpaceSkipping.glsl).
+
+The same frame with and without skipping agrees within 1/255 on every channel of every pixel
+(RGBA read back, premultiplied) for each blend mode, cropping, clipping planes, pieces of a
+split volume, jittering, perspective, a camera inside the volume, each GPU scheme, Cartesian
+input, and a transfer function that changes between frames (the occupancy follows it); the
+test scenes have most bricks empty, so skipping is exercised (GetOccupancy). Needs a display
+(run under xvfb-run).
+"""
+import numpy as np
+import pytest
+import vtkbcc
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonDataModel import (vtkImageData, vtkPiecewiseFunction, vtkPlane,
+                                           vtkPlaneCollection)
+from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderWindow, vtkRenderer,
+                                         vtkVolume, vtkVolumeProperty, vtkWindowToImageFilter)
+
+from volume_scenes import _WINDOWS, close_windows, display_keeper  # noqa: F401 (fixtures)
+from test_pieces import update_piece
+
+SIZE = 128
+SCHEMES = ["barycentric", "alternating-sheared-trilinear", "nearest", "trilinear-2",
+           "cosine-bspline", "quintic-box-spline"]
+
+
+def blobs(lattice="bcc", dims=(33, 33, 66)):
+    """Gaussian blobs in a mostly constant background: most bricks of a CT-like transfer
+    function are empty."""
+    source = vtkbcc.vtkBCCAnalyticSource()
+    source.SetFieldType(vtkbcc.vtkBCCAnalyticField.GAUSSIAN_BLOBS)
+    if lattice == "bcc":
+        source.SetLatticeToBCC()
+    else:
+        source.SetLatticeToCartesian()
+    source.SetDimensions(*dims)
+    source.SetOutputScalarTypeToFloat()
+    source.Update()
+    return source
+
+
+def ct_property(low=0.35, high=0.6, opacity=0.6, shade=False):
+    """Opacity 0 below `low` (the 'air'), a ramp to `opacity` at `high`; colour ramp."""
+    prop = vtkVolumeProperty()
+    colour = vtkColorTransferFunction()
+    colour.AddRGBPoint(0.0, 0.1, 0.2, 1.0)
+    colour.AddRGBPoint(0.5, 0.2, 1.0, 0.3)
+    colour.AddRGBPoint(1.0, 1.0, 0.3, 0.1)
+    alpha = vtkPiecewiseFunction()
+    alpha.AddPoint(0.0, 0.0)
+    alpha.AddPoint(low, 0.0)
+    alpha.AddPoint(high, opacity)
+    alpha.AddPoint(1.0, opacity)
+    prop.SetColor(colour)
+    prop.SetScalarOpacity(alpha)
+    prop.SetScalarOpacityUnitDistance(0.1)
+    prop.SetInterpolationTypeToLinear()
+    prop.SetShade(shade)
+    return prop
+
+
+class Scene:
+    """One volume, one offscreen window with alpha; RGBA (premultiplied, 0-255) per frame."""
+
+    def __init__(self, data, prop, mapper=None, size=SIZE, perspective=False):
+        self.mapper = mapper or vtkbcc.vtkBCCGPURayCastMapper()
+        self.mapper.SetInputData(data)
+        self.volume = vtkVolume()
+        self.volume.SetMapper(self.mapper)
+        self.volume.SetProperty(prop)
+        self.renderer = vtkRenderer()
+        self.renderer.AddVolume(self.volume)
+        self.renderer.SetBackground(0, 0, 0)
+        self.renderer.SetBackgroundAlpha(0)
+        self.window = vtkRenderWindow()
+        _WINDOWS.append(self.window)
+        self.window.SetOffScreenRendering(1)
+        self.window.SetAlphaBitPlanes(1)
+        self.window.SetSize(size, size)
+        self.window.AddRenderer(self.renderer)
+        self.size = size
+        camera = self.renderer.GetActiveCamera()
+        camera.SetFocalPoint(0, 0, 0)
+        camera.SetPosition(2.4, -3.2, 2.0)
+        camera.SetViewUp(0, 0, 1)
+        camera.SetParallelProjection(0 if perspective else 1)
+        camera.SetParallelScale(1.5)
+        camera.SetViewAngle(35.0)
+        camera.SetClippingRange(0.1, 20.0)
+
+    def rgba(self, skipping):
+        self.mapper.SetEmptySpaceSkipping(skipping)
+        self.window.Render()
+        grab = vtkWindowToImageFilter()
+        grab.SetInput(self.window)
+        grab.SetInputBufferTypeToRGBA()
+        grab.ReadFrontBufferOff()
+        grab.ShouldRerenderOff()
+        grab.Update()
+        pixels = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars())
+        return pixels.reshape(self.size, self.size, 4).astype(int)
+
+    def empty_fraction(self):
+        bricks = vtkImageData()
+        if not self.mapper.GetOccupancy(bricks):
+            return 0.0
+        occupied = vtk_to_numpy(bricks.GetPointData().GetScalars())
+        return float((occupied == 0).mean())
+
+    def compare(self, min_empty=0.2, min_drawn=0.05):
+        """Renders with and without skipping: the largest channel difference (0-255), after
+        checking that the skipping frame had empty bricks and the image is not empty."""
+        on = self.rgba(True)
+        empty = self.empty_fraction()
+        off = self.rgba(False)
+        assert self.empty_fraction() == 0.0  # off: nothing skipped
+        assert empty >= min_empty, "only %.2f of the bricks are empty" % empty
+        assert (off[..., 3] > 2).mean() >= min_drawn, "the volume is not drawn"
+        return int(np.abs(on - off).max())
+
+
+def inverted(image):
+    """A copy of `image` with the scalars s -> 1 - s."""
+    out = vtkbcc.vtkBCCImageData()
+    out.DeepCopy(image)
+    scalars = out.GetPointData().GetScalars()
+    values = vtk_to_numpy(scalars)
+    values[:] = 1.0 - values
+    scalars.Modified()
+    return out
+
+
+@pytest.fixture(scope="module")
+def bcc():
+    return blobs().GetOutput()
+
+
+def test_skipping_is_on_by_default():
+    assert vtkbcc.vtkBCCGPURayCastMapper().GetEmptySpaceSkipping()
+
+
+@pytest.mark.parametrize("scheme", SCHEMES)
+def test_composite_each_scheme(bcc, scheme):
+    scene = Scene(bcc, ct_property())
+    assert scene.mapper.SetSchemeByName(scheme)
+    assert scene.compare() <= 1
+
+
+def test_composite_shaded_with_gradient_opacity(bcc):
+    prop = ct_property(shade=True)
+    gradient = vtkPiecewiseFunction()
+    gradient.AddPoint(0.0, 0.2)
+    gradient.AddPoint(2.0, 1.0)
+    prop.SetGradientOpacity(gradient)
+    assert Scene(bcc, prop).compare() <= 1
+
+
+@pytest.mark.parametrize("mode", ["mip", "minip", "average", "additive", "isosurface"])
+def test_each_blend_mode(bcc, mode):
+    prop = ct_property()
+    scene = Scene(bcc, prop)
+    mapper = scene.mapper
+    min_empty, min_drawn = 0.2, 0.05
+    if mode == "mip":
+        mapper.SetBlendModeToMaximumIntensity()
+    elif mode == "minip":
+        # The blobs inverted (high background): opacity 0 from 0.8 up, so the background
+        # bricks are empty and MinIP shows the blobs' low cores.
+        scene.mapper.SetInputData(inverted(bcc))
+        mapper.SetBlendModeToMinimumIntensity()
+        alpha = prop.GetScalarOpacity()
+        alpha.RemoveAllPoints()
+        alpha.AddPoint(0.0, 0.8)
+        alpha.AddPoint(0.6, 0.8)
+        alpha.AddPoint(0.8, 0.0)
+        alpha.AddPoint(1.0, 0.0)
+    elif mode == "average":
+        mapper.SetBlendModeToAverageIntensity()
+        mapper.SetAverageIPScalarRange(0.3, 1.0)
+    elif mode == "additive":
+        mapper.SetBlendModeToAdditive()
+    else:
+        mapper.SetBlendModeToIsoSurface()
+        prop.GetIsoSurfaceValues().SetValue(0, 0.5)
+        prop.SetShade(True)
+        min_drawn = 0.02
+    assert scene.compare(min_empty=min_empty, min_drawn=min_drawn) <= 1
+
+
+def test_mip_keeps_transparent_maxima(bcc):
+    """MIP with the high values transparent: a skipped brick's maximum could hide (with
+    opacity 0) a smaller visible maximum elsewhere on the ray; such bricks are not empty."""
+    prop = ct_property()
+    alpha = prop.GetScalarOpacity()
+    alpha.RemoveAllPoints()
+    alpha.AddPoint(0.0, 0.0)
+    alpha.AddPoint(0.2, 0.0)
+    alpha.AddPoint(0.3, 0.8)
+    alpha.AddPoint(0.5, 0.0)
+    alpha.AddPoint(1.0, 0.0)
+    scene = Scene(bcc, prop)
+    scene.mapper.SetBlendModeToMaximumIntensity()
+    assert scene.compare() <= 1
+
+
+def test_cropping_and_clipping_planes(bcc):
+    scene = Scene(bcc, ct_property())
+    mapper = scene.mapper
+    mapper.CroppingOn()
+    mapper.SetCroppingRegionPlanes(-0.6, 0.5, -1, 1, -0.7, 0.8)
+    mapper.SetCroppingRegionFlagsToSubVolume()
+    assert scene.compare(min_drawn=0.01) <= 1
+    mapper.CroppingOff()
+    plane = vtkPlane()
+    plane.SetOrigin(0.1, 0.0, 0.0)
+    plane.SetNormal(0.6, 0.3, -0.74)
+    planes = vtkPlaneCollection()
+    planes.AddItem(plane)
+    mapper.SetClippingPlanes(planes)
+    assert scene.compare(min_drawn=0.01) <= 1
+
+
+def test_jittering_and_perspective(bcc):
+    scene = Scene(bcc, ct_property(), perspective=True)
+    assert scene.compare() <= 1
+    scene.mapper.UseJitteringOn()
+    assert scene.compare() <= 1
+
+
+def test_camera_inside_the_volume(bcc):
+    scene = Scene(bcc, ct_property(), perspective=True)
+    camera = scene.renderer.GetActiveCamera()
+    camera.SetPosition(0.3, -0.45, 0.2)
+    camera.SetFocalPoint(-0.5, 0.6, -0.3)
+    camera.SetViewAngle(70.0)
+    camera.SetClippingRange(0.01, 10.0)
+    assert scene.compare(min_drawn=0.02) <= 1
+
+
+def test_transfer_function_change_between_frames(bcc):
+    """The occupancy is reclassified when the transfer function changes: a frame after a
+    change equals the frame of a fresh mapper with that function, with and without skipping."""
+    prop = ct_property(low=0.6, high=0.8)
+    scene = Scene(bcc, prop)
+    before = scene.rgba(True)
+    empty_before = scene.empty_fraction()
+    alpha = prop.GetScalarOpacity()
+    alpha.RemoveAllPoints()
+    for x, y in ((0.0, 0.0), (0.25, 0.0), (0.5, 0.6), (1.0, 0.6)):
+        alpha.AddPoint(x, y)
+    after = scene.rgba(True)
+    empty_after = scene.empty_fraction()
+    assert empty_after < empty_before  # more of the volume is visible now
+    assert np.abs(after - before).max() > 20  # the change shows
+    assert np.abs(after - scene.rgba(False)).max() <= 1
+    fresh = Scene(bcc, ct_property(low=0.25, high=0.5))
+    assert np.abs(after - fresh.rgba(False)).max() <= 1
+
+
+def test_pieces_with_skipping_composite_like_without(bcc):
+    """Each piece of a split volume (ghost planes, the owned region drawn) gives the same image
+    with and without skipping, so the ownership of samples is unchanged."""
+    source = blobs()
+    whole = source.GetOutput().GetExtent()
+    for piece in range(2):
+        image = update_piece(source, piece, 2, 3)
+        scene = Scene(image, ct_property())
+        scene.mapper.SetWholeExtent(whole)
+        assert scene.compare(min_empty=0.1, min_drawn=0.02) <= 1
+
+
+def test_cartesian_input(bcc):
+    cc = blobs("cc", (33, 33, 33)).GetOutput()
+    scene = Scene(cc, ct_property())
+    assert scene.compare() <= 1
+    source = blobs("cc", (33, 33, 33))
+    piece = update_piece(source, 1, 2, 1)
+    scene = Scene(piece, ct_property())
+    scene.mapper.SetWholeExtent(source.GetOutput().GetExtent())
+    assert scene.compare(min_empty=0.1, min_drawn=0.02) <= 1
