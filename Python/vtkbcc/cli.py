@@ -677,6 +677,11 @@ def build_parser():
                           "Testing/Data found near the package; without it Marschner-Lobb only)")
     gpu.add_argument("--brain", metavar="NHDR",
                      help="the MNI152 brain (197x233x189); skipped with a message when absent")
+    gpu.add_argument("--ct", metavar="NHDR",
+                     help="the CT head (headsq_quarter_64x64x93_int16.nhdr): with --brain, the "
+                          "empty-space skipping rows; skipped with a message when absent")
+    gpu.add_argument("--no-skipping", action="store_true",
+                     help="leave out the empty-space skipping rows")
     gpu.add_argument("--quick", action="store_true",
                      help="128 pixels, one view, Marschner-Lobb only (about a minute)")
     gpu.add_argument("--size", type=_positive_int, metavar="PIXELS",
@@ -1375,6 +1380,8 @@ def command_gpu(args):
         settings.schemes = tuple(args.schemes)
     settings.data_dir = _benchmark_data_dir(args, bccgpu.DATA_FILES, search=not args.quick)
     settings.brain = args.brain
+    settings.ct = args.ct
+    settings.skipping = not args.no_skipping
     return _run_display_benchmark(bccgpu, settings, args)
 
 

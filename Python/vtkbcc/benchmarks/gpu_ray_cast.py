@@ -10,10 +10,16 @@ alternated between the compared mappers), and the PSNR of the image against the 
 interpolating cubic B-spline for Fuel and Neghip; none for the brain, whose BCC image is compared
 with the CC one). Also: the equal-sample-count comparison (BCC 51x51x102 against CC 64^3), MIP and
 iso-surface blending with the sheared and barycentric schemes, and the thesis's Table 7.2 (CPU ray
-casting, Fuel) beside our ratios. Writes gpu_ray_cast.md, gpu_ray_cast.json and a
-speed-against-error plot.
+casting, Fuel) beside our ratios. With --brain and --ct (the MNI152 brain, the CT head): empty-space
+skipping under a CT-like transfer function (opacity 0 below 30% of the range): frame times with
+and without skipping for BCC (barycentric, sheared) and for the CC volume through
+vtkBCCGPURayCastMapper, against the stock mapper on the CC original at the same step (frames
+interleaved), the largest image difference between skipping on and off, and the fraction of the
+rays' samples inside the volume that lie in empty bricks. Writes gpu_ray_cast.md,
+gpu_ray_cast.json and a speed-against-error plot.
 
-Command: ``xvfb-run -a python3 -m vtkbcc gpu --out DIR [--data Testing/Data] [--quick]``.
+Command: ``xvfb-run -a python3 -m vtkbcc gpu --out DIR [--data Testing/Data] [--brain NHDR]
+[--ct NHDR] [--quick]``.
 """
 import dataclasses
 import math
@@ -63,6 +69,20 @@ TARGET_SHEARED_TIME = 1.0     # sheared / CC frame time
 TARGET_SHEARED_PSNR = -1.0    # sheared PSNR - CC PSNR (dB)
 TARGET_BEST_TIME = 2.0        # the best scheme at equal count: within 2x the CC time ...
 TARGET_MODES_TIME = 1.2       # MIP and iso-surface, sheared / CC
+TARGET_SKIPPING_TIME = 1.0    # BCC barycentric with empty-space skipping / stock CC
+CT_FILE = "headsq_quarter_64x64x93_int16.nhdr"
+
+#: the empty-space skipping rows: (key, label, lattice, scheme or None for CC, skipping or None
+#: for the stock mapper)
+SKIPPING_SCENES = (
+    ("cc", "stock vtkGPUVolumeRayCastMapper (CC)", "cc", None, None),
+    ("cc-skip", "vtkBCCGPURayCastMapper on CC, skipping", "cc", None, True),
+    ("cc-noskip", "vtkBCCGPURayCastMapper on CC, no skipping", "cc", None, False),
+    ("barycentric-skip", "BCC barycentric, skipping", "bcc", "barycentric", True),
+    ("barycentric-noskip", "BCC barycentric, no skipping", "bcc", "barycentric", False),
+    ("sheared-skip", "BCC sheared, skipping", "bcc", "sheared", True),
+    ("sheared-noskip", "BCC sheared, no skipping", "bcc", "sheared", False),
+)
 
 #: Mattausch 2003, Table 7.2 (CPU ray casting on an Athlon, Fuel 64^3, sample distance of the
 #: bilinear interpolator): seconds, and the ratio to trilinear on CC
@@ -94,6 +114,8 @@ class Settings:
     ml_equal_dims: tuple = (51, 51, 102)
     truth_step_fraction: float = 0.25  # ground-truth sample distance in CC spacings
     modes: bool = True           # MIP and iso-surface rows
+    ct: str = None               # the CT head .nhdr (empty-space skipping rows); None: skipped
+    skipping: bool = True        # empty-space skipping rows on the brain and the CT head
     quick: bool = False
 
     @classmethod
@@ -117,6 +139,10 @@ def estimate_seconds(settings):
     if settings.brain:
         total += 60.0 + settings.views * (settings.repeats + 1) * 2.5 * (
             COST_FRAME["cc"] + COST_FRAME["sheared"] + COST_FRAME["barycentric"])
+    if settings.skipping:
+        volumes = (1 if settings.brain else 0) + (1 if settings.ct else 0)
+        total += volumes * (10.0 + settings.views * (settings.repeats + 1) * 2.5 *
+                            len(SKIPPING_SCENES) * COST_FRAME["cc"] * scale)
     return total
 
 
@@ -314,6 +340,107 @@ def measure_modes(cc, bcc, settings, progress):
     return rows
 
 
+def skipping_mapper(lattice, scheme, skipping, step):
+    if skipping is None:
+        return cc_mapper(step)
+    if lattice == "bcc":
+        mapper = bcc_mapper(scheme, step)
+    else:
+        from ..vtkBCCRendering import vtkBCCGPURayCastMapper
+
+        mapper = vtkBCCGPURayCastMapper()
+        mapper.SetAutoAdjustSampleDistances(0)
+        mapper.SetSampleDistance(step)
+    mapper.SetEmptySpaceSkipping(skipping)
+    return mapper
+
+
+def skipped_fraction(mapper, camera, bounds, step, rays=64):
+    """The fraction of the samples inside ``bounds`` of ``rays`` x ``rays`` rays of the
+    (orthographic or perspective) ``camera`` (step ``step`` from the entry, as the ray caster
+    takes them) that lie in the bricks ``mapper``'s last frame found empty
+    (vtkBCCGPURayCastMapper.GetOccupancy); 0 when it did not skip."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+
+    bricks = vtkImageData()
+    if not mapper.GetOccupancy(bricks):
+        return 0.0
+    nx, ny, nz = bricks.GetDimensions()
+    occupied = vtk_to_numpy(bricks.GetPointData().GetScalars()).reshape(nz, ny, nx)
+    spacing = np.array(bricks.GetSpacing())
+    first = np.array(bricks.GetOrigin()) - 0.5 * spacing  # where brick 0 starts
+    m = camera.GetCompositeProjectionTransformMatrix(1.0, -1.0, 1.0)
+    inverse = np.linalg.inv(np.array([[m.GetElement(i, j) for j in range(4)] for i in range(4)]))
+    xs = (np.arange(rays) + 0.5) / rays * 2.0 - 1.0
+    x, y = np.meshgrid(xs, xs)
+
+    def unproject(z):
+        p = inverse @ np.stack([x.ravel(), y.ravel(), np.full(x.size, z), np.ones(x.size)])
+        return (p[:3] / p[3]).T
+
+    near, far = unproject(-1.0), unproject(1.0)
+    direction = far - near
+    direction /= np.linalg.norm(direction, axis=1)[:, None]
+    low = np.array(bounds[0::2])
+    high = np.array(bounds[1::2])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t0 = (low - near) / direction
+        t1 = (high - near) / direction
+    enter = np.nanmax(np.minimum(t0, t1), axis=1)
+    leave = np.nanmin(np.maximum(t0, t1), axis=1)
+    total = skipped = 0
+    last = np.array([nx - 1, ny - 1, nz - 1])
+    for r in np.nonzero(leave > enter)[0]:
+        t = enter[r] + step * np.arange(1, int((leave[r] - enter[r]) / step) + 1)
+        if t.size == 0:
+            continue
+        points = near[r] + t[:, None] * direction[r]
+        index = np.clip(np.floor((points - first) / spacing).astype(int), 0, last)
+        total += t.size
+        skipped += int((occupied[index[:, 2], index[:, 1], index[:, 0]] == 0).sum())
+    return skipped / total if total else 0.0
+
+
+def measure_skipping(key, label, cc, settings, progress):
+    """Empty-space skipping rows of one CT-like volume (module doc)."""
+    h = cc_spacing(cc)
+    low, high = cc.GetPointData().GetScalars().GetRange()
+    prop = transfer_function(low, high, h)
+    progress.step("%s: resampling to BCC" % label, 10.0)
+    bcc = resampled(cc)
+    views = cameras(cc.GetBounds(), settings.views)
+    scenes = {}
+    for name, _, lattice, scheme, skipping in SKIPPING_SCENES:
+        scenes[name] = harness.VolumeScene(bcc if lattice == "bcc" else cc,
+                                           skipping_mapper(lattice, scheme, skipping, h), prop,
+                                           settings.size)
+    progress.step("%s: skipping on/off frames" % label,
+                  settings.views * (settings.repeats + 1) * len(scenes) * COST_FRAME["cc"])
+    medians, images = time_scenes(scenes, views, settings.repeats)
+    fractions = {}
+    for name, scene in scenes.items():
+        if name.endswith("-skip"):
+            # The last frame of each scene was drawn with the last view.
+            fractions[name] = skipped_fraction(scene.mapper, views[-1],
+                                               scene.mapper.GetBounds(), h)
+    for scene in scenes.values():
+        scene.close()
+    rows = []
+    for name, row_label, lattice, scheme, skipping in SKIPPING_SCENES:
+        row = {"volume": key, "label": label, "scene": name, "mapper": row_label,
+               "lattice": "%s %s" % (lattice.upper(), "x".join(map(str, (
+                   bcc if lattice == "bcc" else cc).GetDimensions()))),
+               "frame_ms": 1000.0 * medians[name], "time_ratio": medians[name] / medians["cc"]}
+        if skipping:
+            row["skipped_fraction"] = fractions[name]
+            off = name.replace("-skip", "-noskip")
+            row["max_difference_255"] = float(max(
+                np.abs(a - b).max() for a, b in zip(images[name], images[off])) * 255.0)
+        rows.append(row)
+    return rows
+
+
 @dataclass
 class Results:
     settings: Settings
@@ -324,6 +451,8 @@ class Results:
     brain_rows: list
     brain_note: str
     figure_data: dict
+    skipping_rows: list = dataclasses.field(default_factory=list)
+    skipping_note: str = ""
 
 
 def measure(settings, log=print):
@@ -375,12 +504,26 @@ def measure(settings, log=print):
                       % ("%s is absent" % settings.brain if settings.brain else "no file given",
                          BRAIN_FILE))
         log(brain_note)
+    skipping_rows, skipping_notes = [], []
+    if settings.skipping:
+        from .. import io as bccio
+
+        for key, label, path in (("brain", "MNI152 brain", settings.brain),
+                                 ("ct-head", "CT head", settings.ct)):
+            if path and os.path.exists(path):
+                skipping_rows += measure_skipping(key, label, bccio.read(path), settings, progress)
+            else:
+                skipping_notes.append("%s skipped: %s" % (label, "%s is absent" % path if path
+                                                          else "no file given"))
     progress.done()
     keeper.Finalize()
     machine = machine_description(capabilities)
     machine["summary"] = "%s; OpenGL: %s (%s)" % (machine_summary(), machine["gl_renderer"], machine["gl_kind"])
     return Results(settings, machine, rows, equal_rows, mode_rows, brain_rows, brain_note,
-                   figure_data)
+                   figure_data, skipping_rows,
+                   "; ".join(skipping_notes) + (" (give --brain and --ct, e.g. "
+                                                 "../shared/data/volumes/%s and %s)"
+                                                 % (BRAIN_FILE, CT_FILE) if skipping_notes else ""))
 
 
 # ----------------------------------------------------------------------------
@@ -411,6 +554,11 @@ def summary_rows(results):
                     "%s %.2fx, %.1f vs %.1f dB" % (best["scheme"], best["time_ratio"], best["psnr"],
                                                   cc["psnr"]) if best else "none within 2x",
                     "PASS" if best and best["psnr"] > cc["psnr"] else "MISS"))
+    for row in results.skipping_rows:
+        if row["scene"] == "barycentric-skip":
+            out.append(("%s: BCC barycentric with skipping <= %.1fx stock CC" % (
+                row["label"], TARGET_SKIPPING_TIME), "%.2fx" % row["time_ratio"],
+                "PASS" if row["time_ratio"] <= TARGET_SKIPPING_TIME else "MISS"))
     for row in results.mode_rows:
         if row["scheme"] == "sheared":
             out.append(("%s: sheared <= %.1fx CC time" % (row["mode"], TARGET_MODES_TIME),
@@ -462,6 +610,24 @@ def markdown_report(results, command=None):
     else:
         lines.append(results.brain_note)
     lines.append("")
+    lines.append("## Empty-space skipping (CT-like transfer function)")
+    if results.skipping_rows:
+        lines.append("Opacity 0 below 30% of the scalar range; BCC: the cubic B-spline resampling; "
+                     "all at the CC spacing h; frames interleaved; time / stock is against the "
+                     "stock mapper on the CC original. Skipped: the fraction of the rays' samples "
+                     "inside the volume that lie in empty bricks (64x64 rays of the last view; "
+                     "early ray termination not modelled). Difference: the largest RGB difference "
+                     "between the frames with and without skipping (1/255 units).")
+        lines.append(markdown_table(
+            ("volume", "lattice", "mapper", "frame ms", "time / stock", "skipped", "difference"),
+            [(r["label"], r["lattice"], r["mapper"], format_ms(r["frame_ms"]),
+              "%.2f" % r["time_ratio"],
+              "%.0f%%" % (100.0 * r["skipped_fraction"]) if "skipped_fraction" in r else "-",
+              "%.0f" % r["max_difference_255"] if "max_difference_255" in r else "-")
+             for r in results.skipping_rows]))
+    else:
+        lines.append(results.skipping_note or "Not measured.")
+    lines.append("")
     lines.append("## Thesis Table 7.2 beside ours")
     cc_fuel = next((r for r in results.rows if r["volume"] == "fuel" and r["scheme"] == CC), None)
     ours = {r["scheme"]: r for r in results.rows if r["volume"] == "fuel"}
@@ -509,6 +675,7 @@ def write_report(results, out, command=None):
     content = {"settings": settings_json(results.settings), "machine": results.machine,
                "rows": results.rows, "equal_count_rows": results.equal_rows,
                "mode_rows": results.mode_rows, "brain_rows": results.brain_rows,
+               "skipping_rows": results.skipping_rows,
                "summary": summary_rows(results)}
     return write_outputs(out, ("gpu_ray_cast.md", markdown_report(results, command)),
                          ("gpu_ray_cast.json", json_clean(content)),
