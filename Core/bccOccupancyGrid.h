@@ -82,7 +82,7 @@ inline bool IsBCCKernel(OccupancyKernel kernel)
  * tetrahedron spans 2 (its primary edge). Sheared: the sheared cell spans
  * 2 + 1 in the plane (ShearedCellDiameter). Trilinear-2 and the cosine
  * B-spline: the sub-lattice cube of edge 2. Quintic box spline: |X_a| + |X_b|
- * < 4 (QuinticBoxSplineSupport), one more kept for the GPU (below). Two-lattice: the tricubic B-spline spans two
+ * < 4 (QuinticBoxSplineSupport). Two-lattice: the tricubic B-spline spans two
  * sub-lattice cells of edge 2 either side. Cartesian: 1/2, 1 and 2 samples.
  */
 inline double KernelReach(OccupancyKernel kernel)
@@ -98,11 +98,6 @@ inline double KernelReach(OccupancyKernel kernel)
     case OccupancyKernel::CosineBSpline:
       return 2.0;
     case OccupancyKernel::QuinticBoxSpline:
-      // The kernel's support is 4 (QuinticBoxSplineSupport), but with 4 an image of the GPU
-      // evaluation (Shaders/vtkBCCReconstructionBoxSpline.glsl) differed from the unskipped
-      // one by 2/255 in one pixel, and needed 5 in y and z: one unit more until that is
-      // explained.
-      return 5.0;
     case OccupancyKernel::TwoLatticeBSpline:
       return 4.0;
     case OccupancyKernel::CartesianNearest:

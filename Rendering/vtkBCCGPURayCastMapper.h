@@ -98,7 +98,7 @@
  * destroys the lattice; use this mapper directly.
  *
  * Empty-space skipping (EmptySpaceSkipping, on by default; BCC and Cartesian
- * input): the storage is cut into bricks of 8^3 samples whose min/max cover
+ * input): the storage is cut into bricks of 4^3 samples whose min/max cover
  * every site the scheme's kernel reaches from inside the brick
  * (Core/bccOccupancyGrid.h; the two-lattice cubic B-spline and schemes the
  * grid does not know are not skipped). Against the current transfer

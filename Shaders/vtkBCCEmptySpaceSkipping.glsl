@@ -3,8 +3,8 @@
     // one byte per brick of bccSkipBrickSize^3 storage samples (0: no sample inside can change
     // the image under the current transfer functions and blend mode). A sample in an empty
     // brick is skipped, and the ray leaps over the brick's remaining samples by whole steps
-    // (g_dataPos and VTK's step counter g_currentT together), so every later sample lies where
-    // it would without skipping: images, jittering and a piece's ownership of samples
+    // (g_dataPos and VTK's step counter g_currentT together, with VTK's rounding), so every
+    // later sample lies exactly where it would without skipping: images, jittering and a piece's ownership of samples
     // (vtkBCCOwnedRegion.glsl) do not change. u = g_dataPos * bccSkipScale + bccSkipOffset is
     // the continuous storage index; the first and last brick of an axis extend beyond the
     // volume. Iso-surfaces (bccSkipIso): VTK compares every sample's interval between
@@ -48,7 +48,13 @@
             max(0.0, floor(g_terminatePointMax - g_currentT)));
           if (bccLeapSteps >= 1.0)
           {
-            g_dataPos += bccLeapSteps * g_dirStep;
+            // One addition per step, as VTK's loop advances: g_dataPos += n * g_dirStep would
+            // round differently, and the later samples would move by a few ulps (enough to
+            // change a pixel by 2/255 on the quintic box spline).
+            for (int bccN = 0; bccN < int(bccLeapSteps); ++bccN)
+            {
+              g_dataPos += g_dirStep;
+            }
             g_currentT += bccLeapSteps;
           }
         }
