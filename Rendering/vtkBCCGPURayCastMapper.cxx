@@ -56,6 +56,8 @@ const char* const LightingTag = "//VTK::ComputeLighting::Dec";
 const char* const SampleGridTag = "//VTK::Cropping::Init";
 // Per sample, before VTK's cropping test.
 const char* const OwnedRegionTag = "//VTK::Cropping::Impl";
+// Per sample, after VTK's cropping test (empty-space skipping's record of taken samples).
+const char* const TakenTag = "//VTK::CompositeMask::Impl";
 
 /** vtkBCCGlobalSampleGrid.glsl split: its declarations (they go with the uniforms) and its
  * ray setup (after VTK's, followed by `tag`). */
@@ -106,7 +108,14 @@ void SetSampleGridUniforms(vtkUniforms* uniforms, const double wholeBounds[6],
 std::string EmptySpaceDeclarations()
 {
   return std::string("#define bccOccupancy bccOccupancyUnit\n") + UniformsTag +
-    "\n#undef bccOccupancy\nuniform sampler3D bccOccupancy;\n";
+    "\n#undef bccOccupancy\nuniform sampler3D bccOccupancy;\nbool bccPreviousTaken = false;\n"
+         "vec3 bccBrickSeen = vec3(-1.0);\nbool bccBrickEmpty = false;\n";
+}
+
+/** After VTK's cropping: whether the sample is taken (the iso-surface rule of the leap). */
+std::string EmptySpaceTakenCode()
+{
+  return std::string("    bccPreviousTaken = !g_skip;\n") + TakenTag + "\n";
 }
 
 /** The per-sample leap, after the owned-region code (if any) and before VTK's cropping. */
@@ -179,6 +188,7 @@ public:
   std::string LightingCode;
   std::string SampleGridCode;
   std::string OwnedRegionCode;
+  std::string TakenCode;
 
   // Empty-space skipping: the occupancy grid of the uploaded scalars, what it was built
   // from and classified for, its texture, and the geometry of the last frame's bricks.
@@ -187,6 +197,7 @@ public:
   vtkMTimeType OccupancySourceTime = 0;
   std::array<int, 6> OccupancyShape{ { 0, 0, 0, 0, 0, -1 } }; // dims, parity, BCC, kernel
   bool OccupancyClassified = false;
+  bcc::Index OccupancyEmpty = 0; // empty bricks of the last classification
   std::array<double, 8> ClassifiedFor{};
   vtkNew<vtkTextureObject> OccupancyTexture;
   bool OccupancyUploaded = false;
@@ -233,13 +244,14 @@ public:
 
   void Install(vtkShaderProperty* property, const std::string& uniforms,
     const std::string& gradient, const std::string& lighting, const std::string& sampleGrid,
-    const std::string& ownedRegion)
+    const std::string& ownedRegion, const std::string& taken)
   {
     if (property != this->Property)
     {
       this->Remove();
       this->Property = property;
     }
+    Replace(property, TakenTag, taken, this->TakenCode);
     Replace(property, UniformsTag, uniforms, this->UniformsCode);
     Replace(property, GradientTag, gradient, this->GradientCode);
     Replace(property, LightingTag, lighting, this->LightingCode);
@@ -257,6 +269,7 @@ public:
       Replace(property, LightingTag, std::string(), this->LightingCode);
       Replace(property, SampleGridTag, std::string(), this->SampleGridCode);
       Replace(property, OwnedRegionTag, std::string(), this->OwnedRegionCode);
+      Replace(property, TakenTag, std::string(), this->TakenCode);
     }
     // Nothing is installed anywhere now (a deleted property had them all).
     this->UniformsCode.clear();
@@ -264,6 +277,7 @@ public:
     this->LightingCode.clear();
     this->SampleGridCode.clear();
     this->OwnedRegionCode.clear();
+    this->TakenCode.clear();
     this->Property = nullptr;
   }
 };
@@ -395,14 +409,16 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
           SampleGridDeclarations(),
         std::string(), std::string(), SampleGridSetup(),
         std::string(vtkBCCOwnedRegion) + "\n" + (skipping ? EmptySpaceCode() : std::string()) +
-          OwnedRegionTag + "\n");
+          OwnedRegionTag + "\n",
+        skipping ? EmptySpaceTakenCode() : std::string());
       SetSampleGridUniforms(shaderProperty->GetFragmentCustomUniforms(), wholeBounds, ownedMin,
         ownedMax, this->GetUseJittering(), false);
     }
     else if (skipping)
     {
       this->Internals->Install(shaderProperty, EmptySpaceDeclarations(), std::string(),
-        std::string(), std::string(), EmptySpaceCode() + OwnedRegionTag + "\n");
+        std::string(), std::string(), EmptySpaceCode() + OwnedRegionTag + "\n",
+        EmptySpaceTakenCode());
     }
     else
     {
@@ -621,7 +637,8 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     this->ToneShading ? std::string(LightingTag) + "\n" + vtkBCCToneShading : std::string(),
     SampleGridSetup(),
     std::string(vtkBCCOwnedRegion) + "\n" +
-      (this->EmptySpaceSkipping ? EmptySpaceCode() : std::string()) + OwnedRegionTag + "\n");
+      (this->EmptySpaceSkipping ? EmptySpaceCode() : std::string()) + OwnedRegionTag + "\n",
+    this->EmptySpaceSkipping ? EmptySpaceTakenCode() : std::string());
   vtkUniforms* uniforms = shaderProperty->GetFragmentCustomUniforms();
   uniforms->SetUniform3f("bccIndexScale", indexScale);
   uniforms->SetUniform3f("bccIndexOffset", indexOffset);
@@ -797,22 +814,23 @@ bool vtkBCCGPURayCastMapper::PrepareEmptySpaceSkipping(vtkRenderer* ren, vtkVolu
     const double inf = std::numeric_limits<double>::infinity();
     std::vector<double> isoValues(static_cast<std::size_t>(iso->GetNumberOfContours()));
     iso->GetValues(isoValues.data());
+    bcc::Index empty = 0;
     switch (blend)
     {
       case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND:
-        internals.Occupancy.Classify(
+        empty = internals.Occupancy.Classify(
           [&](double, double hi) { return zero.IsZeroOver(-inf, hi + margin); });
         break;
       case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND:
-        internals.Occupancy.Classify(
+        empty = internals.Occupancy.Classify(
           [&](double lo, double) { return zero.IsZeroOver(lo - margin, inf); });
         break;
       case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND:
-        internals.Occupancy.Classify([&](double lo, double hi)
+        empty = internals.Occupancy.Classify([&](double lo, double hi)
           { return hi < average[0] - tolerance || lo > average[1] + tolerance; });
         break;
       case vtkVolumeMapper::ISOSURFACE_BLEND:
-        internals.Occupancy.Classify(
+        empty = internals.Occupancy.Classify(
           [&](double lo, double hi)
           {
             return std::none_of(isoValues.begin(), isoValues.end(), [&](double v)
@@ -820,13 +838,19 @@ bool vtkBCCGPURayCastMapper::PrepareEmptySpaceSkipping(vtkRenderer* ren, vtkVolu
           });
         break;
       default: // composite, additive
-        internals.Occupancy.Classify(
+        empty = internals.Occupancy.Classify(
           [&](double lo, double hi) { return zero.IsZeroOver(lo - margin, hi + margin); });
         break;
     }
     internals.ClassifiedFor = key;
     internals.OccupancyClassified = true;
     internals.OccupancyUploaded = false;
+    internals.OccupancyEmpty = empty;
+  }
+  if (internals.OccupancyEmpty == 0)
+  {
+    // Nothing to skip: the per-sample test would only cost.
+    return bindWithoutSkipping();
   }
 
   // The texture, one byte per brick (0 empty, 255 may be visible).

@@ -8,14 +8,26 @@
     // (vtkBCCOwnedRegion.glsl) do not change. u = g_dataPos * bccSkipScale + bccSkipOffset is
     // the continuous storage index; the first and last brick of an axis extend beyond the
     // volume. Iso-surfaces (bccSkipIso): VTK compares every sample's interval between
-    // iso-values with the previous sample's; a leap starts only where the previous sample lies
-    // in the same empty brick, whose values are all on one side of every iso-value.
+    // iso-values with the previous sample's; a leap starts only where the previous sample was
+    // taken (bccPreviousTaken, set after VTK's cropping) and lies in the same empty brick,
+    // whose values are all on one side of every iso-value.
+    // The brick's occupancy is fetched once per brick the ray enters (bccBrickSeen).
+    if (g_currentT == 0.0)
+    {
+      bccPreviousTaken = false;
+      bccBrickSeen = vec3(-1.0);
+    }
     if (bccSkipOn != 0)
     {
       vec3 bccU = g_dataPos * bccSkipScale + bccSkipOffset;
       vec3 bccLast = bccSkipBricks - vec3(1.0);
       vec3 bccBrick = clamp(floor(bccU / bccSkipBrickSize), vec3(0.0), bccLast);
-      if (texelFetch(bccOccupancy, ivec3(bccBrick), 0).r < 0.5)
+      if (any(notEqual(bccBrick, bccBrickSeen)))
+      {
+        bccBrickSeen = bccBrick;
+        bccBrickEmpty = texelFetch(bccOccupancy, ivec3(bccBrick), 0).r < 0.5;
+      }
+      if (bccBrickEmpty)
       {
         vec3 bccStepU = g_dirStep * bccSkipScale;
         bool bccLeap = true;
@@ -23,7 +35,7 @@
         {
           vec3 bccPrevious =
             clamp(floor((bccU - bccStepU) / bccSkipBrickSize), vec3(0.0), bccLast);
-          bccLeap = g_currentT > 0.0 && all(equal(bccPrevious, bccBrick));
+          bccLeap = bccPreviousTaken && g_currentT > 0.0 && all(equal(bccPrevious, bccBrick));
         }
         if (bccLeap)
         {

@@ -76,3 +76,28 @@ def test_files(tiny):
 def estimate_positive(settings):
     return gb.estimate_seconds(settings) > 0 and gb.estimate_seconds(
         gb.Settings.quick_settings()) < gb.estimate_seconds(gb.Settings())
+
+
+def test_empty_space_skipping_rows(data_dir):
+    """The skipping rows of a CT-like volume (Fuel here, for the CT head and the brain): a row
+    per scene, the stock mapper's ratio 1, the skipped fraction in (0, 1) and the frames with
+    and without skipping within 1/255; the summary's target row."""
+    from vtkbcc import io as bccio
+
+    settings = gb.Settings(size=48, repeats=1, views=1)
+    cc = bccio.read(os.path.join(str(data_dir), "fuel_64x64x64_uint8.nhdr"))
+    progress = harness.Progress("test", 1.0, lambda *_: None).start()
+    rows = gb.measure_skipping("ct-head", "CT head", cc, settings, progress)
+    assert [r["scene"] for r in rows] == [s[0] for s in gb.SKIPPING_SCENES]
+    assert rows[0]["time_ratio"] == 1.0
+    for r in rows:
+        assert finite_positive(r["frame_ms"]) and finite_positive(r["time_ratio"])
+        if r["scene"].endswith("-skip"):
+            assert 0.0 < r["skipped_fraction"] < 1.0
+            assert r["max_difference_255"] <= 1.0
+        else:
+            assert "skipped_fraction" not in r
+    results = gb.Results(settings, {}, [], [], [], [], "", {}, rows, "")
+    assert [row[0] for row in gb.summary_rows(results)] == [
+        "CT head: BCC barycentric with skipping <= 1.0x stock CC"]
+    assert "## Empty-space skipping" in gb.markdown_report(results)
