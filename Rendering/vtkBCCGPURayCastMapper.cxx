@@ -847,9 +847,11 @@ bool vtkBCCGPURayCastMapper::PrepareEmptySpaceSkipping(vtkRenderer* ren, vtkVolu
     internals.OccupancyUploaded = false;
     internals.OccupancyEmpty = empty;
   }
-  if (internals.OccupancyEmpty == 0)
+  // Skipping pays where at least a third of the bricks are empty: the per-sample test costs
+  // more than it saves below (software GL, python3 -m vtkbcc gpu: Marschner-Lobb with 22%
+  // empty bricks took 1.12x the frame time, the CT head with 62% 0.85x, MNI152 with 73% 0.66x).
+  if (3 * internals.OccupancyEmpty < internals.Occupancy.NumberOfBricks())
   {
-    // Nothing to skip: the per-sample test would only cost.
     return bindWithoutSkipping();
   }
 

@@ -117,8 +117,9 @@
  * samples inside it); iso-surface: no iso-value in [min, max], and a leap
  * starts one sample into the brick, so VTK's comparison with the previous
  * sample is unchanged. Not skipped: slice blending, 2D transfer functions,
- * multi-component scalars, cell scalars, masks. GetOccupancy() returns the
- * last frame's bricks.
+ * multi-component scalars, cell scalars, masks, and frames where fewer than a
+ * third of the bricks are empty (the per-sample test would cost more than it
+ * saves). GetOccupancy() returns the last frame's bricks.
  *
  * The mapper adds its replacements to the volume's shader property (and
  * removes them again when the input is Cartesian and needs none); user

@@ -279,3 +279,25 @@ def test_cartesian_input(bcc):
     scene = Scene(piece, ct_property())
     scene.mapper.SetWholeExtent(source.GetOutput().GetExtent())
     assert scene.compare(min_empty=0.1, min_drawn=0.02) <= 1
+
+
+def test_isosurface_with_cropping_and_pieces(bcc):
+    """Iso-surfaces where cropping or a piece's owned region skips samples inside empty bricks:
+    a leap needs the previous sample taken (VTK compares each sample with the last one it
+    took)."""
+    prop = ct_property()
+    prop.GetIsoSurfaceValues().SetValue(0, 0.5)
+    prop.SetShade(True)
+    scene = Scene(bcc, prop)
+    scene.mapper.SetBlendModeToIsoSurface()
+    scene.mapper.CroppingOn()
+    scene.mapper.SetCroppingRegionPlanes(-0.3, 0.6, -0.9, 0.2, -0.5, 0.7)
+    scene.mapper.SetCroppingRegionFlagsToCross()
+    assert scene.compare(min_drawn=0.01) <= 1
+    source = blobs()
+    whole = source.GetOutput().GetExtent()
+    for piece in range(2):
+        scene = Scene(update_piece(source, piece, 2, 3), prop)
+        scene.mapper.SetBlendModeToIsoSurface()
+        scene.mapper.SetWholeExtent(whole)
+        assert scene.compare(min_empty=0.1, min_drawn=0.005) <= 1
