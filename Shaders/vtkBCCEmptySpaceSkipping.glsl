@@ -4,8 +4,9 @@
     // the image under the current transfer functions and blend mode). A sample in an empty
     // brick is skipped, and the ray leaps over the brick's remaining samples by whole steps
     // (g_dataPos and VTK's step counter g_currentT together, with VTK's rounding), so every
-    // later sample lies exactly where it would without skipping: images, jittering and a piece's ownership of samples
-    // (vtkBCCOwnedRegion.glsl) do not change. u = g_dataPos * bccSkipScale + bccSkipOffset is
+    // later sample lies exactly where it would without skipping: images, jittering and a
+    // piece's ownership of samples (vtkBCCOwnedRegion.glsl) do not change.
+    // u = g_dataPos * bccSkipScale + bccSkipOffset is
     // the continuous storage index; the first and last brick of an axis extend beyond the
     // volume. Iso-surfaces (bccSkipIso): VTK compares every sample's interval between
     // iso-values with the previous sample's; a leap starts only where the previous sample was
