@@ -2,6 +2,7 @@
 
 #include "bccReconstructionTwoLattice.h"
 #include "bccSampleGrid.h"
+#include "vtkFloatArray.h"
 #include "vtkObjectFactory.h"
 #include "vtkBCCFilterUtilities.h"
 
@@ -149,6 +150,43 @@ bool vtkBCCTwoLatticeBSplineInterpolator::Prepare()
   box.Bounds(grid.Lattice, internal.SampleBounds);
   internal.Spline.Prepare(&internal.CoefficientGrid);
   internal.Valid = true;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBCCTwoLatticeBSplineInterpolator::GetCoefficients(
+  const int extent[6], vtkFloatArray* coefficients)
+{
+  if (!coefficients)
+  {
+    vtkErrorMacro("GetCoefficients needs an output array.");
+    return false;
+  }
+  if (!this->IsInitialized() || !this->Internal->Valid)
+  {
+    vtkErrorMacro("GetCoefficients needs a successful Initialize().");
+    return false;
+  }
+  bcc::Extent box;
+  for (int a = 0; a < 3; ++a)
+  {
+    box.Lo[a] = extent[2 * a];
+    box.Hi[a] = extent[2 * a + 1];
+  }
+  coefficients->SetNumberOfComponents(1);
+  coefficients->SetNumberOfTuples(static_cast<vtkIdType>(box.NumberOfSamples()));
+  const bcc::SampleGrid& grid = this->Internal->CoefficientGrid;
+  float* out = coefficients->GetPointer(0);
+  vtkBCCSMPTools::For(0, static_cast<vtkIdType>(box.NumberOfSamples()),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType id = begin; id < end; ++id)
+      {
+        const auto ijk = box.PointIndex(static_cast<bcc::Index>(id));
+        out[id] = static_cast<float>(grid.At(ijk[0], ijk[1], ijk[2]));
+      }
+    });
+  coefficients->Modified();
   return true;
 }
 

@@ -57,6 +57,8 @@
 
 #include <memory> // For std::unique_ptr
 
+class vtkFloatArray;
+
 class VTKBCCFILTERS_EXPORT vtkBCCTwoLatticeBSplineInterpolator : public vtkBCCInterpolator
 {
 public:
@@ -85,6 +87,16 @@ public:
   vtkGetMacro(SolverIterations, int);
   vtkGetMacro(SolverRelativeResidual, double);
   ///@}
+
+  /**
+   * The coefficient of every lattice site of `extent` (absolute storage
+   * indices, point order, one component) as floats, e.g. for the GPU mappers'
+   * coefficient textures. Sites the reconstruction of a point within the
+   * sample bounds reads are exact; beyond those the nearest stored
+   * coefficient is repeated. False, with an error, before a successful
+   * Initialize().
+   */
+  bool GetCoefficients(const int extent[6], vtkFloatArray* coefficients);
 
   bool GetIsInterpolating() override { return false; }
   bool GetHasLinearPrecision() override { return true; }

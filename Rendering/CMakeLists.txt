@@ -24,6 +24,7 @@ foreach (shader IN ITEMS
     vtkBCCProjectedTetrahedraVS vtkBCCProjectedTetrahedraFS vtkBCCProjectedTetrahedraLights
     vtkBCCLatticeSampling vtkBCCReconstructionThesis vtkBCCReconstructionCosine
     vtkBCCReconstructionBoxSpline vtkBCCGPURayCastGradient vtkBCCToneShading vtkBCCGlobalSampleGrid vtkBCCOwnedRegion
+    vtkBCCReconstructionTwoLattice
     vtkBCCLatticeUniforms vtkBCCTextureSlicingVS vtkBCCTextureSlicingFS vtkBCCTextureSlicingResolveFS)
   vtk_encode_string(
     INPUT         "${CMAKE_CURRENT_SOURCE_DIR}/../Shaders/${shader}.glsl"

@@ -2,9 +2,14 @@
 
 #include "vtkBCCInterpolatorFactory.h"
 #include "vtkBCCQuinticBoxSplineInterpolator.h"
+#include "vtkBCCTwoLatticeBSplineInterpolator.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationDoubleVectorKey.h"
+#include "vtkInformationInformationVectorKey.h"
+#include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObject.h"
 #include "vtkPointData.h"
@@ -14,8 +19,11 @@
 #include "vtkBCCReconstructionBoxSpline.h"
 #include "vtkBCCReconstructionCosine.h"
 #include "vtkBCCReconstructionThesis.h"
+#include "vtkBCCReconstructionTwoLattice.h"
 
+#include <algorithm>
 #include <sstream>
+#include <string>
 
 //------------------------------------------------------------------------------
 int vtkBCCGLSLReconstruction::SchemeNumber(int scheme)
@@ -34,6 +42,8 @@ int vtkBCCGLSLReconstruction::SchemeNumber(int scheme)
       return 5;
     case vtkBCCInterpolatorFactory::QUINTIC_BOX_SPLINE:
       return 6;
+    case vtkBCCInterpolatorFactory::TWO_LATTICE_CUBIC_BSPLINE:
+      return 7;
     default:
       return 0;
   }
@@ -43,7 +53,7 @@ int vtkBCCGLSLReconstruction::SchemeNumber(int scheme)
 const char* vtkBCCGLSLReconstruction::SupportedNames()
 {
   return "nearest, alternating-sheared-trilinear, barycentric, trilinear-2, cosine-bspline, "
-         "quintic-box-spline";
+         "quintic-box-spline, two-lattice-cubic-bspline";
 }
 
 //------------------------------------------------------------------------------
@@ -56,10 +66,13 @@ std::string vtkBCCGLSLReconstruction::Library(int scheme, bool hardwareFiltering
   }
   const char* family = number == 5 ? vtkBCCReconstructionCosine
     : number == 6                  ? vtkBCCReconstructionBoxSpline
+    : number == 7                  ? vtkBCCReconstructionTwoLattice
                                    : vtkBCCReconstructionThesis;
   std::ostringstream code;
   code << "#define BCC_SCHEME " << number << "\n#define BCC_HARDWARE_FILTERING "
        << (hardwareFiltering ? 1 : 0) << "\n"
+       << (number == 7 ? "#define BCC_TWO_LATTICE_PAD " + std::to_string(TwoLatticePadding) + "\n"
+                       : std::string())
        << vtkBCCLatticeSampling << "\n"
        << family << "\n";
   return code.str();
@@ -89,4 +102,86 @@ bool vtkBCCGLSLReconstruction::BoxSplineCoefficients(
   return spline->Initialize(samples) &&
     spline->GetCoefficients(image->GetExtent(), coefficients) &&
     coefficients->GetNumberOfTuples() == image->GetNumberOfPoints();
+}
+
+//------------------------------------------------------------------------------
+bool vtkBCCGLSLReconstruction::TwoLatticeCoefficients(
+  vtkImageData* image, vtkDataArray* scalars, vtkFloatArray* texels, int dims[3])
+{
+  vtkNew<vtkImageData> samples;
+  samples->ShallowCopy(image);
+  samples->GetPointData()->SetScalars(scalars);
+  vtkNew<vtkBCCTwoLatticeBSplineInterpolator> spline;
+  if (!spline->Initialize(samples))
+  {
+    return false;
+  }
+  const int P = TwoLatticePadding;
+  const int* extent = image->GetExtent();
+  const int nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1;
+  const int nz = extent[5] - extent[4] + 1;
+  // Planes in doubled coordinates Z = k - extent[4] + p0 (p0 the first plane's parity, as the
+  // shader's bccFirstParity); sub-lattice s holds Z = 2 m + s, m from first[s] to last[s].
+  const int p0 = extent[4] & 1;
+  int first[2], planes = 0;
+  for (int s = 0; s < 2; ++s)
+  {
+    first[s] = (p0 - s + 1) >> 1;
+    const int last = (nz - 1 + p0 - s) >> 1;
+    planes = std::max(planes, last - first[s] + 1);
+  }
+  const int block = planes + 2 * P;
+  dims[0] = nx + 2 * P;
+  dims[1] = ny + 2 * P;
+  dims[2] = 2 * block;
+  // Every stored site: the image's extent grown by P along x and y and by the planes the
+  // blocks reach along z (the rest of the interpolator's padding repeats its last values).
+  const int grown[6] = { extent[0] - P, extent[1] + P, extent[2] - P, extent[3] + P,
+    extent[4] - p0 + 2 * (std::min(first[0], first[1]) - P) - 1,
+    extent[4] - p0 + 2 * (std::max(first[0], first[1]) + block - P) + 1 };
+  vtkNew<vtkFloatArray> coefficients;
+  if (!spline->GetCoefficients(grown, coefficients))
+  {
+    return false;
+  }
+  const float* in = coefficients->GetPointer(0);
+  const vtkIdType gx = grown[1] - grown[0] + 1, gy = grown[3] - grown[2] + 1;
+  texels->SetNumberOfComponents(1);
+  texels->SetNumberOfTuples(static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2]);
+  float* out = texels->GetPointer(0);
+  for (int z = 0; z < dims[2]; ++z)
+  {
+    const int s = z < block ? 0 : 1;
+    const int k = extent[4] - p0 + 2 * (z - s * block - P + first[s]) + s;
+    for (int y = 0; y < dims[1]; ++y)
+    {
+      const float* row = in + ((k - grown[4]) * gy + y) * gx;
+      for (int x = 0; x < dims[0]; ++x)
+      {
+        *out++ = 2.0f * row[x];
+      }
+    }
+  }
+  texels->Modified();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCGLSLReconstruction::ReportSampleRange(vtkDataArray* coefficients, vtkDataArray* samples)
+{
+  double range[2];
+  samples->GetFiniteRange(range, 0);
+  if (!(range[0] <= range[1]))
+  {
+    return; // no finite sample: keep the coefficients' own (empty) range
+  }
+  vtkInformation* info = coefficients->GetInformation();
+  for (vtkInformationInformationVectorKey* key :
+    { vtkDataArray::PER_COMPONENT(), vtkDataArray::PER_FINITE_COMPONENT() })
+  {
+    vtkNew<vtkInformationVector> components;
+    components->SetNumberOfInformationObjects(1);
+    components->GetInformationObject(0)->Set(vtkDataArray::COMPONENT_RANGE(), range, 2);
+    info->Set(key, components);
+  }
 }

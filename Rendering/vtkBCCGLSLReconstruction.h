@@ -7,8 +7,12 @@
  * schemes (vtkBCCInterpolatorFactory) have a GLSL form and their BCC_SCHEME
  * number, the library source for a scheme (its defines, the lattice sampling
  * and the scheme's family file), the scheme lookup by name with the error
- * reported as the mapper, and the quintic box spline's coefficients that the
- * mappers upload instead of the samples. Private to BCC::Rendering (not a
+ * reported as the mapper, and the prefiltered coefficients that the mappers
+ * upload instead of the samples: the quintic box spline's at the volume's own
+ * sites, and the two-lattice cubic B-spline's as two padded Cartesian grids,
+ * one per sub-lattice, stacked along z in one texture
+ * (Shaders/vtkBCCReconstructionTwoLattice.glsl; one texture because VTK's ray
+ * caster binds one volume texture per input). Private to BCC::Rendering (not a
  * vtkObject, neither installed nor wrapped).
  */
 #ifndef vtkBCCGLSLReconstruction_h
@@ -24,7 +28,10 @@ class vtkObject;
 class vtkBCCGLSLReconstruction
 {
 public:
-  /** BCC_SCHEME of a factory scheme (1 nearest ... 6 quintic box spline), 0 when it has none. */
+  /**
+   * BCC_SCHEME of a factory scheme (1 nearest ... 6 quintic box spline, 7
+   * two-lattice cubic B-spline), 0 when it has none.
+   */
   static int SchemeNumber(int scheme);
 
   /** True when a factory scheme has a GLSL form. */
@@ -51,6 +58,31 @@ public:
    */
   static bool BoxSplineCoefficients(
     vtkImageData* image, vtkDataArray* scalars, vtkFloatArray* coefficients);
+
+  /**
+   * Makes `coefficients` report the finite range of `samples` (vtkDataArray's
+   * cached range keys, until its next Modified()): VTK's ray caster spreads
+   * its transfer-function tables over the uploaded array's range, and the
+   * prefiltered coefficients' range can be many times the samples' (the
+   * two-lattice spline's near-alternating mode), which would leave the tables
+   * too few entries over the data. The texture keeps the true coefficients
+   * (float); reconstructed values outside the range take the tables' end
+   * values, as a transfer function does beyond its nodes.
+   */
+  static void ReportSampleRange(vtkDataArray* coefficients, vtkDataArray* samples);
+
+  /** Sites of padding per side of each sub-lattice grid of the two-lattice texture. */
+  static constexpr int TwoLatticePadding = 3;
+
+  /**
+   * The two-lattice cubic B-spline coefficients of `scalars` (one component,
+   * the samples of the BCC volume `image`), doubled, in the texture layout of
+   * vtkBCCReconstructionTwoLattice.glsl: dims (nx + 2P, ny + 2P, 2 B), B the
+   * planes of the larger sub-lattice plus 2P, P = TwoLatticePadding. False
+   * when the solve fails.
+   */
+  static bool TwoLatticeCoefficients(
+    vtkImageData* image, vtkDataArray* scalars, vtkFloatArray* texels, int dims[3]);
 };
 
 #endif

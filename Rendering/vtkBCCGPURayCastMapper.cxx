@@ -117,6 +117,13 @@ public:
   vtkDataArray* CoefficientSource = nullptr;
   vtkMTimeType CoefficientTime = 0;
 
+  // Two-lattice cubic B-spline coefficients of the current input, in the texture layout of
+  // vtkBCCGLSLReconstruction::TwoLatticeCoefficients (dims TwoLatticeDims).
+  vtkNew<vtkFloatArray> TwoLattice;
+  vtkDataArray* TwoLatticeSource = nullptr;
+  vtkMTimeType TwoLatticeTime = 0;
+  int TwoLatticeDims[3] = { 0, 0, 0 };
+
   /** Keeps `property`'s replacement of `tag` equal to `code` (none for empty code). */
   static void Replace(
     vtkShaderProperty* property, const char* tag, const std::string& code, std::string& current)
@@ -372,6 +379,16 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     {
       error = "The quintic box spline reconstructs one-component scalars only.";
     }
+    else if (glslScheme == 7 && scalars->GetNumberOfComponents() != 1)
+    {
+      error = "The two-lattice cubic B-spline reconstructs one-component scalars only.";
+    }
+    else if (glslScheme == 7 && vtkBCCVolumeMapperHelper::IsPiece(input))
+    {
+      error = "The two-lattice cubic B-spline's solve is global: a piece of a split volume "
+              "(ghost samples present) cannot reproduce the serial coefficients; use another "
+              "scheme for distributed rendering.";
+    }
     else if (glslScheme == 6 && vtkBCCVolumeMapperHelper::IsPiece(input))
     {
       error = "The quintic box spline's prefilter is global: a piece of a split volume "
@@ -402,6 +419,7 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
       internals.CoefficientTime = sourceTime;
     }
     internals.Coefficients->SetName(scalars->GetName() ? scalars->GetName() : "BCCBoxSplineCoefficients");
+    vtkBCCGLSLReconstruction::ReportSampleRange(internals.Coefficients, scalars);
     vtkPointData* pointData = clone->GetPointData();
     if (pointData->GetScalars() == scalars)
     {
@@ -411,6 +429,34 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     {
       pointData->AddArray(internals.Coefficients);
     }
+  }
+
+  // The two-lattice cubic B-spline samples its two sub-lattice grids of coefficients, one
+  // texture of other dimensions (vtkBCCGLSLReconstruction::TwoLatticeCoefficients): they
+  // replace the copy's scalars and extent (the copy is the input's again every frame).
+  int textureDims[3] = { dims[0], dims[1], dims[2] };
+  if (glslScheme == 7)
+  {
+    vtkInternals& internals = *this->Internals;
+    const vtkMTimeType sourceTime = std::max(scalars->GetMTime(), input->GetMTime());
+    if (internals.TwoLatticeSource != scalars || internals.TwoLatticeTime < sourceTime)
+    {
+      if (!vtkBCCGLSLReconstruction::TwoLatticeCoefficients(
+            input, scalars, internals.TwoLattice, internals.TwoLatticeDims))
+      {
+        vtkErrorMacro("Could not compute the two-lattice cubic B-spline coefficients.");
+        return;
+      }
+      internals.TwoLatticeSource = scalars;
+      internals.TwoLatticeTime = sourceTime;
+    }
+    internals.TwoLattice->SetName(scalars->GetName() ? scalars->GetName() : "BCCTwoLatticeCoefficients");
+    vtkBCCGLSLReconstruction::ReportSampleRange(internals.TwoLattice, scalars);
+    std::copy_n(internals.TwoLatticeDims, 3, textureDims);
+    clone->SetExtent(0, textureDims[0] - 1, 0, textureDims[1] - 1, 0, textureDims[2] - 1);
+    vtkPointData* pointData = clone->GetPointData();
+    pointData->Initialize();
+    pointData->SetScalars(internals.TwoLattice);
   }
 
   // Widen the copy's box to the BCC bounds; the shader undoes it. A piece of
@@ -451,10 +497,10 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     // Position of index 0 of the copy (VTK rebased the extent to 0).
     const double first = origin[a] + extent[2 * a] * spacing[a];
     boxOrigin[a] = bounds[2 * a] - margin;
-    boxSpacing[a] = (bounds[2 * a + 1] - bounds[2 * a] + 2.0 * margin) / (dims[a] - 1);
-    // u = ((boxOrigin - first) + (tc n - 1/2) boxSpacing) / spacing.
+    boxSpacing[a] = (bounds[2 * a + 1] - bounds[2 * a] + 2.0 * margin) / (textureDims[a] - 1);
+    // u = ((boxOrigin - first) + (tc n - 1/2) boxSpacing) / spacing, n the texture's size.
     const double ratio = boxSpacing[a] / spacing[a];
-    indexScale[a] = static_cast<float>(dims[a] * ratio);
+    indexScale[a] = static_cast<float>(textureDims[a] * ratio);
     indexOffset[a] = static_cast<float>((boxOrigin[a] - first) / spacing[a] - 0.5 * ratio);
   }
   clone->SetOrigin(boxOrigin);

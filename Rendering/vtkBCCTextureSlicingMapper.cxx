@@ -69,6 +69,7 @@ enum class Content
   None,
   Scalar,       // 1 component: the scalar
   Coefficients, // 1: the quintic box spline's prefiltered coefficients
+  TwoLatticeCoefficients, // 1: the two-lattice cubic B-spline's (vtkBCCGLSLReconstruction layout)
   ScalarGradient, // 4: scalar, gradient (data units)
   Classified    // 4: associated colour and opacity per unit distance
 };
@@ -83,7 +84,10 @@ vtkMTimeType Stamp()
 
 int ComponentsOf(Content c)
 {
-  return c == Content::Scalar || c == Content::Coefficients ? 1 : 4;
+  return c == Content::Scalar || c == Content::Coefficients ||
+      c == Content::TwoLatticeCoefficients
+    ? 1
+    : 4;
 }
 
 /**
@@ -160,6 +164,8 @@ public:
   vtkMTimeType GradientTime = 0;
   std::vector<float> Classified;
   std::vector<float> Coefficients; // quintic box spline (built on first use)
+  std::vector<float> TwoLattice;   // two-lattice cubic B-spline (built on first use)
+  int TwoLatticeDims[3] = { 0, 0, 0 };
   std::string ClassifiedKey;
   vtkMTimeType ClassifiedTime = 0;
 
@@ -364,6 +370,7 @@ public:
   void SampleTransferFunction(vtkVolumeProperty* property);
   void Classify();
   bool BuildCoefficients(vtkImageData* image);
+  bool BuildTwoLattice(vtkImageData* image);
   const std::vector<float>& Data(Content content, std::vector<float>& scratch) const;
   /** True when `content` is uploaded as normalised bytes (uint8 scalars). */
   bool IsByte(Content content) const { return content == Content::Scalar && this->ByteScalars; }
@@ -409,6 +416,7 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::Analyse(vtkImageData* image, vtkD
   this->GradientKey.clear();
   this->ClassifiedKey.clear();
   this->Coefficients.clear();
+  this->TwoLattice.clear();
   this->DataTime = Stamp();
   this->StacksStale = true;
   return true;
@@ -549,6 +557,24 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::BuildCoefficients(vtkImageData* i
 }
 
 //------------------------------------------------------------------------------
+bool vtkBCCTextureSlicingMapper::vtkInternals::BuildTwoLattice(vtkImageData* image)
+{
+  if (!this->TwoLattice.empty())
+  {
+    return true;
+  }
+  vtkNew<vtkFloatArray> texels;
+  if (!vtkBCCGLSLReconstruction::TwoLatticeCoefficients(
+        image, this->Scalars, texels, this->TwoLatticeDims))
+  {
+    return false;
+  }
+  this->TwoLattice.assign(
+    texels->GetPointer(0), texels->GetPointer(0) + texels->GetNumberOfTuples());
+  return true;
+}
+
+//------------------------------------------------------------------------------
 const std::vector<float>& vtkBCCTextureSlicingMapper::vtkInternals::Data(
   Content content, std::vector<float>& scratch) const
 {
@@ -563,6 +589,10 @@ const std::vector<float>& vtkBCCTextureSlicingMapper::vtkInternals::Data(
   if (content == Content::Coefficients)
   {
     return this->Coefficients;
+  }
+  if (content == Content::TwoLatticeCoefficients)
+  {
+    return this->TwoLattice;
   }
   const std::size_t n = this->Values.size();
   scratch.resize(4 * n);
@@ -631,6 +661,11 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::UploadVolume(int axis, Content co
       v.Spacing[t] = this->Spacing[t];
     }
     v.FirstParity = this->IsBCC ? k0 : 0;
+    if (content == Content::TwoLatticeCoefficients)
+    {
+      // Two stacked sub-lattice grids over the same lattice (the shader's layout).
+      std::copy_n(this->TwoLatticeDims, 3, v.Dims);
+    }
   }
   else
   {
@@ -1120,6 +1155,12 @@ std::string vtkBCCTextureSlicingMapper::vtkInternals::Choose(vtkBCCTextureSlicin
     return "The quintic box spline reconstructs the scalar only: use post-classification or "
            "pre-integration and the scheme's derivative.";
   }
+  if (frame.BCC && threeD && frame.GLSLScheme == 7 &&
+    (self->Classification == PRE_CLASSIFICATION || (frame.Shade && frame.GradientTexture)))
+  {
+    return "The two-lattice cubic B-spline reconstructs the scalar only: use "
+           "post-classification or pre-integration and the scheme's derivative.";
+  }
   if (blend == AVERAGE_INTENSITY_BLEND)
   {
     return "AVERAGE_INTENSITY blending is not supported by texture slicing.";
@@ -1207,6 +1248,15 @@ int vtkBCCTextureSlicingMapper::vtkInternals::Prepare(vtkBCCTextureSlicingMapper
       return -1;
     }
     frame.Texture = Content::Coefficients;
+  }
+  else if (frame.BCC && self->Mode == MODE_3D && frame.GLSLScheme == 7)
+  {
+    if (!this->BuildTwoLattice(image))
+    {
+      vtkErrorWithObjectMacro(self, "Could not compute the two-lattice cubic B-spline coefficients.");
+      return -1;
+    }
+    frame.Texture = Content::TwoLatticeCoefficients;
   }
   const double unit = property->GetScalarOpacityUnitDistance(0);
   frame.UnitDistance = unit > 0.0 ? unit : 1.0;
@@ -1820,7 +1870,11 @@ void vtkBCCTextureSlicingMapper::Render(vtkRenderer* renderer, vtkVolume* volume
   const bool linear = !frame.Nearest;
   if (this->Mode == MODE_3D)
   {
-    frame.VolumeAxis = frame.BCC && this->ShearAlongView ? frame.StackAxis : 2;
+    // (The two-lattice texture has one layout: no re-laid volume.)
+    frame.VolumeAxis = frame.BCC && this->ShearAlongView &&
+        frame.Texture != Content::TwoLatticeCoefficients
+      ? frame.StackAxis
+      : 2;
     in.LastShearAxis = frame.VolumeAxis;
     if (!in.UploadVolume(frame.VolumeAxis, frame.Texture, linear))
     {

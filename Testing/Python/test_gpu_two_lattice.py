@@ -1,0 +1,204 @@
+"""The two-lattice cubic B-spline on the GPU mappers (Shaders/vtkBCCReconstructionTwoLattice.glsl).
+
+The coefficient accessor of vtkBCCTwoLatticeBSplineInterpolator against its own evaluation
+(the 128-term B-spline sum in numpy); vtkBCCGPURayCastMapper and vtkBCCTextureSlicingMapper
+with the scheme against the CPU ray caster with the CPU scheme (same camera, transfer
+function and step): closest to the CPU two-lattice image of all CPU schemes, the shaded image
+with the exact gradient, a volume whose first plane is odd; the refusals. Needs a display.
+
+Tolerances. The GPU casters put their samples on a global grid, the CPU caster from each
+ray's entry, so images of one reconstruction differ by the sampling: measured on this
+Marschner-Lobb volume, the CPU two-lattice image against itself at 1.02x the step is 34 dB
+(the quintic's 38.7 dB: the two-lattice spline bends near the faces, which a shift of the
+samples shows more). The GPU two-lattice images measured 32.5 dB (ray caster) against the CPU
+one; the thresholds keep 2 dB of margin, and "closest to its own CPU scheme" is what
+distinguishes a right from a wrong reconstruction (swapped sub-lattices or a shifted plane
+give images closer to the other schemes).
+"""
+import numpy as np
+import pytest
+import vtkbcc
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkCommand, vtkFloatArray
+
+from volume_scenes import (VolumeScene, close_windows, display_keeper,  # noqa: F401 (fixtures)
+                           point_camera, transfer_function, marschner_lobb, psnr)
+from volume_scenes import ray_cast
+
+NAME = "two-lattice-cubic-bspline"
+CPU_SCHEMES = ["barycentric", "quintic-box-spline", NAME]
+SIZE = 160
+CPU_DERIVATIVE = vtkbcc.vtkBCCRayCastMapper.GRADIENT_FROM_INTERPOLATOR
+
+
+@pytest.fixture(scope="module")
+def bcc():
+    return marschner_lobb()
+
+
+def ray_caster_scene(data, prop, scheme=NAME):
+    scene = VolumeScene(data, prop, vtkbcc.vtkBCCGPURayCastMapper(), SIZE)
+    point_camera(scene.renderer.GetActiveCamera())
+    assert scene.mapper.SetSchemeByName(scheme)
+    return scene
+
+
+def slicing_scene(data, prop, scheme=NAME):
+    mapper = vtkbcc.vtkBCCTextureSlicingMapper()
+    mapper.SetModeTo3D()
+    assert mapper.SetSchemeByName(scheme)
+    scene = VolumeScene(data, prop, mapper, SIZE)
+    point_camera(scene.renderer.GetActiveCamera())
+    return scene
+
+
+def errors_of(mapper):
+    messages = []
+    mapper.AddObserver(vtkCommand.ErrorEvent, lambda obj, event: messages.append(event))
+    return messages
+
+
+def test_scheme_is_supported_on_the_gpu():
+    scheme = vtkbcc.vtkBCCInterpolatorFactory.TWO_LATTICE_CUBIC_BSPLINE
+    assert vtkbcc.vtkBCCGPURayCastMapper.IsSchemeSupported(scheme)
+    mapper = vtkbcc.vtkBCCGPURayCastMapper()
+    assert mapper.SetSchemeByName(NAME) and mapper.GetSchemeName() == NAME
+
+
+def _cubic_bspline(t):
+    """Weights of the cubic B-spline at taps floor(u) - 1 .. floor(u) + 2 for fraction t."""
+    s = 1.0 - t
+    return np.array([s ** 3, 4.0 - 6.0 * t * t + 3.0 * t ** 3, 0.0, t ** 3]) / 6.0
+
+
+def test_coefficient_accessor_reproduces_the_interpolator():
+    """The coefficients GetCoefficients returns, summed with the B-spline weights of both
+    sub-lattices (bccReconstructionTwoLattice.h), give Evaluate() at random points of the
+    sample bounds, faces included (float coefficients: 1e-5 of the range)."""
+    source = vtkbcc.vtkBCCAnalyticSource()
+    source.SetLatticeToBCC()
+    source.SetDimensions(12, 12, 24)
+    source.Update()
+    data = source.GetOutput()
+    spline = vtkbcc.vtkBCCTwoLatticeBSplineInterpolator()
+    assert spline.Initialize(data)
+    extent = data.GetExtent()
+    pad = 3
+    grown = [extent[0] - pad, extent[1] + pad, extent[2] - pad, extent[3] + pad,
+             extent[4] - 2 * pad, extent[5] + 2 * pad]
+    array = vtkFloatArray()
+    assert spline.GetCoefficients(grown, array)
+    shape = (grown[5] - grown[4] + 1, grown[3] - grown[2] + 1, grown[1] - grown[0] + 1)
+    c = vtk_to_numpy(array).reshape(shape).astype(float)
+    origin, spacing = np.array(data.GetOrigin()), np.array(data.GetSpacing())
+    n = np.array([extent[1] - extent[0] + 1, extent[3] - extent[2] + 1, extent[5] - extent[4] + 1])
+    rng = np.random.default_rng(7)
+    worst = 0.0
+    for _ in range(200):
+        u = rng.uniform([0.0, 0.0, 0.0], [n[0] - 0.5, n[1] - 0.5, n[2] - 1.0])
+        x = origin + (u + np.array(extent[0::2])) * spacing
+        L = np.array([2.0 * u[0], 2.0 * u[1], u[2]]) + np.array([2 * extent[0], 2 * extent[2],
+                                                                   extent[4]])
+        value = 0.0
+        for s in (0, 1):
+            q = 0.5 * (L - s)
+            first = np.floor(q).astype(int) - 1
+            w = [_cubic_bspline(q[a] - np.floor(q[a])) for a in range(3)]
+            for a in range(3):
+                w[a][2] = 1.0 - w[a].sum()
+            for kz in range(4):
+                k = 2 * (first[2] + kz) + s
+                for jy in range(4):
+                    j = first[1] + jy
+                    for ix in range(4):
+                        i = first[0] + ix
+                        value += (w[0][ix] * w[1][jy] * w[2][kz] *
+                                  c[k - grown[4], j - grown[2], i - grown[0]])
+        worst = max(worst, abs(value - spline.Evaluate(*x)))
+    assert worst < 1e-5
+
+
+def test_coefficient_accessor_refuses_before_initialize():
+    spline = vtkbcc.vtkBCCTwoLatticeBSplineInterpolator()
+    errors = errors_of(spline)
+    assert not spline.GetCoefficients([0, 1, 0, 1, 0, 1], vtkFloatArray())
+    assert errors
+
+
+@pytest.fixture(scope="module")
+def agreement(bcc):
+    """PSNR of the GPU two-lattice images (ray caster, 3D texture slicing) against the CPU ray
+    caster's image of each CPU scheme, same camera, transfer function and step."""
+    prop = transfer_function(ramp=(0.2, 0.9))
+    result = {}
+    for label, make, step_of in (
+            ("ray caster", ray_caster_scene, lambda m: m.GetLastSampleDistance()),
+            ("slicing", slicing_scene, lambda m: m.GetLastSliceSpacing())):
+        scene = make(bcc, prop)
+        errors = errors_of(scene.mapper)
+        image = scene.rgb()
+        assert not errors, errors
+        camera = scene.renderer.GetActiveCamera()
+        step = step_of(scene.mapper)
+        result[label] = {name: psnr(image, ray_cast(bcc, prop, camera, name, step, SIZE))
+                         for name in CPU_SCHEMES}
+    return result
+
+
+@pytest.mark.parametrize("mapper", ["ray caster", "slicing"])
+def test_gpu_image_is_closest_to_the_cpu_two_lattice_image(agreement, mapper):
+    row = {k: round(v, 1) for k, v in agreement[mapper].items()}
+    own = agreement[mapper][NAME]
+    assert own > 30.0, row
+    assert own >= max(v for k, v in agreement[mapper].items() if k != NAME), row
+
+
+def test_shaded_exact_gradient_agrees_with_the_cpu_derivative(bcc):
+    """Phong shading from the exact gradient (24 more fetches per sub-lattice) against the CPU
+    ray caster's analytic derivative of the same spline (measured 31 dB; the unshaded
+    images' sampling residual plus the lighting's sensitivity to it)."""
+    prop = transfer_function(shade=True)
+    scene = ray_caster_scene(bcc, prop)
+    scene.mapper.SetGradientSourceToSchemeDerivative()
+    image = scene.rgb()
+    camera = scene.renderer.GetActiveCamera()
+    step = scene.mapper.GetLastSampleDistance()
+    own = psnr(image, ray_cast(bcc, prop, camera, NAME, step, SIZE,
+                               gradient_source=CPU_DERIVATIVE))
+    other = psnr(image, ray_cast(bcc, prop, camera, "barycentric", step, SIZE,
+                                 gradient_source=CPU_DERIVATIVE))
+    assert own > 27.0 and own > other, (own, other)
+
+
+def test_odd_first_plane_keeps_its_parity(bcc):
+    """A volume starting on an odd plane (the first plane is of the odd sub-lattice): the
+    texture's blocks start on the other planes, and the image follows the CPU on that volume,
+    not on the even one."""
+    data = vtkbcc.vtkBCCImageData()
+    data.DeepCopy(bcc)
+    extent = data.GetExtent()
+    origin = list(data.GetOrigin())
+    data.SetExtent(extent[0], extent[1], extent[2], extent[3], extent[4] + 1, extent[5] + 1)
+    origin[2] -= data.GetSpacing()[2]
+    data.SetOrigin(origin)
+    prop = transfer_function(ramp=(0.2, 0.9))
+    scene = ray_caster_scene(data, prop)
+    image = scene.rgb()
+    camera = scene.renderer.GetActiveCamera()
+    step = scene.mapper.GetLastSampleDistance()
+    odd = psnr(image, ray_cast(data, prop, camera, NAME, step, SIZE))
+    even = psnr(image, ray_cast(bcc, prop, camera, NAME, step, SIZE))
+    assert odd > 30.0 and odd > even + 1.0, (odd, even)
+
+
+def test_refusals(bcc):
+    """Texture slicing's pre-classification cannot classify coefficients; a piece of a split
+    volume cannot reproduce the global solve."""
+    mapper = vtkbcc.vtkBCCTextureSlicingMapper()
+    mapper.SetModeTo3D()
+    mapper.SetSchemeByName(NAME)
+    mapper.SetClassificationToPre()
+    scene = VolumeScene(bcc, transfer_function(), mapper, 64)
+    errors = errors_of(mapper)
+    scene.rgb()
+    assert errors
