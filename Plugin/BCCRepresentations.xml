@@ -145,14 +145,14 @@
           <Entry value="10" text="Quintic Box Spline" />
           <Entry value="14" text="Quintic Box Spline, Orthogonal Projection (CPU only)" />
           <Entry value="15" text="Quintic Box Spline, Projection FIR (CPU only)" />
-          <Entry value="17" text="Two-Lattice Cubic B-Spline (CPU only)" />
+          <Entry value="17" text="Two-Lattice Cubic B-Spline" />
         </EnumerationDomain>
         <Documentation>
           Reconstruction of the ray casters on BCC volumes (the schemes the
           GPU ray caster implements; the orthogonal-projection variants of the
-          quintic box spline and the two-lattice cubic B-spline only the CPU
-          ray caster renders: with GPU Ray Casting or Texture Slicing they are
-          refused with an error naming the supported schemes).
+          quintic box spline only the CPU ray caster renders: with GPU Ray
+          Casting or Texture Slicing they are refused with an error naming the
+          supported schemes).
           Barycentric (default): linear in the
           lattice's Delaunay tetrahedra (the linear box spline, 4 samples).
           Sheared Trilinear: the index grid inverse-sheared and one hardware

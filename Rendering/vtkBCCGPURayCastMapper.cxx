@@ -319,6 +319,19 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     : this->Scheme;
   const int glslScheme = vtkBCCGLSLReconstruction::SchemeNumber(effectiveScheme);
   auto* clone = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
+  // The superclass copies the input again only when the input changed: a copy still holding
+  // another scheme's coefficients (quintic box spline, two-lattice texture with its own
+  // extent) after a scheme change is made the input's again.
+  if (clone)
+  {
+    vtkDataArray* held = clone->GetPointData()->GetScalars();
+    if ((held == this->Internals->Coefficients.GetPointer() && glslScheme != 6) ||
+      (held == this->Internals->TwoLattice.GetPointer() && glslScheme != 7))
+    {
+      this->TransformInput(0);
+      clone = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
+    }
+  }
   int dims[3];
   input->GetDimensions(dims);
   double* direction = input->GetDirectionMatrix()->GetData();
@@ -433,9 +446,13 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
 
   // The two-lattice cubic B-spline samples its two sub-lattice grids of coefficients, one
   // texture of other dimensions (vtkBCCGLSLReconstruction::TwoLatticeCoefficients): they
-  // replace the copy's scalars and extent (the copy is the input's again every frame).
+  // replace the copy's scalars and extent (until the superclass copies a changed input again).
   int textureDims[3] = { dims[0], dims[1], dims[2] };
-  if (glslScheme == 7)
+  if (glslScheme == 7 && scalars == this->Internals->TwoLattice.GetPointer())
+  {
+    std::copy_n(this->Internals->TwoLatticeDims, 3, textureDims);
+  }
+  else if (glslScheme == 7)
   {
     vtkInternals& internals = *this->Internals;
     const vtkMTimeType sourceTime = std::max(scalars->GetMTime(), input->GetMTime());

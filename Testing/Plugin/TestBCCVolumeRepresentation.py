@@ -271,16 +271,26 @@ def exercise(source, label, bcc, expected_tetrahedra):
     check(statistics(rep)["RenderingBCC"] == (1 if bcc else 0),
           "%s, texture slicing: the data arrived as %s" % (label, "BCC" if bcc else "Cartesian"))
     if bcc:
-        # The two-lattice cubic B-spline has no GLSL form: only the CPU ray caster takes it
-        # (the GPU mappers refuse it with an error, tested in test_two_lattice_bspline.py).
+        # The two-lattice cubic B-spline on the CPU ray caster (its GPU form: below and
+        # test_gpu_two_lattice.py).
         rep.Mapper = "CPU Ray Casting"
-        rep.Scheme = "Two-Lattice Cubic B-Spline (CPU only)"
+        rep.Scheme = "Two-Lattice Cubic B-Spline"
         cpu = screenshot(view, "TestBCCVolumeRepresentation-%s-CPU-two-lattice" % label)
         rep.Scheme = "Barycentric"
         check(coverage(cpu) > MIN_COVERAGE and psnr(cpu, gpu) > 18.0,
               "BCC, CPU ray casting with the two-lattice cubic B-spline: drawn (%.1f%%) and close "
               "to GPU ray casting (PSNR %.1f dB > 18; measured 21.1)"
               % (100 * coverage(cpu), psnr(cpu, gpu)))
+        # The same scheme on the GPU ray caster (16 trilinear fetches per sample).
+        rep.Mapper = "GPU Ray Casting"
+        rep.Scheme = "Two-Lattice Cubic B-Spline"
+        gpu_two_lattice = screenshot(view, "TestBCCVolumeRepresentation-%s-GPU-two-lattice" % label)
+        rep.Scheme = "Barycentric"
+        check(coverage(gpu_two_lattice) > MIN_COVERAGE and
+              psnr(gpu_two_lattice, cpu) > psnr(gpu, cpu),
+              "BCC, GPU ray casting with the two-lattice cubic B-spline: drawn (%.1f%%) and closer "
+              "to the CPU two-lattice image (PSNR %.1f dB) than barycentric's (%.1f dB)"
+              % (100 * coverage(gpu_two_lattice), psnr(gpu_two_lattice, cpu), psnr(gpu, cpu)))
     rep.Mapper = "Projected Tetrahedra"
 
     images = {"GPU": gpu, "slicing": sliced}

@@ -56,7 +56,8 @@ def test_blend_modes_and_summary(tiny):
         (m, s) for m in ("mip", "isosurface") for s in ("sheared", "barycentric")}
     assert all(finite_positive(r["time_ratio"]) for r in results.mode_rows)
     summary = gb.summary_rows(results)
-    assert len(summary) == len(gb.VOLUME_KEYS) + 1 + 2
+    assert len(summary) == len(gb.VOLUME_KEYS) + 1 + 2 + 2 * len(gb.VOLUME_KEYS)
+    assert len(gb.prefiltered_summary_rows(results)) == 2 * len(gb.VOLUME_KEYS)
     assert all(row[2] in ("PASS", "MISS") for row in summary)
     assert "absent" in results.brain_note and not results.brain_rows
 

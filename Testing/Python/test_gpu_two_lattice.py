@@ -202,3 +202,20 @@ def test_refusals(bcc):
     errors = errors_of(mapper)
     scene.rgb()
     assert errors
+
+
+def test_scheme_changes_on_one_mapper(bcc):
+    """Switching between the prefiltered schemes and barycentric on one mapper and unchanged
+    input, repeated frames: each frame equals a fresh mapper's frame of that scheme (the
+    coefficient texture, with its own extent, never stays behind; the second frame of the
+    two-lattice spline reuses its coefficients)."""
+    prop = transfer_function(ramp=(0.2, 0.9))
+    fresh = {name: ray_caster_scene(bcc, prop, name).rgb()
+             for name in ("barycentric", "quintic-box-spline", NAME)}
+    scene = ray_caster_scene(bcc, prop, NAME)
+    errors = errors_of(scene.mapper)
+    for name in (NAME, NAME, "barycentric", NAME, "quintic-box-spline", NAME, "barycentric"):
+        assert scene.mapper.SetSchemeByName(name)
+        image = scene.rgb()
+        assert np.abs(image - fresh[name]).max() <= 1.0 / 255.0 + 1e-6, name
+    assert not errors, errors

@@ -300,12 +300,11 @@ def test_plane_wave_error_against_the_cartesian_cubic_bspline(kh):
           "%.3f (0.707x)" % (kh, cc, ratios[0], ratios[1]))
 
 
-def test_selectable_in_the_ray_caster_and_refused_by_the_gpu_mappers():
+def test_selectable_in_the_ray_caster_and_the_gpu_mappers():
     """The CPU ray caster renders with the scheme, close to the analytic truth (on this
     small Marschner-Lobb volume the image is a little further from it than barycentric's,
     28.6 dB: the faces' mirror boundary, Filters/README.md); the GPU ray caster and the
-    slicing mapper have no GLSL form of it and say so (their render-time error names the
-    supported schemes)."""
+    slicing mapper have its GLSL form (test_gpu_two_lattice.py)."""
     from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
     from vtkmodules.vtkRenderingCore import (vtkCamera, vtkColorTransferFunction,
                                              vtkVolumeProperty)
@@ -353,8 +352,8 @@ def test_selectable_in_the_ray_caster_and_refused_by_the_gpu_mappers():
     assert not np.array_equal(ours, barycentric)  # the interpolator was used
 
     scheme = vtkbcc.vtkBCCInterpolatorFactory.TWO_LATTICE_CUBIC_BSPLINE
-    assert not vtkbcc.vtkBCCGPURayCastMapper.IsSchemeSupported(scheme)
-    assert not vtkbcc.vtkBCCTextureSlicingMapper.IsSchemeSupported(scheme)
+    assert vtkbcc.vtkBCCGPURayCastMapper.IsSchemeSupported(scheme)
+    assert vtkbcc.vtkBCCTextureSlicingMapper.IsSchemeSupported(scheme)
 
 
 def test_command_line_probe(tmp_path, cli):

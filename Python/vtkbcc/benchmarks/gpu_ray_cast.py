@@ -42,6 +42,7 @@ SCHEMES = (
     ("trilinear-2", "trilinear-2 (linear DC-spline)", "trilinear-2"),
     ("cosine", "cosine-weighted B-spline", "cosine-bspline"),
     ("box-spline", "quintic box spline (interpolating)", "quintic-box-spline"),
+    ("two-lattice", "two-lattice cubic B-spline (16 trilinear fetches)", "two-lattice-cubic-bspline"),
 )
 SCHEME_KEYS = tuple(s[0] for s in SCHEMES)
 SCHEMES_BY_KEY = {s[0]: s for s in SCHEMES}
@@ -63,6 +64,8 @@ TARGET_SHEARED_TIME = 1.0     # sheared / CC frame time
 TARGET_SHEARED_PSNR = -1.0    # sheared PSNR - CC PSNR (dB)
 TARGET_BEST_TIME = 2.0        # the best scheme at equal count: within 2x the CC time ...
 TARGET_MODES_TIME = 1.2       # MIP and iso-surface, sheared / CC
+TARGET_TWO_LATTICE_TIME = 4.0  # two-lattice / barycentric frame time, at the highest GPU PSNR
+TARGET_QUINTIC_TIME = 6.0     # quintic box spline / stock CC frame time
 
 #: Mattausch 2003, Table 7.2 (CPU ray casting on an Athlon, Fuel 64^3, sample distance of the
 #: bilinear interpolator): seconds, and the ratio to trilinear on CC
@@ -74,7 +77,7 @@ THESIS_CITATION = ("Mattausch 2003 (TU Wien), sec. 7.3.2, Table 7.2: software ra
 
 # Weights (seconds on the reference machine: 2 cores, Mesa llvmpipe) for the duration estimate.
 COST_FRAME = {"cc": 0.3, "sheared": 0.3, "nearest": 0.35, "barycentric": 0.35,
-              "trilinear-2": 0.55, "cosine": 0.9, "box-spline": 3.6}
+              "trilinear-2": 0.55, "cosine": 0.9, "box-spline": 3.6, "two-lattice": 1.5}
 COST_TRUTH = 13.0             # one 512x512 ground-truth image (per view)
 COST_SETUP = 4.0              # loading / resampling / first frames of one volume
 
@@ -416,6 +419,32 @@ def summary_rows(results):
             out.append(("%s: sheared <= %.1fx CC time" % (row["mode"], TARGET_MODES_TIME),
                         "%.2fx" % row["time_ratio"],
                         "PASS" if row["time_ratio"] <= TARGET_MODES_TIME else "MISS"))
+    return out + prefiltered_summary_rows(results)
+
+
+def prefiltered_summary_rows(results):
+    """The prefiltered schemes' targets per volume with a CPU reference: the two-lattice
+    cubic B-spline has the highest PSNR of the GPU schemes at <= TARGET_TWO_LATTICE_TIME x the
+    barycentric frame; the quintic box spline <= TARGET_QUINTIC_TIME x the stock frame."""
+    out = []
+    for key in VOLUME_KEYS:
+        rows = {r["scheme"]: r for r in results.rows if r["volume"] == key and "psnr" in r}
+        two, bary, quintic = rows.get("two-lattice"), rows.get("barycentric"), rows.get("box-spline")
+        if two and bary:
+            best = max((r for k, r in rows.items() if k != CC), key=lambda r: r["psnr"])
+            ratio = two["frame_ms"] / bary["frame_ms"]
+            ok = best is two and ratio <= TARGET_TWO_LATTICE_TIME
+            out.append(("%s: two-lattice highest GPU PSNR at <= %.0fx barycentric time" % (
+                two["label"], TARGET_TWO_LATTICE_TIME),
+                "%.2fx, %.1f dB (best other: %s %.1f dB)" % (
+                    ratio, two["psnr"],
+                    *max(((k, r["psnr"]) for k, r in rows.items() if k not in (CC, "two-lattice")),
+                         key=lambda kv: kv[1])),
+                "PASS" if ok else "MISS"))
+        if quintic:
+            out.append(("%s: quintic box spline <= %.0fx stock time" % (
+                quintic["label"], TARGET_QUINTIC_TIME), "%.2fx" % quintic["time_ratio"],
+                "PASS" if quintic["time_ratio"] <= TARGET_QUINTIC_TIME else "MISS"))
     return out
 
 
