@@ -31,8 +31,13 @@
  * - NEAREST (1 fetch), TRILINEAR_2 (linear DC-spline, 8), COSINE_BSPLINE (trilinear B-splines on both sub-lattices,
  *   4 hardware fetches), QUINTIC_BOX_SPLINE (the coefficients of
  *   vtkBCCQuinticBoxSplineInterpolator, prefilter INTERPOLATING, are uploaded
- *   in place of the samples; up to 64 fetches).
- * Other schemes have no GPU form and are refused with an error. The volume
+ *   in place of the samples; up to 64 fetches), TWO_LATTICE_CUBIC_BSPLINE
+ *   (the coefficients of vtkBCCTwoLatticeBSplineInterpolator, one padded
+ *   Cartesian grid per sub-lattice stacked in one float texture of its own
+ *   extent, each tricubic by 8 hardware trilinear fetches: Sigg and Hadwiger,
+ *   GPU Gems 2 ch. 20, 2005; 16 per sample, 64 with the exact gradient).
+ * The prefiltered schemes' coefficients report the samples' range to VTK (its
+ * transfer-function tables span the uploaded array's range). Other schemes have no GPU form and are refused with an error. The volume
  * property's InterpolationType is honoured: NEAREST renders the nearest
  * scheme whatever Scheme says; LINEAR renders Scheme, with hardware filtering
  * where the scheme uses it.
@@ -44,7 +49,7 @@
  * reconstruction (six extra reconstructions per sample, one voxel of the
  * storage apart: (T, T, T/2)); AUTOMATIC (default) is SCHEME_DERIVATIVE for
  * the schemes whose derivative is continuous (QUINTIC_BOX_SPLINE,
- * vtkBCCVolumeMapperHelper::HasContinuousGradient) and CENTRAL_DIFFERENCES
+ * TWO_LATTICE_CUBIC_BSPLINE, vtkBCCVolumeMapperHelper::HasContinuousGradient) and CENTRAL_DIFFERENCES
  * for the others. The trade-off (docs/shading.md, `python3 -m vtkbcc
  * shading`): the barycentric derivative is constant per tetrahedron and draws
  * the tetrahedra as a cross-hatch over the flat surfaces of CT scans; central

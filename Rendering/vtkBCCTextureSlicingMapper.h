@@ -21,7 +21,10 @@
  *   (alternative-sheared-trilinear, one hardware fetch, default), nearest,
  *   barycentric, trilinear-2, cosine-bspline, quintic-box-spline (its
  *   prefiltered coefficients, vtkBCCQuinticBoxSplineInterpolator INTERPOLATING,
- *   are uploaded in place of the samples; scalar only). Cartesian data: one
+ *   are uploaded in place of the samples; scalar only),
+ *   two-lattice-cubic-bspline (its coefficients as two stacked sub-lattice
+ *   grids, 16 hardware trilinear fetches; scalar only, never re-laid along the
+ *   view by ShearAlongView). Cartesian data: one
  *   hardware trilinear fetch.
  * - MODE_2D (thesis 4.2-4.4): three axis-aligned stacks of 2D textures (one
  *   GL 2D texture array each). Every axis-aligned plane family of a BCC
