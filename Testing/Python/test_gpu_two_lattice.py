@@ -148,6 +148,7 @@ def agreement(bcc):
 @pytest.mark.parametrize("mapper", ["ray caster", "slicing"])
 def test_gpu_image_is_closest_to_the_cpu_two_lattice_image(agreement, mapper):
     row = {k: round(v, 1) for k, v in agreement[mapper].items()}
+    print(mapper, row)
     own = agreement[mapper][NAME]
     assert own > 30.0, row
     assert own >= max(v for k, v in agreement[mapper].items() if k != NAME), row
@@ -167,6 +168,7 @@ def test_shaded_exact_gradient_agrees_with_the_cpu_derivative(bcc):
                                gradient_source=CPU_DERIVATIVE))
     other = psnr(image, ray_cast(bcc, prop, camera, "barycentric", step, SIZE,
                                  gradient_source=CPU_DERIVATIVE))
+    print("shaded: own %.1f dB, barycentric %.1f dB" % (own, other))
     assert own > 27.0 and own > other, (own, other)
 
 
@@ -188,6 +190,7 @@ def test_odd_first_plane_keeps_its_parity(bcc):
     step = scene.mapper.GetLastSampleDistance()
     odd = psnr(image, ray_cast(data, prop, camera, NAME, step, SIZE))
     even = psnr(image, ray_cast(bcc, prop, camera, NAME, step, SIZE))
+    print("odd first plane: %.1f dB, against the even volume %.1f dB" % (odd, even))
     assert odd > 30.0 and odd > even + 1.0, (odd, even)
 
 
