@@ -10,10 +10,14 @@ Tolerances. The GPU casters put their samples on a global grid, the CPU caster f
 ray's entry, so images of one reconstruction differ by the sampling: measured on this
 Marschner-Lobb volume, the CPU two-lattice image against itself at 1.02x the step is 34 dB
 (the quintic's 38.7 dB: the two-lattice spline bends near the faces, which a shift of the
-samples shows more). The GPU two-lattice images measured 32.5 dB (ray caster) against the CPU
-one; the thresholds keep 2 dB of margin, and "closest to its own CPU scheme" is what
+samples shows more). The ray caster is therefore compared at half the lattice step, where its
+two-lattice image measured 38.2 dB against the CPU one (35.8 against the CPU quintic, 34.4
+against barycentric); texture slicing at its slice spacing 35.4 dB (33.8, 32.5). The
+thresholds keep 2 dB or more of margin, and "closest to its own CPU scheme" is what
 distinguishes a right from a wrong reconstruction (swapped sub-lattices or a shifted plane
-give images closer to the other schemes).
+give images closer to the other schemes). Hardware filtering on llvmpipe filters float
+textures in float (the texelFetch form of the fetches gave the same images); GPUs with 8-bit
+filtering weights were not available to measure.
 """
 import numpy as np
 import pytest
@@ -137,6 +141,11 @@ def agreement(bcc):
         scene = make(bcc, prop)
         errors = errors_of(scene.mapper)
         image = scene.rgb()
+        if label == "ray caster":
+            # Half the lattice step: the casters' different sample positions matter less.
+            scene.mapper.SetAutoAdjustSampleDistances(0)
+            scene.mapper.SetSampleDistance(0.5 * scene.mapper.GetLastSampleDistance())
+            image = scene.rgb()
         assert not errors, errors
         camera = scene.renderer.GetActiveCamera()
         step = step_of(scene.mapper)
