@@ -55,27 +55,26 @@ void bccCubicDerivativeFetches(float q, out vec2 position, out vec2 weight)
   position = vec2(i - 1.0 + d1 / weight.x, i + 1.0 + d3 / weight.y);
 }
 
-/** The 8 hardware trilinear fetches of block s at the folded positions, weighted. */
-float bccTwoLatticeSum(sampler3D volume, int s, vec2 px, vec2 py, vec2 pz, vec2 wx, vec2 wy,
-  vec2 wz)
+/**
+ * The 8 hardware trilinear fetches of block s at the folded positions (texel units, clamped
+ * into the block: its padding keeps the points of the volume away from the clamp, which keeps
+ * the fetches from blending the other block in), weighted. `size`: the texture's size.
+ */
+float bccTwoLatticeSum(sampler3D volume, vec3 size, int s, vec2 px, vec2 py, vec2 pz, vec2 wx,
+  vec2 wy, vec2 wz)
 {
-  vec3 size = vec3(textureSize(volume, 0));
   float block = 0.5 * size.z;
-  // Inside the block (its padding keeps the points of the volume away from the clamp; the
-  // clamp keeps the fetches from blending the other block in).
-  vec3 high = vec3(size.x - 1.0, size.y - 1.0, block - 1.0);
+  vec2 tx = (clamp(px, 0.0, size.x - 1.0) + 0.5) / size.x;
+  vec2 ty = (clamp(py, 0.0, size.y - 1.0) + 0.5) / size.y;
+  vec2 tz = (clamp(pz, 0.0, block - 1.0) + 0.5 + float(s) * block) / size.z;
+  vec2 wxy0 = wx * wy.x, wxy1 = wx * wy.y;
   float sum = 0.0;
   for (int c = 0; c < 2; ++c)
   {
-    for (int b = 0; b < 2; ++b)
-    {
-      for (int a = 0; a < 2; ++a)
-      {
-        vec3 p = clamp(vec3(px[a], py[b], pz[c]), vec3(0.0), high);
-        p.z += float(s) * block;
-        sum += wx[a] * wy[b] * wz[c] * bccIndexTrilinear(volume, p).r;
-      }
-    }
+    sum += wz[c] * (wxy0.x * texture(volume, vec3(tx.x, ty.x, tz[c])).r +
+                     wxy0.y * texture(volume, vec3(tx.y, ty.x, tz[c])).r +
+                     wxy1.x * texture(volume, vec3(tx.x, ty.y, tz[c])).r +
+                     wxy1.y * texture(volume, vec3(tx.y, ty.y, tz[c])).r);
   }
   return sum;
 }
@@ -86,6 +85,7 @@ float bccTwoLatticeSum(sampler3D volume, int s, vec2 px, vec2 py, vec2 pz, vec2 
  */
 vec4 bccTwoLattice(sampler3D volume, vec3 L, bool derivatives)
 {
+  vec3 size = vec3(textureSize(volume, 0));
   vec4 sum = vec4(0.0);
   for (int s = 0; s < 2; ++s)
   {
@@ -97,16 +97,16 @@ vec4 bccTwoLattice(sampler3D volume, vec3 L, bool derivatives)
     bccCubicFetches(q.x, px, wx);
     bccCubicFetches(q.y, py, wy);
     bccCubicFetches(q.z, pz, wz);
-    sum.w += bccTwoLatticeSum(volume, s, px, py, pz, wx, wy, wz);
+    sum.w += bccTwoLatticeSum(volume, size, s, px, py, pz, wx, wy, wz);
     if (derivatives)
     {
       vec2 dpx, dpy, dpz, dwx, dwy, dwz;
       bccCubicDerivativeFetches(q.x, dpx, dwx);
       bccCubicDerivativeFetches(q.y, dpy, dwy);
       bccCubicDerivativeFetches(q.z, dpz, dwz);
-      sum.x += bccTwoLatticeSum(volume, s, dpx, py, pz, dwx, wy, wz);
-      sum.y += bccTwoLatticeSum(volume, s, px, dpy, pz, wx, dwy, wz);
-      sum.z += bccTwoLatticeSum(volume, s, px, py, dpz, wx, wy, dwz);
+      sum.x += bccTwoLatticeSum(volume, size, s, dpx, py, pz, dwx, wy, wz);
+      sum.y += bccTwoLatticeSum(volume, size, s, px, dpy, pz, wx, dwy, wz);
+      sum.z += bccTwoLatticeSum(volume, size, s, px, py, dpz, wx, wy, dwz);
     }
   }
   // Halve the doubled coefficients; dq/dL = 1/2.
