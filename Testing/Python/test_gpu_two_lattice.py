@@ -41,7 +41,7 @@ def bcc():
 
 
 def ray_caster_scene(data, prop, scheme=NAME):
-    scene = VolumeScene(data, prop, vtkbcc.vtkBCCGPURayCastMapper(), SIZE)
+    scene = VolumeScene(data, vtkbcc.vtkBCCGPURayCastMapper(), prop, SIZE)
     point_camera(scene.renderer.GetActiveCamera())
     assert scene.mapper.SetSchemeByName(scheme)
     return scene
@@ -51,7 +51,7 @@ def slicing_scene(data, prop, scheme=NAME):
     mapper = vtkbcc.vtkBCCTextureSlicingMapper()
     mapper.SetModeTo3D()
     assert mapper.SetSchemeByName(scheme)
-    scene = VolumeScene(data, prop, mapper, SIZE)
+    scene = VolumeScene(data, mapper, prop, SIZE)
     point_camera(scene.renderer.GetActiveCamera())
     return scene
 
@@ -210,7 +210,7 @@ def test_refusals(bcc):
     mapper.SetModeTo3D()
     mapper.SetSchemeByName(NAME)
     mapper.SetClassificationToPre()
-    scene = VolumeScene(bcc, transfer_function(), mapper, 64)
+    scene = VolumeScene(bcc, mapper, transfer_function(), 64)
     errors = errors_of(mapper)
     scene.rgb()
     assert errors

@@ -173,7 +173,7 @@ def _gl_image(volume, mapper):
     if isinstance(mapper, GPU):
         mapper.SetAutoAdjustSampleDistances(0)
         mapper.SetSampleDistance(0.5 * T)
-    scene = VolumeScene(volume, prop, mapper, SIZE)
+    scene = VolumeScene(volume, mapper, prop, SIZE)
     scene.renderer.GetActiveCamera().DeepCopy(camera)
     return scene.rgb()
 
