@@ -1,11 +1,12 @@
 # Every vtkBCC*.cxx here is a class of the module (header of the same name);
 # the wrapped ones are vtkObjects. The helper every mapper holds is installed
-# but not wrapped (not a vtkObject); the OpenGL part of the projected-tetrahedra
-# mapper, the GPU mappers' GLSL reconstruction library and the mappers' hook on
-# a window's release of its graphics resources are private (neither installed
-# nor wrapped).
+# but not wrapped (not a vtkObject); the OpenGL parts of the projected-tetrahedra
+# and texture-slicing mappers, the GPU mappers' GLSL reconstruction library and
+# the mappers' hook on a window's release of its graphics resources are private
+# (neither installed nor wrapped).
 set(nowrap_classes vtkBCCVolumeMapperHelper)
-set(private_classes vtkBCCProjectedTetrahedraGL vtkBCCGLSLReconstruction vtkBCCGraphicsReleaseHook)
+set(private_classes vtkBCCProjectedTetrahedraGL vtkBCCTextureSlicingGL vtkBCCGLSLReconstruction
+  vtkBCCGraphicsReleaseHook)
 file(GLOB bcc_rendering_sources CONFIGURE_DEPENDS RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}"
   "${CMAKE_CURRENT_SOURCE_DIR}/vtkBCC*.cxx")
 set(classes)

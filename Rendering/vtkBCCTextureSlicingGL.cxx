@@ -1,0 +1,954 @@
+#include "vtkBCCTextureSlicingGL.h"
+
+#include "bccPreIntegration.h"
+#include "vtkBCCGLSLReconstruction.h"
+#include "vtkBCCVolumeMapperHelper.h"
+
+#include "vtkObject.h"
+#include "vtkOpenGLBufferObject.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkOpenGLVertexArrayObject.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtkTextureUnitManager.h"
+#include "vtkVolumeProperty.h"
+#include "vtk_glew.h"
+
+#include "vtkBCCLatticeSampling.h"
+#include "vtkBCCLatticeUniforms.h"
+#include "vtkBCCTextureSlicingFS.h"
+#include "vtkBCCTextureSlicingResolveFS.h"
+#include "vtkBCCTextureSlicingVS.h"
+
+#include <algorithm>
+#include <sstream>
+#include <string>
+
+namespace
+{
+using Content = vtkBCCTextureSlicingGL::Content;
+using Samples = vtkBCCTextureSlicingGL::Samples;
+using StackLayout = vtkBCCTextureSlicingGL::StackLayout;
+
+/** The CPU array of `content` (the scalar and its gradient interleaved into `scratch`). */
+const std::vector<float>& DataOf(const Samples& samples, Content content, std::vector<float>& scratch)
+{
+  if (content == Content::Scalar)
+  {
+    return samples.Values;
+  }
+  if (content == Content::Classified)
+  {
+    return samples.Classified;
+  }
+  if (content == Content::Coefficients)
+  {
+    return samples.Coefficients;
+  }
+  const std::size_t n = samples.Values.size();
+  scratch.resize(4 * n);
+  for (std::size_t id = 0; id < n; ++id)
+  {
+    scratch[4 * id] = samples.Values[id];
+    for (int c = 0; c < 3; ++c)
+    {
+      scratch[4 * id + 1 + c] = samples.Gradients[3 * id + c];
+    }
+  }
+  return scratch;
+}
+
+/** The time the CPU array of `content` last changed. */
+vtkMTimeType TimeOf(const Samples& samples, Content content)
+{
+  vtkMTimeType time = samples.DataTime;
+  if (content == Content::Classified)
+  {
+    time = std::max(time, samples.ClassifiedTime);
+  }
+  if (content == Content::ScalarGradient)
+  {
+    time = std::max(time, samples.GradientTime);
+  }
+  return time;
+}
+
+void SetUpTexture(vtkTextureObject* texture, int components, bool linear, bool bytes = false)
+{
+  texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  texture->SetWrapR(vtkTextureObject::ClampToEdge);
+  const int filter = linear ? vtkTextureObject::Linear : vtkTextureObject::Nearest;
+  texture->SetMinificationFilter(filter);
+  texture->SetMagnificationFilter(filter);
+  texture->SetInternalFormat(components == 1 ? (bytes ? GL_R8 : GL_R32F) : GL_RGBA32F);
+  texture->SetFormat(components == 1 ? GL_RED : GL_RGBA);
+}
+
+/**
+ * The layout of the stack of `axis` (class doc of the mapper): on BCC the x
+ * and y families hold 2 n planes of ceil(nz / 2) rows (only the planes k of
+ * one parity), the z family the storage planes; the odd planes' half shift
+ * goes into the offsets.
+ */
+StackLayout LayoutStack(int axis, const Samples& samples)
+{
+  StackLayout s;
+  const int nx = samples.Dims[0], ny = samples.Dims[1], nz = samples.Dims[2];
+  const int k0 = samples.FirstParity;
+  const double* sp = samples.Spacing;
+  const double* f = samples.First;
+  if (axis == 2)
+  {
+    s.PlaneAxes[0] = 0;
+    s.PlaneAxes[1] = 1;
+    s.Layers = nz;
+    s.Width = nx;
+    s.Height = ny;
+    s.PlaneOrigin = f[2];
+    s.PlaneSpacing = sp[2];
+    s.ParityBase = samples.BCC ? k0 : 0;
+    s.Scale[0] = static_cast<float>(1.0 / sp[0]);
+    s.Scale[1] = static_cast<float>(1.0 / sp[1]);
+    for (int p = 0; p < 2; ++p)
+    {
+      const double shift = samples.BCC ? 0.5 * p : 0.0;
+      s.Offset[p][0] = static_cast<float>(-f[0] / sp[0] - shift);
+      s.Offset[p][1] = static_cast<float>(-f[1] / sp[1] - shift);
+    }
+    return s;
+  }
+  const int b = 1 - axis; // the other in-plane axis (x for the y stack, y for the x stack)
+  s.PlaneAxes[0] = b;
+  s.PlaneAxes[1] = 2;
+  s.Width = samples.Dims[b];
+  s.ParityBase = 0;
+  s.Scale[0] = static_cast<float>(1.0 / sp[b]);
+  s.PlaneOrigin = f[axis];
+  if (samples.BCC)
+  {
+    s.Layers = 2 * samples.Dims[axis];
+    s.Height = (nz + 1) / 2;
+    s.PlaneSpacing = 0.5 * sp[axis];
+    s.Scale[1] = static_cast<float>(1.0 / (2.0 * sp[2]));
+    for (int q = 0; q < 2; ++q)
+    {
+      const int first = q ^ k0; // the first relative plane k of parity q
+      s.Offset[q][0] = static_cast<float>(-f[b] / sp[b] - 0.5 * q);
+      s.Offset[q][1] = static_cast<float>(-f[2] / (2.0 * sp[2]) - 0.5 * first);
+    }
+  }
+  else
+  {
+    s.Layers = samples.Dims[axis];
+    s.Height = nz;
+    s.PlaneSpacing = sp[axis];
+    s.Scale[1] = static_cast<float>(1.0 / sp[2]);
+    for (int q = 0; q < 2; ++q)
+    {
+      s.Offset[q][0] = static_cast<float>(-f[b] / sp[b]);
+      s.Offset[q][1] = static_cast<float>(-f[2] / sp[2]);
+    }
+  }
+  return s;
+}
+}
+
+//------------------------------------------------------------------------------
+int vtkBCCTextureSlicingGL::ComponentsOf(Content c)
+{
+  return c == Content::Scalar || c == Content::Coefficients ? 1 : 4;
+}
+
+//------------------------------------------------------------------------------
+vtkBCCTextureSlicingGL::vtkBCCTextureSlicingGL()
+{
+  // The window frees everything (in its context) when it releases its
+  // resources, also while another mapper is on the volume.
+  this->ReleaseHook->OnRelease = [this](vtkWindow* window) { this->ReleaseGraphicsResources(window); };
+}
+
+//------------------------------------------------------------------------------
+vtkBCCTextureSlicingGL::~vtkBCCTextureSlicingGL()
+{
+  this->ReleaseHook->OnRelease = nullptr;
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCTextureSlicingGL::UseContext(vtkOpenGLRenderWindow* window)
+{
+  if (this->Context != window)
+  {
+    // The old context's objects are freed in the old context.
+    this->ReleaseGraphicsResources(this->Context);
+    window->MakeCurrent();
+    this->ReleaseHook->Watch(window);
+    this->Context = window;
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCTextureSlicingGL::ReleaseGraphicsResources(vtkWindow* window)
+{
+  for (Volume3D& v : this->Volumes)
+  {
+    if (v.Texture)
+    {
+      v.Texture->ReleaseGraphicsResources(window);
+    }
+    v = Volume3D();
+  }
+  auto* context = vtkOpenGLRenderWindow::SafeDownCast(window);
+  if (context && context == this->Context)
+  {
+    context->MakeCurrent();
+  }
+  for (Stack& s : this->Stacks)
+  {
+    if (s.Texture && context && context == this->Context)
+    {
+      glDeleteTextures(1, &s.Texture);
+    }
+    s = Stack();
+  }
+  for (auto* t : { this->TFTexture.Get(), this->PreIntegrationTexture.Get() })
+  {
+    if (t)
+    {
+      t->ReleaseGraphicsResources(window);
+    }
+  }
+  for (auto* b : { this->VBO.Get(), this->QuadVBO.Get() })
+  {
+    if (b)
+    {
+      b->ReleaseGraphicsResources();
+    }
+  }
+  for (auto* a : { this->VAO.Get(), this->QuadVAO.Get() })
+  {
+    if (a)
+    {
+      a->ReleaseGraphicsResources();
+    }
+  }
+  if (this->Framebuffer)
+  {
+    this->Framebuffer->ReleaseGraphicsResources(window);
+  }
+  this->TFTexture = this->PreIntegrationTexture = nullptr;
+  this->TFUploaded = this->PreIntegrationUploaded = 0;
+  this->VBO = this->QuadVBO = nullptr;
+  this->VAO = this->QuadVAO = nullptr;
+  this->Framebuffer = nullptr;
+  this->FramebufferSize[0] = this->FramebufferSize[1] = 0;
+  this->FramebufferFailed = false;
+  this->Context = nullptr;
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCTextureSlicingGL::DropDerivedTextures()
+{
+  for (Stack& s : this->Stacks)
+  {
+    if (s.Texture)
+    {
+      glDeleteTextures(1, &s.Texture);
+    }
+    s = Stack();
+  }
+  for (int axis = 0; axis < 2; ++axis)
+  {
+    if (this->Volumes[axis].Texture)
+    {
+      this->Volumes[axis].Texture->ReleaseGraphicsResources(this->Context);
+    }
+    this->Volumes[axis] = Volume3D();
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkBCCTextureSlicingGL::GetStackResident(int axis) const
+{
+  return axis >= 0 && axis < 3 && this->Stacks[axis].Texture != 0;
+}
+
+//------------------------------------------------------------------------------
+double vtkBCCTextureSlicingGL::GetStackMemory(int axis) const
+{
+  return this->GetStackResident(axis) ? this->Stacks[axis].Bytes : 0.0;
+}
+
+//------------------------------------------------------------------------------
+double vtkBCCTextureSlicingGL::GetResidentTextureMemory() const
+{
+  double bytes = 0.0;
+  for (const Volume3D& v : this->Volumes)
+  {
+    if (v.Texture && v.Held != Content::None)
+    {
+      bytes += v.Bytes;
+    }
+  }
+  for (const Stack& s : this->Stacks)
+  {
+    bytes += s.Texture ? s.Bytes : 0.0;
+  }
+  return bytes;
+}
+
+//------------------------------------------------------------------------------
+const vtkBCCTextureSlicingGL::StackLayout& vtkBCCTextureSlicingGL::GetStackLayout(int axis) const
+{
+  return this->Stacks[axis].Layout;
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCTextureSlicingGL::Relay(int axis, const Samples& samples, Content content,
+  const std::vector<float>& data, Volume3D& v, std::vector<float>& relaid)
+{
+  // The planes X (spacing s_a / 2) of the axis family become the storage
+  // planes; plane X of parity q holds the samples of the absolute planes
+  // k = q + 2 m (rows m, spacing 2 sz from the even plane below the first)
+  // and the columns along the other horizontal axis b, shifted by q / 2:
+  // the z-interleaved storage of eq. 1.9 with first parity 0. Rows without
+  // a plane of that parity repeat the nearest one (clamp to edge).
+  const int components = ComponentsOf(content);
+  const int nx = samples.Dims[0], ny = samples.Dims[1], nz = samples.Dims[2];
+  const int k0 = samples.FirstParity;
+  const int b = 1 - axis;
+  const int na = samples.Dims[axis], nb = samples.Dims[b];
+  const int rows = (k0 + nz - 1) / 2 + 1;
+  v.Dims[0] = nb;
+  v.Dims[1] = rows;
+  v.Dims[2] = 2 * na;
+  v.Axes[0] = b;
+  v.Axes[1] = 2;
+  v.Axes[2] = axis;
+  v.Origin[0] = samples.First[b];
+  v.Origin[1] = samples.First[2] - k0 * samples.Spacing[2];
+  v.Origin[2] = samples.First[axis];
+  v.Spacing[0] = samples.Spacing[b];
+  v.Spacing[1] = 2.0 * samples.Spacing[2];
+  v.Spacing[2] = 0.5 * samples.Spacing[axis];
+  v.FirstParity = 0;
+  relaid.resize(static_cast<std::size_t>(components) * nb * rows * 2 * na);
+  float* out = relaid.data();
+  for (int X = 0; X < 2 * na; ++X)
+  {
+    const int q = X & 1, plane = X >> 1;
+    for (int m = 0; m < rows; ++m)
+    {
+      int k = q + 2 * m - k0; // relative plane
+      if (k < 0)
+      {
+        k += 2;
+      }
+      if (k > nz - 1)
+      {
+        k -= 2;
+      }
+      k = std::min(std::max(k, 0), nz - 1);
+      for (int u = 0; u < nb; ++u)
+      {
+        const int i = axis == 0 ? plane : u, j = axis == 0 ? u : plane;
+        const float* in = &data[components *
+          (i + static_cast<std::size_t>(nx) * (j + static_cast<std::size_t>(ny) * k))];
+        if (content == Content::ScalarGradient)
+        {
+          // The gradient in the re-laid axes (b, z, a).
+          out[0] = in[0];
+          out[1] = in[1 + b];
+          out[2] = in[3];
+          out[3] = in[1 + axis];
+        }
+        else
+        {
+          std::copy_n(in, components, out);
+        }
+        out += components;
+      }
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkBCCTextureSlicingGL::UploadVolume(
+  int axis, const Samples& samples, Content content, bool linear)
+{
+  const vtkMTimeType time = TimeOf(samples, content);
+  Volume3D& v = this->Volumes[axis];
+  if (!v.Texture)
+  {
+    v.Texture = vtkSmartPointer<vtkTextureObject>::New();
+    v.Texture->SetContext(this->Context);
+  }
+  const int components = ComponentsOf(content);
+  SetUpTexture(v.Texture, components, linear, samples.IsByte(content));
+  if (v.Held == content && v.Time >= time)
+  {
+    return true;
+  }
+  std::vector<float> scratch;
+  const std::vector<float>& data = DataOf(samples, content, scratch);
+  std::vector<float> relaid;
+  const float* texels = data.data();
+  if (axis == 2)
+  {
+    std::copy_n(samples.Dims, 3, v.Dims);
+    for (int t = 0; t < 3; ++t)
+    {
+      v.Axes[t] = t;
+      v.Origin[t] = samples.First[t];
+      v.Spacing[t] = samples.Spacing[t];
+    }
+    v.FirstParity = samples.BCC ? samples.FirstParity : 0;
+  }
+  else
+  {
+    Relay(axis, samples, content, data, v, relaid);
+    texels = relaid.data();
+  }
+  // uint8 scalars are uploaded as they are (GL_R8, 1 byte per texel; the
+  // shader's scalarShift / scalarScale undo the normalisation).
+  std::vector<unsigned char> bytes;
+  if (samples.IsByte(content))
+  {
+    bytes.assign(texels, texels + static_cast<std::size_t>(v.Dims[0]) * v.Dims[1] * v.Dims[2]);
+  }
+  if (!(bytes.empty()
+          ? v.Texture->Create3DFromRaw(v.Dims[0], v.Dims[1], v.Dims[2], components, VTK_FLOAT,
+              const_cast<float*>(texels))
+          : v.Texture->Create3DFromRaw(
+              v.Dims[0], v.Dims[1], v.Dims[2], 1, VTK_UNSIGNED_CHAR, bytes.data())))
+  {
+    v.Held = Content::None;
+    return false;
+  }
+  v.Held = content;
+  v.Time = time;
+  v.Bytes = (bytes.empty() ? 4.0 : 1.0) * components * v.Dims[0] *
+    static_cast<double>(v.Dims[1]) * v.Dims[2];
+  return true;
+}
+
+//------------------------------------------------------------------------------
+std::vector<float> vtkBCCTextureSlicingGL::StackTexels(int axis, const Samples& samples,
+  const StackLayout& s, int components, const std::vector<float>& data)
+{
+  const int nx = samples.Dims[0], ny = samples.Dims[1], nz = samples.Dims[2];
+  const int k0 = samples.FirstParity;
+  const std::size_t layer = static_cast<std::size_t>(s.Width) * s.Height * components;
+  std::vector<float> texels(layer * s.Layers);
+  for (int l = 0; l < s.Layers; ++l)
+  {
+    float* out = &texels[layer * l];
+    for (int t = 0; t < s.Height; ++t)
+    {
+      for (int u = 0; u < s.Width; ++u)
+      {
+        int i = u, j = t, k = l;
+        if (axis != 2)
+        {
+          int plane = l, row = t;
+          if (samples.BCC)
+          {
+            const int q = l & 1;
+            plane = (l - q) / 2;
+            const int first = q ^ k0;
+            // Rows past the last plane of this parity repeat it (clamp to edge).
+            const int last = first + 2 * ((nz - 1 - first) / 2);
+            row = std::min(first + 2 * t, std::max(first, last));
+            row = std::min(row, nz - 1);
+          }
+          k = row;
+          i = axis == 0 ? plane : u;
+          j = axis == 0 ? u : plane;
+        }
+        const float* v = &data[components *
+          (i + static_cast<std::size_t>(nx) * (j + static_cast<std::size_t>(ny) * k))];
+        std::copy_n(v, components, out + components * (u + static_cast<std::size_t>(s.Width) * t));
+      }
+    }
+  }
+  return texels;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBCCTextureSlicingGL::CreateStackTexture(
+  Stack& s, const std::vector<float>& texels, int components, bool bytes, bool linear)
+{
+  const StackLayout& l = s.Layout;
+  if (!s.Texture)
+  {
+    glGenTextures(1, &s.Texture);
+  }
+  glBindTexture(GL_TEXTURE_2D_ARRAY, s.Texture);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  while (glGetError() != GL_NO_ERROR)
+  {
+  }
+  if (bytes)
+  {
+    const std::vector<unsigned char> values(texels.begin(), texels.end());
+    glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_R8, l.Width, l.Height, l.Layers, 0, GL_RED,
+      GL_UNSIGNED_BYTE, values.data());
+  }
+  else
+  {
+    glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, components == 1 ? GL_R32F : GL_RGBA32F, l.Width,
+      l.Height, l.Layers, 0, components == 1 ? GL_RED : GL_RGBA, GL_FLOAT, texels.data());
+  }
+  const bool ok = glGetError() == GL_NO_ERROR;
+  const GLint filter = linear ? GL_LINEAR : GL_NEAREST;
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
+  if (!ok)
+  {
+    glDeleteTextures(1, &s.Texture);
+    s.Texture = 0;
+  }
+  return ok;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBCCTextureSlicingGL::UploadStack(int axis, const Samples& samples, Content content, bool linear)
+{
+  Stack& s = this->Stacks[axis];
+  const vtkMTimeType time = TimeOf(samples, content);
+  s.Layout = LayoutStack(axis, samples);
+  if (s.Texture && s.Held == content && s.Time >= time)
+  {
+    glBindTexture(GL_TEXTURE_2D_ARRAY, s.Texture);
+    const GLint filter = linear ? GL_LINEAR : GL_NEAREST;
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, filter);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, filter);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
+    return true;
+  }
+  const int components = ComponentsOf(content);
+  std::vector<float> scratch;
+  const std::vector<float> texels =
+    StackTexels(axis, samples, s.Layout, components, DataOf(samples, content, scratch));
+  const bool bytes = samples.IsByte(content);
+  if (!CreateStackTexture(s, texels, components, bytes, linear))
+  {
+    s.Held = Content::None;
+    return false;
+  }
+  s.Held = content;
+  s.Time = time;
+  s.Bytes = (bytes ? 1.0 : 4.0) * texels.size();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCTextureSlicingGL::UploadTables(const std::vector<float>& transferFunction,
+  vtkMTimeType time, const bcc::PreIntegrationTable* preIntegration,
+  vtkMTimeType preIntegrationTime)
+{
+  if (!this->TFTexture)
+  {
+    this->TFTexture = vtkSmartPointer<vtkTextureObject>::New();
+    this->TFTexture->SetContext(this->Context);
+    SetUpTexture(this->TFTexture, 4, true);
+  }
+  if (this->TFUploaded < time)
+  {
+    this->TFTexture->Create2DFromRaw(
+      TransferFunctionBins, 1, 4, VTK_FLOAT, const_cast<float*>(transferFunction.data()));
+    this->TFUploaded = time;
+  }
+  if (!preIntegration)
+  {
+    return;
+  }
+  if (!this->PreIntegrationTexture)
+  {
+    this->PreIntegrationTexture = vtkSmartPointer<vtkTextureObject>::New();
+    this->PreIntegrationTexture->SetContext(this->Context);
+    SetUpTexture(this->PreIntegrationTexture, 4, true);
+  }
+  if (this->PreIntegrationUploaded < preIntegrationTime)
+  {
+    this->PreIntegrationTexture->Create3DFromRaw(PreIntegrationScalars, PreIntegrationScalars,
+      PreIntegrationLengths, 4, VTK_FLOAT, const_cast<float*>(preIntegration->GetData().data()));
+    this->PreIntegrationUploaded = preIntegrationTime;
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkShaderProgram* vtkBCCTextureSlicingGL::ReadyProgram(
+  vtkObject* caller, const Frame& frame, const std::vector<float>& vertices)
+{
+  std::ostringstream defines;
+  defines << "#define BCC_SLICING_MODE " << (frame.ThreeD ? 3 : 2) << "\n"
+          << "#define BCC_LATTICE " << (frame.BCC ? 1 : 0) << "\n"
+          << "#define BCC_NEAREST_LAYER " << (frame.NearestLayer ? 1 : 0) << "\n"
+          << "#define BCC_CLASSIFICATION " << frame.Classification << "\n"
+          << "#define BCC_BLEND " << frame.Blend << "\n"
+          << "#define BCC_SHADING " << frame.Shading << "\n"
+          << "#define BCC_GRADIENT " << (frame.GradientTexture ? 1 : 0) << "\n";
+  std::string library = vtkBCCLatticeUniforms;
+  if (frame.ThreeD && frame.BCC)
+  {
+    library += std::string("\n") + vtkBCCGLSLReconstruction::Library(frame.Scheme, !frame.Nearest);
+  }
+  else
+  {
+    // Cartesian 3D (the lattice sampling's index trilinear) or 2D: no BCC scheme.
+    library += std::string("\n#define BCC_SCHEME 0\n#define BCC_HARDWARE_FILTERING ") +
+      (frame.Nearest ? "0" : "1") + "\n" +
+      (frame.ThreeD ? std::string(vtkBCCLatticeSampling) + "\n" : std::string());
+  }
+  std::string fs = vtkBCCTextureSlicingFS;
+  vtkShaderProgram::Substitute(fs, "//VTK::BCCSlicingDefines::Dec", defines.str());
+  vtkShaderProgram::Substitute(fs, "//VTK::BCCLibrary::Dec", library);
+  vtkShaderProgram* program =
+    this->Context->GetShaderCache()->ReadyShaderProgram(vtkBCCTextureSlicingVS, fs.c_str(), "");
+  if (!program)
+  {
+    vtkErrorWithObjectMacro(caller, "Cannot compile the texture-slicing shaders (OpenGL 3.2 needed).");
+    return nullptr;
+  }
+  if (!this->VBO)
+  {
+    this->VBO = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+    this->VBO->GenerateBuffer(vtkOpenGLBufferObject::ArrayBuffer);
+    this->VAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
+  }
+  this->VBO->Upload(vertices, vtkOpenGLBufferObject::ArrayBuffer);
+  this->VAO->ShaderProgramChanged();
+  this->VAO->Bind();
+  const bool bound = this->VAO->AddAttributeArray(
+    program, this->VBO, "vertexData", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
+  this->VAO->Release();
+  if (!bound)
+  {
+    vtkErrorWithObjectMacro(caller, "Cannot bind the slice vertices.");
+    return nullptr;
+  }
+  return program;
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCTextureSlicingGL::SetUniforms(vtkShaderProgram* program, vtkRenderer* renderer,
+  vtkVolumeProperty* property, const Samples& samples, const Frame& frame)
+{
+  program->SetUniformMatrix("dataToClip", frame.DataToClipGL.GetPointer());
+  auto set3 = [&](const char* name, const double v[3]) {
+    const float f[3] = { static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]) };
+    program->SetUniform3f(name, f);
+  };
+  // The reconstruction library's lattice (vtkBCCLatticeUniforms.glsl): the
+  // texture coordinate handed to it is the data position.
+  const Volume3D& v = this->Volumes[frame.VolumeAxis];
+  const double scale[3] = { 1.0 / v.Spacing[0], 1.0 / v.Spacing[1], 1.0 / v.Spacing[2] };
+  const double offset[3] = { -v.Origin[0] * scale[0], -v.Origin[1] * scale[1],
+    -v.Origin[2] * scale[2] };
+  const double doubled[3] = { 0.5 * v.Spacing[0], 0.5 * v.Spacing[1], v.Spacing[2] };
+  set3("bccIndexScale", scale);
+  set3("bccIndexOffset", offset);
+  program->SetUniformi("bccFirstParity", v.FirstParity);
+  program->SetUniform1iv("bccAxes", 3, v.Axes);
+  set3("bccDoubledSpacing", doubled);
+  program->SetUniformf("bccCosineLambda", 1.0f);
+  // The frame.
+  set3("sliceNormal", frame.SliceNormal);
+  program->SetUniformf("sliceSpacing", static_cast<float>(frame.Spacing));
+  program->SetUniformi("perspective", frame.Perspective ? 1 : 0);
+  set3("cameraData", frame.Eye);
+  set3("viewDirection", frame.Ray);
+  program->SetUniformf("unitDistance", static_cast<float>(frame.UnitDistance));
+  // A GL_R8 texture holds s / 255.
+  const double* range = samples.Range;
+  const double texel = samples.IsByte(frame.Texture) ? 255.0 : 1.0;
+  program->SetUniformf("scalarShift", static_cast<float>(range[0] / texel));
+  program->SetUniformf("scalarScale", static_cast<float>(texel / (range[1] - range[0])));
+  program->SetUniformf("transferFunctionSize", static_cast<float>(TransferFunctionBins));
+  // Textures.
+  auto activate = [&](vtkTextureObject* texture, const char* name) {
+    texture->Activate();
+    program->SetUniformi(name, texture->GetTextureUnit());
+    this->Active.push_back(texture);
+  };
+  activate(this->TFTexture, "transferFunction");
+  if (frame.ThreeD)
+  {
+    activate(this->Volumes[frame.VolumeAxis].Texture, "bccVolume");
+  }
+  else
+  {
+    const Stack& stack = this->Stacks[frame.StackAxis];
+    const StackLayout& s = stack.Layout;
+    this->StackUnit = this->Context->GetTextureUnitManager()->Allocate();
+    this->Context->GetState()->vtkglActiveTexture(GL_TEXTURE0 + this->StackUnit);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, stack.Texture);
+    program->SetUniformi("bccStack", this->StackUnit);
+    program->SetUniformi("stackAxis", frame.StackAxis);
+    const int axes[2] = { s.PlaneAxes[0], s.PlaneAxes[1] };
+    program->SetUniform2i("stackPlaneAxes", axes);
+    program->SetUniformf("stackPlaneOrigin", static_cast<float>(s.PlaneOrigin));
+    program->SetUniformf("stackPlaneSpacing", static_cast<float>(s.PlaneSpacing));
+    program->SetUniformi("stackLayers", s.Layers);
+    program->SetUniformi("stackParityBase", s.ParityBase);
+    program->SetUniform2f("stackScale", s.Scale);
+    program->SetUniform2fv("stackOffset", 2, s.Offset);
+    const float size[2] = { static_cast<float>(s.Width), static_cast<float>(s.Height) };
+    program->SetUniform2f("stackSize", size);
+  }
+  if (frame.Classification == 2)
+  {
+    activate(this->PreIntegrationTexture, "preIntegration");
+    const float size[3] = { static_cast<float>(PreIntegrationScalars),
+      static_cast<float>(PreIntegrationScalars), static_cast<float>(PreIntegrationLengths) };
+    program->SetUniform3f("preIntegrationSize", size);
+    program->SetUniformf("preIntegrationMaxLength", static_cast<float>(frame.MaxLength));
+  }
+  if (frame.Blend == 4)
+  {
+    program->SetUniformf("isoValue",
+      static_cast<float>((frame.IsoValue - range[0]) / (range[1] - range[0])));
+  }
+  if (frame.Shade)
+  {
+    this->SetLightUniforms(program, renderer, property, frame);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCTextureSlicingGL::SetLightUniforms(vtkShaderProgram* program, vtkRenderer* renderer,
+  vtkVolumeProperty* property, const Frame& frame)
+{
+  int count = 0;
+  int positional[MaxLights] = {};
+  float vec[MaxLights][3] = {}, diff[MaxLights][3] = {}, spec[MaxLights][3] = {};
+  for (const auto& light : vtkBCCVolumeMapperHelper::CollectLights(renderer, frame.WorldToData))
+  {
+    if (count == MaxLights)
+    {
+      break;
+    }
+    positional[count] = light.Positional ? 1 : 0;
+    for (int c = 0; c < 3; ++c)
+    {
+      vec[count][c] = static_cast<float>(light.Vector[c]);
+      diff[count][c] = static_cast<float>(light.Diffuse[c]);
+      spec[count][c] = static_cast<float>(light.Specular[c]);
+    }
+    ++count;
+  }
+  program->SetUniformi("lightCount", count);
+  program->SetUniform1iv("lightPositional", MaxLights, positional);
+  program->SetUniform3fv("lightVector", MaxLights, vec);
+  program->SetUniform3fv("lightDiffuse", MaxLights, diff);
+  program->SetUniform3fv("lightSpecular", MaxLights, spec);
+  program->SetUniformf("ambient", static_cast<float>(property->GetAmbient(0)));
+  program->SetUniformf("diffuse", static_cast<float>(property->GetDiffuse(0)));
+  program->SetUniformf("specular", static_cast<float>(property->GetSpecular(0)));
+  program->SetUniformf("specularPower", static_cast<float>(property->GetSpecularPower(0)));
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCTextureSlicingGL::DeactivateTextures()
+{
+  for (vtkTextureObject* texture : this->Active)
+  {
+    texture->Deactivate();
+  }
+  this->Active.clear();
+  if (this->StackUnit >= 0)
+  {
+    this->Context->GetState()->vtkglActiveTexture(GL_TEXTURE0 + this->StackUnit);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
+    this->Context->GetTextureUnitManager()->Free(this->StackUnit);
+    this->StackUnit = -1;
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkBCCTextureSlicingGL::ReadyFramebuffer(int width, int height)
+{
+  if (this->FramebufferFailed || width <= 0 || height <= 0)
+  {
+    return false;
+  }
+  if (!this->Framebuffer)
+  {
+    this->Framebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    this->Framebuffer->SetContext(this->Context);
+  }
+  if (this->FramebufferSize[0] != width || this->FramebufferSize[1] != height)
+  {
+    // Attachment 0: the composite (the scene's colour first); 1: the
+    // MIP / MinIP / additive accumulation.
+    vtkOpenGLState* state = this->Context->GetState();
+    state->PushFramebufferBindings();
+    const int depthBits = this->Context->GetDepthBufferSize();
+    if (this->Framebuffer->PopulateFramebuffer(
+          width, height, true, 2, VTK_FLOAT, true, depthBits > 0 ? depthBits : 24, 0))
+    {
+      this->FramebufferSize[0] = width;
+      this->FramebufferSize[1] = height;
+    }
+    else
+    {
+      this->FramebufferFailed = true;
+    }
+    state->PopFramebufferBindings();
+  }
+  return !this->FramebufferFailed;
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCTextureSlicingGL::Resolve(vtkObject* caller, int blend)
+{
+  std::string resolve = vtkBCCTextureSlicingResolveFS;
+  vtkShaderProgram::Substitute(
+    resolve, "//VTK::BCCSlicingDefines::Dec", "#define BCC_BLEND " + std::to_string(blend) + "\n");
+  vtkShaderProgram* resolver = this->Context->GetShaderCache()->ReadyShaderProgram(
+    vtkBCCTextureSlicingVS, resolve.c_str(), "");
+  if (!resolver)
+  {
+    vtkErrorWithObjectMacro(caller, "Cannot compile the resolve shader.");
+    return;
+  }
+  if (!this->QuadVBO)
+  {
+    this->QuadVBO = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+    this->QuadVBO->GenerateBuffer(vtkOpenGLBufferObject::ArrayBuffer);
+    this->QuadVAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
+    const std::vector<float> quad = { -1, -1, 0, 1, -1, 0, 1, 1, 0, -1, -1, 0, 1, 1, 0, -1, 1, 0 };
+    this->QuadVBO->Upload(quad, vtkOpenGLBufferObject::ArrayBuffer);
+  }
+  this->QuadVAO->ShaderProgramChanged();
+  this->QuadVAO->Bind();
+  this->QuadVAO->AddAttributeArray(
+    resolver, this->QuadVBO, "vertexData", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
+  vtkNew<vtkMatrix4x4> identity; // the quad is in clip coordinates
+  resolver->SetUniformMatrix("dataToClip", identity);
+  vtkTextureObject* accumulation = this->Framebuffer->GetColorAttachmentAsTextureObject(1);
+  accumulation->Activate();
+  resolver->SetUniformi("accumulation", accumulation->GetTextureUnit());
+  this->TFTexture->Activate();
+  resolver->SetUniformi("transferFunction", this->TFTexture->GetTextureUnit());
+  resolver->SetUniformf("transferFunctionSize", static_cast<float>(TransferFunctionBins));
+  glDrawArrays(GL_TRIANGLES, 0, 6);
+  this->TFTexture->Deactivate();
+  accumulation->Deactivate();
+  this->QuadVAO->Release();
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCTextureSlicingGL::Composite(vtkObject* caller, vtkRenderer* renderer,
+  vtkShaderProgram* program, const Frame& frame, std::size_t vertexCount)
+{
+  vtkOpenGLState* state = this->Context->GetState();
+  const bool accumulate = frame.Blend >= 1 && frame.Blend <= 3;
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFunction(state);
+  vtkOpenGLState::ScopedglDepthMask depthMask(state);
+  vtkOpenGLState::ScopedglViewport viewport(state);
+  vtkOpenGLState::ScopedglClearColor clearColour(state);
+  vtkOpenGLState::ScopedglEnableDisable blendEnable(state, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable cullFace(state, GL_CULL_FACE);
+  int width = 0, height = 0, x0 = 0, y0 = 0;
+  renderer->GetTiledSizeAndOrigin(&width, &height, &x0, &y0);
+  const bool useFramebuffer = this->ReadyFramebuffer(width, height);
+  if (!useFramebuffer && accumulate)
+  {
+    vtkErrorWithObjectMacro(
+      caller, "MIP, MinIP and additive blending need a floating-point framebuffer.");
+    this->DeactivateTextures();
+    return;
+  }
+  // The scene's colour and depth into the float framebuffer, so that opaque
+  // geometry hides the volume (the window itself when there is none).
+  bool depthCopied = false;
+  if (useFramebuffer)
+  {
+    state->PushFramebufferBindings();
+    this->Framebuffer->Bind(vtkOpenGLFramebufferObject::GetDrawMode());
+    this->Framebuffer->ActivateDrawBuffer(0);
+    state->vtkglBlitFramebuffer(
+      x0, y0, x0 + width, y0 + height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    state->vtkglViewport(0, 0, width, height);
+    while (glGetError() != GL_NO_ERROR)
+    {
+    }
+    state->vtkglDepthMask(GL_TRUE);
+    state->vtkglBlitFramebuffer(
+      x0, y0, x0 + width, y0 + height, 0, 0, width, height, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    depthCopied = glGetError() == GL_NO_ERROR;
+    this->Context->GetShaderCache()->ReadyShaderProgram(program);
+  }
+  state->vtkglEnable(GL_BLEND);
+  state->vtkglDepthMask(GL_FALSE);
+  if (!useFramebuffer || depthCopied)
+  {
+    state->vtkglEnable(GL_DEPTH_TEST);
+  }
+  else
+  {
+    state->vtkglDisable(GL_DEPTH_TEST);
+  }
+  state->vtkglDisable(GL_CULL_FACE);
+  if (accumulate)
+  {
+    // The extremum (GL_MAX / GL_MIN) or the sum of the scalar, classified by Resolve().
+    this->Framebuffer->ActivateDrawBuffer(1);
+    const float clear = frame.Blend == 1 ? -1e30f : (frame.Blend == 2 ? 1e30f : 0.0f);
+    state->vtkglClearColor(clear, frame.Blend == 2 ? 1.0f : 0.0f, 0.0f, 0.0f);
+    state->vtkglClear(GL_COLOR_BUFFER_BIT);
+    state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
+    state->vtkglBlendEquation(
+      frame.Blend == 1 ? GL_MAX : (frame.Blend == 2 ? GL_MIN : GL_FUNC_ADD));
+  }
+  else
+  {
+    state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  }
+  this->VAO->Bind();
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertexCount));
+  this->VAO->Release();
+  this->DeactivateTextures();
+  if (accumulate)
+  {
+    state->vtkglBlendEquation(GL_FUNC_ADD);
+    this->Framebuffer->ActivateDrawBuffer(0);
+    state->vtkglDisable(GL_DEPTH_TEST);
+    state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    this->Resolve(caller, frame.Blend);
+  }
+  if (useFramebuffer)
+  {
+    this->Framebuffer->ActivateDrawBuffer(0);
+    this->Framebuffer->Bind(vtkOpenGLFramebufferObject::GetReadMode());
+    this->Framebuffer->ActivateReadBuffer(0);
+    state->PopDrawFramebufferBinding();
+    state->vtkglBlitFramebuffer(
+      0, 0, width, height, x0, y0, x0 + width, y0 + height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    state->PopReadFramebufferBinding();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCTextureSlicingGL::Draw(vtkObject* caller, vtkRenderer* renderer,
+  vtkVolumeProperty* property, const Samples& samples, const Frame& frame,
+  const std::vector<float>& vertices)
+{
+  vtkShaderProgram* program = this->ReadyProgram(caller, frame, vertices);
+  if (!program)
+  {
+    return;
+  }
+  this->SetUniforms(program, renderer, property, samples, frame);
+  this->Composite(caller, renderer, program, frame, vertices.size() / 3);
+}
