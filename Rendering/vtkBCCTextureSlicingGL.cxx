@@ -666,6 +666,8 @@ void vtkBCCTextureSlicingGL::SetUniforms(vtkShaderProgram* program, vtkRenderer*
   program->SetUniformi("perspective", frame.Perspective ? 1 : 0);
   set3("cameraData", frame.Eye);
   set3("viewDirection", frame.Ray);
+  set3("boundsLo", frame.BoundsLo);
+  set3("boundsHi", frame.BoundsHi);
   program->SetUniformf("unitDistance", static_cast<float>(frame.UnitDistance));
   // A GL_R8 texture holds s / 255.
   const double* range = samples.Range;

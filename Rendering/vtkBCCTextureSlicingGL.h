@@ -128,6 +128,8 @@ public:
     int StackAxis = 2;
     int VolumeAxis = 2; ///< 3D: the volume texture drawn (2: the storage)
     double Spacing = 1.0, UnitDistance = 1.0, MaxLength = 1.0;
+    /** The box fragments are kept in (the polygons reach a little beyond it). */
+    double BoundsLo[3] = { 0, 0, 0 }, BoundsHi[3] = { 1, 1, 1 };
   };
 
   /** Releases the resources of another context when `window` is new. */

@@ -1,10 +1,12 @@
 #include "vtkBCCTextureSlicingMapper.h"
 
+#include "bccOccupancyGrid.h"
 #include "bccPreIntegration.h"
 #include "vtkBCCGLSLReconstruction.h"
 #include "vtkBCCGradientFilter.h"
 #include "vtkBCCImageData.h"
 #include "vtkBCCInterpolatorFactory.h"
+#include "vtkBCCSMPTools.h"
 #include "vtkBCCTextureSlicingGL.h"
 #include "vtkBCCVolumeMapperHelper.h"
 
@@ -31,6 +33,7 @@
 
 #include <algorithm>
 #include <array>
+#include <functional>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -71,6 +74,7 @@ public:
   vtkMTimeType InputTime = 0, ScalarsTime = 0;
   bool StacksStale = false; // the resident stacks hold older data: freed at the next frame
   double Bounds[6] = { 0, 1, 0, 1, 0, 1 };
+  double DrawBox[6] = { 0, 1, 0, 1, 0, 1 }; // Bounds grown by 1e-3 of each extent: the polygons' box
   double EquivalentSpacing = 1.0; // default slice spacing
   bool HasFinite = false;
   vtkBCCTextureSlicingGL::Samples Samples; // lattice and CPU arrays the textures are made from
@@ -96,6 +100,15 @@ public:
 
   std::vector<float> Vertices;
 
+  // ---- empty-space skipping (bccOccupancyGrid.h)
+  bcc::OccupancyGrid Occupancy;
+  std::string OccupancyKey;           // the data, array and reach the grid was built from
+  std::vector<double> BrickPlanes[3]; // brick boundaries per axis (data coordinates, clamped to Bounds)
+  std::vector<unsigned char> Drawn;   // per brick: slices are drawn in it this frame
+  bool Skipping = false;              // this frame draws only in the Drawn bricks
+  double SliceArea = 0.0, DrawnArea = 0.0; // of the frame's slice polygons
+  double LastSkipped = 0.0;
+
   using Frame = vtkBCCTextureSlicingGL::Frame;
 
   // ---- the steps of Render(), in order
@@ -112,6 +125,17 @@ public:
   /** The slice polygons back to front (3D: view-aligned; 2D: the principal stack's planes). */
   bool Slices3D(vtkBCCTextureSlicingMapper* self, Frame& frame);
   bool Slices2D(vtkBCCTextureSlicingMapper* self, Frame& frame);
+  /** Empty-space skipping for the frame: the grid built, classified, Drawn set; false: draw all. */
+  bool ReadySkipping(vtkBCCTextureSlicingMapper* self, const Frame& frame);
+  /** The reach of the frame's reconstruction in storage indices; false when unknown. */
+  bool SkipReach(const Frame& frame, std::array<double, 3>& reach) const;
+  /** The test on a brick's [min, max] that says that it adds nothing to the frame's image. */
+  std::function<bool(double, double)> EmptyTest(const Frame& frame) const;
+  /** The box of brick b (data coordinates). */
+  void BrickBox(bcc::Index b, double box[6]) const;
+  /** Per slice s (t = (first - s) spacing): the drawn bricks the plane n.x = t may cut. */
+  std::vector<std::vector<bcc::Index>> BricksPerSlice(
+    const double n[3], double spacing, double first, int slices) const;
   /** The transfer-function table and, when asked, the pre-integration table, uploaded. */
   bool UploadTables(vtkBCCTextureSlicingMapper* self, bool preIntegration, Frame& frame);
 
@@ -139,6 +163,15 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::Analyse(vtkImageData* image, vtkD
     this->Samples.First[a] = origin[a] + extent[2 * a] * spacing[a];
   }
   vtkBCCVolumeMapperHelper::GetSampleBounds(image, this->Bounds);
+  for (int a = 0; a < 3; ++a)
+  {
+    // The polygons reach a little beyond the samples' box and the fragment
+    // shader keeps the fragments inside it: its faces are then decided per
+    // fragment, the same for one polygon per slice or one per brick.
+    const double margin = 1e-3 * (this->Bounds[2 * a + 1] - this->Bounds[2 * a]);
+    this->DrawBox[2 * a] = this->Bounds[2 * a] - margin;
+    this->DrawBox[2 * a + 1] = this->Bounds[2 * a + 1] + margin;
+  }
   this->EquivalentSpacing = std::min({ lattice.EquivalentCartesianSpacing[0],
     lattice.EquivalentCartesianSpacing[1], lattice.EquivalentCartesianSpacing[2] });
   const vtkIdType n = scalars->GetNumberOfTuples();
@@ -364,6 +397,10 @@ double vtkBCCTextureSlicingMapper::GetLastRenderTime()
 {
   return this->Internals->LastTime;
 }
+double vtkBCCTextureSlicingMapper::GetLastSkippedFraction()
+{
+  return this->Internals->LastSkipped;
+}
 bool vtkBCCTextureSlicingMapper::GetStackResident(int axis)
 {
   return this->Internals->GL.GetStackResident(axis);
@@ -469,6 +506,21 @@ bool GradientOpacityActive(vtkVolumeProperty* property)
     }
   }
   return false;
+}
+
+/** Area of a planar polygon (Newell's normal). */
+double PolygonArea(const double p[][3], int count)
+{
+  double normal[3] = { 0, 0, 0 };
+  for (int i = 0; i < count; ++i)
+  {
+    const double* a = p[i];
+    const double* b = p[(i + 1) % count];
+    normal[0] += (a[1] - b[1]) * (a[2] + b[2]);
+    normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
+    normal[2] += (a[0] - b[0]) * (a[1] + b[1]);
+  }
+  return 0.5 * vtkMath::Norm(normal);
 }
 
 /** Appends the fan of a convex polygon as triangles. */
@@ -626,6 +678,12 @@ int vtkBCCTextureSlicingMapper::vtkInternals::Prepare(vtkBCCTextureSlicingMapper
   }
   const double unit = property->GetScalarOpacityUnitDistance(0);
   frame.UnitDistance = unit > 0.0 ? unit : 1.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double slack = 1e-6 * (box[2 * a + 1] - box[2 * a]);
+    frame.BoundsLo[a] = box[2 * a] - slack;
+    frame.BoundsHi[a] = box[2 * a + 1] + slack;
+  }
   return 1;
 }
 
@@ -702,14 +760,41 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::Slices3D(
                                                       << "); increase SliceSpacing.");
     return false;
   }
-  for (double m = first; m >= last; m -= 1.0)
+  const int slices = static_cast<int>(first - last) + 1;
+  const bool skip = slices > 0 && this->ReadySkipping(self, frame);
+  std::vector<std::vector<bcc::Index>> bricks;
+  if (skip)
   {
+    bricks = this->BricksPerSlice(n, spacing, first, slices);
+  }
+  for (int slice = 0; slice < slices; ++slice)
+  {
+    const double t = (first - slice) * spacing;
     double poly[6][3];
-    const int count = ClipPlaneToBox(n, m * spacing, box, poly);
-    if (count >= 3)
+    const int count = ClipPlaneToBox(n, t, this->DrawBox, poly);
+    if (count < 3)
+    {
+      continue;
+    }
+    ++this->LastSlices;
+    if (!skip)
     {
       AppendPolygon(this->Vertices, poly, count);
-      ++this->LastSlices;
+      continue;
+    }
+    // Only the pieces in the drawn bricks: they tile the polygon without
+    // gaps or overlaps (neighbours share their edges exactly).
+    this->SliceArea += PolygonArea(poly, count);
+    for (const bcc::Index b : bricks[slice])
+    {
+      double brick[6];
+      this->BrickBox(b, brick);
+      const int pieceCount = ClipPlaneToBox(n, t, brick, poly);
+      if (pieceCount >= 3)
+      {
+        AppendPolygon(this->Vertices, poly, pieceCount);
+        this->DrawnArea += PolygonArea(poly, pieceCount);
+      }
     }
   }
   return true;
@@ -719,7 +804,7 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::Slices3D(
 bool vtkBCCTextureSlicingMapper::vtkInternals::Slices2D(
   vtkBCCTextureSlicingMapper* self, Frame& frame)
 {
-  const double* box = this->Bounds;
+  const double* box = this->DrawBox;
   const int axis = frame.StackAxis;
   const vtkBCCTextureSlicingGL::StackLayout& s = this->GL.GetStackLayout(axis);
   const double planeSpacing = s.PlaneSpacing;
@@ -739,6 +824,8 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::Slices2D(
   const int b = (axis + 1) % 3, c = (axis + 2) % 3;
   const double corner[4][2] = { { box[2 * b], box[2 * c] }, { box[2 * b + 1], box[2 * c] },
     { box[2 * b + 1], box[2 * c + 1] }, { box[2 * b], box[2 * c + 1] } };
+  const bool skip = this->ReadySkipping(self, frame);
+  const double area = (box[2 * b + 1] - box[2 * b]) * (box[2 * c + 1] - box[2 * c]);
   for (int i = 0; i < count; ++i)
   {
     // Back to front: the far end of the stack first.
@@ -755,12 +842,284 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::Slices2D(
       poly[v][b] = corner[v][0];
       poly[v][c] = corner[v][1];
     }
-    AppendPolygon(this->Vertices, poly, 4);
     ++this->LastSlices;
+    if (!skip)
+    {
+      AppendPolygon(this->Vertices, poly, 4);
+      continue;
+    }
+    // The rectangles of the drawn bricks of the brick layer that holds the
+    // plane (half-open, the last layer closed).
+    this->SliceArea += area;
+    const std::vector<double>& layers = this->BrickPlanes[axis];
+    const bcc::Index layer = std::min<bcc::Index>(
+      std::max<bcc::Index>(std::upper_bound(layers.begin(), layers.end(), x) - layers.begin() - 1, 0),
+      static_cast<bcc::Index>(layers.size()) - 2);
+    const std::vector<double>& pb = this->BrickPlanes[b];
+    const std::vector<double>& pc = this->BrickPlanes[c];
+    for (std::size_t jc = 0; jc + 1 < pc.size(); ++jc)
+    {
+      for (std::size_t jb = 0; jb + 1 < pb.size(); ++jb)
+      {
+        bcc::Index brick[3];
+        brick[axis] = layer;
+        brick[b] = static_cast<bcc::Index>(jb);
+        brick[c] = static_cast<bcc::Index>(jc);
+        if (!this->Drawn[this->Occupancy.BrickIndex(brick[0], brick[1], brick[2])])
+        {
+          continue;
+        }
+        const double piece[4][2] = { { pb[jb], pc[jc] }, { pb[jb + 1], pc[jc] },
+          { pb[jb + 1], pc[jc + 1] }, { pb[jb], pc[jc + 1] } };
+        for (int v = 0; v < 4; ++v)
+        {
+          poly[v][b] = piece[v][0];
+          poly[v][c] = piece[v][1];
+        }
+        AppendPolygon(this->Vertices, poly, 4);
+        this->DrawnArea += (pb[jb + 1] - pb[jb]) * (pc[jc + 1] - pc[jc]);
+      }
+    }
   }
   return true;
 }
 
+
+//------------------------------------------------------------------------------
+bool vtkBCCTextureSlicingMapper::vtkInternals::SkipReach(
+  const Frame& frame, std::array<double, 3>& reach) const
+{
+  if (!frame.BCC)
+  {
+    // Trilinear (3D) or bilinear in the plane and between two layers (2D).
+    reach = bcc::KernelIndexReach(bcc::OccupancyKernel::CartesianTrilinear);
+    return true;
+  }
+  if (!frame.ThreeD)
+  {
+    // A stack's plane is a square grid of one parity's samples (rows two
+    // storage planes apart along z, columns one sample apart), read
+    // bilinearly; layers half a sample (x, y stacks) or one plane (z stack)
+    // apart, blended or the nearest one.
+    reach = { 1.0, 1.0, 2.0 };
+    return true;
+  }
+  // The same box in the data holds the kernel's support in the storage and
+  // in the copies re-laid along x or y (ShearAlongView).
+  bcc::OccupancyKernel kernel;
+  switch (frame.Scheme)
+  {
+    case vtkBCCInterpolatorFactory::NEAREST:
+      kernel = bcc::OccupancyKernel::Nearest;
+      break;
+    case vtkBCCInterpolatorFactory::ALTERNATING_SHEARED_TRILINEAR:
+      kernel = bcc::OccupancyKernel::Sheared;
+      break;
+    case vtkBCCInterpolatorFactory::BARYCENTRIC:
+      kernel = bcc::OccupancyKernel::Barycentric;
+      break;
+    case vtkBCCInterpolatorFactory::TRILINEAR_2:
+      kernel = bcc::OccupancyKernel::Trilinear2;
+      break;
+    case vtkBCCInterpolatorFactory::COSINE_BSPLINE:
+      kernel = bcc::OccupancyKernel::CosineBSpline;
+      break;
+    case vtkBCCInterpolatorFactory::QUINTIC_BOX_SPLINE:
+      kernel = bcc::OccupancyKernel::QuinticBoxSpline;
+      break;
+    default:
+      return false;
+  }
+  reach = bcc::KernelIndexReach(kernel);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+std::function<bool(double, double)> vtkBCCTextureSlicingMapper::vtkInternals::EmptyTest(
+  const Frame& frame) const
+{
+  // The opacity as the shaders read it: the table, linear between its bins
+  // (at r0 + (r1 - r0) b / (bins - 1)); half a bin of margin either side
+  // covers the texture filter's rounding.
+  const int bins = TransferFunctionBins;
+  const double r0 = this->Samples.Range[0], r1 = this->Samples.Range[1];
+  std::vector<double> x(bins), y(bins);
+  for (int b = 0; b < bins; ++b)
+  {
+    x[b] = r0 + (r1 - r0) * b / (bins - 1.0);
+    y[b] = this->TF[4 * b + 3];
+  }
+  auto value = [y, r0, r1, bins](double s) {
+    const double u = std::min(bins - 1.0, std::max(0.0, (s - r0) / (r1 - r0) * (bins - 1.0)));
+    const int b0 = std::min(bins - 2, static_cast<int>(u));
+    return (1.0 - (u - b0)) * y[b0] + (u - b0) * y[b0 + 1];
+  };
+  const bcc::ZeroOpacityRanges zero(x, y, value, r0, r1);
+  const double bin = 0.5 * (r1 - r0) / (bins - 1.0);
+  if (frame.Blend == 1)
+  {
+    // MIP: the brick's values stay below the first visible value, so the
+    // maximum along a ray is either elsewhere or classified transparent.
+    return [zero, r0, bin](double, double hi) { return zero.IsZeroOver(r0, hi + bin); };
+  }
+  if (frame.Blend == 2)
+  {
+    return [zero, r1, bin](double lo, double) { return zero.IsZeroOver(lo - bin, r1); };
+  }
+  if (frame.Blend == 4)
+  {
+    // The surface crosses a slab only where the iso value lies between its scalars.
+    const double iso = frame.IsoValue, margin = 1e-5 * (r1 - r0);
+    return [iso, margin](double lo, double hi) { return hi < iso - margin || lo > iso + margin; };
+  }
+  if (frame.Classification == PRE_INTEGRATION)
+  {
+    // The slab integrates the function between its scalars; the table's
+    // entries and their filtering reach a few of its 256 steps further.
+    const double margin = 3.0 * (r1 - r0) / 255.0 + bin;
+    return [zero, margin](double lo, double hi) { return zero.IsZeroOver(lo - margin, hi + margin); };
+  }
+  // Composite (post- or pre-classified) and additive: zero opacity adds nothing.
+  return [zero, bin](double lo, double hi) { return zero.IsZeroOver(lo - bin, hi + bin); };
+}
+
+namespace
+{
+/** The smallest |cos| between a drawn fragment's ray and the slice normal (the view frustum's edges). */
+double MinRayCosine(const vtkBCCTextureSlicingGL::Frame& frame)
+{
+  if (!frame.Perspective)
+  {
+    return std::abs(vtkMath::Dot(frame.Ray, frame.SliceNormal));
+  }
+  vtkNew<vtkMatrix4x4> clipToData;
+  vtkMatrix4x4::Transpose(frame.DataToClipGL, clipToData);
+  clipToData->Invert();
+  double cosine = 1.0;
+  for (int corner = 0; corner < 4; ++corner)
+  {
+    double ends[2][4];
+    for (int e = 0; e < 2; ++e)
+    {
+      const double clip[4] = { corner & 1 ? 1.0 : -1.0, corner & 2 ? 1.0 : -1.0, e ? 1.0 : -1.0, 1.0 };
+      clipToData->MultiplyPoint(clip, ends[e]);
+      for (int a = 0; a < 3; ++a)
+      {
+        ends[e][a] /= ends[e][3];
+      }
+    }
+    double d[3] = { ends[1][0] - ends[0][0], ends[1][1] - ends[0][1], ends[1][2] - ends[0][2] };
+    vtkMath::Normalize(d);
+    cosine = std::min(cosine, std::abs(vtkMath::Dot(d, frame.SliceNormal)));
+  }
+  return cosine;
+}
+}
+
+//------------------------------------------------------------------------------
+bool vtkBCCTextureSlicingMapper::vtkInternals::ReadySkipping(
+  vtkBCCTextureSlicingMapper* self, const Frame& frame)
+{
+  this->Skipping = false;
+  std::array<double, 3> reach;
+  if (!self->EmptySpaceSkipping || !this->SkipReach(frame, reach))
+  {
+    return false;
+  }
+  if (frame.Blend == 4 || frame.Classification == PRE_INTEGRATION)
+  {
+    // Iso-surfaces and pre-integrated slabs also read the scalar one slab
+    // behind the fragment: the reach grows by the longest slab (rounded up
+    // to half samples, so that the grid is rebuilt only when it grows).
+    const double length = frame.Spacing / std::max(MinRayCosine(frame), 1e-3);
+    for (int a = 0; a < 3; ++a)
+    {
+      reach[a] += 0.5 * std::ceil(2.0 * length / this->Samples.Spacing[a]);
+    }
+  }
+  // The grid of the array the fragments reconstruct (the quintic box
+  // spline's coefficients, or the samples), built when it changes.
+  const bool coefficients = frame.Texture == Content::Coefficients;
+  const std::vector<float>& values = coefficients ? this->Samples.Coefficients : this->Samples.Values;
+  std::ostringstream key;
+  key << this->Samples.DataTime << ":" << coefficients << ":" << reach[0] << ":" << reach[1]
+      << ":" << reach[2];
+  if (key.str() != this->OccupancyKey)
+  {
+    const bcc::Index dims[3] = { this->Samples.Dims[0], this->Samples.Dims[1], this->Samples.Dims[2] };
+    auto parallelFor = [](bcc::Index begin, bcc::Index end, const auto& f) {
+      vtkBCCSMPTools::For(begin, end, 1, [&f](vtkIdType b, vtkIdType e) { f(b, e); });
+    };
+    if (!this->Occupancy.Build(values.data(), 1, 0, dims, this->Samples.BCC,
+          this->Samples.FirstParity, reach, parallelFor))
+    {
+      this->OccupancyKey.clear();
+      return false;
+    }
+    this->OccupancyKey = key.str();
+    const double* box = this->DrawBox;
+    for (int a = 0; a < 3; ++a)
+    {
+      std::vector<double>& planes = this->BrickPlanes[a];
+      planes.assign(static_cast<std::size_t>(this->Occupancy.Bricks[a]) + 1, box[2 * a]);
+      for (std::size_t b = 1; b + 1 < planes.size(); ++b)
+      {
+        const double x = this->Samples.First[a] +
+          static_cast<double>(b) * this->Occupancy.BrickSize * this->Samples.Spacing[a];
+        planes[b] = std::min(box[2 * a + 1], std::max(box[2 * a], x));
+      }
+      planes.back() = box[2 * a + 1];
+    }
+  }
+  // Classified against this frame's tables (O(bricks)).
+  this->Occupancy.Classify(this->EmptyTest(frame));
+  this->Drawn = this->Occupancy.Occupied;
+  this->Skipping = true;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCTextureSlicingMapper::vtkInternals::BrickBox(bcc::Index b, double box[6]) const
+{
+  const auto& n = this->Occupancy.Bricks;
+  const bcc::Index p[3] = { b % n[0], (b / n[0]) % n[1], b / (n[0] * n[1]) };
+  for (int a = 0; a < 3; ++a)
+  {
+    box[2 * a] = this->BrickPlanes[a][p[a]];
+    box[2 * a + 1] = this->BrickPlanes[a][p[a] + 1];
+  }
+}
+
+//------------------------------------------------------------------------------
+std::vector<std::vector<bcc::Index>> vtkBCCTextureSlicingMapper::vtkInternals::BricksPerSlice(
+  const double n[3], double spacing, double first, int slices) const
+{
+  std::vector<std::vector<bcc::Index>> bricks(static_cast<std::size_t>(slices));
+  for (bcc::Index b = 0; b < static_cast<bcc::Index>(this->Drawn.size()); ++b)
+  {
+    if (!this->Drawn[b])
+    {
+      continue;
+    }
+    double box[6];
+    this->BrickBox(b, box);
+    double tmin = std::numeric_limits<double>::infinity(), tmax = -tmin;
+    for (int c = 0; c < 8; ++c)
+    {
+      const double p[3] = { box[c & 1], box[2 + ((c >> 1) & 1)], box[4 + ((c >> 2) & 1)] };
+      tmin = std::min(tmin, vtkMath::Dot(n, p));
+      tmax = std::max(tmax, vtkMath::Dot(n, p));
+    }
+    // Slices s with t = (first - s) spacing in [tmin, tmax].
+    const double from = std::max(0.0, first - std::floor(tmax / spacing));
+    const double to = std::min(slices - 1.0, first - std::ceil(tmin / spacing));
+    for (double s = from; s <= to; s += 1.0)
+    {
+      bricks[static_cast<std::size_t>(s)].push_back(b);
+    }
+  }
+  return bricks;
+}
 
 //------------------------------------------------------------------------------
 bool vtkBCCTextureSlicingMapper::vtkInternals::BuildPreIntegration(
@@ -864,6 +1223,8 @@ void vtkBCCTextureSlicingMapper::Render(vtkRenderer* renderer, vtkVolume* volume
   in.LastAxis = -1;
   in.LastShearAxis = -1;
   in.Vertices.clear();
+  in.Skipping = false;
+  in.SliceArea = in.DrawnArea = in.LastSkipped = 0.0;
   auto finish = [&]() {
     timer->StopTimer();
     in.LastTime = timer->GetElapsedTime();
@@ -908,6 +1269,8 @@ void vtkBCCTextureSlicingMapper::Render(vtkRenderer* renderer, vtkVolume* volume
     return;
   }
   in.LastSpacing = frame.Spacing;
+  in.LastSkipped =
+    in.Skipping && in.SliceArea > 0.0 ? std::max(0.0, 1.0 - in.DrawnArea / in.SliceArea) : 0.0;
   if (!in.UploadTables(this, this->Classification == PRE_INTEGRATION, frame))
   {
     return;
@@ -944,6 +1307,7 @@ void vtkBCCTextureSlicingMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ToneShading: " << this->ToneShading << "\n";
   os << indent << "ShearAlongView: " << this->ShearAlongView << "\n";
   os << indent << "GradientSource: " << this->GradientSource << "\n";
+  os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
   os << indent << "GradientArrayName: " << (this->GradientArrayName ? this->GradientArrayName : "(none)")
      << "\n";
 }

@@ -85,6 +85,20 @@
  * 4x the texture memory. 2D mode always shades with the gradient
  * texture.
  *
+ * Empty-space skipping (EmptySpaceSkipping, default on): the samples (the
+ * quintic box spline's coefficients when it is the scheme) are cut into
+ * bricks of 8^3 (bcc::OccupancyGrid, bccOccupancyGrid.h), each with the range
+ * of every site whose kernel reaches it; every frame classifies the bricks
+ * against the transfer-function table and the blend mode (composite,
+ * additive, pre-classified: zero opacity over the range; MIP / MinIP: below
+ * the first / above the last visible value; iso-surface: the value outside
+ * the range; pre-integration and iso-surfaces widen the reach by the longest
+ * slab), and each slice is drawn as its pieces in the bricks that are not
+ * empty. The pieces tile the slice polygon exactly, and the polygons reach
+ * slightly past the samples' box whose faces the fragment shader applies,
+ * so the image equals the one without skipping (up to the rounding of the
+ * interpolated positions).
+ *
  * Compositing: slices are blended with premultiplied colour (ONE,
  * ONE_MINUS_SRC_ALPHA) into a floating-point framebuffer that starts with
  * the scene's colour and depth, so opaque geometry in front hides the
@@ -225,6 +239,19 @@ public:
   void SetGradientSourceToAutomatic() { this->SetGradientSource(AUTOMATIC); }
   ///@}
 
+  ///@{
+  /**
+   * Empty-space skipping (default on): each slice is drawn only over the
+   * bricks of BrickSize^3 samples (bccOccupancyGrid.h) that can add to the
+   * image, decided per frame from the range of the samples (or quintic
+   * coefficients) within the scheme's reach of each brick and the current
+   * transfer function and blend mode; the image is the same as without it.
+   */
+  vtkSetMacro(EmptySpaceSkipping, vtkTypeBool);
+  vtkGetMacro(EmptySpaceSkipping, vtkTypeBool);
+  vtkBooleanMacro(EmptySpaceSkipping, vtkTypeBool);
+  ///@}
+
   /** The gradient source of 3D slicing of a BCC (`bcc` true) or Cartesian
    * volume with the scheme `scheme`: SCHEME_DERIVATIVE or GRADIENT_TEXTURE
    * (AUTOMATIC resolved). */
@@ -252,6 +279,8 @@ public:
   int GetLastShearAxis();
   /** Wall time of Render() in seconds (CPU side; the GL work may finish later). */
   double GetLastRenderTime();
+  /** The fraction of the slice polygons' area that empty-space skipping left out (0 without it). */
+  double GetLastSkippedFraction();
   ///@}
 
   ///@{
@@ -276,6 +305,7 @@ protected:
   vtkTypeBool ToneShading = 0;
   vtkTypeBool ShearAlongView = 0;
   int GradientSource = AUTOMATIC;
+  vtkTypeBool EmptySpaceSkipping = 1;
   char* GradientArrayName = nullptr;
 
 private:

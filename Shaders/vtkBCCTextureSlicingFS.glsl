@@ -58,6 +58,8 @@ uniform int perspective;
 uniform vec3 cameraData;        // camera position (data coordinates)
 uniform vec3 viewDirection;     // orthographic ray direction (data, unit)
 uniform float unitDistance;     // ScalarOpacityUnitDistance
+uniform vec3 boundsLo;          // the samples' box (slightly grown): the slice polygons
+uniform vec3 boundsHi;          // reach beyond it, its faces are decided per fragment
 uniform float scalarShift;      // normalised scalar u = (s - shift) * scale
 uniform float scalarScale;
 uniform sampler2D transferFunction; // RGBA (colour, opacity per unit distance) at u = b / (N - 1)
@@ -214,6 +216,10 @@ float correctOpacity(float a, float len)
 
 void main()
 {
+  if (any(lessThan(dataPos, boundsLo)) || any(greaterThan(dataPos, boundsHi)))
+  {
+    discard;
+  }
   vec3 dir = perspective != 0 ? normalize(dataPos - cameraData) : viewDirection;
   // The length of this fragment's slab along its ray.
   float len = sliceSpacing / max(abs(dot(dir, sliceNormal)), 1e-3);

@@ -759,6 +759,9 @@ def build_parser():
     slicing.add_argument("--brain", metavar="NHDR",
                          help="the MNI152 brain (197x233x189): frame times of 3D/2D slicing and "
                               "the GPU ray casters; skipped with a message when absent")
+    slicing.add_argument("--head", metavar="NHDR",
+                         help="the CT head (64x64x93): with --brain, the empty-space skipping "
+                              "comparison against stock GPU ray casting; skipped when absent")
     slicing.add_argument("--quick", action="store_true",
                          help="256 pixels, 2 frames, the oblique view, data volumes shrunk")
     slicing.add_argument("--size", type=_positive_int, metavar="PIXELS",
@@ -1390,6 +1393,7 @@ def command_slicing(args):
             setattr(settings, option, tuple(getattr(args, option)))
     settings.data_dir = _benchmark_data_dir(args, bccslicing.DATA_FILES)
     settings.brain = args.brain
+    settings.head = args.head
     return _run_display_benchmark(bccslicing, settings, args)
 
 

@@ -11,6 +11,12 @@ vtkBCCGPURayCastMapper on BCC at the same sample distance (the equivalent CC spa
 Image error: PSNR against a ground truth rendered by vtkBCCRayCastMapper (the analytic field for
 Marschner-Lobb, the CC data under the interpolating cubic B-spline for Fuel and Neghip).
 
+Empty-space skipping (when --brain and/or --head are given): on the MNI152 brain and the CT
+head with CT-like transfer functions (air and the background transparent), 3D slicing of the BCC
+resampling and of the CC original with EmptySpaceSkipping on and off against stock
+vtkGPUVolumeRayCastMapper on the CC original at the CC spacing, frames interleaved, ratios from
+the same run, and the fraction of the slice area skipped (GetLastSkippedFraction).
+
 Outputs: slicing.md (tables, the issue's ratios beside the thesis's Table 7.3), slicing.json,
 slicing_times.png (frame time against PSNR). Needs an X display (xvfb-run).
 """
@@ -56,7 +62,23 @@ METHOD_KEYS = tuple(m[0] for m in METHODS)
 #: the methods timed on the MNI152 brain (one view; no ground truth at that size)
 BRAIN_METHODS = ("bcc-3d", "cc-3d", "bcc-2d", "cc-2d", "cc-gpu", "bcc-gpu")
 BRAIN_FILE = "mni152_t1_197x233x189_uint8.nhdr"
+HEAD_FILE = "headsq_quarter_64x64x93_int16.nhdr"
 COST_BRAIN = 90.0
+COST_SKIPPING = 60.0  # seconds per volume of the skipping comparison
+
+#: the skipping comparison: (key, label, lattice, options); "gpu" is stock vtkGPUVolumeRayCastMapper
+SKIP_METHODS = (
+    ("cc-gpu", "vtkGPUVolumeRayCastMapper CC", "cc", {"gpu": True}),
+    ("bcc-3d-skip", "BCC 3D slicing, skipping", "bcc", {"skipping": True}),
+    ("bcc-3d-noskip", "BCC 3D slicing, no skipping", "bcc", {"skipping": False}),
+    ("cc-3d-skip", "CC 3D slicing, skipping", "cc", {"skipping": True}),
+    ("cc-3d-noskip", "CC 3D slicing, no skipping", "cc", {"skipping": False}),
+)
+#: CT-like opacity per volume: (value, opacity) nodes as fractions of the scalar range, or values
+#: (the CT head: air 0, skin from 500, bone from 1150, the values of VTK's head examples)
+CT_OPACITY = {"brain": ((0.0, 0.0), (0.25, 0.0), (0.45, 0.05), (0.75, 0.4), (1.0, 0.8)),
+              "head": ((0.0, 0.0), (400.0, 0.0), (600.0, 0.05), (1150.0, 0.4), (4000.0, 0.8))}
+SKIP_TARGET = 0.8
 LABELS = {m[0]: m[1] for m in METHODS}
 
 #: (text, numerator, denominator, target, the thesis's Table 7.3 at 64^3 (ATI 9700))
@@ -97,6 +119,7 @@ class Settings:
     ml_bcc_dims: tuple = (45, 45, 90)
     truth_fraction: float = 0.25      # truth sample distance in CC spacings
     brain: str = None                 # the MNI152 .nhdr (197x233x189); None or absent: skipped
+    head: str = None                  # the CT head .nhdr (64x64x93); None or absent: skipped
     quick: bool = False
 
     @classmethod
@@ -116,6 +139,9 @@ class Results:
     # method key -> (median ms, errors) on the MNI152 brain, and why it was skipped
     brain: dict = dataclass_field(default_factory=dict)
     brain_note: str = ""
+    # (volume label, method key) -> (median ms, skipped fraction, errors)
+    skipping: dict = dataclass_field(default_factory=dict)
+    skipping_note: str = ""
     seconds: float = 0.0
 
 
@@ -129,7 +155,15 @@ def estimate_seconds(settings):
     per_volume = len(settings.methods) * (COST_SCENE + len(settings.views) * (
         settings.repeats + 1) * COST_FRAME * scale) + len(settings.views) * COST_TRUTH * scale
     brain = COST_BRAIN if settings.brain and os.path.exists(settings.brain) else 0.0
-    return len(_volumes(settings)) * per_volume + brain
+    skipping = COST_SKIPPING * len(_skip_volumes(settings))
+    return len(_volumes(settings)) * per_volume + brain + skipping
+
+
+def _skip_volumes(settings):
+    """(key, label, path) of the skipping comparison's volumes that exist."""
+    found = [("brain", "MNI152 brain 197x233x189", settings.brain),
+             ("head", "CT head 64x64x93", settings.head)]
+    return [v for v in found if v[2] and os.path.exists(v[2])]
 
 
 def _check(settings):
@@ -183,6 +217,8 @@ def _mapper(volumes, lattice, options, h):
         return mapper
     mapper = vtkBCCRendering.vtkBCCTextureSlicingMapper()
     mapper.SetInputData(data)
+    if "skipping" in options:
+        mapper.SetEmptySpaceSkipping(options["skipping"])
     if options.get("mode") == "2d":
         mapper.SetModeTo2D()
     if options.get("blend"):
@@ -314,6 +350,15 @@ def measure(settings, log=print):
                                       "%s is absent" % settings.brain if settings.brain
                                       else "no file given", BRAIN_FILE))
             log(results.brain_note)
+        skip_volumes = _skip_volumes(settings)
+        for key, label, path in skip_volumes:
+            progress.step("%s: empty-space skipping" % label, COST_SKIPPING)
+            _measure_skipping(settings, results, key, label, path)
+        if not skip_volumes:
+            results.skipping_note = ("Empty-space skipping not measured: give --brain and/or "
+                                     "--head (../shared/data/volumes/%s, %s)" % (BRAIN_FILE,
+                                                                                 HEAD_FILE))
+            log(results.skipping_note)
     finally:
         keeper.Finalize()
     results.seconds = time.perf_counter() - start
@@ -346,6 +391,58 @@ def _measure_brain(settings, results):
         scene.close()
 
 
+def _ct_property(key, low, high, h):
+    """The CT-like transfer function of volume `key` (CT_OPACITY) over [low, high]."""
+    from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+    from vtkmodules.vtkRenderingCore import vtkColorTransferFunction, vtkVolumeProperty
+    opacity = vtkPiecewiseFunction()
+    for x, y in CT_OPACITY[key]:
+        opacity.AddPoint(low + x * (high - low) if key == "brain" else x, y)
+    colour = vtkColorTransferFunction()
+    colour.AddRGBPoint(low, 0.55, 0.25, 0.15)
+    colour.AddRGBPoint(low + 0.5 * (high - low), 0.9, 0.7, 0.55)
+    colour.AddRGBPoint(high, 1.0, 1.0, 0.95)
+    prop = vtkVolumeProperty()
+    prop.SetColor(colour)
+    prop.SetScalarOpacity(opacity)
+    prop.SetScalarOpacityUnitDistance(h)
+    prop.SetInterpolationTypeToLinear()
+    return prop
+
+
+def _measure_skipping(settings, results, key, label, path):
+    """SKIP_METHODS on one volume (the oblique view, frames alternated, medians)."""
+    cc, bcc = harness.data_volumes(os.path.dirname(path) or ".", os.path.basename(path))
+    volumes = {"cc": cc, "bcc": bcc}
+    h = min(cc.GetSpacing())
+    low, high = cc.GetPointData().GetScalars().GetRange()
+    scenes = [_Scene(_mapper(volumes, lattice, options, h), _ct_property(key, low, high, h),
+                     settings.size) for _, _, lattice, options in SKIP_METHODS]
+    camera = harness.orthographic_camera(cc.GetBounds(), VIEWS_BY_KEY["oblique"])
+    for scene in scenes:
+        scene.renderer.SetActiveCamera(camera)
+        scene.frame()
+    for _ in range(max(settings.repeats, 3)):
+        for scene in scenes:
+            scene.frame("oblique")
+    for (method, _, _, options), scene in zip(SKIP_METHODS, scenes):
+        skipped = scene.mapper.GetLastSkippedFraction() if "skipping" in options else None
+        results.skipping[(label, method)] = (1000.0 * statistics.median(scene.times["oblique"]),
+                                             skipped, list(scene.errors))
+        scene.close()
+
+
+def skipping_rows(results):
+    """(volume, method label, ms, ratio to stock, skipped fraction) per measured method."""
+    rows = []
+    for (volume, method), (ms, skipped, errors) in results.skipping.items():
+        stock = results.skipping.get((volume, "cc-gpu"), (None,))[0]
+        rows.append((volume, dict((m[0], m[1]) for m in SKIP_METHODS)[method]
+                     + (" (%s)" % ", ".join(errors) if errors else ""), ms,
+                     ms / stock if stock else None, skipped))
+    return rows
+
+
 def ratios(results):
     """(text, median ratio or None, target, thesis) per RATIOS row: the median over volumes and
     views of the per-view ratio of median frame times."""
@@ -359,6 +456,11 @@ def ratios(results):
 
 def summary_rows(results):
     rows = []
+    for volume, label, _, ratio, _ in skipping_rows(results):
+        if label.startswith("BCC 3D slicing, skipping"):
+            rows.append(("%s: %s / stock GPU CC <= %.1f" % (volume, label, SKIP_TARGET),
+                         harness.format_number(ratio, 3),
+                         "met" if ratio is not None and ratio <= SKIP_TARGET else "not met"))
     for text, value, target, _ in ratios(results):
         if target is not None:
             rows.append(("%s <= %.1f" % (text, target), harness.format_number(value, 3),
@@ -396,6 +498,17 @@ def markdown_report(results, command=None):
         lines.append("No ground truth at this size (frame times only).")
     else:
         lines.append(results.brain_note)
+    lines += ["", "## Empty-space skipping (CT-like transfer functions, oblique view)", ""]
+    if results.skipping:
+        lines.append(harness.markdown_table(
+            ["volume", "method", "ms (median)", "/ stock GPU CC", "slice area skipped"],
+            [(v, m, harness.format_ms(ms), harness.format_number(r, 3),
+              "-" if f is None else "%.1f%%" % (100.0 * f))
+             for v, m, ms, r, f in skipping_rows(results)]))
+        lines.append("Stock: vtkGPUVolumeRayCastMapper on the CC original at the CC spacing; "
+                     "target BCC 3D slicing with skipping <= %.1fx stock." % SKIP_TARGET)
+    else:
+        lines.append(results.skipping_note)
     return "\n".join(lines)
 
 
@@ -430,7 +543,11 @@ def write_report(results, out, command=None):
                "ratios": [{"ratio": t, "value": v, "target": g, "thesis": th}
                           for t, v, g, th in ratios(results)],
                "brain": {k: {"ms": ms, "errors": e} for k, (ms, e) in results.brain.items()},
-               "brain_note": results.brain_note}
+               "brain_note": results.brain_note,
+               "skipping": [{"volume": v, "method": m, "ms": ms, "ratio_to_stock": r,
+                             "skipped_fraction": f}
+                            for v, m, ms, r, f in skipping_rows(results)],
+               "skipping_note": results.skipping_note}
     return harness.write_outputs(out, ("slicing.md", markdown_report(results, command)),
                                  ("slicing.json", harness.json_clean(content)),
                                  [("slicing_times.png", lambda path: _plot(results, path))])

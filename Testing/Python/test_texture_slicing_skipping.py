@@ -1,0 +1,258 @@
+"""Empty-space skipping of vtkBCCTextureSlicingMapper: the image with skipping equals the image
+without it within 1/255 (every mode, blend mode and classification, each 3D scheme, BCC and
+Cartesian volumes, perspective, a camera inside the volume, a piece starting at an odd plane,
+ShearAlongView, NaN samples, a transfer function that changes between frames), skipping leaves
+out slice area where the volume is empty, a site that only the quintic box spline's wide kernel
+reaches is not skipped, and the refusals (cropping, clipping planes) stay. Needs a display (run
+under xvfb-run).
+"""
+import numpy as np
+import pytest
+import vtkbcc
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPlane
+
+from volume_scenes import (VolumeScene, close_windows, display_keeper,  # noqa: F401 (fixtures)
+                           point_camera, transfer_function)
+
+SIZE = 128
+TOLERANCE = 1.0 / 255.0 + 1e-9
+MODES = ["3d", "2d", "2d-blend"]
+RENDER_MODES = ["composite", "shaded", "tone", "pre-classified", "pre-integrated", "mip",
+                "minip", "additive", "isosurface"]
+SCHEMES = ["alternative-sheared-trilinear", "nearest", "barycentric", "trilinear-2",
+           "cosine-bspline", "quintic-box-spline"]
+
+
+def blobs(lattice="bcc", dims=(45, 45, 90)):
+    """Gaussian blobs (vtkBCCAnalyticField) in [-1, 1]^3: most of the box is near 0."""
+    source = vtkbcc.vtkBCCAnalyticSource()
+    source.SetFieldType(vtkbcc.vtkBCCAnalyticField.GAUSSIAN_BLOBS)
+    if lattice == "bcc":
+        source.SetLatticeToBCC()
+    else:
+        source.SetLatticeToCartesian()
+    source.SetDimensions(*dims)
+    source.Update()
+    return source.GetOutput()
+
+
+def inverted(data):
+    """1 - data: the blobs dark in a bright box (MinIP's case)."""
+    out = vtkImageData()
+    out.DeepCopy(data)
+    values = vtk_to_numpy(out.GetPointData().GetScalars())
+    values[:] = 1.0 - values
+    out.GetPointData().GetScalars().Modified()
+    if vtkbcc.vtkBCCImageData.SafeDownCast(data):
+        bcc = vtkbcc.vtkBCCImageData()
+        bcc.DeepCopy(data)
+        bcc.GetPointData().GetScalars().DeepCopy(out.GetPointData().GetScalars())
+        return bcc
+    return out
+
+
+@pytest.fixture(scope="module")
+def volumes():
+    found = {"bcc": blobs(), "cc": blobs("cc", (64, 64, 64))}
+    found.update({key + "-inverted": inverted(value) for key, value in list(found.items())})
+    return found
+
+
+def slicer(mode="3d", render_mode="composite", scheme=None, skipping=True):
+    mapper = vtkbcc.vtkBCCTextureSlicingMapper()
+    mapper.SetEmptySpaceSkipping(skipping)
+    if mode != "3d":
+        mapper.SetModeTo2D()
+    if mode == "2d-blend":
+        mapper.MultiTextureBlendingOn()
+    if scheme:
+        assert mapper.SetSchemeByName(scheme)
+    if render_mode == "tone":
+        mapper.ToneShadingOn()
+    elif render_mode == "pre-classified":
+        mapper.SetClassificationToPre()
+    elif render_mode == "pre-integrated":
+        mapper.SetClassificationToPreIntegration()
+    elif render_mode == "mip":
+        mapper.SetBlendModeToMaximumIntensity()
+    elif render_mode == "minip":
+        mapper.SetBlendModeToMinimumIntensity()
+    elif render_mode == "additive":
+        mapper.SetBlendModeToAdditive()
+    elif render_mode == "isosurface":
+        mapper.SetBlendModeToIsoSurface()
+    return mapper
+
+
+def render_property(render_mode, ramp=(0.3, 0.6)):
+    shade = render_mode in ("shaded", "tone", "isosurface")
+    prop = transfer_function(shade=shade, ramp=ramp, unit=2.0 if render_mode == "additive" else 0.05)
+    if render_mode == "isosurface":
+        prop.GetIsoSurfaceValues().SetValue(0, 0.5)
+    if render_mode == "minip":
+        # On the inverted blobs: visible below 0.7, transparent near the bright background.
+        alpha = prop.GetScalarOpacity()
+        alpha.RemoveAllPoints()
+        alpha.AddPoint(0.0, 0.8)
+        alpha.AddPoint(0.4, 0.8)
+        alpha.AddPoint(0.7, 0.0)
+        alpha.AddPoint(1.0, 0.0)
+    return prop
+
+
+class Pair:
+    """The same scene drawn with and without skipping (two windows, one camera)."""
+
+    def __init__(self, data, prop, size=SIZE, **options):
+        self.scenes = [VolumeScene(data, prop, slicer(skipping=skipping, **options), size)
+                       for skipping in (False, True)]
+        self.errors = []
+        for scene in self.scenes:
+            scene.mapper.AddObserver(vtkCommand.ErrorEvent, lambda o, e: self.errors.append(e))
+        self.camera = point_camera(self.scenes[0].renderer.GetActiveCamera())
+        self.scenes[1].renderer.SetActiveCamera(self.camera)
+
+    def images(self):
+        return [scene.rgb() for scene in self.scenes]
+
+    def compare(self):
+        """(max abs difference, fraction of slice area skipped, image without skipping)."""
+        full, skipped = self.images()
+        assert not self.errors
+        return float(np.abs(full - skipped).max()), self.scenes[1].mapper.GetLastSkippedFraction(), full
+
+
+@pytest.mark.parametrize("lattice", ["bcc", "cc"])
+@pytest.mark.parametrize("mode", MODES)
+@pytest.mark.parametrize("render_mode", RENDER_MODES)
+def test_skipping_gives_the_same_image(volumes, lattice, mode, render_mode):
+    data = volumes[lattice + ("-inverted" if render_mode == "minip" else "")]
+    pair = Pair(data, render_property(render_mode), mode=mode, render_mode=render_mode)
+    difference, skipped, full = pair.compare()
+    assert full.max() > 0.05  # something is drawn
+    assert difference <= TOLERANCE
+    assert pair.scenes[0].mapper.GetLastSkippedFraction() == 0.0
+    assert skipped > 0.3, skipped  # the blobs leave most of the box empty
+
+
+@pytest.mark.parametrize("scheme", SCHEMES)
+def test_every_scheme_gives_the_same_image(volumes, scheme):
+    pair = Pair(volumes["bcc"], render_property("composite"), scheme=scheme)
+    difference, skipped, _ = pair.compare()
+    assert difference <= TOLERANCE
+    assert skipped > 0.3
+
+
+@pytest.mark.parametrize("mode", ["3d", "2d"])
+@pytest.mark.parametrize("render_mode", ["composite", "pre-integrated", "isosurface"])
+def test_perspective_and_a_camera_inside_the_volume(volumes, mode, render_mode):
+    pair = Pair(volumes["bcc"], render_property(render_mode), mode=mode, render_mode=render_mode)
+    pair.camera.SetParallelProjection(0)
+    pair.camera.SetViewAngle(40)
+    difference, _, full = pair.compare()
+    assert full.max() > 0.05
+    assert difference <= TOLERANCE
+    pair.camera.SetPosition(0.05, 0.1, 0.2)  # inside the box, near a blob
+    pair.camera.SetFocalPoint(-0.5, -0.4, -0.6)
+    pair.camera.SetViewAngle(60)
+    pair.camera.SetClippingRange(0.01, 5.0)
+    difference, _, _ = pair.compare()
+    assert difference <= TOLERANCE
+
+
+@pytest.mark.parametrize("mode", ["3d", "2d"])
+def test_a_piece_starting_at_an_odd_plane(volumes, mode):
+    data = vtkbcc.vtkBCCImageData()
+    data.DeepCopy(volumes["bcc"])
+    extent = data.GetExtent()
+    origin = list(data.GetOrigin())
+    data.SetExtent(extent[0], extent[1], extent[2], extent[3], extent[4] + 1, extent[5] + 1)
+    origin[2] -= data.GetSpacing()[2]
+    data.SetOrigin(origin)
+    difference, skipped, _ = Pair(data, render_property("composite"), mode=mode).compare()
+    assert difference <= TOLERANCE
+    assert skipped > 0.3
+
+
+def test_shear_along_view(volumes):
+    pair = Pair(volumes["bcc"], render_property("shaded"))
+    for scene in pair.scenes:
+        scene.mapper.ShearAlongViewOn()
+    point_camera(pair.camera, direction=(-0.9, -0.3, -0.2))  # principal axis x: the re-laid copy
+    difference, skipped, _ = pair.compare()
+    assert pair.scenes[1].mapper.GetLastShearAxis() == 0
+    assert difference <= TOLERANCE
+    assert skipped > 0.3
+
+
+def test_nan_samples(volumes):
+    data = vtkImageData()
+    data.DeepCopy(volumes["bcc"])
+    values = vtk_to_numpy(data.GetPointData().GetScalars())
+    values[::997] = np.nan
+    data.GetPointData().GetScalars().Modified()
+    difference, _, _ = Pair(data, render_property("composite")).compare()
+    assert difference <= TOLERANCE
+
+
+@pytest.mark.parametrize("mode", ["3d", "2d"])
+def test_transfer_function_changing_between_frames(volumes, mode):
+    """The bricks are classified again when the function changes: a ramp that makes the low
+    values visible draws where the first one skipped."""
+    prop = render_property("composite", ramp=(0.6, 0.9))
+    pair = Pair(volumes["bcc"], prop, mode=mode)
+    difference, narrow, _ = pair.compare()
+    assert difference <= TOLERANCE
+    alpha = prop.GetScalarOpacity()
+    alpha.RemoveAllPoints()
+    alpha.AddPoint(0.0, 0.0)
+    alpha.AddPoint(0.05, 0.0)
+    alpha.AddPoint(0.4, 0.5)
+    alpha.AddPoint(1.0, 0.5)
+    difference, wide, _ = pair.compare()
+    assert difference <= TOLERANCE
+    assert wide < narrow
+    alpha.AddPoint(0.0, 0.2)  # everything visible: nothing can be skipped
+    difference, none, _ = pair.compare()
+    assert difference <= TOLERANCE
+    assert none < 1e-9
+
+
+def test_a_site_only_the_wide_kernel_reaches_is_not_skipped():
+    """One non-zero coefficient's worth of signal: a single bright sample beside a brick
+    boundary. Its quintic box spline (whose prefiltered coefficients ring into the
+    neighbouring bricks) and its sheared trilinear reconstruction are drawn the same with and
+    without skipping."""
+    data = blobs("bcc", (32, 32, 64))
+    values = vtk_to_numpy(data.GetPointData().GetScalars())
+    values[:] = 0.0
+    dims = data.GetDimensions()
+    i, j, k = 15, 16, 32  # the last sample of brick column 1 along x (bricks of 8)
+    values[i + dims[0] * (j + dims[1] * k)] = 1.0
+    data.GetPointData().GetScalars().Modified()
+    prop = transfer_function(opacity=1.0, ramp=(0.01, 0.05), unit=0.02)
+    for scheme in ("quintic-box-spline", "alternative-sheared-trilinear"):
+        pair = Pair(data, prop, scheme=scheme, size=160)
+        point_camera(pair.camera, direction=(0, 0, -1), scale=0.2, up=(0, 1, 0))
+        pair.camera.SetFocalPoint(*data.GetPoint(i + dims[0] * (j + dims[1] * k)))
+        pair.camera.SetPosition(*(np.array(pair.camera.GetFocalPoint()) + [0, 0, 4]))
+        difference, skipped, full = pair.compare()
+        assert full.max() > 0.1, scheme
+        assert difference <= TOLERANCE, scheme
+        assert skipped > 0.5, scheme
+
+
+@pytest.mark.parametrize("case", ["cropping", "clipping"])
+def test_refusals_stay(volumes, case):
+    pair = Pair(volumes["bcc"], render_property("composite"))
+    mapper = pair.scenes[1].mapper
+    if case == "cropping":
+        mapper.CroppingOn()
+    else:
+        plane = vtkPlane()
+        plane.SetNormal(1, 0, 0)
+        mapper.AddClippingPlane(plane)
+    pair.scenes[1].rgb()
+    assert pair.errors and mapper.GetLastSkippedFraction() == 0.0
