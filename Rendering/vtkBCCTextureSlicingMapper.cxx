@@ -47,6 +47,11 @@ namespace
 using Content = vtkBCCTextureSlicingGL::Content;
 constexpr int TransferFunctionBins = vtkBCCTextureSlicingGL::TransferFunctionBins;
 constexpr int MaxSlices = 16384;
+/** Samples per brick edge of empty-space skipping: every brick a slice cuts is one more polygon,
+ * so the bricks are coarser than a ray caster's. */
+constexpr int SkippingBrickSize = 16;
+/** The fraction of empty bricks below which skipping draws the whole slices. */
+constexpr double MinimumEmptyFraction = 0.1;
 
 /** A fresh, increasing modification time. */
 vtkMTimeType Stamp()
@@ -1050,6 +1055,7 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::ReadySkipping(
     auto parallelFor = [](bcc::Index begin, bcc::Index end, const auto& f) {
       vtkBCCSMPTools::For(begin, end, 1, [&f](vtkIdType b, vtkIdType e) { f(b, e); });
     };
+    this->Occupancy.BrickSize = SkippingBrickSize;
     if (!this->Occupancy.Build(values.data(), 1, 0, dims, this->Samples.BCC,
           this->Samples.FirstParity, reach, parallelFor))
     {
@@ -1071,8 +1077,13 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::ReadySkipping(
       planes.back() = box[2 * a + 1];
     }
   }
-  // Classified against this frame's tables (O(bricks)).
-  this->Occupancy.Classify(this->EmptyTest(frame));
+  // Classified against this frame's tables (O(bricks)). Pieces cost
+  // polygons: with few empty bricks the whole slices are drawn (the same image).
+  const bcc::Index empty = this->Occupancy.Classify(this->EmptyTest(frame));
+  if (empty < MinimumEmptyFraction * this->Occupancy.NumberOfBricks())
+  {
+    return false;
+  }
   this->Drawn = this->Occupancy.Occupied;
   this->Skipping = true;
   return true;

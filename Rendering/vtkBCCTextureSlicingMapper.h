@@ -87,14 +87,14 @@
  *
  * Empty-space skipping (EmptySpaceSkipping, default on): the samples (the
  * quintic box spline's coefficients when it is the scheme) are cut into
- * bricks of 8^3 (bcc::OccupancyGrid, bccOccupancyGrid.h), each with the range
+ * bricks of 16^3 (bcc::OccupancyGrid, bccOccupancyGrid.h), each with the range
  * of every site whose kernel reaches it; every frame classifies the bricks
  * against the transfer-function table and the blend mode (composite,
  * additive, pre-classified: zero opacity over the range; MIP / MinIP: below
  * the first / above the last visible value; iso-surface: the value outside
  * the range; pre-integration and iso-surfaces widen the reach by the longest
  * slab), and each slice is drawn as its pieces in the bricks that are not
- * empty. The pieces tile the slice polygon exactly, and the polygons reach
+ * empty (whole, when fewer than a tenth of the bricks are empty). The pieces tile the slice polygon exactly, and the polygons reach
  * slightly past the samples' box whose faces the fragment shader applies,
  * so the image equals the one without skipping (up to the rounding of the
  * interpolated positions).
@@ -242,7 +242,7 @@ public:
   ///@{
   /**
    * Empty-space skipping (default on): each slice is drawn only over the
-   * bricks of BrickSize^3 samples (bccOccupancyGrid.h) that can add to the
+   * bricks of 16^3 samples (bccOccupancyGrid.h) that can add to the
    * image, decided per frame from the range of the samples (or quintic
    * coefficients) within the scheme's reach of each brick and the current
    * transfer function and blend mode; the image is the same as without it.

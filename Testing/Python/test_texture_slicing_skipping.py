@@ -134,7 +134,7 @@ def test_skipping_gives_the_same_image(volumes, lattice, mode, render_mode):
     assert full.max() > 0.05  # something is drawn
     assert difference <= TOLERANCE
     assert pair.scenes[0].mapper.GetLastSkippedFraction() == 0.0
-    assert skipped > 0.3, skipped  # the blobs leave most of the box empty
+    assert skipped > 0.15, skipped  # the blobs leave much of the box empty
 
 
 @pytest.mark.parametrize("scheme", SCHEMES)
@@ -142,7 +142,7 @@ def test_every_scheme_gives_the_same_image(volumes, scheme):
     pair = Pair(volumes["bcc"], render_property("composite"), scheme=scheme)
     difference, skipped, _ = pair.compare()
     assert difference <= TOLERANCE
-    assert skipped > 0.3
+    assert skipped > 0.15
 
 
 @pytest.mark.parametrize("mode", ["3d", "2d"])
@@ -173,7 +173,7 @@ def test_a_piece_starting_at_an_odd_plane(volumes, mode):
     data.SetOrigin(origin)
     difference, skipped, _ = Pair(data, render_property("composite"), mode=mode).compare()
     assert difference <= TOLERANCE
-    assert skipped > 0.3
+    assert skipped > 0.15
 
 
 def test_shear_along_view(volumes):
@@ -184,7 +184,7 @@ def test_shear_along_view(volumes):
     difference, skipped, _ = pair.compare()
     assert pair.scenes[1].mapper.GetLastShearAxis() == 0
     assert difference <= TOLERANCE
-    assert skipped > 0.3
+    assert skipped > 0.15
 
 
 def test_nan_samples(volumes):
@@ -229,7 +229,7 @@ def test_a_site_only_the_wide_kernel_reaches_is_not_skipped():
     values = vtk_to_numpy(data.GetPointData().GetScalars())
     values[:] = 0.0
     dims = data.GetDimensions()
-    i, j, k = 15, 16, 32  # the last sample of brick column 1 along x (bricks of 8)
+    i, j, k = 15, 16, 32  # the last sample of the first brick column along x (bricks of 16)
     values[i + dims[0] * (j + dims[1] * k)] = 1.0
     data.GetPointData().GetScalars().Modified()
     prop = transfer_function(opacity=1.0, ramp=(0.01, 0.05), unit=0.02)
