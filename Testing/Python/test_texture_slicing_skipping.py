@@ -106,7 +106,7 @@ class Pair:
     """The same scene drawn with and without skipping (two windows, one camera)."""
 
     def __init__(self, data, prop, size=SIZE, **options):
-        self.scenes = [VolumeScene(data, prop, slicer(skipping=skipping, **options), size)
+        self.scenes = [VolumeScene(data, slicer(skipping=skipping, **options), prop, size)
                        for skipping in (False, True)]
         self.errors = []
         for scene in self.scenes:
