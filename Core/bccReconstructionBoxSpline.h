@@ -224,16 +224,20 @@ constexpr double QuinticBoxSplineSecondMoment = 2.0 / 3.0;
  * The quintic box spline reconstruction of a sample grid, with or without
  * the quasi-interpolation prefilter.
  *
- * Coefficients of sites whose 8 nearest neighbours all lie in the volume are
- * precomputed (they do not depend on the out-of-domain policy); the others
- * are computed on the fly from SampleGrid::At, so the policy applies and may
- * change between evaluations.
+ * The grid holds the samples (or, without the prefilter, any coefficients,
+ * e.g. those of a global prefilter on a padded box) stored as T; the
+ * evaluation is in double. Coefficients of sites whose 8 nearest neighbours
+ * all lie in the volume are precomputed, in T (they do not depend on the
+ * out-of-domain policy); the others are computed on the fly from
+ * SampleGridOf::At, so the policy applies and may change between
+ * evaluations.
  */
-class QuinticBoxSpline
+template <typename T>
+class QuinticBoxSplineOf
 {
 public:
   /** Precomputes the coefficients; grid must outlive this object's use. */
-  void Prepare(const SampleGrid* grid, bool quasiInterpolation)
+  void Prepare(const SampleGridOf<T>* grid, bool quasiInterpolation)
   {
     this->Grid = grid;
     this->QuasiInterpolation = quasiInterpolation;
@@ -265,7 +269,7 @@ public:
         for (Index i = this->Core.Lo[0]; i <= this->Core.Hi[0]; ++i)
         {
           this->Coefficients[static_cast<size_t>(this->Core.PointId(i, j, k))] =
-            this->Prefiltered(IndexToLattice(i, j, k));
+            static_cast<T>(this->Prefiltered(IndexToLattice(i, j, k)));
         }
       }
     }
@@ -283,7 +287,8 @@ public:
     const auto ijk = LatticeToIndex(L);
     if (this->Core.ContainsIndex(ijk[0], ijk[1], ijk[2]))
     {
-      return this->Coefficients[static_cast<size_t>(this->Core.PointId(ijk[0], ijk[1], ijk[2]))];
+      return static_cast<double>(
+        this->Coefficients[static_cast<size_t>(this->Core.PointId(ijk[0], ijk[1], ijk[2]))]);
     }
     return this->Prefiltered(L);
   }
@@ -308,7 +313,7 @@ public:
     double y[3], dy[3];
     boxspline::LatticeToDiagonalCoordinates(L, y);
     const Extent& stored = this->QuasiInterpolation ? this->Core : this->Grid->Box;
-    const double* data = this->QuasiInterpolation ? this->Coefficients.data() : this->Grid->Data;
+    const T* data = this->QuasiInterpolation ? this->Coefficients.data() : this->Grid->Data;
     const double value = boxspline::IntegrateAlongDiagonal(
       y,
       [&](const Index n[3], double c[8]) {
@@ -317,11 +322,11 @@ public:
         if (this->DirectCells.ContainsIndex(ijk[0], ijk[1], ijk[2]))
         {
           // Every corner is stored: read them directly.
-          const double* corner = data + stored.PointId(ijk[0], ijk[1], ijk[2]);
+          const T* corner = data + stored.PointId(ijk[0], ijk[1], ijk[2]);
           const Index* offset = this->CornerOffsets[Parity(base[2])];
           for (int e = 0; e < 8; ++e)
           {
-            c[e] = corner[offset[e]];
+            c[e] = static_cast<double>(corner[offset[e]]);
           }
           return;
         }
@@ -390,13 +395,16 @@ private:
     return (1.0 + 8.0 * w) * this->Grid->AtSite(L) - w * sum;
   }
 
-  const SampleGrid* Grid = nullptr;
+  const SampleGridOf<T>* Grid = nullptr;
   bool QuasiInterpolation = false;
   Extent Core;
-  std::vector<double> Coefficients;
+  std::vector<T> Coefficients;
   Index CornerOffsets[2][8] = { { 0 } };
   Extent DirectCells;
 };
+
+/** The reconstruction of double samples. */
+using QuinticBoxSpline = QuinticBoxSplineOf<double>;
 }
 
 #endif

@@ -1,9 +1,11 @@
 #include "vtkBCCPrefilteredSplineInterpolator.h"
 
+#include "bccBoxSplinePrefilter.h"
 #include "vtkBCCFilterUtilities.h"
 #include "vtkFloatArray.h"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 struct vtkBCCPrefilteredSplineInterpolator::Internals
@@ -58,6 +60,56 @@ void vtkBCCPrefilteredSplineInterpolator::EndPrepare()
   const bcc::SampleGrid& grid = this->GetSamples();
   grid.Box.Bounds(grid.Lattice, this->Internal->SampleBounds);
   this->Internal->Valid = true;
+}
+
+//------------------------------------------------------------------------------
+bcc::Extent vtkBCCPrefilteredSplineInterpolator::PaddedBox(
+  const bcc::Extent& box, const bcc::Index padding[3])
+{
+  bcc::Extent padded = box;
+  for (int a = 0; a < 3; ++a)
+  {
+    padded.Lo[a] -= padding[a];
+    padded.Hi[a] += padding[a];
+  }
+  return padded;
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCPrefilteredSplineInterpolator::StoreMirroredCoefficients(const bcc::Extent& box,
+  const bcc::Index padding[3], std::vector<float>& storage, bcc::SampleGridOf<float>& grid)
+{
+  const bcc::Extent padded = PaddedBox(box, padding);
+  storage.resize(static_cast<size_t>(padded.NumberOfSamples()));
+  // Rows from the last to the first: a row's padded offset is at least its
+  // offset in `box`, so no row is overwritten before it moves.
+  const bcc::Index nx = box.Dimension(0);
+  for (bcc::Index k = box.Hi[2]; k >= box.Lo[2]; --k)
+  {
+    for (bcc::Index j = box.Hi[1]; j >= box.Lo[1]; --j)
+    {
+      float* row = storage.data() + box.PointId(box.Lo[0], j, k);
+      std::memmove(storage.data() + padded.PointId(box.Lo[0], j, k), row,
+        static_cast<size_t>(nx) * sizeof(float));
+    }
+  }
+  // The padding reads only sites of `box`, which it does not write.
+  vtkBCCSMPTools::For(0, static_cast<vtkIdType>(padded.NumberOfSamples()),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType id = begin; id < end; ++id)
+      {
+        const auto ijk = padded.PointIndex(static_cast<bcc::Index>(id));
+        if (!box.ContainsIndex(ijk[0], ijk[1], ijk[2]))
+        {
+          storage[static_cast<size_t>(id)] = storage[static_cast<size_t>(
+            padded.PointId(bcc::MirrorIntoBox(box, bcc::IndexToLattice(ijk[0], ijk[1], ijk[2]))))];
+        }
+      }
+    });
+  grid = this->GetSamples().Retyped(storage.data());
+  grid.Box = padded;
+  grid.Policy = bcc::OutOfDomain::Clamp;
 }
 
 //------------------------------------------------------------------------------

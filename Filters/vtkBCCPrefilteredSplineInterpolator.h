@@ -121,12 +121,7 @@ protected:
   void StorePaddedCoefficients(const bcc::Extent& box, const bcc::Index padding[3],
     const F& coefficientOf, std::vector<T>& storage, bcc::SampleGridOf<T>& grid)
   {
-    bcc::Extent padded = box;
-    for (int a = 0; a < 3; ++a)
-    {
-      padded.Lo[a] -= padding[a];
-      padded.Hi[a] += padding[a];
-    }
+    const bcc::Extent padded = PaddedBox(box, padding);
     storage.resize(static_cast<size_t>(padded.NumberOfSamples()));
     vtkBCCSMPTools::For(0, static_cast<vtkIdType>(padded.NumberOfSamples()),
       [&](vtkIdType begin, vtkIdType end)
@@ -142,6 +137,19 @@ protected:
     grid.Box = padded;
     grid.Policy = bcc::OutOfDomain::Clamp;
   }
+
+  /** `box` grown by `padding` (indices along x and y, planes along z). */
+  static bcc::Extent PaddedBox(const bcc::Extent& box, const bcc::Index padding[3]);
+
+  /**
+   * The mirror extension (bcc::MirrorIntoBox) of the coefficients of `box`
+   * held in the first box.NumberOfSamples() entries of `storage` (VTK point
+   * order) onto PaddedBox(box, padding), in place, and `grid` pointed at it
+   * as StorePaddedCoefficients does. With PaddedBox's sample count reserved
+   * before the solve fills `storage`, the store needs no second array.
+   */
+  void StoreMirroredCoefficients(const bcc::Extent& box, const bcc::Index padding[3],
+    std::vector<float>& storage, bcc::SampleGridOf<float>& grid);
 #endif
 
   /** False until the last Prepare() succeeded. */

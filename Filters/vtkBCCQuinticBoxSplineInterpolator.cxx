@@ -23,10 +23,15 @@ constexpr bcc::Index CoefficientPadding[3] = { 3, 3, 4 };
 
 struct vtkBCCQuinticBoxSplineInterpolator::Internals
 {
-  bcc::QuinticBoxSpline Spline;
-  // INTERPOLATING and the projections: the coefficients on the padded box, as a sample grid.
-  std::vector<double> Coefficients;
-  bcc::SampleGrid CoefficientGrid;
+  // NONE and QUASI_INTERPOLATION: on the double samples.
+  bcc::QuinticBoxSpline LocalSpline;
+  // The global prefilters: the coefficients less the samples' linear trend,
+  // in float on the padded box, as a sample grid; the trend (which the box
+  // spline reproduces) is added in double.
+  bcc::QuinticBoxSplineOf<float> Spline;
+  std::vector<float> Coefficients;
+  bcc::SampleGridOf<float> CoefficientGrid;
+  bcc::PrefilterResult Trend;
 };
 
 vtkStandardNewMacro(vtkBCCQuinticBoxSplineInterpolator);
@@ -106,7 +111,7 @@ bool vtkBCCQuinticBoxSplineInterpolator::Prepare()
                               "after switching to it from a global prefilter.");
       return false;
     }
-    internal.Spline.Prepare(&grid, this->Prefilter == QUASI_INTERPOLATION);
+    internal.LocalSpline.Prepare(&grid, this->Prefilter == QUASI_INTERPOLATION);
     this->EndPrepare();
     return true;
   }
@@ -117,30 +122,41 @@ bool vtkBCCQuinticBoxSplineInterpolator::Prepare()
   }
   const bool finite = this->HasFiniteSamples();
   this->ReportProgress(0.05);
-  const size_t n = static_cast<size_t>(this->GetSamples().Box.NumberOfSamples());
+  const bcc::Extent& box = this->GetSamples().Box;
+  const size_t n = static_cast<size_t>(box.NumberOfSamples());
+  // The coefficients (less the trend) are solved into the start of the
+  // padded store and extended in place (StoreMirroredCoefficients).
+  std::vector<float>& coefficients = internal.Coefficients;
+  coefficients.reserve(static_cast<size_t>(PaddedBox(box, CoefficientPadding).NumberOfSamples()));
+  coefficients.resize(n);
   bcc::PrefilterResult result;
-  if (this->Prefilter == INTERPOLATING)
+  if (!finite)
+  {
+    // Every coefficient depends on every sample (class doc).
+    std::fill(coefficients.begin(), coefficients.end(), std::numeric_limits<float>::quiet_NaN());
+  }
+  else if (this->Prefilter == INTERPOLATING)
   {
     // The default: solved in float, in place (bccBoxSplinePrefilter.h).
-    std::vector<float> coefficients(n);
-    if (finite && !this->SolveInterpolation(coefficients.data(), result))
+    if (!this->SolveInterpolation(coefficients.data(), result))
     {
       return false;
     }
-    this->ReportProgress(0.85);
-    this->StoreCoefficients(finite, coefficients.data(), result);
   }
   else
   {
     // The projections work in double (bccProjectionPrefilter.h).
-    std::vector<double> coefficients(n);
-    if (finite && !this->SolveProjection(coefficients.data(), result))
+    std::vector<double> solution(n);
+    if (!this->SolveProjection(solution.data(), result))
     {
       return false;
     }
-    this->ReportProgress(0.85);
-    this->StoreCoefficients(finite, coefficients.data(), result);
+    std::copy(solution.begin(), solution.end(), coefficients.begin());
   }
+  this->ReportProgress(0.85);
+  internal.Trend = result;
+  this->StoreMirroredCoefficients(
+    box, CoefficientPadding, coefficients, internal.CoefficientGrid);
   internal.Spline.Prepare(&internal.CoefficientGrid, false);
   this->EndPrepare();
   return true;
@@ -211,30 +227,33 @@ bool vtkBCCQuinticBoxSplineInterpolator::SolveProjection(
 }
 
 //------------------------------------------------------------------------------
-template <typename T>
-void vtkBCCQuinticBoxSplineInterpolator::StoreCoefficients(
-  bool finite, const T* coefficients, const bcc::PrefilterResult& result)
-{
-  // The trend plus the mirror extension on the padded box (bccBoxSplinePrefilter.h).
-  const bcc::Extent& box = this->GetSamples().Box;
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  this->StorePaddedCoefficients(
-    box, CoefficientPadding,
-    [&](const bcc::Lattice3& L)
-    { return finite ? bcc::ExtendedCoefficient(box, coefficients, result, L) : nan; },
-    this->Internal->Coefficients, this->Internal->CoefficientGrid);
-}
-
-//------------------------------------------------------------------------------
 double vtkBCCQuinticBoxSplineInterpolator::CoefficientAt(const bcc::Lattice3& L) const
 {
-  return this->Internal->Spline.Coefficient(L);
+  const Internals& internal = *this->Internal;
+  if (!this->GetUsesGlobalPrefilter())
+  {
+    return internal.LocalSpline.Coefficient(L);
+  }
+  return internal.Spline.Coefficient(L) + internal.Trend.TrendAt(L);
 }
 
 //------------------------------------------------------------------------------
 double vtkBCCQuinticBoxSplineInterpolator::EvaluateLattice(const double L[3], double* gradient) const
 {
-  return this->Internal->Spline.Evaluate(L, gradient);
+  const Internals& internal = *this->Internal;
+  if (!this->GetUsesGlobalPrefilter())
+  {
+    return internal.LocalSpline.Evaluate(L, gradient);
+  }
+  const double value = internal.Spline.Evaluate(L, gradient) + internal.Trend.TrendAt(L);
+  if (gradient)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      gradient[a] += internal.Trend.Trend[a];
+    }
+  }
+  return value;
 }
 
 //------------------------------------------------------------------------------

@@ -72,6 +72,11 @@
  *   (the residual is orthogonal to every kernel shift); an element of the
  *   spline space is not band-limited, so its samples are not mapped back to
  *   its own coefficients exactly.
+ *   The three global prefilters store their coefficients less the linear
+ *   trend, in float, on the volume's box grown by the kernel's reach (one
+ *   array: the solve writes into it and the mirror extension fills the rest
+ *   in place); the trend, which the box spline reproduces, is added in
+ *   double, so linear fields keep double precision.
  *
  * The gradient is the analytic derivative of the spline. Evaluation is exact
  * up to rounding (see bccReconstructionBoxSpline.h, VTK-free and unit-tested,
@@ -152,8 +157,6 @@ private:
 #ifndef __VTK_WRAP__
   bool SolveInterpolation(float* coefficients, bcc::PrefilterResult& result);
   bool SolveProjection(double* coefficients, bcc::PrefilterResult& result);
-  template <typename T>
-  void StoreCoefficients(bool finite, const T* coefficients, const bcc::PrefilterResult& result);
 #endif
 
   vtkBCCQuinticBoxSplineInterpolator(const vtkBCCQuinticBoxSplineInterpolator&) = delete;
