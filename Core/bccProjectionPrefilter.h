@@ -41,66 +41,10 @@
  * the four principal diagonals xi_j each used twice (integral 1), so
  *   phi^(w) = M^(w) = prod_j sinc(xi_j . w / 2)^2,   sinc x = sin x / x,
  * and, by Poisson's summation formula, A(w) = (1/4) sum_L (K * K)(L) cos(w.L)
- * over the lattice sites L. K * K = 16 M * M, and M * M is the box spline of
- * the four diagonals each used four times: in the coordinates
- * y = G^-1 L of bccReconstructionBoxSpline.h,
- *   (K * K)(L) = 4 integral_0^4 B3(s) B3(y1 + s) B3(y2 + s) B3(y3 + s) ds
- * with B3 the cardinal cubic B-spline on [0, 4] (the same construction as
- * the kernel's, with the linear B-spline B replaced by B3). At the sites the
- * y_i are integers, the integrand is a polynomial of degree 12 on each unit
- * interval, and a 7-point Gauss-Legendre rule per interval gives the 175
- * non-zero values exactly up to rounding (BoxSplineAutocorrelation; the
- * unit tests compare A with the alias sum and check sum_L (K * K)(L) = 4).
- *
- * Exact BCC projection (ProjectBoxSpline). The samples minus their
- * least-squares linear trend (kept exactly, as in bccBoxSplinePrefilter.h)
- * are mirror-extended across the outermost sample planes (MirrorIntoBox),
- * which makes them periodic with period P_a = 2 (LatticeHi(a) - LatticeLo(a))
- * along each axis; both cosets (the sites on planes of the parity of the
- * box's first plane, A, and the others, B) are then sampled on Cartesian
- * grids of spacing 2 and N_a = P_a / 2 points, and transformed by 3D FFTs
- * (bccFourierTransform.h). A coset frequency w = pi m / N stands for the two
- * BCC frequencies w and w + pi (1, 1, 1); with H1 = P(w), H2 = P(w + pi
- * (1, 1, 1)) and d the offset from coset A to coset B, the filtered cosets
- * are (polyphase form of the BCC convolution)
- *   G_A = (H1 + H2)/2 F_A + (H1 - H2)/2 exp(-i w.d) F_B,
- *   G_B = (H1 - H2)/2 exp(+i w.d) F_A + (H1 + H2)/2 F_B.
- * The filter has the reflection symmetries of the mirror, so the result is
- * mirror-symmetric again and its values at the box's sites are the
- * coefficients (extended beyond the box by the same mirror plus the trend:
- * ExtendedCoefficient of bccBoxSplinePrefilter.h). Cost: two complex grids
- * of (2 nx - 1) (2 ny - 1) (nz - 1) values (about 128 bytes per sample) and
- * 4 3D FFTs. A non-finite sample makes every coefficient non-finite.
- *
- * FIR approximation (BoxSplineProjectionFIR). R, the filter applied to the
- * interpolation coefficients, is approximated by the symmetric 27-tap filter
- * on the sites (0,0,0), the 8 (+-1,+-1,+-1), the 6 (+-2,0,0) and the 12
- * (+-2,+-2,0), with symbol
- *   a0 + 8 a1 c1 c2 c3 + 2 a2 (C1 + C2 + C3) + 4 a3 (C1 C2 + C1 C3 + C2 C3),
- * c_a = cos w_a, C_a = cos 2 w_a. The weights are our least-squares fit (the
- * script vtkbcc.benchmarks.prefilters reproduces them): two are free after
- * the constraints symbol(0) = 1 and a vanishing second-order term (so that
- * constants, linear functions and order 4 are kept like the exact filter),
- * and they minimise the excess mean-square error A / S^2 (FIR - R)^2 on
- * isotropic plane waves at |k| h = 0.6, 0.7, ..., 1.4 (h the spacing of a
- * Cartesian grid of the same sample count), relative to the exact
- * projection's error there. Its symbol error on the ball |w| <= 0.9
- * (|k| h <= 1.43) is at most 1.8e-3, and on isotropic plane waves at
- * |k| h = 0.6 / 1.0 / 1.4 its RMS error is 1.04 / 1.00 / 1.07 times the
- * exact projection's (1.12 at 0.2, where both are tiny; the script prints
- * these). Beyond the ball (up to the zone's corners) the symbol error grows
- * to 0.85: frequencies near the Nyquist limit are not projected.
- *
- * Cartesian, cubic B-spline (ProjectCubicBSplineLine). Per axis (spacing
- * 1, aliases 2 pi k), phi^(w) = sinc(w/2)^4 and A(w) = (2416 + 2382 cos w +
- * 240 cos 2w + 2 cos 3w) / 5040, the sampled symbol of the degree-7
- * B-spline (the autocorrelation of the cubic B-spline); the 3D filter is
- * the product of the per-axis filters (the zone is the cube [-pi, pi]^3),
- * applied line by line like the interpolation prefilter of
- * bccReconstructionCartesian.h, with the same boundary: the line through the
- * end samples is kept and the rest is extended oddly about both ends
- * (period 2 (n - 1)), so the coefficient array extends point-symmetrically
- * (PointSymmetricCoefficient).
+ * over the lattice sites L (BoxSplineAutocorrelation). The functions below
+ * give the exact BCC projection (ProjectBoxSpline), its 27-tap FIR
+ * approximation (BoxSplineProjectionFIR) and the Cartesian cubic B-spline's
+ * (ProjectCubicBSplineLine).
  */
 #ifndef bccProjectionPrefilter_h
 #define bccProjectionPrefilter_h
@@ -168,10 +112,20 @@ inline double QuinticBoxSplineFourierTransform(const double w[3])
 }
 
 /**
- * The samples of the kernel's autocorrelation K * K at the lattice sites
- * (file doc), grouped for the symbol A(w) = sum over the terms of
- * Weight cos(w0 X) cos(w1 Y) cos(w2 Z), one term per site with X, Y, Z >= 0
- * (its Weight gathers the sign-flipped sites and the factor 1/4).
+ * The samples of the kernel's autocorrelation K * K at the lattice sites.
+ * K * K = 16 M * M, and M * M is the box spline of
+ * the four diagonals each used four times: in the coordinates
+ * y = G^-1 L of bccReconstructionBoxSpline.h,
+ *   (K * K)(L) = 4 integral_0^4 B3(s) B3(y1 + s) B3(y2 + s) B3(y3 + s) ds
+ * with B3 the cardinal cubic B-spline on [0, 4] (the same construction as
+ * the kernel's, with the linear B-spline B replaced by B3). At the sites the
+ * y_i are integers, the integrand is a polynomial of degree 12 on each unit
+ * interval, and a 7-point Gauss-Legendre rule per interval gives the 175
+ * non-zero values exactly up to rounding (the unit tests compare A with the
+ * alias sum and check sum_L (K * K)(L) = 4). They are grouped for the symbol
+ * A(w) = sum over the terms of Weight cos(w0 X) cos(w1 Y) cos(w2 Z), one
+ * term per site with X, Y, Z >= 0 (its Weight gathers the sign-flipped sites
+ * and the factor 1/4).
  */
 class BoxSplineAutocorrelation
 {
@@ -296,8 +250,25 @@ inline double BoxSplineProjectionSymbol(const double w[3])
 }
 
 /**
- * The 27-tap FIR approximation of R = S P (file doc): weights of the centre,
- * of each of the 8 nearest, 6 second and 12 third neighbours.
+ * The 27-tap FIR approximation of R = S P: weights of the centre, of each
+ * of the 8 nearest, 6 second and 12 third neighbours.
+ *
+ * R, the filter applied to the
+ * interpolation coefficients, is approximated by the symmetric 27-tap filter
+ * on the sites (0,0,0), the 8 (+-1,+-1,+-1), the 6 (+-2,0,0) and the 12
+ * (+-2,+-2,0), with symbol
+ *   a0 + 8 a1 c1 c2 c3 + 2 a2 (C1 + C2 + C3) + 4 a3 (C1 C2 + C1 C3 + C2 C3),
+ * c_a = cos w_a, C_a = cos 2 w_a. The weights are our least-squares fit (the
+ * script vtkbcc.benchmarks.prefilters reproduces them): two are free after
+ * the constraints symbol(0) = 1 and a vanishing second-order term (so that
+ * constants, linear functions and order 4 are kept like the exact filter),
+ * and they minimise the excess mean-square error A / S^2 (FIR - R)^2 on
+ * isotropic plane waves at |k| h = 0.6, 0.7, ..., 1.4 (h the spacing of a
+ * Cartesian grid of the same sample count), relative to the exact
+ * projection's error there. The fit holds inside a ball around the origin
+ * and frequencies near the Nyquist limit are not projected;
+ * docs/benchmarks/prefilters.md gives its symbol and RMS errors against the
+ * exact projection.
  */
 struct BoxSplineProjectionFIR
 {
@@ -412,10 +383,30 @@ void Transform3D(std::complex<double>* data, const std::size_t dims[3], bool inv
 
 /**
  * The exact least-squares (orthogonal projection) coefficients of samples f
- * on box (point-id order; file doc): the linear trend in the result and the
+ * on box (point-id order): the linear trend in the result and the
  * coefficients of the rest in c (same layout), for ExtendedCoefficient.
  * The box needs at least 2 samples along each axis (otherwise nothing is
  * computed and the result says not converged).
+ *
+ * The samples minus their
+ * least-squares linear trend (kept exactly, as in bccBoxSplinePrefilter.h)
+ * are mirror-extended across the outermost sample planes (MirrorIntoBox),
+ * which makes them periodic with period P_a = 2 (LatticeHi(a) - LatticeLo(a))
+ * along each axis; both cosets (the sites on planes of the parity of the
+ * box's first plane, A, and the others, B) are then sampled on Cartesian
+ * grids of spacing 2 and N_a = P_a / 2 points, and transformed by 3D FFTs
+ * (bccFourierTransform.h). A coset frequency w = pi m / N stands for the two
+ * BCC frequencies w and w + pi (1, 1, 1); with H1 = P(w), H2 = P(w + pi
+ * (1, 1, 1)) and d the offset from coset A to coset B, the filtered cosets
+ * are (polyphase form of the BCC convolution)
+ *   G_A = (H1 + H2)/2 F_A + (H1 - H2)/2 exp(-i w.d) F_B,
+ *   G_B = (H1 - H2)/2 exp(+i w.d) F_A + (H1 + H2)/2 F_B.
+ * The filter has the reflection symmetries of the mirror, so the result is
+ * mirror-symmetric again and its values at the box's sites are the
+ * coefficients (extended beyond the box by the same mirror plus the trend:
+ * ExtendedCoefficient of bccBoxSplinePrefilter.h). Cost: two complex grids
+ * of (2 nx - 1) (2 ny - 1) (nz - 1) values (about 128 bytes per sample) and
+ * 4 3D FFTs. A non-finite sample makes every coefficient non-finite.
  */
 template <typename ParallelFor>
 PrefilterResult ProjectBoxSpline(const Extent& box, const double* f, double* c,
@@ -555,7 +546,17 @@ inline double CubicBSplineProjectionSymbol(double w)
 
 /**
  * Turns the samples of one line (n values, `stride` apart) into the
- * coefficients of their cubic B-spline projection in place (file doc).
+ * coefficients of their cubic B-spline projection in place. Per axis (spacing
+ * 1, aliases 2 pi k), phi^(w) = sinc(w/2)^4 and A(w) = (2416 + 2382 cos w +
+ * 240 cos 2w + 2 cos 3w) / 5040, the sampled symbol of the degree-7
+ * B-spline (the autocorrelation of the cubic B-spline); the 3D filter is
+ * the product of the per-axis filters (the zone is the cube [-pi, pi]^3),
+ * applied line by line like the interpolation prefilter of
+ * bccReconstructionCartesian.h, with the same boundary: the line through the
+ * end samples is kept and the rest is extended oddly about both ends
+ * (period 2 (n - 1)), so the coefficient array extends point-symmetrically
+ * (PointSymmetricCoefficient).
+ *
  * transform has length 2 (n - 1); scratch holds 2 (n - 1) +
  * transform.ScratchSize() values. Lines of fewer than 3 samples are linear
  * and stay as they are.

@@ -54,12 +54,11 @@
  * R c = 0), and at the samples the reconstruction is f - lambda R c: a
  * frequency w of the samples comes back scaled by A / (A + lambda R),
  * damped (not amplified) only near the alternating mode. Plain Lavrentiev
- * (R = I) would need lambda below 1e-5 to keep its low-frequency bias
- * lambda / 2 under the space's approximation error at |k|h = 1, and then
- * a condition number of 2e5; with R = H^4 and lambda = 0.03 the Fourier error
- * kernel on isotropic band-limited data is within 4% of the unregularised
- * one for |k|h <= 1.4 (h the equivalent CC spacing) at a condition number
- * below 100 (Filters/README.md gives the figures and the script).
+ * (R = I) biases every frequency by lambda / 2, so it needs a tiny lambda and
+ * a large condition number; R = H^4 keeps the low frequencies and lets the
+ * default lambda = 0.03 be large (Examples/Python/benchmark_two_lattice.py
+ * prints the exact Fourier error kernels and condition numbers per R and
+ * lambda).
  *
  * Boundary: as for the quintic box spline (bccBoxSplinePrefilter.h). The
  * least-squares linear trend l of the samples is taken out; its coefficients
@@ -196,7 +195,7 @@ PrefilterResult SolveTwoLatticeInterpolation(
  * i.e. the quintic box spline's extension (trend and mirror). A cubic layer
  * helps smooth data at low frequencies but raises the face error near the
  * top of the band, on Marschner-Lobb and on CT, where it also rings
- * (Filters/README.md gives the measurements).
+ * (Examples/Python/benchmark_two_lattice.py measures both).
  */
 constexpr Index TwoLatticeExtrapolationLayers = 0;
 
@@ -209,7 +208,7 @@ constexpr Index TwoLatticeExtrapolationLayers = 0;
  * (Lagrange weights). Cubic polynomials are extended exactly, so the solve
  * on the extended box meets the mirror boundary (file doc) only `layers`
  * steps outside the volume (the even mirror of the coefficients bends the
- * reconstruction near the faces, whatever lambda; Filters/README.md). Returns false, with
+ * reconstruction near the faces, whatever lambda). Returns false, with
  * extended = f and extendedBox = box, when an axis has fewer than 4 samples
  * of a sub-lattice (nx or ny < 4, nz < 8): such volumes are solved as they
  * are. With `trend`, the extension is that of f minus the trend (computed

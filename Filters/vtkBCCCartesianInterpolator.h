@@ -22,13 +22,9 @@
  *   radius is infinite. With Prefilter ORTHOGONAL_PROJECTION the
  *   coefficients are instead the least-squares ones (Blu and Unser's
  *   orthogonal projection, exact for data band-limited to the cube
- *   [-pi/h, pi/h]^3; bccProjectionPrefilter.h): per line, the FFT of the
- *   samples minus the line through the end samples, extended oddly, times
- *   sinc(w/2)^4 over the sampled autocorrelation. It keeps the boundary
- *   treatment (linear fields are reproduced everywhere in the sample
- *   bounds), does not reproduce the samples, and its RMS error on isotropic
- *   band-limited data is 0.54 to 0.61 times the interpolating one at
- *   |k| h = 0.6 to 1.4.
+ *   [-pi/h, pi/h]^3; bccProjectionPrefilter.h). It keeps the boundary
+ *   treatment, does not reproduce the samples and has the lower RMS error on
+ *   band-limited data (docs/benchmarks/prefilters.md).
  * - CATMULL_ROM ("cc-catmull-rom"): cubic convolution with a = -1/2
  *   (interpolating, C1, reproduces quadratics); support radius 2 |h|.
  *

@@ -10,40 +10,25 @@
  * touches 4 x 4 x 4 coefficients per sub-lattice, 128 in all. The
  * reconstruction is C2; its gradient is the analytic derivative.
  *
- * Coefficients. The interpolation matrix of this space is positive
- * semi-definite but singular: the coset-alternating coefficients (+1 on the
- * even planes, -1 on the odd ones) give the zero function, and its symbol
- * vanishes at that Brillouin-zone boundary point (bccReconstructionTwoLattice.h).
- * Initialize() therefore solves the regularised interpolation
- * (A + Regularization R) c = f - l, where l is the samples' least-squares
- * linear trend (solved exactly) and R = ((I - M) / 2)^4 a smoothness
- * operator (M: the mean over the 8 nearest neighbours) that is 1 on the
- * alternating mode and vanishes to eighth order at zero frequency. With the
- * mirror boundary both operators are convolutions diagonal in the separable
- * cosine basis of the lattice, so the solve is direct: fast cosine
- * transforms along the three axes, a division per frequency and the inverse
- * transforms (O(N log N), in float, in place; bccBoxSplinePrefilter.h).
- * The boundary extension is the interpolating quintic box spline's
- * (vtkBCCQuinticBoxSplineInterpolator): the trend, and beyond the volume the
- * even mirror of the other coefficients. The faces are the scheme's weaker
- * region (the mirror bends the reconstruction a few T into the volume), with
- * errors there comparable to the quintic box spline's (Filters/README.md).
+ * Initialize() solves the regularised interpolation
+ * (A + Regularization R) c = f - l: A, the interpolation matrix, is singular
+ * (the coset-alternating coefficients give the zero function), l is the
+ * samples' least-squares linear trend (solved exactly) and R = ((I - M) / 2)^4
+ * (M: the mean over the 8 nearest neighbours) is 1 on the alternating mode and
+ * vanishes to eighth order at zero frequency. The solve is direct (cosine
+ * transforms, O(N log N), in float, in place); the maths is in
+ * bccReconstructionTwoLattice.h.
  *
- * What is reproduced: at every sample the reconstruction equals
- * f - lambda R c (lambda = Regularization), so a frequency w of the samples
- * comes back scaled by A(w) / (A(w) + lambda R(w)): cubic polynomials are
- * reproduced exactly away from the boundary (the mirror's effect shrinks
- * about 2.5x per T into the volume), smooth (band-limited) data nearly so,
- * and only content near the alternating mode (noise, the sharpest edges of
- * CT scans) is damped rather than amplified. The scheme is therefore not
- * interpolating in the strict sense (GetIsInterpolating() is false). Linear
- * fields are reproduced exactly everywhere in the sample bounds.
- *
- * Boundary policies act beyond the sample bounds only
+ * Conventions: at every sample the reconstruction is f - lambda R c, so cubic
+ * polynomials are reproduced away from the faces, linear fields everywhere in
+ * the sample bounds, smooth data nearly so, and content near the alternating
+ * mode (noise, the sharpest CT edges) is damped: GetIsInterpolating() is
+ * false. Beyond the volume the coefficients extend as the quintic box
+ * spline's (trend plus even mirror), which bends the reconstruction a few T
+ * into the volume. Boundary policies act beyond the sample bounds only
  * (vtkBCCPrefilteredSplineInterpolator). Every coefficient depends on every
- * sample (a non-finite sample makes the whole
- * reconstruction NaN), so the support radius is infinite. The volume needs
- * at least 2 samples along each axis.
+ * sample (one non-finite sample makes the whole reconstruction NaN; infinite
+ * support radius). The volume needs at least 2 samples along each axis.
  *
  * @sa vtkBCCQuinticBoxSplineInterpolator vtkBCCCartesianInterpolator
  */
@@ -65,10 +50,10 @@ public:
 
   ///@{
   /**
-   * The regularisation lambda of the interpolation solve (default 0.03:
-   * the Fourier error kernel on isotropic band-limited data is then within 4%
-   * of the unregularised one up to |k|h = 1.4, at a condition number below
-   * 100; larger values smooth more, Filters/README.md).
+   * The regularisation lambda of the interpolation solve (default 0.03,
+   * chosen by the exact Fourier error kernel on isotropic band-limited data,
+   * which Examples/Python/benchmark_two_lattice.py prints per lambda; larger
+   * values smooth more and condition the solve better).
    * Must be positive. Changing it after Initialize() recomputes the
    * coefficients.
    */
