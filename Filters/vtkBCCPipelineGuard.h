@@ -4,21 +4,10 @@
  *
  * Many stock VTK algorithms take a fast path for vtkImageData that reads the
  * extent, origin and spacing and never asks the data set for its points or
- * cells (VTK 9.2: vtkContourFilter, vtkCutter and vtkPlaneCutter run
- * synchronized templates or flying edges, vtkClipDataSet runs vtkClipVolume,
- * vtkTableBasedClipDataSet clips voxels, vtkDataSetSurfaceFilter and
- * vtkGeometryFilter build faces from the extent, vtkProbeFilter places the
- * points of an image input on the Cartesian grid, vtkGradientFilter
- * differentiates on the Cartesian stencil, vtkCellSizeFilter multiplies the
- * spacing, vtkImageDataToPointSet and the warps and transforms built on it
- * make a Cartesian vtkStructuredGrid, and every vtkImageAlgorithm,
- * vtkMarchingCubes, vtkFlyingEdges2D/3D, vtkSynchronizedTemplates2D/3D,
- * vtkImageDataGeometryFilter, vtkResampleToImage and vtkProbeLineFilter work
- * on the Cartesian grid). ParaView's wrappers (vtkPVMetaSliceDataSet,
- * vtkPVMetaClipDataSet, vtkPVExtractVOI, vtkPVProbeLineFilter) drive such
- * algorithms through ProcessRequest() without their executive, so they are
- * refused themselves. Given a BCC volume these would silently return a
- * result for the wrong sample positions.
+ * cells (contouring, cutting, clipping, surface extraction, probing,
+ * gradients, every vtkImageAlgorithm; GetCartesianOnlyReason lists them).
+ * Given a BCC volume they would silently return a result for the wrong
+ * sample positions.
  *
  * vtkBCCPipelineGuard is a vtkCompositeDataPipeline that, before an
  * algorithm executes, checks its inputs against a rule table. A rule refuses
@@ -40,8 +29,8 @@
  * vtkArrayCalculator and the XML reader produce) is replaced by a
  * vtkBCCImageData sharing its arrays, so that consumers using the vtkDataSet
  * API see the lattice; before the next execution the algorithm gets its own
- * output object back (it may deliver Cartesian data next time). The description is removed from outputs that are not
- * image data (a vtkThreshold output is a vtkUnstructuredGrid with the
+ * output object back (it may deliver Cartesian data next time). The
+ * description is removed from outputs that are not image data (a vtkThreshold output is a vtkUnstructuredGrid with the
  * lattice's points; it is not a lattice) and from image outputs whose first
  * input is not BCC (the description would otherwise come from a source
  * port, e.g. vtkResampleWithDataSet, and be attached to Cartesian samples).
@@ -50,18 +39,8 @@
  * plugin's vtkBCCParaViewPipelineGuard names the ParaView menu items
  * (PARAVIEW_MENU).
  *
- * Install() makes it the default executive prototype
- * (vtkAlgorithm::SetDefaultExecutivePrototype). It only affects algorithms
- * whose executive is created afterwards; executives are created lazily, on
- * an algorithm's first connection, update or GetExecutive() call, so install
- * the guard before building a pipeline. Importing the `vtkbcc` Python
- * package installs it. Algorithms given an executive explicitly
- * (SetExecutive), and classes that override CreateDefaultExecutive()
- * (vtkCompositeDataProbeFilter and its subclasses, vtkStreamTracer,
- * vtkIntegrateAttributes, vtkPVGeometryFilter, ...), are not guarded; those
- * named use the vtkDataSet API and are correct on a vtkBCCImageData, which
- * the output replacement above hands them whenever their producer is
- * guarded.
+ * Install() makes it the default executive prototype; importing the
+ * `vtkbcc` Python package installs it.
  *
  * @sa vtkBCCImageData vtkBCCImageDataToUnstructuredGrid vtkBCCParaViewPipelineGuard
  */
@@ -95,6 +74,19 @@ public:
    * current default prototype is a guard: this class or the ParaView
    * plugin's vtkBCCParaViewPipelineGuard (which applies the same rule to
    * ParaView's executive); Install() then leaves it in place.
+   *
+   * Install() makes it the default executive prototype
+   * (vtkAlgorithm::SetDefaultExecutivePrototype). It only affects algorithms
+   * whose executive is created afterwards; executives are created lazily, on
+   * an algorithm's first connection, update or GetExecutive() call, so install
+   * the guard before building a pipeline. Importing the `vtkbcc` Python
+   * package installs it. Algorithms given an executive explicitly
+   * (SetExecutive), and classes that override CreateDefaultExecutive()
+   * (vtkCompositeDataProbeFilter and its subclasses, vtkStreamTracer,
+   * vtkIntegrateAttributes, vtkPVGeometryFilter, ...), are not guarded; those
+   * named use the vtkDataSet API and are correct on a vtkBCCImageData, which
+   * the output replacement above hands them whenever their producer is
+   * guarded.
    */
   static void Install();
   static void Uninstall();
@@ -116,6 +108,24 @@ public:
    * with the suite's alternative (VTK classes); nullptr when it may, or when
    * it is refused only for a plain vtkImageData carrying the description.
    * This is the guard's rule without data.
+   *
+   * Many stock VTK algorithms take a fast path for vtkImageData that reads the
+   * extent, origin and spacing and never asks the data set for its points or
+   * cells (VTK 9.2: vtkContourFilter, vtkCutter and vtkPlaneCutter run
+   * synchronized templates or flying edges, vtkClipDataSet runs vtkClipVolume,
+   * vtkTableBasedClipDataSet clips voxels, vtkDataSetSurfaceFilter and
+   * vtkGeometryFilter build faces from the extent, vtkProbeFilter places the
+   * points of an image input on the Cartesian grid, vtkGradientFilter
+   * differentiates on the Cartesian stencil, vtkCellSizeFilter multiplies the
+   * spacing, vtkImageDataToPointSet and the warps and transforms built on it
+   * make a Cartesian vtkStructuredGrid, and every vtkImageAlgorithm,
+   * vtkMarchingCubes, vtkFlyingEdges2D/3D, vtkSynchronizedTemplates2D/3D,
+   * vtkImageDataGeometryFilter, vtkResampleToImage and vtkProbeLineFilter work
+   * on the Cartesian grid). ParaView's wrappers (vtkPVMetaSliceDataSet,
+   * vtkPVMetaClipDataSet, vtkPVExtractVOI, vtkPVProbeLineFilter) drive such
+   * algorithms through ProcessRequest() without their executive, so they are
+   * refused themselves. Given a BCC volume these would silently return a
+   * result for the wrong sample positions.
    */
   static const char* GetCartesianOnlyReason(vtkAlgorithm* algorithm, int port);
 

@@ -7,44 +7,14 @@
  * a plain vtkImageData covering the bounds of the BCC samples (origin = their
  * minimum corner, extent starting at 0).
  *
- * Sizing:
- * - SOURCE_GRID (default): the Cartesian grid the input was resampled from,
- *   as vtkBCCResampleFromCartesian records it in field data
- *   (vtkBCCResampleFromCartesian::GetCartesianGrid): exactly its dimensions,
- *   spacing and first-sample position (the output extent starts at 0). The
- *   record applies only to the BCC whole extent, origin and spacing it was
- *   made for; without an applicable record this is SPACING_FACTOR. The
- *   record is field data, which exists once the input has executed, so in
- *   this mode RequestInformation() brings the input up to date (the whole
- *   volume, which RequestData() needs anyway). A malformed record is an
- *   error.
- * - SPACING_FACTOR: spacing h = f (sx, sy, 2 sz), and
- *   n = floor(L / h) + 1 samples per axis (L = the sample bounds' length).
- *   The default f = 1/sqrt(2) gives the Cartesian grid equivalent to the BCC
- *   lattice (Theussl et al., "Optimal regular volume sampling", IEEE
- *   Visualization 2001), the inverse of vtkBCCResampleFromCartesian's
- *   default in spacing: BCC 45x45x90 (T = sqrt(2)) -> 63^3 with h = 1 (the
- *   BCC samples' bounds are smaller than the box of the Cartesian grid they
- *   came from, so planes are lost; SOURCE_GRID keeps them).
- * - DIMENSIONS: OutputDimensions (default 64 64 64) samples from the minimum to the maximum of
- *   the bounds, h = L / (n - 1).
+ * Sizing (SizeMode): SOURCE_GRID (default) restores exactly the Cartesian
+ * grid vtkBCCResampleFromCartesian recorded in field data; SPACING_FACTOR
+ * (default factor 1/sqrt(2): the equivalent Cartesian grid of Theussl et
+ * al., "Optimal regular volume sampling", IEEE Visualization 2001) and
+ * DIMENSIONS size it from the samples' bounds.
  *
- * Methods:
- * - BARYCENTRIC (default): linear interpolation in the Delaunay tetrahedron
- *   containing the point (bccLattice.h LocateTetrahedron), exact on linear
- *   fields. The bounds of the samples are a box but the union of the
- *   tetrahedra is not (the lattice's boundary is jagged: even planes end sx/2
- *   before odd ones in x and y, odd planes start sx/2 later): a point outside
- *   every tetrahedron of the volume (in that boundary layer or beyond the
- *   bounds) is extrapolated linearly from the tetrahedron that holds the
- *   point clamped one doubled lattice unit (half a sample) inside the box
- *   (two or three units near edges and corners): exact on linear fields,
- *   and like any extrapolation it may leave the samples' value range there
- *   (integer output types are clamped to theirs). Where the volume is too
- *   thin for such a tetrahedron, the point takes its nearest sample. This
- *   decides the outermost planes of a SOURCE_GRID output, which may lie up
- *   to one BCC spacing beyond the samples' bounds.
- * - NEAREST: the nearest sample (bcc::NearestSampleInExtent).
+ * Methods: BARYCENTRIC (default; exact on linear fields, extrapolated
+ * linearly in the jagged boundary layer of the lattice) or NEAREST.
  *
  * Reconstruction schemes: instead of Method, any BCC scheme of the suite can
  * be used, by number (Scheme, vtkBCCInterpolatorFactory numbering; default
@@ -92,8 +62,27 @@ public:
 
   ///@{
   /**
-   * How the output is sized (default SOURCE_GRID): SOURCE_GRID,
-   * SPACING_FACTOR or DIMENSIONS (see the class description).
+   * How the output is sized (default SOURCE_GRID):
+   * - SOURCE_GRID (default): the Cartesian grid the input was resampled from,
+   *   as vtkBCCResampleFromCartesian records it in field data
+   *   (vtkBCCResampleFromCartesian::GetCartesianGrid): exactly its dimensions,
+   *   spacing and first-sample position (the output extent starts at 0). The
+   *   record applies only to the BCC whole extent, origin and spacing it was
+   *   made for; without an applicable record this is SPACING_FACTOR. The
+   *   record is field data, which exists once the input has executed, so in
+   *   this mode RequestInformation() brings the input up to date (the whole
+   *   volume, which RequestData() needs anyway). A malformed record is an
+   *   error.
+   * - SPACING_FACTOR: spacing h = f (sx, sy, 2 sz), and
+   *   n = floor(L / h) + 1 samples per axis (L = the sample bounds' length).
+   *   The default f = 1/sqrt(2) gives the Cartesian grid equivalent to the BCC
+   *   lattice (Theussl et al., "Optimal regular volume sampling", IEEE
+   *   Visualization 2001), the inverse of vtkBCCResampleFromCartesian's
+   *   default in spacing: BCC 45x45x90 (T = sqrt(2)) -> 63^3 with h = 1 (the
+   *   BCC samples' bounds are smaller than the box of the Cartesian grid they
+   *   came from, so planes are lost; SOURCE_GRID keeps them).
+   * - DIMENSIONS: OutputDimensions (default 64 64 64) samples from the
+   *   minimum to the maximum of the bounds, h = L / (n - 1).
    */
   vtkSetClampMacroOverride(SizeMode, int, SPACING_FACTOR, SOURCE_GRID);
   void SetSizeModeToSourceGrid() { this->SetSizeMode(SOURCE_GRID); }
@@ -114,7 +103,22 @@ public:
 
   ///@{
   /**
-   * Reconstruction of the BCC input (default BARYCENTRIC).
+   * Reconstruction of the BCC input (default BARYCENTRIC):
+   * - BARYCENTRIC (default): linear interpolation in the Delaunay tetrahedron
+   *   containing the point (bccLattice.h LocateTetrahedron), exact on linear
+   *   fields. The bounds of the samples are a box but the union of the
+   *   tetrahedra is not (the lattice's boundary is jagged: even planes end sx/2
+   *   before odd ones in x and y, odd planes start sx/2 later): a point outside
+   *   every tetrahedron of the volume (in that boundary layer or beyond the
+   *   bounds) is extrapolated linearly from the tetrahedron that holds the
+   *   point clamped one doubled lattice unit (half a sample) inside the box
+   *   (two or three units near edges and corners): exact on linear fields,
+   *   and like any extrapolation it may leave the samples' value range there
+   *   (integer output types are clamped to theirs). Where the volume is too
+   *   thin for such a tetrahedron, the point takes its nearest sample. This
+   *   decides the outermost planes of a SOURCE_GRID output, which may lie up
+   *   to one BCC spacing beyond the samples' bounds.
+   * - NEAREST: the nearest sample (bcc::NearestSampleInExtent).
    */
   vtkSetClampMacro(Method, int, NEAREST, BARYCENTRIC);
   vtkGetMacro(Method, int);
