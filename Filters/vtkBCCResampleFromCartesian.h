@@ -26,39 +26,15 @@
  * Positions that lie outside the input box (only by rounding) are clamped to
  * it.
  *
- * Methods:
- * - TRILINEAR: exact on (multi)linear fields.
- * - CUBIC_BSPLINE: the interpolating cubic B-spline. The input is first
- *   prefiltered into B-spline coefficients along x, y and z with the
- *   recursive causal/anti-causal filter of pole z1 = sqrt(3) - 2 and mirror
- *   boundary conditions (Unser, Aldroubi & Eden, "B-spline signal processing:
- *   Part II - efficient design and applications", IEEE Trans. Signal
- *   Processing 41(2), 1993; "Fast B-spline transforms for continuous image
- *   representation and interpolation", IEEE PAMI 13(3), 1991); the spline
- *   then reproduces the input samples at grid points and is exact on
- *   quadratics (up to the mirror boundary's influence, which decays like
- *   |z1|^d = 0.268^d at d samples from the border).
+ * Methods (Method): TRILINEAR (default) or the interpolating cubic B-spline.
  *
  * Output scalars: OutputScalarType -1 (default) keeps the input's type
  * (rounded to nearest and clamped to its range for integer types),
  * VTK_FLOAT or VTK_DOUBLE; same name and components as the input scalars.
  *
- * Memory of the Cartesian grid: the output carries, next to the lattice
- * description, the field-data array GetCartesianGridArrayName() recording the
- * input grid (its dimensions, the position of its first sample and its
- * spacing) together with the BCC whole extent, origin and spacing it was
- * made for. It travels with the field data (ParaView, .vti files);
- * vtkBCCResampleToCartesian's default SizeMode SOURCE_GRID resamples back
- * onto exactly that grid. GetCartesianGrid() reads it and accepts it only
- * for a volume of the recorded BCC geometry, so a record left behind by a
- * filter that changed the geometry (cropping, subsampling, a new spacing)
- * no longer applies.
- *
- * Non-finite input samples do not stop the filter: with TRILINEAR, NaN/Inf
- * reach exactly the outputs that give them a non-zero weight (those within
- * one input spacing along every axis). The cubic B-spline's cardinal function
- * has infinite support (the prefilter is recursive), so one non-finite sample
- * makes every output non-finite. Integer outputs store NaN as 0.
+ * The output records the input grid in field data (AddCartesianGrid), so
+ * that vtkBCCResampleToCartesian's default SizeMode SOURCE_GRID resamples
+ * back onto exactly that grid.
  *
  * @sa vtkBCCResampleToCartesian vtkBCCImageData
  */
@@ -88,7 +64,24 @@ public:
 
   ///@{
   /**
-   * Reconstruction of the Cartesian input (default TRILINEAR).
+   * Reconstruction of the Cartesian input (default TRILINEAR):
+   * - TRILINEAR: exact on (multi)linear fields.
+   * - CUBIC_BSPLINE: the interpolating cubic B-spline. The input is first
+   *   prefiltered into B-spline coefficients along x, y and z with the
+   *   recursive causal/anti-causal filter of pole z1 = sqrt(3) - 2 and mirror
+   *   boundary conditions (Unser, Aldroubi & Eden, "B-spline signal processing:
+   *   Part II - efficient design and applications", IEEE Trans. Signal
+   *   Processing 41(2), 1993; "Fast B-spline transforms for continuous image
+   *   representation and interpolation", IEEE PAMI 13(3), 1991); the spline
+   *   then reproduces the input samples at grid points and is exact on
+   *   quadratics (up to the mirror boundary's influence, which decays like
+   *   |z1|^d = 0.268^d at d samples from the border).
+   *
+   * Non-finite input samples do not stop the filter: with TRILINEAR, NaN/Inf
+   * reach exactly the outputs that give them a non-zero weight (those within
+   * one input spacing along every axis). The cubic B-spline's cardinal function
+   * has infinite support (the prefilter is recursive), so one non-finite sample
+   * makes every output non-finite. Integer outputs store NaN as 0.
    */
   vtkSetClampMacro(Method, int, TRILINEAR, CUBIC_BSPLINE);
   vtkGetMacro(Method, int);
