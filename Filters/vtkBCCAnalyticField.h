@@ -6,51 +6,11 @@
  * quality (design.md, measurement protocol). Every field is defined on all of
  * R^3; the test box is [-1,1]^3.
  *
- * - MARSCHNER_LOBB (Marschner & Lobb, "An evaluation of reconstruction
- *   filters for volume rendering", Proc. IEEE Visualization '94, pp. 100-107,
- *   eq. of their test signal):
- *     f(x,y,z) = (1 - sin(pi z / 2) + alpha (1 + rho(sqrt(x^2 + y^2)))) / (2 (1 + alpha)),
- *     rho(r)   = cos(2 pi f_M cos(pi r / 2)),
- *   with f_M = MarschnerLobbFM (6) and alpha = MarschnerLobbAlpha (0.25).
- *   Its range is [0, 1] on [-1,1]^3.
- * - SPHERE: the signed distance |x| - SphereRadius (0.75). Its gradient
- *   x / |x| is undefined at the origin, where (0, 0, 0) is returned.
- * - RADIAL_CHIRP: cos(c^2 r^2), c = ChirpC, r = |x|. The phase c^2 r^2 has
- *   gradient 2 c^2 x, so the local frequency is the vector c^2 x / pi (cycles
- *   per unit length), of length c^2 r / pi; it is largest at the corners of
- *   [-1,1]^3 (r = sqrt(3)). The default c = 5 puts that corner frequency at
- *   25 sqrt(3) / pi = 13.8 cycles/unit, 88% of the Nyquist radius
- *   1 / (2 h) = 15.75 of a 64^3 Cartesian grid on [-1,1]^3 (h = 2/63). The
- *   whole local spectrum thus lies inside the sphere inscribed in the CC
- *   Nyquist cube, which is also (to 0.1%) the sphere inscribed in the Nyquist
- *   rhombic dodecahedron of the equivalent BCC lattice 45x45x90 (T = 2/44.5,
- *   inscribed radius 1 / (sqrt(2) T) = 15.73; Theussl et al. 2001): hard near
- *   the corners, yet representable on both lattices.
- * - GAUSSIAN_BLOBS: sum_i a_i exp(-|x - c_i|^2 / (2 s_i^2)) over
- *   NumberOfBlobs blobs drawn deterministically from std::mt19937(BlobSeed)
- *   (the raw 32-bit outputs, so the blobs are the same with every standard
- *   library): centres c_i uniform in [-0.7, 0.7]^3, amplitudes a_i uniform in
- *   [0.5, 1], widths s_i = BlobWidth * u with u uniform in [0.75, 1.25].
- *   The default BlobWidth 0.15 keeps the spectrum (exp(-2 pi^2 s^2 |k|^2))
- *   below 1e-30 at the Nyquist radius of a 64^3 grid on [-1,1]^3.
- * - LINEAR: a x + b y + c z + d with LinearCoefficients (a, b, c, d).
- * - QUADRATIC: q0 x^2 + q1 y^2 + q2 z^2 + q3 xy + q4 yz + q5 xz + q6 x +
- *   q7 y + q8 z + q9 with QuadraticCoefficients q0..q9.
- * - ISOTROPIC_WAVES: an isotropic band-limited field, a sum of N =
- *   NumberOfWaveDirections plane waves of one wave number k = WaveNumber
- *   (radians per unit length) whose directions d_n spread evenly over the
- *   sphere:
- *     f(x) = sqrt(2 / N) sum_n cos(k d_n . x + phi_n),
- *   d_n the Fibonacci sphere (z_n = 1 - (2n + 1) / N, azimuth n times the
- *   golden angle pi (3 - sqrt(5)), n = 0 .. N-1) and phases phi_n uniform in
- *   [0, 2 pi) from std::mt19937(WaveSeed) (raw 32-bit outputs u:
- *   phi = 2 pi (u + 0.5) / 2^32). The factor makes its mean square over
- *   space 1 (RMS 1). Its spectrum is the sphere |omega| = k: with k h <
- *   pi it lies inside the Nyquist cube of a Cartesian grid of spacing h, and
- *   with k T < sqrt(2) pi inside the Nyquist rhombic dodecahedron of a BCC
- *   lattice of cube edge T (inscribed radius sqrt(2) pi / T).
- * - PLANE_WAVE: one wave cos(k d . x + phi) with k = WaveNumber, d =
- *   PlaneWaveDirection normalised and phi = PlaneWavePhase (RMS 1/sqrt(2)).
+ * Fields (FieldType; the enum documents each one's formula and spectrum):
+ * MARSCHNER_LOBB (Marschner & Lobb, IEEE Visualization '94), SPHERE,
+ * RADIAL_CHIRP, GAUSSIAN_BLOBS, LINEAR, QUADRATIC, ISOTROPIC_WAVES (the
+ * isotropic band-limited field of the BCC/CC comparisons; Theussl et al.
+ * 2001) and PLANE_WAVE.
  *
  * Evaluate() and EvaluateGradient() read the object only: any number of
  * threads may call them concurrently, as long as no property is changed at
@@ -75,6 +35,54 @@ public:
   vtkTypeMacro(vtkBCCAnalyticField, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /**
+   * The fields (parameter defaults in parentheses):
+   * - MARSCHNER_LOBB (Marschner & Lobb, "An evaluation of reconstruction
+   *   filters for volume rendering", Proc. IEEE Visualization '94, pp. 100-107,
+   *   eq. of their test signal):
+   *     f(x,y,z) = (1 - sin(pi z / 2) + alpha (1 + rho(sqrt(x^2 + y^2)))) / (2 (1 + alpha)),
+   *     rho(r)   = cos(2 pi f_M cos(pi r / 2)),
+   *   with f_M = MarschnerLobbFM (6) and alpha = MarschnerLobbAlpha (0.25).
+   *   Its range is [0, 1] on [-1,1]^3.
+   * - SPHERE: the signed distance |x| - SphereRadius (0.75). Its gradient
+   *   x / |x| is undefined at the origin, where (0, 0, 0) is returned.
+   * - RADIAL_CHIRP: cos(c^2 r^2), c = ChirpC, r = |x|. The phase c^2 r^2 has
+   *   gradient 2 c^2 x, so the local frequency is the vector c^2 x / pi (cycles
+   *   per unit length), of length c^2 r / pi; it is largest at the corners of
+   *   [-1,1]^3 (r = sqrt(3)). The default c = 5 puts that corner frequency at
+   *   25 sqrt(3) / pi = 13.8 cycles/unit, 88% of the Nyquist radius
+   *   1 / (2 h) = 15.75 of a 64^3 Cartesian grid on [-1,1]^3 (h = 2/63). The
+   *   whole local spectrum thus lies inside the sphere inscribed in the CC
+   *   Nyquist cube, which is also (to 0.1%) the sphere inscribed in the Nyquist
+   *   rhombic dodecahedron of the equivalent BCC lattice 45x45x90 (T = 2/44.5,
+   *   inscribed radius 1 / (sqrt(2) T) = 15.73; Theussl et al. 2001): hard near
+   *   the corners, yet representable on both lattices.
+   * - GAUSSIAN_BLOBS: sum_i a_i exp(-|x - c_i|^2 / (2 s_i^2)) over
+   *   NumberOfBlobs blobs drawn deterministically from std::mt19937(BlobSeed)
+   *   (the raw 32-bit outputs, so the blobs are the same with every standard
+   *   library): centres c_i uniform in [-0.7, 0.7]^3, amplitudes a_i uniform in
+   *   [0.5, 1], widths s_i = BlobWidth * u with u uniform in [0.75, 1.25].
+   *   The default BlobWidth 0.15 keeps the spectrum (exp(-2 pi^2 s^2 |k|^2))
+   *   below 1e-30 at the Nyquist radius of a 64^3 grid on [-1,1]^3.
+   * - LINEAR: a x + b y + c z + d with LinearCoefficients (a, b, c, d).
+   * - QUADRATIC: q0 x^2 + q1 y^2 + q2 z^2 + q3 xy + q4 yz + q5 xz + q6 x +
+   *   q7 y + q8 z + q9 with QuadraticCoefficients q0..q9.
+   * - ISOTROPIC_WAVES: an isotropic band-limited field, a sum of N =
+   *   NumberOfWaveDirections plane waves of one wave number k = WaveNumber
+   *   (radians per unit length) whose directions d_n spread evenly over the
+   *   sphere:
+   *     f(x) = sqrt(2 / N) sum_n cos(k d_n . x + phi_n),
+   *   d_n the Fibonacci sphere (z_n = 1 - (2n + 1) / N, azimuth n times the
+   *   golden angle pi (3 - sqrt(5)), n = 0 .. N-1) and phases phi_n uniform in
+   *   [0, 2 pi) from std::mt19937(WaveSeed) (raw 32-bit outputs u:
+   *   phi = 2 pi (u + 0.5) / 2^32). The factor makes its mean square over
+   *   space 1 (RMS 1). Its spectrum is the sphere |omega| = k: with k h <
+   *   pi it lies inside the Nyquist cube of a Cartesian grid of spacing h, and
+   *   with k T < sqrt(2) pi inside the Nyquist rhombic dodecahedron of a BCC
+   *   lattice of cube edge T (inscribed radius sqrt(2) pi / T).
+   * - PLANE_WAVE: one wave cos(k d . x + phi) with k = WaveNumber, d =
+   *   PlaneWaveDirection normalised and phi = PlaneWavePhase (RMS 1/sqrt(2)).
+   */
   enum FieldTypes
   {
     MARSCHNER_LOBB = 0,

@@ -17,32 +17,18 @@
  * complements: their outputs add up to the whole mesh, a sample exactly at
  * Value belonging to the side of InsideOut off.
  *
- * Per tetrahedron: all four vertices inside, it is copied with its original
- * sample points; one inside, it becomes one tetrahedron; two or three
- * inside, the kept part is a triangular prism, cut into three tetrahedra by
- * the rule of Dompierre et al. ("How to subdivide pyramids, prisms and
- * hexahedra into tetrahedra", 8th International Meshing Roundtable, 1999):
- * every quadrilateral face is split by the diagonal through its vertex of
- * lowest global key (sample id, then edge id), so neighbouring tetrahedra
- * split their shared face alike and the output is conforming. A point
- * exactly at Value stands for the cut points of its edges; a tetrahedron
- * whose inside part has no volume (only such points inside) is dropped, and
- * so is one with a NaN value at a vertex.
- *
- * Points: every sample used by a kept or cut tetrahedron, once, with its
- * point data copied; then one point per cut lattice edge (shared by all the
- * tetrahedra around it), its point data interpolated linearly along the
- * edge. Cell data that are per tetrahedron (one tuple per tetrahedron of the
- * volume) are copied from the tetrahedron each output cell comes from; voxel
- * cell data of a plain image are dropped with a warning. Field data are
- * passed except the lattice description.
- *
- * Cost: for a plane, each row of the lattice is restricted in closed form to
- * its samples on the kept side or within two tetrahedron edges of the plane,
- * so only the kept and cut tetrahedra and a thin layer beyond the plane are
- * visited: work and memory are proportional to the output, not to the
- * volume. Scalar clipping reads every sample. The loops run on
- * vtkBCCSMPTools; the output does not depend on the number of threads.
+ * A tetrahedron with one inside vertex becomes one tetrahedron, with two or
+ * three a prism cut into three tetrahedra by the rule of Dompierre et al.
+ * ("How to subdivide pyramids, prisms and hexahedra into tetrahedra", 8th
+ * International Meshing Roundtable, 1999; diagonals through the vertex of
+ * lowest global key), so the output is conforming; one with no inside
+ * volume or a NaN vertex value is dropped. Output points: the samples used,
+ * once, then one point per cut lattice edge, point data interpolated along
+ * it; per-tetrahedron cell data are copied, voxel cell data dropped with a
+ * warning, field data passed except the lattice description. A plane clip
+ * visits only the kept and cut tetrahedra (work proportional to the output);
+ * scalar clipping reads every sample. Threads: vtkBCCSMPTools, output
+ * independent of their number.
  *
  * The input is a vtkBCCImageData or a plain vtkImageData carrying the lattice
  * description; anything else is refused with an error. Pieces: only the
