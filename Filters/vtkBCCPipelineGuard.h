@@ -30,8 +30,9 @@
  * vtkBCCImageData sharing its arrays, so that consumers using the vtkDataSet
  * API see the lattice; before the next execution the algorithm gets its own
  * output object back (it may deliver Cartesian data next time). The
- * description is removed from outputs that are not image data (a vtkThreshold output is a vtkUnstructuredGrid with the
- * lattice's points; it is not a lattice) and from image outputs whose first
+ * description is removed from outputs that are not image data (a
+ * vtkThreshold output is a vtkUnstructuredGrid with the lattice's points;
+ * it is not a lattice) and from image outputs whose first
  * input is not BCC (the description would otherwise come from a source
  * port, e.g. vtkResampleWithDataSet, and be attached to Cartesian samples).
  *
