@@ -31,21 +31,21 @@ int vtkBCCGLSLReconstruction::SchemeNumber(int scheme)
   switch (scheme)
   {
     case vtkBCCInterpolatorFactory::NEAREST:
-      return 1;
+      return Nearest;
     case vtkBCCInterpolatorFactory::ALTERNATING_SHEARED_TRILINEAR:
-      return 2;
+      return AlternatingShearedTrilinear;
     case vtkBCCInterpolatorFactory::BARYCENTRIC:
-      return 3;
+      return Barycentric;
     case vtkBCCInterpolatorFactory::TRILINEAR_2:
-      return 4;
+      return Trilinear2;
     case vtkBCCInterpolatorFactory::COSINE_BSPLINE:
-      return 5;
+      return CosineBSpline;
     case vtkBCCInterpolatorFactory::QUINTIC_BOX_SPLINE:
-      return 6;
+      return QuinticBoxSpline;
     case vtkBCCInterpolatorFactory::TWO_LATTICE_CUBIC_BSPLINE:
-      return 7;
+      return TwoLatticeCubicBSpline;
     default:
-      return 0;
+      return NoScheme;
   }
 }
 
@@ -60,19 +60,20 @@ const char* vtkBCCGLSLReconstruction::SupportedNames()
 std::string vtkBCCGLSLReconstruction::Library(int scheme, bool hardwareFiltering)
 {
   const int number = SchemeNumber(scheme);
-  if (number == 0)
+  if (number == NoScheme)
   {
     return std::string();
   }
-  const char* family = number == 5 ? vtkBCCReconstructionCosine
-    : number == 6                  ? vtkBCCReconstructionBoxSpline
-    : number == 7                  ? vtkBCCReconstructionTwoLattice
-                                   : vtkBCCReconstructionThesis;
+  const char* family = number == CosineBSpline ? vtkBCCReconstructionCosine
+    : number == QuinticBoxSpline               ? vtkBCCReconstructionBoxSpline
+    : number == TwoLatticeCubicBSpline         ? vtkBCCReconstructionTwoLattice
+                                               : vtkBCCReconstructionThesis;
   std::ostringstream code;
   code << "#define BCC_SCHEME " << number << "\n#define BCC_HARDWARE_FILTERING "
        << (hardwareFiltering ? 1 : 0) << "\n"
-       << (number == 7 ? "#define BCC_TWO_LATTICE_PAD " + std::to_string(TwoLatticePadding) + "\n"
-                       : std::string())
+       << (number == TwoLatticeCubicBSpline
+              ? "#define BCC_TWO_LATTICE_PAD " + std::to_string(TwoLatticePadding) + "\n"
+              : std::string())
        << vtkBCCLatticeSampling << "\n"
        << family << "\n";
   return code.str();

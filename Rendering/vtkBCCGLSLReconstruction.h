@@ -29,13 +29,27 @@ class vtkBCCGLSLReconstruction
 {
 public:
   /**
-   * BCC_SCHEME of a factory scheme (1 nearest ... 6 quintic box spline, 7
-   * two-lattice cubic B-spline), 0 when it has none.
+   * The GLSL scheme ids: the values of the BCC_SCHEME define that selects a
+   * reconstruction in Shaders/vtkBCCReconstruction*.glsl, one per factory
+   * scheme of the same name; NoScheme for a factory scheme without a GLSL form.
    */
+  enum GLSLScheme
+  {
+    NoScheme = 0,
+    Nearest = 1,
+    AlternatingShearedTrilinear = 2,
+    Barycentric = 3,
+    Trilinear2 = 4,
+    CosineBSpline = 5,
+    QuinticBoxSpline = 6,
+    TwoLatticeCubicBSpline = 7
+  };
+
+  /** The GLSL scheme id (GLSLScheme) of a factory scheme, NoScheme when it has none. */
   static int SchemeNumber(int scheme);
 
   /** True when a factory scheme has a GLSL form. */
-  static bool IsSupported(int scheme) { return SchemeNumber(scheme) != 0; }
+  static bool IsSupported(int scheme) { return SchemeNumber(scheme) != NoScheme; }
 
   /** The names of the schemes with a GLSL form, for messages ("nearest, ..."). */
   static const char* SupportedNames();

@@ -59,6 +59,46 @@ const char* const OwnedRegionTag = "//VTK::Cropping::Impl";
 // Per sample, after VTK's cropping test (empty-space skipping's record of taken samples).
 const char* const TakenTag = "//VTK::CompositeMask::Impl";
 
+// An owned region's bound where the piece ends with the volume (no ownership test there).
+constexpr float Unbounded = 1e30f;
+// The margin of the box VTK rasterises around the samples' box, a fraction of the whole
+// volume's diagonal (WidenBox).
+constexpr double BoxMargin = 1e-4;
+// The fewest entries of VTK's GPU scalar-opacity table (vtkOpenGLVolumeOpacityTable).
+constexpr int OpacityTableSize = 1024;
+// The edge of an empty-space skipping brick in storage samples (python3 -m vtkbcc gpu
+// compares brick sizes; docs/benchmarks/gpu_ray_cast.md).
+constexpr int BrickSize = 4;
+
+/** Prefiltered coefficients that the superclass uploads in place of the samples, computed
+ * again when the samples or the input change. */
+struct CachedCoefficients
+{
+  vtkNew<vtkFloatArray> Array;
+  vtkDataArray* Source = nullptr;
+  vtkMTimeType Time = 0;
+
+  /** Brings Array up to date with `scalars` of `input` (`compute` fills it, false when it
+   * fails), names it after the samples (else `name`) and makes it report their range. */
+  template <typename Compute>
+  bool Update(vtkImageData* input, vtkDataArray* scalars, const char* name, Compute compute)
+  {
+    const vtkMTimeType sourceTime = std::max(scalars->GetMTime(), input->GetMTime());
+    if (this->Source != scalars || this->Time < sourceTime)
+    {
+      if (!compute(this->Array.GetPointer()))
+      {
+        return false;
+      }
+      this->Source = scalars;
+      this->Time = sourceTime;
+    }
+    this->Array->SetName(scalars->GetName() ? scalars->GetName() : name);
+    vtkBCCGLSLReconstruction::ReportSampleRange(this->Array, scalars);
+    return true;
+  }
+};
+
 /** vtkBCCGlobalSampleGrid.glsl split: its declarations (they go with the uniforms) and its
  * ray setup (after VTK's, followed by `tag`). */
 std::string SampleGridDeclarations()
@@ -74,7 +114,7 @@ std::string SampleGridSetup()
 }
 
 /** The uniforms of the serial ray's sample grid: the whole volume's box and the owned
- * region (dataset coordinates; +-1e30 where unbounded: no ownership test where it is
+ * region (dataset coordinates; +-Unbounded where unbounded: no ownership test where it is
  * unbounded on every side), whether VTK jitters the rays, and whether only the samples
  * inside the whole box are taken (vtkBCCOwnedRegion.glsl). */
 void SetSampleGridUniforms(vtkUniforms* uniforms, const double wholeBounds[6],
@@ -83,7 +123,7 @@ void SetSampleGridUniforms(vtkUniforms* uniforms, const double wholeBounds[6],
   bool piece = false;
   for (int a = 0; a < 3; ++a)
   {
-    piece = piece || ownedMin[a] > -1e30f || ownedMax[a] < 1e30f;
+    piece = piece || ownedMin[a] > -Unbounded || ownedMax[a] < Unbounded;
   }
   uniforms->SetUniformi("bccPiece", piece ? 1 : 0);
   const float wholeMin[3] = { static_cast<float>(wholeBounds[0]),
@@ -168,10 +208,7 @@ public:
   explicit vtkInternals(vtkBCCGPURayCastMapper* mapper)
     : Helper(mapper)
   {
-    // Bricks of 4^3 samples: on the CT head (BCC 45x45x131) 56% of the rays' samples lie in
-    // empty bricks against 40% with 8^3, on MNI152 72% against 68%, and a BCC sample costs
-    // more than the leap over a brick (python3 -m vtkbcc gpu --brain ... --ct ...).
-    this->Occupancy.BrickSize = 4;
+    this->Occupancy.BrickSize = BrickSize;
   }
 
   vtkBCCVolumeMapperHelper Helper;
@@ -206,9 +243,7 @@ public:
   double OccupancySpacing[3] = { 1, 1, 1 };
 
   // Quintic box spline coefficients of the current input.
-  vtkNew<vtkFloatArray> Coefficients;
-  vtkDataArray* CoefficientSource = nullptr;
-  vtkMTimeType CoefficientTime = 0;
+  CachedCoefficients BoxSpline;
 
   /** The dataset position of storage index 0 and the spacing (GetOccupancy). */
   void SetOccupancyGeometry(vtkImageData* input)
@@ -225,10 +260,157 @@ public:
 
   // Two-lattice cubic B-spline coefficients of the current input, in the texture layout of
   // vtkBCCGLSLReconstruction::TwoLatticeCoefficients (dims TwoLatticeDims).
-  vtkNew<vtkFloatArray> TwoLattice;
-  vtkDataArray* TwoLatticeSource = nullptr;
-  vtkMTimeType TwoLatticeTime = 0;
+  CachedCoefficients TwoLattice;
   int TwoLatticeDims[3] = { 0, 0, 0 };
+
+  /** Binds the one-brick texture of a frame that does not skip. The shader declares the
+   * occupancy sampler whether or not the frame skips: it must name a 3D texture of its own
+   * (GL refuses to draw with samplers of two types on one unit). */
+  bool BindWithoutSkipping(vtkUniforms* uniforms)
+  {
+    vtkTextureObject* texture = this->OccupancyTexture;
+    if (this->OccupancyUploaded || !texture->GetHandle())
+    {
+      const unsigned char occupied = 255;
+      texture->SetMinificationFilter(vtkTextureObject::Nearest);
+      texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+      if (!texture->Create3DFromRaw(
+            1, 1, 1, 1, VTK_UNSIGNED_CHAR, const_cast<unsigned char*>(&occupied)))
+      {
+        return false;
+      }
+      this->OccupancyUploaded = false;
+    }
+    texture->Activate();
+    uniforms->SetUniformi("bccOccupancy", texture->GetTextureUnit());
+    return true;
+  }
+
+  /** Brings the occupancy grid up to date with the uploaded array `scalars` (rebuilt when
+   * it, its shape or the kernel change); false when it cannot be built. */
+  bool BuildOccupancy(vtkDataArray* scalars, const int dims[3], bool bcc, int firstParity,
+    bcc::OccupancyKernel kernel)
+  {
+    const std::array<int, 6> shape = { { dims[0], dims[1], dims[2], firstParity, bcc ? 1 : 0,
+      static_cast<int>(kernel) } };
+    if (this->OccupancySource == scalars && this->OccupancySourceTime == scalars->GetMTime() &&
+      this->OccupancyShape == shape)
+    {
+      return true;
+    }
+    const bcc::Index size[3] = { dims[0], dims[1], dims[2] };
+    const auto parallelFor = [](bcc::Index begin, bcc::Index end, const auto& body)
+    { vtkBCCSMPTools::For(begin, end, [&](vtkIdType b, vtkIdType e) { body(b, e); }); };
+    bool built = false;
+    switch (scalars->GetDataType())
+    {
+      vtkTemplateMacro(built = this->Occupancy.Build(
+                         static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)), 1, 0, size, bcc,
+                         firstParity, bcc::KernelIndexReach(kernel), parallelFor));
+    }
+    this->OccupancySource = built ? scalars : nullptr;
+    this->OccupancySourceTime = scalars->GetMTime();
+    this->OccupancyShape = shape;
+    this->OccupancyClassified = false;
+    this->OccupancyUploaded = false;
+    return built;
+  }
+
+  /** Classifies the bricks against the transfer functions and the blend mode (class doc),
+   * again only when one of them changed. `range`: the scalar opacity's GPU table range; the
+   * table interpolates between OpacityTableSize or more entries, so the interval tested
+   * grows by two of them. */
+  void ClassifyOccupancy(vtkVolumeProperty* property, vtkPiecewiseFunction* opacity,
+    vtkDataArray* scalars, int blend, const double range[2], const double average[2])
+  {
+    vtkContourValues* iso = property->GetIsoSurfaceValues();
+    const std::array<double, 8> key = { { static_cast<double>(property->GetMTime()),
+      static_cast<double>(opacity->GetMTime()), static_cast<double>(iso->GetMTime()),
+      static_cast<double>(blend), range[0], range[1], average[0], average[1] } };
+    if (this->OccupancyClassified && this->ClassifiedFor == key)
+    {
+      return;
+    }
+    std::vector<double> x(static_cast<std::size_t>(opacity->GetSize()));
+    std::vector<double> y(x.size());
+    for (int n = 0; n < opacity->GetSize(); ++n)
+    {
+      double node[4];
+      opacity->GetNodeValue(n, node);
+      x[n] = node[0];
+      y[n] = node[1];
+    }
+    const bcc::ZeroOpacityRanges zero(
+      x, y, [opacity](double v) { return opacity->GetValue(v); }, range[0], range[1]);
+    const double cell = (range[1] - range[0]) / (OpacityTableSize - 1);
+    const double margin =
+      std::max(2.0 * cell, 1e-6 * std::max(std::abs(range[0]), std::abs(range[1])));
+    double dataRange[2];
+    scalars->GetRange(dataRange, 0);
+    const double tolerance = 1e-4 * std::max(dataRange[1] - dataRange[0], 1e-30);
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<double> isoValues(static_cast<std::size_t>(iso->GetNumberOfContours()));
+    iso->GetValues(isoValues.data());
+    bcc::OccupancyGrid& grid = this->Occupancy;
+    switch (blend)
+    {
+      case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND:
+        this->OccupancyEmpty =
+          grid.Classify([&](double, double hi) { return zero.IsZeroOver(-inf, hi + margin); });
+        break;
+      case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND:
+        this->OccupancyEmpty =
+          grid.Classify([&](double lo, double) { return zero.IsZeroOver(lo - margin, inf); });
+        break;
+      case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND:
+        this->OccupancyEmpty = grid.Classify([&](double lo, double hi)
+          { return hi < average[0] - tolerance || lo > average[1] + tolerance; });
+        break;
+      case vtkVolumeMapper::ISOSURFACE_BLEND:
+        this->OccupancyEmpty = grid.Classify(
+          [&](double lo, double hi)
+          {
+            return std::none_of(isoValues.begin(), isoValues.end(),
+              [&](double v) { return v >= lo - tolerance && v <= hi + tolerance; });
+          });
+        break;
+      default: // composite, additive
+        this->OccupancyEmpty = grid.Classify(
+          [&](double lo, double hi) { return zero.IsZeroOver(lo - margin, hi + margin); });
+        break;
+    }
+    this->ClassifiedFor = key;
+    this->OccupancyClassified = true;
+    this->OccupancyUploaded = false;
+  }
+
+  /** Uploads the classified bricks, one byte each (0 empty, 255 may be visible), unless the
+   * texture holds them already; false when the upload fails. */
+  bool UploadOccupancy()
+  {
+    vtkTextureObject* texture = this->OccupancyTexture;
+    if (this->OccupancyUploaded && texture->GetHandle())
+    {
+      return true;
+    }
+    std::vector<unsigned char> bytes(this->Occupancy.Occupied.size());
+    std::transform(this->Occupancy.Occupied.begin(), this->Occupancy.Occupied.end(),
+      bytes.begin(), [](unsigned char o) { return static_cast<unsigned char>(o ? 255 : 0); });
+    texture->SetMinificationFilter(vtkTextureObject::Nearest);
+    texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+    texture->SetWrapS(vtkTextureObject::ClampToEdge);
+    texture->SetWrapT(vtkTextureObject::ClampToEdge);
+    texture->SetWrapR(vtkTextureObject::ClampToEdge);
+    const auto& bricks = this->Occupancy.Bricks;
+    if (!texture->Create3DFromRaw(static_cast<unsigned int>(bricks[0]),
+          static_cast<unsigned int>(bricks[1]), static_cast<unsigned int>(bricks[2]), 1,
+          VTK_UNSIGNED_CHAR, bytes.data()))
+    {
+      return false;
+    }
+    this->OccupancyUploaded = true;
+    return true;
+  }
 
   /** Keeps `property`'s replacement of `tag` equal to `code` (none for empty code). */
   static void Replace(
@@ -294,7 +476,7 @@ vtkBCCGPURayCastMapper::vtkBCCGPURayCastMapper()
   : Scheme(vtkBCCInterpolatorFactory::BARYCENTRIC)
   , Internals(new vtkInternals(this))
 {
-  this->Internals->Coefficients->SetName("BCCBoxSplineCoefficients");
+  this->Internals->BoxSpline.Array->SetName("BCCBoxSplineCoefficients");
 }
 
 //------------------------------------------------------------------------------
@@ -373,322 +555,417 @@ vtkDataSet* vtkBCCGPURayCastMapper::GetInput(int port)
 }
 
 //------------------------------------------------------------------------------
+/** What GPURender prepares for the superclass on BCC input, step by step. */
+struct vtkBCCGPURayCastMapper::BCCFrame
+{
+  vtkImageData* Input = nullptr;
+  vtkBCCVolumeMapperHelper::Lattice Lattice;
+  // The factory scheme drawn (NEAREST where the property asks for it) and its GLSL id.
+  int Scheme = vtkBCCInterpolatorFactory::BARYCENTRIC;
+  int GLSLScheme = vtkBCCGLSLReconstruction::NoScheme;
+  // The superclass's copy of the input (what it uploads) and the samples selected in it.
+  vtkImageData* Copy = nullptr;
+  vtkDataArray* Scalars = nullptr;
+  int Dims[3] = { 0, 0, 0 };        // the input's
+  int TextureDims[3] = { 0, 0, 0 }; // the uploaded texture's
+  double SampleBounds[6] = { 0, 0, 0, 0, 0, 0 };
+  double WholeBounds[6] = { 0, 0, 0, 0, 0, 0 };
+  // Texture coordinates to storage indices: u = tc IndexScale + IndexOffset.
+  float IndexScale[3] = { 1, 1, 1 };
+  float IndexOffset[3] = { 0, 0, 0 };
+  float OwnedMin[3] = { -Unbounded, -Unbounded, -Unbounded };
+  float OwnedMax[3] = { Unbounded, Unbounded, Unbounded };
+  bool Piece = false; // ghost samples present
+};
+
+//------------------------------------------------------------------------------
 void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
 {
-  vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
   this->Internals->LastSkipped = false; // until PrepareEmptySpaceSkipping says otherwise
-  auto* input = vtkImageData::SafeDownCast(this->GetInput());
-  const vtkBCCVolumeMapperHelper::Lattice lattice = vtkBCCVolumeMapperHelper::GetLattice(input);
-  if (!lattice.IsBCC)
+  BCCFrame frame;
+  frame.Input = vtkImageData::SafeDownCast(this->GetInput());
+  frame.Lattice = vtkBCCVolumeMapperHelper::GetLattice(frame.Input);
+  if (!frame.Lattice.IsBCC)
   {
-    // Cartesian input: the superclass, and for a piece of a split volume (ParaView with
-    // MPI crops a Cartesian piece to its cells, neighbours share a plane) the serial ray's
-    // sample grid: each piece composites the half-open box [first plane, last plane) on
-    // the sides where a neighbour continues, so every sample is taken by one piece.
-    this->LastSampleDistance = this->SampleDistance;
-    int whole[6];
-    if (input)
-    {
-      this->GetPieceWholeExtent(input, whole);
-    }
-    const bool piece = input && !std::equal(whole, whole + 6, input->GetExtent());
-    const bool skipping = this->EmptySpaceSkipping && input;
-    if (piece)
-    {
-      const int* extent = input->GetExtent();
-      const double* origin = input->GetOrigin();
-      const double* spacing = input->GetSpacing();
-      double wholeBounds[6];
-      float ownedMin[3], ownedMax[3];
-      for (int a = 0; a < 3; ++a)
-      {
-        wholeBounds[2 * a] = origin[a] + whole[2 * a] * spacing[a];
-        wholeBounds[2 * a + 1] = origin[a] + whole[2 * a + 1] * spacing[a];
-        ownedMin[a] = extent[2 * a] > whole[2 * a]
-          ? static_cast<float>(origin[a] + extent[2 * a] * spacing[a])
-          : -1e30f;
-        ownedMax[a] = extent[2 * a + 1] < whole[2 * a + 1]
-          ? static_cast<float>(origin[a] + extent[2 * a + 1] * spacing[a])
-          : 1e30f;
-      }
-      this->Internals->Install(shaderProperty,
-        (skipping ? EmptySpaceDeclarations() : std::string(UniformsTag) + "\n") +
-          SampleGridDeclarations(),
-        std::string(), std::string(), SampleGridSetup(),
-        std::string(vtkBCCOwnedRegion) + "\n" + (skipping ? EmptySpaceCode() : std::string()) +
-          OwnedRegionTag + "\n",
-        skipping ? EmptySpaceTakenCode() : std::string());
-      SetSampleGridUniforms(shaderProperty->GetFragmentCustomUniforms(), wholeBounds, ownedMin,
-        ownedMax, this->GetUseJittering(), false);
-    }
-    else if (skipping)
-    {
-      this->Internals->Install(shaderProperty, EmptySpaceDeclarations(), std::string(),
-        std::string(), std::string(), EmptySpaceCode() + OwnedRegionTag + "\n",
-        EmptySpaceTakenCode());
-    }
-    else
-    {
-      this->Internals->Remove();
-    }
-    bool activated = false;
-    if (skipping)
-    {
-      // The superclass's texture: u = tc n - 1/2 (VTK's texel centres).
-      int dims[3];
-      input->GetDimensions(dims);
-      const float scale[3] = { static_cast<float>(dims[0]), static_cast<float>(dims[1]),
-        static_cast<float>(dims[2]) };
-      const float offset[3] = { -0.5f, -0.5f, -0.5f };
-      int cellFlag = 0;
-      vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
-        input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
-      activated = this->PrepareEmptySpaceSkipping(
-        ren, vol, cellFlag ? nullptr : scalars, dims, false, 0, -1, scale, offset);
-      this->Internals->SetOccupancyGeometry(input);
-    }
-    this->Superclass::GPURender(ren, vol);
-    if (activated)
-    {
-      this->Internals->OccupancyTexture->Deactivate();
-    }
+    this->RenderCartesian(ren, vol, frame.Input);
     return;
   }
-  vtkVolumeProperty* property = vol->GetProperty();
-  const int effectiveScheme = property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION
-    ? static_cast<int>(vtkBCCInterpolatorFactory::NEAREST)
-    : this->Scheme;
-  const int glslScheme = vtkBCCGLSLReconstruction::SchemeNumber(effectiveScheme);
-  auto* clone = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
-  // The superclass copies the input again only when the input changed: a copy still holding
-  // another scheme's coefficients (quintic box spline, two-lattice texture with its own
-  // extent) after a scheme change is made the input's again.
-  if (clone)
-  {
-    vtkDataArray* held = clone->GetPointData()->GetScalars();
-    if ((held == this->Internals->Coefficients.GetPointer() && glslScheme != 6) ||
-      (held == this->Internals->TwoLattice.GetPointer() && glslScheme != 7))
-    {
-      this->TransformInput(0);
-      clone = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
-    }
-  }
-  int dims[3];
-  input->GetDimensions(dims);
-  double* direction = input->GetDirectionMatrix()->GetData();
-  const bool identityDirection = direction[0] == 1.0 && direction[4] == 1.0 &&
-    direction[8] == 1.0 && direction[1] == 0.0 && direction[2] == 0.0 && direction[3] == 0.0 &&
-    direction[5] == 0.0 && direction[6] == 0.0 && direction[7] == 0.0;
-  std::string error;
-  if (glslScheme == 0)
-  {
-    const char* name = vtkBCCInterpolatorFactory::GetSchemeName(effectiveScheme);
-    error = std::string("The scheme '") + (name ? name : "?") +
-      "' has no GPU implementation; use one of " + vtkBCCGLSLReconstruction::SupportedNames() +
-      ".";
-  }
-  else if (!clone)
-  {
-    error = "The input was not prepared by the superclass.";
-  }
-  else if (vtkMultiVolume::SafeDownCast(vol))
-  {
-    error = "vtkMultiVolume is not supported on BCC volumes.";
-  }
-  else if (this->MaskInput)
-  {
-    error = "Masks are not supported on BCC volumes.";
-  }
-  else if (this->CellFlag)
-  {
-    error = "BCC volumes need point scalars (the samples are lattice sites).";
-  }
-  else if (!identityDirection)
-  {
-    error = "BCC volumes with a non-identity direction matrix are not supported.";
-  }
-  else if (this->ToneShading && !property->GetShade())
-  {
-    error = "Tone shading needs the volume property's Shade on.";
-  }
-  else if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
-  {
-    std::ostringstream message;
-    message << "The GPU ray caster needs at least 2 samples along each axis of a BCC volume, got "
-            << dims[0] << " x " << dims[1] << " x " << dims[2] << ".";
-    error = message.str();
-  }
-  vtkDataArray* scalars = nullptr;
+  std::string error = this->PrepareCopy(vol, frame);
   if (error.empty())
   {
-    int cellFlag = 0;
-    scalars = vtkAbstractMapper::GetScalars(
-      clone, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
-    if (!scalars)
-    {
-      error = "The input has no scalars to render.";
-    }
-    else if (glslScheme == 6 && scalars->GetNumberOfComponents() != 1 &&
-      scalars != this->Internals->Coefficients.GetPointer())
-    {
-      error = "The quintic box spline reconstructs one-component scalars only.";
-    }
-    else if (glslScheme == 7 && scalars->GetNumberOfComponents() != 1)
-    {
-      error = "The two-lattice cubic B-spline reconstructs one-component scalars only.";
-    }
-    else if (glslScheme == 7 && vtkBCCVolumeMapperHelper::IsPiece(input))
-    {
-      error = "The two-lattice cubic B-spline's solve is global: a piece of a split volume "
-              "(ghost samples present) cannot reproduce the serial coefficients; use another "
-              "scheme for distributed rendering.";
-    }
-    else if (glslScheme == 6 && vtkBCCVolumeMapperHelper::IsPiece(input))
-    {
-      error = "The quintic box spline's prefilter is global: a piece of a split volume "
-              "(ghost samples present) cannot reproduce the serial coefficients; use another "
-              "scheme for distributed rendering.";
-    }
+    error = this->ScalarsRefusal(frame);
   }
   if (!error.empty())
   {
     vtkErrorMacro(<< error);
     return;
   }
-
-  // The quintic box spline samples its coefficients: they replace the scalars
-  // of the superclass's copy of the input (never the input itself).
-  if (glslScheme == 6 && scalars != this->Internals->Coefficients.GetPointer())
+  if (!this->UploadCoefficients(frame))
   {
-    vtkInternals& internals = *this->Internals;
-    const vtkMTimeType sourceTime = std::max(scalars->GetMTime(), input->GetMTime());
-    if (internals.CoefficientSource != scalars || internals.CoefficientTime < sourceTime)
+    return;
+  }
+  this->WidenBox(frame);
+  this->SetOwnedRegion(frame);
+  this->InstallReconstruction(vol, frame);
+
+  const double savedDistance = this->SampleDistance;
+  const vtkTypeBool savedAuto = this->AutoAdjustSampleDistances;
+  this->SetLatticeSampleDistance(vol, frame.Lattice.EquivalentCartesianSpacing);
+  this->LastSampleDistance = this->SampleDistance;
+  // Empty-space skipping over the array the superclass uploads (the quintic box spline's
+  // coefficients in place of the samples).
+  bool activated = false;
+  if (this->EmptySpaceSkipping)
+  {
+    vtkDataArray* uploaded = frame.GLSLScheme == vtkBCCGLSLReconstruction::QuinticBoxSpline
+      ? this->Internals->BoxSpline.Array.GetPointer()
+      : frame.Scalars;
+    activated = this->PrepareEmptySpaceSkipping(ren, vol, uploaded, frame.Dims, true,
+      frame.Lattice.FirstPlaneParity, frame.Scheme, frame.IndexScale, frame.IndexOffset);
+    this->Internals->SetOccupancyGeometry(frame.Input);
+  }
+  this->PieceWithoutGhosts = frame.Piece ? frame.Copy : nullptr;
+  this->Superclass::GPURender(ren, vol);
+  if (activated)
+  {
+    this->Internals->OccupancyTexture->Deactivate();
+  }
+  this->PieceWithoutGhosts = nullptr;
+  this->SampleDistance = savedDistance;
+  this->AutoAdjustSampleDistances = savedAuto;
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCGPURayCastMapper::RenderCartesian(
+  vtkRenderer* ren, vtkVolume* vol, vtkImageData* input)
+{
+  // The superclass, and for a piece of a split volume (ParaView with MPI crops a Cartesian
+  // piece to its cells, neighbours share a plane) the serial ray's sample grid: each piece
+  // composites the half-open box [first plane, last plane) on the sides where a neighbour
+  // continues, so every sample is taken by one piece.
+  vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
+  this->LastSampleDistance = this->SampleDistance;
+  int whole[6];
+  if (input)
+  {
+    this->GetPieceWholeExtent(input, whole);
+  }
+  const bool piece = input && !std::equal(whole, whole + 6, input->GetExtent());
+  const bool skipping = this->EmptySpaceSkipping && input;
+  if (piece)
+  {
+    const int* extent = input->GetExtent();
+    const double* origin = input->GetOrigin();
+    const double* spacing = input->GetSpacing();
+    double wholeBounds[6];
+    float ownedMin[3], ownedMax[3];
+    for (int a = 0; a < 3; ++a)
     {
-      if (!vtkBCCGLSLReconstruction::BoxSplineCoefficients(input, scalars, internals.Coefficients))
-      {
-        vtkErrorMacro("Could not compute the quintic box spline coefficients.");
-        return;
-      }
-      internals.CoefficientSource = scalars;
-      internals.CoefficientTime = sourceTime;
+      wholeBounds[2 * a] = origin[a] + whole[2 * a] * spacing[a];
+      wholeBounds[2 * a + 1] = origin[a] + whole[2 * a + 1] * spacing[a];
+      ownedMin[a] = extent[2 * a] > whole[2 * a]
+        ? static_cast<float>(origin[a] + extent[2 * a] * spacing[a])
+        : -Unbounded;
+      ownedMax[a] = extent[2 * a + 1] < whole[2 * a + 1]
+        ? static_cast<float>(origin[a] + extent[2 * a + 1] * spacing[a])
+        : Unbounded;
     }
-    internals.Coefficients->SetName(scalars->GetName() ? scalars->GetName() : "BCCBoxSplineCoefficients");
-    vtkBCCGLSLReconstruction::ReportSampleRange(internals.Coefficients, scalars);
-    vtkPointData* pointData = clone->GetPointData();
+    this->Internals->Install(shaderProperty,
+      (skipping ? EmptySpaceDeclarations() : std::string(UniformsTag) + "\n") +
+        SampleGridDeclarations(),
+      std::string(), std::string(), SampleGridSetup(),
+      std::string(vtkBCCOwnedRegion) + "\n" + (skipping ? EmptySpaceCode() : std::string()) +
+        OwnedRegionTag + "\n",
+      skipping ? EmptySpaceTakenCode() : std::string());
+    SetSampleGridUniforms(shaderProperty->GetFragmentCustomUniforms(), wholeBounds, ownedMin,
+      ownedMax, this->GetUseJittering(), false);
+  }
+  else if (skipping)
+  {
+    this->Internals->Install(shaderProperty, EmptySpaceDeclarations(), std::string(),
+      std::string(), std::string(), EmptySpaceCode() + OwnedRegionTag + "\n",
+      EmptySpaceTakenCode());
+  }
+  else
+  {
+    this->Internals->Remove();
+  }
+  bool activated = false;
+  if (skipping)
+  {
+    // The superclass's texture: u = tc n - 1/2 (VTK's texel centres).
+    int dims[3];
+    input->GetDimensions(dims);
+    const float scale[3] = { static_cast<float>(dims[0]), static_cast<float>(dims[1]),
+      static_cast<float>(dims[2]) };
+    const float offset[3] = { -0.5f, -0.5f, -0.5f };
+    int cellFlag = 0;
+    vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
+      input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+    activated = this->PrepareEmptySpaceSkipping(
+      ren, vol, cellFlag ? nullptr : scalars, dims, false, 0, -1, scale, offset);
+    this->Internals->SetOccupancyGeometry(input);
+  }
+  this->Superclass::GPURender(ren, vol);
+  if (activated)
+  {
+    this->Internals->OccupancyTexture->Deactivate();
+  }
+}
+
+//------------------------------------------------------------------------------
+std::string vtkBCCGPURayCastMapper::PrepareCopy(vtkVolume* vol, BCCFrame& frame)
+{
+  using GLSL = vtkBCCGLSLReconstruction;
+  vtkVolumeProperty* property = vol->GetProperty();
+  frame.Scheme = property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION
+    ? static_cast<int>(vtkBCCInterpolatorFactory::NEAREST)
+    : this->Scheme;
+  frame.GLSLScheme = GLSL::SchemeNumber(frame.Scheme);
+  frame.Copy = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
+  // The superclass copies the input again only when the input changed: a copy still holding
+  // another scheme's coefficients (quintic box spline, two-lattice texture with its own
+  // extent) after a scheme change is made the input's again.
+  if (frame.Copy)
+  {
+    vtkDataArray* held = frame.Copy->GetPointData()->GetScalars();
+    if ((held == this->Internals->BoxSpline.Array.GetPointer() &&
+          frame.GLSLScheme != GLSL::QuinticBoxSpline) ||
+      (held == this->Internals->TwoLattice.Array.GetPointer() &&
+        frame.GLSLScheme != GLSL::TwoLatticeCubicBSpline))
+    {
+      this->TransformInput(0);
+      frame.Copy = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
+    }
+  }
+  int* dims = frame.Dims;
+  frame.Input->GetDimensions(dims);
+  double* direction = frame.Input->GetDirectionMatrix()->GetData();
+  const bool identityDirection = direction[0] == 1.0 && direction[4] == 1.0 &&
+    direction[8] == 1.0 && direction[1] == 0.0 && direction[2] == 0.0 && direction[3] == 0.0 &&
+    direction[5] == 0.0 && direction[6] == 0.0 && direction[7] == 0.0;
+  if (frame.GLSLScheme == GLSL::NoScheme)
+  {
+    const char* name = vtkBCCInterpolatorFactory::GetSchemeName(frame.Scheme);
+    return std::string("The scheme '") + (name ? name : "?") +
+      "' has no GPU implementation; use one of " + GLSL::SupportedNames() + ".";
+  }
+  if (!frame.Copy)
+  {
+    return "The input was not prepared by the superclass.";
+  }
+  if (vtkMultiVolume::SafeDownCast(vol))
+  {
+    return "vtkMultiVolume is not supported on BCC volumes.";
+  }
+  if (this->MaskInput)
+  {
+    return "Masks are not supported on BCC volumes.";
+  }
+  if (this->CellFlag)
+  {
+    return "BCC volumes need point scalars (the samples are lattice sites).";
+  }
+  if (!identityDirection)
+  {
+    return "BCC volumes with a non-identity direction matrix are not supported.";
+  }
+  if (this->ToneShading && !property->GetShade())
+  {
+    return "Tone shading needs the volume property's Shade on.";
+  }
+  if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
+  {
+    std::ostringstream message;
+    message << "The GPU ray caster needs at least 2 samples along each axis of a BCC volume, got "
+            << dims[0] << " x " << dims[1] << " x " << dims[2] << ".";
+    return message.str();
+  }
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+std::string vtkBCCGPURayCastMapper::ScalarsRefusal(BCCFrame& frame)
+{
+  using GLSL = vtkBCCGLSLReconstruction;
+  int cellFlag = 0;
+  frame.Scalars = vtkAbstractMapper::GetScalars(
+    frame.Copy, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+  vtkDataArray* scalars = frame.Scalars;
+  const bool piece = vtkBCCVolumeMapperHelper::IsPiece(frame.Input);
+  if (!scalars)
+  {
+    return "The input has no scalars to render.";
+  }
+  if (frame.GLSLScheme == GLSL::QuinticBoxSpline && scalars->GetNumberOfComponents() != 1 &&
+    scalars != this->Internals->BoxSpline.Array.GetPointer())
+  {
+    return "The quintic box spline reconstructs one-component scalars only.";
+  }
+  if (frame.GLSLScheme == GLSL::TwoLatticeCubicBSpline && scalars->GetNumberOfComponents() != 1)
+  {
+    return "The two-lattice cubic B-spline reconstructs one-component scalars only.";
+  }
+  if (frame.GLSLScheme == GLSL::TwoLatticeCubicBSpline && piece)
+  {
+    return "The two-lattice cubic B-spline's solve is global: a piece of a split volume "
+           "(ghost samples present) cannot reproduce the serial coefficients; use another "
+           "scheme for distributed rendering.";
+  }
+  if (frame.GLSLScheme == GLSL::QuinticBoxSpline && piece)
+  {
+    return "The quintic box spline's prefilter is global: a piece of a split volume "
+           "(ghost samples present) cannot reproduce the serial coefficients; use another "
+           "scheme for distributed rendering.";
+  }
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+bool vtkBCCGPURayCastMapper::UploadCoefficients(BCCFrame& frame)
+{
+  using GLSL = vtkBCCGLSLReconstruction;
+  vtkInternals& internals = *this->Internals;
+  vtkImageData* input = frame.Input;
+  vtkDataArray* scalars = frame.Scalars;
+  std::copy_n(frame.Dims, 3, frame.TextureDims);
+  // The quintic box spline samples its coefficients: they replace the scalars of the
+  // superclass's copy of the input (never the input itself).
+  if (frame.GLSLScheme == GLSL::QuinticBoxSpline &&
+    scalars != internals.BoxSpline.Array.GetPointer())
+  {
+    if (!internals.BoxSpline.Update(input, scalars, "BCCBoxSplineCoefficients",
+          [&](vtkFloatArray* coefficients)
+          { return GLSL::BoxSplineCoefficients(input, scalars, coefficients); }))
+    {
+      vtkErrorMacro("Could not compute the quintic box spline coefficients.");
+      return false;
+    }
+    vtkPointData* pointData = frame.Copy->GetPointData();
     if (pointData->GetScalars() == scalars)
     {
-      pointData->SetScalars(internals.Coefficients);
+      pointData->SetScalars(internals.BoxSpline.Array);
     }
     else
     {
-      pointData->AddArray(internals.Coefficients);
+      pointData->AddArray(internals.BoxSpline.Array);
     }
   }
-
   // The two-lattice cubic B-spline samples its two sub-lattice grids of coefficients, one
-  // texture of other dimensions (vtkBCCGLSLReconstruction::TwoLatticeCoefficients): they
-  // replace the copy's scalars and extent (until the superclass copies a changed input again).
-  int textureDims[3] = { dims[0], dims[1], dims[2] };
-  if (glslScheme == 7 && scalars == this->Internals->TwoLattice.GetPointer())
+  // texture of other dimensions (GLSL::TwoLatticeCoefficients): they replace the copy's
+  // scalars and extent (until the superclass copies a changed input again).
+  if (frame.GLSLScheme == GLSL::TwoLatticeCubicBSpline &&
+    scalars == internals.TwoLattice.Array.GetPointer())
   {
-    std::copy_n(this->Internals->TwoLatticeDims, 3, textureDims);
+    std::copy_n(internals.TwoLatticeDims, 3, frame.TextureDims);
   }
-  else if (glslScheme == 7)
+  else if (frame.GLSLScheme == GLSL::TwoLatticeCubicBSpline)
   {
-    vtkInternals& internals = *this->Internals;
-    const vtkMTimeType sourceTime = std::max(scalars->GetMTime(), input->GetMTime());
-    if (internals.TwoLatticeSource != scalars || internals.TwoLatticeTime < sourceTime)
+    if (!internals.TwoLattice.Update(input, scalars, "BCCTwoLatticeCoefficients",
+          [&](vtkFloatArray* texels) {
+            return GLSL::TwoLatticeCoefficients(input, scalars, texels, internals.TwoLatticeDims);
+          }))
     {
-      if (!vtkBCCGLSLReconstruction::TwoLatticeCoefficients(
-            input, scalars, internals.TwoLattice, internals.TwoLatticeDims))
-      {
-        vtkErrorMacro("Could not compute the two-lattice cubic B-spline coefficients.");
-        return;
-      }
-      internals.TwoLatticeSource = scalars;
-      internals.TwoLatticeTime = sourceTime;
+      vtkErrorMacro("Could not compute the two-lattice cubic B-spline coefficients.");
+      return false;
     }
-    internals.TwoLattice->SetName(scalars->GetName() ? scalars->GetName() : "BCCTwoLatticeCoefficients");
-    vtkBCCGLSLReconstruction::ReportSampleRange(internals.TwoLattice, scalars);
-    std::copy_n(internals.TwoLatticeDims, 3, textureDims);
-    clone->SetExtent(0, textureDims[0] - 1, 0, textureDims[1] - 1, 0, textureDims[2] - 1);
-    vtkPointData* pointData = clone->GetPointData();
+    const int* dims = internals.TwoLatticeDims;
+    std::copy_n(dims, 3, frame.TextureDims);
+    frame.Copy->SetExtent(0, dims[0] - 1, 0, dims[1] - 1, 0, dims[2] - 1);
+    vtkPointData* pointData = frame.Copy->GetPointData();
     pointData->Initialize();
-    pointData->SetScalars(internals.TwoLattice);
+    pointData->SetScalars(internals.TwoLattice.Array);
   }
+  return true;
+}
 
-  // Widen the copy's box to the BCC bounds; the shader undoes it. A piece of
-  // a split volume composites only the samples of its owned region (below),
-  // while the box and the texture keep the ghost planes the reconstruction
-  // reads across the piece boundary.
-  double bounds[6], owned[6];
+//------------------------------------------------------------------------------
+void vtkBCCGPURayCastMapper::WidenBox(BCCFrame& frame)
+{
+  // The copy's box becomes the BCC bounds; the shader undoes it through IndexScale and
+  // IndexOffset. A piece keeps the ghost planes in its box and texture (the reconstruction
+  // reads across the piece boundary); SetOwnedRegion limits what it composites.
+  vtkImageData* input = frame.Input;
+  double* bounds = frame.SampleBounds;
   vtkBCCVolumeMapperHelper::GetSampleBounds(input, bounds);
-  vtkBCCVolumeMapperHelper::GetOwnedBounds(input, owned);
   const double* origin = input->GetOrigin();
   const double* spacing = input->GetSpacing();
   const int* extent = input->GetExtent();
-  double boxOrigin[3], boxSpacing[3];
-  float indexScale[3], indexOffset[3];
   // The whole volume's box (dataset coordinates), where the serial ray enters: the
   // samples' box grown by the planes the whole extent has beyond the piece's.
   int whole[6];
   this->GetPieceWholeExtent(input, whole);
-  double wholeBounds[6];
+  double* wholeBounds = frame.WholeBounds;
   for (int a = 0; a < 3; ++a)
   {
     wholeBounds[2 * a] = bounds[2 * a] - (extent[2 * a] - whole[2 * a]) * spacing[a];
     wholeBounds[2 * a + 1] = bounds[2 * a + 1] + (whole[2 * a + 1] - extent[2 * a + 1]) * spacing[a];
   }
-  // The box VTK rasterises is 1e-4 of the whole volume's diagonal larger than the samples'
-  // box on every side (the same margin in every piece; a pixel spanning more than 1e-4 of
-  // the diagonal / 256, the rasteriser's sub-pixel precision, is covered), so that every
-  // pixel whose ray meets the volume gets a fragment however the box's triangles are
-  // rasterised; the shader decides from the ray which samples it has
-  // (vtkBCCOwnedRegion.glsl), the same in every piece and in the serial render. (A larger
-  // margin moved silhouette samples: 1e-3 cost 0.4 dB on Marschner-Lobb.)
-  const double margin = 1e-4 *
+  // The box VTK rasterises is BoxMargin of the whole volume's diagonal larger than the
+  // samples' box on every side (the same margin in every piece; a pixel spanning more than
+  // BoxMargin of the diagonal / 256, the rasteriser's sub-pixel precision, is covered), so
+  // that every pixel whose ray meets the volume gets a fragment however the box's triangles
+  // are rasterised; the shader decides from the ray which samples it has
+  // (vtkBCCOwnedRegion.glsl), the same in every piece and in the serial render. A larger
+  // margin moves the silhouette's samples.
+  const double margin = BoxMargin *
     std::sqrt(vtkMath::Distance2BetweenPoints(
       std::array<double, 3>{ wholeBounds[0], wholeBounds[2], wholeBounds[4] }.data(),
       std::array<double, 3>{ wholeBounds[1], wholeBounds[3], wholeBounds[5] }.data()));
+  double boxOrigin[3], boxSpacing[3];
   for (int a = 0; a < 3; ++a)
   {
     // Position of index 0 of the copy (VTK rebased the extent to 0).
     const double first = origin[a] + extent[2 * a] * spacing[a];
     boxOrigin[a] = bounds[2 * a] - margin;
-    boxSpacing[a] = (bounds[2 * a + 1] - bounds[2 * a] + 2.0 * margin) / (textureDims[a] - 1);
+    boxSpacing[a] = (bounds[2 * a + 1] - bounds[2 * a] + 2.0 * margin) / (frame.TextureDims[a] - 1);
     // u = ((boxOrigin - first) + (tc n - 1/2) boxSpacing) / spacing, n the texture's size.
     const double ratio = boxSpacing[a] / spacing[a];
-    indexScale[a] = static_cast<float>(textureDims[a] * ratio);
-    indexOffset[a] = static_cast<float>((boxOrigin[a] - first) / spacing[a] - 0.5 * ratio);
+    frame.IndexScale[a] = static_cast<float>(frame.TextureDims[a] * ratio);
+    frame.IndexOffset[a] = static_cast<float>((boxOrigin[a] - first) / spacing[a] - 0.5 * ratio);
   }
-  clone->SetOrigin(boxOrigin);
-  clone->SetSpacing(boxSpacing);
+  frame.Copy->SetOrigin(boxOrigin);
+  frame.Copy->SetSpacing(boxSpacing);
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCGPURayCastMapper::SetOwnedRegion(BCCFrame& frame)
+{
   // The owned region in dataset coordinates (where the shader computes the serial ray's
   // samples); unbounded where the piece ends with the volume.
-  float ownedMin[3], ownedMax[3];
+  double owned[6];
+  vtkBCCVolumeMapperHelper::GetOwnedBounds(frame.Input, owned);
+  const double* bounds = frame.SampleBounds;
   for (int a = 0; a < 3; ++a)
   {
-    ownedMin[a] = owned[2 * a] > bounds[2 * a] ? static_cast<float>(owned[2 * a]) : -1e30f;
-    ownedMax[a] =
-      owned[2 * a + 1] < bounds[2 * a + 1] ? static_cast<float>(owned[2 * a + 1]) : 1e30f;
+    frame.OwnedMin[a] =
+      owned[2 * a] > bounds[2 * a] ? static_cast<float>(owned[2 * a]) : -Unbounded;
+    frame.OwnedMax[a] =
+      owned[2 * a + 1] < bounds[2 * a + 1] ? static_cast<float>(owned[2 * a + 1]) : Unbounded;
   }
   // The ghost planes only feed the reconstruction: no blanking (see GetInput).
   // (The copy persists while the input is unchanged: decide on the input.)
-  const bool piece = input->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName()) ||
-    input->GetCellData()->GetArray(vtkDataSetAttributes::GhostArrayName());
-  clone->GetPointData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
-  clone->GetCellData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
+  const char* ghosts = vtkDataSetAttributes::GhostArrayName();
+  frame.Piece = frame.Input->GetPointData()->GetArray(ghosts) ||
+    frame.Input->GetCellData()->GetArray(ghosts);
+  frame.Copy->GetPointData()->RemoveArray(ghosts);
+  frame.Copy->GetCellData()->RemoveArray(ghosts);
+}
 
-  // Shader library and uniforms.
+//------------------------------------------------------------------------------
+void vtkBCCGPURayCastMapper::InstallReconstruction(vtkVolume* vol, const BCCFrame& frame)
+{
+  vtkVolumeProperty* property = vol->GetProperty();
+  vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
   std::ostringstream code;
   code << (this->EmptySpaceSkipping ? EmptySpaceDeclarations() : std::string(UniformsTag) + "\n")
        << SampleGridDeclarations()
        << vtkBCCGLSLReconstruction::Library(
-            effectiveScheme, property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION)
+            frame.Scheme, property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION)
        << "vec4 bccTexture3D(sampler3D volume, vec3 tc)\n{\n  return bccReconstruct(volume, tc);\n}\n"
        << "#undef texture3D\n#define texture3D bccTexture3D\n";
   std::string gradient;
-  if (this->GetEffectiveGradientSource(effectiveScheme) == SCHEME_DERIVATIVE)
+  if (this->GetEffectiveGradientSource(frame.Scheme) == SCHEME_DERIVATIVE)
   {
     const bool magnitude = (property->HasGradientOpacity() || property->HasLabelGradientOpacity()) &&
       !property->GetDisableGradientOpacity();
@@ -703,55 +980,40 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
       (this->EmptySpaceSkipping ? EmptySpaceCode() : std::string()) + OwnedRegionTag + "\n",
     this->EmptySpaceSkipping ? EmptySpaceTakenCode() : std::string());
   vtkUniforms* uniforms = shaderProperty->GetFragmentCustomUniforms();
-  uniforms->SetUniform3f("bccIndexScale", indexScale);
-  uniforms->SetUniform3f("bccIndexOffset", indexOffset);
-  SetSampleGridUniforms(
-    uniforms, wholeBounds, ownedMin, ownedMax, this->GetUseJittering(), true);
-  uniforms->SetUniformi("bccFirstParity", lattice.FirstPlaneParity);
+  uniforms->SetUniform3f("bccIndexScale", frame.IndexScale);
+  uniforms->SetUniform3f("bccIndexOffset", frame.IndexOffset);
+  SetSampleGridUniforms(uniforms, frame.WholeBounds, frame.OwnedMin, frame.OwnedMax,
+    this->GetUseJittering(), true);
+  uniforms->SetUniformi("bccFirstParity", frame.Lattice.FirstPlaneParity);
+  const double* spacing = frame.Input->GetSpacing();
   const float doubledSpacing[3] = { static_cast<float>(0.5 * spacing[0]),
     static_cast<float>(0.5 * spacing[1]), static_cast<float>(spacing[2]) };
   uniforms->SetUniform3f("bccDoubledSpacing", doubledSpacing);
   uniforms->SetUniformf("bccCosineLambda", 1.0f);
+}
 
-  // Sample distance: the lattice's equivalent Cartesian spacing T / sqrt(2)
-  // (in world units through the volume's matrix) instead of the smallest
-  // spacing, set without Modified() so no shader is rebuilt.
-  const double savedDistance = this->SampleDistance;
-  const vtkTypeBool savedAuto = this->AutoAdjustSampleDistances;
-  if (savedAuto)
+//------------------------------------------------------------------------------
+void vtkBCCGPURayCastMapper::SetLatticeSampleDistance(
+  vtkVolume* vol, const double equivalentSpacing[3])
+{
+  // The lattice's equivalent Cartesian spacing T / sqrt(2), `equivalentSpacing`, in world
+  // units through the volume's matrix, instead of the smallest spacing; set without
+  // Modified() so no shader is rebuilt (GPURender restores both settings after the frame).
+  if (!this->AutoAdjustSampleDistances)
   {
-    const double* h = lattice.EquivalentCartesianSpacing;
-    vtkMatrix4x4* matrix = vol->GetMatrix();
-    double scale = 0.0;
-    for (int c = 0; c < 3; ++c)
-    {
-      const double column[3] = { matrix->GetElement(0, c), matrix->GetElement(1, c),
-        matrix->GetElement(2, c) };
-      scale += vtkMath::Norm(column) / 3.0;
-    }
-    this->SampleDistance = static_cast<float>(std::min({ h[0], h[1], h[2] }) * scale);
-    this->AutoAdjustSampleDistances = 0;
+    return;
   }
-  this->LastSampleDistance = this->SampleDistance;
-  // Empty-space skipping over the array the superclass uploads (the quintic box spline's
-  // coefficients in place of the samples).
-  bool activated = false;
-  if (this->EmptySpaceSkipping)
+  const double* h = equivalentSpacing;
+  vtkMatrix4x4* matrix = vol->GetMatrix();
+  double scale = 0.0;
+  for (int c = 0; c < 3; ++c)
   {
-    vtkDataArray* uploaded = glslScheme == 6 ? this->Internals->Coefficients.GetPointer() : scalars;
-    activated = this->PrepareEmptySpaceSkipping(ren, vol, uploaded, dims, true,
-      lattice.FirstPlaneParity, effectiveScheme, indexScale, indexOffset);
-    this->Internals->SetOccupancyGeometry(input);
+    const double column[3] = { matrix->GetElement(0, c), matrix->GetElement(1, c),
+      matrix->GetElement(2, c) };
+    scale += vtkMath::Norm(column) / 3.0;
   }
-  this->PieceWithoutGhosts = piece ? clone : nullptr;
-  this->Superclass::GPURender(ren, vol);
-  if (activated)
-  {
-    this->Internals->OccupancyTexture->Deactivate();
-  }
-  this->PieceWithoutGhosts = nullptr;
-  this->SampleDistance = savedDistance;
-  this->AutoAdjustSampleDistances = savedAuto;
+  this->SampleDistance = static_cast<float>(std::min({ h[0], h[1], h[2] }) * scale);
+  this->AutoAdjustSampleDistances = 0;
 }
 
 //------------------------------------------------------------------------------
@@ -771,9 +1033,6 @@ bool vtkBCCGPURayCastMapper::PrepareEmptySpaceSkipping(vtkRenderer* ren, vtkVolu
   uniforms->SetUniform3f("bccSkipBricks", one);
   uniforms->SetUniformi("bccOccupancy", 0);
 
-  // The shader declares the occupancy sampler whether or not this frame skips: it must name a
-  // 3D texture of its own (GL refuses to draw with samplers of two types on one unit), so a
-  // frame that does not skip binds a one-brick texture.
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   if (!window)
   {
@@ -781,23 +1040,6 @@ bool vtkBCCGPURayCastMapper::PrepareEmptySpaceSkipping(vtkRenderer* ren, vtkVolu
   }
   vtkTextureObject* texture = internals.OccupancyTexture;
   texture->SetContext(window);
-  const auto bindWithoutSkipping = [&]()
-  {
-    if (internals.OccupancyUploaded || !texture->GetHandle())
-    {
-      const unsigned char occupied = 255;
-      texture->SetMinificationFilter(vtkTextureObject::Nearest);
-      texture->SetMagnificationFilter(vtkTextureObject::Nearest);
-      if (!texture->Create3DFromRaw(1, 1, 1, 1, VTK_UNSIGNED_CHAR, const_cast<unsigned char*>(&occupied)))
-      {
-        return false;
-      }
-      internals.OccupancyUploaded = false;
-    }
-    texture->Activate();
-    uniforms->SetUniformi("bccOccupancy", texture->GetTextureUnit());
-    return true;
-  };
 
   // What cannot be skipped (class doc).
   vtkVolumeProperty* property = vol->GetProperty();
@@ -807,41 +1049,13 @@ bool vtkBCCGPURayCastMapper::PrepareEmptySpaceSkipping(vtkRenderer* ren, vtkVolu
   if (!scalars || scalars->GetNumberOfComponents() != 1 || !scalars->HasStandardMemoryLayout() ||
     this->MaskInput || property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D ||
     blend == vtkVolumeMapper::SLICE_BLEND || !opacity ||
-    !OccupancyKernelOf(scheme, property->GetInterpolationType(), kernel))
+    !OccupancyKernelOf(scheme, property->GetInterpolationType(), kernel) ||
+    !internals.BuildOccupancy(scalars, dims, bcc, firstParity, kernel))
   {
-    return bindWithoutSkipping();
+    return internals.BindWithoutSkipping(uniforms);
   }
 
-  // The grid of the uploaded array (rebuilt when it, its shape or the kernel change).
-  const std::array<int, 6> shape = { { dims[0], dims[1], dims[2], firstParity, bcc ? 1 : 0,
-    static_cast<int>(kernel) } };
-  if (internals.OccupancySource != scalars || internals.OccupancySourceTime != scalars->GetMTime() ||
-    internals.OccupancyShape != shape)
-  {
-    const bcc::Index size[3] = { dims[0], dims[1], dims[2] };
-    const auto parallelFor = [](bcc::Index begin, bcc::Index end, const auto& body)
-    { vtkBCCSMPTools::For(begin, end, [&](vtkIdType b, vtkIdType e) { body(b, e); }); };
-    bool built = false;
-    switch (scalars->GetDataType())
-    {
-      vtkTemplateMacro(built = internals.Occupancy.Build(
-                         static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)), 1, 0, size, bcc,
-                         firstParity, bcc::KernelIndexReach(kernel), parallelFor));
-    }
-    internals.OccupancySource = built ? scalars : nullptr;
-    internals.OccupancySourceTime = scalars->GetMTime();
-    internals.OccupancyShape = shape;
-    internals.OccupancyClassified = false;
-    internals.OccupancyUploaded = false;
-    if (!built)
-    {
-      return bindWithoutSkipping();
-    }
-  }
-
-  // Classification against the transfer functions and the blend mode: the scalar opacity
-  // as its GPU table reads it (clamped to the table's range; the table interpolates
-  // between 1024 or more entries, so the interval grows by two of them).
+  // The scalar opacity's range as its GPU table reads it.
   double range[2];
   if (this->GetScalarOpacityRangeType() == vtkGPUVolumeRayCastMapper::SCALAR)
   {
@@ -851,94 +1065,19 @@ bool vtkBCCGPURayCastMapper::PrepareEmptySpaceSkipping(vtkRenderer* ren, vtkVolu
   {
     opacity->GetRange(range);
   }
-  const double* average = this->GetAverageIPScalarRange();
-  vtkContourValues* iso = property->GetIsoSurfaceValues();
-  const std::array<double, 8> key = { { static_cast<double>(property->GetMTime()),
-    static_cast<double>(opacity->GetMTime()), static_cast<double>(iso->GetMTime()),
-    static_cast<double>(blend), range[0], range[1], average[0], average[1] } };
-  if (!internals.OccupancyClassified || internals.ClassifiedFor != key)
-  {
-    std::vector<double> x(static_cast<std::size_t>(opacity->GetSize()));
-    std::vector<double> y(x.size());
-    for (int n = 0; n < opacity->GetSize(); ++n)
-    {
-      double node[4];
-      opacity->GetNodeValue(n, node);
-      x[n] = node[0];
-      y[n] = node[1];
-    }
-    const bcc::ZeroOpacityRanges zero(
-      x, y, [opacity](double v) { return opacity->GetValue(v); }, range[0], range[1]);
-    const double cell = (range[1] - range[0]) / 1023.0;
-    const double margin = std::max(2.0 * cell, 1e-6 * std::max(std::abs(range[0]), std::abs(range[1])));
-    double dataRange[2];
-    scalars->GetRange(dataRange, 0);
-    const double tolerance = 1e-4 * std::max(dataRange[1] - dataRange[0], 1e-30);
-    const double inf = std::numeric_limits<double>::infinity();
-    std::vector<double> isoValues(static_cast<std::size_t>(iso->GetNumberOfContours()));
-    iso->GetValues(isoValues.data());
-    bcc::Index empty = 0;
-    switch (blend)
-    {
-      case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND:
-        empty = internals.Occupancy.Classify(
-          [&](double, double hi) { return zero.IsZeroOver(-inf, hi + margin); });
-        break;
-      case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND:
-        empty = internals.Occupancy.Classify(
-          [&](double lo, double) { return zero.IsZeroOver(lo - margin, inf); });
-        break;
-      case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND:
-        empty = internals.Occupancy.Classify([&](double lo, double hi)
-          { return hi < average[0] - tolerance || lo > average[1] + tolerance; });
-        break;
-      case vtkVolumeMapper::ISOSURFACE_BLEND:
-        empty = internals.Occupancy.Classify(
-          [&](double lo, double hi)
-          {
-            return std::none_of(isoValues.begin(), isoValues.end(), [&](double v)
-              { return v >= lo - tolerance && v <= hi + tolerance; });
-          });
-        break;
-      default: // composite, additive
-        empty = internals.Occupancy.Classify(
-          [&](double lo, double hi) { return zero.IsZeroOver(lo - margin, hi + margin); });
-        break;
-    }
-    internals.ClassifiedFor = key;
-    internals.OccupancyClassified = true;
-    internals.OccupancyUploaded = false;
-    internals.OccupancyEmpty = empty;
-  }
-  // Skipping pays where at least a third of the bricks are empty: the per-sample test costs
-  // more than it saves below (software GL, python3 -m vtkbcc gpu: Marschner-Lobb with 22%
-  // empty bricks took 1.12x the frame time, the CT head with 62% 0.85x, MNI152 with 73% 0.66x).
+  internals.ClassifyOccupancy(
+    property, opacity, scalars, blend, range, this->GetAverageIPScalarRange());
+  // Skipping pays where at least a third of the bricks are empty: below, the per-sample test
+  // costs more than it saves (python3 -m vtkbcc gpu, docs/benchmarks/gpu_ray_cast.md).
   if (3 * internals.OccupancyEmpty < internals.Occupancy.NumberOfBricks())
   {
-    return bindWithoutSkipping();
+    return internals.BindWithoutSkipping(uniforms);
   }
-
-  // The texture, one byte per brick (0 empty, 255 may be visible).
-  if (!internals.OccupancyUploaded || !texture->GetHandle())
+  if (!internals.UploadOccupancy())
   {
-    std::vector<unsigned char> bytes(internals.Occupancy.Occupied.size());
-    std::transform(internals.Occupancy.Occupied.begin(), internals.Occupancy.Occupied.end(),
-      bytes.begin(), [](unsigned char o) { return static_cast<unsigned char>(o ? 255 : 0); });
-    texture->SetMinificationFilter(vtkTextureObject::Nearest);
-    texture->SetMagnificationFilter(vtkTextureObject::Nearest);
-    texture->SetWrapS(vtkTextureObject::ClampToEdge);
-    texture->SetWrapT(vtkTextureObject::ClampToEdge);
-    texture->SetWrapR(vtkTextureObject::ClampToEdge);
-    const auto& bricks = internals.Occupancy.Bricks;
-    if (!texture->Create3DFromRaw(static_cast<unsigned int>(bricks[0]),
-          static_cast<unsigned int>(bricks[1]), static_cast<unsigned int>(bricks[2]), 1,
-          VTK_UNSIGNED_CHAR, bytes.data()))
-    {
-      vtkErrorMacro("Could not upload the occupancy texture; rendering without empty-space "
-                    "skipping.");
-      return bindWithoutSkipping();
-    }
-    internals.OccupancyUploaded = true;
+    vtkErrorMacro("Could not upload the occupancy texture; rendering without empty-space "
+                  "skipping.");
+    return internals.BindWithoutSkipping(uniforms);
   }
   texture->Activate();
   const auto& bricks = internals.Occupancy.Bricks;
