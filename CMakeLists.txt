@@ -1,7 +1,8 @@
 cmake_minimum_required(VERSION 3.16)
 project(BCCVolume VERSION 0.1.0 LANGUAGES C CXX)
 
-# BCC volume suite: the VTK-free core (BCC::Core, header-only), VTK modules
+# BCC volume suite: the VTK-free core (BCC::Core, header-only) and file layer
+# (BCC::IOFormats, header-only), VTK modules
 # (BCC::DataModel, BCC::Filters, BCC::IO, BCC::Rendering), the `vtkbcc`
 # Python package and a ParaView plugin. A VTK-only build (no plugin) works with
 #   -DBCC_BUILD_PARAVIEW_PLUGIN=OFF -DVTK_DIR=<ParaView's bundled VTK>/cmake/...
@@ -44,7 +45,7 @@ endif ()
 vtk_module_find_modules(bcc_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Core" "${CMAKE_CURRENT_SOURCE_DIR}/DataModel" "${CMAKE_CURRENT_SOURCE_DIR}/Filters" "${CMAKE_CURRENT_SOURCE_DIR}/IO" "${CMAKE_CURRENT_SOURCE_DIR}/Rendering")
 vtk_module_scan(
   MODULE_FILES      ${bcc_module_files}
-  REQUEST_MODULES   BCC::Core BCC::DataModel BCC::Filters BCC::IO BCC::Rendering
+  REQUEST_MODULES   BCC::Core BCC::DataModel BCC::Filters BCC::IOFormats BCC::IO BCC::Rendering
   PROVIDES_MODULES  bcc_modules
   ENABLE_TESTS      OFF)
 vtk_module_build(

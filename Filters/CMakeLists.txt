@@ -8,11 +8,9 @@ foreach (source IN LISTS bcc_filter_sources)
 endforeach ()
 list(SORT classes)
 # The VTK-free kernels (bcc*.h) are in BCC::Core, a public dependency;
-# vtkBCCFilterUtilities.h holds the module's private VTK helpers and
-# vtkBCCAllocation.h the allocation guards it shares with BCC::IO (installed
-# for that reason).
+# vtkBCCFilterUtilities.h holds the module's private VTK helpers (the
+# allocation guards it shares with BCC::IO are in BCC::DataModel).
 vtk_module_add_module(BCC::Filters
   CLASSES ${classes}
-  NOWRAP_HEADERS vtkBCCAllocation.h
   PRIVATE_HEADERS vtkBCCFilterUtilities.h
                   vtkBCCMarchingTetrahedra.h)

@@ -15,6 +15,7 @@
 #include "bccSampleGrid.h" // OutOfDomain, SampleGrid
 #include "vtkAlgorithm.h"
 #include "vtkBCCAllocation.h" // ReportingOutOfMemory, AllocateTuples
+#include "vtkBCCImageAlgorithm.h" // GetBCCInput
 #include "vtkBCCImageData.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
@@ -224,29 +225,6 @@ inline void RequestInputExtent(vtkInformation* inInfo, const int extent[6])
   inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
   inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
   inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
-}
-
-/**
- * The BCC view of a filter's input (vtkBCCImageData::GetBCCView: a
- * vtkBCCImageData, or a vtkImageData carrying the field-data description),
- * or nullptr after an error on `algorithm` that says why and ends with
- * `forCartesian` (what to use for Cartesian data); `subject` names the input
- * in that error.
- */
-inline vtkSmartPointer<vtkBCCImageData> GetBCCInput(vtkAlgorithm* algorithm,
-  vtkDataObject* input, const char* forCartesian, const std::string& subject = "The input")
-{
-  vtkSmartPointer<vtkBCCImageData> view = vtkBCCImageData::GetBCCView(input);
-  if (!view)
-  {
-    vtkErrorWithObjectMacro(algorithm,
-      << subject << " (" << input->GetClassName()
-                    << ") is not a BCC volume: it is neither a vtkBCCImageData nor a "
-                       "vtkImageData carrying the '"
-                    << vtkBCCImageData::GetLatticeArrayName() << "' field-data description. "
-                    << forCartesian);
-  }
-  return view;
 }
 }
 

@@ -7,10 +7,10 @@ foreach (source IN LISTS bcc_io_sources)
   list(APPEND classes "${class}")
 endforeach ()
 list(SORT classes)
-# The VTK-free file formats (bccFileFormats.h) are in BCC::Core, a public
-# dependency (the reader/writer headers include it); the readers derive from
-# BCC::Filters' vtkBCCImageAlgorithm and size their output with its
-# vtkBCCAllocation.h.
+# The VTK-free file layer (layouts, sidecars, pre-checks: bcc*.h) is
+# BCC::IOFormats (Formats/), a public dependency (the reader/writer headers
+# include it); the readers derive from BCC::DataModel's vtkBCCImageAlgorithm
+# and size their output with its vtkBCCAllocation.h.
 # vtkBCCInflater.h: the private zlib/lzma decompressor of the pre-checks.
 vtk_module_add_module(BCC::IO
   CLASSES ${classes}

@@ -33,12 +33,14 @@ add_test(NAME Core.FanEmitter COMMAND bccTestFanEmitter)
 add_executable(bccTestMarchingTetrahedra Core/TestMarchingTetrahedra.cxx)
 target_link_libraries(bccTestMarchingTetrahedra PRIVATE BCC::Core)
 add_test(NAME Core.MarchingTetrahedra COMMAND bccTestMarchingTetrahedra)
-# The image-file pre-checks on Testing/Data/corrupt; zlib (a test-only
-# dependency) decompresses the compressed payloads the core asks about.
+# VTK-free unit tests of the file layer (IO/Formats, the header-only
+# BCC::IOFormats): the image-file pre-checks on Testing/Data/corrupt; zlib (a
+# test-only dependency) decompresses the compressed payloads the checks ask about.
 find_package(ZLIB REQUIRED)
-add_executable(bccTestImageFileChecks Core/TestImageFileChecks.cxx)
-target_link_libraries(bccTestImageFileChecks PRIVATE BCC::Core ZLIB::ZLIB)
-add_test(NAME Core.ImageFileChecks COMMAND bccTestImageFileChecks
+add_executable(bccTestImageFileChecks IOFormats/TestImageFileChecks.cxx)
+target_include_directories(bccTestImageFileChecks PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core")
+target_link_libraries(bccTestImageFileChecks PRIVATE BCC::IOFormats ZLIB::ZLIB)
+add_test(NAME IOFormats.ImageFileChecks COMMAND bccTestImageFileChecks
   "${CMAKE_SOURCE_DIR}/Testing/Data" "${CMAKE_BINARY_DIR}/Testing/Temporary")
 
 add_subdirectory(Cxx)

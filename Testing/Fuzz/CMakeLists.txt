@@ -24,5 +24,5 @@ add_executable(bccFuzzBCCFileFormats FuzzBCCFileFormats.cxx)
 target_compile_options(bccFuzzBCCFileFormats PRIVATE
   "-fsanitize=fuzzer,${bcc_fuzz_sanitizers}" -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
 target_link_options(bccFuzzBCCFileFormats PRIVATE "-fsanitize=fuzzer,${bcc_fuzz_sanitizers}")
-target_link_libraries(bccFuzzBCCFileFormats PRIVATE BCC::Core BCC::IO BCC::Filters BCC::DataModel
+target_link_libraries(bccFuzzBCCFileFormats PRIVATE BCC::IOFormats BCC::IO BCC::Filters BCC::DataModel
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)

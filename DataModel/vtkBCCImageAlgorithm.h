@@ -8,18 +8,25 @@
  * vtkImageData; GetBCCInput() turns a BCC input (a vtkBCCImageData or a plain
  * vtkImageData carrying the lattice description, as ParaView and the XML
  * reader deliver it) into a vtkBCCImageData view without copying samples,
- * and reports a clear error for a Cartesian one.
+ * and reports a clear error for a Cartesian one (bcc::GetBCCInput, the same
+ * check for any algorithm, e.g. one whose output is not an image).
+ *
+ * It lives in BCC::DataModel, below both BCC::IO (the readers derive from it)
+ * and BCC::Filters.
  */
 #ifndef vtkBCCImageAlgorithm_h
 #define vtkBCCImageAlgorithm_h
 
-#include "vtkBCCFiltersModule.h" // For export macro
+#include "vtkBCCDataModelModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
 #include "vtkSmartPointer.h" // For GetBCCInput
 
-class vtkBCCImageData;
+#include <string> // For GetBCCInput
 
-class VTKBCCFILTERS_EXPORT vtkBCCImageAlgorithm : public vtkImageAlgorithm
+class vtkBCCImageData;
+class vtkDataObject;
+
+class VTKBCCDATAMODEL_EXPORT vtkBCCImageAlgorithm : public vtkImageAlgorithm
 {
 public:
   vtkTypeMacro(vtkBCCImageAlgorithm, vtkImageAlgorithm);
@@ -54,5 +61,20 @@ private:
   vtkBCCImageAlgorithm(const vtkBCCImageAlgorithm&) = delete;
   void operator=(const vtkBCCImageAlgorithm&) = delete;
 };
+
+#ifndef __VTK_WRAP__
+namespace bcc
+{
+/**
+ * The BCC view of a filter's input (vtkBCCImageData::GetBCCView: a
+ * vtkBCCImageData, or a vtkImageData carrying the field-data description),
+ * or nullptr after an error on `algorithm` that says why and ends with
+ * `forCartesian` (what to use for Cartesian data); `subject` names the input
+ * in that error.
+ */
+VTKBCCDATAMODEL_EXPORT vtkSmartPointer<vtkBCCImageData> GetBCCInput(vtkAlgorithm* algorithm,
+  vtkDataObject* input, const char* forCartesian, const std::string& subject = "The input");
+}
+#endif
 
 #endif

@@ -5,8 +5,9 @@
  *        too large for the machine ends in a clear vtkErrorMacro-style error
  *        and an empty output instead of std::terminate or abort().
  *
- * A header of BCC::Filters, installed because BCC::IO uses it too; it is not
- * part of the suite's user-facing API. It uses VTK, hence the vtkBCC prefix.
+ * A header of BCC::DataModel, below the two modules that use it (BCC::Filters,
+ * BCC::IO), installed for that reason; it is not part of the suite's
+ * user-facing API. It uses VTK, hence the vtkBCC prefix.
  */
 #ifndef vtkBCCAllocation_h
 #define vtkBCCAllocation_h

@@ -1,6 +1,7 @@
 #include "vtkBCCImageAlgorithm.h"
 
-#include "vtkBCCFilterUtilities.h"
+#include "vtkBCCAllocation.h"
+
 #include "vtkBCCImageData.h"
 #include "vtkDemandDrivenPipeline.h"
 #include "vtkInformation.h"
@@ -57,6 +58,23 @@ int vtkBCCImageAlgorithm::RequestDataObject(
     info->Set(vtkDataObject::DATA_OBJECT(), output);
   }
   return 1;
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkBCCImageData> bcc::GetBCCInput(vtkAlgorithm* algorithm, vtkDataObject* input,
+  const char* forCartesian, const std::string& subject)
+{
+  vtkSmartPointer<vtkBCCImageData> view = vtkBCCImageData::GetBCCView(input);
+  if (!view)
+  {
+    vtkErrorWithObjectMacro(algorithm,
+      << subject << " (" << input->GetClassName()
+                    << ") is not a BCC volume: it is neither a vtkBCCImageData nor a "
+                       "vtkImageData carrying the '"
+                    << vtkBCCImageData::GetLatticeArrayName() << "' field-data description. "
+                    << forCartesian);
+  }
+  return view;
 }
 
 //------------------------------------------------------------------------------
