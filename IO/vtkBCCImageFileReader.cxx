@@ -21,7 +21,8 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkXMLImageDataReader.h"
 
-#include "bccFileFormats.h"
+#include "bccFileAccess.h"
+#include "bccImageFiles.h"
 #include "bccSidecar.h"
 
 #include <algorithm>

@@ -11,7 +11,7 @@
 #ifndef vtkBCCInflater_h
 #define vtkBCCInflater_h
 
-#include "bccImageFileChecks.h"
+#include "bccImageFileChecks.h" // For Inflater, Compression
 
 #include "vtk_lzma.h"
 #include "vtk_zlib.h"

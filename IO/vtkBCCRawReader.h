@@ -34,6 +34,10 @@
 #include "vtkBCCIOModule.h"      // For export macro
 #include "vtkBCCVolumeReader.h"
 
+#ifndef __VTK_WRAP__
+#include "bccRawFormat.h" // For RawLayout
+#endif
+
 class VTKBCCIO_EXPORT vtkBCCRawReader : public vtkBCCVolumeReader
 {
 public:

@@ -52,6 +52,10 @@
 #include "vtkBCCIOModule.h"      // For export macro
 #include "vtkBCCVolumeReader.h"
 
+#ifndef __VTK_WRAP__
+#include "bccSislFormat.h" // For SislHeader
+#endif
+
 #include <string> // For the last warned file
 
 class VTKBCCIO_EXPORT vtkBCCSislReader : public vtkBCCVolumeReader

@@ -28,6 +28,10 @@
 #include "vtkBCCRawReader.h"     // For the byte-order values
 #include "vtkBCCVolumeWriter.h"
 
+#ifndef __VTK_WRAP__
+#include "bccSislFormat.h" // For SislHeader
+#endif
+
 class VTKBCCIO_EXPORT vtkBCCSislWriter : public vtkBCCVolumeWriter
 {
 public:

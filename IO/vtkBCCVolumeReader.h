@@ -49,7 +49,7 @@
 #include "vtkBCCImageAlgorithm.h"
 
 #ifndef __VTK_WRAP__
-#include "bccFileFormats.h" // For VolumeShape
+#include "bccFileAccess.h" // For VolumeShape
 #include "bccSidecar.h"      // For Sidecar
 #include <string>           // For error messages
 #endif

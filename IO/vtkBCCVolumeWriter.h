@@ -31,7 +31,7 @@
 #include "vtkWriter.h"
 
 #ifndef __VTK_WRAP__
-#include "bccFileFormats.h" // For AtomicFileWriter
+#include "bccFileAccess.h" // For AtomicFileWriter
 #include "bccSidecar.h"      // For Sidecar
 #include <string>           // For error messages
 #endif

@@ -16,7 +16,7 @@
 #ifndef bccSidecar_h
 #define bccSidecar_h
 
-#include "bccFileFormats.h"
+#include "bccFileAccess.h"
 
 #include <cmath>
 #include <cstdint>

@@ -4,8 +4,10 @@
 // MetaImage and VTI files (bccImageFileChecks.h) with the checked reader
 // (vtkBCCImageFileReader) on it. Any crash, sanitizer report, hang, or
 // reader that reports success with an inconsistent output is a finding.
-#include "bccFileFormats.h"
-#include "bccImageFileChecks.h"
+#include "bccFileAccess.h"
+#include "bccImageFiles.h"
+#include "bccRawFormat.h"
+#include "bccSislFormat.h"
 
 #include "vtkBCCImageData.h"
 #include "vtkBCCImageFileReader.h"

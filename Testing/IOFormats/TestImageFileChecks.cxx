@@ -9,7 +9,7 @@
 // Compressed payloads are decompressed with zlib (a test-only dependency):
 // the core itself takes the decompressor from its caller.
 #include "bccCoreTest.h"
-#include "bccImageFileChecks.h"
+#include "bccImageFiles.h"
 
 #include <cstdio>
 #include <cstdlib>
