@@ -69,6 +69,12 @@ const char* vtkBCCImageData::GetLatticeArrayName()
 }
 
 //------------------------------------------------------------------------------
+const char* vtkBCCImageData::GetCartesianGridArrayName()
+{
+  return "BCCCartesianGrid";
+}
+
+//------------------------------------------------------------------------------
 int vtkBCCImageData::GetLatticeDescriptionVersion()
 {
   return LatticeDescriptionVersion;

@@ -78,6 +78,13 @@ public:
    * carries a valid description or none).
    */
   static const char* GetLatticeArrayName();
+  /**
+   * Name of the field-data record of the Cartesian grid a BCC volume was
+   * resampled from ("BCCCartesianGrid"; its values and checks:
+   * vtkBCCResampleFromCartesian::AddCartesianGrid / GetCartesianGrid). The
+   * suite's raw and sisl files keep it in their sidecar.
+   */
+  static const char* GetCartesianGridArrayName();
   static int GetLatticeDescriptionVersion();
   static bool HasLatticeDescription(vtkDataObject* object);
   static std::string GetLatticeDescriptionError(vtkDataObject* object);

@@ -580,7 +580,7 @@ constexpr vtkIdType CartesianGridValues = 22;
 //------------------------------------------------------------------------------
 const char* vtkBCCResampleFromCartesian::GetCartesianGridArrayName()
 {
-  return "BCCCartesianGrid";
+  return vtkBCCImageData::GetCartesianGridArrayName();
 }
 
 //------------------------------------------------------------------------------

@@ -193,6 +193,7 @@ vtkBCCImageFileReader::vtkBCCImageFileReader()
 vtkBCCImageFileReader::~vtkBCCImageFileReader()
 {
   this->SetFileName(nullptr);
+  this->SetReadOptions(nullptr);
   delete this->Internal;
 }
 
@@ -311,8 +312,20 @@ bool vtkBCCImageFileReader::CheckFile()
     in.Code = vtkErrorCode::CannotOpenFileError;
     return false;
   }
+  const bool options = this->ReadOptions && *this->ReadOptions;
+  if (options && in.Kind != bcc::files::FileKind::Unknown &&
+    in.Kind != bcc::files::FileKind::Sisl)
+  {
+    in.Result = { bcc::files::Failure::FileFormat,
+      std::string(FormatName(in.Kind)) + " files take no read options (got " +
+        this->ReadOptions + ")" };
+    in.Code = vtkErrorCode::UserError;
+    return false;
+  }
+  const bool rawName = fileName.size() >= 4 &&
+    bcc::files::detail::Lower(fileName.substr(fileName.size() - 4)) == ".raw";
   if (in.Kind == bcc::files::FileKind::Unknown &&
-    bcc::sidecar::FormatOf(fileName) == bcc::sidecar::RawFormat)
+    (options || rawName || bcc::sidecar::FormatOf(fileName) == bcc::sidecar::RawFormat))
   {
     return this->CheckRawFile(static_cast<std::uint64_t>(size));
   }
@@ -339,11 +352,19 @@ bool vtkBCCImageFileReader::CheckRawFile(std::uint64_t fileSize)
   in.Raw = true;
   std::string error;
   bcc::sidecar::Sidecar& s = in.RawSidecar;
-  bcc::sidecar::Read(this->FileName, s, error);
-  if (!error.empty())
+  const std::string options = this->ReadOptions ? this->ReadOptions : "";
+  const bool described =
+    bcc::sidecar::Read(this->FileName, s, error, options, bcc::sidecar::RawFormat);
+  if (!error.empty() || !described)
   {
-    in.Result = { bcc::files::Failure::FileFormat, error };
-    in.Code = vtkErrorCode::FileFormatError;
+    in.Result = { bcc::files::Failure::FileFormat,
+      described || !error.empty() ? error
+                 : "a .raw file needs dims and scalar_type (give them as read options or in a "
+                   ".json sidecar)" };
+    // A missing description or a bad read option is the caller's to fix.
+    in.Code = !described || error.compare(0, 13, "read options:") == 0
+      ? vtkErrorCode::UserError
+      : vtkErrorCode::FileFormatError;
     return false;
   }
   const int elementSize = bcc::sidecar::ElementSizeOf(s.ScalarType);
@@ -440,6 +461,7 @@ int vtkBCCImageFileReader::RequestInformation(
     // The sisl reader knows its geometry (sidecar, defaults): ask it.
     vtkNew<vtkBCCSislReader> sisl;
     sisl->SetFileName(this->FileName);
+    sisl->SetReadOptions(this->ReadOptions);
     ErrorCollector collector;
     vtkNew<vtkCallbackCommand> command;
     command->SetCallback(&ErrorCollector::Callback);
@@ -554,6 +576,7 @@ int vtkBCCImageFileReader::RequestData(
     {
       auto raw = vtkSmartPointer<vtkBCCRawReader>::New(); // applies the sidecar itself
       raw->SetFileName(this->FileName);
+      raw->SetReadOptions(this->ReadOptions);
       reader = raw;
     }
     else if (this->Internal->Raw)
@@ -582,6 +605,7 @@ int vtkBCCImageFileReader::RequestData(
     {
       auto sisl = vtkSmartPointer<vtkBCCSislReader>::New();
       sisl->SetFileName(this->FileName);
+      sisl->SetReadOptions(this->ReadOptions);
       reader = sisl;
     }
     else if (this->Internal->Kind == bcc::files::FileKind::MetaImage)

@@ -65,6 +65,18 @@ public:
   vtkGetStringMacro(FileName);
   ///@}
 
+  ///@{
+  /**
+   * Read options of a raw or sisl file: a JSON object of sidecar keys that
+   * replace its sidecar's values or stand in for a missing sidecar
+   * (vtkBCCVolumeReader::SetReadOptions; one parser for both). With read
+   * options, a file whose content names no format is read as raw; the other
+   * formats take none (an error). Default none.
+   */
+  vtkSetStringMacro(ReadOptions);
+  vtkGetStringMacro(ReadOptions);
+  ///@}
+
   /**
    * Whether the content of `fileName` names a format this reader reads
    * (1) or not (0). Content only: the extension does not count.
@@ -111,6 +123,7 @@ protected:
     vtkInformationVector* outputVector) override;
 
   char* FileName = nullptr;
+  char* ReadOptions = nullptr;
 
 private:
   vtkBCCImageFileReader(const vtkBCCImageFileReader&) = delete;

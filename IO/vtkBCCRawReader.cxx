@@ -22,6 +22,12 @@ int vtkBCCRawReader::CanReadFile(const char* fileName)
 }
 
 //------------------------------------------------------------------------------
+const char* vtkBCCRawReader::GetSidecarFormat()
+{
+  return bcc::sidecar::RawFormat;
+}
+
+//------------------------------------------------------------------------------
 std::string vtkBCCRawReader::DescribeFile(FileDescription& description)
 {
   bcc::sidecar::Sidecar sidecar;

@@ -133,6 +133,7 @@ protected:
   ~vtkBCCRawReader() override;
 
 #ifndef __VTK_WRAP__
+  const char* GetSidecarFormat() override;
   std::string DescribeFile(FileDescription& description) override;
   std::string ReadSamples(
     const FileDescription& description, const int extent[6], unsigned char* storage) override;

@@ -30,6 +30,12 @@ int vtkBCCSislReader::CanReadFile(const char* fileName)
 }
 
 //------------------------------------------------------------------------------
+const char* vtkBCCSislReader::GetSidecarFormat()
+{
+  return bcc::sidecar::SislFormat;
+}
+
+//------------------------------------------------------------------------------
 std::string vtkBCCSislReader::DescribeFile(FileDescription& description)
 {
   bcc::sidecar::Sidecar sidecar;

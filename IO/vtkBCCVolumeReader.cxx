@@ -3,9 +3,12 @@
 #include "vtkBCCAllocation.h"
 #include "vtkBCCImageData.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkErrorCode.h"
 #include "vtkInformation.h"
+#include "vtkFieldData.h"
 #include "vtkInformationVector.h"
+#include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -26,6 +29,7 @@ vtkBCCVolumeReader::vtkBCCVolumeReader()
 //------------------------------------------------------------------------------
 vtkBCCVolumeReader::~vtkBCCVolumeReader()
 {
+  this->SetReadOptions(nullptr);
   this->SetFileName(nullptr);
   this->SetScalarArrayName(nullptr);
 }
@@ -67,16 +71,21 @@ bool vtkBCCVolumeReader::StartDescription(
   description.ArrayName = this->ScalarArrayName ? this->ScalarArrayName : "Scalars";
   found = false;
   error.clear();
-  if (!this->UseSidecar || !this->FileName)
+  const std::string options = this->ReadOptions ? this->ReadOptions : "";
+  if ((!this->UseSidecar && options.empty()) || !this->FileName)
   {
     return true;
   }
-  found = bcc::sidecar::Read(this->FileName, sidecar, error);
+  found = bcc::sidecar::Read(
+    this->FileName, sidecar, error, options, this->GetSidecarFormat(), this->UseSidecar != 0);
   if (!error.empty())
   {
-    description.ErrorCode = vtkErrorCode::FileFormatError;
+    description.ErrorCode = error.compare(0, 13, "read options:") == 0
+      ? vtkErrorCode::UserError
+      : vtkErrorCode::FileFormatError;
     return false;
   }
+  description.CartesianGrid = sidecar.CartesianGrid;
   return true;
 }
 
@@ -245,6 +254,15 @@ int vtkBCCVolumeReader::RequestData(
   output->SetSpacing(description.Spacing);
   output->SetOrigin(description.Origin);
   output->GetPointData()->SetScalars(scalars);
+  if (!description.CartesianGrid.empty())
+  {
+    vtkNew<vtkDoubleArray> record;
+    record->SetName(vtkBCCImageData::GetCartesianGridArrayName());
+    record->SetNumberOfTuples(static_cast<vtkIdType>(description.CartesianGrid.size()));
+    std::copy(description.CartesianGrid.begin(), description.CartesianGrid.end(),
+      record->GetPointer(0));
+    output->GetFieldData()->AddArray(record);
+  }
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -259,6 +277,7 @@ void vtkBCCVolumeReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DataOrigin: " << this->DataOrigin[0] << " " << this->DataOrigin[1] << " "
      << this->DataOrigin[2] << "\n";
   os << indent << "UseSidecar: " << (this->UseSidecar ? "on" : "off") << "\n";
+  os << indent << "ReadOptions: " << (this->ReadOptions ? this->ReadOptions : "(none)") << "\n";
   os << indent << "ScalarArrayName: " << (this->ScalarArrayName ? this->ScalarArrayName : "(none)")
      << "\n";
 }

@@ -25,7 +25,10 @@
  * size, or describing more or fewer bytes than the file holds) is an error
  * (CheckSidecarFits), never reinterpreted or ignored, as is an unreadable or
  * invalid sidecar (bcc::sidecar::Read: version exactly 1, numbers as numbers,
- * no nulls).
+ * no nulls). ReadOptions replace sidecar keys (or stand in for a missing
+ * sidecar) through the same parser. A sidecar's "cartesian_grid" (the
+ * BCCCartesianGrid record of a volume resampled from a Cartesian one) is
+ * restored as that field-data array.
  *
  * The output is a vtkBCCImageData of whole extent
  * [0, n0-1] x [0, n1-1] x [0, n2-1]: sample (i, j, k) sits at
@@ -52,6 +55,7 @@
 #include "bccFileAccess.h" // For VolumeShape
 #include "bccSidecar.h"      // For Sidecar
 #include <string>           // For error messages
+#include <vector>           // For the Cartesian grid record
 #endif
 
 class VTKBCCIO_EXPORT vtkBCCVolumeReader : public vtkBCCImageAlgorithm
@@ -96,6 +100,21 @@ public:
 
   ///@{
   /**
+   * Read options: a JSON object of sidecar keys (e.g. {"spacing": [1, 1, 0.5]};
+   * raw: lattice, dims, scalar_type, components, byte_order, header_size,
+   * layout, spacing, origin, array_name; sisl: scalar_type, spacing, origin,
+   * array_name) that replace the sidecar's values or, without a sidecar,
+   * describe the file as its sidecar would. Parsed and validated by the
+   * sidecar's parser (bccSidecar.h), so options and sidecars follow one rule
+   * set; an invalid option is an error (vtkErrorCode::UserError). Default
+   * none (nullptr or "").
+   */
+  vtkSetStringMacro(ReadOptions);
+  vtkGetStringMacro(ReadOptions);
+  ///@}
+
+  ///@{
+  /**
    * Whether `<FileName>.json` is applied when it is there (default on).
    */
   vtkSetMacro(UseSidecar, vtkTypeBool);
@@ -128,6 +147,7 @@ protected:
     std::uint64_t HeaderSize = 0; // bytes before the samples (raw)
     int Layout = 0;               // plane layout (raw: vtkBCCRawReader::LayoutType)
     unsigned long ErrorCode = 0; // vtkErrorCode of a failed DescribeFile (0: FileFormatError)
+    std::vector<double> CartesianGrid; // the BCCCartesianGrid record of the sidecar (or empty)
   };
 
   /**
@@ -139,6 +159,9 @@ protected:
    */
   bool StartDescription(FileDescription& description, bcc::sidecar::Sidecar& sidecar, bool& found,
     std::string& error);
+
+  /** The sidecar format of the subclass's files (bcc::sidecar::RawFormat or SislFormat). */
+  virtual const char* GetSidecarFormat() = 0;
 
   /** The VTK scalar type of a sidecar type name (int8 ... float64); 0 when unknown. */
   static int ScalarTypeOfName(const std::string& name);
@@ -179,6 +202,7 @@ protected:
   double DataOrigin[3] = { 0.0, 0.0, 0.0 };
   char* ScalarArrayName = nullptr;
   vtkTypeBool UseSidecar = 1;
+  char* ReadOptions = nullptr;
 
 private:
   vtkBCCVolumeReader(const vtkBCCVolumeReader&) = delete;

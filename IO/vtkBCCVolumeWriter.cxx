@@ -6,6 +6,7 @@
 #include "vtkBCCVolumeReader.h"
 #include "vtkDataArray.h"
 #include "vtkErrorCode.h"
+#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkPointData.h"
 
@@ -115,6 +116,25 @@ void vtkBCCVolumeWriter::WriteData()
     sidecar.HasSpacing = sidecar.HasOrigin = true;
     sidecar.ArrayName = scalars->GetName() ? scalars->GetName() : "Scalars";
     sidecar.FileSize = static_cast<std::int64_t>(file.BytesWritten());
+    if (vtkDataArray* grid =
+          input->GetFieldData()->GetArray(vtkBCCImageData::GetCartesianGridArrayName()))
+    {
+      // The record of the Cartesian grid the volume was resampled from.
+      if (grid->GetNumberOfComponents() == 1 &&
+        grid->GetNumberOfTuples() == static_cast<vtkIdType>(bcc::sidecar::CartesianGridValues))
+      {
+        for (vtkIdType i = 0; i < grid->GetNumberOfTuples(); ++i)
+        {
+          sidecar.CartesianGrid.push_back(grid->GetComponent(i, 0));
+        }
+      }
+      else
+      {
+        vtkWarningMacro("'" << fileName << "': the input's "
+                            << vtkBCCImageData::GetCartesianGridArrayName()
+                            << " record is malformed; it is not written.");
+      }
+    }
     this->DescribeSidecar(view, scalars, sidecar);
     bcc::io::AtomicFileWriter sidecarFile;
     const std::string text = bcc::sidecar::Format(sidecar);

@@ -18,6 +18,7 @@
 
 #include "bccFileAccess.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -40,6 +41,8 @@ constexpr const char* RawFormat = "vtkbcc-raw";
 constexpr const char* SislFormat = "vtkbcc-sisl";
 constexpr int Version = 1;
 constexpr std::size_t MaxSidecarBytes = 1u << 20;
+/** Values of the BCCCartesianGrid record a sidecar may carry ("cartesian_grid"). */
+constexpr std::size_t CartesianGridValues = 22;
 
 /**
  * The sidecar of `file`: `<file>.json` beside the file a symbolic link
@@ -451,6 +454,7 @@ struct Sidecar
   double Origin[3] = { 0.0, 0.0, 0.0 };
   std::string ArrayName = "Scalars";
   std::int64_t FileSize = -1; // -1: not recorded (sidecars written before file_size)
+  std::vector<double> CartesianGrid; // the BCCCartesianGrid record, empty when none
 };
 
 /** Bytes of a sidecar scalar type name (and its aliases); 0 for an unknown name. */
@@ -481,38 +485,16 @@ inline std::string CanonicalScalarType(const std::string& name)
   return ElementSizeOf(name) ? name : std::string();
 }
 
-/**
- * Reads and validates the sidecar of `file`. Returns false when there is none
- * (`error` empty) or when it is unreadable or invalid (`error` says why).
- */
-inline bool Read(const std::string& file, Sidecar& s, std::string& error)
+namespace detail
 {
-  error.clear();
-  const std::string path = PathOf(file);
-  std::string text;
-  bool missing = false;
-  const std::string unreadable = bcc::io::ReadRegularFile(path, MaxSidecarBytes, text, missing);
-  if (missing)
-  {
-    return false;
-  }
-  if (!unreadable.empty())
-  {
-    error = "cannot read sidecar " + path + ": " + unreadable;
-    return false;
-  }
-  if (text.size() > MaxSidecarBytes)
-  {
-    error = "sidecar " + path + " is longer than 1 MiB";
-    return false;
-  }
-  Value root;
+/**
+ * Validates a parsed sidecar `root` into `s`; `label` names it in the
+ * reasons ("sidecar <path>" or "read options"). Strict: the version is the
+ * integer 1, numbers are numbers, no key is null.
+ */
+inline bool Validate(const Value& root, const std::string& label, Sidecar& s, std::string& error)
+{
   std::string why;
-  if (!detail::Parser(text).Parse(root, why))
-  {
-    error = "cannot read sidecar " + path + ": " + why;
-    return false;
-  }
   const auto member = [&](const char* key) -> const Value* {
     const auto it = root.Members.find(key);
     return it == root.Members.end() || it->second.Type == Value::Null ? nullptr : &it->second;
@@ -521,7 +503,7 @@ inline bool Read(const std::string& file, Sidecar& s, std::string& error)
   if (root.Type != Value::Object || !format || format->Type != Value::String ||
     (format->Text != RawFormat && format->Text != SislFormat))
   {
-    error = path + " is not a vtkbcc sidecar (no \"format\": \"" + RawFormat + "\" or \"" +
+    error = label + " is not a vtkbcc sidecar (no \"format\": \"" + RawFormat + "\" or \"" +
       SislFormat + "\")";
     return false;
   }
@@ -529,7 +511,7 @@ inline bool Read(const std::string& file, Sidecar& s, std::string& error)
   s.Format = format->Text;
   const bool raw = s.Format == RawFormat;
   const auto fail = [&](const std::string& why2) {
-    error = "sidecar " + path + ": " + why2;
+    error = label + ": " + why2;
     return false;
   };
   // Strict: the version is the integer 1, and no key is null (a null is not "unset").
@@ -557,7 +539,7 @@ inline bool Read(const std::string& file, Sidecar& s, std::string& error)
     }
     if (v->Type != Value::String)
     {
-      error = std::string("sidecar ") + path + ": " + (raw ? "raw " : "") + key +
+      error = label + ": " + (raw ? "raw " : "") + key +
         " must be a string, got " + detail::Repr(*v);
       return false;
     }
@@ -582,9 +564,12 @@ inline bool Read(const std::string& file, Sidecar& s, std::string& error)
   if (raw)
   {
     const Value* dims = member("dims");
-    if (!dims)
+    if (!dims || s.ScalarType.empty())
     {
-      return fail("a .raw file needs dims");
+      return fail(std::string("a .raw file needs ") +
+        (!dims && s.ScalarType.empty() ? "dims and scalar_type"
+                                       : !dims ? "dims" : "scalar_type") +
+        " (give them as read options or in a .json sidecar)");
     }
     double d[3];
     if (!detail::Triple("dims", *dims, true, d, why))
@@ -594,10 +579,6 @@ inline bool Read(const std::string& file, Sidecar& s, std::string& error)
     for (int a = 0; a < 3; ++a)
     {
       s.Dimensions[a] = static_cast<int>(d[a]);
-    }
-    if (s.ScalarType.empty())
-    {
-      return fail("a .raw file needs scalar_type");
     }
     std::int64_t n = 1;
     if (const Value* c = member("components"))
@@ -655,6 +636,37 @@ inline bool Read(const std::string& file, Sidecar& s, std::string& error)
     }
     s.HasOrigin = true;
   }
+  if (const Value* v = member("cartesian_grid"))
+  {
+    // The BCCCartesianGrid field-data record (vtkBCCImageData::
+    // GetCartesianGridArrayName): its values, the record's version first.
+    if (!raw || s.Lattice == "bcc")
+    {
+      if (v->Type != Value::Array || v->Items.size() != CartesianGridValues)
+      {
+        return fail("cartesian_grid must be " + std::to_string(CartesianGridValues) +
+          " numbers, got " + detail::Repr(*v));
+      }
+      for (const Value& item : v->Items)
+      {
+        if (item.Type != Value::Number || !std::isfinite(item.Real))
+        {
+          return fail("cartesian_grid must be finite numbers, got " + detail::Repr(item));
+        }
+        s.CartesianGrid.push_back(item.Real);
+      }
+      if (s.CartesianGrid[0] != 1.0)
+      {
+        return fail("cartesian_grid must start with its version 1, got " +
+          detail::Repr(v->Items[0]));
+      }
+    }
+    else
+    {
+      return fail("cartesian_grid describes the grid a BCC volume was resampled from; "
+                  "a Cartesian raw file has none");
+    }
+  }
   if (const Value* v = member("file_size"))
   {
     if (!detail::Integer("file_size", *v, 0, 9.0e18, s.FileSize, why))
@@ -662,6 +674,119 @@ inline bool Read(const std::string& file, Sidecar& s, std::string& error)
       return fail(why);
     }
   }
+  return true;
+}
+
+/** The keys read options may set for a sidecar of `format` (RawFormat or SislFormat). */
+inline const std::vector<std::string>& OptionKeys(const std::string& format)
+{
+  static const std::vector<std::string> raw = { "lattice", "dims", "scalar_type", "components",
+    "byte_order", "header_size", "layout", "spacing", "origin", "array_name" };
+  static const std::vector<std::string> sisl = { "scalar_type", "spacing", "origin",
+    "array_name" };
+  return format == RawFormat ? raw : sisl;
+}
+} // namespace detail
+
+/**
+ * Reads and validates the sidecar of `file` (when `useFile`), with the read
+ * options `options` over it: a JSON object of sidecar keys (those of
+ * OptionKeys(format), e.g. {"dims": [9, 8, 14], "scalar_type": "uint16"})
+ * that replace the sidecar's values or, without a sidecar, describe the file
+ * as a sidecar of `format` would. The merged description is validated by the
+ * same rules (one parser for sidecars and options). Returns false when there
+ * is neither a sidecar nor options (`error` empty) or when either is
+ * unreadable or invalid (`error` says why: "sidecar <path>: ..." for the
+ * sidecar, "read options: ..." for the options).
+ */
+inline bool Read(const std::string& file, Sidecar& s, std::string& error,
+  const std::string& options = std::string(), const std::string& format = std::string(),
+  bool useFile = true)
+{
+  error.clear();
+  const std::string path = PathOf(file);
+  Value root;
+  bool found = false;
+  if (useFile)
+  {
+    std::string text;
+    bool missing = false;
+    const std::string unreadable = bcc::io::ReadRegularFile(path, MaxSidecarBytes, text, missing);
+    if (!missing)
+    {
+      if (!unreadable.empty())
+      {
+        error = "cannot read sidecar " + path + ": " + unreadable;
+        return false;
+      }
+      if (text.size() > MaxSidecarBytes)
+      {
+        error = "sidecar " + path + " is longer than 1 MiB";
+        return false;
+      }
+      std::string why;
+      if (!detail::Parser(text).Parse(root, why))
+      {
+        error = "cannot read sidecar " + path + ": " + why;
+        return false;
+      }
+      if (!detail::Validate(root, "sidecar " + path, s, error))
+      {
+        return false;
+      }
+      found = true;
+    }
+  }
+  if (options.empty())
+  {
+    return found;
+  }
+  Value given;
+  std::string why;
+  if (options.size() > MaxSidecarBytes || !detail::Parser(options).Parse(given, why) ||
+    given.Type != Value::Object)
+  {
+    error = "read options: " + (why.empty() ? std::string("not a JSON object") : why);
+    return false;
+  }
+  if (!found)
+  {
+    root = Value();
+    root.Type = Value::Object;
+    root.Members["format"].Type = Value::String;
+    root.Members["format"].Text = format == SislFormat ? SislFormat : RawFormat;
+    root.Members["version"].Type = Value::Number;
+    root.Members["version"].Real = Version;
+    root.Members["version"].Integral = true;
+  }
+  const std::string merged = root.Members["format"].Text;
+  const auto& keys = detail::OptionKeys(merged);
+  std::string unknown;
+  for (const auto& entry : given.Members)
+  {
+    if (std::find(keys.begin(), keys.end(), entry.first) == keys.end())
+    {
+      unknown += (unknown.empty() ? "" : ", ") + entry.first;
+    }
+    root.Members[entry.first] = entry.second;
+  }
+  if (!unknown.empty())
+  {
+    std::string known;
+    for (const auto& k : keys)
+    {
+      known += (known.empty() ? "" : ", ") + k;
+    }
+    error = std::string("read options: unknown ") + (merged == RawFormat ? "raw" : ".sisl") +
+      " option(s) " + unknown + " (known: " + known + ")";
+    return false;
+  }
+  const std::int64_t fileSize = found ? s.FileSize : -1; // recorded by the sidecar only
+  if (!detail::Validate(root, "read options", s, error))
+  {
+    return false;
+  }
+  s.FileSize = fileSize;
   return true;
 }
 
@@ -729,7 +854,17 @@ inline std::string Format(const Sidecar& s)
       name += c;
     }
   }
-  out << ",\n  \"array_name\": \"" << name << "\",\n  \"file_size\": " << s.FileSize << "\n}\n";
+  out << ",\n  \"array_name\": \"" << name << "\",\n";
+  if (!s.CartesianGrid.empty())
+  {
+    out << "  \"cartesian_grid\": [";
+    for (std::size_t i = 0; i < s.CartesianGrid.size(); ++i)
+    {
+      out << (i ? ", " : "") << s.CartesianGrid[i];
+    }
+    out << "],\n";
+  }
+  out << "  \"file_size\": " << s.FileSize << "\n}\n";
   return out.str();
 }
 

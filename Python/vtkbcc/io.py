@@ -33,14 +33,11 @@ when the writer succeeded.
 """
 import contextlib
 import json
-import math
 import os
 import re
 import shutil
-import struct
 import tempfile
 import warnings
-import zlib
 
 from vtkmodules.util import vtkConstants
 from vtkmodules.util.misc import calldata_type
@@ -57,7 +54,7 @@ from . import vtkBCCDataModel
 from .vtkBCCIO import vtkBCCRawReader
 
 __all__ = [
-    "FormatError", "VTKError", "VTKFileNotFoundError", "read", "write", "run_algorithm", "capture_vtk_errors",
+    "FormatError", "VTKError", "VTKFileNotFoundError", "VTKOptionError", "read", "write", "run_algorithm", "capture_vtk_errors",
     "detach", "check_writable", "format_name", "lattices_of_format", "format_of", "lattice_of",
     "RAW_OPTIONS", "SCALAR_TYPES", "READABLE_EXTENSIONS", "WRITABLE_EXTENSIONS",
 ]
@@ -77,15 +74,22 @@ class VTKError(OSError):
     def __init__(self, message, code=0):
         super().__init__(message)
         self.code = code
-        self.code_name = vtkErrorCode.GetStringFromErrorCode(code) if code else "NoError"
+        # (VTK names UserError "NoError")
+        self.code_name = "UserError" if code == vtkErrorCode.UserError else \
+            vtkErrorCode.GetStringFromErrorCode(code) if code else "NoError"
 
 
 class VTKFileNotFoundError(VTKError, FileNotFoundError):
     """A VTK reader reported vtkErrorCode::FileNotFoundError (also a FileNotFoundError)."""
 
 
+class VTKOptionError(VTKError, ValueError):
+    """A VTK reader refused its settings (vtkErrorCode::UserError: a bad read option)."""
+
+
 #: vtkErrorCode -> the exception class run_algorithm raises for it (VTKError otherwise)
-_ERROR_CLASSES = {vtkErrorCode.FileNotFoundError: VTKFileNotFoundError}
+_ERROR_CLASSES = {vtkErrorCode.FileNotFoundError: VTKFileNotFoundError,
+                  vtkErrorCode.UserError: VTKOptionError}
 
 
 #: extension -> (format name, lattices it can hold, writable)
@@ -108,15 +112,7 @@ SCALAR_TYPES = {
     "int32": vtkConstants.VTK_INT, "uint32": vtkConstants.VTK_UNSIGNED_INT,
     "float32": vtkConstants.VTK_FLOAT, "float64": vtkConstants.VTK_DOUBLE,
 }
-_SCALAR_ALIASES = {
-    "char": "int8", "schar": "int8", "signed char": "int8", "uchar": "uint8",
-    "unsigned char": "uint8", "short": "int16", "ushort": "uint16",
-    "unsigned short": "uint16", "int": "int32", "uint": "uint32",
-    "unsigned int": "uint32", "float": "float32", "double": "float64",
-}
 _SCALAR_NAMES = {v: k for k, v in SCALAR_TYPES.items()}
-_ELEMENT_SIZES = {"int8": 1, "uint8": 1, "int16": 2, "uint16": 2, "int32": 4, "uint32": 4,
-                  "float32": 4, "float64": 8}
 
 #: the options of a .raw file (keyword arguments of read(), keys of the sidecar)
 RAW_OPTIONS = ("lattice", "dims", "scalar_type", "components", "byte_order",
@@ -127,11 +123,7 @@ _LAYOUTS = {"interleaved": vtkBCCRawReader.INTERLEAVED_PLANES,
 _BYTE_ORDERS = {"little": vtkBCCRawReader.BYTE_ORDER_LITTLE_ENDIAN,
                 "big": vtkBCCRawReader.BYTE_ORDER_BIG_ENDIAN}
 _SIDECAR_FORMAT = "vtkbcc-raw"
-_SISL_SIDECAR_FORMAT = "vtkbcc-sisl"
-_SISL_OPTIONS = ("scalar_type", "spacing", "origin", "array_name")
 _SIDECAR_VERSION = 1
-MAX_EXTENT = 2 ** 31 - 1
-MAX_COMPONENTS = 256
 
 
 def memory_budget():
@@ -182,16 +174,6 @@ def check_writable(path, lattice=None):
 def lattice_of(data):
     """'bcc' or 'cc' for a vtkImageData (BCC when it carries the lattice description)."""
     return "bcc" if vtkBCCDataModel.vtkBCCImageData.HasLatticeDescription(data) else "cc"
-
-
-def scalar_type_id(name):
-    """VTK type id of a scalar type name ('uint8', 'float', 'double', ...)."""
-    key = str(name).strip().lower()
-    key = _SCALAR_ALIASES.get(key, key)
-    if key not in SCALAR_TYPES:
-        raise ValueError("unknown scalar type %r (use one of %s)"
-                         % (name, ", ".join(SCALAR_TYPES)))
-    return SCALAR_TYPES[key]
 
 
 def scalar_type_name(type_id):
@@ -455,98 +437,6 @@ def _attach_progress(algorithm, progress):
 
 # ----------------------------------------------------------------------------
 # Raw options
-def _integer(name, value, low=None, high=None):
-    """An int option: an int, an integral finite float or a decimal string, within [low, high]."""
-    result = None
-    if isinstance(value, bool):
-        result = None
-    elif isinstance(value, int):
-        result = value
-    elif isinstance(value, float) and math.isfinite(value) and value == int(value):
-        result = int(value)
-    elif isinstance(value, str) and re.fullmatch(r"\s*[-+]?\d{1,20}\s*", value):
-        result = int(value)
-    if result is None:
-        raise ValueError("%s must be an integer, got %r" % (name, value))
-    if (low is not None and result < low) or (high is not None and result > high):
-        raise ValueError("%s must be %s, got %r" % (
-            name, "at least %d" % low if high is None else "%d to %d" % (low, high), value))
-    return result
-
-
-def _real(name, value):
-    """A finite float option."""
-    try:
-        result = float(value) if not isinstance(value, bool) else None
-    except (TypeError, ValueError, OverflowError):
-        result = None
-    if result is None or not math.isfinite(result):
-        raise ValueError("%s must be a finite number, got %r" % (name, value))
-    return result
-
-
-def _triple(name, value, kind):
-    if isinstance(value, (str, bytes, dict)) or not hasattr(value, "__iter__"):
-        raise ValueError("%s must be three numbers, got %r" % (name, value))
-    values = list(value)
-    if len(values) != 3:
-        raise ValueError("%s must be three numbers, got %r" % (name, value))
-    if kind is int:
-        return [_integer(name, v, 1, MAX_EXTENT) for v in values]
-    return [_real(name, v) for v in values]
-
-
-def _normalise_raw_options(options):
-    """Validated raw options with defaults (dims and scalar_type are required)."""
-    unknown = sorted(set(options) - set(RAW_OPTIONS))
-    if unknown:
-        raise ValueError("unknown raw option(s) %s (known: %s)"
-                         % (", ".join(unknown), ", ".join(RAW_OPTIONS)))
-    missing = [k for k in ("dims", "scalar_type") if options.get(k) is None]
-    if missing:
-        raise ValueError("a .raw file needs %s (give them as options or in a .json sidecar)"
-                         % " and ".join(missing))
-    for key in ("lattice", "scalar_type", "byte_order", "layout", "array_name"):
-        if options.get(key) is not None and not isinstance(options[key], str):
-            raise ValueError("raw %s must be a string, got %r" % (key, options[key]))
-    result = {
-        "lattice": str(options.get("lattice") or "bcc").lower(),
-        "dims": _triple("dims", options["dims"], int),
-        "scalar_type": scalar_type_name(scalar_type_id(options["scalar_type"])),
-        "components": _integer("raw components", 1 if options.get("components") is None
-                               else options["components"], 1, MAX_COMPONENTS),
-        "byte_order": str(options.get("byte_order") or "little").lower(),
-        "header_size": _integer("raw header_size", options.get("header_size") or 0, 0, 2 ** 62),
-        "layout": str(options.get("layout") or "interleaved").lower(),
-        "array_name": str(options.get("array_name") or "Scalars"),
-    }
-    nbytes = _ELEMENT_SIZES[result["scalar_type"]] * result["components"]
-    for n in result["dims"]:
-        nbytes *= n
-    if nbytes > memory_budget():
-        raise ValueError("raw dims %s x %d components need %d bytes, over the memory budget of "
-                         "%d bytes (VTKBCC_MEMORY_BUDGET)" % (
-                             "x".join(map(str, result["dims"])), result["components"], nbytes,
-                             memory_budget()))
-    lattice = result["lattice"]
-    if lattice not in ("bcc", "cc"):
-        raise ValueError("raw lattice must be 'bcc' or 'cc', got %r" % lattice)
-    default_spacing = (1.0, 1.0, 0.5) if lattice == "bcc" else (1.0, 1.0, 1.0)
-    result["spacing"] = _triple("spacing", options.get("spacing") or default_spacing, float)
-    result["origin"] = _triple("origin", options.get("origin") or (0.0, 0.0, 0.0), float)
-    if result["byte_order"] not in _BYTE_ORDERS:
-        raise ValueError("raw byte_order must be one of %s, got %r"
-                         % (", ".join(_BYTE_ORDERS), result["byte_order"]))
-    if result["layout"] not in _LAYOUTS:
-        raise ValueError("raw layout must be one of %s, got %r"
-                         % (", ".join(_LAYOUTS), result["layout"]))
-    if lattice == "cc" and result["layout"] != "interleaved":
-        raise ValueError("a Cartesian raw file has no cosets; layout must be 'interleaved'")
-    if min(result["spacing"]) <= 0.0:
-        raise ValueError("raw spacing must be positive, got %s" % result["spacing"])
-    return result
-
-
 def resolve_link(path):
     """``path`` with symbolic links followed (a dangling link gives its target): files
     are written to and their companions (sidecar, .mhd data) live beside the real file,
@@ -558,70 +448,6 @@ def resolve_link(path):
 def sidecar_path(path):
     """The JSON sidecar of a .raw or .sisl file: ``<file>.json`` beside the real file."""
     return resolve_link(path) + ".json"
-
-
-def _load_sidecar(path, tag, keys):
-    """The ``keys`` stored in the JSON sidecar of ``path`` ({} when there is none)."""
-    sidecar = sidecar_path(path)
-    if not os.path.lexists(sidecar):
-        return {}
-    from .vtkBCCIO import vtkBCCImageFileReader
-
-    # validated by the one sidecar parser (C++, Core/bccSidecar.h); a FIFO is never opened
-    error = vtkBCCImageFileReader.GetSidecarError(resolve_link(path))
-    if error:
-        raise ValueError(error)
-    try:
-        with open(sidecar, "r", encoding="utf-8") as stream:
-            content = json.load(stream)
-    except (OSError, json.JSONDecodeError) as error:
-        raise ValueError("cannot read sidecar %s: %s" % (sidecar, error)) from None
-    if not isinstance(content, dict) or content.get("format") != tag:
-        raise ValueError("%s is not a vtkbcc sidecar (no \"format\": \"%s\")" % (sidecar, tag))
-    return {k: v for k, v in content.items() if k in keys}
-
-
-def _sidecar_agrees(path, content, described_bytes, consequence=""):
-    """VTKError unless a sidecar's ``content`` fits the file ``path``.
-
-    The rule of the C++ readers (vtkBCCVolumeReader::CheckSidecarFits): a
-    recorded ``file_size`` must be the file's size, and the bytes the sidecar
-    describes (None: not known) must be the file's size; a sidecar that
-    disagrees with its file is an error, never reinterpreted or ignored.
-    """
-    size = os.path.getsize(path)
-    recorded = content.get("file_size")
-    if recorded is not None and recorded != size:
-        raise VTKError("cannot read %s: its sidecar %s was written for a file of %d bytes, but the "
-                       "file has %d bytes: the sidecar is stale (remove it or write the file again)"
-                       % (path, sidecar_path(path), recorded, size), vtkErrorCode.FileFormatError)
-    if described_bytes is not None and described_bytes != size:
-        raise VTKError("cannot read %s: its sidecar %s describes %d bytes, but the file has %d "
-                       "bytes: the sidecar disagrees with the file"
-                       % (path, sidecar_path(path), described_bytes, size),
-                       vtkErrorCode.FileFormatError)
-    return True
-
-
-def read_sidecar(path):
-    """The raw options stored in the sidecar of the .raw file ``path`` ({} when there is none).
-
-    A sidecar that disagrees with the file (stale) gives a RuntimeWarning; the
-    file does not describe itself, so the sidecar is still used (and the read
-    then fails on the file size).
-    """
-    content = _load_sidecar(path, _SIDECAR_FORMAT, RAW_OPTIONS + ("file_size",))
-    if content:
-        try:
-            described = _normalise_raw_options({k: v for k, v in content.items()
-                                                if k != "file_size"})
-            nbytes = described["header_size"] + _ELEMENT_SIZES[described["scalar_type"]] * \
-                described["components"] * math.prod(described["dims"])
-        except (ValueError, KeyError, TypeError):
-            nbytes = None  # invalid: the validation of the options says why
-        _sidecar_agrees(path, content, nbytes)
-    content.pop("file_size", None)
-    return content
 
 
 # ----------------------------------------------------------------------------
@@ -636,122 +462,36 @@ def detach(output):
     return result
 
 
-def _read_raw(path, options, progress):
-    settings = _normalise_raw_options(dict(read_sidecar(path), **options))
-    if settings["lattice"] == "bcc":
-        reader = vtkBCCRawReader()
-        reader.UseSidecarOff()  # the sidecar and the options are merged above
-        reader.SetDataDimensions(settings["dims"])
-        reader.SetDataScalarType(SCALAR_TYPES[settings["scalar_type"]])
-        reader.SetNumberOfScalarComponents(settings["components"])
-        reader.SetDataByteOrder(_BYTE_ORDERS[settings["byte_order"]])
-        reader.SetHeaderSize(settings["header_size"])
-        reader.SetLayout(_LAYOUTS[settings["layout"]])
-        reader.SetDataSpacing(settings["spacing"])
-        reader.SetDataOrigin(settings["origin"])
-        reader.SetScalarArrayName(settings["array_name"])
-    else:
-        reader = _cartesian_raw_reader(path, settings)
-    reader.SetFileName(str(path))
-    _attach_progress(reader, progress)
-    run_algorithm(reader, "cannot read %s" % path)
-    if settings["lattice"] == "cc":  # vtkImageReader2 has no array-name setting
-        reader.GetOutput().GetPointData().GetScalars().SetName(settings["array_name"])
-    return reader
-
-
-def _cartesian_raw_reader(path, settings):
-    nx, ny, nz = settings["dims"]
-    element_size = _ELEMENT_SIZES[settings["scalar_type"]]
-    expected = settings["header_size"] + nx * ny * nz * settings["components"] * element_size
-    actual = os.path.getsize(path)
-    if actual != expected:
-        raise VTKError("cannot read %s: the file has %d bytes, %d x %d x %d x %d %s samples "
-                       "after a %d-byte header need %d" % (
-                           path, actual, nx, ny, nz, settings["components"],
-                           settings["scalar_type"], settings["header_size"], expected))
-    reader = vtkImageReader2()
-    reader.SetFileDimensionality(3)
-    reader.SetDataExtent(0, nx - 1, 0, ny - 1, 0, nz - 1)
-    reader.SetDataScalarType(SCALAR_TYPES[settings["scalar_type"]])
-    reader.SetNumberOfScalarComponents(settings["components"])
-    if settings["byte_order"] == "big":
-        reader.SetDataByteOrderToBigEndian()
-    else:
-        reader.SetDataByteOrderToLittleEndian()
-    reader.SetHeaderSize(settings["header_size"])
-    reader.SetDataSpacing(settings["spacing"])
-    reader.SetDataOrigin(settings["origin"])
-    reader.FileLowerLeftOn()
-    return reader
-
-
-def _read_sisl(path, options, progress):
-    from .vtkBCCIO import vtkBCCSislReader
-
-    settings = dict(_read_geometry_sidecar(path), **options)
-    unknown = sorted(set(settings) - set(_SISL_OPTIONS))
-    if unknown:
-        raise ValueError("unknown .sisl option(s) %s (known: %s)"
-                         % (", ".join(unknown), ", ".join(_SISL_OPTIONS)))
-    for key in ("scalar_type", "array_name"):
-        if settings.get(key) is not None and not isinstance(settings[key], str):
-            raise ValueError("sisl %s must be a string, got %r" % (key, settings[key]))
-    reader = vtkBCCSislReader()
-    reader.UseSidecarOff()  # the sidecar and the options are merged above
-    if settings.get("scalar_type") is not None:
-        reader.SetDataScalarType(scalar_type_id(settings["scalar_type"]))
-    if settings.get("spacing") is not None:
-        reader.SetDataSpacing(_triple("spacing", settings["spacing"], float))
-    if settings.get("origin") is not None:
-        reader.SetDataOrigin(_triple("origin", settings["origin"], float))
-    if settings.get("array_name"):
-        reader.SetScalarArrayName(str(settings["array_name"]))
-    reader.SetFileName(str(path))
-    _attach_progress(reader, progress)
-    run_algorithm(reader, "cannot read %s" % path)
-    return reader
-
-
-def _read_geometry_sidecar(path):
-    """Spacing, origin, element type and array name kept beside a .sisl file.
-
-    The sisl format stores integer lattice coordinates and no element type;
-    write() records what it cannot hold in ``<file>.json``. A sidecar that
-    disagrees with the file (stale) is ignored with a RuntimeWarning.
-    """
-    content = _load_sidecar(path, _SISL_SIDECAR_FORMAT, _SISL_OPTIONS + ("file_size",))
-    if content:
-        nbytes = None
-        try:
-            element = _ELEMENT_SIZES.get(scalar_type_name(scalar_type_id(content["scalar_type"])))
-        except (KeyError, TypeError, ValueError):
-            element = None  # no or an invalid type: the reader's checks say why
-        with open(path, "rb") as stream:
-            head = stream.read(32)
-        if element and len(head) == 32 and head[:4] in (b"BBCC", b"CCBB"):
-            order = "<" if head[:4] == b"CCBB" else ">"
-            dims = struct.unpack(order + "3I", head[20:32])
-            nbytes = 32 + element * math.prod(dims)
-        _sidecar_agrees(path, content, nbytes)
-    content.pop("file_size", None)
-    return content
-
-
 #: the checked reader's format names -> the extension key of _FORMATS
 _SNIFFED = {"sisl": ".sisl", "nrrd": ".nrrd", "metaimage": ".mha", "vti": ".vti", "raw": ".raw"}
 
 
-def _checked_reader(path, progress):
+def _options_json(options):
+    """The read options as the JSON object the C++ readers parse (bccSidecar.h)."""
+    def plain(value):
+        if hasattr(value, "tolist"):  # numpy scalars and arrays
+            return value.tolist()
+        if isinstance(value, (tuple, set)):
+            return list(value)
+        raise ValueError("read option values must be numbers, strings or lists of them, got %r"
+                         % (value,))
+    return json.dumps(options, default=plain)
+
+
+def _checked_reader(path, progress, options=None):
     """The C++ checked reader (vtkBCCImageFileReader) on ``path``, updated; VTKError on a refusal.
 
     It is the one implementation of the file rules: the same file is accepted or
     refused, for the same reason, in Python, the command line, C++ and ParaView.
+    ``options`` (raw/sisl read options) go to it as JSON, parsed and validated
+    by the sidecar's parser; a bad option is a VTKOptionError (a ValueError).
     """
     from .vtkBCCIO import vtkBCCImageFileReader
 
     reader = vtkBCCImageFileReader()
     reader.SetFileName(str(path))
+    if options:
+        reader.SetReadOptions(_options_json(options))
     _attach_progress(reader, progress)
     try:
         run_algorithm(reader, "cannot read %s" % path)
@@ -772,32 +512,16 @@ def read(path, progress=None, **options):
     otherwise. ``progress`` is an optional callable receiving the reader's
     progress in [0, 1]. Every file is read by the C++ checked reader
     (vtkBCCImageFileReader: the pre-checks, the sidecar, the reader, the
-    output checks). Options (they override the sidecar, which the C++ readers
-    parse): for .raw any of :data:`RAW_OPTIONS`, for .sisl ``scalar_type``,
-    ``spacing``, ``origin``, ``array_name``; none for the other formats.
+    output checks). Options replace the sidecar's values (or stand in for a
+    missing sidecar) and are parsed by the same C++ parser: for .raw any of
+    :data:`RAW_OPTIONS`, for .sisl ``scalar_type``, ``spacing``, ``origin``,
+    ``array_name``; none for the other formats.
     """
     path = resolve_link(path)
     if not os.path.lexists(path):
         format_of(path)
         raise FileNotFoundError("no such file: %s" % path)
-    ext = os.path.splitext(str(path))[1].lower()
-    if options or (ext == ".raw" and read_format_of(path) == ".raw" and
-                   not os.path.lexists(sidecar_path(path))):
-        sniffed = read_format_of(path)
-        if sniffed == ".raw":
-            reader = _read_raw(path, options, progress)
-        elif sniffed == ".sisl":
-            reader = _read_sisl(path, options, progress)
-        else:
-            raise ValueError("%s files take no read options (got %s)"
-                             % (sniffed, ", ".join(sorted(options))))
-        output = reader.GetOutputDataObject(0)
-        if output is None or output.GetNumberOfPoints() == 0:
-            raise VTKError("cannot read %s: the reader produced no samples" % path)
-        _check_output(path, output)
-        return detach(output)
-    reader = _checked_reader(path, progress)
-    return detach(reader.GetOutputDataObject(0))
+    return detach(_checked_reader(path, progress, options).GetOutputDataObject(0))
 
 
 def read_format_of(path):
@@ -822,25 +546,6 @@ def read_format_of(path):
     if sniffed == ".mha" and ext == ".mhd":
         return ".mhd"
     return sniffed
-
-
-def _check_output(path, output):
-    """VTKError unless an option-driven raw/sisl read made finite, well-formed geometry."""
-    def fail(reason):
-        raise VTKError("cannot read %s: %s" % (path, reason))
-
-    spacing, origin = output.GetSpacing(), output.GetOrigin()
-    if not all(math.isfinite(v) for v in spacing + origin):
-        fail("non-finite spacing or origin")
-    if any(not v > 0.0 for v in spacing):
-        fail("spacing %s is not positive" % " ".join(map(str, spacing)))
-    extent = output.GetExtent()
-    if not all(math.isfinite(origin[a] + extent[2 * a + b] * spacing[a])
-               for a in range(3) for b in (0, 1)):
-        fail("the bounds overflow (spacing %s, origin %s)" % (
-            " ".join(map(str, spacing)), " ".join(map(str, origin))))
-    if vtkBCCDataModel.vtkBCCImageData.GetLatticeDescriptionError(output):
-        fail(vtkBCCDataModel.vtkBCCImageData.GetLatticeDescriptionError(output))
 
 
 # ----------------------------------------------------------------------------
@@ -1039,7 +744,7 @@ def _raw_writer(data, staged, lattice, options):
     """The vtkBCCRawWriter for a BCC volume (None for Cartesian: numpy writes it)."""
     scalars = data.GetPointData().GetScalars()
     extent = data.GetExtent()
-    settings = _normalise_raw_options({
+    settings = {
         "lattice": lattice,
         "dims": [extent[1] - extent[0] + 1, extent[3] - extent[2] + 1, extent[5] - extent[4] + 1],
         "scalar_type": scalar_type_name(scalars.GetDataType()),
@@ -1047,10 +752,16 @@ def _raw_writer(data, staged, lattice, options):
         "byte_order": options.get("byte_order") or "little",
         "header_size": 0,
         "layout": options.get("layout") or "interleaved",
-        "spacing": data.GetSpacing(),
+        "spacing": list(data.GetSpacing()),
         "origin": _first_sample_origin(data),
         "array_name": scalars.GetName() or "Scalars",
-    })
+    }
+    for key, known in (("byte_order", _BYTE_ORDERS), ("layout", _LAYOUTS)):
+        if settings[key] not in known:
+            raise ValueError("raw %s must be one of %s, got %r" % (key, ", ".join(known),
+                                                                   settings[key]))
+    if lattice == "cc" and settings["layout"] != "interleaved":
+        raise ValueError("a Cartesian raw file has no cosets; layout must be 'interleaved'")
     if lattice == "bcc" and extent[4] % 2:
         # The file's first plane is primary; an odd first k would shift the lattice.
         raise FormatError("cannot write a BCC piece whose extent starts at odd k=%d to a raw "

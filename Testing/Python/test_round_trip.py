@@ -284,3 +284,53 @@ def test_malformed_record_is_an_error(corrupt):
     resampler.Update()
     assert errors
     assert resampler.GetOutput().GetNumberOfPoints() == 0
+
+
+@pytest.mark.parametrize("ext", [".raw", ".sisl"])
+def test_sidecar_formats_keep_the_cartesian_grid(tmp_path, ext, run_module):
+    """raw and sisl files keep the record in their sidecar ("cartesian_grid"): read back
+    (Python and the C++ reader alike), BCC -> CC restores the original grid exactly."""
+    import json
+
+    image = analytic_image()
+    bcc = to_bcc(image)
+    path = tmp_path / ("v" + ext)
+    bccio.write(bcc, path)
+    sidecar = json.loads((tmp_path / ("v%s.json" % ext)).read_text())
+    recorded = vtk_to_numpy(bcc.GetFieldData().GetArray(GRID))
+    assert sidecar["cartesian_grid"] == recorded.tolist()
+    back = bccio.read(path)
+    np.testing.assert_array_equal(vtk_to_numpy(back.GetFieldData().GetArray(GRID)), recorded)
+    reader = vtkbcc.vtkBCCImageFileReader()
+    reader.SetFileName(str(path))
+    reader.Update()
+    np.testing.assert_array_equal(
+        vtk_to_numpy(reader.GetOutput().GetFieldData().GetArray(GRID)), recorded)
+    cc = to_cc(back)[1]
+    assert cc.GetDimensions() == image.GetDimensions()
+    np.testing.assert_allclose(cc.GetSpacing(), image.GetSpacing(), rtol=0, atol=1e-12)
+    np.testing.assert_allclose(cc.GetOrigin(), image.GetOrigin(), rtol=0, atol=1e-12)
+    # the CLI's default BCC -> CC restores it too
+    out = tmp_path / "back.vti"
+    result = run_module("convert", path, out)
+    assert result.returncode == 0, result.stderr
+    assert bccio.read(out).GetDimensions() == image.GetDimensions()
+
+
+@pytest.mark.parametrize("value,reason", [
+    ([1.0] * 21, "cartesian_grid must be 22 numbers"),
+    ([2.0] + [1.0] * 21, "must start with its version 1"),
+    ([1.0] * 21 + ["1"], "cartesian_grid must be finite numbers"),
+    ("x", "cartesian_grid must be 22 numbers"),
+])
+def test_sidecar_cartesian_grid_is_strict(tmp_path, value, reason):
+    import json
+
+    path = tmp_path / "v.sisl"
+    bccio.write(to_bcc(analytic_image(dims=(9, 8, 7))), path)
+    sidecar_path = tmp_path / "v.sisl.json"
+    sidecar = json.loads(sidecar_path.read_text())
+    sidecar["cartesian_grid"] = value
+    sidecar_path.write_text(json.dumps(sidecar))
+    with pytest.raises(bccio.VTKError, match=reason):
+        bccio.read(path)

@@ -197,7 +197,7 @@ def test_exceptions_follow_the_error_code(tmp_path):
             bccio.run_algorithm(reader, "cannot read")
     assert raised.value.code_name == "PrematureEndOfFileError"
     # The checked reader reads a raw file through its sidecar: the same code;
-    # without the sidecar the file names no format.
+    # without the sidecar a .raw file lacks its description (a missing setting).
     checked = vtkbcc.vtkBCCImageFileReader()
     checked.SetFileName(str(path))
     with pytest.raises(bccio.VTKError, match="its sidecar describes") as raised:
@@ -205,6 +205,6 @@ def test_exceptions_follow_the_error_code(tmp_path):
     assert raised.value.code_name == "PrematureEndOfFileError"
     (tmp_path / "t.raw.json").unlink()
     checked.Modified()
-    with pytest.raises(bccio.VTKError) as raised:
+    with pytest.raises(bccio.VTKError, match="needs dims and scalar_type") as raised:
         bccio.run_algorithm(checked, "cannot read")
-    assert raised.value.code_name == "UnrecognizedFileTypeError"
+    assert raised.value.code_name == "UserError"
