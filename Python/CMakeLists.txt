@@ -5,7 +5,6 @@ set(bcc_python_files
   __main__.py
   cli.py
   io.py
-  fuzz.py
   benchmarks/__init__.py
   benchmarks/gpu_ray_cast.py
   benchmarks/harness.py

@@ -527,7 +527,8 @@ inline bool Validate(const Value& root, const std::string& label, Sidecar& s, st
   {
     return fail("it has no \"version\" (the suite writes \"version\": 1)");
   }
-  if (version->second.Type != Value::Number || version->second.Real != Version)
+  if (version->second.Type != Value::Number || !version->second.Integral ||
+    version->second.Real != Version)
   {
     return fail("version must be the integer 1, got " + detail::Repr(version->second));
   }

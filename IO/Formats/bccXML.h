@@ -1,9 +1,9 @@
 /**
  * bccXML.h: the small XML reader of the VTI pre-check (bccVTIFormat.h):
  * elements, attributes and text, enough for what VTK's writers produce; no
- * DTD, no entities but the five predefined ones and character references, a
- * bounded nesting depth and attribute size, so that a hostile header is
- * refused before any stock reader sees it.
+ * DTD, no entities but the five predefined ones and character references,
+ * and a bounded nesting depth, so that a hostile header is refused before any
+ * stock reader sees it.
  */
 #ifndef bccXML_h
 #define bccXML_h

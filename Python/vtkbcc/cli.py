@@ -5,7 +5,6 @@ Subcommands::
     info FILE                 describe a volume (lattice, size, range, CC/BCC equivalent)
     make OUT --field F ...    sample an analytic field on a BCC or Cartesian lattice
     convert IN OUT            resample Cartesian <-> BCC, or change a BCC volume's format
-    fuzz --cases N --out DIR  corrupt files of every format and check each read fails cleanly
     report                    speed against error of every reconstruction scheme
     projected                 projected tetrahedra: BCC vs stock VTK, CC and ray casting
     gpu                       GPU ray casting: BCC schemes vs stock VTK on CC
@@ -898,10 +897,6 @@ def build_parser():
     paraview_ops.add_argument("-q", "--quiet", action="store_true",
                               help="print nothing but errors")
     paraview_ops.set_defaults(func=command_paraview_ops)
-
-    from . import fuzz as bccfuzz
-
-    bccfuzz.add_parser(sub).set_defaults(func=bccfuzz.command_fuzz)
     return parser
 
 

@@ -677,6 +677,8 @@ def write(data, path, progress=None, **options):
     origin, element type and array name, which sisl does not store.
     """
     path = resolve_link(path)
+    if os.path.islink(path):  # links followed to the end are no link: this one loops
+        raise OSError("cannot write %s: it is a symbolic link loop" % path)
     ext = format_of(path)
     if not isinstance(data, vtkImageData):
         raise TypeError("write() needs a vtkImageData, got %s" % type(data).__name__)

@@ -84,10 +84,6 @@ HOSTILE_ARGUMENTS = [
     ["gradient", "{good}", "{out}", "--threads", "1e9"],
     ["report", "--seed", HUGE, "--quick"],
     ["report", "--points", HUGE, "--quick"],
-    ["fuzz", "--out", "{tmp}", "--cases", HUGE],
-    ["fuzz", "--out", "{tmp}", "--cases", "0"],
-    ["fuzz", "--out", "{tmp}", "--timeout", "nan"],
-    ["fuzz", "--out", "{tmp}", "--seed", "-3"],
 ]
 
 

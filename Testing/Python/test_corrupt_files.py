@@ -5,7 +5,10 @@ Every corrupted file must end in a clean error (a one-line message, exit status 
 or 2, no traceback) or a correct read; never a crash, hang or silent zero fill.
 """
 import os
+import pathlib
+import sys
 import resource
+import subprocess
 
 import numpy as np
 import pytest
@@ -13,7 +16,8 @@ import vtk
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 
 import vtkbcc
-from vtkbcc import fuzz as bccfuzz
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "Fuzz"))
+import bcc_fuzz as bccfuzz  # noqa: E402  (Testing/Fuzz: the corruption generator)
 from vtkbcc import io as bccio
 
 from conftest import DATA
@@ -265,22 +269,28 @@ def test_quick_corruption_run(tmp_path, capsys):
     assert counts["clean error"] > 100 and counts["correct read"] > 10
 
 
-def test_quick_checked_reader_run(tmp_path, capsys):
-    """The C++ checked reader (ParaView's path) on generated cases: never a crash, hang or
-    silent accept, and it reads exactly the files the Python read accepts."""
-    counts = bccfuzz.run_checked_reader(150, str(tmp_path), seed=13, timeout=20)
+def test_fuzz_command_line(tmp_path, module_env):
+    script = pathlib.Path(bccfuzz.__file__)
+    result = subprocess.run([sys.executable, str(script), "--cases", "40", "--write-cases", "12",
+                             "--out", str(tmp_path), "--seed", "5", "-q"],
+                            capture_output=True, text=True, timeout=600, env=module_env)
+    for bad in (["--cases", "0"], ["--timeout", "nan"], ["--seed", "-3"]):
+        refused = subprocess.run([sys.executable, str(script), "--out", str(tmp_path)] + bad,
+                                 capture_output=True, text=True, timeout=60, env=module_env)
+        assert refused.returncode == 2 and "Traceback" not in refused.stderr, refused.stderr
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert "read cases 40 " in result.stdout and "crashes 0, hangs 0, tracebacks 0, silent " \
+        "accepts 0, disagreements 0" in result.stdout, result.stdout
+    assert "write cases 12, " in result.stdout and "data losses 0, leftovers 0" in result.stdout
+
+
+def test_quick_write_run(tmp_path, capsys):
+    """Full disk (a 2 MB tmpfs as root), kills at random moments, special outputs: the old
+    output survives every failed or interrupted write, the next write cleans up."""
+    counts = bccfuzz.run_writes(40, str(tmp_path), seed=3)
     print(capsys.readouterr().out)
     assert counts["failures"] == [], counts["failures"][:5]
-    assert counts["disagreements"] == 0
-    assert counts["clean error"] + counts["correct read"] == 150
-    assert counts["clean error"] > 50 and counts["correct read"] > 5
-
-
-def test_fuzz_command_line(tmp_path, run_module):
-    result = run_module("fuzz", "--cases", 40, "--out", tmp_path, "--seed", 5, "-q")
-    assert result.returncode == 0, result.stdout + result.stderr
-    assert "cases 40," in result.stdout and "crashes 0, hangs 0, tracebacks 0, silent accepts 0" \
-        in result.stdout
+    assert counts["clean error"] + counts["correct write"] == 40
 
 
 def test_memory_budget_is_checked_before_reading(tmp_path, monkeypatch):
