@@ -225,19 +225,6 @@ const char* vtkBCCImageFileReader::SniffFileFormat(const char* fileName)
 }
 
 //------------------------------------------------------------------------------
-std::string vtkBCCImageFileReader::GetSidecarError(const char* fileName)
-{
-  if (!fileName)
-  {
-    return std::string();
-  }
-  bcc::sidecar::Sidecar sidecar;
-  std::string error;
-  bcc::sidecar::Read(fileName, sidecar, error);
-  return error;
-}
-
-//------------------------------------------------------------------------------
 unsigned long long vtkBCCImageFileReader::GetMemoryBudget()
 {
   return static_cast<unsigned long long>(bcc::files::MemoryBudget());

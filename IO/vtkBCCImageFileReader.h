@@ -98,13 +98,6 @@ public:
   static unsigned long long GetMemoryBudget();
 
   /**
-   * Why the sidecar of `fileName` (`<file>.json`) is unreadable or invalid,
-   * "" when it is valid or absent: the one sidecar parser (bccSidecar.h),
-   * for callers that merge a sidecar with options of their own.
-   */
-  static std::string GetSidecarError(const char* fileName);
-
-  /**
    * The format the content of FileName names, after the last update:
    * "sisl", "nrrd", "metaimage", "vti", "raw", or "" when unknown.
    */

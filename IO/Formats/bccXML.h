@@ -2,7 +2,8 @@
  * bccXML.h: the small XML reader of the VTI pre-check (bccVTIFormat.h):
  * elements, attributes and text, enough for what VTK's writers produce; no
  * DTD, no entities but the five predefined ones and character references,
- * and a bounded nesting depth, so that a hostile header is refused before any
+ * a bounded nesting depth and bounded attributes (MaxAttributeBytes each,
+ * MaxAttributes per element), so that a hostile header is refused before any
  * stock reader sees it.
  */
 #ifndef bccXML_h
@@ -14,6 +15,9 @@ namespace bcc
 {
 namespace files
 {
+
+constexpr std::size_t MaxAttributeBytes = 1u << 16; // bytes of one attribute value
+constexpr std::size_t MaxAttributes = 256;          // attributes of one element
 
 namespace detail
 {
@@ -224,6 +228,18 @@ private:
       if (end == std::string::npos)
       {
         this->Error("an unclosed attribute value");
+      }
+      // VTK's writers write short attributes; a huge one (or very many) is refused here,
+      // because the stock XML reader's cost grows with their square.
+      if (end - this->Position > MaxAttributeBytes)
+      {
+        this->Error("attribute " + name + " holds " + std::to_string(end - this->Position) +
+          " bytes, over the limit of " + std::to_string(MaxAttributeBytes));
+      }
+      if (element->Attributes.size() >= MaxAttributes)
+      {
+        this->Error("element <" + element->Name + "> has more than " +
+          std::to_string(MaxAttributes) + " attributes");
       }
       const std::string value = this->Unescape(this->Text.substr(this->Position, end - this->Position));
       if (value.find('<') != std::string::npos && this->Text.compare(this->Position, end - this->Position, value) == 0)

@@ -419,12 +419,12 @@ def _structural_xml(rng, blob):
     if kind == "attribute":
         size = rng.choice((10 ** 4, 10 ** 6, 5 * 10 ** 6))
         return blob[:start] + b"<ImageData junk=\"" + b"A" * size + b"\"" + \
-            blob[start + len(b"<ImageData"):], "a %d-byte attribute" % size, False
+            blob[start + len(b"<ImageData"):], "a %d-byte attribute" % size, size > 1 << 16
     if kind == "attributes":
         count = rng.choice((100, 10 ** 4, 10 ** 5))
         attrs = b"".join(b" a%d=\"1\"" % i for i in range(count))
         return blob[:start + len(b"<ImageData")] + attrs + blob[start + len(b"<ImageData"):], \
-            "%d attributes" % count, False
+            "%d attributes" % count, count > 256
     return blob[:start] + b"<!-- unterminated" + blob[start:], "an unterminated comment", True
 
 
