@@ -42,6 +42,10 @@ target_include_directories(bccTestImageFileChecks PRIVATE "${CMAKE_CURRENT_SOURC
 target_link_libraries(bccTestImageFileChecks PRIVATE BCC::IOFormats ZLIB::ZLIB)
 add_test(NAME IOFormats.ImageFileChecks COMMAND bccTestImageFileChecks
   "${CMAKE_SOURCE_DIR}/Testing/Data" "${CMAKE_BINARY_DIR}/Testing/Temporary")
+add_executable(bccTestSidecarsAndLayouts IOFormats/TestSidecarsAndLayouts.cxx)
+target_link_libraries(bccTestSidecarsAndLayouts PRIVATE BCC::IOFormats)
+add_test(NAME IOFormats.SidecarsAndLayouts COMMAND bccTestSidecarsAndLayouts
+  "${CMAKE_BINARY_DIR}/Testing/Temporary")
 
 add_subdirectory(Cxx)
 add_subdirectory(Python)
