@@ -1,3 +1,5 @@
+# bcc_fuzz.py here is the corruption generator of every read and write path (plain Python,
+# no build step: docs/formats.md, "The corruption generator"); below, the libFuzzer harness.
 # libFuzzer harnesses (configure with -DBCC_BUILD_FUZZERS=ON and clang, e.g.
 #   CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DBCC_BUILD_FUZZERS=ON \
 #     -DBCC_BUILD_TESTING=OFF -DBCC_BUILD_PARAVIEW_PLUGIN=OFF -DVTK_DIR=... )

@@ -747,6 +747,8 @@ def _tmpfs(directory):
     if os.geteuid() != 0:
         return None
     os.makedirs(directory, exist_ok=True)
+    if os.path.ismount(directory):
+        return directory
     result = os.system("mount -t tmpfs -o size=2m bccfuzz %s 2>/dev/null" % directory)
     return directory if result == 0 else None
 
@@ -786,6 +788,9 @@ def run_write_case(rng, number, inputs, work, tmpfs, timeout):
     lattice = rng.choice(WRITABLE[ext])
     kinds = ["kill", "special output"] + (["disk full"] if tmpfs else [])
     kind = rng.choice(kinds)
+    if kind == "disk full" and not os.path.ismount(tmpfs) and _tmpfs(tmpfs) is None:
+        return "traceback", "the 2 MB tmpfs at %s is gone and cannot be mounted again" % tmpfs, \
+            tmpfs
     folder = tmpfs if kind == "disk full" else os.path.join(work, "write%05d" % number)
     if kind == "disk full":
         for name in os.listdir(folder):
@@ -875,7 +880,7 @@ def run_writes(cases, out, seed=0, timeout=30.0, quiet=False, stream=None):
             if folder != tmpfs:
                 shutil.rmtree(folder, ignore_errors=True)
     finally:
-        if tmpfs:
+        if tmpfs and os.path.ismount(tmpfs):
             os.system("umount %s" % tmpfs)
     shutil.rmtree(work, ignore_errors=True)
     print("write cases %d, clean errors %d, correct writes %d, crashes %d, hangs %d, "

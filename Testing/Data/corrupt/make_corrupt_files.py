@@ -5,7 +5,7 @@
 Each file is one class of hostile input the suite used to crash on, hang on or
 read wrongly; Testing/Python/test_corrupt_files.py reads every one and expects
 the clean error (or, for the *_ok files, the correct volume) listed there.
-vti_appended_tag_doubled.vti is not made here: it is a case of `python3 -m vtkbcc fuzz`
+vti_appended_tag_doubled.vti is not made here: it is a case of the corruption generator (`Testing/Fuzz/bcc_fuzz.py`)
 (seed 0, a doubled <AppendedData> line that made vtkXMLImageDataReader read a garbage
 compression header and abort under an address-space limit), kept as it was found; so is
 mha_key_case.mha (seed 7: "ComprEssedDataSize", a key MetaIO does not know because it
