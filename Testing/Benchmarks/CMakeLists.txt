@@ -1,3 +1,5 @@
+# BenchmarkCheckedVTIRead.py: the checked .vti read against vtkXMLImageDataReader, time and
+# peak memory (run with the build tree's vtkbcc on PYTHONPATH; see its docstring).
 # Speed benchmark of the reconstruction schemes (an executable, not a test:
 # timings do not belong in tests). Run bccBenchmarkInterpolators from the
 # build tree; see the program's header comment for what is timed.
