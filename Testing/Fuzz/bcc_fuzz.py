@@ -692,6 +692,7 @@ def _convert_child(argv):
 
         traceback.print_exc()
         status = 99
+    sys.stderr.flush()
     os._exit(status if isinstance(status, int) else 99)
 
 
@@ -705,6 +706,10 @@ def _convert(argv, timeout, kill=None):
     if pid == 0:
         os.dup2(os.open(os.devnull, os.O_WRONLY), 1)
         os.dup2(err.fileno(), 2)
+        # a fresh interpreter's signal handling and streams, whatever the caller (pytest) set
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+        signal.signal(signal.SIGTERM, signal.SIG_DFL)
+        sys.stdout, sys.stderr = open(os.devnull, "w"), os.fdopen(2, "w", buffering=1)
         _convert_child(["convert"] + argv)
     if kill:
         time.sleep(kill[1])
@@ -846,7 +851,7 @@ def run_write_case(rng, number, inputs, work, tmpfs, timeout):
         return "data loss", what + ": status %s and the old output changed" % status, folder
     elif status != "killed" and (status not in (1, 2) or "Traceback" in err or
                                  len([ln for ln in err.splitlines() if ": error: " in ln]) != 1):
-        return "traceback", what + ": " + err.strip()[-300:], folder
+        return "traceback", what + ": status %s: %s" % (status, err.strip()[-300:]), folder
     else:
         outcome = "clean error"
     # the next write to the same output removes what a killed write left

@@ -284,13 +284,17 @@ def test_fuzz_command_line(tmp_path, module_env):
     assert "write cases 12, " in result.stdout and "data losses 0, leftovers 0" in result.stdout
 
 
-def test_quick_write_run(tmp_path, capsys):
+def test_quick_write_run(tmp_path, module_env):
     """Full disk (a 2 MB tmpfs as root), kills at random moments, special outputs: the old
-    output survives every failed or interrupted write, the next write cleans up."""
-    counts = bccfuzz.run_writes(40, str(tmp_path), seed=3)
-    print(capsys.readouterr().out)
-    assert counts["failures"] == [], counts["failures"][:5]
-    assert counts["clean error"] + counts["correct write"] == 40
+    output survives every failed or interrupted write, the next write cleans up. Run as a
+    command (a fresh interpreter's signal handling, not pytest's)."""
+    script = pathlib.Path(bccfuzz.__file__)
+    result = subprocess.run([sys.executable, str(script), "--cases", "1", "--write-cases", "40",
+                             "--out", str(tmp_path), "--seed", "3"],
+                            capture_output=True, text=True, timeout=600, env=module_env)
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert "write cases 40, " in result.stdout and "crashes 0, hangs 0, tracebacks 0, data " \
+        "losses 0, leftovers 0" in result.stdout, result.stdout
 
 
 def test_memory_budget_is_checked_before_reading(tmp_path, monkeypatch):
