@@ -34,6 +34,10 @@
 #include "vtkBCCIOModule.h"      // For export macro
 #include "vtkBCCVolumeReader.h"
 
+#ifndef __VTK_WRAP__
+#include "bccRawFormat.h" // For RawLayout
+#endif
+
 class VTKBCCIO_EXPORT vtkBCCRawReader : public vtkBCCVolumeReader
 {
 public:
@@ -129,6 +133,7 @@ protected:
   ~vtkBCCRawReader() override;
 
 #ifndef __VTK_WRAP__
+  const char* GetSidecarFormat() override;
   std::string DescribeFile(FileDescription& description) override;
   std::string ReadSamples(
     const FileDescription& description, const int extent[6], unsigned char* storage) override;

@@ -52,6 +52,10 @@
 #include "vtkBCCIOModule.h"      // For export macro
 #include "vtkBCCVolumeReader.h"
 
+#ifndef __VTK_WRAP__
+#include "bccSislFormat.h" // For SislHeader
+#endif
+
 #include <string> // For the last warned file
 
 class VTKBCCIO_EXPORT vtkBCCSislReader : public vtkBCCVolumeReader
@@ -104,6 +108,7 @@ protected:
   ~vtkBCCSislReader() override;
 
 #ifndef __VTK_WRAP__
+  const char* GetSidecarFormat() override;
   std::string DescribeFile(FileDescription& description) override;
   std::string ReadSamples(
     const FileDescription& description, const int extent[6], unsigned char* storage) override;

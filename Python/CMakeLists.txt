@@ -7,7 +7,6 @@ set(bcc_python_files
   cli.py
   commands.py
   io.py
-  fuzz.py
   benchmarks/__init__.py
   benchmarks/gpu_ray_cast.py
   benchmarks/harness.py

@@ -7,7 +7,6 @@ Subcommands::
     convert IN OUT            resample Cartesian <-> BCC, or change a BCC volume's format
     gradient IN OUT           estimate gradients on the samples of a BCC volume
     probe VOLUME --at X Y Z   reconstruct values (and gradients) at points
-    fuzz --cases N --out DIR  corrupt files of every format and check each read fails cleanly
     report, gpu, projected, slicing, prefilters, memory, shading, isotropic, paraview-ops
                               the benchmarks: each module of vtkbcc.benchmarks.registry's
                               BENCHMARKS declares its command and options there
@@ -274,9 +273,6 @@ def build_parser():
     for module in registry.modules():
         registry.add_command(sub, module).set_defaults(func=command_benchmark)
 
-    from . import fuzz as bccfuzz
-
-    bccfuzz.add_parser(sub).set_defaults(func=bccfuzz.command_fuzz)
     return parser
 
 

@@ -1,3 +1,5 @@
+# bcc_fuzz.py here is the corruption generator of every read and write path (plain Python,
+# no build step: docs/formats.md, "The corruption generator"); below, the libFuzzer harness.
 # libFuzzer harnesses (configure with -DBCC_BUILD_FUZZERS=ON and clang, e.g.
 #   CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DBCC_BUILD_FUZZERS=ON \
 #     -DBCC_BUILD_TESTING=OFF -DBCC_BUILD_PARAVIEW_PLUGIN=OFF -DVTK_DIR=... )
@@ -24,5 +26,5 @@ add_executable(bccFuzzBCCFileFormats FuzzBCCFileFormats.cxx)
 target_compile_options(bccFuzzBCCFileFormats PRIVATE
   "-fsanitize=fuzzer,${bcc_fuzz_sanitizers}" -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
 target_link_options(bccFuzzBCCFileFormats PRIVATE "-fsanitize=fuzzer,${bcc_fuzz_sanitizers}")
-target_link_libraries(bccFuzzBCCFileFormats PRIVATE BCC::Core BCC::IO BCC::Filters BCC::DataModel
+target_link_libraries(bccFuzzBCCFileFormats PRIVATE BCC::IOFormats BCC::IO BCC::Filters BCC::DataModel
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
