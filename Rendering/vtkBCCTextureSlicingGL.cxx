@@ -686,7 +686,6 @@ void vtkBCCTextureSlicingGL::SetUniforms(vtkShaderProgram* program, vtkRenderer*
   const double texel = samples.IsByte(frame.Texture) ? 255.0 : 1.0;
   program->SetUniformf("scalarShift", static_cast<float>(range[0] / texel));
   program->SetUniformf("scalarScale", static_cast<float>(texel / (range[1] - range[0])));
-  program->SetUniformf("transferFunctionSize", static_cast<float>(TransferFunctionBins));
   // Textures.
   auto activate = [&](vtkTextureObject* texture, const char* name) {
     texture->Activate();
@@ -853,7 +852,6 @@ void vtkBCCTextureSlicingGL::Resolve(vtkObject* caller, int blend)
   resolver->SetUniformi("accumulation", accumulation->GetTextureUnit());
   this->TFTexture->Activate();
   resolver->SetUniformi("transferFunction", this->TFTexture->GetTextureUnit());
-  resolver->SetUniformf("transferFunctionSize", static_cast<float>(TransferFunctionBins));
   glDrawArrays(GL_TRIANGLES, 0, 6);
   this->TFTexture->Deactivate();
   accumulation->Deactivate();

@@ -54,7 +54,7 @@ public:
   vtkBCCTextureSlicingGL(const vtkBCCTextureSlicingGL&) = delete;
   void operator=(const vtkBCCTextureSlicingGL&) = delete;
 
-  /** Bins of the transfer-function texture (RGBA at u = b / (bins - 1)). */
+  /** Bins of the transfer-function texture (vtkBCCTransferFunctionTable's bins). */
   static constexpr int TransferFunctionBins = 1024;
   /** Pre-integration table: scalars x scalars x slab lengths. */
   static constexpr int PreIntegrationScalars = 256;

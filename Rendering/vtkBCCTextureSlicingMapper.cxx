@@ -8,6 +8,7 @@
 #include "vtkBCCInterpolatorFactory.h"
 #include "vtkBCCSMPTools.h"
 #include "vtkBCCTextureSlicingGL.h"
+#include "vtkBCCTransferFunctionTable.h"
 #include "vtkBCCVolumeMapperHelper.h"
 
 #include "vtkCamera.h"
@@ -86,9 +87,10 @@ public:
   std::string GradientKey;                 // what Samples.Gradients were built from
   std::string ClassifiedKey;
 
-  // ---- transfer function samples
+  // ---- transfer function samples (vtkBCCTransferFunctionTable's bins over Samples.Range)
   std::string TFKey;
-  std::vector<float> TF; // RGBA per bin
+  std::vector<float> TF;            // RGBA per bin, the texture's texels
+  bcc::TransferFunctionTable Table; // the same texels, read as the shaders read the texture
   vtkMTimeType TFTime = 0;
   bcc::PreIntegrationTable PreIntegration;
   std::string PreIntegrationKey;
@@ -142,15 +144,17 @@ public:
   std::vector<std::vector<bcc::Index>> BricksPerSlice(
     const double n[3], double spacing, double first, int slices) const;
   /** The transfer-function table and, when asked, the pre-integration table, uploaded. */
-  bool UploadTables(vtkBCCTextureSlicingMapper* self, bool preIntegration, Frame& frame);
+  bool UploadTables(vtkBCCTextureSlicingMapper* self, vtkVolumeProperty* property,
+    bool preIntegration, Frame& frame);
 
   bool Analyse(vtkImageData* image, vtkDataArray* scalars);
   void BuildGradients(vtkImageData* image, const char* arrayName);
-  void SampleTransferFunction(vtkVolumeProperty* property);
+  void UpdateTransferFunction(vtkVolumeProperty* property);
   void Classify();
   bool BuildCoefficients(vtkImageData* image);
   bool BuildTwoLattice(vtkImageData* image);
-  bool BuildPreIntegration(vtkBCCTextureSlicingMapper* self, const Frame& frame);
+  bool BuildPreIntegration(
+    vtkBCCTextureSlicingMapper* self, vtkVolumeProperty* property, const Frame& frame);
 };
 
 //------------------------------------------------------------------------------
@@ -243,7 +247,7 @@ void vtkBCCTextureSlicingMapper::vtkInternals::BuildGradients(vtkImageData* imag
 }
 
 //------------------------------------------------------------------------------
-void vtkBCCTextureSlicingMapper::vtkInternals::SampleTransferFunction(vtkVolumeProperty* property)
+void vtkBCCTextureSlicingMapper::vtkInternals::UpdateTransferFunction(vtkVolumeProperty* property)
 {
   vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
   vtkColorTransferFunction* colour = property->GetRGBTransferFunction(0);
@@ -253,34 +257,20 @@ void vtkBCCTextureSlicingMapper::vtkInternals::SampleTransferFunction(vtkVolumeP
   key.precision(17);
   key << opacity << ":" << (opacity ? opacity->GetMTime() : 0) << ":" << colour << ":"
       << (colour ? colour->GetMTime() : 0) << ":" << grey << ":" << (grey ? grey->GetMTime() : 0)
-      << ":" << this->Samples.Range[0] << ":" << this->Samples.Range[1] << ":"
-      << property->GetScalarOpacityUnitDistance(0);
+      << ":" << this->Samples.Range[0] << ":" << this->Samples.Range[1];
   if (key.str() == this->TFKey)
   {
     return;
   }
   this->TFKey = key.str();
+  // Opacity per unit distance: the shaders correct it per fragment for the
+  // length of its slab along its ray, which differs from slice to slice in
+  // oblique and perspective views.
   const int bins = TransferFunctionBins;
-  this->TF.assign(4 * bins, 0.0f);
-  for (int b = 0; b < bins; ++b)
-  {
-    const double s = this->Samples.Range[0] + (this->Samples.Range[1] - this->Samples.Range[0]) * b / (bins - 1.0);
-    double rgb[3] = { 1.0, 1.0, 1.0 };
-    if (grey)
-    {
-      rgb[0] = rgb[1] = rgb[2] = grey->GetValue(s);
-    }
-    else if (colour)
-    {
-      colour->GetColor(s, rgb);
-    }
-    for (int c = 0; c < 3; ++c)
-    {
-      this->TF[4 * b + c] = static_cast<float>(std::min(1.0, std::max(0.0, rgb[c])));
-    }
-    const double alpha = opacity ? opacity->GetValue(s) : 1.0;
-    this->TF[4 * b + 3] = static_cast<float>(std::min(1.0, std::max(0.0, alpha)));
-  }
+  const double lo = this->Samples.Range[0], hi = this->Samples.Range[1];
+  this->TF = vtkBCCTransferFunctionTable::TabulateRGBA(property, 0, lo, hi, bins, 0.0);
+  this->Table.Reset(lo, hi, bins, 4);
+  std::copy(this->TF.begin(), this->TF.end(), this->Table.Values.begin());
   this->TFTime = Stamp();
   this->ClassifiedKey.clear();
   this->PreIntegrationKey.clear();
@@ -295,8 +285,6 @@ void vtkBCCTextureSlicingMapper::vtkInternals::Classify()
   }
   const std::size_t n = this->Samples.Values.size();
   this->Samples.Classified.assign(4 * n, 0.0f);
-  const int bins = TransferFunctionBins;
-  const double scale = (bins - 1.0) / (this->Samples.Range[1] - this->Samples.Range[0]);
   for (std::size_t id = 0; id < n; ++id)
   {
     const double s = this->Samples.Values[id];
@@ -304,19 +292,13 @@ void vtkBCCTextureSlicingMapper::vtkInternals::Classify()
     {
       continue; // empty
     }
-    const double x = std::min<double>(bins - 1, std::max(0.0, (s - this->Samples.Range[0]) * scale));
-    const int b0 = std::min(bins - 2, static_cast<int>(x));
-    const double f = x - b0;
-    float rgba[4];
-    for (int c = 0; c < 4; ++c)
-    {
-      rgba[c] = static_cast<float>((1.0 - f) * this->TF[4 * b0 + c] + f * this->TF[4 * (b0 + 1) + c]);
-    }
+    double rgba[4];
+    this->Table.Lookup(s, rgba);
     for (int c = 0; c < 3; ++c)
     {
-      this->Samples.Classified[4 * id + c] = rgba[c] * rgba[3];
+      this->Samples.Classified[4 * id + c] = static_cast<float>(rgba[c] * rgba[3]);
     }
-    this->Samples.Classified[4 * id + 3] = rgba[3];
+    this->Samples.Classified[4 * id + 3] = static_cast<float>(rgba[3]);
   }
   this->ClassifiedKey = this->TFKey;
   this->Samples.ClassifiedTime = Stamp();
@@ -686,7 +668,7 @@ int vtkBCCTextureSlicingMapper::vtkInternals::Prepare(vtkBCCTextureSlicingMapper
   {
     return 0; // a flat volume, or no finite sample: nothing to draw
   }
-  this->SampleTransferFunction(property);
+  this->UpdateTransferFunction(property);
   frame.Texture = Content::Scalar;
   if (self->Classification == PRE_CLASSIFICATION)
   {
@@ -978,24 +960,26 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::SkipReach(
 std::function<bool(double, double)> vtkBCCTextureSlicingMapper::vtkInternals::EmptyTest(
   const Frame& frame) const
 {
-  // The opacity as the shaders read it: the table, linear between its bins
-  // (at r0 + (r1 - r0) b / (bins - 1)); half a bin of margin either side
-  // covers the texture filter's rounding.
-  const int bins = TransferFunctionBins;
-  const double r0 = this->Samples.Range[0], r1 = this->Samples.Range[1];
+  // The opacity as the shaders read it: the table, linear between its bin
+  // centres and constant in the outer half bins (bccTransferFunctionTable.h),
+  // with the bin centres as its nodes; half a bin of margin either side covers
+  // the texture filter's rounding.
+  const bcc::TransferFunctionTable& table = this->Table;
+  const int bins = table.Bins;
+  const double r0 = table.Range[0], r1 = table.Range[1];
   std::vector<double> x(bins), y(bins);
   for (int b = 0; b < bins; ++b)
   {
-    x[b] = r0 + (r1 - r0) * b / (bins - 1.0);
-    y[b] = this->TF[4 * b + 3];
+    x[b] = table.BinScalar(b);
+    y[b] = table.Values[4 * b + 3];
   }
-  auto value = [y, r0, r1, bins](double s) {
-    const double u = std::min(bins - 1.0, std::max(0.0, (s - r0) / (r1 - r0) * (bins - 1.0)));
-    const int b0 = std::min(bins - 2, static_cast<int>(u));
-    return (1.0 - (u - b0)) * y[b0] + (u - b0) * y[b0 + 1];
+  auto value = [table](double s) {
+    double rgba[4];
+    table.Lookup(s, rgba);
+    return rgba[3];
   };
   const bcc::ZeroOpacityRanges zero(x, y, value, r0, r1);
-  const double bin = 0.5 * (r1 - r0) / (bins - 1.0);
+  const double bin = 0.5 * (r1 - r0) / bins;
   if (frame.Blend == 1)
   {
     // MIP: the brick's values stay below the first visible value, so the
@@ -1169,7 +1153,7 @@ std::vector<std::vector<bcc::Index>> vtkBCCTextureSlicingMapper::vtkInternals::B
 
 //------------------------------------------------------------------------------
 bool vtkBCCTextureSlicingMapper::vtkInternals::BuildPreIntegration(
-  vtkBCCTextureSlicingMapper* self, const Frame& frame)
+  vtkBCCTextureSlicingMapper* self, vtkVolumeProperty* property, const Frame& frame)
 {
   std::ostringstream key;
   key.precision(17);
@@ -1178,24 +1162,14 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::BuildPreIntegration(
   {
     return true;
   }
+  // The functions themselves on the table's bins (bccPreIntegration.h), the
+  // extinction capped where a slab of the longest length is opaque anyway.
   bcc::TransferFunctionSamples samples;
-  const int bins = 512;
-  samples.Bins = bins;
-  samples.Colour.resize(3 * bins);
-  samples.Extinction.resize(bins);
-  for (int bin = 0; bin < bins; ++bin)
+  vtkBCCTransferFunctionTable::TabulateColourAndExtinction(
+    property, 0, this->Samples.Range[0], this->Samples.Range[1], 512, samples);
+  for (float& tau : samples.Extinction)
   {
-    // The tabulated function at the bin centre (linear between tabulated values).
-    const double x = bcc::BinCentre(bin, bins) * (TransferFunctionBins - 1);
-    const int b0 = std::min(TransferFunctionBins - 2, static_cast<int>(x));
-    const double f = x - b0;
-    auto at = [&](int c) { return (1.0 - f) * this->TF[4 * b0 + c] + f * this->TF[4 * (b0 + 1) + c]; };
-    for (int c = 0; c < 3; ++c)
-    {
-      samples.Colour[3 * bin + c] = static_cast<float>(at(c));
-    }
-    samples.Extinction[bin] = static_cast<float>(
-      std::min(1e4 / frame.MaxLength, bcc::ExtinctionFromOpacity(at(3), frame.UnitDistance)));
+    tau = static_cast<float>(std::min<double>(1e4 / frame.MaxLength, tau));
   }
   try
   {
@@ -1214,12 +1188,12 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::BuildPreIntegration(
 
 //------------------------------------------------------------------------------
 bool vtkBCCTextureSlicingMapper::vtkInternals::UploadTables(
-  vtkBCCTextureSlicingMapper* self, bool preIntegration, Frame& frame)
+  vtkBCCTextureSlicingMapper* self, vtkVolumeProperty* property, bool preIntegration, Frame& frame)
 {
   // Longest slab the pre-integration table holds: oblique rays in 2D mode and
   // off-axis rays in perspective views are longer than the spacing.
   frame.MaxLength = frame.Spacing * (self->Mode == MODE_2D ? std::sqrt(3.0) : 2.0);
-  if (preIntegration && !this->BuildPreIntegration(self, frame))
+  if (preIntegration && !this->BuildPreIntegration(self, property, frame))
   {
     return false;
   }
@@ -1321,7 +1295,7 @@ void vtkBCCTextureSlicingMapper::Render(vtkRenderer* renderer, vtkVolume* volume
   in.LastSpacing = frame.Spacing;
   in.LastSkipped =
     in.Skipping && in.SliceArea > 0.0 ? std::max(0.0, 1.0 - in.DrawnArea / in.SliceArea) : 0.0;
-  if (!in.UploadTables(this, this->Classification == PRE_INTEGRATION, frame))
+  if (!in.UploadTables(this, property, this->Classification == PRE_INTEGRATION, frame))
   {
     return;
   }

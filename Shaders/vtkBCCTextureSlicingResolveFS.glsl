@@ -6,8 +6,7 @@
 // BCC_BLEND 1 maximum, 2 minimum, 3 additive (prepended by the mapper).
 //VTK::BCCSlicingDefines::Dec
 uniform sampler2D accumulation;
-uniform sampler2D transferFunction;
-uniform float transferFunctionSize;
+uniform sampler2D transferFunction; // bin b's centre at u = (b + 0.5) / N, clamp to edge
 out vec4 fragOutput0;
 
 void main()
@@ -26,8 +25,7 @@ void main()
   float a = clamp(acc.x, 0.0, 1.0);
   fragOutput0 = vec4(a, a, a, a);
 #else
-  float x = (clamp(acc.x, 0.0, 1.0) * (transferFunctionSize - 1.0) + 0.5) / transferFunctionSize;
-  vec4 c = texture(transferFunction, vec2(x, 0.5));
+  vec4 c = texture(transferFunction, vec2(clamp(acc.x, 0.0, 1.0), 0.5));
   fragOutput0 = vec4(c.rgb * c.a, c.a);
 #endif
 }
