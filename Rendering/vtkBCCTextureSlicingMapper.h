@@ -46,7 +46,9 @@
  *
  * Classification (SetClassification): POST_CLASSIFICATION (default; the
  * vtkVolumeProperty's colour and scalar opacity, tabulated over the finite
- * range of the scalars), PRE_CLASSIFICATION (the samples are classified on
+ * range of the scalars on the bins of vtkBCCTransferFunctionTable, the
+ * table every classification, the skipping test and the pre-integration
+ * input read), PRE_CLASSIFICATION (the samples are classified on
  * the CPU into associated RGBA, which is then interpolated), PRE_INTEGRATION
  * (slabs between adjacent slices, thesis 4.4: front and back scalar and the
  * slab length index the 3D table of bccPreIntegration.h, exact for the
