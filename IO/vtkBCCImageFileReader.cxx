@@ -348,8 +348,9 @@ bool vtkBCCImageFileReader::CheckRawFile(std::uint64_t fileSize)
       described || !error.empty() ? error
                  : "a .raw file needs dims and scalar_type (give them as read options or in a "
                    ".json sidecar)" };
-    // A missing description or a bad read option is the caller's to fix.
-    in.Code = !described || error.compare(0, 13, "read options:") == 0
+    // A missing description or a bad read option is the caller's to fix; a
+    // sidecar that breaks its rules is the file's fault.
+    in.Code = error.empty() || error.compare(0, 13, "read options:") == 0
       ? vtkErrorCode::UserError
       : vtkErrorCode::FileFormatError;
     return false;

@@ -136,9 +136,10 @@ int TestBCCImageFileReader(int argc, char* argv[])
     BCC_CHECK(clean);
   }
   {
-    // a file without a format by content and without a raw sidecar
+    // a .raw file without a sidecar or read options: the caller must describe it
     const Outcome o = Read(data + "/fuel_64x64x64_uint8.raw");
-    BCC_CHECK(o.Errors == 1 && o.Code == vtkErrorCode::UnrecognizedFileTypeError && o.Points == 0);
+    BCC_CHECK(o.Errors == 1 && o.Code == vtkErrorCode::UserError && o.Points == 0 &&
+      o.Text.find("needs dims and scalar_type") != std::string::npos);
   }
   {
     const Outcome o = Read(corrupt + "no_such_file.vti");

@@ -17,7 +17,7 @@ from vtkmodules.vtkCommonDataModel import (vtkImageData, vtkPiecewiseFunction, v
 from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderWindow, vtkRenderer,
                                          vtkVolume, vtkVolumeProperty, vtkWindowToImageFilter)
 
-from volume_scenes import _WINDOWS, close_windows, display_keeper  # noqa: F401 (fixtures)
+from volume_scenes import _WINDOWS, close_windows, display_keeper, gaussian_blobs  # noqa: F401 (fixtures)
 from test_pieces import update_piece
 
 SIZE = 128
@@ -26,18 +26,9 @@ SCHEMES = ["barycentric", "alternating-sheared-trilinear", "nearest", "trilinear
 
 
 def blobs(lattice="bcc", dims=(33, 33, 66)):
-    """Gaussian blobs in a mostly constant background: most bricks of a CT-like transfer
-    function are empty."""
-    source = vtkbcc.vtkBCCAnalyticSource()
-    source.SetFieldType(vtkbcc.vtkBCCAnalyticField.GAUSSIAN_BLOBS)
-    if lattice == "bcc":
-        source.SetLatticeToBCC()
-    else:
-        source.SetLatticeToCartesian()
-    source.SetDimensions(*dims)
-    source.SetOutputScalarTypeToFloat()
-    source.Update()
-    return source
+    """Gaussian blobs in a mostly constant background (float samples): most bricks of a
+    CT-like transfer function are empty. The updated source."""
+    return gaussian_blobs(lattice, dims, float_output=True)
 
 
 def ct_property(low=0.35, high=0.6, opacity=0.6, shade=False):

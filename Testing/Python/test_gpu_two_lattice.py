@@ -26,7 +26,8 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkCommand, vtkFloatArray
 
 from volume_scenes import (VolumeScene, close_windows, display_keeper,  # noqa: F401 (fixtures)
-                           point_camera, transfer_function, marschner_lobb, psnr)
+                           point_camera, transfer_function, marschner_lobb, psnr,
+                           with_odd_first_plane)
 from volume_scenes import ray_cast
 
 NAME = "two-lattice-cubic-bspline"
@@ -185,13 +186,7 @@ def test_odd_first_plane_keeps_its_parity(bcc):
     """A volume starting on an odd plane (the first plane is of the odd sub-lattice): the
     texture's blocks start on the other planes, and the image follows the CPU on that volume,
     not on the even one."""
-    data = vtkbcc.vtkBCCImageData()
-    data.DeepCopy(bcc)
-    extent = data.GetExtent()
-    origin = list(data.GetOrigin())
-    data.SetExtent(extent[0], extent[1], extent[2], extent[3], extent[4] + 1, extent[5] + 1)
-    origin[2] -= data.GetSpacing()[2]
-    data.SetOrigin(origin)
+    data = with_odd_first_plane(bcc)
     prop = transfer_function(ramp=(0.2, 0.9))
     scene = ray_caster_scene(data, prop)
     image = scene.rgb()

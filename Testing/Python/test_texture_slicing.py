@@ -23,7 +23,7 @@ from vtkmodules.vtkFiltersSources import vtkSphereSource
 from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper
 
 from volume_scenes import (VolumeScene, close_windows, display_keeper,  # noqa: F401 (fixtures)
-                           point_camera,
+                           point_camera, texture_slicer, with_odd_first_plane,
                            marschner_lobb, psnr)
 from volume_scenes import ray_cast as shared_ray_cast
 from volume_scenes import transfer_function as shared_transfer_function
@@ -40,32 +40,7 @@ def transfer_function(ramp=(0.45, 0.55), **settings):
     return shared_transfer_function(ramp=ramp, **settings)
 
 
-def slicer(mode="3d", render_mode="composite", scheme=None, spacing=None):
-    """A mapper for `mode` (3d, 2d, 2d-blend) and a render mode of RENDER_MODES."""
-    mapper = vtkbcc.vtkBCCTextureSlicingMapper()
-    if mode != "3d":
-        mapper.SetModeTo2D()
-    if mode == "2d-blend":
-        mapper.MultiTextureBlendingOn()
-    if spacing:
-        mapper.SetSliceSpacing(spacing)
-    if scheme:
-        assert mapper.SetSchemeByName(scheme)
-    if render_mode == "tone":
-        mapper.ToneShadingOn()
-    elif render_mode == "pre-classified":
-        mapper.SetClassificationToPre()
-    elif render_mode == "pre-integrated":
-        mapper.SetClassificationToPreIntegration()
-    elif render_mode == "mip":
-        mapper.SetBlendModeToMaximumIntensity()
-    elif render_mode == "minip":
-        mapper.SetBlendModeToMinimumIntensity()
-    elif render_mode == "additive":
-        mapper.SetBlendModeToAdditive()
-    elif render_mode == "isosurface":
-        mapper.SetBlendModeToIsoSurface()
-    return mapper
+slicer = texture_slicer  # (mode, render_mode, scheme, spacing)
 
 
 def render_mode_property(render_mode):
@@ -447,13 +422,7 @@ def test_one_and_two_plane_volumes(mode):
 def test_odd_start_extent_matches_the_ray_caster(bcc, mode):
     """A volume whose first plane has an odd absolute index k (a secondary plane): the parity
     is taken from the absolute extent, in the 3D texture and in the stacks."""
-    data = vtkbcc.vtkBCCImageData()
-    data.DeepCopy(bcc)
-    extent = data.GetExtent()
-    origin = list(data.GetOrigin())
-    data.SetExtent(extent[0], extent[1], extent[2], extent[3], extent[4] + 1, extent[5] + 1)
-    origin[2] -= data.GetSpacing()[2]
-    data.SetOrigin(origin)
+    data = with_odd_first_plane(bcc)
     prop = transfer_function()
     scene = Scene(data, prop, mapper=slicer(mode))
     rgb = scene.rgb()

@@ -14,7 +14,8 @@ from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPlane
 
 from volume_scenes import (VolumeScene, close_windows, display_keeper,  # noqa: F401 (fixtures)
-                           point_camera, transfer_function)
+                           gaussian_blobs, point_camera, texture_slicer,
+                           transfer_function)
 
 SIZE = 128
 TOLERANCE = 1.0 / 255.0 + 1e-9
@@ -27,15 +28,7 @@ SCHEMES = ["alternative-sheared-trilinear", "nearest", "barycentric", "trilinear
 
 def blobs(lattice="bcc", dims=(45, 45, 90)):
     """Gaussian blobs (vtkBCCAnalyticField) in [-1, 1]^3: most of the box is near 0."""
-    source = vtkbcc.vtkBCCAnalyticSource()
-    source.SetFieldType(vtkbcc.vtkBCCAnalyticField.GAUSSIAN_BLOBS)
-    if lattice == "bcc":
-        source.SetLatticeToBCC()
-    else:
-        source.SetLatticeToCartesian()
-    source.SetDimensions(*dims)
-    source.Update()
-    return source.GetOutput()
+    return gaussian_blobs(lattice, dims).GetOutput()
 
 
 def inverted(data):
@@ -61,29 +54,7 @@ def volumes():
 
 
 def slicer(mode="3d", render_mode="composite", scheme=None, skipping=True):
-    mapper = vtkbcc.vtkBCCTextureSlicingMapper()
-    mapper.SetEmptySpaceSkipping(skipping)
-    if mode != "3d":
-        mapper.SetModeTo2D()
-    if mode == "2d-blend":
-        mapper.MultiTextureBlendingOn()
-    if scheme:
-        assert mapper.SetSchemeByName(scheme)
-    if render_mode == "tone":
-        mapper.ToneShadingOn()
-    elif render_mode == "pre-classified":
-        mapper.SetClassificationToPre()
-    elif render_mode == "pre-integrated":
-        mapper.SetClassificationToPreIntegration()
-    elif render_mode == "mip":
-        mapper.SetBlendModeToMaximumIntensity()
-    elif render_mode == "minip":
-        mapper.SetBlendModeToMinimumIntensity()
-    elif render_mode == "additive":
-        mapper.SetBlendModeToAdditive()
-    elif render_mode == "isosurface":
-        mapper.SetBlendModeToIsoSurface()
-    return mapper
+    return texture_slicer(mode, render_mode, scheme, skipping=skipping)
 
 
 def render_property(render_mode, ramp=(0.3, 0.6)):

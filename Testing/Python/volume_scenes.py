@@ -110,17 +110,76 @@ def point_camera(camera, direction=(-0.6, -0.5, -0.62), scale=1.5, up=(0, 0, 1))
     return camera
 
 
-def marschner_lobb(lattice="bcc", dims=(45, 45, 90)):
-    """Marschner-Lobb sampled on a BCC or Cartesian ("cc") lattice of `dims` filling [-1, 1]^3."""
+def analytic_source(field, lattice="bcc", dims=(45, 45, 90), float_output=False):
+    """The updated vtkBCCAnalyticSource of `field` (a vtkBCCAnalyticField field type) on a BCC
+    or Cartesian ("cc") lattice of `dims` filling [-1, 1]^3 (float samples when asked)."""
     source = vtkbcc.vtkBCCAnalyticSource()
-    source.SetFieldType(vtkbcc.vtkBCCAnalyticField.MARSCHNER_LOBB)
+    source.SetFieldType(field)
     if lattice == "bcc":
         source.SetLatticeToBCC()
     else:
         source.SetLatticeToCartesian()
     source.SetDimensions(*dims)
+    if float_output:
+        source.SetOutputScalarTypeToFloat()
     source.Update()
-    return source.GetOutput()
+    return source
+
+
+def marschner_lobb(lattice="bcc", dims=(45, 45, 90)):
+    """Marschner-Lobb sampled on a BCC or Cartesian ("cc") lattice of `dims` filling [-1, 1]^3."""
+    return analytic_source(vtkbcc.vtkBCCAnalyticField.MARSCHNER_LOBB, lattice, dims).GetOutput()
+
+
+def gaussian_blobs(lattice="bcc", dims=(45, 45, 90), float_output=False):
+    """The Gaussian blobs source (most of the box near 0: a CT-like transfer function leaves
+    most bricks empty) on a BCC or Cartesian lattice of `dims`."""
+    return analytic_source(vtkbcc.vtkBCCAnalyticField.GAUSSIAN_BLOBS, lattice, dims, float_output)
+
+
+def with_odd_first_plane(bcc):
+    """A copy of the BCC volume `bcc` moved one plane down in the extent (its first plane has
+    an odd absolute index k, a secondary plane), at the same positions."""
+    data = vtkbcc.vtkBCCImageData()
+    data.DeepCopy(bcc)
+    extent = data.GetExtent()
+    origin = list(data.GetOrigin())
+    data.SetExtent(extent[0], extent[1], extent[2], extent[3], extent[4] + 1, extent[5] + 1)
+    origin[2] -= data.GetSpacing()[2]
+    data.SetOrigin(origin)
+    return data
+
+
+def texture_slicer(mode="3d", render_mode="composite", scheme=None, spacing=None, skipping=None):
+    """A vtkBCCTextureSlicingMapper for `mode` (3d, 2d, 2d-blend) and a render mode (composite,
+    shaded, tone, pre-classified, pre-integrated, mip, minip, additive, isosurface); empty-space
+    skipping as given (None: the mapper's default)."""
+    mapper = vtkbcc.vtkBCCTextureSlicingMapper()
+    if skipping is not None:
+        mapper.SetEmptySpaceSkipping(skipping)
+    if mode != "3d":
+        mapper.SetModeTo2D()
+    if mode == "2d-blend":
+        mapper.MultiTextureBlendingOn()
+    if spacing:
+        mapper.SetSliceSpacing(spacing)
+    if scheme:
+        assert mapper.SetSchemeByName(scheme)
+    if render_mode == "tone":
+        mapper.ToneShadingOn()
+    elif render_mode == "pre-classified":
+        mapper.SetClassificationToPre()
+    elif render_mode == "pre-integrated":
+        mapper.SetClassificationToPreIntegration()
+    elif render_mode == "mip":
+        mapper.SetBlendModeToMaximumIntensity()
+    elif render_mode == "minip":
+        mapper.SetBlendModeToMinimumIntensity()
+    elif render_mode == "additive":
+        mapper.SetBlendModeToAdditive()
+    elif render_mode == "isosurface":
+        mapper.SetBlendModeToIsoSurface()
+    return mapper
 
 
 def ray_cast(data, prop, camera, scheme, step, size, rgba=False, gradient_source=None):
