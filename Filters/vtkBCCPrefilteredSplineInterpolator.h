@@ -30,7 +30,7 @@
 
 #include <algorithm> // For std::min (MakeParallelFor)
 #include <memory>    // For std::unique_ptr, std::make_shared
-#include <vector> // For std::vector (StorePaddedCoefficients)
+#include <vector>    // For std::vector (StoreMirroredCoefficients)
 
 class vtkFloatArray;
 
@@ -112,32 +112,6 @@ protected:
     };
   }
 
-  /**
-   * Fills `storage` with coefficientOf(L) at every site of `box` grown by
-   * `padding` (indices along x and y, planes along z) and points `grid` at
-   * it (the samples' geometry, CLAMP beyond the store).
-   */
-  template <typename T, typename F>
-  void StorePaddedCoefficients(const bcc::Extent& box, const bcc::Index padding[3],
-    const F& coefficientOf, std::vector<T>& storage, bcc::SampleGridOf<T>& grid)
-  {
-    const bcc::Extent padded = PaddedBox(box, padding);
-    storage.resize(static_cast<size_t>(padded.NumberOfSamples()));
-    vtkBCCSMPTools::For(0, static_cast<vtkIdType>(padded.NumberOfSamples()),
-      [&](vtkIdType begin, vtkIdType end)
-      {
-        for (vtkIdType id = begin; id < end; ++id)
-        {
-          const auto ijk = padded.PointIndex(static_cast<bcc::Index>(id));
-          storage[static_cast<size_t>(id)] =
-            static_cast<T>(coefficientOf(bcc::IndexToLattice(ijk[0], ijk[1], ijk[2])));
-        }
-      });
-    grid = this->GetSamples().Retyped(storage.data());
-    grid.Box = padded;
-    grid.Policy = bcc::OutOfDomain::Clamp;
-  }
-
   /** `box` grown by `padding` (indices along x and y, planes along z). */
   static bcc::Extent PaddedBox(const bcc::Extent& box, const bcc::Index padding[3]);
 
@@ -145,8 +119,9 @@ protected:
    * The mirror extension (bcc::MirrorIntoBox) of the coefficients of `box`
    * held in the first box.NumberOfSamples() entries of `storage` (VTK point
    * order) onto PaddedBox(box, padding), in place, and `grid` pointed at it
-   * as StorePaddedCoefficients does. With PaddedBox's sample count reserved
-   * before the solve fills `storage`, the store needs no second array.
+   * (the samples' geometry, CLAMP beyond the store). With PaddedBox's sample
+   * count reserved before the solve fills `storage`, the store needs no
+   * second array.
    */
   void StoreMirroredCoefficients(const bcc::Extent& box, const bcc::Index padding[3],
     std::vector<float>& storage, bcc::SampleGridOf<float>& grid);

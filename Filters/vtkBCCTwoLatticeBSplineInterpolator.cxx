@@ -4,6 +4,7 @@
 #include "bccSampleGrid.h"
 #include "vtkObjectFactory.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -72,10 +73,19 @@ bool vtkBCCTwoLatticeBSplineInterpolator::Prepare()
   }
   // The solve runs in float, in place, on the samples less their trend
   // (bcc::ExtrapolateSamples with bcc::TwoLatticeExtrapolationLayers, none:
-  // the quintic box spline's boundary extension). Progress: 0.05 after the
-  // copy, the solve to 0.8 (one step per parallel pass), the coefficient
-  // extension to 1.
-  std::vector<float> solution;
+  // the quintic box spline's boundary extension), at the start of the padded
+  // coefficient store, which StoreMirroredCoefficients then extends in place.
+  // Progress: 0.05 after the copy, the solve to 0.8 (one step per parallel
+  // pass), the coefficient extension to 1.
+  bcc::Extent grown = this->GetSamples().Box;
+  for (int a = 0; a < 3; ++a)
+  {
+    const bcc::Index layers = (a == 2 ? 2 : 1) * bcc::TwoLatticeExtrapolationLayers;
+    grown.Lo[a] -= layers;
+    grown.Hi[a] += layers;
+  }
+  std::vector<float>& solution = internal.Coefficients;
+  solution.reserve(static_cast<size_t>(PaddedBox(grown, CoefficientPadding).NumberOfSamples()));
   bcc::Extent solved;
   bcc::PrefilterResult result, trend;
   const bool finite = this->HasFiniteSamples();
@@ -102,15 +112,14 @@ bool vtkBCCTwoLatticeBSplineInterpolator::Prepare()
     vtkErrorMacro("The linear trend of the samples could not be fitted.");
     return false;
   }
+  if (!finite)
+  {
+    // A non-finite sample: every coefficient depends on it (class doc).
+    std::fill(solution.begin(), solution.end(), std::numeric_limits<float>::quiet_NaN());
+  }
   this->ReportProgress(0.8);
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  // A non-finite sample: every coefficient depends on it (class doc).
   internal.Trend = result;
-  this->StorePaddedCoefficients(
-    solved, CoefficientPadding,
-    [&](const bcc::Lattice3& L)
-    { return finite ? double(solution[solved.PointId(bcc::MirrorIntoBox(solved, L))]) : nan; },
-    internal.Coefficients, internal.CoefficientGrid);
+  this->StoreMirroredCoefficients(solved, CoefficientPadding, solution, internal.CoefficientGrid);
   internal.Spline.Prepare(&internal.CoefficientGrid);
   this->EndPrepare();
   return true;
