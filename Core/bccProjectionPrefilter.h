@@ -300,15 +300,16 @@ struct BoxSplineProjectionFIR
 
 /**
  * Replaces the coefficients c (box's point-id order, the detrended
- * interpolation coefficients of SolveBoxSplineInterpolation) by the FIR
- * filter applied to their mirror extension (file doc). parallelFor as in
+ * interpolation coefficients of SolveBoxSplineInterpolation; float or
+ * double) by the FIR filter applied to their mirror extension (file doc),
+ * summed in double. Scratch: one copy of c in T. parallelFor as in
  * SolveBoxSplineInterpolation.
  */
-template <typename ParallelFor>
-void ApplyBoxSplineProjectionFIR(const Extent& box, double* c, const ParallelFor& parallelFor)
+template <typename T, typename ParallelFor>
+void ApplyBoxSplineProjectionFIR(const Extent& box, T* c, const ParallelFor& parallelFor)
 {
   using FIR = BoxSplineProjectionFIR;
-  const std::vector<double> in(c, c + box.NumberOfSamples());
+  const std::vector<T> in(c, c + box.NumberOfSamples());
   const Index nx = box.Dimension(0), ny = box.Dimension(1);
   parallelFor(0,
     box.Dimension(2),
@@ -321,7 +322,8 @@ void ApplyBoxSplineProjectionFIR(const Extent& box, double* c, const ParallelFor
         auto at = [&](const Lattice3& d)
         {
           const Lattice3 n = { L[0] + d[0], L[1] + d[1], L[2] + d[2] };
-          return in[static_cast<std::size_t>(box.PointId(MirrorIntoBox(box, n)))];
+          return static_cast<double>(
+            in[static_cast<std::size_t>(box.PointId(MirrorIntoBox(box, n)))]);
         };
         double nearest = 0.0, second = 0.0, third = 0.0;
         for (const Lattice3& d : NearestNeighbourOffsets())
@@ -336,8 +338,8 @@ void ApplyBoxSplineProjectionFIR(const Extent& box, double* c, const ParallelFor
         {
           third += at(d);
         }
-        c[id] = FIR::Centre * in[static_cast<std::size_t>(id)] + FIR::Nearest * nearest +
-          FIR::Second * second + FIR::Third * third;
+        c[id] = static_cast<T>(FIR::Centre * static_cast<double>(in[static_cast<std::size_t>(id)]) +
+          FIR::Nearest * nearest + FIR::Second * second + FIR::Third * third);
       }
     });
 }
@@ -383,8 +385,9 @@ void Transform3D(std::complex<double>* data, const std::size_t dims[3], bool inv
 
 /**
  * The exact least-squares (orthogonal projection) coefficients of samples f
- * on box (point-id order): the linear trend in the result and the
- * coefficients of the rest in c (same layout), for ExtendedCoefficient.
+ * (any arithmetic type, read as double) on box (point-id order): the linear
+ * trend in the result and the coefficients of the rest in c (same layout;
+ * float or double, the transforms run in double), for ExtendedCoefficient.
  * The box needs at least 2 samples along each axis (otherwise nothing is
  * computed and the result says not converged).
  *
@@ -408,8 +411,8 @@ void Transform3D(std::complex<double>* data, const std::size_t dims[3], bool inv
  * of (2 nx - 1) (2 ny - 1) (nz - 1) values (about 128 bytes per sample) and
  * 4 3D FFTs. A non-finite sample makes every coefficient non-finite.
  */
-template <typename ParallelFor>
-PrefilterResult ProjectBoxSpline(const Extent& box, const double* f, double* c,
+template <typename S, typename T, typename ParallelFor>
+PrefilterResult ProjectBoxSpline(const Extent& box, const S* f, T* c,
   const ParallelFor& parallelFor)
 {
   using Complex = std::complex<double>;
@@ -448,7 +451,7 @@ PrefilterResult ProjectBoxSpline(const Extent& box, const double* f, double* c,
               const Lattice3 site = MirrorIntoBox(box, L);
               const Index id = box.PointId(site);
               coset[s][n0 + dims[0] * (n1 + dims[1] * static_cast<std::size_t>(n2))] =
-                Complex(f[id] - result.TrendAt(site), 0.0);
+                Complex(static_cast<double>(f[id]) - result.TrendAt(site), 0.0);
             }
           }
         }
@@ -529,7 +532,7 @@ PrefilterResult ProjectBoxSpline(const Extent& box, const double* f, double* c,
     {
       n[a] = static_cast<std::size_t>((L[a] - box.LatticeLo(a) - offset[s][a]) / 2);
     }
-    c[id] = coset[s][n[0] + dims[0] * (n[1] + dims[1] * n[2])].real();
+    c[id] = static_cast<T>(coset[s][n[0] + dims[0] * (n[1] + dims[1] * n[2])].real());
   }
   result.Converged = true;
   return result;

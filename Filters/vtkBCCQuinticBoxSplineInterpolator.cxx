@@ -143,15 +143,9 @@ bool vtkBCCQuinticBoxSplineInterpolator::Prepare()
       return false;
     }
   }
-  else
+  else if (!this->SolveProjection(coefficients.data(), result))
   {
-    // The projections work in double (bccProjectionPrefilter.h).
-    std::vector<double> solution(n);
-    if (!this->SolveProjection(solution.data(), result))
-    {
-      return false;
-    }
-    std::copy(solution.begin(), solution.end(), coefficients.begin());
+    return false;
   }
   this->ReportProgress(0.85);
   internal.Trend = result;
@@ -182,12 +176,13 @@ bool vtkBCCQuinticBoxSplineInterpolator::SolveInterpolation(
 
 //------------------------------------------------------------------------------
 bool vtkBCCQuinticBoxSplineInterpolator::SolveProjection(
-  double* coefficients, bcc::PrefilterResult& result)
+  float* coefficients, bcc::PrefilterResult& result)
 {
   const bcc::Extent& box = this->GetSamples().Box;
   if (this->Prefilter == ORTHOGONAL_PROJECTION_FIR)
   {
-    // The interpolation coefficients, then the FIR (bccProjectionPrefilter.h).
+    // The interpolation coefficients solved in float, in place, then the FIR
+    // (bccProjectionPrefilter.h; one float copy as its scratch).
     this->DispatchSamples(
       [&](const auto& grid)
       {
@@ -203,11 +198,13 @@ bool vtkBCCQuinticBoxSplineInterpolator::SolveProjection(
   {
     try
     {
-      std::vector<double> samples(static_cast<size_t>(box.NumberOfSamples()));
-      this->DispatchSamples([&](const auto& grid)
-        { std::copy(grid.Data, grid.Data + samples.size(), samples.begin()); });
-      result = bcc::ProjectBoxSpline(
-        box, samples.data(), coefficients, this->MakeParallelFor(0.05, 0.85, 12.0));
+      // Read from the samples in their own type (the transforms run in double).
+      this->DispatchSamples(
+        [&](const auto& grid)
+        {
+          result = bcc::ProjectBoxSpline(
+            box, grid.Data, coefficients, this->MakeParallelFor(0.05, 0.85, 12.0));
+        });
     }
     catch (const std::bad_alloc&)
     {

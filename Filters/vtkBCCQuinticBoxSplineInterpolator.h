@@ -64,7 +64,7 @@
  *   isotropic plane waves is within 7% of the exact projection's from
  *   |k| h = 0.6 to 1.4; bccProjectionPrefilter.h states the fit). Compact,
  *   so its boundary effects decay like the interpolation's (within 2-4 T of
- *   the faces); no scratch beyond the interpolation solve's.
+ *   the faces); its scratch is one float copy of the coefficients.
  *   Both projections keep the boundary treatment (linear trend plus mirror),
  *   the out-of-domain policy and the global NaN effect of INTERPOLATING, and
  *   reproduce linear fields everywhere in the sample bounds and cubics away
@@ -156,7 +156,7 @@ protected:
 private:
 #ifndef __VTK_WRAP__
   bool SolveInterpolation(float* coefficients, bcc::PrefilterResult& result);
-  bool SolveProjection(double* coefficients, bcc::PrefilterResult& result);
+  bool SolveProjection(float* coefficients, bcc::PrefilterResult& result);
 #endif
 
   vtkBCCQuinticBoxSplineInterpolator(const vtkBCCQuinticBoxSplineInterpolator&) = delete;
