@@ -80,11 +80,17 @@ def _add_raw_input_options(parser):
 
 
 def _add_raw_output_options(parser):
-    group = parser.add_argument_group("headerless output", "how a .raw output is written")
+    group = parser.add_argument_group("output encoding", "how the output file is written")
     group.add_argument("--layout", choices=("interleaved", "cosets"),
                        help="plane order of a BCC .raw output (default interleaved)")
     group.add_argument("--byte-order", choices=("little", "big"),
                        help="byte order of a .raw output (default little)")
+    group.add_argument("--compression", choices=bccio.COMPRESSIONS,
+                       help="compression of the output: .vti takes none, zlib or lz4 "
+                            "(default auto: zlib below %d MiB of samples, lz4 from there on, "
+                            "where zlib's write would dominate); .mha/.mhd none or zlib "
+                            "(default none); .raw and .sisl none only"
+                            % (bccio.AUTO_LZ4_BYTES // 2 ** 20))
 
 
 def _add_common_options(parser):

@@ -330,6 +330,13 @@ def _raw_write_options(args, path):
              if getattr(args, key, None) is not None}
     if given and os.path.splitext(path)[1].lower() != ".raw":
         raise UsageError("--layout/--byte-order apply to .raw output only")
+    compression = getattr(args, "compression", None)
+    if compression is not None:
+        try:
+            bccio.check_compression(bccio.format_of(path), compression)
+        except ValueError as error:
+            raise UsageError("--compression %s: %s" % (compression, error)) from None
+        given["compression"] = compression
     return given
 
 
@@ -535,13 +542,47 @@ def command_convert(args):
             how = "%s resampling" % method
         check_result(result, "converting %s" % args.input, source=data)
         seconds = time.perf_counter() - start
+        quantisation = None
+        if target != lattice and not args.quiet:
+            quantisation = _quantisation_error(resampler, result, progress)
+        start = time.perf_counter()
         bccio.write(result, args.output, progress=progress.callback("writing"), **write_options)
+        write_seconds = time.perf_counter() - start
     finally:
         progress.finish()
-    _say(args, "wrote %s: %s from %s %s (%s, %.2f s)" % (
+    _say(args, "wrote %s: %s from %s %s (%s, %.2f s; write %.2f s)" % (
         args.output, _summary(result), "BCC" if lattice == "bcc" else "Cartesian",
-        " x ".join(str(n) for n in data.GetDimensions()), how, seconds))
+        " x ".join(str(n) for n in data.GetDimensions()), how, seconds, write_seconds))
+    if quantisation is not None:
+        _say(args, "quantisation to %s: RMS %.4g, max %.4g (data units, against the same "
+                   "resampling in double)" % quantisation)
     return EXIT_OK
+
+
+def _quantisation_error(resampler, result, progress):
+    """(type name, RMS, max) of rounding ``result`` to its integer type, None for float.
+
+    Runs ``resampler`` again with double output and compares the samples where that
+    resampling is finite (an integer type stores NaN as 0).
+    """
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    scalars = result.GetPointData().GetScalars()
+    if scalars.GetDataType() in (VTK_FLOAT, VTK_DOUBLE):
+        return None
+    resampler.SetOutputScalarType(VTK_DOUBLE)
+    progress.observe(resampler, "quantisation error")
+    bccio.run_algorithm(resampler, "cannot resample in double")
+    exact = vtk_to_numpy(resampler.GetOutputDataObject(0).GetPointData().GetScalars())
+    rounded = vtk_to_numpy(scalars).astype(np.float64)
+    finite = np.isfinite(exact)
+    error = rounded[finite] - exact[finite]
+    resampler.SetInputData(None)
+    if error.size == 0:
+        return scalars.GetDataTypeAsString(), 0.0, 0.0
+    return (scalars.GetDataTypeAsString(), float(np.sqrt(np.mean(error * error))),
+            float(np.max(np.abs(error))))
 
 
 def command_gradient(args):

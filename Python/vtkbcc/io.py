@@ -667,12 +667,65 @@ def _check_options(ext, options, allowed):
                          % (ext, ", ".join(unknown), ", ".join(allowed) or "none"))
 
 
+#: the compression methods of write()'s ``compression`` option
+COMPRESSIONS = ("auto", "none", "zlib", "lz4")
+#: the methods each written format can store ('auto' picks among them)
+FORMAT_COMPRESSIONS = {".vti": ("none", "zlib", "lz4"), ".mha": ("none", "zlib"),
+                       ".mhd": ("none", "zlib"), ".raw": ("none",), ".sisl": ("none",)}
+#: scalar bytes from which 'auto' writes a .vti with lz4 instead of zlib: below it
+#: zlib's write takes a fraction of a second and its file is smaller; above it zlib's
+#: write grows to several times lz4's (docs/benchmarks/compression.md)
+AUTO_LZ4_BYTES = 16 * 2 ** 20
+
+
+def compression_of(ext, data, options):
+    """The compression method write() uses for ``data`` in format ``ext``.
+
+    Reads ``compression`` and ``compress`` from ``options`` (see write()); raises
+    ValueError for an unknown method, for both options at once, and for a method
+    the format cannot store.
+    """
+    method = options.get("compression")
+    if method is not None and "compress" in options:
+        raise ValueError("give compression or compress, not both")
+    if method is None:
+        if "compress" not in options:
+            method = "auto"
+        elif not options["compress"]:
+            method = "none"
+        else:
+            method = "auto" if ext == ".vti" else "zlib"
+    check_compression(ext, method)
+    if method != "auto":
+        return method
+    if ext != ".vti":
+        return "none"
+    scalars = data.GetPointData().GetScalars()
+    size = 0 if scalars is None else scalars.GetDataSize() * scalars.GetDataTypeSize()
+    return "lz4" if size >= AUTO_LZ4_BYTES else "zlib"
+
+
+def check_compression(ext, method):
+    """ValueError unless ``method`` (one of COMPRESSIONS) can be written to format ``ext``."""
+    if method not in COMPRESSIONS:
+        raise ValueError("unknown compression %r (known: %s)" % (method, ", ".join(COMPRESSIONS)))
+    allowed = FORMAT_COMPRESSIONS.get(ext, ("none",))
+    if method != "auto" and method not in allowed:
+        raise ValueError("%s files cannot be written with %s compression (%s stores %s)" % (
+            ext, method, ext, " or ".join(allowed) if len(allowed) > 1 else "none only"))
+
+
 def write(data, path, progress=None, **options):
     """Write the image ``data`` (BCC or Cartesian) to ``path``, atomically.
 
-    Options: .vti ``compress`` (default True); .mha/.mhd ``compress``
-    (default False); .raw ``layout`` ('interleaved' or 'cosets', BCC only)
-    and ``byte_order`` ('little' or 'big'). A .raw file gets a JSON sidecar
+    Options: ``compression`` ('auto', 'none', 'zlib' or 'lz4'; see
+    COMPRESSIONS): .vti honours all four ('auto': zlib below AUTO_LZ4_BYTES of
+    scalars, lz4 from there on), .mha/.mhd 'none' and 'zlib' ('auto': none),
+    .raw and .sisl 'none' only ('auto': none); a method a format cannot store
+    is refused (ValueError), never ignored. ``compress`` (a bool) is the older
+    spelling: False is 'none', True the format's compressing method (.vti
+    'auto', .mha/.mhd 'zlib'). .raw ``layout`` ('interleaved' or 'cosets', BCC
+    only) and ``byte_order`` ('little' or 'big'). A .raw file gets a JSON sidecar
     ``<file>.json`` that read() uses; a .sisl file gets one for the spacing,
     origin, element type and array name, which sisl does not store.
     """
@@ -687,27 +740,32 @@ def write(data, path, progress=None, **options):
     scalars = data.GetPointData().GetScalars()
     if scalars is None and ext != ".vti":
         raise ValueError("cannot write %s: the volume has no active point scalars" % path)
+    method = compression_of(ext, data, options)
 
     with deferred_signals(), _atomic_directory(path) as staging:
         staged = os.path.join(staging, os.path.basename(path))
         if ext == ".vti":
-            _check_options(ext, options, ("compress",))
+            _check_options(ext, options, ("compress", "compression"))
             writer = vtkXMLImageDataWriter()
-            if not options.get("compress", True):
+            if method == "none":
                 writer.SetCompressorTypeToNone()
+            elif method == "lz4":
+                writer.SetCompressorTypeToLZ4()
+            else:
+                writer.SetCompressorTypeToZLib()
             writer.SetInputData(data)
         elif ext in (".mha", ".mhd"):
-            _check_options(ext, options, ("compress",))
+            _check_options(ext, options, ("compress", "compression"))
             writer = vtkMetaImageWriter()
-            writer.SetCompression(bool(options.get("compress", False)))
+            writer.SetCompression(method == "zlib")
             if ext == ".mhd":
                 writer.SetRAWFileName(os.path.splitext(staged)[0] + ".raw")
             writer.SetInputData(data)
         elif ext == ".sisl":
-            _check_options(ext, options, ())
+            _check_options(ext, options, ("compress", "compression"))
             writer = _sisl_writer(data, staged)
         else:
-            _check_options(ext, options, ("layout", "byte_order"))
+            _check_options(ext, options, ("layout", "byte_order", "compress", "compression"))
             writer = _raw_writer(data, staged, lattice, options)
         if writer is not None:
             writer.SetFileName(staged)
