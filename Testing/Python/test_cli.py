@@ -358,3 +358,110 @@ def test_convert_with_a_scheme(cli, linear_bcc, tmp_path):
     status, _, err = cli("convert", linear_bcc, out_path, "--scheme", "barycentric",
                          "--method", "nearest")
     assert status == 2 and "give one" in err
+
+
+# -- convert: compression and quantisation -----------------------------------------
+def vti_compressor(path):
+    with open(path, "rb") as stream:
+        head = stream.read(400).decode("latin-1")
+    return head.split('compressor="')[1].split('"')[0] if 'compressor="' in head else None
+
+
+def test_convert_compression_methods_round_trip(tmp_path, cli, data_dir):
+    outputs = {}
+    for method in ("none", "zlib", "lz4"):
+        out = tmp_path / ("fuel_%s.vti" % method)
+        status, _, err = cli("convert", data_dir / FUEL, out, "--compression", method, "-q")
+        assert status == 0, err
+        outputs[method] = out
+    assert vti_compressor(outputs["none"]) is None
+    assert vti_compressor(outputs["zlib"]) == "vtkZLibDataCompressor"
+    assert vti_compressor(outputs["lz4"]) == "vtkLZ4DataCompressor"
+    # the checked reader reads every method back to the same samples
+    reference = values(outputs["none"])
+    for method in ("zlib", "lz4"):
+        np.testing.assert_array_equal(values(outputs[method]), reference)
+    # auto: zlib for a small volume
+    status, _, err = cli("convert", data_dir / FUEL, tmp_path / "auto.vti", "-q")
+    assert status == 0, err
+    assert vti_compressor(tmp_path / "auto.vti") == "vtkZLibDataCompressor"
+
+
+def test_auto_compression_turns_to_lz4_for_large_volumes():
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    from vtkmodules.util.vtkConstants import VTK_UNSIGNED_CHAR
+
+    image = vtkImageData()
+    image.SetDimensions(256, 256, 256)  # 16 MiB of uint8: the threshold
+    image.AllocateScalars(VTK_UNSIGNED_CHAR, 1)
+    assert bccio.compression_of(".vti", image, {}) == "lz4"
+    image.SetDimensions(256, 256, 255)
+    image.AllocateScalars(VTK_UNSIGNED_CHAR, 1)
+    assert bccio.compression_of(".vti", image, {}) == "zlib"
+    assert bccio.compression_of(".mha", image, {}) == "none"
+    assert bccio.compression_of(".vti", image, {"compress": False}) == "none"
+    assert bccio.compression_of(".mha", image, {"compress": True}) == "zlib"
+
+
+def test_compression_refused_where_a_format_cannot_store_it(tmp_path, cli, data_dir, bcc_file):
+    assert_error(cli("convert", data_dir / FUEL, tmp_path / "a.mha", "--compression", "lz4"),
+                 2, "--compression lz4", ".mha", "none or zlib")
+    assert_error(cli("convert", bcc_file, tmp_path / "a.sisl", "--compression", "zlib"),
+                 2, "--compression zlib", ".sisl", "none only")
+    assert_error(cli("convert", bcc_file, tmp_path / "a.raw", "--compression", "lz4"),
+                 2, ".raw", "none only")
+    assert not any((tmp_path / name).exists() for name in ("a.mha", "a.sisl", "a.raw"))
+    with pytest.raises(ValueError, match="not both"):
+        bccio.write(bccio.read(bcc_file), tmp_path / "b.vti", compress=True, compression="lz4")
+    # .mha honours zlib
+    status, _, err = cli("convert", data_dir / FUEL, tmp_path / "z.mha", "--to", "cc",
+                         "--compression", "zlib", "-q")
+    assert status == 0, err
+    assert "CompressedData = True" in (tmp_path / "z.mha").read_bytes()[:600].decode("latin-1")
+    np.testing.assert_array_equal(values(tmp_path / "z.mha"), values(data_dir / FUEL))
+
+
+def test_convert_reports_quantisation_below_resampling_error(tmp_path, cli, data_dir):
+    from vtkbcc.vtkBCCFilters import vtkBCCResampleToCartesian
+
+    out = tmp_path / "fuel.vti"
+    status, _, err = cli("convert", data_dir / FUEL, out)
+    assert status == 0, err
+    line = [l for l in err.splitlines() if l.startswith("quantisation to unsigned char")]
+    assert len(line) == 1, err
+    rms = float(line[0].split("RMS ")[1].split(",")[0])
+    largest = float(line[0].split("max ")[1].split(" ")[0])
+    # rounding to nearest: |error| <= 1/2, RMS <= 1/sqrt(12) (uniform rounding error; trilinear
+    # output stays inside [0, 255], so nothing is clamped)
+    assert 0 < largest <= 0.5 + 1e-9
+    assert 0 < rms <= 1 / np.sqrt(12) + 1e-6
+    # the resampling error (BCC -> the recorded Cartesian grid, against the samples) is larger
+    float_out = tmp_path / "fuel_float.vti"
+    status, _, err = cli("convert", data_dir / FUEL, float_out, "--type", "double", "-q")
+    assert status == 0, err
+    assert not any(l.startswith("quantisation") for l in err.splitlines())
+    back = vtkBCCResampleToCartesian()
+    back.SetInputData(bccio.read(float_out))
+    back.Update()
+    restored = vtk_to_numpy(back.GetOutput().GetPointData().GetScalars())
+    original = values(data_dir / FUEL).astype(np.float64)
+    resampling_rms = np.sqrt(np.mean((restored - original) ** 2))
+    assert rms < resampling_rms
+    print("fuel: quantisation RMS %.4f max %.4f, resampling round-trip RMS %.4f"
+          % (rms, largest, resampling_rms))
+
+
+def test_corrupt_lz4_block_is_refused(tmp_path, cli, data_dir):
+    out = tmp_path / "fuel_lz4.vti"
+    status, _, err = cli("convert", data_dir / FUEL, out, "--compression", "lz4", "-q")
+    assert status == 0, err
+    blob = out.read_bytes()
+    first = blob.index(b"_", blob.index(b"<AppendedData")) + 1
+    middle = first + (len(blob) - first) // 2
+    # rotate 2000 base64 characters: still valid base64, no longer the lz4 blocks' bytes
+    alphabet = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/"
+    garbled = bytes(alphabet[(alphabet.index(c) + 7) % 64] if c in alphabet else c
+                    for c in blob[middle:middle + 2000])
+    bad = tmp_path / "bad.vti"
+    bad.write_bytes(blob[:middle] + garbled + blob[middle + 2000:])
+    assert_error(cli("info", bad), 1, "cannot read", "uncompressing")
