@@ -6,3 +6,5 @@
 add_executable(bccBenchmarkInterpolators BenchmarkInterpolators.cxx)
 target_link_libraries(bccBenchmarkInterpolators PRIVATE BCC::Filters BCC::DataModel
   VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore)
+# BenchmarkVTICompression.py: .vti write/read time and size per compression method and the
+# quantisation error of integer resampling (run with the build tree's vtkbcc on PYTHONPATH).
