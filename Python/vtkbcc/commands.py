@@ -555,15 +555,20 @@ def command_convert(args):
         " x ".join(str(n) for n in data.GetDimensions()), how, seconds, write_seconds))
     if quantisation is not None:
         _say(args, "quantisation to %s: RMS %.4g, max %.4g (data units, against the same "
-                   "resampling in double)" % quantisation)
+                   "resampling in double; %d samples clamped to the type's range)"
+             % quantisation)
     return EXIT_OK
 
 
 def _quantisation_error(resampler, result, progress):
-    """(type name, RMS, max) of rounding ``result`` to its integer type, None for float.
+    """(type name, RMS, max, clamped count) of storing ``result`` in its integer type.
 
-    Runs ``resampler`` again with double output and compares the samples where that
-    resampling is finite (an integer type stores NaN as 0).
+    Rounding to nearest costs at most 1/2; a larger error is a value clamped to the
+    type's range (counted). None for a float type.
+
+    Runs ``resampler`` again with double output (8 bytes per value more, released on
+    return) and compares the samples where that resampling is finite (an integer type
+    stores NaN as 0), in chunks so that no further full-size temporaries are made.
     """
     import numpy as np
     from vtkmodules.util.numpy_support import vtk_to_numpy
@@ -574,15 +579,24 @@ def _quantisation_error(resampler, result, progress):
     resampler.SetOutputScalarType(VTK_DOUBLE)
     progress.observe(resampler, "quantisation error")
     bccio.run_algorithm(resampler, "cannot resample in double")
-    exact = vtk_to_numpy(resampler.GetOutputDataObject(0).GetPointData().GetScalars())
-    rounded = vtk_to_numpy(scalars).astype(np.float64)
-    finite = np.isfinite(exact)
-    error = rounded[finite] - exact[finite]
+    exact = vtk_to_numpy(resampler.GetOutputDataObject(0).GetPointData().GetScalars()).ravel()
+    rounded = vtk_to_numpy(scalars).ravel()
+    count, squares, largest, clamped = 0, 0.0, 0.0, 0
+    chunk = 1 << 20
+    for start in range(0, exact.size, chunk):
+        reference = exact[start:start + chunk]
+        finite = np.isfinite(reference)
+        error = rounded[start:start + chunk][finite].astype(np.float64) - reference[finite]
+        if error.size:
+            count += error.size
+            squares += float(np.dot(error, error))
+            largest = max(largest, float(np.max(np.abs(error))))
+            clamped += int(np.count_nonzero(np.abs(error) > 0.5 + 1e-9))
+    del exact
     resampler.SetInputData(None)
-    if error.size == 0:
-        return scalars.GetDataTypeAsString(), 0.0, 0.0
-    return (scalars.GetDataTypeAsString(), float(np.sqrt(np.mean(error * error))),
-            float(np.max(np.abs(error))))
+    resampler.GetOutputDataObject(0).Initialize()
+    rms = math.sqrt(squares / count) if count else 0.0
+    return scalars.GetDataTypeAsString(), rms, largest, clamped
 
 
 def command_gradient(args):

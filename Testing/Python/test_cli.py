@@ -431,6 +431,7 @@ def test_convert_reports_quantisation_below_resampling_error(tmp_path, cli, data
     assert len(line) == 1, err
     rms = float(line[0].split("RMS ")[1].split(",")[0])
     largest = float(line[0].split("max ")[1].split(" ")[0])
+    assert "; 0 samples clamped" in line[0]
     # rounding to nearest: |error| <= 1/2, RMS <= 1/sqrt(12) (uniform rounding error; trilinear
     # output stays inside [0, 255], so nothing is clamped)
     assert 0 < largest <= 0.5 + 1e-9
@@ -449,6 +450,22 @@ def test_convert_reports_quantisation_below_resampling_error(tmp_path, cli, data
     assert rms < resampling_rms
     print("fuel: quantisation RMS %.4f max %.4f, resampling round-trip RMS %.4f"
           % (rms, largest, resampling_rms))
+
+
+def test_convert_counts_clamped_samples(tmp_path, cli, data_dir):
+    # the cubic B-spline overshoots at Fuel's sharp edges: those samples are clamped to
+    # [0, 255], an error above the 1/2 of rounding
+    status, _, err = cli("convert", data_dir / FUEL, tmp_path / "b.vti", "--method", "bspline")
+    assert status == 0, err
+    line = [l for l in err.splitlines() if l.startswith("quantisation")][0]
+    clamped = int(line.split("; ")[1].split(" ")[0])
+    largest = float(line.split("max ")[1].split(" ")[0])
+    assert clamped > 0 and largest > 0.5
+    status, _, err = cli("convert", data_dir / FUEL, tmp_path / "f.vti", "--method", "bspline",
+                         "--type", "float", "-q")
+    assert status == 0, err
+    floats = values(tmp_path / "f.vti")
+    assert np.count_nonzero((floats < -0.5) | (floats > 255.5)) == clamped
 
 
 def test_corrupt_lz4_block_is_refused(tmp_path, cli, data_dir):
