@@ -330,6 +330,13 @@ def _raw_write_options(args, path):
              if getattr(args, key, None) is not None}
     if given and os.path.splitext(path)[1].lower() != ".raw":
         raise UsageError("--layout/--byte-order apply to .raw output only")
+    compression = getattr(args, "compression", None)
+    if compression is not None:
+        try:
+            bccio.check_compression(bccio.format_of(path), compression)
+        except ValueError as error:
+            raise UsageError("--compression %s: %s" % (compression, error)) from None
+        given["compression"] = compression
     return given
 
 
@@ -535,13 +542,61 @@ def command_convert(args):
             how = "%s resampling" % method
         check_result(result, "converting %s" % args.input, source=data)
         seconds = time.perf_counter() - start
+        quantisation = None
+        if target != lattice and not args.quiet:
+            quantisation = _quantisation_error(resampler, result, progress)
+        start = time.perf_counter()
         bccio.write(result, args.output, progress=progress.callback("writing"), **write_options)
+        write_seconds = time.perf_counter() - start
     finally:
         progress.finish()
-    _say(args, "wrote %s: %s from %s %s (%s, %.2f s)" % (
+    _say(args, "wrote %s: %s from %s %s (%s, %.2f s; write %.2f s)" % (
         args.output, _summary(result), "BCC" if lattice == "bcc" else "Cartesian",
-        " x ".join(str(n) for n in data.GetDimensions()), how, seconds))
+        " x ".join(str(n) for n in data.GetDimensions()), how, seconds, write_seconds))
+    if quantisation is not None:
+        _say(args, "quantisation to %s: RMS %.4g, max %.4g (data units, against the same "
+                   "resampling in double; %d samples clamped to the type's range)"
+             % quantisation)
     return EXIT_OK
+
+
+def _quantisation_error(resampler, result, progress):
+    """(type name, RMS, max, clamped count) of storing ``result`` in its integer type.
+
+    Rounding to nearest costs at most 1/2; a larger error is a value clamped to the
+    type's range (counted). None for a float type.
+
+    Runs ``resampler`` again with double output (8 bytes per value more, released on
+    return) and compares the samples where that resampling is finite (an integer type
+    stores NaN as 0), in chunks so that no further full-size temporaries are made.
+    """
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    scalars = result.GetPointData().GetScalars()
+    if scalars.GetDataType() in (VTK_FLOAT, VTK_DOUBLE):
+        return None
+    resampler.SetOutputScalarType(VTK_DOUBLE)
+    progress.observe(resampler, "quantisation error")
+    bccio.run_algorithm(resampler, "cannot resample in double")
+    exact = vtk_to_numpy(resampler.GetOutputDataObject(0).GetPointData().GetScalars()).ravel()
+    rounded = vtk_to_numpy(scalars).ravel()
+    count, squares, largest, clamped = 0, 0.0, 0.0, 0
+    chunk = 1 << 20
+    for start in range(0, exact.size, chunk):
+        reference = exact[start:start + chunk]
+        finite = np.isfinite(reference)
+        error = rounded[start:start + chunk][finite].astype(np.float64) - reference[finite]
+        if error.size:
+            count += error.size
+            squares += float(np.dot(error, error))
+            largest = max(largest, float(np.max(np.abs(error))))
+            clamped += int(np.count_nonzero(np.abs(error) > 0.5 + 1e-9))
+    del exact
+    resampler.SetInputData(None)
+    resampler.GetOutputDataObject(0).Initialize()
+    rms = math.sqrt(squares / count) if count else 0.0
+    return scalars.GetDataTypeAsString(), rms, largest, clamped
 
 
 def command_gradient(args):
