@@ -578,20 +578,21 @@ std::string vtkBCCTextureSlicingMapper::vtkInternals::Choose(vtkBCCTextureSlicin
   {
     return "Only one-component scalars can be sliced.";
   }
-  if (frame.BCC && threeD && frame.GLSLScheme == 0)
+  if (frame.BCC && threeD && frame.GLSLScheme == vtkBCCGLSLReconstruction::NoScheme)
   {
     const char* name = vtkBCCInterpolatorFactory::GetSchemeName(frame.Scheme);
     return std::string("The scheme '") + (name ? name : "?") +
       "' has no slicing implementation; use one of " +
       vtkBCCGLSLReconstruction::SupportedNames() + ".";
   }
-  if (frame.BCC && threeD && frame.GLSLScheme == 6 &&
+  if (frame.BCC && threeD && frame.GLSLScheme == vtkBCCGLSLReconstruction::QuinticBoxSpline &&
     (self->Classification == PRE_CLASSIFICATION || (frame.Shade && frame.GradientTexture)))
   {
     return "The quintic box spline reconstructs the scalar only: use post-classification or "
            "pre-integration and the scheme's derivative.";
   }
-  if (frame.BCC && threeD && frame.GLSLScheme == 7 &&
+  if (frame.BCC && threeD &&
+    frame.GLSLScheme == vtkBCCGLSLReconstruction::TwoLatticeCubicBSpline &&
     (self->Classification == PRE_CLASSIFICATION || (frame.Shade && frame.GradientTexture)))
   {
     return "The two-lattice cubic B-spline reconstructs the scalar only: use "
@@ -680,7 +681,8 @@ int vtkBCCTextureSlicingMapper::vtkInternals::Prepare(vtkBCCTextureSlicingMapper
     this->BuildGradients(image, self->GradientArrayName);
     frame.Texture = Content::ScalarGradient;
   }
-  else if (frame.BCC && self->Mode == MODE_3D && frame.GLSLScheme == 6)
+  else if (frame.BCC && self->Mode == MODE_3D &&
+    frame.GLSLScheme == vtkBCCGLSLReconstruction::QuinticBoxSpline)
   {
     if (!this->BuildCoefficients(image))
     {
@@ -689,7 +691,8 @@ int vtkBCCTextureSlicingMapper::vtkInternals::Prepare(vtkBCCTextureSlicingMapper
     }
     frame.Texture = Content::Coefficients;
   }
-  else if (frame.BCC && self->Mode == MODE_3D && frame.GLSLScheme == 7)
+  else if (frame.BCC && self->Mode == MODE_3D &&
+    frame.GLSLScheme == vtkBCCGLSLReconstruction::TwoLatticeCubicBSpline)
   {
     if (!this->BuildTwoLattice(image))
     {
