@@ -526,6 +526,284 @@ bool WriteCells(vtkAlgorithm* self, Clipper& clipper, T* connectivity, T* offset
     },
     0.6, 1.0, ProgressBlocks);
 }
+
+/**
+ * Sets the clipper up for a vtkPlane: unit normal, origin, side and reach.
+ * Reports an error on `self` and returns false for an unusable plane.
+ */
+bool SetUpPlane(vtkBCCClipFilter* self, vtkPlane* plane, Clipper& clipper)
+{
+  if (plane->GetTransform())
+  {
+    vtkErrorWithObjectMacro(self,
+      "The clip plane has a transform: give the transformed origin and normal "
+      "instead.");
+    return false;
+  }
+  double n[3], o[3];
+  plane->GetNormal(n);
+  plane->GetOrigin(o);
+  const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  if (!(length > 0.0) || !std::isfinite(length) || !std::isfinite(o[0] + o[1] + o[2]))
+  {
+    vtkErrorWithObjectMacro(self,
+      "The clip plane needs a finite, nonzero normal and a finite origin (normal ("
+        << n[0] << ", " << n[1] << ", " << n[2] << "), origin (" << o[0] << ", " << o[1] << ", "
+        << o[2] << ")).");
+    return false;
+  }
+  clipper.Plane = true;
+  for (int a = 0; a < 3; ++a)
+  {
+    clipper.Normal[a] = n[a] / length;
+    clipper.Origin[a] = o[a];
+  }
+  clipper.Sign = self->GetInsideOut() ? -1.0 : 1.0;
+  // The longest edge of a tetrahedron bounds the spread of the plane's
+  // values over it.
+  const double* h = clipper.Geometry.Spacing;
+  const double diagonal = std::sqrt(0.25 * h[0] * h[0] + 0.25 * h[1] * h[1] + h[2] * h[2]);
+  clipper.Reach = std::max({ std::abs(h[0]), std::abs(h[1]), std::abs(2.0 * h[2]), diagonal });
+  return true;
+}
+
+/**
+ * Per row of samples: the range that may be used (kept side, or within an
+ * edge of the plane) and the range that may start a cut edge.
+ */
+void SetUpRowRanges(Clipper& clipper)
+{
+  const bcc::Extent& box = clipper.Box;
+  clipper.PointRows.Initialize(box);
+  clipper.EdgeRows.Initialize(box);
+  const double inf = std::numeric_limits<double>::infinity();
+  for (Index k = box.Lo[2]; k <= box.Hi[2]; ++k)
+  {
+    for (Index j = box.Lo[1]; j <= box.Hi[1]; ++j)
+    {
+      const Index r = clipper.PointRows.Row(j, k);
+      Index* pl = &clipper.PointRows.Lo[r];
+      Index* ph = &clipper.PointRows.Hi[r];
+      Index* el = &clipper.EdgeRows.Lo[r];
+      Index* eh = &clipper.EdgeRows.Hi[r];
+      if (!clipper.Plane)
+      {
+        *pl = *el = box.Lo[0];
+        *ph = *eh = box.Hi[0];
+        continue;
+      }
+      double x[3];
+      clipper.Geometry.IndexToPosition(0, j, k, x);
+      const double A = clipper.PlaneValue(x);
+      const double B = clipper.Sign * clipper.Normal[0] * clipper.Geometry.Spacing[0];
+      const double reach = 2.0 * clipper.Reach;
+      LinearRange(A, B, -reach, inf, box.Lo[0], box.Hi[0], *pl, *ph);
+      LinearRange(A, B, -reach, reach, box.Lo[0], box.Hi[0], *el, *eh);
+    }
+  }
+  clipper.PointRows.Finish();
+  clipper.EdgeRows.Finish();
+}
+
+/** The clip value of every sample in range: of the plane, or of `scalars`. */
+void ComputeClipValues(Clipper& clipper, vtkDataArray* scalars, bool insideOut, double value)
+{
+  const bcc::Extent& box = clipper.Box;
+  clipper.S.resize(clipper.PointRows.Total);
+  vtkBCCSMPTools::For(0, clipper.PointRows.NumberOfRows(), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType r = begin; r < end; ++r)
+    {
+      const Index j = box.Lo[1] + r % box.Dimension(1);
+      const Index k = box.Lo[2] + r / box.Dimension(1);
+      double* s = clipper.S.data() + clipper.PointRows.Offset[r];
+      for (Index i = clipper.PointRows.Lo[r]; i <= clipper.PointRows.Hi[r]; ++i, ++s)
+      {
+        if (clipper.Plane)
+        {
+          double x[3];
+          clipper.Geometry.IndexToPosition(i, j, k, x);
+          *s = clipper.PlaneValue(x);
+        }
+        else
+        {
+          const double f = scalars->GetComponent(box.PointId(i, j, k), 0);
+          *s = insideOut ? value - f : f - value;
+        }
+      }
+    }
+  });
+}
+
+/**
+ * Count pass: the output cells per row of tetrahedra (turned into offsets),
+ * used samples and cut edges (ranked). Returns false when aborted.
+ */
+bool CountCells(vtkAlgorithm* self, Clipper& clipper, Index& numberOfCells)
+{
+  const Index tetRows = clipper.PointRows.NumberOfRows();
+  clipper.CellOffset.assign(tetRows + 1, 0);
+  clipper.UsedPoints.Initialize(clipper.PointRows.Total);
+  clipper.CutEdges.Initialize(bcc::EdgesPerSite * clipper.EdgeRows.Total);
+  const bool counted = bcc::ParallelForWithProgress(
+    self, 0, tetRows,
+    [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType row = begin; row < end; ++row)
+      {
+        clipper.CellOffset[row] = clipper.ClipRow<false, vtkIdType>(row, nullptr, nullptr);
+      }
+    },
+    0.0, 0.5, ProgressBlocks);
+  if (!counted)
+  {
+    return false;
+  }
+  numberOfCells = 0;
+  for (Index row = 0; row < tetRows; ++row)
+  {
+    const Index n = clipper.CellOffset[row];
+    clipper.CellOffset[row] = numberOfCells;
+    numberOfCells += n;
+  }
+  clipper.CellOffset[tetRows] = numberOfCells;
+  clipper.UsedPoints.Rank();
+  clipper.CutEdges.Rank();
+  return true;
+}
+
+/**
+ * Writes the points: used samples in slot order (with their input ids), then
+ * cut edges in slot order (with their ends and weights). Returns false when
+ * aborted.
+ */
+bool WritePoints(vtkAlgorithm* self, const Clipper& clipper, double* xyz, vtkIdList* sampleIds,
+  vtkIdType* ends, double* weights)
+{
+  const bcc::Extent& box = clipper.Box;
+  const Index numberOfSamplePoints = clipper.UsedPoints.Count();
+  return bcc::ParallelForWithProgress(
+    self, 0, clipper.PointRows.NumberOfRows(),
+    [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType r = begin; r < end; ++r)
+      {
+        const Index j = box.Lo[1] + r % box.Dimension(1);
+        const Index k = box.Lo[2] + r / box.Dimension(1);
+        for (Index i = clipper.PointRows.Lo[r]; i <= clipper.PointRows.Hi[r]; ++i)
+        {
+          const Index slot = clipper.PointRows.Offset[r] + (i - clipper.PointRows.Lo[r]);
+          if (clipper.UsedPoints.Test(slot))
+          {
+            const Index id = clipper.UsedPoints.RankOf(slot);
+            clipper.Geometry.IndexToPosition(i, j, k, xyz + 3 * id);
+            sampleIds->SetId(id, box.PointId(i, j, k));
+          }
+        }
+        for (Index i = clipper.EdgeRows.Lo[r]; i <= clipper.EdgeRows.Hi[r]; ++i)
+        {
+          for (int direction = 0; direction < bcc::EdgesPerSite; ++direction)
+          {
+            const Index slot = bcc::EdgesPerSite *
+                (clipper.EdgeRows.Offset[r] + (i - clipper.EdgeRows.Lo[r])) +
+              direction;
+            if (!clipper.CutEdges.Test(slot))
+            {
+              continue;
+            }
+            const Index id = clipper.CutEdges.RankOf(slot);
+            const auto d = bcc::EdgeEndStorageOffset(direction, bcc::Parity(k));
+            const Index ends0[3] = { i, j, k };
+            const Index ends1[3] = { i + d[0], j + d[1], k + d[2] };
+            const double s0 = clipper.S[clipper.PointRows.Slot(i, j, k)];
+            const double s1 = clipper.S[clipper.PointRows.Slot(ends1[0], ends1[1], ends1[2])];
+            // The cut point from the inside end, as the tetrahedra place it.
+            const bool ownerInside = clipper.IsInside(s0);
+            const Index* a = ownerInside ? ends0 : ends1;
+            const Index* b = ownerInside ? ends1 : ends0;
+            const double w = ownerInside ? s0 / (s0 - s1) : s1 / (s1 - s0);
+            double xa[3], xb[3];
+            clipper.Geometry.IndexToPosition(a[0], a[1], a[2], xa);
+            clipper.Geometry.IndexToPosition(b[0], b[1], b[2], xb);
+            double* x = xyz + 3 * (numberOfSamplePoints + id);
+            for (int c = 0; c < 3; ++c)
+            {
+              x[c] = xa[c] + w * (xb[c] - xa[c]);
+            }
+            ends[2 * id] = box.PointId(a[0], a[1], a[2]);
+            ends[2 * id + 1] = box.PointId(b[0], b[1], b[2]);
+            weights[id] = w;
+          }
+        }
+      }
+    },
+    0.5, 0.6, ProgressBlocks);
+}
+
+/** Outcome of BuildCells. */
+enum class CellsResult
+{
+  Written,
+  Aborted,
+  OutOfMemory
+};
+
+/** Allocates offsets and connectivity of type ArrayT and writes the cells. */
+template <typename ArrayT>
+CellsResult BuildCells(vtkAlgorithm* self, Clipper& clipper, vtkIdType* sources,
+  Index numberOfCells, vtkSmartPointer<vtkDataArray>& offsets,
+  vtkSmartPointer<vtkDataArray>& connectivity)
+{
+  vtkNew<ArrayT> o, c;
+  if (!bcc::AllocateTuples(self, o, numberOfCells + 1) ||
+    !bcc::AllocateTuples(self, c, 4 * numberOfCells))
+  {
+    return CellsResult::OutOfMemory;
+  }
+  const bool written =
+    WriteCells(self, clipper, c->GetPointer(0), o->GetPointer(0), sources, numberOfCells);
+  offsets = o;
+  connectivity = c;
+  return written ? CellsResult::Written : CellsResult::Aborted;
+}
+
+/**
+ * The output's attributes: point data copied at samples and interpolated
+ * along cut edges, cell data of the source tetrahedra when `sourceCells` is
+ * given, field data without the lattice description.
+ */
+void PassAttributes(vtkBCCImageData* bccInput, vtkUnstructuredGrid* output, vtkIdList* sampleIds,
+  const vtkIdType* ends, const double* weights, Index numberOfEdgePoints, vtkIdList* sourceCells)
+{
+  const Index numberOfSamplePoints = sampleIds->GetNumberOfIds();
+  vtkPointData* inPD = bccInput->GetPointData();
+  vtkPointData* outPD = output->GetPointData();
+  // The input's ghost points do not apply: every output cell is owned.
+  outPD->CopyFieldOff(vtkDataSetAttributes::GhostArrayName());
+  outPD->InterpolateAllocate(inPD, numberOfSamplePoints + numberOfEdgePoints);
+  if (numberOfSamplePoints > 0)
+  {
+    outPD->CopyData(inPD, sampleIds, vtkIdType(0));
+  }
+  for (Index e = 0; e < numberOfEdgePoints; ++e)
+  {
+    outPD->InterpolateEdge(
+      inPD, numberOfSamplePoints + e, ends[2 * e], ends[2 * e + 1], weights[e]);
+  }
+  if (sourceCells)
+  {
+    vtkCellData* inCellData = bccInput->GetCellData();
+    vtkCellData* outCD = output->GetCellData();
+    outCD->CopyAllocate(inCellData, sourceCells->GetNumberOfIds());
+    outCD->CopyData(inCellData, sourceCells, vtkIdType(0));
+  }
+
+  // Field data without the lattice description.
+  vtkNew<vtkFieldData> fieldData;
+  if (bccInput->GetFieldData())
+  {
+    fieldData->ShallowCopy(bccInput->GetFieldData());
+  }
+  fieldData->RemoveArray(vtkBCCImageData::GetLatticeArrayName());
+  output->SetFieldData(fieldData);
+}
 }
 
 //------------------------------------------------------------------------------
@@ -597,36 +875,10 @@ int vtkBCCClipFilter::RequestData(
                                                  "clip function, by scalars.");
       return 0;
     }
-    if (plane->GetTransform())
+    if (!SetUpPlane(this, plane, clipper))
     {
-      vtkErrorMacro("The clip plane has a transform: give the transformed origin and normal "
-                    "instead.");
       return 0;
     }
-    double n[3], o[3];
-    plane->GetNormal(n);
-    plane->GetOrigin(o);
-    const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    if (!(length > 0.0) || !std::isfinite(length) || !std::isfinite(o[0] + o[1] + o[2]))
-    {
-      vtkErrorMacro("The clip plane needs a finite, nonzero normal and a finite origin (normal ("
-        << n[0] << ", " << n[1] << ", " << n[2] << "), origin (" << o[0] << ", " << o[1] << ", "
-        << o[2] << ")).");
-      return 0;
-    }
-    clipper.Plane = true;
-    for (int a = 0; a < 3; ++a)
-    {
-      clipper.Normal[a] = n[a] / length;
-      clipper.Origin[a] = o[a];
-    }
-    clipper.Sign = this->InsideOut ? -1.0 : 1.0;
-    // The longest edge of a tetrahedron bounds the spread of the plane's
-    // values over it.
-    const double* h = clipper.Geometry.Spacing;
-    const double diagonal =
-      std::sqrt(0.25 * h[0] * h[0] + 0.25 * h[1] * h[1] + h[2] * h[2]);
-    clipper.Reach = std::max({ std::abs(h[0]), std::abs(h[1]), std::abs(2.0 * h[2]), diagonal });
   }
   else
   {
@@ -658,92 +910,15 @@ int vtkBCCClipFilter::RequestData(
   }
   clipper.OwnsAll = clipper.Ownership.OwnsAll();
 
-  // Per row of samples: the range that may be used (kept side, or within an
-  // edge of the plane) and the range that may start a cut edge.
-  clipper.PointRows.Initialize(box);
-  clipper.EdgeRows.Initialize(box);
-  const double inf = std::numeric_limits<double>::infinity();
-  for (Index k = box.Lo[2]; k <= box.Hi[2]; ++k)
-  {
-    for (Index j = box.Lo[1]; j <= box.Hi[1]; ++j)
-    {
-      const Index r = clipper.PointRows.Row(j, k);
-      Index* pl = &clipper.PointRows.Lo[r];
-      Index* ph = &clipper.PointRows.Hi[r];
-      Index* el = &clipper.EdgeRows.Lo[r];
-      Index* eh = &clipper.EdgeRows.Hi[r];
-      if (!clipper.Plane)
-      {
-        *pl = *el = box.Lo[0];
-        *ph = *eh = box.Hi[0];
-        continue;
-      }
-      double x[3];
-      clipper.Geometry.IndexToPosition(0, j, k, x);
-      const double A = clipper.PlaneValue(x);
-      const double B = clipper.Sign * clipper.Normal[0] * clipper.Geometry.Spacing[0];
-      const double reach = 2.0 * clipper.Reach;
-      LinearRange(A, B, -reach, inf, box.Lo[0], box.Hi[0], *pl, *ph);
-      LinearRange(A, B, -reach, reach, box.Lo[0], box.Hi[0], *el, *eh);
-    }
-  }
-  clipper.PointRows.Finish();
-  clipper.EdgeRows.Finish();
+  SetUpRowRanges(clipper);
+  ComputeClipValues(clipper, scalars, this->InsideOut != 0, this->Value);
 
-  // The clip value of every sample in range.
-  clipper.S.resize(clipper.PointRows.Total);
-  vtkBCCSMPTools::For(0, clipper.PointRows.NumberOfRows(), [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType r = begin; r < end; ++r)
-    {
-      const Index j = box.Lo[1] + r % box.Dimension(1);
-      const Index k = box.Lo[2] + r / box.Dimension(1);
-      double* s = clipper.S.data() + clipper.PointRows.Offset[r];
-      for (Index i = clipper.PointRows.Lo[r]; i <= clipper.PointRows.Hi[r]; ++i, ++s)
-      {
-        if (clipper.Plane)
-        {
-          double x[3];
-          clipper.Geometry.IndexToPosition(i, j, k, x);
-          *s = clipper.PlaneValue(x);
-        }
-        else
-        {
-          const double f = scalars->GetComponent(box.PointId(i, j, k), 0);
-          *s = this->InsideOut ? this->Value - f : f - this->Value;
-        }
-      }
-    }
-  });
-
-  // Count pass: the output cells per row of tetrahedra, used samples and cut edges.
-  const Index tetRows = clipper.PointRows.NumberOfRows();
-  clipper.CellOffset.assign(tetRows + 1, 0);
-  clipper.UsedPoints.Initialize(clipper.PointRows.Total);
-  clipper.CutEdges.Initialize(bcc::EdgesPerSite * clipper.EdgeRows.Total);
-  const bool counted = bcc::ParallelForWithProgress(
-    this, 0, tetRows,
-    [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType row = begin; row < end; ++row)
-      {
-        clipper.CellOffset[row] = clipper.ClipRow<false, vtkIdType>(row, nullptr, nullptr);
-      }
-    },
-    0.0, 0.5, ProgressBlocks);
-  if (!counted)
+  Index numberOfCells = 0;
+  if (!CountCells(this, clipper, numberOfCells))
   {
     output->Initialize();
     return 1;
   }
-  Index numberOfCells = 0;
-  for (Index row = 0; row < tetRows; ++row)
-  {
-    const Index n = clipper.CellOffset[row];
-    clipper.CellOffset[row] = numberOfCells;
-    numberOfCells += n;
-  }
-  clipper.CellOffset[tetRows] = numberOfCells;
-  clipper.UsedPoints.Rank();
-  clipper.CutEdges.Rank();
   const Index numberOfSamplePoints = clipper.UsedPoints.Count();
   const Index numberOfEdgePoints = clipper.CutEdges.Count();
   const Index numberOfPoints = numberOfSamplePoints + numberOfEdgePoints;
@@ -762,65 +937,9 @@ int vtkBCCClipFilter::RequestData(
     return 0;
   }
   sampleIds->SetNumberOfIds(numberOfSamplePoints);
-  double* xyz = coordinates->GetPointer(0);
   vtkIdType* ends = edgeEnds->GetPointer(0);
   double* weights = edgeWeights->GetPointer(0);
-  const bool pointsDone = bcc::ParallelForWithProgress(
-    this, 0, clipper.PointRows.NumberOfRows(),
-    [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType r = begin; r < end; ++r)
-      {
-        const Index j = box.Lo[1] + r % box.Dimension(1);
-        const Index k = box.Lo[2] + r / box.Dimension(1);
-        for (Index i = clipper.PointRows.Lo[r]; i <= clipper.PointRows.Hi[r]; ++i)
-        {
-          const Index slot = clipper.PointRows.Offset[r] + (i - clipper.PointRows.Lo[r]);
-          if (clipper.UsedPoints.Test(slot))
-          {
-            const Index id = clipper.UsedPoints.RankOf(slot);
-            clipper.Geometry.IndexToPosition(i, j, k, xyz + 3 * id);
-            sampleIds->SetId(id, box.PointId(i, j, k));
-          }
-        }
-        for (Index i = clipper.EdgeRows.Lo[r]; i <= clipper.EdgeRows.Hi[r]; ++i)
-        {
-          for (int direction = 0; direction < bcc::EdgesPerSite; ++direction)
-          {
-            const Index slot = bcc::EdgesPerSite *
-                (clipper.EdgeRows.Offset[r] + (i - clipper.EdgeRows.Lo[r])) +
-              direction;
-            if (!clipper.CutEdges.Test(slot))
-            {
-              continue;
-            }
-            const Index id = clipper.CutEdges.RankOf(slot);
-            const auto d = bcc::EdgeEndStorageOffset(direction, bcc::Parity(k));
-            const Index ends0[3] = { i, j, k };
-            const Index ends1[3] = { i + d[0], j + d[1], k + d[2] };
-            const double s0 = clipper.S[clipper.PointRows.Slot(i, j, k)];
-            const double s1 = clipper.S[clipper.PointRows.Slot(ends1[0], ends1[1], ends1[2])];
-            // The cut point from the inside end, as the tetrahedra place it.
-            const bool ownerInside = clipper.IsInside(s0);
-            const Index* a = ownerInside ? ends0 : ends1;
-            const Index* b = ownerInside ? ends1 : ends0;
-            const double w = ownerInside ? s0 / (s0 - s1) : s1 / (s1 - s0);
-            double xa[3], xb[3];
-            clipper.Geometry.IndexToPosition(a[0], a[1], a[2], xa);
-            clipper.Geometry.IndexToPosition(b[0], b[1], b[2], xb);
-            double* x = xyz + 3 * (numberOfSamplePoints + id);
-            for (int c = 0; c < 3; ++c)
-            {
-              x[c] = xa[c] + w * (xb[c] - xa[c]);
-            }
-            ends[2 * id] = box.PointId(a[0], a[1], a[2]);
-            ends[2 * id + 1] = box.PointId(b[0], b[1], b[2]);
-            weights[id] = w;
-          }
-        }
-      }
-    },
-    0.5, 0.6, ProgressBlocks);
-  if (!pointsDone)
+  if (!WritePoints(this, clipper, coordinates->GetPointer(0), sampleIds, ends, weights))
   {
     output->Initialize();
     return 1;
@@ -849,32 +968,14 @@ int vtkBCCClipFilter::RequestData(
   const bool small = 4 * numberOfCells < std::numeric_limits<vtkTypeInt32>::max() &&
     numberOfPoints < std::numeric_limits<vtkTypeInt32>::max();
   vtkSmartPointer<vtkDataArray> offsets, connectivity;
-  bool written = false;
-  if (small)
+  const CellsResult cellsResult = small
+    ? BuildCells<vtkTypeInt32Array>(this, clipper, sources, numberOfCells, offsets, connectivity)
+    : BuildCells<vtkTypeInt64Array>(this, clipper, sources, numberOfCells, offsets, connectivity);
+  if (cellsResult == CellsResult::OutOfMemory)
   {
-    vtkNew<vtkTypeInt32Array> o, c;
-    if (!bcc::AllocateTuples(this, o, numberOfCells + 1) ||
-      !bcc::AllocateTuples(this, c, 4 * numberOfCells))
-    {
-      return 0;
-    }
-    written = WriteCells(this, clipper, c->GetPointer(0), o->GetPointer(0), sources, numberOfCells);
-    offsets = o;
-    connectivity = c;
+    return 0;
   }
-  else
-  {
-    vtkNew<vtkTypeInt64Array> o, c;
-    if (!bcc::AllocateTuples(this, o, numberOfCells + 1) ||
-      !bcc::AllocateTuples(this, c, 4 * numberOfCells))
-    {
-      return 0;
-    }
-    written = WriteCells(this, clipper, c->GetPointer(0), o->GetPointer(0), sources, numberOfCells);
-    offsets = o;
-    connectivity = c;
-  }
-  if (!written)
+  if (cellsResult == CellsResult::Aborted)
   {
     output->Initialize();
     return 1;
@@ -887,36 +988,8 @@ int vtkBCCClipFilter::RequestData(
   cells->SetData(offsets, connectivity);
   output->SetCells(VTK_TETRA, cells);
 
-  // Point data: copied at samples, interpolated along cut edges.
-  vtkPointData* inPD = bccInput->GetPointData();
-  vtkPointData* outPD = output->GetPointData();
-  // The input's ghost points do not apply: every output cell is owned.
-  outPD->CopyFieldOff(vtkDataSetAttributes::GhostArrayName());
-  outPD->InterpolateAllocate(inPD, numberOfPoints);
-  if (numberOfSamplePoints > 0)
-  {
-    outPD->CopyData(inPD, sampleIds.Get(), vtkIdType(0));
-  }
-  for (Index e = 0; e < numberOfEdgePoints; ++e)
-  {
-    outPD->InterpolateEdge(
-      inPD, numberOfSamplePoints + e, ends[2 * e], ends[2 * e + 1], weights[e]);
-  }
-  if (passCellData)
-  {
-    vtkCellData* outCD = output->GetCellData();
-    outCD->CopyAllocate(inCellData, numberOfCells);
-    outCD->CopyData(inCellData, sourceCells.Get(), vtkIdType(0));
-  }
-
-  // Field data without the lattice description.
-  vtkNew<vtkFieldData> fieldData;
-  if (bccInput->GetFieldData())
-  {
-    fieldData->ShallowCopy(bccInput->GetFieldData());
-  }
-  fieldData->RemoveArray(vtkBCCImageData::GetLatticeArrayName());
-  output->SetFieldData(fieldData);
+  PassAttributes(bccInput, output, sampleIds, ends, weights, numberOfEdgePoints,
+    passCellData ? sourceCells.Get() : nullptr);
   return 1;
 }
 
