@@ -47,6 +47,127 @@ struct PlaneDistance
     return this->Value(pid, i, row) >= 0.0 ? 1 : 0;
   }
 };
+
+/** The signed distance to the unit-normal plane (origin, normal) per row of `extent`. */
+PlaneDistance MakePlaneDistance(const bcc::Geometry& geometry, const bcc::Extent& extent,
+  const double origin[3], const double normal[3])
+{
+  // n . (x(i, j, k) - o) = A i + B(j, k).
+  PlaneDistance field;
+  field.A = normal[0] * geometry.Spacing[0];
+  field.B.resize(static_cast<size_t>(extent.Dimension(1) * extent.Dimension(2)));
+  for (bcc::Index k = extent.Lo[2]; k <= extent.Hi[2]; ++k)
+  {
+    for (bcc::Index j = extent.Lo[1]; j <= extent.Hi[1]; ++j)
+    {
+      double x[3];
+      geometry.IndexToPosition(0, j, k, x);
+      field.B[static_cast<size_t>(
+        (j - extent.Lo[1]) + extent.Dimension(1) * (k - extent.Lo[2]))] =
+        normal[0] * (x[0] - origin[0]) + normal[1] * (x[1] - origin[1]) +
+        normal[2] * (x[2] - origin[2]);
+    }
+  }
+  return field;
+}
+
+/** The trim of row (j, k): where its class changes, found by bisection. */
+void TrimRow(
+  const PlaneDistance& field, const bcc::Extent& extent, bcc::Index j, bcc::Index k, bcc::RowTrim& t)
+{
+  const bcc::Index row = (j - extent.Lo[1]) + extent.Dimension(1) * (k - extent.Lo[2]);
+  t.ClassLo = field.Class(0, extent.Lo[0], row) == 1;
+  t.ClassHi = field.Class(0, extent.Hi[0], row) == 1;
+  t.Changes = t.ClassLo != t.ClassHi;
+  if (!t.Changes)
+  {
+    t.Lo = extent.Hi[0] + 1;
+    t.Hi = extent.Lo[0] - 1;
+    return;
+  }
+  // First sample of the other class: in (lo, hi].
+  bcc::Index lo = extent.Lo[0], hi = extent.Hi[0];
+  while (hi - lo > 1)
+  {
+    const bcc::Index mid = lo + (hi - lo) / 2;
+    ((field.Class(0, mid, row) == 1) == t.ClassLo ? lo : hi) = mid;
+  }
+  t.Lo = hi;
+  t.Hi = hi - 1;
+}
+
+/** Outcome of ResampleOnSlice. */
+enum class ResampleResult
+{
+  Done,
+  Aborted,
+  Failed
+};
+
+/**
+ * Replaces the processed array of the output's point data by its
+ * reconstruction with `scheme` at `positions` (3 per output point).
+ */
+ResampleResult ResampleOnSlice(vtkBCCSliceFilter* self, vtkBCCImageData* bccInput,
+  vtkDataArray* processed, int scheme, int outOfDomainPolicy, const double normal[3],
+  const std::vector<double>& positions, vtkIdType numberOfPoints, vtkPointData* outPD,
+  vtkPolyData* output)
+{
+  // The processed array as the active scalars of a shallow copy.
+  vtkSmartPointer<vtkBCCImageData> volume = vtkSmartPointer<vtkBCCImageData>::New();
+  volume->ShallowCopy(bccInput);
+  volume->GetPointData()->SetScalars(processed);
+  vtkSmartPointer<vtkBCCInterpolator> interpolator =
+    vtkSmartPointer<vtkBCCInterpolator>::Take(vtkBCCInterpolatorFactory::New(scheme));
+  if (!interpolator)
+  {
+    vtkErrorWithObjectMacro(self, "Cannot create the interpolator of scheme " << scheme << ".");
+    return ResampleResult::Failed;
+  }
+  interpolator->SetOutOfDomainPolicy(outOfDomainPolicy);
+  interpolator->SetViewDirection(normal);
+  if (!interpolator->Initialize(volume))
+  {
+    vtkErrorWithObjectMacro(self,
+      "The scheme " << vtkBCCInterpolatorFactory::GetSchemeName(scheme)
+                    << " cannot reconstruct the array '"
+                    << (processed->GetName() ? processed->GetName() : "") << "'.");
+    return ResampleResult::Failed;
+  }
+  vtkNew<vtkDoubleArray> values;
+  values->SetName(processed->GetName());
+  if (!bcc::AllocateTuples(self, values, numberOfPoints))
+  {
+    return ResampleResult::Failed;
+  }
+  double* v = values->GetPointer(0);
+  const bool done = bcc::ParallelForWithProgress(
+    self, 0, numberOfPoints,
+    [&](vtkIdType begin, vtkIdType end) {
+      interpolator->EvaluateBatch(end - begin, positions.data() + 3 * begin, v + begin);
+    },
+    0.6, 1.0, 10);
+  if (!done)
+  {
+    return ResampleResult::Aborted;
+  }
+  int index = -1;
+  if (processed->GetName())
+  {
+    outPD->GetAbstractArray(processed->GetName(), index);
+  }
+  const int attribute = index >= 0 ? outPD->IsArrayAnAttribute(index) : -1;
+  if (processed->GetName())
+  {
+    output->GetPointData()->RemoveArray(processed->GetName());
+  }
+  output->GetPointData()->AddArray(values);
+  if (attribute >= 0)
+  {
+    output->GetPointData()->SetActiveAttribute(processed->GetName(), attribute);
+  }
+  return ResampleResult::Done;
+}
 }
 
 //------------------------------------------------------------------------------
@@ -145,42 +266,8 @@ int vtkBCCSliceFilter::RequestData(
   bccInput->GetLatticeExtent(extent);
 
   // The signed distance per row: n . (x(i, j, k) - o) = A i + B(j, k).
-  PlaneDistance field;
-  field.A = normal[0] * geometry.Spacing[0];
-  field.B.resize(static_cast<size_t>(extent.Dimension(1) * extent.Dimension(2)));
-  for (bcc::Index k = extent.Lo[2]; k <= extent.Hi[2]; ++k)
-  {
-    for (bcc::Index j = extent.Lo[1]; j <= extent.Hi[1]; ++j)
-    {
-      double x[3];
-      geometry.IndexToPosition(0, j, k, x);
-      field.B[static_cast<size_t>(
-        (j - extent.Lo[1]) + extent.Dimension(1) * (k - extent.Lo[2]))] =
-        normal[0] * (x[0] - origin[0]) + normal[1] * (x[1] - origin[1]) +
-        normal[2] * (x[2] - origin[2]);
-    }
-  }
-  auto trim = [&](bcc::Index j, bcc::Index k, bcc::RowTrim& t) {
-    const bcc::Index row = (j - extent.Lo[1]) + extent.Dimension(1) * (k - extent.Lo[2]);
-    t.ClassLo = field.Class(0, extent.Lo[0], row) == 1;
-    t.ClassHi = field.Class(0, extent.Hi[0], row) == 1;
-    t.Changes = t.ClassLo != t.ClassHi;
-    if (!t.Changes)
-    {
-      t.Lo = extent.Hi[0] + 1;
-      t.Hi = extent.Lo[0] - 1;
-      return;
-    }
-    // First sample of the other class: in (lo, hi].
-    bcc::Index lo = extent.Lo[0], hi = extent.Hi[0];
-    while (hi - lo > 1)
-    {
-      const bcc::Index mid = lo + (hi - lo) / 2;
-      ((field.Class(0, mid, row) == 1) == t.ClassLo ? lo : hi) = mid;
-    }
-    t.Lo = hi;
-    t.Hi = hi - 1;
-  };
+  const PlaneDistance field = MakePlaneDistance(geometry, extent, origin, normal);
+  auto trim = [&](bcc::Index j, bcc::Index k, bcc::RowTrim& t) { TrimRow(field, extent, j, k, t); };
 
   bcc::MarchingTetrahedraPlan plan;
   if (!plan.Build(this, extent, 0.0, field, trim, 0.0, 0.3))
@@ -237,61 +324,12 @@ int vtkBCCSliceFilter::RequestData(
 
   if (resample && numberOfPoints > 0)
   {
-    // The processed array as the active scalars of a shallow copy.
-    vtkSmartPointer<vtkBCCImageData> volume = vtkSmartPointer<vtkBCCImageData>::New();
-    volume->ShallowCopy(bccInput);
-    volume->GetPointData()->SetScalars(processed);
-    vtkSmartPointer<vtkBCCInterpolator> interpolator =
-      vtkSmartPointer<vtkBCCInterpolator>::Take(vtkBCCInterpolatorFactory::New(this->Scheme));
-    if (!interpolator)
-    {
-      vtkErrorMacro("Cannot create the interpolator of scheme " << this->Scheme << ".");
-      output->Initialize();
-      return 0;
-    }
-    interpolator->SetOutOfDomainPolicy(this->OutOfDomainPolicy);
-    interpolator->SetViewDirection(normal);
-    if (!interpolator->Initialize(volume))
-    {
-      vtkErrorMacro("The scheme " << vtkBCCInterpolatorFactory::GetSchemeName(this->Scheme)
-                                  << " cannot reconstruct the array '"
-                                  << (processed->GetName() ? processed->GetName() : "") << "'.");
-      output->Initialize();
-      return 0;
-    }
-    vtkNew<vtkDoubleArray> values;
-    values->SetName(processed->GetName());
-    if (!bcc::AllocateTuples(this, values, numberOfPoints))
+    const ResampleResult resampled = ResampleOnSlice(this, bccInput, processed, this->Scheme,
+      this->OutOfDomainPolicy, normal, positions, numberOfPoints, outPD, output);
+    if (resampled != ResampleResult::Done)
     {
       output->Initialize();
-      return 0;
-    }
-    double* v = values->GetPointer(0);
-    const bool done = bcc::ParallelForWithProgress(
-      this, 0, numberOfPoints,
-      [&](vtkIdType begin, vtkIdType end) {
-        interpolator->EvaluateBatch(end - begin, positions.data() + 3 * begin, v + begin);
-      },
-      0.6, 1.0, 10);
-    if (!done)
-    {
-      output->Initialize();
-      return 1;
-    }
-    int index = -1;
-    if (processed->GetName())
-    {
-      outPD->GetAbstractArray(processed->GetName(), index);
-    }
-    const int attribute = index >= 0 ? outPD->IsArrayAnAttribute(index) : -1;
-    if (processed->GetName())
-    {
-      output->GetPointData()->RemoveArray(processed->GetName());
-    }
-    output->GetPointData()->AddArray(values);
-    if (attribute >= 0)
-    {
-      output->GetPointData()->SetActiveAttribute(processed->GetName(), attribute);
+      return resampled == ResampleResult::Aborted ? 1 : 0;
     }
   }
 
