@@ -232,6 +232,143 @@ TypedSamples<T> MakeSamples(const T* data, int components, int component, const 
   return samples;
 }
 
+/** Classifies row (j, k) of `samples` against `iso`: 1 at or above, 0 below, 2 NaN. */
+template <typename T>
+void ClassifyRow(const TypedSamples<T>& samples, unsigned char* classes, bcc::Index j, bcc::Index k,
+  double iso)
+{
+  const bcc::Extent& extent = samples.Box;
+  const bcc::Index start = extent.PointId(extent.Lo[0], j, k);
+  const T* row = samples.Data + samples.Stride * start;
+  unsigned char* cls = classes + start;
+  const int stride = samples.Stride;
+  for (bcc::Index i = 0, n = extent.Dimension(0); i < n; ++i)
+  {
+    const double value = static_cast<double>(row[stride * i]);
+    cls[i] = value >= iso ? 1 : (value == value ? 0 : 2);
+  }
+}
+
+/** The trim of a classified row `cls` of `extent`: its first and last class changes. */
+void TrimClassifiedRow(const unsigned char* cls, const bcc::Extent& extent, bcc::RowTrim& t)
+{
+  const bcc::Index n = extent.Dimension(0);
+  t.ClassLo = cls[0] == 1;
+  t.ClassHi = cls[n - 1] == 1;
+  bcc::Index first = 0;
+  while (first < n && (cls[first] == 1) == t.ClassLo)
+  {
+    ++first;
+  }
+  t.Changes = first < n;
+  if (!t.Changes)
+  {
+    t.Lo = extent.Hi[0] + 1;
+    t.Hi = extent.Lo[0] - 1;
+    return;
+  }
+  bcc::Index last = n - 1;
+  while ((cls[last] == 1) == t.ClassHi)
+  {
+    --last;
+  }
+  t.Lo = extent.Lo[0] + first;
+  t.Hi = extent.Lo[0] + last;
+}
+
+/**
+ * Passes 1-4 for every contour value: classifies the samples into
+ * `classes` (those of `field`), trims the rows and builds the plans; sums their points
+ * and triangles. Returns false when aborted.
+ */
+template <typename T>
+bool PlanContours(vtkAlgorithm* self, const ContourSettings& settings,
+  const TypedSamples<T>& field, unsigned char* classes,
+  std::vector<bcc::MarchingTetrahedraPlan>& plans,
+  vtkIdType& numberOfPoints, vtkIdType& numberOfTriangles)
+{
+  const bcc::Extent& extent = field.Box;
+  const int numberOfValues = static_cast<int>(settings.Values.size());
+  for (int v = 0; v < numberOfValues; ++v)
+  {
+    const double iso = settings.Values[v];
+    // Pass 1 classifies every sample once and trims its row.
+    auto trim = [&](bcc::Index j, bcc::Index k, bcc::RowTrim& t) {
+      ClassifyRow(field, classes, j, k, iso);
+      TrimClassifiedRow(classes + extent.PointId(extent.Lo[0], j, k), extent, t);
+    };
+    const double p0 = 0.5 * v / numberOfValues, p1 = 0.5 * (v + 1) / numberOfValues;
+    if (!plans[v].Build(self, extent, iso, field, trim, p0, p1))
+    {
+      return false;
+    }
+    numberOfPoints += plans[v].GetNumberOfPoints();
+    numberOfTriangles += plans[v].GetNumberOfTriangles();
+  }
+  return true;
+}
+
+/**
+ * The unit normal at the cut t of edge d from sample (i, j, k): minus the
+ * interpolated gradient of the edge's ends, normalized, into `normal`.
+ */
+template <typename T>
+void CutNormal(const Estimator<T>& gradient, const TypedSamples<T>& samples, bcc::Index i,
+  bcc::Index j, bcc::Index k, int d, double t, float* normal)
+{
+  const bcc::Lattice3 L0 = bcc::IndexToLattice(i, j, k);
+  const bcc::Lattice3 off = bcc::EdgeDirectionOffset(d);
+  const bcc::Lattice3 L1 = { L0[0] + off[0], L0[1] + off[1], L0[2] + off[2] };
+  double g0[3], g1[3], g[3];
+  gradient(samples, L0, g0);
+  gradient(samples, L1, g1);
+  // A gradient that reads a NaN sample is left out (a zero normal
+  // when both are).
+  const bool finite0 = std::isfinite(g0[0] + g0[1] + g0[2]);
+  const bool finite1 = std::isfinite(g1[0] + g1[1] + g1[2]);
+  for (int c = 0; c < 3; ++c)
+  {
+    g[c] = finite0 && finite1 ? g0[c] + t * (g1[c] - g0[c])
+                              : (finite0 ? g0[c] : (finite1 ? g1[c] : 0.0));
+  }
+  const double length = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+  const double s = length > 0.0 ? -1.0 / length : 0.0;
+  for (int c = 0; c < 3; ++c)
+  {
+    normal[c] = static_cast<float>(s * g[c]);
+  }
+}
+
+/** Puts points, triangles, point data and field data (without the lattice) into `output`. */
+void AssembleContour(vtkBCCImageData* bccInput, bcc::OutputCoordinates& coordinates,
+  vtkIdTypeArray* offsets, vtkIdTypeArray* connectivity, vtkPointData* outPD,
+  vtkDataArray* scalars, vtkFloatArray* normals, vtkPolyData* output)
+{
+  output->Initialize();
+  vtkNew<vtkPoints> points;
+  points->SetData(coordinates.GetArray());
+  output->SetPoints(points);
+  vtkNew<vtkCellArray> polys;
+  polys->SetData(offsets, connectivity);
+  output->SetPolys(polys);
+  output->GetPointData()->ShallowCopy(outPD);
+  if (scalars)
+  {
+    output->GetPointData()->SetScalars(scalars);
+  }
+  if (normals)
+  {
+    output->GetPointData()->SetNormals(normals);
+  }
+  vtkNew<vtkFieldData> fieldData;
+  if (bccInput->GetFieldData())
+  {
+    fieldData->ShallowCopy(bccInput->GetFieldData());
+  }
+  fieldData->RemoveArray(vtkBCCImageData::GetLatticeArrayName());
+  output->SetFieldData(fieldData);
+}
+
 /** The contour of `samples` (a component of `array`) into `output`: 1 done
  * (or aborted, empty output), 0 failed. */
 template <typename T>
@@ -247,56 +384,11 @@ int RunContour(vtkAlgorithm* self, const ContourSettings& settings, vtkBCCImageD
     numberOfValues > 0 ? extent.NumberOfSamples() : 0)]);
   TypedSamples<T> field = samples;
   field.Classes = classes.get();
-  auto classifyRow = [&](bcc::Index j, bcc::Index k, double iso) {
-    const bcc::Index start = extent.PointId(extent.Lo[0], j, k);
-    const T* row = samples.Data + samples.Stride * start;
-    unsigned char* cls = classes.get() + start;
-    const int stride = samples.Stride;
-    for (bcc::Index i = 0, n = extent.Dimension(0); i < n; ++i)
-    {
-      const double value = static_cast<double>(row[stride * i]);
-      cls[i] = value >= iso ? 1 : (value == value ? 0 : 2);
-    }
-  };
   vtkIdType numberOfPoints = 0, numberOfTriangles = 0;
-  for (int v = 0; v < numberOfValues; ++v)
+  if (!PlanContours(self, settings, field, classes.get(), plans, numberOfPoints, numberOfTriangles))
   {
-    const double iso = settings.Values[v];
-    // Pass 1 classifies every sample once and trims its row.
-    auto trim = [&](bcc::Index j, bcc::Index k, bcc::RowTrim& t) {
-      classifyRow(j, k, iso);
-      const unsigned char* cls = classes.get() + extent.PointId(extent.Lo[0], j, k);
-      const bcc::Index n = extent.Dimension(0);
-      t.ClassLo = cls[0] == 1;
-      t.ClassHi = cls[n - 1] == 1;
-      bcc::Index first = 0;
-      while (first < n && (cls[first] == 1) == t.ClassLo)
-      {
-        ++first;
-      }
-      t.Changes = first < n;
-      if (!t.Changes)
-      {
-        t.Lo = extent.Hi[0] + 1;
-        t.Hi = extent.Lo[0] - 1;
-        return;
-      }
-      bcc::Index last = n - 1;
-      while ((cls[last] == 1) == t.ClassHi)
-      {
-        --last;
-      }
-      t.Lo = extent.Lo[0] + first;
-      t.Hi = extent.Lo[0] + last;
-    };
-    const double p0 = 0.5 * v / numberOfValues, p1 = 0.5 * (v + 1) / numberOfValues;
-    if (!plans[v].Build(self, extent, iso, field, trim, p0, p1))
-    {
-      output->Initialize();
-      return 1;
-    }
-    numberOfPoints += plans[v].GetNumberOfPoints();
-    numberOfTriangles += plans[v].GetNumberOfTriangles();
+    output->Initialize();
+    return 1;
   }
 
   // Output arrays, allocated once.
@@ -341,27 +433,7 @@ int RunContour(vtkAlgorithm* self, const ContourSettings& settings, vtkBCCImageD
       coordinates.Set(id, x);
       if (n)
       {
-        const bcc::Lattice3 L0 = bcc::IndexToLattice(i, j, k);
-        const bcc::Lattice3 off = bcc::EdgeDirectionOffset(d);
-        const bcc::Lattice3 L1 = { L0[0] + off[0], L0[1] + off[1], L0[2] + off[2] };
-        double g0[3], g1[3], g[3];
-        gradient(samples, L0, g0);
-        gradient(samples, L1, g1);
-        // A gradient that reads a NaN sample is left out (a zero normal
-        // when both are).
-        const bool finite0 = std::isfinite(g0[0] + g0[1] + g0[2]);
-        const bool finite1 = std::isfinite(g1[0] + g1[1] + g1[2]);
-        for (int c = 0; c < 3; ++c)
-        {
-          g[c] = finite0 && finite1 ? g0[c] + t * (g1[c] - g0[c])
-                                    : (finite0 ? g0[c] : (finite1 ? g1[c] : 0.0));
-        }
-        const double length = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
-        const double s = length > 0.0 ? -1.0 / length : 0.0;
-        for (int c = 0; c < 3; ++c)
-        {
-          n[3 * id + c] = static_cast<float>(s * g[c]);
-        }
+        CutNormal(gradient, samples, i, j, k, d, t, n + 3 * id);
       }
       if (computeScalars)
       {
@@ -393,7 +465,7 @@ int RunContour(vtkAlgorithm* self, const ContourSettings& settings, vtkBCCImageD
         {
           for (bcc::Index j = extent.Lo[1]; j <= extent.Hi[1]; ++j)
           {
-            classifyRow(j, k, iso);
+            ClassifyRow(samples, classes.get(), j, k, iso);
           }
         }
       });
@@ -428,29 +500,9 @@ int RunContour(vtkAlgorithm* self, const ContourSettings& settings, vtkBCCImageD
   }
   bcc::FillTriangleOffsets(offsets->GetPointer(0), numberOfTriangles);
 
-  output->Initialize();
-  vtkNew<vtkPoints> points;
-  points->SetData(coordinates.GetArray());
-  output->SetPoints(points);
-  vtkNew<vtkCellArray> polys;
-  polys->SetData(offsets, connectivity);
-  output->SetPolys(polys);
-  output->GetPointData()->ShallowCopy(outPD);
-  if (computeScalars)
-  {
-    output->GetPointData()->SetScalars(scalars);
-  }
-  if (settings.ComputeNormals)
-  {
-    output->GetPointData()->SetNormals(normals);
-  }
-  vtkNew<vtkFieldData> fieldData;
-  if (bccInput->GetFieldData())
-  {
-    fieldData->ShallowCopy(bccInput->GetFieldData());
-  }
-  fieldData->RemoveArray(vtkBCCImageData::GetLatticeArrayName());
-  output->SetFieldData(fieldData);
+  AssembleContour(bccInput, coordinates, offsets, connectivity, outPD,
+    computeScalars ? scalars.Get() : nullptr, settings.ComputeNormals ? normals.Get() : nullptr,
+    output);
   self->UpdateProgress(1.0);
   return 1;
 }
