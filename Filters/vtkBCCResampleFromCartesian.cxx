@@ -286,6 +286,119 @@ bool IsIdentity(vtkMatrix3x3* m)
 {
   return !m || m->IsIdentity();
 }
+
+/**
+ * Continuous input indices of the output coordinates, per axis (and per
+ * plane parity for x and y), from the lattice core's sample positions, as
+ * the stencils of `method`.
+ */
+void BuildAxisStencils(int method, const double origin[3], const double spacing[3],
+  const double* inOrigin, const double* inSpacing, const int inExtent[6],
+  const vtkIdType inDims[3], const int outExtent[6], AxisStencil xStencil[2],
+  AxisStencil yStencil[2], AxisStencil& zStencil)
+{
+  bcc::Geometry geometry;
+  std::copy(origin, origin + 3, geometry.Origin);
+  std::copy(spacing, spacing + 3, geometry.Spacing);
+  auto inputIndex = [&](int axis, double x) {
+    return (x - inOrigin[axis]) / inSpacing[axis] - inExtent[2 * axis];
+  };
+  for (int parity = 0; parity < 2; ++parity)
+  {
+    std::vector<double> ux, uy;
+    for (vtkIdType i = outExtent[0]; i <= outExtent[1]; ++i)
+    {
+      double x[3];
+      geometry.IndexToPosition(i, 0, parity, x);
+      ux.push_back(inputIndex(0, x[0]));
+    }
+    for (vtkIdType j = outExtent[2]; j <= outExtent[3]; ++j)
+    {
+      double x[3];
+      geometry.IndexToPosition(0, j, parity, x);
+      uy.push_back(inputIndex(1, x[1]));
+    }
+    xStencil[parity].Build(method, inDims[0], ux);
+    yStencil[parity].Build(method, inDims[1], uy);
+  }
+  std::vector<double> uz;
+  for (vtkIdType k = outExtent[4]; k <= outExtent[5]; ++k)
+  {
+    double x[3];
+    geometry.IndexToPosition(0, 0, k, x);
+    uz.push_back(inputIndex(2, x[2]));
+  }
+  zStencil.Build(method, inDims[2], uz);
+}
+
+/** Outcome of InterpolateScalars. */
+enum class InterpolationResult
+{
+  Done,
+  Aborted,
+  Failed
+};
+
+/**
+ * Interpolates `scalars` (nc components over inDims) at the stencils into
+ * `writer`: B-spline coefficients first for CUBIC_BSPLINE.
+ */
+InterpolationResult InterpolateScalars(vtkAlgorithm* self, int method, vtkDataArray* scalars,
+  int nc, const vtkIdType inDims[3], const AxisStencil xStencil[2], const AxisStencil yStencil[2],
+  const AxisStencil& zStencil, const int outExtent[6], const bcc::ConvertingWriter& writer)
+{
+  // Samples in a standard (AoS) layout are read in place; other array
+  // implementations are copied to doubles first.
+  vtkSmartPointer<vtkDataArray> source = scalars;
+  if (!scalars->HasStandardMemoryLayout())
+  {
+    auto copy = vtkSmartPointer<vtkDoubleArray>::New();
+    copy->DeepCopy(scalars);
+    source = copy;
+  }
+  const vtkIdType inValues = inDims[0] * inDims[1] * inDims[2] * nc;
+
+  bool completed = true;
+  if (method == vtkBCCResampleFromCartesian::CUBIC_BSPLINE)
+  {
+    std::vector<double> coefficients(static_cast<size_t>(inValues));
+    switch (source->GetDataType())
+    {
+      vtkTemplateMacro(CopyToDouble(
+        static_cast<const VTK_TT*>(source->GetVoidPointer(0)), inValues, coefficients.data()));
+      default:
+        vtkErrorWithObjectMacro(
+          self, "Unsupported input scalar type " << source->GetDataTypeAsString() << ".");
+        return InterpolationResult::Failed;
+    }
+    for (int axis = 0; axis < 3 && completed; ++axis)
+    {
+      PrefilterLines prefilter{ coefficients.data(), nc, { inDims[0], inDims[1], inDims[2] },
+        axis };
+      completed = bcc::ParallelForWithProgress(
+        self, 0, prefilter.NumberOfLines(), prefilter, 0.1 * axis, 0.1 * (axis + 1));
+    }
+    if (completed)
+    {
+      completed = InterpolateWithProgress(self, coefficients.data(), nc, inDims, xStencil,
+        yStencil, zStencil, outExtent, writer, 0.3);
+    }
+  }
+  else
+  {
+    switch (source->GetDataType())
+    {
+      vtkTemplateMacro(completed = InterpolateWithProgress(self,
+                         static_cast<const VTK_TT*>(source->GetVoidPointer(0)), nc, inDims,
+                         xStencil, yStencil, zStencil, outExtent, writer, 0.0));
+      default:
+        vtkErrorWithObjectMacro(
+          self, "Unsupported input scalar type " << source->GetDataTypeAsString() << ".");
+        return InterpolationResult::Failed;
+    }
+  }
+  return completed ? InterpolationResult::Done : InterpolationResult::Aborted;
+}
 }
 
 //------------------------------------------------------------------------------
@@ -465,93 +578,19 @@ int vtkBCCResampleFromCartesian::RequestData(
   }
   const bcc::ConvertingWriter writer(values);
 
-  // Continuous input indices of the output coordinates, per axis (and per
-  // plane parity for x and y), from the lattice core's sample positions.
-  bcc::Geometry geometry;
-  std::copy(origin, origin + 3, geometry.Origin);
-  std::copy(spacing, spacing + 3, geometry.Spacing);
   const double* inOrigin = input->GetOrigin();
   const double* inSpacing = input->GetSpacing();
-  auto inputIndex = [&](int axis, double x) {
-    return (x - inOrigin[axis]) / inSpacing[axis] - inExtent[2 * axis];
-  };
   AxisStencil xStencil[2], yStencil[2], zStencil;
-  for (int parity = 0; parity < 2; ++parity)
-  {
-    std::vector<double> ux, uy;
-    for (vtkIdType i = outExtent[0]; i <= outExtent[1]; ++i)
-    {
-      double x[3];
-      geometry.IndexToPosition(i, 0, parity, x);
-      ux.push_back(inputIndex(0, x[0]));
-    }
-    for (vtkIdType j = outExtent[2]; j <= outExtent[3]; ++j)
-    {
-      double x[3];
-      geometry.IndexToPosition(0, j, parity, x);
-      uy.push_back(inputIndex(1, x[1]));
-    }
-    xStencil[parity].Build(this->Method, inDims[0], ux);
-    yStencil[parity].Build(this->Method, inDims[1], uy);
-  }
-  std::vector<double> uz;
-  for (vtkIdType k = outExtent[4]; k <= outExtent[5]; ++k)
-  {
-    double x[3];
-    geometry.IndexToPosition(0, 0, k, x);
-    uz.push_back(inputIndex(2, x[2]));
-  }
-  zStencil.Build(this->Method, inDims[2], uz);
+  BuildAxisStencils(this->Method, origin, spacing, inOrigin, inSpacing, inExtent, inDims,
+    outExtent, xStencil, yStencil, zStencil);
 
-  // Samples in a standard (AoS) layout are read in place; other array
-  // implementations are copied to doubles first.
-  vtkSmartPointer<vtkDataArray> source = scalars;
-  if (!scalars->HasStandardMemoryLayout())
+  const InterpolationResult interpolated = InterpolateScalars(
+    this, this->Method, scalars, nc, inDims, xStencil, yStencil, zStencil, outExtent, writer);
+  if (interpolated == InterpolationResult::Failed)
   {
-    auto copy = vtkSmartPointer<vtkDoubleArray>::New();
-    copy->DeepCopy(scalars);
-    source = copy;
+    return 0;
   }
-  const vtkIdType inValues = inDims[0] * inDims[1] * inDims[2] * nc;
-
-  bool completed = true;
-  if (this->Method == CUBIC_BSPLINE)
-  {
-    std::vector<double> coefficients(static_cast<size_t>(inValues));
-    switch (source->GetDataType())
-    {
-      vtkTemplateMacro(CopyToDouble(
-        static_cast<const VTK_TT*>(source->GetVoidPointer(0)), inValues, coefficients.data()));
-      default:
-        vtkErrorMacro("Unsupported input scalar type " << source->GetDataTypeAsString() << ".");
-        return 0;
-    }
-    for (int axis = 0; axis < 3 && completed; ++axis)
-    {
-      PrefilterLines prefilter{ coefficients.data(), nc, { inDims[0], inDims[1], inDims[2] },
-        axis };
-      completed = bcc::ParallelForWithProgress(
-        this, 0, prefilter.NumberOfLines(), prefilter, 0.1 * axis, 0.1 * (axis + 1));
-    }
-    if (completed)
-    {
-      completed = InterpolateWithProgress(this, coefficients.data(), nc, inDims, xStencil,
-        yStencil, zStencil, outExtent, writer, 0.3);
-    }
-  }
-  else
-  {
-    switch (source->GetDataType())
-    {
-      vtkTemplateMacro(completed = InterpolateWithProgress(this,
-                         static_cast<const VTK_TT*>(source->GetVoidPointer(0)), nc, inDims,
-                         xStencil, yStencil, zStencil, outExtent, writer, 0.0));
-      default:
-        vtkErrorMacro("Unsupported input scalar type " << source->GetDataTypeAsString() << ".");
-        return 0;
-    }
-  }
-  if (!completed)
+  if (interpolated == InterpolationResult::Aborted)
   {
     output->Initialize();
     return 1;
