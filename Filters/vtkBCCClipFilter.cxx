@@ -737,6 +737,26 @@ bool WritePoints(vtkAlgorithm* self, const Clipper& clipper, double* xyz, vtkIdL
     0.5, 0.6, ProgressBlocks);
 }
 
+/**
+ * Whether the input's cell data are passed: when there are some, one tuple
+ * per tetrahedron (else a warning on `self`).
+ */
+bool PassesCellData(vtkAlgorithm* self, vtkCellData* inCellData, Index numberOfTetrahedra)
+{
+  if (inCellData->GetNumberOfArrays() == 0)
+  {
+    return false;
+  }
+  if (inCellData->GetNumberOfTuples() == numberOfTetrahedra)
+  {
+    return true;
+  }
+  vtkWarningWithObjectMacro(self, "The input's cell data have "
+      << inCellData->GetNumberOfTuples() << " tuples, not one per tetrahedron ("
+      << numberOfTetrahedra << "): not passed.");
+  return false;
+}
+
 /** Outcome of BuildCells. */
 enum class CellsResult
 {
@@ -947,22 +967,11 @@ int vtkBCCClipFilter::RequestData(
 
   // Cells: 32-bit ids when they fit.
   vtkNew<vtkIdList> sourceCells;
-  vtkCellData* inCellData = bccInput->GetCellData();
-  bool passCellData = false;
-  if (inCellData->GetNumberOfArrays() > 0)
+  const bool passCellData =
+    PassesCellData(this, bccInput->GetCellData(), clipper.Enumeration.NumberOfTetrahedra());
+  if (passCellData)
   {
-    if (inCellData->GetNumberOfTuples() == clipper.Enumeration.NumberOfTetrahedra())
-    {
-      passCellData = true;
-      sourceCells->SetNumberOfIds(numberOfCells);
-    }
-    else
-    {
-      vtkWarningMacro("The input's cell data have " << inCellData->GetNumberOfTuples()
-                                                    << " tuples, not one per tetrahedron ("
-                                                    << clipper.Enumeration.NumberOfTetrahedra()
-                                                    << "): not passed.");
-    }
+    sourceCells->SetNumberOfIds(numberOfCells);
   }
   vtkIdType* sources = passCellData ? sourceCells->GetPointer(0) : nullptr;
   const bool small = 4 * numberOfCells < std::numeric_limits<vtkTypeInt32>::max() &&
