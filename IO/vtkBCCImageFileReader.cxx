@@ -483,6 +483,222 @@ int vtkBCCImageFileReader::RequestInformation(
   return 1;
 }
 
+namespace
+{
+// Decodes a NRRD payload from the header the pre-check parsed into a new image
+// (`result`); on failure returns the reason and sets `code`.
+std::string ReadNrrdPayload(vtkAlgorithm* self, const bcc::files::ImageFileDescription& d,
+  vtkSmartPointer<vtkImageData>& result, unsigned long& code)
+{
+  const int type = VTKTypeOf(d.ScalarType);
+  vtkSmartPointer<vtkDataArray> scalars;
+  scalars.TakeReference(vtkDataArray::CreateDataArray(type));
+  scalars->SetName("Scalars");
+  scalars->SetNumberOfComponents(d.Components);
+  const vtkIdType tuples = static_cast<vtkIdType>(d.Dimensions[0]) * d.Dimensions[1] * d.Dimensions[2];
+  if (!bcc::AllocateTuples(self, scalars, tuples))
+  {
+    code = vtkErrorCode::FileFormatError;
+    return "cannot allocate memory for the samples";
+  }
+  auto* storage = static_cast<char*>(scalars->GetVoidPointer(0));
+  std::ifstream in(d.DataFile, std::ios::binary);
+  in.seekg(static_cast<std::streamoff>(d.DataOffset));
+  std::string error;
+  if (d.PayloadCompression == bcc::files::Compression::None)
+  {
+    in.read(storage, static_cast<std::streamsize>(d.PayloadBytes));
+    if (static_cast<std::uint64_t>(in.gcount()) != d.PayloadBytes)
+    {
+      error = "the payload changed while it was read";
+    }
+  }
+  else
+  {
+    const std::string packed((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::string unpacked;
+    std::uint64_t produced = 0;
+    error = bcc::files::InflateStream(d.PayloadCompression,
+      reinterpret_cast<const unsigned char*>(packed.data()), packed.size(), d.PayloadBytes,
+      produced, &unpacked);
+    if (error.empty() && unpacked.size() != d.PayloadBytes)
+    {
+      error = "the payload changed while it was read";
+    }
+    std::copy(unpacked.begin(), unpacked.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(unpacked.size(), d.PayloadBytes)), storage);
+  }
+  if (!error.empty())
+  {
+    code = vtkErrorCode::PrematureEndOfFileError;
+    return error;
+  }
+  const bool bigHost = bcc::io::HostByteOrder() == bcc::io::ByteOrder::Big;
+  if (d.BigEndian != bigHost)
+  {
+    bcc::io::SwapBytes(storage, static_cast<std::uint64_t>(tuples) * d.Components,
+      static_cast<unsigned>(scalars->GetDataTypeSize()));
+  }
+  result = vtkSmartPointer<vtkImageData>::New();
+  result->SetExtent(0, d.Dimensions[0] - 1, 0, d.Dimensions[1] - 1, 0, d.Dimensions[2] - 1);
+  result->SetSpacing(d.Spacing);
+  result->SetOrigin(d.Origin);
+  result->GetPointData()->SetScalars(scalars);
+  return std::string();
+}
+
+// A vtkImageReader2 for a headerless Cartesian raw file described by its sidecar.
+vtkSmartPointer<vtkAlgorithm> MakeCartesianRawReader(
+  const char* fileName, const bcc::sidecar::Sidecar& s)
+{
+  auto cartesian = vtkSmartPointer<vtkImageReader2>::New();
+  cartesian->SetFileName(fileName);
+  cartesian->SetFileDimensionality(3);
+  cartesian->SetDataExtent(0, s.Dimensions[0] - 1, 0, s.Dimensions[1] - 1, 0, s.Dimensions[2] - 1);
+  cartesian->SetDataScalarType(VTKTypeOf(s.ScalarType)); // a valid sidecar names a valid type
+  cartesian->SetNumberOfScalarComponents(s.Components);
+  if (s.ByteOrder == "big")
+  {
+    cartesian->SetDataByteOrderToBigEndian();
+  }
+  else
+  {
+    cartesian->SetDataByteOrderToLittleEndian();
+  }
+  cartesian->SetHeaderSize(static_cast<unsigned long>(s.HeaderSize));
+  cartesian->SetDataSpacing(s.Spacing[0], s.Spacing[1], s.Spacing[2]);
+  cartesian->SetDataOrigin(s.Origin[0], s.Origin[1], s.Origin[2]);
+  cartesian->FileLowerLeftOn();
+  return cartesian;
+}
+
+// The inner reader for a checked file of the given kind (not NRRD).
+vtkSmartPointer<vtkAlgorithm> MakeInnerReader(const char* fileName, const char* readOptions,
+  bcc::files::FileKind kind, bool raw, bool isBCC, const bcc::sidecar::Sidecar& s)
+{
+  if (raw && isBCC)
+  {
+    auto bccRaw = vtkSmartPointer<vtkBCCRawReader>::New(); // applies the sidecar itself
+    bccRaw->SetFileName(fileName);
+    bccRaw->SetReadOptions(readOptions);
+    return bccRaw;
+  }
+  if (raw)
+  {
+    return MakeCartesianRawReader(fileName, s);
+  }
+  if (kind == bcc::files::FileKind::Sisl)
+  {
+    auto sisl = vtkSmartPointer<vtkBCCSislReader>::New();
+    sisl->SetFileName(fileName);
+    sisl->SetReadOptions(readOptions);
+    return sisl;
+  }
+  if (kind == bcc::files::FileKind::MetaImage)
+  {
+    auto meta = vtkSmartPointer<vtkMetaImageReader>::New();
+    meta->SetFileName(fileName);
+    return meta;
+  }
+  auto xml = vtkSmartPointer<vtkXMLImageDataReader>::New();
+  xml->SetFileName(fileName);
+  return xml;
+}
+
+// Why the image read is not what the header declared, with finite geometry ("" if it is).
+// `checkShape`: compare the dimensions and components with the header's.
+std::string OutputProblem(
+  vtkImageData* result, const bcc::files::ImageFileDescription& d, bool checkShape)
+{
+  std::ostringstream why;
+  double spacing[3], origin[3];
+  int extent[6];
+  result->GetSpacing(spacing);
+  result->GetOrigin(origin);
+  result->GetExtent(extent);
+  for (int a = 0; a < 3 && why.str().empty(); ++a)
+  {
+    if (!std::isfinite(spacing[a]) || !std::isfinite(origin[a]))
+    {
+      why << "non-finite spacing or origin";
+    }
+    else if (!(spacing[a] > 0.0))
+    {
+      why << "spacing " << spacing[0] << " " << spacing[1] << " " << spacing[2] << " is not positive";
+    }
+    else if (!std::isfinite(origin[a] + extent[2 * a] * spacing[a]) ||
+      !std::isfinite(origin[a] + extent[2 * a + 1] * spacing[a]))
+    {
+      why << "the bounds overflow";
+    }
+  }
+  vtkDataArray* scalars = result->GetPointData()->GetScalars();
+  if (why.str().empty() && result->GetNumberOfPoints() == 0)
+  {
+    why << "the reader produced no samples";
+  }
+  if (why.str().empty() && scalars && scalars->GetNumberOfTuples() != result->GetNumberOfPoints())
+  {
+    why << scalars->GetNumberOfTuples() << " samples for " << result->GetNumberOfPoints() << " points";
+  }
+  if (why.str().empty() && checkShape)
+  {
+    int dims[3];
+    result->GetDimensions(dims);
+    if (dims[0] != d.Dimensions[0] || dims[1] != d.Dimensions[1] || dims[2] != d.Dimensions[2])
+    {
+      why << "the reader made " << dims[0] << "x" << dims[1] << "x" << dims[2]
+          << " samples, the header declares " << d.Dimensions[0] << "x" << d.Dimensions[1] << "x"
+          << d.Dimensions[2];
+    }
+    else if (scalars && scalars->GetNumberOfComponents() != d.Components)
+    {
+      why << "the reader made " << scalars->GetNumberOfComponents()
+          << " components, the header declares " << d.Components;
+    }
+  }
+  if (why.str().empty())
+  {
+    const std::string latticeError = vtkBCCImageData::GetLatticeDescriptionError(result);
+    if (!latticeError.empty())
+    {
+      why << latticeError;
+    }
+  }
+  return why.str();
+}
+
+// A piece (distributed work): the requested extent, ghost planes included, cut from the
+// volume read whole (the formats behind this reader are read whole); the pipeline then
+// marks the ghost planes (vtkBCCImageData::GenerateGhostArray on a BCC output).
+void CropToUpdateExtent(vtkImageData* output, vtkInformation* outInfo)
+{
+  if (!outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  {
+    return;
+  }
+  int requested[6], have[6];
+  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), requested);
+  output->GetExtent(have);
+  bool inside = true;
+  bool smaller = false;
+  for (int a = 0; a < 3; ++a)
+  {
+    requested[2 * a] = std::max(requested[2 * a], have[2 * a]);
+    requested[2 * a + 1] = std::min(requested[2 * a + 1], have[2 * a + 1]);
+    inside = inside && requested[2 * a] <= requested[2 * a + 1];
+    smaller = smaller || requested[2 * a] > have[2 * a] || requested[2 * a + 1] < have[2 * a + 1];
+  }
+  if (!inside)
+  {
+    output->Initialize(); // a piece beyond the volume's planes: empty
+  }
+  else if (smaller)
+  {
+    output->Crop(requested);
+  }
+}
+}
+
 //------------------------------------------------------------------------------
 int vtkBCCImageFileReader::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
@@ -503,111 +719,18 @@ int vtkBCCImageFileReader::RequestData(
   if (this->Internal->Kind == bcc::files::FileKind::Nrrd)
   {
     // Decoded here from the header the pre-check parsed.
-    const int type = VTKTypeOf(d.ScalarType);
-    vtkSmartPointer<vtkDataArray> scalars;
-    scalars.TakeReference(vtkDataArray::CreateDataArray(type));
-    scalars->SetName("Scalars");
-    scalars->SetNumberOfComponents(d.Components);
-    const vtkIdType tuples = static_cast<vtkIdType>(d.Dimensions[0]) * d.Dimensions[1] * d.Dimensions[2];
-    if (!bcc::AllocateTuples(this, scalars, tuples))
-    {
-      return this->Fail(vtkErrorCode::FileFormatError, "cannot allocate memory for the samples",
-        outputVector);
-    }
-    auto* storage = static_cast<char*>(scalars->GetVoidPointer(0));
-    std::ifstream in(d.DataFile, std::ios::binary);
-    in.seekg(static_cast<std::streamoff>(d.DataOffset));
-    std::string error;
-    if (d.PayloadCompression == bcc::files::Compression::None)
-    {
-      in.read(storage, static_cast<std::streamsize>(d.PayloadBytes));
-      if (static_cast<std::uint64_t>(in.gcount()) != d.PayloadBytes)
-      {
-        error = "the payload changed while it was read";
-      }
-    }
-    else
-    {
-      const std::string packed((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-      std::string unpacked;
-      std::uint64_t produced = 0;
-      error = bcc::files::InflateStream(d.PayloadCompression,
-        reinterpret_cast<const unsigned char*>(packed.data()), packed.size(), d.PayloadBytes,
-        produced, &unpacked);
-      if (error.empty() && unpacked.size() != d.PayloadBytes)
-      {
-        error = "the payload changed while it was read";
-      }
-      std::copy(unpacked.begin(), unpacked.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(unpacked.size(), d.PayloadBytes)), storage);
-    }
+    unsigned long code = vtkErrorCode::NoError;
+    const std::string error = ReadNrrdPayload(this, d, result, code);
     if (!error.empty())
     {
-      return this->Fail(vtkErrorCode::PrematureEndOfFileError, error, outputVector);
+      return this->Fail(code, error, outputVector);
     }
-    const bool bigHost = bcc::io::HostByteOrder() == bcc::io::ByteOrder::Big;
-    if (d.BigEndian != bigHost)
-    {
-      bcc::io::SwapBytes(storage, static_cast<std::uint64_t>(tuples) * d.Components,
-        static_cast<unsigned>(scalars->GetDataTypeSize()));
-    }
-    result = vtkSmartPointer<vtkImageData>::New();
-    result->SetExtent(0, d.Dimensions[0] - 1, 0, d.Dimensions[1] - 1, 0, d.Dimensions[2] - 1);
-    result->SetSpacing(d.Spacing);
-    result->SetOrigin(d.Origin);
-    result->GetPointData()->SetScalars(scalars);
   }
   else
   {
-    vtkSmartPointer<vtkAlgorithm> reader;
     const bcc::sidecar::Sidecar& s = this->Internal->RawSidecar;
-    if (this->Internal->Raw && this->Internal->IsBCC)
-    {
-      auto raw = vtkSmartPointer<vtkBCCRawReader>::New(); // applies the sidecar itself
-      raw->SetFileName(this->FileName);
-      raw->SetReadOptions(this->ReadOptions);
-      reader = raw;
-    }
-    else if (this->Internal->Raw)
-    {
-      auto cartesian = vtkSmartPointer<vtkImageReader2>::New();
-      cartesian->SetFileName(this->FileName);
-      cartesian->SetFileDimensionality(3);
-      cartesian->SetDataExtent(0, s.Dimensions[0] - 1, 0, s.Dimensions[1] - 1, 0, s.Dimensions[2] - 1);
-      cartesian->SetDataScalarType(VTKTypeOf(s.ScalarType)); // a valid sidecar names a valid type
-      cartesian->SetNumberOfScalarComponents(s.Components);
-      if (s.ByteOrder == "big")
-      {
-        cartesian->SetDataByteOrderToBigEndian();
-      }
-      else
-      {
-        cartesian->SetDataByteOrderToLittleEndian();
-      }
-      cartesian->SetHeaderSize(static_cast<unsigned long>(s.HeaderSize));
-      cartesian->SetDataSpacing(s.Spacing[0], s.Spacing[1], s.Spacing[2]);
-      cartesian->SetDataOrigin(s.Origin[0], s.Origin[1], s.Origin[2]);
-      cartesian->FileLowerLeftOn();
-      reader = cartesian;
-    }
-    else if (this->Internal->Kind == bcc::files::FileKind::Sisl)
-    {
-      auto sisl = vtkSmartPointer<vtkBCCSislReader>::New();
-      sisl->SetFileName(this->FileName);
-      sisl->SetReadOptions(this->ReadOptions);
-      reader = sisl;
-    }
-    else if (this->Internal->Kind == bcc::files::FileKind::MetaImage)
-    {
-      auto meta = vtkSmartPointer<vtkMetaImageReader>::New();
-      meta->SetFileName(this->FileName);
-      reader = meta;
-    }
-    else
-    {
-      auto xml = vtkSmartPointer<vtkXMLImageDataReader>::New();
-      xml->SetFileName(this->FileName);
-      reader = xml;
-    }
+    vtkSmartPointer<vtkAlgorithm> reader = MakeInnerReader(this->FileName, this->ReadOptions,
+      this->Internal->Kind, this->Internal->Raw, this->Internal->IsBCC, s);
     ErrorCollector collector;
     vtkNew<vtkCallbackCommand> command;
     command->SetCallback(&ErrorCollector::Callback);
@@ -645,98 +768,19 @@ int vtkBCCImageFileReader::RequestData(
   }
 
   // The output must be what the header declared, with finite geometry.
-  std::ostringstream why;
-  double spacing[3], origin[3];
-  int extent[6];
-  result->GetSpacing(spacing);
-  result->GetOrigin(origin);
-  result->GetExtent(extent);
-  for (int a = 0; a < 3 && why.str().empty(); ++a)
+  const bool checkShape = this->Internal->Kind != bcc::files::FileKind::Sisl &&
+    !(this->Internal->Raw && this->Internal->IsBCC);
+  const std::string why = OutputProblem(result, d, checkShape);
+  if (!why.empty())
   {
-    if (!std::isfinite(spacing[a]) || !std::isfinite(origin[a]))
-    {
-      why << "non-finite spacing or origin";
-    }
-    else if (!(spacing[a] > 0.0))
-    {
-      why << "spacing " << spacing[0] << " " << spacing[1] << " " << spacing[2] << " is not positive";
-    }
-    else if (!std::isfinite(origin[a] + extent[2 * a] * spacing[a]) ||
-      !std::isfinite(origin[a] + extent[2 * a + 1] * spacing[a]))
-    {
-      why << "the bounds overflow";
-    }
-  }
-  vtkDataArray* scalars = result->GetPointData()->GetScalars();
-  if (why.str().empty() && result->GetNumberOfPoints() == 0)
-  {
-    why << "the reader produced no samples";
-  }
-  if (why.str().empty() && scalars && scalars->GetNumberOfTuples() != result->GetNumberOfPoints())
-  {
-    why << scalars->GetNumberOfTuples() << " samples for " << result->GetNumberOfPoints() << " points";
-  }
-  if (why.str().empty() && this->Internal->Kind != bcc::files::FileKind::Sisl &&
-    !(this->Internal->Raw && this->Internal->IsBCC))
-  {
-    int dims[3];
-    result->GetDimensions(dims);
-    if (dims[0] != d.Dimensions[0] || dims[1] != d.Dimensions[1] || dims[2] != d.Dimensions[2])
-    {
-      why << "the reader made " << dims[0] << "x" << dims[1] << "x" << dims[2]
-          << " samples, the header declares " << d.Dimensions[0] << "x" << d.Dimensions[1] << "x"
-          << d.Dimensions[2];
-    }
-    else if (scalars && scalars->GetNumberOfComponents() != d.Components)
-    {
-      why << "the reader made " << scalars->GetNumberOfComponents()
-          << " components, the header declares " << d.Components;
-    }
-  }
-  if (why.str().empty())
-  {
-    const std::string latticeError = vtkBCCImageData::GetLatticeDescriptionError(result);
-    if (!latticeError.empty())
-    {
-      why << latticeError;
-    }
-  }
-  if (!why.str().empty())
-  {
-    return this->Fail(vtkErrorCode::FileFormatError, why.str(), outputVector);
+    return this->Fail(vtkErrorCode::FileFormatError, why, outputVector);
   }
   output->ShallowCopy(result);
   if (vtkBCCImageData::SafeDownCast(output))
   {
     vtkBCCImageData::AddLatticeDescription(output); // restores it on a BCC output
   }
-  // A piece (distributed work): the requested extent, ghost planes included, cut from the
-  // volume read whole (the formats behind this reader are read whole); the pipeline then
-  // marks the ghost planes (vtkBCCImageData::GenerateGhostArray on a BCC output).
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
-  {
-    int requested[6], have[6];
-    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), requested);
-    output->GetExtent(have);
-    bool inside = true;
-    bool smaller = false;
-    for (int a = 0; a < 3; ++a)
-    {
-      requested[2 * a] = std::max(requested[2 * a], have[2 * a]);
-      requested[2 * a + 1] = std::min(requested[2 * a + 1], have[2 * a + 1]);
-      inside = inside && requested[2 * a] <= requested[2 * a + 1];
-      smaller = smaller || requested[2 * a] > have[2 * a] || requested[2 * a + 1] < have[2 * a + 1];
-    }
-    if (!inside)
-    {
-      output->Initialize(); // a piece beyond the volume's planes: empty
-    }
-    else if (smaller)
-    {
-      output->Crop(requested);
-    }
-  }
+  CropToUpdateExtent(output, outputVector->GetInformationObject(0));
   this->UpdateProgress(1.0);
   return 1;
 }
