@@ -323,23 +323,40 @@ inline std::string StripSpace(const std::string& s)
   return out;
 }
 
-inline void CheckVTI(const std::string& path, const Inflater* inflater, ImageFileDescription& d)
+/**
+ * The steps of the pre-check of one .vti file, in order (CheckVTI runs them); what a
+ * step learns (the mapped file, the root element and its settings, the ImageData
+ * element, the arrays, the appended spans) is kept for the steps after it.
+ */
+struct VTIChecker
 {
-  const std::uint64_t size = FileSize(path);
-  const std::uint64_t limit = std::min<std::uint64_t>(size, MemoryBudget() + MaxXMLHeader);
+  const std::string& path;
+  ImageFileDescription& d;
   // Mapped, not read: the pre-check touches the header and the array headers, and
   // releases what it scans of a base64 payload, so it holds little of a large file.
   bcc::io::MappedFile mapped;
-  const std::string mapError = mapped.Open(path, limit);
-  if (!mapError.empty())
+  std::string_view blob;
+  bool appended = false;
+  std::string appendedEncoding = "raw";
+  std::uint64_t appendedStart = 0;
+  std::unique_ptr<XMLElement> root;
+  std::string byteOrder;
+  std::string headerType;
+  Compression compressor = Compression::None;
+  const XMLElement* image = nullptr;
+  std::vector<std::int64_t> whole;
+  std::vector<double> origin, spacing;
+  std::vector<const XMLElement*> pieces;
+  bool bigEndian = false;
+  ArrayBlocks blocks{ nullptr, 4, false, Compression::None, nullptr };
+  std::string_view appendedRaw, appendedText; // views into blob
+  std::vector<std::pair<const XMLElement*, std::int64_t>> arrays; // count -1: field data
+  // [begin, end) of every appended array in the appended section (bytes or base64 characters)
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> spans;
+
+  /** Base64Valid in windows of 8 MiB, each released once scanned. */
+  bool Valid64(std::string_view text)
   {
-    Fail(mapError, Failure::CannotOpen);
-  }
-  const std::string_view blob = mapped.View();
-  const auto marker = blob.find("<AppendedData");
-  const std::string head(marker == std::string::npos ? blob : blob.substr(0, marker));
-  const auto valid64 = [&mapped](std::string_view text) {
-    // Base64Valid in windows of 8 MiB, each released once scanned.
     constexpr std::size_t window = std::size_t(8) << 20;
     if (text.size() % 4 != 0)
     {
@@ -352,230 +369,263 @@ inline void CheckVTI(const std::string& path, const Inflater* inflater, ImageFil
       {
         return false;
       }
-      mapped.Release(part.data(), part.data() + part.size());
+      this->mapped.Release(part.data(), part.data() + part.size());
     }
     return true;
-  };
-  if (head.size() > MaxXMLHeader)
-  {
-    Fail("the XML header is longer than " + std::to_string(MaxXMLHeader) + " bytes");
   }
-  if (head.find('\0') != std::string::npos)
+
+  /** Maps the file, checks its XML header and finds the AppendedData tag; the XML to parse. */
+  std::string MapHead()
   {
-    Fail("the XML header holds a NUL byte at " + std::to_string(head.find('\0')));
-  }
-  if (head.find("<!DOCTYPE") != std::string::npos || head.find("<!ENTITY") != std::string::npos)
-  {
-    Fail("DOCTYPE/ENTITY declarations are not allowed");
-  }
-  bool appended = false;
-  std::string appendedEncoding = "raw";
-  std::uint64_t appendedStart = 0;
-  std::string text = head;
-  if (marker != std::string::npos)
-  {
-    const auto tagEnd = blob.find('>', marker);
-    if (tagEnd == std::string::npos)
+    const std::uint64_t size = FileSize(path);
+    const std::uint64_t limit = std::min<std::uint64_t>(size, MemoryBudget() + MaxXMLHeader);
+    const std::string mapError = this->mapped.Open(path, limit);
+    if (!mapError.empty())
     {
-      Fail("the AppendedData element is not closed");
+      Fail(mapError, Failure::CannotOpen);
     }
-    const std::string tag(blob.substr(marker, tagEnd + 1 - marker));
-    const auto enc = tag.find("encoding");
-    if (enc != std::string::npos)
+    this->blob = this->mapped.View();
+    const auto marker = blob.find("<AppendedData");
+    const std::string head(marker == std::string::npos ? blob : blob.substr(0, marker));
+    if (head.size() > MaxXMLHeader)
     {
-      const auto q1 = tag.find('"', enc);
-      const auto q2 = q1 == std::string::npos ? q1 : tag.find('"', q1 + 1);
-      if (q2 != std::string::npos)
-      {
-        appendedEncoding = tag.substr(q1 + 1, q2 - q1 - 1);
-      }
+      Fail("the XML header is longer than " + std::to_string(MaxXMLHeader) + " bytes");
     }
-    const auto underscore = blob.find('_', tagEnd);
-    if (underscore == std::string::npos ||
-      !Trim(std::string(blob.substr(tagEnd + 1, underscore - tagEnd - 1))).empty())
+    if (head.find('\0') != std::string::npos)
     {
-      Fail("the appended data does not start with its '_' mark");
+      Fail("the XML header holds a NUL byte at " + std::to_string(head.find('\0')));
     }
-    appended = true;
-    appendedStart = underscore + 1;
-    text = head + "</VTKFile>";
-  }
-  const auto root = XMLParser(text).Parse();
-  const std::string* type = root->Attribute("type");
-  if (root->Name != "VTKFile" || !type || *type != "ImageData")
-  {
-    Fail("not a VTK XML image data file (VTKFile type=" + (type ? "'" + *type + "'" : std::string("None")) + ")");
-  }
-  const std::string* order = root->Attribute("byte_order");
-  const std::string byteOrder = order ? *order : "LittleEndian";
-  if (byteOrder != "LittleEndian" && byteOrder != "BigEndian")
-  {
-    Fail("byte_order '" + byteOrder + "'");
-  }
-  const std::string* headerTypeAttr = root->Attribute("header_type");
-  const std::string headerType = headerTypeAttr ? *headerTypeAttr : "UInt32";
-  if (headerType != "UInt32" && headerType != "UInt64")
-  {
-    Fail("header_type '" + headerType + "'");
-  }
-  Compression compressor = Compression::None;
-  if (const std::string* c = root->Attribute("compressor"))
-  {
-    if (*c == "vtkZLibDataCompressor")
+    if (head.find("<!DOCTYPE") != std::string::npos || head.find("<!ENTITY") != std::string::npos)
     {
-      compressor = Compression::Zlib;
+      Fail("DOCTYPE/ENTITY declarations are not allowed");
     }
-    else if (*c == "vtkLZMADataCompressor")
+    std::string text = head;
+    if (marker != std::string::npos)
     {
-      compressor = Compression::Lzma;
-    }
-    else if (*c == "vtkLZ4DataCompressor")
-    {
-      compressor = Compression::Lz4;
-    }
-    else
-    {
-      Fail("unknown compressor '" + *c + "'");
-    }
-  }
-  if (const std::string* version = root->Attribute("version"))
-  {
-    const auto dot = version->find('.');
-    bool ok = dot != std::string::npos && dot >= 1 && dot <= 3 && version->size() - dot - 1 >= 1 &&
-      version->size() - dot - 1 <= 3;
-    for (std::size_t i = 0; ok && i < version->size(); ++i)
-    {
-      ok = i == dot || std::isdigit(static_cast<unsigned char>((*version)[i]));
-    }
-    if (!ok)
-    {
-      Fail("version '" + *version + "'");
-    }
-  }
-  const auto images = root->Find("ImageData");
-  if (images.size() != 1)
-  {
-    Fail(std::to_string(images.size()) + " ImageData elements (one expected)");
-  }
-  const XMLElement* image = images[0];
-  const auto whole = Extent("WholeExtent", image->Attribute("WholeExtent"));
-  const std::string* originText = image->Attribute("Origin");
-  const std::string* spacingText = image->Attribute("Spacing");
-  const auto origin = Floats("Origin", originText ? *originText : "0 0 0", 3);
-  const auto spacing =
-    PositiveSpacing("Spacing", Floats("Spacing", spacingText ? *spacingText : "1 1 1", 3));
-  if (const std::string* direction = image->Attribute("Direction"))
-  {
-    Floats("Direction", *direction, 9);
-  }
-  const auto pieces = image->Find("Piece");
-  if (pieces.empty())
-  {
-    Fail("no Piece element");
-  }
-  if (appended && appendedEncoding != "raw" && appendedEncoding != "base64")
-  {
-    Fail("appended data encoding '" + appendedEncoding + "'");
-  }
-  const bool bigEndian = byteOrder == "BigEndian";
-  // Compressed blocks are checked by their sizes (count, block sizes, the bytes they
-  // take), not inflated: vtkXMLDataParser inflates each block and refuses one that
-  // does not decompress to its declared size, so a second inflate here would only
-  // double the read time.
-  (void)inflater;
-  const ArrayBlocks blocks{ &path, headerType == "UInt64" ? 8 : 4, bigEndian, compressor, nullptr };
-  // The appended section: raw bytes from the '_' on, or its base64 text.
-  std::string_view appendedRaw, appendedText; // views into blob
-  if (appended)
-  {
-    if (appendedEncoding == "raw")
-    {
-      appendedRaw = blob.substr(static_cast<std::size_t>(appendedStart));
-    }
-    else
-    {
-      // From the end: base64 holds no '<', and a forward search would read the whole payload.
-      auto end = blob.rfind("</AppendedData>");
-      if (end != std::string_view::npos && end < appendedStart)
-      {
-        end = std::string_view::npos;
-      }
-      if (end == std::string::npos)
+      const auto tagEnd = blob.find('>', marker);
+      if (tagEnd == std::string::npos)
       {
         Fail("the AppendedData element is not closed");
       }
-      appendedText = blob.substr(
-        static_cast<std::size_t>(appendedStart), end - static_cast<std::size_t>(appendedStart));
-      while (!appendedText.empty() && std::isspace(static_cast<unsigned char>(appendedText.front())))
+      const std::string tag(blob.substr(marker, tagEnd + 1 - marker));
+      const auto enc = tag.find("encoding");
+      if (enc != std::string::npos)
       {
-        appendedText.remove_prefix(1);
+        const auto q1 = tag.find('"', enc);
+        const auto q2 = q1 == std::string::npos ? q1 : tag.find('"', q1 + 1);
+        if (q2 != std::string::npos)
+        {
+          appendedEncoding = tag.substr(q1 + 1, q2 - q1 - 1);
+        }
       }
-      while (!appendedText.empty() && std::isspace(static_cast<unsigned char>(appendedText.back())))
+      const auto underscore = blob.find('_', tagEnd);
+      if (underscore == std::string::npos ||
+        !Trim(std::string(blob.substr(tagEnd + 1, underscore - tagEnd - 1))).empty())
       {
-        appendedText.remove_suffix(1);
+        Fail("the appended data does not start with its '_' mark");
       }
+      appended = true;
+      appendedStart = underscore + 1;
+      text = head + "</VTKFile>";
     }
+    return text;
   }
-  std::uint64_t covered = 0;
-  std::vector<std::pair<const XMLElement*, std::int64_t>> arrays; // count -1: field data
-  if (const XMLElement* fieldData = image->First("FieldData"))
+
+  /** The VTKFile root element: type, byte order, header type, compressor, version. */
+  void CheckRoot(const std::string& text)
   {
-    for (const XMLElement* a : fieldData->Find("DataArray"))
+    this->root = XMLParser(text).Parse();
+    const std::string* type = root->Attribute("type");
+    if (root->Name != "VTKFile" || !type || *type != "ImageData")
     {
-      arrays.emplace_back(a, -1);
-      const std::string* name = a->Attribute("Name");
-      d.FieldArrayNames.push_back(name ? *name : "");
+      Fail("not a VTK XML image data file (VTKFile type=" + (type ? "'" + *type + "'" : std::string("None")) + ")");
     }
-  }
-  bool anyPointArray = false;
-  for (const XMLElement* piece : pieces)
-  {
-    const std::string* extentText = piece->Attribute("Extent");
-    const auto extent = Extent("Piece Extent", extentText);
-    for (int a = 0; a < 3; ++a)
+    const std::string* order = root->Attribute("byte_order");
+    this->byteOrder = order ? *order : "LittleEndian";
+    if (byteOrder != "LittleEndian" && byteOrder != "BigEndian")
     {
-      if (extent[2 * a] < whole[2 * a] || extent[2 * a + 1] > whole[2 * a + 1])
+      Fail("byte_order '" + byteOrder + "'");
+    }
+    const std::string* headerTypeAttr = root->Attribute("header_type");
+    this->headerType = headerTypeAttr ? *headerTypeAttr : "UInt32";
+    if (headerType != "UInt32" && headerType != "UInt64")
+    {
+      Fail("header_type '" + headerType + "'");
+    }
+    if (const std::string* c = root->Attribute("compressor"))
+    {
+      if (*c == "vtkZLibDataCompressor")
       {
-        Fail("Piece Extent " + *extentText + " is outside WholeExtent " +
-          *image->Attribute("WholeExtent"));
+        compressor = Compression::Zlib;
+      }
+      else if (*c == "vtkLZMADataCompressor")
+      {
+        compressor = Compression::Lzma;
+      }
+      else if (*c == "vtkLZ4DataCompressor")
+      {
+        compressor = Compression::Lz4;
+      }
+      else
+      {
+        Fail("unknown compressor '" + *c + "'");
       }
     }
-    covered += ExtentPoints(extent);
-    if (const XMLElement* node = piece->First("PointData"))
+    if (const std::string* version = root->Attribute("version"))
     {
-      for (const XMLElement* a : node->Find("DataArray"))
+      const auto dot = version->find('.');
+      bool ok = dot != std::string::npos && dot >= 1 && dot <= 3 && version->size() - dot - 1 >= 1 &&
+        version->size() - dot - 1 <= 3;
+      for (std::size_t i = 0; ok && i < version->size(); ++i)
       {
-        arrays.emplace_back(a, static_cast<std::int64_t>(ExtentPoints(extent)));
-        anyPointArray = true;
+        ok = i == dot || std::isdigit(static_cast<unsigned char>((*version)[i]));
+      }
+      if (!ok)
+      {
+        Fail("version '" + *version + "'");
       }
     }
-    if (const XMLElement* node = piece->First("CellData"))
+  }
+
+  /** The ImageData element: extent, origin, spacing, direction, pieces. */
+  void CheckImage()
+  {
+    const auto images = root->Find("ImageData");
+    if (images.size() != 1)
     {
-      for (const XMLElement* a : node->Find("DataArray"))
+      Fail(std::to_string(images.size()) + " ImageData elements (one expected)");
+    }
+    this->image = images[0];
+    this->whole = Extent("WholeExtent", image->Attribute("WholeExtent"));
+    const std::string* originText = image->Attribute("Origin");
+    const std::string* spacingText = image->Attribute("Spacing");
+    this->origin = Floats("Origin", originText ? *originText : "0 0 0", 3);
+    this->spacing =
+      PositiveSpacing("Spacing", Floats("Spacing", spacingText ? *spacingText : "1 1 1", 3));
+    if (const std::string* direction = image->Attribute("Direction"))
+    {
+      Floats("Direction", *direction, 9);
+    }
+    this->pieces = image->Find("Piece");
+    if (pieces.empty())
+    {
+      Fail("no Piece element");
+    }
+    if (appended && appendedEncoding != "raw" && appendedEncoding != "base64")
+    {
+      Fail("appended data encoding '" + appendedEncoding + "'");
+    }
+    this->bigEndian = byteOrder == "BigEndian";
+    this->blocks = ArrayBlocks{ &path, headerType == "UInt64" ? 8 : 4, bigEndian, compressor, nullptr };
+  }
+
+  /** The appended section: raw bytes from the _ mark on, or its base64 text. */
+  void LocateAppended()
+  {
+    if (appended)
+    {
+      if (appendedEncoding == "raw")
       {
-        arrays.emplace_back(a, static_cast<std::int64_t>(ExtentCells(extent)));
+        appendedRaw = blob.substr(static_cast<std::size_t>(appendedStart));
+      }
+      else
+      {
+        // From the end: base64 holds no '<', and a forward search would read the whole payload.
+        auto end = blob.rfind("</AppendedData>");
+        if (end != std::string_view::npos && end < appendedStart)
+        {
+          end = std::string_view::npos;
+        }
+        if (end == std::string::npos)
+        {
+          Fail("the AppendedData element is not closed");
+        }
+        appendedText = blob.substr(
+          static_cast<std::size_t>(appendedStart), end - static_cast<std::size_t>(appendedStart));
+        while (!appendedText.empty() && std::isspace(static_cast<unsigned char>(appendedText.front())))
+        {
+          appendedText.remove_prefix(1);
+        }
+        while (!appendedText.empty() && std::isspace(static_cast<unsigned char>(appendedText.back())))
+        {
+          appendedText.remove_suffix(1);
+        }
       }
     }
   }
-  if (!anyPointArray)
+
+  /** The arrays of the field data and of every piece; the pieces cover WholeExtent. */
+  void CollectArrays()
   {
-    Fail("the file holds no point data arrays (no samples)");
+    std::uint64_t covered = 0;
+    if (const XMLElement* fieldData = image->First("FieldData"))
+    {
+      for (const XMLElement* a : fieldData->Find("DataArray"))
+      {
+        arrays.emplace_back(a, -1);
+        const std::string* name = a->Attribute("Name");
+        d.FieldArrayNames.push_back(name ? *name : "");
+      }
+    }
+    bool anyPointArray = false;
+    for (const XMLElement* piece : pieces)
+    {
+      const std::string* extentText = piece->Attribute("Extent");
+      const auto extent = Extent("Piece Extent", extentText);
+      for (int a = 0; a < 3; ++a)
+      {
+        if (extent[2 * a] < whole[2 * a] || extent[2 * a + 1] > whole[2 * a + 1])
+        {
+          Fail("Piece Extent " + *extentText + " is outside WholeExtent " +
+            *image->Attribute("WholeExtent"));
+        }
+      }
+      covered += ExtentPoints(extent);
+      if (const XMLElement* node = piece->First("PointData"))
+      {
+        for (const XMLElement* a : node->Find("DataArray"))
+        {
+          arrays.emplace_back(a, static_cast<std::int64_t>(ExtentPoints(extent)));
+          anyPointArray = true;
+        }
+      }
+      if (const XMLElement* node = piece->First("CellData"))
+      {
+        for (const XMLElement* a : node->Find("DataArray"))
+        {
+          arrays.emplace_back(a, static_cast<std::int64_t>(ExtentCells(extent)));
+        }
+      }
+    }
+    if (!anyPointArray)
+    {
+      Fail("the file holds no point data arrays (no samples)");
+    }
+    const std::uint64_t totalPoints = ExtentPoints(whole);
+    if (covered < totalPoints)
+    {
+      Fail("the pieces cover " + std::to_string(covered) + " of the " + std::to_string(totalPoints) +
+        " samples of WholeExtent");
+    }
   }
-  const std::uint64_t totalPoints = ExtentPoints(whole);
-  if (covered < totalPoints)
+
+  /** Every array: its type, size and payload, within the memory budget. */
+  void CheckArrays()
   {
-    Fail("the pieces cover " + std::to_string(covered) + " of the " + std::to_string(totalPoints) +
-      " samples of WholeExtent");
+    long double decoded = 0;
+    bool haveScalars = false;
+    const std::uint64_t budget = MemoryBudget();
+    // [begin, end) of every appended array in the appended section (bytes or base64 characters)
+    for (const auto& entry : this->arrays)
+    {
+      this->CheckArray(entry.first, entry.second, decoded, haveScalars, budget);
+    }
   }
-  long double decoded = 0;
-  bool haveScalars = false;
-  const std::uint64_t budget = MemoryBudget();
-  // [begin, end) of every appended array in the appended section (bytes or base64 characters)
-  std::vector<std::pair<std::uint64_t, std::uint64_t>> spans;
-  for (const auto& entry : arrays)
+
+  /** One array (`count` tuples, -1: a field array that declares its own). */
+  void CheckArray(const XMLElement* array, std::int64_t count, long double& decoded,
+    bool& haveScalars, std::uint64_t budget)
   {
-    const XMLElement* array = entry.first;
-    std::int64_t count = entry.second;
     const std::string* nameAttr = array->Attribute("Name");
     const std::string name = nameAttr ? *nameAttr : "";
     const std::string* typeAttr = array->Attribute("type");
@@ -614,108 +664,7 @@ inline void CheckVTI(const std::string& path, const Inflater* inflater, ImageFil
     const std::string form = formatAttr ? *formatAttr : "ascii";
     if (form == "appended")
     {
-      if (!appended)
-      {
-        Fail("array '" + name + "' is appended but the file has no AppendedData");
-      }
-      const std::string* offsetAttr = array->Attribute("offset");
-      const std::int64_t offset = Integer("offset", offsetAttr ? *offsetAttr : "");
-      if (offset < 0)
-      {
-        Fail("array '" + name + "' has a negative offset");
-      }
-      if (appendedEncoding == "raw")
-      {
-        spans.emplace_back(static_cast<std::uint64_t>(offset),
-          blocks.Check(appendedRaw, static_cast<std::uint64_t>(offset), expected, name));
-      }
-      else
-      {
-        // Base64: decode from the array's offset (in characters) to the end of the section.
-        if (static_cast<std::uint64_t>(offset) > appendedText.size())
-        {
-          Fail("array '" + name + "' runs past the end of the appended data", Failure::PrematureEnd);
-        }
-        std::string_view chars = appendedText.substr(static_cast<std::size_t>(offset));
-        // An array's base64 ends where the next one starts; decode whole quadruples of the
-        // header first to learn its length.
-        const std::uint64_t word = static_cast<std::uint64_t>(blocks.WordSize);
-        const std::uint64_t headerWords = compressor == Compression::None ? 1 : 3;
-        auto decodePrefix = [&](std::uint64_t nbytes) {
-          const std::uint64_t nchars = 4 * ((nbytes + 2) / 3);
-          if (nchars > chars.size())
-          {
-            Fail("array '" + name + "' runs past the end of the appended data", Failure::PrematureEnd);
-          }
-          bool ok = true;
-          std::string out = Base64Decode(chars.substr(0, static_cast<std::size_t>(nchars)), ok);
-          if (!ok)
-          {
-            Fail("array '" + name + "' is not valid base64");
-          }
-          return out;
-        };
-        std::string first = decodePrefix(headerWords * word);
-        std::uint64_t headerBytes = headerWords * word;
-        if (compressor != Compression::None)
-        {
-          const std::uint64_t nblocks = Word(reinterpret_cast<const unsigned char*>(first.data()),
-            blocks.WordSize, bigEndian);
-          if (nblocks > (std::uint64_t(1) << 24))
-          {
-            Fail("array '" + name + "' has a corrupt compression header");
-          }
-          headerBytes = (3 + nblocks) * word;
-          // VTK encodes the compression header and the data as two base64 runs.
-          const std::string header = decodePrefix(headerBytes);
-          const std::uint64_t headerChars = 4 * ((headerBytes + 2) / 3);
-          std::vector<std::uint64_t> sizes;
-          long double sum = 0;
-          for (std::uint64_t i = 0; i < nblocks; ++i)
-          {
-            sum += Word(reinterpret_cast<const unsigned char*>(header.data()) + (3 + i) * word,
-              blocks.WordSize, bigEndian);
-          }
-          if (sum > static_cast<long double>(chars.size()))
-          {
-            Fail("array '" + name + "' runs past the end of the appended data", Failure::PrematureEnd);
-          }
-          chars = chars.substr(static_cast<std::size_t>(headerChars));
-          const std::uint64_t dataChars = 4 * ((static_cast<std::uint64_t>(sum) + 2) / 3);
-          if (dataChars > chars.size())
-          {
-            Fail("array '" + name + "' runs past the end of the appended data", Failure::PrematureEnd);
-          }
-          if (!valid64(chars.substr(0, static_cast<std::size_t>(dataChars))))
-          {
-            Fail("array '" + name + "' is not valid base64");
-          }
-          blocks.Check(header, 0, expected, name, headerBytes + static_cast<std::uint64_t>(sum));
-          spans.emplace_back(static_cast<std::uint64_t>(offset),
-            static_cast<std::uint64_t>(offset) + headerChars + dataChars);
-        }
-        else
-        {
-          const std::uint64_t nbytes = Word(reinterpret_cast<const unsigned char*>(first.data()),
-            blocks.WordSize, bigEndian);
-          if (nbytes != expected)
-          {
-            Fail("array '" + name + "' holds " + std::to_string(nbytes) + " bytes, " +
-              std::to_string(expected) + " expected");
-          }
-          const std::uint64_t nchars = 4 * ((word + nbytes + 2) / 3);
-          if (nchars > chars.size())
-          {
-            Fail("array '" + name + "' is truncated", Failure::PrematureEnd);
-          }
-          if (!valid64(chars.substr(0, static_cast<std::size_t>(nchars))))
-          {
-            Fail("array '" + name + "' is not valid base64");
-          }
-          spans.emplace_back(
-            static_cast<std::uint64_t>(offset), static_cast<std::uint64_t>(offset) + nchars);
-        }
-      }
+      this->CheckAppendedArray(array, name, expected);
     }
     else if (form == "ascii")
     {
@@ -728,56 +677,7 @@ inline void CheckVTI(const std::string& path, const Inflater* inflater, ImageFil
     }
     else if (form == "binary")
     {
-      const std::string chars = StripSpace(array->Text);
-      bool ok = true;
-      if (compressor != Compression::None)
-      {
-        // Two base64 runs: the compression header, then the blocks.
-        const std::uint64_t word = static_cast<std::uint64_t>(blocks.WordSize);
-        const std::string first = Base64Decode(chars.substr(0, static_cast<std::size_t>(4 * ((3 * word + 2) / 3))), ok);
-        if (!ok || first.size() < 3 * word)
-        {
-          Fail("array '" + name + "' is not valid base64");
-        }
-        const std::uint64_t nblocks =
-          Word(reinterpret_cast<const unsigned char*>(first.data()), blocks.WordSize, bigEndian);
-        if (nblocks > (std::uint64_t(1) << 24))
-        {
-          Fail("array '" + name + "' has a corrupt compression header");
-        }
-        const std::uint64_t headerChars = 4 * (((3 + nblocks) * word + 2) / 3);
-        if (headerChars > chars.size())
-        {
-          Fail("array '" + name + "' has a truncated compression header", Failure::PrematureEnd);
-        }
-        const std::string header = Base64Decode(chars.substr(0, static_cast<std::size_t>(headerChars)), ok);
-        const std::string rest = Base64Decode(chars.substr(static_cast<std::size_t>(headerChars)), ok);
-        if (!ok)
-        {
-          Fail("array '" + name + "' is not valid base64");
-        }
-        blocks.Check(header.substr(0, static_cast<std::size_t>((3 + nblocks) * word)) + rest, 0, expected, name);
-      }
-      else
-      {
-        const std::string raw = Base64Decode(chars, ok);
-        const std::uint64_t word = static_cast<std::uint64_t>(blocks.WordSize);
-        if (!ok)
-        {
-          Fail("binary array '" + name + "' is not base64");
-        }
-        if (raw.size() < word)
-        {
-          Fail("binary array '" + name + "' is truncated", Failure::PrematureEnd);
-        }
-        const std::uint64_t nbytes =
-          Word(reinterpret_cast<const unsigned char*>(raw.data()), blocks.WordSize, bigEndian);
-        if (nbytes != expected || raw.size() - word < expected)
-        {
-          Fail("binary array '" + name + "' holds " + std::to_string(raw.size() - word) + " bytes, " +
-            std::to_string(expected) + " expected");
-        }
-      }
+      this->CheckBinaryArray(array, name, expected);
     }
     else
     {
@@ -790,77 +690,272 @@ inline void CheckVTI(const std::string& path, const Inflater* inflater, ImageFil
       d.ScalarType = *typeAttr;
     }
   }
-  // The appended arrays fill their section exactly: one after the other, and after the
-  // last one only the line break and indentation before </AppendedData> that VTK writes
-  // (a payload one byte short would otherwise take that whitespace as its last byte).
-  if (appended && !spans.empty())
+
+  /** An appended array: its offset and payload. */
+  void CheckAppendedArray(const XMLElement* array, const std::string& name, std::uint64_t expected)
   {
-    std::sort(spans.begin(), spans.end());
-    const char* unit = appendedEncoding == "raw" ? " bytes" : " base64 characters";
-    for (std::size_t i = 0; i + 1 < spans.size(); ++i)
+    if (!appended)
     {
-      if (spans[i].second != spans[i + 1].first)
-      {
-        Fail("the appended array at offset " + std::to_string(spans[i].first) + " takes " +
-          std::to_string(spans[i].second - spans[i].first) + unit + ", but the next one starts at " +
-          std::to_string(spans[i + 1].first));
-      }
+      Fail("array '" + name + "' is appended but the file has no AppendedData");
     }
-    if (spans.front().first != 0)
+    const std::string* offsetAttr = array->Attribute("offset");
+    const std::int64_t offset = Integer("offset", offsetAttr ? *offsetAttr : "");
+    if (offset < 0)
     {
-      Fail("the appended data holds " + std::to_string(spans.front().first) + unit +
-        " before its first array");
+      Fail("array '" + name + "' has a negative offset");
     }
-    const std::uint64_t last = spans.back().second;
     if (appendedEncoding == "raw")
     {
-      const auto close = appendedRaw.rfind("</AppendedData>");
-      if (close == std::string_view::npos || last > close)
-      {
-        Fail("the last appended array runs past the end of the appended data", Failure::PrematureEnd);
-      }
-      const std::string_view gap = appendedRaw.substr(static_cast<std::size_t>(last), close - last);
-      const bool blank = std::all_of(gap.begin(), gap.end(),
-        [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; });
-      if (!blank)
-      {
-        Fail("the appended data holds " + std::to_string(gap.size()) +
-          " bytes after its last array (a payload is longer than its header says)");
-      }
-      if (gap.empty() || (gap.front() != '\n' && gap.front() != '\r'))
-      {
-        Fail("the appended arrays end " + std::to_string(gap.size()) +
-            " bytes before </AppendedData>, inside its indentation (a payload is shorter than "
-            "its header says)",
-          Failure::PrematureEnd);
-      }
+      spans.emplace_back(static_cast<std::uint64_t>(offset),
+        blocks.Check(appendedRaw, static_cast<std::uint64_t>(offset), expected, name));
     }
-    else if (last != appendedText.size())
+    else
     {
-      Fail("the appended data holds " + std::to_string(appendedText.size() - last) +
-        " base64 characters after its last array");
+      this->CheckAppendedBase64(name, offset, expected);
     }
   }
-  // The bounds must be finite numbers (origin + extent x spacing).
-  for (int a = 0; a < 3; ++a)
+
+  /** An array in base64 appended data, from its offset (in characters). */
+  void CheckAppendedBase64(const std::string& name, std::int64_t offset, std::uint64_t expected)
   {
-    for (int b = 0; b < 2; ++b)
+    // Base64: decode from the array's offset (in characters) to the end of the section.
+    if (static_cast<std::uint64_t>(offset) > appendedText.size())
     {
-      if (!std::isfinite(origin[a] + static_cast<double>(whole[2 * a + b]) * spacing[a]))
+      Fail("array '" + name + "' runs past the end of the appended data", Failure::PrematureEnd);
+    }
+    std::string_view chars = appendedText.substr(static_cast<std::size_t>(offset));
+    // An array's base64 ends where the next one starts; decode whole quadruples of the
+    // header first to learn its length.
+    const std::uint64_t word = static_cast<std::uint64_t>(blocks.WordSize);
+    const std::uint64_t headerWords = compressor == Compression::None ? 1 : 3;
+    auto decodePrefix = [&](std::uint64_t nbytes) {
+      const std::uint64_t nchars = 4 * ((nbytes + 2) / 3);
+      if (nchars > chars.size())
       {
-        Fail("the bounds overflow (spacing " + FormatAll(spacing) + ", origin " + FormatAll(origin) + ")");
+        Fail("array '" + name + "' runs past the end of the appended data", Failure::PrematureEnd);
+      }
+      bool ok = true;
+      std::string out = Base64Decode(chars.substr(0, static_cast<std::size_t>(nchars)), ok);
+      if (!ok)
+      {
+        Fail("array '" + name + "' is not valid base64");
+      }
+      return out;
+    };
+    std::string first = decodePrefix(headerWords * word);
+    std::uint64_t headerBytes = headerWords * word;
+    if (compressor != Compression::None)
+    {
+      const std::uint64_t nblocks = Word(reinterpret_cast<const unsigned char*>(first.data()),
+        blocks.WordSize, bigEndian);
+      if (nblocks > (std::uint64_t(1) << 24))
+      {
+        Fail("array '" + name + "' has a corrupt compression header");
+      }
+      headerBytes = (3 + nblocks) * word;
+      // VTK encodes the compression header and the data as two base64 runs.
+      const std::string header = decodePrefix(headerBytes);
+      const std::uint64_t headerChars = 4 * ((headerBytes + 2) / 3);
+      std::vector<std::uint64_t> sizes;
+      long double sum = 0;
+      for (std::uint64_t i = 0; i < nblocks; ++i)
+      {
+        sum += Word(reinterpret_cast<const unsigned char*>(header.data()) + (3 + i) * word,
+          blocks.WordSize, bigEndian);
+      }
+      if (sum > static_cast<long double>(chars.size()))
+      {
+        Fail("array '" + name + "' runs past the end of the appended data", Failure::PrematureEnd);
+      }
+      chars = chars.substr(static_cast<std::size_t>(headerChars));
+      const std::uint64_t dataChars = 4 * ((static_cast<std::uint64_t>(sum) + 2) / 3);
+      if (dataChars > chars.size())
+      {
+        Fail("array '" + name + "' runs past the end of the appended data", Failure::PrematureEnd);
+      }
+      if (!this->Valid64(chars.substr(0, static_cast<std::size_t>(dataChars))))
+      {
+        Fail("array '" + name + "' is not valid base64");
+      }
+      blocks.Check(header, 0, expected, name, headerBytes + static_cast<std::uint64_t>(sum));
+      spans.emplace_back(static_cast<std::uint64_t>(offset),
+        static_cast<std::uint64_t>(offset) + headerChars + dataChars);
+    }
+    else
+    {
+      const std::uint64_t nbytes = Word(reinterpret_cast<const unsigned char*>(first.data()),
+        blocks.WordSize, bigEndian);
+      if (nbytes != expected)
+      {
+        Fail("array '" + name + "' holds " + std::to_string(nbytes) + " bytes, " +
+          std::to_string(expected) + " expected");
+      }
+      const std::uint64_t nchars = 4 * ((word + nbytes + 2) / 3);
+      if (nchars > chars.size())
+      {
+        Fail("array '" + name + "' is truncated", Failure::PrematureEnd);
+      }
+      if (!this->Valid64(chars.substr(0, static_cast<std::size_t>(nchars))))
+      {
+        Fail("array '" + name + "' is not valid base64");
+      }
+      spans.emplace_back(
+        static_cast<std::uint64_t>(offset), static_cast<std::uint64_t>(offset) + nchars);
+    }
+  }
+
+  /** An inline binary (base64) array. */
+  void CheckBinaryArray(const XMLElement* array, const std::string& name, std::uint64_t expected)
+  {
+    const std::string chars = StripSpace(array->Text);
+    bool ok = true;
+    if (compressor != Compression::None)
+    {
+      // Two base64 runs: the compression header, then the blocks.
+      const std::uint64_t word = static_cast<std::uint64_t>(blocks.WordSize);
+      const std::string first = Base64Decode(chars.substr(0, static_cast<std::size_t>(4 * ((3 * word + 2) / 3))), ok);
+      if (!ok || first.size() < 3 * word)
+      {
+        Fail("array '" + name + "' is not valid base64");
+      }
+      const std::uint64_t nblocks =
+        Word(reinterpret_cast<const unsigned char*>(first.data()), blocks.WordSize, bigEndian);
+      if (nblocks > (std::uint64_t(1) << 24))
+      {
+        Fail("array '" + name + "' has a corrupt compression header");
+      }
+      const std::uint64_t headerChars = 4 * (((3 + nblocks) * word + 2) / 3);
+      if (headerChars > chars.size())
+      {
+        Fail("array '" + name + "' has a truncated compression header", Failure::PrematureEnd);
+      }
+      const std::string header = Base64Decode(chars.substr(0, static_cast<std::size_t>(headerChars)), ok);
+      const std::string rest = Base64Decode(chars.substr(static_cast<std::size_t>(headerChars)), ok);
+      if (!ok)
+      {
+        Fail("array '" + name + "' is not valid base64");
+      }
+      blocks.Check(header.substr(0, static_cast<std::size_t>((3 + nblocks) * word)) + rest, 0, expected, name);
+    }
+    else
+    {
+      const std::string raw = Base64Decode(chars, ok);
+      const std::uint64_t word = static_cast<std::uint64_t>(blocks.WordSize);
+      if (!ok)
+      {
+        Fail("binary array '" + name + "' is not base64");
+      }
+      if (raw.size() < word)
+      {
+        Fail("binary array '" + name + "' is truncated", Failure::PrematureEnd);
+      }
+      const std::uint64_t nbytes =
+        Word(reinterpret_cast<const unsigned char*>(raw.data()), blocks.WordSize, bigEndian);
+      if (nbytes != expected || raw.size() - word < expected)
+      {
+        Fail("binary array '" + name + "' holds " + std::to_string(raw.size() - word) + " bytes, " +
+          std::to_string(expected) + " expected");
       }
     }
   }
-  d.Kind = FileKind::VTI;
-  for (int a = 0; a < 3; ++a)
+
+  /** The appended arrays tile their section. */
+  void CheckSpans()
   {
-    d.Dimensions[a] = static_cast<int>(whole[2 * a + 1] - whole[2 * a] + 1);
-    d.Spacing[a] = spacing[a];
-    d.Origin[a] = origin[a];
-    d.WholeExtent[2 * a] = static_cast<int>(whole[2 * a]);
-    d.WholeExtent[2 * a + 1] = static_cast<int>(whole[2 * a + 1]);
+    // The appended arrays fill their section exactly: one after the other, and after the
+    // last one only the line break and indentation before </AppendedData> that VTK writes
+    // (a payload one byte short would otherwise take that whitespace as its last byte).
+    if (appended && !spans.empty())
+    {
+      std::sort(spans.begin(), spans.end());
+      const char* unit = appendedEncoding == "raw" ? " bytes" : " base64 characters";
+      for (std::size_t i = 0; i + 1 < spans.size(); ++i)
+      {
+        if (spans[i].second != spans[i + 1].first)
+        {
+          Fail("the appended array at offset " + std::to_string(spans[i].first) + " takes " +
+            std::to_string(spans[i].second - spans[i].first) + unit + ", but the next one starts at " +
+            std::to_string(spans[i + 1].first));
+        }
+      }
+      if (spans.front().first != 0)
+      {
+        Fail("the appended data holds " + std::to_string(spans.front().first) + unit +
+          " before its first array");
+      }
+      const std::uint64_t last = spans.back().second;
+      if (appendedEncoding == "raw")
+      {
+        const auto close = appendedRaw.rfind("</AppendedData>");
+        if (close == std::string_view::npos || last > close)
+        {
+          Fail("the last appended array runs past the end of the appended data", Failure::PrematureEnd);
+        }
+        const std::string_view gap = appendedRaw.substr(static_cast<std::size_t>(last), close - last);
+        const bool blank = std::all_of(gap.begin(), gap.end(),
+          [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; });
+        if (!blank)
+        {
+          Fail("the appended data holds " + std::to_string(gap.size()) +
+            " bytes after its last array (a payload is longer than its header says)");
+        }
+        if (gap.empty() || (gap.front() != '\n' && gap.front() != '\r'))
+        {
+          Fail("the appended arrays end " + std::to_string(gap.size()) +
+              " bytes before </AppendedData>, inside its indentation (a payload is shorter than "
+              "its header says)",
+            Failure::PrematureEnd);
+        }
+      }
+      else if (last != appendedText.size())
+      {
+        Fail("the appended data holds " + std::to_string(appendedText.size() - last) +
+          " base64 characters after its last array");
+      }
+    }
   }
+
+  /** Finite bounds; fills the description. */
+  void Describe()
+  {
+    // The bounds must be finite numbers (origin + extent x spacing).
+    for (int a = 0; a < 3; ++a)
+    {
+      for (int b = 0; b < 2; ++b)
+      {
+        if (!std::isfinite(origin[a] + static_cast<double>(whole[2 * a + b]) * spacing[a]))
+        {
+          Fail("the bounds overflow (spacing " + FormatAll(spacing) + ", origin " + FormatAll(origin) + ")");
+        }
+      }
+    }
+    d.Kind = FileKind::VTI;
+    for (int a = 0; a < 3; ++a)
+    {
+      d.Dimensions[a] = static_cast<int>(whole[2 * a + 1] - whole[2 * a] + 1);
+      d.Spacing[a] = spacing[a];
+      d.Origin[a] = origin[a];
+      d.WholeExtent[2 * a] = static_cast<int>(whole[2 * a]);
+      d.WholeExtent[2 * a + 1] = static_cast<int>(whole[2 * a + 1]);
+    }
+  }
+};
+
+inline void CheckVTI(const std::string& path, const Inflater* inflater, ImageFileDescription& d)
+{
+  VTIChecker checker{ path, d };
+  checker.CheckRoot(checker.MapHead());
+  checker.CheckImage();
+  // Compressed blocks are checked by their sizes (count, block sizes, the bytes they
+  // take), not inflated: vtkXMLDataParser inflates each block and refuses one that
+  // does not decompress to its declared size, so a second inflate here would only
+  // double the read time.
+  (void)inflater;
+  checker.LocateAppended();
+  checker.CollectArrays();
+  checker.CheckArrays();
+  checker.CheckSpans();
+  checker.Describe();
 }
 } // namespace detail
 
