@@ -87,10 +87,9 @@ inline bool NrrdVector(const std::string& field, const std::string& text, std::v
   return true;
 }
 
-inline void CheckNrrd(const std::string& path, const Inflater* inflater, ImageFileDescription& d)
+/** The fields of a NRRD header (after its magic line), by lower-case name. */
+inline std::map<std::string, std::string> NrrdFields(const std::vector<std::string>& lines)
 {
-  std::uint64_t dataOffset = 0;
-  const auto lines = ReadTextHeader(path, [](const std::string& t) { return t.empty(); }, dataOffset);
   const std::string& magic = lines[0];
   if (!(magic.size() == 8 && StartsWith(magic, "NRRD000") && magic[7] >= '1' && magic[7] <= '5'))
   {
@@ -116,44 +115,16 @@ inline void CheckNrrd(const std::string& path, const Inflater* inflater, ImageFi
     }
     fields[key] = Trim(line.substr(colon + 2));
   }
-  const bool attached = !fields.count("data file") && !fields.count("datafile");
-  if (attached && !lines.back().empty())
-  {
-    Fail("the header does not end with an empty line before the data");
-  }
-  for (const char* required : { "type", "dimension", "sizes", "encoding" })
-  {
-    if (!fields.count(required))
-    {
-      Fail(std::string("the header has no '") + required + "' field");
-    }
-  }
-  int elementSize = 0;
-  if (!NrrdType(Lower(fields["type"]), elementSize, d.ScalarType))
-  {
-    Fail("unsupported type '" + fields["type"] + "'");
-  }
-  const std::int64_t dimension = Integer("dimension", fields["dimension"]);
-  if (dimension < 1 || dimension > 4)
-  {
-    Fail("dimension " + std::to_string(dimension) + " (allowed 1-3, or 4 with components first)");
-  }
-  std::vector<std::int64_t> sizes;
-  for (const auto& w : Split(fields["sizes"]))
-  {
-    sizes.push_back(Integer("sizes", w));
-  }
-  if (static_cast<std::int64_t>(sizes.size()) != dimension)
-  {
-    Fail("sizes has " + std::to_string(sizes.size()) + " values for dimension " +
-      std::to_string(dimension));
-  }
-  const auto kinds = Split(fields.count("kinds") ? fields["kinds"] : "");
-  if (!kinds.empty() && static_cast<std::int64_t>(kinds.size()) != dimension)
-  {
-    Fail("kinds has " + std::to_string(kinds.size()) + " values for dimension " +
-      std::to_string(dimension));
-  }
+  return fields;
+}
+
+/**
+ * Whether axis 0 of a NRRD holds the components (a 4-dimensional file must say so);
+ * checks that the other axes are spatial and a fixed-length kind's sample count.
+ */
+inline bool NrrdComponentAxis(
+  std::int64_t dimension, const std::vector<std::string>& kinds, const std::vector<std::int64_t>& sizes)
+{
   bool componentAxis = false;
   if (dimension == 4)
   {
@@ -197,24 +168,12 @@ inline void CheckNrrd(const std::string& path, const Inflater* inflater, ImageFi
         std::to_string(fixed->second));
     }
   }
-  const std::int64_t components = componentAxis ? sizes[0] : 1;
-  const std::vector<std::int64_t> dims(sizes.begin() + (componentAxis ? 1 : 0), sizes.end());
-  const std::uint64_t expected = CheckDims("sizes", dims, elementSize, components);
-  const std::string encoding = Lower(fields["encoding"]);
-  Compression compression = Compression::None;
-  if (encoding == "gzip" || encoding == "gz")
-  {
-    compression = Compression::Gzip;
-  }
-  else if (encoding != "raw")
-  {
-    Fail("unsupported encoding '" + fields["encoding"] + "' (raw or gzip)");
-  }
-  const std::string endian = Lower(fields.count("endian") ? fields["endian"] : "");
-  if (elementSize > 1 && endian != "little" && endian != "big")
-  {
-    Fail("a " + std::to_string(elementSize) + "-byte type needs 'endian: little' or 'endian: big'");
-  }
+  return componentAxis;
+}
+
+/** The byte skip of a NRRD (line skips are refused). */
+inline std::int64_t NrrdByteSkip(std::map<std::string, std::string>& fields)
+{
   for (const char* key : { "line skip", "lineskip" })
   {
     if (fields.count(key) && Integer(key, fields[key]) != 0)
@@ -234,6 +193,163 @@ inline void CheckNrrd(const std::string& path, const Inflater* inflater, ImageFi
       }
     }
   }
+  return skip;
+}
+
+/** The spacing of a NRRD's axis-aligned "space directions" (`text`), axis by axis. */
+inline std::vector<double> NrrdSpaceDirections(
+  const std::string& text, std::int64_t dimension, bool componentAxis, std::size_t spatial)
+{
+  // The vectors "(...)" and the words "none", in order.
+  std::vector<std::string> vectors;
+  for (std::size_t p = 0; p < text.size();)
+  {
+    if (text[p] == '(')
+    {
+      const auto close = text.find(')', p);
+      if (close == std::string::npos)
+      {
+        break;
+      }
+      vectors.push_back(text.substr(p, close - p + 1));
+      p = close + 1;
+    }
+    else if (text.compare(p, 4, "none") == 0)
+    {
+      vectors.push_back("none");
+      p += 4;
+    }
+    else
+    {
+      ++p;
+    }
+  }
+  if (static_cast<std::int64_t>(vectors.size()) != dimension)
+  {
+    Fail("space directions has " + std::to_string(vectors.size()) + " vectors for dimension " +
+      std::to_string(dimension));
+  }
+  std::vector<double> norms;
+  for (std::size_t i = 0; i < vectors.size(); ++i)
+  {
+    std::vector<double> vector;
+    if (!NrrdVector("space directions", vectors[i], vector))
+    {
+      if (!(componentAxis && i == 0))
+      {
+        Fail("space direction " + std::to_string(i) + " is 'none' on a spatial axis");
+      }
+      continue;
+    }
+    double norm = 0.0;
+    for (double v : vector)
+    {
+      norm += v * v;
+    }
+    norm = std::sqrt(norm);
+    if (!(norm > 0.0) || !std::isfinite(norm))
+    {
+      Fail("space direction " + std::to_string(i) + " has length " + Format(norm));
+    }
+    const std::size_t axis = norms.size();
+    bool aligned = vector.size() == spatial;
+    for (std::size_t j = 0; aligned && j < vector.size(); ++j)
+    {
+      aligned = j == axis || vector[j] == 0.0;
+    }
+    if (!aligned)
+    {
+      Fail("space directions " + text + " are not axis-aligned (rotated volumes are not supported)");
+    }
+    if (vector[axis] < 0.0)
+    {
+      Fail("space direction " + std::to_string(i) + " points backwards (not supported)");
+    }
+    norms.push_back(norm);
+  }
+  return norms;
+}
+
+/** The axis mins and maxs of a NRRD, if given, are finite. */
+inline void NrrdCheckAxisRanges(std::map<std::string, std::string>& fields, bool componentAxis)
+{
+  for (const char* key : { "axis mins", "axismins", "axis maxs", "axismaxs" })
+  {
+    if (fields.count(key))
+    {
+      auto values = Reals(key, fields[key]);
+      if (componentAxis && !values.empty())
+      {
+        values.erase(values.begin());
+      }
+      Finite(key, values);
+    }
+  }
+}
+
+inline void CheckNrrd(const std::string& path, const Inflater* inflater, ImageFileDescription& d)
+{
+  std::uint64_t dataOffset = 0;
+  const auto lines = ReadTextHeader(path, [](const std::string& t) { return t.empty(); }, dataOffset);
+  std::map<std::string, std::string> fields = NrrdFields(lines);
+  const bool attached = !fields.count("data file") && !fields.count("datafile");
+  if (attached && !lines.back().empty())
+  {
+    Fail("the header does not end with an empty line before the data");
+  }
+  for (const char* required : { "type", "dimension", "sizes", "encoding" })
+  {
+    if (!fields.count(required))
+    {
+      Fail(std::string("the header has no '") + required + "' field");
+    }
+  }
+  int elementSize = 0;
+  if (!NrrdType(Lower(fields["type"]), elementSize, d.ScalarType))
+  {
+    Fail("unsupported type '" + fields["type"] + "'");
+  }
+  const std::int64_t dimension = Integer("dimension", fields["dimension"]);
+  if (dimension < 1 || dimension > 4)
+  {
+    Fail("dimension " + std::to_string(dimension) + " (allowed 1-3, or 4 with components first)");
+  }
+  std::vector<std::int64_t> sizes;
+  for (const auto& w : Split(fields["sizes"]))
+  {
+    sizes.push_back(Integer("sizes", w));
+  }
+  if (static_cast<std::int64_t>(sizes.size()) != dimension)
+  {
+    Fail("sizes has " + std::to_string(sizes.size()) + " values for dimension " +
+      std::to_string(dimension));
+  }
+  const auto kinds = Split(fields.count("kinds") ? fields["kinds"] : "");
+  if (!kinds.empty() && static_cast<std::int64_t>(kinds.size()) != dimension)
+  {
+    Fail("kinds has " + std::to_string(kinds.size()) + " values for dimension " +
+      std::to_string(dimension));
+  }
+  const bool componentAxis = NrrdComponentAxis(dimension, kinds, sizes);
+  const std::int64_t components = componentAxis ? sizes[0] : 1;
+  const std::vector<std::int64_t> dims(sizes.begin() + (componentAxis ? 1 : 0), sizes.end());
+  const std::uint64_t expected = CheckDims("sizes", dims, elementSize, components);
+  const std::string encoding = Lower(fields["encoding"]);
+  Compression compression = Compression::None;
+  if (encoding == "gzip" || encoding == "gz")
+  {
+    compression = Compression::Gzip;
+  }
+  else if (encoding != "raw")
+  {
+    Fail("unsupported encoding '" + fields["encoding"] + "' (raw or gzip)");
+  }
+  const std::string endian = Lower(fields.count("endian") ? fields["endian"] : "");
+  if (elementSize > 1 && endian != "little" && endian != "big")
+  {
+    Fail("a " + std::to_string(elementSize) + "-byte type needs 'endian: little' or 'endian: big'");
+  }
+  const std::int64_t skip = NrrdByteSkip(fields);
   const std::size_t spatial = static_cast<std::size_t>(dimension - (componentAxis ? 1 : 0));
   std::vector<double> spacing(spatial, 1.0);
   if (fields.count("spacings"))
@@ -249,75 +365,7 @@ inline void CheckNrrd(const std::string& path, const Inflater* inflater, ImageFi
   }
   if (fields.count("space directions"))
   {
-    // The vectors "(...)" and the words "none", in order.
-    const std::string& text = fields["space directions"];
-    std::vector<std::string> vectors;
-    for (std::size_t p = 0; p < text.size();)
-    {
-      if (text[p] == '(')
-      {
-        const auto close = text.find(')', p);
-        if (close == std::string::npos)
-        {
-          break;
-        }
-        vectors.push_back(text.substr(p, close - p + 1));
-        p = close + 1;
-      }
-      else if (text.compare(p, 4, "none") == 0)
-      {
-        vectors.push_back("none");
-        p += 4;
-      }
-      else
-      {
-        ++p;
-      }
-    }
-    if (static_cast<std::int64_t>(vectors.size()) != dimension)
-    {
-      Fail("space directions has " + std::to_string(vectors.size()) + " vectors for dimension " +
-        std::to_string(dimension));
-    }
-    std::vector<double> norms;
-    for (std::size_t i = 0; i < vectors.size(); ++i)
-    {
-      std::vector<double> vector;
-      if (!NrrdVector("space directions", vectors[i], vector))
-      {
-        if (!(componentAxis && i == 0))
-        {
-          Fail("space direction " + std::to_string(i) + " is 'none' on a spatial axis");
-        }
-        continue;
-      }
-      double norm = 0.0;
-      for (double v : vector)
-      {
-        norm += v * v;
-      }
-      norm = std::sqrt(norm);
-      if (!(norm > 0.0) || !std::isfinite(norm))
-      {
-        Fail("space direction " + std::to_string(i) + " has length " + Format(norm));
-      }
-      const std::size_t axis = norms.size();
-      bool aligned = vector.size() == spatial;
-      for (std::size_t j = 0; aligned && j < vector.size(); ++j)
-      {
-        aligned = j == axis || vector[j] == 0.0;
-      }
-      if (!aligned)
-      {
-        Fail("space directions " + text + " are not axis-aligned (rotated volumes are not supported)");
-      }
-      if (vector[axis] < 0.0)
-      {
-        Fail("space direction " + std::to_string(i) + " points backwards (not supported)");
-      }
-      norms.push_back(norm);
-    }
-    spacing = norms;
+    spacing = NrrdSpaceDirections(fields["space directions"], dimension, componentAxis, spatial);
   }
   std::vector<double> origin(spatial, 0.0);
   if (fields.count("space origin"))
@@ -328,18 +376,7 @@ inline void CheckNrrd(const std::string& path, const Inflater* inflater, ImageFi
       origin = values;
     }
   }
-  for (const char* key : { "axis mins", "axismins", "axis maxs", "axismaxs" })
-  {
-    if (fields.count(key))
-    {
-      auto values = Reals(key, fields[key]);
-      if (componentAxis && !values.empty())
-      {
-        values.erase(values.begin());
-      }
-      Finite(key, values);
-    }
-  }
+  NrrdCheckAxisRanges(fields, componentAxis);
   std::string source = path;
   std::uint64_t offset = dataOffset + static_cast<std::uint64_t>(skip);
   if (!attached)
