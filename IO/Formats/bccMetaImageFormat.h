@@ -54,7 +54,8 @@ inline bool MetBool(const std::map<std::string, std::string>& fields, const std:
   Fail(key + " = '" + it->second + "' is not True or False");
 }
 
-inline void CheckMetaImage(const std::string& path, const Inflater* inflater, ImageFileDescription& d)
+/** The fields of a MetaImage header, by lower-case key (known keys only, each once). */
+inline std::map<std::string, std::string> MetFields(const std::vector<std::string>& lines)
 {
   static const std::set<std::string> known = { "Comment", "ObjectType", "ObjectSubType",
     "TransformType", "NDims", "Name", "ID", "ParentID", "CompressedData", "CompressedDataSize",
@@ -63,13 +64,6 @@ inline void CheckMetaImage(const std::string& path, const Inflater* inflater, Im
     "AnatomicalOrientation", "ElementSpacing", "DimSize", "HeaderSize", "Modality", "SequenceID",
     "ElementMin", "ElementMax", "ElementNumberOfChannels", "ElementSize", "ElementType",
     "ElementDataFile", "AcquisitionDate", "DistanceUnits" };
-  std::uint64_t dataOffset = 0;
-  const auto lines = ReadTextHeader(path,
-    [](const std::string& t) {
-      const std::string s = Lower(Trim(t));
-      return StartsWith(s, "elementdatafile") && Trim(s.substr(15)).compare(0, 1, "=") == 0;
-    },
-    dataOffset);
   std::map<std::string, std::string> fields;
   for (std::size_t n = 0; n < lines.size(); ++n)
   {
@@ -104,6 +98,82 @@ inline void CheckMetaImage(const std::string& path, const Inflater* inflater, Im
     }
     fields[canonical] = Trim(line.substr(eq + 1));
   }
+  return fields;
+}
+
+/**
+ * The spacing, origin, orientation and element range keys of a MetaImage: the
+ * spacing and origin they give (`spacing` and `origin` hold the defaults).
+ */
+inline void MetGeometry(std::map<std::string, std::string>& fields, std::int64_t ndims,
+  std::vector<double>& spacing, std::vector<double>& origin)
+{
+  for (const char* key : { "elementspacing", "elementsize" })
+  {
+    if (fields.count(key))
+    {
+      const auto values = Reals(key, fields[key]);
+      if (static_cast<std::int64_t>(values.size()) != ndims)
+      {
+        Fail(std::string(key) + " has " + std::to_string(values.size()) + " values for NDims " +
+          std::to_string(ndims));
+      }
+      PositiveSpacing(key, values);
+      if (std::string(key) == "elementspacing")
+      {
+        spacing = values;
+      }
+    }
+  }
+  for (const char* key : { "offset", "position", "origin", "centerofrotation" })
+  {
+    if (fields.count(key))
+    {
+      const auto values = Reals(key, fields[key]);
+      if (static_cast<std::int64_t>(values.size()) != ndims)
+      {
+        Fail(std::string(key) + " has " + std::to_string(values.size()) + " values for NDims " +
+          std::to_string(ndims));
+      }
+      Finite(key, values);
+      if (std::string(key) != "centerofrotation")
+      {
+        origin = values;
+      }
+    }
+  }
+  for (const char* key : { "transformmatrix", "rotation", "orientation" })
+  {
+    if (fields.count(key))
+    {
+      const auto values = Reals(key, fields[key]);
+      if (static_cast<std::int64_t>(values.size()) != ndims * ndims)
+      {
+        Fail(std::string(key) + " has " + std::to_string(values.size()) + " values for NDims " +
+          std::to_string(ndims));
+      }
+      Finite(key, values);
+    }
+  }
+  for (const char* key : { "elementmin", "elementmax" })
+  {
+    if (fields.count(key))
+    {
+      Finite(key, { Real(key, fields[key]) });
+    }
+  }
+}
+
+inline void CheckMetaImage(const std::string& path, const Inflater* inflater, ImageFileDescription& d)
+{
+  std::uint64_t dataOffset = 0;
+  const auto lines = ReadTextHeader(path,
+    [](const std::string& t) {
+      const std::string s = Lower(Trim(t));
+      return StartsWith(s, "elementdatafile") && Trim(s.substr(15)).compare(0, 1, "=") == 0;
+    },
+    dataOffset);
+  std::map<std::string, std::string> fields = MetFields(lines);
   if (!fields.count("elementdatafile"))
   {
     Fail("the header has no ElementDataFile line");
@@ -145,61 +215,8 @@ inline void CheckMetaImage(const std::string& path, const Inflater* inflater, Im
     fields.count("elementnumberofchannels") ? fields["elementnumberofchannels"] : "1");
   const std::uint64_t expected = CheckDims("DimSize", dims, elementSize, components);
   std::vector<double> spacing(static_cast<std::size_t>(ndims), 1.0);
-  for (const char* key : { "elementspacing", "elementsize" })
-  {
-    if (fields.count(key))
-    {
-      const auto values = Reals(key, fields[key]);
-      if (static_cast<std::int64_t>(values.size()) != ndims)
-      {
-        Fail(std::string(key) + " has " + std::to_string(values.size()) + " values for NDims " +
-          std::to_string(ndims));
-      }
-      PositiveSpacing(key, values);
-      if (std::string(key) == "elementspacing")
-      {
-        spacing = values;
-      }
-    }
-  }
   std::vector<double> origin(static_cast<std::size_t>(ndims), 0.0);
-  for (const char* key : { "offset", "position", "origin", "centerofrotation" })
-  {
-    if (fields.count(key))
-    {
-      const auto values = Reals(key, fields[key]);
-      if (static_cast<std::int64_t>(values.size()) != ndims)
-      {
-        Fail(std::string(key) + " has " + std::to_string(values.size()) + " values for NDims " +
-          std::to_string(ndims));
-      }
-      Finite(key, values);
-      if (std::string(key) != "centerofrotation")
-      {
-        origin = values;
-      }
-    }
-  }
-  for (const char* key : { "transformmatrix", "rotation", "orientation" })
-  {
-    if (fields.count(key))
-    {
-      const auto values = Reals(key, fields[key]);
-      if (static_cast<std::int64_t>(values.size()) != ndims * ndims)
-      {
-        Fail(std::string(key) + " has " + std::to_string(values.size()) + " values for NDims " +
-          std::to_string(ndims));
-      }
-      Finite(key, values);
-    }
-  }
-  for (const char* key : { "elementmin", "elementmax" })
-  {
-    if (fields.count(key))
-    {
-      Finite(key, { Real(key, fields[key]) });
-    }
-  }
+  MetGeometry(fields, ndims, spacing, origin);
   if (!MetBool(fields, "BinaryData", true))
   {
     Fail("ASCII MetaImage data (BinaryData = False) is not supported");
