@@ -146,3 +146,16 @@ set_tests_properties(Plugin.TestBCCGeometryRepresentations PROPERTIES
   FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:|Traceback|Segmentation|FAIL: "
   PASS_REGULAR_EXPRESSION "all checks passed"
   LABELS "Plugin")
+
+# Each script above needs its own arguments and pass/fail rules, so the tests
+# are listed by hand; this rule keeps a new Test*.py from being silently left
+# out: configuring fails until it has its block.
+file(GLOB bcc_plugin_test_scripts CONFIGURE_DEPENDS RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Test*.py")
+foreach (script IN LISTS bcc_plugin_test_scripts)
+  get_filename_component(name "${script}" NAME_WE)
+  if (NOT TEST Plugin.${name})
+    message(FATAL_ERROR
+      "Testing/Plugin/${script} is not registered: add its add_test(NAME Plugin.${name} ...) block.")
+  endif ()
+endforeach ()
