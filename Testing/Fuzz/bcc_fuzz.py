@@ -510,41 +510,9 @@ def _cxx_read(path):
 
 def run_case(path, timeout=10.0, memory_limit=3 << 30, must_fail=False):
     """(outcome, detail) of one file, run in a forked child with a time limit."""
-    read_fd, write_fd = os.pipe()
-    pid = os.fork()
-    if pid == 0:
-        os.close(read_fd)
-        null = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(null, 1)
-        os.dup2(null, 2)
-        _child(path, write_fd, memory_limit)
-    os.close(write_fd)
-    chunks = []
-    deadline = time.monotonic() + timeout
-    timed_out = False
-    while True:
-        remaining = deadline - time.monotonic()
-        if remaining <= 0:
-            timed_out = True
-            break
-        ready, _, _ = select.select([read_fd], [], [], remaining)
-        if ready:
-            chunk = os.read(read_fd, 65536)
-            if not chunk:
-                break
-            chunks.append(chunk)
-    os.close(read_fd)
-    if timed_out:
-        os.kill(pid, signal.SIGKILL)
-        os.waitpid(pid, 0)
-        return "hang", "no result after %.0f s" % timeout
-    _, status = os.waitpid(pid, 0)
-    if os.WIFSIGNALED(status):
-        return "crash", "signal %d" % os.WTERMSIG(status)
-    try:
-        outcome = json.loads(b"".join(chunks).decode())
-    except ValueError:
-        return "crash", "no result (exit status %d)" % os.WEXITSTATUS(status)
+    outcome = _run_forked(_child, path, timeout, memory_limit)
+    if isinstance(outcome, tuple):  # crash or hang
+        return outcome
     return classify(outcome, must_fail)
 
 
