@@ -19,7 +19,8 @@ set(bcc_python_files
   benchmarks/registry.py
   benchmarks/report.py
   benchmarks/shading.py
-  benchmarks/slicing.py)
+  benchmarks/slicing.py
+  benchmarks/splines.py)
 set(bcc_python_build_dir "${CMAKE_BINARY_DIR}/${BCC_PYTHON_SITE_DIR}/vtkbcc")
 set(bcc_python_outputs)
 foreach (file IN LISTS bcc_python_files)

@@ -139,8 +139,8 @@ def test_theory_predicts_the_suite_schemes(scheme, lattice, dims):
                                             PlaneWaveDirection=tuple(direction),
                                             PlaneWavePhase=0.3)
     xyz = np.random.default_rng(6).uniform(-0.6, 0.6, size=(20000, 3))
-    measured = iso._rms(iso._values(variant.new_interpolator(volume), iso._vtk_points(xyz)),
-                        iso._truth(analytic, xyz))
+    measured = iso._rms(harness.evaluate(variant.new_interpolator(volume), xyz),
+                        harness.analytic_values(analytic, xyz))
     predicted = iso.predicted_plane_wave_rms(kernel, prefilter, k, spacing, direction)[0]
     assert measured == pytest.approx(predicted, rel=0.03)
 

@@ -22,6 +22,10 @@ isotropic
     |k| h on CC and on BCC of equal and of 0.707x the sample count, single-threaded time per point,
     the BCC and CC frontiers, exact Fourier error kernels beside the measurements, the error per
     direction.
+splines
+    The two-lattice cubic B-spline beside the quintic box spline (``python3 -m vtkbcc
+    splines``): Marschner-Lobb near the faces, isotropic plane waves, ringing on CT/MRI, cubic
+    precision, issue 18's targets.
 report
     The full report: reconstruction, then the benchmarks of ``report.COMPOSED`` (projected,
     gpu_ray_cast, slicing, isotropic), one folder, one report.md with a summary of each; its

@@ -49,7 +49,9 @@ Fields and schemes
     (vtkBCCAnalyticField.MARSCHNER_LOBB, ...) sampled on BCC or CC filling
     [-1, 1]^3, with the field; ``lattice_constant(lattice, dims)``;
     ``data_volumes(data_dir, filename, shrink=1)``: a Testing/Data file on CC and
-    resampled to BCC;
+    resampled to BCC; ``lattice_positions(volume)`` (the sample positions of BCC or CC
+    image data); ``vtk_points(xyz)``, ``evaluate(interpolator, points, gradients=False)``
+    (one EvaluatePoints() call as numpy), ``analytic_values(field, xyz)``;
     ``canonical_scheme(name)`` (the factory's name of a scheme or of one of its
     aliases); ``new_interpolator(name, volume, view_direction=OBLIQUE_VIEW, prefilter=None)``;
     ``scheme_variants()``: the scheme list of a benchmark, one ``SchemeVariant`` per scheme
@@ -559,6 +561,50 @@ def data_volumes(data_dir, filename, shrink=1):
     resampler.SetMethodToTrilinear()
     bccio.run_algorithm(resampler, "cannot resample %s to BCC" % filename)
     return cc, bccio.detach(resampler.GetOutputDataObject(0))
+
+
+def vtk_points(xyz):
+    """(n x 3) positions as double vtkPoints."""
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    from vtkmodules.vtkCommonCore import vtkPoints
+
+    points = vtkPoints()
+    points.SetData(numpy_to_vtk(np.ascontiguousarray(xyz, dtype=float), deep=True))
+    return points
+
+
+def evaluate(interpolator, points, gradients=False):
+    """The values of ``interpolator`` (initialised) at ``points`` (n x 3 positions or
+    vtkPoints) by one EvaluatePoints() call, as a numpy array; with ``gradients``, (values,
+    n x 3 gradients)."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkCommonCore import vtkDoubleArray
+
+    if not hasattr(points, "GetNumberOfPoints"):
+        points = vtk_points(points)
+    values = vtkDoubleArray()
+    grads = vtkDoubleArray() if gradients else None
+    interpolator.EvaluatePoints(points, values, grads)
+    values = vtk_to_numpy(values).copy()
+    return (values, vtk_to_numpy(grads).reshape(-1, 3).copy()) if gradients else values
+
+
+def analytic_values(field, xyz):
+    """vtkBCCAnalyticField ``field`` at the (n x 3) positions ``xyz``."""
+    return np.array([field.EvaluateAt(x, y, z) for x, y, z in np.asarray(xyz).tolist()])
+
+
+def lattice_positions(volume):
+    """The (n x 3) sample positions of a BCC volume (design.md: the odd planes, by absolute
+    index k, shifted by half a cell along x and y) or of Cartesian image data, in point order."""
+    from .. import is_bcc
+
+    e, o, s = volume.GetExtent(), volume.GetOrigin(), volume.GetSpacing()
+    k, j, i = np.meshgrid(np.arange(e[4], e[5] + 1), np.arange(e[2], e[3] + 1),
+                          np.arange(e[0], e[1] + 1), indexing="ij")
+    p = (k % 2) * 0.5 if is_bcc(volume) else 0.0
+    return np.column_stack([(o[0] + (i + p) * s[0]).ravel(), (o[1] + (j + p) * s[1]).ravel(),
+                            (o[2] + k * s[2]).ravel()])
 
 
 def lattice_constant(lattice, dims):

@@ -516,28 +516,6 @@ def _points(settings, lattices):
                                                                               1.0 - margin)
 
 
-def _vtk_points(xyz):
-    from vtkmodules.util.numpy_support import numpy_to_vtk
-    from vtkmodules.vtkCommonCore import vtkPoints
-
-    points = vtkPoints()
-    points.SetData(numpy_to_vtk(np.ascontiguousarray(xyz), deep=True))
-    return points
-
-
-def _values(interpolator, points):
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    from vtkmodules.vtkCommonCore import vtkDoubleArray
-
-    values = vtkDoubleArray()
-    interpolator.EvaluatePoints(points, values, None)
-    return vtk_to_numpy(values).copy()
-
-
-def _truth(analytic, xyz):
-    return np.array([analytic.EvaluateAt(x, y, z) for x, y, z in xyz.tolist()])
-
-
 def _rms(values, truth):
     error = values - truth
     return float(np.sqrt(np.mean(error ** 2))) if np.all(np.isfinite(error)) else math.nan
@@ -552,7 +530,7 @@ def measure(settings, log=print):
                                 log).start()
     lattices = settings.lattices
     xyz, domain = _points(settings, lattices)
-    points = _vtk_points(xyz)
+    points = harness.vtk_points(xyz)
     results = Results(settings, variants, domain)
     harness.set_threads(harness.all_threads())  # errors on every core; timings on one
     millions = settings.points / 1e6
@@ -569,7 +547,7 @@ def measure(settings, log=print):
                 ISOTROPIC_WAVES, lattice, dims, WaveNumber=wave_number,
                 NumberOfWaveDirections=settings.wave_directions, WaveSeed=settings.wave_seed)
             if truth is None:
-                truth = _truth(analytic, xyz)
+                truth = harness.analytic_values(analytic, xyz)
                 results.truth_rms[kh] = float(np.sqrt(np.mean(truth ** 2)))
             for variant in variants:
                 if variant.is_bcc != (lattice == "bcc"):
@@ -577,7 +555,7 @@ def measure(settings, log=print):
                 progress.step("  %-16s %s" % (VOLUME_LABELS[key], variant.label),
                               COST_STEP + COST_VARIANT * (millions + _samples(dims) / 1e6))
                 interpolator = variant.new_interpolator(volume)
-                results.rms[(kh, key, variant.label)] = _rms(_values(interpolator, points), truth)
+                results.rms[(kh, key, variant.label)] = _rms(harness.evaluate(interpolator, points), truth)
                 if key in ("cc", "bcc") and kh == settings.kh[0]:
                     timing_interpolators[variant.label] = interpolator
     _measure_marschner_lobb(settings, results, xyz, points, progress)
@@ -599,14 +577,14 @@ def _measure_marschner_lobb(settings, results, xyz, points, progress):
                       COST_STEP + (COST_TRUTH * millions / 300.0 if truth is None else 0.0))
         volume, analytic = harness.sample_field(MARSCHNER_LOBB, lattice, dims)
         if truth is None:
-            truth = _truth(analytic, xyz)
+            truth = harness.analytic_values(analytic, xyz)
         for variant in results.variants:
             if variant.is_bcc != (lattice == "bcc"):
                 continue
             progress.step("  %-16s %s" % (VOLUME_LABELS[key], variant.label),
                           COST_STEP + COST_VARIANT * (millions + _samples(dims) / 1e6))
             results.rms[(MARSCHNER_LOBB_KEY, key, variant.label)] = _rms(
-                _values(variant.new_interpolator(volume), points), truth)
+                harness.evaluate(variant.new_interpolator(volume), points), truth)
 
 
 def _time_per_point(settings, results, interpolators, points, progress):
@@ -620,7 +598,7 @@ def _time_per_point(settings, results, interpolators, points, progress):
                       len(interpolators) * COST_TIMING * millions)
         for label, interpolator in interpolators.items():
             start = time.perf_counter()
-            _values(interpolator, points)
+            harness.evaluate(interpolator, points)
             if round_number > 0:
                 times[label].append((time.perf_counter() - start) / settings.points)
     results.seconds_per_point = {label: statistics.median(t) for label, t in times.items()}
@@ -653,7 +631,7 @@ def _measure_directions(settings, results, progress):
     margin = DOMAIN_MARGIN * max(constants)
     rng = np.random.default_rng(settings.seed + 1)
     xyz = rng.uniform(-1.0 + margin, 1.0 - margin, size=(settings.direction_points, 3))
-    points = _vtk_points(xyz)
+    points = harness.vtk_points(xyz)
     wave_number = DIRECTION_KH / lattices.h
     phases = rng.uniform(0.0, 2.0 * math.pi, len(directions))
     rms = {v.label: [] for v in chosen}
@@ -668,10 +646,10 @@ def _measure_directions(settings, results, progress):
             volume, analytic = harness.sample_field(
                 PLANE_WAVE, lattice, dims, WaveNumber=wave_number,
                 PlaneWaveDirection=tuple(direction), PlaneWavePhase=float(phase))
-            truth = _truth(analytic, xyz)
+            truth = harness.analytic_values(analytic, xyz)
             for variant in mine:
                 rms[variant.label].append(
-                    _rms(_values(variant.new_interpolator(volume), points), truth))
+                    _rms(harness.evaluate(variant.new_interpolator(volume), points), truth))
     results.direction_rms = rms
 
 

@@ -32,7 +32,7 @@ __all__ = ["BENCHMARKS", "Command", "option", "modules", "add_command", "setting
 
 #: the benchmark modules with a command, in the order of ``python3 -m vtkbcc --help``
 BENCHMARKS = ("report", "gpu_ray_cast", "projected", "slicing", "prefilters", "memory", "shading",
-              "isotropic", "paraview_ops")
+              "isotropic", "splines", "paraview_ops")
 
 
 @dataclasses.dataclass(frozen=True)
