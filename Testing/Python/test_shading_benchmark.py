@@ -7,6 +7,7 @@ import json
 import math
 import os
 
+import numpy as np
 import pytest
 
 from vtkbcc.benchmarks import harness
@@ -45,6 +46,10 @@ def test_image_rows_and_files(tiny):
     assert [r["method"] for r in rows] == [m[0] for m in sb.METHODS]
     for r in rows:
         assert math.isfinite(r["psnr"]) and math.isfinite(r["hatch"]) and r["ms"] > 0
+        assert math.isfinite(r["hatch_cc"])
+    # issue 19's row: the prefiltered GPU schemes against the barycentric default, per volume
+    targets = [t for t, _, _ in sb.summary_rows(results)]
+    assert any(t.startswith("nucleon: GPU quintic and two-lattice") for t in targets)
     assert not [r for r in results.rows if r["volume"] == "ct-head"]
     assert any("CT head" in what for what, _ in results.skipped)
     assert written == ["shading.md", "shading.json", "shading_images_nucleon.png",
@@ -59,3 +64,35 @@ def test_image_rows_and_files(tiny):
 def test_unknown_volume_is_refused():
     with pytest.raises(harness.BenchmarkError):
         sb.measure(sb.Settings(volumes=("walnut",)), log=lambda *_: None)
+
+
+def test_band_energy_finds_a_lattice_frequency_pattern():
+    """A cosine at the lattice frequency f_L lands in the lattice band, a slow one in the low
+    band; the reference's uncovered pixels count for nothing."""
+    n, pixels_per_T = 128, 8.0
+    y, x = np.mgrid[0:n, 0:n].astype(float)
+    reference = np.full((n, n, 3), 0.5)
+    f_lattice = math.sqrt(2.0) / pixels_per_T
+    fast = reference + 0.05 * np.cos(2 * math.pi * f_lattice * x)[..., None]
+    slow = reference + 0.05 * np.cos(2 * math.pi * 0.25 * f_lattice * y)[..., None]
+    e_fast = sb.band_energy(fast, reference, pixels_per_T)
+    e_slow = sb.band_energy(slow, reference, pixels_per_T)
+    assert e_fast["f_L"] == pytest.approx(f_lattice)
+    assert e_fast["lattice"] > 20 * e_fast["low"] and e_slow["low"] > 20 * e_slow["lattice"]
+    dark = np.zeros_like(reference)
+    assert math.isnan(sb.band_energy(fast, dark, pixels_per_T)["lattice"])
+
+
+def test_noise_study_rows():
+    """The pattern study's noise part at a tiny size: a row per variant and level, and the
+    interpolating prefilter's gain on noise (the quintic box spline's symbol 1/S reaches 5 at
+    the Nyquist corners) roughens the shading more than no prefilter does."""
+    settings = sb.Settings(size=64, reference_step=0.25, noise=(0.0, 0.02), pattern=True)
+    progress = harness.Progress("test", 1.0, log=lambda *_: None).start()
+    rows, images = sb.measure_noise(settings, progress, harness.have_display())
+    keys = [m for m in sb.NOISE_METHODS if m.startswith("cpu") or harness.have_display()]
+    assert [(r["noise"], r["method"]) for r in rows] == [(n, k) for n in (0.0, 0.02) for k in keys]
+    hatch = {(r["noise"], r["method"]): r["hatch_cc"] for r in rows}
+    assert hatch[(0.02, "cpu-quintic")] > hatch[(0.0, "cpu-quintic")]
+    assert hatch[(0.02, "cpu-quintic-none")] < hatch[(0.02, "cpu-quintic")]
+    assert "cc-reference" in images

@@ -19,11 +19,21 @@ that do not jump (docs/shading.md); this benchmark measures what each choice cos
    source: PSNR against a fine reference (vtkBCCRayCastMapper, quintic box spline and its exact
    derivative, sample distance T/8), the cross-hatch (harness.flat_region_roughness: the RMS of
    the high-frequency part of image - reference over the reference's flat region, in % of full
-   scale; what the lattice's cells add) and the median frame time. Frames of the
-   GPU mappers are alternated between gradient sources (the machine is shared).
+   scale; what the lattice's cells add), the same against the Cartesian original under the CC
+   cubic B-spline (independent of every BCC scheme) and the median frame time; the GPU ray
+   caster with every scheme a user shades with, each with its default gradient source, and the
+   target row of issue 19 per volume (the quintic box spline and the two-lattice cubic B-spline
+   no rougher than barycentric, against the CC reference). Frames of the GPU mappers are
+   alternated between gradient sources (the machine is shared).
+3. With --pattern, the dotted-pattern study (issue 19) on the CT head and MNI152 and a noisy
+   sphere: the quintic box spline's derivative against central differences, its prefilters
+   (interpolating, quasi-interpolation, none; CPU), the GPU against the CPU ray caster for the
+   same scheme and derivative, and Gaussian noise; cross-hatch and the difference's spectrum in
+   the lattice's frequency band (band_energy).
 
 Outputs: shading.md (tables), shading.json, shading_images_<volume>.png (the images per
-mapper and source), shading_psnr_time.png (PSNR against frame time). Needs an X display for the
+mapper and source), shading_psnr_time.png (PSNR against frame time), with --pattern
+shading_pattern_<study>.png (the differences). Needs an X display for the
 OpenGL mappers (xvfb-run); without one they are skipped with a message.
 """
 import math
@@ -66,6 +76,14 @@ METHODS = (
      {"scheme": "barycentric", "source": 2}, "new"),
     ("gpu-quintic", "gpu", "GPU quintic box spline, derivative (automatic)",
      {"scheme": "quintic-box-spline", "source": 2}, ""),
+    ("gpu-two-lattice", "gpu", "GPU two-lattice cubic B-spline, derivative (automatic)",
+     {"scheme": "two-lattice-cubic-bspline", "source": 2}, ""),
+    ("gpu-shear", "gpu", "GPU sheared trilinear, central differences (automatic)",
+     {"scheme": "alternating-sheared-trilinear", "source": 2}, ""),
+    ("gpu-trilinear-2", "gpu", "GPU trilinear-2, central differences (automatic)",
+     {"scheme": "trilinear-2", "source": 2}, ""),
+    ("gpu-cosine", "gpu", "GPU cosine B-spline, central differences (automatic)",
+     {"scheme": "cosine-bspline", "source": 2}, ""),
     ("slicing-shear-derivative", "slicing", "Slicing sheared trilinear, scheme derivative",
      {"source": 0}, "old"),
     ("slicing-shear-texture", "slicing", "Slicing sheared trilinear, CD3 texture (automatic)",
@@ -145,6 +163,10 @@ class Settings:
                              metavar="DIR")  # ../shared/data/volumes
     threshold: float = 0.3          # opacity rises from this fraction of the scalar range
     seed: int = 12
+    pattern: bool = option(False, "add the dotted-pattern study (quintic derivative, prefilter, "
+                           "GPU against CPU, noise; docs/shading.md) on the chosen CT/MRI "
+                           "volumes and a noisy sphere")
+    noise: tuple = (0.0, 0.005, 0.01, 0.02)   # noise levels of the study (of the range)
     quick: bool = False
 
     @classmethod
@@ -170,7 +192,12 @@ def _volume_weight(settings, key):
 
 
 def estimate_seconds(settings):
-    return settings.points * _COST_POINT + sum(_volume_weight(settings, k) for k in settings.volumes)
+    total = settings.points * _COST_POINT + sum(_volume_weight(settings, k)
+                                                for k in settings.volumes)
+    if settings.pattern:
+        total += sum(_pattern_weight(settings, k) for k in settings.volumes
+                     if k in PATTERN_VOLUMES) + _noise_weight(settings)
+    return total
 
 
 # ----------------------------------------------------------------------------
@@ -204,26 +231,6 @@ def _component_interpolators(scheme, volume):
             raise harness.BenchmarkError("%s cannot reconstruct the gradient array" % scheme)
         out.append(interpolator)
     return out
-
-
-def _points(xyz):
-    from vtkmodules.util.numpy_support import numpy_to_vtk
-    from vtkmodules.vtkCommonCore import vtkPoints
-
-    points = vtkPoints()
-    points.SetData(numpy_to_vtk(np.ascontiguousarray(xyz), deep=True))
-    return points
-
-
-def _evaluate(interpolator, xyz, gradients=False):
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    from vtkmodules.vtkCommonCore import vtkDoubleArray
-
-    values = vtkDoubleArray()
-    grads = vtkDoubleArray() if gradients else None
-    interpolator.EvaluatePoints(_points(xyz), values, grads)
-    return vtk_to_numpy(values).copy(), (vtk_to_numpy(grads).reshape(-1, 3).copy()
-                                         if gradients else None)
 
 
 def angle_statistics(gradients, truth):
@@ -263,7 +270,7 @@ def measure_angles(settings, progress):
         if how == "derivative":
             interpolator = harness.new_interpolator(scheme, volume)
             start = time.perf_counter()
-            _, gradients = _evaluate(interpolator, xyz, True)
+            _, gradients = harness.evaluate(interpolator, xyz, True)
         elif how == "voxel-cd":
             interpolator = harness.new_interpolator(scheme, volume)
             start = time.perf_counter()
@@ -271,8 +278,8 @@ def measure_angles(settings, progress):
             for a in range(3):
                 offset = np.zeros(3)
                 offset[a] = spacing[a]
-                plus, _ = _evaluate(interpolator, xyz + offset)
-                minus, _ = _evaluate(interpolator, xyz - offset)
+                plus = harness.evaluate(interpolator, xyz + offset)
+                minus = harness.evaluate(interpolator, xyz - offset)
                 gradients[:, a] = (plus - minus) / (2.0 * spacing[a])
         else:
             method = how[1]
@@ -280,7 +287,7 @@ def measure_angles(settings, progress):
                 estimates[method] = _estimate(volume, method)
             components = _component_interpolators(scheme, estimates[method])
             start = time.perf_counter()
-            gradients = np.stack([_evaluate(c, xyz)[0] for c in components], axis=1)
+            gradients = np.stack([harness.evaluate(c, xyz) for c in components], axis=1)
         seconds = time.perf_counter() - start
         row = {"key": key, "label": label, "scheme": scheme}
         row.update(angle_statistics(gradients, truth))
@@ -368,22 +375,41 @@ def _with_reconstruction_gradient(volume, scheme):
 
 
 def load_volume(settings, key):
-    """(label, BCC volume) of a VOLUMES key, or (label, None) with the reason when absent."""
+    """(label, CC volume, BCC volume) of a VOLUMES key, or (label, None, None) when absent."""
     _, label, folder, filename, shrink = next(v for v in VOLUMES if v[0] == key)
     base = settings.shared_dir if folder == "shared" else settings.data_dir
     if not base or not os.path.isfile(os.path.join(base, filename)):
-        return label, None
+        return label, None, None
     if settings.quick and shrink > 1:
+        label = label.replace("shrunk %dx" % shrink, "shrunk %dx" % (2 * shrink))
         shrink *= 2
-    _, bcc = harness.data_volumes(base, filename, shrink)
-    return label, bcc
+    cc, bcc = harness.data_volumes(base, filename, shrink)
+    return label, cc, bcc
 
 
-def measure_volume(settings, key, label, bcc, progress, display):
-    """Rows of one volume and its images {method key: image} (the reference under "reference")."""
+def reference_images(settings, cc, bcc, camera, prop, T):
+    """The two references of a volume: the BCC quintic box spline with its exact derivative
+    (the table's PSNR and cross-hatch) and the Cartesian original under the CC cubic B-spline
+    with its exact derivative, independent of every BCC scheme (the quintic reference shares
+    the quintic's prefilter, so it hides what that prefilter adds), both at the reference
+    sample distance."""
     from .. import vtkBCCRendering as rendering
     from ..vtkBCCFilters import vtkBCCInterpolatorFactory
 
+    images = []
+    for volume, scheme in ((bcc, "quintic-box-spline"), (cc, "cc-cubic-bspline")):
+        mapper = rendering.vtkBCCRayCastMapper()
+        mapper.SetInputData(volume)
+        mapper.SetInterpolator(vtkBCCInterpolatorFactory.NewByName(scheme))
+        mapper.SetGradientSourceToInterpolator()
+        mapper.SetSampleDistance(settings.reference_step * T)
+        images.append(harness.render_to_image(mapper, camera, settings.size, prop)[0])
+    return images
+
+
+def measure_volume(settings, key, label, cc, bcc, progress, display):
+    """Rows of one volume and its images {method key: image} (the reference under "reference",
+    the CC one under "cc-reference")."""
     progress.step("%s: reference (quintic box spline, T/%g) and %d methods"
                   % (label, 1.0 / settings.reference_step, len(settings.methods)),
                   _volume_weight(settings, key))
@@ -391,13 +417,8 @@ def measure_volume(settings, key, label, bcc, progress, display):
     T = min(bcc.GetSpacing()[0], bcc.GetSpacing()[1], 2.0 * bcc.GetSpacing()[2])
     prop = surface_property(low, high, settings.threshold, 0.5 * T)
     camera = harness.orthographic_camera(bcc.GetBounds(), harness.OBLIQUE_VIEW)
-    reference_mapper = rendering.vtkBCCRayCastMapper()
-    reference_mapper.SetInputData(bcc)
-    reference_mapper.SetInterpolator(vtkBCCInterpolatorFactory.NewByName("quintic-box-spline"))
-    reference_mapper.SetGradientSourceToInterpolator()
-    reference_mapper.SetSampleDistance(settings.reference_step * T)
-    reference, _ = harness.render_to_image(reference_mapper, camera, settings.size, prop)
-    images = {"reference": reference}
+    reference, cc_reference = reference_images(settings, cc, bcc, camera, prop, T)
+    images = {"reference": reference, "cc-reference": cc_reference}
     rows = []
     chosen = [METHODS_BY_KEY[m] for m in settings.methods]
     scenes = {}
@@ -419,7 +440,7 @@ def measure_volume(settings, key, label, bcc, progress, display):
                 times.append(harness.render_to_image(mapper, camera, settings.size, prop)[1])
             images[method_key] = image
             rows.append(_row(key, method_key, method_label, kind, default, image, reference,
-                             statistics.median(times)))
+                             cc_reference, statistics.median(times)))
         else:
             scene = harness.VolumeScene(data, mapper, prop, settings.size)
             scenes[method_key] = (scene, method_label, kind, default)
@@ -434,17 +455,274 @@ def measure_volume(settings, key, label, bcc, progress, display):
         image = scene.rgb()
         images[method_key] = image
         rows.append(_row(key, method_key, method_label, kind, default, image, reference,
-                         statistics.median(times[method_key])))
+                         cc_reference, statistics.median(times[method_key])))
         scene.close()
     order = {m[0]: i for i, m in enumerate(METHODS)}
     rows.sort(key=lambda r: order[r["method"]])
     return rows, images
 
 
-def _row(volume, method, label, kind, default, image, reference, seconds):
+def _row(volume, method, label, kind, default, image, reference, cc_reference, seconds):
     return {"volume": volume, "method": method, "label": label, "mapper": kind,
             "default": default, "psnr": harness.psnr(image, reference),
-            "hatch": harness.flat_region_roughness(image, reference), "ms": 1000.0 * seconds}
+            "hatch": harness.flat_region_roughness(image, reference),
+            "hatch_cc": harness.flat_region_roughness(image, cc_reference),
+            "ms": 1000.0 * seconds}
+
+
+# ----------------------------------------------------------------------------
+# The dotted pattern (issue 19): which part of the quintic box spline draws the lattice
+#: the CT/MRI volumes of the study
+PATTERN_VOLUMES = ("ct-head", "mni152")
+#: the study's variants: (key, mapper, label, options); the CPU ray caster takes the scheme
+#: with a prefilter of vtkBCCQuinticBoxSplineInterpolator::Prefilters (None: the default)
+PATTERN_METHODS = (
+    ("cpu-quintic", "cpu", "CPU quintic, interpolating, derivative",
+     {"scheme": "quintic-box-spline", "prefilter": None}),
+    ("cpu-quintic-quasi", "cpu", "CPU quintic, quasi-interpolation, derivative",
+     {"scheme": "quintic-box-spline", "prefilter": 1}),
+    ("cpu-quintic-none", "cpu", "CPU quintic, no prefilter, derivative",
+     {"scheme": "quintic-box-spline", "prefilter": 0}),
+    ("cpu-two-lattice", "cpu", "CPU two-lattice, derivative",
+     {"scheme": "two-lattice-cubic-bspline", "prefilter": None}),
+    ("cpu-bary-derivative", "cpu", "CPU barycentric, derivative",
+     {"scheme": "barycentric", "prefilter": None}),
+    ("cpu-bary-cd3", "cpu", "CPU barycentric, CD3 (default)",
+     {"scheme": "barycentric", "prefilter": None, "source": 3}),
+    ("gpu-quintic", "gpu", "GPU quintic, derivative (default)",
+     {"scheme": "quintic-box-spline", "source": 0}),
+    ("gpu-quintic-cd", "gpu", "GPU quintic, central differences",
+     {"scheme": "quintic-box-spline", "source": 1}),
+    ("gpu-two-lattice", "gpu", "GPU two-lattice, derivative (default)",
+     {"scheme": "two-lattice-cubic-bspline", "source": 0}),
+    ("gpu-two-lattice-cd", "gpu", "GPU two-lattice, central differences",
+     {"scheme": "two-lattice-cubic-bspline", "source": 1}),
+    ("gpu-bary-derivative", "gpu", "GPU barycentric, derivative",
+     {"scheme": "barycentric", "source": 0}),
+    ("gpu-bary-cd", "gpu", "GPU barycentric, central differences (default)",
+     {"scheme": "barycentric", "source": 1}),
+    ("gpu-cosine", "gpu", "GPU cosine B-spline, central differences (default)",
+     {"scheme": "cosine-bspline", "source": 1}),
+)
+#: the GPU variants with a CPU variant of the same scheme and derivative: their difference is
+#: what the GPU path (float coefficient upload, texture fetches, shader) adds
+CPU_COUNTERPARTS = {"gpu-quintic": "cpu-quintic", "gpu-two-lattice": "cpu-two-lattice",
+                    "gpu-bary-derivative": "cpu-bary-derivative"}
+#: the noise study's variants (keys of PATTERN_METHODS)
+NOISE_METHODS = ("cpu-quintic", "cpu-quintic-quasi", "cpu-quintic-none", "cpu-two-lattice",
+                 "gpu-quintic", "gpu-quintic-cd", "gpu-two-lattice", "gpu-bary-cd", "gpu-cosine")
+#: the study's camera: the oblique view zoomed in this many times on the centre, so that a
+#: lattice constant spans several pixels (at the full view it is near the pixels' Nyquist)
+PATTERN_ZOOM = 3.0
+#: the lattice band of the difference's spectrum, in units of the lattice frequency
+#: f_L = sqrt(2) / T (the FCC dual's shortest vectors, (1, 1, 0) 2 pi / T): a 3-D pattern of the
+#: lattice's period restricted to a surface and projected shows at |f| from about f_L / 2 (a
+#: surface across the vector) up (foreshortening); the low band is the control
+LATTICE_BAND = (0.5, 2.0)
+LOW_BAND = (0.1, 0.5)
+
+
+def band_energy(image, reference, pixels_per_T):
+    """{"lattice": RMS (% of full scale) of image - reference (luminance, over the reference's
+    covered pixels, Hann-windowed) in LATTICE_BAND (capped at the pixels' Nyquist), "low": the
+    same in LOW_BAND, "f_L": the lattice frequency in cycles per pixel}."""
+    lum = np.asarray(image, float)[..., :3].mean(axis=2)
+    ref = np.asarray(reference, float)[..., :3].mean(axis=2)
+    covered = harness._gaussian_blur((ref > 0.05).astype(float), 1.0) > 0.999
+    n = lum.shape[0]
+    window = np.outer(np.hanning(n), np.hanning(lum.shape[1])) * covered
+    weight = float(np.sum(window ** 2))
+    if weight <= 0.0:
+        return {"lattice": math.nan, "low": math.nan, "peak": math.nan, "f_L": math.nan}
+    spectrum = np.abs(np.fft.fft2((lum - ref) * window)) ** 2 / (weight * lum.size)
+    fy = np.fft.fftfreq(lum.shape[0])[:, None]
+    fx = np.fft.fftfreq(lum.shape[1])[None, :]
+    radius = np.hypot(fx, fy)
+    f_lattice = math.sqrt(2.0) / pixels_per_T
+    out = {"f_L": f_lattice}
+    for name, (a, b) in (("lattice", LATTICE_BAND), ("low", LOW_BAND)):
+        band = (radius >= a * f_lattice) & (radius <= min(b * f_lattice, 0.5))
+        out[name] = 100.0 * math.sqrt(float(spectrum[band].sum())) if band.any() else math.nan
+    return out
+
+
+def _pattern_mapper(kind, options, step):
+    from .. import vtkBCCRendering as rendering
+    from ..vtkBCCFilters import vtkBCCInterpolatorFactory
+
+    if kind == "gpu":
+        return new_mapper("gpu", options, step)
+    interpolator = vtkBCCInterpolatorFactory.NewByName(options["scheme"])
+    interpolator.SetViewDirection(*harness.OBLIQUE_VIEW)
+    if options.get("prefilter") is not None:
+        interpolator.SetPrefilter(options["prefilter"])
+    mapper = rendering.vtkBCCRayCastMapper()
+    mapper.SetInterpolator(interpolator)
+    mapper.SetSampleDistance(step)
+    mapper.SetGradientSource(options.get("source", 0))
+    return mapper
+
+
+def _render(kind, mapper, data, camera, size, prop):
+    if kind == "cpu":
+        mapper.SetInputData(data)
+        return harness.render_to_image(mapper, camera, size, prop)[0]
+    scene = harness.VolumeScene(data, mapper, prop, size)
+    scene.frame(camera)
+    image = scene.rgb()
+    scene.close()
+    return image
+
+
+def _zoomed_camera(bounds):
+    camera = harness.orthographic_camera(bounds, harness.OBLIQUE_VIEW)
+    camera.SetParallelScale(camera.GetParallelScale() / PATTERN_ZOOM)
+    return camera
+
+
+def _cc_reference(settings, cc, camera, prop, T):
+    from .. import vtkBCCRendering as rendering
+    from ..vtkBCCFilters import vtkBCCInterpolatorFactory
+
+    mapper = rendering.vtkBCCRayCastMapper()
+    mapper.SetInputData(cc)
+    mapper.SetInterpolator(vtkBCCInterpolatorFactory.NewByName("cc-cubic-bspline"))
+    mapper.SetGradientSourceToInterpolator()
+    mapper.SetSampleDistance(settings.reference_step * T)
+    return harness.render_to_image(mapper, camera, settings.size, prop)[0]
+
+
+def _pattern_rows(settings, study, data, reference, camera, prop, T, methods, display, extra):
+    """Rows of the variants ``methods`` on ``data`` against ``reference``; their images."""
+    rows, images = [], {}
+    pixels_per_T = T * settings.size / (2.0 * camera.GetParallelScale())
+    for key, kind, label, options in (m for m in PATTERN_METHODS if m[0] in methods):
+        if kind == "gpu" and not display:
+            continue
+        image = _render(kind, _pattern_mapper(kind, options, settings.step * T), data, camera,
+                        settings.size, prop)
+        row = {"study": study, "method": key, "label": label, "mapper": kind,
+               "hatch_cc": harness.flat_region_roughness(image, reference),
+               "psnr_cc": harness.psnr(image, reference)}
+        row.update(band_energy(image, reference, pixels_per_T))
+        row.update(extra)
+        rows.append(row)
+        images[key] = image
+    for row in rows:
+        twin = CPU_COUNTERPARTS.get(row["method"])
+        if twin in images:
+            row["hatch_cpu"] = harness.flat_region_roughness(images[row["method"]], images[twin])
+            row["lattice_cpu"] = band_energy(images[row["method"]], images[twin],
+                                             pixels_per_T)["lattice"]
+    return rows, images
+
+
+def measure_pattern_volume(settings, key, label, cc, bcc, progress, display):
+    """The study on one CT/MRI volume: rows and {method: image} (the CC reference included)."""
+    progress.step("%s: dotted-pattern study (%d variants, zoom %gx)"
+                  % (label, len(PATTERN_METHODS), PATTERN_ZOOM), _pattern_weight(settings, key))
+    low, high = bcc.GetPointData().GetScalars().GetRange()
+    T = min(bcc.GetSpacing()[0], bcc.GetSpacing()[1], 2.0 * bcc.GetSpacing()[2])
+    prop = surface_property(low, high, settings.threshold, 0.5 * T)
+    camera = _zoomed_camera(bcc.GetBounds())
+    reference = _cc_reference(settings, cc, camera, prop, T)
+    rows, images = _pattern_rows(settings, key, bcc, reference, camera, prop, T,
+                                 [m[0] for m in PATTERN_METHODS], display, {"noise": 0.0})
+    images["cc-reference"] = reference
+    return rows, images
+
+
+def _with_noise(volume, sigma, seed):
+    """A copy of ``volume`` with minus its scalars plus Gaussian noise of ``sigma`` times the
+    scalars' range (minus: the sphere's inside becomes the high values the surface transfer
+    function makes opaque)."""
+    from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+
+    values = -vtk_to_numpy(volume.GetPointData().GetScalars()).astype(float)
+    span = values.max() - values.min()
+    values = values + np.random.default_rng(seed).normal(0.0, sigma * span, values.shape)
+    out = volume.NewInstance()
+    out.ShallowCopy(volume)
+    out.GetPointData().Initialize()
+    array = numpy_to_vtk(np.ascontiguousarray(values), deep=True)
+    array.SetName("f")
+    out.GetPointData().SetScalars(array)
+    return out
+
+
+#: the noisy sphere: BCC and CC lattices of about equal count filling [-1, 1]^3, and the
+#: radius of the drawn surface
+SPHERE_DIMS = {"bcc": (45, 45, 90), "cc": (57, 57, 57)}
+SPHERE_SURFACE = 0.6
+
+
+def measure_noise(settings, progress, display):
+    """The noise study: the signed-distance sphere (vtkBCCAnalyticField SPHERE) on BCC with
+    Gaussian noise of each level, the variants of NOISE_METHODS against the noise-free CC
+    original under the CC cubic B-spline."""
+    progress.step("noise study: sphere, noise %s of the range"
+                  % ", ".join("%g" % n for n in settings.noise), _noise_weight(settings))
+    sphere = {lattice: harness.sample_field(1, lattice, dims)[0]
+              for lattice, dims in SPHERE_DIMS.items()}
+    cc = _with_noise(sphere["cc"], 0.0, 0)
+    low, high = cc.GetPointData().GetScalars().GetRange()
+    threshold = (0.75 - SPHERE_SURFACE - low) / (high - low)
+    T = harness.lattice_constant("bcc", SPHERE_DIMS["bcc"])
+    prop = surface_property(low, high, threshold, 0.5 * T)
+    camera = _zoomed_camera(sphere["bcc"].GetBounds())
+    camera.SetParallelScale(camera.GetParallelScale() * PATTERN_ZOOM / 2.0)
+    reference = _cc_reference(settings, cc, camera, prop, T)
+    rows, images = [], {}
+    for n, sigma in enumerate(settings.noise):
+        noisy = _with_noise(sphere["bcc"], sigma, settings.seed + n)
+        r, i = _pattern_rows(settings, "sphere", noisy, reference, camera, prop, T,
+                             NOISE_METHODS, display, {"noise": sigma})
+        rows += r
+        if sigma == max(settings.noise):
+            images = i
+    images["cc-reference"] = reference
+    return rows, images
+
+
+def _pattern_weight(settings, key):
+    return 2.0 * _volume_weight(settings, key)
+
+
+def _noise_weight(settings):
+    return 8.0 * len(settings.noise) * (settings.size / 256.0) ** 2
+
+
+def pattern_table(results, study):
+    rows = [r for r in results.pattern if r["study"] == study]
+    noise = len({r["noise"] for r in rows}) > 1
+    header = (["noise (% of range)"] if noise else []) + [
+        "variant", "cross-hatch vs CC (%)", "PSNR vs CC (dB)", "lattice band (%)",
+        "low band (%)", "lattice / low", "GPU vs CPU: cross-hatch (%)",
+        "GPU vs CPU: lattice band (%)"]
+    f = harness.format_number
+    lines = [(["%.1f" % (100 * r["noise"])] if noise else [])
+             + [r["label"], "%.2f" % r["hatch_cc"], "%.2f" % r["psnr_cc"], "%.3f" % r["lattice"],
+                "%.3f" % r["low"], "%.2f" % (r["lattice"] / r["low"]),
+                f(r.get("hatch_cpu"), 3), f(r.get("lattice_cpu"), 3)] for r in rows]
+    return harness.markdown_table(header, lines)
+
+
+def _pattern_sheet(results, study, path):
+    images = results.pattern_images.get(study)
+    if not images:
+        return False
+    reference = images["cc-reference"]
+    cells = [(reference, "CC reference")]
+    cells += [(images[k], k) for k in ("cpu-quintic", "gpu-quintic") if k in images]
+    cells += [(0.5 + 8.0 * (images[g] - images[c]), "%s - %s (x8)" % (g, c))
+              for g, c in CPU_COUNTERPARTS.items() if g in images and c in images]
+    for key, image in images.items():
+        if key != "cc-reference":
+            difference = 0.5 + 4.0 * (image - reference)   # the difference, 4x
+            cells.append((difference, "%s - reference (x4)" % key))
+    grid = [cells[i:i + 4] for i in range(0, len(cells), 4)]
+    return harness.image_grid(grid, path, "dotted-pattern study: %s (zoom %gx)"
+                              % (study, PATTERN_ZOOM), cell=(3.0, 3.2))
 
 
 # ----------------------------------------------------------------------------
@@ -458,6 +736,8 @@ class Results:
     images: dict = dataclass_field(default_factory=dict)   # volume key -> {method: image}
     labels: dict = dataclass_field(default_factory=dict)   # volume key -> label
     skipped: list = dataclass_field(default_factory=list)  # (what, why)
+    pattern: list = dataclass_field(default_factory=list)  # rows of the dotted-pattern study
+    pattern_images: dict = dataclass_field(default_factory=dict)  # study -> {method: image}
 
 
 def measure(settings, log=print):
@@ -478,15 +758,23 @@ def measure(settings, log=print):
     progress = harness.Progress("shading benchmark", estimate_seconds(settings), log).start()
     results.angles = measure_angles(settings, progress)
     for key in settings.volumes:
-        label, bcc = load_volume(settings, key)
+        label, cc, bcc = load_volume(settings, key)
         if bcc is None:
             results.skipped.append((label, "file not found (--data / --volumes folder)"))
             log("skipped %s: file not found" % label)
             continue
-        rows, images = measure_volume(settings, key, label, bcc, progress, display)
+        rows, images = measure_volume(settings, key, label, cc, bcc, progress, display)
+        if settings.pattern and key in PATTERN_VOLUMES:
+            rows_p, images_p = measure_pattern_volume(settings, key, label, cc, bcc, progress,
+                                                      display)
+            results.pattern += rows_p
+            results.pattern_images[key] = images_p
         results.rows += rows
         results.images[key] = images
         results.labels[key] = label + " -> BCC %s" % "x".join(map(str, bcc.GetDimensions()))
+    if settings.pattern:
+        results.pattern += (noise := measure_noise(settings, progress, display))[0]
+        results.pattern_images["sphere"] = noise[1]
     progress.done()
     if keeper:
         keeper.Finalize()
@@ -509,13 +797,14 @@ def volume_table(results, volume):
     for r in rows:
         if r["default"] == "old":
             baseline[r["mapper"]] = r["ms"]
-    header = ["method", "default", "PSNR (dB)", "cross-hatch (%)", "frame (ms)",
-              "time / old default"]
+    header = ["method", "default", "PSNR (dB)", "cross-hatch (%)", "cross-hatch vs CC (%)",
+              "frame (ms)", "time / old default"]
     lines = []
     for r in rows:
         old = baseline.get(r["mapper"])
         lines.append([r["label"], {"new": "**now**", "old": "before"}.get(r["default"], ""),
-                      "%.2f" % r["psnr"], "%.2f" % r["hatch"], harness.format_ms(r["ms"]),
+                      "%.2f" % r["psnr"], "%.2f" % r["hatch"], "%.2f" % r["hatch_cc"],
+                      harness.format_ms(r["ms"]),
                       "%.2f" % (r["ms"] / old) if old else "-"])
     return harness.markdown_table(header, lines)
 
@@ -540,6 +829,28 @@ def summary_rows(results):
                                 n["psnr"], n["ms"] / o["ms"]) for o, n in pairs)
         out.append(("%s default shades cleaner than the old one" % name, measured,
                     "yes" if better else "no"))
+    return out + prefiltered_rows(results)
+
+
+#: issue 19: the prefiltered GPU schemes, with their default gradients, no rougher than the
+#: barycentric default (cross-hatch against the CC reference)
+PREFILTERED_GPU = ("gpu-quintic", "gpu-two-lattice")
+
+
+def prefiltered_rows(results):
+    """(target, measured, yes / no) per volume: the cross-hatch against the CC reference of
+    the GPU quintic box spline and two-lattice cubic B-spline <= the GPU barycentric default's."""
+    out = []
+    for volume in results.images:
+        rows = {r["method"]: r for r in results.rows if r["volume"] == volume}
+        if "gpu-bary-cd" not in rows or not any(m in rows for m in PREFILTERED_GPU):
+            continue
+        base = rows["gpu-bary-cd"]["hatch_cc"]
+        mine = [rows[m] for m in PREFILTERED_GPU if m in rows]
+        out.append(("%s: GPU quintic and two-lattice cross-hatch <= barycentric's (vs CC)"
+                    % volume, "; ".join("%s %.2f" % (r["method"], r["hatch_cc"]) for r in mine)
+                    + "; gpu-bary-cd %.2f" % base,
+                    "yes" if all(r["hatch_cc"] <= base for r in mine) else "no"))
     return out
 
 
@@ -561,17 +872,55 @@ def markdown_report(results, command=None):
              "high-frequency part (minus its Gaussian blur, sigma 1 px) of the luminance of "
              "image - reference over the reference's flat region (covered pixels where the "
              "blurred reference varies least, lower half), in %% of full scale: what the "
-             "lattice's cells drawn by a jumping shading gradient add. \"now\" marks each mapper's default, "
-             "\"before\" the default it replaced." % (1.0 / s.reference_step, s.step), ""]
+             "lattice's cells drawn by a jumping shading gradient add. \"vs CC\": the same "
+             "against the Cartesian original under the CC cubic B-spline and its exact "
+             "derivative (CPU, same sample distance), independent of every BCC scheme (the "
+             "quintic reference shares the quintic's prefilter and hides what it adds; the "
+             "prefiltered schemes' target row uses this one). \"now\" marks each mapper's "
+             "default, \"before\" the default it replaced." % (1.0 / s.reference_step, s.step),
+             ""]
     for volume, label in results.labels.items():
         text += ["### %s" % label, "", volume_table(results, volume), ""]
     summary = summary_rows(results)
     if summary:
         text += ["## Summary", "", harness.markdown_table(["target", "measured", "met"], summary),
                  ""]
+    if results.pattern:
+        text += pattern_report(results)
     for what, why in results.skipped:
         text.append("Skipped %s: %s." % (what, why))
     return "\n".join(text) + "\n"
+
+
+def pattern_report(results):
+    s = results.settings
+    text = ["## The dotted pattern: which part draws the lattice", "",
+            "Each candidate isolated (issue 19): the quintic box spline with its exact derivative "
+            "against central differences of its value (GPU, one storage voxel apart), its "
+            "prefilter (CPU ray caster: interpolating, quasi-interpolation, none), the GPU's "
+            "float coefficient upload against the CPU's evaluation of the same scheme and "
+            "derivative, and noise. The oblique view zoomed %gx on the centre (a lattice "
+            "constant spans several pixels), %d pixels, ray step %gT; reference: the Cartesian "
+            "original under the CC cubic B-spline with its exact derivative (CPU, step T/%g). "
+            "Lattice band: the RMS of image - reference (luminance, covered pixels, Hann window) "
+            "at spatial frequencies %g-%g f_L, f_L = sqrt(2)/T (the BCC lattice's fundamental; "
+            "a lattice pattern on a surface shows there), low band %g-%g f_L the control. GPU "
+            "vs CPU: the GPU image against the CPU ray caster's of the same scheme and "
+            "derivative (what the GPU path adds: the float coefficient upload, the texture "
+            "fetches)." % (PATTERN_ZOOM, s.size, s.step,
+                                             1.0 / s.reference_step, LATTICE_BAND[0],
+                                             LATTICE_BAND[1], LOW_BAND[0], LOW_BAND[1]), ""]
+    for study in results.pattern_images:
+        if study == "sphere":
+            text += ["### Noise: the signed-distance sphere (BCC %s) with Gaussian noise"
+                     % "x".join(map(str, SPHERE_DIMS["bcc"])), "",
+                     "Surface at radius %g; the reference is the noise-free CC %s original; "
+                     "the noise is added to the BCC samples (a new draw per level)."
+                     % (SPHERE_SURFACE, "x".join(map(str, SPHERE_DIMS["cc"]))), ""]
+        else:
+            text += ["### %s" % results.labels.get(study, study), ""]
+        text += [pattern_table(results, study), ""]
+    return text
 
 
 def _image_sheet(results, volume, path):
@@ -579,9 +928,9 @@ def _image_sheet(results, volume, path):
     if not images:
         return False
     rows = {r["method"]: r for r in results.rows if r["volume"] == volume}
-    cells = [(images["reference"], "reference")]
+    cells = [(images["reference"], "reference"), (images["cc-reference"], "CC reference")]
     for key, image in images.items():
-        if key != "reference":
+        if key not in ("reference", "cc-reference"):
             r = rows[key]
             cells.append((image, "%s\n%.1f dB, hatch %.2f" % (r["label"], r["psnr"],
                                                             r["hatch"])))
@@ -618,12 +967,15 @@ def as_json(results):
     return harness.json_clean({"settings": harness.settings_json(results.settings),
                                "machine": results.machine, "angles": results.angles,
                                "rows": results.rows, "volumes": results.labels,
+                               "pattern": results.pattern,
                                "skipped": results.skipped})
 
 
 def write_report(results, out, command=None):
     figures = [("shading_images_%s.png" % v,
                 (lambda path, v=v: _image_sheet(results, v, path))) for v in results.images]
+    figures += [("shading_pattern_%s.png" % v, (lambda path, v=v: _pattern_sheet(results, v, path)))
+                for v in results.pattern_images]
     figures.append(("shading_psnr_time.png", lambda path: _psnr_time_plot(results, path)))
     return harness.write_outputs(out, ("shading.md", markdown_report(results, command)),
                                  ("shading.json", as_json(results)), figures)
