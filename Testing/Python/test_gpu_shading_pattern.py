@@ -7,7 +7,10 @@ Data: Fuel (Testing/Data, 64^3 uint8) resampled to BCC as the shading benchmark 
 original under the CC cubic B-spline with its exact derivative (CPU, step T/4), independent of
 every BCC scheme (the benchmark's own reference, the BCC quintic box spline, shares the
 quintic's prefilter and would hide what it adds). Measured on this machine: barycentric 4.04%,
-quintic box spline 3.80%, two-lattice cubic B-spline 3.22%. Needs a display.
+quintic box spline 3.80%, two-lattice cubic B-spline 3.22%. And the benchmark's dotted-pattern
+measure (shading.band_energy, zoomed in): the GPU quintic box spline adds no more lattice-band
+energy to the CPU kernel's image than the GPU two-lattice spline adds to its own (expected to
+fail until the quintic shader is fixed). Needs a display.
 """
 import pytest
 
@@ -46,3 +49,32 @@ def roughness(data_dir):
 @pytest.mark.parametrize("scheme", ["quintic-box-spline", "two-lattice-cubic-bspline"])
 def test_prefiltered_schemes_are_no_rougher_than_barycentric(roughness, scheme):
     assert roughness[scheme] <= roughness["barycentric"], roughness
+
+
+@pytest.fixture(scope="module")
+def gpu_against_cpu(data_dir):
+    """The shading benchmark's dotted-pattern measure on Fuel (zoomed 3x, 128 pixels): the
+    lattice-band energy of each prefiltered scheme's GPU image against the CPU ray caster's
+    image of the same scheme, coefficients and exact derivative."""
+    settings = shading.Settings(size=SIZE, reference_step=0.25, data_dir=str(data_dir))
+    _, cc, bcc = shading.load_volume(settings, "fuel")
+    low, high = bcc.GetPointData().GetScalars().GetRange()
+    T = min(bcc.GetSpacing()[0], bcc.GetSpacing()[1], 2.0 * bcc.GetSpacing()[2])
+    prop = shading.surface_property(low, high, settings.threshold, 0.5 * T)
+    camera = shading.zoomed_camera(bcc.GetBounds())
+    reference = shading.cc_reference_image(settings, cc, camera, prop, T)
+    rows, _ = shading.pattern_rows(settings, "fuel", bcc, reference, camera, prop, T,
+                                    ("cpu-quintic", "gpu-quintic", "cpu-two-lattice",
+                                     "gpu-two-lattice"), True, {})
+    return {r["method"]: r["lattice_cpu"] for r in rows if "lattice_cpu" in r}
+
+
+@pytest.mark.xfail(reason="issue 19's dotted pattern: the GPU quintic box spline's evaluation "
+                          "(Shaders/vtkBCCReconstructionBoxSpline.glsl) adds lattice-frequency "
+                          "facets the CPU kernel does not have (measured 1.48x the two-lattice "
+                          "spline's GPU-vs-CPU lattice band on Fuel); remove this mark when the "
+                          "shader is fixed", strict=False)
+def test_gpu_quintic_adds_no_lattice_pattern(gpu_against_cpu):
+    # The two-lattice spline's coefficients are uploaded and fetched the same way (float
+    # texture, texelFetch): its GPU-vs-CPU difference is what the GPU path costs anyway.
+    assert gpu_against_cpu["gpu-quintic"] <= 1.2 * gpu_against_cpu["gpu-two-lattice"]

@@ -574,13 +574,13 @@ def _render(kind, mapper, data, camera, size, prop):
     return image
 
 
-def _zoomed_camera(bounds):
+def zoomed_camera(bounds):
     camera = harness.orthographic_camera(bounds, harness.OBLIQUE_VIEW)
     camera.SetParallelScale(camera.GetParallelScale() / PATTERN_ZOOM)
     return camera
 
 
-def _cc_reference(settings, cc, camera, prop, T):
+def cc_reference_image(settings, cc, camera, prop, T):
     from .. import vtkBCCRendering as rendering
     from ..vtkBCCFilters import vtkBCCInterpolatorFactory
 
@@ -592,7 +592,7 @@ def _cc_reference(settings, cc, camera, prop, T):
     return harness.render_to_image(mapper, camera, settings.size, prop)[0]
 
 
-def _pattern_rows(settings, study, data, reference, camera, prop, T, methods, display, extra):
+def pattern_rows(settings, study, data, reference, camera, prop, T, methods, display, extra):
     """Rows of the variants ``methods`` on ``data`` against ``reference``; their images."""
     rows, images = [], {}
     pixels_per_T = T * settings.size / (2.0 * camera.GetParallelScale())
@@ -624,9 +624,9 @@ def measure_pattern_volume(settings, key, label, cc, bcc, progress, display):
     low, high = bcc.GetPointData().GetScalars().GetRange()
     T = min(bcc.GetSpacing()[0], bcc.GetSpacing()[1], 2.0 * bcc.GetSpacing()[2])
     prop = surface_property(low, high, settings.threshold, 0.5 * T)
-    camera = _zoomed_camera(bcc.GetBounds())
-    reference = _cc_reference(settings, cc, camera, prop, T)
-    rows, images = _pattern_rows(settings, key, bcc, reference, camera, prop, T,
+    camera = zoomed_camera(bcc.GetBounds())
+    reference = cc_reference_image(settings, cc, camera, prop, T)
+    rows, images = pattern_rows(settings, key, bcc, reference, camera, prop, T,
                                  [m[0] for m in PATTERN_METHODS], display, {"noise": 0.0})
     images["cc-reference"] = reference
     return rows, images
@@ -669,13 +669,13 @@ def measure_noise(settings, progress, display):
     threshold = (0.75 - SPHERE_SURFACE - low) / (high - low)
     T = harness.lattice_constant("bcc", SPHERE_DIMS["bcc"])
     prop = surface_property(low, high, threshold, 0.5 * T)
-    camera = _zoomed_camera(sphere["bcc"].GetBounds())
+    camera = zoomed_camera(sphere["bcc"].GetBounds())
     camera.SetParallelScale(camera.GetParallelScale() * PATTERN_ZOOM / 2.0)
-    reference = _cc_reference(settings, cc, camera, prop, T)
+    reference = cc_reference_image(settings, cc, camera, prop, T)
     rows, images = [], {}
     for n, sigma in enumerate(settings.noise):
         noisy = _with_noise(sphere["bcc"], sigma, settings.seed + n)
-        r, i = _pattern_rows(settings, "sphere", noisy, reference, camera, prop, T,
+        r, i = pattern_rows(settings, "sphere", noisy, reference, camera, prop, T,
                              NOISE_METHODS, display, {"noise": sigma})
         rows += r
         if sigma == max(settings.noise):
