@@ -36,7 +36,7 @@ vec4 bccBoxSplineIntegral(sampler3D volume, vec3 L, bool derivatives)
   const vec3 weight = vec3(5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0);
   // The coefficients of the current cell; a crossing into the next cell along axis a keeps the
   // four on its far side and fetches four: 8 + 6 x 4 = 32 fetches per point (the last cell of
-  // h = 0 is the first of h = 1).
+  // h = 0 is the first of h = 1; the last crossing of h = 1 leads into the cell of its last piece).
   float c[8];
   for (int e = 0; e < 8; ++e)
   {
@@ -75,7 +75,7 @@ vec4 bccBoxSplineIntegral(sampler3D volume, vec3 L, bool derivatives)
         int axis = order[piece];
         int bit = 1 << axis;
         n[axis] += 1;
-        for (int e = 0; e < 8 && !(h == 1 && piece == 2); ++e) // (no cell after the last)
+        for (int e = 0; e < 8; ++e)
         {
           // e | bit > e: its old value is still there when e reads it.
           c[e] = (e & bit) == 0 ? c[e | bit]

@@ -9,8 +9,8 @@ every BCC scheme (the benchmark's own reference, the BCC quintic box spline, sha
 quintic's prefilter and would hide what it adds). Measured on this machine: barycentric 4.04%,
 quintic box spline 3.80%, two-lattice cubic B-spline 3.22%. And the benchmark's dotted-pattern
 measure (shading.band_energy, zoomed in): the GPU quintic box spline adds no more lattice-band
-energy to the CPU kernel's image than the GPU two-lattice spline adds to its own (expected to
-fail until the quintic shader is fixed). Needs a display.
+energy to the CPU kernel's image than the GPU two-lattice spline adds to its own (a shader
+that evaluates a piece with the wrong cell's coefficients fails it). Needs a display.
 """
 import pytest
 
@@ -69,11 +69,6 @@ def gpu_against_cpu(data_dir):
     return {r["method"]: r["lattice_cpu"] for r in rows if "lattice_cpu" in r}
 
 
-@pytest.mark.xfail(reason="issue 19's dotted pattern: the GPU quintic box spline's evaluation "
-                          "(Shaders/vtkBCCReconstructionBoxSpline.glsl) adds lattice-frequency "
-                          "facets the CPU kernel does not have (measured 1.48x the two-lattice "
-                          "spline's GPU-vs-CPU lattice band on Fuel); remove this mark when the "
-                          "shader is fixed", strict=False)
 def test_gpu_quintic_adds_no_lattice_pattern(gpu_against_cpu):
     # The two-lattice spline's coefficients are uploaded and fetched the same way (float
     # texture, texelFetch): its GPU-vs-CPU difference is what the GPU path costs anyway.
