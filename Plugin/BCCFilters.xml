@@ -792,7 +792,7 @@
         </Documentation>
       </IntVectorProperty>
 
-      <!-- BCC Contour: vertex placement (issue 17, branch contour). -->
+      <!-- BCC Contour: vertex placement. -->
       <IntVectorProperty name="Scheme"
                          label="Vertex Scheme"
                          command="SetScheme"

@@ -26,7 +26,7 @@ itself is from the level set of the function the BCC volume is sampled from). Co
 second time with the vertices at the roots of the quintic box spline along the cut edges
 (BCC Contour's Scheme; ROOT_SCHEME).
 
-Targets (issue 17): BCC Contour <= 1.5x ParaView's Contour on the CC original; BCC Slice, BCC Clip
+Targets: BCC Contour <= 1.5x ParaView's Contour on the CC original; BCC Slice, BCC Clip
 and BCC Plot Over Line <= 1.5x their stock counterparts.
 
 Outputs in the output folder: paraview_ops.md (the tables), paraview_ops.json (every figure) and

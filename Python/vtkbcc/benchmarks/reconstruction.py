@@ -734,8 +734,7 @@ def timing_table(results):
     if not results.timings:
         return None
     keys = list(results.timings)
-    # the thesis's names as the factory spells them now (a renamed scheme keeps its old name
-    # as an alias)
+    # the thesis's names as the factory spells them (an alias maps to its scheme's name)
     upper, lower = ({harness.canonical_scheme(name): ratios
                      for name, ratios in thesis_ratios(half).items()} for half in ("upper", "lower"))
     header = (["scheme"] + ["%s s" % k for k in keys] + ["%s ratio" % k for k in keys]
