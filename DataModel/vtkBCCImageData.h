@@ -2,31 +2,26 @@
  * @class   vtkBCCImageData
  * @brief   image data sampled on a Body-Centered Cubic (BCC) lattice
  *
- * vtkBCCImageData stores samples in the thesis's eq. 1.9 scheme: an extent
- * (i, j, k) like vtkImageData, but sample (i, j, k) sits at
+ * Stores samples in the thesis's eq. 1.9 scheme: an extent (i, j, k) like
+ * vtkImageData, but sample (i, j, k) sits at
  *
  *   origin + ((i + p/2) sx, (j + p/2) sy, k sz),   p = k mod 2
  *
- * with the parity p taken on the ABSOLUTE extent index k, so any piece of a
- * split volume is still correct. Even planes form the primary Cartesian
- * sub-lattice, odd planes the secondary one. It is a true BCC lattice of cube
- * edge T when sx = sy = 2 sz = T; other spacings give a scaled lattice.
+ * with p taken on the ABSOLUTE extent index k, so any piece of a split volume
+ * is still correct. Even planes form the primary Cartesian sub-lattice, odd
+ * planes the secondary one; it is a true BCC lattice of cube edge T when
+ * sx = sy = 2 sz = T, a scaled lattice otherwise. The direction matrix must
+ * be the identity.
  *
- * Everything geometric of vtkDataSet is BCC-correct: GetPoint, the bounds,
- * FindPoint (nearest sample), and the cells, which are the lattice's Delaunay
- * tetrahedra (VTK_TETRA; about 6 per sample, one primary and one secondary
- * edge each). Generic vtkDataSet consumers (vtkThreshold, vtkProbeFilter with
- * this as its source, vtkPointDataToCellData, ...) therefore give correct
- * results. Stock filters that special-case image data are refused by
- * vtkBCCPipelineGuard.
- *
- * The lattice description also lives in field data (an array named by
- * GetLatticeArrayName()), so that it survives ParaView's data delivery, the
- * XML writer/reader and vtkImageData::ShallowCopy, all of which hand back a
- * plain vtkImageData. HasLatticeDescription() recognises such an image and
- * GetBCCView() wraps it without copying samples.
- *
- * The direction matrix must be the identity.
+ * Everything geometric of vtkDataSet is BCC-correct (GetPoint, the bounds,
+ * FindPoint, and the cells: the lattice's Delaunay tetrahedra, VTK_TETRA,
+ * about 6 per sample), so generic vtkDataSet consumers give correct results;
+ * stock filters that special-case image data are refused by
+ * vtkBCCPipelineGuard. The lattice description also lives in field data
+ * (GetLatticeArrayName()), so that it survives ParaView's data delivery, the
+ * XML reader and ShallowCopy, which hand back a plain vtkImageData;
+ * HasLatticeDescription() recognises such an image and GetBCCView() wraps it
+ * without copying samples.
  *
  * @sa bccLattice.h vtkBCCPipelineGuard vtkBCCImageDataToUnstructuredGrid
  */

@@ -6,21 +6,19 @@
  * prefilters, gradients, resampling, the BCC to tetrahedra conversion, the CPU
  * ray caster) runs through vtkBCCSMPTools::For instead of vtkSMPTools::For.
  * It differs in one way: when VTK's global SMP backend is "Sequential" (the
- * default of Debian's VTK, and of any VTK whose VTK_SMP_IMPLEMENTATION_TYPE
- * was not chosen), the suite's loops still run on several threads, on the
- * "STDThread" backend, inside a vtkSMPTools::LocalScope; the global setting
- * is left as the user set it. Another global backend (STDThread, TBB, OpenMP)
- * is used as it is.
+ * default of Debian's VTK, and of any VTK built without a chosen
+ * VTK_SMP_IMPLEMENTATION_TYPE), the suite's loops still run on several
+ * threads, on the "STDThread" backend inside a vtkSMPTools::LocalScope; the
+ * global setting is left as the user set it, and another global backend
+ * (STDThread, TBB, OpenMP) is used as it is.
  *
  * SetNumberOfThreads(n) caps the threads: 0 (the default) lets the backend
  * choose (all cores for STDThread), 1 runs the loops on the calling thread,
  * n > 1 uses at most n threads. The environment variable VTKBCC_THREADS gives
- * the initial value (ParaView users: set it before starting ParaView); the
- * command line's `--threads N` sets it too. Results never depend on the
- * thread count: every loop writes disjoint outputs.
- *
- * A loop started inside another parallel loop runs on the thread that
- * started it, as vtkSMPTools does for nested loops.
+ * the initial value (set it before starting ParaView); the command line's
+ * `--threads N` sets it too. Results never depend on the thread count: every
+ * loop writes disjoint outputs. A loop started inside another parallel loop
+ * runs on the thread that started it, as vtkSMPTools does.
  *
  * @sa vtkSMPTools
  */

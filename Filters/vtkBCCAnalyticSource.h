@@ -2,28 +2,22 @@
  * @class   vtkBCCAnalyticSource
  * @brief   samples a vtkBCCAnalyticField on a BCC or a Cartesian lattice
  *
- * The source fills a physical box (Bounds, default [-1,1]^3) with samples of
- * its Field, either on a BCC lattice (output vtkBCCImageData) or on a
- * Cartesian grid (output vtkImageData), so that both lattices can be compared
- * on the same analytic truth at equal sample counts.
- *
- * Placement in a box of size (Lx, Ly, Lz) with n = (nx, ny, nz) samples:
- * - BCC: spacing sx = Lx / (nx - 0.5), sy = Ly / (ny - 0.5),
- *   sz = Lz / (nz - 1), origin = the box minimum; even planes span
- *   [xmin, xmax - sx/2], odd planes [xmin + sx/2, xmax]. With nz = 2 nx and a
- *   cubic box this is a true BCC lattice (sx = sy = 2 sz).
- * - CARTESIAN: spacing L / (n - 1), origin = the box minimum.
- * A single sample along an axis (n = 1) sits at the box minimum and gets the
- * box length as its spacing.
- *
- * Sizes: SizeMode DIMENSIONS uses Dimensions (default 45 45 90, the thesis's
- * BCC partner of a 64^3 grid). SAMPLE_BUDGET picks the dimensions whose
- * sample count is closest to SampleBudget (default 262144 = 64^3): n x n x 2n
- * (BCC) or n^3 (Cartesian) for a cubic box, per-axis scaled with the box
- * lengths otherwise (true BCC spacing up to rounding).
- *
- * The source produces any requested sub-extent (pieces, streaming): the
- * parity of a plane is that of its absolute index k (design.md).
+ * Fills a physical box (Bounds, default [-1,1]^3) with samples of its Field,
+ * on a BCC lattice (output vtkBCCImageData) or a Cartesian grid (output
+ * vtkImageData), so that both lattices can be compared on the same analytic
+ * truth at equal sample counts. In a box of size (Lx, Ly, Lz) with
+ * (nx, ny, nz) samples, origin the box minimum:
+ * - BCC: sx = Lx / (nx - 0.5), sy = Ly / (ny - 0.5), sz = Lz / (nz - 1);
+ *   even planes span [xmin, xmax - sx/2], odd planes [xmin + sx/2, xmax].
+ *   With nz = 2 nx and a cubic box this is a true BCC lattice.
+ * - CARTESIAN: spacing L / (n - 1).
+ * A single sample along an axis sits at the box minimum with the box length
+ * as its spacing. SizeMode DIMENSIONS uses Dimensions (default 45 45 90, the
+ * thesis's BCC partner of a 64^3 grid); SAMPLE_BUDGET picks the dimensions
+ * whose sample count is closest to SampleBudget (default 64^3): n x n x 2n
+ * (BCC) or n^3 for a cubic box, scaled per axis with the box otherwise. Any
+ * requested sub-extent is produced; a plane's parity is that of its
+ * absolute index k.
  *
  * @sa vtkBCCAnalyticField vtkBCCImageData
  */

@@ -4,43 +4,24 @@
  *          prefiltered cubic B-spline
  *
  * The Cartesian counterparts of the BCC schemes, so that comparisons between
- * lattices (speed against error, renderings) go through the same
- * vtkBCCInterpolator interface. Initialize() takes a plain Cartesian
- * vtkImageData (a volume carrying the BCC lattice description is refused).
- *
- * Interpolation modes (bccReconstructionCartesian.h has the kernels and
- * citations; the names are vtkBCCInterpolatorFactory's):
- * - TRILINEAR ("cc-trilinear"): the tensor-product hat function; support
- *   radius |h| (the spacing vector's length).
- * - CUBIC_BSPLINE ("cc-cubic-bspline"; "cc-cubic-bspline-projection" with the
- *   ORTHOGONAL_PROJECTION prefilter): the interpolating cubic B-spline;
- *   Initialize() computes the coefficients (a tridiagonal solve per line)
- *   with a point-symmetric boundary extension, so linear fields are
- *   reproduced everywhere in the sample bounds and no sample beyond the
- *   volume is needed there. The coefficients depend on every sample of their
- *   lines, so a non-finite sample spreads over the whole volume: the support
- *   radius is infinite. With Prefilter ORTHOGONAL_PROJECTION the
- *   coefficients are instead the least-squares ones (Blu and Unser's
- *   orthogonal projection, exact for data band-limited to the cube
- *   [-pi/h, pi/h]^3; bccProjectionPrefilter.h). It keeps the boundary
- *   treatment, does not reproduce the samples and has the lower RMS error on
- *   band-limited data (docs/benchmarks/prefilters.md).
- * - CATMULL_ROM ("cc-catmull-rom"): cubic convolution with a = -1/2
- *   (interpolating, C1, reproduces quadratics); support radius 2 |h|.
- *
- * Out-of-domain policy: trilinear and Catmull-Rom read samples through
- * bcc::SampleGrid, so the policy says what the samples beyond the volume are
- * (Catmull-Rom needs one beyond the volume in the outermost cell, e.g. NaN
- * there under the NaN policy). The B-spline needs no outside sample within
- * the sample bounds; beyond them CLAMP gives the value at the nearest point
- * of the bounds (the position is clamped per axis; the gradient component
- * along a clamped axis is 0; for the trilinear scheme this is exactly the
- * same as repeating the boundary samples), CONSTANT gives OutOfDomainValue
- * with a zero gradient and NAN gives NaN.
- *
- * Gradients are the exact derivatives of the reconstruction in world units;
- * on a cell face (where the trilinear derivative jumps) the cell above is
- * used, except at the upper face of the volume where the cell below is.
+ * lattices go through the same vtkBCCInterpolator interface. Initialize()
+ * takes a plain Cartesian vtkImageData (a volume carrying the BCC lattice
+ * description is refused). Modes (kernels and citations in
+ * bccReconstructionCartesian.h; factory names in brackets):
+ * - TRILINEAR ("cc-trilinear"): support radius |h|.
+ * - CUBIC_BSPLINE ("cc-cubic-bspline"): the interpolating cubic B-spline
+ *   (a tridiagonal solve per line, point-symmetric boundary extension, so
+ *   linear fields are reproduced in the whole sample bounds; a non-finite
+ *   sample spreads over the volume: support radius infinite). With Prefilter
+ *   ORTHOGONAL_PROJECTION ("cc-cubic-bspline-projection") the least-squares
+ *   coefficients (Blu and Unser; bccProjectionPrefilter.h).
+ * - CATMULL_ROM ("cc-catmull-rom"): cubic convolution, a = -1/2;
+ *   interpolating, C1; support radius 2 |h|.
+ * Trilinear and Catmull-Rom read samples beyond the volume through the
+ * out-of-domain policy (bcc::SampleGrid); the B-spline needs none inside the
+ * sample bounds and applies the policy beyond them. Gradients are the exact
+ * derivatives in world units; on a cell face the cell above is used (below
+ * at the volume's upper face).
  *
  * @sa vtkBCCInterpolator vtkBCCInterpolatorFactory
  */

@@ -2,39 +2,24 @@
  * @class   vtkBCCClipFilter
  * @brief   clip a BCC volume by a plane or by a scalar value into tetrahedra
  *
- * vtkBCCClipFilter clips the Delaunay tetrahedra of a BCC volume (the mesh of
+ * Clips the Delaunay tetrahedra of a BCC volume (the mesh of
  * vtkBCCImageDataToUnstructuredGrid, never built here) and outputs the kept
- * part as a vtkUnstructuredGrid of VTK_TETRA cells, positively oriented. It is
- * exact for the piecewise-linear (barycentric) reconstruction: the clip value
- * is linear in each tetrahedron, so the cut is a plane section of each one.
- *
- * The clip function is a vtkPlane (SetClipFunction), or none: then the point
- * array to process (SetInputArrayToProcess, by default the active scalars;
- * its first component) is clipped at Value. As in vtkTableBasedClipDataSet
- * (ParaView's Clip), a point is inside where the function (the plane's
- * signed distance, or the scalar) is >= Value, or < Value with InsideOut on
- * (ParaView's "Invert"); a plane clips at its own zero. The two sides are
- * complements: their outputs add up to the whole mesh, a sample exactly at
- * Value belonging to the side of InsideOut off.
- *
- * A tetrahedron with one inside vertex becomes one tetrahedron, with two or
- * three a prism cut into three tetrahedra by the rule of Dompierre et al.
- * ("How to subdivide pyramids, prisms and hexahedra into tetrahedra", 8th
- * International Meshing Roundtable, 1999; diagonals through the vertex of
- * lowest global key), so the output is conforming; one with no inside
- * volume or a NaN vertex value is dropped. Output points: the samples used,
- * once, then one point per cut lattice edge, point data interpolated along
- * it; per-tetrahedron cell data are copied, voxel cell data dropped with a
- * warning, field data passed except the lattice description. A plane clip
- * visits only the kept and cut tetrahedra (work proportional to the output);
- * scalar clipping reads every sample. Threads: vtkBCCSMPTools, output
- * independent of their number.
- *
- * The input is a vtkBCCImageData or a plain vtkImageData carrying the lattice
- * description; anything else is refused with an error. Pieces: only the
- * tetrahedra the piece owns (bcc::PieceOwnership, from the input's point
- * ghost array) are clipped, so the pieces' outputs together are the serial
- * output, each cell once (request one ghost level).
+ * part as a vtkUnstructuredGrid of positively oriented VTK_TETRA cells; exact
+ * for the barycentric reconstruction (the clip value is linear in each
+ * tetrahedron). The clip function is a vtkPlane (SetClipFunction), or none:
+ * then the first component of the array to process (default the active
+ * scalars) is clipped at Value. As in vtkTableBasedClipDataSet, a point is
+ * inside where the function is >= Value (< Value with InsideOut); the two
+ * sides are complements. Cut tetrahedra become one tetrahedron or a prism
+ * split into three by the rule of Dompierre et al. ("How to subdivide
+ * pyramids, prisms and hexahedra into tetrahedra", 8th International Meshing
+ * Roundtable, 1999), so the output is conforming; tetrahedra with no inside
+ * volume or a NaN vertex are dropped. Output points: the samples used, then
+ * one per cut lattice edge (point data interpolated); per-tetrahedron cell
+ * data are copied, voxel cell data dropped with a warning. The input is a
+ * vtkBCCImageData or a vtkImageData carrying the lattice description
+ * (anything else is an error); a piece clips only the tetrahedra it owns
+ * (bcc::PieceOwnership), so pieces add up to the serial output.
  *
  * @sa vtkBCCImageDataToUnstructuredGrid vtkClipDataSet vtkTableBasedClipDataSet bccLattice.h
  */

@@ -3,42 +3,24 @@
  * @brief   iso-surfaces of a BCC volume by marching tetrahedra on its implicit Delaunay tetrahedra
  *
  * The output vtkPolyData holds the triangles of the iso-surfaces of one point
- * array (SetInputArrayToProcess, default the active scalars; component
- * ArrayComponent) at the contour values (SetValue, GenerateValues, as
- * vtkContourFilter). The surface is the level set of the piecewise-linear
- * interpolant on the lattice's Delaunay tetrahedra (6 per sample, the
- * BARYCENTRIC scheme of vtkBCCInterpolatorFactory), found by marching
- * tetrahedra (Doi and Koide 1991) without building the tetrahedral mesh; iso-surfacing
- * on the BCC lattice is discussed by Carr, Theussl and Moeller, "Isosurfaces
- * on optimal regular samples", VisSym 2003. The result equals
- * vtkBCCImageDataToUnstructuredGrid followed by vtkContourFilter up to the
- * order of points and triangles and the diagonal that splits a quadrilateral
- * cut. With Scheme set to another BCC reconstruction the triangles stay the
- * same and each vertex moves along its edge to that reconstruction's root.
+ * array (SetInputArrayToProcess, default the active scalars; ArrayComponent)
+ * at the contour values (SetValue, GenerateValues, as vtkContourFilter): the
+ * level sets of the piecewise-linear interpolant on the lattice's Delaunay
+ * tetrahedra (the BARYCENTRIC scheme), found by marching tetrahedra (Doi and
+ * Koide 1991) without building the mesh; see Carr, Theussl and Moeller,
+ * "Isosurfaces on optimal regular samples", VisSym 2003. The result equals
+ * vtkBCCImageDataToUnstructuredGrid followed by vtkContourFilter up to point
+ * and triangle order and quadrilateral diagonals. With Scheme set to another
+ * BCC reconstruction each vertex moves along its edge to that scheme's root.
  *
- * Points are merged: each cut lattice edge (bccMarchingTetrahedra.h numbers
- * them) gives one output point, so the surface of each contour value is
- * watertight away from the volume's boundary. Triangles are wound
- * counter-clockwise around the normals, which point towards decreasing
- * values (the negative gradient, vtkContourFilter's convention).
- *
- * Output point data: with ComputeScalars, the contoured array (input type)
- * holding the contour value, made the active scalars; with ComputeNormals,
- * "Normals": the gradient estimate of NormalMethod (vtkBCCGradientFilter's
- * estimators at the two samples of the cut edge, linearly interpolated along
- * it), negated and normalised; every other point array interpolated linearly
- * along the cut edge. Samples whose value is NaN leave holes (their
- * tetrahedra give no triangles); a gradient estimate that reads one is left
- * out of the normal.
- *
- * The work is proportional to the samples near the surface after one scan
- * of the array: rows of samples far from the iso-surface are skipped after
- * that scan, the output is counted before it is written (no reallocation),
- * and the passes run on vtkBCCSMPTools threads by planes.
- *
- * The input is a vtkBCCImageData or a plain vtkImageData carrying the lattice
- * description; anything else is refused with an error. The whole input
- * extent is contoured (no piece ownership).
+ * Each cut lattice edge gives one point, so each surface is watertight away
+ * from the volume's boundary; triangles wind counter-clockwise around normals
+ * pointing towards decreasing values. ComputeScalars adds the contour value,
+ * ComputeNormals "Normals" from NormalMethod's gradient estimate
+ * (vtkBCCGradientFilter's estimators, interpolated along the edge); other
+ * point arrays are interpolated along the edge. NaN samples leave holes. The
+ * input is a vtkBCCImageData or a vtkImageData carrying the lattice
+ * description (anything else is an error); the whole extent is contoured.
  *
  * @sa vtkContourFilter vtkBCCSliceFilter vtkBCCImageDataToUnstructuredGrid
  * bccMarchingTetrahedra.h

@@ -7,25 +7,16 @@
  * input's whole extent, and SampleRate (rx, ry, rz) keeps every rz-th plane
  * from kmin and, within the kept planes, every rx-th / ry-th sample.
  *
- * Sample (i, j, k) of a BCC volume sits at ((i + p/2) sx, (j + p/2) sy, k sz)
- * with p = k mod 2 (vtkBCCImageData). A subsample is again a BCC lattice,
- * of spacing (rx sx, ry sy, rz sz), exactly when its odd planes are offset by
- * half the new spacing from its even planes:
- * - rz odd: consecutive kept planes alternate in parity, and the offset
- *   (r - 1)/2 + 1/2 samples must equal r/2, so the odd planes start (r - 1)/2
- *   samples further in; this needs rx and ry odd;
- * - rz even: every kept plane has the parity of kmin, and the offset must be
- *   r/2 whole samples, so the odd output planes start r/2 samples further in;
- *   this needs rx and ry even.
- * Rates of mixed parity are refused with that reason. The output is a
- * vtkBCCImageData whose samples are input samples, values copied exactly
- * (all point arrays; cell data, which belong to the tetrahedra, are dropped):
- * output sample (I, J, K) of plane parity P = K mod 2 is input sample
- * (imin + I rx + P ax, jmin + J ry + P ay, kmin + (K - K0) rz), with
- * (ax, ay) the offsets above and K0 = kmin mod 2 for odd rz (so that P is
- * the input plane's parity), 0 for even rz. All output planes have the same
- * number of samples, so the last sample of the unshifted planes may be
- * dropped. With true BCC input (sx = sy = 2 sz) the output is a true BCC
+ * A subsample of the lattice of vtkBCCImageData is again a BCC lattice, of
+ * spacing (rx sx, ry sy, rz sz), exactly when its odd planes are offset by
+ * half the new spacing from its even planes: for odd rz this needs odd rx
+ * and ry (the odd planes start (r - 1)/2 samples further in), for even rz
+ * even rx and ry (r/2 samples further in). Rates of mixed parity are refused
+ * with that reason. The output is a vtkBCCImageData of input samples, values
+ * copied exactly (all point arrays; cell data, which belong to the
+ * tetrahedra, are dropped), with the same number of samples in every plane
+ * (so the last sample of the unshifted planes may be dropped); the index map
+ * is in Filters/README.md. With true BCC input the output is a true BCC
  * lattice for rx = ry = rz and a scaled one otherwise.
  *
  * @sa vtkBCCImageData vtkExtractVOI vtkBCCPipelineGuard

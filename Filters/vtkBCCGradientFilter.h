@@ -2,43 +2,24 @@
  * @class   vtkBCCGradientFilter
  * @brief   gradient estimation at the samples of a BCC volume
  *
- * Input: a BCC volume (vtkBCCImageData or a vtkImageData carrying the
- * lattice description). Output: the same BCC volume with its arrays passed
- * and two new point arrays: "Gradient" (3 components, world units, for any
- * spacing including scaled lattices) and "GradientMagnitude". The estimate is
- * of component Component of the active scalars.
+ * Input: a BCC volume (vtkBCCImageData or a vtkImageData carrying the lattice
+ * description). Output: the same volume with its arrays passed and the point
+ * arrays "Gradient" (world units, any spacing) and "GradientMagnitude" of
+ * component Component of the active scalars. Methods (thesis section 3.7,
+ * Table 3.1; bccGradientEstimators.h): CENTRAL_DIFFERENCES_1 (eq. 3.8, own
+ * sub-lattice), CENTRAL_DIFFERENCES_2 (eq. 3.9, 3.10, the 8 nearest
+ * neighbours), CENTRAL_DIFFERENCES_3 (eq. 3.11, their mean, default), SOBEL
+ * (27 samples of the own sub-lattice), ADAPTIVE_GREY_LEVEL (Cohen, Yagel,
+ * Kaufman 1992) and RECONSTRUCTION (the derivative of Scheme, a BCC factory
+ * scheme, default BARYCENTRIC, with the CLAMP policy).
  *
- * Methods (thesis section 3.7, Table 3.1; bccGradientEstimators.h):
- * - CENTRAL_DIFFERENCES_1 (eq. 3.8): central differences on the sample's
- *   own sub-lattice (6 samples).
- * - CENTRAL_DIFFERENCES_2 (eq. 3.9, 3.10): the mean of the edge differences
- *   of the other sub-lattice's cube around the sample (its 8 nearest
- *   neighbours).
- * - CENTRAL_DIFFERENCES_3 (eq. 3.11, default): the mean of 1 and 2.
- * - SOBEL: the 3D Sobel operator on the own sub-lattice (27 samples).
- * - ADAPTIVE_GREY_LEVEL: central differences where the sample lies between
- *   its two neighbours along an axis, else the one-sided difference towards
- *   the neighbour with the larger difference (Cohen, Yagel, Kaufman 1992).
- * - RECONSTRUCTION: the gradient of the reconstruction of Scheme
- *   (vtkBCCInterpolatorFactory numbering, a BCC scheme; default
- *   BARYCENTRIC) at each sample; useful with smooth schemes (box splines),
- *   where the derivative is defined at the samples. The scheme's
- *   out-of-domain policy is CLAMP.
- *
- * Boundary: samples beyond the volume are never used. At the border the
- * differences become one-sided (forward or backward with the sample itself);
- * CENTRAL_DIFFERENCES_2 leaves out the edges that leave the volume (falling
- * back to central differences 1 when none is left) and SOBEL clamps its
- * transverse neighbours to the centre line. All methods but RECONSTRUCTION
- * are exact on linear fields at every sample, the border included, and
- * (being symmetric stencils) exact on quadratic fields away from the border.
- *
- * Pieces: the filter produces sub-extents. For a piece (or any update
- * extent) it asks for the extent grown by the stencils' reach (one index
- * along i and j, two planes along k), so the piece's gradients equal the
- * serial ones;
- * RECONSTRUCTION asks for the whole volume. Cell data are not passed to a
- * piece smaller than its input.
+ * Samples beyond the volume are never used: at the border the differences
+ * become one-sided, CENTRAL_DIFFERENCES_2 leaves out edges that leave the
+ * volume and SOBEL clamps its transverse neighbours. All methods but
+ * RECONSTRUCTION are exact on linear fields at every sample and on quadratic
+ * fields away from the border. Pieces: the requested extent grown by the
+ * stencils' reach (one index along i and j, two planes along k; the whole
+ * volume for RECONSTRUCTION), so a piece's gradients equal the serial ones.
  *
  * @sa vtkBCCInterpolator vtkBCCInterpolatorFactory
  */

@@ -4,35 +4,23 @@
  *
  * Mattausch 2003, chapter 3: the schemes built from samples of the lattice's
  * plane stacks, Delaunay tetrahedra and (sheared) cubic cells, selected with
- * SetInterpolationMode() as in vtkImageInterpolator. Their kernels are VTK-free
- * and unit-tested: bcc::thesis in bccReconstructionThesis.h (NEAREST to
- * TRILINEAR_6) and bccReconstructionSheared.h (the sheared modes).
- * vtkBCCInterpolatorFactory names each mode a scheme (the names in brackets).
+ * SetInterpolationMode() as in vtkImageInterpolator: NEAREST, BILINEAR,
+ * SIMPLIFIED_TRILINEAR and BILINEAR_SPATIAL (plane stacks, 3.1-3.2),
+ * BARYCENTRIC (Delaunay tetrahedra, 3.3, the default), TRILINEAR_2 and
+ * TRILINEAR_6 (cubes, 3.4; TRILINEAR_2 is the linear DC-spline of Domonkos
+ * and Csebfalvi, VMV 2010), SHEARED_TRILINEAR and
+ * ALTERNATING_SHEARED_TRILINEAR (sheared cells, 3.5-3.6); InterpolationModes
+ * documents each one (kernels: bccReconstructionThesis.h,
+ * bccReconstructionSheared.h). Every mode interpolates the samples.
  *
- * The modes: NEAREST, BILINEAR, SIMPLIFIED_TRILINEAR and BILINEAR_SPATIAL
- * (plane stacks, thesis 3.1-3.2), BARYCENTRIC (Delaunay tetrahedra, 3.3, the
- * default), TRILINEAR_2 and TRILINEAR_6 (cubes, 3.4; TRILINEAR_2 is the
- * linear DC-spline of Domonkos and Csebfalvi, VMV 2010), SHEARED_TRILINEAR
- * and ALTERNATING_SHEARED_TRILINEAR (sheared cells, 3.5-3.6); the enum
- * InterpolationModes documents each one's construction, continuity,
- * precision, gradient and support radius.
- *
- * Every mode interpolates the samples. BILINEAR, SIMPLIFIED_TRILINEAR,
- * BILINEAR_SPATIAL and SHEARED_TRILINEAR are view-dependent: they use the
- * plane stack whose normal is most parallel to ViewDirection (ties to the
- * lower axis) and, for the sheared cells, the shear directions that make the
- * short cell edges as parallel to the view as possible (the sign of the view
- * component along each in-plane axis times the one along the normal, +1 on a
- * tie). The image pops when the principal view axis or a shear direction
- * changes; this is inherent to the schemes (thesis 3.5), not a defect. For
- * shading with BILINEAR and SIMPLIFIED_TRILINEAR, take gradients from
- * vtkBCCGradientFilter (or a mode with a full 3D gradient): their own
- * gradient lacks the normal component by construction (the report shows its
- * angle error).
- *
- * Support radii are in world units of the initialized volume (of a true BCC
- * lattice with T = 1 before); those of the view-dependent modes are for the
- * current plane stack.
+ * BILINEAR, SIMPLIFIED_TRILINEAR, BILINEAR_SPATIAL and SHEARED_TRILINEAR
+ * are view-dependent: they use the plane stack most perpendicular to
+ * ViewDirection (ties to the lower axis) and, for sheared cells, the shear
+ * that puts the short cell edges most parallel to the view, so the image
+ * pops when either changes (inherent to the schemes, thesis 3.5). The
+ * gradients of BILINEAR and
+ * SIMPLIFIED_TRILINEAR lack the normal component by construction: shade
+ * them with vtkBCCGradientFilter's gradients.
  *
  * @sa vtkBCCInterpolator vtkBCCInterpolatorFactory vtkBCCCosineBSplineInterpolator
  * vtkBCCQuinticBoxSplineInterpolator vtkBCCCartesianInterpolator

@@ -5,34 +5,22 @@
  * One interface for every reconstruction scheme of the suite, on BCC volumes
  * (thesis chapter 3 and later schemes) and on Cartesian ones (the
  * counterparts used for fair comparisons). A family of schemes is a
- * subclass, the scheme within it its InterpolationMode
- * (vtkBCCImageInterpolator, vtkBCCCartesianInterpolator), and
- * vtkBCCInterpolatorFactory names and makes every scheme; VTK
- * pipelines (vtkBCCProbeFilter, vtkBCCResampleToCartesian, the ray caster),
- * C++ and Python use it through this class:
- *
- * - Initialize(volume) takes the volume (a vtkBCCImageData, a plain
- *   vtkImageData carrying the lattice description, or a Cartesian
- *   vtkImageData for the Cartesian schemes). Schemes that read the samples
- *   themselves (GetNeedsDoubleSamples() false) evaluate from the volume's
- *   own array in its own type (8-, 16- and 32-bit integers, float, double;
- *   a multi-component or non-contiguous array is first reduced to component
- *   Component in its type); schemes that prefilter, and other types, get
- *   component Component as doubles. Subclasses precompute what they need
- *   (e.g. prefiltered coefficients).
- * - Evaluate(x) gives the reconstructed value at a world position,
- *   EvaluateWithGradient() also the gradient of the reconstruction (the
- *   exact derivative of the piecewise polynomial where it is defined),
- *   EvaluateBatch() many points at once in parallel (the fast path).
+ * subclass, the scheme within it its InterpolationMode, and
+ * vtkBCCInterpolatorFactory names and makes every scheme.
+ * - Initialize(volume) takes a vtkBCCImageData, a plain vtkImageData carrying
+ *   the lattice description, or a Cartesian vtkImageData for the Cartesian
+ *   schemes. Schemes with GetNeedsDoubleSamples() false evaluate from the
+ *   volume's own array in its own type (reduced to component Component when
+ *   multi-component or non-contiguous); the others get component Component
+ *   as doubles. Subclasses precompute what they need (e.g. coefficients).
+ * - Evaluate(x) reconstructs at a world position, EvaluateWithGradient() adds
+ *   the exact derivative where it is defined, EvaluateBatch() evaluates many
+ *   points in parallel (the fast path).
  * - View-dependent schemes (IsViewDependent()) use ViewDirection, the
- *   direction rays travel in world coordinates. Ties between principal axes
- *   are broken towards the lower axis index (x before y before z), so a
- *   direction exactly between two axes picks one deterministically.
- * - OutOfDomainPolicy says what the samples beyond the volume are (see
- *   bccSampleGrid.h): CLAMP (default: boundary samples repeat outwards),
- *   CONSTANT (OutOfDomainValue) or NAN (reconstructions that need a missing
- *   sample are NaN).
- *
+ *   direction rays travel in world coordinates; ties between principal axes
+ *   go to the lower axis.
+ * - OutOfDomainPolicy says what the samples beyond the volume are
+ *   (bccSampleGrid.h): CLAMP (default), CONSTANT (OutOfDomainValue) or NAN.
  * Evaluation is thread-safe once Initialize() returned true (setting
  * properties while other threads evaluate is not).
  */

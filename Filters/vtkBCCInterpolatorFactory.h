@@ -6,33 +6,18 @@
  * filters with a Scheme property (vtkBCCProbeFilter, vtkBCCResampleToCartesian,
  * vtkBCCGradientFilter, the ray caster), the report and Python use it, and
  * vtkBCCInterpolator::GetSchemeName() looks its name up here. The Scheme
- * numbers are stable (they are stored in state files).
- *
- * | scheme | name | class, InterpolationMode |
- * |---|---|---|
- * | NEAREST ... SHEARED_TRILINEAR | nearest, bilinear, simplified-trilinear, bilinear-spatial, barycentric, trilinear-2, trilinear-6, sheared-trilinear | vtkBCCImageInterpolator, the mode of the same name |
- * | ALTERNATING_SHEARED_TRILINEAR | alternating-sheared-trilinear | vtkBCCImageInterpolator, ALTERNATING_SHEARED_TRILINEAR |
- * | COSINE_BSPLINE | cosine-bspline | vtkBCCCosineBSplineInterpolator |
- * | QUINTIC_BOX_SPLINE | quintic-box-spline | vtkBCCQuinticBoxSplineInterpolator |
- * | CC_TRILINEAR, CC_CUBIC_BSPLINE, CC_CATMULL_ROM | cc-trilinear, cc-cubic-bspline, cc-catmull-rom | vtkBCCCartesianInterpolator, TRILINEAR / CUBIC_BSPLINE / CATMULL_ROM |
- * | QUINTIC_BOX_SPLINE_PROJECTION | quintic-box-spline-projection | vtkBCCQuinticBoxSplineInterpolator, Prefilter ORTHOGONAL_PROJECTION |
- * | QUINTIC_BOX_SPLINE_PROJECTION_FIR | quintic-box-spline-projection-fir | vtkBCCQuinticBoxSplineInterpolator, Prefilter ORTHOGONAL_PROJECTION_FIR |
- * | CC_CUBIC_BSPLINE_PROJECTION | cc-cubic-bspline-projection | vtkBCCCartesianInterpolator, CUBIC_BSPLINE, Prefilter ORTHOGONAL_PROJECTION |
- * | TWO_LATTICE_CUBIC_BSPLINE | two-lattice-cubic-bspline | vtkBCCTwoLatticeBSplineInterpolator (a BCC scheme, appended after the Cartesian block and the projection rows to keep the numbers stable) |
+ * numbers are stable (state files store them); Filters/README.md lists them
+ * with their names and classes.
  *
  * A row may name a prefilter: GetScheme() returns it for an interpolator of
- * its class, mode and prefilter, and the class's row without a prefilter
- * for the others (a box spline with QUASI_INTERPOLATION is
- * "quintic-box-spline").
- *
- * Aliases: older names that are still accepted wherever a name is looked up
- * (GetSchemeFromName, NewByName, hence the command line and Python) and
- * never returned: "alternative-sheared-trilinear" (the thesis's title of
- * section 3.6) for "alternating-sheared-trilinear". The enum keeps
- * ALTERNATIVE_SHEARED_TRILINEAR as a synonym of the same number.
- *
- * New(scheme) and NewByName(name) return a new object the caller owns, or
- * nullptr with an error for an unknown scheme.
+ * its class, mode and prefilter, and the class's row without a prefilter for
+ * the others (a box spline with QUASI_INTERPOLATION is "quintic-box-spline").
+ * Aliases are accepted wherever a name is looked up (GetSchemeFromName,
+ * NewByName) and never returned: "alternative-sheared-trilinear" (the title
+ * of thesis section 3.6) for "alternating-sheared-trilinear", with the enum
+ * synonym ALTERNATIVE_SHEARED_TRILINEAR. New(scheme) and NewByName(name)
+ * return a new object the caller owns, or nullptr with an error for an
+ * unknown scheme.
  *
  * @sa vtkBCCInterpolator
  */

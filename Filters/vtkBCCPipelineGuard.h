@@ -3,45 +3,23 @@
  * @brief   executive that refuses stock algorithms which would treat BCC samples as Cartesian
  *
  * Many stock VTK algorithms take a fast path for vtkImageData that reads the
- * extent, origin and spacing and never asks the data set for its points or
- * cells (contouring, cutting, clipping, surface extraction, probing,
- * gradients, every vtkImageAlgorithm; GetCartesianOnlyReason lists them).
- * Given a BCC volume they would silently return a result for the wrong
- * sample positions.
+ * extent, origin and spacing and never asks for points or cells
+ * (GetCartesianOnlyReason lists them); on a BCC volume they would silently
+ * use the wrong sample positions. This vtkCompositeDataPipeline checks an
+ * algorithm's inputs against a rule table before it executes: a rule refuses
+ * it for any BCC volume (the fast paths) or only for a plain vtkImageData
+ * carrying the lattice description (vtkDataSet-API algorithms, correct on a
+ * vtkBCCImageData). A refused algorithm does not run: one error names the
+ * replacement (again only after the algorithm is modified) and its outputs
+ * stay empty. The suite's own classes ("vtkBCC...") are never refused.
  *
- * vtkBCCPipelineGuard is a vtkCompositeDataPipeline that, before an
- * algorithm executes, checks its inputs against a rule table. A rule refuses
- * an algorithm on an input port either for any BCC volume (the fast paths
- * above) or only for a plain vtkImageData carrying the lattice description
- * (algorithms that use the vtkDataSet API: vtkThreshold, vtkGlyph3D,
- * vtkProbeFilter's source, vtkCellCenters, ... are correct on a
- * vtkBCCImageData, whose points and cells are the lattice's, but would see
- * the Cartesian grid of a plain image). A refused algorithm does not run: one
- * error naming the replacement is reported on it (again only after the
- * algorithm was modified), and its outputs are left initialized
- * (empty), so downstream algorithms produce empty outputs too. Everything
- * else executes as with vtkCompositeDataPipeline. The suite's own classes
- * (names starting with "vtkBCC") are never refused.
- *
- * After an algorithm executes, the guard keeps its outputs consistent with
- * the lattice description: an output that is a plain vtkImageData carrying
- * the description (what vtkImageData::ShallowCopy, value filters such as
- * vtkArrayCalculator and the XML reader produce) is replaced by a
- * vtkBCCImageData sharing its arrays, so that consumers using the vtkDataSet
- * API see the lattice; before the next execution the algorithm gets its own
- * output object back (it may deliver Cartesian data next time). The
- * description is removed from outputs that are not image data (a
- * vtkThreshold output is a vtkUnstructuredGrid with the lattice's points;
- * it is not a lattice) and from image outputs whose first
- * input is not BCC (the description would otherwise come from a source
- * port, e.g. vtkResampleWithDataSet, and be attached to Cartesian samples).
- *
- * The refusal names VTK classes (GetRefusal with VTK_CLASSES); the ParaView
- * plugin's vtkBCCParaViewPipelineGuard names the ParaView menu items
- * (PARAVIEW_MENU).
- *
- * Install() makes it the default executive prototype; importing the
- * `vtkbcc` Python package installs it.
+ * After execution, a plain image output carrying the description is handed
+ * on as a vtkBCCImageData sharing its arrays (the algorithm gets its own
+ * object back before it runs again); the description is removed from outputs
+ * that are not image data and from image outputs whose first input is not
+ * BCC. Refusals name VTK classes (VTK_CLASSES); vtkBCCParaViewPipelineGuard
+ * names ParaView menu items. Install() makes it the default executive
+ * prototype; `import vtkbcc` installs it. docs/lattice.md has the rules.
  *
  * @sa vtkBCCImageData vtkBCCImageDataToUnstructuredGrid vtkBCCParaViewPipelineGuard
  */

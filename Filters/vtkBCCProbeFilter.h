@@ -4,30 +4,22 @@
  *          with a chosen reconstruction scheme
  *
  * Like vtkProbeFilter: input 0 is any vtkDataSet whose points are sampled,
- * the source (port 1, SetSourceConnection / SetSourceData) is the volume: a
- * BCC volume (vtkBCCImageData or a vtkImageData carrying the lattice
- * description) or, for the Cartesian schemes, a plain vtkImageData.
+ * the source (port 1) the volume: a BCC volume (vtkBCCImageData or a
+ * vtkImageData carrying the lattice description) or, for the Cartesian
+ * schemes, a plain vtkImageData; a source that does not fit the scheme is
+ * refused with an error. The reconstruction is the interpolator given to
+ * SetInterpolator(), used as configured, or else a new one of Scheme
+ * (vtkBCCInterpolatorFactory numbering, default BARYCENTRIC) with this
+ * filter's ViewDirection, OutOfDomainPolicy, OutOfDomainValue and Component.
+ * It is initialized again only when the source, the interpolator or its
+ * settings change, so probing new points of the same volume costs only the
+ * evaluation.
  *
- * The reconstruction is the interpolator set with SetInterpolator() or, when
- * none is set, a new one of Scheme (vtkBCCInterpolatorFactory numbering,
- * default BARYCENTRIC), configured with this filter's ViewDirection,
- * OutOfDomainPolicy, OutOfDomainValue and Component. A user-supplied
- * interpolator is used as it is configured. The interpolator is initialized
- * again (a copy of the source's samples) only when the source, the
- * interpolator or its settings changed, so that probing new points of the
- * same volume costs only the evaluation. A source whose lattice does not
- * fit the scheme (a BCC scheme on a Cartesian volume or the reverse) is
- * refused with an error.
- *
- * Output: the input's structure (shallow copy) with its point, cell and field
- * data, plus the point arrays
- * - "<name>": the reconstructed component (double; the source scalars' name,
- *   or "Scalars" when they have none), made the active scalars;
- * - "vtkValidPointMask" (char): 1 where the point lies inside the bounds of
- *   the source's samples (inclusive), else 0. Outside, the value is whatever
- *   the scheme gives under OutOfDomainPolicy (e.g. NaN for the NaN policy);
- *   unlike vtkProbeFilter it is not replaced by 0.
- * - "Gradient" (3 components, world units) when ComputeGradients is on.
+ * Output: the input's structure and data plus the point arrays "<name>" (the
+ * reconstructed component, double, the source scalars' name or "Scalars",
+ * active), "vtkValidPointMask" (1 inside the source's sample bounds,
+ * inclusive; outside, the value is what OutOfDomainPolicy gives, not 0 as in
+ * vtkProbeFilter) and, with ComputeGradients, "Gradient" (world units).
  *
  * @sa vtkBCCInterpolator vtkBCCInterpolatorFactory vtkProbeFilter
  */

@@ -4,27 +4,20 @@
  *
  * The BCC counterpart of ParaView's Plot Over Line (vtkProbeLineFilter with
  * uniform sampling): Resolution + 1 points evenly spaced from Point1 to
- * Point2. The input (port 0) is the volume: a BCC volume (vtkBCCImageData or
- * a vtkImageData carrying the lattice description) or, for the Cartesian
- * schemes, a plain vtkImageData.
+ * Point2. The input is the volume: a BCC volume (vtkBCCImageData or a
+ * vtkImageData carrying the lattice description) or, for the Cartesian
+ * schemes, a plain vtkImageData. Every numeric point array, each component,
+ * is reconstructed at the points by vtkBCCProbeFilter with Scheme
+ * (vtkBCCInterpolatorFactory numbering, default BARYCENTRIC, exact for
+ * linear fields), OutOfDomainPolicy and OutOfDomainValue. The probes are
+ * kept while the volume is unchanged, so moving the line costs only the
+ * evaluation.
  *
- * Every numeric point array of the input, each of its components, is
- * reconstructed at the line's points by vtkBCCProbeFilter with Scheme
- * (vtkBCCInterpolatorFactory numbering, default BARYCENTRIC: the linear
- * interpolant in the lattice's Delaunay tetrahedra, exact for linear fields),
- * OutOfDomainPolicy and OutOfDomainValue, so the values are those of
- * vtkBCCProbeFilter at the same points. The probes and their
- * reconstructions (a copy of each component's samples) are kept between
- * executions while the volume is unchanged, so that moving the line costs
- * only the evaluation at its points.
- *
- * Output, like Plot Over Line's: a vtkPolyData of the line's points and one
- * polyline cell through them, with the point arrays
- * - "arc_length": the distance from Point1;
- * - "vtkValidPointMask" (char): 1 where the point lies inside the bounds of
- *   the volume's samples (vtkBCCProbeFilter's mask);
- * - one double array per input point array, with its name and number of
- *   components (the input's active scalars stay the active scalars).
+ * Output, like Plot Over Line's: a vtkPolyData of the points and one
+ * polyline through them, with the point arrays "arc_length" (the distance
+ * from Point1), "vtkValidPointMask" (vtkBCCProbeFilter's mask) and one
+ * double array per input point array, with its name and components (the
+ * active scalars stay active).
  *
  * @sa vtkBCCProbeFilter vtkBCCInterpolatorFactory vtkProbeLineFilter
  */

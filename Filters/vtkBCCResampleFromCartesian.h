@@ -2,39 +2,23 @@
  * @class   vtkBCCResampleFromCartesian
  * @brief   resamples a Cartesian vtkImageData onto a BCC lattice
  *
- * Input: a Cartesian vtkImageData (not BCC: a vtkBCCImageData or an image
- * carrying the lattice description is refused) with at least 2 samples per
- * axis, positive spacing and the identity direction matrix; any scalar type
- * and any number of components of the active point scalars.
- *
- * Output: a vtkBCCImageData covering the input's physical box. Its origin is
- * the box minimum, which is the input origin for the usual input extent
- * starting at 0 (in general origin + extent minimum * spacing); the output
- * extent starts at 0.
- *
- * Sizing (input box lengths L = (n - 1) h):
- * - SPACING_FACTOR (default): cube edge T = SpacingFactor * h, i.e.
- *   sx = f hx, sy = f hy, sz = f hz / 2, and as many samples as fit:
- *   nx = floor(Lx / sx - 0.5) + 1 (the odd planes, shifted by sx/2, must fit
- *   too), ny likewise, nz = floor(Lz / sz) + 1. The default f = sqrt(2) gives
- *   the BCC lattice equivalent to the input grid (Theussl et al., "Optimal
- *   regular volume sampling", IEEE Visualization 2001: same quality for
- *   isotropic band-limited data with 29.3% fewer samples); 64^3 -> 45x45x90.
- * - DIMENSIONS: OutputDimensions (default 45 45 90) samples filling the box as in
- *   vtkBCCAnalyticSource: sx = Lx / (nx - 0.5), sy = Ly / (ny - 0.5),
- *   sz = Lz / (nz - 1) (a single sample along an axis sits at the minimum).
- * Positions that lie outside the input box (only by rounding) are clamped to
- * it.
- *
- * Methods (Method): TRILINEAR (default) or the interpolating cubic B-spline.
- *
- * Output scalars: OutputScalarType -1 (default) keeps the input's type
- * (rounded to nearest and clamped to its range for integer types),
- * VTK_FLOAT or VTK_DOUBLE; same name and components as the input scalars.
- *
- * The output records the input grid in field data (AddCartesianGrid), so
- * that vtkBCCResampleToCartesian's default SizeMode SOURCE_GRID resamples
- * back onto exactly that grid.
+ * Input: a Cartesian vtkImageData (a BCC volume is refused) with at least 2
+ * samples per axis, positive spacing and the identity direction matrix; any
+ * scalar type and number of components. Output: a vtkBCCImageData covering
+ * the input's physical box (origin the box minimum, extent from 0), by
+ * TRILINEAR (default) or interpolating cubic B-spline Method. Sizing, with
+ * box lengths L = (n - 1) h:
+ * - SPACING_FACTOR (default): T = SpacingFactor h (sx = f hx, sy = f hy,
+ *   sz = f hz / 2) and as many samples as fit: nx = floor(Lx / sx - 0.5) + 1,
+ *   ny likewise, nz = floor(Lz / sz) + 1. The default f = sqrt(2) gives the
+ *   equivalent BCC lattice (Theussl et al., "Optimal regular volume
+ *   sampling", IEEE Visualization 2001: 29.3% fewer samples).
+ * - DIMENSIONS: OutputDimensions filling the box as vtkBCCAnalyticSource
+ *   does: sx = Lx / (nx - 0.5), sy = Ly / (ny - 0.5), sz = Lz / (nz - 1).
+ * OutputScalarType -1 (default) keeps the input's type (integers rounded and
+ * clamped), or VTK_FLOAT / VTK_DOUBLE. The output records the input grid in
+ * field data (AddCartesianGrid), so that vtkBCCResampleToCartesian's
+ * SOURCE_GRID size mode resamples back onto exactly that grid.
  *
  * @sa vtkBCCResampleToCartesian vtkBCCImageData
  */

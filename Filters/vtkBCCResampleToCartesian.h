@@ -4,31 +4,21 @@
  *
  * Input: a BCC volume (a vtkBCCImageData, or a vtkImageData carrying the
  * lattice description); a Cartesian input is refused with an error. Output:
- * a plain vtkImageData covering the bounds of the BCC samples (origin = their
- * minimum corner, extent starting at 0).
+ * a plain vtkImageData covering the bounds of the BCC samples (origin their
+ * minimum corner, extent from 0). SizeMode: SOURCE_GRID (default) restores
+ * exactly the grid vtkBCCResampleFromCartesian recorded in field data;
+ * SPACING_FACTOR (default 1/sqrt(2): the equivalent Cartesian grid of
+ * Theussl et al., "Optimal regular volume sampling", IEEE Visualization
+ * 2001) and DIMENSIONS size it from the samples' bounds.
  *
- * Sizing (SizeMode): SOURCE_GRID (default) restores exactly the Cartesian
- * grid vtkBCCResampleFromCartesian recorded in field data; SPACING_FACTOR
- * (default factor 1/sqrt(2): the equivalent Cartesian grid of Theussl et
- * al., "Optimal regular volume sampling", IEEE Visualization 2001) and
- * DIMENSIONS size it from the samples' bounds.
- *
- * Methods: BARYCENTRIC (default; exact on linear fields, extrapolated
- * linearly in the jagged boundary layer of the lattice) or NEAREST.
- *
- * Reconstruction schemes: instead of Method, any BCC scheme of the suite can
- * be used, by number (Scheme, vtkBCCInterpolatorFactory numbering; default
- * -1 = use Method) or as a configured object (SetInterpolator(), which takes
- * precedence over Scheme and Method). The scheme reconstructs every
- * component (its Component is restored afterwards) with EvaluateBatch; its
- * out-of-domain policy decides the output points whose reconstruction needs
- * samples beyond the volume. With neither set, NEAREST and BARYCENTRIC
- * behave as described above.
- *
- * Output scalars: OutputScalarType -1 (default) keeps the input's type
- * (rounded to nearest and clamped to its range for integer types; NaN is
- * stored as 0 there), VTK_FLOAT or VTK_DOUBLE; same name and components as
- * the input scalars.
+ * Method: BARYCENTRIC (default; exact on linear fields, extrapolated
+ * linearly in the lattice's jagged boundary layer) or NEAREST. Instead, any
+ * BCC scheme can reconstruct every component, by number (Scheme,
+ * vtkBCCInterpolatorFactory numbering; -1, the default, uses Method) or as a
+ * configured object (SetInterpolator(), which takes precedence); its
+ * out-of-domain policy decides the points that need samples beyond the
+ * volume. OutputScalarType -1 (default) keeps the input's type (integers
+ * rounded and clamped, NaN stored as 0), or VTK_FLOAT / VTK_DOUBLE.
  * Non-finite samples reach the outputs that give them a non-zero weight.
  *
  * @sa vtkBCCResampleFromCartesian vtkBCCImageData

@@ -5,27 +5,19 @@
  * The output vtkPolyData is what vtkCutter gives on the volume's Delaunay
  * tetrahedral mesh (vtkBCCImageDataToUnstructuredGrid) cut by the plane: the
  * triangles of the cut through every tetrahedron it crosses, one merged point
- * per cut lattice edge, and every point array of the input interpolated
- * linearly along the cut edge, which is exact for the piecewise-linear
- * (BARYCENTRIC) reconstruction. The cut is the zero set of the signed
- * distance to the plane, found by the marching-tetrahedra engine of
- * vtkBCCContourFilter (bccMarchingTetrahedra.h) without building the mesh;
- * triangles face the plane's normal.
- *
- * Only the tetrahedra near the plane are visited: along every row of samples
- * the signed distance is monotone, so the samples where it changes sign are
- * found in closed form and the work is proportional to the output (plus one
- * constant-time step per row).
- *
- * With Scheme set to another reconstruction of vtkBCCInterpolatorFactory, the
- * point array to process (SetInputArrayToProcess, default the active
- * scalars; component 0) is replaced by that scheme's reconstruction at the
- * output points (a double array of the same name); the other arrays stay
- * linear.
- *
- * The input is a vtkBCCImageData or a plain vtkImageData carrying the lattice
- * description; anything else is refused with an error. A plane that misses
- * the volume gives an empty output.
+ * per cut lattice edge, and every point array interpolated linearly along the
+ * edge, exact for the piecewise-linear (BARYCENTRIC) reconstruction. It runs
+ * vtkBCCContourFilter's marching-tetrahedra engine (bccMarchingTetrahedra.h)
+ * on the signed distance to the plane without building the mesh; triangles
+ * face the plane's normal. The signed distance is monotone along every row,
+ * so only the tetrahedra near the plane are visited (work proportional to
+ * the output). With Scheme set to another reconstruction of
+ * vtkBCCInterpolatorFactory, the array to process (default the active
+ * scalars, component 0) is replaced by that scheme's values at the output
+ * points (a double array of the same name); the other arrays stay linear.
+ * The input is a vtkBCCImageData or a vtkImageData carrying the lattice
+ * description (anything else is an error); a plane that misses the volume
+ * gives an empty output.
  *
  * @sa vtkCutter vtkBCCContourFilter vtkBCCProbeFilter vtkBCCInterpolatorFactory
  */

@@ -7,30 +7,22 @@
  * planes, with the coefficients of both solved jointly (Csebfalvi, "An
  * evaluation of prefiltered B-spline reconstruction for quasi-interpolation
  * on the body-centered cubic lattice", IEEE TVCG 16(3), 2010). A point
- * touches 4 x 4 x 4 coefficients per sub-lattice, 128 in all. The
- * reconstruction is C2; its gradient is the analytic derivative.
+ * touches 4^3 coefficients per sub-lattice, 128 in all; the reconstruction
+ * is C2 and its gradient analytic.
  *
- * Initialize() solves the regularised interpolation
- * (A + Regularization R) c = f - l: A, the interpolation matrix, is singular
+ * Initialize() solves the regularised interpolation (A + Regularization R)
+ * c = f - l directly (cosine transforms, in float, in place): A is singular
  * (the coset-alternating coefficients give the zero function), l is the
- * samples' least-squares linear trend (solved exactly) and R = ((I - M) / 2)^4
- * (M: the mean over the 8 nearest neighbours) is 1 on the alternating mode and
- * vanishes to eighth order at zero frequency. The solve is direct (cosine
- * transforms, O(N log N), in float, in place); the maths is in
- * bccReconstructionTwoLattice.h.
+ * samples' least-squares linear trend and R = ((I - M) / 2)^4 damps the
+ * alternating mode; bccReconstructionTwoLattice.h has the maths. So the
+ * reconstruction is f - lambda R c at the samples (GetIsInterpolating() is
+ * false): cubics are reproduced away from the faces, linear fields in the
+ * whole sample bounds, content near the alternating mode is damped. Beyond
+ * the volume the coefficients extend as the quintic box spline's; boundary
+ * policies act beyond the sample bounds only; one non-finite sample makes the
+ * whole reconstruction NaN. At least 2 samples along each axis are needed.
  *
- * Conventions: at every sample the reconstruction is f - lambda R c, so cubic
- * polynomials are reproduced away from the faces, linear fields everywhere in
- * the sample bounds, smooth data nearly so, and content near the alternating
- * mode (noise, the sharpest CT edges) is damped: GetIsInterpolating() is
- * false. Beyond the volume the coefficients extend as the quintic box
- * spline's (trend plus even mirror), which bends the reconstruction a few T
- * into the volume. Boundary policies act beyond the sample bounds only
- * (vtkBCCPrefilteredSplineInterpolator). Every coefficient depends on every
- * sample (one non-finite sample makes the whole reconstruction NaN; infinite
- * support radius). The volume needs at least 2 samples along each axis.
- *
- * @sa vtkBCCQuinticBoxSplineInterpolator vtkBCCCartesianInterpolator
+ * @sa vtkBCCPrefilteredSplineInterpolator vtkBCCQuinticBoxSplineInterpolator vtkBCCCartesianInterpolator
  */
 #ifndef vtkBCCTwoLatticeBSplineInterpolator_h
 #define vtkBCCTwoLatticeBSplineInterpolator_h

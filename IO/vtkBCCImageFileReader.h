@@ -5,39 +5,21 @@
  *
  * The protected path for C++ and ParaView users to the files the suite
  * otherwise hands to stock VTK readers (which crash, hang or read garbage on
- * hostile input). For FileName it
- *  1. names the format by content (bcc::files::SniffFile: sisl BBCC/CCBB magic,
- *     NRRD000x, MetaImage keys, <VTKFile type="ImageData">), whatever the
- *     extension: a sisl file named *.bcc opens;
- *  2. runs the VTK-free pre-check of that format (bccImageFileChecks.h, the
- *     one rulebook of C++, ParaView and Python's vtkbcc.io.read), decompressing compressed payloads with
- *     VTK's zlib and lzma, at most the declared size + 1 byte;
- *  3. only then reads it: NRRD is decoded here (vtkNrrdReader takes small
- *     first axes for components and trusts the payload size), MetaImage by
- *     vtkMetaImageReader, VTI by vtkXMLImageDataReader, sisl by
- *     vtkBCCSislReader (which also applies the file's sidecar). A file whose
- *     content names no format but that has a raw sidecar beside it
- *     (`<file>.json`, "vtkbcc-raw") is a headerless raw file: the sidecar is
- *     validated, its size must be the file's, and vtkBCCRawReader (BCC) or
- *     vtkImageReader2 (Cartesian) reads it;
- *  4. checks the output: the declared dimensions and components, finite and
- *     positive geometry, one sample per point, and a well-formed BCC lattice
- *     description when there is one.
- * A refusal is a vtkErrorMacro naming the file and the reason, an empty output
- * and an error code (GetErrorCode(): vtkErrorCode::NoFileNameError,
- * FileNotFoundError, CannotOpenFileError, UnrecognizedFileTypeError,
- * PrematureEndOfFileError for a short payload, FileFormatError for anything
- * else, including a volume over the memory budget, VTKBCC_MEMORY_BUDGET
- * bytes, default 4 GiB). It never crashes on a file.
- *
- * The output is a vtkBCCImageData when the file holds a BCC volume (sisl, or
- * a VTI carrying the BCCLattice field data) and a plain vtkImageData
- * otherwise. In ParaView the plugin registers it for .vti, .nrrd, .nhdr,
- * .mha, .mhd, .sisl and .bcc ("BCC Image File (checked)").
- *
- * Pieces (distributed work): the reader produces the requested extent
- * (CAN_PRODUCE_SUB_EXTENT), ghost planes included, cut from the volume it
- * reads whole; VTK's pipeline then marks the ghost planes.
+ * hostile input). For FileName it (1) names the format by content
+ * (bcc::files::SniffFile), whatever the extension; (2) runs that format's
+ * VTK-free pre-check (bccImageFileChecks.h, the one rulebook of C++,
+ * ParaView and vtkbcc.io.read), inflating compressed payloads to at most the
+ * declared size + 1 byte; (3) only then reads it: NRRD decoded here,
+ * MetaImage by vtkMetaImageReader, VTI by vtkXMLImageDataReader, sisl by
+ * vtkBCCSislReader, a headerless file with a raw sidecar by vtkBCCRawReader
+ * (BCC) or vtkImageReader2 (Cartesian); (4) checks the output's dimensions,
+ * components, geometry and lattice description. A refusal is a
+ * vtkErrorMacro naming the file and the reason, an empty output and an error
+ * code (a volume over the memory budget VTKBCC_MEMORY_BUDGET is a
+ * FileFormatError); it never crashes on a file. The output is a
+ * vtkBCCImageData for a BCC volume, a plain vtkImageData otherwise; a piece
+ * request is cut, ghost planes included, from the volume read whole.
+ * docs/formats.md has the rules of each format.
  *
  * @sa vtkBCCSislReader vtkBCCRawReader bccImageFileChecks.h
  */

@@ -5,26 +5,19 @@
  * The file holds the samples of an (n0, n1, n2) storage box (DataDimensions)
  * after HeaderSize bytes that are skipped. Each plane k is n0 x n1 samples,
  * x fastest, the NumberOfScalarComponents components of a sample contiguous,
- * in DataByteOrder. Layout says how the planes follow each other:
- *
- * - INTERLEAVED_PLANES: k = 0, 1, 2, ..., n2-1, the thesis's storage scheme
- *   (Mattausch 2003, eq. 1.9): even planes are the primary Cartesian
- *   sub-lattice, odd planes the secondary one, shifted by half a cell.
- * - SEPARATE_COSETS: the primary sub-lattice, then the secondary one: the
- *   planes k = 0, 2, 4, ..., then k = 1, 3, 5, ...
+ * in DataByteOrder. Layout: INTERLEAVED_PLANES (k = 0, 1, ..., n2-1, the
+ * thesis's storage scheme, Mattausch 2003, eq. 1.9) or SEPARATE_COSETS (the
+ * primary sub-lattice k = 0, 2, 4, ..., then the secondary k = 1, 3, 5, ...).
+ * The output is a vtkBCCImageData with spacing DataSpacing (default
+ * (1, 1, 0.5): a true BCC lattice of cube edge 1) and origin DataOrigin.
  *
  * The file size must be exactly HeaderSize plus the samples; anything else
  * (and a missing file, zero dimensions, an unsupported scalar type) is an
- * error with an empty output. The output is a vtkBCCImageData with spacing
- * DataSpacing (default (1, 1, 0.5): a true BCC lattice of cube edge 1) and
- * origin DataOrigin.
- *
- * Sidecar: with UseSidecar (the default), the sidecar `<file>.json` that the
- * suite's writers put beside the file ("vtkbcc-raw": dims, scalar_type,
- * components, byte_order, header_size, layout, spacing, origin, array_name,
- * file_size) replaces all of the settings above, so ParaView opens such a file
- * without any property set. A sidecar that disagrees with the file (file_size
- * or described size that do not fit it) is an error.
+ * error with an empty output. With UseSidecar (default on) the sidecar
+ * `<file>.json` that the suite's writers put beside the file ("vtkbcc-raw")
+ * replaces all of the settings above, so ParaView opens such a file without
+ * any property set; a sidecar that does not fit the file is an error
+ * (docs/formats.md lists its keys).
  *
  * @sa vtkBCCRawWriter vtkBCCVolumeReader vtkBCCSislReader
  */

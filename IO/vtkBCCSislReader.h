@@ -4,45 +4,21 @@
  *
  * sisl (github.com/jjh13/sisl; include/sisl/lattice/3d/body_centered_cubic.hpp
  * and include/sisl/memory/array.hpp) stores a BCC lattice as a 32-byte header
- * (signature 'BBCC', the inclusive integer extent nx, ny, nz of the sites,
- * array signature 0x53534c41, array dimensions) followed by the samples; see
- * bccFileFormats.h for the exact layout. sisl writes its host's byte order;
- * the signature tells which, and a big-endian file is swapped.
+ * (signature 'BBCC', the inclusive extent nx, ny, nz of the sites, the array
+ * signature and dimensions) followed by the samples in its host's byte order;
+ * bccSislFormat.h has the layout, and a big-endian file is swapped. sisl site
+ * (x, y, z) becomes storage sample ((x - z%2)/2, (y - z%2)/2, z); with the
+ * default DataSpacing (2, 2, 1) and DataOrigin 0 each sample sits at sisl's
+ * integer site coordinates. With nx (or ny) even, the never-written last
+ * entry of each odd row is kept as a sample, with a warning
+ * (GetNumberOfPaddingSamples()).
  *
- * sisl site (x, y, z) becomes storage sample (i, j, k) = ((x - z%2)/2,
- * (y - z%2)/2, z) of the output, whose dimensions are sisl's array
- * dimensions (ceil((nx+1)/2), ceil((ny+1)/2), nz+1). With the default
- * DataSpacing (2, 2, 1) and DataOrigin 0 each sample sits at sisl's integer
- * site coordinates.
- *
- * Padding: when nx (or ny) is even, sisl's box [0, nx] holds one site fewer
- * per row in the odd planes than in the even ones, but its array still
- * stores a full row; the last entry, at x = nx + 1 just outside sisl's box,
- * is never written by sisl and holds T() = 0. The reader keeps these entries
- * as ordinary samples (the output is a box of samples) and warns once per
- * file; GetNumberOfPaddingSamples() says how many there are. The output is
- * then one half-cell larger than sisl's box along x (y) on the odd planes.
- *
- * The element type is not recorded in the file (sisl's examples use float,
- * its tests char). DataScalarType INFER_FROM_FILE_SIZE (the default) infers
- * it from the payload size per sample, 4 bytes float and 8 double, with a
- * warning naming the type and how to set it; 1- and 2-byte samples are an
- * error without a type (their signedness cannot be inferred). Any supported
- * type can be set explicitly (then the file size must match it exactly).
- *
- * Sidecar: the file records neither the element type nor the geometry. The
- * suite's writers (vtkBCCSislWriter, vtkbcc.io.write, the CLI, ParaView's
- * writer) put them in `<file>.json` ("vtkbcc-sisl": scalar_type, spacing,
- * origin of the first sample, array_name, file_size); with UseSidecar (the
- * default) the reader applies it, in place of DataScalarType, DataSpacing,
- * DataOrigin and ScalarArrayName, so a volume comes back with the geometry it
- * was written with. A sidecar that does not fit the file (its file_size or
- * its element type) is an error; without a sidecar (a file from
- * sisl itself) the settings above apply.
- *
- * Bad signatures, array dimensions that disagree with the extent, negative
- * or overflowing sizes, and a file size that does not match are errors with
- * an empty output.
+ * The file records neither the element type nor the geometry: the sidecar
+ * `<file>.json` that the suite's writers put beside it supplies both
+ * (UseSidecar, default on); without one, DataScalarType INFER_FROM_FILE_SIZE
+ * (default) infers float or double from the payload size, with a warning.
+ * Malformed headers and sizes are errors with an empty output.
+ * docs/formats.md, section `.sisl`, has the rules in full.
  *
  * @sa vtkBCCSislWriter vtkBCCVolumeReader vtkBCCRawReader
  */

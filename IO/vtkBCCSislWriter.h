@@ -5,7 +5,7 @@
  * Writes a single-component BCC volume in the format that sisl's
  * body_centered_cubic::dump_to_stream writes (github.com/jjh13/sisl,
  * include/sisl/lattice/3d/body_centered_cubic.hpp and
- * include/sisl/memory/array.hpp; layout in bccFileFormats.h). Storage
+ * include/sisl/memory/array.hpp; layout in bccSislFormat.h). Storage
  * dimensions (n0, n1, n2) become sisl's lattice extent
  * (nx, ny, nz) = (2 n0 - 1, 2 n1 - 1, n2 - 1), whose array dimensions are
  * exactly (n0, n1, n2): no padding. Sample (i, j, k) is sisl site

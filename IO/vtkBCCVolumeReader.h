@@ -2,48 +2,24 @@
  * @class   vtkBCCVolumeReader
  * @brief   superclass of the suite's BCC volume file readers
  *
- * vtkBCCVolumeReader holds what every BCC file reader shares: the file name,
- * the geometry that the file does not record (DataSpacing, DataOrigin), the
- * name of the scalar array, and the pipeline passes. A subclass describes and
- * validates the file (DescribeFile) and fills the sample storage
- * (ReadSamples) with the helpers of the VTK-free core bccFileFormats.h
- * (size checks, block reads, byte swapping).
+ * Holds what every BCC file reader shares: the file name, the geometry the
+ * file does not record (DataSpacing, DataOrigin), the scalar array's name and
+ * the pipeline passes. A subclass describes and validates the file
+ * (DescribeFile) and fills the samples (ReadSamples) with the VTK-free
+ * helpers of IO/Formats (size checks, block reads, byte swapping).
  *
- * Any problem (missing file, zero or overflowing dimensions, unsupported
- * scalar type, a file size that does not match, ...) is reported with
- * vtkErrorMacro and gives an empty output: the request returns 0, the
- * output has no points and GetErrorCode() says the class of the problem
- * (vtkErrorCode::NoFileNameError, FileNotFoundError, CannotOpenFileError,
- * FileFormatError, PrematureEndOfFileError for a file shorter than its
- * samples, UserError for settings that cannot describe a file).
+ * The output is a vtkBCCImageData of whole extent [0, n0-1] x [0, n1-1] x
+ * [0, n2-1], sample (i, j, k) at DataOrigin + ((i + p/2) sx, (j + p/2) sy,
+ * k sz), p = k mod 2. A piece request (CAN_PRODUCE_SUB_EXTENT) reads only the
+ * piece's extent and its ghost planes, keeping the absolute extent. Any
+ * problem is a vtkErrorMacro, an empty output and an error code
+ * (GetErrorCode(); IO/README.md lists them). With UseSidecar (default on) the
+ * JSON sidecar `<FileName>.json` (bccSidecar.h) replaces the reader's
+ * settings; a sidecar that does not fit the file is an error, never ignored,
+ * and ReadOptions override its keys through the same parser
+ * (docs/formats.md, "Sidecars").
  *
- * Sidecar (UseSidecar, on by default): the JSON file `<FileName>.json` that
- * the suite's writers put beside a raw or sisl file (bccSidecar.h,
- * docs/formats.md) describes it; when it is there, its values replace the
- * reader's settings (geometry, array name, and what the subclass reads from
- * it). A sidecar that disagrees with the file (written for a file of another
- * size, or describing more or fewer bytes than the file holds) is an error
- * (CheckSidecarFits), never reinterpreted or ignored, as is an unreadable or
- * invalid sidecar (bcc::sidecar::Read: version exactly 1, numbers as numbers,
- * no nulls). ReadOptions replace sidecar keys (or stand in for a missing
- * sidecar) through the same parser. A sidecar's "cartesian_grid" (the
- * BCCCartesianGrid record of a volume resampled from a Cartesian one) is
- * restored as that field-data array.
- *
- * The output is a vtkBCCImageData of whole extent
- * [0, n0-1] x [0, n1-1] x [0, n2-1]: sample (i, j, k) sits at
- * DataOrigin + ((i + p/2) sx, (j + p/2) sy, k sz), p = k mod 2.
- *
- * Pieces: the readers produce sub-extents (CAN_PRODUCE_SUB_EXTENT). A
- * request for piece p of n with g ghost levels (UpdatePiece, ParaView with
- * MPI) reads only that piece's extent plus g ghost planes, from the file; the
- * output keeps the absolute extent, so the parity of its first plane (and the
- * lattice) stays right for a piece that starts on an odd plane. VTK's
- * pipeline then marks the ghost samples DUPLICATEPOINT and the tetrahedra the
- * piece does not own DUPLICATECELL in vtkGhostType
- * (vtkBCCImageData::GenerateGhostArray, bcc::PieceOwnership).
- *
- * @sa vtkBCCRawReader vtkBCCSislReader bccFileFormats.h
+ * @sa vtkBCCRawReader vtkBCCSislReader bccFileAccess.h
  */
 #ifndef vtkBCCVolumeReader_h
 #define vtkBCCVolumeReader_h

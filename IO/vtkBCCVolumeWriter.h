@@ -2,25 +2,21 @@
  * @class   vtkBCCVolumeWriter
  * @brief   superclass of the suite's BCC volume file writers
  *
- * vtkBCCVolumeWriter takes a BCC volume (a vtkBCCImageData, or a
- * vtkImageData carrying the lattice description) and refuses a Cartesian
- * one with a clear error. It checks that the input has active point
- * scalars and that its extent starts on an even plane (the file formats
- * have no origin, so their plane 0 is always a primary plane), then lets the
- * subclass write the samples through a temporary file that replaces
- * FileName only when everything was written: a failed write never leaves a
- * half-written file (and keeps an older file of that name intact).
+ * Takes a BCC volume (a vtkBCCImageData, or a vtkImageData carrying the
+ * lattice description; a Cartesian one is refused with an error), checks
+ * that it has active point scalars and that its extent starts on an even
+ * plane (the formats have no origin, so their plane 0 is a primary plane),
+ * then lets the subclass write the samples through a temporary file that
+ * replaces FileName only when everything was written: a failed write never
+ * leaves a half-written file and keeps an older file intact. Write() returns
+ * 1 on success, 0 on failure (with GetErrorCode() set).
  *
- * Write() returns 1 on success, 0 on failure (with GetErrorCode() set).
- *
- * Sidecar: the file formats do not hold the geometry (and sisl not the
- * element type). With WriteSidecar (the default) the writer also writes
- * `<FileName>.json` (bccSidecar.h: the spacing, the origin of the first
- * sample, the element type, the array name, the file's size, and what the
- * subclass adds), atomically and before the file itself, so that the suite's
- * readers, vtkbcc.io and ParaView open the volume with its geometry. Without
- * it, a sidecar of the suite left beside FileName by an earlier write is
- * removed, so that it cannot be applied to the new file.
+ * The formats do not hold the geometry (sisl not the element type): with
+ * WriteSidecar (default on) the writer first writes `<FileName>.json`
+ * atomically (bccSidecar.h; docs/formats.md, "Sidecars"), so that the
+ * suite's readers, vtkbcc.io and ParaView open the volume with its geometry.
+ * Without it, a suite sidecar left beside FileName is removed, so that it
+ * cannot be applied to the new file.
  *
  * @sa vtkBCCRawWriter vtkBCCSislWriter vtkBCCVolumeReader
  */

@@ -5,34 +5,23 @@
  * A vtkOpenGLGPUVolumeRayCastMapper whose volume fetches reconstruct the BCC
  * lattice instead of reading its storage as a Cartesian grid. The volume
  * texture holds the samples in VTK point order, the thesis's BCC storage
- * (z-interleaved sub-lattices, eq. 1.9); the mapper puts the GLSL
- * reconstruction library (Shaders/vtkBCCReconstruction*.glsl) before VTK's
- * fragment code through the volume's vtkShaderProperty and redefines
- * `texture3D`, so VTK's blend modes, shading, gradient opacity, 2D transfer
- * functions, cropping, clipping planes, jittering, opaque geometry and picking
- * run on the lattice with VTK's own code. User replacements of other shader
- * tags keep working.
+ * (eq. 1.9); the GLSL reconstruction library (Shaders/vtkBCCReconstruction*.glsl)
+ * goes before VTK's fragment code through the volume's vtkShaderProperty and
+ * redefines `texture3D`, so VTK's blend modes, shading, gradient opacity, 2D
+ * transfer functions, cropping, clipping planes, jittering, opaque geometry
+ * and picking run on the lattice with VTK's own code.
  *
- * Input: a vtkBCCImageData, or any vtkImageData carrying the `BCCLattice`
- * field-data description (what ParaView delivers), with point scalars. Plain
- * Cartesian image data renders as with the superclass (plus empty-space
- * skipping). Conventions: the drawn box is the BCC bounds (GetBounds); with
- * AutoAdjustSampleDistances the step is the lattice's equivalent Cartesian
- * spacing (GetLastSampleDistance); a piece of a split volume composites only
- * the samples it owns (SetWholeExtent). Refused with an error: partitions,
- * masks, cell scalars, vtkMultiVolume, a non-identity direction matrix, fewer
- * than 2 samples along an axis, and the prefiltered schemes on multi-component
- * data or on pieces. Do not put a BCC volume behind vtkSmartVolumeMapper: it
- * may resample the input, which destroys the lattice.
+ * Input: a vtkBCCImageData or any vtkImageData carrying the `BCCLattice`
+ * description, with point scalars; plain Cartesian data renders as with the
+ * superclass (plus empty-space skipping). The drawn box is the BCC bounds;
+ * with AutoAdjustSampleDistances the step is the equivalent Cartesian
+ * spacing; a piece composites only the samples it owns (SetWholeExtent).
+ * Rendering/README.md lists the refusals and the implementation. Do not put
+ * a BCC volume behind vtkSmartVolumeMapper: it may resample the input.
  *
- * Rendering/README.md describes the implementation; measurements are in
- * docs/benchmarks/gpu_ray_cast.md and docs/shading.md.
- *
- * References: M. Mattausch, Volume Rendering on Body-Centered Cubic Grids,
- * TU Wien 2003 (storage, the sheared trilinear scheme of sections 3.6 and
- * 4.5); C. Sigg and M. Hadwiger, Fast Third-Order Texture Filtering, GPU Gems
- * 2, ch. 20, 2005 (the two-lattice scheme's tricubic fetches); Gooch et al.
- * 1998 (tone shading).
+ * References: Mattausch 2003 (storage; sheared trilinear, sections 3.6, 4.5);
+ * Sigg and Hadwiger, Fast Third-Order Texture Filtering, GPU Gems 2, ch. 20,
+ * 2005 (tricubic fetches); Gooch et al. 1998 (tone shading).
  *
  * @sa vtkBCCInterpolatorFactory vtkBCCRayCastMapper vtkBCCTextureSlicingMapper
  */

@@ -4,41 +4,22 @@
  *
  * Cell projection on the natural tetrahedra of a regular lattice (thesis
  * chapter 5, sections 6.4 and 7.5, Mattausch 2003): the Delaunay tetrahedra
- * of a BCC volume (6 per sample), or the 5-tetrahedra split of every cube of
- * a Cartesian vtkImageData, the two rotational states alternating so that
- * faces match (Shirley and Tuchman 1990). Each tetrahedron is split into 3
- * or 4 triangles around its thick point; the ray integral through that point
- * is set at its vertex and the rasteriser interpolates the rest (exact for
- * orthographic projection; perspective interpolates in screen space).
- *
- * Only tetrahedra of non-zero opacity are visited: a visibility structure of
- * traversal complexes (the octahedra around the primary edges on BCC, cubes
- * on Cartesian data; Orchard and Moeller 2001 as adapted in thesis section
- * 5.6) is rebuilt when the input, the scalars or the opacity function
- * change (a tetrahedron is visible when the opacity is non-zero anywhere in
- * its scalar range, so none is dropped), and complexes outside the view
- * frustum are skipped. Order
- * (VisibilityOrder): Cartesian cubes are drawn back to front along the axes,
- * which is exact; BCC complexes cannot be ordered as wholes, so EXACT sorts
- * the visible tetrahedra by the power order of their circumcentres, a
- * visibility order of Delaunay tetrahedralisations (Edelsbrunner 1989), and
- * TRAVERSAL draws complex after complex as the thesis does, with the ordering
- * error Testing/Core/TestCellProjection measures.
- *
- * Optical models (OpticalModel): LINEAR (colour and opacity of the thick
- * vertex interpolated to the outline), EXPONENTIAL (extinction and length
- * interpolated; Stein, Becker and Max 1994) and PRE_INTEGRATED (a table of
- * the exact ray integral of a linear scalar ramp over (s_f, s_b, l); thesis
- * eq. 5.1, Roettger et al. 2003; bccPreIntegration.h). Shading (Shade on;
- * thesis section 5.9) follows ShadingModel over the renderer's first 8
- * lights, two-sided, with gradients from GradientArrayName or estimated with
- * GradientMethod (vtkBCCVolumeMapperHelper::EstimateGradients).
- *
- * Colour (grey or RGB) and opacity come from component 0 of the
- * vtkVolumeProperty with its ScalarOpacityUnitDistance, tabulated by
- * vtkBCCTransferFunctionTable on bins covering the finite range of the
- * mapped array. Needs an OpenGL 3.2 context (an error otherwise); the
- * OpenGL side lives in vtkBCCProjectedTetrahedraGL.
+ * of a BCC volume (6 per sample), or 5 per cube of a Cartesian volume in
+ * alternating states, each split into 3 or 4 triangles around its thick
+ * point (Shirley and Tuchman 1990; exact for orthographic projection). Only
+ * tetrahedra of non-zero opacity are visited, through traversal complexes
+ * (thesis 5.6, after Orchard and Moeller 2001) rebuilt when the data or the
+ * opacity change, and complexes outside the view frustum are skipped.
+ * VisibilityOrder: EXACT sorts BCC tetrahedra by the power order of their
+ * circumcentres (Edelsbrunner 1989); TRAVERSAL draws complex after complex
+ * as the thesis does (not exact on BCC); Cartesian cubes are always drawn in
+ * exact axis order. OpticalModel: LINEAR, EXPONENTIAL (Stein, Becker and Max
+ * 1994) or PRE_INTEGRATED (thesis eq. 5.1, Roettger et al. 2003;
+ * bccPreIntegration.h). Shading (thesis 5.9) follows ShadingModel over the
+ * renderer's first 8 lights with gradients from GradientArrayName or
+ * GradientMethod. Colour and opacity come from component 0 of the
+ * vtkVolumeProperty (vtkBCCTransferFunctionTable over the mapped array's
+ * finite range). Needs OpenGL 3.2; the GL side is vtkBCCProjectedTetrahedraGL.
  *
  * @sa vtkBCCRayCastMapper vtkBCCImageDataToUnstructuredGrid vtkBCCGradientFilter
  */

@@ -4,37 +4,23 @@
  *
  * The ray caster of thesis section 7.3 (Mattausch 2003): the ground truth of
  * the suite's other mappers and the test bed of its reconstruction schemes.
- * One ray per pixel samples the field every SampleDistance inside the
- * volume's sample bounds; each sample is classified after reconstruction
- * (post-classification), shaded and composited front to back with early ray
- * termination.
- *
- * - Field: the mapper's scalars (ScalarMode, SelectScalarArray()) through
- *   the scheme Scheme (vtkBCCInterpolatorFactory numbering, as on every BCC
- *   mapper) or an interpolator of the caller's (SetInterpolator()); or an
- *   analytic field (SetAnalyticField()), whose value and gradient are exact
- *   and for which the input only bounds the rays.
- * - Classification, component 0 of the vtkVolumeProperty: colour (grey or
- *   RGB) and scalar opacity, times the gradient opacity of the gradient
- *   magnitude when that is enabled, or in TF_2D mode the property's
- *   TransferFunction2D (x the scalar, y the gradient magnitude; bilinear,
- *   clamped). The 1D functions are tabulated on their node ranges by
- *   vtkBCCTransferFunctionTable. Opacity is corrected from
- *   ScalarOpacityUnitDistance to the sample distance (Max, "Optical models
- *   for direct volume rendering", IEEE TVCG 1(2), 1995).
- * - Shading (Shade on): two-sided Phong with the property's coefficients,
- *   summed over the renderer's lights as vtkBCCVolumeMapperHelper collects
- *   them (a white headlight in RenderToImage()); gradients as GradientSource
- *   says; a sample whose gradient vanishes gets ambient plus diffuse light.
- * - Geometry: orthographic and perspective cameras; pixel (i, j) is the ray
- *   through the normalized device coordinates (2 (i + 0.5) / width - 1,
- *   2 (j + 0.5) / height - 1), so images line up with the other mappers.
- *   Rays are cast in the data coordinates of the vtkVolume.
- *
- * Render() draws the image with vtkRayCastImageDisplayHelper as a
- * premultiplied texture at the depth of the volume's centre; RenderToImage()
- * needs no window. NaN samples are transparent: the image never holds NaN
- * or Inf. The work is threaded with vtkBCCSMPTools.
+ * One ray per pixel samples the field every SampleDistance inside the sample
+ * bounds; each sample is reconstructed, classified (post-classification),
+ * shaded and composited front to back with early ray termination. The field
+ * is the scalars through Scheme (vtkBCCInterpolatorFactory numbering, as on
+ * every BCC mapper), an interpolator of the caller's (SetInterpolator()) or
+ * an analytic field (SetAnalyticField(), exact value and gradient).
+ * Classification uses component 0 of the vtkVolumeProperty: colour and scalar
+ * opacity (vtkBCCTransferFunctionTable on their node ranges) times the
+ * gradient opacity, or in TF_2D mode its TransferFunction2D; opacity is
+ * corrected from ScalarOpacityUnitDistance to the sample distance (Max,
+ * "Optical models for direct volume rendering", IEEE TVCG 1(2), 1995).
+ * Shading: two-sided Phong over the lights vtkBCCVolumeMapperHelper collects,
+ * gradients as GradientSource says. Pixel (i, j) is the ray through NDC
+ * (2 (i + 0.5) / width - 1, 2 (j + 0.5) / height - 1), orthographic or
+ * perspective, so images line up with the other mappers. NaN samples are
+ * transparent. Render() draws through vtkRayCastImageDisplayHelper;
+ * RenderToImage() needs no window. Threaded with vtkBCCSMPTools.
  *
  * @sa vtkBCCInterpolatorFactory vtkBCCTransferFunctionTable vtkBCCGPURayCastMapper
  */

@@ -2,123 +2,24 @@
  * @class   vtkBCCTextureSlicingMapper
  * @brief   texture-slicing volume mapper for BCC and Cartesian volumes (thesis chapter 4)
  *
- * Renders a volume as textured, semi-transparent slices blended back to
- * front (thesis 4.1), through OpenGL 3.2 with its own shaders
- * (Shaders/vtkBCCTextureSlicing{VS,FS}.glsl). BCC volumes (a vtkBCCImageData
- * or any vtkImageData carrying the `BCCLattice` field-data description) and
- * Cartesian volumes run through the same code.
- *
- * Modes (SetMode):
- * - MODE_3D (default, thesis 4.5): one 3D texture of the samples in VTK point
- *   order (the thesis's BCC storage, eq. 1.9); view-aligned slices at
- *   SliceSpacing (default: the lattice's equivalent Cartesian spacing
- *   T/sqrt(2) on BCC, the smallest spacing on Cartesian data), anchored to a
- *   fixed family of planes so that slices do not swim as the camera moves,
- *   each polygon the plane clipped to the BCC bounds (the odd planes' +T/2
- *   strip included). Every fragment reconstructs the lattice with a scheme of
- *   the shared GLSL library (Shaders/vtkBCCReconstruction*.glsl, the
- *   vtkBCCInterpolatorFactory names): the inverse shear of thesis 4.5
- *   (alternative-sheared-trilinear, one hardware fetch, default), nearest,
- *   barycentric, trilinear-2, cosine-bspline, quintic-box-spline (its
- *   prefiltered coefficients, vtkBCCQuinticBoxSplineInterpolator INTERPOLATING,
- *   are uploaded in place of the samples; scalar only),
- *   two-lattice-cubic-bspline (its coefficients as two stacked sub-lattice
- *   grids, 16 hardware trilinear fetches; scalar only, never re-laid along the
- *   view by ShearAlongView). Cartesian data: one
- *   hardware trilinear fetch.
- * - MODE_2D (thesis 4.2-4.4): three axis-aligned stacks of 2D textures (one
- *   GL 2D texture array each). Every axis-aligned plane family of a BCC
- *   lattice is a square grid of edge T at spacing T/2, alternate planes
- *   offset by (T/2, T/2): the x and y stacks hold 2 nx (2 ny) planes of
- *   ny x ceil(nz/2) (nx x ceil(nz/2)) samples, the z stack the nz storage
- *   planes; the offset of odd planes is applied to their texture coordinates
- *   (the thesis's second choice). The stack most perpendicular to the view is
- *   drawn; a stack is built on the first view that needs it and kept
- *   (GetStackResident(), GetResidentTextureMemory()). Without
- *   MultiTextureBlending the slices lie on the lattice planes (bilinear in
- *   the planes); with it, intermediate slices at SliceSpacing blend the two
- *   neighbouring planes (thesis 4.3, eq. 4.1: on BCC the bilinear plus
- *   spatial interpolation of a sheared cell).
- *
- * Texture formats: uint8 samples are uploaded as they are (GL_R8, one byte
- * per texel); other types, the samples with their gradient (shading), the
- * pre-classified colours and the box-spline coefficients as 32-bit floats.
- *
- * Classification (SetClassification): POST_CLASSIFICATION (default; the
- * vtkVolumeProperty's colour and scalar opacity, tabulated over the finite
- * range of the scalars on the bins of vtkBCCTransferFunctionTable, the
- * table every classification, the skipping test and the pre-integration
- * input read), PRE_CLASSIFICATION (the samples are classified on
- * the CPU into associated RGBA, which is then interpolated), PRE_INTEGRATION
- * (slabs between adjacent slices, thesis 4.4: front and back scalar and the
- * slab length index the 3D table of bccPreIntegration.h, exact for the
- * piecewise-linear ramp). Opacity is corrected for the length of each
- * fragment's slab along its ray (slice spacing over the cosine between the
- * ray and the slice normal: T/2 per lattice plane in 2D mode, per axis,
- * perspective included) against ScalarOpacityUnitDistance.
- *
- * Blend modes (vtkVolumeMapper::BlendMode): COMPOSITE; MAXIMUM_INTENSITY and
- * MINIMUM_INTENSITY (glBlendEquation MAX / MIN of the scalar into an
- * offscreen buffer, classified afterwards, as VTK's GPU mapper does);
- * ADDITIVE (the sum of opacity x normalised scalar x slab length / unit
- * distance, grey); ISOSURFACE (the vtkVolumeProperty's first iso-surface
- * value: a fragment is kept when the value lies between the scalar on its
- * slice and on the next slice behind it, shaded, coloured and made opaque by
- * the transfer functions at the iso value; every other fragment is
- * discarded). AVERAGE_INTENSITY is refused with an error.
- *
- * Shading (vtkVolumeProperty Shade, composite and iso-surface): Phong with the
- * renderer's lights (two-sided, VTK's rule, vtkBCCVolumeMapperHelper), the
- * property's ambient, diffuse, specular and power; with ToneShading on,
- * Gooch tone shading (cool-to-warm by n.l, thesis 7.4.1). Gradients
- * (GradientSource): SCHEME_DERIVATIVE (3D mode: the exact derivative of the
- * reconstruction; Cartesian: of the trilinear interpolation),
- * GRADIENT_TEXTURE (per-sample gradients uploaded with the scalars and
- * reconstructed like them: vtkBCCGradientFilter's central differences 3 on
- * BCC, central differences on Cartesian data, or the point array
- * GradientArrayName when set), or AUTOMATIC (default): SCHEME_DERIVATIVE for
- * BCC schemes whose derivative is continuous (the quintic box spline,
- * vtkBCCVolumeMapperHelper::HasContinuousGradient), GRADIENT_TEXTURE
- * otherwise. The derivative of the default inverse shear (and of
- * barycentric, trilinear-2, cosine-bspline) jumps between cells and draws
- * their cross-hatch over the flat surfaces of CT scans; the gradient texture
- * removes it at no extra frame time (a 4-component fetch instead of the
- * derivative's arithmetic; 2-core llvmpipe, against a fine CPU quintic
- * reference: CT head cross-hatch 9.6% -> 5.2%, PSNR 24.3 -> 27.5 dB; MNI152
- * brain 8.7% -> 3.3%, 28.3 -> 33.9 dB; 0.6-1.0x the frame time; measured by
- * `python3 -m vtkbcc shading`, docs/shading.md), for a one-time estimate and
- * 4x the texture memory. 2D mode always shades with the gradient
- * texture.
- *
- * Empty-space skipping (EmptySpaceSkipping, default on): the samples (the
- * quintic box spline's coefficients when it is the scheme) are cut into
- * bricks of 16^3 (bcc::OccupancyGrid, bccOccupancyGrid.h), each with the range
- * of every site whose kernel reaches it; every frame classifies the bricks
- * against the transfer-function table and the blend mode (composite,
- * additive, pre-classified: zero opacity over the range; MIP / MinIP: below
- * the first / above the last visible value; iso-surface: the value outside
- * the range; pre-integration and iso-surfaces widen the reach by the longest
- * slab), and each slice is drawn as its pieces in the bricks that are not
- * empty (whole, when fewer than a tenth of the bricks are empty). The pieces tile the slice polygon exactly, and the polygons reach
- * slightly past the samples' box whose faces the fragment shader applies,
- * so the image equals the one without skipping (up to the rounding of the
- * interpolated positions).
- *
- * Compositing: slices are blended with premultiplied colour (ONE,
- * ONE_MINUS_SRC_ALPHA) into a floating-point framebuffer that starts with
- * the scene's colour and depth, so opaque geometry in front hides the
- * volume; the result is copied back to the window.
- *
- * Degenerate input: a flat volume (one plane of a BCC lattice, one sample
- * along an axis of a Cartesian grid) encloses no volume and draws nothing.
- * Non-finite samples (NaN, Inf) are empty space: fragments whose
- * reconstruction meets one are discarded.
- *
- * Refused with an error: multi-component scalars, cell scalars, gradient
- * opacity, 2D transfer functions, cropping, clipping planes, masks, a
- * non-identity direction matrix, schemes without a GPU form, the quintic box
- * spline with pre-classification or a gradient texture, shaded pre-classification, pre-integration with a blend mode
- * other than COMPOSITE, AVERAGE_INTENSITY.
+ * Renders a volume as textured, semi-transparent slices blended back to front
+ * (thesis 4.1) with its own OpenGL 3.2 program
+ * (Shaders/vtkBCCTextureSlicing*.glsl); BCC volumes (a vtkBCCImageData or any
+ * vtkImageData carrying the `BCCLattice` description) and Cartesian volumes
+ * run through the same code. MODE_3D (default, thesis 4.5): view-aligned
+ * slices at SliceSpacing (default the equivalent Cartesian spacing
+ * T/sqrt(2)) through one 3D texture of the samples in VTK point order, each
+ * fragment reconstructed with a scheme of the shared GLSL library
+ * (vtkBCCGLSLReconstruction; default the inverse shear of thesis 4.5).
+ * MODE_2D (thesis 4.2-4.4): three stacks of 2D textures, one per axis-aligned
+ * plane family, with MultiTextureBlending for intermediate slices.
+ * Classification: post (default), pre, or pre-integrated slabs (thesis 4.4);
+ * opacity is corrected for each fragment's slab length against
+ * ScalarOpacityUnitDistance. Blend modes: composite, MIP, MinIP, additive,
+ * iso-surface; Phong or Gooch tone shading (thesis 7.4.1) from the scheme's
+ * derivative or a gradient texture (GradientSource). EmptySpaceSkipping
+ * draws each slice only where its bricks can be seen; the image is the same.
+ * Modes, conventions and refusals in detail: Rendering/README.md.
  *
  * @sa vtkBCCGPURayCastMapper vtkBCCProjectedTetrahedraMapper vtkBCCRayCastMapper
  */

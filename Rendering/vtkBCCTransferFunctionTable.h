@@ -5,33 +5,21 @@
  * Turns the functions of a vtkVolumeProperty (or single
  * vtkColorTransferFunction / vtkPiecewiseFunction objects) into
  * bcc::TransferFunctionTable tables, colour-and-extinction samples for
- * pre-integration, or RGBA texels for a GPU texture, all with the bin
- * convention of bccTransferFunctionTable.h: B equal bins over the scalar
- * interval [lo, hi], the function's value at each bin centre
- * lo + (b + 0.5)(hi - lo) / B, linear between centres and constant in the
- * outer half bins. A table uploaded as a B-texel texture with linear
- * filtering and clamp-to-edge is therefore read at the plain texture
- * coordinate u = (s - lo) / (hi - lo), the convention of VTK's volume
- * textures (vtkVolumeTexture: a texel's value belongs to its centre).
- *
- * The interval is the caller's choice. The mappers that normalise their
- * scalars (projected tetrahedra, texture slicing) cover the finite range of
- * the mapped array with the bins (Tabulate(), TabulateColour(),
- * TabulateRGBA(), TabulateColourAndExtinction()): their attributes lie in
- * it, and it is the [0, 1] of the pre-integration bins. The reference ray
- * caster reconstructs values outside the data's range (an analytic field has
- * no data range at all), so it places each function's table on the
- * function's own node range, with the end bins centred on the end nodes
- * (TabulateOverRange(), TabulateColourOverRange()): the samples are those of
- * VTK's GetTable over the range, and clamping outside the range gives the
- * function's end values as the function itself does.
- *
- * The colour of a property component is its grey transfer function when
- * the component has one colour channel, else its RGB transfer function
- * (the rule of VTK's mappers); an empty function tabulates as zeros. Opacity
- * correction follows Max 1995 (bcc::CorrectOpacity).
- *
- * Not a vtkObject: static functions only.
+ * pre-integration, or RGBA texels, all with the bin convention of
+ * bccTransferFunctionTable.h: B equal bins over [lo, hi], the function's
+ * value at each bin centre lo + (b + 0.5)(hi - lo) / B, linear between
+ * centres, constant in the outer half bins; so a B-texel texture with linear
+ * filtering and clamp-to-edge is read at u = (s - lo) / (hi - lo), as VTK's
+ * volume textures are (vtkVolumeTexture). The mappers that normalise their
+ * scalars cover the mapped array's finite range (Tabulate(),
+ * TabulateColour(), TabulateRGBA(), TabulateColourAndExtinction()); the
+ * reference ray caster, which reconstructs values outside the data's range,
+ * places each table on the function's node range with the end bins centred
+ * on the end nodes (TabulateOverRange(), TabulateColourOverRange(): VTK's
+ * GetTable samples). A component's colour is its grey function when it has
+ * one colour channel, else its RGB function (VTK's rule); an empty function
+ * tabulates as zeros. Opacity correction follows Max 1995
+ * (bcc::CorrectOpacity). Not a vtkObject: static functions only.
  *
  * @sa bccTransferFunctionTable.h bccPreIntegration.h vtkVolumeProperty
  */

@@ -2,32 +2,24 @@
  * @class   vtkBCCVolumeMapperHelper
  * @brief   what every BCC volume mapper needs, held by the mapper
  *
- * A helper each BCC volume mapper holds (composition, not a base class: a
- * mapper may have to derive from a VTK mapper such as
- * vtkOpenGLGPUVolumeRayCastMapper). It reads the mapper's input and scalar
- * selection and reports errors as that mapper, so ErrorEvent observers on the
- * mapper see them. Not a vtkObject, not wrapped.
- *
- * - GetLattice(): whether an image is BCC (a vtkBCCImageData or an image
- *   carrying the lattice description,
- *   vtkBCCImageData::HasLatticeDescription()), its first plane's parity
- *   (absolute k mod 2), cube edges and equivalent Cartesian spacing.
- * - ComputeBounds(): the bounds of the samples, the odd planes' half shift
- *   included on BCC (uninitialised without a usable input).
- * - PrepareInput(): one error per refusal, in the same order on every
- *   mapper: the input is updated, is a vtkImageData, has points and (when
- *   required) the mapper's scalars exist as point data.
- * - CollectLights(): the renderer's switched-on lights, VTK's rule: a
- *   positional light is a point light (no attenuation or cone), any other
- *   is directional from its position to its focal point; a white headlight
- *   (Headlight()) when none is on.
+ * Held by each BCC volume mapper (composition, so that a mapper may derive
+ * from a VTK mapper such as vtkOpenGLGPUVolumeRayCastMapper); it reads the
+ * mapper's input and scalar selection and reports errors as that mapper.
+ * Not a vtkObject, not wrapped.
+ * - GetLattice(): whether an image is BCC (vtkBCCImageData or the lattice
+ *   description), its first plane's parity (absolute k mod 2), cube edges and
+ *   equivalent Cartesian spacing.
+ * - ComputeBounds(): the samples' bounds, the odd planes' half shift included.
+ * - PrepareInput(): one error per refusal, in the same order on every mapper.
+ * - CollectLights(): the renderer's switched-on lights by VTK's rule
+ *   (positional lights are point lights without attenuation or cone); a white
+ *   headlight (Headlight()) when none is on.
  * - HasContinuousGradient() and EstimateGradients(): the one rule of the
- *   mappers' default gradient source. A scheme whose derivative jumps across
- *   cells (barycentric: constant per tetrahedron) draws the cells on flat
- *   surfaces of real scans when shaded with it, so those mappers shade with
- *   gradients estimated at the samples (vtkBCCGradientFilter on BCC, central
- *   differences on Cartesian data) and reconstructed like the scalars
- *   (docs/shading.md).
+ *   mappers' default gradient source. Shading with a derivative that jumps
+ *   across cells draws the cells on flat surfaces of real scans, so such
+ *   schemes shade with gradients estimated at the samples
+ *   (vtkBCCGradientFilter on BCC, central differences on Cartesian data) and
+ *   reconstructed like the scalars (docs/shading.md).
  *
  * @sa vtkBCCRayCastMapper vtkBCCProjectedTetrahedraMapper vtkBCCImageData
  */

@@ -4,29 +4,22 @@
  *
  * The "Slice" representation of image data when the BCCVolume plugin is
  * loaded: a vtkImageSliceRepresentation (one axis-aligned slice, SliceMode
- * XY/YZ/XZ and the Slice index, drawn by vtkPVImageSliceMapper with the
- * colour map) that, on a BCC volume (vtkBCCImageData::HasLatticeDescription,
- * so also the plain vtkImageData that ParaView delivers), shows the BCC
- * reconstruction on the slice plane instead of extracting a plane of the
- * sample array (vtkExtractVOI, which reads BCC samples as a Cartesian index
- * grid). Cartesian image data is sliced exactly as by the superclass.
+ * XY/YZ/XZ and the Slice index) that, on a BCC volume
+ * (vtkBCCImageData::HasLatticeDescription, so also the plain vtkImageData
+ * ParaView delivers), shows the BCC reconstruction on the slice plane instead
+ * of extracting a plane of the sample array (vtkExtractVOI, which reads BCC
+ * samples as a Cartesian grid). Cartesian image data is sliced as by the
+ * superclass.
  *
- * The slice of a BCC volume is one plane of the Cartesian grid that
- * vtkBCCResampleToCartesian makes of the volume (by default the equivalent
- * Cartesian grid, spacing (sx, sy, 2 sz) / sqrt(2); Theussl et al., "Optimal
- * regular volume sampling", IEEE Visualization 2001), computed for that plane
- * only (the resampler's update extent) with the Scheme (default barycentric:
- * the linear interpolant on the lattice's Delaunay tetrahedra, exact on
- * linear fields). The Slice index keeps its meaning on the input's index
- * grid, the range ParaView's slider offers: index s along axis a is the
- * position origin[a] + s spacing[a] (the lattice plane s along z; the
- * columns of the even planes along x and y), clamped to the input's extent
- * as the superclass clamps it, and the slice is the Cartesian plane nearest
- * to that position. The coloured array (ColorArrayName) is resampled, all of
- * its components, under its own name, so the colour map applies to it.
- *
- * A piece of a split BCC volume (distributed rendering with MPI) is refused
- * with an error (the resampler needs the whole lattice); nothing is drawn.
+ * The slice is one plane of the grid vtkBCCResampleToCartesian makes of the
+ * volume (by default the equivalent Cartesian grid, spacing
+ * (sx, sy, 2 sz) / sqrt(2); Theussl et al., IEEE Visualization 2001),
+ * computed for that plane only with the Scheme (default barycentric). The
+ * Slice index keeps its meaning on the input's index grid (ParaView's slider
+ * range): index s along axis a is the position origin[a] + s spacing[a],
+ * clamped to the extent, and the slice is the Cartesian plane nearest to it.
+ * The coloured array is resampled, all components, under its own name. A
+ * piece of a split BCC volume (MPI) is refused with an error.
  *
  * @sa vtkBCCResampleToCartesian vtkImageSliceRepresentation vtkBCCVolumeRepresentation
  */

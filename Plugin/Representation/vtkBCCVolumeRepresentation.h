@@ -9,26 +9,18 @@
  * (vtkBCCRayCastMapper, the reference) or TEXTURE_SLICING
  * (vtkBCCTextureSlicingMapper). GetActiveMapper() is the one drawing; the
  * four accessors named after their mappers give each one, whichever draws.
- * Switching keeps the vtkVolumeMapper settings ParaView forwarded (blend
- * mode, cropping). Colour array, transfer functions, unit distance and
- * lighting reach the mapper through the vtkVolumeProperty as for the stock
- * "Volume" representation; the mappers' own settings are forwarded by the
- * setters below, and the projected-tetrahedra statistics are readable.
+ * Switching keeps the vtkVolumeMapper settings ParaView forwarded. Colour
+ * array, transfer functions, unit distance and lighting reach the mapper
+ * through the vtkVolumeProperty as for the stock "Volume" representation;
+ * the mappers' own settings are forwarded by the setters below.
  *
- * ParaView hands the mapper a plain vtkImageData; the lattice description
- * in its field data (vtkBCCImageData::HasLatticeDescription) makes it BCC.
- * This class corrects the bounds ParaView uses for the outline, the camera
- * and ordered compositing (vtkImageData omits the odd planes' half shift).
- * Only vtkImageData inputs are accepted.
- *
- * Distributed rendering (MPI): the representation asks for PieceGhostLevels
- * ghost levels, keeps the ghost planes and reports the piece's owned region
- * (vtkBCCVolumeMapperHelper::GetOwnedBounds) as its bounds. The GPU ray
- * caster draws exactly that region and the projected tetrahedra the
- * tetrahedra the piece owns (bcc::PieceOwnership), both reconstructing from
- * the ghost planes, so the composited image matches the serial one up to
- * the composite's 8-bit rounding; a Cartesian piece keeps the superclass's
- * cropping (docs/lattice.md, "Pieces and ghosts"). CPU ray casting and
+ * ParaView hands the mapper a plain vtkImageData whose field data make it
+ * BCC (vtkBCCImageData::HasLatticeDescription); this class corrects the
+ * bounds ParaView uses for the outline, the camera and ordered compositing.
+ * With MPI it asks for PieceGhostLevels ghost levels and reports the piece's
+ * owned region as its bounds; the GPU ray caster and the projected
+ * tetrahedra draw only what the piece owns, so the composited image matches
+ * the serial one (docs/lattice.md, "Pieces and ghosts"); CPU ray casting and
  * texture slicing refuse pieces with an error.
  *
  * @sa vtkBCCGPURayCastMapper vtkBCCProjectedTetrahedraMapper vtkImageVolumeRepresentation
