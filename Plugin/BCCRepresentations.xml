@@ -22,7 +22,8 @@
         (vtkBCCProjectedTetrahedraMapper: cell projection of the lattice's
         natural tetrahedra, the Delaunay tetrahedra of a BCC volume or the
         5-tetrahedra split of the cubes of Cartesian data; composite blending
-        only) or CPU Ray Casting (vtkBCCRayCastMapper, the reference; slow).
+        only), CPU Ray Casting (vtkBCCRayCastMapper, the reference; slow) or
+        Texture Slicing (vtkBCCTextureSlicingMapper).
         A volume is BCC
         when its field data carries the lattice description (BCCLattice),
         as the outputs of the plugin's BCC sources, readers and filters do;
