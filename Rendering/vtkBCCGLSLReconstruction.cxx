@@ -57,6 +57,19 @@ const char* vtkBCCGLSLReconstruction::SupportedNames()
 }
 
 //------------------------------------------------------------------------------
+std::string vtkBCCGLSLReconstruction::Defines(int glslScheme, bool hardwareFiltering)
+{
+  std::ostringstream code;
+  for (const SchemeName& entry : SchemeNames)
+  {
+    code << "#define BCC_SCHEME_" << entry.Name << " " << entry.Scheme << "\n";
+  }
+  code << "#define BCC_SCHEME " << glslScheme << "\n#define BCC_HARDWARE_FILTERING "
+       << (hardwareFiltering ? 1 : 0) << "\n";
+  return code.str();
+}
+
+//------------------------------------------------------------------------------
 std::string vtkBCCGLSLReconstruction::Library(int scheme, bool hardwareFiltering)
 {
   const int number = SchemeNumber(scheme);
@@ -69,8 +82,7 @@ std::string vtkBCCGLSLReconstruction::Library(int scheme, bool hardwareFiltering
     : number == TwoLatticeCubicBSpline         ? vtkBCCReconstructionTwoLattice
                                                : vtkBCCReconstructionThesis;
   std::ostringstream code;
-  code << "#define BCC_SCHEME " << number << "\n#define BCC_HARDWARE_FILTERING "
-       << (hardwareFiltering ? 1 : 0) << "\n"
+  code << Defines(number, hardwareFiltering)
        << (number == TwoLatticeCubicBSpline
               ? "#define BCC_TWO_LATTICE_PAD " + std::to_string(TwoLatticePadding) + "\n"
               : std::string())

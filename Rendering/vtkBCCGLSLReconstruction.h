@@ -5,7 +5,7 @@
  * What vtkBCCGPURayCastMapper and vtkBCCTextureSlicingMapper share about the
  * reconstruction schemes of Shaders/vtkBCCReconstruction*.glsl: which factory
  * schemes (vtkBCCInterpolatorFactory) have a GLSL form and their BCC_SCHEME
- * number, the library source for a scheme (its defines, the lattice sampling
+ * id and name, the library source for a scheme (its defines, the lattice sampling
  * and the scheme's family file), the scheme lookup by name with the error
  * reported as the mapper, and the prefiltered coefficients that the mappers
  * upload instead of the samples: the quintic box spline's at the volume's own
@@ -45,6 +45,31 @@ public:
     TwoLatticeCubicBSpline = 7
   };
 
+  /**
+   * The GLSL name of each scheme id, in id order (the one list of them):
+   * every library defines `BCC_SCHEME_<Name> <id>` for each entry (Defines),
+   * and the shaders compare BCC_SCHEME only with these names. A new id goes
+   * at the end of GLSLScheme with its entry here; the static_assert after
+   * the class checks the order and the count (update its last id).
+   */
+  struct SchemeName
+  {
+    GLSLScheme Scheme;
+    const char* Name;
+  };
+  static constexpr SchemeName SchemeNames[] = { { NoScheme, "NONE" }, { Nearest, "NEAREST" },
+    { AlternatingShearedTrilinear, "ALTERNATING_SHEARED_TRILINEAR" },
+    { Barycentric, "BARYCENTRIC" }, { Trilinear2, "TRILINEAR_2" },
+    { CosineBSpline, "COSINE_BSPLINE" }, { QuinticBoxSpline, "QUINTIC_BOX_SPLINE" },
+    { TwoLatticeCubicBSpline, "TWO_LATTICE_CUBIC_BSPLINE" } };
+
+  /**
+   * The scheme defines of a library: `BCC_SCHEME_<Name> <id>` for every
+   * entry of SchemeNames, then `BCC_SCHEME glslScheme` and
+   * `BCC_HARDWARE_FILTERING 0|1`.
+   */
+  static std::string Defines(int glslScheme, bool hardwareFiltering);
+
   /** The GLSL scheme id (GLSLScheme) of a factory scheme, NoScheme when it has none. */
   static int SchemeNumber(int scheme);
 
@@ -55,8 +80,8 @@ public:
   static const char* SupportedNames();
 
   /**
-   * The library for the factory scheme `scheme`: the BCC_SCHEME and
-   * BCC_HARDWARE_FILTERING defines, vtkBCCLatticeSampling.glsl and the
+   * The library for the factory scheme `scheme`: its Defines(),
+   * vtkBCCLatticeSampling.glsl and the
    * scheme's family file. Empty for a scheme without a GLSL form. The host
    * declares the uniforms (vtkBCCLatticeUniforms.glsl or VTK's custom uniforms).
    */
@@ -98,5 +123,24 @@ public:
   static bool TwoLatticeCoefficients(
     vtkImageData* image, vtkDataArray* scalars, vtkFloatArray* texels, int dims[3]);
 };
+
+namespace vtkBCCGLSLReconstructionDetail
+{
+constexpr bool SchemeNamesCoverTheEnum()
+{
+  using R = vtkBCCGLSLReconstruction;
+  constexpr int count = static_cast<int>(sizeof(R::SchemeNames) / sizeof(R::SchemeNames[0]));
+  for (int id = 0; id < count; ++id)
+  {
+    if (R::SchemeNames[id].Scheme != id)
+    {
+      return false;
+    }
+  }
+  return count == R::TwoLatticeCubicBSpline + 1;
+}
+}
+static_assert(vtkBCCGLSLReconstructionDetail::SchemeNamesCoverTheEnum(),
+  "vtkBCCGLSLReconstruction::SchemeNames: one entry per GLSLScheme value, in id order");
 
 #endif

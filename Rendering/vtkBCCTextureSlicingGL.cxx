@@ -616,8 +616,8 @@ vtkShaderProgram* vtkBCCTextureSlicingGL::ReadyProgram(
   else
   {
     // Cartesian 3D (the lattice sampling's index trilinear) or 2D: no BCC scheme.
-    library += std::string("\n#define BCC_SCHEME 0\n#define BCC_HARDWARE_FILTERING ") +
-      (frame.Nearest ? "0" : "1") + "\n" +
+    library += "\n" +
+      vtkBCCGLSLReconstruction::Defines(vtkBCCGLSLReconstruction::NoScheme, !frame.Nearest) +
       (frame.ThreeD ? std::string(vtkBCCLatticeSampling) + "\n" : std::string());
   }
   std::string fs = vtkBCCTextureSlicingFS;

@@ -1,5 +1,5 @@
 //VTK::BCCReconstructionBoxSpline::Dec
-// Quintic (8-direction) box spline on the GPU (BCC_SCHEME 6; Entezari, Van De
+// Quintic (8-direction) box spline on the GPU (BCC_SCHEME_QUINTIC_BOX_SPLINE; Entezari, Van De
 // Ville, Moeller, IEEE TVCG 14(2), 2008), the exact evaluation of the CPU
 // kernel (Core/bccReconstructionBoxSpline.h): with y = ((X+Y)/2, (X-Z)/2, (Y-Z)/2),
 //   f(L) = integral_0^2 B(s) g(y + s (1, 1, 1)) ds,

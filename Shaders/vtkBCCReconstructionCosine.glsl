@@ -1,5 +1,5 @@
 //VTK::BCCReconstructionCosine::Dec
-// Cosine-weighted B-spline on the GPU (BCC_SCHEME 5; Csebfalvi, IEEE TVCG
+// Cosine-weighted B-spline on the GPU (BCC_SCHEME_COSINE_BSPLINE; Csebfalvi, IEEE TVCG
 // 19(9), 2013; the CPU kernel is Core/bccReconstructionCosine.h): trilinear
 // B-splines on the primary (all-even) and secondary (all-odd) sub-lattices,
 // blended by w = 1/2 + (lambda/6)(cos pi X + cos pi Y + cos pi Z).

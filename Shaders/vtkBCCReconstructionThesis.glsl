@@ -3,13 +3,14 @@
 // doubled lattice coordinates L (vtkBCCLatticeSampling.glsl). Each defines
 // bccReconstruct(volume, tc) (all components) and bccReconstructGradient(volume,
 // tc, c) (the exact derivative of component c with respect to L); the mapper
-// selects one with BCC_SCHEME:
-//   1 nearest, 2 sheared trilinear in index space (thesis 3.6 / 4.5),
-//   3 barycentric (linear box spline), 4 trilinear-2 (linear DC-spline).
+// selects one with BCC_SCHEME (the names are vtkBCCGLSLReconstruction::SchemeNames):
+//   BCC_SCHEME_NEAREST, BCC_SCHEME_ALTERNATING_SHEARED_TRILINEAR (sheared
+//   trilinear in index space, thesis 3.6 / 4.5), BCC_SCHEME_BARYCENTRIC (linear
+//   box spline), BCC_SCHEME_TRILINEAR_2 (linear DC-spline).
 // They follow the CPU kernels of the same names (Core/bccReconstructionThesis.h,
 // Core/bccReconstructionSheared.h) formula by formula, so images agree.
 
-#if BCC_SCHEME == 1
+#if BCC_SCHEME == BCC_SCHEME_NEAREST
 /** Nearest site (physical metric; ties to the primary sub-lattice, as bcc::NearestSite). */
 vec4 bccReconstruct(sampler3D volume, vec3 tc)
 {
@@ -23,7 +24,7 @@ vec4 bccReconstruct(sampler3D volume, vec3 tc)
 }
 #endif
 
-#if BCC_SCHEME == 2
+#if BCC_SCHEME == BCC_SCHEME_ALTERNATING_SHEARED_TRILINEAR
 /**
  * Thesis 3.6 / 4.5: the storage indices read as a Cartesian grid, the point
  * inverse-sheared (bccInverseShear), then trilinear interpolation on the
@@ -46,7 +47,7 @@ vec3 bccReconstructGradient(sampler3D volume, vec3 tc, int c)
 }
 #endif
 
-#if BCC_SCHEME == 1 || BCC_SCHEME == 3
+#if BCC_SCHEME == BCC_SCHEME_NEAREST || BCC_SCHEME == BCC_SCHEME_BARYCENTRIC
 /**
  * The Delaunay tetrahedron holding L (the rule of bcc::LocateTetrahedron: the
  * primary cube's centre, the dominant axis b, the second c, the smallest a;
@@ -110,7 +111,7 @@ vec3 bccReconstructGradient(sampler3D volume, vec3 tc, int c)
 }
 #endif
 
-#if BCC_SCHEME == 3
+#if BCC_SCHEME == BCC_SCHEME_BARYCENTRIC
 /** Linear in the Delaunay tetrahedron holding the point (thesis 3.3), 4 samples. */
 vec4 bccReconstruct(sampler3D volume, vec3 tc)
 {
@@ -123,7 +124,7 @@ vec4 bccReconstruct(sampler3D volume, vec3 tc)
 }
 #endif
 
-#if BCC_SCHEME == 4
+#if BCC_SCHEME == BCC_SCHEME_TRILINEAR_2
 /**
  * Trilinear in the unit cube (edge T/2) shared by a primary and a secondary
  * cell (thesis 3.4, two samples per missing corner): its all-even corner e

@@ -1,5 +1,5 @@
 //VTK::BCCReconstructionTwoLattice::Dec
-// Two-lattice cubic B-spline on the GPU (BCC_SCHEME 7; Csebfalvi, IEEE TVCG
+// Two-lattice cubic B-spline on the GPU (BCC_SCHEME_TWO_LATTICE_CUBIC_BSPLINE; Csebfalvi, IEEE TVCG
 // 16(3), 2010, and Csebfalvi and Hadwiger, VMV 2006, for hardware-accelerated
 // rendering), the reconstruction of Core/bccReconstructionTwoLattice.h: the
 // sum over both Cartesian sub-lattices (even planes, sites 2m; odd planes,
