@@ -4,9 +4,7 @@
  *
  * Stores samples in the thesis's eq. 1.9 scheme: an extent (i, j, k) like
  * vtkImageData, but sample (i, j, k) sits at
- *
  *   origin + ((i + p/2) sx, (j + p/2) sy, k sz),   p = k mod 2
- *
  * with p taken on the ABSOLUTE extent index k, so any piece of a split volume
  * is still correct. Even planes form the primary Cartesian sub-lattice, odd
  * planes the secondary one; it is a true BCC lattice of cube edge T when

@@ -1,7 +1,6 @@
 /**
  * @class   vtkBCCCartesianInterpolator
- * @brief   reconstruction on Cartesian (CC) volumes: trilinear, Catmull-Rom,
- *          prefiltered cubic B-spline
+ * @brief   reconstruction on Cartesian (CC) volumes: trilinear, Catmull-Rom, cubic B-spline
  *
  * The Cartesian counterparts of the BCC schemes, so that comparisons between
  * lattices go through the same vtkBCCInterpolator interface. Initialize()
@@ -9,17 +8,17 @@
  * description is refused). Modes (kernels and citations in
  * bccReconstructionCartesian.h; factory names in brackets):
  * - TRILINEAR ("cc-trilinear"): support radius |h|.
- * - CUBIC_BSPLINE ("cc-cubic-bspline"): the interpolating cubic B-spline
- *   (a tridiagonal solve per line, point-symmetric boundary extension, so
- *   linear fields are reproduced in the whole sample bounds; a non-finite
- *   sample spreads over the volume: support radius infinite). With Prefilter
- *   ORTHOGONAL_PROJECTION ("cc-cubic-bspline-projection") the least-squares
- *   coefficients (Blu and Unser; bccProjectionPrefilter.h).
+ * - CUBIC_BSPLINE ("cc-cubic-bspline"): the interpolating cubic B-spline (a
+ *   tridiagonal solve per line, point-symmetric boundary extension: linear
+ *   fields reproduced in the whole sample bounds; a non-finite sample spreads
+ *   over the volume). Prefilter ORTHOGONAL_PROJECTION
+ *   ("cc-cubic-bspline-projection"): the least-squares coefficients (Blu and
+ *   Unser; bccProjectionPrefilter.h).
  * - CATMULL_ROM ("cc-catmull-rom"): cubic convolution, a = -1/2;
  *   interpolating, C1; support radius 2 |h|.
  * Trilinear and Catmull-Rom read samples beyond the volume through the
  * out-of-domain policy (bcc::SampleGrid); the B-spline needs none inside the
- * sample bounds and applies the policy beyond them. Gradients are the exact
+ * sample bounds and applies the policy beyond them. Gradients are exact
  * derivatives in world units; on a cell face the cell above is used (below
  * at the volume's upper face).
  *

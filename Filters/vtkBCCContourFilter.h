@@ -12,7 +12,6 @@
  * vtkBCCImageDataToUnstructuredGrid followed by vtkContourFilter up to point
  * and triangle order and quadrilateral diagonals. With Scheme set to another
  * BCC reconstruction each vertex moves along its edge to that scheme's root.
- *
  * Each cut lattice edge gives one point, so each surface is watertight away
  * from the volume's boundary; triangles wind counter-clockwise around normals
  * pointing towards decreasing values. ComputeScalars adds the contour value,
@@ -22,8 +21,7 @@
  * input is a vtkBCCImageData or a vtkImageData carrying the lattice
  * description (anything else is an error); the whole extent is contoured.
  *
- * @sa vtkContourFilter vtkBCCSliceFilter vtkBCCImageDataToUnstructuredGrid
- * bccMarchingTetrahedra.h
+ * @sa vtkContourFilter vtkBCCSliceFilter vtkBCCImageDataToUnstructuredGrid bccMarchingTetrahedra.h
  */
 #ifndef vtkBCCContourFilter_h
 #define vtkBCCContourFilter_h

@@ -12,7 +12,6 @@
  * ALTERNATING_SHEARED_TRILINEAR (sheared cells, 3.5-3.6); InterpolationModes
  * documents each one (kernels: bccReconstructionThesis.h,
  * bccReconstructionSheared.h). Every mode interpolates the samples.
- *
  * BILINEAR, SIMPLIFIED_TRILINEAR, BILINEAR_SPATIAL and SHEARED_TRILINEAR
  * are view-dependent: they use the plane stack most perpendicular to
  * ViewDirection (ties to the lower axis) and, for sheared cells, the shear

@@ -5,23 +5,20 @@
  * A vtkOpenGLGPUVolumeRayCastMapper whose volume fetches reconstruct the BCC
  * lattice instead of reading its storage as a Cartesian grid. The volume
  * texture holds the samples in VTK point order, the thesis's BCC storage
- * (eq. 1.9); the GLSL reconstruction library (Shaders/vtkBCCReconstruction*.glsl)
- * goes before VTK's fragment code through the volume's vtkShaderProperty and
+ * (eq. 1.9); the GLSL library of Shaders/vtkBCCReconstruction*.glsl goes
+ * before VTK's fragment code through the volume's vtkShaderProperty and
  * redefines `texture3D`, so VTK's blend modes, shading, gradient opacity, 2D
  * transfer functions, cropping, clipping planes, jittering, opaque geometry
- * and picking run on the lattice with VTK's own code.
- *
- * Input: a vtkBCCImageData or any vtkImageData carrying the `BCCLattice`
- * description, with point scalars; plain Cartesian data renders as with the
- * superclass (plus empty-space skipping). The drawn box is the BCC bounds;
- * with AutoAdjustSampleDistances the step is the equivalent Cartesian
- * spacing; a piece composites only the samples it owns (SetWholeExtent).
- * Rendering/README.md lists the refusals and the implementation. Do not put
- * a BCC volume behind vtkSmartVolumeMapper: it may resample the input.
- *
- * References: Mattausch 2003 (storage; sheared trilinear, sections 3.6, 4.5);
- * Sigg and Hadwiger, Fast Third-Order Texture Filtering, GPU Gems 2, ch. 20,
- * 2005 (tricubic fetches); Gooch et al. 1998 (tone shading).
+ * and picking run on the lattice with VTK's own code (user replacements of
+ * other shader tags keep working). Input: a vtkBCCImageData or any
+ * vtkImageData carrying the `BCCLattice` description; Cartesian data renders
+ * as with the superclass (plus empty-space skipping). The drawn box is the
+ * BCC bounds; AutoAdjustSampleDistances steps by the equivalent Cartesian
+ * spacing; a piece composites only the samples it owns. Refusals and the
+ * implementation: Rendering/README.md. Do not put a BCC volume behind
+ * vtkSmartVolumeMapper: it may resample the input. References: Mattausch
+ * 2003 (sections 3.6, 4.5); Sigg and Hadwiger, Fast Third-Order Texture
+ * Filtering, GPU Gems 2, ch. 20, 2005; Gooch et al. 1998 (tone shading).
  *
  * @sa vtkBCCInterpolatorFactory vtkBCCRayCastMapper vtkBCCTextureSlicingMapper
  */

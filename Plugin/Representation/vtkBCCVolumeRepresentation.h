@@ -8,12 +8,10 @@
  * PROJECTED_TETRAHEDRA (vtkBCCProjectedTetrahedraMapper), CPU_RAY_CAST
  * (vtkBCCRayCastMapper, the reference) or TEXTURE_SLICING
  * (vtkBCCTextureSlicingMapper). GetActiveMapper() is the one drawing; the
- * four accessors named after their mappers give each one, whichever draws.
- * Switching keeps the vtkVolumeMapper settings ParaView forwarded. Colour
- * array, transfer functions, unit distance and lighting reach the mapper
- * through the vtkVolumeProperty as for the stock "Volume" representation;
- * the mappers' own settings are forwarded by the setters below.
- *
+ * accessors named after the mappers give each one. Switching keeps the
+ * vtkVolumeMapper settings ParaView forwarded; colour, transfer functions
+ * and lighting come through the vtkVolumeProperty as for the stock "Volume"
+ * representation, the mappers' own settings through the setters below.
  * ParaView hands the mapper a plain vtkImageData whose field data make it
  * BCC (vtkBCCImageData::HasLatticeDescription); this class corrects the
  * bounds ParaView uses for the outline, the camera and ordered compositing.
