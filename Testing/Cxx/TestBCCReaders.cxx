@@ -352,7 +352,7 @@ void TestHandMadeRaw()
 }
 
 //------------------------------------------------------------------------------
-// sisl files written by hand, independently of bccFileFormats.h: header words
+// sisl files written by hand, independently of IO/Formats/bccSislFormat.h: header words
 // in the chosen byte order, samples (ax*any + ay)*anz + az, value f(x, y, z)
 // at site x = 2 ax + z%2, y = 2 ay + z%2, z = az (sisl's
 // body_centered_cubic.hpp), T() = 0 at the sites outside [0,nx]x[0,ny]x[0,nz].

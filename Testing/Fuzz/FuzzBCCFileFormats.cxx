@@ -1,5 +1,5 @@
 // libFuzzer harness for the BCC file formats: the VTK-free parsing core
-// (bccFileFormats.h) on the raw bytes, then the full VTK readers on the same
+// (IO/Formats: bccRawFormat.h, bccSislFormat.h) on the raw bytes, then the full VTK readers on the same
 // bytes written to a temporary file, and the VTK-free pre-checks of NRRD,
 // MetaImage and VTI files (bccImageFileChecks.h) with the checked reader
 // (vtkBCCImageFileReader) on it. Any crash, sanitizer report, hang, or
