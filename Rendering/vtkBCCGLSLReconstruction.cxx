@@ -3,6 +3,7 @@
 #include "vtkBCCInterpolatorFactory.h"
 #include "vtkBCCQuinticBoxSplineInterpolator.h"
 #include "vtkBCCTwoLatticeBSplineInterpolator.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -92,27 +93,35 @@ int vtkBCCGLSLReconstruction::SchemeFromName(vtkObject* reporter, const char* na
 }
 
 //------------------------------------------------------------------------------
-bool vtkBCCGLSLReconstruction::BoxSplineCoefficients(
-  vtkImageData* image, vtkDataArray* scalars, vtkFloatArray* coefficients)
+bool vtkBCCGLSLReconstruction::BoxSplineCoefficients(vtkImageData* image,
+  vtkDataArray* scalars, vtkFloatArray* coefficients, vtkCommand* progress)
 {
   vtkNew<vtkImageData> samples;
   samples->ShallowCopy(image);
   samples->GetPointData()->SetScalars(scalars);
   vtkNew<vtkBCCQuinticBoxSplineInterpolator> spline;
   spline->SetPrefilterToInterpolating();
+  if (progress)
+  {
+    spline->AddObserver(vtkCommand::ProgressEvent, progress);
+  }
   return spline->Initialize(samples) &&
     spline->GetCoefficients(image->GetExtent(), coefficients) &&
     coefficients->GetNumberOfTuples() == image->GetNumberOfPoints();
 }
 
 //------------------------------------------------------------------------------
-bool vtkBCCGLSLReconstruction::TwoLatticeCoefficients(
-  vtkImageData* image, vtkDataArray* scalars, vtkFloatArray* texels, int dims[3])
+bool vtkBCCGLSLReconstruction::TwoLatticeCoefficients(vtkImageData* image,
+  vtkDataArray* scalars, vtkFloatArray* texels, int dims[3], vtkCommand* progress)
 {
   vtkNew<vtkImageData> samples;
   samples->ShallowCopy(image);
   samples->GetPointData()->SetScalars(scalars);
   vtkNew<vtkBCCTwoLatticeBSplineInterpolator> spline;
+  if (progress)
+  {
+    spline->AddObserver(vtkCommand::ProgressEvent, progress);
+  }
   if (!spline->Initialize(samples))
   {
     return false;

@@ -22,6 +22,7 @@
 
 class vtkDataArray;
 class vtkFloatArray;
+class vtkCommand;
 class vtkImageData;
 class vtkObject;
 
@@ -69,9 +70,10 @@ public:
    * The interpolating quintic box spline coefficients of `scalars` (one
    * component, the samples of the BCC volume `image`) at the volume's own
    * sites, in point order, into `coefficients`; false when the prefilter fails.
+   * `progress`, when given, observes the prefilter's ProgressEvents.
    */
-  static bool BoxSplineCoefficients(
-    vtkImageData* image, vtkDataArray* scalars, vtkFloatArray* coefficients);
+  static bool BoxSplineCoefficients(vtkImageData* image, vtkDataArray* scalars,
+    vtkFloatArray* coefficients, vtkCommand* progress = nullptr);
 
   /**
    * Makes `coefficients` report the finite range of `samples` (vtkDataArray's
@@ -93,10 +95,11 @@ public:
    * the samples of the BCC volume `image`), doubled, in the texture layout of
    * vtkBCCReconstructionTwoLattice.glsl: dims (nx + 2P, ny + 2P, 2 B), B the
    * planes of the larger sub-lattice plus 2P, P = TwoLatticePadding. False
-   * when the solve fails.
+   * when the solve fails. `progress`, when given, observes the solve's
+   * ProgressEvents.
    */
-  static bool TwoLatticeCoefficients(
-    vtkImageData* image, vtkDataArray* scalars, vtkFloatArray* texels, int dims[3]);
+  static bool TwoLatticeCoefficients(vtkImageData* image, vtkDataArray* scalars,
+    vtkFloatArray* texels, int dims[3], vtkCommand* progress = nullptr);
 };
 
 #endif

@@ -29,6 +29,8 @@
 #include "vtkUniforms.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
+#include "vtkVolumeInputHelper.h"
+#include "vtkVolumeTexture.h"
 #include "vtkWeakPointer.h"
 
 #include "vtkBCCEmptySpaceSkipping.h"
@@ -69,6 +71,49 @@ constexpr int OpacityTableSize = 1024;
 // The edge of an empty-space skipping brick in storage samples (python3 -m vtkbcc gpu
 // compares brick sizes; docs/benchmarks/gpu_ray_cast.md).
 constexpr int BrickSize = 4;
+
+/** The stages of a frame's progress (vtkBCCVolumeMapperHelper::FrameProgress), -1 for
+ * a stage this frame cannot run. */
+struct FrameStages
+{
+  vtkBCCVolumeMapperHelper::FrameProgress* Progress = nullptr;
+  int Coefficients = -1;
+  int Occupancy = -1;
+  int Upload = -1;
+
+  void Begin(int stage) const
+  {
+    if (this->Progress)
+    {
+      this->Progress->Begin(stage);
+    }
+  }
+  vtkCommand* Forwarder() const { return this->Progress ? this->Progress->GetForwarder() : nullptr; }
+};
+
+/** Whether the superclass's GPURender loads its volume texture this frame: VTK 9.2's test
+ * in vtkOpenGLGPUVolumeRayCastMapper's UpdateInputs (a new input, or the input or its
+ * scalars newer than the texture), and after a release of the graphics resources. */
+bool LoadsVolume(vtkOpenGLGPUVolumeRayCastMapper* mapper, vtkVolume* vol, bool released)
+{
+  auto* input = mapper->GetTransformedInput(0);
+  if (!input)
+  {
+    return false;
+  }
+  auto it = mapper->AssembledInputs.find(0);
+  if (released || it == mapper->AssembledInputs.end() || it->second.Volume != vol ||
+    !it->second.Texture)
+  {
+    return true;
+  }
+  int cellFlag = 0;
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(input, mapper->GetScalarMode(),
+    mapper->GetArrayAccessMode(), mapper->GetArrayId(), mapper->GetArrayName(), cellFlag);
+  vtkVolumeTexture* texture = it->second.Texture;
+  return input->GetMTime() > texture->UploadTime || scalars != texture->GetLoadedScalars() ||
+    (scalars && scalars->GetMTime() > texture->UploadTime);
+}
 
 /** Prefiltered coefficients that the superclass uploads in place of the samples, computed
  * again when the samples or the input change. */
@@ -213,6 +258,57 @@ public:
 
   vtkBCCVolumeMapperHelper Helper;
 
+  // The progress stages of the frame being drawn (GPURender), and whether the graphics
+  // resources were released since the last frame (the volume texture is loaded again).
+  FrameStages Stages;
+  bool Released = true;
+
+  /** Declares the frame's stages for the GLSL scheme `glslScheme`. Relative costs: a
+   * prefilter is several passes over the volume, the texture load one conversion and copy,
+   * the occupancy grid one read. */
+  void PlanProgress(
+    vtkBCCVolumeMapperHelper::FrameProgress& progress, int glslScheme, bool skipping)
+  {
+    using GLSL = vtkBCCGLSLReconstruction;
+    this->Stages = FrameStages();
+    this->Stages.Progress = &progress;
+    if (glslScheme == GLSL::QuinticBoxSpline)
+    {
+      this->Stages.Coefficients =
+        progress.AddStage("Computing the quintic box spline coefficients", 6.0);
+    }
+    else if (glslScheme == GLSL::TwoLatticeCubicBSpline)
+    {
+      this->Stages.Coefficients =
+        progress.AddStage("Computing the two-lattice cubic B-spline coefficients", 6.0);
+    }
+    if (skipping)
+    {
+      this->Stages.Occupancy = progress.AddStage("Building the empty-space skipping grid", 1.0);
+    }
+    this->Stages.Upload = progress.AddStage("Uploading the volume texture", 2.0);
+  }
+
+  /** Begins the texture load's stage when the superclass loads the texture this frame. */
+  void BeginUploadProgress(vtkOpenGLGPUVolumeRayCastMapper* mapper, vtkVolume* vol)
+  {
+    if (LoadsVolume(mapper, vol, this->Released))
+    {
+      this->Stages.Begin(this->Stages.Upload);
+    }
+  }
+
+  /** Ends the frame's progress (1.0 when a stage began). */
+  void FinishProgress()
+  {
+    if (this->Stages.Progress)
+    {
+      this->Stages.Progress->Finish();
+    }
+    this->Stages = FrameStages();
+    this->Released = false;
+  }
+
   // The shader property that holds the replacements below. It belongs to the
   // volume drawn last (vtkProp::GetShaderProperty), which can be deleted
   // while the mapper lives: ParaView's vtkPVLODVolume makes a new vtkVolume
@@ -298,6 +394,7 @@ public:
     {
       return true;
     }
+    this->Stages.Begin(this->Stages.Occupancy);
     const bcc::Index size[3] = { dims[0], dims[1], dims[2] };
     const auto parallelFor = [](bcc::Index begin, bcc::Index end, const auto& body)
     { vtkBCCSMPTools::For(begin, end, [&](vtkIdType b, vtkIdType e) { body(b, e); }); };
@@ -582,15 +679,24 @@ struct vtkBCCGPURayCastMapper::BCCFrame
 void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
 {
   this->Internals->LastSkipped = false; // until PrepareEmptySpaceSkipping says otherwise
+  vtkBCCVolumeMapperHelper::FrameProgress progress(this, ren->GetRenderWindow());
+  struct ProgressEnd // ends the frame's progress on every return
+  {
+    vtkInternals& Internals;
+    ~ProgressEnd() { this->Internals.FinishProgress(); }
+  } progressEnd{ *this->Internals };
   BCCFrame frame;
   frame.Input = vtkImageData::SafeDownCast(this->GetInput());
   frame.Lattice = vtkBCCVolumeMapperHelper::GetLattice(frame.Input);
   if (!frame.Lattice.IsBCC)
   {
+    this->Internals->PlanProgress(
+      progress, vtkBCCGLSLReconstruction::NoScheme, this->EmptySpaceSkipping);
     this->RenderCartesian(ren, vol, frame.Input);
     return;
   }
   std::string error = this->PrepareCopy(vol, frame);
+  this->Internals->PlanProgress(progress, frame.GLSLScheme, this->EmptySpaceSkipping);
   if (error.empty())
   {
     error = this->ScalarsRefusal(frame);
@@ -625,6 +731,7 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     this->Internals->SetOccupancyGeometry(frame.Input);
   }
   this->PieceWithoutGhosts = frame.Piece ? frame.Copy : nullptr;
+  this->Internals->BeginUploadProgress(this, vol);
   this->Superclass::GPURender(ren, vol);
   if (activated)
   {
@@ -706,6 +813,7 @@ void vtkBCCGPURayCastMapper::RenderCartesian(
       ren, vol, cellFlag ? nullptr : scalars, dims, false, 0, -1, scale, offset);
     this->Internals->SetOccupancyGeometry(input);
   }
+  this->Internals->BeginUploadProgress(this, vol);
   this->Superclass::GPURender(ren, vol);
   if (activated)
   {
@@ -836,7 +944,11 @@ bool vtkBCCGPURayCastMapper::UploadCoefficients(BCCFrame& frame)
   {
     if (!internals.BoxSpline.Update(input, scalars, "BCCBoxSplineCoefficients",
           [&](vtkFloatArray* coefficients)
-          { return GLSL::BoxSplineCoefficients(input, scalars, coefficients); }))
+          {
+            internals.Stages.Begin(internals.Stages.Coefficients);
+            return GLSL::BoxSplineCoefficients(
+              input, scalars, coefficients, internals.Stages.Forwarder());
+          }))
     {
       vtkErrorMacro("Could not compute the quintic box spline coefficients.");
       return false;
@@ -863,7 +975,9 @@ bool vtkBCCGPURayCastMapper::UploadCoefficients(BCCFrame& frame)
   {
     if (!internals.TwoLattice.Update(input, scalars, "BCCTwoLatticeCoefficients",
           [&](vtkFloatArray* texels) {
-            return GLSL::TwoLatticeCoefficients(input, scalars, texels, internals.TwoLatticeDims);
+            internals.Stages.Begin(internals.Stages.Coefficients);
+            return GLSL::TwoLatticeCoefficients(
+              input, scalars, texels, internals.TwoLatticeDims, internals.Stages.Forwarder());
           }))
     {
       vtkErrorMacro("Could not compute the two-lattice cubic B-spline coefficients.");
@@ -1130,6 +1244,7 @@ void vtkBCCGPURayCastMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Internals->OccupancyTexture->ReleaseGraphicsResources(window);
   this->Internals->OccupancyUploaded = false;
+  this->Internals->Released = true;
   this->Superclass::ReleaseGraphicsResources(window);
 }
 

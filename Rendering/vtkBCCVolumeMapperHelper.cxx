@@ -4,7 +4,9 @@
 #include "vtkBCCGradientFilter.h"
 #include "vtkBCCImageData.h"
 #include "vtkBCCInterpolatorFactory.h"
+#include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -13,6 +15,8 @@
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
 #include "vtkVolumeMapper.h"
@@ -286,7 +290,7 @@ bool vtkBCCVolumeMapperHelper::HasContinuousGradient(int scheme)
 
 //------------------------------------------------------------------------------
 vtkSmartPointer<vtkDataArray> vtkBCCVolumeMapperHelper::EstimateGradients(
-  vtkImageData* image, vtkDataArray* scalars, int method)
+  vtkImageData* image, vtkDataArray* scalars, int method, vtkCommand* progress)
 {
   if (!image || !scalars)
   {
@@ -300,6 +304,10 @@ vtkSmartPointer<vtkDataArray> vtkBCCVolumeMapperHelper::EstimateGradients(
     vtkNew<vtkBCCGradientFilter> filter;
     filter->SetInputData(copy);
     filter->SetMethod(method);
+    if (progress)
+    {
+      filter->AddObserver(vtkCommand::ProgressEvent, progress);
+    }
     filter->Update();
     vtkImageData* output = filter->GetOutput();
     return output ? output->GetPointData()->GetArray("Gradient") : nullptr;
@@ -343,4 +351,128 @@ vtkSmartPointer<vtkDataArray> vtkBCCVolumeMapperHelper::EstimateGradients(
     }
   }
   return gradients;
+}
+
+//------------------------------------------------------------------------------
+vtkBCCVolumeMapperHelper::FrameProgress::FrameProgress(vtkAlgorithm* mapper, vtkRenderWindow* window)
+  : Mapper(mapper)
+  , Window(window)
+{
+}
+
+//------------------------------------------------------------------------------
+vtkBCCVolumeMapperHelper::FrameProgress::~FrameProgress()
+{
+  this->Finish();
+}
+
+//------------------------------------------------------------------------------
+int vtkBCCVolumeMapperHelper::FrameProgress::AddStage(const std::string& text, double cost)
+{
+  this->Texts.push_back(text);
+  this->Costs.push_back(std::max(0.0, cost));
+  return static_cast<int>(this->Texts.size()) - 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCVolumeMapperHelper::FrameProgress::Begin(int id)
+{
+  if (this->Finished || id < 0 || id >= static_cast<int>(this->Texts.size()) || id <= this->Current)
+  {
+    return;
+  }
+  const bool first = this->Current < 0;
+  this->Current = id;
+  this->Mapper->SetProgressText(this->Texts[id].c_str());
+  if (first)
+  {
+    this->Mapper->InvokeEvent(vtkCommand::StartEvent, nullptr);
+    this->Emit(0.0);
+  }
+  // The stage's share of what is left: the stages passed over give theirs up.
+  double remaining = 0.0;
+  for (std::size_t s = static_cast<std::size_t>(id); s < this->Costs.size(); ++s)
+  {
+    remaining += this->Costs[s];
+  }
+  this->StageFrom = this->Last;
+  this->StageTo = remaining > 0.0
+    ? this->Last + (1.0 - this->Last) * this->Costs[id] / remaining
+    : this->Last;  if (!first)
+  {
+    this->Emit(this->Last); // the new stage's text, at the progress reached
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCVolumeMapperHelper::FrameProgress::Report(double fraction)
+{
+  if (this->Current < 0 || this->Finished)
+  {
+    return;
+  }
+  const double f = std::min(1.0, std::max(0.0, fraction));
+  const double value = this->StageFrom + (this->StageTo - this->StageFrom) * f;
+  // Below 1.0 until Finish(): the last stage reaches it only there.
+  if (value > this->Last && value < 1.0)
+  {
+    this->Emit(value);
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkCommand* vtkBCCVolumeMapperHelper::FrameProgress::GetForwarder()
+{
+  if (!this->Forwarder)
+  {
+    this->Forwarder = vtkSmartPointer<vtkCallbackCommand>::New();
+    this->Forwarder->SetClientData(this);
+    this->Forwarder->SetCallback(&FrameProgress::Forward);
+  }
+  return this->Forwarder;
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCVolumeMapperHelper::FrameProgress::Forward(
+  vtkObject*, unsigned long, void* clientData, void* callData)
+{
+  if (clientData && callData)
+  {
+    static_cast<FrameProgress*>(clientData)->Report(*static_cast<const double*>(callData));
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCVolumeMapperHelper::FrameProgress::Finish()
+{
+  if (this->Forwarder)
+  {
+    this->Forwarder->SetClientData(nullptr);
+    this->Forwarder->SetCallback(nullptr);
+  }
+  if (this->Current < 0 || this->Finished)
+  {
+    return;
+  }
+  this->Finished = true;
+  this->Emit(1.0);
+  this->Mapper->InvokeEvent(vtkCommand::EndEvent, nullptr);
+  this->Mapper->SetProgressText(nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCVolumeMapperHelper::FrameProgress::Emit(double value)
+{
+  this->Last = value;
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(this->Window);
+  if (window)
+  {
+    window->GetState()->PushFramebufferBindings();
+  }
+  this->Mapper->UpdateProgress(value);
+  if (window)
+  {
+    window->MakeCurrent();
+    window->GetState()->PopFramebufferBindings();
+  }
 }

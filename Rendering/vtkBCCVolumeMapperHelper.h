@@ -28,6 +28,11 @@
  *   gradients estimated at the samples (vtkBCCGradientFilter on BCC, central
  *   differences on Cartesian data) and reconstructed like the scalars
  *   (docs/shading.md).
+ * - FrameProgress: the progress of a mapper's expensive first frame
+ *   (coefficients, structures, texture uploads), in the way VTK's executive
+ *   reports a filter's: StartEvent, ProgressEvent from 0 rising to exactly
+ *   1.0, EndEvent, with the mapper's progress text naming each stage; a
+ *   frame that rebuilds and uploads nothing reports nothing.
  *
  * @sa vtkBCCRayCastMapper vtkBCCProjectedTetrahedraMapper vtkBCCImageData
  */
@@ -37,15 +42,21 @@
 #include "vtkBCCRenderingModule.h" // For export macro
 #include "vtkSmartPointer.h"       // For the lattice view
 
+#include <string> // For the stage texts
 #include <vector> // For the lights
 
+class vtkAlgorithm;
 class vtkBCCImageData;
+class vtkCallbackCommand;
 class vtkCamera;
+class vtkCommand;
 class vtkDataArray;
 class vtkDataObject;
 class vtkImageData;
 class vtkMatrix4x4;
+class vtkObject;
 class vtkRenderer;
+class vtkRenderWindow;
 class vtkVolumeMapper;
 
 class VTKBCCRENDERING_EXPORT vtkBCCVolumeMapperHelper
@@ -165,14 +176,79 @@ public:
    * `scalars` estimated at the samples of `image`: vtkBCCGradientFilter with
    * `method` (vtkBCCGradientFilter::Methods) on a BCC volume, central
    * differences (one-sided at the border) on a Cartesian one. nullptr when
-   * the estimate fails (the filter reports why).
+   * the estimate fails (the filter reports why). `progress`, when given,
+   * observes the filter's ProgressEvents (FrameProgress::GetForwarder()).
    */
   static vtkSmartPointer<vtkDataArray> EstimateGradients(
-    vtkImageData* image, vtkDataArray* scalars, int method);
+    vtkImageData* image, vtkDataArray* scalars, int method, vtkCommand* progress = nullptr);
 
   /** Direction `d` carried by the 3x3 part of `matrix`, normalised into `out`;
    * returns the length before normalisation. */
   static double TransformDirection(vtkMatrix4x4* matrix, const double d[3], double out[3]);
+
+  /**
+   * The progress of one frame of a mapper. The mapper declares the stages
+   * its frame may run (AddStage, in order, with a relative cost), and calls
+   * Begin() only for a stage that does work this frame (a cache miss): a
+   * stage begun gets its cost's share of the progress still to go among
+   * itself and the stages after it (the stages passed over give theirs up),
+   * so a frame that runs one stage reports it over [0, 1]. The first
+   * Begin() fires StartEvent and ProgressEvent 0 (as vtkExecutive does around
+   * RequestData); Finish() (or the destructor) reports exactly 1.0 and fires
+   * EndEvent, only when a stage began, so a frame that does no set-up reports
+   * nothing. Values never decrease. The mapper's progress text names the
+   * current stage (reset to none by Finish()).
+   *
+   * GetForwarder() is a command that maps the ProgressEvents of an object
+   * doing a stage's work (call data: a double in [0, 1], as
+   * vtkBCCInterpolator::Initialize() and vtkAlgorithm send) into the current
+   * stage's range: one bar, not a second one that restarts.
+   *
+   * Observers of progress may draw elsewhere (a GUI repaints on progress):
+   * with a window given, every report keeps its framebuffer bindings and
+   * makes its context current again afterwards (the reason VTK's
+   * vtkOpenGLProjectedTetrahedraMapper gives for not reporting while drawing).
+   */
+  class VTKBCCRENDERING_EXPORT FrameProgress
+  {
+  public:
+    FrameProgress(vtkAlgorithm* mapper, vtkRenderWindow* window);
+    ~FrameProgress();
+    FrameProgress(const FrameProgress&) = delete;
+    FrameProgress& operator=(const FrameProgress&) = delete;
+
+    /** Declares a stage (before the first Begin()); returns its id. */
+    int AddStage(const std::string& text, double cost);
+
+    /** Starts stage `id` (a later stage than the current one). */
+    void Begin(int id);
+
+    /** Reports `fraction` (clamped to [0, 1]) of the current stage. */
+    void Report(double fraction);
+
+    /** Forwards the ProgressEvents it observes into the current stage. */
+    vtkCommand* GetForwarder();
+
+    /** True once a stage began this frame. */
+    bool IsStarted() const { return this->Current >= 0; }
+
+    /** 1.0 and EndEvent when a stage began; nothing otherwise. Idempotent. */
+    void Finish();
+
+  private:
+    static void Forward(vtkObject*, unsigned long, void* clientData, void* callData);
+    void Emit(double value);
+
+    vtkAlgorithm* Mapper;
+    vtkRenderWindow* Window;
+    std::vector<std::string> Texts;
+    std::vector<double> Costs;
+    int Current = -1;
+    double Last = 0.0;                        // the last value reported
+    double StageFrom = 0.0, StageTo = 0.0;    // the current stage's range
+    bool Finished = false;
+    vtkSmartPointer<vtkCallbackCommand> Forwarder;
+  };
 
 private:
   vtkVolumeMapper* Mapper;
