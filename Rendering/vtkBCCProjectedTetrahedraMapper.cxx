@@ -184,14 +184,16 @@ public:
   /** Analyses the input: lattice, scalars, layout. False when it cannot be drawn. */
   bool Analyse(vtkImageData* image, vtkDataArray* scalars);
   /** Unit normals from the gradient array or an estimator (sets NormalsValid). */
-  void PrepareNormals(vtkImageData* image, const std::string& arrayName, int method);
+  void PrepareNormals(
+    vtkImageData* image, const std::string& arrayName, int method, vtkCommand* progress);
 
   /** Samples the colour and extinction of the property over Range. */
   void SampleTransferFunction(vtkVolumeProperty* property);
   /** Rebuilds the visibility structure for the opacity function. False when out of memory. */
   bool BuildVisibility(vtkPiecewiseFunction* opacity);
   /** Rebuilds the stale pre-integration and shading tables. False (after an error) on failure. */
-  bool UpdateTables(vtkBCCProjectedTetrahedraMapper* self, int shadingMode);
+  bool UpdateTables(vtkBCCProjectedTetrahedraMapper* self, int shadingMode,
+    vtkBCCVolumeMapperHelper::FrameProgress& progress, int stage);
 
   /** The frame's matrices, view table, eye and frustum. False without an OpenGL camera. */
   bool SetUpView(vtkRenderer* renderer, vtkVolume* volume, FrameView& view) const;
@@ -511,7 +513,7 @@ void vtkBCCProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* v
 
 //------------------------------------------------------------------------------
 void vtkBCCProjectedTetrahedraMapper::vtkInternals::PrepareNormals(
-  vtkImageData* image, const std::string& arrayName, int method)
+  vtkImageData* image, const std::string& arrayName, int method, vtkCommand* progress)
 {
   this->NormalsValid = false;
   const std::size_t n = this->Values.size();
@@ -520,7 +522,7 @@ void vtkBCCProjectedTetrahedraMapper::vtkInternals::PrepareNormals(
   if (!gradient || gradient->GetNumberOfComponents() != 3 ||
     static_cast<std::size_t>(gradient->GetNumberOfTuples()) != n)
   {
-    estimated = vtkBCCVolumeMapperHelper::EstimateGradients(image, this->Scalars, method);
+    estimated = vtkBCCVolumeMapperHelper::EstimateGradients(image, this->Scalars, method, progress);
     gradient = estimated;
   }
   if (!gradient || static_cast<std::size_t>(gradient->GetNumberOfTuples()) != n)
@@ -1017,7 +1019,8 @@ bool vtkBCCProjectedTetrahedraMapper::vtkInternals::BuildVisibility(vtkPiecewise
 
 //------------------------------------------------------------------------------
 bool vtkBCCProjectedTetrahedraMapper::vtkInternals::UpdateTables(
-  vtkBCCProjectedTetrahedraMapper* self, int shadingMode)
+  vtkBCCProjectedTetrahedraMapper* self, int shadingMode,
+  vtkBCCVolumeMapperHelper::FrameProgress& progress, int stage)
 {
   const int scalarResolution = self->PreIntegrationScalarResolution;
   const int lengthResolution = self->PreIntegrationLengthResolution;
@@ -1025,6 +1028,7 @@ bool vtkBCCProjectedTetrahedraMapper::vtkInternals::UpdateTables(
     (!this->PreIntegrationValid || this->PreIntegrationSize[0] != scalarResolution ||
       this->PreIntegrationSize[1] != lengthResolution))
   {
+    progress.Begin(stage);
     try
     {
       this->PreIntegration.Build(this->Samples, scalarResolution, lengthResolution, this->MaxLength);
@@ -1060,6 +1064,7 @@ bool vtkBCCProjectedTetrahedraMapper::vtkInternals::UpdateTables(
   }
   if (!this->ShadingTablesValid || this->ShadingTablesExtinction != extinction)
   {
+    progress.Begin(stage);
     try
     {
       const int n = std::min(64, scalarResolution);
@@ -1086,6 +1091,15 @@ void vtkBCCProjectedTetrahedraMapper::RenderVolume(
   vtkInternals& in = *this->Internals;
   auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
   vtkVolumeProperty* property = volume->GetProperty();
+  // The frame's progress: the set-up stages that run (relative costs: a pass over the
+  // samples, over the cells, a gradient estimate, the tables), then the frame's sort and
+  // draw, reported only after a set-up (a frame that sets nothing up reports nothing).
+  vtkBCCVolumeMapperHelper::FrameProgress progress(this, window);
+  const int analysing = progress.AddStage("Reading the samples", 1.0);
+  const int visibility = progress.AddStage("Building the visibility structure", 2.0);
+  const int normals = progress.AddStage("Estimating the gradients", 2.0);
+  const int tables = progress.AddStage("Building the pre-integration tables", 1.0);
+  const int drawing = progress.AddStage("Sorting and drawing the tetrahedra", 2.0);
   // ---- input analysis
   if (in.Input != image || in.InputTime < image->GetMTime() || in.Scalars != scalars ||
     in.ScalarsTime < scalars->GetMTime() || !in.Valid)
@@ -1094,6 +1108,7 @@ void vtkBCCProjectedTetrahedraMapper::RenderVolume(
     in.InputTime = image->GetMTime();
     in.Scalars = scalars;
     in.ScalarsTime = scalars->GetMTime();
+    progress.Begin(analysing);
     if (!in.Analyse(image, scalars))
     {
       vtkErrorMacro("Cannot render this input: it has no samples, its scalars do not match "
@@ -1129,6 +1144,7 @@ void vtkBCCProjectedTetrahedraMapper::RenderVolume(
     vtkNew<vtkTimerLog> timer;
     timer->StartTimer();
     in.VisibilityKey = visibilityKey;
+    progress.Begin(visibility);
     if (!in.BuildVisibility(opacity))
     {
       vtkErrorMacro("Out of memory building the visibility structure.");
@@ -1141,16 +1157,21 @@ void vtkBCCProjectedTetrahedraMapper::RenderVolume(
   const bool shading = property->GetShade(0) != 0;
   if (shading && (!in.NormalsValid || in.NormalsMethod != this->GradientMethod))
   {
-    in.PrepareNormals(image, this->GradientArrayName, this->GradientMethod);
+    progress.Begin(normals);
+    in.PrepareNormals(image, this->GradientArrayName, this->GradientMethod, progress.GetForwarder());
     if (!in.NormalsValid)
     {
       return;
     }
   }
   const int shadingMode = vtkBCCProjectedTetrahedraGL::GetShadingMode(shading, this->ShadingModel);
-  if (!in.UpdateTables(this, shadingMode))
+  if (!in.UpdateTables(this, shadingMode, progress, tables))
   {
     return;
+  }
+  if (progress.IsStarted())
+  {
+    progress.Begin(drawing);
   }
   in.Draw(this, renderer, volume, window, shadingMode);
 }

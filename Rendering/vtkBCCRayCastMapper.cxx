@@ -11,8 +11,10 @@
 #include "vtkBCCSMPTools.h"
 #include "vtkBCCTransferFunctionTable.h"
 #include "vtkBCCVolumeMapperHelper.h"
+#include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -32,6 +34,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 // The OpenGL implementation of vtkRayCastImageDisplayHelper (object factory override).
@@ -308,6 +311,31 @@ struct vtkBCCRayCastMapper::Internals
       this->MappedInputTime = time;
     }
     return this->MappedInput;
+  }
+
+  // The progress of the frame being cast (vtkBCCVolumeMapperHelper::FrameProgress) and its
+  // set-up stages.
+  vtkBCCVolumeMapperHelper::FrameProgress* Progress = nullptr;
+  int InterpolatorStage = -1, EstimateStage = -1, GradientStage = -1;
+
+  /** Begins `stage` of the frame being cast; `source`'s progress, when given, is forwarded
+   * into it until the returned tag is passed to EndForwarding. */
+  unsigned long Begin(int stage, vtkObject* source = nullptr)
+  {
+    if (!this->Progress)
+    {
+      return 0;
+    }
+    this->Progress->Begin(stage);
+    return source ? source->AddObserver(vtkCommand::ProgressEvent, this->Progress->GetForwarder())
+                  : 0;
+  }
+  static void EndForwarding(vtkObject* source, unsigned long tag)
+  {
+    if (tag)
+    {
+      source->RemoveObserver(tag);
+    }
   }
 
   std::vector<LightSource> Lights; // of the frame being cast, data coordinates
@@ -881,6 +909,28 @@ bool vtkBCCRayCastMapper::CastRays(vtkImageData* image, vtkDataArray* scalars,
     return false;
   }
 
+  // The frame's progress: the set-ups that run (relative costs: an interpolator's
+  // Initialize, the gradient estimate, the three gradient components' set-ups), then the
+  // rays (every frame: the frame's work).
+  vtkBCCVolumeMapperHelper::FrameProgress progress(this, nullptr);
+  Internals& internal = *this->Internal;
+  internal.Progress = &progress;
+  const char* scheme = this->Interpolator ? this->Interpolator->GetSchemeName() : this->GetSchemeName();
+  internal.InterpolatorStage = progress.AddStage(
+    std::string("Initializing the ") + (scheme ? scheme : "") + " interpolator", 2.0);
+  internal.EstimateStage = progress.AddStage("Estimating the gradients", 1.0);
+  internal.GradientStage = progress.AddStage("Initializing the gradient interpolators", 3.0);
+  const int casting = progress.AddStage("Casting rays", 4.0);
+  struct ProgressEnd // ends the frame's progress on every return
+  {
+    Internals& In;
+    ~ProgressEnd()
+    {
+      this->In.Progress->Finish();
+      this->In.Progress = nullptr;
+    }
+  } progressEnd{ internal };
+
   vtkBCCInterpolator* interpolator = nullptr;
   if (!this->AnalyticField)
   {
@@ -899,10 +949,11 @@ bool vtkBCCRayCastMapper::CastRays(vtkImageData* image, vtkDataArray* scalars,
     frame, this->AnalyticField, interpolator, gradientFromSamples ? gradientComponents : nullptr);
   BatchCaster caster(frame, field);
   const vtkIdType numberOfRays = static_cast<vtkIdType>(width) * height;
+  progress.Begin(casting);
   for (vtkIdType first = 0; first < numberOfRays; first += BatchRays)
   {
     caster.Cast(first, std::min(BatchRays, numberOfRays - first), rgba);
-    this->UpdateProgress(static_cast<double>(std::min(first + BatchRays, numberOfRays)) / numberOfRays);
+    progress.Report(static_cast<double>(std::min(first + BatchRays, numberOfRays)) / numberOfRays);
   }
   return true;
 }
@@ -938,7 +989,10 @@ vtkBCCInterpolator* vtkBCCRayCastMapper::PrepareInterpolator(
   {
     internal.InitializedInterpolator = nullptr;
     internal.InitializedGradientKey.clear();
-    if (!interpolator->Initialize(image))
+    const unsigned long tag = internal.Begin(internal.InterpolatorStage, interpolator);
+    const bool initialized = interpolator->Initialize(image);
+    Internals::EndForwarding(interpolator, tag);
+    if (!initialized)
     {
       vtkErrorMacro("The " << interpolator->GetSchemeName()
                            << " interpolator cannot reconstruct the input (see its error).");
@@ -991,8 +1045,9 @@ vtkBCCInterpolator* vtkBCCRayCastMapper::PrepareInterpolator(
     if (!internal.EstimatedGradient || internal.EstimatedFrom != scalars ||
       internal.EstimatedMethod != this->GradientMethod || internal.EstimatedTime < scalarsTime)
     {
-      internal.EstimatedGradient =
-        vtkBCCVolumeMapperHelper::EstimateGradients(image, scalars, this->GradientMethod);
+      internal.Begin(internal.EstimateStage);
+      internal.EstimatedGradient = vtkBCCVolumeMapperHelper::EstimateGradients(image, scalars,
+        this->GradientMethod, internal.Progress ? internal.Progress->GetForwarder() : nullptr);
       if (!internal.EstimatedGradient)
       {
         vtkErrorMacro("Could not estimate gradients at the samples (see the gradient filter's error).");
@@ -1012,6 +1067,7 @@ vtkBCCInterpolator* vtkBCCRayCastMapper::PrepareInterpolator(
     internal.InitializedGradientTime < gradientTime)
   {
     internal.InitializedGradientKey.clear();
+    internal.Begin(internal.GradientStage);
     vtkNew<vtkImageData> gradientImage;
     gradientImage->ShallowCopy(image);
     gradientImage->GetPointData()->SetScalars(gradient);
@@ -1022,7 +1078,21 @@ vtkBCCInterpolator* vtkBCCRayCastMapper::PrepareInterpolator(
       component->SetOutOfDomainPolicy(interpolator->GetOutOfDomainPolicy());
       component->SetOutOfDomainValue(interpolator->GetOutOfDomainValue());
       component->SetComponent(c);
-      if (!component->Initialize(gradientImage))
+      // The three set-ups share the stage: each is a third of it.
+      vtkNew<vtkCallbackCommand> third;
+      std::pair<Internals*, int> thirdData(&internal, c);
+      third->SetClientData(&thirdData);
+      third->SetCallback([](vtkObject*, unsigned long, void* clientData, void* callData) {
+        auto* data = static_cast<std::pair<Internals*, int>*>(clientData);
+        if (callData && data->first->Progress)
+        {
+          data->first->Progress->Report((data->second + *static_cast<double*>(callData)) / 3.0);
+        }
+      });
+      component->AddObserver(vtkCommand::ProgressEvent, third);
+      const bool initialized = component->Initialize(gradientImage);
+      component->RemoveObserver(third);
+      if (!initialized)
       {
         vtkErrorMacro("The " << interpolator->GetSchemeName()
                              << " interpolator cannot reconstruct the gradients.");
@@ -1144,6 +1214,7 @@ void vtkBCCRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
   if (auto* glWindow = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow()))
   {
     this->Internal->ReleaseHook->Watch(glWindow);
+    glWindow->MakeCurrent(); // the progress observers may have drawn elsewhere
   }
   this->DisplayHelper->SetPreMultipliedColors(1);
   // A requested depth outside (0, 1] draws the image at the depth of the volume's centre.

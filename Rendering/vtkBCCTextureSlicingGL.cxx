@@ -531,6 +531,20 @@ bool vtkBCCTextureSlicingGL::CreateStackTexture(
 }
 
 //------------------------------------------------------------------------------
+bool vtkBCCTextureSlicingGL::Holds(
+  bool volume, int axis, const Samples& samples, Content content) const
+{
+  const vtkMTimeType time = TimeOf(samples, content);
+  if (volume)
+  {
+    const Volume3D& v = this->Volumes[axis];
+    return v.Texture && v.Held == content && v.Time >= time;
+  }
+  const Stack& s = this->Stacks[axis];
+  return s.Texture && s.Held == content && s.Time >= time;
+}
+
+//------------------------------------------------------------------------------
 bool vtkBCCTextureSlicingGL::UploadStack(int axis, const Samples& samples, Content content, bool linear)
 {
   Stack& s = this->Stacks[axis];

@@ -155,6 +155,10 @@ public:
   bool UploadStack(int axis, const Samples& samples, Content content, bool linear);
   ///@}
 
+  /** True when the volume texture (`volume`) or the stack of `axis` holds `content` of
+   * `samples` already (UploadVolume / UploadStack would upload nothing). */
+  bool Holds(bool volume, int axis, const Samples& samples, Content content) const;
+
   /** The layout of the stack of `axis` (valid after UploadStack()). */
   const StackLayout& GetStackLayout(int axis) const;
 

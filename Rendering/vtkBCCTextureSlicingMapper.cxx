@@ -74,6 +74,30 @@ public:
 
   vtkBCCVolumeMapperHelper Helper;
 
+  // ---- the progress of the frame being drawn (vtkBCCVolumeMapperHelper::FrameProgress):
+  // its stages in the order Render() runs them, -1 for one the frame cannot run
+  struct Stages
+  {
+    vtkBCCVolumeMapperHelper::FrameProgress* Progress = nullptr;
+    int Samples = -1, Derived = -1, Texture = -1, Skipping = -1, Tables = -1;
+  } Stage;
+  /** Declares the frame's stages. Relative costs: a prefilter is several passes over the
+   * volume, a gradient estimate one stencil pass, a copy, upload or table one pass. */
+  void PlanProgress(vtkBCCTextureSlicingMapper* self,
+    vtkBCCVolumeMapperHelper::FrameProgress& progress, const vtkBCCTextureSlicingGL::Frame& frame);
+  /** Begins `stage` of the frame (nothing without a frame's progress). */
+  void Begin(int stage) const
+  {
+    if (this->Stage.Progress)
+    {
+      this->Stage.Progress->Begin(stage);
+    }
+  }
+  vtkCommand* Forwarder() const
+  {
+    return this->Stage.Progress ? this->Stage.Progress->GetForwarder() : nullptr;
+  }
+
   // ---- the input as last analysed
   vtkImageData* Input = nullptr;
   vtkDataArray* Scalars = nullptr;
@@ -218,6 +242,7 @@ void vtkBCCTextureSlicingMapper::vtkInternals::BuildGradients(vtkImageData* imag
   {
     return;
   }
+  this->Begin(this->Stage.Derived);
   const std::size_t n = this->Samples.Values.size();
   this->Samples.Gradients.assign(3 * n, 0.0f);
   vtkDataArray* given = arrayName && *arrayName ? image->GetPointData()->GetArray(arrayName) : nullptr;
@@ -230,7 +255,7 @@ void vtkBCCTextureSlicingMapper::vtkInternals::BuildGradients(vtkImageData* imag
   else
   {
     estimated = vtkBCCVolumeMapperHelper::EstimateGradients(
-      image, this->Scalars, vtkBCCGradientFilter::CENTRAL_DIFFERENCES_3);
+      image, this->Scalars, vtkBCCGradientFilter::CENTRAL_DIFFERENCES_3, this->Forwarder());
   }
   if (estimated)
   {
@@ -283,6 +308,7 @@ void vtkBCCTextureSlicingMapper::vtkInternals::Classify()
   {
     return;
   }
+  this->Begin(this->Stage.Derived);
   const std::size_t n = this->Samples.Values.size();
   this->Samples.Classified.assign(4 * n, 0.0f);
   for (std::size_t id = 0; id < n; ++id)
@@ -311,8 +337,10 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::BuildCoefficients(vtkImageData* i
   {
     return true;
   }
+  this->Begin(this->Stage.Derived);
   vtkNew<vtkFloatArray> coefficients;
-  if (!vtkBCCGLSLReconstruction::BoxSplineCoefficients(image, this->Scalars, coefficients) ||
+  if (!vtkBCCGLSLReconstruction::BoxSplineCoefficients(
+        image, this->Scalars, coefficients, this->Forwarder()) ||
     static_cast<std::size_t>(coefficients->GetNumberOfTuples()) != this->Samples.Values.size())
   {
     return false;
@@ -329,9 +357,10 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::BuildTwoLattice(vtkImageData* ima
   {
     return true;
   }
+  this->Begin(this->Stage.Derived);
   vtkNew<vtkFloatArray> texels;
   if (!vtkBCCGLSLReconstruction::TwoLatticeCoefficients(
-        image, this->Scalars, texels, this->Samples.TwoLatticeDims))
+        image, this->Scalars, texels, this->Samples.TwoLatticeDims, this->Forwarder()))
   {
     return false;
   }
@@ -657,6 +686,7 @@ int vtkBCCTextureSlicingMapper::vtkInternals::Prepare(vtkBCCTextureSlicingMapper
     this->InputTime = image->GetMTime();
     this->Scalars = scalars;
     this->ScalarsTime = scalars->GetMTime();
+    this->Begin(this->Stage.Samples);
     if (!this->Analyse(image, scalars))
     {
       this->Input = nullptr;
@@ -1077,6 +1107,7 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::ReadySkipping(
     auto parallelFor = [](bcc::Index begin, bcc::Index end, const auto& f) {
       vtkBCCSMPTools::For(begin, end, 1, [&f](vtkIdType b, vtkIdType e) { f(b, e); });
     };
+    this->Begin(this->Stage.Skipping);
     this->Occupancy.BrickSize = SkippingBrickSize;
     if (!this->Occupancy.Build(values.data(), 1, 0, dims, this->Samples.BCC,
           this->Samples.FirstParity, reach, parallelFor))
@@ -1165,6 +1196,7 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::BuildPreIntegration(
   {
     return true;
   }
+  this->Begin(this->Stage.Tables);
   // The functions themselves on the table's bins (bccPreIntegration.h), the
   // extinction capped where a slab of the longest length is opaque anyway.
   bcc::TransferFunctionSamples samples;
@@ -1223,12 +1255,20 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::UploadTexture(
       ? frame.StackAxis
       : 2;
     this->LastShearAxis = frame.VolumeAxis;
+    if (!this->GL.Holds(true, frame.VolumeAxis, this->Samples, frame.Texture))
+    {
+      this->Begin(this->Stage.Texture);
+    }
     if (!this->GL.UploadVolume(frame.VolumeAxis, this->Samples, frame.Texture, linear))
     {
       vtkErrorWithObjectMacro(self, "Cannot create the volume texture (out of texture memory?).");
       return false;
     }
     return true;
+  }
+  if (!this->GL.Holds(false, frame.StackAxis, this->Samples, frame.Texture))
+  {
+    this->Begin(this->Stage.Texture);
   }
   if (!this->GL.UploadStack(frame.StackAxis, this->Samples, frame.Texture, linear))
   {
@@ -1238,6 +1278,44 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::UploadTexture(
   }
   this->LastAxis = frame.StackAxis;
   return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCTextureSlicingMapper::vtkInternals::PlanProgress(vtkBCCTextureSlicingMapper* self,
+  vtkBCCVolumeMapperHelper::FrameProgress& progress, const Frame& frame)
+{
+  using GLSL = vtkBCCGLSLReconstruction;
+  this->Stage = Stages();
+  this->Stage.Progress = &progress;
+  this->Stage.Samples = progress.AddStage("Reading the samples", 1.0);
+  const bool threeD = frame.BCC && self->Mode == MODE_3D;
+  if (self->Classification == PRE_CLASSIFICATION)
+  {
+    this->Stage.Derived = progress.AddStage("Classifying the samples", 1.0);
+  }
+  else if (frame.GradientTexture)
+  {
+    this->Stage.Derived = progress.AddStage("Estimating the gradients", 2.0);
+  }
+  else if (threeD && frame.GLSLScheme == GLSL::QuinticBoxSpline)
+  {
+    this->Stage.Derived = progress.AddStage("Computing the quintic box spline coefficients", 6.0);
+  }
+  else if (threeD && frame.GLSLScheme == GLSL::TwoLatticeCubicBSpline)
+  {
+    this->Stage.Derived =
+      progress.AddStage("Computing the two-lattice cubic B-spline coefficients", 6.0);
+  }
+  this->Stage.Texture = progress.AddStage(
+    self->Mode == MODE_3D ? "Uploading the volume texture" : "Uploading the texture stack", 2.0);
+  if (self->EmptySpaceSkipping)
+  {
+    this->Stage.Skipping = progress.AddStage("Building the empty-space skipping grid", 1.0);
+  }
+  if (self->Classification == PRE_INTEGRATION)
+  {
+    this->Stage.Tables = progress.AddStage("Building the pre-integration table", 1.0);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -1276,6 +1354,17 @@ void vtkBCCTextureSlicingMapper::Render(vtkRenderer* renderer, vtkVolume* volume
     vtkErrorMacro(<< refusal);
     return;
   }
+  vtkBCCVolumeMapperHelper::FrameProgress progress(this, window);
+  in.PlanProgress(this, progress, frame);
+  struct ProgressEnd // ends the frame's progress on every return
+  {
+    vtkInternals& Internals;
+    ~ProgressEnd()
+    {
+      this->Internals.Stage.Progress->Finish();
+      this->Internals.Stage = vtkInternals::Stages();
+    }
+  } progressEnd{ in };
   const int prepared = in.Prepare(this, input.Image, input.Scalars, property, frame);
   if (prepared <= 0)
   {

@@ -382,6 +382,11 @@ void vtkBCCVolumeMapperHelper::FrameProgress::Begin(int id)
     return;
   }
   const bool first = this->Current < 0;
+  if (!first)
+  {
+    // The previous stage is done (reported with the new stage's text below).
+    this->Last = std::min(std::max(this->Last, this->StageTo), std::nextafter(1.0, 0.0));
+  }
   this->Current = id;
   this->Mapper->SetProgressText(this->Texts[id].c_str());
   if (first)
