@@ -8,6 +8,7 @@
 #include "vtkBCCVolumeMapperHelper.h"
 
 #include "vtkAlgorithm.h"
+#include "vtkCommand.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -31,6 +32,33 @@ vtkBCCVolumeRepresentation::vtkBCCVolumeRepresentation()
 vtkBCCVolumeRepresentation::~vtkBCCVolumeRepresentation() = default;
 
 //------------------------------------------------------------------------------
+void vtkBCCVolumeRepresentation::ObserveMapper(vtkAlgorithm* mapper)
+{
+  // (The member-function observers hold the representation weakly.)
+  mapper->AddObserver(vtkCommand::ProgressEvent, this, &vtkBCCVolumeRepresentation::OnMapperProgress);
+  mapper->AddObserver(vtkCommand::EndEvent, this, &vtkBCCVolumeRepresentation::OnMapperProgress);
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCVolumeRepresentation::OnMapperProgress(
+  vtkObject* caller, unsigned long event, void* callData)
+{
+  auto* mapper = vtkAlgorithm::SafeDownCast(caller);
+  const char* text = mapper ? mapper->GetProgressText() : nullptr;
+  if (event == vtkCommand::EndEvent)
+  {
+    this->SetProgressText(nullptr);
+    return;
+  }
+  if (!text || !*text || !callData)
+  {
+    return; // the mapper's own (empty) pipeline pass
+  }
+  this->SetProgressText(text);
+  this->UpdateProgress(*static_cast<const double*>(callData));
+}
+
+//------------------------------------------------------------------------------
 vtkVolumeMapper* vtkBCCVolumeRepresentation::GetActiveMapper()
 {
   return this->VolumeMapper;
@@ -42,6 +70,7 @@ vtkBCCProjectedTetrahedraMapper* vtkBCCVolumeRepresentation::GetProjectedTetrahe
   if (!this->ProjectedTetrahedra)
   {
     this->ProjectedTetrahedra = vtkSmartPointer<vtkBCCProjectedTetrahedraMapper>::New();
+    this->ObserveMapper(this->ProjectedTetrahedra);
   }
   return this->ProjectedTetrahedra;
 }
@@ -52,6 +81,7 @@ vtkBCCGPURayCastMapper* vtkBCCVolumeRepresentation::GetGPURayCastMapper()
   if (!this->GPURayCast)
   {
     this->GPURayCast = vtkSmartPointer<vtkBCCGPURayCastMapper>::New();
+    this->ObserveMapper(this->GPURayCast);
     if (this->Scheme >= 0)
     {
       this->GPURayCast->SetScheme(this->Scheme);
@@ -66,6 +96,7 @@ vtkBCCRayCastMapper* vtkBCCVolumeRepresentation::GetCPURayCastMapper()
   if (!this->CPURayCast)
   {
     this->CPURayCast = vtkSmartPointer<vtkBCCRayCastMapper>::New();
+    this->ObserveMapper(this->CPURayCast);
     if (this->Scheme >= 0)
     {
       this->CPURayCast->SetScheme(this->Scheme);
@@ -80,6 +111,7 @@ vtkBCCTextureSlicingMapper* vtkBCCVolumeRepresentation::GetTextureSlicingMapper(
   if (!this->TextureSlicing)
   {
     this->TextureSlicing = vtkSmartPointer<vtkBCCTextureSlicingMapper>::New();
+    this->ObserveMapper(this->TextureSlicing);
     if (this->Scheme >= 0)
     {
       this->TextureSlicing->SetScheme(this->Scheme);

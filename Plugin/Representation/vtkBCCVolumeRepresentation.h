@@ -31,6 +31,14 @@
  * cropping (docs/lattice.md, "Pieces and ghosts"). CPU ray casting and
  * texture slicing refuse pieces with an error.
  *
+ * Progress: ParaView's progress handler observes the objects its proxies
+ * create (this representation), not the mappers it holds, so the
+ * representation reports the progress of its mappers' frames
+ * (vtkBCCVolumeMapperHelper::FrameProgress: the first frame's coefficients,
+ * structures and uploads, the CPU ray caster's rays) as its own, under the
+ * mapper's stage text. A mapper's own pipeline pass, which carries no stage
+ * text and does no work, is not forwarded.
+ *
  * @sa vtkBCCGPURayCastMapper vtkBCCProjectedTetrahedraMapper vtkImageVolumeRepresentation
  */
 #ifndef vtkBCCVolumeRepresentation_h
@@ -40,6 +48,7 @@
 #include "vtkImageVolumeRepresentation.h"
 #include "vtkSmartPointer.h" // For the mappers
 
+class vtkAlgorithm;
 class vtkBCCGPURayCastMapper;
 class vtkBCCProjectedTetrahedraMapper;
 class vtkBCCRayCastMapper;
@@ -159,6 +168,10 @@ protected:
     vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 private:
+  /** Forwards `mapper`'s frame progress as the representation's (class doc). */
+  void ObserveMapper(vtkAlgorithm* mapper);
+  void OnMapperProgress(vtkObject* caller, unsigned long event, void* callData);
+
   int MapperType = GPU_RAY_CAST;
   int Scheme = -1; // -1: each ray caster's default
   vtkSmartPointer<vtkBCCProjectedTetrahedraMapper> ProjectedTetrahedra;

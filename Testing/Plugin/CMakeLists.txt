@@ -147,6 +147,17 @@ set_tests_properties(Plugin.TestBCCGeometryRepresentations PROPERTIES
   PASS_REGULAR_EXPRESSION "all checks passed"
   LABELS "Plugin")
 
+# The "BCC Volume" representation forwards its mappers' first-frame progress to
+# ParaView's progress handler (issue 18). Renders, so it needs an X display.
+add_test(NAME Plugin.TestBCCMapperProgress
+  COMMAND "${BCC_PVBATCH_EXECUTABLE}"
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestBCCMapperProgress.py"
+          "$<TARGET_FILE:BCCVolume>")
+set_tests_properties(Plugin.TestBCCMapperProgress PROPERTIES
+  FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:|Traceback|Segmentation|FAIL: "
+  PASS_REGULAR_EXPRESSION "all checks passed"
+  LABELS "Plugin")
+
 # Each script above needs its own arguments and pass/fail rules, so the tests
 # are listed by hand; this rule keeps a new Test*.py from being silently left
 # out: configuring fails until it has its block.
