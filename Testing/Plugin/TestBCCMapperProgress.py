@@ -55,7 +55,7 @@ def rendered(what):
 
 for number, (mapper, stage) in enumerate(MAPPERS.items()):
     # New samples for each mapper: its first frame sets everything up.
-    source = BCCAnalyticSource(FieldType="Marschner-Lobb", Dimensions=[48, 48, 96],
+    source = BCCAnalyticSource(FieldType="Marschner-Lobb", Dimensions=[32, 32, 64],
                                ScalarArrayName="f%d" % number)
     rep = Show(source, view)
     rep.Representation = "BCC Volume"
