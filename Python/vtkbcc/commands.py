@@ -177,6 +177,25 @@ class TextProgress:
         update = self.callback(label)
         algorithm.AddObserver("ProgressEvent", lambda caller, _event: update(caller.GetProgress()))
 
+    def observe_frames(self, mapper, label="first frame"):
+        """Draw the set-up progress of ``mapper``'s frames (a BCC mapper's first frame, or one
+        after a change: coefficients, structures, texture uploads) under ``label``, one line
+        per frame. Only the events that name a stage are drawn: the mapper's own pipeline pass
+        (no stage text, no work) and frames that set nothing up draw nothing."""
+        update = self.callback(label)
+
+        def on_progress(caller, _event):
+            if caller.GetProgressText():
+                update(caller.GetProgress())
+
+        def on_end(_caller, _event):
+            if self._shown is not None and self._shown[0] == label:
+                self.finish()
+                self._started.pop(label, None)  # the next frame's clock starts anew
+
+        mapper.AddObserver("ProgressEvent", on_progress)
+        mapper.AddObserver("EndEvent", on_end)
+
     def finish(self):
         """End the bar's line (when one was drawn)."""
         if self._shown is not None:

@@ -204,3 +204,27 @@ def test_cpu_ray_caster_reports_the_set_up_and_the_rays(scheme):
     view.window.Render()
     span = recorder.frame_span()
     assert span is not None and texts(span)[0] == "Initializing the %s interpolator" % other
+
+
+def test_command_line_bar_draws_the_first_frame():
+    """The command line's bar (vtkbcc.commands.TextProgress, what the benchmarks' scenes draw
+    on a terminal) shows a frame's set-up, one line ending at 100%, and nothing for a frame
+    that sets nothing up or for the mapper's own pipeline pass."""
+    import io
+
+    from vtkbcc.commands import TextProgress
+
+    stream = io.StringIO()
+    bar = TextProgress(True, stream=stream)
+    view, _ = scene(gpu_mapper(), "quintic-box-spline")
+    bar.observe_frames(view.mapper)
+    view.window.Render()
+    lines = [line.strip() for line in stream.getvalue().replace("\r", "\n").splitlines()
+             if line.strip()]
+    assert lines and all(line.startswith("first frame") for line in lines), lines
+    assert lines[-1].split("]")[1].split()[0] == "100%", lines
+    assert stream.getvalue().endswith("\n")
+    drawn = stream.getvalue()
+    view.renderer.GetActiveCamera().Azimuth(20)
+    view.window.Render()
+    assert stream.getvalue() == drawn

@@ -410,9 +410,15 @@ class VolumeScene:
     one frame and returns its seconds (after the GL work has finished), ``rgb()`` the last
     frame as floats in [0, 1], ``close()`` releases the window."""
 
+    # A function of a mapper that draws its first frame's progress (the command line sets
+    # vtkbcc.commands.TextProgress.observe_frames on a terminal); None draws nothing.
+    observe_mapper = None
+
     def __init__(self, data, mapper, prop, size):
         rc = rendering_modules()
         self.mapper = mapper
+        if VolumeScene.observe_mapper is not None:
+            VolumeScene.observe_mapper(mapper)
         mapper.SetInputData(data)
         self.volume = rc.vtkVolume()
         self.volume.SetMapper(mapper)

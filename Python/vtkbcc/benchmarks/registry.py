@@ -23,6 +23,7 @@ import dataclasses
 import importlib
 import os
 import shlex
+import sys
 
 from ..arguments import finite_float, positive_float, positive_int, seed  # noqa: F401 (for modules)
 from . import harness
@@ -137,4 +138,11 @@ def run_command(args, prog):
         raise harness.BenchmarkError("no X display (DISPLAY is not set): run it under xvfb-run -a")
     command = " ".join([prog] + [shlex.quote(a) for a in args.argv])
     log = (lambda *_: None) if args.quiet else (lambda text="": print(text, flush=True))
-    module.run(settings, args.out, log=log, command=command)
+    if not args.quiet and sys.stderr.isatty():
+        # The scenes' first frames (coefficients, texture uploads) draw a bar, as filters do.
+        from ..commands import TextProgress
+        harness.VolumeScene.observe_mapper = TextProgress(True).observe_frames
+    try:
+        module.run(settings, args.out, log=log, command=command)
+    finally:
+        harness.VolumeScene.observe_mapper = None
