@@ -197,7 +197,10 @@ public:
    * RequestData); Finish() (or the destructor) reports exactly 1.0 and fires
    * EndEvent, only when a stage began, so a frame that does no set-up reports
    * nothing. Values never decrease. The mapper's progress text names the
-   * current stage (reset to none by Finish()).
+   * current stage (reset to none by Finish()). (A modified mapper's own
+   * pipeline pass, run by vtkVolume::Update() before the frame as for every
+   * VTK mapper, is a StartEvent ... EndEvent pair of its own, with no progress
+   * text and no work.)
    *
    * GetForwarder() is a command that maps the ProgressEvents of an object
    * doing a stage's work (call data: a double in [0, 1], as

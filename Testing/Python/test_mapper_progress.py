@@ -25,9 +25,11 @@ Factory = vtkbcc.vtkBCCInterpolatorFactory
 COEFFICIENTS = {"quintic-box-spline": "Computing the quintic box spline coefficients",
                 "two-lattice-cubic-bspline":
                     "Computing the two-lattice cubic B-spline coefficients"}
-# The prefiltered BCC schemes (their Initialize solves for coefficients).
+# The prefiltered schemes (their Initialize solves for coefficients): BCC, and Cartesian ones
+# that the CPU ray caster takes on Cartesian data.
 PREFILTERED = ("quintic-box-spline", "quintic-box-spline-projection",
                "quintic-box-spline-projection-fir", "two-lattice-cubic-bspline")
+CC_PREFILTERED = ("cc-cubic-bspline", "cc-cubic-bspline-projection")
 DIMS = (14, 14, 28)
 
 
@@ -83,10 +85,11 @@ def stage_values(span, text):
     return [v for v, t in span if t == text]
 
 
-def scene(mapper, scheme=None, shade=False):
+def scene(mapper, scheme=None, shade=False, lattice="bcc"):
     if scheme is not None:
         assert mapper.SetSchemeByName(scheme)
-    view = VolumeScene(marschner_lobb("bcc", DIMS), mapper, transfer_function(shade=shade), 48)
+    dims = DIMS if lattice == "bcc" else (20, 20, 20)
+    view = VolumeScene(marschner_lobb(lattice, dims), mapper, transfer_function(shade=shade), 48)
     point_camera(view.renderer.GetActiveCamera())
     return view, Recorder(mapper)
 
@@ -146,6 +149,16 @@ def test_new_samples_are_reported_again(make):
     assert span is not None and "Uploading the volume texture" in texts(span), span
 
 
+@pytest.mark.parametrize("make", [gpu_mapper, slicing_mapper], ids=["gpu", "slicing"])
+def test_cartesian_volumes_report_their_upload(make):
+    view, recorder = scene(make(), lattice="cc")
+    view.window.Render()
+    span = recorder.frame_span()
+    assert span is not None and "Uploading the volume texture" in texts(span), span
+    view.window.Render()
+    assert recorder.take() == []
+
+
 def test_gpu_camera_change_reports_nothing():
     view, recorder = scene(gpu_mapper(), "quintic-box-spline")
     view.window.Render()
@@ -181,15 +194,16 @@ def test_projected_tetrahedra_report_the_structures_and_the_first_sort():
     assert "Reading the samples" not in texts(span)
 
 
-@pytest.mark.parametrize("scheme", PREFILTERED + ("barycentric",))
+@pytest.mark.parametrize("scheme", PREFILTERED + CC_PREFILTERED + ("barycentric",))
 def test_cpu_ray_caster_reports_the_set_up_and_the_rays(scheme):
-    view, recorder = scene(vtkbcc.vtkBCCRayCastMapper(), scheme)
+    lattice = "cc" if scheme in CC_PREFILTERED else "bcc"
+    view, recorder = scene(vtkbcc.vtkBCCRayCastMapper(), scheme, lattice=lattice)
     view.window.Render()
     span = recorder.frame_span()
     assert span is not None
     stage = "Initializing the %s interpolator" % scheme
     assert texts(span)[0] == stage and texts(span)[-1] == "Casting rays", span
-    if scheme in PREFILTERED:
+    if scheme in PREFILTERED + CC_PREFILTERED:
         inside = stage_values(span, stage)
         assert len(set(inside)) >= 4 and max(inside) < 1.0, span
 
@@ -199,7 +213,8 @@ def test_cpu_ray_caster_reports_the_set_up_and_the_rays(scheme):
     assert span is not None and set(texts(span)) == {"Casting rays"}, span
 
     # A scheme change initializes the new interpolator.
-    other = "quintic-box-spline" if scheme != "quintic-box-spline" else "barycentric"
+    other = ("cc-catmull-rom" if lattice == "cc"
+             else "quintic-box-spline" if scheme != "quintic-box-spline" else "barycentric")
     assert view.mapper.SetSchemeByName(other)
     view.window.Render()
     span = recorder.frame_span()
