@@ -88,7 +88,10 @@ struct FrameStages
       this->Progress->Begin(stage);
     }
   }
-  vtkCommand* Forwarder() const { return this->Progress ? this->Progress->GetForwarder() : nullptr; }
+  vtkCommand* Forwarder() const
+  {
+    return this->Progress ? this->Progress->GetForwarder() : nullptr;
+  }
 };
 
 /** Whether the superclass's GPURender loads its volume texture this frame: VTK 9.2's test
@@ -289,13 +292,15 @@ public:
     this->Stages.Upload = progress.AddStage("Uploading the volume texture", 2.0);
   }
 
-  /** Begins the texture load's stage when the superclass loads the texture this frame. */
+  /** Begins the texture load's stage when the superclass loads the texture in the frame
+   * it draws next. */
   void BeginUploadProgress(vtkOpenGLGPUVolumeRayCastMapper* mapper, vtkVolume* vol)
   {
     if (LoadsVolume(mapper, vol, this->Released))
     {
       this->Stages.Begin(this->Stages.Upload);
     }
+    this->Released = false;
   }
 
   /** Ends the frame's progress (1.0 when a stage began). */
@@ -306,7 +311,6 @@ public:
       this->Stages.Progress->Finish();
     }
     this->Stages = FrameStages();
-    this->Released = false;
   }
 
   // The shader property that holds the replacements below. It belongs to the

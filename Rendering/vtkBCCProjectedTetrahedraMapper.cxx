@@ -1158,7 +1158,8 @@ void vtkBCCProjectedTetrahedraMapper::RenderVolume(
   if (shading && (!in.NormalsValid || in.NormalsMethod != this->GradientMethod))
   {
     progress.Begin(normals);
-    in.PrepareNormals(image, this->GradientArrayName, this->GradientMethod, progress.GetForwarder());
+    in.PrepareNormals(
+      image, this->GradientArrayName, this->GradientMethod, progress.GetForwarder());
     if (!in.NormalsValid)
     {
       return;

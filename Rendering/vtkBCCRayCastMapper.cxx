@@ -915,7 +915,8 @@ bool vtkBCCRayCastMapper::CastRays(vtkImageData* image, vtkDataArray* scalars,
   vtkBCCVolumeMapperHelper::FrameProgress progress(this, nullptr);
   Internals& internal = *this->Internal;
   internal.Progress = &progress;
-  const char* scheme = this->Interpolator ? this->Interpolator->GetSchemeName() : this->GetSchemeName();
+  const char* scheme =
+    this->Interpolator ? this->Interpolator->GetSchemeName() : this->GetSchemeName();
   internal.InterpolatorStage = progress.AddStage(
     std::string("Initializing the ") + (scheme ? scheme : "") + " interpolator", 2.0);
   internal.EstimateStage = progress.AddStage("Estimating the gradients", 1.0);

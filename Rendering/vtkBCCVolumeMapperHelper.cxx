@@ -354,7 +354,8 @@ vtkSmartPointer<vtkDataArray> vtkBCCVolumeMapperHelper::EstimateGradients(
 }
 
 //------------------------------------------------------------------------------
-vtkBCCVolumeMapperHelper::FrameProgress::FrameProgress(vtkAlgorithm* mapper, vtkRenderWindow* window)
+vtkBCCVolumeMapperHelper::FrameProgress::FrameProgress(
+  vtkAlgorithm* mapper, vtkRenderWindow* window)
   : Mapper(mapper)
   , Window(window)
 {

@@ -35,7 +35,8 @@ vtkBCCVolumeRepresentation::~vtkBCCVolumeRepresentation() = default;
 void vtkBCCVolumeRepresentation::ObserveMapper(vtkAlgorithm* mapper)
 {
   // (The member-function observers hold the representation weakly.)
-  mapper->AddObserver(vtkCommand::ProgressEvent, this, &vtkBCCVolumeRepresentation::OnMapperProgress);
+  mapper->AddObserver(
+    vtkCommand::ProgressEvent, this, &vtkBCCVolumeRepresentation::OnMapperProgress);
   mapper->AddObserver(vtkCommand::EndEvent, this, &vtkBCCVolumeRepresentation::OnMapperProgress);
 }
 
