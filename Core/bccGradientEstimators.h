@@ -111,11 +111,52 @@ inline void AdaptiveGreyLevel(const Grid& grid, const Lattice3& L, double g[3])
  * L + (+-1, +-1, +-1)). Edges with a corner outside the volume are left out;
  * when none is left the component is the one of central differences 1.
  */
+/**
+ * Central differences 2 of a site whose 8 nearest neighbours all lie in the
+ * volume, from their values f in NearestNeighbours() order (bccLattice.h;
+ * neighbour (dx, dy, dz) at index 4 (dz > 0) + 2 (dy > 0) + (dx > 0)) and the
+ * sub-lattice steps h: the same sums, in the same order, as the general
+ * CentralDifferences2 below.
+ */
+inline void CentralDifferences2Interior(const double f[8], const double h[3], double g[3])
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    const int u = (a + 1) % 3, v = (a + 2) % 3;
+    double sum = 0.0;
+    for (int su = 0; su <= 1; ++su)
+    {
+      for (int sv = 0; sv <= 1; ++sv)
+      {
+        const int edge = (su << u) | (sv << v);
+        sum += (f[edge | (1 << a)] - f[edge]) / h[a];
+      }
+    }
+    g[a] = sum / 4;
+  }
+}
+
 template <typename Grid>
 inline void CentralDifferences2(const Grid& grid, const Lattice3& L, double g[3])
 {
   double h[3];
   SubLatticeSteps(grid.Lattice, h);
+  const std::array<Lattice3, 8> neighbours = NearestNeighbours(L);
+  bool interior = true;
+  for (const Lattice3& n : neighbours)
+  {
+    interior = interior && grid.Box.Contains(n);
+  }
+  if (interior)
+  {
+    double f[8];
+    for (int c = 0; c < 8; ++c)
+    {
+      f[c] = grid.AtSite(neighbours[c]);
+    }
+    CentralDifferences2Interior(f, h, g);
+    return;
+  }
   for (int a = 0; a < 3; ++a)
   {
     const int u = (a + 1) % 3, v = (a + 2) % 3;

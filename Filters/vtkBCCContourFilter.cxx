@@ -84,6 +84,8 @@ struct ContourSettings
   /** Places the vertices at the roots of this reconstruction along their
    * edges (nullptr: linear interpolation, the default). */
   vtkBCCInterpolator* Root = nullptr;
+  /** With Root null: the vertices at the cubic Hermite roots (CubicHermiteCut). */
+  bool Hermite = false;
 };
 
 /** A cut edge: its ends' point ids, its owner's storage index and direction
@@ -98,6 +100,11 @@ struct CutEdge
 
 /** Iterations of the bracketed root search along a cut edge. */
 constexpr int RootIterations = 3;
+
+/** At most this many Newton steps find a cubic Hermite root, stopping when
+ * a step is below HermiteTolerance (in t). */
+constexpr int HermiteIterations = 8;
+constexpr double HermiteTolerance = 1e-9;
 
 /**
  * Moves the cut of every edge in `edges` to the root of `scheme` - iso on the
@@ -309,23 +316,124 @@ bool PlanContours(vtkAlgorithm* self, const ContourSettings& settings,
 }
 
 /**
- * The unit normal at the cut t of edge d from sample (i, j, k): minus the
- * interpolated gradient of the edge's ends, normalized, into `normal`.
+ * Central differences 2 (bccGradientEstimators.h) at the sample of storage
+ * index (i, j, k): read through point-id offsets where its 8 nearest
+ * neighbours are in the box (the same sums as the general estimator, which
+ * handles the others).
  */
 template <typename T>
-void CutNormal(const Estimator<T>& gradient, const TypedSamples<T>& samples, bcc::Index i,
-  bcc::Index j, bcc::Index k, int d, double t, float* normal)
+class NearestNeighbourGradient
 {
-  const bcc::Lattice3 L0 = bcc::IndexToLattice(i, j, k);
-  const bcc::Lattice3 off = bcc::EdgeDirectionOffset(d);
-  const bcc::Lattice3 L1 = { L0[0] + off[0], L0[1] + off[1], L0[2] + off[2] };
-  double g0[3], g1[3], g[3];
-  gradient(samples, L0, g0);
-  gradient(samples, L1, g1);
-  // A gradient that reads a NaN sample is left out (a zero normal
-  // when both are).
+public:
+  explicit NearestNeighbourGradient(const TypedSamples<T>& samples)
+    : Samples(samples)
+  {
+    const bcc::Extent& box = samples.Box;
+    const bcc::Index nx = box.Dimension(0), nxy = nx * box.Dimension(1);
+    for (int p = 0; p < 2; ++p)
+    {
+      for (int c = 0; c < 8; ++c)
+      {
+        // Neighbour (dx, dy, dz) of a site on a plane of parity p: storage
+        // offset ((2p + dx - 1) / 2, (2p + dy - 1) / 2, dz) (bccLattice.h).
+        const bcc::Index dx = (c & 1) ? 1 : -1, dy = (c & 2) ? 1 : -1, dz = (c & 4) ? 1 : -1;
+        this->Offsets[p][c] = (2 * p + dx - 1) / 2 + nx * ((2 * p + dy - 1) / 2) + nxy * dz;
+      }
+    }
+    bcc::SubLatticeSteps(samples.Lattice, this->H);
+  }
+
+  void operator()(bcc::Index i, bcc::Index j, bcc::Index k, double g[3]) const
+  {
+    const bcc::Extent& box = this->Samples.Box;
+    if (i > box.Lo[0] && i < box.Hi[0] && j > box.Lo[1] && j < box.Hi[1] && k > box.Lo[2] &&
+      k < box.Hi[2])
+    {
+      const bcc::Index pid = box.PointId(i, j, k);
+      const bcc::Index* offsets = this->Offsets[bcc::Parity(k)];
+      double f[8];
+      for (int c = 0; c < 8; ++c)
+      {
+        f[c] = this->Samples.Value(pid + offsets[c], 0, 0);
+      }
+      bcc::CentralDifferences2Interior(f, this->H, g);
+      return;
+    }
+    bcc::CentralDifferences2(this->Samples, bcc::IndexToLattice(i, j, k), g);
+  }
+
+private:
+  const TypedSamples<T>& Samples;
+  bcc::Index Offsets[2][8];
+  double H[3];
+};
+
+/**
+ * The root in [0, 1] of the cubic Hermite interpolant of an edge whose ends
+ * have the values a = f0 - iso and b = f1 - iso (of opposite signs) and the
+ * derivatives d0, d1 along it (per unit t), starting from t (the linear
+ * cut). The derivatives are first limited as Fritsch and Carlson do
+ * ("Monotone piecewise cubic interpolation", SIAM J. Numer. Anal. 17(2),
+ * 1980: the sign of the secant b - a, (d0, d1) / (b - a) inside the circle
+ * of radius 3), so the cubic is monotone on the edge and its root unique;
+ * then Newton's iteration kept inside the bracket (bisection where a step
+ * leaves it). Without a bracket or with a non-finite derivative t is kept.
+ */
+double CubicHermiteRoot(double a, double b, double d0, double d1, double t)
+{
+  if (!(a * b < 0.0) || !std::isfinite(d0 + d1))
+  {
+    return t;
+  }
+  const double s = b - a;
+  double alpha = std::max(0.0, d0 / s), beta = std::max(0.0, d1 / s);
+  const double r2 = alpha * alpha + beta * beta;
+  if (r2 > 9.0)
+  {
+    const double tau = 3.0 / std::sqrt(r2);
+    alpha *= tau;
+    beta *= tau;
+  }
+  d0 = alpha * s;
+  d1 = beta * s;
+  // p(t) = a + d0 t + c2 t^2 + c3 t^3, the Hermite form expanded.
+  const double c2 = 3.0 * s - 2.0 * d0 - d1, c3 = d0 + d1 - 2.0 * s;
+  double lo = 0.0, hi = 1.0;
+  for (int iteration = 0; iteration < HermiteIterations; ++iteration)
+  {
+    const double p = a + t * (d0 + t * (c2 + t * c3));
+    if (p == 0.0)
+    {
+      return t;
+    }
+    ((p < 0.0) == (a < 0.0) ? lo : hi) = t;
+    const double slope = d0 + t * (2.0 * c2 + 3.0 * t * c3);
+    double next = slope != 0.0 ? t - p / slope : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi))
+    {
+      next = 0.5 * (lo + hi);
+    }
+    const bool converged = std::abs(next - t) <= HermiteTolerance;
+    t = next;
+    if (converged)
+    {
+      break;
+    }
+  }
+  return t;
+}
+
+/**
+ * The unit normal at the cut t of an edge whose ends have the gradient
+ * estimates g0 and g1: minus their linear interpolation, normalized, into
+ * `normal`. A gradient that read a NaN sample is left out (a zero normal
+ * when both did).
+ */
+void CutNormal(const double g0[3], const double g1[3], double t, float* normal)
+{
   const bool finite0 = std::isfinite(g0[0] + g0[1] + g0[2]);
   const bool finite1 = std::isfinite(g1[0] + g1[1] + g1[2]);
+  double g[3];
   for (int c = 0; c < 3; ++c)
   {
     g[c] = finite0 && finite1 ? g0[c] + t * (g1[c] - g0[c])
@@ -419,6 +527,8 @@ int RunContour(vtkAlgorithm* self, const ContourSettings& settings, vtkBCCImageD
 
   // Pass 5.
   const Estimator<T> gradient = EstimatorOf<T>(settings.NormalMethod);
+  const NearestNeighbourGradient<T> hermiteGradient(samples);
+  const bool normalsFromHermite = settings.NormalMethod == 1; // CENTRAL_DIFFERENCES_2
   float* n = settings.ComputeNormals ? normals->GetPointer(0) : nullptr;
   const bcc::ConvertingWriter scalarWriter(scalars);
   const bool computeScalars = settings.ComputeScalars;
@@ -428,12 +538,40 @@ int RunContour(vtkAlgorithm* self, const ContourSettings& settings, vtkBCCImageD
     const double iso = settings.Values[v];
     auto write = [&](bcc::Index id, bcc::Index a, bcc::Index b, bcc::Index i, bcc::Index j,
                    bcc::Index k, int d, double t) {
+      const auto off = bcc::EdgeEndStorageOffset(d, bcc::Parity(k));
+      const bcc::Index i1 = i + off[0], j1 = j + off[1], k1 = k + off[2];
+      double x0[3], x1[3];
+      geometry.IndexToPosition(i, j, k, x0);
+      geometry.IndexToPosition(i1, j1, k1, x1);
+      // Gradients at the two ends: those of the Hermite cut, reused for the
+      // normals when NormalMethod is the same estimator.
+      double h0[3], h1[3];
+      if (settings.Hermite)
+      {
+        hermiteGradient(i, j, k, h0);
+        hermiteGradient(i1, j1, k1, h1);
+        double d0 = 0.0, d1 = 0.0;
+        for (int c = 0; c < 3; ++c)
+        {
+          d0 += h0[c] * (x1[c] - x0[c]);
+          d1 += h1[c] * (x1[c] - x0[c]);
+        }
+        t = CubicHermiteRoot(samples.Value(a, 0, 0) - iso, samples.Value(b, 0, 0) - iso, d0, d1, t);
+      }
       double x[3];
-      bcc::EdgePosition(geometry, i, j, k, d, t, x);
+      for (int c = 0; c < 3; ++c)
+      {
+        x[c] = x0[c] + t * (x1[c] - x0[c]);
+      }
       coordinates.Set(id, x);
       if (n)
       {
-        CutNormal(gradient, samples, i, j, k, d, t, n + 3 * id);
+        if (!settings.Hermite || !normalsFromHermite)
+        {
+          gradient(samples, bcc::IndexToLattice(i, j, k), h0);
+          gradient(samples, bcc::IndexToLattice(i1, j1, k1), h1);
+        }
+        CutNormal(h0, h1, t, n + 3 * id);
       }
       if (computeScalars)
       {
@@ -634,6 +772,8 @@ int vtkBCCContourFilter::RequestData(
   settings.ComputeNormals = this->ComputeNormals != 0;
   settings.NormalMethod = this->NormalMethod;
   settings.DoublePoints = this->OutputPointsPrecision == vtkAlgorithm::DOUBLE_PRECISION;
+  settings.Hermite = this->VertexPlacement == CUBIC_HERMITE &&
+    this->Scheme == vtkBCCInterpolatorFactory::BARYCENTRIC;
   if (this->Scheme != vtkBCCInterpolatorFactory::BARYCENTRIC)
   {
     if (!vtkBCCInterpolatorFactory::IsBCCScheme(this->Scheme))
@@ -730,6 +870,13 @@ void vtkBCCContourFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ArrayComponent: " << this->ArrayComponent << "\n";
   os << indent << "OutputPointsPrecision: " << this->OutputPointsPrecision << "\n";
   os << indent << "Scheme: " << this->Scheme << "\n";
+  os << indent << "VertexPlacement: " << this->GetVertexPlacementAsString() << "\n";
+}
+
+//------------------------------------------------------------------------------
+const char* vtkBCCContourFilter::GetVertexPlacementAsString()
+{
+  return this->VertexPlacement == CUBIC_HERMITE ? "CubicHermite" : "LinearCut";
 }
 
 //------------------------------------------------------------------------------

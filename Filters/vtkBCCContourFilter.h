@@ -13,8 +13,12 @@
  * on optimal regular samples", VisSym 2003. The result equals
  * vtkBCCImageDataToUnstructuredGrid followed by vtkContourFilter up to the
  * order of points and triangles and the diagonal that splits a quadrilateral
- * cut. With Scheme set to another BCC reconstruction the triangles stay the
- * same and each vertex moves along its edge to that reconstruction's root.
+ * cut. Two options keep the triangles and move each vertex along its edge:
+ * VertexPlacement CUBIC_HERMITE puts it at the root of the edge's cubic
+ * Hermite interpolant (the two samples and the central-differences-2
+ * gradients at them), which follows a smooth level set of the data at the
+ * cost of one cubic root per vertex; Scheme set to another BCC
+ * reconstruction puts it at that reconstruction's root.
  *
  * Points are merged: each cut lattice edge (bccMarchingTetrahedra.h numbers
  * them) gives one output point, so the surface of each contour value is
@@ -128,6 +132,43 @@ public:
   vtkGetMacro(Scheme, int);
   ///@}
 
+  /** Where the vertices lie on their cut edges with the BARYCENTRIC Scheme. */
+  enum VertexPlacements
+  {
+    LINEAR_CUT = 0,
+    CUBIC_HERMITE = 1
+  };
+
+  ///@{
+  /**
+   * Vertex placement with the BARYCENTRIC Scheme (with another Scheme the
+   * vertices are at its roots and this is not used). LINEAR_CUT (the
+   * default): the linear interpolation of the edge's two samples, the exact
+   * level set of the Delaunay tetrahedra's piecewise-linear interpolant.
+   * CUBIC_HERMITE: the root of the cubic Hermite interpolant along the edge
+   * of its two samples and of the directional derivatives of the gradient
+   * estimates at them, central differences 2 (the mean differences along
+   * the edges of the cube of 8 nearest neighbours, the scale of the
+   * Delaunay edges; vtkBCCGradientFilter's CENTRAL_DIFFERENCES_2), limited
+   * as Fritsch and Carlson do (SIAM J. Numer. Anal. 17(2), 1980) so that
+   * the cubic is monotone on the edge and the root unique, found by
+   * bracketed Newton steps. Linear fields keep the linear cut (the
+   * estimator is exact on them); a sample whose gradient reads a NaN keeps
+   * the linear cut. The triangles, their orientation and the merged points
+   * are those of LINEAR_CUT, so the surface stays watertight; normals and
+   * point arrays are interpolated at the moved cut (with NormalMethod
+   * CENTRAL_DIFFERENCES_2 the same gradients give the normals). No set-up
+   * and no reconstruction is evaluated: it approximates the roots of a
+   * smooth (C1) reconstruction of the samples at the cost of the two
+   * gradient estimates and one cubic root per vertex.
+   */
+  vtkSetClampMacro(VertexPlacement, int, LINEAR_CUT, CUBIC_HERMITE);
+  vtkGetMacro(VertexPlacement, int);
+  void SetVertexPlacementToLinearCut() { this->SetVertexPlacement(LINEAR_CUT); }
+  void SetVertexPlacementToCubicHermite() { this->SetVertexPlacement(CUBIC_HERMITE); }
+  const char* GetVertexPlacementAsString();
+  ///@}
+
   ///@{
   /**
    * Component of the contoured array (default 0).
@@ -167,6 +208,7 @@ protected:
   int ArrayComponent = 0;
   int OutputPointsPrecision = DEFAULT_PRECISION;
   int Scheme;
+  int VertexPlacement = LINEAR_CUT;
 
 private:
   /** What the kept scheme set-up was made for. */
