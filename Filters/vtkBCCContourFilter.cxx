@@ -408,8 +408,10 @@ double CubicHermiteRoot(double a, double b, double d0, double d1, double t)
     }
     ((p < 0.0) == (a < 0.0) ? lo : hi) = t;
     const double slope = d0 + t * (2.0 * c2 + 3.0 * t * c3);
+    // A step to the bracket's end that is t itself converged; one beyond
+    // the bracket bisects.
     double next = slope != 0.0 ? t - p / slope : 0.5 * (lo + hi);
-    if (!(next > lo && next < hi))
+    if (!(next >= lo && next <= hi))
     {
       next = 0.5 * (lo + hi);
     }

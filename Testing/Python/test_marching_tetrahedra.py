@@ -561,3 +561,150 @@ def test_slice_degenerate_cases():
     cut.Update()
     z1 = points_of(cut.GetOutput())[:, 2]
     assert np.allclose(z0, 2.05) and np.allclose(z1, 3.05)
+
+
+# -- cubic Hermite vertex placement ----------------------------------------------------------
+
+HERMITE = vtkbcc.vtkBCCContourFilter.CUBIC_HERMITE
+
+
+def assert_watertight_and_oriented(surface):
+    directed = {}
+    for t in triangles_of(surface):
+        for q in range(3):
+            edge = (int(t[q]), int(t[(q + 1) % 3]))
+            directed[edge] = directed.get(edge, 0) + 1
+    assert all(count == 1 for count in directed.values())
+    assert all((b, a) in directed for (a, b) in directed)
+
+
+def edge_parameters(volume, surface):
+    """For every point of `surface`: the ids of its lattice edge's two samples, their
+    positions and the point's parameter t along the edge (from the first end)."""
+    x = points_of(surface)
+    ends = edges_of_points(volume, x)
+    sites = vtk_to_numpy(vtkbcc_points(volume))
+    x0, x1 = sites[ends[:, 0]], sites[ends[:, 1]]
+    t = np.einsum("ij,ij->i", x - x0, x1 - x0) / np.einsum("ij,ij->i", x1 - x0, x1 - x0)
+    return ends, x0, x1, t
+
+
+def vtkbcc_points(volume):
+    mesh = vtkbcc.vtkBCCImageDataToUnstructuredGrid()
+    mesh.SetInputData(volume)
+    mesh.Update()
+    return mesh.GetOutput().GetPoints().GetData()
+
+
+def monotone_hermite(a, b, d0, d1, t):
+    """The Fritsch-Carlson limited cubic Hermite interpolant (values a, b, derivatives d0, d1
+    per unit t) at t, written independently of the filter."""
+    s = b - a
+    alpha, beta = np.maximum(d0 / s, 0.0), np.maximum(d1 / s, 0.0)
+    r = np.sqrt(alpha ** 2 + beta ** 2)
+    scale = np.where(r > 3.0, 3.0 / np.maximum(r, 1e-300), 1.0)
+    d0, d1 = alpha * scale * s, beta * scale * s
+    h00, h10 = 2 * t ** 3 - 3 * t ** 2 + 1, t ** 3 - 2 * t ** 2 + t
+    h01, h11 = -2 * t ** 3 + 3 * t ** 2, t ** 3 - t ** 2
+    return h00 * a + h10 * d0 + h01 * b + h11 * d1
+
+
+def test_hermite_vertices_are_roots_of_the_edge_cubic():
+    volume = bcc_volume((12, 11, 22), (0.5, 0.5, 0.25), blob, origin=(-0.2, 0.1, 0.05))
+    iso = 0.3
+    linear = bcc_contour(volume, [iso], OutputPointsPrecision=1)
+    hermite = bcc_contour(volume, [iso], OutputPointsPrecision=1, VertexPlacement=HERMITE)
+    # the tetrahedra's triangles, each point moved along its own edge
+    assert np.array_equal(triangles_of(linear), triangles_of(hermite))
+    ends, x0, x1, t = edge_parameters(volume, hermite)
+    assert np.array_equal(ends, edges_of_points(volume, points_of(linear)))
+    assert t.min() >= -1e-9 and t.max() <= 1 + 1e-9
+    # the edge's cubic from the samples and vtkBCCGradientFilter's central differences 2
+    gradient = vtkbcc.vtkBCCGradientFilter()
+    gradient.SetInputData(volume)
+    gradient.SetMethod(vtkbcc.vtkBCCGradientFilter.CENTRAL_DIFFERENCES_2)
+    gradient.Update()
+    g = vtk_to_numpy(gradient.GetOutput().GetPointData().GetArray("Gradient"))
+    f = vtk_to_numpy(volume.GetPointData().GetScalars())
+    e = x1 - x0
+    a, b = f[ends[:, 0]] - iso, f[ends[:, 1]] - iso
+    d0 = np.einsum("ij,ij->i", g[ends[:, 0]], e)
+    d1 = np.einsum("ij,ij->i", g[ends[:, 1]], e)
+    residual = monotone_hermite(a, b, d0, d1, t)
+    assert np.abs(residual).max() < 1e-9
+    moved = np.abs(t - a / (a - b))
+    assert np.median(moved) > 1e-3  # the cubic's root, not the linear cut
+
+
+def test_hermite_exact_on_quadratics():
+    # central differences 2 are exact on quadratics away from the faces and the limited
+    # cubic Hermite interpolant reproduces a quadratic that is monotone on the edge, so
+    # those vertices lie on the exact level set |x|^2 = 1
+    volume = bcc_volume((16, 16, 32), (0.2, 0.2, 0.1), lambda x, y, z: x * x + y * y + z * z,
+                        origin=(-1.5 + 0.013, -1.5 + 0.007, -1.5 + 0.011), extra=False)
+    hermite = bcc_contour(volume, [1.0], OutputPointsPrecision=1, VertexPlacement=HERMITE)
+    linear = bcc_contour(volume, [1.0], OutputPointsPrecision=1)
+    _, x0, x1, _ = edge_parameters(volume, hermite)
+    e = x1 - x0
+    f0, f1 = (x0 ** 2).sum(axis=1), (x1 ** 2).sum(axis=1)
+    monotone = ((2 * x0 * e).sum(axis=1) * (f1 - f0) >= 0) & ((2 * x1 * e).sum(axis=1) * (f1 - f0) >= 0)
+    assert monotone.mean() > 0.95
+    assert_watertight_and_oriented(hermite)  # a closed surface inside the volume
+    r2 = (points_of(hermite) ** 2).sum(axis=1)
+    assert np.abs(r2[monotone] - 1.0).max() < 1e-9
+    assert np.abs(r2 - 1.0).max() < 0.5 * np.abs((points_of(linear) ** 2).sum(axis=1) - 1.0).max()
+
+
+def test_hermite_sphere_converges_at_second_order_below_the_linear_cut():
+    errors = {key: ([], []) for key in ("linear", "hermite")}
+    for T in (0.2, 0.1, 0.05):
+        for key, options in (("linear", {}), ("hermite", {"VertexPlacement": HERMITE})):
+            area, enclosed = area_and_volume(
+                bcc_contour(sphere_volume(T), [1.0], ComputeNormals=False, **options))
+            errors[key][0].append(abs(area - 4 * math.pi))
+            errors[key][1].append(abs(enclosed - 4 * math.pi / 3))
+    for area_or_volume in (0, 1):
+        e = errors["hermite"][area_or_volume]
+        orders = [math.log2(e[n] / e[n + 1]) for n in range(len(e) - 1)]
+        assert min(orders) > 1.7, (e, orders)
+        assert all(h < lin for h, lin in zip(e, errors["linear"][area_or_volume]))
+
+
+def test_hermite_linear_field_normals_threads_and_nan():
+    a = np.array([0.3, -0.7, 0.5])
+    volume = bcc_volume((9, 10, 17), (1.0, 0.8, 0.5), lambda x, y, z: a[0] * x + a[1] * y + a[2] * z,
+                        origin=(0.1, 0.2, 0.3))
+    for method in (0, 1):  # normals from their own estimator or from the Hermite gradients
+        surface = bcc_contour(volume, [-1.0, 0.5, 2.0], OutputPointsPrecision=1,
+                              VertexPlacement=HERMITE, NormalMethod=method)
+        f = vtk_to_numpy(surface.GetPointData().GetScalars())
+        assert np.abs(points_of(surface) @ a - f).max() < 1e-12  # the linear cut, exact
+        normals = vtk_to_numpy(surface.GetPointData().GetNormals())
+        assert np.abs(normals + a / np.linalg.norm(a)).max() < 1e-6
+    big = bcc_volume((48, 48, 96), (0.25, 0.25, 0.125), blob)
+    outputs = []
+    previous = vtkbcc.vtkBCCSMPTools.GetNumberOfThreads()
+    try:
+        for threads in (1, 3):
+            vtkbcc.vtkBCCSMPTools.SetNumberOfThreads(threads)
+            outputs.append(bcc_contour(big, [0.1, 0.6], VertexPlacement=HERMITE))
+    finally:
+        vtkbcc.vtkBCCSMPTools.SetNumberOfThreads(previous)
+    assert np.array_equal(points_of(outputs[0]), points_of(outputs[1]))
+    nan = bcc_volume((10, 9, 15), (1.0, 1.0, 0.5), blob)
+    values = vtk_to_numpy(nan.GetPointData().GetScalars())
+    values[::17] = np.nan
+    surface = bcc_contour(nan, [0.2], VertexPlacement=HERMITE)
+    assert surface.GetNumberOfCells() > 0
+    assert np.all(np.isfinite(points_of(surface)))
+    # the placement is named, clamped and applies to the Barycentric scheme only
+    contour = vtkbcc.vtkBCCContourFilter()
+    assert contour.GetVertexPlacement() == vtkbcc.vtkBCCContourFilter.LINEAR_CUT
+    contour.SetVertexPlacementToCubicHermite()
+    assert contour.GetVertexPlacementAsString() == "CubicHermite"
+    contour.SetVertexPlacement(7)
+    assert contour.GetVertexPlacement() == HERMITE
+    sphere = sphere_volume(0.25)
+    roots = bcc_contour(sphere, [1.0], Scheme=QUINTIC)
+    both = bcc_contour(sphere, [1.0], Scheme=QUINTIC, VertexPlacement=HERMITE)
+    assert np.array_equal(points_of(roots), points_of(both))
