@@ -817,6 +817,36 @@
         </Documentation>
       </IntVectorProperty>
 
+      <!-- BCC Contour: cubic Hermite vertex placement (issue 17, branch contour17). -->
+      <IntVectorProperty name="VertexPlacement"
+                         label="Vertex Placement"
+                         command="SetVertexPlacement"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Linear Cut" />
+          <Entry value="1" text="Cubic Hermite" />
+        </EnumerationDomain>
+        <Documentation>
+          Where each vertex lies on its cut lattice edge with the Barycentric
+          Vertex Scheme. Linear Cut (the default): the exact iso-surface of
+          the Delaunay tetrahedra, identical to BCC To Tetrahedra followed by
+          Contour. Cubic Hermite (recommended for real data): the root of the
+          edge's cubic Hermite interpolant from its two samples and their
+          central-differences-2 gradients, monotone by construction; the
+          same triangles, a smooth surface much closer to what Contour gives
+          on the Cartesian original, with no set-up and about the cost of
+          the linear cut. Another Vertex Scheme puts the vertices at its
+          roots instead.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator"
+                                   mode="visibility"
+                                   property="Scheme"
+                                   value="4" />
+        </Hints>
+      </IntVectorProperty>
+
       <IntVectorProperty name="OutputPointsPrecision"
                          command="SetOutputPointsPrecision"
                          number_of_elements="1"

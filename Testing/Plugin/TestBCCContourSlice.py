@@ -84,6 +84,19 @@ check(same(roots, reference.GetOutput()),
       "BCC Contour with a vertex scheme equals the VTK class with it")
 check(roots.GetNumberOfCells() == surface.GetNumberOfCells(),
       "the vertex scheme keeps the triangles")
+contour.VertexScheme = "Barycentric"
+contour.VertexPlacement = "Cubic Hermite"
+hermite = servermanager.Fetch(contour)
+reference.SetScheme(vtkbcc.vtkBCCInterpolatorFactory.BARYCENTRIC)
+reference.SetVertexPlacement(vtkbcc.vtkBCCContourFilter.CUBIC_HERMITE)
+reference.Update()
+check(same(hermite, reference.GetOutput()),
+      "BCC Contour with Vertex Placement Cubic Hermite equals the VTK class with it")
+check(not same(hermite, surface), "the Hermite placement moves the vertices")
+hermite_radius = np.linalg.norm(vtk_to_numpy(hermite.GetPoints().GetData()), axis=1)
+check(np.all(((hermite_radius > 0.55) & (hermite_radius < 0.65)) |
+             ((hermite_radius > 0.75) & (hermite_radius < 0.85))),
+      "the Hermite iso-surfaces are the same spheres")
 
 cut = BCCSlice(Input=source)  # noqa: F821
 cut.SliceType = "Plane"
