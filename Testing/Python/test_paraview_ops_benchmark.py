@@ -95,7 +95,7 @@ def test_a_row_per_volume_and_operation_with_finite_figures(quick_run):
 def test_smooth_contour_area_agrees_with_the_stock_contour(quick_run):
     _, content = quick_run
     (fuel,) = [r for r in content["table"] if r["volume"] == "fuel" and r["operation"] == "contour"
-               and r["scheme"] is None]
+               and r["variant"] is None]
     assert fuel["area_difference"] < ops.AREA_TARGET
     # the interpolants' level sets on a grid twice as fine bracket ParaView's Contour closely
     for area in fuel["upsampled_areas"].values():
@@ -112,9 +112,16 @@ def test_root_scheme_rows_keep_the_triangles(quick_run):
     _, content = quick_run
     for volume in ("fuel", "neghip"):
         rows = [r for r in content["table"] if r["volume"] == volume and r["operation"] == "contour"]
-        by_scheme = {r["scheme"]: r for r in rows}
-        assert set(by_scheme) == {None, ops.ROOT_SCHEME[0]}
-        linear, roots = by_scheme[None], by_scheme[ops.ROOT_SCHEME[0]]
+        by_variant = {r["variant"]: r for r in rows}
+        assert set(by_variant) == {None} | {v[0] for v in ops.CONTOUR_VARIANTS if v}
+        linear = by_variant[None]
+        roots = by_variant["%s roots" % ops.ROOT_SCHEME[0]]
+        hermite = by_variant["%s vertices" % ops.HERMITE[0]]
+        assert roots["scheme"] == ops.ROOT_SCHEME[0] and hermite["scheme"] is None
         # the vertices move along their edges; the triangles are the same
-        assert roots["bcc_cells"] == linear["bcc_cells"]
-        assert roots["bcc_first_ms"] > 0 and math.isfinite(roots["area_difference"])
+        for moved in (roots, hermite):
+            assert moved["bcc_cells"] == linear["bcc_cells"]
+            assert moved["bcc_first_ms"] > 0 and math.isfinite(moved["area_difference"])
+        # the smooth placements bring the area of the smooth Fuel volume closer to the stock one
+        if volume == "fuel":
+            assert hermite["area_difference"] < ops.AREA_TARGET

@@ -22,9 +22,13 @@ whole volume's sample RMS is reported beside it. For Contour the surface areas o
 iso-surfaces are compared too (target: within 1%), with two controls: marching tetrahedra on
 the CC samples (the interpolant's share of a difference) and the level sets of the CC samples'
 trilinear and cubic B-spline interpolants on a grid twice as fine (how far ParaView's Contour
-itself is from the level set of the function the BCC volume is sampled from). Contour runs a
-second time with the vertices at the roots of the quintic box spline along the cut edges
-(BCC Contour's Scheme; ROOT_SCHEME).
+itself is from the level set of the function the BCC volume is sampled from). Contour runs
+twice more with the same triangles and the vertices moved along their cut edges: to the roots
+of the quintic box spline (BCC Contour's Scheme; ROOT_SCHEME) and to the roots of each edge's
+cubic Hermite interpolant (BCC Contour's Vertex Placement, the recommended setting; HERMITE).
+
+Fast operations are repeated until each side has run at least MIN_TIMED_SECONDS in all (at most
+MAX_REPEATS times), so that the medians of small volumes are not those of three noisy runs.
 
 Targets (issue 17): BCC Contour <= 1.5x ParaView's Contour on the CC original; BCC Slice, BCC Clip
 and BCC Plot Over Line <= 1.5x their stock counterparts.
@@ -134,8 +138,8 @@ def _volume_files(settings):
 
 
 def estimate_seconds(settings):
-    # contour: the default and the ROOT_SCHEME rows (its set-up included)
-    per_op = {"contour": 8.0, "slice": 0.5, "clip": 25.0, "plot-over-line": 35.0}
+    # contour: the default, the ROOT_SCHEME (its set-up included) and the HERMITE rows
+    per_op = {"contour": 10.0, "slice": 0.5, "clip": 25.0, "plot-over-line": 35.0}
     total = 0.0
     for key, _, path in _volume_files(settings):
         scale = 1.0 if key in ("brain",) else 0.05
@@ -315,6 +319,15 @@ UPSAMPLED_MAX_SAMPLES = 10_000_000
 #: BCC Contour's vertex scheme of the extra rows: the roots of the quintic box spline along
 #: the cut edges (vtkBCCInterpolatorFactory.QUINTIC_BOX_SPLINE)
 ROOT_SCHEME = ("quintic-box-spline", 10)
+#: BCC Contour's recommended vertex placement of the extra rows: the root of each cut edge's
+#: cubic Hermite interpolant (vtkBCCContourFilter.CUBIC_HERMITE)
+HERMITE = ("cubic-hermite", 1)
+#: the contour variants: (row label suffix, proxy property, value); None: the defaults
+CONTOUR_VARIANTS = (None, ("%s roots" % ROOT_SCHEME[0], "Scheme", ROOT_SCHEME[1]),
+                    ("%s vertices" % HERMITE[0], "VertexPlacement", HERMITE[1]))
+#: each side of a comparison runs at least this long in all (fast operations repeat)
+MIN_TIMED_SECONDS = 1.0
+MAX_REPEATS = 25
 
 
 #: bins of the histogram that tells whether an iso value lies in a plateau of the data
@@ -424,7 +437,7 @@ class _Session:
             self.simple.Delete(proxy)
 
 
-def _configure(key, proxy, data, scalars, iso, bcc, scheme=None):
+def _configure(key, proxy, data, scalars, iso, bcc, variant=None):
     center = list(data.GetCenter())
     bounds = data.GetBounds()
     if key == "contour":
@@ -432,8 +445,8 @@ def _configure(key, proxy, data, scalars, iso, bcc, scheme=None):
         proxy.Isosurfaces = [iso]
         if not bcc:
             proxy.ComputeScalars = 1
-        elif scheme is not None:
-            proxy.SetPropertyWithName("Scheme", scheme)
+        elif variant is not None:
+            proxy.SetPropertyWithName(variant[1], variant[2])
     elif key in ("slice", "clip"):
         plane = proxy.SliceType if key == "slice" else proxy.ClipType
         plane.Origin = center
@@ -484,33 +497,39 @@ def measure(settings, log=print):
                                  "bcc_dims": list(bcc.GetDimensions()),
                                  "samples_rms": samples_rms, "iso": list(isos)}
         cc_producer, bcc_producer = session.producer(cc), session.producer(bcc)
-        # Contour twice: the default (linear cuts) and the vertices on the roots of ROOT_SCHEME
-        cases = [(okey, stock_name, bcc_name, iso, scheme)
+        # Contour in each variant: the default (linear cuts), the vertices on the roots of
+        # ROOT_SCHEME and on the cubic Hermite roots
+        cases = [(okey, stock_name, bcc_name, iso, variant)
                  for okey, stock_name, bcc_name, _ in OPERATIONS if okey in settings.operations
                  for iso in (isos if okey == "contour" else (isos[0],))
-                 for scheme in ((None, ROOT_SCHEME) if okey == "contour" else (None,))]
-        for okey, stock_name, bcc_name, iso, scheme in cases:
+                 for variant in (CONTOUR_VARIANTS if okey == "contour" else (None,))]
+        for okey, stock_name, bcc_name, iso, variant in cases:
             case = "contour %g" % iso if okey == "contour" else okey
-            if scheme is not None:
-                case += ", %s roots" % scheme[0]
+            scheme = ROOT_SCHEME if variant is not None and variant[1] == "Scheme" else None
+            if variant is not None:
+                case += ", %s" % variant[0]
             progress.step("%s: %s" % (label, case), 1.0)
             stock = session.proxy(stock_name, cc_producer)
             ours = session.proxy(bcc_name, bcc_producer)
             _configure(okey, stock, cc, scalars, iso, False)
-            _configure(okey, ours, bcc, scalars, iso, True, scheme and scheme[1])
+            _configure(okey, ours, bcc, scalars, iso, True, variant)
             times = {"stock": [], "bcc": []}
             outputs = {}
-            for _ in range(settings.repeats):
+            while (len(times["stock"]) < settings.repeats or (
+                    not settings.quick and len(times["stock"]) < MAX_REPEATS and
+                    min(sum(t) for t in times.values()) < MIN_TIMED_SECONDS)):
                 for side, proxy in (("stock", stock), ("bcc", ours)):
                     seconds, outputs[side] = _run(proxy)
                     times[side].append(seconds)
             first_ms = 1e3 * times["bcc"][0]
-            if scheme is not None and settings.repeats > 1:
+            if scheme is not None and len(times["bcc"]) > 1:
                 # the first execution sets the scheme up (kept while the input is unchanged);
                 # the median is taken over the re-executions
                 times["bcc"] = times["bcc"][1:]
             row = {"operation": okey, "iso": iso if okey == "contour" else None,
-                   "scheme": scheme[0] if scheme else None, "bcc_first_ms": first_ms,
+                   "scheme": scheme[0] if scheme else None,
+                   "variant": variant[0] if variant else None, "bcc_first_ms": first_ms,
+                   "repeats": len(times["stock"]),
                    "stock_ms": 1e3 * statistics.median(times["stock"]),
                    "bcc_ms": 1e3 * statistics.median(times["bcc"]),
                    "stock_points": outputs["stock"].GetNumberOfPoints(),
@@ -525,7 +544,7 @@ def measure(settings, log=print):
                 row["bcc_area"] = _surface_area(outputs["bcc"])
                 row["area_difference"] = (abs(row["bcc_area"] / row["stock_area"] - 1.0)
                                           if row["stock_area"] > 0 else None)
-                if scheme is None:
+                if variant is None:
                     row["cc_tetrahedra_area"] = _cc_tetrahedra_area(cc, scalars, iso)
                     row["upsampled_areas"] = _upsampled_areas(cc, iso)
                     row["iso_density"] = _iso_density(_values(cc, scalars), iso)
@@ -572,9 +591,12 @@ def summary_rows(results):
 def markdown_report(results, command=None):
     text = harness.markdown_heading("BCC filters against ParaView's on the Cartesian original",
                                     command)
-    text += ["Machine: %s. Each time is the median of %d re-executions of the VTK algorithm behind "
-             "the proxy, stock and BCC alternated." % (harness.machine_summary(),
-                                                       results.settings.repeats), ""]
+    repeats = [row.get("repeats", results.settings.repeats) for row in results.table.values()]
+    text += ["Machine: %s. Each time is the median of %d to %d re-executions of the VTK algorithm "
+             "behind the proxy, stock and BCC alternated (at least %d, more until each side has "
+             "run %g s in all, at most %d)."
+             % (harness.machine_summary(), min(repeats or [0]), max(repeats or [0]),
+                results.settings.repeats, MIN_TIMED_SECONDS, MAX_REPEATS), ""]
     volume_lines = [(v["label"], "x".join(map(str, v["cc_dims"])),
                      "x".join(map(str, v["bcc_dims"])), ", ".join(format_number(x) for x in v["iso"]),
                      format_number(v["samples_rms"])) for v in results.volumes.values()]
@@ -611,8 +633,11 @@ def markdown_report(results, command=None):
     text += ["Rows \"%s roots\": BCC Contour with Scheme %s, the vertices at the roots of that "
              "reconstruction along the cut edges instead of the linear cuts; its time is the "
              "median of the re-executions (the scheme's set-up is kept while the input is "
-             "unchanged), the first execution's (with the set-up) in brackets."
-             % (ROOT_SCHEME[0], ROOT_SCHEME[0]), ""]
+             "unchanged), the first execution's (with the set-up) in brackets. Rows \"%s "
+             "vertices\": BCC Contour with Vertex Placement Cubic Hermite (the recommended "
+             "setting), the vertices at the roots of each cut edge's cubic Hermite interpolant "
+             "(its samples and their central-differences-2 gradients); no set-up."
+             % (ROOT_SCHEME[0], ROOT_SCHEME[0], HERMITE[0]), ""]
     reference_lines = []
     for (vkey, case), row in results.table.items():
         upsampled = row.get("upsampled_areas")
