@@ -114,9 +114,10 @@ public:
   ///@{
   /**
    * Where a vertex lies on its cut edge (vtkBCCInterpolatorFactory
-   * numbering). BARYCENTRIC (the default): at the linear interpolation of
-   * the edge's two samples, the exact level set of the Delaunay tetrahedra's
-   * piecewise-linear interpolant. Another BCC scheme: at the root of that
+   * numbering). BARYCENTRIC (the default): where VertexPlacement says (by
+   * default the linear interpolation of the edge's two samples, the exact
+   * level set of the Delaunay tetrahedra's piecewise-linear interpolant).
+   * Another BCC scheme: at the root of that
    * scheme's reconstruction minus the contour value along the edge (bracketed
    * regula falsi from the linear cut, a few batched evaluations), so the
    * vertices lie on the scheme's iso-surface while the triangles keep the

@@ -122,6 +122,8 @@ class Results:
     # (volume key, operation key) -> dict of figures
     table: dict = dataclass_field(default_factory=dict)
     seconds: float = 0.0
+    # {"stock": (VTK's SMP backend, threads), "bcc": (vtkBCCSMPTools' backend, threads)}
+    threads: dict = dataclass_field(default_factory=dict)
 
 
 def _volume_files(settings):
@@ -483,6 +485,11 @@ def measure(settings, log=print):
     progress = harness.Progress("paraview-ops benchmark", estimate_seconds(settings), log).start()
     started = time.perf_counter()
     session = _Session(settings)
+    from vtkmodules.vtkCommonCore import vtkSMPTools
+    from ..vtkBCCDataModel import vtkBCCSMPTools
+    results.threads = {
+        "stock": [vtkSMPTools.GetBackend(), vtkSMPTools.GetEstimatedNumberOfThreads()],
+        "bcc": [vtkBCCSMPTools.GetBackend(), vtkBCCSMPTools.GetEstimatedNumberOfThreads()]}
     for vkey, label, path in _volume_files(settings):
         progress.step("%s: load and resample to BCC" % label, 5.0)
         cc, bcc = _load(vkey, path)
@@ -597,6 +604,11 @@ def markdown_report(results, command=None):
              "run %g s in all, at most %d)."
              % (harness.machine_summary(), min(repeats or [0]), max(repeats or [0]),
                 results.settings.repeats, MIN_TIMED_SECONDS, MAX_REPEATS), ""]
+    if results.threads:
+        text += ["Threads: the stock filters run on VTK's SMP backend %s (%d thread(s)), the BCC "
+                 "filters on vtkBCCSMPTools' %s (%d thread(s); `VTKBCC_THREADS=1` runs them on "
+                 "one)." % (results.threads["stock"][0], results.threads["stock"][1],
+                            results.threads["bcc"][0], results.threads["bcc"][1]), ""]
     volume_lines = [(v["label"], "x".join(map(str, v["cc_dims"])),
                      "x".join(map(str, v["bcc_dims"])), ", ".join(format_number(x) for x in v["iso"]),
                      format_number(v["samples_rms"])) for v in results.volumes.values()]
@@ -688,6 +700,7 @@ def _plot(results, path):
 def write_report(results, out, command=None):
     content = {"settings": harness.settings_json(results.settings), "machine": results.machine,
                "volumes": results.volumes, "seconds": results.seconds,
+               "threads": results.threads,
                "table": [dict(volume=v, case=c, **row)
                          for (v, c), row in results.table.items()]}
     return harness.write_outputs(out, ("paraview_ops.md", markdown_report(results, command)),
