@@ -84,7 +84,7 @@ struct ContourSettings
   /** Places the vertices at the roots of this reconstruction along their
    * edges (nullptr: linear interpolation, the default). */
   vtkBCCInterpolator* Root = nullptr;
-  /** With Root null: the vertices at the cubic Hermite roots (CubicHermiteCut). */
+  /** With Root null: the vertices at the cubic Hermite roots (CubicHermiteRoot). */
   bool Hermite = false;
 };
 
