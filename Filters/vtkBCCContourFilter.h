@@ -10,8 +10,11 @@
  * Koide 1991) without building the mesh; see Carr, Theussl and Moeller,
  * "Isosurfaces on optimal regular samples", VisSym 2003. The result equals
  * vtkBCCImageDataToUnstructuredGrid followed by vtkContourFilter up to point
- * and triangle order and quadrilateral diagonals. With Scheme set to another
- * BCC reconstruction each vertex moves along its edge to that scheme's root.
+ * and triangle order and quadrilateral diagonals. Two options keep the
+ * triangles and move each vertex along its edge: VertexPlacement CUBIC_HERMITE
+ * to the root of the edge's monotone cubic Hermite interpolant (the samples
+ * and their central-differences-2 gradients; Fritsch and Carlson 1980), Scheme
+ * set to another BCC reconstruction to that scheme's root.
  * Each cut lattice edge gives one point, so each surface is watertight away
  * from the volume's boundary; triangles wind counter-clockwise around normals
  * pointing towards decreasing values. ComputeScalars adds the contour value,
@@ -90,9 +93,10 @@ public:
   ///@{
   /**
    * Where a vertex lies on its cut edge (vtkBCCInterpolatorFactory
-   * numbering). BARYCENTRIC (the default): at the linear interpolation of
-   * the edge's two samples, the exact level set of the Delaunay tetrahedra's
-   * piecewise-linear interpolant. Another BCC scheme: at the root of that
+   * numbering). BARYCENTRIC (the default): where VertexPlacement says (by
+   * default the linear interpolation of the edge's two samples, the exact
+   * level set of the Delaunay tetrahedra's piecewise-linear interpolant).
+   * Another BCC scheme: at the root of that
    * scheme's reconstruction minus the contour value along the edge (bracketed
    * regula falsi from the linear cut, a few batched evaluations), so the
    * vertices lie on the scheme's iso-surface while the triangles keep the
@@ -106,6 +110,43 @@ public:
    */
   vtkSetMacro(Scheme, int);
   vtkGetMacro(Scheme, int);
+  ///@}
+
+  /** Where the vertices lie on their cut edges with the BARYCENTRIC Scheme. */
+  enum VertexPlacements
+  {
+    LINEAR_CUT = 0,
+    CUBIC_HERMITE = 1
+  };
+
+  ///@{
+  /**
+   * Vertex placement with the BARYCENTRIC Scheme (with another Scheme the
+   * vertices are at its roots and this is not used). LINEAR_CUT (the
+   * default): the linear interpolation of the edge's two samples, the exact
+   * level set of the Delaunay tetrahedra's piecewise-linear interpolant.
+   * CUBIC_HERMITE: the root of the cubic Hermite interpolant along the edge
+   * of its two samples and of the directional derivatives of the gradient
+   * estimates at them, central differences 2 (the mean differences along
+   * the edges of the cube of 8 nearest neighbours, the scale of the
+   * Delaunay edges; vtkBCCGradientFilter's CENTRAL_DIFFERENCES_2), limited
+   * as Fritsch and Carlson do (SIAM J. Numer. Anal. 17(2), 1980) so that
+   * the cubic is monotone on the edge and the root unique, found by
+   * bracketed Newton steps. Linear fields keep the linear cut (the
+   * estimator is exact on them); a sample whose gradient reads a NaN keeps
+   * the linear cut. The triangles, their orientation and the merged points
+   * are those of LINEAR_CUT, so the surface stays watertight; normals and
+   * point arrays are interpolated at the moved cut (with NormalMethod
+   * CENTRAL_DIFFERENCES_2 the same gradients give the normals). No set-up
+   * and no reconstruction is evaluated: it approximates the roots of a
+   * smooth (C1) reconstruction of the samples at the cost of the two
+   * gradient estimates and one cubic root per vertex.
+   */
+  vtkSetClampMacro(VertexPlacement, int, LINEAR_CUT, CUBIC_HERMITE);
+  vtkGetMacro(VertexPlacement, int);
+  void SetVertexPlacementToLinearCut() { this->SetVertexPlacement(LINEAR_CUT); }
+  void SetVertexPlacementToCubicHermite() { this->SetVertexPlacement(CUBIC_HERMITE); }
+  const char* GetVertexPlacementAsString();
   ///@}
 
   ///@{
@@ -147,6 +188,7 @@ protected:
   int ArrayComponent = 0;
   int OutputPointsPrecision = DEFAULT_PRECISION;
   int Scheme;
+  int VertexPlacement = LINEAR_CUT;
 
 private:
   /** What the kept scheme set-up was made for. */
