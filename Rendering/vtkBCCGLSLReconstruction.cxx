@@ -57,7 +57,8 @@ const char* vtkBCCGLSLReconstruction::SupportedNames()
 }
 
 //------------------------------------------------------------------------------
-std::string vtkBCCGLSLReconstruction::Library(int scheme, bool hardwareFiltering)
+std::string vtkBCCGLSLReconstruction::Library(
+  int scheme, bool hardwareFiltering, bool boxSplinePairs)
 {
   const int number = SchemeNumber(scheme);
   if (number == NoScheme)
@@ -73,6 +74,10 @@ std::string vtkBCCGLSLReconstruction::Library(int scheme, bool hardwareFiltering
        << (hardwareFiltering ? 1 : 0) << "\n"
        << (number == TwoLatticeCubicBSpline
               ? "#define BCC_TWO_LATTICE_PAD " + std::to_string(TwoLatticePadding) + "\n"
+              : std::string())
+       << (number == QuinticBoxSpline && boxSplinePairs
+              ? "#define BCC_BOX_SPLINE_FETCH_PAIRS 1\n#define BCC_BOX_SPLINE_PAD " +
+                std::to_string(BoxSplinePadding) + "\n"
               : std::string())
        << vtkBCCLatticeSampling << "\n"
        << family << "\n";
@@ -103,6 +108,50 @@ bool vtkBCCGLSLReconstruction::BoxSplineCoefficients(
   return spline->Initialize(samples) &&
     spline->GetCoefficients(image->GetExtent(), coefficients) &&
     coefficients->GetNumberOfTuples() == image->GetNumberOfPoints();
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCGLSLReconstruction::BoxSplineSubLattices(
+  vtkImageData* image, vtkFloatArray* coefficients, vtkFloatArray* texels, int dims[3])
+{
+  const int P = BoxSplinePadding;
+  const int* extent = image->GetExtent();
+  const int nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1;
+  const int nz = extent[5] - extent[4] + 1;
+  // As TwoLatticeCoefficients: doubled plane Z = k + p0 (k the storage plane, p0 the first
+  // plane's parity, the shader's bccFirstParity); sub-lattice s holds Z = 2 m + s, m from
+  // first[s]; block texel (x, y, z) of s is the site (2 (x - P) + s, 2 (y - P) + s,
+  // 2 (z + first[s] - P) + s), i.e. storage sample (x - P, y - P, Z - p0), clamped.
+  const int p0 = extent[4] & 1;
+  int first[2], planes = 0;
+  for (int s = 0; s < 2; ++s)
+  {
+    first[s] = (p0 - s + 1) >> 1;
+    const int last = (nz - 1 + p0 - s) >> 1;
+    planes = std::max(planes, last - first[s] + 1);
+  }
+  const int block = planes + 2 * P;
+  dims[0] = nx + 2 * P;
+  dims[1] = ny + 2 * P;
+  dims[2] = 2 * block;
+  const float* in = coefficients->GetPointer(0);
+  texels->SetNumberOfComponents(1);
+  texels->SetNumberOfTuples(static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2]);
+  float* out = texels->GetPointer(0);
+  for (int z = 0; z < dims[2]; ++z)
+  {
+    const int s = z < block ? 0 : 1;
+    const int k = std::min(std::max(2 * (z - s * block + first[s] - P) + s - p0, 0), nz - 1);
+    for (int y = 0; y < dims[1]; ++y)
+    {
+      const float* row = in + (static_cast<vtkIdType>(k) * ny + std::min(std::max(y - P, 0), ny - 1)) * nx;
+      for (int x = 0; x < dims[0]; ++x)
+      {
+        *out++ = row[std::min(std::max(x - P, 0), nx - 1)];
+      }
+    }
+  }
+  texels->Modified();
 }
 
 //------------------------------------------------------------------------------

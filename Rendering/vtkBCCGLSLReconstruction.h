@@ -57,10 +57,13 @@ public:
   /**
    * The library for the factory scheme `scheme`: the BCC_SCHEME and
    * BCC_HARDWARE_FILTERING defines, vtkBCCLatticeSampling.glsl and the
-   * scheme's family file. Empty for a scheme without a GLSL form. The host
+   * scheme's family file. With `boxSplinePairs` (quintic box spline only) the
+   * BCC_BOX_SPLINE_FETCH_PAIRS form: its coefficients in the layout of
+   * BoxSplineSubLattices, the value by 16 hardware linear fetches (with
+   * `hardwareFiltering`). Empty for a scheme without a GLSL form. The host
    * declares the uniforms (vtkBCCLatticeUniforms.glsl or VTK's custom uniforms).
    */
-  static std::string Library(int scheme, bool hardwareFiltering);
+  static std::string Library(int scheme, bool hardwareFiltering, bool boxSplinePairs = false);
 
   /** The factory number of `name`, or -1 with an error reported as `reporter`. */
   static int SchemeFromName(vtkObject* reporter, const char* name);
@@ -84,6 +87,21 @@ public:
    * values, as a transfer function does beyond its nodes.
    */
   static void ReportSampleRange(vtkDataArray* coefficients, vtkDataArray* samples);
+
+  /** Sites of padding per side of each sub-lattice grid of the quintic's sub-lattice texture. */
+  static constexpr int BoxSplinePadding = 3;
+
+  /**
+   * The quintic box spline coefficients `coefficients` (at the sites of the
+   * BCC volume `image`, point order, as BoxSplineCoefficients gives them) in
+   * the sub-lattice layout of vtkBCCReconstructionBoxSpline.glsl
+   * (BCC_BOX_SPLINE_FETCH_PAIRS): the two Cartesian sub-lattices stacked along
+   * z, dims (nx + 2P, ny + 2P, 2 B), B the planes of the larger sub-lattice
+   * plus 2P, P = BoxSplinePadding; the padding holds what the storage layout's
+   * clamped fetch reads at those sites, so both layouts give the same values.
+   */
+  static void BoxSplineSubLattices(
+    vtkImageData* image, vtkFloatArray* coefficients, vtkFloatArray* texels, int dims[3]);
 
   /** Sites of padding per side of each sub-lattice grid of the two-lattice texture. */
   static constexpr int TwoLatticePadding = 3;

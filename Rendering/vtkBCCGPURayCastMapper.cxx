@@ -242,8 +242,12 @@ public:
   double OccupancyFirst[3] = { 0, 0, 0 };
   double OccupancySpacing[3] = { 1, 1, 1 };
 
-  // Quintic box spline coefficients of the current input.
+  // Quintic box spline coefficients of the current input, and (QuinticLinearFetches) the same
+  // in the sub-lattice layout of vtkBCCGLSLReconstruction::BoxSplineSubLattices (dims
+  // BoxSplineBlocksDims).
   CachedCoefficients BoxSpline;
+  CachedCoefficients BoxSplineBlocks;
+  int BoxSplineBlocksDims[3] = { 0, 0, 0 };
 
   /** The dataset position of storage index 0 and the spacing (GetOccupancy). */
   void SetOccupancyGeometry(vtkImageData* input)
@@ -729,8 +733,11 @@ std::string vtkBCCGPURayCastMapper::PrepareCopy(vtkVolume* vol, BCCFrame& frame)
   if (frame.Copy)
   {
     vtkDataArray* held = frame.Copy->GetPointData()->GetScalars();
+    const bool quintic = frame.GLSLScheme == GLSL::QuinticBoxSpline;
     if ((held == this->Internals->BoxSpline.Array.GetPointer() &&
-          frame.GLSLScheme != GLSL::QuinticBoxSpline) ||
+          !(quintic && !this->QuinticLinearFetches)) ||
+      (held == this->Internals->BoxSplineBlocks.Array.GetPointer() &&
+        !(quintic && this->QuinticLinearFetches)) ||
       (held == this->Internals->TwoLattice.Array.GetPointer() &&
         frame.GLSLScheme != GLSL::TwoLatticeCubicBSpline))
     {
@@ -831,8 +838,11 @@ bool vtkBCCGPURayCastMapper::UploadCoefficients(BCCFrame& frame)
   std::copy_n(frame.Dims, 3, frame.TextureDims);
   // The quintic box spline samples its coefficients: they replace the scalars of the
   // superclass's copy of the input (never the input itself).
+  const bool quinticPairs =
+    frame.GLSLScheme == GLSL::QuinticBoxSpline && this->QuinticLinearFetches;
   if (frame.GLSLScheme == GLSL::QuinticBoxSpline &&
-    scalars != internals.BoxSpline.Array.GetPointer())
+    scalars != internals.BoxSpline.Array.GetPointer() &&
+    scalars != internals.BoxSplineBlocks.Array.GetPointer())
   {
     if (!internals.BoxSpline.Update(input, scalars, "BCCBoxSplineCoefficients",
           [&](vtkFloatArray* coefficients)
@@ -842,7 +852,26 @@ bool vtkBCCGPURayCastMapper::UploadCoefficients(BCCFrame& frame)
       return false;
     }
     vtkPointData* pointData = frame.Copy->GetPointData();
-    if (pointData->GetScalars() == scalars)
+    if (quinticPairs)
+    {
+      // The sub-lattice layout replaces the copy's scalars and extent, as the two-lattice
+      // texture below.
+      if (!internals.BoxSplineBlocks.Update(input, scalars, "BCCBoxSplineCoefficients",
+            [&](vtkFloatArray* texels)
+            {
+              GLSL::BoxSplineSubLattices(
+                input, internals.BoxSpline.Array, texels, internals.BoxSplineBlocksDims);
+              return true;
+            }))
+      {
+        return false;
+      }
+      const int* dims = internals.BoxSplineBlocksDims;
+      frame.Copy->SetExtent(0, dims[0] - 1, 0, dims[1] - 1, 0, dims[2] - 1);
+      pointData->Initialize();
+      pointData->SetScalars(internals.BoxSplineBlocks.Array);
+    }
+    else if (pointData->GetScalars() == scalars)
     {
       pointData->SetScalars(internals.BoxSpline.Array);
     }
@@ -850,6 +879,10 @@ bool vtkBCCGPURayCastMapper::UploadCoefficients(BCCFrame& frame)
     {
       pointData->AddArray(internals.BoxSpline.Array);
     }
+  }
+  if (quinticPairs)
+  {
+    std::copy_n(internals.BoxSplineBlocksDims, 3, frame.TextureDims);
   }
   // The two-lattice cubic B-spline samples its two sub-lattice grids of coefficients, one
   // texture of other dimensions (GLSL::TwoLatticeCoefficients): they replace the copy's
@@ -960,8 +993,9 @@ void vtkBCCGPURayCastMapper::InstallReconstruction(vtkVolume* vol, const BCCFram
   std::ostringstream code;
   code << (this->EmptySpaceSkipping ? EmptySpaceDeclarations() : std::string(UniformsTag) + "\n")
        << SampleGridDeclarations()
-       << vtkBCCGLSLReconstruction::Library(
-            frame.Scheme, property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION)
+       << vtkBCCGLSLReconstruction::Library(frame.Scheme,
+            property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION,
+            this->QuinticLinearFetches)
        << "vec4 bccTexture3D(sampler3D volume, vec3 tc)\n{\n  return bccReconstruct(volume, tc);\n}\n"
        << "#undef texture3D\n#define texture3D bccTexture3D\n";
   std::string gradient;
@@ -1154,6 +1188,7 @@ void vtkBCCGPURayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GradientSource: " << sources[this->GradientSource] << "\n";
   os << indent << "ToneShading: " << (this->ToneShading ? "On" : "Off") << "\n";
   os << indent << "EmptySpaceSkipping: " << (this->EmptySpaceSkipping ? "On" : "Off") << "\n";
+  os << indent << "QuinticLinearFetches: " << (this->QuinticLinearFetches ? "On" : "Off") << "\n";
   os << indent << "LastSampleDistance: " << this->LastSampleDistance << "\n";
   os << indent << "WholeExtent: " << this->WholeExtent[0] << " " << this->WholeExtent[1] << " "
      << this->WholeExtent[2] << " " << this->WholeExtent[3] << " " << this->WholeExtent[4] << " "

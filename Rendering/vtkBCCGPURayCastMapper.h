@@ -76,6 +76,22 @@ public:
   const char* GetSchemeName();
   ///@}
 
+  ///@{
+  /**
+   * How QUINTIC_BOX_SPLINE evaluates a sample (the same reconstruction either
+   * way): on, its coefficients are uploaded as two padded sub-lattice grids
+   * and the value is 16 hardware linear fetches, each folding two neighbouring
+   * sites of one sub-lattice (Shaders/vtkBCCReconstructionBoxSpline.glsl,
+   * after Horacsek and Alim, ACM TOMS 49(2), 2023); off, 32 texel fetches of
+   * the coefficients in the samples' own layout. The exact gradient takes 32
+   * texel fetches in both. Default off (software OpenGL emulates each linear
+   * fetch with eight texel reads).
+   */
+  vtkSetMacro(QuinticLinearFetches, bool);
+  vtkGetMacro(QuinticLinearFetches, bool);
+  vtkBooleanMacro(QuinticLinearFetches, bool);
+  ///@}
+
   /** True when `scheme` (factory numbering) has a GPU implementation here. */
   static bool IsSchemeSupported(int scheme);
 
@@ -209,6 +225,7 @@ protected:
   int GradientSource = AUTOMATIC;
   bool ToneShading = false;
   bool EmptySpaceSkipping = true;
+  bool QuinticLinearFetches = false;
   double LastSampleDistance = 0.0;
   vtkImageData* PieceWithoutGhosts = nullptr; // set while the superclass draws a piece
   int WholeExtent[6] = { 0, -1, 0, -1, 0, -1 };

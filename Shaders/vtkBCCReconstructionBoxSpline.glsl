@@ -10,10 +10,43 @@
 // holds the prefiltered coefficients, not the samples (the mapper uploads
 // them in place of the scalars); only component 0 is reconstructed.
 
+#ifndef BCC_BOX_SPLINE_FETCH_PAIRS
+#define BCC_BOX_SPLINE_FETCH_PAIRS 0
+#endif
+
+#if BCC_BOX_SPLINE_FETCH_PAIRS
+// Sub-lattice layout (vtkBCCGLSLReconstruction::BoxSplineSubLattices): the
+// two Cartesian sub-lattices' coefficients stacked along texture z
+// (sub-lattice s = Z mod 2 in planes [s B, (s + 1) B), B = size.z / 2), each
+// padded by BCC_BOX_SPLINE_PAD sites per side with the values the storage
+// layout's clamped fetch reads there; texel (x, y, z) of block s holds the site
+// L = 2 ((x, y, z + m0_s) - pad) + s, m0_s = (bccFirstParity - s + 1) / 2.
+// Neighbouring texels of a block are sites 2 apart along one axis.
+
+/** Texel coordinates (texel centres on integers) of site L in its block, before the block offset. */
+vec3 bccSubLatticeTexel(vec3 L, int s)
+{
+  return 0.5 * (L - float(s)) +
+    vec3(float(BCC_BOX_SPLINE_PAD), float(BCC_BOX_SPLINE_PAD),
+      float(BCC_BOX_SPLINE_PAD - ((bccFirstParity - s + 1) >> 1)));
+}
+
+float bccCoefficient(sampler3D volume, ivec3 m)
+{
+  ivec3 L = ivec3(m.x + m.y - m.z, m.x - m.y + m.z, m.x - m.y - m.z);
+  int s = L.z & 1;
+  ivec3 size = textureSize(volume, 0);
+  int block = size.z / 2;
+  ivec3 texel = ivec3(bccSubLatticeTexel(vec3(L), s));
+  texel = clamp(texel, ivec3(0), ivec3(size.x - 1, size.y - 1, block - 1));
+  return texelFetch(volume, texel + ivec3(0, 0, s * block), 0).r;
+}
+#else
 float bccCoefficient(sampler3D volume, ivec3 m)
 {
   return bccSite(volume, ivec3(m.x + m.y - m.z, m.x - m.y + m.z, m.x - m.y - m.z)).r;
 }
+#endif
 
 /**
  * (df/dy1, df/dy2, df/dy3, f) at doubled lattice coordinates L; with `derivatives` false
@@ -75,7 +108,7 @@ vec4 bccBoxSplineIntegral(sampler3D volume, vec3 L, bool derivatives)
         int axis = order[piece];
         int bit = 1 << axis;
         n[axis] += 1;
-        for (int e = 0; e < 8 && !(h == 1 && piece == 2); ++e) // (no cell after the last)
+        for (int e = 0; e < 8; ++e)
         {
           // e | bit > e: its old value is still there when e reads it.
           c[e] = (e & bit) == 0 ? c[e | bit]
@@ -88,10 +121,120 @@ vec4 bccBoxSplineIntegral(sampler3D volume, vec3 L, bool derivatives)
   return sum;
 }
 
+#if BCC_BOX_SPLINE_FETCH_PAIRS && BCC_HARDWARE_FILTERING
+// The same value from 16 hardware linear fetches (after Horacsek and Alim,
+// "FastSpline: automatic generation of interpolants for lattice samplings",
+// ACM TOMS 49(2), 2023: cover the support with texture lookups). All 32
+// weights are positive (box splines are), so two sites that are neighbours in
+// one sub-lattice block fold into one fetch between them, weight w_a + w_b at
+// the fraction w_b / (w_a + w_b) (Sigg and Hadwiger, GPU Gems 2, ch. 20,
+// 2005). No 2x2 or 2x2x2 block of the 32 sites has separable weights (no
+// bilinear or trilinear fetch is exact), but the 32 sites have a perfect
+// matching into sub-lattice neighbours, the same one in every region once the
+// axes are sorted: in the sorted frame P (m = n - 1 + P along the axes by
+// decreasing fraction, fetches along the face diagonals of P, which are the
+// sub-lattice axes) the sites are the corners of the cells (0,0,0), (1,0,0),
+// (1,1,0), (1,1,1), (2,1,1), (2,2,1), (2,2,2) that the line y + S (1,1,1)
+// crosses, each weight the sum of its corners' shares in those cells
+// (scripts/quintic_fetch_pairs.py derives the matching and these lines).
+
+/**
+ * Adds the corner weights of cell C (sorted frame) of the piece [lo, hi] of
+ * the line P(S) = F + S (1,1,1), hat weight S (rising) or 2 - S, exact by
+ * 3-point Gauss-Legendre: corners e = ex + 2 ey to `low` (ez = 0) and `high`.
+ */
+void bccBoxSplinePiece(vec3 F, float lo, float hi, vec3 C, bool rising, inout vec4 low,
+  inout vec4 high)
+{
+  const vec3 node = vec3(-0.7745966692414834, 0.0, 0.7745966692414834);
+  const vec3 weight = vec3(5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0);
+  float halfWidth = 0.5 * (hi - lo), mid = 0.5 * (hi + lo);
+  for (int q = 0; q < 3; ++q)
+  {
+    float S = mid + halfWidth * node[q];
+    float w = halfWidth * weight[q] * (rising ? S : 2.0 - S);
+    vec3 t = F + S - C;
+    vec3 r = 1.0 - t;
+    vec4 xy = vec4(r.x * r.y, t.x * r.y, r.x * t.y, t.x * t.y);
+    low += xy * (w * r.z);
+    high += xy * (w * t.z);
+  }
+}
+
+/** wa c_a + wb c_b by one linear fetch between texture coordinates a and a + d. */
+float bccPairFetch(sampler3D volume, float wa, float wb, vec3 a, vec3 d)
+{
+  float w = wa + wb;
+  return w * texture(volume, a + (wb / max(w, 1e-30)) * d).r;
+}
+
+float bccBoxSplinePairs(sampler3D volume, vec3 L)
+{
+  vec3 y = vec3(0.5 * (L.x + L.y), 0.5 * (L.x - L.z), 0.5 * (L.y - L.z));
+  vec3 n = floor(y);
+  vec3 f = y - n;
+  // Rank of each axis by decreasing fraction (ties by axis order): sorted fractions F and the
+  // doubled-lattice steps v[k] of the sorted axes (m axis 1, 2, 3: (1,1,1), (1,-1,-1), (-1,1,-1)).
+  bool xy = f.x >= f.y, xz = f.x >= f.z, yz = f.y >= f.z;
+  ivec3 rank = ivec3((xy ? 0 : 1) + (xz ? 0 : 1), (xy ? 1 : 0) + (yz ? 0 : 1),
+    (xz ? 1 : 0) + (yz ? 1 : 0));
+  vec3 size = vec3(textureSize(volume, 0));
+  vec3 r0 = vec3(equal(rank, ivec3(0))), r1 = vec3(equal(rank, ivec3(1)));
+  vec3 r2 = vec3(equal(rank, ivec3(2)));
+  vec3 F = vec3(dot(r0, f), dot(r1, f), dot(r2, f));
+  const vec3 e1 = vec3(1.0, 1.0, 1.0), e2 = vec3(1.0, -1.0, -1.0), e3 = vec3(-1.0, 1.0, -1.0);
+  vec3 v0 = (r0.x * e1 + r0.y * e2 + r0.z * e3) * 0.5 / size;
+  vec3 v1 = (r1.x * e1 + r1.y * e2 + r1.z * e3) * 0.5 / size;
+  vec3 v2 = (r2.x * e1 + r2.y * e2 + r2.z * e3) * 0.5 / size;
+  // Corner weights of the seven cells (the fourth takes the last rising and first falling piece).
+  vec4 l0 = vec4(0.0), l1 = l0, l2 = l0, l3 = l0, l4 = l0, l5 = l0, l6 = l0;
+  vec4 h0 = l0, h1 = l0, h2 = l0, h3 = l0, h4 = l0, h5 = l0, h6 = l0;
+  const vec3 one = vec3(1.0);
+  bccBoxSplinePiece(F, 0.0, 1.0 - F.x, vec3(0.0), true, l0, h0);
+  bccBoxSplinePiece(F, 1.0 - F.x, 1.0 - F.y, vec3(1.0, 0.0, 0.0), true, l1, h1);
+  bccBoxSplinePiece(F, 1.0 - F.y, 1.0 - F.z, vec3(1.0, 1.0, 0.0), true, l2, h2);
+  bccBoxSplinePiece(F, 1.0 - F.z, 1.0, one, true, l3, h3);
+  bccBoxSplinePiece(F, 1.0, 2.0 - F.x, one, false, l3, h3);
+  bccBoxSplinePiece(F, 2.0 - F.x, 2.0 - F.y, vec3(2.0, 1.0, 1.0), false, l4, h4);
+  bccBoxSplinePiece(F, 2.0 - F.y, 2.0 - F.z, vec3(2.0, 2.0, 1.0), false, l5, h5);
+  bccBoxSplinePiece(F, 2.0 - F.z, 2.0, vec3(2.0), false, l6, h6);
+  // Texture coordinates of site n - 1 + P: at[c] + P.x v0 + P.y v1 + P.z v2, c the
+  // parity of P.x + P.y + P.z (which sub-lattice block, relative to that of n - 1).
+  vec3 m = n - 1.0;
+  vec3 L0 = vec3(m.x + m.y - m.z, m.x - m.y + m.z, m.x - m.y - m.z);
+  int s0 = int(L0.z) & 1; // two's complement: negative planes too
+  vec3 at0 = (bccSubLatticeTexel(L0, s0) + 0.5 + vec3(0.0, 0.0, float(s0) * 0.5 * size.z)) / size;
+  vec3 at1 = (bccSubLatticeTexel(L0, 1 - s0) + 0.5 + vec3(0.0, 0.0, float(1 - s0) * 0.5 * size.z)) / size;
+  float sum = 0.0;
+  sum += bccPairFetch(volume, l0.x, l0.w + l1.z + l2.x, at0 + vec3(0.0), v0 + v1);
+  sum += bccPairFetch(volume, h0.x, h0.w + h1.z + h2.x + l3.x, at1 + 1.0 * v2, v0 + v1);
+  sum += bccPairFetch(volume, l0.z, l2.z, at1 + 1.0 * v1, v0 + v1);
+  sum += bccPairFetch(volume, h0.z, h2.z + l3.z, at0 + 1.0 * v1 + 1.0 * v2, v0 + v1);
+  sum += bccPairFetch(volume, l0.y + l1.x, l1.w + l2.y, at1 + 1.0 * v0, v0 + v1);
+  sum += bccPairFetch(volume, h0.y + h1.x, h3.x, at0 + 1.0 * v0 + 1.0 * v2, v1 + v2);
+  sum += bccPairFetch(volume, h3.z, h5.z + l6.z, at1 + 1.0 * v0 + 2.0 * v1 + 2.0 * v2, v0 + v1);
+  sum += bccPairFetch(volume, l1.y, h1.w + h2.y + l3.y + l4.x, at0 + 2.0 * v0, v1 + v2);
+  sum += bccPairFetch(volume, h1.y, l4.y, at1 + 2.0 * v0 + 1.0 * v2, v0 + v1);
+  sum += bccPairFetch(volume, h3.y + h4.x, h4.w + h5.y + l6.y, at1 + 2.0 * v0 + 1.0 * v1 + 2.0 * v2, v0 + v1);
+  sum += bccPairFetch(volume, l2.w, l4.w + l5.y, at0 + 2.0 * v0 + 2.0 * v1, v0 + v2);
+  sum += bccPairFetch(volume, h2.w + l3.w + l4.z + l5.x, l5.w, at1 + 2.0 * v0 + 2.0 * v1 + 1.0 * v2, v0 + v1);
+  sum += bccPairFetch(volume, h3.w + h4.z + h5.x + l6.x, h6.z, at0 + 2.0 * v0 + 2.0 * v1 + 2.0 * v2, v1 + v2);
+  sum += bccPairFetch(volume, h6.x, h6.w, at1 + 2.0 * v0 + 2.0 * v1 + 3.0 * v2, v0 + v1);
+  sum += bccPairFetch(volume, l5.z, h5.w + l6.w, at0 + 2.0 * v0 + 3.0 * v1 + 1.0 * v2, v0 + v2);
+  sum += bccPairFetch(volume, h4.y, h6.y, at0 + 3.0 * v0 + 1.0 * v1 + 2.0 * v2, v1 + v2);
+  return sum;
+}
+
+vec4 bccReconstruct(sampler3D volume, vec3 tc)
+{
+  return vec4(bccBoxSplinePairs(volume, bccLatticeCoordinates(tc)));
+}
+#else
 vec4 bccReconstruct(sampler3D volume, vec3 tc)
 {
   return vec4(bccBoxSplineIntegral(volume, bccLatticeCoordinates(tc), false).w);
 }
+#endif
 
 vec3 bccReconstructGradient(sampler3D volume, vec3 tc, int c)
 {
