@@ -58,7 +58,7 @@ const char* vtkBCCGLSLReconstruction::SupportedNames()
 
 //------------------------------------------------------------------------------
 std::string vtkBCCGLSLReconstruction::Library(
-  int scheme, bool hardwareFiltering, bool boxSplinePairs)
+  int scheme, bool hardwareFiltering, int boxSplineForm)
 {
   const int number = SchemeNumber(scheme);
   if (number == NoScheme)
@@ -75,9 +75,10 @@ std::string vtkBCCGLSLReconstruction::Library(
        << (number == TwoLatticeCubicBSpline
               ? "#define BCC_TWO_LATTICE_PAD " + std::to_string(TwoLatticePadding) + "\n"
               : std::string())
-       << (number == QuinticBoxSpline && boxSplinePairs
-              ? "#define BCC_BOX_SPLINE_FETCH_PAIRS 1\n#define BCC_BOX_SPLINE_PAD " +
-                std::to_string(BoxSplinePadding) + "\n"
+       << (number == QuinticBoxSpline && boxSplineForm != BoxSplineSampleLayout
+              ? "#define BCC_BOX_SPLINE_SUB_LATTICES 1\n#define BCC_BOX_SPLINE_PAD " +
+                std::to_string(BoxSplinePadding) + "\n#define BCC_BOX_SPLINE_LINEAR_FETCHES " +
+                (boxSplineForm == BoxSplineLinearFetches ? "1\n" : "0\n")
               : std::string())
        << vtkBCCLatticeSampling << "\n"
        << family << "\n";

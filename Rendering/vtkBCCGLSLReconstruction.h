@@ -45,6 +45,23 @@ public:
     TwoLatticeCubicBSpline = 7
   };
 
+  /**
+   * How the quintic box spline's GLSL evaluates a sample (the same value, up
+   * to rounding, in each): BoxSplineSampleLayout, the coefficients stored like
+   * the samples and 32 texel fetches cell by cell along the diagonal;
+   * BoxSplineTexelFetches, the coefficients in the layout of
+   * BoxSplineSubLattices and the 32 weights computed in the sorted frame, 32
+   * texel fetches; BoxSplineLinearFetches, the same weights folded into 16
+   * hardware linear fetches (needs linear filtering). The gradient takes the
+   * cell-by-cell form on the coefficients' layout.
+   */
+  enum BoxSplineForm
+  {
+    BoxSplineSampleLayout = 0,
+    BoxSplineTexelFetches = 1,
+    BoxSplineLinearFetches = 2
+  };
+
   /** The GLSL scheme id (GLSLScheme) of a factory scheme, NoScheme when it has none. */
   static int SchemeNumber(int scheme);
 
@@ -57,13 +74,13 @@ public:
   /**
    * The library for the factory scheme `scheme`: the BCC_SCHEME and
    * BCC_HARDWARE_FILTERING defines, vtkBCCLatticeSampling.glsl and the
-   * scheme's family file. With `boxSplinePairs` (quintic box spline only) the
-   * BCC_BOX_SPLINE_FETCH_PAIRS form: its coefficients in the layout of
-   * BoxSplineSubLattices, the value by 16 hardware linear fetches (with
-   * `hardwareFiltering`). Empty for a scheme without a GLSL form. The host
+   * scheme's family file; for the quintic box spline, `boxSplineForm`
+   * (BoxSplineForm) picks the coefficients' layout and the value's fetches.
+   * Empty for a scheme without a GLSL form. The host
    * declares the uniforms (vtkBCCLatticeUniforms.glsl or VTK's custom uniforms).
    */
-  static std::string Library(int scheme, bool hardwareFiltering, bool boxSplinePairs = false);
+  static std::string Library(
+    int scheme, bool hardwareFiltering, int boxSplineForm = BoxSplineSampleLayout);
 
   /** The factory number of `name`, or -1 with an error reported as `reporter`. */
   static int SchemeFromName(vtkObject* reporter, const char* name);

@@ -242,7 +242,8 @@ public:
   double OccupancyFirst[3] = { 0, 0, 0 };
   double OccupancySpacing[3] = { 1, 1, 1 };
 
-  // Quintic box spline coefficients of the current input, and (QuinticLinearFetches) the same
+  // Quintic box spline coefficients of the current input, and (QuinticEvaluation other than
+  // QUINTIC_SAMPLE_LAYOUT) the same
   // in the sub-lattice layout of vtkBCCGLSLReconstruction::BoxSplineSubLattices (dims
   // BoxSplineBlocksDims).
   CachedCoefficients BoxSpline;
@@ -734,10 +735,10 @@ std::string vtkBCCGPURayCastMapper::PrepareCopy(vtkVolume* vol, BCCFrame& frame)
   {
     vtkDataArray* held = frame.Copy->GetPointData()->GetScalars();
     const bool quintic = frame.GLSLScheme == GLSL::QuinticBoxSpline;
-    if ((held == this->Internals->BoxSpline.Array.GetPointer() &&
-          !(quintic && !this->QuinticLinearFetches)) ||
+    const bool subLattices = this->QuinticEvaluation != QUINTIC_SAMPLE_LAYOUT;
+    if ((held == this->Internals->BoxSpline.Array.GetPointer() && !(quintic && !subLattices)) ||
       (held == this->Internals->BoxSplineBlocks.Array.GetPointer() &&
-        !(quintic && this->QuinticLinearFetches)) ||
+        !(quintic && subLattices)) ||
       (held == this->Internals->TwoLattice.Array.GetPointer() &&
         frame.GLSLScheme != GLSL::TwoLatticeCubicBSpline))
     {
@@ -838,8 +839,8 @@ bool vtkBCCGPURayCastMapper::UploadCoefficients(BCCFrame& frame)
   std::copy_n(frame.Dims, 3, frame.TextureDims);
   // The quintic box spline samples its coefficients: they replace the scalars of the
   // superclass's copy of the input (never the input itself).
-  const bool quinticPairs =
-    frame.GLSLScheme == GLSL::QuinticBoxSpline && this->QuinticLinearFetches;
+  const bool quinticSubLattices =
+    frame.GLSLScheme == GLSL::QuinticBoxSpline && this->QuinticEvaluation != QUINTIC_SAMPLE_LAYOUT;
   if (frame.GLSLScheme == GLSL::QuinticBoxSpline &&
     scalars != internals.BoxSpline.Array.GetPointer() &&
     scalars != internals.BoxSplineBlocks.Array.GetPointer())
@@ -852,7 +853,7 @@ bool vtkBCCGPURayCastMapper::UploadCoefficients(BCCFrame& frame)
       return false;
     }
     vtkPointData* pointData = frame.Copy->GetPointData();
-    if (quinticPairs)
+    if (quinticSubLattices)
     {
       // The sub-lattice layout replaces the copy's scalars and extent, as the two-lattice
       // texture below.
@@ -880,7 +881,7 @@ bool vtkBCCGPURayCastMapper::UploadCoefficients(BCCFrame& frame)
       pointData->AddArray(internals.BoxSpline.Array);
     }
   }
-  if (quinticPairs)
+  if (quinticSubLattices)
   {
     std::copy_n(internals.BoxSplineBlocksDims, 3, frame.TextureDims);
   }
@@ -995,7 +996,10 @@ void vtkBCCGPURayCastMapper::InstallReconstruction(vtkVolume* vol, const BCCFram
        << SampleGridDeclarations()
        << vtkBCCGLSLReconstruction::Library(frame.Scheme,
             property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION,
-            this->QuinticLinearFetches)
+            this->QuinticEvaluation == QUINTIC_LINEAR_FETCHES ? vtkBCCGLSLReconstruction::BoxSplineLinearFetches
+              : this->QuinticEvaluation == QUINTIC_TEXEL_FETCHES
+              ? vtkBCCGLSLReconstruction::BoxSplineTexelFetches
+              : vtkBCCGLSLReconstruction::BoxSplineSampleLayout)
        << "vec4 bccTexture3D(sampler3D volume, vec3 tc)\n{\n  return bccReconstruct(volume, tc);\n}\n"
        << "#undef texture3D\n#define texture3D bccTexture3D\n";
   std::string gradient;
@@ -1188,7 +1192,7 @@ void vtkBCCGPURayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GradientSource: " << sources[this->GradientSource] << "\n";
   os << indent << "ToneShading: " << (this->ToneShading ? "On" : "Off") << "\n";
   os << indent << "EmptySpaceSkipping: " << (this->EmptySpaceSkipping ? "On" : "Off") << "\n";
-  os << indent << "QuinticLinearFetches: " << (this->QuinticLinearFetches ? "On" : "Off") << "\n";
+  os << indent << "QuinticEvaluation: " << this->QuinticEvaluation << "\n";
   os << indent << "LastSampleDistance: " << this->LastSampleDistance << "\n";
   os << indent << "WholeExtent: " << this->WholeExtent[0] << " " << this->WholeExtent[1] << " "
      << this->WholeExtent[2] << " " << this->WholeExtent[3] << " " << this->WholeExtent[4] << " "

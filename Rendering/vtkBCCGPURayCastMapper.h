@@ -78,18 +78,30 @@ public:
 
   ///@{
   /**
-   * How QUINTIC_BOX_SPLINE evaluates a sample (the same reconstruction either
-   * way): on, its coefficients are uploaded as two padded sub-lattice grids
-   * and the value is 16 hardware linear fetches, each folding two neighbouring
-   * sites of one sub-lattice (Shaders/vtkBCCReconstructionBoxSpline.glsl,
-   * after Horacsek and Alim, ACM TOMS 49(2), 2023); off, 32 texel fetches of
-   * the coefficients in the samples' own layout. The exact gradient takes 32
-   * texel fetches in both. Default off (software OpenGL emulates each linear
-   * fetch with eight texel reads).
+   * How QUINTIC_BOX_SPLINE evaluates a sample; the reconstruction is the same
+   * in each (Shaders/vtkBCCReconstructionBoxSpline.glsl). QUINTIC_SAMPLE_LAYOUT:
+   * the coefficients uploaded in the samples' layout, 32 texel fetches cell by
+   * cell along the diagonal (texture slicing's form). QUINTIC_TEXEL_FETCHES
+   * (default): the coefficients uploaded as two padded sub-lattice grids, the
+   * 32 weights computed in the frame of the sorted fractions (no branches), 32
+   * texel fetches. QUINTIC_LINEAR_FETCHES: the same weights, each two
+   * neighbours of one sub-lattice folded into one hardware linear fetch, 16
+   * fetches (after Horacsek and Alim, ACM TOMS 49(2), 2023); GPUs filter with
+   * 8-bit fractions, so the value is exact only to about 1/512 of the
+   * coefficients' local differences. The exact gradient takes 32 texel
+   * fetches in each.
    */
-  vtkSetMacro(QuinticLinearFetches, bool);
-  vtkGetMacro(QuinticLinearFetches, bool);
-  vtkBooleanMacro(QuinticLinearFetches, bool);
+  enum QuinticEvaluations
+  {
+    QUINTIC_SAMPLE_LAYOUT = 0,
+    QUINTIC_TEXEL_FETCHES = 1,
+    QUINTIC_LINEAR_FETCHES = 2
+  };
+  vtkSetClampMacro(QuinticEvaluation, int, QUINTIC_SAMPLE_LAYOUT, QUINTIC_LINEAR_FETCHES);
+  vtkGetMacro(QuinticEvaluation, int);
+  void SetQuinticEvaluationToSampleLayout() { this->SetQuinticEvaluation(QUINTIC_SAMPLE_LAYOUT); }
+  void SetQuinticEvaluationToTexelFetches() { this->SetQuinticEvaluation(QUINTIC_TEXEL_FETCHES); }
+  void SetQuinticEvaluationToLinearFetches() { this->SetQuinticEvaluation(QUINTIC_LINEAR_FETCHES); }
   ///@}
 
   /** True when `scheme` (factory numbering) has a GPU implementation here. */
@@ -225,7 +237,7 @@ protected:
   int GradientSource = AUTOMATIC;
   bool ToneShading = false;
   bool EmptySpaceSkipping = true;
-  bool QuinticLinearFetches = false;
+  int QuinticEvaluation = QUINTIC_TEXEL_FETCHES;
   double LastSampleDistance = 0.0;
   vtkImageData* PieceWithoutGhosts = nullptr; // set while the superclass draws a piece
   int WholeExtent[6] = { 0, -1, 0, -1, 0, -1 };

@@ -10,11 +10,17 @@
 // holds the prefiltered coefficients, not the samples (the mapper uploads
 // them in place of the scalars); only component 0 is reconstructed.
 
-#ifndef BCC_BOX_SPLINE_FETCH_PAIRS
-#define BCC_BOX_SPLINE_FETCH_PAIRS 0
+// BCC_BOX_SPLINE_SUB_LATTICES (host: vtkBCCGLSLReconstruction::Library) selects the
+// coefficients' sub-lattice layout and the value by weights in the sorted frame (below), with
+// BCC_BOX_SPLINE_LINEAR_FETCHES as 16 hardware linear fetches instead of 32 texel fetches.
+#ifndef BCC_BOX_SPLINE_SUB_LATTICES
+#define BCC_BOX_SPLINE_SUB_LATTICES 0
+#endif
+#ifndef BCC_BOX_SPLINE_LINEAR_FETCHES
+#define BCC_BOX_SPLINE_LINEAR_FETCHES 0
 #endif
 
-#if BCC_BOX_SPLINE_FETCH_PAIRS
+#if BCC_BOX_SPLINE_SUB_LATTICES
 // Sub-lattice layout (vtkBCCGLSLReconstruction::BoxSplineSubLattices): the
 // two Cartesian sub-lattices' coefficients stacked along texture z
 // (sub-lattice s = Z mod 2 in planes [s B, (s + 1) B), B = size.z / 2), each
@@ -121,22 +127,20 @@ vec4 bccBoxSplineIntegral(sampler3D volume, vec3 L, bool derivatives)
   return sum;
 }
 
-#if BCC_BOX_SPLINE_FETCH_PAIRS && BCC_HARDWARE_FILTERING
-// The same value from 16 hardware linear fetches (after Horacsek and Alim,
-// "FastSpline: automatic generation of interpolants for lattice samplings",
-// ACM TOMS 49(2), 2023: cover the support with texture lookups). All 32
-// weights are positive (box splines are), so two sites that are neighbours in
-// one sub-lattice block fold into one fetch between them, weight w_a + w_b at
-// the fraction w_b / (w_a + w_b) (Sigg and Hadwiger, GPU Gems 2, ch. 20,
-// 2005). No 2x2 or 2x2x2 block of the 32 sites has separable weights (no
-// bilinear or trilinear fetch is exact), but the 32 sites have a perfect
-// matching into sub-lattice neighbours, the same one in every region once the
-// axes are sorted: in the sorted frame P (m = n - 1 + P along the axes by
-// decreasing fraction, fetches along the face diagonals of P, which are the
-// sub-lattice axes) the sites are the corners of the cells (0,0,0), (1,0,0),
-// (1,1,0), (1,1,1), (2,1,1), (2,2,1), (2,2,2) that the line y + S (1,1,1)
-// crosses, each weight the sum of its corners' shares in those cells
-// (scripts/quintic_fetch_pairs.py derives the matching and these lines).
+#if BCC_BOX_SPLINE_SUB_LATTICES
+// The same value with weights computed in the sorted frame, branch-free and with constant
+// indices. In the frame P of the axes sorted by decreasing fraction F (m = n - 1 + P), the line
+// y + S (1,1,1) crosses the cells (0,0,0), (1,0,0), (1,1,0), (1,1,1), (2,1,1), (2,2,1),
+// (2,2,2) in every region, so the 32 sites are their corners and each site's weight is the sum
+// of its corners' shares in those cells. All 32 weights are positive (box splines are): two
+// neighbours of one sub-lattice block fold into one hardware linear fetch between them, weight
+// w_a + w_b at the fraction w_b / (w_a + w_b) (Sigg and Hadwiger, GPU Gems 2, ch. 20, 2005).
+// Searching groups that one lookup can cover, as Horacsek and Alim ("FastSpline: automatic
+// generation of interpolants for lattice samplings", ACM TOMS 49(2), 2023) do: no 2x2 or 2x2x2
+// block of the 32 sites has separable weights in any region (no bilinear or trilinear fetch is
+// exact), but the 32 sites have a perfect matching into sub-lattice neighbours, along the face
+// diagonals of P (the sub-lattice axes), the same in every region and parity: 16 linear
+// fetches (scripts/quintic_fetch_pairs.py derives it and the lines of bccBoxSplineSorted).
 
 /**
  * Adds the corner weights of cell C (sorted frame) of the piece [lo, hi] of
@@ -161,20 +165,31 @@ void bccBoxSplinePiece(vec3 F, float lo, float hi, vec3 C, bool rising, inout ve
   }
 }
 
-/** wa c_a + wb c_b by one linear fetch between texture coordinates a and a + d. */
+/**
+ * wa c_a + wb c_b of the sites at texture coordinates a and a + d (texel centres, one block):
+ * one linear fetch between them, or two texel fetches.
+ */
 float bccPairFetch(sampler3D volume, float wa, float wb, vec3 a, vec3 d)
 {
+#if BCC_BOX_SPLINE_LINEAR_FETCHES && BCC_HARDWARE_FILTERING
   float w = wa + wb;
   return w * texture(volume, a + (wb / max(w, 1e-30)) * d).r;
+#else
+  vec3 size = vec3(textureSize(volume, 0));
+  return wa * texelFetch(volume, ivec3(a * size), 0).r +
+    wb * texelFetch(volume, ivec3((a + d) * size), 0).r;
+#endif
 }
 
-float bccBoxSplinePairs(sampler3D volume, vec3 L)
+/** f at doubled lattice coordinates L (sub-lattice layout). */
+float bccBoxSplineSorted(sampler3D volume, vec3 L)
 {
   vec3 y = vec3(0.5 * (L.x + L.y), 0.5 * (L.x - L.z), 0.5 * (L.y - L.z));
   vec3 n = floor(y);
   vec3 f = y - n;
   // Rank of each axis by decreasing fraction (ties by axis order): sorted fractions F and the
-  // doubled-lattice steps v[k] of the sorted axes (m axis 1, 2, 3: (1,1,1), (1,-1,-1), (-1,1,-1)).
+  // steps v0, v1, v2 of the sorted axes in texture coordinates (m axes 1, 2, 3 are the doubled
+  // lattice steps e1, e2, e3).
   bool xy = f.x >= f.y, xz = f.x >= f.z, yz = f.y >= f.z;
   ivec3 rank = ivec3((xy ? 0 : 1) + (xz ? 0 : 1), (xy ? 1 : 0) + (yz ? 0 : 1),
     (xz ? 1 : 0) + (yz ? 1 : 0));
@@ -198,36 +213,36 @@ float bccBoxSplinePairs(sampler3D volume, vec3 L)
   bccBoxSplinePiece(F, 2.0 - F.x, 2.0 - F.y, vec3(2.0, 1.0, 1.0), false, l4, h4);
   bccBoxSplinePiece(F, 2.0 - F.y, 2.0 - F.z, vec3(2.0, 2.0, 1.0), false, l5, h5);
   bccBoxSplinePiece(F, 2.0 - F.z, 2.0, vec3(2.0), false, l6, h6);
-  // Texture coordinates of site n - 1 + P: at[c] + P.x v0 + P.y v1 + P.z v2, c the
-  // parity of P.x + P.y + P.z (which sub-lattice block, relative to that of n - 1).
+  // Texture coordinates of site n - 1 + P: at0 + P.x v0 + P.y v1 + P.z v2 when P.x + P.y + P.z
+  // is even (the block of n - 1), at1 + ... when odd (the other block).
   vec3 m = n - 1.0;
   vec3 L0 = vec3(m.x + m.y - m.z, m.x - m.y + m.z, m.x - m.y - m.z);
   int s0 = int(L0.z) & 1; // two's complement: negative planes too
   vec3 at0 = (bccSubLatticeTexel(L0, s0) + 0.5 + vec3(0.0, 0.0, float(s0) * 0.5 * size.z)) / size;
   vec3 at1 = (bccSubLatticeTexel(L0, 1 - s0) + 0.5 + vec3(0.0, 0.0, float(1 - s0) * 0.5 * size.z)) / size;
   float sum = 0.0;
-  sum += bccPairFetch(volume, l0.x, l0.w + l1.z + l2.x, at0 + vec3(0.0), v0 + v1);
-  sum += bccPairFetch(volume, h0.x, h0.w + h1.z + h2.x + l3.x, at1 + 1.0 * v2, v0 + v1);
-  sum += bccPairFetch(volume, l0.z, l2.z, at1 + 1.0 * v1, v0 + v1);
-  sum += bccPairFetch(volume, h0.z, h2.z + l3.z, at0 + 1.0 * v1 + 1.0 * v2, v0 + v1);
-  sum += bccPairFetch(volume, l0.y + l1.x, l1.w + l2.y, at1 + 1.0 * v0, v0 + v1);
-  sum += bccPairFetch(volume, h0.y + h1.x, h3.x, at0 + 1.0 * v0 + 1.0 * v2, v1 + v2);
-  sum += bccPairFetch(volume, h3.z, h5.z + l6.z, at1 + 1.0 * v0 + 2.0 * v1 + 2.0 * v2, v0 + v1);
+  sum += bccPairFetch(volume, l0.x, l0.w + l1.z + l2.x, at0, v0 + v1);
+  sum += bccPairFetch(volume, h0.x, h0.w + h1.z + h2.x + l3.x, at1 + v2, v0 + v1);
+  sum += bccPairFetch(volume, l0.z, l2.z, at1 + v1, v0 + v1);
+  sum += bccPairFetch(volume, h0.z, h2.z + l3.z, at0 + v1 + v2, v0 + v1);
+  sum += bccPairFetch(volume, l0.y + l1.x, l1.w + l2.y, at1 + v0, v0 + v1);
+  sum += bccPairFetch(volume, h0.y + h1.x, h3.x, at0 + v0 + v2, v1 + v2);
+  sum += bccPairFetch(volume, h3.z, h5.z + l6.z, at1 + v0 + 2.0 * v1 + 2.0 * v2, v0 + v1);
   sum += bccPairFetch(volume, l1.y, h1.w + h2.y + l3.y + l4.x, at0 + 2.0 * v0, v1 + v2);
-  sum += bccPairFetch(volume, h1.y, l4.y, at1 + 2.0 * v0 + 1.0 * v2, v0 + v1);
-  sum += bccPairFetch(volume, h3.y + h4.x, h4.w + h5.y + l6.y, at1 + 2.0 * v0 + 1.0 * v1 + 2.0 * v2, v0 + v1);
+  sum += bccPairFetch(volume, h1.y, l4.y, at1 + 2.0 * v0 + v2, v0 + v1);
+  sum += bccPairFetch(volume, h3.y + h4.x, h4.w + h5.y + l6.y, at1 + 2.0 * v0 + v1 + 2.0 * v2, v0 + v1);
   sum += bccPairFetch(volume, l2.w, l4.w + l5.y, at0 + 2.0 * v0 + 2.0 * v1, v0 + v2);
-  sum += bccPairFetch(volume, h2.w + l3.w + l4.z + l5.x, l5.w, at1 + 2.0 * v0 + 2.0 * v1 + 1.0 * v2, v0 + v1);
+  sum += bccPairFetch(volume, h2.w + l3.w + l4.z + l5.x, l5.w, at1 + 2.0 * v0 + 2.0 * v1 + v2, v0 + v1);
   sum += bccPairFetch(volume, h3.w + h4.z + h5.x + l6.x, h6.z, at0 + 2.0 * v0 + 2.0 * v1 + 2.0 * v2, v1 + v2);
   sum += bccPairFetch(volume, h6.x, h6.w, at1 + 2.0 * v0 + 2.0 * v1 + 3.0 * v2, v0 + v1);
-  sum += bccPairFetch(volume, l5.z, h5.w + l6.w, at0 + 2.0 * v0 + 3.0 * v1 + 1.0 * v2, v0 + v2);
-  sum += bccPairFetch(volume, h4.y, h6.y, at0 + 3.0 * v0 + 1.0 * v1 + 2.0 * v2, v1 + v2);
+  sum += bccPairFetch(volume, l5.z, h5.w + l6.w, at0 + 2.0 * v0 + 3.0 * v1 + v2, v0 + v2);
+  sum += bccPairFetch(volume, h4.y, h6.y, at0 + 3.0 * v0 + v1 + 2.0 * v2, v1 + v2);
   return sum;
 }
 
 vec4 bccReconstruct(sampler3D volume, vec3 tc)
 {
-  return vec4(bccBoxSplinePairs(volume, bccLatticeCoordinates(tc)));
+  return vec4(bccBoxSplineSorted(volume, bccLatticeCoordinates(tc)));
 }
 #else
 vec4 bccReconstruct(sampler3D volume, vec3 tc)
