@@ -52,7 +52,15 @@ SCHEMES = (
     ("two-lattice", "two-lattice cubic B-spline (16 trilinear fetches)", "two-lattice-cubic-bspline"),
 )
 SCHEME_KEYS = tuple(s[0] for s in SCHEMES)
-SCHEMES_BY_KEY = {s[0]: s for s in SCHEMES}
+#: the quintic box spline's other GPU evaluations (vtkBCCGPURayCastMapper.QuinticEvaluation; the
+#: default, 32 texel fetches in the sub-lattice layout, is "box-spline"): on request (--schemes)
+QUINTIC_FORMS = (
+    ("box-spline-linear", "quintic box spline, 16 hardware linear fetches", "quintic-box-spline",
+     "SetQuinticEvaluationToLinearFetches"),
+    ("box-spline-samples", "quintic box spline, samples' layout (32 fetches cell by cell)",
+     "quintic-box-spline", "SetQuinticEvaluationToSampleLayout"),
+)
+SCHEMES_BY_KEY = {s[0]: s for s in SCHEMES + QUINTIC_FORMS}
 CC = "cc"  # the stock mapper on the Cartesian volume
 
 #: (key, label, Testing/Data file or None for the analytic field)
@@ -119,7 +127,8 @@ COMMAND = Command(
 
 # Weights (seconds on the reference machine: 2 cores, Mesa llvmpipe) for the duration estimate.
 COST_FRAME = {"cc": 0.3, "sheared": 0.3, "nearest": 0.35, "barycentric": 0.35,
-              "trilinear-2": 0.55, "cosine": 0.9, "box-spline": 3.6, "two-lattice": 1.5}
+              "trilinear-2": 0.55, "cosine": 0.9, "box-spline": 2.0, "two-lattice": 1.5,
+              "box-spline-linear": 2.0, "box-spline-samples": 3.6}
 COST_TRUTH = 13.0             # one 512x512 ground-truth image (per view)
 COST_SETUP = 4.0              # loading / resampling / first frames of one volume
 
@@ -135,7 +144,8 @@ class Settings:
     views: int = 3
     volumes: tuple = VOLUME_KEYS
     schemes: tuple = option(SCHEME_KEYS, "GPU schemes among: sheared, nearest, barycentric, "
-                            "trilinear-2, cosine, box-spline, two-lattice (default all)", nargs="+",
+                            "trilinear-2, cosine, box-spline, two-lattice (default all), and the quintic's other "
+                            "GPU forms box-spline-linear, box-spline-samples", nargs="+",
                             metavar="S")
     data_dir: str = None         # Testing/Data (Fuel, Neghip); None: Marschner-Lobb only
     brain: str = option(None, "the MNI152 brain (197x233x189); skipped with a message when "
@@ -221,6 +231,8 @@ def bcc_mapper(scheme, step):
     mapper = vtkBCCGPURayCastMapper()
     if not mapper.SetSchemeByName(SCHEMES_BY_KEY[scheme][2]):
         raise BenchmarkError("the GPU ray caster does not know the scheme %s" % scheme)
+    if len(SCHEMES_BY_KEY[scheme]) > 3:
+        getattr(mapper, SCHEMES_BY_KEY[scheme][3])()
     mapper.SetAutoAdjustSampleDistances(0)
     mapper.SetSampleDistance(step)
     return mapper
@@ -492,7 +504,7 @@ class Results:
 def measure(settings, log=print):
     for scheme in settings.schemes:
         if scheme not in SCHEMES_BY_KEY:
-            raise BenchmarkError("unknown scheme %r; known: %s" % (scheme, ", ".join(SCHEME_KEYS)))
+            raise BenchmarkError("unknown scheme %r; known: %s" % (scheme, ", ".join(SCHEMES_BY_KEY)))
     for volume in settings.volumes:
         if volume not in VOLUME_KEYS:
             raise BenchmarkError("unknown volume %r; known: %s" % (volume, ", ".join(VOLUME_KEYS)))

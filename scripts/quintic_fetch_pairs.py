@@ -1,0 +1,190 @@
+#!/usr/bin/env python3
+"""Which texture lookups can cover the quintic box spline's 32 sites (Shaders/vtkBCCReconstructionBoxSpline.glsl).
+
+The search of Horacsek and Alim ("FastSpline: automatic generation of interpolants for lattice
+samplings", ACM TOMS 49(2), 2023) for the 8-direction box spline on BCC: one hardware trilinear
+fetch covers a 2x2x2 block of one Cartesian grid of texels exactly when the block's weights are
+positive and separable (a tensor product), a bilinear fetch a 2x2 block, a linear fetch any two
+neighbours of positive weight. With the box spline written as the line integral of the file doc
+of Core/bccReconstructionBoxSpline.h (f = integral_0^2 B(S) g(y + (S - 1)(1,1,1)) dS, g
+trilinear on the grid of m), this script
+
+1. computes the 32 weights at random points, directly and in the sorted frame P of the shader
+   (m = n - 1 + P along the axes by decreasing fraction), and checks they agree;
+2. counts the separable 2x2x2 and 2x2 blocks among them in three grids: the sub-lattices (the
+   shader's sub-lattice layout), the samples' storage (i, j, k) and the grid of m: none;
+3. finds a perfect matching of the 32 sites into sub-lattice neighbours in P (the face
+   diagonals of P), the same in every region and parity, and prints the 16 lines of
+   bccBoxSplineSorted.
+
+Run: python3 scripts/quintic_fetch_pairs.py (numpy only).
+"""
+import itertools
+
+import numpy as np
+
+NODES, WEIGHTS = np.polynomial.legendre.leggauss(6)
+CELLS = [(0, 0, 0), (1, 0, 0), (1, 1, 0), (1, 1, 1), (2, 1, 1), (2, 2, 1), (2, 2, 2)]
+SITES = sorted({tuple(c[i] + e[i] for i in range(3)) for c in CELLS
+                for e in itertools.product((0, 1), repeat=3)})
+INDEX = {p: i for i, p in enumerate(SITES)}
+FACE_DIAGONALS = [(1, 1, 0), (1, 0, 1), (0, 1, 1)]
+
+
+def site_of(m):
+    """Doubled lattice coordinates L of grid point m (vtkBCCReconstructionBoxSpline.glsl)."""
+    return (m[0] + m[1] - m[2], m[0] - m[1] + m[2], m[0] - m[1] - m[2])
+
+
+def weights(y):
+    """{m: weight} at diagonal coordinates y, the line integral piece by piece (exact)."""
+    out = {}
+    frac = y - np.floor(y)
+    breaks = sorted({0.0, 1.0, 2.0} | {k - f for f in frac for k in range(4) if 0 < k - f < 2})
+    for lo, hi in zip(breaks[:-1], breaks[1:]):
+        for x, w in zip(NODES, WEIGHTS):
+            s = 0.5 * (lo + hi) + 0.5 * (hi - lo) * x
+            ws = 0.5 * (hi - lo) * w * (s if s < 1 else 2 - s)
+            p = y + s - 1
+            base = np.floor(p).astype(int)
+            t = p - base
+            for e in itertools.product((0, 1), repeat=3):
+                m = tuple(base + e)
+                out[m] = out.get(m, 0.0) + ws * np.prod([t[i] if e[i] else 1 - t[i] for i in range(3)])
+    return {m: v for m, v in out.items() if v > 1e-14}
+
+
+def sorted_frame_weights(y):
+    """The shader's form: {m: weight} from the corners of CELLS in the sorted frame."""
+    n = np.floor(y)
+    f = y - n
+    axes = np.argsort(-f, kind="stable")
+    F = f[axes]
+    b = [0, 1 - F[0], 1 - F[1], 1 - F[2], 1, 2 - F[0], 2 - F[1], 2 - F[2], 2]
+    w = np.zeros(len(SITES))
+    for j in range(8):
+        cell = np.array(CELLS[j if j < 4 else j - 1])
+        half, mid = 0.5 * (b[j + 1] - b[j]), 0.5 * (b[j + 1] + b[j])
+        for x, g in zip(NODES, WEIGHTS):
+            s = mid + half * x
+            t = F + s - cell
+            for e in itertools.product((0, 1), repeat=3):
+                w[INDEX[tuple(cell + e)]] += half * g * (s if j < 4 else 2 - s) * np.prod(
+                    [t[i] if e[i] else 1 - t[i] for i in range(3)])
+    out = {}
+    for p, i in INDEX.items():
+        m = [0, 0, 0]
+        for k in range(3):
+            m[axes[k]] = int(n[axes[k]]) - 1 + p[k]
+        out[tuple(m)] = w[i]
+    return out
+
+
+def separable(block):
+    b = np.asarray(block, float)
+    if (b <= 0).any():
+        return False
+    r = b / b.sum()
+    marginals = [r.sum(axis=tuple(a for a in range(r.ndim) if a != k)) for k in range(r.ndim)]
+    product = marginals[0]
+    for m in marginals[1:]:
+        product = np.multiply.outer(product, m)
+    return np.allclose(r, product, rtol=1e-6, atol=0.0)
+
+
+def count_blocks(grid, steps):
+    """(complete, separable) 2x2x2 and 2x2 blocks of {point: weight} along the three steps."""
+    found = {"2x2x2": [0, 0], "2x2": [0, 0]}
+    for p in grid:
+        corner = np.array(p)
+        cube = [[[grid.get(tuple(corner + a * np.array(steps[0]) + b * np.array(steps[1]) +
+                                 c * np.array(steps[2])), 0.0) for c in (0, 1)]
+                 for b in (0, 1)] for a in (0, 1)]
+        if min(np.ravel(cube)) > 0:
+            found["2x2x2"][0] += 1
+            found["2x2x2"][1] += separable(cube)
+        for u, v in itertools.combinations(steps, 2):
+            square = [[grid.get(tuple(corner + a * np.array(u) + b * np.array(v)), 0.0)
+                       for b in (0, 1)] for a in (0, 1)]
+            if min(np.ravel(square)) > 0:
+                found["2x2"][0] += 1
+                found["2x2"][1] += separable(square)
+    return found
+
+
+def matching(remaining):
+    """A perfect matching of the sites into face-diagonal neighbours (backtracking)."""
+    if not remaining:
+        return []
+    p = min(remaining)
+    for d in FACE_DIAGONALS:
+        q = tuple(p[i] + d[i] for i in range(3))
+        if q in remaining:
+            rest = matching(remaining - {p, q})
+            if rest is not None:
+                return [(p, q, d)] + rest
+    return None
+
+
+def glsl_lines(pairs):
+    """bccBoxSplineSorted's fetches: weights as sums of cell corners lo[k] (ez = 0), hi[k]."""
+    terms = {i: [] for i in range(len(SITES))}
+    for k, cell in enumerate(CELLS):
+        for e in range(8):
+            ex, ey, ez = e & 1, (e >> 1) & 1, e >> 2
+            site = INDEX[(cell[0] + ex, cell[1] + ey, cell[2] + ez)]
+            terms[site].append("%s%d.%s" % ("l" if ez == 0 else "h", k, "xyzw"[ex + 2 * ey]))
+    for a, b, d in pairs:
+        offset = "".join(" + %sv%d" % ("" if a[k] == 1 else "%d.0 * " % a[k], k)
+                         for k in range(3) if a[k])
+        direction = " + ".join("v%d" % k for k in range(3) if d[k])
+        yield "  sum += bccPairFetch(volume, %s, %s, at%d%s, %s);" % (
+            " + ".join(terms[INDEX[a]]), " + ".join(terms[INDEX[b]]), sum(a) & 1, offset, direction)
+
+
+def main():
+    rng = np.random.default_rng(2023)
+    points = rng.random((200, 3)) * 6 - 3
+    worst = 0.0
+    for y in points:
+        direct, shader = weights(y), sorted_frame_weights(y)
+        assert len(direct) <= 32 and abs(sum(direct.values()) - 1) < 1e-12
+        worst = max(worst, max(abs(direct.get(m, 0) - shader.get(m, 0)) for m in set(direct) | set(shader)))
+    print("at most 32 positive weights, sum 1; sorted frame against the direct integral: %.1e" % worst)
+
+    layouts = {
+        # texel (x, y, z) of one sub-lattice: L = 2 (x, y, z) + s
+        "sub-lattice grids": (lambda L: (L[0] >> 1, L[1] >> 1, L[2] >> 1), [(1, 0, 0), (0, 1, 0), (0, 0, 1)]),
+        # the samples' storage (i, j, k) = ((X - p) / 2, (Y - p) / 2, Z)
+        "samples' storage": (lambda L: ((L[0] - (L[2] & 1)) >> 1, (L[1] - (L[2] & 1)) >> 1, L[2]),
+                             [(1, 0, 0), (0, 1, 0), (0, 0, 1)]),
+        "grid of m": (None, [(1, 0, 0), (0, 1, 0), (0, 0, 1)]),
+    }
+    for name, (texel, steps) in layouts.items():
+        totals = {"2x2x2": [0, 0], "2x2": [0, 0]}
+        for y in points[:40]:
+            w = weights(y)
+            if texel is None:
+                grid = w
+            else:  # one grid per sub-lattice for the first layout: key by (texel, parity)
+                grid = {}
+                for m, v in w.items():
+                    L = site_of(m)
+                    key = texel(L)
+                    grid[key + ((L[2] & 1,) if name == "sub-lattice grids" else ())] = v
+                if name == "sub-lattice grids":
+                    steps = [(1, 0, 0, 0), (0, 1, 0, 0), (0, 0, 1, 0)]
+            for k, (complete, good) in count_blocks(grid, steps).items():
+                totals[k][0] += complete
+                totals[k][1] += good
+        print("%s: separable blocks 2x2x2 %d of %d, 2x2 %d of %d (40 points)" % (
+            name, totals["2x2x2"][1], totals["2x2x2"][0], totals["2x2"][1], totals["2x2"][0]))
+
+    pairs = matching(frozenset(SITES))
+    print("perfect matching along the face diagonals of P: %d linear fetches" % len(pairs))
+    for line in glsl_lines(pairs):
+        print(line)
+
+
+if __name__ == "__main__":
+    main()
