@@ -9,7 +9,7 @@
  * and the scheme's family file), the scheme lookup by name with the error
  * reported as the mapper, and the prefiltered coefficients that the mappers
  * upload instead of the samples: the quintic box spline's at the volume's own
- * sites, and the two-lattice cubic B-spline's as two padded Cartesian grids,
+ * sites (in the samples' layout, or as two padded sub-lattice grids), and the two-lattice cubic B-spline's as two padded Cartesian grids,
  * one per sub-lattice, stacked along z in one texture
  * (Shaders/vtkBCCReconstructionTwoLattice.glsl; one texture because VTK's ray
  * caster binds one volume texture per input). Private to BCC::Rendering (not a

@@ -242,10 +242,9 @@ public:
   double OccupancyFirst[3] = { 0, 0, 0 };
   double OccupancySpacing[3] = { 1, 1, 1 };
 
-  // Quintic box spline coefficients of the current input, and (QuinticEvaluation other than
-  // QUINTIC_SAMPLE_LAYOUT) the same
-  // in the sub-lattice layout of vtkBCCGLSLReconstruction::BoxSplineSubLattices (dims
-  // BoxSplineBlocksDims).
+  // Quintic box spline coefficients of the current input and, for a QuinticEvaluation other
+  // than QUINTIC_SAMPLE_LAYOUT, the same in the sub-lattice layout of
+  // vtkBCCGLSLReconstruction::BoxSplineSubLattices (dims BoxSplineBlocksDims).
   CachedCoefficients BoxSpline;
   CachedCoefficients BoxSplineBlocks;
   int BoxSplineBlocksDims[3] = { 0, 0, 0 };
@@ -839,8 +838,8 @@ bool vtkBCCGPURayCastMapper::UploadCoefficients(BCCFrame& frame)
   std::copy_n(frame.Dims, 3, frame.TextureDims);
   // The quintic box spline samples its coefficients: they replace the scalars of the
   // superclass's copy of the input (never the input itself).
-  const bool quinticSubLattices =
-    frame.GLSLScheme == GLSL::QuinticBoxSpline && this->QuinticEvaluation != QUINTIC_SAMPLE_LAYOUT;
+  const bool quinticSubLattices = frame.GLSLScheme == GLSL::QuinticBoxSpline &&
+    this->QuinticEvaluation != QUINTIC_SAMPLE_LAYOUT;
   if (frame.GLSLScheme == GLSL::QuinticBoxSpline &&
     scalars != internals.BoxSpline.Array.GetPointer() &&
     scalars != internals.BoxSplineBlocks.Array.GetPointer())
@@ -987,6 +986,21 @@ void vtkBCCGPURayCastMapper::SetOwnedRegion(BCCFrame& frame)
 }
 
 //------------------------------------------------------------------------------
+int vtkBCCGPURayCastMapper::QuinticForm() const
+{
+  using GLSL = vtkBCCGLSLReconstruction;
+  switch (this->QuinticEvaluation)
+  {
+    case QUINTIC_SAMPLE_LAYOUT:
+      return GLSL::BoxSplineSampleLayout;
+    case QUINTIC_LINEAR_FETCHES:
+      return GLSL::BoxSplineLinearFetches;
+    default:
+      return GLSL::BoxSplineTexelFetches;
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkBCCGPURayCastMapper::InstallReconstruction(vtkVolume* vol, const BCCFrame& frame)
 {
   vtkVolumeProperty* property = vol->GetProperty();
@@ -995,11 +1009,7 @@ void vtkBCCGPURayCastMapper::InstallReconstruction(vtkVolume* vol, const BCCFram
   code << (this->EmptySpaceSkipping ? EmptySpaceDeclarations() : std::string(UniformsTag) + "\n")
        << SampleGridDeclarations()
        << vtkBCCGLSLReconstruction::Library(frame.Scheme,
-            property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION,
-            this->QuinticEvaluation == QUINTIC_LINEAR_FETCHES ? vtkBCCGLSLReconstruction::BoxSplineLinearFetches
-              : this->QuinticEvaluation == QUINTIC_TEXEL_FETCHES
-              ? vtkBCCGLSLReconstruction::BoxSplineTexelFetches
-              : vtkBCCGLSLReconstruction::BoxSplineSampleLayout)
+            property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION, QuinticForm())
        << "vec4 bccTexture3D(sampler3D volume, vec3 tc)\n{\n  return bccReconstruct(volume, tc);\n}\n"
        << "#undef texture3D\n#define texture3D bccTexture3D\n";
   std::string gradient;

@@ -265,6 +265,8 @@ private:
   void WidenBox(BCCFrame& frame);
   void SetOwnedRegion(BCCFrame& frame);
   void InstallReconstruction(vtkVolume* vol, const BCCFrame& frame);
+  // The vtkBCCGLSLReconstruction::BoxSplineForm of QuinticEvaluation.
+  int QuinticForm() const;
   void SetLatticeSampleDistance(vtkVolume* vol, const double equivalentSpacing[3]);
 
   vtkBCCGPURayCastMapper(const vtkBCCGPURayCastMapper&) = delete;
