@@ -26,6 +26,40 @@
 #include <sstream>
 #include <string>
 
+namespace
+{
+/**
+ * The texture layout both sub-lattice uploads share (the shaders' bccFirstParity convention):
+ * planes in doubled coordinates Z = k - extent[4] + p0, p0 the first plane's parity; sub-lattice
+ * s holds Z = 2 m + s, m from First[s]; each sub-lattice is one block of Block planes (its
+ * planes and `pad` more on each side), the two blocks stacked along z; dims the texture's size
+ * (the image grown by `pad` along x and y).
+ */
+struct SubLatticeBlocks
+{
+  int FirstParity;
+  int First[2];
+  int Block;
+
+  SubLatticeBlocks(const int extent[6], int pad, int dims[3])
+  {
+    const int nz = extent[5] - extent[4] + 1;
+    this->FirstParity = extent[4] & 1;
+    int planes = 0;
+    for (int s = 0; s < 2; ++s)
+    {
+      this->First[s] = (this->FirstParity - s + 1) >> 1;
+      const int last = (nz - 1 + this->FirstParity - s) >> 1;
+      planes = std::max(planes, last - this->First[s] + 1);
+    }
+    this->Block = planes + 2 * pad;
+    dims[0] = extent[1] - extent[0] + 1 + 2 * pad;
+    dims[1] = extent[3] - extent[2] + 1 + 2 * pad;
+    dims[2] = 2 * this->Block;
+  }
+};
+} // namespace
+
 //------------------------------------------------------------------------------
 int vtkBCCGLSLReconstruction::SchemeNumber(int scheme)
 {
@@ -71,7 +105,8 @@ std::string vtkBCCGLSLReconstruction::Defines(int glslScheme, bool hardwareFilte
 }
 
 //------------------------------------------------------------------------------
-std::string vtkBCCGLSLReconstruction::Library(int scheme, bool hardwareFiltering)
+std::string vtkBCCGLSLReconstruction::Library(
+  int scheme, bool hardwareFiltering, int boxSplineForm)
 {
   const int number = SchemeNumber(scheme);
   if (number == NoScheme)
@@ -86,6 +121,11 @@ std::string vtkBCCGLSLReconstruction::Library(int scheme, bool hardwareFiltering
   code << Defines(number, hardwareFiltering)
        << (number == TwoLatticeCubicBSpline
               ? "#define BCC_TWO_LATTICE_PAD " + std::to_string(TwoLatticePadding) + "\n"
+              : std::string())
+       << (number == QuinticBoxSpline && boxSplineForm != BoxSplineSampleLayout
+              ? "#define BCC_BOX_SPLINE_SUB_LATTICES 1\n#define BCC_BOX_SPLINE_PAD " +
+                std::to_string(BoxSplinePadding) + "\n#define BCC_BOX_SPLINE_LINEAR_FETCHES " +
+                (boxSplineForm == BoxSplineLinearFetches ? "1\n" : "0\n")
               : std::string())
        << vtkBCCLatticeSampling << "\n"
        << family << "\n";
@@ -123,6 +163,39 @@ bool vtkBCCGLSLReconstruction::BoxSplineCoefficients(vtkImageData* image,
 }
 
 //------------------------------------------------------------------------------
+void vtkBCCGLSLReconstruction::BoxSplineSubLattices(
+  vtkImageData* image, vtkFloatArray* coefficients, vtkFloatArray* texels, int dims[3])
+{
+  const int P = BoxSplinePadding;
+  const int* extent = image->GetExtent();
+  const int nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1;
+  const int nz = extent[5] - extent[4] + 1;
+  // Block texel (x, y, z) of sub-lattice s is the site (2 (x - P) + s, 2 (y - P) + s,
+  // 2 (z + first[s] - P) + s), i.e. storage sample (x - P, y - P, Z - p0), clamped.
+  const SubLatticeBlocks blocks(extent, P, dims);
+  const int p0 = blocks.FirstParity, block = blocks.Block;
+  const int* first = blocks.First;
+  const float* in = coefficients->GetPointer(0);
+  texels->SetNumberOfComponents(1);
+  texels->SetNumberOfTuples(static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2]);
+  float* out = texels->GetPointer(0);
+  for (int z = 0; z < dims[2]; ++z)
+  {
+    const int s = z < block ? 0 : 1;
+    const int k = std::min(std::max(2 * (z - s * block + first[s] - P) + s - p0, 0), nz - 1);
+    for (int y = 0; y < dims[1]; ++y)
+    {
+      const float* row = in + (static_cast<vtkIdType>(k) * ny + std::min(std::max(y - P, 0), ny - 1)) * nx;
+      for (int x = 0; x < dims[0]; ++x)
+      {
+        *out++ = row[std::min(std::max(x - P, 0), nx - 1)];
+      }
+    }
+  }
+  texels->Modified();
+}
+
+//------------------------------------------------------------------------------
 bool vtkBCCGLSLReconstruction::TwoLatticeCoefficients(vtkImageData* image,
   vtkDataArray* scalars, vtkFloatArray* texels, int dims[3], vtkCommand* progress)
 {
@@ -140,22 +213,9 @@ bool vtkBCCGLSLReconstruction::TwoLatticeCoefficients(vtkImageData* image,
   }
   const int P = TwoLatticePadding;
   const int* extent = image->GetExtent();
-  const int nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1;
-  const int nz = extent[5] - extent[4] + 1;
-  // Planes in doubled coordinates Z = k - extent[4] + p0 (p0 the first plane's parity, as the
-  // shader's bccFirstParity); sub-lattice s holds Z = 2 m + s, m from first[s] to last[s].
-  const int p0 = extent[4] & 1;
-  int first[2], planes = 0;
-  for (int s = 0; s < 2; ++s)
-  {
-    first[s] = (p0 - s + 1) >> 1;
-    const int last = (nz - 1 + p0 - s) >> 1;
-    planes = std::max(planes, last - first[s] + 1);
-  }
-  const int block = planes + 2 * P;
-  dims[0] = nx + 2 * P;
-  dims[1] = ny + 2 * P;
-  dims[2] = 2 * block;
+  const SubLatticeBlocks blocks(extent, P, dims);
+  const int p0 = blocks.FirstParity, block = blocks.Block;
+  const int* first = blocks.First;
   // Every stored site: the image's extent grown by P along x and y and by the planes the
   // blocks reach along z (the rest of the interpolator's padding repeats its last values).
   const int grown[6] = { extent[0] - P, extent[1] + P, extent[2] - P, extent[3] + P,

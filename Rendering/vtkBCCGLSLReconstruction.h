@@ -9,7 +9,7 @@
  * and the scheme's family file), the scheme lookup by name with the error
  * reported as the mapper, and the prefiltered coefficients that the mappers
  * upload instead of the samples: the quintic box spline's at the volume's own
- * sites, and the two-lattice cubic B-spline's as two padded Cartesian grids,
+ * sites (in the samples' layout, or as two padded sub-lattice grids), and the two-lattice cubic B-spline's as two padded Cartesian grids,
  * one per sub-lattice, stacked along z in one texture
  * (Shaders/vtkBCCReconstructionTwoLattice.glsl; one texture because VTK's ray
  * caster binds one volume texture per input). Private to BCC::Rendering (not a
@@ -71,6 +71,23 @@ public:
    */
   static std::string Defines(int glslScheme, bool hardwareFiltering);
 
+  /**
+   * How the quintic box spline's GLSL evaluates a sample (the same value, up
+   * to rounding, in each): BoxSplineSampleLayout, the coefficients stored like
+   * the samples and 32 texel fetches cell by cell along the diagonal;
+   * BoxSplineTexelFetches, the coefficients in the layout of
+   * BoxSplineSubLattices and the 32 weights computed in the sorted frame, 32
+   * texel fetches; BoxSplineLinearFetches, the same weights folded into 16
+   * hardware linear fetches (needs linear filtering). The gradient takes the
+   * cell-by-cell form on the coefficients' layout.
+   */
+  enum BoxSplineForm
+  {
+    BoxSplineSampleLayout = 0,
+    BoxSplineTexelFetches = 1,
+    BoxSplineLinearFetches = 2
+  };
+
   /** The GLSL scheme id (GLSLScheme) of a factory scheme, NoScheme when it has none. */
   static int SchemeNumber(int scheme);
 
@@ -82,11 +99,14 @@ public:
 
   /**
    * The library for the factory scheme `scheme`: its Defines(),
-   * vtkBCCLatticeSampling.glsl and the
-   * scheme's family file. Empty for a scheme without a GLSL form. The host
+   * vtkBCCLatticeSampling.glsl and the scheme's family file; for the
+   * quintic box spline, `boxSplineForm` (BoxSplineForm) picks the
+   * coefficients' layout and the value's fetches. Empty for a scheme
+   * without a GLSL form. The host
    * declares the uniforms (vtkBCCLatticeUniforms.glsl or VTK's custom uniforms).
    */
-  static std::string Library(int scheme, bool hardwareFiltering);
+  static std::string Library(
+    int scheme, bool hardwareFiltering, int boxSplineForm = BoxSplineSampleLayout);
 
   /** The factory number of `name`, or -1 with an error reported as `reporter`. */
   static int SchemeFromName(vtkObject* reporter, const char* name);
@@ -111,6 +131,21 @@ public:
    * values, as a transfer function does beyond its nodes.
    */
   static void ReportSampleRange(vtkDataArray* coefficients, vtkDataArray* samples);
+
+  /** Sites of padding per side of each sub-lattice grid of the quintic's sub-lattice texture. */
+  static constexpr int BoxSplinePadding = 3;
+
+  /**
+   * The quintic box spline coefficients `coefficients` (at the sites of the
+   * BCC volume `image`, point order, as BoxSplineCoefficients gives them) in
+   * the sub-lattice layout of vtkBCCReconstructionBoxSpline.glsl
+   * (BCC_BOX_SPLINE_FETCH_PAIRS): the two Cartesian sub-lattices stacked along
+   * z, dims (nx + 2P, ny + 2P, 2 B), B the planes of the larger sub-lattice
+   * plus 2P, P = BoxSplinePadding; the padding holds what the storage layout's
+   * clamped fetch reads at those sites, so both layouts give the same values.
+   */
+  static void BoxSplineSubLattices(
+    vtkImageData* image, vtkFloatArray* coefficients, vtkFloatArray* texels, int dims[3]);
 
   /** Sites of padding per side of each sub-lattice grid of the two-lattice texture. */
   static constexpr int TwoLatticePadding = 3;

@@ -62,6 +62,34 @@ public:
   const char* GetSchemeName();
   ///@}
 
+  ///@{
+  /**
+   * How QUINTIC_BOX_SPLINE evaluates a sample; the reconstruction is the same
+   * in each (Shaders/vtkBCCReconstructionBoxSpline.glsl). QUINTIC_SAMPLE_LAYOUT:
+   * the coefficients uploaded in the samples' layout, 32 texel fetches cell by
+   * cell along the diagonal (texture slicing's form). QUINTIC_TEXEL_FETCHES
+   * (default): the coefficients uploaded as two padded sub-lattice grids, the
+   * 32 weights computed in the frame of the sorted fractions (no branches), 32
+   * texel fetches. QUINTIC_LINEAR_FETCHES: the same weights, each two
+   * neighbours of one sub-lattice folded into one hardware linear fetch, 16
+   * fetches (after Horacsek and Alim, ACM TOMS 49(2), 2023); GPUs filter with
+   * 8-bit fractions, so the value is exact only to about 1/512 of the
+   * coefficients' local differences. The exact gradient takes 32 texel
+   * fetches in each.
+   */
+  enum QuinticEvaluations
+  {
+    QUINTIC_SAMPLE_LAYOUT = 0,
+    QUINTIC_TEXEL_FETCHES = 1,
+    QUINTIC_LINEAR_FETCHES = 2
+  };
+  vtkSetClampMacro(QuinticEvaluation, int, QUINTIC_SAMPLE_LAYOUT, QUINTIC_LINEAR_FETCHES);
+  vtkGetMacro(QuinticEvaluation, int);
+  void SetQuinticEvaluationToSampleLayout() { this->SetQuinticEvaluation(QUINTIC_SAMPLE_LAYOUT); }
+  void SetQuinticEvaluationToTexelFetches() { this->SetQuinticEvaluation(QUINTIC_TEXEL_FETCHES); }
+  void SetQuinticEvaluationToLinearFetches() { this->SetQuinticEvaluation(QUINTIC_LINEAR_FETCHES); }
+  ///@}
+
   /** True when `scheme` (factory numbering) has a GPU implementation here. */
   static bool IsSchemeSupported(int scheme);
 
@@ -195,6 +223,7 @@ protected:
   int GradientSource = AUTOMATIC;
   bool ToneShading = false;
   bool EmptySpaceSkipping = true;
+  int QuinticEvaluation = QUINTIC_TEXEL_FETCHES;
   double LastSampleDistance = 0.0;
   vtkImageData* PieceWithoutGhosts = nullptr; // set while the superclass draws a piece
   int WholeExtent[6] = { 0, -1, 0, -1, 0, -1 };
@@ -222,6 +251,8 @@ private:
   void WidenBox(BCCFrame& frame);
   void SetOwnedRegion(BCCFrame& frame);
   void InstallReconstruction(vtkVolume* vol, const BCCFrame& frame);
+  // The vtkBCCGLSLReconstruction::BoxSplineForm of QuinticEvaluation.
+  int QuinticForm() const;
   void SetLatticeSampleDistance(vtkVolume* vol, const double equivalentSpacing[3]);
 
   vtkBCCGPURayCastMapper(const vtkBCCGPURayCastMapper&) = delete;
