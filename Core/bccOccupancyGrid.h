@@ -398,6 +398,81 @@ public:
     return empty;
   }
 
+  /**
+   * Per brick, the chessboard (L-infinity) distance in bricks to the nearest brick of the
+   * other state, capped at `cap` (1 to 255): `toOccupied` (0 on occupied bricks) and
+   * `toEmpty` (0 on empty bricks), one byte each, x fastest. A brick b with distance d >= 1
+   * has every brick within |b' - b|_inf < d in its own state, so a ray in b can leap, or go
+   * without a test, to the exit of that box of (2 d - 1)^3 bricks (where the box reaches the
+   * first or last brick of an axis, it extends beyond it as those bricks do). The two-pass
+   * chamfer transform with unit weights on the 26-neighbourhood, exact for the chessboard
+   * metric (Rosenfeld and Pfaltz, J. ACM 13(4), 1966; Borgefors, CVGIP 27(3), 1984, in 3-D).
+   * O(bricks); bricks outside the grid are not sources.
+   */
+  void StateDistances(int cap, std::vector<unsigned char>& toOccupied,
+    std::vector<unsigned char>& toEmpty) const
+  {
+    cap = std::min(255, std::max(1, cap));
+    const std::size_t count = this->Occupied.size();
+    toOccupied.assign(count, 0);
+    toEmpty.assign(count, 0);
+    for (int state = 0; state < 2; ++state)
+    {
+      // Sources: the bricks of state `state` (occupied for toOccupied).
+      std::vector<unsigned char>& d = state == 1 ? toOccupied : toEmpty;
+      for (std::size_t b = 0; b < count; ++b)
+      {
+        d[b] = (this->Occupied[b] != 0) == (state == 1) ? 0 : static_cast<unsigned char>(cap);
+      }
+      const Index n[3] = { this->Bricks[0], this->Bricks[1], this->Bricks[2] };
+      for (int pass = 0; pass < 2; ++pass)
+      {
+        const int dir = pass == 0 ? 1 : -1;
+        for (Index zz = 0; zz < n[2]; ++zz)
+        {
+          const Index z = pass == 0 ? zz : n[2] - 1 - zz;
+          for (Index yy = 0; yy < n[1]; ++yy)
+          {
+            const Index y = pass == 0 ? yy : n[1] - 1 - yy;
+            for (Index xx = 0; xx < n[0]; ++xx)
+            {
+              const Index x = pass == 0 ? xx : n[0] - 1 - xx;
+              unsigned char& here = d[static_cast<std::size_t>(this->BrickIndex(x, y, z))];
+              if (here == 0)
+              {
+                continue;
+              }
+              // The 13 neighbours that precede (x, y, z) in this pass's scan order.
+              for (int dz = -1; dz <= 0; ++dz)
+              {
+                for (int dy = -1; dy <= 1; ++dy)
+                {
+                  for (int dx = -1; dx <= 1; ++dx)
+                  {
+                    if (dz == 0 && (dy > 0 || (dy == 0 && dx >= 0)))
+                    {
+                      continue;
+                    }
+                    const Index qx = x + dir * dx, qy = y + dir * dy, qz = z + dir * dz;
+                    if (qx < 0 || qy < 0 || qz < 0 || qx >= n[0] || qy >= n[1] || qz >= n[2])
+                    {
+                      continue;
+                    }
+                    const int v = d[static_cast<std::size_t>(this->BrickIndex(qx, qy, qz))] + 1;
+                    if (v < here)
+                    {
+                      here = static_cast<unsigned char>(v);
+                    }
+                  }
+                }
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+
   /** The brick holding continuous storage index u (clamped to the grid). */
   std::array<Index, 3> BrickOf(const double u[3]) const
   {

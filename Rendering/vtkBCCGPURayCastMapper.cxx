@@ -66,9 +66,23 @@ constexpr float Unbounded = 1e30f;
 constexpr double BoxMargin = 1e-4;
 // The fewest entries of VTK's GPU scalar-opacity table (vtkOpenGLVolumeOpacityTable).
 constexpr int OpacityTableSize = 1024;
-// The edge of an empty-space skipping brick in storage samples (python3 -m vtkbcc gpu
-// compares brick sizes; docs/benchmarks/gpu_ray_cast.md).
-constexpr int BrickSize = 4;
+// The edge of an empty-space skipping brick in storage samples: the smallest of 2, 4, 8, ...
+// that keeps the grid (18 bytes per brick on the host) within MaximumBricks bricks. Finer
+// bricks skip more samples near surfaces; the ray tests the occupancy only where it may leave
+// a box of bricks of one state, so their number costs little on the GPU.
+constexpr int SmallestBrickSize = 2;
+constexpr double MaximumBricks = 2097152.0;
+int BrickSizeFor(const int dims[3])
+{
+  int size = SmallestBrickSize;
+  while (size < 64 &&
+    std::ceil(dims[0] / static_cast<double>(size)) * std::ceil(dims[1] / static_cast<double>(size)) *
+        std::ceil(dims[2] / static_cast<double>(size)) > MaximumBricks)
+  {
+    size *= 2;
+  }
+  return size;
+}
 
 /** Prefiltered coefficients that the superclass uploads in place of the samples, computed
  * again when the samples or the input change. */
@@ -147,9 +161,11 @@ void SetSampleGridUniforms(vtkUniforms* uniforms, const double wholeBounds[6],
  * int`: that declaration is renamed away and the sampler declared under the name VTK sets. */
 std::string EmptySpaceDeclarations()
 {
+  const std::string source = vtkBCCEmptySpaceSkipping;
   return std::string("#define bccOccupancy bccOccupancyUnit\n") + UniformsTag +
     "\n#undef bccOccupancy\nuniform sampler3D bccOccupancy;\nbool bccPreviousTaken = false;\n"
-         "vec3 bccBrickSeen = vec3(-1.0);\nbool bccBrickEmpty = false;\n";
+    "float bccCheckT = 0.0;\n" +
+    source.substr(0, source.find("//VTK::BCCEmptySpaceSkipping::Impl")) + "\n";
 }
 
 /** After VTK's cropping: whether the sample is taken (the iso-surface rule of the leap). */
@@ -161,7 +177,8 @@ std::string EmptySpaceTakenCode()
 /** The per-sample leap, after the owned-region code (if any) and before VTK's cropping. */
 std::string EmptySpaceCode()
 {
-  return std::string(vtkBCCEmptySpaceSkipping) + "\n";
+  const std::string source = vtkBCCEmptySpaceSkipping;
+  return source.substr(source.find("//VTK::BCCEmptySpaceSkipping::Impl")) + "\n";
 }
 
 /** The reach of the kernel that samples the storage with the factory scheme `scheme` (-1:
@@ -208,7 +225,6 @@ public:
   explicit vtkInternals(vtkBCCGPURayCastMapper* mapper)
     : Helper(mapper)
   {
-    this->Occupancy.BrickSize = BrickSize;
   }
 
   vtkBCCVolumeMapperHelper Helper;
@@ -298,6 +314,7 @@ public:
     {
       return true;
     }
+    this->Occupancy.BrickSize = BrickSizeFor(dims);
     const bcc::Index size[3] = { dims[0], dims[1], dims[2] };
     const auto parallelFor = [](bcc::Index begin, bcc::Index end, const auto& body)
     { vtkBCCSMPTools::For(begin, end, [&](vtkIdType b, vtkIdType e) { body(b, e); }); };
@@ -384,8 +401,10 @@ public:
     this->OccupancyUploaded = false;
   }
 
-  /** Uploads the classified bricks, one byte each (0 empty, 255 may be visible), unless the
-   * texture holds them already; false when the upload fails. */
+  /** Uploads the classified bricks, two bytes each: the chessboard distances in bricks to the
+   * nearest occupied and to the nearest empty brick (bcc::OccupancyGrid::StateDistances; the
+   * first is 0 on occupied bricks), unless the texture holds them already; false when the
+   * upload fails. */
   bool UploadOccupancy()
   {
     vtkTextureObject* texture = this->OccupancyTexture;
@@ -393,9 +412,14 @@ public:
     {
       return true;
     }
-    std::vector<unsigned char> bytes(this->Occupancy.Occupied.size());
-    std::transform(this->Occupancy.Occupied.begin(), this->Occupancy.Occupied.end(),
-      bytes.begin(), [](unsigned char o) { return static_cast<unsigned char>(o ? 255 : 0); });
+    std::vector<unsigned char> toOccupied, toEmpty;
+    this->Occupancy.StateDistances(255, toOccupied, toEmpty);
+    std::vector<unsigned char> bytes(2 * toOccupied.size());
+    for (std::size_t b = 0; b < toOccupied.size(); ++b)
+    {
+      bytes[2 * b] = toOccupied[b];
+      bytes[2 * b + 1] = toEmpty[b];
+    }
     texture->SetMinificationFilter(vtkTextureObject::Nearest);
     texture->SetMagnificationFilter(vtkTextureObject::Nearest);
     texture->SetWrapS(vtkTextureObject::ClampToEdge);
@@ -403,7 +427,7 @@ public:
     texture->SetWrapR(vtkTextureObject::ClampToEdge);
     const auto& bricks = this->Occupancy.Bricks;
     if (!texture->Create3DFromRaw(static_cast<unsigned int>(bricks[0]),
-          static_cast<unsigned int>(bricks[1]), static_cast<unsigned int>(bricks[2]), 1,
+          static_cast<unsigned int>(bricks[1]), static_cast<unsigned int>(bricks[2]), 2,
           VTK_UNSIGNED_CHAR, bytes.data()))
     {
       return false;
@@ -1028,7 +1052,7 @@ bool vtkBCCGPURayCastMapper::PrepareEmptySpaceSkipping(vtkRenderer* ren, vtkVolu
   uniforms->SetUniformi("bccSkipIso", 0);
   uniforms->SetUniform3f("bccSkipScale", indexScale);
   uniforms->SetUniform3f("bccSkipOffset", indexOffset);
-  uniforms->SetUniformf("bccSkipBrickSize", static_cast<float>(internals.Occupancy.BrickSize));
+  uniforms->SetUniformf("bccSkipBrickSize", 1.0f);
   const float one[3] = { 1.0f, 1.0f, 1.0f };
   uniforms->SetUniform3f("bccSkipBricks", one);
   uniforms->SetUniformi("bccOccupancy", 0);
@@ -1084,6 +1108,7 @@ bool vtkBCCGPURayCastMapper::PrepareEmptySpaceSkipping(vtkRenderer* ren, vtkVolu
   const float brickCount[3] = { static_cast<float>(bricks[0]), static_cast<float>(bricks[1]),
     static_cast<float>(bricks[2]) };
   uniforms->SetUniform3f("bccSkipBricks", brickCount);
+  uniforms->SetUniformf("bccSkipBrickSize", static_cast<float>(internals.Occupancy.BrickSize));
   uniforms->SetUniformi("bccOccupancy", texture->GetTextureUnit());
   uniforms->SetUniformi("bccSkipIso", blend == vtkVolumeMapper::ISOSURFACE_BLEND ? 1 : 0);
   uniforms->SetUniformi("bccSkipOn", 1);

@@ -1,101 +1,132 @@
+//VTK::BCCEmptySpaceSkipping::Dec
+// Empty-space skipping (vtkBCCGPURayCastMapper, Core/bccOccupancyGrid.h): bccOccupancy holds
+// two bytes per brick of bccSkipBrickSize^3 storage samples, the chessboard distances in
+// bricks to the nearest occupied brick (r; 0: the brick is occupied, some sample inside may
+// change the image under the current transfer functions and blend mode) and to the nearest
+// empty brick (g). A brick at distance d from the other state lies in a box of bricks
+// b +- (d - 1) of its own state (OccupancyGrid::StateDistances). u = g_dataPos * bccSkipScale
+// + bccSkipOffset is the continuous storage index; the first and last brick of an axis extend
+// beyond the volume.
+
+/** The brick's distances (to the nearest occupied brick, to the nearest empty brick). */
+vec2 bccBrickDistances(vec3 brick)
+{
+  return floor(texelFetch(bccOccupancy, ivec3(brick), 0).rg * 255.0 + 0.5);
+}
+
+// Per ray (set at its first sample): the step in storage indices, its inverse per axis (0 where
+// the ray does not move along it), 1 where it moves up, and the step at which the ray has ended
+// (VTK's termination point, or the first step beyond the texture box).
+vec3 bccStepU;
+vec3 bccInverseStepU;
+vec3 bccAhead;
+float bccEnd;
+
+/**
+ * The number of steps from u (in brick `brick`) whose samples stay strictly inside the box of
+ * bricks brick +- radius (a margin for rounding: a sample on a face counts as outside). No
+ * face where the box reaches an end brick, nor along an axis the ray does not move on.
+ */
+float bccStepsInside(vec3 u, vec3 brick, float radius)
+{
+  vec3 face = (brick + mix(vec3(-radius), vec3(radius + 1.0), bccAhead)) * bccSkipBrickSize;
+  vec3 open = mix(vec3(lessThanEqual(brick - vec3(radius), vec3(0.0))),
+    vec3(greaterThanEqual(brick + vec3(radius), bccSkipBricks - vec3(1.0))), bccAhead);
+  vec3 steps = mix((face - u) * bccInverseStepU, vec3(1.0e6),
+    max(open, vec3(equal(bccInverseStepU, vec3(0.0)))));
+  return max(0.0, floor(min(min(steps.x, steps.y), steps.z) - 1.0e-3));
+}
+
 //VTK::BCCEmptySpaceSkipping::Impl
-    // Empty-space skipping (vtkBCCGPURayCastMapper, Core/bccOccupancyGrid.h): bccOccupancy holds
-    // one byte per brick of bccSkipBrickSize^3 storage samples (0: no sample inside can change
-    // the image under the current transfer functions and blend mode). A sample in an empty
-    // brick is skipped, and the ray leaps over the remaining samples of the empty run by whole
-    // steps (g_dataPos and VTK's step counter g_currentT together, with VTK's rounding), so
-    // every later sample lies exactly where it would without skipping: images, jittering and a
-    // piece's ownership of samples (vtkBCCOwnedRegion.glsl) do not change.
-    // u = g_dataPos * bccSkipScale + bccSkipOffset is the continuous storage index; the first
-    // and last brick of an axis extend beyond the volume.
-    // One leap crosses every empty brick the ray meets in a row (one occupancy fetch per brick,
-    // within this one iteration of VTK's loop): it leaps to the brick's last sample, steps to
-    // the next sample as VTK's loop would (ending where VTK's loop ends: beyond the texture
-    // box or the termination point), and goes on while that sample's brick is empty.
+    // Empty-space skipping (declarations above). The occupancy is tested only where the ray
+    // may leave the box of bricks of one state it is in (bccCheckT: the step of the next
+    // test): inside an occupied box every sample is taken without a test. A sample in an
+    // empty brick is skipped, and the ray leaps over the samples of the empty box by whole
+    // steps (g_dataPos and VTK's step counter g_currentT together, with VTK's rounding), steps
+    // to the next sample as VTK's loop would, and goes on while that sample's brick is empty,
+    // within this one iteration of VTK's loop; it ends where VTK's loop ends (the termination
+    // point, or beyond the texture box). Every later sample lies exactly where it would
+    // without skipping: images, jittering and a piece's ownership of samples
+    // (vtkBCCOwnedRegion.glsl) do not change.
     // Iso-surfaces (bccSkipIso): VTK compares every sample's interval between iso-values with
     // the previous sample's; a leap starts only where the previous sample was taken
     // (bccPreviousTaken, set after VTK's cropping) and lies in the same empty brick, whose
     // values are all on one side of every iso-value, and it stays in that brick.
-    // The brick's occupancy is fetched once per brick the ray enters (bccBrickSeen).
     if (g_currentT == 0.0)
     {
       bccPreviousTaken = false;
-      bccBrickSeen = vec3(-1.0);
+      bccCheckT = 0.0;
+      if (bccSkipOn != 0)
+      {
+        bccStepU = g_dirStep * bccSkipScale;
+        vec3 bccMoves = vec3(notEqual(bccStepU, vec3(0.0)));
+        bccInverseStepU = bccMoves / (bccStepU + (vec3(1.0) - bccMoves));
+        bccAhead = step(vec3(0.0), bccStepU);
+        vec3 bccBoxSteps = mix(vec3(1.0e6), (mix(in_texMin[0], in_texMax[0], bccAhead) - g_dataPos) *
+          (bccMoves / (g_dirStep + (vec3(1.0) - bccMoves))), bccMoves);
+        bccEnd = min(g_terminatePointMax,
+          max(0.0, floor(min(min(bccBoxSteps.x, bccBoxSteps.y), bccBoxSteps.z)) + 1.0));
+      }
     }
-    if (bccSkipOn != 0)
+    if (bccSkipOn != 0 && g_currentT >= bccCheckT)
     {
       vec3 bccU = g_dataPos * bccSkipScale + bccSkipOffset;
       vec3 bccLast = bccSkipBricks - vec3(1.0);
       vec3 bccBrick = clamp(floor(bccU / bccSkipBrickSize), vec3(0.0), bccLast);
-      if (any(notEqual(bccBrick, bccBrickSeen)))
+      vec2 bccDistance = bccBrickDistances(bccBrick);
+      bool bccIso = bccSkipIso != 0;
+      bccCheckT = g_currentT + 1.0;
+      if (bccDistance.x < 0.5)
       {
-        bccBrickSeen = bccBrick;
-        bccBrickEmpty = texelFetch(bccOccupancy, ivec3(bccBrick), 0).r < 0.5;
+        bccCheckT += bccStepsInside(bccU, bccBrick, bccDistance.y - 1.0);
       }
-      if (bccBrickEmpty)
+      else if (!bccIso || (bccPreviousTaken && g_currentT > 0.0 &&
+                 all(equal(clamp(floor((bccU - bccStepU) / bccSkipBrickSize), vec3(0.0), bccLast),
+                   bccBrick))))
       {
-        vec3 bccStepU = g_dirStep * bccSkipScale;
-        bool bccLeap = true;
-        if (bccSkipIso != 0)
+        g_skip = true;
+        for (int bccRun = 0; bccRun < 4096; ++bccRun)
         {
-          vec3 bccPrevious =
-            clamp(floor((bccU - bccStepU) / bccSkipBrickSize), vec3(0.0), bccLast);
-          bccLeap = bccPreviousTaken && g_currentT > 0.0 && all(equal(bccPrevious, bccBrick));
-        }
-        if (bccLeap)
-        {
-          g_skip = true;
-          // Per axis: the brick faces ahead (none at an end brick, which extends beyond the
-          // volume) and the texture box's face ahead, where VTK's loop ends the ray.
-          vec3 bccAhead = step(vec3(0.0), bccStepU); // 1 where the ray moves up
-          vec3 bccMoves = vec3(notEqual(bccStepU, vec3(0.0)));
-          vec3 bccInverse = bccMoves / (bccStepU + (vec3(1.0) - bccMoves));
-          vec3 bccBoxFace = mix(in_texMin[0], in_texMax[0], bccAhead);
-          vec3 bccBoxSteps = mix(vec3(1.0e6),
-            (bccBoxFace - g_dataPos) * (bccMoves / (g_dirStep + (vec3(1.0) - bccMoves))), bccMoves);
-          float bccToBox = max(0.0, floor(min(min(bccBoxSteps.x, bccBoxSteps.y), bccBoxSteps.z)) + 1.0);
-          float bccEnd = g_currentT + bccToBox; // a step at which the ray has ended either way
-          for (int bccRun = 0; bccRun < 4096; ++bccRun)
+          float bccLeapSteps = min(
+            bccStepsInside(bccU, bccBrick, bccIso ? 0.0 : bccDistance.x - 1.0),
+            max(0.0, floor(bccEnd - g_currentT)));
+          // One addition per step, as VTK's loop advances: g_dataPos += n * g_dirStep would
+          // round differently, and the later samples would move by a few ulps (enough to
+          // change a pixel by 2/255 on the quintic box spline).
+          // (Four to a loop iteration: the loop's own cost counts on software GL.)
+          int bccN = int(bccLeapSteps);
+          for (; bccN >= 4; bccN -= 4)
           {
-            vec3 bccFace = (bccBrick + bccAhead) * bccSkipBrickSize;
-            vec3 bccInner = mix(vec3(0.0), bccLast, bccAhead); // no face ahead there
-            vec3 bccSteps3 = mix((bccFace - bccU) * bccInverse, vec3(1.0e6),
-              max(vec3(equal(bccBrick, bccInner)), vec3(1.0) - bccMoves));
-            float bccSteps = min(min(bccSteps3.x, bccSteps3.y), bccSteps3.z);
-            // The samples strictly inside the brick (a margin for rounding: a sample on its
-            // far face is taken); never beyond the ray's end.
-            float bccLeapSteps = max(0.0, min(floor(bccSteps - 1.0e-3),
-              floor(min(g_terminatePointMax, bccEnd) - g_currentT)));
-            // One addition per step, as VTK's loop advances: g_dataPos += n * g_dirStep would
-            // round differently, and the later samples would move by a few ulps (enough to
-            // change a pixel by 2/255 on the quintic box spline).
-            for (int bccN = 0; bccN < int(bccLeapSteps); ++bccN)
-            {
-              g_dataPos += g_dirStep;
-            }
-            g_currentT += bccLeapSteps;
-            // The next sample, where VTK's loop takes it (its termination test: the ray ends
-            // at g_terminatePointMax and beyond the box, bccEnd).
-            if (bccSkipIso != 0 || g_currentT >= min(g_terminatePointMax, bccEnd))
-            {
-              break;
-            }
-            vec3 bccNextU = (g_dataPos + g_dirStep) * bccSkipScale + bccSkipOffset;
-            vec3 bccNext = clamp(floor(bccNextU / bccSkipBrickSize), vec3(0.0), bccLast);
-            if (any(notEqual(bccNext, bccBrickSeen)))
-            {
-              bccBrickSeen = bccNext;
-              bccBrickEmpty = texelFetch(bccOccupancy, ivec3(bccNext), 0).r < 0.5;
-            }
-            if (!bccBrickEmpty)
-            {
-              break;
-            }
             g_dataPos += g_dirStep;
-            g_currentT += 1.0;
-            bccU = g_dataPos * bccSkipScale + bccSkipOffset;
-            bccBrick = bccNext;
+            g_dataPos += g_dirStep;
+            g_dataPos += g_dirStep;
+            g_dataPos += g_dirStep;
           }
+          for (; bccN > 0; --bccN)
+          {
+            g_dataPos += g_dirStep;
+          }
+          g_currentT += bccLeapSteps;
+          bccCheckT = g_currentT + 1.0;
+          if (bccIso || g_currentT >= bccEnd)
+          {
+            break;
+          }
+          // The next sample: in an occupied brick it is VTK's to take (tested again only where
+          // the ray may leave that brick's occupied box); in an empty one it is skipped too.
+          vec3 bccNextU = (g_dataPos + g_dirStep) * bccSkipScale + bccSkipOffset;
+          vec3 bccNext = clamp(floor(bccNextU / bccSkipBrickSize), vec3(0.0), bccLast);
+          vec2 bccNextDistance = bccBrickDistances(bccNext);
+          if (bccNextDistance.x < 0.5)
+          {
+            bccCheckT += 1.0 + bccStepsInside(bccNextU, bccNext, bccNextDistance.y - 1.0);
+            break;
+          }
+          g_dataPos += g_dirStep;
+          g_currentT += 1.0;
+          bccU = bccNextU;
+          bccBrick = bccNext;
+          bccDistance = bccNextDistance;
         }
       }
     }

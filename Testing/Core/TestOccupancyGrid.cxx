@@ -5,11 +5,13 @@
 // spline, two-lattice B-spline) keeps the brick occupied, and the kernels
 // really weigh it there; every reconstructed value inside a brick lies in its
 // [Min, Max] (quintic box spline and two-lattice B-spline, brute-force sums);
-// NaN handling; the zero-opacity test against dense sampling.
+// NaN handling; the zero-opacity test against dense sampling; the chessboard
+// distances between empty and occupied bricks against a brute force.
 #include "bccCoreTest.h"
 #include "bccOccupancyGrid.h"
 #include "bccReconstructionBoxSpline.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -296,6 +298,56 @@ void TestZeroOpacity()
   CHECK(zero.IsZeroOver(400.0, 5000.0));
   CHECK(!zero.IsZeroOver(299.0, 301.0));
 }
+
+// The chessboard distances to the other state equal a brute force over every brick, capped.
+void TestStateDistances()
+{
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (const double emptyFraction : { 0.0, 0.3, 0.9, 1.0 })
+  {
+    for (const int cap : { 255, 2 })
+    {
+      OccupancyGrid grid;
+      grid.Bricks = { { 7, 5, 6 } };
+      grid.Occupied.resize(7 * 5 * 6);
+      for (auto& o : grid.Occupied)
+      {
+        o = unit(rng) < emptyFraction ? 0 : 1;
+      }
+      std::vector<unsigned char> toOccupied, toEmpty;
+      grid.StateDistances(cap, toOccupied, toEmpty);
+      CHECK(toOccupied.size() == grid.Occupied.size() && toEmpty.size() == grid.Occupied.size());
+      for (Index z = 0; z < 6; ++z)
+      {
+        for (Index y = 0; y < 5; ++y)
+        {
+          for (Index x = 0; x < 7; ++x)
+          {
+            const Index b = grid.BrickIndex(x, y, z);
+            int nearest[2] = { cap, cap }; // to an empty, to an occupied brick
+            for (Index qz = 0; qz < 6; ++qz)
+            {
+              for (Index qy = 0; qy < 5; ++qy)
+              {
+                for (Index qx = 0; qx < 7; ++qx)
+                {
+                  const int d = static_cast<int>(std::max({ std::abs(qx - x), std::abs(qy - y),
+                    std::abs(qz - z) }));
+                  int& n = nearest[grid.Occupied[grid.BrickIndex(qx, qy, qz)] ? 1 : 0];
+                  n = std::min(n, d);
+                }
+              }
+            }
+            CHECK(toOccupied[b] == nearest[1]);
+            CHECK(toEmpty[b] == nearest[0]);
+            CHECK((toOccupied[b] == 0) == (grid.Occupied[b] != 0));
+          }
+        }
+      }
+    }
+  }
+}
 }
 
 int main()
@@ -305,6 +357,7 @@ int main()
   TestReconstructionInBounds();
   TestNaN();
   TestZeroOpacity();
+  TestStateDistances();
   if (Failures)
   {
     std::printf("%d failure(s)\n", Failures);
