@@ -380,6 +380,76 @@ public:
   }
 
   /**
+   * Makes a grid built on a storage grown by `margin` bricks (margin * BrickSize samples) on
+   * every side of every axis the grid of the inner storage: the inner bricks keep their
+   * min/max, and the first and last brick of each axis take in the margin's bricks beyond
+   * them (as they extend beyond the volume). For values that exist beyond the samples (the
+   * prefiltered coefficients a reconstruction reads past the volume's faces). Marks every
+   * brick occupied. False (grid unchanged) where an axis has no inner brick.
+   */
+  bool ShrinkMargin(Index margin)
+  {
+    std::array<Index, 3> inner;
+    for (int a = 0; a < 3; ++a)
+    {
+      inner[a] = this->Bricks[a] - 2 * margin;
+      if (margin < 0 || inner[a] < 1)
+      {
+        return false;
+      }
+    }
+    const std::size_t count = static_cast<std::size_t>(inner[0] * inner[1] * inner[2]);
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<double> lo(count, inf), hi(count, -inf);
+    std::vector<unsigned char> nan(count, 0);
+    // The bricks of the grown grid that inner brick b of an axis takes in.
+    const auto span = [&](int a, Index b, Index& first, Index& last)
+    {
+      first = b == 0 ? 0 : b + margin;
+      last = b == inner[a] - 1 ? this->Bricks[a] - 1 : b + margin;
+    };
+    for (Index z = 0; z < inner[2]; ++z)
+    {
+      Index z0, z1;
+      span(2, z, z0, z1);
+      for (Index y = 0; y < inner[1]; ++y)
+      {
+        Index y0, y1;
+        span(1, y, y0, y1);
+        for (Index x = 0; x < inner[0]; ++x)
+        {
+          Index x0, x1;
+          span(0, x, x0, x1);
+          const std::size_t b = static_cast<std::size_t>(x + inner[0] * (y + inner[1] * z));
+          for (Index gz = z0; gz <= z1; ++gz)
+          {
+            for (Index gy = y0; gy <= y1; ++gy)
+            {
+              for (Index gx = x0; gx <= x1; ++gx)
+              {
+                const std::size_t g = static_cast<std::size_t>(this->BrickIndex(gx, gy, gz));
+                lo[b] = std::min(lo[b], this->Min[g]);
+                hi[b] = std::max(hi[b], this->Max[g]);
+                nan[b] |= this->HasNaN[g];
+              }
+            }
+          }
+        }
+      }
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      this->Samples[a] = std::max<Index>(1, this->Samples[a] - 2 * margin * this->BrickSize);
+    }
+    this->Bricks = inner;
+    this->Min = std::move(lo);
+    this->Max = std::move(hi);
+    this->HasNaN = std::move(nan);
+    this->Occupied.assign(count, 1);
+    return true;
+  }
+
+  /**
    * Marks each brick empty (Occupied 0) where `isEmpty(min, max)` holds and
    * the brick has no NaN and at least one site; occupied otherwise. O(bricks)
    * calls. Returns the number of empty bricks.

@@ -212,6 +212,9 @@ bool OccupancyKernelOf(int scheme, int interpolation, bcc::OccupancyKernel& kern
     case vtkBCCInterpolatorFactory::QUINTIC_BOX_SPLINE:
       kernel = K::QuinticBoxSpline; // on the uploaded coefficients
       return true;
+    case vtkBCCInterpolatorFactory::TWO_LATTICE_CUBIC_BSPLINE:
+      kernel = K::TwoLatticeBSpline; // on the coefficients, in the storage layout
+      return true;
     default:
       return false;
   }
@@ -319,11 +322,18 @@ public:
     const auto parallelFor = [](bcc::Index begin, bcc::Index end, const auto& body)
     { vtkBCCSMPTools::For(begin, end, [&](vtkIdType b, vtkIdType e) { body(b, e); }); };
     bool built = false;
-    switch (scalars->GetDataType())
+    if (kernel == bcc::OccupancyKernel::TwoLatticeBSpline)
     {
-      vtkTemplateMacro(built = this->Occupancy.Build(
-                         static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)), 1, 0, size, bcc,
-                         firstParity, bcc::KernelIndexReach(kernel), parallelFor));
+      built = this->BuildTwoLatticeOccupancy(scalars, dims, firstParity, parallelFor);
+    }
+    else
+    {
+      switch (scalars->GetDataType())
+      {
+        vtkTemplateMacro(built = this->Occupancy.Build(
+                           static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)), 1, 0, size,
+                           bcc, firstParity, bcc::KernelIndexReach(kernel), parallelFor));
+      }
     }
     this->OccupancySource = built ? scalars : nullptr;
     this->OccupancySourceTime = scalars->GetMTime();
@@ -333,10 +343,73 @@ public:
     return built;
   }
 
+  /**
+   * The two-lattice cubic B-spline's grid: its texture (`texels`, TwoLatticeDims: the two
+   * sub-lattices' doubled coefficients stacked, vtkBCCGLSLReconstruction::
+   * TwoLatticeCoefficients) read back into the storage layout of the `dims` samples, grown by
+   * a margin of whole bricks (at least the two sites the B-spline reaches past a face), the
+   * texels beyond the texture clamped as the shader clamps its fetches into each sub-lattice's
+   * block; built with the B-spline's reach, then shrunk to the storage (the edge bricks take in
+   * the margin). The reconstruction averages a convex combination of each sub-lattice's
+   * doubled coefficients, so it lies within their min/max.
+   */
+  template <typename ParallelFor>
+  bool BuildTwoLatticeOccupancy(
+    vtkDataArray* texels, const int dims[3], int firstParity, const ParallelFor& parallelFor)
+  {
+    auto* coefficients = vtkFloatArray::SafeDownCast(texels);
+    const int* t = this->TwoLatticeDims;
+    if (!coefficients ||
+      coefficients->GetNumberOfTuples() != static_cast<vtkIdType>(t[0]) * t[1] * t[2] ||
+      t[2] % 2 != 0)
+    {
+      return false;
+    }
+    const int B = this->Occupancy.BrickSize;
+    const int margin = (4 + B - 1) / B; // bricks; 4 samples or more, an even count
+    const int grow = margin * B;
+    const int P = vtkBCCGLSLReconstruction::TwoLatticePadding;
+    const int block = t[2] / 2;
+    const bcc::Index grown[3] = { dims[0] + 2 * grow, dims[1] + 2 * grow, dims[2] + 2 * grow };
+    std::vector<float> values(static_cast<std::size_t>(grown[0] * grown[1] * grown[2]));
+    const float* in = coefficients->GetPointer(0);
+    vtkBCCSMPTools::For(0, grown[2],
+      [&](vtkIdType kb, vtkIdType ke)
+      {
+        for (vtkIdType kk = kb; kk < ke; ++kk)
+        {
+          // Doubled z of plane k = kk - grow (p0 the first plane's parity), its sub-lattice s
+          // and that sub-lattice's plane m; texel z of block s: m - first_s + P.
+          const int Z = static_cast<int>(kk) - grow + firstParity;
+          const int sub = Z & 1;
+          const int m = (Z - sub) / 2;
+          const int first = (firstParity - sub + 1) >> 1;
+          const int z = std::min(block - 1, std::max(0, m - first + P)) + sub * block;
+          for (bcc::Index j = 0; j < grown[1]; ++j)
+          {
+            const int y = std::min(t[1] - 1, std::max(0, static_cast<int>(j) - grow + P));
+            const float* row = in + (static_cast<std::size_t>(z) * t[1] + y) * t[0];
+            float* out = values.data() + (static_cast<std::size_t>(kk) * grown[1] + j) * grown[0];
+            for (bcc::Index i = 0; i < grown[0]; ++i)
+            {
+              out[i] = row[std::min(t[0] - 1, std::max(0, static_cast<int>(i) - grow + P))];
+            }
+          }
+        }
+      });
+    // grow is even: the grown storage's first plane has the same parity.
+    return this->Occupancy.Build(values.data(), 1, 0, grown, true, firstParity,
+             bcc::KernelIndexReach(bcc::OccupancyKernel::TwoLatticeBSpline), parallelFor) &&
+      this->Occupancy.ShrinkMargin(margin);
+  }
+
   /** Classifies the bricks against the transfer functions and the blend mode (class doc),
    * again only when one of them changed. `range`: the scalar opacity's GPU table range; the
    * table interpolates between OpacityTableSize or more entries, so the interval tested
-   * grows by two of them. */
+   * grows by two of them. VTK (9.2) looks the table up at the scalar normalised over the
+   * array's range (its texture's scale and bias), so a value v reads the table at
+   * range[0] + (v - lo) (range[1] - range[0]) / (hi - lo), [lo, hi] the array's range: the
+   * identity with the SCALAR range type, an affine map with NATIVE. */
   void ClassifyOccupancy(vtkVolumeProperty* property, vtkPiecewiseFunction* opacity,
     vtkDataArray* scalars, int blend, const double range[2], const double average[2])
   {
@@ -365,6 +438,12 @@ public:
     double dataRange[2];
     scalars->GetRange(dataRange, 0);
     const double tolerance = 1e-4 * std::max(dataRange[1] - dataRange[0], 1e-30);
+    // Data values to where they read the table (monotone: intervals stay intervals).
+    const double stretch = dataRange[1] > dataRange[0]
+      ? (range[1] - range[0]) / (dataRange[1] - dataRange[0])
+      : 1.0;
+    const double shift = dataRange[1] > dataRange[0] ? range[0] - dataRange[0] * stretch : 0.0;
+    const auto table = [&](double v) { return shift + stretch * v; };
     const double inf = std::numeric_limits<double>::infinity();
     std::vector<double> isoValues(static_cast<std::size_t>(iso->GetNumberOfContours()));
     iso->GetValues(isoValues.data());
@@ -373,11 +452,11 @@ public:
     {
       case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND:
         this->OccupancyEmpty =
-          grid.Classify([&](double, double hi) { return zero.IsZeroOver(-inf, hi + margin); });
+          grid.Classify([&](double, double hi) { return zero.IsZeroOver(-inf, table(hi) + margin); });
         break;
       case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND:
         this->OccupancyEmpty =
-          grid.Classify([&](double lo, double) { return zero.IsZeroOver(lo - margin, inf); });
+          grid.Classify([&](double lo, double) { return zero.IsZeroOver(table(lo) - margin, inf); });
         break;
       case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND:
         this->OccupancyEmpty = grid.Classify([&](double lo, double hi)
@@ -393,7 +472,8 @@ public:
         break;
       default: // composite, additive
         this->OccupancyEmpty = grid.Classify(
-          [&](double lo, double hi) { return zero.IsZeroOver(lo - margin, hi + margin); });
+          [&](double lo, double hi)
+          { return zero.IsZeroOver(table(lo) - margin, table(hi) + margin); });
         break;
     }
     this->ClassifiedFor = key;
@@ -641,8 +721,11 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   bool activated = false;
   if (this->EmptySpaceSkipping)
   {
+    // The two-lattice texture is read back into the storage layout (BuildTwoLatticeOccupancy).
     vtkDataArray* uploaded = frame.GLSLScheme == vtkBCCGLSLReconstruction::QuinticBoxSpline
       ? this->Internals->BoxSpline.Array.GetPointer()
+      : frame.GLSLScheme == vtkBCCGLSLReconstruction::TwoLatticeCubicBSpline
+      ? this->Internals->TwoLattice.Array.GetPointer()
       : frame.Scalars;
     activated = this->PrepareEmptySpaceSkipping(ren, vol, uploaded, frame.Dims, true,
       frame.Lattice.FirstPlaneParity, frame.Scheme, frame.IndexScale, frame.IndexOffset);

@@ -3,10 +3,14 @@ Shaders/vtkBCCEmptySpaceSkipping.glsl).
 
 The same frame with and without skipping agrees within 1/255 on every channel of every pixel
 (RGBA read back, premultiplied) for each blend mode, cropping, clipping planes, pieces of a
-split volume, jittering, perspective, a camera inside the volume, each GPU scheme, Cartesian
-input, and a transfer function that changes between frames (the occupancy follows it); the
-test scenes have most bricks empty, so skipping is exercised (GetOccupancy). Needs a display
-(run under xvfb-run).
+split volume, jittering, perspective, a camera inside the volume, each GPU scheme (the
+two-lattice cubic B-spline's occupancy read back from its stacked sub-lattice texture),
+Cartesian input, the NATIVE transfer-function range, and a transfer function that changes
+between frames (the occupancy follows
+it); a single sample just past a brick face, seen inside the neighbouring brick only
+through the wide kernels (quintic box spline, two-lattice B-spline), keeps that brick
+occupied; the test scenes have most bricks empty, so skipping is exercised
+(GetOccupancy). Needs a display (run under xvfb-run).
 """
 import numpy as np
 import pytest
@@ -22,7 +26,7 @@ from test_pieces import update_piece
 
 SIZE = 128
 SCHEMES = ["barycentric", "alternating-sheared-trilinear", "nearest", "trilinear-2",
-           "cosine-bspline", "quintic-box-spline"]
+           "cosine-bspline", "quintic-box-spline", "two-lattice-cubic-bspline"]
 
 
 def blobs(lattice="bcc", dims=(33, 33, 66)):
@@ -147,6 +151,61 @@ def test_composite_shaded_with_gradient_opacity(bcc):
     assert Scene(bcc, prop).compare() <= 1
 
 
+def spike(dims=(32, 32, 64), site=(17, 15, 31)):
+    """A BCC volume of zeros with one sample of 1 at `site` (i, j, k) and one of -1 at the
+    first corner (so the scalar range, over which VTK spreads the transfer function, holds
+    both signs), float scalars."""
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+
+    image = vtkbcc.vtkBCCImageData()
+    image.SetDimensions(*dims)
+    image.SetSpacing(2.0 / dims[0], 2.0 / dims[0], 1.0 / dims[0])
+    image.SetOrigin(-1.0, -1.0, -0.5 * dims[2] / dims[0])
+    values = np.zeros(dims[::-1], dtype=np.float32)
+    values[site[2], site[1], site[0]] = 1.0
+    values[0, 0, 0] = -1.0
+    array = numpy_to_vtk(values.ravel(), deep=True)
+    array.SetName("spike")
+    image.GetPointData().SetScalars(array)
+    return image
+
+
+def spike_brick_occupied(scene):
+    """Whether the last frame's brick just before u_x = 16, at the spike's y and z, is occupied."""
+    scene.rgba(True)
+    bricks = vtkImageData()
+    assert scene.mapper.GetOccupancy(bricks)
+    occupied = vtk_to_numpy(bricks.GetPointData().GetScalars()).reshape(
+        bricks.GetDimensions()[::-1])
+    size = int(round(bricks.GetSpacing()[0] / spike().GetSpacing()[0]))  # brick edge, samples
+    return bool(occupied[31 // size, 15 // size, 16 // size - 1])
+
+
+@pytest.mark.parametrize("scheme", ["quintic-box-spline", "two-lattice-cubic-bspline"])
+def test_sample_past_a_brick_face_reached_by_wide_kernels(scheme):
+    """One sample just past a brick face (site i = 17 of an odd plane, u_x = 17.5; a brick of 2
+    or 4 samples ends at u_x = 16) gives, under the interpolating wide kernels, values at the
+    points of the brick before (their negative lobe there: the transfer function shows both
+    signs and hides only values near 0). That brick is empty for barycentric
+    interpolation (its reach ends at u_x = 17) and must stay occupied for the wide kernels; the
+    images with and without skipping agree."""
+    prop = ct_property()
+    alpha = prop.GetScalarOpacity()
+    alpha.RemoveAllPoints()
+    for x, y in ((-1.0, 0.8), (-0.02, 0.8), (-0.01, 0.0), (0.01, 0.0), (0.02, 0.8),
+                 (1.0, 0.8)):
+        alpha.AddPoint(x, y)
+    prop.SetScalarOpacityUnitDistance(0.05)
+    scenes = {}
+    for name in ("barycentric", scheme):
+        scene = Scene(spike(), prop)
+        assert scene.mapper.SetSchemeByName(name)
+        scenes[name] = scene
+    assert not spike_brick_occupied(scenes["barycentric"])
+    assert spike_brick_occupied(scenes[scheme])
+    assert scenes[scheme].compare(min_empty=0.4, min_drawn=0.002) <= 1
+
+
 @pytest.mark.parametrize("mode", ["mip", "minip", "average", "additive", "isosurface"])
 def test_each_blend_mode(bcc, mode):
     prop = ct_property()
@@ -192,6 +251,22 @@ def test_mip_keeps_transparent_maxima(bcc):
     alpha.AddPoint(1.0, 0.0)
     scene = Scene(bcc, prop)
     scene.mapper.SetBlendModeToMaximumIntensity()
+    assert scene.compare() <= 1
+
+
+def test_native_transfer_function_range(bcc):
+    """The NATIVE scalar-opacity range type: VTK spreads the function's own range over the
+    array's range (its texture's normalisation); the classification reads the table the same
+    way."""
+    prop = ct_property()
+    alpha = prop.GetScalarOpacity()
+    alpha.RemoveAllPoints()
+    # Over [0, 2]: a sample v of the blobs (range about [0, 1]) reads it at 2 v, so the
+    # samples above 0.4 are visible (read in data units, those above 0.8 would be).
+    for x, y in ((0.0, 0.0), (0.8, 0.0), (1.2, 0.6), (2.0, 0.6)):
+        alpha.AddPoint(x, y)
+    scene = Scene(bcc, prop)
+    scene.mapper.SetScalarOpacityRangeType(1)  # vtkGPUVolumeRayCastMapper.NATIVE
     assert scene.compare() <= 1
 
 
