@@ -1174,8 +1174,8 @@ bool vtkBCCGPURayCastMapper::PrepareEmptySpaceSkipping(vtkRenderer* ren, vtkVolu
   }
   internals.ClassifyOccupancy(
     property, opacity, scalars, blend, range, this->GetAverageIPScalarRange());
-  // Skipping pays where at least a third of the bricks are empty: below, the per-sample test
-  // costs more than it saves (python3 -m vtkbcc gpu, docs/benchmarks/gpu_ray_cast.md).
+  // Skipping pays where at least a third of the bricks are empty: below, the boxes of one
+  // state are small and the tests at their faces cost about what they save.
   if (3 * internals.OccupancyEmpty < internals.Occupancy.NumberOfBricks())
   {
     return internals.BindWithoutSkipping(uniforms);

@@ -138,8 +138,9 @@ public:
   /**
    * Empty-space skipping, default on (BCC and Cartesian input): bricks of the
    * storage whose samples cannot change the pixel under the current transfer
-   * functions and blend mode (Core/bccOccupancyGrid.h) are leapt over by whole
-   * steps of VTK's ray loop (Shaders/vtkBCCEmptySpaceSkipping.glsl), so the
+   * functions and blend mode (Core/bccOccupancyGrid.h; for the prefiltered
+   * schemes, over their coefficients) are leapt over by whole steps of VTK's
+   * ray loop (Shaders/vtkBCCEmptySpaceSkipping.glsl), so the
    * samples taken, and the image, are those without skipping. Frames with
    * slice blending, 2D transfer functions, multi-component or cell scalars, a
    * mask, a scheme the occupancy grid does not know, or too few empty bricks
