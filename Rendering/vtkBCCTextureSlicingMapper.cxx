@@ -807,19 +807,32 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::Slices3D(
       AppendPolygon(this->Vertices, poly, count);
       continue;
     }
-    // Only the pieces in the drawn bricks: they tile the polygon without
-    // gaps or overlaps (neighbours share their edges exactly).
+    // One piece per slice: the plane clipped to the bounding box of the drawn bricks it cuts
+    // (the empty bricks inside add nothing, as without skipping). Pieces per brick would tile
+    // the slice with edges of their own, whose partly covered pixel blocks a software
+    // rasteriser shades once per piece, and merged boxes of bricks meet in T-junctions that
+    // rasterise with cracks and double hits.
     this->SliceArea += PolygonArea(poly, count);
+    if (bricks[slice].empty())
+    {
+      continue;
+    }
+    double cover[6] = { box[1], box[0], box[3], box[2], box[5], box[4] };
     for (const bcc::Index b : bricks[slice])
     {
       double brick[6];
       this->BrickBox(b, brick);
-      const int pieceCount = ClipPlaneToBox(n, t, brick, poly);
-      if (pieceCount >= 3)
+      for (int a = 0; a < 3; ++a)
       {
-        AppendPolygon(this->Vertices, poly, pieceCount);
-        this->DrawnArea += PolygonArea(poly, pieceCount);
+        cover[2 * a] = std::min(cover[2 * a], brick[2 * a]);
+        cover[2 * a + 1] = std::max(cover[2 * a + 1], brick[2 * a + 1]);
       }
+    }
+    const int pieceCount = ClipPlaneToBox(n, t, cover, poly);
+    if (pieceCount >= 3)
+    {
+      AppendPolygon(this->Vertices, poly, pieceCount);
+      this->DrawnArea += PolygonArea(poly, pieceCount);
     }
   }
   return true;

@@ -98,8 +98,10 @@
  * additive, pre-classified: zero opacity over the range; MIP / MinIP: below
  * the first / above the last visible value; iso-surface: the value outside
  * the range; pre-integration and iso-surfaces widen the reach by the longest
- * slab), and each slice is drawn as its pieces in the bricks that are not
- * empty (whole, when fewer than a tenth of the bricks are empty). The pieces tile the slice polygon exactly, and the polygons reach
+ * slab), and each slice is drawn only where bricks are not empty (whole,
+ * when fewer than a tenth of the bricks are empty): in 3D over the bounding
+ * box of the non-empty bricks the plane cuts (one polygon per slice), in 2D as
+ * the rectangles of the non-empty bricks of its layer. The pieces tile the slice polygon exactly, and the polygons reach
  * slightly past the samples' box whose faces the fragment shader applies,
  * so the image equals the one without skipping (up to the rounding of the
  * interpolated positions).
@@ -248,7 +250,7 @@ public:
   /**
    * Empty-space skipping (default on): each slice is drawn only over the
    * bricks of 16^3 samples (bccOccupancyGrid.h) that can add to the
-   * image, decided per frame from the range of the samples (or quintic
+   * image (3D: over their bounding box in the slice), decided per frame from the range of the samples (or quintic
    * coefficients) within the scheme's reach of each brick and the current
    * transfer function and blend mode; the image is the same as without it.
    */

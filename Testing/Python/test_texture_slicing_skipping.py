@@ -19,6 +19,9 @@ from volume_scenes import (VolumeScene, close_windows, display_keeper,  # noqa: 
 
 SIZE = 128
 TOLERANCE = 1.0 / 255.0 + 1e-9
+#: the least slice area skipped on the blobs: 3D slicing draws each slice over the bounding box
+#: of the drawn bricks it cuts (between the blobs too), 2D slicing the drawn bricks themselves
+MIN_SKIPPED = {"3d": 0.05, "2d": 0.15, "2d-blend": 0.15}
 MODES = ["3d", "2d", "2d-blend"]
 RENDER_MODES = ["composite", "shaded", "tone", "pre-classified", "pre-integrated", "mip",
                 "minip", "additive", "isosurface"]
@@ -105,7 +108,7 @@ def test_skipping_gives_the_same_image(volumes, lattice, mode, render_mode):
     assert full.max() > 0.05  # something is drawn
     assert difference <= TOLERANCE
     assert pair.scenes[0].mapper.GetLastSkippedFraction() == 0.0
-    assert skipped > 0.15, skipped  # the blobs leave much of the box empty
+    assert skipped > MIN_SKIPPED[mode], skipped  # the blobs leave much of the box empty
 
 
 @pytest.mark.parametrize("scheme", SCHEMES)
@@ -113,7 +116,7 @@ def test_every_scheme_gives_the_same_image(volumes, scheme):
     pair = Pair(volumes["bcc"], render_property("composite"), scheme=scheme)
     difference, skipped, _ = pair.compare()
     assert difference <= TOLERANCE
-    assert skipped > 0.15
+    assert skipped > MIN_SKIPPED["3d"]
 
 
 @pytest.mark.parametrize("mode", ["3d", "2d"])
@@ -144,7 +147,7 @@ def test_a_piece_starting_at_an_odd_plane(volumes, mode):
     data.SetOrigin(origin)
     difference, skipped, _ = Pair(data, render_property("composite"), mode=mode).compare()
     assert difference <= TOLERANCE
-    assert skipped > 0.15
+    assert skipped > MIN_SKIPPED[mode]
 
 
 def test_shear_along_view(volumes):
@@ -155,7 +158,7 @@ def test_shear_along_view(volumes):
     difference, skipped, _ = pair.compare()
     assert pair.scenes[1].mapper.GetLastShearAxis() == 0
     assert difference <= TOLERANCE
-    assert skipped > 0.15
+    assert skipped > MIN_SKIPPED["3d"]
 
 
 def test_nan_samples(volumes):
