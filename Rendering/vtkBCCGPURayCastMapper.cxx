@@ -68,9 +68,23 @@ constexpr float Unbounded = 1e30f;
 constexpr double BoxMargin = 1e-4;
 // The fewest entries of VTK's GPU scalar-opacity table (vtkOpenGLVolumeOpacityTable).
 constexpr int OpacityTableSize = 1024;
-// The edge of an empty-space skipping brick in storage samples (python3 -m vtkbcc gpu
-// compares brick sizes; docs/benchmarks/gpu_ray_cast.md).
-constexpr int BrickSize = 4;
+// The edge of an empty-space skipping brick in storage samples: the smallest of 2, 4, 8, ...
+// that keeps the grid (18 bytes per brick on the host) within MaximumBricks bricks. Finer
+// bricks skip more samples near surfaces; the ray tests the occupancy only where it may leave
+// a box of bricks of one state, so their number costs little on the GPU.
+constexpr int SmallestBrickSize = 2;
+constexpr double MaximumBricks = 2097152.0;
+int BrickSizeFor(const int dims[3])
+{
+  int size = SmallestBrickSize;
+  while (size < 64 &&
+    std::ceil(dims[0] / static_cast<double>(size)) * std::ceil(dims[1] / static_cast<double>(size)) *
+        std::ceil(dims[2] / static_cast<double>(size)) > MaximumBricks)
+  {
+    size *= 2;
+  }
+  return size;
+}
 
 /** The stages of a frame's progress (vtkBCCVolumeMapperHelper::FrameProgress), -1 for
  * a stage this frame cannot run. */
@@ -195,9 +209,11 @@ void SetSampleGridUniforms(vtkUniforms* uniforms, const double wholeBounds[6],
  * int`: that declaration is renamed away and the sampler declared under the name VTK sets. */
 std::string EmptySpaceDeclarations()
 {
+  const std::string source = vtkBCCEmptySpaceSkipping;
   return std::string("#define bccOccupancy bccOccupancyUnit\n") + UniformsTag +
     "\n#undef bccOccupancy\nuniform sampler3D bccOccupancy;\nbool bccPreviousTaken = false;\n"
-         "vec3 bccBrickSeen = vec3(-1.0);\nbool bccBrickEmpty = false;\n";
+    "float bccCheckT = 0.0;\n" +
+    source.substr(0, source.find("//VTK::BCCEmptySpaceSkipping::Impl")) + "\n";
 }
 
 /** After VTK's cropping: whether the sample is taken (the iso-surface rule of the leap). */
@@ -209,7 +225,8 @@ std::string EmptySpaceTakenCode()
 /** The per-sample leap, after the owned-region code (if any) and before VTK's cropping. */
 std::string EmptySpaceCode()
 {
-  return std::string(vtkBCCEmptySpaceSkipping) + "\n";
+  const std::string source = vtkBCCEmptySpaceSkipping;
+  return source.substr(source.find("//VTK::BCCEmptySpaceSkipping::Impl")) + "\n";
 }
 
 /** The reach of the kernel that samples the storage with the factory scheme `scheme` (-1:
@@ -243,6 +260,9 @@ bool OccupancyKernelOf(int scheme, int interpolation, bcc::OccupancyKernel& kern
     case vtkBCCInterpolatorFactory::QUINTIC_BOX_SPLINE:
       kernel = K::QuinticBoxSpline; // on the uploaded coefficients
       return true;
+    case vtkBCCInterpolatorFactory::TWO_LATTICE_CUBIC_BSPLINE:
+      kernel = K::TwoLatticeBSpline; // on the coefficients, in the storage layout
+      return true;
     default:
       return false;
   }
@@ -256,7 +276,6 @@ public:
   explicit vtkInternals(vtkBCCGPURayCastMapper* mapper)
     : Helper(mapper)
   {
-    this->Occupancy.BrickSize = BrickSize;
   }
 
   vtkBCCVolumeMapperHelper Helper;
@@ -403,15 +422,23 @@ public:
       return true;
     }
     this->Stages.Begin(this->Stages.Occupancy);
+    this->Occupancy.BrickSize = BrickSizeFor(dims);
     const bcc::Index size[3] = { dims[0], dims[1], dims[2] };
     const auto parallelFor = [](bcc::Index begin, bcc::Index end, const auto& body)
     { vtkBCCSMPTools::For(begin, end, [&](vtkIdType b, vtkIdType e) { body(b, e); }); };
     bool built = false;
-    switch (scalars->GetDataType())
+    if (kernel == bcc::OccupancyKernel::TwoLatticeBSpline)
     {
-      vtkTemplateMacro(built = this->Occupancy.Build(
-                         static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)), 1, 0, size, bcc,
-                         firstParity, bcc::KernelIndexReach(kernel), parallelFor));
+      built = this->BuildTwoLatticeOccupancy(scalars, dims, firstParity, parallelFor);
+    }
+    else
+    {
+      switch (scalars->GetDataType())
+      {
+        vtkTemplateMacro(built = this->Occupancy.Build(
+                           static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)), 1, 0, size,
+                           bcc, firstParity, bcc::KernelIndexReach(kernel), parallelFor));
+      }
     }
     this->OccupancySource = built ? scalars : nullptr;
     this->OccupancySourceTime = scalars->GetMTime();
@@ -421,10 +448,73 @@ public:
     return built;
   }
 
+  /**
+   * The two-lattice cubic B-spline's grid: its texture (`texels`, TwoLatticeDims: the two
+   * sub-lattices' doubled coefficients stacked, vtkBCCGLSLReconstruction::
+   * TwoLatticeCoefficients) read back into the storage layout of the `dims` samples, grown by
+   * a margin of whole bricks (at least the two sites the B-spline reaches past a face), the
+   * texels beyond the texture clamped as the shader clamps its fetches into each sub-lattice's
+   * block; built with the B-spline's reach, then shrunk to the storage (the edge bricks take in
+   * the margin). The reconstruction averages a convex combination of each sub-lattice's
+   * doubled coefficients, so it lies within their min/max.
+   */
+  template <typename ParallelFor>
+  bool BuildTwoLatticeOccupancy(
+    vtkDataArray* texels, const int dims[3], int firstParity, const ParallelFor& parallelFor)
+  {
+    auto* coefficients = vtkFloatArray::SafeDownCast(texels);
+    const int* t = this->TwoLatticeDims;
+    if (!coefficients ||
+      coefficients->GetNumberOfTuples() != static_cast<vtkIdType>(t[0]) * t[1] * t[2] ||
+      t[2] % 2 != 0)
+    {
+      return false;
+    }
+    const int B = this->Occupancy.BrickSize;
+    const int margin = (4 + B - 1) / B; // bricks; 4 samples or more, an even count
+    const int grow = margin * B;
+    const int P = vtkBCCGLSLReconstruction::TwoLatticePadding;
+    const int block = t[2] / 2;
+    const bcc::Index grown[3] = { dims[0] + 2 * grow, dims[1] + 2 * grow, dims[2] + 2 * grow };
+    std::vector<float> values(static_cast<std::size_t>(grown[0] * grown[1] * grown[2]));
+    const float* in = coefficients->GetPointer(0);
+    vtkBCCSMPTools::For(0, grown[2],
+      [&](vtkIdType kb, vtkIdType ke)
+      {
+        for (vtkIdType kk = kb; kk < ke; ++kk)
+        {
+          // Doubled z of plane k = kk - grow (p0 the first plane's parity), its sub-lattice s
+          // and that sub-lattice's plane m; texel z of block s: m - first_s + P.
+          const int Z = static_cast<int>(kk) - grow + firstParity;
+          const int sub = Z & 1;
+          const int m = (Z - sub) / 2;
+          const int first = (firstParity - sub + 1) >> 1;
+          const int z = std::min(block - 1, std::max(0, m - first + P)) + sub * block;
+          for (bcc::Index j = 0; j < grown[1]; ++j)
+          {
+            const int y = std::min(t[1] - 1, std::max(0, static_cast<int>(j) - grow + P));
+            const float* row = in + (static_cast<std::size_t>(z) * t[1] + y) * t[0];
+            float* out = values.data() + (static_cast<std::size_t>(kk) * grown[1] + j) * grown[0];
+            for (bcc::Index i = 0; i < grown[0]; ++i)
+            {
+              out[i] = row[std::min(t[0] - 1, std::max(0, static_cast<int>(i) - grow + P))];
+            }
+          }
+        }
+      });
+    // grow is even: the grown storage's first plane has the same parity.
+    return this->Occupancy.Build(values.data(), 1, 0, grown, true, firstParity,
+             bcc::KernelIndexReach(bcc::OccupancyKernel::TwoLatticeBSpline), parallelFor) &&
+      this->Occupancy.ShrinkMargin(margin);
+  }
+
   /** Classifies the bricks against the transfer functions and the blend mode (class doc),
    * again only when one of them changed. `range`: the scalar opacity's GPU table range; the
    * table interpolates between OpacityTableSize or more entries, so the interval tested
-   * grows by two of them. */
+   * grows by two of them. VTK (9.2) looks the table up at the scalar normalised over the
+   * array's range (its texture's scale and bias), so a value v reads the table at
+   * range[0] + (v - lo) (range[1] - range[0]) / (hi - lo), [lo, hi] the array's range: the
+   * identity with the SCALAR range type, an affine map with NATIVE. */
   void ClassifyOccupancy(vtkVolumeProperty* property, vtkPiecewiseFunction* opacity,
     vtkDataArray* scalars, int blend, const double range[2], const double average[2])
   {
@@ -453,6 +543,12 @@ public:
     double dataRange[2];
     scalars->GetRange(dataRange, 0);
     const double tolerance = 1e-4 * std::max(dataRange[1] - dataRange[0], 1e-30);
+    // Data values to where they read the table (monotone: intervals stay intervals).
+    const double stretch = dataRange[1] > dataRange[0]
+      ? (range[1] - range[0]) / (dataRange[1] - dataRange[0])
+      : 1.0;
+    const double shift = dataRange[1] > dataRange[0] ? range[0] - dataRange[0] * stretch : 0.0;
+    const auto table = [&](double v) { return shift + stretch * v; };
     const double inf = std::numeric_limits<double>::infinity();
     std::vector<double> isoValues(static_cast<std::size_t>(iso->GetNumberOfContours()));
     iso->GetValues(isoValues.data());
@@ -461,11 +557,11 @@ public:
     {
       case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND:
         this->OccupancyEmpty =
-          grid.Classify([&](double, double hi) { return zero.IsZeroOver(-inf, hi + margin); });
+          grid.Classify([&](double, double hi) { return zero.IsZeroOver(-inf, table(hi) + margin); });
         break;
       case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND:
         this->OccupancyEmpty =
-          grid.Classify([&](double lo, double) { return zero.IsZeroOver(lo - margin, inf); });
+          grid.Classify([&](double lo, double) { return zero.IsZeroOver(table(lo) - margin, inf); });
         break;
       case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND:
         this->OccupancyEmpty = grid.Classify([&](double lo, double hi)
@@ -481,7 +577,8 @@ public:
         break;
       default: // composite, additive
         this->OccupancyEmpty = grid.Classify(
-          [&](double lo, double hi) { return zero.IsZeroOver(lo - margin, hi + margin); });
+          [&](double lo, double hi)
+          { return zero.IsZeroOver(table(lo) - margin, table(hi) + margin); });
         break;
     }
     this->ClassifiedFor = key;
@@ -489,8 +586,10 @@ public:
     this->OccupancyUploaded = false;
   }
 
-  /** Uploads the classified bricks, one byte each (0 empty, 255 may be visible), unless the
-   * texture holds them already; false when the upload fails. */
+  /** Uploads the classified bricks, two bytes each: the chessboard distances in bricks to the
+   * nearest occupied and to the nearest empty brick (bcc::OccupancyGrid::StateDistances; the
+   * first is 0 on occupied bricks), unless the texture holds them already; false when the
+   * upload fails. */
   bool UploadOccupancy()
   {
     vtkTextureObject* texture = this->OccupancyTexture;
@@ -498,9 +597,14 @@ public:
     {
       return true;
     }
-    std::vector<unsigned char> bytes(this->Occupancy.Occupied.size());
-    std::transform(this->Occupancy.Occupied.begin(), this->Occupancy.Occupied.end(),
-      bytes.begin(), [](unsigned char o) { return static_cast<unsigned char>(o ? 255 : 0); });
+    std::vector<unsigned char> toOccupied, toEmpty;
+    this->Occupancy.StateDistances(255, toOccupied, toEmpty);
+    std::vector<unsigned char> bytes(2 * toOccupied.size());
+    for (std::size_t b = 0; b < toOccupied.size(); ++b)
+    {
+      bytes[2 * b] = toOccupied[b];
+      bytes[2 * b + 1] = toEmpty[b];
+    }
     texture->SetMinificationFilter(vtkTextureObject::Nearest);
     texture->SetMagnificationFilter(vtkTextureObject::Nearest);
     texture->SetWrapS(vtkTextureObject::ClampToEdge);
@@ -508,7 +612,7 @@ public:
     texture->SetWrapR(vtkTextureObject::ClampToEdge);
     const auto& bricks = this->Occupancy.Bricks;
     if (!texture->Create3DFromRaw(static_cast<unsigned int>(bricks[0]),
-          static_cast<unsigned int>(bricks[1]), static_cast<unsigned int>(bricks[2]), 1,
+          static_cast<unsigned int>(bricks[1]), static_cast<unsigned int>(bricks[2]), 2,
           VTK_UNSIGNED_CHAR, bytes.data()))
     {
       return false;
@@ -731,8 +835,11 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   bool activated = false;
   if (this->EmptySpaceSkipping)
   {
+    // The two-lattice texture is read back into the storage layout (BuildTwoLatticeOccupancy).
     vtkDataArray* uploaded = frame.GLSLScheme == vtkBCCGLSLReconstruction::QuinticBoxSpline
       ? this->Internals->BoxSpline.Array.GetPointer()
+      : frame.GLSLScheme == vtkBCCGLSLReconstruction::TwoLatticeCubicBSpline
+      ? this->Internals->TwoLattice.Array.GetPointer()
       : frame.Scalars;
     activated = this->PrepareEmptySpaceSkipping(ren, vol, uploaded, frame.Dims, true,
       frame.Lattice.FirstPlaneParity, frame.Scheme, frame.IndexScale, frame.IndexOffset);
@@ -1194,7 +1301,7 @@ bool vtkBCCGPURayCastMapper::PrepareEmptySpaceSkipping(vtkRenderer* ren, vtkVolu
   uniforms->SetUniformi("bccSkipIso", 0);
   uniforms->SetUniform3f("bccSkipScale", indexScale);
   uniforms->SetUniform3f("bccSkipOffset", indexOffset);
-  uniforms->SetUniformf("bccSkipBrickSize", static_cast<float>(internals.Occupancy.BrickSize));
+  uniforms->SetUniformf("bccSkipBrickSize", 1.0f);
   const float one[3] = { 1.0f, 1.0f, 1.0f };
   uniforms->SetUniform3f("bccSkipBricks", one);
   uniforms->SetUniformi("bccOccupancy", 0);
@@ -1233,8 +1340,8 @@ bool vtkBCCGPURayCastMapper::PrepareEmptySpaceSkipping(vtkRenderer* ren, vtkVolu
   }
   internals.ClassifyOccupancy(
     property, opacity, scalars, blend, range, this->GetAverageIPScalarRange());
-  // Skipping pays where at least a third of the bricks are empty: below, the per-sample test
-  // costs more than it saves (python3 -m vtkbcc gpu, docs/benchmarks/gpu_ray_cast.md).
+  // Skipping pays where at least a third of the bricks are empty: below, the boxes of one
+  // state are small and the tests at their faces cost about what they save.
   if (3 * internals.OccupancyEmpty < internals.Occupancy.NumberOfBricks())
   {
     return internals.BindWithoutSkipping(uniforms);
@@ -1250,6 +1357,7 @@ bool vtkBCCGPURayCastMapper::PrepareEmptySpaceSkipping(vtkRenderer* ren, vtkVolu
   const float brickCount[3] = { static_cast<float>(bricks[0]), static_cast<float>(bricks[1]),
     static_cast<float>(bricks[2]) };
   uniforms->SetUniform3f("bccSkipBricks", brickCount);
+  uniforms->SetUniformf("bccSkipBrickSize", static_cast<float>(internals.Occupancy.BrickSize));
   uniforms->SetUniformi("bccOccupancy", texture->GetTextureUnit());
   uniforms->SetUniformi("bccSkipIso", blend == vtkVolumeMapper::ISOSURFACE_BLEND ? 1 : 0);
   uniforms->SetUniformi("bccSkipOn", 1);

@@ -149,7 +149,7 @@ public:
   /**
    * Empty-space skipping (default on): each slice is drawn only over the
    * bricks of 16^3 samples (bccOccupancyGrid.h) that can add to the
-   * image, decided per frame from the range of the samples (or quintic
+   * image (3D: over their bounding box in the slice), decided per frame from the range of the samples (or quintic
    * coefficients) within the scheme's reach of each brick and the current
    * transfer function and blend mode; the image is the same as without it.
    */
