@@ -19,10 +19,16 @@ from paraview.simple import ColorBy, CreateView, Hide, LoadPlugin, Render, Show
 from vtkmodules.vtkCommonCore import vtkCommand
 
 PLUGIN = sys.argv[1]
-MAPPERS = {"GPU Ray Casting": "Computing the quintic box spline coefficients",
-           "Texture Slicing": "Computing the quintic box spline coefficients",
-           "Projected Tetrahedra": "Building the visibility structure",
-           "CPU Ray Casting": "Initializing the quintic-box-spline interpolator"}
+#: per mapper, the stage its first frame must report. The handler drops events closer than its
+#: interval, so a stage with only its first and last report (the projected tetrahedra's set-up
+#: stages, each short on this volume) can be dropped under load: for that mapper any one of its
+#: set-up stages is accepted (test_mapper_progress.py checks every stage on the mapper itself).
+MAPPERS = {"GPU Ray Casting": {"Computing the quintic box spline coefficients"},
+           "Texture Slicing": {"Computing the quintic box spline coefficients"},
+           "Projected Tetrahedra": {"Reading the samples", "Building the visibility structure",
+                                    "Estimating the gradients",
+                                    "Building the pre-integration tables"},
+           "CPU Ray Casting": {"Initializing the quintic-box-spline interpolator"}}
 
 failures = []
 
@@ -64,8 +70,8 @@ for number, (mapper, stage) in enumerate(MAPPERS.items()):
     ColorBy(rep, ("POINTS", "f%d" % number))
     view.ResetCamera()
     texts = rendered(mapper + ", first frame")
-    check(stage in texts, "%s: the first frame reports '%s' (got %s)"
-          % (mapper, stage, sorted(texts)))
+    check(bool(stage & texts), "%s: the first frame reports one of %s (got %s)"
+          % (mapper, sorted(stage), sorted(texts)))
     view.CameraPosition = [3.0, -4.0, 2.5 + number]
     texts = rendered(mapper + ", new view")
     if mapper == "CPU Ray Casting":
@@ -78,8 +84,8 @@ for number, (mapper, stage) in enumerate(MAPPERS.items()):
         rendered(mapper + ", barycentric")
         rep.Scheme = "Quintic Box Spline"
         texts = rendered(mapper + ", scheme change")
-        check(stage in texts, "%s: a scheme change reports '%s' again (got %s)"
-              % (mapper, stage, sorted(texts)))
+        check(bool(stage & texts), "%s: a scheme change reports one of %s again (got %s)"
+              % (mapper, sorted(stage), sorted(texts)))
     Hide(source, view)
 
 if failures:
