@@ -479,6 +479,73 @@ void AssembleContour(vtkBCCImageData* bccInput, bcc::OutputCoordinates& coordina
   output->SetFieldData(fieldData);
 }
 
+/**
+ * Writes output point `id`, the cut of lattice edge (a, b) from storage
+ * index (i, j, k) along edge direction d at parameter t (the linear cut or a
+ * root scheme's): its position (moved to the edge's cubic Hermite root with
+ * Settings.Hermite), normal, scalar and interpolated point data.
+ */
+template <typename T>
+struct CutPointWriter
+{
+  const ContourSettings& Settings;
+  const TypedSamples<T>& Samples;
+  const bcc::Geometry& Lattice;
+  const Estimator<T> Gradient;
+  const NearestNeighbourGradient<T>& HermiteGradient;
+  const double Iso;
+  bcc::OutputCoordinates& Coordinates;
+  float* Normals; // null without ComputeNormals
+  const bcc::ConvertingWriter& ScalarWriter;
+  bcc::EdgeAttributeInterpolator& Attributes;
+
+  void operator()(bcc::Index id, bcc::Index a, bcc::Index b, bcc::Index i, bcc::Index j,
+    bcc::Index k, int d, double t) const
+  {
+    const auto off = bcc::EdgeEndStorageOffset(d, bcc::Parity(k));
+    const bcc::Index i1 = i + off[0], j1 = j + off[1], k1 = k + off[2];
+    double x0[3], x1[3];
+    this->Lattice.IndexToPosition(i, j, k, x0);
+    this->Lattice.IndexToPosition(i1, j1, k1, x1);
+    // Gradients at the two ends: those of the Hermite cut, reused for the
+    // normals when NormalMethod is the same estimator (CENTRAL_DIFFERENCES_2).
+    double h0[3], h1[3];
+    if (this->Settings.Hermite)
+    {
+      this->HermiteGradient(i, j, k, h0);
+      this->HermiteGradient(i1, j1, k1, h1);
+      double d0 = 0.0, d1 = 0.0;
+      for (int c = 0; c < 3; ++c)
+      {
+        d0 += h0[c] * (x1[c] - x0[c]);
+        d1 += h1[c] * (x1[c] - x0[c]);
+      }
+      t = CubicHermiteRoot(this->Samples.Value(a, 0, 0) - this->Iso,
+        this->Samples.Value(b, 0, 0) - this->Iso, d0, d1, t);
+    }
+    double x[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      x[c] = x0[c] + t * (x1[c] - x0[c]);
+    }
+    this->Coordinates.Set(id, x);
+    if (this->Normals)
+    {
+      if (!this->Settings.Hermite || this->Settings.NormalMethod != 1)
+      {
+        this->Gradient(this->Samples, bcc::IndexToLattice(i, j, k), h0);
+        this->Gradient(this->Samples, bcc::IndexToLattice(i1, j1, k1), h1);
+      }
+      CutNormal(h0, h1, t, this->Normals + 3 * id);
+    }
+    if (this->Settings.ComputeScalars)
+    {
+      this->ScalarWriter.Write(id, &this->Iso, 1);
+    }
+    this->Attributes.Interpolate(id, a, b, t);
+  }
+};
+
 /** The contour of `samples` (a component of `array`) into `output`: 1 done
  * (or aborted, empty output), 0 failed. */
 template <typename T>
@@ -530,7 +597,6 @@ int RunContour(vtkAlgorithm* self, const ContourSettings& settings, vtkBCCImageD
   // Pass 5.
   const Estimator<T> gradient = EstimatorOf<T>(settings.NormalMethod);
   const NearestNeighbourGradient<T> hermiteGradient(samples);
-  const bool normalsFromHermite = settings.NormalMethod == 1; // CENTRAL_DIFFERENCES_2
   float* n = settings.ComputeNormals ? normals->GetPointer(0) : nullptr;
   const bcc::ConvertingWriter scalarWriter(scalars);
   const bool computeScalars = settings.ComputeScalars;
@@ -538,49 +604,8 @@ int RunContour(vtkAlgorithm* self, const ContourSettings& settings, vtkBCCImageD
   for (int v = 0; v < numberOfValues; ++v)
   {
     const double iso = settings.Values[v];
-    auto write = [&](bcc::Index id, bcc::Index a, bcc::Index b, bcc::Index i, bcc::Index j,
-                   bcc::Index k, int d, double t) {
-      const auto off = bcc::EdgeEndStorageOffset(d, bcc::Parity(k));
-      const bcc::Index i1 = i + off[0], j1 = j + off[1], k1 = k + off[2];
-      double x0[3], x1[3];
-      geometry.IndexToPosition(i, j, k, x0);
-      geometry.IndexToPosition(i1, j1, k1, x1);
-      // Gradients at the two ends: those of the Hermite cut, reused for the
-      // normals when NormalMethod is the same estimator.
-      double h0[3], h1[3];
-      if (settings.Hermite)
-      {
-        hermiteGradient(i, j, k, h0);
-        hermiteGradient(i1, j1, k1, h1);
-        double d0 = 0.0, d1 = 0.0;
-        for (int c = 0; c < 3; ++c)
-        {
-          d0 += h0[c] * (x1[c] - x0[c]);
-          d1 += h1[c] * (x1[c] - x0[c]);
-        }
-        t = CubicHermiteRoot(samples.Value(a, 0, 0) - iso, samples.Value(b, 0, 0) - iso, d0, d1, t);
-      }
-      double x[3];
-      for (int c = 0; c < 3; ++c)
-      {
-        x[c] = x0[c] + t * (x1[c] - x0[c]);
-      }
-      coordinates.Set(id, x);
-      if (n)
-      {
-        if (!settings.Hermite || !normalsFromHermite)
-        {
-          gradient(samples, bcc::IndexToLattice(i, j, k), h0);
-          gradient(samples, bcc::IndexToLattice(i1, j1, k1), h1);
-        }
-        CutNormal(h0, h1, t, n + 3 * id);
-      }
-      if (computeScalars)
-      {
-        scalarWriter.Write(id, &iso, 1);
-      }
-      attributes.Interpolate(id, a, b, t);
-    };
+    const CutPointWriter<T> write{ settings, samples, geometry, gradient, hermiteGradient, iso,
+      coordinates, n, scalarWriter, attributes };
     // With a root scheme the cuts are recorded, refined, then written.
     std::vector<CutEdge> cuts(settings.Root ? static_cast<size_t>(plans[v].GetNumberOfPoints()) : 0);
     auto point = [&](bcc::Index out, bcc::Index a, bcc::Index b, bcc::Index i, bcc::Index j,

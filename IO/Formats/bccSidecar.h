@@ -487,6 +487,148 @@ inline std::string CanonicalScalarType(const std::string& name)
 
 namespace detail
 {
+/** The member `key` of `root`; null when it is absent or a JSON null. */
+inline const Value* MemberOf(const Value& root, const char* key)
+{
+  const auto it = root.Members.find(key);
+  return it == root.Members.end() || it->second.Type == Value::Null ? nullptr : &it->second;
+}
+
+/**
+ * The keys of a raw file's sidecar (dims, scalar_type, components,
+ * header_size, and the values of lattice, byte_order and layout) into `s`;
+ * false with the reason in `why`.
+ */
+inline bool ValidateRawKeys(const Value& root, Sidecar& s, std::string& why)
+{
+  const Value* dims = MemberOf(root, "dims");
+  if (!dims || s.ScalarType.empty())
+  {
+    why = std::string("a .raw file needs ") +
+      (!dims && s.ScalarType.empty() ? "dims and scalar_type"
+                                     : !dims ? "dims" : "scalar_type") +
+      " (give them as read options or in a .json sidecar)";
+    return false;
+  }
+  double d[3];
+  if (!detail::Triple("dims", *dims, true, d, why))
+  {
+    return false;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    s.Dimensions[a] = static_cast<int>(d[a]);
+  }
+  std::int64_t n = 1;
+  if (const Value* c = MemberOf(root, "components"))
+  {
+    if (!detail::Integer("raw components", *c, 1, 256, n, why))
+    {
+      return false;
+    }
+  }
+  s.Components = static_cast<int>(n);
+  if (const Value* h = MemberOf(root, "header_size"))
+  {
+    if (!detail::Integer("raw header_size", *h, 0, 4611686018427387904.0, s.HeaderSize, why))
+    {
+      return false;
+    }
+  }
+  if (s.Lattice != "bcc" && s.Lattice != "cc")
+  {
+    why = "raw lattice must be 'bcc' or 'cc', got '" + s.Lattice + "'";
+    return false;
+  }
+  if (s.ByteOrder != "little" && s.ByteOrder != "big")
+  {
+    why = "raw byte_order must be one of little, big, got '" + s.ByteOrder + "'";
+    return false;
+  }
+  if (s.Layout != "interleaved" && s.Layout != "cosets")
+  {
+    why = "raw layout must be one of interleaved, cosets, got '" + s.Layout + "'";
+    return false;
+  }
+  if (s.Lattice == "cc")
+  {
+    s.Spacing[2] = 1.0;
+  }
+  return true;
+}
+
+/**
+ * The keys every sidecar may carry after its format's own (spacing, origin,
+ * cartesian_grid, file_size) into `s`; `raw` for a raw file's sidecar; false
+ * with the reason in `why`.
+ */
+inline bool ValidateCommonKeys(const Value& root, bool raw, Sidecar& s, std::string& why)
+{
+  if (const Value* v = MemberOf(root, "spacing"))
+  {
+    if (!detail::Triple("spacing", *v, false, s.Spacing, why))
+    {
+      return false;
+    }
+    for (double x : s.Spacing)
+    {
+      if (!(x > 0.0))
+      {
+        why = "spacing must be positive, got " + detail::Repr(*v);
+        return false;
+      }
+    }
+    s.HasSpacing = true;
+  }
+  if (const Value* v = MemberOf(root, "origin"))
+  {
+    if (!detail::Triple("origin", *v, false, s.Origin, why))
+    {
+      return false;
+    }
+    s.HasOrigin = true;
+  }
+  if (const Value* v = MemberOf(root, "cartesian_grid"))
+  {
+    // The BCCCartesianGrid field-data record (vtkBCCImageData::
+    // GetCartesianGridArrayName): its values, the record's version first.
+    if (raw && s.Lattice != "bcc")
+    {
+      why = "cartesian_grid describes the grid a BCC volume was resampled from; "
+            "a Cartesian raw file has none";
+      return false;
+    }
+    if (v->Type != Value::Array || v->Items.size() != CartesianGridValues)
+    {
+      why = "cartesian_grid must be " + std::to_string(CartesianGridValues) +
+        " numbers, got " + detail::Repr(*v);
+      return false;
+    }
+    for (const Value& item : v->Items)
+    {
+      if (item.Type != Value::Number || !std::isfinite(item.Real))
+      {
+        why = "cartesian_grid must be finite numbers, got " + detail::Repr(item);
+        return false;
+      }
+      s.CartesianGrid.push_back(item.Real);
+    }
+    if (s.CartesianGrid[0] != 1.0)
+    {
+      why = "cartesian_grid must start with its version 1, got " + detail::Repr(v->Items[0]);
+      return false;
+    }
+  }
+  if (const Value* v = MemberOf(root, "file_size"))
+  {
+    if (!detail::Integer("file_size", *v, 0, 9.0e18, s.FileSize, why))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 /**
  * Validates a parsed sidecar `root` into `s`; `label` names it in the
  * reasons ("sidecar <path>" or "read options"). Strict: the version is the
@@ -494,12 +636,7 @@ namespace detail
  */
 inline bool Validate(const Value& root, const std::string& label, Sidecar& s, std::string& error)
 {
-  std::string why;
-  const auto member = [&](const char* key) -> const Value* {
-    const auto it = root.Members.find(key);
-    return it == root.Members.end() || it->second.Type == Value::Null ? nullptr : &it->second;
-  };
-  const Value* format = member("format");
+  const Value* format = MemberOf(root, "format");
   if (root.Type != Value::Object || !format || format->Type != Value::String ||
     (format->Text != RawFormat && format->Text != SislFormat))
   {
@@ -510,8 +647,8 @@ inline bool Validate(const Value& root, const std::string& label, Sidecar& s, st
   s = Sidecar();
   s.Format = format->Text;
   const bool raw = s.Format == RawFormat;
-  const auto fail = [&](const std::string& why2) {
-    error = label + ": " + why2;
+  const auto fail = [&](const std::string& why) {
+    error = label + ": " + why;
     return false;
   };
   // Strict: the version is the integer 1, and no key is null (a null is not "unset").
@@ -533,7 +670,7 @@ inline bool Validate(const Value& root, const std::string& label, Sidecar& s, st
     return fail("version must be the integer 1, got " + detail::Repr(version->second));
   }
   const auto text_of = [&](const char* key, std::string& out) {
-    const Value* v = member(key);
+    const Value* v = MemberOf(root, key);
     if (!v)
     {
       return true;
@@ -562,118 +699,10 @@ inline bool Validate(const Value& root, const std::string& label, Sidecar& s, st
     }
     s.ScalarType = canonical;
   }
-  if (raw)
+  std::string why;
+  if ((raw && !ValidateRawKeys(root, s, why)) || !ValidateCommonKeys(root, raw, s, why))
   {
-    const Value* dims = member("dims");
-    if (!dims || s.ScalarType.empty())
-    {
-      return fail(std::string("a .raw file needs ") +
-        (!dims && s.ScalarType.empty() ? "dims and scalar_type"
-                                       : !dims ? "dims" : "scalar_type") +
-        " (give them as read options or in a .json sidecar)");
-    }
-    double d[3];
-    if (!detail::Triple("dims", *dims, true, d, why))
-    {
-      return fail(why);
-    }
-    for (int a = 0; a < 3; ++a)
-    {
-      s.Dimensions[a] = static_cast<int>(d[a]);
-    }
-    std::int64_t n = 1;
-    if (const Value* c = member("components"))
-    {
-      if (!detail::Integer("raw components", *c, 1, 256, n, why))
-      {
-        return fail(why);
-      }
-    }
-    s.Components = static_cast<int>(n);
-    if (const Value* h = member("header_size"))
-    {
-      if (!detail::Integer("raw header_size", *h, 0, 4611686018427387904.0, s.HeaderSize, why))
-      {
-        return fail(why);
-      }
-    }
-    if (s.Lattice != "bcc" && s.Lattice != "cc")
-    {
-      return fail("raw lattice must be 'bcc' or 'cc', got '" + s.Lattice + "'");
-    }
-    if (s.ByteOrder != "little" && s.ByteOrder != "big")
-    {
-      return fail("raw byte_order must be one of little, big, got '" + s.ByteOrder + "'");
-    }
-    if (s.Layout != "interleaved" && s.Layout != "cosets")
-    {
-      return fail("raw layout must be one of interleaved, cosets, got '" + s.Layout + "'");
-    }
-    if (s.Lattice == "cc")
-    {
-      s.Spacing[2] = 1.0;
-    }
-  }
-  if (const Value* v = member("spacing"))
-  {
-    if (!detail::Triple("spacing", *v, false, s.Spacing, why))
-    {
-      return fail(why);
-    }
-    for (double x : s.Spacing)
-    {
-      if (!(x > 0.0))
-      {
-        return fail("spacing must be positive, got " + detail::Repr(*v));
-      }
-    }
-    s.HasSpacing = true;
-  }
-  if (const Value* v = member("origin"))
-  {
-    if (!detail::Triple("origin", *v, false, s.Origin, why))
-    {
-      return fail(why);
-    }
-    s.HasOrigin = true;
-  }
-  if (const Value* v = member("cartesian_grid"))
-  {
-    // The BCCCartesianGrid field-data record (vtkBCCImageData::
-    // GetCartesianGridArrayName): its values, the record's version first.
-    if (!raw || s.Lattice == "bcc")
-    {
-      if (v->Type != Value::Array || v->Items.size() != CartesianGridValues)
-      {
-        return fail("cartesian_grid must be " + std::to_string(CartesianGridValues) +
-          " numbers, got " + detail::Repr(*v));
-      }
-      for (const Value& item : v->Items)
-      {
-        if (item.Type != Value::Number || !std::isfinite(item.Real))
-        {
-          return fail("cartesian_grid must be finite numbers, got " + detail::Repr(item));
-        }
-        s.CartesianGrid.push_back(item.Real);
-      }
-      if (s.CartesianGrid[0] != 1.0)
-      {
-        return fail("cartesian_grid must start with its version 1, got " +
-          detail::Repr(v->Items[0]));
-      }
-    }
-    else
-    {
-      return fail("cartesian_grid describes the grid a BCC volume was resampled from; "
-                  "a Cartesian raw file has none");
-    }
-  }
-  if (const Value* v = member("file_size"))
-  {
-    if (!detail::Integer("file_size", *v, 0, 9.0e18, s.FileSize, why))
-    {
-      return fail(why);
-    }
+    return fail(why);
   }
   return true;
 }
