@@ -107,6 +107,14 @@ public:
   double GetSupportRadius() override;
   /** Only the cubic B-spline's prefilter needs the samples as doubles. */
   bool GetNeedsDoubleSamples() override { return this->InterpolationMode == CUBIC_BSPLINE; }
+  /**
+   * Cubic B-spline: the double coefficients (8 B/sample; the peak measured
+   * 16.0 B/sample with the double samples, at 128^3), with a 25% margin.
+   */
+  double GetSetUpBytesPerSample() override
+  {
+    return this->InterpolationMode == CUBIC_BSPLINE ? 10.0 : 0.0;
+  }
 
 protected:
   vtkBCCCartesianInterpolator();

@@ -154,6 +154,32 @@ int vtkBCCGradientFilter::RequestData(
     return 0;
   }
 
+  // Up front: the double gradient and magnitude (32 B/sample) and the
+  // samples as doubles (finite differences) or the scheme's set-up
+  // (reconstruction: vtkBCCInterpolator::EstimateInitializeBytes).
+  double bytes = 4.0 * sizeof(double) * n;
+  if (this->Method == RECONSTRUCTION && vtkBCCInterpolatorFactory::IsBCCScheme(this->Scheme))
+  {
+    auto scheme =
+      vtkSmartPointer<vtkBCCInterpolator>::Take(vtkBCCInterpolatorFactory::New(this->Scheme));
+    if (scheme)
+    {
+      scheme->SetComponent(this->Component);
+      bytes += scheme->EstimateInitializeBytes(input);
+    }
+  }
+  else
+  {
+    bytes += sizeof(double) * n;
+  }
+  if (!bcc::CheckMemoryBudget(this, bytes, "The gradient (output and work space)",
+        "compute it on a sub-volume (vtkBCCExtractVOI) or let the mapper shade from its own "
+        "on-the-fly gradients",
+        static_cast<double>(n)))
+  {
+    return 0;
+  }
+
   auto gradient = vtkSmartPointer<vtkDoubleArray>::New();
   gradient->SetName("Gradient");
   gradient->SetNumberOfComponents(3);

@@ -72,6 +72,21 @@ int vtkBCCImageDataToUnstructuredGrid::RequestData(
   const vtkIdType numberOfPoints = extent.NumberOfSamples();
   const vtkIdType numberOfCells = enumeration.NumberOfTetrahedra();
 
+  // Up front, the arrays it allocates (exact): 3 double coordinates per
+  // point; per tetrahedron 4 connectivity ids, an offset (vtkIdType) and the
+  // cell type vtkUnstructuredGrid keeps (1 byte). A piece's ghost bytes
+  // (1 per tetrahedron) are checked when they are allocated.
+  const double cellBytes = 5.0 * sizeof(vtkIdType) + 1.0;
+  const double bytes = numberOfPoints * 3.0 * sizeof(double) + numberOfCells * cellBytes;
+  if (!bcc::CheckMemoryBudget(this, bytes,
+        "The tetrahedral grid (" + std::to_string(numberOfCells) + " tetrahedra)",
+        "render with a BCC volume mapper (GPU ray caster, texture slicing, CPU ray caster), "
+        "extract a sub-volume first (vtkBCCExtractVOI) or use a smaller volume",
+        static_cast<double>(numberOfPoints)))
+  {
+    return 0;
+  }
+
   // Points: the sample positions, in point-id order.
   vtkNew<vtkDoubleArray> coordinates;
   coordinates->SetNumberOfComponents(3);

@@ -1,6 +1,7 @@
 #include "vtkBCCInterpolator.h"
 
 #include "bccSampleGrid.h"
+#include "vtkBCCAllocation.h"
 #include "vtkBCCImageData.h"
 #include "vtkBCCInterpolatorFactory.h"
 #include "vtkCommand.h"
@@ -18,6 +19,7 @@
 #include <limits>
 #include <new>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 struct vtkBCCInterpolator::Internals
@@ -153,6 +155,32 @@ void vtkBCCInterpolator::SetOutOfDomainValue(double value)
 }
 
 //------------------------------------------------------------------------------
+double vtkBCCInterpolator::EstimateInitializeBytes(vtkDataObject* volume)
+{
+  auto* image = vtkImageData::SafeDownCast(volume);
+  vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
+  if (!scalars)
+  {
+    return 0.0;
+  }
+  const double n = static_cast<double>(image->GetNumberOfPoints());
+  // The copy Initialize() makes (the same cases, in the same order).
+  double copy = 8.0; // doubles
+  if (IsDispatchedType(scalars->GetDataType()))
+  {
+    if (scalars->GetNumberOfComponents() == 1 && scalars->HasStandardMemoryLayout())
+    {
+      copy = this->GetNeedsDoubleSamples() && scalars->GetDataType() != VTK_DOUBLE ? 8.0 : 0.0;
+    }
+    else if (!this->GetNeedsDoubleSamples())
+    {
+      copy = scalars->GetDataTypeSize();
+    }
+  }
+  return n * (copy + this->GetSetUpBytesPerSample());
+}
+
+//------------------------------------------------------------------------------
 bool vtkBCCInterpolator::Initialize(vtkDataObject* volume)
 {
   this->Initialized = false;
@@ -194,6 +222,17 @@ bool vtkBCCInterpolator::Initialize(vtkDataObject* volume)
   {
     vtkErrorMacro("The volume has " << n << " points but " << scalars->GetNumberOfTuples()
                                     << " scalar tuples.");
+    return false;
+  }
+
+  const double bytes = this->EstimateInitializeBytes(image);
+  if (!bcc::CheckMemoryBudget(this,
+        bytes, std::string("The ") + (this->GetSchemeName() ? this->GetSchemeName() : this->GetClassName()) + " set-up (samples and coefficients)",
+        this->GetSetUpBytesPerSample() > 0.0
+          ? "use a scheme without a prefilter (e.g. barycentric) or a smaller volume"
+          : "use a smaller volume",
+        static_cast<double>(n)))
+  {
     return false;
   }
 

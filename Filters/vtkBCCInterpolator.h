@@ -171,7 +171,24 @@ public:
    * then copies nothing from a one-component contiguous array.
    */
   virtual bool GetNeedsDoubleSamples() { return true; }
+  /**
+   * The bytes per sample the set-up (Prepare: prefilter coefficients, their
+   * padding and scratch) allocates, beyond the copy of the samples that
+   * Initialize() makes when the scheme needs doubles; 0 (default) for the
+   * schemes that precompute nothing per sample. Figures of the prefiltered
+   * schemes are measured peaks (`python3 -m vtkbcc memory`) with a margin.
+   */
+  virtual double GetSetUpBytesPerSample() { return 0.0; }
   ///@}
+
+  /**
+   * The peak bytes Initialize(volume) would allocate: the copy of the
+   * samples it needs (none, the component in its own type, or doubles) and
+   * GetSetUpBytesPerSample() per sample; 0 for a volume it would refuse for
+   * another reason. Initialize() refuses up front, naming these bytes, when
+   * they exceed the memory budget (vtkBCCAllocation.h).
+   */
+  double EstimateInitializeBytes(vtkDataObject* volume);
 
 protected:
   vtkBCCInterpolator();

@@ -94,6 +94,22 @@ bool vtkBCCQuinticBoxSplineInterpolator::GetUsesGlobalPrefilter() const
 }
 
 //------------------------------------------------------------------------------
+double vtkBCCQuinticBoxSplineInterpolator::GetSetUpBytesPerSample()
+{
+  switch (this->Prefilter)
+  {
+    case INTERPOLATING:
+      return 6.0;
+    case ORTHOGONAL_PROJECTION_FIR:
+      return 11.0;
+    case ORTHOGONAL_PROJECTION:
+      return 156.0;
+    default:
+      return 0.0;
+  }
+}
+
+//------------------------------------------------------------------------------
 bool vtkBCCQuinticBoxSplineInterpolator::Prepare()
 {
   Internals& internal = *this->Internal;

@@ -137,6 +137,13 @@ public:
   bool GetHasLinearPrecision() override { return true; }
   /** NONE and QUASI_INTERPOLATION evaluate the samples as doubles. */
   bool GetNeedsDoubleSamples() override { return !this->GetUsesGlobalPrefilter(); }
+  /**
+   * The global prefilters' coefficients, padding and scratch (peaks
+   * measured at 128^3, with a 20% margin): interpolating 5.0 B/sample,
+   * projection FIR 9.0, projection 130; the local variants none (the base
+   * counts their double samples).
+   */
+  double GetSetUpBytesPerSample() override;
 
 protected:
   vtkBCCQuinticBoxSplineInterpolator();

@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkBCCResampleFromCartesian);
@@ -571,6 +572,28 @@ int vtkBCCResampleFromCartesian::RequestData(
   auto values = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(outType));
   values->SetName(scalars->GetName());
   values->SetNumberOfComponents(nc);
+  // Up front: the output, and the double copy of the input that the B-spline
+  // coefficients (or an input array in a non-standard layout) take; the
+  // stencils are per row. Measured peaks stay below this sum (MNI152 uint8,
+  // B-spline: 11.6 B per output sample against 12.4 here).
+  const double outSamples = static_cast<double>(outDims[0] * rows);
+  const double inValues = static_cast<double>(inDims[0] * inDims[1] * inDims[2] * nc);
+  const double copies = (this->Method == CUBIC_BSPLINE ? 1.0 : 0.0) +
+    (scalars->HasStandardMemoryLayout() ? 0.0 : 1.0);
+  const double bytes =
+    outSamples * nc * values->GetDataTypeSize() + copies * inValues * sizeof(double);
+  if (!bcc::CheckMemoryBudget(this, bytes,
+        std::string("Resampling to BCC (") +
+          (this->Method == CUBIC_BSPLINE ? "cubic B-spline" : "trilinear") +
+          ", output and work space)",
+        this->Method == CUBIC_BSPLINE
+          ? "use the trilinear method, fewer output samples or a smaller volume"
+          : "use fewer output samples (a larger SpacingFactor) or a smaller volume",
+        outSamples))
+  {
+    output->Initialize();
+    return 0;
+  }
   if (!bcc::AllocateTuples(this, values, outDims[0] * rows))
   {
     output->Initialize();

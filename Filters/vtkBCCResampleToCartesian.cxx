@@ -575,6 +575,28 @@ int vtkBCCResampleToCartesian::RequestData(
   auto values = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(outType));
   values->SetName(scalars->GetName());
   values->SetNumberOfComponents(nc);
+  // Up front: the output, the double copy of an input in a non-standard
+  // layout, and with a scheme its double results and its set-up (one
+  // component at a time: vtkBCCInterpolator::EstimateInitializeBytes).
+  double bytes = static_cast<double>(outSamples) * nc * values->GetDataTypeSize() +
+    (scalars->HasStandardMemoryLayout() ? 0.0 : box.NumberOfSamples() * nc * sizeof(double));
+  if (this->Interpolator || this->Scheme >= 0)
+  {
+    vtkSmartPointer<vtkBCCInterpolator> scheme = this->Interpolator;
+    if (!scheme && this->Scheme < vtkBCCInterpolatorFactory::NUMBER_OF_SCHEMES)
+    {
+      scheme = vtkSmartPointer<vtkBCCInterpolator>::Take(vtkBCCInterpolatorFactory::New(this->Scheme));
+    }
+    bytes += static_cast<double>(outSamples) * nc * sizeof(double) +
+      (scheme ? scheme->EstimateInitializeBytes(input) : 0.0);
+  }
+  if (!bcc::CheckMemoryBudget(this, bytes, "Resampling to Cartesian (output, scheme set-up and work space)",
+        "use fewer output samples (a larger SpacingFactor or a sub-extent), a scheme without a prefilter or a smaller volume",
+        static_cast<double>(outSamples)))
+  {
+    output->Initialize();
+    return 0;
+  }
   if (!bcc::AllocateTuples(this, values, outSamples))
   {
     output->Initialize();

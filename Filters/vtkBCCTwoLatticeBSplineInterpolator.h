@@ -65,6 +65,11 @@ public:
   bool GetHasLinearPrecision() override { return true; }
   /** The prefilter reads the samples in their own type. */
   bool GetNeedsDoubleSamples() override { return false; }
+  /**
+   * The float coefficients on the padded box and the solve's scratch:
+   * measured 4.55 (MNI152) to 5.0 (128^3) B/sample at peak, with a 20% margin.
+   */
+  double GetSetUpBytesPerSample() override { return 6.0; }
 
 protected:
   vtkBCCTwoLatticeBSplineInterpolator();

@@ -714,6 +714,23 @@ int vtkBCCImageFileReader::RequestData(
     return this->Fail(vtkErrorCode::UnknownError, "the output is not image data", outputVector);
   }
   const bcc::files::ImageFileDescription& d = this->Internal->Description;
+  // Up front: the decoded samples the header declares; the stock XML reader
+  // holds the file's encoded blocks beside them (a 2x peak on a zlib .vti,
+  // issue 18's measurement), the other readers the array alone (10% margin).
+  const double samples = static_cast<double>(d.Dimensions[0]) * d.Dimensions[1] * d.Dimensions[2];
+  const int scalarType = VTKTypeOf(d.ScalarType);
+  const double payload = samples * d.Components *
+    (scalarType ? vtkAbstractArray::GetDataTypeSize(scalarType) : 8);
+  const bool xml = this->Internal->Kind == bcc::files::FileKind::VTI;
+  if (!bcc::CheckMemoryBudget(this, payload * (xml ? 2.2 : 1.1),
+        "Reading '" + std::string(this->FileName) + "' (" + (d.ScalarType.empty() ? "" : d.ScalarType + " ") +
+          "samples" + (xml ? " and the encoded file" : "") + ")",
+        "read a sub-extent (UpdateExtent) or a smaller volume", samples))
+  {
+    this->SetErrorCode(vtkErrorCode::UnknownError);
+    output->Initialize();
+    return 0;
+  }
   vtkSmartPointer<vtkImageData> result;
   this->UpdateProgress(0.0);
   if (this->Internal->Kind == bcc::files::FileKind::Nrrd)

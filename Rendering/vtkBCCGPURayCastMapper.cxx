@@ -1,6 +1,8 @@
 #include "vtkBCCGPURayCastMapper.h"
 
+#include "vtkBCCAllocation.h"
 #include "vtkBCCGLSLReconstruction.h"
+#include "vtkBCCInterpolator.h"
 #include "vtkBCCImageData.h"
 #include "vtkBCCInterpolatorFactory.h"
 #include "vtkBCCSMPTools.h"
@@ -205,6 +207,10 @@ bool OccupancyKernelOf(int scheme, int interpolation, bcc::OccupancyKernel& kern
 class vtkBCCGPURayCastMapper::vtkInternals
 {
 public:
+  // The scalars last checked against the memory budget (ScalarsRefusal), and when.
+  vtkDataArray* BudgetScalars = nullptr;
+  vtkMTimeType BudgetTime = 0;
+
   explicit vtkInternals(vtkBCCGPURayCastMapper* mapper)
     : Helper(mapper)
   {
@@ -818,7 +824,39 @@ std::string vtkBCCGPURayCastMapper::ScalarsRefusal(BCCFrame& frame)
            "(ghost samples present) cannot reproduce the serial coefficients; use another "
            "scheme for distributed rendering.";
   }
-  return std::string();
+  // The memory budget (vtkBCCAllocation.h), up front on new scalars or a scheme whose
+  // coefficients are not cached: the 3D texture in the array's type and its upload copy
+  // (llvmpipe keeps textures in host memory; uint8 peak measured 3.9 B/sample at 144^3
+  // with the fixed costs, 2 counted here); a spline scheme also sets up its interpolator
+  // and uploads float coefficients instead (measured 14.0 to 15.0 B/sample at 144^3; the
+  // set-up's estimate and 3 x 4 B counted here).
+  const double n = static_cast<double>(scalars->GetNumberOfTuples());
+  double bytes = 2.0 * n * scalars->GetNumberOfComponents() * scalars->GetDataTypeSize();
+  const bool coefficients = (frame.GLSLScheme == GLSL::QuinticBoxSpline &&
+                              scalars != this->Internals->BoxSpline.Array.GetPointer()) ||
+    (frame.GLSLScheme == GLSL::TwoLatticeCubicBSpline &&
+      scalars != this->Internals->TwoLattice.Array.GetPointer());
+  if (coefficients)
+  {
+    auto scheme = vtkSmartPointer<vtkBCCInterpolator>::Take(
+      vtkBCCInterpolatorFactory::New(frame.Scheme));
+    bytes = (scheme ? scheme->EstimateInitializeBytes(frame.Input) : 0.0) +
+      3.0 * sizeof(float) * n;
+  }
+  else if (this->Internals->BudgetScalars == scalars &&
+    this->Internals->BudgetTime >= scalars->GetMTime())
+  {
+    return std::string(); // uploaded: checked before
+  }
+  std::string refusal = bcc::MemoryBudgetRefusal(bytes,
+    std::string("The GPU ray caster's first frame (") +
+      (coefficients ? "scheme set-up and float coefficient texture" : "3D texture") + ")",
+    coefficients ? "use the barycentric scheme or a smaller volume (vtkBCCExtractVOI)"
+                 : "use a smaller volume (vtkBCCExtractVOI) or a coarser resampling",
+    n);
+  this->Internals->BudgetScalars = refusal.empty() ? scalars : nullptr;
+  this->Internals->BudgetTime = scalars->GetMTime();
+  return refusal;
 }
 
 //------------------------------------------------------------------------------

@@ -4,6 +4,7 @@
 #include "bccFanEmitter.h"
 #include "bccLattice.h"
 #include "bccPreIntegration.h"
+#include "vtkBCCAllocation.h"
 #include "vtkBCCGradientFilter.h"
 #include "vtkBCCImageData.h"
 #include "vtkBCCProjectedTetrahedraGL.h"
@@ -1094,6 +1095,21 @@ void vtkBCCProjectedTetrahedraMapper::RenderVolume(
     in.InputTime = image->GetMTime();
     in.Scalars = scalars;
     in.ScalarsTime = scalars->GetMTime();
+    // The memory budget (vtkBCCAllocation.h), up front: the tetrahedra's visibility
+    // structure, per-vertex tables and sort keys grow with the samples (peak slope measured
+    // 125 B/sample between 96^3 and 144^3 Cartesian sources, 160 with a margin).
+    const double samples = static_cast<double>(image->GetNumberOfPoints());
+    const std::string refusal = bcc::MemoryBudgetRefusal(160.0 * samples,
+      "The projected-tetrahedra mapper's first frame",
+      "use the GPU ray caster or texture slicing, or a smaller volume (vtkBCCExtractVOI)",
+      samples);
+    if (!refusal.empty())
+    {
+      in.Valid = false;
+      in.StructureValid = false;
+      vtkErrorMacro(<< refusal);
+      return;
+    }
     if (!in.Analyse(image, scalars))
     {
       vtkErrorMacro("Cannot render this input: it has no samples, its scalars do not match "

@@ -1,5 +1,7 @@
 #include "vtkBCCTextureSlicingMapper.h"
 
+#include "vtkBCCAllocation.h"
+
 #include "bccOccupancyGrid.h"
 #include "bccPreIntegration.h"
 #include "vtkBCCGLSLReconstruction.h"
@@ -71,6 +73,10 @@ public:
     : Helper(mapper)
   {
   }
+
+  // The scalars last checked against the memory budget (Render), and when.
+  vtkDataArray* BudgetScalars = nullptr;
+  vtkMTimeType BudgetTime = 0;
 
   vtkBCCVolumeMapperHelper Helper;
 
@@ -1270,7 +1276,23 @@ void vtkBCCTextureSlicingMapper::Render(vtkRenderer* renderer, vtkVolume* volume
   }
   vtkVolumeProperty* property = volume->GetProperty();
   vtkInternals::Frame frame;
-  const std::string refusal = in.Choose(this, input.Image, input.Scalars, property, frame);
+  std::string refusal = in.Choose(this, input.Image, input.Scalars, property, frame);
+  if (refusal.empty() &&
+    (in.BudgetScalars != input.Scalars || in.BudgetTime < input.Scalars->GetMTime()))
+  {
+    // The memory budget (vtkBCCAllocation.h), up front on new data: the float relay of the
+    // samples (4 B per component) and the texture in the array's type, with its upload
+    // copy (uint8: peak measured 7.9 B/sample at 144^3, 9 counted here).
+    vtkDataArray* scalars = input.Scalars;
+    const double samples = static_cast<double>(scalars->GetNumberOfTuples());
+    const int nc = scalars->GetNumberOfComponents();
+    const double texel = scalars->GetDataType() == VTK_UNSIGNED_CHAR && nc == 1 ? 1.0 : 4.0 * nc;
+    refusal = bcc::MemoryBudgetRefusal(1.5 * (4.0 * nc + 2.0 * texel) * samples,
+      "Texture slicing's first frame (float relay and texture)",
+      "use the GPU ray caster or a smaller volume (vtkBCCExtractVOI)", samples);
+    in.BudgetScalars = refusal.empty() ? scalars : nullptr;
+    in.BudgetTime = scalars->GetMTime();
+  }
   if (!refusal.empty())
   {
     vtkErrorMacro(<< refusal);
