@@ -14,6 +14,7 @@ set(bcc_python_files
   benchmarks/isotropic.py
   benchmarks/paraview_ops.py
   benchmarks/memory.py
+  benchmarks/memory_scale.py
   benchmarks/projected.py
   benchmarks/reconstruction.py
   benchmarks/registry.py

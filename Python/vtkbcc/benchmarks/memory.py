@@ -19,6 +19,12 @@ then the resident high-water mark is reset (/proc/self/clear_refs, Linux) and th
 the figure is the high-water mark minus the resident size before, per sample of the stage's
 volume. It asserts nothing (Testing/Python/test_scalar_types.py tests the types and the
 in-place interpolators).
+
+``--scale N`` runs the scale stage instead (vtkbcc.benchmarks.memory_scale): a synthetic
+CT-like uint8 N^3 volume on disk (e.g. 1024) converted to BCC, read back and rendered with
+the GPU ray caster, and every selectable scheme, mapper and filter tried on it under the
+memory budget (works, with its peak RSS, or refused up front naming the bytes it needs);
+it writes memory-scale.md and memory-scale.json and needs an X display.
 """
 import dataclasses
 import json
@@ -29,7 +35,7 @@ import sys
 from vtkbcc.benchmarks.harness import (
     BenchmarkError, Progress, format_number, machine_summary, markdown_heading, markdown_table,
     publish, settings_json, write_outputs)
-from vtkbcc.benchmarks.registry import Command, option, positive_int
+from vtkbcc.benchmarks.registry import Command, option, positive_float, positive_int
 
 DATA_FILES = ()
 DEFAULT_VOLUME = "mni152_t1_197x233x189_uint8.nhdr"
@@ -79,6 +85,23 @@ class Settings:
     stages: tuple = tuple(s[0] for s in STAGES)
     baseline: str = option("", "memory.json of an earlier build: its rows beside this run's",
                            metavar="JSON")
+    # > 0: the scale run (memory_scale) on a synthetic scale^3 CT-like volume
+    scale: int = option(0, "the scale run instead: a synthetic CT-like N^3 uint8 volume on disk "
+                        "converted, read, rendered and every scheme/mapper/filter tried under "
+                        "the memory budget (e.g. 1024; needs an X display)", type=positive_int,
+                        metavar="N")
+    scale_dir: str = option("", "folder for the scale run's volumes (default OUT/scale-files; "
+                            "deleted afterwards)", metavar="DIR")
+    scale_budget: float = option(10.0, "the scale run's memory budget, GiB "
+                                 "(VTKBCC_MEMORY_BUDGET of each stage; default 10)",
+                                 type=positive_float, metavar="GIB")
+    scale_rss_limit: float = option(12.0, "the scale run's watchdog: kill a stage above this "
+                                    "resident size, GiB (default 12)", type=positive_float,
+                                    metavar="GIB")
+    scale_timeout: int = option(150, "the scale run's time limit per stage, seconds "
+                                "(default 150)", type=positive_int, metavar="S")
+    scale_stages: tuple = option((), "only these stages of the scale run (and the generate and "
+                                 "convert stages they need)", nargs="+", metavar="STAGE")
 
     @classmethod
     def quick_settings(cls):
@@ -371,6 +394,14 @@ def apply_arguments(settings, args):
 
 
 def run(settings, out, log=print, command=None):
+    if settings.scale > 0:
+        from vtkbcc.benchmarks import memory_scale
+        from vtkbcc.benchmarks.harness import have_display
+        if not have_display():
+            raise BenchmarkError("the scale run renders: run it under xvfb-run -a")
+        results = memory_scale.measure(settings, out, log)
+        return publish(results, out, memory_scale.write_report, memory_scale.markdown_report,
+                       log, command)
     results = measure(settings, log)
     return publish(results, out, write_report, markdown_report, log, command)
 
