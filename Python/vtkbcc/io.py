@@ -127,7 +127,10 @@ _SIDECAR_VERSION = 1
 
 
 def memory_budget():
-    """Largest decoded volume (bytes) a read may allocate (VTKBCC_MEMORY_BUDGET, default 4 GiB)."""
+    """Largest decoded volume (bytes) a read may allocate (VTKBCC_MEMORY_BUDGET, default 4 GiB).
+
+    The same variable, when set, is the budget of every algorithm of the suite
+    (DataModel/vtkBCCAllocation.h; MemAvailable when it is unset)."""
     from .vtkBCCIO import vtkBCCImageFileReader
 
     return vtkBCCImageFileReader.GetMemoryBudget()

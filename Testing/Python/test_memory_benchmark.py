@@ -38,3 +38,26 @@ def test_memory_baseline_rows(tmp_path, cli):
     status, _, err = cli("memory", "--quick", "--baseline", tmp_path / "missing.json", "--out",
                          tmp_path / "third", "-q")
     assert status != 0 and "baseline" in err
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+def test_memory_scale_run(tmp_path, cli):
+    """--scale N: the volume is made, converted and read; under a budget of 512 KiB the
+    barycentric set-up (nothing per sample) works and the tetrahedra (268 B/sample) are
+    refused up front with the bytes they need; the volumes are deleted afterwards."""
+    files = tmp_path / "files"
+    status, out, err = cli("memory", "--scale", 24, "--scale-stages", "read",
+                           "setup-barycentric", "tetrahedra", "--scale-budget", 0.0005,
+                           "--scale-dir", files, "--out", tmp_path, "-q")
+    assert status == 0, err
+    results = json.loads((tmp_path / "memory-scale.json").read_text())
+    rows = {r["stage"]: r for r in results["rows"]}
+    assert list(rows) == ["generate", "convert", "read", "setup-barycentric", "tetrahedra"]
+    for stage in ("generate", "convert", "read", "setup-barycentric"):
+        assert rows[stage]["result"] == "works", rows[stage]
+        assert rows[stage]["peak"] > 0
+    assert rows["tetrahedra"]["result"] == "refused"
+    assert "Memory budget: The tetrahedral grid" in rows["tetrahedra"]["message"]
+    assert " bytes: " in rows["tetrahedra"]["message"]
+    assert "refused" in (tmp_path / "memory-scale.md").read_text()
+    assert not any(files.iterdir())

@@ -2,9 +2,9 @@
 
 A synthetic CT-like uint8 volume of N^3 samples (smooth blobs in a body, plus noise; made
 in slabs straight to a detached NRRD on disk) is converted to BCC with ``python3 -m vtkbcc
-convert`` (its defaults: the input's type, compression 'auto'), read back, and rendered in
-one 256 x 256 frame with vtkBCCGPURayCastMapper (and the stock vtkGPUVolumeRayCastMapper on
-the Cartesian original); then every scheme, mapper and filter a user can select is tried
+convert`` (the input's type, its default; uncompressed, so that every later stage reads it
+fast), read back, and rendered in one 256 x 256 frame with vtkBCCGPURayCastMapper (and the
+stock vtkGPUVolumeRayCastMapper on the Cartesian original); then every scheme, mapper and filter a user can select is tried
 on it, each in a fresh child process under a memory budget (VTKBCC_MEMORY_BUDGET, the
 ``--scale-budget``) and a watchdog that kills the child when its resident size passes
 ``--scale-rss-limit`` or it runs past ``--scale-timeout``. A stage either works (its peak
@@ -30,7 +30,7 @@ GIB = float(1 << 30)
 #: (stage, what is tried). Stages run in this order, each in its own child process.
 STAGES = (
     ("generate", "synthetic CT-like uint8 N^3 volume written in slabs (detached NRRD)"),
-    ("convert", "python3 -m vtkbcc convert CC -> BCC (defaults: type same, compression auto)"),
+    ("convert", "python3 -m vtkbcc convert CC -> BCC (type same, the default; compression none)"),
     ("read", "vtkbcc.io.read of the BCC file"),
     ("gpu-barycentric", "vtkBCCGPURayCastMapper, barycentric, first 256^2 frame"),
     ("stock-gpu-cc", "stock vtkGPUVolumeRayCastMapper on the CC original, first 256^2 frame"),
@@ -68,9 +68,10 @@ def _paths(folder):
             os.path.join(folder, "bcc.vti"))
 
 
-def generate(folder, n, slab=16):
+def generate(folder, n, slab=32):
     """A CT-like uint8 n^3 volume: an ellipsoidal body (soft tissue ~60) holding brighter
-    smooth blobs (organs, bone ~200), plus uniform noise; written slab by slab."""
+    smooth Gaussian blobs (organs, bone; each evaluated within 3 radii of its centre), plus
+    uniform noise; written slab by slab (a few slabs in memory at a time)."""
     import numpy as np
 
     header, raw, _ = _paths(folder)
@@ -78,17 +79,25 @@ def generate(folder, n, slab=16):
     blobs = [(rng.uniform(-0.5, 0.5, 3), rng.uniform(0.08, 0.25), rng.uniform(60, 160))
              for _ in range(12)]
     axis = np.linspace(-1.0, 1.0, n, dtype=np.float32)
-    y, x = np.meshgrid(axis, axis, indexing="ij")
+    h = 2.0 / (n - 1)
+    xy = (axis[None, :] / 0.85) ** 2 + (axis[:, None] / 0.7) ** 2
     with open(raw, "wb") as out:
         for k0 in range(0, n, slab):
-            z = axis[k0:k0 + slab, None, None]
-            body = (x[None] / 0.85) ** 2 + (y[None] / 0.7) ** 2 + (z / 0.95) ** 2
-            field = np.where(body < 1.0, 60.0, 0.0).astype(np.float32)
+            z = axis[k0:k0 + slab]
+            body = xy[None] + (z[:, None, None] / 0.95) ** 2 < 1.0
+            field = np.where(body, np.float32(60.0), np.float32(0.0))
             for centre, radius, height in blobs:
-                r2 = ((x[None] - centre[0]) ** 2 + (y[None] - centre[1]) ** 2
-                      + (z - centre[2]) ** 2) / (radius * radius)
-                field += height * np.exp(-r2)
-            field += rng.uniform(0.0, 12.0, field.shape).astype(np.float32)
+                lo = [max(0, int((c - 3 * radius + 1) / h)) for c in centre]
+                hi = [min(n, int((c + 3 * radius + 1) / h) + 1) for c in centre]
+                zlo, zhi = max(lo[2], k0), min(hi[2], k0 + len(z))
+                if zlo >= zhi:
+                    continue
+                dx = (axis[lo[0]:hi[0]] - centre[0]) ** 2
+                dy = (axis[lo[1]:hi[1]] - centre[1]) ** 2
+                dz = (axis[zlo:zhi] - centre[2]) ** 2
+                r2 = (dz[:, None, None] + dy[None, :, None] + dx[None, None, :]) / radius ** 2
+                field[zlo - k0:zhi - k0, lo[1]:hi[1], lo[0]:hi[0]] += height * np.exp(-r2)
+            field += rng.integers(0, 12, field.shape, dtype=np.uint8)
             out.write(np.clip(field, 0, 255).astype(np.uint8).tobytes())
     with open(header, "w") as out:
         out.write("NRRD0004\ntype: uint8\ndimension: 3\nsizes: %d %d %d\n"
@@ -170,7 +179,9 @@ def _stage(stage, folder, n):
         return {"cc_bytes": n ** 3}
     if stage == "convert":
         from vtkbcc import cli
-        status = cli.main(["convert", header, bcc_path, "-q"])
+        # Uncompressed: every later stage reads the file (the writer's speed is the
+        # compression benchmark's subject, docs/benchmarks/compression.md).
+        status = cli.main(["convert", header, bcc_path, "--compression", "none", "-q"])
         if status != 0:
             raise BenchmarkError("convert exited with %d" % status)
         return {"bcc_file_bytes": os.path.getsize(bcc_path)}
@@ -340,7 +351,10 @@ def measure(settings, out, log=print):
                     and stage not in ("generate", "convert"):
                 continue
             log("  %s ..." % stage)
-            record = run_stage(stage, folder, n, budget, rss_limit, settings.scale_timeout)
+            # Making and converting the volume have no time limit of their own (the run
+            # needs them); the watchdog's memory limit holds for every stage.
+            timeout = 3600 if stage in ("generate", "convert") else settings.scale_timeout
+            record = run_stage(stage, folder, n, budget, rss_limit, timeout)
             record["label"] = label
             rows.append(record)
             log("    %s, peak %.2f GiB, %.1f s%s" % (
