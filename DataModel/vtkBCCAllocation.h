@@ -6,22 +6,23 @@
  *        in a clear vtkErrorMacro-style error and an empty output instead of
  *        swapping, std::terminate or abort().
  *
- * The memory budget is the number of bytes an algorithm may allocate: by
- * default MemAvailable of /proc/meminfo (read at every check: what the kernel
- * can hand out without swapping), else, in this order of precedence,
- * bcc::SetMemoryBudget(bytes) (a program's own limit) or the environment
- * variable VTKBCC_MEMORY_BUDGET (a positive number of bytes, e.g. 12884901888
- * for 12 GiB; the same variable sets the readers' limit on a file's decoded
- * size, bcc::files::MemoryBudget, 4 GiB when unset). Where /proc/meminfo
- * cannot be read and neither is set, there is no budget. Before it allocates, an algorithm estimates the
- * peak bytes of what the user selected (its output and work space, from the
- * measured bytes per sample of `python3 -m vtkbcc memory` with a margin) and
- * calls bcc::CheckMemoryBudget, which refuses up front with an error naming
- * the bytes needed, the bytes available and what to do instead.
+ * The memory budget is the number of bytes an algorithm may allocate, the
+ * first of: bcc::SetMemoryBudget(bytes) (a program's own limit); the
+ * environment variable VTKBCC_MEMORY_BUDGET (a positive number of bytes, e.g.
+ * 12884901888 for 12 GiB; the same variable sets the readers' limit on a
+ * file's decoded size, bcc::files::MemoryBudget, 4 GiB when unset);
+ * MemAvailable of /proc/meminfo, read at every check (what the kernel can
+ * hand out without swapping). Without any of them there is no budget.
+ *
+ * Before it allocates, an algorithm estimates the peak bytes of what the user
+ * selected (its output and work space, from the measured bytes per sample of
+ * `python3 -m vtkbcc memory` with a margin, or the exact sizes of its arrays)
+ * and calls bcc::CheckMemoryBudget, which refuses up front with an error
+ * naming the bytes needed, the bytes available and what to do instead.
  * bcc::AllocateTuples checks every array it sizes against the budget too.
  *
- * A header of BCC::DataModel, below the two modules that use it (BCC::Filters,
- * BCC::IO), installed for that reason; it is not part of the suite's
+ * A header of BCC::DataModel, below the modules that use it (BCC::Filters,
+ * BCC::IO, BCC::Rendering), installed for that reason; it is not part of the suite's
  * user-facing API. It uses VTK, hence the vtkBCC prefix.
  */
 #ifndef vtkBCCAllocation_h

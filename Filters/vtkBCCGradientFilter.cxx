@@ -156,10 +156,14 @@ int vtkBCCGradientFilter::RequestData(
 
   // Up front: the double gradient and magnitude (32 B/sample) and the
   // samples as doubles (finite differences) or the scheme's set-up
-  // (reconstruction: vtkBCCInterpolator::EstimateInitializeBytes).
+  // (reconstruction: vtkBCCInterpolator::EstimateInitializeBytes) and its
+  // blocks of positions and values (EstimateByReconstruction). Measured at
+  // 128^3 (1.46 M samples): 40.0 B/sample (central differences) and 35.3
+  // (barycentric reconstruction), as counted here.
   double bytes = 4.0 * sizeof(double) * n;
   if (this->Method == RECONSTRUCTION && vtkBCCInterpolatorFactory::IsBCCScheme(this->Scheme))
   {
+    bytes += 4.0 * sizeof(double) * std::max<vtkIdType>(1024, (n + 9) / 10);
     auto scheme =
       vtkSmartPointer<vtkBCCInterpolator>::Take(vtkBCCInterpolatorFactory::New(this->Scheme));
     if (scheme)

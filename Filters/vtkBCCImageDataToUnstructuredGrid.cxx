@@ -84,6 +84,7 @@ int vtkBCCImageDataToUnstructuredGrid::RequestData(
         "extract a sub-volume first (vtkBCCExtractVOI) or use a smaller volume",
         static_cast<double>(numberOfPoints)))
   {
+    output->Initialize();
     return 0;
   }
 

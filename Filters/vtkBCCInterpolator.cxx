@@ -225,9 +225,10 @@ bool vtkBCCInterpolator::Initialize(vtkDataObject* volume)
     return false;
   }
 
-  const double bytes = this->EstimateInitializeBytes(image);
-  if (!bcc::CheckMemoryBudget(this,
-        bytes, std::string("The ") + (this->GetSchemeName() ? this->GetSchemeName() : this->GetClassName()) + " set-up (samples and coefficients)",
+  // Up front: the copy of the samples and the set-up's coefficients.
+  const char* scheme = this->GetSchemeName() ? this->GetSchemeName() : this->GetClassName();
+  if (!bcc::CheckMemoryBudget(this, this->EstimateInitializeBytes(image),
+        std::string("The ") + scheme + " set-up (samples and coefficients)",
         this->GetSetUpBytesPerSample() > 0.0
           ? "use a scheme without a prefilter (e.g. barycentric) or a smaller volume"
           : "use a smaller volume",

@@ -723,8 +723,9 @@ int vtkBCCImageFileReader::RequestData(
     (scalarType ? vtkAbstractArray::GetDataTypeSize(scalarType) : 8);
   const bool xml = this->Internal->Kind == bcc::files::FileKind::VTI;
   if (!bcc::CheckMemoryBudget(this, payload * (xml ? 2.2 : 1.1),
-        "Reading '" + std::string(this->FileName) + "' (" + (d.ScalarType.empty() ? "" : d.ScalarType + " ") +
-          "samples" + (xml ? " and the encoded file" : "") + ")",
+        "Reading '" + std::string(this->FileName) + "' (" +
+          (d.ScalarType.empty() ? "" : d.ScalarType + " ") + "samples" +
+          (xml ? " and the encoded file" : "") + ")",
         "read a sub-extent (UpdateExtent) or a smaller volume", samples))
   {
     this->SetErrorCode(vtkErrorCode::UnknownError);

@@ -18,7 +18,8 @@ from vtkmodules.vtkCommonDataModel import vtkImageData
 
 import vtkbcc
 from vtkbcc import io as bccio
-from volume_scenes import VolumeScene, close_windows, display_keeper, transfer_function  # noqa: F401
+from volume_scenes import (VolumeScene, close_windows, display_keeper,  # noqa: F401
+                           transfer_function)
 
 TINY = "1000"  # bytes: below every guarded estimate of the volumes here
 
@@ -95,7 +96,8 @@ def test_resample_from_cartesian(monkeypatch, cc, bcc, method):
 
 
 def test_resample_to_cartesian_with_a_scheme(monkeypatch, bcc):
-    """Output (uint8), its double results and the quintic box spline's set-up (6 B/sample)."""
+    """Output (uint8), its double results, the blocks of positions and values, and the
+    quintic box spline's set-up (6 B/sample)."""
     def make():
         r = vtkbcc.vtkBCCResampleToCartesian()
         r.SetScheme(vtkbcc.vtkBCCInterpolatorFactory.GetSchemeFromName("quintic-box-spline"))
@@ -104,7 +106,8 @@ def test_resample_to_cartesian_with_a_scheme(monkeypatch, bcc):
     full.SetInputData(bcc)
     full.Update()
     out = full.GetOutput().GetNumberOfPoints()
-    refuses(monkeypatch, make, bcc, out * (1 + 8) + 6 * bcc.GetNumberOfPoints())
+    block = max(1024, (out + 9) // 10)  # the positions and values evaluated at once
+    refuses(monkeypatch, make, bcc, out * (1 + 8) + 32 * block + 6 * bcc.GetNumberOfPoints())
 
 
 def test_tetrahedra(monkeypatch, bcc):
@@ -121,13 +124,16 @@ def test_tetrahedra(monkeypatch, bcc):
 @pytest.mark.parametrize("reconstruction", [False, True])
 def test_gradient(monkeypatch, bcc, reconstruction):
     """Gradient and magnitude as doubles (32 B/sample), and the samples as doubles (finite
-    differences) or the scheme's set-up (reconstruction: barycentric copies nothing)."""
+    differences) or the scheme's set-up (reconstruction: barycentric copies nothing) and its
+    blocks of positions and values."""
     def make():
         g = vtkbcc.vtkBCCGradientFilter()
         if reconstruction:
             g.SetMethod(vtkbcc.vtkBCCGradientFilter.RECONSTRUCTION)
         return g
-    refuses(monkeypatch, make, bcc, bcc.GetNumberOfPoints() * (32 + (0 if reconstruction else 8)))
+    n = bcc.GetNumberOfPoints()
+    work = 32 * max(1024, (n + 9) // 10) if reconstruction else 8 * n
+    refuses(monkeypatch, make, bcc, 32 * n + work)
 
 
 QUASI = vtkbcc.vtkBCCQuinticBoxSplineInterpolator.QUASI_INTERPOLATION

@@ -1,17 +1,18 @@
 """The scale run of the memory benchmark: ``python3 -m vtkbcc memory --scale N``.
 
-A synthetic CT-like uint8 volume of N^3 samples (smooth blobs in a body, plus noise; made
-in slabs straight to a detached NRRD on disk) is converted to BCC with ``python3 -m vtkbcc
-convert`` (the input's type, its default; uncompressed, so that every later stage reads it
-fast), read back, and rendered in one 256 x 256 frame with vtkBCCGPURayCastMapper (and the
-stock vtkGPUVolumeRayCastMapper on the Cartesian original); then every scheme, mapper and filter a user can select is tried
-on it, each in a fresh child process under a memory budget (VTKBCC_MEMORY_BUDGET, the
-``--scale-budget``) and a watchdog that kills the child when its resident size passes
-``--scale-rss-limit`` or it runs past ``--scale-timeout``. A stage either works (its peak
-resident size, from the child's VmHWM, and its time), refuses up front (the refusal, which
-names the bytes it would need: vtkBCCAllocation.h's budget) or is stopped by the watchdog
-(recorded as such). The llvmpipe limits (largest 3D texture side, largest 3D texture in
-bytes, probed with textures allocated without data) are recorded beside the stages.
+A synthetic CT-like uint8 volume of N^3 samples (smooth blobs in a body, plus noise; made in
+slabs straight to a detached NRRD on disk) is converted to BCC with ``python3 -m vtkbcc
+convert`` (the input's type, its default; to a raw BCC file with its sidecar, which every
+later stage reads in one read), read back, and rendered in one 256 x 256 frame with
+vtkBCCGPURayCastMapper (and the stock vtkGPUVolumeRayCastMapper on the Cartesian original);
+then every scheme, mapper and filter a user can select is tried on it, each in a fresh child
+process under a memory budget (VTKBCC_MEMORY_BUDGET, the ``--scale-budget``) and a watchdog
+that kills the child when its resident size passes ``--scale-rss-limit`` or it runs past
+``--scale-timeout``. A stage either works (its peak resident size, from the child's VmHWM,
+and its time), refuses up front (the refusal, which names the bytes it would need:
+vtkBCCAllocation.h's budget) or is stopped by the watchdog (recorded as such). The llvmpipe
+limits (largest 3D texture side, largest 3D texture in bytes, probed with textures allocated
+without data) are recorded beside the stages.
 
 Writes memory-scale.md and memory-scale.json; the volumes go to ``--scale-dir`` (default
 <out>/scale-files) and are deleted at the end. Needs an X display (xvfb-run). Linux only.
@@ -30,7 +31,7 @@ GIB = float(1 << 30)
 #: (stage, what is tried). Stages run in this order, each in its own child process.
 STAGES = (
     ("generate", "synthetic CT-like uint8 N^3 volume written in slabs (detached NRRD)"),
-    ("convert", "python3 -m vtkbcc convert CC -> BCC (type same, the default; compression none)"),
+    ("convert", "python3 -m vtkbcc convert CC -> BCC .raw + sidecar (type: the input's)"),
     ("read", "vtkbcc.io.read of the BCC file"),
     ("gpu-barycentric", "vtkBCCGPURayCastMapper, barycentric, first 256^2 frame"),
     ("stock-gpu-cc", "stock vtkGPUVolumeRayCastMapper on the CC original, first 256^2 frame"),
@@ -64,8 +65,9 @@ def _hwm():
 
 
 def _paths(folder):
+    """The Cartesian header and samples, the BCC file and its sidecar."""
     return (os.path.join(folder, "cc.nhdr"), os.path.join(folder, "cc.raw"),
-            os.path.join(folder, "bcc.vti"))
+            os.path.join(folder, "bcc.raw"), os.path.join(folder, "bcc.raw.json"))
 
 
 def generate(folder, n, slab=32):
@@ -74,7 +76,7 @@ def generate(folder, n, slab=32):
     uniform noise; written slab by slab (a few slabs in memory at a time)."""
     import numpy as np
 
-    header, raw, _ = _paths(folder)
+    header, raw = _paths(folder)[:2]
     rng = np.random.default_rng(18)
     blobs = [(rng.uniform(-0.5, 0.5, 3), rng.uniform(0.08, 0.25), rng.uniform(60, 160))
              for _ in range(12)]
@@ -173,15 +175,15 @@ def _stage(stage, folder, n):
     import vtkbcc
     from vtkbcc import io as bccio
 
-    header, _, bcc_path = _paths(folder)
+    header, _, bcc_path = _paths(folder)[:3]
     if stage == "generate":
         generate(folder, n)
         return {"cc_bytes": n ** 3}
     if stage == "convert":
         from vtkbcc import cli
-        # Uncompressed: every later stage reads the file (the writer's speed is the
-        # compression benchmark's subject, docs/benchmarks/compression.md).
-        status = cli.main(["convert", header, bcc_path, "--compression", "none", "-q"])
+        # A raw BCC file with its sidecar: every later stage reads it, in one read (the
+        # formats' speeds are the compression benchmark's, docs/benchmarks/compression.md).
+        status = cli.main(["convert", header, bcc_path, "-q"])
         if status != 0:
             raise BenchmarkError("convert exited with %d" % status)
         return {"bcc_file_bytes": os.path.getsize(bcc_path)}
@@ -353,7 +355,9 @@ def measure(settings, out, log=print):
             log("  %s ..." % stage)
             # Making and converting the volume have no time limit of their own (the run
             # needs them); the watchdog's memory limit holds for every stage.
-            timeout = 3600 if stage in ("generate", "convert") else settings.scale_timeout
+            # The headline frames get five times the limit of the others.
+            timeout = 3600 if stage in ("generate", "convert") else settings.scale_timeout * (
+                5 if stage in ("gpu-barycentric", "stock-gpu-cc") else 1)
             record = run_stage(stage, folder, n, budget, rss_limit, timeout)
             record["label"] = label
             rows.append(record)
@@ -386,7 +390,9 @@ def markdown_report(results, command=None):
         "Each stage ran in a fresh child process with VTKBCC_MEMORY_BUDGET = %.1f GiB (the "
         "budget of vtkBCCAllocation.h, set below MemAvailable because the machine is shared), "
         "under a watchdog that kills it above %.1f GiB resident or after %d s. Peak RSS: the "
-        "child's whole resident high-water mark (VmHWM), the volume it read included."
+        "child's whole resident high-water mark (VmHWM), the volume it read included; s: the "
+        "child's wall time, reading the volume included (the two headline frames, "
+        "gpu-barycentric and stock-gpu-cc, had five times the limit)."
         % (results["budget"] / GIB, results["rss_limit"] / GIB, results["timeout"]), ""]
     lines = []
     for r in results["rows"]:
