@@ -137,8 +137,11 @@ def _render(data, mapper, scheme=None):
 
 
 def _llvmpipe_limits():
-    """The largest 3D texture side (GL_MAX_3D_TEXTURE_SIZE) and the largest 1-byte 3D texture
-    llvmpipe allocates (textures made without data, so nothing is touched)."""
+    """The largest 3D texture side (GL_MAX_3D_TEXTURE_SIZE) and which 1-byte 3D textures the
+    driver allocates (vtkTextureObject::Allocate3D returns true even when glTexImage3D fails
+    with GL_OUT_OF_MEMORY: the failure is its error message; llvmpipe fills what it
+    allocates, so each try costs its bytes of memory until it is released)."""
+    from vtkbcc import io as bccio
     from vtkbcc.benchmarks.harness import rendering_modules
     from vtkmodules.vtkRenderingOpenGL2 import vtkTextureObject
     from vtkmodules.util import vtkConstants
@@ -149,16 +152,20 @@ def _llvmpipe_limits():
     window.SetSize(8, 8)
     window.Render()
     side = vtkTextureObject.GetMaximumTextureSize3D(window)
-    result = {"max_3d_side": side, "renderer": window.ReportCapabilities().split("\n")[:4]}
+    capabilities = window.ReportCapabilities()
+    renderer = capabilities.split("OpenGL renderer string:")[-1].split("\n")[0].strip()
+    result = {"max_3d_side": side, "renderer": renderer}
     tries = []
-    for w, h, d in ((1024, 1024, 1024), (1024, 1024, 1025), (2048, 1024, 1024),
-                    (2048, 2048, 1024)):
+    for w, h, d in ((1024, 1024, 1024), (1024, 1024, 1536), (1024, 1024, 1792),
+                    (1024, 1024, 2047)):
         if max(w, h, d) > side:
             continue
         texture = vtkTextureObject()
         texture.SetContext(window)
-        ok = bool(texture.Allocate3D(w, h, d, 1, vtkConstants.VTK_UNSIGNED_CHAR))
-        tries.append({"dims": [w, h, d], "bytes": w * h * d, "ok": ok, "rss_after": _rss()})
+        with bccio.capture_vtk_errors(texture) as errors:
+            texture.Allocate3D(w, h, d, 1, vtkConstants.VTK_UNSIGNED_CHAR)
+        tries.append({"dims": [w, h, d], "bytes": w * h * d, "ok": not errors,
+                      "error": errors[0] if errors else ""})
         texture.ReleaseGraphicsResources(window)
     result["allocate3d"] = tries
     window.Finalize()
@@ -404,9 +411,11 @@ def markdown_report(results, command=None):
         if "max_pixel" in r and r["result"] == "works":
             detail = "frame max pixel %.3f" % r["max_pixel"]
         if r["stage"] == "llvmpipe-limits" and "max_3d_side" in r:
-            tries = ", ".join("%s: %s" % ("x".join(map(str, t["dims"])), "ok" if t["ok"]
-                                          else "refused") for t in r.get("allocate3d", []))
-            detail = "GL_MAX_3D_TEXTURE_SIZE %d; uint8 Allocate3D %s" % (r["max_3d_side"], tries)
+            tries = ", ".join("%s (%.2f GiB): %s" % (
+                "x".join(map(str, t["dims"])), t["bytes"] / GIB,
+                "ok" if t["ok"] else "GL out of memory") for t in r.get("allocate3d", []))
+            detail = "%s: GL_MAX_3D_TEXTURE_SIZE %d; uint8 3D textures %s" % (
+                r.get("renderer", "?"), r["max_3d_side"], tries)
         lines.append([r["stage"], r["label"], r["result"], format_number(r["peak"] / GIB, 3),
                       format_number(r["seconds"], 3), detail.replace("|", "/")])
     text += [markdown_table(["stage", "what", "result", "peak RSS (GiB)", "s", "detail"],
