@@ -154,6 +154,36 @@ int vtkBCCGradientFilter::RequestData(
     return 0;
   }
 
+  // Up front: the double gradient and magnitude (32 B/sample) and the
+  // samples as doubles (finite differences) or the scheme's set-up
+  // (reconstruction: vtkBCCInterpolator::EstimateInitializeBytes) and its
+  // blocks of positions and values (EstimateByReconstruction). Measured at
+  // 128^3 (1.46 M samples): 40.0 B/sample (central differences) and 35.3
+  // (barycentric reconstruction), as counted here.
+  double bytes = 4.0 * sizeof(double) * n;
+  if (this->Method == RECONSTRUCTION && vtkBCCInterpolatorFactory::IsBCCScheme(this->Scheme))
+  {
+    bytes += 4.0 * sizeof(double) * std::max<vtkIdType>(1024, (n + 9) / 10);
+    auto scheme =
+      vtkSmartPointer<vtkBCCInterpolator>::Take(vtkBCCInterpolatorFactory::New(this->Scheme));
+    if (scheme)
+    {
+      scheme->SetComponent(this->Component);
+      bytes += scheme->EstimateInitializeBytes(input);
+    }
+  }
+  else
+  {
+    bytes += sizeof(double) * n;
+  }
+  if (!bcc::CheckMemoryBudget(this, bytes, "The gradient (output and work space)",
+        "compute it on a sub-volume (vtkBCCExtractVOI) or let the mapper shade from its own "
+        "on-the-fly gradients",
+        static_cast<double>(n)))
+  {
+    return 0;
+  }
+
   auto gradient = vtkSmartPointer<vtkDoubleArray>::New();
   gradient->SetName("Gradient");
   gradient->SetNumberOfComponents(3);
