@@ -88,8 +88,8 @@ public:
   /** Only the cubic B-spline's prefilter needs the samples as doubles. */
   bool GetNeedsDoubleSamples() override { return this->InterpolationMode == CUBIC_BSPLINE; }
   /**
-   * Cubic B-spline: the double coefficients (8 B/sample; the peak measured
-   * 16.0 B/sample with the double samples, at 128^3), with a 25% margin.
+   * Cubic B-spline: its double coefficients, sized from the memory
+   * benchmark's peak (docs/benchmarks/memory.md) with a margin.
    */
   double GetSetUpBytesPerSample() override
   {

@@ -10,19 +10,17 @@
  * Koide 1991) without building the mesh; see Carr, Theussl and Moeller,
  * "Isosurfaces on optimal regular samples", VisSym 2003. The result equals
  * vtkBCCImageDataToUnstructuredGrid followed by vtkContourFilter up to point
- * and triangle order and quadrilateral diagonals. Two options keep the
- * triangles and move each vertex along its edge: VertexPlacement CUBIC_HERMITE
- * to the root of the edge's monotone cubic Hermite interpolant (the samples
- * and their central-differences-2 gradients; Fritsch and Carlson 1980), Scheme
- * set to another BCC reconstruction to that scheme's root.
- * Each cut lattice edge gives one point, so each surface is watertight away
- * from the volume's boundary; triangles wind counter-clockwise around normals
+ * and triangle order and quadrilateral diagonals. Two options move each
+ * vertex along its edge: VertexPlacement CUBIC_HERMITE to the root of the
+ * edge's monotone cubic Hermite interpolant (central-differences-2 gradients;
+ * Fritsch and Carlson 1980), Scheme (another BCC reconstruction) to that
+ * scheme's root. Each cut edge gives one point, so surfaces are watertight
+ * away from the boundary; triangles wind counter-clockwise around normals
  * pointing towards decreasing values. ComputeScalars adds the contour value,
- * ComputeNormals "Normals" from NormalMethod's gradient estimate
- * (vtkBCCGradientFilter's estimators, interpolated along the edge); other
- * point arrays are interpolated along the edge. NaN samples leave holes. The
- * input is a vtkBCCImageData or a vtkImageData carrying the lattice
- * description (anything else is an error); the whole extent is contoured.
+ * ComputeNormals "Normals" (NormalMethod, vtkBCCGradientFilter's
+ * estimators); point arrays are interpolated along the edge. NaN samples
+ * leave holes. The input is a vtkBCCImageData or a vtkImageData carrying the
+ * lattice description; the whole extent is contoured.
  *
  * @sa vtkContourFilter vtkBCCSliceFilter vtkBCCImageDataToUnstructuredGrid bccMarchingTetrahedra.h
  */

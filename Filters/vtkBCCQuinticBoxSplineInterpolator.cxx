@@ -96,6 +96,8 @@ bool vtkBCCQuinticBoxSplineInterpolator::GetUsesGlobalPrefilter() const
 //------------------------------------------------------------------------------
 double vtkBCCQuinticBoxSplineInterpolator::GetSetUpBytesPerSample()
 {
+  // The peaks `python3 -m vtkbcc memory` measured at 128^3 (interpolating 5.0 B/sample,
+  // projection FIR 9.0, projection 130) with a 20% margin.
   switch (this->Prefilter)
   {
     case INTERPOLATING:

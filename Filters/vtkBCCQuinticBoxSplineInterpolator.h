@@ -80,10 +80,9 @@ public:
   /** NONE and QUASI_INTERPOLATION evaluate the samples as doubles. */
   bool GetNeedsDoubleSamples() override { return !this->GetUsesGlobalPrefilter(); }
   /**
-   * The global prefilters' coefficients, padding and scratch (peaks
-   * measured at 128^3, with a 20% margin): interpolating 5.0 B/sample,
-   * projection FIR 9.0, projection 130; the local variants none (the base
-   * counts their double samples).
+   * The global prefilters' coefficients, padding and scratch, sized from the
+   * memory benchmark's peaks (docs/benchmarks/memory.md) with a margin; the
+   * local variants none (the base counts their double samples).
    */
   double GetSetUpBytesPerSample() override;
 

@@ -58,8 +58,8 @@ public:
   /** The prefilter reads the samples in their own type. */
   bool GetNeedsDoubleSamples() override { return false; }
   /**
-   * The float coefficients on the padded box and the solve's scratch:
-   * measured 4.55 (MNI152) to 5.0 (128^3) B/sample at peak, with a 20% margin.
+   * The float coefficients on the padded box and the solve's scratch, sized
+   * from the memory benchmark's peak (docs/benchmarks/memory.md) with a margin.
    */
   double GetSetUpBytesPerSample() override { return 6.0; }
 

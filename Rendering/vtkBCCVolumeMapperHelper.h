@@ -20,11 +20,9 @@
  *   schemes shade with gradients estimated at the samples
  *   (vtkBCCGradientFilter on BCC, central differences on Cartesian data) and
  *   reconstructed like the scalars (docs/shading.md).
- * - FrameProgress: the progress of a mapper's expensive first frame
- *   (coefficients, structures, texture uploads), in the way VTK's executive
- *   reports a filter's: StartEvent, ProgressEvent from 0 rising to exactly
- *   1.0, EndEvent, with the mapper's progress text naming each stage; a
- *   frame that rebuilds and uploads nothing reports nothing.
+ * - FrameProgress: a first frame's set-up reported as VTK's executive
+ *   reports a filter (StartEvent, progress rising to 1.0 with a stage text,
+ *   EndEvent); a frame that sets nothing up reports nothing.
  *
  * @sa vtkBCCRayCastMapper vtkBCCProjectedTetrahedraMapper vtkBCCImageData
  */

@@ -21,13 +21,8 @@
  * the serial one (docs/lattice.md, "Pieces and ghosts"); CPU ray casting and
  * texture slicing refuse pieces with an error.
  *
- * Progress: ParaView's progress handler observes the objects its proxies
- * create (this representation), not the mappers it holds, so the
- * representation reports the progress of its mappers' frames
- * (vtkBCCVolumeMapperHelper::FrameProgress: the first frame's coefficients,
- * structures and uploads, the CPU ray caster's rays) as its own, under the
- * mapper's stage text. A mapper's own pipeline pass, which carries no stage
- * text and does no work, is not forwarded.
+ * ParaView observes the progress of this representation, not of its mappers,
+ * so it reports its mappers' stage-named frame progress as its own.
  *
  * @sa vtkBCCGPURayCastMapper vtkBCCProjectedTetrahedraMapper vtkImageVolumeRepresentation
  */
