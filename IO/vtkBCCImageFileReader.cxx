@@ -716,7 +716,7 @@ int vtkBCCImageFileReader::RequestData(
   const bcc::files::ImageFileDescription& d = this->Internal->Description;
   // Up front: the decoded samples the header declares; the stock XML reader
   // holds the file's encoded blocks beside them (a 2x peak on a zlib .vti,
-  // issue 18's measurement), the other readers the array alone (10% margin).
+  // the memory benchmark's measurement), the other readers the array alone (10% margin).
   const double samples = static_cast<double>(d.Dimensions[0]) * d.Dimensions[1] * d.Dimensions[2];
   const int scalarType = VTKTypeOf(d.ScalarType);
   const double payload = samples * d.Components *

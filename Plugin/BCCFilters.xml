@@ -817,7 +817,7 @@
         </Documentation>
       </IntVectorProperty>
 
-      <!-- BCC Contour: cubic Hermite vertex placement (issue 17, branch contour17). -->
+      <!-- BCC Contour: cubic Hermite vertex placement. -->
       <IntVectorProperty name="VertexPlacement"
                          label="Vertex Placement"
                          command="SetVertexPlacement"

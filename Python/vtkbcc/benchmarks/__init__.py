@@ -25,7 +25,7 @@ isotropic
 splines
     The two-lattice cubic B-spline beside the quintic box spline (``python3 -m vtkbcc
     splines``): Marschner-Lobb near the faces, isotropic plane waves, ringing on CT/MRI, cubic
-    precision, issue 18's targets.
+    precision, the spline targets.
 report
     The full report: reconstruction, then the benchmarks of ``report.COMPOSED`` (projected,
     gpu_ray_cast, slicing, isotropic), one folder, one report.md with a summary of each; its

@@ -22,10 +22,10 @@ that do not jump (docs/shading.md); this benchmark measures what each choice cos
    scale; what the lattice's cells add), the same against the Cartesian original under the CC
    cubic B-spline (independent of every BCC scheme) and the median frame time; the GPU ray
    caster with every scheme a user shades with, each with its default gradient source, and the
-   target row of issue 19 per volume (the quintic box spline and the two-lattice cubic B-spline
+   target row per volume (the quintic box spline and the two-lattice cubic B-spline
    no rougher than barycentric, against the CC reference). Frames of the GPU mappers are
    alternated between gradient sources (the machine is shared).
-3. With --pattern, the dotted-pattern study (issue 19) on the CT head and MNI152 and a noisy
+3. With --pattern, the dotted-pattern study on the CT head and MNI152 and a noisy
    sphere: the quintic box spline's derivative against central differences, its prefilters
    (interpolating, quasi-interpolation, none; CPU), the GPU against the CPU ray caster for the
    same scheme and derivative, and Gaussian noise; cross-hatch and the difference's spectrum in
@@ -471,7 +471,7 @@ def _row(volume, method, label, kind, default, image, reference, cc_reference, s
 
 
 # ----------------------------------------------------------------------------
-# The dotted pattern (issue 19): which part of the quintic box spline draws the lattice
+# The dotted pattern: which part of the quintic box spline draws the lattice
 #: the CT/MRI volumes of the study
 PATTERN_VOLUMES = ("ct-head", "mni152")
 #: the study's variants: (key, mapper, label, options); the CPU ray caster takes the scheme
@@ -832,7 +832,7 @@ def summary_rows(results):
     return out + prefiltered_rows(results)
 
 
-#: issue 19: the prefiltered GPU schemes, with their default gradients, no rougher than the
+#: the prefiltered GPU schemes, with their default gradients, no rougher than the
 #: barycentric default (cross-hatch against the CC reference)
 PREFILTERED_GPU = ("gpu-quintic", "gpu-two-lattice")
 
@@ -895,7 +895,7 @@ def markdown_report(results, command=None):
 def pattern_report(results):
     s = results.settings
     text = ["## The dotted pattern: which part draws the lattice", "",
-            "Each candidate isolated (issue 19): the quintic box spline with its exact derivative "
+            "Each candidate isolated: the quintic box spline with its exact derivative "
             "against central differences of its value (GPU, one storage voxel apart), its "
             "prefilter (CPU ray caster: interpolating, quasi-interpolation, none), the GPU's "
             "float coefficient upload against the CPU's evaluation of the same scheme and "

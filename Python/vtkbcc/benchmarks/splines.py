@@ -22,7 +22,7 @@ interpolating CC cubic B-spline of about the same sample count as references:
    TVCG 16(3), 2010; the quintic box spline has approximation order 4, Entezari et al., TVCG
    14(2), 2008).
 
-The targets of issue 18 are printed as rows: faces error no worse than the quintic's; CT
+The spline targets are printed as rows: faces error no worse than the quintic's; CT
 undershoot within 2x the quintic's; the set-up time (<= 2x the quintic's) and peak bytes per
 sample (<= 16) come from the memory benchmark's snapshot (``python3 -m vtkbcc memory``,
 memory.json), which measures them in fresh processes: they are read, not measured again.
@@ -51,7 +51,7 @@ COMMAND = Command(
     description="The two-lattice cubic B-spline beside the quintic box spline (barycentric and "
                 "the CC cubic B-spline as references, about equal sample counts): Marschner-Lobb "
                 "RMS near the faces and inside, isotropic plane waves at several |k| T, under- "
-                "and overshoot on CT/MRI volumes, cubic precision, and issue 18's targets "
+                "and overshoot on CT/MRI volumes, cubic precision, and the spline targets "
                 "(set-up time and bytes per sample read from the memory benchmark's "
                 "memory.json). Writes splines.md, splines.json and splines_faces.png.",
     epilog="Example: python3 -m vtkbcc splines --quick --volumes ../shared/data/volumes",
@@ -433,7 +433,7 @@ def markdown_report(results, command=None):
              "A cubic polynomial sampled on the same lattices; maximum error at the points of "
              "the waves' region, relative to the polynomial's maximum there.", "",
              cubic_table(results), "",
-             "## Targets (issue 18; benchmark, not tests)", "",
+             "## Targets (benchmark, not tests)", "",
              markdown_table(["target", "measured", "result"], summary_rows(results)), ""]
     if results.memory_source:
         text += ["Set-up rows: read from %s (`python3 -m vtkbcc memory`, fresh processes)."
