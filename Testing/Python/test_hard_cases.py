@@ -1,6 +1,7 @@
 """Hard inputs across the filters: they must end in a clear error and an empty
 output, never a crash (each case runs in a subprocess, so an abort fails the
 test instead of killing pytest)."""
+import os
 import subprocess
 import sys
 import textwrap
@@ -12,8 +13,9 @@ import vtkbcc
 PACKAGE_PARENT = str(Path(vtkbcc.__file__).resolve().parents[1])
 
 
-def run_case(body):
-    """Run ``body`` in a fresh interpreter; returns (exit status, stdout+stderr)."""
+def run_case(body, environment=None):
+    """Run ``body`` in a fresh interpreter (``environment``: variables to add); returns (exit
+    status, stdout+stderr)."""
     script = textwrap.dedent("""
         import sys
         sys.path.insert(0, %r)
@@ -30,7 +32,7 @@ def run_case(body):
             return algorithm.GetOutputDataObject(0)
     """ % PACKAGE_PARENT) + textwrap.dedent(body)
     done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
-                          timeout=120)
+                          timeout=120, env=dict(os.environ, **(environment or {})))
     return done.returncode, done.stdout + done.stderr
 
 
@@ -67,10 +69,18 @@ def overcommit_refuses_huge_allocations():
     print("OK")
     """,
 ], ids=["source", "tetrahedra", "resampler"])
-def test_out_of_memory_is_an_error(body):
-    status, output = run_case(body)
+@pytest.mark.parametrize("guard", ["budget", "allocator"])
+def test_out_of_memory_is_an_error(body, guard):
+    """"budget": the memory budget (vtkBCCAllocation.h, MemAvailable here) refuses before
+    allocating, naming the bytes; "allocator": with a budget above the request the failed
+    allocation itself becomes the error."""
+    environment = {"VTKBCC_MEMORY_BUDGET": str(10 ** 15)} if guard == "allocator" else None
+    status, output = run_case(body, environment)
     assert status == 0 and "OK" in output, output
-    assert "Out of memory" in output
+    if guard == "budget":
+        assert "Memory budget:" in output and "bytes" in output, output
+    else:
+        assert "Out of memory" in output, output
 
 
 @pytest.mark.parametrize("body", [
