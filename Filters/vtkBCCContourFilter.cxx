@@ -454,14 +454,7 @@ void AssembleContour(vtkBCCImageData* bccInput, bcc::OutputCoordinates& coordina
   vtkIdTypeArray* offsets, vtkIdTypeArray* connectivity, vtkPointData* outPD,
   vtkDataArray* scalars, vtkFloatArray* normals, vtkPolyData* output)
 {
-  output->Initialize();
-  vtkNew<vtkPoints> points;
-  points->SetData(coordinates.GetArray());
-  output->SetPoints(points);
-  vtkNew<vtkCellArray> polys;
-  polys->SetData(offsets, connectivity);
-  output->SetPolys(polys);
-  output->GetPointData()->ShallowCopy(outPD);
+  bcc::SetTriangleOutput(output, coordinates, offsets, connectivity, outPD);
   if (scalars)
   {
     output->GetPointData()->SetScalars(scalars);

@@ -39,11 +39,16 @@
 
 #include "bccMarchingTetrahedra.h"
 #include "vtkBCCFilterUtilities.h"
+#include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
 #include <algorithm>
@@ -780,6 +785,24 @@ inline void FillTriangleOffsets(vtkIdType* offsets, vtkIdType n)
     return;
   }
   vtkBCCSMPTools::For(0, n + 1, fill);
+}
+
+/**
+ * Resets `output` to the triangles (offsets, connectivity) on `coordinates`
+ * with `pointData` (shallow-copied) as its point data; the shared ending of
+ * the cut filters (BCC Contour, BCC Slice).
+ */
+inline void SetTriangleOutput(vtkPolyData* output, const OutputCoordinates& coordinates,
+  vtkIdTypeArray* offsets, vtkIdTypeArray* connectivity, vtkPointData* pointData)
+{
+  output->Initialize();
+  vtkNew<vtkPoints> points;
+  points->SetData(coordinates.GetArray());
+  output->SetPoints(points);
+  vtkNew<vtkCellArray> polys;
+  polys->SetData(offsets, connectivity);
+  output->SetPolys(polys);
+  output->GetPointData()->ShallowCopy(pointData);
 }
 
 /**

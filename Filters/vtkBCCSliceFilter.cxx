@@ -313,14 +313,7 @@ int vtkBCCSliceFilter::RequestData(
   }
   bcc::FillTriangleOffsets(offsets->GetPointer(0), numberOfTriangles);
 
-  output->Initialize();
-  vtkNew<vtkPoints> points;
-  points->SetData(coordinates.GetArray());
-  output->SetPoints(points);
-  vtkNew<vtkCellArray> polys;
-  polys->SetData(offsets, connectivity);
-  output->SetPolys(polys);
-  output->GetPointData()->ShallowCopy(outPD);
+  bcc::SetTriangleOutput(output, coordinates, offsets, connectivity, outPD);
 
   if (resample && numberOfPoints > 0)
   {
