@@ -78,10 +78,13 @@ void PrefilterLine(double* c, vtkIdType n)
   }
 }
 
-// Prefilters all lines of one axis of an interleaved multi-component volume.
+// Prefilters, in place, all lines of one axis of an interleaved
+// multi-component volume of coefficients C (float or double): each line is
+// filtered in one double line buffer per thread.
+template <typename C>
 struct PrefilterLines
 {
-  double* Coefficients;
+  C* Coefficients;
   int Components;
   vtkIdType Dims[3];
   int Axis;
@@ -105,16 +108,16 @@ struct PrefilterLines
       const vtkIdType rest = l / this->Components;
       const vtkIdType iu = rest % this->Dims[u];
       const vtkIdType iv = rest / this->Dims[u];
-      double* start =
+      C* start =
         this->Coefficients + component + this->Components * (iu * strides[u] + iv * strides[v]);
       for (vtkIdType i = 0; i < n; ++i)
       {
-        line[i] = start[i * step];
+        line[i] = static_cast<double>(start[i * step]);
       }
       PrefilterLine(line.data(), n);
       for (vtkIdType i = 0; i < n; ++i)
       {
-        start[i * step] = line[i];
+        start[i * step] = static_cast<C>(line[i]);
       }
     }
   }
@@ -277,12 +280,6 @@ bool InterpolateWithProgress(vtkAlgorithm* algorithm, const S* source, int compo
   return bcc::ParallelForWithProgress(algorithm, 0, rows, interpolate, progressStart, 1.0);
 }
 
-template <typename T>
-void CopyToDouble(const T* in, vtkIdType n, double* out)
-{
-  std::copy(in, in + n, out);
-}
-
 bool IsIdentity(vtkMatrix3x3* m)
 {
   return !m || m->IsIdentity();
@@ -340,14 +337,79 @@ enum class InterpolationResult
   Failed
 };
 
+template <typename T, typename C>
+void CopyValues(const T* in, vtkIdType n, C* out)
+{
+  std::transform(in, in + n, out, [](T value) { return static_cast<C>(value); });
+}
+
 /**
- * Interpolates `scalars` (nc components over inDims) at the stencils into
- * `writer`: B-spline coefficients first for CUBIC_BSPLINE.
+ * The cubic B-spline path: one array of coefficients C of the input's size
+ * (filled from the input, then prefiltered in place along x, y and z), then
+ * the interpolation from it; nothing else of the input's size is allocated.
  */
-InterpolationResult InterpolateScalars(vtkAlgorithm* self, int method, vtkDataArray* scalars,
-  int nc, const vtkIdType inDims[3], const AxisStencil xStencil[2], const AxisStencil yStencil[2],
+template <typename C>
+InterpolationResult InterpolateCubicBSpline(vtkAlgorithm* self, vtkDataArray* scalars, int nc,
+  const vtkIdType inDims[3], const AxisStencil xStencil[2], const AxisStencil yStencil[2],
   const AxisStencil& zStencil, const int outExtent[6], const bcc::ConvertingWriter& writer)
 {
+  const vtkIdType inValues = inDims[0] * inDims[1] * inDims[2] * nc;
+  std::vector<C> coefficients(static_cast<size_t>(inValues));
+  if (scalars->HasStandardMemoryLayout())
+  {
+    switch (scalars->GetDataType())
+    {
+      vtkTemplateMacro(CopyValues(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)),
+        inValues, coefficients.data()));
+      default:
+        vtkErrorWithObjectMacro(
+          self, "Unsupported input scalar type " << scalars->GetDataTypeAsString() << ".");
+        return InterpolationResult::Failed;
+    }
+  }
+  else
+  {
+    // Other array implementations are read value by value (serially: not
+    // every implementation's GetComponent is thread-safe).
+    for (vtkIdType m = 0; m < inValues; ++m)
+    {
+      coefficients[m] = static_cast<C>(scalars->GetComponent(m / nc, static_cast<int>(m % nc)));
+    }
+  }
+  bool completed = true;
+  for (int axis = 0; axis < 3 && completed; ++axis)
+  {
+    PrefilterLines<C> prefilter{ coefficients.data(), nc, { inDims[0], inDims[1], inDims[2] },
+      axis };
+    completed = bcc::ParallelForWithProgress(
+      self, 0, prefilter.NumberOfLines(), prefilter, 0.1 * axis, 0.1 * (axis + 1));
+  }
+  if (completed)
+  {
+    completed = InterpolateWithProgress(self, static_cast<const C*>(coefficients.data()), nc,
+      inDims, xStencil, yStencil, zStencil, outExtent, writer, 0.3);
+  }
+  return completed ? InterpolationResult::Done : InterpolationResult::Aborted;
+}
+
+/**
+ * Interpolates `scalars` (nc components over inDims) at the stencils into
+ * `writer`: from B-spline coefficients of type `coefficientType` (VTK_FLOAT
+ * or VTK_DOUBLE) for CUBIC_BSPLINE, from the samples themselves otherwise.
+ */
+InterpolationResult InterpolateScalars(vtkAlgorithm* self, int method, int coefficientType,
+  vtkDataArray* scalars, int nc, const vtkIdType inDims[3], const AxisStencil xStencil[2],
+  const AxisStencil yStencil[2], const AxisStencil& zStencil, const int outExtent[6],
+  const bcc::ConvertingWriter& writer)
+{
+  if (method == vtkBCCResampleFromCartesian::CUBIC_BSPLINE)
+  {
+    return coefficientType == VTK_FLOAT
+      ? InterpolateCubicBSpline<float>(
+          self, scalars, nc, inDims, xStencil, yStencil, zStencil, outExtent, writer)
+      : InterpolateCubicBSpline<double>(
+          self, scalars, nc, inDims, xStencil, yStencil, zStencil, outExtent, writer);
+  }
   // Samples in a standard (AoS) layout are read in place; other array
   // implementations are copied to doubles first.
   vtkSmartPointer<vtkDataArray> source = scalars;
@@ -357,46 +419,16 @@ InterpolationResult InterpolateScalars(vtkAlgorithm* self, int method, vtkDataAr
     copy->DeepCopy(scalars);
     source = copy;
   }
-  const vtkIdType inValues = inDims[0] * inDims[1] * inDims[2] * nc;
-
   bool completed = true;
-  if (method == vtkBCCResampleFromCartesian::CUBIC_BSPLINE)
+  switch (source->GetDataType())
   {
-    std::vector<double> coefficients(static_cast<size_t>(inValues));
-    switch (source->GetDataType())
-    {
-      vtkTemplateMacro(CopyToDouble(
-        static_cast<const VTK_TT*>(source->GetVoidPointer(0)), inValues, coefficients.data()));
-      default:
-        vtkErrorWithObjectMacro(
-          self, "Unsupported input scalar type " << source->GetDataTypeAsString() << ".");
-        return InterpolationResult::Failed;
-    }
-    for (int axis = 0; axis < 3 && completed; ++axis)
-    {
-      PrefilterLines prefilter{ coefficients.data(), nc, { inDims[0], inDims[1], inDims[2] },
-        axis };
-      completed = bcc::ParallelForWithProgress(
-        self, 0, prefilter.NumberOfLines(), prefilter, 0.1 * axis, 0.1 * (axis + 1));
-    }
-    if (completed)
-    {
-      completed = InterpolateWithProgress(self, coefficients.data(), nc, inDims, xStencil,
-        yStencil, zStencil, outExtent, writer, 0.3);
-    }
-  }
-  else
-  {
-    switch (source->GetDataType())
-    {
-      vtkTemplateMacro(completed = InterpolateWithProgress(self,
-                         static_cast<const VTK_TT*>(source->GetVoidPointer(0)), nc, inDims,
-                         xStencil, yStencil, zStencil, outExtent, writer, 0.0));
-      default:
-        vtkErrorWithObjectMacro(
-          self, "Unsupported input scalar type " << source->GetDataTypeAsString() << ".");
-        return InterpolationResult::Failed;
-    }
+    vtkTemplateMacro(completed = InterpolateWithProgress(self,
+                       static_cast<const VTK_TT*>(source->GetVoidPointer(0)), nc, inDims,
+                       xStencil, yStencil, zStencil, outExtent, writer, 0.0));
+    default:
+      vtkErrorWithObjectMacro(
+        self, "Unsupported input scalar type " << source->GetDataTypeAsString() << ".");
+      return InterpolationResult::Failed;
   }
   return completed ? InterpolationResult::Done : InterpolationResult::Aborted;
 }
@@ -446,6 +478,13 @@ bool vtkBCCResampleFromCartesian::ComputeOutputGeometry(const int inExtent[6],
   {
     vtkErrorMacro("OutputScalarType must be VTK_FLOAT, VTK_DOUBLE or -1 (input type), not "
       << this->OutputScalarType << ".");
+    return false;
+  }
+  if (this->CoefficientScalarType != -1 && this->CoefficientScalarType != VTK_FLOAT &&
+    this->CoefficientScalarType != VTK_DOUBLE)
+  {
+    vtkErrorMacro("CoefficientScalarType must be VTK_FLOAT, VTK_DOUBLE or -1 (automatic), not "
+      << this->CoefficientScalarType << ".");
     return false;
   }
   double length[3];
@@ -572,16 +611,17 @@ int vtkBCCResampleFromCartesian::RequestData(
   auto values = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(outType));
   values->SetName(scalars->GetName());
   values->SetNumberOfComponents(nc);
-  // Up front: the output, and the double copy of the input that the B-spline
-  // coefficients (or an input array in a non-standard layout) take; the
-  // stencils are per row. Measured peaks stay below this sum (MNI152 uint8,
-  // B-spline: 11.6 B per output sample against 12.4 here).
+  // Up front: the output, and the work space of the input's size: the
+  // B-spline coefficients (ComputeCoefficientType), or for the trilinear
+  // method the double copy of an input array in a non-standard layout. The
+  // stencils are per row.
+  const int coefficientType = this->ComputeCoefficientType(scalars->GetDataType());
   const double outSamples = static_cast<double>(outDims[0] * rows);
   const double inValues = static_cast<double>(inDims[0] * inDims[1] * inDims[2] * nc);
-  const double copies = (this->Method == CUBIC_BSPLINE ? 1.0 : 0.0) +
-    (scalars->HasStandardMemoryLayout() ? 0.0 : 1.0);
-  const double bytes =
-    outSamples * nc * values->GetDataTypeSize() + copies * inValues * sizeof(double);
+  const double workBytes = this->Method == CUBIC_BSPLINE
+    ? vtkDataArray::GetDataTypeSize(coefficientType)
+    : (scalars->HasStandardMemoryLayout() ? 0 : sizeof(double));
+  const double bytes = outSamples * nc * values->GetDataTypeSize() + workBytes * inValues;
   if (!bcc::CheckMemoryBudget(this, bytes,
         std::string("Resampling to BCC (") +
           (this->Method == CUBIC_BSPLINE ? "cubic B-spline" : "trilinear") +
@@ -607,8 +647,8 @@ int vtkBCCResampleFromCartesian::RequestData(
   BuildAxisStencils(this->Method, origin, spacing, inOrigin, inSpacing, inExtent, inDims,
     outExtent, xStencil, yStencil, zStencil);
 
-  const InterpolationResult interpolated = InterpolateScalars(
-    this, this->Method, scalars, nc, inDims, xStencil, yStencil, zStencil, outExtent, writer);
+  const InterpolationResult interpolated = InterpolateScalars(this, this->Method,
+    coefficientType, scalars, nc, inDims, xStencil, yStencil, zStencil, outExtent, writer);
   if (interpolated == InterpolationResult::Failed)
   {
     return 0;
@@ -778,8 +818,22 @@ int vtkBCCResampleFromCartesian::GetCartesianGrid(vtkDataObject* object, const i
 }
 
 //------------------------------------------------------------------------------
+int vtkBCCResampleFromCartesian::ComputeCoefficientType(int inputScalarType) const
+{
+  if (this->CoefficientScalarType == VTK_FLOAT || this->CoefficientScalarType == VTK_DOUBLE)
+  {
+    return this->CoefficientScalarType;
+  }
+  const int t = inputScalarType;
+  const bool floatHoldsInput = t == VTK_FLOAT || t == VTK_CHAR || t == VTK_SIGNED_CHAR ||
+    t == VTK_UNSIGNED_CHAR || t == VTK_SHORT || t == VTK_UNSIGNED_SHORT;
+  return floatHoldsInput && this->OutputScalarType != VTK_DOUBLE ? VTK_FLOAT : VTK_DOUBLE;
+}
+
+//------------------------------------------------------------------------------
 void vtkBCCResampleFromCartesian::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Method: " << (this->Method == TRILINEAR ? "Trilinear" : "CubicBSpline") << "\n";
+  os << indent << "CoefficientScalarType: " << this->CoefficientScalarType << "\n";
 }

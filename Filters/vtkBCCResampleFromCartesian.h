@@ -59,7 +59,9 @@ public:
    *   representation and interpolation", IEEE PAMI 13(3), 1991); the spline
    *   then reproduces the input samples at grid points and is exact on
    *   quadratics (up to the mirror boundary's influence, which decays like
-   *   |z1|^d = 0.268^d at d samples from the border).
+   *   |z1|^d = 0.268^d at d samples from the border). The coefficients take
+   *   one array of the input's size, prefiltered in place, in the type of
+   *   CoefficientScalarType.
    *
    * Non-finite input samples do not stop the filter: with TRILINEAR, NaN/Inf
    * reach exactly the outputs that give them a non-zero weight (those within
@@ -71,6 +73,23 @@ public:
   vtkGetMacro(Method, int);
   void SetMethodToTrilinear() { this->SetMethod(TRILINEAR); }
   void SetMethodToCubicBSpline() { this->SetMethod(CUBIC_BSPLINE); }
+  ///@}
+
+  ///@{
+  /**
+   * The scalar type of the CUBIC_BSPLINE coefficients (as
+   * vtkImageBSplineCoefficients' OutputScalarType): VTK_FLOAT, VTK_DOUBLE, or
+   * -1 (default) for automatic: float, unless the output is double or the
+   * input is of a type float does not hold exactly (double, 32- and 64-bit
+   * integers), so that a double output is computed in double throughout.
+   * ComputeCoefficientType() gives the type used for an input scalar type.
+   */
+  vtkSetMacro(CoefficientScalarType, int);
+  vtkGetMacro(CoefficientScalarType, int);
+  void SetCoefficientScalarTypeToFloat() { this->SetCoefficientScalarType(VTK_FLOAT); }
+  void SetCoefficientScalarTypeToDouble() { this->SetCoefficientScalarType(VTK_DOUBLE); }
+  void SetCoefficientScalarTypeToAutomatic() { this->SetCoefficientScalarType(-1); }
+  int ComputeCoefficientType(int inputScalarType) const;
   ///@}
 
   ///@{
@@ -115,6 +134,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Method = TRILINEAR;
+  int CoefficientScalarType = -1;
 
 private:
   vtkBCCResampleFromCartesian(const vtkBCCResampleFromCartesian&) = delete;

@@ -586,8 +586,10 @@ def _quantisation_error(resampler, result, progress):
     type's range (counted). None for a float type.
 
     Runs ``resampler`` again with double output (8 bytes per value more, released on
-    return) and compares the samples where that resampling is finite (an integer type
-    stores NaN as 0), in chunks so that no further full-size temporaries are made.
+    return; a cubic B-spline keeps the coefficient type of the first run, so the values
+    are the same ones unrounded) and compares the samples where that resampling is finite
+    (an integer type stores NaN as 0), in chunks so that no further full-size temporaries
+    are made.
     """
     import numpy as np
     from vtkmodules.util.numpy_support import vtk_to_numpy
@@ -595,6 +597,9 @@ def _quantisation_error(resampler, result, progress):
     scalars = result.GetPointData().GetScalars()
     if scalars.GetDataType() in (VTK_FLOAT, VTK_DOUBLE):
         return None
+    if hasattr(resampler, "SetCoefficientScalarType"):
+        source = resampler.GetInputDataObject(0, 0).GetPointData().GetScalars()
+        resampler.SetCoefficientScalarType(resampler.ComputeCoefficientType(source.GetDataType()))
     resampler.SetOutputScalarType(VTK_DOUBLE)
     progress.observe(resampler, "quantisation error")
     bccio.run_algorithm(resampler, "cannot resample in double")

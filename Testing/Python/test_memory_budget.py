@@ -84,14 +84,20 @@ def refuses(monkeypatch, make, input_data, expected):
     return output
 
 
-@pytest.mark.parametrize("method", [0, 1])
-def test_resample_from_cartesian(monkeypatch, cc, bcc, method):
-    """Output in uint8 (1 B/sample) and, for the cubic B-spline, the input as doubles."""
+@pytest.mark.parametrize("method,double", [(0, False), (1, False), (1, True)])
+def test_resample_from_cartesian(monkeypatch, cc, bcc, method, double):
+    """Output in uint8 (1 B/sample; 8 for a double output) and, for the cubic B-spline, the
+    coefficients: float for the uint8 input (4 B per input sample), double for a double
+    output."""
     def make():
         r = vtkbcc.vtkBCCResampleFromCartesian()
         r.SetMethod(method)
+        if double:
+            r.SetOutputScalarTypeToDouble()
         return r
-    expected = bcc.GetNumberOfPoints() * 1 + method * cc.GetNumberOfPoints() * 8
+    size = 8 if double else 1
+    expected = bcc.GetNumberOfPoints() * size + method * cc.GetNumberOfPoints() * (
+        8 if double else 4)
     refuses(monkeypatch, make, cc, expected)
 
 

@@ -1,0 +1,198 @@
+"""The cubic B-spline CC -> BCC resampling's coefficients (vtkBCCResampleFromCartesian).
+
+The coefficients are prefiltered in place in float unless the output is double or the input
+is of a type float does not hold exactly (ComputeCoefficientType; CoefficientScalarType
+chooses). Checked here: the double path
+equals an independent reference (the interpolation condition solved directly per axis, then
+the tensor-product cubic B-spline evaluated at every BCC sample position); the float path
+gives the double path's values within float precision for every input type it is used for,
+with several components and for an input array in a non-standard (SoA) layout; integer
+outputs are the double values rounded wherever the rounding is not a near tie.
+"""
+import numpy as np
+import pytest
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtkmodules.vtkCommonCore import (VTK_DOUBLE, VTK_FLOAT, VTK_INT, VTK_SHORT,
+                                      VTK_UNSIGNED_CHAR, vtkSOADataArrayTemplate)
+from vtkmodules.vtkCommonDataModel import vtkImageData
+
+import vtkbcc
+from vtkbcc import io as bccio
+
+DIMS = (17, 14, 12)  # x, y, z
+ORIGIN = (-1.0, 0.5, 2.0)
+SPACING = (0.3, 0.25, 0.4)
+
+
+def field(components=1):
+    """Values 0..250 of a smooth field with detail at every scale, (z, y, x, c)."""
+    z, y, x = np.meshgrid(*[np.arange(n, dtype=float) for n in DIMS[::-1]], indexing="ij")
+    f = [125.0 + 60.0 * np.sin(0.9 * x + c) * np.cos(0.7 * y) + 60.0 * np.cos(1.3 * z - 0.5 * x)
+         for c in range(components)]
+    return np.rint(np.stack(f, axis=-1))
+
+
+def image(values, dtype, soa=False):
+    """A vtkImageData of values (z, y, x, c) as dtype, AoS or SoA."""
+    data = vtkImageData()
+    data.SetDimensions(DIMS)
+    data.SetOrigin(ORIGIN)
+    data.SetSpacing(SPACING)
+    nc = values.shape[-1]
+    flat = np.ascontiguousarray(values.reshape(-1, nc).astype(dtype))
+    if soa:
+        array = vtkSOADataArrayTemplate[np.dtype(dtype).name]()
+        array.SetNumberOfComponents(nc)
+        array.SetNumberOfTuples(flat.shape[0])
+        for t in range(flat.shape[0]):
+            array.SetTuple(t, flat[t].tolist())
+        assert not array.HasStandardMemoryLayout()
+    else:
+        array = numpy_to_vtk(flat, deep=True)
+    array.SetName("f")
+    data.GetPointData().SetScalars(array)
+    return data
+
+
+def resample(data, output_type=None):
+    r = vtkbcc.vtkBCCResampleFromCartesian()
+    r.SetMethodToCubicBSpline()
+    if output_type == "double":
+        r.SetOutputScalarTypeToDouble()
+    elif output_type == "float":
+        r.SetOutputScalarTypeToFloat()
+    r.SetInputData(data)
+    r.Update()
+    out = r.GetOutput()
+    values = vtk_to_numpy(out.GetPointData().GetScalars()).astype(np.float64)
+    return out, values.reshape(out.GetNumberOfPoints(), -1)
+
+
+def reference(values, points):
+    """The interpolating cubic B-spline with mirror boundaries, by a direct solve.
+
+    Per axis the interpolation condition s[i] = (c[i-1] + 4 c[i] + c[i+1]) / 6 with the
+    mirror extension c[-1] = c[1], c[n] = c[n-2] is a tridiagonal system, solved with
+    numpy.linalg (not the recursive filter the filter uses)."""
+    coefficients = values
+    for axis, n in zip((2, 1, 0), DIMS):  # array axes (z, y, x) <- x, y, z
+        a = np.zeros((n, n))
+        for i in range(n):
+            a[i, i] = 4.0 / 6.0
+            a[i, abs(i - 1) if i > 0 else 1] += 1.0 / 6.0
+            a[i, i + 1 if i < n - 1 else n - 2] += 1.0 / 6.0
+        coefficients = np.moveaxis(
+            np.tensordot(np.linalg.inv(a), np.moveaxis(coefficients, axis, 0), axes=1), 0, axis)
+    result = np.zeros((len(points), values.shape[-1]))
+    u = (points - np.array(ORIGIN)) / np.array(SPACING)  # continuous indices (x, y, z)
+    u = np.clip(u, 0.0, np.array(DIMS) - 1.0)
+    i0 = np.floor(u).astype(int)
+    t = u - i0
+    weights, indices = [], []
+    for a, n in enumerate(DIMS):
+        s, ta = 1.0 - t[:, a], t[:, a]
+        weights.append(np.stack([s ** 3 / 6, (4 - 6 * ta ** 2 + 3 * ta ** 3) / 6,
+                                 (1 + 3 * ta + 3 * ta ** 2 - 3 * ta ** 3) / 6, ta ** 3 / 6],
+                                axis=1))
+        period = 2 * n - 2
+        m = np.abs(i0[:, a, None] - 1 + np.arange(4)[None, :]) % period
+        indices.append(np.where(m < n, m, period - m))
+    for p in range(4):
+        for q in range(4):
+            for r in range(4):
+                w = weights[0][:, p] * weights[1][:, q] * weights[2][:, r]
+                result += w[:, None] * coefficients[indices[2][:, r], indices[1][:, q],
+                                                    indices[0][:, p]]
+    return result
+
+
+def positions(bcc):
+    return np.array([bcc.GetPoint(i) for i in range(bcc.GetNumberOfPoints())])
+
+
+def test_coefficient_type():
+    r = vtkbcc.vtkBCCResampleFromCartesian()
+    assert r.ComputeCoefficientType(VTK_UNSIGNED_CHAR) == VTK_FLOAT
+    assert r.ComputeCoefficientType(VTK_SHORT) == VTK_FLOAT
+    assert r.ComputeCoefficientType(VTK_FLOAT) == VTK_FLOAT
+    assert r.ComputeCoefficientType(VTK_INT) == VTK_DOUBLE  # float does not hold every int32
+    assert r.ComputeCoefficientType(VTK_DOUBLE) == VTK_DOUBLE
+    r.SetOutputScalarTypeToFloat()
+    assert r.ComputeCoefficientType(VTK_UNSIGNED_CHAR) == VTK_FLOAT
+    assert r.ComputeCoefficientType(VTK_DOUBLE) == VTK_DOUBLE
+    r.SetOutputScalarTypeToDouble()  # a double output: double throughout
+    assert r.ComputeCoefficientType(VTK_UNSIGNED_CHAR) == VTK_DOUBLE
+    r.SetCoefficientScalarTypeToFloat()  # unless chosen
+    assert r.ComputeCoefficientType(VTK_DOUBLE) == VTK_FLOAT
+    r.SetCoefficientScalarTypeToDouble()
+    assert r.ComputeCoefficientType(VTK_UNSIGNED_CHAR) == VTK_DOUBLE
+
+
+def test_chosen_coefficient_type():
+    """Float coefficients with a double output give the float output's values unrounded;
+    double coefficients with a float output give the double output's values in float; a
+    type that is neither is refused with the reason."""
+    data = image(field(1), "uint8")
+
+    def run(output, coefficients):
+        r = vtkbcc.vtkBCCResampleFromCartesian()
+        r.SetMethodToCubicBSpline()
+        r.SetOutputScalarType(output)
+        r.SetCoefficientScalarType(coefficients)
+        r.SetInputData(data)
+        r.Update()
+        return vtk_to_numpy(r.GetOutput().GetPointData().GetScalars()).astype(np.float64)
+    np.testing.assert_array_equal(np.float32(run(VTK_DOUBLE, VTK_FLOAT)), run(VTK_FLOAT, -1))
+    np.testing.assert_array_equal(run(VTK_FLOAT, VTK_DOUBLE), np.float32(run(VTK_DOUBLE, -1)))
+    r = vtkbcc.vtkBCCResampleFromCartesian()
+    r.SetMethodToCubicBSpline()
+    r.SetCoefficientScalarType(VTK_INT)
+    r.SetInputData(data)
+    with bccio.capture_vtk_errors(r) as errors:
+        assert not r.GetExecutive().Update()
+    assert any("CoefficientScalarType must be VTK_FLOAT, VTK_DOUBLE or -1" in e
+               for e in errors), errors
+
+
+@pytest.mark.parametrize("components", [1, 2])
+def test_double_path_equals_a_direct_solve(components):
+    values = field(components)
+    bcc, result = resample(image(values, np.float64))
+    expected = reference(values, positions(bcc))
+    assert np.abs(result - expected).max() <= 1e-10 * np.abs(values).max()
+
+
+@pytest.mark.parametrize("dtype", ["uint8", "int16", "float32"])
+@pytest.mark.parametrize("components", [1, 2])
+@pytest.mark.parametrize("soa", [False, True])
+def test_float_coefficients_within_float_precision(dtype, components, soa):
+    """Float output (float coefficients) against double output (double coefficients, the
+    double path): within a few float roundings of the coefficients' size."""
+    values = field(components)
+    if dtype == "int16":
+        values = 100.0 * values - 12000.0  # the int16 range
+    data = image(values, dtype, soa)
+    _, single = resample(data, "float")
+    _, double = resample(data, "double")
+    bound = 8 * np.finfo(np.float32).eps * np.abs(values).max()
+    difference = np.abs(single - double).max()
+    assert difference <= bound, (difference, bound)
+    # The SoA input gives what the same values in the standard layout give.
+    if soa:
+        _, aos = resample(image(values, dtype), "float")
+        np.testing.assert_array_equal(single, aos)
+
+
+@pytest.mark.parametrize("dtype", ["uint8", "int16"])
+def test_integer_output_is_the_double_result_rounded(dtype):
+    values = field(2)
+    if dtype == "int16":
+        values = 100.0 * values - 12000.0
+    info = np.iinfo(dtype)
+    data = image(values, dtype)
+    _, typed = resample(data)
+    _, double = resample(data, "double")
+    rounded = np.clip(np.rint(double), info.min, info.max)
+    tie = np.abs(np.abs(double - np.floor(double)) - 0.5) < 1e-3
+    assert (typed == rounded)[~tie].all()
+    assert (np.abs(typed - rounded) <= 1)[tie].all()
