@@ -56,9 +56,8 @@
  * damped (not amplified) only near the alternating mode. Plain Lavrentiev
  * (R = I) biases every frequency by lambda / 2, so it needs a tiny lambda and
  * a large condition number; R = H^4 keeps the low frequencies and lets the
- * default lambda = 0.03 be large (Examples/Python/benchmark_two_lattice.py
- * prints the exact Fourier error kernels and condition numbers per R and
- * lambda).
+ * default lambda = 0.03 be large (`python3 -m vtkbcc splines` prints the
+ * exact Fourier error kernels per lambda).
  *
  * Boundary: as for the quintic box spline (bccBoxSplinePrefilter.h). The
  * least-squares linear trend l of the samples is taken out; its coefficients
@@ -195,7 +194,8 @@ PrefilterResult SolveTwoLatticeInterpolation(
  * i.e. the quintic box spline's extension (trend and mirror). A cubic layer
  * helps smooth data at low frequencies but raises the face error near the
  * top of the band, on Marschner-Lobb and on CT, where it also rings
- * (Examples/Python/benchmark_two_lattice.py measures both).
+ * (`python3 -m vtkbcc splines` measures the faces and the ringing of this
+ * choice).
  */
 constexpr Index TwoLatticeExtrapolationLayers = 0;
 

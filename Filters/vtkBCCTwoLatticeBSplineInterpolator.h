@@ -44,7 +44,7 @@ public:
   /**
    * The regularisation lambda of the interpolation solve (default 0.03,
    * chosen by the exact Fourier error kernel on isotropic band-limited data,
-   * which Examples/Python/benchmark_two_lattice.py prints per lambda; larger
+   * which `python3 -m vtkbcc splines` prints per lambda; larger
    * values smooth more and condition the solve better).
    * Must be positive. Changing it after Initialize() recomputes the
    * coefficients.

@@ -32,6 +32,19 @@ void vtkBCCRawWriter::DescribeSidecar(
 }
 
 //------------------------------------------------------------------------------
+double vtkBCCRawWriter::EstimateWorkBytes(vtkBCCImageData* input, vtkDataArray* scalars)
+{
+  // The file-plane table, and one plane to swap bytes in.
+  const int* dims = input->GetDimensions();
+  const bool swap = (this->DataByteOrder == vtkBCCRawReader::BYTE_ORDER_BIG_ENDIAN
+                        ? bcc::io::ByteOrder::Big
+                        : bcc::io::ByteOrder::Little) != bcc::io::HostByteOrder();
+  const double planeBytes = static_cast<double>(dims[0]) * dims[1] *
+    scalars->GetNumberOfComponents() * scalars->GetDataTypeSize();
+  return sizeof(std::uint64_t) * static_cast<double>(dims[2]) + (swap ? planeBytes : 0.0);
+}
+
+//------------------------------------------------------------------------------
 std::string vtkBCCRawWriter::WriteSamples(
   vtkBCCImageData* input, vtkDataArray* scalars, bcc::io::AtomicFileWriter& file)
 {

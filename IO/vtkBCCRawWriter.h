@@ -60,6 +60,7 @@ protected:
 #ifndef __VTK_WRAP__
   std::string WriteSamples(
     vtkBCCImageData* input, vtkDataArray* scalars, bcc::io::AtomicFileWriter& file) override;
+  double EstimateWorkBytes(vtkBCCImageData* input, vtkDataArray* scalars) override;
   void DescribeSidecar(
     vtkBCCImageData* input, vtkDataArray* scalars, bcc::sidecar::Sidecar& sidecar) override;
 #endif

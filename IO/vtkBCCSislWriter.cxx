@@ -24,6 +24,14 @@ void vtkBCCSislWriter::DescribeSidecar(
 }
 
 //------------------------------------------------------------------------------
+double vtkBCCSislWriter::EstimateWorkBytes(vtkBCCImageData* input, vtkDataArray* scalars)
+{
+  // One slab of constant x, gathered (and swapped) before it is written.
+  const int* dims = input->GetDimensions();
+  return static_cast<double>(dims[1]) * dims[2] * scalars->GetDataTypeSize();
+}
+
+//------------------------------------------------------------------------------
 std::string vtkBCCSislWriter::WriteSamples(
   vtkBCCImageData* input, vtkDataArray* scalars, bcc::io::AtomicFileWriter& file)
 {

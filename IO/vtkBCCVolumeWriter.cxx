@@ -9,6 +9,7 @@
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkPointData.h"
+#include "vtkSmartPointer.h"
 
 #include <cstdio>
 
@@ -80,6 +81,30 @@ void vtkBCCVolumeWriter::WriteData()
     return;
   }
 
+  // Up front, before any file exists: the subclass's buffers and the
+  // array-of-structs copy of scalars in another layout.
+  const bool standard = scalars->HasStandardMemoryLayout();
+  const double samples = static_cast<double>(view->GetNumberOfPoints());
+  const double payload = samples * scalars->GetNumberOfComponents() * scalars->GetDataTypeSize();
+  if (!bcc::CheckMemoryBudget(this,
+        this->EstimateWorkBytes(view, scalars) + (standard ? 0.0 : payload),
+        "Writing '" + fileName + "' (" + this->GetClassName() + " buffers" +
+          (standard ? "" : " and the copy of the scalars in the standard layout") + ")",
+        "write a smaller volume (vtkBCCExtractVOI) or free memory", samples))
+  {
+    this->SetErrorCode(vtkErrorCode::UnknownError);
+    return;
+  }
+  vtkSmartPointer<vtkDataArray> copy;
+  if (!standard)
+  {
+    copy = vtkSmartPointer<vtkDataArray>::Take(
+      vtkDataArray::CreateDataArray(scalars->GetDataType()));
+    copy->DeepCopy(scalars);
+    copy->SetName(scalars->GetName());
+    scalars = copy;
+  }
+
   bcc::io::AtomicFileWriter file;
   std::string error = file.Open(fileName);
   if (!error.empty())
@@ -90,6 +115,11 @@ void vtkBCCVolumeWriter::WriteData()
   }
   this->UpdateProgress(0.0);
   error = this->WriteSamples(view, scalars, file);
+  if (error.empty())
+  {
+    // Every byte on disk before the sidecar replaces the old one.
+    error = file.Close();
+  }
   const std::string sidecarPath = bcc::sidecar::PathOf(fileName);
   if (error.empty() && this->WriteSidecar)
   {
@@ -169,6 +199,14 @@ void vtkBCCVolumeWriter::WriteData()
     return;
   }
   this->UpdateProgress(1.0);
+}
+
+//------------------------------------------------------------------------------
+std::string vtkBCCVolumeWriter::GetMemoryBudgetRefusal(
+  double bytes, const char* what, const char* instead, double samples)
+{
+  return bcc::MemoryBudgetRefusal(bytes, what ? what : "Writing",
+    instead ? instead : "write a smaller volume or free memory", samples);
 }
 
 //------------------------------------------------------------------------------

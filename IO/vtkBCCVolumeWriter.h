@@ -18,6 +18,12 @@
  * Without it, a suite sidecar left beside FileName is removed, so that it
  * cannot be applied to the new file.
  *
+ * Before it creates any file the writer checks its work space against the
+ * memory budget (bcc::CheckMemoryBudget, vtkBCCAllocation.h): the subclass's
+ * buffers (EstimateWorkBytes) and, for scalars in a non-standard memory
+ * layout, the array-of-structs copy it writes from. A refusal names the bytes
+ * and writes nothing.
+ *
  * @sa vtkBCCRawWriter vtkBCCSislWriter vtkBCCVolumeReader
  */
 #ifndef vtkBCCVolumeWriter_h
@@ -26,10 +32,11 @@
 #include "vtkBCCIOModule.h"      // For export macro
 #include "vtkWriter.h"
 
+#include <string> // For GetMemoryBudgetRefusal
+
 #ifndef __VTK_WRAP__
 #include "bccFileAccess.h" // For AtomicFileWriter
 #include "bccSidecar.h"      // For Sidecar
-#include <string>           // For error messages
 #endif
 
 class vtkBCCImageData;
@@ -47,6 +54,15 @@ public:
    */
   vtkTypeBool ProcessRequest(
     vtkInformation* request, vtkInformationVector** inInfo, vtkInformationVector* outInfo) override;
+
+  /**
+   * The memory budget's refusal (bcc::MemoryBudgetRefusal, vtkBCCAllocation.h)
+   * of `bytes` of work space that writing `samples` samples takes for `what`,
+   * suggesting `instead`, or an empty string when they fit: for the writers
+   * vtkbcc.io drives outside this class (the stock XML and MetaImage writers).
+   */
+  static std::string GetMemoryBudgetRefusal(
+    double bytes, const char* what, const char* instead, double samples);
 
   ///@{
   /**
@@ -74,12 +90,18 @@ protected:
 
 #ifndef __VTK_WRAP__
   /**
-   * Writes the samples of `input` (its active scalars `scalars`, x fastest,
-   * then y, then k, in host byte order) to `file`; returns an error message
-   * (empty on success). Reports progress.
+   * Writes the samples of `input` (its active scalars `scalars`, in the
+   * standard memory layout: x fastest, then y, then k, in host byte order) to
+   * `file`; returns an error message (empty on success). Reports progress.
    */
   virtual std::string WriteSamples(
     vtkBCCImageData* input, vtkDataArray* scalars, bcc::io::AtomicFileWriter& file) = 0;
+
+  /**
+   * The bytes of the buffers WriteSamples allocates for `input` (beyond the
+   * copy of scalars in a non-standard layout, which the superclass counts).
+   */
+  virtual double EstimateWorkBytes(vtkBCCImageData* input, vtkDataArray* scalars) = 0;
 
   /**
    * Fills what the subclass's sidecar holds beyond the common keys (Format,

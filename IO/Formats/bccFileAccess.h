@@ -531,14 +531,31 @@ public:
   }
   /** Bytes written so far (the size the file will have). */
   std::uint64_t BytesWritten() const { return this->Written; }
-  /** Flushes, closes and renames the temporary file onto the target. */
-  std::string Commit()
+  /**
+   * Flushes and closes the temporary file, so that a write the buffer held
+   * back (a full disk) fails here; Commit() then only renames it.
+   */
+  std::string Close()
   {
+    if (!this->IsOpen || !this->Stream.is_open())
+    {
+      return std::string();
+    }
     this->Stream.close();
     if (!this->Stream)
     {
       this->Discard();
-      return "closing '" + this->TemporaryPath + "' failed";
+      return "writing to '" + this->TemporaryPath + "' failed (disk full?)";
+    }
+    return std::string();
+  }
+  /** Flushes, closes (Close) and renames the temporary file onto the target. */
+  std::string Commit()
+  {
+    const std::string closed = this->Close();
+    if (!closed.empty())
+    {
+      return closed;
     }
     if (std::rename(this->TemporaryPath.c_str(), this->Path.c_str()) != 0)
     {
@@ -554,7 +571,10 @@ public:
   {
     if (this->IsOpen)
     {
-      this->Stream.close();
+      if (this->Stream.is_open())
+      {
+        this->Stream.close();
+      }
       std::remove(this->TemporaryPath.c_str());
       this->IsOpen = false;
     }

@@ -35,6 +35,7 @@ import contextlib
 import json
 import os
 import re
+import sys
 import shutil
 import tempfile
 import warnings
@@ -606,16 +607,22 @@ def _remove_stale_staging(target_dir, prefix):
         shutil.rmtree(folder, ignore_errors=True)
 
 
-def _verify_written(path, staged, ext):
+def _verify_written(path, staged, ext, data):
     """VTKError unless the staged file reads back through the checked reader's pre-check.
 
     Writers that do not report a failed stream (MetaIO prints \"file stream is
     fail after write\" and returns) would otherwise leave a truncated file; a
-    file that fails here never replaces the old output.
+    file that fails here never replaces the old output. A volume whose samples
+    are over the readers' decoded-size limit (memory_budget()) is not checked:
+    the pre-check refuses any file of that size before it looks at it.
     """
     from .vtkBCCIO import vtkBCCImageFileReader
 
     if ext == ".raw" and not os.path.exists(staged + ".json"):
+        return
+    scalars = data.GetPointData().GetScalars()
+    if scalars is not None and \
+            scalars.GetDataSize() * scalars.GetDataTypeSize() > memory_budget():
         return
     reader = vtkBCCImageFileReader()
     reader.SetFileName(staged)
@@ -744,6 +751,7 @@ def write(data, path, progress=None, **options):
     if scalars is None and ext != ".vti":
         raise ValueError("cannot write %s: the volume has no active point scalars" % path)
     method = compression_of(ext, data, options)
+    _check_write_budget(path, ext, method, data, lattice, options)
 
     with deferred_signals(), _atomic_directory(path) as staging:
         staged = os.path.join(staging, os.path.basename(path))
@@ -784,7 +792,57 @@ def write(data, path, progress=None, **options):
                 raise VTKError("cannot write %s: no space left on device (%s); the old output "
                                "is unchanged" % (path, reason),
                                vtkErrorCode.OutOfDiskSpaceError) from None
-        _verify_written(path, staged, ext)
+        _verify_written(path, staged, ext, data)
+
+
+#: the uncompressed block of vtkXMLWriter (its BlockSize default): it encodes, compresses
+#: and writes a .vti's arrays block by block
+XML_BLOCK_BYTES = 32768
+
+
+def write_work_bytes(ext, method, data, lattice, options=None):
+    """The bytes write() allocates beside the samples when it writes ``data`` to format
+    ``ext`` with compression ``method``, and what allocates them (for the memory budget).
+
+    .vti: vtkXMLWriter's block, its compressed and its encoded copy. .mha/.mhd with zlib:
+    MetaIO deflates the whole payload into one buffer of the payload's size before it
+    writes, and when the data do not compress that buffer grows by copying into a larger
+    one: counted as three payloads, its peak on random bytes. A
+    Cartesian .raw: numpy's byte-swapped copy when the byte order is not the host's. The
+    BCC .raw and .sisl writers (vtkBCCVolumeWriter) check their own buffers; the JSON
+    sidecars are a few hundred bytes. Returns (0, "") when nothing of the volume's size
+    is allocated.
+    """
+    scalars = data.GetPointData().GetScalars()
+    if scalars is None:
+        return 0, ""
+    payload = float(scalars.GetDataSize()) * scalars.GetDataTypeSize()
+    if ext == ".vti":
+        return 3 * XML_BLOCK_BYTES, "vtkXMLImageDataWriter's blocks"
+    if ext in (".mha", ".mhd") and method == "zlib":
+        return 3 * payload, "MetaIO's in-memory zlib copy of the samples"
+    if ext == ".raw" and lattice == "cc":
+        order = (options or {}).get("byte_order") or "little"
+        if scalars.GetDataTypeSize() > 1 and order != sys.byteorder:
+            return payload, "the byte-swapped copy of the samples"
+    return 0, ""
+
+
+def _check_write_budget(path, ext, method, data, lattice, options):
+    """VTKError naming the bytes when write()'s work space does not fit the memory budget
+    (DataModel/vtkBCCAllocation.h); nothing has been created yet."""
+    from .vtkBCCIO import vtkBCCVolumeWriter
+
+    work, what = write_work_bytes(ext, method, data, lattice, options)
+    if not work:
+        return
+    instead = "write without compression, a smaller volume or free memory" \
+        if method not in ("none", "auto") else "write a smaller volume or free memory"
+    refusal = vtkBCCVolumeWriter.GetMemoryBudgetRefusal(
+        float(work), "Writing %s (%s)" % (path, what), instead, float(data.GetNumberOfPoints()))
+    if refusal:
+        raise VTKError("cannot write %s: %s The old output is unchanged." % (path, refusal),
+                       vtkErrorCode.UnknownError)
 
 
 def _first_sample_origin(data):

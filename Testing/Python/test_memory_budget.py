@@ -8,12 +8,15 @@ and what to do instead, and its output is empty; with the normal budget (MemAvai
 the same calls work. The bytes named are checked against each estimate's formula. The
 volumes are small: nothing here allocates more than a few MiB.
 """
+import hashlib
 import math
+import os
 import re
+import sys
 
 import numpy as np
 import pytest
-from vtkmodules.util.numpy_support import numpy_to_vtk
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkImageData
 
 import vtkbcc
@@ -201,6 +204,214 @@ def test_reader(monkeypatch, tmp_path, cc):
     assert reader.GetOutputDataObject(0).GetNumberOfPoints() == 0
     monkeypatch.delenv("VTKBCC_MEMORY_BUDGET")
     assert bccio.read(path).GetNumberOfPoints() == payload
+
+
+# -- writers: a refusal names the bytes and creates no file ------------------------------
+SMALL = "16"  # bytes: below the writers' buffers (the raw writer's plane table is 8 B/plane)
+
+
+def files_in(folder):
+    """Every name in folder (staging folders and .partial files included)."""
+    return sorted(os.listdir(folder))
+
+
+def digests(folder):
+    return {name: hashlib.sha256((folder / name).read_bytes()).hexdigest()
+            for name in files_in(folder)}
+
+
+def soa_copy(data):
+    """data with its scalars in a structure-of-arrays (non-standard) layout."""
+    from vtkmodules.vtkCommonCore import vtkSOADataArrayTemplate
+
+    scalars = data.GetPointData().GetScalars()
+    values = vtk_to_numpy(scalars)
+    array = vtkSOADataArrayTemplate[values.dtype.name]()
+    array.SetName(scalars.GetName())
+    array.SetNumberOfComponents(1)
+    array.SetNumberOfTuples(values.size)
+    for t, v in enumerate(values.tolist()):
+        array.SetValue(t, v)
+    assert not array.HasStandardMemoryLayout()
+    copy = data.NewInstance()
+    copy.ShallowCopy(data)
+    copy.GetPointData().SetScalars(array)
+    return copy
+
+
+def bcc_writers(bcc):
+    """(name, make(), its buffers' bytes, file name) of the BCC volume writers."""
+    nx, ny, nz = bcc.GetDimensions()
+
+    def raw(big=False):
+        w = vtkbcc.vtkBCCRawWriter()
+        if big:
+            w.SetDataByteOrderToBigEndian()
+        return w
+    return [("raw", raw, 8 * nz, "v.raw"),  # the file-plane table
+            ("raw big-endian", lambda: raw(True), 8 * nz + nx * ny, "v.raw"),  # and a plane
+            ("sisl", vtkbcc.vtkBCCSislWriter, ny * nz, "v.sisl")]  # one slab of constant x
+
+
+@pytest.mark.parametrize("index", range(3))
+@pytest.mark.parametrize("soa", [False, True])
+def test_bcc_writers(monkeypatch, tmp_path, bcc, index, soa):
+    """vtkBCCRawWriter and vtkBCCSislWriter check their buffers (and, for scalars in a
+    non-standard layout, the standard copy they write from: the payload) before they create
+    anything: refused, Write() returns 0 with the bytes named, and the folder holds exactly
+    what it held (the old file and its sidecar unchanged, no .partial file); with the normal
+    budget they write the file, the same bytes from either layout."""
+    name, make, buffers, file_name = bcc_writers(bcc)[index]
+    data = soa_copy(bcc) if soa else bcc
+    expected = buffers + (bcc.GetNumberOfPoints() if soa else 0)  # uint8 payload
+    target = tmp_path / file_name
+    target.write_bytes(b"old file")
+    (tmp_path / (file_name + ".json")).write_text("{}")
+    before = digests(tmp_path)
+    monkeypatch.setenv("VTKBCC_MEMORY_BUDGET", SMALL)
+    writer = make()
+    writer.SetInputData(data)
+    writer.SetFileName(str(target))
+    with bccio.capture_vtk_errors(writer) as errors:
+        assert writer.Write() == 0
+    assert named_bytes(errors) == math.ceil(expected)
+    assert "Writing '%s'" % target in errors[0]
+    assert digests(tmp_path) == before
+    monkeypatch.delenv("VTKBCC_MEMORY_BUDGET")
+    writer = make()
+    writer.SetInputData(data)
+    writer.SetFileName(str(target))
+    with bccio.capture_vtk_errors(writer) as errors:
+        assert writer.Write() == 1
+    assert not errors, errors
+    assert files_in(tmp_path) == sorted([file_name, file_name + ".json"])
+    if soa:
+        standard = tmp_path / "standard"
+        standard.mkdir()
+        writer = make()
+        writer.SetInputData(bcc)
+        writer.SetFileName(str(standard / file_name))
+        assert writer.Write() == 1
+        assert target.read_bytes() == (standard / file_name).read_bytes()
+
+
+FAILED_WRITE = """
+import resource, signal, sys
+import vtkbcc
+from vtkbcc import io as bccio
+signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # past the limit write() fails with EFBIG
+data = bccio.read(sys.argv[1])
+resource.setrlimit(resource.RLIMIT_FSIZE, (4096, 4096))
+writer = {"raw": vtkbcc.vtkBCCRawWriter, "sisl": vtkbcc.vtkBCCSislWriter}[sys.argv[3]]()
+writer.SetInputData(data)
+writer.SetFileName(sys.argv[2])
+with bccio.capture_vtk_errors(writer) as errors:
+    status = writer.Write()
+print(status, errors)
+"""
+
+
+@pytest.mark.parametrize("kind", ["raw", "sisl"])
+def test_bcc_writer_failed_write_leaves_the_old_file(tmp_path, module_env, bcc, kind):
+    """A write that fails half-way (a 4 KiB file size limit, so the disk refuses the rest)
+    returns 0 with the reason and leaves the folder as it was: no .partial file, the old file
+    and its sidecar unchanged."""
+    import subprocess
+    import sys
+
+    source = tmp_path / "source.vti"
+    bccio.write(bcc, source)
+    assert bcc.GetNumberOfPoints() > 4096  # the limit stops it inside the samples
+    folder = tmp_path / "out"
+    folder.mkdir()
+    target = folder / ("v." + kind)
+    target.write_bytes(b"old file")
+    (folder / ("v.%s.json" % kind)).write_text("{}")
+    before = digests(folder)
+    result = subprocess.run([sys.executable, "-c", FAILED_WRITE, str(source), str(target), kind],
+                            env=module_env, capture_output=True, text=True, timeout=120)
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.startswith("0 "), result.stdout
+    assert "disk full" in result.stdout or "failed" in result.stdout, result.stdout
+    assert digests(folder) == before
+
+
+def write_cases(cc, bcc):
+    """(data, file name, options, lattice, work bytes write() counts) per budgeted case."""
+    payload = cc.GetNumberOfPoints()  # uint8
+    return [
+        (cc, "v.vti", {"compression": "zlib"}, 3 * 32768),  # vtkXMLWriter's blocks
+        (cc, "v.vti", {"compression": "lz4"}, 3 * 32768),
+        (bcc, "v.vti", {"compression": "none"}, 3 * 32768),
+        (cc, "v.mha", {"compression": "zlib"}, 3 * payload),  # MetaIO's zlib buffer
+        (cc, "v.mhd", {"compression": "zlib"}, 3 * payload),
+    ]
+
+
+@pytest.mark.parametrize("index", range(5))
+def test_io_write(monkeypatch, tmp_path, cc, bcc, index):
+    """vtkbcc.io.write checks the stock writers' work space before it creates its staging
+    folder: refused, VTKError names the bytes and the folder is unchanged; it works under
+    the normal budget."""
+    data, file_name, options, expected = write_cases(cc, bcc)[index]
+    target = tmp_path / file_name
+    target.write_bytes(b"old file")
+    before = digests(tmp_path)
+    lattice = bccio.lattice_of(data)
+    assert bccio.write_work_bytes(target.suffix, options["compression"], data,
+                                  lattice)[0] == expected
+    monkeypatch.setenv("VTKBCC_MEMORY_BUDGET", SMALL)
+    with pytest.raises(bccio.VTKError) as refused:
+        bccio.write(data, target, **options)
+    assert named_bytes([str(refused.value)]) == math.ceil(expected)
+    assert "unchanged" in str(refused.value)
+    assert digests(tmp_path) == before
+    monkeypatch.delenv("VTKBCC_MEMORY_BUDGET")
+    bccio.write(data, target, **options)
+    assert bccio.read(target).GetNumberOfPoints() == data.GetNumberOfPoints()
+
+
+def test_io_write_byte_swapped_raw(monkeypatch, tmp_path):
+    """A Cartesian int16 .raw in the other byte order: numpy's swapped copy (the payload)."""
+    image = cartesian()
+    values = vtk_to_numpy(image.GetPointData().GetScalars()).astype(np.int16)
+    array = numpy_to_vtk(values, deep=True)
+    array.SetName("f")
+    image.GetPointData().SetScalars(array)
+    other = "big" if sys.byteorder == "little" else "little"
+    assert bccio.write_work_bytes(".raw", "none", image, "cc", {"byte_order": other})[0] == \
+        2 * image.GetNumberOfPoints()
+    assert bccio.write_work_bytes(".raw", "none", image, "cc", {})[0] == \
+        (0 if sys.byteorder == "little" else 2 * image.GetNumberOfPoints())
+    monkeypatch.setenv("VTKBCC_MEMORY_BUDGET", SMALL)
+    with pytest.raises(bccio.VTKError) as refused:
+        bccio.write(image, tmp_path / "v.raw", byte_order=other)
+    assert named_bytes([str(refused.value)]) == 2 * image.GetNumberOfPoints()
+    assert files_in(tmp_path) == []
+
+
+@pytest.mark.parametrize("name,options", [("v.mha", {"compression": "none"}),
+                                          ("v.raw", {})])
+def test_io_write_without_work_space(monkeypatch, tmp_path, cc, name, options):
+    """Writes that allocate nothing of the volume's size work under any budget."""
+    monkeypatch.setenv("VTKBCC_MEMORY_BUDGET", SMALL)
+    bccio.write(cc, tmp_path / name, **options)
+    monkeypatch.delenv("VTKBCC_MEMORY_BUDGET")
+    assert bccio.read(tmp_path / name).GetNumberOfPoints() == cc.GetNumberOfPoints()
+
+
+def test_convert_refuses_the_write(tmp_path, cli, cc, monkeypatch):
+    """`convert` to a zlib .mha under a budget the read fits but the write does not: exit
+    1 with the refusal, and no output."""
+    source = tmp_path / "cc.vti"
+    bccio.write(cc, source)
+    payload = cc.GetNumberOfPoints()
+    monkeypatch.setenv("VTKBCC_MEMORY_BUDGET", str(int(2.5 * payload)))  # read: 2.2 x
+    status, _, err = cli("convert", source, tmp_path / "out.mha", "--to", "cc",
+                         "--compression", "zlib")
+    assert status == 1, err
+    assert "Memory budget:" in err and "(%d bytes" % (3 * payload) in err, err
+    assert files_in(tmp_path) == ["cc.vti"]
 
 
 def test_array_allocation_is_budgeted(monkeypatch, bcc):

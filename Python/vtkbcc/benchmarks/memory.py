@@ -15,7 +15,9 @@ samples), the peak resident memory each stage adds and its time:
   array in its own type).
 
 Each stage runs in a fresh child process (peaks are separate): the inputs are made first,
-then the resident high-water mark is reset (/proc/self/clear_refs, Linux) and the stage runs;
+the heap they freed is returned to the system (malloc_trim, so that a stage's arrays count even
+where they would fit into it), then the resident high-water mark is reset
+(/proc/self/clear_refs, Linux) and the stage runs;
 the figure is the high-water mark minus the resident size before, per sample of the stage's
 volume. It asserts nothing (Testing/Python/test_scalar_types.py tests the types and the
 in-place interpolators).
@@ -217,6 +219,7 @@ def _child(stage, lattice, source):
             coefficients = vtkImageBSplineCoefficients()
             coefficients.SetInputData(volume)
             run = coefficients.Update
+    _release_free_heap()
     with open("/proc/self/clear_refs", "w") as clear:
         clear.write("5")  # the high-water mark restarts at the resident size (Linux)
     before = _status_bytes("VmRSS:")
@@ -229,6 +232,18 @@ def _child(stage, lattice, source):
     if samples is None:  # the BCC resampling's output
         samples = resampler.GetOutput().GetNumberOfPoints()
     print(json.dumps({"peak": peak, "seconds": seconds, "cpu_seconds": cpu, "samples": samples}))
+
+
+def _release_free_heap():
+    """Returns the heap that making the inputs freed to the system (glibc malloc_trim), so
+    that a stage's allocations count even where they would fit into that freed memory."""
+    import ctypes
+    import ctypes.util
+
+    try:
+        ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6").malloc_trim(0)
+    except (OSError, AttributeError):
+        pass
 
 
 def _status_bytes(key):
@@ -309,9 +324,13 @@ def _ratio(a, b):
     return a / b if b else float("nan")
 
 
+#: peaks below this are the measurement's grain (pages, a thread's stack and heap)
+NEGLIGIBLE_BYTES = 64 * 1024
+
+
 def _peak_ratio(bcc, cc):
-    """BCC/CC of two peaks; '0 / 0' when neither stage adds memory."""
-    if bcc == 0 and cc == 0:
+    """BCC/CC of two peaks; '0 / 0' when neither stage adds more than NEGLIGIBLE_BYTES."""
+    if max(bcc, cc) < NEGLIGIBLE_BYTES:
         return "0 / 0"
     return format_number(_ratio(bcc, cc), 3)
 

@@ -22,6 +22,12 @@ interpolating CC cubic B-spline of about the same sample count as references:
    TVCG 16(3), 2010; the quintic box spline has approximation order 4, Entezari et al., TVCG
    14(2), 2008).
 
+5. Regularisation (theory, nothing measured): the exact Fourier error kernels of the
+   interpolating CC cubic B-spline on spacing h and of the two-lattice spline on the equivalent
+   BCC lattice (T = sqrt(2) h, 0.707x the samples) solved with lambda R (the alias sums over the
+   dual lattices, bccReconstructionTwoLattice.h), averaged over isotropic directions: the RMS
+   ratio per lambda and |k| h, how the default lambda was chosen.
+
 The spline targets are printed as rows: faces error no worse than the quintic's; CT
 undershoot within 2x the quintic's; the set-up time (<= 2x the quintic's) and peak bytes per
 sample (<= 16) come from the memory benchmark's snapshot (``python3 -m vtkbcc memory``,
@@ -84,6 +90,11 @@ VOLUME_KEYS = tuple(v[0] for v in VOLUMES)
 DATA_FILES = tuple(v[3] for v in VOLUMES if v[2] == "data")
 #: vtkBCCAnalyticField::FieldTypes (no VTK needed to load this module)
 MARSCHNER_LOBB, LINEAR, ISOTROPIC_WAVES = 0, 4, 6
+#: the regularisation table's lambdas (the interpolator's default is REGULARISATION_DEFAULT)
+#: and |k| h (h the CC spacing; the BCC lattice is the equivalent T = sqrt(2) h)
+REGULARISATIONS = (0.0, 0.003, 0.01, 0.03, 0.1, 0.3)
+REGULARISATION_DEFAULT = 0.03
+THEORY_KH = (0.6, 1.0, 1.4)
 #: the memory benchmark's stage names of the two set-ups (memory.json "rows")
 MEMORY_STAGES = {"spline-setup": QUINTIC, "two-lattice-setup": TWO_LATTICE}
 
@@ -127,6 +138,7 @@ class Results:
     waves: dict = dataclass_field(default_factory=dict)    # (kT, scheme) -> (RMS, RMS deep)
     ringing: list = dataclass_field(default_factory=list)  # rows per volume and scheme
     cubic: dict = dataclass_field(default_factory=dict)    # scheme -> (rel. max error, deep)
+    theory: dict = dataclass_field(default_factory=dict)   # (lambda, kh) -> RMS ratio
     memory: dict = None                                    # from memory.json, or None
     memory_source: str = None
     skipped: list = dataclass_field(default_factory=list)
@@ -260,6 +272,61 @@ def measure_cubic(s, rng):
     return out
 
 
+# Exact Fourier error kernels: the mean squared relative error of a prefiltered spline at
+# frequency xi is |1 - c_0|^2 + sum_{nu != 0} |c_nu|^2, c_nu the spline's response to xi at
+# the alias xi + nu of the dual lattice (Z^3 scaled for CC, FCC for BCC).
+_ALIASES = np.array(np.meshgrid(*[np.arange(-4, 5)] * 3, indexing="ij")).reshape(3, -1).T
+_FCC_ALIASES = _ALIASES[(_ALIASES.sum(1) % 2) == 0]
+
+
+def _sinc(u):
+    return np.sinc(u / np.pi)
+
+
+def _kernel_error(phis, denominator, zero):
+    coefficients = phis / denominator[:, None]
+    return np.abs(1 - coefficients[:, zero][:, 0]) ** 2 + np.sum(coefficients[:, ~zero] ** 2,
+                                                                    axis=1)
+
+
+def theory_cc(xi, h):
+    """Mean squared relative error of the interpolating CC cubic B-spline at frequencies xi."""
+    phis = np.prod(_sinc((xi[:, None, :] + 2 * np.pi / h * _ALIASES[None]) * h / 2) ** 4, axis=2)
+    return _kernel_error(phis, np.prod(2 / 3 + np.cos(xi * h) / 3, axis=1),
+                         np.all(_ALIASES == 0, axis=1))
+
+
+def theory_two_lattice(xi, T, lam):
+    """The same for the two-lattice spline solved with lam R, R = ((I - M) / 2)^4
+    (bccReconstructionTwoLattice.h)."""
+    phis = 2.0 * np.prod(_sinc((xi[:, None, :] + 2 * np.pi / T * _FCC_ALIASES[None]) * T / 2)
+                         ** 4, axis=2)
+    r = ((1 - np.prod(np.cos(xi * T / 2), axis=1)) / 2) ** 4
+    return _kernel_error(phis, phis.sum(1) + lam * r, np.all(_FCC_ALIASES == 0, axis=1))
+
+
+def fibonacci_sphere(n):
+    """n nearly uniform directions (a Fibonacci lattice on the unit sphere)."""
+    i = np.arange(n) + 0.5
+    z = 1 - 2 * i / n
+    r = np.sqrt(1 - z * z)
+    phi = math.pi * (1 + 5 ** 0.5) * i
+    return np.column_stack([r * np.cos(phi), r * np.sin(phi), z])
+
+
+def regularisation_theory(directions=300):
+    """(lambda, kh) -> RMS of the two-lattice spline at T = sqrt(2) h over the CC cubic
+    B-spline's at h, both from their exact error kernels, averaged over directions."""
+    h, T = 1.0, math.sqrt(2.0)
+    unit = fibonacci_sphere(directions)
+    ratios = {}
+    for kh in THEORY_KH:
+        cc = math.sqrt(theory_cc(unit * kh / h, h).mean())
+        for lam in REGULARISATIONS:
+            ratios[(lam, kh)] = math.sqrt(theory_two_lattice(unit * kh / h, T, lam).mean()) / cc
+    return ratios
+
+
 def _default_memory_json():
     here = os.path.dirname(os.path.abspath(__file__))
     for _ in range(7):
@@ -310,6 +377,7 @@ def measure(settings, log=print):
                       _volume_weight(s, key))
         results.ringing += measure_ringing(s, key, rng)
     results.cubic = measure_cubic(s, rng)
+    results.theory = regularisation_theory()
     path = s.memory_json or _default_memory_json()
     if path and os.path.isfile(path):
         results.memory, results.memory_source = read_memory(path), path
@@ -402,6 +470,13 @@ def cubic_table(results):
                            for k, v in results.cubic.items()])
 
 
+def theory_table(results):
+    lines = [["%g%s" % (lam, " (default)" if lam == REGULARISATION_DEFAULT else "")]
+             + [format_number(results.theory[(lam, kh)], 3) for kh in THEORY_KH]
+             for lam in REGULARISATIONS]
+    return markdown_table(["lambda"] + ["\\|k\\|h = %g" % kh for kh in THEORY_KH], lines)
+
+
 def markdown_report(results, command=None):
     s = results.settings
     T = harness.lattice_constant("bcc", s.bcc_dims)
@@ -432,8 +507,15 @@ def markdown_report(results, command=None):
     text += ["## Cubic precision", "",
              "A cubic polynomial sampled on the same lattices; maximum error at the points of "
              "the waves' region, relative to the polynomial's maximum there.", "",
-             cubic_table(results), "",
-             "## Targets (benchmark, not tests)", "",
+             cubic_table(results), ""]
+    if results.theory:
+        text += ["## Regularisation (theory)", "",
+                 "Exact Fourier error kernels, %d isotropic directions: RMS of the two-lattice "
+                 "spline on the equivalent BCC lattice (T = sqrt(2) h, 0.707x the samples) "
+                 "solved with lambda R, over the interpolating CC cubic B-spline's on spacing h. "
+                 "Smaller lambdas gain nothing; larger ones smooth more." % 300, "",
+                 theory_table(results), ""]
+    text += ["## Targets (benchmark, not tests)", "",
              markdown_table(["target", "measured", "result"], summary_rows(results)), ""]
     if results.memory_source:
         text += ["Set-up rows: read from %s (`python3 -m vtkbcc memory`, fresh processes)."
@@ -471,6 +553,8 @@ def as_json(results):
                   for (kt, scheme), v in results.waves.items()],
         "margins": [FACE_MARGIN, DEEP_MARGIN],
         "ringing": results.ringing, "cubic": results.cubic, "memory": results.memory,
+        "regularisation_theory": [{"lambda": lam, "kh": kh, "rms_ratio": v}
+                                  for (lam, kh), v in results.theory.items()],
         "targets": summary_rows(results), "skipped": results.skipped, "seconds": results.seconds})
 
 
