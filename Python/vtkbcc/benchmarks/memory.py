@@ -313,7 +313,8 @@ def measure(settings, log=print):
     progress.done()
     results = {"settings": settings_json(settings), "machine": machine_summary(),
                "source": source, "dims": list(cc.GetDimensions()),
-               "bcc_dims": list(bcc.GetDimensions()), "payload": payload, "rows": rows}
+               "bcc_dims": list(bcc.GetDimensions()), "payload": payload, "rows": rows,
+               "load": list(os.getloadavg())}
     if baseline is not None:
         results["baseline"] = {"source": baseline.get("source", ""),
                                "rows": baseline.get("rows", [])}
@@ -338,8 +339,10 @@ def _peak_ratio(bcc, cc):
 def markdown_report(results, command=None):
     text = markdown_heading("Memory per stage: BCC beside the stock Cartesian analogue", command)
     p = results["payload"]
-    text += ["Machine: %s. Volume: %s, Cartesian %s (%d samples, %s); BCC %s (%d samples, %s)."
-             % (results["machine"], os.path.basename(results["source"]),
+    load = results.get("load")
+    text += ["Machine: %s%s. Volume: %s, Cartesian %s (%d samples, %s); BCC %s (%d samples, %s)."
+             % (results["machine"], "; load average %.1f at the end" % load[0] if load else "",
+                os.path.basename(results["source"]),
                 "x".join(map(str, results["dims"])), p["cc_samples"], p["cc_type"],
                 "x".join(map(str, results["bcc_dims"])), p["bcc_samples"], p["bcc_type"]), "",
              "## Samples (file payload, GPU ray caster texture: the array in its type)", ""]
