@@ -15,7 +15,9 @@ samples), the peak resident memory each stage adds and its time:
   array in its own type).
 
 Each stage runs in a fresh child process (peaks are separate): the inputs are made first,
-then the resident high-water mark is reset (/proc/self/clear_refs, Linux) and the stage runs;
+the heap they freed is returned to the system (malloc_trim, so that a stage's arrays count even
+where they would fit into it), then the resident high-water mark is reset
+(/proc/self/clear_refs, Linux) and the stage runs;
 the figure is the high-water mark minus the resident size before, per sample of the stage's
 volume. It asserts nothing (Testing/Python/test_scalar_types.py tests the types and the
 in-place interpolators).
@@ -217,6 +219,7 @@ def _child(stage, lattice, source):
             coefficients = vtkImageBSplineCoefficients()
             coefficients.SetInputData(volume)
             run = coefficients.Update
+    _release_free_heap()
     with open("/proc/self/clear_refs", "w") as clear:
         clear.write("5")  # the high-water mark restarts at the resident size (Linux)
     before = _status_bytes("VmRSS:")
@@ -229,6 +232,18 @@ def _child(stage, lattice, source):
     if samples is None:  # the BCC resampling's output
         samples = resampler.GetOutput().GetNumberOfPoints()
     print(json.dumps({"peak": peak, "seconds": seconds, "cpu_seconds": cpu, "samples": samples}))
+
+
+def _release_free_heap():
+    """Returns the heap that making the inputs freed to the system (glibc malloc_trim), so
+    that a stage's allocations count even where they would fit into that freed memory."""
+    import ctypes
+    import ctypes.util
+
+    try:
+        ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6").malloc_trim(0)
+    except (OSError, AttributeError):
+        pass
 
 
 def _status_bytes(key):
@@ -298,7 +313,8 @@ def measure(settings, log=print):
     progress.done()
     results = {"settings": settings_json(settings), "machine": machine_summary(),
                "source": source, "dims": list(cc.GetDimensions()),
-               "bcc_dims": list(bcc.GetDimensions()), "payload": payload, "rows": rows}
+               "bcc_dims": list(bcc.GetDimensions()), "payload": payload, "rows": rows,
+               "load": list(os.getloadavg())}
     if baseline is not None:
         results["baseline"] = {"source": baseline.get("source", ""),
                                "rows": baseline.get("rows", [])}
@@ -309,9 +325,13 @@ def _ratio(a, b):
     return a / b if b else float("nan")
 
 
+#: peaks below this are the measurement's grain (pages, a thread's stack and heap)
+NEGLIGIBLE_BYTES = 64 * 1024
+
+
 def _peak_ratio(bcc, cc):
-    """BCC/CC of two peaks; '0 / 0' when neither stage adds memory."""
-    if bcc == 0 and cc == 0:
+    """BCC/CC of two peaks; '0 / 0' when neither stage adds more than NEGLIGIBLE_BYTES."""
+    if max(bcc, cc) < NEGLIGIBLE_BYTES:
         return "0 / 0"
     return format_number(_ratio(bcc, cc), 3)
 
@@ -319,8 +339,10 @@ def _peak_ratio(bcc, cc):
 def markdown_report(results, command=None):
     text = markdown_heading("Memory per stage: BCC beside the stock Cartesian analogue", command)
     p = results["payload"]
-    text += ["Machine: %s. Volume: %s, Cartesian %s (%d samples, %s); BCC %s (%d samples, %s)."
-             % (results["machine"], os.path.basename(results["source"]),
+    load = results.get("load")
+    text += ["Machine: %s%s. Volume: %s, Cartesian %s (%d samples, %s); BCC %s (%d samples, %s)."
+             % (results["machine"], "; load average %.1f at the end" % load[0] if load else "",
+                os.path.basename(results["source"]),
                 "x".join(map(str, results["dims"])), p["cc_samples"], p["cc_type"],
                 "x".join(map(str, results["bcc_dims"])), p["bcc_samples"], p["bcc_type"]), "",
              "## Samples (file payload, GPU ray caster texture: the array in its type)", ""]
