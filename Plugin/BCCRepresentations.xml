@@ -2,7 +2,8 @@
   <!-- The "BCC Volume" representation of image data (class
        vtkBCCVolumeRepresentation in Plugin/Representation, module
        BCC::ParaViewRendering) and the "BCC Slice" representation of image
-       data (vtkBCCSliceRepresentation). See Plugin/README.md. -->
+       data (vtkBCCSliceRepresentation), and ParaView's "OutlineRepresentation"
+       redefined on vtkBCCOutlineRepresentation. See Plugin/README.md. -->
   <ProxyGroup name="representations">
     <!-- ================================================================ -->
     <RepresentationProxy name="BCCVolumeRepresentation"
@@ -407,6 +408,25 @@
         </Documentation>
       </IntVectorProperty>
       <!-- End of BCCSliceRepresentation -->
+    </RepresentationProxy>
+
+    <!-- ================================================================ -->
+    <!-- ParaView's own "OutlineRepresentation" (the "Outline" representation
+         of every data type), redefined with the same base and a class that
+         draws a BCC volume's lattice bounds. A plugin's definition of an
+         existing proxy replaces it (vtkSIProxyDefinitionManager). -->
+    <RepresentationProxy name="OutlineRepresentation"
+                         class="vtkBCCOutlineRepresentation"
+                         processes="client|renderserver|dataserver"
+                         base_proxygroup="representations"
+                         base_proxyname="SurfaceRepresentation">
+      <Documentation>
+        Representation for showing an outline for any dataset; for a BCC
+        volume (image data carrying the lattice description) the box of the
+        lattice's bounds, whose odd planes reach half a spacing beyond the
+        Cartesian index box in x and y (vtkBCCOutlineRepresentation).
+      </Documentation>
+      <!-- End of OutlineRepresentation -->
     </RepresentationProxy>
 
     <!-- ================================================================ -->

@@ -136,7 +136,7 @@ set_tests_properties(Plugin.TestBCCContourSlice PROPERTIES
   LABELS "Plugin")
 
 # ParaView's geometry representations (Points, Surface, Wireframe, Surface With
-# Edges) of BCC data: the samples at their lattice positions with their values
+# Edges, Outline) of BCC data: the samples at their lattice positions with their values
 # (issue 17, branch contour). Renders, so it needs an X display.
 add_test(NAME Plugin.TestBCCGeometryRepresentations
   COMMAND "${BCC_PVBATCH_EXECUTABLE}"
@@ -154,6 +154,19 @@ add_test(NAME Plugin.TestBCCMapperProgress
           "${CMAKE_CURRENT_SOURCE_DIR}/TestBCCMapperProgress.py"
           "$<TARGET_FILE:BCCVolume>")
 set_tests_properties(Plugin.TestBCCMapperProgress PROPERTIES
+  FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:|Traceback|Segmentation|FAIL: "
+  PASS_REGULAR_EXPRESSION "all checks passed"
+  LABELS "Plugin")
+
+# ParaView's "Outline" representation of BCC data draws the lattice's bounds
+# (the plugin's OutlineRepresentation), the Information panel and the view
+# report them; other data keeps ParaView's outline. Renders: needs an X display.
+add_test(NAME Plugin.TestBCCOutlineRepresentation
+  COMMAND "${BCC_PVBATCH_EXECUTABLE}"
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestBCCOutlineRepresentation.py"
+          "$<TARGET_FILE:BCCVolume>"
+          "${CMAKE_BINARY_DIR}/Testing/Temporary")
+set_tests_properties(Plugin.TestBCCOutlineRepresentation PROPERTIES
   FAIL_REGULAR_EXPRESSION "ERR\\||ERROR:|Traceback|Segmentation|FAIL: "
   PASS_REGULAR_EXPRESSION "all checks passed"
   LABELS "Plugin")

@@ -17,9 +17,9 @@ value filter whose image output the guard turns back into BCC data):
   does not read the samples as Cartesian);
 - the geometry's bounds are the lattice's bounds (GetBounds of the BCC volume), which extend
   half a spacing beyond the Cartesian index box in x and y.
-The Outline representation's box is reported (vtkPVGeometryFilter computes it from the origin,
-spacing and extent, i.e. the Cartesian index box, half a spacing short in x and y; there is no
-hook to correct it), not checked.
+- Outline: the box of the lattice's bounds (the plugin's vtkBCCOutlineRepresentation; ParaView's
+  own would draw the Cartesian index box, half a spacing short in x and y). The Outline's own
+  cases are in TestBCCOutlineRepresentation.py.
 Needs an X display (run under xvfb-run). Exits non-zero on any failure.
 """
 import sys
@@ -113,9 +113,9 @@ for label, proxy, name, scale in (("BCC Analytic Source", source, "f", 1.0),
     display.Representation = "Outline"
     Render(view)
     outline = rendered_polydata(display)
-    print("known: %s, Outline: box %s; lattice bounds %s, Cartesian index box %s"
-          % (label, np.round(outline.GetBounds(), 4).tolist(), np.round(true_bounds, 4).tolist(),
-             np.round(cartesian_box, 4).tolist()))
+    check(np.allclose(outline.GetBounds(), true_bounds, atol=1e-6),
+          "%s, Outline: box %s is the lattice's bounds, not the Cartesian index box %s"
+          % (label, np.round(outline.GetBounds(), 4).tolist(), np.round(cartesian_box, 4).tolist()))
     Delete(display)
 
 if failures:
