@@ -96,3 +96,25 @@ def test_noise_study_rows():
     assert hatch[(0.02, "cpu-quintic")] > hatch[(0.0, "cpu-quintic")]
     assert hatch[(0.02, "cpu-quintic-none")] < hatch[(0.02, "cpu-quintic")]
     assert "cc-reference" in images
+
+
+def test_cleaner_verdict_allows_the_stated_psnr_tolerance():
+    """The "shades cleaner" row: a lower cross-hatch with a PSNR at most PSNR_TOLERANCE_DB lower
+    is cleaner (and the row says so); a larger PSNR drop or a higher cross-hatch is not."""
+    def verdict(psnr_drop, hatch_new):
+        results = sb.Results(settings=sb.Settings(), machine={})
+        results.images = {"v": {}}
+        results.rows = [dict(volume="v", mapper="cpu", default="old", method="a", hatch=4.0,
+                             psnr=32.60, ms=10.0),
+                        dict(volume="v", mapper="cpu", default="new", method="b", hatch=hatch_new,
+                             psnr=32.60 - psnr_drop, ms=9.0)]
+        (row,) = [r for r in sb.summary_rows(results) if r[0].startswith("CPU ray caster")]
+        assert "%g dB" % sb.PSNR_TOLERANCE_DB in row[0]
+        return row[2]
+
+    tolerance = sb.PSNR_TOLERANCE_DB
+    assert verdict(0.0, 2.6) == "yes"
+    assert verdict(-0.5, 2.6) == "yes"
+    assert verdict(0.4 * tolerance, 2.6) == "yes"
+    assert verdict(2.0 * tolerance, 2.6) == "no"
+    assert verdict(0.0, 4.1) == "no"
