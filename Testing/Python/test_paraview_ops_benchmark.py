@@ -125,3 +125,66 @@ def test_root_scheme_rows_keep_the_triangles(quick_run):
         # the smooth placements bring the area of the smooth Fuel volume closer to the stock one
         if volume == "fuel":
             assert hermite["area_difference"] < ops.AREA_TARGET
+
+
+def _grid(shape, spacing, field):
+    axes = [np.arange(n) * h for n, h in zip(shape, spacing)]
+    x, y, z = np.meshgrid(*axes, indexing="ij")
+    return field(x, y, z)
+
+
+def test_cc_tetrahedra_control_is_exact_on_a_linear_field():
+    # the plane x + 2y + 3z = c cuts the box in a polygon; marching cubes is exact on it, and so
+    # is marching tetrahedra with either placement (the Hermite cubic of a linear field is linear)
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    from vtkmodules.vtkFiltersCore import vtkContourFilter
+
+    shape, spacing = (9, 7, 8), (1.0, 1.3, 0.7)
+    values = _grid(shape, spacing, lambda x, y, z: x + 2.0 * y + 3.0 * z)
+    image = vtkImageData()
+    image.SetDimensions(*shape)
+    image.SetSpacing(*spacing)
+    array = numpy_to_vtk(values.transpose(2, 1, 0).ravel().copy())
+    array.SetName("f")
+    image.GetPointData().SetScalars(array)
+    contour = vtkContourFilter()
+    contour.SetInputData(image)
+    contour.SetValue(0, 11.3)
+    contour.Update()
+    exact = ops._surface_area(contour.GetOutput())
+    assert exact > 0
+    for hermite in (False, True):
+        area = ops._marching_tetrahedra_area(values, spacing, 11.3, hermite)
+        assert abs(area / exact - 1.0) < 1e-6, (hermite, area, exact)
+    # the CC image path reads the samples in VTK's x-fastest order
+    assert abs(ops._cc_tetrahedra_hermite_area(image, "f", 11.3) / exact - 1.0) < 1e-6
+
+
+def test_cc_tetrahedra_hermite_control_converges_on_a_sphere():
+    # |x - c|^2 = r^2: the Hermite vertices lie closer to the sphere than the linear cuts, and
+    # both areas converge at second order
+    center, radius = np.array([6.1, 5.7, 6.3]), 4.0
+    errors = {False: [], True: []}
+    for h in (0.5, 0.25):
+        shape = tuple(int(round(12.0 / h)) + 1 for _ in range(3))
+        values = _grid(shape, (h, h, h), lambda x, y, z: (x - center[0]) ** 2 +
+                       (y - center[1]) ** 2 + (z - center[2]) ** 2)
+        for hermite in errors:
+            area = ops._marching_tetrahedra_area(values, (h, h, h), radius ** 2, hermite)
+            errors[hermite].append(abs(area / (4.0 * math.pi * radius ** 2) - 1.0))
+    for hermite, (coarse, fine) in errors.items():
+        assert fine < coarse / 3.0, (hermite, errors)
+    assert errors[True][1] < errors[False][1]
+
+
+def test_hermite_rows_carry_the_cc_tetrahedra_control(quick_run):
+    _, content = quick_run
+    for row in content["table"]:
+        if row["operation"] != "contour":
+            continue
+        if row["variant"] == "%s vertices" % ops.HERMITE[0]:
+            assert row["cc_tetrahedra_area"] > 0
+        if row["variant"] is None:
+            assert len(row["iso_sensitivity"]) == len(ops.ISO_STEPS)
+            assert all(math.isfinite(x) for x in row["iso_sensitivity"])

@@ -19,13 +19,16 @@ tetrahedra's edges; contour, slice), those plus the kept samples (clip), the
 samples within one cube edge T of the line (plot over line). An operation that reconstructs
 between the samples as the Delaunay tetrahedra do stays close to it (target: RMS <= 1.2x). The
 whole volume's sample RMS is reported beside it. For Contour the surface areas of the BCC and CC
-iso-surfaces are compared too (target: within 1%), with two controls: marching tetrahedra on
-the CC samples (the interpolant's share of a difference) and the level sets of the CC samples'
-trilinear and cubic B-spline interpolants on a grid twice as fine (how far ParaView's Contour
-itself is from the level set of the function the BCC volume is sampled from). Contour runs
-twice more with the same triangles and the vertices moved along their cut edges: to the roots
-of the quintic box spline (BCC Contour's Scheme; ROOT_SCHEME) and to the roots of each edge's
-cubic Hermite interpolant (BCC Contour's Vertex Placement, the recommended setting; HERMITE).
+iso-surfaces are compared too (target: within 1%), with controls: marching tetrahedra on
+the CC samples (the extraction's share of a difference, not the lattice's), the level sets of
+the CC samples' trilinear and cubic B-spline interpolants on a grid twice as fine (how far
+ParaView's Contour itself is from the level set of the function the BCC volume is sampled from)
+and the Contour's area change when the iso value moves by 1% (how well the area is conditioned
+at that iso value). Contour runs twice more with the same triangles and the vertices moved along
+their cut edges: to the roots of the quintic box spline (BCC Contour's Scheme; ROOT_SCHEME) and
+to the roots of each edge's cubic Hermite interpolant (BCC Contour's Vertex Placement, the
+recommended setting; HERMITE), whose control is marching tetrahedra with the same Hermite
+vertices on the CC samples.
 
 Fast operations are repeated until each side has run at least MIN_TIMED_SECONDS in all (at most
 MAX_REPEATS times), so that the medians of small volumes are not those of three noisy runs.
@@ -412,6 +415,124 @@ def _cc_tetrahedra_area(cc, scalars, iso):
     return _surface_area(contour.GetOutput())
 
 
+#: the 6 tetrahedra of a cube's Freudenthal (Kuhn) split, as corner numbers (bit a: +1 along a):
+#: each is the path 0 -> e_a -> e_a + e_b -> 7 of one order (a, b, c) of the axes, so the
+#: diagonals of neighbouring cubes' shared faces agree
+FREUDENTHAL_TETRAHEDRA = tuple((0, 1 << a, (1 << a) | (1 << b), 7)
+                               for a, b in ((0, 1), (0, 2), (1, 0), (1, 2), (2, 0), (2, 1)))
+#: cubes per slab of the Hermite control (bounds its arrays to a few tens of MB)
+CONTROL_SLAB_CUBES = 200_000
+
+
+def _monotone_hermite_roots(a, b, d0, d1):
+    """Roots in [0, 1] of the monotone cubic Hermite interpolants of edges with end values a, b
+    (of opposite signs, the iso value subtracted) and derivatives d0, d1 per unit t, limited as
+    Fritsch and Carlson do (SIAM J. Numer. Anal. 17(2), 1980), found by bisection: the placement
+    of BCC Contour's CUBIC_HERMITE, here in numpy for the CC control."""
+    s = b - a
+    alpha, beta = np.maximum(0.0, d0 / s), np.maximum(0.0, d1 / s)
+    radius = np.hypot(alpha, beta)
+    tau = np.where(radius > 3.0, 3.0 / np.maximum(radius, 1e-300), 1.0)
+    d0, d1 = alpha * tau * s, beta * tau * s
+    c2, c3 = 3.0 * s - 2.0 * d0 - d1, d0 + d1 - 2.0 * s
+    lo, hi = np.zeros_like(a), np.ones_like(a)
+    for _ in range(40):
+        t = 0.5 * (lo + hi)
+        same = (a + t * (d0 + t * (c2 + t * c3)) < 0.0) == (a < 0.0)
+        lo, hi = np.where(same, t, lo), np.where(same, hi, t)
+    return 0.5 * (lo + hi)
+
+
+def _marching_tetrahedra_area(values, spacing, iso, hermite):
+    """Area of the iso-surface of samples ``values`` (array [x, y, z]) on a Cartesian grid of
+    ``spacing`` by marching tetrahedra on the Freudenthal split of its cubes, each vertex at the
+    linear cut of its edge or (``hermite``) at the root of the edge's monotone cubic Hermite
+    interpolant of the two samples and their central-difference gradients (one-sided at the
+    border; exact on linear fields), as BCC Contour's CUBIC_HERMITE places them on the BCC
+    lattice. Quadrilaterals are split along one diagonal."""
+    values = np.asarray(values, dtype=float)
+    spacing = np.asarray(spacing, dtype=float)
+    gradients = np.stack(np.gradient(values, *spacing), axis=-1) if hermite else None
+    corners = np.array([[(c >> a) & 1 for a in range(3)] for c in range(8)])
+    nx, ny, nz = (n - 1 for n in values.shape)
+    planes = max(1, CONTROL_SLAB_CUBES // max(1, nx * ny))
+    total = 0.0
+
+    def triangle_area(p, q, r):
+        return 0.5 * np.linalg.norm(np.cross(q - p, r - p), axis=1).sum()
+
+    for z0 in range(0, nz, planes):
+        cubes = np.stack(np.meshgrid(np.arange(nx), np.arange(ny), np.arange(z0, min(nz, z0 + planes)),
+                                     indexing="ij"), axis=-1).reshape(-1, 3)
+        for tetrahedron in FREUDENTHAL_TETRAHEDRA:
+            ijk = cubes[:, None, :] + corners[list(tetrahedron)][None, :, :]
+            f = values[ijk[..., 0], ijk[..., 1], ijk[..., 2]] - iso
+            x = ijk * spacing
+            g = gradients[ijk[..., 0], ijk[..., 1], ijk[..., 2]] if hermite else None
+            code = ((f > 0.0) * (1 << np.arange(4))).sum(axis=1)
+
+            def cut(rows, i, j):
+                a, b = f[rows, i], f[rows, j]
+                edge = x[rows, j] - x[rows, i]
+                if hermite:
+                    t = _monotone_hermite_roots(a, b, (g[rows, i] * edge).sum(axis=1),
+                                                (g[rows, j] * edge).sum(axis=1))
+                else:
+                    t = a / (a - b)
+                return x[rows, i] + t[:, None] * edge
+
+            for case in range(1, 15):
+                rows = code == case
+                if not rows.any():
+                    continue
+                above = [v for v in range(4) if case >> v & 1]
+                below = [v for v in range(4) if not case >> v & 1]
+                if len(above) == 2:
+                    (a, b), (c, d) = above, below
+                    p0, p1, p2, p3 = cut(rows, a, c), cut(rows, a, d), cut(rows, b, d), cut(rows, b, c)
+                    total += triangle_area(p0, p1, p2) + triangle_area(p0, p2, p3)
+                else:
+                    lone, others = (above[0], below) if len(above) == 1 else (below[0], above)
+                    total += triangle_area(*(cut(rows, lone, other) for other in others))
+    return float(total)
+
+
+def _cc_tetrahedra_hermite_area(cc, scalars, iso):
+    """The control of the cubic Hermite rows: marching tetrahedra with cubic Hermite vertices on
+    the CC samples themselves (_marching_tetrahedra_area), the share of an area difference that
+    comes from the extraction (tetrahedra and this placement against marching cubes) rather
+    than from the lattice. None above CONTROL_MAX_SAMPLES samples."""
+    if cc.GetNumberOfPoints() > CONTROL_MAX_SAMPLES:
+        return None
+    nx, ny, nz = cc.GetDimensions()
+    values = _values(cc, scalars).reshape(nz, ny, nx).transpose(2, 1, 0)
+    return _marching_tetrahedra_area(values, cc.GetSpacing(), iso, hermite=True)
+
+
+#: relative changes of the iso value for the sensitivity of the reference area
+ISO_STEPS = (-0.05, -0.01, 0.01, 0.05)
+
+
+def _iso_sensitivity(cc, scalars, iso):
+    """How strongly the reference area depends on the iso value: the relative change of the
+    area of vtkContourFilter (the filter behind ParaView's Contour) on the CC samples when the
+    iso value is moved by each of ISO_STEPS (relative), in their order."""
+    from vtkmodules.vtkFiltersCore import vtkContourFilter
+
+    def area(value):
+        contour = vtkContourFilter()
+        contour.SetInputData(cc)
+        contour.SetInputArrayToProcess(0, 0, 0, 0, scalars)
+        contour.SetValue(0, value)
+        contour.Update()
+        return _surface_area(contour.GetOutput())
+
+    base = area(iso)
+    if base <= 0.0:
+        return None
+    return [area(iso * (1.0 + step)) / base - 1.0 for step in ISO_STEPS]
+
+
 # ----------------------------------------------------------------------------
 # The proxies
 class _Session:
@@ -555,6 +676,10 @@ def measure(settings, log=print):
                     row["cc_tetrahedra_area"] = _cc_tetrahedra_area(cc, scalars, iso)
                     row["upsampled_areas"] = _upsampled_areas(cc, iso)
                     row["iso_density"] = _iso_density(_values(cc, scalars), iso)
+                    row["iso_sensitivity"] = _iso_sensitivity(cc, scalars, iso)
+                elif variant[1] == "VertexPlacement":
+                    # the same extraction on the CC samples
+                    row["cc_tetrahedra_area"] = _cc_tetrahedra_hermite_area(cc, scalars, iso)
             else:
                 row["bcc_rms"] = _rms(_values(outputs["bcc"], scalars), probed)
             reference = _reference_samples(okey, bcc, lattice, sample_values, iso)
@@ -639,8 +764,11 @@ def markdown_report(results, command=None):
              "ends of the lattice edges the cut crosses; for Clip also the kept samples; for Plot "
              "Over Line the samples within one cube edge of the line), contour area within %.0f%%. In "
              "brackets: the area that marching tetrahedra give on the CC samples themselves (their "
-             "cubes split into 5 tetrahedra), the share of an area difference that comes from the "
-             "piecewise-linear interpolant rather than from the lattice (volumes up to %d samples)."
+             "cubes split into 5 tetrahedra; in the cubic Hermite rows into the 6 Freudenthal "
+             "tetrahedra with the same Hermite vertices, central-difference gradients), the share "
+             "of an area difference that comes from the extraction (tetrahedra and their vertex "
+             "placement against ParaView's marching cubes) rather than from the lattice (volumes "
+             "up to %d samples)."
              % (TIME_TARGET, RMS_TARGET, 100 * AREA_TARGET, CONTROL_MAX_SAMPLES), ""]
     text += ["Rows \"%s roots\": BCC Contour with Scheme %s, the vertices at the roots of that "
              "reconstruction along the cut edges instead of the linear cuts; its time is the "
@@ -658,7 +786,9 @@ def markdown_report(results, command=None):
                 (results.volumes[vkey]["label"], case,
                  "%+.2f%%" % (100.0 * (upsampled["trilinear"] / row["stock_area"] - 1.0)),
                  "%+.2f%%" % (100.0 * (upsampled["cubic"] / row["stock_area"] - 1.0)),
-                 format_number(row.get("iso_density"), 3)))
+                 format_number(row.get("iso_density"), 3),
+                 " / ".join("%+.2f%%" % (100.0 * x) for x in row["iso_sensitivity"])
+                 if row.get("iso_sensitivity") else "-"))
     if reference_lines:
         text += ["How biased the area reference is: the area of the level set of the CC samples' "
                  "trilinear interpolant and of their cubic B-spline interpolant (the function the "
@@ -667,10 +797,17 @@ def markdown_report(results, command=None):
                  "(volumes up to %d samples). Iso density: the CC samples within half a "
                  "histogram bin (%d bins over the range) of the iso value over the mean count of "
                  "the bins above the background one; below 1 the iso value separates materials, "
-                 "above 1 it lies in a plateau of the data, where noise folds any iso-surface."
-                 % (UPSAMPLED_MAX_SAMPLES, HISTOGRAM_BINS), ""]
+                 "above 1 it lies in a plateau of the data, where noise folds any iso-surface. "
+                 "Iso sensitivity: the change of the Contour's area when the iso value moves by "
+                 "%s; a surface between materials moves and its area changes smoothly, one above "
+                 "a plateau of the data jumps on one side (the plateau's folds join it), and "
+                 "there a reconstruction that differs from the CC data's by a small fraction of "
+                 "the samples' RMS changes the area by more than the target."
+                 % (UPSAMPLED_MAX_SAMPLES, HISTOGRAM_BINS,
+                    " / ".join("%+g%%" % (100 * step) for step in ISO_STEPS)), ""]
         text += [markdown_table(("volume", "operation", "trilinear level set vs Contour",
-                                 "cubic B-spline level set vs Contour", "iso density"),
+                                 "cubic B-spline level set vs Contour", "iso density",
+                                 "iso sensitivity"),
                                 reference_lines), ""]
     return "\n".join(text)
 
