@@ -50,9 +50,11 @@ namespace
 using Content = vtkBCCTextureSlicingGL::Content;
 constexpr int TransferFunctionBins = vtkBCCTextureSlicingGL::TransferFunctionBins;
 constexpr int MaxSlices = 16384;
-/** Samples per brick edge of empty-space skipping: every brick a slice cuts is one more polygon,
- * so the bricks are coarser than a ray caster's. */
-constexpr int SkippingBrickSize = 16;
+/** Samples per brick edge of empty-space skipping: a slice is cut along the faces of the bricks
+ * (2D) or of boxes of them (3D), each edge one more pass over the pixel blocks it crosses, so the
+ * bricks are coarser than a ray caster's (3D merges its bricks, so they can be smaller). */
+constexpr int SkippingBrickSize2D = 16;
+constexpr int SkippingBrickSize3D = 8;
 /** The fraction of empty bricks below which skipping draws the whole slices. */
 constexpr double MinimumEmptyFraction = 0.1;
 
@@ -142,6 +144,10 @@ public:
   std::string OccupancyKey;           // the data, array and reach the grid was built from
   std::vector<double> BrickPlanes[3]; // brick boundaries per axis (data coordinates, clamped to Bounds)
   std::vector<unsigned char> Drawn;   // per brick: slices are drawn in it this frame
+  // 3D: the drawn bricks merged into disjoint boxes (brick ranges [lo, hi) per axis), and the
+  // box of each brick (-1: not drawn)
+  std::vector<std::array<bcc::Index, 6>> Boxes;
+  std::vector<int> BoxOf;
   bool Skipping = false;              // this frame draws only in the Drawn bricks
   double SliceArea = 0.0, DrawnArea = 0.0; // of the frame's slice polygons
   double LastSkipped = 0.0;
@@ -168,11 +174,13 @@ public:
   bool SkipReach(const Frame& frame, std::array<double, 3>& reach) const;
   /** The test on a brick's [min, max] that says that it adds nothing to the frame's image. */
   std::function<bool(double, double)> EmptyTest(const Frame& frame) const;
-  /** The box of brick b (data coordinates). */
-  void BrickBox(bcc::Index b, double box[6]) const;
-  /** Per slice s (t = (first - s) spacing): the drawn bricks the plane n.x = t may cut. */
-  std::vector<std::vector<bcc::Index>> BricksPerSlice(
+  /** Merges the drawn bricks into Boxes (greedily along x, then y, then z) and fills BoxOf. */
+  void MergeBoxes();
+  /** Per slice s (t = (first - s) spacing): the boxes the plane n.x = t may cut. */
+  std::vector<std::vector<int>> BoxesPerSlice(
     const double n[3], double spacing, double first, int slices) const;
+  /** Appends the triangles of plane n.x = t inside box `box` (none when it misses); its area. */
+  double AppendBoxPiece(const double n[3], double t, int box);
   /** The transfer-function table and, when asked, the pre-integration table, uploaded. */
   bool UploadTables(vtkBCCTextureSlicingMapper* self, vtkVolumeProperty* property,
     bool preIntegration, Frame& frame);
@@ -823,10 +831,10 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::Slices3D(
   }
   const int slices = static_cast<int>(first - last) + 1;
   const bool skip = slices > 0 && this->ReadySkipping(self, frame);
-  std::vector<std::vector<bcc::Index>> bricks;
+  std::vector<std::vector<int>> boxes;
   if (skip)
   {
-    bricks = this->BricksPerSlice(n, spacing, first, slices);
+    boxes = this->BoxesPerSlice(n, spacing, first, slices);
   }
   for (int slice = 0; slice < slices; ++slice)
   {
@@ -843,32 +851,14 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::Slices3D(
       AppendPolygon(this->Vertices, poly, count);
       continue;
     }
-    // One piece per slice: the plane clipped to the bounding box of the drawn bricks it cuts
-    // (the empty bricks inside add nothing, as without skipping). Pieces per brick would tile
-    // the slice with edges of their own, whose partly covered pixel blocks a software
-    // rasteriser shades once per piece, and merged boxes of bricks meet in T-junctions that
-    // rasterise with cracks and double hits.
+    // One piece per box of drawn bricks the plane cuts (the empty bricks add nothing, as
+    // without skipping). Where the pieces of two boxes meet, both have a vertex at every
+    // point where either one's edge ends (AppendBoxPiece), so the shared edges rasterise
+    // without cracks or double hits.
     this->SliceArea += PolygonArea(poly, count);
-    if (bricks[slice].empty())
+    for (const int b : boxes[slice])
     {
-      continue;
-    }
-    double cover[6] = { box[1], box[0], box[3], box[2], box[5], box[4] };
-    for (const bcc::Index b : bricks[slice])
-    {
-      double brick[6];
-      this->BrickBox(b, brick);
-      for (int a = 0; a < 3; ++a)
-      {
-        cover[2 * a] = std::min(cover[2 * a], brick[2 * a]);
-        cover[2 * a + 1] = std::max(cover[2 * a + 1], brick[2 * a + 1]);
-      }
-    }
-    const int pieceCount = ClipPlaneToBox(n, t, cover, poly);
-    if (pieceCount >= 3)
-    {
-      AppendPolygon(this->Vertices, poly, pieceCount);
-      this->DrawnArea += PolygonArea(poly, pieceCount);
+      this->DrawnArea += this->AppendBoxPiece(n, t, b);
     }
   }
   return true;
@@ -1118,8 +1108,9 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::ReadySkipping(
   const bool coefficients = frame.Texture == Content::Coefficients;
   const std::vector<float>& values = coefficients ? this->Samples.Coefficients : this->Samples.Values;
   std::ostringstream key;
-  key << this->Samples.DataTime << ":" << coefficients << ":" << reach[0] << ":" << reach[1]
-      << ":" << reach[2];
+  const int brickSize = frame.ThreeD ? SkippingBrickSize3D : SkippingBrickSize2D;
+  key << this->Samples.DataTime << ":" << coefficients << ":" << brickSize << ":" << reach[0]
+      << ":" << reach[1] << ":" << reach[2];
   if (key.str() != this->OccupancyKey)
   {
     const bcc::Index dims[3] = { this->Samples.Dims[0], this->Samples.Dims[1], this->Samples.Dims[2] };
@@ -1127,7 +1118,7 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::ReadySkipping(
       vtkBCCSMPTools::For(begin, end, 1, [&f](vtkIdType b, vtkIdType e) { f(b, e); });
     };
     this->Begin(this->Stage.Skipping);
-    this->Occupancy.BrickSize = SkippingBrickSize;
+    this->Occupancy.BrickSize = brickSize;
     if (!this->Occupancy.Build(values.data(), 1, 0, dims, this->Samples.BCC,
           this->Samples.FirstParity, reach, parallelFor))
     {
@@ -1157,39 +1148,97 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::ReadySkipping(
     return false;
   }
   this->Drawn = this->Occupancy.Occupied;
+  if (frame.ThreeD)
+  {
+    this->MergeBoxes();
+  }
   this->Skipping = true;
   return true;
 }
 
 //------------------------------------------------------------------------------
-void vtkBCCTextureSlicingMapper::vtkInternals::BrickBox(bcc::Index b, double box[6]) const
+void vtkBCCTextureSlicingMapper::vtkInternals::MergeBoxes()
 {
   const auto& n = this->Occupancy.Bricks;
-  const bcc::Index p[3] = { b % n[0], (b / n[0]) % n[1], b / (n[0] * n[1]) };
-  for (int a = 0; a < 3; ++a)
+  this->Boxes.clear();
+  this->BoxOf.assign(this->Drawn.size(), -1);
+  auto free = [&](bcc::Index x, bcc::Index y, bcc::Index z) {
+    const bcc::Index b = this->Occupancy.BrickIndex(x, y, z);
+    return this->Drawn[b] && this->BoxOf[b] < 0;
+  };
+  for (bcc::Index z = 0; z < n[2]; ++z)
   {
-    box[2 * a] = this->BrickPlanes[a][p[a]];
-    box[2 * a + 1] = this->BrickPlanes[a][p[a] + 1];
+    for (bcc::Index y = 0; y < n[1]; ++y)
+    {
+      for (bcc::Index x = 0; x < n[0]; ++x)
+      {
+        if (!free(x, y, z))
+        {
+          continue;
+        }
+        bcc::Index x1 = x + 1, y1 = y + 1, z1 = z + 1;
+        while (x1 < n[0] && free(x1, y, z))
+        {
+          ++x1;
+        }
+        auto rowFree = [&](bcc::Index yy, bcc::Index zz) {
+          for (bcc::Index xx = x; xx < x1; ++xx)
+          {
+            if (!free(xx, yy, zz))
+            {
+              return false;
+            }
+          }
+          return true;
+        };
+        while (y1 < n[1] && rowFree(y1, z))
+        {
+          ++y1;
+        }
+        auto layerFree = [&](bcc::Index zz) {
+          for (bcc::Index yy = y; yy < y1; ++yy)
+          {
+            if (!rowFree(yy, zz))
+            {
+              return false;
+            }
+          }
+          return true;
+        };
+        while (z1 < n[2] && layerFree(z1))
+        {
+          ++z1;
+        }
+        const int id = static_cast<int>(this->Boxes.size());
+        this->Boxes.push_back({ x, x1, y, y1, z, z1 });
+        for (bcc::Index zz = z; zz < z1; ++zz)
+        {
+          for (bcc::Index yy = y; yy < y1; ++yy)
+          {
+            for (bcc::Index xx = x; xx < x1; ++xx)
+            {
+              this->BoxOf[this->Occupancy.BrickIndex(xx, yy, zz)] = id;
+            }
+          }
+        }
+      }
+    }
   }
 }
 
 //------------------------------------------------------------------------------
-std::vector<std::vector<bcc::Index>> vtkBCCTextureSlicingMapper::vtkInternals::BricksPerSlice(
+std::vector<std::vector<int>> vtkBCCTextureSlicingMapper::vtkInternals::BoxesPerSlice(
   const double n[3], double spacing, double first, int slices) const
 {
-  std::vector<std::vector<bcc::Index>> bricks(static_cast<std::size_t>(slices));
-  for (bcc::Index b = 0; b < static_cast<bcc::Index>(this->Drawn.size()); ++b)
+  std::vector<std::vector<int>> boxes(static_cast<std::size_t>(slices));
+  for (int b = 0; b < static_cast<int>(this->Boxes.size()); ++b)
   {
-    if (!this->Drawn[b])
-    {
-      continue;
-    }
-    double box[6];
-    this->BrickBox(b, box);
+    const auto& r = this->Boxes[b];
     double tmin = std::numeric_limits<double>::infinity(), tmax = -tmin;
     for (int c = 0; c < 8; ++c)
     {
-      const double p[3] = { box[c & 1], box[2 + ((c >> 1) & 1)], box[4 + ((c >> 2) & 1)] };
+      const double p[3] = { this->BrickPlanes[0][r[(c & 1)]],
+        this->BrickPlanes[1][r[2 + ((c >> 1) & 1)]], this->BrickPlanes[2][r[4 + ((c >> 2) & 1)]] };
       tmin = std::min(tmin, vtkMath::Dot(n, p));
       tmax = std::max(tmax, vtkMath::Dot(n, p));
     }
@@ -1198,10 +1247,247 @@ std::vector<std::vector<bcc::Index>> vtkBCCTextureSlicingMapper::vtkInternals::B
     const double to = std::min(slices - 1.0, first - std::ceil(tmin / spacing));
     for (double s = from; s <= to; s += 1.0)
     {
-      bricks[static_cast<std::size_t>(s)].push_back(b);
+      boxes[static_cast<std::size_t>(s)].push_back(b);
     }
   }
-  return bricks;
+  return boxes;
+}
+
+namespace
+{
+/**
+ * The point of plane n.x = t on the grid line whose coordinates along axes a < b are x_a, x_b
+ * (along the third axis c it is free). The same line and plane give the same point, whichever
+ * box asks.
+ */
+void PointOnLine(const double n[3], double t, int a, double xa, int b, double xb, double out[3])
+{
+  const int c = 3 - a - b;
+  out[a] = xa;
+  out[b] = xb;
+  out[c] = (t - n[a] * xa - n[b] * xb) / n[c];
+}
+
+/** A vertex of a box's piece: its position and the box faces it lies on (bit 2 axis + side). */
+struct PieceVertex
+{
+  double P[3];
+  int Faces;
+};
+}
+
+//------------------------------------------------------------------------------
+double vtkBCCTextureSlicingMapper::vtkInternals::AppendBoxPiece(
+  const double n[3], double t, int box)
+{
+  const auto& r = this->Boxes[box];
+  const std::vector<double>* planes = this->BrickPlanes;
+  double lo[3], hi[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    lo[a] = planes[a][r[2 * a]];
+    hi[a] = planes[a][r[2 * a + 1]];
+  }
+  // The corners: the plane on the box's 12 edges. An edge crosses where its ends' signed
+  // distances differ in sign (a distance of 0 counts as positive), as ClipPlaneToBox decides.
+  auto distance = [&](const double p[3]) { return n[0] * p[0] + n[1] * p[1] + n[2] * p[2] - t; };
+  std::vector<PieceVertex> corners;
+  for (int c = 0; c < 3; ++c)
+  {
+    const int a = c == 0 ? 1 : 0, b = c == 2 ? 1 : 2; // the fixed axes, a < b
+    for (int side = 0; side < 4; ++side)
+    {
+      const int sa = side & 1, sb = side >> 1;
+      double p0[3], p1[3];
+      p0[a] = p1[a] = sa ? hi[a] : lo[a];
+      p0[b] = p1[b] = sb ? hi[b] : lo[b];
+      p0[c] = lo[c];
+      p1[c] = hi[c];
+      const double d0 = distance(p0), d1 = distance(p1);
+      if ((d0 < 0.0) == (d1 < 0.0) || d0 == d1)
+      {
+        continue;
+      }
+      PieceVertex v;
+      PointOnLine(n, t, a, p0[a], b, p0[b], v.P);
+      v.P[c] = std::min(hi[c], std::max(lo[c], v.P[c]));
+      v.Faces = (1 << (2 * a + sa)) | (1 << (2 * b + sb));
+      auto same = std::find_if(corners.begin(), corners.end(), [&](const PieceVertex& w) {
+        return w.P[0] == v.P[0] && w.P[1] == v.P[1] && w.P[2] == v.P[2];
+      });
+      if (same != corners.end())
+      {
+        same->Faces |= v.Faces; // a box corner on the plane
+      }
+      else
+      {
+        corners.push_back(v);
+      }
+    }
+  }
+  const int count = static_cast<int>(corners.size());
+  if (count < 3)
+  {
+    return 0.0;
+  }
+  // Counter-clockwise about n, as ClipPlaneToBox orders them.
+  double centre[3] = { 0, 0, 0 };
+  for (const PieceVertex& v : corners)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      centre[a] += v.P[a] / count;
+    }
+  }
+  double u[3], w[3];
+  vtkMath::Perpendiculars(n, u, w, 0.0);
+  std::vector<std::pair<double, int>> order(count);
+  for (int i = 0; i < count; ++i)
+  {
+    const double d[3] = { corners[i].P[0] - centre[0], corners[i].P[1] - centre[1],
+      corners[i].P[2] - centre[2] };
+    order[i] = { std::atan2(vtkMath::Dot(d, w), vtkMath::Dot(d, u)), i };
+  }
+  std::sort(order.begin(), order.end());
+  double outline[12][3];
+  for (int i = 0; i < count && i < 12; ++i)
+  {
+    std::copy_n(corners[order[i].second].P, 3, outline[i]);
+  }
+  const double area = PolygonArea(outline, std::min(count, 12));
+  // Along each edge (on one face of the box), the points where the piece of a box beyond
+  // that face begins or ends: the edge's crossings with the brick grid's lines on the face
+  // where the box of the brick across changes. The neighbour's piece has its own corner or
+  // such a point there, at the same position (PointOnLine), so the two share every vertex of
+  // their common edges (no T-junctions).
+  std::vector<PieceVertex> ring;
+  for (int i = 0; i < count; ++i)
+  {
+    const PieceVertex& p = corners[order[i].second];
+    const PieceVertex& q = corners[order[(i + 1) % count].second];
+    ring.push_back(p);
+    const int common = p.Faces & q.Faces;
+    if (common == 0 || (common & (common - 1)) != 0)
+    {
+      continue; // no face, or along a box edge
+    }
+    int face = 0;
+    while (!(common & (1 << face)))
+    {
+      ++face;
+    }
+    const int a = face / 2, side = face % 2;
+    const bcc::Index across = side ? r[2 * a + 1] : r[2 * a] - 1;
+    if (across < 0 || across >= this->Occupancy.Bricks[a])
+    {
+      continue; // the volume's face
+    }
+    const double x = side ? hi[a] : lo[a];
+    std::vector<std::pair<double, PieceVertex>> cuts; // (parameter along p -> q, point)
+    for (int b = 0; b < 3; ++b)
+    {
+      if (b == a || p.P[b] == q.P[b])
+      {
+        continue;
+      }
+      for (bcc::Index j = r[2 * b] + 1; j < r[2 * b + 1]; ++j)
+      {
+        const double y = planes[b][j];
+        const double s = (y - p.P[b]) / (q.P[b] - p.P[b]);
+        if (!(s > 0.0 && s < 1.0))
+        {
+          continue;
+        }
+        PieceVertex v;
+        if (a < b)
+        {
+          PointOnLine(n, t, a, x, b, y, v.P);
+        }
+        else
+        {
+          PointOnLine(n, t, b, y, a, x, v.P);
+        }
+        v.Faces = 1 << face;
+        cuts.emplace_back(s, v);
+      }
+    }
+    if (cuts.empty())
+    {
+      continue;
+    }
+    std::sort(cuts.begin(), cuts.end(),
+      [](const std::pair<double, PieceVertex>& l, const std::pair<double, PieceVertex>& m) {
+        return l.first < m.first;
+      });
+    // The box across at the middle of each stretch between cuts.
+    auto boxAcross = [&](double s0, double s1) {
+      const double s = 0.5 * (s0 + s1);
+      bcc::Index brick[3];
+      brick[a] = across;
+      for (int b = 0; b < 3; ++b)
+      {
+        if (b != a)
+        {
+          const double y = p.P[b] + s * (q.P[b] - p.P[b]);
+          const auto at = std::upper_bound(planes[b].begin(), planes[b].end(), y) - planes[b].begin() - 1;
+          brick[b] = std::min<bcc::Index>(std::max<bcc::Index>(at, r[2 * b]), r[2 * b + 1] - 1);
+        }
+      }
+      return this->BoxOf[this->Occupancy.BrickIndex(brick[0], brick[1], brick[2])];
+    };
+    int before = boxAcross(0.0, cuts[0].first);
+    for (std::size_t k = 0; k < cuts.size(); ++k)
+    {
+      const double next = k + 1 < cuts.size() ? cuts[k + 1].first : 1.0;
+      const int after = boxAcross(cuts[k].first, next);
+      if (after != before)
+      {
+        ring.push_back(cuts[k].second);
+      }
+      before = after;
+    }
+  }
+  // Triangles by ear clipping: an ear (p, v, q) is cut off only where p and q share no face,
+  // so that no triangle is flat and no chord passes through a vertex of the ring.
+  auto emit = [&](const PieceVertex& p0, const PieceVertex& p1, const PieceVertex& p2) {
+    for (const PieceVertex* v : { &p0, &p1, &p2 })
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        this->Vertices.push_back(static_cast<float>(v->P[a]));
+      }
+    }
+  };
+  while (ring.size() > 3)
+  {
+    const std::size_t m = ring.size();
+    std::size_t ear = m;
+    for (std::size_t i = 0; i < m; ++i)
+    {
+      if (!(ring[(i + m - 1) % m].Faces & ring[(i + 1) % m].Faces))
+      {
+        ear = i;
+        break;
+      }
+    }
+    if (ear == m)
+    {
+      // No such ear: a fan about the centre (strictly inside the convex piece).
+      PieceVertex c{ { centre[0], centre[1], centre[2] }, 0 };
+      for (std::size_t i = 0; i < m; ++i)
+      {
+        emit(c, ring[i], ring[(i + 1) % m]);
+      }
+      return area;
+    }
+    emit(ring[(ear + m - 1) % m], ring[ear], ring[(ear + 1) % m]);
+    ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(ear));
+  }
+  if (!(ring[0].Faces & ring[1].Faces & ring[2].Faces))
+  {
+    emit(ring[0], ring[1], ring[2]);
+  }
+  return area;
 }
 
 //------------------------------------------------------------------------------

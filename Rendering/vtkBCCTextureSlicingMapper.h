@@ -148,10 +148,11 @@ public:
   ///@{
   /**
    * Empty-space skipping (default on): each slice is drawn only over the
-   * bricks of 16^3 samples (bccOccupancyGrid.h) that can add to the
-   * image (3D: over their bounding box in the slice), decided per frame from the range of the samples (or quintic
-   * coefficients) within the scheme's reach of each brick and the current
-   * transfer function and blend mode; the image is the same as without it.
+   * bricks (bccOccupancyGrid.h; 8^3 samples in 3D, merged into boxes, 16^3
+   * in 2D) that can add to the image, decided per frame from the range of
+   * the samples (or quintic coefficients) within the scheme's reach of each
+   * brick and the current transfer function and blend mode. The image is the
+   * same as without it.
    */
   vtkSetMacro(EmptySpaceSkipping, vtkTypeBool);
   vtkGetMacro(EmptySpaceSkipping, vtkTypeBool);

@@ -1,7 +1,8 @@
 """Empty-space skipping of vtkBCCTextureSlicingMapper: the image with skipping equals the image
 without it within 1/255 (every mode, blend mode and classification, each 3D scheme, BCC and
 Cartesian volumes, perspective, a camera inside the volume, a piece starting at an odd plane,
-ShearAlongView, NaN samples, a transfer function that changes between frames), skipping leaves
+ShearAlongView, NaN samples, a transfer function that changes between frames, many small
+islands whose pieces meet along shared edges inside the slices), skipping leaves
 out slice area where the volume is empty, a site that only the quintic box spline's wide kernel
 reaches is not skipped, and the refusals (cropping, clipping planes) stay. Needs a display (run
 under xvfb-run).
@@ -19,8 +20,8 @@ from volume_scenes import (VolumeScene, close_windows, display_keeper,  # noqa: 
 
 SIZE = 128
 TOLERANCE = 1.0 / 255.0 + 1e-9
-#: the least slice area skipped on the blobs: 3D slicing draws each slice over the bounding box
-#: of the drawn bricks it cuts (between the blobs too), 2D slicing the drawn bricks themselves
+#: the least slice area skipped on the blobs: 3D slicing draws each slice over boxes of drawn
+#: bricks, 2D slicing over the drawn bricks themselves
 MIN_SKIPPED = {"3d": 0.05, "2d": 0.15, "2d-blend": 0.15}
 MODES = ["3d", "2d", "2d-blend"]
 RENDER_MODES = ["composite", "shaded", "tone", "pre-classified", "pre-integrated", "mip",
@@ -216,6 +217,46 @@ def test_a_site_only_the_wide_kernel_reaches_is_not_skipped():
         assert full.max() > 0.1, scheme
         assert difference <= TOLERANCE, scheme
         assert skipped > 0.5, scheme
+
+
+def islands(lattice, dims, count=60, radius=0.09, seed=19):
+    """`count` small Gaussian islands at random places in [-1, 1]^3 (the maximum of them), on
+    the lattice and dims of gaussian_blobs: under a narrow opacity ramp the drawn bricks are
+    scattered, so 3D skipping cuts the slices into many pieces of different sizes."""
+    data = blobs(lattice, dims)
+    centres = np.random.default_rng(seed).uniform(-0.9, 0.9, (count, 3))
+    nx, ny, nz = data.GetDimensions()
+    origin, spacing = np.array(data.GetOrigin()), np.array(data.GetSpacing())
+    k, j, i = np.meshgrid(np.arange(nz), np.arange(ny), np.arange(nx), indexing="ij")
+    shift = 0.5 * ((k + data.GetExtent()[4]) % 2) if lattice == "bcc" else 0.0
+    x = origin[0] + (i + shift) * spacing[0]
+    y = origin[1] + (j + shift) * spacing[1]
+    z = origin[2] + k * spacing[2]
+    field = np.zeros(x.shape)
+    for c in centres:
+        field = np.maximum(field, np.exp(-((x - c[0]) ** 2 + (y - c[1]) ** 2 + (z - c[2]) ** 2)
+                                         / radius ** 2))
+    probe = nx // 3 + nx * (ny // 2 + ny * (nz // 2))  # the positions are the lattice's
+    assert np.allclose(data.GetPoint(probe), (x.flat[probe], y.flat[probe], z.flat[probe]))
+    vtk_to_numpy(data.GetPointData().GetScalars())[:] = field.ravel()
+    data.GetPointData().GetScalars().Modified()
+    return data
+
+
+@pytest.mark.parametrize("lattice", ["bcc", "cc"])
+@pytest.mark.parametrize("direction", [(-0.6, -0.5, -0.62), (0.3, -0.8, 0.5), (0.05, 0.1, -0.99)])
+def test_many_small_islands_give_no_cracks(lattice, direction):
+    """Where the pieces of neighbouring boxes of drawn bricks meet inside a slice, they share
+    their vertices: nearly opaque islands scattered over the volume, so that a pixel missed or
+    drawn twice along a shared edge would show, give the same image as without skipping."""
+    data = islands(lattice, (64, 64, 128) if lattice == "bcc" else (96, 96, 96))
+    prop = transfer_function(opacity=0.9, ramp=(0.45, 0.5), unit=0.02)
+    pair = Pair(data, prop, size=256)
+    point_camera(pair.camera, direction=direction, scale=1.2)
+    difference, skipped, full = pair.compare()
+    assert full.max() > 0.3
+    assert difference <= TOLERANCE
+    assert skipped > 0.15, skipped
 
 
 @pytest.mark.parametrize("case", ["cropping", "clipping"])
