@@ -864,10 +864,22 @@ void vtkBCCTextureSlicingGL::Resolve(vtkObject* caller, int blend)
   vtkTextureObject* accumulation = this->Framebuffer->GetColorAttachmentAsTextureObject(1);
   accumulation->Activate();
   resolver->SetUniformi("accumulation", accumulation->GetTextureUnit());
-  this->TFTexture->Activate();
-  resolver->SetUniformi("transferFunction", this->TFTexture->GetTextureUnit());
+  // Blend 0 and 5 run between slices: the transfer function stays on the slices' unit.
+  const bool classify = blend >= 1 && blend <= 3;
+  if (classify)
+  {
+    this->TFTexture->Activate();
+    resolver->SetUniformi("transferFunction", this->TFTexture->GetTextureUnit());
+  }
+  if (blend == 5)
+  {
+    resolver->SetUniformf("terminationOpacity", static_cast<float>(TerminationOpacity));
+  }
   glDrawArrays(GL_TRIANGLES, 0, 6);
-  this->TFTexture->Deactivate();
+  if (classify)
+  {
+    this->TFTexture->Deactivate();
+  }
   accumulation->Deactivate();
   this->QuadVAO->Release();
 }
@@ -926,7 +938,50 @@ void vtkBCCTextureSlicingGL::Composite(vtkObject* caller, vtkRenderer* renderer,
     state->vtkglDisable(GL_DEPTH_TEST);
   }
   state->vtkglDisable(GL_CULL_FACE);
-  if (accumulate)
+  // Front to back into the accumulation buffer (cleared), with early ray termination: this
+  // needs the depth buffer (the scene's copied into the framebuffer).
+  const bool frontToBack = !accumulate && !frame.SliceStarts.empty() && useFramebuffer && depthCopied;
+  if (frontToBack)
+  {
+    this->Framebuffer->ActivateDrawBuffer(1);
+    state->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    state->vtkglClear(GL_COLOR_BUFFER_BIT);
+    state->vtkglBlendFuncSeparate(GL_ONE_MINUS_DST_ALPHA, GL_ONE, GL_ONE_MINUS_DST_ALPHA, GL_ONE);
+    const std::size_t slices = frame.SliceStarts.size();
+    for (std::size_t done = 0; done < slices; ++done)
+    {
+      const std::size_t s = slices - 1 - done; // the vertices come back to front
+      const std::size_t first = frame.SliceStarts[s];
+      const std::size_t end = s + 1 < slices ? frame.SliceStarts[s + 1] : vertexCount;
+      if (done > 0 && done % TerminationInterval == 0)
+      {
+        // The pixels that are opaque by now take no more fragments (depth 0 there).
+        vtkOpenGLState::ScopedglColorMask colourMask(state);
+        vtkOpenGLState::ScopedglDepthFunc depthFunction(state);
+        state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+        state->vtkglDepthFunc(GL_ALWAYS);
+        state->vtkglDepthMask(GL_TRUE);
+        this->Framebuffer->ActivateDrawBuffer(0);
+        this->Resolve(caller, 5);
+        this->Framebuffer->ActivateDrawBuffer(1);
+        state->vtkglDepthMask(GL_FALSE);
+        this->Context->GetShaderCache()->ReadyShaderProgram(program);
+      }
+      if (end > first)
+      {
+        this->VAO->Bind();
+        glDrawArrays(GL_TRIANGLES, static_cast<GLint>(first), static_cast<GLsizei>(end - first));
+        this->VAO->Release();
+      }
+    }
+    this->DeactivateTextures();
+    // The composite over the scene.
+    this->Framebuffer->ActivateDrawBuffer(0);
+    state->vtkglDisable(GL_DEPTH_TEST);
+    state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    this->Resolve(caller, 0);
+  }
+  else if (accumulate)
   {
     // The extremum (GL_MAX / GL_MIN) or the sum of the scalar, classified by Resolve().
     this->Framebuffer->ActivateDrawBuffer(1);
@@ -941,10 +996,13 @@ void vtkBCCTextureSlicingGL::Composite(vtkObject* caller, vtkRenderer* renderer,
   {
     state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   }
-  this->VAO->Bind();
-  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertexCount));
-  this->VAO->Release();
-  this->DeactivateTextures();
+  if (!frontToBack)
+  {
+    this->VAO->Bind();
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertexCount));
+    this->VAO->Release();
+    this->DeactivateTextures();
+  }
   if (accumulate)
   {
     state->vtkglBlendEquation(GL_FUNC_ADD);

@@ -133,7 +133,23 @@ public:
     double Spacing = 1.0, UnitDistance = 1.0, MaxLength = 1.0;
     /** The box fragments are kept in (the polygons reach a little beyond it). */
     double BoundsLo[3] = { 0, 0, 0 }, BoundsHi[3] = { 1, 1, 1 };
+    /**
+     * Composite and iso-surface blending: SliceStarts[s] is the first vertex
+     * of slice s (the vertices come back to front). When given (and the
+     * scene's depth is in the framebuffer), the slices are composited front
+     * to back (under) into the accumulation buffer, and every
+     * TerminationInterval slices a pixel whose opacity has reached
+     * TerminationOpacity takes no more fragments (early ray termination by
+     * the depth test). Empty: back to front (over) into the composite.
+     */
+    std::vector<std::size_t> SliceStarts;
   };
+
+  /** Opacity from which a pixel takes no more slices (FrontToBack): what is behind adds at most
+   * half a level of an 8-bit channel. */
+  static constexpr double TerminationOpacity = 1.0 - 0.5 / 255.0;
+  /** Slices drawn between two tests of the pixels' opacity. */
+  static constexpr int TerminationInterval = 16;
 
   /** Releases the resources of another context when `window` is new. */
   void UseContext(vtkOpenGLRenderWindow* window);
@@ -239,7 +255,9 @@ private:
   /** Blends the slices over the scene (and resolves MIP / MinIP / additive). */
   void Composite(vtkObject* caller, vtkRenderer* renderer, vtkShaderProgram* program,
     const Frame& frame, std::size_t vertexCount);
-  /** Classifies the accumulation buffer over the composite (MIP / MinIP / additive). */
+  /** Classifies the accumulation buffer over the composite (MIP / MinIP / additive), lays the
+   * front-to-back composite over it (blend 0) or marks its opaque pixels in the depth
+   * buffer (blend 5: early ray termination). */
   void Resolve(vtkObject* caller, int blend);
 
   Volume3D Volumes[3]; // [2]: the storage; [0], [1]: re-laid along x, y (ShearAlongView)

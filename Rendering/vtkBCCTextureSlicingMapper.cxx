@@ -846,6 +846,7 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::Slices3D(
       continue;
     }
     ++this->LastSlices;
+    frame.SliceStarts.push_back(this->Vertices.size() / 3);
     if (!skip)
     {
       AppendPolygon(this->Vertices, poly, count);
@@ -907,6 +908,7 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::Slices2D(
       poly[v][c] = corner[v][1];
     }
     ++this->LastSlices;
+    frame.SliceStarts.push_back(this->Vertices.size() / 3);
     if (!skip)
     {
       AppendPolygon(this->Vertices, poly, 4);
@@ -1711,6 +1713,12 @@ void vtkBCCTextureSlicingMapper::Render(vtkRenderer* renderer, vtkVolume* volume
   if (!in.UploadTables(this, property, this->Classification == PRE_INTEGRATION, frame))
   {
     return;
+  }
+  if (!this->EmptySpaceSkipping || (frame.Blend != 0 && frame.Blend != 4))
+  {
+    // Only composite and iso-surface blending end rays early, and only with skipping on
+    // (vtkBCCTextureSlicingGL::Frame::SliceStarts).
+    frame.SliceStarts.clear();
   }
   if (!in.Vertices.empty())
   {

@@ -151,8 +151,10 @@ public:
    * bricks (bccOccupancyGrid.h; 8^3 samples in 3D, merged into boxes, 16^3
    * in 2D) that can add to the image, decided per frame from the range of
    * the samples (or quintic coefficients) within the scheme's reach of each
-   * brick and the current transfer function and blend mode. The image is the
-   * same as without it.
+   * brick and the current transfer function and blend mode. Composite and
+   * iso-surface blending also composite the slices front to back and end
+   * each pixel once its opacity is within half an 8-bit level of 1 (early
+   * ray termination). The image is the same as without it within 1/255.
    */
   vtkSetMacro(EmptySpaceSkipping, vtkTypeBool);
   vtkGetMacro(EmptySpaceSkipping, vtkTypeBool);

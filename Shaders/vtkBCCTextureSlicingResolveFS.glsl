@@ -3,15 +3,36 @@
 // slices left in the accumulation buffer (the extremum of the normalised
 // scalar, or the additive sum; .y says whether a slice covered the pixel) and
 // writes associated colour for (ONE, ONE_MINUS_SRC_ALPHA) over the scene.
-// BCC_BLEND 1 maximum, 2 minimum, 3 additive (prepended by the mapper).
+// BCC_BLEND 1 maximum, 2 minimum, 3 additive (prepended by the mapper);
+// 0: the accumulation is a front-to-back composite (associated colour), laid
+// over the scene as it is; 5: early ray termination, depth 0 (nothing passes
+// the depth test behind it) where the composite's opacity has reached
+// terminationOpacity, nothing elsewhere.
 //VTK::BCCSlicingDefines::Dec
 uniform sampler2D accumulation;
 uniform sampler2D transferFunction; // bin b's centre at u = (b + 0.5) / N, clamp to edge
+#if BCC_BLEND == 5
+uniform float terminationOpacity;
+#endif
 out vec4 fragOutput0;
 
 void main()
 {
   vec4 acc = texelFetch(accumulation, ivec2(gl_FragCoord.xy), 0);
+#if BCC_BLEND == 0 || BCC_BLEND == 5
+#if BCC_BLEND == 5
+  if (acc.a < terminationOpacity)
+  {
+    discard;
+  }
+  gl_FragDepth = 0.0;
+#endif
+  if (acc.a <= 0.0)
+  {
+    discard;
+  }
+  fragOutput0 = acc;
+#else
 #if BCC_BLEND == 2
   bool covered = acc.y < 0.5;
 #else
@@ -27,5 +48,6 @@ void main()
 #else
   vec4 c = texture(transferFunction, vec2(clamp(acc.x, 0.0, 1.0), 0.5));
   fragOutput0 = vec4(c.rgb * c.a, c.a);
+#endif
 #endif
 }

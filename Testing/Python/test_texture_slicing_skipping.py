@@ -2,7 +2,8 @@
 without it within 1/255 (every mode, blend mode and classification, each 3D scheme, BCC and
 Cartesian volumes, perspective, a camera inside the volume, a piece starting at an odd plane,
 ShearAlongView, NaN samples, a transfer function that changes between frames, many small
-islands whose pieces meet along shared edges inside the slices), skipping leaves
+islands whose pieces meet along shared edges inside the slices, early ray termination under an
+opaque transfer function with geometry in front), skipping leaves
 out slice area where the volume is empty, a site that only the quintic box spline's wide kernel
 reaches is not skipped, and the refusals (cropping, clipping planes) stay. Needs a display (run
 under xvfb-run).
@@ -13,6 +14,8 @@ import vtkbcc
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPlane
+from vtkmodules.vtkFiltersSources import vtkSphereSource
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper
 
 from volume_scenes import (VolumeScene, close_windows, display_keeper,  # noqa: F401 (fixtures)
                            gaussian_blobs, point_camera, texture_slicer,
@@ -257,6 +260,37 @@ def test_many_small_islands_give_no_cracks(lattice, direction):
     assert full.max() > 0.3
     assert difference <= TOLERANCE
     assert skipped > 0.15, skipped
+
+
+@pytest.mark.parametrize("mode", MODES)
+@pytest.mark.parametrize("render_mode", ["composite", "shaded", "pre-classified", "pre-integrated",
+                                         "isosurface"])
+def test_opaque_pixels_end_their_rays(volumes, mode, render_mode):
+    """Early ray termination (composite and iso-surface blending, front to back): under a nearly
+    opaque transfer function most pixels reach full opacity inside the blobs, and the slices
+    behind them are left out; a sphere in front hides part of the volume (the scene's depth
+    and the termination share the depth test). The same image within 1/255."""
+    prop = transfer_function(opacity=1.0, ramp=(0.2, 0.35), unit=0.005,
+                             shade=render_mode in ("shaded", "isosurface"))
+    if render_mode == "isosurface":
+        prop.GetIsoSurfaceValues().SetValue(0, 0.5)
+    pair = Pair(volumes["bcc"], prop, mode=mode, render_mode=render_mode)
+    for scene in pair.scenes:
+        sphere = vtkSphereSource()
+        sphere.SetRadius(0.25)
+        sphere.SetCenter(0.4, 0.3, 0.45)
+        sphere.SetThetaResolution(24)
+        sphere.SetPhiResolution(24)
+        mapper = vtkPolyDataMapper()
+        mapper.SetInputConnection(sphere.GetOutputPort())
+        actor = vtkActor()
+        actor.SetMapper(mapper)
+        actor.GetProperty().SetColor(1, 0, 1)
+        scene.renderer.AddActor(actor)
+    difference, _, full = pair.compare()
+    assert (full.max(axis=2) > 0.3).mean() > 0.03  # bright, opaque blobs
+    assert ((full[..., 0] > 0.5) & (full[..., 1] < 0.2) & (full[..., 2] > 0.5)).any()  # the sphere
+    assert difference <= TOLERANCE
 
 
 @pytest.mark.parametrize("case", ["cropping", "clipping"])

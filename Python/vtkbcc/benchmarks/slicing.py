@@ -15,7 +15,8 @@ Empty-space skipping (when --brain and/or --head are given): on the MNI152 brain
 head with CT-like transfer functions (air and the background transparent), 3D slicing of the BCC
 resampling and of the CC original with EmptySpaceSkipping on and off against stock
 vtkGPUVolumeRayCastMapper on the CC original at the CC spacing, frames interleaved, ratios from
-the same run, and the fraction of the slice area skipped (GetLastSkippedFraction).
+the same run, and the fraction of the slice area skipped (GetLastSkippedFraction; the early ray
+termination that skipping adds to composite blending is not in it).
 
 Outputs: slicing.md (tables, the issue's ratios beside the thesis's Table 7.3), slicing.json,
 slicing_times.png (frame time against PSNR). Needs an X display (xvfb-run).
@@ -533,7 +534,9 @@ def markdown_report(results, command=None):
               "-" if f is None else "%.1f%%" % (100.0 * f))
              for v, m, ms, r, f in skipping_rows(results)]))
         lines.append("Stock: vtkGPUVolumeRayCastMapper on the CC original at the CC spacing; "
-                     "target BCC 3D slicing with skipping <= %.1fx stock." % SKIP_TARGET)
+                     "target BCC 3D slicing with skipping <= %.1fx stock. Skipping also ends "
+                     "rays early (front-to-back compositing); the area skipped counts only the "
+                     "empty bricks." % SKIP_TARGET)
     else:
         lines.append(results.skipping_note)
     return "\n".join(lines)
