@@ -859,8 +859,15 @@ void vtkBCCTextureSlicingGL::Resolve(vtkObject* caller, int blend)
   this->QuadVAO->Bind();
   this->QuadVAO->AddAttributeArray(
     resolver, this->QuadVBO, "vertexData", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
-  vtkNew<vtkMatrix4x4> identity; // the quad is in clip coordinates
-  resolver->SetUniformMatrix("dataToClip", identity);
+  vtkNew<vtkMatrix4x4> toClip; // the quad is in clip coordinates
+  if (blend == 5)
+  {
+    // At the near end of the depth range (GL's column order: clip z = -(1 - 1e-6) w), so that
+    // the depth test rejects the pixels that ended before it is shaded.
+    toClip->SetElement(2, 2, 0.0);
+    toClip->SetElement(3, 2, -(1.0 - 1e-6));
+  }
+  resolver->SetUniformMatrix("dataToClip", toClip);
   vtkTextureObject* accumulation = this->Framebuffer->GetColorAttachmentAsTextureObject(1);
   accumulation->Activate();
   resolver->SetUniformi("accumulation", accumulation->GetTextureUnit());
@@ -955,11 +962,11 @@ void vtkBCCTextureSlicingGL::Composite(vtkObject* caller, vtkRenderer* renderer,
       const std::size_t end = s + 1 < slices ? frame.SliceStarts[s + 1] : vertexCount;
       if (done > 0 && done % TerminationInterval == 0)
       {
-        // The pixels that are opaque by now take no more fragments (depth 0 there).
+        // The pixels that are opaque by now take no more fragments (the near depth there).
         vtkOpenGLState::ScopedglColorMask colourMask(state);
         vtkOpenGLState::ScopedglDepthFunc depthFunction(state);
         state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-        state->vtkglDepthFunc(GL_ALWAYS);
+        state->vtkglDepthFunc(GL_LESS);
         state->vtkglDepthMask(GL_TRUE);
         this->Framebuffer->ActivateDrawBuffer(0);
         this->Resolve(caller, 5);

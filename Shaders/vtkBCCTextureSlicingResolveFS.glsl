@@ -5,9 +5,9 @@
 // writes associated colour for (ONE, ONE_MINUS_SRC_ALPHA) over the scene.
 // BCC_BLEND 1 maximum, 2 minimum, 3 additive (prepended by the mapper);
 // 0: the accumulation is a front-to-back composite (associated colour), laid
-// over the scene as it is; 5: early ray termination, depth 0 (nothing passes
-// the depth test behind it) where the composite's opacity has reached
-// terminationOpacity, nothing elsewhere.
+// over the scene as it is; 5: early ray termination, the quad's depth (the
+// near end: nothing behind it passes the depth test) where the composite's
+// opacity has reached terminationOpacity, nothing elsewhere.
 //VTK::BCCSlicingDefines::Dec
 uniform sampler2D accumulation;
 uniform sampler2D transferFunction; // bin b's centre at u = (b + 0.5) / N, clamp to edge
@@ -25,7 +25,6 @@ void main()
   {
     discard;
   }
-  gl_FragDepth = 0.0;
 #endif
   if (acc.a <= 0.0)
   {
