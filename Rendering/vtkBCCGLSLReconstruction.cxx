@@ -1,6 +1,7 @@
 #include "vtkBCCGLSLReconstruction.h"
 
 #include "vtkBCCInterpolatorFactory.h"
+#include "vtkBCCPrefilteredSplineInterpolator.h"
 #include "vtkBCCQuinticBoxSplineInterpolator.h"
 #include "vtkBCCTwoLatticeBSplineInterpolator.h"
 #include "vtkCommand.h"
@@ -58,6 +59,50 @@ struct SubLatticeBlocks
     dims[2] = 2 * this->Block;
   }
 };
+
+/**
+ * The coefficients of `spline` (initialised on the BCC volume of `extent`) in the sub-lattice
+ * layout of SubLatticeBlocks with `pad` sites of padding, times `scale`: the padding holds the
+ * spline's own coefficients there (its boundary extension), so the texture reconstructs what
+ * the CPU evaluator does up to the padding. False when the spline has no coefficients.
+ */
+bool FillSubLatticeBlocks(vtkBCCPrefilteredSplineInterpolator* spline, const int extent[6],
+  int pad, float scale, vtkFloatArray* texels, int dims[3])
+{
+  const SubLatticeBlocks blocks(extent, pad, dims);
+  const int p0 = blocks.FirstParity, block = blocks.Block;
+  const int* first = blocks.First;
+  // Every stored site: the image's extent grown by `pad` along x and y and by the planes the
+  // blocks reach along z (the rest of the interpolator's padding repeats its last values).
+  const int grown[6] = { extent[0] - pad, extent[1] + pad, extent[2] - pad, extent[3] + pad,
+    extent[4] - p0 + 2 * (std::min(first[0], first[1]) - pad) - 1,
+    extent[4] - p0 + 2 * (std::max(first[0], first[1]) + block - pad) + 1 };
+  vtkNew<vtkFloatArray> coefficients;
+  if (!spline->GetCoefficients(grown, coefficients))
+  {
+    return false;
+  }
+  const float* in = coefficients->GetPointer(0);
+  const vtkIdType gx = grown[1] - grown[0] + 1, gy = grown[3] - grown[2] + 1;
+  texels->SetNumberOfComponents(1);
+  texels->SetNumberOfTuples(static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2]);
+  float* out = texels->GetPointer(0);
+  for (int z = 0; z < dims[2]; ++z)
+  {
+    const int s = z < block ? 0 : 1;
+    const int k = extent[4] - p0 + 2 * (z - s * block - pad + first[s]) + s;
+    for (int y = 0; y < dims[1]; ++y)
+    {
+      const float* row = in + ((k - grown[4]) * gy + y) * gx;
+      for (int x = 0; x < dims[0]; ++x)
+      {
+        *out++ = scale * row[x];
+      }
+    }
+  }
+  texels->Modified();
+  return true;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -146,7 +191,8 @@ int vtkBCCGLSLReconstruction::SchemeFromName(vtkObject* reporter, const char* na
 
 //------------------------------------------------------------------------------
 bool vtkBCCGLSLReconstruction::BoxSplineCoefficients(vtkImageData* image,
-  vtkDataArray* scalars, vtkFloatArray* coefficients, vtkCommand* progress)
+  vtkDataArray* scalars, vtkFloatArray* coefficients, vtkCommand* progress,
+  vtkFloatArray* texels, int dims[3])
 {
   vtkNew<vtkImageData> samples;
   samples->ShallowCopy(image);
@@ -157,42 +203,14 @@ bool vtkBCCGLSLReconstruction::BoxSplineCoefficients(vtkImageData* image,
   {
     spline->AddObserver(vtkCommand::ProgressEvent, progress);
   }
-  return spline->Initialize(samples) &&
-    spline->GetCoefficients(image->GetExtent(), coefficients) &&
-    coefficients->GetNumberOfTuples() == image->GetNumberOfPoints();
-}
-
-//------------------------------------------------------------------------------
-void vtkBCCGLSLReconstruction::BoxSplineSubLattices(
-  vtkImageData* image, vtkFloatArray* coefficients, vtkFloatArray* texels, int dims[3])
-{
-  const int P = BoxSplinePadding;
-  const int* extent = image->GetExtent();
-  const int nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1;
-  const int nz = extent[5] - extent[4] + 1;
-  // Block texel (x, y, z) of sub-lattice s is the site (2 (x - P) + s, 2 (y - P) + s,
-  // 2 (z + first[s] - P) + s), i.e. storage sample (x - P, y - P, Z - p0), clamped.
-  const SubLatticeBlocks blocks(extent, P, dims);
-  const int p0 = blocks.FirstParity, block = blocks.Block;
-  const int* first = blocks.First;
-  const float* in = coefficients->GetPointer(0);
-  texels->SetNumberOfComponents(1);
-  texels->SetNumberOfTuples(static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2]);
-  float* out = texels->GetPointer(0);
-  for (int z = 0; z < dims[2]; ++z)
+  if (!spline->Initialize(samples) ||
+    !spline->GetCoefficients(image->GetExtent(), coefficients) ||
+    coefficients->GetNumberOfTuples() != image->GetNumberOfPoints())
   {
-    const int s = z < block ? 0 : 1;
-    const int k = std::min(std::max(2 * (z - s * block + first[s] - P) + s - p0, 0), nz - 1);
-    for (int y = 0; y < dims[1]; ++y)
-    {
-      const float* row = in + (static_cast<vtkIdType>(k) * ny + std::min(std::max(y - P, 0), ny - 1)) * nx;
-      for (int x = 0; x < dims[0]; ++x)
-      {
-        *out++ = row[std::min(std::max(x - P, 0), nx - 1)];
-      }
-    }
+    return false;
   }
-  texels->Modified();
+  return !texels ||
+    FillSubLatticeBlocks(spline, image->GetExtent(), BoxSplinePadding, 1.0f, texels, dims);
 }
 
 //------------------------------------------------------------------------------
@@ -211,41 +229,8 @@ bool vtkBCCGLSLReconstruction::TwoLatticeCoefficients(vtkImageData* image,
   {
     return false;
   }
-  const int P = TwoLatticePadding;
-  const int* extent = image->GetExtent();
-  const SubLatticeBlocks blocks(extent, P, dims);
-  const int p0 = blocks.FirstParity, block = blocks.Block;
-  const int* first = blocks.First;
-  // Every stored site: the image's extent grown by P along x and y and by the planes the
-  // blocks reach along z (the rest of the interpolator's padding repeats its last values).
-  const int grown[6] = { extent[0] - P, extent[1] + P, extent[2] - P, extent[3] + P,
-    extent[4] - p0 + 2 * (std::min(first[0], first[1]) - P) - 1,
-    extent[4] - p0 + 2 * (std::max(first[0], first[1]) + block - P) + 1 };
-  vtkNew<vtkFloatArray> coefficients;
-  if (!spline->GetCoefficients(grown, coefficients))
-  {
-    return false;
-  }
-  const float* in = coefficients->GetPointer(0);
-  const vtkIdType gx = grown[1] - grown[0] + 1, gy = grown[3] - grown[2] + 1;
-  texels->SetNumberOfComponents(1);
-  texels->SetNumberOfTuples(static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2]);
-  float* out = texels->GetPointer(0);
-  for (int z = 0; z < dims[2]; ++z)
-  {
-    const int s = z < block ? 0 : 1;
-    const int k = extent[4] - p0 + 2 * (z - s * block - P + first[s]) + s;
-    for (int y = 0; y < dims[1]; ++y)
-    {
-      const float* row = in + ((k - grown[4]) * gy + y) * gx;
-      for (int x = 0; x < dims[0]; ++x)
-      {
-        *out++ = 2.0f * row[x];
-      }
-    }
-  }
-  texels->Modified();
-  return true;
+  return FillSubLatticeBlocks(
+    spline, image->GetExtent(), TwoLatticePadding, 2.0f, texels, dims);
 }
 
 //------------------------------------------------------------------------------

@@ -75,11 +75,11 @@ public:
    * How the quintic box spline's GLSL evaluates a sample (the same value, up
    * to rounding, in each): BoxSplineSampleLayout, the coefficients stored like
    * the samples and 32 texel fetches cell by cell along the diagonal;
-   * BoxSplineTexelFetches, the coefficients in the layout of
-   * BoxSplineSubLattices and the 32 weights computed in the sorted frame, 32
-   * texel fetches; BoxSplineLinearFetches, the same weights folded into 16
-   * hardware linear fetches (needs linear filtering). The gradient takes the
-   * cell-by-cell form on the coefficients' layout.
+   * BoxSplineTexelFetches, the coefficients in the sub-lattice layout of
+   * BoxSplineCoefficients and value and gradient in the frame of the sorted
+   * fractions, 32 texel fetches; BoxSplineLinearFetches, the value's 32
+   * weights folded into 16 hardware linear fetches (needs linear filtering),
+   * the gradient as BoxSplineTexelFetches.
    */
   enum BoxSplineForm
   {
@@ -114,11 +114,20 @@ public:
   /**
    * The interpolating quintic box spline coefficients of `scalars` (one
    * component, the samples of the BCC volume `image`) at the volume's own
-   * sites, in point order, into `coefficients`; false when the prefilter fails.
-   * `progress`, when given, observes the prefilter's ProgressEvents.
+   * sites, in point order, into `coefficients`; with `texels`, also the same
+   * set-up's coefficients in the sub-lattice layout of
+   * vtkBCCReconstructionBoxSpline.glsl (BCC_BOX_SPLINE_SUB_LATTICES): the two
+   * Cartesian sub-lattices stacked along z, dims (nx + 2P, ny + 2P, 2 B), B
+   * the planes of the larger sub-lattice plus 2P, P = BoxSplinePadding, the
+   * padding holding the CPU evaluator's own coefficients there (its boundary
+   * extension), so that the GPU reconstructs what
+   * vtkBCCQuinticBoxSplineInterpolator evaluates up to the faces. False when
+   * the prefilter fails. `progress`, when given, observes the prefilter's
+   * ProgressEvents.
    */
   static bool BoxSplineCoefficients(vtkImageData* image, vtkDataArray* scalars,
-    vtkFloatArray* coefficients, vtkCommand* progress = nullptr);
+    vtkFloatArray* coefficients, vtkCommand* progress = nullptr,
+    vtkFloatArray* texels = nullptr, int dims[3] = nullptr);
 
   /**
    * Makes `coefficients` report the finite range of `samples` (vtkDataArray's
@@ -134,18 +143,6 @@ public:
 
   /** Sites of padding per side of each sub-lattice grid of the quintic's sub-lattice texture. */
   static constexpr int BoxSplinePadding = 3;
-
-  /**
-   * The quintic box spline coefficients `coefficients` (at the sites of the
-   * BCC volume `image`, point order, as BoxSplineCoefficients gives them) in
-   * the sub-lattice layout of vtkBCCReconstructionBoxSpline.glsl
-   * (BCC_BOX_SPLINE_FETCH_PAIRS): the two Cartesian sub-lattices stacked along
-   * z, dims (nx + 2P, ny + 2P, 2 B), B the planes of the larger sub-lattice
-   * plus 2P, P = BoxSplinePadding; the padding holds what the storage layout's
-   * clamped fetch reads at those sites, so both layouts give the same values.
-   */
-  static void BoxSplineSubLattices(
-    vtkImageData* image, vtkFloatArray* coefficients, vtkFloatArray* texels, int dims[3]);
 
   /** Sites of padding per side of each sub-lattice grid of the two-lattice texture. */
   static constexpr int TwoLatticePadding = 3;

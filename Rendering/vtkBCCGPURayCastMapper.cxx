@@ -161,6 +161,16 @@ struct CachedCoefficients
     vtkBCCGLSLReconstruction::ReportSampleRange(this->Array, scalars);
     return true;
   }
+
+  /** True when Array holds what `compute` gives for `scalars` of `input` now. */
+  bool IsCurrent(vtkImageData* input, vtkDataArray* scalars) const
+  {
+    return this->Source == scalars &&
+      this->Time >= std::max(scalars->GetMTime(), input->GetMTime());
+  }
+
+  /** The next Update() computes Array again. */
+  void Invalidate() { this->Source = nullptr; }
 };
 
 /** vtkBCCGlobalSampleGrid.glsl split: its declarations (they go with the uniforms) and its
@@ -369,7 +379,7 @@ public:
 
   // Quintic box spline coefficients of the current input and, for a QuinticEvaluation other
   // than QUINTIC_SAMPLE_LAYOUT, the same in the sub-lattice layout of
-  // vtkBCCGLSLReconstruction::BoxSplineSubLattices (dims BoxSplineBlocksDims).
+  // vtkBCCGLSLReconstruction::BoxSplineCoefficients (dims BoxSplineBlocksDims).
   CachedCoefficients BoxSpline;
   CachedCoefficients BoxSplineBlocks;
   int BoxSplineBlocksDims[3] = { 0, 0, 0 };
@@ -1101,12 +1111,20 @@ bool vtkBCCGPURayCastMapper::UploadCoefficients(BCCFrame& frame)
     scalars != internals.BoxSpline.Array.GetPointer() &&
     scalars != internals.BoxSplineBlocks.Array.GetPointer())
   {
+    // One set-up gives both layouts (the sub-lattice one with the prefilter's own boundary
+    // extension in its padding): a stale sub-lattice array computes both again.
+    if (quinticSubLattices && !internals.BoxSplineBlocks.IsCurrent(input, scalars))
+    {
+      internals.BoxSpline.Invalidate();
+    }
     if (!internals.BoxSpline.Update(input, scalars, "BCCBoxSplineCoefficients",
           [&](vtkFloatArray* coefficients)
           {
             internals.Stages.Begin(internals.Stages.Coefficients);
-            return GLSL::BoxSplineCoefficients(
-              input, scalars, coefficients, internals.Stages.Forwarder());
+            return GLSL::BoxSplineCoefficients(input, scalars, coefficients,
+              internals.Stages.Forwarder(),
+              quinticSubLattices ? internals.BoxSplineBlocks.Array.GetPointer() : nullptr,
+              internals.BoxSplineBlocksDims);
           }))
     {
       vtkErrorMacro("Could not compute the quintic box spline coefficients.");
@@ -1116,17 +1134,9 @@ bool vtkBCCGPURayCastMapper::UploadCoefficients(BCCFrame& frame)
     if (quinticSubLattices)
     {
       // The sub-lattice layout replaces the copy's scalars and extent, as the two-lattice
-      // texture below.
-      if (!internals.BoxSplineBlocks.Update(input, scalars, "BCCBoxSplineCoefficients",
-            [&](vtkFloatArray* texels)
-            {
-              GLSL::BoxSplineSubLattices(
-                input, internals.BoxSpline.Array, texels, internals.BoxSplineBlocksDims);
-              return true;
-            }))
-      {
-        return false;
-      }
+      // texture below (filled above: Update only names it and marks it current).
+      internals.BoxSplineBlocks.Update(
+        input, scalars, "BCCBoxSplineCoefficients", [](vtkFloatArray*) { return true; });
       const int* dims = internals.BoxSplineBlocksDims;
       frame.Copy->SetExtent(0, dims[0] - 1, 0, dims[1] - 1, 0, dims[2] - 1);
       pointData->Initialize();

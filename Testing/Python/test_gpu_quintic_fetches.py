@@ -1,9 +1,12 @@
 """The quintic box spline's three GPU evaluations (vtkBCCGPURayCastMapper.QuinticEvaluation).
 
-The sample-layout form (32 texel fetches cell by cell), the sub-lattice texel form (weights in
-the sorted frame, 32 texel fetches) and the 16 hardware linear fetches reconstruct the same
-function: their images agree to 8-bit rounding on every blend mode, shaded, with an odd first
-plane and with empty-space skipping off. Point values: the MIP of a small random volume along
+The sub-lattice texel form (value and gradient in the sorted frame, 32 texel fetches) and the 16
+hardware linear fetches reconstruct the same function: their images agree to 8-bit rounding on
+every blend mode, shaded, with an odd first plane and with empty-space skipping off. The
+sample-layout form (32 texel fetches cell by cell) clamps its coefficients at the faces, the
+sub-lattice texture's padding holds the CPU evaluator's own (its boundary extension): the
+layouts agree farther than the kernel's reach from the faces, and the sub-lattice forms equal
+the CPU kernel up to the faces. Point values: the MIP of a small random volume along
 oblique rays agrees with the maximum of vtkBCCQuinticBoxSplineInterpolator.Evaluate along the
 same rays (the reconstruction, not only the image, is the CPU kernel's). Needs a display (run
 under xvfb-run).
@@ -51,17 +54,16 @@ def test_the_default_is_the_sub_lattice_texel_form():
 
 @pytest.mark.parametrize("case", ["composite", "shaded", "mip", "isosurface", "odd-first-plane",
                                   "no-skipping"])
-def test_the_three_forms_give_the_same_image(bcc, case):
+def test_the_sub_lattice_forms_give_the_same_image(bcc, case):
     data = with_odd_first_plane(bcc) if case == "odd-first-plane" else bcc
     mode = case if case in ("mip", "isosurface") else "composite"
     images = {form: quintic_image(data, transfer_function(ramp=(0.45, 0.55),
                                                           shade=case in ("shaded", "isosurface")),
                                   form, mode, skipping=case != "no-skipping")
               for form in FORMS}
-    reference = images["sample-layout"]
+    reference = images["texel-fetches"]
     assert reference.max() > 0.2  # something is drawn
-    for form in ("texel-fetches", "linear-fetches"):
-        assert np.abs(images[form] - reference).max() <= 2.0 / 255.0 + 1e-9, form
+    assert np.abs(images["linear-fetches"] - reference).max() <= 2.0 / 255.0 + 1e-9
 
 
 def test_switching_forms_on_one_mapper(bcc):
@@ -77,9 +79,11 @@ def test_switching_forms_on_one_mapper(bcc):
         images.append(scene.rgb())
     mapper.SetSchemeByName("barycentric")
     barycentric = scene.rgb()
-    for image in images[1:]:
-        assert np.abs(image - images[0]).max() <= 2.0 / 255.0 + 1e-9
-    assert np.abs(barycentric - images[0]).max() > 10.0 / 255.0
+    assert np.array_equal(images[2], images[0])  # the samples' layout again
+    assert np.abs(images[3] - images[1]).max() <= 2.0 / 255.0 + 1e-9
+    # inside the faces' reach the layouts agree (the samples' layout clamps at the faces)
+    assert np.mean(np.abs(images[1] - images[0]) <= 2.0 / 255.0 + 1e-9) > 0.9
+    assert np.abs(barycentric - images[1]).max() > 10.0 / 255.0
 
 
 def random_volume(dims=(12, 12, 24), seed=19):
@@ -110,9 +114,10 @@ def gray_mip_property(low, high):
     return prop
 
 
-def ray_maxima(interpolator, camera, size, bounds, step):
+def ray_maxima(interpolator, camera, size, bounds, step, ends=False):
     """Per pixel (rows bottom-up) the largest value of `interpolator` on the pixel's
-    orthographic ray at spacing `step`, over the part of the ray inside `bounds`."""
+    orthographic ray at spacing `step`, over the part of the ray inside `bounds`; with `ends`,
+    also whether it lies at either end of that part (within 4 steps)."""
     from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints
 
     focal = np.array(camera.GetFocalPoint())
@@ -126,6 +131,7 @@ def ray_maxima(interpolator, camera, size, bounds, step):
     reach = np.linalg.norm(hi - lo)
     t = np.arange(-reach, reach, step)
     maxima = np.full((size, size), -np.inf)
+    at_end = np.zeros((size, size), bool)
     for row, v in enumerate(ndc):
         origins = focal + scale * (ndc[:, None] * right + v * up)           # (size, 3)
         xyz = origins[:, None, :] + t[None, :, None] * forward              # (size, T, 3)
@@ -136,8 +142,13 @@ def ray_maxima(interpolator, camera, size, bounds, step):
         interpolator.EvaluatePoints(points, values)
         from vtkmodules.util.numpy_support import vtk_to_numpy
         f = vtk_to_numpy(values).reshape(xyz.shape[:2])
-        maxima[row] = np.where(inside, f, -np.inf).max(axis=1)
-    return maxima
+        masked = np.where(inside, f, -np.inf)
+        maxima[row] = masked.max(axis=1)
+        where = masked.argmax(axis=1)
+        first = inside.argmax(axis=1)
+        last = inside.shape[1] - 1 - inside[:, ::-1].argmax(axis=1)
+        at_end[row] = (where - first < 4) | (last - where < 4)
+    return (maxima, at_end) if ends else maxima
 
 
 @pytest.mark.parametrize("form", sorted(FORMS))
@@ -167,3 +178,66 @@ def test_mip_equals_the_cpu_kernels_maximum_along_each_ray(form):
     assert hit.sum() > 200
     error = np.abs(gpu - np.clip(cpu, 0.0, 1.0))[hit]
     assert error.max() <= 2.0 / 255.0, (error.max() * 255, np.sort(error)[-5:] * 255)
+
+
+def face_volume(axis, side, dims=(12, 12, 24)):
+    """A BCC volume on [-1, 1]^3 with a smooth ridge parallel to one face, one sample spacing
+    T inside it (0.2 + 0.8 exp(-((d - T) / 0.6 T)^2) at distance d, modulated along the face):
+    the maximum along most rays lies within 2 samples of that face, where the sites the GPU
+    reads beyond the face carry weight."""
+    data = marschner_lobb(dims=dims)
+    points = np.array([data.GetPoint(i) for i in range(data.GetNumberOfPoints())])
+    bounds = data.GetBounds()
+    face = bounds[2 * axis] if side == "low" else bounds[2 * axis + 1]
+    T = data.GetSpacing()[0]
+    d = np.abs(points[:, axis] - face)
+    u, v = (points[:, a] for a in range(3) if a != axis)
+    values = 0.2 + 0.8 * np.exp(-((d - T) / (0.6 * T)) ** 2) * (0.8 + 0.2 * np.cos(2 * u) * np.cos(3 * v))
+    array = numpy_to_vtk(values.astype(np.float32), deep=1)
+    array.SetName("values")
+    data.GetPointData().SetScalars(array)
+    return data
+
+
+FACE_FORMS = ("texel-fetches", "linear-fetches")
+FACES = [(axis, side) for axis in range(3) for side in ("low", "high")]
+
+
+@pytest.mark.parametrize("face", FACES, ids=["%s-%s" % ("xyz"[a], s) for a, s in FACES])
+def test_values_within_two_samples_of_each_face_are_the_cpu_kernels(face):
+    """The sub-lattice texture's padding holds the CPU evaluator's coefficients beyond the faces
+    (its boundary extension), so the GPU reconstructs vtkBCCQuinticBoxSplineInterpolator up to
+    the faces: with the largest samples within 2 samples of one face, the MIP along each ray
+    (its maximum near that face) equals the CPU kernel's maximum along the ray, for both
+    sub-lattice forms. Rays whose maximum lies where they enter or leave the volume are left
+    out (there the value depends on where the first sample falls, not on the reconstruction)."""
+    axis, side = face
+    data = face_volume(axis, side)
+    spline = vtkbcc.vtkBCCQuinticBoxSplineInterpolator()
+    spline.SetPrefilterToInterpolating()
+    assert spline.Initialize(data)
+    low, high = 0.0, 1.3
+    size = 32
+    h = min(data.GetSpacing()[2], data.GetSpacing()[0] / np.sqrt(2.0))
+    # The rays enter through the face (the ray caster's loop has a bounded number of steps).
+    direction = [-0.6, -0.5, -0.62]
+    direction[axis] = 0.6 if side == "low" else -0.6
+    cpu = None
+    for form in FACE_FORMS:
+        mapper = Mapper()
+        assert mapper.SetSchemeByName("quintic-box-spline")
+        mapper.SetQuinticEvaluation(FORMS[form])
+        mapper.SetBlendModeToMaximumIntensity()
+        mapper.SetAutoAdjustSampleDistances(0)
+        mapper.SetSampleDistance(h / 16.0)
+        scene = VolumeScene(data, mapper, gray_mip_property(low, high), size)
+        camera = point_camera(scene.renderer.GetActiveCamera(), direction=direction, scale=1.2)
+        gpu = scene.rgb()[..., 0]
+        if cpu is None:
+            bounds = mapper.GetBounds()
+            cpu, at_end = ray_maxima(spline, camera, size, bounds, h / 64.0, ends=True)
+            cpu = (cpu - low) / (high - low)
+            hit = np.isfinite(cpu) & (cpu > 0.5 / 1.3) & ~at_end  # maxima near the face
+            assert hit.sum() > 100
+        error = np.abs(gpu - np.clip(cpu, 0.0, 1.0))[hit]
+        assert error.max() <= 2.0 / 255.0, (form, error.max() * 255, np.sort(error)[-5:] * 255)
