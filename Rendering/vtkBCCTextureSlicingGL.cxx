@@ -47,7 +47,7 @@ const std::vector<float>& DataOf(const Samples& samples, Content content, std::v
   }
   if (content == Content::Coefficients)
   {
-    return samples.Coefficients;
+    return samples.BoxSplineBlocks;
   }
   if (content == Content::TwoLatticeCoefficients)
   {
@@ -419,6 +419,10 @@ bool vtkBCCTextureSlicingGL::UploadVolume(
       // Two stacked sub-lattice grids over the same lattice (the shader's layout).
       std::copy_n(samples.TwoLatticeDims, 3, v.Dims);
     }
+    else if (content == Content::Coefficients)
+    {
+      std::copy_n(samples.BoxSplineBlocksDims, 3, v.Dims); // the same for the quintic
+    }
   }
   else
   {
@@ -625,7 +629,11 @@ vtkShaderProgram* vtkBCCTextureSlicingGL::ReadyProgram(
   std::string library = vtkBCCLatticeUniforms;
   if (frame.ThreeD && frame.BCC)
   {
-    library += std::string("\n") + vtkBCCGLSLReconstruction::Library(frame.Scheme, !frame.Nearest);
+    // The quintic box spline in the sorted frame on its sub-lattice texture (the ray
+    // caster's default form; BuildCoefficients uploads that layout).
+    library += std::string("\n") +
+      vtkBCCGLSLReconstruction::Library(
+        frame.Scheme, !frame.Nearest, vtkBCCGLSLReconstruction::BoxSplineTexelFetches);
   }
   else
   {
