@@ -65,17 +65,19 @@ public:
   ///@{
   /**
    * How QUINTIC_BOX_SPLINE evaluates a sample; the reconstruction is the same
-   * in each (Shaders/vtkBCCReconstructionBoxSpline.glsl). QUINTIC_SAMPLE_LAYOUT:
-   * the coefficients uploaded in the samples' layout, 32 texel fetches cell by
-   * cell along the diagonal (texture slicing's form). QUINTIC_TEXEL_FETCHES
-   * (default): the coefficients uploaded as two padded sub-lattice grids, the
-   * 32 weights computed in the frame of the sorted fractions (no branches), 32
-   * texel fetches. QUINTIC_LINEAR_FETCHES: the same weights, each two
-   * neighbours of one sub-lattice folded into one hardware linear fetch, 16
-   * fetches (after Horacsek and Alim, ACM TOMS 49(2), 2023); GPUs filter with
-   * 8-bit fractions, so the value is exact only to about 1/512 of the
-   * coefficients' local differences. The exact gradient takes 32 texel
-   * fetches in each.
+   * in each (Shaders/vtkBCCReconstructionBoxSpline.glsl) away from the faces.
+   * QUINTIC_SAMPLE_LAYOUT: the coefficients uploaded in the samples' layout
+   * (clamped beyond the faces), 32 texel fetches cell by cell along the
+   * diagonal, the exact gradient 32 more. QUINTIC_TEXEL_FETCHES (default, also
+   * texture slicing's form): the coefficients uploaded as two sub-lattice grids
+   * padded with the CPU prefilter's own coefficients beyond the faces (so the
+   * value equals vtkBCCQuinticBoxSplineInterpolator's up to the faces), value
+   * and exact gradient in one pass in the frame of the sorted fractions (no
+   * branches), 32 texel fetches. QUINTIC_LINEAR_FETCHES: the value's 32 weights,
+   * each two neighbours of one sub-lattice folded into one hardware linear
+   * fetch, 16 fetches (after Horacsek and Alim, ACM TOMS 49(2), 2023); GPUs
+   * filter with 8-bit fractions, so the value is exact only to about 1/512 of
+   * the coefficients' local differences; the gradient as QUINTIC_TEXEL_FETCHES.
    */
   enum QuinticEvaluations
   {

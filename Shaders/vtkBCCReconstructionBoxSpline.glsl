@@ -35,7 +35,7 @@
 // the fourth cell), 2 - F.x, 2 - F.y, 2 - F.z: the 32 sites are the corners of those cells at
 // fixed positions, and no index depends on the region. Value and gradient share the frame
 // and the 32 fetches (bccBoxSplineSorted); the 16 linear fetches fold the sites' weights
-// (bccBoxSplineLinear). scripts/quintic_fetch_pairs.py derives the cells, the texel chain of
+// (bccBoxSplineLinear). scripts/quintic_fetch_pairs.py derives the cells, the site and cell lines of
 // bccBoxSplineSorted and the pairs of bccBoxSplineLinear.
 
 /** The sorted frame of doubled lattice coordinates L in the sub-lattice texture. */

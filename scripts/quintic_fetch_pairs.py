@@ -15,7 +15,11 @@ trilinear on the grid of m), this script
    shader's sub-lattice layout), the samples' storage (i, j, k) and the grid of m: none;
 3. finds a perfect matching of the 32 sites into sub-lattice neighbours in P (the face
    diagonals of P), the same in every region and parity, and prints the 16 lines of
-   bccBoxSplineSorted.
+   bccBoxSplineLinear;
+4. checks the quadrature of bccBoxSplineSorted (per cell, the trilinear form at 2 Gauss-Legendre
+   nodes per piece plus the exact error term of the quartic, (2h)^5 / 4320 times its fourth
+   derivative, h the half width) against the weights, and prints its lines: each site's block
+   and texel steps (H0, H1, H2 along (1,1,0), (1,0,1), (0,1,1) of P) and the cell calls.
 
 Run: python3 scripts/quintic_fetch_pairs.py (numpy only).
 """
@@ -127,7 +131,7 @@ def matching(remaining):
 
 
 def glsl_lines(pairs):
-    """bccBoxSplineSorted's fetches: weights as sums of cell corners lo[k] (ez = 0), hi[k]."""
+    """bccBoxSplineLinear's fetches: weights as sums of cell corners lo[k] (ez = 0), hi[k]."""
     terms = {i: [] for i in range(len(SITES))}
     for k, cell in enumerate(CELLS):
         for e in range(8):
@@ -140,6 +144,58 @@ def glsl_lines(pairs):
         direction = " + ".join("v%d" % k for k in range(3) if d[k])
         yield "  sum += bccPairFetch(volume, %s, %s, at%d%s, %s);" % (
             " + ".join(terms[INDEX[a]]), " + ".join(terms[INDEX[b]]), sum(a) & 1, offset, direction)
+
+
+PIECES = [(0, "0.0", "1.0 - F.x", True), (1, "1.0 - F.x", "1.0 - F.y", True),
+          (2, "1.0 - F.y", "1.0 - F.z", True), (3, "1.0 - F.z", "1.0", True),
+          (3, "1.0", "2.0 - F.x", False), (4, "2.0 - F.x", "2.0 - F.y", False),
+          (5, "2.0 - F.y", "2.0 - F.z", False), (6, "2.0 - F.z", "2.0", False)]
+
+
+def sorted_value(F, c):
+    """bccBoxSplineSorted's value at sorted fractions F over site coefficients {P: c}."""
+    b = [0, 1 - F[0], 1 - F[1], 1 - F[2], 1, 2 - F[0], 2 - F[1], 2 - F[2], 2]
+    node = 1.0 / np.sqrt(3.0)
+    total = 0.0
+    for j, (k, _, _, rising) in enumerate(PIECES):
+        cell = np.array(CELLS[k])
+        lo, hi = b[j], b[j + 1]
+        half, mid = 0.5 * (hi - lo), 0.5 * (hi + lo)
+        corner = {e: c[tuple(cell + e)] for e in itertools.product((0, 1), repeat=3)}
+        d = sum((-1) ** (3 - sum(e)) * v for e, v in corner.items())  # trilinear coefficient
+        value = 0.0
+        for s in (mid - node * half, mid + node * half):
+            t = F + s - cell
+            g = sum(v * np.prod([t[i] if e[i] else 1 - t[i] for i in range(3)])
+                    for e, v in corner.items())
+            value += (s if rising else 2 - s) * g
+        total += half * value + (1 if rising else -1) * 8.0 / 45.0 * half ** 5 * d
+    return total
+
+
+def site_steps(P):
+    """(block, steps): site P's texel is Base[block] + steps . (H0, H1, H2)."""
+    odd = sum(P) & 1
+    Q = (P[0] - odd, P[1], P[2])
+    return odd, ((Q[0] + Q[1] - Q[2]) // 2, (Q[0] - Q[1] + Q[2]) // 2, (-Q[0] + Q[1] + Q[2]) // 2)
+
+
+def glsl_sorted_lines():
+    """bccBoxSplineSorted's lines: each cell's new corners fetched just before its pieces."""
+    name = lambda p: "c%d%d%d" % p
+    fetched = set()
+    for k, lo, hi, rising in PIECES:
+        C = CELLS[k]
+        for p in [(C[0] + ex, C[1] + ey, C[2] + ez) for ex in (0, 1) for ez in (0, 1) for ey in (0, 1)]:
+            if p not in fetched:
+                fetched.add(p)
+                yield "  float %s = bccBoxSplineSite(volume, frame, %d, ivec3(%d, %d, %d));" % (
+                    (name(p), site_steps(p)[0]) + site_steps(p)[1])
+        corners = lambda ex: "vec4(%s)" % ", ".join(
+            name((C[0] + ex, C[1] + ey, C[2] + ez)) for ez in (0, 1) for ey in (0, 1))
+        yield "  bccBoxSplineCell(F, vec3(%s), %s, %s, %s,\n    %s, %s, derivatives, sum);" % (
+            ", ".join("%.1f" % x for x in C), lo, hi, "true" if rising else "false", corners(0),
+            corners(1))
 
 
 def main():
@@ -179,6 +235,25 @@ def main():
                 totals[k][1] += good
         print("%s: separable blocks 2x2x2 %d of %d, 2x2 %d of %d (40 points)" % (
             name, totals["2x2x2"][1], totals["2x2x2"][0], totals["2x2"][1], totals["2x2"][0]))
+
+    worst = 0.0
+    for y in points[:100]:
+        f = y - np.floor(y)
+        F = np.sort(f)[::-1]
+        c = {p: v for p, v in zip(SITES, rng.standard_normal(len(SITES)))}
+        w = sorted_frame_weights(y)
+        axes = np.argsort(-f, kind="stable")
+        n = np.floor(y).astype(int)
+        exact = 0.0
+        for p in SITES:
+            m = [0, 0, 0]
+            for k in range(3):
+                m[axes[k]] = n[axes[k]] - 1 + p[k]
+            exact += w[tuple(m)] * c[p]
+        worst = max(worst, abs(sorted_value(F, c) - exact))
+    print("2-point Gauss-Legendre plus the quartic's error term against the weights: %.1e" % worst)
+    for line in glsl_sorted_lines():
+        print(line)
 
     pairs = matching(frozenset(SITES))
     print("perfect matching along the face diagonals of P: %d linear fetches" % len(pairs))
