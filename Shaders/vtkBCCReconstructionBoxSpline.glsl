@@ -29,6 +29,7 @@
 // CPU evaluator's coefficients there (its boundary extension); texel (x, y, z) of block s
 // holds the site L = 2 ((x, y, z + m0_s) - pad) + s, m0_s = (bccFirstParity - s + 1) / 2.
 // Neighbouring texels of a block are sites 2 apart along one axis.
+//
 // The sorted frame. With P the axes of y sorted by decreasing fraction F (m = n - 1 + P), the
 // line y + S (1,1,1) crosses the cells (0,0,0), (1,0,0), (1,1,0), (1,1,1), (2,1,1), (2,2,1),
 // (2,2,2) of P in every region, at S = 1 - F.x, 1 - F.y, 1 - F.z, 1 (the hat's apex, inside
@@ -70,7 +71,7 @@ bccBoxSplineFrame bccBoxSplineSortedFrame(sampler3D volume, vec3 L)
   frame.H[0] = (frame.E[0] + frame.E[1]) >> 1;
   frame.H[1] = (frame.E[0] + frame.E[2]) >> 1;
   frame.H[2] = (frame.E[1] + frame.E[2]) >> 1;
-  // Texel of site L of block s (bccSubLatticeTexel, integer): (L >> 1) + (P, P, P - m0_s + s B).
+  // Texel of site L of block s (the layout above): (L >> 1) + (pad, pad, pad - m0_s + s B).
   int block = textureSize(volume, 0).z / 2;
   int s0 = L0.z & 1; // two's complement: negative planes too
   for (int s = 0; s < 2; ++s)
@@ -99,7 +100,8 @@ float bccBoxSplineSite(sampler3D volume, bccBoxSplineFrame frame, int block, ive
  * order (ey, ez) = (0,0), (1,0), (0,1), (1,1); hat(S) = S (rising) or 2 - S. The integrand is
  * a quartic whose S^4 coefficient is +-d, d = g's trilinear coefficient (the alternating sum
  * of the corners): 2-point Gauss-Legendre plus its error term (width^5 / 4320) 24 (+-d) is
- * exact. With `derivatives`, sum.xyz takes the same integral of g's gradient (d/dF: the
+ * exact (the n-point rule's remainder, Abramowitz and Stegun 25.4.30, is a constant times the
+ * 2n-th derivative). With `derivatives`, sum.xyz takes the same integral of g's gradient (d/dF: the
  * integrand is continuous across the cell crossings, so the moving bounds add nothing; a
  * cubic, which the 2 points integrate exactly).
  */
