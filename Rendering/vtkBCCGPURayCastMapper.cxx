@@ -62,6 +62,8 @@ const char* const SampleGridTag = "//VTK::Cropping::Init";
 const char* const OwnedRegionTag = "//VTK::Cropping::Impl";
 // Per sample, after VTK's cropping test (empty-space skipping's record of taken samples).
 const char* const TakenTag = "//VTK::CompositeMask::Impl";
+// Per ray, right before VTK's loop (after its clipping).
+const char* const RayStartTag = "//VTK::Shading::Init";
 
 // An owned region's bound where the piece ends with the volume (no ownership test there).
 constexpr float Unbounded = 1e30f;
@@ -163,6 +165,14 @@ struct CachedCoefficients
   }
 };
 
+/** The part of `source` from `marker` to `end` (or to its end). */
+std::string Section(const std::string& source, const char* marker, const char* end)
+{
+  const std::size_t begin = source.find(marker);
+  const std::size_t stop = end ? source.find(end) : std::string::npos;
+  return source.substr(begin, stop == std::string::npos ? stop : stop - begin) + "\n";
+}
+
 /** vtkBCCGlobalSampleGrid.glsl split: its declarations (they go with the uniforms) and its
  * ray setup (after VTK's, followed by `tag`). */
 std::string SampleGridDeclarations()
@@ -177,6 +187,17 @@ std::string SampleGridSetup()
     "\n";
 }
 
+/** Whether an owned region is bounded on some side (a piece's; the ownership test). */
+bool IsBounded(const float ownedMin[3], const float ownedMax[3])
+{
+  bool bounded = false;
+  for (int a = 0; a < 3; ++a)
+  {
+    bounded = bounded || ownedMin[a] > -Unbounded || ownedMax[a] < Unbounded;
+  }
+  return bounded;
+}
+
 /** The uniforms of the serial ray's sample grid: the whole volume's box and the owned
  * region (dataset coordinates; +-Unbounded where unbounded: no ownership test where it is
  * unbounded on every side), whether VTK jitters the rays, and whether only the samples
@@ -184,12 +205,7 @@ std::string SampleGridSetup()
 void SetSampleGridUniforms(vtkUniforms* uniforms, const double wholeBounds[6],
   const float ownedMin[3], const float ownedMax[3], bool jittering, bool insideOnly)
 {
-  bool piece = false;
-  for (int a = 0; a < 3; ++a)
-  {
-    piece = piece || ownedMin[a] > -Unbounded || ownedMax[a] < Unbounded;
-  }
-  uniforms->SetUniformi("bccPiece", piece ? 1 : 0);
+  uniforms->SetUniformi("bccPiece", IsBounded(ownedMin, ownedMax) ? 1 : 0);
   const float wholeMin[3] = { static_cast<float>(wholeBounds[0]),
     static_cast<float>(wholeBounds[2]), static_cast<float>(wholeBounds[4]) };
   const float wholeMax[3] = { static_cast<float>(wholeBounds[1]),
@@ -206,16 +222,17 @@ void SetSampleGridUniforms(vtkUniforms* uniforms, const double wholeBounds[6],
 //------------------------------------------------------------------------------
 // Empty-space skipping (PrepareEmptySpaceSkipping, vtkBCCEmptySpaceSkipping.glsl).
 
-/** Its declarations, for the custom uniforms' tag. VTK declares every custom uniform from
- * its value's type, so the occupancy sampler's unit (an int) would be declared `uniform
- * int`: that declaration is renamed away and the sampler declared under the name VTK sets. */
-std::string EmptySpaceDeclarations()
+/** Its declarations (`iso`: with the leap rule of iso-surfaces), for the custom uniforms'
+ * tag. VTK declares every custom uniform from its value's type, so the occupancy sampler's
+ * unit (an int) would be declared `uniform int`: that declaration is renamed away and the
+ * sampler declared under the name VTK sets. */
+std::string EmptySpaceDeclarations(bool iso)
 {
   const std::string source = vtkBCCEmptySpaceSkipping;
   return std::string("#define bccOccupancy bccOccupancyUnit\n") + UniformsTag +
     "\n#undef bccOccupancy\nuniform sampler3D bccOccupancy;\nbool bccPreviousTaken = false;\n"
-    "float bccCheckT = 0.0;\n" +
-    source.substr(0, source.find("//VTK::BCCEmptySpaceSkipping::Impl")) + "\n";
+    "float bccCheckT = 0.0;\n#define BCC_SKIP_ISO " + (iso ? "1" : "0") + "\n" +
+    source.substr(0, source.find("//VTK::BCCEmptySpaceSkipping::Start")) + "\n";
 }
 
 /** After VTK's cropping: whether the sample is taken (the iso-surface rule of the leap). */
@@ -227,8 +244,28 @@ std::string EmptySpaceTakenCode()
 /** The per-sample leap, after the owned-region code (if any) and before VTK's cropping. */
 std::string EmptySpaceCode()
 {
-  const std::string source = vtkBCCEmptySpaceSkipping;
-  return source.substr(source.find("//VTK::BCCEmptySpaceSkipping::Impl")) + "\n";
+  return Section(vtkBCCEmptySpaceSkipping, "//VTK::BCCEmptySpaceSkipping::Impl", nullptr);
+}
+
+/** The per-sample part of vtkBCCOwnedRegion.glsl (before VTK's cropping), for a piece
+ * (`piece`: the ownership test) or a whole volume. */
+std::string OwnedRegionCode(bool piece)
+{
+  return std::string("#define BCC_PIECE ") + (piece ? "1" : "0") + "\n" +
+    Section(vtkBCCOwnedRegion, "//VTK::BCCOwnedRegion::Impl", nullptr);
+}
+
+/** Per ray, before VTK's loop: the first sample on the serial ray's grid (`ownedRegion`),
+ * then the skipping's set-up (`skipping`), then VTK's tag. */
+std::string RayStartCode(bool ownedRegion, bool skipping)
+{
+  return (ownedRegion ? Section(vtkBCCOwnedRegion, "//VTK::BCCOwnedRegion::Start",
+                          "//VTK::BCCOwnedRegion::Impl")
+                      : std::string()) +
+    (skipping ? Section(vtkBCCEmptySpaceSkipping, "//VTK::BCCEmptySpaceSkipping::Start",
+                  "//VTK::BCCEmptySpaceSkipping::Impl")
+              : std::string()) +
+    RayStartTag + "\n";
 }
 
 /** The reach of the kernel that samples the storage with the factory scheme `scheme` (-1:
@@ -351,6 +388,7 @@ public:
   std::string SampleGridCode;
   std::string OwnedRegionCode;
   std::string TakenCode;
+  std::string RayStartCode;
 
   // Empty-space skipping: the occupancy grid of the uploaded scalars, what it was built
   // from and classified for, its texture, and the geometry of the last frame's bricks.
@@ -648,7 +686,7 @@ public:
 
   void Install(vtkShaderProperty* property, const std::string& uniforms,
     const std::string& gradient, const std::string& lighting, const std::string& sampleGrid,
-    const std::string& ownedRegion, const std::string& taken)
+    const std::string& ownedRegion, const std::string& taken, const std::string& rayStart)
   {
     if (property != this->Property)
     {
@@ -661,6 +699,7 @@ public:
     Replace(property, LightingTag, lighting, this->LightingCode);
     Replace(property, SampleGridTag, sampleGrid, this->SampleGridCode);
     Replace(property, OwnedRegionTag, ownedRegion, this->OwnedRegionCode);
+    Replace(property, RayStartTag, rayStart, this->RayStartCode);
   }
 
   /** Removes the replacements from the property that holds them, if it still exists. */
@@ -674,6 +713,7 @@ public:
       Replace(property, SampleGridTag, std::string(), this->SampleGridCode);
       Replace(property, OwnedRegionTag, std::string(), this->OwnedRegionCode);
       Replace(property, TakenTag, std::string(), this->TakenCode);
+      Replace(property, RayStartTag, std::string(), this->RayStartCode);
     }
     // Nothing is installed anywhere now (a deleted property had them all).
     this->UniformsCode.clear();
@@ -682,6 +722,7 @@ public:
     this->SampleGridCode.clear();
     this->OwnedRegionCode.clear();
     this->TakenCode.clear();
+    this->RayStartCode.clear();
     this->Property = nullptr;
   }
 };
@@ -880,6 +921,7 @@ void vtkBCCGPURayCastMapper::RenderCartesian(
   }
   const bool piece = input && !std::equal(whole, whole + 6, input->GetExtent());
   const bool skipping = this->EmptySpaceSkipping && input;
+  const bool iso = this->GetBlendMode() == vtkVolumeMapper::ISOSURFACE_BLEND;
   if (piece)
   {
     const int* extent = input->GetExtent();
@@ -899,20 +941,20 @@ void vtkBCCGPURayCastMapper::RenderCartesian(
         : Unbounded;
     }
     this->Internals->Install(shaderProperty,
-      (skipping ? EmptySpaceDeclarations() : std::string(UniformsTag) + "\n") +
+      (skipping ? EmptySpaceDeclarations(iso) : std::string(UniformsTag) + "\n") +
         SampleGridDeclarations(),
       std::string(), std::string(), SampleGridSetup(),
-      std::string(vtkBCCOwnedRegion) + "\n" + (skipping ? EmptySpaceCode() : std::string()) +
-        OwnedRegionTag + "\n",
-      skipping ? EmptySpaceTakenCode() : std::string());
+      OwnedRegionCode(IsBounded(ownedMin, ownedMax)) +
+        (skipping ? EmptySpaceCode() : std::string()) + OwnedRegionTag + "\n",
+      skipping ? EmptySpaceTakenCode() : std::string(), RayStartCode(true, skipping));
     SetSampleGridUniforms(shaderProperty->GetFragmentCustomUniforms(), wholeBounds, ownedMin,
       ownedMax, this->GetUseJittering(), false);
   }
   else if (skipping)
   {
-    this->Internals->Install(shaderProperty, EmptySpaceDeclarations(), std::string(),
+    this->Internals->Install(shaderProperty, EmptySpaceDeclarations(iso), std::string(),
       std::string(), std::string(), EmptySpaceCode() + OwnedRegionTag + "\n",
-      EmptySpaceTakenCode());
+      EmptySpaceTakenCode(), RayStartCode(false, true));
   }
   else
   {
@@ -1269,7 +1311,8 @@ void vtkBCCGPURayCastMapper::InstallReconstruction(vtkVolume* vol, const BCCFram
   vtkVolumeProperty* property = vol->GetProperty();
   vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
   std::ostringstream code;
-  code << (this->EmptySpaceSkipping ? EmptySpaceDeclarations() : std::string(UniformsTag) + "\n")
+  const bool iso = this->GetBlendMode() == vtkVolumeMapper::ISOSURFACE_BLEND;
+  code << (this->EmptySpaceSkipping ? EmptySpaceDeclarations(iso) : std::string(UniformsTag) + "\n")
        << SampleGridDeclarations()
        << vtkBCCGLSLReconstruction::Library(frame.Scheme,
             property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION, QuinticForm())
@@ -1287,9 +1330,10 @@ void vtkBCCGPURayCastMapper::InstallReconstruction(vtkVolume* vol, const BCCFram
   this->Internals->Install(shaderProperty, code.str(), gradient,
     this->ToneShading ? std::string(LightingTag) + "\n" + vtkBCCToneShading : std::string(),
     SampleGridSetup(),
-    std::string(vtkBCCOwnedRegion) + "\n" +
+    OwnedRegionCode(IsBounded(frame.OwnedMin, frame.OwnedMax)) +
       (this->EmptySpaceSkipping ? EmptySpaceCode() : std::string()) + OwnedRegionTag + "\n",
-    this->EmptySpaceSkipping ? EmptySpaceTakenCode() : std::string());
+    this->EmptySpaceSkipping ? EmptySpaceTakenCode() : std::string(),
+    RayStartCode(true, this->EmptySpaceSkipping));
   vtkUniforms* uniforms = shaderProperty->GetFragmentCustomUniforms();
   uniforms->SetUniform3f("bccIndexScale", frame.IndexScale);
   uniforms->SetUniform3f("bccIndexOffset", frame.IndexOffset);
@@ -1336,7 +1380,6 @@ bool vtkBCCGPURayCastMapper::PrepareEmptySpaceSkipping(vtkRenderer* ren, vtkVolu
   vtkUniforms* uniforms = vol->GetShaderProperty()->GetFragmentCustomUniforms();
   internals.LastSkipped = false;
   uniforms->SetUniformi("bccSkipOn", 0);
-  uniforms->SetUniformi("bccSkipIso", 0);
   uniforms->SetUniform3f("bccSkipScale", indexScale);
   uniforms->SetUniform3f("bccSkipOffset", indexOffset);
   uniforms->SetUniformf("bccSkipBrickSize", 1.0f);
@@ -1397,7 +1440,6 @@ bool vtkBCCGPURayCastMapper::PrepareEmptySpaceSkipping(vtkRenderer* ren, vtkVolu
   uniforms->SetUniform3f("bccSkipBricks", brickCount);
   uniforms->SetUniformf("bccSkipBrickSize", static_cast<float>(internals.Occupancy.BrickSize));
   uniforms->SetUniformi("bccOccupancy", texture->GetTextureUnit());
-  uniforms->SetUniformi("bccSkipIso", blend == vtkVolumeMapper::ISOSURFACE_BLEND ? 1 : 0);
   uniforms->SetUniformi("bccSkipOn", 1);
   internals.LastSkipped = true;
   return true;

@@ -14,7 +14,7 @@ vec2 bccBrickDistances(vec3 brick)
   return floor(texelFetch(bccOccupancy, ivec3(brick), 0).rg * 255.0 + 0.5);
 }
 
-// Per ray (set at its first sample): the step in storage indices, its inverse per axis (0 where
+// Per ray (set before VTK's loop): the step in storage indices, its inverse per axis (0 where
 // the ray does not move along it), 1 where it moves up, and the step at which the ray has ended
 // (VTK's termination point, or the first step beyond the texture box).
 vec3 bccStepU;
@@ -37,6 +37,21 @@ float bccStepsInside(vec3 u, vec3 brick, float radius)
   return max(0.0, floor(min(min(steps.x, steps.y), steps.z) - 1.0e-3));
 }
 
+//VTK::BCCEmptySpaceSkipping::Start
+  // Per ray, before VTK's loop (after its clipping moved the start; declarations above).
+  bccPreviousTaken = false;
+  bccCheckT = 0.0;
+  if (bccSkipOn != 0)
+  {
+    bccStepU = g_dirStep * bccSkipScale;
+    vec3 bccMoves = vec3(notEqual(bccStepU, vec3(0.0)));
+    bccInverseStepU = bccMoves / (bccStepU + (vec3(1.0) - bccMoves));
+    bccAhead = step(vec3(0.0), bccStepU);
+    vec3 bccBoxSteps = mix(vec3(1.0e6), (mix(in_texMin[0], in_texMax[0], bccAhead) - g_dataPos) *
+      (bccMoves / (g_dirStep + (vec3(1.0) - bccMoves))), bccMoves);
+    bccEnd = min(g_terminatePointMax,
+      max(0.0, floor(min(min(bccBoxSteps.x, bccBoxSteps.y), bccBoxSteps.z)) + 1.0));
+  }
 //VTK::BCCEmptySpaceSkipping::Impl
     // Empty-space skipping (declarations above). The occupancy is tested only where the ray
     // may leave the box of bricks of one state it is in (bccCheckT: the step of the next
@@ -48,48 +63,39 @@ float bccStepsInside(vec3 u, vec3 brick, float radius)
     // point, or beyond the texture box). Every later sample lies exactly where it would
     // without skipping: images, jittering and a piece's ownership of samples
     // (vtkBCCOwnedRegion.glsl) do not change.
-    // Iso-surfaces (bccSkipIso): VTK compares every sample's interval between iso-values with
+    // Iso-surfaces (BCC_SKIP_ISO): VTK compares every sample's interval between iso-values with
     // the previous sample's; a leap starts only where the previous sample was taken
     // (bccPreviousTaken, set after VTK's cropping) and lies in the same empty brick, whose
     // values are all on one side of every iso-value, and it stays in that brick.
-    if (g_currentT == 0.0)
-    {
-      bccPreviousTaken = false;
-      bccCheckT = 0.0;
-      if (bccSkipOn != 0)
-      {
-        bccStepU = g_dirStep * bccSkipScale;
-        vec3 bccMoves = vec3(notEqual(bccStepU, vec3(0.0)));
-        bccInverseStepU = bccMoves / (bccStepU + (vec3(1.0) - bccMoves));
-        bccAhead = step(vec3(0.0), bccStepU);
-        vec3 bccBoxSteps = mix(vec3(1.0e6), (mix(in_texMin[0], in_texMax[0], bccAhead) - g_dataPos) *
-          (bccMoves / (g_dirStep + (vec3(1.0) - bccMoves))), bccMoves);
-        bccEnd = min(g_terminatePointMax,
-          max(0.0, floor(min(min(bccBoxSteps.x, bccBoxSteps.y), bccBoxSteps.z)) + 1.0));
-      }
-    }
+    // (A SIMD software rasteriser runs both sides of every branch and leaves a loop when its
+    // last lane does: each of VTK's iterations costs all the code below, skipped or not, and
+    // only fewer iterations save time. The per-ray set-up is therefore done before VTK's loop,
+    // in the Start part.)
     if (bccSkipOn != 0 && g_currentT >= bccCheckT)
     {
       vec3 bccU = g_dataPos * bccSkipScale + bccSkipOffset;
       vec3 bccLast = bccSkipBricks - vec3(1.0);
       vec3 bccBrick = clamp(floor(bccU / bccSkipBrickSize), vec3(0.0), bccLast);
       vec2 bccDistance = bccBrickDistances(bccBrick);
-      bool bccIso = bccSkipIso != 0;
-      bccCheckT = g_currentT + 1.0;
-      if (bccDistance.x < 0.5)
-      {
-        bccCheckT += bccStepsInside(bccU, bccBrick, bccDistance.y - 1.0);
-      }
-      else if (!bccIso || (bccPreviousTaken && g_currentT > 0.0 &&
-                 all(equal(clamp(floor((bccU - bccStepU) / bccSkipBrickSize), vec3(0.0), bccLast),
-                   bccBrick))))
+      // An empty brick whose samples are skipped (iso-surfaces: the rule above).
+      bool bccEmpty = bccDistance.x > 0.5;
+#if BCC_SKIP_ISO
+      bccEmpty = bccEmpty && bccPreviousTaken && g_currentT > 0.0 &&
+        all(equal(clamp(floor((bccU - bccStepU) / bccSkipBrickSize), vec3(0.0), bccLast), bccBrick));
+      const bool bccIso = true;
+#else
+      const bool bccIso = false;
+#endif
+      // The steps inside the box of the brick's state: without a test (occupied), or to leap.
+      float bccInside = bccStepsInside(bccU, bccBrick,
+        bccEmpty ? (bccIso ? 0.0 : bccDistance.x - 1.0) : bccDistance.y - 1.0);
+      bccCheckT = g_currentT + 1.0 + (bccEmpty ? 0.0 : bccInside);
+      if (bccEmpty)
       {
         g_skip = true;
         for (int bccRun = 0; bccRun < 4096; ++bccRun)
         {
-          float bccLeapSteps = min(
-            bccStepsInside(bccU, bccBrick, bccIso ? 0.0 : bccDistance.x - 1.0),
-            max(0.0, floor(bccEnd - g_currentT)));
+          float bccLeapSteps = min(bccInside, max(0.0, floor(bccEnd - g_currentT)));
           // One addition per step, as VTK's loop advances: g_dataPos += n * g_dirStep would
           // round differently, and the later samples would move by a few ulps (enough to
           // change a pixel by 2/255 on the quintic box spline).
@@ -117,16 +123,16 @@ float bccStepsInside(vec3 u, vec3 brick, float radius)
           vec3 bccNextU = (g_dataPos + g_dirStep) * bccSkipScale + bccSkipOffset;
           vec3 bccNext = clamp(floor(bccNextU / bccSkipBrickSize), vec3(0.0), bccLast);
           vec2 bccNextDistance = bccBrickDistances(bccNext);
-          if (bccNextDistance.x < 0.5)
+          bool bccNextEmpty = bccNextDistance.x > 0.5;
+          bccInside = bccStepsInside(bccNextU, bccNext,
+            (bccNextEmpty ? bccNextDistance.x : bccNextDistance.y) - 1.0);
+          if (!bccNextEmpty)
           {
-            bccCheckT += 1.0 + bccStepsInside(bccNextU, bccNext, bccNextDistance.y - 1.0);
+            bccCheckT += 1.0 + bccInside;
             break;
           }
           g_dataPos += g_dirStep;
           g_currentT += 1.0;
-          bccU = bccNextU;
-          bccBrick = bccNext;
-          bccDistance = bccNextDistance;
         }
       }
     }

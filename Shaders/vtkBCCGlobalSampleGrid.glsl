@@ -12,12 +12,39 @@ float bccRayExit;
 float bccRayOffset;
 mat4 bccTexToData;
 // Index on that grid of the ray's first sample, less VTK's step counter g_currentT at it
-// (found at the first sample, after VTK's clipping may have moved the start).
+// (found before VTK's loop, after its clipping may have moved the start).
 float bccIndexBase;
-bool bccIndexKnown;
+// On a whole volume, the last of VTK's step counts whose sample is inside (vtkBCCOwnedRegion.glsl).
+float bccLastT;
 // Whether the ray crosses the whole box for less than its first sample's offset, so that no
 // sample of the grid lies inside: its one sample is then taken at the crossing's midpoint.
 bool bccGrazing;
+
+/**
+ * Whether the ray's sample at VTK's step counter `currentT` is left out
+ * (vtkBCCOwnedRegion.glsl): beyond the whole box's exit (bccInsideOnly), or,
+ * in a piece (bccPiece), outside its owned region. `sampleDistance`: VTK's
+ * in_sampleDistance (declared after this).
+ */
+bool bccSampleOutside(float currentT, float sampleDistance)
+{
+  float bccT = bccRayEnter + (bccRayOffset + bccIndexBase + currentT) * sampleDistance;
+  if (bccGrazing && bccIndexBase + currentT == 0.0)
+  {
+    bccT = 0.5 * (bccRayEnter + bccRayExit);
+  }
+  if (bccInsideOnly != 0 && bccT > bccRayExit)
+  {
+    return true;
+  }
+  if (bccPiece != 0)
+  {
+    vec3 bccSample = bccRayOrigin + bccT * bccRayDir;
+    return any(lessThan(bccSample, bccOwnedMinData)) ||
+      any(greaterThanEqual(bccSample, bccOwnedMaxData));
+  }
+  return false;
+}
 //VTK::BCCGlobalSampleGrid::Init
   // Samples where the whole volume's rays take them. VTK starts every ray one step (or the
   // jitter fraction of one) after its entry into the box it draws, along the direction to
@@ -65,5 +92,4 @@ bool bccGrazing;
     g_rayOrigin = (ip_inverseTextureDataAdjusted * vec4(bccFirstPos, 1.0)).xyz;
     g_dirStep = (ip_inverseTextureDataAdjusted * vec4(bccRayDir * in_sampleDistance, 0.0)).xyz;
     g_lengthStep = length(g_dirStep);
-    bccIndexKnown = false;
   }

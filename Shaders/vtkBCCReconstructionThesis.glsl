@@ -112,15 +112,41 @@ vec3 bccReconstructGradient(sampler3D volume, vec3 tc, int c)
 #endif
 
 #if BCC_SCHEME == BCC_SCHEME_BARYCENTRIC
-/** Linear in the Delaunay tetrahedron holding the point (thesis 3.3), 4 samples. */
+/**
+ * Linear in the Delaunay tetrahedron holding the point (thesis 3.3), 4 samples.
+ * The tetrahedron of bccLocateTetrahedron in closed form, without indexing by
+ * axis: with r = L - (primary cube's centre), m = |r|, s = sign r (+1 at 0),
+ * b the axis of the largest m, a of the smallest and c the other, its vertices
+ * are the centre C (weight 1 - (m_b + m_c)/2), the next cube's centre
+ * C + 2 s_b e_b ((m_b - m_c)/2), the cube's corner K = C + s ((m_c + m_a)/2)
+ * and K - 2 s_a e_a ((m_c - m_a)/2). The reconstruction is continuous, so
+ * where |r| ties the choice of axes does not change the value.
+ */
 vec4 bccReconstruct(sampler3D volume, vec3 tc)
 {
-  ivec3 V[4], abc;
-  int S;
-  vec3 u;
-  bccLocateTetrahedron(bccLatticeCoordinates(tc), V, abc, S, u);
-  return 0.5 * ((1.0 - u.z - u.x) * bccSite(volume, V[0]) + (1.0 - u.z + u.x) * bccSite(volume, V[1]) +
-    (u.z - u.y) * bccSite(volume, V[2]) + (u.z + u.y) * bccSite(volume, V[3]));
+  vec3 L = bccLatticeCoordinates(tc);
+  vec3 cube = floor(0.5 * L);
+  vec3 r = L - (2.0 * cube + 1.0);
+  vec3 m = abs(r);
+  vec3 s = 2.0 * step(vec3(0.0), r) - 1.0;
+  bool bx = m.x >= m.y && m.x >= m.z;
+  bool by = !bx && m.y >= m.z;
+  vec3 eb = vec3(bx, by, !(bx || by));
+  bool az = m.z <= m.x && m.z <= m.y;
+  bool ay = !az && m.y <= m.x;
+  vec3 ea = vec3(!(az || ay), ay, az);
+  float mb = dot(m, eb), ma = dot(m, ea), mc = m.x + m.y + m.z - mb - ma;
+  // Texels (bccSiteTexel): an odd site (2 i + 1, 2 j + 1, Z) at (i, j, Z - p0), an even
+  // one (2 i, 2 j, Z) at (i, j, Z - p0); a step of 2 along z is two planes.
+  const vec3 planes = vec3(1.0, 1.0, 2.0);
+  vec3 centre = vec3(cube.xy, 2.0 * cube.z + 1.0 - float(bccFirstParity));
+  vec3 corner = centre + vec3(0.5 * (s.xy + 1.0), s.z);
+  vec3 last = vec3(textureSize(volume, 0) - ivec3(1));
+  vec4 fC = texelFetch(volume, ivec3(clamp(centre, vec3(0.0), last)), 0);
+  vec4 fN = texelFetch(volume, ivec3(clamp(centre + s * eb * planes, vec3(0.0), last)), 0);
+  vec4 fK = texelFetch(volume, ivec3(clamp(corner, vec3(0.0), last)), 0);
+  vec4 fA = texelFetch(volume, ivec3(clamp(corner - s * ea * planes, vec3(0.0), last)), 0);
+  return (1.0 - 0.5 * (mb + mc)) * fC + 0.5 * ((mb - mc) * fN + (mc + ma) * fK + (mc - ma) * fA);
 }
 #endif
 
