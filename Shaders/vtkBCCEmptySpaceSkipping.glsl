@@ -73,66 +73,66 @@ float bccStepsInside(vec3 u, vec3 brick, float radius)
     // in the Start part.)
     if (bccSkipOn != 0 && g_currentT >= bccCheckT)
     {
-      vec3 bccU = g_dataPos * bccSkipScale + bccSkipOffset;
       vec3 bccLast = bccSkipBricks - vec3(1.0);
-      vec3 bccBrick = clamp(floor(bccU / bccSkipBrickSize), vec3(0.0), bccLast);
-      vec2 bccDistance = bccBrickDistances(bccBrick);
-      // An empty brick whose samples are skipped (iso-surfaces: the rule above).
-      bool bccEmpty = bccDistance.x > 0.5;
-#if BCC_SKIP_ISO
-      bccEmpty = bccEmpty && bccPreviousTaken && g_currentT > 0.0 &&
-        all(equal(clamp(floor((bccU - bccStepU) / bccSkipBrickSize), vec3(0.0), bccLast), bccBrick));
-      const bool bccIso = true;
-#else
-      const bool bccIso = false;
-#endif
-      // The steps inside the box of the brick's state: without a test (occupied), or to leap.
-      float bccInside = bccStepsInside(bccU, bccBrick,
-        bccEmpty ? (bccIso ? 0.0 : bccDistance.x - 1.0) : bccDistance.y - 1.0);
-      bccCheckT = g_currentT + 1.0 + (bccEmpty ? 0.0 : bccInside);
-      if (bccEmpty)
+      vec3 bccBackPos = g_dataPos;
+      // Each pass tests the brick of the sample the ray is at: the first is VTK's sample; a
+      // later one is the sample after a leap, where an occupied brick ends the run one
+      // sample back (restored exactly), at the last skipped sample, for VTK's loop to take the
+      // next.
+      for (int bccRun = 0; bccRun < 4096; ++bccRun)
       {
-        g_skip = true;
-        for (int bccRun = 0; bccRun < 4096; ++bccRun)
+        vec3 bccU = g_dataPos * bccSkipScale + bccSkipOffset;
+        vec3 bccBrick = clamp(floor(bccU / bccSkipBrickSize), vec3(0.0), bccLast);
+        vec2 bccDistance = bccBrickDistances(bccBrick);
+        // An empty brick whose samples are skipped (iso-surfaces: the rule above).
+        bool bccEmpty = bccDistance.x > 0.5;
+#if BCC_SKIP_ISO
+        bccEmpty = bccEmpty && bccPreviousTaken && g_currentT > 0.0 &&
+          all(equal(clamp(floor((bccU - bccStepU) / bccSkipBrickSize), vec3(0.0), bccLast), bccBrick));
+        const bool bccIso = true;
+#else
+        const bool bccIso = false;
+#endif
+        // The steps inside the box of the brick's state: without a test (occupied), or to leap.
+        float bccInside = bccStepsInside(bccU, bccBrick,
+          bccEmpty ? (bccIso ? 0.0 : bccDistance.x - 1.0) : bccDistance.y - 1.0);
+        bccCheckT = g_currentT + 1.0 + (bccEmpty ? 0.0 : bccInside);
+        if (!bccEmpty)
         {
-          float bccLeapSteps = min(bccInside, max(0.0, floor(bccEnd - g_currentT)));
-          // One addition per step, as VTK's loop advances: g_dataPos += n * g_dirStep would
-          // round differently, and the later samples would move by a few ulps (enough to
-          // change a pixel by 2/255 on the quintic box spline).
-          // (Four to a loop iteration: the loop's own cost counts on software GL.)
-          int bccN = int(bccLeapSteps);
-          for (; bccN >= 4; bccN -= 4)
+          if (bccRun > 0)
           {
-            g_dataPos += g_dirStep;
-            g_dataPos += g_dirStep;
-            g_dataPos += g_dirStep;
-            g_dataPos += g_dirStep;
+            g_dataPos = bccBackPos;
+            g_currentT -= 1.0;
           }
-          for (; bccN > 0; --bccN)
-          {
-            g_dataPos += g_dirStep;
-          }
-          g_currentT += bccLeapSteps;
-          bccCheckT = g_currentT + 1.0;
-          if (bccIso || g_currentT >= bccEnd)
-          {
-            break;
-          }
-          // The next sample: in an occupied brick it is VTK's to take (tested again only where
-          // the ray may leave that brick's occupied box); in an empty one it is skipped too.
-          vec3 bccNextU = (g_dataPos + g_dirStep) * bccSkipScale + bccSkipOffset;
-          vec3 bccNext = clamp(floor(bccNextU / bccSkipBrickSize), vec3(0.0), bccLast);
-          vec2 bccNextDistance = bccBrickDistances(bccNext);
-          bool bccNextEmpty = bccNextDistance.x > 0.5;
-          bccInside = bccStepsInside(bccNextU, bccNext,
-            (bccNextEmpty ? bccNextDistance.x : bccNextDistance.y) - 1.0);
-          if (!bccNextEmpty)
-          {
-            bccCheckT += 1.0 + bccInside;
-            break;
-          }
-          g_dataPos += g_dirStep;
-          g_currentT += 1.0;
+          break;
         }
+        g_skip = true;
+        float bccLeapSteps = min(bccInside, max(0.0, floor(bccEnd - g_currentT)));
+        // One addition per step, as VTK's loop advances: g_dataPos += n * g_dirStep would
+        // round differently, and the later samples would move by a few ulps (enough to
+        // change a pixel by 2/255 on the quintic box spline).
+        // (Four to a loop iteration: the loop's own cost counts on software GL.)
+        int bccN = int(bccLeapSteps);
+        for (; bccN >= 4; bccN -= 4)
+        {
+          g_dataPos += g_dirStep;
+          g_dataPos += g_dirStep;
+          g_dataPos += g_dirStep;
+          g_dataPos += g_dirStep;
+        }
+        for (; bccN > 0; --bccN)
+        {
+          g_dataPos += g_dirStep;
+        }
+        g_currentT += bccLeapSteps;
+        bccCheckT = g_currentT + 1.0;
+        if (bccIso || g_currentT >= bccEnd)
+        {
+          break;
+        }
+        // On to the next sample, skipped too where its brick is empty.
+        bccBackPos = g_dataPos;
+        g_dataPos += g_dirStep;
+        g_currentT += 1.0;
       }
     }
