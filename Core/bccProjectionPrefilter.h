@@ -311,6 +311,24 @@ void ApplyBoxSplineProjectionFIR(const Extent& box, T* c, const ParallelFor& par
   using FIR = BoxSplineProjectionFIR;
   const std::vector<T> in(c, c + box.NumberOfSamples());
   const Index nx = box.Dimension(0), ny = box.Dimension(1);
+  // Every offset reaches at most 1 index along x and y and 2 planes along z;
+  // within that margin of the faces no neighbour is mirrored, and a
+  // neighbour's point-id offset depends only on the plane's parity.
+  std::array<Lattice3, 26> offsets;
+  std::copy(NearestNeighbourOffsets().begin(), NearestNeighbourOffsets().end(), offsets.begin());
+  std::copy(SecondNeighbourOffsets().begin(), SecondNeighbourOffsets().end(), offsets.begin() + 8);
+  std::copy(FIR::ThirdNeighbourOffsets().begin(), FIR::ThirdNeighbourOffsets().end(),
+    offsets.begin() + 14);
+  Index step[2][26];
+  for (int p = 0; p < 2; ++p)
+  {
+    for (int n = 0; n < 26; ++n)
+    {
+      const Lattice3& d = offsets[static_cast<std::size_t>(n)];
+      const int q = Parity(p + d[2]);
+      step[p][n] = (p + d[0] - q) / 2 + nx * ((p + d[1] - q) / 2 + ny * d[2]);
+    }
+  }
   parallelFor(0,
     box.Dimension(2),
     [&](Index kb, Index ke)
@@ -318,28 +336,31 @@ void ApplyBoxSplineProjectionFIR(const Extent& box, T* c, const ParallelFor& par
       for (Index id = kb * nx * ny; id < ke * nx * ny; ++id)
       {
         const auto ijk = box.PointIndex(id);
-        const Lattice3 L = IndexToLattice(ijk[0], ijk[1], ijk[2]);
-        auto at = [&](const Lattice3& d)
+        const double centre = static_cast<double>(in[static_cast<std::size_t>(id)]);
+        double sums[3] = { 0.0, 0.0, 0.0 }; // nearest, second, third neighbours
+        if (ijk[0] > box.Lo[0] && ijk[0] < box.Hi[0] && ijk[1] > box.Lo[1] &&
+          ijk[1] < box.Hi[1] && ijk[2] > box.Lo[2] + 1 && ijk[2] < box.Hi[2] - 1)
         {
-          const Lattice3 n = { L[0] + d[0], L[1] + d[1], L[2] + d[2] };
-          return static_cast<double>(
-            in[static_cast<std::size_t>(box.PointId(MirrorIntoBox(box, n)))]);
-        };
-        double nearest = 0.0, second = 0.0, third = 0.0;
-        for (const Lattice3& d : NearestNeighbourOffsets())
-        {
-          nearest += at(d);
+          const Index* s = step[Parity(ijk[2])];
+          for (int n = 0; n < 26; ++n)
+          {
+            sums[n < 8 ? 0 : (n < 14 ? 1 : 2)] +=
+              static_cast<double>(in[static_cast<std::size_t>(id + s[n])]);
+          }
         }
-        for (const Lattice3& d : SecondNeighbourOffsets())
+        else
         {
-          second += at(d);
+          const Lattice3 L = IndexToLattice(ijk[0], ijk[1], ijk[2]);
+          for (int n = 0; n < 26; ++n)
+          {
+            const Lattice3& d = offsets[static_cast<std::size_t>(n)];
+            const Lattice3 m = { L[0] + d[0], L[1] + d[1], L[2] + d[2] };
+            sums[n < 8 ? 0 : (n < 14 ? 1 : 2)] +=
+              static_cast<double>(in[static_cast<std::size_t>(box.PointId(MirrorIntoBox(box, m)))]);
+          }
         }
-        for (const Lattice3& d : FIR::ThirdNeighbourOffsets())
-        {
-          third += at(d);
-        }
-        c[id] = static_cast<T>(FIR::Centre * static_cast<double>(in[static_cast<std::size_t>(id)]) +
-          FIR::Nearest * nearest + FIR::Second * second + FIR::Third * third);
+        c[id] = static_cast<T>(FIR::Centre * centre + FIR::Nearest * sums[0] +
+          FIR::Second * sums[1] + FIR::Third * sums[2]);
       }
     });
 }

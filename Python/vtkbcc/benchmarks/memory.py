@@ -102,6 +102,9 @@ class Settings:
                                 "(default 150)", type=positive_int, metavar="S")
     scale_stages: tuple = option((), "only these stages of the scale run (and the generate and "
                                  "convert stages they need)", nargs="+", metavar="STAGE")
+    scale_keep: bool = option(False, "keep the scale run's volumes in --scale-dir, and reuse "
+                              "them when a later run finds them there (generate and convert "
+                              "are then reported as reused)")
 
     @classmethod
     def quick_settings(cls):

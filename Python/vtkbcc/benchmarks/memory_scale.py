@@ -15,7 +15,8 @@ limits (largest 3D texture side, largest 3D texture in bytes, probed with textur
 without data) are recorded beside the stages.
 
 Writes memory-scale.md and memory-scale.json; the volumes go to ``--scale-dir`` (default
-<out>/scale-files) and are deleted at the end. Needs an X display (xvfb-run). Linux only.
+<out>/scale-files) and are deleted at the end, unless ``--scale-keep`` (with ``--scale-dir``)
+keeps them for a later run, which then reuses them. Needs an X display (xvfb-run). Linux only.
 """
 import json
 import os
@@ -353,11 +354,19 @@ def measure(settings, out, log=print):
                              % (folder, free_disk / GIB, 3.0 * samples / GIB))
     budget = settings.scale_budget * GIB
     rss_limit = settings.scale_rss_limit * GIB
+    keep = settings.scale_keep and bool(settings.scale_dir)
     rows = []
     try:
         for stage, label in STAGES:
             if settings.scale_stages and stage not in settings.scale_stages \
                     and stage not in ("generate", "convert"):
+                continue
+            made = _paths(folder)[1] if stage == "generate" else _paths(folder)[3]
+            if keep and stage in ("generate", "convert") and os.path.exists(made):
+                log("  %s: reused (%s)" % (stage, made))
+                rows.append({"stage": stage, "label": label, "result": "reused", "peak": 0,
+                             "seconds": 0.0, "message": "the volume of an earlier run "
+                             "(--scale-keep)"})
                 continue
             log("  %s ..." % stage)
             # Making and converting the volume have no time limit of their own (the run
@@ -375,7 +384,7 @@ def measure(settings, out, log=print):
                 break
     finally:
         for name in _paths(folder):
-            if os.path.exists(name):
+            if os.path.exists(name) and not keep:
                 os.remove(name)
         if not settings.scale_dir:
             shutil.rmtree(folder, ignore_errors=True)
