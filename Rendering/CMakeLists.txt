@@ -2,11 +2,12 @@
 # the wrapped ones are vtkObjects. The helper every mapper holds and the
 # transfer-function tables are installed but not wrapped (not vtkObjects); the
 # OpenGL parts of the projected-tetrahedra and texture-slicing mappers, the GPU
-# mappers' GLSL reconstruction library and the mappers' hook on a window's
-# release of its graphics resources are private (neither installed nor wrapped).
+# mappers' GLSL reconstruction library, the mappers' hook on a window's
+# release of its graphics resources and the texture-limit checks are private
+# (neither installed nor wrapped).
 set(nowrap_classes vtkBCCVolumeMapperHelper vtkBCCTransferFunctionTable)
 set(private_classes vtkBCCProjectedTetrahedraGL vtkBCCTextureSlicingGL vtkBCCGLSLReconstruction
-  vtkBCCGraphicsReleaseHook)
+  vtkBCCGraphicsReleaseHook vtkBCCTextureLimits)
 file(GLOB bcc_rendering_sources CONFIGURE_DEPENDS RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}"
   "${CMAKE_CURRENT_SOURCE_DIR}/vtkBCC*.cxx")
 set(classes)

@@ -6,6 +6,7 @@
 #include "vtkBCCImageData.h"
 #include "vtkBCCInterpolatorFactory.h"
 #include "vtkBCCSMPTools.h"
+#include "vtkBCCTextureLimits.h"
 #include "vtkBCCVolumeMapperHelper.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -328,6 +329,27 @@ public:
     this->Released = false;
   }
 
+  /** The refusal of the volume texture the superclass loads in the frame it draws next
+   * ("" when it fits, or when nothing is loaded): vtkBCCTextureLimits probes it first,
+   * since the superclass would draw an empty texture without a word. */
+  std::string VolumeTextureRefusal(vtkOpenGLGPUVolumeRayCastMapper* mapper, vtkRenderer* ren,
+    vtkVolume* vol, vtkDataArray* uploaded, const int dims[3], const char* name,
+    const char* remedy)
+  {
+    if (!uploaded || !LoadsVolume(mapper, vol, this->Released))
+    {
+      return std::string();
+    }
+    vtkBCCTextureLimits::Texture texture;
+    texture.Name = name;
+    std::copy_n(dims, 3, texture.Dims);
+    texture.Components = uploaded->GetNumberOfComponents();
+    texture.ScalarType = uploaded->GetDataType();
+    texture.Remedy = remedy;
+    return vtkBCCTextureLimits::Probe(
+      vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()), texture);
+  }
+
   /** Ends the frame's progress (1.0 when a stage began). */
   void FinishProgress()
   {
@@ -594,9 +616,9 @@ public:
 
   /** Uploads the classified bricks, two bytes each: the chessboard distances in bricks to the
    * nearest occupied and to the nearest empty brick (bcc::OccupancyGrid::StateDistances; the
-   * first is 0 on occupied bricks), unless the texture holds them already; false when the
-   * upload fails. */
-  bool UploadOccupancy()
+   * first is 0 on occupied bricks), unless the texture holds them already; false (and why)
+   * when the upload fails. */
+  bool UploadOccupancy(std::string& refusal)
   {
     vtkTextureObject* texture = this->OccupancyTexture;
     if (this->OccupancyUploaded && texture->GetHandle())
@@ -617,9 +639,17 @@ public:
     texture->SetWrapT(vtkTextureObject::ClampToEdge);
     texture->SetWrapR(vtkTextureObject::ClampToEdge);
     const auto& bricks = this->Occupancy.Bricks;
-    if (!texture->Create3DFromRaw(static_cast<unsigned int>(bricks[0]),
-          static_cast<unsigned int>(bricks[1]), static_cast<unsigned int>(bricks[2]), 2,
-          VTK_UNSIGNED_CHAR, bytes.data()))
+    vtkBCCTextureLimits::Texture limits;
+    limits.Name = "The GPU ray caster's occupancy texture";
+    for (int a = 0; a < 3; ++a)
+    {
+      limits.Dims[a] = static_cast<int>(bricks[a]);
+    }
+    limits.Components = 2;
+    limits.ScalarType = VTK_UNSIGNED_CHAR;
+    limits.Consequence = "rendering without empty-space skipping";
+    refusal = vtkBCCTextureLimits::Create3D(texture, limits, bytes.data());
+    if (!refusal.empty())
     {
       return false;
     }
@@ -851,6 +881,34 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
       frame.Lattice.FirstPlaneParity, frame.Scheme, frame.IndexScale, frame.IndexOffset);
     this->Internals->SetOccupancyGeometry(frame.Input);
   }
+  // The texture the superclass uploads: the samples, or a spline's float coefficients.
+  const bool quintic = frame.GLSLScheme == vtkBCCGLSLReconstruction::QuinticBoxSpline;
+  const bool twoLattice = frame.GLSLScheme == vtkBCCGLSLReconstruction::TwoLatticeCubicBSpline;
+  vtkDataArray* texels = twoLattice ? this->Internals->TwoLattice.Array.GetPointer()
+    : !quintic                      ? frame.Scalars
+    : this->QuinticEvaluation != QUINTIC_SAMPLE_LAYOUT
+    ? this->Internals->BoxSplineBlocks.Array.GetPointer()
+    : this->Internals->BoxSpline.Array.GetPointer();
+  const std::string refusal = this->Internals->VolumeTextureRefusal(this, ren, vol, texels,
+    frame.TextureDims,
+    quintic || twoLattice ? "The GPU ray caster's float coefficient texture"
+                          : "The GPU ray caster's volume texture",
+    quintic || twoLattice
+      ? "Render a smaller volume (vtkBCCExtractVOI, \"BCC Extract Subset\" in ParaView) or "
+        "the barycentric scheme, which uploads the samples in their own type."
+      : "Render a smaller volume (vtkBCCExtractVOI, \"BCC Extract Subset\" in ParaView) or "
+        "a coarser resampling.");
+  if (!refusal.empty())
+  {
+    if (activated)
+    {
+      this->Internals->OccupancyTexture->Deactivate();
+    }
+    this->SampleDistance = savedDistance;
+    this->AutoAdjustSampleDistances = savedAuto;
+    vtkErrorMacro(<< refusal);
+    return;
+  }
   this->PieceWithoutGhosts = frame.Piece ? frame.Copy : nullptr;
   this->Internals->BeginUploadProgress(this, vol);
   this->Superclass::GPURender(ren, vol);
@@ -933,6 +991,30 @@ void vtkBCCGPURayCastMapper::RenderCartesian(
     activated = this->PrepareEmptySpaceSkipping(
       ren, vol, cellFlag ? nullptr : scalars, dims, false, 0, -1, scale, offset);
     this->Internals->SetOccupancyGeometry(input);
+  }
+  if (input)
+  {
+    int cellFlag = 0;
+    vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
+      input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+    int dims[3];
+    input->GetDimensions(dims);
+    for (int a = 0; cellFlag && a < 3; ++a)
+    {
+      dims[a] = std::max(1, dims[a] - 1);
+    }
+    const std::string refusal = this->Internals->VolumeTextureRefusal(this, ren, vol, scalars,
+      dims, "The GPU ray caster's volume texture",
+      "Render a smaller volume (vtkExtractVOI) or resample it to BCC (29.3% fewer samples).");
+    if (!refusal.empty())
+    {
+      if (activated)
+      {
+        this->Internals->OccupancyTexture->Deactivate();
+      }
+      vtkErrorMacro(<< refusal);
+      return;
+    }
   }
   this->Internals->BeginUploadProgress(this, vol);
   this->Superclass::GPURender(ren, vol);
@@ -1384,10 +1466,10 @@ bool vtkBCCGPURayCastMapper::PrepareEmptySpaceSkipping(vtkRenderer* ren, vtkVolu
   {
     return internals.BindWithoutSkipping(uniforms);
   }
-  if (!internals.UploadOccupancy())
+  std::string refusal;
+  if (!internals.UploadOccupancy(refusal))
   {
-    vtkErrorMacro("Could not upload the occupancy texture; rendering without empty-space "
-                  "skipping.");
+    vtkErrorMacro(<< refusal);
     return internals.BindWithoutSkipping(uniforms);
   }
   texture->Activate();

@@ -16,6 +16,7 @@
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
+#include "vtkBCCTextureLimits.h"
 #include "vtk_glew.h"
 
 #include "vtkBCCProjectedTetrahedraFS.h"
@@ -51,16 +52,25 @@ vtkSmartPointer<vtkTextureObject> NewTexture(vtkOpenGLRenderWindow* window, bool
   return texture;
 }
 
-/** Uploads a pre-integration table into a 3D texture (made on first use). */
-bool Upload3D(vtkOpenGLRenderWindow* window, vtkSmartPointer<vtkTextureObject>& texture,
-  const bcc::PreIntegrationTable& table)
+/** Uploads a pre-integration table into a 3D texture (made on first use); "" or the
+ * refusal (vtkBCCTextureLimits). */
+std::string Upload3D(vtkOpenGLRenderWindow* window, vtkSmartPointer<vtkTextureObject>& texture,
+  const bcc::PreIntegrationTable& table, const char* name)
 {
   if (!texture)
   {
     texture = NewTexture(window, true);
   }
-  const int n = table.GetScalarResolution(), m = table.GetLengthResolution();
-  return texture->Create3DFromRaw(n, n, m, 4, VTK_FLOAT, const_cast<float*>(table.GetData().data()));
+  vtkBCCTextureLimits::Texture limits;
+  limits.Name = name;
+  limits.Dims[0] = limits.Dims[1] = table.GetScalarResolution();
+  limits.Dims[2] = table.GetLengthResolution();
+  limits.Components = 4;
+  limits.ScalarType = VTK_FLOAT;
+  limits.Remedy = "This OpenGL driver cannot hold the mapper's tables; use the GPU ray caster "
+                  "or texture slicing.";
+  return vtkBCCTextureLimits::Create3D(
+    texture, limits, const_cast<float*>(table.GetData().data()));
 }
 
 /** The (scalar, scalar, length) size of a table's texture, as the shaders read it. */
@@ -265,19 +275,27 @@ bool vtkBCCProjectedTetrahedraGL::UploadTextures(vtkObject* caller,
   }
   if (preIntegration && (!this->PreIntegrationTexture || this->PreIntegrationStale))
   {
-    if (!Upload3D(window, this->PreIntegrationTexture, *preIntegration))
+    const std::string refusal = Upload3D(window, this->PreIntegrationTexture, *preIntegration,
+      "The projected-tetrahedra mapper's pre-integration table");
+    if (!refusal.empty())
     {
-      vtkErrorWithObjectMacro(caller, "Cannot create the pre-integration texture.");
+      vtkErrorWithObjectMacro(caller, << refusal);
       return false;
     }
     this->PreIntegrationStale = false;
   }
   if (diffuse && specular && (!this->DiffuseTexture || this->ShadingTablesStale))
   {
-    if (!Upload3D(window, this->DiffuseTexture, *diffuse) ||
-      !Upload3D(window, this->SpecularTexture, *specular))
+    std::string refusal = Upload3D(window, this->DiffuseTexture, *diffuse,
+      "The projected-tetrahedra mapper's diffuse shading table");
+    if (refusal.empty())
     {
-      vtkErrorWithObjectMacro(caller, "Cannot create the shading textures.");
+      refusal = Upload3D(window, this->SpecularTexture, *specular,
+        "The projected-tetrahedra mapper's specular shading table");
+    }
+    if (!refusal.empty())
+    {
+      vtkErrorWithObjectMacro(caller, << refusal);
       return false;
     }
     this->ShadingTablesStale = false;

@@ -2,6 +2,7 @@
 
 #include "bccPreIntegration.h"
 #include "vtkBCCGLSLReconstruction.h"
+#include "vtkBCCTextureLimits.h"
 #include "vtkBCCVolumeMapperHelper.h"
 
 #include "vtkObject.h"
@@ -169,6 +170,27 @@ int vtkBCCTextureSlicingGL::ComponentsOf(Content c)
       c == Content::TwoLatticeCoefficients
     ? 1
     : 4;
+}
+
+//------------------------------------------------------------------------------
+vtkBCCTextureLimits::Texture vtkBCCTextureSlicingGL::TextureOf(
+  const Samples& samples, Content content, int components)
+{
+  vtkBCCTextureLimits::Texture texture;
+  const bool coefficients =
+    content == Content::Coefficients || content == Content::TwoLatticeCoefficients;
+  texture.Name = coefficients ? "Texture slicing's float coefficient texture"
+                              : "Texture slicing's volume texture";
+  texture.Components = components;
+  texture.ScalarType = samples.IsByte(content) ? VTK_UNSIGNED_CHAR : VTK_FLOAT;
+  texture.Remedy = std::string("Render a smaller volume (vtkBCCExtractVOI, \"BCC Extract "
+                               "Subset\" in ParaView)") +
+    (coefficients ? " or a scheme without a prefilter (barycentric), which uploads the samples "
+                    "in their own type."
+                  : content == Content::Scalar
+                  ? "."
+                  : " or post-classification without gradients, which uploads the scalars alone.");
+  return texture;
 }
 
 //------------------------------------------------------------------------------
@@ -384,7 +406,7 @@ void vtkBCCTextureSlicingGL::Relay(int axis, const Samples& samples, Content con
 }
 
 //------------------------------------------------------------------------------
-bool vtkBCCTextureSlicingGL::UploadVolume(
+std::string vtkBCCTextureSlicingGL::UploadVolume(
   int axis, const Samples& samples, Content content, bool linear)
 {
   const vtkMTimeType time = TimeOf(samples, content);
@@ -398,7 +420,28 @@ bool vtkBCCTextureSlicingGL::UploadVolume(
   SetUpTexture(v.Texture, components, linear, samples.IsByte(content));
   if (v.Held == content && v.Time >= time)
   {
-    return true;
+    return std::string();
+  }
+  // The texture's dimensions (those Relay gives a re-laid lattice) against the driver's
+  // limits before any texel is assembled.
+  vtkBCCTextureLimits::Texture limits = TextureOf(samples, content, components);
+  if (axis == 2)
+  {
+    std::copy_n(content == Content::TwoLatticeCoefficients ? samples.TwoLatticeDims
+                                                           : samples.Dims,
+      3, limits.Dims);
+  }
+  else
+  {
+    limits.Dims[0] = samples.Dims[1 - axis];
+    limits.Dims[1] = (samples.FirstParity + samples.Dims[2] - 1) / 2 + 1;
+    limits.Dims[2] = 2 * samples.Dims[axis];
+  }
+  std::string refusal = vtkBCCTextureLimits::DimensionRefusal(this->Context, limits);
+  if (!refusal.empty())
+  {
+    v.Held = Content::None;
+    return refusal;
   }
   std::vector<float> scratch;
   const std::vector<float>& data = DataOf(samples, content, scratch);
@@ -432,20 +475,20 @@ bool vtkBCCTextureSlicingGL::UploadVolume(
   {
     bytes.assign(texels, texels + static_cast<std::size_t>(v.Dims[0]) * v.Dims[1] * v.Dims[2]);
   }
-  if (!(bytes.empty()
-          ? v.Texture->Create3DFromRaw(v.Dims[0], v.Dims[1], v.Dims[2], components, VTK_FLOAT,
-              const_cast<float*>(texels))
-          : v.Texture->Create3DFromRaw(
-              v.Dims[0], v.Dims[1], v.Dims[2], 1, VTK_UNSIGNED_CHAR, bytes.data())))
+  std::copy_n(v.Dims, 3, limits.Dims);
+  refusal = vtkBCCTextureLimits::Create3D(v.Texture, limits,
+    bytes.empty() ? static_cast<void*>(const_cast<float*>(texels))
+                  : static_cast<void*>(bytes.data()));
+  if (!refusal.empty())
   {
     v.Held = Content::None;
-    return false;
+    return refusal;
   }
   v.Held = content;
   v.Time = time;
   v.Bytes = (bytes.empty() ? 4.0 : 1.0) * components * v.Dims[0] *
     static_cast<double>(v.Dims[1]) * v.Dims[2];
-  return true;
+  return std::string();
 }
 
 //------------------------------------------------------------------------------
@@ -491,8 +534,9 @@ std::vector<float> vtkBCCTextureSlicingGL::StackTexels(int axis, const Samples& 
 }
 
 //------------------------------------------------------------------------------
-bool vtkBCCTextureSlicingGL::CreateStackTexture(
-  Stack& s, const std::vector<float>& texels, int components, bool bytes, bool linear)
+std::string vtkBCCTextureSlicingGL::CreateStackTexture(Stack& s,
+  const std::vector<float>& texels, int components, bool bytes, bool linear,
+  const vtkBCCTextureLimits::Texture& limits)
 {
   const StackLayout& l = s.Layout;
   if (!s.Texture)
@@ -501,9 +545,7 @@ bool vtkBCCTextureSlicingGL::CreateStackTexture(
   }
   glBindTexture(GL_TEXTURE_2D_ARRAY, s.Texture);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  while (glGetError() != GL_NO_ERROR)
-  {
-  }
+  vtkBCCTextureLimits::ClearErrors();
   if (bytes)
   {
     const std::vector<unsigned char> values(texels.begin(), texels.end());
@@ -515,19 +557,20 @@ bool vtkBCCTextureSlicingGL::CreateStackTexture(
     glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, components == 1 ? GL_R32F : GL_RGBA32F, l.Width,
       l.Height, l.Layers, 0, components == 1 ? GL_RED : GL_RGBA, GL_FLOAT, texels.data());
   }
-  const bool ok = glGetError() == GL_NO_ERROR;
+  const std::string refusal = vtkBCCTextureLimits::AllocationRefusal(limits);
   const GLint filter = linear ? GL_LINEAR : GL_NEAREST;
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, filter);
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, filter);
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
-  if (!ok)
+  if (!refusal.empty())
   {
     glDeleteTextures(1, &s.Texture);
     s.Texture = 0;
+    vtkBCCTextureLimits::ClearErrors();
   }
-  return ok;
+  return refusal;
 }
 
 //------------------------------------------------------------------------------
@@ -545,7 +588,8 @@ bool vtkBCCTextureSlicingGL::Holds(
 }
 
 //------------------------------------------------------------------------------
-bool vtkBCCTextureSlicingGL::UploadStack(int axis, const Samples& samples, Content content, bool linear)
+std::string vtkBCCTextureSlicingGL::UploadStack(
+  int axis, const Samples& samples, Content content, bool linear)
 {
   Stack& s = this->Stacks[axis];
   const vtkMTimeType time = TimeOf(samples, content);
@@ -557,26 +601,39 @@ bool vtkBCCTextureSlicingGL::UploadStack(int axis, const Samples& samples, Conte
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, filter);
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, filter);
     glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
-    return true;
+    return std::string();
   }
   const int components = ComponentsOf(content);
+  vtkBCCTextureLimits::Texture limits = TextureOf(samples, content, components);
+  limits.Name = "Texture slicing's 2D texture stack of axis " + std::to_string(axis);
+  limits.Array2D = true;
+  limits.Dims[0] = s.Layout.Width;
+  limits.Dims[1] = s.Layout.Height;
+  limits.Dims[2] = s.Layout.Layers;
+  std::string refusal = vtkBCCTextureLimits::DimensionRefusal(this->Context, limits);
+  if (!refusal.empty())
+  {
+    s.Held = Content::None;
+    return refusal;
+  }
   std::vector<float> scratch;
   const std::vector<float> texels =
     StackTexels(axis, samples, s.Layout, components, DataOf(samples, content, scratch));
   const bool bytes = samples.IsByte(content);
-  if (!CreateStackTexture(s, texels, components, bytes, linear))
+  refusal = CreateStackTexture(s, texels, components, bytes, linear, limits);
+  if (!refusal.empty())
   {
     s.Held = Content::None;
-    return false;
+    return refusal;
   }
   s.Held = content;
   s.Time = time;
   s.Bytes = (bytes ? 1.0 : 4.0) * texels.size();
-  return true;
+  return std::string();
 }
 
 //------------------------------------------------------------------------------
-void vtkBCCTextureSlicingGL::UploadTables(const std::vector<float>& transferFunction,
+std::string vtkBCCTextureSlicingGL::UploadTables(const std::vector<float>& transferFunction,
   vtkMTimeType time, const bcc::PreIntegrationTable* preIntegration,
   vtkMTimeType preIntegrationTime)
 {
@@ -594,7 +651,7 @@ void vtkBCCTextureSlicingGL::UploadTables(const std::vector<float>& transferFunc
   }
   if (!preIntegration)
   {
-    return;
+    return std::string();
   }
   if (!this->PreIntegrationTexture)
   {
@@ -604,10 +661,22 @@ void vtkBCCTextureSlicingGL::UploadTables(const std::vector<float>& transferFunc
   }
   if (this->PreIntegrationUploaded < preIntegrationTime)
   {
-    this->PreIntegrationTexture->Create3DFromRaw(PreIntegrationScalars, PreIntegrationScalars,
-      PreIntegrationLengths, 4, VTK_FLOAT, const_cast<float*>(preIntegration->GetData().data()));
+    vtkBCCTextureLimits::Texture limits;
+    limits.Name = "Texture slicing's pre-integration table";
+    limits.Dims[0] = limits.Dims[1] = PreIntegrationScalars;
+    limits.Dims[2] = PreIntegrationLengths;
+    limits.Components = 4;
+    limits.ScalarType = VTK_FLOAT;
+    limits.Remedy = "Use post-classification.";
+    const std::string refusal = vtkBCCTextureLimits::Create3D(this->PreIntegrationTexture,
+      limits, const_cast<float*>(preIntegration->GetData().data()));
+    if (!refusal.empty())
+    {
+      return refusal;
+    }
     this->PreIntegrationUploaded = preIntegrationTime;
   }
+  return std::string();
 }
 
 //------------------------------------------------------------------------------

@@ -23,11 +23,13 @@
 #define vtkBCCTextureSlicingGL_h
 
 #include "vtkBCCGraphicsReleaseHook.h" // For the release hook
+#include "vtkBCCTextureLimits.h"       // For the texture checks
 #include "vtkMatrix4x4.h"              // For the frame's matrices
 #include "vtkNew.h"
 #include "vtkSmartPointer.h"
 #include "vtkType.h"
 
+#include <string>
 #include <vector>
 
 class vtkObject;
@@ -149,10 +151,11 @@ public:
    * Makes the volume texture of `axis` (2: the storage; 0, 1: re-laid so
    * that its z-interleaved storage runs along x, y) or the stack of `axis`
    * hold `content` of `samples` (uploaded when older), with linear or nearest
-   * filtering. False when the texture cannot be made.
+   * filtering. "" on success, else why the texture cannot be made
+   * (vtkBCCTextureLimits: checked before the texels are assembled).
    */
-  bool UploadVolume(int axis, const Samples& samples, Content content, bool linear);
-  bool UploadStack(int axis, const Samples& samples, Content content, bool linear);
+  std::string UploadVolume(int axis, const Samples& samples, Content content, bool linear);
+  std::string UploadStack(int axis, const Samples& samples, Content content, bool linear);
   ///@}
 
   /** True when the volume texture (`volume`) or the stack of `axis` holds `content` of
@@ -164,9 +167,10 @@ public:
 
   /**
    * Uploads the transfer function (TransferFunctionBins RGBA) when newer
-   * than the texture, and the pre-integration table when given.
+   * than the texture, and the pre-integration table when given; "" on
+   * success, else why a table cannot be made.
    */
-  void UploadTables(const std::vector<float>& transferFunction, vtkMTimeType time,
+  std::string UploadTables(const std::vector<float>& transferFunction, vtkMTimeType time,
     const bcc::PreIntegrationTable* preIntegration, vtkMTimeType preIntegrationTime);
 
   /**
@@ -218,12 +222,15 @@ private:
   /** The re-laid storage of `axis` (0, 1) in v: its geometry and texels. */
   static void Relay(int axis, const Samples& samples, Content content, const std::vector<float>& data,
     Volume3D& v, std::vector<float>& relaid);
+  /** The limits check's description of a texture of `content` (vtkBCCTextureLimits; no dims). */
+  static vtkBCCTextureLimits::Texture TextureOf(
+    const Samples& samples, Content content, int components);
   /** The texels of the stack layers of `axis`. */
   static std::vector<float> StackTexels(int axis, const Samples& samples, const StackLayout& layout,
     int components, const std::vector<float>& data);
-  /** Fills the GL texture array of s; false on a GL error. */
-  static bool CreateStackTexture(Stack& s, const std::vector<float>& texels, int components,
-    bool bytes, bool linear);
+  /** Fills the GL texture array of s (described by `limits`); "" or the refusal of a GL error. */
+  static std::string CreateStackTexture(Stack& s, const std::vector<float>& texels,
+    int components, bool bytes, bool linear, const vtkBCCTextureLimits::Texture& limits);
 
   /** The program variant of the frame, with `vertices` bound; null after an error. */
   vtkShaderProgram* ReadyProgram(vtkObject* caller, const Frame& frame,

@@ -1251,8 +1251,13 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::UploadTables(
   {
     return false;
   }
-  this->GL.UploadTables(this->TF, this->TFTime, preIntegration ? &this->PreIntegration : nullptr,
-    this->PreIntegrationTime);
+  const std::string refusal = this->GL.UploadTables(this->TF, this->TFTime,
+    preIntegration ? &this->PreIntegration : nullptr, this->PreIntegrationTime);
+  if (!refusal.empty())
+  {
+    vtkErrorWithObjectMacro(self, << refusal);
+    return false;
+  }
   return true;
 }
 
@@ -1278,9 +1283,11 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::UploadTexture(
     {
       this->Begin(this->Stage.Texture);
     }
-    if (!this->GL.UploadVolume(frame.VolumeAxis, this->Samples, frame.Texture, linear))
+    const std::string refusal =
+      this->GL.UploadVolume(frame.VolumeAxis, this->Samples, frame.Texture, linear);
+    if (!refusal.empty())
     {
-      vtkErrorWithObjectMacro(self, "Cannot create the volume texture (out of texture memory?).");
+      vtkErrorWithObjectMacro(self, << refusal);
       return false;
     }
     return true;
@@ -1289,10 +1296,11 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::UploadTexture(
   {
     this->Begin(this->Stage.Texture);
   }
-  if (!this->GL.UploadStack(frame.StackAxis, this->Samples, frame.Texture, linear))
+  const std::string refusal =
+    this->GL.UploadStack(frame.StackAxis, this->Samples, frame.Texture, linear);
+  if (!refusal.empty())
   {
-    vtkErrorWithObjectMacro(
-      self, "Cannot create the 2D texture stack of axis " << frame.StackAxis << ".");
+    vtkErrorWithObjectMacro(self, << refusal);
     return false;
   }
   this->LastAxis = frame.StackAxis;
