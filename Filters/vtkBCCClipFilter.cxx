@@ -635,6 +635,62 @@ void ComputeClipValues(Clipper& clipper, vtkDataArray* scalars, bool insideOut, 
 }
 
 /**
+ * The peak bytes of a clip, estimated before the count pass (CheckMemoryBudget):
+ * the work space (a double clip value per point slot, the flags of the slots and
+ * of their cut edges) and the output of the `kept` samples inside the clip
+ * (for a plane, the slots: the kept side and a tetrahedron's reach beyond it):
+ * per kept sample one point (coordinates, source id, the point arrays) and the
+ * Delaunay lattice's 6 tetrahedra (connectivity, offset and type, the source
+ * tetrahedron and the cell arrays when passed). The points of the cut surface
+ * come on top (bcc::AllocateTuples checks each array again when it is sized).
+ */
+double EstimateClipBytes(
+  const Clipper& clipper, vtkBCCImageData* input, Index kept, bool passCellData)
+{
+  auto tupleBytes = [](vtkDataSetAttributes* attributes)
+  {
+    double bytes = 0.0;
+    for (int a = 0; a < attributes->GetNumberOfArrays(); ++a)
+    {
+      vtkDataArray* array = attributes->GetArray(a);
+      const char* name = array ? array->GetName() : nullptr;
+      if (array && !(name && std::string(name) == vtkDataSetAttributes::GhostArrayName()))
+      {
+        bytes += static_cast<double>(array->GetNumberOfComponents()) * array->GetDataTypeSize();
+      }
+    }
+    return bytes;
+  };
+  const double cells = 6.0 * static_cast<double>(kept);
+  const double ids = 4.0 * cells < std::numeric_limits<vtkTypeInt32>::max() &&
+      static_cast<double>(kept) < std::numeric_limits<vtkTypeInt32>::max()
+    ? 4.0
+    : 8.0;
+  const double perPoint = 3.0 * sizeof(double) + sizeof(vtkIdType) + tupleBytes(input->GetPointData());
+  const double perCell = 5.0 * ids + 1.0 +
+    (passCellData ? sizeof(vtkIdType) + tupleBytes(input->GetCellData()) : 0.0);
+  const double work = (sizeof(double) + 0.25) * static_cast<double>(clipper.PointRows.Total) +
+    0.25 * bcc::EdgesPerSite * static_cast<double>(clipper.EdgeRows.Total);
+  return work + static_cast<double>(kept) * perPoint + cells * perCell;
+}
+
+/** The samples inside a clip by scalars (Clipper::IsInside of ComputeClipValues's values). */
+Index CountInsideSamples(vtkDataArray* scalars, bool insideOut, double value)
+{
+  std::atomic<Index> inside(0);
+  vtkBCCSMPTools::For(0, scalars->GetNumberOfTuples(), [&](vtkIdType begin, vtkIdType end) {
+    Index count = 0;
+    for (vtkIdType id = begin; id < end; ++id)
+    {
+      const double f = scalars->GetComponent(id, 0);
+      count += (insideOut ? value - f > 0.0 : f - value >= 0.0) ? 1 : 0;
+    }
+    inside += count;
+  });
+  return inside.load();
+}
+
+/**
  * Count pass: the output cells per row of tetrahedra (turned into offsets),
  * used samples and cut edges (ranked). Returns false when aborted.
  */
@@ -931,6 +987,23 @@ int vtkBCCClipFilter::RequestData(
   clipper.OwnsAll = clipper.Ownership.OwnsAll();
 
   SetUpRowRanges(clipper);
+  // The memory budget before the passes over the tetrahedra (EstimateClipBytes).
+  const Index kept = clipper.Plane
+    ? clipper.PointRows.Total
+    : CountInsideSamples(scalars, this->InsideOut != 0, this->Value);
+  vtkCellData* inCellData = bccInput->GetCellData();
+  const bool passesCellData = inCellData->GetNumberOfArrays() > 0 &&
+    inCellData->GetNumberOfTuples() == clipper.Enumeration.NumberOfTetrahedra();
+  if (!bcc::CheckMemoryBudget(this, EstimateClipBytes(clipper, bccInput, kept, passesCellData),
+        std::string("BCC Clip's output (") + std::to_string(6 * kept) +
+          " tetrahedra, 6 per sample inside the clip, and the cut surface) and work space",
+        "clip a sub-volume (vtkBCCExtractVOI, \"BCC Extract Subset\" in ParaView) or cut it "
+        "with BCC Slice",
+        static_cast<double>(kept)))
+  {
+    output->Initialize();
+    return 0;
+  }
   ComputeClipValues(clipper, scalars, this->InsideOut != 0, this->Value);
 
   Index numberOfCells = 0;

@@ -196,6 +196,12 @@ void vtkBCCGLSLReconstruction::BoxSplineSubLattices(
 }
 
 //------------------------------------------------------------------------------
+void vtkBCCGLSLReconstruction::SubLatticeTextureDims(vtkImageData* image, int padding, int dims[3])
+{
+  const SubLatticeBlocks blocks(image->GetExtent(), padding, dims);
+}
+
+//------------------------------------------------------------------------------
 bool vtkBCCGLSLReconstruction::TwoLatticeCoefficients(vtkImageData* image,
   vtkDataArray* scalars, vtkFloatArray* texels, int dims[3], vtkCommand* progress)
 {

@@ -160,6 +160,13 @@ public:
    */
   static bool TwoLatticeCoefficients(vtkImageData* image, vtkDataArray* scalars,
     vtkFloatArray* texels, int dims[3], vtkCommand* progress = nullptr);
+
+  /**
+   * The dims of the sub-lattice texture (BoxSplineSubLattices with `padding`
+   * BoxSplinePadding, TwoLatticeCoefficients with TwoLatticePadding) of the
+   * BCC volume `image`, known before any coefficient is computed.
+   */
+  static void SubLatticeTextureDims(vtkImageData* image, int padding, int dims[3]);
 };
 
 namespace vtkBCCGLSLReconstructionDetail

@@ -854,6 +854,12 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     vtkErrorMacro(<< error);
     return;
   }
+  error = this->TextureRefusal(ren, vol, frame);
+  if (!error.empty())
+  {
+    vtkErrorMacro(<< error);
+    return;
+  }
   if (!this->UploadCoefficients(frame))
   {
     return;
@@ -880,34 +886,6 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     activated = this->PrepareEmptySpaceSkipping(ren, vol, uploaded, frame.Dims, true,
       frame.Lattice.FirstPlaneParity, frame.Scheme, frame.IndexScale, frame.IndexOffset);
     this->Internals->SetOccupancyGeometry(frame.Input);
-  }
-  // The texture the superclass uploads: the samples, or a spline's float coefficients.
-  const bool quintic = frame.GLSLScheme == vtkBCCGLSLReconstruction::QuinticBoxSpline;
-  const bool twoLattice = frame.GLSLScheme == vtkBCCGLSLReconstruction::TwoLatticeCubicBSpline;
-  vtkDataArray* texels = twoLattice ? this->Internals->TwoLattice.Array.GetPointer()
-    : !quintic                      ? frame.Scalars
-    : this->QuinticEvaluation != QUINTIC_SAMPLE_LAYOUT
-    ? this->Internals->BoxSplineBlocks.Array.GetPointer()
-    : this->Internals->BoxSpline.Array.GetPointer();
-  const std::string refusal = this->Internals->VolumeTextureRefusal(this, ren, vol, texels,
-    frame.TextureDims,
-    quintic || twoLattice ? "The GPU ray caster's float coefficient texture"
-                          : "The GPU ray caster's volume texture",
-    quintic || twoLattice
-      ? "Render a smaller volume (vtkBCCExtractVOI, \"BCC Extract Subset\" in ParaView) or "
-        "the barycentric scheme, which uploads the samples in their own type."
-      : "Render a smaller volume (vtkBCCExtractVOI, \"BCC Extract Subset\" in ParaView) or "
-        "a coarser resampling.");
-  if (!refusal.empty())
-  {
-    if (activated)
-    {
-      this->Internals->OccupancyTexture->Deactivate();
-    }
-    this->SampleDistance = savedDistance;
-    this->AutoAdjustSampleDistances = savedAuto;
-    vtkErrorMacro(<< refusal);
-    return;
   }
   this->PieceWithoutGhosts = frame.Piece ? frame.Copy : nullptr;
   this->Internals->BeginUploadProgress(this, vol);
@@ -1165,6 +1143,49 @@ std::string vtkBCCGPURayCastMapper::ScalarsRefusal(BCCFrame& frame)
   this->Internals->BudgetScalars = refusal.empty() ? scalars : nullptr;
   this->Internals->BudgetTime = scalars->GetMTime();
   return refusal;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkBCCGPURayCastMapper::TextureRefusal(vtkRenderer* ren, vtkVolume* vol, BCCFrame& frame)
+{
+  // The texture the superclass uploads (the samples, or a spline's float coefficients in the
+  // layout UploadCoefficients gives them), checked before any coefficient is computed.
+  using GLSL = vtkBCCGLSLReconstruction;
+  vtkInternals& internals = *this->Internals;
+  const bool quintic = frame.GLSLScheme == GLSL::QuinticBoxSpline;
+  const bool twoLattice = frame.GLSLScheme == GLSL::TwoLatticeCubicBSpline;
+  const bool subLattices = quintic && this->QuinticEvaluation != QUINTIC_SAMPLE_LAYOUT;
+  vtkDataArray* scalars = frame.Scalars;
+  const bool cached = scalars == internals.BoxSpline.Array.GetPointer() ||
+    scalars == internals.BoxSplineBlocks.Array.GetPointer() ||
+    scalars == internals.TwoLattice.Array.GetPointer();
+  if (!LoadsVolume(this, vol, internals.Released) && (cached || !(quintic || twoLattice)))
+  {
+    return std::string(); // the loaded texture stays
+  }
+  vtkBCCTextureLimits::Texture texture;
+  std::copy_n(frame.Dims, 3, texture.Dims);
+  texture.Components = scalars->GetNumberOfComponents();
+  texture.ScalarType = scalars->GetDataType();
+  texture.Name = "The GPU ray caster's volume texture";
+  texture.Remedy = "Render a smaller volume (vtkBCCExtractVOI, \"BCC Extract Subset\" in "
+                   "ParaView) or a coarser resampling.";
+  if (quintic || twoLattice)
+  {
+    if (subLattices || twoLattice)
+    {
+      GLSL::SubLatticeTextureDims(frame.Input,
+        twoLattice ? GLSL::TwoLatticePadding : GLSL::BoxSplinePadding, texture.Dims);
+    }
+    texture.Components = 1;
+    texture.ScalarType = VTK_FLOAT;
+    texture.Name = "The GPU ray caster's float coefficient texture";
+    texture.Remedy = "Render a smaller volume (vtkBCCExtractVOI, \"BCC Extract Subset\" in "
+                     "ParaView) or the barycentric scheme, which uploads the samples in their "
+                     "own type.";
+  }
+  return vtkBCCTextureLimits::Probe(
+    vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()), texture);
 }
 
 //------------------------------------------------------------------------------

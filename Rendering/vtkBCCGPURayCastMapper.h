@@ -248,6 +248,7 @@ private:
   void RenderCartesian(vtkRenderer* ren, vtkVolume* vol, vtkImageData* input);
   std::string PrepareCopy(vtkVolume* vol, BCCFrame& frame);
   std::string ScalarsRefusal(BCCFrame& frame);
+  std::string TextureRefusal(vtkRenderer* ren, vtkVolume* vol, BCCFrame& frame);
   bool UploadCoefficients(BCCFrame& frame);
   void WidenBox(BCCFrame& frame);
   void SetOwnedRegion(BCCFrame& frame);

@@ -121,6 +121,54 @@ def test_tetrahedra(monkeypatch, bcc):
             24 * bcc.GetNumberOfPoints() + 41 * cells)
 
 
+@pytest.mark.parametrize("inside_out", [False, True])
+def test_clip_by_scalars(monkeypatch, bcc, inside_out):
+    """Refused before its passes over the tetrahedra: per sample inside the clip a point
+    (3 doubles, a source id, the uint8 scalars) and 6 tetrahedra (4 ids, an offset, 32-bit
+    here, and a type byte), and the work space (a double clip value and 2 bits of flags
+    per sample, 7 bits per sample for the cut edges)."""
+    value = 120.0
+    f = np.asarray([bcc.GetPointData().GetScalars().GetValue(i)
+                    for i in range(bcc.GetNumberOfPoints())], dtype=float)
+    kept = int(np.count_nonzero(f < value if inside_out else f >= value))
+    assert 0 < kept < f.size
+
+    def make():
+        clip = vtkbcc.vtkBCCClipFilter()
+        clip.SetValue(value)
+        clip.SetInsideOut(inside_out)
+        return clip
+    refuses(monkeypatch, make, bcc, (8.25 + 1.75) * f.size + kept * (24 + 8 + 1 + 6 * 21))
+
+
+def test_clip_by_a_plane(monkeypatch, bcc):
+    """A plane: the estimate counts the samples on its kept side (and a tetrahedron's reach
+    beyond it), so it names fewer bytes than a clip keeping everything."""
+    from vtkmodules.vtkCommonDataModel import vtkPlane
+
+    def make(normal):
+        plane = vtkPlane()
+        plane.SetOrigin(bcc.GetCenter())
+        plane.SetNormal(*normal)
+        clip = vtkbcc.vtkBCCClipFilter()
+        clip.SetClipFunction(plane)
+        return clip
+    monkeypatch.setenv("VTKBCC_MEMORY_BUDGET", TINY)
+    named = {}
+    for normal in ((0.3, 0.5, 0.81), (-0.3, -0.5, -0.81)):
+        ok, errors, output = run(make(normal), bcc)
+        assert not ok and output.GetNumberOfPoints() == 0
+        assert any("BCC Clip's output" in e for e in errors), errors
+        named[normal] = named_bytes(errors)
+    everything = vtkbcc.vtkBCCClipFilter()
+    everything.SetValue(-1.0)  # by scalars: every sample inside
+    every_bytes = named_bytes(run(everything, bcc)[1])
+    assert all(b < every_bytes for b in named.values()), (named, every_bytes)
+    monkeypatch.delenv("VTKBCC_MEMORY_BUDGET")
+    ok, errors, output = run(make((0.3, 0.5, 0.81)), bcc)
+    assert ok and not errors and output.GetNumberOfCells() > 0
+
+
 @pytest.mark.parametrize("reconstruction", [False, True])
 def test_gradient(monkeypatch, bcc, reconstruction):
     """Gradient and magnitude as doubles (32 B/sample), and the samples as doubles (finite
