@@ -173,6 +173,25 @@ def _llvmpipe_limits():
     return result
 
 
+def _watch(obj):
+    """Writes obj's VTK progress to the file named by VTKBCC_SCALE_PROGRESS (the parent reads
+    how far a stage got when it stops it)."""
+    path = os.environ.get("VTKBCC_SCALE_PROGRESS")
+    if not path:
+        return obj
+    from vtkmodules.util.misc import calldata_type
+    from vtkmodules.util.vtkConstants import VTK_DOUBLE
+    from vtkmodules.vtkCommonCore import vtkCommand
+
+    @calldata_type(VTK_DOUBLE)
+    def report(_caller, _event, value):
+        if value is not None:
+            with open(path, "w") as out:
+                out.write("%.4f" % value)
+    obj.AddObserver(vtkCommand.ProgressEvent, report)
+    return obj
+
+
 def _rss():
     with open("/proc/self/status") as status:
         return next(int(line.split()[1]) * 1024 for line in status if line.startswith("VmRSS:"))
@@ -217,10 +236,11 @@ def _stage(stage, folder, n):
                "cpu-barycentric": (vtkbcc.vtkBCCRayCastMapper, None)}
     if stage in mappers:
         cls, scheme = mappers[stage]
-        facts.update(_render(data, cls(), scheme))
+        facts.update(_render(data, _watch(cls()), scheme))
         return facts
     if stage.startswith("setup-"):
-        interpolator = vtkbcc.vtkBCCInterpolatorFactory.NewByName(stage[len("setup-"):])
+        interpolator = _watch(
+            vtkbcc.vtkBCCInterpolatorFactory.NewByName(stage[len("setup-"):]))
         facts["estimate_bytes"] = interpolator.EstimateInitializeBytes(data)
         with bccio.capture_vtk_errors() as errors:
             ok = interpolator.Initialize(data)
@@ -250,6 +270,7 @@ def _stage(stage, folder, n):
 def _update(algorithm, data):
     from vtkbcc import io as bccio
 
+    _watch(algorithm)
     algorithm.SetInputData(data)
     with bccio.capture_vtk_errors(algorithm) as errors:
         ok = algorithm.GetExecutive().Update()
@@ -267,7 +288,8 @@ def child(stage, folder, n):
         from vtkbcc import io as bccio
         with bccio.capture_vtk_errors() as errors:
             record.update(_stage(stage, folder, n))
-        budget = [e for e in errors if "Memory budget:" in e]
+        # Refusals up front: the memory budget's, and the OpenGL driver's texture limits.
+        budget = [e for e in errors if "Memory budget:" in e or "OpenGL driver" in e]
         if budget:
             record.update(result="refused", message=budget[0])
         elif errors and stage in ("gpu-barycentric", "stock-gpu-cc", "gpu-quintic",
@@ -281,7 +303,7 @@ def child(stage, folder, n):
         record.update(result="refused" if "Memory budget:" in text else "failed",
                       message=text[text.find("Memory budget:"):] if "Memory budget:" in text
                       else text)
-    record.update(seconds=time.perf_counter() - start, peak=_hwm())
+    record.update(seconds=time.perf_counter() - start, cpu=time.process_time(), peak=_hwm())
     print(json.dumps(record), flush=True)
 
 
@@ -302,8 +324,30 @@ def _child_rss(pid):
         return 0
 
 
+def _child_cpu(pid):
+    """User and system CPU seconds of a running child (/proc/PID/stat), 0 when gone."""
+    try:
+        with open("/proc/%d/stat" % pid) as stat:
+            fields = stat.read().rsplit(")", 1)[1].split()
+        return (int(fields[11]) + int(fields[12])) / float(os.sysconf("SC_CLK_TCK"))
+    except (OSError, IndexError, ValueError):
+        return 0.0
+
+
+def _progress(path):
+    try:
+        with open(path) as text:
+            return float(text.read().strip() or "nan")
+    except (OSError, ValueError):
+        return None
+
+
 def run_stage(stage, folder, n, budget, rss_limit, timeout):
     env = dict(os.environ)
+    progress_path = os.path.join(folder, "progress-%s" % stage)
+    if os.path.exists(progress_path):
+        os.remove(progress_path)
+    env["VTKBCC_SCALE_PROGRESS"] = progress_path
     package_root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     env["PYTHONPATH"] = os.pathsep.join(p for p in (package_root, env.get("PYTHONPATH")) if p)
     env["VTKBCC_MEMORY_BUDGET"] = str(int(budget))
@@ -311,10 +355,11 @@ def run_stage(stage, folder, n, budget, rss_limit, timeout):
     process = subprocess.Popen([sys.executable, "-m", "vtkbcc.benchmarks.memory_scale",
                                 "--child", stage, folder, str(n)], stdout=subprocess.PIPE,
                                stderr=subprocess.PIPE, text=True, env=env)
-    seen, killed = 0, None
+    seen, killed, cpu = 0, None, 0.0
     while process.poll() is None:
         rss = _child_rss(process.pid)
         seen = max(seen, rss)
+        cpu = max(cpu, _child_cpu(process.pid))
         if rss > rss_limit:
             killed = "killed by the watchdog at %.1f GiB resident (limit %.1f GiB)" % (
                 rss / GIB, rss_limit / GIB)
@@ -326,9 +371,15 @@ def run_stage(stage, folder, n, budget, rss_limit, timeout):
         time.sleep(0.2)
     out, err = process.communicate()
     seconds = time.perf_counter() - start
+    reached = _progress(progress_path)
+    if os.path.exists(progress_path):
+        os.remove(progress_path)
     if killed:
+        if reached is not None:
+            killed += ", at progress %.2f" % reached
+        killed += " after %.0f s of CPU time" % cpu
         return {"stage": stage, "result": "stopped", "message": killed, "peak": seen,
-                "seconds": seconds}
+                "seconds": seconds, "cpu": cpu, "progress": reached}
     lines = [line for line in out.splitlines() if line.startswith("{")]
     if process.returncode != 0 or not lines:
         return {"stage": stage, "result": "died", "peak": seen, "seconds": seconds,
@@ -355,6 +406,7 @@ def measure(settings, out, log=print):
     budget = settings.scale_budget * GIB
     rss_limit = settings.scale_rss_limit * GIB
     keep = settings.scale_keep and bool(settings.scale_dir)
+    load_start = "%.1f" % os.getloadavg()[0]
     rows = []
     try:
         for stage, label in STAGES:
@@ -389,7 +441,8 @@ def measure(settings, out, log=print):
         if not settings.scale_dir:
             shutil.rmtree(folder, ignore_errors=True)
     return {"machine": machine_summary(), "n": n, "budget": budget, "rss_limit": rss_limit,
-            "timeout": settings.scale_timeout, "available_at_start": available, "rows": rows}
+            "timeout": settings.scale_timeout, "available_at_start": available, "rows": rows,
+            "load_start": load_start, "load_end": "%.1f" % os.getloadavg()[0]}
 
 
 def markdown_report(results, command=None):
@@ -406,10 +459,14 @@ def markdown_report(results, command=None):
         "Each stage ran in a fresh child process with VTKBCC_MEMORY_BUDGET = %.1f GiB (the "
         "budget of vtkBCCAllocation.h, set below MemAvailable because the machine is shared), "
         "under a watchdog that kills it above %.1f GiB resident or after %d s. Peak RSS: the "
-        "child's whole resident high-water mark (VmHWM), the volume it read included; s: the "
-        "child's wall time, reading the volume included (the two headline frames, "
-        "gpu-barycentric and stock-gpu-cc, had five times the limit)."
-        % (results["budget"] / GIB, results["rss_limit"] / GIB, results["timeout"]), ""]
+        "child's whole resident high-water mark (VmHWM), the volume it read included; "
+        "B/sample: that peak per BCC sample; s: the child's wall time, reading the volume "
+        "included (the two headline frames, gpu-barycentric and stock-gpu-cc, had five times "
+        "the limit); CPU s: the child's CPU time, all threads (a stopped stage: how far its "
+        "progress events got). Load average at the start %s, at the end %s (%d CPUs, shared)."
+        % (results["budget"] / GIB, results["rss_limit"] / GIB, results["timeout"],
+           results.get("load_start", "?"), results.get("load_end", "?"),
+           os.cpu_count() or 0), ""]
     lines = []
     for r in results["rows"]:
         detail = r.get("message", "")
@@ -425,10 +482,15 @@ def markdown_report(results, command=None):
                 "ok" if t["ok"] else "GL out of memory") for t in r.get("allocate3d", []))
             detail = "%s: GL_MAX_3D_TEXTURE_SIZE %d; uint8 3D textures %s" % (
                 r.get("renderer", "?"), r["max_3d_side"], tries)
+        samples = read.get("bcc_samples")
+        per_sample = (format_number(r["peak"] / float(samples), 3)
+                      if samples and r["result"] in ("works", "refused", "stopped") else "")
         lines.append([r["stage"], r["label"], r["result"], format_number(r["peak"] / GIB, 3),
-                      format_number(r["seconds"], 3), detail.replace("|", "/")])
-    text += [markdown_table(["stage", "what", "result", "peak RSS (GiB)", "s", "detail"],
-                            lines)]
+                      per_sample, format_number(r["seconds"], 3),
+                      format_number(r["cpu"], 3) if r.get("cpu") else "",
+                      detail.replace("|", "/")])
+    text += [markdown_table(["stage", "what", "result", "peak RSS (GiB)", "B/sample", "s",
+                             "CPU s", "detail"], lines)]
     return "\n".join(text)
 
 
