@@ -61,3 +61,27 @@ def test_memory_scale_run(tmp_path, cli):
     assert " bytes: " in rows["tetrahedra"]["message"]
     assert "refused" in (tmp_path / "memory-scale.md").read_text()
     assert not any(files.iterdir())
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+def test_memory_scale_keep_and_stop(tmp_path, cli):
+    """--scale-keep leaves the volumes in --scale-dir and a second run reuses them; a stage
+    stopped at the time limit reports the CPU time it had used (and how far its progress
+    events got when it sent any)."""
+    files = tmp_path / "files"
+    common = ("memory", "--scale", 24, "--scale-dir", files, "--scale-keep", "-q")
+    status, _, err = cli(*common, "--scale-stages", "read", "--out", tmp_path / "a")
+    assert status == 0, err
+    assert sorted(p.name for p in files.iterdir()) == ["bcc.raw", "bcc.raw.json", "cc.nhdr",
+                                                       "cc.raw"]
+    status, _, err = cli(*common, "--scale-stages", "setup-quintic-box-spline",
+                         "--scale-timeout", 1, "--out", tmp_path / "b")
+    assert status == 0, err
+    rows = {r["stage"]: r for r in
+            json.loads((tmp_path / "b" / "memory-scale.json").read_text())["rows"]}
+    assert rows["generate"]["result"] == rows["convert"]["result"] == "reused"
+    stopped = rows["setup-quintic-box-spline"]
+    if stopped["result"] == "stopped":  # (a fast machine may finish within the second)
+        assert "s of CPU time" in stopped["message"], stopped
+    else:
+        assert stopped["result"] == "works", stopped
