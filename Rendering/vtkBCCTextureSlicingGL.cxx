@@ -337,6 +337,16 @@ const vtkBCCTextureSlicingGL::StackLayout& vtkBCCTextureSlicingGL::GetStackLayou
 }
 
 //------------------------------------------------------------------------------
+void vtkBCCTextureSlicingGL::RelaidDims(int axis, const Samples& samples, int dims[3])
+{
+  // Texture axes (b, z, axis): the other horizontal axis, the rows of planes of one
+  // parity (Relay), the planes X of the axis family.
+  dims[0] = samples.Dims[1 - axis];
+  dims[1] = (samples.FirstParity + samples.Dims[2] - 1) / 2 + 1;
+  dims[2] = 2 * samples.Dims[axis];
+}
+
+//------------------------------------------------------------------------------
 void vtkBCCTextureSlicingGL::Relay(int axis, const Samples& samples, Content content,
   const std::vector<float>& data, Volume3D& v, std::vector<float>& relaid)
 {
@@ -350,11 +360,8 @@ void vtkBCCTextureSlicingGL::Relay(int axis, const Samples& samples, Content con
   const int nx = samples.Dims[0], ny = samples.Dims[1], nz = samples.Dims[2];
   const int k0 = samples.FirstParity;
   const int b = 1 - axis;
-  const int na = samples.Dims[axis], nb = samples.Dims[b];
-  const int rows = (k0 + nz - 1) / 2 + 1;
-  v.Dims[0] = nb;
-  v.Dims[1] = rows;
-  v.Dims[2] = 2 * na;
+  RelaidDims(axis, samples, v.Dims);
+  const int na = samples.Dims[axis], nb = v.Dims[0], rows = v.Dims[1];
   v.Axes[0] = b;
   v.Axes[1] = 2;
   v.Axes[2] = axis;
@@ -433,9 +440,7 @@ std::string vtkBCCTextureSlicingGL::UploadVolume(
   }
   else
   {
-    limits.Dims[0] = samples.Dims[1 - axis];
-    limits.Dims[1] = (samples.FirstParity + samples.Dims[2] - 1) / 2 + 1;
-    limits.Dims[2] = 2 * samples.Dims[axis];
+    RelaidDims(axis, samples, limits.Dims);
   }
   std::string refusal = vtkBCCTextureLimits::DimensionRefusal(this->Context, limits);
   if (!refusal.empty())

@@ -222,6 +222,8 @@ private:
   /** The re-laid storage of `axis` (0, 1) in v: its geometry and texels. */
   static void Relay(int axis, const Samples& samples, Content content, const std::vector<float>& data,
     Volume3D& v, std::vector<float>& relaid);
+  /** The dims of the volume texture Relay makes for `axis` (0 or 1). */
+  static void RelaidDims(int axis, const Samples& samples, int dims[3]);
   /** The limits check's description of a texture of `content` (vtkBCCTextureLimits; no dims). */
   static vtkBCCTextureLimits::Texture TextureOf(
     const Samples& samples, Content content, int components);
