@@ -214,6 +214,12 @@ bool vtkBCCGLSLReconstruction::BoxSplineCoefficients(vtkImageData* image,
 }
 
 //------------------------------------------------------------------------------
+void vtkBCCGLSLReconstruction::SubLatticeTextureDims(vtkImageData* image, int padding, int dims[3])
+{
+  const SubLatticeBlocks blocks(image->GetExtent(), padding, dims);
+}
+
+//------------------------------------------------------------------------------
 bool vtkBCCGLSLReconstruction::TwoLatticeCoefficients(vtkImageData* image,
   vtkDataArray* scalars, vtkFloatArray* texels, int dims[3], vtkCommand* progress)
 {
