@@ -12,7 +12,7 @@ import pytest
 import vtk
 import vtkbcc
 from vtk.util import numpy_support
-from vtkbcc.benchmarks.harness import psnr
+from vtkbcc.benchmarks.harness import fibonacci_sphere, psnr
 import numpy as np
 
 NAME = "two-lattice-cubic-bspline"
@@ -234,14 +234,6 @@ def test_refuses_one_plane_cartesian_and_uninitialised():
     assert interp.Initialize(bcc_volume((6, 6, 2), (0, 0, 0), (1.0, 1.0, 0.5), linear))
 
 
-def fibonacci_directions(n):
-    i = np.arange(n) + 0.5
-    z = 1 - 2 * i / n
-    r = np.sqrt(1 - z * z)
-    phi = math.pi * (1 + 5 ** 0.5) * i
-    return np.column_stack([r * np.cos(phi), r * np.sin(phi), z])
-
-
 def plane_wave_rms(make_interpolator, volume_of, directions, kh, h, points, seed):
     """RMS error over the directions of cos(k.x + phase), |k| = kh / h."""
     rng = random.Random(seed)
@@ -269,7 +261,7 @@ def test_plane_wave_error_against_the_cartesian_cubic_bspline(kh):
     for the finite number of directions and the boundary."""
     n = 24
     h = 2.0 / (n - 1)  # CC n^3 on [-1, 1]^3
-    directions = fibonacci_directions(12)
+    directions = fibonacci_sphere(12)
     rng = np.random.default_rng(5)
     points = rng.uniform(-0.35, 0.35, (2000, 3))  # central region: no boundary effect
 

@@ -274,6 +274,16 @@ def publish(results, out, write_report, markdown_report, log=print, command=None
 
 # ----------------------------------------------------------------------------
 # Images
+def fibonacci_sphere(count):
+    """(count x 3) unit vectors of the Fibonacci sphere, the directions of vtkBCCAnalyticField
+    ISOTROPIC_WAVES (the benchmarks average isotropic errors over them)."""
+    n = np.arange(count)
+    z = 1.0 - (2.0 * n + 1.0) / count
+    radius = np.sqrt(np.maximum(0.0, 1.0 - z * z))
+    azimuth = math.pi * (3.0 - math.sqrt(5.0)) * n
+    return np.stack([radius * np.cos(azimuth), radius * np.sin(azimuth), z], axis=1)
+
+
 def psnr(image, reference, peak=1.0):
     """Peak signal-to-noise ratio (dB), 10 log10(peak^2 / MSE), of two arrays of one shape
     (inf when they are equal): RGB images in [0, 1] by default, ``peak=255`` for 8-bit ones,

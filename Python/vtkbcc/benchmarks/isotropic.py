@@ -184,19 +184,10 @@ class Settings:
 
 # ----------------------------------------------------------------------------
 # Theory: exact Fourier error kernels (numpy only)
-def fibonacci_sphere(count):
-    """(count x 3) unit vectors of the Fibonacci sphere (vtkBCCAnalyticField ISOTROPIC_WAVES)."""
-    n = np.arange(count)
-    z = 1.0 - (2.0 * n + 1.0) / count
-    radius = np.sqrt(np.maximum(0.0, 1.0 - z * z))
-    azimuth = math.pi * (3.0 - math.sqrt(5.0)) * n
-    return np.stack([radius * np.cos(azimuth), radius * np.sin(azimuth), z], axis=1)
-
-
 def hemisphere_directions(count):
     """``count`` directions of the upper half of a Fibonacci sphere of 2 ``count`` points (a
     plane wave along d is the wave along -d)."""
-    return fibonacci_sphere(2 * count)[:count]
+    return harness.fibonacci_sphere(2 * count)[:count]
 
 
 def angle_to_nearest_axis(directions):
@@ -367,7 +358,7 @@ def error_kernel(kernel, prefilter, omega, spacing):
 
 def predicted_isotropic_rms(kernel, prefilter, wave_number, spacing, wave_directions):
     """The predicted RMS error on ISOTROPIC_WAVES (RMS 1) of ``wave_directions`` directions."""
-    omega = wave_number * fibonacci_sphere(wave_directions)
+    omega = wave_number * harness.fibonacci_sphere(wave_directions)
     return float(math.sqrt(np.mean(error_kernel(kernel, prefilter, omega, spacing))))
 
 

@@ -30,8 +30,8 @@ import time
 import numpy as np
 
 from vtkbcc.benchmarks.harness import (
-    Progress, all_threads, format_number, machine_summary, markdown_heading, markdown_table,
-    publish, settings_json, write_outputs)
+    Progress, all_threads, fibonacci_sphere, format_number, machine_summary, markdown_heading,
+    markdown_table, publish, settings_json, write_outputs)
 from vtkbcc.benchmarks.registry import Command
 
 DATA_FILES = ()
@@ -145,13 +145,6 @@ def fold_into_zone(w):
     rows = np.nonzero(odd)[0]
     n[rows, worst[rows]] += np.where(d[rows, worst[rows]] >= 0, 1.0, -1.0)
     return w - np.pi * n
-
-
-def fibonacci_sphere(count):
-    i = np.arange(count) + 0.5
-    phi = np.arccos(1 - 2 * i / count)
-    theta = np.pi * (1 + 5 ** 0.5) * i
-    return np.stack([np.cos(theta) * np.sin(phi), np.sin(theta) * np.sin(phi), np.cos(phi)], -1)
 
 
 # ----------------------------------------------------------------------------

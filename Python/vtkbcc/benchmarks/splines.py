@@ -305,20 +305,11 @@ def theory_two_lattice(xi, T, lam):
     return _kernel_error(phis, phis.sum(1) + lam * r, np.all(_FCC_ALIASES == 0, axis=1))
 
 
-def fibonacci_sphere(n):
-    """n nearly uniform directions (a Fibonacci lattice on the unit sphere)."""
-    i = np.arange(n) + 0.5
-    z = 1 - 2 * i / n
-    r = np.sqrt(1 - z * z)
-    phi = math.pi * (1 + 5 ** 0.5) * i
-    return np.column_stack([r * np.cos(phi), r * np.sin(phi), z])
-
-
 def regularisation_theory(directions=300):
     """(lambda, kh) -> RMS of the two-lattice spline at T = sqrt(2) h over the CC cubic
     B-spline's at h, both from their exact error kernels, averaged over directions."""
     h, T = 1.0, math.sqrt(2.0)
-    unit = fibonacci_sphere(directions)
+    unit = harness.fibonacci_sphere(directions)
     ratios = {}
     for kh in THEORY_KH:
         cc = math.sqrt(theory_cc(unit * kh / h, h).mean())
