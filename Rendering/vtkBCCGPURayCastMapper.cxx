@@ -246,6 +246,32 @@ std::string EmptySpaceDeclarations(bool iso)
     source.substr(0, source.find("//VTK::BCCEmptySpaceSkipping::Start")) + "\n";
 }
 
+/**
+ * The cropping planes to hand VTK 9.2 for the cut to lie at `planes` (dataset coordinates) on
+ * a point-data texture of `dims` texels over the box `origin` + [0, dims - 1] `spacing`. VTK
+ * maps the planes to texture coordinates with the dataset-to-texture matrix alone
+ * (vtkVolumeShaderComposer.h, CroppingInit) but the rays' positions also carry the texel-centre
+ * map of point data (in_cellToPoint: t -> (t (n - 1) + 1/2) / n), so a plane at x cut at
+ * x + (x - centre) / (n - 1): up to half a texel outwards, farther on the coarser sub-lattice
+ * textures than on the samples' layout. Each plane inside the box goes through that map; one
+ * on or beyond a face stays (VTK clamps it to the face, which keeps every sample).
+ */
+void TexelCentreCroppingPlanes(const double planes[6], const double origin[3],
+  const double spacing[3], const int dims[3], double out[6])
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    const double width = (dims[a] - 1) * spacing[a];
+    const double n = dims[a];
+    for (int side = 0; side < 2; ++side)
+    {
+      const double x = planes[2 * a + side];
+      const double t = (x - origin[a]) / width;
+      out[2 * a + side] = t > 0.0 && t < 1.0 ? origin[a] + width * (t * (n - 1.0) + 0.5) / n : x;
+    }
+  }
+}
+
 /** After VTK's cropping: whether the sample is taken (the iso-surface rule of the leap). */
 std::string EmptySpaceTakenCode()
 {
@@ -940,7 +966,17 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   }
   this->PieceWithoutGhosts = frame.Piece ? frame.Copy : nullptr;
   this->Internals->BeginUploadProgress(this, vol);
+  // The cut where the planes are on every texture (TexelCentreCroppingPlanes), for this
+  // frame only: the planes read back are the user's.
+  double userPlanes[6];
+  std::copy_n(this->CroppingRegionPlanes, 6, userPlanes);
+  if (this->Cropping)
+  {
+    TexelCentreCroppingPlanes(userPlanes, frame.Copy->GetOrigin(), frame.Copy->GetSpacing(),
+      frame.TextureDims, this->CroppingRegionPlanes);
+  }
   this->Superclass::GPURender(ren, vol);
+  std::copy_n(userPlanes, 6, this->CroppingRegionPlanes);
   if (activated)
   {
     this->Internals->OccupancyTexture->Deactivate();
