@@ -22,6 +22,8 @@
 #include "vtkMultiVolume.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkPlane.h"
+#include "vtkPlaneCollection.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
@@ -247,30 +249,72 @@ std::string EmptySpaceDeclarations(bool iso)
 }
 
 /**
- * The cropping planes to hand VTK 9.2 for the cut to lie at `planes` (dataset coordinates) on
- * a point-data texture of `dims` texels over the box `origin` + [0, dims - 1] `spacing`. VTK
- * maps the planes to texture coordinates with the dataset-to-texture matrix alone
- * (vtkVolumeShaderComposer.h, CroppingInit) but the rays' positions also carry the texel-centre
- * map of point data (in_cellToPoint: t -> (t (n - 1) + 1/2) / n), so a plane at x cut at
- * x + (x - centre) / (n - 1): up to half a texel outwards, farther on the coarser sub-lattice
- * textures than on the samples' layout. Each plane inside the box goes through that map; one
- * on or beyond a face stays (VTK clamps it to the face, which keeps every sample).
+ * VTK 9.2 maps cropping and clipping planes to texture coordinates with the dataset-to-texture
+ * matrix alone (vtkVolumeShaderComposer.h, CroppingInit and ClippingInit), but the rays'
+ * positions also carry the texel-centre map of point data (in_cellToPoint: t -> (t (n - 1) +
+ * 1/2) / n on a texture of n texels): a plane at x cut at x + (x - centre) / (n - 1), up to
+ * half a texel outwards, farther on the coarser sub-lattice textures than on the samples'
+ * layout. The planes handed to VTK go through that map, in dataset coordinates on the box
+ * `origin` + [0, dims - 1] `spacing`: x -> origin + (x - origin) (n - 1) / n + width / (2 n).
  */
-void TexelCentreCroppingPlanes(const double planes[6], const double origin[3],
-  const double spacing[3], const int dims[3], double out[6])
+struct TexelCentreMap
 {
-  for (int a = 0; a < 3; ++a)
+  double Scale[3];
+  double Shift[3];
+  double Lower[3];
+  double Upper[3];
+  TexelCentreMap(const double origin[3], const double spacing[3], const int dims[3])
   {
-    const double width = (dims[a] - 1) * spacing[a];
-    const double n = dims[a];
-    for (int side = 0; side < 2; ++side)
+    for (int a = 0; a < 3; ++a)
     {
-      const double x = planes[2 * a + side];
-      const double t = (x - origin[a]) / width;
-      out[2 * a + side] = t > 0.0 && t < 1.0 ? origin[a] + width * (t * (n - 1.0) + 0.5) / n : x;
+      const double width = (dims[a] - 1) * spacing[a];
+      this->Scale[a] = (dims[a] - 1.0) / dims[a];
+      this->Shift[a] = origin[a] * (1.0 - this->Scale[a]) + 0.5 * width / dims[a];
+      this->Lower[a] = std::min(origin[a], origin[a] + width);
+      this->Upper[a] = std::max(origin[a], origin[a] + width);
     }
   }
-}
+  /** Cropping planes: each one inside the box mapped; one on or beyond a face stays (VTK
+   * clamps it to the face, which keeps every sample). */
+  void CroppingPlanes(const double planes[6], double out[6]) const
+  {
+    for (int i = 0; i < 6; ++i)
+    {
+      const int a = i / 2;
+      const double x = planes[i];
+      out[i] = x > this->Lower[a] && x < this->Upper[a] ? this->Scale[a] * x + this->Shift[a] : x;
+    }
+  }
+  /** A clipping plane (world coordinates, `dataToWorld` the volume's matrix): the origin
+   * through the map, the normal through its inverse transpose, in dataset coordinates. */
+  void ClippingPlane(vtkPlane* plane, vtkMatrix4x4* dataToWorld, vtkPlane* out) const
+  {
+    vtkNew<vtkMatrix4x4> worldToData;
+    vtkMatrix4x4::Invert(dataToWorld, worldToData);
+    double origin[4] = { 0, 0, 0, 1 };
+    plane->GetOrigin(origin);
+    worldToData->MultiplyPoint(origin, origin);
+    // Normals go through the inverse transpose: data normal = M^T world normal.
+    double normal[4] = { 0, 0, 0, 0 };
+    plane->GetNormal(normal);
+    double dataNormal[4];
+    vtkNew<vtkMatrix4x4> transposed;
+    vtkMatrix4x4::Transpose(dataToWorld, transposed);
+    transposed->MultiplyPoint(normal, dataNormal);
+    for (int a = 0; a < 3; ++a)
+    {
+      origin[a] = this->Scale[a] * origin[a] / origin[3] + this->Shift[a];
+      dataNormal[a] /= this->Scale[a];
+    }
+    origin[3] = 1.0;
+    dataNormal[3] = 0.0;
+    dataToWorld->MultiplyPoint(origin, origin);
+    worldToData->Transpose();
+    worldToData->MultiplyPoint(dataNormal, normal);
+    out->SetOrigin(origin);
+    out->SetNormal(normal);
+  }
+};
 
 /** After VTK's cropping: whether the sample is taken (the iso-surface rule of the leap). */
 std::string EmptySpaceTakenCode()
@@ -359,6 +403,8 @@ public:
   }
 
   vtkBCCVolumeMapperHelper Helper;
+  // The clipping planes handed to the superclass for a BCC frame (TexelCentreMap).
+  vtkNew<vtkPlaneCollection> MappedClippingPlanes;
 
   // The progress stages of the frame being drawn (GPURender), and whether the graphics
   // resources were released since the last frame (the volume texture is loaded again).
@@ -966,16 +1012,36 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   }
   this->PieceWithoutGhosts = frame.Piece ? frame.Copy : nullptr;
   this->Internals->BeginUploadProgress(this, vol);
-  // The cut where the planes are on every texture (TexelCentreCroppingPlanes), for this
-  // frame only: the planes read back are the user's.
+  // The cuts where the planes are on every texture (TexelCentreMap), for this frame only:
+  // the planes read back are the user's.
+  const TexelCentreMap texelCentres(
+    frame.Copy->GetOrigin(), frame.Copy->GetSpacing(), frame.TextureDims);
   double userPlanes[6];
   std::copy_n(this->CroppingRegionPlanes, 6, userPlanes);
   if (this->Cropping)
   {
-    TexelCentreCroppingPlanes(userPlanes, frame.Copy->GetOrigin(), frame.Copy->GetSpacing(),
-      frame.TextureDims, this->CroppingRegionPlanes);
+    texelCentres.CroppingPlanes(userPlanes, this->CroppingRegionPlanes);
+  }
+  vtkPlaneCollection* userClipping = this->ClippingPlanes;
+  if (userClipping && userClipping->GetNumberOfItems() > 0)
+  {
+    vtkPlaneCollection* mapped = this->Internals->MappedClippingPlanes;
+    while (mapped->GetNumberOfItems() > userClipping->GetNumberOfItems())
+    {
+      mapped->RemoveItem(mapped->GetNumberOfItems() - 1);
+    }
+    while (mapped->GetNumberOfItems() < userClipping->GetNumberOfItems())
+    {
+      mapped->AddItem(vtkNew<vtkPlane>());
+    }
+    for (int i = 0; i < userClipping->GetNumberOfItems(); ++i)
+    {
+      texelCentres.ClippingPlane(userClipping->GetItem(i), vol->GetMatrix(), mapped->GetItem(i));
+    }
+    this->ClippingPlanes = mapped;
   }
   this->Superclass::GPURender(ren, vol);
+  this->ClippingPlanes = userClipping;
   std::copy_n(userPlanes, 6, this->CroppingRegionPlanes);
   if (activated)
   {

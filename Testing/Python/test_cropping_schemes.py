@@ -156,18 +156,26 @@ def test_cropping_cuts_each_scheme_at_the_planes(bcc, uncropped, name, flags):
     assert cut > 0.05  # the planes cut what is drawn
 
 
+@pytest.mark.parametrize("normal", [(-1.0, 0.0, 0.0), (-1.0, -0.5, 0.0)])
 @pytest.mark.parametrize("name", list(SCHEMES))
-def test_clipping_plane_cuts_each_scheme_at_the_plane(bcc, uncropped, name):
-    """A clipping plane x < HIGH down z: the uncropped image left of the plane, black right."""
+def test_clipping_plane_cuts_each_scheme_at_the_plane(bcc, uncropped, name, normal):
+    """A clipping plane through (HIGH, 0, 0) parallel to the view (down z): the uncropped image
+    on the kept side of the plane, black on the other (pixels whose centre lies within a fifth
+    of a pixel of the plane's line not checked)."""
     mapper = mapper_of(name)
     plane = vtkPlane()
     plane.SetOrigin(HIGH, 0.0, 0.0)
-    plane.SetNormal(-1.0, 0.0, 0.0)
+    plane.SetNormal(*normal)
     mapper.AddClippingPlane(plane)
     image = axis_view(bcc, mapper, 2).rgb()
-    kept = np.broadcast_to((pixel_centres() < HIGH)[np.newaxis, :], (SIZE, SIZE))
-    expected = np.where(kept[..., np.newaxis], uncropped[(name, 2)], 0.0)
-    assert np.abs(image - expected).max() <= TOLERANCE
+    x, y = np.meshgrid(pixel_centres(), pixel_centres())
+    distance = (normal[0] * (x - HIGH) + normal[1] * y) / np.hypot(normal[0], normal[1])
+    expected = np.where((distance > 0)[..., np.newaxis], uncropped[(name, 2)], 0.0)
+    error = np.abs(image - expected).max(axis=2)[np.abs(distance) > 0.2 * PIXEL]
+    assert error.max() <= TOLERANCE, int((error > TOLERANCE).sum())
+    assert np.abs(image - uncropped[(name, 2)]).max() > 0.2  # the plane cuts what is drawn
+    # The plane is the user's after the frame (the mapper maps a copy).
+    assert plane.GetOrigin() == pytest.approx((HIGH, 0.0, 0.0))
 
 
 @pytest.mark.parametrize("flags", FLAGS)
