@@ -249,13 +249,14 @@ std::string EmptySpaceDeclarations(bool iso)
 }
 
 /**
- * VTK 9.2 maps cropping and clipping planes to texture coordinates with the dataset-to-texture
- * matrix alone (vtkVolumeShaderComposer.h, CroppingInit and ClippingInit), but the rays'
- * positions also carry the texel-centre map of point data (in_cellToPoint: t -> (t (n - 1) +
- * 1/2) / n on a texture of n texels): a plane at x cut at x + (x - centre) / (n - 1), up to
- * half a texel outwards, farther on the coarser sub-lattice textures than on the samples'
- * layout. The planes handed to VTK go through that map, in dataset coordinates on the box
- * `origin` + [0, dims - 1] `spacing`: x -> origin + (x - origin) (n - 1) / n + width / (2 n).
+ * VTK 9.2 maps the cropping planes to texture coordinates with the dataset-to-texture matrix
+ * alone (vtkVolumeShaderComposer.h, CroppingInit), but the rays' positions also carry the
+ * texel-centre map of point data (in_cellToPoint: t -> (t (n - 1) + 1/2) / n on a texture of
+ * n texels): a plane at x cut at x + (x - centre) / (n - 1), up to half a texel outwards,
+ * farther on the coarser sub-lattice textures than on the samples' layout. Clipping planes
+ * were measured off by the same amount (test_cropping_schemes.py). The planes handed to VTK
+ * go through that map, in dataset coordinates on the box `origin` + [0, dims - 1] `spacing`
+ * (the uploaded copy's): x -> origin + (x - origin) (n - 1) / n + width / (2 n).
  */
 struct TexelCentreMap
 {
@@ -291,28 +292,31 @@ struct TexelCentreMap
   {
     vtkNew<vtkMatrix4x4> worldToData;
     vtkMatrix4x4::Invert(dataToWorld, worldToData);
-    double origin[4] = { 0, 0, 0, 1 };
-    plane->GetOrigin(origin);
-    worldToData->MultiplyPoint(origin, origin);
-    // Normals go through the inverse transpose: data normal = M^T world normal.
-    double normal[4] = { 0, 0, 0, 0 };
-    plane->GetNormal(normal);
-    double dataNormal[4];
-    vtkNew<vtkMatrix4x4> transposed;
-    vtkMatrix4x4::Transpose(dataToWorld, transposed);
-    transposed->MultiplyPoint(normal, dataNormal);
+    double world[4] = { 0, 0, 0, 1 };
+    double data[4];
+    plane->GetOrigin(world);
+    worldToData->MultiplyPoint(world, data);
     for (int a = 0; a < 3; ++a)
     {
-      origin[a] = this->Scale[a] * origin[a] / origin[3] + this->Shift[a];
-      dataNormal[a] /= this->Scale[a];
+      data[a] = this->Scale[a] * data[a] / data[3] + this->Shift[a];
     }
-    origin[3] = 1.0;
-    dataNormal[3] = 0.0;
-    dataToWorld->MultiplyPoint(origin, origin);
+    data[3] = 1.0;
+    dataToWorld->MultiplyPoint(data, world);
+    out->SetOrigin(world);
+    // A normal goes through the inverse transpose: to the data by M^T, back by M^-T.
+    vtkNew<vtkMatrix4x4> transposed;
+    vtkMatrix4x4::Transpose(dataToWorld, transposed);
+    plane->GetNormal(world);
+    world[3] = 0.0;
+    transposed->MultiplyPoint(world, data);
+    for (int a = 0; a < 3; ++a)
+    {
+      data[a] /= this->Scale[a];
+    }
+    data[3] = 0.0;
     worldToData->Transpose();
-    worldToData->MultiplyPoint(dataNormal, normal);
-    out->SetOrigin(origin);
-    out->SetNormal(normal);
+    worldToData->MultiplyPoint(data, world);
+    out->SetNormal(world);
   }
 };
 

@@ -223,3 +223,24 @@ def test_texture_slicing_refuses_cropping_and_clipping(bcc, scheme, feature):
     image = axis_view(bcc, mapper, 2).rgb()
     assert errors
     assert image.max() == 0.0
+
+
+@pytest.mark.parametrize("name", ["barycentric", "quintic-texel-fetches", "two-lattice"])
+def test_clipping_plane_on_a_moved_volume(bcc, name):
+    """The volume moved and turned by its matrix (a quarter turn about z, a shift of whole
+    pixels): the clipping plane (world coordinates) still cuts at its place."""
+    images = []
+    for clipped in (False, True):
+        mapper = mapper_of(name)
+        plane = vtkPlane()
+        plane.SetOrigin(HIGH, 0.0, 0.0)
+        plane.SetNormal(-1.0, 0.0, 0.0)
+        if clipped:
+            mapper.AddClippingPlane(plane)
+        scene = axis_view(bcc, mapper, 2)
+        scene.volume.RotateZ(90.0)
+        scene.volume.SetPosition(-20 * PIXEL, 6 * PIXEL, 0.0)
+        images.append(scene.rgb())
+    kept = (pixel_centres() < HIGH)[np.newaxis, :, np.newaxis]
+    assert np.abs(images[1] - np.where(kept, images[0], 0.0)).max() <= TOLERANCE
+    assert np.abs(images[1] - images[0]).max() > 0.2
