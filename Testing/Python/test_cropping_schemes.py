@@ -3,19 +3,21 @@
 vtkBCCGPURayCastMapper hands VTK a texture whose size depends on the scheme (the samples'
 layout, or the padded sub-lattice grids of the quintic box spline's texel and linear-fetch
 forms and of the two-lattice cubic B-spline). VTK 9.2 maps the cropping planes to texture
-coordinates without the texel-centre map of point data that the rays carry, which moved the
-cut by (x - centre) / (n - 1) for a texture of n texels, differently per scheme; the mapper
-hands VTK the planes through that map (TexelCentreCroppingPlanes).
+coordinates without the texel-centre map of point data that the rays carry (clipping planes
+were off by the same amount), which moved the cut by (x - centre) / (n - 1) for a texture of
+n texels, differently per scheme; the mapper hands VTK the planes through that map
+(TexelCentreMap in vtkBCCGPURayCastMapper.cxx).
 
-Looking down an axis with a parallel projection, a ray either stays in one cropping region or
-misses it, so the cropped image is the uncropped image where the region of the pixel's centre
-is kept (vtkVolumeMapper's 27-region flags: subvolume, fence, inverted fence, cross, inverted
-cross) and black elsewhere; the planes lie on pixel edges, half a pixel from the nearest ray
-(the old cut was farther off than that). The same holds for a clipping plane. On an oblique
-view the quintic's sub-lattice forms, cropped, equal its cell-by-cell form (sample layout),
-cropped, wherever their uncropped images agree (the layouts differ within the kernel's reach
-of the faces, see test_gpu_quintic_fetches.py). Texture slicing refuses cropping and clipping
-planes (an error, no image). Needs a display (run under xvfb-run).
+Looking down an axis with a parallel projection, the cropped image is the uncropped image
+where VTK keeps every region the pixel's ray crosses (vtkVolumeMapper's 27-region flags:
+subvolume, fence, inverted fence, cross, inverted cross) and black where it keeps none (rays
+kept in part are not checked); the planes lie on pixel edges, half a pixel from the nearest
+ray (the old cut was farther off than that). The same for clipping planes parallel to the
+view, also on a moved and turned volume. On an oblique view the quintic's sub-lattice forms,
+cropped, equal its cell-by-cell form (sample layout), cropped, on the Gaussian blobs (near 0
+at the faces, where the layouts' boundary extensions differ, see
+test_gpu_quintic_fetches.py). Texture slicing refuses cropping and clipping planes (an error,
+no image). Needs a display (run under xvfb-run).
 """
 import numpy as np
 import pytest
