@@ -68,8 +68,8 @@ public:
    * in each (Shaders/vtkBCCReconstructionBoxSpline.glsl) away from the faces.
    * QUINTIC_SAMPLE_LAYOUT: the coefficients uploaded in the samples' layout
    * (clamped beyond the faces), 32 texel fetches cell by cell along the
-   * diagonal, the exact gradient 32 more. QUINTIC_TEXEL_FETCHES (default, also
-   * texture slicing's form): the coefficients uploaded as two sub-lattice grids
+   * diagonal, the exact gradient 32 more. QUINTIC_TEXEL_FETCHES (default):
+   * the coefficients uploaded as two sub-lattice grids
    * padded with the CPU prefilter's own coefficients beyond the faces (so the
    * value equals vtkBCCQuinticBoxSplineInterpolator's up to the faces), value
    * and exact gradient in one pass in the frame of the sorted fractions (no

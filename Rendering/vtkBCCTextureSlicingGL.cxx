@@ -48,7 +48,7 @@ const std::vector<float>& DataOf(const Samples& samples, Content content, std::v
   }
   if (content == Content::Coefficients)
   {
-    return samples.BoxSplineBlocks;
+    return samples.Coefficients;
   }
   if (content == Content::TwoLatticeCoefficients)
   {
@@ -467,10 +467,6 @@ std::string vtkBCCTextureSlicingGL::UploadVolume(
       // Two stacked sub-lattice grids over the same lattice (the shader's layout).
       std::copy_n(samples.TwoLatticeDims, 3, v.Dims);
     }
-    else if (content == Content::Coefficients)
-    {
-      std::copy_n(samples.BoxSplineBlocksDims, 3, v.Dims); // the same for the quintic
-    }
   }
   else
   {
@@ -703,11 +699,7 @@ vtkShaderProgram* vtkBCCTextureSlicingGL::ReadyProgram(
   std::string library = vtkBCCLatticeUniforms;
   if (frame.ThreeD && frame.BCC)
   {
-    // The quintic box spline in the sorted frame on its sub-lattice texture (the ray
-    // caster's default form; BuildCoefficients uploads that layout).
-    library += std::string("\n") +
-      vtkBCCGLSLReconstruction::Library(
-        frame.Scheme, !frame.Nearest, vtkBCCGLSLReconstruction::BoxSplineTexelFetches);
+    library += std::string("\n") + vtkBCCGLSLReconstruction::Library(frame.Scheme, !frame.Nearest);
   }
   else
   {

@@ -241,30 +241,3 @@ def test_values_within_two_samples_of_each_face_are_the_cpu_kernels(face):
             assert hit.sum() > 100
         error = np.abs(gpu - np.clip(cpu, 0.0, 1.0))[hit]
         assert error.max() <= 2.0 / 255.0, (form, error.max() * 255, np.sort(error)[-5:] * 255)
-
-
-@pytest.mark.parametrize("volume", ["random", "ridge-at-x-high"])
-def test_texture_slicing_mip_equals_the_cpu_kernels_maximum(volume):
-    """vtkBCCTextureSlicingMapper evaluates the same sub-lattice form (the shared GLSL): with
-    dense slices its MIP equals the CPU kernel's maximum along the rays to 8-bit rounding, in
-    the middle of the volume and up to a face."""
-    from volume_scenes import texture_slicer
-
-    data = random_volume() if volume == "random" else face_volume(0, "high")
-    spline = vtkbcc.vtkBCCQuinticBoxSplineInterpolator()
-    spline.SetPrefilterToInterpolating()
-    assert spline.Initialize(data)
-    low, high = (-0.2, 1.2) if volume == "random" else (0.0, 1.3)
-    size = 32
-    h = min(data.GetSpacing()[2], data.GetSpacing()[0] / np.sqrt(2.0))
-    mapper = texture_slicer(render_mode="mip", scheme="quintic-box-spline", spacing=h / 16.0)
-    scene = VolumeScene(data, mapper, gray_mip_property(low, high), size)
-    # (the default view's rays enter through the x-high face)
-    camera = point_camera(scene.renderer.GetActiveCamera(), scale=1.2)
-    gpu = scene.rgb()[..., 0]
-    cpu, at_end = ray_maxima(spline, camera, size, data.GetBounds(), h / 64.0, ends=True)
-    cpu = (cpu - low) / (high - low)
-    hit = np.isfinite(cpu) & (cpu > (0.2 if volume == "random" else 0.5 / 1.3)) & ~at_end
-    assert hit.sum() > 100
-    error = np.abs(gpu - np.clip(cpu, 0.0, 1.0))[hit]
-    assert error.max() <= 2.0 / 255.0, (error.max() * 255, np.sort(error)[-5:] * 255)
