@@ -15,13 +15,12 @@ import vtkbcc
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction, vtkPlane
-from vtkmodules.vtkFiltersSources import vtkSphereSource
-from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkVolumeProperty
+from vtkmodules.vtkRenderingCore import vtkVolumeProperty
 from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkOpenGLGPUVolumeRayCastMapper
 
 from volume_scenes import (VolumeScene, close_windows, display_keeper,  # noqa: F401 (fixtures)
                            point_camera, transfer_function,
-                           marschner_lobb, psnr)
+                           marschner_lobb, psnr, sphere_actor)
 from volume_scenes import ray_cast as shared_ray_cast
 
 SIZE = 160
@@ -213,14 +212,9 @@ def test_cropping_and_clipping_planes_remove_their_half(bcc, tmp_path):
 
 def test_opaque_geometry_in_front_hides_the_volume(bcc):
     scene = Scene(bcc, transfer_function(opacity=1.0))
-    sphere = vtkSphereSource()
-    sphere.SetCenter(*(0.6 * np.asarray(scene.renderer.GetActiveCamera().GetPosition())))
-    sphere.SetRadius(0.2)
-    mapper = vtkPolyDataMapper()
-    mapper.SetInputConnection(sphere.GetOutputPort())
-    actor = vtkActor()
-    actor.SetMapper(mapper)
-    actor.GetProperty().SetColor(1, 0, 0)
+    # vtkSphereSource's default resolution.
+    actor = sphere_actor(0.2, 0.6 * np.asarray(scene.renderer.GetActiveCamera().GetPosition()),
+                         resolution=8, color=(1, 0, 0))
     actor.GetProperty().SetAmbient(1.0)
     actor.GetProperty().SetDiffuse(0.0)
     scene.renderer.AddActor(actor)
@@ -422,16 +416,7 @@ def _feature_scene(bcc, feature):
     elif feature == "jitter":
         mapper.SetUseJittering(1)
     elif feature == "geometry":
-        sphere = vtkSphereSource()
-        sphere.SetRadius(0.5)
-        sphere.SetThetaResolution(48)
-        sphere.SetPhiResolution(48)
-        sphere_mapper = vtkPolyDataMapper()
-        sphere_mapper.SetInputConnection(sphere.GetOutputPort())
-        actor = vtkActor()
-        actor.SetMapper(sphere_mapper)
-        actor.GetProperty().SetColor(1.0, 0.9, 0.2)
-        scene.renderer.AddActor(actor)
+        scene.renderer.AddActor(sphere_actor(0.5, resolution=48, color=(1.0, 0.9, 0.2)))
     elif feature == "perspective":
         scene.renderer.GetActiveCamera().SetParallelProjection(0)
         scene.renderer.GetActiveCamera().SetViewAngle(40.0)

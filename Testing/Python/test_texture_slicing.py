@@ -19,12 +19,10 @@ import vtkbcc
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction, vtkPlane
-from vtkmodules.vtkFiltersSources import vtkSphereSource
-from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper
 
 from volume_scenes import (VolumeScene, close_windows, display_keeper,  # noqa: F401 (fixtures)
                            point_camera, texture_slicer, with_odd_first_plane,
-                           marschner_lobb, psnr)
+                           marschner_lobb, psnr, sphere_actor)
 from volume_scenes import ray_cast as shared_ray_cast
 from volume_scenes import transfer_function as shared_transfer_function
 
@@ -492,17 +490,8 @@ def test_camera_inside_the_volume(bcc, mode):
 def test_opaque_geometry_in_front_hides_the_volume(bcc):
     prop = transfer_function(opacity=1.0, ramp=(-1, -0.5))
     scene = Scene(bcc, prop, mapper=slicer())
-    sphere = vtkSphereSource()
-    sphere.SetRadius(0.3)
-    sphere.SetCenter(*(2.0 * np.array([0.6, 0.5, 0.62]) / np.linalg.norm([0.6, 0.5, 0.62])))
-    sphere.SetThetaResolution(32)
-    sphere.SetPhiResolution(32)
-    mapper = vtkPolyDataMapper()
-    mapper.SetInputConnection(sphere.GetOutputPort())
-    actor = vtkActor()
-    actor.SetMapper(mapper)
-    actor.GetProperty().SetColor(1, 0, 1)
-    scene.renderer.AddActor(actor)
+    centre = 2.0 * np.array([0.6, 0.5, 0.62]) / np.linalg.norm([0.6, 0.5, 0.62])
+    scene.renderer.AddActor(sphere_actor(0.3, centre, resolution=32))
     rgb = scene.rgb()
     centre = rgb[SIZE // 2, SIZE // 2]
     assert centre[0] > 0.3 and centre[2] > 0.3 and centre[1] < 0.2  # magenta sphere, in front

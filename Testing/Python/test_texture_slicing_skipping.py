@@ -14,12 +14,10 @@ import vtkbcc
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPlane
-from vtkmodules.vtkFiltersSources import vtkSphereSource
-from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper
 
 from volume_scenes import (VolumeScene, close_windows, display_keeper,  # noqa: F401 (fixtures)
                            gaussian_blobs, point_camera, texture_slicer,
-                           transfer_function)
+                           sphere_actor, transfer_function)
 
 SIZE = 128
 TOLERANCE = 1.0 / 255.0 + 1e-9
@@ -276,17 +274,7 @@ def test_opaque_pixels_end_their_rays(volumes, mode, render_mode):
         prop.GetIsoSurfaceValues().SetValue(0, 0.5)
     pair = Pair(volumes["bcc"], prop, mode=mode, render_mode=render_mode)
     for scene in pair.scenes:
-        sphere = vtkSphereSource()
-        sphere.SetRadius(0.25)
-        sphere.SetCenter(0.4, 0.3, 0.45)
-        sphere.SetThetaResolution(24)
-        sphere.SetPhiResolution(24)
-        mapper = vtkPolyDataMapper()
-        mapper.SetInputConnection(sphere.GetOutputPort())
-        actor = vtkActor()
-        actor.SetMapper(mapper)
-        actor.GetProperty().SetColor(1, 0, 1)
-        scene.renderer.AddActor(actor)
+        scene.renderer.AddActor(sphere_actor(0.25, (0.4, 0.3, 0.45)))
     difference, _, full = pair.compare()
     assert (full.max(axis=2) > 0.3).mean() > 0.03  # bright, opaque blobs
     assert ((full[..., 0] > 0.5) & (full[..., 1] < 0.2) & (full[..., 2] > 0.5)).any()  # the sphere

@@ -14,8 +14,9 @@ import pytest
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
-from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderWindow,
-                                         vtkVolumeProperty)
+from vtkmodules.vtkFiltersSources import vtkSphereSource
+from vtkmodules.vtkRenderingCore import (vtkActor, vtkColorTransferFunction, vtkPolyDataMapper,
+                                         vtkRenderWindow, vtkVolumeProperty)
 from vtkmodules.vtkTestingRendering import vtkTesting
 import vtkbcc
 from vtkbcc.benchmarks import harness
@@ -129,6 +130,21 @@ def analytic_source(field, lattice="bcc", dims=(45, 45, 90), float_output=False)
 def marschner_lobb(lattice="bcc", dims=(45, 45, 90)):
     """Marschner-Lobb sampled on a BCC or Cartesian ("cc") lattice of `dims` filling [-1, 1]^3."""
     return analytic_source(vtkbcc.vtkBCCAnalyticField.MARSCHNER_LOBB, lattice, dims).GetOutput()
+
+
+def sphere_actor(radius, centre=(0.0, 0.0, 0.0), resolution=24, color=(1.0, 0.0, 1.0)):
+    """An opaque polygonal sphere (geometry to mix with a volume in a scene)."""
+    sphere = vtkSphereSource()
+    sphere.SetRadius(radius)
+    sphere.SetCenter(*centre)
+    sphere.SetThetaResolution(resolution)
+    sphere.SetPhiResolution(resolution)
+    mapper = vtkPolyDataMapper()
+    mapper.SetInputConnection(sphere.GetOutputPort())
+    actor = vtkActor()
+    actor.SetMapper(mapper)
+    actor.GetProperty().SetColor(*color)
+    return actor
 
 
 def gaussian_blobs(lattice="bcc", dims=(45, 45, 90), float_output=False):
