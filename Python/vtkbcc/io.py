@@ -758,6 +758,8 @@ def write(data, path, progress=None, **options):
         if ext == ".vti":
             _check_options(ext, options, ("compress", "compression"))
             writer = vtkXMLImageDataWriter()
+            # appended data as raw bytes, as ParaView writes it: base64 would add a third
+            writer.SetEncodeAppendedData(False)
             if method == "none":
                 writer.SetCompressorTypeToNone()
             elif method == "lz4":
@@ -795,8 +797,8 @@ def write(data, path, progress=None, **options):
         _verify_written(path, staged, ext, data)
 
 
-#: the uncompressed block of vtkXMLWriter (its BlockSize default): it encodes, compresses
-#: and writes a .vti's arrays block by block
+#: the uncompressed block of vtkXMLWriter (its BlockSize default): it compresses and
+#: writes a .vti's arrays block by block
 XML_BLOCK_BYTES = 32768
 
 
@@ -804,7 +806,7 @@ def write_work_bytes(ext, method, data, lattice, options=None):
     """The bytes write() allocates beside the samples when it writes ``data`` to format
     ``ext`` with compression ``method``, and what allocates them (for the memory budget).
 
-    .vti: vtkXMLWriter's block, its compressed and its encoded copy. .mha/.mhd with zlib:
+    .vti: vtkXMLWriter's block and its compressed copy (appended raw, no encoded one). .mha/.mhd with zlib:
     MetaIO deflates the whole payload into one buffer of the payload's size before it
     writes, and when the data do not compress that buffer grows by copying into a larger
     one: counted as three payloads, its peak on random bytes. A
@@ -818,7 +820,7 @@ def write_work_bytes(ext, method, data, lattice, options=None):
         return 0, ""
     payload = float(scalars.GetDataSize()) * scalars.GetDataTypeSize()
     if ext == ".vti":
-        return 3 * XML_BLOCK_BYTES, "vtkXMLImageDataWriter's blocks"
+        return 2 * XML_BLOCK_BYTES, "vtkXMLImageDataWriter's blocks"
     if ext in (".mha", ".mhd") and method == "zlib":
         return 3 * payload, "MetaIO's in-memory zlib copy of the samples"
     if ext == ".raw" and lattice == "cc":

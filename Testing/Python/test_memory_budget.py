@@ -388,9 +388,9 @@ def write_cases(cc, bcc):
     """(data, file name, options, lattice, work bytes write() counts) per budgeted case."""
     payload = cc.GetNumberOfPoints()  # uint8
     return [
-        (cc, "v.vti", {"compression": "zlib"}, 3 * 32768),  # vtkXMLWriter's blocks
-        (cc, "v.vti", {"compression": "lz4"}, 3 * 32768),
-        (bcc, "v.vti", {"compression": "none"}, 3 * 32768),
+        (cc, "v.vti", {"compression": "zlib"}, 2 * 32768),  # vtkXMLWriter's blocks
+        (cc, "v.vti", {"compression": "lz4"}, 2 * 32768),
+        (bcc, "v.vti", {"compression": "none"}, 2 * 32768),
         (cc, "v.mha", {"compression": "zlib"}, 3 * payload),  # MetaIO's zlib buffer
         (cc, "v.mhd", {"compression": "zlib"}, 3 * payload),
     ]
