@@ -65,6 +65,21 @@ def test_vti_uncompressed(tmp_path):
     assert_same_volume(bccio.read(tmp_path / "a.vti"), volume)
 
 
+@pytest.mark.parametrize("compression", ["none", "zlib", "lz4"])
+def test_vti_appended_data_is_raw(tmp_path, compression):
+    """write() stores a .vti's appended data as raw bytes, as ParaView does, not base64:
+    uncompressed, the file is the payload plus a header of a few kB."""
+    volume = make_volume(scalar_type=vtk.VTK_UNSIGNED_SHORT, dims=(40, 30, 20))
+    path = tmp_path / "raw.vti"
+    bccio.write(volume, path, compression=compression)
+    blob = path.read_bytes()
+    assert b'<AppendedData encoding="raw">' in blob and b'encoding="base64"' not in blob
+    payload = volume.GetNumberOfPoints() * 2
+    if compression == "none":
+        assert payload < len(blob) < payload + 4096
+    assert_same_volume(bccio.read(path), volume)
+
+
 def test_plain_image_from_the_xml_reader_is_bcc(tmp_path):
     volume = make_volume()
     path = str(tmp_path / "volume.vti")
