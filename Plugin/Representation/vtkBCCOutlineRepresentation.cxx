@@ -5,6 +5,8 @@
 
 #include "vtkCellArray.h"
 #include "vtkCommand.h"
+#include "vtkDataObjectTree.h"
+#include "vtkDataObjectTreeIterator.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -72,15 +74,61 @@ protected:
       output->SetPoints(vtkSmartPointer<vtkPoints>::New());
       return 1;
     }
+    this->LatticeOutline(bcc, box);
+    output->SetPoints(this->OutlineSource->GetOutput()->GetPoints());
+    output->SetLines(this->OutlineSource->GetOutput()->GetLines());
+    return 1;
+  }
+
+  /**
+   * Composite data: the superclass draws one outline per leaf, a BCC leaf's
+   * from its Cartesian index box (its own extent: the leaf lies wholly in this
+   * process). Each such box is moved onto the leaf's lattice bounds; the
+   * topology, composite index and block colours the superclass made stay.
+   */
+  int RequestDataObjectTree(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override
+  {
+    if (!this->Superclass::RequestDataObjectTree(request, inputVector, outputVector))
+    {
+      return 0;
+    }
+    vtkDataObjectTree* input = vtkDataObjectTree::GetData(inputVector[0], 0);
+    vtkDataObjectTree* output = vtkDataObjectTree::GetData(outputVector, 0);
+    if (!this->UseOutline || !input || !output)
+    {
+      return 1;
+    }
+    vtkSmartPointer<vtkDataObjectTreeIterator> leaves;
+    leaves.TakeReference(input->NewTreeIterator());
+    leaves->VisitOnlyLeavesOn();
+    leaves->SkipEmptyNodesOn();
+    for (leaves->InitTraversal(); !leaves->IsDoneWithTraversal(); leaves->GoToNextItem())
+    {
+      vtkImageData* image = vtkImageData::SafeDownCast(leaves->GetCurrentDataObject());
+      vtkSmartPointer<vtkBCCImageData> bcc = image ? vtkBCCImageData::GetBCCView(image) : nullptr;
+      vtkPolyData* outline = vtkPolyData::SafeDownCast(output->GetDataSet(leaves));
+      const bcc::Extent box = bcc ? bcc::Extent::FromInts(image->GetExtent()) : bcc::Extent();
+      if (!bcc || !outline || box.IsEmpty() || outline->GetNumberOfPoints() != 8)
+      {
+        continue;
+      }
+      this->LatticeOutline(bcc, box);
+      outline->GetPoints()->DeepCopy(this->OutlineSource->GetOutput()->GetPoints());
+      outline->Modified();
+    }
+    return 1;
+  }
+
+  /** OutlineSource updated to the box of the lattice bounds of `box` of `bcc`. */
+  void LatticeOutline(vtkBCCImageData* bcc, const bcc::Extent& box)
+  {
     bcc::Geometry geometry;
     bcc->GetLatticeGeometry(geometry);
     double bounds[6];
     box.Bounds(geometry, bounds);
     this->OutlineSource->SetBounds(bounds);
     this->OutlineSource->Update();
-    output->SetPoints(this->OutlineSource->GetOutput()->GetPoints());
-    output->SetLines(this->OutlineSource->GetOutput()->GetLines());
-    return 1;
   }
 
 private:

@@ -9,7 +9,9 @@
  * from origin, spacing and extent. A volume is BCC when it is a
  * vtkBCCImageData or a vtkImageData carrying the lattice description
  * (vtkBCCImageData::GetBCCView); the box is that of the whole extent, drawn on
- * piece 0 as the superclass does. Everything else is drawn by the superclass.
+ * piece 0 as the superclass does. In composite data (e.g. Group Datasets) each
+ * BCC leaf's box is the lattice bounds of the leaf's own extent. Everything
+ * else is drawn by the superclass.
  * The BCCVolume plugin registers this class as the "OutlineRepresentation"
  * proxy, so the "Outline" representation of every data type uses it.
  *

@@ -16,7 +16,10 @@ Checked on:
   the Outline and of the "BCC Volume" representation (the box ParaView frames and draws around
   a volume in interaction) are the lattice bounds too;
 - Cartesian image data (Wavelet) and poly data (Sphere) keep ParaView's own outline (their
-  bounds), and switching Outline -> Surface -> Outline on BCC data keeps both right.
+  bounds), and switching Outline -> Surface -> Outline on BCC data keeps both right;
+- multiblock data (Group Datasets of a BCC source, a BCC Extract Subset and a Wavelet): one
+  box per block, each BCC block's the lattice bounds of its own extent, the Wavelet's its
+  bounds.
 Needs an X display (run under xvfb-run). Exits non-zero on any failure.
 """
 import os
@@ -25,7 +28,7 @@ import sys
 import numpy as np
 
 from paraview import servermanager
-from paraview.simple import (Calculator, CreateView, Delete, LoadPlugin, OpenDataFile, Render,
+from paraview.simple import (Calculator, CreateView, Delete, GroupDatasets, LoadPlugin, Render,
                              Show, Sphere, Wavelet, XMLImageDataReader)
 from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
 
@@ -157,6 +160,39 @@ for label, proxy in (("Wavelet (Cartesian image data)", Wavelet()),
     display = Show(proxy, view)
     check_outline(label, view, display, np.asarray(data.GetBounds()))
     Delete(display)
+
+# Multiblock data: ParaView's filter draws one box per block, a BCC block's from its index box.
+wavelet = Wavelet()
+group = GroupDatasets(Input=[odd, subset, wavelet])
+group.UpdatePipeline()
+blocks = servermanager.Fetch(group)
+expected_boxes = []
+for index in range(blocks.GetNumberOfBlocks()):
+    block = blocks.GetBlock(index)
+    expected_boxes.append(lattice_bounds(block) if block.IsA("vtkBCCImageData")
+                          else np.asarray(block.GetBounds()))
+check([blocks.GetBlock(i).IsA("vtkBCCImageData") for i in range(3)] == [True, True, False],
+      "Group Datasets: the two BCC blocks stay BCC, the Wavelet Cartesian")
+display = Show(group, view)
+display.Representation = "Outline"
+Render(view)
+rendered = display.GetClientSideObject().GetActiveRepresentation().GetRenderedDataObject(0)
+iterator = rendered.NewIterator()
+iterator.InitTraversal()
+boxes = []
+while not iterator.IsDoneWithTraversal():
+    boxes.append(iterator.GetCurrentDataObject())
+    iterator.GoToNextItem()
+check(len(boxes) == 3, "Group Datasets: one outline per block (%d)" % len(boxes))
+for label, box, expected in zip(("BCC source block", "BCC Extract Subset block", "Wavelet block"),
+                                boxes, expected_boxes):
+    check(box.GetNumberOfPoints() == 8 and box.GetNumberOfLines() == 12,
+          "Group Datasets, %s: a box (%d points, %d lines)"
+          % (label, box.GetNumberOfPoints(), box.GetNumberOfLines()))
+    check(np.allclose(box.GetBounds(), expected, rtol=0, atol=1e-5),
+          "Group Datasets, %s: Outline box %s = expected %s"
+          % (label, np.round(box.GetBounds(), 4).tolist(), np.round(expected, 4).tolist()))
+Delete(display)
 
 if failures:
     print("%d check(s) failed" % len(failures))
