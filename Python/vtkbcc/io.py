@@ -577,11 +577,48 @@ def _atomic_directory(path):
         main = os.path.basename(path)
         names = sorted(os.listdir(staging), key=lambda name: name == main)
         with _signals_held(), _SignalState.moving:  # Ctrl-C / SIGTERM wait for every file
-            for name in names:  # the main file last: a reader never sees it without its data
-                os.replace(os.path.join(staging, name), os.path.join(target_dir, name))
+            _replace_all(staging, target_dir, names)
     finally:
         _SignalState.staging.remove(staging)
         shutil.rmtree(staging, ignore_errors=True)
+
+
+def _replace_all(staging, target_dir, names):
+    """Moves the staged files ``names`` over their targets, in order (the main file last:
+    a reader never sees it without its data), or none of them.
+
+    Before a target is replaced its old version is kept in the staging folder (a hard
+    link, or the file itself moved there where the file system has no links). When a move
+    fails, the files moved so far are put back, so a new sidecar never stays beside the
+    old data file; the error says so.
+    """
+    kept = []  # (target, its old version in staging or None)
+    try:
+        for name in names:
+            target = os.path.join(target_dir, name)
+            old = None
+            if os.path.lexists(target):
+                old = os.path.join(staging, name + ".previous")
+                try:
+                    os.link(target, old, follow_symlinks=False)
+                except OSError:
+                    os.replace(target, old)
+            kept.append((target, old))
+            os.replace(os.path.join(staging, name), target)
+    except OSError as error:
+        restored = True
+        for target, old in reversed(kept):
+            try:
+                if old is not None:
+                    os.replace(old, target)
+                elif os.path.lexists(target):
+                    os.remove(target)
+            except OSError:
+                restored = False
+        raise type(error)(error.errno, "cannot write %s: %s; %s" % (
+            os.path.join(target_dir, names[-1]), error.strerror,
+            "the old files are unchanged" if restored else
+            "the old files could not all be put back")) from None
 
 
 def _remove_stale_staging(target_dir, prefix):

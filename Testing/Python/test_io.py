@@ -278,6 +278,31 @@ def test_bad_options(tmp_path):
         bccio.write(volume, tmp_path / "y.vti", layout="cosets")
 
 
+@pytest.mark.parametrize("file_name,lattice", [("volume.raw", "bcc"), ("volume.sisl", "bcc"),
+                                               ("volume.mhd", "cc")])
+def test_failed_final_move_puts_the_old_files_back(tmp_path, monkeypatch, file_name, lattice):
+    """A write whose last move (the main file's) fails leaves the old main file and its
+    old companions (sidecar, .raw of a .mhd) as they were, not a new sidecar beside the
+    old data; the error says the old files are unchanged."""
+    target = tmp_path / file_name
+    bccio.write(make_volume(lattice, dims=(5, 4, 6)), target)
+    before = {p.name: p.read_bytes() for p in tmp_path.iterdir()}
+    assert len(before) == 2  # the main file and its companion
+    original = os.replace
+
+    def fail_on_main_file(source, destination):
+        if os.path.basename(str(destination)) == file_name and ".previous" not in str(source):
+            raise PermissionError(13, "Permission denied (simulated)")
+        return original(source, destination)
+
+    monkeypatch.setattr(os, "replace", fail_on_main_file)
+    with pytest.raises(PermissionError, match="old files are unchanged"):
+        bccio.write(make_volume(lattice, dims=(7, 6, 8)), target)
+    monkeypatch.undo()
+    assert {p.name: p.read_bytes() for p in tmp_path.iterdir()} == before
+    assert bccio.read(target).GetDimensions() == (5, 4, 6)
+
+
 def test_write_is_atomic(tmp_path, monkeypatch):
     target = tmp_path / "volume.vti"
     target.write_text("previous content")
