@@ -188,3 +188,137 @@ def test_hermite_rows_carry_the_cc_tetrahedra_control(quick_run):
         if row["variant"] is None:
             assert len(row["iso_sensitivity"]) == len(ops.ISO_STEPS)
             assert all(math.isfinite(x) for x in row["iso_sensitivity"])
+
+
+def _image(values, spacing, origin=(0.0, 0.0, 0.0)):
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+
+    image = vtkImageData()
+    image.SetDimensions(*values.shape)
+    image.SetSpacing(*spacing)
+    image.SetOrigin(*origin)
+    array = numpy_to_vtk(np.ascontiguousarray(values.transpose(2, 1, 0)).ravel().copy())
+    array.SetName("f")
+    image.GetPointData().SetScalars(array)
+    return image
+
+
+def _contour(image, iso):
+    from vtkmodules.vtkFiltersCore import vtkContourFilter
+
+    contour = vtkContourFilter()
+    contour.SetInputData(image)
+    contour.SetValue(0, iso)
+    contour.Update()
+    return contour.GetOutput()
+
+
+def _sphere_image(h, center, extent=12.0, origin=(0.0, 0.0, 0.0)):
+    shape = tuple(int(round(extent / h)) + 1 for _ in range(3))
+    values = _grid(shape, (h, h, h), lambda x, y, z: (x + origin[0] - center[0]) ** 2 +
+                   (y + origin[1] - center[1]) ** 2 + (z + origin[2] - center[2]) ** 2)
+    return _image(values, (h, h, h), origin)
+
+
+def test_cc_cubes_hermite_control_is_exact_on_a_linear_field_and_converges_on_a_sphere():
+    # a linear field: the Hermite root of every edge is its linear cut, so the control keeps
+    # ParaView's area (the triangles and their vertices)
+    shape, spacing = (9, 7, 8), (1.0, 1.3, 0.7)
+    image = _image(_grid(shape, spacing, lambda x, y, z: x + 2.0 * y + 3.0 * z), spacing,
+                   origin=(0.3, -0.2, 0.1))
+    stock = _contour(image, 11.3)
+    exact = ops._surface_area(stock)
+    assert abs(ops._cc_cubes_hermite_area(image, "f", 11.3, stock) / exact - 1.0) < 1e-6
+    # a sphere |x - c|^2 = r^2: the vertices move onto it, closer than the linear cuts (which
+    # lie outside it: the field is convex along every edge), and the area converges
+    center, radius = np.array([6.1, 5.7, 6.3]), 4.0
+    truth = 4.0 * math.pi * radius ** 2
+    errors = {"linear": [], "hermite": []}
+    for h in (1.0, 0.5):
+        image = _sphere_image(h, center)
+        stock = _contour(image, radius ** 2)
+        errors["linear"].append(abs(ops._surface_area(stock) / truth - 1.0))
+        errors["hermite"].append(abs(ops._cc_cubes_hermite_area(image, "f", radius ** 2, stock)
+                                     / truth - 1.0))
+    for name, (coarse, fine) in errors.items():
+        assert fine < coarse / 2.5, (name, errors)
+    assert errors["hermite"][1] < errors["linear"][1], errors
+
+
+def test_level_set_references_converge_on_a_sphere():
+    # the level sets of both interpolants of samples of |x - c|^2 approach the sphere as the
+    # grid is refined, and the extrapolated limit is closer to it than the finest term
+    center, radius = np.array([6.1, 5.7, 6.3]), 4.0
+    truth = 4.0 * math.pi * radius ** 2
+    image = _sphere_image(1.0, center, origin=(0.25, -0.5, 0.0))
+    references = ops._level_set_areas(image, radius ** 2, (1, 2, 4))
+    assert set(references) == set(ops.LEVEL_SET_KINDS)
+    stock = ops._surface_area(_contour(image, radius ** 2))
+    for kind, refined in references.items():
+        factors = dict(refined["factors"])
+        assert sorted(factors) == [1, 2, 4]
+        # one times finer is marching cubes on the samples: ParaView's Contour
+        assert abs(factors[1] / stock - 1.0) < 1e-6, kind  # float resampling
+        errors = [abs(factors[k] / truth - 1.0) for k in (1, 2, 4)]
+        assert errors[2] < errors[1] < errors[0], (kind, errors)
+        assert abs(refined["limit"] / truth - 1.0) < errors[2], (kind, refined, truth)
+        assert refined["by_part"] is None
+    # a grid over REFINED_MAX_POINTS is skipped, not evaluated
+    too_fine = int(round((ops.REFINED_MAX_POINTS ** (1 / 3) - 1) / 12.0)) + 2
+    skipped = ops._level_set_areas(image, radius ** 2, (2, too_fine))
+    assert [k for k, _ in skipped["trilinear"]["factors"]] == [2]
+    assert skipped["trilinear"]["limit"] is None
+
+
+def test_area_decomposition_of_two_spheres():
+    # two separate spheres: two components, the larger one the largest; the parts (blocks in
+    # quarters of the reference surface's area, then outside its blocks) add up to the area
+    def field(x, y, z):
+        big = np.sqrt((x - 5.0) ** 2 + (y - 6.0) ** 2 + (z - 6.0) ** 2) - 3.5
+        small = np.sqrt((x - 11.5) ** 2 + (y - 6.0) ** 2 + (z - 6.0) ** 2) - 1.5
+        return np.minimum(big, small)
+
+    h = 0.5
+    shape = (int(14.0 / h) + 1, int(12.0 / h) + 1, int(12.0 / h) + 1)
+    image = _image(_grid(shape, (h, h, h), field), (h, h, h))
+    surface = _contour(image, 0.0)
+    bins = ops._gradient_bins(image, "f", surface)
+    decomposition = ops._area_decomposition(image, surface, bins)
+    area = ops._surface_area(surface)
+    assert decomposition["components"] == 2
+    assert abs(decomposition["area"] / area - 1.0) < 1e-12
+    big = 4.0 * math.pi * 3.5 ** 2
+    assert abs(decomposition["largest_component"] / big - 1.0) < 0.03
+    parts = decomposition["by_part"]
+    assert len(parts) == ops.DECOMPOSITION_PARTS + 1
+    assert abs(sum(parts) / area - 1.0) < 1e-12
+    assert parts[-1] == 0.0  # the surface the parts come from lies in its own blocks
+    # quarters of the area, up to one block's share
+    for part in parts[:-1]:
+        assert abs(part / area - 1.0 / ops.DECOMPOSITION_PARTS) < 0.08, parts
+    assert decomposition["degenerate_triangles"] == 0
+    assert 0.0 <= decomposition["sliver_area"] < area
+    # a surface elsewhere counts outside
+    moved = ops._area_decomposition(image, _contour(image, 2.0), bins)
+    assert moved["by_part"][-1] > 0.0
+
+
+def test_contour_rows_carry_the_references_and_decompositions(quick_run):
+    _, content = quick_run
+    for row in content["table"]:
+        if row["operation"] != "contour":
+            continue
+        decomposition = row["bcc_decomposition"]
+        assert abs(decomposition["area"] / row["bcc_area"] - 1.0) < 1e-9
+        assert abs(sum(decomposition["by_part"]) / row["bcc_area"] - 1.0) < 1e-9
+        assert 0 < decomposition["largest_component"] <= decomposition["area"]
+        if row["variant"] is None:
+            assert abs(row["stock_decomposition"]["area"] / row["stock_area"] - 1.0) < 1e-9
+            for kind in ops.LEVEL_SET_KINDS:
+                refined = row["level_sets"][kind]
+                assert [k for k, _ in refined["factors"]] == [2, 4]
+                assert refined["limit"] > 0 and len(refined["by_part"]) == ops.DECOMPOSITION_PARTS + 1
+            assert [k for k, *_ in row["finer_bcc_areas"]] == [2]
+        if row["variant"] == "%s vertices" % ops.HERMITE[0]:
+            assert row["cc_cubes_hermite_area"] > 0

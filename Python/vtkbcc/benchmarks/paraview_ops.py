@@ -108,11 +108,18 @@ class Settings:
     # BCCVolume.so (default: next to the package)
     plugin: str = option(None, "BCCVolume.so (default: beside the package, or "
                          "$BCC_PARAVIEW_PLUGIN)", metavar="SO")
+    refinements: tuple = option(None, "refinement factors of the contour's level-set "
+                                "references (default 2 4 8; --quick: 2 4)", nargs="+",
+                                type=positive_int, metavar="K")
     quick: bool = False
+
+    def __post_init__(self):
+        if self.refinements is None:
+            self.refinements = (2, 4) if self.quick else REFINEMENTS
 
     @classmethod
     def quick_settings(cls, **changes):
-        """A quick look: one repetition."""
+        """A quick look: one repetition, references refined up to 4x."""
         return dataclasses.replace(cls(repeats=1, quick=True), **changes)
 
 
@@ -150,6 +157,12 @@ def estimate_seconds(settings):
         scale = 1.0 if key in ("brain",) else 0.05
         total += 5.0 * scale + settings.repeats * scale * sum(
             per_op[o] for o in settings.operations)
+        if "contour" in settings.operations:
+            # the level-set references: about 0.5 us per fine sample, per iso value
+            isos = len(ISO_VALUES.get(key, (None,)))
+            samples = {"brain": 197 * 233 * 189, "head": 64 * 64 * 93}.get(key, 64 ** 3)
+            total += isos * sum(0.5e-6 * samples * k ** 3 for k in settings.refinements
+                                if samples * k ** 3 <= REFINED_MAX_POINTS)
     return max(total, 5.0)
 
 
@@ -303,24 +316,12 @@ def _rms(a, b):
 
 
 def _surface_area(poly):
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    if poly is None or poly.GetNumberOfCells() == 0:
-        return 0.0
-    from vtkmodules.vtkFiltersCore import vtkTriangleFilter
-    triangles = vtkTriangleFilter()
-    triangles.SetInputData(poly)
-    triangles.Update()
-    tri = triangles.GetOutput()
-    pts = vtk_to_numpy(tri.GetPoints().GetData()).astype(float)
-    conn = vtk_to_numpy(tri.GetPolys().GetConnectivityArray()).reshape(-1, 3)
-    a, b, c = pts[conn[:, 0]], pts[conn[:, 1]], pts[conn[:, 2]]
-    return float(0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1).sum())
+    points, triangles = _triangles(poly)
+    return float(_triangle_areas(points, triangles).sum())
 
 
 #: the largest CC volume whose tetrahedra (5 per cube) the area control builds
 CONTROL_MAX_SAMPLES = 2_000_000
-#: the largest CC volume whose interpolants' level sets are measured on a grid twice as fine
-UPSAMPLED_MAX_SAMPLES = 10_000_000
 #: BCC Contour's vertex scheme of the extra rows: the roots of the quintic box spline along
 #: the cut edges (vtkBCCInterpolatorFactory.QUINTIC_BOX_SPLINE)
 ROOT_SCHEME = ("quintic-box-spline", 10)
@@ -353,46 +354,312 @@ def _iso_density(values, iso):
     return float(near / counts[1:].mean()) if counts[1:].any() else None
 
 
-def _upsampled_areas(cc, iso):
-    """Areas of the level sets of the CC samples' trilinear and cubic B-spline interpolants
-    (the latter is what vtkBCCResampleFromCartesian samples the BCC volume from): marching
-    cubes on the interpolant resampled at twice the resolution, which converges to the
-    interpolant's own level set (ParaView's Contour on the samples is the first step of that
-    sequence). {"trilinear": area, "cubic": area}, or None above UPSAMPLED_MAX_SAMPLES."""
-    if cc.GetNumberOfPoints() > UPSAMPLED_MAX_SAMPLES:
+#: refinement factors of the level-set references: marching cubes on each interpolant resampled
+#: on a grid this many times finer (the settings' ``refinements``; a factor is skipped when the
+#: fine grid would exceed REFINED_MAX_POINTS)
+REFINEMENTS = (2, 4, 8)
+#: the largest fine grid of a level-set reference (it is evaluated and contoured in slabs)
+REFINED_MAX_POINTS = 200_000_000
+#: fine samples per slab of a level-set reference
+REFINED_SLAB_POINTS = 12_000_000
+#: the interpolants of the CC samples whose level sets are the area references
+LEVEL_SET_KINDS = ("trilinear", "cubic")
+
+
+def _cc_array(cc, scalars):
+    """The CC samples as a float array indexed [i, j, k] (x fastest in VTK's order)."""
+    nx, ny, nz = cc.GetDimensions()
+    return _values(cc, scalars).reshape(nz, ny, nx).transpose(2, 1, 0)
+
+
+def _gradient_magnitude(cc, scalars, points):
+    """|grad f| at ``points`` of the CC samples' central-difference gradients (one-sided at the
+    border), interpolated trilinearly: where an iso-surface is steep (a boundary between
+    materials) or flat (a plateau, where noise folds it)."""
+    values = _cc_array(cc, scalars).astype(np.float32)
+    spacing = np.asarray(cc.GetSpacing(), dtype=float)
+    gradient = np.linalg.norm(np.stack(np.gradient(values, *spacing), axis=-1), axis=-1)
+    shape = np.asarray(values.shape)
+    origin = np.asarray(cc.GetOrigin()) + spacing * np.asarray(cc.GetExtent()[::2])
+    u = np.clip((np.asarray(points, dtype=float) - origin) / spacing, 0.0, shape - 1.000001)
+    i = np.floor(u).astype(int)
+    f = u - i
+    out = np.zeros(len(u))
+    for corner in range(8):
+        offset = np.array([(corner >> a) & 1 for a in range(3)])
+        weight = np.prod(np.where(offset, f, 1.0 - f), axis=1)
+        out += weight * gradient[tuple((i + offset).T)]
+    return out
+
+
+def _triangles(poly):
+    """(points, triangles) of ``poly``'s polygons split into triangles."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkFiltersCore import vtkTriangleFilter
+
+    if poly is None or poly.GetNumberOfCells() == 0:
+        return np.zeros((0, 3)), np.zeros((0, 3), dtype=int)
+    triangles = vtkTriangleFilter()
+    triangles.SetInputData(poly)
+    triangles.Update()
+    tri = triangles.GetOutput()
+    return (vtk_to_numpy(tri.GetPoints().GetData()).astype(float),
+            vtk_to_numpy(tri.GetPolys().GetConnectivityArray()).reshape(-1, 3))
+
+
+def _triangle_areas(points, triangles):
+    a, b, c = (points[triangles[:, n]] for n in range(3))
+    return 0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1)
+
+
+#: edge of the blocks (in CC cells) by which the contour's area is decomposed
+DECOMPOSITION_BLOCK = 4
+#: parts of the decomposition by steepness: blocks in quarters of ParaView's Contour's area
+DECOMPOSITION_PARTS = 4
+
+
+def _block_keys(cc, points):
+    """The DECOMPOSITION_BLOCK^3-cell block of the CC grid holding each of ``points``, as one
+    integer per point."""
+    spacing = np.asarray(cc.GetSpacing(), dtype=float)
+    origin = np.asarray(cc.GetOrigin()) + spacing * np.asarray(cc.GetExtent()[::2])
+    dims = np.asarray(cc.GetDimensions())
+    blocks = (dims - 2) // DECOMPOSITION_BLOCK + 1
+    index = np.floor((np.asarray(points) - origin) / (spacing * DECOMPOSITION_BLOCK)).astype(int)
+    index = np.clip(index, 0, blocks - 1)
+    return (index[:, 2] * blocks[1] + index[:, 1]) * blocks[0] + index[:, 0]
+
+
+def _gradient_bins(cc, scalars, poly):
+    """Blocks of DECOMPOSITION_BLOCK^3 CC cells sorted by how steep ParaView's Contour
+    ``poly`` is in them (the area-weighted mean of |grad f| over its triangles there) and cut
+    into DECOMPOSITION_PARTS parts of about equal area, flattest first: {"keys": the blocks that
+    hold Contour triangles, sorted, "part": the part of each}. A part is a set of places, so
+    any surface's area can be summed in it whatever its triangles' sizes; area in blocks the
+    Contour does not reach counts in an extra last part."""
+    points, triangles = _triangles(poly)
+    if len(triangles) == 0:
         return None
+    centroids = points[triangles].mean(axis=1)
+    areas = _triangle_areas(points, triangles)
+    keys, inverse = np.unique(_block_keys(cc, centroids), return_inverse=True)
+    block_area = np.bincount(inverse, weights=areas)
+    steepness = np.bincount(inverse, weights=areas * _gradient_magnitude(cc, scalars, centroids))
+    steepness /= np.maximum(block_area, 1e-300)
+    order = np.argsort(steepness, kind="stable")
+    cumulative = np.cumsum(block_area[order]) / block_area.sum()
+    part = np.empty(len(keys), dtype=int)
+    part[order] = np.minimum((cumulative * DECOMPOSITION_PARTS - 1e-9).astype(int),
+                             DECOMPOSITION_PARTS - 1)
+    return {"keys": keys, "part": part}
+
+
+def _binned_areas(cc, points, triangles, bins):
+    """The area of the triangles in each part of ``bins`` (_gradient_bins, by their centroids'
+    blocks), plus the area outside the Contour's blocks last."""
+    if bins is None:
+        return None
+    areas = _triangle_areas(points, triangles)
+    keys = _block_keys(cc, points[triangles].mean(axis=1))
+    where = np.clip(np.searchsorted(bins["keys"], keys), 0, len(bins["keys"]) - 1)
+    found = bins["keys"][where] == keys
+    part = np.where(found, bins["part"][where], DECOMPOSITION_PARTS)
+    return [float(x) for x in np.bincount(part, weights=areas, minlength=DECOMPOSITION_PARTS + 1)]
+
+
+#: a triangle counts as degenerate below this area (in units of the smallest spacing squared)
+DEGENERATE_AREA = 1e-6
+#: a triangle counts as a sliver when its smallest angle is below this (degrees)
+SLIVER_DEGREES = 5.0
+
+
+def _area_decomposition(cc, poly, bins):
+    """Where the area of iso-surface ``poly`` lies: in its largest connected component (points
+    merged, as both contour filters output them) and in the others, in each part of ``bins``
+    (_gradient_bins, flattest first, then outside the Contour's blocks), in slivers (an angle below SLIVER_DEGREES) and how many triangles are
+    degenerate (area below DEGENERATE_AREA h^2)."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkFiltersCore import vtkPolyDataConnectivityFilter, vtkTriangleFilter
+
+    if poly is None or poly.GetNumberOfCells() == 0:
+        return None
+    triangles = vtkTriangleFilter()
+    triangles.SetInputData(poly)
+    connectivity = vtkPolyDataConnectivityFilter()
+    connectivity.SetInputConnection(triangles.GetOutputPort())
+    connectivity.SetExtractionModeToAllRegions()
+    connectivity.ColorRegionsOn()
+    connectivity.Update()
+    out = connectivity.GetOutput()
+    points = vtk_to_numpy(out.GetPoints().GetData()).astype(float)
+    cells = vtk_to_numpy(out.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    region = vtk_to_numpy(out.GetPointData().GetArray("RegionId"))[cells[:, 0]]
+    areas = _triangle_areas(points, cells)
+    per_region = np.bincount(region, weights=areas)
+    edges = [points[cells[:, (n + 1) % 3]] - points[cells[:, n]] for n in range(3)]
+    lengths = [np.linalg.norm(e, axis=1) for e in edges]
+    smallest = np.full(len(cells), 180.0)
+    for n in range(3):
+        a, b = -edges[(n + 2) % 3], edges[n]
+        la, lb = lengths[(n + 2) % 3], lengths[n]
+        ok = (la > 0) & (lb > 0)
+        cosine = np.where(ok, (a * b).sum(axis=1) / np.where(ok, la * lb, 1.0), 1.0)
+        smallest = np.minimum(smallest, np.degrees(np.arccos(np.clip(cosine, -1.0, 1.0))))
+    h2 = min(cc.GetSpacing()) ** 2
+    return {"area": float(areas.sum()), "components": int(len(per_region)),
+            "largest_component": float(per_region.max()),
+            "by_part": _binned_areas(cc, points, cells, bins),
+            "sliver_area": float(areas[smallest < SLIVER_DEGREES].sum()),
+            "degenerate_triangles": int(np.count_nonzero(areas < DEGENERATE_AREA * h2)),
+            "triangles": int(len(cells))}
+
+
+def _level_set_areas(cc, iso, factors, bins=None):
+    """Areas of the level sets of the CC samples' trilinear and cubic B-spline interpolants
+    (the latter is what vtkBCCResampleFromCartesian samples the BCC volume from): marching cubes
+    (vtkFlyingEdges3D) on each interpolant resampled (vtkImageReslice) on grids ``factors``
+    times finer, in slabs that share their boundary planes. Marching cubes on the samples is
+    ParaView's Contour, the first term of the sequence; it converges to the interpolant's own
+    level set at second order where that is smooth, so the last two terms are extrapolated as
+    A_k + (A_k - A_{k/2}) / 3 (Richardson). Returns {kind: {"factors": [[factor, area], ...],
+    "by_part": the finest's areas per part of ``bins`` (_binned_areas), "limit": the extrapolation or
+    None}}; a factor whose grid exceeds REFINED_MAX_POINTS is skipped."""
+    from vtkmodules.vtkCommonCore import VTK_FLOAT
     from vtkmodules.vtkFiltersCore import vtkFlyingEdges3D
     from vtkmodules.vtkImagingCore import (vtkImageBSplineCoefficients,
                                            vtkImageBSplineInterpolator, vtkImageCast,
-                                           vtkImageInterpolator, vtkImageResize)
+                                           vtkImageInterpolator, vtkImageReslice)
 
+    dims = np.asarray(cc.GetDimensions())
+    spacing = np.asarray(cc.GetSpacing(), dtype=float)
+    extent = np.asarray(cc.GetExtent()[::2])
+    factors = [k for k in sorted(factors) if np.prod((dims - 1) * k + 1) <= REFINED_MAX_POINTS]
     cast = vtkImageCast()
     cast.SetInputData(cc)
     cast.SetOutputScalarTypeToFloat()
     cast.Update()
-    areas = {}
-    for kind in ("trilinear", "cubic"):
-        resize = vtkImageResize()
-        resize.SetResizeMethodToMagnificationFactors()
-        resize.SetMagnificationFactors(2, 2, 2)
+    results = {}
+    for kind in LEVEL_SET_KINDS:
         if kind == "trilinear":
-            resize.SetInputConnection(cast.GetOutputPort())
-            interpolator = vtkImageInterpolator()
-            interpolator.SetInterpolationModeToLinear()
+            source = cast.GetOutput()
         else:
             coefficients = vtkImageBSplineCoefficients()
             coefficients.SetInputConnection(cast.GetOutputPort())
             coefficients.SetSplineDegree(3)
-            resize.SetInputConnection(coefficients.GetOutputPort())
-            interpolator = vtkImageBSplineInterpolator()
-            interpolator.SetSplineDegree(3)
-        resize.SetInterpolator(interpolator)
-        contour = vtkFlyingEdges3D()
-        contour.SetInputConnection(resize.GetOutputPort())
-        contour.SetValue(0, iso)
-        contour.Update()
-        areas[kind] = _surface_area(contour.GetOutput())
-    return areas
+            coefficients.Update()
+            source = coefficients.GetOutput()
+        areas, by_part = {}, None
+        for k in factors:
+            reslice = vtkImageReslice()
+            reslice.SetInputData(source)
+            if kind == "trilinear":
+                interpolator = vtkImageInterpolator()
+                interpolator.SetInterpolationModeToLinear()
+                # vtkImageReslice imposes its own mode on a vtkImageInterpolator
+                reslice.SetInterpolationModeToLinear()
+            else:
+                interpolator = vtkImageBSplineInterpolator()
+                interpolator.SetSplineDegree(3)
+            reslice.SetInterpolator(interpolator)
+            reslice.SetOutputOrigin(*(np.asarray(cc.GetOrigin()) + spacing * extent))
+            reslice.SetOutputSpacing(*(spacing / k))
+            reslice.SetOutputScalarType(VTK_FLOAT)
+            contour = vtkFlyingEdges3D()
+            contour.SetInputConnection(reslice.GetOutputPort())
+            contour.SetValue(0, iso)
+            contour.ComputeNormalsOff()
+            contour.ComputeGradientsOff()
+            contour.ComputeScalarsOff()
+            fine = (dims - 1) * k + 1
+            planes = max(1, REFINED_SLAB_POINTS // int(fine[0] * fine[1]))
+            total, binned = 0.0, None
+            for z0 in range(0, int(fine[2]) - 1, planes):
+                reslice.SetOutputExtent(0, int(fine[0]) - 1, 0, int(fine[1]) - 1, z0,
+                                        min(int(fine[2]) - 1, z0 + planes))
+                contour.Update()
+                points, triangles = _triangles(contour.GetOutput())
+                total += float(_triangle_areas(points, triangles).sum())
+                if bins is not None and k == factors[-1] and len(triangles):
+                    part = np.asarray(_binned_areas(cc, points, triangles, bins))
+                    binned = part if binned is None else binned + part
+            areas[k] = total
+            by_part = [float(x) for x in binned] if binned is not None else None
+        limit = None
+        if len(factors) >= 2:
+            fine_area, coarse_area = areas[factors[-1]], areas[factors[-2]]
+            ratio = (factors[-1] / factors[-2]) ** 2
+            limit = fine_area + (fine_area - coarse_area) / (ratio - 1.0)
+        results[kind] = {"factors": [[k, areas[k]] for k in factors], "by_part": by_part,
+                         "limit": limit}
+    return results
+
+
+#: the largest finer BCC resampling the convergence control contours
+FINER_BCC_MAX_SAMPLES = 20_000_000
+
+
+def _finer_bcc_areas(cc, iso, factors):
+    """BCC Contour (linear cuts and cubic Hermite vertices) on BCC volumes sampled from the same
+    cubic B-spline as the benchmark's but on lattices ``factors`` times finer
+    (vtkBCCResampleFromCartesian's SpacingFactor divided by the factor): whether BCC Contour
+    converges to the level set of the function its samples come from. [[factor, linear area,
+    Hermite area], ...]; a factor above FINER_BCC_MAX_SAMPLES samples is skipped."""
+    from ..vtkBCCFilters import vtkBCCContourFilter, vtkBCCResampleFromCartesian
+
+    rows = []
+    for k in sorted(factors):
+        resampler = vtkBCCResampleFromCartesian()
+        resampler.SetInputData(cc)
+        resampler.SetMethodToCubicBSpline()
+        if cc.GetNumberOfPoints() * 0.71 * k ** 3 > FINER_BCC_MAX_SAMPLES:
+            continue
+        resampler.SetSpacingFactor(resampler.GetSpacingFactor() / k)
+        resampler.Update()
+        row = [k]
+        for placement in (vtkBCCContourFilter.LINEAR_CUT, vtkBCCContourFilter.CUBIC_HERMITE):
+            contour = vtkBCCContourFilter()
+            contour.SetInputData(resampler.GetOutputDataObject(0))
+            contour.SetValue(0, iso)
+            contour.SetVertexPlacement(placement)
+            contour.ComputeNormalsOff()
+            contour.Update()
+            row.append(_surface_area(contour.GetOutput()))
+        rows.append(row)
+    return rows
+
+
+def _cc_cubes_hermite_area(cc, scalars, iso, poly):
+    """The area of marching cubes' triangles (``poly``, ParaView's Contour on the CC samples)
+    with each vertex moved along its grid edge to the root of the edge's monotone cubic Hermite
+    interpolant (central-difference gradients, as _marching_tetrahedra_area places them): the
+    cubes' topology with BCC Contour's CUBIC_HERMITE placement, which separates the vertex
+    placement's share of an area difference from the tetrahedra's. Vertices on samples stay."""
+    points, triangles = _triangles(poly)
+    if len(triangles) == 0:
+        return 0.0
+    values = _cc_array(cc, scalars)
+    spacing = np.asarray(cc.GetSpacing(), dtype=float)
+    origin = np.asarray(cc.GetOrigin()) + spacing * np.asarray(cc.GetExtent()[::2])
+    shape = np.asarray(values.shape)
+    u = (points - origin) / spacing
+    fraction = np.abs(u - np.round(u))
+    axis = np.argmax(fraction, axis=1)
+    rows = np.arange(len(u))
+    start = np.round(u).astype(int)
+    start[rows, axis] = np.floor(u[rows, axis]).astype(int)
+    start = np.clip(start, 0, shape - 1)
+    end = start.copy()
+    end[rows, axis] = np.minimum(end[rows, axis] + 1, shape[axis] - 1)
+    a, b = values[tuple(start.T)] - iso, values[tuple(end.T)] - iso
+    cut = (fraction[rows, axis] > 1e-9) & ((a < 0.0) != (b < 0.0))
+    gradient = np.gradient(values, *spacing)
+    length = spacing[axis]
+    d0 = np.choose(axis, [g[tuple(start.T)] for g in gradient]) * length
+    d1 = np.choose(axis, [g[tuple(end.T)] for g in gradient]) * length
+    t = _monotone_hermite_roots(a[cut], b[cut], d0[cut], d1[cut])
+    moved = points.copy()
+    moved[np.flatnonzero(cut), axis[cut]] = origin[axis[cut]] + (start[cut, axis[cut]] + t) * length[cut]
+    return float(_triangle_areas(moved, triangles).sum())
 
 
 def _cc_tetrahedra_area(cc, scalars, iso):
@@ -504,9 +771,7 @@ def _cc_tetrahedra_hermite_area(cc, scalars, iso):
     than from the lattice. None above CONTROL_MAX_SAMPLES samples."""
     if cc.GetNumberOfPoints() > CONTROL_MAX_SAMPLES:
         return None
-    nx, ny, nz = cc.GetDimensions()
-    values = _values(cc, scalars).reshape(nz, ny, nx).transpose(2, 1, 0)
-    return _marching_tetrahedra_area(values, cc.GetSpacing(), iso, hermite=True)
+    return _marching_tetrahedra_area(_cc_array(cc, scalars), cc.GetSpacing(), iso, hermite=True)
 
 
 #: relative changes of the iso value for the sensitivity of the reference area
@@ -631,6 +896,7 @@ def measure(settings, log=print):
                  for okey, stock_name, bcc_name, _ in OPERATIONS if okey in settings.operations
                  for iso in (isos if okey == "contour" else (isos[0],))
                  for variant in (CONTOUR_VARIANTS if okey == "contour" else (None,))]
+        bins = None  # set by each iso value's default row, used by its variants
         for okey, stock_name, bcc_name, iso, variant in cases:
             case = "contour %g" % iso if okey == "contour" else okey
             scheme = ROOT_SCHEME if variant is not None and variant[1] == "Scheme" else None
@@ -673,13 +939,26 @@ def measure(settings, log=print):
                 row["area_difference"] = (abs(row["bcc_area"] / row["stock_area"] - 1.0)
                                           if row["stock_area"] > 0 else None)
                 if variant is None:
+                    # the gradient bins of this iso value's decompositions (the variants follow)
+                    bins = _gradient_bins(cc, scalars, outputs["stock"])
+                    row["stock_decomposition"] = _area_decomposition(cc, outputs["stock"], bins)
                     row["cc_tetrahedra_area"] = _cc_tetrahedra_area(cc, scalars, iso)
-                    row["upsampled_areas"] = _upsampled_areas(cc, iso)
+                    progress.step("%s: %s, level-set references" % (label, case), 1.0)
+                    row["level_sets"] = _level_set_areas(cc, iso,
+                                                         settings.refinements, bins)
+                    row["upsampled_areas"] = {kind: dict(row["level_sets"][kind]["factors"]).get(2)
+                                              for kind in LEVEL_SET_KINDS}
+                    row["finer_bcc_areas"] = _finer_bcc_areas(
+                        cc, iso, [k for k in settings.refinements
+                                  if k <= (2 if settings.quick else 4)])
                     row["iso_density"] = _iso_density(_values(cc, scalars), iso)
                     row["iso_sensitivity"] = _iso_sensitivity(cc, scalars, iso)
                 elif variant[1] == "VertexPlacement":
-                    # the same extraction on the CC samples
+                    # the same extraction on the CC samples, and the cubes with its placement
                     row["cc_tetrahedra_area"] = _cc_tetrahedra_hermite_area(cc, scalars, iso)
+                    row["cc_cubes_hermite_area"] = _cc_cubes_hermite_area(cc, scalars, iso,
+                                                                          outputs["stock"])
+                row["bcc_decomposition"] = _area_decomposition(cc, outputs["bcc"], bins)
             else:
                 row["bcc_rms"] = _rms(_values(outputs["bcc"], scalars), probed)
             reference = _reference_samples(okey, bcc, lattice, sample_values, iso)
@@ -778,38 +1057,138 @@ def markdown_report(results, command=None):
              "setting), the vertices at the roots of each cut edge's cubic Hermite interpolant "
              "(its samples and their central-differences-2 gradients); no set-up."
              % (ROOT_SCHEME[0], ROOT_SCHEME[0], HERMITE[0]), ""]
-    reference_lines = []
-    for (vkey, case), row in results.table.items():
-        upsampled = row.get("upsampled_areas")
-        if upsampled and row["stock_area"]:
-            reference_lines.append(
-                (results.volumes[vkey]["label"], case,
-                 "%+.2f%%" % (100.0 * (upsampled["trilinear"] / row["stock_area"] - 1.0)),
-                 "%+.2f%%" % (100.0 * (upsampled["cubic"] / row["stock_area"] - 1.0)),
-                 format_number(row.get("iso_density"), 3),
-                 " / ".join("%+.2f%%" % (100.0 * x) for x in row["iso_sensitivity"])
-                 if row.get("iso_sensitivity") else "-"))
-    if reference_lines:
-        text += ["How biased the area reference is: the area of the level set of the CC samples' "
-                 "trilinear interpolant and of their cubic B-spline interpolant (the function the "
-                 "BCC volume is sampled from), each measured by marching cubes on the interpolant "
-                 "resampled at twice the resolution, against ParaView's Contour on the samples "
-                 "(volumes up to %d samples). Iso density: the CC samples within half a "
-                 "histogram bin (%d bins over the range) of the iso value over the mean count of "
-                 "the bins above the background one; below 1 the iso value separates materials, "
-                 "above 1 it lies in a plateau of the data, where noise folds any iso-surface. "
-                 "Iso sensitivity: the change of the Contour's area when the iso value moves by "
-                 "%s; a surface between materials moves and its area changes smoothly, one above "
-                 "a plateau of the data jumps on one side (the plateau's folds join it), and "
-                 "there a reconstruction that differs from the CC data's by a small fraction of "
-                 "the samples' RMS changes the area by more than the target."
-                 % (UPSAMPLED_MAX_SAMPLES, HISTOGRAM_BINS,
-                    " / ".join("%+g%%" % (100 * step) for step in ISO_STEPS)), ""]
-        text += [markdown_table(("volume", "operation", "trilinear level set vs Contour",
-                                 "cubic B-spline level set vs Contour", "iso density",
-                                 "iso sensitivity"),
-                                reference_lines), ""]
+    text += _reference_report(results)
+    text += _decomposition_report(results)
     return "\n".join(text)
+
+
+def _percent(value, reference):
+    """value / reference - 1 as a signed percentage; '-' without both."""
+    if value is None or not reference:
+        return "-"
+    return "%+.2f%%" % (100.0 * (value / reference - 1.0))
+
+
+def _share(value, reference):
+    return "-" if value is None or not reference else "%.2f" % (100.0 * value / reference)
+
+
+def _reference_report(results):
+    """The table of the area references: the interpolants' level sets under refinement, BCC
+    Contour on finer BCC samplings, how the iso value sits in the data."""
+    lines = []
+    for (vkey, case), row in results.table.items():
+        level_sets = row.get("level_sets")
+        if not level_sets or not row["stock_area"]:
+            continue
+        stock = row["stock_area"]
+        cells = []
+        for kind in LEVEL_SET_KINDS:
+            refined = level_sets[kind]
+            cells.append(" / ".join("%dx %s" % (k, _percent(area, stock))
+                                    for k, area in refined["factors"]) or "-")
+            cells.append(_percent(refined["limit"], stock))
+        finer = row.get("finer_bcc_areas") or []
+        cells.append(" / ".join("%dx %s; %s" % (k, _percent(linear, stock), _percent(hermite, stock))
+                                for k, linear, hermite in finer) or "-")
+        lines.append((results.volumes[vkey]["label"], case, *cells,
+                      format_number(row.get("iso_density"), 3),
+                      " / ".join("%+.2f%%" % (100.0 * x) for x in row["iso_sensitivity"])
+                      if row.get("iso_sensitivity") else "-"))
+    if not lines:
+        return []
+    text = ["Area references, each against ParaView's Contour on the CC samples (which is marching "
+            "cubes on the samples: the first term of each refinement sequence). The level sets of "
+            "the CC samples' trilinear interpolant and of their cubic B-spline interpolant (the "
+            "function the BCC volume is sampled from), measured by marching cubes on the "
+            "interpolant resampled on grids k times finer (grids up to %d points, in slabs); "
+            "\"limit\": the last two extrapolated at second order (A_k + (A_k - A_k/2) / 3), "
+            "the converged references. \"BCC Contour on finer BCC\": BCC Contour with linear "
+            "cuts; with cubic Hermite vertices, on BCC volumes sampled from the same cubic "
+            "B-spline on lattices k times finer (up to %d samples): it converges to the "
+            "B-spline's level set, the function the BCC samples hold, not to ParaView's Contour. "
+            "Iso density: the CC samples within half a histogram bin (%d bins over the range) of "
+            "the iso value over the mean count of the bins above the background one; below 1 the "
+            "iso value separates materials, above 1 it lies in a plateau of the data, where noise "
+            "folds any iso-surface. Iso sensitivity: the change of the Contour's area when the iso "
+            "value moves by %s."
+            % (REFINED_MAX_POINTS, FINER_BCC_MAX_SAMPLES, HISTOGRAM_BINS,
+               " / ".join("%+g%%" % (100 * step) for step in ISO_STEPS)), ""]
+    text += [markdown_table(("volume", "operation", "trilinear level set", "its limit",
+                             "cubic B-spline level set", "its limit",
+                             "BCC Contour on finer BCC (linear; Hermite)", "iso density",
+                             "iso sensitivity"), lines), ""]
+    return text
+
+
+def _decomposition_report(results):
+    """The table of where each contour's area lies, against the converged references."""
+    lines = []
+    defaults = {(vkey, row["iso"]): row for (vkey, _), row in results.table.items()
+                if row["operation"] == "contour" and row["variant"] is None}
+
+    def line(label, case, surface, area, limits, stock, decomposition=None, parts=None):
+        d = decomposition or {}
+        parts = parts if parts is not None else d.get("by_part")
+        largest = d.get("largest_component")
+        return (label, case, surface, _percent(area, stock),
+                _percent(area, limits.get("trilinear")),
+                _percent(area, limits.get("cubic")),
+                _share(largest, stock),
+                _share(area - largest, stock) if largest is not None else "-",
+                " / ".join(_share(x, stock) for x in parts) if parts else "-",
+                _share(d.get("sliver_area"), stock),
+                "%d / %d" % (d["degenerate_triangles"], d["triangles"]) if d else "-")
+
+    for (vkey, case), row in results.table.items():
+        if row["operation"] != "contour" or not row["stock_area"]:
+            continue
+        base = defaults.get((vkey, row["iso"]))
+        if base is None or base.get("stock_decomposition") is None:
+            continue
+        label, stock = results.volumes[vkey]["label"], row["stock_area"]
+        level_sets = base.get("level_sets") or {}
+        limits = {kind: level_sets[kind]["limit"] for kind in level_sets}
+        if row["variant"] is None:
+            lines.append(line(label, case, "ParaView's Contour", stock, limits, stock,
+                              base["stock_decomposition"]))
+            for kind in LEVEL_SET_KINDS:
+                refined = level_sets.get(kind)
+                if refined and refined["factors"]:
+                    k, area = refined["factors"][-1]
+                    lines.append(line(label, case, "%s level set, %dx" % (kind, k), area, limits,
+                                      stock, parts=refined["by_part"]))
+            if row.get("cc_tetrahedra_area"):
+                lines.append(line(label, case, "CC tetrahedra (5 per cube), linear cuts",
+                                  row["cc_tetrahedra_area"], limits, stock))
+        lines.append(line(label, case, "BCC Contour", row["bcc_area"], limits, stock,
+                          row.get("bcc_decomposition")))
+        if row.get("cc_cubes_hermite_area"):
+            lines.append(line(label, case, "CC cubes (ParaView's triangles), Hermite vertices",
+                              row["cc_cubes_hermite_area"], limits, stock))
+        if row["variant"] is not None and row.get("cc_tetrahedra_area"):
+            lines.append(line(label, case, "CC Freudenthal tetrahedra, Hermite vertices",
+                              row["cc_tetrahedra_area"], limits, stock))
+    if not lines:
+        return []
+    text = ["Where the contour areas differ, against the converged references (the limits above): "
+            "each surface's area against ParaView's Contour and against the limits of the "
+            "trilinear and the cubic B-spline level sets, then where it lies, in %% of the "
+            "Contour's area: its largest connected component and the other components; the "
+            "blocks of %d^3 CC cells in quarters of the Contour's area, from the flattest "
+            "quarter (lowest area-weighted |grad f| of the Contour there; central differences) "
+            "to the steepest, then outside the blocks the Contour reaches; triangles with an "
+            "angle below %g degrees (slivers); and the triangles of area below %g h^2 "
+            "(degenerate) of all. Controls on the CC samples: ParaView's triangles with each "
+            "vertex moved to the cubic Hermite root of its edge (the vertex placement's share); "
+            "marching tetrahedra (the tetrahedra's share)."
+            % (DECOMPOSITION_BLOCK, SLIVER_DEGREES, DEGENERATE_AREA), ""]
+    text += [markdown_table(("volume", "operation", "surface", "vs Contour",
+                             "vs trilinear limit", "vs cubic B-spline limit",
+                             "largest component", "other components",
+                             "flattest ... steepest quarter / outside", "slivers",
+                             "degenerate / triangles"), lines), ""]
+    return text
 
 
 def _plot(results, path):
