@@ -320,5 +320,66 @@ def test_contour_rows_carry_the_references_and_decompositions(quick_run):
                 assert [k for k, _ in refined["factors"]] == [2, 4]
                 assert refined["limit"] > 0 and len(refined["by_part"]) == ops.DECOMPOSITION_PARTS + 1
             assert [k for k, *_ in row["finer_bcc_areas"]] == [2]
+            octahedra = row["bcc_octahedra_areas"]
+            assert octahedra["octahedra"] > 0
+            assert octahedra["minimum"][1] <= octahedra["delaunay"][1]
         if row["variant"] == "%s vertices" % ops.HERMITE[0]:
             assert row["cc_cubes_hermite_area"] > 0
+
+
+def _bcc(dims, spacing, field, origin=(0.0, 0.0, 0.0)):
+    import vtkbcc
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+
+    image = vtkbcc.vtkBCCImageData()
+    image.SetDimensions(*dims)
+    image.SetSpacing(*spacing)
+    image.SetOrigin(*origin)
+    x = ops._lattice_points(image)
+    array = numpy_to_vtk(np.ascontiguousarray(field(x[:, 0], x[:, 1], x[:, 2]), dtype=float),
+                         deep=True)
+    array.SetName("f")
+    image.GetPointData().SetScalars(array)
+    return image
+
+
+def _bcc_contour_area(image, iso, placement):
+    from vtkbcc.vtkBCCFilters import vtkBCCContourFilter
+
+    contour = vtkBCCContourFilter()
+    contour.SetInputData(image)
+    contour.SetValue(0, iso)
+    contour.SetVertexPlacement(placement)
+    contour.ComputeNormalsOff()
+    contour.Update()
+    return ops._surface_area(contour.GetOutput())
+
+
+def test_octahedra_control_reproduces_bcc_contour_and_bounds_the_topologies():
+    # a sphere well inside the volume: every tetrahedron it cuts lies in an inner octahedron,
+    # so the Delaunay split is BCC Contour's own surface (an independent implementation: same
+    # area with linear cuts, and with the Hermite vertices up to the root solvers' tolerance);
+    # a data-dependent split and the area-minimising one differ, the latter is the least
+    center, radius = np.array([2.05, 1.95, 2.1]), 1.3
+    image = _bcc((13, 13, 24), (0.35, 0.35, 0.175),
+                 lambda x, y, z: (x - center[0]) ** 2 + (y - center[1]) ** 2 + (z - center[2]) ** 2)
+    areas = ops._bcc_octahedra_areas(image, "f", radius ** 2)
+    assert areas["octahedra"] > 0
+    for placement in (0, 1):
+        filtered = _bcc_contour_area(image, radius ** 2, placement)
+        assert abs(areas["delaunay"][placement] / filtered - 1.0) < 1e-6, (placement, areas)
+        assert areas["minimum"][placement] <= areas["rule"][placement] + 1e-9
+        assert areas["minimum"][placement] <= areas["delaunay"][placement] + 1e-9
+        assert areas["minimum"][placement] < areas["delaunay"][placement]
+    # a linear field: every split interpolates it exactly, so all topologies agree
+    image = _bcc((9, 8, 14), (0.4, 0.45, 0.2), lambda x, y, z: x + 2.0 * y - 1.5 * z)
+    areas = ops._bcc_octahedra_areas(image, "f", 1.7)
+    for placement in (0, 1):
+        delaunay = areas["delaunay"][placement]
+        assert delaunay > 0
+        assert abs(areas["rule"][placement] / delaunay - 1.0) < 1e-9
+        assert abs(areas["minimum"][placement] / delaunay - 1.0) < 1e-9
+    # the control's Hermite roots keep an end that lies on the iso value
+    t = ops._monotone_hermite_roots(np.array([0.0, -1.0]), np.array([2.0, 0.0]),
+                                    np.array([1.0, 1.0]), np.array([1.0, 1.0]))
+    assert t.tolist() == [0.0, 1.0]

@@ -707,16 +707,56 @@ def _monotone_hermite_roots(a, b, d0, d1):
         t = 0.5 * (lo + hi)
         same = (a + t * (d0 + t * (c2 + t * c3)) < 0.0) == (a < 0.0)
         lo, hi = np.where(same, t, lo), np.where(same, hi, t)
-    return 0.5 * (lo + hi)
+    # an end on the iso value is the root (the bisection above would leave it when a = 0)
+    return np.where(a == 0.0, 0.0, np.where(b == 0.0, 1.0, 0.5 * (lo + hi)))
+
+
+def _tetrahedra_areas(x, f, g=None):
+    """The area of the iso-surface in each tetrahedron by marching tetrahedra: vertex positions
+    ``x`` (n, 4, 3), values ``f`` (n, 4) with the iso value subtracted, and with gradients ``g``
+    (n, 4, 3) each vertex at the root of its edge's monotone cubic Hermite interpolant
+    (_monotone_hermite_roots), without at the linear cut. Quadrilaterals are split along one
+    diagonal."""
+    area = np.zeros(len(f))
+    # a vertex is above at values >= the iso value, as in BCC Contour
+    code = ((f >= 0.0) * (1 << np.arange(4))).sum(axis=1)
+
+    def cut(rows, i, j):
+        a, b = f[rows, i], f[rows, j]
+        edge = x[rows, j] - x[rows, i]
+        if g is not None:
+            t = _monotone_hermite_roots(a, b, (g[rows, i] * edge).sum(axis=1),
+                                        (g[rows, j] * edge).sum(axis=1))
+        else:
+            t = a / (a - b)
+        return x[rows, i] + t[:, None] * edge
+
+    def triangle_area(p, q, r):
+        return 0.5 * np.linalg.norm(np.cross(q - p, r - p), axis=1)
+
+    for case in range(1, 15):
+        rows = np.flatnonzero(code == case)
+        if not len(rows):
+            continue
+        above = [v for v in range(4) if case >> v & 1]
+        below = [v for v in range(4) if not case >> v & 1]
+        if len(above) == 2:
+            (a, b), (c, d) = above, below
+            p0, p1, p2, p3 = cut(rows, a, c), cut(rows, a, d), cut(rows, b, d), cut(rows, b, c)
+            area[rows] = triangle_area(p0, p1, p2) + triangle_area(p0, p2, p3)
+        else:
+            lone, others = (above[0], below) if len(above) == 1 else (below[0], above)
+            area[rows] = triangle_area(*(cut(rows, lone, other) for other in others))
+    return area
 
 
 def _marching_tetrahedra_area(values, spacing, iso, hermite):
     """Area of the iso-surface of samples ``values`` (array [x, y, z]) on a Cartesian grid of
-    ``spacing`` by marching tetrahedra on the Freudenthal split of its cubes, each vertex at the
-    linear cut of its edge or (``hermite``) at the root of the edge's monotone cubic Hermite
-    interpolant of the two samples and their central-difference gradients (one-sided at the
-    border; exact on linear fields), as BCC Contour's CUBIC_HERMITE places them on the BCC
-    lattice. Quadrilaterals are split along one diagonal."""
+    ``spacing`` by marching tetrahedra (_tetrahedra_areas) on the Freudenthal split of its
+    cubes, each vertex at the linear cut of its edge or (``hermite``) at the root of the edge's
+    monotone cubic Hermite interpolant of the two samples and their central-difference
+    gradients (one-sided at the border; exact on linear fields), as BCC Contour's CUBIC_HERMITE
+    places them on the BCC lattice."""
     values = np.asarray(values, dtype=float)
     spacing = np.asarray(spacing, dtype=float)
     gradients = np.stack(np.gradient(values, *spacing), axis=-1) if hermite else None
@@ -724,44 +764,120 @@ def _marching_tetrahedra_area(values, spacing, iso, hermite):
     nx, ny, nz = (n - 1 for n in values.shape)
     planes = max(1, CONTROL_SLAB_CUBES // max(1, nx * ny))
     total = 0.0
-
-    def triangle_area(p, q, r):
-        return 0.5 * np.linalg.norm(np.cross(q - p, r - p), axis=1).sum()
-
     for z0 in range(0, nz, planes):
         cubes = np.stack(np.meshgrid(np.arange(nx), np.arange(ny), np.arange(z0, min(nz, z0 + planes)),
                                      indexing="ij"), axis=-1).reshape(-1, 3)
         for tetrahedron in FREUDENTHAL_TETRAHEDRA:
             ijk = cubes[:, None, :] + corners[list(tetrahedron)][None, :, :]
             f = values[ijk[..., 0], ijk[..., 1], ijk[..., 2]] - iso
-            x = ijk * spacing
             g = gradients[ijk[..., 0], ijk[..., 1], ijk[..., 2]] if hermite else None
-            code = ((f > 0.0) * (1 << np.arange(4))).sum(axis=1)
+            total += float(_tetrahedra_areas(ijk * spacing, f, g).sum())
+    return total
 
-            def cut(rows, i, j):
-                a, b = f[rows, i], f[rows, j]
-                edge = x[rows, j] - x[rows, i]
-                if hermite:
-                    t = _monotone_hermite_roots(a, b, (g[rows, i] * edge).sum(axis=1),
-                                                (g[rows, j] * edge).sum(axis=1))
-                else:
-                    t = a / (a - b)
-                return x[rows, i] + t[:, None] * edge
 
-            for case in range(1, 15):
-                rows = code == case
-                if not rows.any():
-                    continue
-                above = [v for v in range(4) if case >> v & 1]
-                below = [v for v in range(4) if not case >> v & 1]
-                if len(above) == 2:
-                    (a, b), (c, d) = above, below
-                    p0, p1, p2, p3 = cut(rows, a, c), cut(rows, a, d), cut(rows, b, d), cut(rows, b, c)
-                    total += triangle_area(p0, p1, p2) + triangle_area(p0, p2, p3)
-                else:
-                    lone, others = (above[0], below) if len(above) == 1 else (below[0], above)
-                    total += triangle_area(*(cut(rows, lone, other) for other in others))
-    return float(total)
+#: the three ways to split a BCC octahedron into 4 tetrahedra, by its local vertices (0, 1: the
+#: ends of its primary second-neighbour edge, the Delaunay diagonal; 2..5: the four secondary
+#: sites around it in cyclic order): along 0-1 (the Delaunay tetrahedra), 2-4 or 3-5
+OCTAHEDRON_SPLITS = (((0, 1, 2, 3), (0, 1, 3, 4), (0, 1, 4, 5), (0, 1, 5, 2)),
+                     ((2, 4, 0, 3), (2, 4, 3, 1), (2, 4, 1, 5), (2, 4, 5, 0)),
+                     ((3, 5, 0, 2), (3, 5, 2, 1), (3, 5, 1, 4), (3, 5, 4, 0)))
+#: the diagonal (pair of local vertices) of each split
+OCTAHEDRON_DIAGONALS = ((0, 1), (2, 4), (3, 5))
+
+
+def _bcc_octahedra_areas(bcc, scalars, iso):
+    """How much the topology inside the BCC lattice's octahedra can change BCC Contour's area.
+    The Delaunay tetrahedra of the BCC lattice group, four around each second-neighbour edge of
+    the primary sub-lattice, into octahedra that tile space; an octahedron's 8 faces do not
+    depend on how it is split, so each can be split along any of its 3 diagonals (the Delaunay
+    edge or one of the two diagonals of its square of secondary sites, OCTAHEDRON_SPLITS) and
+    the mesh stays conforming: 3^n topologies, the tetrahedral analogue of marching cubes'
+    ambiguous faces. Over the octahedra whose 6 sites are all in the volume, by marching
+    tetrahedra with linear cuts and with cubic Hermite vertices (central differences 2
+    gradients, the 8 nearest neighbours, as BCC Contour's in the interior): the area of the
+    Delaunay split (BCC Contour's), of the data-dependent split whose diagonal's mean value is
+    the closest to the mean of the 6 sites (a choice from the samples alone), and the smallest
+    area any choice gives (each octahedron's smallest; no reconstruction principle picks it).
+    {"delaunay": [linear, Hermite], "rule": [...], "minimum": [...], "octahedra": n}, or None
+    above CONTROL_MAX_SAMPLES samples."""
+    if bcc.GetNumberOfPoints() > CONTROL_MAX_SAMPLES:
+        return None
+    nx, ny, nz = bcc.GetDimensions()
+    e = bcc.GetExtent()
+    spacing = np.asarray(bcc.GetSpacing(), dtype=float)
+    half = np.array([0.5 * spacing[0], 0.5 * spacing[1], spacing[2]])
+    values = _values(bcc, scalars).reshape(nz, ny, nx).transpose(2, 1, 0)
+    # the samples on the doubled-coordinate grid (X, Y, Z) = (2 i + p, 2 j + p, k), NaN off sites
+    k0 = e[4]
+    shape = (2 * nx + 1, 2 * ny + 1, nz)
+    grid = np.full(shape, np.nan)
+    for k in range(nz):
+        p = (k0 + k) & 1
+        grid[p:2 * nx + p:2, p:2 * ny + p:2, k] = values[:, :, k]
+    origin = (np.asarray(bcc.GetOrigin()) + spacing * np.array([e[0], e[2], 0.0]) +
+              half * np.array([0.0, 0.0, k0]))
+
+    def shifted(d):
+        out = np.full(shape, np.nan)  # out[L] = grid[L + d]
+        src = tuple(slice(max(0, o), n + min(0, o)) for o, n in zip(d, shape))
+        dst = tuple(slice(max(0, -o), n + min(0, -o)) for o, n in zip(d, shape))
+        out[dst] = grid[src]
+        return out
+
+    gradient = np.zeros(shape + (3,))
+    for a in range(3):
+        u, v = (a + 1) % 3, (a + 2) % 3
+        total = 0.0
+        for su in (-1, 1):
+            for sv in (-1, 1):
+                plus, minus = [0, 0, 0], [0, 0, 0]
+                plus[a], minus[a] = 1, -1
+                plus[u] = minus[u] = su
+                plus[v] = minus[v] = sv
+                total = total + (shifted(plus) - shifted(minus)) / (2.0 * half[a])
+        # one-sided second-neighbour differences where a nearest neighbour is missing
+        step = [0, 0, 0]
+        step[a] = 2
+        forward, backward = shifted(step), shifted([-x for x in step])
+        fallback = np.where(np.isnan(forward), grid - backward, forward - grid) / (2.0 * half[a])
+        both = ~np.isnan(forward) & ~np.isnan(backward)
+        fallback[both] = (forward - backward)[both] / (4.0 * half[a])
+        gradient[..., a] = np.where(np.isnan(total), fallback, total / 4.0)
+    # the primary sub-lattice: the sites on even (absolute) planes
+    primary = np.argwhere(~np.isnan(grid) & ((np.arange(shape[2]) + k0) % 2 == 0)[None, None, :])
+    areas = {name: [0.0, 0.0] for name in ("delaunay", "rule", "minimum")}
+    count = 0
+    for a in range(3):
+        u, v = (a + 1) % 3, (a + 2) % 3
+        axis = np.zeros(3, dtype=int)
+        axis[a] = 2
+        sites = [primary, primary + axis]
+        for su, sv in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+            offset = np.zeros(3, dtype=int)
+            offset[a], offset[u], offset[v] = 1, su, sv
+            sites.append(primary + offset)
+        inside = np.ones(len(primary), dtype=bool)
+        for site in sites:
+            inside &= np.all((site >= 0) & (site < np.array(shape)), axis=1)
+        sites = [site[inside] for site in sites]
+        f = np.stack([grid[tuple(site.T)] for site in sites], axis=1) - iso
+        known = ~np.isnan(f).any(axis=1)
+        sites = [site[known] for site in sites]
+        f = f[known]
+        x = np.stack([origin + site * half for site in sites], axis=1)
+        g = np.stack([gradient[tuple(site.T)] for site in sites], axis=1)
+        count += len(f)
+        means = np.stack([f[:, list(d)].mean(axis=1) for d in OCTAHEDRON_DIAGONALS], axis=1)
+        rule = np.argmin(np.abs(means - f.mean(axis=1)[:, None]), axis=1)
+        for placement, gradients in enumerate((None, g)):
+            per_split = np.stack([sum(_tetrahedra_areas(
+                x[:, list(t)], f[:, list(t)], None if gradients is None else gradients[:, list(t)])
+                for t in split) for split in OCTAHEDRON_SPLITS], axis=1)
+            areas["delaunay"][placement] += float(per_split[:, 0].sum())
+            areas["rule"][placement] += float(per_split[np.arange(len(f)), rule].sum())
+            areas["minimum"][placement] += float(per_split.min(axis=1).sum())
+    areas["octahedra"] = count
+    return areas
 
 
 def _cc_tetrahedra_hermite_area(cc, scalars, iso):
@@ -951,6 +1067,7 @@ def measure(settings, log=print):
                     row["finer_bcc_areas"] = _finer_bcc_areas(
                         cc, iso, [k for k in settings.refinements
                                   if k <= (2 if settings.quick else 4)])
+                    row["bcc_octahedra_areas"] = _bcc_octahedra_areas(bcc, scalars, iso)
                     row["iso_density"] = _iso_density(_values(cc, scalars), iso)
                     row["iso_sensitivity"] = _iso_sensitivity(cc, scalars, iso)
                 elif variant[1] == "VertexPlacement":
@@ -1163,6 +1280,14 @@ def _decomposition_report(results):
                                   row["cc_tetrahedra_area"], limits, stock))
         lines.append(line(label, case, "BCC Contour", row["bcc_area"], limits, stock,
                           row.get("bcc_decomposition")))
+        octahedra = base.get("bcc_octahedra_areas")
+        placement = {None: 0, "%s vertices" % HERMITE[0]: 1}.get(row["variant"])
+        if octahedra and placement is not None:
+            for key, surface in (("delaunay", "Delaunay diagonals"),
+                                 ("rule", "diagonals by the mean rule"),
+                                 ("minimum", "area-minimising diagonals (a bound)")):
+                lines.append(line(label, case, "BCC inner octahedra, %s" % surface,
+                                  octahedra[key][placement], limits, stock))
         if row.get("cc_cubes_hermite_area"):
             lines.append(line(label, case, "CC cubes (ParaView's triangles), Hermite vertices",
                               row["cc_cubes_hermite_area"], limits, stock))
@@ -1181,7 +1306,13 @@ def _decomposition_report(results):
             "angle below %g degrees (slivers); and the triangles of area below %g h^2 "
             "(degenerate) of all. Controls on the CC samples: ParaView's triangles with each "
             "vertex moved to the cubic Hermite root of its edge (the vertex placement's share); "
-            "marching tetrahedra (the tetrahedra's share)."
+            "marching tetrahedra (the tetrahedra's share). \"BCC inner octahedra\": the BCC "
+            "Delaunay tetrahedra grouped in the octahedra around the primary second-neighbour "
+            "edges (those with all 6 sites in the volume; BCC Contour also has the boundary "
+            "layer's tetrahedra), each split along its Delaunay diagonal (BCC Contour's "
+            "topology), along the diagonal whose mean value is closest to the mean of the 6 sites "
+            "(a data-dependent topology), or along the one that gives it the smallest area (the "
+            "least area any of the 3^n topologies gives), with the row's vertex placement."
             % (DECOMPOSITION_BLOCK, SLIVER_DEGREES, DEGENERATE_AREA), ""]
     text += [markdown_table(("volume", "operation", "surface", "vs Contour",
                              "vs trilinear limit", "vs cubic B-spline limit",
