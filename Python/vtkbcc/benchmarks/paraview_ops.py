@@ -30,6 +30,15 @@ to the roots of each edge's cubic Hermite interpolant (BCC Contour's Vertex Plac
 recommended setting; HERMITE), whose control is marching tetrahedra with the same Hermite
 vertices on the CC samples.
 
+Where a contour's area differs and from what: the interpolants' level sets are refined up to 8x
+(REFINEMENTS, in slabs) and extrapolated to their limits, the converged references; BCC Contour
+runs on BCC volumes sampled 2x and 4x finer from the same cubic B-spline (it converges to that
+function's level set); each surface's area is split into its largest connected component and the
+others and into blocks of the grid by how steep the Contour is there; ParaView's own triangles
+with Hermite vertices separate the vertex placement from the tetrahedra; and the BCC Delaunay
+tetrahedra regrouped into octahedra, each split along any of its three diagonals, bound what any
+topology choice inside the lattice can do to the area (_bcc_octahedra_areas).
+
 Fast operations are repeated until each side has run at least MIN_TIMED_SECONDS in all (at most
 MAX_REPEATS times), so that the medians of small volumes are not those of three noisy runs.
 
