@@ -63,8 +63,6 @@ const char* const LightingTag = "//VTK::ComputeLighting::Dec";
 const char* const SampleGridTag = "//VTK::Cropping::Init";
 // Per sample, before VTK's cropping test.
 const char* const OwnedRegionTag = "//VTK::Cropping::Impl";
-// Per sample, after VTK's cropping test (empty-space skipping's record of taken samples).
-const char* const TakenTag = "//VTK::CompositeMask::Impl";
 // Per ray, right before VTK's loop (after its clipping).
 const char* const RayStartTag = "//VTK::Shading::Init";
 
@@ -235,16 +233,14 @@ void SetSampleGridUniforms(vtkUniforms* uniforms, const double wholeBounds[6],
 //------------------------------------------------------------------------------
 // Empty-space skipping (PrepareEmptySpaceSkipping, vtkBCCEmptySpaceSkipping.glsl).
 
-/** Its declarations (`iso`: with the leap rule of iso-surfaces), for the custom uniforms'
- * tag. VTK declares every custom uniform from its value's type, so the occupancy sampler's
- * unit (an int) would be declared `uniform int`: that declaration is renamed away and the
- * sampler declared under the name VTK sets. */
-std::string EmptySpaceDeclarations(bool iso)
+/** Its declarations, for the custom uniforms' tag. VTK declares every custom uniform from
+ * its value's type, so the occupancy sampler's unit (an int) would be declared `uniform int`:
+ * that declaration is renamed away and the sampler declared under the name VTK sets. */
+std::string EmptySpaceDeclarations()
 {
   const std::string source = vtkBCCEmptySpaceSkipping;
   return std::string("#define bccOccupancy bccOccupancyUnit\n") + UniformsTag +
-    "\n#undef bccOccupancy\nuniform sampler3D bccOccupancy;\nbool bccPreviousTaken = false;\n"
-    "float bccCheckT = 0.0;\n#define BCC_SKIP_ISO " + (iso ? "1" : "0") + "\n" +
+    "\n#undef bccOccupancy\nuniform sampler3D bccOccupancy;\n" +
     source.substr(0, source.find("//VTK::BCCEmptySpaceSkipping::Start")) + "\n";
 }
 
@@ -320,18 +316,6 @@ struct TexelCentreMap
   }
 };
 
-/** After VTK's cropping: whether the sample is taken (the iso-surface rule of the leap). */
-std::string EmptySpaceTakenCode()
-{
-  return std::string("    bccPreviousTaken = !g_skip;\n") + TakenTag + "\n";
-}
-
-/** The per-sample leap, after the owned-region code (if any) and before VTK's cropping. */
-std::string EmptySpaceCode()
-{
-  return Section(vtkBCCEmptySpaceSkipping, "//VTK::BCCEmptySpaceSkipping::Impl", nullptr);
-}
-
 /** The per-sample part of vtkBCCOwnedRegion.glsl (before VTK's cropping), for a piece
  * (`piece`: the ownership test) or a whole volume. */
 std::string OwnedRegionCode(bool piece)
@@ -341,14 +325,16 @@ std::string OwnedRegionCode(bool piece)
 }
 
 /** Per ray, before VTK's loop: the first sample on the serial ray's grid (`ownedRegion`),
- * then the skipping's set-up (`skipping`), then VTK's tag. */
-std::string RayStartCode(bool ownedRegion, bool skipping)
+ * then the skipping's cut of the ray to its occupied bricks (`skipping`; `iso`: the rule of
+ * iso-surface blending), then VTK's tag. */
+std::string RayStartCode(bool ownedRegion, bool skipping, bool iso)
 {
   return (ownedRegion ? Section(vtkBCCOwnedRegion, "//VTK::BCCOwnedRegion::Start",
                           "//VTK::BCCOwnedRegion::Impl")
                       : std::string()) +
-    (skipping ? Section(vtkBCCEmptySpaceSkipping, "//VTK::BCCEmptySpaceSkipping::Start",
-                  "//VTK::BCCEmptySpaceSkipping::Impl")
+    (skipping ? std::string("#define BCC_SAMPLE_GRID ") + (ownedRegion ? "1" : "0") +
+          "\n#define BCC_SKIP_ISO " + (iso ? "1" : "0") + "\n" +
+          Section(vtkBCCEmptySpaceSkipping, "//VTK::BCCEmptySpaceSkipping::Start", nullptr)
               : std::string()) +
     RayStartTag + "\n";
 }
@@ -495,7 +481,6 @@ public:
   std::string LightingCode;
   std::string SampleGridCode;
   std::string OwnedRegionCode;
-  std::string TakenCode;
   std::string RayStartCode;
 
   // Empty-space skipping: the occupancy grid of the uploaded scalars, what it was built
@@ -546,7 +531,7 @@ public:
     vtkTextureObject* texture = this->OccupancyTexture;
     if (this->OccupancyUploaded || !texture->GetHandle())
     {
-      const unsigned char occupied = 255;
+      const unsigned char occupied = 0; // distance 0 to an occupied brick
       texture->SetMinificationFilter(vtkTextureObject::Nearest);
       texture->SetMagnificationFilter(vtkTextureObject::Nearest);
       if (!texture->Create3DFromRaw(
@@ -738,10 +723,9 @@ public:
     this->OccupancyUploaded = false;
   }
 
-  /** Uploads the classified bricks, two bytes each: the chessboard distances in bricks to the
-   * nearest occupied and to the nearest empty brick (bcc::OccupancyGrid::StateDistances; the
-   * first is 0 on occupied bricks), unless the texture holds them already; false (and why)
-   * when the upload fails. */
+  /** Uploads the classified bricks, one byte each: the chessboard distance in bricks to the
+   * nearest occupied brick (bcc::OccupancyGrid::StateDistances; 0 on occupied bricks), unless
+   * the texture holds them already; false (and why) when the upload fails. */
   bool UploadOccupancy(std::string& refusal)
   {
     vtkTextureObject* texture = this->OccupancyTexture;
@@ -749,14 +733,8 @@ public:
     {
       return true;
     }
-    std::vector<unsigned char> toOccupied, toEmpty;
-    this->Occupancy.StateDistances(255, toOccupied, toEmpty);
-    std::vector<unsigned char> bytes(2 * toOccupied.size());
-    for (std::size_t b = 0; b < toOccupied.size(); ++b)
-    {
-      bytes[2 * b] = toOccupied[b];
-      bytes[2 * b + 1] = toEmpty[b];
-    }
+    std::vector<unsigned char> bytes, toEmpty;
+    this->Occupancy.StateDistances(255, bytes, toEmpty);
     texture->SetMinificationFilter(vtkTextureObject::Nearest);
     texture->SetMagnificationFilter(vtkTextureObject::Nearest);
     texture->SetWrapS(vtkTextureObject::ClampToEdge);
@@ -769,7 +747,7 @@ public:
     {
       limits.Dims[a] = static_cast<int>(bricks[a]);
     }
-    limits.Components = 2;
+    limits.Components = 1;
     limits.ScalarType = VTK_UNSIGNED_CHAR;
     limits.Consequence = "rendering without empty-space skipping";
     refusal = vtkBCCTextureLimits::Create3D(texture, limits, bytes.data());
@@ -802,14 +780,13 @@ public:
 
   void Install(vtkShaderProperty* property, const std::string& uniforms,
     const std::string& gradient, const std::string& lighting, const std::string& sampleGrid,
-    const std::string& ownedRegion, const std::string& taken, const std::string& rayStart)
+    const std::string& ownedRegion, const std::string& rayStart)
   {
     if (property != this->Property)
     {
       this->Remove();
       this->Property = property;
     }
-    Replace(property, TakenTag, taken, this->TakenCode);
     Replace(property, UniformsTag, uniforms, this->UniformsCode);
     Replace(property, GradientTag, gradient, this->GradientCode);
     Replace(property, LightingTag, lighting, this->LightingCode);
@@ -828,7 +805,6 @@ public:
       Replace(property, LightingTag, std::string(), this->LightingCode);
       Replace(property, SampleGridTag, std::string(), this->SampleGridCode);
       Replace(property, OwnedRegionTag, std::string(), this->OwnedRegionCode);
-      Replace(property, TakenTag, std::string(), this->TakenCode);
       Replace(property, RayStartTag, std::string(), this->RayStartCode);
     }
     // Nothing is installed anywhere now (a deleted property had them all).
@@ -837,7 +813,6 @@ public:
     this->LightingCode.clear();
     this->SampleGridCode.clear();
     this->OwnedRegionCode.clear();
-    this->TakenCode.clear();
     this->RayStartCode.clear();
     this->Property = nullptr;
   }
@@ -1011,7 +986,8 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
       ? this->Internals->TwoLattice.Array.GetPointer()
       : frame.Scalars;
     activated = this->PrepareEmptySpaceSkipping(ren, vol, uploaded, frame.Dims, true,
-      frame.Lattice.FirstPlaneParity, frame.Scheme, frame.IndexScale, frame.IndexOffset);
+      frame.Lattice.FirstPlaneParity, frame.Scheme, IsBounded(frame.OwnedMin, frame.OwnedMax),
+      frame.IndexScale, frame.IndexOffset);
     this->Internals->SetOccupancyGeometry(frame.Input);
   }
   this->PieceWithoutGhosts = frame.Piece ? frame.Copy : nullptr;
@@ -1093,20 +1069,18 @@ void vtkBCCGPURayCastMapper::RenderCartesian(
         : Unbounded;
     }
     this->Internals->Install(shaderProperty,
-      (skipping ? EmptySpaceDeclarations(iso) : std::string(UniformsTag) + "\n") +
+      (skipping ? EmptySpaceDeclarations() : std::string(UniformsTag) + "\n") +
         SampleGridDeclarations(),
       std::string(), std::string(), SampleGridSetup(),
-      OwnedRegionCode(IsBounded(ownedMin, ownedMax)) +
-        (skipping ? EmptySpaceCode() : std::string()) + OwnedRegionTag + "\n",
-      skipping ? EmptySpaceTakenCode() : std::string(), RayStartCode(true, skipping));
+      OwnedRegionCode(IsBounded(ownedMin, ownedMax)) + OwnedRegionTag + "\n",
+      RayStartCode(true, skipping, iso));
     SetSampleGridUniforms(shaderProperty->GetFragmentCustomUniforms(), wholeBounds, ownedMin,
       ownedMax, this->GetUseJittering(), false);
   }
   else if (skipping)
   {
-    this->Internals->Install(shaderProperty, EmptySpaceDeclarations(iso), std::string(),
-      std::string(), std::string(), EmptySpaceCode() + OwnedRegionTag + "\n",
-      EmptySpaceTakenCode(), RayStartCode(false, true));
+    this->Internals->Install(shaderProperty, EmptySpaceDeclarations(), std::string(),
+      std::string(), std::string(), std::string(), RayStartCode(false, true, iso));
   }
   else
   {
@@ -1125,7 +1099,7 @@ void vtkBCCGPURayCastMapper::RenderCartesian(
     vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
       input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
     activated = this->PrepareEmptySpaceSkipping(
-      ren, vol, cellFlag ? nullptr : scalars, dims, false, 0, -1, scale, offset);
+      ren, vol, cellFlag ? nullptr : scalars, dims, false, 0, -1, piece, scale, offset);
     this->Internals->SetOccupancyGeometry(input);
   }
   if (input)
@@ -1531,7 +1505,7 @@ void vtkBCCGPURayCastMapper::InstallReconstruction(vtkVolume* vol, const BCCFram
   vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
   std::ostringstream code;
   const bool iso = this->GetBlendMode() == vtkVolumeMapper::ISOSURFACE_BLEND;
-  code << (this->EmptySpaceSkipping ? EmptySpaceDeclarations(iso) : std::string(UniformsTag) + "\n")
+  code << (this->EmptySpaceSkipping ? EmptySpaceDeclarations() : std::string(UniformsTag) + "\n")
        << SampleGridDeclarations()
        << vtkBCCGLSLReconstruction::Library(frame.Scheme,
             property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION, QuinticForm())
@@ -1549,10 +1523,8 @@ void vtkBCCGPURayCastMapper::InstallReconstruction(vtkVolume* vol, const BCCFram
   this->Internals->Install(shaderProperty, code.str(), gradient,
     this->ToneShading ? std::string(LightingTag) + "\n" + vtkBCCToneShading : std::string(),
     SampleGridSetup(),
-    OwnedRegionCode(IsBounded(frame.OwnedMin, frame.OwnedMax)) +
-      (this->EmptySpaceSkipping ? EmptySpaceCode() : std::string()) + OwnedRegionTag + "\n",
-    this->EmptySpaceSkipping ? EmptySpaceTakenCode() : std::string(),
-    RayStartCode(true, this->EmptySpaceSkipping));
+    OwnedRegionCode(IsBounded(frame.OwnedMin, frame.OwnedMax)) + OwnedRegionTag + "\n",
+    RayStartCode(true, this->EmptySpaceSkipping, iso));
   vtkUniforms* uniforms = shaderProperty->GetFragmentCustomUniforms();
   uniforms->SetUniform3f("bccIndexScale", frame.IndexScale);
   uniforms->SetUniform3f("bccIndexOffset", frame.IndexOffset);
@@ -1592,7 +1564,7 @@ void vtkBCCGPURayCastMapper::SetLatticeSampleDistance(
 
 //------------------------------------------------------------------------------
 bool vtkBCCGPURayCastMapper::PrepareEmptySpaceSkipping(vtkRenderer* ren, vtkVolume* vol,
-  vtkDataArray* scalars, const int dims[3], bool bcc, int firstParity, int scheme,
+  vtkDataArray* scalars, const int dims[3], bool bcc, int firstParity, int scheme, bool owned,
   const float indexScale[3], const float indexOffset[3])
 {
   vtkInternals& internals = *this->Internals;
@@ -1622,6 +1594,7 @@ bool vtkBCCGPURayCastMapper::PrepareEmptySpaceSkipping(vtkRenderer* ren, vtkVolu
   if (!scalars || scalars->GetNumberOfComponents() != 1 || !scalars->HasStandardMemoryLayout() ||
     this->MaskInput || property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D ||
     blend == vtkVolumeMapper::SLICE_BLEND || !opacity ||
+    (blend == vtkVolumeMapper::ISOSURFACE_BLEND && (this->GetCropping() || owned)) ||
     !OccupancyKernelOf(scheme, property->GetInterpolationType(), kernel) ||
     !internals.BuildOccupancy(scalars, dims, bcc, firstParity, kernel))
   {
@@ -1640,8 +1613,8 @@ bool vtkBCCGPURayCastMapper::PrepareEmptySpaceSkipping(vtkRenderer* ren, vtkVolu
   }
   internals.ClassifyOccupancy(
     property, opacity, scalars, blend, range, this->GetAverageIPScalarRange());
-  // Skipping pays where at least a third of the bricks are empty: below, the boxes of one
-  // state are small and the tests at their faces cost about what they save.
+  // Skipped where at least a third of the bricks are empty (a heuristic: below, the empty
+  // ends of the rays are short, and the walks over them cost about what they save).
   if (3 * internals.OccupancyEmpty < internals.Occupancy.NumberOfBricks())
   {
     return internals.BindWithoutSkipping(uniforms);

@@ -155,12 +155,14 @@ public:
    * Empty-space skipping, default on (BCC and Cartesian input): bricks of the
    * storage whose samples cannot change the pixel under the current transfer
    * functions and blend mode (Core/bccOccupancyGrid.h; for the prefiltered
-   * schemes, over their coefficients) are leapt over by whole steps of VTK's
-   * ray loop (Shaders/vtkBCCEmptySpaceSkipping.glsl), so the
-   * samples taken, and the image, are those without skipping. Frames with
+   * schemes, over their coefficients) are skipped: each ray is cut to its
+   * samples from the first to the last one in an occupied brick, on the same
+   * sample grid (Shaders/vtkBCCEmptySpaceSkipping.glsl), so the samples
+   * taken, and the image, are those without skipping. Frames with
    * slice blending, 2D transfer functions, multi-component or cell scalars, a
-   * mask, a scheme the occupancy grid does not know, or too few empty bricks
-   * are not skipped (the rules per blend mode: Rendering/README.md). Off:
+   * mask, a scheme the occupancy grid does not know, too few empty bricks,
+   * or iso-surfaces with cropping or a piece's owned region are not skipped
+   * (the rules per blend mode: Rendering/README.md). Off:
    * every sample of every ray is taken.
    */
   vtkSetMacro(EmptySpaceSkipping, bool);
@@ -236,13 +238,14 @@ protected:
 
   // Empty-space skipping of this frame: builds and classifies the occupancy
   // grid of `scalars` (storage dims, BCC parity, kernel of `scheme`, -1 for
-  // Cartesian data), sets the shader's uniforms (its switch off where this
+  // Cartesian data; `owned`: a piece whose owned region leaves samples out),
+  // sets the shader's uniforms (its switch off where this
   // frame does not skip) and activates the occupancy texture (a one-brick
   // one where it does not skip): true when the caller deactivates it after
   // the frame.
   bool PrepareEmptySpaceSkipping(vtkRenderer* ren, vtkVolume* vol, vtkDataArray* scalars,
-    const int dims[3], bool bcc, int firstParity, int scheme, const float indexScale[3],
-    const float indexOffset[3]);
+    const int dims[3], bool bcc, int firstParity, int scheme, bool owned,
+    const float indexScale[3], const float indexOffset[3]);
 
 private:
   // The steps of GPURender (documented in the .cxx); BCCFrame carries a BCC frame's state.

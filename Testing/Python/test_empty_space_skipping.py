@@ -21,7 +21,8 @@ from vtkmodules.vtkCommonDataModel import (vtkImageData, vtkPiecewiseFunction, v
 from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderWindow, vtkRenderer,
                                          vtkVolume, vtkVolumeProperty, vtkWindowToImageFilter)
 
-from volume_scenes import _WINDOWS, close_windows, display_keeper, gaussian_blobs  # noqa: F401 (fixtures)
+from volume_scenes import (_WINDOWS, close_windows, display_keeper, gaussian_blobs,  # noqa: F401 (fixtures)
+                           sphere_actor)
 from test_pieces import update_piece
 
 SIZE = 128
@@ -348,9 +349,9 @@ def test_cartesian_input(bcc):
 
 
 def test_isosurface_with_cropping_and_pieces(bcc):
-    """Iso-surfaces where cropping or a piece's owned region skips samples inside empty bricks:
-    a leap needs the previous sample taken (VTK compares each sample with the last one it
-    took)."""
+    """Iso-surfaces where cropping or a piece's owned region leaves samples out are not skipped
+    (VTK compares each sample with the last one it took, across the gap): no empty bricks in
+    the frame, and the same image."""
     prop = ct_property()
     prop.GetIsoSurfaceValues().SetValue(0, 0.5)
     prop.SetShade(True)
@@ -359,11 +360,83 @@ def test_isosurface_with_cropping_and_pieces(bcc):
     scene.mapper.CroppingOn()
     scene.mapper.SetCroppingRegionPlanes(-0.3, 0.6, -0.9, 0.2, -0.5, 0.7)
     scene.mapper.SetCroppingRegionFlagsToCross()
-    assert scene.compare(min_drawn=0.01) <= 1
+    assert scene.compare(min_empty=0.0, min_drawn=0.01) <= 1
+    scene.rgba(True)
+    assert scene.empty_fraction() == 0.0
+    scene.mapper.CroppingOff()
+    assert scene.compare(min_drawn=0.01) <= 1  # skipped again
     source = blobs()
     whole = source.GetOutput().GetExtent()
     for piece in range(2):
         scene = Scene(update_piece(source, piece, 2, 3), prop)
         scene.mapper.SetBlendModeToIsoSurface()
         scene.mapper.SetWholeExtent(whole)
-        assert scene.compare(min_empty=0.1, min_drawn=0.005) <= 1
+        assert scene.compare(min_empty=0.0, min_drawn=0.005) <= 1
+        scene.rgba(True)
+        assert scene.empty_fraction() == 0.0
+
+
+def cube(lattice="bcc", dims=(32, 32, 64), low=-0.45, high=0.4):
+    """Zeros with a cube of ones over [low, high]^3 (float samples): sharp faces, so the
+    first and last samples of a ray inside the occupied bricks are visible under a transfer
+    function that shows every value above 0."""
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+
+    if lattice == "bcc":
+        image = vtkbcc.vtkBCCImageData()
+        spacing = (2.0 / dims[0], 2.0 / dims[0], 1.0 / dims[0])
+    else:
+        image = vtkImageData()
+        spacing = (2.0 / dims[0],) * 3
+    image.SetDimensions(*dims)
+    image.SetSpacing(*spacing)
+    image.SetOrigin(-1.0, -1.0, -0.5 * (dims[2] - 1) * spacing[2])
+    points = np.array([image.GetPoint(n) for n in range(image.GetNumberOfPoints())])
+    inside = np.all((points >= low) & (points <= high), axis=1)
+    array = numpy_to_vtk(inside.astype(np.float32), deep=True)
+    array.SetName("cube")
+    image.GetPointData().SetScalars(array)
+    return image
+
+
+def faint_property():
+    """Opacity 0 up to 0.003 (beyond the classification's margin of two table entries) and a
+    faint 0.05 from 0.006 up, colour by value: every sample with a value on the cube's faces
+    adds to the pixel, and the rays cross the cube."""
+    prop = ct_property()
+    alpha = prop.GetScalarOpacity()
+    alpha.RemoveAllPoints()
+    for x, y in ((0.0, 0.0), (0.003, 0.0), (0.006, 0.05), (1.0, 0.05)):
+        alpha.AddPoint(x, y)
+    prop.SetScalarOpacityUnitDistance(0.02)
+    return prop
+
+
+@pytest.mark.parametrize("lattice", ["bcc", "cc"])
+@pytest.mark.parametrize("mode", ["composite", "additive", "isosurface"])
+def test_rays_keep_the_samples_at_the_faces_of_occupied_bricks(lattice, mode):
+    """The ray is cut to its samples from the first to the last one in an occupied brick: on a
+    cube whose faces jump from 0 to 1 within one site, every sample with a value there
+    visible, the image with skipping equals the one without, orthographic and perspective,
+    with jittering, Cartesian and BCC, two iso-values."""
+    prop = faint_property()
+    if mode == "isosurface":
+        prop.GetIsoSurfaceValues().SetValue(0, 0.3)
+        prop.GetIsoSurfaceValues().SetValue(1, 0.6)
+    for perspective, jittering in ((False, False), (True, True)):
+        scene = Scene(cube(lattice, (32, 32, 64) if lattice == "bcc" else (32, 32, 32)),
+                      prop, perspective=perspective)
+        if mode == "additive":
+            scene.mapper.SetBlendModeToAdditive()
+        elif mode == "isosurface":
+            scene.mapper.SetBlendModeToIsoSurface()
+        scene.mapper.SetUseJittering(jittering)
+        assert scene.compare(min_empty=0.3, min_drawn=0.1) <= 1
+
+
+def test_opaque_geometry_ends_the_rays():
+    """An opaque sphere inside the volume: VTK ends each ray at the depth buffer, and the cut
+    to the occupied bricks keeps that end."""
+    scene = Scene(cube(), faint_property())
+    scene.renderer.AddActor(sphere_actor(0.3, (0.1, -0.1, 0.0)))
+    assert scene.compare(min_empty=0.3, min_drawn=0.1) <= 1
