@@ -94,7 +94,7 @@ def test_empty_space_skipping_rows(data_dir):
     for r in rows:
         assert finite_positive(r["frame_ms"]) and finite_positive(r["time_ratio"])
         if r["scene"].endswith("-skip"):
-            assert 0.0 < r["skipped_fraction"] < 1.0
+            assert 0.0 < r["skipped_fraction"] <= r["empty_fraction"] < 1.0
             assert r["max_difference_255"] <= 1.0
         else:
             assert "skipped_fraction" not in r

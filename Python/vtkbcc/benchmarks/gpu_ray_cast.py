@@ -15,7 +15,8 @@ skipping under a CT-like transfer function (opacity 0 below 30% of the range): f
 and without skipping for BCC (barycentric, sheared) and for the CC volume through
 vtkBCCGPURayCastMapper, against the stock mapper on the CC original at the same step (frames
 interleaved), the largest image difference between skipping on and off, and the fraction of the
-rays' samples inside the volume that lie in empty bricks. Writes gpu_ray_cast.md,
+rays' samples inside the volume that the ray caster skips (those before the first and after the
+last sample in an occupied brick) beside the fraction that lie in empty bricks. Writes gpu_ray_cast.md,
 gpu_ray_cast.json and a speed-against-error plot.
 
 Command: ``xvfb-run -a python3 -m vtkbcc gpu --out DIR [--data Testing/Data] [--brain NHDR]
@@ -402,16 +403,17 @@ def skipping_mapper(lattice, scheme, skipping, step):
 
 
 def skipped_fraction(mapper, camera, bounds, step, rays=64):
-    """The fraction of the samples inside ``bounds`` of ``rays`` x ``rays`` rays of the
-    (orthographic or perspective) ``camera`` (step ``step`` from the entry, as the ray caster
-    takes them) that lie in the bricks ``mapper``'s last frame found empty
-    (vtkBCCGPURayCastMapper.GetOccupancy); 0 when it did not skip."""
+    """Of the samples inside ``bounds`` of ``rays`` x ``rays`` rays of the (orthographic or
+    perspective) ``camera`` (step ``step`` from the entry, as the ray caster takes them): the
+    fraction that the ray caster skips (before the ray's first and after its last sample in a
+    brick ``mapper``'s last frame found occupied, vtkBCCGPURayCastMapper.GetOccupancy) and the
+    fraction that lie in empty bricks; (0, 0) when it did not skip."""
     from vtkmodules.util.numpy_support import vtk_to_numpy
     from vtkmodules.vtkCommonDataModel import vtkImageData
 
     bricks = vtkImageData()
     if not mapper.GetOccupancy(bricks):
-        return 0.0
+        return 0.0, 0.0
     nx, ny, nz = bricks.GetDimensions()
     occupied = vtk_to_numpy(bricks.GetPointData().GetScalars()).reshape(nz, ny, nx)
     spacing = np.array(bricks.GetSpacing())
@@ -435,7 +437,7 @@ def skipped_fraction(mapper, camera, bounds, step, rays=64):
         t1 = (high - near) / direction
     enter = np.nanmax(np.minimum(t0, t1), axis=1)
     leave = np.nanmin(np.maximum(t0, t1), axis=1)
-    total = skipped = 0
+    total = skipped = empty = 0
     last = np.array([nx - 1, ny - 1, nz - 1])
     for r in np.nonzero(leave > enter)[0]:
         t = enter[r] + step * np.arange(1, int((leave[r] - enter[r]) / step) + 1)
@@ -443,9 +445,11 @@ def skipped_fraction(mapper, camera, bounds, step, rays=64):
             continue
         points = near[r] + t[:, None] * direction[r]
         index = np.clip(np.floor((points - first) / spacing).astype(int), 0, last)
+        hit = np.nonzero(occupied[index[:, 2], index[:, 1], index[:, 0]])[0]
         total += t.size
-        skipped += int((occupied[index[:, 2], index[:, 1], index[:, 0]] == 0).sum())
-    return skipped / total if total else 0.0
+        skipped += t.size - (hit[-1] - hit[0] + 1 if hit.size else 0)
+        empty += t.size - hit.size
+    return (skipped / total, empty / total) if total else (0.0, 0.0)
 
 
 def measure_skipping(key, label, cc, settings, progress):
@@ -479,7 +483,7 @@ def measure_skipping(key, label, cc, settings, progress):
                    bcc if lattice == "bcc" else cc).GetDimensions()))),
                "frame_ms": 1000.0 * medians[name], "time_ratio": medians[name] / medians["cc"]}
         if skipping:
-            row["skipped_fraction"] = fractions[name]
+            row["skipped_fraction"], row["empty_fraction"] = fractions[name]
             off = name.replace("-skip", "-noskip")
             row["max_difference_255"] = float(max(
                 np.abs(a - b).max() for a, b in zip(images[name], images[off])) * 255.0)
@@ -687,14 +691,18 @@ def markdown_report(results, command=None):
         lines.append("Opacity 0 below 30% of the scalar range; BCC: the cubic B-spline resampling; "
                      "all at the CC spacing h; frames interleaved; time / stock is against the "
                      "stock mapper on the CC original. Skipped: the fraction of the rays' samples "
-                     "inside the volume that lie in empty bricks (64x64 rays of the last view; "
-                     "early ray termination not modelled). Difference: the largest RGB difference "
-                     "between the frames with and without skipping (1/255 units).")
+                     "inside the volume that the ray caster skips (each ray is cut to its samples "
+                     "from the first to the last one in an occupied brick); in empty bricks: the "
+                     "fraction that lie in empty bricks (64x64 rays of the last view; early ray "
+                     "termination not modelled). Difference: the largest RGB difference between "
+                     "the frames with and without skipping (1/255 units).")
         lines.append(markdown_table(
-            ("volume", "lattice", "mapper", "frame ms", "time / stock", "skipped", "difference"),
+            ("volume", "lattice", "mapper", "frame ms", "time / stock", "skipped",
+             "in empty bricks", "difference"),
             [(r["label"], r["lattice"], r["mapper"], format_ms(r["frame_ms"]),
               "%.2f" % r["time_ratio"],
               "%.0f%%" % (100.0 * r["skipped_fraction"]) if "skipped_fraction" in r else "-",
+              "%.0f%%" % (100.0 * r["empty_fraction"]) if "empty_fraction" in r else "-",
               "%.0f" % r["max_difference_255"] if "max_difference_255" in r else "-")
              for r in results.skipping_rows]))
     else:
