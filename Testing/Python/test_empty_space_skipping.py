@@ -351,7 +351,7 @@ def test_cartesian_input(bcc):
 def test_isosurface_with_cropping_and_pieces(bcc):
     """Iso-surfaces where cropping or a piece's owned region leaves samples out are not skipped
     (VTK compares each sample with the last one it took, across the gap): no empty bricks in
-    the frame, and the same image."""
+    the frame, and the same image; with clipping planes they are skipped."""
     prop = ct_property()
     prop.GetIsoSurfaceValues().SetValue(0, 0.5)
     prop.SetShade(True)
@@ -365,6 +365,14 @@ def test_isosurface_with_cropping_and_pieces(bcc):
     assert scene.empty_fraction() == 0.0
     scene.mapper.CroppingOff()
     assert scene.compare(min_drawn=0.01) <= 1  # skipped again
+    # VTK clips each ray's ends (no samples left out inside it): still skipped.
+    plane = vtkPlane()
+    plane.SetOrigin(0.1, 0.0, 0.0)
+    plane.SetNormal(0.6, 0.3, -0.74)
+    planes = vtkPlaneCollection()
+    planes.AddItem(plane)
+    scene.mapper.SetClippingPlanes(planes)
+    assert scene.compare(min_drawn=0.005) <= 1
     source = blobs()
     whole = source.GetOutput().GetExtent()
     for piece in range(2):
