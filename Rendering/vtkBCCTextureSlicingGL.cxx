@@ -26,6 +26,7 @@
 #include "vtkBCCTextureSlicingVS.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <string>
 
@@ -244,7 +245,7 @@ void vtkBCCTextureSlicingGL::ReleaseGraphicsResources(vtkWindow* window)
     }
     s = Stack();
   }
-  for (auto* t : { this->TFTexture.Get(), this->PreIntegrationTexture.Get() })
+  for (auto* t : { this->TFTexture.Get(), this->SlabTFTexture.Get(), this->PreIntegrationTexture.Get() })
   {
     if (t)
     {
@@ -269,8 +270,9 @@ void vtkBCCTextureSlicingGL::ReleaseGraphicsResources(vtkWindow* window)
   {
     this->Framebuffer->ReleaseGraphicsResources(window);
   }
-  this->TFTexture = this->PreIntegrationTexture = nullptr;
-  this->TFUploaded = this->PreIntegrationUploaded = 0;
+  this->TFTexture = this->SlabTFTexture = this->PreIntegrationTexture = nullptr;
+  this->TFUploaded = this->SlabTFUploaded = this->PreIntegrationUploaded = 0;
+  this->SlabTFFactor = 0.0;
   this->VBO = this->QuadVBO = nullptr;
   this->VAO = this->QuadVAO = nullptr;
   this->Framebuffer = nullptr;
@@ -638,9 +640,9 @@ std::string vtkBCCTextureSlicingGL::UploadStack(
 }
 
 //------------------------------------------------------------------------------
-std::string vtkBCCTextureSlicingGL::UploadTables(const std::vector<float>& transferFunction,
-  vtkMTimeType time, const bcc::PreIntegrationTable* preIntegration,
-  vtkMTimeType preIntegrationTime)
+std::string vtkBCCTextureSlicingGL::UploadTables(const Frame& frame,
+  const std::vector<float>& transferFunction, vtkMTimeType time,
+  const bcc::PreIntegrationTable* preIntegration, vtkMTimeType preIntegrationTime)
 {
   if (!this->TFTexture)
   {
@@ -653,6 +655,29 @@ std::string vtkBCCTextureSlicingGL::UploadTables(const std::vector<float>& trans
     this->TFTexture->Create2DFromRaw(
       TransferFunctionBins, 1, 4, VTK_FLOAT, const_cast<float*>(transferFunction.data()));
     this->TFUploaded = time;
+  }
+  const double factor = frame.SlabLength / frame.UnitDistance;
+  if (frame.SlabTable() && (this->SlabTFUploaded < time || this->SlabTFFactor != factor))
+  {
+    // The fragment shader's correctOpacity per bin: a slab of length l keeps
+    // 1 - (1 - a)^(l / unit distance) of opacity a per unit distance.
+    if (!this->SlabTFTexture)
+    {
+      this->SlabTFTexture = vtkSmartPointer<vtkTextureObject>::New();
+      this->SlabTFTexture->SetContext(this->Context);
+      SetUpTexture(this->SlabTFTexture, 4, true);
+    }
+    std::vector<float> corrected(transferFunction);
+    for (std::size_t b = 3; b < corrected.size(); b += 4)
+    {
+      const double a = corrected[b];
+      corrected[b] = static_cast<float>(
+        a >= 1.0 ? 1.0 : (a > 0.0 ? -std::expm1(std::log1p(-a) * factor) : 0.0));
+    }
+    this->SlabTFTexture->Create2DFromRaw(
+      TransferFunctionBins, 1, 4, VTK_FLOAT, corrected.data());
+    this->SlabTFUploaded = time;
+    this->SlabTFFactor = factor;
   }
   if (!preIntegration)
   {
@@ -695,7 +720,9 @@ vtkShaderProgram* vtkBCCTextureSlicingGL::ReadyProgram(
           << "#define BCC_CLASSIFICATION " << frame.Classification << "\n"
           << "#define BCC_BLEND " << frame.Blend << "\n"
           << "#define BCC_SHADING " << frame.Shading << "\n"
-          << "#define BCC_GRADIENT " << (frame.GradientTexture ? 1 : 0) << "\n";
+          << "#define BCC_GRADIENT " << (frame.GradientTexture ? 1 : 0) << "\n"
+          << "#define BCC_PERSPECTIVE " << (frame.Perspective ? 1 : 0) << "\n"
+          << "#define BCC_SLAB_TABLE " << (frame.SlabTable() ? 1 : 0) << "\n";
   std::string library = vtkBCCLatticeUniforms;
   if (frame.ThreeD && frame.BCC)
   {
@@ -763,7 +790,7 @@ void vtkBCCTextureSlicingGL::SetUniforms(vtkShaderProgram* program, vtkRenderer*
   // The frame.
   set3("sliceNormal", frame.SliceNormal);
   program->SetUniformf("sliceSpacing", static_cast<float>(frame.Spacing));
-  program->SetUniformi("perspective", frame.Perspective ? 1 : 0);
+  program->SetUniformf("slabLength", static_cast<float>(frame.SlabLength));
   set3("cameraData", frame.Eye);
   set3("viewDirection", frame.Ray);
   set3("boundsLo", frame.BoundsLo);
@@ -780,7 +807,7 @@ void vtkBCCTextureSlicingGL::SetUniforms(vtkShaderProgram* program, vtkRenderer*
     program->SetUniformi(name, texture->GetTextureUnit());
     this->Active.push_back(texture);
   };
-  activate(this->TFTexture, "transferFunction");
+  activate(frame.SlabTable() ? this->SlabTFTexture : this->TFTexture, "transferFunction");
   if (frame.ThreeD)
   {
     activate(this->Volumes[frame.VolumeAxis].Texture, "bccVolume");

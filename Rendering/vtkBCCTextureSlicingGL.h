@@ -133,6 +133,14 @@ public:
     int StackAxis = 2;
     int VolumeAxis = 2; ///< 3D: the volume texture drawn (2: the storage)
     double Spacing = 1.0, UnitDistance = 1.0, MaxLength = 1.0;
+    /** Orthographic views: the length of every fragment's slab along its ray (the same for all). */
+    double SlabLength = 1.0;
+    /**
+     * Post-classified composite blending in an orthographic view: every slab
+     * has length SlabLength, so the fragments read an opacity table corrected
+     * for it (UploadTables) instead of correcting per fragment.
+     */
+    bool SlabTable() const { return !this->Perspective && this->Classification == 0 && this->Blend == 0; }
     /** The box fragments are kept in (the polygons reach a little beyond it). */
     double BoundsLo[3] = { 0, 0, 0 }, BoundsHi[3] = { 1, 1, 1 };
     /**
@@ -182,12 +190,15 @@ public:
   const StackLayout& GetStackLayout(int axis) const;
 
   /**
-   * Uploads the transfer function (TransferFunctionBins RGBA) when newer
-   * than the texture, and the pre-integration table when given; "" on
-   * success, else why a table cannot be made.
+   * Uploads the transfer function (TransferFunctionBins RGBA, opacity per
+   * unit distance) when newer than the texture, with its opacity corrected
+   * for slabs of frame.SlabLength when frame.SlabTable(), and the
+   * pre-integration table when given; "" on success, else why a table cannot
+   * be made.
    */
-  std::string UploadTables(const std::vector<float>& transferFunction, vtkMTimeType time,
-    const bcc::PreIntegrationTable* preIntegration, vtkMTimeType preIntegrationTime);
+  std::string UploadTables(const Frame& frame, const std::vector<float>& transferFunction,
+    vtkMTimeType time, const bcc::PreIntegrationTable* preIntegration,
+    vtkMTimeType preIntegrationTime);
 
   /**
    * Draws `vertices` (triangles, data coordinates, back to front) with the
@@ -273,6 +284,9 @@ private:
   Stack Stacks[3];
   vtkSmartPointer<vtkTextureObject> TFTexture;
   vtkMTimeType TFUploaded = 0;
+  vtkSmartPointer<vtkTextureObject> SlabTFTexture; // the opacity corrected for SlabLength
+  vtkMTimeType SlabTFUploaded = 0;
+  double SlabTFFactor = 0.0; // SlabLength / UnitDistance it was corrected for
   vtkSmartPointer<vtkTextureObject> PreIntegrationTexture;
   vtkMTimeType PreIntegrationUploaded = 0;
   vtkSmartPointer<vtkOpenGLBufferObject> VBO;

@@ -1539,7 +1539,7 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::UploadTables(
   {
     return false;
   }
-  const std::string refusal = this->GL.UploadTables(this->TF, this->TFTime,
+  const std::string refusal = this->GL.UploadTables(frame, this->TF, this->TFTime,
     preIntegration ? &this->PreIntegration : nullptr, this->PreIntegrationTime);
   if (!refusal.empty())
   {
@@ -1718,6 +1718,8 @@ void vtkBCCTextureSlicingMapper::Render(vtkRenderer* renderer, vtkVolume* volume
   in.LastSpacing = frame.Spacing;
   in.LastSkipped =
     in.Skipping && in.SliceArea > 0.0 ? std::max(0.0, 1.0 - in.DrawnArea / in.SliceArea) : 0.0;
+  frame.SlabLength =
+    frame.Spacing / std::max(std::abs(vtkMath::Dot(frame.Ray, frame.SliceNormal)), 1e-3);
   if (!in.UploadTables(this, property, this->Classification == PRE_INTEGRATION, frame))
   {
     return;

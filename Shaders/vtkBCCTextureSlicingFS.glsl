@@ -13,7 +13,11 @@
 //     pass), 4 iso-surface;
 //   BCC_SHADING 0 none, 1 Phong, 2 Gooch tone shading;
 //   BCC_GRADIENT 0 the scheme's derivative, 1 the gradient texture (channels
-//     1-3 of the volume texture, reconstructed like the scalar).
+//     1-3 of the volume texture, reconstructed like the scalar);
+//   BCC_PERSPECTIVE 1 rays from the camera, 0 parallel rays (every slab
+//     slabLength long);
+//   BCC_SLAB_TABLE 1: the transfer function's opacity is corrected for
+//     slabLength already (post-classified composite, parallel rays).
 // and then the lattice uniforms (vtkBCCLatticeUniforms.glsl), the sampling
 // library and the scheme (the library tag below).
 //VTK::BCCSlicingDefines::Dec
@@ -54,9 +58,9 @@ uniform vec2 stackSize;         // texels of a layer
 
 uniform vec3 sliceNormal;       // unit, data space, away from the viewer
 uniform float sliceSpacing;     // between slices along sliceNormal (data units)
-uniform int perspective;
 uniform vec3 cameraData;        // camera position (data coordinates)
 uniform vec3 viewDirection;     // orthographic ray direction (data, unit)
+uniform float slabLength;       // orthographic: sliceSpacing / |viewDirection . sliceNormal|
 uniform float unitDistance;     // ScalarOpacityUnitDistance
 uniform vec3 boundsLo;          // the samples' box (slightly grown): the slice polygons
 uniform vec3 boundsHi;          // reach beyond it, its faces are decided per fragment
@@ -218,9 +222,14 @@ void main()
   {
     discard;
   }
-  vec3 dir = perspective != 0 ? normalize(dataPos - cameraData) : viewDirection;
-  // The length of this fragment's slab along its ray.
+  // The ray and the length of this fragment's slab along it.
+#if BCC_PERSPECTIVE
+  vec3 dir = normalize(dataPos - cameraData);
   float len = sliceSpacing / max(abs(dot(dir, sliceNormal)), 1e-3);
+#else
+  vec3 dir = viewDirection;
+  float len = slabLength;
+#endif
   vec4 v = sampleVolume(dataPos);
 
 #if BCC_CLASSIFICATION == 1
@@ -283,7 +292,11 @@ void main()
   fragOutput0 = c;
 #else
   vec4 c = classify(u);
+#if BCC_SLAB_TABLE
+  float a = c.a;
+#else
   float a = correctOpacity(c.a, len);
+#endif
   if (a <= 0.0)
   {
     discard;

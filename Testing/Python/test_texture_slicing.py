@@ -9,7 +9,9 @@ volume; no NaN or holes in views down the axes and the lattice diagonal and
 across the stack switch (the popping measured); lazily built stacks and their
 memory; one/two-plane volumes, odd-start extents, NaN samples, very large
 extinction, perspective views, a camera inside the volume, opaque geometry in
-front; the refusals. Needs a display (run under xvfb-run).
+front; the opacity table of parallel slabs (re-corrected when the unit
+distance, spacing or view changes; agreeing with a distant perspective camera,
+whose fragments correct their own slabs); the refusals. Needs a display (run under xvfb-run).
 """
 import math
 
@@ -169,6 +171,61 @@ def test_3d_converges_to_the_ray_caster_as_slices_get_denser(bcc, cc, lattice):
     assert all(b > a - 0.2 for a, b in zip(scores, scores[1:])), scores
     assert scores[-1] > scores[0] + 3.0, scores
     assert scores[-1] > 40.0, scores
+
+
+# ---- opacity per slab: parallel rays read a table corrected for the slab length -------------
+
+@pytest.mark.parametrize("mode", ["3d", "2d", "2d-blend"])
+@pytest.mark.parametrize("change", ["unit distance", "slice spacing", "view"])
+def test_slab_opacity_table_follows_the_unit_distance_spacing_and_view(bcc, mode, change):
+    """The table is corrected again when what the slab length or unit distance depends on
+    changes between frames: the image equals a new mapper's (in 2D the slab length also
+    changes with the view, since the stacks' planes keep their normal)."""
+    spacing = bcc.GetSpacing()[2] / 2 if mode == "2d-blend" else None
+    prop = transfer_function(unit=0.05)
+    scene = Scene(bcc, prop, mapper=slicer(mode, spacing=spacing))
+    scene.rgb()
+    final = transfer_function(unit=0.02 if change == "unit distance" else 0.05)
+    final_spacing = 0.7 * (spacing or scene.mapper.GetLastSliceSpacing())
+    if change == "unit distance":
+        scene.volume.GetProperty().SetScalarOpacityUnitDistance(0.02)
+    elif change == "slice spacing":
+        scene.mapper.SetSliceSpacing(final_spacing)
+    direction = (-0.3, -0.45, -0.84) if change == "view" else (-0.6, -0.5, -0.62)
+    point_camera(scene.camera(), direction)
+    changed = scene.rgb()
+    fresh = Scene(bcc, final, mapper=slicer(
+        mode, spacing=final_spacing if change == "slice spacing" else spacing))
+    point_camera(fresh.camera(), direction)
+    expected = fresh.rgb()
+    assert not scene.errors and not fresh.errors
+    assert expected.max() > 0.2
+    assert np.abs(changed - expected).max() <= 0.5 / 255.0
+
+
+@pytest.mark.parametrize("mode", ["3d", "2d"])
+@pytest.mark.parametrize("unit", [0.02, 0.05, 0.2])
+def test_parallel_slabs_agree_with_a_distant_perspective_camera(bcc, mode, unit):
+    """Parallel rays (the table corrected for the slab length) against a perspective camera
+    4000 units away framing the same view (each fragment corrects its own slab): the rays
+    differ by under 1e-3 radians, so the images agree, for unit distances below, near and
+    above the slice spacing (a wrong correction would change the opacity of every slab)."""
+    prop = transfer_function(unit=unit)
+    parallel = Scene(bcc, prop, mapper=slicer(mode))
+    image = parallel.rgb()
+    perspective = Scene(bcc, prop, mapper=slicer(mode))
+    camera = perspective.camera()
+    direction = np.array(camera.GetDirectionOfProjection())
+    camera.SetParallelProjection(0)
+    camera.SetPosition(*(-4000.0 * direction))
+    camera.SetViewAngle(2.0 * math.degrees(math.atan(camera.GetParallelScale() / 4000.0)))
+    camera.SetClippingRange(3990.0, 4010.0)
+    reference = perspective.rgb()
+    assert not parallel.errors and not perspective.errors
+    assert image.max() > 0.2
+    assert psnr(image, reference) > 50.0
+    # Where Marschner-Lobb is steep, the rays' spread moves a few pixels' samples.
+    assert (np.abs(image - reference).max(axis=2) > 3.0 / 255.0).mean() < 0.005
 
 
 def test_2d_blending_converges_with_more_intermediate_slices(bcc):
