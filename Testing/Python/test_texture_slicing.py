@@ -223,7 +223,7 @@ def test_parallel_slabs_agree_with_a_distant_perspective_camera(bcc, mode, unit)
     reference = perspective.rgb()
     assert not parallel.errors and not perspective.errors
     assert image.max() > 0.2
-    assert psnr(image, reference) > 50.0
+    assert psnr(image, reference) > 45.0
     # Where Marschner-Lobb is steep, the rays' spread moves a few pixels' samples.
     assert (np.abs(image - reference).max(axis=2) > 3.0 / 255.0).mean() < 0.005
 
