@@ -26,6 +26,7 @@
 #include "vtkBCCTextureSlicingVS.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -81,6 +82,50 @@ vtkMTimeType TimeOf(const Samples& samples, Content content)
     time = std::max(time, samples.GradientTime);
   }
   return time;
+}
+
+/**
+ * The pixels (x, y, width, height) of a width x height viewport that the
+ * box BoundsLo..BoundsHi of `frame` can cover (its corners projected, one
+ * pixel of margin); the whole viewport when a corner is behind the camera.
+ */
+std::array<int, 4> ScreenRectangle(const vtkBCCTextureSlicingGL::Frame& frame, int width, int height)
+{
+  const std::array<int, 4> all = { 0, 0, width, height };
+  double lo[2] = { 1.0, 1.0 }, hi[2] = { -1.0, -1.0 };
+  for (int c = 0; c < 8; ++c)
+  {
+    const double p[4] = { c & 1 ? frame.BoundsHi[0] : frame.BoundsLo[0],
+      c & 2 ? frame.BoundsHi[1] : frame.BoundsLo[1], c & 4 ? frame.BoundsHi[2] : frame.BoundsLo[2],
+      1.0 };
+    double clip[4] = { 0, 0, 0, 0 };
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = 0; j < 4; ++j)
+      {
+        clip[i] += frame.DataToClipGL->GetElement(j, i) * p[j]; // GL's column order
+      }
+    }
+    if (!(clip[3] > 1e-9))
+    {
+      return all;
+    }
+    for (int a = 0; a < 2; ++a)
+    {
+      lo[a] = std::min(lo[a], clip[a] / clip[3]);
+      hi[a] = std::max(hi[a], clip[a] / clip[3]);
+    }
+  }
+  const int size[2] = { width, height };
+  int r[4];
+  for (int a = 0; a < 2; ++a)
+  {
+    const double first = std::floor(0.5 * (std::max(lo[a], -1.0) + 1.0) * size[a]) - 1.0;
+    const double end = std::ceil(0.5 * (std::min(hi[a], 1.0) + 1.0) * size[a]) + 1.0;
+    r[a] = static_cast<int>(std::max(0.0, first));
+    r[2 + a] = std::max(0, static_cast<int>(std::min<double>(size[a], end)) - r[a]);
+  }
+  return { r[0], r[1], r[2], r[3] };
 }
 
 void SetUpTexture(vtkTextureObject* texture, int components, bool linear, bool bytes = false)
@@ -1035,6 +1080,16 @@ void vtkBCCTextureSlicingGL::Composite(vtkObject* caller, vtkRenderer* renderer,
     depthCopied = glGetError() == GL_NO_ERROR;
     this->Context->GetShaderCache()->ReadyShaderProgram(program);
   }
+  // In the framebuffer, nothing reaches beyond the box's rectangle on the screen: the slices
+  // and the full-viewport passes between and after them (Resolve) stay inside it.
+  vtkOpenGLState::ScopedglScissor scissorBox(state);
+  vtkOpenGLState::ScopedglEnableDisable scissorTest(state, GL_SCISSOR_TEST);
+  if (useFramebuffer)
+  {
+    const std::array<int, 4> r = ScreenRectangle(frame, width, height);
+    state->vtkglScissor(r[0], r[1], r[2], r[3]);
+    state->vtkglEnable(GL_SCISSOR_TEST);
+  }
   state->vtkglEnable(GL_BLEND);
   state->vtkglDepthMask(GL_FALSE);
   if (!useFramebuffer || depthCopied)
@@ -1121,6 +1176,7 @@ void vtkBCCTextureSlicingGL::Composite(vtkObject* caller, vtkRenderer* renderer,
   }
   if (useFramebuffer)
   {
+    state->vtkglDisable(GL_SCISSOR_TEST); // the blit copies the whole tile back
     this->Framebuffer->ActivateDrawBuffer(0);
     this->Framebuffer->Bind(vtkOpenGLFramebufferObject::GetReadMode());
     this->Framebuffer->ActivateReadBuffer(0);

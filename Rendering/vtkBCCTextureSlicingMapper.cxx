@@ -54,7 +54,23 @@ constexpr int MaxSlices = 16384;
  * (2D) or of boxes of them (3D), each edge one more pass over the pixel blocks it crosses, so the
  * bricks are coarser than a ray caster's (3D merges its bricks, so they can be smaller). */
 constexpr int SkippingBrickSize2D = 16;
-constexpr int SkippingBrickSize3D = 8;
+/** 3D: the smallest brick edge (a power of 2 from SmallestBrickSize3D) that keeps the volume
+ * within MaximumBricks3D bricks: finer bricks leave out more of a small volume, while the boxes
+ * and pieces of a large one's many bricks would cost more on the host than they save. */
+constexpr int SmallestBrickSize3D = 4;
+constexpr double MaximumBricks3D = 16384;
+
+int SkippingBrickSize3D(const int dims[3])
+{
+  int size = SmallestBrickSize3D;
+  while (size < 64 &&
+    std::ceil(dims[0] / static_cast<double>(size)) * std::ceil(dims[1] / static_cast<double>(size)) *
+        std::ceil(dims[2] / static_cast<double>(size)) > MaximumBricks3D)
+  {
+    size *= 2;
+  }
+  return size;
+}
 /** The fraction of empty bricks below which skipping draws the whole slices. */
 constexpr double MinimumEmptyFraction = 0.1;
 
@@ -1110,7 +1126,8 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::ReadySkipping(
   const bool coefficients = frame.Texture == Content::Coefficients;
   const std::vector<float>& values = coefficients ? this->Samples.Coefficients : this->Samples.Values;
   std::ostringstream key;
-  const int brickSize = frame.ThreeD ? SkippingBrickSize3D : SkippingBrickSize2D;
+  const int brickSize =
+    frame.ThreeD ? SkippingBrickSize3D(this->Samples.Dims) : SkippingBrickSize2D;
   key << this->Samples.DataTime << ":" << coefficients << ":" << brickSize << ":" << reach[0]
       << ":" << reach[1] << ":" << reach[2];
   if (key.str() != this->OccupancyKey)

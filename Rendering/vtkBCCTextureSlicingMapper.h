@@ -15,7 +15,9 @@
  * plane family, with MultiTextureBlending for intermediate slices.
  * Classification: post (default), pre, or pre-integrated slabs (thesis 4.4);
  * opacity is corrected for each fragment's slab length against
- * ScalarOpacityUnitDistance. Blend modes: composite, MIP, MinIP, additive,
+ * ScalarOpacityUnitDistance (under parallel projection every slab has the
+ * same length, and post-classified compositing reads a transfer-function
+ * table corrected for it). Blend modes: composite, MIP, MinIP, additive,
  * iso-surface; Phong or Gooch tone shading (thesis 7.4.1) from the scheme's
  * derivative or a gradient texture (GradientSource). EmptySpaceSkipping
  * draws each slice only where its bricks can be seen; the image is the same.
@@ -148,8 +150,9 @@ public:
   ///@{
   /**
    * Empty-space skipping (default on): each slice is drawn only over the
-   * bricks (bccOccupancyGrid.h; 8^3 samples in 3D, merged into boxes, 16^3
-   * in 2D) that can add to the image, decided per frame from the range of
+   * bricks (bccOccupancyGrid.h; in 3D 4^3 samples, or 8^3 and up for
+   * volumes of more than 16384 such bricks, merged into boxes; 16^3 in 2D)
+   * that can add to the image, decided per frame from the range of
    * the samples (or quintic coefficients) within the scheme's reach of each
    * brick and the current transfer function and blend mode. Composite and
    * iso-surface blending also composite the slices front to back and end
