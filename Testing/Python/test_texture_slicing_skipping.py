@@ -3,7 +3,8 @@ without it within 1/255 (every mode, blend mode and classification, each 3D sche
 Cartesian volumes, perspective, a camera inside the volume, a piece starting at an odd plane,
 ShearAlongView, NaN samples, a transfer function that changes between frames, many small
 islands whose pieces meet along shared edges inside the slices, early ray termination under an
-opaque transfer function with geometry in front), skipping leaves
+opaque transfer function with geometry in front, a volume of many bricks (coarser bricks), a
+renderer in part of the window), skipping leaves
 out slice area where the volume is empty, a site that only the quintic box spline's wide kernel
 reaches is not skipped, and the refusals (cropping, clipping planes) stay. Needs a display (run
 under xvfb-run).
@@ -14,6 +15,7 @@ import vtkbcc
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPlane
+from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
 
 from volume_scenes import (VolumeScene, close_windows, display_keeper,  # noqa: F401 (fixtures)
                            gaussian_blobs, point_camera, texture_slicer,
@@ -279,6 +281,52 @@ def test_opaque_pixels_end_their_rays(volumes, mode, render_mode):
     assert (full.max(axis=2) > 0.3).mean() > 0.03  # bright, opaque blobs
     assert ((full[..., 0] > 0.5) & (full[..., 1] < 0.2) & (full[..., 2] > 0.5)).any()  # the sphere
     assert difference <= TOLERANCE
+
+
+@pytest.mark.parametrize("lattice", ["bcc", "cc"])
+@pytest.mark.parametrize("render_mode", ["composite", "mip", "isosurface"])
+def test_a_volume_of_many_bricks_gives_the_same_image(lattice, render_mode):
+    """Above 16384 bricks of 4^3 samples, 3D skipping takes coarser bricks (8^3 here): the
+    image is still the same as without skipping."""
+    data = blobs(lattice, (84, 84, 168) if lattice == "bcc" else (112, 112, 112))
+    pair = Pair(data, render_property(render_mode), render_mode=render_mode)
+    difference, skipped, full = pair.compare()
+    assert full.max() > 0.05
+    assert difference <= TOLERANCE
+    assert skipped > MIN_SKIPPED["3d"], skipped
+
+
+@pytest.mark.parametrize("mode", MODES)
+@pytest.mark.parametrize("render_mode", ["composite", "mip", "isosurface"])
+def test_a_renderer_in_part_of_the_window(volumes, mode, render_mode):
+    """A renderer's viewport in part of the window, the volume reaching beyond it: the
+    passes between and after the slices (early ray termination, the MIP resolve) cover the
+    volume's rectangle on the screen within the viewport, so the image is the same with and
+    without skipping, and the same as a window of the viewport's size."""
+    prop = render_property(render_mode)
+    pair = Pair(volumes["bcc"], prop, mode=mode, render_mode=render_mode)
+    for scene in pair.scenes:
+        scene.renderer.SetViewport(0.25, 0.125, 0.75, 0.875)  # pixels 32-96 x 16-112
+    point_camera(pair.camera, scale=0.6)
+    pair.camera.SetFocalPoint(0.3, 0.2, 0.1)
+    difference, skipped, full = pair.compare()
+    assert full.max() > 0.05
+    outside = np.ones(full.shape[:2], bool)
+    outside[16:112, 32:96] = False
+    assert full[outside].max() == 0.0
+    assert difference <= TOLERANCE
+    alone = VolumeScene(volumes["bcc"], slicer(mode, render_mode), prop, 64)
+    alone.window.SetSize(64, 96)
+    alone.renderer.SetActiveCamera(pair.camera)
+    alone.window.Render()
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(alone.window)
+    grab.SetInputBufferTypeToRGB()
+    grab.ReadFrontBufferOff()
+    grab.ShouldRerenderOff()
+    grab.Update()
+    image = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars()).reshape(96, 64, 3) / 255.0
+    assert np.abs(image - pair.images()[1][16:112, 32:96]).max() <= TOLERANCE
 
 
 @pytest.mark.parametrize("case", ["cropping", "clipping"])
