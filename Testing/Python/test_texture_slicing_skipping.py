@@ -327,6 +327,16 @@ def test_a_renderer_in_part_of_the_window(volumes, mode, render_mode):
     grab.Update()
     image = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars()).reshape(96, 64, 3) / 255.0
     assert np.abs(image - pair.images()[1][16:112, 32:96]).max() <= TOLERANCE
+    if render_mode == "composite":
+        # Every pixel the CPU ray caster draws is drawn (nothing is cut off).
+        caster = vtkbcc.vtkBCCRayCastMapper()
+        caster.SetInputData(volumes["bcc"])
+        caster.SetSampleDistance(alone.mapper.GetLastSliceSpacing())
+        cpu = caster.RenderToImage(pair.camera, 64, 96, prop)
+        cpu = vtk_to_numpy(cpu.GetPointData().GetScalars()).reshape(96, 64, 4)[..., :3]
+        drawn = cpu.max(axis=2) > 0.1
+        assert drawn.mean() > 0.2
+        assert (image.max(axis=2)[drawn] > 0.02).all()
 
 
 @pytest.mark.parametrize("case", ["cropping", "clipping"])
