@@ -26,6 +26,8 @@
 #include "vtkBCCTextureSlicingVS.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <sstream>
 #include <string>
 
@@ -80,6 +82,50 @@ vtkMTimeType TimeOf(const Samples& samples, Content content)
     time = std::max(time, samples.GradientTime);
   }
   return time;
+}
+
+/**
+ * The pixels (x, y, width, height) of a width x height viewport that the
+ * box BoundsLo..BoundsHi of `frame` can cover (its corners projected, one
+ * pixel of margin); the whole viewport when a corner is behind the camera.
+ */
+std::array<int, 4> ScreenRectangle(const vtkBCCTextureSlicingGL::Frame& frame, int width, int height)
+{
+  const std::array<int, 4> all = { 0, 0, width, height };
+  double lo[2] = { 1.0, 1.0 }, hi[2] = { -1.0, -1.0 };
+  for (int c = 0; c < 8; ++c)
+  {
+    const double p[4] = { c & 1 ? frame.BoundsHi[0] : frame.BoundsLo[0],
+      c & 2 ? frame.BoundsHi[1] : frame.BoundsLo[1], c & 4 ? frame.BoundsHi[2] : frame.BoundsLo[2],
+      1.0 };
+    double clip[4] = { 0, 0, 0, 0 };
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = 0; j < 4; ++j)
+      {
+        clip[i] += frame.DataToClipGL->GetElement(j, i) * p[j]; // GL's column order
+      }
+    }
+    if (!(clip[3] > 1e-9))
+    {
+      return all;
+    }
+    for (int a = 0; a < 2; ++a)
+    {
+      lo[a] = std::min(lo[a], clip[a] / clip[3]);
+      hi[a] = std::max(hi[a], clip[a] / clip[3]);
+    }
+  }
+  const int size[2] = { width, height };
+  int r[4];
+  for (int a = 0; a < 2; ++a)
+  {
+    const double first = std::floor(0.5 * (std::max(lo[a], -1.0) + 1.0) * size[a]) - 1.0;
+    const double end = std::ceil(0.5 * (std::min(hi[a], 1.0) + 1.0) * size[a]) + 1.0;
+    r[a] = static_cast<int>(std::max(0.0, first));
+    r[2 + a] = std::max(0, static_cast<int>(std::min<double>(size[a], end)) - r[a]);
+  }
+  return { r[0], r[1], r[2], r[3] };
 }
 
 void SetUpTexture(vtkTextureObject* texture, int components, bool linear, bool bytes = false)
@@ -244,7 +290,7 @@ void vtkBCCTextureSlicingGL::ReleaseGraphicsResources(vtkWindow* window)
     }
     s = Stack();
   }
-  for (auto* t : { this->TFTexture.Get(), this->PreIntegrationTexture.Get() })
+  for (auto* t : { this->TFTexture.Get(), this->SlabTFTexture.Get(), this->PreIntegrationTexture.Get() })
   {
     if (t)
     {
@@ -269,8 +315,9 @@ void vtkBCCTextureSlicingGL::ReleaseGraphicsResources(vtkWindow* window)
   {
     this->Framebuffer->ReleaseGraphicsResources(window);
   }
-  this->TFTexture = this->PreIntegrationTexture = nullptr;
-  this->TFUploaded = this->PreIntegrationUploaded = 0;
+  this->TFTexture = this->SlabTFTexture = this->PreIntegrationTexture = nullptr;
+  this->TFUploaded = this->SlabTFUploaded = this->PreIntegrationUploaded = 0;
+  this->SlabTFFactor = 0.0;
   this->VBO = this->QuadVBO = nullptr;
   this->VAO = this->QuadVAO = nullptr;
   this->Framebuffer = nullptr;
@@ -638,9 +685,9 @@ std::string vtkBCCTextureSlicingGL::UploadStack(
 }
 
 //------------------------------------------------------------------------------
-std::string vtkBCCTextureSlicingGL::UploadTables(const std::vector<float>& transferFunction,
-  vtkMTimeType time, const bcc::PreIntegrationTable* preIntegration,
-  vtkMTimeType preIntegrationTime)
+std::string vtkBCCTextureSlicingGL::UploadTables(const Frame& frame,
+  const std::vector<float>& transferFunction, vtkMTimeType time,
+  const bcc::PreIntegrationTable* preIntegration, vtkMTimeType preIntegrationTime)
 {
   if (!this->TFTexture)
   {
@@ -653,6 +700,29 @@ std::string vtkBCCTextureSlicingGL::UploadTables(const std::vector<float>& trans
     this->TFTexture->Create2DFromRaw(
       TransferFunctionBins, 1, 4, VTK_FLOAT, const_cast<float*>(transferFunction.data()));
     this->TFUploaded = time;
+  }
+  const double factor = frame.SlabLength / frame.UnitDistance;
+  if (frame.SlabTable() && (this->SlabTFUploaded < time || this->SlabTFFactor != factor))
+  {
+    // The fragment shader's correctOpacity per bin: a slab of length l keeps
+    // 1 - (1 - a)^(l / unit distance) of opacity a per unit distance.
+    if (!this->SlabTFTexture)
+    {
+      this->SlabTFTexture = vtkSmartPointer<vtkTextureObject>::New();
+      this->SlabTFTexture->SetContext(this->Context);
+      SetUpTexture(this->SlabTFTexture, 4, true);
+    }
+    std::vector<float> corrected(transferFunction);
+    for (std::size_t b = 3; b < corrected.size(); b += 4)
+    {
+      const double a = corrected[b];
+      corrected[b] = static_cast<float>(
+        a >= 1.0 ? 1.0 : (a > 0.0 ? -std::expm1(std::log1p(-a) * factor) : 0.0));
+    }
+    this->SlabTFTexture->Create2DFromRaw(
+      TransferFunctionBins, 1, 4, VTK_FLOAT, corrected.data());
+    this->SlabTFUploaded = time;
+    this->SlabTFFactor = factor;
   }
   if (!preIntegration)
   {
@@ -695,7 +765,9 @@ vtkShaderProgram* vtkBCCTextureSlicingGL::ReadyProgram(
           << "#define BCC_CLASSIFICATION " << frame.Classification << "\n"
           << "#define BCC_BLEND " << frame.Blend << "\n"
           << "#define BCC_SHADING " << frame.Shading << "\n"
-          << "#define BCC_GRADIENT " << (frame.GradientTexture ? 1 : 0) << "\n";
+          << "#define BCC_GRADIENT " << (frame.GradientTexture ? 1 : 0) << "\n"
+          << "#define BCC_PERSPECTIVE " << (frame.Perspective ? 1 : 0) << "\n"
+          << "#define BCC_SLAB_TABLE " << (frame.SlabTable() ? 1 : 0) << "\n";
   std::string library = vtkBCCLatticeUniforms;
   if (frame.ThreeD && frame.BCC)
   {
@@ -763,7 +835,7 @@ void vtkBCCTextureSlicingGL::SetUniforms(vtkShaderProgram* program, vtkRenderer*
   // The frame.
   set3("sliceNormal", frame.SliceNormal);
   program->SetUniformf("sliceSpacing", static_cast<float>(frame.Spacing));
-  program->SetUniformi("perspective", frame.Perspective ? 1 : 0);
+  program->SetUniformf("slabLength", static_cast<float>(frame.SlabLength));
   set3("cameraData", frame.Eye);
   set3("viewDirection", frame.Ray);
   set3("boundsLo", frame.BoundsLo);
@@ -780,7 +852,7 @@ void vtkBCCTextureSlicingGL::SetUniforms(vtkShaderProgram* program, vtkRenderer*
     program->SetUniformi(name, texture->GetTextureUnit());
     this->Active.push_back(texture);
   };
-  activate(this->TFTexture, "transferFunction");
+  activate(frame.SlabTable() ? this->SlabTFTexture : this->TFTexture, "transferFunction");
   if (frame.ThreeD)
   {
     activate(this->Volumes[frame.VolumeAxis].Texture, "bccVolume");
@@ -1008,6 +1080,16 @@ void vtkBCCTextureSlicingGL::Composite(vtkObject* caller, vtkRenderer* renderer,
     depthCopied = glGetError() == GL_NO_ERROR;
     this->Context->GetShaderCache()->ReadyShaderProgram(program);
   }
+  // In the framebuffer, nothing reaches beyond the box's rectangle on the screen: the slices
+  // and the full-viewport passes between and after them (Resolve) stay inside it.
+  vtkOpenGLState::ScopedglScissor scissorBox(state);
+  vtkOpenGLState::ScopedglEnableDisable scissorTest(state, GL_SCISSOR_TEST);
+  if (useFramebuffer)
+  {
+    const std::array<int, 4> r = ScreenRectangle(frame, width, height);
+    state->vtkglScissor(r[0], r[1], r[2], r[3]);
+    state->vtkglEnable(GL_SCISSOR_TEST);
+  }
   state->vtkglEnable(GL_BLEND);
   state->vtkglDepthMask(GL_FALSE);
   if (!useFramebuffer || depthCopied)
@@ -1094,6 +1176,7 @@ void vtkBCCTextureSlicingGL::Composite(vtkObject* caller, vtkRenderer* renderer,
   }
   if (useFramebuffer)
   {
+    state->vtkglDisable(GL_SCISSOR_TEST); // the blit copies the whole tile back
     this->Framebuffer->ActivateDrawBuffer(0);
     this->Framebuffer->Bind(vtkOpenGLFramebufferObject::GetReadMode());
     this->Framebuffer->ActivateReadBuffer(0);
