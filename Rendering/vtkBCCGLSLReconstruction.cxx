@@ -24,6 +24,7 @@
 #include "vtkBCCReconstructionTwoLattice.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <string>
 
@@ -103,6 +104,86 @@ bool FillSubLatticeBlocks(vtkBCCPrefilteredSplineInterpolator* spline, const int
   texels->Modified();
   return true;
 }
+
+/**
+ * The paired layout of vtkBCCReconstructionBoxSpline.glsl (BCC_BOX_SPLINE_PAIRED) for the BCC
+ * volume of `extent` with `pad` sites of padding: texel (x, y, z) holds the even site of plane
+ * Z = 2 (z - pad + First0) and its partner in plane Z - 1 at the same (x, y), the padding
+ * reaching `pad` sites beyond the last plane of both sub-lattices; dims the texture's size.
+ */
+struct PairedTexels
+{
+  int FirstParity;
+  int First0;
+
+  PairedTexels(const int extent[6], int pad, int dims[3])
+  {
+    const int nz = extent[5] - extent[4] + 1;
+    this->FirstParity = extent[4] & 1;
+    this->First0 = (this->FirstParity + 1) >> 1;
+    // Z spans [p0, p0 + nz - 1]; the texel of z covers Z = 2 (z - pad + First0) and Z - 1.
+    const int last = this->FirstParity + nz - 1;
+    const int lastEven = last & ~1, lastOdd = (last & 1) ? last : last - 1;
+    const int top = std::max(lastEven / 2, (lastOdd + 1) / 2) + 2 * pad - this->First0;
+    dims[0] = extent[1] - extent[0] + 1 + 2 * pad;
+    dims[1] = extent[3] - extent[2] + 1 + 2 * pad;
+    dims[2] = top + 1;
+  }
+};
+
+/**
+ * The quintic's coefficients of `spline` (initialised on the BCC volume of `extent`) in the
+ * paired layout with `pad` sites of padding (the spline's own coefficients there), each pair as
+ * two 12-bit fixed-point values q_even + 4096 q_odd, coefficient = map[0] + map[1] q. False when
+ * the spline has no coefficients.
+ */
+bool FillPairedTexels(vtkBCCPrefilteredSplineInterpolator* spline, const int extent[6], int pad,
+  vtkFloatArray* texels, int dims[3], float map[2])
+{
+  const PairedTexels pairs(extent, pad, dims);
+  const int p0 = pairs.FirstParity;
+  // Storage plane of Z: k = extent[4] - p0 + Z.
+  const int zLow = 2 * (pairs.First0 - pad) - 1, zHigh = 2 * (dims[2] - 1 - pad + pairs.First0);
+  const int grown[6] = { extent[0] - pad, extent[1] + pad, extent[2] - pad, extent[3] + pad,
+    extent[4] - p0 + zLow, extent[4] - p0 + zHigh };
+  vtkNew<vtkFloatArray> coefficients;
+  if (!spline->GetCoefficients(grown, coefficients))
+  {
+    return false;
+  }
+  const float* in = coefficients->GetPointer(0);
+  const vtkIdType count = coefficients->GetNumberOfValues();
+  float low = count ? in[0] : 0.0f, high = low;
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    low = std::min(low, in[i]);
+    high = std::max(high, in[i]);
+  }
+  const double step = high > low ? (static_cast<double>(high) - low) / 4095.0 : 1.0;
+  map[0] = low;
+  map[1] = static_cast<float>(step);
+  const auto quantise = [&](float c)
+  {
+    const double q = std::floor((static_cast<double>(c) - low) / step + 0.5);
+    return std::min(4095.0, std::max(0.0, q));
+  };
+  const vtkIdType gx = grown[1] - grown[0] + 1, gy = grown[3] - grown[2] + 1;
+  texels->SetNumberOfComponents(1);
+  texels->SetNumberOfTuples(static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2]);
+  float* out = texels->GetPointer(0);
+  for (int z = 0; z < dims[2]; ++z)
+  {
+    const int even = 2 * (z - pad + pairs.First0) - zLow; // planes of the grown block
+    const float* evenRow = in + static_cast<vtkIdType>(even) * gy * gx;
+    const float* oddRow = evenRow - gy * gx;
+    for (vtkIdType xy = 0; xy < gx * gy; ++xy)
+    {
+      *out++ = static_cast<float>(quantise(evenRow[xy]) + 4096.0 * quantise(oddRow[xy]));
+    }
+  }
+  texels->Modified();
+  return true;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -170,7 +251,9 @@ std::string vtkBCCGLSLReconstruction::Library(
        << (number == QuinticBoxSpline && boxSplineForm != BoxSplineSampleLayout
               ? "#define BCC_BOX_SPLINE_SUB_LATTICES 1\n#define BCC_BOX_SPLINE_PAD " +
                 std::to_string(BoxSplinePadding) + "\n#define BCC_BOX_SPLINE_LINEAR_FETCHES " +
-                (boxSplineForm == BoxSplineLinearFetches ? "1\n" : "0\n")
+                (boxSplineForm == BoxSplineLinearFetches ? "1\n" : "0\n") +
+                "#define BCC_BOX_SPLINE_PAIRED " +
+                (boxSplineForm == BoxSplineTexelFetches ? "1\n" : "0\n")
               : std::string())
        << vtkBCCLatticeSampling << "\n"
        << family << "\n";
@@ -192,7 +275,7 @@ int vtkBCCGLSLReconstruction::SchemeFromName(vtkObject* reporter, const char* na
 //------------------------------------------------------------------------------
 bool vtkBCCGLSLReconstruction::BoxSplineCoefficients(vtkImageData* image,
   vtkDataArray* scalars, vtkFloatArray* coefficients, vtkCommand* progress,
-  vtkFloatArray* texels, int dims[3])
+  vtkFloatArray* texels, int dims[3], int form, float map[2])
 {
   vtkNew<vtkImageData> samples;
   samples->ShallowCopy(image);
@@ -209,14 +292,45 @@ bool vtkBCCGLSLReconstruction::BoxSplineCoefficients(vtkImageData* image,
   {
     return false;
   }
-  return !texels ||
-    FillSubLatticeBlocks(spline, image->GetExtent(), BoxSplinePadding, 1.0f, texels, dims);
+  if (!texels)
+  {
+    return true;
+  }
+  if (form == BoxSplineTexelFetches)
+  {
+    float unused[2];
+    return FillPairedTexels(
+      spline, image->GetExtent(), BoxSplinePadding, texels, dims, map ? map : unused);
+  }
+  if (map)
+  {
+    map[0] = 0.0f;
+    map[1] = 1.0f;
+  }
+  return FillSubLatticeBlocks(spline, image->GetExtent(), BoxSplinePadding, 1.0f, texels, dims);
 }
 
 //------------------------------------------------------------------------------
 void vtkBCCGLSLReconstruction::SubLatticeTextureDims(vtkImageData* image, int padding, int dims[3])
 {
   const SubLatticeBlocks blocks(image->GetExtent(), padding, dims);
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCGLSLReconstruction::BoxSplineTextureDims(vtkImageData* image, int form, int dims[3])
+{
+  if (form == BoxSplineTexelFetches)
+  {
+    const PairedTexels pairs(image->GetExtent(), BoxSplinePadding, dims);
+  }
+  else if (form == BoxSplineLinearFetches)
+  {
+    const SubLatticeBlocks blocks(image->GetExtent(), BoxSplinePadding, dims);
+  }
+  else
+  {
+    image->GetDimensions(dims);
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -74,12 +74,14 @@ public:
   /**
    * How the quintic box spline's GLSL evaluates a sample (the same value, up
    * to rounding, in each): BoxSplineSampleLayout, the coefficients stored like
-   * the samples and 32 texel fetches cell by cell along the diagonal;
-   * BoxSplineTexelFetches, the coefficients in the sub-lattice layout of
-   * BoxSplineCoefficients and value and gradient in the frame of the sorted
-   * fractions, 32 texel fetches; BoxSplineLinearFetches, the value's 32
-   * weights folded into 16 hardware linear fetches (needs linear filtering),
-   * the gradient as BoxSplineTexelFetches.
+   * the samples (float) and 32 texel fetches cell by cell along the diagonal;
+   * BoxSplineTexelFetches, value and gradient in the frame of the sorted
+   * fractions from the paired layout of BoxSplineCoefficients (each float
+   * texel a site and its partner as 12-bit fixed point: half the bytes of
+   * the samples' layout, 22 texel fetches); BoxSplineLinearFetches, the
+   * coefficients as two float sub-lattice grids and the value's 32 weights
+   * folded into 16 hardware linear fetches (needs linear filtering), the
+   * gradient by 32 texel fetches in the sorted frame.
    */
   enum BoxSplineForm
   {
@@ -115,19 +117,31 @@ public:
    * The interpolating quintic box spline coefficients of `scalars` (one
    * component, the samples of the BCC volume `image`) at the volume's own
    * sites, in point order, into `coefficients`; with `texels`, also the same
-   * set-up's coefficients in the sub-lattice layout of
-   * vtkBCCReconstructionBoxSpline.glsl (BCC_BOX_SPLINE_SUB_LATTICES): the two
-   * Cartesian sub-lattices stacked along z, dims (nx + 2P, ny + 2P, 2 B), B
-   * the planes of the larger sub-lattice plus 2P, P = BoxSplinePadding, the
-   * padding holding the CPU evaluator's own coefficients there (its boundary
-   * extension), so that the GPU reconstructs what
-   * vtkBCCQuinticBoxSplineInterpolator evaluates up to the faces. False when
-   * the prefilter fails. `progress`, when given, observes the prefilter's
-   * ProgressEvents.
+   * set-up's coefficients in the texture layout of `form` in
+   * vtkBCCReconstructionBoxSpline.glsl, dims BoxSplineTextureDims, each with
+   * P = BoxSplinePadding sites of padding per side holding the CPU
+   * evaluator's own coefficients there (its boundary extension), so that the
+   * GPU reconstructs what vtkBCCQuinticBoxSplineInterpolator evaluates up to
+   * the faces: BoxSplineLinearFetches, the two Cartesian sub-lattices stacked
+   * along z (BCC_BOX_SPLINE_SUB_LATTICES), dims (nx + 2P, ny + 2P, 2 B), B
+   * the planes of the larger sub-lattice plus 2P; BoxSplineTexelFetches, the
+   * paired layout (BCC_BOX_SPLINE_PAIRED), dims (nx + 2P, ny + 2P, about
+   * nz / 2 + 2P), each texel an even site and its odd partner quantised to
+   * 12 bits over the coefficients' range, `map` (offset, step) giving
+   * coefficient = map[0] + map[1] q (0 and 1 for the float layouts). False
+   * when the prefilter fails. `progress`, when given, observes the
+   * prefilter's ProgressEvents.
    */
   static bool BoxSplineCoefficients(vtkImageData* image, vtkDataArray* scalars,
     vtkFloatArray* coefficients, vtkCommand* progress = nullptr,
-    vtkFloatArray* texels = nullptr, int dims[3] = nullptr);
+    vtkFloatArray* texels = nullptr, int dims[3] = nullptr, int form = BoxSplineTexelFetches,
+    float map[2] = nullptr);
+
+  /**
+   * The dims of the quintic's texture in the layout of `form` (BoxSplineForm)
+   * for the BCC volume `image`, known before any coefficient is computed.
+   */
+  static void BoxSplineTextureDims(vtkImageData* image, int form, int dims[3]);
 
   /**
    * Makes `coefficients` report the finite range of `samples` (vtkDataArray's

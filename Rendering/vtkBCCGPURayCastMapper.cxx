@@ -519,6 +519,10 @@ public:
   CachedCoefficients BoxSpline;
   CachedCoefficients BoxSplineBlocks;
   int BoxSplineBlocksDims[3] = { 0, 0, 0 };
+  // The layout BoxSplineBlocks holds (vtkBCCGLSLReconstruction::BoxSplineForm) and its
+  // fixed-point map (offset, step) for the paired layout.
+  int BoxSplineBlocksForm = -1;
+  float BoxSplineMap[2] = { 0.0f, 1.0f };
 
   /** The dataset position of storage index 0 and the spacing (GetOccupancy). */
   void SetOccupancyGeometry(vtkImageData* input)
@@ -1180,7 +1184,7 @@ std::string vtkBCCGPURayCastMapper::PrepareCopy(vtkVolume* vol, BCCFrame& frame)
     const bool subLattices = this->QuinticEvaluation != QUINTIC_SAMPLE_LAYOUT;
     if ((held == this->Internals->BoxSpline.Array.GetPointer() && !(quintic && !subLattices)) ||
       (held == this->Internals->BoxSplineBlocks.Array.GetPointer() &&
-        !(quintic && subLattices)) ||
+        !(quintic && subLattices && this->Internals->BoxSplineBlocksForm == QuinticForm())) ||
       (held == this->Internals->TwoLattice.Array.GetPointer() &&
         frame.GLSLScheme != GLSL::TwoLatticeCubicBSpline))
     {
@@ -1330,10 +1334,13 @@ std::string vtkBCCGPURayCastMapper::TextureRefusal(vtkRenderer* ren, vtkVolume* 
                    "ParaView) or a coarser resampling.";
   if (quintic || twoLattice)
   {
-    if (subLattices || twoLattice)
+    if (subLattices)
     {
-      GLSL::SubLatticeTextureDims(frame.Input,
-        twoLattice ? GLSL::TwoLatticePadding : GLSL::BoxSplinePadding, texture.Dims);
+      GLSL::BoxSplineTextureDims(frame.Input, QuinticForm(), texture.Dims);
+    }
+    else if (twoLattice)
+    {
+      GLSL::SubLatticeTextureDims(frame.Input, GLSL::TwoLatticePadding, texture.Dims);
     }
     texture.Components = 1;
     texture.ScalarType = VTK_FLOAT;
@@ -1364,18 +1371,23 @@ bool vtkBCCGPURayCastMapper::UploadCoefficients(BCCFrame& frame)
   {
     // One set-up gives both layouts (the sub-lattice one with the prefilter's own boundary
     // extension in its padding): a stale sub-lattice array computes both again.
-    if (quinticSubLattices && !internals.BoxSplineBlocks.IsCurrent(input, scalars))
+    const int form = QuinticForm();
+    if (quinticSubLattices &&
+      (!internals.BoxSplineBlocks.IsCurrent(input, scalars) ||
+        internals.BoxSplineBlocksForm != form))
     {
       internals.BoxSpline.Invalidate();
+      internals.BoxSplineBlocks.Invalidate();
     }
     if (!internals.BoxSpline.Update(input, scalars, "BCCBoxSplineCoefficients",
           [&](vtkFloatArray* coefficients)
           {
             internals.Stages.Begin(internals.Stages.Coefficients);
+            internals.BoxSplineBlocksForm = quinticSubLattices ? form : -1;
             return GLSL::BoxSplineCoefficients(input, scalars, coefficients,
               internals.Stages.Forwarder(),
               quinticSubLattices ? internals.BoxSplineBlocks.Array.GetPointer() : nullptr,
-              internals.BoxSplineBlocksDims);
+              internals.BoxSplineBlocksDims, form, internals.BoxSplineMap);
           }))
     {
       vtkErrorMacro("Could not compute the quintic box spline coefficients.");
@@ -1564,6 +1576,7 @@ void vtkBCCGPURayCastMapper::InstallReconstruction(vtkVolume* vol, const BCCFram
     static_cast<float>(0.5 * spacing[1]), static_cast<float>(spacing[2]) };
   uniforms->SetUniform3f("bccDoubledSpacing", doubledSpacing);
   uniforms->SetUniformf("bccCosineLambda", 1.0f);
+  uniforms->SetUniform2f("bccBoxSplineMap", this->Internals->BoxSplineMap);
 }
 
 //------------------------------------------------------------------------------

@@ -8,3 +8,4 @@ uniform vec3 bccIndexOffset;
 uniform int bccFirstParity;
 uniform vec3 bccDoubledSpacing;
 uniform float bccCosineLambda;
+uniform vec2 bccBoxSplineMap; // the quintic's fixed-point coefficients (paired layout)

@@ -21,6 +21,9 @@
 #ifndef BCC_BOX_SPLINE_LINEAR_FETCHES
 #define BCC_BOX_SPLINE_LINEAR_FETCHES 0
 #endif
+#ifndef BCC_BOX_SPLINE_PAIRED
+#define BCC_BOX_SPLINE_PAIRED 0
+#endif
 
 #if BCC_BOX_SPLINE_SUB_LATTICES
 // Sub-lattice layout (vtkBCCGLSLReconstruction::BoxSplineCoefficients): the two Cartesian
@@ -47,6 +50,7 @@ struct bccBoxSplineFrame
   ivec3 E[3];   // the steps of L along the sorted axes (m axes 1, 2, 3: e1, e2, e3)
   ivec3 Base[2]; // texels of the sites P = (0,0,0) and P = (1,0,0) (the two blocks)
   ivec3 H[3];   // the texel steps of P along (1,1,0), (1,0,1), (0,1,1): (E0 + E1) / 2, ...
+  bool Odd;     // paired layout: L0 odd (Base[0] is then the texel of P = (1,0,0))
 };
 
 bccBoxSplineFrame bccBoxSplineSortedFrame(sampler3D volume, vec3 L)
@@ -71,9 +75,18 @@ bccBoxSplineFrame bccBoxSplineSortedFrame(sampler3D volume, vec3 L)
   frame.H[0] = (frame.E[0] + frame.E[1]) >> 1;
   frame.H[1] = (frame.E[0] + frame.E[2]) >> 1;
   frame.H[2] = (frame.E[1] + frame.E[2]) >> 1;
-  // Texel of site L of block s (the layout above): (L >> 1) + (pad, pad, pad - m0_s + s B).
-  int block = textureSize(volume, 0).z / 2;
   int s0 = L0.z & 1; // two's complement: negative planes too
+#if BCC_BOX_SPLINE_PAIRED
+  // Texel of the even site L (the paired layout below): (L >> 1) + (pad, pad, pad - m0_0); the
+  // even one of P = (0,0,0), (1,0,0) is the base, every other texel a step H from it.
+  frame.Odd = s0 == 1;
+  frame.Base[0] = ((frame.Odd ? L0 + frame.E[0] : L0) >> 1) +
+    ivec3(BCC_BOX_SPLINE_PAD, BCC_BOX_SPLINE_PAD, BCC_BOX_SPLINE_PAD - ((bccFirstParity + 1) >> 1));
+  frame.Base[1] = frame.Base[0];
+#else
+  // Texel of site L of block s (the layout above): (L >> 1) + (pad, pad, pad - m0_s + s B).
+  frame.Odd = false;
+  int block = textureSize(volume, 0).z / 2;
   for (int s = 0; s < 2; ++s)
   {
     int parity = s0 ^ s;
@@ -81,6 +94,7 @@ bccBoxSplineFrame bccBoxSplineSortedFrame(sampler3D volume, vec3 L)
     frame.Base[s] = (site >> 1) + ivec3(BCC_BOX_SPLINE_PAD, BCC_BOX_SPLINE_PAD,
       BCC_BOX_SPLINE_PAD - ((bccFirstParity - parity + 1) >> 1) + parity * block);
   }
+#endif
   return frame;
 }
 
@@ -200,6 +214,115 @@ vec4 bccBoxSplineSorted(sampler3D volume, vec3 L, bool derivatives)
   return sum;
 }
 
+#if BCC_BOX_SPLINE_PAIRED
+// Paired layout (vtkBCCGLSLReconstruction::BoxSplineCoefficients, BoxSplineTexelFetches): one
+// grid of texels, texel (x, y, z) for the even site L = 2 ((x, y, z + m0_0) - pad) and its odd
+// partner L + (1, 1, -1), the site P + (1,1,1) in every sorted frame (m + (1,1,1)). Each texel
+// holds the two coefficients as 12-bit fixed point, q_even + 4096 q_odd (an integer below 2^24,
+// exact in a float texel), coefficient = bccBoxSplineMap.x + bccBoxSplineMap.y q: 22 texel
+// fetches per sample for the 32 sites in every region and parity (the lines of P along
+// (1,1,1) pair up; scripts/quintic_fetch_pairs.py lists them and checks the addressing).
+
+/**
+ * The two coefficients (even site, odd partner) of the texel of the site that lies `even`
+ * (L0 even) or `odd` (L0 odd) steps H[0], H[1], H[2] from the frame's base.
+ */
+vec2 bccBoxSplinePair(sampler3D volume, bccBoxSplineFrame frame, ivec3 even, ivec3 odd)
+{
+  ivec3 steps = frame.Odd ? odd : even;
+  float v = texelFetch(volume,
+    frame.Base[0] + steps.x * frame.H[0] + steps.y * frame.H[1] + steps.z * frame.H[2], 0).r;
+  float high = floor(v * (1.0 / 4096.0));
+  return vec2(v - 4096.0 * high, high);
+}
+
+/**
+ * (df/dy1, df/dy2, df/dy3, f) at doubled lattice coordinates L (paired layout), 22 texel
+ * fetches; with `derivatives` false only f (the other components 0).
+ */
+vec4 bccBoxSplinePaired(sampler3D volume, vec3 L, bool derivatives)
+{
+  bccBoxSplineFrame frame = bccBoxSplineSortedFrame(volume, L);
+  vec3 F = frame.F;
+  vec4 sum = vec4(0.0);
+  vec2 u0 = bccBoxSplinePair(volume, frame, ivec3(0, 0, 0), ivec3(-1, -1, 0));
+  float c000 = frame.Odd ? u0.y : u0.x;
+  vec2 u1 = bccBoxSplinePair(volume, frame, ivec3(0, -1, 0), ivec3(0, -1, 1));
+  float c010 = frame.Odd ? u1.x : u1.y;
+  vec2 u2 = bccBoxSplinePair(volume, frame, ivec3(-1, 0, 0), ivec3(-1, 0, 1));
+  float c001 = frame.Odd ? u2.x : u2.y;
+  vec2 u3 = bccBoxSplinePair(volume, frame, ivec3(0, 0, 1), ivec3(-1, -1, 1));
+  float c011 = frame.Odd ? u3.y : u3.x;
+  vec2 u4 = bccBoxSplinePair(volume, frame, ivec3(0, 0, -1), ivec3(0, 0, 0));
+  float c100 = frame.Odd ? u4.x : u4.y;
+  vec2 u5 = bccBoxSplinePair(volume, frame, ivec3(1, 0, 0), ivec3(0, -1, 0));
+  float c110 = frame.Odd ? u5.y : u5.x;
+  vec2 u6 = bccBoxSplinePair(volume, frame, ivec3(0, 1, 0), ivec3(-1, 0, 0));
+  float c101 = frame.Odd ? u6.y : u6.x;
+  vec2 u7 = bccBoxSplinePair(volume, frame, ivec3(1, 1, -1), ivec3(0, 0, 1));
+  float c111 = frame.Odd ? u7.x : u0.y;
+  bccBoxSplineCell(F, vec3(0.0, 0.0, 0.0), 0.0, 1.0 - F.x, true,
+    vec4(c000, c010, c001, c011), vec4(c100, c110, c101, c111), derivatives, sum);
+  vec2 u8 = bccBoxSplinePair(volume, frame, ivec3(1, 0, -1), ivec3(0, 0, -1));
+  float c200 = frame.Odd ? u8.y : u7.x;
+  vec2 u9 = bccBoxSplinePair(volume, frame, ivec3(0, 1, -1), ivec3(1, 0, 0));
+  float c210 = frame.Odd ? u9.x : u8.y;
+  vec2 u10 = bccBoxSplinePair(volume, frame, ivec3(1, 1, 0), ivec3(0, 1, 0));
+  float c201 = frame.Odd ? u10.x : u9.y;
+  float c211 = frame.Odd ? u4.y : u10.x;
+  bccBoxSplineCell(F, vec3(1.0, 0.0, 0.0), 1.0 - F.x, 1.0 - F.y, true,
+    vec4(c100, c110, c101, c111), vec4(c200, c210, c201, c211), derivatives, sum);
+  vec2 u11 = bccBoxSplinePair(volume, frame, ivec3(1, -1, 0), ivec3(1, -1, 1));
+  float c120 = frame.Odd ? u11.x : u11.y;
+  vec2 u12 = bccBoxSplinePair(volume, frame, ivec3(1, 0, 1), ivec3(1, -1, 0));
+  float c121 = frame.Odd ? u1.y : u12.x;
+  vec2 u13 = bccBoxSplinePair(volume, frame, ivec3(2, 0, 0), ivec3(1, 0, 1));
+  float c220 = frame.Odd ? u12.y : u13.x;
+  float c221 = frame.Odd ? u13.x : u5.y;
+  bccBoxSplineCell(F, vec3(1.0, 1.0, 0.0), 1.0 - F.y, 1.0 - F.z, true,
+    vec4(c110, c120, c111, c121), vec4(c210, c220, c211, c221), derivatives, sum);
+  vec2 u14 = bccBoxSplinePair(volume, frame, ivec3(0, 1, 1), ivec3(0, 0, 2));
+  float c112 = frame.Odd ? u2.y : u14.x;
+  float c122 = frame.Odd ? u14.x : u3.y;
+  vec2 u15 = bccBoxSplinePair(volume, frame, ivec3(1, 1, 1), ivec3(0, 1, 1));
+  float c212 = frame.Odd ? u15.x : u6.y;
+  float c222 = frame.Odd ? u7.y : u15.x;
+  bccBoxSplineCell(F, vec3(1.0, 1.0, 1.0), 1.0 - F.z, 1.0, true,
+    vec4(c111, c121, c112, c122), vec4(c211, c221, c212, c222), derivatives, sum);
+  bccBoxSplineCell(F, vec3(1.0, 1.0, 1.0), 1.0, 2.0 - F.x, false,
+    vec4(c111, c121, c112, c122), vec4(c211, c221, c212, c222), derivatives, sum);
+  vec2 u16 = bccBoxSplinePair(volume, frame, ivec3(2, 1, 0), ivec3(1, 1, 0));
+  float c311 = frame.Odd ? u16.x : u7.y;
+  float c321 = frame.Odd ? u9.y : u16.x;
+  vec2 u17 = bccBoxSplinePair(volume, frame, ivec3(1, 2, 0), ivec3(1, 1, 1));
+  float c312 = frame.Odd ? u10.y : u17.x;
+  float c322 = frame.Odd ? u17.x : u10.y;
+  bccBoxSplineCell(F, vec3(2.0, 1.0, 1.0), 2.0 - F.x, 2.0 - F.y, false,
+    vec4(c211, c221, c212, c222), vec4(c311, c321, c312, c322), derivatives, sum);
+  vec2 u18 = bccBoxSplinePair(volume, frame, ivec3(2, 0, 1), ivec3(1, 0, 2));
+  float c231 = frame.Odd ? u11.y : u18.x;
+  float c232 = frame.Odd ? u18.x : u12.y;
+  vec2 u19 = bccBoxSplinePair(volume, frame, ivec3(2, 1, 1), ivec3(2, 0, 1));
+  float c331 = frame.Odd ? u19.x : u13.y;
+  float c332 = frame.Odd ? u13.y : u19.x;
+  bccBoxSplineCell(F, vec3(2.0, 2.0, 1.0), 2.0 - F.y, 2.0 - F.z, false,
+    vec4(c221, c231, c222, c232), vec4(c321, c331, c322, c332), derivatives, sum);
+  vec2 u20 = bccBoxSplinePair(volume, frame, ivec3(1, 1, 2), ivec3(0, 1, 2));
+  float c223 = frame.Odd ? u20.x : u14.y;
+  float c233 = frame.Odd ? u14.y : u20.x;
+  vec2 u21 = bccBoxSplinePair(volume, frame, ivec3(1, 2, 1), ivec3(1, 1, 2));
+  float c323 = frame.Odd ? u15.y : u21.x;
+  float c333 = frame.Odd ? u21.x : u15.y;
+  bccBoxSplineCell(F, vec3(2.0, 2.0, 2.0), 2.0 - F.z, 2.0, false,
+    vec4(c222, c232, c223, c233), vec4(c322, c332, c323, c333), derivatives, sum);
+  sum.xyz = frame.Axes * sum.xyz; // d/dF of rank k is d/dy of the axis of rank k
+  // The weights sum to 1: the map of the fixed-point coefficients applies once.
+  sum *= bccBoxSplineMap.y;
+  sum.w += bccBoxSplineMap.x;
+  return sum;
+}
+#endif
+
 #if BCC_BOX_SPLINE_LINEAR_FETCHES
 // All 32 weights of the sorted frame are positive (box splines are): two neighbours of one
 // sub-lattice block fold into one hardware linear fetch between them, weight w_a + w_b at the
@@ -296,17 +419,29 @@ float bccBoxSplineLinear(sampler3D volume, vec3 L)
 
 vec4 bccReconstruct(sampler3D volume, vec3 tc)
 {
-#if BCC_BOX_SPLINE_LINEAR_FETCHES
+#if BCC_BOX_SPLINE_PAIRED
+  return vec4(bccBoxSplinePaired(volume, bccLatticeCoordinates(tc), false).w);
+#elif BCC_BOX_SPLINE_LINEAR_FETCHES
   return vec4(bccBoxSplineLinear(volume, bccLatticeCoordinates(tc)));
 #else
   return vec4(bccBoxSplineSorted(volume, bccLatticeCoordinates(tc), false).w);
 #endif
 }
 
+/** (df/dX, df/dY, df/dZ, f) at doubled lattice coordinates L: value and gradient in one pass. */
+vec4 bccBoxSplineValueGradient(sampler3D volume, vec3 L)
+{
+#if BCC_BOX_SPLINE_PAIRED
+  vec4 d = bccBoxSplinePaired(volume, L, true);
+#else
+  vec4 d = bccBoxSplineSorted(volume, L, true);
+#endif
+  return vec4(0.5 * (d.x + d.y), 0.5 * (d.x + d.z), -0.5 * (d.y + d.z), d.w);
+}
+
 vec3 bccReconstructGradient(sampler3D volume, vec3 tc, int c)
 {
-  vec4 d = bccBoxSplineSorted(volume, bccLatticeCoordinates(tc), true);
-  return vec3(0.5 * (d.x + d.y), 0.5 * (d.x + d.z), -0.5 * (d.y + d.z));
+  return bccBoxSplineValueGradient(volume, bccLatticeCoordinates(tc)).xyz;
 }
 #else
 // Samples' layout: the coefficients stored like the samples (bccSite, clamped at the faces).

@@ -198,6 +198,81 @@ def glsl_sorted_lines():
             corners(1))
 
 
+def pair_key(P, odd):
+    """The site of P's paired texel (an even L site: lo, its partner P + (1,1,1) hi) when the
+    frame's base L0 has parity `odd`: P itself when L(P) is even, else P - (1,1,1)."""
+    return P if (sum(P) & 1) == odd else tuple(p - 1 for p in P)
+
+
+def paired_slots():
+    """The texels of the paired half-float layout for each base parity, in first-use order
+    (the cells' order of bccBoxSplineSorted), and the sites in that order."""
+    order = []
+    for k, _, _, _ in PIECES:
+        C = CELLS[k]
+        for p in [(C[0] + ex, C[1] + ey, C[2] + ez) for ex in (0, 1) for ez in (0, 1) for ey in (0, 1)]:
+            if p not in order:
+                order.append(p)
+    slots = {0: [], 1: []}
+    for p in order:
+        for odd in (0, 1):
+            if pair_key(p, odd) not in slots[odd]:
+                slots[odd].append(pair_key(p, odd))
+    return order, slots
+
+
+def check_paired_addressing(rng):
+    """Every site's slot texel is its lattice site's texel, (L >> 1) + (0, 0, L.z & 1), in every
+    region and base parity (random bases and axis orders)."""
+    order, slots = paired_slots()
+    unit = {0: (1, 1, 1), 1: (1, -1, -1), 2: (-1, 1, -1)}
+    for _ in range(200):
+        L0 = tuple(int(v) for v in rng.integers(-20, 20, 3))
+        L0 = tuple(v - (v & 1) + (L0[0] & 1) for v in L0)  # one parity on every axis
+        perm = rng.permutation(3)
+        E = [np.array(unit[a]) for a in perm]
+        odd = L0[2] & 1
+        site = lambda P: np.array(L0) + sum(P[k] * E[k] for k in range(3))
+        texel = lambda L: (L >> 1) + np.array([0, 0, L[2] & 1])
+        base = texel(site((0, 0, 0) if odd == 0 else (1, 0, 0)))
+        H = [(E[0] + E[1]) >> 1, (E[0] + E[2]) >> 1, (E[1] + E[2]) >> 1]
+        for P in order:
+            q = pair_key(P, odd)
+            block, st = site_steps(q)
+            assert block == odd
+            t = base + st[0] * H[0] + st[1] * H[1] + st[2] * H[2]
+            assert (t == texel(site(P))).all() and ((site(P)[2] & 1) == (0 if q == P else 1))
+    return len(slots[0]), len(slots[1])
+
+
+def glsl_paired_lines():
+    """bccBoxSplinePaired's lines: pair fetch j takes slot j of the base parity's list; each
+    cell's corners are taken as soon as their fetches are done."""
+    order, slots = paired_slots()
+    name = lambda p: "c%d%d%d" % p
+    fetched, named = 0, set()
+    for k, lo, hi, rising in PIECES:
+        C = CELLS[k]
+        for p in [(C[0] + ex, C[1] + ey, C[2] + ez) for ex in (0, 1) for ez in (0, 1) for ey in (0, 1)]:
+            if p in named:
+                continue
+            a, b = slots[0].index(pair_key(p, 0)), slots[1].index(pair_key(p, 1))
+            while fetched <= max(a, b):
+                sa, sb = site_steps(slots[0][fetched])[1], site_steps(slots[1][fetched])[1]
+                yield "  vec2 u%d = bccBoxSplinePair(volume, frame, ivec3(%d, %d, %d), ivec3(%d, %d, %d));" % (
+                    (fetched,) + sa + sb)
+                fetched += 1
+            even = (sum(p) & 1) == 0
+            yield "  float %s = frame.Odd ? u%d.%s : u%d.%s;" % (
+                name(p), b, "y" if even else "x", a, "x" if even else "y")
+            named.add(p)
+        corners = lambda ex: "vec4(%s)" % ", ".join(
+            name((C[0] + ex, C[1] + ey, C[2] + ez)) for ez in (0, 1) for ey in (0, 1))
+        yield "  bccBoxSplineCell(F, vec3(%s), %s, %s, %s,\n    %s, %s, derivatives, sum);" % (
+            ", ".join("%.1f" % x for x in C), lo, hi, "true" if rising else "false", corners(0),
+            corners(1))
+
+
 def main():
     rng = np.random.default_rng(2023)
     points = rng.random((200, 3)) * 6 - 3
@@ -253,6 +328,11 @@ def main():
         worst = max(worst, abs(sorted_value(F, c) - exact))
     print("2-point Gauss-Legendre plus the quartic's error term against the weights: %.1e" % worst)
     for line in glsl_sorted_lines():
+        print(line)
+
+    print("paired half-float texels (even site, partner + (1,1,1)): %d and %d fetches for the "
+          "two base parities, addressing checked" % check_paired_addressing(rng))
+    for line in glsl_paired_lines():
         print(line)
 
     pairs = matching(frozenset(SITES))

@@ -1,8 +1,10 @@
 """The quintic box spline's three GPU evaluations (vtkBCCGPURayCastMapper.QuinticEvaluation).
 
-The sub-lattice texel form (value and gradient in the sorted frame, 32 texel fetches) and the 16
-hardware linear fetches reconstruct the same function: their images agree to 8-bit rounding on
-every blend mode, shaded, with an odd first plane and with empty-space skipping off. The
+The paired texel form (value and gradient in the sorted frame, 22 texel fetches of a site and its
+partner as 12-bit fixed point) and the 16 hardware linear fetches (float sub-lattice grids)
+reconstruct the same function: their images agree to 8-bit rounding on every blend mode, shaded,
+with an odd first plane and with empty-space skipping off (iso-surfaces but for the few rays that
+graze the surface within the quantisation). The
 sample-layout form (32 texel fetches cell by cell) clamps its coefficients at the faces, the
 sub-lattice texture's padding holds the CPU evaluator's own (its boundary extension): the
 layouts agree farther than the kernel's reach from the faces, and the sub-lattice forms equal
@@ -11,6 +13,8 @@ oblique rays agrees with the maximum of vtkBCCQuinticBoxSplineInterpolator.Evalu
 same rays (the reconstruction, not only the image, is the CPU kernel's). Needs a display (run
 under xvfb-run).
 """
+import re
+
 import numpy as np
 import pytest
 import vtkbcc
@@ -63,27 +67,63 @@ def test_the_sub_lattice_forms_give_the_same_image(bcc, case):
               for form in FORMS}
     reference = images["texel-fetches"]
     assert reference.max() > 0.2  # something is drawn
-    assert np.abs(images["linear-fetches"] - reference).max() <= 2.0 / 255.0 + 1e-9
+    difference = np.abs(images["linear-fetches"] - reference).max(axis=2)
+    if mode == "isosurface":
+        # The texel form's 12-bit coefficients move values by at most half a step (about
+        # 1e-4 of the range here): only rays that graze the surface may hit or miss it.
+        assert np.mean(difference > 2.0 / 255.0 + 1e-9) <= 1e-3
+    else:
+        assert difference.max() <= 2.0 / 255.0 + 1e-9
 
 
 def test_switching_forms_on_one_mapper(bcc):
-    """The uploaded texture follows the form (sub-lattice grids, samples' layout) and back."""
+    """The uploaded texture follows the form (paired texels, float sub-lattice grids, samples'
+    layout) and back."""
     prop = transfer_function(ramp=(0.45, 0.55))
     mapper = Mapper()
     mapper.SetSchemeByName("quintic-box-spline")
     scene = VolumeScene(bcc, mapper, prop, SIZE)
     point_camera(scene.renderer.GetActiveCamera())
     images = []
-    for form in ("sample-layout", "linear-fetches", "sample-layout", "texel-fetches"):
+    for form in ("sample-layout", "linear-fetches", "sample-layout", "texel-fetches",
+                 "linear-fetches", "texel-fetches"):
         mapper.SetQuinticEvaluation(FORMS[form])
         images.append(scene.rgb())
     mapper.SetSchemeByName("barycentric")
     barycentric = scene.rgb()
     assert np.array_equal(images[2], images[0])  # the samples' layout again
+    assert np.array_equal(images[4], images[1])  # the float grids again after the paired texels
+    assert np.array_equal(images[5], images[3])
     assert np.abs(images[3] - images[1]).max() <= 2.0 / 255.0 + 1e-9
     # inside the faces' reach the layouts agree (the samples' layout clamps at the faces)
     assert np.mean(np.abs(images[1] - images[0]) <= 2.0 / 255.0 + 1e-9) > 0.9
     assert np.abs(barycentric - images[1]).max() > 10.0 / 255.0
+
+
+def test_the_paired_texture_holds_half_the_bytes(bcc, monkeypatch):
+    """The default form's texture (two 12-bit coefficients per float texel) takes about half the
+    bytes of the float sub-lattice grids: read from the refusal of a texture budget below both
+    (vtkBCCTextureLimits' VTKBCC_MAX_TEXTURE_BYTES testing hook)."""
+    from vtkbcc import io as bccio
+
+    monkeypatch.setenv("VTKBCC_MAX_TEXTURE_BYTES", "1000")
+    named = {}
+    for form in ("texel-fetches", "linear-fetches"):
+        mapper = Mapper()
+        assert mapper.SetSchemeByName("quintic-box-spline")
+        mapper.SetQuinticEvaluation(FORMS[form])
+        scene = VolumeScene(bcc, mapper, transfer_function(), 48)
+        with bccio.capture_vtk_errors(mapper) as errors:
+            scene.rgb()
+        assert len(errors) == 1, errors
+        texels = re.search(r"(\d+) x (\d+) x (\d+) texels", errors[0])
+        named[form] = int(re.search(r"B each: (\d+) bytes", errors[0]).group(1))
+        assert named[form] == 4 * np.prod([int(g) for g in texels.groups()])
+    # both pad by BoxSplinePadding sites per side; the paired grid has one plane of texels per
+    # two planes of samples
+    assert named["texel-fetches"] <= 0.55 * named["linear-fetches"]
+    nx, ny, nz = bcc.GetDimensions()
+    assert named["texel-fetches"] <= 4 * (nx + 6) * (ny + 6) * (nz // 2 + 7)
 
 
 def random_volume(dims=(12, 12, 24), seed=19):

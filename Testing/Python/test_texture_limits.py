@@ -93,18 +93,19 @@ def max_side(display_keeper):  # noqa: F811
     return side
 
 
-@pytest.mark.parametrize("make,per_sample", [
-    (lambda: gpu(), 1), (lambda: gpu("quintic-box-spline"), 4), (lambda: slicing(), 1)],
+@pytest.mark.parametrize("make,per_sample,planes_per_texel", [
+    (lambda: gpu(), 1, 1), (lambda: gpu("quintic-box-spline"), 2, 2), (lambda: slicing(), 1, 1)],
     ids=["gpu-barycentric", "gpu-quintic", "slicing-3d"])
-def test_thin_volume_over_the_real_side_limit(max_side, make, per_sample):
-    dims = (3, 3, max_side + 5)
+def test_thin_volume_over_the_real_side_limit(max_side, make, per_sample, planes_per_texel):
+    # (the quintic's default paired layout holds two planes per texel plane)
+    dims = (3, 3, planes_per_texel * max_side + 5)
     volume = bcc_volume(dims)
     scene = VolumeScene(volume, make(), transfer_function(opacity=1.0, unit=0.5), 48)
     errors, lit = frame(scene)
     text = refusal(errors, "GL_MAX_3D_TEXTURE_SIZE is %d" % max_side)
-    # (the quintic's sub-lattice layout pads the coefficients a little)
+    # (the quintic's layout pads the coefficients a little)
     along = re.search(r"(\d+) texels along z", text)
-    assert along and int(along.group(1)) >= dims[2], text
+    assert along and int(along.group(1)) * planes_per_texel >= dims[2], text
     assert "vtkBCCExtractVOI" in text, text
     assert named_bytes(text) >= per_sample * volume.GetNumberOfPoints()
     assert lit == 0.0  # an empty frame, not a wrong one
@@ -152,7 +153,7 @@ def test_cartesian_input_side_limit_hook(monkeypatch, display_keeper):  # noqa: 
 OUT_OF_MEMORY = {
     # the texture the GPU ray caster's superclass uploads is probed
     "gpu-barycentric": (lambda: gpu(), "volume texture", 1),
-    "gpu-quintic": (lambda: gpu("quintic-box-spline"), "float coefficient texture", 4),
+    "gpu-quintic": (lambda: gpu("quintic-box-spline"), "float coefficient texture", 2),
     # the mappers' own uploads read the error flag
     "slicing-3d": (lambda: slicing(), "volume texture", 1),
     "projected-tetrahedra": (lambda: vtkbcc.vtkBCCProjectedTetrahedraMapper(),
