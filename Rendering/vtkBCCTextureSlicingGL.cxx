@@ -48,7 +48,7 @@ const std::vector<float>& DataOf(const Samples& samples, Content content, std::v
   }
   if (content == Content::Coefficients)
   {
-    return samples.Coefficients;
+    return samples.BoxSplinePairs;
   }
   if (content == Content::TwoLatticeCoefficients)
   {
@@ -435,6 +435,7 @@ std::string vtkBCCTextureSlicingGL::UploadVolume(
   if (axis == 2)
   {
     std::copy_n(content == Content::TwoLatticeCoefficients ? samples.TwoLatticeDims
+        : content == Content::Coefficients                 ? samples.BoxSplinePairsDims
                                                            : samples.Dims,
       3, limits.Dims);
   }
@@ -466,6 +467,10 @@ std::string vtkBCCTextureSlicingGL::UploadVolume(
     {
       // Two stacked sub-lattice grids over the same lattice (the shader's layout).
       std::copy_n(samples.TwoLatticeDims, 3, v.Dims);
+    }
+    else if (content == Content::Coefficients)
+    {
+      std::copy_n(samples.BoxSplinePairsDims, 3, v.Dims); // the quintic's paired layout
     }
   }
   else
@@ -699,7 +704,11 @@ vtkShaderProgram* vtkBCCTextureSlicingGL::ReadyProgram(
   std::string library = vtkBCCLatticeUniforms;
   if (frame.ThreeD && frame.BCC)
   {
-    library += std::string("\n") + vtkBCCGLSLReconstruction::Library(frame.Scheme, !frame.Nearest);
+    // The quintic box spline in the sorted frame on its paired texture (the ray caster's
+    // default form; the mapper uploads that layout).
+    library += std::string("\n") +
+      vtkBCCGLSLReconstruction::Library(
+        frame.Scheme, !frame.Nearest, vtkBCCGLSLReconstruction::BoxSplineTexelFetches);
   }
   else
   {
@@ -760,6 +769,11 @@ void vtkBCCTextureSlicingGL::SetUniforms(vtkShaderProgram* program, vtkRenderer*
   program->SetUniform1iv("bccAxes", 3, v.Axes);
   set3("bccDoubledSpacing", doubled);
   program->SetUniformf("bccCosineLambda", 1.0f);
+  program->SetUniform2f("bccBoxSplineMap", samples.BoxSplineMap);
+  // The points a fragment reconstructs the quintic at (vtkBCCTextureSlicingFS.glsl,
+  // BCC_ONE_EVALUATION): its own, the slab's back (iso-surface, pre-integration), the hit.
+  program->SetUniformi("bccEvaluations",
+    frame.Blend == 4 ? (frame.Shading != 0 ? 3 : 2) : (frame.Classification == 2 ? 2 : 1));
   // The frame.
   set3("sliceNormal", frame.SliceNormal);
   program->SetUniformf("sliceSpacing", static_cast<float>(frame.Spacing));

@@ -68,7 +68,7 @@ public:
   {
     None,
     Scalar,         ///< 1 component: the scalar
-    Coefficients,   ///< 1: the quintic box spline's prefiltered coefficients
+    Coefficients,   ///< 1: the quintic box spline's (vtkBCCGLSLReconstruction paired layout)
     TwoLatticeCoefficients, ///< 1: the two-lattice cubic B-spline's (vtkBCCGLSLReconstruction layout)
     ScalarGradient, ///< 4: scalar, gradient (data units)
     Classified      ///< 4: associated colour and opacity per unit distance
@@ -92,7 +92,10 @@ public:
     std::vector<float> Values;       ///< one per sample
     std::vector<float> Gradients;    ///< three per sample (when built)
     std::vector<float> Classified;   ///< associated RGBA per sample (when built)
-    std::vector<float> Coefficients; ///< quintic box spline (when built)
+    std::vector<float> Coefficients; ///< quintic box spline at the samples' sites (when built)
+    std::vector<float> BoxSplinePairs; ///< the same in its texture (the paired layout)
+    int BoxSplinePairsDims[3] = { 0, 0, 0 }; ///< that texture's dimensions
+    float BoxSplineMap[2] = { 0.0f, 1.0f }; ///< its fixed-point map (offset, step)
     std::vector<float> TwoLattice;   ///< two-lattice cubic B-spline (when built)
     int TwoLatticeDims[3] = { 0, 0, 0 }; ///< its texture: two stacked sub-lattice grids
     vtkMTimeType DataTime = 0, GradientTime = 0, ClassifiedTime = 0;

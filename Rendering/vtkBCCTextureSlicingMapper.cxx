@@ -242,6 +242,7 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::Analyse(vtkImageData* image, vtkD
   this->GradientKey.clear();
   this->ClassifiedKey.clear();
   this->Samples.Coefficients.clear();
+  this->Samples.BoxSplinePairs.clear();
   this->Samples.TwoLattice.clear();
   this->Samples.DataTime = Stamp();
   this->StacksStale = true;
@@ -352,15 +353,21 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::BuildCoefficients(vtkImageData* i
     return true;
   }
   this->Begin(this->Stage.Derived);
+  // The sites' coefficients (the skipping grid's array) and the paired texture, from one
+  // set-up.
   vtkNew<vtkFloatArray> coefficients;
-  if (!vtkBCCGLSLReconstruction::BoxSplineCoefficients(
-        image, this->Scalars, coefficients, this->Forwarder()) ||
+  vtkNew<vtkFloatArray> texels;
+  if (!vtkBCCGLSLReconstruction::BoxSplineCoefficients(image, this->Scalars, coefficients,
+        this->Forwarder(), texels, this->Samples.BoxSplinePairsDims,
+        vtkBCCGLSLReconstruction::BoxSplineTexelFetches, this->Samples.BoxSplineMap) ||
     static_cast<std::size_t>(coefficients->GetNumberOfTuples()) != this->Samples.Values.size())
   {
     return false;
   }
   this->Samples.Coefficients.assign(coefficients->GetPointer(0),
     coefficients->GetPointer(0) + this->Samples.Values.size());
+  this->Samples.BoxSplinePairs.assign(
+    texels->GetPointer(0), texels->GetPointer(0) + texels->GetNumberOfTuples());
   return true;
 }
 
@@ -1561,9 +1568,10 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::UploadTexture(
   const bool linear = !frame.Nearest;
   if (self->Mode == MODE_3D)
   {
-    // (The two-lattice texture has one layout: no re-laid volume.)
+    // (The sub-lattice textures of the two-lattice spline and the quintic have one layout:
+    // no re-laid volume.)
     frame.VolumeAxis = frame.BCC && self->ShearAlongView &&
-        frame.Texture != Content::TwoLatticeCoefficients
+        frame.Texture != Content::TwoLatticeCoefficients && frame.Texture != Content::Coefficients
       ? frame.StackAxis
       : 2;
     this->LastShearAxis = frame.VolumeAxis;

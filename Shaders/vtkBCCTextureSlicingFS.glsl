@@ -126,6 +126,30 @@ vec4 sampleVolume(vec3 pos)
 #endif
 }
 
+#ifndef BCC_BOX_SPLINE_PAIRED
+#define BCC_BOX_SPLINE_PAIRED 0
+#endif
+// The quintic box spline's sorted-frame form (vtkBCCReconstructionBoxSpline.glsl, paired layout)
+// is long, and every inlined copy adds to llvmpipe's compile time: a fragment that needs it at
+// several points (slab back, iso-surface hit, gradient) reconstructs them in one loop whose trip
+// count, the uniform bccEvaluations, the compiler cannot know (no unrolled copies).
+#define BCC_ONE_EVALUATION (BCC_SLICING_MODE == 3 && BCC_LATTICE == 1 && BCC_BOX_SPLINE_PAIRED)
+#if BCC_ONE_EVALUATION
+uniform int bccEvaluations; // 1, 2 (slab back) or 3 (and the iso-surface hit)
+
+/**
+ * (gradient in data coordinates, value) of the quintic at data position pos; a point beyond the
+ * samples' box (a slab's back) takes the value on its face, so the fetches stay in the padding.
+ */
+vec4 quinticAt(vec3 pos, bool gradient)
+{
+  vec3 L = bccLatticeCoordinates(toTexture(clamp(pos, boundsLo, boundsHi)));
+  vec4 d = bccBoxSplinePaired(bccVolume, L, gradient);
+  vec3 g = vec3(0.5 * (d.x + d.y), 0.5 * (d.x + d.z), -0.5 * (d.y + d.z));
+  return vec4(fromTexture(g / bccDoubledSpacing), d.w);
+}
+#endif
+
 #if BCC_SHADING != 0
 /** Gradient of the scalar in data coordinates at pos. */
 vec3 gradientAt(vec3 pos)
@@ -221,7 +245,36 @@ void main()
   vec3 dir = perspective != 0 ? normalize(dataPos - cameraData) : viewDirection;
   // The length of this fragment's slab along its ray.
   float len = sliceSpacing / max(abs(dot(dir, sliceNormal)), 1e-3);
+#if BCC_ONE_EVALUATION
+  // Point 0 the fragment's (with the gradient for shaded composite and pre-integration), 1 the
+  // slab's back, 2 the iso-surface's hit between them (the gradient).
+  vec4 at0 = vec4(0.0), at1 = vec4(0.0), at2 = vec4(0.0);
+  vec3 point = dataPos;
+  for (int e = 0; e < bccEvaluations; ++e)
+  {
+    vec4 r = quinticAt(point, e == 2 || (e == 0 && BCC_SHADING != 0 && BCC_BLEND == 0));
+    if (e == 0)
+    {
+      at0 = r;
+      point = dataPos + dir * len;
+    }
+    else if (e == 1)
+    {
+      at1 = r;
+#if BCC_BLEND == 4
+      float u0 = (at0.w - scalarShift) * scalarScale, u1 = (at1.w - scalarShift) * scalarScale;
+      point = dataPos + dir * len * clamp(u1 != u0 ? (isoValue - u0) / (u1 - u0) : 0.0, 0.0, 1.0);
+#endif
+    }
+    else
+    {
+      at2 = r;
+    }
+  }
+  vec4 v = vec4(at0.w);
+#else
   vec4 v = sampleVolume(dataPos);
+#endif
 
 #if BCC_CLASSIFICATION == 1
   // Pre-classified: v is associated (colour x opacity, opacity) per unit distance.
@@ -249,7 +302,11 @@ void main()
   // The surface crosses this slab when the iso value lies between the front
   // and the back scalar (half-open, so a crossing on a slice counts once).
   vec3 back = dataPos + dir * len;
+#if BCC_ONE_EVALUATION
+  float ub = (at1.w - scalarShift) * scalarScale;
+#else
   float ub = (sampleVolume(back).x - scalarShift) * scalarScale;
+#endif
   if (!bccFinite(ub) || ((u < isoValue) == (ub < isoValue)))
   {
     discard;
@@ -260,13 +317,19 @@ void main()
   {
     discard;
   }
-#if BCC_SHADING != 0
+#if BCC_SHADING != 0 && BCC_ONE_EVALUATION
+  c.rgb = shade(c.rgb, at2.xyz, dir, hit, 1.0);
+#elif BCC_SHADING != 0
   c.rgb = shade(c.rgb, gradientAt(hit), dir, hit, 1.0);
 #endif
   fragOutput0 = vec4(c.rgb * c.a, c.a);
 #elif BCC_CLASSIFICATION == 2
   // Thesis 4.4: the slab between this slice and the next one behind it.
+#if BCC_ONE_EVALUATION
+  float ub = (at1.w - scalarShift) * scalarScale;
+#else
   float ub = (sampleVolume(dataPos + dir * len).x - scalarShift) * scalarScale;
+#endif
   if (!bccFinite(ub))
   {
     discard;
@@ -277,7 +340,9 @@ void main()
   {
     discard;
   }
-#if BCC_SHADING != 0
+#if BCC_SHADING != 0 && BCC_ONE_EVALUATION
+  c.rgb = shade(c.rgb, at0.xyz, dir, dataPos, c.a);
+#elif BCC_SHADING != 0
   c.rgb = shade(c.rgb, gradientAt(dataPos), dir, dataPos, c.a);
 #endif
   fragOutput0 = c;
@@ -288,7 +353,9 @@ void main()
   {
     discard;
   }
-#if BCC_SHADING != 0
+#if BCC_SHADING != 0 && BCC_ONE_EVALUATION
+  c.rgb = shade(c.rgb, at0.xyz, dir, dataPos, 1.0);
+#elif BCC_SHADING != 0
   c.rgb = shade(c.rgb, gradientAt(dataPos), dir, dataPos, 1.0);
 #endif
   fragOutput0 = vec4(c.rgb * a, a);

@@ -281,3 +281,82 @@ def test_values_within_two_samples_of_each_face_are_the_cpu_kernels(face):
             assert hit.sum() > 100
         error = np.abs(gpu - np.clip(cpu, 0.0, 1.0))[hit]
         assert error.max() <= 2.0 / 255.0, (form, error.max() * 255, np.sort(error)[-5:] * 255)
+
+
+SLICING_CASES = ["random"] + ["ridge-%s-%s" % ("xyz"[a], s) for a, s in FACES]
+
+
+@pytest.mark.parametrize("case", SLICING_CASES)
+def test_texture_slicing_mip_equals_the_cpu_kernels_maximum(case):
+    """vtkBCCTextureSlicingMapper evaluates the same paired sorted-frame form (the shared GLSL):
+    with dense slices its MIP equals the CPU kernel's maximum along the rays to 8-bit rounding,
+    in the middle of the volume and up to each face (the padding holds the CPU evaluator's
+    coefficients beyond the faces; the cell-by-cell form clamps there and fails the faces)."""
+    from volume_scenes import texture_slicer
+
+    if case == "random":
+        data, direction, low, high = random_volume(), [-0.6, -0.5, -0.62], -0.2, 1.2
+    else:
+        axis, side = "xyz".index(case.split("-")[1]), case.split("-")[2]
+        data, low, high = face_volume(axis, side), 0.0, 1.3
+        direction = [-0.6, -0.5, -0.62]
+        direction[axis] = 0.6 if side == "low" else -0.6
+    spline = vtkbcc.vtkBCCQuinticBoxSplineInterpolator()
+    spline.SetPrefilterToInterpolating()
+    assert spline.Initialize(data)
+    size = 32
+    h = min(data.GetSpacing()[2], data.GetSpacing()[0] / np.sqrt(2.0))
+    mapper = texture_slicer(render_mode="mip", scheme="quintic-box-spline", spacing=h / 16.0)
+    scene = VolumeScene(data, mapper, gray_mip_property(low, high), size)
+    camera = point_camera(scene.renderer.GetActiveCamera(), direction=direction, scale=1.2)
+    gpu = scene.rgb()[..., 0]
+    cpu, at_end = ray_maxima(spline, camera, size, data.GetBounds(), h / 64.0, ends=True)
+    cpu = (cpu - low) / (high - low)
+    hit = np.isfinite(cpu) & (cpu > (0.2 if case == "random" else 0.5 / 1.3)) & ~at_end
+    assert hit.sum() > 100
+    error = np.abs(gpu - np.clip(cpu, 0.0, 1.0))[hit]
+    assert error.max() <= 2.0 / 255.0, (error.max() * 255, np.sort(error)[-5:] * 255)
+
+
+SLICING_MODES = ["composite", "shaded", "tone", "pre-integrated", "pre-integrated-shaded", "mip",
+                 "minip", "additive", "isosurface", "isosurface-shaded"]
+
+
+def blob_volume(dims=(20, 20, 40), inverted=False):
+    """A broad Gaussian on [-1, 1]^3 (0.9 at the centre, below 0.03 at the faces; `inverted`:
+    one minus it): smooth at the lattice's resolution, so every accurate scheme reconstructs
+    nearly the same function."""
+    data = marschner_lobb(dims=dims)
+    points = np.array([data.GetPoint(i) for i in range(data.GetNumberOfPoints())])
+    values = 0.9 * np.exp(-np.sum(points ** 2, axis=1) / 0.3)
+    values = 1.0 - values if inverted else values
+    array = numpy_to_vtk(values.astype(np.float32), deep=1)
+    array.SetName("values")
+    data.GetPointData().SetScalars(array)
+    return data
+
+
+@pytest.mark.parametrize("mode", SLICING_MODES)
+def test_texture_slicing_modes_agree_with_barycentric_on_a_smooth_field(mode):
+    """Every render mode of the paired form, those that reconstruct a fragment at several
+    points (slab back, iso-surface hit, gradient: one loop) included, gives the image of the
+    barycentric scheme, an independent reconstruction, on a field smooth at the lattice's
+    resolution (both are within about 1e-3 of it), to a few 8-bit levels."""
+    from volume_scenes import texture_slicer
+
+    data = blob_volume(inverted=mode == "minip")  # (MinIP: the minimum in the middle)
+    base = mode.replace("-shaded", "")
+    shaded = mode.endswith("shaded") or base == "tone"
+    images = {}
+    for scheme in ("quintic-box-spline", "barycentric"):
+        prop = transfer_function(ramp=(0.0, 0.6) if mode == "minip" else (0.2, 0.8), shade=shaded)
+        prop.GetIsoSurfaceValues().SetValue(0, 0.5)
+        mapper = texture_slicer(render_mode=base, scheme=scheme)
+        scene = VolumeScene(data, mapper, prop, 64)
+        point_camera(scene.renderer.GetActiveCamera())
+        images[scheme] = scene.rgb()
+    quintic = images["quintic-box-spline"]
+    assert quintic.max() > 0.2  # drawn
+    difference = np.abs(quintic - images["barycentric"])
+    assert difference.max() <= 6.0 / 255.0, difference.max() * 255
+    assert difference.mean() <= 0.5 / 255.0, difference.mean() * 255
