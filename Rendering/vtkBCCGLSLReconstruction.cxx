@@ -248,9 +248,11 @@ std::string vtkBCCGLSLReconstruction::Library(
        << (number == TwoLatticeCubicBSpline
               ? "#define BCC_TWO_LATTICE_PAD " + std::to_string(TwoLatticePadding) + "\n"
               : std::string())
+       << (number == QuinticBoxSpline
+              ? "#define BCC_BOX_SPLINE_PAD " + std::to_string(BoxSplinePadding) + "\n"
+              : std::string())
        << (number == QuinticBoxSpline && boxSplineForm != BoxSplineSampleLayout
-              ? "#define BCC_BOX_SPLINE_SUB_LATTICES 1\n#define BCC_BOX_SPLINE_PAD " +
-                std::to_string(BoxSplinePadding) + "\n#define BCC_BOX_SPLINE_LINEAR_FETCHES " +
+              ? std::string("#define BCC_BOX_SPLINE_SUB_LATTICES 1\n#define BCC_BOX_SPLINE_LINEAR_FETCHES ") +
                 (boxSplineForm == BoxSplineLinearFetches ? "1\n" : "0\n") +
                 "#define BCC_BOX_SPLINE_PAIRED " +
                 (boxSplineForm == BoxSplineTexelFetches ? "1\n" : "0\n")
@@ -307,6 +309,20 @@ bool vtkBCCGLSLReconstruction::BoxSplineCoefficients(vtkImageData* image,
     map[0] = 0.0f;
     map[1] = 1.0f;
   }
+  if (form == BoxSplineSampleLayout)
+  {
+    // The samples' layout grown by the padding (2 P planes along z keep the planes' parity).
+    int grown[6];
+    std::copy_n(image->GetExtent(), 6, grown);
+    for (int a = 0; a < 3; ++a)
+    {
+      const int pad = (a == 2 ? 2 : 1) * BoxSplinePadding;
+      grown[2 * a] -= pad;
+      grown[2 * a + 1] += pad;
+      dims[a] = grown[2 * a + 1] - grown[2 * a] + 1;
+    }
+    return spline->GetCoefficients(grown, texels);
+  }
   return FillSubLatticeBlocks(spline, image->GetExtent(), BoxSplinePadding, 1.0f, texels, dims);
 }
 
@@ -330,6 +346,9 @@ void vtkBCCGLSLReconstruction::BoxSplineTextureDims(vtkImageData* image, int for
   else
   {
     image->GetDimensions(dims);
+    dims[0] += 2 * BoxSplinePadding;
+    dims[1] += 2 * BoxSplinePadding;
+    dims[2] += 4 * BoxSplinePadding;
   }
 }
 

@@ -513,8 +513,8 @@ public:
   double OccupancyFirst[3] = { 0, 0, 0 };
   double OccupancySpacing[3] = { 1, 1, 1 };
 
-  // Quintic box spline coefficients of the current input and, for a QuinticEvaluation other
-  // than QUINTIC_SAMPLE_LAYOUT, the same in the sub-lattice layout of
+  // Quintic box spline coefficients of the current input at its sites (the skipping grid's
+  // array) and the same in the texture layout of the QuinticEvaluation's form,
   // vtkBCCGLSLReconstruction::BoxSplineCoefficients (dims BoxSplineBlocksDims).
   CachedCoefficients BoxSpline;
   CachedCoefficients BoxSplineBlocks;
@@ -1181,10 +1181,8 @@ std::string vtkBCCGPURayCastMapper::PrepareCopy(vtkVolume* vol, BCCFrame& frame)
   {
     vtkDataArray* held = frame.Copy->GetPointData()->GetScalars();
     const bool quintic = frame.GLSLScheme == GLSL::QuinticBoxSpline;
-    const bool subLattices = this->QuinticEvaluation != QUINTIC_SAMPLE_LAYOUT;
-    if ((held == this->Internals->BoxSpline.Array.GetPointer() && !(quintic && !subLattices)) ||
-      (held == this->Internals->BoxSplineBlocks.Array.GetPointer() &&
-        !(quintic && subLattices && this->Internals->BoxSplineBlocksForm == QuinticForm())) ||
+    if ((held == this->Internals->BoxSplineBlocks.Array.GetPointer() &&
+          !(quintic && this->Internals->BoxSplineBlocksForm == QuinticForm())) ||
       (held == this->Internals->TwoLattice.Array.GetPointer() &&
         frame.GLSLScheme != GLSL::TwoLatticeCubicBSpline))
     {
@@ -1252,7 +1250,7 @@ std::string vtkBCCGPURayCastMapper::ScalarsRefusal(BCCFrame& frame)
     return "The input has no scalars to render.";
   }
   if (frame.GLSLScheme == GLSL::QuinticBoxSpline && scalars->GetNumberOfComponents() != 1 &&
-    scalars != this->Internals->BoxSpline.Array.GetPointer())
+    scalars != this->Internals->BoxSplineBlocks.Array.GetPointer())
   {
     return "The quintic box spline reconstructs one-component scalars only.";
   }
@@ -1281,7 +1279,7 @@ std::string vtkBCCGPURayCastMapper::ScalarsRefusal(BCCFrame& frame)
   const double n = static_cast<double>(scalars->GetNumberOfTuples());
   double bytes = 2.0 * n * scalars->GetNumberOfComponents() * scalars->GetDataTypeSize();
   const bool coefficients = (frame.GLSLScheme == GLSL::QuinticBoxSpline &&
-                              scalars != this->Internals->BoxSpline.Array.GetPointer()) ||
+                              scalars != this->Internals->BoxSplineBlocks.Array.GetPointer()) ||
     (frame.GLSLScheme == GLSL::TwoLatticeCubicBSpline &&
       scalars != this->Internals->TwoLattice.Array.GetPointer());
   if (coefficients)
@@ -1316,7 +1314,6 @@ std::string vtkBCCGPURayCastMapper::TextureRefusal(vtkRenderer* ren, vtkVolume* 
   vtkInternals& internals = *this->Internals;
   const bool quintic = frame.GLSLScheme == GLSL::QuinticBoxSpline;
   const bool twoLattice = frame.GLSLScheme == GLSL::TwoLatticeCubicBSpline;
-  const bool subLattices = quintic && this->QuinticEvaluation != QUINTIC_SAMPLE_LAYOUT;
   vtkDataArray* scalars = frame.Scalars;
   const bool cached = scalars == internals.BoxSpline.Array.GetPointer() ||
     scalars == internals.BoxSplineBlocks.Array.GetPointer() ||
@@ -1334,7 +1331,7 @@ std::string vtkBCCGPURayCastMapper::TextureRefusal(vtkRenderer* ren, vtkVolume* 
                    "ParaView) or a coarser resampling.";
   if (quintic || twoLattice)
   {
-    if (subLattices)
+    if (quintic)
     {
       GLSL::BoxSplineTextureDims(frame.Input, QuinticForm(), texture.Dims);
     }
@@ -1361,20 +1358,17 @@ bool vtkBCCGPURayCastMapper::UploadCoefficients(BCCFrame& frame)
   vtkImageData* input = frame.Input;
   vtkDataArray* scalars = frame.Scalars;
   std::copy_n(frame.Dims, 3, frame.TextureDims);
-  // The quintic box spline samples its coefficients: they replace the scalars of the
+  // The quintic box spline samples its coefficients in the layout of its form (padded with the
+  // prefilter's own boundary extension): they replace the scalars and extent of the
   // superclass's copy of the input (never the input itself).
-  const bool quinticSubLattices = frame.GLSLScheme == GLSL::QuinticBoxSpline &&
-    this->QuinticEvaluation != QUINTIC_SAMPLE_LAYOUT;
-  if (frame.GLSLScheme == GLSL::QuinticBoxSpline &&
-    scalars != internals.BoxSpline.Array.GetPointer() &&
-    scalars != internals.BoxSplineBlocks.Array.GetPointer())
+  const bool quintic = frame.GLSLScheme == GLSL::QuinticBoxSpline;
+  if (quintic && scalars != internals.BoxSplineBlocks.Array.GetPointer())
   {
-    // One set-up gives both layouts (the sub-lattice one with the prefilter's own boundary
-    // extension in its padding): a stale sub-lattice array computes both again.
+    // One set-up gives the sites' coefficients (the skipping grid's array) and the texture: a
+    // stale texture or another form's computes both again.
     const int form = QuinticForm();
-    if (quinticSubLattices &&
-      (!internals.BoxSplineBlocks.IsCurrent(input, scalars) ||
-        internals.BoxSplineBlocksForm != form))
+    if (!internals.BoxSplineBlocks.IsCurrent(input, scalars) ||
+      internals.BoxSplineBlocksForm != form)
     {
       internals.BoxSpline.Invalidate();
       internals.BoxSplineBlocks.Invalidate();
@@ -1383,38 +1377,26 @@ bool vtkBCCGPURayCastMapper::UploadCoefficients(BCCFrame& frame)
           [&](vtkFloatArray* coefficients)
           {
             internals.Stages.Begin(internals.Stages.Coefficients);
-            internals.BoxSplineBlocksForm = quinticSubLattices ? form : -1;
+            internals.BoxSplineBlocksForm = form;
             return GLSL::BoxSplineCoefficients(input, scalars, coefficients,
-              internals.Stages.Forwarder(),
-              quinticSubLattices ? internals.BoxSplineBlocks.Array.GetPointer() : nullptr,
+              internals.Stages.Forwarder(), internals.BoxSplineBlocks.Array,
               internals.BoxSplineBlocksDims, form, internals.BoxSplineMap);
           }))
     {
       vtkErrorMacro("Could not compute the quintic box spline coefficients.");
       return false;
     }
+    // The texture replaces the copy's scalars and extent, as the two-lattice texture below
+    // (filled above: Update only names it and marks it current).
+    internals.BoxSplineBlocks.Update(
+      input, scalars, "BCCBoxSplineCoefficients", [](vtkFloatArray*) { return true; });
+    const int* dims = internals.BoxSplineBlocksDims;
+    frame.Copy->SetExtent(0, dims[0] - 1, 0, dims[1] - 1, 0, dims[2] - 1);
     vtkPointData* pointData = frame.Copy->GetPointData();
-    if (quinticSubLattices)
-    {
-      // The sub-lattice layout replaces the copy's scalars and extent, as the two-lattice
-      // texture below (filled above: Update only names it and marks it current).
-      internals.BoxSplineBlocks.Update(
-        input, scalars, "BCCBoxSplineCoefficients", [](vtkFloatArray*) { return true; });
-      const int* dims = internals.BoxSplineBlocksDims;
-      frame.Copy->SetExtent(0, dims[0] - 1, 0, dims[1] - 1, 0, dims[2] - 1);
-      pointData->Initialize();
-      pointData->SetScalars(internals.BoxSplineBlocks.Array);
-    }
-    else if (pointData->GetScalars() == scalars)
-    {
-      pointData->SetScalars(internals.BoxSpline.Array);
-    }
-    else
-    {
-      pointData->AddArray(internals.BoxSpline.Array);
-    }
+    pointData->Initialize();
+    pointData->SetScalars(internals.BoxSplineBlocks.Array);
   }
-  if (quinticSubLattices)
+  if (quintic)
   {
     std::copy_n(internals.BoxSplineBlocksDims, 3, frame.TextureDims);
   }

@@ -69,15 +69,20 @@ public:
    * QUINTIC_SAMPLE_LAYOUT: the coefficients uploaded in the samples' layout
    * (clamped beyond the faces), 32 texel fetches cell by cell along the
    * diagonal, the exact gradient 32 more. QUINTIC_TEXEL_FETCHES (default):
-   * the coefficients uploaded as two sub-lattice grids
-   * padded with the CPU prefilter's own coefficients beyond the faces (so the
-   * value equals vtkBCCQuinticBoxSplineInterpolator's up to the faces), value
-   * and exact gradient in one pass in the frame of the sorted fractions (no
-   * branches), 32 texel fetches. QUINTIC_LINEAR_FETCHES: the value's 32 weights,
+   * the coefficients uploaded in the paired layout, each float texel an even
+   * site and its odd partner (the site one step along (1,1,1) of the sorted
+   * frame) as 12-bit fixed point over the coefficients' range (half the bytes
+   * of the samples' layout; the value is exact to half a step, about 1.2e-4
+   * of that range), padded with the CPU prefilter's own coefficients beyond
+   * the faces (so the value equals vtkBCCQuinticBoxSplineInterpolator's up to
+   * the faces), value and exact gradient in one pass in the frame of the
+   * sorted fractions (no branches), 22 texel fetches. QUINTIC_LINEAR_FETCHES:
+   * the coefficients as two float sub-lattice grids, the value's 32 weights,
    * each two neighbours of one sub-lattice folded into one hardware linear
    * fetch, 16 fetches (after Horacsek and Alim, ACM TOMS 49(2), 2023); GPUs
    * filter with 8-bit fractions, so the value is exact only to about 1/512 of
-   * the coefficients' local differences; the gradient as QUINTIC_TEXEL_FETCHES.
+   * the coefficients' local differences; the gradient by 32 texel fetches in
+   * the sorted frame.
    */
   enum QuinticEvaluations
   {

@@ -24,6 +24,9 @@
 #ifndef BCC_BOX_SPLINE_PAIRED
 #define BCC_BOX_SPLINE_PAIRED 0
 #endif
+#ifndef BCC_BOX_SPLINE_PAD
+#define BCC_BOX_SPLINE_PAD 0
+#endif
 
 #if BCC_BOX_SPLINE_SUB_LATTICES
 // Sub-lattice layout (vtkBCCGLSLReconstruction::BoxSplineCoefficients): the two Cartesian
@@ -444,10 +447,14 @@ vec3 bccReconstructGradient(sampler3D volume, vec3 tc, int c)
   return bccBoxSplineValueGradient(volume, bccLatticeCoordinates(tc)).xyz;
 }
 #else
-// Samples' layout: the coefficients stored like the samples (bccSite, clamped at the faces).
+// Samples' layout: the coefficients stored like the samples, padded by BCC_BOX_SPLINE_PAD sites
+// per side (2 BCC_BOX_SPLINE_PAD planes along z) holding the CPU evaluator's coefficients there
+// (its boundary extension; bccSiteTexel clamps beyond the padding).
 float bccCoefficient(sampler3D volume, ivec3 m)
 {
-  return bccSite(volume, ivec3(m.x + m.y - m.z, m.x - m.y + m.z, m.x - m.y - m.z)).r;
+  ivec3 L = ivec3(m.x + m.y - m.z, m.x - m.y + m.z, m.x - m.y - m.z);
+  const ivec3 pad = ivec3(BCC_BOX_SPLINE_PAD, BCC_BOX_SPLINE_PAD, 2 * BCC_BOX_SPLINE_PAD);
+  return texelFetch(volume, bccSiteTexel(volume, L, pad), 0).r;
 }
 
 /**

@@ -5,10 +5,9 @@ partner as 12-bit fixed point) and the 16 hardware linear fetches (float sub-lat
 reconstruct the same function: their images agree to 8-bit rounding on every blend mode, shaded,
 with an odd first plane and with empty-space skipping off (iso-surfaces but for the few rays that
 graze the surface within the quantisation). The
-sample-layout form (32 texel fetches cell by cell) clamps its coefficients at the faces, the
-sub-lattice texture's padding holds the CPU evaluator's own (its boundary extension): the
-layouts agree farther than the kernel's reach from the faces, and the sub-lattice forms equal
-the CPU kernel up to the faces. Point values: the MIP of a small random volume along
+sample-layout form (32 float texel fetches cell by cell) reconstructs it too. Every layout's
+padding holds the CPU evaluator's coefficients beyond the faces (its boundary extension), so
+every form equals the CPU kernel up to the faces. Point values: the MIP of a small random volume along
 oblique rays agrees with the maximum of vtkBCCQuinticBoxSplineInterpolator.Evaluate along the
 same rays (the reconstruction, not only the image, is the CPU kernel's). Needs a display (run
 under xvfb-run).
@@ -95,8 +94,8 @@ def test_switching_forms_on_one_mapper(bcc):
     assert np.array_equal(images[4], images[1])  # the float grids again after the paired texels
     assert np.array_equal(images[5], images[3])
     assert np.abs(images[3] - images[1]).max() <= 2.0 / 255.0 + 1e-9
-    # inside the faces' reach the layouts agree (the samples' layout clamps at the faces)
-    assert np.mean(np.abs(images[1] - images[0]) <= 2.0 / 255.0 + 1e-9) > 0.9
+    # the layouts agree up to the faces (each pads with the CPU evaluator's coefficients)
+    assert np.abs(images[1] - images[0]).max() <= 2.0 / 255.0 + 1e-9
     assert np.abs(barycentric - images[1]).max() > 10.0 / 255.0
 
 
@@ -239,17 +238,16 @@ def face_volume(axis, side, dims=(12, 12, 24)):
     return data
 
 
-FACE_FORMS = ("texel-fetches", "linear-fetches")
+FACE_FORMS = ("texel-fetches", "linear-fetches", "sample-layout")
 FACES = [(axis, side) for axis in range(3) for side in ("low", "high")]
 
 
 @pytest.mark.parametrize("face", FACES, ids=["%s-%s" % ("xyz"[a], s) for a, s in FACES])
 def test_values_within_two_samples_of_each_face_are_the_cpu_kernels(face):
-    """The sub-lattice texture's padding holds the CPU evaluator's coefficients beyond the faces
-    (its boundary extension), so the GPU reconstructs vtkBCCQuinticBoxSplineInterpolator up to
-    the faces: with the largest samples within 2 samples of one face, the MIP along each ray
-    (its maximum near that face) equals the CPU kernel's maximum along the ray, for both
-    sub-lattice forms. Rays whose maximum lies where they enter or leave the volume are left
+    """Each form's texture padding holds the CPU evaluator's coefficients beyond the faces (its
+    boundary extension), so the GPU reconstructs vtkBCCQuinticBoxSplineInterpolator up to the
+    faces: with the largest samples within 2 samples of one face, the MIP along each ray (its
+    maximum near that face) equals the CPU kernel's maximum along the ray, for every form. Rays whose maximum lies where they enter or leave the volume are left
     out (there the value depends on where the first sample falls, not on the reconstruction)."""
     axis, side = face
     data = face_volume(axis, side)

@@ -53,7 +53,7 @@ SCHEMES = (
 )
 SCHEME_KEYS = tuple(s[0] for s in SCHEMES)
 #: the quintic box spline's other GPU evaluations (vtkBCCGPURayCastMapper.QuinticEvaluation; the
-#: default, 32 texel fetches in the sub-lattice layout, is "box-spline"): on request (--schemes)
+#: default, 22 texel fetches in the paired layout, is "box-spline"): on request (--schemes)
 QUINTIC_FORMS = (
     ("box-spline-linear", "quintic box spline, 16 hardware linear fetches", "quintic-box-spline",
      "SetQuinticEvaluationToLinearFetches"),
