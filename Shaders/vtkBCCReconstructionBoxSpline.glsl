@@ -11,10 +11,12 @@
 // them in place of the scalars); only component 0 is reconstructed.
 
 // BCC_BOX_SPLINE_SUB_LATTICES (host: vtkBCCGLSLReconstruction::Library) selects the
-// coefficients' sub-lattice layout and the evaluation in the sorted frame (below), with
-// BCC_BOX_SPLINE_LINEAR_FETCHES the value as 16 hardware linear fetches instead of 32 texel
-// fetches; without it, the coefficients lie in the samples' layout and the value is summed
-// cell by cell along the diagonal.
+// evaluation in the sorted frame (below) on the sub-lattices' coefficients: with
+// BCC_BOX_SPLINE_PAIRED the paired layout (a site and its partner in one texel, 22 texel
+// fetches), else two float grids (32 texel fetches, with BCC_BOX_SPLINE_LINEAR_FETCHES the
+// value as 16 hardware linear fetches); without it, the coefficients lie in the samples'
+// layout and the value is summed cell by cell along the diagonal. Every layout is padded by
+// BCC_BOX_SPLINE_PAD sites per side with the CPU evaluator's coefficients there.
 #ifndef BCC_BOX_SPLINE_SUB_LATTICES
 #define BCC_BOX_SPLINE_SUB_LATTICES 0
 #endif
@@ -41,9 +43,10 @@
 // (2,2,2) of P in every region, at S = 1 - F.x, 1 - F.y, 1 - F.z, 1 (the hat's apex, inside
 // the fourth cell), 2 - F.x, 2 - F.y, 2 - F.z: the 32 sites are the corners of those cells at
 // fixed positions, and no index depends on the region. Value and gradient share the frame
-// and the 32 fetches (bccBoxSplineSorted); the 16 linear fetches fold the sites' weights
-// (bccBoxSplineLinear). scripts/quintic_fetch_pairs.py derives the cells, the site and cell lines of
-// bccBoxSplineSorted and the pairs of bccBoxSplineLinear.
+// and the fetches (bccBoxSplineSorted, bccBoxSplinePaired); the 16 linear fetches fold the
+// sites' weights (bccBoxSplineLinear). scripts/quintic_fetch_pairs.py derives the cells, the
+// site and cell lines of bccBoxSplineSorted and bccBoxSplinePaired and the pairs of
+// bccBoxSplineLinear.
 
 /** The sorted frame of doubled lattice coordinates L in the sub-lattice texture. */
 struct bccBoxSplineFrame

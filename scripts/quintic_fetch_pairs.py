@@ -19,7 +19,11 @@ trilinear on the grid of m), this script
 4. checks the quadrature of bccBoxSplineSorted (per cell, the trilinear form at 2 Gauss-Legendre
    nodes per piece plus the exact error term of the quartic, (2h)^5 / 4320 times its fourth
    derivative, h the half width) against the weights, and prints its lines: each site's block
-   and texel steps (H0, H1, H2 along (1,1,0), (1,0,1), (0,1,1) of P) and the cell calls.
+   and texel steps (H0, H1, H2 along (1,1,0), (1,0,1), (0,1,1) of P) and the cell calls;
+5. pairs each even site with its partner P + (1,1,1) (the step (1,1,-1) in doubled lattice
+   coordinates in every region: the paired layout's texel), finds 22 texels for the 32 sites in
+   either parity of the frame's base, checks every site's texel against its lattice site's at
+   random bases and axis orders, and prints the lines of bccBoxSplinePaired.
 
 Run: python3 scripts/quintic_fetch_pairs.py (numpy only).
 """
@@ -205,7 +209,7 @@ def pair_key(P, odd):
 
 
 def paired_slots():
-    """The texels of the paired half-float layout for each base parity, in first-use order
+    """The texels of the paired layout for each base parity, in first-use order
     (the cells' order of bccBoxSplineSorted), and the sites in that order."""
     order = []
     for k, _, _, _ in PIECES:
@@ -330,7 +334,7 @@ def main():
     for line in glsl_sorted_lines():
         print(line)
 
-    print("paired half-float texels (even site, partner + (1,1,1)): %d and %d fetches for the "
+    print("paired texels (even site, partner + (1,1,1)): %d and %d fetches for the "
           "two base parities, addressing checked" % check_paired_addressing(rng))
     for line in glsl_paired_lines():
         print(line)
