@@ -8,8 +8,10 @@
  * id and name, the library source for a scheme (its defines, the lattice sampling
  * and the scheme's family file), the scheme lookup by name with the error
  * reported as the mapper, and the prefiltered coefficients that the mappers
- * upload instead of the samples: the quintic box spline's at the volume's own
- * sites (in the samples' layout, or as two padded sub-lattice grids), and the two-lattice cubic B-spline's as two padded Cartesian grids,
+ * upload instead of the samples: the quintic box spline's (padded with the
+ * prefilter's own boundary extension: in the samples' layout, as two
+ * sub-lattice grids, or paired, a site and its partner in one texel as 12-bit
+ * fixed point), and the two-lattice cubic B-spline's as two padded Cartesian grids,
  * one per sub-lattice, stacked along z in one texture
  * (Shaders/vtkBCCReconstructionTwoLattice.glsl; one texture because VTK's ray
  * caster binds one volume texture per input). Private to BCC::Rendering (not a
@@ -173,9 +175,10 @@ public:
     vtkFloatArray* texels, int dims[3], vtkCommand* progress = nullptr);
 
   /**
-   * The dims of the sub-lattice texture (BoxSplineSubLattices with `padding`
-   * BoxSplinePadding, TwoLatticeCoefficients with TwoLatticePadding) of the
-   * BCC volume `image`, known before any coefficient is computed.
+   * The dims of the two stacked sub-lattice grids with `padding` sites per
+   * side (TwoLatticeCoefficients with TwoLatticePadding, the quintic's
+   * BoxSplineLinearFetches layout with BoxSplinePadding) of the BCC volume
+   * `image`, known before any coefficient is computed.
    */
   static void SubLatticeTextureDims(vtkImageData* image, int padding, int dims[3]);
 };
