@@ -498,12 +498,16 @@ public:
   double OccupancyFirst[3] = { 0, 0, 0 };
   double OccupancySpacing[3] = { 1, 1, 1 };
 
-  // Quintic box spline coefficients of the current input and, for a QuinticEvaluation other
-  // than QUINTIC_SAMPLE_LAYOUT, the same in the sub-lattice layout of
+  // Quintic box spline coefficients of the current input at its sites (the skipping grid's
+  // array) and the same in the texture layout of the QuinticEvaluation's form,
   // vtkBCCGLSLReconstruction::BoxSplineCoefficients (dims BoxSplineBlocksDims).
   CachedCoefficients BoxSpline;
   CachedCoefficients BoxSplineBlocks;
   int BoxSplineBlocksDims[3] = { 0, 0, 0 };
+  // The layout BoxSplineBlocks holds (vtkBCCGLSLReconstruction::BoxSplineForm) and its
+  // fixed-point map (offset, step) for the paired layout.
+  int BoxSplineBlocksForm = -1;
+  float BoxSplineMap[2] = { 0.0f, 1.0f };
 
   /** The dataset position of storage index 0 and the spacing (GetOccupancy). */
   void SetOccupancyGeometry(vtkImageData* input)
@@ -1151,10 +1155,8 @@ std::string vtkBCCGPURayCastMapper::PrepareCopy(vtkVolume* vol, BCCFrame& frame)
   {
     vtkDataArray* held = frame.Copy->GetPointData()->GetScalars();
     const bool quintic = frame.GLSLScheme == GLSL::QuinticBoxSpline;
-    const bool subLattices = this->QuinticEvaluation != QUINTIC_SAMPLE_LAYOUT;
-    if ((held == this->Internals->BoxSpline.Array.GetPointer() && !(quintic && !subLattices)) ||
-      (held == this->Internals->BoxSplineBlocks.Array.GetPointer() &&
-        !(quintic && subLattices)) ||
+    if ((held == this->Internals->BoxSplineBlocks.Array.GetPointer() &&
+          !(quintic && this->Internals->BoxSplineBlocksForm == QuinticForm())) ||
       (held == this->Internals->TwoLattice.Array.GetPointer() &&
         frame.GLSLScheme != GLSL::TwoLatticeCubicBSpline))
     {
@@ -1222,7 +1224,7 @@ std::string vtkBCCGPURayCastMapper::ScalarsRefusal(BCCFrame& frame)
     return "The input has no scalars to render.";
   }
   if (frame.GLSLScheme == GLSL::QuinticBoxSpline && scalars->GetNumberOfComponents() != 1 &&
-    scalars != this->Internals->BoxSpline.Array.GetPointer())
+    scalars != this->Internals->BoxSplineBlocks.Array.GetPointer())
   {
     return "The quintic box spline reconstructs one-component scalars only.";
   }
@@ -1251,7 +1253,7 @@ std::string vtkBCCGPURayCastMapper::ScalarsRefusal(BCCFrame& frame)
   const double n = static_cast<double>(scalars->GetNumberOfTuples());
   double bytes = 2.0 * n * scalars->GetNumberOfComponents() * scalars->GetDataTypeSize();
   const bool coefficients = (frame.GLSLScheme == GLSL::QuinticBoxSpline &&
-                              scalars != this->Internals->BoxSpline.Array.GetPointer()) ||
+                              scalars != this->Internals->BoxSplineBlocks.Array.GetPointer()) ||
     (frame.GLSLScheme == GLSL::TwoLatticeCubicBSpline &&
       scalars != this->Internals->TwoLattice.Array.GetPointer());
   if (coefficients)
@@ -1286,7 +1288,6 @@ std::string vtkBCCGPURayCastMapper::TextureRefusal(vtkRenderer* ren, vtkVolume* 
   vtkInternals& internals = *this->Internals;
   const bool quintic = frame.GLSLScheme == GLSL::QuinticBoxSpline;
   const bool twoLattice = frame.GLSLScheme == GLSL::TwoLatticeCubicBSpline;
-  const bool subLattices = quintic && this->QuinticEvaluation != QUINTIC_SAMPLE_LAYOUT;
   vtkDataArray* scalars = frame.Scalars;
   const bool cached = scalars == internals.BoxSpline.Array.GetPointer() ||
     scalars == internals.BoxSplineBlocks.Array.GetPointer() ||
@@ -1304,10 +1305,13 @@ std::string vtkBCCGPURayCastMapper::TextureRefusal(vtkRenderer* ren, vtkVolume* 
                    "ParaView) or a coarser resampling.";
   if (quintic || twoLattice)
   {
-    if (subLattices || twoLattice)
+    if (quintic)
     {
-      GLSL::SubLatticeTextureDims(frame.Input,
-        twoLattice ? GLSL::TwoLatticePadding : GLSL::BoxSplinePadding, texture.Dims);
+      GLSL::BoxSplineTextureDims(frame.Input, QuinticForm(), texture.Dims);
+    }
+    else if (twoLattice)
+    {
+      GLSL::SubLatticeTextureDims(frame.Input, GLSL::TwoLatticePadding, texture.Dims);
     }
     texture.Components = 1;
     texture.ScalarType = VTK_FLOAT;
@@ -1328,55 +1332,45 @@ bool vtkBCCGPURayCastMapper::UploadCoefficients(BCCFrame& frame)
   vtkImageData* input = frame.Input;
   vtkDataArray* scalars = frame.Scalars;
   std::copy_n(frame.Dims, 3, frame.TextureDims);
-  // The quintic box spline samples its coefficients: they replace the scalars of the
+  // The quintic box spline samples its coefficients in the layout of its form (padded with the
+  // prefilter's own boundary extension): they replace the scalars and extent of the
   // superclass's copy of the input (never the input itself).
-  const bool quinticSubLattices = frame.GLSLScheme == GLSL::QuinticBoxSpline &&
-    this->QuinticEvaluation != QUINTIC_SAMPLE_LAYOUT;
-  if (frame.GLSLScheme == GLSL::QuinticBoxSpline &&
-    scalars != internals.BoxSpline.Array.GetPointer() &&
-    scalars != internals.BoxSplineBlocks.Array.GetPointer())
+  const bool quintic = frame.GLSLScheme == GLSL::QuinticBoxSpline;
+  if (quintic && scalars != internals.BoxSplineBlocks.Array.GetPointer())
   {
-    // One set-up gives both layouts (the sub-lattice one with the prefilter's own boundary
-    // extension in its padding): a stale sub-lattice array computes both again.
-    if (quinticSubLattices && !internals.BoxSplineBlocks.IsCurrent(input, scalars))
+    // One set-up gives the sites' coefficients (the skipping grid's array) and the texture: a
+    // stale texture or another form's computes both again.
+    const int form = QuinticForm();
+    if (!internals.BoxSplineBlocks.IsCurrent(input, scalars) ||
+      internals.BoxSplineBlocksForm != form)
     {
       internals.BoxSpline.Invalidate();
+      internals.BoxSplineBlocks.Invalidate();
     }
     if (!internals.BoxSpline.Update(input, scalars, "BCCBoxSplineCoefficients",
           [&](vtkFloatArray* coefficients)
           {
             internals.Stages.Begin(internals.Stages.Coefficients);
+            internals.BoxSplineBlocksForm = form;
             return GLSL::BoxSplineCoefficients(input, scalars, coefficients,
-              internals.Stages.Forwarder(),
-              quinticSubLattices ? internals.BoxSplineBlocks.Array.GetPointer() : nullptr,
-              internals.BoxSplineBlocksDims);
+              internals.Stages.Forwarder(), internals.BoxSplineBlocks.Array,
+              internals.BoxSplineBlocksDims, form, internals.BoxSplineMap);
           }))
     {
       vtkErrorMacro("Could not compute the quintic box spline coefficients.");
       return false;
     }
+    // The texture replaces the copy's scalars and extent, as the two-lattice texture below
+    // (filled above: Update only names it and marks it current).
+    internals.BoxSplineBlocks.Update(
+      input, scalars, "BCCBoxSplineCoefficients", [](vtkFloatArray*) { return true; });
+    const int* dims = internals.BoxSplineBlocksDims;
+    frame.Copy->SetExtent(0, dims[0] - 1, 0, dims[1] - 1, 0, dims[2] - 1);
     vtkPointData* pointData = frame.Copy->GetPointData();
-    if (quinticSubLattices)
-    {
-      // The sub-lattice layout replaces the copy's scalars and extent, as the two-lattice
-      // texture below (filled above: Update only names it and marks it current).
-      internals.BoxSplineBlocks.Update(
-        input, scalars, "BCCBoxSplineCoefficients", [](vtkFloatArray*) { return true; });
-      const int* dims = internals.BoxSplineBlocksDims;
-      frame.Copy->SetExtent(0, dims[0] - 1, 0, dims[1] - 1, 0, dims[2] - 1);
-      pointData->Initialize();
-      pointData->SetScalars(internals.BoxSplineBlocks.Array);
-    }
-    else if (pointData->GetScalars() == scalars)
-    {
-      pointData->SetScalars(internals.BoxSpline.Array);
-    }
-    else
-    {
-      pointData->AddArray(internals.BoxSpline.Array);
-    }
+    pointData->Initialize();
+    pointData->SetScalars(internals.BoxSplineBlocks.Array);
   }
-  if (quinticSubLattices)
+  if (quintic)
   {
     std::copy_n(internals.BoxSplineBlocksDims, 3, frame.TextureDims);
   }
@@ -1536,6 +1530,7 @@ void vtkBCCGPURayCastMapper::InstallReconstruction(vtkVolume* vol, const BCCFram
     static_cast<float>(0.5 * spacing[1]), static_cast<float>(spacing[2]) };
   uniforms->SetUniform3f("bccDoubledSpacing", doubledSpacing);
   uniforms->SetUniformf("bccCosineLambda", 1.0f);
+  uniforms->SetUniform2f("bccBoxSplineMap", this->Internals->BoxSplineMap);
 }
 
 //------------------------------------------------------------------------------

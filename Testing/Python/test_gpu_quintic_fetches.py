@@ -1,16 +1,19 @@
 """The quintic box spline's three GPU evaluations (vtkBCCGPURayCastMapper.QuinticEvaluation).
 
-The sub-lattice texel form (value and gradient in the sorted frame, 32 texel fetches) and the 16
-hardware linear fetches reconstruct the same function: their images agree to 8-bit rounding on
-every blend mode, shaded, with an odd first plane and with empty-space skipping off. The
-sample-layout form (32 texel fetches cell by cell) clamps its coefficients at the faces, the
-sub-lattice texture's padding holds the CPU evaluator's own (its boundary extension): the
-layouts agree farther than the kernel's reach from the faces, and the sub-lattice forms equal
-the CPU kernel up to the faces. Point values: the MIP of a small random volume along
+The paired texel form (value and gradient in the sorted frame, 22 texel fetches of a site and its
+partner as 12-bit fixed point) and the 16 hardware linear fetches (float sub-lattice grids)
+reconstruct the same function: their images agree to 8-bit rounding on every blend mode, shaded,
+with an odd first plane and with empty-space skipping off (iso-surfaces but for the few rays that
+graze the surface within the quantisation). The
+sample-layout form (32 float texel fetches cell by cell) reconstructs it too. Every layout's
+padding holds the CPU evaluator's coefficients beyond the faces (its boundary extension), so
+every form equals the CPU kernel up to the faces. Point values: the MIP of a small random volume along
 oblique rays agrees with the maximum of vtkBCCQuinticBoxSplineInterpolator.Evaluate along the
 same rays (the reconstruction, not only the image, is the CPU kernel's). Needs a display (run
 under xvfb-run).
 """
+import re
+
 import numpy as np
 import pytest
 import vtkbcc
@@ -63,27 +66,63 @@ def test_the_sub_lattice_forms_give_the_same_image(bcc, case):
               for form in FORMS}
     reference = images["texel-fetches"]
     assert reference.max() > 0.2  # something is drawn
-    assert np.abs(images["linear-fetches"] - reference).max() <= 2.0 / 255.0 + 1e-9
+    difference = np.abs(images["linear-fetches"] - reference).max(axis=2)
+    if mode == "isosurface":
+        # The texel form's 12-bit coefficients move values by at most half a step (about
+        # 1e-4 of the range here): only rays that graze the surface may hit or miss it.
+        assert np.mean(difference > 2.0 / 255.0 + 1e-9) <= 1e-3
+    else:
+        assert difference.max() <= 2.0 / 255.0 + 1e-9
 
 
 def test_switching_forms_on_one_mapper(bcc):
-    """The uploaded texture follows the form (sub-lattice grids, samples' layout) and back."""
+    """The uploaded texture follows the form (paired texels, float sub-lattice grids, samples'
+    layout) and back."""
     prop = transfer_function(ramp=(0.45, 0.55))
     mapper = Mapper()
     mapper.SetSchemeByName("quintic-box-spline")
     scene = VolumeScene(bcc, mapper, prop, SIZE)
     point_camera(scene.renderer.GetActiveCamera())
     images = []
-    for form in ("sample-layout", "linear-fetches", "sample-layout", "texel-fetches"):
+    for form in ("sample-layout", "linear-fetches", "sample-layout", "texel-fetches",
+                 "linear-fetches", "texel-fetches"):
         mapper.SetQuinticEvaluation(FORMS[form])
         images.append(scene.rgb())
     mapper.SetSchemeByName("barycentric")
     barycentric = scene.rgb()
     assert np.array_equal(images[2], images[0])  # the samples' layout again
+    assert np.array_equal(images[4], images[1])  # the float grids again after the paired texels
+    assert np.array_equal(images[5], images[3])
     assert np.abs(images[3] - images[1]).max() <= 2.0 / 255.0 + 1e-9
-    # inside the faces' reach the layouts agree (the samples' layout clamps at the faces)
-    assert np.mean(np.abs(images[1] - images[0]) <= 2.0 / 255.0 + 1e-9) > 0.9
+    # the layouts agree up to the faces (each pads with the CPU evaluator's coefficients)
+    assert np.abs(images[1] - images[0]).max() <= 2.0 / 255.0 + 1e-9
     assert np.abs(barycentric - images[1]).max() > 10.0 / 255.0
+
+
+def test_the_paired_texture_holds_half_the_bytes(bcc, monkeypatch):
+    """The default form's texture (two 12-bit coefficients per float texel) takes about half the
+    bytes of the float sub-lattice grids: read from the refusal of a texture budget below both
+    (vtkBCCTextureLimits' VTKBCC_MAX_TEXTURE_BYTES testing hook)."""
+    from vtkbcc import io as bccio
+
+    monkeypatch.setenv("VTKBCC_MAX_TEXTURE_BYTES", "1000")
+    named = {}
+    for form in ("texel-fetches", "linear-fetches"):
+        mapper = Mapper()
+        assert mapper.SetSchemeByName("quintic-box-spline")
+        mapper.SetQuinticEvaluation(FORMS[form])
+        scene = VolumeScene(bcc, mapper, transfer_function(), 48)
+        with bccio.capture_vtk_errors(mapper) as errors:
+            scene.rgb()
+        assert len(errors) == 1, errors
+        texels = re.search(r"(\d+) x (\d+) x (\d+) texels", errors[0])
+        named[form] = int(re.search(r"B each: (\d+) bytes", errors[0]).group(1))
+        assert named[form] == 4 * np.prod([int(g) for g in texels.groups()])
+    # both pad by BoxSplinePadding sites per side; the paired grid has one plane of texels per
+    # two planes of samples
+    assert named["texel-fetches"] <= 0.55 * named["linear-fetches"]
+    nx, ny, nz = bcc.GetDimensions()
+    assert named["texel-fetches"] <= 4 * (nx + 6) * (ny + 6) * (nz // 2 + 7)
 
 
 def random_volume(dims=(12, 12, 24), seed=19):
@@ -199,17 +238,16 @@ def face_volume(axis, side, dims=(12, 12, 24)):
     return data
 
 
-FACE_FORMS = ("texel-fetches", "linear-fetches")
+FACE_FORMS = ("texel-fetches", "linear-fetches", "sample-layout")
 FACES = [(axis, side) for axis in range(3) for side in ("low", "high")]
 
 
 @pytest.mark.parametrize("face", FACES, ids=["%s-%s" % ("xyz"[a], s) for a, s in FACES])
 def test_values_within_two_samples_of_each_face_are_the_cpu_kernels(face):
-    """The sub-lattice texture's padding holds the CPU evaluator's coefficients beyond the faces
-    (its boundary extension), so the GPU reconstructs vtkBCCQuinticBoxSplineInterpolator up to
-    the faces: with the largest samples within 2 samples of one face, the MIP along each ray
-    (its maximum near that face) equals the CPU kernel's maximum along the ray, for both
-    sub-lattice forms. Rays whose maximum lies where they enter or leave the volume are left
+    """Each form's texture padding holds the CPU evaluator's coefficients beyond the faces (its
+    boundary extension), so the GPU reconstructs vtkBCCQuinticBoxSplineInterpolator up to the
+    faces: with the largest samples within 2 samples of one face, the MIP along each ray (its
+    maximum near that face) equals the CPU kernel's maximum along the ray, for every form. Rays whose maximum lies where they enter or leave the volume are left
     out (there the value depends on where the first sample falls, not on the reconstruction)."""
     axis, side = face
     data = face_volume(axis, side)
@@ -241,3 +279,82 @@ def test_values_within_two_samples_of_each_face_are_the_cpu_kernels(face):
             assert hit.sum() > 100
         error = np.abs(gpu - np.clip(cpu, 0.0, 1.0))[hit]
         assert error.max() <= 2.0 / 255.0, (form, error.max() * 255, np.sort(error)[-5:] * 255)
+
+
+SLICING_CASES = ["random"] + ["ridge-%s-%s" % ("xyz"[a], s) for a, s in FACES]
+
+
+@pytest.mark.parametrize("case", SLICING_CASES)
+def test_texture_slicing_mip_equals_the_cpu_kernels_maximum(case):
+    """vtkBCCTextureSlicingMapper evaluates the same paired sorted-frame form (the shared GLSL):
+    with dense slices its MIP equals the CPU kernel's maximum along the rays to 8-bit rounding,
+    in the middle of the volume and up to each face (the padding holds the CPU evaluator's
+    coefficients beyond the faces; the cell-by-cell form clamps there and fails the faces)."""
+    from volume_scenes import texture_slicer
+
+    if case == "random":
+        data, direction, low, high = random_volume(), [-0.6, -0.5, -0.62], -0.2, 1.2
+    else:
+        axis, side = "xyz".index(case.split("-")[1]), case.split("-")[2]
+        data, low, high = face_volume(axis, side), 0.0, 1.3
+        direction = [-0.6, -0.5, -0.62]
+        direction[axis] = 0.6 if side == "low" else -0.6
+    spline = vtkbcc.vtkBCCQuinticBoxSplineInterpolator()
+    spline.SetPrefilterToInterpolating()
+    assert spline.Initialize(data)
+    size = 32
+    h = min(data.GetSpacing()[2], data.GetSpacing()[0] / np.sqrt(2.0))
+    mapper = texture_slicer(render_mode="mip", scheme="quintic-box-spline", spacing=h / 16.0)
+    scene = VolumeScene(data, mapper, gray_mip_property(low, high), size)
+    camera = point_camera(scene.renderer.GetActiveCamera(), direction=direction, scale=1.2)
+    gpu = scene.rgb()[..., 0]
+    cpu, at_end = ray_maxima(spline, camera, size, data.GetBounds(), h / 64.0, ends=True)
+    cpu = (cpu - low) / (high - low)
+    hit = np.isfinite(cpu) & (cpu > (0.2 if case == "random" else 0.5 / 1.3)) & ~at_end
+    assert hit.sum() > 100
+    error = np.abs(gpu - np.clip(cpu, 0.0, 1.0))[hit]
+    assert error.max() <= 2.0 / 255.0, (error.max() * 255, np.sort(error)[-5:] * 255)
+
+
+SLICING_MODES = ["composite", "shaded", "tone", "pre-integrated", "pre-integrated-shaded", "mip",
+                 "minip", "additive", "isosurface", "isosurface-shaded"]
+
+
+def blob_volume(dims=(20, 20, 40), inverted=False):
+    """A broad Gaussian on [-1, 1]^3 (0.9 at the centre, below 0.03 at the faces; `inverted`:
+    one minus it): smooth at the lattice's resolution, so every accurate scheme reconstructs
+    nearly the same function."""
+    data = marschner_lobb(dims=dims)
+    points = np.array([data.GetPoint(i) for i in range(data.GetNumberOfPoints())])
+    values = 0.9 * np.exp(-np.sum(points ** 2, axis=1) / 0.3)
+    values = 1.0 - values if inverted else values
+    array = numpy_to_vtk(values.astype(np.float32), deep=1)
+    array.SetName("values")
+    data.GetPointData().SetScalars(array)
+    return data
+
+
+@pytest.mark.parametrize("mode", SLICING_MODES)
+def test_texture_slicing_modes_agree_with_barycentric_on_a_smooth_field(mode):
+    """Every render mode of the paired form, those that reconstruct a fragment at several
+    points (slab back, iso-surface hit, gradient: one loop) included, gives the image of the
+    barycentric scheme, an independent reconstruction, on a field smooth at the lattice's
+    resolution (both are within about 1e-3 of it), to a few 8-bit levels."""
+    from volume_scenes import texture_slicer
+
+    data = blob_volume(inverted=mode == "minip")  # (MinIP: the minimum in the middle)
+    base = mode.replace("-shaded", "")
+    shaded = mode.endswith("shaded") or base == "tone"
+    images = {}
+    for scheme in ("quintic-box-spline", "barycentric"):
+        prop = transfer_function(ramp=(0.0, 0.6) if mode == "minip" else (0.2, 0.8), shade=shaded)
+        prop.GetIsoSurfaceValues().SetValue(0, 0.5)
+        mapper = texture_slicer(render_mode=base, scheme=scheme)
+        scene = VolumeScene(data, mapper, prop, 64)
+        point_camera(scene.renderer.GetActiveCamera())
+        images[scheme] = scene.rgb()
+    quintic = images["quintic-box-spline"]
+    assert quintic.max() > 0.2  # drawn
+    difference = np.abs(quintic - images["barycentric"])
+    assert difference.max() <= 6.0 / 255.0, difference.max() * 255
+    assert difference.mean() <= 0.5 / 255.0, difference.mean() * 255
