@@ -104,8 +104,15 @@ struct BoxSplineInterpolationStencil
   /** The symbol (discrete Fourier transform) at frequency w, doubled lattice units. */
   double Symbol(const double w[3]) const
   {
-    return this->Centre + 8.0 * this->Nearest * std::cos(w[0]) * std::cos(w[1]) * std::cos(w[2]) +
-      2.0 * this->Second * (std::cos(2.0 * w[0]) + std::cos(2.0 * w[1]) + std::cos(2.0 * w[2]));
+    const double c[3] = { std::cos(w[0]), std::cos(w[1]), std::cos(w[2]) };
+    return this->SymbolOfCosines(c);
+  }
+
+  /** The symbol from c_a = cos(w_a) (cos 2 w = 2 c^2 - 1; SolveMirroredConvolution). */
+  double SymbolOfCosines(const double c[3]) const
+  {
+    return this->Centre + 8.0 * this->Nearest * c[0] * c[1] * c[2] +
+      2.0 * this->Second * (2.0 * (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]) - 3.0);
   }
 };
 
@@ -317,7 +324,8 @@ public:
     : N(n)
     , W(planes ? n - 1 : 2 * n - 1)
     , Planes(planes)
-    , Transform(static_cast<std::size_t>(planes ? 2 * (n - 1) : 2 * n - 1))
+    , Transform(static_cast<std::size_t>(planes ? 2 * (n - 1) : 2 * n - 1),
+        static_cast<std::size_t>(n))
   {
     const double pi = 3.14159265358979323846;
     this->Phase.resize(static_cast<size_t>(n));
@@ -427,6 +435,9 @@ public:
     return t == 0 ? 0.5 * w : 0.25 * w;
   }
 
+  /** cos(pi t / W), t < Size(): the cosine of the frequency of t. */
+  double Cosine(Index t) const { return this->Phase[static_cast<size_t>(t)].real(); }
+
 private:
   Index N, W;
   bool Planes;
@@ -437,9 +448,10 @@ private:
 /**
  * In place: c becomes the solution u of S u = c, S the mirrored
  * convolution (file doc) of a box with at least 2 planes whose taps are
- * symmetric along each axis separately and whose symbol symbol(w) (w in
- * doubled lattice units) is positive at every frequency pi t / W of the
- * box. c holds the box's NumberOfSamples values (point-id order) in any
+ * symmetric along each axis separately, given by its symbol as a function
+ * symbol(c) of the cosines c_a = cos(w_a) (w in doubled lattice units; such
+ * a symbol is a polynomial in them), positive at every frequency pi t / W
+ * of the box. c holds the box's NumberOfSamples values (point-id order) in any
  * floating-point type; the transforms keep double precision per line. No
  * scratch array beyond a few lines per thread. parallelFor as in
  * SolveBoxSplineInterpolation (plane and row ranges).
@@ -453,7 +465,6 @@ void SolveMirroredConvolution(
   const Index plane = nx * ny;
   const MirrorCosineAxis ax(nx, false), ay(ny, false), az(nz, true);
   const std::size_t work = std::max(ax.WorkSize(), std::max(ay.WorkSize(), az.WorkSize()));
-  const double pi = 3.14159265358979323846;
   // x then y (forward) or y then x (inverse) on every plane, with its parity.
   auto planes = [&](bool forward)
   {
@@ -490,32 +501,55 @@ void SolveMirroredConvolution(
       });
   };
   planes(true);
-  // Along z per (t0, t1): forward, divide by symbol times norm, inverse.
+  // Along z per (t0, t1): forward, divide by symbol times norm, inverse; the
+  // lines of Block neighbouring t0 are copied out together (in double), so
+  // that each plane is visited once per block rather than per line.
+  constexpr Index Block = 8;
   parallelFor(0,
     ny,
     [&](Index jb, Index je)
     {
       std::vector<Complex> scratch(work);
+      std::vector<double> block(static_cast<size_t>(Block * nz));
       for (Index t1 = jb; t1 < je; ++t1)
       {
-        for (Index t0 = 0; t0 < nx; t0 += 2)
+        for (Index t0b = 0; t0b < nx; t0b += Block)
         {
-          T* a = c + t1 * nx + t0;
-          T* b = t0 + 1 < nx ? a + 1 : nullptr;
-          az.Forward(a, b, plane, 0, scratch.data());
-          for (int s = 0; s < (b ? 2 : 1); ++s)
+          const Index lines = std::min(Block, nx - t0b);
+          T* column = c + t1 * nx + t0b;
+          for (Index t2 = 0; t2 < nz; ++t2)
           {
-            T* line = s == 0 ? a : b;
-            const Index u = t0 + s;
-            for (Index t2 = 0; t2 < nz; ++t2)
+            for (Index l = 0; l < lines; ++l)
             {
-              const double w[3] = { pi * double(u) / double(ax.Width()),
-                pi * double(t1) / double(ay.Width()), pi * double(t2) / double(az.Width()) };
-              const double norm = ax.Norm(u) * ay.Norm(t1) * az.Norm(t2);
-              line[t2 * plane] = static_cast<T>(double(line[t2 * plane]) / (symbol(w) * norm));
+              block[static_cast<size_t>(l * nz + t2)] = double(column[t2 * plane + l]);
             }
           }
-          az.Inverse(a, b, plane, 0, scratch.data());
+          for (Index l = 0; l < lines; l += 2)
+          {
+            double* a = block.data() + l * nz;
+            double* b = l + 1 < lines ? a + nz : nullptr;
+            az.Forward(a, b, 1, 0, scratch.data());
+            for (Index s = l; s < std::min(lines, l + 2); ++s)
+            {
+              double* line = block.data() + s * nz;
+              const Index u = t0b + s;
+              double cosines[3] = { ax.Cosine(u), ay.Cosine(t1), 0.0 };
+              const double norm = ax.Norm(u) * ay.Norm(t1);
+              for (Index t2 = 0; t2 < nz; ++t2)
+              {
+                cosines[2] = az.Cosine(t2);
+                line[t2] /= symbol(cosines) * norm * az.Norm(t2);
+              }
+            }
+            az.Inverse(a, b, 1, 0, scratch.data());
+          }
+          for (Index t2 = 0; t2 < nz; ++t2)
+          {
+            for (Index l = 0; l < lines; ++l)
+            {
+              column[t2 * plane + l] = static_cast<T>(block[static_cast<size_t>(l * nz + t2)]);
+            }
+          }
         }
       }
     });
@@ -544,7 +578,8 @@ PrefilterResult SolveBoxSplineInterpolation(
   }
   const BoxSplineInterpolationStencil stencil = BoxSplineInterpolationStencil::Compute();
   SolveMirroredConvolution(
-    box, c, [&](const double w[3]) { return stencil.Symbol(w); }, parallelFor);
+    box, c, [&](const double cosines[3]) { return stencil.SymbolOfCosines(cosines); },
+    parallelFor);
   result.Converged = true;
   return result;
 }

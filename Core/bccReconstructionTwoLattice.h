@@ -153,10 +153,25 @@ inline double TwoLatticeSmoothingSymbol(const double w[3])
   return std::pow(h, TwoLatticeSmoothingOrder);
 }
 
-/** The symbol of the regularised operator A + lambda R, w in doubled lattice units. */
-inline double TwoLatticeRegularisedSymbol(const double w[3], double lambda)
+/**
+ * The symbol TwoLatticeSymbol + lambda TwoLatticeSmoothingSymbol of the
+ * regularised operator A + lambda R from c_a = cos(w_a), w in doubled
+ * lattice units (cos 2w = 2 c^2 - 1, cos 3w = 4 c^3 - 3 c), for
+ * SolveMirroredConvolution.
+ */
+inline double TwoLatticeRegularisedSymbolOfCosines(const double c[3], double lambda)
 {
-  return TwoLatticeSymbol(w) + lambda * TwoLatticeSmoothingSymbol(w);
+  double same = 1.0, other = 1.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double c2 = c[a] * c[a];
+    same *= (1.0 + 2.0 * c2) / 3.0;
+    other *= c[a] * (20.0 + 4.0 * c2) / 24.0;
+  }
+  const double h = 0.5 * (1.0 - c[0] * c[1] * c[2]);
+  const double h2 = h * h;
+  static_assert(TwoLatticeSmoothingOrder == 4, "the regulariser's power is written out");
+  return same + other + lambda * h2 * h2;
 }
 
 /**
@@ -182,7 +197,9 @@ PrefilterResult SolveTwoLatticeInterpolation(
     return result;
   }
   SolveMirroredConvolution(
-    box, c, [lambda](const double w[3]) { return TwoLatticeRegularisedSymbol(w, lambda); },
+    box, c,
+    [lambda](const double cosines[3])
+    { return TwoLatticeRegularisedSymbolOfCosines(cosines, lambda); },
     parallelFor);
   result.Converged = true;
   return result;
