@@ -2,7 +2,8 @@
 // spline (Core/bccBoxSplinePrefilter.h), built and run without VTK: the
 // stencil against the exact kernel at every site, the symbol's bounds, the
 // mirror extension, convergence of the solver, sample reproduction at every
-// sample (boundary included) and cubic reproduction in the interior.
+// sample (boundary included, on a box whose transforms take every FFT path)
+// and cubic reproduction in the interior.
 #include "bccCoreTest.h"
 #include "bccBoxSplinePrefilter.h"
 #include "bccReconstructionBoxSpline.h"
@@ -71,6 +72,23 @@ void TestStencil()
         lo = std::min(lo, s);
         hi = std::max(hi, s);
       }
+  // The symbol from the cosines (SolveMirroredConvolution's form) is the
+  // DFT of the 15 taps.
+  for (int n2 = 0; n2 < 200; ++n2)
+  {
+    const double w[3] = { 0.037 * n2, 0.5 - 0.021 * n2, 0.013 * n2 * n2 };
+    double dft = st.Centre;
+    for (const Lattice3& d : bcc::NearestNeighbourOffsets())
+    {
+      dft += st.Nearest * std::cos(w[0] * d[0] + w[1] * d[1] + w[2] * d[2]);
+    }
+    for (const Lattice3& d : bcc::SecondNeighbourOffsets())
+    {
+      dft += st.Second * std::cos(w[0] * d[0] + w[1] * d[1] + w[2] * d[2]);
+    }
+    const double c[3] = { std::cos(w[0]), std::cos(w[1]), std::cos(w[2]) };
+    CHECK(std::abs(st.SymbolOfCosines(c) - dft) < 1e-14);
+  }
   std::printf("symbol range [%.6f, %.6f]\n", lo, hi);
   CHECK(std::abs(lo - 0.2) < 1e-12 && std::abs(hi - 1.0) < 1e-12);
   // Preconditioned by the quasi-interpolation filter Q: symbol of Q A in
@@ -295,6 +313,68 @@ void TestSolve()
     bcc::SolveBoxSplineInterpolation(s.Box, s.Values.data(), c.data(), Serial);
   CHECK(!rn.Converged);
 }
+
+// The mirrored stencil applied to the extended coefficients at every sample,
+// minus the sample (the interpolation conditions' residual), worst |.|.
+template <typename T>
+double WorstResidual(const Samples& s, const std::vector<T>& c, const bcc::PrefilterResult& r)
+{
+  const auto st = bcc::BoxSplineInterpolationStencil::Compute();
+  double worst = 0.0;
+  for (Index id = 0; id < s.Box.NumberOfSamples(); ++id)
+  {
+    const auto ijk = s.Box.PointIndex(id);
+    const Lattice3 L = bcc::IndexToLattice(ijk[0], ijk[1], ijk[2]);
+    double v = st.Centre * bcc::ExtendedCoefficient(s.Box, c.data(), r, L);
+    for (const Lattice3& d : bcc::NearestNeighbourOffsets())
+    {
+      v += st.Nearest *
+        bcc::ExtendedCoefficient(s.Box, c.data(), r, { L[0] + d[0], L[1] + d[1], L[2] + d[2] });
+    }
+    for (const Lattice3& d : bcc::SecondNeighbourOffsets())
+    {
+      v += st.Second *
+        bcc::ExtendedCoefficient(s.Box, c.data(), r, { L[0] + d[0], L[1] + d[1], L[2] + d[2] });
+    }
+    worst = std::max(worst, std::abs(v - s.Values[size_t(id)]));
+  }
+  return worst;
+}
+
+// The direct solver on a box whose cosine transforms take every path of
+// bccFourierTransform.h: along x 8 sites (length 15 = 3 5, mixed radix),
+// along y 45 (length 89, prime: Bluestein with 45 outputs), along z 43
+// planes (length 84 = 4 3 7, the direct radix-7 butterfly); the samples are
+// reproduced, in double and in float, and the result does not depend on the
+// split into ranges.
+void TestSolveTransformPaths()
+{
+  CHECK(bcc::FourierTransform(15, 8).WorkLength() == 15);
+  CHECK(bcc::FourierTransform(89, 45).WorkLength() > 89);
+  CHECK(bcc::FourierTransform(84, 43).WorkLength() == 84);
+  const Index lo[3] = { -3, 2, -20 }, hi[3] = { 4, 46, 22 };
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 255.0);
+  Samples s(lo, hi, [&](const double*) { return u(rng); });
+  std::vector<double> c(s.Values.size()), cs(s.Values.size());
+  std::vector<float> cf(s.Values.size());
+  const auto r = bcc::SolveBoxSplineInterpolation(s.Box, s.Values.data(), c.data(), Chunked);
+  const auto rs = bcc::SolveBoxSplineInterpolation(s.Box, s.Values.data(), cs.data(), Serial);
+  const auto rf = bcc::SolveBoxSplineInterpolation(s.Box, s.Values.data(), cf.data(), Serial);
+  CHECK(r.Converged && rs.Converged && rf.Converged && c == cs);
+  const double worst = WorstResidual(s, c, r), worstFloat = WorstResidual(s, cf, rf);
+  double scale = 0.0, floatDifference = 0.0;
+  for (size_t k = 0; k < c.size(); ++k)
+  {
+    scale = std::max(scale, std::abs(c[k]));
+    floatDifference = std::max(floatDifference, std::abs(double(cf[k]) - c[k]));
+  }
+  std::printf("8 x 45 x 43: max residual %.3g (float %.3g), float - double %.3g of %.3g\n",
+    worst, worstFloat, floatDifference, scale);
+  CHECK(worst < 1e-10);
+  CHECK(floatDifference < 1e-6 * scale);
+  CHECK(worstFloat < 1e-5 * 255.0);
+}
 }
 
 int main()
@@ -302,6 +382,7 @@ int main()
   TestStencil();
   TestMirror();
   TestSolve();
+  TestSolveTransformPaths();
   std::printf("TestBoxSplinePrefilter: %s (%d failures)\n", Failures ? "FAILED" : "OK", Failures);
   return Failures ? EXIT_FAILURE : EXIT_SUCCESS;
 }

@@ -37,44 +37,87 @@ void TestFourierTransform()
 {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (std::size_t n : { 1u, 2u, 3u, 7u, 8u, 16u, 89u, 100u })
+  // Powers of two, 2-3-5-smooth lengths (mixed radix), lengths with a prime
+  // factor above 5 (direct butterfly: 7, 28, 121) and primes or large prime
+  // factors (Bluestein: 89, 241, 1445 = 5 17 17, 2892 = 4 3 241), each with
+  // every output, about half of them (the mirror cosine transforms) and one.
+  for (std::size_t n : { 1u, 2u, 3u, 4u, 5u, 6u, 7u, 8u, 9u, 15u, 16u, 25u, 28u, 45u, 89u, 100u,
+         121u, 241u, 360u, 1445u, 2892u })
   {
-    std::vector<Complex> x(n), y;
-    for (Complex& v : x)
+    for (std::size_t outputs : { n, (n + 1) / 2, std::size_t(1) })
     {
-      v = Complex(u(rng), u(rng));
-    }
-    // Stride 2: the transform must touch every other value only.
-    std::vector<Complex> strided(2 * n, Complex(7.0, 7.0));
-    for (std::size_t k = 0; k < n; ++k)
-    {
-      strided[2 * k] = x[k];
-    }
-    const bcc::FourierTransform transform(n);
-    std::vector<Complex> scratch(transform.ScratchSize());
-    transform.Forward(strided.data(), 2, scratch.data());
-    double worst = 0.0, untouched = 0.0;
-    for (std::size_t m = 0; m < n; ++m)
-    {
-      Complex direct(0.0, 0.0);
+      std::vector<Complex> x(n);
+      for (Complex& v : x)
+      {
+        v = Complex(u(rng), u(rng));
+      }
+      // Stride 2: the transform must touch every other value only, and of
+      // those only the first `outputs`.
+      std::vector<Complex> strided(2 * n, Complex(7.0, 7.0));
       for (std::size_t k = 0; k < n; ++k)
       {
-        direct += x[k] * std::polar(1.0, -2.0 * Pi * static_cast<double>((m * k) % n) / n);
+        strided[2 * k] = x[k];
       }
-      worst = std::max(worst, std::abs(direct - strided[2 * m]));
-      untouched = std::max(untouched, std::abs(strided[2 * m + 1] - Complex(7.0, 7.0)));
+      std::vector<Complex> inverse = strided;
+      const bcc::FourierTransform transform(n, outputs);
+      CHECK(transform.OutputSize() == outputs);
+      std::vector<Complex> scratch(transform.ScratchSize());
+      transform.Forward(strided.data(), 2, scratch.data());
+      transform.Inverse(inverse.data(), 2, scratch.data());
+      double worst = 0.0, worstInverse = 0.0, untouched = 0.0;
+      for (std::size_t m = 0; m < n; ++m)
+      {
+        Complex direct(0.0, 0.0);
+        for (std::size_t k = 0; k < n; ++k)
+        {
+          direct += x[k] * std::polar(1.0, -2.0 * Pi * static_cast<double>((m * k) % n) / n);
+        }
+        if (m < outputs)
+        {
+          worst = std::max(worst, std::abs(direct - strided[2 * m]));
+          // The inverse of x is conj(Forward(conj x)) / n.
+          Complex conjugate(0.0, 0.0);
+          for (std::size_t k = 0; k < n; ++k)
+          {
+            conjugate += x[k] * std::polar(1.0, 2.0 * Pi * static_cast<double>((m * k) % n) / n);
+          }
+          worstInverse =
+            std::max(worstInverse, std::abs(conjugate / static_cast<double>(n) - inverse[2 * m]));
+        }
+        else
+        {
+          untouched = std::max(untouched, std::abs(strided[2 * m] - x[m]));
+          untouched = std::max(untouched, std::abs(inverse[2 * m] - x[m]));
+        }
+        untouched = std::max(untouched, std::abs(strided[2 * m + 1] - Complex(7.0, 7.0)));
+      }
+      if (outputs == n)
+      {
+        transform.Inverse(strided.data(), 2, scratch.data());
+        double roundTrip = 0.0;
+        for (std::size_t k = 0; k < n; ++k)
+        {
+          roundTrip = std::max(roundTrip, std::abs(strided[2 * k] - x[k]));
+        }
+        CHECK(roundTrip < 1e-12);
+      }
+      if (outputs != 1 || n <= 2)
+      {
+        std::printf("FFT n = %4zu, %4zu outputs (work length %4zu): max |FFT - direct| %.2e, "
+                    "inverse %.2e\n",
+          n, outputs, transform.WorkLength(), worst, worstInverse);
+      }
+      CHECK(worst < 1e-11 * static_cast<double>(n));
+      CHECK(worstInverse < 1e-13);
+      CHECK(untouched == 0.0);
     }
-    transform.Inverse(strided.data(), 2, scratch.data());
-    double roundTrip = 0.0;
-    for (std::size_t k = 0; k < n; ++k)
-    {
-      roundTrip = std::max(roundTrip, std::abs(strided[2 * k] - x[k]));
-    }
-    std::printf("FFT n = %3zu: max |FFT - direct| %.2e, round trip %.2e\n", n, worst, roundTrip);
-    CHECK(worst < 1e-11 * static_cast<double>(n));
-    CHECK(roundTrip < 1e-12);
-    CHECK(untouched == 0.0);
   }
+  // The plans: smooth lengths directly, large prime factors by Bluestein at
+  // a length of at least N + outputs - 1.
+  CHECK(bcc::FourierTransform(360).WorkLength() == 360);
+  CHECK(bcc::FourierTransform(28).WorkLength() == 28);
+  CHECK(bcc::FourierTransform(2892, 1447).WorkLength() >= 2892 + 1447 - 1);
+  CHECK(bcc::FourierTransform(2892, 1447).WorkLength() < 2 * 2892 - 1);
 }
 
 /** sum over the dual lattice (|n_a| <= reach, even sum) of M^(w + pi n)^power. */

@@ -353,6 +353,10 @@ void TestSymbol()
         CHECK(std::abs(bcc::TwoLatticeSmoothingSymbol(w) - std::pow(h, 4)) < 1e-14);
         CHECK(h >= -1e-15 && h <= 1.0 + 1e-15);
         regularised = std::min(regularised, A + 0.03 * bcc::TwoLatticeSmoothingSymbol(w));
+        // The solver's form, from the cosines.
+        const double cosines[3] = { std::cos(w[0]), std::cos(w[1]), std::cos(w[2]) };
+        CHECK(std::abs(bcc::TwoLatticeRegularisedSymbolOfCosines(cosines, 0.03) -
+                (A + 0.03 * bcc::TwoLatticeSmoothingSymbol(w))) < 1e-14);
         lowest = std::min(lowest, A);
         highest = std::max(highest, A);
       }
