@@ -61,9 +61,11 @@
  * transforms along x and y on every plane (per line a length-W DFT of the
  * sub-lattice line's periodic mirror extension), along z (a DCT-I through a
  * length-2 W2 DFT), divides by symbol times norm and transforms back: O(N
- * log N) (bccFourierTransform.h: radix-2 or Bluestein), in place, with two
- * real lines per complex transform. Every pass is a loop over planes or
- * rows handed to a caller-supplied parallel-for and each line is
+ * log N) (bccFourierTransform.h: mixed radix or Bluestein, computing only
+ * the n outputs a line needs), in place, with two real lines per complex
+ * transform; the z pass copies blocks of neighbouring lines out in double,
+ * so that each plane is visited once per block. Every pass is a loop over
+ * planes or rows handed to a caller-supplied parallel-for and each line is
  * transformed alone, so the result does not depend on the number of
  * threads. The symbol lies in [1/5, 1], so the solve is well conditioned
  * and its float version loses only single-precision rounding.
