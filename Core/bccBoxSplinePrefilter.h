@@ -211,19 +211,44 @@ bool FitLinearTrend(const Extent& box, const S* f, double trend[4])
   const double centre[3] = { 0.5 * (box.LatticeLo(0) + box.LatticeHi(0)),
     0.5 * (box.LatticeLo(1) + box.LatticeHi(1)),
     0.5 * (box.LatticeLo(2) + box.LatticeHi(2)) };
+  // Row by row (X = X0 + 2 i along a row, Y and Z fixed): the data enter as
+  // the row's sums of f and i f, the rest is geometry in closed form.
   double m[4][5] = { { 0.0 } };
-  for (Index id = 0; id < box.NumberOfSamples(); ++id)
+  const Index nx = box.Dimension(0);
+  const double n = static_cast<double>(nx);
+  const double sumI = 0.5 * n * (n - 1.0), sumII = (n - 1.0) * n * (2.0 * n - 1.0) / 6.0;
+  const S* row = f;
+  for (Index k = box.Lo[2]; k <= box.Hi[2]; ++k)
   {
-    const auto ijk = box.PointIndex(id);
-    const Lattice3 L = IndexToLattice(ijk[0], ijk[1], ijk[2]);
-    const double b[4] = { L[0] - centre[0], L[1] - centre[1], L[2] - centre[2], 1.0 };
-    for (int r = 0; r < 4; ++r)
+    for (Index j = box.Lo[1]; j <= box.Hi[1]; ++j, row += nx)
     {
-      for (int q = 0; q < 4; ++q)
+      double sf = 0.0, sfi = 0.0;
+      for (Index i = 0; i < nx; ++i)
       {
-        m[r][q] += b[r] * b[q];
+        const double v = static_cast<double>(row[i]);
+        sf += v;
+        sfi += v * static_cast<double>(i);
       }
-      m[r][4] += b[r] * static_cast<double>(f[id]);
+      const Lattice3 L = IndexToLattice(box.Lo[0], j, k);
+      const double x0 = L[0] - centre[0], y = L[1] - centre[1], z = L[2] - centre[2];
+      const double sx = n * x0 + 2.0 * sumI, sxx = n * x0 * x0 + 4.0 * x0 * sumI + 4.0 * sumII;
+      const double row4[4][5] = { { sxx, y * sx, z * sx, sx, x0 * sf + 2.0 * sfi },
+        { 0.0, n * y * y, n * y * z, n * y, y * sf }, { 0.0, 0.0, n * z * z, n * z, z * sf },
+        { 0.0, 0.0, 0.0, n, sf } };
+      for (int r = 0; r < 4; ++r)
+      {
+        for (int q = r; q < 5; ++q)
+        {
+          m[r][q] += row4[r][q];
+        }
+      }
+    }
+  }
+  for (int r = 1; r < 4; ++r)
+  {
+    for (int q = 0; q < r; ++q)
+    {
+      m[r][q] = m[q][r];
     }
   }
   // Gaussian elimination with partial pivoting.
@@ -285,16 +310,21 @@ bool RemoveLinearTrend(
       for (Index kr = kb; kr < ke; ++kr)
       {
         const Index k = box.Lo[2] + kr;
+        bool ok = true;
+        // Along a row X grows by 2 per sample.
+        const double step = 2.0 * result.Trend[0];
         for (Index j = box.Lo[1]; j <= box.Hi[1]; ++j)
         {
-          for (Index i = box.Lo[0]; i <= box.Hi[0]; ++i)
+          const Index id = box.PointId(box.Lo[0], j, k);
+          const double first = result.TrendAt(IndexToLattice(box.Lo[0], j, k));
+          for (Index i = 0; i < box.Dimension(0); ++i)
           {
-            const Index id = box.PointId(i, j, k);
-            const double v = static_cast<double>(f[id]);
-            planeFinite[static_cast<size_t>(kr)] &= std::isfinite(v) ? 1 : 0;
-            c[id] = static_cast<T>(v - result.TrendAt(IndexToLattice(i, j, k)));
+            const double v = static_cast<double>(f[id + i]);
+            ok = ok && std::isfinite(v);
+            c[id + i] = static_cast<T>(v - (first + step * static_cast<double>(i)));
           }
         }
+        planeFinite[static_cast<size_t>(kr)] = ok ? 1 : 0;
       }
     });
   for (char ok : planeFinite)
