@@ -20,7 +20,8 @@
  * contiguous values and every twiddle factor comes from one table of the
  * N-th roots of unity. Radices 2, 3, 4 and 5 have written-out butterflies
  * (Van Loan, section 2.3, "small-n DFTs"); any other prime factor is summed
- * directly (r^2 products per r values).
+ * directly, its values paired as x_j +- x_(r-j) (about r^2 / 2 real
+ * products per r values).
  *
  * Bluestein (Bluestein, "A linear filtering approach to the computation of
  * discrete Fourier transform", IEEE Trans. Audio Electroacoustics 18(4),
@@ -190,7 +191,7 @@ private:
     double perValue = 0.0;
     for (std::size_t r : radices)
     {
-      perValue += r == 2 ? 1.0 : (r == 4 ? 1.7 : (r == 3 ? 1.6 : (r == 5 ? 2.6 : 1.6 * r)));
+      perValue += r == 2 ? 1.0 : (r == 4 ? 1.7 : (r == 3 ? 1.6 : (r == 5 ? 2.6 : 0.4 * r + 1.2)));
     }
     return perValue * static_cast<double>(n);
   }
@@ -314,34 +315,68 @@ private:
   }
 
   /**
-   * Pass of any radix r (a prime above 5), by the direct sum; the roots of
-   * order r are those of n at multiples of n / r.
+   * Pass of any odd radix r (a prime above 5) by the direct sum, with the
+   * values paired as x_j +- x_(r-j) so that y_k and y_(r-k) share their
+   * cosine and sine sums (about r^2 / 2 real products per r complex
+   * values); the roots of order r are those of n at multiples of n / r.
    */
   static void GenericPass(const double* in, double* out, std::size_t r, std::size_t s,
     std::size_t m, const double* w, std::size_t n, double sign)
   {
-    const std::size_t rootStep = n / r;
+    const std::size_t rootStep = n / r, half = (r - 1) / 2, jump = 2 * s * m;
+    // cos and sin of 2 pi t / r, t < r.
+    std::vector<double> cosine(r), sine(r), sums(2 * r), differences(2 * r);
+    for (std::size_t t = 0; t < r; ++t)
+    {
+      cosine[t] = w[2 * t * rootStep];
+      sine[t] = -w[2 * t * rootStep + 1];
+    }
     for (std::size_t p = 0; p < m; ++p)
     {
       for (std::size_t q = 0; q < s; ++q)
       {
         const double* x = in + 2 * (q + s * p);
-        for (std::size_t k = 0; k < r; ++k)
+        double y0r = x[0], y0i = x[1];
+        for (std::size_t j = 1; j <= half; ++j)
         {
-          double sr = 0.0, si = 0.0;
-          for (std::size_t j = 0; j < r; ++j)
+          const double* a = x + j * jump;
+          const double* b = x + (r - j) * jump;
+          sums[2 * j] = a[0] + b[0];
+          sums[2 * j + 1] = a[1] + b[1];
+          differences[2 * j] = a[0] - b[0];
+          differences[2 * j + 1] = a[1] - b[1];
+          y0r += sums[2 * j];
+          y0i += sums[2 * j + 1];
+        }
+        double* y = out + 2 * (q + s * r * p);
+        y[0] = y0r;
+        y[1] = y0i;
+        for (std::size_t k = 1; k <= half; ++k)
+        {
+          // a = x_0 + sum_j cos(2 pi j k / r) s_j, b = sum_j sin(2 pi j k / r) d_j;
+          // y_k = a - i sign b, y_(r-k) = a + i sign b.
+          double ar = x[0], ai = x[1], br = 0.0, bi = 0.0;
+          std::size_t t = 0;
+          for (std::size_t j = 1; j <= half; ++j)
           {
-            const std::size_t root = 2 * ((j * k) % r) * rootStep;
-            const double wr = w[root], wi = sign * w[root + 1];
-            const double xr = x[2 * s * m * j], xi = x[2 * s * m * j + 1];
-            sr += xr * wr - xi * wi;
-            si += xr * wi + xi * wr;
+            t += k;
+            t -= t >= r ? r : 0;
+            ar += cosine[t] * sums[2 * j];
+            ai += cosine[t] * sums[2 * j + 1];
+            br += sine[t] * differences[2 * j];
+            bi += sine[t] * differences[2 * j + 1];
           }
-          // Times the twiddle factor, root p k s of n.
-          const std::size_t root = 2 * p * k * s;
-          const double wr = w[root], wi = sign * w[root + 1];
-          out[2 * (q + s * (r * p + k))] = sr * wr - si * wi;
-          out[2 * (q + s * (r * p + k)) + 1] = sr * wi + si * wr;
+          const double values[2][2] = { { ar + sign * bi, ai - sign * br },
+            { ar - sign * bi, ai + sign * br } };
+          const std::size_t outputs[2] = { k, r - k };
+          for (int v = 0; v < 2; ++v)
+          {
+            // Times the twiddle factor, root p k s of n.
+            const std::size_t root = 2 * p * outputs[v] * s;
+            const double wr = w[root], wi = sign * w[root + 1];
+            y[2 * s * outputs[v]] = values[v][0] * wr - values[v][1] * wi;
+            y[2 * s * outputs[v] + 1] = values[v][0] * wi + values[v][1] * wr;
+          }
         }
       }
     }
