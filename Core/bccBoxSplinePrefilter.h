@@ -61,9 +61,11 @@
  * transforms along x and y on every plane (per line a length-W DFT of the
  * sub-lattice line's periodic mirror extension), along z (a DCT-I through a
  * length-2 W2 DFT), divides by symbol times norm and transforms back: O(N
- * log N) (bccFourierTransform.h: radix-2 or Bluestein), in place, with two
- * real lines per complex transform. Every pass is a loop over planes or
- * rows handed to a caller-supplied parallel-for and each line is
+ * log N) (bccFourierTransform.h: mixed radix or Bluestein, computing only
+ * the n outputs a line needs), in place, with two real lines per complex
+ * transform; the z pass copies blocks of neighbouring lines out in double,
+ * so that each plane is visited once per block. Every pass is a loop over
+ * planes or rows handed to a caller-supplied parallel-for and each line is
  * transformed alone, so the result does not depend on the number of
  * threads. The symbol lies in [1/5, 1], so the solve is well conditioned
  * and its float version loses only single-precision rounding.
@@ -104,8 +106,15 @@ struct BoxSplineInterpolationStencil
   /** The symbol (discrete Fourier transform) at frequency w, doubled lattice units. */
   double Symbol(const double w[3]) const
   {
-    return this->Centre + 8.0 * this->Nearest * std::cos(w[0]) * std::cos(w[1]) * std::cos(w[2]) +
-      2.0 * this->Second * (std::cos(2.0 * w[0]) + std::cos(2.0 * w[1]) + std::cos(2.0 * w[2]));
+    const double c[3] = { std::cos(w[0]), std::cos(w[1]), std::cos(w[2]) };
+    return this->SymbolOfCosines(c);
+  }
+
+  /** The symbol from c_a = cos(w_a) (cos 2 w = 2 c^2 - 1; SolveMirroredConvolution). */
+  double SymbolOfCosines(const double c[3]) const
+  {
+    return this->Centre + 8.0 * this->Nearest * c[0] * c[1] * c[2] +
+      2.0 * this->Second * (2.0 * (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]) - 3.0);
   }
 };
 
@@ -202,19 +211,44 @@ bool FitLinearTrend(const Extent& box, const S* f, double trend[4])
   const double centre[3] = { 0.5 * (box.LatticeLo(0) + box.LatticeHi(0)),
     0.5 * (box.LatticeLo(1) + box.LatticeHi(1)),
     0.5 * (box.LatticeLo(2) + box.LatticeHi(2)) };
+  // Row by row (X = X0 + 2 i along a row, Y and Z fixed): the data enter as
+  // the row's sums of f and i f, the rest is geometry in closed form.
   double m[4][5] = { { 0.0 } };
-  for (Index id = 0; id < box.NumberOfSamples(); ++id)
+  const Index nx = box.Dimension(0);
+  const double n = static_cast<double>(nx);
+  const double sumI = 0.5 * n * (n - 1.0), sumII = (n - 1.0) * n * (2.0 * n - 1.0) / 6.0;
+  const S* row = f;
+  for (Index k = box.Lo[2]; k <= box.Hi[2]; ++k)
   {
-    const auto ijk = box.PointIndex(id);
-    const Lattice3 L = IndexToLattice(ijk[0], ijk[1], ijk[2]);
-    const double b[4] = { L[0] - centre[0], L[1] - centre[1], L[2] - centre[2], 1.0 };
-    for (int r = 0; r < 4; ++r)
+    for (Index j = box.Lo[1]; j <= box.Hi[1]; ++j, row += nx)
     {
-      for (int q = 0; q < 4; ++q)
+      double sf = 0.0, sfi = 0.0;
+      for (Index i = 0; i < nx; ++i)
       {
-        m[r][q] += b[r] * b[q];
+        const double v = static_cast<double>(row[i]);
+        sf += v;
+        sfi += v * static_cast<double>(i);
       }
-      m[r][4] += b[r] * static_cast<double>(f[id]);
+      const Lattice3 L = IndexToLattice(box.Lo[0], j, k);
+      const double x0 = L[0] - centre[0], y = L[1] - centre[1], z = L[2] - centre[2];
+      const double sx = n * x0 + 2.0 * sumI, sxx = n * x0 * x0 + 4.0 * x0 * sumI + 4.0 * sumII;
+      const double row4[4][5] = { { sxx, y * sx, z * sx, sx, x0 * sf + 2.0 * sfi },
+        { 0.0, n * y * y, n * y * z, n * y, y * sf }, { 0.0, 0.0, n * z * z, n * z, z * sf },
+        { 0.0, 0.0, 0.0, n, sf } };
+      for (int r = 0; r < 4; ++r)
+      {
+        for (int q = r; q < 5; ++q)
+        {
+          m[r][q] += row4[r][q];
+        }
+      }
+    }
+  }
+  for (int r = 1; r < 4; ++r)
+  {
+    for (int q = 0; q < r; ++q)
+    {
+      m[r][q] = m[q][r];
     }
   }
   // Gaussian elimination with partial pivoting.
@@ -276,16 +310,21 @@ bool RemoveLinearTrend(
       for (Index kr = kb; kr < ke; ++kr)
       {
         const Index k = box.Lo[2] + kr;
+        bool ok = true;
+        // Along a row X grows by 2 per sample.
+        const double step = 2.0 * result.Trend[0];
         for (Index j = box.Lo[1]; j <= box.Hi[1]; ++j)
         {
-          for (Index i = box.Lo[0]; i <= box.Hi[0]; ++i)
+          const Index id = box.PointId(box.Lo[0], j, k);
+          const double first = result.TrendAt(IndexToLattice(box.Lo[0], j, k));
+          for (Index i = 0; i < box.Dimension(0); ++i)
           {
-            const Index id = box.PointId(i, j, k);
-            const double v = static_cast<double>(f[id]);
-            planeFinite[static_cast<size_t>(kr)] &= std::isfinite(v) ? 1 : 0;
-            c[id] = static_cast<T>(v - result.TrendAt(IndexToLattice(i, j, k)));
+            const double v = static_cast<double>(f[id + i]);
+            ok = ok && std::isfinite(v);
+            c[id + i] = static_cast<T>(v - (first + step * static_cast<double>(i)));
           }
         }
+        planeFinite[static_cast<size_t>(kr)] = ok ? 1 : 0;
       }
     });
   for (char ok : planeFinite)
@@ -317,7 +356,8 @@ public:
     : N(n)
     , W(planes ? n - 1 : 2 * n - 1)
     , Planes(planes)
-    , Transform(static_cast<std::size_t>(planes ? 2 * (n - 1) : 2 * n - 1))
+    , Transform(static_cast<std::size_t>(planes ? 2 * (n - 1) : 2 * n - 1),
+        static_cast<std::size_t>(n))
   {
     const double pi = 3.14159265358979323846;
     this->Phase.resize(static_cast<size_t>(n));
@@ -427,6 +467,9 @@ public:
     return t == 0 ? 0.5 * w : 0.25 * w;
   }
 
+  /** cos(pi t / W), t < Size(): the cosine of the frequency of t. */
+  double Cosine(Index t) const { return this->Phase[static_cast<size_t>(t)].real(); }
+
 private:
   Index N, W;
   bool Planes;
@@ -437,9 +480,10 @@ private:
 /**
  * In place: c becomes the solution u of S u = c, S the mirrored
  * convolution (file doc) of a box with at least 2 planes whose taps are
- * symmetric along each axis separately and whose symbol symbol(w) (w in
- * doubled lattice units) is positive at every frequency pi t / W of the
- * box. c holds the box's NumberOfSamples values (point-id order) in any
+ * symmetric along each axis separately, given by its symbol as a function
+ * symbol(c) of the cosines c_a = cos(w_a) (w in doubled lattice units; such
+ * a symbol is a polynomial in them), positive at every frequency pi t / W
+ * of the box. c holds the box's NumberOfSamples values (point-id order) in any
  * floating-point type; the transforms keep double precision per line. No
  * scratch array beyond a few lines per thread. parallelFor as in
  * SolveBoxSplineInterpolation (plane and row ranges).
@@ -453,7 +497,6 @@ void SolveMirroredConvolution(
   const Index plane = nx * ny;
   const MirrorCosineAxis ax(nx, false), ay(ny, false), az(nz, true);
   const std::size_t work = std::max(ax.WorkSize(), std::max(ay.WorkSize(), az.WorkSize()));
-  const double pi = 3.14159265358979323846;
   // x then y (forward) or y then x (inverse) on every plane, with its parity.
   auto planes = [&](bool forward)
   {
@@ -490,32 +533,55 @@ void SolveMirroredConvolution(
       });
   };
   planes(true);
-  // Along z per (t0, t1): forward, divide by symbol times norm, inverse.
+  // Along z per (t0, t1): forward, divide by symbol times norm, inverse; the
+  // lines of Block neighbouring t0 are copied out together (in double), so
+  // that each plane is visited once per block rather than per line.
+  constexpr Index Block = 8;
   parallelFor(0,
     ny,
     [&](Index jb, Index je)
     {
       std::vector<Complex> scratch(work);
+      std::vector<double> block(static_cast<size_t>(Block * nz));
       for (Index t1 = jb; t1 < je; ++t1)
       {
-        for (Index t0 = 0; t0 < nx; t0 += 2)
+        for (Index t0b = 0; t0b < nx; t0b += Block)
         {
-          T* a = c + t1 * nx + t0;
-          T* b = t0 + 1 < nx ? a + 1 : nullptr;
-          az.Forward(a, b, plane, 0, scratch.data());
-          for (int s = 0; s < (b ? 2 : 1); ++s)
+          const Index lines = std::min(Block, nx - t0b);
+          T* column = c + t1 * nx + t0b;
+          for (Index t2 = 0; t2 < nz; ++t2)
           {
-            T* line = s == 0 ? a : b;
-            const Index u = t0 + s;
-            for (Index t2 = 0; t2 < nz; ++t2)
+            for (Index l = 0; l < lines; ++l)
             {
-              const double w[3] = { pi * double(u) / double(ax.Width()),
-                pi * double(t1) / double(ay.Width()), pi * double(t2) / double(az.Width()) };
-              const double norm = ax.Norm(u) * ay.Norm(t1) * az.Norm(t2);
-              line[t2 * plane] = static_cast<T>(double(line[t2 * plane]) / (symbol(w) * norm));
+              block[static_cast<size_t>(l * nz + t2)] = double(column[t2 * plane + l]);
             }
           }
-          az.Inverse(a, b, plane, 0, scratch.data());
+          for (Index l = 0; l < lines; l += 2)
+          {
+            double* a = block.data() + l * nz;
+            double* b = l + 1 < lines ? a + nz : nullptr;
+            az.Forward(a, b, 1, 0, scratch.data());
+            for (Index s = l; s < std::min(lines, l + 2); ++s)
+            {
+              double* line = block.data() + s * nz;
+              const Index u = t0b + s;
+              double cosines[3] = { ax.Cosine(u), ay.Cosine(t1), 0.0 };
+              const double norm = ax.Norm(u) * ay.Norm(t1);
+              for (Index t2 = 0; t2 < nz; ++t2)
+              {
+                cosines[2] = az.Cosine(t2);
+                line[t2] /= symbol(cosines) * norm * az.Norm(t2);
+              }
+            }
+            az.Inverse(a, b, 1, 0, scratch.data());
+          }
+          for (Index t2 = 0; t2 < nz; ++t2)
+          {
+            for (Index l = 0; l < lines; ++l)
+            {
+              column[t2 * plane + l] = static_cast<T>(block[static_cast<size_t>(l * nz + t2)]);
+            }
+          }
         }
       }
     });
@@ -544,7 +610,8 @@ PrefilterResult SolveBoxSplineInterpolation(
   }
   const BoxSplineInterpolationStencil stencil = BoxSplineInterpolationStencil::Compute();
   SolveMirroredConvolution(
-    box, c, [&](const double w[3]) { return stencil.Symbol(w); }, parallelFor);
+    box, c, [&](const double cosines[3]) { return stencil.SymbolOfCosines(cosines); },
+    parallelFor);
   result.Converged = true;
   return result;
 }
