@@ -187,6 +187,28 @@ public:
   /** Samples per brick edge (default 8). */
   int BrickSize = 8;
 
+  /**
+   * The smallest brick edge among smallest, 2 smallest, 4 smallest, ... (at most 64) whose
+   * grid over `dims` samples has at most `maximumBricks` bricks.
+   */
+  static int BrickSizeWithin(const int dims[3], int smallest, double maximumBricks)
+  {
+    int size = std::max(1, smallest);
+    auto bricks = [&](int edge) {
+      double count = 1.0;
+      for (int a = 0; a < 3; ++a)
+      {
+        count *= std::ceil(dims[a] / static_cast<double>(edge));
+      }
+      return count;
+    };
+    while (size < 64 && bricks(size) > maximumBricks)
+    {
+      size *= 2;
+    }
+    return size;
+  }
+
   /** Index-grid dimensions the grid was built for, and bricks per axis (ceil(n / BrickSize)). */
   std::array<Index, 3> Samples{ { 0, 0, 0 } };
   std::array<Index, 3> Bricks{ { 0, 0, 0 } };

@@ -79,17 +79,6 @@ constexpr int OpacityTableSize = 1024;
 // a box of bricks of one state, so their number costs little on the GPU.
 constexpr int SmallestBrickSize = 2;
 constexpr double MaximumBricks = 2097152.0;
-int BrickSizeFor(const int dims[3])
-{
-  int size = SmallestBrickSize;
-  while (size < 64 &&
-    std::ceil(dims[0] / static_cast<double>(size)) * std::ceil(dims[1] / static_cast<double>(size)) *
-        std::ceil(dims[2] / static_cast<double>(size)) > MaximumBricks)
-  {
-    size *= 2;
-  }
-  return size;
-}
 
 /** The stages of a frame's progress (vtkBCCVolumeMapperHelper::FrameProgress), -1 for
  * a stage this frame cannot run. */
@@ -563,7 +552,8 @@ public:
       return true;
     }
     this->Stages.Begin(this->Stages.Occupancy);
-    this->Occupancy.BrickSize = BrickSizeFor(dims);
+    this->Occupancy.BrickSize =
+      bcc::OccupancyGrid::BrickSizeWithin(dims, SmallestBrickSize, MaximumBricks);
     const bcc::Index size[3] = { dims[0], dims[1], dims[2] };
     const auto parallelFor = [](bcc::Index begin, bcc::Index end, const auto& body)
     { vtkBCCSMPTools::For(begin, end, [&](vtkIdType b, vtkIdType e) { body(b, e); }); };

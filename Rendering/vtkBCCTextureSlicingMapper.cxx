@@ -59,18 +59,6 @@ constexpr int SkippingBrickSize2D = 16;
  * and pieces of a large one's many bricks would cost more on the host than they save. */
 constexpr int SmallestBrickSize3D = 4;
 constexpr double MaximumBricks3D = 16384;
-
-int SkippingBrickSize3D(const int dims[3])
-{
-  int size = SmallestBrickSize3D;
-  while (size < 64 &&
-    std::ceil(dims[0] / static_cast<double>(size)) * std::ceil(dims[1] / static_cast<double>(size)) *
-        std::ceil(dims[2] / static_cast<double>(size)) > MaximumBricks3D)
-  {
-    size *= 2;
-  }
-  return size;
-}
 /** The fraction of empty bricks below which skipping draws the whole slices. */
 constexpr double MinimumEmptyFraction = 0.1;
 
@@ -1134,7 +1122,9 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::ReadySkipping(
   const std::vector<float>& values = coefficients ? this->Samples.Coefficients : this->Samples.Values;
   std::ostringstream key;
   const int brickSize =
-    frame.ThreeD ? SkippingBrickSize3D(this->Samples.Dims) : SkippingBrickSize2D;
+    frame.ThreeD
+    ? bcc::OccupancyGrid::BrickSizeWithin(this->Samples.Dims, SmallestBrickSize3D, MaximumBricks3D)
+    : SkippingBrickSize2D;
   key << this->Samples.DataTime << ":" << coefficients << ":" << brickSize << ":" << reach[0]
       << ":" << reach[1] << ":" << reach[2];
   if (key.str() != this->OccupancyKey)

@@ -348,10 +348,28 @@ void TestStateDistances()
     }
   }
 }
+
+// The brick edge the mappers choose: the smallest power-of-2 multiple of the smallest edge
+// whose grid stays within the brick budget, at most 64.
+void TestBrickSizeWithin()
+{
+  const int small[3] = { 45, 45, 131 };
+  CHECK(OccupancyGrid::BrickSizeWithin(small, 2, 2097152.0) == 2);
+  CHECK(OccupancyGrid::BrickSizeWithin(small, 4, 16384.0) == 4); // 12 x 12 x 33 = 4752 bricks
+  const int brain[3] = { 139, 164, 266 };
+  CHECK(OccupancyGrid::BrickSizeWithin(brain, 4, 16384.0) == 8); // 4^3: 96145 bricks, 8^3: 12852
+  const int exact[3] = { 64, 64, 64 }; // 8^3 bricks: exactly 512, within a budget of 512
+  CHECK(OccupancyGrid::BrickSizeWithin(exact, 1, 512.0) == 8);
+  CHECK(OccupancyGrid::BrickSizeWithin(exact, 1, 511.0) == 16);
+  const int huge[3] = { 1 << 20, 1 << 20, 1 << 20 };
+  CHECK(OccupancyGrid::BrickSizeWithin(huge, 2, 8.0) == 64); // the cap
+  CHECK(OccupancyGrid::BrickSizeWithin(exact, 0, 1e9) == 1);  // an edge below 1 counts as 1
+}
 }
 
 int main()
 {
+  TestBrickSizeWithin();
   TestBruteForce();
   TestBoundarySite();
   TestReconstructionInBounds();

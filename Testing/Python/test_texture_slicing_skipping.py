@@ -15,7 +15,6 @@ import vtkbcc
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPlane
-from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
 
 from volume_scenes import (VolumeScene, close_windows, display_keeper,  # noqa: F401 (fixtures)
                            gaussian_blobs, point_camera, texture_slicer,
@@ -318,14 +317,8 @@ def test_a_renderer_in_part_of_the_window(volumes, mode, render_mode):
     alone = VolumeScene(volumes["bcc"], slicer(mode, render_mode), prop, 64)
     alone.window.SetSize(64, 96)
     alone.renderer.SetActiveCamera(pair.camera)
-    alone.window.Render()
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(alone.window)
-    grab.SetInputBufferTypeToRGB()
-    grab.ReadFrontBufferOff()
-    grab.ShouldRerenderOff()
-    grab.Update()
-    image = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars()).reshape(96, 64, 3) / 255.0
+    image = alone.rgb()
+    assert image.shape == (96, 64, 3)
     assert np.abs(image - pair.images()[1][16:112, 32:96]).max() <= TOLERANCE
     if render_mode == "composite":
         # Every pixel the CPU ray caster draws is drawn (nothing is cut off).

@@ -416,6 +416,23 @@ def rendering_modules():
     return vtkRenderingCore
 
 
+def window_rgb(window):
+    """The last rendered frame of ``window`` (back buffer, no new render): RGB in [0, 1],
+    (rows, columns, 3), rows bottom-up as OpenGL reads them."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
+
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(window)
+    grab.SetInputBufferTypeToRGB()
+    grab.ReadFrontBufferOff()
+    grab.ShouldRerenderOff()
+    grab.Update()
+    width, height, _ = grab.GetOutput().GetDimensions()
+    pixels = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars())
+    return pixels.reshape(height, width, 3) / 255.0
+
+
 class VolumeScene:
     """An offscreen window showing one volume (``data``) through one mapper with the volume
     property ``prop``, ``size`` x ``size`` pixels, black background: ``frame(camera)`` renders
@@ -452,17 +469,7 @@ class VolumeScene:
         return time.perf_counter() - start
 
     def rgb(self):
-        from vtkmodules.util.numpy_support import vtk_to_numpy
-        from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
-
-        grab = vtkWindowToImageFilter()
-        grab.SetInput(self.window)
-        grab.SetInputBufferTypeToRGB()
-        grab.ReadFrontBufferOff()
-        grab.ShouldRerenderOff()
-        grab.Update()
-        pixels = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars())
-        return pixels.reshape(self.size, self.size, 3) / 255.0
+        return window_rgb(self.window)
 
     def close(self):
         self.window.Finalize()

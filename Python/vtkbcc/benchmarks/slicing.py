@@ -289,16 +289,7 @@ class _Scene:
 
     def capture(self):
         import numpy as np
-        from vtkmodules.util.numpy_support import vtk_to_numpy
-        from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
-        grab = vtkWindowToImageFilter()
-        grab.SetInput(self.window)
-        grab.SetInputBufferTypeToRGB()
-        grab.ReadFrontBufferOff()
-        grab.ShouldRerenderOff()
-        grab.Update()
-        pixels = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars())
-        return pixels.reshape(self.size, self.size, 3).astype(np.float32) / 255.0
+        return harness.window_rgb(self.window).astype(np.float32)
 
     def close(self):
         self.window.Finalize()
