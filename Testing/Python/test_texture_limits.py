@@ -82,6 +82,15 @@ def refusal(errors, limit):
     return text
 
 
+def assert_draws_without(monkeypatch, hook, scene):
+    """With the testing hook unset, the same scene's next frame draws without an error."""
+    monkeypatch.delenv(hook)
+    scene.mapper.Modified()
+    errors, lit = frame(scene)
+    assert not errors, errors
+    assert lit > 0.0
+
+
 def named_bytes(text):
     return int(re.search(r"B each: (\d+) bytes", text).group(1))
 
@@ -129,11 +138,7 @@ def test_side_limit_hook(monkeypatch, name, display_keeper):  # noqa: F811
     text = refusal(errors, "is 12 (VTKBCC_MAX_3D_TEXTURE_SIZE testing hook)")
     assert texture in text, text
     assert lit == 0.0
-    monkeypatch.delenv("VTKBCC_MAX_3D_TEXTURE_SIZE")
-    scene.mapper.Modified()
-    errors, lit = frame(scene)
-    assert not errors, errors
-    assert lit > 0.0
+    assert_draws_without(monkeypatch, "VTKBCC_MAX_3D_TEXTURE_SIZE", scene)
 
 
 def test_cartesian_input_side_limit_hook(monkeypatch, display_keeper):  # noqa: F811
@@ -143,11 +148,7 @@ def test_cartesian_input_side_limit_hook(monkeypatch, display_keeper):  # noqa: 
     text = refusal(errors, "24 texels along z, GL_MAX_3D_TEXTURE_SIZE is 16")
     assert named_bytes(text) == 12 * 14 * 24
     assert lit == 0.0
-    monkeypatch.delenv("VTKBCC_MAX_3D_TEXTURE_SIZE")
-    scene.mapper.Modified()
-    errors, lit = frame(scene)
-    assert not errors, errors
-    assert lit > 0.0
+    assert_draws_without(monkeypatch, "VTKBCC_MAX_3D_TEXTURE_SIZE", scene)
 
 
 OUT_OF_MEMORY = {
@@ -174,8 +175,4 @@ def test_out_of_memory_hook(monkeypatch, name, display_keeper):  # noqa: F811
         # (the quintic's default sub-lattice layout pads the coefficients)
         assert named_bytes(text) >= per_sample * volume.GetNumberOfPoints()
     assert lit == 0.0
-    monkeypatch.delenv("VTKBCC_MAX_TEXTURE_BYTES")
-    scene.mapper.Modified()
-    errors, lit = frame(scene)
-    assert not errors, errors
-    assert lit > 0.0
+    assert_draws_without(monkeypatch, "VTKBCC_MAX_TEXTURE_BYTES", scene)
