@@ -373,6 +373,41 @@ bool vtkBCCGLSLReconstruction::TwoLatticeCoefficients(vtkImageData* image,
 }
 
 //------------------------------------------------------------------------------
+bool vtkBCCGLSLReconstruction::TwoLatticeWindows(
+  vtkFloatArray* texels, const int dims[3], vtkFloatArray* windows)
+{
+  const vtkIdType plane = static_cast<vtkIdType>(dims[0]) * dims[1];
+  if (!texels || !windows || dims[0] < 1 || dims[1] < 1 || dims[2] < 2 || dims[2] % 2 != 0 ||
+    texels->GetNumberOfComponents() != 1 || texels->GetNumberOfTuples() != plane * dims[2])
+  {
+    return false;
+  }
+  const int block = dims[2] / 2;
+  windows->SetNumberOfComponents(4);
+  windows->SetNumberOfTuples(plane * dims[2]);
+  const float* in = texels->GetPointer(0);
+  float* out = windows->GetPointer(0);
+  for (int z = 0; z < dims[2]; ++z)
+  {
+    const int s = z / block, m = z - s * block;
+    const float* rows[4];
+    for (int c = 0; c < 4; ++c)
+    {
+      rows[c] = in + (std::min(block - 1, std::max(0, m + c - 1)) + s * block) * plane;
+    }
+    for (vtkIdType xy = 0; xy < plane; ++xy)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        *out++ = rows[c][xy];
+      }
+    }
+  }
+  windows->Modified();
+  return true;
+}
+
+//------------------------------------------------------------------------------
 void vtkBCCGLSLReconstruction::ReportSampleRange(vtkDataArray* coefficients, vtkDataArray* samples)
 {
   double range[2];

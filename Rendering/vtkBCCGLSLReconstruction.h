@@ -175,6 +175,18 @@ public:
     vtkFloatArray* texels, int dims[3], vtkCommand* progress = nullptr);
 
   /**
+   * The z windows of the two-lattice texture (`texels`, `dims`, from
+   * TwoLatticeCoefficients) for the ray caster's four-channel texture
+   * (BCC_TWO_LATTICE_WINDOWS in vtkBCCReconstructionTwoLattice.glsl): texel
+   * (x, y, z) of block s holds the coefficients of texels z - 1 .. z + 2 of
+   * the same block at (x, y), the planes beyond a block's ends clamped to it
+   * (the shader reads windows at z = 1 .. B - 3 only). `windows`: 4
+   * components, dims[0] dims[1] dims[2] tuples. False when `texels` does not
+   * hold the dims' texels of an even dims[2].
+   */
+  static bool TwoLatticeWindows(vtkFloatArray* texels, const int dims[3], vtkFloatArray* windows);
+
+  /**
    * The dims of the two stacked sub-lattice grids with `padding` sites per
    * side (TwoLatticeCoefficients with TwoLatticePadding, the quintic's
    * BoxSplineLinearFetches layout with BoxSplinePadding) of the BCC volume

@@ -515,6 +515,60 @@ public:
   // vtkBCCGLSLReconstruction::TwoLatticeCoefficients (dims TwoLatticeDims).
   CachedCoefficients TwoLattice;
   int TwoLatticeDims[3] = { 0, 0, 0 };
+  // Its z windows (GLSL::TwoLatticeWindows), the texture the shader samples, and the
+  // coefficients (array and time) they were uploaded from.
+  vtkNew<vtkTextureObject> TwoLatticeWindowsTexture;
+  vtkDataArray* TwoLatticeWindowsSource = nullptr;
+  vtkMTimeType TwoLatticeWindowsTime = 0;
+
+  /** The windows texture's limits entry (TextureRefusal, UploadTwoLatticeWindows). */
+  vtkBCCTextureLimits::Texture TwoLatticeWindowsLimits(const int dims[3]) const
+  {
+    vtkBCCTextureLimits::Texture texture;
+    std::copy_n(dims, 3, texture.Dims);
+    texture.Components = 4;
+    texture.ScalarType = VTK_FLOAT;
+    texture.Name = "The GPU ray caster's two-lattice coefficient windows texture";
+    texture.Remedy = "Render a smaller volume (vtkBCCExtractVOI, \"BCC Extract Subset\" in "
+                     "ParaView) or the barycentric scheme, which uploads the samples in their "
+                     "own type.";
+    return texture;
+  }
+
+  /** Uploads the z windows of the two-lattice texels (unless the texture holds them),
+   * activates the texture and names its unit; "" or the refusal. */
+  std::string BindTwoLatticeWindows(vtkOpenGLRenderWindow* window, vtkUniforms* uniforms)
+  {
+    vtkTextureObject* texture = this->TwoLatticeWindowsTexture;
+    texture->SetContext(window);
+    vtkFloatArray* texels = this->TwoLattice.Array;
+    if (!texture->GetHandle() || this->TwoLatticeWindowsSource != texels ||
+      this->TwoLatticeWindowsTime != texels->GetMTime())
+    {
+      vtkNew<vtkFloatArray> windows;
+      if (!vtkBCCGLSLReconstruction::TwoLatticeWindows(texels, this->TwoLatticeDims, windows))
+      {
+        return "The two-lattice coefficient windows could not be built.";
+      }
+      texture->SetMinificationFilter(vtkTextureObject::Linear);
+      texture->SetMagnificationFilter(vtkTextureObject::Linear);
+      texture->SetWrapS(vtkTextureObject::ClampToEdge);
+      texture->SetWrapT(vtkTextureObject::ClampToEdge);
+      texture->SetWrapR(vtkTextureObject::ClampToEdge);
+      const std::string refusal = vtkBCCTextureLimits::Create3D(
+        texture, this->TwoLatticeWindowsLimits(this->TwoLatticeDims), windows->GetPointer(0));
+      if (!refusal.empty())
+      {
+        this->TwoLatticeWindowsSource = nullptr;
+        return refusal;
+      }
+      this->TwoLatticeWindowsSource = texels;
+      this->TwoLatticeWindowsTime = texels->GetMTime();
+    }
+    texture->Activate();
+    uniforms->SetUniformi("bccTwoLatticeWindows", texture->GetTextureUnit());
+    return std::string();
+  }
 
   /** Binds the one-brick texture of a frame that does not skip. The shader declares the
    * occupancy sampler whether or not the frame skips: it must name a 3D texture of its own
@@ -984,6 +1038,24 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
       frame.IndexScale, frame.IndexOffset);
     this->Internals->SetOccupancyGeometry(frame.Input);
   }
+  const bool windows = frame.GLSLScheme == vtkBCCGLSLReconstruction::TwoLatticeCubicBSpline;
+  if (windows)
+  {
+    const std::string refusal = this->Internals->BindTwoLatticeWindows(
+      vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()),
+      vol->GetShaderProperty()->GetFragmentCustomUniforms());
+    if (!refusal.empty())
+    {
+      if (activated)
+      {
+        this->Internals->OccupancyTexture->Deactivate();
+      }
+      this->SampleDistance = savedDistance;
+      this->AutoAdjustSampleDistances = savedAuto;
+      vtkErrorMacro(<< refusal);
+      return;
+    }
+  }
   this->PieceWithoutGhosts = frame.Piece ? frame.Copy : nullptr;
   this->Internals->BeginUploadProgress(this, vol);
   // The cuts where the planes are on every texture (TexelCentreMap), for this frame only:
@@ -1020,6 +1092,10 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   if (activated)
   {
     this->Internals->OccupancyTexture->Deactivate();
+  }
+  if (windows)
+  {
+    this->Internals->TwoLatticeWindowsTexture->Deactivate();
   }
   this->PieceWithoutGhosts = nullptr;
   this->SampleDistance = savedDistance;
@@ -1310,8 +1386,14 @@ std::string vtkBCCGPURayCastMapper::TextureRefusal(vtkRenderer* ren, vtkVolume* 
                      "ParaView) or the barycentric scheme, which uploads the samples in their "
                      "own type.";
   }
-  return vtkBCCTextureLimits::Probe(
-    vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()), texture);
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  std::string refusal = vtkBCCTextureLimits::Probe(window, texture);
+  if (refusal.empty() && twoLattice)
+  {
+    // The shader samples the coefficients' z windows (BindTwoLatticeWindows), four channels.
+    refusal = vtkBCCTextureLimits::Probe(window, internals.TwoLatticeWindowsLimits(texture.Dims));
+  }
+  return refusal;
 }
 
 //------------------------------------------------------------------------------
@@ -1489,7 +1571,13 @@ void vtkBCCGPURayCastMapper::InstallReconstruction(vtkVolume* vol, const BCCFram
   vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
   std::ostringstream code;
   const bool iso = this->GetBlendMode() == vtkVolumeMapper::ISOSURFACE_BLEND;
-  code << (this->EmptySpaceSkipping ? EmptySpaceDeclarations() : std::string(UniformsTag) + "\n")
+  const bool windows = frame.GLSLScheme == vtkBCCGLSLReconstruction::TwoLatticeCubicBSpline;
+  // The two-lattice windows' sampler, declared as the occupancy's (EmptySpaceDeclarations).
+  code << (windows ? "#define bccTwoLatticeWindows bccTwoLatticeWindowsUnit\n" : "")
+       << (this->EmptySpaceSkipping ? EmptySpaceDeclarations() : std::string(UniformsTag) + "\n")
+       << (windows ? "#undef bccTwoLatticeWindows\nuniform sampler3D bccTwoLatticeWindows;\n"
+                     "#define BCC_TWO_LATTICE_WINDOWS 1\n"
+                   : "")
        << SampleGridDeclarations()
        << vtkBCCGLSLReconstruction::Library(frame.Scheme,
             property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION, QuinticForm())
@@ -1521,6 +1609,10 @@ void vtkBCCGPURayCastMapper::InstallReconstruction(vtkVolume* vol, const BCCFram
   uniforms->SetUniform3f("bccDoubledSpacing", doubledSpacing);
   uniforms->SetUniformf("bccCosineLambda", 1.0f);
   uniforms->SetUniform2f("bccBoxSplineMap", this->Internals->BoxSplineMap);
+  if (!windows)
+  {
+    uniforms->RemoveUniform("bccTwoLatticeWindows");
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -1661,6 +1753,8 @@ void vtkBCCGPURayCastMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Internals->OccupancyTexture->ReleaseGraphicsResources(window);
   this->Internals->OccupancyUploaded = false;
+  this->Internals->TwoLatticeWindowsTexture->ReleaseGraphicsResources(window);
+  this->Internals->TwoLatticeWindowsSource = nullptr;
   this->Internals->Released = true;
   this->Superclass::ReleaseGraphicsResources(window);
 }

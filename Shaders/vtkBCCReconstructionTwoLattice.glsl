@@ -23,9 +23,23 @@
 // point 16. The derivative weights (w0', w1' <= 0 <= w2', w3') fold the same
 // way: each gradient component is 8 more fetches per sub-lattice (64 per
 // point for value and gradient). Needs linear texture filtering.
+//
+// Windows (BCC_TWO_LATTICE_WINDOWS 1, the ray caster): a second texture of the
+// same dims, bccTwoLatticeWindows (four channels,
+// vtkBCCGLSLReconstruction::TwoLatticeWindows), holds at texel (x, y, z) the
+// coefficients of texels z - 1 .. z + 2 of its block. A fetch at the two folded
+// positions along x and y and at the centre of texel z = floor(q.z) (no
+// filtering along z: the weight of the next plane is 0) gives the bilinear
+// folds of all four planes a point reaches, which the cubic weights along z
+// (or their derivatives) combine exactly: 4 fetches per sub-lattice for the
+// value, 12 for value and gradient (x and y derivatives fold as above; d/dz
+// reuses the value's fetches), 8 and 24 per point.
 
 #ifndef BCC_TWO_LATTICE_PAD
 #define BCC_TWO_LATTICE_PAD 3
+#endif
+#ifndef BCC_TWO_LATTICE_WINDOWS
+#define BCC_TWO_LATTICE_WINDOWS 0
 #endif
 
 /** The cubic B-spline's weights at index coordinate q folded into two fetch positions and weights. */
@@ -79,12 +93,81 @@ float bccTwoLatticeSum(sampler3D volume, vec3 size, int s, vec2 px, vec2 py, vec
   return sum;
 }
 
+#if BCC_TWO_LATTICE_WINDOWS
+/** The cubic B-spline's four weights at fraction t (taps floor(q) - 1 .. floor(q) + 2). */
+vec4 bccCubicWeights(float t)
+{
+  float s = 1.0 - t;
+  vec4 w = vec4(s * s * s, 0.0, 0.0, t * t * t) / 6.0;
+  w.y = (4.0 - 6.0 * t * t + 3.0 * t * t * t) / 6.0;
+  w.z = 1.0 - w.x - w.y - w.w;
+  return w;
+}
+
+/** The same for their derivatives d/dt. */
+vec4 bccCubicDerivativeWeights(float t)
+{
+  vec4 d = vec4(-0.5 * (1.0 - t) * (1.0 - t), t * (1.5 * t - 2.0), 0.0, 0.5 * t * t);
+  d.z = -(d.x + d.y + d.w);
+  return d;
+}
+
+/**
+ * The 2 x 2 fetches of the windows at the folded positions px, py (texel units) and texture z
+ * `tz`, weighted by wx, wy: each combined with the z weights `wz` (x) and with `dz` (y).
+ */
+vec2 bccTwoLatticeWindowSum(vec3 size, vec2 px, vec2 py, float tz, vec2 wx, vec2 wy, vec4 wz,
+  vec4 dz)
+{
+  vec2 tx = (px + 0.5) / size.x, ty = (py + 0.5) / size.y;
+  vec4 f00 = texture(bccTwoLatticeWindows, vec3(tx.x, ty.x, tz));
+  vec4 f10 = texture(bccTwoLatticeWindows, vec3(tx.y, ty.x, tz));
+  vec4 f01 = texture(bccTwoLatticeWindows, vec3(tx.x, ty.y, tz));
+  vec4 f11 = texture(bccTwoLatticeWindows, vec3(tx.y, ty.y, tz));
+  vec4 f = wy.x * (wx.x * f00 + wx.y * f10) + wy.y * (wx.x * f01 + wx.y * f11);
+  return vec2(dot(wz, f), dot(dz, f));
+}
+#endif
+
 /**
  * (df/dL, f) at doubled lattice coordinates L; with `derivatives` false only f
  * (the other components 0).
  */
 vec4 bccTwoLattice(sampler3D volume, vec3 L, bool derivatives)
 {
+#if BCC_TWO_LATTICE_WINDOWS
+  vec3 size = vec3(textureSize(bccTwoLatticeWindows, 0));
+  float block = 0.5 * size.z;
+  vec4 sum = vec4(0.0);
+  for (int s = 0; s < 2; ++s)
+  {
+    // Texel coordinates in block s, kept where every tap lies in the block (the padding keeps
+    // the points of the volume there).
+    vec3 q = clamp(0.5 * (L - float(s)) +
+        vec3(float(BCC_TWO_LATTICE_PAD), float(BCC_TWO_LATTICE_PAD),
+          float(BCC_TWO_LATTICE_PAD - ((bccFirstParity - s + 1) >> 1))),
+      vec3(1.0), vec3(size.x, size.y, block) - 2.001);
+    float iz = floor(q.z);
+    float tz = (iz + float(s) * block + 0.5) / size.z;
+    vec4 wz = bccCubicWeights(q.z - iz);
+    vec4 dz = derivatives ? bccCubicDerivativeWeights(q.z - iz) : vec4(0.0);
+    vec2 px, py, wx, wy;
+    bccCubicFetches(q.x, px, wx);
+    bccCubicFetches(q.y, py, wy);
+    vec2 value = bccTwoLatticeWindowSum(size, px, py, tz, wx, wy, wz, dz);
+    sum.zw += value.yx;
+    if (derivatives)
+    {
+      vec2 dpx, dpy, dwx, dwy;
+      bccCubicDerivativeFetches(q.x, dpx, dwx);
+      bccCubicDerivativeFetches(q.y, dpy, dwy);
+      sum.x += bccTwoLatticeWindowSum(size, dpx, py, tz, dwx, wy, wz, dz).x;
+      sum.y += bccTwoLatticeWindowSum(size, px, dpy, tz, wx, dwy, wz, dz).x;
+    }
+  }
+  // Halve the doubled coefficients; dq/dL = 1/2.
+  return vec4(0.25 * sum.xyz, 0.5 * sum.w);
+#else
   vec3 size = vec3(textureSize(volume, 0));
   vec4 sum = vec4(0.0);
   for (int s = 0; s < 2; ++s)
@@ -111,6 +194,7 @@ vec4 bccTwoLattice(sampler3D volume, vec3 L, bool derivatives)
   }
   // Halve the doubled coefficients; dq/dL = 1/2.
   return vec4(0.25 * sum.xyz, 0.5 * sum.w);
+#endif
 }
 
 vec4 bccReconstruct(sampler3D volume, vec3 tc)
