@@ -24,6 +24,7 @@ import pytest
 import vtkbcc
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkCommand, vtkFloatArray
+from vtkmodules.vtkRenderingCore import vtkColorTransferFunction
 
 from volume_scenes import (VolumeScene, close_windows, display_keeper,  # noqa: F401 (fixtures)
                            point_camera, transfer_function, marschner_lobb, psnr,
@@ -165,7 +166,7 @@ def test_gpu_image_is_closest_to_the_cpu_two_lattice_image(agreement, mapper):
 
 
 def test_shaded_exact_gradient_agrees_with_the_cpu_derivative(bcc):
-    """Phong shading from the exact gradient (24 more fetches per sub-lattice) against the CPU
+    """Phong shading from the exact gradient (12 window fetches per sub-lattice) against the CPU
     ray caster's analytic derivative of the same spline (measured 31 dB; the unshaded
     images' sampling residual plus the lighting's sensitivity to it)."""
     prop = transfer_function(shade=True)
@@ -226,3 +227,52 @@ def test_scheme_changes_on_one_mapper(bcc):
         image = scene.rgb()
         assert np.abs(image - fresh[name]).max() <= 1.0 / 255.0 + 1e-6, name
     assert not errors, errors
+
+
+def linear_field(coefficients=(0.35, -0.55, 0.75, 3.0)):
+    """The BCC volume (45x45x90, double samples) of a x + b y + c z + d over [-1, 1]^3: the
+    spline reproduces linear fields exactly up to the faces (its trend), so its gradient is
+    (a, b, c) at every point; the offset d makes any derivative weights that do not sum to
+    zero show."""
+    source = vtkbcc.vtkBCCAnalyticSource()
+    source.SetFieldType(vtkbcc.vtkBCCAnalyticField.LINEAR)
+    source.GetField().SetLinearCoefficients(*coefficients)
+    source.SetLatticeToBCC()
+    source.SetDimensions(45, 45, 90)
+    source.Update()
+    return source.GetOutput()
+
+
+@pytest.mark.parametrize("direction", [(-0.6, -0.5, -0.62), (0.9, 0.3, 0.05)])
+def test_exact_gradient_of_a_linear_field(direction):
+    """The iso-surface of a linear field (a plane), white and shaded from the exact gradient
+    (value and gradient from 24 window fetches): the same image as with the barycentric
+    scheme's gradient, also exact on linear fields, within 1.5/255 on every pixel well inside
+    the plane (measured 1/255; one view at 0.4, one grazing at 0.2 to the plane). Measured with
+    deliberately wrong derivative weights: weights that sum to 0.01 instead of 0 (the field's
+    offset 3 shows them) 16-20/255 along z (the windows' weights), 48-51/255 along x and y (the
+    folded fetches); d3 = 0.4 t^2 instead of 0.5 t^2 (a 10% error of the first moment) 2/255
+    along z and along x."""
+    data = linear_field()
+    prop = transfer_function(shade=True)
+    white = vtkColorTransferFunction()
+    white.AddRGBPoint(0.0, 1.0, 1.0, 1.0)
+    prop.SetColor(white)
+    prop.GetIsoSurfaceValues().SetValue(0, 3.1)
+    images = {}
+    for name in (NAME, "barycentric"):
+        scene = ray_caster_scene(data, prop, name)
+        point_camera(scene.renderer.GetActiveCamera(), direction=direction)
+        scene.mapper.SetBlendModeToIsoSurface()
+        scene.mapper.SetGradientSourceToSchemeDerivative()
+        images[name] = scene.rgb()
+    hit = images["barycentric"].sum(axis=2) > 0.05
+    # pixels whose 5x5 neighbourhood is all on the plane (away from its silhouette)
+    inner = hit.copy()
+    for dy in range(-2, 3):
+        for dx in range(-2, 3):
+            inner &= np.roll(np.roll(hit, dy, axis=0), dx, axis=1)
+    assert inner.sum() > 1000, inner.sum()
+    difference = np.abs(images[NAME][inner] - images["barycentric"][inner]).max() * 255.0
+    print("linear field %s: %.2f/255 from barycentric" % (direction, difference))
+    assert difference <= 1.5, difference
