@@ -14,8 +14,9 @@
  * fixed point), and the two-lattice cubic B-spline's as two padded Cartesian grids,
  * one per sub-lattice, stacked along z in one texture
  * (Shaders/vtkBCCReconstructionTwoLattice.glsl; one texture because VTK's ray
- * caster binds one volume texture per input). Private to BCC::Rendering (not a
- * vtkObject, neither installed nor wrapped).
+ * caster binds one volume texture per input), and their z windows, four planes
+ * per texel, for the ray caster's own four-channel texture. Private to
+ * BCC::Rendering (not a vtkObject, neither installed nor wrapped).
  */
 #ifndef vtkBCCGLSLReconstruction_h
 #define vtkBCCGLSLReconstruction_h

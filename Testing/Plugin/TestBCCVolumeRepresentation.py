@@ -279,7 +279,7 @@ def exercise(source, label, bcc, expected_tetrahedra):
               "BCC, CPU ray casting with the two-lattice cubic B-spline: drawn (%.1f%%) and close "
               "to GPU ray casting (PSNR %.1f dB > 18; measured 21.1)"
               % (100 * coverage(cpu), psnr(cpu, gpu)))
-        # The same scheme on the GPU ray caster (16 trilinear fetches per sample).
+        # The same scheme on the GPU ray caster (8 four-channel fetches per sample).
         rep.Mapper = "GPU Ray Casting"
         rep.Scheme = "Two-Lattice Cubic B-Spline"
         gpu_two_lattice = screenshot(view, "TestBCCVolumeRepresentation-%s-GPU-two-lattice" % label)

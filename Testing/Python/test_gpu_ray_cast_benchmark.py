@@ -50,6 +50,19 @@ def test_a_row_per_volume_and_scheme(tiny):
     assert abs(equal["sheared"] / equal[gb.CC] - 1.0) < 0.25  # equal sample count
 
 
+def test_cpu_schemes_at_the_gpu_step(tiny):
+    """Beside each volume's GPU PSNRs, the CPU ray caster's with the barycentric, quintic and
+    two-lattice schemes at the same step (and only those; none at equal count), in the report."""
+    results, out, _ = tiny
+    for volume in gb.VOLUME_KEYS:
+        checked = {r["scheme"] for r in results.rows if r["volume"] == volume and "cpu_psnr" in r}
+        assert checked == set(gb.CPU_CHECK_SCHEMES)
+        assert all(finite_positive(r["cpu_psnr"]) for r in results.rows if "cpu_psnr" in r)
+    assert not any("cpu_psnr" in r for r in results.equal_rows)
+    text = open(os.path.join(out, "gpu_ray_cast.md"), encoding="utf-8").read()
+    assert "the CPU schemes at the GPU step" in text
+
+
 def test_blend_modes_and_summary(tiny):
     results, _, _ = tiny
     assert {(r["mode"], r["scheme"]) for r in results.mode_rows} == {

@@ -167,7 +167,7 @@ def test_gpu_image_is_closest_to_the_cpu_two_lattice_image(agreement, mapper):
 
 def test_shaded_exact_gradient_agrees_with_the_cpu_derivative(bcc):
     """Phong shading from the exact gradient (12 window fetches per sub-lattice) against the CPU
-    ray caster's analytic derivative of the same spline (measured 31 dB; the unshaded
+    ray caster's analytic derivative of the same spline (measured 28.2 dB; the unshaded
     images' sampling residual plus the lighting's sensitivity to it)."""
     prop = transfer_function(shade=True)
     scene = ray_caster_scene(bcc, prop)

@@ -8,7 +8,9 @@ equivalent sample distance (both step T/sqrt(2) = h; medians over several views,
 alternated between the compared mappers), and the PSNR of the image against the ground truth
 (vtkBCCRayCastMapper on the analytic field for Marschner-Lobb; on the CC data under the
 interpolating cubic B-spline for Fuel and Neghip; none for the brain, whose BCC image is compared
-with the CC one). Also: the equal-sample-count comparison (BCC 51x51x102 against CC 64^3), MIP and
+with the CC one), beside the PSNR of the CPU ray caster with the barycentric, quintic and
+two-lattice schemes at the same step (what the column can resolve). Also: the
+equal-sample-count comparison (BCC 51x51x102 against CC 64^3), MIP and
 iso-surface blending with the sheared and barycentric schemes, and the thesis's Table 7.2 (CPU ray
 casting, Fuel) beside our ratios. With --brain and --ct (the MNI152 brain, the CT head): empty-space
 skipping under a CT-like transfer function (opacity 0 below 30% of the range): frame times with
@@ -50,7 +52,7 @@ SCHEMES = (
     ("trilinear-2", "trilinear-2 (linear DC-spline)", "trilinear-2"),
     ("cosine", "cosine-weighted B-spline", "cosine-bspline"),
     ("box-spline", "quintic box spline (interpolating)", "quintic-box-spline"),
-    ("two-lattice", "two-lattice cubic B-spline (16 trilinear fetches)", "two-lattice-cubic-bspline"),
+    ("two-lattice", "two-lattice cubic B-spline (8 four-channel fetches)", "two-lattice-cubic-bspline"),
 )
 SCHEME_KEYS = tuple(s[0] for s in SCHEMES)
 #: the quintic box spline's other GPU evaluations (vtkBCCGPURayCastMapper.QuinticEvaluation; the
@@ -128,9 +130,13 @@ COMMAND = Command(
 
 # Weights (seconds on the reference machine: 2 cores, Mesa llvmpipe) for the duration estimate.
 COST_FRAME = {"cc": 0.3, "sheared": 0.3, "nearest": 0.35, "barycentric": 0.35,
-              "trilinear-2": 0.55, "cosine": 0.9, "box-spline": 2.0, "two-lattice": 1.5,
+              "trilinear-2": 0.55, "cosine": 0.9, "box-spline": 2.0, "two-lattice": 1.0,
               "box-spline-linear": 2.0, "box-spline-samples": 3.6}
 COST_TRUTH = 13.0             # one 512x512 ground-truth image (per view)
+COST_CPU_CHECK = 4.0          # one 512x512 CPU image of a scheme at the GPU step (per view)
+#: the GPU schemes whose CPU evaluation (vtkBCCRayCastMapper with the factory scheme of the same
+#: name) is rendered at the GPU's step beside the truth: what the PSNR column can resolve
+CPU_CHECK_SCHEMES = ("barycentric", "box-spline", "two-lattice")
 COST_SETUP = 4.0              # loading / resampling / first frames of one volume
 
 
@@ -156,6 +162,7 @@ class Settings:
     ml_equal_dims: tuple = (51, 51, 102)
     truth_step_fraction: float = 0.25  # ground-truth sample distance in CC spacings
     modes: bool = True           # MIP and iso-surface rows
+    cpu_check: bool = True       # the CPU schemes at the GPU step (CPU_CHECK_SCHEMES)
     ct: str = option(None, "the CT head (headsq_quarter_64x64x93_int16.nhdr): with --brain, the "
                      "empty-space skipping rows; skipped with a message when absent",
                      metavar="NHDR")  # None: skipped
@@ -175,7 +182,7 @@ class Settings:
 def estimate_seconds(settings):
     frames = settings.views * (settings.repeats + 1)
     per_volume = COST_SETUP + frames * (COST_FRAME["cc"] + sum(COST_FRAME[s] for s in settings.schemes))
-    per_volume += settings.views * COST_TRUTH
+    per_volume += settings.views * (COST_TRUTH + len(CPU_CHECK_SCHEMES) * COST_CPU_CHECK)
     scale = (settings.size / 512.0) ** 2
     count = len(settings.volumes) + (1 if "marschner-lobb" in settings.volumes else 0)
     total = count * per_volume * scale
@@ -276,6 +283,20 @@ def truth_images(bcc, cc, field, prop, views, size, step):
     return [np.clip(render_to_image(caster, camera, size, prop)[0], 0.0, 1.0) for camera in views]
 
 
+def cpu_images(bcc, scheme, prop, views, size, step):
+    """The CPU ray caster's images of the BCC volume under the factory scheme of the GPU scheme
+    ``scheme`` at ``step`` (the GPU's): the same reconstruction and step as the GPU image,
+    sampled from each ray's entry as the truth is."""
+    from ..vtkBCCFilters import vtkBCCInterpolatorFactory
+    from ..vtkBCCRendering import vtkBCCRayCastMapper
+
+    caster = vtkBCCRayCastMapper()
+    caster.SetInputData(bcc)
+    caster.SetInterpolator(vtkBCCInterpolatorFactory.NewByName(SCHEMES_BY_KEY[scheme][2]))
+    caster.SetSampleDistance(step)
+    return [np.clip(render_to_image(caster, camera, size, prop)[0], 0.0, 1.0) for camera in views]
+
+
 def mean_psnr(images, truths):
     return float(np.mean([psnr(i, t) for i, t in zip(images, truths)]))
 
@@ -340,6 +361,14 @@ def measure_volume(key, label, cc, bcc, field, settings, progress, schemes):
                       settings.views * COST_TRUTH)
         truths = truth_images(bcc, cc, field, prop, views, settings.size,
                               settings.truth_step_fraction * h)
+    cpu_psnr = {}
+    if truths is not None and settings.cpu_check and key != "marschner-lobb-equal":
+        checked = [s for s in CPU_CHECK_SCHEMES if s in schemes]
+        progress.step("%s: CPU %s at the GPU step" % (label, ", ".join(checked)),
+                      settings.views * len(checked) * COST_CPU_CHECK)
+        for scheme in checked:
+            cpu_psnr[scheme] = mean_psnr(cpu_images(bcc, scheme, prop, views, settings.size,
+                                                    step_bcc), truths)
     rows = []
     for scheme in (CC,) + tuple(schemes):
         row = {"volume": key, "label": label, "scheme": scheme,
@@ -350,6 +379,8 @@ def measure_volume(key, label, cc, bcc, field, settings, progress, schemes):
                "time_ratio": medians[scheme] / medians[CC]}
         if truths is not None:
             row["psnr"] = mean_psnr(images[scheme], truths)
+            if scheme in cpu_psnr:
+                row["cpu_psnr"] = cpu_psnr[scheme]
         else:
             row["psnr_vs_cc"] = mean_psnr(images[scheme], images[CC])
         rows.append(row)
@@ -666,6 +697,19 @@ def markdown_report(results, command=None):
                       "%.2f" % r["time_ratio"], format_number(r.get("psnr"), 3)))
     lines.append(markdown_table(("volume", "lattice", "mapper / scheme", "frame ms",
                                  "time / CC", "PSNR vs truth dB"), table))
+    checked = [r for r in results.rows if "cpu_psnr" in r]
+    if checked:
+        lines.append("")
+        lines.append("## What the PSNR resolves: the CPU schemes at the GPU step")
+        lines.append("vtkBCCRayCastMapper with the same reconstruction (the factory scheme of the "
+                     "same name) at the GPU's sample distance h, against the same truth (sampled "
+                     "at %g h): at equal step the images differ from the truth mostly by the "
+                     "step, so schemes whose CPU PSNRs tie here cannot be told apart by the "
+                     "column above either." % s.truth_step_fraction)
+        lines.append(markdown_table(("volume", "scheme", "GPU PSNR vs truth dB",
+                                     "CPU PSNR vs truth dB (same step)"),
+                                    [(r["label"], r["scheme"], format_number(r["psnr"], 3),
+                                      format_number(r["cpu_psnr"], 3)) for r in checked]))
     if results.mode_rows:
         lines.append("")
         lines.append("## Blend modes (Marschner-Lobb, BCC %s against CC %s)"
