@@ -162,6 +162,22 @@ OUT_OF_MEMORY = {
 }
 
 
+def test_two_lattice_windows_texture_refused(monkeypatch, display_keeper):  # noqa: F811
+    """The GPU ray caster's two-lattice spline also uploads the coefficients' z windows, four
+    floats per texel of the coefficient texture: a budget that holds the one-float coefficient
+    texture (23 x 22 x 42 texels, 85,008 bytes) but not the windows (340,032 bytes) refuses
+    the windows texture, by name, with an empty frame."""
+    scene = VolumeScene(bcc_volume((17, 16, 30)), gpu("two-lattice-cubic-bspline"),
+                        transfer_function(), 48)
+    monkeypatch.setenv("VTKBCC_MAX_TEXTURE_BYTES", "200000")
+    errors, lit = frame(scene)
+    text = refusal(errors, "GL_OUT_OF_MEMORY (VTKBCC_MAX_TEXTURE_BYTES testing hook)")
+    assert "two-lattice coefficient windows texture" in text, text
+    assert named_bytes(text) == 16 * 23 * 22 * 42, text
+    assert lit == 0.0
+    assert_draws_without(monkeypatch, "VTKBCC_MAX_TEXTURE_BYTES", scene)
+
+
 @pytest.mark.parametrize("name", sorted(OUT_OF_MEMORY))
 def test_out_of_memory_hook(monkeypatch, name, display_keeper):  # noqa: F811
     make, texture, per_sample = OUT_OF_MEMORY[name]
