@@ -521,7 +521,7 @@ public:
   vtkDataArray* TwoLatticeWindowsSource = nullptr;
   vtkMTimeType TwoLatticeWindowsTime = 0;
 
-  /** The windows texture's limits entry (TextureRefusal, UploadTwoLatticeWindows). */
+  /** The windows texture's limits entry (TextureRefusal, BindTwoLatticeWindows). */
   vtkBCCTextureLimits::Texture TwoLatticeWindowsLimits(const int dims[3]) const
   {
     vtkBCCTextureLimits::Texture texture;
@@ -1055,6 +1055,12 @@ void vtkBCCGPURayCastMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
       vtkErrorMacro(<< refusal);
       return;
     }
+  }
+  else if (this->Internals->TwoLatticeWindowsTexture->GetHandle())
+  {
+    // Another scheme: the windows' texture memory goes (rebuilt from the cached coefficients).
+    this->Internals->TwoLatticeWindowsTexture->ReleaseGraphicsResources(ren->GetRenderWindow());
+    this->Internals->TwoLatticeWindowsSource = nullptr;
   }
   this->PieceWithoutGhosts = frame.Piece ? frame.Copy : nullptr;
   this->Internals->BeginUploadProgress(this, vol);
