@@ -4,7 +4,8 @@ The coefficient accessor of vtkBCCTwoLatticeBSplineInterpolator against its own 
 (the 128-term B-spline sum in numpy); vtkBCCGPURayCastMapper and vtkBCCTextureSlicingMapper
 with the scheme against the CPU ray caster with the CPU scheme (same camera, transfer
 function and step): closest to the CPU two-lattice image of all CPU schemes, the shaded image
-with the exact gradient, a volume whose first plane is odd; the refusals. Needs a display.
+with the exact gradient, the exact gradient of a linear field against barycentric's, a volume
+whose first plane is odd; the refusals. Needs a display.
 
 Tolerances. The GPU casters put their samples on a global grid, the CPU caster from each
 ray's entry, so images of one reconstruction differ by the sampling: measured on this
@@ -134,7 +135,9 @@ def test_coefficient_accessor_refuses_before_initialize():
 @pytest.fixture(scope="module")
 def agreement(bcc):
     """PSNR of the GPU two-lattice images (ray caster, 3D texture slicing) against the CPU ray
-    caster's image of each CPU scheme, same camera, transfer function and step."""
+    caster's image of each CPU scheme, same camera, transfer function and step. (The ray
+    caster's z windows shifted by one plane, deliberately, measured 34.3 dB against its own
+    CPU scheme, below barycentric's 35.8: the closest-scheme test fails.)"""
     prop = transfer_function(ramp=(0.2, 0.9))
     result = {}
     for label, make, step_of in (
