@@ -14,8 +14,9 @@
  * fixed point), and the two-lattice cubic B-spline's as two padded Cartesian grids,
  * one per sub-lattice, stacked along z in one texture
  * (Shaders/vtkBCCReconstructionTwoLattice.glsl; one texture because VTK's ray
- * caster binds one volume texture per input). Private to BCC::Rendering (not a
- * vtkObject, neither installed nor wrapped).
+ * caster binds one volume texture per input), and their z windows, four planes
+ * per texel, for the ray caster's own four-channel texture. Private to
+ * BCC::Rendering (not a vtkObject, neither installed nor wrapped).
  */
 #ifndef vtkBCCGLSLReconstruction_h
 #define vtkBCCGLSLReconstruction_h
@@ -173,6 +174,18 @@ public:
    */
   static bool TwoLatticeCoefficients(vtkImageData* image, vtkDataArray* scalars,
     vtkFloatArray* texels, int dims[3], vtkCommand* progress = nullptr);
+
+  /**
+   * The z windows of the two-lattice texture (`texels`, `dims`, from
+   * TwoLatticeCoefficients) for the ray caster's four-channel texture
+   * (BCC_TWO_LATTICE_WINDOWS in vtkBCCReconstructionTwoLattice.glsl): texel
+   * (x, y, z) of block s holds the coefficients of texels z - 1 .. z + 2 of
+   * the same block at (x, y), the planes beyond a block's ends clamped to it
+   * (the shader reads windows at z = 1 .. B - 3 only). `windows`: 4
+   * components, dims[0] dims[1] dims[2] tuples. False when `texels` does not
+   * hold the dims' texels of an even dims[2].
+   */
+  static bool TwoLatticeWindows(vtkFloatArray* texels, const int dims[3], vtkFloatArray* windows);
 
   /**
    * The dims of the two stacked sub-lattice grids with `padding` sites per
