@@ -124,59 +124,50 @@ struct PrefilterLines
 };
 
 //------------------------------------------------------------------------------
-// The 1D reconstruction weights along one axis for a list of output
-// coordinates: Taps input indices (mirrored into [0, n)) and weights each.
+// The continuous input index u (0 .. n-1 inside the box) of an output
+// coordinate, clamped into the box: outside (rounding only) -> the nearest
+// face; NaN -> the minimum.
+inline double ClampedInputIndex(double u, vtkIdType n)
+{
+  return u > 0.0 ? std::min(u, static_cast<double>(n - 1)) : 0.0;
+}
+
+// The cubic B-spline weights along one axis for a list of output
+// coordinates: 4 input indices (mirrored into [0, n)) and weights each.
 struct AxisStencil
 {
-  int Taps = 2;
+  static constexpr int Taps = 4;
   std::vector<vtkIdType> Index;
   std::vector<double> Weight;
   vtkIdType MinIndex = 0;
   vtkIdType MaxIndex = 0;
 
   // u: continuous input indices (0 .. n-1 inside the box); n >= 2.
-  void Build(int method, vtkIdType n, const std::vector<double>& u)
+  void Build(vtkIdType n, const std::vector<double>& u)
   {
-    this->Taps = method == vtkBCCResampleFromCartesian::CUBIC_BSPLINE ? 4 : 2;
-    this->Index.resize(u.size() * this->Taps);
-    this->Weight.resize(u.size() * this->Taps);
+    this->Index.assign(u.size() * Taps, 0);
+    this->Weight.assign(u.size() * Taps, 0.0);
     this->MinIndex = n - 1;
     this->MaxIndex = 0;
     for (size_t m = 0; m < u.size(); ++m)
     {
-      // Outside the box (rounding only) -> clamped; NaN -> the minimum.
-      const double position = u[m] > 0.0 ? std::min(u[m], static_cast<double>(n - 1)) : 0.0;
-      vtkIdType* index = &this->Index[m * this->Taps];
-      double* weight = &this->Weight[m * this->Taps];
-      if (this->Taps == 2)
+      const double position = ClampedInputIndex(u[m], n);
+      vtkIdType* index = &this->Index[m * Taps];
+      double* weight = &this->Weight[m * Taps];
+      // Cubic B-spline weights beta3(t + 1), beta3(t), beta3(t - 1),
+      // beta3(t - 2) for the taps i0 - 1 .. i0 + 2.
+      const vtkIdType i0 = static_cast<vtkIdType>(std::floor(position));
+      const double t = position - static_cast<double>(i0);
+      const double s = 1.0 - t;
+      weight[0] = s * s * s / 6.0;
+      weight[1] = (4.0 - 6.0 * t * t + 3.0 * t * t * t) / 6.0;
+      weight[2] = (1.0 + 3.0 * t + 3.0 * t * t - 3.0 * t * t * t) / 6.0;
+      weight[3] = t * t * t / 6.0;
+      const vtkIdType period = 2 * n - 2;
+      for (int a = 0; a < Taps; ++a)
       {
-        const vtkIdType i0 = std::min(static_cast<vtkIdType>(std::floor(position)), n - 2);
-        const double t = position - static_cast<double>(i0);
-        index[0] = i0;
-        index[1] = i0 + 1;
-        weight[0] = 1.0 - t;
-        weight[1] = t;
-      }
-      else
-      {
-        // Cubic B-spline weights beta3(t + 1), beta3(t), beta3(t - 1),
-        // beta3(t - 2) for the taps i0 - 1 .. i0 + 2.
-        const vtkIdType i0 = static_cast<vtkIdType>(std::floor(position));
-        const double t = position - static_cast<double>(i0);
-        const double s = 1.0 - t;
-        weight[0] = s * s * s / 6.0;
-        weight[1] = (4.0 - 6.0 * t * t + 3.0 * t * t * t) / 6.0;
-        weight[2] = (1.0 + 3.0 * t + 3.0 * t * t - 3.0 * t * t * t) / 6.0;
-        weight[3] = t * t * t / 6.0;
-        const vtkIdType period = 2 * n - 2;
-        for (int a = 0; a < 4; ++a)
-        {
-          vtkIdType i = std::abs(i0 - 1 + a) % period;
-          index[a] = i < n ? i : period - i;
-        }
-      }
-      for (int a = 0; a < this->Taps; ++a)
-      {
+        vtkIdType i = std::abs(i0 - 1 + a) % period;
+        index[a] = i < n ? i : period - i;
         this->MinIndex = std::min(this->MinIndex, index[a]);
         this->MaxIndex = std::max(this->MaxIndex, index[a]);
       }
@@ -280,6 +271,127 @@ bool InterpolateWithProgress(vtkAlgorithm* algorithm, const S* source, int compo
   return bcc::ParallelForWithProgress(algorithm, 0, rows, interpolate, progressStart, 1.0);
 }
 
+//------------------------------------------------------------------------------
+// The trilinear path. It allocates nothing: each output sample's input cell
+// and weights are computed where they are used (from the lattice core's
+// sample positions), and the values go through a small stack buffer into the
+// output in its type (ConvertingWriter). All input types share one loop
+// functor (LinearResampling), so the parallel-loop machinery is instantiated
+// once; the per-type work is the LinearRows function it points to.
+struct LinearContext
+{
+  const void* Source; // Components interleaved values over InDims (AoS)
+  const bcc::ConvertingWriter* Writer; // into the output over OutExtent
+  int Components;
+  vtkIdType InDims[3];
+  int InExtentMin[3];
+  double InOrigin[3];
+  double InSpacing[3];
+  int OutExtent[6];
+  bcc::Geometry Geometry; // the output's sample positions
+
+  // The linear tap of position x along `axis`: the lower input index i0 (so
+  // that i0 + 1 < n) and the weight t of i0 + 1.
+  void Tap(int axis, double x, vtkIdType& i0, double& t) const
+  {
+    const vtkIdType n = this->InDims[axis];
+    const double position = ClampedInputIndex(
+      (x - this->InOrigin[axis]) / this->InSpacing[axis] - this->InExtentMin[axis], n);
+    i0 = std::min(static_cast<vtkIdType>(std::floor(position)), n - 2);
+    t = position - static_cast<double>(i0);
+  }
+};
+
+// Output rows [rowBegin, rowEnd) (row = j + ny k over the output extent) from
+// input samples of type S. The sum is separable in the order z, y taps
+// (collapsing up to four input rows) then x taps; zero weights are skipped,
+// so a non-finite input sample reaches only the outputs that give it a
+// non-zero weight.
+template <typename S>
+void LinearRows(const LinearContext& c, vtkIdType rowBegin, vtkIdType rowEnd)
+{
+  constexpr int BufferSize = 256;
+  double buffer[BufferSize];
+  int buffered = 0;
+  const S* source = static_cast<const S*>(c.Source);
+  const int nc = c.Components;
+  const vtkIdType nx = c.OutExtent[1] - c.OutExtent[0] + 1;
+  const vtkIdType ny = c.OutExtent[3] - c.OutExtent[2] + 1;
+  const vtkIdType rowStride = c.InDims[0] * nc;
+  vtkIdType written = rowBegin * nx * nc; // output values stored so far
+  for (vtkIdType row = rowBegin; row < rowEnd; ++row)
+  {
+    const vtkIdType j = c.OutExtent[2] + row % ny;
+    const vtkIdType k = c.OutExtent[4] + row / ny;
+    double x[3];
+    c.Geometry.IndexToPosition(0, j, k, x);
+    vtkIdType iy, iz;
+    double ty, tz;
+    c.Tap(1, x[1], iy, ty);
+    c.Tap(2, x[2], iz, tz);
+    const double wz[2] = { 1.0 - tz, tz };
+    const double wy[2] = { 1.0 - ty, ty };
+    const S* rows[4];
+    double weights[4];
+    int count = 0;
+    for (int cz = 0; cz < 2; ++cz)
+    {
+      for (int by = 0; by < 2 && wz[cz] != 0.0; ++by)
+      {
+        const double w = wz[cz] * wy[by];
+        if (w != 0.0)
+        {
+          rows[count] = source + ((iz + cz) * c.InDims[1] + iy + by) * rowStride;
+          weights[count++] = w;
+        }
+      }
+    }
+    for (vtkIdType i = 0; i < nx; ++i)
+    {
+      c.Geometry.IndexToPosition(c.OutExtent[0] + i, j, k, x);
+      vtkIdType ix;
+      double tx;
+      c.Tap(0, x[0], ix, tx);
+      const double wx[2] = { 1.0 - tx, tx };
+      for (int comp = 0; comp < nc; ++comp)
+      {
+        double value = 0.0;
+        for (int a = 0; a < 2; ++a)
+        {
+          if (wx[a] != 0.0)
+          {
+            const vtkIdType offset = (ix + a) * nc + comp;
+            double line = 0.0;
+            for (int r = 0; r < count; ++r)
+            {
+              line += weights[r] * static_cast<double>(rows[r][offset]);
+            }
+            value += wx[a] * line;
+          }
+        }
+        buffer[buffered++] = value;
+        if (buffered == BufferSize)
+        {
+          c.Writer->Write(written, buffer, buffered);
+          written += buffered;
+          buffered = 0;
+        }
+      }
+    }
+  }
+  c.Writer->Write(written, buffer, buffered);
+}
+
+struct LinearResampling
+{
+  const LinearContext* Context;
+  void (*Rows)(const LinearContext&, vtkIdType, vtkIdType);
+  void operator()(vtkIdType rowBegin, vtkIdType rowEnd) const
+  {
+    this->Rows(*this->Context, rowBegin, rowEnd);
+  }
+};
+
 bool IsIdentity(vtkMatrix3x3* m)
 {
   return !m || m->IsIdentity();
@@ -288,9 +400,9 @@ bool IsIdentity(vtkMatrix3x3* m)
 /**
  * Continuous input indices of the output coordinates, per axis (and per
  * plane parity for x and y), from the lattice core's sample positions, as
- * the stencils of `method`.
+ * cubic B-spline stencils.
  */
-void BuildAxisStencils(int method, const double origin[3], const double spacing[3],
+void BuildAxisStencils(const double origin[3], const double spacing[3],
   const double* inOrigin, const double* inSpacing, const int inExtent[6],
   const vtkIdType inDims[3], const int outExtent[6], AxisStencil xStencil[2],
   AxisStencil yStencil[2], AxisStencil& zStencil)
@@ -316,8 +428,8 @@ void BuildAxisStencils(int method, const double origin[3], const double spacing[
       geometry.IndexToPosition(0, j, parity, x);
       uy.push_back(inputIndex(1, x[1]));
     }
-    xStencil[parity].Build(method, inDims[0], ux);
-    yStencil[parity].Build(method, inDims[1], uy);
+    xStencil[parity].Build(inDims[0], ux);
+    yStencil[parity].Build(inDims[1], uy);
   }
   std::vector<double> uz;
   for (vtkIdType k = outExtent[4]; k <= outExtent[5]; ++k)
@@ -326,7 +438,7 @@ void BuildAxisStencils(int method, const double origin[3], const double spacing[
     geometry.IndexToPosition(0, 0, k, x);
     uz.push_back(inputIndex(2, x[2]));
   }
-  zStencil.Build(method, inDims[2], uz);
+  zStencil.Build(inDims[2], uz);
 }
 
 /** Outcome of InterpolateScalars. */
@@ -393,44 +505,65 @@ InterpolationResult InterpolateCubicBSpline(vtkAlgorithm* self, vtkDataArray* sc
 }
 
 /**
- * Interpolates `scalars` (nc components over inDims) at the stencils into
- * `writer`: from B-spline coefficients of type `coefficientType` (VTK_FLOAT
- * or VTK_DOUBLE) for CUBIC_BSPLINE, from the samples themselves otherwise.
+ * The cubic B-spline resampling of `scalars` (nc components over inDims)
+ * into `values` over outExtent, from coefficients of type `coefficientType`
+ * (VTK_FLOAT or VTK_DOUBLE).
  */
-InterpolationResult InterpolateScalars(vtkAlgorithm* self, int method, int coefficientType,
-  vtkDataArray* scalars, int nc, const vtkIdType inDims[3], const AxisStencil xStencil[2],
-  const AxisStencil yStencil[2], const AxisStencil& zStencil, const int outExtent[6],
-  const bcc::ConvertingWriter& writer)
+InterpolationResult ResampleCubicBSpline(vtkAlgorithm* self, int coefficientType,
+  vtkDataArray* scalars, int nc, const vtkIdType inDims[3], const double origin[3],
+  const double spacing[3], const double* inOrigin, const double* inSpacing,
+  const int inExtent[6], const int outExtent[6], vtkDataArray* values)
 {
-  if (method == vtkBCCResampleFromCartesian::CUBIC_BSPLINE)
-  {
-    return coefficientType == VTK_FLOAT
-      ? InterpolateCubicBSpline<float>(
-          self, scalars, nc, inDims, xStencil, yStencil, zStencil, outExtent, writer)
-      : InterpolateCubicBSpline<double>(
-          self, scalars, nc, inDims, xStencil, yStencil, zStencil, outExtent, writer);
-  }
-  // Samples in a standard (AoS) layout are read in place; other array
-  // implementations are copied to doubles first.
+  AxisStencil xStencil[2], yStencil[2], zStencil;
+  BuildAxisStencils(origin, spacing, inOrigin, inSpacing, inExtent, inDims, outExtent, xStencil,
+    yStencil, zStencil);
+  const bcc::ConvertingWriter writer(values);
+  return coefficientType == VTK_FLOAT
+    ? InterpolateCubicBSpline<float>(
+        self, scalars, nc, inDims, xStencil, yStencil, zStencil, outExtent, writer)
+    : InterpolateCubicBSpline<double>(
+        self, scalars, nc, inDims, xStencil, yStencil, zStencil, outExtent, writer);
+}
+
+/**
+ * The trilinear resampling of `scalars` (nc components over inDims) into
+ * `values` (the input's type, float or double) over outExtent, from the
+ * samples in place. Arrays in another layout than the standard (AoS) one are
+ * copied first, into an AoS array of their own type.
+ */
+InterpolationResult ResampleTrilinear(vtkAlgorithm* self, vtkDataArray* scalars, int nc,
+  const vtkIdType inDims[3], const double origin[3], const double spacing[3],
+  const double* inOrigin, const double* inSpacing, const int inExtent[6], const int outExtent[6],
+  vtkDataArray* values)
+{
   vtkSmartPointer<vtkDataArray> source = scalars;
   if (!scalars->HasStandardMemoryLayout())
   {
-    auto copy = vtkSmartPointer<vtkDoubleArray>::New();
-    copy->DeepCopy(scalars);
-    source = copy;
+    source = vtkSmartPointer<vtkDataArray>::Take(
+      vtkDataArray::CreateDataArray(scalars->GetDataType()));
+    source->DeepCopy(scalars);
   }
-  bool completed = true;
+  const bcc::ConvertingWriter writer(values);
+  LinearContext context{ source->GetVoidPointer(0), &writer, nc,
+    { inDims[0], inDims[1], inDims[2] }, { inExtent[0], inExtent[2], inExtent[4] },
+    { inOrigin[0], inOrigin[1], inOrigin[2] }, { inSpacing[0], inSpacing[1], inSpacing[2] }, {},
+    {} };
+  std::copy(outExtent, outExtent + 6, context.OutExtent);
+  std::copy(origin, origin + 3, context.Geometry.Origin);
+  std::copy(spacing, spacing + 3, context.Geometry.Spacing);
+  LinearResampling resampling{ &context, nullptr };
   switch (source->GetDataType())
   {
-    vtkTemplateMacro(completed = InterpolateWithProgress(self,
-                       static_cast<const VTK_TT*>(source->GetVoidPointer(0)), nc, inDims,
-                       xStencil, yStencil, zStencil, outExtent, writer, 0.0));
+    vtkTemplateMacro(resampling.Rows = &LinearRows<VTK_TT>);
     default:
       vtkErrorWithObjectMacro(
         self, "Unsupported input scalar type " << source->GetDataTypeAsString() << ".");
       return InterpolationResult::Failed;
   }
-  return completed ? InterpolationResult::Done : InterpolationResult::Aborted;
+  const vtkIdType rows = static_cast<vtkIdType>(std::max(0, outExtent[3] - outExtent[2] + 1)) *
+    std::max(0, outExtent[5] - outExtent[4] + 1);
+  return bcc::ParallelForWithProgress(self, 0, rows, resampling) ? InterpolationResult::Done
+                                                                  : InterpolationResult::Aborted;
 }
 }
 
@@ -613,14 +746,14 @@ int vtkBCCResampleFromCartesian::RequestData(
   values->SetNumberOfComponents(nc);
   // Up front: the output, and the work space of the input's size: the
   // B-spline coefficients (ComputeCoefficientType), or for the trilinear
-  // method the double copy of an input array in a non-standard layout. The
-  // stencils are per row.
+  // method the copy (in its own type) of an input array in a non-standard
+  // layout. The stencils are per axis (cubic) or none (trilinear).
   const int coefficientType = this->ComputeCoefficientType(scalars->GetDataType());
   const double outSamples = static_cast<double>(outDims[0] * rows);
   const double inValues = static_cast<double>(inDims[0] * inDims[1] * inDims[2] * nc);
   const double workBytes = this->Method == CUBIC_BSPLINE
     ? vtkDataArray::GetDataTypeSize(coefficientType)
-    : (scalars->HasStandardMemoryLayout() ? 0 : sizeof(double));
+    : (scalars->HasStandardMemoryLayout() ? 0 : scalars->GetDataTypeSize());
   const double bytes = outSamples * nc * values->GetDataTypeSize() + workBytes * inValues;
   if (!bcc::CheckMemoryBudget(this, bytes,
         std::string("Resampling to BCC (") +
@@ -639,16 +772,13 @@ int vtkBCCResampleFromCartesian::RequestData(
     output->Initialize();
     return 0;
   }
-  const bcc::ConvertingWriter writer(values);
-
   const double* inOrigin = input->GetOrigin();
   const double* inSpacing = input->GetSpacing();
-  AxisStencil xStencil[2], yStencil[2], zStencil;
-  BuildAxisStencils(this->Method, origin, spacing, inOrigin, inSpacing, inExtent, inDims,
-    outExtent, xStencil, yStencil, zStencil);
-
-  const InterpolationResult interpolated = InterpolateScalars(this, this->Method,
-    coefficientType, scalars, nc, inDims, xStencil, yStencil, zStencil, outExtent, writer);
+  const InterpolationResult interpolated = this->Method == CUBIC_BSPLINE
+    ? ResampleCubicBSpline(this, coefficientType, scalars, nc, inDims, origin, spacing, inOrigin,
+        inSpacing, inExtent, outExtent, values)
+    : ResampleTrilinear(
+        this, scalars, nc, inDims, origin, spacing, inOrigin, inSpacing, inExtent, outExtent, values);
   if (interpolated == InterpolationResult::Failed)
   {
     return 0;
