@@ -110,6 +110,13 @@ const char* vtkBCCSMPTools::ScopeBackend()
 }
 
 //------------------------------------------------------------------------------
+void vtkBCCSMPTools::RunInScope(const char* backend, void (*body)(void*), void* data)
+{
+  vtkSMPTools::LocalScope(vtkSMPTools::Config(vtkBCCSMPTools::GetNumberOfThreads(), backend, false),
+    [&]() { body(data); });
+}
+
+//------------------------------------------------------------------------------
 void vtkBCCSMPTools::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

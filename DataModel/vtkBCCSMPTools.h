@@ -29,7 +29,10 @@
 #include "vtkObject.h"
 
 #ifndef __VTK_WRAP__
-#include "vtkSMPTools.h" // For For and LocalScope
+#include "vtkSMPTools.h" // For For
+
+#include <type_traits> // For std::remove_reference
+#include <utility>     // For std::forward
 #endif
 
 class VTKBCCDATAMODEL_EXPORT vtkBCCSMPTools : public vtkObject
@@ -77,20 +80,20 @@ public:
       vtkSMPTools::For(first, last, grain, functor);
       return;
     }
-    vtkSMPTools::LocalScope(vtkSMPTools::Config(vtkBCCSMPTools::GetNumberOfThreads(), backend, false),
-      [&]() { vtkSMPTools::For(first, last, grain, functor); });
+    struct Loop
+    {
+      vtkIdType First, Last, Grain;
+      typename std::remove_reference<Functor>::type* Body;
+    } loop{ first, last, grain, &functor };
+    vtkBCCSMPTools::RunInScope(backend, [](void* data) {
+      auto* l = static_cast<Loop*>(data);
+      vtkSMPTools::For(l->First, l->Last, l->Grain, *l->Body);
+    }, &loop);
   }
   template <typename Functor>
   static void For(vtkIdType first, vtkIdType last, Functor&& functor)
   {
-    const char* backend = vtkBCCSMPTools::ScopeBackend();
-    if (!backend)
-    {
-      vtkSMPTools::For(first, last, functor);
-      return;
-    }
-    vtkSMPTools::LocalScope(vtkSMPTools::Config(vtkBCCSMPTools::GetNumberOfThreads(), backend, false),
-      [&]() { vtkSMPTools::For(first, last, functor); });
+    vtkBCCSMPTools::For(first, last, 0, std::forward<Functor>(functor));
   }
   ///@}
 #endif
@@ -108,6 +111,15 @@ private:
    * vtkSMPTools as it is (nested loop, or nothing to change).
    */
   static const char* ScopeBackend();
+
+#ifndef __VTK_WRAP__
+  /**
+   * Calls body(data) inside a vtkSMPTools::LocalScope of `backend` and the
+   * suite's thread count. Out of line, so that the scope's configuration
+   * code exists once, not in every loop's instantiation.
+   */
+  static void RunInScope(const char* backend, void (*body)(void*), void* data);
+#endif
 };
 
 #endif

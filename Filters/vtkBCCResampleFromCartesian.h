@@ -49,7 +49,11 @@ public:
   ///@{
   /**
    * Reconstruction of the Cartesian input (default TRILINEAR):
-   * - TRILINEAR: exact on (multi)linear fields.
+   * - TRILINEAR: exact on (multi)linear fields. Reads the input samples in
+   *   place (an array in another layout than the standard one is first copied
+   *   into one of its own type) and allocates nothing else of the volume's
+   *   size: each output sample's input cell and weights are computed where
+   *   they are used.
    * - CUBIC_BSPLINE: the interpolating cubic B-spline. The input is first
    *   prefiltered into B-spline coefficients along x, y and z with the
    *   recursive causal/anti-causal filter of pole z1 = sqrt(3) - 2 and mirror

@@ -17,10 +17,50 @@ def test_memory_quick(tmp_path, cli):
     for row in results["rows"]:
         for lattice in ("bcc", "cc"):
             assert row[lattice]["peak"] >= 0 and row[lattice]["samples"] > 0
+    for row in results["rows"][:2]:  # the resamplings: CC grid of the nearest count
+        assert abs(row["cc"]["samples"] - row["bcc"]["samples"]) < 0.01 * row["bcc"]["samples"]
     payload = results["payload"]
     assert payload["bcc_type"] == payload["cc_type"] == "unsigned char"
     assert payload["bcc_bytes"] < 0.72 * payload["cc_bytes"]
     assert "BCC/CC peak" in (tmp_path / "memory.md").read_text()
+
+
+def test_same_count_grid():
+    """The CC analogue of a resampling: over the input's box, the count nearest to the BCC
+    output's among the per-axis counts next below and above the isotropic one."""
+    import itertools
+
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+
+    from vtkbcc.benchmarks.memory import _same_count_grid
+
+    image = vtkImageData()
+    image.SetDimensions(197, 233, 189)
+    image.SetSpacing(1.0, 1.0, 1.5)
+    for target in (6063736, 5000000, 94222083 // 16):
+        dims, spacing = _same_count_grid(image, target)
+        product = dims[0] * dims[1] * dims[2]
+        scale = (197 * 233 * 189 / target) ** (1.0 / 3.0)
+        ideal = [(d - 1) / scale + 1 for d in (197, 233, 189)]
+        for n in itertools.product(*[(int(m), int(m) + 1) for m in ideal]):
+            assert abs(product - target) <= abs(n[0] * n[1] * n[2] - target)
+        for a, (d, h) in enumerate(zip((197, 233, 189), (1.0, 1.0, 1.5))):
+            assert abs((dims[a] - 1) * spacing[a] - (d - 1) * h) < 1e-9 * d  # spans the box
+            assert abs(dims[a] - ideal[a]) < 1.0
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+def test_memory_repeat(tmp_path, cli):
+    """--repeat N: every child N times; the median run's peak with the range of all."""
+    status, _, err = cli("memory", "--quick", "--repeat", "3", "--out", tmp_path, "-q")
+    assert status == 0, err
+    results = json.loads((tmp_path / "memory.json").read_text())
+    for row in results["rows"]:
+        for lattice in ("bcc", "cc"):
+            m = row[lattice]
+            assert len(m["peaks"]) == 3 and sorted(m["peaks"])[1] == m["peak"]
+            assert m["peak_min"] == min(m["peaks"]) and m["peak_max"] == max(m["peaks"])
+    assert "| range |" in (tmp_path / "memory.md").read_text()
 
 
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")

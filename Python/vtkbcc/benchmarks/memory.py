@@ -6,20 +6,26 @@ N^3 uint8 volume, e.g. 512) and its equivalent BCC volume (T = sqrt(2) h, 29.3% 
 samples), the peak resident memory each stage adds and its time:
 
 - resampling CC -> BCC (vtkBCCResampleFromCartesian, trilinear and cubic B-spline, output in
-  the input's type) beside vtkImageReslice onto a Cartesian grid of the same sample count
-  (trilinear; cubic B-spline: vtkImageBSplineCoefficients + vtkImageBSplineInterpolator);
+  the input's type) beside vtkImageReslice onto a Cartesian grid over the same box whose
+  sample count is the nearest to the BCC output's (per axis the count next below or above the
+  isotropic one, the combination of the closest product; trilinear; cubic B-spline:
+  vtkImageBSplineCoefficients + vtkImageBSplineInterpolator);
 - interpolator set-up (vtkBCCInterpolator::Initialize: barycentric, quintic box spline,
   two-lattice cubic B-spline)
   beside vtkImageInterpolator::Initialize (linear) and vtkImageBSplineCoefficients on CC;
 - the samples themselves (file payload and what the GPU ray caster's texture holds: the
   array in its own type).
 
-Each stage runs in a fresh child process (peaks are separate): the inputs are made first,
+Each stage runs in a fresh child process (peaks are separate): the inputs are made first (the
+same in the BCC and the CC child: the CC grid's count comes from the parent, so that neither
+child runs a pipeline before its stage),
 the heap they freed is returned to the system (malloc_trim, so that a stage's arrays count even
 where they would fit into it), then the resident high-water mark is reset
 (/proc/self/clear_refs, Linux) and the stage runs;
 the figure is the high-water mark minus the resident size before, per sample of the stage's
-volume. It asserts nothing (Testing/Python/test_scalar_types.py tests the types and the
+volume. ``--repeat N`` runs every child N times, BCC and CC alternated, and reports the median
+peak with its range (a few pages, 4-64 KiB each, vary from run to run: code paged in on first
+use, a thread's stack and heap). It asserts nothing (Testing/Python/test_scalar_types.py tests the types and the
 in-place interpolators).
 
 ``--scale N`` runs the scale stage instead (vtkbcc.benchmarks.memory_scale): a synthetic
@@ -85,6 +91,8 @@ class Settings:
     size: int = option(0, "a synthetic N^3 uint8 volume instead (e.g. 512)", type=positive_int,
                        metavar="N")
     stages: tuple = tuple(s[0] for s in STAGES)
+    repeat: int = option(1, "run every child N times, BCC and CC alternated, and report the "
+                         "median peak and its range (default 1)", type=positive_int, metavar="N")
     baseline: str = option("", "memory.json of an earlier build: its rows beside this run's",
                            metavar="JSON")
     # > 0: the scale run (memory_scale) on a synthetic scale^3 CT-like volume
@@ -149,35 +157,40 @@ def _bcc(cc, method=0):
     return resampler
 
 
-def _bcc_count(cc):
-    """The sample count of the BCC volume resampled from cc (geometry only, nothing allocated)."""
-    import vtkbcc
-    from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
-
-    resampler = vtkbcc.vtkBCCResampleFromCartesian()
-    resampler.SetInputData(cc)
-    resampler.UpdateInformation()
-    e = resampler.GetOutputInformation(0).Get(vtkStreamingDemandDrivenPipeline.WHOLE_EXTENT())
-    return (e[1] - e[0] + 1) * (e[3] - e[2] + 1) * (e[5] - e[4] + 1)
-
-
-def _same_count_reslice(cc, bcc_samples):
-    """vtkImageReslice onto a CC grid over the same box with bcc_samples samples."""
-    from vtkmodules.vtkImagingCore import vtkImageReslice
+def _same_count_grid(cc, bcc_samples):
+    """(dims, spacing) of a CC grid over cc's box with a sample count nearest to bcc_samples:
+    per axis the count next below or above the isotropic one (cc's spacing scaled by
+    (cc samples / bcc_samples)^(1/3)), the combination whose product is the closest, each
+    axis spanning the box."""
+    import itertools
+    import math
 
     dims = cc.GetDimensions()
     scale = (dims[0] * dims[1] * dims[2] / float(bcc_samples)) ** (1.0 / 3.0)
-    reslice = vtkImageReslice()
-    reslice.SetOutputSpacing(*[s * scale for s in cc.GetSpacing()])
-    reslice.SetOutputOrigin(cc.GetOrigin())
+    choices = [sorted({max(2, math.floor(m)), max(2, math.ceil(m))})
+               for m in ((d - 1) / scale + 1.0 for d in dims)]
+    best = min(itertools.product(*choices),
+               key=lambda n: (abs(n[0] * n[1] * n[2] - bcc_samples), n))
+    spacing = [(d - 1) * h / (n - 1) for d, h, n in zip(dims, cc.GetSpacing(), best)]
+    return list(best), spacing
+
+
+def _same_count_reslice(cc, bcc_samples):
+    """vtkImageReslice onto the _same_count_grid of cc."""
+    from vtkmodules.vtkImagingCore import vtkImageReslice
+
+    dims, spacing = _same_count_grid(cc, bcc_samples)
     bounds = cc.GetBounds()
-    reslice.SetOutputExtent(*[v for a in range(3) for v in (
-        0, int((bounds[2 * a + 1] - bounds[2 * a]) / (cc.GetSpacing()[a] * scale)))])
+    reslice = vtkImageReslice()
+    reslice.SetOutputSpacing(*spacing)
+    reslice.SetOutputOrigin(bounds[0], bounds[2], bounds[4])
+    reslice.SetOutputExtent(0, dims[0] - 1, 0, dims[1] - 1, 0, dims[2] - 1)
     return reslice
 
 
-def _child(stage, lattice, source):
-    """Runs one stage in this process; prints json {"peak": bytes, "seconds", "samples"}."""
+def _child(stage, lattice, source, bcc_samples=0):
+    """Runs one stage in this process; prints json {"peak": bytes, "seconds", "samples"}.
+    bcc_samples: the BCC output's count (the resampling stages' CC grid)."""
     import time
 
     import vtkbcc
@@ -195,8 +208,7 @@ def _child(stage, lattice, source):
             run = resampler.Update
             samples = None
         else:
-            count = _bcc_count(cc)
-            reslice = _same_count_reslice(cc, count)
+            reslice = _same_count_reslice(cc, bcc_samples)
             if method == 0:
                 reslice.SetInputData(cc)
                 reslice.SetInterpolationModeToLinear()
@@ -207,7 +219,7 @@ def _child(stage, lattice, source):
                 reslice.SetInputConnection(coefficients.GetOutputPort())
                 reslice.SetInterpolator(vtkImageBSplineInterpolator())
             run = reslice.Update
-            samples = count
+            samples = None
     else:
         volume = _bcc(cc).GetOutput() if lattice == "bcc" else cc
         samples = volume.GetNumberOfPoints()
@@ -232,8 +244,8 @@ def _child(stage, lattice, source):
     seconds = time.perf_counter() - start
     cpu = time.process_time() - cpu
     peak = _status_bytes("VmHWM:") - before
-    if samples is None:  # the BCC resampling's output
-        samples = resampler.GetOutput().GetNumberOfPoints()
+    if samples is None:  # the resampling's output
+        samples = (resampler if lattice == "bcc" else reslice).GetOutput().GetNumberOfPoints()
     print(json.dumps({"peak": peak, "seconds": seconds, "cpu_seconds": cpu, "samples": samples}))
 
 
@@ -254,12 +266,12 @@ def _status_bytes(key):
         return next(int(line.split()[1]) * 1024 for line in status if line.startswith(key))
 
 
-def _run_child(stage, lattice, source):
+def _run_child(stage, lattice, source, bcc_samples):
     env = dict(os.environ)
     package_root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     env["PYTHONPATH"] = os.pathsep.join(p for p in (package_root, env.get("PYTHONPATH")) if p)
     out = subprocess.run([sys.executable, "-m", "vtkbcc.benchmarks.memory", "--child", stage,
-                          lattice, source], capture_output=True, text=True, env=env,
+                          lattice, source, str(bcc_samples)], capture_output=True, text=True, env=env,
                          timeout=1800)
     if out.returncode != 0:
         raise BenchmarkError("stage %s (%s) failed: %s" % (stage, lattice,
@@ -283,7 +295,16 @@ def _source(settings):
 
 def estimate_seconds(settings):
     n = (settings.size ** 3) if settings.size > 0 else 8.7e6
-    return 4.0 * len(settings.stages) + n / 1e6 * 3.0 * len(settings.stages)
+    return settings.repeat * (4.0 * len(settings.stages) + n / 1e6 * 3.0 * len(settings.stages))
+
+
+def _median_run(runs):
+    """The run of median peak (the lower middle one of an even count), with every run's peak
+    ("peaks") and the range of the peaks ("peak_min", "peak_max")."""
+    peaks = [r["peak"] for r in runs]
+    median = dict(sorted(runs, key=lambda r: r["peak"])[(len(runs) - 1) // 2])
+    median.update(peaks=peaks, peak_min=min(peaks), peak_max=max(peaks))
+    return median
 
 
 def measure(settings, log=print):
@@ -310,9 +331,13 @@ def measure(settings, log=print):
         if stage not in settings.stages:
             continue
         progress.step(label, estimate_seconds(settings) / len(settings.stages))
-        measured = {lattice: _run_child(stage, lattice, source) for lattice in ("bcc", "cc")}
+        runs = {"bcc": [], "cc": []}
+        for _ in range(settings.repeat):
+            for lattice in ("bcc", "cc"):
+                runs[lattice].append(_run_child(stage, lattice, source,
+                                                payload["bcc_samples"]))
         rows.append({"stage": stage, "label": label, "bcc_name": bcc_name, "cc_name": cc_name,
-                     "bcc": measured["bcc"], "cc": measured["cc"]})
+                     "bcc": _median_run(runs["bcc"]), "cc": _median_run(runs["cc"])})
     progress.done()
     results = {"settings": settings_json(settings), "machine": machine_summary(),
                "source": source, "dims": list(cc.GetDimensions()),
@@ -353,20 +378,35 @@ def markdown_report(results, command=None):
                             [["scalars", format_number(p["bcc_bytes"] / 2.0 ** 20, 4),
                               format_number(p["cc_bytes"] / 2.0 ** 20, 4),
                               format_number(_ratio(p["bcc_bytes"], p["cc_bytes"]), 3)]])]
+    repeat = results["settings"].get("repeat", 1)
     text += ["", "## Peak memory added per stage (fresh child process each)", "",
              "B/sample: per sample of the stage's volume (the resampling's output; the "
-             "interpolated volume); the CC resampling goes to a grid of the BCC output's count.",
-             ""]
+             "interpolated volume); the CC resampling goes to a grid over the same box of the "
+             "count nearest to the BCC output's (samples in the last column)."
+             + (" Each child ran %d times, BCC and CC alternated: peak is the median run's, "
+                "range the smallest and largest peak, the ratio that of the medians." % repeat
+                if repeat > 1 else ""), ""]
     lines = []
+
+    def mib(value):
+        return format_number(value / 2.0 ** 20, 4)
+
     for r in results["rows"]:
         b, c = r["bcc"], r["cc"]
-        lines.append([r["label"], r["bcc_name"], format_number(b["peak"] / 2.0 ** 20, 4),
-                      format_number(b["peak"] / b["samples"], 3), format_number(b["seconds"], 3),
-                      r["cc_name"], format_number(c["peak"] / 2.0 ** 20, 4),
-                      format_number(c["peak"] / c["samples"], 3), format_number(c["seconds"], 3),
-                      _peak_ratio(b["peak"], c["peak"])])
-    text += [markdown_table(["stage", "BCC", "peak (MiB)", "B/sample", "s", "CC analogue",
-                             "peak (MiB)", "B/sample", "s", "BCC/CC peak"], lines)]
+        spread = ([mib(b.get("peak_min", b["peak"])) + " - " + mib(b.get("peak_max", b["peak"]))],
+                  [mib(c.get("peak_min", c["peak"])) + " - " + mib(c.get("peak_max", c["peak"]))])
+        lines.append([r["label"], r["bcc_name"], mib(b["peak"])]
+                     + (spread[0] if repeat > 1 else [])
+                     + [format_number(b["peak"] / b["samples"], 3), format_number(b["seconds"], 3),
+                        r["cc_name"], mib(c["peak"])]
+                     + (spread[1] if repeat > 1 else [])
+                     + [format_number(c["peak"] / c["samples"], 3), format_number(c["seconds"], 3),
+                        _peak_ratio(b["peak"], c["peak"]),
+                        "%d / %d" % (b["samples"], c["samples"])])
+    text += [markdown_table(["stage", "BCC", "peak (MiB)"] + (["range"] if repeat > 1 else [])
+                            + ["B/sample", "s", "CC analogue", "peak (MiB)"]
+                            + (["range"] if repeat > 1 else [])
+                            + ["B/sample", "s", "BCC/CC peak", "samples BCC / CC"], lines)]
     text += _baseline_report(results)
     return "\n".join(text)
 
@@ -432,7 +472,7 @@ def run(settings, out, log=print, command=None):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) == 5 and sys.argv[1] == "--child":
-        _child(sys.argv[2], sys.argv[3], sys.argv[4])
+    if len(sys.argv) == 6 and sys.argv[1] == "--child":
+        _child(sys.argv[2], sys.argv[3], sys.argv[4], int(sys.argv[5]))
     else:
         sys.exit("usage: python3 -m vtkbcc memory (this module's --child is internal)")
