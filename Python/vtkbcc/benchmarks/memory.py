@@ -407,6 +407,8 @@ def markdown_report(results, command=None):
                             + ["B/sample", "s", "CC analogue", "peak (MiB)"]
                             + (["range"] if repeat > 1 else [])
                             + ["B/sample", "s", "BCC/CC peak", "samples BCC / CC"], lines)]
+    text += ["", "## Targets (issue 18)", "",
+             markdown_table(["target", "measured", "result"], summary_rows(results))]
     text += _baseline_report(results)
     return "\n".join(text)
 
@@ -442,13 +444,49 @@ def write_report(results, out, command=None):
                          ("memory.json", results))
 
 
+#: issue 18's targets: scalar bytes BCC/CC for integer data, conversion and interpolator
+#: set-up peaks BCC/CC, the two-lattice set-up's time against the quintic's and its peak
+TARGET_SCALAR_BYTES = 0.72
+TARGET_PEAK_RATIO = 1.0
+TARGET_TWO_LATTICE_TIME = 2.0
+TARGET_TWO_LATTICE_BYTES = 16.0
+
+
+def _verdict(ok):
+    return "PASS" if ok else "MISS"
+
+
 def summary_rows(results):
+    """(target, measured, result) rows: PASS / MISS against issue 18's targets."""
     p = results["payload"]
-    rows = [("scalar bytes BCC/CC (target <= 0.72 for integer data)",
-             format_number(_ratio(p["bcc_bytes"], p["cc_bytes"]), 3), "measured")]
+    integer = p["cc_type"] not in ("float", "double")
+    ratio = _ratio(p["bcc_bytes"], p["cc_bytes"])
+    rows = [("scalar bytes BCC/CC <= %.2f (integer data)" % TARGET_SCALAR_BYTES,
+             format_number(ratio, 3),
+             _verdict(ratio <= TARGET_SCALAR_BYTES) if integer else "n/a (float data)")]
     for r in results["rows"]:
-        rows.append(("%s peak BCC/CC (target <= 1.0)" % r["label"],
-                     _peak_ratio(r["bcc"]["peak"], r["cc"]["peak"]), "measured"))
+        b, c = r["bcc"], r["cc"]
+        measured = _peak_ratio(b["peak"], c["peak"])
+        if len(b.get("peaks", ())) > 1:
+            pairs = [x / y for x, y in zip(b["peaks"], c["peaks"]) if y]
+            if pairs and measured != "0 / 0":
+                measured += " (runs %s - %s)" % (format_number(min(pairs), 3),
+                                                 format_number(max(pairs), 3))
+        result = ("n/a (both below %d KiB)" % (NEGLIGIBLE_BYTES // 1024)
+                  if max(b["peak"], c["peak"]) < NEGLIGIBLE_BYTES
+                  else _verdict(b["peak"] <= TARGET_PEAK_RATIO * c["peak"]))
+        rows.append(("%s peak BCC/CC <= %.1f" % (r["label"], TARGET_PEAK_RATIO), measured,
+                     result))
+    by_stage = {r["stage"]: r for r in results["rows"]}
+    two, quintic = by_stage.get("two-lattice-setup"), by_stage.get("spline-setup")
+    if two and quintic:
+        t = _ratio(two["bcc"]["seconds"], quintic["bcc"]["seconds"])
+        rows.append(("two-lattice set-up time <= %.0fx the quintic's" % TARGET_TWO_LATTICE_TIME,
+                     format_number(t, 3) + "x", _verdict(t <= TARGET_TWO_LATTICE_TIME)))
+    if two:
+        per = two["bcc"]["peak"] / two["bcc"]["samples"]
+        rows.append(("two-lattice set-up peak <= %.0f B/sample" % TARGET_TWO_LATTICE_BYTES,
+                     format_number(per, 3), _verdict(per <= TARGET_TWO_LATTICE_BYTES)))
     return rows
 
 
