@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -272,15 +273,37 @@ bool InterpolateWithProgress(vtkAlgorithm* algorithm, const S* source, int compo
 }
 
 //------------------------------------------------------------------------------
-// The trilinear path. It allocates nothing: each output sample's input cell
-// and weights are computed where they are used (from the lattice core's
-// sample positions), and the values go through a small stack buffer into the
-// output in its type (ConvertingWriter). All input types share one loop
-// functor (LinearResampling), so the parallel-loop machinery is instantiated
-// once; the per-type work is the LinearRows function it points to.
+// The trilinear path. Nothing of the volume's size is allocated: the x taps of
+// one row of each plane parity are a table of the output's row length (made
+// once, on the calling thread), the y and z taps are computed per row, and
+// the values go through a small stack buffer into the output in its type
+// (ConvertingWriter). All input types share one loop functor
+// (LinearResampling), so the parallel-loop machinery is instantiated once;
+// the per-type work is the LinearRows function it points to.
+
+// The linear tap of a continuous input index along an axis of n >= 2 samples:
+// the offset of the lower sample i0 (i0 + 1 < n, times the stride) and the
+// weights of i0 and i0 + 1.
+struct LinearTap
+{
+  vtkIdType Offset;
+  double W[2];
+
+  LinearTap() = default;
+  LinearTap(double u, vtkIdType n, vtkIdType stride)
+  {
+    const double position = ClampedInputIndex(u, n);
+    const vtkIdType i0 = std::min(static_cast<vtkIdType>(std::floor(position)), n - 2);
+    const double t = position - static_cast<double>(i0);
+    this->Offset = i0 * stride;
+    this->W[0] = 1.0 - t;
+    this->W[1] = t;
+  }
+};
+
 struct LinearContext
 {
-  const void* Source; // Components interleaved values over InDims (AoS)
+  const void* Source;                  // Components interleaved values over InDims (AoS)
   const bcc::ConvertingWriter* Writer; // into the output over OutExtent
   int Components;
   vtkIdType InDims[3];
@@ -288,98 +311,136 @@ struct LinearContext
   double InOrigin[3];
   double InSpacing[3];
   int OutExtent[6];
-  bcc::Geometry Geometry; // the output's sample positions
+  bcc::Geometry Geometry;     // the output's sample positions
+  const LinearTap* XTaps[2];  // per plane parity, one per output column
 
-  // The linear tap of position x along `axis`: the lower input index i0 (so
-  // that i0 + 1 < n) and the weight t of i0 + 1.
-  void Tap(int axis, double x, vtkIdType& i0, double& t) const
+  // The continuous input index of position x along `axis`.
+  double InputIndex(int axis, double x) const
   {
-    const vtkIdType n = this->InDims[axis];
-    const double position = ClampedInputIndex(
-      (x - this->InOrigin[axis]) / this->InSpacing[axis] - this->InExtentMin[axis], n);
-    i0 = std::min(static_cast<vtkIdType>(std::floor(position)), n - 2);
-    t = position - static_cast<double>(i0);
+    return (x - this->InOrigin[axis]) / this->InSpacing[axis] - this->InExtentMin[axis];
   }
 };
 
+// Collects computed values and stores them, converted, at consecutive output
+// value indices from `start`.
+class BufferedOutput
+{
+public:
+  BufferedOutput(const bcc::ConvertingWriter* writer, vtkIdType start)
+    : Writer(writer)
+    , Start(start)
+  {
+  }
+  ~BufferedOutput() { this->Flush(); }
+  void Push(double value)
+  {
+    this->Values[this->Count++] = value;
+    if (this->Count == Size)
+    {
+      this->Flush();
+    }
+  }
+
+private:
+  void Flush()
+  {
+    this->Writer->Write(this->Start, this->Values, this->Count);
+    this->Start += this->Count;
+    this->Count = 0;
+  }
+  static constexpr int Size = 256;
+  const bcc::ConvertingWriter* Writer;
+  vtkIdType Start;
+  int Count = 0;
+  double Values[Size];
+};
+
+// One output row: up to four input rows `rows` of weights `weights` (the z
+// and y taps, zero weights left out; Count of them, or `count` when Count is
+// 0) collapsed at the two x taps of each output sample. The sum runs in the
+// order z, y then x; zero x weights are skipped, so a non-finite input sample
+// reaches only the outputs that give it a non-zero weight.
+template <typename S, int Count>
+void LinearRow(const S* const rows[4], const double weights[4], int count, const LinearTap* taps,
+  vtkIdType nx, int nc, BufferedOutput& out)
+{
+  const int n = Count > 0 ? Count : count;
+  for (vtkIdType i = 0; i < nx; ++i)
+  {
+    const LinearTap& tap = taps[i];
+    for (int comp = 0; comp < nc; ++comp)
+    {
+      double value = 0.0;
+      for (int a = 0; a < 2; ++a)
+      {
+        if (tap.W[a] != 0.0)
+        {
+          const vtkIdType offset = tap.Offset + a * nc + comp;
+          double line = 0.0;
+          for (int r = 0; r < n; ++r)
+          {
+            line += weights[r] * static_cast<double>(rows[r][offset]);
+          }
+          value += tap.W[a] * line;
+        }
+      }
+      out.Push(value);
+    }
+  }
+}
+
 // Output rows [rowBegin, rowEnd) (row = j + ny k over the output extent) from
-// input samples of type S. The sum is separable in the order z, y taps
-// (collapsing up to four input rows) then x taps; zero weights are skipped,
-// so a non-finite input sample reaches only the outputs that give it a
-// non-zero weight.
+// input samples of type S.
 template <typename S>
 void LinearRows(const LinearContext& c, vtkIdType rowBegin, vtkIdType rowEnd)
 {
-  constexpr int BufferSize = 256;
-  double buffer[BufferSize];
-  int buffered = 0;
   const S* source = static_cast<const S*>(c.Source);
   const int nc = c.Components;
   const vtkIdType nx = c.OutExtent[1] - c.OutExtent[0] + 1;
   const vtkIdType ny = c.OutExtent[3] - c.OutExtent[2] + 1;
   const vtkIdType rowStride = c.InDims[0] * nc;
-  vtkIdType written = rowBegin * nx * nc; // output values stored so far
+  BufferedOutput out(c.Writer, rowBegin * nx * nc);
   for (vtkIdType row = rowBegin; row < rowEnd; ++row)
   {
     const vtkIdType j = c.OutExtent[2] + row % ny;
     const vtkIdType k = c.OutExtent[4] + row / ny;
     double x[3];
     c.Geometry.IndexToPosition(0, j, k, x);
-    vtkIdType iy, iz;
-    double ty, tz;
-    c.Tap(1, x[1], iy, ty);
-    c.Tap(2, x[2], iz, tz);
-    const double wz[2] = { 1.0 - tz, tz };
-    const double wy[2] = { 1.0 - ty, ty };
+    const LinearTap ty(c.InputIndex(1, x[1]), c.InDims[1], rowStride);
+    const LinearTap tz(c.InputIndex(2, x[2]), c.InDims[2], rowStride * c.InDims[1]);
     const S* rows[4];
     double weights[4];
     int count = 0;
     for (int cz = 0; cz < 2; ++cz)
     {
-      for (int by = 0; by < 2 && wz[cz] != 0.0; ++by)
+      for (int by = 0; by < 2 && tz.W[cz] != 0.0; ++by)
       {
-        const double w = wz[cz] * wy[by];
+        const double w = tz.W[cz] * ty.W[by];
         if (w != 0.0)
         {
-          rows[count] = source + ((iz + cz) * c.InDims[1] + iy + by) * rowStride;
+          rows[count] =
+            source + tz.Offset + cz * rowStride * c.InDims[1] + ty.Offset + by * rowStride;
           weights[count++] = w;
         }
       }
     }
-    for (vtkIdType i = 0; i < nx; ++i)
+    const LinearTap* taps = c.XTaps[bcc::Parity(k)];
+    switch (count)
     {
-      c.Geometry.IndexToPosition(c.OutExtent[0] + i, j, k, x);
-      vtkIdType ix;
-      double tx;
-      c.Tap(0, x[0], ix, tx);
-      const double wx[2] = { 1.0 - tx, tx };
-      for (int comp = 0; comp < nc; ++comp)
-      {
-        double value = 0.0;
-        for (int a = 0; a < 2; ++a)
-        {
-          if (wx[a] != 0.0)
-          {
-            const vtkIdType offset = (ix + a) * nc + comp;
-            double line = 0.0;
-            for (int r = 0; r < count; ++r)
-            {
-              line += weights[r] * static_cast<double>(rows[r][offset]);
-            }
-            value += wx[a] * line;
-          }
-        }
-        buffer[buffered++] = value;
-        if (buffered == BufferSize)
-        {
-          c.Writer->Write(written, buffer, buffered);
-          written += buffered;
-          buffered = 0;
-        }
-      }
+      case 4:
+        LinearRow<S, 4>(rows, weights, count, taps, nx, nc, out);
+        break;
+      case 2:
+        LinearRow<S, 2>(rows, weights, count, taps, nx, nc, out);
+        break;
+      case 1:
+        LinearRow<S, 1>(rows, weights, count, taps, nx, nc, out);
+        break;
+      default: // 3: a product of weights that underflowed
+        LinearRow<S, 0>(rows, weights, count, taps, nx, nc, out);
+        break;
     }
   }
-  c.Writer->Write(written, buffer, buffered);
 }
 
 struct LinearResampling
@@ -547,10 +608,23 @@ InterpolationResult ResampleTrilinear(vtkAlgorithm* self, vtkDataArray* scalars,
   LinearContext context{ source->GetVoidPointer(0), &writer, nc,
     { inDims[0], inDims[1], inDims[2] }, { inExtent[0], inExtent[2], inExtent[4] },
     { inOrigin[0], inOrigin[1], inOrigin[2] }, { inSpacing[0], inSpacing[1], inSpacing[2] }, {},
-    {} };
+    {}, {} };
   std::copy(outExtent, outExtent + 6, context.OutExtent);
   std::copy(origin, origin + 3, context.Geometry.Origin);
   std::copy(spacing, spacing + 3, context.Geometry.Spacing);
+  // The x taps of a row, per plane parity.
+  const vtkIdType nx = std::max(0, outExtent[1] - outExtent[0] + 1);
+  std::unique_ptr<LinearTap[]> xTaps(new LinearTap[2 * nx]);
+  for (int parity = 0; parity < 2; ++parity)
+  {
+    for (vtkIdType i = 0; i < nx; ++i)
+    {
+      double x[3];
+      context.Geometry.IndexToPosition(outExtent[0] + i, 0, parity, x);
+      xTaps[parity * nx + i] = LinearTap(context.InputIndex(0, x[0]), inDims[0], nc);
+    }
+    context.XTaps[parity] = xTaps.get() + parity * nx;
+  }
   LinearResampling resampling{ &context, nullptr };
   switch (source->GetDataType())
   {
