@@ -125,6 +125,14 @@ struct PrefilterLines
 };
 
 //------------------------------------------------------------------------------
+// The continuous input index along an axis (0 at the input extent's first
+// sample) of the physical coordinate x, for the input's origin, spacing and
+// extent minimum along that axis.
+inline double InputIndex(double x, double origin, double spacing, int extentMin)
+{
+  return (x - origin) / spacing - extentMin;
+}
+
 // The continuous input index u (0 .. n-1 inside the box) of an output
 // coordinate, clamped into the box: outside (rounding only) -> the nearest
 // face; NaN -> the minimum.
@@ -315,9 +323,9 @@ struct LinearContext
   const LinearTap* XTaps[2];  // per plane parity, one per output column
 
   // The continuous input index of position x along `axis`.
-  double InputIndex(int axis, double x) const
+  double InputIndexOf(int axis, double x) const
   {
-    return (x - this->InOrigin[axis]) / this->InSpacing[axis] - this->InExtentMin[axis];
+    return InputIndex(x, this->InOrigin[axis], this->InSpacing[axis], this->InExtentMin[axis]);
   }
 };
 
@@ -406,8 +414,8 @@ void LinearRows(const LinearContext& c, vtkIdType rowBegin, vtkIdType rowEnd)
     const vtkIdType k = c.OutExtent[4] + row / ny;
     double x[3];
     c.Geometry.IndexToPosition(0, j, k, x);
-    const LinearTap ty(c.InputIndex(1, x[1]), c.InDims[1], rowStride);
-    const LinearTap tz(c.InputIndex(2, x[2]), c.InDims[2], rowStride * c.InDims[1]);
+    const LinearTap ty(c.InputIndexOf(1, x[1]), c.InDims[1], rowStride);
+    const LinearTap tz(c.InputIndexOf(2, x[2]), c.InDims[2], rowStride * c.InDims[1]);
     const S* rows[4];
     double weights[4];
     int count = 0;
@@ -472,7 +480,7 @@ void BuildAxisStencils(const double origin[3], const double spacing[3],
   std::copy(origin, origin + 3, geometry.Origin);
   std::copy(spacing, spacing + 3, geometry.Spacing);
   auto inputIndex = [&](int axis, double x) {
-    return (x - inOrigin[axis]) / inSpacing[axis] - inExtent[2 * axis];
+    return InputIndex(x, inOrigin[axis], inSpacing[axis], inExtent[2 * axis]);
   };
   for (int parity = 0; parity < 2; ++parity)
   {
@@ -621,7 +629,7 @@ InterpolationResult ResampleTrilinear(vtkAlgorithm* self, vtkDataArray* scalars,
     {
       double x[3];
       context.Geometry.IndexToPosition(outExtent[0] + i, 0, parity, x);
-      xTaps[parity * nx + i] = LinearTap(context.InputIndex(0, x[0]), inDims[0], nc);
+      xTaps[parity * nx + i] = LinearTap(context.InputIndexOf(0, x[0]), inDims[0], nc);
     }
     context.XTaps[parity] = xTaps.get() + parity * nx;
   }

@@ -17,16 +17,16 @@ samples), the peak resident memory each stage adds and its time:
   array in its own type).
 
 Each stage runs in a fresh child process (peaks are separate): the inputs are made first (the
-same in the BCC and the CC child: the CC grid's count comes from the parent, so that neither
-child runs a pipeline before its stage),
+same in the BCC and the CC child: the CC grid's count comes from the parent, so that the CC
+child does not run the BCC filter's pipeline pass, and page in its code, before its stage),
 the heap they freed is returned to the system (malloc_trim, so that a stage's arrays count even
 where they would fit into it), then the resident high-water mark is reset
 (/proc/self/clear_refs, Linux) and the stage runs;
 the figure is the high-water mark minus the resident size before, per sample of the stage's
 volume. ``--repeat N`` runs every child N times, BCC and CC alternated, and reports the median
 peak with its range (a few pages, 4-64 KiB each, vary from run to run: code paged in on first
-use, a thread's stack and heap). It asserts nothing (Testing/Python/test_scalar_types.py tests the types and the
-in-place interpolators).
+use, a thread's stack and heap). It asserts nothing (Testing/Python/test_scalar_types.py tests
+the types and the in-place interpolators).
 
 ``--scale N`` runs the scale stage instead (vtkbcc.benchmarks.memory_scale): a synthetic
 CT-like uint8 N^3 volume on disk (e.g. 1024) converted to BCC, read back and rendered with
@@ -271,8 +271,8 @@ def _run_child(stage, lattice, source, bcc_samples):
     package_root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     env["PYTHONPATH"] = os.pathsep.join(p for p in (package_root, env.get("PYTHONPATH")) if p)
     out = subprocess.run([sys.executable, "-m", "vtkbcc.benchmarks.memory", "--child", stage,
-                          lattice, source, str(bcc_samples)], capture_output=True, text=True, env=env,
-                         timeout=1800)
+                          lattice, source, str(bcc_samples)], capture_output=True, text=True,
+                         env=env, timeout=1800)
     if out.returncode != 0:
         raise BenchmarkError("stage %s (%s) failed: %s" % (stage, lattice,
                                                             out.stderr.strip()[-400:]))
@@ -300,10 +300,15 @@ def estimate_seconds(settings):
 
 def _median_run(runs):
     """The run of median peak (the lower middle one of an even count), with every run's peak
-    ("peaks") and the range of the peaks ("peak_min", "peak_max")."""
+    ("peaks"), the range of the peaks ("peak_min", "peak_max") and the median wall and CPU
+    times of all runs ("seconds", "cpu_seconds")."""
+    import statistics
+
     peaks = [r["peak"] for r in runs]
     median = dict(sorted(runs, key=lambda r: r["peak"])[(len(runs) - 1) // 2])
-    median.update(peaks=peaks, peak_min=min(peaks), peak_max=max(peaks))
+    median.update(peaks=peaks, peak_min=min(peaks), peak_max=max(peaks),
+                  seconds=statistics.median(r["seconds"] for r in runs),
+                  cpu_seconds=statistics.median(r["cpu_seconds"] for r in runs))
     return median
 
 
@@ -384,7 +389,8 @@ def markdown_report(results, command=None):
              "interpolated volume); the CC resampling goes to a grid over the same box of the "
              "count nearest to the BCC output's (samples in the last column)."
              + (" Each child ran %d times, BCC and CC alternated: peak is the median run's, "
-                "range the smallest and largest peak, the ratio that of the medians." % repeat
+                "range the smallest and largest peak, s the median time, the ratio that of the "
+                "median peaks." % repeat
                 if repeat > 1 else ""), ""]
     lines = []
 
