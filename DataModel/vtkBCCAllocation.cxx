@@ -6,7 +6,8 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <cstdlib>
+#include <cstring>
 #include <sstream>
 
 namespace
@@ -25,22 +26,33 @@ double ParseBytes(const char* text)
                                                                  : std::nan("");
 }
 
-// MemAvailable of /proc/meminfo in bytes; NaN when it cannot be read.
+// MemAvailable of /proc/meminfo in bytes; NaN when it cannot be read. Read
+// unbuffered into a stack buffer (the file is a few KiB): a check allocates
+// nothing and runs little code (it precedes every large allocation).
 double MemAvailable()
 {
-  std::ifstream meminfo("/proc/meminfo");
-  std::string key;
-  double kilobytes = 0.0;
-  std::string unit;
-  while (meminfo >> key >> kilobytes)
+  std::FILE* file = std::fopen("/proc/meminfo", "r");
+  if (!file)
   {
-    std::getline(meminfo, unit);
-    if (key == "MemAvailable:")
-    {
-      return kilobytes * 1024.0;
-    }
+    return std::nan("");
   }
-  return std::nan("");
+  std::setvbuf(file, nullptr, _IONBF, 0);
+  char text[8192];
+  const size_t length = std::fread(text, 1, sizeof(text) - 1, file);
+  std::fclose(file);
+  text[length] = '\0';
+  const char* key = "\nMemAvailable:";
+  const char* found = std::strncmp(text, key + 1, std::strlen(key + 1)) == 0
+    ? text
+    : std::strstr(text, key);
+  if (!found)
+  {
+    return std::nan("");
+  }
+  found = std::strchr(found + 1, ':') + 1;
+  char* end = nullptr;
+  const double kilobytes = std::strtod(found, &end);
+  return end != found && kilobytes >= 0.0 ? kilobytes * 1024.0 : std::nan("");
 }
 }
 

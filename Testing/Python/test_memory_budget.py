@@ -474,6 +474,27 @@ def test_array_allocation_is_budgeted(monkeypatch, bcc):
     assert output.GetNumberOfPoints() == 0
 
 
+@pytest.mark.skipif(not os.path.isfile("/proc/meminfo"), reason="reads /proc/meminfo")
+def test_default_budget_is_mem_available(monkeypatch, cc):
+    """With no budget set, the budget is /proc/meminfo's MemAvailable: an output far above
+    it is refused naming that source and about that many bytes."""
+    monkeypatch.delenv("VTKBCC_MEMORY_BUDGET", raising=False)
+    r = vtkbcc.vtkBCCResampleFromCartesian()
+    r.SetSizeModeToDimensions()
+    r.SetOutputDimensions(8000, 8000, 8000)  # 5e11 samples: refused by the budget
+    ok, errors, output = run(r, cc)
+    with open("/proc/meminfo") as meminfo:
+        available = next(int(line.split()[1]) * 1024.0 for line in meminfo
+                         if line.startswith("MemAvailable:"))
+    assert not ok and output.GetNumberOfPoints() == 0
+    refusal = next(e for e in errors if "Memory budget:" in e)
+    found = re.search(r"more than the ([0-9.]+) (KiB|MiB|GiB|TiB) available "
+                      r"\(MemAvailable in /proc/meminfo\)", refusal)
+    assert found, refusal
+    named = float(found.group(1)) * 1024.0 ** ("KiB MiB GiB TiB".split().index(found.group(2)) + 1)
+    assert abs(named - available) < 0.1 * available  # the figure is rounded to 3 digits
+
+
 def test_bad_budget_is_ignored(monkeypatch, bcc):
     """A budget that is not a positive number of bytes is ignored (MemAvailable applies)."""
     monkeypatch.setenv("VTKBCC_MEMORY_BUDGET", "12G")

@@ -366,7 +366,7 @@ def _peak_ratio(bcc, cc):
     """BCC/CC of two peaks; '0 / 0' when neither stage adds more than NEGLIGIBLE_BYTES."""
     if max(bcc, cc) < NEGLIGIBLE_BYTES:
         return "0 / 0"
-    return format_number(_ratio(bcc, cc), 3)
+    return "%.4f" % _ratio(bcc, cc)
 
 
 def markdown_report(results, command=None):
@@ -476,8 +476,7 @@ def summary_rows(results):
         if len(b.get("peaks", ())) > 1:
             pairs = [x / y for x, y in zip(b["peaks"], c["peaks"]) if y]
             if pairs and measured != "0 / 0":
-                measured += " (runs %s - %s)" % (format_number(min(pairs), 3),
-                                                 format_number(max(pairs), 3))
+                measured += " (runs %.4f - %.4f)" % (min(pairs), max(pairs))
         result = ("n/a (both below %d KiB)" % (NEGLIGIBLE_BYTES // 1024)
                   if max(b["peak"], c["peak"]) < NEGLIGIBLE_BYTES
                   else _verdict(b["peak"] <= TARGET_PEAK_RATIO * c["peak"]))
