@@ -66,6 +66,11 @@ const char* const OwnedRegionTag = "//VTK::Cropping::Impl";
 // Per ray, right before VTK's loop (after its clipping).
 const char* const RayStartTag = "//VTK::Shading::Init";
 
+// How to get under the texture limits when a scheme uploads float coefficients.
+const char* const CoefficientTextureRemedy =
+  "Render a smaller volume (vtkBCCExtractVOI, \"BCC Extract Subset\" in ParaView) or the "
+  "barycentric scheme, which uploads the samples in their own type.";
+
 // An owned region's bound where the piece ends with the volume (no ownership test there).
 constexpr float Unbounded = 1e30f;
 // The margin of the box VTK rasterises around the samples' box, a fraction of the whole
@@ -529,9 +534,7 @@ public:
     texture.Components = 4;
     texture.ScalarType = VTK_FLOAT;
     texture.Name = "The GPU ray caster's two-lattice coefficient windows texture";
-    texture.Remedy = "Render a smaller volume (vtkBCCExtractVOI, \"BCC Extract Subset\" in "
-                     "ParaView) or the barycentric scheme, which uploads the samples in their "
-                     "own type.";
+    texture.Remedy = CoefficientTextureRemedy;
     return texture;
   }
 
@@ -1388,9 +1391,7 @@ std::string vtkBCCGPURayCastMapper::TextureRefusal(vtkRenderer* ren, vtkVolume* 
     texture.Components = 1;
     texture.ScalarType = VTK_FLOAT;
     texture.Name = "The GPU ray caster's float coefficient texture";
-    texture.Remedy = "Render a smaller volume (vtkBCCExtractVOI, \"BCC Extract Subset\" in "
-                     "ParaView) or the barycentric scheme, which uploads the samples in their "
-                     "own type.";
+    texture.Remedy = CoefficientTextureRemedy;
   }
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   std::string refusal = vtkBCCTextureLimits::Probe(window, texture);

@@ -11,12 +11,12 @@ outputs are the double values rounded wherever the rounding is not a near tie.
 """
 import numpy as np
 import pytest
-from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
-from vtkmodules.vtkCommonCore import (VTK_DOUBLE, VTK_FLOAT, VTK_INT, VTK_SHORT,
-                                      VTK_UNSIGNED_CHAR, vtkSOADataArrayTemplate)
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonCore import VTK_DOUBLE, VTK_FLOAT, VTK_INT, VTK_SHORT, VTK_UNSIGNED_CHAR
 from vtkmodules.vtkCommonDataModel import vtkImageData
 
 import vtkbcc
+from vtk_arrays import named_array
 from vtkbcc import io as bccio
 
 DIMS = (17, 14, 12)  # x, y, z
@@ -40,17 +40,7 @@ def image(values, dtype, soa=False):
     data.SetSpacing(SPACING)
     nc = values.shape[-1]
     flat = np.ascontiguousarray(values.reshape(-1, nc).astype(dtype))
-    if soa:
-        array = vtkSOADataArrayTemplate[np.dtype(dtype).name]()
-        array.SetNumberOfComponents(nc)
-        array.SetNumberOfTuples(flat.shape[0])
-        for t in range(flat.shape[0]):
-            array.SetTuple(t, flat[t].tolist())
-        assert not array.HasStandardMemoryLayout()
-    else:
-        array = numpy_to_vtk(flat, deep=True)
-    array.SetName("f")
-    data.GetPointData().SetScalars(array)
+    data.GetPointData().SetScalars(named_array(flat, soa))
     return data
 
 

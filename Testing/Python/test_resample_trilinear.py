@@ -10,11 +10,11 @@ whole volume's samples there.
 """
 import numpy as np
 import pytest
-from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
-from vtkmodules.vtkCommonCore import vtkSOADataArrayTemplate
+from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkImageData
 
 import vtkbcc
+from vtk_arrays import named_array
 
 SPACING = (0.7, 1.1, 0.9)
 ORIGIN = (-3.0, 2.0, 5.0)
@@ -32,17 +32,7 @@ def image(values, soa=False):
                    EXTENT_MIN[2], EXTENT_MIN[2] + nz - 1)
     data.SetSpacing(SPACING)
     data.SetOrigin(ORIGIN)
-    if soa:
-        array = vtkSOADataArrayTemplate[flat.dtype.name]()
-        array.SetNumberOfComponents(nc)
-        array.SetNumberOfTuples(flat.shape[0])
-        for t in range(flat.shape[0]):
-            array.SetTuple(t, flat[t].tolist())
-        assert not array.HasStandardMemoryLayout()
-    else:
-        array = numpy_to_vtk(flat, deep=True)
-    array.SetName("f")
-    data.GetPointData().SetScalars(array)
+    data.GetPointData().SetScalars(named_array(flat, soa))
     return data
 
 
