@@ -772,7 +772,8 @@ vtkShaderProgram* vtkBCCTextureSlicingGL::ReadyProgram(
           << "#define BCC_SHADING " << frame.Shading << "\n"
           << "#define BCC_GRADIENT " << (frame.GradientTexture ? 1 : 0) << "\n"
           << "#define BCC_PERSPECTIVE " << (frame.Perspective ? 1 : 0) << "\n"
-          << "#define BCC_SLAB_TABLE " << (frame.SlabTable() ? 1 : 0) << "\n";
+          << "#define BCC_SLAB_TABLE " << (frame.SlabTable() ? 1 : 0) << "\n"
+          << "#define BCC_SLABS " << frame.Slabs << "\n";
   std::string library = vtkBCCLatticeUniforms;
   if (frame.ThreeD && frame.BCC)
   {
@@ -846,6 +847,8 @@ void vtkBCCTextureSlicingGL::SetUniforms(vtkShaderProgram* program, vtkRenderer*
   // BCC_ONE_EVALUATION): its own, the slab's back (iso-surface, pre-integration), the hit.
   program->SetUniformi("bccEvaluations",
     frame.Blend == 4 ? (frame.Shading != 0 ? 3 : 2) : (frame.Classification == 2 ? 2 : 1));
+  // Slabs per fragment: Composite() sets it per draw.
+  program->SetUniformi("bccSlabs", frame.Slabs);
   // The frame.
   set3("sliceNormal", frame.SliceNormal);
   program->SetUniformf("sliceSpacing", static_cast<float>(frame.Spacing));
@@ -1125,13 +1128,16 @@ void vtkBCCTextureSlicingGL::Composite(vtkObject* caller, vtkRenderer* renderer,
     state->vtkglClear(GL_COLOR_BUFFER_BIT);
     state->vtkglBlendFuncSeparate(GL_ONE_MINUS_DST_ALPHA, GL_ONE, GL_ONE_MINUS_DST_ALPHA, GL_ONE);
     const std::size_t slices = frame.SliceStarts.size();
+    int slabs = frame.Slabs;
+    std::size_t slabsDrawn = 0, nextTest = TerminationInterval;
     for (std::size_t done = 0; done < slices; ++done)
     {
       const std::size_t s = slices - 1 - done; // the vertices come back to front
       const std::size_t first = frame.SliceStarts[s];
       const std::size_t end = s + 1 < slices ? frame.SliceStarts[s + 1] : vertexCount;
-      if (done > 0 && done % TerminationInterval == 0)
+      if (slabsDrawn >= nextTest)
       {
+        nextTest = slabsDrawn + TerminationInterval;
         // The pixels that are opaque by now take no more fragments (the near depth there).
         vtkOpenGLState::ScopedglColorMask colourMask(state);
         vtkOpenGLState::ScopedglDepthFunc depthFunction(state);
@@ -1146,10 +1152,16 @@ void vtkBCCTextureSlicingGL::Composite(vtkObject* caller, vtkRenderer* renderer,
       }
       if (end > first)
       {
+        if (frame.SlabsAt(first) != slabs)
+        {
+          slabs = frame.SlabsAt(first);
+          program->SetUniformi("bccSlabs", slabs);
+        }
         this->VAO->Bind();
         glDrawArrays(GL_TRIANGLES, static_cast<GLint>(first), static_cast<GLsizei>(end - first));
         this->VAO->Release();
       }
+      slabsDrawn += static_cast<std::size_t>(frame.SlabsAt(first));
     }
     this->DeactivateTextures();
     // The composite over the scene.
@@ -1175,8 +1187,19 @@ void vtkBCCTextureSlicingGL::Composite(vtkObject* caller, vtkRenderer* renderer,
   }
   if (!frontToBack)
   {
+    // Back to front: the farthest group first, then the others (their slabs per fragment).
+    const std::size_t groups = std::min(frame.GroupsBegin, vertexCount);
     this->VAO->Bind();
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertexCount));
+    if (groups > 0)
+    {
+      program->SetUniformi("bccSlabs", frame.FirstGroupSlabs);
+      glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(groups));
+    }
+    if (groups < vertexCount)
+    {
+      program->SetUniformi("bccSlabs", frame.Slabs);
+      glDrawArrays(GL_TRIANGLES, static_cast<GLint>(groups), static_cast<GLsizei>(vertexCount - groups));
+    }
     this->VAO->Release();
     this->DeactivateTextures();
   }

@@ -151,17 +151,30 @@ public:
      * of slice s (the vertices come back to front). When given (and the
      * scene's depth is in the framebuffer), the slices are composited front
      * to back (under) into the accumulation buffer, and every
-     * TerminationInterval slices a pixel whose opacity has reached
+     * TerminationInterval slabs a pixel whose opacity has reached
      * TerminationOpacity takes no more fragments (early ray termination by
      * the depth test). Empty: back to front (over) into the composite.
      */
     std::vector<std::size_t> SliceStarts;
+    /**
+     * 3D slice groups (vtkBCCTextureSlicingMapper::SlicesPerFragment): each polygon stands for
+     * Slabs neighbouring slices, its fragments compositing its own slab and the Slabs - 1
+     * behind it; the vertices before GroupsBegin are the farthest group, of FirstGroupSlabs.
+     */
+    int Slabs = 1;
+    std::size_t GroupsBegin = 0;
+    int FirstGroupSlabs = 1;
+    /** Slabs per fragment of the vertices from `first` on. */
+    int SlabsAt(std::size_t first) const
+    {
+      return first < this->GroupsBegin ? this->FirstGroupSlabs : this->Slabs;
+    }
   };
 
   /** Opacity from which a pixel takes no more slices (FrontToBack): what is behind adds at most
    * half a level of an 8-bit channel. */
   static constexpr double TerminationOpacity = 1.0 - 0.5 / 255.0;
-  /** Slices drawn between two tests of the pixels' opacity. */
+  /** Slabs drawn between two tests of the pixels' opacity (a slice group draws all of its own). */
   static constexpr int TerminationInterval = 16;
 
   /** Releases the resources of another context when `window` is new. */

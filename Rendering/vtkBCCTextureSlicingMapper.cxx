@@ -117,6 +117,9 @@ public:
   bool StacksStale = false; // the resident stacks hold older data: freed at the next frame
   double Bounds[6] = { 0, 1, 0, 1, 0, 1 };
   double DrawBox[6] = { 0, 1, 0, 1, 0, 1 }; // Bounds grown by 1e-3 of each extent: the polygons' box
+  // The box this frame's polygons are cut from: DrawBox, grown for slice groups by the steps to
+  // the slabs behind so that a group's polygon covers their samples too (PlanGroups).
+  double SliceBox[6] = { 0, 1, 0, 1, 0, 1 };
   double EquivalentSpacing = 1.0; // default slice spacing
   bool HasFinite = false;
   vtkBCCTextureSlicingGL::Samples Samples; // lattice and CPU arrays the textures are made from
@@ -136,6 +139,7 @@ public:
 
   // ---- the last frame
   int LastSlices = 0;
+  int LastGroups = 0;
   double LastSpacing = 0.0;
   int LastAxis = -1;
   int LastShearAxis = -1;
@@ -146,7 +150,7 @@ public:
   // ---- empty-space skipping (bccOccupancyGrid.h)
   bcc::OccupancyGrid Occupancy;
   std::string OccupancyKey;           // the data, array and reach the grid was built from
-  std::vector<double> BrickPlanes[3]; // brick boundaries per axis (data coordinates, clamped to Bounds)
+  std::vector<double> BrickPlanes[3]; // brick boundaries per axis (inner ones in DrawBox, outer ones SliceBox's)
   std::vector<unsigned char> Drawn;   // per brick: slices are drawn in it this frame
   // 3D: the drawn bricks merged into disjoint boxes (brick ranges [lo, hi) per axis), and the
   // box of each brick (-1: not drawn)
@@ -172,6 +176,8 @@ public:
   /** The slice polygons back to front (3D: view-aligned; 2D: the principal stack's planes). */
   bool Slices3D(vtkBCCTextureSlicingMapper* self, Frame& frame);
   bool Slices2D(vtkBCCTextureSlicingMapper* self, Frame& frame);
+  /** Slice groups: the slab length and the polygons' box (SliceBox). */
+  void PlanGroups(Frame& frame);
   /** Empty-space skipping for the frame: the grid built, classified, Drawn set; false: draw all. */
   bool ReadySkipping(vtkBCCTextureSlicingMapper* self, const Frame& frame);
   /** The reach of the frame's reconstruction in storage indices; false when unknown. */
@@ -441,6 +447,11 @@ double* vtkBCCTextureSlicingMapper::GetBounds()
 int vtkBCCTextureSlicingMapper::GetLastSliceCount()
 {
   return this->Internals->LastSlices;
+}
+
+int vtkBCCTextureSlicingMapper::GetLastSliceGroups()
+{
+  return this->Internals->LastGroups;
 }
 double vtkBCCTextureSlicingMapper::GetLastSliceSpacing()
 {
@@ -816,6 +827,11 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::SetUpView(
   return true;
 }
 
+namespace
+{
+double MinRayCosine(const vtkBCCTextureSlicingGL::Frame& frame);
+}
+
 //------------------------------------------------------------------------------
 bool vtkBCCTextureSlicingMapper::vtkInternals::Slices3D(
   vtkBCCTextureSlicingMapper* self, Frame& frame)
@@ -841,39 +857,93 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::Slices3D(
     return false;
   }
   const int slices = static_cast<int>(first - last) + 1;
+  // Slice groups (SlicesPerFragment): the polygons are cut from SliceBox (PlanGroups).
+  std::copy_n(this->DrawBox, 6, this->SliceBox);
+  const bool quintic = frame.BCC && frame.GLSLScheme == vtkBCCGLSLReconstruction::QuinticBoxSpline;
+  frame.Slabs = quintic ? 1 : std::max(1, std::min(self->SlicesPerFragment, slices));
+  if (frame.Slabs > 1)
+  {
+    this->PlanGroups(frame);
+  }
   const bool skip = slices > 0 && this->ReadySkipping(self, frame);
   std::vector<std::vector<int>> boxes;
   if (skip)
   {
     boxes = this->BoxesPerSlice(n, spacing, first, slices);
   }
-  for (int slice = 0; slice < slices; ++slice)
-  {
+  // Back to front: the farthest group (slices 0 .. rest - 1, or a full group), then groups of
+  // frame.Slabs slices, each drawn on its front slice f (the nearest to the viewer): its
+  // fragments composite slab f and the ones behind it, f - 1, ...
+  const int k = frame.Slabs;
+  const int rest = slices % k == 0 ? k : slices % k;
+  auto draw = [&](int slice, int count) {
     const double t = (first - slice) * spacing;
-    double poly[6][3];
-    const int count = ClipPlaneToBox(n, t, this->DrawBox, poly);
-    if (count < 3)
+    for (int j = 0; j < count; ++j)
     {
-      continue;
+      double cut[6][3];
+      if (ClipPlaneToBox(n, (first - slice + j) * spacing, this->DrawBox, cut) >= 3)
+      {
+        ++this->LastSlices;
+      }
     }
-    ++this->LastSlices;
+    double poly[6][3];
+    const int corners = ClipPlaneToBox(n, t, this->SliceBox, poly);
+    if (corners < 3)
+    {
+      return;
+    }
     frame.SliceStarts.push_back(this->Vertices.size() / 3);
     if (!skip)
     {
-      AppendPolygon(this->Vertices, poly, count);
-      continue;
+      AppendPolygon(this->Vertices, poly, corners);
+      return;
     }
     // One piece per box of drawn bricks the plane cuts (the empty bricks add nothing, as
     // without skipping). Where the pieces of two boxes meet, both have a vertex at every
     // point where either one's edge ends (AppendBoxPiece), so the shared edges rasterise
     // without cracks or double hits.
-    this->SliceArea += PolygonArea(poly, count);
+    this->SliceArea += PolygonArea(poly, corners);
     for (const int b : boxes[slice])
     {
       this->DrawnArea += this->AppendBoxPiece(n, t, b);
     }
+  };
+  if (slices > 0)
+  {
+    draw(rest - 1, rest);
+    this->LastGroups += rest > 1 && !frame.SliceStarts.empty() ? 1 : 0;
+  }
+  frame.FirstGroupSlabs = rest;
+  frame.GroupsBegin = this->Vertices.size() / 3;
+  for (int front = rest - 1 + k; front < slices; front += k)
+  {
+    const std::size_t before = frame.SliceStarts.size();
+    draw(front, k);
+    this->LastGroups += k > 1 && frame.SliceStarts.size() > before ? 1 : 0;
   }
   return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkBCCTextureSlicingMapper::vtkInternals::PlanGroups(Frame& frame)
+{
+  // A fragment of a group's polygon (on its front slice) composites the slabs whose fronts lie
+  // on the slices behind, j steps v further along its ray (j < Slabs): v = Ray SlabLength in
+  // parallel views; in perspective every ray's step is at most the slab length of the most
+  // oblique ray. The polygons reach every point p with p + j v in the box: the box grown so.
+  frame.SlabLength =
+    frame.Spacing / std::max(std::abs(vtkMath::Dot(frame.Ray, frame.SliceNormal)), 1e-3);
+  const double longest = frame.Spacing / std::max(MinRayCosine(frame), 1e-3);
+  const double steps = frame.Slabs - 1.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double v = frame.Ray[a] * frame.SlabLength;
+    const double margin = 1e-3 * (this->DrawBox[2 * a + 1] - this->DrawBox[2 * a]);
+    this->SliceBox[2 * a] -=
+      1.001 * steps * (frame.Perspective ? longest : std::max(v, 0.0)) + margin;
+    this->SliceBox[2 * a + 1] +=
+      1.001 * steps * (frame.Perspective ? longest : std::max(-v, 0.0)) + margin;
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -881,6 +951,7 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::Slices2D(
   vtkBCCTextureSlicingMapper* self, Frame& frame)
 {
   const double* box = this->DrawBox;
+  std::copy_n(box, 6, this->SliceBox);
   const int axis = frame.StackAxis;
   const vtkBCCTextureSlicingGL::StackLayout& s = this->GL.GetStackLayout(axis);
   const double planeSpacing = s.PlaneSpacing;
@@ -1105,12 +1176,17 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::ReadySkipping(
   {
     return false;
   }
-  if (frame.Blend == 4 || frame.Classification == PRE_INTEGRATION)
+  // What a fragment reads beyond its own point along its ray, a slab further each: the back of
+  // its slab (iso-surfaces, pre-integration) and, in a slice group, the fronts of the slabs
+  // behind (and the back of the last). The reach grows by that many of the longest slab
+  // (rounded up to half samples, so that the grid is rebuilt only when it grows): a brick is
+  // then empty only where every point within that distance of it is transparent, and the
+  // pieces of a group's front slice cover every slab of the group that can be seen.
+  const int steps =
+    (frame.Blend == 4 || frame.Classification == PRE_INTEGRATION ? 1 : 0) + frame.Slabs - 1;
+  if (steps > 0)
   {
-    // Iso-surfaces and pre-integrated slabs also read the scalar one slab
-    // behind the fragment: the reach grows by the longest slab (rounded up
-    // to half samples, so that the grid is rebuilt only when it grows).
-    const double length = frame.Spacing / std::max(MinRayCosine(frame), 1e-3);
+    const double length = steps * frame.Spacing / std::max(MinRayCosine(frame), 1e-3);
     for (int a = 0; a < 3; ++a)
     {
       reach[a] += 0.5 * std::ceil(2.0 * length / this->Samples.Spacing[a]);
@@ -1155,6 +1231,11 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::ReadySkipping(
       }
       planes.back() = box[2 * a + 1];
     }
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    this->BrickPlanes[a].front() = this->SliceBox[2 * a];
+    this->BrickPlanes[a].back() = this->SliceBox[2 * a + 1];
   }
   // Classified against this frame's tables (O(bricks)). Pieces cost
   // polygons: with few empty bricks the whole slices are drawn (the same image).
@@ -1655,6 +1736,7 @@ void vtkBCCTextureSlicingMapper::Render(vtkRenderer* renderer, vtkVolume* volume
   timer->StartTimer();
   vtkInternals& in = *this->Internals;
   in.LastSlices = 0;
+  in.LastGroups = 0;
   in.LastAxis = -1;
   in.LastShearAxis = -1;
   in.Vertices.clear();
@@ -1778,6 +1860,7 @@ void vtkBCCTextureSlicingMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ShearAlongView: " << this->ShearAlongView << "\n";
   os << indent << "GradientSource: " << this->GradientSource << "\n";
   os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
+  os << indent << "SlicesPerFragment: " << this->SlicesPerFragment << "\n";
   os << indent << "GradientArrayName: " << (this->GradientArrayName ? this->GradientArrayName : "(none)")
      << "\n";
 }

@@ -20,7 +20,9 @@
  * table corrected for it). Blend modes: composite, MIP, MinIP, additive,
  * iso-surface; Phong or Gooch tone shading (thesis 7.4.1) from the scheme's
  * derivative or a gradient texture (GradientSource). EmptySpaceSkipping
- * draws each slice only where its bricks can be seen; the image is the same.
+ * draws each slice only where its bricks can be seen, and SlicesPerFragment
+ * lets one polygon stand for neighbouring slices (its fragments composite
+ * their slabs); the image is the same.
  * Modes, conventions and refusals in detail: Rendering/README.md.
  *
  * @sa vtkBCCGPURayCastMapper vtkBCCProjectedTetrahedraMapper vtkBCCRayCastMapper
@@ -164,6 +166,24 @@ public:
   vtkBooleanMacro(EmptySpaceSkipping, vtkTypeBool);
   ///@}
 
+  ///@{
+  /**
+   * 3D mode: how many neighbouring slices one polygon stands for (1 to 4,
+   * default 4). It lies on the nearest of them, and each fragment
+   * composites its own slab and the ones behind it along its ray (front to
+   * back, each slab with its own opacity correction), so that fewer
+   * fragments are rasterised and blended. The polygon reaches as far as the
+   * samples of the slices behind project onto it; with empty-space skipping
+   * a brick counts as empty only where the slabs behind it are transparent
+   * too (the kernel's reach grows by those slabs). The farthest slices form
+   * a smaller group when the count does not divide. The image is that of
+   * single slices within 1/255. The quintic box spline (whose fragments
+   * evaluate all their points in one loop) and 2D mode draw single slices.
+   */
+  vtkSetClampMacro(SlicesPerFragment, int, 1, 4);
+  vtkGetMacro(SlicesPerFragment, int);
+  ///@}
+
   /** The gradient source of 3D slicing of a BCC (`bcc` true) or Cartesian
    * volume with the scheme `scheme`: SCHEME_DERIVATIVE or GRADIENT_TEXTURE
    * (AUTOMATIC resolved). */
@@ -183,6 +203,8 @@ public:
   /** What the last frame did. */
   /** Slices drawn. */
   int GetLastSliceCount();
+  /** Polygons among them that stood for more than one slice (SlicesPerFragment). */
+  int GetLastSliceGroups();
   /** Slice spacing used (data units). */
   double GetLastSliceSpacing();
   /** 2D mode: the stack axis (0 x, 1 y, 2 z); -1 in 3D mode or before a frame. */
@@ -218,6 +240,7 @@ protected:
   vtkTypeBool ShearAlongView = 0;
   int GradientSource = AUTOMATIC;
   vtkTypeBool EmptySpaceSkipping = 1;
+  int SlicesPerFragment = 4;
   char* GradientArrayName = nullptr;
 
 private:

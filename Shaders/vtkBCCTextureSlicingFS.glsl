@@ -240,13 +240,176 @@ float correctOpacity(float a, float len)
   return a > 0.0 ? 1.0 - exp(log(1.0 - a) * len / unitDistance) : 0.0;
 }
 
+bool insideBounds(vec3 pos)
+{
+  return !(any(lessThan(pos, boundsLo)) || any(greaterThan(pos, boundsHi)));
+}
+
+// A fragment composites bccSlabs slabs along its ray, front to back: its own (from its slice)
+// and, in a slice group (vtkBCCTextureSlicingMapper's SlicesPerFragment), the ones behind it,
+// whose fronts lie on the next slices. Each slab's colour is what its own slice's fragment
+// would write, and they are combined as the framebuffer's blending would combine those
+// fragments (under; MIP / MinIP their extremum, additive their sum), so the image is that of
+// the single slices. A slab whose front lies outside the samples' box adds nothing (its
+// slice's fragment is discarded there). BCC_SLABS (the mapper's define) slabs are compiled in,
+// straight-line: llvmpipe runs a loop's or a branch's body masked, so the variant's count is
+// fixed and bccSlabs (<= BCC_SLABS, the farthest group's) only masks slabs out.
+uniform int bccSlabs;
+
+#if BCC_BLEND == 4 || BCC_CLASSIFICATION == 2
+#define BCC_READS_BACK 1 // a slab reads the scalar at its back (the next slab's front) too
+#else
+#define BCC_READS_BACK 0
+#endif
+
+#if BCC_ONE_EVALUATION && BCC_SHADING != 0
+vec3 quinticFrontGradient, quinticHitGradient; // the quintic's gradients (main's one loop)
+#endif
+
+#if BCC_SHADING != 0
+/** The gradient at a slab's front or (`hit`) at its iso-surface crossing, `pos`. */
+vec3 slabGradient(vec3 pos, bool hit)
+{
+#if BCC_ONE_EVALUATION
+  return hit ? quinticHitGradient : quinticFrontGradient;
+#else
+  return gradientAt(pos);
+#endif
+}
+#endif
+
+/**
+ * The output of the slab whose front is `pos` (reconstruction v there; sBack the scalar at its
+ * back, for iso-surfaces and pre-integration) along dir, `len` long: false where its slice's
+ * fragment would be discarded.
+ */
+bool slabColour(vec4 v, float sBack, vec3 pos, vec3 dir, float len, out vec4 c)
+{
+  c = vec4(0.0);
+#if BCC_CLASSIFICATION == 1
+  // Pre-classified: v is associated (colour x opacity, opacity) per unit distance.
+  if (!(bccFinite(v.x) && bccFinite(v.y) && bccFinite(v.z) && bccFinite(v.w)) || v.w <= 0.0)
+  {
+    return false;
+  }
+  float a = correctOpacity(min(v.w, 1.0), len);
+  c = vec4(clamp(v.rgb / v.w, 0.0, 1.0) * a, a);
+  return true;
+#else
+  float s = v.x;
+  if (!bccFinite(s))
+  {
+    return false;
+  }
+  float u = (s - scalarShift) * scalarScale;
+#if BCC_BLEND == 1 || BCC_BLEND == 2
+  // The scalar itself; the resolve pass classifies the extremum.
+  c = vec4(u, BCC_BLEND == 1 ? 1.0 : 0.0, 0.0, 0.0);
+  return true;
+#elif BCC_BLEND == 3
+  c = vec4(classify(u).a * clamp(u, 0.0, 1.0) * len / unitDistance, 1.0, 0.0, 0.0);
+  return true;
+#elif BCC_BLEND == 4
+  // The surface crosses this slab when the iso value lies between the front
+  // and the back scalar (half-open, so a crossing on a slice counts once).
+  float ub = (sBack - scalarShift) * scalarScale;
+  if (!bccFinite(ub) || ((u < isoValue) == (ub < isoValue)))
+  {
+    return false;
+  }
+  vec3 hit = pos + dir * len * clamp((isoValue - u) / (ub - u), 0.0, 1.0);
+  vec4 k = classify(isoValue);
+  if (k.a <= 0.0)
+  {
+    return false;
+  }
+#if BCC_SHADING != 0
+  k.rgb = shade(k.rgb, slabGradient(hit, true), dir, hit, 1.0);
+#endif
+  c = vec4(k.rgb * k.a, k.a);
+  return true;
+#elif BCC_CLASSIFICATION == 2
+  // Thesis 4.4: the slab between this slice and the next one behind it.
+  float ub = (sBack - scalarShift) * scalarScale;
+  if (!bccFinite(ub))
+  {
+    return false;
+  }
+  vec3 tc = vec3(clamp(u, 0.0, 1.0), clamp(ub, 0.0, 1.0), clamp(len / preIntegrationMaxLength, 0.0, 1.0));
+  c = texture(preIntegration, (tc * (preIntegrationSize - 1.0) + 0.5) / preIntegrationSize);
+  if (c.a <= 0.0)
+  {
+    return false;
+  }
+#if BCC_SHADING != 0
+  c.rgb = shade(c.rgb, slabGradient(pos, false), dir, pos, c.a);
+#endif
+  return true;
+#else
+  vec4 k = classify(u);
+#if BCC_SLAB_TABLE
+  float a = k.a;
+#else
+  float a = correctOpacity(k.a, len);
+#endif
+  if (a <= 0.0)
+  {
+    return false;
+  }
+#if BCC_SHADING != 0
+  k.rgb = shade(k.rgb, slabGradient(pos, false), dir, pos, 1.0);
+#endif
+  c = vec4(k.rgb * a, a);
+  return true;
+#endif
+#endif
+}
+
+/** `acc` (the slabs in front) with slab colour c behind them. */
+vec4 combine(vec4 acc, vec4 c)
+{
+#if BCC_BLEND == 1
+  return max(acc, c);
+#elif BCC_BLEND == 2
+  return min(acc, c);
+#elif BCC_BLEND == 3
+  return acc + c;
+#else
+  return acc + (1.0 - acc.a) * c;
+#endif
+}
+
+/**
+ * Slab j (< BCC_SLABS) of the fragment, its front `pos` (v: the reconstruction there, from the
+ * previous slab's back, or read here; it becomes the next slab's front) behind acc.
+ */
+void addSlab(int j, vec3 pos, vec3 dir, float len, inout vec4 v, inout vec4 acc, inout bool drawn)
+{
+#if !BCC_READS_BACK
+  if (j > 0)
+  {
+    v = sampleVolume(pos);
+  }
+#else
+  vec4 vb = sampleVolume(pos + dir * len);
+#endif
+  vec4 c;
+#if BCC_READS_BACK
+  bool added = slabColour(v, vb.x, pos, dir, len, c);
+  v = vb;
+#else
+  bool added = slabColour(v, 0.0, pos, dir, len, c);
+#endif
+  if (added && (j == 0 || j < bccSlabs) && insideBounds(pos))
+  {
+    acc = drawn ? combine(acc, c) : c;
+    drawn = true;
+  }
+}
+
 void main()
 {
-  if (any(lessThan(dataPos, boundsLo)) || any(greaterThan(dataPos, boundsHi)))
-  {
-    discard;
-  }
-  // The ray and the length of this fragment's slab along it.
+  // The ray and the length of a slab along it (the same for all slabs of a group).
 #if BCC_PERSPECTIVE
   vec3 dir = normalize(dataPos - cameraData);
   float len = sliceSpacing / max(abs(dot(dir, sliceNormal)), 1e-3);
@@ -254,6 +417,14 @@ void main()
   vec3 dir = viewDirection;
   float len = slabLength;
 #endif
+#if BCC_SLABS == 1
+  if (!insideBounds(dataPos))
+  {
+    discard;
+  }
+#endif
+  vec4 acc = vec4(0.0);
+  bool drawn = false;
 #if BCC_ONE_EVALUATION
   // Point 0 the fragment's (with the gradient for shaded composite and pre-integration), 1 the
   // slab's back, 2 the iso-surface's hit between them (the gradient).
@@ -280,98 +451,28 @@ void main()
       at2 = r;
     }
   }
-  vec4 v = vec4(at0.w);
+#if BCC_SHADING != 0
+  quinticFrontGradient = at0.xyz;
+  quinticHitGradient = at2.xyz;
+#endif
+  drawn = slabColour(vec4(at0.w), at1.w, dataPos, dir, len, acc);
 #else
+  // One reconstruction per point, at one call site per slab.
   vec4 v = sampleVolume(dataPos);
+  addSlab(0, dataPos, dir, len, v, acc, drawn);
+#if BCC_SLABS >= 2
+  addSlab(1, dataPos + dir * len, dir, len, v, acc, drawn);
 #endif
-
-#if BCC_CLASSIFICATION == 1
-  // Pre-classified: v is associated (colour x opacity, opacity) per unit distance.
-  if (!(bccFinite(v.x) && bccFinite(v.y) && bccFinite(v.z) && bccFinite(v.w)) || v.w <= 0.0)
+#if BCC_SLABS >= 3
+  addSlab(2, dataPos + 2.0 * dir * len, dir, len, v, acc, drawn);
+#endif
+#if BCC_SLABS >= 4
+  addSlab(3, dataPos + 3.0 * dir * len, dir, len, v, acc, drawn);
+#endif
+#endif
+  if (!drawn)
   {
     discard;
   }
-  float a = correctOpacity(min(v.w, 1.0), len);
-  fragOutput0 = vec4(clamp(v.rgb / v.w, 0.0, 1.0) * a, a);
-  return;
-#else
-  float s = v.x;
-  if (!bccFinite(s))
-  {
-    discard;
-  }
-  float u = (s - scalarShift) * scalarScale;
-
-#if BCC_BLEND == 1 || BCC_BLEND == 2
-  // The scalar itself; the resolve pass classifies the extremum.
-  fragOutput0 = vec4(u, BCC_BLEND == 1 ? 1.0 : 0.0, 0.0, 0.0);
-#elif BCC_BLEND == 3
-  fragOutput0 = vec4(classify(u).a * clamp(u, 0.0, 1.0) * len / unitDistance, 1.0, 0.0, 0.0);
-#elif BCC_BLEND == 4
-  // The surface crosses this slab when the iso value lies between the front
-  // and the back scalar (half-open, so a crossing on a slice counts once).
-  vec3 back = dataPos + dir * len;
-#if BCC_ONE_EVALUATION
-  float ub = (at1.w - scalarShift) * scalarScale;
-#else
-  float ub = (sampleVolume(back).x - scalarShift) * scalarScale;
-#endif
-  if (!bccFinite(ub) || ((u < isoValue) == (ub < isoValue)))
-  {
-    discard;
-  }
-  vec3 hit = dataPos + dir * len * clamp((isoValue - u) / (ub - u), 0.0, 1.0);
-  vec4 c = classify(isoValue);
-  if (c.a <= 0.0)
-  {
-    discard;
-  }
-#if BCC_SHADING != 0 && BCC_ONE_EVALUATION
-  c.rgb = shade(c.rgb, at2.xyz, dir, hit, 1.0);
-#elif BCC_SHADING != 0
-  c.rgb = shade(c.rgb, gradientAt(hit), dir, hit, 1.0);
-#endif
-  fragOutput0 = vec4(c.rgb * c.a, c.a);
-#elif BCC_CLASSIFICATION == 2
-  // Thesis 4.4: the slab between this slice and the next one behind it.
-#if BCC_ONE_EVALUATION
-  float ub = (at1.w - scalarShift) * scalarScale;
-#else
-  float ub = (sampleVolume(dataPos + dir * len).x - scalarShift) * scalarScale;
-#endif
-  if (!bccFinite(ub))
-  {
-    discard;
-  }
-  vec3 tc = vec3(clamp(u, 0.0, 1.0), clamp(ub, 0.0, 1.0), clamp(len / preIntegrationMaxLength, 0.0, 1.0));
-  vec4 c = texture(preIntegration, (tc * (preIntegrationSize - 1.0) + 0.5) / preIntegrationSize);
-  if (c.a <= 0.0)
-  {
-    discard;
-  }
-#if BCC_SHADING != 0 && BCC_ONE_EVALUATION
-  c.rgb = shade(c.rgb, at0.xyz, dir, dataPos, c.a);
-#elif BCC_SHADING != 0
-  c.rgb = shade(c.rgb, gradientAt(dataPos), dir, dataPos, c.a);
-#endif
-  fragOutput0 = c;
-#else
-  vec4 c = classify(u);
-#if BCC_SLAB_TABLE
-  float a = c.a;
-#else
-  float a = correctOpacity(c.a, len);
-#endif
-  if (a <= 0.0)
-  {
-    discard;
-  }
-#if BCC_SHADING != 0 && BCC_ONE_EVALUATION
-  c.rgb = shade(c.rgb, at0.xyz, dir, dataPos, 1.0);
-#elif BCC_SHADING != 0
-  c.rgb = shade(c.rgb, gradientAt(dataPos), dir, dataPos, 1.0);
-#endif
-  fragOutput0 = vec4(c.rgb * a, a);
-#endif
-#endif
+  fragOutput0 = acc;
 }
