@@ -226,13 +226,24 @@ public:
     return bx + this->Bricks[0] * (by + this->Bricks[1] * bz);
   }
 
+  /**
+   * Per axis, how far (storage indices) Build() moves the window of sites in reach of a brick
+   * towards higher indices: brick b takes the sites within [b B - reach + offset, (b + 1) B +
+   * reach + offset] (default 0: centred). With reach r + (l + h) / 2 and offset (h - l) / 2 the
+   * reach is r + l below the brick and r + h above it (a reconstruction read a step along a
+   * known direction from the points of the brick).
+   */
+  std::array<double, 3> ReachOffset = { { 0.0, 0.0, 0.0 } };
+
   /** The sites [first, last] of one axis (0 .. n - 1) whose position index + shift lies in
-   * brick b's region grown by `reach` (unbounded outside at the end bricks). */
+   * brick b's region grown by `reach` and moved by ReachOffset (unbounded outside at the end
+   * bricks). */
   void SiteRange(int axis, Index b, double reach, double shift, Index& first, Index& last) const
   {
     const Index n = this->Samples[axis];
-    const double lo = static_cast<double>(b * this->BrickSize) - reach - shift;
-    const double hi = static_cast<double>((b + 1) * this->BrickSize) + reach - shift;
+    const double offset = this->ReachOffset[axis];
+    const double lo = static_cast<double>(b * this->BrickSize) - reach - shift + offset;
+    const double hi = static_cast<double>((b + 1) * this->BrickSize) + reach - shift + offset;
     first = b == 0 ? 0 : std::max<Index>(0, static_cast<Index>(std::ceil(lo)));
     last = b == this->Bricks[axis] - 1 ? n - 1
                                        : std::min<Index>(n - 1, static_cast<Index>(std::floor(hi)));
@@ -379,11 +390,12 @@ public:
             merge(&planeMin[p], &planeMax[p], &planeNaN[p]);
           }
           // Layers whose reach crosses the first or last plane read clamped sites there.
-          if (bz == 0 || static_cast<double>(bz * B) - reach[2] < 0.0)
+          if (bz == 0 || static_cast<double>(bz * B) - reach[2] + this->ReachOffset[2] < 0.0)
           {
             merge(&edgeMin[0], &edgeMax[0], &edgeNaN[0]);
           }
-          if (bz == nbz - 1 || static_cast<double>((bz + 1) * B) + reach[2] > nz - 1)
+          if (bz == nbz - 1 ||
+            static_cast<double>((bz + 1) * B) + reach[2] + this->ReachOffset[2] > nz - 1)
           {
             merge(&edgeMin[planeBricks], &edgeMax[planeBricks], &edgeNaN[planeBricks]);
           }

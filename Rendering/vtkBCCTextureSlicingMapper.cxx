@@ -1176,20 +1176,30 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::ReadySkipping(
   {
     return false;
   }
-  // What a fragment reads beyond its own point along its ray, a slab further each: the back of
-  // its slab (iso-surfaces, pre-integration) and, in a slice group, the fronts of the slabs
-  // behind (and the back of the last). The reach grows by that many of the longest slab
-  // (rounded up to half samples, so that the grid is rebuilt only when it grows): a brick is
-  // then empty only where every point within that distance of it is transparent, and the
-  // pieces of a group's front slice cover every slab of the group that can be seen.
+  // What a fragment reads beyond its own point along its ray, a step v (a slab) further each:
+  // the back of its slab (iso-surfaces, pre-integration) and, in a slice group, the fronts of
+  // the slabs behind (and the back of the last). The reach grows by that many steps on the side
+  // the steps go (both sides in perspective views, by the longest slab), rounded up to half
+  // samples so that the grid is rebuilt only when it grows: a brick is then empty only where
+  // every point a fragment in it reads is transparent, and the pieces of a group's front
+  // slice cover every slab of the group that can be seen.
   const int steps =
     (frame.Blend == 4 || frame.Classification == PRE_INTEGRATION ? 1 : 0) + frame.Slabs - 1;
+  std::array<double, 3> offset = { { 0.0, 0.0, 0.0 } };
   if (steps > 0)
   {
-    const double length = steps * frame.Spacing / std::max(MinRayCosine(frame), 1e-3);
+    const double longest = frame.Spacing / std::max(MinRayCosine(frame), 1e-3);
+    const double slab =
+      frame.Spacing / std::max(std::abs(vtkMath::Dot(frame.Ray, frame.SliceNormal)), 1e-3);
     for (int a = 0; a < 3; ++a)
     {
-      reach[a] += 0.5 * std::ceil(2.0 * length / this->Samples.Spacing[a]);
+      const double v = frame.Ray[a] * slab;
+      const double below = steps * (frame.Perspective ? longest : std::max(-v, 0.0));
+      const double above = steps * (frame.Perspective ? longest : std::max(v, 0.0));
+      const double l = 0.5 * std::ceil(2.0 * below / this->Samples.Spacing[a]);
+      const double h = 0.5 * std::ceil(2.0 * above / this->Samples.Spacing[a]);
+      reach[a] += 0.5 * (l + h);
+      offset[a] = 0.5 * (h - l);
     }
   }
   // The grid of the array the fragments reconstruct (the quintic box
@@ -1202,7 +1212,8 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::ReadySkipping(
     ? bcc::OccupancyGrid::BrickSizeWithin(this->Samples.Dims, SmallestBrickSize3D, MaximumBricks3D)
     : SkippingBrickSize2D;
   key << this->Samples.DataTime << ":" << coefficients << ":" << brickSize << ":" << reach[0]
-      << ":" << reach[1] << ":" << reach[2];
+      << ":" << reach[1] << ":" << reach[2] << ":" << offset[0] << ":" << offset[1] << ":"
+      << offset[2];
   if (key.str() != this->OccupancyKey)
   {
     const bcc::Index dims[3] = { this->Samples.Dims[0], this->Samples.Dims[1], this->Samples.Dims[2] };
@@ -1211,6 +1222,7 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::ReadySkipping(
     };
     this->Begin(this->Stage.Skipping);
     this->Occupancy.BrickSize = brickSize;
+    this->Occupancy.ReachOffset = offset;
     if (!this->Occupancy.Build(values.data(), 1, 0, dims, this->Samples.BCC,
           this->Samples.FirstParity, reach, parallelFor))
     {

@@ -66,14 +66,23 @@ void TestBruteForce()
   {
     v = static_cast<float>(value(rng));
   }
+  // Centred windows, and windows moved by ReachOffset (a reach grown on one side per axis).
+  const std::array<double, 3> offsets[2] = { { { 0.0, 0.0, 0.0 } }, { { 0.75, -1.25, 1.5 } } };
   for (OccupancyKernel kernel : kernels)
   {
     const bool bcc = bcc::IsBCCKernel(kernel);
-    for (int parity = 0; parity < 2; ++parity)
+    for (int run = 0; run < 4; ++run)
     {
+      const int parity = run & 1;
+      const std::array<double, 3>& offset = offsets[run >> 1];
       OccupancyGrid grid;
       grid.BrickSize = 4;
-      const auto reach = bcc::KernelIndexReach(kernel);
+      grid.ReachOffset = offset;
+      auto reach = bcc::KernelIndexReach(kernel);
+      for (int a = 0; a < 3; ++a)
+      {
+        reach[a] += std::abs(offset[a]);
+      }
       CHECK(grid.Build(values.data(), 2, 1, dims, bcc, parity, reach, Chunked));
       CHECK(grid.Bricks[0] == 4 && grid.Bricks[1] == 3 && grid.Bricks[2] == 5);
       for (Index bz = 0; bz < grid.Bricks[2]; ++bz)
@@ -100,15 +109,16 @@ void TestBruteForce()
                     for (int a = 0; a < 3; ++a)
                     {
                       const double r = reach[a] + (a < 2 ? growth : 0.0);
-                      const double first = b[a] == 0 ? -1e30 : b[a] * 4.0 - r;
+                      const double first = b[a] == 0 ? -1e30 : b[a] * 4.0 - r + offset[a];
                       const double last =
-                        b[a] == grid.Bricks[a] - 1 ? 1e30 : (b[a] + 1) * 4.0 + r;
+                        b[a] == grid.Bricks[a] - 1 ? 1e30 : (b[a] + 1) * 4.0 + r + offset[a];
                       in = in && u[a] >= first && u[a] <= last;
                     }
                     return in;
                   };
-                  const bool below = bz == 0 || bz * 4.0 - reach[2] < 0.0;
-                  const bool above = bz == grid.Bricks[2] - 1 || (bz + 1) * 4.0 + reach[2] > dims[2] - 1;
+                  const bool below = bz == 0 || bz * 4.0 - reach[2] + offset[2] < 0.0;
+                  const bool above =
+                    bz == grid.Bricks[2] - 1 || (bz + 1) * 4.0 + reach[2] + offset[2] > dims[2] - 1;
                   const bool edge = bcc && ((k == 0 && below) || (k == dims[2] - 1 && above));
                   const bool in = inReach(0.0) || (edge && inReach(0.5));
                   if (in)
