@@ -226,6 +226,11 @@ def _scalars(volume):
     return vtk_to_numpy(volume.GetPointData().GetScalars()).astype(float)
 
 
+#: how far below the samples' range a value must lie to count as "below" it, as a fraction of the
+#: range: above the round-off of the float coefficient solves, far below one 8-bit step (1/255)
+BELOW_MARGIN = 1e-4
+
+
 def measure_ringing(s, key, rng):
     """Rows {volume, scheme, under, over (% of range), dims} of one CT/MRI volume."""
     label, path, base, filename, shrink = _volume_path(s, key)
@@ -243,7 +248,7 @@ def measure_ringing(s, key, rng):
                      "dims": list(volume.GetDimensions()),
                      "under": 100.0 * max(0.0, lo - values.min()) / (hi - lo),
                      "over": 100.0 * max(0.0, values.max() - hi) / (hi - lo),
-                     "below": 100.0 * float(np.mean(values < lo))})
+                     "below": 100.0 * float(np.mean(values < lo - BELOW_MARGIN * (hi - lo)))})
     return rows
 
 
@@ -451,7 +456,7 @@ def ringing_table(results):
     lines = [[r["label"], LABELS[r["scheme"]], "x".join(map(str, r["dims"])), "%.3f" % r["under"],
               "%.3f" % r["over"], "%.3f" % r["below"]] for r in results.ringing]
     return markdown_table(["volume", "scheme", "dims", "undershoot (% of range)",
-                           "overshoot (% of range)", "points below the range (%)"], lines)
+                           "overshoot (% of range)", "points below the range by > 0.01% of it (%)"], lines)
 
 
 def cubic_table(results):
