@@ -37,7 +37,12 @@ ISO = 3.1
 DIRECTION = (0.2, -0.9, 0.35)  # the field's gradient points away from the camera
 # Bounds on the inner pixels' largest channel difference, in 1/255 (difference()). Measured
 # with the right gradients (llvmpipe): mean 0.18-1.31, 99th percentile 1-4 in the ray caster;
-# mean <= 0.03, 99th percentile <= 1 in texture slicing. SABOTAGE below.
+# mean <= 0.03, 99th percentile <= 1 in texture slicing. Measured with deliberately wrong
+# gradients at the mappers' call sites (vtkBCCGPURayCastGradient.glsl computeGradient,
+# vtkBCCTextureSlicingFS.glsl gradientAt and the quintic's one-evaluation gradient), reverted:
+# sign flipped: one-sided ray caster mean 173/255 (fails), two-sided and texture slicing
+# unchanged (the lighting is symmetric); x and y swapped: mean 135-169/255 ray caster, 138/255
+# slicing; z halved: 29-30/255 and 34/255; z scaled by 0.9: 5.1-6.2/255 and 5/255 (all fail).
 MEAN_BOUND = 2.5
 P99_BOUND = 6.0
 

@@ -171,7 +171,9 @@ def test_gpu_image_is_closest_to_the_cpu_two_lattice_image(agreement, mapper):
 def test_shaded_exact_gradient_agrees_with_the_cpu_derivative(bcc):
     """Phong shading from the exact gradient (12 window fetches per sub-lattice) against the CPU
     ray caster's analytic derivative of the same spline (measured 28.2 dB; the unshaded
-    images' sampling residual plus the lighting's sensitivity to it)."""
+    images' sampling residual plus the lighting's sensitivity to it). Weak on the gradient
+    itself: the lighting is two-sided (a flipped sign gives the same image) and the composite
+    is ambient-heavy; test_gpu_shaded_gradient.py checks the derivative's shading directly."""
     prop = transfer_function(shade=True)
     scene = ray_caster_scene(bcc, prop)
     scene.mapper.SetGradientSourceToSchemeDerivative()
