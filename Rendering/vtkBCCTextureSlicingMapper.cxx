@@ -1178,11 +1178,18 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::ReadySkipping(
   }
   // What a fragment reads beyond its own point along its ray, a step v (a slab) further each:
   // the back of its slab (iso-surfaces, pre-integration) and, in a slice group, the fronts of
-  // the slabs behind (and the back of the last). The reach grows by that many steps on the side
-  // the steps go (both sides in perspective views, by the longest slab), rounded up to half
-  // samples so that the grid is rebuilt only when it grows: a brick is then empty only where
-  // every point a fragment in it reads is transparent, and the pieces of a group's front
-  // slice cover every slab of the group that can be seen.
+  // the slabs behind (and the back of the last). The reach grows on each axis by that axis's
+  // share of those steps, on the side the steps go (both sides in perspective views, by the
+  // longest slab). Exact: a fragment at p of brick b (storage indices [b B, (b + 1) B] per
+  // axis) reads the sites within the kernel's reach r of p + t v, 0 <= t <= steps, so on axis
+  // a the sites s with b B - (r + below) <= s <= (b + 1) B + (r + above), below and above the
+  // steps' share on that axis. The sites lie on multiples of half a sample (the odd planes of
+  // BCC storage are shifted by half a sample in x and y; z and Cartesian indices are whole) and
+  // b B is whole, so the window whose ends r + below and r + above are rounded down to half
+  // samples holds the same sites (the 1e-6 keeps a site that rounding puts just outside). A
+  // brick is then empty only where every point a fragment in it reads is transparent, the
+  // pieces of a group's front slice cover every slab of the group that can be seen, and the
+  // grid is rebuilt only when a window gains or loses sites.
   const int steps =
     (frame.Blend == 4 || frame.Classification == PRE_INTEGRATION ? 1 : 0) + frame.Slabs - 1;
   std::array<double, 3> offset = { { 0.0, 0.0, 0.0 } };
@@ -1196,10 +1203,10 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::ReadySkipping(
       const double v = frame.Ray[a] * slab;
       const double below = steps * (frame.Perspective ? longest : std::max(-v, 0.0));
       const double above = steps * (frame.Perspective ? longest : std::max(v, 0.0));
-      const double l = 0.5 * std::ceil(2.0 * below / this->Samples.Spacing[a]);
-      const double h = 0.5 * std::ceil(2.0 * above / this->Samples.Spacing[a]);
-      reach[a] += 0.5 * (l + h);
-      offset[a] = 0.5 * (h - l);
+      const double l = std::floor(2.0 * (reach[a] + below / this->Samples.Spacing[a]) + 1e-6);
+      const double h = std::floor(2.0 * (reach[a] + above / this->Samples.Spacing[a]) + 1e-6);
+      reach[a] = 0.25 * (l + h);
+      offset[a] = 0.25 * (h - l);
     }
   }
   // The grid of the array the fragments reconstruct (the quintic box

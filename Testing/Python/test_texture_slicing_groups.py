@@ -194,12 +194,12 @@ def test_opaque_geometry_in_front_and_early_ray_termination(volumes, render_mode
     assert_grouped(scenes)
 
 
-def occupied_layer(near, depth, dims=(40, 40, 80)):
-    """A BCC volume in [-1, 1]^3: 1 for near <= z <= near + depth, 0 elsewhere (the skipping
-    grid draws the bricks of that layer only)."""
+def occupied_layer(near, depth, dims=(40, 40, 80), axis=2):
+    """A BCC volume in [-1, 1]^3: 1 for near <= (x, y or z: `axis`) <= near + depth, 0 elsewhere
+    (the skipping grid draws the bricks of that layer only)."""
     data = gaussian_blobs("bcc", dims).GetOutput()
     scalars = data.GetPointData().GetScalars()
-    z = np.array([data.GetPoint(i)[2] for i in range(data.GetNumberOfPoints())])
+    z = np.array([data.GetPoint(i)[axis] for i in range(data.GetNumberOfPoints())])
     values = ((z >= near) & (z <= near + depth)).astype(float)
     scalars.DeepCopy(numpy_to_vtk(values, deep=1, array_type=scalars.GetDataType()))
     return data
@@ -217,6 +217,26 @@ def test_a_front_face_only_the_back_slices_of_a_group_reach(near, group):
     prop = transfer_function(opacity=0.9, ramp=(0.4, 0.5), unit=0.05)
     scenes = Scenes(occupied_layer(near, 0.3), prop, spacing=0.15, size=96, group=group)
     point_camera(scenes.camera, direction=(0.15, 0.1, 1.0), up=(0, 1, 0))
+    difference, single = scenes.compare()
+    assert single.max() > 0.2
+    assert difference <= TOLERANCE
+    assert_grouped(scenes)
+    assert scenes.grouped.GetLastSkippedFraction() > 0.3
+
+
+@pytest.mark.parametrize("group", [2, 4])
+@pytest.mark.parametrize("axis", [0, 1])
+def test_an_oblique_face_across_the_axis_share_of_the_reach(axis, group):
+    """Looking obliquely (the ray's x or y component the larger) at a bright layer bounded along x
+    or y: the skipping grid's reach grows on each axis by that axis's share of the steps to the
+    slabs behind a group's front slice, and a share too small there loses the layer's first slab
+    where its near face lies between a group's slices."""
+    prop = transfer_function(opacity=0.9, ramp=(0.4, 0.5), unit=0.05)
+    scenes = Scenes(occupied_layer(-0.2, 0.6, axis=axis), prop, spacing=0.3, size=96,
+                    group=group)
+    direction = [0.45, 0.45, 0.6]
+    direction[axis] = 1.0
+    point_camera(scenes.camera, direction=tuple(direction), up=(0, 0, 1))
     difference, single = scenes.compare()
     assert single.max() > 0.2
     assert difference <= TOLERANCE
