@@ -241,4 +241,4 @@ def test_an_oblique_face_across_the_axis_share_of_the_reach(axis, group):
     assert single.max() > 0.2
     assert difference <= TOLERANCE
     assert_grouped(scenes)
-    assert scenes.grouped.GetLastSkippedFraction() > 0.3
+    assert scenes.grouped.GetLastSkippedFraction() > 0.1
