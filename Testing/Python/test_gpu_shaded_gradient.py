@@ -28,7 +28,7 @@ import vtkbcc
 from vtkmodules.vtkRenderingCore import vtkColorTransferFunction
 
 from volume_scenes import (VolumeScene, close_windows, display_keeper,  # noqa: F401 (fixtures)
-                           point_camera, transfer_function)
+                           linear_field, point_camera, transfer_function)
 
 SIZE = 96
 SCHEMES = ["two-lattice-cubic-bspline", "quintic-box-spline", "barycentric"]
@@ -49,13 +49,7 @@ P99_BOUND = 6.0
 
 @pytest.fixture(scope="module")
 def plane():
-    source = vtkbcc.vtkBCCAnalyticSource()
-    source.SetFieldType(vtkbcc.vtkBCCAnalyticField.LINEAR)
-    source.GetField().SetLinearCoefficients(*COEFFICIENTS)
-    source.SetLatticeToBCC()
-    source.SetDimensions(24, 24, 48)
-    source.Update()
-    return source.GetOutput()
+    return linear_field(COEFFICIENTS, dims=(24, 24, 48))
 
 
 def white_diffuse():

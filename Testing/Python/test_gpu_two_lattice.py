@@ -30,7 +30,7 @@ from vtkmodules.vtkRenderingCore import vtkColorTransferFunction
 from volume_scenes import (VolumeScene, close_windows, display_keeper,  # noqa: F401 (fixtures)
                            point_camera, transfer_function, marschner_lobb, psnr,
                            with_odd_first_plane)
-from volume_scenes import ray_cast
+from volume_scenes import linear_field as volume_linear_field, ray_cast
 
 NAME = "two-lattice-cubic-bspline"
 CPU_SCHEMES = ["barycentric", "quintic-box-spline", NAME]
@@ -239,13 +239,7 @@ def linear_field(coefficients=(0.35, -0.55, 0.75, 3.0)):
     spline reproduces linear fields exactly up to the faces (its trend), so its gradient is
     (a, b, c) at every point; the offset d makes any derivative weights that do not sum to
     zero show."""
-    source = vtkbcc.vtkBCCAnalyticSource()
-    source.SetFieldType(vtkbcc.vtkBCCAnalyticField.LINEAR)
-    source.GetField().SetLinearCoefficients(*coefficients)
-    source.SetLatticeToBCC()
-    source.SetDimensions(45, 45, 90)
-    source.Update()
-    return source.GetOutput()
+    return volume_linear_field(coefficients)
 
 
 @pytest.mark.parametrize("direction", [(-0.6, -0.5, -0.62), (0.9, 0.3, 0.05)])

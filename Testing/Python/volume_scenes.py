@@ -111,11 +111,15 @@ def point_camera(camera, direction=(-0.6, -0.5, -0.62), scale=1.5, up=(0, 0, 1))
     return camera
 
 
-def analytic_source(field, lattice="bcc", dims=(45, 45, 90), float_output=False):
+def analytic_source(field, lattice="bcc", dims=(45, 45, 90), float_output=False,
+                    linear_coefficients=None):
     """The updated vtkBCCAnalyticSource of `field` (a vtkBCCAnalyticField field type) on a BCC
-    or Cartesian ("cc") lattice of `dims` filling [-1, 1]^3 (float samples when asked)."""
+    or Cartesian ("cc") lattice of `dims` filling [-1, 1]^3 (float samples when asked; the
+    LINEAR field's (a, b, c, d) when given)."""
     source = vtkbcc.vtkBCCAnalyticSource()
     source.SetFieldType(field)
+    if linear_coefficients is not None:
+        source.GetField().SetLinearCoefficients(*linear_coefficients)
     if lattice == "bcc":
         source.SetLatticeToBCC()
     else:
@@ -125,6 +129,13 @@ def analytic_source(field, lattice="bcc", dims=(45, 45, 90), float_output=False)
         source.SetOutputScalarTypeToFloat()
     source.Update()
     return source
+
+
+def linear_field(coefficients, lattice="bcc", dims=(45, 45, 90)):
+    """a x + b y + c z + d (double samples) on a BCC or Cartesian lattice of `dims` filling
+    [-1, 1]^3: every scheme's gradient is (a, b, c) there."""
+    return analytic_source(vtkbcc.vtkBCCAnalyticField.LINEAR, lattice, dims,
+                           linear_coefficients=coefficients).GetOutput()
 
 
 def marschner_lobb(lattice="bcc", dims=(45, 45, 90)):
