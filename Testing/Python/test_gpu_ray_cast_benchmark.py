@@ -115,3 +115,66 @@ def test_empty_space_skipping_rows(data_dir):
     assert [row[0] for row in gb.summary_rows(results)] == [
         "CT head: BCC barycentric with skipping <= 1.0x stock CC"]
     assert "## Empty-space skipping" in gb.markdown_report(results)
+
+
+def test_where_the_error_lies(tiny):
+    """The faces' section: on the data volumes (Fuel, Neghip) each row's share of the squared
+    error in the footprint of the faces' sample planes, the PSNR outside it and the PSNRs
+    without those planes; none on Marschner-Lobb (its truth is the analytic field). The point
+    rows: one per CPU scheme and two for the samples per volume, and Marschner-Lobb's samples,
+    point samples of the field, deviate from it by nothing."""
+    results, out, _ = tiny
+    for r in results.rows:
+        if r["volume"] in ("fuel", "neghip"):
+            assert 0.0 <= r["face_plane_share"] <= 1.0 and 0.0 < r["face_plane_pixels"] < 1.0
+            assert finite_positive(r["psnr_outside_face_planes"])
+            assert finite_positive(r["psnr_without_face_planes"])
+            assert ("cpu_psnr_without_face_planes" in r) == ("cpu_psnr" in r)
+        else:
+            assert "face_plane_share" not in r
+    for volume in gb.VOLUME_KEYS:
+        rows = [r for r in results.face_rows if r["volume"] == volume]
+        assert [r["scheme"] for r in rows] == list(gb.CPU_CHECK_SCHEMES) + [None, None]
+        assert [r["statistic"] for r in rows[-2:]] == ["rms", "largest"]
+        for r in rows:
+            assert len(r["bands"]) == len(gb.FACE_BANDS)
+            assert all(v is None or (math.isfinite(v) and v >= 0.0)
+                       for v in [r["all"]] + r["bands"])
+    samples = [r for r in results.face_rows
+               if r["volume"] == "marschner-lobb" and r["scheme"] is None]
+    assert max(r["all"] for r in samples) < 1e-9
+    text = open(os.path.join(out, "gpu_ray_cast.md"), encoding="utf-8").read()
+    assert "## Where the error lies: the faces" in text
+    content = json.load(open(os.path.join(out, "gpu_ray_cast.json"), encoding="utf-8"))
+    assert len(content["face_rows"]) == len(results.face_rows)
+
+
+def test_face_planes_and_the_split():
+    """without_face_planes copies each face's second sample plane onto its first (and leaves
+    the inside alone); split_error puts the squared error where it lies."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+
+    image = vtkImageData()
+    image.SetDimensions(5, 4, 3)
+    values = np.arange(60, dtype=np.float32)
+    image.GetPointData().SetScalars(numpy_to_vtk(values, deep=True))
+    out = vtk_to_numpy(gb.without_face_planes(image).GetPointData().GetScalars()).reshape(3, 4, 5)
+    v = values.reshape(3, 4, 5)
+    assert np.array_equal(out[1:-1, 1:-1, 1:-1], v[1:-1, 1:-1, 1:-1])
+    for first, second in ((np.s_[:, :, 0], np.s_[:, :, 1]), (np.s_[:, :, -1], np.s_[:, :, -2]),
+                          (np.s_[:, 0, :], np.s_[:, 1, :]), (np.s_[:, -1, :], np.s_[:, -2, :])):
+        assert np.array_equal(out[first], out[second])
+    assert np.array_equal(out[0], out[1]) and np.array_equal(out[-1], out[-2])
+    assert np.array_equal(vtk_to_numpy(image.GetPointData().GetScalars()), values)  # a copy
+
+    truth = np.zeros((1, 4, 4, 3))
+    image = truth.copy()
+    image[0, 0, 0] = 0.1   # inside the mask
+    image[0, 3, 3] = 0.01  # outside
+    masks = np.zeros((1, 4, 4), bool)
+    masks[0, 0, 0] = True
+    share, outside = gb.split_error(image, truth, masks)
+    assert abs(share - 0.03 / 0.0303) < 1e-12
+    assert abs(outside - 10.0 * math.log10(1.0 / (0.0003 / (3 * 15)))) < 1e-9

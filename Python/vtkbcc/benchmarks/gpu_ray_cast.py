@@ -9,7 +9,10 @@ alternated between the compared mappers), and the PSNR of the image against the 
 (vtkBCCRayCastMapper on the analytic field for Marschner-Lobb; on the CC data under the
 interpolating cubic B-spline for Fuel and Neghip; none for the brain, whose BCC image is compared
 with the CC one), beside the PSNR of the CPU ray caster with the barycentric, quintic and
-two-lattice schemes at the same step (what the column can resolve). Also: the
+two-lattice schemes at the same step (what the column can resolve), and where their error lies
+(the share of each image's squared error in the footprint of the faces' outermost sample planes
+and the PSNR outside it, the PSNRs of the volume with those planes replaced by their neighbours,
+and the reconstruction error at random points by distance from the faces). Also: the
 equal-sample-count comparison (BCC 51x51x102 against CC 64^3), MIP and
 iso-surface blending with the sheared and barycentric schemes, and the thesis's Table 7.2 (CPU ray
 casting, Fuel) beside our ratios. With --brain and --ct (the MNI152 brain, the CT head): empty-space
@@ -138,6 +141,11 @@ COST_CPU_CHECK = 4.0          # one 512x512 CPU image of a scheme at the GPU ste
 #: name) is rendered at the GPU's step beside the truth: what the PSNR column can resolve
 CPU_CHECK_SCHEMES = ("barycentric", "box-spline", "two-lattice")
 COST_SETUP = 4.0              # loading / resampling / first frames of one volume
+#: distance bands (CC spacings h) from the nearest face of the volume's box for the point-sample
+#: breakdown of the reconstruction error ("Where the error lies")
+FACE_BANDS = ((0.0, 1.0), (1.0, 2.0), (2.0, 4.0), (4.0, math.inf))
+FACE_POINTS = 200000          # random points per volume for that breakdown
+COST_FACES = 3.0              # the breakdown's point evaluations of one volume
 
 
 @dataclass
@@ -163,6 +171,7 @@ class Settings:
     truth_step_fraction: float = 0.25  # ground-truth sample distance in CC spacings
     modes: bool = True           # MIP and iso-surface rows
     cpu_check: bool = True       # the CPU schemes at the GPU step (CPU_CHECK_SCHEMES)
+    faces: bool = True           # where the error lies: faces' sample planes, face bands
     ct: str = option(None, "the CT head (headsq_quarter_64x64x93_int16.nhdr): with --brain, the "
                      "empty-space skipping rows; skipped with a message when absent",
                      metavar="NHDR")  # None: skipped
@@ -179,13 +188,23 @@ class Settings:
         return dataclasses.replace(quick, **changes)
 
 
+def scale_of(settings):
+    return (settings.size / 512.0) ** 2
+
+
 def estimate_seconds(settings):
     frames = settings.views * (settings.repeats + 1)
     per_volume = COST_SETUP + frames * (COST_FRAME["cc"] + sum(COST_FRAME[s] for s in settings.schemes))
     per_volume += settings.views * (COST_TRUTH + len(CPU_CHECK_SCHEMES) * COST_CPU_CHECK)
-    scale = (settings.size / 512.0) ** 2
+    scale = scale_of(settings)
     count = len(settings.volumes) + (1 if "marschner-lobb" in settings.volumes else 0)
     total = count * per_volume * scale
+    if settings.faces:
+        # the point samples of every volume; the data volumes without their faces' planes
+        data = len([v for v in settings.volumes if v != "marschner-lobb"])
+        total += len(settings.volumes) * COST_FACES + data * scale * settings.views * (
+            COST_TRUTH + len(CPU_CHECK_SCHEMES) * COST_CPU_CHECK +
+            sum(COST_FRAME[s] for s in ("cc",) + tuple(settings.schemes)))
     if settings.modes:
         total += 2 * frames * 4 * COST_FRAME["sheared"] * scale
     if settings.brain:
@@ -301,6 +320,129 @@ def mean_psnr(images, truths):
     return float(np.mean([psnr(i, t) for i, t in zip(images, truths)]))
 
 
+def without_face_planes(cc):
+    """A copy of the Cartesian volume ``cc`` whose outermost sample plane on each of the six
+    faces holds the values of the plane next to it (x, then y, then z): the reference without
+    what lies only in the faces' sample planes (e.g. a boundary condition written into the
+    first plane)."""
+    from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+
+    nx, ny, nz = cc.GetDimensions()
+    scalars = cc.GetPointData().GetScalars()
+    values = vtk_to_numpy(scalars).reshape(nz, ny, nx).copy()
+    for axis in (2, 1, 0):  # numpy axes of x, y, z
+        if values.shape[axis] > 2:
+            first = [slice(None)] * 3
+            second = list(first)
+            for end, neighbour in ((0, 1), (-1, -2)):
+                first[axis], second[axis] = end, neighbour
+                values[tuple(first)] = values[tuple(second)]
+    copy = cc.NewInstance()
+    copy.DeepCopy(cc)
+    array = numpy_to_vtk(values.ravel(), deep=True)
+    array.SetName(scalars.GetName() or "scalars")
+    copy.GetPointData().SetScalars(array)
+    return copy
+
+
+def face_plane_footprint(truths, truths_without):
+    """Per view, the pixels where the truth changes by more than 1/255 when the faces' sample
+    planes are replaced by their neighbours (without_face_planes)."""
+    return np.array([np.abs(a[..., :3] - b[..., :3]).max(axis=-1) > 1.0 / 255.0
+                     for a, b in zip(truths, truths_without)])
+
+
+def face_plane_images(cc, truths, prop, views, settings, schemes, cpu_schemes, step):
+    """The faces' sample planes of a data volume (without_face_planes): (the footprint masks
+    per view, (the truth of the volume without them, its GPU images per scheme, its CPU images
+    per CPU scheme at ``step``)), the BCC volume resampled from it as the benchmark's own."""
+    cc_without = without_face_planes(cc)
+    bcc_without = resampled(cc_without)
+    truths_without = truth_images(None, cc_without, None, prop, views, settings.size,
+                                  settings.truth_step_fraction * cc_spacing(cc))
+    gpu = {}
+    for scheme in (CC,) + tuple(schemes):
+        scene = harness.VolumeScene(cc_without if scheme == CC else bcc_without,
+                                    cc_mapper(step) if scheme == CC else bcc_mapper(scheme, step),
+                                    prop, settings.size)
+        gpu[scheme] = []
+        for camera in views:
+            scene.frame(camera)
+            gpu[scheme].append(scene.rgb())
+        scene.close()
+    cpu = {scheme: cpu_images(bcc_without, scheme, prop, views, settings.size, step)
+           for scheme in cpu_schemes}
+    return face_plane_footprint(truths, truths_without), (truths_without, gpu, cpu)
+
+
+def split_error(images, truths, masks):
+    """(share of the squared RGB error inside ``masks``, PSNR over the pixels outside them) of
+    ``images`` against ``truths``, all views together."""
+    squared = np.array([np.sum((np.asarray(i)[..., :3] - t[..., :3]) ** 2, axis=-1)
+                        for i, t in zip(images, truths)])
+    total = float(squared.sum())
+    outside = float(squared[~masks].sum()) / (3.0 * max(1, int((~masks).sum())))
+    share = float(squared[masks].sum()) / total if total > 0.0 else 0.0
+    return share, (math.inf if outside == 0.0 else 10.0 * math.log10(1.0 / outside))
+
+
+def face_band_errors(key, label, cc, bcc, field, prop, schemes, seed=19):
+    """Where the reconstruction error lies, from point samples: at FACE_POINTS random points
+    of the BCC volume's box, each CPU scheme's value against the reference (the analytic field,
+    or the CC data under the interpolating cubic B-spline), as the RMS error weighted by the
+    transfer function's opacity at the reference value, per band of distance from the nearest
+    face (FACE_BANDS, in CC spacings h), in % of the scalar range; and the deviation of the BCC
+    samples themselves from the reference at the lattice sites (RMS and largest, per band).
+    Rows: one per scheme, then the samples' two rows (scheme None, "statistic" rms, largest)."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    h = cc_spacing(cc)
+    low, high = cc.GetPointData().GetScalars().GetRange()
+    span = (high - low) or 1.0
+    bounds = bcc.GetBounds()
+    lo, hi = np.array(bounds[0::2]), np.array(bounds[1::2])
+    rng = np.random.default_rng(seed)
+    xyz = lo + (hi - lo) * rng.random((FACE_POINTS, 3))
+    sites = harness.lattice_positions(bcc)
+    if field is not None:
+        reference = harness.analytic_values(field, xyz)
+        at_sites = harness.analytic_values(field, sites)
+    else:
+        truth = harness.new_interpolator("cc-cubic-bspline", cc)
+        reference, at_sites = harness.evaluate(truth, xyz), harness.evaluate(truth, sites)
+    table = [0.0] * 1024
+    prop.GetScalarOpacity().GetTable(low, high, len(table), table)
+    weight = np.interp(reference, np.linspace(low, high, len(table)), table)
+
+    def band(points):
+        return np.min(np.minimum(points - lo, hi - points), axis=1) / h
+
+    distance, site_distance = band(xyz), band(sites)
+    masks = [(distance >= a) & (distance < b) for a, b in FACE_BANDS]
+    rows = []
+    for scheme in schemes:
+        error = harness.evaluate(harness.new_interpolator(SCHEMES_BY_KEY[scheme][2], bcc), xyz)
+        squared = weight * (error - reference) ** 2
+
+        def rms(m):
+            return 100.0 * math.sqrt(squared[m].sum() / weight[m].sum()) / span \
+                if weight[m].sum() > 0 else None
+
+        rows.append({"volume": key, "label": label, "scheme": scheme,
+                     "all": rms(np.ones(len(xyz), bool)), "bands": [rms(m) for m in masks],
+                     "share_within_2h": float(squared[distance < 2.0].sum() / squared.sum())
+                     if squared.sum() > 0 else 0.0})
+    deviation = np.abs(vtk_to_numpy(bcc.GetPointData().GetScalars()).astype(float) - at_sites)
+    site_masks = [np.ones(len(sites), bool)] + [(site_distance >= a) & (site_distance < b)
+                                                for a, b in FACE_BANDS]
+    for statistic, of in (("rms", lambda d: math.sqrt(float(np.mean(d ** 2))) if d.size else 0.0),
+                          ("largest", lambda d: float(d.max(initial=0.0)))):
+        values = [100.0 * of(deviation[m]) / span for m in site_masks]
+        rows.append({"volume": key, "label": label, "scheme": None, "statistic": statistic,
+                     "all": values[0], "bands": values[1:]})
+    return rows
+
+
 # ----------------------------------------------------------------------------
 # Volumes
 def marschner_lobb(settings, bcc_dims):
@@ -367,8 +509,14 @@ def measure_volume(key, label, cc, bcc, field, settings, progress, schemes):
         progress.step("%s: CPU %s at the GPU step" % (label, ", ".join(checked)),
                       settings.views * len(checked) * COST_CPU_CHECK)
         for scheme in checked:
-            cpu_psnr[scheme] = mean_psnr(cpu_images(bcc, scheme, prop, views, settings.size,
-                                                    step_bcc), truths)
+            cpu_psnr[scheme] = cpu_images(bcc, scheme, prop, views, settings.size, step_bcc)
+    masks = without = None
+    if truths is not None and settings.faces and field is None:
+        progress.step("%s: without the faces' sample planes: truth, GPU and CPU images" % label,
+                      settings.views * (COST_TRUTH + len(cpu_psnr) * COST_CPU_CHECK +
+                                        sum(COST_FRAME[s] for s in schemes)))
+        masks, without = face_plane_images(cc, truths, prop, views, settings, schemes,
+                                           tuple(cpu_psnr), step_bcc)
     rows = []
     for scheme in (CC,) + tuple(schemes):
         row = {"volume": key, "label": label, "scheme": scheme,
@@ -380,7 +528,19 @@ def measure_volume(key, label, cc, bcc, field, settings, progress, schemes):
         if truths is not None:
             row["psnr"] = mean_psnr(images[scheme], truths)
             if scheme in cpu_psnr:
-                row["cpu_psnr"] = cpu_psnr[scheme]
+                row["cpu_psnr"] = mean_psnr(cpu_psnr[scheme], truths)
+            if masks is not None:
+                row["face_plane_pixels"] = float(np.mean(masks))
+                row["face_plane_share"], row["psnr_outside_face_planes"] = split_error(
+                    images[scheme], truths, masks)
+                if scheme in cpu_psnr:
+                    _, row["cpu_psnr_outside_face_planes"] = split_error(
+                        cpu_psnr[scheme], truths, masks)
+                truths_without, gpu_without, cpu_without = without
+                row["psnr_without_face_planes"] = mean_psnr(gpu_without[scheme], truths_without)
+                if scheme in cpu_without:
+                    row["cpu_psnr_without_face_planes"] = mean_psnr(cpu_without[scheme],
+                                                                    truths_without)
         else:
             row["psnr_vs_cc"] = mean_psnr(images[scheme], images[CC])
         rows.append(row)
@@ -534,6 +694,7 @@ class Results:
     figure_data: dict
     skipping_rows: list = dataclasses.field(default_factory=list)
     skipping_note: str = ""
+    face_rows: list = dataclasses.field(default_factory=list)
 
 
 def measure(settings, log=print):
@@ -546,7 +707,7 @@ def measure(settings, log=print):
     keeper = display_keeper()  # one window for the whole run
     capabilities = keeper.ReportCapabilities()
     progress = Progress("GPU ray casting benchmark", estimate_seconds(settings), log).start()
-    rows, equal_rows, mode_rows, brain_rows = [], [], [], []
+    rows, equal_rows, mode_rows, brain_rows, face_rows = [], [], [], [], []
     brain_note = ""
     figure_data = {}
     for key, label, filename in VOLUMES:
@@ -564,6 +725,13 @@ def measure(settings, log=print):
                                                      progress, settings.schemes)
         rows += volume_rows
         figure_data[key] = volume_rows
+        checked = [k for k in CPU_CHECK_SCHEMES if k in settings.schemes]
+        if settings.faces and checked:
+            progress.step("%s: reconstruction error by distance from the faces" % label,
+                          COST_FACES)
+            low, high = cc.GetPointData().GetScalars().GetRange()
+            face_rows += face_band_errors(key, label, cc, bcc, field,
+                                          transfer_function(low, high, cc_spacing(cc)), checked)
         if filename is None:
             progress.step("Marschner-Lobb at equal sample count: preparing", COST_SETUP)
             _, equal, _ = marschner_lobb(settings, settings.ml_equal_dims)
@@ -604,7 +772,8 @@ def measure(settings, log=print):
                    figure_data, skipping_rows,
                    "; ".join(skipping_notes) + (" (give --brain and --ct, e.g. "
                                                  "../shared/data/volumes/%s and %s)"
-                                                 % (BRAIN_FILE, CT_FILE) if skipping_notes else ""))
+                                                 % (BRAIN_FILE, CT_FILE) if skipping_notes else ""),
+                   face_rows)
 
 
 # ----------------------------------------------------------------------------
@@ -710,6 +879,7 @@ def markdown_report(results, command=None):
                                      "CPU PSNR vs truth dB (same step)"),
                                     [(r["label"], r["scheme"], format_number(r["psnr"], 3),
                                       format_number(r["cpu_psnr"], 3)) for r in checked]))
+    lines += faces_report(results)
     if results.mode_rows:
         lines.append("")
         lines.append("## Blend modes (Marschner-Lobb, BCC %s against CC %s)"
@@ -769,6 +939,60 @@ def markdown_report(results, command=None):
     return "\n".join(lines) + "\n"
 
 
+def _db(value):
+    return "-" if value is None else "%.2f" % value
+
+
+def faces_report(results):
+    """The "Where the error lies" section (empty when it was not measured)."""
+    lines = []
+    split = [r for r in results.rows if "face_plane_share" in r]
+    if not (split or results.face_rows):
+        return lines
+    lines.append("")
+    lines.append("## Where the error lies: the faces")
+    if split:
+        lines.append("Footprint: the pixels whose truth changes by more than 1/255 when the "
+                     "outermost sample plane of each face of the CC volume is replaced by its "
+                     "neighbour (what lies only in the faces' sample planes, e.g. a boundary "
+                     "condition written into the first plane). Share: the part of the image's "
+                     "squared error inside the footprint; outside: the PSNR over the other "
+                     "pixels, against the same truth. Without the planes: the PSNR of the "
+                     "volume with its faces' sample planes so replaced (resampled to BCC as "
+                     "above) against its own truth, at the same step. The PSNR column and the "
+                     "targets above are unchanged by this section.")
+        lines.append(markdown_table(
+            ("volume", "scheme", "footprint pixels", "GPU PSNR dB", "share in footprint",
+             "GPU PSNR outside dB", "CPU PSNR outside dB (same step)",
+             "GPU PSNR without the planes dB", "CPU PSNR without the planes dB"),
+            [(r["label"], r["scheme"], "%.2f%%" % (100.0 * r["face_plane_pixels"]),
+              _db(r["psnr"]), "%.1f%%" % (100.0 * r["face_plane_share"]),
+              _db(r["psnr_outside_face_planes"]), _db(r.get("cpu_psnr_outside_face_planes")),
+              _db(r["psnr_without_face_planes"]), _db(r.get("cpu_psnr_without_face_planes")))
+             for r in split]))
+    if results.face_rows:
+        lines.append("")
+        lines.append("Point samples (%d random points of the BCC volume's box per volume): the "
+                     "CPU scheme's value against the reference (the analytic field; the CC data "
+                     "under the interpolating cubic B-spline), RMS weighted by the transfer "
+                     "function's opacity at the reference value, %% of the scalar range, by "
+                     "distance from the nearest face in CC spacings h; share: the part of the "
+                     "weighted squared error within 2 h of a face. \"BCC samples\": the RMS "
+                     "and the largest deviation of the BCC volume's own samples from the "
+                     "reference at the lattice sites, unweighted (%% of the range; 0 where they "
+                     "are point samples of it)."
+                     % FACE_POINTS)
+        bands = ["%g-%g h" % b if math.isfinite(b[1]) else ">= %g h" % b[0] for b in FACE_BANDS]
+        lines.append(markdown_table(
+            ("volume", "scheme", "all") + tuple(bands) + ("share within 2 h",),
+            [(r["label"], r["scheme"] or "BCC samples (%s)" % r["statistic"],
+              format_number(r["all"], 3))
+             + tuple(format_number(b, 3) for b in r["bands"])
+             + ("%.1f%%" % (100.0 * r["share_within_2h"]) if "share_within_2h" in r else "-",)
+             for r in results.face_rows]))
+    return lines
+
+
 def figure(results, path):
     """The speed-against-error plot, one panel per volume; False when there is nothing to draw."""
     keys = [k for k in results.figure_data]
@@ -799,7 +1023,7 @@ def write_report(results, out, command=None):
     content = {"settings": settings_json(results.settings), "machine": results.machine,
                "rows": results.rows, "equal_count_rows": results.equal_rows,
                "mode_rows": results.mode_rows, "brain_rows": results.brain_rows,
-               "skipping_rows": results.skipping_rows,
+               "skipping_rows": results.skipping_rows, "face_rows": results.face_rows,
                "summary": summary_rows(results)}
     return write_outputs(out, ("gpu_ray_cast.md", markdown_report(results, command)),
                          ("gpu_ray_cast.json", json_clean(content)),
