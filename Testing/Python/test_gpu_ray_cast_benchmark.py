@@ -130,6 +130,9 @@ def test_where_the_error_lies(tiny):
             assert finite_positive(r["psnr_outside_face_planes"])
             assert finite_positive(r["psnr_without_face_planes"])
             assert ("cpu_psnr_without_face_planes" in r) == ("cpu_psnr" in r)
+            assert ("cpu_psnr_reference_samples" in r) == ("cpu_psnr" in r)
+            assert ("psnr_reference_samples" in r) == (r["scheme"] != gb.CC)
+            assert r["scheme"] == gb.CC or finite_positive(r["psnr_reference_samples"])
         else:
             assert "face_plane_share" not in r
     for volume in gb.VOLUME_KEYS:
@@ -178,3 +181,47 @@ def test_face_planes_and_the_split():
     share, outside = gb.split_error(image, truth, masks)
     assert abs(share - 0.03 / 0.0303) < 1e-12
     assert abs(outside - 10.0 * math.log10(1.0 / (0.0003 / (3 * 15)))) < 1e-9
+
+
+def test_reference_samples():
+    """reference_samples puts the reference (the CC data under the interpolating cubic
+    B-spline) at the BCC sites, in the samples' type: a linear CC field comes back exactly on
+    a float BCC volume (the spline reproduces linear fields in the sample bounds), rounded and
+    clamped on an 8-bit one."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+    from vtkmodules.util.vtkConstants import VTK_FLOAT
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+
+    from vtkbcc import io as bccio
+    from vtkbcc.vtkBCCFilters import vtkBCCResampleFromCartesian
+
+    cc = vtkImageData()
+    cc.SetDimensions(10, 9, 8)
+    cc.SetSpacing(1.0, 1.0, 1.0)
+    xyz = harness.lattice_positions(cc)
+    linear = 20.0 * xyz[:, 0] + 3.0 * xyz[:, 1] - 2.0 * xyz[:, 2] + 7.0  # 0 .. 201
+    cc.GetPointData().SetScalars(numpy_to_vtk(linear.astype(np.float32), deep=True))
+    for scalar_type, dtype in ((VTK_FLOAT, np.float32), (None, np.float32)):
+        resampler = vtkBCCResampleFromCartesian()
+        resampler.SetInputData(cc)
+        resampler.SetMethodToCubicBSpline()
+        if scalar_type is not None:
+            resampler.SetOutputScalarType(scalar_type)
+        bccio.run_algorithm(resampler, "cannot resample")
+        bcc = bccio.detach(resampler.GetOutputDataObject(0))
+        sites = harness.lattice_positions(bcc)
+        expected = 20.0 * sites[:, 0] + 3.0 * sites[:, 1] - 2.0 * sites[:, 2] + 7.0
+        got = vtk_to_numpy(gb.reference_samples(cc, bcc).GetPointData().GetScalars())
+        assert got.dtype == dtype and np.abs(got - expected).max() < 1e-3
+    eight = vtkImageData()
+    eight.DeepCopy(cc)
+    eight.GetPointData().SetScalars(numpy_to_vtk(np.clip(linear * 1.5, 0, 255).astype(np.uint8),
+                                                 deep=True))
+    resampler = vtkBCCResampleFromCartesian()
+    resampler.SetInputData(eight)
+    resampler.SetMethodToCubicBSpline()
+    bccio.run_algorithm(resampler, "cannot resample")
+    bcc = bccio.detach(resampler.GetOutputDataObject(0))
+    got = vtk_to_numpy(gb.reference_samples(eight, bcc).GetPointData().GetScalars())
+    assert got.dtype == np.uint8 and got.max() == 255 and got.min() >= 0

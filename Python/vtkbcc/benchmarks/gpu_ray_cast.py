@@ -11,8 +11,9 @@ interpolating cubic B-spline for Fuel and Neghip; none for the brain, whose BCC 
 with the CC one), beside the PSNR of the CPU ray caster with the barycentric, quintic and
 two-lattice schemes at the same step (what the column can resolve), and where their error lies
 (the share of each image's squared error in the footprint of the faces' outermost sample planes
-and the PSNR outside it, the PSNRs of the volume with those planes replaced by their neighbours,
-and the reconstruction error at random points by distance from the faces). Also: the
+and the PSNR outside it, the PSNRs of the volume with those planes replaced by their neighbours
+and of the BCC volume with its samples taken from the reference, and the reconstruction error at
+random points by distance from the faces). Also: the
 equal-sample-count comparison (BCC 51x51x102 against CC 64^3), MIP and
 iso-surface blending with the sheared and barycentric schemes, and the thesis's Table 7.2 (CPU ray
 casting, Fuel) beside our ratios. With --brain and --ct (the MNI152 brain, the CT head): empty-space
@@ -203,8 +204,8 @@ def estimate_seconds(settings):
         # the point samples of every volume; the data volumes without their faces' planes
         data = len([v for v in settings.volumes if v != "marschner-lobb"])
         total += len(settings.volumes) * COST_FACES + data * scale * settings.views * (
-            COST_TRUTH + len(CPU_CHECK_SCHEMES) * COST_CPU_CHECK +
-            sum(COST_FRAME[s] for s in ("cc",) + tuple(settings.schemes)))
+            COST_TRUTH + 2 * len(CPU_CHECK_SCHEMES) * COST_CPU_CHECK +
+            2 * sum(COST_FRAME[s] for s in ("cc",) + tuple(settings.schemes)))
     if settings.modes:
         total += 2 * frames * 4 * COST_FRAME["sheared"] * scale
     if settings.brain:
@@ -352,17 +353,34 @@ def face_plane_footprint(truths, truths_without):
                      for a, b in zip(truths, truths_without)])
 
 
-def face_plane_images(cc, truths, prop, views, settings, schemes, cpu_schemes, step):
-    """The faces' sample planes of a data volume (without_face_planes): (the footprint masks
-    per view, (the truth of the volume without them, its GPU images per scheme, its CPU images
-    per CPU scheme at ``step``)), the BCC volume resampled from it as the benchmark's own."""
-    cc_without = without_face_planes(cc)
-    bcc_without = resampled(cc_without)
-    truths_without = truth_images(None, cc_without, None, prop, views, settings.size,
-                                  settings.truth_step_fraction * cc_spacing(cc))
+def reference_samples(cc, bcc):
+    """A copy of the BCC volume ``bcc`` whose samples are the reference at its sites: the CC
+    data ``cc`` under the interpolating cubic B-spline (the truth's reconstruction, with its
+    boundary), stored in the samples' own type (integers rounded and clamped, as the resampling
+    stores them)."""
+    from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+
+    scalars = bcc.GetPointData().GetScalars()
+    dtype = vtk_to_numpy(scalars).dtype
+    values = harness.evaluate(harness.new_interpolator("cc-cubic-bspline", cc),
+                              harness.lattice_positions(bcc))
+    if np.issubdtype(dtype, np.integer):
+        limits = np.iinfo(dtype)
+        values = np.clip(np.round(values), limits.min, limits.max)
+    copy = bcc.NewInstance()
+    copy.DeepCopy(bcc)
+    array = numpy_to_vtk(np.ascontiguousarray(values.astype(dtype)), deep=True)
+    array.SetName(scalars.GetName() or "scalars")
+    copy.GetPointData().SetScalars(array)
+    return copy
+
+
+def still_images(cc, bcc, schemes, cpu_schemes, prop, views, settings, step):
+    """(GPU images per scheme, and of the stock mapper on ``cc`` unless it is None; CPU images
+    per CPU scheme) of one frame per view at ``step``, untimed."""
     gpu = {}
-    for scheme in (CC,) + tuple(schemes):
-        scene = harness.VolumeScene(cc_without if scheme == CC else bcc_without,
+    for scheme in ((CC,) if cc is not None else ()) + tuple(schemes):
+        scene = harness.VolumeScene(cc if scheme == CC else bcc,
                                     cc_mapper(step) if scheme == CC else bcc_mapper(scheme, step),
                                     prop, settings.size)
         gpu[scheme] = []
@@ -370,9 +388,25 @@ def face_plane_images(cc, truths, prop, views, settings, schemes, cpu_schemes, s
             scene.frame(camera)
             gpu[scheme].append(scene.rgb())
         scene.close()
-    cpu = {scheme: cpu_images(bcc_without, scheme, prop, views, settings.size, step)
+    cpu = {scheme: cpu_images(bcc, scheme, prop, views, settings.size, step)
            for scheme in cpu_schemes}
-    return face_plane_footprint(truths, truths_without), (truths_without, gpu, cpu)
+    return gpu, cpu
+
+
+def face_plane_images(cc, bcc, truths, prop, views, settings, schemes, cpu_schemes, step):
+    """Where a data volume's error lies: the footprint masks per view of its faces' sample
+    planes (without_face_planes); (the truth of the volume without them, its GPU images per
+    scheme, its CPU images per CPU scheme at ``step``), the BCC volume resampled from it as the
+    benchmark's own; and (GPU, CPU images) of ``bcc`` with its samples taken from the
+    reference (reference_samples)."""
+    cc_without = without_face_planes(cc)
+    truths_without = truth_images(None, cc_without, None, prop, views, settings.size,
+                                  settings.truth_step_fraction * cc_spacing(cc))
+    without = still_images(cc_without, resampled(cc_without), schemes, cpu_schemes, prop, views,
+                           settings, step)
+    exact = still_images(None, reference_samples(cc, bcc), schemes, cpu_schemes, prop, views,
+                         settings, step)
+    return face_plane_footprint(truths, truths_without), (truths_without,) + without, exact
 
 
 def split_error(images, truths, masks):
@@ -510,13 +544,14 @@ def measure_volume(key, label, cc, bcc, field, settings, progress, schemes):
                       settings.views * len(checked) * COST_CPU_CHECK)
         for scheme in checked:
             cpu_psnr[scheme] = cpu_images(bcc, scheme, prop, views, settings.size, step_bcc)
-    masks = without = None
+    masks = without = exact = None
     if truths is not None and settings.faces and field is None:
-        progress.step("%s: without the faces' sample planes: truth, GPU and CPU images" % label,
-                      settings.views * (COST_TRUTH + len(cpu_psnr) * COST_CPU_CHECK +
-                                        sum(COST_FRAME[s] for s in schemes)))
-        masks, without = face_plane_images(cc, truths, prop, views, settings, schemes,
-                                           tuple(cpu_psnr), step_bcc)
+        progress.step("%s: without the faces' sample planes, and the samples from the "
+                      "reference: truth, GPU and CPU images" % label,
+                      settings.views * (COST_TRUTH + 2 * len(cpu_psnr) * COST_CPU_CHECK +
+                                        2 * sum(COST_FRAME[s] for s in schemes)))
+        masks, without, exact = face_plane_images(cc, bcc, truths, prop, views, settings,
+                                                  schemes, tuple(cpu_psnr), step_bcc)
     rows = []
     for scheme in (CC,) + tuple(schemes):
         row = {"volume": key, "label": label, "scheme": scheme,
@@ -541,6 +576,11 @@ def measure_volume(key, label, cc, bcc, field, settings, progress, schemes):
                 if scheme in cpu_without:
                     row["cpu_psnr_without_face_planes"] = mean_psnr(cpu_without[scheme],
                                                                     truths_without)
+                gpu_exact, cpu_exact = exact
+                if scheme in gpu_exact:
+                    row["psnr_reference_samples"] = mean_psnr(gpu_exact[scheme], truths)
+                if scheme in cpu_exact:
+                    row["cpu_psnr_reference_samples"] = mean_psnr(cpu_exact[scheme], truths)
         else:
             row["psnr_vs_cc"] = mean_psnr(images[scheme], images[CC])
         rows.append(row)
@@ -959,16 +999,23 @@ def faces_report(results):
                      "squared error inside the footprint; outside: the PSNR over the other "
                      "pixels, against the same truth. Without the planes: the PSNR of the "
                      "volume with its faces' sample planes so replaced (resampled to BCC as "
-                     "above) against its own truth, at the same step. The PSNR column and the "
-                     "targets above are unchanged by this section.")
+                     "above) against its own truth, at the same step. Samples from the "
+                     "reference: the BCC volume with its samples replaced by the reference at "
+                     "its sites (the CC data under the truth's interpolating cubic B-spline, "
+                     "boundary included, stored in the samples' type), against the same truth; "
+                     "the resampling's own cubic B-spline differs from it near the faces (the "
+                     "samples' deviation in the table below). The PSNR column and the targets "
+                     "above are unchanged by this section.")
         lines.append(markdown_table(
             ("volume", "scheme", "footprint pixels", "GPU PSNR dB", "share in footprint",
              "GPU PSNR outside dB", "CPU PSNR outside dB (same step)",
-             "GPU PSNR without the planes dB", "CPU PSNR without the planes dB"),
+             "GPU PSNR without the planes dB", "CPU PSNR without the planes dB",
+             "GPU PSNR, samples from the reference dB", "CPU PSNR, samples from the reference dB"),
             [(r["label"], r["scheme"], "%.2f%%" % (100.0 * r["face_plane_pixels"]),
               _db(r["psnr"]), "%.1f%%" % (100.0 * r["face_plane_share"]),
               _db(r["psnr_outside_face_planes"]), _db(r.get("cpu_psnr_outside_face_planes")),
-              _db(r["psnr_without_face_planes"]), _db(r.get("cpu_psnr_without_face_planes")))
+              _db(r["psnr_without_face_planes"]), _db(r.get("cpu_psnr_without_face_planes")),
+              _db(r.get("psnr_reference_samples")), _db(r.get("cpu_psnr_reference_samples")))
              for r in split]))
     if results.face_rows:
         lines.append("")
