@@ -420,15 +420,18 @@ def split_error(images, truths, masks):
     return share, (math.inf if outside == 0.0 else 10.0 * math.log10(1.0 / outside))
 
 
-def face_band_errors(key, label, cc, bcc, field, prop, schemes, seed=19):
+def face_band_errors(key, label, cc, bcc, field, prop, schemes, seed=19, regularization=None):
     """Where the reconstruction error lies, from point samples: at FACE_POINTS random points
     of the BCC volume's box, each CPU scheme's value against the reference (the analytic field,
     or the CC data under the interpolating cubic B-spline), as the RMS error weighted by the
     transfer function's opacity at the reference value, per band of distance from the nearest
     face (FACE_BANDS, in CC spacings h), in % of the scalar range; and the deviation of the BCC
     samples themselves from the reference at the lattice sites (RMS and largest, per band).
-    Rows: one per scheme, then the samples' two rows (scheme None, "statistic" rms, largest)."""
+    Rows: one per scheme, then the samples' two rows (scheme None, "statistic" rms, largest).
+    ``regularization``: the two-lattice spline's (SetRegularization), None for its default."""
     from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    from ..vtkBCCFilters import vtkBCCInterpolatorFactory
 
     h = cc_spacing(cc)
     low, high = cc.GetPointData().GetScalars().GetRange()
@@ -455,7 +458,15 @@ def face_band_errors(key, label, cc, bcc, field, prop, schemes, seed=19):
     masks = [(distance >= a) & (distance < b) for a, b in FACE_BANDS]
     rows = []
     for scheme in schemes:
-        error = harness.evaluate(harness.new_interpolator(SCHEMES_BY_KEY[scheme][2], bcc), xyz)
+        name = SCHEMES_BY_KEY[scheme][2]
+        if regularization is not None and scheme == "two-lattice":
+            interpolator = vtkBCCInterpolatorFactory.NewByName(name)
+            interpolator.SetRegularization(regularization)
+            if not interpolator.Initialize(bcc):
+                raise BenchmarkError("%s refuses the volume" % name)
+        else:
+            interpolator = harness.new_interpolator(name, bcc)
+        error = harness.evaluate(interpolator, xyz)
         squared = weight * (error - reference) ** 2
 
         def rms(m):
