@@ -1,6 +1,7 @@
 #include "vtkBCCResampleFromCartesian.h"
 
 #include "bccLattice.h"
+#include "bccReconstructionCartesian.h"
 #include "vtkBCCFilterUtilities.h"
 #include "vtkBCCImageData.h"
 #include "vtkDataArray.h"
@@ -24,64 +25,11 @@ vtkStandardNewMacro(vtkBCCResampleFromCartesian);
 
 namespace
 {
-//------------------------------------------------------------------------------
-// Cubic B-spline prefilter (Unser, Aldroubi & Eden 1991, 1993): the
-// interpolation condition sum_k c[k] beta3(i - k) = s[i] is inverted by the
-// gain (1 - z)(1 - 1/z) = 6 followed by one causal and one anti-causal
-// first-order recursion with the pole z1 = sqrt(3) - 2, on the mirror
-// (whole-sample symmetric, period 2n - 2) extension of the signal.
-const double Pole = std::sqrt(3.0) - 2.0;
-
-// c+[0] = sum_k s~[k] z^k over the mirror extension s~ (s~[-k] = s[k]).
-double InitialCausalCoefficient(const double* s, vtkIdType n)
-{
-  // Terms below 1e-16 of the first are dropped: |z|^k < 1e-16 for k >= 28.
-  const vtkIdType horizon = 28;
-  if (n > horizon)
-  {
-    double sum = s[0], zk = Pole;
-    for (vtkIdType k = 1; k < horizon; ++k, zk *= Pole)
-    {
-      sum += zk * s[k];
-    }
-    return sum;
-  }
-  // Exact closed form of the periodic sum for short signals.
-  const double zn = std::pow(Pole, static_cast<double>(n - 1)); // z^(n-1)
-  const double z2n = zn * zn;                                   // z^(2n-2)
-  double sum = s[0] + zn * s[n - 1];
-  double zk = Pole;
-  for (vtkIdType k = 1; k < n - 1; ++k, zk *= Pole)
-  {
-    sum += (zk + z2n / zk) * s[k];
-  }
-  return sum / (1.0 - z2n);
-}
-
-// In place: samples -> cubic B-spline coefficients (n >= 2).
-void PrefilterLine(double* c, vtkIdType n)
-{
-  const double gain = (1.0 - Pole) * (1.0 - 1.0 / Pole);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    c[i] *= gain;
-  }
-  c[0] = InitialCausalCoefficient(c, n);
-  for (vtkIdType i = 1; i < n; ++i)
-  {
-    c[i] += Pole * c[i - 1];
-  }
-  // Anti-causal initialisation for mirror boundaries.
-  c[n - 1] = (Pole / (Pole * Pole - 1.0)) * (c[n - 1] + Pole * c[n - 2]);
-  for (vtkIdType i = n - 2; i >= 0; --i)
-  {
-    c[i] = Pole * (c[i + 1] - c[i]);
-  }
-}
-
 // Prefilters, in place, all lines of one axis of an interleaved
-// multi-component volume of coefficients C (float or double): each line is
-// filtered in one double line buffer per thread.
+// multi-component volume of coefficients C (float or double) into cubic
+// B-spline coefficients with the point-symmetric boundary of
+// bccReconstructionCartesian.h (the spline of vtkBCCCartesianInterpolator's
+// cubic B-spline): each line is filtered in one double line buffer per thread.
 template <typename C>
 struct PrefilterLines
 {
@@ -102,7 +50,8 @@ struct PrefilterLines
     const int u = this->Axis == 0 ? 1 : 0;
     const int v = this->Axis == 2 ? 1 : 2;
     const vtkIdType step = strides[this->Axis] * this->Components;
-    std::vector<double> line(static_cast<size_t>(n));
+    std::vector<double> line(static_cast<size_t>(n)), scratch(static_cast<size_t>(n));
+    const std::vector<double> factors = bcc::CubicBSplineFactors(n - 2);
     for (vtkIdType l = first; l < last; ++l)
     {
       const vtkIdType component = l % this->Components;
@@ -115,7 +64,7 @@ struct PrefilterLines
       {
         line[i] = static_cast<double>(start[i * step]);
       }
-      PrefilterLine(line.data(), n);
+      bcc::PrefilterCubicBSplineLine(line.data(), 1, n, factors.data(), scratch.data());
       for (vtkIdType i = 0; i < n; ++i)
       {
         start[i * step] = static_cast<C>(line[i]);
@@ -142,7 +91,10 @@ inline double ClampedInputIndex(double u, vtkIdType n)
 }
 
 // The cubic B-spline weights along one axis for a list of output
-// coordinates: 4 input indices (mirrored into [0, n)) and weights each.
+// coordinates: 4 input indices and weights each. Taps beyond the box read the
+// coefficients' point-symmetric extension c[-m] = 2 c[0] - c[m] (likewise at
+// n - 1), folded into the taps inside it, so the spline is the one
+// bccReconstructionCartesian.h defines.
 struct AxisStencil
 {
   static constexpr int Taps = 4;
@@ -151,7 +103,7 @@ struct AxisStencil
   vtkIdType MinIndex = 0;
   vtkIdType MaxIndex = 0;
 
-  // u: continuous input indices (0 .. n-1 inside the box); n >= 2.
+  // u: continuous input indices (0 .. n-1 inside the box); n >= 1.
   void Build(vtkIdType n, const std::vector<double>& u)
   {
     this->Index.assign(u.size() * Taps, 0);
@@ -161,25 +113,65 @@ struct AxisStencil
     for (size_t m = 0; m < u.size(); ++m)
     {
       const double position = ClampedInputIndex(u[m], n);
-      vtkIdType* index = &this->Index[m * Taps];
-      double* weight = &this->Weight[m * Taps];
       // Cubic B-spline weights beta3(t + 1), beta3(t), beta3(t - 1),
       // beta3(t - 2) for the taps i0 - 1 .. i0 + 2.
       const vtkIdType i0 = static_cast<vtkIdType>(std::floor(position));
       const double t = position - static_cast<double>(i0);
       const double s = 1.0 - t;
-      weight[0] = s * s * s / 6.0;
-      weight[1] = (4.0 - 6.0 * t * t + 3.0 * t * t * t) / 6.0;
-      weight[2] = (1.0 + 3.0 * t + 3.0 * t * t - 3.0 * t * t * t) / 6.0;
-      weight[3] = t * t * t / 6.0;
-      const vtkIdType period = 2 * n - 2;
+      const double weights[Taps] = { s * s * s / 6.0, (4.0 - 6.0 * t * t + 3.0 * t * t * t) / 6.0,
+        (1.0 + 3.0 * t + 3.0 * t * t - 3.0 * t * t * t) / 6.0, t * t * t / 6.0 };
+      // Folded taps: at most 4 distinct indices, as every extension tap of a
+      // non-zero weight lands on taps of the same stencil.
+      int count = 0;
+      vtkIdType* index = &this->Index[m * Taps];
+      double* weight = &this->Weight[m * Taps];
       for (int a = 0; a < Taps; ++a)
       {
-        vtkIdType i = std::abs(i0 - 1 + a) % period;
-        index[a] = i < n ? i : period - i;
+        if (weights[a] != 0.0)
+        {
+          this->Add(i0 - 1 + a, weights[a], n, index, weight, count);
+        }
+      }
+      for (int a = count; a < Taps; ++a)
+      {
+        index[a] = index[0]; // weight 0: never read
+      }
+      for (int a = 0; a < Taps; ++a)
+      {
         this->MinIndex = std::min(this->MinIndex, index[a]);
         this->MaxIndex = std::max(this->MaxIndex, index[a]);
       }
+    }
+  }
+
+private:
+  // Adds weight w of the extended coefficient c[i] to the taps.
+  static void Add(vtkIdType i, double w, vtkIdType n, vtkIdType* index, double* weight, int& count)
+  {
+    if (n == 1)
+    {
+      i = 0; // one plane: the spline is constant along the axis
+    }
+    if (i < 0 || i > n - 1)
+    {
+      const vtkIdType edge = i < 0 ? 0 : n - 1;
+      Add(edge, 2.0 * w, n, index, weight, count);
+      Add(2 * edge - i, -w, n, index, weight, count);
+      return;
+    }
+    for (int a = 0; a < count; ++a)
+    {
+      if (index[a] == i)
+      {
+        weight[a] += w;
+        return;
+      }
+    }
+    if (count < Taps)
+    {
+      index[count] = i;
+      weight[count] = w;
+      ++count;
     }
   }
 };

@@ -54,16 +54,18 @@ public:
    *   into one of its own type) and allocates nothing else of the volume's
    *   size: each output sample's input cell and weights are computed where
    *   they are used.
-   * - CUBIC_BSPLINE: the interpolating cubic B-spline. The input is first
-   *   prefiltered into B-spline coefficients along x, y and z with the
-   *   recursive causal/anti-causal filter of pole z1 = sqrt(3) - 2 and mirror
-   *   boundary conditions (Unser, Aldroubi & Eden, "B-spline signal processing:
-   *   Part II - efficient design and applications", IEEE Trans. Signal
-   *   Processing 41(2), 1993; "Fast B-spline transforms for continuous image
-   *   representation and interpolation", IEEE PAMI 13(3), 1991); the spline
-   *   then reproduces the input samples at grid points and is exact on
-   *   quadratics (up to the mirror boundary's influence, which decays like
-   *   |z1|^d = 0.268^d at d samples from the border). The coefficients take
+   * - CUBIC_BSPLINE: the interpolating cubic B-spline (Unser, "Splines: a
+   *   perfect fit for signal and image processing", IEEE Signal Processing
+   *   Magazine 16(6), 1999), the same spline as vtkBCCCartesianInterpolator's
+   *   cubic B-spline ("cc-cubic-bspline", bccReconstructionCartesian.h): the
+   *   input is prefiltered into B-spline coefficients along x, y and z (one
+   *   tridiagonal sweep per line) with the point-symmetric boundary extension
+   *   s[-m] = 2 s[0] - s[m], and the coefficients are extended the same way.
+   *   The output samples are therefore point values of that CC field, next to
+   *   the faces too; the spline reproduces the input samples at grid points,
+   *   linear fields everywhere in the bounds and cubics away from the faces
+   *   (the boundary's influence decays like |z1|^d = 0.268^d at d samples from
+   *   it, z1 = sqrt(3) - 2 the prefilter's pole). The coefficients take
    *   one array of the input's size, prefiltered in place, in the type of
    *   CoefficientScalarType.
    *

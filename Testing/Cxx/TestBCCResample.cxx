@@ -194,8 +194,8 @@ void TestIntegerInputs()
     std::printf("  %s, uchar / short input: max relative error %.3g / %.3g\n",
       method == 0 ? "trilinear" : "cubic B-spline (centre)", byteError, wordError);
     // Cubic B-spline: the centre is 4 samples from the border, where the
-    // mirror boundary's influence is below 0.268^4 = 5e-3 of the boundary
-    // mismatch; the trilinear result is exact everywhere.
+    // boundary's influence on a non-linear field is below 0.268^4 = 5e-3 of
+    // its mismatch there; the trilinear result is exact everywhere.
     BCC_CHECK(byteError < (method == 0 ? 1e-12 : 1e-2));
     BCC_CHECK(wordError < (method == 0 ? 1e-12 : 1e-2));
   }

@@ -7,7 +7,10 @@ equals an independent reference (the interpolation condition solved directly per
 the tensor-product cubic B-spline evaluated at every BCC sample position); the float path
 gives the double path's values within float precision for every input type it is used for,
 with several components and for an input array in a non-standard (SoA) layout; integer
-outputs are the double values rounded wherever the rounding is not a near tie.
+outputs are the double values rounded wherever the rounding is not a near tie; the
+resampled values are point values of the CC cubic B-spline that vtkBCCCartesianInterpolator
+("cc-cubic-bspline") reconstructs, next to the faces too, and exact on linear fields at every
+site.
 """
 import numpy as np
 import pytest
@@ -59,40 +62,41 @@ def resample(data, output_type=None):
 
 
 def reference(values, points):
-    """The interpolating cubic B-spline with mirror boundaries, by a direct solve.
+    """The interpolating cubic B-spline with point-symmetric boundaries, by a direct solve.
 
     Per axis the interpolation condition s[i] = (c[i-1] + 4 c[i] + c[i+1]) / 6 with the
-    mirror extension c[-1] = c[1], c[n] = c[n-2] is a tridiagonal system, solved with
-    numpy.linalg (not the recursive filter the filter uses)."""
+    point-symmetric extension c[-1] = 2 c[0] - c[1], c[n] = 2 c[n-1] - c[n-2] (so c = s at
+    both ends) is a tridiagonal system, solved with numpy.linalg (not the sweep the filter
+    uses); the spline is then evaluated on the coefficients extended the same way
+    (numpy.pad's odd reflection)."""
     coefficients = values
     for axis, n in zip((2, 1, 0), DIMS):  # array axes (z, y, x) <- x, y, z
         a = np.zeros((n, n))
-        for i in range(n):
-            a[i, i] = 4.0 / 6.0
-            a[i, abs(i - 1) if i > 0 else 1] += 1.0 / 6.0
-            a[i, i + 1 if i < n - 1 else n - 2] += 1.0 / 6.0
+        a[0, 0] = a[n - 1, n - 1] = 1.0
+        for i in range(1, n - 1):
+            a[i, i - 1:i + 2] = (1.0 / 6.0, 4.0 / 6.0, 1.0 / 6.0)
         coefficients = np.moveaxis(
             np.tensordot(np.linalg.inv(a), np.moveaxis(coefficients, axis, 0), axes=1), 0, axis)
+    extended = np.pad(coefficients, [(1, 2), (1, 2), (1, 2), (0, 0)], mode="reflect",
+                      reflect_type="odd")
     result = np.zeros((len(points), values.shape[-1]))
     u = (points - np.array(ORIGIN)) / np.array(SPACING)  # continuous indices (x, y, z)
     u = np.clip(u, 0.0, np.array(DIMS) - 1.0)
     i0 = np.floor(u).astype(int)
     t = u - i0
     weights, indices = [], []
-    for a, n in enumerate(DIMS):
+    for a in range(3):
         s, ta = 1.0 - t[:, a], t[:, a]
         weights.append(np.stack([s ** 3 / 6, (4 - 6 * ta ** 2 + 3 * ta ** 3) / 6,
                                  (1 + 3 * ta + 3 * ta ** 2 - 3 * ta ** 3) / 6, ta ** 3 / 6],
                                 axis=1))
-        period = 2 * n - 2
-        m = np.abs(i0[:, a, None] - 1 + np.arange(4)[None, :]) % period
-        indices.append(np.where(m < n, m, period - m))
+        indices.append(i0[:, a, None] + np.arange(4)[None, :])  # taps i0-1 .. i0+2, padded by 1
     for p in range(4):
         for q in range(4):
             for r in range(4):
                 w = weights[0][:, p] * weights[1][:, q] * weights[2][:, r]
-                result += w[:, None] * coefficients[indices[2][:, r], indices[1][:, q],
-                                                    indices[0][:, p]]
+                result += w[:, None] * extended[indices[2][:, r], indices[1][:, q],
+                                                indices[0][:, p]]
     return result
 
 
@@ -186,3 +190,37 @@ def test_integer_output_is_the_double_result_rounded(dtype):
     tie = np.abs(np.abs(double - np.floor(double)) - 0.5) < 1e-3
     assert (typed == rounded)[~tie].all()
     assert (np.abs(typed - rounded) <= 1)[tie].all()
+
+
+def test_same_spline_as_the_cc_cubic_bspline_interpolator():
+    """At every BCC site, the faces' neighbourhood included, the resampled value is the
+    value of vtkBCCCartesianInterpolator's cubic B-spline (bccReconstructionCartesian.h, an
+    independent implementation: Thomas sweep, point-symmetric coefficient lookup) on the
+    same CC volume, so a benchmark's BCC volume samples its CC reference field."""
+    from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints
+    from vtkbcc.vtkBCCFilters import vtkBCCInterpolatorFactory
+
+    data = image(field(1), "float64")
+    bcc, values = resample(data, "double")
+    interpolator = vtkBCCInterpolatorFactory.NewByName("cc-cubic-bspline")
+    assert interpolator.Initialize(data)
+    points = vtkPoints()
+    points.SetDataTypeToDouble()
+    for x in positions(bcc):
+        points.InsertNextPoint(x)
+    expected = vtkDoubleArray()
+    interpolator.EvaluatePoints(points, expected)
+    expected = vtk_to_numpy(expected)
+    np.testing.assert_allclose(values[:, 0], expected, rtol=0, atol=1e-9 * 250)
+
+
+def test_linear_fields_exact_at_every_site():
+    """The point-symmetric boundary keeps linear signals linear: a linear field is
+    reproduced at every BCC site, including those within the kernel's reach of a face
+    (a mirror boundary bends it there)."""
+    z, y, x = np.meshgrid(*[np.arange(n, dtype=float) for n in DIMS[::-1]], indexing="ij")
+    linear = (3.0 + 2.0 * x - 1.5 * y + 0.75 * z)[..., None]
+    bcc, values = resample(image(linear, "float64"), "double")
+    u = (positions(bcc) - np.array(ORIGIN)) / np.array(SPACING)
+    np.testing.assert_allclose(values[:, 0], 3.0 + 2.0 * u[:, 0] - 1.5 * u[:, 1] + 0.75 * u[:, 2],
+                               rtol=0, atol=1e-10)
