@@ -420,18 +420,15 @@ def split_error(images, truths, masks):
     return share, (math.inf if outside == 0.0 else 10.0 * math.log10(1.0 / outside))
 
 
-def face_band_errors(key, label, cc, bcc, field, prop, schemes, seed=19, regularization=None):
+def face_band_errors(key, label, cc, bcc, field, prop, schemes, seed=19):
     """Where the reconstruction error lies, from point samples: at FACE_POINTS random points
     of the BCC volume's box, each CPU scheme's value against the reference (the analytic field,
     or the CC data under the interpolating cubic B-spline), as the RMS error weighted by the
     transfer function's opacity at the reference value, per band of distance from the nearest
     face (FACE_BANDS, in CC spacings h), in % of the scalar range; and the deviation of the BCC
     samples themselves from the reference at the lattice sites (RMS and largest, per band).
-    Rows: one per scheme, then the samples' two rows (scheme None, "statistic" rms, largest).
-    ``regularization``: the two-lattice spline's (SetRegularization), None for its default."""
+    Rows: one per scheme, then the samples' two rows (scheme None, "statistic" rms, largest)."""
     from vtkmodules.util.numpy_support import vtk_to_numpy
-
-    from ..vtkBCCFilters import vtkBCCInterpolatorFactory
 
     h = cc_spacing(cc)
     low, high = cc.GetPointData().GetScalars().GetRange()
@@ -459,13 +456,7 @@ def face_band_errors(key, label, cc, bcc, field, prop, schemes, seed=19, regular
     rows = []
     for scheme in schemes:
         name = SCHEMES_BY_KEY[scheme][2]
-        if regularization is not None and scheme == "two-lattice":
-            interpolator = vtkBCCInterpolatorFactory.NewByName(name)
-            interpolator.SetRegularization(regularization)
-            if not interpolator.Initialize(bcc):
-                raise BenchmarkError("%s refuses the volume" % name)
-        else:
-            interpolator = harness.new_interpolator(name, bcc)
+        interpolator = harness.new_interpolator(name, bcc)
         error = harness.evaluate(interpolator, xyz)
         squared = weight * (error - reference) ** 2
 
@@ -1013,10 +1004,13 @@ def faces_report(results):
                      "above) against its own truth, at the same step. Samples from the "
                      "reference: the BCC volume with its samples replaced by the reference at "
                      "its sites (the CC data under the truth's interpolating cubic B-spline, "
-                     "boundary included, stored in the samples' type), against the same truth; "
-                     "the resampling's own cubic B-spline differs from it near the faces (the "
-                     "samples' deviation in the table below). The PSNR column and the targets "
-                     "above are unchanged by this section.")
+                     "boundary included, stored in the samples' type), against the same truth. "
+                     "vtkBCCResampleFromCartesian resamples with that spline, so these columns "
+                     "check the PSNR column; the samples' deviation from the reference (table "
+                     "below) is their rounding to the samples' type and the clamping of the "
+                     "spline's overshoot to its range (e.g. next to Fuel's inlet on the -x "
+                     "face). The PSNR column and the targets above are unchanged by this "
+                     "section.")
         lines.append(markdown_table(
             ("volume", "scheme", "footprint pixels", "GPU PSNR dB", "share in footprint",
              "GPU PSNR outside dB", "CPU PSNR outside dB (same step)",
@@ -1038,7 +1032,8 @@ def faces_report(results):
                      "weighted squared error within 2 h of a face. \"BCC samples\": the RMS "
                      "and the largest deviation of the BCC volume's own samples from the "
                      "reference at the lattice sites, unweighted (%% of the range; 0 where they "
-                     "are point samples of it)."
+                     "are point samples of it; otherwise the rounding and clamping to the "
+                     "samples' type)."
                      % FACE_POINTS)
         bands = ["%g-%g h" % b if math.isfinite(b[1]) else ">= %g h" % b[0] for b in FACE_BANDS]
         lines.append(markdown_table(
