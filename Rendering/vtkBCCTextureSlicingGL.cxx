@@ -263,6 +263,18 @@ void vtkBCCTextureSlicingGL::UseContext(vtkOpenGLRenderWindow* window)
     window->MakeCurrent();
     this->ReleaseHook->Watch(window);
     this->Context = window;
+    this->FramebufferFetch = false;
+    GLint count = 0;
+    glGetIntegerv(GL_NUM_EXTENSIONS, &count);
+    for (GLint i = 0; i < count && !this->FramebufferFetch; ++i)
+    {
+      const GLubyte* name = glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i));
+      this->FramebufferFetch = name &&
+        std::string(reinterpret_cast<const char*>(name)) == "GL_EXT_shader_framebuffer_fetch";
+    }
+    while (glGetError() != GL_NO_ERROR)
+    {
+    }
   }
 }
 
@@ -1001,8 +1013,9 @@ bool vtkBCCTextureSlicingGL::ReadyFramebuffer(int width, int height)
 void vtkBCCTextureSlicingGL::Resolve(vtkObject* caller, int blend)
 {
   std::string resolve = vtkBCCTextureSlicingResolveFS;
-  vtkShaderProgram::Substitute(
-    resolve, "//VTK::BCCSlicingDefines::Dec", "#define BCC_BLEND " + std::to_string(blend) + "\n");
+  vtkShaderProgram::Substitute(resolve, "//VTK::BCCSlicingDefines::Dec",
+    std::string(blend == 6 ? "#extension GL_EXT_shader_framebuffer_fetch : require\n" : "") +
+      "#define BCC_BLEND " + std::to_string(blend) + "\n");
   vtkShaderProgram* resolver = this->Context->GetShaderCache()->ReadyShaderProgram(
     vtkBCCTextureSlicingVS, resolve.c_str(), "");
   if (!resolver)
@@ -1023,7 +1036,7 @@ void vtkBCCTextureSlicingGL::Resolve(vtkObject* caller, int blend)
   this->QuadVAO->AddAttributeArray(
     resolver, this->QuadVBO, "vertexData", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
   vtkNew<vtkMatrix4x4> toClip; // the quad is in clip coordinates
-  if (blend == 5)
+  if (blend >= 5)
   {
     // At the near end of the depth range (GL's column order: clip z = -(1 - 1e-6) w), so that
     // the depth test rejects the pixels that ended before it is shaded.
@@ -1031,6 +1044,14 @@ void vtkBCCTextureSlicingGL::Resolve(vtkObject* caller, int blend)
     toClip->SetElement(3, 2, -(1.0 - 1e-6));
   }
   resolver->SetUniformMatrix("dataToClip", toClip);
+  if (blend == 6)
+  {
+    // The accumulation buffer is the draw buffer, read by the shader (no texture).
+    resolver->SetUniformf("terminationOpacity", static_cast<float>(TerminationOpacity));
+    glDrawArrays(GL_TRIANGLES, 0, 6);
+    this->QuadVAO->Release();
+    return;
+  }
   vtkTextureObject* accumulation = this->Framebuffer->GetColorAttachmentAsTextureObject(1);
   accumulation->Activate();
   resolver->SetUniformi("accumulation", accumulation->GetTextureUnit());
@@ -1121,6 +1142,7 @@ void vtkBCCTextureSlicingGL::Composite(vtkObject* caller, vtkRenderer* renderer,
   // Front to back into the accumulation buffer (cleared), with early ray termination: this
   // needs the depth buffer (the scene's copied into the framebuffer).
   const bool frontToBack = !accumulate && !frame.SliceStarts.empty() && useFramebuffer && depthCopied;
+  this->LastFetchTermination = frontToBack && frame.FetchTermination && this->FramebufferFetch;
   if (frontToBack)
   {
     this->Framebuffer->ActivateDrawBuffer(1);
@@ -1144,9 +1166,16 @@ void vtkBCCTextureSlicingGL::Composite(vtkObject* caller, vtkRenderer* renderer,
         state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
         state->vtkglDepthFunc(GL_LESS);
         state->vtkglDepthMask(GL_TRUE);
-        this->Framebuffer->ActivateDrawBuffer(0);
-        this->Resolve(caller, 5);
-        this->Framebuffer->ActivateDrawBuffer(1);
+        if (this->LastFetchTermination)
+        {
+          this->Resolve(caller, 6);
+        }
+        else
+        {
+          this->Framebuffer->ActivateDrawBuffer(0);
+          this->Resolve(caller, 5);
+          this->Framebuffer->ActivateDrawBuffer(1);
+        }
         state->vtkglDepthMask(GL_FALSE);
         this->Context->GetShaderCache()->ReadyShaderProgram(program);
       }
@@ -1229,6 +1258,7 @@ void vtkBCCTextureSlicingGL::Draw(vtkObject* caller, vtkRenderer* renderer,
   vtkVolumeProperty* property, const Samples& samples, const Frame& frame,
   const std::vector<float>& vertices)
 {
+  this->LastFetchTermination = false;
   vtkShaderProgram* program = this->ReadyProgram(caller, frame, vertices);
   if (!program)
   {

@@ -157,6 +157,13 @@ public:
      */
     std::vector<std::size_t> SliceStarts;
     /**
+     * The termination tests read the accumulation buffer as the framebuffer
+     * (EXT_shader_framebuffer_fetch, where HasFramebufferFetch()): it stays
+     * the draw buffer from the first slice to the last. False: they sample it
+     * as a texture with the composite as the draw buffer, a switch each way.
+     */
+    bool FetchTermination = false;
+    /**
      * 3D slice groups (vtkBCCTextureSlicingMapper::SlicesPerFragment): each polygon stands for
      * Slabs neighbouring slices, its fragments compositing its own slab and the Slabs - 1
      * behind it; the vertices before GroupsBegin are the farthest group, of FirstGroupSlabs.
@@ -179,6 +186,12 @@ public:
 
   /** Releases the resources of another context when `window` is new. */
   void UseContext(vtkOpenGLRenderWindow* window);
+
+  /** Whether the current context offers EXT_shader_framebuffer_fetch (after UseContext()). */
+  bool HasFramebufferFetch() const { return this->FramebufferFetch; }
+
+  /** Whether the last Draw() ended rays early with tests that read the framebuffer. */
+  bool GetLastFetchTermination() const { return this->LastFetchTermination; }
 
   /** Frees every GL object (made in `window`; nullptr when it is gone). */
   void ReleaseGraphicsResources(vtkWindow* window);
@@ -293,7 +306,8 @@ private:
     const Frame& frame, std::size_t vertexCount);
   /** Classifies the accumulation buffer over the composite (MIP / MinIP / additive), lays the
    * front-to-back composite over it (blend 0) or marks its opaque pixels in the depth
-   * buffer (blend 5: early ray termination). */
+   * buffer (early ray termination: blend 5 samples the accumulation buffer, drawn with the
+   * composite as the draw buffer; blend 6 reads it as the draw buffer itself, FetchTermination). */
   void Resolve(vtkObject* caller, int blend);
 
   Volume3D Volumes[3]; // [2]: the storage; [0], [1]: re-laid along x, y (ShearAlongView)
@@ -315,6 +329,8 @@ private:
   std::vector<vtkTextureObject*> Active; // activated by SetUniforms
   int StackUnit = -1;                    // texture unit of the stack (2D mode)
   vtkOpenGLRenderWindow* Context = nullptr; // reset when the window releases (ReleaseHook)
+  bool FramebufferFetch = false;            // the Context offers EXT_shader_framebuffer_fetch
+  bool LastFetchTermination = false;
   vtkNew<vtkBCCGraphicsReleaseHook> ReleaseHook;
 };
 

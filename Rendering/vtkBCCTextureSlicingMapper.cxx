@@ -144,6 +144,7 @@ public:
   int LastAxis = -1;
   int LastShearAxis = -1;
   double LastTime = 0.0;
+  bool LastFetch = false; // the termination tests read the framebuffer
 
   std::vector<float> Vertices;
 
@@ -472,6 +473,10 @@ double vtkBCCTextureSlicingMapper::GetLastRenderTime()
 double vtkBCCTextureSlicingMapper::GetLastSkippedFraction()
 {
   return this->Internals->LastSkipped;
+}
+bool vtkBCCTextureSlicingMapper::GetLastFramebufferFetch()
+{
+  return this->Internals->LastFetch;
 }
 bool vtkBCCTextureSlicingMapper::GetStackResident(int axis)
 {
@@ -1760,6 +1765,7 @@ void vtkBCCTextureSlicingMapper::Render(vtkRenderer* renderer, vtkVolume* volume
   in.LastShearAxis = -1;
   in.Vertices.clear();
   in.Skipping = false;
+  in.LastFetch = false;
   in.SliceArea = in.DrawnArea = in.LastSkipped = 0.0;
   auto finish = [&]() {
     timer->StopTimer();
@@ -1846,9 +1852,11 @@ void vtkBCCTextureSlicingMapper::Render(vtkRenderer* renderer, vtkVolume* volume
     // (vtkBCCTextureSlicingGL::Frame::SliceStarts).
     frame.SliceStarts.clear();
   }
+  frame.FetchTermination = this->FramebufferFetch && in.GL.HasFramebufferFetch();
   if (!in.Vertices.empty())
   {
     in.GL.Draw(this, renderer, property, in.Samples, frame, in.Vertices);
+    in.LastFetch = in.GL.GetLastFetchTermination();
   }
   finish();
 }
@@ -1880,6 +1888,7 @@ void vtkBCCTextureSlicingMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GradientSource: " << this->GradientSource << "\n";
   os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
   os << indent << "SlicesPerFragment: " << this->SlicesPerFragment << "\n";
+  os << indent << "FramebufferFetch: " << this->FramebufferFetch << "\n";
   os << indent << "GradientArrayName: " << (this->GradientArrayName ? this->GradientArrayName : "(none)")
      << "\n";
 }

@@ -184,6 +184,23 @@ public:
   vtkGetMacro(SlicesPerFragment, int);
   ///@}
 
+  ///@{
+  /**
+   * Early ray termination (EmptySpaceSkipping with composite or iso-surface
+   * blending) tests the composite's opacity every few slabs in a pass over
+   * the volume's rectangle on the screen. With FramebufferFetch on (default)
+   * and a driver that offers EXT_shader_framebuffer_fetch, that pass reads
+   * the composite as its own framebuffer, so the slices and the tests go to
+   * one draw buffer without a switch in between (a switch ends the batch of
+   * work a tile-based renderer such as Mesa's llvmpipe spreads over its
+   * threads); otherwise, and when off, it samples the composite as a texture
+   * while drawing to another buffer. The image is the same either way.
+   */
+  vtkSetMacro(FramebufferFetch, vtkTypeBool);
+  vtkGetMacro(FramebufferFetch, vtkTypeBool);
+  vtkBooleanMacro(FramebufferFetch, vtkTypeBool);
+  ///@}
+
   /** The gradient source of 3D slicing of a BCC (`bcc` true) or Cartesian
    * volume with the scheme `scheme`: SCHEME_DERIVATIVE or GRADIENT_TEXTURE
    * (AUTOMATIC resolved). */
@@ -215,6 +232,9 @@ public:
   double GetLastRenderTime();
   /** The fraction of the slice polygons' area that empty-space skipping left out (0 without it). */
   double GetLastSkippedFraction();
+  /** Whether the early ray termination tests read the framebuffer (FramebufferFetch; false when
+   * the frame ended no rays early or tested by the texture). */
+  bool GetLastFramebufferFetch();
   ///@}
 
   ///@{
@@ -241,6 +261,7 @@ protected:
   int GradientSource = AUTOMATIC;
   vtkTypeBool EmptySpaceSkipping = 1;
   int SlicesPerFragment = 4;
+  vtkTypeBool FramebufferFetch = 1;
   char* GradientArrayName = nullptr;
 
 private:

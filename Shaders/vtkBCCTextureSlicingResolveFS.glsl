@@ -7,8 +7,22 @@
 // 0: the accumulation is a front-to-back composite (associated colour), laid
 // over the scene as it is; 5: early ray termination, the quad's depth (the
 // near end: nothing behind it passes the depth test) where the composite's
-// opacity has reached terminationOpacity, nothing elsewhere.
+// opacity has reached terminationOpacity, nothing elsewhere; 6: the same test
+// on the accumulation buffer as the draw buffer, read in place
+// (EXT_shader_framebuffer_fetch, enabled by the mapper; colour writes masked).
 //VTK::BCCSlicingDefines::Dec
+#if BCC_BLEND == 6
+inout vec4 fragOutput0; // the accumulation buffer's value here (framebuffer fetch)
+uniform float terminationOpacity;
+
+void main()
+{
+  if (fragOutput0.a < terminationOpacity)
+  {
+    discard;
+  }
+}
+#else
 uniform sampler2D accumulation;
 uniform sampler2D transferFunction; // bin b's centre at u = (b + 0.5) / N, clamp to edge
 #if BCC_BLEND == 5
@@ -50,3 +64,4 @@ void main()
 #endif
 #endif
 }
+#endif

@@ -3,7 +3,8 @@ without it within 1/255 (every mode, blend mode and classification, each 3D sche
 Cartesian volumes, perspective, a camera inside the volume, a piece starting at an odd plane,
 ShearAlongView, NaN samples, a transfer function that changes between frames, many small
 islands whose pieces meet along shared edges inside the slices, early ray termination under an
-opaque transfer function with geometry in front, a volume of many bricks (coarser bricks), a
+opaque transfer function with geometry in front (its tests by framebuffer fetch and by the
+texture give identical images), a volume of many bricks (coarser bricks), a
 renderer in part of the window), skipping leaves
 out slice area where the volume is empty, a site that only the quintic box spline's wide kernel
 reaches is not skipped, and the refusals (cropping, clipping planes) stay. Needs a display (run
@@ -280,6 +281,46 @@ def test_opaque_pixels_end_their_rays(volumes, mode, render_mode):
     assert (full.max(axis=2) > 0.3).mean() > 0.03  # bright, opaque blobs
     assert ((full[..., 0] > 0.5) & (full[..., 1] < 0.2) & (full[..., 2] > 0.5)).any()  # the sphere
     assert difference <= TOLERANCE
+
+
+@pytest.mark.parametrize("lattice", ["bcc", "cc"])
+@pytest.mark.parametrize("mode", ["3d", "2d"])
+@pytest.mark.parametrize("render_mode", ["composite", "pre-integrated", "isosurface"])
+@pytest.mark.parametrize("projection", ["parallel", "perspective"])
+def test_termination_tests_by_framebuffer_fetch_give_the_same_image(volumes, lattice, mode,
+                                                                    render_mode, projection):
+    """FramebufferFetch: the early ray termination tests read the composite in place
+    (EXT_shader_framebuffer_fetch) instead of sampling it between draw-buffer switches. Both
+    test the same pixels after the same slabs, so the images are identical (opaque blobs, most
+    pixels end early; a sphere in front hides part of the volume); with FramebufferFetch on, the
+    frame says it read the framebuffer (skipped where the driver lacks the extension), off or
+    without skipping it does not."""
+    prop = transfer_function(opacity=1.0, ramp=(0.2, 0.35), unit=0.005,
+                             shade=render_mode == "isosurface")
+    if render_mode == "isosurface":
+        prop.GetIsoSurfaceValues().SetValue(0, 0.5)
+    scenes = [VolumeScene(volumes[lattice], slicer(mode, render_mode), prop, SIZE)
+              for _ in range(2)]
+    camera = point_camera(scenes[0].renderer.GetActiveCamera())
+    if projection == "perspective":
+        camera.SetParallelProjection(0)
+        camera.SetViewAngle(40)
+    errors = []
+    for scene, fetch in zip(scenes, (True, False)):
+        scene.mapper.SetFramebufferFetch(fetch)
+        scene.mapper.AddObserver(vtkCommand.ErrorEvent, lambda o, e: errors.append(e))
+        scene.renderer.SetActiveCamera(camera)
+        scene.renderer.AddActor(sphere_actor(0.25, (0.4, 0.3, 0.45)))
+    fetched, sampled = (scene.rgb() for scene in scenes)
+    assert not errors
+    assert not scenes[1].mapper.GetLastFramebufferFetch()
+    if not scenes[0].mapper.GetLastFramebufferFetch():
+        pytest.skip("the OpenGL driver has no EXT_shader_framebuffer_fetch")
+    assert (sampled.max(axis=2) > 0.3).mean() > 0.03  # bright, opaque blobs
+    assert np.array_equal(fetched, sampled)
+    scenes[0].mapper.EmptySpaceSkippingOff()  # back to front: no termination tests
+    scenes[0].rgb()
+    assert not scenes[0].mapper.GetLastFramebufferFetch()
 
 
 @pytest.mark.parametrize("lattice", ["bcc", "cc"])
