@@ -714,8 +714,8 @@ std::string vtkBCCTextureSlicingGL::UploadTables(const Frame& frame,
   }
   if (this->TFUploaded < time)
   {
-    this->TFTexture->Create2DFromRaw(
-      TransferFunctionBins, 1, 4, VTK_FLOAT, const_cast<float*>(transferFunction.data()));
+    this->TFTexture->Create1DFromRaw(
+      TransferFunctionBins, 4, VTK_FLOAT, const_cast<float*>(transferFunction.data()));
     this->TFUploaded = time;
   }
   const double factor = frame.SlabLength / frame.UnitDistance;
@@ -736,8 +736,7 @@ std::string vtkBCCTextureSlicingGL::UploadTables(const Frame& frame,
       corrected[b] = static_cast<float>(
         a >= 1.0 ? 1.0 : (a > 0.0 ? -std::expm1(std::log1p(-a) * factor) : 0.0));
     }
-    this->SlabTFTexture->Create2DFromRaw(
-      TransferFunctionBins, 1, 4, VTK_FLOAT, corrected.data());
+    this->SlabTFTexture->Create1DFromRaw(TransferFunctionBins, 4, VTK_FLOAT, corrected.data());
     this->SlabTFUploaded = time;
     this->SlabTFFactor = factor;
   }

@@ -312,7 +312,7 @@ private:
 
   Volume3D Volumes[3]; // [2]: the storage; [0], [1]: re-laid along x, y (ShearAlongView)
   Stack Stacks[3];
-  vtkSmartPointer<vtkTextureObject> TFTexture;
+  vtkSmartPointer<vtkTextureObject> TFTexture; // 1D: a linear fetch reads 2 texels (4 in 2D)
   vtkMTimeType TFUploaded = 0;
   vtkSmartPointer<vtkTextureObject> SlabTFTexture; // the opacity corrected for SlabLength
   vtkMTimeType SlabTFUploaded = 0;

@@ -66,7 +66,7 @@ uniform vec3 boundsLo;          // the samples' box (slightly grown): the slice 
 uniform vec3 boundsHi;          // reach beyond it, its faces are decided per fragment
 uniform float scalarShift;      // normalised scalar u = (s - shift) * scale
 uniform float scalarScale;
-uniform sampler2D transferFunction; // RGBA (colour, opacity per unit distance), texel b at u = (b + 0.5) / N
+uniform sampler1D transferFunction; // RGBA (colour, opacity per unit distance), texel b at u = (b + 0.5) / N
 #if BCC_CLASSIFICATION == 2
 uniform sampler3D preIntegration;   // bccPreIntegration.h table over (u_f, u_b, l)
 uniform vec3 preIntegrationSize;
@@ -227,7 +227,7 @@ vec3 shade(vec3 c, vec3 g, vec3 dir, vec3 pos, float weight)
 /** The transfer function at normalised scalar u (bin b's centre at (b + 0.5) / N, clamp to edge). */
 vec4 classify(float u)
 {
-  return texture(transferFunction, vec2(clamp(u, 0.0, 1.0), 0.5));
+  return texture(transferFunction, clamp(u, 0.0, 1.0));
 }
 
 /** Opacity of a slab of length `len` from opacity `a` per unit distance. */

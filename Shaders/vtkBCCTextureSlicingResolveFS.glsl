@@ -24,7 +24,7 @@ void main()
 }
 #else
 uniform sampler2D accumulation;
-uniform sampler2D transferFunction; // bin b's centre at u = (b + 0.5) / N, clamp to edge
+uniform sampler1D transferFunction; // bin b's centre at u = (b + 0.5) / N, clamp to edge
 #if BCC_BLEND == 5
 uniform float terminationOpacity;
 #endif
@@ -59,7 +59,7 @@ void main()
   float a = clamp(acc.x, 0.0, 1.0);
   fragOutput0 = vec4(a, a, a, a);
 #else
-  vec4 c = texture(transferFunction, vec2(clamp(acc.x, 0.0, 1.0), 0.5));
+  vec4 c = texture(transferFunction, clamp(acc.x, 0.0, 1.0));
   fragOutput0 = vec4(c.rgb * c.a, c.a);
 #endif
 #endif
