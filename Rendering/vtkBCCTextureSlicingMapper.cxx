@@ -191,7 +191,7 @@ public:
   std::vector<std::vector<int>> BoxesPerSlice(
     const double n[3], double spacing, double first, int slices) const;
   /** Appends the triangles of plane n.x = t inside box `box` (none when it misses); its area. */
-  double AppendBoxPiece(const double n[3], double t, int box);
+  double AppendBoxPiece(const double n[3], double t, int box, std::vector<float>& vertices) const;
   /** The transfer-function table and, when asked, the pre-integration table, uploaded. */
   bool UploadTables(vtkBCCTextureSlicingMapper* self, vtkVolumeProperty* property,
     bool preIntegration, Frame& frame);
@@ -881,15 +881,25 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::Slices3D(
   // fragments composite slab f and the ones behind it, f - 1, ...
   const int k = frame.Slabs;
   const int rest = slices % k == 0 ? k : slices % k;
-  auto draw = [&](int slice, int count) {
+  const int groups = slices > 0 ? 1 + (slices - rest) / k : 0;
+  // Each group's polygon, cut on its own (threads), then appended in order.
+  struct Group
+  {
+    std::vector<float> Vertices;
+    std::vector<double> Areas; // the whole slice's, then each piece's
+    int Cut = 0;               // slices of the group that cut the volume's box
+    bool Drawn = false;
+  };
+  std::vector<Group> out(static_cast<std::size_t>(groups));
+  auto cutGroup = [&](int g) {
+    Group& group = out[static_cast<std::size_t>(g)];
+    const int slice = g == 0 ? rest - 1 : rest - 1 + g * k;
+    const int count = g == 0 ? rest : k;
     const double t = (first - slice) * spacing;
     for (int j = 0; j < count; ++j)
     {
       double cut[6][3];
-      if (ClipPlaneToBox(n, (first - slice + j) * spacing, this->DrawBox, cut) >= 3)
-      {
-        ++this->LastSlices;
-      }
+      group.Cut += ClipPlaneToBox(n, (first - slice + j) * spacing, this->DrawBox, cut) >= 3;
     }
     double poly[6][3];
     const int corners = ClipPlaneToBox(n, t, this->SliceBox, poly);
@@ -897,34 +907,52 @@ bool vtkBCCTextureSlicingMapper::vtkInternals::Slices3D(
     {
       return;
     }
-    frame.SliceStarts.push_back(this->Vertices.size() / 3);
+    group.Drawn = true;
     if (!skip)
     {
-      AppendPolygon(this->Vertices, poly, corners);
+      AppendPolygon(group.Vertices, poly, corners);
       return;
     }
     // One piece per box of drawn bricks the plane cuts (the empty bricks add nothing, as
     // without skipping). Where the pieces of two boxes meet, both have a vertex at every
     // point where either one's edge ends (AppendBoxPiece), so the shared edges rasterise
     // without cracks or double hits.
-    this->SliceArea += PolygonArea(poly, corners);
+    group.Areas.push_back(PolygonArea(poly, corners));
     for (const int b : boxes[slice])
     {
-      this->DrawnArea += this->AppendBoxPiece(n, t, b);
+      group.Areas.push_back(this->AppendBoxPiece(n, t, b, group.Vertices));
     }
   };
-  if (slices > 0)
-  {
-    draw(rest - 1, rest);
-    this->LastGroups += rest > 1 && !frame.SliceStarts.empty() ? 1 : 0;
-  }
+  vtkBCCSMPTools::For(0, groups, 1, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType g = begin; g < end; ++g)
+    {
+      cutGroup(static_cast<int>(g));
+    }
+  });
   frame.FirstGroupSlabs = rest;
-  frame.GroupsBegin = this->Vertices.size() / 3;
-  for (int front = rest - 1 + k; front < slices; front += k)
+  for (int g = 0; g < groups; ++g)
   {
-    const std::size_t before = frame.SliceStarts.size();
-    draw(front, k);
-    this->LastGroups += k > 1 && frame.SliceStarts.size() > before ? 1 : 0;
+    const Group& group = out[static_cast<std::size_t>(g)];
+    this->LastSlices += group.Cut;
+    if (g == 1)
+    {
+      frame.GroupsBegin = this->Vertices.size() / 3;
+    }
+    if (!group.Drawn)
+    {
+      continue;
+    }
+    this->LastGroups += (g == 0 ? rest : k) > 1 ? 1 : 0;
+    frame.SliceStarts.push_back(this->Vertices.size() / 3);
+    this->Vertices.insert(this->Vertices.end(), group.Vertices.begin(), group.Vertices.end());
+    for (std::size_t a = 0; a < group.Areas.size(); ++a)
+    {
+      (a == 0 ? this->SliceArea : this->DrawnArea) += group.Areas[a];
+    }
+  }
+  if (groups <= 1)
+  {
+    frame.GroupsBegin = this->Vertices.size() / 3;
   }
   return true;
 }
@@ -1399,7 +1427,7 @@ struct PieceVertex
 
 //------------------------------------------------------------------------------
 double vtkBCCTextureSlicingMapper::vtkInternals::AppendBoxPiece(
-  const double n[3], double t, int box)
+  const double n[3], double t, int box, std::vector<float>& vertices) const
 {
   const auto& r = this->Boxes[box];
   const std::vector<double>* planes = this->BrickPlanes;
@@ -1412,7 +1440,11 @@ double vtkBCCTextureSlicingMapper::vtkInternals::AppendBoxPiece(
   // The corners: the plane on the box's 12 edges. An edge crosses where its ends' signed
   // distances differ in sign (a distance of 0 counts as positive), as ClipPlaneToBox decides.
   auto distance = [&](const double p[3]) { return n[0] * p[0] + n[1] * p[1] + n[2] * p[2] - t; };
-  std::vector<PieceVertex> corners;
+  // Scratch per thread (the groups are cut in parallel), kept between calls.
+  thread_local std::vector<PieceVertex> corners, ring;
+  thread_local std::vector<std::pair<double, int>> order;
+  thread_local std::vector<std::pair<double, PieceVertex>> cuts; // (parameter along p -> q, point)
+  corners.clear();
   for (int c = 0; c < 3; ++c)
   {
     const int a = c == 0 ? 1 : 0, b = c == 2 ? 1 : 2; // the fixed axes, a < b
@@ -1462,7 +1494,7 @@ double vtkBCCTextureSlicingMapper::vtkInternals::AppendBoxPiece(
   }
   double u[3], w[3];
   vtkMath::Perpendiculars(n, u, w, 0.0);
-  std::vector<std::pair<double, int>> order(count);
+  order.resize(static_cast<std::size_t>(count));
   for (int i = 0; i < count; ++i)
   {
     const double d[3] = { corners[i].P[0] - centre[0], corners[i].P[1] - centre[1],
@@ -1481,7 +1513,7 @@ double vtkBCCTextureSlicingMapper::vtkInternals::AppendBoxPiece(
   // where the box of the brick across changes. The neighbour's piece has its own corner or
   // such a point there, at the same position (PointOnLine), so the two share every vertex of
   // their common edges (no T-junctions).
-  std::vector<PieceVertex> ring;
+  ring.clear();
   for (int i = 0; i < count; ++i)
   {
     const PieceVertex& p = corners[order[i].second];
@@ -1504,7 +1536,7 @@ double vtkBCCTextureSlicingMapper::vtkInternals::AppendBoxPiece(
       continue; // the volume's face
     }
     const double x = side ? hi[a] : lo[a];
-    std::vector<std::pair<double, PieceVertex>> cuts; // (parameter along p -> q, point)
+    cuts.clear();
     for (int b = 0; b < 3; ++b)
     {
       if (b == a || p.P[b] == q.P[b])
@@ -1575,7 +1607,7 @@ double vtkBCCTextureSlicingMapper::vtkInternals::AppendBoxPiece(
     {
       for (int a = 0; a < 3; ++a)
       {
-        this->Vertices.push_back(static_cast<float>(v->P[a]));
+        vertices.push_back(static_cast<float>(v->P[a]));
       }
     }
   };
