@@ -67,6 +67,9 @@ BRAIN_FILE = "mni152_t1_197x233x189_uint8.nhdr"
 HEAD_FILE = "headsq_quarter_64x64x93_int16.nhdr"
 COST_BRAIN = 90.0
 COST_SKIPPING = 60.0  # seconds per volume of the skipping comparison
+#: the least number of timed frames per method in the skipping comparison (its ratio to stock
+#: is a target: the median of more alternated frames is steadier under a shared machine's load)
+SKIP_FRAMES = 9
 
 #: the skipping comparison: (key, label, lattice, options); "gpu" is stock vtkGPUVolumeRayCastMapper
 SKIP_METHODS = (
@@ -441,7 +444,7 @@ def _measure_skipping(settings, results, key, label, path):
     for scene in scenes:
         scene.renderer.SetActiveCamera(camera)
         scene.frame()
-    for _ in range(max(settings.repeats, 3)):
+    for _ in range(max(settings.repeats, SKIP_FRAMES)):
         for scene in scenes:
             scene.frame("oblique")
     for (method, _, _, options), scene in zip(SKIP_METHODS, scenes):
@@ -524,10 +527,11 @@ def markdown_report(results, command=None):
             [(v, m, harness.format_ms(ms), harness.format_number(r, 3),
               "-" if f is None else "%.1f%%" % (100.0 * f))
              for v, m, ms, r, f in skipping_rows(results)]))
-        lines.append("Stock: vtkGPUVolumeRayCastMapper on the CC original at the CC spacing; "
+        lines.append("Medians of %d alternated frames per method. "
+                     "Stock: vtkGPUVolumeRayCastMapper on the CC original at the CC spacing; "
                      "target BCC 3D slicing with skipping <= %.1fx stock. Skipping also ends "
                      "rays early (front-to-back compositing); the area skipped counts only the "
-                     "empty bricks." % SKIP_TARGET)
+                     "empty bricks." % (max(results.settings.repeats, SKIP_FRAMES), SKIP_TARGET))
     else:
         lines.append(results.skipping_note)
     return "\n".join(lines)
