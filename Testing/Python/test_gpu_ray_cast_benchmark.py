@@ -95,7 +95,8 @@ def estimate_positive(settings):
 def test_empty_space_skipping_rows(data_dir):
     """The skipping rows of a CT-like volume (Fuel here, for the CT head and the brain): a row
     per scene, the stock mapper's ratio 1, the skipped fraction in (0, 1) and the frames with
-    and without skipping within 1/255; the summary's target row."""
+    and without skipping within 1/255 (the ray caster and texture slicing); the summary's
+    target rows."""
     from vtkbcc import io as bccio
 
     settings = gb.Settings(size=48, repeats=1, views=1)
@@ -106,14 +107,18 @@ def test_empty_space_skipping_rows(data_dir):
     assert rows[0]["time_ratio"] == 1.0
     for r in rows:
         assert finite_positive(r["frame_ms"]) and finite_positive(r["time_ratio"])
-        if r["scene"].endswith("-skip"):
+        if r["scene"].endswith("-skip") and "slicing" in r["scene"]:
+            assert 0.0 < r["skipped_fraction"] < 1.0 and "empty_fraction" not in r
+            assert r["max_difference_255"] <= 1.0
+        elif r["scene"].endswith("-skip"):
             assert 0.0 < r["skipped_fraction"] <= r["empty_fraction"] < 1.0
             assert r["max_difference_255"] <= 1.0
         else:
             assert "skipped_fraction" not in r
     results = gb.Results(settings, {}, [], [], [], [], "", {}, rows, "")
     assert [row[0] for row in gb.summary_rows(results)] == [
-        "CT head: BCC barycentric with skipping <= 1.0x stock CC"]
+        "CT head: BCC barycentric with skipping <= 1.0x stock CC",
+        "CT head: BCC texture slicing with skipping <= 0.8x stock CC"]
     assert "## Empty-space skipping" in gb.markdown_report(results)
 
 

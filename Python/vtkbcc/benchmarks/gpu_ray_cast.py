@@ -19,10 +19,12 @@ iso-surface blending with the sheared and barycentric schemes, and the thesis's 
 casting, Fuel) beside our ratios. With --brain and --ct (the MNI152 brain, the CT head): empty-space
 skipping under a CT-like transfer function (opacity 0 below 30% of the range): frame times with
 and without skipping for BCC (barycentric, sheared) and for the CC volume through
-vtkBCCGPURayCastMapper, against the stock mapper on the CC original at the same step (frames
-interleaved), the largest image difference between skipping on and off, and the fraction of the
-rays' samples inside the volume that the ray caster skips (those before the first and after the
-last sample in an occupied brick) beside the fraction that lie in empty bricks. Writes gpu_ray_cast.md,
+vtkBCCGPURayCastMapper, and for BCC and CC through vtkBCCTextureSlicingMapper (3D slicing, its
+defaults), against the stock mapper on the CC original at the same step (frames interleaved), the
+largest image difference between skipping on and off, and the fraction of the rays' samples
+inside the volume that the ray caster skips (those before the first and after the last sample in
+an occupied brick) beside the fraction that lie in empty bricks; for texture slicing the fraction
+of the slice polygons' area that skipping leaves out. Writes gpu_ray_cast.md,
 gpu_ray_cast.json and a speed-against-error plot.
 
 Command: ``xvfb-run -a python3 -m vtkbcc gpu --out DIR [--data Testing/Data] [--brain NHDR]
@@ -87,10 +89,11 @@ TARGET_SHEARED_PSNR = -1.0    # sheared PSNR - CC PSNR (dB)
 TARGET_BEST_TIME = 2.0        # the best scheme at equal count: within 2x the CC time ...
 TARGET_MODES_TIME = 1.2       # MIP and iso-surface, sheared / CC
 TARGET_SKIPPING_TIME = 1.0    # BCC barycentric with empty-space skipping / stock CC
+TARGET_SLICING_SKIPPING_TIME = 0.8  # BCC 3D texture slicing with skipping / stock CC
 CT_FILE = "headsq_quarter_64x64x93_int16.nhdr"
 
-#: the empty-space skipping rows: (key, label, lattice, scheme or None for CC, skipping or None
-#: for the stock mapper)
+#: the empty-space skipping rows: (key, label, lattice, scheme or None for CC ("slicing": the
+#: texture-slicing mapper with its default scheme), skipping or None for the stock mapper)
 SKIPPING_SCENES = (
     ("cc", "stock vtkGPUVolumeRayCastMapper (CC)", "cc", None, None),
     ("cc-skip", "vtkBCCGPURayCastMapper on CC, skipping", "cc", None, True),
@@ -99,6 +102,11 @@ SKIPPING_SCENES = (
     ("barycentric-noskip", "BCC barycentric, no skipping", "bcc", "barycentric", False),
     ("sheared-skip", "BCC sheared, skipping", "bcc", "sheared", True),
     ("sheared-noskip", "BCC sheared, no skipping", "bcc", "sheared", False),
+    ("slicing-skip", "BCC 3D texture slicing, skipping", "bcc", "slicing", True),
+    ("slicing-noskip", "BCC 3D texture slicing, no skipping", "bcc", "slicing", False),
+    ("cc-slicing-skip", "vtkBCCTextureSlicingMapper on CC, skipping", "cc", "slicing", True),
+    ("cc-slicing-noskip", "vtkBCCTextureSlicingMapper on CC, no skipping", "cc", "slicing",
+     False),
 )
 
 TARGET_TWO_LATTICE_TIME = 4.0  # two-lattice / barycentric frame time, at the highest GPU PSNR
@@ -623,7 +631,12 @@ def measure_modes(cc, bcc, settings, progress):
 def skipping_mapper(lattice, scheme, skipping, step):
     if skipping is None:
         return cc_mapper(step)
-    if lattice == "bcc":
+    if scheme == "slicing":
+        from ..vtkBCCRendering import vtkBCCTextureSlicingMapper
+
+        mapper = vtkBCCTextureSlicingMapper()  # 3D, slices at the equivalent CC spacing
+        mapper.SetSliceSpacing(step)
+    elif lattice == "bcc":
         mapper = bcc_mapper(scheme, step)
     else:
         from ..vtkBCCRendering import vtkBCCGPURayCastMapper
@@ -703,7 +716,9 @@ def measure_skipping(key, label, cc, settings, progress):
     medians, images = time_scenes(scenes, views, settings.repeats)
     fractions = {}
     for name, scene in scenes.items():
-        if name.endswith("-skip"):
+        if name.endswith("-skip") and "slicing" in name:
+            fractions[name] = (scene.mapper.GetLastSkippedFraction(), None)  # the last frame's
+        elif name.endswith("-skip"):
             # The last frame of each scene was drawn with the last view.
             fractions[name] = skipped_fraction(scene.mapper, views[-1],
                                                scene.mapper.GetBounds(), h)
@@ -716,7 +731,9 @@ def measure_skipping(key, label, cc, settings, progress):
                    bcc if lattice == "bcc" else cc).GetDimensions()))),
                "frame_ms": 1000.0 * medians[name], "time_ratio": medians[name] / medians["cc"]}
         if skipping:
-            row["skipped_fraction"], row["empty_fraction"] = fractions[name]
+            row["skipped_fraction"], empty = fractions[name]
+            if empty is not None:
+                row["empty_fraction"] = empty
             off = name.replace("-skip", "-noskip")
             row["max_difference_255"] = float(max(
                 np.abs(a - b).max() for a, b in zip(images[name], images[off])) * 255.0)
@@ -851,6 +868,10 @@ def summary_rows(results):
             out.append(("%s: BCC barycentric with skipping <= %.1fx stock CC" % (
                 row["label"], TARGET_SKIPPING_TIME), "%.2fx" % row["time_ratio"],
                 "PASS" if row["time_ratio"] <= TARGET_SKIPPING_TIME else "MISS"))
+        if row["scene"] == "slicing-skip":
+            out.append(("%s: BCC texture slicing with skipping <= %.1fx stock CC" % (
+                row["label"], TARGET_SLICING_SKIPPING_TIME), "%.2fx" % row["time_ratio"],
+                "PASS" if row["time_ratio"] <= TARGET_SLICING_SKIPPING_TIME else "MISS"))
     for row in results.mode_rows:
         if row["scheme"] == "sheared":
             out.append(("%s: sheared <= %.1fx CC time" % (row["mode"], TARGET_MODES_TIME),
@@ -950,8 +971,10 @@ def markdown_report(results, command=None):
                      "inside the volume that the ray caster skips (each ray is cut to its samples "
                      "from the first to the last one in an occupied brick); in empty bricks: the "
                      "fraction that lie in empty bricks (64x64 rays of the last view; early ray "
-                     "termination not modelled). Difference: the largest RGB difference between "
-                     "the frames with and without skipping (1/255 units).")
+                     "termination not modelled); texture-slicing rows: the fraction of the slice "
+                     "polygons' area that skipping leaves out (the last frame). Difference: the "
+                     "largest RGB difference between the frames with and without skipping (1/255 "
+                     "units).")
         lines.append(markdown_table(
             ("volume", "lattice", "mapper", "frame ms", "time / stock", "skipped",
              "in empty bricks", "difference"),
