@@ -406,14 +406,21 @@ def face_plane_images(cc, bcc, truths, prop, views, settings, schemes, cpu_schem
     planes (without_face_planes); (the truth of the volume without them, its GPU images per
     scheme, its CPU images per CPU scheme at ``step``), the BCC volume resampled from it as the
     benchmark's own; and (GPU, CPU images) of ``bcc`` with its samples taken from the
-    reference (reference_samples)."""
+    reference (reference_samples), or None when those samples are ``bcc``'s own (the
+    resampling's spline is the reference's): its images then serve unchanged."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
     cc_without = without_face_planes(cc)
     truths_without = truth_images(None, cc_without, None, prop, views, settings.size,
                                   settings.truth_step_fraction * cc_spacing(cc))
     without = still_images(cc_without, resampled(cc_without), schemes, cpu_schemes, prop, views,
                            settings, step)
-    exact = still_images(None, reference_samples(cc, bcc), schemes, cpu_schemes, prop, views,
-                         settings, step)
+    from_reference = reference_samples(cc, bcc)
+    exact = None
+    if not np.array_equal(vtk_to_numpy(from_reference.GetPointData().GetScalars()),
+                          vtk_to_numpy(bcc.GetPointData().GetScalars())):
+        exact = still_images(None, from_reference, schemes, cpu_schemes, prop, views, settings,
+                             step)
     return face_plane_footprint(truths, truths_without), (truths_without,) + without, exact
 
 
@@ -586,7 +593,8 @@ def measure_volume(key, label, cc, bcc, field, settings, progress, schemes):
                 if scheme in cpu_without:
                     row["cpu_psnr_without_face_planes"] = mean_psnr(cpu_without[scheme],
                                                                     truths_without)
-                gpu_exact, cpu_exact = exact
+                gpu_exact, cpu_exact = exact if exact is not None else (
+                    {s: images[s] for s in schemes}, cpu_psnr)
                 if scheme in gpu_exact:
                     row["psnr_reference_samples"] = mean_psnr(gpu_exact[scheme], truths)
                 if scheme in cpu_exact:
